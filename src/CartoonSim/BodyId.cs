@@ -1,0 +1,46 @@
+using System;
+
+namespace CartoonSim;
+
+/// <summary>
+/// A small generation-checked handle to a body in a <see cref="CartoonWorld"/>. The default value is invalid;
+/// a handle whose body was destroyed is rejected by the world, even after its slot is reused.
+/// </summary>
+public readonly struct BodyId : IEquatable<BodyId>
+{
+    internal BodyId(int index, int generation)
+    {
+        Index1 = index + 1;
+        Generation = generation;
+    }
+
+    /// <summary>Slot index plus one, so that the default handle (0) is never valid.</summary>
+    internal readonly int Index1;
+
+    /// <summary>Generation of the slot when the handle was issued.</summary>
+    internal readonly int Generation;
+
+    /// <summary>Slot index (only meaningful when <see cref="IsNull"/> is false).</summary>
+    internal int Index => Index1 - 1;
+
+    /// <summary>True for the default (never issued) handle.</summary>
+    public bool IsNull => Index1 == 0;
+
+    /// <inheritdoc />
+    public bool Equals(BodyId other) => Index1 == other.Index1 && Generation == other.Generation;
+
+    /// <inheritdoc />
+    public override bool Equals(object? obj) => obj is BodyId other && Equals(other);
+
+    /// <inheritdoc />
+    public override int GetHashCode() => HashCode.Combine(Index1, Generation);
+
+    /// <summary>Handle equality.</summary>
+    public static bool operator ==(BodyId left, BodyId right) => left.Equals(right);
+
+    /// <summary>Handle inequality.</summary>
+    public static bool operator !=(BodyId left, BodyId right) => !left.Equals(right);
+
+    /// <inheritdoc />
+    public override string ToString() => IsNull ? "Body(null)" : $"Body({Index}:{Generation})";
+}

@@ -1,0 +1,294 @@
+using System;
+using System.Numerics;
+using CartoonSim.Geometry;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+public sealed partial class CartoonWorld
+{
+    /// <summary>Normal approach speed (m/s) under which any impact brings a body to rest, whatever its style (no endless micro-bounces).</summary>
+    private const float MinBounceSpeed = 1e-3f;
+
+    /// <summary>
+    /// The one place where an impact found by detection enters the collision mode (paper §3.4): computes the
+    /// interpolation once and records the pose it starts from.
+    /// </summary>
+    private void BeginCollision(int i, in Impact impact)
+    {
+        ref MotionState m = ref _motion[i];
+        ref DeformationState d = ref _deform[i];
+        ref readonly CartoonStyle style = ref _style[i];
+        Vector3 n = impact.Normal;
+        Vector3 relative = m.Velocity - impact.ColliderVelocity;
+        float normalSpeed = Vector3.Dot(relative, n);
+        // Rest (§3.5): a slow approach, or a contact made while the centre moves away (the shape turned or stretched
+        // into the surface), which the paper stabilises by rotating back rather than flipping over.
+        bool toRest = -normalSpeed < MathF.Max(style.RestSpeed, MinBounceSpeed);
+        CollisionInterpolation interpolation = CollisionInterpolation.Compute(relative, n, d.Stretch, _shape[i].Extent, style, toRest);
+
+        Vector3 axisIn = Vector3.Transform(Vector3.UnitX, d.Orientation) * d.ForwardSign;
+        Vector3 axisOut;
+        if (toRest)
+        {
+            // Stand the principal axis on the normal line, by the smaller of the two turns.
+            axisOut = Vector3.Dot(axisIn, n) <= 0f ? -n : n;
+        }
+        else
+        {
+            // The forward sign switches at impact: the axis turns from +v_in to -v_out (no turn for a vertical bounce).
+            axisOut = -Vector3.Normalize(interpolation.VelocityOut);
+        }
+
+        Vector3 cross = Vector3.Cross(axisIn, axisOut);
+        float sin = cross.Length();
+        float cos = Vector3.Dot(axisIn, axisOut);
+        Vector3 rotationAxis;
+        float angle;
+        if (sin > 1e-6f)
+        {
+            rotationAxis = cross / sin;
+            angle = MathF.Atan2(sin, cos);
+        }
+        else if (cos > 0f)
+        {
+            rotationAxis = Vector3.UnitZ;
+            angle = 0f;
+        }
+        else
+        {
+            // Exactly reversed: turn about the axis perpendicular to both the axis and the normal.
+            Vector3 perp = Vector3.Cross(axisIn, n);
+            rotationAxis = perp.LengthSquared() > 1e-12f ? Vector3.Normalize(perp) : Vector3.Normalize(Vector3.Cross(axisIn, MathF.Abs(axisIn.X) < 0.9f ? Vector3.UnitX : Vector3.UnitY));
+            angle = MathF.PI;
+        }
+
+        if (_deformation == DeformationMode.Planar)
+        {
+            // In the XY plane every turn is about Z; keep it exactly so (the area stays in the plane).
+            float sign = rotationAxis.Z >= 0f ? 1f : -1f;
+            rotationAxis = Vector3.UnitZ;
+            angle *= sign;
+        }
+
+        ref CollisionState c = ref _collision[i];
+        c = new CollisionState
+        {
+            Interpolation = interpolation,
+            StartTime = impact.Time,
+            Point = impact.Point,
+            Normal = n,
+            CenterAtImpact = m.Center,
+            OrientationAtImpact = d.Orientation,
+            RotationAxis = rotationAxis,
+            RotationAngle = angle,
+            ForwardSignOut = toRest ? d.ForwardSign : -d.ForwardSign,
+            Collider = ColliderHandle(impact.Collider),
+            ColliderVelocity = impact.ColliderVelocity,
+            MaxSquashReported = false,
+        };
+        _mode[i] = BodyMode.Collision;
+        PushEvent(new CartoonEvent(CartoonEventKind.Impact, Handle(i), c.Collider, impact.Time, impact.Point, n, -normalSpeed));
+    }
+
+    /// <summary>
+    /// Sets the pose of colliding body <paramref name="i"/> at world time <paramref name="time"/> (DESIGN.md §1b):
+    /// rotate the impact pose about the contact point, deform about the centre, push along the normal until the body
+    /// just touches the contact plane, then push tangentially out of any pending surface.
+    /// </summary>
+    private void EvaluateCollision(int i, double time)
+    {
+        ref CollisionState c = ref _collision[i];
+        float tau = (float)(time - c.StartTime);
+        if (!c.MaxSquashReported && tau >= c.Interpolation.TimeMid)
+        {
+            c.MaxSquashReported = true;
+            PushEvent(new CartoonEvent(CartoonEventKind.MaxSquash, Handle(i), c.Collider, c.StartTime + c.Interpolation.TimeMid, c.Point, c.Normal, 0f));
+        }
+
+        CollisionPose(i, time, out Affine pose, out Quaternion q, out float s);
+        DetectPendingContacts(i, pose, time);
+        ResolvePendingContacts(i, ref pose);
+        _motion[i].Center = pose.T;
+        ref DeformationState d = ref _deform[i];
+        d.Orientation = q;
+        d.Stretch = s;
+    }
+
+    /// <summary>The collision-mode pose at <paramref name="time"/>, before pending contacts push it.</summary>
+    private void CollisionPose(int i, double time, out Affine pose, out Quaternion q, out float s)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        float tau = (float)(time - c.StartTime);
+        ref readonly CollisionInterpolation interp = ref c.Interpolation;
+        s = interp.StretchAt(tau);
+        float angle = c.RotationAngle * interp.RotationFractionAt(tau);
+        Quaternion turn = angle == 0f ? Quaternion.Identity : Quaternion.CreateFromAxisAngle(c.RotationAxis, angle);
+        q = Quaternion.Normalize(turn * c.OrientationAtImpact);
+        Vector3 carried = c.ColliderVelocity * MathF.Min(MathF.Max(tau, 0f), interp.TimeOut);
+        Vector3 contact = c.Point + carried;
+        Vector3 center = contact + Vector3.Transform(c.CenterAtImpact - c.Point, turn);
+        pose = Affine.FromRotationScale(q, Stretch.Scale(s, _deformation), center);
+
+        // Stick: translate along n so the deepest point lies on the contact plane (no penetration, no lift-off).
+        Vector3 deepest = ShapeSupport.SupportWorld(_shape[i].Shape, pose, -c.Normal);
+        float gap = Vector3.Dot(deepest - contact, c.Normal);
+        pose.T = center - gap * c.Normal;
+    }
+
+    /// <summary>Ends the running collision at <paramref name="time"/>: rest, take-off, or the next pending contact.</summary>
+    private void EndCollision(int i, double time)
+    {
+        ref CollisionState c = ref _collision[i];
+        ref MotionState m = ref _motion[i];
+        ref DeformationState d = ref _deform[i];
+        d.ForwardSign = c.ForwardSignOut;
+        if (c.Interpolation.ToRest)
+        {
+            _mode[i] = BodyMode.Rest;
+            m.Velocity = Vector3.Zero;
+            m.Origin = m.Center;
+            m.OriginVelocity = Vector3.Zero;
+            m.OriginTime = time;
+            _pending[i].Clear();
+            PushEvent(new CartoonEvent(CartoonEventKind.CameToRest, Handle(i), c.Collider, time, m.Center, c.Normal, 0f));
+            return;
+        }
+
+        Vector3 velocity = c.Interpolation.VelocityOut + c.ColliderVelocity;
+        _mode[i] = BodyMode.FreeSpace;
+        m.Velocity = velocity;
+        m.Origin = m.Center;
+        m.OriginVelocity = velocity;
+        m.OriginTime = time;
+        PushEvent(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), c.Collider, time, m.Center, c.Normal, velocity.Length()));
+
+        // Pending contacts take over in order if the body still touches and approaches them (§3.6).
+        while (_pending[i].Count > 0)
+        {
+            PendingContact next = _pending[i].RemoveFirst();
+            if (!IsValid(next.Collider))
+            {
+                continue;
+            }
+
+            int ci = next.Collider.Index;
+            Vector3 colliderVelocity = _colliders[ci].Velocity;
+            if (Vector3.Dot(velocity - colliderVelocity, next.Normal) >= 0f)
+            {
+                continue;
+            }
+
+            Affine pose = Affine.FromRotationScale(d.Orientation, Stretch.Scale(d.Stretch, _deformation), m.Center);
+            Vector3 deepest = ShapeSupport.SupportWorld(_shape[i].Shape, pose, -next.Normal);
+            float gap = Vector3.Dot(deepest - next.Point, next.Normal);
+            if (gap > PendingTouchDistance)
+            {
+                continue;
+            }
+
+            BeginCollision(i, new Impact
+            {
+                Time = time,
+                Point = deepest - gap * next.Normal,
+                Normal = next.Normal,
+                Collider = ci,
+                ColliderVelocity = colliderVelocity,
+                Separation = gap,
+            });
+            return;
+        }
+    }
+
+    /// <summary>A pending surface within this distance (m) when the primary collision ends still counts as touching.</summary>
+    private const float PendingTouchDistance = 1e-3f;
+
+    /// <summary>
+    /// During a collision: queues newly touched surfaces and pushes the body out of queued ones tangentially to the
+    /// primary surface, so neither is penetrated (§3.6).
+    /// </summary>
+    private void DetectPendingContacts(int i, in Affine pose, double time)
+    {
+        ref CollisionState c = ref _collision[i];
+        ref PendingContacts pending = ref _pending[i];
+        float stepTime = (float)(time - _stepStart);
+        for (int k = 0; k < _colliderHighWater; k++)
+        {
+            if (!_colliderSlots[k].Alive)
+            {
+                continue;
+            }
+
+            ColliderId id = ColliderHandle(k);
+            if (id == c.Collider || pending.Contains(id))
+            {
+                continue;
+            }
+
+            float d = Distance(i, k, pose, stepTime, out Vector3 point, out Vector3 normal);
+            if (d <= ContactTolerance && pending.TryAdd(new PendingContact { Collider = id, Point = point + normal * d, Normal = normal }))
+            {
+                PushEvent(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), id, time, point, normal, 0f));
+            }
+        }
+    }
+
+    /// <summary>Pushes the body out of each pending surface it penetrates, tangentially to the primary surface.</summary>
+    private void ResolvePendingContacts(int i, ref Affine pose)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        ref readonly PendingContacts pending = ref _pending[i];
+        for (int k = 0; k < pending.Count; k++)
+        {
+            PendingContact p = pending[k];
+            Vector3 deepest = ShapeSupport.SupportWorld(_shape[i].Shape, pose, -p.Normal);
+            float penetration = -Vector3.Dot(deepest - p.Point, p.Normal);
+            if (penetration <= 0f)
+            {
+                continue;
+            }
+
+            Vector3 tangent = p.Normal - Vector3.Dot(p.Normal, c.Normal) * c.Normal;
+            float length = tangent.Length();
+            if (length < 1e-4f)
+            {
+                // The pending surface is parallel to the primary one: only the normal push can separate them.
+                pose.T += penetration * p.Normal;
+                continue;
+            }
+
+            tangent /= length;
+            // Moving along the tangent by x closes the gap by x (tangent . n2) = x * length.
+            pose.T += tangent * (penetration / length);
+        }
+    }
+
+    /// <summary>Holds a resting body; wakes it if its support disappears.</summary>
+    private void UpdateRest(int i, double t, double end)
+    {
+        _ = end;
+        ColliderId support = _collision[i].Collider;
+        if (!support.IsNull && !IsValid(support))
+        {
+            _mode[i] = BodyMode.FreeSpace;
+            ref MotionState m = ref _motion[i];
+            m.Origin = m.Center;
+            m.OriginVelocity = Vector3.Zero;
+            m.OriginTime = t;
+            PushEvent(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), support, t, m.Center, Vector3.Zero, 0f));
+        }
+    }
+
+    /// <summary>Puts a body that produced too many impacts in one step to rest where it is.</summary>
+    private void ForceRest(int i, double t)
+    {
+        _mode[i] = BodyMode.Rest;
+        ref MotionState m = ref _motion[i];
+        m.Velocity = Vector3.Zero;
+        m.Origin = m.Center;
+        m.OriginVelocity = Vector3.Zero;
+        m.OriginTime = t;
+        PushEvent(new CartoonEvent(CartoonEventKind.CameToRest, Handle(i), default, t, m.Center, Vector3.Zero, 0f));
+    }
+}

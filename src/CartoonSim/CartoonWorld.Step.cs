@@ -1,0 +1,126 @@
+using System;
+using System.Numerics;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+public sealed partial class CartoonWorld
+{
+    /// <summary>Longest accepted step (s): a one-hour hitch is still stepped exactly, anything longer is a caller bug.</summary>
+    public const float MaxStepSeconds = 3600f;
+
+    /// <summary>
+    /// Advances the world by <paramref name="dt"/> seconds. Each body moves to the end of the step or to its next
+    /// time of impact, whichever comes first, and continues after it within the same step. Allocates nothing.
+    /// </summary>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="dt"/> is not in (0, <see cref="MaxStepSeconds"/>]; the world is unchanged.</exception>
+    public void Step(float dt)
+    {
+        if (!(dt > 0f) || !(dt <= MaxStepSeconds))
+        {
+            throw new ArgumentOutOfRangeException(nameof(dt), dt, $"dt must be in (0, {MaxStepSeconds}] seconds; got {dt}.");
+        }
+
+        _eventCount = 0;
+        double start = _time;
+        double end = start + dt;
+        _stepStart = start;
+        BeginKinematicStep(dt);
+        for (int i = 0; i < _bodyHighWater; i++)
+        {
+            if (!_bodySlots[i].Alive)
+            {
+                continue;
+            }
+
+            ref MotionState m = ref _motion[i];
+            ref DeformationState d = ref _deform[i];
+            _previous[i] = new PoseSample { Center = m.Center, Orientation = d.Orientation, Stretch = d.Stretch, Mode = _mode[i] };
+            AdvanceBody(i, start, end);
+        }
+
+        EndKinematicStep();
+        _previousTime = start;
+        _time = end;
+        _stepCount++;
+    }
+
+    /// <summary>Moves one body from <paramref name="start"/> to <paramref name="end"/> through every event in between.</summary>
+    private void AdvanceBody(int i, double start, double end)
+    {
+        double t = start;
+        int events = 0;
+        while (true)
+        {
+            switch (_mode[i])
+            {
+                case BodyMode.FreeSpace:
+                    if (events < _maxEventsPerBodyPerStep && FindImpact(i, t, end, out Impact impact))
+                    {
+                        AdvanceFree(i, impact.Time);
+                        BeginCollision(i, impact);
+                        t = impact.Time;
+                        events++;
+                        continue;
+                    }
+
+                    if (events >= _maxEventsPerBodyPerStep)
+                    {
+                        // A degenerate contact kept producing impacts: settle the body instead of looping or tunnelling.
+                        ForceRest(i, t);
+                        return;
+                    }
+
+                    AdvanceFree(i, end);
+                    return;
+
+                case BodyMode.Collision:
+                    double collisionEnd = _collision[i].StartTime + _collision[i].Interpolation.TimeOut;
+                    if (collisionEnd <= end)
+                    {
+                        EvaluateCollision(i, collisionEnd);
+                        EndCollision(i, collisionEnd);
+                        t = collisionEnd;
+                        continue;
+                    }
+
+                    EvaluateCollision(i, end);
+                    return;
+
+                default:
+                    UpdateRest(i, t, end);
+                    if (_mode[i] == BodyMode.Rest)
+                    {
+                        return;
+                    }
+
+                    events++;
+                    continue;
+            }
+        }
+    }
+
+    /// <summary>Evaluates the ballistic segment at world time <paramref name="time"/> and aligns the body with its velocity.</summary>
+    private void AdvanceFree(int i, double time)
+    {
+        ref MotionState m = ref _motion[i];
+        float t = (float)(time - m.OriginTime);
+        m.Center = Ballistic.Position(m.Origin, m.OriginVelocity, _gravity, t);
+        m.Velocity = Ballistic.Velocity(m.OriginVelocity, _gravity, t);
+        ref DeformationState d = ref _deform[i];
+        ref readonly CartoonStyle style = ref _style[i];
+        d.Stretch = Stretch.FreeSpace(m.Velocity.Length(), style.MaxStretch, style.StretchRate);
+        Alignment.Align(ref d.Orientation, ref d.ForwardSign, m.Velocity);
+        if (t > RebaseSeconds)
+        {
+            // Keep local time small so float evaluation stays exact to float precision after hours of flight.
+            m.Origin = m.Center;
+            m.OriginVelocity = m.Velocity;
+            m.OriginTime = time;
+        }
+    }
+
+    /// <summary>Free-flight segments longer than this (s) are re-based at the next step.</summary>
+    private const float RebaseSeconds = 30f;
+}

@@ -1,0 +1,102 @@
+using System;
+using System.Numerics;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// A world of cartoon bodies (paper §3): each body is in free space, in a collision, or at rest, and is stepped
+/// against static and kinematic colliders with exact time of impact. Bodies and colliders are addressed by
+/// generation-checked handles; their data lives in arrays of structs and <see cref="Step(float)"/> allocates nothing.
+/// Not thread-safe: call it from one thread.
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    private readonly DeformationMode _deformation;
+    private readonly int _maxEventsPerBodyPerStep;
+    private Vector3 _gravity;
+    private double _time;
+    private double _previousTime;
+    private long _stepCount;
+
+    /// <summary>Creates an empty world.</summary>
+    /// <exception cref="ArgumentException">A def value is non-finite or out of range.</exception>
+    public CartoonWorld(in WorldDef def)
+    {
+        Validate.Finite(def.Gravity, "def.Gravity");
+        if (def.Deformation != DeformationMode.Volume && def.Deformation != DeformationMode.Planar)
+        {
+            throw new ArgumentOutOfRangeException("def.Deformation", def.Deformation, "def.Deformation must be Volume or Planar.");
+        }
+
+        CheckCapacity(def.BodyCapacity, "def.BodyCapacity");
+        CheckCapacity(def.ColliderCapacity, "def.ColliderCapacity");
+        CheckCapacity(def.EventCapacity, "def.EventCapacity");
+        if (def.MaxEventsPerBodyPerStep < 1 || def.MaxEventsPerBodyPerStep > 100_000)
+        {
+            throw new ArgumentOutOfRangeException("def.MaxEventsPerBodyPerStep", def.MaxEventsPerBodyPerStep, "def.MaxEventsPerBodyPerStep must be in [1, 100000].");
+        }
+
+        if (def.Deformation == DeformationMode.Planar && def.Gravity.Z != 0f)
+        {
+            throw new ArgumentOutOfRangeException("def.Gravity", def.Gravity, "def.Gravity must lie in the XY plane (Z = 0) for Planar deformation.");
+        }
+
+        _gravity = def.Gravity;
+        _deformation = def.Deformation;
+        _maxEventsPerBodyPerStep = def.MaxEventsPerBodyPerStep;
+        AllocateBodies(Math.Max(1, def.BodyCapacity));
+        AllocateColliders(Math.Max(1, def.ColliderCapacity));
+        _events = new CartoonEvent[Math.Max(1, def.EventCapacity)];
+    }
+
+    /// <summary>Creates an empty world with the default def (earth gravity along -Y, 3D).</summary>
+    public CartoonWorld()
+        : this(new WorldDef())
+    {
+    }
+
+    /// <summary>Gravity (m/s^2). Changing it re-bases every free-flying body at the current time.</summary>
+    public Vector3 Gravity
+    {
+        get => _gravity;
+        set
+        {
+            Validate.Finite(value, nameof(value));
+            if (_deformation == DeformationMode.Planar && value.Z != 0f)
+            {
+                throw new ArgumentOutOfRangeException(nameof(value), value, "Gravity must lie in the XY plane (Z = 0) for Planar deformation.");
+            }
+
+            for (int i = 0; i < _bodyHighWater; i++)
+            {
+                if (_bodySlots[i].Alive)
+                {
+                    Rebase(i);
+                }
+            }
+
+            _gravity = value;
+        }
+    }
+
+    /// <summary>How stretch maps to scale in this world (3D volume or 2D area preserving).</summary>
+    public DeformationMode Deformation => _deformation;
+
+    /// <summary>World time (s): the sum of every step's dt, kept in double so hours of play lose nothing.</summary>
+    public double Time => _time;
+
+    /// <summary>World time at the start of the last step (equal to <see cref="Time"/> before the first step).</summary>
+    public double PreviousTime => _previousTime;
+
+    /// <summary>Number of completed steps.</summary>
+    public long StepCount => _stepCount;
+
+    private static void CheckCapacity(int value, string name)
+    {
+        if (value < 0 || value > 1 << 24)
+        {
+            throw new ArgumentOutOfRangeException(name, value, $"{name} must be in [0, {1 << 24}].");
+        }
+    }
+}

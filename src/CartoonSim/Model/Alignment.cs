@@ -1,0 +1,71 @@
+using System;
+using System.Numerics;
+using System.Runtime.CompilerServices;
+
+namespace CartoonSim.Model;
+
+/// <summary>
+/// Keeps the principal axis on the line of travel by minimal rotation (parallel transport), so roll about the
+/// axis is never snapped to a world basis. A sharp reversal (more than 90 degrees) flips the forward sign
+/// instead of turning the body over (paper §3.2).
+/// </summary>
+public static class Alignment
+{
+    /// <summary>Below this speed (m/s) the direction of travel is undefined and the orientation is held.</summary>
+    public const float HoldSpeed = 1e-4f;
+
+    /// <summary>
+    /// Turns <paramref name="orientation"/> so that its local x axis lies along <paramref name="velocity"/> times
+    /// the forward sign, flipping the sign when the turn would exceed 90 degrees.
+    /// </summary>
+    /// <param name="orientation">Orientation in and out (unit quaternion).</param>
+    /// <param name="forwardSign">+1 when local x points along travel, -1 when it points against; updated on a reversal.</param>
+    /// <param name="velocity">Current velocity.</param>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static void Align(ref Quaternion orientation, ref float forwardSign, Vector3 velocity)
+    {
+        float speedSq = velocity.LengthSquared();
+        if (speedSq < HoldSpeed * HoldSpeed)
+        {
+            return;
+        }
+
+        Vector3 axis = Vector3.Transform(Vector3.UnitX, orientation);
+        Vector3 target = velocity * (forwardSign / MathF.Sqrt(speedSq));
+        float cos = Vector3.Dot(axis, target);
+        if (cos < 0f)
+        {
+            // More than 90 degrees: the body keeps its pose and the forward direction changes sign.
+            forwardSign = -forwardSign;
+            target = -target;
+            cos = -cos;
+        }
+
+        orientation = Quaternion.Normalize(Between(axis, target, cos) * orientation);
+    }
+
+    /// <summary>
+    /// The minimal rotation taking unit <paramref name="from"/> to unit <paramref name="to"/>, given their dot
+    /// product (must be &gt;= 0 here, so the half-vector form never degenerates).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static Quaternion Between(Vector3 from, Vector3 to, float cos)
+    {
+        Vector3 c = Vector3.Cross(from, to);
+        // q = (c, 1 + cos) normalised is the rotation by the angle between the vectors about their common normal.
+        return Quaternion.Normalize(new Quaternion(c, 1f + cos));
+    }
+
+    /// <summary>The minimal rotation from one unit vector to another, for any angle (uses a perpendicular axis at 180 degrees).</summary>
+    internal static Quaternion BetweenAny(Vector3 from, Vector3 to)
+    {
+        float cos = Vector3.Dot(from, to);
+        if (cos > -0.9999f)
+        {
+            return Between(from, to, cos);
+        }
+
+        Vector3 perp = Vector3.Cross(from, MathF.Abs(from.X) < 0.9f ? Vector3.UnitX : Vector3.UnitY);
+        return Quaternion.CreateFromAxisAngle(Vector3.Normalize(perp), MathF.PI);
+    }
+}

@@ -1,0 +1,141 @@
+using System;
+using System.Numerics;
+
+namespace CartoonSim.Model;
+
+/// <summary>
+/// The interpolation parameters of one collision (paper §3.4, with the DESIGN.md erratum for s_mid), computed once at
+/// the time of impact. Evaluating it gives the stretch and the rotation angle at any local time.
+/// </summary>
+public readonly struct CollisionInterpolation
+{
+    /// <summary>Longest accepted duration of each half (seconds); a near-zero impact speed would otherwise give an unbounded one.</summary>
+    public const float MaxPhaseDuration = 1f;
+
+    /// <summary>Stretch at impact, <c>s_in</c>.</summary>
+    public float StretchIn { get; init; }
+
+    /// <summary>Maximum squash of this collision, <c>s_mid = 1 - (1 - s_min) s_in / s_max</c>.</summary>
+    public float StretchMid { get; init; }
+
+    /// <summary>Stretch at take-off, <c>s_out</c> = free-space stretch of |v_out|.</summary>
+    public float StretchOut { get; init; }
+
+    /// <summary>Angular frequency of the squash half, <c>w_in = k_sq |v_in| / (l (s_in - s_mid))</c> (0 when degenerate).</summary>
+    public float OmegaIn { get; init; }
+
+    /// <summary>Angular frequency of the stretch half, <c>w_out = k_sq |v_out| / (l (s_out - s_mid))</c> (0 when degenerate).</summary>
+    public float OmegaOut { get; init; }
+
+    /// <summary>Local time of maximum squash, <c>t_mid = pi / (2 w_in)</c>.</summary>
+    public float TimeMid { get; init; }
+
+    /// <summary>Local time at which the collision ends, <c>t_out = t_mid + pi / (2 w_out)</c>.</summary>
+    public float TimeOut { get; init; }
+
+    /// <summary>Outgoing velocity <c>v_out = v_t - r v_n</c> (zero when the body comes to rest).</summary>
+    public Vector3 VelocityOut { get; init; }
+
+    /// <summary>True when the collision brings the body to rest.</summary>
+    public bool ToRest { get; init; }
+
+    /// <summary>
+    /// Computes the parameters for a body hitting a surface.
+    /// </summary>
+    /// <param name="velocityIn">Velocity relative to the surface at impact.</param>
+    /// <param name="normal">Unit contact normal pointing away from the surface.</param>
+    /// <param name="stretchIn">Stretch at impact.</param>
+    /// <param name="extent">The undeformed body's full extent along its principal axis, <c>l</c> (m, &gt; 0).</param>
+    /// <param name="style">The body's style.</param>
+    /// <param name="toRest">Bring the body to rest (v_out = 0) instead of bouncing.</param>
+    public static CollisionInterpolation Compute(Vector3 velocityIn, Vector3 normal, float stretchIn, float extent, in CartoonStyle style, bool toRest)
+    {
+        Vector3 vn = Vector3.Dot(velocityIn, normal) * normal;
+        Vector3 vt = velocityIn - vn;
+        Vector3 vOut = toRest ? Vector3.Zero : vt - style.Restitution * vn;
+        float speedIn = velocityIn.Length();
+        float speedOut = vOut.Length();
+
+        // Erratum (DESIGN.md §1): the paper prints 1 - (1 - s_in) s_in / s_max, which never squashes.
+        float sMid = 1f - (1f - style.MinSquash) * stretchIn / style.MaxStretch;
+        float sOut = Stretch.FreeSpace(speedOut, style);
+
+        // t_mid = pi / (2 w_in) = pi l (s_in - s_mid) / (2 k_sq |v_in|): written this way it tends to 0, not 0/0,
+        // when there is nothing to squash (s_min = 1), and is clamped when the impact speed tends to 0.
+        float tMid = PhaseDuration(stretchIn - sMid, extent, style.SquashRate, speedIn);
+        // At rest |v_out| = 0: the outgoing half uses the incoming rate (DESIGN.md §1).
+        float tStretch = PhaseDuration(sOut - sMid, extent, style.SquashRate, speedOut > 1e-6f ? speedOut : speedIn);
+        return new CollisionInterpolation
+        {
+            StretchIn = stretchIn,
+            StretchMid = sMid,
+            StretchOut = sOut,
+            OmegaIn = tMid > 0f ? MathF.PI / (2f * tMid) : 0f,
+            OmegaOut = tStretch > 0f ? MathF.PI / (2f * tStretch) : 0f,
+            TimeMid = tMid,
+            TimeOut = tMid + tStretch,
+            VelocityOut = vOut,
+            ToRest = toRest,
+        };
+    }
+
+    private static float PhaseDuration(float depth, float extent, float squashRate, float speed)
+    {
+        if (depth <= 1e-7f)
+        {
+            return 0f;
+        }
+
+        float denominator = 2f * squashRate * speed;
+        float numerator = MathF.PI * extent * depth;
+        return numerator >= MaxPhaseDuration * denominator ? MaxPhaseDuration : numerator / denominator;
+    }
+
+    /// <summary>The phase at local time <paramref name="t"/> (seconds since impact).</summary>
+    public SquashPhase PhaseAt(float t) => t <= TimeMid ? SquashPhase.Squash : SquashPhase.Stretch;
+
+    /// <summary>The stretch at local time <paramref name="t"/>, clamped to [0, t_out].</summary>
+    public float StretchAt(float t)
+    {
+        if (t <= 0f)
+        {
+            return StretchIn;
+        }
+
+        if (t <= TimeMid)
+        {
+            return StretchIn - (StretchIn - StretchMid) * MathF.Sin(OmegaIn * t);
+        }
+
+        if (t >= TimeOut)
+        {
+            return StretchOut;
+        }
+
+        return StretchOut - (StretchOut - StretchMid) * MathF.Cos(OmegaOut * (t - TimeMid));
+    }
+
+    /// <summary>
+    /// Fraction in [0, 1] of the total collision rotation applied at local time <paramref name="t"/>: linear, half
+    /// during the squash and half during the stretch.
+    /// </summary>
+    public float RotationFractionAt(float t)
+    {
+        if (t <= 0f)
+        {
+            return 0f;
+        }
+
+        if (t >= TimeOut)
+        {
+            return 1f;
+        }
+
+        if (t <= TimeMid)
+        {
+            return 0.5f * t / TimeMid;
+        }
+
+        return 0.5f + 0.5f * (t - TimeMid) / (TimeOut - TimeMid);
+    }
+}

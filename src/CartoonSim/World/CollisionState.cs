@@ -1,0 +1,43 @@
+using System.Numerics;
+using CartoonSim.Model;
+
+namespace CartoonSim.World;
+
+/// <summary>The collision component: the interpolation of the running collision and the pose it started from.</summary>
+internal struct CollisionState
+{
+    public CollisionInterpolation Interpolation;
+
+    /// <summary>World time of impact.</summary>
+    public double StartTime;
+
+    /// <summary>Contact point at impact (m).</summary>
+    public Vector3 Point;
+
+    /// <summary>Unit contact normal, away from the collider.</summary>
+    public Vector3 Normal;
+
+    /// <summary>Centre at impact.</summary>
+    public Vector3 CenterAtImpact;
+
+    /// <summary>Orientation at impact.</summary>
+    public Quaternion OrientationAtImpact;
+
+    /// <summary>Unit axis of the collision rotation (from +v_in to -v_out).</summary>
+    public Vector3 RotationAxis;
+
+    /// <summary>Total collision rotation angle (rad).</summary>
+    public float RotationAngle;
+
+    /// <summary>Forward sign after the collision (switched at impact).</summary>
+    public float ForwardSignOut;
+
+    /// <summary>The collider hit.</summary>
+    public ColliderId Collider;
+
+    /// <summary>The collider's velocity at impact (kinematic colliders carry the body with them).</summary>
+    public Vector3 ColliderVelocity;
+
+    /// <summary>True once the max-squash event has been reported.</summary>
+    public bool MaxSquashReported;
+}

@@ -1,0 +1,30 @@
+using System.Numerics;
+
+namespace CartoonSim;
+
+/// <summary>Everything needed to create a <see cref="CartoonWorld"/>. <c>new WorldDef()</c> gives earth gravity along -Y in 3D.</summary>
+public struct WorldDef
+{
+    /// <summary>Creates a def with sensible defaults.</summary>
+    public WorldDef()
+    {
+    }
+
+    /// <summary>Gravity (m/s^2), shared by every body (paper §3: global).</summary>
+    public Vector3 Gravity { get; set; } = new(0f, -9.81f, 0f);
+
+    /// <summary>Volume-preserving 3D deformation, or area-preserving deformation for 2D games in the XY plane.</summary>
+    public DeformationMode Deformation { get; set; } = DeformationMode.Volume;
+
+    /// <summary>Body slots reserved up front; the world grows past it (allocating) only when more bodies are created.</summary>
+    public int BodyCapacity { get; set; } = 64;
+
+    /// <summary>Collider slots reserved up front.</summary>
+    public int ColliderCapacity { get; set; } = 64;
+
+    /// <summary>Events reserved per step up front; the buffer grows only when a step produces more.</summary>
+    public int EventCapacity { get; set; } = 256;
+
+    /// <summary>Largest number of collision events one body may start in one step (guards degenerate resting contact).</summary>
+    public int MaxEventsPerBodyPerStep { get; set; } = 64;
+}
