@@ -1,0 +1,133 @@
+using System;
+using System.Diagnostics;
+using System.IO;
+using System.IO.Compression;
+using System.Linq;
+using NUnit.Framework;
+
+namespace CartoonSim.PackageTests;
+
+/// <summary>
+/// Packs the real CartoonSim nupkg, then builds a throwaway console project outside the repository that consumes it
+/// from a local folder feed and steps a world: the package is proven, not assumed.
+/// </summary>
+[Category("Package")]
+public class PackageConsumptionTests
+{
+    private static string RepositoryRoot()
+    {
+        var dir = new DirectoryInfo(AppContext.BaseDirectory);
+        while (dir is not null && !File.Exists(Path.Combine(dir.FullName, "CartoonSim.sln")))
+        {
+            dir = dir.Parent;
+        }
+
+        return dir?.FullName ?? throw new InvalidOperationException("CartoonSim.sln not found above " + AppContext.BaseDirectory);
+    }
+
+    private static (int Code, string Output) Run(string workingDirectory, string arguments)
+    {
+        var info = new ProcessStartInfo("dotnet", arguments)
+        {
+            WorkingDirectory = workingDirectory,
+            RedirectStandardOutput = true,
+            RedirectStandardError = true,
+            UseShellExecute = false,
+        };
+        info.Environment["DOTNET_CLI_TELEMETRY_OPTOUT"] = "1";
+        info.Environment["DOTNET_NOLOGO"] = "1";
+        using var process = Process.Start(info)!;
+        string stdout = process.StandardOutput.ReadToEnd();
+        string stderr = process.StandardError.ReadToEnd();
+        process.WaitForExit();
+        return (process.ExitCode, stdout + stderr);
+    }
+
+    [Test]
+    public void Package_IsConsumable_FromLocalFeed_AndStepsAWorld()
+    {
+        string root = RepositoryRoot();
+        string work = Path.Combine(Path.GetTempPath(), "cartoonsim-consume-" + Guid.NewGuid().ToString("N")[..8]);
+        string feed = Path.Combine(work, "feed");
+        string app = Path.Combine(work, "app");
+        Directory.CreateDirectory(app);
+        // A unique version per run, so the machine's package cache can never serve an older build.
+        string version = "0.1.0-ci." + DateTime.UtcNow.ToString("yyyyMMddHHmmssfff", System.Globalization.CultureInfo.InvariantCulture);
+        try
+        {
+            var pack = Run(root, $"pack src/CartoonSim/CartoonSim.csproj -c Release -o \"{feed}\" -p:Version={version}");
+            Assert.That(pack.Code, Is.EqualTo(0), pack.Output);
+
+            string nupkg = Path.Combine(feed, $"CartoonSim.{version}.nupkg");
+            Assert.That(File.Exists(nupkg), Is.True, "nupkg produced");
+            Assert.That(File.Exists(Path.Combine(feed, $"CartoonSim.{version}.snupkg")), Is.True, "symbols package produced");
+            using (ZipArchive zip = ZipFile.OpenRead(nupkg))
+            {
+                string[] entries = zip.Entries.Select(e => e.FullName).ToArray();
+                Assert.That(entries, Does.Contain("README.md"));
+                Assert.That(entries, Does.Contain("LICENSE"));
+                Assert.That(entries, Does.Contain("lib/net8.0/CartoonSim.dll"));
+                Assert.That(entries, Does.Contain("lib/net10.0/CartoonSim.dll"));
+                Assert.That(entries, Does.Contain("lib/net10.0/CartoonSim.xml"), "XML docs shipped");
+                using var nuspec = new StreamReader(zip.Entries.First(e => e.FullName.EndsWith(".nuspec", StringComparison.Ordinal)).Open());
+                string spec = nuspec.ReadToEnd();
+                Assert.That(spec, Does.Contain("<license type=\"expression\">MIT</license>"));
+                Assert.That(spec, Does.Contain("<repository type=\"git\""));
+            }
+
+            File.WriteAllText(Path.Combine(app, "Consumer.csproj"), $"""
+                <Project Sdk="Microsoft.NET.Sdk">
+                  <PropertyGroup>
+                    <OutputType>Exe</OutputType>
+                    <TargetFramework>net10.0</TargetFramework>
+                    <Nullable>enable</Nullable>
+                    <TreatWarningsAsErrors>true</TreatWarningsAsErrors>
+                  </PropertyGroup>
+                  <ItemGroup>
+                    <PackageReference Include="CartoonSim" Version="{version}" />
+                  </ItemGroup>
+                </Project>
+                """);
+            File.WriteAllText(Path.Combine(app, "nuget.config"), $"""
+                <?xml version="1.0" encoding="utf-8"?>
+                <configuration>
+                  <packageSources>
+                    <clear />
+                    <add key="local" value="{feed}" />
+                  </packageSources>
+                </configuration>
+                """);
+            File.WriteAllText(Path.Combine(app, "Program.cs"), """
+                using System;
+                using System.Numerics;
+                using CartoonSim;
+                using CartoonSim.Colliders;
+
+                var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f) });
+                world.AddCollider(ColliderDef.Floor());
+                BodyId ball = world.CreateBody(new BodyDef { Position = new Vector3(0f, 10.5f, 0f), Style = CartoonStyle.Figure1 });
+                int impacts = 0;
+                for (int i = 0; i < 120; i++)
+                {
+                    world.Step(1f / 60f);
+                    foreach (CartoonEvent e in world.Events) impacts += e.Kind == CartoonEventKind.Impact ? 1 : 0;
+                }
+                Console.WriteLine($"impacts={impacts} y={world.GetPose(ball).Center.Y:F3}");
+                """);
+            var run = Run(app, "run -c Release");
+            Assert.That(run.Code, Is.EqualTo(0), run.Output);
+            Assert.That(run.Output, Does.Contain("impacts=1"));
+        }
+        finally
+        {
+            try
+            {
+                Directory.Delete(work, recursive: true);
+            }
+            catch (IOException)
+            {
+                // Best effort: a leftover temp folder does not change the result.
+            }
+        }
+    }
+}
