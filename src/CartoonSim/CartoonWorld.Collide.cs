@@ -29,48 +29,16 @@ public sealed partial class CartoonWorld
         CollisionInterpolation interpolation = CollisionInterpolation.Compute(relative, n, d.Stretch, _shape[i].Extent, style, toRest);
 
         Vector3 axisIn = Vector3.Transform(Vector3.UnitX, d.Orientation) * d.ForwardSign;
-        Vector3 axisOut;
-        if (toRest)
-        {
-            // Stand the principal axis on the normal line, by the smaller of the two turns.
-            axisOut = Vector3.Dot(axisIn, n) <= 0f ? -n : n;
-        }
-        else
-        {
-            // The forward sign switches at impact: the axis turns from +v_in to -v_out (no turn for a vertical bounce).
-            axisOut = -Vector3.Normalize(interpolation.VelocityOut);
-        }
+        // The axis passes through the normal line at maximum squash (on the side the body comes from), then turns
+        // onto -v_out: the forward sign switches at impact, so a vertical bounce does not turn at all.
+        Vector3 axisMid = Vector3.Dot(axisIn, n) <= 0f ? -n : n;
+        Vector3 axisOut = toRest ? axisMid : -Vector3.Normalize(interpolation.VelocityOut);
+        Turn(axisIn, axisMid, n, out Vector3 squashAxis, out float squashAngle);
+        Turn(axisMid, axisOut, n, out Vector3 stretchAxis, out float stretchAngle);
 
-        Vector3 cross = Vector3.Cross(axisIn, axisOut);
-        float sin = cross.Length();
-        float cos = Vector3.Dot(axisIn, axisOut);
-        Vector3 rotationAxis;
-        float angle;
-        if (sin > 1e-6f)
-        {
-            rotationAxis = cross / sin;
-            angle = MathF.Atan2(sin, cos);
-        }
-        else if (cos > 0f)
-        {
-            rotationAxis = Vector3.UnitZ;
-            angle = 0f;
-        }
-        else
-        {
-            // Exactly reversed: turn about the axis perpendicular to both the axis and the normal.
-            Vector3 perp = Vector3.Cross(axisIn, n);
-            rotationAxis = perp.LengthSquared() > 1e-12f ? Vector3.Normalize(perp) : Vector3.Normalize(Vector3.Cross(axisIn, MathF.Abs(axisIn.X) < 0.9f ? Vector3.UnitX : Vector3.UnitY));
-            angle = MathF.PI;
-        }
-
-        if (_deformation == DeformationMode.Planar)
-        {
-            // In the XY plane every turn is about Z; keep it exactly so (the area stays in the plane).
-            float sign = rotationAxis.Z >= 0f ? 1f : -1f;
-            rotationAxis = Vector3.UnitZ;
-            angle *= sign;
-        }
+        // The touching point in the body's undeformed local frame, held on the contact point for the whole collision.
+        Affine impactPose = Affine.FromRotationScale(d.Orientation, Stretch.Scale(d.Stretch, _deformation), m.Center);
+        Vector3 localContact = impactPose.InverseTransform(impact.Point);
 
         ref CollisionState c = ref _collision[i];
         c = new CollisionState
@@ -81,8 +49,11 @@ public sealed partial class CartoonWorld
             Normal = n,
             CenterAtImpact = m.Center,
             OrientationAtImpact = d.Orientation,
-            RotationAxis = rotationAxis,
-            RotationAngle = angle,
+            SquashTurnAxis = squashAxis,
+            SquashTurnAngle = squashAngle,
+            StretchTurnAxis = stretchAxis,
+            StretchTurnAngle = stretchAngle,
+            LocalContact = localContact,
             ForwardSignOut = toRest ? d.ForwardSign : -d.ForwardSign,
             Collider = ColliderHandle(impact.Collider),
             ColliderVelocity = impact.ColliderVelocity,
@@ -90,6 +61,38 @@ public sealed partial class CartoonWorld
         };
         _mode[i] = BodyMode.Collision;
         PushEvent(new CartoonEvent(CartoonEventKind.Impact, Handle(i), c.Collider, impact.Time, impact.Point, n, -normalSpeed));
+    }
+
+    /// <summary>The minimal turn taking unit <paramref name="from"/> onto unit <paramref name="to"/> (about Z in a planar world).</summary>
+    private void Turn(Vector3 from, Vector3 to, Vector3 normal, out Vector3 axis, out float angle)
+    {
+        Vector3 cross = Vector3.Cross(from, to);
+        float sin = cross.Length();
+        float cos = Vector3.Dot(from, to);
+        if (sin > 1e-6f)
+        {
+            axis = cross / sin;
+            angle = MathF.Atan2(sin, cos);
+        }
+        else if (cos > 0f)
+        {
+            axis = Vector3.UnitZ;
+            angle = 0f;
+        }
+        else
+        {
+            // Exactly reversed: turn about the axis perpendicular to both the axis and the normal.
+            Vector3 perp = Vector3.Cross(from, normal);
+            axis = perp.LengthSquared() > 1e-12f ? Vector3.Normalize(perp) : Vector3.Normalize(Vector3.Cross(from, MathF.Abs(from.X) < 0.9f ? Vector3.UnitX : Vector3.UnitY));
+            angle = MathF.PI;
+        }
+
+        if (_deformation == DeformationMode.Planar)
+        {
+            // In the XY plane every turn is about Z; keep it exactly so (the area stays in the plane).
+            angle *= axis.Z >= 0f ? 1f : -1f;
+            axis = Vector3.UnitZ;
+        }
     }
 
     /// <summary>
@@ -123,18 +126,33 @@ public sealed partial class CartoonWorld
         float tau = (float)(time - c.StartTime);
         ref readonly CollisionInterpolation interp = ref c.Interpolation;
         s = interp.StretchAt(tau);
-        float angle = c.RotationAngle * interp.RotationFractionAt(tau);
-        Quaternion turn = angle == 0f ? Quaternion.Identity : Quaternion.CreateFromAxisAngle(c.RotationAxis, angle);
+        interp.TurnFractions(tau, out float squashTurn, out float stretchTurn);
+        Quaternion turn = Quaternion.Identity;
+        if (c.SquashTurnAngle != 0f)
+        {
+            turn = Quaternion.CreateFromAxisAngle(c.SquashTurnAxis, c.SquashTurnAngle * squashTurn);
+        }
+
+        if (c.StretchTurnAngle != 0f && stretchTurn > 0f)
+        {
+            turn = Quaternion.CreateFromAxisAngle(c.StretchTurnAxis, c.StretchTurnAngle * stretchTurn) * turn;
+        }
+
         q = Quaternion.Normalize(turn * c.OrientationAtImpact);
         Vector3 carried = c.ColliderVelocity * MathF.Min(MathF.Max(tau, 0f), interp.TimeOut);
         Vector3 contact = c.Point + carried;
+        // Rotate the impact pose about the contact point, then deform about the centre.
         Vector3 center = contact + Vector3.Transform(c.CenterAtImpact - c.Point, turn);
         pose = Affine.FromRotationScale(q, Stretch.Scale(s, _deformation), center);
 
-        // Stick: translate along n so the deepest point lies on the contact plane (no penetration, no lift-off).
-        Vector3 deepest = ShapeSupport.SupportWorld(_shape[i].Shape, pose, -c.Normal);
-        float gap = Vector3.Dot(deepest - contact, c.Normal);
-        pose.T = center - gap * c.Normal;
+        // Stick: the touching material point keeps its place along the surface (no sliding), and the body moves
+        // along n until its deepest point lies on the contact plane (touching, not penetrating).
+        Vector3 n = c.Normal;
+        Vector3 slide = contact - pose.Transform(c.LocalContact);
+        center += slide - Vector3.Dot(slide, n) * n;
+        pose.T = center;
+        Vector3 deepest = ShapeSupport.SupportWorld(_shape[i].Shape, pose, -n);
+        pose.T = center - Vector3.Dot(deepest - contact, n) * n;
     }
 
     /// <summary>Ends the running collision at <paramref name="time"/>: rest, take-off, or the next pending contact.</summary>
@@ -227,7 +245,7 @@ public sealed partial class CartoonWorld
             }
 
             float d = Distance(i, k, pose, stepTime, out Vector3 point, out Vector3 normal);
-            if (d <= ContactTolerance && pending.TryAdd(new PendingContact { Collider = id, Point = point + normal * d, Normal = normal }))
+            if (d <= ContactTolerance && pending.TryAdd(new PendingContact { Collider = id, Point = point, Normal = normal }))
             {
                 PushEvent(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), id, time, point, normal, 0f));
             }
@@ -278,6 +296,14 @@ public sealed partial class CartoonWorld
             m.OriginTime = t;
             PushEvent(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), support, t, m.Center, Vector3.Zero, 0f));
         }
+    }
+
+    /// <summary>World position of the body's material point that touched at the start of its running collision (tests).</summary>
+    internal Vector3 ContactMaterialPoint(BodyId body)
+    {
+        int i = Resolve(body, nameof(body));
+        BodyPose pose = GetPose(body);
+        return Affine.FromRotationScale(pose.Orientation, pose.Scale, pose.Center).Transform(_collision[i].LocalContact);
     }
 
     /// <summary>Puts a body that produced too many impacts in one step to rest where it is.</summary>

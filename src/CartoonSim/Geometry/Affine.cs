@@ -42,6 +42,18 @@ internal struct Affine
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public readonly Vector3 TransformDirection(Vector3 p) => X * p.X + Y * p.Y + Z * p.Z;
 
+    /// <summary>The local point that maps to world point <paramref name="p"/> (M must be invertible).</summary>
+    public readonly Vector3 InverseTransform(Vector3 p)
+    {
+        // M^-1 = adj(M) / det(M), with the adjugate's rows the cross products of the columns.
+        Vector3 r0 = Vector3.Cross(Y, Z);
+        Vector3 r1 = Vector3.Cross(Z, X);
+        Vector3 r2 = Vector3.Cross(X, Y);
+        float det = Vector3.Dot(X, r0);
+        Vector3 q = p - T;
+        return new Vector3(Vector3.Dot(r0, q), Vector3.Dot(r1, q), Vector3.Dot(r2, q)) / det;
+    }
+
     /// <summary>M^T d: pulls a world direction back into the local frame for a support query.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public readonly Vector3 TransposeMultiply(Vector3 d) => new(Vector3.Dot(X, d), Vector3.Dot(Y, d), Vector3.Dot(Z, d));

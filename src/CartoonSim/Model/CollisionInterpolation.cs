@@ -116,26 +116,14 @@ public readonly struct CollisionInterpolation
     }
 
     /// <summary>
-    /// Fraction in [0, 1] of the total collision rotation applied at local time <paramref name="t"/>: linear, half
-    /// during the squash and half during the stretch.
+    /// How far the two turns of the collision have gone at local time <paramref name="t"/>, each linear in time: the
+    /// squash turn (principal axis from +v_in onto the normal line) runs during the squash half and the stretch turn
+    /// (from the normal line to -v_out) during the stretch half, so the axis lies on the normal at maximum squash.
     /// </summary>
-    public float RotationFractionAt(float t)
+    public void TurnFractions(float t, out float squashTurn, out float stretchTurn)
     {
-        if (t <= 0f)
-        {
-            return 0f;
-        }
-
-        if (t >= TimeOut)
-        {
-            return 1f;
-        }
-
-        if (t <= TimeMid)
-        {
-            return 0.5f * t / TimeMid;
-        }
-
-        return 0.5f + 0.5f * (t - TimeMid) / (TimeOut - TimeMid);
+        squashTurn = t >= TimeMid ? 1f : (t <= 0f ? 0f : t / TimeMid);
+        float stretchLength = TimeOut - TimeMid;
+        stretchTurn = t <= TimeMid ? 0f : (t >= TimeOut || stretchLength <= 0f ? 1f : (t - TimeMid) / stretchLength);
     }
 }

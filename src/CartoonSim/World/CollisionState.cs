@@ -23,11 +23,20 @@ internal struct CollisionState
     /// <summary>Orientation at impact.</summary>
     public Quaternion OrientationAtImpact;
 
-    /// <summary>Unit axis of the collision rotation (from +v_in to -v_out).</summary>
-    public Vector3 RotationAxis;
+    /// <summary>Unit axis of the squash turn (principal axis from +v_in onto the normal line).</summary>
+    public Vector3 SquashTurnAxis;
 
-    /// <summary>Total collision rotation angle (rad).</summary>
-    public float RotationAngle;
+    /// <summary>Angle of the squash turn (rad).</summary>
+    public float SquashTurnAngle;
+
+    /// <summary>Unit axis of the stretch turn (from the normal line onto -v_out).</summary>
+    public Vector3 StretchTurnAxis;
+
+    /// <summary>Angle of the stretch turn (rad).</summary>
+    public float StretchTurnAngle;
+
+    /// <summary>The body-local point that touched at impact: it sticks to the contact point (no sliding).</summary>
+    public Vector3 LocalContact;
 
     /// <summary>Forward sign after the collision (switched at impact).</summary>
     public float ForwardSignOut;
