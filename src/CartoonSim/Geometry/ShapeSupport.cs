@@ -1,0 +1,114 @@
+using System;
+using System.Numerics;
+using System.Runtime.CompilerServices;
+using CartoonSim.Shapes;
+
+namespace CartoonSim.Geometry;
+
+/// <summary>
+/// Support functions of the rest shapes in their LOCAL frame (local x = principal axis): each returns a point of the
+/// shape maximising dot(point, d). A zero direction returns a valid point of the shape, never NaN.
+/// </summary>
+internal static class ShapeSupport
+{
+    // Directions shorter than this (squared) are treated as zero: normalising them would amplify noise.
+    private const float ZeroDirectionSquared = 1e-30f;
+
+    /// <summary>Support of the shape in local direction <paramref name="dLocal"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static Vector3 Support(in ShapeDef shape, Vector3 dLocal)
+    {
+        switch (shape.Kind)
+        {
+            case ShapeKind.Sphere:
+                return Sphere(shape.Radius, dLocal);
+            case ShapeKind.Box:
+                return Box(shape.HalfExtents, dLocal);
+            case ShapeKind.Cylinder:
+                return shape.Sides == 0
+                    ? Cylinder(shape.Radius, shape.HalfLength, dLocal)
+                    : Prism(shape.Radius, shape.HalfLength, shape.Sides, dLocal);
+            default:
+                // Hull; a default ShapeDef has no hull and degenerates to the origin.
+                return shape.Hull is { } hull ? hull.Support(dLocal) : Vector3.Zero;
+        }
+    }
+
+    /// <summary>Sphere of <paramref name="radius"/> about the origin.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static Vector3 Sphere(float radius, Vector3 d)
+    {
+        float lengthSquared = d.LengthSquared();
+        if (lengthSquared < ZeroDirectionSquared)
+        {
+            return new Vector3(radius, 0f, 0f);
+        }
+
+        return d * (radius / MathF.Sqrt(lengthSquared));
+    }
+
+    /// <summary>Axis-aligned box with <paramref name="halfExtents"/> about the origin; ties pick the + corner.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static Vector3 Box(Vector3 halfExtents, Vector3 d) => new(
+        d.X >= 0f ? halfExtents.X : -halfExtents.X,
+        d.Y >= 0f ? halfExtents.Y : -halfExtents.Y,
+        d.Z >= 0f ? halfExtents.Z : -halfExtents.Z);
+
+    /// <summary>Analytic cylinder with its axis along local x; a direction along the axis returns the cap centre.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static Vector3 Cylinder(float radius, float halfLength, Vector3 d)
+    {
+        float x = d.X >= 0f ? halfLength : -halfLength;
+        float radialSquared = d.Y * d.Y + d.Z * d.Z;
+        if (radialSquared < ZeroDirectionSquared)
+        {
+            return new Vector3(x, 0f, 0f);
+        }
+
+        float s = radius / MathF.Sqrt(radialSquared);
+        return new Vector3(x, d.Y * s, d.Z * s);
+    }
+
+    /// <summary>
+    /// Regular n-sided prism along local x: vertices at (±halfLength, r cos(2πk/n), r sin(2πk/n)), so
+    /// <paramref name="radius"/> is the circumradius.
+    /// </summary>
+    public static Vector3 Prism(float radius, float halfLength, int sides, Vector3 d)
+    {
+        float x = d.X >= 0f ? halfLength : -halfLength;
+        // cos(θk - φ) is largest for the vertex angle nearest the direction's angle φ.
+        float phi = MathF.Atan2(d.Z, d.Y); // atan2(0, 0) = 0: vertex 0, still a valid point
+        float step = 2f * MathF.PI / sides;
+        int k = (int)MathF.Round(phi / step);
+        k %= sides;
+        if (k < 0)
+        {
+            k += sides;
+        }
+
+        float theta = k * step;
+        return new Vector3(x, radius * MathF.Cos(theta), radius * MathF.Sin(theta));
+    }
+
+    /// <summary>The full length of the undeformed body along local x (the paper's l).</summary>
+    public static float PrincipalExtent(in ShapeDef shape) => shape.Kind switch
+    {
+        ShapeKind.Sphere => 2f * shape.Radius,
+        ShapeKind.Box => 2f * shape.HalfExtents.X,
+        ShapeKind.Cylinder => 2f * shape.HalfLength,
+        _ => shape.Hull is { } hull ? hull.LocalMax.X - hull.LocalMin.X : 0f,
+    };
+
+    /// <summary>Largest distance of a point of the shape from the local origin.</summary>
+    public static float BoundingRadius(in ShapeDef shape) => shape.Kind switch
+    {
+        ShapeKind.Sphere => shape.Radius,
+        ShapeKind.Box => shape.HalfExtents.Length(),
+        ShapeKind.Cylinder => MathF.Sqrt(shape.HalfLength * shape.HalfLength + shape.Radius * shape.Radius),
+        _ => shape.Hull?.BoundingRadius ?? 0f,
+    };
+
+    /// <summary>A point strictly inside the shape, in the local frame (the origin except for hulls).</summary>
+    public static Vector3 InteriorPoint(in ShapeDef shape) =>
+        shape.Kind == ShapeKind.Hull && shape.Hull is { } hull ? hull.Centroid : Vector3.Zero;
+}
