@@ -45,4 +45,23 @@ internal struct Affine
     /// <summary>M^T d: pulls a world direction back into the local frame for a support query.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public readonly Vector3 TransposeMultiply(Vector3 d) => new(Vector3.Dot(X, d), Vector3.Dot(Y, d), Vector3.Dot(Z, d));
+
+    /// <summary>The inverse map (local = M^-1 (world - T)); M must be invertible, which S(s) and rotations are.</summary>
+    public readonly Affine Inverse()
+    {
+        // Rows of M^-1 are the cross products of M's columns divided by det M.
+        Vector3 r0 = Vector3.Cross(Y, Z), r1 = Vector3.Cross(Z, X), r2 = Vector3.Cross(X, Y);
+        float inverseDet = 1f / Vector3.Dot(X, r0);
+        r0 *= inverseDet;
+        r1 *= inverseDet;
+        r2 *= inverseDet;
+        var inverse = new Affine
+        {
+            X = new Vector3(r0.X, r1.X, r2.X),
+            Y = new Vector3(r0.Y, r1.Y, r2.Y),
+            Z = new Vector3(r0.Z, r1.Z, r2.Z),
+        };
+        inverse.T = -inverse.TransformDirection(T);
+        return inverse;
+    }
 }

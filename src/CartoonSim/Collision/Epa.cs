@@ -1,0 +1,336 @@
+using System;
+using System.Numerics;
+
+namespace CartoonSim.Collision;
+
+/// <summary>Penetration of two overlapping convex sets: the shortest translation of A that separates them.</summary>
+internal struct PenetrationResult
+{
+    /// <summary>Penetration depth in metres, &gt;= 0: moving A by Depth · Normal makes the sets just touch.</summary>
+    public float Depth;
+    /// <summary>Unit separation direction from B toward A.</summary>
+    public Vector3 Normal;
+    /// <summary>Deepest point of A inside B (world).</summary>
+    public Vector3 PointA;
+    /// <summary>Point of B's surface matching <see cref="PointA"/> (PointA + Depth · Normal).</summary>
+    public Vector3 PointB;
+    /// <summary>Polytope expansions used.</summary>
+    public int Iterations;
+    /// <summary>False when the iteration or storage cap ended the search (the depth is then an upper bound).</summary>
+    public bool Converged;
+}
+
+/// <summary>
+/// Expanding polytope algorithm on the GJK simplex, for recovering from overlap. Allocation free (fixed stack
+/// storage); depth accurate to 1e-5 · L (L = size of the Minkowski difference) when converged.
+/// </summary>
+internal static class Epa
+{
+    /// <summary>Expansion cap.</summary>
+    public const int MaxIterations = 48;
+
+    private const int MaxVertices = MaxIterations + 4;
+    private const int MaxFaces = 2 * MaxVertices; // a closed triangulated sphere has 2V - 4 faces
+    private const int MaxEdges = 3 * MaxFaces;
+    private const float Tolerance = 1e-5f;
+
+    private struct Face
+    {
+        public int A, B, C;
+        public Vector3 Normal; // unit, outward from the polytope
+        public float Distance; // Normal · vertex: signed distance of the plane from the origin
+    }
+
+    /// <summary>
+    /// Penetration of <paramref name="a"/> into <paramref name="b"/> given the simplex a GJK query left when it
+    /// reported overlap.
+    /// </summary>
+    public static PenetrationResult Penetration<TA, TB>(in TA a, in TB b, in Simplex simplex)
+        where TA : struct, IConvex
+        where TB : struct, IConvex
+    {
+        Span<SimplexVertex> vertices = stackalloc SimplexVertex[MaxVertices];
+        Span<Face> faces = stackalloc Face[MaxFaces];
+        Span<int> edges = stackalloc int[2 * MaxEdges];
+        int vertexCount = simplex.Count;
+        for (int i = 0; i < vertexCount; ++i)
+        {
+            vertices[i] = simplex.Vertices[i];
+        }
+
+        float scale = simplex.Scale();
+        if (vertexCount == 0)
+        {
+            Vector3 d = a.Center - b.Center;
+            vertices[0] = Make(a, b, d.LengthSquared() > 1e-30f ? -d : Vector3.UnitX);
+            vertexCount = 1;
+        }
+
+        // A touching GJK exit can leave fewer than 4 vertices with the origin on them; grow to a tetrahedron, each
+        // new vertex taken in a direction that adds a dimension, so the origin stays inside or on the hull.
+        if (!Grow(a, b, vertices, ref vertexCount, ref scale))
+        {
+            // A - B has no volume: only possible for degenerate inputs. Report zero depth along the centres.
+            return Degenerate(a, b);
+        }
+
+        // Orient the tetrahedron's faces outward.
+        Vector3 v0 = vertices[0].W, v1 = vertices[1].W, v2 = vertices[2].W, v3 = vertices[3].W;
+        if (Vector3.Dot(Vector3.Cross(v1 - v0, v2 - v0), v3 - v0) > 0f)
+        {
+            (vertices[1], vertices[2]) = (vertices[2], vertices[1]);
+        }
+
+        int faceCount = 0;
+        AddFace(vertices, faces, ref faceCount, 0, 1, 2);
+        AddFace(vertices, faces, ref faceCount, 0, 3, 1);
+        AddFace(vertices, faces, ref faceCount, 1, 3, 2);
+        AddFace(vertices, faces, ref faceCount, 2, 3, 0);
+
+        var result = new PenetrationResult();
+        int best = 0;
+        int iteration = 0;
+        while (true)
+        {
+            best = Closest(faces, faceCount);
+            Face face = faces[best];
+            SimplexVertex w = Make(a, b, face.Normal);
+            scale = MathF.Max(scale, w.W.Length());
+            float gain = Vector3.Dot(face.Normal, w.W) - face.Distance;
+            if (gain <= Tolerance * scale)
+            {
+                result.Converged = true;
+                break;
+            }
+
+            if (iteration >= MaxIterations || vertexCount >= MaxVertices)
+            {
+                break;
+            }
+
+            ++iteration;
+            int wi = vertexCount++;
+            vertices[wi] = w;
+
+            // Remove every face that sees w; the boundary of the removed region is the horizon.
+            int edgeCount = 0;
+            for (int f = 0; f < faceCount;)
+            {
+                Face g = faces[f];
+                if (Vector3.Dot(g.Normal, w.W) - g.Distance > 0.1f * Tolerance * scale)
+                {
+                    ToggleEdge(edges, ref edgeCount, g.A, g.B);
+                    ToggleEdge(edges, ref edgeCount, g.B, g.C);
+                    ToggleEdge(edges, ref edgeCount, g.C, g.A);
+                    faces[f] = faces[--faceCount];
+                }
+                else
+                {
+                    ++f;
+                }
+            }
+
+            if (faceCount + edgeCount > MaxFaces)
+            {
+                break;
+            }
+
+            for (int e = 0; e < edgeCount; ++e)
+            {
+                AddFace(vertices, faces, ref faceCount, edges[2 * e], edges[2 * e + 1], wi);
+            }
+        }
+
+        Face hit = faces[best];
+        result.Iterations = iteration;
+        result.Depth = MathF.Max(0f, hit.Distance);
+
+        // Witness points: barycentric coordinates of the origin's projection on the closest face.
+        Vector3 p = hit.Normal * hit.Distance;
+        Barycentric(vertices[hit.A].W, vertices[hit.B].W, vertices[hit.C].W, p, out float u, out float v, out float t);
+        result.PointA = u * vertices[hit.A].A + v * vertices[hit.B].A + t * vertices[hit.C].A;
+        result.PointB = u * vertices[hit.A].B + v * vertices[hit.B].B + t * vertices[hit.C].B;
+
+        // The boundary point of A - B nearest the origin is Depth · n, so A separates by moving along -n.
+        result.Normal = -hit.Normal;
+        return result;
+    }
+
+    private static SimplexVertex Make<TA, TB>(in TA a, in TB b, Vector3 d)
+        where TA : struct, IConvex
+        where TB : struct, IConvex
+    {
+        Vector3 pa = a.Support(d), pb = b.Support(-d);
+        return new SimplexVertex { A = pa, B = pb, W = pa - pb, Weight = 0f };
+    }
+
+    private static bool Grow<TA, TB>(in TA a, in TB b, Span<SimplexVertex> vertices, ref int count, ref float scale)
+        where TA : struct, IConvex
+        where TB : struct, IConvex
+    {
+        Span<Vector3> directions = stackalloc Vector3[6];
+        while (count < 4)
+        {
+            // Candidate directions orthogonal to the current simplex's affine hull.
+            int directionCount;
+            if (count == 1)
+            {
+                directions[0] = Vector3.UnitX;
+                directions[1] = -Vector3.UnitX;
+                directions[2] = Vector3.UnitY;
+                directions[3] = -Vector3.UnitY;
+                directions[4] = Vector3.UnitZ;
+                directions[5] = -Vector3.UnitZ;
+                directionCount = 6;
+            }
+            else if (count == 2)
+            {
+                Vector3 e = Vector3.Normalize(vertices[1].W - vertices[0].W);
+                Vector3 axis = MathF.Abs(e.X) < 0.57f ? Vector3.UnitX : MathF.Abs(e.Y) < 0.57f ? Vector3.UnitY : Vector3.UnitZ;
+                Vector3 p = Vector3.Normalize(Vector3.Cross(e, axis));
+                Vector3 q = Vector3.Cross(e, p);
+                directions[0] = p;
+                directions[1] = -p;
+                directions[2] = q;
+                directions[3] = -q;
+                directionCount = 4;
+            }
+            else
+            {
+                Vector3 n = Vector3.Normalize(Vector3.Cross(vertices[1].W - vertices[0].W, vertices[2].W - vertices[0].W));
+                directions[0] = n;
+                directions[1] = -n;
+                directionCount = 2;
+            }
+
+            SimplexVertex bestVertex = default;
+            float bestSpread = 0f;
+            for (int k = 0; k < directionCount; ++k)
+            {
+                SimplexVertex w = Make(a, b, directions[k]);
+                scale = MathF.Max(scale, w.W.Length());
+                float spread = Spread(vertices, count, w.W);
+                if (spread > bestSpread)
+                {
+                    bestSpread = spread;
+                    bestVertex = w;
+                }
+            }
+
+            if (!(bestSpread > Tolerance * scale))
+            {
+                return false;
+            }
+
+            vertices[count++] = bestVertex;
+        }
+
+        return true;
+    }
+
+    // Distance of p from the affine hull of the first count vertices.
+    private static float Spread(Span<SimplexVertex> vertices, int count, Vector3 p)
+    {
+        Vector3 r = p - vertices[0].W;
+        if (count == 1)
+        {
+            return r.Length();
+        }
+
+        if (count == 2)
+        {
+            Vector3 e = Vector3.Normalize(vertices[1].W - vertices[0].W);
+            return Vector3.Cross(r, e).Length();
+        }
+
+        Vector3 n = Vector3.Normalize(Vector3.Cross(vertices[1].W - vertices[0].W, vertices[2].W - vertices[0].W));
+        return MathF.Abs(Vector3.Dot(r, n));
+    }
+
+    private static void AddFace(Span<SimplexVertex> vertices, Span<Face> faces, ref int count, int a, int b, int c)
+    {
+        Vector3 pa = vertices[a].W;
+        Vector3 n = Vector3.Cross(vertices[b].W - pa, vertices[c].W - pa);
+        float length = n.Length();
+        ref Face f = ref faces[count++];
+        f.A = a;
+        f.B = b;
+        f.C = c;
+        if (length > 0f)
+        {
+            f.Normal = n / length;
+            f.Distance = Vector3.Dot(f.Normal, pa);
+        }
+        else
+        {
+            // A zero-area face keeps the mesh closed but must never be chosen as closest.
+            f.Normal = Vector3.Zero;
+            f.Distance = float.MaxValue;
+        }
+    }
+
+    private static int Closest(Span<Face> faces, int count)
+    {
+        int best = 0;
+        for (int f = 1; f < count; ++f)
+        {
+            if (faces[f].Distance < faces[best].Distance)
+            {
+                best = f;
+            }
+        }
+
+        return best;
+    }
+
+    // Adds directed edge (u, v) to the horizon list, or cancels it against (v, u) shared with another removed face.
+    private static void ToggleEdge(Span<int> edges, ref int count, int u, int v)
+    {
+        for (int e = 0; e < count; ++e)
+        {
+            if (edges[2 * e] == v && edges[2 * e + 1] == u)
+            {
+                --count;
+                edges[2 * e] = edges[2 * count];
+                edges[2 * e + 1] = edges[2 * count + 1];
+                return;
+            }
+        }
+
+        if (2 * count + 1 < edges.Length)
+        {
+            edges[2 * count] = u;
+            edges[2 * count + 1] = v;
+            ++count;
+        }
+    }
+
+    private static void Barycentric(Vector3 a, Vector3 b, Vector3 c, Vector3 p, out float u, out float v, out float w)
+    {
+        Vector3 ab = b - a, ac = c - a, ap = p - a;
+        float d00 = Vector3.Dot(ab, ab), d01 = Vector3.Dot(ab, ac), d11 = Vector3.Dot(ac, ac);
+        float d20 = Vector3.Dot(ap, ab), d21 = Vector3.Dot(ap, ac);
+        float denom = d00 * d11 - d01 * d01;
+        if (!(denom > 0f))
+        {
+            u = 1f;
+            v = 0f;
+            w = 0f;
+            return;
+        }
+
+        v = (d11 * d20 - d01 * d21) / denom;
+        w = (d00 * d21 - d01 * d20) / denom;
+        u = 1f - v - w;
+    }
+
+    private static PenetrationResult Degenerate<TA, TB>(in TA a, in TB b)
+        where TA : struct, IConvex
+        where TB : struct, IConvex
+    {
+        Vector3 d = a.Center - b.Center;
+        Vector3 n = d.LengthSquared() > 1e-30f ? Vector3.Normalize(d) : Vector3.UnitX;
+        Vector3 p = a.Support(-n);
+        return new PenetrationResult { Depth = 0f, Normal = n, PointA = p, PointB = p, Converged = false };
+    }
+}
