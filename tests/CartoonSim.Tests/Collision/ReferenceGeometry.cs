@@ -147,6 +147,34 @@ internal static class ReferenceGeometry
         return false;
     }
 
+    /// <summary>Exact penetration depth of overlapping polytopes: the smallest overlap over all SAT candidate axes.</summary>
+    public static double PenetrationDepth(WorldPolytope a, WorldPolytope b)
+    {
+        double best = double.MaxValue;
+        for (int t = 0; t < a.Triangles.Length; t += 3) best = Math.Min(best, OverlapAlong(a, b, a.TriangleNormal(t)));
+        for (int t = 0; t < b.Triangles.Length; t += 3) best = Math.Min(best, OverlapAlong(a, b, b.TriangleNormal(t)));
+        foreach ((int a0, int a1) in a.Edges)
+        {
+            D3 ea = a.Vertices[a1] - a.Vertices[a0];
+            foreach ((int b0, int b1) in b.Edges)
+            {
+                D3 axis = D3.Cross(ea, b.Vertices[b1] - b.Vertices[b0]);
+                double l = axis.Length;
+                if (l > 1e-9 * ea.Length) best = Math.Min(best, OverlapAlong(a, b, axis * (1.0 / l)));
+            }
+        }
+
+        return best;
+    }
+
+    private static double OverlapAlong(WorldPolytope a, WorldPolytope b, D3 axis)
+    {
+        double minA = double.MaxValue, maxA = double.MinValue, minB = double.MaxValue, maxB = double.MinValue;
+        foreach (D3 v in a.Vertices) { double d = D3.Dot(v, axis); minA = Math.Min(minA, d); maxA = Math.Max(maxA, d); }
+        foreach (D3 v in b.Vertices) { double d = D3.Dot(v, axis); minB = Math.Min(minB, d); maxB = Math.Max(maxB, d); }
+        return Math.Min(maxA - minB, maxB - minA);
+    }
+
     private static bool SeparatesAlong(WorldPolytope a, WorldPolytope b, D3 axis)
     {
         double minA = double.MaxValue, maxA = double.MinValue, minB = double.MaxValue, maxB = double.MinValue;
