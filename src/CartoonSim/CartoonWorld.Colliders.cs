@@ -1,6 +1,7 @@
 using System;
 using System.Numerics;
 using CartoonSim.Colliders;
+using CartoonSim.Shapes;
 using CartoonSim.World;
 
 namespace CartoonSim;
@@ -53,6 +54,7 @@ public sealed partial class CartoonWorld
             Normal = def.Normal,
             HalfExtents = def.HalfExtents,
             Hull = def.Hull,
+            Shape = def.Kind == ColliderKind.Box ? ShapeDef.Box(def.HalfExtents) : def.Kind == ColliderKind.Hull ? ShapeDef.FromHull(def.Hull!) : default,
             UserTag = def.UserTag,
             Proxy = -1,
         };

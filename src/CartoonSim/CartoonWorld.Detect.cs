@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using CartoonSim.Collision;
 using CartoonSim.Colliders;
 using CartoonSim.Geometry;
 using CartoonSim.World;
@@ -165,7 +166,26 @@ public sealed partial class CartoonWorld
             }
 
             default:
-                throw new NotSupportedException("box and hull colliders arrive with the GJK narrow phase");
+            {
+                var body = new MappedShape(_shape[i].Shape, pose);
+                Affine colliderPose = Affine.FromRotationScale(collider.Orientation, Vector3.One, collider.Position + offset);
+                var solid = new MappedShape(collider.Shape, colliderPose);
+                Simplex simplex = default;
+                DistanceResult r = Gjk.Distance(body, solid, ref simplex);
+                if (!r.Overlap)
+                {
+                    normal = r.Normal;
+                    point = r.PointB;
+                    return r.Distance;
+                }
+
+                // Overlapping (a recovery case: the game placed the body inside, or float round-off): the separating
+                // direction and depth come from the expanding polytope.
+                PenetrationResult p = Epa.Penetration(body, solid, simplex);
+                normal = p.Normal;
+                point = p.PointB;
+                return -p.Depth;
+            }
         }
     }
 

@@ -1,6 +1,7 @@
 using System.Numerics;
 using CartoonSim.Colliders;
 using CartoonSim.Geometry;
+using CartoonSim.Shapes;
 
 namespace CartoonSim.World;
 
@@ -19,6 +20,9 @@ internal struct ColliderState
     public Vector3 Normal;
     public Vector3 HalfExtents;
     public ConvexHull? Hull;
+
+    /// <summary>Box or hull as a rest shape for the narrow phase (unused for half-spaces).</summary>
+    public ShapeDef Shape;
 
     /// <summary>Linear velocity over the current step (kinematic only; zero for static).</summary>
     public Vector3 Velocity;
