@@ -59,8 +59,26 @@ public sealed partial class CartoonWorld
             ColliderVelocity = impact.ColliderVelocity,
             MaxSquashReported = false,
         };
+        c.PointSpeed = CollisionPointSpeed(c, _shape[i].BoundingRadius);
         _mode[i] = BodyMode.Collision;
         PushEvent(new CartoonEvent(CartoonEventKind.Impact, Handle(i), c.Collider, impact.Time, impact.Point, n, -normalSpeed));
+    }
+
+    /// <summary>
+    /// An upper bound on the speed of any point of a colliding body: the turn rate times the largest distance from
+    /// the pivot, plus the fastest stretch change times the bounding radius, plus the carrying collider's speed;
+    /// doubled to cover the stick and push corrections that follow them.
+    /// </summary>
+    private static float CollisionPointSpeed(in CollisionState c, float boundingRadius)
+    {
+        ref readonly CollisionInterpolation k = ref c.Interpolation;
+        float maxScale = MathF.Max(MathF.Max(k.StretchIn, k.StretchOut), 1f / MathF.Sqrt(MathF.Max(k.StretchMid, 1e-3f)));
+        float reach = (c.CenterAtImpact - c.Point).Length() + boundingRadius * maxScale;
+        float turnRate = MathF.Max(
+            k.TimeMid > 0f ? MathF.Abs(c.SquashTurnAngle) / k.TimeMid : 0f,
+            k.TimeOut > k.TimeMid ? MathF.Abs(c.StretchTurnAngle) / (k.TimeOut - k.TimeMid) : 0f);
+        float stretchRate = MathF.Max((k.StretchIn - k.StretchMid) * k.OmegaIn, MathF.Abs(k.StretchOut - k.StretchMid) * k.OmegaOut);
+        return 2f * (turnRate * reach + stretchRate * boundingRadius * maxScale) + c.ColliderVelocity.Length() + 1e-3f;
     }
 
     /// <summary>The minimal turn taking unit <paramref name="from"/> onto unit <paramref name="to"/> (about Z in a planar world).</summary>
@@ -111,7 +129,6 @@ public sealed partial class CartoonWorld
         }
 
         CollisionPose(i, time, out Affine pose, out Quaternion q, out float s);
-        DetectPendingContacts(i, pose, time);
         ResolvePendingContacts(i, ref pose);
         _motion[i].Center = pose.T;
         ref DeformationState d = ref _deform[i];
@@ -223,33 +240,45 @@ public sealed partial class CartoonWorld
     private const float PendingTouchDistance = 1e-3f;
 
     /// <summary>
-    /// During a collision: queues newly touched surfaces and pushes the body out of queued ones tangentially to the
-    /// primary surface, so neither is penetrated (§3.6).
+    /// During a collision, from <paramref name="from"/> to <paramref name="to"/>: finds the surfaces other than the
+    /// primary that the body touches, by conservative advancement along the collision's own motion (so a thin wall
+    /// cannot be swept through between frames), and queues them as pending contacts (§3.6).
     /// </summary>
-    private void DetectPendingContacts(int i, in Affine pose, double time)
+    private void DetectPendingContacts(int i, double from, double to)
     {
         ref CollisionState c = ref _collision[i];
-        ref PendingContacts pending = ref _pending[i];
-        float stepTime = (float)(time - _stepStart);
-        for (int k = 0; k < _colliderHighWater; k++)
+        float horizon = (float)(to - from);
+        if (!(horizon > 0f))
         {
-            if (!_colliderSlots[k].Alive)
-            {
-                continue;
-            }
+            return;
+        }
 
+        var trajectory = new CollisionTrajectory { World = this, Body = i, Start = from, PointSpeed = c.PointSpeed };
+        trajectory.PoseAt(0f, out Affine pose);
+        Aabb bounds = Aabb.OfMapped(_shape[i].Shape, pose).Expand(c.PointSpeed * horizon + 4f * ContactTolerance);
+        int candidates = GatherCandidates(bounds);
+        for (int j = 0; j < candidates; j++)
+        {
+            int k = _candidates[j];
             ColliderId id = ColliderHandle(k);
-            if (id == c.Collider || pending.Contains(id))
+            if (id == c.Collider || _pending[i].Contains(id))
             {
                 continue;
             }
 
-            float d = Distance(i, k, pose, stepTime, out Vector3 point, out Vector3 normal);
-            if (d <= ContactTolerance && pending.TryAdd(new PendingContact { Collider = id, Point = point, Normal = normal }))
+            if (Advance(i, k, in trajectory, from, horizon, out float toi, out Vector3 point, out Vector3 normal, out _) &&
+                _pending[i].TryAdd(new PendingContact { Collider = id, Point = point, Normal = normal }))
             {
-                PushEvent(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), id, time, point, normal, 0f));
+                PushEvent(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), id, from + toi, point, normal, 0f));
             }
         }
+    }
+
+    /// <summary>The collision-mode pose at <paramref name="time"/> with pending surfaces pushed out (what other colliders see).</summary>
+    internal void ColliderFacingPose(int i, double time, out Affine pose)
+    {
+        CollisionPose(i, time, out pose, out _, out _);
+        ResolvePendingContacts(i, ref pose);
     }
 
     /// <summary>Pushes the body out of each pending surface it penetrates, tangentially to the primary surface.</summary>

@@ -15,6 +15,12 @@ public sealed partial class CartoonWorld
     /// </summary>
     public const float ContactTolerance = 1e-5f;
 
+    /// <summary>
+    /// How much deeper than the current gap (m) one advancement step may reach before bisection takes over: walls
+    /// thinner than twice this could be stepped through; anything thicker, at any speed, cannot.
+    /// </summary>
+    private const float ProbeSlack = 2e-3f;
+
     /// <summary>Iteration cap of the conservative advancement for one body against one collider.</summary>
     private const int MaxAdvanceIterations = 256;
 
@@ -32,13 +38,10 @@ public sealed partial class CartoonWorld
         FreeTrajectory trajectory = MakeTrajectory(i);
         float horizon = (float)(end - t);
         bool found = false;
-        for (int c = 0; c < _colliderHighWater; c++)
+        int candidates = GatherCandidates(SweptBounds(trajectory, horizon));
+        for (int k = 0; k < candidates; k++)
         {
-            if (!_colliderSlots[c].Alive)
-            {
-                continue;
-            }
-
+            int c = _candidates[k];
             if (Advance(i, c, in trajectory, t, horizon, out float toi, out Vector3 point, out Vector3 normal, out float separation))
             {
                 horizon = toi;
@@ -81,7 +84,8 @@ public sealed partial class CartoonWorld
     /// pass through a thin wall whatever the speed or step length. Stops when the gap is under
     /// <see cref="ContactTolerance"/> and closing.
     /// </summary>
-    private bool Advance(int i, int c, in FreeTrajectory trajectory, double t, float horizon, out float toi, out Vector3 point, out Vector3 normal, out float separation)
+    private bool Advance<T>(int i, int c, in T trajectory, double t, float horizon, out float toi, out Vector3 point, out Vector3 normal, out float separation)
+        where T : struct, IBodyTrajectory
     {
         ref readonly ColliderState collider = ref _colliders[c];
         float colliderSpeed = collider.Velocity.Length();
@@ -107,7 +111,52 @@ public sealed partial class CartoonWorld
             }
             else
             {
-                tau += SafeStep(in trajectory, tau, horizon, d - 0.5f * ContactTolerance, colliderSpeed);
+                // A long step that may close the gap by up to ProbeSlack more than it is: it cannot carry the body
+                // through anything thicker than 2 ProbeSlack, and where it ends in contact the first touch lies
+                // inside it and is found by bisection. Far from contact this is plain conservative advancement.
+                float step = SafeStep(in trajectory, tau, horizon, d + ProbeSlack, colliderSpeed);
+                float next = MathF.Min(tau + step, horizon);
+                trajectory.PoseAt(next, out Affine probe);
+                float dNext = Distance(i, c, probe, (float)(t - _stepStart) + next, out Vector3 pointNext, out Vector3 normalNext);
+                if (dNext > ContactTolerance)
+                {
+                    tau = next;
+                }
+                else
+                {
+                    float lo = tau;
+                    float hi = next;
+                    point = pointNext;
+                    normal = normalNext;
+                    float dHi = dNext;
+                    // Invariant: d(lo) > tolerance >= d(hi). Stop once d(hi) lies inside the skin (no penetration).
+                    for (int b = 0; b < 40 && !(dHi >= 0f && dHi <= ContactTolerance) && hi - lo > 1e-9f; b++)
+                    {
+                        float mid = 0.5f * (lo + hi);
+                        trajectory.PoseAt(mid, out Affine m);
+                        float dMid = Distance(i, c, m, (float)(t - _stepStart) + mid, out Vector3 pm, out Vector3 nm);
+                        if (dMid > ContactTolerance)
+                        {
+                            lo = mid;
+                        }
+                        else
+                        {
+                            hi = mid;
+                            dHi = dMid;
+                            point = pm;
+                            normal = nm;
+                        }
+                    }
+
+                    if (IsClosing(i, c, in trajectory, hi, dHi, (float)(t - _stepStart) + hi))
+                    {
+                        toi = hi;
+                        separation = dHi;
+                        return true;
+                    }
+
+                    tau = hi;
+                }
             }
 
             if (tau >= horizon)
@@ -123,7 +172,8 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>The largest step from <paramref name="tau"/> over which neither body nor collider can move <paramref name="gap"/>.</summary>
-    private static float SafeStep(in FreeTrajectory trajectory, float tau, float horizon, float gap, float colliderSpeed)
+    private static float SafeStep<T>(in T trajectory, float tau, float horizon, float gap, float colliderSpeed)
+        where T : struct, IBodyTrajectory
     {
         float step = horizon - tau;
         for (int k = 0; k < 24; k++)
@@ -141,7 +191,8 @@ public sealed partial class CartoonWorld
         return step;
     }
 
-    private bool IsClosing(int i, int c, in FreeTrajectory trajectory, float tau, float d, float colliderTime)
+    private bool IsClosing<T>(int i, int c, in T trajectory, float tau, float d, float colliderTime)
+        where T : struct, IBodyTrajectory
     {
         const float Probe = 1e-4f;
         trajectory.PoseAt(tau + Probe, out Affine later);
@@ -191,16 +242,135 @@ public sealed partial class CartoonWorld
 
     private void InsertColliderProxy(int index)
     {
-        _ = index;
+        ref ColliderState c = ref _colliders[index];
+        if (c.Kind == ColliderKind.HalfSpace)
+        {
+            // Half-spaces are unbounded: they are kept in a short list that every query tests.
+            if (_halfSpaceCount == _halfSpaces.Length)
+            {
+                Array.Resize(ref _halfSpaces, _halfSpaces.Length * 2);
+            }
+
+            _halfSpaces[_halfSpaceCount++] = index;
+            return;
+        }
+
+        c.Proxy = _tree.CreateProxy(ColliderBounds(index, Vector3.Zero), index);
     }
 
     private void RemoveColliderProxy(int index)
     {
-        _ = index;
+        ref ColliderState c = ref _colliders[index];
+        if (c.Kind == ColliderKind.HalfSpace)
+        {
+            for (int k = 0; k < _halfSpaceCount; k++)
+            {
+                if (_halfSpaces[k] == index)
+                {
+                    _halfSpaces[k] = _halfSpaces[--_halfSpaceCount];
+                    break;
+                }
+            }
+
+            return;
+        }
+
+        _tree.DestroyProxy(c.Proxy);
+        c.Proxy = -1;
     }
 
+    /// <summary>Refits a kinematic collider's proxy to cover its sweep over the coming step.</summary>
     private void UpdateColliderProxy(int index)
     {
-        _ = index;
+        ref ColliderState c = ref _colliders[index];
+        if (c.Proxy >= 0)
+        {
+            Vector3 travel = c.TargetPosition - c.Position;
+            _tree.MoveProxy(c.Proxy, ColliderBounds(index, travel), travel);
+        }
+    }
+
+    /// <summary>The collider's bounds at the start of the step, extended by <paramref name="travel"/>.</summary>
+    private Aabb ColliderBounds(int index, Vector3 travel)
+    {
+        ref readonly ColliderState c = ref _colliders[index];
+        Aabb box = Aabb.OfMapped(c.Shape, Affine.FromRotationScale(c.Orientation, Vector3.One, c.Position));
+        box.Min += Vector3.Min(travel, Vector3.Zero);
+        box.Max += Vector3.Max(travel, Vector3.Zero);
+        return box;
+    }
+
+    /// <summary>
+    /// Fills <see cref="_candidates"/> with the colliders that may touch a body: every half-space,
+    /// plus the tree's colliders whose bounds overlap <paramref name="bounds"/>. O(log M + k), not O(M).
+    /// </summary>
+    private int GatherCandidates(in Aabb bounds)
+    {
+        var gather = new CandidateGather { World = this };
+        _tree.Query(bounds, ref gather);
+        int count = gather.Count;
+        for (int k = 0; k < _halfSpaceCount; k++)
+        {
+            AddCandidate(ref count, _halfSpaces[k]);
+        }
+
+        return count;
+    }
+
+    private void AddCandidate(ref int count, int collider)
+    {
+        if (count == _candidates.Length)
+        {
+            // Grows only when one query meets more colliders than any before it.
+            Array.Resize(ref _candidates, _candidates.Length * 2);
+        }
+
+        _candidates[count++] = collider;
+    }
+
+    /// <summary>Bounds of everything a free-flying body can cover from local time 0 to <paramref name="horizon"/>.</summary>
+    private static Aabb SweptBounds(in FreeTrajectory trajectory, float horizon)
+    {
+        Vector3 c0 = trajectory.Center;
+        Vector3 c1 = Model.Ballistic.Position(trajectory.Center, trajectory.Velocity, trajectory.Gravity, horizon);
+        Vector3 min = Vector3.Min(c0, c1);
+        Vector3 max = Vector3.Max(c0, c1);
+        // Per axis the path is a parabola: its extreme lies at the vertex when that falls inside the interval.
+        for (int axis = 0; axis < 3; axis++)
+        {
+            float g = trajectory.Gravity[axis];
+            if (g != 0f)
+            {
+                float tv = -trajectory.Velocity[axis] / g;
+                if (tv > 0f && tv < horizon)
+                {
+                    float x = trajectory.Center[axis] + trajectory.Velocity[axis] * tv + 0.5f * g * tv * tv;
+                    min[axis] = MathF.Min(min[axis], x);
+                    max[axis] = MathF.Max(max[axis], x);
+                }
+            }
+        }
+
+        // In free space the stretch never exceeds s_max and the lateral scale never exceeds 1.
+        float reach = trajectory.BoundingRadius * MathF.Max(1f, trajectory.MaxStretch) + 4f * ContactTolerance;
+        return new Aabb(min - new Vector3(reach), max + new Vector3(reach));
+    }
+
+    private DynamicTree _tree = new(margin: 0.05f, capacity: 64);
+    private int[] _halfSpaces = new int[8];
+    private int _halfSpaceCount;
+    private int[] _candidates = new int[64];
+
+    /// <summary>Collects tree hits into the world's candidate buffer without allocating.</summary>
+    private struct CandidateGather : ITreeQueryCallback
+    {
+        public CartoonWorld World;
+        public int Count;
+
+        public bool QueryCallback(int proxyId, int userData)
+        {
+            World.AddCandidate(ref Count, userData);
+            return true;
+        }
     }
 }

@@ -77,6 +77,7 @@ public sealed partial class CartoonWorld
 
                 case BodyMode.Collision:
                     double collisionEnd = _collision[i].StartTime + _collision[i].Interpolation.TimeOut;
+                    DetectPendingContacts(i, t, Math.Min(collisionEnd, end));
                     if (collisionEnd <= end)
                     {
                         EvaluateCollision(i, collisionEnd);

@@ -47,6 +47,9 @@ internal struct CollisionState
     /// <summary>The collider's velocity at impact (kinematic colliders carry the body with them).</summary>
     public Vector3 ColliderVelocity;
 
+    /// <summary>Upper bound on the speed of any point of the body during this collision (m/s).</summary>
+    public float PointSpeed;
+
     /// <summary>True once the max-squash event has been reported.</summary>
     public bool MaxSquashReported;
 }

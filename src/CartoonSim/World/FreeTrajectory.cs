@@ -10,7 +10,7 @@ namespace CartoonSim.World;
 /// principal axis turned onto the velocity by minimal rotation from the start orientation (with the forward-sign
 /// flip). Used by time of impact, so it is exactly what <c>AdvanceFree</c> would produce at the same time.
 /// </summary>
-internal struct FreeTrajectory
+internal struct FreeTrajectory : IBodyTrajectory
 {
     public Vector3 Center;
     public Vector3 Velocity;
