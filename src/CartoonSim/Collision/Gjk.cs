@@ -25,7 +25,8 @@ internal struct DistanceResult
 /// queries run in float; the simplex sub-algorithm (closest point on a segment, triangle or tetrahedron by Voronoi
 /// regions, with sliver and flat-tetrahedron guards) runs in double.
 /// Tolerances: the returned distance is within max(1e-6 · d, 1e-6 · L) of the true distance, where L is the size of
-/// the Minkowski difference (its largest support point); separations under 1e-6 · L are reported as overlap.
+/// the Minkowski difference (its largest support point); separations under 1e-7 · L are reported as overlap. Support
+/// points carry float rounding of their coordinates, so express poses relative to a nearby origin (TimeOfImpact does).
 /// </summary>
 internal static class Gjk
 {
@@ -36,7 +37,7 @@ internal static class Gjk
     public const float RelativeTolerance = 1e-6f;
 
     /// <summary>Separations under this fraction of the Minkowski difference's size count as touching.</summary>
-    public const float OverlapTolerance = 1e-6f;
+    public const float OverlapTolerance = 1e-7f;
 
     /// <summary>Distance between <paramref name="a"/> and <paramref name="b"/>.</summary>
     public static DistanceResult Distance<TA, TB>(in TA a, in TB b)
