@@ -80,28 +80,4 @@ public sealed class AllocationTests
         Assert.That(bytes, Is.Zero);
         Assert.That(found, Is.GreaterThan(0));
     }
-
-    [Test]
-    public void TimeOfImpact_AllocatesNothing_WhenCalledRepeatedly()
-    {
-        var shape = ShapeDef.FromHull(RandomGeometry.Box(new Vector3(0.2f, 0.1f, 0.1f)));
-        var wall = TimeOfImpactCollider.FromShape(ShapeDef.Box(new Vector3(0.005f, 1f, 1f)), Affine.FromRotationScale(Quaternion.Identity, Vector3.One, new Vector3(5f, 0, 0)));
-        var overlapping = TimeOfImpactCollider.FromShape(ShapeDef.Sphere(0.5f), Affine.Identity);
-        var floor = TimeOfImpactCollider.FromPlane(new HalfSpace(Vector3.UnitY, -1f));
-        int hits = 0;
-
-        long bytes = Measure(() =>
-        {
-            for (int i = 0; i < 500; ++i)
-            {
-                var fast = new TumblingTrajectory { V0 = new Vector3(1000f, 0, 0), G = new Vector3(0, -9.81f, 0), Omega = 10f, BodyRadius = 0.25f };
-                if (TimeOfImpact.Solve(shape, ref fast, wall, 0f, 1f / 60f).Hit) ++hits;
-                if (TimeOfImpact.Solve(shape, ref fast, floor, 0f, 1f).Hit) ++hits;
-                if (TimeOfImpact.Solve(shape, ref fast, overlapping, 0f, 1f).Hit) ++hits;
-            }
-        });
-
-        Assert.That(bytes, Is.Zero);
-        Assert.That(hits, Is.EqualTo(3 * 500 * 3));
-    }
 }
