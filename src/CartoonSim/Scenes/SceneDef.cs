@@ -1,0 +1,169 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+using CartoonSim.Colliders;
+
+namespace CartoonSim.Scenes;
+
+/// <summary>
+/// A complete scene: world settings, bodies and colliders, in order. Immutable and validated on creation (including
+/// the planar-deformation rules the world would otherwise reject), so <see cref="CreateWorld"/> cannot fail halfway.
+/// Read one with <see cref="SceneReader"/>, write one with <see cref="SceneWriter"/>, build common ones with <see cref="SceneLibrary"/>.
+/// </summary>
+public sealed class SceneDef : IEquatable<SceneDef>
+{
+    private readonly SceneBody[] _bodies;
+    private readonly SceneCollider[] _colliders;
+
+    /// <summary>Creates a scene, validating it as a whole.</summary>
+    /// <param name="name">Scene name (free text).</param>
+    /// <param name="gravity">Gravity (m/s^2), finite.</param>
+    /// <param name="deformation">3D volume or 2D (XY plane) area-preserving deformation.</param>
+    /// <param name="bodies">Bodies, in creation order.</param>
+    /// <param name="colliders">Colliders, in creation order.</param>
+    /// <exception cref="ArgumentException">A value is invalid; the parameter name is the scene-file path (e.g. <c>bodies[2].velocity</c>).</exception>
+    public SceneDef(string name, Vector3 gravity, DeformationMode deformation, IEnumerable<SceneBody> bodies, IEnumerable<SceneCollider> colliders)
+    {
+        ArgumentNullException.ThrowIfNull(name);
+        ArgumentNullException.ThrowIfNull(bodies);
+        ArgumentNullException.ThrowIfNull(colliders);
+        Validate.Finite(gravity, nameof(gravity));
+        if (deformation != DeformationMode.Volume && deformation != DeformationMode.Planar)
+        {
+            throw new ArgumentOutOfRangeException(nameof(deformation), deformation, "deformation must be volume or planar.");
+        }
+
+        _bodies = [.. bodies];
+        _colliders = [.. colliders];
+        for (int i = 0; i < _bodies.Length; i++)
+        {
+            if (_bodies[i] is null)
+            {
+                throw new ArgumentNullException($"bodies[{i}]");
+            }
+        }
+
+        for (int i = 0; i < _colliders.Length; i++)
+        {
+            if (_colliders[i] is null)
+            {
+                throw new ArgumentNullException($"colliders[{i}]");
+            }
+        }
+
+        if (deformation == DeformationMode.Planar)
+        {
+            ValidatePlanar(gravity, _bodies);
+        }
+
+        Name = name;
+        Gravity = gravity;
+        Deformation = deformation;
+    }
+
+    /// <summary>Scene name.</summary>
+    public string Name { get; }
+
+    /// <summary>Gravity (m/s^2).</summary>
+    public Vector3 Gravity { get; }
+
+    /// <summary>How stretch maps to scale.</summary>
+    public DeformationMode Deformation { get; }
+
+    /// <summary>Bodies, in creation order.</summary>
+    public IReadOnlyList<SceneBody> Bodies => _bodies;
+
+    /// <summary>Colliders, in creation order.</summary>
+    public IReadOnlyList<SceneCollider> Colliders => _colliders;
+
+    /// <summary>
+    /// Builds every body and collider def first (hulls included), then a world holding them, with capacities sized to
+    /// the scene. Ids are returned in scene order.
+    /// </summary>
+    /// <exception cref="ArgumentException">A hull's points are degenerate (parameter name is its scene path); no world is created.</exception>
+    public SceneInstance CreateWorld()
+    {
+        var bodyDefs = new BodyDef[_bodies.Length];
+        for (int i = 0; i < bodyDefs.Length; i++)
+        {
+            bodyDefs[i] = Rethrow(() => _bodies[i].ToBodyDef(), $"bodies[{i}].shape");
+        }
+
+        var colliderDefs = new ColliderDef[_colliders.Length];
+        for (int i = 0; i < colliderDefs.Length; i++)
+        {
+            colliderDefs[i] = Rethrow(() => _colliders[i].ToColliderDef(), $"colliders[{i}]");
+        }
+
+        var world = new CartoonWorld(new WorldDef
+        {
+            Gravity = Gravity,
+            Deformation = Deformation,
+            BodyCapacity = Math.Max(1, bodyDefs.Length),
+            ColliderCapacity = Math.Max(1, colliderDefs.Length),
+            EventCapacity = Math.Max(256, 4 * bodyDefs.Length),
+        });
+        var bodyIds = new BodyId[bodyDefs.Length];
+        for (int i = 0; i < bodyDefs.Length; i++)
+        {
+            bodyIds[i] = world.CreateBody(bodyDefs[i]);
+        }
+
+        var colliderIds = new ColliderId[colliderDefs.Length];
+        for (int i = 0; i < colliderDefs.Length; i++)
+        {
+            colliderIds[i] = world.AddCollider(colliderDefs[i]);
+        }
+
+        return new SceneInstance(this, world, bodyIds, colliderIds);
+    }
+
+    /// <inheritdoc />
+    public bool Equals(SceneDef? other) =>
+        other is not null && Name == other.Name && Gravity == other.Gravity && Deformation == other.Deformation &&
+        _bodies.AsSpan().SequenceEqual(other._bodies) && _colliders.AsSpan().SequenceEqual(other._colliders);
+
+    /// <inheritdoc />
+    public override bool Equals(object? obj) => Equals(obj as SceneDef);
+
+    /// <inheritdoc />
+    public override int GetHashCode() => HashCode.Combine(Name, Gravity, Deformation, _bodies.Length, _colliders.Length);
+
+    /// <inheritdoc />
+    public override string ToString() => $"Scene '{Name}' ({_bodies.Length} bodies, {_colliders.Length} colliders)";
+
+    private static void ValidatePlanar(Vector3 gravity, SceneBody[] bodies)
+    {
+        if (gravity.Z != 0f)
+        {
+            throw new ArgumentOutOfRangeException(nameof(gravity), gravity, "gravity must have z = 0 for planar deformation.");
+        }
+
+        for (int i = 0; i < bodies.Length; i++)
+        {
+            if (bodies[i].Velocity.Z != 0f)
+            {
+                throw new ArgumentOutOfRangeException($"bodies[{i}].velocity", bodies[i].Velocity, "velocity must have z = 0 for planar deformation (bodies move in the XY plane).");
+            }
+
+            // Same test as the world: the body's local z must stay world z.
+            Vector3 z = Vector3.Transform(Vector3.UnitZ, Quaternion.Normalize(bodies[i].Orientation));
+            if (z.Z < 0.999f)
+            {
+                throw new ArgumentOutOfRangeException($"bodies[{i}].orientation", bodies[i].Orientation, "orientation must be a rotation about z for planar deformation.");
+            }
+        }
+    }
+
+    private static T Rethrow<T>(Func<T> build, string path)
+    {
+        try
+        {
+            return build();
+        }
+        catch (ArgumentException ex)
+        {
+            throw new ArgumentException($"{path}: {ex.Message}", path, ex);
+        }
+    }
+}

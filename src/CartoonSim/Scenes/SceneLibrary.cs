@@ -1,0 +1,208 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+
+namespace CartoonSim.Scenes;
+
+/// <summary>
+/// Scene builders shared by tests, samples and benchmarks: the paper's figures and a few stress scenes. Every
+/// builder is deterministic (random ones take a seed) and returns a validated <see cref="SceneDef"/>.
+/// </summary>
+public static class SceneLibrary
+{
+    /// <summary>Earth gravity along -Y (m/s^2), used by every builder except the zero-gravity Breakout field.</summary>
+    public static readonly Vector3 EarthGravity = new(0f, -9.81f, 0f);
+
+    /// <summary>Height (m) of the lowest point of the figure-drop bodies above the floor.</summary>
+    public const float DropHeight = 10f;
+
+    /// <summary>User tag of the Breakout field's walls.</summary>
+    public const int WallTag = 1;
+
+    /// <summary>User tag of the Breakout field's paddle.</summary>
+    public const int PaddleTag = 2;
+
+    /// <summary>User tag of the Breakout field's first block; block <c>i</c> has <c>BlockTagBase + i</c>.</summary>
+    public const int BlockTagBase = 1000;
+
+    /// <summary>Largest count a stress builder accepts.</summary>
+    public const int MaxCount = 1_000_000;
+
+    /// <summary>Radius (m) of the stiff and soft cylinders of Figures 2, 3 and 5.</summary>
+    public const float CylinderRadius = 0.4f;
+
+    /// <summary>Half length (m) of the cylinders of Figures 2, 3 and 5, along their principal axis.</summary>
+    public const float CylinderHalfLength = 0.6f;
+
+    /// <summary>Figure 1: a 0.5 m ball (Figure 1 style) dropped with its bottom 10 m above a floor at y = 0.</summary>
+    public static SceneDef Figure1() =>
+        Drop("figure1", SceneShape.Sphere(0.5f), 0.5f, Quaternion.Identity, CartoonStyle.Figure1);
+
+    /// <summary>Figure 2: a stiff cylinder (r 0.4, half length 0.6, axis vertical) dropped from 10 m with <see cref="CartoonStyle.Stiff"/>.</summary>
+    public static SceneDef Figure2() =>
+        Drop("figure2", SceneShape.Cylinder(CylinderRadius, CylinderHalfLength), CylinderHalfLength, Vertical, CartoonStyle.Stiff);
+
+    /// <summary>Figure 3: the Figure 2 drop with <see cref="CartoonStyle.Soft"/>.</summary>
+    public static SceneDef Figure3() =>
+        Drop("figure3", SceneShape.Cylinder(CylinderRadius, CylinderHalfLength), CylinderHalfLength, Vertical, CartoonStyle.Soft);
+
+    /// <summary>Figure 5: the cylinder thrown from (-4, 4, 0) at (6, 0, 0) m/s, hitting the floor at an angle (Figure 1 style).</summary>
+    public static SceneDef Figure5()
+    {
+        var body = new SceneBody(SceneShape.Cylinder(CylinderRadius, CylinderHalfLength), new Vector3(-4f, 4f, 0f), new Vector3(6f, 0f, 0f), CartoonStyle.Figure1);
+        return new SceneDef("figure5", EarthGravity, DeformationMode.Volume, [body], [Floor()]);
+    }
+
+    /// <summary>
+    /// Figure 7: a 0.5 m ball (Figure 1 style) into a 90-degree corner between the floor (y = 0) and a wall at x = 3.
+    /// It hits the floor first and touches the wall while still squashing, so the wall becomes a pending contact.
+    /// </summary>
+    public static SceneDef Figure7()
+    {
+        var body = new SceneBody(SceneShape.Sphere(0.5f), Figure7Start, Figure7Velocity, CartoonStyle.Figure1);
+        var wall = SceneCollider.HalfSpace(new Vector3(-1f, 0f, 0f), new Vector3(3f, 0f, 0f), userTag: WallTag);
+        return new SceneDef("figure7", EarthGravity, DeformationMode.Volume, [body], [Floor(), wall]);
+    }
+
+    /// <summary>
+    /// <paramref name="count"/> 0.5 m balls at random positions with random velocities (up to 5 m/s per axis) inside a
+    /// closed 20 m cube centred on the origin (six half-spaces, normals pointing inwards), under earth gravity, with the
+    /// Figure 1 style and the given restitution.
+    /// </summary>
+    public static SceneDef BallInBox(int count, int seed, float restitution = 1f)
+    {
+        CheckCount(count, nameof(count));
+        CartoonStyle style = CartoonStyle.Figure1.WithRestitution(restitution);
+        const float half = 10f;
+        var random = new Random(seed);
+        var bodies = new SceneBody[count];
+        for (int i = 0; i < count; i++)
+        {
+            bodies[i] = new SceneBody(SceneShape.Sphere(0.5f), RandomVector(random, half - 2f), RandomVector(random, 5f), style, i);
+        }
+
+        var walls = new List<SceneCollider>(6);
+        foreach (Vector3 axis in (ReadOnlySpan<Vector3>)[Vector3.UnitX, Vector3.UnitY, Vector3.UnitZ])
+        {
+            walls.Add(SceneCollider.HalfSpace(axis, -half * axis, userTag: WallTag));
+            walls.Add(SceneCollider.HalfSpace(-axis, half * axis, userTag: WallTag));
+        }
+
+        return new SceneDef("ball-in-box", EarthGravity, DeformationMode.Volume, bodies, walls);
+    }
+
+    /// <summary><paramref name="count"/> 0.5 m balls in open space (no colliders) at random positions within 50 m of the origin, with random velocities up to 10 m/s per axis.</summary>
+    public static SceneDef FreeFlight(int count, int seed)
+    {
+        CheckCount(count, nameof(count));
+        var random = new Random(seed);
+        var bodies = new SceneBody[count];
+        for (int i = 0; i < count; i++)
+        {
+            bodies[i] = new SceneBody(SceneShape.Sphere(0.5f), RandomVector(random, 50f), RandomVector(random, 10f), CartoonStyle.Figure1, i);
+        }
+
+        return new SceneDef("free-flight", EarthGravity, DeformationMode.Volume, bodies, []);
+    }
+
+    /// <summary>
+    /// <paramref name="count"/> bodies in a square grid (1.5 m pitch) dropped from rest from random heights (2 to 10 m)
+    /// onto a floor at y = 0; shapes cycle sphere, cylinder, box and styles cycle the presets.
+    /// </summary>
+    public static SceneDef FloorDrop(int count, int seed)
+    {
+        CheckCount(count, nameof(count));
+        var random = new Random(seed);
+        CartoonStyle[] styles = [CartoonStyle.Figure1, CartoonStyle.Stiff, CartoonStyle.Soft, CartoonStyle.LightAndRigid, CartoonStyle.SoftAndHeavy, CartoonStyle.Rigid];
+        SceneShape[] shapes = [SceneShape.Sphere(0.5f), SceneShape.Cylinder(0.4f, 0.5f), SceneShape.Box(new Vector3(0.5f, 0.4f, 0.4f))];
+        int side = (int)Math.Ceiling(Math.Sqrt(count));
+        const float pitch = 1.5f;
+        float origin = -0.5f * pitch * (side - 1);
+        var bodies = new SceneBody[count];
+        for (int i = 0; i < count; i++)
+        {
+            var position = new Vector3(origin + pitch * (i % side), 2f + 8f * random.NextSingle(), origin + pitch * (i / side));
+            bodies[i] = new SceneBody(shapes[i % shapes.Length], position, Vector3.Zero, Vertical, styles[i % styles.Length], i);
+        }
+
+        return new SceneDef("floor-drop", EarthGravity, DeformationMode.Volume, bodies, [Floor()]);
+    }
+
+    /// <summary>
+    /// A Breakout playfield in the XY plane (planar deformation, zero gravity): left, right and top walls as
+    /// half-spaces, a kinematic paddle box at y = 1, <paramref name="blocks"/> static box blocks (1 m x 0.4 m) in a
+    /// grid near the top sized to fit the count, and <paramref name="balls"/> 0.25 m balls between paddle and blocks,
+    /// moving at 10 m/s in random directions, with restitution 1. Open at the bottom. Collider tags:
+    /// <see cref="WallTag"/>, <see cref="PaddleTag"/>, <see cref="BlockTagBase"/> + block index.
+    /// </summary>
+    public static SceneDef BreakoutField(int balls, int blocks, int seed)
+    {
+        CheckCount(balls, nameof(balls));
+        CheckCount(blocks, nameof(blocks));
+        const float pitchX = 1.1f;
+        const float pitchY = 0.5f;
+        int columns = Math.Max(8, (int)Math.Ceiling(Math.Sqrt(blocks * 3.0)));
+        int rows = (blocks + columns - 1) / columns;
+        float width = columns * pitchX + 4f;
+        float blockTop = 14f + rows * pitchY;
+        float top = blockTop + 2f;
+        float halfWidth = 0.5f * width;
+
+        var colliders = new List<SceneCollider>(blocks + 4)
+        {
+            SceneCollider.HalfSpace(Vector3.UnitX, new Vector3(-halfWidth, 0f, 0f), userTag: WallTag),
+            SceneCollider.HalfSpace(-Vector3.UnitX, new Vector3(halfWidth, 0f, 0f), userTag: WallTag),
+            SceneCollider.HalfSpace(-Vector3.UnitY, new Vector3(0f, top, 0f), userTag: WallTag),
+            SceneCollider.Box(new Vector3(0f, 1f, 0f), new Vector3(2f, 0.25f, 0.5f), isKinematic: true, userTag: PaddleTag),
+        };
+        float left = -0.5f * (columns - 1) * pitchX;
+        var blockHalf = new Vector3(0.5f, 0.2f, 0.5f);
+        for (int i = 0; i < blocks; i++)
+        {
+            var center = new Vector3(left + pitchX * (i % columns), blockTop - pitchY * (i / columns), 0f);
+            colliders.Add(SceneCollider.Box(center, blockHalf, userTag: BlockTagBase + i));
+        }
+
+        var random = new Random(seed);
+        CartoonStyle style = CartoonStyle.Figure1.WithRestitution(1f);
+        var bodies = new SceneBody[balls];
+        for (int i = 0; i < balls; i++)
+        {
+            // Directions within 60 degrees of straight up or down, so no ball skims a wall forever.
+            double angle = (random.NextDouble() * 2.0 - 1.0) * Math.PI / 3.0 + (random.Next(2) == 0 ? Math.PI / 2.0 : -Math.PI / 2.0);
+            var velocity = 10f * new Vector3((float)Math.Cos(angle), (float)Math.Sin(angle), 0f);
+            var position = new Vector3((halfWidth - 1f) * (2f * random.NextSingle() - 1f), 3f + (blockTop - rows * pitchY - 5f) * random.NextSingle(), 0f);
+            bodies[i] = new SceneBody(SceneShape.Sphere(0.25f), position, velocity, style, i);
+        }
+
+        return new SceneDef("breakout-field", Vector3.Zero, DeformationMode.Planar, bodies, colliders);
+    }
+
+    /// <summary>Start of the Figure 7 ball (m).</summary>
+    internal static readonly Vector3 Figure7Start = new(0.4f, 3f, 0f);
+
+    /// <summary>Initial velocity of the Figure 7 ball (m/s).</summary>
+    internal static readonly Vector3 Figure7Velocity = new(4f, -2f, 0f);
+
+    /// <summary>Rotates local x (the principal axis) onto world +Y.</summary>
+    private static readonly Quaternion Vertical = new(0f, 0f, MathF.Sqrt(0.5f), MathF.Sqrt(0.5f));
+
+    private static SceneCollider Floor() => SceneCollider.HalfSpace(Vector3.UnitY, Vector3.Zero);
+
+    private static SceneDef Drop(string name, SceneShape shape, float bottomExtent, Quaternion orientation, CartoonStyle style)
+    {
+        var body = new SceneBody(shape, new Vector3(0f, DropHeight + bottomExtent, 0f), Vector3.Zero, orientation, style);
+        return new SceneDef(name, EarthGravity, DeformationMode.Volume, [body], [Floor()]);
+    }
+
+    private static Vector3 RandomVector(Random random, float extent) =>
+        extent * new Vector3(2f * random.NextSingle() - 1f, 2f * random.NextSingle() - 1f, 2f * random.NextSingle() - 1f);
+
+    private static void CheckCount(int count, string name)
+    {
+        if (count < 0 || count > MaxCount)
+        {
+            throw new ArgumentOutOfRangeException(name, count, $"{name} must be in [0, {MaxCount}].");
+        }
+    }
+}
