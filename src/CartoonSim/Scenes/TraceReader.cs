@@ -1,0 +1,78 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using System.Numerics;
+
+namespace CartoonSim.Scenes;
+
+/// <summary>Reads trace CSV written by <see cref="TraceWriter"/> (for tests, tools and plotting).</summary>
+public static class TraceReader
+{
+    private static readonly string[] Columns = TraceWriter.Header.Split(',');
+
+    /// <summary>Parses trace text.</summary>
+    /// <exception cref="FormatException">The header or a row is malformed; the message names the line and column.</exception>
+    public static IReadOnlyList<TraceRow> Parse(string csv)
+    {
+        ArgumentNullException.ThrowIfNull(csv);
+        using var reader = new StringReader(csv);
+        return Read(reader);
+    }
+
+    /// <summary>Reads the trace file at <paramref name="path"/>.</summary>
+    public static IReadOnlyList<TraceRow> Load(string path)
+    {
+        using var reader = new StreamReader(path);
+        return Read(reader);
+    }
+
+    /// <summary>Reads trace rows until the end of <paramref name="reader"/>.</summary>
+    /// <exception cref="FormatException">The header or a row is malformed; the message names the line and column.</exception>
+    public static IReadOnlyList<TraceRow> Read(TextReader reader)
+    {
+        ArgumentNullException.ThrowIfNull(reader);
+        string? header = reader.ReadLine();
+        if (header != TraceWriter.Header)
+        {
+            throw new FormatException($"line 1: expected the header '{TraceWriter.Header}', got '{header}'.");
+        }
+
+        var rows = new List<TraceRow>();
+        int lineNumber = 1;
+        while (reader.ReadLine() is string line)
+        {
+            lineNumber++;
+            if (line.Length == 0)
+            {
+                continue;
+            }
+
+            string[] f = line.Split(',');
+            if (f.Length != Columns.Length)
+            {
+                throw new FormatException($"line {lineNumber}: expected {Columns.Length} columns, got {f.Length}.");
+            }
+
+            float F(int c) => float.TryParse(f[c], NumberStyles.Float, CultureInfo.InvariantCulture, out float v)
+                ? v
+                : throw new FormatException($"line {lineNumber}, column {Columns[c]}: expected a number, got '{f[c]}'.");
+            double time = double.TryParse(f[0], NumberStyles.Float, CultureInfo.InvariantCulture, out double t)
+                ? t
+                : throw new FormatException($"line {lineNumber}, column time: expected a number, got '{f[0]}'.");
+            int body = int.TryParse(f[1], NumberStyles.None, CultureInfo.InvariantCulture, out int b)
+                ? b
+                : throw new FormatException($"line {lineNumber}, column body: expected a non-negative integer, got '{f[1]}'.");
+            BodyMode mode = f[2] switch
+            {
+                "free" => BodyMode.FreeSpace,
+                "collision" => BodyMode.Collision,
+                "rest" => BodyMode.Rest,
+                _ => throw new FormatException($"line {lineNumber}, column mode: expected free, collision or rest, got '{f[2]}'."),
+            };
+            rows.Add(new TraceRow(time, body, mode, new Vector3(F(3), F(4), F(5)), new Quaternion(F(6), F(7), F(8), F(9)), F(10), new Vector3(F(11), F(12), F(13)), f[14]));
+        }
+
+        return rows;
+    }
+}

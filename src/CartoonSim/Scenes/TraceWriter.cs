@@ -1,0 +1,146 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using System.Text;
+
+namespace CartoonSim.Scenes;
+
+/// <summary>
+/// Writes a CSV trace of a world, one row per body per frame (columns: <see cref="Header"/>). Invariant culture,
+/// shortest round-trip numbers, <c>\n</c> line endings. Call <see cref="WriteFrame"/> after each
+/// <see cref="CartoonWorld.Step(float)"/>; the event column lists that step's events of the body by
+/// <see cref="CartoonEvent.TraceName"/>, joined with <c>;</c>.
+/// </summary>
+public sealed class TraceWriter : IDisposable
+{
+    /// <summary>The header line (without line ending).</summary>
+    public const string Header = "time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event";
+
+    private readonly TextWriter _writer;
+    private readonly bool _leaveOpen;
+    private readonly BodyId[] _bodies;
+    private readonly Dictionary<BodyId, int> _rowOf;
+    private readonly StringBuilder[] _events;
+    private readonly StringBuilder _line = new(256);
+    private bool _disposed;
+
+    /// <summary>Starts a trace of <paramref name="bodies"/> (the <c>body</c> column is the index in this list) and writes the header.</summary>
+    /// <param name="writer">Destination.</param>
+    /// <param name="bodies">Bodies to trace, in row order; handles must be distinct.</param>
+    /// <param name="leaveOpen">When false, disposing the trace disposes <paramref name="writer"/>.</param>
+    public TraceWriter(TextWriter writer, IReadOnlyList<BodyId> bodies, bool leaveOpen = false)
+    {
+        ArgumentNullException.ThrowIfNull(writer);
+        ArgumentNullException.ThrowIfNull(bodies);
+        _writer = writer;
+        _leaveOpen = leaveOpen;
+        _bodies = [.. bodies];
+        _rowOf = new Dictionary<BodyId, int>(_bodies.Length);
+        _events = new StringBuilder[_bodies.Length];
+        for (int i = 0; i < _bodies.Length; i++)
+        {
+            if (!_rowOf.TryAdd(_bodies[i], i))
+            {
+                throw new ArgumentException($"bodies[{i}] ({_bodies[i]}) appears twice.", nameof(bodies));
+            }
+
+            _events[i] = new StringBuilder();
+        }
+
+        _writer.Write(Header);
+        _writer.Write('\n');
+    }
+
+    /// <summary>Frames written so far.</summary>
+    public long FrameCount { get; private set; }
+
+    /// <summary>Data rows written so far (bodies destroyed before a frame get no row in it).</summary>
+    public long RowCount { get; private set; }
+
+    /// <summary>The trace name of a mode: <c>free</c>, <c>collision</c> or <c>rest</c>.</summary>
+    public static string ModeName(BodyMode mode) => mode switch
+    {
+        BodyMode.FreeSpace => "free",
+        BodyMode.Collision => "collision",
+        _ => "rest",
+    };
+
+    /// <summary>Writes one row per traced live body: its pose and velocity at <see cref="CartoonWorld.Time"/> and its events of the last step.</summary>
+    public void WriteFrame(CartoonWorld world)
+    {
+        ArgumentNullException.ThrowIfNull(world);
+        ObjectDisposedException.ThrowIf(_disposed, this);
+        foreach (StringBuilder e in _events)
+        {
+            e.Clear();
+        }
+
+        foreach (ref readonly CartoonEvent e in world.Events)
+        {
+            if (_rowOf.TryGetValue(e.Body, out int row))
+            {
+                StringBuilder names = _events[row];
+                if (names.Length > 0)
+                {
+                    names.Append(';');
+                }
+
+                names.Append(CartoonEvent.TraceName(e.Kind));
+            }
+        }
+
+        string time = world.Time.ToString("R", CultureInfo.InvariantCulture);
+        for (int i = 0; i < _bodies.Length; i++)
+        {
+            BodyId id = _bodies[i];
+            if (!world.IsValid(id))
+            {
+                continue;
+            }
+
+            BodyPose pose = world.GetPose(id);
+            BodyMotion motion = world.GetMotion(id);
+            StringBuilder l = _line.Clear();
+            l.Append(time).Append(',').Append(i.ToString(CultureInfo.InvariantCulture)).Append(',').Append(ModeName(pose.Mode));
+            Column(l, pose.Center.X);
+            Column(l, pose.Center.Y);
+            Column(l, pose.Center.Z);
+            Column(l, pose.Orientation.X);
+            Column(l, pose.Orientation.Y);
+            Column(l, pose.Orientation.Z);
+            Column(l, pose.Orientation.W);
+            Column(l, pose.Stretch);
+            Column(l, motion.Velocity.X);
+            Column(l, motion.Velocity.Y);
+            Column(l, motion.Velocity.Z);
+            l.Append(',').Append(_events[i]).Append('\n');
+            _writer.Write(l);
+            RowCount++;
+        }
+
+        FrameCount++;
+    }
+
+    /// <summary>Flushes the underlying writer.</summary>
+    public void Flush() => _writer.Flush();
+
+    /// <summary>Flushes, and disposes the writer unless created with <c>leaveOpen</c>.</summary>
+    public void Dispose()
+    {
+        if (_disposed)
+        {
+            return;
+        }
+
+        _disposed = true;
+        _writer.Flush();
+        if (!_leaveOpen)
+        {
+            _writer.Dispose();
+        }
+    }
+
+    /// <summary>Appends a comma and the shortest text that parses back to the same float.</summary>
+    private static void Column(StringBuilder line, float value) => line.Append(',').Append(value.ToString("R", CultureInfo.InvariantCulture));
+}
