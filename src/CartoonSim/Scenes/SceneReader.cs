@@ -51,8 +51,17 @@ public static class SceneReader
 
     private static string FirstSentence(string message)
     {
-        int cut = message.IndexOf(" Path:", StringComparison.Ordinal);
-        return cut > 0 ? message[..cut] : message;
+        // JsonException messages end with " Path: ..." and/or " LineNumber: ..."; the location is reported separately.
+        foreach (string marker in (ReadOnlySpan<string>)[" Path:", " LineNumber:"])
+        {
+            int cut = message.IndexOf(marker, StringComparison.Ordinal);
+            if (cut > 0)
+            {
+                message = message[..cut];
+            }
+        }
+
+        return message;
     }
 
     /// <summary>Strips the " (Parameter 'x')" and "Actual value was" parts the BCL appends to argument messages.</summary>

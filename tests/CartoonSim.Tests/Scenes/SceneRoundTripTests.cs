@@ -1,0 +1,123 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Numerics;
+using CartoonSim.Demo;
+using CartoonSim.Scenes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Scenes;
+
+[TestFixture]
+public sealed class SceneRoundTripTests
+{
+    private static IEnumerable<TestCaseData> Scenes()
+    {
+        yield return new TestCaseData(SceneLibrary.Figure1()).SetArgDisplayNames("figure1");
+        yield return new TestCaseData(SceneLibrary.Figure2()).SetArgDisplayNames("figure2");
+        yield return new TestCaseData(SceneLibrary.Figure5()).SetArgDisplayNames("figure5");
+        yield return new TestCaseData(SceneLibrary.Figure7()).SetArgDisplayNames("figure7");
+        yield return new TestCaseData(SceneLibrary.BallInBox(20, 3, 0.7f)).SetArgDisplayNames("ballInBox");
+        yield return new TestCaseData(SceneLibrary.FreeFlight(30, 4)).SetArgDisplayNames("freeFlight");
+        yield return new TestCaseData(SceneLibrary.FloorDrop(25, 5)).SetArgDisplayNames("floorDrop");
+        yield return new TestCaseData(SceneLibrary.BreakoutField(3, 250, 6)).SetArgDisplayNames("breakout");
+        yield return new TestCaseData(EveryFeature()).SetArgDisplayNames("everyFeature");
+    }
+
+    /// <summary>Every shape, collider kind and a non-preset style, with awkward float values.</summary>
+    private static SceneDef EveryFeature()
+    {
+        Vector3[] points = [new(0, 0, 0), new(1, 0, 0), new(0, 1, 0), new(0, 0, 1), new(0.1f, 0.2f, 0.3f)];
+        var custom = new CartoonStyle(0.123456789f, 1.7f, 0.33333334f, 1e-7f, 2.5f, 0f);
+        var q = Quaternion.Normalize(new Quaternion(0.1f, -0.2f, 0.3f, 0.9f));
+        SceneBody[] bodies =
+        [
+            new(SceneShape.Sphere(1e-3f), new Vector3(-0f, 1e20f, 3.1415927f), new Vector3(1f / 3f, 0f, -2f), q, custom, -5),
+            new(SceneShape.Box(new Vector3(0.1f, 0.2f, 0.3f)), Vector3.One, Vector3.Zero, CartoonStyle.SoftAndHeavy),
+            new(SceneShape.Cylinder(0.4f, 0.6f, 12), Vector3.One, Vector3.Zero, CartoonStyle.LightAndRigid),
+            new(SceneShape.Hull(points), Vector3.One, Vector3.Zero, CartoonStyle.Rigid, int.MaxValue),
+        ];
+        SceneCollider[] colliders =
+        [
+            SceneCollider.HalfSpace(new Vector3(0f, 2f, 0f), new Vector3(0f, -1f, 0f)),
+            SceneCollider.Box(new Vector3(1, 2, 3), new Vector3(0.5f, 0.25f, 0.125f), q, isKinematic: true, userTag: 9),
+            SceneCollider.Hull(points, new Vector3(5, 0, 0), Quaternion.Identity, userTag: int.MinValue),
+        ];
+        return new SceneDef("every \"feature\" \u00e9", new Vector3(0.5f, -9.81f, 0f), DeformationMode.Volume, bodies, colliders);
+    }
+
+    [TestCaseSource(nameof(Scenes))]
+    public void Parse_ReturnsEqualScene_WhenReadingWriterOutput(SceneDef scene)
+    {
+        string json = SceneWriter.Write(scene);
+
+        SceneDef read = SceneReader.Parse(json, "roundtrip.json");
+
+        Assert.That(read, Is.EqualTo(scene));
+        Assert.That(SceneWriter.Write(read), Is.EqualTo(json));
+    }
+
+    [Test]
+    public void Equals_IsFalse_WhenOneBodyDiffers()
+    {
+        SceneDef a = SceneLibrary.BallInBox(5, 1);
+        SceneDef b = SceneLibrary.BallInBox(5, 1, restitution: 0.9f);
+
+        Assert.That(a, Is.EqualTo(SceneLibrary.BallInBox(5, 1)));
+        Assert.That(a, Is.Not.EqualTo(b));
+    }
+
+    [Test]
+    public void Write_NamesPreset_WhenStyleEqualsPreset()
+    {
+        string json = SceneWriter.Write(SceneLibrary.Figure3());
+
+        Assert.That(json, Does.Contain("\"style\": \"soft\""));
+        Assert.That(json, Does.Not.Contain("\r"));
+    }
+
+    private static IEnumerable<TestCaseData> ShippedFiles()
+    {
+        foreach (var (fileName, build) in ShippedScenes.All)
+        {
+            yield return new TestCaseData(fileName, build).SetArgDisplayNames(fileName);
+        }
+    }
+
+    private static string ScenesDirectory() =>
+        RepoPaths.FindScenesDirectory(TestContext.CurrentContext.TestDirectory) ?? throw new DirectoryNotFoundException("samples/scenes not found above the test directory");
+
+    [TestCaseSource(nameof(ShippedFiles))]
+    public void ShippedFile_EqualsWriterOutput_WhenBuiltFromLibrary(string fileName, Func<SceneDef> build)
+    {
+        string path = Path.Combine(ScenesDirectory(), fileName);
+
+        string text = File.ReadAllText(path);
+
+        Assert.That(text, Is.EqualTo(SceneWriter.Write(build())), $"{fileName} drifted from SceneLibrary: run 'CartoonSim.Demo export --out samples/scenes'");
+        Assert.That(SceneReader.Load(path), Is.EqualTo(build()));
+    }
+
+    [Test]
+    public void ShippedScenes_CoverEveryJsonFile_WhenListingTheFolder()
+    {
+        var shipped = new List<string>();
+        foreach (var (fileName, _) in ShippedScenes.All)
+        {
+            shipped.Add(fileName);
+        }
+
+        string[] files = Array.ConvertAll(Directory.GetFiles(ScenesDirectory(), "*.json"), f => Path.GetFileName(f)!);
+
+        Assert.That(files, Is.EquivalentTo(shipped));
+    }
+
+    [Test]
+    public void ShippedBreakoutField_HasHundredsOfBlocks_WhenLoaded()
+    {
+        SceneDef scene = SceneReader.Load(Path.Combine(ScenesDirectory(), "breakout-field.json"));
+
+        Assert.That(scene.Colliders, Has.Count.GreaterThanOrEqualTo(200));
+        Assert.That(scene.Deformation, Is.EqualTo(DeformationMode.Planar));
+    }
+}
