@@ -1,0 +1,109 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using CartoonSim.Scenes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Scenes;
+
+[TestFixture]
+public sealed class TraceTests
+{
+    [Test]
+    public void TraceReader_ReturnsWorldValues_WhenReadingFigure1Trace()
+    {
+        SceneInstance instance = SceneLibrary.Figure1().CreateWorld();
+        CartoonWorld world = instance.World;
+        BodyId ball = instance.Bodies[0];
+        var expected = new List<TraceRow>();
+        using var text = new StringWriter();
+        using (var trace = new TraceWriter(text, instance.Bodies, leaveOpen: true))
+        {
+            for (int frame = 0; frame < 120; frame++)
+            {
+                world.Step(1f / 60f);
+                var names = new List<string>();
+                foreach (CartoonEvent e in world.Events)
+                {
+                    names.Add(CartoonEvent.TraceName(e.Kind));
+                }
+
+                BodyPose pose = world.GetPose(ball);
+                expected.Add(new TraceRow(world.Time, 0, pose.Mode, pose.Center, pose.Orientation, pose.Stretch, world.GetMotion(ball).Velocity, string.Join(';', names)));
+                trace.WriteFrame(world);
+            }
+
+            Assert.That(trace.FrameCount, Is.EqualTo(120));
+            Assert.That(trace.RowCount, Is.EqualTo(120));
+        }
+
+        IReadOnlyList<TraceRow> rows = TraceReader.Parse(text.ToString());
+
+        Assert.That(rows, Is.EqualTo(expected));
+        Assert.That(rows, Has.Some.Matches<TraceRow>(r => r.Events == "impact"));
+        Assert.That(rows, Has.Some.Matches<TraceRow>(r => r.Mode == BodyMode.Collision));
+    }
+
+    [Test]
+    public void TraceWriter_WritesHeaderAndInvariantNumbers_WhenCultureUsesCommas()
+    {
+        var culture = System.Globalization.CultureInfo.CurrentCulture;
+        System.Globalization.CultureInfo.CurrentCulture = new System.Globalization.CultureInfo("de-DE");
+        try
+        {
+            SceneInstance instance = SceneLibrary.FreeFlight(2, 1).CreateWorld();
+            using var text = new StringWriter();
+            using (var trace = new TraceWriter(text, instance.Bodies, leaveOpen: true))
+            {
+                instance.World.Step(0.1f);
+                trace.WriteFrame(instance.World);
+            }
+
+            string[] lines = text.ToString().Split('\n', StringSplitOptions.RemoveEmptyEntries);
+            Assert.That(lines[0], Is.EqualTo("time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event"));
+            Assert.That(lines, Has.Length.EqualTo(3));
+            Assert.That(lines[1].Split(','), Has.Length.EqualTo(15));
+            Assert.That(lines[2], Does.StartWith("0.10000000149011612,1,free,"));
+        }
+        finally
+        {
+            System.Globalization.CultureInfo.CurrentCulture = culture;
+        }
+    }
+
+    [Test]
+    public void TraceWriter_JoinsEventNames_WhenBodyHasSeveralEventsInOneFrame()
+    {
+        SceneInstance instance = SceneLibrary.Figure1().CreateWorld();
+        using var text = new StringWriter();
+        using (var trace = new TraceWriter(text, instance.Bodies, leaveOpen: true))
+        {
+            // One long frame holds the impact, the maximum squash and the take-off of the first bounce.
+            instance.World.Step(2f);
+            trace.WriteFrame(instance.World);
+        }
+
+        TraceRow row = TraceReader.Parse(text.ToString())[0];
+
+        Assert.That(row.EventNames, Is.EqualTo(new[] { "impact", "max_squash", "takeoff" }));
+    }
+
+    [TestCase("time,body\n", "line 1: expected the header")]
+    [TestCase("time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event\n0,0,free,1,2,3\n", "line 2: expected 15 columns, got 6")]
+    [TestCase("time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event\n0,0,flying,0,0,0,0,0,0,1,1,0,0,0,\n", "line 2, column mode")]
+    [TestCase("time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event\n0,0,free,0,x,0,0,0,0,1,1,0,0,0,\n", "line 2, column cy")]
+    public void TraceReader_Throws_WhenTraceIsMalformed(string csv, string expected)
+    {
+        var ex = Assert.Throws<FormatException>(() => TraceReader.Parse(csv))!;
+
+        Assert.That(ex.Message, Does.StartWith(expected));
+    }
+
+    [Test]
+    public void TraceWriter_Throws_WhenBodyIsListedTwice()
+    {
+        SceneInstance instance = SceneLibrary.Figure1().CreateWorld();
+
+        Assert.That(() => new TraceWriter(TextWriter.Null, [instance.Bodies[0], instance.Bodies[0]]), Throws.ArgumentException);
+    }
+}
