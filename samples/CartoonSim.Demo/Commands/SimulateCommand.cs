@@ -43,7 +43,12 @@ public sealed class SimulateCommand : ICommand
         {
             var options = new OptionSet(args, "--scene", "--seconds", "--fps", "--trace");
             scenePath = options.Required("--scene");
-            seconds = options.Number("--seconds", 10, double.Epsilon, MaxSeconds);
+            seconds = options.Number("--seconds", 10, 0, MaxSeconds);
+            if (!(seconds > 0))
+            {
+                throw new UsageException("option '--seconds' must be > 0.");
+            }
+
             fps = options.Integer("--fps", 60, 1, MaxFps);
             tracePath = options.Optional("--trace");
             frames = (long)Math.Round(seconds * fps);

@@ -120,4 +120,19 @@ public sealed class SceneRoundTripTests
         Assert.That(scene.Colliders, Has.Count.GreaterThanOrEqualTo(200));
         Assert.That(scene.Deformation, Is.EqualTo(DeformationMode.Planar));
     }
+
+    [Test]
+    public void DocsExample_Parses_WhenReadFromSceneFormatDoc()
+    {
+        string docs = Path.Combine(Path.GetDirectoryName(ScenesDirectory())!, "..", "docs", "scene-format.md");
+        string text = File.ReadAllText(docs);
+        int start = text.IndexOf("```json\n", StringComparison.Ordinal) + "```json\n".Length;
+        int end = text.IndexOf("```", start, StringComparison.Ordinal);
+
+        SceneDef scene = SceneReader.Parse(text[start..end], "scene-format.md");
+
+        Assert.That(scene.Bodies, Has.Count.EqualTo(2));
+        Assert.That(scene.Bodies[0].Style, Is.EqualTo(CartoonStyle.Soft.WithRestitution(0.7f)));
+        Assert.That(scene.Colliders, Has.Count.EqualTo(3));
+    }
 }
