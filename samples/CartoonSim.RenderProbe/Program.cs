@@ -1,23 +1,92 @@
 using System;
+using System.Numerics;
 using CartoonSim.Rendering;
 using Silk.NET.OpenGL;
 
-GlHostOptions opts = GlHostOptions.FromArgs(args, new GlHostOptions { Width = 320, Height = 200 });
+// Throwaway probe: renders a few pictures headless to prove the rendering layer. Usage:
+//   dotnet run -- [--headless] [--size WxH] [--msaa N] <outdir>
+string outDir = args.Length > 0 && !args[^1].StartsWith("--", StringComparison.Ordinal) ? args[^1] : "/tmp";
+GlHostOptions opts = GlHostOptions.FromArgs(args, new GlHostOptions { Width = 800, Height = 500 });
 using GlHost host = GlHost.Create(opts);
 Console.WriteLine($"headless={host.IsHeadless} driver={host.VideoDriver} renderer={host.GlRenderer} version={host.GlVersion} target={host.Width}x{host.Height} samples={host.Target.Samples}");
 GL gl = host.GL;
+using ToonRenderer toon = new(gl);
+using Mesh sphere = toon.CreateMesh(MeshFactory.UvSphere(1f));
+using Mesh ico = toon.CreateMesh(MeshFactory.IcoSphere(0.6f, 2));
+using Mesh box = toon.CreateMesh(MeshFactory.Box(new Vector3(0.6f, 0.4f, 0.5f)));
+using Mesh cyl = toon.CreateMesh(MeshFactory.Cylinder(0.35f, 0.8f));
+using Mesh prism = toon.CreateMesh(MeshFactory.Cylinder(0.4f, 0.5f, 6, smooth: false));
+Vector3[] tetV = [new(0.7f, 0, 0), new(-0.4f, 0.6f, 0), new(-0.4f, -0.3f, 0.55f), new(-0.4f, -0.3f, -0.55f)];
+using Mesh hull = toon.CreateMesh(MeshFactory.ConvexHull(tetV, new[] { 0, 1, 2, 0, 2, 3, 0, 3, 1, 1, 3, 2 }));
+Vector3 bg = new(0.78f, 0.86f, 0.95f);
+
+// 1) Scene: floor, two walls, all mesh kinds; a squashed/stretched sphere whose local X points up.
 host.BeginFrame();
-gl.ClearColor(0.2f, 0.4f, 0.8f, 1f);
-gl.Clear(ClearBufferMask.ColorBufferBit | ClearBufferMask.DepthBufferBit);
-// A scissored red band in the TOP quarter proves the vertical flip.
-gl.Enable(EnableCap.ScissorTest);
-gl.Scissor(0, host.Height * 3 / 4, (uint)host.Width, (uint)(host.Height / 4));
-gl.ClearColor(1f, 0f, 0f, 1f);
-gl.Clear(ClearBufferMask.ColorBufferBit);
-gl.Disable(EnableCap.ScissorTest);
+Camera cam = Camera.Perspective(new Vector3(4.5f, 4f, 9f), new Vector3(0, 0.9f, 0), 40f);
+toon.BeginFrame(cam, bg);
+toon.DrawFloor(8f, new Vector3(0.85f, 0.8f, 0.7f));
+toon.DrawWall(new Vector3(0, 3, -5), Vector3.UnitZ, 8f, 3f, new Vector3(0.75f, 0.8f, 0.9f));
+toon.DrawWall(new Vector3(-6, 3, 0), Vector3.UnitX, 5f, 3f, new Vector3(0.8f, 0.75f, 0.85f));
+toon.Draw(sphere, Matrix4x4.CreateTranslation(-2.5f, 1f, 0), new Vector3(0.9f, 0.15f, 0.1f));
+Matrix4x4 stretched = Transforms.StretchPose(2f, Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2), new Vector3(0, 2f, 0));
+toon.Draw(sphere, stretched, new Vector3(0.2f, 0.55f, 0.95f));
+toon.Draw(box, Matrix4x4.CreateRotationY(0.5f) * Matrix4x4.CreateTranslation(2.4f, 0.4f, 0.5f), new Vector3(0.95f, 0.75f, 0.1f));
+toon.Draw(cyl, Matrix4x4.CreateRotationY(-0.4f) * Matrix4x4.CreateTranslation(2.2f, 0.35f, 2.3f), new Vector3(0.3f, 0.8f, 0.35f));
+toon.Draw(prism, Matrix4x4.CreateTranslation(-1.6f, 0.4f, 2.6f), new Vector3(0.7f, 0.4f, 0.9f));
+toon.Draw(hull, Matrix4x4.CreateRotationY(1f) * Matrix4x4.CreateTranslation(0.6f, 0.35f, 2.8f), new Vector3(1f, 0.5f, 0.6f));
+toon.Draw(ico, Matrix4x4.CreateTranslation(-3.8f, 0.6f, 2.5f), new Vector3(0.2f, 0.8f, 0.8f));
+toon.EndFrame();
 host.Present();
-string path = args.Length > 0 && args[^1].EndsWith(".png", StringComparison.Ordinal) ? args[^1] : "/tmp/probe_clear.png";
-Image img = host.Capture();
-Console.WriteLine($"top-left={img[0, 0]} bottom-left={img[0, img.Height - 1]}");
-PngWriter.Write(path, img);
-Console.WriteLine("wrote " + path);
+Save("scene.png");
+
+// 1b) Close-up of flat-shaded meshes to inspect outline corners.
+host.BeginFrame();
+toon.BeginFrame(Camera.Perspective(new Vector3(2.2f, 2.0f, 3.2f), new Vector3(0, 0.2f, 0), 40f), bg);
+toon.Draw(box, Matrix4x4.CreateRotationY(0.5f) * Matrix4x4.CreateTranslation(-0.5f, 0.4f, 0), new Vector3(0.95f, 0.75f, 0.1f));
+toon.Draw(prism, Matrix4x4.CreateTranslation(0.9f, 0.4f, 0.2f), new Vector3(0.7f, 0.4f, 0.9f));
+toon.EndFrame();
+host.Present();
+Save("closeup.png");
+
+// 2) Strobe: a ball bouncing left to right, squashing on contact, stretching in flight.
+foreach (StrobeFade fade in new[] { StrobeFade.Alpha, StrobeFade.Lighten })
+{
+    Strobe strobe = new(9) { Fade = fade, FadeColour = bg };
+    const float r = 0.6f;
+    for (int i = 0; i < 9; i++)
+    {
+        float t = i / 8f;
+        float w = 2f * MathF.PI * 1.0f; // one full |sin| period per half of the run
+        float h = 2.8f * MathF.Abs(MathF.Sin(w * t));
+        Vector2 v = new(12f, 2.8f * w * MathF.Cos(w * t) * MathF.Sign(MathF.Sin(w * t) + 1e-4f));
+        Matrix4x4 pose;
+        if (h < 0.05f)
+        {
+            // Contact: squash along the vertical (local X turned to +Y).
+            pose = Matrix4x4.CreateScale(r) * Transforms.StretchPose(0.6f, Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2), new Vector3(-6f + (12f * t), r * 0.6f, 0));
+        }
+        else
+        {
+            float s = 1f + (0.025f * v.Length());
+            Quaternion q = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.Atan2(v.Y, v.X));
+            pose = Matrix4x4.CreateScale(r) * Transforms.StretchPose(s, q, new Vector3(-6f + (12f * t), r + h, 0));
+        }
+
+        strobe.Record(sphere, pose, new Vector3(0.9f, 0.2f, 0.15f));
+    }
+
+    host.BeginFrame();
+    toon.BeginFrame(Camera.Perspective(new Vector3(0, 2.5f, 13f), new Vector3(0, 1.6f, 0), 45f), bg);
+    toon.DrawFloor(10f, new Vector3(0.85f, 0.8f, 0.7f));
+    strobe.Draw(toon);
+    toon.EndFrame();
+    host.Present();
+    Save($"strobe_{fade.ToString().ToLowerInvariant()}.png");
+}
+
+void Save(string name)
+{
+    string p = System.IO.Path.Combine(outDir, name);
+    host.SavePng(p);
+    Console.WriteLine("wrote " + p);
+}
