@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.Numerics;
 using CartoonSim.Rendering;
 using Silk.NET.OpenGL;
@@ -82,6 +83,60 @@ foreach (StrobeFade fade in new[] { StrobeFade.Alpha, StrobeFade.Lighten })
     toon.EndFrame();
     host.Present();
     Save($"strobe_{fade.ToString().ToLowerInvariant()}.png");
+}
+
+// 3) ImGui over a scene: a window with a slider, dragged by synthetic SDL mouse events.
+using (ImGuiGl3Backend ui = new(gl))
+{
+    float stretch = 1f;
+    Vector2 sliderMin = default, sliderMax = default;
+    for (int frame = 0; frame < 8; frame++)
+    {
+        List<SDL.SDL_Event> fake = new();
+        if (frame >= 2)
+        {
+            float fx = frame switch { 2 or 3 => sliderMin.X + 5, _ => sliderMin.X + ((sliderMax.X - sliderMin.X) * 0.4f) };
+            float fy = (sliderMin.Y + sliderMax.Y) * 0.5f;
+            SDL.SDL_Event m = default;
+            m.type = (uint)SDL.SDL_EventType.SDL_EVENT_MOUSE_MOTION;
+            m.motion.x = fx;
+            m.motion.y = fy;
+            fake.Add(m);
+            if (frame == 3 || frame == 6)
+            {
+                SDL.SDL_Event b = default;
+                b.type = (uint)(frame == 3 ? SDL.SDL_EventType.SDL_EVENT_MOUSE_BUTTON_DOWN : SDL.SDL_EventType.SDL_EVENT_MOUSE_BUTTON_UP);
+                b.button.button = 1;
+                b.button.down = frame == 3;
+                b.button.x = fx;
+                b.button.y = fy;
+                fake.Add(b);
+            }
+        }
+
+        host.PollEvents();
+        ui.ProcessEvents(fake);
+        host.BeginFrame();
+        toon.BeginFrame(Camera.Perspective(new Vector3(0, 2f, 7f), new Vector3(0, 1.2f, 0), 45f), bg);
+        toon.DrawFloor(8f, new Vector3(0.85f, 0.8f, 0.7f));
+        toon.Draw(sphere, Transforms.StretchPose(stretch, Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2), new Vector3(0, stretch, 0)), new Vector3(0.9f, 0.2f, 0.15f));
+        toon.EndFrame();
+        ui.NewFrame(host, 1f / 60f);
+        ImGuiNET.ImGui.SetNextWindowPos(new Vector2(20, 20));
+        ImGuiNET.ImGui.SetNextWindowSize(new Vector2(320, 110));
+        ImGuiNET.ImGui.Begin("Cartoon controls");
+        ImGuiNET.ImGui.Text($"frame {frame}");
+        ImGuiNET.ImGui.SliderFloat("stretch", ref stretch, 0.5f, 2.5f);
+        sliderMin = ImGuiNET.ImGui.GetItemRectMin();
+        sliderMax = ImGuiNET.ImGui.GetItemRectMax();
+        ImGuiNET.ImGui.Button("Reset");
+        ImGuiNET.ImGui.End();
+        ui.Render();
+        host.Present();
+    }
+
+    Console.WriteLine($"slider rect {sliderMin}..{sliderMax} stretch after drag = {stretch:F3}");
+    Save("imgui.png");
 }
 
 void Save(string name)

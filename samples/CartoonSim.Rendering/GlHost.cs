@@ -1,6 +1,5 @@
 using System;
 using System.Collections.Generic;
-using System.Runtime.InteropServices;
 using SDL;
 using Silk.NET.OpenGL;
 
@@ -76,6 +75,7 @@ public sealed unsafe class GlHost : IDisposable
         if (!IsHeadless)
         {
             SDL3.SDL_GL_SetSwapInterval(options.VSync ? 1 : 0);
+            SDL3.SDL_StartTextInput(_window); // text events for ImGui
         }
 
         GL = GL.GetApi(name => SDL3.SDL_GL_GetProcAddress(name));
@@ -106,6 +106,22 @@ public sealed unsafe class GlHost : IDisposable
     public RenderTarget Target { get; }
 
     public int Width => Target.Width;
+
+    /// <summary>Window size in window units (mouse coordinates); equals the target size when headless.</summary>
+    public (int Width, int Height) WindowSize
+    {
+        get
+        {
+            if (IsHeadless)
+            {
+                return (Target.Width, Target.Height);
+            }
+
+            int w, h;
+            SDL3.SDL_GetWindowSize(_window, &w, &h);
+            return (Math.Max(1, w), Math.Max(1, h));
+        }
+    }
 
     public int Height => Target.Height;
 
@@ -224,9 +240,4 @@ public sealed unsafe class GlHost : IDisposable
         SDL3.SDL_GetWindowSizeInPixels(_window, &w, &h);
         return (Math.Max(1, w), Math.Max(1, h));
     }
-
-    // Keeps the P/Invoke marshaller honest about our unsafe usage on platforms that check it.
-    private static readonly int s_eventSize = Marshal.SizeOf<SDL_Event>();
-
-    internal static int EventSize => s_eventSize;
 }
