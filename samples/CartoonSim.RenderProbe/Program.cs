@@ -39,6 +39,21 @@ toon.Draw(ico, Matrix4x4.CreateTranslation(-3.8f, 0.6f, 2.5f), new Vector3(0.2f,
 toon.EndFrame();
 host.Present();
 Save("scene.png");
+if (!host.IsHeadless && Array.IndexOf(args, "--hold") >= 0)
+{
+    // Windowed: keep presenting the scene for a few seconds so an external screenshot can be taken.
+    System.Diagnostics.Stopwatch sw = System.Diagnostics.Stopwatch.StartNew();
+    while (sw.Elapsed.TotalSeconds < 4 && !host.QuitRequested)
+    {
+        host.PollEvents();
+        host.BeginFrame();
+        toon.BeginFrame(cam, bg);
+        toon.DrawFloor(8f, new Vector3(0.85f, 0.8f, 0.7f));
+        toon.Draw(sphere, stretched, new Vector3(0.2f, 0.55f, 0.95f));
+        toon.EndFrame();
+        host.Present();
+    }
+}
 
 // 1b) Close-up of flat-shaded meshes to inspect outline corners.
 host.BeginFrame();

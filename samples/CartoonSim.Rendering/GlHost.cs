@@ -31,7 +31,9 @@ public sealed unsafe class GlHost : IDisposable
 
         if (!SDL3.SDL_Init(SDL_InitFlags.SDL_INIT_VIDEO | SDL_InitFlags.SDL_INIT_EVENTS))
         {
-            throw new InvalidOperationException($"SDL_Init failed ({(IsHeadless ? "offscreen" : "default")} video driver): {SDL3.SDL_GetError()}");
+            string? err = SDL3.SDL_GetError();
+            SDL3.SDL_Quit();
+            throw new InvalidOperationException($"SDL_Init failed ({(IsHeadless ? "offscreen" : "default")} video driver): {err}");
         }
 
         VideoDriver = SDL3.SDL_GetCurrentVideoDriver() ?? "?";
@@ -131,8 +133,29 @@ public sealed unsafe class GlHost : IDisposable
     /// <summary>The raw SDL window (for callers that need more SDL than the host wraps).</summary>
     public SDL_Window* Window => _window;
 
-    /// <summary>Creates a host; headless when options ask for it or no display is found.</summary>
-    public static GlHost Create(GlHostOptions? options = null) => new(options ?? new GlHostOptions());
+    /// <summary>
+    /// Creates a host; headless when options ask for it or no display is found. When the mode was left to
+    /// auto-detection (<see cref="GlHostOptions.Headless"/> = null) and the windowed attempt fails
+    /// (e.g. DISPLAY set but unreachable), it retries headless. Only one host may exist per process.
+    /// </summary>
+    public static GlHost Create(GlHostOptions? options = null)
+    {
+        options ??= new GlHostOptions();
+        if (options.Headless is null && HasDisplay())
+        {
+            try
+            {
+                return new GlHost(options with { Headless = false });
+            }
+            catch (InvalidOperationException e)
+            {
+                Console.Error.WriteLine($"GlHost: windowed mode failed ({e.Message}); falling back to headless");
+                return new GlHost(options with { Headless = true });
+            }
+        }
+
+        return new GlHost(options);
+    }
 
     /// <summary>True when a windowing system looks reachable (X11 or Wayland on Linux; always on Windows/macOS).</summary>
     public static bool HasDisplay()
