@@ -87,4 +87,39 @@ public sealed class ImGuiTests
         TestContext.Out.WriteLine($"slider item {min}..{max}, value {value}");
         Assert.That(value, Is.GreaterThan(3f).And.LessThan(10f));
     }
+
+    [Test]
+    public unsafe void SdlKeyboardTextAndWheelEventsReachImGui()
+    {
+        (bool aDown, bool shift, bool ctrl, int chars, ushort firstChar, float wheel) = GlThread.Run(h =>
+        {
+            using ImGuiGl3Backend ui = new(h.GL);
+            SDL_Event k = default;
+            k.type = (uint)SDL_EventType.SDL_EVENT_KEY_DOWN;
+            k.key.key = SDL_Keycode.SDLK_A;
+            k.key.mod = SDL_Keymod.SDL_KMOD_LSHIFT;
+            k.key.down = true;
+            ui.ProcessEvent(k);
+            byte* utf8 = stackalloc byte[] { (byte)'x', (byte)'y', 0 };
+            SDL_Event t = default;
+            t.type = (uint)SDL_EventType.SDL_EVENT_TEXT_INPUT;
+            t.text.text = utf8;
+            ui.ProcessEvent(t);
+            SDL_Event w = default;
+            w.type = (uint)SDL_EventType.SDL_EVENT_MOUSE_WHEEL;
+            w.wheel.y = 2f;
+            ui.ProcessEvent(w);
+            ui.NewFrame(h, 1f / 60f);
+            ImGuiIOPtr io = ImGui.GetIO();
+            var result = (ImGui.IsKeyDown(ImGuiKey.A), io.KeyShift, io.KeyCtrl, io.InputQueueCharacters.Size, io.InputQueueCharacters.Size > 0 ? io.InputQueueCharacters[0] : (ushort)0, io.MouseWheel);
+            ui.Render();
+            return result;
+        });
+        Assert.That(aDown, Is.True);
+        Assert.That(shift, Is.True);
+        Assert.That(ctrl, Is.False);
+        Assert.That(chars, Is.EqualTo(2));
+        Assert.That(firstChar, Is.EqualTo((ushort)'x'));
+        Assert.That(wheel, Is.EqualTo(2f));
+    }
 }
