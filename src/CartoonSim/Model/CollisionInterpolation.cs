@@ -10,7 +10,7 @@ namespace CartoonSim.Model;
 public readonly struct CollisionInterpolation
 {
     /// <summary>Longest accepted duration of each half (seconds); a near-zero impact speed would otherwise give an unbounded one.</summary>
-    public const float MaxPhaseDuration = 1f;
+    public const float MaxPhaseDuration = 0.5f;
 
     /// <summary>Stretch at impact, <c>s_in</c>.</summary>
     public float StretchIn { get; init; }
