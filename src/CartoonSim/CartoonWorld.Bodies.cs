@@ -19,6 +19,7 @@ public sealed partial class CartoonWorld
     private PendingContacts[] _pending = null!;
     private PoseSample[] _previous = null!;
     private int[] _bodyTag = null!;
+    private bool[] _depenetrate = null!;
     private int _bodyFree = -1;
     private int _bodyHighWater;
     private int _bodyCount;
@@ -84,6 +85,7 @@ public sealed partial class CartoonWorld
         Alignment.Align(ref deform.Orientation, ref deform.ForwardSign, def.Velocity);
         _deform[index] = deform;
         _previous[index] = new PoseSample { Center = def.Position, Orientation = deform.Orientation, Stretch = deform.Stretch, Mode = BodyMode.FreeSpace };
+        _depenetrate[index] = true;
         return new BodyId(index, slot.Generation);
     }
 
@@ -227,6 +229,8 @@ public sealed partial class CartoonWorld
         ref DeformationState d = ref _deform[i];
         d.Stretch = Stretch.FreeSpace(velocity.Length(), _style[i]);
         Alignment.Align(ref d.Orientation, ref d.ForwardSign, velocity);
+        // The new stretch and alignment can reach into a surface the body was touching: resolved at the next step.
+        _depenetrate[i] = true;
         if (wake && before == BodyMode.Rest)
         {
             PushEvent(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), default, _time, m.Center, Vector3.Zero, velocity.Length()));
@@ -302,6 +306,7 @@ public sealed partial class CartoonWorld
         _pending = new PendingContacts[capacity];
         _previous = new PoseSample[capacity];
         _bodyTag = new int[capacity];
+        _depenetrate = new bool[capacity];
     }
 
     private void GrowBodies(int capacity)
@@ -316,6 +321,7 @@ public sealed partial class CartoonWorld
         Array.Resize(ref _pending, capacity);
         Array.Resize(ref _previous, capacity);
         Array.Resize(ref _bodyTag, capacity);
+        Array.Resize(ref _depenetrate, capacity);
     }
 
     /// <summary>A struct enumerable over the live bodies of a world.</summary>

@@ -59,7 +59,7 @@ public sealed partial class CartoonWorld
             ColliderVelocity = impact.ColliderVelocity,
             MaxSquashReported = false,
         };
-        c.PointSpeed = CollisionPointSpeed(c, _shape[i].BoundingRadius);
+        c.PointSpeed = SampledPointSpeed(i, CollisionPointSpeed(c, _shape[i].BoundingRadius));
         _mode[i] = BodyMode.Collision;
         PushEvent(new CartoonEvent(CartoonEventKind.Impact, Handle(i), c.Collider, impact.Time, impact.Point, n, -normalSpeed));
     }
@@ -79,6 +79,41 @@ public sealed partial class CartoonWorld
             k.TimeOut > k.TimeMid ? MathF.Abs(c.StretchTurnAngle) / (k.TimeOut - k.TimeMid) : 0f);
         float stretchRate = MathF.Max((k.StretchIn - k.StretchMid) * k.OmegaIn, MathF.Abs(k.StretchOut - k.StretchMid) * k.OmegaOut);
         return 2f * (turnRate * reach + stretchRate * boundingRadius * maxScale) + c.ColliderVelocity.Length() + 1e-3f;
+    }
+
+    /// <summary>
+    /// A tight estimate of the fastest point speed of the running collision, from the poses it will actually take:
+    /// the analytic bound counts rotation about the contact point that the stick and push corrections then cancel, so
+    /// it is several times too large. Measured on 16 intervals with a 1.5x margin, never above the analytic bound;
+    /// advancement steps also keep a 2 mm slack, so the estimate does not have to be exact.
+    /// </summary>
+    private float SampledPointSpeed(int i, float analyticBound)
+    {
+        const int Samples = 16;
+        float duration = _collision[i].Interpolation.TimeOut;
+        if (!(duration > 0f))
+        {
+            return analyticBound;
+        }
+
+        double start = _collision[i].StartTime;
+        float radius = _shape[i].BoundingRadius;
+        CollisionPose(i, start, out Affine previous, out Quaternion previousQ, out float previousS);
+        float fastest = 0f;
+        for (int k = 1; k <= Samples; k++)
+        {
+            float dt = duration / Samples;
+            CollisionPose(i, start + k * dt, out Affine pose, out Quaternion q, out float s);
+            float turn = 2f * MathF.Acos(MathF.Min(1f, MathF.Abs(Quaternion.Dot(q, previousQ))));
+            float scale = MathF.Max(MathF.Max(s, previousS), 1f / MathF.Sqrt(MathF.Min(s, previousS)));
+            float travel = (pose.T - previous.T).Length() + radius * (scale * turn + MathF.Abs(s - previousS));
+            fastest = MathF.Max(fastest, travel / dt);
+            previous = pose;
+            previousQ = q;
+            previousS = s;
+        }
+
+        return MathF.Min(analyticBound, 1.5f * fastest + _collision[i].ColliderVelocity.Length() + 1e-3f);
     }
 
     /// <summary>The minimal turn taking unit <paramref name="from"/> onto unit <paramref name="to"/> (about Z in a planar world).</summary>

@@ -114,6 +114,12 @@ public sealed partial class CartoonWorld
                 // A long step that may close the gap by up to ProbeSlack more than it is: it cannot carry the body
                 // through anything thicker than 2 ProbeSlack, and where it ends in contact the first touch lies
                 // inside it and is found by bisection. Far from contact this is plain conservative advancement.
+                if (tau == 0f && trajectory.MaxDisplacement(0f, horizon) + colliderSpeed * horizon <= d - 0.5f * ContactTolerance)
+                {
+                    // Nothing of the body can reach the collider within the horizon: the common case for far walls.
+                    break;
+                }
+
                 float step = SafeStep(in trajectory, tau, horizon, d + ProbeSlack, colliderSpeed);
                 float next = MathF.Min(tau + step, horizon);
                 trajectory.PoseAt(next, out Affine probe);
@@ -238,6 +244,39 @@ public sealed partial class CartoonWorld
                 return -p.Depth;
             }
         }
+    }
+
+    /// <summary>
+    /// Pushes a body that the game created, moved or re-velocitied (its stretch and alignment change at once) out of
+    /// any collider it overlaps, along the separating normal, before it is stepped: bodies never start a step inside.
+    /// </summary>
+    private void Depenetrate(int i)
+    {
+        for (int pass = 0; pass < 4; pass++)
+        {
+            ref MotionState m = ref _motion[i];
+            Affine pose = Affine.FromRotationScale(_deform[i].Orientation, Model.Stretch.Scale(_deform[i].Stretch, _deformation), m.Center);
+            int candidates = GatherCandidates(Aabb.OfMapped(_shape[i].Shape, pose).Expand(ContactTolerance));
+            bool moved = false;
+            for (int k = 0; k < candidates; k++)
+            {
+                int c = _candidates[k];
+                float d = Distance(i, c, pose, 0f, out _, out Vector3 normal);
+                if (d < 0f)
+                {
+                    pose.T -= (d - 0.5f * ContactTolerance) * normal;
+                    moved = true;
+                }
+            }
+
+            m.Center = pose.T;
+            if (!moved)
+            {
+                break;
+            }
+        }
+
+        Rebase(i);
     }
 
     private void InsertColliderProxy(int index)

@@ -36,6 +36,15 @@ public sealed partial class CartoonWorld
 
             ref MotionState m = ref _motion[i];
             ref DeformationState d = ref _deform[i];
+            if (_depenetrate[i])
+            {
+                _depenetrate[i] = false;
+                if (_mode[i] == BodyMode.FreeSpace)
+                {
+                    Depenetrate(i);
+                }
+            }
+
             _previous[i] = new PoseSample { Center = m.Center, Orientation = d.Orientation, Stretch = d.Stretch, Mode = _mode[i] };
             AdvanceBody(i, start, end);
         }

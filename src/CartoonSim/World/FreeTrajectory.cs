@@ -55,26 +55,27 @@ internal struct FreeTrajectory : IBodyTrajectory
         return maxSpeed * (t1 - t0) + BoundingRadius * (sHigh * turn + (sHigh - sLow) * 1.0001f);
     }
 
-    /// <summary>Angle the direction of travel sweeps between two velocities of one parabola (it turns monotonically in one plane).</summary>
+    /// <summary>
+    /// An upper bound on the angle the direction of travel sweeps between two velocities of one parabola: it turns
+    /// monotonically in one plane, so the sweep is the angle between the ends, and angle &lt;= (pi/2) chord for angles
+    /// up to pi (no trigonometry on this hot path).
+    /// </summary>
     private readonly float TurnAngle(Vector3 v0, Vector3 v1)
     {
-        float gLen = Gravity.Length();
-        if (gLen <= 0f)
+        float l0 = v0.Length();
+        float l1 = v1.Length();
+        if (Gravity == Vector3.Zero || l0 <= 0f || l1 <= 0f)
         {
-            return 0f;
+            return Gravity == Vector3.Zero ? 0f : MathF.PI;
         }
 
-        Vector3 down = Gravity / gLen;
-        float horizontal = (v0 - Vector3.Dot(v0, down) * down).Length();
-        float scale = MathF.Max(1f, MathF.Max(v0.Length(), v1.Length()));
-        if (horizontal <= 1e-6f * scale)
+        Vector3 cross = Vector3.Cross(v0, Gravity);
+        if (cross.LengthSquared() <= 1e-12f * l0 * l0 * Gravity.LengthSquared())
         {
             // A vertical path: the axis stays on the vertical line (the reversal flips the forward sign, not the body).
             return 0f;
         }
 
-        float a0 = MathF.Atan2(Vector3.Dot(v0, down), horizontal);
-        float a1 = MathF.Atan2(Vector3.Dot(v1, down), horizontal);
-        return MathF.Min(MathF.PI, MathF.Abs(a1 - a0));
+        return MathF.Min(MathF.PI, 0.5f * MathF.PI * (v0 / l0 - v1 / l1).Length());
     }
 }
