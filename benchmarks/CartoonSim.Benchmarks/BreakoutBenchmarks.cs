@@ -1,0 +1,40 @@
+using System;
+using System.Collections.Generic;
+using BenchmarkDotNet.Attributes;
+using CartoonSim.Benchmarks.Infrastructure;
+using CartoonSim.Benchmarks.Scenes;
+
+namespace CartoonSim.Benchmarks;
+
+/// <summary>
+/// Balls bouncing in a 2D breakout field of static box blocks (never removed): how Step scales with the number of
+/// static colliders. Needs box colliders (GJK narrow phase); skipped cleanly when this build cannot step them.
+/// </summary>
+[BenchmarkCategory("Breakout")]
+public class BreakoutBenchmarks
+{
+    private CartoonWorld? _world;
+
+    [ParamsSource(nameof(Cases))]
+    public BreakoutCase Case { get; set; } = null!;
+
+    public static IEnumerable<BreakoutCase> Cases => BenchSizes.Breakout;
+
+    [GlobalSetup]
+    public void Setup()
+    {
+        if (!BoxColliderSupport.IsSupported)
+        {
+            // Reached only when the config filter was bypassed: time an empty call rather than fail the run.
+            Console.WriteLine("// " + BoxColliderSupport.SkipMessage);
+            _world = null;
+            return;
+        }
+
+        _world = BenchScenes.BreakoutField(Case.Balls, Case.Blocks, seed: 3).CreateWorld();
+        _world.Step(BenchSizes.Dt);
+    }
+
+    [Benchmark]
+    public void Step() => _world?.Step(BenchSizes.Dt);
+}

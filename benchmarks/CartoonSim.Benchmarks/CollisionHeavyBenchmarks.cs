@@ -1,0 +1,39 @@
+using System;
+using System.Collections.Generic;
+using BenchmarkDotNet.Attributes;
+using CartoonSim.Benchmarks.Infrastructure;
+using CartoonSim.Benchmarks.Scenes;
+
+namespace CartoonSim.Benchmarks;
+
+/// <summary>
+/// N bodies dropped on a floor together, stepped until most are in a collision; then Step is timed. Restitution 1,
+/// rest speed 0 and k_sq 0.05 make each collision last seconds and keep the share of colliding bodies steady.
+/// </summary>
+[BenchmarkCategory("CollisionHeavy")]
+public class CollisionHeavyBenchmarks
+{
+    /// <summary>Share of bodies in <see cref="BodyMode.Collision"/> the pre-roll waits for.</summary>
+    public const double TargetCollisionShare = 0.8;
+
+    private CartoonWorld _world = null!;
+
+    [ParamsSource(nameof(Sizes))]
+    public int N { get; set; }
+
+    public static IEnumerable<int> Sizes => BenchSizes.CollisionHeavy;
+
+    [GlobalSetup]
+    public void Setup()
+    {
+        _world = BenchScenes.FloorDrop(N, seed: 4).CreateWorld();
+        int steps = SteadyState.StepUntilColliding(_world, TargetCollisionShare, maxSteps: 600);
+        Console.WriteLine($"// FloorDrop N={N}: after {steps} pre-roll steps {SteadyState.Describe(_world, float.PositiveInfinity)}");
+    }
+
+    [GlobalCleanup]
+    public void Cleanup() => Console.WriteLine($"// FloorDrop N={N} at cleanup: {SteadyState.Describe(_world, float.PositiveInfinity)}");
+
+    [Benchmark]
+    public void Step() => _world.Step(BenchSizes.Dt);
+}

@@ -1,0 +1,41 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using BenchmarkDotNet.Running;
+using CartoonSim.Benchmarks.Infrastructure;
+
+namespace CartoonSim.Benchmarks;
+
+/// <summary>
+/// Runs the suite through BenchmarkSwitcher: <c>-- --filter '*'</c> runs everything with the Quick job;
+/// <c>-- --smoke</c> runs every benchmark once (BDN Dry job, in process, small N) and exits non-zero if any failed.
+/// </summary>
+public static class Program
+{
+    public static int Main(string[] args)
+    {
+        bool smoke = args.Contains("--smoke");
+        var rest = new List<string>(args.Where(a => a != "--smoke"));
+        if (smoke)
+        {
+            Environment.SetEnvironmentVariable(BenchSizes.SmokeVariable, "1");
+        }
+
+        if (!rest.Contains("--filter") && !rest.Contains("-f") && !rest.Contains("--list") && !rest.Contains("--help"))
+        {
+            // Never fall into BDN's interactive menu (CI has no standard input): no filter means everything.
+            rest.Add("--filter");
+            rest.Add("*");
+        }
+
+        var summaries = BenchmarkSwitcher.FromAssembly(typeof(Program).Assembly).Run(rest.ToArray(), BenchConfig.Create(smoke)).ToList();
+        bool failed = summaries.Any(s => s.HasCriticalValidationErrors || s.Reports.Any(r => !r.Success));
+        if (failed)
+        {
+            Console.Error.WriteLine("Some benchmarks failed; see the log above.");
+            return 1;
+        }
+
+        return 0;
+    }
+}
