@@ -14,6 +14,16 @@ public static class Program
 {
     public static int Main(string[] args)
     {
+        if (args.Length > 0 && args[0] == "--diagnose")
+        {
+            return Diagnostics.StepBreakdown.Run();
+        }
+
+        if (args.Length > 0 && args[0] == "--loop")
+        {
+            return Diagnostics.StepBreakdown.Loop(args.Length > 1 ? args[1] : "box", args.Length > 2 ? double.Parse(args[2], System.Globalization.CultureInfo.InvariantCulture) : 20);
+        }
+
         bool smoke = args.Contains("--smoke");
         var rest = new List<string>(args.Where(a => a != "--smoke"));
         if (smoke)

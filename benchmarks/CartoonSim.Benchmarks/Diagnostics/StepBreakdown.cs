@@ -1,0 +1,214 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.Globalization;
+using System.Numerics;
+using CartoonSim.Benchmarks.Baselines;
+using CartoonSim.Benchmarks.Infrastructure;
+using CartoonSim.Benchmarks.Scenes;
+using CartoonSim.Colliders;
+using CartoonSim.Geometry;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim.Benchmarks.Diagnostics;
+
+/// <summary>
+/// Not a benchmark: a Stopwatch breakdown of where Step spends its time (scene ablations and the hot internal
+/// functions on their own), a drift check of every steady workload, and a plain stepping loop for an external
+/// profiler. Run with <c>-- --diagnose</c> or <c>-- --loop box|floor|free SECONDS</c>.
+/// </summary>
+public static class StepBreakdown
+{
+    private const int Repeats = 7;
+
+    public static int Run()
+    {
+        Console.WriteLine($"# Step breakdown ({Environment.ProcessorCount} cores, {System.Runtime.InteropServices.RuntimeInformation.FrameworkDescription})");
+        Console.WriteLine("All figures: median over 7 repeats, ns per body per Step (1/60 s), single thread.");
+        Console.WriteLine();
+        Console.WriteLine("## Scene ablation (N = 10,000)");
+        const int n = 10_000;
+        Report("free flight, no collider", BenchScenes.FreeFlight(n, 1).CreateWorld(), n);
+        Report("box scene, 1 far plane (no impact)", WithFarPlanes(BenchScenes.BallInBox(n, 2, 1f), 1).CreateWorld(), n);
+        Report("box scene, 6 far planes (no impact)", WithFarPlanes(BenchScenes.BallInBox(n, 2, 1f), 6).CreateWorld(), n);
+        Report("box scene, 6 walls (real)", BenchScenes.BallInBox(n, 2, 1f).CreateWorld(), n);
+        CartoonWorld floor = BenchScenes.FloorDrop(n, 4).CreateWorld();
+        SteadyState.StepUntilColliding(floor, CollisionHeavyBenchmarks.TargetCollisionShare, 600);
+        Report($"floor drop, {SteadyState.CollisionShare(floor):P0} in collision", floor, n);
+        using (Jitter2.World jitter = JitterBoxScene.Create(BenchScenes.BallInBox(n, 2, 1f)))
+        {
+            Report("Jitter2 box scene", () => jitter.Step(BenchSizes.Dt, multiThread: false), n);
+        }
+
+        Console.WriteLine();
+        Console.WriteLine("## Hot functions on their own (ns per call)");
+        Micro();
+        Console.WriteLine();
+        Console.WriteLine("## Drift check (N = 1,000, 60 s of simulated time)");
+        Drift();
+        return 0;
+    }
+
+    /// <summary>Steps one scene for <paramref name="seconds"/> of wall time, for perf/valgrind to sample.</summary>
+    public static int Loop(string scene, double seconds)
+    {
+        const int n = 10_000;
+        CartoonWorld world = scene switch
+        {
+            "box" => BenchScenes.BallInBox(n, 2, 1f).CreateWorld(),
+            "floor" => BenchScenes.FloorDrop(n, 4).CreateWorld(),
+            _ => BenchScenes.FreeFlight(n, 1).CreateWorld(),
+        };
+        if (scene == "floor")
+        {
+            SteadyState.StepUntilColliding(world, CollisionHeavyBenchmarks.TargetCollisionShare, 600);
+        }
+
+        var clock = Stopwatch.StartNew();
+        long steps = 0;
+        while (clock.Elapsed.TotalSeconds < seconds)
+        {
+            world.Step(BenchSizes.Dt);
+            steps++;
+        }
+
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene}: {steps} steps, {clock.Elapsed.TotalMilliseconds * 1e6 / steps / n:0.0} ns/body"));
+        return 0;
+    }
+
+    private static BenchScene WithFarPlanes(BenchScene scene, int planes)
+    {
+        var colliders = new List<ColliderDef>();
+        for (int k = 0; k < planes; k++)
+        {
+            Vector3 normal = (k % 3) switch { 0 => Vector3.UnitX, 1 => Vector3.UnitY, _ => Vector3.UnitZ } * (k < 3 ? 1f : -1f);
+            colliders.Add(ColliderDef.HalfSpace(normal, -1e5f * normal));
+        }
+
+        var bodies = new BodyDef[scene.Bodies.Count];
+        for (int i = 0; i < bodies.Length; i++)
+        {
+            bodies[i] = scene.Bodies[i];
+        }
+
+        return new BenchScene(scene.Name + " far", scene.World, bodies, colliders.ToArray());
+    }
+
+    private static void Report(string label, CartoonWorld world, int n)
+    {
+        world.Step(BenchSizes.Dt);
+        Report(label, () => world.Step(BenchSizes.Dt), n);
+    }
+
+    private static void Report(string label, Action step, int n)
+    {
+        const int steps = 60;
+        for (int k = 0; k < 20; k++)
+        {
+            step();
+        }
+
+        var samples = new double[Repeats];
+        long allocated = GC.GetAllocatedBytesForCurrentThread();
+        for (int r = 0; r < Repeats; r++)
+        {
+            long start = Stopwatch.GetTimestamp();
+            for (int k = 0; k < steps; k++)
+            {
+                step();
+            }
+
+            samples[r] = Stopwatch.GetElapsedTime(start).TotalMilliseconds * 1e6 / steps / n;
+        }
+
+        allocated = GC.GetAllocatedBytesForCurrentThread() - allocated;
+        Array.Sort(samples);
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"| {label,-44} | {samples[Repeats / 2],8:0.0} ns/body | {allocated / (Repeats * steps),6} B/step |"));
+    }
+
+    private static void Micro()
+    {
+        var trajectory = new FreeTrajectory
+        {
+            Center = new Vector3(1f, 2f, 3f),
+            Velocity = new Vector3(3f, 1f, -2f),
+            Gravity = new Vector3(0f, -9.81f, 0f),
+            Orientation = Quaternion.Identity,
+            ForwardSign = 1f,
+            MaxStretch = 2f,
+            StretchRate = 0.1f,
+            BoundingRadius = 0.2f,
+            Deformation = DeformationMode.Volume,
+        };
+        var shape = Shapes.ShapeDef.Sphere(0.2f);
+        float sink = 0f;
+        Time("FreeTrajectory.PoseAt", k =>
+        {
+            trajectory.PoseAt(k * 1e-7f, out Affine pose);
+            sink += pose.T.X;
+        });
+        Time("FreeTrajectory.MaxDisplacement", k => sink += trajectory.MaxDisplacement(k * 1e-7f, 0.0167f));
+        trajectory.PoseAt(0.01f, out Affine p);
+        Time("ShapeSupport.SupportWorld (sphere)", k => sink += ShapeSupport.SupportWorld(shape, p, new Vector3(0f, -1f, k * 1e-9f)).Y);
+        Time("Stretch.FreeSpace", k => sink += Stretch.FreeSpace(3f + (k * 1e-7f), 2f, 0.1f));
+        Time("Alignment.Align", k =>
+        {
+            Quaternion q = Quaternion.Identity;
+            float sign = 1f;
+            Alignment.Align(ref q, ref sign, new Vector3(3f, 1f - (k * 1e-7f), -2f));
+            sink += q.W;
+        });
+        if (sink == 12345f)
+        {
+            Console.WriteLine(sink);
+        }
+    }
+
+    private static void Time(string label, Action<int> call)
+    {
+        const int calls = 2_000_000;
+        for (int k = 0; k < calls / 10; k++)
+        {
+            call(k);
+        }
+
+        var samples = new double[Repeats];
+        for (int r = 0; r < Repeats; r++)
+        {
+            long start = Stopwatch.GetTimestamp();
+            for (int k = 0; k < calls; k++)
+            {
+                call(k);
+            }
+
+            samples[r] = Stopwatch.GetElapsedTime(start).TotalMilliseconds * 1e6 / calls;
+        }
+
+        Array.Sort(samples);
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"| {label,-44} | {samples[Repeats / 2],6:0.0} ns/call (incl. ~1-2 ns delegate call) |"));
+    }
+
+    private static void Drift()
+    {
+        CartoonWorld floor = BenchScenes.FloorDrop(1_000, 4).CreateWorld();
+        CartoonWorld box = BenchScenes.BallInBox(1_000, 2, 1f).CreateWorld();
+        using Jitter2.World jitter = JitterBoxScene.Create(BenchScenes.BallInBox(1_000, 2, 1f));
+        for (int second = 0; second <= 60; second++)
+        {
+            if (second % 10 == 0)
+            {
+                Console.WriteLine($"- t={second,2}s floor: {SteadyState.Describe(floor, float.PositiveInfinity)}");
+                Console.WriteLine($"         box: {SteadyState.Describe(box, BenchScenes.BoxHalfSize)}");
+                Console.WriteLine($"     Jitter2: {SteadyState.Describe(jitter, BenchScenes.BoxHalfSize)}");
+            }
+
+            for (int k = 0; k < 60; k++)
+            {
+                floor.Step(BenchSizes.Dt);
+                box.Step(BenchSizes.Dt);
+                jitter.Step(BenchSizes.Dt, multiThread: false);
+            }
+        }
+    }
+}
