@@ -16,6 +16,12 @@ public class CollisionHeavyBenchmarks
     /// <summary>Share of bodies in <see cref="BodyMode.Collision"/> the pre-roll waits for.</summary>
     public const double TargetCollisionShare = 0.8;
 
+    /// <summary>
+    /// Steps run after the first wave of impacts (10 s), so timing starts from the steady mix of phases (about 3 in 4
+    /// bodies colliding) rather than from the synchronised first landing.
+    /// </summary>
+    public const int SettleSteps = 600;
+
     private CartoonWorld _world = null!;
 
     [ParamsSource(nameof(Sizes))]
@@ -28,6 +34,12 @@ public class CollisionHeavyBenchmarks
     {
         _world = BenchScenes.FloorDrop(N, seed: 4).CreateWorld();
         int steps = SteadyState.StepUntilColliding(_world, TargetCollisionShare, maxSteps: 600);
+        for (int k = 0; k < SettleSteps; k++)
+        {
+            _world.Step(BenchSizes.Dt);
+        }
+
+        steps += SettleSteps;
         Console.WriteLine($"// FloorDrop N={N}: after {steps} pre-roll steps {SteadyState.Describe(_world, float.PositiveInfinity)}");
     }
 

@@ -35,6 +35,7 @@ public static class StepBreakdown
         Report("box scene, 6 walls (real)", BenchScenes.BallInBox(n, 2, 1f).CreateWorld(), n);
         CartoonWorld floor = BenchScenes.FloorDrop(n, 4).CreateWorld();
         SteadyState.StepUntilColliding(floor, CollisionHeavyBenchmarks.TargetCollisionShare, 600);
+        Settle(floor);
         Report($"floor drop, {SteadyState.CollisionShare(floor):P0} in collision", floor, n);
         using (Jitter2.World jitter = JitterBoxScene.Create(BenchScenes.BallInBox(n, 2, 1f)))
         {
@@ -63,6 +64,7 @@ public static class StepBreakdown
         if (scene == "floor")
         {
             SteadyState.StepUntilColliding(world, CollisionHeavyBenchmarks.TargetCollisionShare, 600);
+            Settle(world);
         }
 
         var clock = Stopwatch.StartNew();
@@ -75,6 +77,14 @@ public static class StepBreakdown
 
         Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene}: {steps} steps, {clock.Elapsed.TotalMilliseconds * 1e6 / steps / n:0.0} ns/body"));
         return 0;
+    }
+
+    private static void Settle(CartoonWorld world)
+    {
+        for (int k = 0; k < CollisionHeavyBenchmarks.SettleSteps; k++)
+        {
+            world.Step(BenchSizes.Dt);
+        }
     }
 
     private static BenchScene WithFarPlanes(BenchScene scene, int planes)

@@ -38,7 +38,7 @@ public static class BenchConfig
             .AddExporter(BenchmarkDotNet.Exporters.MarkdownExporter.GitHub)
             .AddExporter(BenchmarkDotNet.Exporters.Csv.CsvExporter.Default)
             .AddFilter(new SimpleFilter(IncludeBreakout))
-            .WithSummaryStyle(SummaryStyle.Default.WithRatioStyle(RatioStyle.Trend))
+            .WithSummaryStyle(SummaryStyle.Default.WithRatioStyle(RatioStyle.Value))
             .WithOrderer(new BenchmarkDotNet.Order.DefaultOrderer(BenchmarkDotNet.Order.SummaryOrderPolicy.Declared))
             .WithOptions(ConfigOptions.DisableLogFile);
         return config;
