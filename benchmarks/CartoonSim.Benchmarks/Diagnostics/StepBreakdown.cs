@@ -114,9 +114,15 @@ public static class StepBreakdown
     private static void Report(string label, Action step, int n)
     {
         const int steps = 60;
-        for (int k = 0; k < 20; k++)
+        // Warm up past tiered compilation (tier 0, OSR, instrumented tier, then tier 1 compiled in the background).
+        for (int pass = 0; pass < 2; pass++)
         {
-            step();
+            for (int k = 0; k < 150; k++)
+            {
+                step();
+            }
+
+            System.Threading.Thread.Sleep(200);
         }
 
         var samples = new double[Repeats];
