@@ -1,0 +1,67 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using BenchmarkDotNet.Running;
+using CartoonSim.Benchmarks.Infrastructure;
+
+namespace CartoonSim.Benchmarks;
+
+/// <summary>
+/// Runs the suite through BenchmarkSwitcher: <c>-- --filter '*'</c> runs everything with the Quick job;
+/// <c>-- --smoke</c> runs every benchmark once (BDN Dry job, in process, small N) and exits non-zero if any failed.
+/// </summary>
+public static class Program
+{
+    public static int Main(string[] args)
+    {
+        if (args.Length > 0 && args[0] == "--diagnose")
+        {
+            return Diagnostics.StepBreakdown.Run();
+        }
+
+        if (args.Length > 0 && args[0] == "--loop")
+        {
+            return Diagnostics.StepBreakdown.Loop(args.Length > 1 ? args[1] : "box", args.Length > 2 ? double.Parse(args[2], System.Globalization.CultureInfo.InvariantCulture) : 20);
+        }
+
+        bool smoke = args.Contains("--smoke");
+        var rest = new List<string>(args.Where(a => a != "--smoke"));
+        if (smoke)
+        {
+            Environment.SetEnvironmentVariable(BenchSizes.SmokeVariable, "1");
+            CheckBreakoutScenesBuild();
+        }
+
+        if (!rest.Contains("--filter") && !rest.Contains("-f") && !rest.Contains("--list") && !rest.Contains("--help"))
+        {
+            // Never fall into BDN's interactive menu (CI has no standard input): no filter means everything.
+            rest.Add("--filter");
+            rest.Add("*");
+        }
+
+        var summaries = BenchmarkSwitcher.FromAssembly(typeof(Program).Assembly).Run(rest.ToArray(), BenchConfig.Create(smoke)).ToList();
+        bool failed = summaries.Any(s => s.HasCriticalValidationErrors || s.Reports.Any(r => !r.Success));
+        if (failed)
+        {
+            Console.Error.WriteLine("Some benchmarks failed; see the log above.");
+            return 1;
+        }
+
+        return 0;
+    }
+
+    /// <summary>While box colliders cannot be stepped, at least check that every breakout scene is a valid world.</summary>
+    private static void CheckBreakoutScenesBuild()
+    {
+        if (BoxColliderSupport.IsSupported)
+        {
+            return;
+        }
+
+        foreach (BreakoutCase c in new[] { new BreakoutCase(1, 100), new BreakoutCase(1, 1_000), new BreakoutCase(1, 5_000), new BreakoutCase(100, 1_000) })
+        {
+            CartoonWorld world = Scenes.BenchScenes.BreakoutField(c.Balls, c.Blocks, seed: 3).CreateWorld();
+            Console.WriteLine($"// Breakout scene {c}: {world.BodyCount} balls, {world.ColliderCount} colliders (built; not stepped until box colliders are supported)");
+        }
+    }
+}
