@@ -346,20 +346,71 @@ public sealed partial class CartoonWorld
         }
     }
 
-    /// <summary>Holds a resting body; wakes it if its support disappears.</summary>
+    /// <summary>
+    /// Holds a resting body still. It wakes when its support is removed (and falls), or when a moving kinematic
+    /// collider reaches it during the step (and is hit, with the collider's velocity).
+    /// </summary>
     private void UpdateRest(int i, double t, double end)
     {
-        _ = end;
         ColliderId support = _collision[i].Collider;
         if (!support.IsNull && !IsValid(support))
         {
-            _mode[i] = BodyMode.FreeSpace;
-            ref MotionState m = ref _motion[i];
-            m.Origin = m.Center;
-            m.OriginVelocity = Vector3.Zero;
-            m.OriginTime = t;
-            PushEvent(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), support, t, m.Center, Vector3.Zero, 0f));
+            WakeFromRest(i, t, support);
+            return;
         }
+
+        if (_kinematicMoving == 0)
+        {
+            return;
+        }
+
+        ref DeformationState d = ref _deform[i];
+        var still = new FreeTrajectory
+        {
+            Center = _motion[i].Center,
+            Orientation = d.Orientation,
+            ForwardSign = d.ForwardSign,
+            MaxStretch = 1f,
+            BoundingRadius = _shape[i].BoundingRadius,
+            Deformation = _deformation,
+        };
+        float horizon = (float)(end - t);
+        Affine pose = Affine.FromRotationScale(d.Orientation, Stretch.Scale(d.Stretch, _deformation), _motion[i].Center);
+        int candidates = GatherCandidates(Aabb.OfMapped(_shape[i].Shape, pose).Expand(4f * ContactTolerance));
+        Impact first = default;
+        bool found = false;
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = _candidates[k];
+            if (!_colliders[c].IsKinematic || _colliders[c].Velocity == Vector3.Zero)
+            {
+                continue;
+            }
+
+            // Still body against a moving collider: the collider's travel is inside its proxy and the advancement.
+            if (Advance(i, c, in still, t, horizon, out float toi, out Vector3 point, out Vector3 normal, out float gap) && (!found || t + toi < first.Time))
+            {
+                found = true;
+                first = new Impact { Time = t + toi, Point = point, Normal = normal, Collider = c, ColliderVelocity = _colliders[c].Velocity, Separation = gap };
+            }
+        }
+
+        if (found)
+        {
+            WakeFromRest(i, first.Time, ColliderHandle(first.Collider));
+            BeginCollision(i, first);
+        }
+    }
+
+    private void WakeFromRest(int i, double t, ColliderId cause)
+    {
+        _mode[i] = BodyMode.FreeSpace;
+        ref MotionState m = ref _motion[i];
+        m.Origin = m.Center;
+        m.OriginVelocity = Vector3.Zero;
+        m.Velocity = Vector3.Zero;
+        m.OriginTime = t;
+        PushEvent(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), cause, t, m.Center, Vector3.Zero, 0f));
     }
 
     /// <summary>World position of the body's material point that touched at the start of its running collision (tests).</summary>

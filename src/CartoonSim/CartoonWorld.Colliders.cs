@@ -14,6 +14,7 @@ public sealed partial class CartoonWorld
     private int _colliderHighWater;
     private int _colliderCount;
     private float _stepDt;
+    private int _kinematicMoving;
 
     /// <summary>Number of live colliders.</summary>
     public int ColliderCount => _colliderCount;
@@ -155,6 +156,7 @@ public sealed partial class CartoonWorld
     private void BeginKinematicStep(float dt)
     {
         _stepDt = dt;
+        _kinematicMoving = 0;
         for (int i = 0; i < _colliderHighWater; i++)
         {
             ref ColliderState c = ref _colliders[i];
@@ -163,6 +165,7 @@ public sealed partial class CartoonWorld
                 c.Velocity = c.HasTarget ? (c.TargetPosition - c.Position) / dt : Vector3.Zero;
                 if (c.HasTarget)
                 {
+                    _kinematicMoving++;
                     UpdateColliderProxy(i);
                 }
             }

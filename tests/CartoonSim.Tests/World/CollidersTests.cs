@@ -139,6 +139,47 @@ public class CollidersTests
     }
 
     [Test]
+    public void MovingPaddle_WakesRestingBody_AndHitsIt()
+    {
+        var world = new CartoonWorld();
+        world.AddCollider(ColliderDef.Floor());
+        BodyId ball = world.CreateBody(new BodyDef { Position = new Vector3(0f, 0.6f, 0f), Style = CartoonStyle.Figure1 });
+        for (int k = 0; k < 600 && world.GetMode(ball) != BodyMode.Rest; k++)
+        {
+            world.Step(1f / 60f);
+        }
+
+        Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.Rest));
+        ColliderDef def = ColliderDef.Box(new Vector3(-3f, 0.5f, 0f), new Vector3(0.25f, 0.5f, 1f));
+        def.IsKinematic = true;
+        ColliderId pusher = world.AddCollider(def);
+        var position = new Vector3(-3f, 0.5f, 0f);
+        bool woke = false, hit = false;
+        for (int k = 0; k < 120 && !hit; k++)
+        {
+            position.X += 4f / 60f;
+            world.MoveKinematic(pusher, position);
+            world.Step(1f / 60f);
+            foreach (CartoonEvent e in world.Events)
+            {
+                woke |= e.Kind == CartoonEventKind.WokeUp && e.Collider == pusher;
+                hit |= e.Kind == CartoonEventKind.Impact && e.Collider == pusher;
+            }
+        }
+
+        Assert.That(woke && hit, Is.True);
+        while (world.GetMode(ball) == BodyMode.Collision)
+        {
+            position.X += 4f / 60f;
+            world.MoveKinematic(pusher, position);
+            world.Step(1f / 60f);
+        }
+
+        // Pushed at 4 m/s by a face with normal +x: v_out = 4 + r * 4 = 6 m/s along x.
+        Assert.That(world.GetMotion(ball).Velocity.X, Is.EqualTo(6f).Within(0.05f));
+    }
+
+    [Test]
     public void MoveKinematic_Throws_ForStaticCollider()
     {
         var world = new CartoonWorld();
