@@ -30,7 +30,7 @@ public static class Alignment
             return;
         }
 
-        Vector3 axis = Vector3.Transform(Vector3.UnitX, orientation);
+        Vector3 axis = PrincipalAxis(orientation);
         Vector3 target = velocity * (forwardSign / MathF.Sqrt(speedSq));
         float cos = Vector3.Dot(axis, target);
         if (cos < 0f)
@@ -52,9 +52,19 @@ public static class Alignment
     internal static Quaternion Between(Vector3 from, Vector3 to, float cos)
     {
         Vector3 c = Vector3.Cross(from, to);
-        // q = (c, 1 + cos) normalised is the rotation by the angle between the vectors about their common normal.
-        return Quaternion.Normalize(new Quaternion(c, 1f + cos));
+        // q = (c, 1 + cos) normalised is the rotation by the angle between the vectors about their common normal;
+        // |q|^2 = sin^2 + (1 + cos)^2 = 2 (1 + cos) for unit vectors, so one reciprocal square root normalises it.
+        float w = 1f + cos;
+        float inv = 1f / MathF.Sqrt(2f * w);
+        return new Quaternion(c * inv, w * inv);
     }
+
+    /// <summary>The local x axis of <paramref name="q"/> in world space (the first column of its rotation matrix).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static Vector3 PrincipalAxis(Quaternion q) => new(
+        1f - 2f * (q.Y * q.Y + q.Z * q.Z),
+        2f * (q.X * q.Y + q.W * q.Z),
+        2f * (q.X * q.Z - q.W * q.Y));
 
     /// <summary>The minimal rotation from one unit vector to another, for any angle (uses a perpendicular axis at 180 degrees).</summary>
     internal static Quaternion BetweenAny(Vector3 from, Vector3 to)
