@@ -1,5 +1,9 @@
 using System;
+using System.Diagnostics;
+using System.IO;
 using CartoonSim.Breakout.Game;
+using CartoonSim.Breakout.View;
+using CartoonSim.Rendering;
 
 namespace CartoonSim.Breakout;
 
@@ -7,17 +11,81 @@ public static class Program
 {
     public static int Main(string[] args)
     {
-        var game = new BreakoutGame();
-        var pilot = new Autopilot();
-        for (int f = 0; f < 3600; f++)
+        BreakoutOptions options;
+        try
         {
-            game.Update(1f / 60f, pilot.Decide(game));
-            if (f % 120 == 0)
+            options = BreakoutOptions.Parse(args);
+        }
+        catch (FormatException e)
+        {
+            Console.Error.WriteLine("breakout: " + e.Message);
+            Console.Error.WriteLine(BreakoutOptions.Usage);
+            return 2;
+        }
+
+        if (options.Help)
+        {
+            Console.WriteLine(BreakoutOptions.Usage);
+            return 0;
+        }
+
+        using GlHost host = GlHost.Create(options.Host);
+        var game = new BreakoutGame(new BreakoutSettings { Seed = options.Seed });
+        if (host.IsHeadless)
+        {
+            if (!options.Render)
             {
-                Console.WriteLine($"{f} {game.State} L{game.LevelIndex} score {game.Score} lives {game.Lives} blocks {game.Blocks.Count} balls {game.Balls.Count} hits {game.Stats.PaddleHits} lost {game.Stats.BallsLost} caps {game.Stats.CapsulesCaught}");
+                Console.WriteLine("breakout: no display; rendering headless with the autopilot (see `render --help`)");
+                options = options with { Render = true, Autoplay = true };
+            }
+
+            return RenderHeadless(host, game, options, Console.Out);
+        }
+
+        return WindowedPlay.Run(host, game, options);
+    }
+
+    /// <summary>The `render` command: frames or one strobe image as PNG files.</summary>
+    public static int RenderHeadless(GlHost host, BreakoutGame game, BreakoutOptions options, TextWriter log)
+    {
+        ArgumentNullException.ThrowIfNull(host);
+        ArgumentNullException.ThrowIfNull(options);
+        ArgumentNullException.ThrowIfNull(log);
+        int frames = options.FrameCount;
+        using var session = new RenderSession(host, game, options.Autoplay);
+        var clock = Stopwatch.StartNew();
+        if (options.Strobe)
+        {
+            string path = options.Out.EndsWith(".png", StringComparison.OrdinalIgnoreCase) ? options.Out : Path.Combine(options.Out, "strobe.png");
+            var strobe = new Strobe(capacity: 18) { OldestOpacity = 0.2f };
+            for (int f = 0; f < frames; f++)
+            {
+                session.Step();
+                if ((frames - 1 - f) % 5 == 0)
+                {
+                    session.View.Record(strobe, game);
+                }
+            }
+
+            PngWriter.Write(path, session.Render(strobe));
+            log.WriteLine($"wrote {path} ({frames} frames, {strobe.Count} ghosts, score {game.Score}, {game.Blocks.Count} blocks left)");
+            return 0;
+        }
+
+        Directory.CreateDirectory(options.Out);
+        int written = 0;
+        for (int f = 0; f < frames; f++)
+        {
+            session.Step();
+            if (f % options.Every == 0 || f == frames - 1)
+            {
+                PngWriter.Write(Path.Combine(options.Out, $"frame_{f:D5}.png"), session.Render());
+                written++;
             }
         }
 
-        return args.Length;
+        log.WriteLine($"wrote {written} frames to {options.Out} in {clock.Elapsed.TotalSeconds:F1} s ({host.VideoDriver}, {host.GlRenderer}); " +
+            $"state {game.State}, level {game.LevelIndex + 1}, score {game.Score}, lives {game.Lives}, {game.Blocks.Count} blocks left");
+        return 0;
     }
 }
