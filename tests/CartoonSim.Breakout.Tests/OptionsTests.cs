@@ -1,0 +1,42 @@
+using System;
+using CartoonSim.Breakout;
+using NUnit.Framework;
+
+namespace CartoonSim.Breakout.Tests;
+
+public sealed class OptionsTests
+{
+    [Test]
+    public void RenderCommandParsesItsOptionsAndIsHeadless()
+    {
+        BreakoutOptions o = BreakoutOptions.Parse(["render", "--frames", "90", "--out", "d", "--every", "3", "--autoplay", "--strobe", "--size", "320x400"]);
+        Assert.That(o.Render, Is.True);
+        Assert.That(o.FrameCount, Is.EqualTo(90));
+        Assert.That(o.Out, Is.EqualTo("d"));
+        Assert.That(o.Every, Is.EqualTo(3));
+        Assert.That(o.Autoplay && o.Strobe, Is.True);
+        Assert.That(o.Host.Headless, Is.True);
+        Assert.That((o.Host.Width, o.Host.Height), Is.EqualTo((320, 400)));
+    }
+
+    [Test]
+    public void PlayIsTheDefaultAndLeavesTheDisplayToAutodetection()
+    {
+        BreakoutOptions o = BreakoutOptions.Parse(["--autoplay", "--frames", "10"]);
+        Assert.That(o.Render, Is.False);
+        Assert.That(o.Autoplay, Is.True);
+        Assert.That(o.FrameCount, Is.EqualTo(10));
+        Assert.That(o.Host.Headless, Is.Null);
+        Assert.That(BreakoutOptions.Parse([]).FrameCount, Is.Zero, "play runs until the window closes");
+        Assert.That(BreakoutOptions.Parse(["render"]).FrameCount, Is.EqualTo(600));
+        Assert.That(BreakoutOptions.Parse(["--headless"]).Host.Headless, Is.True);
+    }
+
+    [TestCase("fly")]
+    [TestCase("--frames")]
+    [TestCase("--frames", "-1")]
+    [TestCase("--every", "0")]
+    [TestCase("--bogus")]
+    public void BadArgumentsAreReported(params string[] args) =>
+        Assert.Throws<FormatException>(() => BreakoutOptions.Parse(args));
+}
