@@ -70,7 +70,7 @@ public sealed class BreakoutView : IDisposable
         return ((windowX / Math.Max(1, windowWidth)) - 0.5f) * viewWidth;
     }
 
-    /// <summary>Records the balls' current poses as one strobe snapshot.</summary>
+    /// <summary>Records the balls' and the paddle's current poses as one strobe snapshot.</summary>
     public void Record(Strobe strobe, BreakoutGame game)
     {
         ArgumentNullException.ThrowIfNull(strobe);
@@ -81,10 +81,8 @@ public sealed class BreakoutView : IDisposable
             _strobeScratch.Add(new StrobePose(_ball, game.World.GetPose(ball).Matrix, BallColour));
         }
 
-        if (_strobeScratch.Count > 0)
-        {
-            strobe.Record(_strobeScratch);
-        }
+        _strobeScratch.Add(new StrobePose(_paddle, Matrix4x4.CreateTranslation(game.PaddlePosition), PaddleColour));
+        strobe.Record(_strobeScratch);
     }
 
     /// <summary>Draws one frame into the host's render target (bind it first with <see cref="GlHost.BeginFrame"/>).</summary>
@@ -93,7 +91,7 @@ public sealed class BreakoutView : IDisposable
         ArgumentNullException.ThrowIfNull(host);
         ArgumentNullException.ThrowIfNull(game);
         _toon.BeginFrame(Camera, Background);
-        DrawField(game);
+        DrawField(game, drawPaddle: strobe is null);
         strobe?.Draw(_toon);
         DrawBalls(game, strobe is not null);
         _toon.EndFrame();
@@ -127,7 +125,7 @@ public sealed class BreakoutView : IDisposable
 
     public static Vector3 RowColour(int row) => RowColours[row % RowColours.Length];
 
-    private void DrawField(BreakoutGame game)
+    private void DrawField(BreakoutGame game, bool drawPaddle)
     {
         float bottom = Field.LostY - 1f;
         _toon.DrawWall(new Vector3(0f, 0.5f * (Field.Top + bottom), -0.6f), Vector3.UnitZ, Field.HalfWidth, 0.5f * (Field.Top - bottom), BackdropColour, 1.15f);
@@ -153,7 +151,10 @@ public sealed class BreakoutView : IDisposable
             _toon.Draw(_block, m, Vector3.Lerp(RowColour(p.Row), Vector3.One, 0.6f), new DrawStyle { Alpha = 0.7f * (1f - t), Outline = false, Highlight = false });
         }
 
-        _toon.Draw(_paddle, Matrix4x4.CreateTranslation(game.PaddlePosition), PaddleColour);
+        if (drawPaddle)
+        {
+            _toon.Draw(_paddle, Matrix4x4.CreateTranslation(game.PaddlePosition), PaddleColour);
+        }
 
         foreach (Capsule c in game.Capsules)
         {
@@ -167,7 +168,7 @@ public sealed class BreakoutView : IDisposable
     {
         if (strobing)
         {
-            return; // the strobe's newest snapshot is the current pose
+            return; // the strobe's newest snapshot holds the current poses
         }
 
         foreach (BodyId ball in game.Balls)
