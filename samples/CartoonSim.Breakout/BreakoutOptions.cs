@@ -8,8 +8,8 @@ namespace CartoonSim.Breakout;
 public sealed record BreakoutOptions
 {
     public const string Usage = """
-        usage: breakout [play] [--autoplay] [--frames N] [--seed S] [--windowed|--headless] [--size WxH] [--msaa N]
-               breakout render [--frames N] [--out DIR] [--every K] [--autoplay] [--strobe] [--seed S] [--size WxH]
+        usage: breakout [play] [--autoplay] [--frames N] [--seed S] [--level L] [--windowed|--headless] [--size WxH] [--msaa N]
+               breakout render [--frames N] [--out DIR] [--every K] [--autoplay] [--strobe] [--seed S] [--level L] [--size WxH]
 
           play      (default) play in a window: mouse or arrows/A,D move the paddle, space/click launches,
                     P or Esc pauses, R restarts. Without a display this renders headless like `render --autoplay`.
@@ -18,6 +18,7 @@ public sealed record BreakoutOptions
           --strobe    write one time-lapse image DIR/strobe.png (ball ghosts over the field, paper Figure 8);
                       --out may name the .png file itself
           --frames N  frames to run (render default 600; play: 0 = until the window closes)
+          --level L   start at level L (1..3)
         """;
 
     public bool Render { get; init; }
@@ -33,6 +34,9 @@ public sealed record BreakoutOptions
     public int Every { get; init; } = 1;
 
     public int Seed { get; init; } = 1;
+
+    /// <summary>Level to start at, 1-based.</summary>
+    public int Level { get; init; } = 1;
 
     public bool Help { get; init; }
 
@@ -67,6 +71,7 @@ public sealed record BreakoutOptions
                 case "--frames": o = o with { Frames = Int(args, ++i, a, 0) }; break;
                 case "--every": o = o with { Every = Int(args, ++i, a, 1) }; break;
                 case "--seed": o = o with { Seed = Int(args, ++i, a, int.MinValue) }; break;
+                case "--level": o = o with { Level = Int(args, ++i, a, 1) }; break;
                 case "--out": o = o with { Out = Value(args, ++i, a) }; break;
                 case "--help" or "-h": o = o with { Help = true }; break;
                 case "--headless" or "--windowed": break;

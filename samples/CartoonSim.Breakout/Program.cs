@@ -29,8 +29,14 @@ public static class Program
             return 0;
         }
 
+        if (options.Level > Level.Campaign.Count)
+        {
+            Console.Error.WriteLine($"breakout: --level must be 1..{Level.Campaign.Count}");
+            return 2;
+        }
+
         using GlHost host = GlHost.Create(options.Host);
-        var game = new BreakoutGame(new BreakoutSettings { Seed = options.Seed });
+        var game = new BreakoutGame(new BreakoutSettings { Seed = options.Seed, StartLevel = options.Level - 1 });
         if (host.IsHeadless)
         {
             if (!options.Render)

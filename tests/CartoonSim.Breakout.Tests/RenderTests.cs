@@ -120,6 +120,53 @@ public sealed class RenderTests
         Assert.That(ballPixels, Is.GreaterThan(6 * 60), "several ball ghosts, not one ball");
     }
 
+    [TestCase(true)]
+    [TestCase(false)]
+    public void WinAndLoseScreensShowTheirMessage(bool win)
+    {
+        var game = win ? Play.SmallLevel("....#.....") : new BreakoutGame(new BreakoutSettings { Lives = 1 });
+        Image before = GlWorker.Run(host =>
+        {
+            using var session = new RenderSession(host, game, autoplay: false, hud: true);
+            return session.Render();
+        });
+        if (win)
+        {
+            Play.Autoplay(game, 3600, g => g.State == GameState.Won);
+        }
+        else
+        {
+            Play.Launch(game);
+            Play.Run(game, g => BreakoutInput.TrackX(Play.PredictedX(g) > 0f ? -5f : 5f), 1800, g => g.State == GameState.Lost);
+        }
+
+        Assert.That(game.State, Is.EqualTo(win ? GameState.Won : GameState.Lost));
+        Image after = GlWorker.Run(host =>
+        {
+            using var session = new RenderSession(host, game, autoplay: false, hud: true);
+            return session.Render();
+        });
+        GlWorker.Save(after, win ? "won_screen" : "lost_screen");
+
+        // The message panel sits around 56% of the height; the serve panel was there too, with other text.
+        int y0 = (int)(0.50f * after.Height), y1 = (int)(0.62f * after.Height);
+        int differing = 0, brightText = 0;
+        for (int y = y0; y < y1; y++)
+        {
+            for (int x = 0; x < after.Width; x++)
+            {
+                var a = after[x, y];
+                var b = before[x, y];
+                differing += Math.Abs(a.R - b.R) + Math.Abs(a.G - b.G) + Math.Abs(a.B - b.B) > 60 ? 1 : 0;
+                brightText += Brightness(a) > 180 ? 1 : 0;
+            }
+        }
+
+        Assert.That(brightText, Is.GreaterThan(100), "message text");
+        Assert.That(differing, Is.GreaterThan(100), "a different message than the serve prompt");
+        Assert.That(BlockPixels(after), win ? Is.LessThan(100) : Is.GreaterThan(30 * 100), win ? "no blocks left" : "blocks still standing");
+    }
+
     /// <summary>Pixels whose colour is a shade (0.45..1.1) of one of the block row colours.</summary>
     internal static int BlockPixels(Image img)
     {

@@ -43,6 +43,11 @@ public sealed class BreakoutGame
             throw new ArgumentException("at least one level is needed", nameof(settings));
         }
 
+        if (Settings.StartLevel < 0 || Settings.StartLevel >= Settings.Levels.Count)
+        {
+            throw new ArgumentOutOfRangeException(nameof(settings), Settings.StartLevel, $"StartLevel must be in [0, {Settings.Levels.Count - 1}]");
+        }
+
         _random = new Random(Settings.Seed);
         World = null!;
         Restart();
@@ -109,14 +114,14 @@ public sealed class BreakoutGame
             _ => null,
         };
 
-    /// <summary>Starts a new game at the first level.</summary>
+    /// <summary>Starts a new game at <see cref="BreakoutSettings.StartLevel"/>.</summary>
     public void Restart()
     {
         Score = 0;
         Lives = Settings.Lives;
         Stats = new GameStats();
         Paused = false;
-        LoadLevel(0);
+        LoadLevel(Settings.StartLevel);
     }
 
     /// <summary>Advances the game by <paramref name="dt"/> seconds of play with this frame's input.</summary>

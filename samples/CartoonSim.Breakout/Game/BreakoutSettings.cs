@@ -10,6 +10,9 @@ public sealed record BreakoutSettings
 
     public int Lives { get; init; } = 3;
 
+    /// <summary>Index of the level a new game starts at.</summary>
+    public int StartLevel { get; init; }
+
     /// <summary>Seed of the serve directions.</summary>
     public int Seed { get; init; } = 1;
 
