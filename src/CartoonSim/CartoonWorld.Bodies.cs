@@ -34,6 +34,7 @@ public sealed partial class CartoonWorld
     /// <exception cref="ArgumentException">A def value is invalid; nothing is created.</exception>
     public BodyId CreateBody(in BodyDef def)
     {
+        ThrowIfStepping(nameof(CreateBody));
         ValidateBodyDef(def);
         int index;
         if (_bodyFree >= 0)
@@ -93,6 +94,7 @@ public sealed partial class CartoonWorld
     /// <exception cref="ArgumentException">The handle is null or stale.</exception>
     public void DestroyBody(BodyId body)
     {
+        ThrowIfStepping(nameof(DestroyBody));
         int index = Resolve(body, nameof(body));
         ref Slot slot = ref _bodySlots[index];
         slot.Alive = false;
@@ -171,6 +173,7 @@ public sealed partial class CartoonWorld
     /// <summary>Changes the body's style; a running collision keeps the parameters it started with.</summary>
     public void SetStyle(BodyId body, in CartoonStyle style)
     {
+        ThrowIfStepping(nameof(SetStyle));
         int i = Resolve(body, nameof(body));
         CartoonStyle.ThrowIfInvalid(style, nameof(style));
         _style[i] = style;
@@ -182,6 +185,7 @@ public sealed partial class CartoonWorld
     /// </summary>
     public void SetVelocity(BodyId body, Vector3 velocity)
     {
+        ThrowIfStepping(nameof(SetVelocity));
         int i = Resolve(body, nameof(body));
         Validate.Finite(velocity, nameof(velocity));
         CheckPlanar(velocity, nameof(velocity));
@@ -191,6 +195,7 @@ public sealed partial class CartoonWorld
     /// <summary>Adds <paramref name="deltaVelocity"/> (an impulse per unit mass) to the body's velocity.</summary>
     public void AddVelocity(BodyId body, Vector3 deltaVelocity)
     {
+        ThrowIfStepping(nameof(AddVelocity));
         int i = Resolve(body, nameof(body));
         Validate.Finite(deltaVelocity, nameof(deltaVelocity));
         CheckPlanar(deltaVelocity, nameof(deltaVelocity));
@@ -204,6 +209,7 @@ public sealed partial class CartoonWorld
     /// </summary>
     public void SetPosition(BodyId body, Vector3 position)
     {
+        ThrowIfStepping(nameof(SetPosition));
         int i = Resolve(body, nameof(body));
         Validate.Finite(position, nameof(position));
         Vector3 v = GetMotion(body).Velocity;

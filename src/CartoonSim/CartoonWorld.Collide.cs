@@ -27,6 +27,29 @@ public sealed partial class CartoonWorld
         // into the surface), which the paper stabilises by rotating back rather than flipping over.
         bool toRest = -normalSpeed < MathF.Max(style.RestSpeed, MinBounceSpeed);
         CollisionInterpolation interpolation = CollisionInterpolation.Compute(relative, n, d.Stretch, _shape[i].Extent, style, toRest);
+        var impactEvent = new CartoonEvent(CartoonEventKind.Impact, Handle(i), ColliderHandle(impact.Collider), impact.Time, impact.Point, n, -normalSpeed);
+        if (!toRest && ImpactResponse is { } response)
+        {
+            Vector3 standard = interpolation.VelocityOut + impact.ColliderVelocity;
+            Vector3 requested = standard;
+            try
+            {
+                response.OnImpact(this, impactEvent, ref requested);
+            }
+            catch (Exception e) when (_responseFailure is null)
+            {
+                // The step must finish consistently: keep the default bounce and rethrow once the step is complete.
+                _responseFailure = e;
+                requested = standard;
+            }
+
+            Vector3 requestedRelative = requested - impact.ColliderVelocity;
+            if (requested != standard && float.IsFinite(requested.X) && float.IsFinite(requested.Y) && float.IsFinite(requested.Z) &&
+                Vector3.Dot(requestedRelative, n) > MinBounceSpeed && (_deformation != DeformationMode.Planar || requested.Z == 0f))
+            {
+                interpolation = CollisionInterpolation.ComputeWithVelocityOut(relative, requestedRelative, d.Stretch, _shape[i].Extent, style, toRest: false);
+            }
+        }
 
         Vector3 axisIn = Vector3.Transform(Vector3.UnitX, d.Orientation) * d.ForwardSign;
         // The axis passes through the normal line at maximum squash (on the side the body comes from), then turns
@@ -61,7 +84,7 @@ public sealed partial class CartoonWorld
         };
         c.PointSpeed = SampledPointSpeed(i, CollisionPointSpeed(c, _shape[i].BoundingRadius));
         _mode[i] = BodyMode.Collision;
-        PushEvent(new CartoonEvent(CartoonEventKind.Impact, Handle(i), c.Collider, impact.Time, impact.Point, n, -normalSpeed));
+        PushEvent(impactEvent);
     }
 
     /// <summary>

@@ -23,6 +23,7 @@ public sealed partial class CartoonWorld
     /// <exception cref="ArgumentException">The def is invalid; nothing is added.</exception>
     public ColliderId AddCollider(in ColliderDef def)
     {
+        ThrowIfStepping(nameof(AddCollider));
         def.ThrowIfInvalid(nameof(def));
         int index;
         if (_colliderFree >= 0)
@@ -69,6 +70,7 @@ public sealed partial class CartoonWorld
     /// </summary>
     public void RemoveCollider(ColliderId collider)
     {
+        ThrowIfStepping(nameof(RemoveCollider));
         int index = ResolveCollider(collider, nameof(collider));
         RemoveColliderProxy(index);
         for (int i = 0; i < _bodyHighWater; i++)
@@ -101,6 +103,7 @@ public sealed partial class CartoonWorld
     /// </summary>
     public void MoveKinematic(ColliderId collider, Vector3 position)
     {
+        ThrowIfStepping(nameof(MoveKinematic));
         int index = ResolveCollider(collider, nameof(collider));
         Validate.Finite(position, nameof(position));
         ref ColliderState c = ref _colliders[index];

@@ -22,11 +22,37 @@ public sealed partial class CartoonWorld
             throw new ArgumentOutOfRangeException(nameof(dt), dt, $"dt must be in (0, {MaxStepSeconds}] seconds; got {dt}.");
         }
 
+        ThrowIfStepping(nameof(Step));
         _eventCount = 0;
         double start = _time;
         double end = start + dt;
         _stepStart = start;
         BeginKinematicStep(dt);
+        _stepping = true;
+        try
+        {
+            StepBodies(start, end);
+        }
+        finally
+        {
+            _stepping = false;
+        }
+
+        EndKinematicStep();
+        _previousTime = start;
+        _time = end;
+        _stepCount++;
+        if (_responseFailure is { } failure)
+        {
+            _responseFailure = null;
+            throw new InvalidOperationException("ImpactResponse.OnImpact threw; the step completed with the default bounce for that impact.", failure);
+        }
+    }
+
+    private Exception? _responseFailure;
+
+    private void StepBodies(double start, double end)
+    {
         for (int i = 0; i < _bodyHighWater; i++)
         {
             if (!_bodySlots[i].Alive)
@@ -48,11 +74,6 @@ public sealed partial class CartoonWorld
             _previous[i] = new PoseSample { Center = m.Center, Orientation = d.Orientation, Stretch = d.Stretch, Mode = _mode[i] };
             AdvanceBody(i, start, end);
         }
-
-        EndKinematicStep();
-        _previousTime = start;
-        _time = end;
-        _stepCount++;
     }
 
     /// <summary>Moves one body from <paramref name="start"/> to <paramref name="end"/> through every event in between.</summary>

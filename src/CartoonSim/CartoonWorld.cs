@@ -62,6 +62,7 @@ public sealed partial class CartoonWorld
         get => _gravity;
         set
         {
+            ThrowIfStepping(nameof(Gravity));
             Validate.Finite(value, nameof(value));
             if (_deformation == DeformationMode.Planar && value.Z != 0f)
             {
@@ -80,6 +81,9 @@ public sealed partial class CartoonWorld
         }
     }
 
+    /// <summary>Optional hook called at each bounce inside <see cref="Step(float)"/> to change its outgoing velocity (null: none).</summary>
+    public IImpactResponse? ImpactResponse { get; set; }
+
     /// <summary>How stretch maps to scale in this world (3D volume or 2D area preserving).</summary>
     public DeformationMode Deformation => _deformation;
 
@@ -91,6 +95,17 @@ public sealed partial class CartoonWorld
 
     /// <summary>Number of completed steps.</summary>
     public long StepCount => _stepCount;
+
+    /// <summary>Rejects calls that change the world's structure or motion while a step is running (from an <see cref="IImpactResponse"/>).</summary>
+    private void ThrowIfStepping(string operation)
+    {
+        if (_stepping)
+        {
+            throw new InvalidOperationException($"{operation} cannot be called while Step is running (from IImpactResponse.OnImpact); call it after Step returns.");
+        }
+    }
+
+    private bool _stepping;
 
     private static void CheckCapacity(int value, string name)
     {

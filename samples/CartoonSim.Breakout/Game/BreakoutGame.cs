@@ -30,7 +30,6 @@ public sealed class BreakoutGame
     private readonly List<Block> _blocks = new();
     private readonly List<Capsule> _capsules = new();
     private readonly List<BlockPop> _pops = new();
-    private readonly List<BodyId> _steer = new();
     private readonly Random _random;
     private ColliderId _paddle;
     private float _paddleX;
@@ -180,7 +179,6 @@ public sealed class BreakoutGame
             return;
         }
 
-        SteerOffPaddle();
         KeepSpeed();
         RemoveLostBalls();
         MoveCapsules(h);
@@ -224,7 +222,6 @@ public sealed class BreakoutGame
 
     private void ReadEvents()
     {
-        _steer.Clear();
         foreach (CartoonEvent e in World.Events)
         {
             if (e.Kind == CartoonEventKind.Impact)
@@ -237,10 +234,6 @@ public sealed class BreakoutGame
                 {
                     BreakBlock(e.Collider);
                 }
-            }
-            else if (e.Kind == CartoonEventKind.TakeOff && e.Collider == _paddle)
-            {
-                _steer.Add(e.Body);
             }
         }
     }
@@ -265,27 +258,32 @@ public sealed class BreakoutGame
         }
     }
 
-    /// <summary>A ball leaving the paddle goes where it touched: straight up from the centre, steeply sideways from the edges.</summary>
-    private void SteerOffPaddle()
+    /// <summary>
+    /// A ball leaving the paddle goes where it touched: straight up from the centre, steeply sideways from the edges.
+    /// Runs inside the step at the moment of impact (the world's <see cref="IImpactResponse"/>), so the ball squashes,
+    /// turns and takes off already on its steered course.
+    /// </summary>
+    private sealed class PaddleSteering : IImpactResponse
     {
-        foreach (BodyId ball in _steer)
+        private readonly BreakoutGame _game;
+
+        public PaddleSteering(BreakoutGame game) => _game = game;
+
+        public void OnImpact(CartoonWorld world, in CartoonEvent impact, ref Vector3 velocityOut)
         {
-            if (!World.IsValid(ball) || World.GetMode(ball) != BodyMode.FreeSpace)
+            if (impact.Collider != _game._paddle || impact.Normal.Y < 0.5f)
             {
-                continue;
+                return; // walls, blocks, or the paddle's side: the plain bounce
             }
 
-            Vector3 c = World.GetPose(ball).Center;
-            if (c.Y < Field.PaddleTop)
-            {
-                continue; // hit the paddle's side: let it fall
-            }
-
-            float offset = Math.Clamp((c.X - _paddleX) / (Field.PaddleHalfExtents.X + Field.BallRadius), -1f, 1f);
+            // The paddle moves during the step: where it was at the moment of impact.
+            float paddleX = world.GetColliderPosition(_game._paddle).X + (world.GetColliderVelocity(_game._paddle).X * (float)(impact.Time - world.Time));
+            float ballX = world.GetPose(impact.Body).Center.X;
+            float offset = Math.Clamp((ballX - paddleX) / (Field.PaddleHalfExtents.X + Field.BallRadius), -1f, 1f);
             float angle = offset * Field.MaxBounceAngleDegrees * MathF.PI / 180f;
-            float speed = Level.BallSpeed;
-            var v = new Vector3((speed * MathF.Sin(angle)) + (0.2f * PaddleVelocityX), speed * MathF.Cos(angle), 0f);
-            World.SetVelocity(ball, Regulate(v, speed));
+            float speed = _game.Level.BallSpeed;
+            var v = new Vector3((speed * MathF.Sin(angle)) + (0.2f * _game.PaddleVelocityX), speed * MathF.Cos(angle), 0f);
+            velocityOut = Regulate(v, speed);
         }
     }
 
@@ -430,6 +428,7 @@ public sealed class BreakoutGame
         World.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(Field.HalfWidth, 0f, 0f)) with { UserTag = WallTag });
         World.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitY, new Vector3(0f, Field.Top, 0f)) with { UserTag = WallTag });
         _paddle = World.AddCollider(ColliderDef.Box(PaddlePosition, Field.PaddleHalfExtents) with { IsKinematic = true, UserTag = PaddleTag });
+        World.ImpactResponse = new PaddleSteering(this);
 
         IReadOnlyList<string> rows = Level.Rows;
         for (int r = 0; r < rows.Count; r++)

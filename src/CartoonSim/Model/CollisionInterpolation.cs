@@ -52,7 +52,19 @@ public readonly struct CollisionInterpolation
     {
         Vector3 vn = Vector3.Dot(velocityIn, normal) * normal;
         Vector3 vt = velocityIn - vn;
-        Vector3 vOut = toRest ? Vector3.Zero : vt - style.Restitution * vn;
+        return ComputeWithVelocityOut(velocityIn, toRest ? Vector3.Zero : vt - style.Restitution * vn, stretchIn, extent, style, toRest);
+    }
+
+    /// <summary>Computes the parameters for a bounce whose outgoing velocity (relative to the surface) is given.</summary>
+    /// <param name="velocityIn">Velocity relative to the surface at impact.</param>
+    /// <param name="velocityOut">Outgoing velocity relative to the surface (zero for rest).</param>
+    /// <param name="stretchIn">Stretch at impact.</param>
+    /// <param name="extent">The undeformed body's full extent along its principal axis, <c>l</c> (m, &gt; 0).</param>
+    /// <param name="style">The body's style.</param>
+    /// <param name="toRest">The collision brings the body to rest.</param>
+    public static CollisionInterpolation ComputeWithVelocityOut(Vector3 velocityIn, Vector3 velocityOut, float stretchIn, float extent, in CartoonStyle style, bool toRest)
+    {
+        Vector3 vOut = velocityOut;
         float speedIn = velocityIn.Length();
         float speedOut = vOut.Length();
 
