@@ -1,0 +1,81 @@
+using System;
+using System.Runtime.CompilerServices;
+
+namespace CartoonSim.Stride;
+
+/// <summary>
+/// A fixed-timestep accumulator: <see cref="Advance"/> is fed the frame's elapsed time and steps the world in whole
+/// steps of <see cref="StepSeconds"/>; <see cref="Alpha"/> is the left-over fraction of a step, used to render
+/// between <see cref="CartoonWorld.PreviousTime"/> and <see cref="CartoonWorld.Time"/>.
+/// </summary>
+public sealed class FixedStepper
+{
+    private double _accumulator;
+
+    /// <summary>Creates a stepper for <paramref name="world"/>.</summary>
+    /// <exception cref="ArgumentOutOfRangeException">A step is not in (0, <see cref="CartoonWorld.MaxStepSeconds"/>] or the step cap is under 1.</exception>
+    public FixedStepper(CartoonWorld world, float stepSeconds = 1f / 60f, int maxStepsPerAdvance = 8)
+    {
+        ArgumentNullException.ThrowIfNull(world);
+        if (!(stepSeconds > 0f) || !(stepSeconds <= CartoonWorld.MaxStepSeconds))
+        {
+            throw new ArgumentOutOfRangeException(nameof(stepSeconds), stepSeconds, $"stepSeconds must be in (0, {CartoonWorld.MaxStepSeconds}].");
+        }
+
+        ArgumentOutOfRangeException.ThrowIfLessThan(maxStepsPerAdvance, 1);
+        World = world;
+        StepSeconds = stepSeconds;
+        MaxStepsPerAdvance = maxStepsPerAdvance;
+    }
+
+    /// <summary>The world this stepper advances.</summary>
+    public CartoonWorld World { get; }
+
+    /// <summary>Length of one world step (s).</summary>
+    public float StepSeconds { get; }
+
+    /// <summary>Most steps one <see cref="Advance"/> takes; time beyond it is dropped so a long hitch cannot snowball.</summary>
+    public int MaxStepsPerAdvance { get; }
+
+    /// <summary>Elapsed time not yet stepped (s), in [0, <see cref="StepSeconds"/>).</summary>
+    public double Accumulated => _accumulator;
+
+    /// <summary>Render interpolation fraction in [0, 1): the left-over time over one step.</summary>
+    public float Alpha => (float)Math.Clamp(_accumulator / StepSeconds, 0.0, 1.0);
+
+    /// <summary>Called after each world step, so the caller can read <see cref="CartoonWorld.Events"/> of every step.</summary>
+    public Action<CartoonWorld>? Stepped { get; set; }
+
+    /// <summary>Adds <paramref name="elapsedSeconds"/> of frame time and takes every whole step it completes.</summary>
+    /// <returns>The number of steps taken.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="elapsedSeconds"/> is negative or not finite.</exception>
+    public int Advance(double elapsedSeconds)
+    {
+        if (!(elapsedSeconds >= 0.0) || !double.IsFinite(elapsedSeconds))
+        {
+            throw new ArgumentOutOfRangeException(nameof(elapsedSeconds), elapsedSeconds, "elapsedSeconds must be finite and non-negative.");
+        }
+
+        _accumulator += elapsedSeconds;
+        int steps = 0;
+        while (_accumulator >= StepSeconds && steps < MaxStepsPerAdvance)
+        {
+            World.Step(StepSeconds);
+            _accumulator -= StepSeconds;
+            steps++;
+            Stepped?.Invoke(World);
+        }
+
+        if (_accumulator >= StepSeconds)
+        {
+            // Over the cap: drop whole steps, keep the fraction, so rendering stays smooth after a hitch.
+            _accumulator %= StepSeconds;
+        }
+
+        return steps;
+    }
+
+    /// <summary>The world time to render at: <see cref="Alpha"/> of the way from the last step's start to its end.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public double RenderTime() => CartoonMatrices.TimeAt(World, Alpha);
+}
