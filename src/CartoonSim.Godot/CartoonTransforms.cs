@@ -1,0 +1,48 @@
+using System;
+using System.Runtime.CompilerServices;
+using GodotTransform3D = Godot.Transform3D;
+
+namespace CartoonSim.Godot;
+
+/// <summary>Interpolated body poses as Godot transforms: pure functions, no scene tree or engine runtime needed.</summary>
+public static class CartoonTransforms
+{
+    /// <summary>World time <paramref name="alpha"/> (clamped to [0, 1]) of the way from <see cref="CartoonWorld.PreviousTime"/> to <see cref="CartoonWorld.Time"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static double TimeAt(CartoonWorld world, float alpha)
+    {
+        ArgumentNullException.ThrowIfNull(world);
+        double a = Math.Clamp((double)alpha, 0.0, 1.0);
+        double previous = world.PreviousTime;
+        return a >= 1.0 ? world.Time : previous + (world.Time - previous) * a;
+    }
+
+    /// <summary>The transform of <paramref name="body"/> at <paramref name="alpha"/> of the way through the last step.</summary>
+    public static GodotTransform3D TransformAt(CartoonWorld world, BodyId body, float alpha)
+    {
+        ArgumentNullException.ThrowIfNull(world);
+        return world.GetPose(body, TimeAt(world, alpha)).ToGodotTransform();
+    }
+
+    /// <summary>
+    /// Writes the transform of <paramref name="bodies"/>[i] at world <paramref name="time"/> (inside the last step) into
+    /// <paramref name="destination"/>[i]. Entries of bodies no longer valid in the world are left unchanged.
+    /// </summary>
+    /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <paramref name="bodies"/>.</exception>
+    public static void FillAt(CartoonWorld world, ReadOnlySpan<BodyId> bodies, double time, Span<GodotTransform3D> destination)
+    {
+        ArgumentNullException.ThrowIfNull(world);
+        if (destination.Length < bodies.Length)
+        {
+            throw new ArgumentException($"destination has {destination.Length} entries for {bodies.Length} bodies.", nameof(destination));
+        }
+
+        for (int i = 0; i < bodies.Length; i++)
+        {
+            if (world.IsValid(bodies[i]))
+            {
+                destination[i] = world.GetPose(bodies[i], time).ToGodotTransform();
+            }
+        }
+    }
+}
