@@ -10,6 +10,9 @@ namespace CartoonSim.MonoGame;
 /// </summary>
 public sealed class FixedStepper
 {
+    /// <summary>A step is taken once the accumulated time is within this fraction of a step, so an engine's fixed frame a hair shorter than the step does not alternate 0 and 2 steps.</summary>
+    public const double Slack = 1e-4;
+
     private double _accumulator;
 
     /// <summary>Creates a stepper for <paramref name="world"/>.</summary>
@@ -58,18 +61,23 @@ public sealed class FixedStepper
 
         _accumulator += elapsedSeconds;
         int steps = 0;
-        while (_accumulator >= StepSeconds && steps < MaxStepsPerAdvance)
+        double due = StepSeconds * (1.0 - Slack);
+        while (_accumulator >= due && steps < MaxStepsPerAdvance)
         {
             World.Step(StepSeconds);
-            _accumulator -= StepSeconds;
+            _accumulator = Math.Max(0.0, _accumulator - StepSeconds);
             steps++;
             Stepped?.Invoke(World);
         }
 
-        if (_accumulator >= StepSeconds)
+        if (_accumulator >= due)
         {
             // Over the cap: drop whole steps, keep the fraction, so rendering stays smooth after a hitch.
             _accumulator %= StepSeconds;
+            if (_accumulator >= due)
+            {
+                _accumulator = 0.0;
+            }
         }
 
         return steps;

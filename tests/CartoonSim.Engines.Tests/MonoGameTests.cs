@@ -182,4 +182,17 @@ public class MonoGameTests
         var stepper = new FixedStepper(new CartoonWorld());
         Assert.Throws<ArgumentOutOfRangeException>(() => stepper.Advance(elapsed));
     }
+
+    [Test]
+    public void Advance_TakesOneStepPerFrame_WhenFrameIsAHairShorterThanTheStep()
+    {
+        var world = new CartoonWorld();
+        var stepper = new FixedStepper(world, 1f / 60f);
+        for (int frame = 0; frame < 200; frame++)
+        {
+            Assert.That(stepper.Advance(0.0166666), Is.EqualTo(1), $"frame {frame}");
+        }
+
+        Assert.That(stepper.Alpha, Is.LessThan(0.01f));
+    }
 }

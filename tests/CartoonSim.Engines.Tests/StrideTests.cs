@@ -142,4 +142,17 @@ public class StrideTests
         Assert.That(stepper.Accumulated, Is.LessThan(0.02));
         Assert.That(world.StepCount, Is.EqualTo(5));
     }
+
+    [Test]
+    public void Advance_TakesOneStepPerFrame_WhenFrameIsAHairShorterThanTheStep()
+    {
+        var world = new CartoonWorld();
+        var stepper = new FixedStepper(world, 1f / 60f);
+        for (int frame = 0; frame < 200; frame++)
+        {
+            Assert.That(stepper.Advance(0.0166666), Is.EqualTo(1), $"frame {frame}");
+        }
+
+        Assert.That(stepper.Alpha, Is.LessThan(0.01f));
+    }
 }
