@@ -1,7 +1,7 @@
 using System;
 using System.Runtime.CompilerServices;
 
-namespace CartoonSim.Stride;
+namespace CartoonSim;
 
 /// <summary>
 /// A fixed-timestep accumulator: <see cref="Advance"/> is fed the frame's elapsed time and steps the world in whole
@@ -85,5 +85,10 @@ public sealed class FixedStepper
 
     /// <summary>The world time to render at: <see cref="Alpha"/> of the way from the last step's start to its end.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public double RenderTime() => CartoonMatrices.TimeAt(World, Alpha);
+    public double RenderTime()
+    {
+        double previous = World.PreviousTime;
+        float alpha = Alpha;
+        return alpha >= 1f ? World.Time : previous + ((World.Time - previous) * alpha);
+    }
 }
