@@ -11,17 +11,37 @@ public sealed class UsageException(string message) : Exception(message);
 public sealed class OptionSet
 {
     private readonly Dictionary<string, string> _values = new(StringComparer.Ordinal);
+    private readonly HashSet<string> _flagsSeen = new(StringComparer.Ordinal);
 
     /// <summary>Parses <paramref name="args"/>; every option takes exactly one value.</summary>
     /// <exception cref="UsageException">The command line is malformed.</exception>
     public OptionSet(string[] args, params string[] allowed)
+        : this(args, Array.Empty<string>(), allowed)
     {
+    }
+
+    /// <summary>Parses <paramref name="args"/>: <paramref name="flags"/> take no value, every other option exactly one.</summary>
+    /// <exception cref="UsageException">The command line is malformed.</exception>
+    public OptionSet(string[] args, string[] flags, params string[] allowed)
+    {
+        ArgumentNullException.ThrowIfNull(args);
+        ArgumentNullException.ThrowIfNull(flags);
         for (int i = 0; i < args.Length; i++)
         {
             string arg = args[i];
             if (!arg.StartsWith("--", StringComparison.Ordinal))
             {
                 throw new UsageException($"unexpected argument '{arg}' (options are {string.Join(", ", allowed)}).");
+            }
+
+            if (Array.IndexOf(flags, arg) >= 0)
+            {
+                if (!_flagsSeen.Add(arg))
+                {
+                    throw new UsageException($"option '{arg}' given twice.");
+                }
+
+                continue;
             }
 
             if (Array.IndexOf(allowed, arg) < 0)
@@ -40,6 +60,9 @@ public sealed class OptionSet
             }
         }
     }
+
+    /// <summary>True when the flag <paramref name="name"/> was given.</summary>
+    public bool Flag(string name) => _flagsSeen.Contains(name);
 
     /// <summary>The value of an optional option, or null.</summary>
     public string? Optional(string name) => _values.TryGetValue(name, out string? v) ? v : null;

@@ -1,0 +1,89 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using CartoonSim.Scenes;
+
+namespace CartoonSim.Demo;
+
+/// <summary>Finds and loads scene files for the picture and interactive commands.</summary>
+public static class SceneFiles
+{
+    /// <summary>
+    /// A scene argument as a path: an existing file as given, else a shipped scene by name ("figure1" or
+    /// "figure1.json" in samples/scenes), else the argument unchanged (loading then reports it missing).
+    /// </summary>
+    public static string Resolve(string arg)
+    {
+        ArgumentNullException.ThrowIfNull(arg);
+        if (File.Exists(arg))
+        {
+            return arg;
+        }
+
+        string? dir = RepoPaths.FindScenesDirectory();
+        if (dir is not null && arg.IndexOfAny(['/', '\\']) < 0)
+        {
+            foreach (string name in (ReadOnlySpan<string>)[arg, arg + ".json"])
+            {
+                string candidate = Path.Combine(dir, name);
+                if (File.Exists(candidate))
+                {
+                    return candidate;
+                }
+            }
+        }
+
+        return arg;
+    }
+
+    /// <summary>The shipped scene file named <paramref name="fileName"/> (e.g. "figure1.json"), or null when no samples/scenes folder is found.</summary>
+    public static string? Shipped(string fileName)
+    {
+        string? dir = RepoPaths.FindScenesDirectory();
+        return dir is null ? null : Path.Combine(dir, fileName);
+    }
+
+    /// <summary>
+    /// Loads and validates one or more comma-separated scene files (each also resolved by <see cref="Resolve"/>);
+    /// on failure writes the reason to <paramref name="stderr"/> and returns the exit code, else <see cref="ExitCodes.Ok"/>.
+    /// </summary>
+    public static int TryLoad(string list, TextWriter stderr, out List<(string Path, SceneDef Scene)> scenes)
+    {
+        ArgumentNullException.ThrowIfNull(list);
+        ArgumentNullException.ThrowIfNull(stderr);
+        scenes = new List<(string, SceneDef)>();
+        foreach (string part in list.Split(',', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries))
+        {
+            string path = Resolve(part);
+            try
+            {
+                SceneDef scene = SceneReader.Load(path);
+                _ = scene.CreateWorld(); // hull and collider validation happens when the world is built
+                scenes.Add((path, scene));
+            }
+            catch (SceneFormatException ex)
+            {
+                stderr.WriteLine($"error: invalid scene: {ex.Message}");
+                return ExitCodes.BadScene;
+            }
+            catch (ArgumentException ex)
+            {
+                stderr.WriteLine($"error: invalid scene {path}: {ex.Message}");
+                return ExitCodes.BadScene;
+            }
+            catch (Exception ex) when (ex is IOException or UnauthorizedAccessException)
+            {
+                stderr.WriteLine($"error: cannot read scene '{path}': {ex.Message}");
+                return ExitCodes.Failure;
+            }
+        }
+
+        if (scenes.Count == 0)
+        {
+            stderr.WriteLine("error: no scene file given.");
+            return ExitCodes.Usage;
+        }
+
+        return ExitCodes.Ok;
+    }
+}
