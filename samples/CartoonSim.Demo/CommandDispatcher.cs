@@ -13,7 +13,7 @@ namespace CartoonSim.Demo;
 public static class CommandDispatcher
 {
     /// <summary>Every command, by name.</summary>
-    public static IReadOnlyList<ICommand> Commands { get; } = [new SimulateCommand(), new ExportCommand(), new RenderCommand()];
+    public static IReadOnlyList<ICommand> Commands { get; } = [new SimulateCommand(), new ExportCommand(), new RenderCommand(), new FiguresCommand()];
 
     /// <summary>Runs a command line; returns the exit code (<see cref="ExitCodes"/>).</summary>
     public static int Run(string[] args, TextWriter stdout, TextWriter stderr)

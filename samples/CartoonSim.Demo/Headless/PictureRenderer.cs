@@ -30,7 +30,7 @@ public sealed record StrobeResult(Image Image, int Ghosts, IReadOnlyList<double>
 public sealed class PictureRenderer : IDisposable
 {
     /// <summary>Gap (m) between scenes drawn side by side.</summary>
-    public const float SceneGap = 1.5f;
+    public const float SceneGap = 3f;
 
     private readonly GlHost _host;
 
@@ -53,22 +53,33 @@ public sealed class PictureRenderer : IDisposable
     public bool DrawHalfSpaces { get; set; } = true;
 
     /// <summary>The camera used for a box of the world.</summary>
-    public static Camera CameraFor(Bounds3 frame, float aspect, CameraMode mode) =>
-        mode == CameraMode.Side || (mode == CameraMode.Auto && Framing.IsFlat(frame))
+    public static Camera CameraFor(Bounds3 frame, Bounds3 motion, float aspect, CameraMode mode) =>
+        mode == CameraMode.Side || (mode == CameraMode.Auto && Framing.IsFlat(motion))
             ? Framing.SideOrtho(frame, aspect)
             : Framing.Perspective(frame, aspect, yaw: 0.55f, pitch: 0.5f);
 
-    /// <summary>X shifts that put boxes side by side, left to right, <paramref name="gap"/> apart (the first stays put).</summary>
-    public static Vector3[] SideBySide(IReadOnlyList<Bounds3> bounds, float gap)
+    /// <summary>
+    /// Shifts that put boxes side by side, left to right (or, <paramref name="stacked"/>, top to bottom),
+    /// <paramref name="gap"/> apart; the first stays put.
+    /// </summary>
+    public static Vector3[] SideBySide(IReadOnlyList<Bounds3> bounds, float gap, bool stacked = false)
     {
         ArgumentNullException.ThrowIfNull(bounds);
         var shifts = new Vector3[bounds.Count];
-        float right = float.NaN;
+        float edge = float.NaN;
         for (int i = 0; i < bounds.Count; i++)
         {
             Bounds3 b = bounds[i].IsEmpty ? new Bounds3(Vector3.Zero, Vector3.Zero) : bounds[i];
-            shifts[i] = i == 0 ? Vector3.Zero : new Vector3(right + gap - b.Min.X, 0, 0);
-            right = b.Max.X + shifts[i].X;
+            if (stacked)
+            {
+                shifts[i] = i == 0 ? Vector3.Zero : new Vector3(bounds[0].Min.X - b.Min.X, edge - gap - b.Max.Y, 0);
+                edge = b.Min.Y + shifts[i].Y;
+            }
+            else
+            {
+                shifts[i] = i == 0 ? Vector3.Zero : new Vector3(edge + gap - b.Min.X, 0, 0);
+                edge = b.Max.X + shifts[i].X;
+            }
         }
 
         return shifts;
@@ -93,7 +104,7 @@ public sealed class PictureRenderer : IDisposable
     /// Creates views of <paramref name="scenes"/> side by side, lays out their floors and walls for the motion of
     /// the next <paramref name="frames"/> frames, and returns the box to frame.
     /// </summary>
-    public (List<SceneView> Views, Bounds3 Frame) Prepare(IReadOnlyList<SceneDef> scenes, int frames, int fps)
+    public (List<SceneView> Views, Bounds3 Frame, Bounds3 Motion) Prepare(IReadOnlyList<SceneDef> scenes, int frames, int fps)
     {
         ArgumentNullException.ThrowIfNull(scenes);
         var motion = new List<Bounds3>();
@@ -104,15 +115,16 @@ public sealed class PictureRenderer : IDisposable
 
         Vector3[] shifts = SideBySide(motion, SceneGap);
         var views = new List<SceneView>();
-        Bounds3 frame = Bounds3.Empty;
+        Bounds3 frame = Bounds3.Empty, all = Bounds3.Empty;
         for (int i = 0; i < scenes.Count; i++)
         {
             var view = new SceneView(Meshes, scenes[i].CreateWorld(), shifts[i]) { DrawHalfSpaces = DrawHalfSpaces };
             frame = frame.Union(view.LayoutHalfSpaces(motion[i].Translate(shifts[i]), Margin(motion[i])));
+            all = all.Union(motion[i].Translate(shifts[i]));
             views.Add(view);
         }
 
-        return (views, frame);
+        return (views, frame, all);
     }
 
     /// <summary>Draws the views' current state with <paramref name="camera"/> into a picture.</summary>
@@ -136,8 +148,8 @@ public sealed class PictureRenderer : IDisposable
     public void RenderFrames(IReadOnlyList<SceneDef> scenes, int frames, int fps, int width, int height, CameraMode mode, Action<int, Image> sink)
     {
         ArgumentNullException.ThrowIfNull(sink);
-        (List<SceneView> views, Bounds3 frame) = Prepare(scenes, frames, fps);
-        Camera camera = CameraFor(frame, width / (float)height, mode);
+        (List<SceneView> views, Bounds3 frame, Bounds3 motion) = Prepare(scenes, frames, fps);
+        Camera camera = CameraFor(frame, motion, width / (float)height, mode);
         for (int f = 0; f < frames; f++)
         {
             if (f > 0)
@@ -152,11 +164,18 @@ public sealed class PictureRenderer : IDisposable
         }
     }
 
+    /// <summary>Picture height for <paramref name="width"/> that fits <paramref name="frame"/> side-on without empty bands (clamped to [160, 2 * width]).</summary>
+    public static int AutoHeight(Bounds3 frame, int width)
+    {
+        Vector3 s = frame.Size;
+        return Math.Clamp((int)Math.Round(width * 1.08f * s.Y / MathF.Max(s.X, 1e-3f) / 2) * 2, 160, 2 * width);
+    }
+
     /// <summary>
-    /// A time-lapse picture: each scene is simulated from 0 to <see cref="StrobeOptions.To"/>, sampled as
+    /// A time-lapse picture (<paramref name="height"/> 0 = <see cref="AutoHeight"/>): each scene is simulated from 0 to <see cref="StrobeOptions.To"/>, sampled as
     /// <paramref name="options"/> says, and its ghosts composited (older ones lighter). Several scenes stand side by side.
     /// </summary>
-    public StrobeResult RenderStrobe(IReadOnlyList<SceneDef> scenes, StrobeOptions options, int width, int height, CameraMode mode = CameraMode.Auto)
+    public StrobeResult RenderStrobe(IReadOnlyList<SceneDef> scenes, StrobeOptions options, int width, int height, CameraMode mode = CameraMode.Auto, bool stacked = false)
     {
         ArgumentNullException.ThrowIfNull(scenes);
         ArgumentNullException.ThrowIfNull(options);
@@ -167,7 +186,7 @@ public sealed class PictureRenderer : IDisposable
         foreach (SceneDef scene in scenes)
         {
             var view = new SceneView(Meshes, scene.CreateWorld()) { DrawHalfSpaces = DrawHalfSpaces };
-            List<Sample> list = TakeSamples(view, options);
+            List<Sample> list = TakeSamples(view, Window(scene, options));
             Bounds3 b = Bounds3.Empty;
             foreach (Sample s in list)
             {
@@ -179,23 +198,35 @@ public sealed class PictureRenderer : IDisposable
             bounds.Add(b);
         }
 
-        Vector3[] shifts = SideBySide(bounds, SceneGap);
-        Bounds3 frame = Bounds3.Empty;
+        Vector3[] shifts = SideBySide(bounds, stacked ? SceneGap * 0.5f : SceneGap, stacked);
+        Bounds3 frame = Bounds3.Empty, motion = Bounds3.Empty;
+        for (int i = 0; i < views.Count; i++)
+        {
+            views[i].Offset = shifts[i];
+            motion = motion.Union(bounds[i].Translate(shifts[i]));
+            frame = frame.Union(views[i].LayoutHalfSpaces(bounds[i].Translate(shifts[i]), Margin(bounds[i])));
+        }
+
+        if (height <= 0)
+        {
+            height = AutoHeight(frame, width);
+        }
+
+        Camera camera = CameraFor(frame, motion, width / (float)height, mode);
         var strobes = new List<Strobe>();
         var times = new List<double>();
         for (int i = 0; i < views.Count; i++)
         {
-            views[i].Offset = shifts[i];
-            frame = frame.Union(views[i].LayoutHalfSpaces(bounds[i].Translate(shifts[i]), Margin(bounds[i])));
             var strobe = new Strobe(Math.Max(1, samples[i].Count))
             {
                 Fade = StrobeFade.Lighten,
                 FadeColour = Palette.Background,
                 OldestOpacity = options.OldestOpacity,
             };
-            Matrix4x4 shift = Matrix4x4.CreateTranslation(shifts[i]);
-            foreach (Sample s in samples[i])
+            for (int g = 0; g < samples[i].Count; g++)
             {
+                Sample s = samples[i][g];
+                Matrix4x4 shift = Matrix4x4.CreateTranslation(shifts[i] + GhostPush(camera, samples[i].Count - 1 - g));
                 var poses = new StrobePose[s.Poses.Length];
                 for (int k = 0; k < poses.Length; k++)
                 {
@@ -209,7 +240,7 @@ public sealed class PictureRenderer : IDisposable
             strobes.Add(strobe);
         }
 
-        Camera camera = CameraFor(frame, width / (float)height, mode);
+        camera.Far += GhostPush(camera, MaxCount(samples)).Length();
         Begin(camera, width, height);
         foreach (SceneView v in views)
         {
@@ -237,7 +268,121 @@ public sealed class PictureRenderer : IDisposable
         Toon.Dispose();
     }
 
-    private static float Margin(Bounds3 content) => MathF.Max(0.6f, 0.08f * MathF.Max(content.Size.X, content.Size.Y));
+    /// <summary>Time of the first impact of any body within <paramref name="maxSeconds"/> (a throw-away run), or null.</summary>
+    public static double? FirstImpact(SceneDef scene, int fps, double maxSeconds)
+    {
+        ArgumentNullException.ThrowIfNull(scene);
+        CartoonWorld world = scene.CreateWorld().World;
+        for (long f = 0; f < maxSeconds * fps; f++)
+        {
+            world.Step(1f / fps);
+            foreach (ref readonly CartoonEvent e in world.Events)
+            {
+                if (e.Kind == CartoonEventKind.Impact)
+                {
+                    return e.Time;
+                }
+            }
+        }
+
+        return null;
+    }
+
+    /// <summary>
+    /// Like <see cref="RenderStrobe"/>, but as a grid of panels, left to right and top to bottom (the layout of the
+    /// paper's Figure 7): panel <c>p</c> shows the body at one sampled instant, solid, over faint ghosts of the
+    /// samples before it. Every panel uses the same camera.
+    /// </summary>
+    public StrobeResult RenderStrobeGrid(SceneDef scene, StrobeOptions options, int columns, int rows, int panelWidth, int panelHeight, float ghostOpacity = 0.3f)
+    {
+        ArgumentNullException.ThrowIfNull(scene);
+        ArgumentNullException.ThrowIfNull(options);
+        options.Validate();
+        var view = new SceneView(Meshes, scene.CreateWorld()) { DrawHalfSpaces = DrawHalfSpaces };
+        List<Sample> samples = TakeSamples(view, Window(scene, options));
+        Bounds3 b = Bounds3.Empty;
+        foreach (Sample s in samples)
+        {
+            b = b.Union(s.Bounds);
+        }
+
+        Bounds3 frame = view.LayoutHalfSpaces(b, Margin(b));
+        Camera camera = CameraFor(frame, b, panelWidth / (float)panelHeight, CameraMode.Auto);
+        camera.Far += GhostPush(camera, samples.Count).Length();
+        int panels = Math.Min(columns * rows, samples.Count);
+        const int border = 3;
+        int width = (columns * panelWidth) + ((columns + 1) * border), height = (rows * panelHeight) + ((rows + 1) * border);
+        byte[] rgba = new byte[width * height * 4];
+        Array.Fill(rgba, (byte)255);
+        var times = new List<double>();
+        var shownSamples = new List<int>();
+        for (int p = 0; p < panels; p++)
+        {
+            // Panels at evenly spaced sample indices; the ghosts in a panel are the instants of the panels before it.
+            int shown = panels == 1 ? 0 : (int)Math.Round(p * (samples.Count - 1) / (double)(panels - 1));
+            times.Add(samples[shown].Time);
+            Begin(camera, panelWidth, panelHeight);
+            view.DrawColliders(Toon, camera);
+            for (int j = 0; j < shownSamples.Count; j++)
+            {
+                Matrix4x4 push = Matrix4x4.CreateTranslation(GhostPush(camera, shownSamples.Count - j));
+                foreach (StrobePose pose in samples[shownSamples[j]].Poses)
+                {
+                    Vector3 c = Vector3.Lerp(Palette.Background, pose.Colour, ghostOpacity);
+                    Vector3 outline = Vector3.Lerp(Palette.Background, Vector3.Zero, ghostOpacity);
+                    Toon.Draw(pose.Mesh, pose.World * push, c, new DrawStyle { OutlineColour = outline, Highlight = false });
+                }
+            }
+
+            foreach (StrobePose pose in samples[shown].Poses)
+            {
+                Toon.Draw(pose.Mesh, pose.World, pose.Colour);
+            }
+
+            shownSamples.Add(shown);
+
+            Image panel = End();
+            int ox = border + ((p % columns) * (panelWidth + border)), oy = border + ((p / columns) * (panelHeight + border));
+            for (int y = 0; y < panelHeight; y++)
+            {
+                Buffer.BlockCopy(panel.Rgba, y * panelWidth * 4, rgba, (((oy + y) * width) + ox) * 4, panelWidth * 4);
+            }
+        }
+
+        return new StrobeResult(new Image(width, height, rgba), panels, times, camera);
+    }
+
+    private static StrobeOptions Window(SceneDef scene, StrobeOptions o)
+    {
+        if (o.AroundFirstImpact is not (double before, double after))
+        {
+            return o;
+        }
+
+        double impact = FirstImpact(scene, o.Fps, 60) ?? before;
+        return o with { From = Math.Max(0, impact - before), To = impact + after, AroundFirstImpact = null };
+    }
+
+    /// <summary>
+    /// Side-on (orthographic) pictures move older ghosts back along the view direction, which changes nothing in the
+    /// picture but the depth order: newer ghosts are drawn over older ones, as in a time-lapse.
+    /// </summary>
+    private static Vector3 GhostPush(Camera camera, int age) =>
+        camera.Orthographic ? Vector3.Normalize(camera.Target - camera.Position) * (1.5f * age) : Vector3.Zero;
+
+    private static int MaxCount(List<List<Sample>> samples)
+    {
+        int n = 0;
+        foreach (List<Sample> l in samples)
+        {
+            n = Math.Max(n, l.Count);
+        }
+
+        return n;
+    }
+
+    /// <summary>Border (m) around a scene's content for its floors and walls.</summary>
+    public static float Margin(Bounds3 content) => MathF.Max(0.6f, 0.08f * MathF.Max(content.Size.X, content.Size.Y));
 
     private static List<Sample> TakeSamples(SceneView view, StrobeOptions o)
     {

@@ -29,6 +29,12 @@ public sealed record StrobeOptions
     /// </summary>
     public float Spread { get; init; }
 
+    /// <summary>
+    /// When set, the window is re-centred on each scene's first impact: <see cref="From"/> = impact - Before and
+    /// <see cref="To"/> = impact + After (found by a throw-away run), so different drops show the same moments.
+    /// </summary>
+    public (double Before, double After)? AroundFirstImpact { get; init; }
+
     /// <summary>Fade of the oldest ghost (1 = every ghost as strong as the last).</summary>
     public float OldestOpacity { get; init; } = 0.45f;
 

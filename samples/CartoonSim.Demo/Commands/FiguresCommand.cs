@@ -1,0 +1,81 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using CartoonSim.Demo.Headless;
+using CartoonSim.Rendering;
+
+namespace CartoonSim.Demo.Commands;
+
+/// <summary><c>figures</c>: regenerates the strobe pictures of docs/figures.md and docs/parameters.md.</summary>
+public sealed class FiguresCommand : ICommand
+{
+    /// <inheritdoc />
+    public string Name => "figures";
+
+    /// <inheritdoc />
+    public string Usage => "figures --out DIR [--only figures|parameters]";
+
+    /// <inheritdoc />
+    public string Summary => "Renders the reproduced paper figures and the parameter pictures as PNGs into DIR (docs/images).";
+
+    /// <inheritdoc />
+    public int Run(string[] args, TextWriter stdout, TextWriter stderr)
+    {
+        string outDir;
+        string? only;
+        try
+        {
+            var o = new OptionSet(args, "--out", "--only");
+            outDir = o.Required("--out");
+            only = o.Optional("--only");
+            if (only is not (null or "figures" or "parameters"))
+            {
+                throw new UsageException($"option '--only' must be figures or parameters; got '{only}'.");
+            }
+        }
+        catch (UsageException ex)
+        {
+            stderr.WriteLine($"error: {ex.Message}");
+            stderr.WriteLine($"usage: {Usage}");
+            return ExitCodes.Usage;
+        }
+
+        var recipes = new List<FigureRecipe>();
+        if (only is null or "figures")
+        {
+            recipes.AddRange(FigureRecipes.Figures());
+        }
+
+        if (only is null or "parameters")
+        {
+            recipes.AddRange(FigureRecipes.Parameters());
+        }
+
+        using GlHost? host = RenderCommand.StartHeadless(800, 500, 4, stderr);
+        if (host is null)
+        {
+            return ExitCodes.Failure;
+        }
+
+        try
+        {
+            using var pictures = new PictureRenderer(host);
+            foreach (FigureRecipe r in recipes)
+            {
+                StrobeResult result = r.Grid is (int columns, int rows)
+                    ? pictures.RenderStrobeGrid(r.Scenes[0], r.Options, columns, rows, r.Width, r.Height)
+                    : pictures.RenderStrobe(r.Scenes, r.Options, r.Width, r.Height, stacked: r.Stacked);
+                string path = Path.Combine(outDir, r.FileName);
+                PngWriter.Write(path, result.Image);
+                stdout.WriteLine($"wrote {path} ({result.Ghosts} {(r.Grid is null ? "ghosts" : "panels")}, {result.Image.Width}x{result.Image.Height})");
+            }
+        }
+        catch (Exception ex) when (ex is IOException or UnauthorizedAccessException)
+        {
+            stderr.WriteLine($"error: writing figures to '{outDir}' failed: {ex.Message}");
+            return ExitCodes.Failure;
+        }
+
+        return ExitCodes.Ok;
+    }
+}
