@@ -7,8 +7,8 @@ using CartoonSim.Demo.Commands;
 namespace CartoonSim.Demo;
 
 /// <summary>
-/// Maps the first argument to a command. New commands (render, interactive, ...) register in <see cref="Commands"/>.
-/// With no arguments it runs the default: simulate figure1.json for 10 s at 60 fps into out/figure1.csv.
+/// Maps the first argument to a command (<see cref="Commands"/>). With no command name it runs the main demo:
+/// interactive with a display, else a headless strobe picture of the default scene.
 /// </summary>
 public static class CommandDispatcher
 {
@@ -18,9 +18,9 @@ public static class CommandDispatcher
     /// <summary>Runs a command line; returns the exit code (<see cref="ExitCodes"/>).</summary>
     public static int Run(string[] args, TextWriter stdout, TextWriter stderr)
     {
-        if (args.Length == 0)
+        if (args.Length == 0 || args[0].StartsWith("--", StringComparison.Ordinal) && args[0] is not "--help")
         {
-            return RunDefault(stdout, stderr);
+            return RunDefault(args, stdout, stderr);
         }
 
         string name = args[0];
@@ -41,23 +41,37 @@ public static class CommandDispatcher
         return command.Run(args[1..], stdout, stderr);
     }
 
-    private static int RunDefault(TextWriter stdout, TextWriter stderr)
+    /// <summary>
+    /// The main command (no command name): with a display, the interactive window; with none, or with
+    /// <c>--headless</c>, a strobe picture of the default scene (Figure 1) written to out/, whose path it prints.
+    /// </summary>
+    private static int RunDefault(string[] args, TextWriter stdout, TextWriter stderr)
     {
-        string? scenes = RepoPaths.FindScenesDirectory();
-        if (scenes is null)
+        DefaultOptions options;
+        try
         {
-            stderr.WriteLine($"error: no samples/scenes folder found above {AppContext.BaseDirectory}; run 'simulate --scene FILE' instead.");
-            return ExitCodes.Failure;
+            options = DefaultOptions.Parse(args);
+        }
+        catch (UsageException ex)
+        {
+            stderr.WriteLine($"error: {ex.Message}");
+            PrintHelp(stderr);
+            return ExitCodes.Usage;
         }
 
-        string[] args = ["--scene", Path.Combine(scenes, "figure1.json"), "--seconds", "10", "--fps", "60", "--trace", Path.Combine("out", "figure1.csv")];
-        stdout.WriteLine("simulate " + string.Join(' ', args));
-        return new SimulateCommand().Run(args, stdout, stderr);
+        if (options.Interactive)
+        {
+            return Interactive.DemoApp.Run(options, stdout, stderr);
+        }
+
+        return HeadlessDefault.Run(options, stdout, stderr);
     }
 
     private static void PrintHelp(TextWriter w)
     {
-        w.WriteLine("usage: CartoonSim.Demo <command> [options]   (no arguments: simulate figure1 for 10 s into out/figure1.csv)");
+        w.WriteLine("usage: CartoonSim.Demo [" + DefaultOptions.Usage + "]");
+        w.WriteLine("      with a display: the interactive demo; without one (or --headless): renders the default scene's strobe to out/ and prints the path");
+        w.WriteLine("   or: CartoonSim.Demo <command> [options]");
         foreach (ICommand c in Commands)
         {
             w.WriteLine($"  {c.Usage}");

@@ -233,13 +233,13 @@ public sealed class SceneView
         }
     }
 
-    /// <summary>Queues every body at its current pose.</summary>
-    public void DrawBodies(ToonRenderer toon)
+    /// <summary>Queues every body at its current pose, or at <paramref name="time"/> inside the last step.</summary>
+    public void DrawBodies(ToonRenderer toon, double? time = null)
     {
         ArgumentNullException.ThrowIfNull(toon);
         foreach (BodyId body in _bodies)
         {
-            toon.Draw(MeshOf(body), MatrixOf(body), ColourOf(body));
+            toon.Draw(MeshOf(body), MatrixOf(body, time), ColourOf(body));
         }
     }
 

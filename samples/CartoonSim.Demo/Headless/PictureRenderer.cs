@@ -127,15 +127,15 @@ public sealed class PictureRenderer : IDisposable
         return (views, frame, all);
     }
 
-    /// <summary>Draws the views' current state with <paramref name="camera"/> into a picture.</summary>
-    public Image RenderFrame(IReadOnlyList<SceneView> views, Camera camera, int width, int height)
+    /// <summary>Draws the views' current state (or their state at <paramref name="time"/> inside the last step) with <paramref name="camera"/> into a picture.</summary>
+    public Image RenderFrame(IReadOnlyList<SceneView> views, Camera camera, int width, int height, double? time = null)
     {
         ArgumentNullException.ThrowIfNull(views);
         Begin(camera, width, height);
         foreach (SceneView v in views)
         {
             v.DrawColliders(Toon, camera);
-            v.DrawBodies(Toon);
+            v.DrawBodies(Toon, time);
         }
 
         return End();
@@ -396,7 +396,7 @@ public sealed class PictureRenderer : IDisposable
         void Take(double? time)
         {
             double t = time ?? world.Time;
-            if (t < o.From - 1e-9 || t > o.To + 1e-9 || t - last < 0.45 * dt)
+            if (t < o.From - (0.25 * dt) || t > o.To + (0.25 * dt) || t - last < 0.45 * dt)
             {
                 return;
             }

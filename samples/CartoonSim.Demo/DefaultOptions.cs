@@ -1,0 +1,46 @@
+using CartoonSim.Demo.Commands;
+using CartoonSim.Rendering;
+
+namespace CartoonSim.Demo;
+
+/// <summary>Options of the main command (no command name).</summary>
+public sealed record DefaultOptions
+{
+    /// <summary>The usage text.</summary>
+    public const string Usage = "--headless | --windowed] [--scene FILE|NAME (figure1)] [--out FILE.png (out/NAME-strobe.png)] [--size WxH";
+
+    private static readonly string[] s_flags = ["--headless", "--windowed"];
+
+    /// <summary>Open the window (a display was found or --windowed), rather than render a picture.</summary>
+    public bool Interactive { get; init; }
+
+    /// <summary>Scene to start with (a path or a shipped scene name); null = Figure 1.</summary>
+    public string? Scene { get; init; }
+
+    /// <summary>Where the headless picture goes; null = out/NAME-strobe.png.</summary>
+    public string? Out { get; init; }
+
+    /// <summary>Window or picture size; null = the default of the mode.</summary>
+    public (int Width, int Height)? Size { get; init; }
+
+    /// <summary>Parses the main command's arguments.</summary>
+    /// <exception cref="UsageException">The command line is malformed.</exception>
+    public static DefaultOptions Parse(string[] args)
+    {
+        var o = new OptionSet(args, s_flags, "--scene", "--out", "--size");
+        bool headless = o.Flag("--headless"), windowed = o.Flag("--windowed");
+        if (headless && windowed)
+        {
+            throw new UsageException("--headless and --windowed exclude each other.");
+        }
+
+        string? size = o.Optional("--size");
+        return new DefaultOptions
+        {
+            Interactive = windowed || (!headless && GlHost.HasDisplay()),
+            Scene = o.Optional("--scene"),
+            Out = o.Optional("--out"),
+            Size = size is null ? null : RenderCommand.ParseSize(size, (0, 0)),
+        };
+    }
+}
