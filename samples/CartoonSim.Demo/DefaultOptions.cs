@@ -7,12 +7,21 @@ namespace CartoonSim.Demo;
 public sealed record DefaultOptions
 {
     /// <summary>The usage text.</summary>
-    public const string Usage = "--headless | --windowed] [--scene FILE|NAME (figure1)] [--out FILE.png (out/NAME-strobe.png)] [--size WxH";
+    public const string Usage = "--headless | --windowed] [--scene FILE|NAME[,FILE2] (figure1)] [--out FILE.png (out/NAME-strobe.png)] [--size WxH] [--frames N --screenshot FILE.png";
 
     private static readonly string[] s_flags = ["--headless", "--windowed"];
 
     /// <summary>Open the window (a display was found or --windowed), rather than render a picture.</summary>
     public bool Interactive { get; init; }
+
+    /// <summary>--windowed was given: a window or an error, never the headless fallback of auto-detection.</summary>
+    public bool Windowed { get; init; }
+
+    /// <summary>Interactive: close after this many frames (for scripted checks, e.g. under Xvfb).</summary>
+    public int? QuitAfterFrames { get; init; }
+
+    /// <summary>Interactive: save the last frame (scene and panel) here before closing (with --frames).</summary>
+    public string? Screenshot { get; init; }
 
     /// <summary>Scene to start with (a path or a shipped scene name); null = Figure 1.</summary>
     public string? Scene { get; init; }
@@ -27,7 +36,7 @@ public sealed record DefaultOptions
     /// <exception cref="UsageException">The command line is malformed.</exception>
     public static DefaultOptions Parse(string[] args)
     {
-        var o = new OptionSet(args, s_flags, "--scene", "--out", "--size");
+        var o = new OptionSet(args, s_flags, "--scene", "--out", "--size", "--frames", "--screenshot");
         bool headless = o.Flag("--headless"), windowed = o.Flag("--windowed");
         if (headless && windowed)
         {
@@ -38,6 +47,9 @@ public sealed record DefaultOptions
         return new DefaultOptions
         {
             Interactive = windowed || (!headless && GlHost.HasDisplay()),
+            Windowed = windowed,
+            QuitAfterFrames = o.Optional("--frames") is null ? null : o.Integer("--frames", 1, 1, int.MaxValue),
+            Screenshot = o.Optional("--screenshot"),
             Scene = o.Optional("--scene"),
             Out = o.Optional("--out"),
             Size = size is null ? null : RenderCommand.ParseSize(size, (0, 0)),

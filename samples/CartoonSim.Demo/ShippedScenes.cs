@@ -4,7 +4,7 @@ using CartoonSim.Scenes;
 
 namespace CartoonSim.Demo;
 
-/// <summary>The scene files in samples/scenes and the builders that generate them (the export command and a test keep them in sync).</summary>
+/// <summary>The scene files in samples/scenes and the builders that generate them (SceneLibrary, or the demo's playground) (the export command and a test keep them in sync).</summary>
 public static class ShippedScenes
 {
     /// <summary>File name and builder of every shipped scene.</summary>
@@ -17,5 +17,6 @@ public static class ShippedScenes
         ("figure7.json", SceneLibrary.Figure7),
         ("ball-in-box.json", () => SceneLibrary.BallInBox(1, seed: 7, restitution: 0.8f)),
         ("breakout-field.json", () => SceneLibrary.BreakoutField(balls: 4, blocks: 300, seed: 1)),
+        ("playground.json", PlaygroundScene.Build),
     ];
 }
