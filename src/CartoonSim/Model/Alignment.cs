@@ -41,7 +41,10 @@ public static class Alignment
             cos = -cos;
         }
 
-        orientation = Quaternion.Normalize(Between(axis, target, cos) * orientation);
+        Quaternion q = Between(axis, target, cos) * orientation;
+        // Both factors are unit quaternions, so |q|^2 = 1 + e with e at float round-off: one Newton step of the
+        // inverse square root, (3 - |q|^2) / 2, renormalises it without a square root or a division.
+        orientation = q * (0.5f * (3f - q.LengthSquared()));
     }
 
     /// <summary>
