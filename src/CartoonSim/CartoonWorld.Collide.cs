@@ -21,13 +21,21 @@ public sealed partial class CartoonWorld
         ref DeformationState d = ref _deform[i];
         ref readonly CartoonStyle style = ref _style[i];
         Vector3 n = impact.Normal;
+        Vector3 contactPoint = impact.Point;
+        if (_deformation == DeformationMode.Planar)
+        {
+            // A 2D world stays exactly in its plane: GJK's normals carry float noise out of it.
+            n = Vector3.Normalize(new Vector3(n.X, n.Y, 0f));
+            contactPoint.Z = m.Center.Z;
+        }
+
         Vector3 relative = m.Velocity - impact.ColliderVelocity;
         float normalSpeed = Vector3.Dot(relative, n);
         // Rest (§3.5): a slow approach, or a contact made while the centre moves away (the shape turned or stretched
         // into the surface), which the paper stabilises by rotating back rather than flipping over.
         bool toRest = -normalSpeed < MathF.Max(style.RestSpeed, MinBounceSpeed);
         CollisionInterpolation interpolation = CollisionInterpolation.Compute(relative, n, d.Stretch, _shape[i].Extent, style, toRest);
-        var impactEvent = new CartoonEvent(CartoonEventKind.Impact, Handle(i), ColliderHandle(impact.Collider), impact.Time, impact.Point, n, -normalSpeed);
+        var impactEvent = new CartoonEvent(CartoonEventKind.Impact, Handle(i), ColliderHandle(impact.Collider), impact.Time, contactPoint, n, -normalSpeed);
         if (!toRest && ImpactResponse is { } response)
         {
             Vector3 standard = interpolation.VelocityOut + impact.ColliderVelocity;
@@ -61,14 +69,14 @@ public sealed partial class CartoonWorld
 
         // The touching point in the body's undeformed local frame, held on the contact point for the whole collision.
         Affine impactPose = Affine.FromRotationScale(d.Orientation, Stretch.Scale(d.Stretch, _deformation), m.Center);
-        Vector3 localContact = impactPose.InverseTransform(impact.Point);
+        Vector3 localContact = impactPose.InverseTransform(contactPoint);
 
         ref CollisionState c = ref _collision[i];
         c = new CollisionState
         {
             Interpolation = interpolation,
             StartTime = impact.Time,
-            Point = impact.Point,
+            Point = contactPoint,
             Normal = n,
             CenterAtImpact = m.Center,
             OrientationAtImpact = d.Orientation,
@@ -228,6 +236,10 @@ public sealed partial class CartoonWorld
         pose.T = center;
         Vector3 deepest = ShapeSupport.SupportWorld(_shape[i].Shape, pose, -n);
         pose.T = center - Vector3.Dot(deepest - contact, n) * n;
+        if (_deformation == DeformationMode.Planar)
+        {
+            pose.T.Z = c.CenterAtImpact.Z;
+        }
     }
 
     /// <summary>Ends the running collision at <paramref name="time"/>: rest, take-off, or the next pending contact.</summary>

@@ -15,6 +15,8 @@ public sealed partial class CartoonWorld
     private int _colliderCount;
     private float _stepDt;
     private int _kinematicMoving;
+    private int[] _kinematic = new int[4];
+    private int _kinematicCount;
 
     /// <summary>Number of live colliders.</summary>
     public int ColliderCount => _colliderCount;
@@ -61,6 +63,16 @@ public sealed partial class CartoonWorld
             Proxy = -1,
         };
         InsertColliderProxy(index);
+        if (def.IsKinematic)
+        {
+            if (_kinematicCount == _kinematic.Length)
+            {
+                Array.Resize(ref _kinematic, _kinematic.Length * 2);
+            }
+
+            _kinematic[_kinematicCount++] = index;
+        }
+
         return new ColliderId(index, slot.Generation);
     }
 
@@ -73,6 +85,18 @@ public sealed partial class CartoonWorld
         ThrowIfStepping(nameof(RemoveCollider));
         int index = ResolveCollider(collider, nameof(collider));
         RemoveColliderProxy(index);
+        if (_colliders[index].IsKinematic)
+        {
+            for (int k = 0; k < _kinematicCount; k++)
+            {
+                if (_kinematic[k] == index)
+                {
+                    _kinematic[k] = _kinematic[--_kinematicCount];
+                    break;
+                }
+            }
+        }
+
         for (int i = 0; i < _bodyHighWater; i++)
         {
             if (_bodySlots[i].Alive && _pending[i].Count > 0)
@@ -155,22 +179,20 @@ public sealed partial class CartoonWorld
         _colliders = new ColliderState[capacity];
     }
 
-    /// <summary>Gives each moved kinematic collider its velocity for this step.</summary>
+    /// <summary>Gives each moved kinematic collider its velocity for this step (only kinematic colliders are visited).</summary>
     private void BeginKinematicStep(float dt)
     {
         _stepDt = dt;
         _kinematicMoving = 0;
-        for (int i = 0; i < _colliderHighWater; i++)
+        for (int k = 0; k < _kinematicCount; k++)
         {
+            int i = _kinematic[k];
             ref ColliderState c = ref _colliders[i];
-            if (_colliderSlots[i].Alive && c.IsKinematic)
+            c.Velocity = c.HasTarget ? (c.TargetPosition - c.Position) / dt : Vector3.Zero;
+            if (c.HasTarget)
             {
-                c.Velocity = c.HasTarget ? (c.TargetPosition - c.Position) / dt : Vector3.Zero;
-                if (c.HasTarget)
-                {
-                    _kinematicMoving++;
-                    UpdateColliderProxy(i);
-                }
+                _kinematicMoving++;
+                UpdateColliderProxy(i);
             }
         }
     }
@@ -178,10 +200,10 @@ public sealed partial class CartoonWorld
     /// <summary>Puts each kinematic collider at its target.</summary>
     private void EndKinematicStep()
     {
-        for (int i = 0; i < _colliderHighWater; i++)
+        for (int k = 0; k < _kinematicCount; k++)
         {
-            ref ColliderState c = ref _colliders[i];
-            if (_colliderSlots[i].Alive && c.IsKinematic && c.HasTarget)
+            ref ColliderState c = ref _colliders[_kinematic[k]];
+            if (c.HasTarget)
             {
                 c.Position = c.TargetPosition;
                 c.HasTarget = false;

@@ -39,9 +39,17 @@ public sealed partial class CartoonWorld
         float horizon = (float)(end - t);
         bool found = false;
         int candidates = GatherCandidates(SweptBounds(trajectory, horizon));
+        // One bound for the whole step: no point of the body gets further than this from where it starts.
+        float reach = trajectory.MaxDisplacement(0f, horizon) + 2f * ContactTolerance;
+        float radius = trajectory.BoundingRadius * MathF.Max(1f, trajectory.MaxStretch);
         for (int k = 0; k < candidates; k++)
         {
             int c = _candidates[k];
+            if (OutOfReach(c, trajectory.Center, radius, reach + (_colliders[c].Velocity.Length() * horizon)))
+            {
+                continue;
+            }
+
             if (Advance(i, c, in trajectory, t, horizon, out float toi, out Vector3 point, out Vector3 normal, out float separation))
             {
                 horizon = toi;
@@ -59,6 +67,28 @@ public sealed partial class CartoonWorld
         }
 
         return found;
+    }
+
+    /// <summary>
+    /// True when collider <paramref name="c"/> is certainly further than <paramref name="reach"/> from a body bounded by
+    /// a sphere of <paramref name="radius"/> about <paramref name="center"/>: the cheap cull before any support query.
+    /// </summary>
+    private bool OutOfReach(int c, Vector3 center, float radius, float reach)
+    {
+        ref readonly ColliderState collider = ref _colliders[c];
+        float gap;
+        if (collider.Kind == ColliderKind.HalfSpace)
+        {
+            gap = Vector3.Dot(center - collider.Position, collider.Normal) - radius;
+        }
+        else
+        {
+            // Distance from the centre to the collider's bounds (which cover its travel over the step).
+            Vector3 outside = Vector3.Max(Vector3.Max(collider.Bounds.Min - center, center - collider.Bounds.Max), Vector3.Zero);
+            gap = outside.Length() - radius;
+        }
+
+        return gap > reach;
     }
 
     private FreeTrajectory MakeTrajectory(int i)
@@ -264,6 +294,11 @@ public sealed partial class CartoonWorld
                 float d = Distance(i, c, pose, 0f, out _, out Vector3 normal);
                 if (d < 0f)
                 {
+                    if (_deformation == DeformationMode.Planar)
+                    {
+                        normal = Vector3.Normalize(new Vector3(normal.X, normal.Y, 0f));
+                    }
+
                     pose.T -= (d - 0.5f * ContactTolerance) * normal;
                     moved = true;
                 }
@@ -294,7 +329,8 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        c.Proxy = _tree.CreateProxy(ColliderBounds(index, Vector3.Zero), index);
+        c.Bounds = ColliderBounds(index, Vector3.Zero);
+        c.Proxy = _tree.CreateProxy(c.Bounds, index);
     }
 
     private void RemoveColliderProxy(int index)
@@ -325,7 +361,8 @@ public sealed partial class CartoonWorld
         if (c.Proxy >= 0)
         {
             Vector3 travel = c.TargetPosition - c.Position;
-            _tree.MoveProxy(c.Proxy, ColliderBounds(index, travel), travel);
+            c.Bounds = ColliderBounds(index, travel);
+            _tree.MoveProxy(c.Proxy, c.Bounds, travel);
         }
     }
 

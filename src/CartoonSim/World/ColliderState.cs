@@ -30,6 +30,9 @@ internal struct ColliderState
     /// <summary>Where the game asked a kinematic collider to be at the end of the step.</summary>
     public Vector3 TargetPosition;
 
+    /// <summary>Tight world bounds at the start of the step, covering a kinematic collider's travel over it (not for half-spaces).</summary>
+    public Aabb Bounds;
+
     /// <summary>Broadphase proxy (-1 for half-spaces, which are always tested).</summary>
     public int Proxy;
     public int UserTag;
