@@ -327,11 +327,14 @@ public sealed partial class CartoonWorld
         trajectory.PoseAt(0f, out Affine pose);
         Aabb bounds = Aabb.OfMapped(_shape[i].Shape, pose).Expand(c.PointSpeed * horizon + 4f * ContactTolerance);
         int candidates = GatherCandidates(bounds);
+        ref readonly CollisionInterpolation interp = ref c.Interpolation;
+        float radius = _shape[i].BoundingRadius * MathF.Max(MathF.Max(interp.StretchIn, interp.StretchOut), 1f / MathF.Sqrt(MathF.Max(interp.StretchMid, 1e-3f)));
         for (int j = 0; j < candidates; j++)
         {
             int k = _candidates[j];
             ColliderId id = ColliderHandle(k);
-            if (id == c.Collider || _pending[i].Contains(id))
+            if (id == c.Collider || _pending[i].Contains(id) ||
+                OutOfReach(k, pose.T, radius, (c.PointSpeed + _colliders[k].Velocity.Length()) * horizon + 2f * ContactTolerance))
             {
                 continue;
             }
