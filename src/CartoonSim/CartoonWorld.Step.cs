@@ -1,4 +1,5 @@
 using System;
+using System.Diagnostics;
 using System.Numerics;
 using CartoonSim.Model;
 using CartoonSim.World;
@@ -73,7 +74,22 @@ public sealed partial class CartoonWorld
 
             _previous[i] = new PoseSample { Center = m.Center, Orientation = d.Orientation, Stretch = d.Stretch, Mode = _mode[i] };
             AdvanceBody(i, start, end);
+            AssertBodyInvariants(i);
         }
+    }
+
+    /// <summary>Debug builds only: a stepped body has a finite state, a unit orientation and a stretch in its style's range.</summary>
+    [Conditional("DEBUG")]
+    private void AssertBodyInvariants(int i)
+    {
+        ref readonly MotionState m = ref _motion[i];
+        ref readonly DeformationState d = ref _deform[i];
+        bool finite = float.IsFinite(m.Center.X) && float.IsFinite(m.Center.Y) && float.IsFinite(m.Center.Z) &&
+                      float.IsFinite(m.Velocity.X) && float.IsFinite(m.Velocity.Y) && float.IsFinite(m.Velocity.Z);
+        Debug.Assert(finite, $"body {i}: non-finite motion {m.Center} {m.Velocity}");
+        Debug.Assert(MathF.Abs(d.Orientation.Length() - 1f) < 1e-3f, $"body {i}: orientation not unit ({d.Orientation.Length()})");
+        Debug.Assert(d.Stretch >= _style[i].MinSquash * 0.999f - 1e-4f && d.Stretch <= MathF.Max(_style[i].MaxStretch, 1f) * 1.001f + 1e-4f, $"body {i}: stretch {d.Stretch} outside [s_min, s_max]");
+        Debug.Assert(d.ForwardSign == 1f || d.ForwardSign == -1f, $"body {i}: forward sign {d.ForwardSign}");
     }
 
     /// <summary>Moves one body from <paramref name="start"/> to <paramref name="end"/> through every event in between.</summary>
