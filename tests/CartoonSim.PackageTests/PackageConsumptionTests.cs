@@ -43,6 +43,59 @@ public class PackageConsumptionTests
         return (process.ExitCode, stdout + stderr);
     }
 
+    private static (int Code, string Output) Git(string workingDirectory, string arguments)
+    {
+        var info = new ProcessStartInfo("git", arguments)
+        {
+            WorkingDirectory = workingDirectory,
+            RedirectStandardOutput = true,
+            RedirectStandardError = true,
+            UseShellExecute = false,
+        };
+        using var process = Process.Start(info)!;
+        string output = process.StandardOutput.ReadToEnd() + process.StandardError.ReadToEnd();
+        process.WaitForExit();
+        return (process.ExitCode, output);
+    }
+
+    [Test]
+    public void Symbols_CarrySourceLink_WhenRepositoryHasGitHubRemote()
+    {
+        // SourceLink maps sources through the repository's origin remote; a checkout without a public remote (like
+        // CI's local clone) has nothing to map. Prove it works by packing a clone of HEAD whose origin is GitHub.
+        string root = RepositoryRoot();
+        string work = Path.Combine(Path.GetTempPath(), "cartoonsim-sourcelink-" + Guid.NewGuid().ToString("N")[..8]);
+        string clone = Path.Combine(work, "repo");
+        string feed = Path.Combine(work, "feed");
+        try
+        {
+            Assert.That(Git(root, $"clone -q \"{root}\" \"{clone}\"").Code, Is.EqualTo(0));
+            Assert.That(Git(clone, "remote set-url origin https://github.com/cartoonsim/cartoonsim.git").Code, Is.EqualTo(0));
+            var pack = Run(clone, $"pack src/CartoonSim/CartoonSim.csproj -c Release -o \"{feed}\" -p:Version=0.1.0-sourcelink");
+            Assert.That(pack.Code, Is.EqualTo(0), pack.Output);
+            using ZipArchive symbols = ZipFile.OpenRead(Path.Combine(feed, "CartoonSim.0.1.0-sourcelink.snupkg"));
+            using var pdb = new MemoryStream();
+            symbols.GetEntry("lib/net10.0/CartoonSim.pdb")!.Open().CopyTo(pdb);
+            string text = System.Text.Encoding.UTF8.GetString(pdb.ToArray());
+            Assert.That(text, Does.Contain("https://raw.githubusercontent.com/cartoonsim/cartoonsim/"), "the PDB's Source Link map points at the repository");
+        }
+        finally
+        {
+            try
+            {
+                Directory.Delete(work, recursive: true);
+            }
+            catch (IOException)
+            {
+                // Best effort.
+            }
+            catch (UnauthorizedAccessException)
+            {
+                // git marks pack files read-only; a leftover temp folder does not change the result.
+            }
+        }
+    }
+
     [Test]
     public void Package_IsConsumable_FromLocalFeed_AndStepsAWorld()
     {
