@@ -90,7 +90,8 @@ public sealed partial class CartoonWorld
             ColliderVelocity = impact.ColliderVelocity,
             MaxSquashReported = false,
         };
-        c.PointSpeed = SampledPointSpeed(i, CollisionPointSpeed(c, _shape[i].BoundingRadius));
+        // The analytic bound first; it is tightened by sampling only if some other collider comes within its reach.
+        c.PointSpeed = CollisionPointSpeed(c, _shape[i].BoundingRadius);
         _mode[i] = BodyMode.Collision;
         PushEvent(impactEvent);
     }
@@ -333,10 +334,26 @@ public sealed partial class CartoonWorld
         {
             int k = _candidates[j];
             ColliderId id = ColliderHandle(k);
-            if (id == c.Collider || _pending[i].Contains(id) ||
-                OutOfReach(k, pose.T, radius, (c.PointSpeed + _colliders[k].Velocity.Length()) * horizon + 2f * ContactTolerance))
+            if (id == c.Collider || _pending[i].Contains(id))
             {
                 continue;
+            }
+
+            float colliderTravel = (_colliders[k].Velocity.Length() * horizon) + (2f * ContactTolerance);
+            if (OutOfReach(k, pose.T, radius, (c.PointSpeed * horizon) + colliderTravel))
+            {
+                continue;
+            }
+
+            if (!c.PointSpeedMeasured)
+            {
+                c.PointSpeedMeasured = true;
+                c.PointSpeed = SampledPointSpeed(i, c.PointSpeed);
+                trajectory.PointSpeed = c.PointSpeed;
+                if (OutOfReach(k, pose.T, radius, (c.PointSpeed * horizon) + colliderTravel))
+                {
+                    continue;
+                }
             }
 
             if (Advance(i, k, in trajectory, from, horizon, out float toi, out Vector3 point, out Vector3 normal, out _) &&

@@ -50,6 +50,9 @@ internal struct CollisionState
     /// <summary>Upper bound on the speed of any point of the body during this collision (m/s).</summary>
     public float PointSpeed;
 
+    /// <summary>True once <see cref="PointSpeed"/> has been tightened from the analytic bound by sampling the collision.</summary>
+    public bool PointSpeedMeasured;
+
     /// <summary>True once the max-squash event has been reported.</summary>
     public bool MaxSquashReported;
 }
