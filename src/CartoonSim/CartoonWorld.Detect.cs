@@ -38,7 +38,8 @@ public sealed partial class CartoonWorld
         FreeTrajectory trajectory = MakeTrajectory(i);
         float horizon = (float)(end - t);
         bool found = false;
-        int candidates = GatherCandidates(SweptBounds(trajectory, horizon));
+        // Without boxes or hulls there is no tree to query: every half-space is a candidate.
+        int candidates = _tree.ProxyCount == 0 ? GatherHalfSpaces() : GatherCandidates(SweptBounds(trajectory, horizon));
         // One bound for the whole step: no point of the body gets further than this from where it starts.
         float reach = trajectory.MaxDisplacement(0f, horizon) + 2f * ContactTolerance;
         float radius = trajectory.BoundingRadius * MathF.Max(1f, trajectory.MaxStretch);
@@ -385,6 +386,17 @@ public sealed partial class CartoonWorld
         var gather = new CandidateGather { World = this };
         _tree.Query(bounds, ref gather);
         int count = gather.Count;
+        for (int k = 0; k < _halfSpaceCount; k++)
+        {
+            AddCandidate(ref count, _halfSpaces[k]);
+        }
+
+        return count;
+    }
+
+    private int GatherHalfSpaces()
+    {
+        int count = 0;
         for (int k = 0; k < _halfSpaceCount; k++)
         {
             AddCandidate(ref count, _halfSpaces[k]);
