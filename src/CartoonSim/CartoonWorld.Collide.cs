@@ -15,7 +15,7 @@ public sealed partial class CartoonWorld
     /// The one place where an impact found by detection enters the collision mode (paper §3.4): computes the
     /// interpolation once and records the pose it starts from.
     /// </summary>
-    private void BeginCollision(int i, in Impact impact)
+    private void BeginCollision(StepLane lane, int i, in Impact impact)
     {
         ref MotionState m = ref _motion[i];
         ref DeformationState d = ref _deform[i];
@@ -44,10 +44,10 @@ public sealed partial class CartoonWorld
             {
                 response.OnImpact(this, impactEvent, ref requested);
             }
-            catch (Exception e) when (_responseFailure is null)
+            catch (Exception e) when (lane.ResponseFailure is null)
             {
                 // The step must finish consistently: keep the default bounce and rethrow once the step is complete.
-                _responseFailure = e;
+                lane.ResponseFailure = e;
                 requested = standard;
             }
 
@@ -93,7 +93,7 @@ public sealed partial class CartoonWorld
         // The analytic bound first; it is tightened by sampling only if some other collider comes within its reach.
         c.PointSpeed = CollisionPointSpeed(c, _shape[i].BoundingRadius);
         _mode[i] = BodyMode.Collision;
-        PushEvent(impactEvent);
+        lane.Push(impactEvent);
     }
 
     /// <summary>
@@ -185,14 +185,14 @@ public sealed partial class CartoonWorld
     /// rotate the impact pose about the contact point, deform about the centre, push along the normal until the body
     /// just touches the contact plane, then push tangentially out of any pending surface.
     /// </summary>
-    private void EvaluateCollision(int i, double time)
+    private void EvaluateCollision(StepLane lane, int i, double time)
     {
         ref CollisionState c = ref _collision[i];
         float tau = (float)(time - c.StartTime);
         if (!c.MaxSquashReported && tau >= c.Interpolation.TimeMid)
         {
             c.MaxSquashReported = true;
-            PushEvent(new CartoonEvent(CartoonEventKind.MaxSquash, Handle(i), c.Collider, c.StartTime + c.Interpolation.TimeMid, c.Point, c.Normal, 0f));
+            lane.Push(new CartoonEvent(CartoonEventKind.MaxSquash, Handle(i), c.Collider, c.StartTime + c.Interpolation.TimeMid, c.Point, c.Normal, 0f));
         }
 
         CollisionPose(i, time, out Affine pose, out Quaternion q, out float s);
@@ -244,7 +244,7 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>Ends the running collision at <paramref name="time"/>: rest, take-off, or the next pending contact.</summary>
-    private void EndCollision(int i, double time)
+    private void EndCollision(StepLane lane, int i, double time)
     {
         ref CollisionState c = ref _collision[i];
         ref MotionState m = ref _motion[i];
@@ -258,7 +258,7 @@ public sealed partial class CartoonWorld
             m.OriginVelocity = Vector3.Zero;
             m.OriginTime = time;
             _pending[i].Clear();
-            PushEvent(new CartoonEvent(CartoonEventKind.CameToRest, Handle(i), c.Collider, time, m.Center, c.Normal, 0f));
+            lane.Push(new CartoonEvent(CartoonEventKind.CameToRest, Handle(i), c.Collider, time, m.Center, c.Normal, 0f));
             return;
         }
 
@@ -268,7 +268,7 @@ public sealed partial class CartoonWorld
         m.Origin = m.Center;
         m.OriginVelocity = velocity;
         m.OriginTime = time;
-        PushEvent(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), c.Collider, time, m.Center, c.Normal, velocity.Length()));
+        lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), c.Collider, time, m.Center, c.Normal, velocity.Length()));
 
         // Pending contacts take over in order if the body still touches and approaches them (§3.6).
         while (_pending[i].Count > 0)
@@ -294,7 +294,7 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            BeginCollision(i, new Impact
+            BeginCollision(lane, i, new Impact
             {
                 Time = time,
                 Point = deepest - gap * next.Normal,
@@ -315,7 +315,7 @@ public sealed partial class CartoonWorld
     /// primary that the body touches, by conservative advancement along the collision's own motion (so a thin wall
     /// cannot be swept through between frames), and queues them as pending contacts (§3.6).
     /// </summary>
-    private void DetectPendingContacts(int i, double from, double to)
+    private void DetectPendingContacts(StepLane lane, int i, double from, double to)
     {
         ref CollisionState c = ref _collision[i];
         float horizon = (float)(to - from);
@@ -327,12 +327,12 @@ public sealed partial class CartoonWorld
         var trajectory = new CollisionTrajectory { World = this, Body = i, Start = from, PointSpeed = c.PointSpeed };
         trajectory.PoseAt(0f, out Affine pose);
         Aabb bounds = Aabb.OfMapped(_shape[i].Shape, pose).Expand(c.PointSpeed * horizon + 4f * ContactTolerance);
-        int candidates = GatherCandidates(bounds);
+        int candidates = GatherCandidates(lane, bounds);
         ref readonly CollisionInterpolation interp = ref c.Interpolation;
         float radius = _shape[i].BoundingRadius * MathF.Max(MathF.Max(interp.StretchIn, interp.StretchOut), 1f / MathF.Sqrt(MathF.Max(interp.StretchMid, 1e-3f)));
         for (int j = 0; j < candidates; j++)
         {
-            int k = _candidates[j];
+            int k = lane.Candidates[j];
             ColliderId id = ColliderHandle(k);
             if (id == c.Collider || _pending[i].Contains(id))
             {
@@ -359,7 +359,7 @@ public sealed partial class CartoonWorld
             if (Advance(i, k, in trajectory, from, horizon, out float toi, out Vector3 point, out Vector3 normal, out _) &&
                 _pending[i].TryAdd(new PendingContact { Collider = id, Point = point, Normal = normal }))
             {
-                PushEvent(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), id, from + toi, point, normal, 0f));
+                lane.Push(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), id, from + toi, point, normal, 0f));
             }
         }
     }
@@ -405,12 +405,12 @@ public sealed partial class CartoonWorld
     /// Holds a resting body still. It wakes when its support is removed (and falls), or when a moving kinematic
     /// collider reaches it during the step (and is hit, with the collider's velocity).
     /// </summary>
-    private void UpdateRest(int i, double t, double end)
+    private void UpdateRest(StepLane lane, int i, double t, double end)
     {
         ColliderId support = _collision[i].Collider;
         if (!support.IsNull && !IsValid(support))
         {
-            WakeFromRest(i, t, support);
+            WakeFromRest(lane, i, t, support);
             return;
         }
 
@@ -431,12 +431,12 @@ public sealed partial class CartoonWorld
         };
         float horizon = (float)(end - t);
         Affine pose = Affine.FromRotationScale(d.Orientation, Stretch.Scale(d.Stretch, _deformation), _motion[i].Center);
-        int candidates = GatherCandidates(Aabb.OfMapped(_shape[i].Shape, pose).Expand(4f * ContactTolerance));
+        int candidates = GatherCandidates(lane, Aabb.OfMapped(_shape[i].Shape, pose).Expand(4f * ContactTolerance));
         Impact first = default;
         bool found = false;
         for (int k = 0; k < candidates; k++)
         {
-            int c = _candidates[k];
+            int c = lane.Candidates[k];
             if (!_colliders[c].IsKinematic || _colliders[c].Velocity == Vector3.Zero)
             {
                 continue;
@@ -452,12 +452,12 @@ public sealed partial class CartoonWorld
 
         if (found)
         {
-            WakeFromRest(i, first.Time, ColliderHandle(first.Collider));
-            BeginCollision(i, first);
+            WakeFromRest(lane, i, first.Time, ColliderHandle(first.Collider));
+            BeginCollision(lane, i, first);
         }
     }
 
-    private void WakeFromRest(int i, double t, ColliderId cause)
+    private void WakeFromRest(StepLane lane, int i, double t, ColliderId cause)
     {
         _mode[i] = BodyMode.FreeSpace;
         ref MotionState m = ref _motion[i];
@@ -465,7 +465,7 @@ public sealed partial class CartoonWorld
         m.OriginVelocity = Vector3.Zero;
         m.Velocity = Vector3.Zero;
         m.OriginTime = t;
-        PushEvent(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), cause, t, m.Center, Vector3.Zero, 0f));
+        lane.Push(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), cause, t, m.Center, Vector3.Zero, 0f));
     }
 
     /// <summary>World position of the body's material point that touched at the start of its running collision (tests).</summary>
@@ -477,7 +477,7 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>Puts a body that produced too many impacts in one step to rest where it is.</summary>
-    private void ForceRest(int i, double t)
+    private void ForceRest(StepLane lane, int i, double t)
     {
         _mode[i] = BodyMode.Rest;
         ref MotionState m = ref _motion[i];
@@ -485,6 +485,6 @@ public sealed partial class CartoonWorld
         m.Origin = m.Center;
         m.OriginVelocity = Vector3.Zero;
         m.OriginTime = t;
-        PushEvent(new CartoonEvent(CartoonEventKind.CameToRest, Handle(i), default, t, m.Center, Vector3.Zero, 0f));
+        lane.Push(new CartoonEvent(CartoonEventKind.CameToRest, Handle(i), default, t, m.Center, Vector3.Zero, 0f));
     }
 }

@@ -27,7 +27,7 @@ public sealed partial class CartoonWorld
     private double _stepStart;
 
     /// <summary>Finds the earliest impact of free-flying body <paramref name="i"/> in [t, end].</summary>
-    private bool FindImpact(int i, double t, double end, out Impact impact)
+    private bool FindImpact(StepLane lane, int i, double t, double end, out Impact impact)
     {
         impact = default;
         if (_colliderCount == 0)
@@ -39,13 +39,13 @@ public sealed partial class CartoonWorld
         float horizon = (float)(end - t);
         bool found = false;
         // Without boxes or hulls there is no tree to query: every half-space is a candidate.
-        int candidates = _tree.ProxyCount == 0 ? GatherHalfSpaces() : GatherCandidates(SweptBounds(trajectory, horizon));
+        int candidates = _tree.ProxyCount == 0 ? GatherHalfSpaces(lane) : GatherCandidates(lane, SweptBounds(trajectory, horizon));
         // One bound for the whole step: no point of the body gets further than this from where it starts.
         float reach = trajectory.MaxDisplacement(0f, horizon) + 2f * ContactTolerance;
         float radius = trajectory.BoundingRadius * MathF.Max(1f, trajectory.MaxStretch);
         for (int k = 0; k < candidates; k++)
         {
-            int c = _candidates[k];
+            int c = lane.Candidates[k];
             if (OutOfReach(c, trajectory.Center, radius, reach + (_colliders[c].Velocity.Length() * horizon)))
             {
                 continue;
@@ -281,17 +281,17 @@ public sealed partial class CartoonWorld
     /// Pushes a body that the game created, moved or re-velocitied (its stretch and alignment change at once) out of
     /// any collider it overlaps, along the separating normal, before it is stepped: bodies never start a step inside.
     /// </summary>
-    private void Depenetrate(int i)
+    private void Depenetrate(StepLane lane, int i)
     {
         for (int pass = 0; pass < 4; pass++)
         {
             ref MotionState m = ref _motion[i];
             Affine pose = Affine.FromRotationScale(_deform[i].Orientation, Model.Stretch.Scale(_deform[i].Stretch, _deformation), m.Center);
-            int candidates = GatherCandidates(Aabb.OfMapped(_shape[i].Shape, pose).Expand(ContactTolerance));
+            int candidates = GatherCandidates(lane, Aabb.OfMapped(_shape[i].Shape, pose).Expand(ContactTolerance));
             bool moved = false;
             for (int k = 0; k < candidates; k++)
             {
-                int c = _candidates[k];
+                int c = lane.Candidates[k];
                 float d = Distance(i, c, pose, 0f, out _, out Vector3 normal);
                 if (d < 0f)
                 {
@@ -378,42 +378,31 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Fills <see cref="_candidates"/> with the colliders that may touch a body: every half-space,
+    /// Fills the lane's candidate buffer with the colliders that may touch a body: every half-space,
     /// plus the tree's colliders whose bounds overlap <paramref name="bounds"/>. O(log M + k), not O(M).
     /// </summary>
-    private int GatherCandidates(in Aabb bounds)
+    private int GatherCandidates(StepLane lane, in Aabb bounds)
     {
-        var gather = new CandidateGather { World = this };
+        var gather = new CandidateGather { Lane = lane };
         _tree.Query(bounds, ref gather);
         int count = gather.Count;
         for (int k = 0; k < _halfSpaceCount; k++)
         {
-            AddCandidate(ref count, _halfSpaces[k]);
+            lane.AddCandidate(ref count, _halfSpaces[k]);
         }
 
         return count;
     }
 
-    private int GatherHalfSpaces()
+    private int GatherHalfSpaces(StepLane lane)
     {
         int count = 0;
         for (int k = 0; k < _halfSpaceCount; k++)
         {
-            AddCandidate(ref count, _halfSpaces[k]);
+            lane.AddCandidate(ref count, _halfSpaces[k]);
         }
 
         return count;
-    }
-
-    private void AddCandidate(ref int count, int collider)
-    {
-        if (count == _candidates.Length)
-        {
-            // Grows only when one query meets more colliders than any before it.
-            Array.Resize(ref _candidates, _candidates.Length * 2);
-        }
-
-        _candidates[count++] = collider;
     }
 
     /// <summary>Bounds of everything a free-flying body can cover from local time 0 to <paramref name="horizon"/>.</summary>
@@ -447,17 +436,16 @@ public sealed partial class CartoonWorld
     private DynamicTree _tree = new(margin: 0.05f, capacity: 64);
     private int[] _halfSpaces = new int[8];
     private int _halfSpaceCount;
-    private int[] _candidates = new int[64];
 
     /// <summary>Collects tree hits into the world's candidate buffer without allocating.</summary>
     private struct CandidateGather : ITreeQueryCallback
     {
-        public CartoonWorld World;
+        public StepLane Lane;
         public int Count;
 
         public bool QueryCallback(int proxyId, int userData)
         {
-            World.AddCandidate(ref Count, userData);
+            Lane.AddCandidate(ref Count, userData);
             return true;
         }
     }

@@ -2,6 +2,7 @@ using System;
 using System.Diagnostics;
 using System.Numerics;
 using CartoonSim.Model;
+using System.Threading;
 using CartoonSim.World;
 
 namespace CartoonSim;
@@ -29,10 +30,27 @@ public sealed partial class CartoonWorld
         double end = start + dt;
         _stepStart = start;
         BeginKinematicStep(dt);
+        int lanes = LaneCount();
+        LastLaneCount = lanes;
+        for (int l = 0; l < lanes; l++)
+        {
+            StepLane lane = _lanes[l];
+            lane.EventCount = 0;
+            lane.ResponseFailure = null;
+            lane.Failure = null;
+        }
+
         _stepping = true;
         try
         {
-            StepBodies(start, end);
+            if (lanes == 1)
+            {
+                StepRange(_lanes[0], 0, _bodyHighWater, start, end);
+            }
+            else
+            {
+                StepInParallel(lanes, start, end);
+            }
         }
         finally
         {
@@ -43,18 +61,96 @@ public sealed partial class CartoonWorld
         _previousTime = start;
         _time = end;
         _stepCount++;
-        if (_responseFailure is { } failure)
+
+        // Range order is body order: the merged stream is the one a single thread would have produced.
+        Exception? responseFailure = null;
+        Exception? failure = null;
+        for (int l = 0; l < lanes; l++)
         {
-            _responseFailure = null;
-            throw new InvalidOperationException("ImpactResponse.OnImpact threw; the step completed with the default bounce for that impact.", failure);
+            StepLane lane = _lanes[l];
+            for (int e = 0; e < lane.EventCount; e++)
+            {
+                PushEvent(lane.Events[e]);
+            }
+
+            responseFailure ??= lane.ResponseFailure;
+            failure ??= lane.Failure;
+        }
+
+        if (failure is not null)
+        {
+            throw new InvalidOperationException("A worker failed while stepping the world.", failure);
+        }
+
+        if (responseFailure is not null)
+        {
+            throw new InvalidOperationException("ImpactResponse.OnImpact threw; the step completed with the default bounce for that impact.", responseFailure);
         }
     }
 
-    private Exception? _responseFailure;
+    /// <summary>How many lanes the last step used (tests).</summary>
+    internal int LastLaneCount { get; private set; }
 
-    private void StepBodies(double start, double end)
+    /// <summary>Bytes allocated so far by the lanes that ran on pool threads (the stepping thread measures its own).</summary>
+    internal long WorkerAllocatedBytes
     {
-        for (int i = 0; i < _bodyHighWater; i++)
+        get
+        {
+            long sum = 0;
+            for (int l = 1; l < _lanes.Length; l++)
+            {
+                sum += _lanes[l].AllocatedBytes;
+            }
+
+            return sum;
+        }
+    }
+
+    /// <summary>Bodies per lane below which splitting the step costs more than it saves.</summary>
+    private const int MinBodiesPerLane = 512;
+
+    private int LaneCount() => Math.Clamp(_bodyHighWater / MinBodiesPerLane, 1, _lanes.Length);
+
+    /// <summary>
+    /// Splits the bodies into <paramref name="lanes"/> contiguous ranges; the calling thread steps the first while the
+    /// thread pool steps the others. Bodies never interact, and each range has its own buffers, so the ranges are
+    /// independent and the result is identical to a single-threaded step.
+    /// </summary>
+    private void StepInParallel(int lanes, double start, double end)
+    {
+        int chunk = (_bodyHighWater + lanes - 1) / lanes;
+        _lanesDone.Reset(lanes - 1);
+        for (int l = 1; l < lanes; l++)
+        {
+            StepLane lane = _lanes[l];
+            lane.World = this;
+            lane.First = l * chunk;
+            lane.End = Math.Min(_bodyHighWater, (l + 1) * chunk);
+            lane.Start = start;
+            lane.Stop = end;
+            lane.Done = _lanesDone;
+            ThreadPool.UnsafeQueueUserWorkItem(lane, preferLocal: false);
+        }
+
+        try
+        {
+            StepRange(_lanes[0], 0, Math.Min(_bodyHighWater, chunk), start, end);
+        }
+        catch (Exception e)
+        {
+            _lanes[0].Failure = e;
+        }
+        finally
+        {
+            // The other lanes use the world's arrays: never return before they are done.
+            _lanesDone.Wait();
+        }
+    }
+
+    /// <summary>Steps bodies [<paramref name="first"/>, <paramref name="last"/>) from <paramref name="start"/> to <paramref name="end"/>.</summary>
+    internal void StepRange(StepLane lane, int first, int last, double start, double end)
+    {
+        for (int i = first; i < last; i++)
         {
             if (!_bodySlots[i].Alive)
             {
@@ -68,12 +164,12 @@ public sealed partial class CartoonWorld
                 _depenetrate[i] = false;
                 if (_mode[i] == BodyMode.FreeSpace)
                 {
-                    Depenetrate(i);
+                    Depenetrate(lane, i);
                 }
             }
 
             _previous[i] = new PoseSample { Center = m.Center, Orientation = d.Orientation, Stretch = d.Stretch, Mode = _mode[i] };
-            AdvanceBody(i, start, end);
+            AdvanceBody(lane, i, start, end);
             AssertBodyInvariants(i);
         }
     }
@@ -93,7 +189,7 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>Moves one body from <paramref name="start"/> to <paramref name="end"/> through every event in between.</summary>
-    private void AdvanceBody(int i, double start, double end)
+    private void AdvanceBody(StepLane lane, int i, double start, double end)
     {
         double t = start;
         int events = 0;
@@ -102,10 +198,10 @@ public sealed partial class CartoonWorld
             switch (_mode[i])
             {
                 case BodyMode.FreeSpace:
-                    if (events < _maxEventsPerBodyPerStep && FindImpact(i, t, end, out Impact impact))
+                    if (events < _maxEventsPerBodyPerStep && FindImpact(lane, i, t, end, out Impact impact))
                     {
                         AdvanceFree(i, impact.Time);
-                        BeginCollision(i, impact);
+                        BeginCollision(lane, i, impact);
                         t = impact.Time;
                         events++;
                         continue;
@@ -114,7 +210,7 @@ public sealed partial class CartoonWorld
                     if (events >= _maxEventsPerBodyPerStep)
                     {
                         // A degenerate contact kept producing impacts: settle the body instead of looping or tunnelling.
-                        ForceRest(i, t);
+                        ForceRest(lane, i, t);
                         return;
                     }
 
@@ -123,20 +219,20 @@ public sealed partial class CartoonWorld
 
                 case BodyMode.Collision:
                     double collisionEnd = _collision[i].StartTime + _collision[i].Interpolation.TimeOut;
-                    DetectPendingContacts(i, t, Math.Min(collisionEnd, end));
+                    DetectPendingContacts(lane, i, t, Math.Min(collisionEnd, end));
                     if (collisionEnd <= end)
                     {
-                        EvaluateCollision(i, collisionEnd);
-                        EndCollision(i, collisionEnd);
+                        EvaluateCollision(lane, i, collisionEnd);
+                        EndCollision(lane, i, collisionEnd);
                         t = collisionEnd;
                         continue;
                     }
 
-                    EvaluateCollision(i, end);
+                    EvaluateCollision(lane, i, end);
                     return;
 
                 default:
-                    UpdateRest(i, t, end);
+                    UpdateRest(lane, i, t, end);
                     if (_mode[i] == BodyMode.Rest)
                     {
                         return;

@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using System.Threading;
 using CartoonSim.World;
 
 namespace CartoonSim;
@@ -37,6 +38,11 @@ public sealed partial class CartoonWorld
             throw new ArgumentOutOfRangeException("def.MaxEventsPerBodyPerStep", def.MaxEventsPerBodyPerStep, "def.MaxEventsPerBodyPerStep must be in [1, 100000].");
         }
 
+        if (def.WorkerCount < 1 || def.WorkerCount > 64)
+        {
+            throw new ArgumentOutOfRangeException("def.WorkerCount", def.WorkerCount, "def.WorkerCount must be in [1, 64].");
+        }
+
         if (def.Deformation == DeformationMode.Planar && def.Gravity.Z != 0f)
         {
             throw new ArgumentOutOfRangeException("def.Gravity", def.Gravity, "def.Gravity must lie in the XY plane (Z = 0) for Planar deformation.");
@@ -48,7 +54,18 @@ public sealed partial class CartoonWorld
         AllocateBodies(Math.Max(1, def.BodyCapacity));
         AllocateColliders(Math.Max(1, def.ColliderCapacity));
         _events = new CartoonEvent[Math.Max(1, def.EventCapacity)];
+        _lanes = new StepLane[def.WorkerCount];
+        for (int l = 0; l < _lanes.Length; l++)
+        {
+            _lanes[l] = new StepLane(l == 0 ? def.EventCapacity : def.EventCapacity / def.WorkerCount + 16);
+        }
     }
+
+    private readonly StepLane[] _lanes;
+    private readonly CountdownEvent _lanesDone = new(0);
+
+    /// <summary>Threads a step may use (from <see cref="WorldDef.WorkerCount"/>); small worlds use one whatever this is.</summary>
+    public int WorkerCount => _lanes.Length;
 
     /// <summary>Creates an empty world with the default def (earth gravity along -Y, 3D).</summary>
     public CartoonWorld()

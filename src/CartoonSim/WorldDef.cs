@@ -25,6 +25,13 @@ public struct WorldDef
     /// <summary>Events reserved per step up front; the buffer grows only when a step produces more.</summary>
     public int EventCapacity { get; set; } = 256;
 
+    /// <summary>
+    /// Threads a step may use, in [1, 64] (default 1). Bodies never interact, so a step splits them into contiguous
+    /// ranges stepped on the thread pool, with results identical to one thread; worlds under 1,024 bodies always use one.
+    /// An <see cref="IImpactResponse"/> must then be safe to call from several threads at once.
+    /// </summary>
+    public int WorkerCount { get; set; } = 1;
+
     /// <summary>Largest number of collision events one body may start in one step (guards degenerate resting contact).</summary>
     public int MaxEventsPerBodyPerStep { get; set; } = 64;
 }
