@@ -301,7 +301,6 @@ public sealed partial class CartoonWorld
                 Normal = next.Normal,
                 Collider = ci,
                 ColliderVelocity = colliderVelocity,
-                Separation = gap,
             });
             return;
         }
@@ -446,7 +445,7 @@ public sealed partial class CartoonWorld
             if (Advance(i, c, in still, t, horizon, out float toi, out Vector3 point, out Vector3 normal, out float gap) && (!found || t + toi < first.Time))
             {
                 found = true;
-                first = new Impact { Time = t + toi, Point = point, Normal = normal, Collider = c, ColliderVelocity = _colliders[c].Velocity, Separation = gap };
+                first = new Impact { Time = t + toi, Point = point, Normal = normal, Collider = c, ColliderVelocity = _colliders[c].Velocity };
             }
         }
 

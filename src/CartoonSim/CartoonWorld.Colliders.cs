@@ -13,7 +13,6 @@ public sealed partial class CartoonWorld
     private int _colliderFree = -1;
     private int _colliderHighWater;
     private int _colliderCount;
-    private float _stepDt;
     private int _kinematicMoving;
     private int[] _kinematic = new int[4];
     private int _kinematicCount;
@@ -182,7 +181,6 @@ public sealed partial class CartoonWorld
     /// <summary>Gives each moved kinematic collider its velocity for this step (only kinematic colliders are visited).</summary>
     private void BeginKinematicStep(float dt)
     {
-        _stepDt = dt;
         _kinematicMoving = 0;
         for (int k = 0; k < _kinematicCount; k++)
         {

@@ -62,7 +62,6 @@ public sealed partial class CartoonWorld
                     Normal = normal,
                     Collider = c,
                     ColliderVelocity = _colliders[c].Velocity,
-                    Separation = separation,
                 };
             }
         }

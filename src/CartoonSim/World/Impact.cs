@@ -19,7 +19,4 @@ internal struct Impact
 
     /// <summary>Collider velocity at the time of impact.</summary>
     public Vector3 ColliderVelocity;
-
-    /// <summary>Body-to-surface distance at the reported time (0 &lt;= d &lt;= contact tolerance unless recovering).</summary>
-    public float Separation;
 }

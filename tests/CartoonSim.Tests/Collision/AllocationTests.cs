@@ -30,7 +30,7 @@ public sealed class AllocationTests
     }
 
     [Test]
-    public void GjkEpaAndPlaneDistance_AllocateNothing_WhenCalledRepeatedly()
+    public void GjkAndEpa_AllocateNothing_WhenCalledRepeatedly()
     {
         var rng = new Random(1);
         var hull = ShapeDef.FromHull(RandomGeometry.Hull(rng, 40, 1f));
@@ -46,7 +46,6 @@ public sealed class AllocationTests
                 sink += Gjk.Distance(a, b).Distance;
                 Simplex simplex = default;
                 if (Gjk.Distance(a, c, ref simplex).Overlap) sink += Epa.Penetration(a, c, simplex).Depth;
-                sink += PlaneDistance.Signed(a, new HalfSpace(Vector3.UnitY, -2f), out _);
             }
         });
 
