@@ -36,6 +36,8 @@ public class AngledAndCornerTests
                 Assert.That(Probe.PlaneGap(world, cylinder, Vector3.UnitY, Vector3.Zero), Is.GreaterThan(-1e-4f));
             }
 
+            Assert.That(Probe.Determinant(world.GetPose(cylinder)), Is.EqualTo(1f).Within(1e-5f), "volume is preserved");
+
             foreach (CartoonEvent e in world.Events)
             {
                 if (e.Kind == CartoonEventKind.MaxSquash)
