@@ -33,7 +33,8 @@ public sealed partial class CartoonWorld
         float normalSpeed = Vector3.Dot(relative, n);
         // Rest (§3.5): a slow approach, or a contact made while the centre moves away (the shape turned or stretched
         // into the surface), which the paper stabilises by rotating back rather than flipping over.
-        bool toRest = -normalSpeed < MathF.Max(style.RestSpeed, MinBounceSpeed);
+        // A bounce that would leave with (almost) no normal speed (r = 0) cannot take off either: it rests too.
+        bool toRest = -normalSpeed < MathF.Max(style.RestSpeed, MinBounceSpeed) || style.Restitution * -normalSpeed < MinBounceSpeed;
         CollisionInterpolation interpolation = CollisionInterpolation.Compute(relative, n, d.Stretch, _shape[i].Extent, style, toRest);
         var impactEvent = new CartoonEvent(CartoonEventKind.Impact, Handle(i), ColliderHandle(impact.Collider), impact.Time, contactPoint, n, -normalSpeed);
         if (!toRest && ImpactResponse is { } response)
@@ -63,7 +64,7 @@ public sealed partial class CartoonWorld
         // The axis passes through the normal line at maximum squash (on the side the body comes from), then turns
         // onto -v_out: the forward sign switches at impact, so a vertical bounce does not turn at all.
         Vector3 axisMid = Vector3.Dot(axisIn, n) <= 0f ? -n : n;
-        Vector3 axisOut = toRest ? axisMid : -Vector3.Normalize(interpolation.VelocityOut);
+        Vector3 axisOut = toRest || interpolation.VelocityOut.LengthSquared() < MinBounceSpeed * MinBounceSpeed ? axisMid : -Vector3.Normalize(interpolation.VelocityOut);
         Turn(axisIn, axisMid, n, out Vector3 squashAxis, out float squashAngle);
         Turn(axisMid, axisOut, n, out Vector3 stretchAxis, out float stretchAngle);
 

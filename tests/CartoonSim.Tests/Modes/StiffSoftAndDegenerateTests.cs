@@ -128,6 +128,9 @@ public class StiffSoftAndDegenerateTests
         }
 
         Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.Rest));
-        Assert.That(impacts, Is.LessThanOrEqualTo(2));
+        Assert.That(impacts, Is.EqualTo(1), "with r = 0 the first impact already rests");
+        BodyPose pose = world.GetPose(ball);
+        Assert.That(float.IsFinite(pose.Orientation.X) && float.IsFinite(pose.Center.Y), Is.True);
+        Assert.That(MathF.Abs(pose.PrincipalAxis.Y), Is.EqualTo(1f).Within(1e-4f), "a vertical drop does not turn, even with nothing left to bounce");
     }
 }
