@@ -25,7 +25,7 @@ public sealed partial class CartoonWorld
         if (_deformation == DeformationMode.Planar)
         {
             // A 2D world stays exactly in its plane: GJK's normals carry float noise out of it.
-            n = Vector3.Normalize(new Vector3(n.X, n.Y, 0f));
+            n = InPlane(n);
             contactPoint.Z = m.Center.Z;
         }
 
@@ -147,6 +147,14 @@ public sealed partial class CartoonWorld
         }
 
         return MathF.Min(analyticBound, 1.5f * fastest + _collision[i].ColliderVelocity.Length() + 1e-3f);
+    }
+
+    /// <summary>A unit normal projected into the XY plane of a planar world (kept as is if it has no in-plane part).</summary>
+    private static Vector3 InPlane(Vector3 normal)
+    {
+        var flat = new Vector3(normal.X, normal.Y, 0f);
+        float length = flat.Length();
+        return length > 1e-6f ? flat / length : normal;
     }
 
     /// <summary>The minimal turn taking unit <paramref name="from"/> onto unit <paramref name="to"/> (about Z in a planar world).</summary>

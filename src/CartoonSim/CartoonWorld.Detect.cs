@@ -296,7 +296,7 @@ public sealed partial class CartoonWorld
                 {
                     if (_deformation == DeformationMode.Planar)
                     {
-                        normal = Vector3.Normalize(new Vector3(normal.X, normal.Y, 0f));
+                        normal = InPlane(normal);
                     }
 
                     pose.T -= (d - 0.5f * ContactTolerance) * normal;
