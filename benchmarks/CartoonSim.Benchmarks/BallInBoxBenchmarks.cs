@@ -1,3 +1,4 @@
+using CartoonSim.Scenes;
 using System;
 using System.Collections.Generic;
 using BenchmarkDotNet.Attributes;
@@ -22,7 +23,7 @@ public class BallInBoxBenchmarks
 
     public static IEnumerable<int> Sizes => BenchSizes.BallInBox;
 
-    private BenchScene Scene => BenchScenes.BallInBox(N, seed: 2, restitution: 1f);
+    private SceneDef Scene => BenchScenes.BallInBox(N, seed: 2, restitution: 1f);
 
     [GlobalSetup(Target = nameof(Jitter))]
     public void SetupJitter()
@@ -41,7 +42,7 @@ public class BallInBoxBenchmarks
     [GlobalSetup(Target = nameof(Cartoon))]
     public void SetupCartoon()
     {
-        _cartoon = Scene.CreateWorld();
+        _cartoon = Scene.CreateWorld().World;
         _cartoon.Step(BenchSizes.Dt);
     }
 

@@ -1,3 +1,4 @@
+using CartoonSim.Scenes;
 using System;
 using System.Collections.Generic;
 using BenchmarkDotNet.Attributes;
@@ -31,7 +32,7 @@ public class BreakoutBenchmarks
             return;
         }
 
-        _world = BenchScenes.BreakoutField(Case.Balls, Case.Blocks, seed: 3).CreateWorld();
+        _world = BenchScenes.BreakoutField(Case.Balls, Case.Blocks, seed: 3).CreateWorld().World;
         _world.Step(BenchSizes.Dt);
     }
 

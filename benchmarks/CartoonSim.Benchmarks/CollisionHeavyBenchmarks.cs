@@ -1,3 +1,4 @@
+using CartoonSim.Scenes;
 using System;
 using System.Collections.Generic;
 using BenchmarkDotNet.Attributes;
@@ -32,7 +33,7 @@ public class CollisionHeavyBenchmarks
     [GlobalSetup]
     public void Setup()
     {
-        _world = BenchScenes.FloorDrop(N, seed: 4).CreateWorld();
+        _world = BenchScenes.FloorDrop(N, seed: 4).CreateWorld().World;
         int steps = SteadyState.StepUntilColliding(_world, TargetCollisionShare, maxSteps: 600);
         for (int k = 0; k < SettleSteps; k++)
         {

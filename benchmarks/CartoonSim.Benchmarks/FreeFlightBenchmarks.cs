@@ -1,3 +1,4 @@
+using CartoonSim.Scenes;
 using System.Collections.Generic;
 using BenchmarkDotNet.Attributes;
 using CartoonSim.Benchmarks.Infrastructure;
@@ -19,7 +20,7 @@ public class FreeFlightBenchmarks
     [GlobalSetup]
     public void Setup()
     {
-        _world = BenchScenes.FreeFlight(N, seed: 1).CreateWorld();
+        _world = BenchScenes.FreeFlight(N, seed: 1).CreateWorld().World;
         _world.Step(BenchSizes.Dt);
     }
 

@@ -1,3 +1,4 @@
+using CartoonSim.Scenes;
 using BenchmarkDotNet.Attributes;
 using CartoonSim.Benchmarks.Infrastructure;
 using CartoonSim.Benchmarks.Scenes;
@@ -19,10 +20,7 @@ public class ParallelStepBenchmarks
     [GlobalSetup]
     public void Setup()
     {
-        BenchScene scene = BenchScenes.BallInBox(BenchSizes.Parallel, seed: 2, restitution: 1f);
-        WorldDef def = scene.World;
-        def.WorkerCount = Workers;
-        _world = new BenchScene(scene.Name, def, [.. scene.Bodies], [.. scene.Colliders]).CreateWorld();
+        _world = BenchScenes.BallInBox(BenchSizes.Parallel, seed: 2, restitution: 1f).CreateWorld(workerCount: Workers).World;
         for (int k = 0; k < 60; k++)
         {
             _world.Step(BenchSizes.Dt);

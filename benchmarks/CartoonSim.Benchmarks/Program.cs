@@ -1,3 +1,4 @@
+using CartoonSim.Scenes;
 using System;
 using System.Collections.Generic;
 using System.Linq;
@@ -60,7 +61,7 @@ public static class Program
 
         foreach (BreakoutCase c in new[] { new BreakoutCase(1, 100), new BreakoutCase(1, 1_000), new BreakoutCase(1, 5_000), new BreakoutCase(100, 1_000) })
         {
-            CartoonWorld world = Scenes.BenchScenes.BreakoutField(c.Balls, c.Blocks, seed: 3).CreateWorld();
+            CartoonWorld world = Scenes.BenchScenes.BreakoutField(c.Balls, c.Blocks, seed: 3).CreateWorld().World;
             Console.WriteLine($"// Breakout scene {c}: {world.BodyCount} balls, {world.ColliderCount} colliders (built; not stepped until box colliders are supported)");
         }
     }

@@ -1,3 +1,4 @@
+using CartoonSim.Scenes;
 using System;
 using CartoonSim.Benchmarks.Scenes;
 using JitterWorld = Jitter2.World;
@@ -18,12 +19,12 @@ public static class JitterBoxScene
     /// <summary>Wall thickness (m); the inner face sits on the CartoonSim wall plane.</summary>
     public const float WallThickness = 0.5f;
 
-    public static JitterWorld Create(BenchScene scene)
+    public static JitterWorld Create(SceneDef scene)
     {
         ArgumentNullException.ThrowIfNull(scene);
         var world = new JitterWorld
         {
-            Gravity = ToJitter(scene.World.Gravity),
+            Gravity = ToJitter(scene.Gravity),
             AllowDeactivation = false,
             BroadPhaseFilter = new NoBodyBodyFilter(),
         };
@@ -63,7 +64,7 @@ public static class JitterBoxScene
 
         for (int i = 0; i < scene.Bodies.Count; i++)
         {
-            BodyDef def = scene.Bodies[i];
+            SceneBody def = scene.Bodies[i];
             RigidBody body = world.CreateRigidBody();
             body.AddShape(new SphereShape(def.Shape.Radius));
             body.Position = ToJitter(def.Position);

@@ -1,3 +1,4 @@
+using CartoonSim.Scenes;
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
@@ -29,11 +30,11 @@ public static class StepBreakdown
         Console.WriteLine();
         Console.WriteLine("## Scene ablation (N = 10,000)");
         const int n = 10_000;
-        Report("free flight, no collider", BenchScenes.FreeFlight(n, 1).CreateWorld(), n);
-        Report("box scene, 1 far plane (no impact)", WithFarPlanes(BenchScenes.BallInBox(n, 2, 1f), 1).CreateWorld(), n);
-        Report("box scene, 6 far planes (no impact)", WithFarPlanes(BenchScenes.BallInBox(n, 2, 1f), 6).CreateWorld(), n);
-        Report("box scene, 6 walls (real)", BenchScenes.BallInBox(n, 2, 1f).CreateWorld(), n);
-        CartoonWorld floor = BenchScenes.FloorDrop(n, 4).CreateWorld();
+        Report("free flight, no collider", BenchScenes.FreeFlight(n, 1).CreateWorld().World, n);
+        Report("box scene, 1 far plane (no impact)", WithFarPlanes(BenchScenes.BallInBox(n, 2, 1f), 1).CreateWorld().World, n);
+        Report("box scene, 6 far planes (no impact)", WithFarPlanes(BenchScenes.BallInBox(n, 2, 1f), 6).CreateWorld().World, n);
+        Report("box scene, 6 walls (real)", BenchScenes.BallInBox(n, 2, 1f).CreateWorld().World, n);
+        CartoonWorld floor = BenchScenes.FloorDrop(n, 4).CreateWorld().World;
         SteadyState.StepUntilColliding(floor, CollisionHeavyBenchmarks.TargetCollisionShare, 600);
         Settle(floor);
         Report($"floor drop, {SteadyState.CollisionShare(floor):P0} in collision", floor, n);
@@ -57,9 +58,9 @@ public static class StepBreakdown
         const int n = 10_000;
         CartoonWorld world = scene switch
         {
-            "box" => BenchScenes.BallInBox(n, 2, 1f).CreateWorld(),
-            "floor" => BenchScenes.FloorDrop(n, 4).CreateWorld(),
-            _ => BenchScenes.FreeFlight(n, 1).CreateWorld(),
+            "box" => BenchScenes.BallInBox(n, 2, 1f).CreateWorld().World,
+            "floor" => BenchScenes.FloorDrop(n, 4).CreateWorld().World,
+            _ => BenchScenes.FreeFlight(n, 1).CreateWorld().World,
         };
         if (scene == "floor")
         {
@@ -87,22 +88,17 @@ public static class StepBreakdown
         }
     }
 
-    private static BenchScene WithFarPlanes(BenchScene scene, int planes)
+    private static SceneDef WithFarPlanes(SceneDef scene, int planes)
     {
-        var colliders = new List<ColliderDef>();
+        // The box's bodies with its walls replaced by planes 100 km away: detection cost without impacts.
+        var colliders = new List<SceneCollider>();
         for (int k = 0; k < planes; k++)
         {
             Vector3 normal = (k % 3) switch { 0 => Vector3.UnitX, 1 => Vector3.UnitY, _ => Vector3.UnitZ } * (k < 3 ? 1f : -1f);
-            colliders.Add(ColliderDef.HalfSpace(normal, -1e5f * normal));
+            colliders.Add(SceneCollider.HalfSpace(normal, -1e5f * normal));
         }
 
-        var bodies = new BodyDef[scene.Bodies.Count];
-        for (int i = 0; i < bodies.Length; i++)
-        {
-            bodies[i] = scene.Bodies[i];
-        }
-
-        return new BenchScene(scene.Name + " far", scene.World, bodies, colliders.ToArray());
+        return new SceneDef(scene.Name + " far", scene.Gravity, scene.Deformation, scene.Bodies, colliders);
     }
 
     private static void Report(string label, CartoonWorld world, int n)
@@ -207,8 +203,8 @@ public static class StepBreakdown
 
     private static void Drift()
     {
-        CartoonWorld floor = BenchScenes.FloorDrop(1_000, 4).CreateWorld();
-        CartoonWorld box = BenchScenes.BallInBox(1_000, 2, 1f).CreateWorld();
+        CartoonWorld floor = BenchScenes.FloorDrop(1_000, 4).CreateWorld().World;
+        CartoonWorld box = BenchScenes.BallInBox(1_000, 2, 1f).CreateWorld().World;
         using Jitter2.World jitter = JitterBoxScene.Create(BenchScenes.BallInBox(1_000, 2, 1f));
         for (int second = 0; second <= 60; second++)
         {

@@ -7,7 +7,7 @@ namespace CartoonSim.Scenes;
 
 /// <summary>
 /// A complete scene: world settings, bodies and colliders, in order. Immutable and validated on creation (including
-/// the planar-deformation rules the world would otherwise reject), so <see cref="CreateWorld"/> cannot fail halfway.
+/// the planar-deformation rules the world would otherwise reject), so <see cref="CreateWorld()"/> cannot fail halfway.
 /// Read one with <see cref="SceneReader"/>, write one with <see cref="SceneWriter"/>, build common ones with <see cref="SceneLibrary"/>.
 /// </summary>
 public sealed class SceneDef : IEquatable<SceneDef>
@@ -81,7 +81,10 @@ public sealed class SceneDef : IEquatable<SceneDef>
     /// the scene. Ids are returned in scene order.
     /// </summary>
     /// <exception cref="ArgumentException">A hull's points are degenerate (parameter name is its scene path); no world is created.</exception>
-    public SceneInstance CreateWorld()
+    public SceneInstance CreateWorld() => CreateWorld(workerCount: 1);
+
+    /// <summary>Builds the world with <paramref name="workerCount"/> threads per step (see <see cref="WorldDef.WorkerCount"/>).</summary>
+    public SceneInstance CreateWorld(int workerCount)
     {
         var bodyDefs = new BodyDef[_bodies.Length];
         for (int i = 0; i < bodyDefs.Length; i++)
@@ -102,6 +105,7 @@ public sealed class SceneDef : IEquatable<SceneDef>
             BodyCapacity = Math.Max(1, bodyDefs.Length),
             ColliderCapacity = Math.Max(1, colliderDefs.Length),
             EventCapacity = Math.Max(256, 4 * bodyDefs.Length),
+            WorkerCount = workerCount,
         });
         var bodyIds = new BodyId[bodyDefs.Length];
         for (int i = 0; i < bodyDefs.Length; i++)

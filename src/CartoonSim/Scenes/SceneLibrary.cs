@@ -69,16 +69,20 @@ public static class SceneLibrary
     /// closed 20 m cube centred on the origin (six half-spaces, normals pointing inwards), under earth gravity, with the
     /// Figure 1 style and the given restitution.
     /// </summary>
-    public static SceneDef BallInBox(int count, int seed, float restitution = 1f)
+    /// <param name="count">Number of balls.</param>
+    /// <param name="seed">Random seed for positions and velocities.</param>
+    /// <param name="restitution">Restitution of the Figure 1 style the balls get when <paramref name="style"/> is null.</param>
+    /// <param name="style">A style for every ball instead (benchmarks use rest speed 0 so the workload never settles).</param>
+    public static SceneDef BallInBox(int count, int seed, float restitution = 1f, CartoonStyle? style = null)
     {
         CheckCount(count, nameof(count));
-        CartoonStyle style = CartoonStyle.Figure1.WithRestitution(restitution);
-        const float half = 10f;
+        CartoonStyle ballStyle = style ?? CartoonStyle.Figure1.WithRestitution(restitution);
+        const float half = BoxHalfSize;
         var random = new Random(seed);
         var bodies = new SceneBody[count];
         for (int i = 0; i < count; i++)
         {
-            bodies[i] = new SceneBody(SceneShape.Sphere(0.5f), RandomVector(random, half - 2f), RandomVector(random, 5f), style, i);
+            bodies[i] = new SceneBody(SceneShape.Sphere(0.5f), RandomVector(random, half - 2f), RandomVector(random, 5f), ballStyle, i);
         }
 
         var walls = new List<SceneCollider>(6);
@@ -109,7 +113,10 @@ public static class SceneLibrary
     /// <paramref name="count"/> bodies in a square grid (1.5 m pitch) dropped from rest from random heights (2 to 10 m)
     /// onto a floor at y = 0; shapes cycle sphere, cylinder, box and styles cycle the presets.
     /// </summary>
-    public static SceneDef FloorDrop(int count, int seed)
+    /// <param name="count">Number of bodies.</param>
+    /// <param name="seed">Random seed for the drop heights.</param>
+    /// <param name="style">One style for every body instead of cycling the presets (null: cycle).</param>
+    public static SceneDef FloorDrop(int count, int seed, CartoonStyle? style = null)
     {
         CheckCount(count, nameof(count));
         var random = new Random(seed);
@@ -122,7 +129,7 @@ public static class SceneLibrary
         for (int i = 0; i < count; i++)
         {
             var position = new Vector3(origin + pitch * (i % side), 2f + 8f * random.NextSingle(), origin + pitch * (i / side));
-            bodies[i] = new SceneBody(shapes[i % shapes.Length], position, Vector3.Zero, Vertical, styles[i % styles.Length], i);
+            bodies[i] = new SceneBody(shapes[i % shapes.Length], position, Vector3.Zero, Vertical, style ?? styles[i % styles.Length], i);
         }
 
         return new SceneDef("floor-drop", EarthGravity, DeformationMode.Volume, bodies, [Floor()]);
@@ -135,7 +142,12 @@ public static class SceneLibrary
     /// moving at 10 m/s in random directions, with restitution 1. Open at the bottom. Collider tags:
     /// <see cref="WallTag"/>, <see cref="PaddleTag"/>, <see cref="BlockTagBase"/> + block index.
     /// </summary>
-    public static SceneDef BreakoutField(int balls, int blocks, int seed)
+    /// <param name="balls">Number of balls.</param>
+    /// <param name="blocks">Number of static blocks.</param>
+    /// <param name="seed">Random seed for the balls.</param>
+    /// <param name="closed">Close the bottom with a floor below the paddle, so balls are never lost (steady benchmarks).</param>
+    /// <param name="style">A style for the balls instead of Figure 1 with restitution 1.</param>
+    public static SceneDef BreakoutField(int balls, int blocks, int seed, bool closed = false, CartoonStyle? style = null)
     {
         CheckCount(balls, nameof(balls));
         CheckCount(blocks, nameof(blocks));
@@ -155,6 +167,11 @@ public static class SceneLibrary
             SceneCollider.HalfSpace(-Vector3.UnitY, new Vector3(0f, top, 0f), userTag: WallTag),
             SceneCollider.Box(new Vector3(0f, 1f, 0f), new Vector3(2f, 0.25f, 0.5f), isKinematic: true, userTag: PaddleTag),
         };
+        if (closed)
+        {
+            colliders.Add(SceneCollider.HalfSpace(Vector3.UnitY, new Vector3(0f, -1f, 0f), userTag: WallTag));
+        }
+
         float left = -0.5f * (columns - 1) * pitchX;
         var blockHalf = new Vector3(0.5f, 0.2f, 0.5f);
         for (int i = 0; i < blocks; i++)
@@ -164,7 +181,7 @@ public static class SceneLibrary
         }
 
         var random = new Random(seed);
-        CartoonStyle style = CartoonStyle.Figure1.WithRestitution(1f);
+        CartoonStyle ballStyle = style ?? CartoonStyle.Figure1.WithRestitution(1f);
         var bodies = new SceneBody[balls];
         for (int i = 0; i < balls; i++)
         {
@@ -172,11 +189,14 @@ public static class SceneLibrary
             double angle = (random.NextDouble() * 2.0 - 1.0) * Math.PI / 3.0 + (random.Next(2) == 0 ? Math.PI / 2.0 : -Math.PI / 2.0);
             var velocity = 10f * new Vector3((float)Math.Cos(angle), (float)Math.Sin(angle), 0f);
             var position = new Vector3((halfWidth - 1f) * (2f * random.NextSingle() - 1f), 3f + (blockTop - rows * pitchY - 5f) * random.NextSingle(), 0f);
-            bodies[i] = new SceneBody(SceneShape.Sphere(0.25f), position, velocity, style, i);
+            bodies[i] = new SceneBody(SceneShape.Sphere(0.25f), position, velocity, ballStyle, i);
         }
 
         return new SceneDef("breakout-field", Vector3.Zero, DeformationMode.Planar, bodies, colliders);
     }
+
+    /// <summary>Half the inner side of the <see cref="BallInBox"/> cube (m): its walls are the planes x, y, z = +-10.</summary>
+    public const float BoxHalfSize = 10f;
 
     /// <summary>Start of the Figure 7 ball (m).</summary>
     internal static readonly Vector3 Figure7Start = new(0.4f, 3f, 0f);

@@ -64,7 +64,7 @@ public sealed class SceneShape : IEquatable<SceneShape>
 
     /// <summary>
     /// The convex hull of at least 4 finite points. Degenerate (coplanar) point sets are detected when the hull is
-    /// built, by <see cref="ToShapeDef"/> (which <see cref="SceneDef.CreateWorld"/> calls before creating the world).
+    /// built, by <see cref="ToShapeDef"/> (which <see cref="SceneDef.CreateWorld()"/> calls before creating the world).
     /// </summary>
     public static SceneShape Hull(ReadOnlySpan<Vector3> points)
     {
