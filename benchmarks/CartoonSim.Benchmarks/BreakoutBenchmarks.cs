@@ -14,7 +14,7 @@ namespace CartoonSim.Benchmarks;
 [BenchmarkCategory("Breakout")]
 public class BreakoutBenchmarks
 {
-    private CartoonWorld? _world;
+    private CartoonWorld _world = null!;
 
     [ParamsSource(nameof(Cases))]
     public BreakoutCase Case { get; set; } = null!;
@@ -24,18 +24,10 @@ public class BreakoutBenchmarks
     [GlobalSetup]
     public void Setup()
     {
-        if (!BoxColliderSupport.IsSupported)
-        {
-            // Reached only when the config filter was bypassed: time an empty call rather than fail the run.
-            Console.WriteLine("// " + BoxColliderSupport.SkipMessage);
-            _world = null;
-            return;
-        }
-
         _world = BenchScenes.BreakoutField(Case.Balls, Case.Blocks, seed: 3).CreateWorld().World;
         _world.Step(BenchSizes.Dt);
     }
 
     [Benchmark]
-    public void Step() => _world?.Step(BenchSizes.Dt);
+    public void Step() => _world.Step(BenchSizes.Dt);
 }

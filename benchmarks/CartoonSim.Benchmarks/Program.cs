@@ -30,7 +30,6 @@ public static class Program
         if (smoke)
         {
             Environment.SetEnvironmentVariable(BenchSizes.SmokeVariable, "1");
-            CheckBreakoutScenesBuild();
         }
 
         if (!rest.Contains("--filter") && !rest.Contains("-f") && !rest.Contains("--list") && !rest.Contains("--help"))
@@ -49,20 +48,5 @@ public static class Program
         }
 
         return 0;
-    }
-
-    /// <summary>While box colliders cannot be stepped, at least check that every breakout scene is a valid world.</summary>
-    private static void CheckBreakoutScenesBuild()
-    {
-        if (BoxColliderSupport.IsSupported)
-        {
-            return;
-        }
-
-        foreach (BreakoutCase c in new[] { new BreakoutCase(1, 100), new BreakoutCase(1, 1_000), new BreakoutCase(1, 5_000), new BreakoutCase(100, 1_000) })
-        {
-            CartoonWorld world = Scenes.BenchScenes.BreakoutField(c.Balls, c.Blocks, seed: 3).CreateWorld().World;
-            Console.WriteLine($"// Breakout scene {c}: {world.BodyCount} balls, {world.ColliderCount} colliders (built; not stepped until box colliders are supported)");
-        }
     }
 }

@@ -37,32 +37,9 @@ public static class BenchConfig
             .AddLogger(BenchmarkDotNet.Loggers.ConsoleLogger.Default)
             .AddExporter(BenchmarkDotNet.Exporters.MarkdownExporter.GitHub)
             .AddExporter(BenchmarkDotNet.Exporters.Csv.CsvExporter.Default)
-            .AddFilter(new SimpleFilter(IncludeBreakout))
             .WithSummaryStyle(SummaryStyle.Default.WithRatioStyle(RatioStyle.Value))
             .WithOrderer(new BenchmarkDotNet.Order.DefaultOrderer(BenchmarkDotNet.Order.SummaryOrderPolicy.Declared))
             .WithOptions(ConfigOptions.DisableLogFile);
         return config;
-    }
-
-    private static bool IncludeBreakout(BenchmarkDotNet.Running.BenchmarkCase benchmarkCase)
-    {
-        if (benchmarkCase.Descriptor.Type != typeof(BreakoutBenchmarks) || BoxColliderSupport.IsSupported)
-        {
-            return true;
-        }
-
-        WarnOnce();
-        return false;
-    }
-
-    private static bool _warned;
-
-    private static void WarnOnce()
-    {
-        if (!_warned)
-        {
-            _warned = true;
-            Console.WriteLine("// " + BoxColliderSupport.SkipMessage);
-        }
     }
 }
