@@ -333,7 +333,8 @@ public sealed partial class CartoonWorld
         }
 
         var trajectory = new CollisionTrajectory { World = this, Body = i, Start = from, PointSpeed = c.PointSpeed };
-        trajectory.PoseAt(0f, out Affine pose);
+        // The body's current state is its collision pose at `from` (set by the impact or the last evaluation).
+        Affine pose = Affine.FromRotationScale(_deform[i].Orientation, Stretch.Scale(_deform[i].Stretch, _deformation), _motion[i].Center);
         Aabb bounds = Aabb.OfMapped(_shape[i].Shape, pose).Expand(c.PointSpeed * horizon + 4f * ContactTolerance);
         int candidates = GatherCandidates(lane, bounds);
         ref readonly CollisionInterpolation interp = ref c.Interpolation;
