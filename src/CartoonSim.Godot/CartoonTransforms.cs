@@ -12,9 +12,7 @@ public static class CartoonTransforms
     public static double TimeAt(CartoonWorld world, float alpha)
     {
         ArgumentNullException.ThrowIfNull(world);
-        double a = Math.Clamp((double)alpha, 0.0, 1.0);
-        double previous = world.PreviousTime;
-        return a >= 1.0 ? world.Time : previous + (world.Time - previous) * a;
+        return world.TimeAt(alpha);
     }
 
     /// <summary>The transform of <paramref name="body"/> at <paramref name="alpha"/> of the way through the last step.</summary>

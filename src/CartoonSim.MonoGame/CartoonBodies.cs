@@ -113,8 +113,6 @@ public sealed class CartoonBodies
     public static double TimeAt(CartoonWorld world, float alpha)
     {
         ArgumentNullException.ThrowIfNull(world);
-        double a = Math.Clamp((double)alpha, 0.0, 1.0);
-        double previous = world.PreviousTime;
-        return a >= 1.0 ? world.Time : previous + (world.Time - previous) * a;
+        return world.TimeAt(alpha);
     }
 }

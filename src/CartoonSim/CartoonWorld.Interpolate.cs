@@ -9,6 +9,16 @@ namespace CartoonSim;
 public sealed partial class CartoonWorld
 {
     /// <summary>
+    /// The world time <paramref name="alpha"/> of the way through the last step (alpha clamped to [0, 1]):
+    /// <see cref="PreviousTime"/> at 0, <see cref="Time"/> at 1. Feed it to <see cref="GetPose(BodyId, double)"/>.
+    /// </summary>
+    public double TimeAt(float alpha)
+    {
+        double a = Math.Clamp((double)alpha, 0.0, 1.0);
+        return a >= 1.0 ? _time : _previousTime + ((_time - _previousTime) * a);
+    }
+
+    /// <summary>
     /// The body's pose at any <paramref name="time"/> inside the last step, for render interpolation. From the body's
     /// last event (or the step start) to the step end the pose is evaluated exactly from the running free-space segment,
     /// collision or rest; before that event it is blended between the pose at the step start and the pose at the end.

@@ -85,10 +85,5 @@ public sealed class FixedStepper
 
     /// <summary>The world time to render at: <see cref="Alpha"/> of the way from the last step's start to its end.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public double RenderTime()
-    {
-        double previous = World.PreviousTime;
-        float alpha = Alpha;
-        return alpha >= 1f ? World.Time : previous + ((World.Time - previous) * alpha);
-    }
+    public double RenderTime() => World.TimeAt(Alpha);
 }

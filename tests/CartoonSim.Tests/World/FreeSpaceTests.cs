@@ -132,6 +132,19 @@ public class FreeSpaceTests
     }
 
     [Test]
+    public void TimeAt_InterpolatesInsideLastStep_AndClampsAlpha()
+    {
+        var (world, _) = Throw(Vector3.Zero, Vector3.UnitX);
+        world.Step(1f);
+        world.Step(0.5f);
+        Assert.That(world.TimeAt(0f), Is.EqualTo(1.0));
+        Assert.That(world.TimeAt(0.5f), Is.EqualTo(1.25).Within(1e-9));
+        Assert.That(world.TimeAt(1f), Is.EqualTo(1.5));
+        Assert.That(world.TimeAt(3f), Is.EqualTo(1.5));
+        Assert.That(world.TimeAt(-1f), Is.EqualTo(1.0));
+    }
+
+    [Test]
     public void Planar_PreservesArea_AndStaysInPlane()
     {
         var world = new CartoonWorld(new WorldDef { Deformation = DeformationMode.Planar });
