@@ -44,6 +44,39 @@ public static class SceneFiles
     }
 
     /// <summary>
+    /// Loads one scene file and builds its world (hull and collider validation happens there); on failure writes the
+    /// reason to <paramref name="stderr"/> and returns the exit code, else <see cref="ExitCodes.Ok"/>.
+    /// </summary>
+    public static int TryBuild(string path, TextWriter stderr, out SceneDef? scene, out SceneInstance? instance)
+    {
+        ArgumentNullException.ThrowIfNull(path);
+        ArgumentNullException.ThrowIfNull(stderr);
+        scene = null;
+        instance = null;
+        try
+        {
+            scene = SceneReader.Load(path);
+            instance = scene.CreateWorld();
+            return ExitCodes.Ok;
+        }
+        catch (SceneFormatException ex)
+        {
+            stderr.WriteLine($"error: invalid scene: {ex.Message}");
+            return ExitCodes.BadScene;
+        }
+        catch (ArgumentException ex)
+        {
+            stderr.WriteLine($"error: invalid scene {path}: {ex.Message}");
+            return ExitCodes.BadScene;
+        }
+        catch (Exception ex) when (ex is IOException or UnauthorizedAccessException)
+        {
+            stderr.WriteLine($"error: cannot read scene '{path}': {ex.Message}");
+            return ExitCodes.Failure;
+        }
+    }
+
+    /// <summary>
     /// Loads and validates one or more comma-separated scene files (each also resolved by <see cref="Resolve"/>);
     /// on failure writes the reason to <paramref name="stderr"/> and returns the exit code, else <see cref="ExitCodes.Ok"/>.
     /// </summary>
@@ -55,27 +88,13 @@ public static class SceneFiles
         foreach (string part in list.Split(',', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries))
         {
             string path = Resolve(part);
-            try
+            int code = TryBuild(path, stderr, out SceneDef? scene, out _);
+            if (code != ExitCodes.Ok)
             {
-                SceneDef scene = SceneReader.Load(path);
-                _ = scene.CreateWorld(); // hull and collider validation happens when the world is built
-                scenes.Add((path, scene));
+                return code;
             }
-            catch (SceneFormatException ex)
-            {
-                stderr.WriteLine($"error: invalid scene: {ex.Message}");
-                return ExitCodes.BadScene;
-            }
-            catch (ArgumentException ex)
-            {
-                stderr.WriteLine($"error: invalid scene {path}: {ex.Message}");
-                return ExitCodes.BadScene;
-            }
-            catch (Exception ex) when (ex is IOException or UnauthorizedAccessException)
-            {
-                stderr.WriteLine($"error: cannot read scene '{path}': {ex.Message}");
-                return ExitCodes.Failure;
-            }
+
+            scenes.Add((path, scene!));
         }
 
         if (scenes.Count == 0)

@@ -357,17 +357,6 @@ public sealed partial class CartoonWorld
         public readonly BodyId Current => _world.Handle(_index);
 
         /// <summary>Advances to the next live body.</summary>
-        public bool MoveNext()
-        {
-            while (++_index < _world._bodyHighWater)
-            {
-                if (_world._bodySlots[_index].Alive)
-                {
-                    return true;
-                }
-            }
-
-            return false;
-        }
+        public bool MoveNext() => Slot.MoveToNextLive(_world._bodySlots, _world._bodyHighWater, ref _index);
     }
 }

@@ -236,17 +236,6 @@ public sealed partial class CartoonWorld
         public readonly ColliderId Current => _world.ColliderHandle(_index);
 
         /// <summary>Advances to the next live collider.</summary>
-        public bool MoveNext()
-        {
-            while (++_index < _world._colliderHighWater)
-            {
-                if (_world._colliderSlots[_index].Alive)
-                {
-                    return true;
-                }
-            }
-
-            return false;
-        }
+        public bool MoveNext() => Slot.MoveToNextLive(_world._colliderSlots, _world._colliderHighWater, ref _index);
     }
 }

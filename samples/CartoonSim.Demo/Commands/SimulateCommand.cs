@@ -64,27 +64,13 @@ public sealed class SimulateCommand : ICommand
             return ExitCodes.Usage;
         }
 
-        SceneInstance instance;
-        try
+        int loaded = SceneFiles.TryBuild(scenePath, stderr, out _, out SceneInstance? built);
+        if (loaded != ExitCodes.Ok)
         {
-            instance = SceneReader.Load(scenePath).CreateWorld();
-        }
-        catch (SceneFormatException ex)
-        {
-            stderr.WriteLine($"error: invalid scene: {ex.Message}");
-            return ExitCodes.BadScene;
-        }
-        catch (ArgumentException ex)
-        {
-            stderr.WriteLine($"error: invalid scene {scenePath}: {ex.Message}");
-            return ExitCodes.BadScene;
-        }
-        catch (Exception ex) when (ex is IOException or UnauthorizedAccessException)
-        {
-            stderr.WriteLine($"error: cannot read scene '{scenePath}': {ex.Message}");
-            return ExitCodes.Failure;
+            return loaded;
         }
 
+        SceneInstance instance = built!;
         int bodies = instance.Bodies.Count;
         if (tracePath is not null && frames * bodies > MaxTraceRows)
         {

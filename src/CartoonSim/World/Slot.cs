@@ -11,4 +11,18 @@ internal struct Slot
 
     /// <summary>True while the slot holds a live object.</summary>
     public bool Alive;
+
+    /// <summary>Advances <paramref name="index"/> to the next live slot below <paramref name="highWater"/>; false past the end.</summary>
+    public static bool MoveToNextLive(Slot[] slots, int highWater, ref int index)
+    {
+        while (++index < highWater)
+        {
+            if (slots[index].Alive)
+            {
+                return true;
+            }
+        }
+
+        return false;
+    }
 }
