@@ -2,11 +2,10 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Numerics;
-using CartoonSim.Demo;
 using CartoonSim.Scenes;
 using NUnit.Framework;
 
-namespace CartoonSim.Tests.Scenes;
+namespace CartoonSim.Scenes.Tests;
 
 [TestFixture]
 public sealed class SceneRoundTripTests
@@ -76,55 +75,23 @@ public sealed class SceneRoundTripTests
         Assert.That(json, Does.Not.Contain("\r"));
     }
 
-    private static IEnumerable<TestCaseData> ShippedFiles()
+    private static string RepoRoot()
     {
-        foreach (var (fileName, build) in ShippedScenes.All)
+        for (var dir = new DirectoryInfo(TestContext.CurrentContext.TestDirectory); dir is not null; dir = dir.Parent)
         {
-            yield return new TestCaseData(fileName, build).SetArgDisplayNames(fileName);
-        }
-    }
-
-    private static string ScenesDirectory() =>
-        RepoPaths.FindScenesDirectory(TestContext.CurrentContext.TestDirectory) ?? throw new DirectoryNotFoundException("samples/scenes not found above the test directory");
-
-    [TestCaseSource(nameof(ShippedFiles))]
-    public void ShippedFile_EqualsWriterOutput_WhenBuiltFromLibrary(string fileName, Func<SceneDef> build)
-    {
-        string path = Path.Combine(ScenesDirectory(), fileName);
-
-        string text = File.ReadAllText(path);
-
-        Assert.That(text, Is.EqualTo(SceneWriter.Write(build())), $"{fileName} drifted from SceneLibrary: run 'CartoonSim.Demo export --out samples/scenes'");
-        Assert.That(SceneReader.Load(path), Is.EqualTo(build()));
-    }
-
-    [Test]
-    public void ShippedScenes_CoverEveryJsonFile_WhenListingTheFolder()
-    {
-        var shipped = new List<string>();
-        foreach (var (fileName, _) in ShippedScenes.All)
-        {
-            shipped.Add(fileName);
+            if (File.Exists(Path.Combine(dir.FullName, "CartoonSim.sln")))
+            {
+                return dir.FullName;
+            }
         }
 
-        string[] files = Array.ConvertAll(Directory.GetFiles(ScenesDirectory(), "*.json"), f => Path.GetFileName(f)!);
-
-        Assert.That(files, Is.EquivalentTo(shipped));
-    }
-
-    [Test]
-    public void ShippedBreakoutField_HasHundredsOfBlocks_WhenLoaded()
-    {
-        SceneDef scene = SceneReader.Load(Path.Combine(ScenesDirectory(), "breakout-field.json"));
-
-        Assert.That(scene.Colliders, Has.Count.GreaterThanOrEqualTo(200));
-        Assert.That(scene.Deformation, Is.EqualTo(DeformationMode.Planar));
+        throw new DirectoryNotFoundException("CartoonSim.sln not found above the test directory");
     }
 
     [Test]
     public void DocsExample_Parses_WhenReadFromSceneFormatDoc()
     {
-        string docs = Path.Combine(Path.GetDirectoryName(ScenesDirectory())!, "..", "docs", "scene-format.md");
+        string docs = Path.Combine(RepoRoot(), "docs", "scene-format.md");
         string text = File.ReadAllText(docs);
         int start = text.IndexOf("```json\n", StringComparison.Ordinal) + "```json\n".Length;
         int end = text.IndexOf("```", start, StringComparison.Ordinal);

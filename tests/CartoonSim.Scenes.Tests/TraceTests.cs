@@ -4,7 +4,7 @@ using System.IO;
 using CartoonSim.Scenes;
 using NUnit.Framework;
 
-namespace CartoonSim.Tests.Scenes;
+namespace CartoonSim.Scenes.Tests;
 
 [TestFixture]
 public sealed class TraceTests

@@ -5,7 +5,7 @@ using CartoonSim.Demo;
 using CartoonSim.Scenes;
 using NUnit.Framework;
 
-namespace CartoonSim.Tests.Scenes;
+namespace CartoonSim.Samples.Tests;
 
 [TestFixture]
 public sealed class DemoCommandTests

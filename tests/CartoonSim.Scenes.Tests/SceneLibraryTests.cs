@@ -6,7 +6,7 @@ using CartoonSim.Scenes;
 using CartoonSim.Shapes;
 using NUnit.Framework;
 
-namespace CartoonSim.Tests.Scenes;
+namespace CartoonSim.Scenes.Tests;
 
 [TestFixture]
 public sealed class SceneLibraryTests
