@@ -44,7 +44,7 @@ public sealed class SceneCollider : IEquatable<SceneCollider>
     /// <summary>Hull points (local, m); empty for other kinds.</summary>
     public IReadOnlyList<Vector3> Points => _points;
 
-    /// <summary>True for a collider the game moves (<see cref="CartoonWorld.MoveKinematic"/>).</summary>
+    /// <summary>True for a collider the game moves (<see cref="CartoonWorld.MoveKinematic(ColliderId, System.Numerics.Vector3)"/>).</summary>
     public bool IsKinematic { get; }
 
     /// <summary>The game's tag for the collider.</summary>

@@ -1,6 +1,6 @@
 namespace CartoonSim;
 
-/// <summary>The three modes of a body (paper §3 and §3.5).</summary>
+/// <summary>The modes of a body: the paper's three (§3, §3.5) and sliding, its future work.</summary>
 public enum BodyMode : byte
 {
     /// <summary>Ballistic point-mass flight; stretch follows speed, the principal axis follows the direction of travel.</summary>
@@ -9,4 +9,6 @@ public enum BodyMode : byte
     Collision = 1,
     /// <summary>At rest on a surface, undeformed, until the game (or a moving collider) pushes it.</summary>
     Rest = 2,
+    /// <summary>Sliding (or rolling) along a supporting surface under gravity and friction, stretched along its motion.</summary>
+    Slide = 3,
 }

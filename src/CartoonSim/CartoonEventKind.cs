@@ -15,4 +15,8 @@ public enum CartoonEventKind : byte
     WokeUp = 4,
     /// <summary>A second surface was touched during a collision and queued as a pending contact (<c>pending</c>).</summary>
     ContactQueued = 5,
+    /// <summary>The body started sliding (or rolling) along a surface (<c>slide</c>).</summary>
+    SlideStarted = 6,
+    /// <summary>The body stopped sliding: it came to rest, left the surface or hit something (<c>slide_end</c>).</summary>
+    SlideEnded = 7,
 }

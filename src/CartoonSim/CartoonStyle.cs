@@ -29,6 +29,9 @@ public readonly record struct CartoonStyle
         StretchRate = stretchRate;
         SquashRate = squashRate;
         RestSpeed = restSpeed;
+        MaxPhaseDuration = DefaultMaxPhaseDuration;
+        Friction = DefaultFriction;
+        RollingFriction = DefaultRollingFriction;
     }
 
     /// <summary>Largest accepted <see cref="MaxStretch"/>.</summary>
@@ -58,6 +61,37 @@ public readonly record struct CartoonStyle
     /// <summary>Normal impact speed (m/s) under which a collision brings the body to rest.</summary>
     public float RestSpeed { get; }
 
+    /// <summary>
+    /// Longest duration (s) of each half of a collision, in (0, +inf]: the squash phases slow down with k_sq and with the
+    /// impact speed (the paper's slowed time), and this only guards against an impact speed tending to zero.
+    /// Default <see cref="DefaultMaxPhaseDuration"/>; +inf turns the cap off.
+    /// </summary>
+    public float MaxPhaseDuration { get; private init; }
+
+    /// <summary>
+    /// True when the body never rests nor slides: every contact bounces, however small (the explicit opt-in to endless
+    /// micro-bounces; a numerical floor of <see cref="CartoonWorld.MinBounceSpeed"/> still ends them).
+    /// </summary>
+    public bool NeverRest { get; private init; }
+
+    /// <summary>Coulomb friction coefficient (mu, in [0, 10]) of a sliding contact and of resting on a slope. Default 0.5.</summary>
+    public float Friction { get; private init; }
+
+    /// <summary>True when a sphere rolls instead of sliding: it spins at |v|/radius and slows by <see cref="RollingFriction"/>.</summary>
+    public bool Rolls { get; private init; }
+
+    /// <summary>Rolling resistance coefficient (in [0, 10]) of a rolling sphere. Default 0.05.</summary>
+    public float RollingFriction { get; private init; }
+
+    /// <summary>Default <see cref="MaxPhaseDuration"/> (s): generous, so k_sq down to 0.01 keeps its slowed time.</summary>
+    public const float DefaultMaxPhaseDuration = 60f;
+
+    /// <summary>Default <see cref="Friction"/>.</summary>
+    public const float DefaultFriction = 0.5f;
+
+    /// <summary>Default <see cref="RollingFriction"/>.</summary>
+    public const float DefaultRollingFriction = 0.05f;
+
     /// <summary>The parameters of the paper's Figure 1: r 0.5, s_max 2, s_min 0.5, k_str 0.1, k_sq 1 (rest speed 0.5 m/s).</summary>
     public static CartoonStyle Figure1 => new(0.5f, 2.0f, 0.5f, 0.1f, 1.0f, 0.5f);
 
@@ -80,19 +114,51 @@ public readonly record struct CartoonStyle
     public static CartoonStyle Default => Figure1;
 
     /// <summary>True when this value was created by the constructor (the zero value is not a valid style).</summary>
-    public bool IsValid => MaxStretch >= 1f && MinSquash > 0f && SquashRate > 0f;
+    public bool IsValid => MaxStretch >= 1f && MinSquash > 0f && SquashRate > 0f && MaxPhaseDuration > 0f;
 
     /// <summary>Returns a copy with a different restitution.</summary>
-    public CartoonStyle WithRestitution(float restitution) => new(restitution, MaxStretch, MinSquash, StretchRate, SquashRate, RestSpeed);
+    public CartoonStyle WithRestitution(float restitution) => Keep(new(restitution, MaxStretch, MinSquash, StretchRate, SquashRate, RestSpeed));
 
     /// <summary>Returns a copy with different stretch and squash limits.</summary>
-    public CartoonStyle WithLimits(float maxStretch, float minSquash) => new(Restitution, maxStretch, minSquash, StretchRate, SquashRate, RestSpeed);
+    public CartoonStyle WithLimits(float maxStretch, float minSquash) => Keep(new(Restitution, maxStretch, minSquash, StretchRate, SquashRate, RestSpeed));
 
     /// <summary>Returns a copy with different stretch and squash rates.</summary>
-    public CartoonStyle WithRates(float stretchRate, float squashRate) => new(Restitution, MaxStretch, MinSquash, stretchRate, squashRate, RestSpeed);
+    public CartoonStyle WithRates(float stretchRate, float squashRate) => Keep(new(Restitution, MaxStretch, MinSquash, stretchRate, squashRate, RestSpeed));
 
     /// <summary>Returns a copy with a different rest speed.</summary>
-    public CartoonStyle WithRestSpeed(float restSpeed) => new(Restitution, MaxStretch, MinSquash, StretchRate, SquashRate, restSpeed);
+    public CartoonStyle WithRestSpeed(float restSpeed) => Keep(new(Restitution, MaxStretch, MinSquash, StretchRate, SquashRate, restSpeed));
+
+    /// <summary>Returns a copy with a different cap on each collision half's duration (s, in (0, +inf]; +inf: no cap).</summary>
+    public CartoonStyle WithMaxPhaseDuration(float seconds)
+    {
+        if (!(seconds > 0f))
+        {
+            throw new ArgumentOutOfRangeException(nameof(seconds), seconds, $"{nameof(seconds)} must be in (0, +inf]; got {seconds}.");
+        }
+
+        return this with { MaxPhaseDuration = seconds };
+    }
+
+    /// <summary>Returns a copy that never rests nor slides (<paramref name="neverRest"/> true) or that settles (false, the default).</summary>
+    public CartoonStyle WithNeverRest(bool neverRest) => this with { NeverRest = neverRest };
+
+    /// <summary>Returns a copy with a different Coulomb friction coefficient (in [0, 10]).</summary>
+    public CartoonStyle WithFriction(float friction)
+    {
+        Validate.InRange(friction, 0f, 10f, nameof(friction));
+        return this with { Friction = friction };
+    }
+
+    /// <summary>Returns a copy whose spheres roll (<paramref name="rolls"/>) with the given rolling resistance (in [0, 10]).</summary>
+    public CartoonStyle WithRolling(bool rolls, float rollingFriction = DefaultRollingFriction)
+    {
+        Validate.InRange(rollingFriction, 0f, 10f, nameof(rollingFriction));
+        return this with { Rolls = rolls, RollingFriction = rollingFriction };
+    }
+
+    /// <summary>Carries the settings the six-parameter constructor does not take over to a copy made by it.</summary>
+    private CartoonStyle Keep(CartoonStyle copy) =>
+        copy with { MaxPhaseDuration = MaxPhaseDuration, NeverRest = NeverRest, Friction = Friction, Rolls = Rolls, RollingFriction = RollingFriction };
 
     internal static void ThrowIfInvalid(in CartoonStyle style, string name)
     {

@@ -9,21 +9,6 @@ namespace CartoonSim;
 
 public sealed partial class CartoonWorld
 {
-    private Slot[] _bodySlots = null!;
-    private MotionState[] _motion = null!;
-    private DeformationState[] _deform = null!;
-    private BodyMode[] _mode = null!;
-    private CartoonStyle[] _style = null!;
-    private BodyShape[] _shape = null!;
-    private CollisionState[] _collision = null!;
-    private PendingContacts[] _pending = null!;
-    private PoseSample[] _previous = null!;
-    private int[] _bodyTag = null!;
-    private bool[] _depenetrate = null!;
-    private int _bodyFree = -1;
-    private int _bodyHighWater;
-    private int _bodyCount;
-
     /// <summary>Number of live bodies.</summary>
     public int BodyCount => _bodyCount;
 
@@ -58,40 +43,42 @@ public sealed partial class CartoonWorld
         _bodyCount++;
 
         ShapeDef shape = def.Shape;
-        _shape[index] = new BodyShape
+        float mass = def.Mass > 0f ? def.Mass : def.Density * ShapeSupport.Volume(shape);
+        _shape[index] = shape;
+        _body[index] = new BodyState
         {
-            Shape = shape,
+            Mode = BodyMode.FreeSpace,
+            Flags = BodyFlags.Depenetrate,
+            Style = def.Style,
             Extent = ShapeSupport.PrincipalExtent(shape),
             BoundingRadius = ShapeSupport.BoundingRadius(shape),
+            Mass = mass,
+            InverseMass = mass > 0f ? 1f / mass : 0f,
+            Filter = def.Filter,
+            UserTag = def.UserTag,
         };
-        _style[index] = def.Style;
-        _bodyTag[index] = def.UserTag;
-        _mode[index] = BodyMode.FreeSpace;
         _collision[index] = default;
         _pending[index].Clear();
-        _motion[index] = new MotionState
-        {
-            Origin = def.Position,
-            OriginVelocity = def.Velocity,
-            OriginTime = _time,
-            Center = def.Position,
-            Velocity = def.Velocity,
-        };
-        var deform = new DeformationState
-        {
-            Orientation = Quaternion.Normalize(def.Orientation),
-            ForwardSign = 1f,
-            Stretch = Stretch.FreeSpace(def.Velocity.Length(), def.Style),
-        };
-        Alignment.Align(ref deform.Orientation, ref deform.ForwardSign, def.Velocity);
-        _deform[index] = deform;
-        _previous[index] = new PoseSample { Center = def.Position, Orientation = deform.Orientation, Stretch = deform.Stretch, Mode = BodyMode.FreeSpace };
-        _depenetrate[index] = true;
-        return new BodyId(index, slot.Generation);
+        _rest[index] = default;
+        _lift[index] = default;
+        _maxStretch[index] = def.Style.MaxStretch;
+        _stretchRate[index] = def.Style.StretchRate;
+        SetCenter(index, new Double3(def.Position));
+        SetVelocityState(index, def.Velocity);
+        StartSegment(index, _time);
+        Quaternion q = Quaternion.Normalize(def.Orientation);
+        float sign = 1f;
+        Alignment.AlignForStart(ref q, ref sign, def.Velocity, _gravity);
+        SetOrientation(index, q);
+        _sign[index] = sign;
+        _stretch[index] = Stretch.FreeSpace(def.Velocity.Length(), def.Style);
+        _clearUntil[index] = double.NegativeInfinity;
+        _previous[index] = new PoseSample { Center = CenterOf(index), Orientation = q, Stretch = _stretch[index], Mode = BodyMode.FreeSpace };
+        return Handle(index);
     }
 
     /// <summary>Destroys a body; its handle (and every copy of it) becomes stale.</summary>
-    /// <exception cref="ArgumentException">The handle is null or stale.</exception>
+    /// <exception cref="ArgumentException">The handle is null, stale or of another world.</exception>
     public void DestroyBody(BodyId body)
     {
         ThrowIfStepping(nameof(DestroyBody));
@@ -103,60 +90,66 @@ public sealed partial class CartoonWorld
         _bodyFree = index;
         _bodyCount--;
         _shape[index] = default;
+        _body[index] = default;
+        _clearUntil[index] = double.NegativeInfinity;
     }
 
     /// <summary>True when <paramref name="body"/> refers to a live body of this world.</summary>
     public bool IsValid(BodyId body)
     {
         int index = body.Index;
-        return !body.IsNull && (uint)index < (uint)_bodyHighWater && _bodySlots[index].Alive && _bodySlots[index].Generation == body.Generation;
+        return !body.IsNull && body.World == _worldId && (uint)index < (uint)_bodyHighWater && _bodySlots[index].Alive && _bodySlots[index].Generation == body.Generation;
     }
 
     /// <summary>The body's pose at the current world time.</summary>
     public BodyPose GetPose(BodyId body)
     {
         int i = Resolve(body, nameof(body));
-        return new BodyPose(_motion[i].Center, _deform[i].Orientation, _deform[i].Stretch, _mode[i], _deformation);
+        return new BodyPose(PublishedCenter(i), OrientationOf(i), _stretch[i], _body[i].Mode, _deformation);
     }
 
     /// <summary>The motion component: centre and velocity at the current time (velocity is the outgoing one during a collision).</summary>
     public BodyMotion GetMotion(BodyId body)
     {
         int i = Resolve(body, nameof(body));
-        Vector3 velocity = _mode[i] == BodyMode.Collision ? _collision[i].Interpolation.VelocityOut + _collision[i].ColliderVelocity : _motion[i].Velocity;
-        return new BodyMotion(_motion[i].Center, velocity);
+        return new BodyMotion(PublishedCenter(i), VelocityOf(i));
     }
 
     /// <summary>The deformation component: stretch, deformation frame and forward sign.</summary>
     public BodyDeformation GetDeformation(BodyId body)
     {
         int i = Resolve(body, nameof(body));
-        ref DeformationState d = ref _deform[i];
-        return new BodyDeformation(d.Stretch, d.Orientation, d.ForwardSign);
+        return new BodyDeformation(_stretch[i], OrientationOf(i), _sign[i]);
     }
 
     /// <summary>The body's mode.</summary>
-    public BodyMode GetMode(BodyId body) => _mode[Resolve(body, nameof(body))];
+    public BodyMode GetMode(BodyId body) => _body[Resolve(body, nameof(body))].Mode;
 
     /// <summary>The body's style.</summary>
-    public CartoonStyle GetStyle(BodyId body) => _style[Resolve(body, nameof(body))];
+    public CartoonStyle GetStyle(BodyId body) => _body[Resolve(body, nameof(body))].Style;
 
     /// <summary>The body's rest shape.</summary>
-    public ShapeDef GetShape(BodyId body) => _shape[Resolve(body, nameof(body))].Shape;
+    public ShapeDef GetShape(BodyId body) => _shape[Resolve(body, nameof(body))];
 
     /// <summary>The tag given in the body's def.</summary>
-    public int GetUserTag(BodyId body) => _bodyTag[Resolve(body, nameof(body))];
+    public int GetUserTag(BodyId body) => _body[Resolve(body, nameof(body))].UserTag;
+
+    /// <summary>The body's mass (kg).</summary>
+    public float GetMass(BodyId body) => _body[Resolve(body, nameof(body))].Mass;
+
+    /// <summary>The body's collision filter.</summary>
+    public CollisionFilter GetFilter(BodyId body) => _body[Resolve(body, nameof(body))].Filter;
 
     /// <summary>Which half of a collision the body is in (<see cref="SquashPhase.None"/> outside collisions).</summary>
     public SquashPhase GetSquashPhase(BodyId body)
     {
         int i = Resolve(body, nameof(body));
-        if (_mode[i] != BodyMode.Collision)
+        if (_body[i].Mode != BodyMode.Collision)
         {
             return SquashPhase.None;
         }
 
-        return _collision[i].Interpolation.PhaseAt((float)(_time - _collision[i].StartTime));
+        return _collision[i].Interpolation.PhaseAt((float)(ClockOf(i) - _collision[i].StartTime));
     }
 
     /// <summary>The running collision's interpolation parameters; false when the body is not in a collision.</summary>
@@ -164,95 +157,113 @@ public sealed partial class CartoonWorld
     {
         int i = Resolve(body, nameof(body));
         interpolation = _collision[i].Interpolation;
-        return _mode[i] == BodyMode.Collision;
+        return _body[i].Mode == BodyMode.Collision;
     }
 
     /// <summary>How many pending contacts the body has queued behind its running collision.</summary>
     public int GetPendingContactCount(BodyId body) => _pending[Resolve(body, nameof(body))].Count;
 
-    /// <summary>Changes the body's style; a running collision keeps the parameters it started with.</summary>
+    /// <summary>
+    /// Changes the body's style. A running collision keeps the parameters it started with; a free body takes the new
+    /// stretch at once (and is pushed out of anything the new shape reaches before the next step).
+    /// </summary>
     public void SetStyle(BodyId body, in CartoonStyle style)
     {
         ThrowIfStepping(nameof(SetStyle));
         int i = Resolve(body, nameof(body));
         CartoonStyle.ThrowIfInvalid(style, nameof(style));
-        _style[i] = style;
+        ref BodyState b = ref _body[i];
+        b.Style = style;
+        _maxStretch[i] = style.MaxStretch;
+        _stretchRate[i] = style.StretchRate;
+        if (b.Mode == BodyMode.FreeSpace)
+        {
+            _stretch[i] = Stretch.FreeSpace(VelocityOf(i).Length(), style);
+            b.Flags |= BodyFlags.Depenetrate;
+            _clearUntil[i] = double.NegativeInfinity;
+        }
     }
 
     /// <summary>
-    /// Sets the velocity. A body in a collision leaves it and a resting body wakes; the body continues in free space
-    /// from its current pose.
+    /// Sets the velocity (speed up to <see cref="MaxSpeed"/>). A body in a collision leaves it and a resting body wakes;
+    /// the body continues in free space from its current pose.
     /// </summary>
     public void SetVelocity(BodyId body, Vector3 velocity)
     {
         ThrowIfStepping(nameof(SetVelocity));
         int i = Resolve(body, nameof(body));
-        Validate.Finite(velocity, nameof(velocity));
-        CheckPlanar(velocity, nameof(velocity));
+        ValidateVelocity(velocity, nameof(velocity));
         ReleaseToFreeSpace(i, velocity, wake: true);
     }
 
-    /// <summary>Adds <paramref name="deltaVelocity"/> (an impulse per unit mass) to the body's velocity.</summary>
+    /// <summary>Adds <paramref name="deltaVelocity"/> (an impulse per unit mass) to the body's velocity; the sum must stay within <see cref="MaxSpeed"/>.</summary>
     public void AddVelocity(BodyId body, Vector3 deltaVelocity)
     {
         ThrowIfStepping(nameof(AddVelocity));
         int i = Resolve(body, nameof(body));
-        Validate.Finite(deltaVelocity, nameof(deltaVelocity));
-        CheckPlanar(deltaVelocity, nameof(deltaVelocity));
-        Vector3 v = GetMotion(body).Velocity + deltaVelocity;
+        ValidateVelocity(deltaVelocity, nameof(deltaVelocity));
+        Vector3 v = VelocityOf(i) + deltaVelocity;
+        if (!(v.Length() <= MaxSpeed))
+        {
+            throw new ArgumentOutOfRangeException(nameof(deltaVelocity), deltaVelocity, $"{nameof(deltaVelocity)} would take the body's speed to {v.Length()} m/s, above {MaxSpeed} m/s.");
+        }
+
         ReleaseToFreeSpace(i, v, wake: true);
     }
 
     /// <summary>
-    /// Moves the body (a teleport). It continues in free space with its velocity; the game is responsible for not
-    /// placing it inside a collider.
+    /// Moves the body (a teleport). It continues in free space with its velocity; a body placed inside a collider is
+    /// pushed out of it before the next step.
     /// </summary>
     public void SetPosition(BodyId body, Vector3 position)
     {
         ThrowIfStepping(nameof(SetPosition));
         int i = Resolve(body, nameof(body));
-        Validate.Finite(position, nameof(position));
-        Vector3 v = GetMotion(body).Velocity;
-        _motion[i].Center = position;
-        ReleaseToFreeSpace(i, v, wake: _mode[i] == BodyMode.Rest);
+        ValidatePosition(position, nameof(position));
+        Vector3 v = VelocityOf(i);
+        SetCenter(i, new Double3(position));
+        ReleaseToFreeSpace(i, v, wake: _body[i].Mode == BodyMode.Rest);
     }
 
     private void ReleaseToFreeSpace(int i, Vector3 velocity, bool wake)
     {
-        BodyMode before = _mode[i];
+        ref BodyState b = ref _body[i];
+        BodyMode before = b.Mode;
         if (before == BodyMode.Collision)
         {
             _pending[i].Clear();
-            _deform[i].ForwardSign = _collision[i].ForwardSignOut;
+            _sign[i] = _collision[i].ForwardSignOut;
         }
 
-        _mode[i] = BodyMode.FreeSpace;
-        ref MotionState m = ref _motion[i];
-        m.Origin = m.Center;
-        m.OriginVelocity = velocity;
-        m.OriginTime = _time;
-        m.Velocity = velocity;
-        ref DeformationState d = ref _deform[i];
-        d.Stretch = Stretch.FreeSpace(velocity.Length(), _style[i]);
-        Alignment.Align(ref d.Orientation, ref d.ForwardSign, velocity);
-        // The new stretch and alignment can reach into a surface the body was touching: resolved at the next step.
-        _depenetrate[i] = true;
+        b.Mode = BodyMode.FreeSpace;
+        b.Flags = (b.Flags & ~BodyFlags.Lagging) | BodyFlags.Depenetrate;
+        _lift[i].Active = false;
+        SetVelocityState(i, velocity);
+        RebaseFree(i, _time);
+        _stretch[i] = Stretch.FreeSpace(velocity.Length(), b.Style);
+        AlignForStart(i);
         if (wake && before == BodyMode.Rest)
         {
-            PushEvent(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), default, _time, m.Center, Vector3.Zero, velocity.Length()));
+            PushEvent(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), default, _time, PublishedCenter(i), Vector3.Zero, velocity.Length()));
         }
     }
 
-    /// <summary>Starts a new ballistic segment at the current time from the current centre and velocity.</summary>
-    private void Rebase(int i)
+    /// <summary>
+    /// The centre as a float vector. In contact modes it is rounded away from the contact surface, so the published
+    /// pose never lies deeper than the exact one, however far from the origin (float has 8 mm steps at 100 km).
+    /// </summary>
+    private Vector3 PublishedCenter(int i)
     {
-        ref MotionState m = ref _motion[i];
-        m.Origin = m.Center;
-        m.OriginVelocity = m.Velocity;
-        m.OriginTime = _time;
+        Double3 c = CenterOf(i);
+        return _body[i].Mode switch
+        {
+            BodyMode.Collision => c.ToVector3Outward(SurfaceFrameAt(_collision[i].Surface, ClockOf(i)).Rotate(_collision[i].Normal)),
+            BodyMode.Rest => c.ToVector3Outward(SurfaceFrameAt(_rest[i].Support, ClockOf(i)).Rotate(_rest[i].Normal)),
+            _ => c.ToVector3(),
+        };
     }
 
-    private BodyId Handle(int index) => new(index, _bodySlots[index].Generation);
+    private BodyId Handle(int index) => new(index, _bodySlots[index].Generation, _worldId);
 
     private int Resolve(BodyId body, string name)
     {
@@ -262,9 +273,14 @@ public sealed partial class CartoonWorld
             throw new ArgumentException($"{name} is the null BodyId (default); use a handle returned by CreateBody.", name);
         }
 
+        if (body.World != _worldId)
+        {
+            throw new ArgumentException($"{name} ({body}) belongs to another world.", name);
+        }
+
         if ((uint)index >= (uint)_bodyHighWater || !_bodySlots[index].Alive || _bodySlots[index].Generation != body.Generation)
         {
-            throw new ArgumentException($"{name} ({body}) is stale: its body was destroyed or it belongs to another world.", name);
+            throw new ArgumentException($"{name} ({body}) is stale: its body was destroyed.", name);
         }
 
         return index;
@@ -277,11 +293,20 @@ public sealed partial class CartoonWorld
             throw new ArgumentException("def.Shape is not a valid shape (use a ShapeDef factory such as ShapeDef.Sphere).", "def.Shape");
         }
 
-        Validate.Finite(def.Position, "def.Position");
-        Validate.Finite(def.Velocity, "def.Velocity");
+        ValidatePosition(def.Position, "def.Position");
+        ValidateVelocity(def.Velocity, "def.Velocity");
         Validate.UnitQuaternion(def.Orientation, "def.Orientation");
         CartoonStyle.ThrowIfInvalid(def.Style, "def.Style");
-        CheckPlanar(def.Velocity, "def.Velocity");
+        if (!(def.Mass >= 0f) || !float.IsFinite(def.Mass))
+        {
+            throw new ArgumentOutOfRangeException("def.Mass", def.Mass, "def.Mass must be finite and >= 0 (0: from the density).");
+        }
+
+        if (def.Mass == 0f && (!(def.Density > 0f) || !float.IsFinite(def.Density)))
+        {
+            throw new ArgumentOutOfRangeException("def.Density", def.Density, "def.Density must be finite and > 0 when def.Mass is 0.");
+        }
+
         if (_deformation == DeformationMode.Planar)
         {
             Vector3 z = Vector3.Transform(Vector3.UnitZ, def.Orientation);
@@ -292,42 +317,32 @@ public sealed partial class CartoonWorld
         }
     }
 
+    private void ValidateVelocity(Vector3 v, string name)
+    {
+        Validate.Finite(v, name);
+        if (!(v.Length() <= MaxSpeed))
+        {
+            throw new ArgumentOutOfRangeException(name, v, $"{name} must have a magnitude of at most {MaxSpeed} m/s; got {v.Length()}.");
+        }
+
+        CheckPlanar(v, name);
+    }
+
+    private static void ValidatePosition(Vector3 p, string name)
+    {
+        Validate.Finite(p, name);
+        if (!(MathF.Abs(p.X) <= MaxCoordinate && MathF.Abs(p.Y) <= MaxCoordinate && MathF.Abs(p.Z) <= MaxCoordinate))
+        {
+            throw new ArgumentOutOfRangeException(name, p, $"{name} must have every coordinate within ±{MaxCoordinate} m.");
+        }
+    }
+
     private void CheckPlanar(Vector3 v, string name)
     {
         if (_deformation == DeformationMode.Planar && v.Z != 0f)
         {
             throw new ArgumentOutOfRangeException(name, v, $"{name} must have Z = 0 for Planar deformation (bodies move in the XY plane).");
         }
-    }
-
-    private void AllocateBodies(int capacity)
-    {
-        _bodySlots = new Slot[capacity];
-        _motion = new MotionState[capacity];
-        _deform = new DeformationState[capacity];
-        _mode = new BodyMode[capacity];
-        _style = new CartoonStyle[capacity];
-        _shape = new BodyShape[capacity];
-        _collision = new CollisionState[capacity];
-        _pending = new PendingContacts[capacity];
-        _previous = new PoseSample[capacity];
-        _bodyTag = new int[capacity];
-        _depenetrate = new bool[capacity];
-    }
-
-    private void GrowBodies(int capacity)
-    {
-        Array.Resize(ref _bodySlots, capacity);
-        Array.Resize(ref _motion, capacity);
-        Array.Resize(ref _deform, capacity);
-        Array.Resize(ref _mode, capacity);
-        Array.Resize(ref _style, capacity);
-        Array.Resize(ref _shape, capacity);
-        Array.Resize(ref _collision, capacity);
-        Array.Resize(ref _pending, capacity);
-        Array.Resize(ref _previous, capacity);
-        Array.Resize(ref _bodyTag, capacity);
-        Array.Resize(ref _depenetrate, capacity);
     }
 
     /// <summary>A struct enumerable over the live bodies of a world.</summary>

@@ -1,6 +1,7 @@
 using System;
 using System.Numerics;
 using CartoonSim.Colliders;
+using CartoonSim.Geometry;
 using CartoonSim.Shapes;
 using CartoonSim.World;
 
@@ -10,10 +11,10 @@ public sealed partial class CartoonWorld
 {
     private Slot[] _colliderSlots = null!;
     private ColliderState[] _colliders = null!;
+    private ShapeDef[] _colliderShape = null!;
     private int _colliderFree = -1;
     private int _colliderHighWater;
     private int _colliderCount;
-    private int _kinematicMoving;
     private int[] _kinematic = new int[4];
     private int _kinematicCount;
 
@@ -26,6 +27,12 @@ public sealed partial class CartoonWorld
     {
         ThrowIfStepping(nameof(AddCollider));
         def.ThrowIfInvalid(nameof(def));
+        ValidatePosition(def.Position, "def.Position");
+        if (_deformation == DeformationMode.Planar && def.Kind == ColliderKind.HalfSpace && def.Normal.Z != 0f)
+        {
+            throw new ArgumentOutOfRangeException("def.Normal", def.Normal, "def.Normal must have Z = 0 for Planar deformation (a tilted plane would push bodies out of the XY plane).");
+        }
+
         int index;
         if (_colliderFree >= 0)
         {
@@ -36,8 +43,10 @@ public sealed partial class CartoonWorld
         {
             if (_colliderHighWater == _colliderSlots.Length)
             {
-                Array.Resize(ref _colliderSlots, _colliderSlots.Length * 2);
-                Array.Resize(ref _colliders, _colliders.Length * 2);
+                int capacity = _colliderSlots.Length * 2;
+                Array.Resize(ref _colliderSlots, capacity);
+                Array.Resize(ref _colliders, capacity);
+                Array.Resize(ref _colliderShape, capacity);
             }
 
             index = _colliderHighWater++;
@@ -47,18 +56,24 @@ public sealed partial class CartoonWorld
         slot.Alive = true;
         slot.NextFree = -1;
         _colliderCount++;
+        ShapeDef shape = def.Kind == ColliderKind.Box ? ShapeDef.Box(def.HalfExtents) : def.Kind == ColliderKind.Hull ? ShapeDef.FromHull(def.Hull!) : default;
+        _colliderShape[index] = shape;
+        Quaternion orientation = def.Kind == ColliderKind.HalfSpace ? Quaternion.Identity : Quaternion.Normalize(def.Orientation);
+        var position = new Double3(def.Position);
         _colliders[index] = new ColliderState
         {
             Kind = def.Kind,
             IsKinematic = def.IsKinematic,
-            Position = def.Position,
-            TargetPosition = def.Position,
-            Orientation = def.Kind == ColliderKind.HalfSpace ? Quaternion.Identity : Quaternion.Normalize(def.Orientation),
+            Position = position,
+            Orientation = orientation,
+            PreviousPosition = position,
+            PreviousOrientation = orientation,
+            TargetPosition = position,
+            TargetOrientation = orientation,
             Normal = def.Normal,
-            HalfExtents = def.HalfExtents,
-            Hull = def.Hull,
-            Shape = def.Kind == ColliderKind.Box ? ShapeDef.Box(def.HalfExtents) : def.Kind == ColliderKind.Hull ? ShapeDef.FromHull(def.Hull!) : default,
+            BoundingRadius = def.Kind == ColliderKind.HalfSpace ? 0f : ShapeSupport.BoundingRadius(shape),
             UserTag = def.UserTag,
+            Filter = def.Filter,
             Proxy = -1,
         };
         InsertColliderProxy(index);
@@ -72,17 +87,43 @@ public sealed partial class CartoonWorld
             _kinematic[_kinematicCount++] = index;
         }
 
-        return new ColliderId(index, slot.Generation);
+        // A new collider can be in the way of any body: every clearance is void, and bodies it overlaps are pushed out.
+        InvalidateClearances(depenetrate: true);
+        return new ColliderId(index, slot.Generation, _worldId);
     }
 
     /// <summary>
-    /// Removes a collider. Bodies colliding with it finish their running collision (it has all it needs); pending
-    /// contacts with it are dropped. Safe between steps and while reading <see cref="Events"/>.
+    /// Removes a collider. Bodies colliding with it finish their running collision where it last was; pending contacts
+    /// with it are dropped; bodies resting on it fall. Safe between steps and while reading <see cref="Events"/>.
     /// </summary>
     public void RemoveCollider(ColliderId collider)
     {
         ThrowIfStepping(nameof(RemoveCollider));
         int index = ResolveCollider(collider, nameof(collider));
+        // Surfaces attached to it keep the motion it had, frozen where it is now.
+        for (int i = 0; i < _bodyHighWater; i++)
+        {
+            if (!_bodySlots[i].Alive)
+            {
+                continue;
+            }
+
+            if (_body[i].Mode == BodyMode.Collision && IsColliderSurface(_collision[i].Surface, index))
+            {
+                Freeze(ref _collision[i].Surface, _time);
+            }
+
+            if (_pending[i].Count > 0)
+            {
+                DropPendingCollider(i, index);
+            }
+
+            if (IsColliderSurface(_lift[i].Surface, index))
+            {
+                _lift[i].Active = false;
+            }
+        }
+
         RemoveColliderProxy(index);
         if (_colliders[index].IsKinematic)
         {
@@ -96,14 +137,6 @@ public sealed partial class CartoonWorld
             }
         }
 
-        for (int i = 0; i < _bodyHighWater; i++)
-        {
-            if (_bodySlots[i].Alive && _pending[i].Count > 0)
-            {
-                _pending[i].RemoveCollider(collider);
-            }
-        }
-
         ref Slot slot = ref _colliderSlots[index];
         slot.Alive = false;
         slot.Generation++;
@@ -111,13 +144,14 @@ public sealed partial class CartoonWorld
         _colliderFree = index;
         _colliderCount--;
         _colliders[index] = default;
+        _colliderShape[index] = default;
     }
 
     /// <summary>True when <paramref name="collider"/> refers to a live collider of this world.</summary>
     public bool IsValid(ColliderId collider)
     {
         int index = collider.Index;
-        return !collider.IsNull && (uint)index < (uint)_colliderHighWater && _colliderSlots[index].Alive && _colliderSlots[index].Generation == collider.Generation;
+        return !collider.IsNull && collider.World == _worldId && (uint)index < (uint)_colliderHighWater && _colliderSlots[index].Alive && _colliderSlots[index].Generation == collider.Generation;
     }
 
     /// <summary>
@@ -127,23 +161,92 @@ public sealed partial class CartoonWorld
     public void MoveKinematic(ColliderId collider, Vector3 position)
     {
         ThrowIfStepping(nameof(MoveKinematic));
-        int index = ResolveCollider(collider, nameof(collider));
-        Validate.Finite(position, nameof(position));
+        int index = ResolveKinematic(collider, nameof(collider));
+        ValidatePosition(position, nameof(position));
         ref ColliderState c = ref _colliders[index];
-        if (!c.IsKinematic)
+        c.TargetPosition = new Double3(position);
+        c.TargetOrientation = c.Orientation;
+        c.Drive = KinematicDrive.Target;
+    }
+
+    /// <summary>
+    /// Asks a kinematic box or hull to be at <paramref name="position"/> with <paramref name="orientation"/> at the end of
+    /// the next step: it moves and turns there at constant linear and angular velocity (the shorter way round).
+    /// </summary>
+    public void MoveKinematic(ColliderId collider, Vector3 position, Quaternion orientation)
+    {
+        ThrowIfStepping(nameof(MoveKinematic));
+        int index = ResolveKinematic(collider, nameof(collider));
+        ValidatePosition(position, nameof(position));
+        Validate.UnitQuaternion(orientation, nameof(orientation));
+        ref ColliderState c = ref _colliders[index];
+        if (c.Kind == ColliderKind.HalfSpace && Quaternion.Normalize(orientation) != Quaternion.Identity)
         {
-            throw new ArgumentException($"{nameof(collider)} ({collider}) is static; only colliders created with IsKinematic = true can be moved.", nameof(collider));
+            throw new ArgumentException($"{nameof(orientation)} must be the identity for a half-space ({collider}): half-spaces move but do not turn.", nameof(orientation));
         }
 
-        c.TargetPosition = position;
-        c.HasTarget = true;
+        c.TargetPosition = new Double3(position);
+        c.TargetOrientation = Quaternion.Normalize(orientation);
+        c.Drive = KinematicDrive.Target;
+    }
+
+    /// <summary>
+    /// Drives a kinematic collider at a constant linear and angular velocity (world frame; m/s up to <see cref="MaxSpeed"/>,
+    /// rad/s up to <see cref="MaxAngularSpeed"/>) from the next step on, until changed: the way to move one that every
+    /// sub-step of a fixed-step loop sees alike. Half-spaces cannot turn.
+    /// </summary>
+    public void SetKinematicVelocity(ColliderId collider, Vector3 linearVelocity, Vector3 angularVelocity)
+    {
+        ThrowIfStepping(nameof(SetKinematicVelocity));
+        int index = ResolveKinematic(collider, nameof(collider));
+        ValidateVelocity(linearVelocity, nameof(linearVelocity));
+        Validate.Finite(angularVelocity, nameof(angularVelocity));
+        if (!(angularVelocity.Length() <= MaxAngularSpeed))
+        {
+            throw new ArgumentOutOfRangeException(nameof(angularVelocity), angularVelocity, $"{nameof(angularVelocity)} must have a magnitude of at most {MaxAngularSpeed} rad/s.");
+        }
+
+        ref ColliderState c = ref _colliders[index];
+        if (c.Kind == ColliderKind.HalfSpace && angularVelocity != Vector3.Zero)
+        {
+            throw new ArgumentException($"{nameof(angularVelocity)} must be zero for a half-space ({collider}): half-spaces move but do not turn.", nameof(angularVelocity));
+        }
+
+        if (_deformation == DeformationMode.Planar && (linearVelocity.Z != 0f || angularVelocity.X != 0f || angularVelocity.Y != 0f))
+        {
+            throw new ArgumentOutOfRangeException(nameof(angularVelocity), angularVelocity, "A kinematic collider of a Planar world must move in the XY plane and turn about Z.");
+        }
+
+        c.DriveLinearVelocity = linearVelocity;
+        c.DriveAngularVelocity = angularVelocity;
+        c.Drive = linearVelocity == Vector3.Zero && angularVelocity == Vector3.Zero ? KinematicDrive.None : KinematicDrive.Velocity;
     }
 
     /// <summary>The collider's position (centre, or a point on a half-space) at the current time.</summary>
-    public Vector3 GetColliderPosition(ColliderId collider) => _colliders[ResolveCollider(collider, nameof(collider))].Position;
+    public Vector3 GetColliderPosition(ColliderId collider) => _colliders[ResolveCollider(collider, nameof(collider))].Position.ToVector3();
+
+    /// <summary>The collider's pose at the current time.</summary>
+    public ColliderPose GetColliderPose(ColliderId collider)
+    {
+        ref readonly ColliderState c = ref _colliders[ResolveCollider(collider, nameof(collider))];
+        return new ColliderPose(c.Position.ToVector3(), c.Orientation);
+    }
+
+    /// <summary>The collider's pose at any <paramref name="time"/> inside the last step, for interpolated drawing.</summary>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="time"/> is outside [<see cref="PreviousTime"/>, <see cref="Time"/>].</exception>
+    public ColliderPose GetColliderPose(ColliderId collider, double time)
+    {
+        int index = ResolveCollider(collider, nameof(collider));
+        CheckRenderTime(time, nameof(time));
+        ColliderPoseAt(index, time, out Double3 position, out Quaternion orientation);
+        return new ColliderPose(position.ToVector3(), orientation);
+    }
 
     /// <summary>The collider's velocity over the last step (zero for static colliders).</summary>
-    public Vector3 GetColliderVelocity(ColliderId collider) => _colliders[ResolveCollider(collider, nameof(collider))].Velocity;
+    public Vector3 GetColliderVelocity(ColliderId collider) => _colliders[ResolveCollider(collider, nameof(collider))].LinearVelocity;
+
+    /// <summary>The collider's angular velocity over the last step (rad/s, world; zero unless it turns).</summary>
+    public Vector3 GetColliderAngularVelocity(ColliderId collider) => _colliders[ResolveCollider(collider, nameof(collider))].AngularVelocity;
 
     /// <summary>The collider's kind.</summary>
     public ColliderKind GetColliderKind(ColliderId collider) => _colliders[ResolveCollider(collider, nameof(collider))].Kind;
@@ -154,7 +257,7 @@ public sealed partial class CartoonWorld
     /// <summary>The live colliders, as a struct enumerable (no allocation).</summary>
     public ColliderEnumerable Colliders => new(this);
 
-    private ColliderId ColliderHandle(int index) => new(index, _colliderSlots[index].Generation);
+    private ColliderId ColliderHandle(int index) => index < 0 ? default : new(index, _colliderSlots[index].Generation, _worldId);
 
     private int ResolveCollider(ColliderId collider, string name)
     {
@@ -164,9 +267,25 @@ public sealed partial class CartoonWorld
             throw new ArgumentException($"{name} is the null ColliderId (default); use a handle returned by AddCollider.", name);
         }
 
+        if (collider.World != _worldId)
+        {
+            throw new ArgumentException($"{name} ({collider}) belongs to another world.", name);
+        }
+
         if ((uint)index >= (uint)_colliderHighWater || !_colliderSlots[index].Alive || _colliderSlots[index].Generation != collider.Generation)
         {
-            throw new ArgumentException($"{name} ({collider}) is stale: its collider was removed or it belongs to another world.", name);
+            throw new ArgumentException($"{name} ({collider}) is stale: its collider was removed.", name);
+        }
+
+        return index;
+    }
+
+    private int ResolveKinematic(ColliderId collider, string name)
+    {
+        int index = ResolveCollider(collider, name);
+        if (!_colliders[index].IsKinematic)
+        {
+            throw new ArgumentException($"{name} ({collider}) is static; only colliders created with IsKinematic = true can be moved.", name);
         }
 
         return index;
@@ -176,37 +295,7 @@ public sealed partial class CartoonWorld
     {
         _colliderSlots = new Slot[capacity];
         _colliders = new ColliderState[capacity];
-    }
-
-    /// <summary>Gives each moved kinematic collider its velocity for this step (only kinematic colliders are visited).</summary>
-    private void BeginKinematicStep(float dt)
-    {
-        _kinematicMoving = 0;
-        for (int k = 0; k < _kinematicCount; k++)
-        {
-            int i = _kinematic[k];
-            ref ColliderState c = ref _colliders[i];
-            c.Velocity = c.HasTarget ? (c.TargetPosition - c.Position) / dt : Vector3.Zero;
-            if (c.HasTarget)
-            {
-                _kinematicMoving++;
-                UpdateColliderProxy(i);
-            }
-        }
-    }
-
-    /// <summary>Puts each kinematic collider at its target.</summary>
-    private void EndKinematicStep()
-    {
-        for (int k = 0; k < _kinematicCount; k++)
-        {
-            ref ColliderState c = ref _colliders[_kinematic[k]];
-            if (c.HasTarget)
-            {
-                c.Position = c.TargetPosition;
-                c.HasTarget = false;
-            }
-        }
+        _colliderShape = new ShapeDef[capacity];
     }
 
     /// <summary>A struct enumerable over the live colliders of a world.</summary>

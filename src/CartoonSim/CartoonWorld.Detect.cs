@@ -7,311 +7,327 @@ using CartoonSim.World;
 
 namespace CartoonSim;
 
+/// <summary>
+/// Collision detection against colliders: the broadphase over static and kinematic colliders, the narrow phase
+/// (analytic for half-spaces, GJK and EPA for boxes and hulls, evaluated relative to the body's centre so far coordinates
+/// keep float precision), and the body-collider pair the time-of-impact search steps.
+/// </summary>
 public sealed partial class CartoonWorld
 {
     /// <summary>
     /// A body and a surface closer than this (m) are in contact. Time of impact stops inside this skin, so contact is
     /// made without penetration; the stated tolerance of an impact is this distance (1e-5 m).
     /// </summary>
-    public const float ContactTolerance = 1e-5f;
-
-    /// <summary>
-    /// How much deeper than the current gap (m) one advancement step may reach before bisection takes over: walls
-    /// thinner than twice this could be stepped through; anything thicker, at any speed, cannot.
-    /// </summary>
-    private const float ProbeSlack = 2e-3f;
-
-    /// <summary>Iteration cap of the conservative advancement for one body against one collider.</summary>
-    private const int MaxAdvanceIterations = 256;
+    public const float ContactTolerance = TimeOfImpact.Tolerance;
 
     private double _stepStart;
+    private DynamicTree _tree = new(margin: 0.05f, capacity: 64);
+    private int[] _halfSpaces = new int[8];
+    private int _halfSpaceCount;
 
-    /// <summary>Finds the earliest impact of free-flying body <paramref name="i"/> in [t, end].</summary>
-    private bool FindImpact(StepLane lane, int i, double t, double end, out Impact impact)
+    /// <summary>A body-collider pair as the time-of-impact search sees it.</summary>
+    private struct ColliderPair<T> : IToiPair
+        where T : struct, IBodyTrajectory
     {
-        impact = default;
-        if (_colliderCount == 0)
+        public CartoonWorld World;
+        public T Trajectory;
+        public int Body;
+        public int Collider;
+
+        /// <summary>World time at local time 0.</summary>
+        public double Start;
+
+        public readonly float Distance(double tau, out Double3 point, out Vector3 normal)
         {
-            return false;
+            Trajectory.PoseAt(tau, out TrajectoryPose pose);
+            return World.ColliderDistance(Body, pose, Collider, Start + tau, out point, out normal);
         }
 
-        FreeTrajectory trajectory = MakeTrajectory(i);
-        float horizon = (float)(end - t);
-        bool found = false;
-        // Without boxes or hulls there is no tree to query: every half-space is a candidate.
-        int candidates = _tree.ProxyCount == 0 ? GatherHalfSpaces(lane) : GatherCandidates(lane, SweptBounds(trajectory, horizon));
-        // One bound for the whole step: no point of the body gets further than this from where it starts.
-        float reach = trajectory.MaxDisplacement(0f, horizon) + 2f * ContactTolerance;
-        float radius = trajectory.BoundingRadius * MathF.Max(1f, trajectory.MaxStretch);
-        for (int k = 0; k < candidates; k++)
-        {
-            int c = lane.Candidates[k];
-            if (OutOfReach(c, trajectory.Center, radius, reach + (_colliders[c].Velocity.Length() * horizon)))
-            {
-                continue;
-            }
+        public readonly float MaxApproach(Vector3 n, double t0, double t1) =>
+            Trajectory.MaxApproach(n, t0, t1) + World.ColliderAdvance(Collider, n, (float)(t1 - t0));
 
-            if (Advance(i, c, in trajectory, t, horizon, out float toi, out Vector3 point, out Vector3 normal, out float separation))
+        public readonly double JumpTime => Trajectory.JumpTime;
+
+        public readonly float ApproachRate(Vector3 n, double tau)
+        {
+            const double H = 1e-4;
+            Trajectory.PoseAt(tau, out TrajectoryPose a);
+            Trajectory.PoseAt(tau + H, out TrajectoryPose b);
+            // The centre's part exactly; the shape's part (turn and stretch about the centre) by a difference.
+            ref readonly Shapes.ShapeDef shape = ref World._shape[Body];
+            float shapeRate = Vector3.Dot(ShapeSupport.SupportWorld(shape, b.Local, -n) - ShapeSupport.SupportWorld(shape, a.Local, -n), n) / (float)H;
+            float bodyRate = Vector3.Dot(Trajectory.CenterVelocity(tau), n) + shapeRate;
+            return bodyRate - World.ColliderNormalSpeed(Collider, n, a.Center, Start + tau);
+        }
+    }
+
+    /// <summary>
+    /// Signed distance from body <paramref name="i"/> at <paramref name="pose"/> to collider <paramref name="c"/> as it is at
+    /// world time <paramref name="time"/>, with the point on the collider and the unit normal toward the body.
+    /// </summary>
+    private float ColliderDistance(int i, in TrajectoryPose pose, int c, double time, out Double3 point, out Vector3 normal)
+    {
+        ref readonly ColliderState collider = ref _colliders[c];
+        ColliderPoseAt(c, time, out Double3 position, out Quaternion orientation);
+        Vector3 relative = (position - pose.Center).ToVector3();
+        if (collider.Kind == ColliderKind.HalfSpace)
+        {
+            normal = collider.Normal;
+            Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], pose.Local, -normal);
+            float d = Vector3.Dot(deepest - relative, normal);
+            point = pose.Center + (deepest - d * normal);
+            return d;
+        }
+
+        var body = new MappedShape(_shape[i], pose.Local);
+        var solid = new MappedShape(_colliderShape[c], Affine.FromRotationScale(orientation, Vector3.One, relative));
+        Simplex simplex = default;
+        DistanceResult r = Gjk.Distance(body, solid, ref simplex);
+        float distance;
+        Vector3 onCollider;
+        if (!r.Overlap)
+        {
+            normal = r.Normal;
+            onCollider = r.PointB;
+            distance = r.Distance;
+            SnapToFace(i, pose.Local, c, orientation, relative, ref normal, ref onCollider, ref distance);
+        }
+        else
+        {
+            // Overlapping (a recovery case: the game placed the body inside, or round-off): the separating direction and
+            // depth come from the expanding polytope.
+            PenetrationResult p = Epa.Penetration(body, solid, simplex);
+            normal = p.Normal;
+            onCollider = p.PointB;
+            distance = -p.Depth;
+        }
+
+        if (_deformation == DeformationMode.Planar)
+        {
+            normal = InPlane(normal);
+        }
+
+        point = pose.Center + onCollider;
+        return distance;
+    }
+
+    /// <summary>
+    /// Flat faces give their exact normal: when the closest point of a box or hull lies on one face and GJK's normal is
+    /// that face's to within float noise, the face normal replaces it (noise would otherwise accumulate into drift along
+    /// the face, bounce after bounce), and the distance is measured along it.
+    /// </summary>
+    private void SnapToFace(int i, in Affine bodyLocal, int c, Quaternion orientation, Vector3 colliderCenter, ref Vector3 normal, ref Vector3 onCollider, ref float distance)
+    {
+        ref readonly Shapes.ShapeDef shape = ref _colliderShape[c];
+        Quaternion inverse = Quaternion.Conjugate(orientation);
+        Vector3 q = Vector3.Transform(onCollider - colliderCenter, inverse);
+        Vector3 nLocal = Vector3.Transform(normal, inverse);
+        Vector3 face;
+        float offset;
+        if (shape.Kind == Shapes.ShapeKind.Box)
+        {
+            Vector3 h = shape.HalfExtents;
+            float eps = 1e-5f * MathF.Max(h.X, MathF.Max(h.Y, h.Z)) + 1e-6f;
+            int onFaces = 0;
+            face = default;
+            offset = 0f;
+            for (int axis = 0; axis < 3; axis++)
             {
-                horizon = toi;
-                found = true;
-                impact = new Impact
+                if (MathF.Abs(q[axis]) >= h[axis] - eps)
                 {
-                    Time = t + toi,
-                    Point = point,
-                    Normal = normal,
-                    Collider = c,
-                    ColliderVelocity = _colliders[c].Velocity,
-                };
+                    onFaces++;
+                    Vector3 e = Vector3.Zero;
+                    e[axis] = q[axis] >= 0f ? 1f : -1f;
+                    face = e;
+                    offset = h[axis];
+                }
+            }
+
+            if (onFaces != 1)
+            {
+                return;
             }
         }
+        else if (shape.Hull is { } hull)
+        {
+            ReadOnlySpan<Plane> planes = hull.FacePlanes;
+            int best = -1;
+            float bestDot = 0.9999f;
+            for (int k = 0; k < planes.Length; k++)
+            {
+                float dot = Vector3.Dot(planes[k].Normal, nLocal);
+                if (dot > bestDot)
+                {
+                    bestDot = dot;
+                    best = k;
+                }
+            }
 
-        return found;
+            if (best < 0)
+            {
+                return;
+            }
+
+            face = planes[best].Normal;
+            offset = -planes[best].D;
+            if (MathF.Abs(Vector3.Dot(face, q) - offset) > 1e-5f * hull.BoundingRadius + 1e-6f)
+            {
+                return;
+            }
+        }
+        else
+        {
+            return;
+        }
+
+        if (Vector3.Dot(face, nLocal) < 0.9999f)
+        {
+            return;
+        }
+
+        Vector3 faceNormal = Vector3.Transform(face, orientation);
+        Vector3 facePoint = colliderCenter + Vector3.Transform(face * offset, orientation);
+        Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], bodyLocal, -faceNormal);
+        float d = Vector3.Dot(deepest - facePoint, faceNormal);
+        normal = faceNormal;
+        distance = d;
+        onCollider = deepest - d * faceNormal;
+    }
+
+    /// <summary>An upper bound on how far collider <paramref name="c"/>'s points advance along <paramref name="n"/> in <paramref name="dt"/> seconds.</summary>
+    private float ColliderAdvance(int c, Vector3 n, float dt)
+    {
+        ref readonly ColliderState k = ref _colliders[c];
+        if (!k.IsMoving)
+        {
+            return 0f;
+        }
+
+        return (MathF.Max(0f, Vector3.Dot(k.LinearVelocity, n)) + k.AngularVelocity.Length() * k.BoundingRadius) * dt * 1.0001f;
+    }
+
+    /// <summary>Speed along <paramref name="n"/> of collider <paramref name="c"/>'s material point nearest <paramref name="at"/> at world <paramref name="time"/>.</summary>
+    private float ColliderNormalSpeed(int c, Vector3 n, Double3 at, double time)
+    {
+        ref readonly ColliderState k = ref _colliders[c];
+        if (!k.IsMoving)
+        {
+            return 0f;
+        }
+
+        Vector3 v = k.LinearVelocity;
+        if (k.AngularVelocity != Vector3.Zero)
+        {
+            ColliderPoseAt(c, time, out Double3 position, out _);
+            v += Vector3.Cross(k.AngularVelocity, (at - position).ToVector3());
+        }
+
+        return Vector3.Dot(v, n);
+    }
+
+    /// <summary>Velocity of collider <paramref name="c"/>'s material point at <paramref name="at"/>, world time <paramref name="time"/>.</summary>
+    private Vector3 ColliderPointVelocity(int c, Double3 at, double time)
+    {
+        ref readonly ColliderState k = ref _colliders[c];
+        if (!k.IsMoving)
+        {
+            return Vector3.Zero;
+        }
+
+        Vector3 v = k.LinearVelocity;
+        if (k.AngularVelocity != Vector3.Zero)
+        {
+            ColliderPoseAt(c, time, out Double3 position, out _);
+            v += Vector3.Cross(k.AngularVelocity, (at - position).ToVector3());
+        }
+
+        return v;
     }
 
     /// <summary>
     /// True when collider <paramref name="c"/> is certainly further than <paramref name="reach"/> from a body bounded by
     /// a sphere of <paramref name="radius"/> about <paramref name="center"/>: the cheap cull before any support query.
     /// </summary>
-    private bool OutOfReach(int c, Vector3 center, float radius, float reach)
+    private bool OutOfReach(int c, Double3 center, float radius, float reach)
     {
         ref readonly ColliderState collider = ref _colliders[c];
         float gap;
         if (collider.Kind == ColliderKind.HalfSpace)
         {
-            gap = Vector3.Dot(center - collider.Position, collider.Normal) - radius;
+            gap = (float)Double3.Dot(center - collider.Position, collider.Normal) - radius;
         }
         else
         {
             // Distance from the centre to the collider's bounds (which cover its travel over the step).
-            Vector3 outside = Vector3.Max(Vector3.Max(collider.Bounds.Min - center, center - collider.Bounds.Max), Vector3.Zero);
-            gap = outside.Length() - radius;
+            Vector3 p = center.ToVector3();
+            Vector3 outside = Vector3.Max(Vector3.Max(collider.Bounds.Min - p, p - collider.Bounds.Max), Vector3.Zero);
+            gap = outside.Length() - radius - BoundsSlack(p);
         }
 
         return gap > reach;
     }
 
-    private FreeTrajectory MakeTrajectory(int i)
-    {
-        ref readonly CartoonStyle style = ref _style[i];
-        return new FreeTrajectory
-        {
-            Center = _motion[i].Center,
-            Velocity = _motion[i].Velocity,
-            Gravity = _gravity,
-            Orientation = _deform[i].Orientation,
-            ForwardSign = _deform[i].ForwardSign,
-            MaxStretch = style.MaxStretch,
-            StretchRate = style.StretchRate,
-            BoundingRadius = _shape[i].BoundingRadius,
-            Deformation = _deformation,
-        };
-    }
+    /// <summary>Float bounds are off by at most an ulp of their coordinates: this covers it (m).</summary>
+    private static float BoundsSlack(Vector3 p) => 2.5e-7f * MathF.Max(MathF.Abs(p.X), MathF.Max(MathF.Abs(p.Y), MathF.Abs(p.Z))) + 1e-6f;
+
+    /// <summary>True when body <paramref name="i"/> and collider <paramref name="c"/> may touch (their filters).</summary>
+    private bool Touches(int i, int c) => CollisionFilter.ShouldCollide(_body[i].Filter, _colliders[c].Filter);
 
     /// <summary>
-    /// Conservative advancement of body <paramref name="i"/> toward collider <paramref name="c"/> over local time
-    /// [0, horizon]: each step is short enough that no point of either can close the current gap, so it cannot
-    /// pass through a thin wall whatever the speed or step length. Stops when the gap is under
-    /// <see cref="ContactTolerance"/> and closing.
-    /// </summary>
-    private bool Advance<T>(int i, int c, in T trajectory, double t, float horizon, out float toi, out Vector3 point, out Vector3 normal, out float separation)
-        where T : struct, IBodyTrajectory
-    {
-        ref readonly ColliderState collider = ref _colliders[c];
-        float colliderSpeed = collider.Velocity.Length();
-        float tau = 0f;
-        toi = 0f;
-        for (int iteration = 0; iteration < MaxAdvanceIterations; iteration++)
-        {
-            trajectory.PoseAt(tau, out Affine pose);
-            float colliderTime = (float)(t - _stepStart) + tau;
-            float d = Distance(i, c, pose, colliderTime, out point, out normal);
-            if (d <= ContactTolerance)
-            {
-                if (IsClosing(i, c, in trajectory, tau, d, colliderTime))
-                {
-                    toi = tau;
-                    separation = d;
-                    return true;
-                }
-
-                // Touching but opening (a take-off from this surface): step through the skin.
-                float opening = MathF.Max(Vector3.Dot(trajectory.VelocityAt(tau) - collider.Velocity, normal), 1e-3f);
-                tau += MathF.Max(2f * ContactTolerance / opening, 1e-6f);
-            }
-            else
-            {
-                // A long step that may close the gap by up to ProbeSlack more than it is: it cannot carry the body
-                // through anything thicker than 2 ProbeSlack, and where it ends in contact the first touch lies
-                // inside it and is found by bisection. Far from contact this is plain conservative advancement.
-                if (tau == 0f && trajectory.MaxDisplacement(0f, horizon) + colliderSpeed * horizon <= d - 0.5f * ContactTolerance)
-                {
-                    // Nothing of the body can reach the collider within the horizon: the common case for far walls.
-                    break;
-                }
-
-                float step = SafeStep(in trajectory, tau, horizon, d + ProbeSlack, colliderSpeed);
-                float next = MathF.Min(tau + step, horizon);
-                trajectory.PoseAt(next, out Affine probe);
-                float dNext = Distance(i, c, probe, (float)(t - _stepStart) + next, out Vector3 pointNext, out Vector3 normalNext);
-                if (dNext > ContactTolerance)
-                {
-                    tau = next;
-                }
-                else
-                {
-                    float lo = tau;
-                    float hi = next;
-                    point = pointNext;
-                    normal = normalNext;
-                    float dHi = dNext;
-                    // Invariant: d(lo) > tolerance >= d(hi). Stop once d(hi) lies inside the skin (no penetration).
-                    for (int b = 0; b < 40 && !(dHi >= 0f && dHi <= ContactTolerance) && hi - lo > 1e-9f; b++)
-                    {
-                        float mid = 0.5f * (lo + hi);
-                        trajectory.PoseAt(mid, out Affine m);
-                        float dMid = Distance(i, c, m, (float)(t - _stepStart) + mid, out Vector3 pm, out Vector3 nm);
-                        if (dMid > ContactTolerance)
-                        {
-                            lo = mid;
-                        }
-                        else
-                        {
-                            hi = mid;
-                            dHi = dMid;
-                            point = pm;
-                            normal = nm;
-                        }
-                    }
-
-                    if (IsClosing(i, c, in trajectory, hi, dHi, (float)(t - _stepStart) + hi))
-                    {
-                        toi = hi;
-                        separation = dHi;
-                        return true;
-                    }
-
-                    tau = hi;
-                }
-            }
-
-            if (tau >= horizon)
-            {
-                break;
-            }
-        }
-
-        point = default;
-        normal = default;
-        separation = 0f;
-        return false;
-    }
-
-    /// <summary>The largest step from <paramref name="tau"/> over which neither body nor collider can move <paramref name="gap"/>.</summary>
-    private static float SafeStep<T>(in T trajectory, float tau, float horizon, float gap, float colliderSpeed)
-        where T : struct, IBodyTrajectory
-    {
-        float step = horizon - tau;
-        for (int k = 0; k < 24; k++)
-        {
-            float reach = trajectory.MaxDisplacement(tau, tau + step) + colliderSpeed * step;
-            if (reach <= gap)
-            {
-                return step;
-            }
-
-            // The bound grows at least linearly with the step, so scaling by gap/reach converges from above.
-            step *= 0.95f * gap / reach;
-        }
-
-        return step;
-    }
-
-    private bool IsClosing<T>(int i, int c, in T trajectory, float tau, float d, float colliderTime)
-        where T : struct, IBodyTrajectory
-    {
-        const float Probe = 1e-4f;
-        trajectory.PoseAt(tau + Probe, out Affine later);
-        float dLater = Distance(i, c, later, colliderTime + Probe, out _, out _);
-        return dLater < d;
-    }
-
-    /// <summary>Signed distance from body <paramref name="i"/> at <paramref name="pose"/> to collider <paramref name="c"/> at local step time <paramref name="colliderTime"/>.</summary>
-    private float Distance(int i, int c, in Affine pose, float colliderTime, out Vector3 point, out Vector3 normal)
-    {
-        ref readonly ColliderState collider = ref _colliders[c];
-        Vector3 offset = collider.Velocity * colliderTime;
-        switch (collider.Kind)
-        {
-            case ColliderKind.HalfSpace:
-            {
-                normal = collider.Normal;
-                Vector3 deepest = ShapeSupport.SupportWorld(_shape[i].Shape, pose, -normal);
-                float d = Vector3.Dot(deepest - (collider.Position + offset), normal);
-                point = deepest - d * normal;
-                return d;
-            }
-
-            default:
-            {
-                var body = new MappedShape(_shape[i].Shape, pose);
-                Affine colliderPose = Affine.FromRotationScale(collider.Orientation, Vector3.One, collider.Position + offset);
-                var solid = new MappedShape(collider.Shape, colliderPose);
-                Simplex simplex = default;
-                DistanceResult r = Gjk.Distance(body, solid, ref simplex);
-                if (!r.Overlap)
-                {
-                    normal = r.Normal;
-                    point = r.PointB;
-                    return r.Distance;
-                }
-
-                // Overlapping (a recovery case: the game placed the body inside, or float round-off): the separating
-                // direction and depth come from the expanding polytope.
-                PenetrationResult p = Epa.Penetration(body, solid, simplex);
-                normal = p.Normal;
-                point = p.PointB;
-                return -p.Depth;
-            }
-        }
-    }
-
-    /// <summary>
-    /// Pushes a body that the game created, moved or re-velocitied (its stretch and alignment change at once) out of
-    /// any collider it overlaps, along the separating normal, before it is stepped: bodies never start a step inside.
+    /// Pushes a body that the game created, moved, re-velocitied or re-styled (its stretch and alignment change at once)
+    /// out of any collider it overlaps, along the separating normal, before it is stepped: bodies never start a step
+    /// inside. In a planar world the push stays in the plane.
     /// </summary>
     private void Depenetrate(StepLane lane, int i)
     {
         for (int pass = 0; pass < 4; pass++)
         {
-            ref MotionState m = ref _motion[i];
-            Affine pose = Affine.FromRotationScale(_deform[i].Orientation, Model.Stretch.Scale(_deform[i].Stretch, _deformation), m.Center);
-            int candidates = GatherCandidates(lane, Aabb.OfMapped(_shape[i].Shape, pose).Expand(ContactTolerance));
+            var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+            int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(ContactTolerance));
             bool moved = false;
             for (int k = 0; k < candidates; k++)
             {
                 int c = lane.Candidates[k];
-                float d = Distance(i, c, pose, 0f, out _, out Vector3 normal);
+                if (!Touches(i, c))
+                {
+                    continue;
+                }
+
+                float d = ColliderDistance(i, pose, c, _time, out _, out Vector3 normal);
                 if (d < 0f)
                 {
                     if (_deformation == DeformationMode.Planar)
                     {
                         normal = InPlane(normal);
+                        normal.Z = 0f;
+                        if (normal == Vector3.Zero)
+                        {
+                            continue;
+                        }
                     }
 
-                    pose.T -= (d - 0.5f * ContactTolerance) * normal;
+                    pose.Center = pose.Center - (d - 0.5f * ContactTolerance) * normal;
                     moved = true;
                 }
             }
 
-            m.Center = pose.T;
+            SetCenter(i, pose.Center);
             if (!moved)
             {
                 break;
             }
         }
 
-        Rebase(i);
+        RebaseFree(i, _time);
+    }
+
+    /// <summary>World bounds of body <paramref name="i"/> at <paramref name="pose"/> (rounded outward).</summary>
+    private Aabb LocalBounds(int i, in TrajectoryPose pose)
+    {
+        Aabb local = Aabb.OfMapped(_shape[i], pose.Local);
+        Vector3 c = pose.Center.ToVector3();
+        float slack = BoundsSlack(c);
+        return new Aabb(local.Min + c - new Vector3(slack), local.Max + c + new Vector3(slack));
     }
 
     private void InsertColliderProxy(int index)
@@ -329,7 +345,7 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        c.Bounds = ColliderBounds(index, Vector3.Zero);
+        c.Bounds = ColliderSweptBounds(index);
         c.Proxy = _tree.CreateProxy(c.Bounds, index);
     }
 
@@ -360,57 +376,63 @@ public sealed partial class CartoonWorld
         ref ColliderState c = ref _colliders[index];
         if (c.Proxy >= 0)
         {
-            Vector3 travel = c.TargetPosition - c.Position;
-            c.Bounds = ColliderBounds(index, travel);
-            _tree.MoveProxy(c.Proxy, c.Bounds, travel);
+            c.Bounds = ColliderSweptBounds(index);
+            _tree.MoveProxy(c.Proxy, c.Bounds, c.LinearVelocity * _stepDt);
         }
     }
 
-    /// <summary>The collider's bounds at the start of the step, extended by <paramref name="travel"/>.</summary>
-    private Aabb ColliderBounds(int index, Vector3 travel)
+    /// <summary>The collider's bounds over the current step: exact at both ends while it only translates, a swept sphere while it turns.</summary>
+    private Aabb ColliderSweptBounds(int index)
     {
         ref readonly ColliderState c = ref _colliders[index];
-        Aabb box = Aabb.OfMapped(c.Shape, Affine.FromRotationScale(c.Orientation, Vector3.One, c.Position));
+        Vector3 start = c.Position.ToVector3();
+        Vector3 travel = c.LinearVelocity * _stepDt;
+        Aabb box;
+        if (c.AngularVelocity != Vector3.Zero)
+        {
+            box = new Aabb(start - new Vector3(c.BoundingRadius), start + new Vector3(c.BoundingRadius));
+        }
+        else
+        {
+            box = Aabb.OfMapped(_colliderShape[index], Affine.FromRotationScale(c.Orientation, Vector3.One, start));
+        }
+
         box.Min += Vector3.Min(travel, Vector3.Zero);
         box.Max += Vector3.Max(travel, Vector3.Zero);
-        return box;
+        float slack = BoundsSlack(start);
+        return box.Expand(slack);
     }
 
     /// <summary>
-    /// Fills the lane's candidate buffer with the colliders that may touch a body: every half-space,
-    /// plus the tree's colliders whose bounds overlap <paramref name="bounds"/>. O(log M + k), not O(M).
+    /// Fills the lane's candidate buffer with the colliders that may touch a body: every half-space, plus the tree's
+    /// colliders whose bounds overlap <paramref name="bounds"/>, sorted by slot so that results never depend on the
+    /// tree's shape (which a restored world rebuilds differently). O(log M + k), not O(M).
     /// </summary>
     private int GatherCandidates(StepLane lane, in Aabb bounds)
     {
-        var gather = new CandidateGather { Lane = lane };
-        _tree.Query(bounds, ref gather);
-        int count = gather.Count;
-        for (int k = 0; k < _halfSpaceCount; k++)
-        {
-            lane.AddCandidate(ref count, _halfSpaces[k]);
-        }
-
-        return count;
-    }
-
-    private int GatherHalfSpaces(StepLane lane)
-    {
         int count = 0;
+        if (_tree.ProxyCount > 0)
+        {
+            var gather = new CandidateGather { Lane = lane };
+            _tree.Query(bounds, ref gather);
+            count = gather.Count;
+        }
+
         for (int k = 0; k < _halfSpaceCount; k++)
         {
             lane.AddCandidate(ref count, _halfSpaces[k]);
         }
 
+        lane.SortCandidates(count);
         return count;
     }
 
     /// <summary>Bounds of everything a free-flying body can cover from local time 0 to <paramref name="horizon"/>.</summary>
     private static Aabb SweptBounds(in FreeTrajectory trajectory, float horizon)
     {
-        Vector3 c0 = trajectory.Center;
-        Vector3 c1 = Model.Ballistic.Position(trajectory.Center, trajectory.Velocity, trajectory.Gravity, horizon);
-        Vector3 min = Vector3.Min(c0, c1);
-        Vector3 max = Vector3.Max(c0, c1);
+        Vector3 c1 = trajectory.OffsetAt(horizon).ToVector3();
+        Vector3 min = Vector3.Min(Vector3.Zero, c1);
+        Vector3 max = Vector3.Max(Vector3.Zero, c1);
         // Per axis the path is a parabola: its extreme lies at the vertex when that falls inside the interval.
         for (int axis = 0; axis < 3; axis++)
         {
@@ -420,23 +442,45 @@ public sealed partial class CartoonWorld
                 float tv = -trajectory.Velocity[axis] / g;
                 if (tv > 0f && tv < horizon)
                 {
-                    float x = trajectory.Center[axis] + trajectory.Velocity[axis] * tv + 0.5f * g * tv * tv;
+                    float x = trajectory.Velocity[axis] * tv + 0.5f * g * tv * tv;
                     min[axis] = MathF.Min(min[axis], x);
                     max[axis] = MathF.Max(max[axis], x);
                 }
             }
         }
 
-        // In free space the stretch never exceeds s_max and the lateral scale never exceeds 1.
-        float reach = trajectory.BoundingRadius * MathF.Max(1f, trajectory.MaxStretch) + 4f * ContactTolerance;
-        return new Aabb(min - new Vector3(reach), max + new Vector3(reach));
+        // In free space the stretch never exceeds s_max and the lateral scale never exceeds 1 (a lift adds as much again).
+        float reach = trajectory.Reach * (trajectory.Lift ? 2f : 1f) + 4f * ContactTolerance;
+        Vector3 origin = trajectory.Origin.ToVector3();
+        float slack = BoundsSlack(origin) + BoundsSlack(max - min);
+        return new Aabb(origin + min - new Vector3(reach + slack), origin + max + new Vector3(reach + slack));
     }
 
-    private DynamicTree _tree = new(margin: 0.05f, capacity: 64);
-    private int[] _halfSpaces = new int[8];
-    private int _halfSpaceCount;
+    /// <summary>A unit normal projected into the XY plane of a planar world (kept as is if it has no in-plane part).</summary>
+    private static Vector3 InPlane(Vector3 normal)
+    {
+        var flat = new Vector3(normal.X, normal.Y, 0f);
+        float length = flat.Length();
+        return length > 1e-6f ? flat / length : normal;
+    }
 
-    /// <summary>Collects tree hits into the world's candidate buffer without allocating.</summary>
+    /// <summary>Marks every clearance void (a collider was added); optionally asks every free body to be pushed out first.</summary>
+    private void InvalidateClearances(bool depenetrate)
+    {
+        Array.Fill(_clearUntil, double.NegativeInfinity, 0, _bodyHighWater);
+        if (depenetrate)
+        {
+            for (int i = 0; i < _bodyHighWater; i++)
+            {
+                if (_bodySlots[i].Alive && _body[i].Mode == BodyMode.FreeSpace)
+                {
+                    _body[i].Flags |= BodyFlags.Depenetrate;
+                }
+            }
+        }
+    }
+
+    /// <summary>Collects tree hits into the lane's candidate buffer without allocating.</summary>
     private struct CandidateGather : ITreeQueryCallback
     {
         public StepLane Lane;

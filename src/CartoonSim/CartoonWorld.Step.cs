@@ -1,8 +1,10 @@
 using System;
+using System.Collections.Generic;
 using System.Diagnostics;
 using System.Numerics;
-using CartoonSim.Model;
 using System.Threading;
+using CartoonSim.Colliders;
+using CartoonSim.Geometry;
 using CartoonSim.World;
 
 namespace CartoonSim;
@@ -14,9 +16,16 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Advances the world by <paramref name="dt"/> seconds. Each body moves to the end of the step or to its next
-    /// time of impact, whichever comes first, and continues after it within the same step. Allocates nothing.
+    /// event, whichever comes first, and continues after it within the same step. Allocates nothing.
     /// </summary>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="dt"/> is not in (0, <see cref="MaxStepSeconds"/>]; the world is unchanged.</exception>
+    /// <remarks>
+    /// Stages: check the step, hand over events raised since the last step, start the kinematic colliders' motion, step
+    /// every body (in parallel ranges when <see cref="WorkerCount"/> allows), finish the colliders' motion, advance the
+    /// clock, merge the events in body order. Every body is stepped exactly once whatever an <see cref="IImpactResponse"/>
+    /// throws; its exceptions are thrown together (an <see cref="AggregateException"/>) after the step is complete.
+    /// </remarks>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="dt"/> is not in (0, <see cref="MaxStepSeconds"/>], or too short for a kinematic collider to reach its target within the speed limits; the world is unchanged.</exception>
+    /// <exception cref="AggregateException">The impact hook threw (the step completed, with the default bounce for those impacts).</exception>
     public void Step(float dt)
     {
         if (!(dt > 0f) || !(dt <= MaxStepSeconds))
@@ -25,18 +34,25 @@ public sealed partial class CartoonWorld
         }
 
         ThrowIfStepping(nameof(Step));
-        _eventCount = 0;
+        ValidateKinematicStep(dt);
+        BeginEvents();
         double start = _time;
         double end = start + dt;
         _stepStart = start;
         BeginKinematicStep(dt);
+        if (_kinematicMoving > 0)
+        {
+            ExcludeNearMovingKinematics(dt);
+        }
+
         int lanes = LaneCount();
         LastLaneCount = lanes;
         for (int l = 0; l < lanes; l++)
         {
             StepLane lane = _lanes[l];
             lane.EventCount = 0;
-            lane.ResponseFailure = null;
+            lane.ResponseFailures?.Clear();
+            lane.ResponseFailureCount = 0;
             lane.Failure = null;
         }
 
@@ -61,31 +77,8 @@ public sealed partial class CartoonWorld
         _previousTime = start;
         _time = end;
         _stepCount++;
-
-        // Range order is body order: the merged stream is the one a single thread would have produced.
-        Exception? responseFailure = null;
-        Exception? failure = null;
-        for (int l = 0; l < lanes; l++)
-        {
-            StepLane lane = _lanes[l];
-            for (int e = 0; e < lane.EventCount; e++)
-            {
-                PushEvent(lane.Events[e]);
-            }
-
-            responseFailure ??= lane.ResponseFailure;
-            failure ??= lane.Failure;
-        }
-
-        if (failure is not null)
-        {
-            throw new InvalidOperationException("A worker failed while stepping the world.", failure);
-        }
-
-        if (responseFailure is not null)
-        {
-            throw new InvalidOperationException("ImpactResponse.OnImpact threw; the step completed with the default bounce for that impact.", responseFailure);
-        }
+        MergeLaneEvents(lanes);
+        ThrowStepFailures(lanes);
     }
 
     /// <summary>How many lanes the last step used (tests).</summary>
@@ -113,7 +106,7 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Splits the bodies into <paramref name="lanes"/> contiguous ranges; the calling thread steps the first while the
-    /// thread pool steps the others. Bodies never interact, and each range has its own buffers, so the ranges are
+    /// thread pool steps the others. Each range has its own buffers and touches only its own bodies, so the ranges are
     /// independent and the result is identical to a single-threaded step.
     /// </summary>
     private void StepInParallel(int lanes, double start, double end)
@@ -157,20 +150,339 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            ref MotionState m = ref _motion[i];
-            ref DeformationState d = ref _deform[i];
-            if (_depenetrate[i])
+            if (_clearUntil[i] >= end)
             {
-                _depenetrate[i] = false;
-                if (_mode[i] == BodyMode.FreeSpace)
-                {
-                    Depenetrate(lane, i);
-                }
+                // Free, on time, and nothing static within reach until after the step: no event can happen.
+                _previous[i] = SampleOf(i);
+                AdvanceFreeScalar(i, end);
+                continue;
             }
 
-            _previous[i] = new PoseSample { Center = m.Center, Orientation = d.Orientation, Stretch = d.Stretch, Mode = _mode[i] };
-            AdvanceBody(lane, i, start, end);
-            AssertBodyInvariants(i);
+            try
+            {
+                StepBody(lane, i, start, end);
+            }
+            catch (Exception e) when (e is not OutOfMemoryException)
+            {
+                // A defect: keep stepping the others; the step reports it when it completes.
+                lane.Failure ??= e;
+            }
+        }
+    }
+
+    /// <summary>The most events one body may go through in a step of <paramref name="dt"/> seconds: the def's budget per 1/60 s, at least that.</summary>
+    private int EventBudget(double dt) => (int)Math.Min(int.MaxValue / 2, Math.Max(_maxEventsPerBodyPerStep, Math.Ceiling(_maxEventsPerBodyPerStep * dt * 60.0)));
+
+    /// <summary>
+    /// Moves body <paramref name="i"/> from its time (the step start, or its clock when it lags) to <paramref name="end"/>
+    /// through every event in between, in time order: predict the next event, move there, apply it. A body that spends
+    /// its event budget, or whose way ahead cannot be proved clear, stops where it is proved safe and carries the rest
+    /// of the step into the next (it lags; it is never frozen and never tunnels).
+    /// </summary>
+    private void StepBody(StepLane lane, int i, double start, double end)
+    {
+        ref BodyState b = ref _body[i];
+        double t = (b.Flags & BodyFlags.Lagging) != 0 ? b.Clock : start;
+        if ((b.Flags & BodyFlags.Depenetrate) != 0)
+        {
+            b.Flags &= ~BodyFlags.Depenetrate;
+            if (b.Mode == BodyMode.FreeSpace)
+            {
+                Depenetrate(lane, i);
+            }
+        }
+
+        _previous[i] = SampleOf(i);
+        int firstEvent = lane.EventCount;
+        int budget = EventBudget(end - t);
+        while (true)
+        {
+            Predict(lane, i, t, end, out BodyEvent e);
+            if (e.Kind == BodyEventKind.None)
+            {
+                Advance(i, end);
+                t = end;
+                break;
+            }
+
+            Advance(i, e.Time);
+            t = e.Time;
+            if (e.Kind == BodyEventKind.Stall || budget-- <= 0)
+            {
+                DebugBudgetOut++;
+                break;
+            }
+
+            Apply(lane, i, e);
+        }
+
+        ref BodyState after = ref _body[i];
+        if (t < end)
+        {
+            after.Flags |= BodyFlags.Lagging;
+            after.Clock = t;
+            _clearUntil[i] = double.NegativeInfinity;
+        }
+        else
+        {
+            after.Flags &= ~BodyFlags.Lagging;
+            if (after.Mode == BodyMode.FreeSpace && !_lift[i].Active)
+            {
+                _clearUntil[i] = Clearance(lane, i, end);
+            }
+        }
+
+        if (lane.EventCount - firstEvent > 1)
+        {
+            lane.SortEventsByTime(firstEvent);
+        }
+
+        AssertBodyInvariants(i);
+    }
+
+    /// <summary>Predicts body <paramref name="i"/>'s next own event in [t, end] (mode by mode).</summary>
+    private void Predict(StepLane lane, int i, double t, double end, out BodyEvent e)
+    {
+        switch (_body[i].Mode)
+        {
+            case BodyMode.FreeSpace:
+                PredictFree(lane, i, t, end, out e);
+                return;
+            case BodyMode.Collision:
+                PredictCollision(lane, i, t, end, out e);
+                return;
+            case BodyMode.Rest:
+                PredictRest(lane, i, t, end, out e);
+                return;
+            default:
+                PredictSlide(lane, i, t, end, out e);
+                return;
+        }
+    }
+
+    /// <summary>Moves body <paramref name="i"/> along its current motion to world time <paramref name="time"/> (no event lies before it).</summary>
+    private void Advance(int i, double time)
+    {
+        switch (_body[i].Mode)
+        {
+            case BodyMode.FreeSpace:
+                AdvanceFree(i, time);
+                return;
+            case BodyMode.Collision:
+                EvaluateCollision(i, time);
+                return;
+            case BodyMode.Rest:
+                AdvanceRest(i, time);
+                return;
+            default:
+                AdvanceSlide(i, time);
+                return;
+        }
+    }
+
+    internal static readonly long[] DebugApplied = new long[16];
+    internal static long DebugBudgetOut;
+
+    /// <summary>Applies a predicted event of body <paramref name="i"/> (its state is at the event's time).</summary>
+    private void Apply(StepLane lane, int i, in BodyEvent e)
+    {
+        DebugApplied[(int)e.Kind]++;
+        ref BodyState b = ref _body[i];
+        switch (e.Kind)
+        {
+            case BodyEventKind.Impact:
+            {
+                ColliderId collider = ColliderHandle(e.Collider);
+                if (b.Mode == BodyMode.Rest)
+                {
+                    lane.Push(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), collider, e.Time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
+                }
+                else if (b.Mode == BodyMode.Slide)
+                {
+                    lane.Push(new CartoonEvent(CartoonEventKind.SlideEnded, Handle(i), _slide[i].Collider, e.Time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
+                }
+
+                BeginCollision(lane, i, e.Time, e.Point, e.Normal, ColliderSurface(e.Collider, e.Point, e.Time), collider);
+                return;
+            }
+
+            case BodyEventKind.LiftEnd:
+                EndLift(lane, i, e.Time);
+                return;
+            case BodyEventKind.PendingTouch:
+                QueuePendingContact(lane, i, e);
+                return;
+            case BodyEventKind.MaxSquash:
+            {
+                ref CollisionState c = ref _collision[i];
+                c.MaxSquashReported = true;
+                SurfaceFrame frame = SurfaceFrameAt(c.Surface, e.Time);
+                lane.Push(new CartoonEvent(CartoonEventKind.MaxSquash, Handle(i), ColliderHandle(c.Surface.Kind == SurfaceKind.Collider ? c.Surface.Index : -1), e.Time, frame.Origin.ToVector3(), frame.Rotate(c.Normal), 0f));
+                return;
+            }
+
+            case BodyEventKind.CollisionEnd:
+                EndCollision(lane, i, e.Time);
+                return;
+            case BodyEventKind.SupportLost:
+                if (b.Mode == BodyMode.Rest)
+                {
+                    WakeFromRest(lane, i, e.Time, _rest[i].Collider);
+                }
+                else
+                {
+                    EndSlideToFree(lane, i, e.Time);
+                }
+
+                return;
+            case BodyEventKind.SlideStop:
+            case BodyEventKind.SlideSegment:
+                if (!StartSlideSegment(i, e.Time))
+                {
+                    EndSlideAtRest(lane, i, e.Time);
+                }
+
+                return;
+        }
+    }
+
+    private PoseSample SampleOf(int i) => new() { Center = CenterOf(i), Orientation = OrientationOf(i), Stretch = _stretch[i], Mode = _body[i].Mode };
+
+    /// <summary>
+    /// The time until which free body <paramref name="i"/> (its state is at <paramref name="time"/>) certainly reaches no
+    /// static collider: its trajectory over a look-ahead is checked against the half-spaces exactly (their gap along the
+    /// normal against the parabola) and against the tree by bounds. Moving kinematic colliders are checked every step.
+    /// </summary>
+    private double Clearance(StepLane lane, int i, double time)
+    {
+        if (_colliderCount == 0)
+        {
+            return double.PositiveInfinity;
+        }
+
+        FreeTrajectory trajectory = MakeFreeTrajectory(i, time);
+        float lookAhead = MathF.Max(0.25f, 8f * _stepDt);
+        double clear = time + lookAhead;
+        float radius = trajectory.Reach + 4f * ContactTolerance;
+        for (int k = 0; k < _halfSpaceCount; k++)
+        {
+            int c = _halfSpaces[k];
+            if (_colliders[c].IsKinematic || !Touches(i, c))
+            {
+                // Kinematic colliders are checked every step they move (ExcludeNearMovingKinematics).
+                continue;
+            }
+
+            // The centre must stay radius above the plane: first time the parabola's height reaches it.
+            Vector3 n = _colliders[c].Normal;
+            double gap = Double3.Dot(trajectory.Origin - _colliders[c].Position, n) - radius;
+            if (gap <= 0.0)
+            {
+                return double.NegativeInfinity;
+            }
+
+            double vn = Vector3.Dot(trajectory.Velocity, n);
+            double gn = Vector3.Dot(trajectory.Gravity, n);
+            double reach = FirstTimeDrop(vn, gn, gap);
+            clear = Math.Min(clear, time + reach);
+        }
+
+        if (_tree.ProxyCount > 0)
+        {
+            Aabb bounds = SweptBounds(trajectory, lookAhead);
+            var probe = new StaticProbe { World = this, Body = i };
+            _tree.Query(bounds, ref probe);
+            if (probe.Hit)
+            {
+                return double.NegativeInfinity;
+            }
+        }
+
+        return clear;
+    }
+
+    /// <summary>First time u &gt; 0 at which vn u + gn u²/2 = -gap (the centre has dropped by gap along the normal), or +inf.</summary>
+    private static double FirstTimeDrop(double vn, double gn, double gap)
+    {
+        // Solve gn/2 u² + vn u + gap = 0 for the smallest positive root.
+        if (gn == 0.0)
+        {
+            return vn < 0.0 ? gap / -vn : double.PositiveInfinity;
+        }
+
+        double disc = vn * vn - 2.0 * gn * gap;
+        if (disc < 0.0)
+        {
+            return double.PositiveInfinity;
+        }
+
+        double sq = Math.Sqrt(disc);
+        double r1 = (-vn - sq) / gn;
+        double r2 = (-vn + sq) / gn;
+        double first = double.PositiveInfinity;
+        if (r1 > 0.0)
+        {
+            first = r1;
+        }
+
+        if (r2 > 0.0 && r2 < first)
+        {
+            first = r2;
+        }
+
+        return first;
+    }
+
+    /// <summary>
+    /// Clearances count only static colliders: a body that a moving kinematic collider may reach during this step takes
+    /// the full per-body path (O(bodies x moving kinematic colliders), cheap for the few paddles and platforms a game has).
+    /// </summary>
+    private void ExcludeNearMovingKinematics(float dt)
+    {
+        for (int k = 0; k < _kinematicCount; k++)
+        {
+            int c = _kinematic[k];
+            ref readonly ColliderState collider = ref _colliders[c];
+            if (!collider.IsMoving)
+            {
+                continue;
+            }
+
+            float advance = collider.Kind == ColliderKind.HalfSpace ? MathF.Max(0f, Vector3.Dot(collider.LinearVelocity, collider.Normal)) * dt : 0f;
+            float g = 0.5f * _gravity.Length() * dt * dt;
+            for (int i = 0; i < _bodyHighWater; i++)
+            {
+                if (!(_clearUntil[i] >= double.MinValue))
+                {
+                    continue;
+                }
+
+                float radius = _body[i].BoundingRadius * MathF.Max(1f, _body[i].Style.MaxStretch);
+                float reach = VelocityOf(i).Length() * dt + g + advance + 4f * ContactTolerance;
+                if (!OutOfReach(c, CenterOf(i), radius, reach))
+                {
+                    _clearUntil[i] = double.NegativeInfinity;
+                }
+            }
+        }
+    }
+
+    /// <summary>Finds whether any static box or hull the body may touch lies in a query box.</summary>
+    private struct StaticProbe : Collision.ITreeQueryCallback
+    {
+        public CartoonWorld World;
+        public int Body;
+        public bool Hit;
+
+        public bool QueryCallback(int proxyId, int userData)
+        {
+            if (World.Touches(Body, userData))
+            {
+                Hit = true;
+                return false;
+            }
+
+            return true;
         }
     }
 
@@ -178,92 +490,41 @@ public sealed partial class CartoonWorld
     [Conditional("DEBUG")]
     private void AssertBodyInvariants(int i)
     {
-        ref readonly MotionState m = ref _motion[i];
-        ref readonly DeformationState d = ref _deform[i];
-        bool finite = float.IsFinite(m.Center.X) && float.IsFinite(m.Center.Y) && float.IsFinite(m.Center.Z) &&
-                      float.IsFinite(m.Velocity.X) && float.IsFinite(m.Velocity.Y) && float.IsFinite(m.Velocity.Z);
-        Debug.Assert(finite, $"body {i}: non-finite motion {m.Center} {m.Velocity}");
-        Debug.Assert(MathF.Abs(d.Orientation.Length() - 1f) < 1e-3f, $"body {i}: orientation not unit ({d.Orientation.Length()})");
-        Debug.Assert(d.Stretch >= _style[i].MinSquash * 0.999f - 1e-4f && d.Stretch <= MathF.Max(_style[i].MaxStretch, 1f) * 1.001f + 1e-4f, $"body {i}: stretch {d.Stretch} outside [s_min, s_max]");
-        Debug.Assert(d.ForwardSign == 1f || d.ForwardSign == -1f, $"body {i}: forward sign {d.ForwardSign}");
+        bool finite = double.IsFinite(_cx[i]) && double.IsFinite(_cy[i]) && double.IsFinite(_cz[i]) &&
+                      float.IsFinite(_vx[i]) && float.IsFinite(_vy[i]) && float.IsFinite(_vz[i]);
+        Debug.Assert(finite, $"body {i}: non-finite motion");
+        Debug.Assert(MathF.Abs(OrientationOf(i).Length() - 1f) < 1e-3f, $"body {i}: orientation not unit ({OrientationOf(i).Length()})");
+        ref readonly CartoonStyle style = ref _body[i].Style;
+        Debug.Assert(_stretch[i] >= style.MinSquash * 0.999f - 1e-4f && _stretch[i] <= MathF.Max(style.MaxStretch, 1f) * 1.001f + 1e-4f || _body[i].Mode == BodyMode.Collision, $"body {i}: stretch {_stretch[i]} outside [s_min, s_max]");
+        Debug.Assert(_sign[i] == 1f || _sign[i] == -1f, $"body {i}: forward sign {_sign[i]}");
     }
 
-    /// <summary>Moves one body from <paramref name="start"/> to <paramref name="end"/> through every event in between.</summary>
-    private void AdvanceBody(StepLane lane, int i, double start, double end)
+    /// <summary>Throws, after the step, what the lanes caught: a defect first, then the hook's exceptions together.</summary>
+    private void ThrowStepFailures(int lanes)
     {
-        double t = start;
-        int events = 0;
-        while (true)
+        Exception? failure = null;
+        List<Exception>? hook = null;
+        int hookCount = 0;
+        for (int l = 0; l < lanes; l++)
         {
-            switch (_mode[i])
+            StepLane lane = _lanes[l];
+            failure ??= lane.Failure;
+            if (lane.ResponseFailureCount > 0)
             {
-                case BodyMode.FreeSpace:
-                    if (events < _maxEventsPerBodyPerStep && FindImpact(lane, i, t, end, out Impact impact))
-                    {
-                        AdvanceFree(i, impact.Time);
-                        BeginCollision(lane, i, impact);
-                        t = impact.Time;
-                        events++;
-                        continue;
-                    }
-
-                    if (events >= _maxEventsPerBodyPerStep)
-                    {
-                        // A degenerate contact kept producing impacts: settle the body instead of looping or tunnelling.
-                        ForceRest(lane, i, t);
-                        return;
-                    }
-
-                    AdvanceFree(i, end);
-                    return;
-
-                case BodyMode.Collision:
-                    double collisionEnd = _collision[i].StartTime + _collision[i].Interpolation.TimeOut;
-                    DetectPendingContacts(lane, i, t, Math.Min(collisionEnd, end));
-                    if (collisionEnd <= end)
-                    {
-                        EvaluateCollision(lane, i, collisionEnd);
-                        EndCollision(lane, i, collisionEnd);
-                        t = collisionEnd;
-                        continue;
-                    }
-
-                    EvaluateCollision(lane, i, end);
-                    return;
-
-                default:
-                    UpdateRest(lane, i, t, end);
-                    if (_mode[i] == BodyMode.Rest)
-                    {
-                        return;
-                    }
-
-                    events++;
-                    continue;
+                hookCount += lane.ResponseFailureCount;
+                hook ??= new List<Exception>();
+                hook.AddRange(lane.ResponseFailures!);
             }
         }
-    }
 
-    /// <summary>Evaluates the ballistic segment at world time <paramref name="time"/> and aligns the body with its velocity.</summary>
-    private void AdvanceFree(int i, double time)
-    {
-        ref MotionState m = ref _motion[i];
-        float t = (float)(time - m.OriginTime);
-        m.Center = Ballistic.Position(m.Origin, m.OriginVelocity, _gravity, t);
-        m.Velocity = Ballistic.Velocity(m.OriginVelocity, _gravity, t);
-        ref DeformationState d = ref _deform[i];
-        ref readonly CartoonStyle style = ref _style[i];
-        d.Stretch = Stretch.FreeSpace(m.Velocity.Length(), style.MaxStretch, style.StretchRate);
-        Alignment.Align(ref d.Orientation, ref d.ForwardSign, m.Velocity);
-        if (t > RebaseSeconds)
+        if (failure is not null)
         {
-            // Keep local time small so float evaluation stays exact to float precision after hours of flight.
-            m.Origin = m.Center;
-            m.OriginVelocity = m.Velocity;
-            m.OriginTime = time;
+            throw new InvalidOperationException("A body failed while the world stepped (every other body was stepped).", failure);
+        }
+
+        if (hook is not null)
+        {
+            throw new AggregateException($"ImpactResponse.OnImpact threw {hookCount} time(s) in this step (the first {hook.Count} are attached); the step completed with the default bounce for those impacts.", hook);
         }
     }
-
-    /// <summary>Free-flight segments longer than this (s) are re-based at the next step.</summary>
-    private const float RebaseSeconds = 30f;
 }

@@ -8,13 +8,31 @@ namespace CartoonSim;
 /// <summary>
 /// A world of cartoon bodies (paper §3): each body is in free space, in a collision, or at rest, and is stepped
 /// against static and kinematic colliders with exact time of impact. Bodies and colliders are addressed by
-/// generation-checked handles; their data lives in arrays of structs and <see cref="Step(float)"/> allocates nothing.
+/// generation-checked handles; their data lives in arrays and <see cref="Step(float)"/> allocates nothing.
 /// Not thread-safe: call it from one thread.
 /// </summary>
 public sealed partial class CartoonWorld
 {
+    /// <summary>Largest accepted speed (m/s) of a body or a kinematic collider; larger values are rejected, never stored.</summary>
+    public const float MaxSpeed = 1e5f;
+
+    /// <summary>Largest accepted angular speed (rad/s) of a kinematic collider.</summary>
+    public const float MaxAngularSpeed = 1e4f;
+
+    /// <summary>Largest accepted gravity magnitude (m/s²).</summary>
+    public const float MaxGravity = 1e4f;
+
+    /// <summary>Largest accepted absolute coordinate (m) of a position given to the world; every guarantee holds within ±100 km.</summary>
+    public const float MaxCoordinate = 1e7f;
+
+    /// <summary>Largest capacity a <see cref="WorldDef"/> may reserve up front (the world still grows past it on demand).</summary>
+    public const int MaxInitialCapacity = 1 << 20;
+
+    private static int s_worldIds;
+
     private readonly DeformationMode _deformation;
     private readonly int _maxEventsPerBodyPerStep;
+    private int _worldId;
     private Vector3 _gravity;
     private double _time;
     private double _previousTime;
@@ -24,7 +42,7 @@ public sealed partial class CartoonWorld
     /// <exception cref="ArgumentException">A def value is non-finite or out of range.</exception>
     public CartoonWorld(in WorldDef def)
     {
-        Validate.Finite(def.Gravity, "def.Gravity");
+        ValidateGravity(def.Gravity, def.Deformation, "def.Gravity");
         if (def.Deformation != DeformationMode.Volume && def.Deformation != DeformationMode.Planar)
         {
             throw new ArgumentOutOfRangeException("def.Deformation", def.Deformation, "def.Deformation must be Volume or Planar.");
@@ -43,11 +61,7 @@ public sealed partial class CartoonWorld
             throw new ArgumentOutOfRangeException("def.WorkerCount", def.WorkerCount, "def.WorkerCount must be in [1, 64].");
         }
 
-        if (def.Deformation == DeformationMode.Planar && def.Gravity.Z != 0f)
-        {
-            throw new ArgumentOutOfRangeException("def.Gravity", def.Gravity, "def.Gravity must lie in the XY plane (Z = 0) for Planar deformation.");
-        }
-
+        _worldId = Interlocked.Increment(ref s_worldIds);
         _gravity = def.Gravity;
         _deformation = def.Deformation;
         _maxEventsPerBodyPerStep = def.MaxEventsPerBodyPerStep;
@@ -57,7 +71,7 @@ public sealed partial class CartoonWorld
         _lanes = new StepLane[def.WorkerCount];
         for (int l = 0; l < _lanes.Length; l++)
         {
-            _lanes[l] = new StepLane(l == 0 ? def.EventCapacity : def.EventCapacity / def.WorkerCount + 16);
+            _lanes[l] = new StepLane(l, l == 0 ? def.EventCapacity : def.EventCapacity / def.WorkerCount + 16);
         }
     }
 
@@ -73,28 +87,25 @@ public sealed partial class CartoonWorld
     {
     }
 
-    /// <summary>Gravity (m/s^2). Changing it re-bases every free-flying body at the current time.</summary>
+    /// <summary>Gravity (m/s², magnitude up to <see cref="MaxGravity"/>). Changing it re-bases every free-flying body at the current time.</summary>
     public Vector3 Gravity
     {
         get => _gravity;
         set
         {
             ThrowIfStepping(nameof(Gravity));
-            Validate.Finite(value, nameof(value));
-            if (_deformation == DeformationMode.Planar && value.Z != 0f)
-            {
-                throw new ArgumentOutOfRangeException(nameof(value), value, "Gravity must lie in the XY plane (Z = 0) for Planar deformation.");
-            }
-
+            ValidateGravity(value, _deformation, nameof(value));
+            _gravity = value;
             for (int i = 0; i < _bodyHighWater; i++)
             {
-                if (_bodySlots[i].Alive)
+                if (_bodySlots[i].Alive && _body[i].Mode == BodyMode.FreeSpace)
                 {
-                    Rebase(i);
+                    // A slow body now falls along another line: it turns onto it now, not in mid-flight.
+                    RebaseFree(i, _time);
+                    AlignForStart(i);
+                    _body[i].Flags |= BodyFlags.Depenetrate;
                 }
             }
-
-            _gravity = value;
         }
     }
 
@@ -126,9 +137,23 @@ public sealed partial class CartoonWorld
 
     private static void CheckCapacity(int value, string name)
     {
-        if (value < 0 || value > 1 << 24)
+        if (value < 0 || value > MaxInitialCapacity)
         {
-            throw new ArgumentOutOfRangeException(name, value, $"{name} must be in [0, {1 << 24}].");
+            throw new ArgumentOutOfRangeException(name, value, $"{name} must be in [0, {MaxInitialCapacity}] (the world grows past it on demand).");
+        }
+    }
+
+    private static void ValidateGravity(Vector3 gravity, DeformationMode mode, string name)
+    {
+        Validate.Finite(gravity, name);
+        if (!(gravity.Length() <= MaxGravity))
+        {
+            throw new ArgumentOutOfRangeException(name, gravity, $"{name} must have a magnitude of at most {MaxGravity} m/s²; got {gravity.Length()}.");
+        }
+
+        if (mode == DeformationMode.Planar && gravity.Z != 0f)
+        {
+            throw new ArgumentOutOfRangeException(name, gravity, $"{name} must lie in the XY plane (Z = 0) for Planar deformation.");
         }
     }
 }

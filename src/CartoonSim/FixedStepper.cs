@@ -46,8 +46,14 @@ public sealed class FixedStepper
     /// <summary>Render interpolation fraction in [0, 1): the left-over time over one step.</summary>
     public float Alpha => (float)Math.Clamp(_accumulator / StepSeconds, 0.0, 1.0);
 
-    /// <summary>Called after each world step, so the caller can read <see cref="CartoonWorld.Events"/> of every step.</summary>
-    public Action<CartoonWorld>? Stepped { get; set; }
+    /// <summary>
+    /// Raised before each world step: the place to move kinematic colliders (<see cref="CartoonWorld.MoveKinematic(ColliderId, System.Numerics.Vector3)"/>
+    /// targets one step ahead, so a frame stepped in two sub-steps sets a target for each) and to push bodies.
+    /// </summary>
+    public event Action<CartoonWorld>? BeforeStep;
+
+    /// <summary>Raised after each world step, so the caller can read <see cref="CartoonWorld.Events"/> of every step.</summary>
+    public event Action<CartoonWorld>? Stepped;
 
     /// <summary>Adds <paramref name="elapsedSeconds"/> of frame time and takes every whole step it completes.</summary>
     /// <returns>The number of steps taken.</returns>
@@ -64,6 +70,7 @@ public sealed class FixedStepper
         double due = StepSeconds * (1.0 - Slack);
         while (_accumulator >= due && steps < MaxStepsPerAdvance)
         {
+            BeforeStep?.Invoke(World);
             World.Step(StepSeconds);
             _accumulator = Math.Max(0.0, _accumulator - StepSeconds);
             steps++;

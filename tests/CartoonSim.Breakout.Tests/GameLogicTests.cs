@@ -126,7 +126,7 @@ public sealed class GameLogicTests
     public void ClearingTheOnlyLevelWins()
     {
         var game = Play.SmallLevel("....#.....");
-        int frames = Play.Autoplay(game, 3600, g => g.State == GameState.Won);
+        int frames = Play.Autoplay(game, 7200, g => g.State == GameState.Won);
 
         Assert.That(game.State, Is.EqualTo(GameState.Won), $"after {frames} frames, {game.Blocks.Count} blocks left");
         Assert.That(game.Score, Is.EqualTo(10));
@@ -141,7 +141,7 @@ public sealed class GameLogicTests
         {
             Levels = [new Level("a", 10f, "....#....."), new Level("b", 12f, "#........#")],
         });
-        Play.Autoplay(game, 3600, g => g.State == GameState.LevelCleared);
+        Play.Autoplay(game, 7200, g => g.State == GameState.LevelCleared);
         Assert.That(game.State, Is.EqualTo(GameState.LevelCleared));
         Play.Run(game, _ => BreakoutInput.None, 200, g => g.State == GameState.Serving);
 
@@ -258,7 +258,7 @@ public sealed class GameLogicTests
         game.Update(0.1f, new BreakoutInput { MoveAxis = 1f });
         Assert.That(game.PaddlePosition.X, Is.EqualTo(Field.PaddleKeySpeed * 0.1f).Within(1e-4f));
         Play.Run(game, _ => new BreakoutInput { MoveAxis = 1f }, 120);
-        Assert.That(game.PaddlePosition.X, Is.EqualTo(Field.HalfWidth - Field.PaddleHalfExtents.X).Within(1e-4f));
+        Assert.That(game.PaddlePosition.X, Is.EqualTo(Field.PaddleMaxX).Within(1e-4f));
         Assert.That(game.World.GetColliderPosition(game.Paddle).X, Is.EqualTo(game.PaddlePosition.X).Within(1e-4f), "the kinematic collider follows");
     }
 

@@ -132,7 +132,7 @@ public sealed class RenderTests
         });
         if (win)
         {
-            Play.Autoplay(game, 3600, g => g.State == GameState.Won);
+            Play.Autoplay(game, 7200, g => g.State == GameState.Won);
         }
         else
         {

@@ -150,7 +150,7 @@ public class MonoGameTests
         var world = new CartoonWorld();
         var stepper = new FixedStepper(world, 0.01f);
         int stepped = 0;
-        stepper.Stepped = _ => stepped++;
+        stepper.Stepped += _ => stepped++;
 
         Assert.That(stepper.Advance(0.025), Is.EqualTo(2));
         Assert.That(stepped, Is.EqualTo(2));

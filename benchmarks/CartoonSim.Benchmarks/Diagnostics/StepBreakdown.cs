@@ -143,7 +143,7 @@ public static class StepBreakdown
     {
         var trajectory = new FreeTrajectory
         {
-            Center = new Vector3(1f, 2f, 3f),
+            Origin = new CartoonSim.Geometry.Double3(1.0, 2.0, 3.0),
             Velocity = new Vector3(3f, 1f, -2f),
             Gravity = new Vector3(0f, -9.81f, 0f),
             Orientation = Quaternion.Identity,
@@ -157,11 +157,12 @@ public static class StepBreakdown
         float sink = 0f;
         Time("FreeTrajectory.PoseAt", k =>
         {
-            trajectory.PoseAt(k * 1e-7f, out Affine pose);
-            sink += pose.T.X;
+            trajectory.PoseAt(k * 1e-7, out CartoonSim.World.TrajectoryPose pose);
+            sink += pose.Local.X.X;
         });
         Time("FreeTrajectory.MaxDisplacement", k => sink += trajectory.MaxDisplacement(k * 1e-7f, 0.0167f));
-        trajectory.PoseAt(0.01f, out Affine p);
+        trajectory.PoseAt(0.01, out CartoonSim.World.TrajectoryPose tp);
+        Affine p = tp.Local;
         Time("ShapeSupport.SupportWorld (sphere)", k => sink += ShapeSupport.SupportWorld(shape, p, new Vector3(0f, -1f, k * 1e-9f)).Y);
         Time("Stretch.FreeSpace", k => sink += Stretch.FreeSpace(3f + (k * 1e-7f), 2f, 0.1f));
         Time("Alignment.Align", k =>

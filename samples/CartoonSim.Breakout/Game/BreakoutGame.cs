@@ -190,7 +190,7 @@ public sealed class BreakoutGame
 
     private void MovePaddle(float h, in BreakoutInput input)
     {
-        float limit = Field.HalfWidth - Field.PaddleHalfExtents.X;
+        float limit = Field.PaddleMaxX;
         float target = input.PaddleTargetX ?? (_paddleX + (Math.Clamp(input.MoveAxis, -1f, 1f) * Field.PaddleKeySpeed * h));
         target = Math.Clamp(target, -limit, limit);
         float move = Math.Clamp(target - _paddleX, -Field.PaddleMaxSpeed * h, Field.PaddleMaxSpeed * h);
@@ -269,7 +269,7 @@ public sealed class BreakoutGame
 
         public PaddleSteering(BreakoutGame game) => _game = game;
 
-        public void OnImpact(CartoonWorld world, in CartoonEvent impact, ref Vector3 velocityOut)
+        public void OnImpact(CartoonWorld world, in CartoonEvent impact, int worker, ref Vector3 velocityOut)
         {
             if (impact.Collider != _game._paddle || impact.Normal.Y < 0.5f)
             {

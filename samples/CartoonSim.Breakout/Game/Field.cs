@@ -15,6 +15,9 @@ public static class Field
     public const float WallThickness = 0.5f;
 
     public const float PaddleY = 1f;
+
+    /// <summary>How far the paddle's centre may go from the middle: it stops a ball's width (and a little) short of the walls, so a ball between its end and a wall is never crushed.</summary>
+    public static float PaddleMaxX => HalfWidth - PaddleHalfExtents.X - (2f * BallRadius) - 0.05f;
     public static readonly Vector3 PaddleHalfExtents = new(1.1f, 0.2f, 0.5f);
 
     /// <summary>Fastest the paddle can move (m/s), for mouse and keyboard alike.</summary>

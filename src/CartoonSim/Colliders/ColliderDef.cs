@@ -28,28 +28,38 @@ public struct ColliderDef
     /// <summary>Hull shape (local to <see cref="Position"/>/<see cref="Orientation"/>).</summary>
     public ConvexHull? Hull { get; private set; }
 
-    /// <summary>True for a collider the game moves every frame (see <see cref="CartoonWorld.MoveKinematic"/>).</summary>
+    /// <summary>True for a collider the game moves every frame (see <see cref="CartoonWorld.MoveKinematic(ColliderId, Vector3)"/> or <see cref="CartoonWorld.SetKinematicVelocity"/>).</summary>
     public bool IsKinematic { get; set; }
 
     /// <summary>A value the game can use to find its own object from a collider.</summary>
     public int UserTag { get; set; }
+
+    /// <summary>Which bodies this collider touches (the factories set <see cref="CollisionFilter.Default"/>: every body).</summary>
+    public CollisionFilter Filter { get; set; }
 
     /// <summary>A half-space whose surface passes through <paramref name="point"/> with outward unit <paramref name="normal"/>.</summary>
     public static ColliderDef HalfSpace(Vector3 normal, Vector3 point)
     {
         Validate.Finite(normal, nameof(normal));
         Validate.Finite(point, nameof(point));
-        float len = normal.Length();
-        if (!(len > 1e-6f))
+        // Scale by the largest component first, so huge or tiny (but non-zero) normals normalise without overflow.
+        float largest = MathF.Max(MathF.Abs(normal.X), MathF.Max(MathF.Abs(normal.Y), MathF.Abs(normal.Z)));
+        if (!(largest > 0f))
         {
             throw new ArgumentOutOfRangeException(nameof(normal), normal, "normal must be a non-zero vector.");
         }
 
-        return new ColliderDef { Kind = ColliderKind.HalfSpace, Normal = normal / len, Position = point, Orientation = Quaternion.Identity };
+        Vector3 scaled = normal / largest;
+        Vector3 unit = scaled / scaled.Length();
+        return new ColliderDef { Kind = ColliderKind.HalfSpace, Normal = unit, Position = point, Orientation = Quaternion.Identity, Filter = CollisionFilter.Default };
     }
 
     /// <summary>A floor: the half-space below height <paramref name="height"/> on the Y axis.</summary>
-    public static ColliderDef Floor(float height = 0f) => HalfSpace(Vector3.UnitY, new Vector3(0f, height, 0f));
+    public static ColliderDef Floor(float height = 0f)
+    {
+        Validate.Finite(height, nameof(height));
+        return HalfSpace(Vector3.UnitY, new Vector3(0f, height, 0f));
+    }
 
     /// <summary>An oriented box with the given centre, half extents and orientation.</summary>
     public static ColliderDef Box(Vector3 center, Vector3 halfExtents, Quaternion orientation)
@@ -57,7 +67,7 @@ public struct ColliderDef
         Validate.Finite(center, nameof(center));
         Validate.PositiveFinite(halfExtents, nameof(halfExtents));
         Validate.UnitQuaternion(orientation, nameof(orientation));
-        return new ColliderDef { Kind = ColliderKind.Box, Position = center, HalfExtents = halfExtents, Orientation = Quaternion.Normalize(orientation) };
+        return new ColliderDef { Kind = ColliderKind.Box, Position = center, HalfExtents = halfExtents, Orientation = Quaternion.Normalize(orientation), Filter = CollisionFilter.Default };
     }
 
     /// <summary>An axis-aligned box.</summary>
@@ -69,7 +79,7 @@ public struct ColliderDef
         Validate.Finite(position, nameof(position));
         Validate.UnitQuaternion(orientation, nameof(orientation));
         var hull = Geometry.ConvexHull.Build(points);
-        return new ColliderDef { Kind = ColliderKind.Hull, Position = position, Orientation = Quaternion.Normalize(orientation), Hull = hull };
+        return new ColliderDef { Kind = ColliderKind.Hull, Position = position, Orientation = Quaternion.Normalize(orientation), Hull = hull, Filter = CollisionFilter.Default };
     }
 
     internal readonly void ThrowIfInvalid(string name)

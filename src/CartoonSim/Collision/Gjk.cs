@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using CartoonSim.Geometry;
 
 namespace CartoonSim.Collision;
 

@@ -1,58 +1,9 @@
 using System;
 using System.Numerics;
 using System.Runtime.CompilerServices;
+using CartoonSim.Geometry;
 
 namespace CartoonSim.Collision;
-
-/// <summary>
-/// A double-precision vector for the simplex sub-algorithm: near parallel faces each GJK step improves |v|² by less
-/// than float can resolve, so the simplex arithmetic runs in double while support queries stay in float.
-/// </summary>
-internal readonly struct Double3
-{
-    /// <summary>Components.</summary>
-    public readonly double X, Y, Z;
-
-    /// <summary>Creates a vector from components.</summary>
-    public Double3(double x, double y, double z)
-    {
-        X = x;
-        Y = y;
-        Z = z;
-    }
-
-    /// <summary>Exact widening of a float vector.</summary>
-    public Double3(Vector3 v)
-    {
-        X = v.X;
-        Y = v.Y;
-        Z = v.Z;
-    }
-
-    /// <summary>Sum.</summary>
-    public static Double3 operator +(Double3 a, Double3 b) => new(a.X + b.X, a.Y + b.Y, a.Z + b.Z);
-
-    /// <summary>Difference.</summary>
-    public static Double3 operator -(Double3 a, Double3 b) => new(a.X - b.X, a.Y - b.Y, a.Z - b.Z);
-
-    /// <summary>Scaling.</summary>
-    public static Double3 operator *(double s, Double3 a) => new(a.X * s, a.Y * s, a.Z * s);
-
-    /// <summary>Scaling.</summary>
-    public static Double3 operator *(Double3 a, double s) => new(a.X * s, a.Y * s, a.Z * s);
-
-    /// <summary>Dot product.</summary>
-    public static double Dot(Double3 a, Double3 b) => a.X * b.X + a.Y * b.Y + a.Z * b.Z;
-
-    /// <summary>Cross product.</summary>
-    public static Double3 Cross(Double3 a, Double3 b) => new(a.Y * b.Z - a.Z * b.Y, a.Z * b.X - a.X * b.Z, a.X * b.Y - a.Y * b.X);
-
-    /// <summary>Squared length.</summary>
-    public double LengthSquared() => X * X + Y * Y + Z * Z;
-
-    /// <summary>Rounded to float.</summary>
-    public Vector3 ToVector3() => new((float)X, (float)Y, (float)Z);
-}
 
 /// <summary>A vertex of the Minkowski difference A - B, remembering the support points it came from.</summary>
 internal struct SimplexVertex

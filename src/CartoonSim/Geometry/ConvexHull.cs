@@ -49,6 +49,16 @@ public sealed class ConvexHull
         Centroid = sum / vertices.Length;
         LocalMin = min;
         LocalMax = max;
+
+        // Volume: the sum of the signed tetrahedra from the centroid to each outward triangle.
+        double volume = 0.0;
+        for (int t = 0; t + 2 < triangles.Length; t += 3)
+        {
+            Vector3 a = vertices[triangles[t]] - Centroid, b = vertices[triangles[t + 1]] - Centroid, c = vertices[triangles[t + 2]] - Centroid;
+            volume += Vector3.Dot(a, Vector3.Cross(b, c)) / 6.0;
+        }
+
+        Volume = (float)Math.Abs(volume);
     }
 
     /// <summary>The hull's vertices (a subset of the input points), in no particular order.</summary>
@@ -62,6 +72,9 @@ public sealed class ConvexHull
 
     /// <summary>The largest distance of a vertex from the local origin, in metres.</summary>
     public float BoundingRadius { get; }
+
+    /// <summary>Enclosed volume (m³).</summary>
+    internal float Volume { get; }
 
     /// <summary>Mean of the vertices: a point strictly inside the hull.</summary>
     internal Vector3 Centroid { get; }

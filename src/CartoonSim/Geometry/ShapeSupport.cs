@@ -90,11 +90,11 @@ internal static class ShapeSupport
         return new Vector3(x, radius * MathF.Cos(theta), radius * MathF.Sin(theta));
     }
 
-    /// <summary>The full length of the undeformed body along local x (the paper's l).</summary>
     /// <summary>Support point in world space of the shape mapped by <paramref name="pose"/>: M support(M^T d) + T.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public static Vector3 SupportWorld(in ShapeDef shape, in Affine pose, Vector3 d) => pose.Transform(Support(shape, pose.TransposeMultiply(d)));
 
+    /// <summary>The full length of the undeformed body along local x (the paper's l).</summary>
     public static float PrincipalExtent(in ShapeDef shape) => shape.Kind switch
     {
         ShapeKind.Sphere => 2f * shape.Radius,
@@ -110,6 +110,17 @@ internal static class ShapeSupport
         ShapeKind.Box => shape.HalfExtents.Length(),
         ShapeKind.Cylinder => MathF.Sqrt(shape.HalfLength * shape.HalfLength + shape.Radius * shape.Radius),
         _ => shape.Hull?.BoundingRadius ?? 0f,
+    };
+
+    /// <summary>Volume of the rest shape (m³).</summary>
+    public static float Volume(in ShapeDef shape) => shape.Kind switch
+    {
+        ShapeKind.Sphere => 4f / 3f * MathF.PI * shape.Radius * shape.Radius * shape.Radius,
+        ShapeKind.Box => 8f * shape.HalfExtents.X * shape.HalfExtents.Y * shape.HalfExtents.Z,
+        ShapeKind.Cylinder => 2f * shape.HalfLength * (shape.Sides == 0
+            ? MathF.PI * shape.Radius * shape.Radius
+            : 0.5f * shape.Sides * shape.Radius * shape.Radius * MathF.Sin(2f * MathF.PI / shape.Sides)),
+        _ => shape.Hull?.Volume ?? 0f,
     };
 
     /// <summary>A point strictly inside the shape, in the local frame (the origin except for hulls).</summary>

@@ -24,27 +24,65 @@ public static class Alignment
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public static void Align(ref Quaternion orientation, ref float forwardSign, Vector3 velocity)
     {
-        float speedSq = velocity.LengthSquared();
+        // Written component by component in a fixed order: the SIMD free-flight pass repeats exactly these
+        // operations, so both give bit-identical results.
+        float vx = velocity.X, vy = velocity.Y, vz = velocity.Z;
+        float speedSq = vx * vx + vy * vy + vz * vz;
         if (speedSq < HoldSpeed * HoldSpeed)
         {
             return;
         }
 
-        Vector3 axis = PrincipalAxis(orientation);
-        Vector3 target = velocity * (forwardSign / MathF.Sqrt(speedSq));
-        float cos = Vector3.Dot(axis, target);
+        float qx = orientation.X, qy = orientation.Y, qz = orientation.Z, qw = orientation.W;
+        float inv = forwardSign / MathF.Sqrt(speedSq);
+        float tx = vx * inv, ty = vy * inv, tz = vz * inv;
+        // The principal axis: local x of the orientation (the first column of its rotation matrix).
+        float ax = 1f - 2f * (qy * qy + qz * qz);
+        float ay = 2f * (qx * qy + qw * qz);
+        float az = 2f * (qx * qz - qw * qy);
+        float cos = ax * tx + ay * ty + az * tz;
         if (cos < 0f)
         {
             // More than 90 degrees: the body keeps its pose and the forward direction changes sign.
             forwardSign = -forwardSign;
-            target = -target;
+            tx = -tx;
+            ty = -ty;
+            tz = -tz;
             cos = -cos;
         }
 
-        Quaternion q = Between(axis, target, cos) * orientation;
-        // Both factors are unit quaternions, so |q|^2 = 1 + e with e at float round-off: one Newton step of the
-        // inverse square root, (3 - |q|^2) / 2, renormalises it without a square root or a division.
-        orientation = q * (0.5f * (3f - q.LengthSquared()));
+        // r = (axis x target, 1 + cos) / sqrt(2 (1 + cos)) is the minimal rotation between the two unit vectors.
+        float w = 1f + cos;
+        float k = 1f / MathF.Sqrt(2f * w);
+        float rx = (ay * tz - az * ty) * k;
+        float ry = (az * tx - ax * tz) * k;
+        float rz = (ax * ty - ay * tx) * k;
+        float rw = w * k;
+        // q' = r q (Hamilton product).
+        float nx = rw * qx + rx * qw + (ry * qz - rz * qy);
+        float ny = rw * qy + ry * qw + (rz * qx - rx * qz);
+        float nz = rw * qz + rz * qw + (rx * qy - ry * qx);
+        float nw = rw * qw - (rx * qx + ry * qy + rz * qz);
+        // Both factors are unit, so |q'|^2 = 1 + e with e at round-off: one Newton step of the inverse square root,
+        // (3 - |q'|^2) / 2, renormalises it without a square root or a division.
+        float m = 0.5f * (3f - (nx * nx + ny * ny + nz * nz + nw * nw));
+        orientation = new Quaternion(nx * m, ny * m, nz * m, nw * m);
+    }
+
+    /// <summary>
+    /// Aligns a body that starts a free segment with <paramref name="velocity"/> under <paramref name="gravity"/>: as
+    /// <see cref="Align"/>, except that a body too slow to have a direction is aligned with the line it is about to move
+    /// along (it falls), so its free flight never snaps it round a moment later.
+    /// </summary>
+    public static void AlignForStart(ref Quaternion orientation, ref float forwardSign, Vector3 velocity, Vector3 gravity)
+    {
+        if (velocity.LengthSquared() >= HoldSpeed * HoldSpeed || gravity == Vector3.Zero)
+        {
+            Align(ref orientation, ref forwardSign, velocity);
+            return;
+        }
+
+        Align(ref orientation, ref forwardSign, velocity + gravity * (2f * HoldSpeed / gravity.Length()));
     }
 
     /// <summary>

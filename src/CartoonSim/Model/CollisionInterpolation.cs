@@ -4,14 +4,11 @@ using System.Numerics;
 namespace CartoonSim.Model;
 
 /// <summary>
-/// The interpolation parameters of one collision (paper §3.4, with the DESIGN.md erratum for s_mid), computed once at
+/// The interpolation parameters of one collision (paper §3.4, with the erratum for s_mid that docs/model.md gives), computed once at
 /// the time of impact. Evaluating it gives the stretch and the rotation angle at any local time.
 /// </summary>
 public readonly struct CollisionInterpolation
 {
-    /// <summary>Longest accepted duration of each half (seconds); a near-zero impact speed would otherwise give an unbounded one.</summary>
-    public const float MaxPhaseDuration = 0.5f;
-
     /// <summary>Stretch at impact, <c>s_in</c>.</summary>
     public float StretchIn { get; init; }
 
@@ -62,21 +59,31 @@ public readonly struct CollisionInterpolation
     /// <param name="extent">The undeformed body's full extent along its principal axis, <c>l</c> (m, &gt; 0).</param>
     /// <param name="style">The body's style.</param>
     /// <param name="toRest">The collision brings the body to rest.</param>
-    public static CollisionInterpolation ComputeWithVelocityOut(Vector3 velocityIn, Vector3 velocityOut, float stretchIn, float extent, in CartoonStyle style, bool toRest)
+    public static CollisionInterpolation ComputeWithVelocityOut(Vector3 velocityIn, Vector3 velocityOut, float stretchIn, float extent, in CartoonStyle style, bool toRest) =>
+        Compute(velocityIn, velocityOut, velocityOut.Length(), stretchIn, extent, style, toRest);
+
+    /// <summary>
+    /// As <see cref="ComputeWithVelocityOut"/>, with the take-off stretch taken at <paramref name="stretchOutSpeed"/> (the
+    /// world speed after a moving surface's collision, so free flight continues the stretch without a jump).
+    /// </summary>
+    internal static CollisionInterpolation Compute(Vector3 velocityIn, Vector3 velocityOut, float stretchOutSpeed, float stretchIn, float extent, in CartoonStyle style, bool toRest)
     {
         Vector3 vOut = velocityOut;
         float speedIn = velocityIn.Length();
         float speedOut = vOut.Length();
 
-        // Erratum (DESIGN.md §1): the paper prints 1 - (1 - s_in) s_in / s_max, which never squashes.
-        float sMid = 1f - (1f - style.MinSquash) * stretchIn / style.MaxStretch;
-        float sOut = Stretch.FreeSpace(speedOut, style);
+        // Erratum (docs/model.md): the paper prints 1 - (1 - s_in) s_in / s_max, which never squashes. A stretch above
+        // s_max (the style changed since) squashes as deep as s_max would, and a body already flatter than s_mid does
+        // not squash further, so s_mid stays in [s_min, s_in] and the stretch is continuous whatever the state.
+        float sMid = 1f - (1f - style.MinSquash) * MathF.Min(stretchIn, style.MaxStretch) / style.MaxStretch;
+        sMid = MathF.Min(sMid, stretchIn);
+        float sOut = Stretch.FreeSpace(stretchOutSpeed, style);
 
         // t_mid = pi / (2 w_in) = pi l (s_in - s_mid) / (2 k_sq |v_in|): written this way it tends to 0, not 0/0,
-        // when there is nothing to squash (s_min = 1), and is clamped when the impact speed tends to 0.
-        float tMid = PhaseDuration(stretchIn - sMid, extent, style.SquashRate, speedIn);
-        // At rest |v_out| = 0: the outgoing half uses the incoming rate (DESIGN.md §1).
-        float tStretch = PhaseDuration(sOut - sMid, extent, style.SquashRate, speedOut > 1e-6f ? speedOut : speedIn);
+        // when there is nothing to squash (s_min = 1), and is capped (style.MaxPhaseDuration) when the impact speed tends to 0.
+        float tMid = PhaseDuration(stretchIn - sMid, extent, style.SquashRate, speedIn, style.MaxPhaseDuration);
+        // At rest |v_out| = 0: the outgoing half uses the incoming rate.
+        float tStretch = PhaseDuration(sOut - sMid, extent, style.SquashRate, speedOut > 1e-6f ? speedOut : speedIn, style.MaxPhaseDuration);
         return new CollisionInterpolation
         {
             StretchIn = stretchIn,
@@ -91,7 +98,7 @@ public readonly struct CollisionInterpolation
         };
     }
 
-    private static float PhaseDuration(float depth, float extent, float squashRate, float speed)
+    private static float PhaseDuration(float depth, float extent, float squashRate, float speed, float cap)
     {
         if (depth <= 1e-7f)
         {
@@ -100,7 +107,7 @@ public readonly struct CollisionInterpolation
 
         float denominator = 2f * squashRate * speed;
         float numerator = MathF.PI * extent * depth;
-        return numerator >= MaxPhaseDuration * denominator ? MaxPhaseDuration : numerator / denominator;
+        return numerator >= cap * denominator ? cap : numerator / denominator;
     }
 
     /// <summary>The phase at local time <paramref name="t"/> (seconds since impact).</summary>

@@ -36,4 +36,11 @@ public static class Stretch
 
         return new Vector3(s, 1f / s, 1f);
     }
+
+    /// <summary>
+    /// The lateral scale at stretch <paramref name="s"/>: 1/sqrt(s) in <see cref="DeformationMode.Volume"/>, 1/s in
+    /// <see cref="DeformationMode.Planar"/>; at s below 1 it is the largest scale of the deformation.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static float MaxLateral(float s, DeformationMode mode) => mode == DeformationMode.Volume ? 1f / MathF.Sqrt(s) : 1f / s;
 }

@@ -3,7 +3,11 @@ using CartoonSim.Model;
 
 namespace CartoonSim.World;
 
-/// <summary>The collision component: the interpolation of the running collision and the pose it started from.</summary>
+/// <summary>
+/// The collision component (paper §3.4): the interpolation of the running collision and the pose it started from,
+/// in the frame of the surface it touches (<see cref="Surface"/>, anchored at the contact point). Every vector is given
+/// in that frame as it was at impact.
+/// </summary>
 internal struct CollisionState
 {
     public CollisionInterpolation Interpolation;
@@ -11,28 +15,30 @@ internal struct CollisionState
     /// <summary>World time of impact.</summary>
     public double StartTime;
 
-    /// <summary>Contact point at impact (m).</summary>
-    public Vector3 Point;
+    /// <summary>How long the body stays in collision mode (s): the interpolation's t_out, or longer when the turn needs it.</summary>
+    public float Duration;
 
-    /// <summary>Unit contact normal, away from the collider.</summary>
+    /// <summary>How long the squash turn takes (s): t_mid, scaled with <see cref="Duration"/> when the turn is spread.</summary>
+    public float TurnMid;
+
+    /// <summary>The surface touched; its anchor is the contact point.</summary>
+    public Surface Surface;
+
+    /// <summary>Unit contact normal, away from the surface.</summary>
     public Vector3 Normal;
 
-    /// <summary>Centre at impact.</summary>
-    public Vector3 CenterAtImpact;
+    /// <summary>Centre at impact minus the contact point.</summary>
+    public Vector3 CenterOffset;
 
     /// <summary>Orientation at impact.</summary>
     public Quaternion OrientationAtImpact;
 
-    /// <summary>Unit axis of the squash turn (principal axis from +v_in onto the normal line).</summary>
+    /// <summary>Unit axis and angle of the squash turn (principal axis from +v_in onto the normal line).</summary>
     public Vector3 SquashTurnAxis;
-
-    /// <summary>Angle of the squash turn (rad).</summary>
     public float SquashTurnAngle;
 
-    /// <summary>Unit axis of the stretch turn (from the normal line onto -v_out).</summary>
+    /// <summary>Unit axis and angle of the stretch turn (from the normal line onto -v_out).</summary>
     public Vector3 StretchTurnAxis;
-
-    /// <summary>Angle of the stretch turn (rad).</summary>
     public float StretchTurnAngle;
 
     /// <summary>The body-local point that touched at impact: it sticks to the contact point (no sliding).</summary>
@@ -41,18 +47,35 @@ internal struct CollisionState
     /// <summary>Forward sign after the collision (switched at impact).</summary>
     public float ForwardSignOut;
 
-    /// <summary>The collider hit.</summary>
-    public ColliderId Collider;
+    /// <summary>Velocity relative to the surface at impact (frame at impact).</summary>
+    public Vector3 VelocityIn;
 
-    /// <summary>The collider's velocity at impact (kinematic colliders carry the body with them).</summary>
-    public Vector3 ColliderVelocity;
-
-    /// <summary>Upper bound on the speed of any point of the body during this collision (m/s).</summary>
+    /// <summary>Upper bound on the speed of any point of the body during this collision, relative to the surface (m/s).</summary>
     public float PointSpeed;
-
-    /// <summary>True once <see cref="PointSpeed"/> has been tightened from the analytic bound by sampling the collision.</summary>
-    public bool PointSpeedMeasured;
 
     /// <summary>True once the max-squash event has been reported.</summary>
     public bool MaxSquashReported;
+
+    /// <summary>True when the collision does not turn the body (a head-on bounce): no stick correction is needed.</summary>
+    public bool Straight;
+
+    /// <summary>What the body does when the collision ends.</summary>
+    public CollisionOutcome Outcome;
+
+    /// <summary>Height (m) the centre was planned to gain by the end (the take-off speed already pays for it).</summary>
+    public float PlannedRise;
+
+    /// <summary>World time the collision ends.</summary>
+    public readonly double EndTime => StartTime + Duration;
+}
+
+/// <summary>What a body does when its collision interpolation ends.</summary>
+internal enum CollisionOutcome : byte
+{
+    /// <summary>Take off into free space with the outgoing velocity.</summary>
+    TakeOff = 0,
+    /// <summary>Rest on the surface (paper §3.5).</summary>
+    Rest = 1,
+    /// <summary>Slide along the surface (a small-angle contact).</summary>
+    Slide = 2,
 }

@@ -2,17 +2,18 @@ using System;
 using System.Numerics;
 using CartoonSim.Geometry;
 using CartoonSim.Model;
+using CartoonSim.Shapes;
 
 namespace CartoonSim.World;
 
 /// <summary>
-/// A body's free-space pose as a function of local time from a start state: ballistic centre, stretch from speed,
-/// principal axis turned onto the velocity by minimal rotation from the start orientation (with the forward-sign
-/// flip). Used by time of impact, so it is exactly what <c>AdvanceFree</c> would produce at the same time.
+/// A body's free-space pose as a function of local time from a start state (paper §3.2): ballistic centre, stretch from
+/// speed, principal axis turned onto the velocity by minimal rotation from the start orientation (with the forward-sign
+/// flip), and, right after a take-off, held out of the plane it left (<see cref="LiftState"/>).
 /// </summary>
 internal struct FreeTrajectory : IBodyTrajectory
 {
-    public Vector3 Center;
+    public Double3 Origin;
     public Vector3 Velocity;
     public Vector3 Gravity;
     public Quaternion Orientation;
@@ -21,61 +22,205 @@ internal struct FreeTrajectory : IBodyTrajectory
     public float StretchRate;
     public float BoundingRadius;
     public DeformationMode Deformation;
+    public ShapeDef Shape;
 
-    public readonly Vector3 VelocityAt(float t) => Velocity + Gravity * t;
+    /// <summary>Take-off lift: the plane (a point relative to <see cref="Origin"/> at tau 0, its velocity and normal).</summary>
+    public bool Lift;
+    public Vector3 LiftPoint;
+    public Vector3 LiftVelocity;
+    public Vector3 LiftNormal;
 
-    public readonly void PoseAt(float t, out Affine pose)
+    public readonly float Reach => BoundingRadius * MathF.Max(1f, MaxStretch);
+
+    public readonly double JumpTime
     {
-        Vector3 v = Velocity + Gravity * t;
-        Vector3 c = Ballistic.Position(Center, Velocity, Gravity, t);
+        get
+        {
+            float speed = Velocity.Length();
+            if (speed >= Alignment.HoldSpeed || Gravity == Vector3.Zero)
+            {
+                return double.PositiveInfinity;
+            }
+
+            // |v0 + g u| = hold: the larger root of |g|² u² + 2 (v0·g) u + |v0|² - hold² = 0.
+            double gg = Gravity.LengthSquared();
+            double vg = Vector3.Dot(Velocity, Gravity);
+            double c = (double)speed * speed - (double)Alignment.HoldSpeed * Alignment.HoldSpeed;
+            double disc = vg * vg - gg * c;
+            return (-vg + Math.Sqrt(Math.Max(disc, 0.0))) / gg;
+        }
+    }
+
+    public readonly Vector3 VelocityAt(double tau) => Velocity + Gravity * (float)tau;
+
+    public readonly Vector3 CenterVelocity(double tau) => VelocityAt(tau);
+
+    /// <summary>Centre offset from <see cref="Origin"/> at local time tau, in double.</summary>
+    public readonly Double3 OffsetAt(double tau) =>
+        new(Velocity.X * tau + 0.5 * Gravity.X * tau * tau, Velocity.Y * tau + 0.5 * Gravity.Y * tau * tau, Velocity.Z * tau + 0.5 * Gravity.Z * tau * tau);
+
+    public readonly void PoseAt(double tau, out TrajectoryPose pose)
+    {
+        Vector3 v = VelocityAt(tau);
         float s = Stretch.FreeSpace(v.Length(), MaxStretch, StretchRate);
         Quaternion q = Orientation;
         float sign = ForwardSign;
         Alignment.Align(ref q, ref sign, v);
-        pose = Affine.FromRotationScale(q, Stretch.Scale(s, Deformation), c);
+        pose.Local = Affine.FromRotationScale(q, Stretch.Scale(s, Deformation), Vector3.Zero);
+        Double3 offset = OffsetAt(tau);
+        pose.Center = Origin + offset;
+        if (Lift)
+        {
+            // Signed height of the lowest point above the plane left at take-off; lift by what is missing.
+            Vector3 deepest = ShapeSupport.SupportWorld(Shape, pose.Local, -LiftNormal);
+            Vector3 plane = LiftPoint + LiftVelocity * (float)tau;
+            float height = (float)Double3.Dot(offset, LiftNormal) + Vector3.Dot(deepest - plane, LiftNormal);
+            if (height < 0f)
+            {
+                pose.Center = pose.Center - height * LiftNormal;
+            }
+        }
+    }
+
+    /// <summary>The orientation, forward sign and stretch at local time tau (the same rule as <see cref="PoseAt"/>).</summary>
+    public readonly void DeformationAt(double tau, out Quaternion q, out float sign, out float stretch)
+    {
+        Vector3 v = VelocityAt(tau);
+        stretch = Stretch.FreeSpace(v.Length(), MaxStretch, StretchRate);
+        q = Orientation;
+        sign = ForwardSign;
+        Alignment.Align(ref q, ref sign, v);
+    }
+
+    public readonly float MaxApproach(Vector3 n, double t0, double t1)
+    {
+        // The centre's drop along n is exact (a parabola); the shape's change about the centre is bounded as a whole.
+        float dt = (float)(t1 - t0);
+        float vn = Vector3.Dot(VelocityAt(t0), n);
+        float gn = Vector3.Dot(Gravity, n);
+        float end = vn * dt + 0.5f * gn * dt * dt;
+        float lowest = MathF.Min(0f, end);
+        if (gn > 0f && vn < 0f)
+        {
+            float u = -vn / gn;
+            if (u < dt)
+            {
+                lowest = MathF.Min(lowest, 0.5f * vn * u);
+            }
+        }
+
+        float approach = -lowest + ShapeChange(t0, t1);
+        if (Lift)
+        {
+            // The lift moves the centre along the plane normal by at most what the free pose moves.
+            approach += MaxDisplacement(t0, t1) * MathF.Abs(Vector3.Dot(n, LiftNormal)) + MathF.Abs(Vector3.Dot(LiftVelocity, n)) * dt;
+        }
+
+        return approach * 1.0001f + 1e-7f;
     }
 
     /// <summary>
     /// An upper bound on how far any point of the body moves between local times t0 and t1: the centre's path length,
-    /// plus the bounding radius times the turn of the principal axis (scaled by the largest stretch) and the change of stretch.
+    /// plus what the shape's turn and change of stretch move its points about the centre.
     /// </summary>
-    public readonly float MaxDisplacement(float t0, float t1)
+    public readonly float MaxDisplacement(double t0, double t1)
     {
-        Vector3 v0 = Velocity + Gravity * t0;
-        Vector3 v1 = Velocity + Gravity * t1;
+        Vector3 v0 = VelocityAt(t0);
+        Vector3 v1 = VelocityAt(t1);
+        // Speed along a parabola is convex in time, so its maximum over [t0, t1] is at an end.
+        float maxSpeed = MathF.Max(v0.Length(), v1.Length());
+        float bound = maxSpeed * (float)(t1 - t0) + ShapeChange(t0, t1);
+        if (Lift)
+        {
+            bound *= 2f;
+        }
+
+        return bound * 1.0001f + 1e-7f;
+    }
+
+    /// <summary>Bound on the displacement of any point about the centre: radius times (turn times largest scale, plus the stretch change).</summary>
+    private readonly float ShapeChange(double t0, double t1)
+    {
+        Vector3 v0 = VelocityAt(t0);
+        Vector3 v1 = VelocityAt(t1);
         float speed0 = v0.Length();
         float speed1 = v1.Length();
-        // Speed along a parabola is convex in time, so its maximum over [t0, t1] is at an end.
         float maxSpeed = MathF.Max(speed0, speed1);
-        float tMin = t0 + Ballistic.TimeOfMinSpeed(v0, Gravity, t1 - t0);
-        float minSpeed = (Velocity + Gravity * tMin).Length();
+        float tMin = (float)t0 + Ballistic.TimeOfMinSpeed(v0, Gravity, (float)(t1 - t0));
+        float minSpeed = VelocityAt(tMin).Length();
         float sHigh = Stretch.FreeSpace(maxSpeed, MaxStretch, StretchRate);
         float sLow = Stretch.FreeSpace(minSpeed, MaxStretch, StretchRate);
-        float turn = TurnAngle(v0, v1);
-        return maxSpeed * (t1 - t0) + BoundingRadius * (sHigh * turn + (sHigh - sLow) * 1.0001f);
+        // In free space s >= 1, so no lateral scale exceeds 1 and the largest scale is sHigh; the lateral scale changes
+        // by at most as much as s does (|d(1/s)| <= |ds| for s >= 1).
+        return BoundingRadius * (sHigh * TurnAngle(t0, t1, v0, v1) + (sHigh - sLow));
     }
 
     /// <summary>
-    /// An upper bound on the angle the direction of travel sweeps between two velocities of one parabola: it turns
-    /// monotonically in one plane, so the sweep is the angle between the ends, and angle &lt;= (pi/2) chord for angles
-    /// up to pi (no trigonometry on this hot path).
+    /// An upper bound on the angle the principal axis turns between local times t0 and t1. The axis follows the line of
+    /// travel (a sign flip turns nothing): along one parabola the direction sweeps monotonically in one plane, so the sweep
+    /// is the angle between the ends, and angle &lt;= (pi/2) chord for angles up to pi (no trigonometry on this hot path);
+    /// a vertical path keeps its line. A start axis not yet on the line of travel (a slow body held, then aligned when
+    /// it moves) first turns onto it: that angle counts for the interval in which it happens. Bodies start aligned
+    /// (<see cref="Alignment.AlignForStart"/>), so it is round-off.
     /// </summary>
-    private readonly float TurnAngle(Vector3 v0, Vector3 v1)
+    private readonly float TurnAngle(double t0, double t1, Vector3 v0, Vector3 v1)
     {
-        float l0 = v0.Length();
-        float l1 = v1.Length();
-        if (Gravity == Vector3.Zero || l0 <= 0f || l1 <= 0f)
+        float speed = Velocity.Length();
+        bool held = speed < Alignment.HoldSpeed;
+        if (held && Gravity == Vector3.Zero)
         {
-            return Gravity == Vector3.Zero ? 0f : MathF.PI;
-        }
-
-        Vector3 cross = Vector3.Cross(v0, Gravity);
-        if (cross.LengthSquared() <= 1e-12f * l0 * l0 * Gravity.LengthSquared())
-        {
-            // A vertical path: the axis stays on the vertical line (the reversal flips the forward sign, not the body).
+            // Held for ever: nothing turns.
             return 0f;
         }
 
-        return MathF.Min(MathF.PI, 0.5f * MathF.PI * (v0 / l0 - v1 / l1).Length());
+        float turn = 0f;
+        double alignAt = held ? JumpTime : 0.0;
+        if (held ? t0 < alignAt && alignAt < t1 : t0 <= 0.0)
+        {
+            turn = InitialMisalignment(held ? VelocityAt(alignAt) : Velocity);
+        }
+
+        if (held && t1 <= alignAt)
+        {
+            // Still held over the whole interval.
+            return 0f;
+        }
+
+        if (Gravity == Vector3.Zero)
+        {
+            return turn;
+        }
+
+        Vector3 start = held ? VelocityAt(alignAt) : Velocity;
+        Vector3 cross = Vector3.Cross(start, Gravity);
+        if (cross.LengthSquared() <= 1e-12f * start.LengthSquared() * Gravity.LengthSquared())
+        {
+            // A vertical path: the axis stays on the vertical line (the reversal flips the forward sign, not the body).
+            return turn;
+        }
+
+        if (t0 < alignAt)
+        {
+            v0 = start;
+        }
+
+        float l0 = v0.Length();
+        float l1 = v1.Length();
+        return turn + MathF.Min(MathF.PI, 0.5f * MathF.PI * (v0 / l0 - v1 / l1).Length());
+    }
+
+    /// <summary>Angle between the start axis line and the line of <paramref name="direction"/> it turns onto (radians, at most pi/2).</summary>
+    private readonly float InitialMisalignment(Vector3 direction)
+    {
+        float length = direction.Length();
+        if (!(length > 0f))
+        {
+            return 0f;
+        }
+
+        Vector3 axis = Alignment.PrincipalAxis(Orientation);
+        float cos = MathF.Min(1f, MathF.Abs(Vector3.Dot(axis, direction / length)));
+        // The angle itself, with a margin for round-off (acos near 1 is ill-conditioned in float).
+        return MathF.Acos(cos) + 2e-4f;
     }
 }

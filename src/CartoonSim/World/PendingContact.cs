@@ -3,12 +3,19 @@ using System.Runtime.CompilerServices;
 
 namespace CartoonSim.World;
 
-/// <summary>A second surface touched during a collision, treated as a plane until the primary collision completes.</summary>
+/// <summary>
+/// A second surface touched during a collision (paper §3.6), treated as the plane it presented when it was queued; the
+/// plane moves with its surface (<see cref="Surface"/>, anchored at the touching point).
+/// </summary>
 internal struct PendingContact
 {
-    public ColliderId Collider;
-    public Vector3 Point;
+    public Surface Surface;
+
+    /// <summary>Unit normal of the plane when queued, away from the surface.</summary>
     public Vector3 Normal;
+
+    /// <summary>The collider handle (for events and removal), or the null handle for a body contact.</summary>
+    public ColliderId Collider;
 }
 
 /// <summary>Inline storage for a body's pending contacts (no per-body heap object).</summary>
@@ -34,11 +41,24 @@ internal struct PendingContacts
 
     public readonly PendingContact this[int index] => _items[index];
 
-    public readonly bool Contains(ColliderId collider)
+    public readonly bool ContainsCollider(int collider)
     {
         for (int i = 0; i < _count; i++)
         {
-            if (_items[i].Collider == collider)
+            if (_items[i].Surface.Kind == SurfaceKind.Collider && !_items[i].Surface.IsBody && _items[i].Surface.Index == collider)
+            {
+                return true;
+            }
+        }
+
+        return false;
+    }
+
+    public readonly bool ContainsBody(int body)
+    {
+        for (int i = 0; i < _count; i++)
+        {
+            if (_items[i].Surface.IsBody && _items[i].Surface.Index == body)
             {
                 return true;
             }
@@ -70,19 +90,8 @@ internal struct PendingContacts
         return first;
     }
 
-    public void RemoveCollider(ColliderId collider)
-    {
-        int w = 0;
-        for (int i = 0; i < _count; i++)
-        {
-            if (_items[i].Collider != collider)
-            {
-                _items[w++] = _items[i];
-            }
-        }
-
-        _count = (byte)w;
-    }
+    /// <summary>Replaces entry <paramref name="index"/> (a removed collider's contact becomes a fixed frame).</summary>
+    public void Set(int index, in PendingContact contact) => _items[index] = contact;
 
     public void Clear() => _count = 0;
 }

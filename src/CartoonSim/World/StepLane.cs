@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.Threading;
 
 namespace CartoonSim.World;
@@ -10,12 +11,21 @@ namespace CartoonSim.World;
 /// </summary>
 internal sealed class StepLane : IThreadPoolWorkItem
 {
+    /// <summary>At most this many hook exceptions are kept per lane and step (the rest are counted).</summary>
+    public const int MaxKeptFailures = 16;
+
     public int[] Candidates = new int[64];
     public CartoonEvent[] Events;
     public int EventCount;
 
-    /// <summary>The first exception an <see cref="IImpactResponse"/> threw in this lane's range during the step.</summary>
-    public Exception? ResponseFailure;
+    /// <summary>This lane's index, in [0, WorkerCount): the worker an <see cref="IImpactResponse"/> call runs on.</summary>
+    public readonly int Index;
+
+    /// <summary>The exceptions an <see cref="IImpactResponse"/> threw in this lane's range during the step (allocated only on failure).</summary>
+    public List<Exception>? ResponseFailures;
+
+    /// <summary>How many hook exceptions this lane saw in the step (kept or not).</summary>
+    public int ResponseFailureCount;
 
     /// <summary>Any other exception that escaped this lane's work (rethrown by the stepping thread).</summary>
     public Exception? Failure;
@@ -31,7 +41,11 @@ internal sealed class StepLane : IThreadPoolWorkItem
     internal double Stop;
     internal CountdownEvent? Done;
 
-    public StepLane(int eventCapacity) => Events = new CartoonEvent[Math.Max(1, eventCapacity)];
+    public StepLane(int index, int eventCapacity)
+    {
+        Index = index;
+        Events = new CartoonEvent[Math.Max(1, eventCapacity)];
+    }
 
     public void Push(in CartoonEvent e)
     {
@@ -51,6 +65,53 @@ internal sealed class StepLane : IThreadPoolWorkItem
         }
 
         Candidates[count++] = collider;
+    }
+
+    /// <summary>Sorts the first <paramref name="count"/> candidates by slot (insertion sort: the lists are short).</summary>
+    public void SortCandidates(int count)
+    {
+        int[] c = Candidates;
+        for (int i = 1; i < count; i++)
+        {
+            int x = c[i];
+            int j = i - 1;
+            while (j >= 0 && c[j] > x)
+            {
+                c[j + 1] = c[j];
+                j--;
+            }
+
+            c[j + 1] = x;
+        }
+    }
+
+    /// <summary>Records an exception thrown by the impact hook; the step goes on with the default bounce.</summary>
+    public void AddResponseFailure(Exception e)
+    {
+        ResponseFailureCount++;
+        ResponseFailures ??= new List<Exception>();
+        if (ResponseFailures.Count < MaxKeptFailures)
+        {
+            ResponseFailures.Add(e);
+        }
+    }
+
+    /// <summary>Sorts this lane's events from <paramref name="first"/> on by time, keeping the order of equal times (one body's events, or one island's).</summary>
+    public void SortEventsByTime(int first)
+    {
+        CartoonEvent[] e = Events;
+        for (int i = first + 1; i < EventCount; i++)
+        {
+            CartoonEvent x = e[i];
+            int j = i - 1;
+            while (j >= first && e[j].Time > x.Time)
+            {
+                e[j + 1] = e[j];
+                j--;
+            }
+
+            e[j + 1] = x;
+        }
     }
 
     /// <summary>Runs on a thread-pool thread: steps this lane's range, then signals the stepping thread.</summary>

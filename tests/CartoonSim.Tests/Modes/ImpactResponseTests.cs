@@ -13,7 +13,7 @@ public class ImpactResponseTests
         public int Calls;
         public Action<CartoonWorld>? Inside;
 
-        public void OnImpact(CartoonWorld world, in CartoonEvent impact, ref Vector3 velocityOut)
+        public void OnImpact(CartoonWorld world, in CartoonEvent impact, int worker, ref Vector3 velocityOut)
         {
             Calls++;
             Inside?.Invoke(world);
@@ -74,7 +74,7 @@ public class ImpactResponseTests
     {
         var (world, ball) = Drop();
         world.ImpactResponse = new Steer { Out = new Vector3(0f, 3f, 0f), Inside = w => w.CreateBody(new BodyDef()) };
-        InvalidOperationException? error = null;
+        AggregateException? error = null;
         double before = 0;
         for (int k = 0; k < 240 && error is null; k++)
         {
@@ -83,14 +83,15 @@ public class ImpactResponseTests
             {
                 world.Step(1f / 60f);
             }
-            catch (InvalidOperationException e)
+            catch (AggregateException e)
             {
                 error = e;
             }
         }
 
         Assert.That(error, Is.Not.Null);
-        Assert.That(error!.InnerException, Is.TypeOf<InvalidOperationException>().With.Message.Contains("CreateBody"));
+        Assert.That(error!.InnerExceptions, Has.Count.EqualTo(1));
+        Assert.That(error.InnerException, Is.TypeOf<InvalidOperationException>().With.Message.Contains("CreateBody"));
         Assert.That(world.Time, Is.EqualTo(before + 1f / 60f).Within(1e-9), "the step completed");
         Assert.That(world.BodyCount, Is.EqualTo(1));
         Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.Collision));

@@ -95,7 +95,7 @@ public class StiffSoftAndDegenerateTests
     public void Interpolation_ClampsDuration_WhenImpactSpeedIsTiny()
     {
         CollisionInterpolation c = CollisionInterpolation.Compute(new Vector3(0f, -1e-6f, 0f), Vector3.UnitY, 1f, 1f, CartoonStyle.Figure1, toRest: true);
-        Assert.That(c.TimeMid, Is.LessThanOrEqualTo(CollisionInterpolation.MaxPhaseDuration));
+        Assert.That(c.TimeMid, Is.LessThanOrEqualTo(CartoonStyle.Figure1.MaxPhaseDuration));
         Assert.That(float.IsFinite(c.TimeOut), Is.True);
     }
 

@@ -1,0 +1,432 @@
+using System;
+using System.Numerics;
+using CartoonSim.Geometry;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// The collision mode (paper §3.4): where an impact found by detection enters it (<see cref="BeginCollision"/>: the one
+/// place, computing the interpolation once) and where it hands back (<see cref="EndCollision"/>: take-off, rest, slide,
+/// or the next pending contact).
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>
+    /// Normal speed (m/s) below which a bounce off a supporting surface is never attempted, whatever the style: the
+    /// numerical floor that ends micro-bounces even for <see cref="CartoonStyle.NeverRest"/>.
+    /// </summary>
+    public const float MinBounceSpeed = 1e-3f;
+
+    /// <summary>A bounce that would rise less than this fraction of the body's extent l is not visible: the body settles (rests or slides).</summary>
+    public const float VisibleBounceFraction = 0.01f;
+
+    /// <summary>...and never less than this height (m).</summary>
+    public const float MinVisibleBounceHeight = 1e-3f;
+
+    /// <summary>Tangential speed (m/s) from which a settling contact slides instead of resting, and under which a slide stops.</summary>
+    public const float SlideSpeed = 0.01f;
+
+    /// <summary>A pending surface within this distance (m) when the primary collision ends still counts as touching.</summary>
+    private const float PendingTouchDistance = 1e-3f;
+
+    /// <summary>The lowest bounce that counts as visible for body <paramref name="i"/> (m).</summary>
+    private float VisibleBounceHeight(int i) => MathF.Max(MinVisibleBounceHeight, VisibleBounceFraction * _body[i].Extent);
+
+    /// <summary>Speed of a just-visible bounce under this world's gravity: the slowest timing a settling contact is given (m/s).</summary>
+    private float VisibleBounceSpeed(int i)
+    {
+        float g = _gravity.Length();
+        return g > 0f ? MathF.Sqrt(2f * g * VisibleBounceHeight(i)) : 0.1f;
+    }
+
+    /// <summary>
+    /// Decides what a contact does: bounce (<c>v_out = v_t - r v_n</c>), or settle on a surface that gravity presses the
+    /// body onto when the approach is slower than the rest speed or the bounce would not be visible: slide when it keeps
+    /// a tangential speed or the slope is steeper than friction holds, rest otherwise. Walls and ceilings never hold a
+    /// body: it bounces off them however slowly (and falls).
+    /// </summary>
+    private CollisionOutcome ClassifyContact(int i, Vector3 relative, Vector3 n, out Vector3 velocityOut)
+    {
+        ref readonly CartoonStyle style = ref _body[i].Style;
+        float vn = Vector3.Dot(relative, n);
+        Vector3 vt = relative - vn * n;
+        // A contact made while already leaving (the shape turned into the surface) keeps its normal speed.
+        float outNormal = vn < 0f ? -style.Restitution * vn : vn;
+        velocityOut = vt + outNormal * n;
+        float gn = Vector3.Dot(_gravity, n);
+        if (!(gn < 0f))
+        {
+            return CollisionOutcome.TakeOff;
+        }
+
+        float press = -gn;
+        if (style.NeverRest)
+        {
+            if (outNormal >= MinBounceSpeed)
+            {
+                return CollisionOutcome.TakeOff;
+            }
+        }
+        else
+        {
+            bool slow = -vn < style.RestSpeed;
+            bool visible = outNormal * outNormal >= 2f * press * VisibleBounceHeight(i);
+            if (!slow && visible && outNormal >= MinBounceSpeed)
+            {
+                return CollisionOutcome.TakeOff;
+            }
+        }
+
+        float slope = (_gravity - gn * n).Length();
+        bool holds = slope <= style.Friction * press;
+        if (vt.Length() >= SlideSpeed || !holds)
+        {
+            velocityOut = vt;
+            return CollisionOutcome.Slide;
+        }
+
+        velocityOut = Vector3.Zero;
+        return CollisionOutcome.Rest;
+    }
+
+    /// <summary>
+    /// Starts a collision of body <paramref name="i"/> (its state is at <paramref name="time"/>) with
+    /// <paramref name="surface"/> at <paramref name="point"/>, normal <paramref name="n"/> away from the surface.
+    /// </summary>
+    private void BeginCollision(StepLane lane, int i, double time, Double3 point, Vector3 n, Surface surface, ColliderId collider)
+    {
+        ref BodyState b = ref _body[i];
+        if (_deformation == DeformationMode.Planar)
+        {
+            // A 2D world stays exactly in its plane: normals and points carry float noise out of it.
+            n = InPlane(n);
+            n.Z = 0f;
+            n = Vector3.Normalize(n);
+            point = new Double3(point.X, point.Y, _cz[i]);
+            surface.Anchor = point;
+        }
+
+        SurfaceFrame frame = SurfaceFrameAt(surface, time);
+        Vector3 surfaceVelocity = frame.PointVelocity(Vector3.Zero);
+        Vector3 relative = VelocityOf(i) - surfaceVelocity;
+        float normalSpeed = Vector3.Dot(relative, n);
+        CollisionOutcome outcome = ClassifyContact(i, relative, n, out Vector3 velocityOut);
+        var impactEvent = new CartoonEvent(CartoonEventKind.Impact, Handle(i), collider, time, point.ToVector3(), n, -normalSpeed);
+        if (outcome == CollisionOutcome.TakeOff && ImpactResponse is { } response)
+        {
+            Vector3 standard = velocityOut + surfaceVelocity;
+            Vector3 requested = standard;
+            try
+            {
+                response.OnImpact(this, impactEvent, lane.Index, ref requested);
+            }
+            catch (Exception e)
+            {
+                // The step must finish consistently: keep the default bounce; the exceptions are thrown once it completes.
+                lane.AddResponseFailure(e);
+                requested = standard;
+            }
+
+            Vector3 requestedRelative = requested - surfaceVelocity;
+            if (requested != standard && float.IsFinite(requested.X) && float.IsFinite(requested.Y) && float.IsFinite(requested.Z) &&
+                requested.Length() <= MaxSpeed && Vector3.Dot(requestedRelative, n) > MinBounceSpeed && (_deformation != DeformationMode.Planar || requested.Z == 0f))
+            {
+                velocityOut = requestedRelative;
+            }
+        }
+
+        BuildCollision(i, time, point, n, surface, frame, relative, outcome, velocityOut);
+        if (outcome != CollisionOutcome.Rest)
+        {
+            // Energy: plan the take-off speed for the height the centre will have gained when the collision ends.
+            Vector3 corrected = EnergyCorrected(i, time + _collision[i].Duration, velocityOut, 0f, out float rise);
+            if (corrected != velocityOut)
+            {
+                if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(corrected, n) < MinBounceSpeed && Vector3.Dot(_gravity, n) < 0f && !b.Style.NeverRest)
+                {
+                    // The rise of the centre uses the bounce up: the body settles instead.
+                    Vector3 vt = corrected - Vector3.Dot(corrected, n) * n;
+                    outcome = vt.Length() >= SlideSpeed ? CollisionOutcome.Slide : CollisionOutcome.Rest;
+                    corrected = outcome == CollisionOutcome.Slide ? vt : Vector3.Zero;
+                }
+
+                BuildCollision(i, time, point, n, surface, frame, relative, outcome, corrected);
+            }
+
+            _collision[i].PlannedRise = rise;
+        }
+
+        b.Mode = BodyMode.Collision;
+        _lift[i].Active = false;
+        _clearUntil[i] = double.NegativeInfinity;
+        SetVelocityState(i, frame.Rotate(_collision[i].Interpolation.VelocityOut) + surfaceVelocity);
+        lane.Push(impactEvent);
+    }
+
+    /// <summary>
+    /// Computes a collision's interpolation once (paper §3.4) and records the pose it starts from, in the surface's frame;
+    /// the body's state is at <paramref name="time"/>.
+    /// </summary>
+    private void BuildCollision(int i, double time, Double3 point, Vector3 n, in Surface surface, in SurfaceFrame frame, Vector3 relative, CollisionOutcome outcome, Vector3 velocityOut)
+    {
+        ref readonly BodyState b = ref _body[i];
+        ref readonly CartoonStyle style = ref b.Style;
+        Double3 center = CenterOf(i);
+        float stretchIn = _stretch[i];
+        // Settling contacts are our extension of the paper: their squash is timed no slower than a just-visible bounce.
+        Vector3 timingIn = relative;
+        float floor = VisibleBounceSpeed(i);
+        if (outcome != CollisionOutcome.TakeOff && relative.Length() < floor)
+        {
+            timingIn = relative.LengthSquared() > 1e-20f ? Vector3.Normalize(relative) * floor : n * -floor;
+        }
+
+        Vector3 surfaceVelocity = frame.PointVelocity(Vector3.Zero);
+        float stretchOutSpeed = outcome == CollisionOutcome.Rest ? 0f : (velocityOut + surfaceVelocity).Length();
+        CollisionInterpolation interpolation = CollisionInterpolation.Compute(timingIn, velocityOut, stretchOutSpeed, stretchIn, b.Extent, style, outcome == CollisionOutcome.Rest);
+
+        Quaternion orientation = OrientationOf(i);
+        if (_shape[i].Kind == Shapes.ShapeKind.Sphere && MathF.Abs(stretchIn - 1f) <= 1e-5f)
+        {
+            // An undeformed sphere looks the same in any frame: put its axis on the line it comes in along, as in free
+            // flight, so a resting ball hit by a paddle squashes straight instead of pivoting over the contact point.
+            float sign = _sign[i];
+            Alignment.Align(ref orientation, ref sign, relative);
+            SetOrientation(i, orientation);
+            _sign[i] = sign;
+        }
+
+        Vector3 axisIn = Alignment.PrincipalAxis(orientation) * _sign[i];
+        // The axis passes through the normal line at maximum squash (on the side the body comes from), then turns
+        // onto -v_out: the forward sign switches at impact, so a vertical bounce does not turn at all.
+        Vector3 axisMid = Vector3.Dot(axisIn, n) <= 0f ? -n : n;
+        Vector3 axisOut = outcome == CollisionOutcome.Rest || velocityOut.LengthSquared() < MinBounceSpeed * MinBounceSpeed ? axisMid : -Vector3.Normalize(velocityOut);
+        if (outcome == CollisionOutcome.Slide && velocityOut.Length() < SlideSpeed)
+        {
+            // A slide that starts (almost) still goes downhill: the stretch turn ends on that line.
+            Vector3 downhill = _gravity - Vector3.Dot(_gravity, n) * n;
+            if (downhill.LengthSquared() > 1e-12f)
+            {
+                axisOut = -Vector3.Normalize(downhill);
+            }
+        }
+        Turn(axisIn, axisMid, n, out Vector3 squashAxis, out float squashAngle);
+        Turn(axisMid, axisOut, n, out Vector3 stretchAxis, out float stretchAngle);
+
+        // The touching point in the body's undeformed local frame, held on the contact point for the whole collision.
+        Vector3 centerOffset = (center - point).ToVector3();
+        Affine impactPose = Affine.FromRotationScale(orientation, Stretch.Scale(stretchIn, _deformation), centerOffset);
+        Vector3 localContact = impactPose.InverseTransform(Vector3.Zero);
+
+        // A turn about the contact point moves the centre: never faster than the body itself moves (a rigid style has no
+        // squash phases to hide it in, and would otherwise jump), so the collision lasts at least that long.
+        float turnAngle = MathF.Abs(squashAngle) + MathF.Abs(stretchAngle);
+        float turnSpeed = MathF.Max(MathF.Max(relative.Length(), velocityOut.Length()), floor);
+        float turnTime = turnAngle > 0f ? centerOffset.Length() * turnAngle / turnSpeed : 0f;
+        float duration = MathF.Max(interpolation.TimeOut, turnTime);
+        float turnMid = interpolation.TimeOut > 0f
+            ? interpolation.TimeMid * (duration / interpolation.TimeOut)
+            : (turnAngle > 0f ? duration * MathF.Abs(squashAngle) / turnAngle : 0f);
+
+        ref CollisionState c = ref _collision[i];
+        c = new CollisionState
+        {
+            Interpolation = interpolation with { VelocityOut = frame.Unrotate(velocityOut) },
+            StartTime = time,
+            Duration = duration,
+            TurnMid = turnMid,
+            Surface = surface,
+            Normal = frame.Unrotate(n),
+            CenterOffset = frame.Unrotate(centerOffset),
+            OrientationAtImpact = frame.Unrotated ? orientation : Quaternion.Normalize(Quaternion.Conjugate(frame.Rotation) * orientation),
+            SquashTurnAxis = frame.Unrotate(squashAxis),
+            SquashTurnAngle = squashAngle,
+            StretchTurnAxis = frame.Unrotate(stretchAxis),
+            StretchTurnAngle = stretchAngle,
+            LocalContact = localContact,
+            ForwardSignOut = outcome == CollisionOutcome.Rest ? _sign[i] : -_sign[i],
+            VelocityIn = frame.Unrotate(relative),
+            MaxSquashReported = false,
+            Straight = turnAngle == 0f,
+            Outcome = outcome,
+        };
+        // The analytic bound first; it is tightened by sampling only if some other collider comes within its reach.
+        c.PointSpeed = CollisionPointSpeed(i);
+    }
+
+    /// <summary>
+    /// An upper bound on the speed of any point of colliding body <paramref name="i"/> relative to its surface. A point
+    /// x = c + R S u (|u| &lt;= r) moves by the turn (rate w_max times its distance from the pivot), the turn of the shape
+    /// about the centre (w_max r times the largest scale) and the change of scale (|ds/dt| r times the largest derivative
+    /// of any axis' scale: 1, or the lateral 1/2 s^-3/2 (3D) or s^-2 (2D) when squashed). The stick and push corrections
+    /// move the centre by no more than a point moves (twice), and each pending push at most ten times that.
+    /// </summary>
+    private float CollisionPointSpeed(int i)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        ref readonly CollisionInterpolation k = ref c.Interpolation;
+        float radius = _body[i].BoundingRadius;
+        float low = MathF.Max(MathF.Min(k.StretchMid, MathF.Min(k.StretchIn, k.StretchOut)), CartoonStyle.MinSquashLimit);
+        float maxScale = MathF.Max(MathF.Max(k.StretchIn, k.StretchOut), Stretch.MaxLateral(low, _deformation));
+        float scaleRate = _deformation == DeformationMode.Volume ? MathF.Max(1f, 0.5f / (low * MathF.Sqrt(low))) : MathF.Max(1f, 1f / (low * low));
+        float turnRate = MathF.Max(
+            c.TurnMid > 0f ? MathF.Abs(c.SquashTurnAngle) / c.TurnMid : 0f,
+            c.Duration > c.TurnMid ? MathF.Abs(c.StretchTurnAngle) / (c.Duration - c.TurnMid) : 0f);
+        float stretchRate = MathF.Max((k.StretchIn - k.StretchMid) * k.OmegaIn, MathF.Abs(k.StretchOut - k.StretchMid) * k.OmegaOut);
+        float shape = turnRate * radius * maxScale + stretchRate * radius * scaleRate;
+        float speed = turnRate * c.CenterOffset.Length() + 3f * shape;
+        return speed * (1f + 10f * _pending[i].Count) * 1.001f + 1e-3f;
+    }
+
+    /// <summary>The minimal turn taking unit <paramref name="from"/> onto unit <paramref name="to"/> (about Z in a planar world).</summary>
+    private void Turn(Vector3 from, Vector3 to, Vector3 normal, out Vector3 axis, out float angle)
+    {
+        Vector3 cross = Vector3.Cross(from, to);
+        float sin = cross.Length();
+        float cos = Vector3.Dot(from, to);
+        if (sin > 1e-6f)
+        {
+            axis = cross / sin;
+            angle = MathF.Atan2(sin, cos);
+        }
+        else if (cos > 0f)
+        {
+            axis = Vector3.UnitZ;
+            angle = 0f;
+        }
+        else
+        {
+            // Exactly reversed: turn about the axis perpendicular to both the axis and the normal.
+            Vector3 perp = Vector3.Cross(from, normal);
+            axis = perp.LengthSquared() > 1e-12f ? Vector3.Normalize(perp) : Vector3.Normalize(Vector3.Cross(from, MathF.Abs(from.X) < 0.9f ? Vector3.UnitX : Vector3.UnitY));
+            angle = MathF.PI;
+        }
+
+        if (_deformation == DeformationMode.Planar)
+        {
+            // In the XY plane every turn is about Z; keep it exactly so (the area stays in the plane).
+            angle *= axis.Z >= 0f ? 1f : -1f;
+            axis = Vector3.UnitZ;
+        }
+    }
+
+    /// <summary>Ends body <paramref name="i"/>'s running collision at <paramref name="time"/> (its pose is there): take-off, rest, slide, or the next pending contact.</summary>
+    private void EndCollision(StepLane lane, int i, double time)
+    {
+        ref CollisionState c = ref _collision[i];
+        _sign[i] = c.ForwardSignOut;
+        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        Vector3 n = frame.Rotate(c.Normal);
+        Vector3 velocityOut = frame.Rotate(c.Interpolation.VelocityOut);
+        CollisionOutcome outcome = c.Outcome;
+        ColliderId collider = ColliderHandle(c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1);
+        if (outcome == CollisionOutcome.TakeOff)
+        {
+            // The take-off speed was planned for the rise at impact; pending contacts may have pushed the centre higher since.
+            Vector3 corrected = EnergyCorrected(i, time, velocityOut, c.PlannedRise, out _);
+            if (corrected != velocityOut)
+            {
+                velocityOut = Vector3.Dot(corrected, n) >= MinBounceSpeed || Vector3.Dot(_gravity, n) >= 0f ? corrected : corrected - Vector3.Dot(corrected, n) * n;
+            }
+        }
+
+        Vector3 offset = (CenterOf(i) - frame.Origin).ToVector3();
+        Vector3 carried = frame.PointVelocity(offset);
+        switch (outcome)
+        {
+            case CollisionOutcome.Rest:
+                EnterRest(lane, i, time, c.Surface, frame.Unrotate(n), collider);
+                return;
+            case CollisionOutcome.Slide:
+                EnterSlide(lane, i, time, c.Surface, frame.Unrotate(n), frame.Unrotate(velocityOut), collider);
+                return;
+        }
+
+        Vector3 velocity = carried + velocityOut;
+        ref BodyState b = ref _body[i];
+        b.Mode = BodyMode.FreeSpace;
+        SetVelocityState(i, velocity);
+        if (velocity.Length() < Alignment.HoldSpeed)
+        {
+            // Stopped dead (the rise used the bounce up against a wall): it falls, along the line it will fall on.
+            AlignForStart(i);
+        }
+
+        RebaseFree(i, time);
+        Surface takeOff = c.Surface;
+        lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), collider, time, CenterOf(i).ToVector3(), n, velocity.Length()));
+
+        // Pending contacts take over in order if the body still touches and approaches them (§3.6).
+        while (_pending[i].Count > 0)
+        {
+            PendingContact next = _pending[i].RemoveFirst();
+            if (!SurfaceAlive(next.Surface))
+            {
+                continue;
+            }
+
+            SurfaceFrame f = SurfaceFrameAt(next.Surface, time);
+            Vector3 n2 = f.Rotate(next.Normal);
+            if (Vector3.Dot(velocity - f.PointVelocity(Vector3.Zero), n2) >= 0f)
+            {
+                continue;
+            }
+
+            Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], LocalPoseOf(i), -n2);
+            Double3 lowest = CenterOf(i) + deepest;
+            float gap = (float)Double3.Dot(lowest - f.Origin, n2);
+            if (gap > PendingTouchDistance)
+            {
+                continue;
+            }
+
+            Double3 point = lowest - gap * n2;
+            BeginCollision(lane, i, time, point, n2, RebasedSurface(next.Surface, point, time), next.Collider);
+            return;
+        }
+
+        // Held out of the plane it left while its free-space turn and stretch could dig it in.
+        ref LiftState lift = ref _lift[i];
+        lift.Active = true;
+        lift.Surface = RebasedSurface(takeOff, CenterOf(i) - offset, time);
+        lift.Normal = n;
+        lift.Collider = collider;
+    }
+
+    /// <summary>
+    /// Gravity is off during a collision while the body turns about the contact point, so its centre can rise: the
+    /// take-off speed (relative to the surface) is reduced by the height the centre gains from impact to
+    /// <paramref name="endTime"/>, |v'|² = |v|² - 2|g|dh, direction kept, so a bounce never adds energy (it may lose it; a
+    /// centre that ends lower gains nothing back). <paramref name="accounted"/> is the rise already paid for.
+    /// </summary>
+    private Vector3 EnergyCorrected(int i, double endTime, Vector3 velocityOut, float accounted, out float rise)
+    {
+        rise = 0f;
+        float g = _gravity.Length();
+        if (!(g > 0f) || velocityOut == Vector3.Zero)
+        {
+            return velocityOut;
+        }
+
+        ref readonly CollisionState c = ref _collision[i];
+        CollisionPose(i, endTime, out TrajectoryPose end, out _, out _);
+        SurfaceFrame frame = SurfaceFrameAt(c.Surface, endTime);
+        Vector3 offsetNow = frame.Unrotate((end.Center - frame.Origin).ToVector3());
+        rise = -Vector3.Dot(frame.Rotate(offsetNow - c.CenterOffset), _gravity) / g;
+        float dh = rise - accounted;
+        if (!(dh > 0f))
+        {
+            return velocityOut;
+        }
+
+        float speedSq = velocityOut.LengthSquared() - 2f * g * dh;
+        if (!(speedSq > 0f))
+        {
+            return Vector3.Zero;
+        }
+
+        return velocityOut * MathF.Sqrt(speedSq / velocityOut.LengthSquared());
+    }
+}

@@ -1,0 +1,307 @@
+using System;
+using System.Numerics;
+using System.Runtime.CompilerServices;
+using CartoonSim.Collision;
+using CartoonSim.Colliders;
+using CartoonSim.Geometry;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// Free space (paper §3.2): closed-form ballistic flight from the segment origin, stretch from speed, the principal
+/// axis on the line of travel. The scalar evaluation here is the one definition of a free step: the SIMD pass repeats its
+/// operations exactly, lane by lane.
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>Free-flight segments are re-based once their local time exceeds this (s)...</summary>
+    internal const float RebaseSeconds = 30f;
+
+    /// <summary>...or once the centre is this far from the segment origin along an axis (m), so float offsets stay exact to ~8 µm.</summary>
+    internal const float RebaseDistance = 64f;
+
+    /// <summary>
+    /// Evaluates body <paramref name="i"/>'s ballistic segment at world time <paramref name="time"/>: centre, velocity,
+    /// stretch and alignment, re-basing the segment when it grows old or long. Bit-identical to the SIMD pass.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void AdvanceFreeScalar(int i, double time)
+    {
+        float t = (float)(time - _ot[i]);
+        float v0x = _ovx[i], v0y = _ovy[i], v0z = _ovz[i];
+        float gx = _gravity.X, gy = _gravity.Y, gz = _gravity.Z;
+        float ht = 0.5f * t;
+        float dx = (v0x + ht * gx) * t;
+        float dy = (v0y + ht * gy) * t;
+        float dz = (v0z + ht * gz) * t;
+        double cx = _ox[i] + dx, cy = _oy[i] + dy, cz = _oz[i] + dz;
+        float vx = v0x + gx * t, vy = v0y + gy * t, vz = v0z + gz * t;
+        _cx[i] = cx;
+        _cy[i] = cy;
+        _cz[i] = cz;
+        _vx[i] = vx;
+        _vy[i] = vy;
+        _vz[i] = vz;
+        float speed = MathF.Sqrt(vx * vx + vy * vy + vz * vz);
+        float k = _stretchRate[i] * speed;
+        _stretch[i] = (k * _maxStretch[i] + 1f) / (k + 1f);
+        var q = new Quaternion(_qx[i], _qy[i], _qz[i], _qw[i]);
+        float sign = _sign[i];
+        Alignment.Align(ref q, ref sign, new Vector3(vx, vy, vz));
+        _qx[i] = q.X;
+        _qy[i] = q.Y;
+        _qz[i] = q.Z;
+        _qw[i] = q.W;
+        _sign[i] = sign;
+        if (t > RebaseSeconds || MathF.Max(MathF.Abs(dx), MathF.Max(MathF.Abs(dy), MathF.Abs(dz))) > RebaseDistance)
+        {
+            _ox[i] = cx;
+            _oy[i] = cy;
+            _oz[i] = cz;
+            _ovx[i] = vx;
+            _ovy[i] = vy;
+            _ovz[i] = vz;
+            _ot[i] = time;
+        }
+    }
+
+    /// <summary>Moves free body <paramref name="i"/> to world time <paramref name="time"/>, held out of its take-off plane while the lift is on.</summary>
+    private void AdvanceFree(int i, double time)
+    {
+        AdvanceFreeScalar(i, time);
+        if (_lift[i].Active)
+        {
+            float lift = LiftHeight(i, time);
+            if (lift > 0f)
+            {
+                Vector3 n = SurfaceFrameAt(_lift[i].Surface, time).Rotate(_lift[i].Normal);
+                SetCenter(i, CenterOf(i) + lift * n);
+            }
+        }
+    }
+
+    /// <summary>How far body <paramref name="i"/>'s free pose (centre as evaluated, unlifted) lies below its take-off plane at <paramref name="time"/> (m, 0 when clear).</summary>
+    private float LiftHeight(int i, double time)
+    {
+        ref readonly LiftState lift = ref _lift[i];
+        SurfaceFrame f = SurfaceFrameAt(lift.Surface, time);
+        Vector3 n = f.Rotate(lift.Normal);
+        Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], LocalPoseOf(i), -n);
+        float height = (float)Double3.Dot(CenterOf(i) - f.Origin, n) + Vector3.Dot(deepest, n);
+        return height < 0f ? -height : 0f;
+    }
+
+    /// <summary>Body <paramref name="i"/>'s free trajectory from its current state, relative to its current centre.</summary>
+    private FreeTrajectory MakeFreeTrajectory(int i, double time)
+    {
+        ref readonly BodyState b = ref _body[i];
+        var trajectory = new FreeTrajectory
+        {
+            Origin = CenterOf(i),
+            Velocity = VelocityOf(i),
+            Gravity = _gravity,
+            Orientation = OrientationOf(i),
+            ForwardSign = _sign[i],
+            MaxStretch = b.Style.MaxStretch,
+            StretchRate = b.Style.StretchRate,
+            BoundingRadius = b.BoundingRadius,
+            Deformation = _deformation,
+            Shape = _shape[i],
+        };
+        if (_lift[i].Active)
+        {
+            // The lift is measured from the unlifted ballistic centre: start from it.
+            double t = time - _ot[i];
+            var origin = new Double3(_ox[i], _oy[i], _oz[i]);
+            Vector3 v0 = new(_ovx[i], _ovy[i], _ovz[i]);
+            trajectory.Origin = origin + new Double3(v0.X * t + 0.5 * _gravity.X * t * t, v0.Y * t + 0.5 * _gravity.Y * t * t, v0.Z * t + 0.5 * _gravity.Z * t * t);
+            SurfaceFrame f = SurfaceFrameAt(_lift[i].Surface, time);
+            trajectory.Lift = true;
+            trajectory.LiftNormal = f.Rotate(_lift[i].Normal);
+            trajectory.LiftPoint = (f.Origin - trajectory.Origin).ToVector3();
+            trajectory.LiftVelocity = f.Velocity;
+        }
+
+        return trajectory;
+    }
+
+    /// <summary>
+    /// Predicts free body <paramref name="i"/>'s next event in [t, end]: the earliest closing contact with a collider
+    /// (or the last proven-safe time when a search stalls), or the end of its take-off lift.
+    /// </summary>
+    private void PredictFree(StepLane lane, int i, double t, double end, out BodyEvent e)
+    {
+        e = default;
+        e.Time = end;
+        e.Collider = -1;
+        double horizon = end - t;
+        if (!(horizon > 0.0))
+        {
+            return;
+        }
+
+        FreeTrajectory trajectory = MakeFreeTrajectory(i, t);
+        int liftCollider = -1;
+        if (trajectory.Lift)
+        {
+            ref readonly Surface ls = ref _lift[i].Surface;
+            liftCollider = ls.Kind == SurfaceKind.Collider && !ls.IsBody ? ls.Index : -1;
+            double liftEnd = LiftEndTime(trajectory);
+            if (liftEnd <= horizon)
+            {
+                e.Kind = BodyEventKind.LiftEnd;
+                e.Time = t + liftEnd;
+                horizon = liftEnd;
+            }
+        }
+
+        if (_colliderCount == 0)
+        {
+            return;
+        }
+
+        int candidates = _tree.ProxyCount == 0 ? GatherHalfSpaces(lane) : GatherCandidates(lane, SweptBounds(trajectory, (float)horizon));
+        // One bound for the whole horizon: no point of the body gets further than this from where it starts.
+        float reach = trajectory.MaxDisplacement(0.0, horizon) + 2f * ContactTolerance;
+        float radius = trajectory.Reach;
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (c == liftCollider || !Touches(i, c))
+            {
+                continue;
+            }
+
+            float colliderTravel = ColliderTravelBound(c, (float)horizon);
+            if (OutOfReach(trajectory.Origin, c, radius, reach + colliderTravel))
+            {
+                continue;
+            }
+
+            var pair = new ColliderPair<FreeTrajectory> { World = this, Trajectory = trajectory, Body = i, Collider = c, Start = t };
+            TimeOfImpact.Search(ref pair, horizon, out ToiResult r);
+            if (r.Outcome == ToiOutcome.Separated)
+            {
+                continue;
+            }
+
+            // Strictly earlier only: equal times keep the lower slot, so the result never depends on the order of tests.
+            if (r.Time < horizon || e.Kind == BodyEventKind.None || e.Kind == BodyEventKind.LiftEnd)
+            {
+                horizon = r.Time;
+                e.Kind = r.Outcome == ToiOutcome.Hit ? BodyEventKind.Impact : BodyEventKind.Stall;
+                e.Time = t + r.Time;
+                e.Point = r.Point;
+                e.Normal = r.Normal;
+                e.Collider = c;
+            }
+        }
+    }
+
+    private bool OutOfReach(Double3 center, int c, float radius, float reach) => OutOfReach(c, center, radius, reach);
+
+    /// <summary>An upper bound on how far collider <paramref name="c"/>'s points move in <paramref name="dt"/> seconds.</summary>
+    private float ColliderTravelBound(int c, float dt)
+    {
+        ref readonly ColliderState k = ref _colliders[c];
+        return k.IsMoving ? (k.LinearVelocity.Length() + k.AngularVelocity.Length() * k.BoundingRadius) * dt : 0f;
+    }
+
+    private int GatherHalfSpaces(StepLane lane)
+    {
+        int count = 0;
+        for (int k = 0; k < _halfSpaceCount; k++)
+        {
+            lane.AddCandidate(ref count, _halfSpaces[k]);
+        }
+
+        lane.SortCandidates(count);
+        return count;
+    }
+
+    /// <summary>
+    /// Local time at which the take-off lift ends: when the centre starts back toward the plane (the apex along its
+    /// normal; then the body either is clear or re-contacts), or once the centre is two reaches from the plane and still
+    /// leaving (nothing of the shape can touch it without the centre coming back). +inf when neither happens.
+    /// </summary>
+    private static double LiftEndTime(in FreeTrajectory trajectory)
+    {
+        Vector3 n = trajectory.LiftNormal;
+        float vn = Vector3.Dot(trajectory.Velocity - trajectory.LiftVelocity, n);
+        float gn = Vector3.Dot(trajectory.Gravity, n);
+        if (vn <= 0f)
+        {
+            return 0.0;
+        }
+
+        double apex = gn < 0f ? -vn / (double)gn : double.PositiveInfinity;
+        // Height gained: vn u + gn u^2 / 2 = 2 reach (the smaller root, if any, before the apex).
+        double clear = double.PositiveInfinity;
+        double height = 2.0 * trajectory.Reach + 1e-3;
+        if (gn == 0f)
+        {
+            clear = height / vn;
+        }
+        else
+        {
+            double disc = (double)vn * vn + 2.0 * gn * height;
+            if (disc >= 0.0)
+            {
+                double root = (-vn + Math.Sqrt(disc)) / gn;
+                double other = (-vn - Math.Sqrt(disc)) / gn;
+                double first = double.PositiveInfinity;
+                if (root > 0.0)
+                {
+                    first = root;
+                }
+
+                if (other > 0.0 && other < first)
+                {
+                    first = other;
+                }
+
+                clear = first;
+            }
+        }
+
+        return Math.Min(apex, clear);
+    }
+
+    /// <summary>
+    /// Ends body <paramref name="i"/>'s take-off lift at <paramref name="time"/> (its state is there): if it is still
+    /// held out of the plane it re-contacts the surface, otherwise it simply flies on.
+    /// </summary>
+    private void EndLift(StepLane lane, int i, double time)
+    {
+        ref LiftState lift = ref _lift[i];
+        SurfaceFrame f = SurfaceFrameAt(lift.Surface, time);
+        Vector3 n = f.Rotate(lift.Normal);
+        Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], LocalPoseOf(i), -n);
+        Double3 lowest = CenterOf(i) + deepest;
+        float height = (float)Double3.Dot(lowest - f.Origin, n);
+        lift.Active = false;
+        // The stored centre may be lifted: the new segment starts from it, so the motion stays continuous.
+        StartSegment(i, time);
+        if (height > 2f * ContactTolerance || !SurfaceAlive(lift.Surface))
+        {
+            return;
+        }
+
+        Double3 point = lowest - height * n;
+        BeginCollision(lane, i, time, point, n, RebasedSurface(lift.Surface, point, time), lift.Collider);
+    }
+
+    /// <summary>The same surface re-anchored at <paramref name="point"/> (a material point of it at <paramref name="time"/>).</summary>
+    private Surface RebasedSurface(in Surface s, Double3 point, double time)
+    {
+        if (s.Kind == SurfaceKind.Collider)
+        {
+            return ColliderSurface(s.Index, point, time);
+        }
+
+        // A frame surface does not turn: re-anchored now, its vectors are given as they are now.
+        return Surface.Moving(point, SurfaceFrameAt(s, time).Velocity, time);
+    }
+}

@@ -1,0 +1,194 @@
+using System;
+using System.Numerics;
+using CartoonSim.Collision;
+using CartoonSim.Geometry;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// Rest (paper §3.5): a body at rest is held still and undeformed in the frame of the surface that supports it, so a
+/// moving support carries it. It wakes when its support is removed or drops away faster than gravity would follow,
+/// when a moving kinematic collider reaches it, or when the game pushes it.
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>Puts body <paramref name="i"/> (its pose is at <paramref name="time"/>) to rest on <paramref name="support"/>, normal <paramref name="normal"/> in the support's frame at its reference time.</summary>
+    private void EnterRest(StepLane lane, int i, double time, in Surface support, Vector3 normal, ColliderId collider)
+    {
+        ref BodyState b = ref _body[i];
+        SurfaceFrame frame = SurfaceFrameAt(support, time);
+        Vector3 offset = (CenterOf(i) - frame.Origin).ToVector3();
+        _rest[i] = new RestState
+        {
+            Support = support,
+            Normal = normal,
+            CenterOffset = frame.Unrotate(offset),
+            Orientation = frame.Unrotated ? OrientationOf(i) : Quaternion.Normalize(Quaternion.Conjugate(frame.Rotation) * OrientationOf(i)),
+            Collider = collider,
+        };
+        b.Mode = BodyMode.Rest;
+        _stretch[i] = 1f;
+        _pending[i].Clear();
+        _lift[i].Active = false;
+        _clearUntil[i] = double.NegativeInfinity;
+        Vector3 carried = frame.PointVelocity(offset);
+        SetVelocityState(i, carried);
+        StartSegment(i, time);
+        lane.Push(new CartoonEvent(CartoonEventKind.CameToRest, Handle(i), collider, time, CenterOf(i).ToVector3(), frame.Rotate(normal), 0f));
+    }
+
+    /// <summary>Sets resting body <paramref name="i"/>'s pose to where its support carries it at <paramref name="time"/>.</summary>
+    private void AdvanceRest(int i, double time)
+    {
+        ref readonly RestState r = ref _rest[i];
+        if (!SurfaceAlive(r.Support))
+        {
+            return;
+        }
+
+        SurfaceFrame frame = SurfaceFrameAt(r.Support, time);
+        if (frame.Unrotated && frame.Velocity == Vector3.Zero && frame.AngularVelocity == Vector3.Zero && frame.Origin == r.Support.Anchor)
+        {
+            return;
+        }
+
+        Vector3 offset = frame.Rotate(r.CenterOffset);
+        SetCenter(i, frame.Origin + offset);
+        SetOrientation(i, frame.Unrotated ? r.Orientation : Quaternion.Normalize(frame.Rotation * r.Orientation));
+        SetVelocityState(i, frame.PointVelocity(offset));
+    }
+
+    /// <summary>
+    /// Predicts resting body <paramref name="i"/>'s next event in [t, end]: its support is gone, or drops away faster
+    /// than gravity would let the body follow, or a moving kinematic collider (other than the support) reaches it.
+    /// </summary>
+    private void PredictRest(StepLane lane, int i, double t, double end, out BodyEvent e)
+    {
+        e = default;
+        e.Collider = -1;
+        e.Time = end;
+        ref readonly RestState r = ref _rest[i];
+        if (!SurfaceAlive(r.Support))
+        {
+            e.Kind = BodyEventKind.SupportLost;
+            e.Time = t;
+            return;
+        }
+
+        if (r.Support.Kind == SurfaceKind.Collider && !r.Support.IsBody)
+        {
+            ref readonly ColliderState support = ref _colliders[r.Support.Index];
+            if (support.IsKinematic && t <= _stepStart)
+            {
+                SurfaceFrame frame = SurfaceFrameAt(r.Support, t);
+                Vector3 n = frame.Rotate(r.Normal);
+                // The support brakes (or drops) along its normal harder than gravity pulls the body after it: it leaves.
+                float braking = Vector3.Dot(support.LinearVelocity - support.PreviousLinearVelocity, n);
+                float follow = MathF.Max(0f, -Vector3.Dot(_gravity, n)) * _stepDt;
+                float slope = (_gravity - Vector3.Dot(_gravity, n) * n).Length();
+                bool holds = Vector3.Dot(_gravity, n) < 0f && slope <= _body[i].Style.Friction * -Vector3.Dot(_gravity, n) + 1e-6f;
+                if (braking < -follow - 1e-6f || !holds)
+                {
+                    e.Kind = BodyEventKind.SupportLost;
+                    e.Time = t;
+                    return;
+                }
+            }
+        }
+
+        if (_kinematicMoving == 0)
+        {
+            return;
+        }
+
+        var still = new RestTrajectory { World = this, Body = i, Start = t, Reach = _body[i].BoundingRadius };
+        double horizon = end - t;
+        float bound = SurfaceSpeedBound(r.Support, _body[i].BoundingRadius) * (float)horizon;
+        Double3 center = CenterOf(i);
+        Vector3 p = center.ToVector3();
+        float reach = _body[i].BoundingRadius + bound + 4f * ContactTolerance + BoundsSlack(p);
+        int candidates = GatherCandidates(lane, new Aabb(p - new Vector3(reach), p + new Vector3(reach)));
+        int supportCollider = r.Support.Kind == SurfaceKind.Collider && !r.Support.IsBody ? r.Support.Index : -1;
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (c == supportCollider || !_colliders[c].IsMoving || !Touches(i, c))
+            {
+                continue;
+            }
+
+            if (OutOfReach(c, center, _body[i].BoundingRadius, bound + ColliderTravelBound(c, (float)horizon) + 2f * ContactTolerance))
+            {
+                continue;
+            }
+
+            // The resting body against a moving collider: the collider's travel is inside its proxy and the advancement.
+            var pair = new ColliderPair<RestTrajectory> { World = this, Trajectory = still, Body = i, Collider = c, Start = t };
+            TimeOfImpact.Search(ref pair, horizon, out ToiResult result);
+            if (result.Outcome != ToiOutcome.Separated && (t + result.Time < e.Time || e.Kind == BodyEventKind.None))
+            {
+                horizon = result.Time;
+                e.Kind = result.Outcome == ToiOutcome.Hit ? BodyEventKind.Impact : BodyEventKind.Stall;
+                e.Time = t + result.Time;
+                e.Point = result.Point;
+                e.Normal = result.Normal;
+                e.Collider = c;
+            }
+        }
+    }
+
+    /// <summary>Wakes resting body <paramref name="i"/> into free flight at <paramref name="time"/> with the velocity it was carried at.</summary>
+    private void WakeFromRest(StepLane lane, int i, double time, ColliderId cause)
+    {
+        ref BodyState b = ref _body[i];
+        Vector3 velocity = Vector3.Zero;
+        if (SurfaceAlive(_rest[i].Support) && _rest[i].Support.Kind == SurfaceKind.Collider)
+        {
+            // A support that drops away leaves the body with the velocity it had before.
+            ref readonly ColliderState support = ref _colliders[_rest[i].Support.Index];
+            velocity = support.PreviousLinearVelocity;
+        }
+
+        b.Mode = BodyMode.FreeSpace;
+        SetVelocityState(i, velocity);
+        _stretch[i] = Stretch.FreeSpace(velocity.Length(), b.Style);
+        AlignForStart(i);
+        b.Flags |= BodyFlags.Depenetrate;
+        RebaseFree(i, time);
+        lane.Push(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), cause, time, CenterOf(i).ToVector3(), Vector3.Zero, velocity.Length()));
+    }
+
+    /// <summary>A resting body's pose over local time: held in its support's frame.</summary>
+    private struct RestTrajectory : IBodyTrajectory
+    {
+        public CartoonWorld World;
+        public int Body;
+        public double Start;
+        public float Reach { get; set; }
+
+        public readonly double JumpTime => double.PositiveInfinity;
+
+        public readonly void PoseAt(double tau, out TrajectoryPose pose)
+        {
+            ref readonly RestState r = ref World._rest[Body];
+            SurfaceFrame frame = World.SurfaceFrameAt(r.Support, Start + tau);
+            Quaternion q = frame.Unrotated ? r.Orientation : Quaternion.Normalize(frame.Rotation * r.Orientation);
+            pose.Center = frame.Origin + frame.Rotate(r.CenterOffset);
+            pose.Local = Affine.FromRotationScale(q, Stretch.Scale(1f, World._deformation), Vector3.Zero);
+        }
+
+        public readonly Vector3 CenterVelocity(double tau)
+        {
+            ref readonly RestState r = ref World._rest[Body];
+            SurfaceFrame frame = World.SurfaceFrameAt(r.Support, Start + tau);
+            return frame.PointVelocity(frame.Rotate(r.CenterOffset));
+        }
+
+        public readonly float MaxApproach(Vector3 n, double t0, double t1) => MaxDisplacement(t0, t1);
+
+        public readonly float MaxDisplacement(double t0, double t1) =>
+            World.SurfaceSpeedBound(World._rest[Body].Support, World._rest[Body].CenterOffset.Length() + Reach) * (float)(t1 - t0) * 1.0001f + 1e-7f;
+    }
+}

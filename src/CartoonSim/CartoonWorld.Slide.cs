@@ -1,0 +1,336 @@
+using System;
+using System.Numerics;
+using CartoonSim.Collision;
+using CartoonSim.Colliders;
+using CartoonSim.Geometry;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// Slide (a small-angle contact, the paper's future work): a body whose contact would not give a visible bounce but
+/// that keeps a tangential speed, or that settles on a slope steeper than friction holds, moves along the surface under
+/// the surface's share of gravity and Coulomb friction, stretched along its motion with the free-space rule and with its
+/// lowest point on the surface, so it enters and leaves the slide without a jump. It stops (and rests) when slow and
+/// held, leaves the surface where the surface ends, and hits walls like a free body.
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>While a slide's path curves, friction's direction is refreshed on this global time grid (s), so the path does not depend on the step length.</summary>
+    internal const double SlideGrid = 1.0 / 60.0;
+
+    /// <summary>Puts body <paramref name="i"/> (its pose is at <paramref name="time"/>) into a slide on <paramref name="support"/>; vectors in the support's frame at its reference time.</summary>
+    private void EnterSlide(StepLane lane, int i, double time, in Surface support, Vector3 normal, Vector3 velocity, ColliderId collider)
+    {
+        ref BodyState b = ref _body[i];
+        _slide[i] = new SlideState { Support = support, Normal = normal, Collider = collider };
+        b.Mode = BodyMode.Slide;
+        _pending[i].Clear();
+        _lift[i].Active = false;
+        _clearUntil[i] = double.NegativeInfinity;
+        SurfaceFrame frame = SurfaceFrameAt(support, time);
+        SetVelocityState(i, frame.PointVelocity((CenterOf(i) - frame.Origin).ToVector3()) + frame.Rotate(velocity));
+        lane.Push(new CartoonEvent(CartoonEventKind.SlideStarted, Handle(i), collider, time, CenterOf(i).ToVector3(), frame.Rotate(normal), velocity.Length()));
+        if (!StartSlideSegment(i, time))
+        {
+            EndSlideAtRest(lane, i, time);
+        }
+    }
+
+    /// <summary>
+    /// Starts a new constant-acceleration segment of body <paramref name="i"/>'s slide at <paramref name="time"/> from its
+    /// current state. False when the body is too slow to slide and friction holds it on the slope (it rests).
+    /// </summary>
+    private bool StartSlideSegment(int i, double time)
+    {
+        ref SlideState sl = ref _slide[i];
+        ref readonly CartoonStyle style = ref _body[i].Style;
+        SurfaceFrame frame = SurfaceFrameAt(sl.Support, time);
+        Vector3 n = sl.Normal;
+        Vector3 offset = frame.Unrotate((CenterOf(i) - frame.Origin).ToVector3());
+        Vector3 v = frame.Unrotate(VelocityOf(i) - frame.PointVelocity(frame.Rotate(offset)));
+        v -= Vector3.Dot(v, n) * n;
+        Vector3 g = frame.Unrotate(_gravity);
+        float press = -Vector3.Dot(g, n);
+        Vector3 gt = g + press * n;
+        float mu = style.Rolls && _shape[i].Kind == Shapes.ShapeKind.Sphere ? style.RollingFriction : style.Friction;
+        float speed = v.Length();
+        Vector3 a;
+        if (speed >= SlideSpeed)
+        {
+            a = gt - (mu * MathF.Max(press, 0f) / speed) * v;
+        }
+        else
+        {
+            float slope = gt.Length();
+            if (slope <= style.Friction * press)
+            {
+                return false;
+            }
+
+            v = Vector3.Zero;
+            a = gt - (mu * press / slope) * gt;
+        }
+
+        sl.Offset = offset - Vector3.Dot(offset, n) * n;
+        sl.Velocity = v;
+        sl.Acceleration = a;
+        sl.SegmentStart = time;
+        sl.Orientation = frame.Unrotated ? OrientationOf(i) : Quaternion.Normalize(Quaternion.Conjugate(frame.Rotation) * OrientationOf(i));
+        sl.ForwardSign = _sign[i];
+        if (speed < Alignment.HoldSpeed)
+        {
+            // Starting from (almost) still: the axis turns onto the line it is about to slide along now, not a moment later.
+            Alignment.AlignForStart(ref sl.Orientation, ref sl.ForwardSign, v, a);
+            SetOrientation(i, frame.Unrotated ? sl.Orientation : Quaternion.Normalize(frame.Rotation * sl.Orientation));
+            _sign[i] = sl.ForwardSign;
+        }
+        // A straight path (acceleration along the velocity) keeps friction's direction: one segment until it stops.
+        // A curving one refreshes it on the global grid; so does a turning support (gravity turns in its frame).
+        Vector3 perp = speed > 0f ? a - Vector3.Dot(a, v / speed) * (v / speed) : Vector3.Zero;
+        bool curving = perp.Length() > 1e-5f * (a.Length() + 1e-6f) || frame.AngularVelocity != Vector3.Zero;
+        sl.SegmentEnd = curving ? NextGridTime(time) : double.PositiveInfinity;
+        return true;
+    }
+
+    /// <summary>The first point of the global slide grid strictly after <paramref name="time"/> (by more than round-off).</summary>
+    private static double NextGridTime(double time)
+    {
+        double k = Math.Floor(time / SlideGrid) + 1.0;
+        double next = k * SlideGrid;
+        while (next <= time + 1e-9 * Math.Max(1.0, Math.Abs(time)))
+        {
+            k += 1.0;
+            next = k * SlideGrid;
+        }
+
+        return next;
+    }
+
+    /// <summary>Local time (from the segment start) at which the segment's speed reaches zero along a straight path; +inf if never.</summary>
+    private double SlideStopTime(in SlideState sl)
+    {
+        float speed = sl.Velocity.Length();
+        if (!double.IsPositiveInfinity(sl.SegmentEnd) || !(speed > 0f))
+        {
+            return double.PositiveInfinity;
+        }
+
+        float along = Vector3.Dot(sl.Acceleration, sl.Velocity / speed);
+        return along < 0f ? speed / (double)-along : double.PositiveInfinity;
+    }
+
+    /// <summary>Body <paramref name="i"/>'s slide pose at <paramref name="time"/> (within the current segment).</summary>
+    private void SlidePose(int i, double time, out TrajectoryPose pose, out Quaternion q, out float stretch, out float sign, out Vector3 velocity)
+    {
+        ref readonly SlideState sl = ref _slide[i];
+        SurfaceFrame frame = SurfaceFrameAt(sl.Support, time);
+        float tau = (float)(time - sl.SegmentStart);
+        Vector3 x = sl.Offset + (sl.Velocity + 0.5f * tau * sl.Acceleration) * tau;
+        Vector3 v = sl.Velocity + sl.Acceleration * tau;
+        ref readonly BodyState b = ref _body[i];
+        stretch = Stretch.FreeSpace(v.Length(), b.Style);
+        Quaternion local = sl.Orientation;
+        sign = sl.ForwardSign;
+        Alignment.Align(ref local, ref sign, v);
+        q = frame.Unrotated ? local : Quaternion.Normalize(frame.Rotation * local);
+        pose.Local = Affine.FromRotationScale(q, Stretch.Scale(stretch, _deformation), Vector3.Zero);
+        Vector3 n = frame.Rotate(sl.Normal);
+        // The lowest point lies on the surface: the centre's height follows the shape's extent along the normal.
+        float height = -Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], pose.Local, -n), n);
+        Vector3 offset = frame.Rotate(x) + height * n;
+        if (_deformation == DeformationMode.Planar)
+        {
+            offset.Z = (float)(_cz[i] - frame.Origin.Z);
+        }
+
+        pose.Center = frame.Origin + offset;
+        velocity = frame.PointVelocity(offset) + frame.Rotate(v);
+    }
+
+    /// <summary>Sets sliding body <paramref name="i"/>'s state to its slide pose at <paramref name="time"/>.</summary>
+    private void AdvanceSlide(int i, double time)
+    {
+        SlidePose(i, time, out TrajectoryPose pose, out Quaternion q, out float s, out float sign, out Vector3 v);
+        SetCenter(i, pose.Center);
+        SetOrientation(i, q);
+        _stretch[i] = s;
+        _sign[i] = sign;
+        SetVelocityState(i, v);
+    }
+
+    /// <summary>
+    /// Predicts sliding body <paramref name="i"/>'s next event in [t, end]: it stops, friction's direction is refreshed,
+    /// its support is gone or ends under it, or it hits another collider.
+    /// </summary>
+    private void PredictSlide(StepLane lane, int i, double t, double end, out BodyEvent e)
+    {
+        e = default;
+        e.Collider = -1;
+        e.Time = end;
+        ref readonly SlideState sl = ref _slide[i];
+        if (!SurfaceAlive(sl.Support))
+        {
+            e.Kind = BodyEventKind.SupportLost;
+            e.Time = t;
+            return;
+        }
+
+        double stop = sl.SegmentStart + SlideStopTime(sl);
+        if (stop <= e.Time)
+        {
+            e.Kind = BodyEventKind.SlideStop;
+            e.Time = Math.Max(stop, t);
+        }
+
+        if (sl.SegmentEnd <= e.Time)
+        {
+            e.Kind = BodyEventKind.SlideSegment;
+            e.Time = Math.Max(sl.SegmentEnd, t);
+        }
+
+        double horizon = e.Time - t;
+        if (!(horizon > 0.0))
+        {
+            return;
+        }
+
+        var trajectory = new SlideTrajectory { World = this, Body = i, Start = t };
+        trajectory.Bind();
+        int supportCollider = sl.Support.Kind == SurfaceKind.Collider && !sl.Support.IsBody ? sl.Support.Index : -1;
+        if (supportCollider >= 0 && _colliders[supportCollider].Kind != ColliderKind.HalfSpace)
+        {
+            // A finite support can end under the body: where the body no longer touches it, it falls.
+            SlidePose(i, t + horizon, out TrajectoryPose last, out _, out _, out _, out _);
+            if (ColliderDistance(i, last, supportCollider, t + horizon, out _, out _) > 4f * ContactTolerance)
+            {
+                double lo = 0.0, hi = horizon;
+                for (int k = 0; k < 48; k++)
+                {
+                    double mid = 0.5 * (lo + hi);
+                    SlidePose(i, t + mid, out TrajectoryPose m, out _, out _, out _, out _);
+                    if (ColliderDistance(i, m, supportCollider, t + mid, out _, out _) > 4f * ContactTolerance)
+                    {
+                        hi = mid;
+                    }
+                    else
+                    {
+                        lo = mid;
+                    }
+                }
+
+                e.Kind = BodyEventKind.SupportLost;
+                e.Time = t + lo;
+                horizon = lo;
+            }
+        }
+
+        if (_colliderCount <= 1 || !(horizon > 0.0))
+        {
+            return;
+        }
+
+        Double3 center = CenterOf(i);
+        float radius = trajectory.Reach;
+        float travel = trajectory.MaxDisplacement(0.0, horizon);
+        Vector3 p = center.ToVector3();
+        float extent = radius + travel + 4f * ContactTolerance + BoundsSlack(p);
+        int candidates = GatherCandidates(lane, new Aabb(p - new Vector3(extent), p + new Vector3(extent)));
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (c == supportCollider || !Touches(i, c))
+            {
+                continue;
+            }
+
+            if (OutOfReach(c, center, radius, trajectory.MaxDisplacement(0.0, horizon) + ColliderTravelBound(c, (float)horizon) + 2f * ContactTolerance))
+            {
+                continue;
+            }
+
+            var pair = new ColliderPair<SlideTrajectory> { World = this, Trajectory = trajectory, Body = i, Collider = c, Start = t };
+            TimeOfImpact.Search(ref pair, horizon, out ToiResult r);
+            if (r.Outcome != ToiOutcome.Separated && (r.Time < horizon || e.Kind == BodyEventKind.None))
+            {
+                horizon = r.Time;
+                e.Kind = r.Outcome == ToiOutcome.Hit ? BodyEventKind.Impact : BodyEventKind.Stall;
+                e.Time = t + r.Time;
+                e.Point = r.Point;
+                e.Normal = r.Normal;
+                e.Collider = c;
+            }
+        }
+    }
+
+    /// <summary>Ends body <paramref name="i"/>'s slide at <paramref name="time"/> (its state is there) with a rest on its support.</summary>
+    private void EndSlideAtRest(StepLane lane, int i, double time)
+    {
+        ref readonly SlideState sl = ref _slide[i];
+        lane.Push(new CartoonEvent(CartoonEventKind.SlideEnded, Handle(i), sl.Collider, time, CenterOf(i).ToVector3(), SurfaceFrameAt(sl.Support, time).Rotate(sl.Normal), 0f));
+        // The slide has slowed to (almost) nothing: stand still, undeformed, where it is.
+        SetVelocityState(i, Vector3.Zero);
+        _stretch[i] = 1f;
+        EnterRest(lane, i, time, sl.Support, sl.Normal, sl.Collider);
+    }
+
+    /// <summary>Ends body <paramref name="i"/>'s slide at <paramref name="time"/> into free flight (its support ended or is gone, or something hit it).</summary>
+    private void EndSlideToFree(StepLane lane, int i, double time)
+    {
+        ref BodyState b = ref _body[i];
+        ref readonly SlideState sl = ref _slide[i];
+        lane.Push(new CartoonEvent(CartoonEventKind.SlideEnded, Handle(i), sl.Collider, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
+        b.Mode = BodyMode.FreeSpace;
+        AlignForStart(i);
+        RebaseFree(i, time);
+    }
+
+    /// <summary>A sliding body's pose over local time (the current segment).</summary>
+    private struct SlideTrajectory : IBodyTrajectory
+    {
+        public CartoonWorld World;
+        public int Body;
+        public double Start;
+        private FreeTrajectory _bound;
+        private float _frameSpeed;
+
+        /// <summary>Prepares the motion bound from the body's state at <see cref="Start"/>.</summary>
+        public void Bind()
+        {
+            ref readonly SlideState sl = ref World._slide[Body];
+            SurfaceFrame frame = World.SurfaceFrameAt(sl.Support, Start);
+            float tau = (float)(Start - sl.SegmentStart);
+            ref readonly BodyState b = ref World._body[Body];
+            // The in-plane motion is a parabola like free flight's; the centre's height change is bounded by the shape's.
+            _bound = new FreeTrajectory
+            {
+                Velocity = frame.Rotate(sl.Velocity + sl.Acceleration * tau),
+                Gravity = frame.Rotate(sl.Acceleration),
+                Orientation = World.OrientationOf(Body),
+                ForwardSign = World._sign[Body],
+                MaxStretch = b.Style.MaxStretch,
+                StretchRate = b.Style.StretchRate,
+                BoundingRadius = b.BoundingRadius,
+                Deformation = World._deformation,
+            };
+            _frameSpeed = World.SurfaceSpeedBound(sl.Support, (float)(World.CenterOf(Body) - frame.Origin).Length() + _bound.Reach);
+        }
+
+        public readonly float Reach => _bound.Reach;
+
+        public readonly double JumpTime => _bound.JumpTime;
+
+        public readonly void PoseAt(double tau, out TrajectoryPose pose) => World.SlidePose(Body, Start + tau, out pose, out _, out _, out _, out _);
+
+        public readonly Vector3 CenterVelocity(double tau)
+        {
+            World.SlidePose(Body, Start + tau, out _, out _, out _, out _, out Vector3 v);
+            return v;
+        }
+
+        public readonly float MaxApproach(Vector3 n, double t0, double t1) => MaxDisplacement(t0, t1);
+
+        public readonly float MaxDisplacement(double t0, double t1) => 2f * _bound.MaxDisplacement(t0, t1) + _frameSpeed * (float)(t1 - t0) * 1.0001f;
+    }
+}

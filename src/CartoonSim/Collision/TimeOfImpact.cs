@@ -1,0 +1,254 @@
+using System;
+using System.Numerics;
+using CartoonSim.Geometry;
+
+namespace CartoonSim.Collision;
+
+/// <summary>What a time-of-impact search proved.</summary>
+internal enum ToiOutcome : byte
+{
+    /// <summary>No contact within the horizon (proved by the motion bounds).</summary>
+    Separated = 0,
+    /// <summary>A closing contact at <see cref="ToiResult.Time"/>.</summary>
+    Hit = 1,
+    /// <summary>
+    /// The search ran out of iterations: the pair is proved apart until <see cref="ToiResult.Time"/> and nothing is known
+    /// beyond; the body must stop there (it continues next step). Never reported as "no impact".
+    /// </summary>
+    Stalled = 2,
+}
+
+/// <summary>The result of a time-of-impact search.</summary>
+internal struct ToiResult
+{
+    public ToiOutcome Outcome;
+
+    /// <summary>Local time of the contact (Hit) or of the last proven-safe instant (Stalled).</summary>
+    public double Time;
+
+    /// <summary>Separation at <see cref="Time"/> (m; within the contact skin for a hit).</summary>
+    public float Separation;
+
+    /// <summary>Contact point on the surface (absolute).</summary>
+    public Double3 Point;
+
+    /// <summary>Unit normal pointing away from the surface, toward the body.</summary>
+    public Vector3 Normal;
+
+    /// <summary>Search iterations used.</summary>
+    public int Iterations;
+}
+
+/// <summary>
+/// A moving body and what it may hit, as the time-of-impact search sees them: the signed separation at any local time
+/// and a bound on how fast the separation measured along a fixed direction can shrink.
+/// </summary>
+internal interface IToiPair
+{
+    /// <summary>Signed separation at local time <paramref name="tau"/> (negative when overlapping), the point on the surface and the unit normal toward the body.</summary>
+    float Distance(double tau, out Double3 point, out Vector3 normal);
+
+    /// <summary>
+    /// An upper bound on how much the separation of the two along fixed unit <paramref name="n"/> (the body's lowest extent
+    /// along n minus the surface's highest) can decrease between local times t0 and t1.
+    /// </summary>
+    float MaxApproach(Vector3 n, double t0, double t1);
+
+    /// <summary>Rate of change (m/s) of that separation along <paramref name="n"/> at tau: negative when the two close.</summary>
+    float ApproachRate(Vector3 n, double tau);
+
+    /// <summary>Local time of an instantaneous change of the body's pose (the bounds hold on either side; +inf if none).</summary>
+    double JumpTime { get; }
+}
+
+/// <summary>
+/// Exact time of impact by conservative advancement along the analytic trajectories (docs/model.md,
+/// "Collision detection"). Each step is bounded along the current separating direction, where the
+/// separation of the two convex sets measured along a fixed direction is a lower bound on their distance; a step may
+/// reach at most <see cref="Slack"/> past the current gap, after which bisection finds the touching instant. So no step can
+/// carry a body through anything (penetration is bounded by the slack), whatever the speed or step length, and a search
+/// that runs out of iterations reports the last instant it proved safe (<see cref="ToiOutcome.Stalled"/>), never "no impact".
+/// </summary>
+internal static class TimeOfImpact
+{
+    /// <summary>A body and a surface closer than this (m) are in contact; the stated tolerance of an impact.</summary>
+    public const float Tolerance = 1e-5f;
+
+    /// <summary>How much deeper than the current gap one advancement step may reach (m): the bound on any penetration.</summary>
+    public const float Slack = 1e-4f;
+
+    /// <summary>Iteration cap of one search (advancement steps plus bisections).</summary>
+    public const int MaxIterations = 4096;
+
+    private const int MaxBisections = 60;
+
+    internal static long DebugSearches, DebugIterations, DebugStalls;
+
+    /// <summary>Searches [0, <paramref name="horizon"/>] for the first closing contact of the pair.</summary>
+    public static void Search<TPair>(ref TPair pair, double horizon, out ToiResult result)
+        where TPair : struct, IToiPair
+    {
+        result = default;
+        DebugSearches++;
+        double tau = 0.0;
+        float d = pair.Distance(0.0, out Double3 point, out Vector3 normal);
+        int iterations = 0;
+        while (iterations < MaxIterations)
+        {
+            iterations++;
+            if (d <= Tolerance)
+            {
+                if (pair.ApproachRate(normal, tau) < 0f)
+                {
+                    Hit(ref result, tau, d, point, normal, iterations);
+                    return;
+                }
+
+                // Touching but opening (grazing, or turning away): step on, never further than the gap plus the slack.
+                if (tau >= horizon)
+                {
+                    break;
+                }
+
+                double touchStep = SafeStep(ref pair, normal, tau, horizon, MathF.Max(d, 0f) + Slack);
+                double next = Math.Min(tau + touchStep, horizon);
+                if (!(next > tau))
+                {
+                    break;
+                }
+
+                float dNext = pair.Distance(next, out Double3 pNext, out Vector3 nNext);
+                tau = next;
+                d = dNext;
+                point = pNext;
+                normal = nNext;
+                continue;
+            }
+
+            if (tau >= horizon)
+            {
+                break;
+            }
+
+            double step = SafeStep(ref pair, normal, tau, horizon, d + Slack);
+            double probe = Math.Min(tau + step, horizon);
+            if (!(probe > tau))
+            {
+                // No progress is representable: stop here, proved apart up to tau.
+                Stall(ref result, tau, d, point, normal, iterations);
+                return;
+            }
+
+            float dProbe = pair.Distance(probe, out Double3 pProbe, out Vector3 nProbe);
+            if (dProbe > Tolerance)
+            {
+                tau = probe;
+                d = dProbe;
+                point = pProbe;
+                normal = nProbe;
+                continue;
+            }
+
+            // d(lo) > tolerance >= d(hi): the first touch lies inside; it cannot be deeper than the slack.
+            double lo = tau;
+            double hi = probe;
+            float dHi = dProbe;
+            for (int b = 0; b < MaxBisections && !(dHi >= 0f && dHi <= Tolerance) && hi - lo > 1e-12 * Math.Max(1.0, hi); b++)
+            {
+                iterations++;
+                double mid = 0.5 * (lo + hi);
+                float dMid = pair.Distance(mid, out Double3 pMid, out Vector3 nMid);
+                if (dMid > Tolerance)
+                {
+                    lo = mid;
+                    d = dMid;
+                    normal = nMid;
+                }
+                else
+                {
+                    hi = mid;
+                    dHi = dMid;
+                    pProbe = pMid;
+                    nProbe = nMid;
+                }
+            }
+
+            if (pair.ApproachRate(nProbe, hi) < 0f)
+            {
+                Hit(ref result, hi, dHi, pProbe, nProbe, iterations);
+                return;
+            }
+
+            tau = hi;
+            d = dHi;
+            point = pProbe;
+            normal = nProbe;
+        }
+
+        if (tau >= horizon)
+        {
+            result.Outcome = ToiOutcome.Separated;
+            result.Time = horizon;
+            result.Iterations = iterations;
+            return;
+        }
+
+        Stall(ref result, tau, d, point, normal, iterations);
+    }
+
+    /// <summary>The largest step from <paramref name="tau"/> over which the separation along n cannot shrink by more than <paramref name="gap"/>.</summary>
+    private static double SafeStep<TPair>(ref TPair pair, Vector3 n, double tau, double horizon, float gap)
+        where TPair : struct, IToiPair
+    {
+        double step = horizon - tau;
+        double jump = pair.JumpTime;
+        if (tau < jump && jump < horizon)
+        {
+            // Land exactly on an instantaneous change of pose if the motion up to it is safe: the pose after it is
+            // then checked by the distance there, not bounded (an interval across it can move anything).
+            if (pair.MaxApproach(n, tau, jump) <= gap)
+            {
+                double across = pair.MaxApproach(n, tau, horizon);
+                return across <= gap ? step : jump - tau;
+            }
+
+            step = jump - tau;
+        }
+
+        for (int k = 0; k < 40; k++)
+        {
+            float approach = pair.MaxApproach(n, tau, tau + step);
+            if (approach <= gap)
+            {
+                return step;
+            }
+
+            // The bound grows at least linearly with the step, so scaling by gap/approach converges from above.
+            step *= 0.9 * gap / approach;
+        }
+
+        return step;
+    }
+
+    private static void Hit(ref ToiResult result, double tau, float d, Double3 point, Vector3 normal, int iterations)
+    {
+        DebugIterations += iterations;
+        result.Outcome = ToiOutcome.Hit;
+        result.Time = tau;
+        result.Separation = d;
+        result.Point = point;
+        result.Normal = normal;
+        result.Iterations = iterations;
+    }
+
+    private static void Stall(ref ToiResult result, double tau, float d, Double3 point, Vector3 normal, int iterations)
+    {
+        DebugStalls++;
+        result.Outcome = ToiOutcome.Stalled;
+        result.Time = tau;
+        result.Separation = d;
+        result.Point = point;
+        result.Normal = normal;
+        result.Iterations = iterations;
+    }
+}

@@ -1,0 +1,34 @@
+using System.Numerics;
+
+namespace CartoonSim.World;
+
+/// <summary>
+/// The slide component (a small-angle contact, the paper's future work): the body moves along a supporting surface
+/// under the surface's share of gravity and Coulomb friction, stretched along its motion. Each segment has constant
+/// acceleration in the surface's frame (friction's direction is refreshed on a fixed time grid while the path curves),
+/// so its motion is closed form like free flight.
+/// </summary>
+internal struct SlideState
+{
+    /// <summary>The supporting surface; its anchor is a point of the contact plane.</summary>
+    public Surface Support;
+
+    /// <summary>The supporting collider (for events).</summary>
+    public ColliderId Collider;
+
+    /// <summary>Unit plane normal (frame at the reference time).</summary>
+    public Vector3 Normal;
+
+    /// <summary>Segment start: in-plane offset of the centre from the anchor, velocity and acceleration (frame coordinates).</summary>
+    public Vector3 Offset;
+    public Vector3 Velocity;
+    public Vector3 Acceleration;
+
+    /// <summary>World time the segment starts, and the time friction's direction is refreshed (+inf when it cannot change).</summary>
+    public double SegmentStart;
+    public double SegmentEnd;
+
+    /// <summary>Deformation frame (frame coordinates) and forward sign at the segment start.</summary>
+    public Quaternion Orientation;
+    public float ForwardSign;
+}
