@@ -65,19 +65,27 @@ public static class SceneLibrary
     }
 
     /// <summary>
-    /// <paramref name="count"/> 0.5 m balls at random positions with random velocities (up to 5 m/s per axis) inside a
-    /// closed 20 m cube centred on the origin (six half-spaces, normals pointing inwards), under earth gravity, with the
-    /// Figure 1 style and the given restitution.
+    /// <paramref name="count"/> 0.5 m balls at random positions (up to 2 m inside the walls) with random velocities (up
+    /// to 5 m/s per axis) inside a closed cube centred on the origin (six half-spaces, normals pointing inwards; 20 m
+    /// unless <paramref name="halfSize"/> says otherwise), under earth gravity, with the Figure 1 style and the given
+    /// restitution.
     /// </summary>
     /// <param name="count">Number of balls.</param>
     /// <param name="seed">Random seed for positions and velocities.</param>
     /// <param name="restitution">Restitution of the Figure 1 style the balls get when <paramref name="style"/> is null.</param>
     /// <param name="style">A style for every ball instead (benchmarks use rest speed 0 so the workload never settles).</param>
-    public static SceneDef BallInBox(int count, int seed, float restitution = 1f, CartoonStyle? style = null)
+    /// <param name="halfSize">Half the inner side of the cube (m), in (2.5, 1e6]; benchmarks scale it with the count to keep the density.</param>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="count"/> or <paramref name="halfSize"/> is out of range.</exception>
+    public static SceneDef BallInBox(int count, int seed, float restitution = 1f, CartoonStyle? style = null, float halfSize = BoxHalfSize)
     {
         CheckCount(count, nameof(count));
+        if (!(halfSize > MinBoxHalfSize) || !(halfSize <= MaxBoxHalfSize))
+        {
+            throw new ArgumentOutOfRangeException(nameof(halfSize), halfSize, $"{nameof(halfSize)} must be in ({MinBoxHalfSize}, {MaxBoxHalfSize}] m.");
+        }
+
         CartoonStyle ballStyle = style ?? CartoonStyle.Figure1.WithRestitution(restitution);
-        const float half = BoxHalfSize;
+        float half = halfSize;
         var random = new Random(seed);
         var bodies = new SceneBody[count];
         for (int i = 0; i < count; i++)
@@ -197,6 +205,12 @@ public static class SceneLibrary
 
     /// <summary>Half the inner side of the <see cref="BallInBox"/> cube (m): its walls are the planes x, y, z = +-10.</summary>
     public const float BoxHalfSize = 10f;
+
+    /// <summary>Exclusive lower bound of the <see cref="BallInBox"/> half size (m): the balls start up to 2 m inside the walls and have radius 0.5.</summary>
+    public const float MinBoxHalfSize = 2.5f;
+
+    /// <summary>Largest <see cref="BallInBox"/> half size (m).</summary>
+    public const float MaxBoxHalfSize = 1e6f;
 
     /// <summary>Start of the Figure 7 ball (m).</summary>
     internal static readonly Vector3 Figure7Start = new(0.4f, 3f, 0f);

@@ -23,6 +23,9 @@ public static class BenchSizes
 
     public static IEnumerable<int> BallInBox => Smoke ? new[] { 100 } : new[] { 1_000, 10_000 };
 
+    /// <summary>Balls in the body-body box (filled to 6 % of its volume).</summary>
+    public static IEnumerable<int> BodyBodyBox => Smoke ? new[] { 100 } : new[] { 1_000, 10_000 };
+
     public static IEnumerable<int> CollisionHeavy => Smoke ? new[] { 100 } : new[] { 1_000, 10_000 };
 
     public static IEnumerable<BreakoutCase> Breakout => Smoke

@@ -36,19 +36,44 @@ public static class SteadyState
         return world.BodyCount == 0 ? 0 : (double)colliding / world.BodyCount;
     }
 
+    /// <summary>Simulated time (s) every box benchmark pre-rolls both engines to before timing starts.</summary>
+    public const double PreRollSeconds = 3.0;
+
+    /// <summary>Number of <see cref="BenchSizes.Dt"/> steps that make <see cref="PreRollSeconds"/>.</summary>
+    public static int PreRollSteps => (int)Math.Round(PreRollSeconds / BenchSizes.Dt);
+
+    /// <summary>Steps <paramref name="world"/> <see cref="PreRollSteps"/> times.</summary>
+    public static void PreRoll(CartoonWorld world)
+    {
+        for (int k = 0; k < PreRollSteps; k++)
+        {
+            world.Step(BenchSizes.Dt);
+        }
+    }
+
+    /// <summary>Steps <paramref name="world"/> <see cref="PreRollSteps"/> times (single-threaded, as timed).</summary>
+    public static void PreRoll(Jitter2.World world)
+    {
+        for (int k = 0; k < PreRollSteps; k++)
+        {
+            world.Step(BenchSizes.Dt, multiThread: false);
+        }
+    }
+
+    /// <summary>
+    /// The mode mix (a count for every <see cref="BodyMode"/> value, so modes added to the core show up), bodies with
+    /// pending contacts, bodies whose centre is outside the box, and the mean speed.
+    /// </summary>
     public static string Describe(CartoonWorld world, float boxHalfSize)
     {
-        int free = 0, colliding = 0, resting = 0, outside = 0, pending = 0;
+        BodyMode[] modes = Enum.GetValues<BodyMode>();
+        Span<int> counts = stackalloc int[256];
+        counts.Clear();
+        int outside = 0, pending = 0;
         double speed = 0;
         foreach (BodyId body in world.Bodies)
         {
-            switch (world.GetMode(body))
-            {
-                case BodyMode.FreeSpace: free++; break;
-                case BodyMode.Collision: colliding++; break;
-                default: resting++; break;
-            }
-
+            counts[(byte)world.GetMode(body)]++;
             if (world.GetPendingContactCount(body) > 0)
             {
                 pending++;
@@ -62,13 +87,24 @@ public static class SteadyState
             }
         }
 
+        var mix = new System.Text.StringBuilder();
+        foreach (BodyMode mode in modes)
+        {
+            mix.Append(CultureInfo.InvariantCulture, $"{mode} {counts[(byte)mode]} ");
+        }
+
         int n = Math.Max(1, world.BodyCount);
-        return string.Create(CultureInfo.InvariantCulture, $"t={world.Time:0.0}s free {free} collision {colliding} rest {resting} pending {pending} outside {outside} mean speed {speed / n:0.00} m/s");
+        return string.Create(CultureInfo.InvariantCulture, $"t={world.Time:0.00}s bodies {world.BodyCount}: {mix}pending {pending} outside {outside} mean speed {speed / n:0.00} m/s");
     }
 
+    /// <summary>
+    /// Jitter2's mix: dynamic bodies with at least one contact (an arbiter in <see cref="Jitter2.Dynamics.RigidBody.Contacts"/>,
+    /// speculative ones included) and with none, sleeping bodies (<see cref="Jitter2.Dynamics.RigidBody.IsActive"/> false),
+    /// bodies whose centre is outside the box, the mean speed, and the dynamic tree's potential-pair count.
+    /// </summary>
     public static string Describe(Jitter2.World world, float boxHalfSize)
     {
-        int dynamic = 0, outside = 0;
+        int dynamic = 0, touching = 0, sleeping = 0, outside = 0;
         double speed = 0;
         foreach (Jitter2.Dynamics.RigidBody body in world.RigidBodies)
         {
@@ -78,6 +114,16 @@ public static class SteadyState
             }
 
             dynamic++;
+            if (body.Contacts.Count > 0)
+            {
+                touching++;
+            }
+
+            if (!body.IsActive)
+            {
+                sleeping++;
+            }
+
             speed += body.Velocity.Length();
             var p = body.Position;
             if (Outside(new Vector3(p.X, p.Y, p.Z), boxHalfSize))
@@ -86,7 +132,7 @@ public static class SteadyState
             }
         }
 
-        return string.Create(CultureInfo.InvariantCulture, $"bodies {dynamic} outside {outside} mean speed {speed / Math.Max(1, dynamic):0.00} m/s");
+        return string.Create(CultureInfo.InvariantCulture, $"bodies {dynamic}: in contact {touching} no contact {dynamic - touching} sleeping {sleeping} outside {outside} mean speed {speed / Math.Max(1, dynamic):0.00} m/s, potential pairs {world.DynamicTree.HashSetInfo.Count}");
     }
 
     private static bool Outside(Vector3 p, float half) => MathF.Abs(p.X) > half || MathF.Abs(p.Y) > half || MathF.Abs(p.Z) > half;
