@@ -20,8 +20,8 @@ public sealed class FreeFlightFloorTests
     /// <summary>The agreement the floor claims: 1e-5 relative on every compared quantity.</summary>
     private const double Tolerance = 1e-5;
 
-    // 1,000 bodies plus 13, so the 16- and 8-wide loops both leave a scalar tail.
-    private const int Bodies = 1_013;
+    // 63 x 16 + 13: the 16-wide path runs 63 blocks, one 8-wide block and a scalar tail of 5; the 8-wide path 127 blocks and 5.
+    private const int Bodies = 1_021;
 
     private static IEnumerable<SimdWidth> Widths => [SimdWidth.Vector512, SimdWidth.Vector256, SimdWidth.Scalar];
 

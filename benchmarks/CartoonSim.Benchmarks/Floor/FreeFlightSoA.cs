@@ -75,8 +75,9 @@ public sealed class FreeFlightSoA
         double end = Time + dt;
         int first = Width switch
         {
-            SimdWidth.Vector512 => Step512(end),
-            SimdWidth.Vector256 => Step256(end),
+            // After the 16-wide blocks, one 8-wide block takes half of what is left before the scalar tail.
+            SimdWidth.Vector512 => Step256(end, Step512(end, 0)),
+            SimdWidth.Vector256 => Step256(end, 0),
             _ => 0,
         };
         for (int i = first; i < Count; i++)
@@ -89,8 +90,8 @@ public sealed class FreeFlightSoA
         Time = end;
     }
 
-    /// <summary>Steps whole Vector512 blocks of 16 bodies; returns the index of the first body left for the scalar tail. Step256 is the same code at 8 bodies: keep the two identical but for the width.</summary>
-    private int Step512(double end)
+    /// <summary>Steps whole Vector512 blocks of 16 bodies from <paramref name="start"/>; returns the index of the first body left for the scalar tail. Step256 is the same code at 8 bodies: keep the two identical but for the width.</summary>
+    private int Step512(double end, int start)
     {
         int lanes = Vector512<float>.Count;
         int half = Vector512<double>.Count;
@@ -106,7 +107,7 @@ public sealed class FreeFlightSoA
         Vector512<float> oneHalf = Vector512.Create(0.5f), one = Vector512.Create(1f), two = Vector512.Create(2f), three = Vector512.Create(3f);
         Vector512<float> holdSq = Vector512.Create(FreeFlightBody.HoldSpeedSquared), rebase = Vector512.Create(FreeFlightBody.RebaseSeconds);
         Vector512<float> signBit = Vector512.Create(-0f);
-        int i = 0;
+        int i = start;
         for (; i <= n - lanes; i += lanes)
         {
             nuint lo = (nuint)i, hi = (nuint)(i + half);
@@ -181,8 +182,8 @@ public sealed class FreeFlightSoA
         return i;
     }
 
-    /// <summary>Steps whole Vector256 blocks of 8 bodies; returns the index of the first body left for the scalar tail (Step512 at half the width).</summary>
-    private int Step256(double end)
+    /// <summary>Steps whole Vector256 blocks of 8 bodies from <paramref name="start"/>; returns the index of the first body left for the scalar tail (Step512 at half the width).</summary>
+    private int Step256(double end, int start)
     {
         int lanes = Vector256<float>.Count;
         int half = Vector256<double>.Count;
@@ -198,7 +199,7 @@ public sealed class FreeFlightSoA
         Vector256<float> oneHalf = Vector256.Create(0.5f), one = Vector256.Create(1f), two = Vector256.Create(2f), three = Vector256.Create(3f);
         Vector256<float> holdSq = Vector256.Create(FreeFlightBody.HoldSpeedSquared), rebase = Vector256.Create(FreeFlightBody.RebaseSeconds);
         Vector256<float> signBit = Vector256.Create(-0f);
-        int i = 0;
+        int i = start;
         for (; i <= n - lanes; i += lanes)
         {
             nuint lo = (nuint)i, hi = (nuint)(i + half);
