@@ -12,8 +12,8 @@ namespace CartoonSim.Benchmarks;
 /// <summary>
 /// N spheres bouncing inside a closed box of six static walls, no body-body contact, restitution 1: CartoonSim
 /// against the same scene in Jitter2 2.13.0 (the baseline, single-threaded), so the ratio comes from one run. Fair
-/// by construction: the box grows with N (half size 10 m x cbrt(N / 1000)) so the density and the wall-hit rate per
-/// body are those of the 1,000-ball box at every N; Jitter2 rejects sphere-sphere pairs inside its dynamic tree
+/// by construction: the box grows with N (half size 10 m x cbrt(N / 1000)) so the density of balls is that of the
+/// 1,000-ball box at every N; Jitter2 rejects sphere-sphere pairs inside its dynamic tree
 /// (<see cref="JitterBoxScene.WallContactsOnly"/>), so it never collects them; both engines are pre-rolled to the
 /// same simulated time (<see cref="SteadyState.PreRollSeconds"/>) before timing.
 /// </summary>

@@ -98,13 +98,15 @@ public static class SteadyState
     }
 
     /// <summary>
-    /// Jitter2's mix: dynamic bodies with at least one contact (an arbiter in <see cref="Jitter2.Dynamics.RigidBody.Contacts"/>,
-    /// speculative ones included) and with none, sleeping bodies (<see cref="Jitter2.Dynamics.RigidBody.IsActive"/> false),
-    /// bodies whose centre is outside the box, the mean speed, and the dynamic tree's potential-pair count.
+    /// Jitter2's mix over dynamic bodies: with at least one valid contact point (an arbiter in
+    /// <see cref="Jitter2.Dynamics.RigidBody.Contacts"/> whose <c>ContactData.UsageMask</c> has a bit of
+    /// <c>MaskContactAll</c> set; speculative points included), with an arbiter but no valid point (arbiters outlive
+    /// their contact by a while), with no arbiter; sleeping bodies (<see cref="Jitter2.Dynamics.RigidBody.IsActive"/>
+    /// false), bodies whose centre is outside the box, the mean speed, and the dynamic tree's potential-pair count.
     /// </summary>
     public static string Describe(Jitter2.World world, float boxHalfSize)
     {
-        int dynamic = 0, touching = 0, sleeping = 0, outside = 0;
+        int dynamic = 0, touching = 0, arbiterOnly = 0, sleeping = 0, outside = 0;
         double speed = 0;
         foreach (Jitter2.Dynamics.RigidBody body in world.RigidBodies)
         {
@@ -116,7 +118,20 @@ public static class SteadyState
             dynamic++;
             if (body.Contacts.Count > 0)
             {
-                touching++;
+                bool point = false;
+                foreach (Jitter2.Dynamics.Arbiter arbiter in body.Contacts)
+                {
+                    point |= (arbiter.Handle.Data.UsageMask & Jitter2.Dynamics.ContactData.MaskContactAll) != 0;
+                }
+
+                if (point)
+                {
+                    touching++;
+                }
+                else
+                {
+                    arbiterOnly++;
+                }
             }
 
             if (!body.IsActive)
@@ -132,7 +147,7 @@ public static class SteadyState
             }
         }
 
-        return string.Create(CultureInfo.InvariantCulture, $"bodies {dynamic}: in contact {touching} no contact {dynamic - touching} sleeping {sleeping} outside {outside} mean speed {speed / Math.Max(1, dynamic):0.00} m/s, potential pairs {world.DynamicTree.HashSetInfo.Count}");
+        return string.Create(CultureInfo.InvariantCulture, $"bodies {dynamic}: in contact {touching} arbiter without contact point {arbiterOnly} no arbiter {dynamic - touching - arbiterOnly} sleeping {sleeping} outside {outside} mean speed {speed / Math.Max(1, dynamic):0.00} m/s, potential pairs {world.DynamicTree.HashSetInfo.Count}");
     }
 
     private static bool Outside(Vector3 p, float half) => MathF.Abs(p.X) > half || MathF.Abs(p.Y) > half || MathF.Abs(p.Z) > half;
