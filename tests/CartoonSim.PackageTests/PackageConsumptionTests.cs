@@ -3,6 +3,7 @@ using System.Diagnostics;
 using System.IO;
 using System.IO.Compression;
 using System.Linq;
+using System.Xml.Linq;
 using NUnit.Framework;
 
 namespace CartoonSim.PackageTests;
@@ -56,6 +57,64 @@ public class PackageConsumptionTests
         string output = process.StandardOutput.ReadToEnd() + process.StandardError.ReadToEnd();
         process.WaitForExit();
         return (process.ExitCode, output);
+    }
+
+    /// <summary>The one package version, from Directory.Build.props.</summary>
+    private static string RepositoryVersion(string root)
+    {
+        XElement? version = XDocument.Load(Path.Combine(root, "Directory.Build.props")).Descendants("Version").SingleOrDefault();
+        Assert.That(version, Is.Not.Null, "Directory.Build.props sets <Version>");
+        return version!.Value.Trim();
+    }
+
+    [Test]
+    public void EveryPackage_HasTheRepositoryVersion_WhenNoProjectSetsItsOwn()
+    {
+        string root = RepositoryRoot();
+        string version = RepositoryVersion(root);
+        string[] projects = Directory.GetFiles(Path.Combine(root, "src"), "*.csproj", SearchOption.AllDirectories);
+        Assert.That(projects, Has.Length.GreaterThanOrEqualTo(5), "the core, the scene package and the three engine shims");
+        foreach (string project in projects)
+        {
+            Assert.That(XDocument.Load(project).Descendants("Version"), Is.Empty, $"{project} leaves <Version> to Directory.Build.props");
+            var evaluated = Run(root, $"msbuild \"{project}\" -getProperty:PackageVersion -getProperty:IsPackable");
+            Assert.That(evaluated.Code, Is.EqualTo(0), evaluated.Output);
+            Assert.That(evaluated.Output, Does.Contain($"\"PackageVersion\": \"{version}\""), project);
+            Assert.That(evaluated.Output, Does.Contain("\"IsPackable\": \"true\""), project);
+        }
+    }
+
+    [Test]
+    public void ScenePackage_DependsOnTheCoreAtItsOwnVersion_WhenPackedWithoutOverride()
+    {
+        string root = RepositoryRoot();
+        string version = RepositoryVersion(root);
+        string feed = Path.Combine(Path.GetTempPath(), "cartoonsim-version-" + Guid.NewGuid().ToString("N")[..8]);
+        try
+        {
+            var pack = Run(root, $"pack src/CartoonSim.Scenes/CartoonSim.Scenes.csproj -c Release -o \"{feed}\"");
+            Assert.That(pack.Code, Is.EqualTo(0), pack.Output);
+            string nupkg = Path.Combine(feed, $"CartoonSim.Scenes.{version}.nupkg");
+            Assert.That(File.Exists(nupkg), Is.True, $"{nupkg} (found: {string.Join(", ", Directory.GetFiles(feed).Select(Path.GetFileName))})");
+            using ZipArchive zip = ZipFile.OpenRead(nupkg);
+            using var reader = new StreamReader(zip.Entries.First(e => e.FullName.EndsWith(".nuspec", StringComparison.Ordinal)).Open());
+            XDocument spec = XDocument.Parse(reader.ReadToEnd());
+            XNamespace ns = spec.Root!.Name.Namespace;
+            Assert.That(spec.Descendants(ns + "version").First().Value, Is.EqualTo(version));
+            string[] coreVersions = spec.Descendants(ns + "dependency").Where(d => (string?)d.Attribute("id") == "CartoonSim").Select(d => (string)d.Attribute("version")!).Distinct().ToArray();
+            Assert.That(coreVersions, Is.EqualTo(new[] { version }), "every target framework depends on the same core version");
+        }
+        finally
+        {
+            try
+            {
+                Directory.Delete(feed, recursive: true);
+            }
+            catch (IOException)
+            {
+                // Best effort: a leftover temp folder does not change the result.
+            }
+        }
     }
 
     [Test]
