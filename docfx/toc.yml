@@ -1,0 +1,4 @@
+- name: Articles
+  href: ../docs/
+- name: API reference
+  href: api/

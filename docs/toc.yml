@@ -1,0 +1,16 @@
+- name: Model
+  href: model.md
+- name: Style parameters
+  href: parameters.md
+- name: Integration
+  href: integration.md
+- name: Engines
+  href: engines.md
+- name: Scene format
+  href: scene-format.md
+- name: Performance
+  href: performance.md
+- name: Benchmarks
+  href: ../benchmarks/README.md
+- name: Figures
+  href: figures.md
