@@ -58,26 +58,17 @@ public static class Program
         ArgumentNullException.ThrowIfNull(options);
         ArgumentNullException.ThrowIfNull(log);
         int frames = options.FrameCount;
-        using var session = new RenderSession(host, game, options.Autoplay);
         var clock = Stopwatch.StartNew();
         if (options.Strobe)
         {
             string path = options.Out.EndsWith(".png", StringComparison.OrdinalIgnoreCase) ? options.Out : Path.Combine(options.Out, "strobe.png");
-            var strobe = new Strobe(capacity: 18) { OldestOpacity = 0.2f };
-            for (int f = 0; f < frames; f++)
-            {
-                session.Step();
-                if ((frames - 1 - f) % 5 == 0)
-                {
-                    session.View.Record(strobe, game);
-                }
-            }
-
-            PngWriter.Write(path, session.Render(strobe));
-            log.WriteLine($"wrote {path} ({frames} frames, {strobe.Count} ghosts, score {game.Score}, {game.Blocks.Count} blocks left)");
+            (Image image, int ghosts) = BreakoutStrobe.Render(host, game, frames, options.Autoplay);
+            PngWriter.Write(path, image);
+            log.WriteLine($"wrote {path} ({frames} frames, {ghosts} ghosts, score {game.Score}, {game.Blocks.Count} blocks left)");
             return 0;
         }
 
+        using var session = new RenderSession(host, game, options.Autoplay);
         Directory.CreateDirectory(options.Out);
         int written = 0;
         for (int f = 0; f < frames; f++)

@@ -61,6 +61,31 @@ public sealed class GameLogicTests
     }
 
     [Test]
+    public void Message_SaysBallLostAndLivesLeft_WhenServingAfterALostBall()
+    {
+        var game = new BreakoutGame();
+        string levelStart = game.Message!;
+        Assert.That(levelStart, Does.StartWith(game.Level.Name).And.Contain("SPACE or click to launch"));
+        Assert.That(game.ServingAfterLostBall, Is.False, "a level starts with a fresh serve");
+
+        Func<BreakoutGame, BreakoutInput> miss = g => BreakoutInput.TrackX(Play.PredictedX(g) > 0f ? -5f : 5f);
+        Play.Launch(game);
+        Assert.That(game.Message, Is.Null, "no banner while the ball is in play");
+        Play.Run(game, miss, 1800, g => g.Lives < 3);
+        Assert.That(game.State, Is.EqualTo(GameState.Serving));
+        Assert.That(game.ServingAfterLostBall, Is.True);
+        Assert.That(game.Message, Is.EqualTo("BALL LOST - 2 lives left\nSPACE or click to launch"));
+
+        Play.Launch(game);
+        Play.Run(game, miss, 1800, g => g.Lives < 2);
+        Assert.That(game.Message, Is.EqualTo("BALL LOST - 1 life left\nSPACE or click to launch"), "one life: singular");
+
+        game.Update(Play.Dt, new BreakoutInput { RestartPressed = true });
+        Assert.That(game.ServingAfterLostBall, Is.False);
+        Assert.That(game.Message, Is.EqualTo(levelStart), "a new game shows the level's banner again");
+    }
+
+    [Test]
     public void LosingTheLastLifeEndsTheGameAndRestartResets()
     {
         var game = new BreakoutGame(new BreakoutSettings { Lives = 1 });

@@ -32,6 +32,31 @@ public sealed class OptionsTests
         Assert.That(BreakoutOptions.Parse(["--headless"]).Host.Headless, Is.True);
     }
 
+    [TestCase("render", "--help")]
+    [TestCase("render", "-h")]
+    [TestCase("--help")]
+    [TestCase("play", "--help")]
+    public void HelpIsRecognised_ForEitherCommand(params string[] args) =>
+        Assert.That(BreakoutOptions.Parse(args).Help, Is.True);
+
+    [Test]
+    public void RenderHelp_PrintsTheUsageAndExitsOk_AsAProcess()
+    {
+        var start = new System.Diagnostics.ProcessStartInfo("dotnet") { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
+        start.ArgumentList.Add(System.IO.Path.Combine(AppContext.BaseDirectory, "CartoonSim.Breakout.dll"));
+        start.ArgumentList.Add("render");
+        start.ArgumentList.Add("--help");
+        start.Environment.Remove("DISPLAY");
+        using var p = System.Diagnostics.Process.Start(start)!;
+        var stdout = p.StandardOutput.ReadToEndAsync();
+        var stderr = p.StandardError.ReadToEndAsync();
+        Assert.That(p.WaitForExit(TimeSpan.FromSeconds(60)), Is.True);
+
+        Assert.That(p.ExitCode, Is.Zero, stderr.Result);
+        Assert.That(stdout.Result, Does.StartWith("usage: breakout").And.Contain("breakout render [--frames N]"));
+        Assert.That(stderr.Result, Is.Empty);
+    }
+
     [TestCase("fly")]
     [TestCase("--frames")]
     [TestCase("--frames", "-1")]

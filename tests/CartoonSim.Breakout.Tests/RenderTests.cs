@@ -167,6 +167,51 @@ public sealed class RenderTests
         Assert.That(BlockPixels(after), win ? Is.LessThan(100) : Is.GreaterThan(30 * 100), win ? "no blocks left" : "blocks still standing");
     }
 
+    [Test]
+    public void LostBallBanner_ReplacesTheLevelBanner_InTheMessagePanel()
+    {
+        var game = new BreakoutGame();
+        Image levelStart = GlWorker.Run(host =>
+        {
+            using var session = new RenderSession(host, game, autoplay: false, hud: true);
+            return session.Render();
+        });
+        Play.Launch(game);
+        Play.Run(game, g => BreakoutInput.TrackX(Play.PredictedX(g) > 0f ? -5f : 5f), 1800, g => g.Lives < 3);
+        Assert.That(game.ServingAfterLostBall, Is.True);
+        Image lost = GlWorker.Run(host =>
+        {
+            using var session = new RenderSession(host, game, autoplay: false, hud: true);
+            return session.Render();
+        });
+        GlWorker.Save(levelStart, "banner_level_start");
+        GlWorker.Save(lost, "banner_ball_lost");
+
+        // Text rows of the message panel (around 56% of the height): two lines now, one at the level's start.
+        int startRows = TextRows(levelStart), lostRows = TextRows(lost);
+        TestContext.Out.WriteLine($"text rows: level start {startRows}, ball lost {lostRows}");
+        Assert.That(startRows, Is.GreaterThan(5), "the level banner is there");
+        Assert.That(lostRows, Is.GreaterThan(startRows * 3 / 2), "a second line (SPACE or click to launch) under BALL LOST");
+    }
+
+    /// <summary>Rows of the message band (40%..72% of the height) holding bright text pixels.</summary>
+    private static int TextRows(Image img)
+    {
+        int rows = 0;
+        for (int y = (int)(0.40f * img.Height); y < (int)(0.72f * img.Height); y++)
+        {
+            int bright = 0;
+            for (int x = 0; x < img.Width; x++)
+            {
+                bright += Brightness(img[x, y]) > 200 ? 1 : 0;
+            }
+
+            rows += bright >= 3 ? 1 : 0;
+        }
+
+        return rows;
+    }
+
     /// <summary>Pixels whose colour is a shade (0.45..1.1) of one of the block row colours.</summary>
     internal static int BlockPixels(Image img)
     {

@@ -101,11 +101,16 @@ public sealed class BreakoutGame
     /// <summary>The ball's rest shape (a sphere of <see cref="Field.BallRadius"/>).</summary>
     public static ShapeDef BallShape => ShapeDef.Sphere(Field.BallRadius);
 
+    /// <summary>True while the ball waits on the paddle because the last one was lost (not at the start of a level).</summary>
+    public bool ServingAfterLostBall { get; private set; }
+
     /// <summary>The headline to show for the current state, or null while playing.</summary>
     public string? Message => Paused
         ? "PAUSED - P to resume"
         : State switch
         {
+            GameState.Serving when ServingAfterLostBall =>
+                $"BALL LOST - {Lives} {(Lives == 1 ? "life" : "lives")} left\nSPACE or click to launch",
             GameState.Serving => $"{Level.Name} - SPACE or click to launch",
             GameState.LevelCleared => $"{Level.Name} cleared!",
             GameState.Won => "YOU WIN!  R to play again",
@@ -346,6 +351,7 @@ public sealed class BreakoutGame
             Lives--;
             _capsules.Clear();
             SetState(Lives > 0 ? GameState.Serving : GameState.Lost);
+            ServingAfterLostBall = Lives > 0;
         }
     }
 
@@ -452,6 +458,7 @@ public sealed class BreakoutGame
     private void SetState(GameState state)
     {
         State = state;
+        ServingAfterLostBall = false;
         StateTime = 0f;
     }
 

@@ -182,6 +182,13 @@ public sealed class BreakoutView : IDisposable
         }
     }
 
+    /// <summary>One line of the message panel, centred in a text column <paramref name="width"/> wide starting at <paramref name="left"/>.</summary>
+    private static void CenteredText(string line, float left, float width)
+    {
+        ImGui.SetCursorPosX(left + (0.5f * MathF.Max(0f, width - ImGui.CalcTextSize(line).X)));
+        ImGui.Text(line);
+    }
+
     private static void DrawHud(BreakoutGame game)
     {
         ImGuiIOPtr io = ImGui.GetIO();
@@ -213,10 +220,14 @@ public sealed class BreakoutView : IDisposable
         ImGui.SetNextWindowBgAlpha(0.8f);
         ImGui.PushStyleVar(ImGuiStyleVar.WindowPadding, pad);
         ImGui.Begin("##message", flags);
-        ImGui.Text(message);
+        foreach (string line in message.Split('\n'))
+        {
+            CenteredText(line, pad.X, text.X);
+        }
+
         if (game.State is GameState.Won or GameState.Lost)
         {
-            ImGui.Text($"final score {game.Score}");
+            CenteredText($"final score {game.Score}", pad.X, text.X);
         }
 
         ImGui.End();
