@@ -38,7 +38,22 @@ public static class CommandDispatcher
             return ExitCodes.Usage;
         }
 
+        if (args.Skip(1).Any(a => a is "--help" or "-h"))
+        {
+            PrintUsage(command, stdout);
+            return ExitCodes.Ok;
+        }
+
         return command.Run(args[1..], stdout, stderr);
+    }
+
+    /// <summary>One command's usage line and what it does (<c>COMMAND --help</c>).</summary>
+    public static void PrintUsage(ICommand command, TextWriter w)
+    {
+        ArgumentNullException.ThrowIfNull(command);
+        ArgumentNullException.ThrowIfNull(w);
+        w.WriteLine($"usage: CartoonSim.Demo {command.Usage}");
+        w.WriteLine($"  {command.Summary}");
     }
 
     /// <summary>
@@ -70,8 +85,9 @@ public static class CommandDispatcher
     private static void PrintHelp(TextWriter w)
     {
         w.WriteLine("usage: CartoonSim.Demo [" + DefaultOptions.Usage + "]");
-        w.WriteLine("      with a display: the interactive demo; without one (or --headless): renders the default scene's strobe to out/ and prints the path");
-        w.WriteLine("   or: CartoonSim.Demo <command> [options]");
+        w.WriteLine("      with a display: the interactive demo; without one (or --headless): renders the default scene's strobe to out/ and prints the path;");
+        w.WriteLine("      --frames N --screenshot FILE.png: runs the interactive demo N frames (offscreen without a display) and saves the last one");
+        w.WriteLine("   or: CartoonSim.Demo <command> [options]   (<command> --help: its usage)");
         foreach (ICommand c in Commands)
         {
             w.WriteLine($"  {c.Usage}");

@@ -117,6 +117,32 @@ public sealed class DemoCommandTests
         Assert.That(_err.ToString(), Does.Contain("unknown command 'fly'").And.Contain("simulate --scene FILE"));
     }
 
+    private static string[] CommandNames() => CommandDispatcher.Commands.Select(c => c.Name).ToArray();
+
+    [TestCaseSource(nameof(CommandNames))]
+    public void Command_PrintsItsUsageAndExitsOk_WhenGivenHelp(string name)
+    {
+        foreach (string flag in new[] { "--help", "-h" })
+        {
+            _out.GetStringBuilder().Clear();
+            int code = Run(name, flag);
+
+            Assert.That(code, Is.EqualTo(ExitCodes.Ok), $"{name} {flag}: {_err}");
+            string usage = CommandDispatcher.Commands.Single(c => c.Name == name).Usage;
+            Assert.That(_out.ToString(), Does.StartWith($"usage: CartoonSim.Demo {usage}"), $"{name} {flag}");
+            Assert.That(_err.ToString(), Is.Empty, $"{name} {flag}");
+        }
+    }
+
+    [Test]
+    public void Command_PrintsUsage_WhenHelpFollowsOtherOptions()
+    {
+        int code = Run("render", "--scene", "figure1", "--help");
+
+        Assert.That(code, Is.EqualTo(ExitCodes.Ok), _err.ToString());
+        Assert.That(_out.ToString(), Does.StartWith("usage: CartoonSim.Demo render"));
+    }
+
     [Test]
     public void Export_WritesShippedScenes_WhenGivenDirectory()
     {
