@@ -11,7 +11,7 @@ public sealed record DefaultOptions
 
     private static readonly string[] s_flags = ["--headless", "--windowed"];
 
-    /// <summary>Open the window (a display was found or --windowed), rather than render a picture.</summary>
+    /// <summary>Run the interactive demo (a display was found, --windowed, or --screenshot), rather than render a strobe picture.</summary>
     public bool Interactive { get; init; }
 
     /// <summary>--windowed was given: a window or an error, never the headless fallback of auto-detection.</summary>
@@ -20,7 +20,10 @@ public sealed record DefaultOptions
     /// <summary>Interactive: close after this many frames (for scripted checks, e.g. under Xvfb).</summary>
     public int? QuitAfterFrames { get; init; }
 
-    /// <summary>Interactive: save the last frame (scene and panel) here before closing (with --frames).</summary>
+    /// <summary>
+    /// Interactive: save the last frame (scene and panel) here before closing (needs --frames). Without a display the
+    /// interactive demo then runs offscreen, one 1/60 s step per frame.
+    /// </summary>
     public string? Screenshot { get; init; }
 
     /// <summary>Scene to start with (a path or a shipped scene name); null = Figure 1.</summary>
@@ -44,12 +47,23 @@ public sealed record DefaultOptions
         }
 
         string? size = o.Optional("--size");
+        string? screenshot = o.Optional("--screenshot");
+        if (screenshot is not null && o.Optional("--frames") is null)
+        {
+            throw new UsageException("--screenshot needs --frames N (the frame to capture).");
+        }
+
+        if (screenshot is not null && headless)
+        {
+            throw new UsageException("--screenshot captures the interactive demo; --headless renders the strobe picture instead (use --out).");
+        }
+
         return new DefaultOptions
         {
-            Interactive = windowed || (!headless && GlHost.HasDisplay()),
+            Interactive = windowed || (!headless && (screenshot is not null || GlHost.HasDisplay())),
             Windowed = windowed,
             QuitAfterFrames = o.Optional("--frames") is null ? null : o.Integer("--frames", 1, 1, int.MaxValue),
-            Screenshot = o.Optional("--screenshot"),
+            Screenshot = screenshot,
             Scene = o.Optional("--scene"),
             Out = o.Optional("--out"),
             Size = size is null ? null : RenderCommand.ParseSize(size, (0, 0)),

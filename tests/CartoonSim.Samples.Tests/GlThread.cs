@@ -24,6 +24,9 @@ internal static class GlThread
         return work(s_pictures);
     });
 
+    /// <summary>Runs <paramref name="work"/> on the GL thread with the host itself (e.g. for the interactive demo).</summary>
+    public static T RunOnHost<T>(Func<GlHost, T> work) => s_worker.Value.Run(work);
+
     public static void Shutdown()
     {
         if (!s_worker.IsValueCreated)
