@@ -6,17 +6,20 @@ using CartoonSim.Rendering;
 
 namespace CartoonSim.Demo.Commands;
 
-/// <summary><c>figures</c>: regenerates the strobe pictures of docs/figures.md and docs/parameters.md.</summary>
+/// <summary>
+/// <c>figures</c>: regenerates the strobe pictures of docs/figures.md and docs/parameters.md, and the Breakout picture
+/// (docs/images/breakout.png, drawn by the Breakout sample's strobe: <see cref="BreakoutFigure"/>).
+/// </summary>
 public sealed class FiguresCommand : ICommand
 {
     /// <inheritdoc />
     public string Name => "figures";
 
     /// <inheritdoc />
-    public string Usage => "figures --out DIR [--only figures|parameters]";
+    public string Usage => "figures --out DIR [--only figures|parameters|breakout]";
 
     /// <inheritdoc />
-    public string Summary => "Renders the reproduced paper figures and the parameter pictures as PNGs into DIR (docs/images).";
+    public string Summary => "Renders the reproduced paper figures (Breakout's included) and the parameter pictures as PNGs into DIR (docs/images).";
 
     /// <inheritdoc />
     public int Run(string[] args, TextWriter stdout, TextWriter stderr)
@@ -28,9 +31,9 @@ public sealed class FiguresCommand : ICommand
             var o = new OptionSet(args, "--out", "--only");
             outDir = o.Required("--out");
             only = o.Optional("--only");
-            if (only is not (null or "figures" or "parameters"))
+            if (only is not (null or "figures" or "parameters" or "breakout"))
             {
-                throw new UsageException($"option '--only' must be figures or parameters; got '{only}'.");
+                throw new UsageException($"option '--only' must be figures, parameters or breakout; got '{only}'.");
             }
         }
         catch (UsageException ex)
@@ -68,6 +71,14 @@ public sealed class FiguresCommand : ICommand
                 string path = Path.Combine(outDir, r.FileName);
                 PngWriter.Write(path, result.Image);
                 stdout.WriteLine($"wrote {path} ({result.Ghosts} {(r.Grid is null ? "ghosts" : "panels")}, {result.Image.Width}x{result.Image.Height})");
+            }
+
+            if (only is null or "figures" or "breakout")
+            {
+                (Image image, int ghosts, _) = BreakoutFigure.Render(host);
+                string path = Path.Combine(outDir, BreakoutFigure.FileName);
+                PngWriter.Write(path, image);
+                stdout.WriteLine($"wrote {path} ({ghosts} ghosts, {image.Width}x{image.Height}, Breakout autoplay {BreakoutFigure.Frames} frames)");
             }
         }
         catch (Exception ex) when (ex is IOException or UnauthorizedAccessException)
