@@ -83,7 +83,7 @@ public class CartoonBinding<TTarget>
     /// </summary>
     public void Apply(float alpha)
     {
-        double time = CartoonTransforms.TimeAt(World, alpha);
+        double time = World.TimeAt(alpha);
         for (int i = 0; i < _bodies.Count; i++)
         {
             BodyId body = _bodies[i];

@@ -1,5 +1,4 @@
 using System;
-using System.Runtime.CompilerServices;
 using GodotTransform3D = Godot.Transform3D;
 
 namespace CartoonSim.Godot;
@@ -7,19 +6,11 @@ namespace CartoonSim.Godot;
 /// <summary>Interpolated body poses as Godot transforms: pure functions, no scene tree or engine runtime needed.</summary>
 public static class CartoonTransforms
 {
-    /// <summary>World time <paramref name="alpha"/> (clamped to [0, 1]) of the way from <see cref="CartoonWorld.PreviousTime"/> to <see cref="CartoonWorld.Time"/>.</summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public static double TimeAt(CartoonWorld world, float alpha)
-    {
-        ArgumentNullException.ThrowIfNull(world);
-        return world.TimeAt(alpha);
-    }
-
     /// <summary>The transform of <paramref name="body"/> at <paramref name="alpha"/> of the way through the last step.</summary>
     public static GodotTransform3D TransformAt(CartoonWorld world, BodyId body, float alpha)
     {
         ArgumentNullException.ThrowIfNull(world);
-        return world.GetPose(body, TimeAt(world, alpha)).ToGodotTransform();
+        return world.GetPose(body, world.TimeAt(alpha)).ToGodotTransform();
     }
 
     /// <summary>

@@ -1,6 +1,5 @@
 using System;
 using System.Collections.Generic;
-using System.Runtime.CompilerServices;
 using XnaMatrix = Microsoft.Xna.Framework.Matrix;
 
 namespace CartoonSim.MonoGame;
@@ -85,7 +84,7 @@ public sealed class CartoonBodies
     /// Writes every tracked body's pose at <paramref name="alpha"/> (clamped to [0, 1]) of the way through the last
     /// step into its matrix. Bodies destroyed in the world keep their last matrix until removed.
     /// </summary>
-    public void Interpolate(float alpha) => InterpolateAt(TimeAt(World, alpha));
+    public void Interpolate(float alpha) => InterpolateAt(World.TimeAt(alpha));
 
     /// <summary>Writes every tracked body's pose at world <paramref name="time"/> (inside the last step) into its matrix.</summary>
     public void InterpolateAt(double time)
@@ -107,12 +106,4 @@ public sealed class CartoonBodies
 
     /// <summary>The world matrices of the tracked bodies, in the order of the indexer (for instanced drawing).</summary>
     public ReadOnlySpan<XnaMatrix> WorldMatrices => new(_matrices, 0, _bodies.Count);
-
-    /// <summary>World time <paramref name="alpha"/> (clamped to [0, 1]) of the way from <see cref="CartoonWorld.PreviousTime"/> to <see cref="CartoonWorld.Time"/>.</summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public static double TimeAt(CartoonWorld world, float alpha)
-    {
-        ArgumentNullException.ThrowIfNull(world);
-        return world.TimeAt(alpha);
-    }
 }

@@ -1,5 +1,4 @@
 using System;
-using System.Runtime.CompilerServices;
 using StrideMatrix = Stride.Core.Mathematics.Matrix;
 
 namespace CartoonSim.Stride;
@@ -7,21 +6,16 @@ namespace CartoonSim.Stride;
 /// <summary>Fills Stride world-matrix arrays (for instancing or for <c>TransformComponent.LocalMatrix</c>) with interpolated body poses.</summary>
 public static class CartoonMatrices
 {
-    /// <summary>World time <paramref name="alpha"/> (clamped to [0, 1]) of the way from <see cref="CartoonWorld.PreviousTime"/> to <see cref="CartoonWorld.Time"/>.</summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public static double TimeAt(CartoonWorld world, float alpha)
-    {
-        ArgumentNullException.ThrowIfNull(world);
-        return world.TimeAt(alpha);
-    }
-
     /// <summary>
     /// Writes the pose of <paramref name="bodies"/>[i] at <paramref name="alpha"/> of the way through the last step into
     /// <paramref name="destination"/>[i]. Entries of bodies no longer valid in the world are left unchanged.
     /// </summary>
     /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <paramref name="bodies"/>.</exception>
-    public static void Fill(CartoonWorld world, ReadOnlySpan<BodyId> bodies, float alpha, Span<StrideMatrix> destination) =>
-        FillAt(world, bodies, TimeAt(world, alpha), destination);
+    public static void Fill(CartoonWorld world, ReadOnlySpan<BodyId> bodies, float alpha, Span<StrideMatrix> destination)
+    {
+        ArgumentNullException.ThrowIfNull(world);
+        FillAt(world, bodies, world.TimeAt(alpha), destination);
+    }
 
     /// <summary>Writes the pose of <paramref name="bodies"/>[i] at world <paramref name="time"/> (inside the last step) into <paramref name="destination"/>[i].</summary>
     /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <paramref name="bodies"/>.</exception>

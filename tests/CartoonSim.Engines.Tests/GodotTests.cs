@@ -174,7 +174,7 @@ public class GodotTests
     {
         (CartoonWorld world, BodyId ball, BodyId other) = Samples.ThrownBalls(steps: 12);
         var transforms = new List<GodotTransform3D> { default, default }.ToArray();
-        double time = CartoonTransforms.TimeAt(world, 0.7f);
+        double time = world.TimeAt(0.7f);
 
         CartoonTransforms.FillAt(world, new[] { ball, other }, time, transforms);
 
