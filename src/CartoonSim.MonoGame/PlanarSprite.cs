@@ -5,7 +5,6 @@ namespace CartoonSim.MonoGame;
 /// <summary>
 /// Where and how to draw a body's sprite with <c>SpriteBatch.Draw</c>: screen position of the body's centre (pixels,
 /// Y down), rotation (radians, clockwise on screen, as SpriteBatch turns) and scale; the sprite's origin is its centre.
-/// A negative <see cref="Scale"/>.Y means the body's frame is mirrored (a body created with a flipped orientation).
 /// </summary>
 /// <param name="Position">Screen position of the body's centre (pixels).</param>
 /// <param name="Rotation">SpriteBatch rotation (radians).</param>

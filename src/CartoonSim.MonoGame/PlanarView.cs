@@ -47,7 +47,8 @@ public readonly struct PlanarView
     /// The sprite of a body at <paramref name="pose"/> for a texture of <paramref name="textureSize"/> pixels that shows the
     /// undeformed body's <paramref name="restSize"/> (full width along local X and height along local Y, metres; 2r × 2r
     /// for a circle of radius r), drawn with its origin at the texture's centre. The scale carries the stretch
-    /// (s along the principal axis, 1/s across it).
+    /// (s along the principal axis, 1/s across it); the rotation is the principal axis's angle, negated for Y down
+    /// (planar orientations are rotations about Z: the core rejects others).
     /// </summary>
     /// <exception cref="ArgumentOutOfRangeException">A size component is not finite and &gt; 0.</exception>
     public PlanarSprite Sprite(in BodyPose pose, Vector2 restSize, XnaVector2 textureSize)
@@ -57,11 +58,10 @@ public readonly struct PlanarView
         Matrix4x4 m = pose.Matrix; // rows 1 and 2: world images of the local X and Y axes (scaled)
         float lengthX = MathF.Sqrt((m.M11 * m.M11) + (m.M12 * m.M12));
         float lengthY = MathF.Sqrt((m.M21 * m.M21) + (m.M22 * m.M22));
-        float handedness = (m.M11 * m.M22) - (m.M12 * m.M21) < 0f ? -1f : 1f;
         return new PlanarSprite(
             ToScreen(pose.Center),
             -MathF.Atan2(m.M12, m.M11),
-            new XnaVector2(lengthX * PixelsPerMetre * restSize.X / textureSize.X, handedness * lengthY * PixelsPerMetre * restSize.Y / textureSize.Y));
+            new XnaVector2(lengthX * PixelsPerMetre * restSize.X / textureSize.X, lengthY * PixelsPerMetre * restSize.Y / textureSize.Y));
     }
 
     /// <summary>Draws <paramref name="texture"/> (showing the undeformed body's <paramref name="restSize"/>, metres) at <paramref name="pose"/>.</summary>
