@@ -13,6 +13,8 @@ public sealed class CartoonStage
     private readonly Dictionary<BodyId, ICartoonBodyNode> _nodes = new();
     private readonly List<BodyId> _order = new();
     private double _lastTick;
+    private long _routedStep = -1;
+    private int _routedCount;
 
     /// <summary>Creates a stage stepping <paramref name="world"/> every <paramref name="stepSeconds"/> (usually Godot's physics tick, 1 / physics_ticks_per_second).</summary>
     /// <exception cref="ArgumentOutOfRangeException">The step or the step cap is out of range (see <see cref="FixedStepper"/>).</exception>
@@ -68,13 +70,15 @@ public sealed class CartoonStage
     public bool Contains(BodyId body) => _nodes.ContainsKey(body);
 
     /// <summary>
-    /// Call from <c>_PhysicsProcess(delta)</c>: takes every whole step <paramref name="delta"/> completes and emits each
-    /// step's events as signals on the body nodes, in time order per body.
+    /// Call from <c>_PhysicsProcess(delta)</c>: first emits the events the game's own calls made since the last step
+    /// (a wake by <see cref="CartoonWorld.SetVelocity"/>), then takes every whole step <paramref name="delta"/> completes
+    /// and emits each step's events as signals on the body nodes, in time order per body.
     /// </summary>
     /// <returns>The number of world steps taken.</returns>
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="delta"/> is negative or not finite.</exception>
     public int PhysicsTick(double delta)
     {
+        RouteEvents(World);
         int steps = Stepper.Advance(delta);
         _lastTick = delta;
         return steps;
@@ -110,10 +114,16 @@ public sealed class CartoonStage
         return time;
     }
 
+    /// <summary>Emits the events in <see cref="CartoonWorld.Events"/> not emitted yet (all of them after a new step).</summary>
     private void RouteEvents(CartoonWorld world)
     {
-        foreach (ref readonly CartoonEvent e in world.Events)
+        ReadOnlySpan<CartoonEvent> events = world.Events;
+        int from = world.StepCount == _routedStep ? _routedCount : 0;
+        _routedStep = world.StepCount;
+        _routedCount = events.Length;
+        for (int i = from; i < events.Length; i++)
         {
+            ref readonly CartoonEvent e = ref events[i];
             if (CartoonSignals.TryMap(e.Kind, out CartoonSignal signal) && _nodes.TryGetValue(e.Body, out ICartoonBodyNode? node))
             {
                 node.EmitCartoonSignal(signal, e);

@@ -28,8 +28,8 @@ public readonly record struct RestShapeParameters(ShapeKind Kind, float Radius, 
     public static RestShapeParameters FromCanvas(ShapeKind kind, float radius, Vector2 halfExtents, float halfLength, int sides, Vector2[]? hullPoints, float pixelsPerMetre)
     {
         PlanarCanvas.CheckScale(pixelsPerMetre);
-        float k = 1f / pixelsPerMetre;
-        Vector2 h = halfExtents * k;
+        float k = pixelsPerMetre;
+        Vector2 h = halfExtents / k;
         Vector3[]? points = null;
         if (hullPoints is not null)
         {
@@ -40,17 +40,17 @@ public readonly record struct RestShapeParameters(ShapeKind Kind, float Radius, 
                 max = Vector2.Max(max, p);
             }
 
-            float depth = hullPoints.Length == 0 ? 0f : 0.5f * MathF.Min(max.X - min.X, max.Y - min.Y) * k;
+            float depth = hullPoints.Length == 0 ? 0f : 0.5f * MathF.Min(max.X - min.X, max.Y - min.Y) / k;
             points = new Vector3[hullPoints.Length * 2];
             for (int i = 0; i < hullPoints.Length; i++)
             {
-                var p = new Vector3(hullPoints[i].X * k, -hullPoints[i].Y * k, 0f);
+                var p = new Vector3(hullPoints[i].X / k, -hullPoints[i].Y / k, 0f);
                 points[2 * i] = p with { Z = depth };
                 points[(2 * i) + 1] = p with { Z = -depth };
             }
         }
 
-        return new RestShapeParameters(kind, radius * k, new Vector3(h.X, h.Y, MathF.Min(h.X, h.Y)), halfLength * k, sides, points);
+        return new RestShapeParameters(kind, radius / k, new Vector3(h.X, h.Y, MathF.Min(h.X, h.Y)), halfLength / k, sides, points);
     }
 
     /// <summary>One line per problem with the fields this <see cref="Kind"/> uses (empty when the shape can be built), each naming the field.</summary>
