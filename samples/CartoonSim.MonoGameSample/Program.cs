@@ -6,34 +6,34 @@ using Microsoft.Xna.Framework.Graphics;
 namespace CartoonSim.MonoGameSample;
 
 /// <summary>
-/// Runs the sample in a window, or with <c>--frames N --screenshot out.png</c> renders N frames and saves the last one
-/// (headless: set <c>SDL_VIDEODRIVER=offscreen</c>, as the tests do).
+/// Runs the sample in a window, or with <c>--seconds T --screenshot out.png</c> steps the world to T seconds (fixed
+/// steps, independent of the frame rate) and saves one frame (headless: set <c>SDL_VIDEODRIVER=offscreen</c>).
 /// </summary>
 public static class Program
 {
     public static int Main(string[] args)
     {
-        int frames = 0;
+        double seconds = -1;
         string? screenshot = null;
         for (int i = 0; i < args.Length; i++)
         {
             switch (args[i])
             {
-                case "--frames" when i + 1 < args.Length && int.TryParse(args[i + 1], NumberStyles.None, CultureInfo.InvariantCulture, out frames) && frames > 0:
+                case "--seconds" when i + 1 < args.Length && double.TryParse(args[i + 1], NumberStyles.Float, CultureInfo.InvariantCulture, out seconds) && seconds >= 0 && seconds <= 600:
                     i++;
                     break;
                 case "--screenshot" when i + 1 < args.Length:
                     screenshot = args[++i];
                     break;
                 default:
-                    Console.Error.WriteLine("usage: CartoonSim.MonoGameSample [--frames N --screenshot out.png]");
+                    Console.Error.WriteLine("usage: CartoonSim.MonoGameSample [--seconds T --screenshot out.png]  (T in [0, 600])");
                     return 2;
             }
         }
 
-        if ((frames > 0) != (screenshot is not null))
+        if ((seconds >= 0) != (screenshot is not null))
         {
-            Console.Error.WriteLine("--frames and --screenshot go together");
+            Console.Error.WriteLine("--seconds and --screenshot go together");
             return 2;
         }
 
@@ -46,11 +46,16 @@ public static class Program
 
         var grab = new BackBufferGrab(game);
         game.Components.Add(grab);
-        for (int f = 0; f < frames; f++)
+        game.RunOneFrame();               // initialise (the first update may step the world by one frame)
+        game.Cartoon.Enabled = false;     // no more real-time updates: step the world to exactly T instead
+        FixedStepper stepper = game.Cartoon.Stepper;
+        while (stepper.World.Time + (stepper.StepSeconds / 2) < seconds)
         {
-            grab.Armed = f == frames - 1;
-            game.RunOneFrame();
+            stepper.Advance(stepper.StepSeconds);
         }
+
+        grab.Armed = true;
+        game.RunOneFrame();
 
         using var texture = new Texture2D(game.GraphicsDevice, grab.Width, grab.Height);
         texture.SetData(grab.Pixels);
@@ -59,7 +64,7 @@ public static class Program
             texture.SaveAsPng(file, grab.Width, grab.Height);
         }
 
-        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{screenshot}: {grab.Width}x{grab.Height} after {frames} frames, world time {game.Cartoon.World.Time:0.000} s"));
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{screenshot}: {grab.Width}x{grab.Height}, world time {game.Cartoon.World.Time:0.000} s"));
         return 0;
     }
 }
