@@ -84,6 +84,11 @@ public partial class CartoonBody2D : Node2D, ICartoonBodyNode
     /// <summary>Creates the body in the nearest <see cref="CartoonWorld2D"/> ancestor.</summary>
     public override void _EnterTree()
     {
+        if (Engine.IsEditorHint())
+        {
+            return; // a [Tool] subclass runs in the editor for its configuration warnings; it never simulates there
+        }
+
         PhysicsInterpolationMode = PhysicsInterpolationModeEnum.Off; // the stage interpolates exactly; Godot must not blend again
         WorldNode = FindWorld();
         if (WorldNode is null)
@@ -126,7 +131,7 @@ public partial class CartoonBody2D : Node2D, ICartoonBodyNode
         Body = default;
     }
 
-    /// <summary>The editor's warnings: shape and style problems, and a missing world ancestor.</summary>
+    /// <summary>The editor's warnings (shown for a <c>[Tool]</c> subclass): shape and style problems, and a missing world ancestor.</summary>
     public override string[] _GetConfigurationWarnings()
     {
         CartoonWorld2D? world = FindWorld();

@@ -82,6 +82,11 @@ public partial class CartoonBody3D : Node3D, ICartoonBodyNode
     /// <summary>Creates the body in the nearest <see cref="CartoonWorld3D"/> ancestor.</summary>
     public override void _EnterTree()
     {
+        if (Engine.IsEditorHint())
+        {
+            return; // a [Tool] subclass runs in the editor for its configuration warnings; it never simulates there
+        }
+
         PhysicsInterpolationMode = PhysicsInterpolationModeEnum.Off; // the stage interpolates exactly; Godot must not blend again
         WorldNode = FindWorld();
         if (WorldNode is null)
@@ -123,7 +128,7 @@ public partial class CartoonBody3D : Node3D, ICartoonBodyNode
         Body = default;
     }
 
-    /// <summary>The editor's warnings: shape and style problems, and a missing world ancestor.</summary>
+    /// <summary>The editor's warnings (shown for a <c>[Tool]</c> subclass): shape and style problems, and a missing world ancestor.</summary>
     public override string[] _GetConfigurationWarnings()
     {
         var warnings = new List<string>(ShapeParameters.Problems());

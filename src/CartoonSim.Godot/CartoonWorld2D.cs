@@ -61,8 +61,20 @@ public partial class CartoonWorld2D : Node2D
     public CartoonWorld World => Stage.World;
 
     /// <summary>Steps the world by Godot's fixed physics tick.</summary>
-    public override void _PhysicsProcess(double delta) => Stage.PhysicsTick(delta);
+    public override void _PhysicsProcess(double delta)
+    {
+        if (!Engine.IsEditorHint())
+        {
+            Stage.PhysicsTick(delta);
+        }
+    }
 
     /// <summary>Poses the body nodes at the render instant.</summary>
-    public override void _Process(double delta) => Stage.Render((float)Engine.GetPhysicsInterpolationFraction());
+    public override void _Process(double delta)
+    {
+        if (!Engine.IsEditorHint())
+        {
+            Stage.Render((float)Engine.GetPhysicsInterpolationFraction());
+        }
+    }
 }
