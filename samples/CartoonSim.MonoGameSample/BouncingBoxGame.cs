@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using CartoonSim;
 using CartoonSim.Colliders;
 using CartoonSim.MonoGame;
 using CartoonSim.Shapes;
