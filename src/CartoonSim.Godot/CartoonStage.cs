@@ -21,7 +21,7 @@ public sealed class CartoonStage
     public CartoonStage(CartoonWorld world, float stepSeconds, int maxStepsPerTick = 8)
     {
         Stepper = new FixedStepper(world, stepSeconds, maxStepsPerTick);
-        Stepper.Stepped = RouteEvents;
+        Stepper.Stepped += RouteEvents;
         _lastTick = stepSeconds;
     }
 

@@ -244,7 +244,7 @@ public sealed partial class CartoonWorld
         AlignForStart(i);
         if (wake && before == BodyMode.Rest)
         {
-            PushEvent(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), default, _time, PublishedCenter(i), Vector3.Zero, velocity.Length()));
+            PushLateEvent(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), default, _time, PublishedCenter(i), Vector3.Zero, velocity.Length()));
         }
     }
 

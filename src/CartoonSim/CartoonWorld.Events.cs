@@ -7,27 +7,39 @@ public sealed partial class CartoonWorld
     private CartoonEvent[] _events;
     private int _eventCount;
 
-    /// <summary>Index of the first event raised after the last step returned (by a call such as <see cref="SetVelocity"/>).</summary>
-    private int _lateStart;
+    /// <summary>Events raised between steps (by a call such as <see cref="SetVelocity"/>), held for the next step.</summary>
+    private CartoonEvent[] _lateEvents = new CartoonEvent[8];
+    private int _lateCount;
 
     /// <summary>
     /// What happened during the last <see cref="Step(float)"/>, in time order per body, in body order across bodies.
-    /// Events raised between steps (a wake by <see cref="SetVelocity"/>) appear at once and are delivered again at the
-    /// start of the next step's events, so a game that reads the span after each step sees every event. Transient: the
-    /// span is valid only until the next step; copy what you keep. Removing colliders or bodies while reading it is safe.
+    /// Events raised by calls between steps (a wake by <see cref="SetVelocity"/>) are delivered first in the next step's
+    /// events, so a game that reads the span after each step sees every event exactly once. Transient: the span is valid
+    /// only until the next step; copy what you keep. Removing colliders or bodies while reading it is safe.
     /// </summary>
     public ReadOnlySpan<CartoonEvent> Events => new(_events, 0, _eventCount);
 
     /// <summary>Starts a step's events: those raised since the last step come first, the last step's are dropped.</summary>
     private void BeginEvents()
     {
-        int late = _eventCount - _lateStart;
-        if (late > 0 && _lateStart > 0)
+        _eventCount = 0;
+        for (int k = 0; k < _lateCount; k++)
         {
-            Array.Copy(_events, _lateStart, _events, 0, late);
+            PushEvent(_lateEvents[k]);
         }
 
-        _eventCount = Math.Max(late, 0);
+        _lateCount = 0;
+    }
+
+    /// <summary>Holds an event raised between steps for the next step's events.</summary>
+    private void PushLateEvent(in CartoonEvent e)
+    {
+        if (_lateCount == _lateEvents.Length)
+        {
+            Array.Resize(ref _lateEvents, _lateEvents.Length * 2);
+        }
+
+        _lateEvents[_lateCount++] = e;
     }
 
     /// <summary>Appends the lanes' events in lane order (range order is body order: the stream one thread would produce).</summary>
@@ -41,8 +53,6 @@ public sealed partial class CartoonWorld
                 PushEvent(lane.Events[e]);
             }
         }
-
-        _lateStart = _eventCount;
     }
 
     private void PushEvent(in CartoonEvent e)

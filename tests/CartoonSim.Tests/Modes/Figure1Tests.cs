@@ -173,9 +173,14 @@ public class Figure1Tests
 
         world.SetVelocity(ball, new Vector3(0f, 5f, 0f));
         Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.FreeSpace));
-        Assert.That(world.Events.ToArray(), Has.Some.Matches<CartoonEvent>(e => e.Kind == CartoonEventKind.WokeUp));
         world.Step(0.1f);
+        // The wake raised between steps is delivered first in the next step's events, exactly once.
+        CartoonEvent[] events = world.Events.ToArray();
+        Assert.That(Array.FindAll(events, e => e.Kind == CartoonEventKind.WokeUp), Has.Length.EqualTo(1));
+        Assert.That(events[0].Kind, Is.EqualTo(CartoonEventKind.WokeUp));
         Assert.That(world.GetMotion(ball).Center.Y, Is.GreaterThan(Radius + 0.4f));
+        world.Step(0.1f);
+        Assert.That(Array.FindAll(world.Events.ToArray(), e => e.Kind == CartoonEventKind.WokeUp), Is.Empty);
     }
 
     [Test]
