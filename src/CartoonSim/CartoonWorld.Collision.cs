@@ -28,6 +28,9 @@ public sealed partial class CartoonWorld
     /// <summary>Tangential speed (m/s) from which a settling contact slides instead of resting, and under which a slide stops.</summary>
     public const float SlideSpeed = 0.01f;
 
+    /// <summary>A settling contact whose normal speed is under this fraction of its tangential speed is a grazing touch: it slides at once.</summary>
+    private const float GrazingSlope = 0.03f;
+
     /// <summary>A pending surface within this distance (m) when the primary collision ends still counts as touching.</summary>
     private const float PendingTouchDistance = 1e-3f;
 
@@ -113,6 +116,18 @@ public sealed partial class CartoonWorld
         Vector3 relative = VelocityOf(i) - surfaceVelocity;
         float normalSpeed = Vector3.Dot(relative, n);
         CollisionOutcome outcome = ClassifyContact(i, relative, n, out Vector3 velocityOut);
+        if (outcome == CollisionOutcome.Slide && -normalSpeed <= GrazingSlope * velocityOut.Length() && velocityOut.Length() >= SlideSpeed)
+        {
+            // A grazing touch that slides on: there is no visible squash to play (and turning the axis onto the normal
+            // and back would stand a sliding body up), so it slides at once, keeping its stretch along its motion (its
+            // direction changes by under two degrees, so the pose does not jump).
+            lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), collider, time, point.ToVector3(), n, -normalSpeed));
+            b.Mode = BodyMode.Collision;
+            _lift[i].Active = false;
+            EnterSlide(lane, i, time, surface, frame.Unrotate(n), frame.Unrotate(velocityOut), collider);
+            return;
+        }
+
         var impactEvent = new CartoonEvent(CartoonEventKind.Impact, Handle(i), collider, time, point.ToVector3(), n, -normalSpeed);
         if (outcome == CollisionOutcome.TakeOff && ImpactResponse is { } response)
         {
@@ -137,6 +152,7 @@ public sealed partial class CartoonWorld
             }
         }
 
+        Collision.TimeOfImpact.DebugLog?.Invoke($"BEGIN body {i} t={time:R} point={point} n={n} v={VelocityOf(i)} q={OrientationOf(i)} s={_stretch[i]:R} c={CenterOf(i)} outcome={outcome} vout={velocityOut}");
         BuildCollision(i, time, point, n, surface, frame, relative, outcome, velocityOut);
         if (outcome != CollisionOutcome.Rest)
         {
@@ -201,7 +217,9 @@ public sealed partial class CartoonWorld
         Vector3 axisIn = Alignment.PrincipalAxis(orientation) * _sign[i];
         // The axis passes through the normal line at maximum squash (on the side the body comes from), then turns
         // onto -v_out: the forward sign switches at impact, so a vertical bounce does not turn at all.
-        Vector3 axisMid = Vector3.Dot(axisIn, n) <= 0f ? -n : n;
+        // An axis lying in the surface is as near to +n as to -n: take -n, so float noise never picks the turn's direction.
+        float lean = Vector3.Dot(axisIn, n);
+        Vector3 axisMid = lean <= 1e-3f ? -n : n;
         Vector3 axisOut = outcome == CollisionOutcome.Rest || velocityOut.LengthSquared() < MinBounceSpeed * MinBounceSpeed ? axisMid : -Vector3.Normalize(velocityOut);
         if (outcome == CollisionOutcome.Slide && velocityOut.Length() < SlideSpeed)
         {
@@ -229,6 +247,12 @@ public sealed partial class CartoonWorld
         float turnMid = interpolation.TimeOut > 0f
             ? interpolation.TimeMid * (duration / interpolation.TimeOut)
             : (turnAngle > 0f ? duration * MathF.Abs(squashAngle) / turnAngle : 0f);
+        if ((squashAngle != 0f && !(turnMid > 0f)) || (stretchAngle != 0f && !(turnMid < duration)))
+        {
+            // A half with a turn but no time (no squash to play, or none to stretch back): the turn takes its share of
+            // the collision by angle instead of happening at once.
+            turnMid = duration * MathF.Abs(squashAngle) / turnAngle;
+        }
 
         ref CollisionState c = ref _collision[i];
         c = new CollisionState
@@ -252,32 +276,6 @@ public sealed partial class CartoonWorld
             Straight = turnAngle == 0f,
             Outcome = outcome,
         };
-        // The analytic bound first; it is tightened by sampling only if some other collider comes within its reach.
-        c.PointSpeed = CollisionPointSpeed(i);
-    }
-
-    /// <summary>
-    /// An upper bound on the speed of any point of colliding body <paramref name="i"/> relative to its surface. A point
-    /// x = c + R S u (|u| &lt;= r) moves by the turn (rate w_max times its distance from the pivot), the turn of the shape
-    /// about the centre (w_max r times the largest scale) and the change of scale (|ds/dt| r times the largest derivative
-    /// of any axis' scale: 1, or the lateral 1/2 s^-3/2 (3D) or s^-2 (2D) when squashed). The stick and push corrections
-    /// move the centre by no more than a point moves (twice), and each pending push at most ten times that.
-    /// </summary>
-    private float CollisionPointSpeed(int i)
-    {
-        ref readonly CollisionState c = ref _collision[i];
-        ref readonly CollisionInterpolation k = ref c.Interpolation;
-        float radius = _body[i].BoundingRadius;
-        float low = MathF.Max(MathF.Min(k.StretchMid, MathF.Min(k.StretchIn, k.StretchOut)), CartoonStyle.MinSquashLimit);
-        float maxScale = MathF.Max(MathF.Max(k.StretchIn, k.StretchOut), Stretch.MaxLateral(low, _deformation));
-        float scaleRate = _deformation == DeformationMode.Volume ? MathF.Max(1f, 0.5f / (low * MathF.Sqrt(low))) : MathF.Max(1f, 1f / (low * low));
-        float turnRate = MathF.Max(
-            c.TurnMid > 0f ? MathF.Abs(c.SquashTurnAngle) / c.TurnMid : 0f,
-            c.Duration > c.TurnMid ? MathF.Abs(c.StretchTurnAngle) / (c.Duration - c.TurnMid) : 0f);
-        float stretchRate = MathF.Max((k.StretchIn - k.StretchMid) * k.OmegaIn, MathF.Abs(k.StretchOut - k.StretchMid) * k.OmegaOut);
-        float shape = turnRate * radius * maxScale + stretchRate * radius * scaleRate;
-        float speed = turnRate * c.CenterOffset.Length() + 3f * shape;
-        return speed * (1f + 10f * _pending[i].Count) * 1.001f + 1e-3f;
     }
 
     /// <summary>The minimal turn taking unit <paramref name="from"/> onto unit <paramref name="to"/> (about Z in a planar world).</summary>
@@ -348,12 +346,6 @@ public sealed partial class CartoonWorld
         ref BodyState b = ref _body[i];
         b.Mode = BodyMode.FreeSpace;
         SetVelocityState(i, velocity);
-        if (velocity.Length() < Alignment.HoldSpeed)
-        {
-            // Stopped dead (the rise used the bounce up against a wall): it falls, along the line it will fall on.
-            AlignForStart(i);
-        }
-
         RebaseFree(i, time);
         Surface takeOff = c.Surface;
         lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), collider, time, CenterOf(i).ToVector3(), n, velocity.Length()));
@@ -374,7 +366,7 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], LocalPoseOf(i), -n2);
+            Vector3 deepest = ShapeSupport.SupportPatchWorld(_shape[i], LocalPoseOf(i), -n2);
             Double3 lowest = CenterOf(i) + deepest;
             float gap = (float)Double3.Dot(lowest - f.Origin, n2);
             if (gap > PendingTouchDistance)
@@ -387,7 +379,13 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        // Held out of the plane it left while its free-space turn and stretch could dig it in.
+        // Held out of the plane it left while its free-space turn and stretch could dig it in. A turning surface has no
+        // one plane to hold it out of (a flipper): there the time of impact alone keeps it out.
+        if (takeOff.Kind == SurfaceKind.Collider && _colliders[takeOff.Index].AngularVelocity != Vector3.Zero)
+        {
+            return;
+        }
+
         ref LiftState lift = ref _lift[i];
         lift.Active = true;
         lift.Surface = RebasedSurface(takeOff, CenterOf(i) - offset, time);

@@ -127,8 +127,24 @@ public sealed partial class CartoonWorld
         /// <summary>World time at local time 0.</summary>
         public double Start;
 
-        /// <summary>Upper bound on the speed of any point of the body (m/s, the surface's motion included).</summary>
-        public float PointSpeed;
+        /// <summary>The collision's local time at local time 0 (s since impact).</summary>
+        public float Age;
+
+        public CollisionInterpolation Interpolation;
+        public float TurnMid;
+        public float Duration;
+        public float SquashAngle;
+        public float StretchAngle;
+
+        /// <summary>Distance of the centre from the pivot at impact, and the bounding radius (m).</summary>
+        public float Arm;
+        public float Radius;
+        public float MaxScale;
+        public DeformationMode Deformation;
+        public int Pending;
+
+        /// <summary>Upper bound on the speed of the surface's points the body can touch (m/s).</summary>
+        public float SurfaceSpeed;
 
         public float ReachRadius;
 
@@ -148,20 +164,69 @@ public sealed partial class CartoonWorld
 
         public readonly float MaxApproach(Vector3 n, double t0, double t1) => MaxDisplacement(t0, t1);
 
-        public readonly float MaxDisplacement(double t0, double t1) => PointSpeed * (float)(t1 - t0) * 1.0001f + 1e-7f;
+        /// <summary>
+        /// A bound from how far the collision's parameters actually move over the interval (not their fastest rates):
+        /// the turn is linear in time and the stretch monotone within each half, so both changes are exact. A point
+        /// x = c + R S u moves by the turn times its distance from the pivot plus the shape's own turn, and by the change of
+        /// its largest scale; the stick and push corrections add at most twice that, each pending push at most ten times.
+        /// </summary>
+        public readonly float MaxDisplacement(double t0, double t1)
+        {
+            float a = Math.Clamp(Age + (float)t0, 0f, Duration);
+            float b = Math.Clamp(Age + (float)t1, 0f, Duration);
+            float turn = SquashAngle * MathF.Abs(Fraction(b, 0f, TurnMid) - Fraction(a, 0f, TurnMid)) +
+                         StretchAngle * MathF.Abs(Fraction(b, TurnMid, Duration) - Fraction(a, TurnMid, Duration));
+            float mid = Interpolation.TimeMid;
+            float change = ScaleChange(a, MathF.Min(b, MathF.Max(a, mid))) + ScaleChange(MathF.Max(a, MathF.Min(b, mid)), b);
+            float shape = turn * Radius * MaxScale + Radius * change;
+            float bound = turn * Arm + 3f * shape;
+            return bound * (1f + 10f * Pending) * 1.001f + SurfaceSpeed * (float)(t1 - t0) * 1.0001f + 1e-7f;
+        }
+
+        // As the pose has it: a turn with no time to run is applied whole from the start.
+        private static float Fraction(float t, float from, float to) => to > from ? Math.Clamp((t - from) / (to - from), 0f, 1f) : 1f;
+
+        /// <summary>The largest change of any axis' scale between local times a and b of one monotone half.</summary>
+        private readonly float ScaleChange(float a, float b)
+        {
+            if (!(b > a))
+            {
+                return 0f;
+            }
+
+            float sa = Interpolation.StretchAt(a);
+            float sb = Interpolation.StretchAt(b);
+            float lateral = MathF.Abs(Stretch.MaxLateral(sa, Deformation) - Stretch.MaxLateral(sb, Deformation));
+            return MathF.Max(MathF.Abs(sa - sb), lateral);
+        }
     }
 
     /// <summary>Body <paramref name="i"/>'s collision trajectory from world time <paramref name="start"/>.</summary>
     private CollisionTrajectory MakeCollisionTrajectory(int i, double start)
     {
         ref readonly CollisionState c = ref _collision[i];
-        float reach = _body[i].BoundingRadius * _body[i].MaxScale(_deformation);
+        ref readonly CollisionInterpolation k = ref c.Interpolation;
+        float radius = _body[i].BoundingRadius;
+        float low = MathF.Max(MathF.Min(k.StretchMid, MathF.Min(k.StretchIn, k.StretchOut)), CartoonStyle.MinSquashLimit);
+        float maxScale = MathF.Max(MathF.Max(k.StretchIn, k.StretchOut), Stretch.MaxLateral(low, _deformation));
+        float reach = radius * _body[i].MaxScale(_deformation);
         return new CollisionTrajectory
         {
             World = this,
             Body = i,
             Start = start,
-            PointSpeed = c.PointSpeed + SurfaceSpeedBound(c.Surface, c.CenterOffset.Length() + reach),
+            Age = (float)(start - c.StartTime),
+            Interpolation = k,
+            TurnMid = c.TurnMid,
+            Duration = c.Duration,
+            SquashAngle = MathF.Abs(c.SquashTurnAngle),
+            StretchAngle = MathF.Abs(c.StretchTurnAngle),
+            Arm = c.CenterOffset.Length(),
+            Radius = radius,
+            MaxScale = maxScale,
+            Deformation = _deformation,
+            Pending = _pending[i].Count,
+            SurfaceSpeed = SurfaceSpeedBound(c.Surface, c.CenterOffset.Length() + reach),
             ReachRadius = reach,
         };
     }

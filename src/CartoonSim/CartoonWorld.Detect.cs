@@ -48,6 +48,12 @@ public sealed partial class CartoonWorld
 
         public readonly double JumpTime => Trajectory.JumpTime;
 
+        public readonly void Refine(double tau, ref Double3 point, ref Vector3 normal)
+        {
+            Trajectory.PoseAt(tau, out TrajectoryPose pose);
+            World.RefineContactNormal(Body, pose, Collider, Start + tau, ref normal);
+        }
+
         public readonly float ApproachRate(Vector3 n, double tau)
         {
             const double H = 1e-4;
@@ -73,7 +79,7 @@ public sealed partial class CartoonWorld
         if (collider.Kind == ColliderKind.HalfSpace)
         {
             normal = collider.Normal;
-            Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], pose.Local, -normal);
+            Vector3 deepest = ShapeSupport.SupportPatchWorld(_shape[i], pose.Local, -normal);
             float d = Vector3.Dot(deepest - relative, normal);
             point = pose.Center + (deepest - d * normal);
             return d;
@@ -109,6 +115,35 @@ public sealed partial class CartoonWorld
 
         point = pose.Center + onCollider;
         return distance;
+    }
+
+    /// <summary>
+    /// Sharpens the normal of a near contact with a box or hull. At a gap of microns GJK's direction carries the round-off
+    /// of the support points divided by the gap (a milliradian), which would send the bounce a little differently on every
+    /// run; moving the body apart along the normal leaves the closest points and their normal unchanged for convex sets, so
+    /// the normal measured a centimetre apart is the same one, to round-off divided by a centimetre.
+    /// </summary>
+    private void RefineContactNormal(int i, in TrajectoryPose pose, int c, double time, ref Vector3 normal)
+    {
+        if (_colliders[c].Kind == ColliderKind.HalfSpace || normal == Vector3.Zero)
+        {
+            return;
+        }
+
+        const float Apart = 1e-2f;
+        for (int pass = 0; pass < 2; pass++)
+        {
+            TrajectoryPose moved = pose;
+            moved.Center = pose.Center + Apart * normal;
+            float d = ColliderDistance(i, moved, c, time, out _, out Vector3 refined);
+            if (!(d > 0.5f * Apart) || Vector3.Dot(refined, normal) < 0.99f)
+            {
+                // Something else came within reach (or the contact is not a single feature pair): keep the first normal.
+                return;
+            }
+
+            normal = refined;
+        }
     }
 
     /// <summary>
@@ -187,7 +222,7 @@ public sealed partial class CartoonWorld
 
         Vector3 faceNormal = Vector3.Transform(face, orientation);
         Vector3 facePoint = colliderCenter + Vector3.Transform(face * offset, orientation);
-        Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], bodyLocal, -faceNormal);
+        Vector3 deepest = ShapeSupport.SupportPatchWorld(_shape[i], bodyLocal, -faceNormal);
         float d = Vector3.Dot(deepest - facePoint, faceNormal);
         normal = faceNormal;
         distance = d;
@@ -280,7 +315,9 @@ public sealed partial class CartoonWorld
     /// </summary>
     private void Depenetrate(StepLane lane, int i)
     {
-        for (int pass = 0; pass < 4; pass++)
+        // Each pass pushes out of every overlapped collider along its separating normal. A body wedged into a corner is
+        // pushed back and forth between two colliders, and out along what their pushes do not cancel: that takes passes.
+        for (int pass = 0; pass < MaxDepenetrationPasses; pass++)
         {
             var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
             int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(ContactTolerance));
@@ -329,6 +366,9 @@ public sealed partial class CartoonWorld
         float slack = BoundsSlack(c);
         return new Aabb(local.Min + c - new Vector3(slack), local.Max + c + new Vector3(slack));
     }
+
+    /// <summary>Most push-out passes of <see cref="Depenetrate"/> (each costs one distance query per overlapping collider).</summary>
+    private const int MaxDepenetrationPasses = 64;
 
     private void InsertColliderProxy(int index)
     {
@@ -492,4 +532,31 @@ public sealed partial class CartoonWorld
             return true;
         }
     }
+
+    /// <summary>Signed distance (m) from body <paramref name="body"/>'s current pose to collider <paramref name="collider"/> as it is now (tests).</summary>
+    internal float SignedDistance(BodyId body, ColliderId collider, out Vector3 normal)
+    {
+        int i = Resolve(body, nameof(body));
+        int c = ResolveCollider(collider, nameof(collider));
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        return ColliderDistance(i, pose, c, _time, out _, out normal);
+    }
+
+    /// <summary>Body <paramref name="body"/>'s centre in double (tests).</summary>
+    internal Double3 ExactCenter(BodyId body) => CenterOf(Resolve(body, nameof(body)));
+
+    /// <summary>The collider a resting or sliding body is supported by (null when none, or a body) (tests).</summary>
+    internal ColliderId SupportOf(BodyId body)
+    {
+        int i = Resolve(body, nameof(body));
+        return _body[i].Mode switch
+        {
+            BodyMode.Rest => _rest[i].Collider,
+            BodyMode.Slide => _slide[i].Collider,
+            _ => default,
+        };
+    }
+
+    /// <summary>True when body <paramref name="body"/> lags behind world time (tests).</summary>
+    internal bool IsLagging(BodyId body) => (_body[Resolve(body, nameof(body))].Flags & BodyFlags.Lagging) != 0;
 }

@@ -41,20 +41,20 @@ public sealed partial class CartoonWorld
         _cx[i] = cx;
         _cy[i] = cy;
         _cz[i] = cz;
-        _vx[i] = vx;
-        _vy[i] = vy;
-        _vz[i] = vz;
         float speed = MathF.Sqrt(vx * vx + vy * vy + vz * vz);
         float k = _stretchRate[i] * speed;
         _stretch[i] = (k * _maxStretch[i] + 1f) / (k + 1f);
         var q = new Quaternion(_qx[i], _qy[i], _qz[i], _qw[i]);
         float sign = _sign[i];
-        Alignment.Align(ref q, ref sign, new Vector3(vx, vy, vz));
+        Alignment.AlignAlongPath(ref q, ref sign, new Vector3(_vx[i], _vy[i], _vz[i]), new Vector3(vx, vy, vz), _gravity);
         _qx[i] = q.X;
         _qy[i] = q.Y;
         _qz[i] = q.Z;
         _qw[i] = q.W;
         _sign[i] = sign;
+        _vx[i] = vx;
+        _vy[i] = vy;
+        _vz[i] = vz;
         if (t > RebaseSeconds || MathF.Max(MathF.Abs(dx), MathF.Max(MathF.Abs(dy), MathF.Abs(dz))) > RebaseDistance)
         {
             _ox[i] = cx;
@@ -278,15 +278,28 @@ public sealed partial class CartoonWorld
         ref LiftState lift = ref _lift[i];
         SurfaceFrame f = SurfaceFrameAt(lift.Surface, time);
         Vector3 n = f.Rotate(lift.Normal);
-        Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], LocalPoseOf(i), -n);
+        Vector3 deepest = ShapeSupport.SupportPatchWorld(_shape[i], LocalPoseOf(i), -n);
         Double3 lowest = CenterOf(i) + deepest;
         float height = (float)Double3.Dot(lowest - f.Origin, n);
         lift.Active = false;
         // The stored centre may be lifted: the new segment starts from it, so the motion stays continuous.
         StartSegment(i, time);
-        if (height > 2f * ContactTolerance || !SurfaceAlive(lift.Surface))
+        // Still touching, and coming back onto the plane (gravity presses it there, or it moves into it): a contact.
+        Vector3 relative = VelocityOf(i) - f.PointVelocity(Vector3.Zero);
+        bool returning = Vector3.Dot(_gravity, n) < 0f || Vector3.Dot(relative, n) < 0f;
+        if (height > 2f * ContactTolerance || !returning || !SurfaceAlive(lift.Surface))
         {
             return;
+        }
+
+        if (lift.Surface.Kind == SurfaceKind.Collider)
+        {
+            // The plane stands for the collider near where the body left it: the collider itself must be there.
+            var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+            if (ColliderDistance(i, pose, lift.Surface.Index, time, out _, out _) > 2f * ContactTolerance)
+            {
+                return;
+            }
         }
 
         Double3 point = lowest - height * n;

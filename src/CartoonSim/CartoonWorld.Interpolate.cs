@@ -65,7 +65,8 @@ public sealed partial class CartoonWorld
                 Vector3 v = Ballistic.Velocity(v0, _gravity, t);
                 Quaternion q = OrientationOf(i);
                 float sign = _sign[i];
-                Alignment.Align(ref q, ref sign, v);
+                // Back along the path from the current state: the velocity changes by -g per second going back.
+                Alignment.AlignAlongPath(ref q, ref sign, VelocityOf(i), v, -_gravity);
                 Double3 center = new Double3(_ox[i], _oy[i], _oz[i]) + (v0 + 0.5f * t * _gravity) * t;
                 return new BodyPose(center.ToVector3(), q, Stretch.FreeSpace(v.Length(), b.Style), BodyMode.FreeSpace, _deformation);
             }

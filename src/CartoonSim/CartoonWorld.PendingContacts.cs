@@ -108,8 +108,6 @@ public sealed partial class CartoonWorld
         var contact = new PendingContact { Surface = ColliderSurface(e.Collider, e.Point, e.Time), Normal = n, Collider = ColliderHandle(e.Collider) };
         if (_pending[i].TryAdd(contact))
         {
-            // A push out of a pending surface moves the body faster than the bound measured without it.
-            _collision[i].PointSpeed = CollisionPointSpeed(i);
             lane.Push(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), contact.Collider, e.Time, e.Point.ToVector3(), n, 0f));
         }
     }

@@ -77,24 +77,29 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        if (r.Support.Kind == SurfaceKind.Collider && !r.Support.IsBody)
+        if (t <= _stepStart)
         {
-            ref readonly ColliderState support = ref _colliders[r.Support.Index];
-            if (support.IsKinematic && t <= _stepStart)
+            // Once a step: gravity (which the game may change) must still press the body onto its support and friction
+            // hold it on the slope, and a kinematic support must not brake (or drop) along its normal harder than
+            // gravity pulls the body after it.
+            SurfaceFrame frame = SurfaceFrameAt(r.Support, t);
+            Vector3 n = frame.Rotate(r.Normal);
+            float press = -Vector3.Dot(_gravity, n);
+            float slope = (_gravity + press * n).Length();
+            bool holds = press > 0f && slope <= _body[i].Style.Friction * press + 1e-6f;
+            bool leaves = false;
+            if (r.Support.Kind == SurfaceKind.Collider && !r.Support.IsBody && _colliders[r.Support.Index].IsKinematic)
             {
-                SurfaceFrame frame = SurfaceFrameAt(r.Support, t);
-                Vector3 n = frame.Rotate(r.Normal);
-                // The support brakes (or drops) along its normal harder than gravity pulls the body after it: it leaves.
+                ref readonly ColliderState support = ref _colliders[r.Support.Index];
                 float braking = Vector3.Dot(support.LinearVelocity - support.PreviousLinearVelocity, n);
-                float follow = MathF.Max(0f, -Vector3.Dot(_gravity, n)) * _stepDt;
-                float slope = (_gravity - Vector3.Dot(_gravity, n) * n).Length();
-                bool holds = Vector3.Dot(_gravity, n) < 0f && slope <= _body[i].Style.Friction * -Vector3.Dot(_gravity, n) + 1e-6f;
-                if (braking < -follow - 1e-6f || !holds)
-                {
-                    e.Kind = BodyEventKind.SupportLost;
-                    e.Time = t;
-                    return;
-                }
+                leaves = braking < -MathF.Max(press, 0f) * _stepDt - 1e-6f;
+            }
+
+            if (!holds || leaves)
+            {
+                e.Kind = BodyEventKind.SupportLost;
+                e.Time = t;
+                return;
             }
         }
 

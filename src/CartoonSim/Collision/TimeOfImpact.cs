@@ -59,6 +59,9 @@ internal interface IToiPair
 
     /// <summary>Local time of an instantaneous change of the body's pose (the bounds hold on either side; +inf if none).</summary>
     double JumpTime { get; }
+
+    /// <summary>Sharpens a contact's normal at tau once it is found (near contact, a computed direction is noisy).</summary>
+    void Refine(double tau, ref Double3 point, ref Vector3 normal);
 }
 
 /// <summary>
@@ -74,8 +77,8 @@ internal static class TimeOfImpact
     /// <summary>A body and a surface closer than this (m) are in contact; the stated tolerance of an impact.</summary>
     public const float Tolerance = 1e-5f;
 
-    /// <summary>How much deeper than the current gap one advancement step may reach (m): the bound on any penetration.</summary>
-    public const float Slack = 1e-4f;
+    /// <summary>How much deeper than the current gap one advancement step may reach (m): with round-off, the bound on any penetration (under 1e-4 m).</summary>
+    public const float Slack = 5e-5f;
 
     /// <summary>Iteration cap of one search (advancement steps plus bisections).</summary>
     public const int MaxIterations = 4096;
@@ -83,6 +86,7 @@ internal static class TimeOfImpact
     private const int MaxBisections = 60;
 
     internal static long DebugSearches, DebugIterations, DebugStalls;
+    internal static Action<string>? DebugLog;
 
     /// <summary>Searches [0, <paramref name="horizon"/>] for the first closing contact of the pair.</summary>
     public static void Search<TPair>(ref TPair pair, double horizon, out ToiResult result)
@@ -98,9 +102,11 @@ internal static class TimeOfImpact
             iterations++;
             if (d <= Tolerance)
             {
-                if (pair.ApproachRate(normal, tau) < 0f)
+                // Deeper than any step can reach is an overlap the pose jumped into (a held axis turning onto its
+                // line of travel): a contact now, whichever way it moves.
+                if (Closing(ref pair, normal, tau) || (tau > 0.0 && d < -Slack))
                 {
-                    Hit(ref result, tau, d, point, normal, iterations);
+                    Hit(ref pair, ref result, tau, d, point, normal, iterations);
                     return;
                 }
 
@@ -118,6 +124,40 @@ internal static class TimeOfImpact
                 }
 
                 float dNext = pair.Distance(next, out Double3 pNext, out Vector3 nNext);
+                if (dNext < -Slack)
+                {
+                    Hit(ref pair, ref result, next, dNext, pNext, nNext, iterations);
+                    return;
+                }
+
+                if (dNext <= Tolerance && Closing(ref pair, nNext, next))
+                {
+                    // Still touching, and now closing: it turned from opening to closing in between. Find when, to
+                    // round-off, so the impact time does not depend on where the steps fell.
+                    double open = tau;
+                    double close = next;
+                    for (int b = 0; b < MaxBisections && close - open > 1e-11 * Math.Max(1.0, close); b++)
+                    {
+                        iterations++;
+                        double mid = 0.5 * (open + close);
+                        float dMid = pair.Distance(mid, out Double3 pMid, out Vector3 nMid);
+                        if (dMid <= Tolerance && Closing(ref pair, nMid, mid))
+                        {
+                            close = mid;
+                            dNext = dMid;
+                            pNext = pMid;
+                            nNext = nMid;
+                        }
+                        else
+                        {
+                            open = mid;
+                        }
+                    }
+
+                    Hit(ref pair, ref result, close, dNext, pNext, nNext, iterations);
+                    return;
+                }
+
                 tau = next;
                 d = dNext;
                 point = pNext;
@@ -134,6 +174,7 @@ internal static class TimeOfImpact
             double probe = Math.Min(tau + step, horizon);
             if (!(probe > tau))
             {
+                DebugLog?.Invoke($"STALL0 {typeof(TPair).Name} tau={tau} horizon={horizon} d={d} n={normal} a1ms={pair.MaxApproach(normal, tau, tau + 1e-3)} a1us={pair.MaxApproach(normal, tau, tau + 1e-6)} step={step} jump={pair.JumpTime}");
                 // No progress is representable: stop here, proved apart up to tau.
                 Stall(ref result, tau, d, point, normal, iterations);
                 return;
@@ -149,11 +190,13 @@ internal static class TimeOfImpact
                 continue;
             }
 
-            // d(lo) > tolerance >= d(hi): the first touch lies inside; it cannot be deeper than the slack.
+            // d(lo) > tolerance >= d(hi): the first touch lies inside; it cannot be deeper than the slack. Bisect to where
+            // the gap enters the skin, to round-off: a slow approach spends a long time inside the skin,
+            // and stopping anywhere in it would make the impact time (and all that follows) depend on the step length.
             double lo = tau;
             double hi = probe;
             float dHi = dProbe;
-            for (int b = 0; b < MaxBisections && !(dHi >= 0f && dHi <= Tolerance) && hi - lo > 1e-12 * Math.Max(1.0, hi); b++)
+            for (int b = 0; b < MaxBisections && hi - lo > 1e-11 * Math.Max(1.0, hi); b++)
             {
                 iterations++;
                 double mid = 0.5 * (lo + hi);
@@ -173,9 +216,9 @@ internal static class TimeOfImpact
                 }
             }
 
-            if (pair.ApproachRate(nProbe, hi) < 0f)
+            if (Closing(ref pair, nProbe, hi))
             {
-                Hit(ref result, hi, dHi, pProbe, nProbe, iterations);
+                Hit(ref pair, ref result, hi, dHi, pProbe, nProbe, iterations);
                 return;
             }
 
@@ -193,7 +236,19 @@ internal static class TimeOfImpact
             return;
         }
 
+        DebugLog?.Invoke($"STALL {typeof(TPair).Name} tau={tau} horizon={horizon} d={d} n={normal} a1ms={pair.MaxApproach(normal, tau, tau + 1e-3)} a1us={pair.MaxApproach(normal, tau, tau + 1e-6)} rate={pair.ApproachRate(normal, tau)} iters={iterations}");
         Stall(ref result, tau, d, point, normal, iterations);
+    }
+
+    /// <summary>
+    /// True when the pair closes along <paramref name="n"/> at <paramref name="tau"/>: the gap shrinks now, or it is
+    /// still now and shrinks a moment later (a body at rest in the skin that gravity pulls in is in contact at once).
+    /// </summary>
+    private static bool Closing<TPair>(ref TPair pair, Vector3 n, double tau)
+        where TPair : struct, IToiPair
+    {
+        float rate = pair.ApproachRate(n, tau);
+        return rate < 0f || (rate <= 1e-6f && pair.ApproachRate(n, tau + 1e-4) < 0f);
     }
 
     /// <summary>The largest step from <paramref name="tau"/> over which the separation along n cannot shrink by more than <paramref name="gap"/>.</summary>
@@ -230,8 +285,10 @@ internal static class TimeOfImpact
         return step;
     }
 
-    private static void Hit(ref ToiResult result, double tau, float d, Double3 point, Vector3 normal, int iterations)
+    private static void Hit<TPair>(ref TPair pair, ref ToiResult result, double tau, float d, Double3 point, Vector3 normal, int iterations)
+        where TPair : struct, IToiPair
     {
+        pair.Refine(tau, ref point, ref normal);
         DebugIterations += iterations;
         result.Outcome = ToiOutcome.Hit;
         result.Time = tau;

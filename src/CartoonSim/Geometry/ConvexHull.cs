@@ -85,6 +85,27 @@ public sealed class ConvexHull
     /// <summary>Component-wise maximum of the vertices.</summary>
     internal Vector3 LocalMax { get; }
 
+    /// <summary>
+    /// The centroid of the vertices whose dot product with <paramref name="d"/> is within <paramref name="slack"/> of the
+    /// largest: the middle of the supporting face or edge (a stable contact point), the support vertex when it is unique.
+    /// </summary>
+    internal Vector3 SupportPatch(Vector3 d, float slack)
+    {
+        float best = Vector3.Dot(Support(d), d);
+        Vector3 sum = Vector3.Zero;
+        int count = 0;
+        foreach (Vector3 v in _vertices)
+        {
+            if (Vector3.Dot(v, d) >= best - slack)
+            {
+                sum += v;
+                count++;
+            }
+        }
+
+        return sum / count;
+    }
+
     /// <summary>The vertex with the largest dot product with <paramref name="d"/> (any vertex for d = 0).</summary>
     internal Vector3 Support(Vector3 d)
     {

@@ -112,6 +112,65 @@ internal static class ShapeSupport
         _ => shape.Hull?.BoundingRadius ?? 0f,
     };
 
+    /// <summary>
+    /// The middle of the shape's supporting feature in local direction <paramref name="dLocal"/>: for a face or an edge
+    /// seen head-on (within float noise) its centre rather than whichever corner round-off picks, so a flat contact has
+    /// one contact point whatever the noise; the support point itself otherwise.
+    /// </summary>
+    public static Vector3 SupportPatch(in ShapeDef shape, Vector3 dLocal)
+    {
+        float length = dLocal.Length();
+        if (!(length > 0f))
+        {
+            return Support(shape, dLocal);
+        }
+
+        float radius = BoundingRadius(shape);
+        float slack = 1e-6f * radius * length;
+        switch (shape.Kind)
+        {
+            case ShapeKind.Box:
+            {
+                Vector3 h = shape.HalfExtents;
+                Vector3 p = Box(h, dLocal);
+                for (int k = 0; k < 3; k++)
+                {
+                    if (MathF.Abs(dLocal[k]) * h[k] <= slack)
+                    {
+                        p[k] = 0f;
+                    }
+                }
+
+                return p;
+            }
+
+            case ShapeKind.Cylinder:
+            {
+                Vector3 p = Support(shape, dLocal);
+                if (MathF.Abs(dLocal.X) * shape.HalfLength <= slack)
+                {
+                    // Seen side-on: the contact is a line along the cylinder; its middle.
+                    p.X = 0f;
+                }
+                else if (MathF.Sqrt(dLocal.Y * dLocal.Y + dLocal.Z * dLocal.Z) * shape.Radius <= slack)
+                {
+                    p.Y = 0f;
+                    p.Z = 0f;
+                }
+
+                return p;
+            }
+
+            case ShapeKind.Hull when shape.Hull is { } hull:
+                return hull.SupportPatch(dLocal, slack);
+            default:
+                return Support(shape, dLocal);
+        }
+    }
+
+    /// <summary>The world point of <see cref="SupportPatch"/> under <paramref name="pose"/>.</summary>
+    public static Vector3 SupportPatchWorld(in ShapeDef shape, in Affine pose, Vector3 d) => pose.Transform(SupportPatch(shape, pose.TransposeMultiply(d)));
+
     /// <summary>Volume of the rest shape (m³).</summary>
     public static float Volume(in ShapeDef shape) => shape.Kind switch
     {

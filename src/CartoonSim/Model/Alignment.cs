@@ -11,8 +11,8 @@ namespace CartoonSim.Model;
 /// </summary>
 public static class Alignment
 {
-    /// <summary>Below this speed (m/s) the direction of travel is undefined and the orientation is held.</summary>
-    public const float HoldSpeed = 1e-4f;
+    /// <summary>Below this speed (m/s, 1 cm/s) the direction of travel is too uncertain to follow (it turns fast and its stretch is nil): the orientation is held.</summary>
+    public const float HoldSpeed = 1e-2f;
 
     /// <summary>
     /// Turns <paramref name="orientation"/> so that its local x axis lies along <paramref name="velocity"/> times
@@ -67,6 +67,49 @@ public static class Alignment
         // (3 - |q'|^2) / 2, renormalises it without a square root or a division.
         float m = 0.5f * (3f - (nx * nx + ny * ny + nz * nz + nw * nw));
         orientation = new Quaternion(nx * m, ny * m, nz * m, nw * m);
+    }
+
+    /// <summary>
+    /// The flip rule without the step length: a body whose path passes its apex (the speed minimum of a parabola) slower
+    /// than this would turn round in less than 1/30 s, which reads as a pop; it flips its forward sign there instead
+    /// (m/s, for gravity of magnitude <paramref name="gravity"/>). Faster apexes turn the body over smoothly.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static float FlipSpeed(float gravity) => gravity * (1f / 30f) / MathF.PI;
+
+    /// <summary>
+    /// Aligns along a stretch of free flight whose velocity goes from <paramref name="from"/> to <paramref name="to"/>
+    /// under <paramref name="gravity"/>: by minimal rotation, as <see cref="Align"/>, with the flip decided by the path
+    /// rather than by the step: if the path passes an apex slower than <see cref="FlipSpeed"/> the forward sign flips
+    /// there, otherwise the axis turns through the apex direction (so the same motion gives the same orientation
+    /// whatever steps it is cut into).
+    /// </summary>
+    public static void AlignAlongPath(ref Quaternion orientation, ref float forwardSign, Vector3 from, Vector3 to, Vector3 gravity)
+    {
+        float gg = gravity.X * gravity.X + gravity.Y * gravity.Y + gravity.Z * gravity.Z;
+        if (gg > 0f)
+        {
+            Vector3 change = to - from;
+            float span = (change.X * gravity.X + change.Y * gravity.Y + change.Z * gravity.Z) / gg;
+            float apex = -(from.X * gravity.X + from.Y * gravity.Y + from.Z * gravity.Z) / gg;
+            if (apex > 0f && apex <= span)
+            {
+                Vector3 top = from + gravity * apex;
+                float topSpeedSq = top.X * top.X + top.Y * top.Y + top.Z * top.Z;
+                float flip = FlipSpeed(MathF.Sqrt(gg));
+                if (topSpeedSq < flip * flip)
+                {
+                    forwardSign = -forwardSign;
+                }
+                else
+                {
+                    // Through the apex direction: each half turns less than 90 degrees, so no flip is taken on the way.
+                    Align(ref orientation, ref forwardSign, top);
+                }
+            }
+        }
+
+        Align(ref orientation, ref forwardSign, to);
     }
 
     /// <summary>

@@ -50,9 +50,6 @@ internal struct CollisionState
     /// <summary>Velocity relative to the surface at impact (frame at impact).</summary>
     public Vector3 VelocityIn;
 
-    /// <summary>Upper bound on the speed of any point of the body during this collision, relative to the surface (m/s).</summary>
-    public float PointSpeed;
-
     /// <summary>True once the max-squash event has been reported.</summary>
     public bool MaxSquashReported;
 

@@ -65,7 +65,7 @@ internal struct FreeTrajectory : IBodyTrajectory
         float s = Stretch.FreeSpace(v.Length(), MaxStretch, StretchRate);
         Quaternion q = Orientation;
         float sign = ForwardSign;
-        Alignment.Align(ref q, ref sign, v);
+        Alignment.AlignAlongPath(ref q, ref sign, Velocity, v, Gravity);
         pose.Local = Affine.FromRotationScale(q, Stretch.Scale(s, Deformation), Vector3.Zero);
         Double3 offset = OffsetAt(tau);
         pose.Center = Origin + offset;
@@ -89,7 +89,7 @@ internal struct FreeTrajectory : IBodyTrajectory
         stretch = Stretch.FreeSpace(v.Length(), MaxStretch, StretchRate);
         q = Orientation;
         sign = ForwardSign;
-        Alignment.Align(ref q, ref sign, v);
+        Alignment.AlignAlongPath(ref q, ref sign, Velocity, v, Gravity);
     }
 
     public readonly float MaxApproach(Vector3 n, double t0, double t1)

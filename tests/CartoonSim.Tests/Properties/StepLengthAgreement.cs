@@ -1,0 +1,128 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.Linq;
+using CartoonSim.Geometry;
+
+namespace CartoonSim.Tests.Properties;
+
+/// <summary>
+/// Steps the same world at 1/30, 1/60, 1/144 and 1/240 s and compares, body by body, the impact sequence (body,
+/// collider, time within <see cref="ImpactTimeTolerance"/>) and the centre at the times all four share (every 1/6 s),
+/// until the first impact that differs.
+/// </summary>
+public static class StepLengthAgreement
+{
+    public const float Tolerance = 1e-3f;
+
+    /// <summary>Two impacts further apart in time than this (s) are different impacts.</summary>
+    public const double ImpactTimeTolerance = 1e-5;
+
+    private static readonly int[] Rates = [30, 60, 144, 240];
+
+    public static string? Compare(WorldSpec spec)
+    {
+        float seconds = spec.Steps.Length / 60f;
+        var runs = Rates.Select(rate => Record(spec, rate, seconds)).ToArray();
+        int bodies = spec.Bodies.Length;
+        for (int b = 0; b < bodies; b++)
+        {
+            // Valid until the first impact whose collider differs between two rates.
+            double until = double.PositiveInfinity;
+            var reference = runs[0].Impacts[b];
+            for (int r = 1; r < runs.Length; r++)
+            {
+                var other = runs[r].Impacts[b];
+                int n = Math.Min(reference.Count, other.Count);
+                for (int k = 0; k < n; k++)
+                {
+                    // The same impact: the same collider at the same time (a slow approach can shift its time by
+                    // round-off over the step, and everything after it by a lot: that is a different impact).
+                    if (reference[k].Collider != other[k].Collider || Math.Abs(reference[k].Time - other[k].Time) > ImpactTimeTolerance)
+                    {
+                        until = Math.Min(until, Math.Min(reference[k].Time, other[k].Time));
+                        break;
+                    }
+                }
+
+                if (reference.Count != other.Count)
+                {
+                    int k = n;
+                    double a = k < reference.Count ? reference[k].Time : double.PositiveInfinity;
+                    double c = k < other.Count ? other[k].Time : double.PositiveInfinity;
+                    until = Math.Min(until, Math.Min(a, c) - 0.05);
+                }
+            }
+
+            for (int s = 0; s < runs[0].Samples[b].Count; s++)
+            {
+                double time = (s + 1) / 6.0;
+                if (time >= until - 0.05)
+                {
+                    break;
+                }
+
+                Double3 a = runs[0].Samples[b][s];
+                for (int r = 1; r < runs.Length; r++)
+                {
+                    Double3 c = runs[r].Samples[b][s];
+                    double error = (a - c).Length();
+                    if (!(error <= Tolerance))
+                    {
+                        return string.Create(CultureInfo.InvariantCulture,
+                            $"body {b} at t = {time:0.###}: {Rates[0]} Hz {a} vs {Rates[r]} Hz {c} ({error} m apart), first differing impact at {until}");
+                    }
+                }
+            }
+        }
+
+        return null;
+    }
+
+    private sealed record Impact(double Time, int Collider);
+
+    private sealed record Recording(List<Impact>[] Impacts, List<Double3>[] Samples);
+
+    private static Recording Record(WorldSpec spec, int rate, float seconds)
+    {
+        var world = new CartoonWorld(new WorldDef { Gravity = spec.Gravity, Deformation = spec.Deformation });
+        var colliders = new Dictionary<ColliderId, int>();
+        for (int k = 0; k < spec.Colliders.Length; k++)
+        {
+            colliders[world.AddCollider(spec.Colliders[k].ToDef(spec.Offset))] = k;
+        }
+
+        var bodies = spec.Bodies.Select(b => world.CreateBody(b.ToDef(spec.Offset))).ToArray();
+        var index = new Dictionary<BodyId, int>();
+        for (int b = 0; b < bodies.Length; b++)
+        {
+            index[bodies[b]] = b;
+        }
+
+        var impacts = bodies.Select(_ => new List<Impact>()).ToArray();
+        var samples = bodies.Select(_ => new List<Double3>()).ToArray();
+        int frames = (int)Math.Round(seconds * rate);
+        int perSample = rate / 6 == 0 ? 1 : rate / 6;
+        for (int f = 1; f <= frames; f++)
+        {
+            world.Step(1f / rate);
+            foreach (CartoonEvent e in world.Events)
+            {
+                if (e.Kind == CartoonEventKind.Impact && index.TryGetValue(e.Body, out int b))
+                {
+                    impacts[b].Add(new Impact(e.Time, colliders.TryGetValue(e.Collider, out int c) ? c : -1));
+                }
+            }
+
+            if (f % perSample == 0)
+            {
+                for (int b = 0; b < bodies.Length; b++)
+                {
+                    samples[b].Add(world.ExactCenter(bodies[b]));
+                }
+            }
+        }
+
+        return new Recording(impacts, samples);
+    }
+}

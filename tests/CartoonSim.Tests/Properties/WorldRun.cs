@@ -1,0 +1,303 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.Linq;
+using System.Numerics;
+using System.Text;
+using CartoonSim.Geometry;
+
+namespace CartoonSim.Tests.Properties;
+
+/// <summary>The invariants the docs promise, checked after every step of a random world.</summary>
+public enum Invariant
+{
+    /// <summary>Every body's centre, velocity, orientation and stretch are finite.</summary>
+    Finite,
+    /// <summary>Orientations are unit quaternions.</summary>
+    UnitOrientation,
+    /// <summary>Stretch stays within the style's range (s_min .. s_max).</summary>
+    StretchInRange,
+    /// <summary>Planar bodies stay at their z and turn only about z.</summary>
+    Planar,
+    /// <summary>No body penetrates a collider by more than 1e-4 m (exact support of the deformed shape).</summary>
+    NoPenetration,
+    /// <summary>No body leaves a closed container.</summary>
+    NoEscape,
+    /// <summary>A resting body touches a supporting surface and is undeformed.</summary>
+    RestSupported,
+    /// <summary>One body's events come in time order, inside the step.</summary>
+    EventOrder,
+    /// <summary>For restitution up to 1 and static colliders, a body's energy never increases.</summary>
+    Energy,
+    /// <summary>No body is left behind world time at the end of a run (carried time catches up).</summary>
+    CatchesUp,
+}
+
+/// <summary>What one run of a random world checked and found.</summary>
+public sealed class RunReport
+{
+    public long[] Checks { get; } = new long[Enum.GetValues<Invariant>().Length];
+
+    public List<string> Violations { get; } = new();
+
+    public int Steps { get; set; }
+
+    public int Events { get; set; }
+
+    public void Check(Invariant invariant, bool holds, Func<string> describe)
+    {
+        Checks[(int)invariant]++;
+        if (!holds && Violations.Count < 20)
+        {
+            Violations.Add($"{invariant}: {describe()}");
+        }
+    }
+
+    public void Add(RunReport other)
+    {
+        for (int k = 0; k < Checks.Length; k++)
+        {
+            Checks[k] += other.Checks[k];
+        }
+
+        Steps += other.Steps;
+        Events += other.Events;
+        Violations.AddRange(other.Violations.Take(Math.Max(0, 20 - Violations.Count)));
+    }
+}
+
+/// <summary>Builds a <see cref="WorldSpec"/>, steps it through its plan with its API calls, and checks every invariant after each step.</summary>
+public static class WorldRun
+{
+    /// <summary>The penetration the promise allows (m).</summary>
+    public const float PenetrationTolerance = 1e-4f;
+
+    public static RunReport Run(WorldSpec spec, int workers = 1, Action<CartoonWorld, int, IReadOnlyList<BodyId>>? afterStep = null)
+    {
+        var report = new RunReport();
+        var world = new CartoonWorld(new WorldDef { Gravity = spec.Gravity, Deformation = spec.Deformation, WorkerCount = workers });
+        var colliders = new List<ColliderId>();
+        var kinematic = new List<(ColliderId Id, ColliderSpec Spec)>();
+        foreach (ColliderSpec c in spec.Colliders)
+        {
+            ColliderId id = world.AddCollider(c.ToDef(spec.Offset));
+            colliders.Add(id);
+            if (c.Kinematic)
+            {
+                world.SetKinematicVelocity(id, c.LinearVelocity, c.AngularVelocity);
+                kinematic.Add((id, c));
+            }
+        }
+
+        var bodies = new List<BodyId>();
+        var tracked = new Dictionary<BodyId, Track>();
+        foreach (BodySpec b in spec.Bodies)
+        {
+            BodyId id = world.CreateBody(b.ToDef(spec.Offset));
+            bodies.Add(id);
+            tracked[id] = new Track(b.Style, b.Position.Z + spec.Offset.Z);
+        }
+
+        int next = 0;
+        bool conservative = spec.Conservative;
+        for (int step = 0; step < spec.Steps.Length; step++)
+        {
+            while (next < spec.Actions.Length && spec.Actions[next].Step == step)
+            {
+                Apply(world, spec, spec.Actions[next++], bodies, colliders, tracked);
+            }
+
+            double before = world.Time;
+            world.Step(spec.Steps[step]);
+            afterStep?.Invoke(world, step, bodies);
+            report.Steps++;
+            report.Events += world.Events.Length;
+            CheckEvents(world, report, before);
+            foreach (BodyId body in bodies)
+            {
+                CheckBody(world, spec, report, body, colliders, tracked[body], conservative);
+            }
+        }
+
+        // A long step's leftovers are carried, never dropped: a few ordinary steps later nothing lags.
+        for (int k = 0; k < 10; k++)
+        {
+            world.Step(1f / 60f);
+        }
+
+        foreach (BodyId body in bodies)
+        {
+            report.Check(Invariant.CatchesUp, !world.IsLagging(body), () => $"{body} still lags after the run");
+        }
+
+        return report;
+    }
+
+    private sealed class Track
+    {
+        public Track(CartoonStyle style, float z)
+        {
+            LowStretch = style.MinSquash;
+            HighStretch = style.MaxStretch;
+            Z = z;
+        }
+
+        public float LowStretch;
+        public float HighStretch;
+        public float Z;
+        public double? Energy;
+    }
+
+    private static void Apply(CartoonWorld world, WorldSpec spec, ActionSpec a, List<BodyId> bodies, List<ColliderId> colliders, Dictionary<BodyId, Track> tracked)
+    {
+        BodyId body = bodies.Count > 0 ? bodies[a.Target % bodies.Count] : default;
+        switch (a.Kind)
+        {
+            case ActionKind.SetVelocity when bodies.Count > 0:
+                world.SetVelocity(body, a.Vector);
+                break;
+            case ActionKind.AddVelocity when bodies.Count > 0:
+                if ((world.GetMotion(body).Velocity + a.Vector).Length() < CartoonWorld.MaxSpeed)
+                {
+                    world.AddVelocity(body, a.Vector);
+                }
+
+                break;
+            case ActionKind.SetPosition when bodies.Count > 0:
+                world.SetPosition(body, a.Vector + spec.Offset);
+                tracked[body].Z = a.Vector.Z + spec.Offset.Z;
+                break;
+            case ActionKind.SetStyle when bodies.Count > 0:
+                world.SetStyle(body, a.Style);
+                tracked[body].LowStretch = MathF.Min(tracked[body].LowStretch, a.Style.MinSquash);
+                tracked[body].HighStretch = MathF.Max(tracked[body].HighStretch, a.Style.MaxStretch);
+                break;
+            case ActionKind.SetGravity:
+                world.Gravity = a.Vector;
+                break;
+            case ActionKind.CreateBody when a.Body is not null:
+                BodyId created = world.CreateBody(a.Body.ToDef(spec.Offset));
+                bodies.Add(created);
+                tracked[created] = new Track(a.Body.Style, a.Body.Position.Z + spec.Offset.Z);
+                break;
+            case ActionKind.DestroyBody when bodies.Count > 1:
+                world.DestroyBody(body);
+                bodies.Remove(body);
+                tracked.Remove(body);
+                break;
+            case ActionKind.AddCollider when a.Collider is not null:
+                colliders.Add(world.AddCollider(a.Collider.ToDef(spec.Offset)));
+                break;
+            case ActionKind.RemoveCollider:
+                // Only colliders added by calls: the container stays whole.
+                int removable = colliders.Count - spec.Colliders.Length;
+                if (removable > 0)
+                {
+                    ColliderId victim = colliders[spec.Colliders.Length + (a.Target % removable)];
+                    world.RemoveCollider(victim);
+                    colliders.Remove(victim);
+                }
+
+                break;
+        }
+    }
+
+    private static void CheckEvents(CartoonWorld world, RunReport report, double before)
+    {
+        var last = new Dictionary<BodyId, double>();
+        foreach (CartoonEvent e in world.Events)
+        {
+            bool inside = e.Time >= before - 1e-9 && e.Time <= world.Time + 1e-9;
+            bool ordered = !last.TryGetValue(e.Body, out double previous) || e.Time >= previous - 1e-12;
+            report.Check(Invariant.EventOrder, inside && ordered, () => string.Create(CultureInfo.InvariantCulture, $"{e.Body} {e.Kind} at {e.Time} after {previous} (step [{before}, {world.Time}])"));
+            last[e.Body] = e.Time;
+        }
+    }
+
+    private static void CheckBody(CartoonWorld world, WorldSpec spec, RunReport report, BodyId body, List<ColliderId> colliders, Track track, bool conservative)
+    {
+        BodyPose pose = world.GetPose(body);
+        BodyMotion motion = world.GetMotion(body);
+        Double3 center = world.ExactCenter(body);
+        bool finite = center.IsFinite() && float.IsFinite(pose.Stretch) && float.IsFinite(motion.Velocity.X + motion.Velocity.Y + motion.Velocity.Z) &&
+            float.IsFinite(pose.Orientation.X + pose.Orientation.Y + pose.Orientation.Z + pose.Orientation.W);
+        report.Check(Invariant.Finite, finite, () => $"{body} {pose.Center} {motion.Velocity} {pose.Orientation} s={pose.Stretch}");
+        if (!finite)
+        {
+            return;
+        }
+
+        report.Check(Invariant.UnitOrientation, MathF.Abs(pose.Orientation.Length() - 1f) < 1e-4f, () => $"{body} |q| = {pose.Orientation.Length()}");
+        CartoonStyle style = world.GetStyle(body);
+        float low = MathF.Min(track.LowStretch, style.MinSquash);
+        float high = MathF.Max(track.HighStretch, style.MaxStretch);
+        report.Check(Invariant.StretchInRange, pose.Stretch >= low * (1f - 1e-4f) && pose.Stretch <= high * (1f + 1e-4f),
+            () => $"{body} s = {pose.Stretch} outside [{low}, {high}] in {pose.Mode}");
+        if (pose.Mode != BodyMode.Collision)
+        {
+            track.LowStretch = style.MinSquash;
+            track.HighStretch = style.MaxStretch;
+        }
+
+        if (spec.Deformation == DeformationMode.Planar)
+        {
+            Vector3 z = Vector3.Transform(Vector3.UnitZ, pose.Orientation);
+            report.Check(Invariant.Planar, center.Z == track.Z && motion.Velocity.Z == 0f && z.Z > 1f - 1e-4f,
+                () => $"{body} z = {center.Z} (was {track.Z}), vz = {motion.Velocity.Z}, local z = {z}");
+        }
+
+        foreach (ColliderId collider in colliders)
+        {
+            float d = world.SignedDistance(body, collider, out Vector3 normal);
+            report.Check(Invariant.NoPenetration, d >= -PenetrationTolerance,
+                () => string.Create(CultureInfo.InvariantCulture, $"{body} {pose.Mode} penetrates {collider} ({world.GetColliderKind(collider)}) by {-d} m, normal {normal}, at t = {world.Time}, centre {center}"));
+        }
+
+        if (spec.Closed)
+        {
+            Vector3 local = (center - new Double3(spec.Offset)).ToVector3();
+            Vector3 min = spec.ContainerMin - new Vector3(1e-3f);
+            Vector3 max = spec.ContainerMax + new Vector3(1e-3f);
+            bool inside = local.X >= min.X && local.X <= max.X && local.Y >= min.Y && local.Y <= max.Y &&
+                (spec.Deformation == DeformationMode.Planar || (local.Z >= min.Z && local.Z <= max.Z));
+            report.Check(Invariant.NoEscape, inside, () => $"{body} at {local} outside [{spec.ContainerMin}, {spec.ContainerMax}] at t = {world.Time}");
+        }
+
+        if (pose.Mode == BodyMode.Rest)
+        {
+            ColliderId support = world.SupportOf(body);
+            bool supported = !support.IsNull && world.IsValid(support);
+            Vector3 supportNormal = Vector3.Zero;
+            float gap = supported ? world.SignedDistance(body, support, out supportNormal) : float.NaN;
+            bool presses = Vector3.Dot(world.Gravity, supportNormal) < 0f;
+            report.Check(Invariant.RestSupported, supported && gap <= 1e-3f && presses && pose.Stretch == 1f,
+                () => $"{body} rests on {support} with gap {gap}, normal {supportNormal}, gravity {world.Gravity}, s = {pose.Stretch}");
+        }
+
+        if (conservative && world.Gravity == spec.Gravity && (pose.Mode == BodyMode.FreeSpace || pose.Mode == BodyMode.Rest || pose.Mode == BodyMode.Slide))
+        {
+            Vector3 local = (center - new Double3(spec.Offset)).ToVector3();
+            double energy = 0.5 * motion.Velocity.LengthSquared() - Vector3.Dot(spec.Gravity, local);
+            // The take-off lift raises a body by at most a few per cent of its size for a moment.
+            double slack = spec.Gravity.Length() * (0.05 * world.GetShape(body).Radius + 0.02 * MathF.Max(MathF.Max(world.GetShape(body).HalfExtents.X, world.GetShape(body).HalfLength), 0.05f)) + 1e-4 * Math.Abs(energy) + 1e-4;
+            double? previous = track.Energy;
+            report.Check(Invariant.Energy, previous is null || energy <= previous.Value + slack,
+                () => string.Create(CultureInfo.InvariantCulture, $"{body} {pose.Mode} energy {energy} after {previous} (+{energy - previous}) at t = {world.Time}"));
+            track.Energy = previous is null ? energy : Math.Min(previous.Value, energy);
+        }
+    }
+
+    /// <summary>A one-line summary of what a set of runs checked (for docs/reliability.md and the soak).</summary>
+    public static string Summary(RunReport report, int worlds)
+    {
+        var s = new StringBuilder();
+        s.Append(CultureInfo.InvariantCulture, $"{worlds} worlds, {report.Steps} steps, {report.Events} events");
+        foreach (Invariant invariant in Enum.GetValues<Invariant>())
+        {
+            s.Append(CultureInfo.InvariantCulture, $"; {invariant} {report.Checks[(int)invariant]}");
+        }
+
+        s.Append(CultureInfo.InvariantCulture, $"; violations {report.Violations.Count}");
+        return s.ToString();
+    }
+}
