@@ -1,0 +1,72 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Reliability;
+
+/// <summary>Issue 9, item 3: a body turning at take-off must not dig into the surface it just left.</summary>
+public class TakeOffTests
+{
+    public static readonly object[] Bodies =
+    {
+        new object[] { "cylinder", ShapeDef.Cylinder(0.3f, 0.6f), "Figure1" },
+        new object[] { "cylinder", ShapeDef.Cylinder(0.3f, 0.6f), "Soft" },
+        new object[] { "cylinder", ShapeDef.Cylinder(0.3f, 0.6f), "Stiff" },
+        new object[] { "prism8", ShapeDef.Cylinder(0.3f, 0.6f, 8), "Figure1" },
+        new object[] { "box", ShapeDef.Box(new Vector3(0.6f, 0.3f, 0.4f)), "Figure1" },
+        new object[] { "box", ShapeDef.Box(new Vector3(0.6f, 0.3f, 0.4f)), "Soft" },
+    };
+
+    private static CartoonStyle StyleNamed(string name) => name switch
+    {
+        "Soft" => CartoonStyle.Soft,
+        "Stiff" => CartoonStyle.Stiff,
+        _ => CartoonStyle.Figure1,
+    };
+
+    [TestCaseSource(nameof(Bodies))]
+    public void TurningBody_NeverDipsBelowSurface_WhenItTakesOff(string name, ShapeDef shape, string style)
+    {
+        // Thrown at an angle onto a floor, the body turns from its impact axis to its take-off axis during the collision;
+        // watched every millisecond, above all just after each take-off.
+        var scene = new Scene();
+        scene.Add(ColliderDef.Floor());
+        BodyId body = scene.Body(new BodyDef
+        {
+            Shape = shape,
+            Position = new Vector3(0f, 2f, 0f),
+            Velocity = new Vector3(4f, -3f, 1f),
+            Orientation = Quaternion.CreateFromAxisAngle(Vector3.Normalize(new Vector3(0.3f, 0.2f, 1f)), 0.9f),
+            Style = StyleNamed(style),
+        });
+        double minGap = double.PositiveInfinity, minAfterTakeOff = double.PositiveInfinity;
+        int takeOffs = 0;
+        double lastTakeOff = double.NegativeInfinity;
+        for (int k = 0; k < 4000; k++)
+        {
+            scene.World.Step(1e-3f);
+            foreach (CartoonEvent e in scene.World.Events)
+            {
+                if (e.Kind == CartoonEventKind.TakeOff)
+                {
+                    takeOffs++;
+                    lastTakeOff = e.Time;
+                }
+            }
+
+            double gap = scene.MinGap(body);
+            minGap = Math.Min(minGap, gap);
+            if (scene.World.Time - lastTakeOff < 0.1)
+            {
+                minAfterTakeOff = Math.Min(minAfterTakeOff, gap);
+            }
+        }
+
+        TestContext.Out.WriteLine($"{name} {style}: take-offs {takeOffs}, min gap {minGap:E3} m, within 0.1 s after a take-off {minAfterTakeOff:E3} m");
+        Assert.That(takeOffs, Is.GreaterThan(0));
+        Assert.That(minAfterTakeOff, Is.GreaterThanOrEqualTo(-1e-4), "dig after take-off");
+        Assert.That(minGap, Is.GreaterThanOrEqualTo(-1e-4), "penetration");
+    }
+}
