@@ -11,8 +11,8 @@ public class HitchTests
 {
     private static (Scene Scene, BodyId Ball) Shaft()
     {
-        // A 0.25 m ball at 40 m/s between walls 2 m apart, 50 m above the floor: 13 wall hits in the first second
-        // (gravity is off during the collisions, so the ball falls slower than freely).
+        // A 0.25 m ball at 300 m/s between walls 2 m apart, 50 m above the floor: ~100 wall hits in the first second,
+        // more than the default budget of 64 events per step (gravity is off during the collisions).
         var scene = new Scene();
         scene.Add(ColliderDef.Floor());
         scene.Add(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-1f, 0f, 0f)));
@@ -21,7 +21,7 @@ public class HitchTests
         {
             Shape = ShapeDef.Sphere(0.25f),
             Position = new Vector3(0f, 50f, 0f),
-            Velocity = new Vector3(40f, 0f, 0f),
+            Velocity = new Vector3(300f, 0f, 0f),
             Style = CartoonStyle.Figure1.WithRestitution(1f),
         });
         return (scene, ball);
@@ -42,7 +42,7 @@ public class HitchTests
         Vector3 a = longScene.World.GetPose(longBall).Center;
         Vector3 b = shortScene.World.GetPose(shortBall).Center;
         TestContext.Out.WriteLine($"one 1 s step: {impacts} impacts, centre {a}, mode {longScene.World.GetMode(longBall)}; 60 steps: centre {b}; distance {(a - b).Length():E3} m");
-        Assert.That(impacts, Is.GreaterThan(10));
+        Assert.That(impacts, Is.GreaterThan(64), "more impacts than the per-step budget of a 1/60 s step");
         Assert.That((a - b).Length(), Is.LessThanOrEqualTo(1e-3f));
     }
 

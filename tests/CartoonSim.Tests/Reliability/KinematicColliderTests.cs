@@ -13,19 +13,19 @@ public class KinematicColliderTests
     [Test]
     public void MovingWall_NeverPenetratesSquashingBall_WhenItClosesIn()
     {
-        // A ball squashes on the floor while a kinematic wall closes in at 3 m/s and stops with its face 0.55 m from the
-        // ball's axis (the squashed ball is 0.5/sqrt(0.5) = 0.71 m wide there): the wall must push the ball, not enter it.
+        // A ball squashes on the floor while a kinematic wall, touched by the squash (a pending contact), closes in at
+        // 2 m/s and stops with its face 0.3 m from the ball's axis: the wall must push the ball, not enter it.
         var scene = new Scene();
         scene.Add(ColliderDef.Floor());
-        var wallDef = ColliderDef.Box(new Vector3(2.5f, 2f, 0f), new Vector3(0.5f, 2f, 2f));
+        var wallDef = ColliderDef.Box(new Vector3(1.25f, 2f, 0f), new Vector3(0.5f, 2f, 2f));
         wallDef.IsKinematic = true;
         ColliderId wall = scene.Add(wallDef);
-        BodyId ball = scene.Body(new BodyDef { Position = new Vector3(0f, 1.5f, 0f), Velocity = new Vector3(0f, -8f, 0f) });
+        BodyId ball = scene.Body(new BodyDef { Position = new Vector3(0f, 0.6f, 0f), Velocity = new Vector3(0f, -8f, 0f) });
         double minWall = double.PositiveInfinity;
-        float x = 2.5f;
+        float x = 1.25f;
         for (int k = 0; k < 180; k++)
         {
-            x = MathF.Max(1.05f, x - 3f * Dt);
+            x = MathF.Max(0.8f, x - 2f * Dt);
             scene.World.MoveKinematic(wall, new Vector3(x, 2f, 0f));
             scene.World.Step(Dt);
             minWall = Math.Min(minWall, scene.Gap(ball, 1));

@@ -22,9 +22,10 @@ public class PlanarPlaneTests
     public void PlanarBody_CreatedInsideBox_IsPushedOutInThePlane()
     {
         var scene = new Scene(new WorldDef { Deformation = DeformationMode.Planar });
-        scene.Add(ColliderDef.Box(new Vector3(0f, -1f, 0f), new Vector3(3f, 1f, 3f)));
-        // Centre 0.3 m above the box top: the 0.5 m ball overlaps the box by 0.2 m.
-        BodyId ball = scene.Body(new BodyDef { Position = new Vector3(0.4f, 0.3f, 0f) });
+        // A 2D level tile: thin along z (0.5 m). The ball's centre 0.3 m below its top: the way out along z (0.75 m) is
+        // shorter than along y (0.8 m), and must not be taken.
+        scene.Add(ColliderDef.Box(new Vector3(0f, -1f, 0f), new Vector3(3f, 1f, 0.25f)));
+        BodyId ball = scene.Body(new BodyDef { Position = new Vector3(0.4f, -0.3f, 0f) });
         for (int k = 0; k < 120; k++)
         {
             scene.World.Step(1f / 60f);
@@ -39,12 +40,15 @@ public class PlanarPlaneTests
     public void PlanarBody_MovedIntoBox_IsPushedOutInThePlane()
     {
         var scene = new Scene(new WorldDef { Deformation = DeformationMode.Planar });
-        scene.Add(ColliderDef.Box(new Vector3(0f, -1f, 0f), new Vector3(3f, 1f, 3f)));
-        scene.Add(ColliderDef.Box(new Vector3(3.5f, 1f, 0f), new Vector3(0.5f, 1f, 3f)));
+        scene.Add(ColliderDef.Box(new Vector3(0f, -1f, 0f), new Vector3(3f, 1f, 0.25f)));
+        scene.Add(ColliderDef.Box(new Vector3(3.5f, 1f, 0f), new Vector3(0.5f, 1f, 0.25f)));
         BodyId ball = scene.Body(new BodyDef { Position = new Vector3(0f, 3f, 0f), Velocity = new Vector3(1f, 0f, 0f) });
         scene.World.Step(1f / 60f);
-        // Into the corner of the floor box and the wall box.
-        scene.World.SetPosition(ball, new Vector3(2.8f, 0.2f, 0f));
+        // Deep into the floor tile (centre 0.5 m below its top), then into the corner of the floor and wall tiles.
+        scene.World.SetPosition(ball, new Vector3(0.4f, -0.5f, 0f));
+        scene.World.Step(1f / 60f);
+        AssertInPlane(scene.World, ball, "after the first move");
+        scene.World.SetPosition(ball, new Vector3(2.8f, -0.2f, 0f));
         for (int k = 0; k < 120; k++)
         {
             scene.World.Step(1f / 60f);

@@ -12,7 +12,7 @@ public class SetStyleTests
     public void SetStyle_KeepsStateFinite_WhenPendingContactTakesOverWithLowerMaxStretch()
     {
         // A stretchy ball (s_max 3) thrown into a floor-wall corner queues the wall while squashing on the floor; its style
-        // then drops to s_max 1.1 (below its s_in) mid-collision, before the pending contact takes over.
+        // then drops to s_max 1, s_min 0.1 mid-collision (s_in above the new s_max), before the pending contact takes over.
         var scene = new Scene();
         scene.Add(ColliderDef.Floor());
         scene.Add(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(0.75f, 0f, 0f)));
@@ -24,7 +24,7 @@ public class SetStyleTests
             scene.World.Step(1f / 120f);
             if (!changed && scene.World.GetPendingContactCount(ball) > 0)
             {
-                scene.World.SetStyle(ball, CartoonStyle.Figure1.WithLimits(1.1f, 0.8f));
+                scene.World.SetStyle(ball, CartoonStyle.Figure1.WithLimits(1f, 0.1f));
                 changed = true;
             }
 

@@ -69,4 +69,41 @@ public class TakeOffTests
         Assert.That(minAfterTakeOff, Is.GreaterThanOrEqualTo(-1e-4), "dig after take-off");
         Assert.That(minGap, Is.GreaterThanOrEqualTo(-1e-4), "penetration");
     }
+
+    [TestCase("box", 3f)]
+    [TestCase("box", 6f)]
+    [TestCase("cylinder", 6f)]
+    public void BodyTakingOffFromSlidingPaddle_NeverDipsIntoIt(string name, float paddleSpeed)
+    {
+        // Dropped onto a wide kinematic paddle that slides sideways: the body leaves it with the paddle's speed added, so
+        // its free-flight axis turns from the bounce's relative direction to the world one at take-off.
+        var scene = new Scene();
+        var paddleDef = ColliderDef.Box(new Vector3(0f, -0.25f, 0f), new Vector3(50f, 0.25f, 50f));
+        paddleDef.IsKinematic = true;
+        ColliderId paddle = scene.Add(paddleDef);
+        ShapeDef shape = name == "box" ? ShapeDef.Box(new Vector3(0.6f, 0.3f, 0.4f)) : ShapeDef.Cylinder(0.3f, 0.6f);
+        BodyId body = scene.Body(new BodyDef { Shape = shape, Position = new Vector3(0f, 2f, 0f) });
+        double minGap = double.PositiveInfinity, lastTakeOff = double.NegativeInfinity;
+        int takeOffs = 0;
+        const float dt = 1f / 240f;
+        for (int k = 1; k <= 720; k++)
+        {
+            scene.World.MoveKinematic(paddle, new Vector3(paddleSpeed * k * dt, -0.25f, 0f));
+            scene.World.Step(dt);
+            foreach (CartoonEvent e in scene.World.Events)
+            {
+                if (e.Kind == CartoonEventKind.TakeOff)
+                {
+                    takeOffs++;
+                    lastTakeOff = e.Time;
+                }
+            }
+
+            minGap = Math.Min(minGap, scene.MinGap(body));
+        }
+
+        TestContext.Out.WriteLine($"{name} on a paddle at {paddleSpeed} m/s: take-offs {takeOffs}, min gap {minGap:E3} m (last take-off {lastTakeOff:F3} s)");
+        Assert.That(takeOffs, Is.GreaterThan(0));
+        Assert.That(minGap, Is.GreaterThanOrEqualTo(-1e-4));
+    }
 }
