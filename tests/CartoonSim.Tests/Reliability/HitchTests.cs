@@ -42,8 +42,8 @@ public class HitchTests
         Vector3 a = longScene.World.GetPose(longBall).Center;
         Vector3 b = shortScene.World.GetPose(shortBall).Center;
         TestContext.Out.WriteLine($"one 1 s step: {impacts} impacts, centre {a}, mode {longScene.World.GetMode(longBall)}; 60 steps: centre {b}; distance {(a - b).Length():E3} m");
-        Assert.That(impacts, Is.GreaterThan(64), "more impacts than the per-step budget of a 1/60 s step");
         Assert.That((a - b).Length(), Is.LessThanOrEqualTo(1e-3f));
+        Assert.That(impacts, Is.GreaterThan(64), "more impacts than the per-step budget of a 1/60 s step");
     }
 
     [Test]

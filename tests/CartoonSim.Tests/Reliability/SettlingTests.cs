@@ -1,6 +1,7 @@
 using System;
 using System.Numerics;
 using CartoonSim.Colliders;
+using CartoonSim.Shapes;
 using NUnit.Framework;
 
 namespace CartoonSim.Tests.Reliability;
@@ -48,5 +49,33 @@ public class SettlingTests
         TestContext.Out.WriteLine($"collision from impact to settling: still {still:F3} s, with {sideways} m/s sideways {sliding:F3} s");
         Assert.That(still, Is.LessThan(3.0));
         Assert.That(sliding, Is.LessThanOrEqualTo(still * 1.05), "the slow sideways speed must not slow the un-squash down");
+    }
+
+    [TestCase(0.05f)]
+    [TestCase(0.15f)]
+    public void SlideEndingInRest_RestsOnTheSlope_WithoutPenetrating(float tilt)
+    {
+        // A 0.3 m soft-and-heavy ball lands on a gentle slope (friction holds it), slides, and comes to rest: as it rounds
+        // up from its slide stretch it must stay out of the slope, and stay there at rest.
+        var scene = new Scene();
+        Vector3 n = Vector3.Transform(Vector3.UnitY, Quaternion.CreateFromAxisAngle(Vector3.UnitZ, tilt));
+        scene.Add(ColliderDef.HalfSpace(n, Vector3.Zero));
+        BodyId ball = scene.Body(new BodyDef { Shape = ShapeDef.Sphere(0.3f), Position = n * 0.31f, Velocity = new Vector3(4f, -1f, 1.2f), Style = CartoonStyle.SoftAndHeavy });
+        double minGap = double.PositiveInfinity;
+        BodyMode deepest = BodyMode.FreeSpace;
+        for (int k = 0; k < 600; k++)
+        {
+            scene.World.Step(1f / 60f);
+            double gap = scene.MinGap(ball);
+            if (gap < minGap)
+            {
+                minGap = gap;
+                deepest = scene.World.GetMode(ball);
+            }
+        }
+
+        TestContext.Out.WriteLine($"slope {tilt} rad: min gap {minGap:E3} m (in {deepest}), final mode {scene.World.GetMode(ball)}, gap at the end {scene.MinGap(ball):E3} m");
+        Assert.That(scene.World.GetMode(ball), Is.EqualTo(BodyMode.Rest));
+        Assert.That(minGap, Is.GreaterThanOrEqualTo(-1e-4));
     }
 }

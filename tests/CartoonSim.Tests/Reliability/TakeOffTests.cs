@@ -106,4 +106,41 @@ public class TakeOffTests
         Assert.That(takeOffs, Is.GreaterThan(0));
         Assert.That(minGap, Is.GreaterThanOrEqualTo(-1e-4));
     }
+
+    [Test]
+    public void RenderPose_NeverDipsBelowFloor_BetweenStepEnds_AfterATakeOff()
+    {
+        // A tall soft box bouncing on a floor, drawn at five times inside every 1/60 s step (GetPose(body, TimeAt(a))):
+        // after its third take-off it comes back down turning, and every drawn pose must stay out of the floor too.
+        var scene = new Scene();
+        scene.Add(ColliderDef.Floor());
+        BodyId box = scene.Body(new BodyDef
+        {
+            Shape = ShapeDef.Box(new Vector3(0.3f, 0.5f, 0.4f)),
+            Position = new Vector3(0f, 2f, 0f),
+            Velocity = new Vector3(-0.033768956f, 0f, -0.11576198f),
+            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, 1.9491813f),
+            Style = CartoonStyle.Soft,
+        });
+        double minEnd = double.PositiveInfinity, minDrawn = double.PositiveInfinity, worstTime = 0;
+        for (int k = 0; k < 180; k++)
+        {
+            scene.World.Step(1f / 60f);
+            minEnd = Math.Min(minEnd, scene.MinGap(box));
+            for (int a = 1; a < 4; a++)
+            {
+                double time = scene.World.TimeAt(a / 4f);
+                double gap = Gauge.Gap(scene.World.GetPose(box, time), scene.World.GetShape(box), scene.Colliders[0].Def, scene.PoseOf(scene.Colliders[0].Id));
+                if (gap < minDrawn)
+                {
+                    minDrawn = gap;
+                    worstTime = time;
+                }
+            }
+        }
+
+        TestContext.Out.WriteLine($"min gap at step ends {minEnd:E3} m; of the drawn in-between poses {minDrawn:E3} m at t {worstTime:F4} s");
+        Assert.That(minEnd, Is.GreaterThanOrEqualTo(-1e-4));
+        Assert.That(minDrawn, Is.GreaterThanOrEqualTo(-1e-4));
+    }
 }
