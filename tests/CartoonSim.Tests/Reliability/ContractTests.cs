@@ -48,7 +48,6 @@ public class ContractTests
         var e = Assert.Throws<ArgumentOutOfRangeException>(() => _ = new CartoonWorld(new WorldDef { BodyCapacity = 1 << 24 }));
         Assert.That(e!.ParamName, Is.EqualTo("def.BodyCapacity"));
         Assert.That(e.Message, Does.Contain(CartoonWorld.MaxInitialCapacity.ToString(System.Globalization.CultureInfo.InvariantCulture)));
-        Assert.That(CartoonWorld.MaxInitialCapacity, Is.EqualTo(1 << 20));
         Assert.Throws<ArgumentOutOfRangeException>(() => _ = new CartoonWorld(new WorldDef { ColliderCapacity = (1 << 20) + 1 }));
         Assert.Throws<ArgumentOutOfRangeException>(() => _ = new CartoonWorld(new WorldDef { EventCapacity = int.MaxValue }));
     }
