@@ -53,6 +53,44 @@ public sealed class SceneBody : IEquatable<SceneBody>
     /// <summary>The game's tag for the body.</summary>
     public int UserTag { get; }
 
+    /// <summary>Which bodies and colliders the body touches (default <see cref="CollisionFilter.Default"/>: everything).</summary>
+    public CollisionFilter Filter { get; init; } = CollisionFilter.Default;
+
+    /// <summary>Mass (kg) for body-body impacts, finite and &gt;= 0; 0 (the default) takes <see cref="Density"/> times the shape's volume.</summary>
+    /// <exception cref="ArgumentOutOfRangeException">The value is negative or not finite.</exception>
+    public float Mass
+    {
+        get => _mass;
+        init
+        {
+            if (!(value >= 0f) || !float.IsFinite(value))
+            {
+                throw new ArgumentOutOfRangeException("mass", value, $"mass must be finite and >= 0 (0: from the density); got {value}.");
+            }
+
+            _mass = value;
+        }
+    }
+
+    /// <summary>Density (kg/m^3) used when <see cref="Mass"/> is 0, finite and &gt; 0. Default 1.</summary>
+    /// <exception cref="ArgumentOutOfRangeException">The value is not finite or not positive.</exception>
+    public float Density
+    {
+        get => _density;
+        init
+        {
+            if (!(value > 0f) || !float.IsFinite(value))
+            {
+                throw new ArgumentOutOfRangeException("density", value, $"density must be finite and > 0; got {value}.");
+            }
+
+            _density = value;
+        }
+    }
+
+    private readonly float _mass;
+    private readonly float _density = 1f;
+
     /// <summary>The core def; builds the hull for hull shapes.</summary>
     public BodyDef ToBodyDef() => new()
     {
@@ -61,13 +99,17 @@ public sealed class SceneBody : IEquatable<SceneBody>
         Velocity = Velocity,
         Orientation = Orientation,
         Style = Style,
+        Filter = Filter,
+        Mass = Mass,
+        Density = Density,
         UserTag = UserTag,
     };
 
     /// <inheritdoc />
     public bool Equals(SceneBody? other) =>
         other is not null && Shape.Equals(other.Shape) && Position == other.Position && Velocity == other.Velocity &&
-        Orientation == other.Orientation && Style == other.Style && UserTag == other.UserTag;
+        Orientation == other.Orientation && Style == other.Style && UserTag == other.UserTag && Filter == other.Filter &&
+        Mass.Equals(other.Mass) && Density.Equals(other.Density);
 
     /// <inheritdoc />
     public override bool Equals(object? obj) => Equals(obj as SceneBody);

@@ -27,6 +27,7 @@ public sealed class SceneDef : IEquatable<SceneDef>
         ArgumentNullException.ThrowIfNull(name);
         ArgumentNullException.ThrowIfNull(bodies);
         ArgumentNullException.ThrowIfNull(colliders);
+        ThrowIfLoneSurrogate(name, nameof(name));
         Validate.Finite(gravity, nameof(gravity));
         if (deformation != DeformationMode.Volume && deformation != DeformationMode.Planar)
         {
@@ -54,6 +55,7 @@ public sealed class SceneDef : IEquatable<SceneDef>
         if (deformation == DeformationMode.Planar)
         {
             ValidatePlanar(gravity, _bodies);
+            ValidatePlanar(_colliders);
         }
 
         Name = name;
@@ -117,6 +119,10 @@ public sealed class SceneDef : IEquatable<SceneDef>
         for (int i = 0; i < colliderDefs.Length; i++)
         {
             colliderIds[i] = world.AddCollider(colliderDefs[i]);
+            if (_colliders[i].Motion is { Kind: KinematicMotionKind.Velocity } motion)
+            {
+                world.SetKinematicVelocity(colliderIds[i], motion.LinearVelocity, motion.AngularVelocity);
+            }
         }
 
         return new SceneInstance(this, world, bodyIds, colliderIds);
@@ -155,6 +161,77 @@ public sealed class SceneDef : IEquatable<SceneDef>
             if (z.Z < 0.999f)
             {
                 throw new ArgumentOutOfRangeException($"bodies[{i}].orientation", bodies[i].Orientation, "orientation must be a rotation about z for planar deformation.");
+            }
+        }
+    }
+
+    /// <summary>Kinematic scripts of a planar scene move in the XY plane and turn about z; half-spaces stand upright.</summary>
+    private static void ValidatePlanar(SceneCollider[] colliders)
+    {
+        for (int i = 0; i < colliders.Length; i++)
+        {
+            SceneCollider c = colliders[i];
+            string path = $"colliders[{i}]";
+            if (c.Kind == ColliderKind.HalfSpace && c.Normal.Z != 0f)
+            {
+                throw new ArgumentOutOfRangeException($"{path}.normal", c.Normal, "normal must have z = 0 for planar deformation (a tilted plane would push bodies out of the XY plane).");
+            }
+
+            if (c.Motion is not KinematicMotion motion)
+            {
+                continue;
+            }
+
+            if (motion.Kind == KinematicMotionKind.Velocity)
+            {
+                if (motion.LinearVelocity.Z != 0f)
+                {
+                    throw new ArgumentOutOfRangeException($"{path}.motion.linear", motion.LinearVelocity, "linear must have z = 0 for planar deformation (colliders move in the XY plane).");
+                }
+
+                if (motion.AngularVelocity.X != 0f || motion.AngularVelocity.Y != 0f)
+                {
+                    throw new ArgumentOutOfRangeException($"{path}.motion.angular", motion.AngularVelocity, "angular must have x = y = 0 for planar deformation (colliders turn about z).");
+                }
+
+                continue;
+            }
+
+            Quaternion start = Quaternion.Normalize(c.Orientation);
+            WaypointTrack track = c.Track!;
+            for (int k = 1; k < track.Count; k++)
+            {
+                string name = $"{path}.motion.waypoints[{k - 1}]";
+                var (_, position, orientation) = track.Knot(k);
+                if (position.Z != c.Position.Z)
+                {
+                    throw new ArgumentOutOfRangeException($"{name}.position", position, $"position must keep the collider's z ({c.Position.Z}) for planar deformation (colliders move in the XY plane).");
+                }
+
+                // The turn from the start pose, in the world frame, must be about z.
+                Quaternion turn = Quaternion.Normalize(orientation * Quaternion.Conjugate(start));
+                if (MathF.Abs(turn.X) > PlanarTurnTolerance || MathF.Abs(turn.Y) > PlanarTurnTolerance)
+                {
+                    throw new ArgumentOutOfRangeException($"{name}.orientation", orientation, "orientation must differ from the collider's by a rotation about z for planar deformation.");
+                }
+            }
+        }
+    }
+
+    /// <summary>Largest x or y component of a planar collider's turn quaternion (about 0.01 degrees off the z axis).</summary>
+    private const float PlanarTurnTolerance = 1e-4f;
+
+    private static void ThrowIfLoneSurrogate(string text, string name)
+    {
+        for (int i = 0; i < text.Length; i++)
+        {
+            if (char.IsHighSurrogate(text[i]) && i + 1 < text.Length && char.IsLowSurrogate(text[i + 1]))
+            {
+                i++;
+            }
+            else if (char.IsSurrogate(text[i]))
+            {
+                throw new ArgumentException($"{name} must be valid UTF-16 text; it has a lone surrogate U+{(int)text[i]:X4} at index {i}.", name);
             }
         }
     }

@@ -203,6 +203,61 @@ public static class SceneLibrary
         return new SceneDef("breakout-field", Vector3.Zero, DeformationMode.Planar, bodies, colliders);
     }
 
+    /// <summary>User tag of the kinematic paddle of <see cref="SweepingPaddle"/> and the spinning bar of <see cref="Windmill"/>.</summary>
+    public const int ScriptedTag = 3;
+
+    /// <summary>Half extents (m) of the <see cref="SweepingPaddle"/> paddle box.</summary>
+    public static readonly Vector3 PaddleHalfExtents = new(1.5f, 0.15f, 1f);
+
+    /// <summary>
+    /// A kinematic paddle following timed waypoints: it starts at (-6, 1, 0), sweeps in under a 0.5 m ball (Figure 1
+    /// style) dropped from (0, 6, 0) by 0.8 s, holds while the ball lands on it, flips up 0.5 m and 20 degrees about z
+    /// by 1.6 s, levels back by 2.4 s and sweeps out to (6, 1, 0) by 3.2 s, where it stays. Floor at y = 0.
+    /// Collider 1 is the paddle (tag <see cref="ScriptedTag"/>).
+    /// </summary>
+    public static SceneDef SweepingPaddle()
+    {
+        var ball = new SceneBody(SceneShape.Sphere(0.5f), new Vector3(0f, 6f, 0f), Vector3.Zero, CartoonStyle.Figure1);
+        Quaternion tilted = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, 20f * MathF.PI / 180f);
+        KinematicMotion path = KinematicMotion.Path(
+        [
+            new KinematicWaypoint(0.8, new Vector3(0f, 1f, 0f)),
+            new KinematicWaypoint(1.2, new Vector3(0f, 1f, 0f)),
+            new KinematicWaypoint(1.6, new Vector3(0f, 1.5f, 0f), tilted),
+            new KinematicWaypoint(2.4, new Vector3(0f, 1f, 0f), Quaternion.Identity),
+            new KinematicWaypoint(3.2, new Vector3(6f, 1f, 0f)),
+        ]);
+        SceneCollider paddle = SceneCollider.Box(new Vector3(-6f, 1f, 0f), PaddleHalfExtents, isKinematic: true, userTag: ScriptedTag).WithMotion(path);
+        return new SceneDef("sweeping-paddle", EarthGravity, DeformationMode.Volume, [ball], [Floor(), paddle]);
+    }
+
+    /// <summary>Angular velocity (rad/s) of the <see cref="Windmill"/> bar: clockwise about z.</summary>
+    public static readonly Vector3 WindmillSpin = new(0f, 0f, -2f);
+
+    /// <summary>
+    /// A planar scene driven by a velocity script: a kinematic 4 m bar centred at (0, 3, 0) spins clockwise at
+    /// <see cref="WindmillSpin"/> for ever, batting two 0.3 m balls (light and rigid) dropped onto it; floor at y = 0,
+    /// walls at x = +-8. Collider 1 is the bar (tag <see cref="ScriptedTag"/>).
+    /// </summary>
+    public static SceneDef Windmill()
+    {
+        SceneBody[] balls =
+        [
+            new(SceneShape.Sphere(0.3f), new Vector3(1.2f, 6f, 0f), Vector3.Zero, CartoonStyle.LightAndRigid, 0),
+            new(SceneShape.Sphere(0.3f), new Vector3(-1.5f, 7.5f, 0f), Vector3.Zero, CartoonStyle.LightAndRigid, 1),
+        ];
+        SceneCollider bar = SceneCollider.Box(new Vector3(0f, 3f, 0f), new Vector3(2f, 0.15f, 0.5f), isKinematic: true, userTag: ScriptedTag)
+            .WithMotion(KinematicMotion.Velocity(Vector3.Zero, WindmillSpin));
+        SceneCollider[] colliders =
+        [
+            Floor(),
+            bar,
+            SceneCollider.HalfSpace(Vector3.UnitX, new Vector3(-8f, 0f, 0f), userTag: WallTag),
+            SceneCollider.HalfSpace(-Vector3.UnitX, new Vector3(8f, 0f, 0f), userTag: WallTag),
+        ];
+        return new SceneDef("windmill", EarthGravity, DeformationMode.Planar, balls, colliders);
+    }
+
     /// <summary>Half the inner side of the <see cref="BallInBox"/> cube (m): its walls are the planes x, y, z = +-10.</summary>
     public const float BoxHalfSize = 10f;
 

@@ -19,10 +19,16 @@ public static class SceneReader
 
     /// <summary>Reads and parses the scene file at <paramref name="path"/> (the file name appears in error messages).</summary>
     /// <exception cref="SceneFormatException">The file is not a valid scene.</exception>
-    /// <exception cref="IOException">The file cannot be read.</exception>
+    /// <exception cref="IOException">The file cannot be read (missing, a directory, ...).</exception>
+    /// <exception cref="UnauthorizedAccessException">The file may not be read.</exception>
     public static SceneDef Load(string path)
     {
         ArgumentNullException.ThrowIfNull(path);
+        if (Directory.Exists(path))
+        {
+            throw new IOException($"'{path}' is a directory, not a scene file.");
+        }
+
         return Parse(File.ReadAllText(path), Path.GetFileName(path));
     }
 
@@ -42,11 +48,51 @@ public static class SceneReader
             string where = ex.LineNumber is long line ? $"line {line + 1}, column {(ex.BytePositionInLine ?? 0) + 1}" : "$";
             throw new SceneFormatException(fileName, where, "invalid JSON: " + FirstSentence(ex.Message), ex);
         }
+        catch (ArgumentException ex) when (FindLoneSurrogate(json) >= 0)
+        {
+            // The text itself (not an escape in it) holds half a surrogate pair: it cannot be transcoded to UTF-8.
+            int at = FindLoneSurrogate(json);
+            throw new SceneFormatException(fileName, LineAndColumn(json, at), $"invalid text: a lone UTF-16 surrogate U+{(int)json[at]:X4} (half of a surrogate pair)", ex);
+        }
 
         using (document)
         {
             return new Parser(fileName).Scene(document.RootElement);
         }
+    }
+
+    /// <summary>Index of the first char of <paramref name="text"/> that is half of a surrogate pair, or -1.</summary>
+    internal static int FindLoneSurrogate(string text)
+    {
+        for (int i = 0; i < text.Length; i++)
+        {
+            if (char.IsHighSurrogate(text[i]) && i + 1 < text.Length && char.IsLowSurrogate(text[i + 1]))
+            {
+                i++;
+            }
+            else if (char.IsSurrogate(text[i]))
+            {
+                return i;
+            }
+        }
+
+        return -1;
+    }
+
+    private static string LineAndColumn(string text, int index)
+    {
+        int line = 1;
+        int start = 0;
+        for (int i = 0; i < index; i++)
+        {
+            if (text[i] == '\n')
+            {
+                line++;
+                start = i + 1;
+            }
+        }
+
+        return $"line {line}, column {index - start + 1}";
     }
 
     private static string FirstSentence(string message)
@@ -71,6 +117,9 @@ public static class SceneReader
         int cut = message.IndexOf(" (Parameter '", StringComparison.Ordinal);
         return cut >= 0 ? message[..cut] : message;
     }
+
+    /// <summary>The text a style's <c>maxPhaseDuration</c> takes for "no cap" (+infinity).</summary>
+    internal const string Infinity = "infinity";
 
     private sealed class Parser(string fileName)
     {
@@ -153,14 +202,19 @@ public static class SceneReader
 
         private SceneBody Body(JsonElement e, string path)
         {
-            var o = new Obj(this, e, path, "shape", "position", "velocity", "orientation", "style", "userTag");
+            var o = new Obj(this, e, path, "shape", "position", "velocity", "orientation", "style", "mass", "density", "filter", "userTag");
             SceneShape shape = Shape(o.Required("shape"), Join(path, "shape"));
             Vector3 position = Vec3(o.Required("position"), Join(path, "position"));
             Vector3 velocity = o.Optional("velocity") is JsonElement v ? Vec3(v, Join(path, "velocity")) : Vector3.Zero;
             Quaternion orientation = o.Optional("orientation") is JsonElement q ? Quat(q, Join(path, "orientation")) : Quaternion.Identity;
             CartoonStyle style = o.Optional("style") is JsonElement s ? Style(s, Join(path, "style")) : CartoonStyle.Default;
             int userTag = o.Optional("userTag") is JsonElement t ? Int(t, Join(path, "userTag")) : 0;
-            return Core(path, () => new SceneBody(shape, position, velocity, orientation, style, userTag));
+            float mass = o.Optional("mass") is JsonElement m ? Number(m, Join(path, "mass")) : 0f;
+            float density = o.Optional("density") is JsonElement d ? Number(d, Join(path, "density")) : 1f;
+            CollisionFilter filter = o.Optional("filter") is JsonElement f ? Filter(f, Join(path, "filter")) : CollisionFilter.Default;
+
+            // SceneBody's parameter names are the JSON field names (mass, density, ...).
+            return Core(path, () => new SceneBody(shape, position, velocity, orientation, style, userTag) { Mass = mass, Density = density, Filter = filter });
         }
 
         private SceneShape Shape(JsonElement e, string path)
@@ -203,45 +257,100 @@ public static class SceneReader
         private SceneCollider Collider(JsonElement e, string path)
         {
             string kind = KindOf(e, path, "halfSpace", "box", "hull");
-            bool kinematic = false;
-            int userTag = 0;
-            void Common(in Obj o)
-            {
-                kinematic = o.Optional("kinematic") is JsonElement k && Bool(k, Join(path, "kinematic"));
-                userTag = o.Optional("userTag") is JsonElement t ? Int(t, Join(path, "userTag")) : 0;
-            }
-
+            SceneCollider collider;
+            Obj o;
             switch (kind)
             {
                 case "halfSpace":
                 {
-                    var o = new Obj(this, e, path, "kind", "normal", "point", "kinematic", "userTag");
+                    o = new Obj(this, e, path, "kind", "normal", "point", "kinematic", "motion", "filter", "userTag");
                     Vector3 normal = Vec3(o.Required("normal"), Join(path, "normal"));
                     Vector3 point = Vec3(o.Required("point"), Join(path, "point"));
-                    Common(o);
-                    return Core(path, () => SceneCollider.HalfSpace(normal, point, kinematic, userTag));
+                    var (kinematic, userTag) = Common(o, path);
+                    collider = Core(path, () => SceneCollider.HalfSpace(normal, point, kinematic, userTag));
+                    break;
                 }
 
                 case "box":
                 {
-                    var o = new Obj(this, e, path, "kind", "center", "halfExtents", "orientation", "kinematic", "userTag");
+                    o = new Obj(this, e, path, "kind", "center", "halfExtents", "orientation", "kinematic", "motion", "filter", "userTag");
                     Vector3 center = Vec3(o.Required("center"), Join(path, "center"));
                     Vector3 halfExtents = Vec3(o.Required("halfExtents"), Join(path, "halfExtents"));
                     Quaternion orientation = o.Optional("orientation") is JsonElement q ? Quat(q, Join(path, "orientation")) : Quaternion.Identity;
-                    Common(o);
-                    return Core(path, () => SceneCollider.Box(center, halfExtents, orientation, kinematic, userTag));
+                    var (kinematic, userTag) = Common(o, path);
+                    collider = Core(path, () => SceneCollider.Box(center, halfExtents, orientation, kinematic, userTag));
+                    break;
                 }
 
                 default:
                 {
-                    var o = new Obj(this, e, path, "kind", "points", "position", "orientation", "kinematic", "userTag");
+                    o = new Obj(this, e, path, "kind", "points", "position", "orientation", "kinematic", "motion", "filter", "userTag");
                     Vector3[] points = Points(o.Required("points"), Join(path, "points"));
                     Vector3 position = Vec3(o.Required("position"), Join(path, "position"));
                     Quaternion orientation = o.Optional("orientation") is JsonElement q ? Quat(q, Join(path, "orientation")) : Quaternion.Identity;
-                    Common(o);
-                    return Core(path, () => SceneCollider.Hull(points, position, orientation, kinematic, userTag));
+                    var (kinematic, userTag) = Common(o, path);
+                    collider = Core(path, () => SceneCollider.Hull(points, position, orientation, kinematic, userTag));
+                    break;
                 }
             }
+
+            if (o.Optional("filter") is JsonElement f)
+            {
+                collider = collider.WithFilter(Filter(f, Join(path, "filter")));
+            }
+
+            if (o.Optional("motion") is JsonElement m)
+            {
+                KinematicMotion motion = Motion(m, Join(path, "motion"));
+                SceneCollider still = collider;
+
+                // WithMotion names its fields from the collider (motion.angular, motion.waypoints[1], ...).
+                collider = Core(path, () => still.WithMotion(motion));
+            }
+
+            return collider;
+        }
+
+        private (bool Kinematic, int UserTag) Common(in Obj o, string path) =>
+            (o.Optional("kinematic") is JsonElement k && Bool(k, Join(path, "kinematic")),
+             o.Optional("userTag") is JsonElement t ? Int(t, Join(path, "userTag")) : 0);
+
+        private KinematicMotion Motion(JsonElement e, string path)
+        {
+            string kind = KindOf(e, path, "velocity", "path");
+            if (kind == "velocity")
+            {
+                var o = new Obj(this, e, path, "kind", "linear", "angular");
+                Vector3 linear = o.Optional("linear") is JsonElement l ? Vec3(l, Join(path, "linear")) : Vector3.Zero;
+                Vector3 angular = o.Optional("angular") is JsonElement a ? Vec3(a, Join(path, "angular")) : Vector3.Zero;
+                return Core(path, () => KinematicMotion.Velocity(linear, angular));
+            }
+
+            var p = new Obj(this, e, path, "kind", "waypoints");
+            string listPath = Join(path, "waypoints");
+            var waypoints = new List<KinematicWaypoint>();
+            int i = 0;
+            foreach (JsonElement w in Array(p.Required("waypoints"), listPath))
+            {
+                string at = $"{listPath}[{i++}]";
+                var wo = new Obj(this, w, at, "time", "position", "orientation");
+                double time = Double(wo.Required("time"), Join(at, "time"));
+                Vector3 position = Vec3(wo.Required("position"), Join(at, "position"));
+                Quaternion? orientation = wo.Optional("orientation") is JsonElement q ? Quat(q, Join(at, "orientation")) : null;
+                waypoints.Add(new KinematicWaypoint(time, position, orientation));
+            }
+
+            return Core(path, () => KinematicMotion.Path(waypoints.ToArray()));
+        }
+
+        private CollisionFilter Filter(JsonElement e, string path)
+        {
+            var o = new Obj(this, e, path, "category", "mask", "group");
+            CollisionFilter d = CollisionFilter.Default;
+            uint category = o.Optional("category") is JsonElement c ? UInt(c, Join(path, "category")) : d.Category;
+            uint mask = o.Optional("mask") is JsonElement m ? UInt(m, Join(path, "mask")) : d.Mask;
+            int group = o.Optional("group") is JsonElement g ? Int(g, Join(path, "group")) : d.Group;
+            return new CollisionFilter(category, mask, group);
         }
 
         private CartoonStyle Style(JsonElement e, string path)
@@ -251,7 +360,8 @@ public static class SceneReader
                 return Preset(e, path);
             }
 
-            var o = new Obj(this, e, path, "preset", "restitution", "maxStretch", "minSquash", "stretchRate", "squashRate", "restSpeed");
+            var o = new Obj(this, e, path, "preset", "restitution", "maxStretch", "minSquash", "stretchRate", "squashRate", "restSpeed",
+                "maxPhaseDuration", "neverRest", "friction", "rolls", "rollingFriction");
             CartoonStyle b = o.Optional("preset") is JsonElement p ? Preset(p, Join(path, "preset")) : CartoonStyle.Default;
             float Field(string name, float fallback) => o.Optional(name) is JsonElement f ? Number(f, Join(path, name)) : fallback;
             float restitution = Field("restitution", b.Restitution);
@@ -262,7 +372,29 @@ public static class SceneReader
             float restSpeed = Field("restSpeed", b.RestSpeed);
 
             // CartoonStyle's parameter names are the JSON field names, so Core() yields e.g. bodies[2].style.restitution.
-            return Core(path, () => new CartoonStyle(restitution, maxStretch, minSquash, stretchRate, squashRate, restSpeed));
+            CartoonStyle style = Core(path, () => new CartoonStyle(restitution, maxStretch, minSquash, stretchRate, squashRate, restSpeed));
+
+            // The settings the constructor does not take: the preset's unless given.
+            float maxPhase = b.MaxPhaseDuration;
+            if (o.Optional("maxPhaseDuration") is JsonElement mp)
+            {
+                string at = Join(path, "maxPhaseDuration");
+                maxPhase = mp.ValueKind == JsonValueKind.String && mp.ValueEquals(Infinity) ? float.PositiveInfinity
+                    : mp.ValueKind == JsonValueKind.Number ? Number(mp, at)
+                    : throw Error(at, $"expected a number > 0 or \"{Infinity}\" (no cap), got {Kind(mp)}");
+                if (!(maxPhase > 0f))
+                {
+                    throw Error(at, $"maxPhaseDuration must be > 0 (seconds) or \"{Infinity}\"; got {mp.GetRawText()}");
+                }
+            }
+
+            bool neverRest = o.Optional("neverRest") is JsonElement nr ? Bool(nr, Join(path, "neverRest")) : b.NeverRest;
+            float friction = Field("friction", b.Friction);
+            bool rolls = o.Optional("rolls") is JsonElement r ? Bool(r, Join(path, "rolls")) : b.Rolls;
+            float rollingFriction = Field("rollingFriction", b.RollingFriction);
+            style = style.WithMaxPhaseDuration(maxPhase).WithNeverRest(neverRest);
+            style = Core(path, () => style.WithFriction(friction));
+            return Core(path, () => style.WithRolling(rolls, rollingFriction));
         }
 
         private CartoonStyle Preset(JsonElement e, string path)
@@ -327,8 +459,43 @@ public static class SceneReader
             _ => throw Error(path, $"expected true or false, got {Kind(e)}"),
         };
 
-        private string String(JsonElement e, string path) =>
-            e.ValueKind == JsonValueKind.String ? e.GetString()! : throw Error(path, $"expected a string, got {Kind(e)}");
+        private string String(JsonElement e, string path)
+        {
+            if (e.ValueKind != JsonValueKind.String)
+            {
+                throw Error(path, $"expected a string, got {Kind(e)}");
+            }
+
+            try
+            {
+                return e.GetString()!;
+            }
+            catch (InvalidOperationException ex)
+            {
+                // An escape such as "\uD800" that is half of a surrogate pair.
+                throw Error(path, $"expected valid UTF-16 text; the string {e.GetRawText()} has a lone surrogate escape (\\uD800-\\uDFFF must come in high-low pairs)", ex);
+            }
+        }
+
+        private double Double(JsonElement e, string path)
+        {
+            if (e.ValueKind != JsonValueKind.Number)
+            {
+                throw Error(path, $"expected a number, got {Kind(e)}");
+            }
+
+            return e.TryGetDouble(out double value) && double.IsFinite(value) ? value : throw Error(path, $"expected a finite number, got {e.GetRawText()}");
+        }
+
+        private uint UInt(JsonElement e, string path)
+        {
+            if (e.ValueKind != JsonValueKind.Number)
+            {
+                throw Error(path, $"expected an integer, got {Kind(e)}");
+            }
+
+            return e.TryGetUInt32(out uint value) ? value : throw Error(path, $"expected an unsigned 32-bit integer in [0, 4294967295], got {e.GetRawText()}");
+        }
 
         private Vector3 Vec3(JsonElement e, string path)
         {
@@ -392,14 +559,24 @@ public static class SceneReader
                 var seen = new HashSet<string>(StringComparer.Ordinal);
                 foreach (JsonProperty p in element.EnumerateObject())
                 {
-                    if (System.Array.IndexOf(allowed, p.Name) < 0)
+                    string name;
+                    try
                     {
-                        throw parser.Error(Join(path, p.Name), $"unknown property; expected one of {string.Join(", ", allowed)}");
+                        name = p.Name;
+                    }
+                    catch (InvalidOperationException ex)
+                    {
+                        throw parser.Error(path, "a property name has a lone surrogate escape (\\uD800-\\uDFFF must come in high-low pairs); expected valid UTF-16 text", ex);
                     }
 
-                    if (!seen.Add(p.Name))
+                    if (System.Array.IndexOf(allowed, name) < 0)
                     {
-                        throw parser.Error(Join(path, p.Name), "duplicate property");
+                        throw parser.Error(Join(path, name), $"unknown property; expected one of {string.Join(", ", allowed)}");
+                    }
+
+                    if (!seen.Add(name))
+                    {
+                        throw parser.Error(Join(path, name), "duplicate property");
                     }
                 }
             }

@@ -84,24 +84,125 @@ public static class SceneWriter
         WriteVector(w, "position", body.Position);
         WriteVector(w, "velocity", body.Velocity);
         WriteRaw(w, "orientation", Quat(body.Orientation));
-        if (StylePresets.TryGetName(body.Style, out string preset))
+        WriteStyle(w, body.Style);
+        if (body.Mass != 0f)
+        {
+            w.WriteNumber("mass", body.Mass);
+        }
+
+        if (body.Density != 1f)
+        {
+            w.WriteNumber("density", body.Density);
+        }
+
+        WriteFilter(w, body.Filter);
+        w.WriteNumber("userTag", body.UserTag);
+        w.WriteEndObject();
+    }
+
+    /// <summary>A preset's name; else the preset plus the extra settings when the six paper parameters are a preset's; else all six and the non-default extras.</summary>
+    private static void WriteStyle(Utf8JsonWriter w, in CartoonStyle s)
+    {
+        if (StylePresets.TryGetName(s, out string preset))
         {
             w.WriteString("style", preset);
+            return;
+        }
+
+        w.WriteStartObject("style");
+        var paper = new CartoonStyle(s.Restitution, s.MaxStretch, s.MinSquash, s.StretchRate, s.SquashRate, s.RestSpeed);
+        if (StylePresets.TryGetName(paper, out preset))
+        {
+            w.WriteString("preset", preset);
         }
         else
         {
-            CartoonStyle s = body.Style;
-            w.WriteStartObject("style");
             w.WriteNumber("restitution", s.Restitution);
             w.WriteNumber("maxStretch", s.MaxStretch);
             w.WriteNumber("minSquash", s.MinSquash);
             w.WriteNumber("stretchRate", s.StretchRate);
             w.WriteNumber("squashRate", s.SquashRate);
             w.WriteNumber("restSpeed", s.RestSpeed);
-            w.WriteEndObject();
         }
 
-        w.WriteNumber("userTag", body.UserTag);
+        if (s.MaxPhaseDuration != CartoonStyle.DefaultMaxPhaseDuration)
+        {
+            if (float.IsPositiveInfinity(s.MaxPhaseDuration))
+            {
+                w.WriteString("maxPhaseDuration", SceneReader.Infinity);
+            }
+            else
+            {
+                w.WriteNumber("maxPhaseDuration", s.MaxPhaseDuration);
+            }
+        }
+
+        if (s.NeverRest)
+        {
+            w.WriteBoolean("neverRest", true);
+        }
+
+        if (s.Friction != CartoonStyle.DefaultFriction)
+        {
+            w.WriteNumber("friction", s.Friction);
+        }
+
+        if (s.Rolls)
+        {
+            w.WriteBoolean("rolls", true);
+        }
+
+        if (s.RollingFriction != CartoonStyle.DefaultRollingFriction)
+        {
+            w.WriteNumber("rollingFriction", s.RollingFriction);
+        }
+
+        w.WriteEndObject();
+    }
+
+    /// <summary>Writes <c>filter</c> unless it is the default (collides with everything).</summary>
+    private static void WriteFilter(Utf8JsonWriter w, in CollisionFilter filter)
+    {
+        if (filter == CollisionFilter.Default)
+        {
+            return;
+        }
+
+        w.WritePropertyName("filter");
+        w.WriteRawValue(
+            $"{{\"category\": {filter.Category.ToString(CultureInfo.InvariantCulture)}, \"mask\": {filter.Mask.ToString(CultureInfo.InvariantCulture)}, \"group\": {filter.Group.ToString(CultureInfo.InvariantCulture)}}}",
+            skipInputValidation: true);
+    }
+
+    private static void WriteMotion(Utf8JsonWriter w, KinematicMotion motion)
+    {
+        w.WriteStartObject("motion");
+        if (motion.Kind == KinematicMotionKind.Velocity)
+        {
+            w.WriteString("kind", "velocity");
+            WriteVector(w, "linear", motion.LinearVelocity);
+            WriteVector(w, "angular", motion.AngularVelocity);
+        }
+        else
+        {
+            w.WriteString("kind", "path");
+            w.WriteStartArray("waypoints");
+            foreach (KinematicWaypoint p in motion.Waypoints)
+            {
+                w.WriteStartObject();
+                WriteRaw(w, "time", p.Time.ToString("R", CultureInfo.InvariantCulture));
+                WriteVector(w, "position", p.Position);
+                if (p.Orientation is Quaternion q)
+                {
+                    WriteRaw(w, "orientation", Quat(q));
+                }
+
+                w.WriteEndObject();
+            }
+
+            w.WriteEndArray();
+        }
+
         w.WriteEndObject();
     }
 
@@ -158,6 +259,12 @@ public static class SceneWriter
         }
 
         w.WriteBoolean("kinematic", c.IsKinematic);
+        if (c.Motion is KinematicMotion motion)
+        {
+            WriteMotion(w, motion);
+        }
+
+        WriteFilter(w, c.Filter);
         w.WriteNumber("userTag", c.UserTag);
         w.WriteEndObject();
     }

@@ -21,8 +21,16 @@ public static class TraceReader
     }
 
     /// <summary>Reads the trace file at <paramref name="path"/>.</summary>
+    /// <exception cref="IOException">The file cannot be read (missing, a directory, ...).</exception>
+    /// <exception cref="FormatException">The header or a row is malformed.</exception>
     public static IReadOnlyList<TraceRow> Load(string path)
     {
+        ArgumentNullException.ThrowIfNull(path);
+        if (Directory.Exists(path))
+        {
+            throw new IOException($"'{path}' is a directory, not a trace file.");
+        }
+
         using var reader = new StreamReader(path);
         return Read(reader);
     }
@@ -68,7 +76,8 @@ public static class TraceReader
                 "free" => BodyMode.FreeSpace,
                 "collision" => BodyMode.Collision,
                 "rest" => BodyMode.Rest,
-                _ => throw new FormatException($"line {lineNumber}, column mode: expected free, collision or rest, got '{f[2]}'."),
+                "slide" => BodyMode.Slide,
+                _ => throw new FormatException($"line {lineNumber}, column mode: expected free, collision, rest or slide, got '{f[2]}'."),
             };
             rows.Add(new TraceRow(time, body, mode, new Vector3(F(3), F(4), F(5)), new Quaternion(F(6), F(7), F(8), F(9)), F(10), new Vector3(F(11), F(12), F(13)), f[14]));
         }

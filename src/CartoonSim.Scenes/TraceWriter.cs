@@ -58,12 +58,15 @@ public sealed class TraceWriter : IDisposable
     /// <summary>Data rows written so far (bodies destroyed before a frame get no row in it).</summary>
     public long RowCount { get; private set; }
 
-    /// <summary>The trace name of a mode: <c>free</c>, <c>collision</c> or <c>rest</c>.</summary>
+    /// <summary>The trace name of a mode: <c>free</c>, <c>collision</c>, <c>rest</c> or <c>slide</c>.</summary>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="mode"/> is not a defined mode.</exception>
     public static string ModeName(BodyMode mode) => mode switch
     {
         BodyMode.FreeSpace => "free",
         BodyMode.Collision => "collision",
-        _ => "rest",
+        BodyMode.Rest => "rest",
+        BodyMode.Slide => "slide",
+        _ => throw new ArgumentOutOfRangeException(nameof(mode), mode, "mode must be FreeSpace, Collision, Rest or Slide."),
     };
 
     /// <summary>Writes one row per traced live body: its pose and velocity at <see cref="CartoonWorld.Time"/> and its events of the last step.</summary>
