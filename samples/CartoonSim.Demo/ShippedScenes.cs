@@ -18,5 +18,7 @@ public static class ShippedScenes
         ("ball-in-box.json", () => SceneLibrary.BallInBox(1, seed: 7, restitution: 0.8f)),
         ("breakout-field.json", () => SceneLibrary.BreakoutField(balls: 4, blocks: 300, seed: 1)),
         ("playground.json", PlaygroundScene.Build),
+        ("sweeping-paddle.json", SceneLibrary.SweepingPaddle),
+        ("windmill.json", SceneLibrary.Windmill),
     ];
 }

@@ -7,9 +7,10 @@ using CartoonSim.Scenes;
 namespace CartoonSim.Demo.Commands;
 
 /// <summary>
-/// <c>simulate</c>: steps a scene headlessly at a fixed frame rate and optionally writes a CSV trace. All arguments
-/// and the scene are validated and the world is built before the first step; the trace is written to a temporary
-/// file next to the target and moved into place only when the run succeeds.
+/// <c>simulate</c>: steps a scene headlessly at a fixed step (<c>--fps</c> or <c>--dt</c>, with optional
+/// <c>--hitch</c> steps) and optionally writes a CSV trace and a CSV of events. All arguments and the scene are
+/// validated and the world is built before the first step; each output is written to a temporary file next to its
+/// target and moved into place only when the run succeeds. Kinematic scripts in the scene play before every step.
 /// </summary>
 public sealed class SimulateCommand : ICommand
 {
@@ -19,43 +20,59 @@ public sealed class SimulateCommand : ICommand
     /// <summary>Highest frame rate accepted (frames per second).</summary>
     public const int MaxFps = 10_000;
 
-    /// <summary>Largest trace accepted (rows = frames x bodies).</summary>
+    /// <summary>Largest trace accepted (rows = frames x bodies); also the most rows an events file may reach.</summary>
     public const long MaxTraceRows = 50_000_000;
 
     /// <inheritdoc />
     public string Name => "simulate";
 
     /// <inheritdoc />
-    public string Usage => "simulate --scene FILE [--seconds S (10)] [--fps F (60)] [--trace OUT.csv]";
+    public string Usage => "simulate --scene FILE [--seconds S (10)] [--fps F (60) | --dt SECONDS] [--hitch AT:DT[,AT:DT...]] [--trace OUT.csv] [--events EVENTS.csv]";
 
     /// <inheritdoc />
-    public string Summary => "Steps a scene file headlessly and writes one CSV row per body per frame (docs/scene-format.md).";
+    public string Summary => "Steps a scene file headlessly and writes one CSV row per body per frame, and one per event (docs/scene-format.md).";
 
     /// <inheritdoc />
     public int Run(string[] args, TextWriter stdout, TextWriter stderr)
     {
         string scenePath;
-        double seconds;
         int fps;
+        bool byDt;
+        StepPlan plan;
         string? tracePath;
-        long frames;
+        string? eventsPath;
         try
         {
-            var options = new OptionSet(args, "--scene", "--seconds", "--fps", "--trace");
+            var options = new OptionSet(args, "--scene", "--seconds", "--fps", "--dt", "--hitch", "--trace", "--events");
             scenePath = options.Required("--scene");
-            seconds = options.Number("--seconds", 10, 0, MaxSeconds);
+            double seconds = options.Number("--seconds", 10, 0, MaxSeconds);
             if (!(seconds > 0))
             {
                 throw new UsageException("option '--seconds' must be > 0.");
             }
 
+            byDt = options.Optional("--dt") is not null;
+            if (byDt && options.Optional("--fps") is not null)
+            {
+                throw new UsageException("give --fps or --dt, not both (--dt SECONDS is the step; --fps F means --dt 1/F).");
+            }
+
             fps = options.Integer("--fps", 60, 1, MaxFps);
+            float dt = byDt ? StepSeconds(options.Optional("--dt")!, "--dt") : 1f / fps;
+            Hitch[] hitches = options.Optional("--hitch") is string h ? ParseHitches(h) : [];
             tracePath = options.Optional("--trace");
-            frames = (long)Math.Round(seconds * fps);
-            if (frames < 1)
+            eventsPath = options.Optional("--events");
+            if (tracePath is not null && eventsPath is not null && Path.GetFullPath(tracePath) == Path.GetFullPath(eventsPath))
+            {
+                throw new UsageException("--trace and --events must be different files.");
+            }
+
+            if (!byDt && hitches.Length == 0 && Math.Round(seconds * fps) < 1)
             {
                 throw new UsageException($"--seconds {seconds.ToString(CultureInfo.InvariantCulture)} at --fps {fps} is less than one frame.");
             }
+
+            plan = StepPlan.Create(seconds, dt, hitches, byDt ? 0 : fps);
         }
         catch (UsageException ex)
         {
@@ -71,6 +88,7 @@ public sealed class SimulateCommand : ICommand
         }
 
         SceneInstance instance = built!;
+        long frames = plan.StepCount;
         int bodies = instance.Bodies.Count;
         if (tracePath is not null && frames * bodies > MaxTraceRows)
         {
@@ -78,40 +96,47 @@ public sealed class SimulateCommand : ICommand
             return ExitCodes.Usage;
         }
 
-        string? fullTrace = null;
-        string? tempTrace = null;
-        TraceWriter? trace = null;
+        var trace = new AtomicCsv(tracePath);
+        var events = new AtomicCsv(eventsPath);
+        TraceWriter? traceWriter = null;
+        EventWriter? eventWriter = null;
         var counts = new long[Enum.GetValues<CartoonEventKind>().Length];
         try
         {
-            if (tracePath is not null)
+            if (trace.Temp is string traceTemp)
             {
-                fullTrace = Path.GetFullPath(tracePath);
-                Directory.CreateDirectory(Path.GetDirectoryName(fullTrace)!);
-                tempTrace = fullTrace + ".tmp-" + Guid.NewGuid().ToString("N");
-                trace = new TraceWriter(new StreamWriter(tempTrace, false, new UTF8Encoding(false), 1 << 16), instance.Bodies);
+                traceWriter = new TraceWriter(AtomicCsv.Open(traceTemp), instance.Bodies);
+            }
+
+            if (events.Temp is string eventsTemp)
+            {
+                eventWriter = new EventWriter(AtomicCsv.Open(eventsTemp), instance);
             }
 
             CartoonWorld world = instance.World;
-            float dt = 1f / fps;
             for (long frame = 0; frame < frames; frame++)
             {
-                world.Step(dt);
+                instance.Step(plan.StepLength(frame));
                 foreach (ref readonly CartoonEvent e in world.Events)
                 {
                     counts[(int)e.Kind]++;
                 }
 
-                trace?.WriteFrame(world);
+                traceWriter?.WriteFrame(world);
+                eventWriter?.WriteEvents(world);
+                if (eventWriter is not null && eventWriter.RowCount > MaxTraceRows)
+                {
+                    stderr.WriteLine($"error: the events file passed {MaxTraceRows} rows at {world.Time.ToString("0.###", CultureInfo.InvariantCulture)} s; shorten --seconds or drop --events.");
+                    return ExitCodes.Failure;
+                }
             }
 
-            trace?.Dispose();
-            trace = null;
-            if (tempTrace is not null)
-            {
-                File.Move(tempTrace, fullTrace!, overwrite: true);
-                tempTrace = null;
-            }
+            traceWriter?.Dispose();
+            traceWriter = null;
+            eventWriter?.Dispose();
+            eventWriter = null;
+            trace.Commit();
+            events.Commit();
         }
         catch (Exception ex) when (ex is IOException or UnauthorizedAccessException or NotSupportedException or ArgumentException)
         {
@@ -120,16 +145,25 @@ public sealed class SimulateCommand : ICommand
         }
         finally
         {
-            trace?.Dispose();
-            if (tempTrace is not null && File.Exists(tempTrace))
-            {
-                File.Delete(tempTrace);
-            }
+            traceWriter?.Dispose();
+            eventWriter?.Dispose();
+            trace.Discard();
+            events.Discard();
         }
 
         SceneDef scene = instance.Scene;
         stdout.WriteLine($"scene '{scene.Name}' ({Path.GetFileName(scenePath)}): {bodies} bodies, {scene.Colliders.Count} colliders");
-        stdout.WriteLine($"simulated {frames} frames at {fps} fps ({(frames / (double)fps).ToString("0.###", CultureInfo.InvariantCulture)} s)");
+        string simulated = instance.World.Time.ToString("0.###", CultureInfo.InvariantCulture);
+        if (!byDt && plan.Hitches.Count == 0)
+        {
+            stdout.WriteLine($"simulated {frames} frames at {fps} fps ({(frames / (double)fps).ToString("0.###", CultureInfo.InvariantCulture)} s)");
+        }
+        else
+        {
+            string hitchText = plan.Hitches.Count == 0 ? "" : $", {plan.Hitches.Count} hitch step{(plan.Hitches.Count == 1 ? "" : "s")}";
+            stdout.WriteLine($"simulated {frames} frames of {plan.Dt.ToString("R", CultureInfo.InvariantCulture)} s ({simulated} s{hitchText})");
+        }
+
         var line = new StringBuilder("events:");
         foreach (CartoonEventKind kind in Enum.GetValues<CartoonEventKind>())
         {
@@ -137,11 +171,58 @@ public sealed class SimulateCommand : ICommand
         }
 
         stdout.WriteLine(line.ToString());
-        if (fullTrace is not null)
+        if (trace.Target is not null)
         {
-            stdout.WriteLine($"trace: {fullTrace} ({frames * bodies} rows)");
+            stdout.WriteLine($"trace: {trace.Target} ({frames * bodies} rows)");
+        }
+
+        if (events.Target is not null)
+        {
+            long rows = 0;
+            foreach (long c in counts)
+            {
+                rows += c;
+            }
+
+            stdout.WriteLine($"events: {events.Target} ({rows} rows)");
         }
 
         return ExitCodes.Ok;
+    }
+
+    /// <summary>A step length in (0, <see cref="CartoonWorld.MaxStepSeconds"/>] seconds, as the float the world steps by.</summary>
+    private static float StepSeconds(string text, string option)
+    {
+        if (!double.TryParse(text, NumberStyles.Float, CultureInfo.InvariantCulture, out double value) || !((float)value > 0f) || !(value <= CartoonWorld.MaxStepSeconds))
+        {
+            throw new UsageException($"option '{option}' must be a number of seconds in (0, {CartoonWorld.MaxStepSeconds.ToString(CultureInfo.InvariantCulture)}]; got '{text}'.");
+        }
+
+        return (float)value;
+    }
+
+    /// <summary>Parses <c>AT:DT[,AT:DT...]</c>: AT in [0, <see cref="MaxSeconds"/>] increasing, DT a step length.</summary>
+    private static Hitch[] ParseHitches(string text)
+    {
+        string[] parts = text.Split(',');
+        var hitches = new Hitch[parts.Length];
+        for (int i = 0; i < parts.Length; i++)
+        {
+            string[] pair = parts[i].Split(':');
+            if (pair.Length != 2 || !double.TryParse(pair[0], NumberStyles.Float, CultureInfo.InvariantCulture, out double at) || !(at >= 0) || !(at <= MaxSeconds))
+            {
+                throw new UsageException($"option '--hitch' must be AT:DT[,AT:DT...] with AT in [0, {MaxSeconds.ToString(CultureInfo.InvariantCulture)}] and DT in (0, {CartoonWorld.MaxStepSeconds.ToString(CultureInfo.InvariantCulture)}] seconds; got '{parts[i]}'.");
+            }
+
+            float dt = StepSeconds(pair[1], "--hitch");
+            if (i > 0 && !(at > hitches[i - 1].At))
+            {
+                throw new UsageException($"option '--hitch' must list its hitches in increasing time order; {parts[i]} follows {parts[i - 1]}.");
+            }
+
+            hitches[i] = new Hitch(at, dt);
+        }
+
+        return hitches;
     }
 }
