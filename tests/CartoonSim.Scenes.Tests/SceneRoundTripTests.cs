@@ -21,6 +21,74 @@ public sealed class SceneRoundTripTests
         yield return new TestCaseData(SceneLibrary.FloorDrop(25, 5)).SetArgDisplayNames("floorDrop");
         yield return new TestCaseData(SceneLibrary.BreakoutField(3, 250, 6)).SetArgDisplayNames("breakout");
         yield return new TestCaseData(EveryFeature()).SetArgDisplayNames("everyFeature");
+        yield return new TestCaseData(SceneLibrary.SweepingPaddle()).SetArgDisplayNames("sweepingPaddle");
+        yield return new TestCaseData(SceneLibrary.Windmill()).SetArgDisplayNames("windmill");
+        yield return new TestCaseData(EveryScriptedFeature()).SetArgDisplayNames("everyScriptedFeature");
+    }
+
+    /// <summary>Every kinematic script form, style setting, mass and filter, with awkward values.</summary>
+    private static SceneDef EveryScriptedFeature()
+    {
+        Vector3[] points = [new(0, 0, 0), new(1, 0, 0), new(0, 1, 0), new(0, 0, 1)];
+        var q = Quaternion.Normalize(new Quaternion(0.1f, -0.2f, 0.3f, 0.9f));
+        CartoonStyle custom = new CartoonStyle(0.123456789f, 1.7f, 0.33333334f, 1e-7f, 2.5f, 0f)
+            .WithMaxPhaseDuration(float.PositiveInfinity).WithNeverRest(true).WithFriction(1f / 3f).WithRolling(true, 0f);
+        SceneBody[] bodies =
+        [
+            new(SceneShape.Sphere(0.5f), Vector3.Zero, Vector3.Zero, custom) { Mass = 1f / 7f, Filter = new CollisionFilter(4u, 0u, int.MinValue) },
+            new(SceneShape.Sphere(0.5f), Vector3.One, Vector3.Zero, CartoonStyle.Stiff.WithFriction(0f)) { Density = 1e-3f },
+            new(SceneShape.Sphere(0.5f), Vector3.UnitY, Vector3.Zero, CartoonStyle.Figure1.WithMaxPhaseDuration(1e-3f).WithRolling(false, 10f)),
+        ];
+        SceneCollider[] colliders =
+        [
+            SceneCollider.HalfSpace(Vector3.UnitY, Vector3.Zero, isKinematic: true)
+                .WithMotion(KinematicMotion.Path([new(1.0 / 3.0, new Vector3(0f, 0.1f, 0f)), new(1e-3 + 1.0, new Vector3(-0f, 0f, 1e-7f))])),
+            SceneCollider.Box(new Vector3(1, 2, 3), new Vector3(0.5f, 0.25f, 0.125f), q, isKinematic: true, userTag: 9)
+                .WithMotion(KinematicMotion.Velocity(new Vector3(1f / 3f, 0f, -2f), new Vector3(0.1f, 0.2f, 0.3f)))
+                .WithFilter(new CollisionFilter(uint.MaxValue, 2u, 5)),
+            SceneCollider.Hull(points, new Vector3(5, 0, 0), Quaternion.Identity, isKinematic: true)
+                .WithMotion(KinematicMotion.Path([new(0.1, new Vector3(5, 0, 0), q), new(1e6, new Vector3(6, 0, 0)), new(1e6 + 0.5, new Vector3(6, 1, 0), Quaternion.Identity)])),
+        ];
+        return new SceneDef("scripted", Vector3.Zero, DeformationMode.Volume, bodies, colliders);
+    }
+
+    [Test]
+    public void Write_LeavesNewFieldsOut_WhenTheyHaveTheirDefaults()
+    {
+        string json = SceneWriter.Write(SceneLibrary.Figure7());
+
+        foreach (string field in new[] { "motion", "filter", "mass", "density", "friction", "rolls", "neverRest", "maxPhaseDuration" })
+        {
+            Assert.That(json, Does.Not.Contain($"\"{field}\""), field);
+        }
+    }
+
+    [Test]
+    public void Write_NamesPresetWithExtraSettings_WhenOnlyTheExtrasDiffer()
+    {
+        var body = new SceneBody(SceneShape.Sphere(1f), Vector3.Zero, Vector3.Zero, CartoonStyle.Soft.WithFriction(0.25f).WithMaxPhaseDuration(float.PositiveInfinity));
+
+        string json = SceneWriter.Write(new SceneDef("s", Vector3.Zero, DeformationMode.Volume, [body], []));
+
+        Assert.That(json, Does.Contain("\"preset\": \"soft\""));
+        Assert.That(json, Does.Contain("\"friction\": 0.25"));
+        Assert.That(json, Does.Contain("\"maxPhaseDuration\": \"infinity\""));
+        Assert.That(json, Does.Not.Contain("\"restitution\""), "the six paper parameters are the preset's");
+    }
+
+    [Test]
+    public void Equals_IsFalse_WhenOnlyANewFieldDiffers()
+    {
+        SceneBody a = SceneLibrary.Figure1().Bodies[0];
+        SceneCollider box = SceneCollider.Box(Vector3.Zero, Vector3.One, isKinematic: true);
+        KinematicMotion path = KinematicMotion.Path([new(1.0, Vector3.One)]);
+
+        Assert.That(new SceneBody(a.Shape, a.Position, a.Velocity, a.Style) { Mass = 2f }, Is.Not.EqualTo(a));
+        Assert.That(new SceneBody(a.Shape, a.Position, a.Velocity, a.Style) { Filter = CollisionFilter.Default with { Group = 1 } }, Is.Not.EqualTo(a));
+        Assert.That(box.WithMotion(path), Is.Not.EqualTo(box));
+        Assert.That(box.WithMotion(path), Is.EqualTo(box.WithMotion(KinematicMotion.Path([new(1.0, Vector3.One)]))));
+        Assert.That(box.WithMotion(path), Is.Not.EqualTo(box.WithMotion(KinematicMotion.Path([new(1.0, Vector3.One, Quaternion.Identity)]))), "an omitted orientation is kept as omitted");
+        Assert.That(box.WithFilter(CollisionFilter.Default with { Mask = 1u }), Is.Not.EqualTo(box));
     }
 
     /// <summary>Every shape, collider kind and a non-preset style, with awkward float values.</summary>

@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using System.IO;
+using System.Linq;
 using CartoonSim.Scenes;
 using NUnit.Framework;
 
@@ -90,13 +91,58 @@ public sealed class TraceTests
 
     [TestCase("time,body\n", "line 1: expected the header")]
     [TestCase("time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event\n0,0,free,1,2,3\n", "line 2: expected 15 columns, got 6")]
-    [TestCase("time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event\n0,0,flying,0,0,0,0,0,0,1,1,0,0,0,\n", "line 2, column mode")]
+    [TestCase("time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event\n0,0,flying,0,0,0,0,0,0,1,1,0,0,0,\n", "line 2, column mode: expected free, collision, rest or slide")]
     [TestCase("time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event\n0,0,free,0,x,0,0,0,0,1,1,0,0,0,\n", "line 2, column cy")]
     public void TraceReader_Throws_WhenTraceIsMalformed(string csv, string expected)
     {
         var ex = Assert.Throws<FormatException>(() => TraceReader.Parse(csv))!;
 
         Assert.That(ex.Message, Does.StartWith(expected));
+    }
+
+    /// <summary>A 0.5 m ball skimming a floor at 4 m/s: it bounces twice, then slides (from about 1.26 s) and rests.</summary>
+    private static SceneDef Skimming() => new(
+        "skim", SceneLibrary.EarthGravity, DeformationMode.Volume,
+        [new SceneBody(SceneShape.Sphere(0.5f), new System.Numerics.Vector3(0f, 0.6f, 0f), new System.Numerics.Vector3(4f, 0f, 0f), CartoonStyle.Figure1)],
+        [SceneCollider.HalfSpace(System.Numerics.Vector3.UnitY, System.Numerics.Vector3.Zero)]);
+
+    [Test]
+    public void TraceWriter_WritesSlideMode_WhenBodySlides()
+    {
+        SceneInstance instance = Skimming().CreateWorld();
+        var modes = new List<BodyMode>();
+        using var text = new StringWriter();
+        using (var trace = new TraceWriter(text, instance.Bodies, leaveOpen: true))
+        {
+            for (int frame = 0; frame < 120; frame++)
+            {
+                instance.Step(1f / 60f);
+                modes.Add(instance.World.GetMode(instance.Bodies[0]));
+                trace.WriteFrame(instance.World);
+            }
+        }
+
+        IReadOnlyList<TraceRow> rows = TraceReader.Parse(text.ToString());
+
+        Assert.That(modes, Has.Member(BodyMode.Slide));
+        Assert.That(rows.Select(r => r.Mode), Is.EqualTo(modes));
+        Assert.That(text.ToString(), Does.Contain(",slide,"));
+        Assert.That(rows.First(r => r.Mode == BodyMode.Slide).EventNames, Does.Contain("slide"));
+    }
+
+    [TestCase(BodyMode.FreeSpace, "free")]
+    [TestCase(BodyMode.Collision, "collision")]
+    [TestCase(BodyMode.Rest, "rest")]
+    [TestCase(BodyMode.Slide, "slide")]
+    public void ModeName_IsTheTraceName_ForEveryMode(BodyMode mode, string name)
+    {
+        Assert.That(TraceWriter.ModeName(mode), Is.EqualTo(name));
+    }
+
+    [Test]
+    public void ModeName_Throws_WhenModeIsUndefined()
+    {
+        Assert.That(() => TraceWriter.ModeName((BodyMode)9), Throws.InstanceOf<ArgumentOutOfRangeException>().With.Property("ParamName").EqualTo("mode"));
     }
 
     [Test]
