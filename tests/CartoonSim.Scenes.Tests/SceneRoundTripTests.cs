@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using System.IO;
+using System.Linq;
 using System.Numerics;
 using CartoonSim.Scenes;
 using NUnit.Framework;
@@ -169,5 +170,63 @@ public sealed class SceneRoundTripTests
         Assert.That(scene.Bodies, Has.Count.EqualTo(2));
         Assert.That(scene.Bodies[0].Style, Is.EqualTo(CartoonStyle.Soft.WithRestitution(0.7f)));
         Assert.That(scene.Colliders, Has.Count.EqualTo(3));
+    }
+
+    /// <summary>The bodies of the doc's fenced blocks of language <paramref name="language"/> ("" for plain blocks), in order.</summary>
+    private static List<string> DocBlocks(string language)
+    {
+        string[] lines = File.ReadAllText(Path.Combine(RepoRoot(), "docs", "scene-format.md")).Split('\n');
+        var blocks = new List<string>();
+        string? open = null;
+        var body = new System.Text.StringBuilder();
+        foreach (string line in lines)
+        {
+            if (!line.StartsWith("```", StringComparison.Ordinal))
+            {
+                body.Append(line).Append('\n');
+            }
+            else if (open is null)
+            {
+                open = line[3..];
+                body.Clear();
+            }
+            else
+            {
+                if (open == language)
+                {
+                    blocks.Add(body.ToString());
+                }
+
+                open = null;
+            }
+        }
+
+        return blocks;
+    }
+
+    [Test]
+    public void DocsScriptExample_Parses_WithAPathAndAVelocity()
+    {
+        List<string> blocks = DocBlocks("json");
+
+        Assert.That(blocks, Has.Count.EqualTo(2));
+        SceneDef scene = SceneReader.Parse(blocks[1], "scene-format.md");
+        Assert.That(scene.Colliders[1].Motion!.Kind, Is.EqualTo(KinematicMotionKind.Path));
+        Assert.That(scene.Colliders[1].Motion!.Waypoints, Has.Count.EqualTo(3));
+        Assert.That(scene.Colliders[2].Motion, Is.EqualTo(KinematicMotion.Velocity(Vector3.Zero, new Vector3(0f, 0f, -2f))));
+        Assert.That(scene.CreateWorld().HasPaths, Is.True);
+    }
+
+    [Test]
+    public void DocsCsvExamples_Parse_WhenReadWithTheirReaders()
+    {
+        List<string> blocks = DocBlocks("");
+
+        string trace = blocks.Find(b => b.StartsWith(TraceWriter.Header + "\n", StringComparison.Ordinal))!;
+        string events = blocks.Find(b => b.StartsWith(EventWriter.Header + "\n", StringComparison.Ordinal))!;
+        Assert.That(TraceReader.Parse(trace), Has.Count.EqualTo(2));
+        EventRow row = EventReader.Parse(events).Single();
+        Assert.That(row.Kind, Is.EqualTo(CartoonEventKind.Impact));
+        Assert.That(row.Collider, Is.EqualTo(1));
     }
 }
