@@ -103,6 +103,16 @@ public sealed partial class CartoonWorld
             // Overlapping (a recovery case: the game placed the body inside, or round-off): the separating direction and
             // depth come from the expanding polytope.
             PenetrationResult p = Epa.Penetration(body, solid, simplex);
+            if (!float.IsFinite(p.Depth) || !float.IsFinite(p.Normal.X + p.Normal.Y + p.Normal.Z))
+            {
+                p = _deformation == DeformationMode.Planar ? DirectionalPenetration.InPlane(body, solid) : DirectionalPenetration.InSpace(body, solid);
+            }
+            else if (_deformation == DeformationMode.Planar && MathF.Abs(p.Normal.Z) > 1e-3f)
+            {
+                // The shortest way out points off the plane, where the body may not go: the shortest push within it.
+                p = DirectionalPenetration.InPlane(body, solid);
+            }
+
             normal = p.Normal;
             onCollider = p.PointB;
             distance = -p.Depth;

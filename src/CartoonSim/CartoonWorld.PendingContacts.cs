@@ -40,10 +40,14 @@ public sealed partial class CartoonWorld
         DetectPendingContact(lane, i, t, e.Time, ref e);
     }
 
+    /// <summary>Advancement steps a colliding body may stay touching a surface, neither closing nor leaving, before it is queued.</summary>
+    private const int PendingTouchSteps = 64;
+
     /// <summary>
     /// From <paramref name="from"/> to <paramref name="to"/>: the first surface other than the primary (and those already
     /// queued) that colliding body <paramref name="i"/> touches; replaces <paramref name="e"/> when it comes first.
     /// </summary>
+
     private void DetectPendingContact(StepLane lane, int i, double from, double to, ref BodyEvent e)
     {
         ref CollisionState c = ref _collision[i];
@@ -76,7 +80,9 @@ public sealed partial class CartoonWorld
             }
 
             var pair = new ColliderPair<CollisionTrajectory> { World = this, Trajectory = trajectory, Body = i, Collider = k, Start = from };
-            TimeOfImpact.Search(ref pair, horizon, out ToiResult r);
+            // A surface the body keeps touching without closing on (its side along a wall while it squashes into the
+            // floor) is a contact to remember: queued after a short search rather than followed in micro-steps.
+            TimeOfImpact.Search(ref pair, horizon, out ToiResult r, PendingTouchSteps);
             if (r.Outcome == ToiOutcome.Separated)
             {
                 continue;
@@ -85,7 +91,7 @@ public sealed partial class CartoonWorld
             if (from + r.Time < e.Time || e.Kind == BodyEventKind.None)
             {
                 horizon = r.Time;
-                e.Kind = r.Outcome == ToiOutcome.Hit ? BodyEventKind.PendingTouch : BodyEventKind.Stall;
+                e.Kind = r.Outcome is ToiOutcome.Hit or ToiOutcome.Touching ? BodyEventKind.PendingTouch : BodyEventKind.Stall;
                 e.Time = from + r.Time;
                 e.Point = r.Point;
                 e.Normal = r.Normal;

@@ -304,7 +304,6 @@ public sealed class KinematicScriptTests
     }
 
     [Test]
-    [Ignore("Core bug (reported to the lead): a body that took off from the spinning bar is later re-contacted by the bar's infinite face plane (an impact 7.6 m from the bar at t = 1.51 s, take-off at 31 m/s).")]
     public void Windmill_ImpactsOnTheBar_AreOnItsSurface_ForFiveSeconds()
     {
         Assert.That(BarImpactDistances(seconds: 5f), Has.All.LessThan(0.01f));

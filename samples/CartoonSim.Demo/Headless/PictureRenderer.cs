@@ -93,7 +93,7 @@ public sealed class PictureRenderer : IDisposable
         Bounds3 b = view.BodyBounds();
         for (int f = 0; f < frames; f++)
         {
-            view.World.Step(1f / fps);
+            view.Instance.Step(1f / fps);
             b = b.Union(view.BodyBounds());
         }
 
@@ -156,7 +156,7 @@ public sealed class PictureRenderer : IDisposable
             {
                 foreach (SceneView v in views)
                 {
-                    v.World.Step(1f / fps);
+                    v.Instance.Step(1f / fps);
                 }
             }
 
@@ -272,10 +272,11 @@ public sealed class PictureRenderer : IDisposable
     public static double? FirstImpact(SceneDef scene, int fps, double maxSeconds)
     {
         ArgumentNullException.ThrowIfNull(scene);
-        CartoonWorld world = scene.CreateWorld().World;
+        SceneInstance instance = scene.CreateWorld();
+        CartoonWorld world = instance.World;
         for (long f = 0; f < maxSeconds * fps; f++)
         {
-            world.Step(1f / fps);
+            instance.Step(1f / fps);
             foreach (ref readonly CartoonEvent e in world.Events)
             {
                 if (e.Kind == CartoonEventKind.Impact)
@@ -409,7 +410,7 @@ public sealed class PictureRenderer : IDisposable
         Take(null);
         for (long f = 1; f <= frames; f++)
         {
-            world.Step(dt);
+            view.Instance.Step(dt);
             if (o.AtEvents)
             {
                 eventTimes.Clear();

@@ -296,9 +296,10 @@ public sealed class DemoApp : IDisposable
         for (int n = 0; _accumulator >= Dt && n < 8 && !settled; n++)
         {
             _stepWatch.Restart();
-            foreach (CartoonWorld w in _worlds)
+            foreach (SceneView v in _views)
             {
-                w.Step(Dt);
+                // The instance plays the scene's kinematic scripts before stepping its world.
+                v.Instance.Step(Dt);
             }
 
             _stepWatch.Stop();

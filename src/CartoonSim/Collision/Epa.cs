@@ -70,7 +70,7 @@ internal static class Epa
         // new vertex taken in a direction that adds a dimension, so the origin stays inside or on the hull.
         if (!Grow(a, b, vertices, ref vertexCount, ref scale))
         {
-            // A - B has no volume: only possible for degenerate inputs. Report zero depth along the centres.
+            // A - B has no volume: only possible for flat inputs.
             return Degenerate(a, b);
         }
 
@@ -326,11 +326,7 @@ internal static class Epa
 
     private static PenetrationResult Degenerate<TA, TB>(in TA a, in TB b)
         where TA : struct, IConvex
-        where TB : struct, IConvex
-    {
-        Vector3 d = a.Center - b.Center;
-        Vector3 n = d.LengthSquared() > 1e-30f ? Vector3.Normalize(d) : Vector3.UnitX;
-        Vector3 p = a.Support(-n);
-        return new PenetrationResult { Depth = 0f, Normal = n, PointA = p, PointB = p, Converged = false };
-    }
+        where TB : struct, IConvex =>
+        // A flat Minkowski difference has no polytope to expand: search the support function directly.
+        DirectionalPenetration.InSpace(a, b);
 }

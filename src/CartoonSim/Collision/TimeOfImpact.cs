@@ -16,6 +16,11 @@ internal enum ToiOutcome : byte
     /// beyond; the body must stop there (it continues next step). Never reported as "no impact".
     /// </summary>
     Stalled = 2,
+    /// <summary>
+    /// The pair was still within the contact skin, neither closing nor proved to leave it, when the search's touch budget
+    /// ran out: touching at <see cref="ToiResult.Time"/> (proved apart beyond the skin up to then).
+    /// </summary>
+    Touching = 3,
 }
 
 /// <summary>The result of a time-of-impact search.</summary>
@@ -88,10 +93,15 @@ internal static class TimeOfImpact
     internal static long DebugSearches, DebugIterations, DebugStalls;
     internal static Action<string>? DebugLog;
 
-    /// <summary>Searches [0, <paramref name="horizon"/>] for the first closing contact of the pair.</summary>
-    public static void Search<TPair>(ref TPair pair, double horizon, out ToiResult result)
+    /// <summary>
+    /// Searches [0, <paramref name="horizon"/>] for the first closing contact of the pair. A pair that stays touching
+    /// without closing for more than <paramref name="touchLimit"/> advancement steps ends the search as
+    /// <see cref="ToiOutcome.Touching"/> (callers that can keep such a contact, like pending contacts, pass a small limit).
+    /// </summary>
+    public static void Search<TPair>(ref TPair pair, double horizon, out ToiResult result, int touchLimit = MaxIterations)
         where TPair : struct, IToiPair
     {
+        int touchSteps = 0;
         result = default;
         DebugSearches++;
         double tau = 0.0;
@@ -114,6 +124,13 @@ internal static class TimeOfImpact
                 if (tau >= horizon)
                 {
                     break;
+                }
+
+                if (++touchSteps > touchLimit)
+                {
+                    Stall(ref result, tau, d, point, normal, iterations);
+                    result.Outcome = ToiOutcome.Touching;
+                    return;
                 }
 
                 double touchStep = SafeStep(ref pair, normal, tau, horizon, MathF.Max(d, 0f) + Slack);
@@ -233,6 +250,13 @@ internal static class TimeOfImpact
             result.Outcome = ToiOutcome.Separated;
             result.Time = horizon;
             result.Iterations = iterations;
+            return;
+        }
+
+        if (d <= Tolerance)
+        {
+            Stall(ref result, tau, d, point, normal, iterations);
+            result.Outcome = ToiOutcome.Touching;
             return;
         }
 
