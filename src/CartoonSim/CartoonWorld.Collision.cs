@@ -34,6 +34,12 @@ public sealed partial class CartoonWorld
     /// <summary>A pending surface within this distance (m) when the primary collision ends still counts as touching.</summary>
     private const float PendingTouchDistance = 1e-3f;
 
+    /// <summary>
+    /// A moving wall or ceiling that pushes a body sends it off at least this much faster than itself along the normal
+    /// (m/s): otherwise a body it pushes along a floor, slowed by friction, is touched again at once, for ever.
+    /// </summary>
+    public const float MinPushSpeed = 0.05f;
+
     /// <summary>The lowest bounce that counts as visible for body <paramref name="i"/> (m).</summary>
     private float VisibleBounceHeight(int i) => MathF.Max(MinVisibleBounceHeight, VisibleBounceFraction * _body[i].Extent);
 
@@ -50,7 +56,7 @@ public sealed partial class CartoonWorld
     /// a tangential speed or the slope is steeper than friction holds, rest otherwise. Walls and ceilings never hold a
     /// body: it bounces off them however slowly (and falls).
     /// </summary>
-    private CollisionOutcome ClassifyContact(int i, Vector3 relative, Vector3 n, out Vector3 velocityOut)
+    private CollisionOutcome ClassifyContact(int i, Vector3 relative, Vector3 n, bool pushing, out Vector3 velocityOut)
     {
         ref readonly CartoonStyle style = ref _body[i].Style;
         float vn = Vector3.Dot(relative, n);
@@ -61,6 +67,13 @@ public sealed partial class CartoonWorld
         float gn = Vector3.Dot(_gravity, n);
         if (!(gn < 0f))
         {
+            if (pushing && outNormal < MinPushSpeed)
+            {
+                // A wall pushing the body: it leaves a little faster than the wall, so it leads it between touches.
+                outNormal = MinPushSpeed;
+                velocityOut = vt + outNormal * n;
+            }
+
             return CollisionOutcome.TakeOff;
         }
 
@@ -115,7 +128,7 @@ public sealed partial class CartoonWorld
         Vector3 surfaceVelocity = frame.PointVelocity(Vector3.Zero);
         Vector3 relative = VelocityOf(i) - surfaceVelocity;
         float normalSpeed = Vector3.Dot(relative, n);
-        CollisionOutcome outcome = ClassifyContact(i, relative, n, out Vector3 velocityOut);
+        CollisionOutcome outcome = ClassifyContact(i, relative, n, Vector3.Dot(surfaceVelocity, n) > 0f, out Vector3 velocityOut);
         if (outcome == CollisionOutcome.Slide && -normalSpeed <= GrazingSlope * velocityOut.Length() && velocityOut.Length() >= SlideSpeed)
         {
             // A grazing touch that slides on: there is no visible squash to play (and turning the axis onto the normal
@@ -191,17 +204,20 @@ public sealed partial class CartoonWorld
         ref readonly CartoonStyle style = ref b.Style;
         Double3 center = CenterOf(i);
         float stretchIn = _stretch[i];
-        // Settling contacts are our extension of the paper: their squash is timed no slower than a just-visible bounce.
+        // The paper's phase times grow without bound as the speeds tend to zero (a wall that brushes a body at a micron a
+        // second would hold it for the style's cap): every phase is timed no slower than a just-visible bounce.
         Vector3 timingIn = relative;
         float floor = VisibleBounceSpeed(i);
-        if (outcome != CollisionOutcome.TakeOff && relative.Length() < floor)
+        if (relative.Length() < floor)
         {
             timingIn = relative.LengthSquared() > 1e-20f ? Vector3.Normalize(relative) * floor : n * -floor;
         }
 
         Vector3 surfaceVelocity = frame.PointVelocity(Vector3.Zero);
         float stretchOutSpeed = outcome == CollisionOutcome.Rest ? 0f : (velocityOut + surfaceVelocity).Length();
-        CollisionInterpolation interpolation = CollisionInterpolation.Compute(timingIn, velocityOut, stretchOutSpeed, stretchIn, b.Extent, style, outcome == CollisionOutcome.Rest);
+        // ...and so is the stretch back (a rest's is timed by the squash, as the paper's).
+        float timingOut = outcome == CollisionOutcome.Rest ? 0f : MathF.Max(velocityOut.Length(), floor);
+        CollisionInterpolation interpolation = CollisionInterpolation.Compute(timingIn, velocityOut, stretchOutSpeed, timingOut, stretchIn, b.Extent, style, outcome == CollisionOutcome.Rest);
 
         Quaternion orientation = OrientationOf(i);
         if (_shape[i].Kind == Shapes.ShapeKind.Sphere && MathF.Abs(stretchIn - 1f) <= 1e-5f)

@@ -74,47 +74,95 @@ public sealed partial class CartoonWorld
         }
     }
 
-    /// <summary>Pushes the body out of each pending surface it penetrates, tangentially to the primary surface (normal <paramref name="primary"/>).</summary>
+    /// <summary>
+    /// Pushes the body out of the pending surfaces it penetrates, by the shortest translation that leaves it in no pending
+    /// plane: along the primary surface (normal <paramref name="primary"/>) when that can serve them all, else off it
+    /// (never into a static primary). A body wedged between a wall and a slope is thus lifted out of the wedge rather
+    /// than pushed from one into the other.
+    /// </summary>
     private void ResolvePendingContacts(int i, double time, Vector3 primary, ref TrajectoryPose pose)
     {
         ref readonly PendingContacts pending = ref _pending[i];
+        Span<Vector3> normals = stackalloc Vector3[PendingContacts.Capacity + 1];
+        Span<float> depths = stackalloc float[PendingContacts.Capacity + 1];
+        Span<Vector3> tangential = stackalloc Vector3[PendingContacts.Capacity];
+        Span<float> tangentialDepths = stackalloc float[PendingContacts.Capacity];
+        int count = 0, tangentialCount = 0;
+        bool any = false;
+        float deepest = 0f;
         for (int k = 0; k < pending.Count; k++)
         {
             PendingContact p = pending[k];
             SurfaceFrame f = SurfaceFrameAt(p.Surface, time);
             Vector3 n2 = f.Rotate(p.Normal);
-            Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], pose.Local, -n2);
-            float penetration = -((float)Double3.Dot(pose.Center - f.Origin, n2) + Vector3.Dot(deepest, n2));
-            if (penetration <= 0f)
-            {
-                continue;
-            }
-
+            Vector3 support = ShapeSupport.SupportWorld(_shape[i], pose.Local, -n2);
+            float penetration = -((float)Double3.Dot(pose.Center - f.Origin, n2) + Vector3.Dot(support, n2));
+            any |= penetration > 0f;
+            deepest = MathF.Max(deepest, penetration);
+            normals[count] = n2;
+            depths[count] = penetration;
+            count++;
             Vector3 tangent = n2 - Vector3.Dot(n2, primary) * primary;
-            float length = tangent.Length();
-            // Nearly parallel planes are treated as parallel: a tangential push of penetration / length would be huge
-            // (and faster than the collision's point-speed bound allows for).
-            if (length < 0.1f)
+            // Nearly parallel planes are not served along the primary: a tangential push of penetration / |tangent| would
+            // be huge (and faster than the collision's point-speed bound allows for).
+            if (tangent.LengthSquared() >= 0.01f)
             {
-                // The pending surface is parallel to the primary one: only the normal push can separate them. Facing
-                // planes squeeze the body: a static surface is never given up for a moving one, so the push into a static
-                // primary is left undone (a kinematic collider closing on it penetrates the body instead), while a body
-                // carried by a kinematic primary into a wall is held by the wall.
-                if (Vector3.Dot(n2, primary) < 0f && !SurfaceIsKinematic(_collision[i].Surface))
-                {
-                    continue;
-                }
+                tangential[tangentialCount] = n2;
+                tangentialDepths[tangentialCount] = penetration;
+                tangentialCount++;
+            }
+        }
 
-                pose.Center = pose.Center + penetration * n2;
+        if (!any)
+        {
+            return;
+        }
+
+        Vector3 planeLock = _deformation == DeformationMode.Planar ? Vector3.UnitZ : Vector3.Zero;
+        Vector3 push;
+        if (tangentialCount == count
+            && MinimalPush.Solve(tangential[..tangentialCount], tangentialDepths[..tangentialCount], primary, planeLock, out push)
+            && push.Length() <= 10f * count * deepest)
+        {
+            pose.Center = pose.Center + push;
+            return;
+        }
+
+        // Off the primary: a static primary is never pushed into (a kinematic one closing on the body penetrates it
+        // instead), while a body carried by a kinematic primary into a wall is held by the wall.
+        bool primaryHolds = !SurfaceIsKinematic(_collision[i].Surface);
+        if (primaryHolds)
+        {
+            normals[count] = primary;
+            depths[count] = 0f;
+        }
+
+        if (MinimalPush.Solve(normals[..(count + (primaryHolds ? 1 : 0))], depths[..(count + (primaryHolds ? 1 : 0))], planeLock, Vector3.Zero, out push))
+        {
+            pose.Center = pose.Center + push;
+            return;
+        }
+
+        // Squeezed between facing surfaces (the body does not fit): the static ones hold, pending surfaces first in queue
+        // order, and what cannot be served is left penetrating.
+        for (int k = 0; k < count; k++)
+        {
+            Vector3 n2 = normals[k];
+            Vector3 support = ShapeSupport.SupportWorld(_shape[i], pose.Local, -n2);
+            SurfaceFrame f = SurfaceFrameAt(pending[k].Surface, time);
+            float penetration = -((float)Double3.Dot(pose.Center - f.Origin, n2) + Vector3.Dot(support, n2));
+            if (penetration <= 0f || (primaryHolds && Vector3.Dot(n2, primary) < -0.99f))
+            {
                 continue;
             }
 
-            // Moving along the tangent by x closes the gap by x (tangent . n2) = x * length (at most 10 x).
-            pose.Center = pose.Center + tangent * (penetration / (length * length));
+            Vector3 step = penetration * (n2 - MathF.Min(0f, Vector3.Dot(n2, primary)) * primary);
             if (_deformation == DeformationMode.Planar)
             {
-                pose.Center = new Double3(pose.Center.X, pose.Center.Y, _cz[i]);
+                step.Z = 0f;
             }
+
+            pose.Center = pose.Center + step;
         }
     }
 

@@ -569,4 +569,7 @@ public sealed partial class CartoonWorld
 
     /// <summary>True when body <paramref name="body"/> lags behind world time (tests).</summary>
     internal bool IsLagging(BodyId body) => (_body[Resolve(body, nameof(body))].Flags & BodyFlags.Lagging) != 0;
+
+    /// <summary>The time body <paramref name="body"/>'s state is at (the world time unless it lags) (tests).</summary>
+    internal double BodyClock(BodyId body) => ClockOf(Resolve(body, nameof(body)));
 }

@@ -83,13 +83,16 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>How far body <paramref name="i"/>'s free pose (centre as evaluated, unlifted) lies below its take-off plane at <paramref name="time"/> (m, 0 when clear).</summary>
-    private float LiftHeight(int i, double time)
+    private float LiftHeight(int i, double time) => LiftHeight(i, CenterOf(i), LocalPoseOf(i), time, out _);
+
+    /// <summary>How far the free pose (<paramref name="center"/>, <paramref name="local"/>) of body <paramref name="i"/> lies below its take-off plane at <paramref name="time"/>, and the plane's normal.</summary>
+    private float LiftHeight(int i, Double3 center, in Affine local, double time, out Vector3 n)
     {
         ref readonly LiftState lift = ref _lift[i];
         SurfaceFrame f = SurfaceFrameAt(lift.Surface, time);
-        Vector3 n = f.Rotate(lift.Normal);
-        Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], LocalPoseOf(i), -n);
-        float height = (float)Double3.Dot(CenterOf(i) - f.Origin, n) + Vector3.Dot(deepest, n);
+        n = f.Rotate(lift.Normal);
+        Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], local, -n);
+        float height = (float)Double3.Dot(center - f.Origin, n) + Vector3.Dot(deepest, n);
         return height < 0f ? -height : 0f;
     }
 
@@ -231,10 +234,14 @@ public sealed partial class CartoonWorld
         Vector3 n = trajectory.LiftNormal;
         float vn = Vector3.Dot(trajectory.Velocity - trajectory.LiftVelocity, n);
         float gn = Vector3.Dot(trajectory.Gravity, n);
-        if (vn <= 0f)
+        if (vn < 0f || (vn == 0f && !(gn > 0f)))
         {
+            // Not leaving the plane: nothing to hold it off.
             return 0.0;
         }
+
+        // (Leaving at zero normal speed from a surface gravity pulls it away from, like a ceiling: held while it falls
+        // clear, as its stretch grows with its speed.)
 
         double apex = gn < 0f ? -vn / (double)gn : double.PositiveInfinity;
         // Height gained: vn u + gn u^2 / 2 = 2 reach (the smaller root, if any, before the apex).

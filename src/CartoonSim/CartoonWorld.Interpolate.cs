@@ -58,7 +58,7 @@ public sealed partial class CartoonWorld
 
         switch (b.Mode)
         {
-            case BodyMode.FreeSpace when time >= _ot[i] && !_lift[i].Active:
+            case BodyMode.FreeSpace when time >= _ot[i]:
             {
                 float t = (float)(time - _ot[i]);
                 Vector3 v0 = new(_ovx[i], _ovy[i], _ovz[i]);
@@ -68,7 +68,16 @@ public sealed partial class CartoonWorld
                 // Back along the path from the current state: the velocity changes by -g per second going back.
                 Alignment.AlignAlongPath(ref q, ref sign, VelocityOf(i), v, -_gravity);
                 Double3 center = new Double3(_ox[i], _oy[i], _oz[i]) + (v0 + 0.5f * t * _gravity) * t;
-                return new BodyPose(center.ToVector3(), q, Stretch.FreeSpace(v.Length(), b.Style), BodyMode.FreeSpace, _deformation);
+                float s = Stretch.FreeSpace(v.Length(), b.Style);
+                if (_lift[i].Active)
+                {
+                    // Held out of the take-off plane, as the step evaluated it.
+                    var local = Affine.FromRotationScale(q, Stretch.Scale(s, _deformation), Vector3.Zero);
+                    float lift = LiftHeight(i, center, local, time, out Vector3 n);
+                    center += lift * n;
+                }
+
+                return new BodyPose(center.ToVector3(), q, s, BodyMode.FreeSpace, _deformation);
             }
 
             case BodyMode.Collision when time >= _collision[i].StartTime:

@@ -91,6 +91,15 @@ public sealed partial class CartoonWorld
         Vector3 perp = speed > 0f ? a - Vector3.Dot(a, v / speed) * (v / speed) : Vector3.Zero;
         bool curving = perp.Length() > 1e-5f * (a.Length() + 1e-6f) || frame.AngularVelocity != Vector3.Zero;
         sl.SegmentEnd = curving ? NextGridTime(time) : double.PositiveInfinity;
+        if (!curving && speed >= Alignment.HoldSpeed)
+        {
+            // A straight slide keeps one pose axis all the way to its stop: aligned with its line now, then fixed (its
+            // direction is constant but for round-off, which would swing the axis as the speed runs down to nothing).
+            Alignment.Align(ref sl.Orientation, ref sl.ForwardSign, v);
+            SetOrientation(i, frame.Unrotated ? sl.Orientation : Quaternion.Normalize(frame.Rotation * sl.Orientation));
+            _sign[i] = sl.ForwardSign;
+        }
+
         return true;
     }
 
@@ -133,7 +142,11 @@ public sealed partial class CartoonWorld
         stretch = Stretch.FreeSpace(v.Length(), b.Style);
         Quaternion local = sl.Orientation;
         sign = sl.ForwardSign;
-        Alignment.Align(ref local, ref sign, v);
+        if (!double.IsPositiveInfinity(sl.SegmentEnd))
+        {
+            Alignment.Align(ref local, ref sign, v);
+        }
+
         q = frame.Unrotated ? local : Quaternion.Normalize(frame.Rotation * local);
         pose.Local = Affine.FromRotationScale(q, Stretch.Scale(stretch, _deformation), Vector3.Zero);
         Vector3 n = frame.Rotate(sl.Normal);
@@ -269,9 +282,19 @@ public sealed partial class CartoonWorld
     {
         ref readonly SlideState sl = ref _slide[i];
         lane.Push(new CartoonEvent(CartoonEventKind.SlideEnded, Handle(i), sl.Collider, time, CenterOf(i).ToVector3(), SurfaceFrameAt(sl.Support, time).Rotate(sl.Normal), 0f));
-        // The slide has slowed to (almost) nothing: stand still, undeformed, where it is.
+        // The slide has slowed to (almost) nothing: stand still, undeformed, where it is, the lowest point kept on the
+        // surface (rounding up from the last of the slide stretch widens the body across its axis).
+        Vector3 n = SurfaceFrameAt(sl.Support, time).Rotate(sl.Normal);
+        float before = -Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], LocalPoseOf(i), -n), n);
         SetVelocityState(i, Vector3.Zero);
         _stretch[i] = 1f;
+        float after = -Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], LocalPoseOf(i), -n), n);
+        if (_deformation == DeformationMode.Planar)
+        {
+            n.Z = 0f;
+        }
+
+        SetCenter(i, CenterOf(i) + (after - before) * n);
         EnterRest(lane, i, time, sl.Support, sl.Normal, sl.Collider);
     }
 
@@ -313,6 +336,7 @@ public sealed partial class CartoonWorld
                 StretchRate = b.Style.StretchRate,
                 BoundingRadius = b.BoundingRadius,
                 Deformation = World._deformation,
+                FixedOrientation = double.IsPositiveInfinity(sl.SegmentEnd),
             };
             _frameSpeed = World.SurfaceSpeedBound(sl.Support, (float)(World.CenterOf(Body) - frame.Origin).Length() + _bound.Reach);
         }

@@ -194,7 +194,9 @@ public sealed partial class CartoonWorld
 
         _previous[i] = SampleOf(i);
         int firstEvent = lane.EventCount;
-        int budget = EventBudget(end - t);
+        // The budget follows the step's length, not the time carried: a body that cannot get through its events keeps the
+        // same bounded cost every step (it never snowballs), and catches up as soon as it needs fewer.
+        int budget = EventBudget(end - start) * (t < start ? 2 : 1);
         while (true)
         {
             Predict(lane, i, t, end, out BodyEvent e);
@@ -287,6 +289,7 @@ public sealed partial class CartoonWorld
     private void Apply(StepLane lane, int i, in BodyEvent e)
     {
         DebugApplied[(int)e.Kind]++;
+        Collision.TimeOfImpact.DebugLog?.Invoke($"APPLY body {i} {e.Kind} t={e.Time:R} col={e.Collider} n={e.Normal} mode={_body[i].Mode} v={VelocityOf(i)}");
         ref BodyState b = ref _body[i];
         switch (e.Kind)
         {

@@ -312,6 +312,7 @@ internal static class TimeOfImpact
     private static void Hit<TPair>(ref TPair pair, ref ToiResult result, double tau, float d, Double3 point, Vector3 normal, int iterations)
         where TPair : struct, IToiPair
     {
+        DebugLog?.Invoke($"HIT {typeof(TPair).Name} tau={tau:R} d={d} n={normal} rate0={pair.ApproachRate(normal, tau)} rate1={pair.ApproachRate(normal, tau + 1e-4)} iters={iterations}");
         pair.Refine(tau, ref point, ref normal);
         DebugIterations += iterations;
         result.Outcome = ToiOutcome.Hit;

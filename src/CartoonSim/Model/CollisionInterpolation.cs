@@ -60,17 +60,18 @@ public readonly struct CollisionInterpolation
     /// <param name="style">The body's style.</param>
     /// <param name="toRest">The collision brings the body to rest.</param>
     public static CollisionInterpolation ComputeWithVelocityOut(Vector3 velocityIn, Vector3 velocityOut, float stretchIn, float extent, in CartoonStyle style, bool toRest) =>
-        Compute(velocityIn, velocityOut, velocityOut.Length(), stretchIn, extent, style, toRest);
+        Compute(velocityIn, velocityOut, velocityOut.Length(), velocityOut.Length(), stretchIn, extent, style, toRest);
 
     /// <summary>
     /// As <see cref="ComputeWithVelocityOut"/>, with the take-off stretch taken at <paramref name="stretchOutSpeed"/> (the
-    /// world speed after a moving surface's collision, so free flight continues the stretch without a jump).
+    /// world speed after a moving surface's collision, so free flight continues the stretch without a jump) and the
+    /// stretch phase timed by <paramref name="timingOutSpeed"/> (a settling contact's is floored like its squash).
     /// </summary>
-    internal static CollisionInterpolation Compute(Vector3 velocityIn, Vector3 velocityOut, float stretchOutSpeed, float stretchIn, float extent, in CartoonStyle style, bool toRest)
+    internal static CollisionInterpolation Compute(Vector3 velocityIn, Vector3 velocityOut, float stretchOutSpeed, float timingOutSpeed, float stretchIn, float extent, in CartoonStyle style, bool toRest)
     {
         Vector3 vOut = velocityOut;
         float speedIn = velocityIn.Length();
-        float speedOut = vOut.Length();
+        float speedOut = timingOutSpeed;
 
         // Erratum (docs/model.md): the paper prints 1 - (1 - s_in) s_in / s_max, which never squashes. A stretch above
         // s_max (the style changed since) squashes as deep as s_max would, and a body already flatter than s_mid does

@@ -24,6 +24,9 @@ internal struct FreeTrajectory : IBodyTrajectory
     public DeformationMode Deformation;
     public ShapeDef Shape;
 
+    /// <summary>The orientation does not follow the path (a straight slide keeps its axis on its line): nothing turns.</summary>
+    public bool FixedOrientation;
+
     /// <summary>Take-off lift: the plane (a point relative to <see cref="Origin"/> at tau 0, its velocity and normal).</summary>
     public bool Lift;
     public Vector3 LiftPoint;
@@ -165,6 +168,11 @@ internal struct FreeTrajectory : IBodyTrajectory
     /// </summary>
     private readonly float TurnAngle(double t0, double t1, Vector3 v0, Vector3 v1)
     {
+        if (FixedOrientation)
+        {
+            return 0f;
+        }
+
         float speed = Velocity.Length();
         bool held = speed < Alignment.HoldSpeed;
         if (held && Gravity == Vector3.Zero)

@@ -25,7 +25,7 @@ public enum Invariant
     NoEscape,
     /// <summary>A resting body touches a supporting surface and is undeformed.</summary>
     RestSupported,
-    /// <summary>One body's events come in time order, inside the step.</summary>
+    /// <summary>One body's events come in time order, inside the step (from its own clock when it lagged into it).</summary>
     EventOrder,
     /// <summary>For restitution up to 1 and static colliders, a body's energy never increases.</summary>
     Energy,
@@ -100,6 +100,7 @@ public static class WorldRun
 
         int next = 0;
         bool conservative = spec.Conservative;
+        var clocks = new Dictionary<BodyId, double>();
         for (int step = 0; step < spec.Steps.Length; step++)
         {
             while (next < spec.Actions.Length && spec.Actions[next].Step == step)
@@ -108,11 +109,17 @@ public static class WorldRun
             }
 
             double before = world.Time;
+            clocks.Clear();
+            foreach (BodyId body in bodies)
+            {
+                clocks[body] = world.BodyClock(body);
+            }
+
             world.Step(spec.Steps[step]);
             afterStep?.Invoke(world, step, bodies);
             report.Steps++;
             report.Events += world.Events.Length;
-            CheckEvents(world, report, before);
+            CheckEvents(world, report, before, clocks);
             foreach (BodyId body in bodies)
             {
                 CheckBody(world, spec, report, body, colliders, tracked[body], conservative);
@@ -202,12 +209,14 @@ public static class WorldRun
         }
     }
 
-    private static void CheckEvents(CartoonWorld world, RunReport report, double before)
+    private static void CheckEvents(CartoonWorld world, RunReport report, double before, Dictionary<BodyId, double> clocks)
     {
         var last = new Dictionary<BodyId, double>();
         foreach (CartoonEvent e in world.Events)
         {
-            bool inside = e.Time >= before - 1e-9 && e.Time <= world.Time + 1e-9;
+            // A body that lagged into the step continues from its own clock: its events start there.
+            double from = clocks.TryGetValue(e.Body, out double clock) ? Math.Min(clock, before) : before;
+            bool inside = e.Time >= from - 1e-9 && e.Time <= world.Time + 1e-9;
             bool ordered = !last.TryGetValue(e.Body, out double previous) || e.Time >= previous - 1e-12;
             report.Check(Invariant.EventOrder, inside && ordered, () => string.Create(CultureInfo.InvariantCulture, $"{e.Body} {e.Kind} at {e.Time} after {previous} (step [{before}, {world.Time}])"));
             last[e.Body] = e.Time;
