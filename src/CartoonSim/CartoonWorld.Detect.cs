@@ -71,7 +71,11 @@ public sealed partial class CartoonWorld
     /// Signed distance from body <paramref name="i"/> at <paramref name="pose"/> to collider <paramref name="c"/> as it is at
     /// world time <paramref name="time"/>, with the point on the collider and the unit normal toward the body.
     /// </summary>
-    private float ColliderDistance(int i, in TrajectoryPose pose, int c, double time, out Double3 point, out Vector3 normal)
+    private float ColliderDistance(int i, in TrajectoryPose pose, int c, double time, out Double3 point, out Vector3 normal) =>
+        ColliderDistance(i, pose, c, time, Gjk.RelativeTolerance, out point, out normal);
+
+    /// <summary>As above, with the GJK stopping tolerance given (a tiny one for a contact normal accurate to round-off).</summary>
+    private float ColliderDistance(int i, in TrajectoryPose pose, int c, double time, float tolerance, out Double3 point, out Vector3 normal)
     {
         ref readonly ColliderState collider = ref _colliders[c];
         ColliderPoseAt(c, time, out Double3 position, out Quaternion orientation);
@@ -88,7 +92,7 @@ public sealed partial class CartoonWorld
         var body = new MappedShape(_shape[i], pose.Local);
         var solid = new MappedShape(_colliderShape[c], Affine.FromRotationScale(orientation, Vector3.One, relative));
         Simplex simplex = default;
-        DistanceResult r = Gjk.Distance(body, solid, ref simplex);
+        DistanceResult r = Gjk.Distance(body, solid, ref simplex, tolerance);
         float distance;
         Vector3 onCollider;
         if (!r.Overlap)
@@ -141,11 +145,13 @@ public sealed partial class CartoonWorld
         }
 
         const float Apart = 1e-2f;
+        // GJK's everyday stop leaves the normal off by up to 1.4 mrad (see Gjk): a contact normal is searched to round-off.
+        const float PreciseTolerance = 1e-12f;
         for (int pass = 0; pass < 2; pass++)
         {
             TrajectoryPose moved = pose;
             moved.Center = pose.Center + Apart * normal;
-            float d = ColliderDistance(i, moved, c, time, out _, out Vector3 refined);
+            float d = ColliderDistance(i, moved, c, time, PreciseTolerance, out _, out Vector3 refined);
             if (!(d > 0.5f * Apart) || Vector3.Dot(refined, normal) < 0.99f)
             {
                 // Something else came within reach (or the contact is not a single feature pair): keep the first normal.
@@ -569,6 +575,9 @@ public sealed partial class CartoonWorld
 
     /// <summary>True when body <paramref name="body"/> lags behind world time (tests).</summary>
     internal bool IsLagging(BodyId body) => (_body[Resolve(body, nameof(body))].Flags & BodyFlags.Lagging) != 0;
+
+    /// <summary>True while body <paramref name="body"/>'s take-off lift holds it off the plane it left (tests).</summary>
+    internal bool IsLifted(BodyId body) => _lift[Resolve(body, nameof(body))].Active;
 
     /// <summary>The time body <paramref name="body"/>'s state is at (the world time unless it lags) (tests).</summary>
     internal double BodyClock(BodyId body) => ClockOf(Resolve(body, nameof(body)));

@@ -55,6 +55,17 @@ internal static class Gjk
     /// </summary>
     public static DistanceResult Distance<TA, TB>(in TA a, in TB b, ref Simplex simplex)
         where TA : struct, IConvex
+        where TB : struct, IConvex =>
+        Distance(a, b, ref simplex, RelativeTolerance);
+
+    /// <summary>
+    /// As <see cref="Distance{TA, TB}(in TA, in TB, ref Simplex)"/> with the stopping gap <paramref name="relativeTolerance"/>.
+    /// The normal of a stopped search is off by up to sqrt(2 · tolerance) radians (the distance is flat in the direction
+    /// near its minimum): a tiny tolerance runs polytope pairs to their exact closest features (the search then stops on
+    /// a repeated support point) and smooth shapes to the iteration cap, for a normal accurate to float round-off.
+    /// </summary>
+    public static DistanceResult Distance<TA, TB>(in TA a, in TB b, ref Simplex simplex, float relativeTolerance)
+        where TA : struct, IConvex
         where TB : struct, IConvex
     {
         DistanceResult result = default;
@@ -90,7 +101,7 @@ internal static class Gjk
             // distance or, near contact, to the float resolution of the support points.
             double gap = vv - Double3.Dot(v, w);
             double vLength = Math.Sqrt(vv);
-            if (gap <= RelativeTolerance * vv || gap <= 0.1 * OverlapTolerance * scale * vLength)
+            if (gap <= relativeTolerance * vv || gap <= 0.1 * OverlapTolerance * scale * vLength)
             {
                 break;
             }

@@ -314,6 +314,7 @@ internal static class TimeOfImpact
     {
         DebugLog?.Invoke($"HIT {typeof(TPair).Name} tau={tau:R} d={d} n={normal} rate0={pair.ApproachRate(normal, tau)} rate1={pair.ApproachRate(normal, tau + 1e-4)} iters={iterations}");
         pair.Refine(tau, ref point, ref normal);
+        DebugLog?.Invoke($"REFINED n={normal}");
         DebugIterations += iterations;
         result.Outcome = ToiOutcome.Hit;
         result.Time = tau;

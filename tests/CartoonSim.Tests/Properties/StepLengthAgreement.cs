@@ -8,8 +8,8 @@ namespace CartoonSim.Tests.Properties;
 
 /// <summary>
 /// Steps the same world at 1/30, 1/60, 1/144 and 1/240 s and compares, body by body, the impact sequence (body,
-/// collider, time within <see cref="ImpactTimeTolerance"/>) and the centre at the times all four share (every 1/6 s),
-/// until the first impact that differs.
+/// collider, time within <see cref="ImpactTimeTolerance"/>, normal within <see cref="ImpactNormalTolerance"/>) and the
+/// centre at the times all four share (every 1/6 s), until the first impact that differs.
 /// </summary>
 public static class StepLengthAgreement
 {
@@ -17,6 +17,13 @@ public static class StepLengthAgreement
 
     /// <summary>Two impacts further apart in time than this (s) are different impacts.</summary>
     public const double ImpactTimeTolerance = 1e-5;
+
+    /// <summary>
+    /// Two impacts whose normals differ by more than this (radians) are different impacts: a knife-edge contact (a vertex
+    /// meeting a vertex or an edge end on, as random worlds place them) has a normal that jumps with the contact point's
+    /// round-off, and a well-posed one agrees to round-off divided by its feature size (far below this).
+    /// </summary>
+    public const double ImpactNormalTolerance = 1e-4;
 
     private static readonly int[] Rates = [30, 60, 144, 240];
 
@@ -38,7 +45,8 @@ public static class StepLengthAgreement
                 {
                     // The same impact: the same collider at the same time (a slow approach can shift its time by
                     // round-off over the step, and everything after it by a lot: that is a different impact).
-                    if (reference[k].Collider != other[k].Collider || Math.Abs(reference[k].Time - other[k].Time) > ImpactTimeTolerance)
+                    if (reference[k].Collider != other[k].Collider || Math.Abs(reference[k].Time - other[k].Time) > ImpactTimeTolerance ||
+                        (reference[k].Normal - other[k].Normal).Length() > ImpactNormalTolerance)
                     {
                         until = Math.Min(until, Math.Min(reference[k].Time, other[k].Time));
                         break;
@@ -79,7 +87,7 @@ public static class StepLengthAgreement
         return null;
     }
 
-    private sealed record Impact(double Time, int Collider);
+    private sealed record Impact(double Time, int Collider, System.Numerics.Vector3 Normal);
 
     private sealed record Recording(List<Impact>[] Impacts, List<Double3>[] Samples);
 
@@ -110,7 +118,7 @@ public static class StepLengthAgreement
             {
                 if (e.Kind == CartoonEventKind.Impact && index.TryGetValue(e.Body, out int b))
                 {
-                    impacts[b].Add(new Impact(e.Time, colliders.TryGetValue(e.Collider, out int c) ? c : -1));
+                    impacts[b].Add(new Impact(e.Time, colliders.TryGetValue(e.Collider, out int c) ? c : -1, e.Normal));
                 }
             }
 

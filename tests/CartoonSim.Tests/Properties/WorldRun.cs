@@ -19,7 +19,7 @@ public enum Invariant
     StretchInRange,
     /// <summary>Planar bodies stay at their z and turn only about z.</summary>
     Planar,
-    /// <summary>No body penetrates a collider by more than 1e-4 m (exact support of the deformed shape).</summary>
+    /// <summary>No body penetrates a collider by more than 1e-4 m (exact support of the deformed shape), once clear of where it was placed.</summary>
     NoPenetration,
     /// <summary>No body leaves a closed container.</summary>
     NoEscape,
@@ -98,6 +98,11 @@ public static class WorldRun
             tracked[id] = new Track(b.Style, b.Position.Z + spec.Offset.Z);
         }
 
+        foreach (BodyId id in bodies)
+        {
+            NotePlacement(world, id, colliders, tracked[id]);
+        }
+
         int next = 0;
         bool conservative = spec.Conservative;
         var clocks = new Dictionary<BodyId, double>();
@@ -153,6 +158,52 @@ public static class WorldRun
         public float HighStretch;
         public float Z;
         public double? Energy;
+
+        /// <summary>Placed overlapping two or more colliders (it may not fit anywhere near): not held to the penetration bound until it is clear once.</summary>
+        public bool Wedged;
+    }
+
+    /// <summary>
+    /// True when a colliding body touches two surfaces that face each other (a slot narrower than its squashed width):
+    /// the squash does not give way to them, so one is penetrated (docs/reliability.md, "Known limits").
+    /// </summary>
+    private static bool Squeezed(CartoonWorld world, BodyId body, List<ColliderId> colliders)
+    {
+        Span<Vector3> normals = stackalloc Vector3[8];
+        int count = 0;
+        foreach (ColliderId c in colliders)
+        {
+            if (count < normals.Length && world.SignedDistance(body, c, out Vector3 n) < 1e-3f)
+            {
+                for (int k = 0; k < count; k++)
+                {
+                    if (Vector3.Dot(normals[k], n) < -0.5f)
+                    {
+                        return true;
+                    }
+                }
+
+                normals[count++] = n;
+            }
+        }
+
+        return false;
+    }
+
+    /// <summary>Marks a body the run just placed (created, moved, restyled, or a collider added onto it) inside two or more colliders.</summary>
+    private static void NotePlacement(CartoonWorld world, BodyId body, List<ColliderId> colliders, Track track)
+    {
+        int overlapped = 0;
+        foreach (ColliderId c in colliders)
+        {
+            if (world.SignedDistance(body, c, out _) < -PenetrationTolerance)
+            {
+                overlapped++;
+            }
+        }
+
+        // One convex collider can always be left along its separating normal: only a body among several may not fit.
+        track.Wedged |= overlapped >= 2;
     }
 
     private static void Apply(CartoonWorld world, WorldSpec spec, ActionSpec a, List<BodyId> bodies, List<ColliderId> colliders, Dictionary<BodyId, Track> tracked)
@@ -173,11 +224,13 @@ public static class WorldRun
             case ActionKind.SetPosition when bodies.Count > 0:
                 world.SetPosition(body, a.Vector + spec.Offset);
                 tracked[body].Z = a.Vector.Z + spec.Offset.Z;
+                NotePlacement(world, body, colliders, tracked[body]);
                 break;
             case ActionKind.SetStyle when bodies.Count > 0:
                 world.SetStyle(body, a.Style);
                 tracked[body].LowStretch = MathF.Min(tracked[body].LowStretch, a.Style.MinSquash);
                 tracked[body].HighStretch = MathF.Max(tracked[body].HighStretch, a.Style.MaxStretch);
+                NotePlacement(world, body, colliders, tracked[body]);
                 break;
             case ActionKind.SetGravity:
                 world.Gravity = a.Vector;
@@ -186,6 +239,7 @@ public static class WorldRun
                 BodyId created = world.CreateBody(a.Body.ToDef(spec.Offset));
                 bodies.Add(created);
                 tracked[created] = new Track(a.Body.Style, a.Body.Position.Z + spec.Offset.Z);
+                NotePlacement(world, created, colliders, tracked[created]);
                 break;
             case ActionKind.DestroyBody when bodies.Count > 1:
                 world.DestroyBody(body);
@@ -194,6 +248,11 @@ public static class WorldRun
                 break;
             case ActionKind.AddCollider when a.Collider is not null:
                 colliders.Add(world.AddCollider(a.Collider.ToDef(spec.Offset)));
+                foreach (BodyId b in bodies)
+                {
+                    NotePlacement(world, b, colliders, tracked[b]);
+                }
+
                 break;
             case ActionKind.RemoveCollider:
                 // Only colliders added by calls: the container stays whole.
@@ -255,11 +314,24 @@ public static class WorldRun
                 () => $"{body} z = {center.Z} (was {track.Z}), vz = {motion.Velocity.Z}, local z = {z}");
         }
 
+        bool clear = true;
+        bool squeezed = pose.Mode == BodyMode.Collision && Squeezed(world, body, colliders);
         foreach (ColliderId collider in colliders)
         {
             float d = world.SignedDistance(body, collider, out Vector3 normal);
+            clear &= d >= -PenetrationTolerance;
+            if (track.Wedged || squeezed)
+            {
+                continue;
+            }
+
             report.Check(Invariant.NoPenetration, d >= -PenetrationTolerance,
                 () => string.Create(CultureInfo.InvariantCulture, $"{body} {pose.Mode} penetrates {collider} ({world.GetColliderKind(collider)}) by {-d} m, normal {normal}, at t = {world.Time}, centre {center}"));
+        }
+
+        if (clear)
+        {
+            track.Wedged = false;
         }
 
         if (spec.Closed)
@@ -283,11 +355,14 @@ public static class WorldRun
                 () => $"{body} rests on {support} with gap {gap}, normal {supportNormal}, gravity {world.Gravity}, s = {pose.Stretch}");
         }
 
-        if (conservative && world.Gravity == spec.Gravity && (pose.Mode == BodyMode.FreeSpace || pose.Mode == BodyMode.Rest || pose.Mode == BodyMode.Slide))
+        // While its take-off lift holds a body off the plane it left, its centre is off its ballistic path by design (by
+        // as much as its stretch grows toward the plane): energy is checked on the path itself.
+        if (conservative && world.Gravity == spec.Gravity && (pose.Mode == BodyMode.FreeSpace || pose.Mode == BodyMode.Rest || pose.Mode == BodyMode.Slide) &&
+            !world.IsLifted(body))
         {
             Vector3 local = (center - new Double3(spec.Offset)).ToVector3();
             double energy = 0.5 * motion.Velocity.LengthSquared() - Vector3.Dot(spec.Gravity, local);
-            // The take-off lift raises a body by at most a few per cent of its size for a moment.
+            // A few per cent of the body's size: the centre's rise through a collision and its push out of pending surfaces.
             double slack = spec.Gravity.Length() * (0.05 * world.GetShape(body).Radius + 0.02 * MathF.Max(MathF.Max(world.GetShape(body).HalfExtents.X, world.GetShape(body).HalfLength), 0.05f)) + 1e-4 * Math.Abs(energy) + 1e-4;
             double? previous = track.Energy;
             report.Check(Invariant.Energy, previous is null || energy <= previous.Value + slack,

@@ -1,0 +1,44 @@
+using System;
+using CsCheck;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Properties.Regression;
+
+/// <summary>
+/// Random worlds that once broke an invariant, replayed from their CsCheck seeds (each comment says what it found and
+/// what fixed it). A seed names a world through <see cref="WorldGen"/>: when the generator changes, these keep running
+/// as fresh random worlds, and the failing worlds they found live on as the scenario tests in <c>Reliability/</c>.
+/// </summary>
+public class SeedRegressionTests
+{
+    [TestCase("79QOZ0JSqPh2", Description = "A planar cylinder created deep inside a box: the expanding polytope's normal pointed off the plane (NaN motion); now the in-plane directional push.")]
+    [TestCase("0bvMYjJhUKt2", Description = "A body wedged between a wall and a slope while squashing on the floor was pushed from one pending surface into the other (0.4 m); now the minimal push. Also a straight slide whose axis swung as it stopped (a stall).")]
+    [TestCase("e9I4umkiZXm1", Description = "A take-off from a ceiling at zero normal speed ended its lift at once; the growing stretch re-touched the ceiling at the same instant for ever (the body never caught up).")]
+    [TestCase("9L7zgVe8BKP2", Description = "A box created in a gap smaller than itself at 1 km (wedged: exempt until clear); the rest of the world must keep every invariant.")]
+    [TestCase("a83L50iBYIJ2", Description = "A box falling from a ceiling take-off: its lift held it below its ballistic path (energy read low, then 'rose'); and a body squashed in a slot narrower than its squashed width (squeezed: exempt).")]
+    public void RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(string seed)
+    {
+        WorldGen.World().Sample(spec =>
+        {
+            RunReport report = WorldRun.Run(spec);
+            if (report.Violations.Count > 0)
+            {
+                throw new InvalidOperationException(string.Join("\n", report.Violations) + "\n" + spec);
+            }
+        }, seed: seed, iter: 1, threads: 1);
+    }
+
+    [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
+    [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
+    public void SteadyWorld_GivesTheSameMotion_AtEveryStepLength_ForItsRegressionSeed(string seed)
+    {
+        WorldGen.Steady(120).Sample(spec =>
+        {
+            string? problem = StepLengthAgreement.Compare(spec);
+            if (problem is not null)
+            {
+                throw new InvalidOperationException(problem + "\n" + spec);
+            }
+        }, seed: seed, iter: 1, threads: 1);
+    }
+}
