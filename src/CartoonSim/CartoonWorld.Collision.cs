@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using CartoonSim.Colliders;
 using CartoonSim.Geometry;
 using CartoonSim.Model;
 using CartoonSim.World;
@@ -348,6 +349,14 @@ public sealed partial class CartoonWorld
 
         Vector3 offset = (CenterOf(i) - frame.Origin).ToVector3();
         Vector3 carried = frame.PointVelocity(offset);
+        if (outcome != CollisionOutcome.TakeOff && !TouchesSurface(i, c.Surface, time))
+        {
+            // The collision played against the contact plane; pushed along it (out of a pending surface) the body can
+            // have left the collider's face: nothing holds it there, so it falls.
+            velocityOut = outcome == CollisionOutcome.Slide ? velocityOut : Vector3.Zero;
+            outcome = CollisionOutcome.TakeOff;
+        }
+
         switch (outcome)
         {
             case CollisionOutcome.Rest:
@@ -407,6 +416,22 @@ public sealed partial class CartoonWorld
         lift.Surface = RebasedSurface(takeOff, CenterOf(i) - offset, time);
         lift.Normal = n;
         lift.Collider = collider;
+    }
+
+    /// <summary>A supporting surface farther than this from the body (m) does not hold it at the end of a collision.</summary>
+    private const float SupportReach = 1e-4f;
+
+    /// <summary>True unless <paramref name="surface"/> is a collider that body <paramref name="i"/> (its pose is at <paramref name="time"/>) no longer touches.</summary>
+    private bool TouchesSurface(int i, in Surface surface, double time)
+    {
+        if (surface.Kind != SurfaceKind.Collider || surface.IsBody || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
+        {
+            // A half-space is its own plane; a frame has no extent to leave.
+            return true;
+        }
+
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        return ColliderDistance(i, pose, surface.Index, time, out _, out _) <= SupportReach;
     }
 
     /// <summary>

@@ -87,7 +87,7 @@ public static class Alignment
     public static void AlignAlongPath(ref Quaternion orientation, ref float forwardSign, Vector3 from, Vector3 to, Vector3 gravity)
     {
         float gg = gravity.X * gravity.X + gravity.Y * gravity.Y + gravity.Z * gravity.Z;
-        if (gg > 0f)
+        if (gg > 1e-30f)
         {
             Vector3 change = to - from;
             float span = (change.X * gravity.X + change.Y * gravity.Y + change.Z * gravity.Z) / gg;
@@ -119,13 +119,15 @@ public static class Alignment
     /// </summary>
     public static void AlignForStart(ref Quaternion orientation, ref float forwardSign, Vector3 velocity, Vector3 gravity)
     {
-        if (velocity.LengthSquared() >= HoldSpeed * HoldSpeed || gravity == Vector3.Zero)
+        float g = gravity.Length();
+        if (velocity.LengthSquared() >= HoldSpeed * HoldSpeed || !(g > 1e-20f))
         {
+            // (A gravity too weak to have a length in float — denormal — has no direction to fall along either.)
             Align(ref orientation, ref forwardSign, velocity);
             return;
         }
 
-        Align(ref orientation, ref forwardSign, velocity + gravity * (2f * HoldSpeed / gravity.Length()));
+        Align(ref orientation, ref forwardSign, velocity + gravity * (2f * HoldSpeed / g));
     }
 
     /// <summary>

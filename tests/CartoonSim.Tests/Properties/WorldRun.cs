@@ -44,6 +44,12 @@ public sealed class RunReport
 
     public int Events { get; set; }
 
+    /// <summary>Body-steps not held to the penetration bound: placed among colliders it may not fit between, or squeezed in a slot.</summary>
+    public long Wedged { get; set; }
+
+    /// <inheritdoc cref="Wedged"/>
+    public long Squeezed { get; set; }
+
     public void Check(Invariant invariant, bool holds, Func<string> describe)
     {
         Checks[(int)invariant]++;
@@ -62,6 +68,8 @@ public sealed class RunReport
 
         Steps += other.Steps;
         Events += other.Events;
+        Wedged += other.Wedged;
+        Squeezed += other.Squeezed;
         Violations.AddRange(other.Violations.Take(Math.Max(0, 20 - Violations.Count)));
     }
 }
@@ -316,6 +324,8 @@ public static class WorldRun
 
         bool clear = true;
         bool squeezed = pose.Mode == BodyMode.Collision && Squeezed(world, body, colliders);
+        report.Wedged += track.Wedged ? 1 : 0;
+        report.Squeezed += squeezed && !track.Wedged ? 1 : 0;
         foreach (ColliderId collider in colliders)
         {
             float d = world.SignedDistance(body, collider, out Vector3 normal);
@@ -364,10 +374,21 @@ public static class WorldRun
             double energy = 0.5 * motion.Velocity.LengthSquared() - Vector3.Dot(spec.Gravity, local);
             // A few per cent of the body's size: the centre's rise through a collision and its push out of pending surfaces.
             double slack = spec.Gravity.Length() * (0.05 * world.GetShape(body).Radius + 0.02 * MathF.Max(MathF.Max(world.GetShape(body).HalfExtents.X, world.GetShape(body).HalfLength), 0.05f)) + 1e-4 * Math.Abs(energy) + 1e-4;
+            if (pose.Mode == BodyMode.Slide)
+            {
+                // A slide keeps the body's lowest point on the surface: as it slows and un-stretches it widens across its
+                // axis, and on a slope that raises its centre by up to its bounding radius times (1 - 1/s_max).
+                slack += spec.Gravity.Length() * CartoonSim.Geometry.ShapeSupport.BoundingRadius(world.GetShape(body)) * (1.0 - 1.0 / world.GetStyle(body).MaxStretch);
+            }
+
             double? previous = track.Energy;
             report.Check(Invariant.Energy, previous is null || energy <= previous.Value + slack,
                 () => string.Create(CultureInfo.InvariantCulture, $"{body} {pose.Mode} energy {energy} after {previous} (+{energy - previous}) at t = {world.Time}"));
-            track.Energy = previous is null ? energy : Math.Min(previous.Value, energy);
+            if (pose.Mode != BodyMode.Slide)
+            {
+                // (A slide's energy reads low by the lift its un-stretching has still to give: not a reference.)
+                track.Energy = previous is null ? energy : Math.Min(previous.Value, energy);
+            }
         }
     }
 
@@ -381,6 +402,7 @@ public static class WorldRun
             s.Append(CultureInfo.InvariantCulture, $"; {invariant} {report.Checks[(int)invariant]}");
         }
 
+        s.Append(CultureInfo.InvariantCulture, $"; exempt from NoPenetration: wedged {report.Wedged}, squeezed {report.Squeezed} body-steps");
         s.Append(CultureInfo.InvariantCulture, $"; violations {report.Violations.Count}");
         return s.ToString();
     }

@@ -16,6 +16,10 @@ public class SeedRegressionTests
     [TestCase("e9I4umkiZXm1", Description = "A take-off from a ceiling at zero normal speed ended its lift at once; the growing stretch re-touched the ceiling at the same instant for ever (the body never caught up).")]
     [TestCase("9L7zgVe8BKP2", Description = "A box created in a gap smaller than itself at 1 km (wedged: exempt until clear); the rest of the world must keep every invariant.")]
     [TestCase("a83L50iBYIJ2", Description = "A box falling from a ceiling take-off: its lift held it below its ballistic path (energy read low, then 'rose'); and a body squashed in a slot narrower than its squashed width (squeezed: exempt).")]
+    [TestCase("7LC-BfgReY22", Description = "A ball pushed along a hull's contact plane (out of a pending surface) past the face's edge came to rest 1.1 cm off the hull; a collision now ends in a fall when its support is out of reach.")]
+    [TestCase("6b7_-gMqTdR2", Description = "A small box sliding up a steep slope at 100 km: un-stretching as it slowed widened it across the slope and raised its centre (the energy slack of a slide).")]
+    [TestCase("5Vey4TEwAxI2", Description = "A stretched sphere sliding to a stop on a floor rounds up and its centre rises: the slide's low energy is not a reference for the rest after it.")]
+    [TestCase("7YXPhch7rFx2", Description = "As above, at 159 m, the slide ending in free flight.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(string seed)
     {
         WorldGen.World().Sample(spec =>
