@@ -68,10 +68,13 @@ public sealed partial class CartoonWorld
         float gn = Vector3.Dot(_gravity, n);
         if (!(gn < 0f))
         {
-            if (pushing && outNormal < MinPushSpeed)
+            // A wall pushing the body: it leaves a little faster than the wall, so it leads it between touches. Any wall
+            // is left at least at the bounce floor: a body that only touched it (its stretch growing into it as it falls
+            // alongside) must move off, or it would touch again at the same instant.
+            float least = pushing ? MinPushSpeed : MinBounceSpeed;
+            if (outNormal < least)
             {
-                // A wall pushing the body: it leaves a little faster than the wall, so it leads it between touches.
-                outNormal = MinPushSpeed;
+                outNormal = least;
                 velocityOut = vt + outNormal * n;
             }
 
@@ -180,6 +183,11 @@ public sealed partial class CartoonWorld
                     Vector3 vt = corrected - Vector3.Dot(corrected, n) * n;
                     outcome = vt.Length() >= SlideSpeed ? CollisionOutcome.Slide : CollisionOutcome.Rest;
                     corrected = outcome == CollisionOutcome.Slide ? vt : Vector3.Zero;
+                }
+
+                if (outcome == CollisionOutcome.TakeOff && !(Vector3.Dot(_gravity, n) < 0f))
+                {
+                    corrected = LeavingWall(corrected, n);
                 }
 
                 BuildCollision(i, time, point, n, surface, frame, relative, outcome, corrected);
@@ -343,7 +351,8 @@ public sealed partial class CartoonWorld
             Vector3 corrected = EnergyCorrected(i, time, velocityOut, c.PlannedRise, out _);
             if (corrected != velocityOut)
             {
-                velocityOut = Vector3.Dot(corrected, n) >= MinBounceSpeed || Vector3.Dot(_gravity, n) >= 0f ? corrected : corrected - Vector3.Dot(corrected, n) * n;
+                velocityOut = Vector3.Dot(_gravity, n) >= 0f ? LeavingWall(corrected, n)
+                    : Vector3.Dot(corrected, n) >= MinBounceSpeed ? corrected : corrected - Vector3.Dot(corrected, n) * n;
             }
         }
 
@@ -416,6 +425,13 @@ public sealed partial class CartoonWorld
         lift.Surface = RebasedSurface(takeOff, CenterOf(i) - offset, time);
         lift.Normal = n;
         lift.Collider = collider;
+    }
+
+    /// <summary>A velocity leaving a wall or ceiling (normal <paramref name="n"/>) at no less than the bounce floor.</summary>
+    private static Vector3 LeavingWall(Vector3 velocity, Vector3 n)
+    {
+        float vn = Vector3.Dot(velocity, n);
+        return vn >= MinBounceSpeed ? velocity : velocity + (MinBounceSpeed - vn) * n;
     }
 
     /// <summary>A supporting surface farther than this from the body (m) does not hold it at the end of a collision.</summary>

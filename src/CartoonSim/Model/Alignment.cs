@@ -69,47 +69,79 @@ public static class Alignment
         orientation = new Quaternion(nx * m, ny * m, nz * m, nw * m);
     }
 
+    /// <summary>Fastest the axis turns at a steep path's apex (rad/s): one turn a second.</summary>
+    public const float MaxApexTurnRate = 2f * MathF.PI;
+
     /// <summary>
-    /// The flip rule without the step length: a body whose path passes its apex (the speed minimum of a parabola) slower
-    /// than this would turn round in less than 1/30 s, which reads as a pop; it flips its forward sign there instead
-    /// (m/s, for gravity of magnitude <paramref name="gravity"/>). Faster apexes turn the body over smoothly.
+    /// A path whose speed across gravity is under this (m/s, for gravity of magnitude <paramref name="gravity"/>) is
+    /// steep: at its apex the direction of travel turns faster than <see cref="MaxApexTurnRate"/>, which reads as a pop.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public static float FlipSpeed(float gravity) => gravity * (1f / 30f) / MathF.PI;
+    public static float SteepSpeed(float gravity) => gravity / MaxApexTurnRate;
 
     /// <summary>
     /// Aligns along a stretch of free flight whose velocity goes from <paramref name="from"/> to <paramref name="to"/>
-    /// under <paramref name="gravity"/>: by minimal rotation, as <see cref="Align"/>, with the flip decided by the path
-    /// rather than by the step: if the path passes an apex slower than <see cref="FlipSpeed"/> the forward sign flips
-    /// there, otherwise the axis turns through the apex direction (so the same motion gives the same orientation
-    /// whatever steps it is cut into).
+    /// under <paramref name="gravity"/>, by minimal rotation as <see cref="Align"/>, so that the same motion gives the
+    /// same orientation whatever steps it is cut into. A path that passes its apex turns the axis through the apex
+    /// direction. A steep path (speed across gravity <c>a</c> under <see cref="SteepSpeed"/>, a nearly vertical bounce)
+    /// would swing its axis through the horizontal at its apex faster than <see cref="MaxApexTurnRate"/>: while its speed
+    /// along gravity <c>u</c> is under the window <c>W = sqrt(a |g| / MaxApexTurnRate)</c> the axis follows the velocity
+    /// with its across part scaled by (u / W)², so it leans by atan(u MaxApexTurnRate / |g|) only, passes upright
+    /// through the apex (where the forward sign flips), turns no faster than MaxApexTurnRate, and meets the velocity
+    /// again at the window's edge.
     /// </summary>
     public static void AlignAlongPath(ref Quaternion orientation, ref float forwardSign, Vector3 from, Vector3 to, Vector3 gravity)
     {
         float gg = gravity.X * gravity.X + gravity.Y * gravity.Y + gravity.Z * gravity.Z;
         if (gg > 1e-30f)
         {
+            float g = MathF.Sqrt(gg);
+            float steep = SteepSpeed(g);
+            // Steepness is decided from where the stretch starts (the speed across gravity is constant along a path).
+            float alongFrom = (from.X * gravity.X + from.Y * gravity.Y + from.Z * gravity.Z) / g;
+            Vector3 acrossFrom = from - gravity * (alongFrom / g);
+            float acrossSq = acrossFrom.LengthSquared();
+            if (acrossSq < steep * steep)
+            {
+                float alongTo = (to.X * gravity.X + to.Y * gravity.Y + to.Z * gravity.Z) / g;
+                Vector3 across = to - gravity * (alongTo / g);
+                Align(ref orientation, ref forwardSign, SteepTarget(to, gravity * (1f / g), alongTo, across, SteepWindow(MathF.Sqrt(acrossSq), g)));
+                return;
+            }
+
             Vector3 change = to - from;
             float span = (change.X * gravity.X + change.Y * gravity.Y + change.Z * gravity.Z) / gg;
             float apex = -(from.X * gravity.X + from.Y * gravity.Y + from.Z * gravity.Z) / gg;
             if (apex > 0f && apex <= span)
             {
-                Vector3 top = from + gravity * apex;
-                float topSpeedSq = top.X * top.X + top.Y * top.Y + top.Z * top.Z;
-                float flip = FlipSpeed(MathF.Sqrt(gg));
-                if (topSpeedSq < flip * flip)
-                {
-                    forwardSign = -forwardSign;
-                }
-                else
-                {
-                    // Through the apex direction: each half turns less than 90 degrees, so no flip is taken on the way.
-                    Align(ref orientation, ref forwardSign, top);
-                }
+                // Through the apex direction: each half turns less than 90 degrees, so no flip is taken on the way.
+                Align(ref orientation, ref forwardSign, from + gravity * apex);
             }
         }
 
         Align(ref orientation, ref forwardSign, to);
+    }
+
+    /// <summary>The along-gravity speed (m/s) within which a steep path's axis leans less than its velocity.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static float SteepWindow(float across, float gravity) => MathF.Sqrt(across * gravity / MaxApexTurnRate);
+
+    /// <summary>
+    /// The direction a steep path's axis follows at velocity <paramref name="v"/> (<paramref name="along"/> its
+    /// component along unit gravity <paramref name="down"/>, <paramref name="across"/> the rest): the velocity itself
+    /// once |along| reaches <paramref name="window"/>, its across part scaled by (along / window)² within.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static Vector3 SteepTarget(Vector3 v, Vector3 down, float along, Vector3 across, float window)
+    {
+        float u = MathF.Abs(along);
+        if (!(u < window))
+        {
+            return v;
+        }
+
+        float k = u / window;
+        return down * along + across * (k * k);
     }
 
     /// <summary>

@@ -200,6 +200,23 @@ internal struct FreeTrajectory : IBodyTrajectory
         }
 
         Vector3 start = held ? VelocityAt(alignAt) : Velocity;
+        float g = Gravity.Length();
+        Vector3 down = Gravity / g;
+        float steep = Alignment.SteepSpeed(g);
+        Vector3 across = start - Vector3.Dot(start, down) * down;
+        if (across.LengthSquared() < steep * steep)
+        {
+            // A steep path: the axis stays on a line leaning from the vertical by SteepTilt, which moves monotonically on
+            // either side of the apex (and is upright at it).
+            float a0 = Vector3.Dot(t0 < alignAt ? start : v0, down);
+            float a1 = Vector3.Dot(v1, down);
+            float window = Alignment.SteepWindow(across.Length(), g);
+            float p0 = SteepTilt(a0, across.Length(), window), p1 = SteepTilt(a1, across.Length(), window);
+            float lean = (a0 < 0f) == (a1 < 0f) ? MathF.Abs(p0 - p1) : p0 + p1;
+            // (A margin for the float round-off of the poses' minimal rotations, vanishing with the interval.)
+            return turn + lean * 1.001f + 1e-7f;
+        }
+
         Vector3 cross = Vector3.Cross(start, Gravity);
         if (cross.LengthSquared() <= 1e-12f * start.LengthSquared() * Gravity.LengthSquared())
         {
@@ -215,6 +232,14 @@ internal struct FreeTrajectory : IBodyTrajectory
         float l0 = v0.Length();
         float l1 = v1.Length();
         return turn + MathF.Min(MathF.PI, 0.5f * MathF.PI * (v0 / l0 - v1 / l1).Length());
+    }
+
+    /// <summary>The lean (radians) of a steep path's axis from the vertical line at along-gravity speed <paramref name="along"/>.</summary>
+    private static float SteepTilt(float along, float across, float window)
+    {
+        float u = MathF.Abs(along);
+        float k = !(u < window) ? 1f : (u / window) * (u / window);
+        return MathF.Atan2(across * k, u);
     }
 
     /// <summary>Angle between the start axis line and the line of <paramref name="direction"/> it turns onto (radians, at most pi/2).</summary>

@@ -20,6 +20,7 @@ public class SeedRegressionTests
     [TestCase("6b7_-gMqTdR2", Description = "A small box sliding up a steep slope at 100 km: un-stretching as it slowed widened it across the slope and raised its centre (the energy slack of a slide).")]
     [TestCase("5Vey4TEwAxI2", Description = "A stretched sphere sliding to a stop on a floor rounds up and its centre rises: the slide's low energy is not a reference for the rest after it.")]
     [TestCase("7YXPhch7rFx2", Description = "As above, at 159 m, the slide ending in free flight.")]
+    [TestCase("e9UJtQYIa0d2", Description = "A body touching a wall at zero normal speed, restitution 0: its stretch grew into the wall as it fell alongside, touched at the same instant for ever; walls are now left at least at the bounce floor.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(string seed)
     {
         WorldGen.World().Sample(spec =>
@@ -34,6 +35,7 @@ public class SeedRegressionTests
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
+    [TestCase("c5wAzUEt1n12", Description = "A body leaving a wall at zero normal speed at 83 km (1.1 cm apart at 30 and 240 Hz); fixed with the wall's bounce floor.")]
     public void SteadyWorld_GivesTheSameMotion_AtEveryStepLength_ForItsRegressionSeed(string seed)
     {
         WorldGen.Steady(120).Sample(spec =>
