@@ -105,6 +105,11 @@ public sealed partial class CartoonWorld
     public BodyPose GetPose(BodyId body)
     {
         int i = Resolve(body, nameof(body));
+        if (IsDrivenIndex(i))
+        {
+            return DrivenPose(i);
+        }
+
         return new BodyPose(PublishedCenter(i), OrientationOf(i), _stretch[i], _body[i].Mode, _deformation);
     }
 
@@ -192,6 +197,7 @@ public sealed partial class CartoonWorld
     {
         ThrowIfStepping(nameof(SetVelocity));
         int i = Resolve(body, nameof(body));
+        ThrowIfDriven(i, nameof(body), nameof(SetVelocity));
         ValidateVelocity(velocity, nameof(velocity));
         ReleaseToFreeSpace(i, velocity, wake: true);
     }
@@ -201,6 +207,7 @@ public sealed partial class CartoonWorld
     {
         ThrowIfStepping(nameof(AddVelocity));
         int i = Resolve(body, nameof(body));
+        ThrowIfDriven(i, nameof(body), nameof(AddVelocity));
         ValidateVelocity(deltaVelocity, nameof(deltaVelocity));
         Vector3 v = VelocityOf(i) + deltaVelocity;
         if (!(v.Length() <= MaxSpeed))
@@ -219,6 +226,7 @@ public sealed partial class CartoonWorld
     {
         ThrowIfStepping(nameof(SetPosition));
         int i = Resolve(body, nameof(body));
+        ThrowIfDriven(i, nameof(body), nameof(SetPosition));
         ValidatePosition(position, nameof(position));
         Vector3 v = VelocityOf(i);
         SetCenter(i, new Double3(position));
@@ -255,6 +263,11 @@ public sealed partial class CartoonWorld
     private Vector3 PublishedCenter(int i)
     {
         Double3 c = CenterOf(i);
+        if (IsDrivenIndex(i))
+        {
+            return c.ToVector3();
+        }
+
         return _body[i].Mode switch
         {
             BodyMode.Collision => c.ToVector3Outward(SurfaceFrameAt(_collision[i].Surface, ClockOf(i)).Rotate(_collision[i].Normal)),

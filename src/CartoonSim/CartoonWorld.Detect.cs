@@ -517,6 +517,7 @@ public sealed partial class CartoonWorld
     /// <summary>Marks every clearance void (a collider was added); optionally asks every free body to be pushed out first.</summary>
     private void InvalidateClearances(bool depenetrate)
     {
+        _colliderEpoch++;
         Array.Fill(_clearUntil, double.NegativeInfinity, 0, _bodyHighWater);
         if (depenetrate)
         {

@@ -49,6 +49,11 @@ public sealed partial class CartoonWorld
     /// <summary>Body <paramref name="i"/>'s pose at <paramref name="time"/> inside the last step.</summary>
     private BodyPose PoseAt(int i, double time)
     {
+        if (IsDrivenIndex(i))
+        {
+            return DrivenPoseAt(i, time);
+        }
+
         ref readonly BodyState b = ref _body[i];
         double clock = ClockOf(i);
         if (time >= clock)

@@ -36,6 +36,7 @@ public sealed partial class CartoonWorld
         ThrowIfStepping(nameof(Step));
         ValidateKinematicStep(dt);
         BeginEvents();
+        ApplyHostReports(dt);
         double start = _time;
         double end = start + dt;
         _stepStart = start;
@@ -182,6 +183,12 @@ public sealed partial class CartoonWorld
     private void StepBody(StepLane lane, int i, double start, double end)
     {
         ref BodyState b = ref _body[i];
+        if ((b.Flags & BodyFlags.Driven) != 0)
+        {
+            StepDriven(lane, i, start, end);
+            return;
+        }
+
         double t = (b.Flags & BodyFlags.Lagging) != 0 ? b.Clock : start;
         if ((b.Flags & BodyFlags.Depenetrate) != 0)
         {

@@ -98,7 +98,7 @@ public sealed partial class CartoonWorld
             _gravity = value;
             for (int i = 0; i < _bodyHighWater; i++)
             {
-                if (_bodySlots[i].Alive && _body[i].Mode == BodyMode.FreeSpace)
+                if (_bodySlots[i].Alive && _body[i].Mode == BodyMode.FreeSpace && !IsDrivenIndex(i))
                 {
                     // A slow body now falls along another line: it turns onto it now, not in mid-flight.
                     RebaseFree(i, _time);

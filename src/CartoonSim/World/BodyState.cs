@@ -11,6 +11,8 @@ internal enum BodyFlags : byte
     Depenetrate = 1,
     /// <summary>The body's state is at <see cref="BodyState.Clock"/>, behind world time (a stalled search or a spent budget).</summary>
     Lagging = 2,
+    /// <summary>The body is driven by the host engine (CartoonWorld.Driven.cs): it is stepped by StepDriven, never by the modes.</summary>
+    Driven = 4,
 }
 
 /// <summary>
