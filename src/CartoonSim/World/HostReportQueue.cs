@@ -1,5 +1,4 @@
 using System;
-using System.Collections.Generic;
 using System.Threading;
 
 namespace CartoonSim.World;
@@ -44,18 +43,60 @@ internal sealed class HostReportQueue
         Span<HostReport> taken = _draining.AsSpan(0, count);
         if (count > 1)
         {
-            taken.Sort(default(ReportOrder));
+            HeapSort(taken);
         }
 
         return taken;
     }
 
+    /// <summary>In-place heap sort by <see cref="ReportOrder"/> (the library sort boxes per comparison for this comparer).</summary>
+    private static void HeapSort(Span<HostReport> items)
+    {
+        var order = default(ReportOrder);
+        int n = items.Length;
+        for (int root = n / 2 - 1; root >= 0; root--)
+        {
+            SiftDown(items, root, n, order);
+        }
+
+        for (int end = n - 1; end > 0; end--)
+        {
+            (items[0], items[end]) = (items[end], items[0]);
+            SiftDown(items, 0, end, order);
+        }
+    }
+
+    private static void SiftDown(Span<HostReport> items, int root, int count, ReportOrder order)
+    {
+        while (true)
+        {
+            int child = 2 * root + 1;
+            if (child >= count)
+            {
+                return;
+            }
+
+            if (child + 1 < count && order.Compare(items[child + 1], items[child]) > 0)
+            {
+                child++;
+            }
+
+            if (order.Compare(items[root], items[child]) >= 0)
+            {
+                return;
+            }
+
+            (items[root], items[child]) = (items[child], items[root]);
+            root = child;
+        }
+    }
+
     /// <summary>Reports waiting for the next step (approximate while other threads add).</summary>
     public int Count => Volatile.Read(ref _count);
 
-    private readonly struct ReportOrder : IComparer<HostReport>
+    private readonly struct ReportOrder
     {
-        public int Compare(HostReport a, HostReport b)
+        public int Compare(in HostReport a, in HostReport b)
         {
             int c = a.Body.Index1.CompareTo(b.Body.Index1);
             if (c != 0)
@@ -63,7 +104,7 @@ internal sealed class HostReportQueue
                 return c;
             }
 
-            c = a.Kind.CompareTo(b.Kind);
+            c = ((byte)a.Kind).CompareTo((byte)b.Kind);
             if (c != 0)
             {
                 return c;
