@@ -74,9 +74,8 @@ public sealed partial class CartoonWorld
             Host = new Double3(def.Position),
             HostVelocity = def.Velocity,
             HostOrientation = host,
-            PreviousHost = new Double3(def.Position),
             PreviousHostVelocity = def.Velocity,
-            PreviousHostOrientation = host,
+            Generation = _bodySlots[i].Generation,
             ShapeRotation = shape,
             PreviousShapeRotation = shape,
             PlanesStep = -1,
@@ -97,8 +96,7 @@ public sealed partial class CartoonWorld
     {
         ThrowIfStepping(nameof(Drive));
         int i = ResolveDriven(body, nameof(body));
-        ValidatePosition(position, nameof(position));
-        ValidateVelocity(velocity, nameof(velocity));
+        CheckHostMotion(position, velocity);
         SetHost(i, position, velocity, _driven[i].HostOrientation);
     }
 
@@ -111,9 +109,13 @@ public sealed partial class CartoonWorld
     {
         ThrowIfStepping(nameof(Drive));
         int i = ResolveDriven(body, nameof(body));
-        ValidatePosition(position, nameof(position));
-        ValidateVelocity(velocity, nameof(velocity));
-        Validate.UnitQuaternion(orientation, nameof(orientation));
+        CheckHostMotion(position, velocity);
+        float lengthSquared = orientation.LengthSquared();
+        if (!(lengthSquared >= 0.998001f && lengthSquared <= 1.002001f))
+        {
+            Validate.UnitQuaternion(orientation, nameof(orientation)); // throws, naming the problem (NaN fails the test above)
+        }
+
         if (_deformation == DeformationMode.Planar && _driven[i].FollowOrientation && Vector3.Transform(Vector3.UnitZ, orientation).Z < 0.999f)
         {
             throw new ArgumentOutOfRangeException(nameof(orientation), orientation, $"{nameof(orientation)} must be a rotation about Z for Planar deformation.");
@@ -182,16 +184,28 @@ public sealed partial class CartoonWorld
         });
     }
 
+    /// <summary>The checks of Drive, written so that good values pass without a square root (every host calls Drive for every body every step).</summary>
+    private void CheckHostMotion(Vector3 position, Vector3 velocity)
+    {
+        if (!(MathF.Abs(position.X) <= MaxCoordinate && MathF.Abs(position.Y) <= MaxCoordinate && MathF.Abs(position.Z) <= MaxCoordinate))
+        {
+            ValidatePosition(position, nameof(position)); // throws, naming the problem (NaN fails the test above)
+        }
+
+        if (!(velocity.LengthSquared() <= MaxSpeed * MaxSpeed) || (_deformation == DeformationMode.Planar && velocity.Z != 0f))
+        {
+            ValidateVelocity(velocity, nameof(velocity));
+        }
+    }
+
     private void SetHost(int i, Vector3 position, Vector3 velocity, Quaternion orientation)
     {
         ref DrivenState d = ref _driven[i];
-        if (!d.Driven)
+        if (!d.DrivenSinceStep)
         {
-            // The first Drive since the last step: what the host had then is the step's start.
-            d.PreviousHost = d.Host;
+            // The first Drive since the last step: the velocity the host had then is the step's start.
             d.PreviousHostVelocity = d.HostVelocity;
-            d.PreviousHostOrientation = d.HostOrientation;
-            d.Driven = true;
+            d.DrivenSinceStep = true;
         }
 
         d.Host = new Double3(position);
@@ -204,7 +218,8 @@ public sealed partial class CartoonWorld
     private int ResolveDriven(BodyId body, string name)
     {
         int i = Resolve(body, name);
-        if (!IsDrivenIndex(i))
+        // The component's own generation answers without touching the body's cold state (Drive runs for every body every step).
+        if ((uint)i >= (uint)_driven.Length || _driven[i].Generation != body.Generation || !IsDrivenIndex(i))
         {
             throw new ArgumentException($"{name} ({body}) is not a driven body; create it with CreateDrivenBody.", name);
         }

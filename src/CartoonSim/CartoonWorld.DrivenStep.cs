@@ -20,15 +20,13 @@ public sealed partial class CartoonWorld
         ref DrivenState d = ref _driven[i];
         _previous[i] = SampleOf(i);
         d.PreviousShapeRotation = d.ShapeRotation;
-        if (!d.Driven)
+        if (!d.DrivenSinceStep)
         {
-            // Not driven this step: the host held still where it was.
-            d.PreviousHost = d.Host;
+            // Not driven this step: the host kept its velocity.
             d.PreviousHostVelocity = d.HostVelocity;
-            d.PreviousHostOrientation = d.HostOrientation;
         }
 
-        d.Driven = false;
+        d.DrivenSinceStep = false;
         if (d.PlanesStep != _stepCount)
         {
             d.Planes.Clear();
@@ -77,9 +75,10 @@ public sealed partial class CartoonWorld
             // The collision ends inside the step: the drawn pose there (the host's, pushed out) is where free flight or rest takes over.
             double endTime = c.EndTime;
             float alpha = end > start ? (float)((endTime - start) / (end - start)) : 1f;
-            Double3 hostThen = d.PreviousHost + (d.Host - d.PreviousHost) * alpha;
+            // The host then: back from its state now along its velocity (the step's only record of its path).
             Vector3 velocityThen = Vector3.Lerp(d.PreviousHostVelocity, d.HostVelocity, alpha);
-            DrivenCollisionPose(i, endTime, hostThen, velocityThen, Quaternion.Slerp(d.PreviousHostOrientation, d.HostOrientation, alpha), out Double3 atEnd, out Quaternion qEnd, out float sEnd, out _);
+            Double3 hostThen = d.Host - 0.5f * (velocityThen + d.HostVelocity) * (float)(end - endTime);
+            DrivenCollisionPose(i, endTime, hostThen, velocityThen, d.HostOrientation, out Double3 atEnd, out Quaternion qEnd, out float sEnd, out _);
             PushOutOfPlanes(i, ref d, ref atEnd, qEnd, sEnd, d.ShapeRotation, includeCollision: true);
             d.Offset = (atEnd - hostThen).ToVector3();
             SetOrientation(i, qEnd);

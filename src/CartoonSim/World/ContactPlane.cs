@@ -36,8 +36,8 @@ internal struct ContactPlanes
 {
     public const int Capacity = 4;
 
-    private ContactPlaneBuffer _items;
     private byte _count;
+    private ContactPlaneBuffer _items;
 
     public readonly int Count => _count;
 
