@@ -96,7 +96,7 @@ public class DrivenPropertyTests
             // up to Penetration (as engines do), reporting impacts and, every step it touches, the contact.
             velocity += gravity * dt;
             host += velocity * dt;
-            if (spec.Spin != Vector3.Zero)
+            if (spec.Spin.Length() > 1e-3f)
             {
                 orientation = Quaternion.Normalize(Quaternion.CreateFromAxisAngle(Vector3.Normalize(spec.Spin), spec.Spin.Length() * dt) * orientation);
             }
