@@ -159,11 +159,12 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Driven body <paramref name="i"/>'s pose at <paramref name="time"/> inside the last step: the pose at the step's start
-    /// blended to the pose at its end (centre linearly, frame and shape rotation by slerp, stretch linearly).
+    /// blended to the pose at its end (centre linearly, frame and shape rotation by slerp, stretch linearly), then pushed out
+    /// of the planes active in the step (a turning box's corner would otherwise dip between two poses that clear them).
     /// </summary>
     private BodyPose DrivenPoseAt(int i, double time)
     {
-        ref readonly DrivenState d = ref _driven[i];
+        ref DrivenState d = ref _driven[i];
         double span = _time - _previousTime;
         if (time >= _time || !(span > 0.0))
         {
@@ -173,13 +174,16 @@ public sealed partial class CartoonWorld
         float alpha = (float)Math.Clamp((time - _previousTime) / span, 0.0, 1.0);
         ref readonly PoseSample p = ref _previous[i];
         Double3 c = p.Center + (CenterOf(i) - p.Center) * alpha;
-        return new BodyPose(
-            c.ToVector3(),
-            Quaternion.Slerp(p.Orientation, OrientationOf(i), alpha),
-            p.Stretch + (_stretch[i] - p.Stretch) * alpha,
-            alpha < 1f ? p.Mode : _body[i].Mode,
-            _deformation,
-            Quaternion.Slerp(d.PreviousShapeRotation, d.ShapeRotation, alpha));
+        Quaternion q = Quaternion.Slerp(p.Orientation, OrientationOf(i), alpha);
+        float s = p.Stretch + (_stretch[i] - p.Stretch) * alpha;
+        Quaternion shape = Quaternion.Slerp(d.PreviousShapeRotation, d.ShapeRotation, alpha);
+        bool colliding = _body[i].Mode == BodyMode.Collision;
+        if (d.Planes.Count > 0 || colliding)
+        {
+            PushOutOfPlanes(i, ref d, ref c, q, s, shape, includeCollision: colliding);
+        }
+
+        return new BodyPose(c.ToVector3(), q, s, alpha < 1f ? p.Mode : _body[i].Mode, _deformation, shape);
     }
 
     /// <summary>Driven body <paramref name="i"/>'s pose now.</summary>

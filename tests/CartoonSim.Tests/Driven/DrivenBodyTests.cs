@@ -149,7 +149,6 @@ public class DrivenBodyTests
         Vector3 velocity = new(0f, 5f, 0f);
         const float dt = 1f / 120f;
         float lowest = float.PositiveInfinity;
-        bool wasColliding = false;
         for (int k = 0; k < 60; k++)
         {
             world.Step(dt);
@@ -159,9 +158,9 @@ public class DrivenBodyTests
                 lowest = MathF.Min(lowest, DrawnShape.Lowest(world.GetPose(ball), ShapeDef.UnitSphere, Vector3.UnitY));
             }
 
-            // Between two step ends that both had the plane (the step that applied the report starts from the pose drawn
-            // before anything was reported, 25 cm deep here: the host put its stretched ball on the floor unannounced).
-            if (colliding && wasColliding)
+            // Between step ends too (the step that applied the report starts from the pose drawn before anything was
+            // reported, 25 cm deep here: the host put its stretched ball on the floor unannounced; it is pushed out).
+            if (colliding)
             {
                 for (int s = 1; s < 4; s++)
                 {
@@ -170,7 +169,6 @@ public class DrivenBodyTests
                 }
             }
 
-            wasColliding = colliding;
             velocity += Gravity * dt;
             host += velocity * dt;
             world.Drive(ball, host, velocity);
