@@ -39,7 +39,8 @@ public sealed partial class CartoonWorld
     /// moving at <paramref name="hostVelocity"/>: the stretch of the paper's two phases, whose outgoing half aims at the
     /// stretch of the host's current speed; the axis turned from the travel direction onto the normal line during the squash
     /// and from there onto the host's current direction during the stretch; the centre held by the contact point (rotation
-    /// about it, stick, deepest point on the plane) during the squash and eased onto the host's centre during the stretch.
+    /// about it, stick, deepest point on the plane; along the surface it goes with the host) during the squash, and eased onto
+    /// the host's centre during the stretch.
     /// </summary>
     private void DrivenCollisionPose(int i, double time, Double3 host, Vector3 hostVelocity, Quaternion hostOrientation, out Double3 center, out Quaternion q, out float s, out Quaternion shapeRotation)
     {
@@ -106,7 +107,15 @@ public sealed partial class CartoonWorld
             offset.Z = arm.Z;
         }
 
-        Double3 pinned = c.Plane.Point + offset;
+        // Along the surface the drawn body goes with the host (it owns the motion): only the normal direction is held.
+        Vector3 along = (host - c.CenterIn).ToVector3();
+        along -= Vector3.Dot(along, n) * n;
+        if (_deformation == DeformationMode.Planar)
+        {
+            along.Z = 0f;
+        }
+
+        Double3 pinned = c.Plane.Point + offset + along;
         float back = c.Duration > c.TurnMid ? SmoothStep((tau - c.TurnMid) / (c.Duration - c.TurnMid)) : (tau >= c.Duration ? 1f : 0f);
         center = back > 0f ? pinned + (host - pinned) * back : pinned;
     }

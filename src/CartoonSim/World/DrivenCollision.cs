@@ -24,7 +24,7 @@ internal struct DrivenCollision
     /// <summary>The contact plane: a point on the surface (the contact point) and the unit normal away from it.</summary>
     public ContactPlane Plane;
 
-    /// <summary>Drawn centre at impact.</summary>
+    /// <summary>Drawn centre at impact (the host's tangential motion is followed from there).</summary>
     public Double3 CenterIn;
 
     /// <summary>Deformation frame and stretch at impact.</summary>
