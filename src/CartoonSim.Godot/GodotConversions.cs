@@ -45,10 +45,12 @@ public static class GodotConversions
     }
 
     /// <summary>
-    /// The pose as a Godot transform for rest-shape vertices: basis = rotation(orientation) * scale(pose scale),
+    /// The pose as a Godot transform for rest-shape vertices: basis = rotation(orientation) * scale(pose scale) (*
+    /// rotation(shape rotation) for a driven body that follows its host),
     /// origin = centre, so <c>T * p</c> equals <c>Vector3.Transform(p, pose.Matrix)</c>.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public static GodotTransform3D ToGodotTransform(this in BodyPose pose) =>
-        new(new GodotBasis(pose.Orientation.ToGodot()) * GodotBasis.FromScale(pose.Scale.ToGodot()), pose.Center.ToGodot());
+    public static GodotTransform3D ToGodotTransform(this in BodyPose pose) => pose.ShapeRotation.IsIdentity
+        ? new(new GodotBasis(pose.Orientation.ToGodot()) * GodotBasis.FromScale(pose.Scale.ToGodot()), pose.Center.ToGodot())
+        : new(new GodotBasis(pose.Orientation.ToGodot()) * GodotBasis.FromScale(pose.Scale.ToGodot()) * new GodotBasis(pose.ShapeRotation.ToGodot()), pose.Center.ToGodot());
 }

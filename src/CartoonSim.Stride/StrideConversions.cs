@@ -57,6 +57,7 @@ public static class StrideConversions
     /// <summary>
     /// The pose as Stride TRS values for a <c>TransformComponent</c> (Position, Rotation, Scale): Stride composes
     /// scale, then rotation, then translation, which is exactly the pose's render transform.
+    /// A driven body's <see cref="BodyPose.ShapeRotation"/> has no place in TRS: draw such bodies with the matrix.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public static void ToStrideTrs(this in BodyPose pose, out StrideVector3 position, out StrideQuaternion rotation, out StrideVector3 scale)

@@ -32,6 +32,29 @@ public class GodotTests
     }
 
     [Test]
+    public void ToGodotTransform_TransformsRestPointsLikeNumerics_ForADrivenBodyTurnedByItsHost()
+    {
+        // A driven box whose host turns it while it flies: the pose has a shape rotation besides the stretch frame.
+        var world = new CartoonWorld();
+        BodyId box = world.CreateDrivenBody(new DrivenBodyDef { Shape = Shapes.ShapeDef.Box(new Vector3(0.5f, 0.3f, 0.2f)) });
+        var random = new Random(7);
+        Vector3[] points = Samples.RestPoints(43);
+        for (int k = 0; k < 6; k++)
+        {
+            var turn = Quaternion.CreateFromAxisAngle(Vector3.Normalize(new Vector3(random.NextSingle(), 1f, random.NextSingle())), random.NextSingle() * 3f);
+            world.Drive(box, new Vector3(k, 2f, 0f), new Vector3(8f * random.NextSingle() - 4f, 6f, 3f), turn);
+            world.Step(1f / 60f);
+            BodyPose pose = world.GetPose(box);
+            Assert.That(pose.ShapeRotation.IsIdentity, Is.False);
+            GodotTransform3D t = pose.ToGodotTransform();
+            foreach (Vector3 p in points)
+            {
+                Samples.AssertClose((t * p.ToGodot()).ToNumerics(), Vector3.Transform(p, pose.Matrix), $"step {k}");
+            }
+        }
+    }
+
+    [Test]
     public void ToGodotTransform_HasBasisColumnsAlongTheScaledAxes_WhenPoseIsStretched()
     {
         foreach (BodyPose pose in Samples.StretchedPoses(52))
