@@ -73,7 +73,7 @@ public class PackageConsumptionTests
         string root = RepositoryRoot();
         string version = RepositoryVersion(root);
         string[] projects = Directory.GetFiles(Path.Combine(root, "src"), "*.csproj", SearchOption.AllDirectories);
-        Assert.That(projects, Has.Length.GreaterThanOrEqualTo(5), "the core, the scene package and the three engine shims");
+        Assert.That(projects, Has.Length.GreaterThanOrEqualTo(6), "the core, the scene package, the three engine shims and the Jitter2 binding");
         foreach (string project in projects)
         {
             Assert.That(XDocument.Load(project).Descendants("Version"), Is.Empty, $"{project} leaves <Version> to Directory.Build.props");
