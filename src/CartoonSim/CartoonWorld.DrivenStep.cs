@@ -242,8 +242,10 @@ public sealed partial class CartoonWorld
         bool toRest = velocityOut.Length() < DrivenRestSpeed;
         float floor = VisibleBounceSpeed(i);
         Vector3 timingIn = velocityIn.Length() >= floor ? velocityIn : (velocityIn.LengthSquared() > 1e-20f ? Vector3.Normalize(velocityIn) * floor : -n * floor);
+        // As for bodies CartoonSim moves: each phase timed no slower than a just-visible bounce (a rest's stretch back by the squash).
+        float timingOut = toRest ? 0f : MathF.Max(velocityOut.Length(), floor);
         CollisionInterpolation interpolation = CollisionInterpolation.Compute(
-            timingIn, toRest ? Vector3.Zero : velocityOut, toRest ? 0f : velocityOut.Length(), stretchIn, b.Extent, b.Style, toRest);
+            timingIn, toRest ? Vector3.Zero : velocityOut, toRest ? 0f : velocityOut.Length(), timingOut, stretchIn, b.Extent, b.Style, toRest);
 
         Vector3 axisIn = Alignment.PrincipalAxis(orientation) * sign;
         Vector3 axisMid = Vector3.Dot(axisIn, n) <= 1e-3f ? -n : n;
