@@ -1,5 +1,7 @@
 - name: Model
   href: model.md
+- name: Reliability
+  href: reliability.md
 - name: Style parameters
   href: parameters.md
 - name: Integration

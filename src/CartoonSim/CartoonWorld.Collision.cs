@@ -133,6 +133,14 @@ public sealed partial class CartoonWorld
         Vector3 relative = VelocityOf(i) - surfaceVelocity;
         float normalSpeed = Vector3.Dot(relative, n);
         CollisionOutcome outcome = ClassifyContact(i, relative, n, Vector3.Dot(surfaceVelocity, n) > 0f, out Vector3 velocityOut);
+        if (outcome == CollisionOutcome.Slide && !OnFace(surface, n, time))
+        {
+            // An edge or a corner has no plane to slide along (the tangent plane there dips into the face beside it): the
+            // body skims off it instead, at least at the bounce floor.
+            outcome = CollisionOutcome.TakeOff;
+            velocityOut = velocityOut - Vector3.Dot(velocityOut, n) * n + MathF.Max(-_body[i].Style.Restitution * normalSpeed, MinBounceSpeed) * n;
+        }
+
         if (outcome == CollisionOutcome.Slide && -normalSpeed <= GrazingSlope * velocityOut.Length() && velocityOut.Length() >= SlideSpeed)
         {
             // A grazing touch that slides on: there is no visible squash to play (and turning the axis onto the normal
@@ -432,6 +440,53 @@ public sealed partial class CartoonWorld
     {
         float vn = Vector3.Dot(velocity, n);
         return vn >= MinBounceSpeed ? velocity : velocity + (MinBounceSpeed - vn) * n;
+    }
+
+    /// <summary>True when <paramref name="n"/> is a face normal of the collider behind <paramref name="surface"/> (always for a half-space or a frame).</summary>
+    private bool OnFace(in Surface surface, Vector3 n, double time)
+    {
+        if (surface.Kind != SurfaceKind.Collider || surface.IsBody)
+        {
+            return true;
+        }
+
+        int c = surface.Index;
+        ref readonly ColliderState collider = ref _colliders[c];
+        if (collider.Kind == ColliderKind.HalfSpace)
+        {
+            return true;
+        }
+
+        ColliderPoseAt(c, time, out _, out Quaternion orientation);
+        Vector3 local = Vector3.Transform(n, Quaternion.Conjugate(orientation));
+        if (_deformation == DeformationMode.Planar)
+        {
+            // A planar contact normal is the in-plane part of the face normal.
+            local = Vector3.Normalize(local);
+        }
+
+        const float Face = 0.99999f;
+        ref readonly Shapes.ShapeDef shape = ref _colliderShape[c];
+        if (shape.Kind == Shapes.ShapeKind.Box)
+        {
+            return MathF.Max(MathF.Abs(local.X), MathF.Max(MathF.Abs(local.Y), MathF.Abs(local.Z))) >= Face;
+        }
+
+        if (shape.Hull is { } hull)
+        {
+            foreach (System.Numerics.Plane plane in hull.FacePlanes)
+            {
+                if (Vector3.Dot(plane.Normal, local) >= Face)
+                {
+                    return true;
+                }
+            }
+
+            return false;
+        }
+
+        // A curved collider (sphere, cylinder side) is smooth: its tangent plane is good for a slide's first moment.
+        return true;
     }
 
     /// <summary>A supporting surface farther than this from the body (m) does not hold it at the end of a collision.</summary>

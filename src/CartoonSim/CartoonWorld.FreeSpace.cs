@@ -250,33 +250,8 @@ public sealed partial class CartoonWorld
 
         double apex = gn < 0f ? -vn / (double)gn : double.PositiveInfinity;
         // Height gained: vn u + gn u^2 / 2 = 2 reach (the smaller root, if any, before the apex).
-        double clear = double.PositiveInfinity;
         double height = 2.0 * trajectory.Reach + 1e-3;
-        if (gn == 0f)
-        {
-            clear = height / vn;
-        }
-        else
-        {
-            double disc = (double)vn * vn + 2.0 * gn * height;
-            if (disc >= 0.0)
-            {
-                double root = (-vn + Math.Sqrt(disc)) / gn;
-                double other = (-vn - Math.Sqrt(disc)) / gn;
-                double first = double.PositiveInfinity;
-                if (root > 0.0)
-                {
-                    first = root;
-                }
-
-                if (other > 0.0 && other < first)
-                {
-                    first = other;
-                }
-
-                clear = first;
-            }
-        }
+        double clear = Quadratic.FirstPositiveRoot(0.5 * gn, vn, -height);
 
         return Math.Min(apex, clear);
     }

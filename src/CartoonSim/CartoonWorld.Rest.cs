@@ -77,11 +77,10 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        if (t <= _stepStart)
         {
-            // Once a step: gravity (which the game may change) must still press the body onto its support and friction
-            // hold it on the slope, and a kinematic support must not brake (or drop) along its normal harder than
-            // gravity pulls the body after it.
+            // Gravity (which the game may change between steps, also while the body was still in the collision that
+            // ends in this rest) must still press the body onto its support and friction hold it on the slope, and a
+            // kinematic support must not brake (or drop) along its normal harder than gravity pulls the body after it.
             SurfaceFrame frame = SurfaceFrameAt(r.Support, t);
             Vector3 n = frame.Rotate(r.Normal);
             float press = -Vector3.Dot(_gravity, n);

@@ -54,6 +54,15 @@ public sealed partial class CartoonWorld
         Vector3 g = frame.Unrotate(_gravity);
         float press = -Vector3.Dot(g, n);
         Vector3 gt = g + press * n;
+        if (sl.HasCrease)
+        {
+            // Along the crease: the velocity and gravity keep to its line; both surfaces push back what is across it.
+            Vector3 c = sl.Crease;
+            v = Vector3.Dot(v, c) * c;
+            gt = Vector3.Dot(g, c) * c;
+            press = (g - gt).Length();
+        }
+
         float mu = style.Rolls && _shape[i].Kind == Shapes.ShapeKind.Sphere ? style.RollingFriction : style.Friction;
         float speed = v.Length();
         Vector3 a;
@@ -183,7 +192,7 @@ public sealed partial class CartoonWorld
         e.Collider = -1;
         e.Time = end;
         ref readonly SlideState sl = ref _slide[i];
-        if (!SurfaceAlive(sl.Support))
+        if (!SurfaceAlive(sl.Support) || (sl.HasCrease && !SurfaceAlive(sl.CreaseSurface)))
         {
             e.Kind = BodyEventKind.SupportLost;
             e.Time = t;
@@ -212,6 +221,34 @@ public sealed partial class CartoonWorld
         var trajectory = new SlideTrajectory { World = this, Body = i, Start = t };
         trajectory.Bind();
         int supportCollider = sl.Support.Kind == SurfaceKind.Collider && !sl.Support.IsBody ? sl.Support.Index : -1;
+        int creaseCollider = sl.HasCrease && sl.CreaseSurface.Kind == SurfaceKind.Collider && !sl.CreaseSurface.IsBody ? sl.CreaseSurface.Index : -1;
+        if (creaseCollider >= 0 && _colliders[creaseCollider].Kind != ColliderKind.HalfSpace)
+        {
+            // The crease ends where its second surface does: there the body leaves it (and finds its support again).
+            SlidePose(i, t + horizon, out TrajectoryPose last, out _, out _, out _, out _);
+            if (ColliderDistance(i, last, creaseCollider, t + horizon, out _, out _) > 4f * ContactTolerance)
+            {
+                double lo = 0.0, hi = horizon;
+                for (int k = 0; k < 48; k++)
+                {
+                    double mid = 0.5 * (lo + hi);
+                    SlidePose(i, t + mid, out TrajectoryPose m, out _, out _, out _, out _);
+                    if (ColliderDistance(i, m, creaseCollider, t + mid, out _, out _) > 4f * ContactTolerance)
+                    {
+                        hi = mid;
+                    }
+                    else
+                    {
+                        lo = mid;
+                    }
+                }
+
+                e.Kind = BodyEventKind.SupportLost;
+                e.Time = t + lo;
+                horizon = lo;
+            }
+        }
+
         if (supportCollider >= 0 && _colliders[supportCollider].Kind != ColliderKind.HalfSpace)
         {
             // A finite support can end under the body: where the body no longer touches it, it falls.
@@ -253,7 +290,7 @@ public sealed partial class CartoonWorld
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
-            if (c == supportCollider || !Touches(i, c))
+            if (c == supportCollider || c == creaseCollider || !Touches(i, c))
             {
                 continue;
             }
@@ -265,6 +302,8 @@ public sealed partial class CartoonWorld
 
             var pair = new ColliderPair<SlideTrajectory> { World = this, Trajectory = trajectory, Body = i, Collider = c, Start = t };
             TimeOfImpact.Search(ref pair, horizon, out ToiResult r);
+            TimeOfImpact.DebugLog?.Invoke($"SLIDE-TOI body {i} col {c} t={t} horizon={horizon} outcome={r.Outcome} tau={r.Time} ");
+            if (TimeOfImpact.DebugLog != null) { SlidePose(i, t, out TrajectoryPose d0p, out _, out _, out _, out _); SlidePose(i, t + horizon, out TrajectoryPose d1p, out _, out _, out _, out _); TimeOfImpact.DebugLog($"   d0={ColliderDistance(i, d0p, c, t, out _, out _)} d1={ColliderDistance(i, d1p, c, t + horizon, out _, out _)}"); }
             if (r.Outcome != ToiOutcome.Separated && (r.Time < horizon || e.Kind == BodyEventKind.None))
             {
                 horizon = r.Time;
@@ -298,6 +337,87 @@ public sealed partial class CartoonWorld
         EnterRest(lane, i, time, sl.Support, sl.Normal, sl.Collider);
     }
 
+    /// <summary>
+    /// A slide that runs into a second surface without a visible bounce, both pressed by gravity (a crease: floor and
+    /// wall): sliding on either alone, the two would hand the body to each other at the same instant for ever. If it
+    /// still moves along the crease, or gravity along the crease line beats friction, it slides along that line (both
+    /// surfaces push back what is across it); otherwise it rests on the surface pressed hardest. True when handled.
+    /// </summary>
+    private bool RestInCrease(StepLane lane, int i, in BodyEvent e, ColliderId collider)
+    {
+        ref SlideState sl = ref _slide[i];
+        if (!SurfaceAlive(sl.Support))
+        {
+            return false;
+        }
+
+        SurfaceFrame frame = SurfaceFrameAt(sl.Support, e.Time);
+        Vector3 n1 = frame.Rotate(sl.Normal);
+        Vector3 n2 = e.Normal;
+        Surface other = ColliderSurface(e.Collider, e.Point, e.Time);
+        SurfaceFrame otherFrame = SurfaceFrameAt(other, e.Time);
+        Vector3 relative = VelocityOf(i) - otherFrame.PointVelocity(Vector3.Zero);
+        float press1 = -Vector3.Dot(_gravity, n1), press2 = -Vector3.Dot(_gravity, n2);
+        Vector3 line = Vector3.Cross(n1, n2);
+        float sin = line.Length();
+        if (Vector3.Dot(relative, n2) < -MinBounceSpeed || !(press1 > 0f) || !(press2 > 0f) || sin < 1e-3f)
+        {
+            return false;
+        }
+
+        line /= sin;
+        float along = MathF.Abs(Vector3.Dot(_gravity, line));
+        float pressed = (_gravity - Vector3.Dot(_gravity, line) * line).Length();
+        if (along > _body[i].Style.Friction * pressed || Vector3.Dot(relative, line) * Vector3.Dot(relative, line) > SlideSpeed * SlideSpeed)
+        {
+            // Gravity or the body's own speed carries it along the crease: it slides along the line both surfaces share.
+            if (sl.HasCrease)
+            {
+                return false;
+            }
+
+            sl.HasCrease = true;
+            sl.CreaseSurface = other;
+            sl.Crease = frame.Unrotate(line);
+            if (!StartSlideSegment(i, e.Time))
+            {
+                EndSlideAtRest(lane, i, e.Time);
+            }
+
+            return true;
+        }
+
+        Vector3 restOn = n1, beside = n2;
+        int besideCollider = e.Collider;
+        if (press2 > press1)
+        {
+            besideCollider = sl.Support.Kind == SurfaceKind.Collider && !sl.Support.IsBody ? sl.Support.Index : -1;
+            sl.Support = other;
+            sl.Normal = otherFrame.Unrotate(n2);
+            sl.Collider = collider;
+            (restOn, beside) = (n2, n1);
+        }
+
+        EndSlideAtRest(lane, i, e.Time);
+        if (besideCollider >= 0)
+        {
+            // Undeformed, the body is wider across its old axis: keep it out of the crease's other surface by moving it
+            // along the surface it rests on, away from the other one.
+            var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+            float d = ColliderDistance(i, pose, besideCollider, e.Time, out _, out _);
+            Vector3 away = beside - Vector3.Dot(beside, restOn) * restOn;
+            float spread = away.Length();
+            if (d < 0f && spread > 1e-3f)
+            {
+                away /= spread;
+                SetCenter(i, CenterOf(i) + (-d / Vector3.Dot(away, beside)) * away);
+                _rest[i].CenterOffset = SurfaceFrameAt(_rest[i].Support, e.Time).Unrotate((CenterOf(i) - SurfaceFrameAt(_rest[i].Support, e.Time).Origin).ToVector3());
+            }
+        }
+
+        return true;
+    }
+
     /// <summary>Ends body <paramref name="i"/>'s slide at <paramref name="time"/> into free flight (its support ended or is gone, or something hit it).</summary>
     private void EndSlideToFree(StepLane lane, int i, double time)
     {
@@ -305,8 +425,11 @@ public sealed partial class CartoonWorld
         ref readonly SlideState sl = ref _slide[i];
         lane.Push(new CartoonEvent(CartoonEventKind.SlideEnded, Handle(i), sl.Collider, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
         b.Mode = BodyMode.FreeSpace;
+        if (TimeOfImpact.DebugLog != null) { SlidePose(i, time, out TrajectoryPose sp, out _, out _, out _, out _); var cp = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) }; TimeOfImpact.DebugLog($"END-SLIDE slidepose d8={ColliderDistance(i, sp, 8, time, out _, out _)} cur d8={ColliderDistance(i, cp, 8, time, out _, out _)} spc={sp.Center} cpc={cp.Center} spl={sp.Local.X},{sp.Local.Y} cpl={cp.Local.X},{cp.Local.Y}"); }
+        TimeOfImpact.DebugLog?.Invoke($"END-SLIDE before q={OrientationOf(i)} s={_stretch[i]} c={CenterOf(i)} v={VelocityOf(i)} sign={_sign[i]}");
         AlignForStart(i);
         RebaseFree(i, time);
+        TimeOfImpact.DebugLog?.Invoke($"END-SLIDE after q={OrientationOf(i)} s={_stretch[i]} c={CenterOf(i)} v={VelocityOf(i)} sign={_sign[i]}");
     }
 
     /// <summary>A sliding body's pose over local time (the current segment).</summary>

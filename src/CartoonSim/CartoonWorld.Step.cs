@@ -151,6 +151,7 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
+            Collision.TimeOfImpact.DebugLog?.Invoke($"RANGE body {i} clearUntil={_clearUntil[i]} end={end} mode={_body[i].Mode}");
             if (_clearUntil[i] >= end)
             {
                 // Free, on time, and nothing static within reach until after the step: no event can happen.
@@ -309,6 +310,11 @@ public sealed partial class CartoonWorld
                 }
                 else if (b.Mode == BodyMode.Slide)
                 {
+                    if (RestInCrease(lane, i, e, collider))
+                    {
+                        return;
+                    }
+
                     lane.Push(new CartoonEvent(CartoonEventKind.SlideEnded, Handle(i), _slide[i].Collider, e.Time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
                 }
 
@@ -412,36 +418,7 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>First time u &gt; 0 at which vn u + gn u²/2 = -gap (the centre has dropped by gap along the normal), or +inf.</summary>
-    private static double FirstTimeDrop(double vn, double gn, double gap)
-    {
-        // Solve gn/2 u² + vn u + gap = 0 for the smallest positive root.
-        if (gn == 0.0)
-        {
-            return vn < 0.0 ? gap / -vn : double.PositiveInfinity;
-        }
-
-        double disc = vn * vn - 2.0 * gn * gap;
-        if (disc < 0.0)
-        {
-            return double.PositiveInfinity;
-        }
-
-        double sq = Math.Sqrt(disc);
-        double r1 = (-vn - sq) / gn;
-        double r2 = (-vn + sq) / gn;
-        double first = double.PositiveInfinity;
-        if (r1 > 0.0)
-        {
-            first = r1;
-        }
-
-        if (r2 > 0.0 && r2 < first)
-        {
-            first = r2;
-        }
-
-        return first;
-    }
+    private static double FirstTimeDrop(double vn, double gn, double gap) => Quadratic.FirstPositiveRoot(0.5 * gn, vn, gap);
 
     /// <summary>
     /// Clearances count only static colliders: a body that a moving kinematic collider may reach during this step takes

@@ -88,7 +88,8 @@ public static class Alignment
     /// along gravity <c>u</c> is under the window <c>W = sqrt(a |g| / MaxApexTurnRate)</c> the axis follows the velocity
     /// with its across part scaled by (u / W)², so it leans by atan(u MaxApexTurnRate / |g|) only, passes upright
     /// through the apex (where the forward sign flips), turns no faster than MaxApexTurnRate, and meets the velocity
-    /// again at the window's edge.
+    /// again at the window's edge. A path that starts inside the window uses the narrower window its start axis shows
+    /// (<see cref="SteepWindowFrom"/>), so the axis never jumps where a stretch starts.
     /// </summary>
     public static void AlignAlongPath(ref Quaternion orientation, ref float forwardSign, Vector3 from, Vector3 to, Vector3 gravity)
     {
@@ -105,7 +106,9 @@ public static class Alignment
             {
                 float alongTo = (to.X * gravity.X + to.Y * gravity.Y + to.Z * gravity.Z) / g;
                 Vector3 across = to - gravity * (alongTo / g);
-                Align(ref orientation, ref forwardSign, SteepTarget(to, gravity * (1f / g), alongTo, across, SteepWindow(MathF.Sqrt(acrossSq), g)));
+                Vector3 down = gravity * (1f / g);
+                float window = SteepWindowFrom(orientation, down, alongFrom, MathF.Sqrt(acrossSq), g);
+                Align(ref orientation, ref forwardSign, SteepTarget(to, down, alongTo, across, window));
                 return;
             }
 
@@ -125,6 +128,37 @@ public static class Alignment
     /// <summary>The along-gravity speed (m/s) within which a steep path's axis leans less than its velocity.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     internal static float SteepWindow(float across, float gravity) => MathF.Sqrt(across * gravity / MaxApexTurnRate);
+
+    /// <summary>Narrowest start window, as a fraction of <see cref="SteepWindow"/>: the lean turns at most 1/0.25² = 16 times <see cref="MaxApexTurnRate"/>.</summary>
+    internal const float MinStartWindow = 0.25f;
+
+    /// <summary>
+    /// The window of a steep path that starts at along-gravity speed <paramref name="alongFrom"/> with
+    /// <paramref name="orientation"/>: <see cref="SteepWindow"/>, unless the path starts inside it. Then the window is the
+    /// one whose lean the start axis already shows (at least |<paramref name="alongFrom"/>|, where the lean is the
+    /// velocity's own), so the axis is continuous where the stretch starts: a body taking off along its velocity, or a
+    /// segment re-based in the middle of a lean, keeps its axis at the start. A start within a quarter of the window
+    /// of the apex (or a body almost still) keeps the full window: its axis turns onto the lean at the start.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static float SteepWindowFrom(Quaternion orientation, Vector3 down, float alongFrom, float across, float gravity)
+    {
+        float window = SteepWindow(across, gravity);
+        float u0 = MathF.Abs(alongFrom);
+        if (!(u0 < window) || u0 < MinStartWindow * window)
+        {
+            // Outside the window the start axis is the velocity's, which the lean meets; at the apex itself (or still) a
+            // narrower window would turn the axis without bound, so the start aligns onto the lean at once there.
+            return window;
+        }
+
+        // The target's lean from the vertical is tan = across u / W² inside the window; the start axis's lean gives W².
+        Vector3 axis = PrincipalAxis(orientation);
+        float axisAlong = MathF.Abs(Vector3.Dot(axis, down));
+        float axisAcross = (axis - Vector3.Dot(axis, down) * down).Length();
+        float w2 = axisAcross > 0f ? across * u0 * axisAlong / axisAcross : window * window;
+        return MathF.Min(window, MathF.Max(u0, MathF.Sqrt(w2)));
+    }
 
     /// <summary>
     /// The direction a steep path's axis follows at velocity <paramref name="v"/> (<paramref name="along"/> its

@@ -210,7 +210,7 @@ internal struct FreeTrajectory : IBodyTrajectory
             // either side of the apex (and is upright at it).
             float a0 = Vector3.Dot(t0 < alignAt ? start : v0, down);
             float a1 = Vector3.Dot(v1, down);
-            float window = Alignment.SteepWindow(across.Length(), g);
+            float window = Alignment.SteepWindowFrom(Orientation, down, Vector3.Dot(Velocity, down), across.Length(), g);
             float p0 = SteepTilt(a0, across.Length(), window), p1 = SteepTilt(a1, across.Length(), window);
             float lean = (a0 < 0f) == (a1 < 0f) ? MathF.Abs(p0 - p1) : p0 + p1;
             // (A margin for the float round-off of the poses' minimal rotations, vanishing with the interval.)

@@ -28,6 +28,14 @@ internal struct SlideState
     public double SegmentStart;
     public double SegmentEnd;
 
+    /// <summary>
+    /// True when the body slides along a crease: a second surface (<see cref="CreaseSurface"/>) that gravity also presses
+    /// it into; its motion keeps to <see cref="Crease"/>, the unit line both surfaces share (frame coordinates).
+    /// </summary>
+    public bool HasCrease;
+    public Surface CreaseSurface;
+    public Vector3 Crease;
+
     /// <summary>Deformation frame (frame coordinates) and forward sign at the segment start.</summary>
     public Quaternion Orientation;
     public float ForwardSign;

@@ -9,7 +9,7 @@ namespace CartoonSim.Tests.Properties;
 
 /// <summary>
 /// The contact promise over random worlds (CsCheck): after every step, every invariant of <see cref="Invariant"/> holds.
-/// CI runs a bounded count; <c>dotnet run --project tests/CartoonSim.Soak -- --seconds N</c> runs for a given time and prints
+/// CI runs a bounded count of fixed seeds (<see cref="PropertySeeds"/>); <c>dotnet run --project tests/CartoonSim.Soak -- --seconds N</c> runs for a given time and prints
 /// any failing seed. Failing seeds shrink and are kept in <c>Regression/</c>.
 /// </summary>
 public class PropertyTests
@@ -24,7 +24,7 @@ public class PropertyTests
         var total = new RunReport();
         int worlds = 0;
         var gate = new object();
-        WorldGen.World().Sample(spec =>
+        PropertySeeds.Sample(WorldGen.World(), spec =>
         {
             RunReport report = WorldRun.Run(spec);
             lock (gate)
@@ -37,7 +37,7 @@ public class PropertyTests
             {
                 throw new InvalidOperationException(string.Join("\n", report.Violations) + "\n" + spec);
             }
-        }, iter: Worlds, print: spec => spec.ToString());
+        }, Worlds, spec => spec.ToString());
         TestContext.Out.WriteLine(WorldRun.Summary(total, worlds));
         Assert.That(total.Checks[(int)Invariant.NoPenetration], Is.GreaterThan(10_000), "the worlds exercise contact");
     }
@@ -46,13 +46,13 @@ public class PropertyTests
     [CancelAfter(240_000)]
     public void StepLengths_GiveTheSameMotion_UntilTheFirstImpactThatDiffers()
     {
-        WorldGen.Steady(120).Sample(spec =>
+        PropertySeeds.Sample(WorldGen.Steady(120), spec =>
         {
             string? problem = StepLengthAgreement.Compare(spec);
             if (problem is not null)
             {
                 throw new InvalidOperationException(problem + "\n" + spec);
             }
-        }, iter: 60, print: spec => spec.ToString());
+        }, 60, spec => spec.ToString());
     }
 }

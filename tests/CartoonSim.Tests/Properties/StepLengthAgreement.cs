@@ -8,7 +8,8 @@ namespace CartoonSim.Tests.Properties;
 
 /// <summary>
 /// Steps the same world at 1/30, 1/60, 1/144 and 1/240 s and compares, body by body, the impact sequence (body,
-/// collider, time within <see cref="ImpactTimeTolerance"/>, normal within <see cref="ImpactNormalTolerance"/>) and the
+/// collider, time within <see cref="ImpactTimeTolerance"/>, normal within <see cref="ImpactNormalTolerance"/>, point within
+/// <see cref="ImpactPointTolerance"/>) and the
 /// centre at the times all four share (every 1/6 s), until the first impact that differs.
 /// </summary>
 public static class StepLengthAgreement
@@ -24,6 +25,13 @@ public static class StepLengthAgreement
     /// round-off, and a well-posed one agrees to round-off divided by its feature size (far below this).
     /// </summary>
     public const double ImpactNormalTolerance = 1e-4;
+
+    /// <summary>
+    /// Two impacts whose contact points differ by more than this (m) are different impacts: an edge or a face meeting a
+    /// face almost parallel has its lowest point jump from one end to the other with round-off (a knife edge), and the
+    /// squash turns the body about that point. (Plus the float rounding of an event point far from the origin.)
+    /// </summary>
+    public const double ImpactPointTolerance = 1e-3;
 
     private static readonly int[] Rates = [30, 60, 144, 240];
 
@@ -46,7 +54,8 @@ public static class StepLengthAgreement
                     // The same impact: the same collider at the same time (a slow approach can shift its time by
                     // round-off over the step, and everything after it by a lot: that is a different impact).
                     if (reference[k].Collider != other[k].Collider || Math.Abs(reference[k].Time - other[k].Time) > ImpactTimeTolerance ||
-                        (reference[k].Normal - other[k].Normal).Length() > ImpactNormalTolerance)
+                        (reference[k].Normal - other[k].Normal).Length() > ImpactNormalTolerance ||
+                        (reference[k].Point - other[k].Point).Length() > ImpactPointTolerance + 4e-7 * reference[k].Point.Length())
                     {
                         until = Math.Min(until, Math.Min(reference[k].Time, other[k].Time));
                         break;
@@ -75,6 +84,12 @@ public static class StepLengthAgreement
                 {
                     Double3 c = runs[r].Samples[b][s];
                     double error = (a - c).Length();
+                    if (double.IsNaN(a.X) || double.IsNaN(c.X))
+                    {
+                        // Pushed out of a queued contact in one of the runs (see Record).
+                        continue;
+                    }
+
                     if (!(error <= Tolerance))
                     {
                         return string.Create(CultureInfo.InvariantCulture,
@@ -87,7 +102,7 @@ public static class StepLengthAgreement
         return null;
     }
 
-    private sealed record Impact(double Time, int Collider, System.Numerics.Vector3 Normal);
+    private sealed record Impact(double Time, int Collider, System.Numerics.Vector3 Normal, System.Numerics.Vector3 Point);
 
     private sealed record Recording(List<Impact>[] Impacts, List<Double3>[] Samples);
 
@@ -108,6 +123,9 @@ public static class StepLengthAgreement
         }
 
         var impacts = bodies.Select(_ => new List<Impact>()).ToArray();
+        // A collision with queued contacts pushes the body out of them once a frame (model.md, "Pending contacts"): its
+        // centre then depends on the frame rate until the collision ends, and is not compared.
+        var pushed = new bool[bodies.Length];
         var samples = bodies.Select(_ => new List<Double3>()).ToArray();
         int frames = (int)Math.Round(seconds * rate);
         int perSample = rate / 6 == 0 ? 1 : rate / 6;
@@ -116,17 +134,29 @@ public static class StepLengthAgreement
             world.Step(1f / rate);
             foreach (CartoonEvent e in world.Events)
             {
-                if (e.Kind == CartoonEventKind.Impact && index.TryGetValue(e.Body, out int b))
+                if (!index.TryGetValue(e.Body, out int b))
                 {
-                    impacts[b].Add(new Impact(e.Time, colliders.TryGetValue(e.Collider, out int c) ? c : -1, e.Normal));
+                    continue;
                 }
+
+                if (e.Kind == CartoonEventKind.Impact)
+                {
+                    impacts[b].Add(new Impact(e.Time, colliders.TryGetValue(e.Collider, out int c) ? c : -1, e.Normal, e.Point));
+                }
+
+                pushed[b] = e.Kind switch
+                {
+                    CartoonEventKind.ContactQueued => true,
+                    CartoonEventKind.TakeOff or CartoonEventKind.CameToRest or CartoonEventKind.SlideStarted => false,
+                    _ => pushed[b],
+                };
             }
 
             if (f % perSample == 0)
             {
                 for (int b = 0; b < bodies.Length; b++)
                 {
-                    samples[b].Add(world.ExactCenter(bodies[b]));
+                    samples[b].Add(pushed[b] ? new Double3(double.NaN, double.NaN, double.NaN) : world.ExactCenter(bodies[b]));
                 }
             }
         }

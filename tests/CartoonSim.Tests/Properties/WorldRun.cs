@@ -167,7 +167,7 @@ public static class WorldRun
         public float Z;
         public double? Energy;
 
-        /// <summary>Placed overlapping two or more colliders (it may not fit anywhere near): not held to the penetration bound until it is clear once.</summary>
+        /// <summary>Placed overlapping a collider while touching another (it may not fit anywhere near): not held to the penetration bound until it is clear once.</summary>
         public bool Wedged;
     }
 
@@ -202,16 +202,17 @@ public static class WorldRun
     private static void NotePlacement(CartoonWorld world, BodyId body, List<ColliderId> colliders, Track track)
     {
         int overlapped = 0;
+        int touched = 0;
         foreach (ColliderId c in colliders)
         {
-            if (world.SignedDistance(body, c, out _) < -PenetrationTolerance)
-            {
-                overlapped++;
-            }
+            float d = world.SignedDistance(body, c, out _);
+            overlapped += d < -PenetrationTolerance ? 1 : 0;
+            touched += d < 1e-3f ? 1 : 0;
         }
 
-        // One convex collider can always be left along its separating normal: only a body among several may not fit.
-        track.Wedged |= overlapped >= 2;
+        // One convex collider can always be left along its separating normal: only a body among several (overlapped, or
+        // overlapped and pressed against another, e.g. a collider added under a body lying against a ceiling) may not fit.
+        track.Wedged |= overlapped >= 1 && touched >= 2;
     }
 
     private static void Apply(CartoonWorld world, WorldSpec spec, ActionSpec a, List<BodyId> bodies, List<ColliderId> colliders, Dictionary<BodyId, Track> tracked)
@@ -339,8 +340,9 @@ public static class WorldRun
                 () => string.Create(CultureInfo.InvariantCulture, $"{body} {pose.Mode} penetrates {collider} ({world.GetColliderKind(collider)}) by {-d} m, normal {normal}, at t = {world.Time}, centre {center}"));
         }
 
-        if (clear)
+        if (clear && pose.Mode != BodyMode.Collision)
         {
+            // Clear, and out of any collision begun while wedged (its contact point lay inside a collider).
             track.Wedged = false;
         }
 
