@@ -9,7 +9,7 @@ namespace CartoonSim.Benchmarks;
 
 /// <summary>
 /// Balls bouncing in a 2D breakout field of static box blocks (never removed): how Step scales with the number of
-/// static colliders. Needs box colliders (GJK narrow phase); skipped cleanly when this build cannot step them.
+/// static colliders (box colliders: GJK narrow phase in a dynamic AABB tree).
 /// </summary>
 [BenchmarkCategory("Breakout")]
 public class BreakoutBenchmarks
