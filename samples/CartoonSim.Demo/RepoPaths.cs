@@ -20,4 +20,19 @@ public static class RepoPaths
 
         return null;
     }
+
+    /// <summary>The folder <paramref name="relative"/> (e.g. <c>docs/data/benchmarks</c>) of the nearest repository at or above <paramref name="start"/>, or null.</summary>
+    public static string? FindRepositoryFolder(string relative, string? start = null)
+    {
+        for (var dir = new DirectoryInfo(start ?? AppContext.BaseDirectory); dir is not null; dir = dir.Parent)
+        {
+            string candidate = Path.Combine(dir.FullName, relative);
+            if (Directory.Exists(candidate))
+            {
+                return candidate;
+            }
+        }
+
+        return null;
+    }
 }

@@ -2,13 +2,15 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using CartoonSim.Demo.Headless;
+using CartoonSim.Demo.Plots;
 using CartoonSim.Rendering;
 
 namespace CartoonSim.Demo.Commands;
 
 /// <summary>
-/// <c>figures</c>: regenerates the strobe pictures of docs/figures.md and docs/parameters.md, and the Breakout picture
-/// (docs/images/breakout.png, drawn by the Breakout sample's strobe: <see cref="BreakoutFigure"/>).
+/// <c>figures</c>: regenerates the strobe pictures of docs/figures.md and docs/parameters.md, the Breakout picture
+/// (docs/images/breakout.png, drawn by the Breakout sample's strobe: <see cref="BreakoutFigure"/>) and the plots
+/// (<see cref="PlotFigures"/>: stretch curves measured on real worlds, charts of the committed benchmark results).
 /// </summary>
 public sealed class FiguresCommand : ICommand
 {
@@ -16,10 +18,10 @@ public sealed class FiguresCommand : ICommand
     public string Name => "figures";
 
     /// <inheritdoc />
-    public string Usage => "figures --out DIR [--only figures|parameters|breakout]";
+    public string Usage => "figures --out DIR [--only figures|parameters|breakout|plots]";
 
     /// <inheritdoc />
-    public string Summary => "Renders the reproduced paper figures (Breakout's included) and the parameter pictures as PNGs into DIR (docs/images).";
+    public string Summary => "Renders the reproduced paper figures (Breakout's included), the parameter pictures and the plots (stretch curves, benchmark charts) as PNGs into DIR (docs/images).";
 
     /// <inheritdoc />
     public int Run(string[] args, TextWriter stdout, TextWriter stderr)
@@ -31,9 +33,9 @@ public sealed class FiguresCommand : ICommand
             var o = new OptionSet(args, "--out", "--only");
             outDir = o.Required("--out");
             only = o.Optional("--only");
-            if (only is not (null or "figures" or "parameters" or "breakout"))
+            if (only is not (null or "figures" or "parameters" or "breakout" or "plots"))
             {
-                throw new UsageException($"option '--only' must be figures, parameters or breakout; got '{only}'.");
+                throw new UsageException($"option '--only' must be figures, parameters, breakout or plots; got '{only}'.");
             }
         }
         catch (UsageException ex)
@@ -52,6 +54,15 @@ public sealed class FiguresCommand : ICommand
         if (only is null or "parameters")
         {
             recipes.AddRange(FigureRecipes.Parameters());
+        }
+
+        if (only is null or "plots")
+        {
+            int plotted = PlotFigures.Write(outDir, stdout, stderr);
+            if (plotted != ExitCodes.Ok || only is "plots")
+            {
+                return plotted;
+            }
         }
 
         using GlHost? host = RenderCommand.StartHeadless(800, 500, 4, stderr);
