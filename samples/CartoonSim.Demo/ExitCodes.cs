@@ -6,7 +6,7 @@ public static class ExitCodes
     /// <summary>Success.</summary>
     public const int Ok = 0;
 
-    /// <summary>The work failed (I/O error, unsupported collider, ...).</summary>
+    /// <summary>The work failed (an I/O error, an output past its row limit, a failed simulation).</summary>
     public const int Failure = 1;
 
     /// <summary>Bad command line.</summary>
