@@ -62,8 +62,8 @@ public static class StretchPlots
         Mark(plot, trace.Impact, "impact", PlotStyle.Series(3));
         Mark(plot, trace.MaxSquash, "max squash (t_mid)", PlotStyle.Series(2));
         Mark(plot, trace.TakeOff, "take-off", PlotStyle.Series(1));
-        plot.Axes.SetLimits(from, to, 0.4, 1.8);
-        plot.ShowLegend(Alignment.LowerLeft);
+        plot.Axes.SetLimits(from, to, 0.4, 2.1);
+        plot.ShowLegend(Alignment.UpperRight);
         return plot;
     }
 

@@ -11,8 +11,8 @@ namespace CartoonSim.Docs.Tests.Pictures;
 /// The tolerance is chosen for Mesa llvmpipe, which draws every picture here: on one machine two runs give the same
 /// bytes (measured: 0 differing pixels in all twelve pictures of <c>figures</c>), so what remains to absorb is a
 /// rounding step in shading on another CPU (at most <see cref="ChannelTolerance"/> levels of 255) and a few edge
-/// pixels (at most <see cref="MaxDifferingFraction"/> of the picture, 40 pixels of 800x500). A change of the
-/// simulation moves whole outlines: moving one ghost of Figure 1 by a fraction of a pixel changes over a hundred.
+/// pixels (at most <see cref="MaxDifferingFraction"/> of the picture, 4 pixels of 800x500). A change of the
+/// simulation moves outlines: a core change that moved two ghosts of Figure 1 by a fraction of a pixel changed 31.
 /// </para>
 /// </summary>
 /// <param name="Committed">Width and height of the committed picture.</param>
@@ -25,7 +25,7 @@ public sealed record PictureDifference((int Width, int Height) Committed, (int W
     public const int ChannelTolerance = 2;
 
     /// <summary>The share of pixels that may differ by more than <see cref="ChannelTolerance"/>.</summary>
-    public const double MaxDifferingFraction = 1e-4;
+    public const double MaxDifferingFraction = 1e-5;
 
     /// <summary>Whether the drawn picture is the committed one, within the tolerances.</summary>
     public bool IsSame => Committed == Drawn && DifferingPixels <= MaxDifferingFraction * Committed.Width * Committed.Height;
