@@ -220,7 +220,7 @@ public sealed class SceneRoundTripTests
     [Test]
     public void DocsCsvExamples_Parse_WhenReadWithTheirReaders()
     {
-        List<string> blocks = DocBlocks("");
+        List<string> blocks = DocBlocks("csv");
 
         string trace = blocks.Find(b => b.StartsWith(TraceWriter.Header + "\n", StringComparison.Ordinal))!;
         string events = blocks.Find(b => b.StartsWith(EventWriter.Header + "\n", StringComparison.Ordinal))!;
