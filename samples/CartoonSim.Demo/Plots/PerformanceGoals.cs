@@ -28,12 +28,13 @@ public static class PerformanceGoals
         Row(text, "Ball in box <= 0.10 x Jitter2 at 1k", Ratio(results, "BallInBoxBenchmarks", ("CartoonSim", "1000"), ("Jitter2", "1000")), 0.10, " of Jitter2");
         Row(text, "Ball in box <= 0.10 x Jitter2 at 10k", Ratio(results, "BallInBoxBenchmarks", ("CartoonSim", "10000"), ("Jitter2", "10000")), 0.10, " of Jitter2");
         Row(text, "Breakout 5,000 blocks <= 1.5 x 100 blocks", Ratio(results, "BreakoutBenchmarks", ("Step", "1 x 5000"), ("Step", "1 x 100")), 1.5, " of 100 blocks");
-        BenchmarkRow[] cartoon = results.Rows.Where(r => PerformanceTable.EngineOf(r.Method) == "CartoonSim").ToArray();
+        Row(text, "Driven body, steady flight <= 20 ns/body at 10k", PerBody(results, "DrivenFlightBenchmarks", "driven: Step", "10000"), 20, " ns/body");
+        BenchmarkRow[] cartoon = results.Rows.Where(r => r.Method != "Jitter2" && !r.Method.StartsWith("floor", StringComparison.Ordinal)).ToArray();
         BenchmarkRow[] allocating = cartoon.Where(r => r.Allocated != "0 B").ToArray();
         string measured = allocating.Length == 0
             ? $"0 B in all {cartoon.Length} CartoonSim rows"
             : $"0 B in {cartoon.Length - allocating.Length} of {cartoon.Length} CartoonSim rows; "
-              + string.Join(", ", allocating.Select(r => $"{r.Allocated} in {PerformanceTable.ShortSceneOf(r.Class)} {r.Parameter}"))
+              + string.Join(", ", allocating.Select(r => $"{r.Allocated} in {PerformanceTable.ShortSceneOf(r.Class)} {r.Parameter}{(r.Method == "Step" ? string.Empty : $" \"{r.Method}\"")}"))
               + " (BDN's process-wide count over its diagnoser pass, see Allocation)";
         text.Append(CultureInfo.InvariantCulture, $"| 0 bytes allocated per Step | {measured} | {(allocating.Length == 0 ? "**met**" : "**met** per step by the per-thread counter of the unit tests; see Allocation")} |\n");
         return text.ToString();

@@ -47,22 +47,18 @@ public static class PerformancePlots
             double[] ys = rows.Select(r => Math.Log10(r.NanosecondsPerBody!.Value)).ToArray();
             minY = Math.Min(minY, ys.Min());
             maxY = Math.Max(maxY, ys.Max());
-            // Colour by scene; line and marker by engine: CartoonSim solid circles, Jitter2 dashed squares, the floor kernels dotted.
+            // Colour by scene; line and marker by method: CartoonSim stepping its own bodies solid circles, the others dashed or dotted.
             var line = plot.Add.Scatter(xs, ys, PlotStyle.Series(Array.IndexOf(scenes, group.Key.Class)));
             line.LineWidth = 2f;
             line.MarkerSize = 8f;
-            line.LinePattern = group.Key.Method switch
+            (line.LinePattern, line.MarkerShape) = group.Key.Method switch
             {
-                "Jitter2" => LinePattern.Dashed,
-                _ when group.Key.Method.StartsWith("floor", StringComparison.Ordinal) => LinePattern.Dotted,
-                _ => LinePattern.Solid,
-            };
-            line.MarkerShape = group.Key.Method switch
-            {
-                "Jitter2" => MarkerShape.FilledSquare,
-                "floor SoA SIMD" => MarkerShape.FilledTriangleUp,
-                "floor AoS scalar" => MarkerShape.FilledDiamond,
-                _ => MarkerShape.FilledCircle,
+                "Jitter2" => (LinePattern.Dashed, MarkerShape.FilledSquare),
+                "floor SoA SIMD" => (LinePattern.Dotted, MarkerShape.FilledTriangleUp),
+                "floor AoS scalar" => (LinePattern.Dotted, MarkerShape.FilledDiamond),
+                "driven: Step" => (LinePattern.Dashed, MarkerShape.FilledTriangleDown),
+                "driven: Drive + Step" => (LinePattern.Dotted, MarkerShape.FilledSquare),
+                _ => (LinePattern.Solid, MarkerShape.FilledCircle),
             };
             line.LegendText = $"{PerformanceTable.ShortSceneOf(group.Key.Class)}: {PerformanceTable.EngineOf(group.Key.Method)}";
         }

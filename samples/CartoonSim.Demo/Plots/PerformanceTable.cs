@@ -26,10 +26,11 @@ public static class PerformanceTable
         ["BreakoutBenchmarks"] = "Breakout (balls x blocks)",
         ["CollisionHeavyBenchmarks"] = "Collision heavy (floor drop)",
         ["ParallelStepBenchmarks"] = "Parallel step, 100,000 balls in the box (workers)",
+        ["DrivenFlightBenchmarks"] = "Driven flight (the host moves the bodies)",
     };
 
     /// <summary>The table's order of classes (others follow by name).</summary>
-    private static readonly string[] Order = ["FreeFlightBenchmarks", "BallInBoxBenchmarks", "BodyBodyBoxBenchmarks", "CollisionHeavyBenchmarks", "BreakoutBenchmarks", "ParallelStepBenchmarks"];
+    private static readonly string[] Order = ["FreeFlightBenchmarks", "DrivenFlightBenchmarks", "BallInBoxBenchmarks", "BodyBodyBoxBenchmarks", "CollisionHeavyBenchmarks", "BreakoutBenchmarks", "ParallelStepBenchmarks"];
 
     private static readonly Dictionary<string, string> ShortScenes = new()
     {
@@ -39,6 +40,7 @@ public static class PerformanceTable
         ["BreakoutBenchmarks"] = "Breakout",
         ["CollisionHeavyBenchmarks"] = "Collision heavy",
         ["ParallelStepBenchmarks"] = "Parallel step",
+        ["DrivenFlightBenchmarks"] = "Driven flight",
     };
 
     /// <summary>The scene's short name, for chart legends.</summary>
