@@ -22,6 +22,7 @@ public sealed record SampleInvocation(IReadOnlyDictionary<string, string> Enviro
         ["samples/CartoonSim.Demo"] = "CartoonSim.Demo.dll",
         ["samples/CartoonSim.Breakout"] = "CartoonSim.Breakout.dll",
         ["samples/CartoonSim.MonoGameSample"] = "CartoonSim.MonoGameSample.dll",
+        ["samples/CartoonSim.JitterDemo"] = "CartoonSim.JitterDemo.dll",
     };
 
     /// <summary>The options whose value is a file or folder the program writes.</summary>

@@ -24,7 +24,7 @@ public sealed class SnippetCompiler
     public const string Placeholder = "// <snippet />";
 
     /// <summary>Assemblies of this test's output that snippets do not see: the sample programs and the test itself.</summary>
-    private static readonly string[] HiddenPrefixes = ["CartoonSim.Demo", "CartoonSim.Breakout", "CartoonSim.MonoGameSample", "CartoonSim.Rendering", "CartoonSim.Docs.Tests"];
+    private static readonly string[] HiddenPrefixes = ["CartoonSim.Demo", "CartoonSim.Breakout", "CartoonSim.MonoGameSample", "CartoonSim.JitterDemo", "CartoonSim.Rendering", "CartoonSim.Docs.Tests"];
 
     /// <summary>
     /// Warnings a snippet may raise: a variable a snippet declares to show a value (<c>Matrix4x4 model = ...</c>) that
