@@ -145,16 +145,16 @@ public sealed partial class CartoonWorld
     {
         for (int i = first; i < last; i++)
         {
-            if (!_bodySlots[i].Alive)
+            // Free, on time, and nothing static within reach until after the step: no event can happen. Such bodies
+            // (implying alive) go through the free pass in runs; i is then the first body after the run.
+            i += AdvanceClearRun(i, last, end);
+            if (i >= last)
             {
-                continue;
+                break;
             }
 
-            if (_clearUntil[i] >= end)
+            if (!_bodySlots[i].Alive)
             {
-                // Free, on time, and nothing static within reach until after the step: no event can happen.
-                _previous[i] = SampleOf(i);
-                AdvanceFreeScalar(i, end);
                 continue;
             }
 

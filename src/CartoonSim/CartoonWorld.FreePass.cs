@@ -1,0 +1,413 @@
+using System;
+using System.Diagnostics;
+using System.Numerics;
+using System.Runtime.CompilerServices;
+using System.Runtime.InteropServices;
+using System.Runtime.Intrinsics;
+using CartoonSim.Geometry;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// The free pass (paper §3.2 at scale): bodies that are free, on time and out of every collider's reach until after the
+/// step (<c>_clearUntil[i] &gt;= end</c>) are advanced 16 at a time with <see cref="Vector512{T}"/> (8 at a time with
+/// <see cref="Vector256{T}"/>), the rest of a run by <see cref="AdvanceFreeScalar"/>. Every lane repeats the scalar
+/// routine's float and double operations in the same order (no fused multiply-add, the same square roots and
+/// divisions), so the results are bit-identical whichever width advances a body: the choice depends on where a body
+/// sits in its run, never on its results. The two rare branches the vectors do not follow are finished by the scalar
+/// code for the lanes that take them: a path through its apex within the step (<see cref="Alignment.AlignAlongPath"/>)
+/// and a segment re-base.
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>Which vector width the free pass uses.</summary>
+    internal enum FreePassWidth : byte
+    {
+        /// <summary>The widest the CPU accelerates (<see cref="Vector512"/>, else <see cref="Vector256"/>, else scalar).</summary>
+        Auto,
+
+        /// <summary>Blocks of 16 bodies, then blocks of 8, then scalar.</summary>
+        Vector512,
+
+        /// <summary>Blocks of 8 bodies, then scalar.</summary>
+        Vector256,
+
+        /// <summary>Every body through <see cref="AdvanceFreeScalar"/> (the reference the vector widths must equal).</summary>
+        Scalar,
+    }
+
+    /// <summary>The width Auto resolves to on this CPU.</summary>
+    private static readonly FreePassWidth AutoWidth =
+        Vector512.IsHardwareAccelerated ? FreePassWidth.Vector512 :
+        Vector256.IsHardwareAccelerated ? FreePassWidth.Vector256 : FreePassWidth.Scalar;
+
+    private FreePassWidth _freePassWidth = AutoWidth;
+
+    /// <summary>
+    /// The width the free pass uses (tests force each one to compare them; Auto restores the CPU's widest). Forcing a
+    /// width the CPU does not accelerate still gives the same results, only slower.
+    /// </summary>
+    internal FreePassWidth FreeWidth
+    {
+        get => _freePassWidth;
+        set => _freePassWidth = value == FreePassWidth.Auto ? AutoWidth : value;
+    }
+
+    /// <summary>How many bodies a step ending at <paramref name="end"/> would hand to the free pass (tests).</summary>
+    internal int CountClear(double end)
+    {
+        int count = 0;
+        for (int i = 0; i < _bodyHighWater; i++)
+        {
+            count += _clearUntil[i] >= end ? 1 : 0;
+        }
+
+        return count;
+    }
+
+    /// <summary>The world time body <paramref name="body"/>'s ballistic segment starts at (tests).</summary>
+    internal double SegmentStart(BodyId body) => _ot[Resolve(body, nameof(body))];
+
+    /// <summary>
+    /// Advances the run of clear bodies that starts at <paramref name="first"/> (bodies before <paramref name="last"/>
+    /// with <c>_clearUntil &gt;= end</c>, which implies alive and free) to <paramref name="end"/>, capturing each one's
+    /// pose at the step start first; returns the length of the run (0 when body <paramref name="first"/> is not clear).
+    /// </summary>
+    private int AdvanceClearRun(int first, int last, double end)
+    {
+        int i = first;
+        FreePassWidth width = _freePassWidth;
+        if (width == FreePassWidth.Vector512)
+        {
+            while (last - i >= 16 && AllClear512(i, end))
+            {
+                AdvanceFree512(i, end);
+                i += 16;
+            }
+        }
+
+        if (width is FreePassWidth.Vector512 or FreePassWidth.Vector256)
+        {
+            while (last - i >= 8 && AllClear256(i, end))
+            {
+                AdvanceFree256(i, end);
+                i += 8;
+            }
+        }
+
+        double[] clearUntil = _clearUntil;
+        while (i < last && clearUntil[i] >= end)
+        {
+            _previous[i] = SampleOf(i);
+            AdvanceFreeScalar(i, end);
+            i++;
+        }
+
+        return i - first;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private bool AllClear512(int i, double end)
+    {
+        ref double clear = ref MemoryMarshal.GetArrayDataReference(_clearUntil);
+        Vector512<double> e = Vector512.Create(end);
+        return Vector512.GreaterThanOrEqualAll(Vector512.LoadUnsafe(ref clear, (nuint)i), e) &&
+               Vector512.GreaterThanOrEqualAll(Vector512.LoadUnsafe(ref clear, (nuint)i + 8), e);
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private bool AllClear256(int i, double end)
+    {
+        ref double clear = ref MemoryMarshal.GetArrayDataReference(_clearUntil);
+        Vector256<double> e = Vector256.Create(end);
+        return Vector256.GreaterThanOrEqualAll(Vector256.LoadUnsafe(ref clear, (nuint)i), e) &&
+               Vector256.GreaterThanOrEqualAll(Vector256.LoadUnsafe(ref clear, (nuint)i + 4), e);
+    }
+
+    /// <summary>Captures the pose at the step start of clear bodies [<paramref name="first"/>, +<paramref name="count"/>) (what <see cref="SampleOf"/> gives: their mode is free space).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void CapturePrevious(int first, int count)
+    {
+        PoseSample[] previous = _previous;
+        double[] cx = _cx, cy = _cy, cz = _cz;
+        float[] qx = _qx, qy = _qy, qz = _qz, qw = _qw, stretch = _stretch;
+        for (int b = first; b < first + count; b++)
+        {
+            ref PoseSample p = ref previous[b];
+            p.Center = new Double3(cx[b], cy[b], cz[b]);
+            p.Orientation = new Quaternion(qx[b], qy[b], qz[b], qw[b]);
+            p.Stretch = stretch[b];
+            p.Mode = BodyMode.FreeSpace;
+        }
+    }
+
+    /// <summary>
+    /// <see cref="AdvanceFreeScalar"/> for the 16 clear bodies from <paramref name="i"/>, lane by lane, with the pose
+    /// capture at the step start. Keep <see cref="AdvanceFree256"/> the same code at half the width.
+    /// </summary>
+    private void AdvanceFree512(int i, double time)
+    {
+        Debug.Assert(i >= 0 && i + 16 <= _bodyHighWater, "block inside the bodies");
+        CapturePrevious(i, 16);
+        nuint lo = (nuint)i, hi = lo + 8;
+        ref double ox = ref MemoryMarshal.GetArrayDataReference(_ox), oy = ref MemoryMarshal.GetArrayDataReference(_oy), oz = ref MemoryMarshal.GetArrayDataReference(_oz);
+        ref double ot = ref MemoryMarshal.GetArrayDataReference(_ot);
+        ref double cx = ref MemoryMarshal.GetArrayDataReference(_cx), cy = ref MemoryMarshal.GetArrayDataReference(_cy), cz = ref MemoryMarshal.GetArrayDataReference(_cz);
+        ref float ovx = ref MemoryMarshal.GetArrayDataReference(_ovx), ovy = ref MemoryMarshal.GetArrayDataReference(_ovy), ovz = ref MemoryMarshal.GetArrayDataReference(_ovz);
+        ref float vx = ref MemoryMarshal.GetArrayDataReference(_vx), vy = ref MemoryMarshal.GetArrayDataReference(_vy), vz = ref MemoryMarshal.GetArrayDataReference(_vz);
+        ref float qxr = ref MemoryMarshal.GetArrayDataReference(_qx), qyr = ref MemoryMarshal.GetArrayDataReference(_qy);
+        ref float qzr = ref MemoryMarshal.GetArrayDataReference(_qz), qwr = ref MemoryMarshal.GetArrayDataReference(_qw);
+        ref float sg = ref MemoryMarshal.GetArrayDataReference(_sign), st = ref MemoryMarshal.GetArrayDataReference(_stretch);
+        ref float smax = ref MemoryMarshal.GetArrayDataReference(_maxStretch), kstr = ref MemoryMarshal.GetArrayDataReference(_stretchRate);
+
+        float gxs = _gravity.X, gys = _gravity.Y, gzs = _gravity.Z;
+        Vector512<float> gx = Vector512.Create(gxs), gy = Vector512.Create(gys), gz = Vector512.Create(gzs);
+        Vector512<float> one = Vector512.Create(1f), two = Vector512.Create(2f);
+        Vector512<float> signBit = Vector512.Create(-0f);
+
+        // Ballistic segment: local time in double then float; the centre is the origin (double) plus a float offset.
+        Vector512<double> timeV = Vector512.Create(time);
+        Vector512<float> t = Vector512.Narrow(timeV - Vector512.LoadUnsafe(ref ot, lo), timeV - Vector512.LoadUnsafe(ref ot, hi));
+        Vector512<float> v0x = Vector512.LoadUnsafe(ref ovx, lo), v0y = Vector512.LoadUnsafe(ref ovy, lo), v0z = Vector512.LoadUnsafe(ref ovz, lo);
+        Vector512<float> ht = Vector512.Create(0.5f) * t;
+        Vector512<float> dx = (v0x + (ht * gx)) * t;
+        Vector512<float> dy = (v0y + (ht * gy)) * t;
+        Vector512<float> dz = (v0z + (ht * gz)) * t;
+        (Vector512<double> dxLo, Vector512<double> dxHi) = Vector512.Widen(dx);
+        (Vector512<double> dyLo, Vector512<double> dyHi) = Vector512.Widen(dy);
+        (Vector512<double> dzLo, Vector512<double> dzHi) = Vector512.Widen(dz);
+        (Vector512.LoadUnsafe(ref ox, lo) + dxLo).StoreUnsafe(ref cx, lo);
+        (Vector512.LoadUnsafe(ref ox, hi) + dxHi).StoreUnsafe(ref cx, hi);
+        (Vector512.LoadUnsafe(ref oy, lo) + dyLo).StoreUnsafe(ref cy, lo);
+        (Vector512.LoadUnsafe(ref oy, hi) + dyHi).StoreUnsafe(ref cy, hi);
+        (Vector512.LoadUnsafe(ref oz, lo) + dzLo).StoreUnsafe(ref cz, lo);
+        (Vector512.LoadUnsafe(ref oz, hi) + dzHi).StoreUnsafe(ref cz, hi);
+        Vector512<float> wx = v0x + (gx * t), wy = v0y + (gy * t), wz = v0z + (gz * t);
+
+        // Stretch from speed.
+        Vector512<float> speedSq = (wx * wx) + (wy * wy) + (wz * wz);
+        Vector512<float> speed = Vector512.Sqrt(speedSq);
+        Vector512<float> k = Vector512.LoadUnsafe(ref kstr, lo) * speed;
+        (((k * Vector512.LoadUnsafe(ref smax, lo)) + one) / (k + one)).StoreUnsafe(ref st, lo);
+
+        // Alignment along the path: lanes whose path passes its apex in the step are finished by the scalar code.
+        Vector512<float> fx = Vector512.LoadUnsafe(ref vx, lo), fy = Vector512.LoadUnsafe(ref vy, lo), fz = Vector512.LoadUnsafe(ref vz, lo);
+        uint apexLanes = 0;
+        float gg = (gxs * gxs) + (gys * gys) + (gzs * gzs);
+        if (gg > 0f)
+        {
+            Vector512<float> ggV = Vector512.Create(gg);
+            Vector512<float> span = ((((wx - fx) * gx) + ((wy - fy) * gy)) + ((wz - fz) * gz)) / ggV;
+            Vector512<float> apex = ((((fx * gx) + (fy * gy)) + (fz * gz)) ^ signBit) / ggV;
+            apexLanes = (uint)(Vector512.GreaterThan(apex, Vector512<float>.Zero) & Vector512.LessThanOrEqual(apex, span)).ExtractMostSignificantBits();
+        }
+
+        // Align with the new velocity: the minimal rotation of the principal axis onto it (Alignment.Align).
+        Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
+        Vector512<float> pz = Vector512.LoadUnsafe(ref qzr, lo), pw = Vector512.LoadUnsafe(ref qwr, lo);
+        Vector512<float> sign = Vector512.LoadUnsafe(ref sg, lo);
+        Vector512<float> inv = sign / speed;
+        Vector512<float> tx = wx * inv, ty = wy * inv, tz = wz * inv;
+        Vector512<float> ax = one - (two * ((py * py) + (pz * pz)));
+        Vector512<float> ay = two * ((px * py) + (pw * pz));
+        Vector512<float> az = two * ((px * pz) - (pw * py));
+        Vector512<float> cos = ((ax * tx) + (ay * ty)) + (az * tz);
+        // More than 90 degrees: the forward direction changes sign (negations are sign-bit flips, as in scalar code).
+        Vector512<float> flip = Vector512.LessThan(cos, Vector512<float>.Zero) & signBit;
+        Vector512<float> flipped = sign ^ flip;
+        tx ^= flip;
+        ty ^= flip;
+        tz ^= flip;
+        cos ^= flip;
+        Vector512<float> w = one + cos;
+        Vector512<float> kr = one / Vector512.Sqrt(two * w);
+        Vector512<float> rx = ((ay * tz) - (az * ty)) * kr;
+        Vector512<float> ry = ((az * tx) - (ax * tz)) * kr;
+        Vector512<float> rz = ((ax * ty) - (ay * tx)) * kr;
+        Vector512<float> rw = w * kr;
+        Vector512<float> nx = ((rw * px) + (rx * pw)) + ((ry * pz) - (rz * py));
+        Vector512<float> ny = ((rw * py) + (ry * pw)) + ((rz * px) - (rx * pz));
+        Vector512<float> nz = ((rw * pz) + (rz * pw)) + ((rx * py) - (ry * px));
+        Vector512<float> nw = (rw * pw) - (((rx * px) + (ry * py)) + (rz * pz));
+        Vector512<float> m = Vector512.Create(0.5f) * (Vector512.Create(3f) - ((((nx * nx) + (ny * ny)) + (nz * nz)) + (nw * nw)));
+        // Below the hold speed the orientation and the sign are kept.
+        Vector512<float> held = Vector512.LessThan(speedSq, Vector512.Create(Alignment.HoldSpeed * Alignment.HoldSpeed));
+        Vector512.ConditionalSelect(held, px, nx * m).StoreUnsafe(ref qxr, lo);
+        Vector512.ConditionalSelect(held, py, ny * m).StoreUnsafe(ref qyr, lo);
+        Vector512.ConditionalSelect(held, pz, nz * m).StoreUnsafe(ref qzr, lo);
+        Vector512.ConditionalSelect(held, pw, nw * m).StoreUnsafe(ref qwr, lo);
+        Vector512.ConditionalSelect(held, sign, flipped).StoreUnsafe(ref sg, lo);
+        wx.StoreUnsafe(ref vx, lo);
+        wy.StoreUnsafe(ref vy, lo);
+        wz.StoreUnsafe(ref vz, lo);
+        if (apexLanes != 0)
+        {
+            AlignThroughApex(i, apexLanes, px, py, pz, pw, sign, fx, fy, fz);
+        }
+
+        // Re-base candidates (old or long segments; the exact test is the scalar one): rare.
+        Vector512<float> rebase = Vector512.GreaterThan(t, Vector512.Create(RebaseSeconds)) |
+                                  Vector512.GreaterThan(Vector512.Abs(dx), Vector512.Create(RebaseDistance)) |
+                                  Vector512.GreaterThan(Vector512.Abs(dy), Vector512.Create(RebaseDistance)) |
+                                  Vector512.GreaterThan(Vector512.Abs(dz), Vector512.Create(RebaseDistance));
+        uint rebaseLanes = (uint)rebase.ExtractMostSignificantBits();
+        if (rebaseLanes != 0)
+        {
+            RebaseDue(i, rebaseLanes, time);
+        }
+    }
+
+    /// <summary><see cref="AdvanceFree512"/> at 8 bodies a block (the fallback without AVX-512, and the end of a run).</summary>
+    private void AdvanceFree256(int i, double time)
+    {
+        Debug.Assert(i >= 0 && i + 8 <= _bodyHighWater, "block inside the bodies");
+        CapturePrevious(i, 8);
+        nuint lo = (nuint)i, hi = lo + 4;
+        ref double ox = ref MemoryMarshal.GetArrayDataReference(_ox), oy = ref MemoryMarshal.GetArrayDataReference(_oy), oz = ref MemoryMarshal.GetArrayDataReference(_oz);
+        ref double ot = ref MemoryMarshal.GetArrayDataReference(_ot);
+        ref double cx = ref MemoryMarshal.GetArrayDataReference(_cx), cy = ref MemoryMarshal.GetArrayDataReference(_cy), cz = ref MemoryMarshal.GetArrayDataReference(_cz);
+        ref float ovx = ref MemoryMarshal.GetArrayDataReference(_ovx), ovy = ref MemoryMarshal.GetArrayDataReference(_ovy), ovz = ref MemoryMarshal.GetArrayDataReference(_ovz);
+        ref float vx = ref MemoryMarshal.GetArrayDataReference(_vx), vy = ref MemoryMarshal.GetArrayDataReference(_vy), vz = ref MemoryMarshal.GetArrayDataReference(_vz);
+        ref float qxr = ref MemoryMarshal.GetArrayDataReference(_qx), qyr = ref MemoryMarshal.GetArrayDataReference(_qy);
+        ref float qzr = ref MemoryMarshal.GetArrayDataReference(_qz), qwr = ref MemoryMarshal.GetArrayDataReference(_qw);
+        ref float sg = ref MemoryMarshal.GetArrayDataReference(_sign), st = ref MemoryMarshal.GetArrayDataReference(_stretch);
+        ref float smax = ref MemoryMarshal.GetArrayDataReference(_maxStretch), kstr = ref MemoryMarshal.GetArrayDataReference(_stretchRate);
+
+        float gxs = _gravity.X, gys = _gravity.Y, gzs = _gravity.Z;
+        Vector256<float> gx = Vector256.Create(gxs), gy = Vector256.Create(gys), gz = Vector256.Create(gzs);
+        Vector256<float> one = Vector256.Create(1f), two = Vector256.Create(2f);
+        Vector256<float> signBit = Vector256.Create(-0f);
+
+        Vector256<double> timeV = Vector256.Create(time);
+        Vector256<float> t = Vector256.Narrow(timeV - Vector256.LoadUnsafe(ref ot, lo), timeV - Vector256.LoadUnsafe(ref ot, hi));
+        Vector256<float> v0x = Vector256.LoadUnsafe(ref ovx, lo), v0y = Vector256.LoadUnsafe(ref ovy, lo), v0z = Vector256.LoadUnsafe(ref ovz, lo);
+        Vector256<float> ht = Vector256.Create(0.5f) * t;
+        Vector256<float> dx = (v0x + (ht * gx)) * t;
+        Vector256<float> dy = (v0y + (ht * gy)) * t;
+        Vector256<float> dz = (v0z + (ht * gz)) * t;
+        (Vector256<double> dxLo, Vector256<double> dxHi) = Vector256.Widen(dx);
+        (Vector256<double> dyLo, Vector256<double> dyHi) = Vector256.Widen(dy);
+        (Vector256<double> dzLo, Vector256<double> dzHi) = Vector256.Widen(dz);
+        (Vector256.LoadUnsafe(ref ox, lo) + dxLo).StoreUnsafe(ref cx, lo);
+        (Vector256.LoadUnsafe(ref ox, hi) + dxHi).StoreUnsafe(ref cx, hi);
+        (Vector256.LoadUnsafe(ref oy, lo) + dyLo).StoreUnsafe(ref cy, lo);
+        (Vector256.LoadUnsafe(ref oy, hi) + dyHi).StoreUnsafe(ref cy, hi);
+        (Vector256.LoadUnsafe(ref oz, lo) + dzLo).StoreUnsafe(ref cz, lo);
+        (Vector256.LoadUnsafe(ref oz, hi) + dzHi).StoreUnsafe(ref cz, hi);
+        Vector256<float> wx = v0x + (gx * t), wy = v0y + (gy * t), wz = v0z + (gz * t);
+
+        Vector256<float> speedSq = (wx * wx) + (wy * wy) + (wz * wz);
+        Vector256<float> speed = Vector256.Sqrt(speedSq);
+        Vector256<float> k = Vector256.LoadUnsafe(ref kstr, lo) * speed;
+        (((k * Vector256.LoadUnsafe(ref smax, lo)) + one) / (k + one)).StoreUnsafe(ref st, lo);
+
+        Vector256<float> fx = Vector256.LoadUnsafe(ref vx, lo), fy = Vector256.LoadUnsafe(ref vy, lo), fz = Vector256.LoadUnsafe(ref vz, lo);
+        uint apexLanes = 0;
+        float gg = (gxs * gxs) + (gys * gys) + (gzs * gzs);
+        if (gg > 0f)
+        {
+            Vector256<float> ggV = Vector256.Create(gg);
+            Vector256<float> span = ((((wx - fx) * gx) + ((wy - fy) * gy)) + ((wz - fz) * gz)) / ggV;
+            Vector256<float> apex = ((((fx * gx) + (fy * gy)) + (fz * gz)) ^ signBit) / ggV;
+            apexLanes = Vector256.GreaterThan(apex, Vector256<float>.Zero).ExtractMostSignificantBits() & Vector256.LessThanOrEqual(apex, span).ExtractMostSignificantBits();
+        }
+
+        Vector256<float> px = Vector256.LoadUnsafe(ref qxr, lo), py = Vector256.LoadUnsafe(ref qyr, lo);
+        Vector256<float> pz = Vector256.LoadUnsafe(ref qzr, lo), pw = Vector256.LoadUnsafe(ref qwr, lo);
+        Vector256<float> sign = Vector256.LoadUnsafe(ref sg, lo);
+        Vector256<float> inv = sign / speed;
+        Vector256<float> tx = wx * inv, ty = wy * inv, tz = wz * inv;
+        Vector256<float> ax = one - (two * ((py * py) + (pz * pz)));
+        Vector256<float> ay = two * ((px * py) + (pw * pz));
+        Vector256<float> az = two * ((px * pz) - (pw * py));
+        Vector256<float> cos = ((ax * tx) + (ay * ty)) + (az * tz);
+        Vector256<float> flip = Vector256.LessThan(cos, Vector256<float>.Zero) & signBit;
+        Vector256<float> flipped = sign ^ flip;
+        tx ^= flip;
+        ty ^= flip;
+        tz ^= flip;
+        cos ^= flip;
+        Vector256<float> w = one + cos;
+        Vector256<float> kr = one / Vector256.Sqrt(two * w);
+        Vector256<float> rx = ((ay * tz) - (az * ty)) * kr;
+        Vector256<float> ry = ((az * tx) - (ax * tz)) * kr;
+        Vector256<float> rz = ((ax * ty) - (ay * tx)) * kr;
+        Vector256<float> rw = w * kr;
+        Vector256<float> nx = ((rw * px) + (rx * pw)) + ((ry * pz) - (rz * py));
+        Vector256<float> ny = ((rw * py) + (ry * pw)) + ((rz * px) - (rx * pz));
+        Vector256<float> nz = ((rw * pz) + (rz * pw)) + ((rx * py) - (ry * px));
+        Vector256<float> nw = (rw * pw) - (((rx * px) + (ry * py)) + (rz * pz));
+        Vector256<float> m = Vector256.Create(0.5f) * (Vector256.Create(3f) - ((((nx * nx) + (ny * ny)) + (nz * nz)) + (nw * nw)));
+        Vector256<float> held = Vector256.LessThan(speedSq, Vector256.Create(Alignment.HoldSpeed * Alignment.HoldSpeed));
+        Vector256.ConditionalSelect(held, px, nx * m).StoreUnsafe(ref qxr, lo);
+        Vector256.ConditionalSelect(held, py, ny * m).StoreUnsafe(ref qyr, lo);
+        Vector256.ConditionalSelect(held, pz, nz * m).StoreUnsafe(ref qzr, lo);
+        Vector256.ConditionalSelect(held, pw, nw * m).StoreUnsafe(ref qwr, lo);
+        Vector256.ConditionalSelect(held, sign, flipped).StoreUnsafe(ref sg, lo);
+        wx.StoreUnsafe(ref vx, lo);
+        wy.StoreUnsafe(ref vy, lo);
+        wz.StoreUnsafe(ref vz, lo);
+        if (apexLanes != 0)
+        {
+            AlignThroughApex(i, apexLanes, px.ToVector512Unsafe(), py.ToVector512Unsafe(), pz.ToVector512Unsafe(), pw.ToVector512Unsafe(), sign.ToVector512Unsafe(), fx.ToVector512Unsafe(), fy.ToVector512Unsafe(), fz.ToVector512Unsafe());
+        }
+
+        Vector256<float> rebase = Vector256.GreaterThan(t, Vector256.Create(RebaseSeconds)) |
+                                  Vector256.GreaterThan(Vector256.Abs(dx), Vector256.Create(RebaseDistance)) |
+                                  Vector256.GreaterThan(Vector256.Abs(dy), Vector256.Create(RebaseDistance)) |
+                                  Vector256.GreaterThan(Vector256.Abs(dz), Vector256.Create(RebaseDistance));
+        uint rebaseLanes = rebase.ExtractMostSignificantBits();
+        if (rebaseLanes != 0)
+        {
+            RebaseDue(i, rebaseLanes, time);
+        }
+    }
+
+    /// <summary>
+    /// Redoes the alignment of the <paramref name="lanes"/> of the block at <paramref name="first"/> whose path passes
+    /// its apex in the step, with the scalar <see cref="Alignment.AlignAlongPath"/> from the lane's orientation, sign
+    /// and velocity at the step start (<paramref name="qx"/>.. <paramref name="fz"/>) to its new velocity (stored).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.NoInlining)]
+    private void AlignThroughApex(int first, uint lanes, Vector512<float> qx, Vector512<float> qy, Vector512<float> qz, Vector512<float> qw, Vector512<float> sign, Vector512<float> fx, Vector512<float> fy, Vector512<float> fz)
+    {
+        while (lanes != 0)
+        {
+            int j = BitOperations.TrailingZeroCount(lanes);
+            lanes &= lanes - 1;
+            int b = first + j;
+            var q = new Quaternion(qx.GetElement(j), qy.GetElement(j), qz.GetElement(j), qw.GetElement(j));
+            float s = sign.GetElement(j);
+            Alignment.AlignAlongPath(ref q, ref s, new Vector3(fx.GetElement(j), fy.GetElement(j), fz.GetElement(j)), new Vector3(_vx[b], _vy[b], _vz[b]), _gravity);
+            SetOrientation(b, q);
+            _sign[b] = s;
+        }
+    }
+
+    /// <summary>
+    /// Re-bases the candidate <paramref name="lanes"/> of the block at <paramref name="first"/> that
+    /// <see cref="AdvanceFreeScalar"/> re-bases (the same test on the same displacement, recomputed): their centre
+    /// and velocity are already at <paramref name="time"/>.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.NoInlining)]
+    private void RebaseDue(int first, uint lanes, double time)
+    {
+        float gx = _gravity.X, gy = _gravity.Y, gz = _gravity.Z;
+        while (lanes != 0)
+        {
+            int b = first + BitOperations.TrailingZeroCount(lanes);
+            lanes &= lanes - 1;
+            float t = (float)(time - _ot[b]);
+            float ht = 0.5f * t;
+            float dx = (_ovx[b] + ht * gx) * t;
+            float dy = (_ovy[b] + ht * gy) * t;
+            float dz = (_ovz[b] + ht * gz) * t;
+            if (t > RebaseSeconds || MathF.Max(MathF.Abs(dx), MathF.Max(MathF.Abs(dy), MathF.Abs(dz))) > RebaseDistance)
+            {
+                StartSegment(b, time);
+            }
+        }
+    }
+}
