@@ -4,6 +4,7 @@ using System.Numerics;
 using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
 using System.Runtime.Intrinsics;
+using System.Runtime.Intrinsics.X86;
 using CartoonSim.Geometry;
 using CartoonSim.Model;
 using CartoonSim.World;
@@ -67,6 +68,9 @@ public sealed partial class CartoonWorld
         return count;
     }
 
+    /// <summary>Body <paramref name="body"/>'s pose captured at the start of the last step (tests).</summary>
+    internal PoseSample PreviousOf(BodyId body) => _previous[Resolve(body, nameof(body))];
+
     /// <summary>The world time body <paramref name="body"/>'s ballistic segment starts at (tests).</summary>
     internal double SegmentStart(BodyId body) => _ot[Resolve(body, nameof(body))];
 
@@ -81,20 +85,12 @@ public sealed partial class CartoonWorld
         FreePassWidth width = _freePassWidth;
         if (width == FreePassWidth.Vector512)
         {
-            while (last - i >= 16 && AllClear512(i, end))
-            {
-                AdvanceFree512(i, end);
-                i += 16;
-            }
+            i = AdvanceFree512(i, last, end);
         }
 
         if (width is FreePassWidth.Vector512 or FreePassWidth.Vector256)
         {
-            while (last - i >= 8 && AllClear256(i, end))
-            {
-                AdvanceFree256(i, end);
-                i += 8;
-            }
+            i = AdvanceFree256(i, last, end);
         }
 
         double[] clearUntil = _clearUntil;
@@ -126,32 +122,113 @@ public sealed partial class CartoonWorld
                Vector256.GreaterThanOrEqualAll(Vector256.LoadUnsafe(ref clear, (nuint)i + 4), e);
     }
 
+    /// <summary>
+    /// True when <see cref="PoseSample"/> is laid out as the vector capture writes it: centre (3 doubles) at 0,
+    /// orientation (4 floats) at 24, stretch at 40, mode (a byte) at 44, 48 bytes in all.
+    /// </summary>
+    private static readonly bool PoseSampleLayout = CheckPoseSampleLayout();
+
+    private static bool CheckPoseSampleLayout()
+    {
+        PoseSample p = default;
+        ref byte start = ref Unsafe.As<PoseSample, byte>(ref p);
+        return Unsafe.SizeOf<PoseSample>() == 48 && Unsafe.SizeOf<Double3>() == 24 &&
+               Unsafe.ByteOffset(ref start, ref Unsafe.As<Quaternion, byte>(ref p.Orientation)) == 24 &&
+               Unsafe.ByteOffset(ref start, ref Unsafe.As<float, byte>(ref p.Stretch)) == 40 &&
+               Unsafe.ByteOffset(ref start, ref Unsafe.As<BodyMode, byte>(ref p.Mode)) == 44 &&
+               Unsafe.SizeOf<BodyMode>() == 1 && (byte)BodyMode.FreeSpace == 0;
+    }
+
     /// <summary>Captures the pose at the step start of clear bodies [<paramref name="first"/>, +<paramref name="count"/>) (what <see cref="SampleOf"/> gives: their mode is free space).</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private void CapturePrevious(int first, int count)
     {
-        PoseSample[] previous = _previous;
-        double[] cx = _cx, cy = _cy, cz = _cz;
-        float[] qx = _qx, qy = _qy, qz = _qz, qw = _qw, stretch = _stretch;
+        Debug.Assert(first >= 0 && first + count <= _bodyHighWater, "capture inside the bodies");
+        ref PoseSample previous = ref MemoryMarshal.GetArrayDataReference(_previous);
+        ref double cx = ref MemoryMarshal.GetArrayDataReference(_cx), cy = ref MemoryMarshal.GetArrayDataReference(_cy), cz = ref MemoryMarshal.GetArrayDataReference(_cz);
+        ref float qx = ref MemoryMarshal.GetArrayDataReference(_qx), qy = ref MemoryMarshal.GetArrayDataReference(_qy);
+        ref float qz = ref MemoryMarshal.GetArrayDataReference(_qz), qw = ref MemoryMarshal.GetArrayDataReference(_qw);
+        ref float stretch = ref MemoryMarshal.GetArrayDataReference(_stretch);
         for (int b = first; b < first + count; b++)
         {
-            ref PoseSample p = ref previous[b];
-            p.Center = new Double3(cx[b], cy[b], cz[b]);
-            p.Orientation = new Quaternion(qx[b], qy[b], qz[b], qw[b]);
-            p.Stretch = stretch[b];
+            ref PoseSample p = ref Unsafe.Add(ref previous, b);
+            p.Center = new Double3(Unsafe.Add(ref cx, b), Unsafe.Add(ref cy, b), Unsafe.Add(ref cz, b));
+            p.Orientation = new Quaternion(Unsafe.Add(ref qx, b), Unsafe.Add(ref qy, b), Unsafe.Add(ref qz, b), Unsafe.Add(ref qw, b));
+            p.Stretch = Unsafe.Add(ref stretch, b);
             p.Mode = BodyMode.FreeSpace;
         }
     }
 
     /// <summary>
-    /// <see cref="AdvanceFreeScalar"/> for the 16 clear bodies from <paramref name="i"/>, lane by lane, with the pose
-    /// capture at the step start. Keep <see cref="AdvanceFree256"/> the same code at half the width.
+    /// <see cref="CapturePrevious"/> for the 16 bodies from <paramref name="first"/> with AVX-512 permutes: the
+    /// structure-of-arrays state is transposed into 16 <see cref="PoseSample"/> records (768 bytes, 12 full stores).
+    /// Each record is three 16-byte chunks: A = (cx, cy), B = (cz, qx, qy), C = (qz, qw, stretch, mode 0 + padding 0);
+    /// four records are the 12 chunks A0 B0 C0 A1 | B1 C1 A2 B2 | C2 A3 B3 C3, built from a vector of the four A
+    /// chunks and one of the B chunks (a two-source permute each) blended with one of the C chunks in the order C2 C1 C0 C3.
     /// </summary>
-    private void AdvanceFree512(int i, double time)
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void CapturePrevious512(int first)
     {
-        Debug.Assert(i >= 0 && i + 16 <= _bodyHighWater, "block inside the bodies");
-        CapturePrevious(i, 16);
-        nuint lo = (nuint)i, hi = lo + 8;
+        if (!Avx512F.IsSupported || !PoseSampleLayout)
+        {
+            CapturePrevious(first, 16);
+            return;
+        }
+
+        Debug.Assert(first >= 0 && first + 16 <= _bodyHighWater, "capture inside the bodies");
+        nuint lo = (nuint)first, hi = lo + 8;
+        ref double dst = ref Unsafe.As<PoseSample, double>(ref Unsafe.Add(ref MemoryMarshal.GetArrayDataReference(_previous), first));
+        ref double cx = ref MemoryMarshal.GetArrayDataReference(_cx), cy = ref MemoryMarshal.GetArrayDataReference(_cy), cz = ref MemoryMarshal.GetArrayDataReference(_cz);
+        Vector512<float> qx = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qx), lo);
+        Vector512<float> qy = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qy), lo);
+        Vector512<float> qz = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qz), lo);
+        Vector512<float> qw = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qw), lo);
+        Vector512<uint> st = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_stretch), lo).AsUInt32();
+
+        // (qx, qy) and (qz, qw) of bodies 0-7 and 8-15 as one qword per body; stretch zero-extended (mode 0, padding 0).
+        Vector512<int> low8 = Vector512.Create(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
+        Vector512<int> high8 = Vector512.Create(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
+        Vector512<double> qxyLo = Avx512F.PermuteVar16x32x2(qx, low8, qy).AsDouble(), qxyHi = Avx512F.PermuteVar16x32x2(qx, high8, qy).AsDouble();
+        Vector512<double> qzwLo = Avx512F.PermuteVar16x32x2(qz, low8, qw).AsDouble(), qzwHi = Avx512F.PermuteVar16x32x2(qz, high8, qw).AsDouble();
+        Vector512<double> smLo = Vector512.WidenLower(st).AsDouble(), smHi = Vector512.WidenUpper(st).AsDouble();
+
+        Vector512<double> cxLo = Vector512.LoadUnsafe(ref cx, lo), cyLo = Vector512.LoadUnsafe(ref cy, lo), czLo = Vector512.LoadUnsafe(ref cz, lo);
+        Vector512<double> cxHi = Vector512.LoadUnsafe(ref cx, hi), cyHi = Vector512.LoadUnsafe(ref cy, hi), czHi = Vector512.LoadUnsafe(ref cz, hi);
+        Capture4(ref dst, 0, 0, cxLo, cyLo, czLo, qxyLo, qzwLo, smLo);
+        Capture4(ref dst, 24, 4, cxLo, cyLo, czLo, qxyLo, qzwLo, smLo);
+        Capture4(ref dst, 48, 0, cxHi, cyHi, czHi, qxyHi, qzwHi, smHi);
+        Capture4(ref dst, 72, 4, cxHi, cyHi, czHi, qxyHi, qzwHi, smHi);
+    }
+
+    /// <summary>
+    /// Writes the four records of bodies <paramref name="body"/>..+3 of a half block (one qword per body and field in
+    /// each vector) at <paramref name="offset"/> doubles from <paramref name="dst"/>.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void Capture4(ref double dst, nuint offset, long body, Vector512<double> cx, Vector512<double> cy, Vector512<double> cz, Vector512<double> qxy, Vector512<double> qzw, Vector512<double> sm)
+    {
+        long b = body;
+        // The A and B chunks of the four bodies in order; the C chunks in the order C2 C1 C0 C3.
+        Vector512<long> pairs = Vector512.Create(b, b + 8, b + 1, b + 9, b + 2, b + 10, b + 3, b + 11);
+        Vector512<double> a = Avx512F.PermuteVar8x64x2(cx, pairs, cy);
+        Vector512<double> bc = Avx512F.PermuteVar8x64x2(cz, pairs, qxy);
+        Vector512<double> c = Avx512F.PermuteVar8x64x2(qzw, Vector512.Create(b + 2, b + 10, b + 1, b + 9, b, b + 8, b + 3, b + 11), sm);
+        // A0 B0 C0 A1 | B1 C1 A2 B2 | C2 A3 B3 C3 (qword indices into a:bc; the C chunks are blended in where the mask is set).
+        Vector512<double> o0 = Avx512F.PermuteVar8x64x2(a, Vector512.Create(0L, 1, 8, 9, 0, 0, 2, 3), bc);
+        Vector512<double> o1 = Avx512F.PermuteVar8x64x2(a, Vector512.Create(10L, 11, 0, 0, 4, 5, 12, 13), bc);
+        Vector512<double> o2 = Avx512F.PermuteVar8x64x2(a, Vector512.Create(0L, 0, 6, 7, 14, 15, 0, 0), bc);
+        Vector512.ConditionalSelect(Vector512.Create(0L, 0, 0, 0, -1, -1, 0, 0).AsDouble(), c, o0).StoreUnsafe(ref dst, offset);
+        Vector512.ConditionalSelect(Vector512.Create(0L, 0, -1, -1, 0, 0, 0, 0).AsDouble(), c, o1).StoreUnsafe(ref dst, offset + 8);
+        Vector512.ConditionalSelect(Vector512.Create(-1L, -1, 0, 0, 0, 0, -1, -1).AsDouble(), c, o2).StoreUnsafe(ref dst, offset + 16);
+    }
+
+    /// <summary>
+    /// <see cref="AdvanceFreeScalar"/> for blocks of 16 clear bodies from <paramref name="first"/> on (lane by lane, with
+    /// the pose capture at the step start) while a whole block before <paramref name="last"/> is clear; returns the
+    /// first body it did not advance. Keep <see cref="AdvanceFree256"/> the same code at half the width.
+    /// </summary>
+    private int AdvanceFree512(int first, int last, double time)
+    {
         ref double ox = ref MemoryMarshal.GetArrayDataReference(_ox), oy = ref MemoryMarshal.GetArrayDataReference(_oy), oz = ref MemoryMarshal.GetArrayDataReference(_oz);
         ref double ot = ref MemoryMarshal.GetArrayDataReference(_ot);
         ref double cx = ref MemoryMarshal.GetArrayDataReference(_cx), cy = ref MemoryMarshal.GetArrayDataReference(_cy), cz = ref MemoryMarshal.GetArrayDataReference(_cz);
@@ -161,110 +238,127 @@ public sealed partial class CartoonWorld
         ref float qzr = ref MemoryMarshal.GetArrayDataReference(_qz), qwr = ref MemoryMarshal.GetArrayDataReference(_qw);
         ref float sg = ref MemoryMarshal.GetArrayDataReference(_sign), st = ref MemoryMarshal.GetArrayDataReference(_stretch);
         ref float smax = ref MemoryMarshal.GetArrayDataReference(_maxStretch), kstr = ref MemoryMarshal.GetArrayDataReference(_stretchRate);
-
         float gxs = _gravity.X, gys = _gravity.Y, gzs = _gravity.Z;
         Vector512<float> gx = Vector512.Create(gxs), gy = Vector512.Create(gys), gz = Vector512.Create(gzs);
         Vector512<float> one = Vector512.Create(1f), two = Vector512.Create(2f);
         Vector512<float> signBit = Vector512.Create(-0f);
-
-        // Ballistic segment: local time in double then float; the centre is the origin (double) plus a float offset.
         Vector512<double> timeV = Vector512.Create(time);
-        Vector512<float> t = Vector512.Narrow(timeV - Vector512.LoadUnsafe(ref ot, lo), timeV - Vector512.LoadUnsafe(ref ot, hi));
-        Vector512<float> v0x = Vector512.LoadUnsafe(ref ovx, lo), v0y = Vector512.LoadUnsafe(ref ovy, lo), v0z = Vector512.LoadUnsafe(ref ovz, lo);
-        Vector512<float> ht = Vector512.Create(0.5f) * t;
-        Vector512<float> dx = (v0x + (ht * gx)) * t;
-        Vector512<float> dy = (v0y + (ht * gy)) * t;
-        Vector512<float> dz = (v0z + (ht * gz)) * t;
-        (Vector512<double> dxLo, Vector512<double> dxHi) = Vector512.Widen(dx);
-        (Vector512<double> dyLo, Vector512<double> dyHi) = Vector512.Widen(dy);
-        (Vector512<double> dzLo, Vector512<double> dzHi) = Vector512.Widen(dz);
-        (Vector512.LoadUnsafe(ref ox, lo) + dxLo).StoreUnsafe(ref cx, lo);
-        (Vector512.LoadUnsafe(ref ox, hi) + dxHi).StoreUnsafe(ref cx, hi);
-        (Vector512.LoadUnsafe(ref oy, lo) + dyLo).StoreUnsafe(ref cy, lo);
-        (Vector512.LoadUnsafe(ref oy, hi) + dyHi).StoreUnsafe(ref cy, hi);
-        (Vector512.LoadUnsafe(ref oz, lo) + dzLo).StoreUnsafe(ref cz, lo);
-        (Vector512.LoadUnsafe(ref oz, hi) + dzHi).StoreUnsafe(ref cz, hi);
-        Vector512<float> wx = v0x + (gx * t), wy = v0y + (gy * t), wz = v0z + (gz * t);
-
-        // Stretch from speed.
-        Vector512<float> speedSq = (wx * wx) + (wy * wy) + (wz * wz);
-        Vector512<float> speed = Vector512.Sqrt(speedSq);
-        Vector512<float> k = Vector512.LoadUnsafe(ref kstr, lo) * speed;
-        (((k * Vector512.LoadUnsafe(ref smax, lo)) + one) / (k + one)).StoreUnsafe(ref st, lo);
-
-        // Alignment along the path: lanes whose path passes its apex in the step are finished by the scalar code.
-        Vector512<float> fx = Vector512.LoadUnsafe(ref vx, lo), fy = Vector512.LoadUnsafe(ref vy, lo), fz = Vector512.LoadUnsafe(ref vz, lo);
-        uint apexLanes = 0;
         float gg = (gxs * gxs) + (gys * gys) + (gzs * gzs);
-        if (gg > 0f)
+        int i = first;
+        for (; last - i >= 16 && AllClear512(i, time); i += 16)
         {
-            Vector512<float> ggV = Vector512.Create(gg);
-            Vector512<float> span = ((((wx - fx) * gx) + ((wy - fy) * gy)) + ((wz - fz) * gz)) / ggV;
-            Vector512<float> apex = ((((fx * gx) + (fy * gy)) + (fz * gz)) ^ signBit) / ggV;
-            apexLanes = (uint)(Vector512.GreaterThan(apex, Vector512<float>.Zero) & Vector512.LessThanOrEqual(apex, span)).ExtractMostSignificantBits();
-        }
+            CapturePrevious512(i);
+            nuint lo = (nuint)i, hi = lo + 8;
+            // Ballistic segment: local time in double then float; the centre is the origin (double) plus a float offset.
+            Vector512<float> t = Vector512.Narrow(timeV - Vector512.LoadUnsafe(ref ot, lo), timeV - Vector512.LoadUnsafe(ref ot, hi));
+            Vector512<float> v0x = Vector512.LoadUnsafe(ref ovx, lo), v0y = Vector512.LoadUnsafe(ref ovy, lo), v0z = Vector512.LoadUnsafe(ref ovz, lo);
+            Vector512<float> ht = Vector512.Create(0.5f) * t;
+            Vector512<float> dx = (v0x + (ht * gx)) * t;
+            Vector512<float> dy = (v0y + (ht * gy)) * t;
+            Vector512<float> dz = (v0z + (ht * gz)) * t;
+            (Vector512<double> dxLo, Vector512<double> dxHi) = Vector512.Widen(dx);
+            (Vector512<double> dyLo, Vector512<double> dyHi) = Vector512.Widen(dy);
+            (Vector512<double> dzLo, Vector512<double> dzHi) = Vector512.Widen(dz);
+            (Vector512.LoadUnsafe(ref ox, lo) + dxLo).StoreUnsafe(ref cx, lo);
+            (Vector512.LoadUnsafe(ref ox, hi) + dxHi).StoreUnsafe(ref cx, hi);
+            (Vector512.LoadUnsafe(ref oy, lo) + dyLo).StoreUnsafe(ref cy, lo);
+            (Vector512.LoadUnsafe(ref oy, hi) + dyHi).StoreUnsafe(ref cy, hi);
+            (Vector512.LoadUnsafe(ref oz, lo) + dzLo).StoreUnsafe(ref cz, lo);
+            (Vector512.LoadUnsafe(ref oz, hi) + dzHi).StoreUnsafe(ref cz, hi);
+            Vector512<float> wx = v0x + (gx * t), wy = v0y + (gy * t), wz = v0z + (gz * t);
 
-        // Align with the new velocity: the minimal rotation of the principal axis onto it (Alignment.Align).
-        Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
-        Vector512<float> pz = Vector512.LoadUnsafe(ref qzr, lo), pw = Vector512.LoadUnsafe(ref qwr, lo);
-        Vector512<float> sign = Vector512.LoadUnsafe(ref sg, lo);
-        Vector512<float> inv = sign / speed;
-        Vector512<float> tx = wx * inv, ty = wy * inv, tz = wz * inv;
-        Vector512<float> ax = one - (two * ((py * py) + (pz * pz)));
-        Vector512<float> ay = two * ((px * py) + (pw * pz));
-        Vector512<float> az = two * ((px * pz) - (pw * py));
-        Vector512<float> cos = ((ax * tx) + (ay * ty)) + (az * tz);
-        // More than 90 degrees: the forward direction changes sign (negations are sign-bit flips, as in scalar code).
-        Vector512<float> flip = Vector512.LessThan(cos, Vector512<float>.Zero) & signBit;
-        Vector512<float> flipped = sign ^ flip;
-        tx ^= flip;
-        ty ^= flip;
-        tz ^= flip;
-        cos ^= flip;
-        Vector512<float> w = one + cos;
-        Vector512<float> kr = one / Vector512.Sqrt(two * w);
-        Vector512<float> rx = ((ay * tz) - (az * ty)) * kr;
-        Vector512<float> ry = ((az * tx) - (ax * tz)) * kr;
-        Vector512<float> rz = ((ax * ty) - (ay * tx)) * kr;
-        Vector512<float> rw = w * kr;
-        Vector512<float> nx = ((rw * px) + (rx * pw)) + ((ry * pz) - (rz * py));
-        Vector512<float> ny = ((rw * py) + (ry * pw)) + ((rz * px) - (rx * pz));
-        Vector512<float> nz = ((rw * pz) + (rz * pw)) + ((rx * py) - (ry * px));
-        Vector512<float> nw = (rw * pw) - (((rx * px) + (ry * py)) + (rz * pz));
-        Vector512<float> m = Vector512.Create(0.5f) * (Vector512.Create(3f) - ((((nx * nx) + (ny * ny)) + (nz * nz)) + (nw * nw)));
-        // Below the hold speed the orientation and the sign are kept.
-        Vector512<float> held = Vector512.LessThan(speedSq, Vector512.Create(Alignment.HoldSpeed * Alignment.HoldSpeed));
-        Vector512.ConditionalSelect(held, px, nx * m).StoreUnsafe(ref qxr, lo);
-        Vector512.ConditionalSelect(held, py, ny * m).StoreUnsafe(ref qyr, lo);
-        Vector512.ConditionalSelect(held, pz, nz * m).StoreUnsafe(ref qzr, lo);
-        Vector512.ConditionalSelect(held, pw, nw * m).StoreUnsafe(ref qwr, lo);
-        Vector512.ConditionalSelect(held, sign, flipped).StoreUnsafe(ref sg, lo);
-        wx.StoreUnsafe(ref vx, lo);
-        wy.StoreUnsafe(ref vy, lo);
-        wz.StoreUnsafe(ref vz, lo);
-        if (apexLanes != 0)
-        {
-            AlignThroughApex(i, apexLanes, px, py, pz, pw, sign, fx, fy, fz);
-        }
+            // Stretch from speed.
+            Vector512<float> speedSq = (wx * wx) + (wy * wy) + (wz * wz);
+            Vector512<float> speed = Vector512.Sqrt(speedSq);
+            Vector512<float> k = Vector512.LoadUnsafe(ref kstr, lo) * speed;
+            (((k * Vector512.LoadUnsafe(ref smax, lo)) + one) / (k + one)).StoreUnsafe(ref st, lo);
 
-        // Re-base candidates (old or long segments; the exact test is the scalar one): rare.
-        Vector512<float> rebase = Vector512.GreaterThan(t, Vector512.Create(RebaseSeconds)) |
-                                  Vector512.GreaterThan(Vector512.Abs(dx), Vector512.Create(RebaseDistance)) |
+            // Alignment along the path: lanes whose path passes its apex in the step are finished by the scalar code.
+            Vector512<float> fx = Vector512.LoadUnsafe(ref vx, lo), fy = Vector512.LoadUnsafe(ref vy, lo), fz = Vector512.LoadUnsafe(ref vz, lo);
+            uint apexLanes = 0;
+            if (gg > 0f)
+            {
+                Vector512<float> ggV = Vector512.Create(gg);
+                Vector512<float> span = ((((wx - fx) * gx) + ((wy - fy) * gy)) + ((wz - fz) * gz)) / ggV;
+                Vector512<float> apex = ((((fx * gx) + (fy * gy)) + (fz * gz)) ^ signBit) / ggV;
+                apexLanes = (uint)(Vector512.GreaterThan(apex, Vector512<float>.Zero) & Vector512.LessThanOrEqual(apex, span)).ExtractMostSignificantBits();
+            }
+
+            // Align with the new velocity: the minimal rotation of the principal axis onto it (Alignment.Align).
+            Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
+            Vector512<float> pz = Vector512.LoadUnsafe(ref qzr, lo), pw = Vector512.LoadUnsafe(ref qwr, lo);
+            Vector512<float> sign = Vector512.LoadUnsafe(ref sg, lo);
+            Vector512<float> inv = sign / speed;
+            Vector512<float> tx = wx * inv, ty = wy * inv, tz = wz * inv;
+            Vector512<float> ax = one - (two * ((py * py) + (pz * pz)));
+            Vector512<float> ay = two * ((px * py) + (pw * pz));
+            Vector512<float> az = two * ((px * pz) - (pw * py));
+            Vector512<float> cos = ((ax * tx) + (ay * ty)) + (az * tz);
+            // More than 90 degrees: the forward direction changes sign (negations are sign-bit flips, as in scalar code).
+            Vector512<float> flip = Vector512.LessThan(cos, Vector512<float>.Zero) & signBit;
+            Vector512<float> flipped = sign ^ flip;
+            tx ^= flip;
+            ty ^= flip;
+            tz ^= flip;
+            cos ^= flip;
+            Vector512<float> w = one + cos;
+            Vector512<float> kr = one / Vector512.Sqrt(two * w);
+            Vector512<float> rx = ((ay * tz) - (az * ty)) * kr;
+            Vector512<float> ry = ((az * tx) - (ax * tz)) * kr;
+            Vector512<float> rz = ((ax * ty) - (ay * tx)) * kr;
+            Vector512<float> rw = w * kr;
+            Vector512<float> nx = ((rw * px) + (rx * pw)) + ((ry * pz) - (rz * py));
+            Vector512<float> ny = ((rw * py) + (ry * pw)) + ((rz * px) - (rx * pz));
+            Vector512<float> nz = ((rw * pz) + (rz * pw)) + ((rx * py) - (ry * px));
+            Vector512<float> nw = (rw * pw) - (((rx * px) + (ry * py)) + (rz * pz));
+            Vector512<float> m = Vector512.Create(0.5f) * (Vector512.Create(3f) - ((((nx * nx) + (ny * ny)) + (nz * nz)) + (nw * nw)));
+            // Below the hold speed the orientation and the sign are kept.
+            Vector512<float> held = Vector512.LessThan(speedSq, Vector512.Create(Alignment.HoldSpeed * Alignment.HoldSpeed));
+            Vector512.ConditionalSelect(held, px, nx * m).StoreUnsafe(ref qxr, lo);
+            Vector512.ConditionalSelect(held, py, ny * m).StoreUnsafe(ref qyr, lo);
+            Vector512.ConditionalSelect(held, pz, nz * m).StoreUnsafe(ref qzr, lo);
+            Vector512.ConditionalSelect(held, pw, nw * m).StoreUnsafe(ref qwr, lo);
+            Vector512.ConditionalSelect(held, sign, flipped).StoreUnsafe(ref sg, lo);
+            wx.StoreUnsafe(ref vx, lo);
+            wy.StoreUnsafe(ref vy, lo);
+            wz.StoreUnsafe(ref vz, lo);
+            // Re-base old or long segments: t > RebaseSeconds || MathF.Max(|dx|, MathF.Max(|dy|, |dz|)) > RebaseDistance,
+            // where a NaN displacement makes the maximum NaN (no re-base by distance).
+            Vector512<float> far = Vector512.GreaterThan(Vector512.Abs(dx), Vector512.Create(RebaseDistance)) |
                                   Vector512.GreaterThan(Vector512.Abs(dy), Vector512.Create(RebaseDistance)) |
                                   Vector512.GreaterThan(Vector512.Abs(dz), Vector512.Create(RebaseDistance));
-        uint rebaseLanes = (uint)rebase.ExtractMostSignificantBits();
-        if (rebaseLanes != 0)
-        {
-            RebaseDue(i, rebaseLanes, time);
+            Vector512<float> numbers = Vector512.Equals(dx, dx) & Vector512.Equals(dy, dy) & Vector512.Equals(dz, dz);
+            Vector512<float> rebase = Vector512.GreaterThan(t, Vector512.Create(RebaseSeconds)) | (far & numbers);
+            if (rebase != Vector512<float>.Zero)
+            {
+                (Vector512<long> lowLanes, Vector512<long> highLanes) = Vector512.Widen(rebase.AsInt32());
+                Vector512<double> low = lowLanes.AsDouble(), high = highLanes.AsDouble();
+                Vector512.ConditionalSelect(low, Vector512.LoadUnsafe(ref cx, lo), Vector512.LoadUnsafe(ref ox, lo)).StoreUnsafe(ref ox, lo);
+                Vector512.ConditionalSelect(high, Vector512.LoadUnsafe(ref cx, hi), Vector512.LoadUnsafe(ref ox, hi)).StoreUnsafe(ref ox, hi);
+                Vector512.ConditionalSelect(low, Vector512.LoadUnsafe(ref cy, lo), Vector512.LoadUnsafe(ref oy, lo)).StoreUnsafe(ref oy, lo);
+                Vector512.ConditionalSelect(high, Vector512.LoadUnsafe(ref cy, hi), Vector512.LoadUnsafe(ref oy, hi)).StoreUnsafe(ref oy, hi);
+                Vector512.ConditionalSelect(low, Vector512.LoadUnsafe(ref cz, lo), Vector512.LoadUnsafe(ref oz, lo)).StoreUnsafe(ref oz, lo);
+                Vector512.ConditionalSelect(high, Vector512.LoadUnsafe(ref cz, hi), Vector512.LoadUnsafe(ref oz, hi)).StoreUnsafe(ref oz, hi);
+                Vector512.ConditionalSelect(low, timeV, Vector512.LoadUnsafe(ref ot, lo)).StoreUnsafe(ref ot, lo);
+                Vector512.ConditionalSelect(high, timeV, Vector512.LoadUnsafe(ref ot, hi)).StoreUnsafe(ref ot, hi);
+                Vector512.ConditionalSelect(rebase, Vector512.LoadUnsafe(ref vx, lo), Vector512.LoadUnsafe(ref ovx, lo)).StoreUnsafe(ref ovx, lo);
+                Vector512.ConditionalSelect(rebase, Vector512.LoadUnsafe(ref vy, lo), Vector512.LoadUnsafe(ref ovy, lo)).StoreUnsafe(ref ovy, lo);
+                Vector512.ConditionalSelect(rebase, Vector512.LoadUnsafe(ref vz, lo), Vector512.LoadUnsafe(ref ovz, lo)).StoreUnsafe(ref ovz, lo);
+            }
+
+            // Last, so that no vector is live across the call (the call would spill every one of them).
+            if (apexLanes != 0)
+            {
+                AlignThroughApex(i, apexLanes, px, py, pz, pw, sign, fx, fy, fz);
+            }
         }
+
+        return i;
     }
 
-    /// <summary><see cref="AdvanceFree512"/> at 8 bodies a block (the fallback without AVX-512, and the end of a run).</summary>
-    private void AdvanceFree256(int i, double time)
+    /// <summary><see cref="AdvanceFree512"/> at 8 bodies a block (the fallback without AVX-512, and the end of a run); returns the first body it did not advance.</summary>
+    private int AdvanceFree256(int first, int last, double time)
     {
-        Debug.Assert(i >= 0 && i + 8 <= _bodyHighWater, "block inside the bodies");
-        CapturePrevious(i, 8);
-        nuint lo = (nuint)i, hi = lo + 4;
         ref double ox = ref MemoryMarshal.GetArrayDataReference(_ox), oy = ref MemoryMarshal.GetArrayDataReference(_oy), oz = ref MemoryMarshal.GetArrayDataReference(_oz);
         ref double ot = ref MemoryMarshal.GetArrayDataReference(_ot);
         ref double cx = ref MemoryMarshal.GetArrayDataReference(_cx), cy = ref MemoryMarshal.GetArrayDataReference(_cy), cz = ref MemoryMarshal.GetArrayDataReference(_cz);
@@ -274,95 +368,116 @@ public sealed partial class CartoonWorld
         ref float qzr = ref MemoryMarshal.GetArrayDataReference(_qz), qwr = ref MemoryMarshal.GetArrayDataReference(_qw);
         ref float sg = ref MemoryMarshal.GetArrayDataReference(_sign), st = ref MemoryMarshal.GetArrayDataReference(_stretch);
         ref float smax = ref MemoryMarshal.GetArrayDataReference(_maxStretch), kstr = ref MemoryMarshal.GetArrayDataReference(_stretchRate);
-
         float gxs = _gravity.X, gys = _gravity.Y, gzs = _gravity.Z;
         Vector256<float> gx = Vector256.Create(gxs), gy = Vector256.Create(gys), gz = Vector256.Create(gzs);
         Vector256<float> one = Vector256.Create(1f), two = Vector256.Create(2f);
         Vector256<float> signBit = Vector256.Create(-0f);
-
         Vector256<double> timeV = Vector256.Create(time);
-        Vector256<float> t = Vector256.Narrow(timeV - Vector256.LoadUnsafe(ref ot, lo), timeV - Vector256.LoadUnsafe(ref ot, hi));
-        Vector256<float> v0x = Vector256.LoadUnsafe(ref ovx, lo), v0y = Vector256.LoadUnsafe(ref ovy, lo), v0z = Vector256.LoadUnsafe(ref ovz, lo);
-        Vector256<float> ht = Vector256.Create(0.5f) * t;
-        Vector256<float> dx = (v0x + (ht * gx)) * t;
-        Vector256<float> dy = (v0y + (ht * gy)) * t;
-        Vector256<float> dz = (v0z + (ht * gz)) * t;
-        (Vector256<double> dxLo, Vector256<double> dxHi) = Vector256.Widen(dx);
-        (Vector256<double> dyLo, Vector256<double> dyHi) = Vector256.Widen(dy);
-        (Vector256<double> dzLo, Vector256<double> dzHi) = Vector256.Widen(dz);
-        (Vector256.LoadUnsafe(ref ox, lo) + dxLo).StoreUnsafe(ref cx, lo);
-        (Vector256.LoadUnsafe(ref ox, hi) + dxHi).StoreUnsafe(ref cx, hi);
-        (Vector256.LoadUnsafe(ref oy, lo) + dyLo).StoreUnsafe(ref cy, lo);
-        (Vector256.LoadUnsafe(ref oy, hi) + dyHi).StoreUnsafe(ref cy, hi);
-        (Vector256.LoadUnsafe(ref oz, lo) + dzLo).StoreUnsafe(ref cz, lo);
-        (Vector256.LoadUnsafe(ref oz, hi) + dzHi).StoreUnsafe(ref cz, hi);
-        Vector256<float> wx = v0x + (gx * t), wy = v0y + (gy * t), wz = v0z + (gz * t);
-
-        Vector256<float> speedSq = (wx * wx) + (wy * wy) + (wz * wz);
-        Vector256<float> speed = Vector256.Sqrt(speedSq);
-        Vector256<float> k = Vector256.LoadUnsafe(ref kstr, lo) * speed;
-        (((k * Vector256.LoadUnsafe(ref smax, lo)) + one) / (k + one)).StoreUnsafe(ref st, lo);
-
-        Vector256<float> fx = Vector256.LoadUnsafe(ref vx, lo), fy = Vector256.LoadUnsafe(ref vy, lo), fz = Vector256.LoadUnsafe(ref vz, lo);
-        uint apexLanes = 0;
         float gg = (gxs * gxs) + (gys * gys) + (gzs * gzs);
-        if (gg > 0f)
+        int i = first;
+        for (; last - i >= 8 && AllClear256(i, time); i += 8)
         {
-            Vector256<float> ggV = Vector256.Create(gg);
-            Vector256<float> span = ((((wx - fx) * gx) + ((wy - fy) * gy)) + ((wz - fz) * gz)) / ggV;
-            Vector256<float> apex = ((((fx * gx) + (fy * gy)) + (fz * gz)) ^ signBit) / ggV;
-            apexLanes = Vector256.GreaterThan(apex, Vector256<float>.Zero).ExtractMostSignificantBits() & Vector256.LessThanOrEqual(apex, span).ExtractMostSignificantBits();
-        }
+            CapturePrevious(i, 8);
+            nuint lo = (nuint)i, hi = lo + 4;
+            Vector256<float> t = Vector256.Narrow(timeV - Vector256.LoadUnsafe(ref ot, lo), timeV - Vector256.LoadUnsafe(ref ot, hi));
+            Vector256<float> v0x = Vector256.LoadUnsafe(ref ovx, lo), v0y = Vector256.LoadUnsafe(ref ovy, lo), v0z = Vector256.LoadUnsafe(ref ovz, lo);
+            Vector256<float> ht = Vector256.Create(0.5f) * t;
+            Vector256<float> dx = (v0x + (ht * gx)) * t;
+            Vector256<float> dy = (v0y + (ht * gy)) * t;
+            Vector256<float> dz = (v0z + (ht * gz)) * t;
+            (Vector256<double> dxLo, Vector256<double> dxHi) = Vector256.Widen(dx);
+            (Vector256<double> dyLo, Vector256<double> dyHi) = Vector256.Widen(dy);
+            (Vector256<double> dzLo, Vector256<double> dzHi) = Vector256.Widen(dz);
+            (Vector256.LoadUnsafe(ref ox, lo) + dxLo).StoreUnsafe(ref cx, lo);
+            (Vector256.LoadUnsafe(ref ox, hi) + dxHi).StoreUnsafe(ref cx, hi);
+            (Vector256.LoadUnsafe(ref oy, lo) + dyLo).StoreUnsafe(ref cy, lo);
+            (Vector256.LoadUnsafe(ref oy, hi) + dyHi).StoreUnsafe(ref cy, hi);
+            (Vector256.LoadUnsafe(ref oz, lo) + dzLo).StoreUnsafe(ref cz, lo);
+            (Vector256.LoadUnsafe(ref oz, hi) + dzHi).StoreUnsafe(ref cz, hi);
+            Vector256<float> wx = v0x + (gx * t), wy = v0y + (gy * t), wz = v0z + (gz * t);
 
-        Vector256<float> px = Vector256.LoadUnsafe(ref qxr, lo), py = Vector256.LoadUnsafe(ref qyr, lo);
-        Vector256<float> pz = Vector256.LoadUnsafe(ref qzr, lo), pw = Vector256.LoadUnsafe(ref qwr, lo);
-        Vector256<float> sign = Vector256.LoadUnsafe(ref sg, lo);
-        Vector256<float> inv = sign / speed;
-        Vector256<float> tx = wx * inv, ty = wy * inv, tz = wz * inv;
-        Vector256<float> ax = one - (two * ((py * py) + (pz * pz)));
-        Vector256<float> ay = two * ((px * py) + (pw * pz));
-        Vector256<float> az = two * ((px * pz) - (pw * py));
-        Vector256<float> cos = ((ax * tx) + (ay * ty)) + (az * tz);
-        Vector256<float> flip = Vector256.LessThan(cos, Vector256<float>.Zero) & signBit;
-        Vector256<float> flipped = sign ^ flip;
-        tx ^= flip;
-        ty ^= flip;
-        tz ^= flip;
-        cos ^= flip;
-        Vector256<float> w = one + cos;
-        Vector256<float> kr = one / Vector256.Sqrt(two * w);
-        Vector256<float> rx = ((ay * tz) - (az * ty)) * kr;
-        Vector256<float> ry = ((az * tx) - (ax * tz)) * kr;
-        Vector256<float> rz = ((ax * ty) - (ay * tx)) * kr;
-        Vector256<float> rw = w * kr;
-        Vector256<float> nx = ((rw * px) + (rx * pw)) + ((ry * pz) - (rz * py));
-        Vector256<float> ny = ((rw * py) + (ry * pw)) + ((rz * px) - (rx * pz));
-        Vector256<float> nz = ((rw * pz) + (rz * pw)) + ((rx * py) - (ry * px));
-        Vector256<float> nw = (rw * pw) - (((rx * px) + (ry * py)) + (rz * pz));
-        Vector256<float> m = Vector256.Create(0.5f) * (Vector256.Create(3f) - ((((nx * nx) + (ny * ny)) + (nz * nz)) + (nw * nw)));
-        Vector256<float> held = Vector256.LessThan(speedSq, Vector256.Create(Alignment.HoldSpeed * Alignment.HoldSpeed));
-        Vector256.ConditionalSelect(held, px, nx * m).StoreUnsafe(ref qxr, lo);
-        Vector256.ConditionalSelect(held, py, ny * m).StoreUnsafe(ref qyr, lo);
-        Vector256.ConditionalSelect(held, pz, nz * m).StoreUnsafe(ref qzr, lo);
-        Vector256.ConditionalSelect(held, pw, nw * m).StoreUnsafe(ref qwr, lo);
-        Vector256.ConditionalSelect(held, sign, flipped).StoreUnsafe(ref sg, lo);
-        wx.StoreUnsafe(ref vx, lo);
-        wy.StoreUnsafe(ref vy, lo);
-        wz.StoreUnsafe(ref vz, lo);
-        if (apexLanes != 0)
-        {
-            AlignThroughApex(i, apexLanes, px.ToVector512Unsafe(), py.ToVector512Unsafe(), pz.ToVector512Unsafe(), pw.ToVector512Unsafe(), sign.ToVector512Unsafe(), fx.ToVector512Unsafe(), fy.ToVector512Unsafe(), fz.ToVector512Unsafe());
-        }
+            Vector256<float> speedSq = (wx * wx) + (wy * wy) + (wz * wz);
+            Vector256<float> speed = Vector256.Sqrt(speedSq);
+            Vector256<float> k = Vector256.LoadUnsafe(ref kstr, lo) * speed;
+            (((k * Vector256.LoadUnsafe(ref smax, lo)) + one) / (k + one)).StoreUnsafe(ref st, lo);
 
-        Vector256<float> rebase = Vector256.GreaterThan(t, Vector256.Create(RebaseSeconds)) |
-                                  Vector256.GreaterThan(Vector256.Abs(dx), Vector256.Create(RebaseDistance)) |
+            Vector256<float> fx = Vector256.LoadUnsafe(ref vx, lo), fy = Vector256.LoadUnsafe(ref vy, lo), fz = Vector256.LoadUnsafe(ref vz, lo);
+            uint apexLanes = 0;
+            if (gg > 0f)
+            {
+                Vector256<float> ggV = Vector256.Create(gg);
+                Vector256<float> span = ((((wx - fx) * gx) + ((wy - fy) * gy)) + ((wz - fz) * gz)) / ggV;
+                Vector256<float> apex = ((((fx * gx) + (fy * gy)) + (fz * gz)) ^ signBit) / ggV;
+                apexLanes = Vector256.GreaterThan(apex, Vector256<float>.Zero).ExtractMostSignificantBits() & Vector256.LessThanOrEqual(apex, span).ExtractMostSignificantBits();
+            }
+
+            Vector256<float> px = Vector256.LoadUnsafe(ref qxr, lo), py = Vector256.LoadUnsafe(ref qyr, lo);
+            Vector256<float> pz = Vector256.LoadUnsafe(ref qzr, lo), pw = Vector256.LoadUnsafe(ref qwr, lo);
+            Vector256<float> sign = Vector256.LoadUnsafe(ref sg, lo);
+            Vector256<float> inv = sign / speed;
+            Vector256<float> tx = wx * inv, ty = wy * inv, tz = wz * inv;
+            Vector256<float> ax = one - (two * ((py * py) + (pz * pz)));
+            Vector256<float> ay = two * ((px * py) + (pw * pz));
+            Vector256<float> az = two * ((px * pz) - (pw * py));
+            Vector256<float> cos = ((ax * tx) + (ay * ty)) + (az * tz);
+            Vector256<float> flip = Vector256.LessThan(cos, Vector256<float>.Zero) & signBit;
+            Vector256<float> flipped = sign ^ flip;
+            tx ^= flip;
+            ty ^= flip;
+            tz ^= flip;
+            cos ^= flip;
+            Vector256<float> w = one + cos;
+            Vector256<float> kr = one / Vector256.Sqrt(two * w);
+            Vector256<float> rx = ((ay * tz) - (az * ty)) * kr;
+            Vector256<float> ry = ((az * tx) - (ax * tz)) * kr;
+            Vector256<float> rz = ((ax * ty) - (ay * tx)) * kr;
+            Vector256<float> rw = w * kr;
+            Vector256<float> nx = ((rw * px) + (rx * pw)) + ((ry * pz) - (rz * py));
+            Vector256<float> ny = ((rw * py) + (ry * pw)) + ((rz * px) - (rx * pz));
+            Vector256<float> nz = ((rw * pz) + (rz * pw)) + ((rx * py) - (ry * px));
+            Vector256<float> nw = (rw * pw) - (((rx * px) + (ry * py)) + (rz * pz));
+            Vector256<float> m = Vector256.Create(0.5f) * (Vector256.Create(3f) - ((((nx * nx) + (ny * ny)) + (nz * nz)) + (nw * nw)));
+            Vector256<float> held = Vector256.LessThan(speedSq, Vector256.Create(Alignment.HoldSpeed * Alignment.HoldSpeed));
+            Vector256.ConditionalSelect(held, px, nx * m).StoreUnsafe(ref qxr, lo);
+            Vector256.ConditionalSelect(held, py, ny * m).StoreUnsafe(ref qyr, lo);
+            Vector256.ConditionalSelect(held, pz, nz * m).StoreUnsafe(ref qzr, lo);
+            Vector256.ConditionalSelect(held, pw, nw * m).StoreUnsafe(ref qwr, lo);
+            Vector256.ConditionalSelect(held, sign, flipped).StoreUnsafe(ref sg, lo);
+            wx.StoreUnsafe(ref vx, lo);
+            wy.StoreUnsafe(ref vy, lo);
+            wz.StoreUnsafe(ref vz, lo);
+            // Re-base old or long segments: t > RebaseSeconds || MathF.Max(|dx|, MathF.Max(|dy|, |dz|)) > RebaseDistance,
+            // where a NaN displacement makes the maximum NaN (no re-base by distance).
+            Vector256<float> far = Vector256.GreaterThan(Vector256.Abs(dx), Vector256.Create(RebaseDistance)) |
                                   Vector256.GreaterThan(Vector256.Abs(dy), Vector256.Create(RebaseDistance)) |
                                   Vector256.GreaterThan(Vector256.Abs(dz), Vector256.Create(RebaseDistance));
-        uint rebaseLanes = rebase.ExtractMostSignificantBits();
-        if (rebaseLanes != 0)
-        {
-            RebaseDue(i, rebaseLanes, time);
+            Vector256<float> numbers = Vector256.Equals(dx, dx) & Vector256.Equals(dy, dy) & Vector256.Equals(dz, dz);
+            Vector256<float> rebase = Vector256.GreaterThan(t, Vector256.Create(RebaseSeconds)) | (far & numbers);
+            if (rebase != Vector256<float>.Zero)
+            {
+                (Vector256<long> lowLanes, Vector256<long> highLanes) = Vector256.Widen(rebase.AsInt32());
+                Vector256<double> low = lowLanes.AsDouble(), high = highLanes.AsDouble();
+                Vector256.ConditionalSelect(low, Vector256.LoadUnsafe(ref cx, lo), Vector256.LoadUnsafe(ref ox, lo)).StoreUnsafe(ref ox, lo);
+                Vector256.ConditionalSelect(high, Vector256.LoadUnsafe(ref cx, hi), Vector256.LoadUnsafe(ref ox, hi)).StoreUnsafe(ref ox, hi);
+                Vector256.ConditionalSelect(low, Vector256.LoadUnsafe(ref cy, lo), Vector256.LoadUnsafe(ref oy, lo)).StoreUnsafe(ref oy, lo);
+                Vector256.ConditionalSelect(high, Vector256.LoadUnsafe(ref cy, hi), Vector256.LoadUnsafe(ref oy, hi)).StoreUnsafe(ref oy, hi);
+                Vector256.ConditionalSelect(low, Vector256.LoadUnsafe(ref cz, lo), Vector256.LoadUnsafe(ref oz, lo)).StoreUnsafe(ref oz, lo);
+                Vector256.ConditionalSelect(high, Vector256.LoadUnsafe(ref cz, hi), Vector256.LoadUnsafe(ref oz, hi)).StoreUnsafe(ref oz, hi);
+                Vector256.ConditionalSelect(low, timeV, Vector256.LoadUnsafe(ref ot, lo)).StoreUnsafe(ref ot, lo);
+                Vector256.ConditionalSelect(high, timeV, Vector256.LoadUnsafe(ref ot, hi)).StoreUnsafe(ref ot, hi);
+                Vector256.ConditionalSelect(rebase, Vector256.LoadUnsafe(ref vx, lo), Vector256.LoadUnsafe(ref ovx, lo)).StoreUnsafe(ref ovx, lo);
+                Vector256.ConditionalSelect(rebase, Vector256.LoadUnsafe(ref vy, lo), Vector256.LoadUnsafe(ref ovy, lo)).StoreUnsafe(ref ovy, lo);
+                Vector256.ConditionalSelect(rebase, Vector256.LoadUnsafe(ref vz, lo), Vector256.LoadUnsafe(ref ovz, lo)).StoreUnsafe(ref ovz, lo);
+            }
+
+            // Last, so that no vector is live across the call (the call would spill every one of them).
+            if (apexLanes != 0)
+            {
+                AlignThroughApex(i, apexLanes, px.ToVector512Unsafe(), py.ToVector512Unsafe(), pz.ToVector512Unsafe(), pw.ToVector512Unsafe(), sign.ToVector512Unsafe(), fx.ToVector512Unsafe(), fy.ToVector512Unsafe(), fz.ToVector512Unsafe());
+            }
         }
+
+        return i;
     }
 
     /// <summary>
@@ -383,31 +498,6 @@ public sealed partial class CartoonWorld
             Alignment.AlignAlongPath(ref q, ref s, new Vector3(fx.GetElement(j), fy.GetElement(j), fz.GetElement(j)), new Vector3(_vx[b], _vy[b], _vz[b]), _gravity);
             SetOrientation(b, q);
             _sign[b] = s;
-        }
-    }
-
-    /// <summary>
-    /// Re-bases the candidate <paramref name="lanes"/> of the block at <paramref name="first"/> that
-    /// <see cref="AdvanceFreeScalar"/> re-bases (the same test on the same displacement, recomputed): their centre
-    /// and velocity are already at <paramref name="time"/>.
-    /// </summary>
-    [MethodImpl(MethodImplOptions.NoInlining)]
-    private void RebaseDue(int first, uint lanes, double time)
-    {
-        float gx = _gravity.X, gy = _gravity.Y, gz = _gravity.Z;
-        while (lanes != 0)
-        {
-            int b = first + BitOperations.TrailingZeroCount(lanes);
-            lanes &= lanes - 1;
-            float t = (float)(time - _ot[b]);
-            float ht = 0.5f * t;
-            float dx = (_ovx[b] + ht * gx) * t;
-            float dy = (_ovy[b] + ht * gy) * t;
-            float dz = (_ovz[b] + ht * gz) * t;
-            if (t > RebaseSeconds || MathF.Max(MathF.Abs(dx), MathF.Max(MathF.Abs(dy), MathF.Abs(dz))) > RebaseDistance)
-            {
-                StartSegment(b, time);
-            }
         }
     }
 }

@@ -149,6 +149,7 @@ internal static class Fingerprint
     [
         "centre.x", "centre.y", "centre.z", "velocity", "velocity.z", "stretch/sign", "q.xy", "q.zw", "segment start",
         "pose centre.xy", "pose centre.z/stretch", "pose q.xy", "pose q.zw", "pose mode",
+        "captured centre.x", "captured centre.y", "captured centre.z", "captured q.xy", "captured q.zw", "captured stretch/mode",
     ];
 
     public static int Length => Names.Length;
@@ -173,6 +174,13 @@ internal static class Fingerprint
         bits[11] = Pair(p.Orientation.X, p.Orientation.Y);
         bits[12] = Pair(p.Orientation.Z, p.Orientation.W);
         bits[13] = (ulong)p.Mode;
+        CartoonSim.World.PoseSample captured = world.PreviousOf(body);
+        bits[14] = (ulong)BitConverter.DoubleToInt64Bits(captured.Center.X);
+        bits[15] = (ulong)BitConverter.DoubleToInt64Bits(captured.Center.Y);
+        bits[16] = (ulong)BitConverter.DoubleToInt64Bits(captured.Center.Z);
+        bits[17] = Pair(captured.Orientation.X, captured.Orientation.Y);
+        bits[18] = Pair(captured.Orientation.Z, captured.Orientation.W);
+        bits[19] = Pair(captured.Stretch, (float)captured.Mode);
     }
 
     private static ulong Pair(float a, float b) => ((ulong)(uint)BitConverter.SingleToInt32Bits(a) << 32) | (uint)BitConverter.SingleToInt32Bits(b);
