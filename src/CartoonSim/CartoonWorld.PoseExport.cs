@@ -1,0 +1,290 @@
+using System;
+using System.Numerics;
+using System.Runtime.CompilerServices;
+using System.Runtime.InteropServices;
+using System.Runtime.Intrinsics;
+using System.Runtime.Intrinsics.X86;
+
+namespace CartoonSim;
+
+/// <summary>
+/// Bulk pose export for renderers: every live body's handle, pose or model matrix copied into a caller's span in body
+/// order (the order of <see cref="Bodies"/>), now or at a time inside the last step. Each entry equals what the
+/// per-body call gives (<see cref="GetPose(BodyId)"/>, <see cref="GetPose(BodyId, double)"/>,
+/// <see cref="BodyPose.Matrix"/>); the copies allocate nothing and free-flying bodies, the bulk of a large scene, are
+/// copied 16 at a time with <see cref="Vector512{T}"/> where the CPU has AVX-512.
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>
+    /// Copies the handle of every live body into <paramref name="destination"/> in body order (the order of
+    /// <see cref="Bodies"/>, and of <see cref="CopyPoses(Span{BodyPose})"/> and <see cref="CopyModelMatrices(Span{Matrix4x4})"/>).
+    /// </summary>
+    /// <returns>The number of handles written: <see cref="BodyCount"/>.</returns>
+    /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <see cref="BodyCount"/>.</exception>
+    public int CopyBodies(Span<BodyId> destination)
+    {
+        CheckDestination(destination.Length, nameof(destination));
+        int k = 0;
+        for (int i = 0; i < _bodyHighWater; i++)
+        {
+            if (_bodySlots[i].Alive)
+            {
+                destination[k++] = Handle(i);
+            }
+        }
+
+        return k;
+    }
+
+    /// <summary>
+    /// Copies the current pose of every live body into <paramref name="destination"/> in body order: entry k is
+    /// <see cref="GetPose(BodyId)"/> of the k-th body of <see cref="Bodies"/>.
+    /// </summary>
+    /// <returns>The number of poses written: <see cref="BodyCount"/>.</returns>
+    /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <see cref="BodyCount"/>.</exception>
+    public int CopyPoses(Span<BodyPose> destination)
+    {
+        CheckDestination(destination.Length, nameof(destination));
+        ref BodyPose dst = ref MemoryMarshal.GetReference(destination);
+        int k = 0;
+        for (int i = 0; i < _bodyHighWater; i++)
+        {
+            if (IsPlainFree(i))
+            {
+                Unsafe.Add(ref dst, k++) = PlainFreePose(i);
+            }
+            else if (_bodySlots[i].Alive)
+            {
+                Unsafe.Add(ref dst, k++) = CurrentPose(i);
+            }
+        }
+
+        return k;
+    }
+
+    /// <summary>
+    /// Copies every live body's pose at <paramref name="time"/> inside the last step into <paramref name="destination"/>
+    /// in body order: entry k is <see cref="GetPose(BodyId, double)"/> of the k-th body of <see cref="Bodies"/>. Feed it
+    /// <see cref="TimeAt"/> to draw between fixed steps.
+    /// </summary>
+    /// <returns>The number of poses written: <see cref="BodyCount"/>.</returns>
+    /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <see cref="BodyCount"/>.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="time"/> is outside [<see cref="PreviousTime"/>, <see cref="Time"/>].</exception>
+    public int CopyPoses(Span<BodyPose> destination, double time)
+    {
+        CheckDestination(destination.Length, nameof(destination));
+        CheckRenderTime(time, nameof(time));
+        ref BodyPose dst = ref MemoryMarshal.GetReference(destination);
+        int k = 0;
+        for (int i = 0; i < _bodyHighWater; i++)
+        {
+            if (_bodySlots[i].Alive)
+            {
+                Unsafe.Add(ref dst, k++) = PoseAt(i, time);
+            }
+        }
+
+        return k;
+    }
+
+    /// <summary>
+    /// Copies the current model matrix of every live body into <paramref name="destination"/> in body order: entry k is
+    /// <see cref="BodyPose.Matrix"/> of <see cref="GetPose(BodyId)"/> of the k-th body of <see cref="Bodies"/> (scale
+    /// along the deformation frame, then rotation, then translation; row vectors, as System.Numerics).
+    /// </summary>
+    /// <returns>The number of matrices written: <see cref="BodyCount"/>.</returns>
+    /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <see cref="BodyCount"/>.</exception>
+    public int CopyModelMatrices(Span<Matrix4x4> destination)
+    {
+        CheckDestination(destination.Length, nameof(destination));
+        ref Matrix4x4 dst = ref MemoryMarshal.GetReference(destination);
+        int k = 0;
+        int i = 0;
+        if (Avx512F.IsSupported && Vector512.IsHardwareAccelerated)
+        {
+            while (i <= _bodyHighWater - 16)
+            {
+                if (AllClear512(i, _time))
+                {
+                    PlainFreeMatrices512(i, ref Unsafe.Add(ref dst, k));
+                    i += 16;
+                    k += 16;
+                    continue;
+                }
+
+                int end = i + 16;
+                for (; i < end; i++)
+                {
+                    if (IsPlainFree(i) || _bodySlots[i].Alive)
+                    {
+                        Unsafe.Add(ref dst, k++) = ModelMatrix(CurrentPose(i));
+                    }
+                }
+            }
+        }
+
+        for (; i < _bodyHighWater; i++)
+        {
+            if (IsPlainFree(i))
+            {
+                Unsafe.Add(ref dst, k++) = ModelMatrix(PlainFreePose(i));
+            }
+            else if (_bodySlots[i].Alive)
+            {
+                Unsafe.Add(ref dst, k++) = ModelMatrix(CurrentPose(i));
+            }
+        }
+
+        return k;
+    }
+
+    /// <summary>
+    /// Copies every live body's model matrix at <paramref name="time"/> inside the last step into
+    /// <paramref name="destination"/> in body order: entry k is <see cref="BodyPose.Matrix"/> of
+    /// <see cref="GetPose(BodyId, double)"/> of the k-th body of <see cref="Bodies"/>.
+    /// </summary>
+    /// <returns>The number of matrices written: <see cref="BodyCount"/>.</returns>
+    /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <see cref="BodyCount"/>.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="time"/> is outside [<see cref="PreviousTime"/>, <see cref="Time"/>].</exception>
+    public int CopyModelMatrices(Span<Matrix4x4> destination, double time)
+    {
+        CheckDestination(destination.Length, nameof(destination));
+        CheckRenderTime(time, nameof(time));
+        ref Matrix4x4 dst = ref MemoryMarshal.GetReference(destination);
+        int k = 0;
+        for (int i = 0; i < _bodyHighWater; i++)
+        {
+            if (_bodySlots[i].Alive)
+            {
+                Unsafe.Add(ref dst, k++) = ModelMatrix(PoseAt(i, time));
+            }
+        }
+
+        return k;
+    }
+
+    private void CheckDestination(int length, string name)
+    {
+        if (length < _bodyCount)
+        {
+            throw new ArgumentException($"{name} has {length} elements; it must hold at least BodyCount = {_bodyCount}.", name);
+        }
+    }
+
+    /// <summary>
+    /// True when body i is clear until at least now: by the invariant of <c>_clearUntil</c> it is then alive, free, on
+    /// time and lift-free, so its pose is its stored state with the centre rounded to float and no surface to consult.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private bool IsPlainFree(int i) => _clearUntil[i] >= _time;
+
+    /// <summary><see cref="GetPose(BodyId)"/> of a body for which <see cref="IsPlainFree"/> holds.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private BodyPose PlainFreePose(int i) =>
+        new(new Vector3((float)_cx[i], (float)_cy[i], (float)_cz[i]), new Quaternion(_qx[i], _qy[i], _qz[i], _qw[i]), _stretch[i], BodyMode.FreeSpace, _deformation);
+
+    /// <summary><see cref="GetPose(BodyId)"/> of live body <paramref name="i"/>.</summary>
+    private BodyPose CurrentPose(int i) => new(PublishedCenter(i), OrientationOf(i), _stretch[i], _body[i].Mode, _deformation);
+
+    /// <summary>
+    /// <see cref="BodyPose.Matrix"/> written out: <c>CreateScale(scale) * CreateFromQuaternion(q) * CreateTranslation(c)</c>
+    /// is the rotation's rows times the scale's components with the centre as the last row, and the rotation is
+    /// computed as <see cref="Matrix4x4.CreateFromQuaternion"/> computes it (the tests compare the two exactly).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Matrix4x4 ModelMatrix(in BodyPose pose)
+    {
+        Quaternion q = pose.Orientation;
+        Vector3 s = pose.Scale;
+        Vector3 c = pose.Center;
+        float xx = q.X * q.X, yy = q.Y * q.Y, zz = q.Z * q.Z;
+        float xy = q.X * q.Y, wz = q.Z * q.W, xz = q.Z * q.X, wy = q.Y * q.W, yz = q.Y * q.Z, wx = q.X * q.W;
+        return new Matrix4x4(
+            s.X * (1f - 2f * (yy + zz)), s.X * (2f * (xy + wz)), s.X * (2f * (xz - wy)), 0f,
+            s.Y * (2f * (xy - wz)), s.Y * (1f - 2f * (zz + xx)), s.Y * (2f * (yz + wx)), 0f,
+            s.Z * (2f * (xz + wy)), s.Z * (2f * (yz - wx)), s.Z * (1f - 2f * (yy + xx)), 0f,
+            c.X, c.Y, c.Z, 1f);
+    }
+
+    /// <summary>
+    /// <see cref="ModelMatrix"/> of the 16 plain free bodies from <paramref name="first"/> into <paramref name="dst"/>..+15:
+    /// the 16 matrix entries are computed as 16 vectors over the bodies (entry-major) and transposed into one
+    /// 64-byte matrix per body (4 rounds of 16 shuffles).
+    /// </summary>
+    private void PlainFreeMatrices512(int first, ref Matrix4x4 dst)
+    {
+        nuint lo = (nuint)first, hi = lo + 8;
+        ref float qxr = ref MemoryMarshal.GetArrayDataReference(_qx), qyr = ref MemoryMarshal.GetArrayDataReference(_qy);
+        ref float qzr = ref MemoryMarshal.GetArrayDataReference(_qz), qwr = ref MemoryMarshal.GetArrayDataReference(_qw);
+        ref double cxr = ref MemoryMarshal.GetArrayDataReference(_cx), cyr = ref MemoryMarshal.GetArrayDataReference(_cy), czr = ref MemoryMarshal.GetArrayDataReference(_cz);
+        Vector512<float> x = Vector512.LoadUnsafe(ref qxr, lo), y = Vector512.LoadUnsafe(ref qyr, lo);
+        Vector512<float> z = Vector512.LoadUnsafe(ref qzr, lo), w = Vector512.LoadUnsafe(ref qwr, lo);
+        Vector512<float> s = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_stretch), lo);
+        Vector512<float> one = Vector512.Create(1f), two = Vector512.Create(2f);
+        Vector512<float> sy, sz;
+        if (_deformation == DeformationMode.Volume)
+        {
+            sy = one / Vector512.Sqrt(s);
+            sz = sy;
+        }
+        else
+        {
+            sy = one / s;
+            sz = one;
+        }
+
+        Vector512<float> xx = x * x, yy = y * y, zz = z * z;
+        Vector512<float> xy = x * y, wz = z * w, xz = z * x, wy = y * w, yz = y * z, wx = x * w;
+        Vector512<float> m11 = s * (one - (two * (yy + zz))), m12 = s * (two * (xy + wz)), m13 = s * (two * (xz - wy));
+        Vector512<float> m21 = sy * (two * (xy - wz)), m22 = sy * (one - (two * (zz + xx))), m23 = sy * (two * (yz + wx));
+        Vector512<float> m31 = sz * (two * (xz + wy)), m32 = sz * (two * (yz - wx)), m33 = sz * (one - (two * (yy + xx)));
+        Vector512<float> m41 = Vector512.Narrow(Vector512.LoadUnsafe(ref cxr, lo), Vector512.LoadUnsafe(ref cxr, hi));
+        Vector512<float> m42 = Vector512.Narrow(Vector512.LoadUnsafe(ref cyr, lo), Vector512.LoadUnsafe(ref cyr, hi));
+        Vector512<float> m43 = Vector512.Narrow(Vector512.LoadUnsafe(ref czr, lo), Vector512.LoadUnsafe(ref czr, hi));
+        Vector512<float> zero = Vector512<float>.Zero;
+
+        // Round 1: interleave pairs of entries (within 128-bit lanes).
+        Vector512<float> a0 = Avx512F.UnpackLow(m11, m12), a1 = Avx512F.UnpackHigh(m11, m12);
+        Vector512<float> a2 = Avx512F.UnpackLow(m13, zero), a3 = Avx512F.UnpackHigh(m13, zero);
+        Vector512<float> a4 = Avx512F.UnpackLow(m21, m22), a5 = Avx512F.UnpackHigh(m21, m22);
+        Vector512<float> a6 = Avx512F.UnpackLow(m23, zero), a7 = Avx512F.UnpackHigh(m23, zero);
+        Vector512<float> a8 = Avx512F.UnpackLow(m31, m32), a9 = Avx512F.UnpackHigh(m31, m32);
+        Vector512<float> a10 = Avx512F.UnpackLow(m33, zero), a11 = Avx512F.UnpackHigh(m33, zero);
+        Vector512<float> a12 = Avx512F.UnpackLow(m41, m42), a13 = Avx512F.UnpackHigh(m41, m42);
+        Vector512<float> a14 = Avx512F.UnpackLow(m43, one), a15 = Avx512F.UnpackHigh(m43, one);
+
+        // Round 2: one matrix row (4 entries) per 128-bit lane: rows of bodies 4g + {0, 1, 2, 3} in lane g.
+        Vector512<float> r0b0 = Avx512F.UnpackLow(a0.AsDouble(), a2.AsDouble()).AsSingle(), r0b1 = Avx512F.UnpackHigh(a0.AsDouble(), a2.AsDouble()).AsSingle();
+        Vector512<float> r0b2 = Avx512F.UnpackLow(a1.AsDouble(), a3.AsDouble()).AsSingle(), r0b3 = Avx512F.UnpackHigh(a1.AsDouble(), a3.AsDouble()).AsSingle();
+        Vector512<float> r1b0 = Avx512F.UnpackLow(a4.AsDouble(), a6.AsDouble()).AsSingle(), r1b1 = Avx512F.UnpackHigh(a4.AsDouble(), a6.AsDouble()).AsSingle();
+        Vector512<float> r1b2 = Avx512F.UnpackLow(a5.AsDouble(), a7.AsDouble()).AsSingle(), r1b3 = Avx512F.UnpackHigh(a5.AsDouble(), a7.AsDouble()).AsSingle();
+        Vector512<float> r2b0 = Avx512F.UnpackLow(a8.AsDouble(), a10.AsDouble()).AsSingle(), r2b1 = Avx512F.UnpackHigh(a8.AsDouble(), a10.AsDouble()).AsSingle();
+        Vector512<float> r2b2 = Avx512F.UnpackLow(a9.AsDouble(), a11.AsDouble()).AsSingle(), r2b3 = Avx512F.UnpackHigh(a9.AsDouble(), a11.AsDouble()).AsSingle();
+        Vector512<float> r3b0 = Avx512F.UnpackLow(a12.AsDouble(), a14.AsDouble()).AsSingle(), r3b1 = Avx512F.UnpackHigh(a12.AsDouble(), a14.AsDouble()).AsSingle();
+        Vector512<float> r3b2 = Avx512F.UnpackLow(a13.AsDouble(), a15.AsDouble()).AsSingle(), r3b3 = Avx512F.UnpackHigh(a13.AsDouble(), a15.AsDouble()).AsSingle();
+
+        // Rounds 3 and 4: gather the four rows of each body into one vector (128-bit lane shuffles).
+        ref float d = ref Unsafe.As<Matrix4x4, float>(ref dst);
+        StoreMatrices(ref d, 0, r0b0, r1b0, r2b0, r3b0);
+        StoreMatrices(ref d, 1, r0b1, r1b1, r2b1, r3b1);
+        StoreMatrices(ref d, 2, r0b2, r1b2, r2b2, r3b2);
+        StoreMatrices(ref d, 3, r0b3, r1b3, r2b3, r3b3);
+    }
+
+    /// <summary>
+    /// Stores the matrices of bodies <paramref name="k"/>, 4 + k, 8 + k and 12 + k of a block, given their four rows
+    /// (row r of body 4g + k in 128-bit lane g of <paramref name="r0"/>..<paramref name="r3"/>).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void StoreMatrices(ref float dst, nuint k, Vector512<float> r0, Vector512<float> r1, Vector512<float> r2, Vector512<float> r3)
+    {
+        // (r0, r1) lanes 0 and 1 then (r2, r3) lanes 0 and 1 → bodies k and 4 + k; lanes 2 and 3 → bodies 8 + k and 12 + k.
+        Vector512<float> r01Low = Avx512F.Shuffle4x128(r0, r1, 0b01_00_01_00), r01High = Avx512F.Shuffle4x128(r0, r1, 0b11_10_11_10);
+        Vector512<float> r23Low = Avx512F.Shuffle4x128(r2, r3, 0b01_00_01_00), r23High = Avx512F.Shuffle4x128(r2, r3, 0b11_10_11_10);
+        Avx512F.Shuffle4x128(r01Low, r23Low, 0b10_00_10_00).StoreUnsafe(ref dst, k * 16);
+        Avx512F.Shuffle4x128(r01Low, r23Low, 0b11_01_11_01).StoreUnsafe(ref dst, (4 + k) * 16);
+        Avx512F.Shuffle4x128(r01High, r23High, 0b10_00_10_00).StoreUnsafe(ref dst, (8 + k) * 16);
+        Avx512F.Shuffle4x128(r01High, r23High, 0b11_01_11_01).StoreUnsafe(ref dst, (12 + k) * 16);
+    }
+}

@@ -1,0 +1,256 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.World;
+
+/// <summary>
+/// Bulk pose export: every entry equals the per-body call for the same body (bit for bit for poses, == per element
+/// for matrices), in the order of <see cref="CartoonWorld.Bodies"/>, over a world with every mode, destroyed slots and
+/// both deformation modes.
+/// </summary>
+public class PoseExportTests
+{
+    /// <summary>
+    /// Bodies in a closed box with a few tilted blocks (they fly, collide, rest and slide), or with no collider at all
+    /// (every body free and clear after the first step, so whole blocks take the 16-wide path); every seventh of the
+    /// first 200 bodies is destroyed, so slots have holes and the blocks around them take the per-body path.
+    /// </summary>
+    private static CartoonWorld Scene(DeformationMode deformation, bool box, int count = 700)
+    {
+        bool planar = deformation == DeformationMode.Planar;
+        var world = new CartoonWorld(new WorldDef { Deformation = deformation, BodyCapacity = 16 });
+        const float half = 12f;
+        if (box)
+        {
+            AddBox(world, planar, half);
+        }
+
+        var random = new Random(3);
+        ShapeDef[] shapes = [ShapeDef.Sphere(0.3f), ShapeDef.Box(new Vector3(0.3f, 0.2f, 0.25f)), ShapeDef.Cylinder(0.2f, 0.3f)];
+        CartoonStyle[] styles = [CartoonStyle.Figure1, CartoonStyle.Soft, CartoonStyle.Stiff.WithRestSpeed(1f)];
+        var created = new List<BodyId>();
+        for (int i = 0; i < count; i++)
+        {
+            float z = planar ? 0f : random.NextSingle() * 20f - 10f;
+            float vz = planar ? 0f : random.NextSingle() * 8f - 4f;
+            created.Add(world.CreateBody(new BodyDef
+            {
+                Shape = shapes[i % shapes.Length],
+                Position = new Vector3(random.NextSingle() * 20f - 10f, random.NextSingle() * 20f - 10f, z),
+                Velocity = new Vector3(random.NextSingle() * 8f - 4f, random.NextSingle() * 8f - 4f, vz),
+                Style = styles[i % styles.Length],
+            }));
+        }
+
+        for (int i = 0; i < Math.Min(200, created.Count); i += 7)
+        {
+            world.DestroyBody(created[i]);
+        }
+
+        return world;
+    }
+
+    private static void AddBox(CartoonWorld world, bool planar, float half)
+    {
+        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, new Vector3(0f, -half, 0f)));
+        world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitY, new Vector3(0f, half, 0f)));
+        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-half, 0f, 0f)));
+        world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(half, 0f, 0f)));
+        if (!planar)
+        {
+            world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitZ, new Vector3(0f, 0f, -half)));
+            world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitZ, new Vector3(0f, 0f, half)));
+        }
+
+        for (int k = 0; k < 4; k++)
+        {
+            world.AddCollider(ColliderDef.Box(new Vector3(-6f + 4f * k, -8f, 0f), new Vector3(1.5f, 0.3f, 1.5f), Quaternion.CreateFromAxisAngle(Vector3.UnitZ, 0.2f * k)));
+        }
+    }
+
+    private static List<BodyId> BodiesOf(CartoonWorld world)
+    {
+        var list = new List<BodyId>();
+        foreach (BodyId body in world.Bodies)
+        {
+            list.Add(body);
+        }
+
+        return list;
+    }
+
+    private static void AssertSame(BodyPose expected, BodyPose actual, string where)
+    {
+        Assert.That(
+            (Bits(actual.Center.X), Bits(actual.Center.Y), Bits(actual.Center.Z), Bits(actual.Orientation.X), Bits(actual.Orientation.Y), Bits(actual.Orientation.Z), Bits(actual.Orientation.W), Bits(actual.Stretch), actual.Mode, actual.Deformation),
+            Is.EqualTo((Bits(expected.Center.X), Bits(expected.Center.Y), Bits(expected.Center.Z), Bits(expected.Orientation.X), Bits(expected.Orientation.Y), Bits(expected.Orientation.Z), Bits(expected.Orientation.W), Bits(expected.Stretch), expected.Mode, expected.Deformation)),
+            where);
+    }
+
+    private static int Bits(float value) => BitConverter.SingleToInt32Bits(value);
+
+    private static void AssertSame(Matrix4x4 expected, Matrix4x4 actual, string where)
+    {
+        for (int r = 0; r < 4; r++)
+        {
+            for (int c = 0; c < 4; c++)
+            {
+                if (!(actual[r, c] == expected[r, c]))
+                {
+                    Assert.Fail($"{where}: M{r + 1}{c + 1} = {actual[r, c]:R}, expected {expected[r, c]:R}");
+                }
+            }
+        }
+    }
+
+    [TestCase(DeformationMode.Volume, true)]
+    [TestCase(DeformationMode.Planar, true)]
+    [TestCase(DeformationMode.Volume, false)]
+    [TestCase(DeformationMode.Planar, false)]
+    public void CopyPosesAndMatrices_EqualThePerBodyPoses_InBodyOrder(DeformationMode deformation, bool box)
+    {
+        CartoonWorld world = Scene(deformation, box);
+        var poses = new BodyPose[world.BodyCount];
+        var matrices = new Matrix4x4[world.BodyCount];
+        var handles = new BodyId[world.BodyCount];
+        var modes = new HashSet<BodyMode>();
+        for (int step = 0; step < 240; step++)
+        {
+            world.Step(1f / 60f);
+            if (step % 20 != 19)
+            {
+                continue;
+            }
+
+            List<BodyId> bodies = BodiesOf(world);
+            Assert.That(world.CopyBodies(handles), Is.EqualTo(bodies.Count));
+            Assert.That(handles, Is.EqualTo(bodies));
+            Assert.That(world.CopyPoses(poses), Is.EqualTo(bodies.Count));
+            Assert.That(world.CopyModelMatrices(matrices), Is.EqualTo(bodies.Count));
+            for (int k = 0; k < bodies.Count; k++)
+            {
+                BodyPose pose = world.GetPose(bodies[k]);
+                modes.Add(pose.Mode);
+                AssertSame(pose, poses[k], $"pose {k} ({bodies[k]}, {pose.Mode}) after step {step}");
+                AssertSame(pose.Matrix, matrices[k], $"matrix {k} ({bodies[k]}, {pose.Mode}) after step {step}");
+            }
+        }
+
+        if (box)
+        {
+            Assert.That(modes, Is.SupersetOf(new[] { BodyMode.FreeSpace, BodyMode.Collision, BodyMode.Rest }), "the scene exercises the per-body path");
+        }
+        else
+        {
+            // Every body is clear (no collider), so every whole block without a hole takes the vector path.
+            Assert.That(world.CountClear(world.Time), Is.EqualTo(world.BodyCount), "every body is a plain free one");
+        }
+    }
+
+    [TestCase(DeformationMode.Volume, true)]
+    [TestCase(DeformationMode.Planar, true)]
+    [TestCase(DeformationMode.Volume, false)]
+    public void CopyPosesAndMatricesAtATime_EqualThePerBodyPosesAtThatTime(DeformationMode deformation, bool box)
+    {
+        CartoonWorld world = Scene(deformation, box);
+        var poses = new BodyPose[world.BodyCount];
+        var matrices = new Matrix4x4[world.BodyCount];
+        for (int step = 0; step < 180; step++)
+        {
+            world.Step(1f / 60f);
+            if (step % 30 != 29)
+            {
+                continue;
+            }
+
+            List<BodyId> bodies = BodiesOf(world);
+            foreach (double time in new[] { world.PreviousTime, world.TimeAt(0.3f), world.TimeAt(0.75f), world.Time })
+            {
+                Assert.That(world.CopyPoses(poses, time), Is.EqualTo(bodies.Count));
+                Assert.That(world.CopyModelMatrices(matrices, time), Is.EqualTo(bodies.Count));
+                for (int k = 0; k < bodies.Count; k++)
+                {
+                    BodyPose pose = world.GetPose(bodies[k], time);
+                    AssertSame(pose, poses[k], $"pose {k} at {time} after step {step}");
+                    AssertSame(pose.Matrix, matrices[k], $"matrix {k} at {time} after step {step}");
+                }
+            }
+        }
+    }
+
+    [Test]
+    public void CopyPoses_LeavesEntriesPastBodyCountAlone_WhenTheSpanIsLonger()
+    {
+        CartoonWorld world = Scene(DeformationMode.Volume, box: true, count: 40);
+        world.Step(1f / 60f);
+        var sentinel = Matrix4x4.CreateScale(7f);
+        var matrices = new Matrix4x4[world.BodyCount + 3];
+        Array.Fill(matrices, sentinel);
+        Assert.That(world.CopyModelMatrices(matrices), Is.EqualTo(world.BodyCount));
+        Assert.That(matrices[world.BodyCount..], Is.All.EqualTo(sentinel));
+        Assert.That(matrices[world.BodyCount - 1], Is.Not.EqualTo(sentinel));
+    }
+
+    [Test]
+    public void Copies_Throw_WhenTheSpanIsShorterThanBodyCount()
+    {
+        CartoonWorld world = Scene(DeformationMode.Volume, box: true, count: 40);
+        int n = world.BodyCount;
+        Assert.That(() => world.CopyPoses(new BodyPose[n - 1]), Throws.ArgumentException.With.Property("ParamName").EqualTo("destination").And.Message.Contains($"BodyCount = {n}"));
+        Assert.That(() => world.CopyPoses(new BodyPose[n - 1], world.Time), Throws.ArgumentException.With.Property("ParamName").EqualTo("destination"));
+        Assert.That(() => world.CopyModelMatrices(new Matrix4x4[n - 1]), Throws.ArgumentException.With.Property("ParamName").EqualTo("destination"));
+        Assert.That(() => world.CopyModelMatrices(new Matrix4x4[n - 1], world.Time), Throws.ArgumentException.With.Property("ParamName").EqualTo("destination"));
+        Assert.That(() => world.CopyBodies(new BodyId[n - 1]), Throws.ArgumentException.With.Property("ParamName").EqualTo("destination"));
+    }
+
+    [Test]
+    public void CopiesAtATime_Throw_WhenTheTimeIsOutsideTheLastStep()
+    {
+        CartoonWorld world = Scene(DeformationMode.Volume, box: true, count: 40);
+        world.Step(1f / 60f);
+        world.Step(1f / 60f);
+        var poses = new BodyPose[world.BodyCount];
+        var matrices = new Matrix4x4[world.BodyCount];
+        foreach (double time in new[] { world.PreviousTime - 1e-3, world.Time + 1e-3, double.NaN })
+        {
+            Assert.That(() => world.CopyPoses(poses, time), Throws.InstanceOf<ArgumentOutOfRangeException>().With.Property("ParamName").EqualTo("time"));
+            Assert.That(() => world.CopyModelMatrices(matrices, time), Throws.InstanceOf<ArgumentOutOfRangeException>().With.Property("ParamName").EqualTo("time"));
+        }
+    }
+
+    [Test]
+    public void Copies_AllocateNothing()
+    {
+        CartoonWorld world = Scene(DeformationMode.Volume, box: true);
+        var poses = new BodyPose[world.BodyCount];
+        var matrices = new Matrix4x4[world.BodyCount];
+        var handles = new BodyId[world.BodyCount];
+        for (int k = 0; k < 60; k++)
+        {
+            world.Step(1f / 60f);
+            Copy();
+        }
+
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        for (int k = 0; k < 60; k++)
+        {
+            world.Step(1f / 60f);
+            Copy();
+        }
+
+        Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
+
+        void Copy()
+        {
+            world.CopyBodies(handles);
+            world.CopyPoses(poses);
+            world.CopyPoses(poses, world.TimeAt(0.5f));
+            world.CopyModelMatrices(matrices);
+            world.CopyModelMatrices(matrices, world.TimeAt(0.5f));
+        }
+    }
+}
