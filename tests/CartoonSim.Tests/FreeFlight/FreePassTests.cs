@@ -185,3 +185,55 @@ internal static class Fingerprint
 
     private static ulong Pair(float a, float b) => ((ulong)(uint)BitConverter.SingleToInt32Bits(a) << 32) | (uint)BitConverter.SingleToInt32Bits(b);
 }
+
+/// <summary>The free pass splits into blocks wherever a lane's range starts: one and two workers must agree bit for bit.</summary>
+public class FreePassParallelTests
+{
+    [Test]
+    [CancelAfter(240_000)]
+    public void FreePass_GivesTheSameBits_OnOneAndTwoWorkers()
+    {
+        Gen.Select(FreeWorldGen.World(400), Gen.Int[1100, 3000], (spec, bodies) => spec with { Bodies = bodies, Steps = Math.Min(spec.Steps, 12) }).Sample(spec =>
+        {
+            (CartoonWorld one, List<BodyId> bodiesOne) = spec.Build(workers: 1);
+            (CartoonWorld two, List<BodyId> bodiesTwo) = spec.Build(workers: 2);
+            for (int step = 0; step < spec.Steps; step++)
+            {
+                one.Step(spec.Dt);
+                two.Step(spec.Dt);
+                if (two.LastLaneCount != 2)
+                {
+                    throw new InvalidOperationException($"the step ran on {two.LastLaneCount} lane(s)\n{spec}");
+                }
+
+                string? difference = FreePassTests.FirstDifference(one, bodiesOne, two, bodiesTwo);
+                if (difference is not null)
+                {
+                    throw new InvalidOperationException($"two workers differ from one after step {step}: {difference}\n{spec}");
+                }
+            }
+        }, iter: 25, print: spec => spec.ToString());
+    }
+
+    [Test]
+    public void FreePass_AllocatesNothing_OnTwoWorkers()
+    {
+        var spec = new FreeWorldSpec(new Vector3(0f, -9.81f, 0f), 4000, 5, false, 1f / 60f, 0, 0.05, 0f);
+        (CartoonWorld world, _) = spec.Build(workers: 2);
+        for (int k = 0; k < 120; k++)
+        {
+            world.Step(1f / 60f);
+        }
+
+        long mainBefore = GC.GetAllocatedBytesForCurrentThread();
+        long workersBefore = world.WorkerAllocatedBytes;
+        for (int k = 0; k < 300; k++)
+        {
+            world.Step(1f / 60f);
+        }
+
+        Assert.That(world.LastLaneCount, Is.EqualTo(2));
+        Assert.That(world.CountClear(world.Time + 1f / 60f), Is.GreaterThan(world.BodyCount / 2), "most bodies take the free pass");
+        Assert.That((GC.GetAllocatedBytesForCurrentThread() - mainBefore) + (world.WorkerAllocatedBytes - workersBefore), Is.EqualTo(0));
+    }
+}
