@@ -232,8 +232,10 @@ public class FreePassParallelTests
             world.Step(1f / 60f);
         }
 
-        Assert.That(world.LastLaneCount, Is.EqualTo(2));
+        // Measured before any assertion (the assertions allocate on this thread).
+        long allocated = (GC.GetAllocatedBytesForCurrentThread() - mainBefore) + (world.WorkerAllocatedBytes - workersBefore);
+        Assert.That(world.LastLaneCount, Is.EqualTo(2), "the steps really ran on two threads");
         Assert.That(world.CountClear(world.Time + 1f / 60f), Is.GreaterThan(world.BodyCount / 2), "most bodies take the free pass");
-        Assert.That((GC.GetAllocatedBytesForCurrentThread() - mainBefore) + (world.WorkerAllocatedBytes - workersBefore), Is.EqualTo(0));
+        Assert.That(allocated, Is.EqualTo(0));
     }
 }
