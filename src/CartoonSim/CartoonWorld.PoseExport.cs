@@ -48,7 +48,30 @@ public sealed partial class CartoonWorld
         CheckDestination(destination.Length, nameof(destination));
         ref BodyPose dst = ref MemoryMarshal.GetReference(destination);
         int k = 0;
-        for (int i = 0; i < _bodyHighWater; i++)
+        int i = 0;
+        if (Avx512F.IsSupported && Vector512.IsHardwareAccelerated && BodyPoseLayout)
+        {
+            while (i <= _bodyHighWater - 16)
+            {
+                if (AllClear512(i, _time))
+                {
+                    PlainFreePoses512(i, ref Unsafe.Add(ref dst, k));
+                    i += 16;
+                    k += 16;
+                    continue;
+                }
+
+                for (int end = i + 16; i < end; i++)
+                {
+                    if (IsPlainFree(i) || _bodySlots[i].Alive)
+                    {
+                        Unsafe.Add(ref dst, k++) = CurrentPose(i);
+                    }
+                }
+            }
+        }
+
+        for (; i < _bodyHighWater; i++)
         {
             if (IsPlainFree(i))
             {
@@ -113,8 +136,7 @@ public sealed partial class CartoonWorld
                     continue;
                 }
 
-                int end = i + 16;
-                for (; i < end; i++)
+                for (int end = i + 16; i < end; i++)
                 {
                     if (IsPlainFree(i) || _bodySlots[i].Alive)
                     {
@@ -186,6 +208,92 @@ public sealed partial class CartoonWorld
 
     /// <summary><see cref="GetPose(BodyId)"/> of live body <paramref name="i"/>.</summary>
     private BodyPose CurrentPose(int i) => new(PublishedCenter(i), OrientationOf(i), _stretch[i], _body[i].Mode, _deformation);
+
+    /// <summary>
+    /// True when <see cref="BodyPose"/> is laid out as the vector copy writes it: centre (3 floats) at 0, orientation
+    /// (4 floats) at 12, stretch at 28, mode and deformation (a byte each) at 32 and 33, 36 bytes in all.
+    /// </summary>
+    private static readonly bool BodyPoseLayout = CheckBodyPoseLayout();
+
+    private static bool CheckBodyPoseLayout()
+    {
+        if (Unsafe.SizeOf<BodyPose>() != 36)
+        {
+            return false;
+        }
+
+        var probe = new BodyPose(new Vector3(1f, 2f, 3f), new Quaternion(4f, 5f, 6f, 7f), 8f, BodyMode.Slide, DeformationMode.Planar);
+        ref float f = ref Unsafe.As<BodyPose, float>(ref probe);
+        for (int k = 0; k < 8; k++)
+        {
+            if (Unsafe.Add(ref f, k) != k + 1)
+            {
+                return false;
+            }
+        }
+
+        ref byte b = ref Unsafe.As<BodyPose, byte>(ref probe);
+        return Unsafe.Add(ref b, 32) == (byte)BodyMode.Slide && Unsafe.Add(ref b, 33) == (byte)DeformationMode.Planar;
+    }
+
+    /// <summary>
+    /// <see cref="PlainFreePose"/> of the 16 plain free bodies from <paramref name="first"/> into <paramref name="dst"/>..+15:
+    /// centre (rounded to float), orientation and stretch are transposed from the arrays into one 32-byte row per body
+    /// (three rounds of 8 shuffles), each followed by the mode (free space) and deformation bytes.
+    /// </summary>
+    private void PlainFreePoses512(int first, ref BodyPose dst)
+    {
+        nuint lo = (nuint)first, hi = lo + 8;
+        ref double cxr = ref MemoryMarshal.GetArrayDataReference(_cx), cyr = ref MemoryMarshal.GetArrayDataReference(_cy), czr = ref MemoryMarshal.GetArrayDataReference(_cz);
+        Vector512<float> f0 = Vector512.Narrow(Vector512.LoadUnsafe(ref cxr, lo), Vector512.LoadUnsafe(ref cxr, hi));
+        Vector512<float> f1 = Vector512.Narrow(Vector512.LoadUnsafe(ref cyr, lo), Vector512.LoadUnsafe(ref cyr, hi));
+        Vector512<float> f2 = Vector512.Narrow(Vector512.LoadUnsafe(ref czr, lo), Vector512.LoadUnsafe(ref czr, hi));
+        Vector512<float> f3 = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qx), lo);
+        Vector512<float> f4 = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qy), lo);
+        Vector512<float> f5 = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qz), lo);
+        Vector512<float> f6 = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qw), lo);
+        Vector512<float> f7 = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_stretch), lo);
+
+        // Rounds 1 and 2: fields 0-3 and 4-7 of body 4g + k in 128-bit lane g of u[k] and v[k].
+        Vector512<float> t0 = Avx512F.UnpackLow(f0, f1), t1 = Avx512F.UnpackHigh(f0, f1);
+        Vector512<float> t2 = Avx512F.UnpackLow(f2, f3), t3 = Avx512F.UnpackHigh(f2, f3);
+        Vector512<float> t4 = Avx512F.UnpackLow(f4, f5), t5 = Avx512F.UnpackHigh(f4, f5);
+        Vector512<float> t6 = Avx512F.UnpackLow(f6, f7), t7 = Avx512F.UnpackHigh(f6, f7);
+        Vector512<float> u0 = Avx512F.UnpackLow(t0.AsDouble(), t2.AsDouble()).AsSingle(), u1 = Avx512F.UnpackHigh(t0.AsDouble(), t2.AsDouble()).AsSingle();
+        Vector512<float> u2 = Avx512F.UnpackLow(t1.AsDouble(), t3.AsDouble()).AsSingle(), u3 = Avx512F.UnpackHigh(t1.AsDouble(), t3.AsDouble()).AsSingle();
+        Vector512<float> v0 = Avx512F.UnpackLow(t4.AsDouble(), t6.AsDouble()).AsSingle(), v1 = Avx512F.UnpackHigh(t4.AsDouble(), t6.AsDouble()).AsSingle();
+        Vector512<float> v2 = Avx512F.UnpackLow(t5.AsDouble(), t7.AsDouble()).AsSingle(), v3 = Avx512F.UnpackHigh(t5.AsDouble(), t7.AsDouble()).AsSingle();
+
+        // Round 3 and the stores: the two halves of each row side by side, then row, mode and deformation per body.
+        uint tail = (uint)(byte)_deformation << 8;
+        ref float d = ref Unsafe.As<BodyPose, float>(ref dst);
+        StorePoses(ref d, 0, u0, v0, tail);
+        StorePoses(ref d, 1, u1, v1, tail);
+        StorePoses(ref d, 2, u2, v2, tail);
+        StorePoses(ref d, 3, u3, v3, tail);
+    }
+
+    /// <summary>
+    /// Stores the poses of bodies <paramref name="k"/>, 4 + k, 8 + k and 12 + k of a block, given the first and second
+    /// halves of their rows (body 4g + k in 128-bit lane g of <paramref name="u"/> and <paramref name="v"/>) and the
+    /// mode-and-deformation dword.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void StorePoses(ref float dst, nuint k, Vector512<float> u, Vector512<float> v, uint tail)
+    {
+        Vector512<float> low = Avx512F.PermuteVar16x32x2(u, Vector512.Create(0, 1, 2, 3, 16, 17, 18, 19, 4, 5, 6, 7, 20, 21, 22, 23), v);
+        Vector512<float> high = Avx512F.PermuteVar16x32x2(u, Vector512.Create(8, 9, 10, 11, 24, 25, 26, 27, 12, 13, 14, 15, 28, 29, 30, 31), v);
+        const nuint stride = 9;
+        low.GetLower().StoreUnsafe(ref dst, k * stride);
+        low.GetUpper().StoreUnsafe(ref dst, (4 + k) * stride);
+        high.GetLower().StoreUnsafe(ref dst, (8 + k) * stride);
+        high.GetUpper().StoreUnsafe(ref dst, (12 + k) * stride);
+        ref uint tails = ref Unsafe.As<float, uint>(ref dst);
+        Unsafe.Add(ref tails, (nint)(k * stride) + 8) = tail;
+        Unsafe.Add(ref tails, (nint)((4 + k) * stride) + 8) = tail;
+        Unsafe.Add(ref tails, (nint)((8 + k) * stride) + 8) = tail;
+        Unsafe.Add(ref tails, (nint)((12 + k) * stride) + 8) = tail;
+    }
 
     /// <summary>
     /// <see cref="BodyPose.Matrix"/> written out: <c>CreateScale(scale) * CreateFromQuaternion(q) * CreateTranslation(c)</c>
