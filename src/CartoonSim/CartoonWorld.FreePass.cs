@@ -240,8 +240,7 @@ public sealed partial class CartoonWorld
         ref float smax = ref MemoryMarshal.GetArrayDataReference(_maxStretch), kstr = ref MemoryMarshal.GetArrayDataReference(_stretchRate);
         float gxs = _gravity.X, gys = _gravity.Y, gzs = _gravity.Z;
         Vector512<float> gx = Vector512.Create(gxs), gy = Vector512.Create(gys), gz = Vector512.Create(gzs);
-        Vector512<float> one = Vector512.Create(1f), two = Vector512.Create(2f);
-        Vector512<float> signBit = Vector512.Create(-0f);
+        Vector512<float> one = Vector512.Create(1f);
         Vector512<double> timeV = Vector512.Create(time);
         float gg = (gxs * gxs) + (gys * gys) + (gzs * gzs);
         int i = first;
@@ -275,50 +274,19 @@ public sealed partial class CartoonWorld
 
             // Alignment along the path: lanes whose path passes its apex in the step are finished by the scalar code.
             Vector512<float> fx = Vector512.LoadUnsafe(ref vx, lo), fy = Vector512.LoadUnsafe(ref vy, lo), fz = Vector512.LoadUnsafe(ref vz, lo);
-            uint apexLanes = 0;
-            if (gg > 0f)
-            {
-                Vector512<float> ggV = Vector512.Create(gg);
-                Vector512<float> span = ((((wx - fx) * gx) + ((wy - fy) * gy)) + ((wz - fz) * gz)) / ggV;
-                Vector512<float> apex = ((((fx * gx) + (fy * gy)) + (fz * gz)) ^ signBit) / ggV;
-                apexLanes = (uint)(Vector512.GreaterThan(apex, Vector512<float>.Zero) & Vector512.LessThanOrEqual(apex, span)).ExtractMostSignificantBits();
-            }
+            uint apexLanes = gg > 0f ? ApexLanes512(fx, fy, fz, wx, wy, wz, _gravity, gg) : 0u;
 
             // Align with the new velocity: the minimal rotation of the principal axis onto it (Alignment.Align).
             Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
             Vector512<float> pz = Vector512.LoadUnsafe(ref qzr, lo), pw = Vector512.LoadUnsafe(ref qwr, lo);
             Vector512<float> sign = Vector512.LoadUnsafe(ref sg, lo);
-            Vector512<float> inv = sign / speed;
-            Vector512<float> tx = wx * inv, ty = wy * inv, tz = wz * inv;
-            Vector512<float> ax = one - (two * ((py * py) + (pz * pz)));
-            Vector512<float> ay = two * ((px * py) + (pw * pz));
-            Vector512<float> az = two * ((px * pz) - (pw * py));
-            Vector512<float> cos = ((ax * tx) + (ay * ty)) + (az * tz);
-            // More than 90 degrees: the forward direction changes sign (negations are sign-bit flips, as in scalar code).
-            Vector512<float> flip = Vector512.LessThan(cos, Vector512<float>.Zero) & signBit;
-            Vector512<float> flipped = sign ^ flip;
-            tx ^= flip;
-            ty ^= flip;
-            tz ^= flip;
-            cos ^= flip;
-            Vector512<float> w = one + cos;
-            Vector512<float> kr = one / Vector512.Sqrt(two * w);
-            Vector512<float> rx = ((ay * tz) - (az * ty)) * kr;
-            Vector512<float> ry = ((az * tx) - (ax * tz)) * kr;
-            Vector512<float> rz = ((ax * ty) - (ay * tx)) * kr;
-            Vector512<float> rw = w * kr;
-            Vector512<float> nx = ((rw * px) + (rx * pw)) + ((ry * pz) - (rz * py));
-            Vector512<float> ny = ((rw * py) + (ry * pw)) + ((rz * px) - (rx * pz));
-            Vector512<float> nz = ((rw * pz) + (rz * pw)) + ((rx * py) - (ry * px));
-            Vector512<float> nw = (rw * pw) - (((rx * px) + (ry * py)) + (rz * pz));
-            Vector512<float> m = Vector512.Create(0.5f) * (Vector512.Create(3f) - ((((nx * nx) + (ny * ny)) + (nz * nz)) + (nw * nw)));
-            // Below the hold speed the orientation and the sign are kept.
-            Vector512<float> held = Vector512.LessThan(speedSq, Vector512.Create(Alignment.HoldSpeed * Alignment.HoldSpeed));
-            Vector512.ConditionalSelect(held, px, nx * m).StoreUnsafe(ref qxr, lo);
-            Vector512.ConditionalSelect(held, py, ny * m).StoreUnsafe(ref qyr, lo);
-            Vector512.ConditionalSelect(held, pz, nz * m).StoreUnsafe(ref qzr, lo);
-            Vector512.ConditionalSelect(held, pw, nw * m).StoreUnsafe(ref qwr, lo);
-            Vector512.ConditionalSelect(held, sign, flipped).StoreUnsafe(ref sg, lo);
+            Vector512<float> nx = px, ny = py, nz = pz, nw = pw, ns = sign;
+            Align512(ref nx, ref ny, ref nz, ref nw, ref ns, wx, wy, wz, speedSq, speed);
+            nx.StoreUnsafe(ref qxr, lo);
+            ny.StoreUnsafe(ref qyr, lo);
+            nz.StoreUnsafe(ref qzr, lo);
+            nw.StoreUnsafe(ref qwr, lo);
+            ns.StoreUnsafe(ref sg, lo);
             wx.StoreUnsafe(ref vx, lo);
             wy.StoreUnsafe(ref vy, lo);
             wz.StoreUnsafe(ref vz, lo);
@@ -478,6 +446,64 @@ public sealed partial class CartoonWorld
         }
 
         return i;
+    }
+
+    /// <summary>
+    /// <see cref="Alignment.Align"/> lane by lane: turns (<paramref name="qx"/>, ..., <paramref name="qw"/>) and the
+    /// forward <paramref name="sign"/> onto the velocity (<paramref name="vx"/>, <paramref name="vy"/>,
+    /// <paramref name="vz"/>) whose squared length and length (its square root) are given, with the same operations
+    /// in the same order; lanes below the hold speed keep their orientation and sign.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static void Align512(ref Vector512<float> qx, ref Vector512<float> qy, ref Vector512<float> qz, ref Vector512<float> qw, ref Vector512<float> sign, Vector512<float> vx, Vector512<float> vy, Vector512<float> vz, Vector512<float> speedSq, Vector512<float> speed)
+    {
+        Vector512<float> one = Vector512.Create(1f), two = Vector512.Create(2f), signBit = Vector512.Create(-0f);
+        Vector512<float> px = qx, py = qy, pz = qz, pw = qw, s = sign;
+        Vector512<float> inv = s / speed;
+        Vector512<float> tx = vx * inv, ty = vy * inv, tz = vz * inv;
+        Vector512<float> ax = one - (two * ((py * py) + (pz * pz)));
+        Vector512<float> ay = two * ((px * py) + (pw * pz));
+        Vector512<float> az = two * ((px * pz) - (pw * py));
+        Vector512<float> cos = ((ax * tx) + (ay * ty)) + (az * tz);
+        // More than 90 degrees: the forward direction changes sign (negations are sign-bit flips, as in scalar code).
+        Vector512<float> flip = Vector512.LessThan(cos, Vector512<float>.Zero) & signBit;
+        Vector512<float> flipped = s ^ flip;
+        tx ^= flip;
+        ty ^= flip;
+        tz ^= flip;
+        cos ^= flip;
+        Vector512<float> w = one + cos;
+        Vector512<float> kr = one / Vector512.Sqrt(two * w);
+        Vector512<float> rx = ((ay * tz) - (az * ty)) * kr;
+        Vector512<float> ry = ((az * tx) - (ax * tz)) * kr;
+        Vector512<float> rz = ((ax * ty) - (ay * tx)) * kr;
+        Vector512<float> rw = w * kr;
+        Vector512<float> nx = ((rw * px) + (rx * pw)) + ((ry * pz) - (rz * py));
+        Vector512<float> ny = ((rw * py) + (ry * pw)) + ((rz * px) - (rx * pz));
+        Vector512<float> nz = ((rw * pz) + (rz * pw)) + ((rx * py) - (ry * px));
+        Vector512<float> nw = (rw * pw) - (((rx * px) + (ry * py)) + (rz * pz));
+        Vector512<float> m = Vector512.Create(0.5f) * (Vector512.Create(3f) - ((((nx * nx) + (ny * ny)) + (nz * nz)) + (nw * nw)));
+        // Below the hold speed the orientation and the sign are kept.
+        Vector512<float> held = Vector512.LessThan(speedSq, Vector512.Create(Alignment.HoldSpeed * Alignment.HoldSpeed));
+        qx = Vector512.ConditionalSelect(held, px, nx * m);
+        qy = Vector512.ConditionalSelect(held, py, ny * m);
+        qz = Vector512.ConditionalSelect(held, pz, nz * m);
+        qw = Vector512.ConditionalSelect(held, pw, nw * m);
+        sign = Vector512.ConditionalSelect(held, s, flipped);
+    }
+
+    /// <summary>
+    /// True for the lanes whose path from velocity (<paramref name="fx"/>, ..) to (<paramref name="tx"/>, ..) under
+    /// gravity <paramref name="g"/> passes its apex, where <see cref="Alignment.AlignAlongPath"/> takes a branch the
+    /// vector code does not (same operations; <paramref name="gg"/> = |g|² must be &gt; 0).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static uint ApexLanes512(Vector512<float> fx, Vector512<float> fy, Vector512<float> fz, Vector512<float> tx, Vector512<float> ty, Vector512<float> tz, Vector3 g, float gg)
+    {
+        Vector512<float> gx = Vector512.Create(g.X), gy = Vector512.Create(g.Y), gz = Vector512.Create(g.Z), ggV = Vector512.Create(gg);
+        Vector512<float> span = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz)) / ggV;
+        Vector512<float> apex = ((((fx * gx) + (fy * gy)) + (fz * gz)) ^ Vector512.Create(-0f)) / ggV;
+        return (uint)(Vector512.GreaterThan(apex, Vector512<float>.Zero) & Vector512.LessThanOrEqual(apex, span)).ExtractMostSignificantBits();
     }
 
     /// <summary>
