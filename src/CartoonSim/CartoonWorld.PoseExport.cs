@@ -55,7 +55,8 @@ public sealed partial class CartoonWorld
             {
                 if (AllClear512(i, _time))
                 {
-                    PlainFreePoses512(i, ref Unsafe.Add(ref dst, k));
+                    LoadPlainFree512(i, out Vector512<float> cx, out Vector512<float> cy, out Vector512<float> cz, out Vector512<float> qx, out Vector512<float> qy, out Vector512<float> qz, out Vector512<float> qw, out Vector512<float> s);
+                    WritePoses512(ref Unsafe.Add(ref dst, k), _deformation, cx, cy, cz, qx, qy, qz, qw, s);
                     i += 16;
                     k += 16;
                     continue;
@@ -98,9 +99,46 @@ public sealed partial class CartoonWorld
     {
         CheckDestination(destination.Length, nameof(destination));
         CheckRenderTime(time, nameof(time));
+        if (time >= _time)
+        {
+            // At (or a rounding past) the step end every body's pose is its current one.
+            return CopyPoses(destination);
+        }
+
         ref BodyPose dst = ref MemoryMarshal.GetReference(destination);
         int k = 0;
-        for (int i = 0; i < _bodyHighWater; i++)
+        int i = 0;
+        if (Avx512F.IsSupported && Vector512.IsHardwareAccelerated && BodyPoseLayout)
+        {
+            while (i <= _bodyHighWater - 16)
+            {
+                if (AllClear512(i, _time))
+                {
+                    uint scalar = PlainFreeAt512(i, time, out Vector512<float> cx, out Vector512<float> cy, out Vector512<float> cz, out Vector512<float> qx, out Vector512<float> qy, out Vector512<float> qz, out Vector512<float> qw, out Vector512<float> s);
+                    ref BodyPose block = ref Unsafe.Add(ref dst, k);
+                    WritePoses512(ref block, _deformation, cx, cy, cz, qx, qy, qz, qw, s);
+                    for (; scalar != 0; scalar &= scalar - 1)
+                    {
+                        int j = BitOperations.TrailingZeroCount(scalar);
+                        Unsafe.Add(ref block, j) = PoseAt(i + j, time);
+                    }
+
+                    i += 16;
+                    k += 16;
+                    continue;
+                }
+
+                for (int end = i + 16; i < end; i++)
+                {
+                    if (_bodySlots[i].Alive)
+                    {
+                        Unsafe.Add(ref dst, k++) = PoseAt(i, time);
+                    }
+                }
+            }
+        }
+
+        for (; i < _bodyHighWater; i++)
         {
             if (_bodySlots[i].Alive)
             {
@@ -130,7 +168,8 @@ public sealed partial class CartoonWorld
             {
                 if (AllClear512(i, _time))
                 {
-                    PlainFreeMatrices512(i, ref Unsafe.Add(ref dst, k));
+                    LoadPlainFree512(i, out Vector512<float> cx, out Vector512<float> cy, out Vector512<float> cz, out Vector512<float> qx, out Vector512<float> qy, out Vector512<float> qz, out Vector512<float> qw, out Vector512<float> s);
+                    WriteMatrices512(ref Unsafe.Add(ref dst, k), _deformation, cx, cy, cz, qx, qy, qz, qw, s);
                     i += 16;
                     k += 16;
                     continue;
@@ -173,9 +212,45 @@ public sealed partial class CartoonWorld
     {
         CheckDestination(destination.Length, nameof(destination));
         CheckRenderTime(time, nameof(time));
+        if (time >= _time)
+        {
+            return CopyModelMatrices(destination);
+        }
+
         ref Matrix4x4 dst = ref MemoryMarshal.GetReference(destination);
         int k = 0;
-        for (int i = 0; i < _bodyHighWater; i++)
+        int i = 0;
+        if (Avx512F.IsSupported && Vector512.IsHardwareAccelerated)
+        {
+            while (i <= _bodyHighWater - 16)
+            {
+                if (AllClear512(i, _time))
+                {
+                    uint scalar = PlainFreeAt512(i, time, out Vector512<float> cx, out Vector512<float> cy, out Vector512<float> cz, out Vector512<float> qx, out Vector512<float> qy, out Vector512<float> qz, out Vector512<float> qw, out Vector512<float> s);
+                    ref Matrix4x4 block = ref Unsafe.Add(ref dst, k);
+                    WriteMatrices512(ref block, _deformation, cx, cy, cz, qx, qy, qz, qw, s);
+                    for (; scalar != 0; scalar &= scalar - 1)
+                    {
+                        int j = BitOperations.TrailingZeroCount(scalar);
+                        Unsafe.Add(ref block, j) = ModelMatrix(PoseAt(i + j, time));
+                    }
+
+                    i += 16;
+                    k += 16;
+                    continue;
+                }
+
+                for (int end = i + 16; i < end; i++)
+                {
+                    if (_bodySlots[i].Alive)
+                    {
+                        Unsafe.Add(ref dst, k++) = ModelMatrix(PoseAt(i, time));
+                    }
+                }
+            }
+        }
+
+        for (; i < _bodyHighWater; i++)
         {
             if (_bodySlots[i].Alive)
             {
@@ -237,23 +312,13 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// <see cref="PlainFreePose"/> of the 16 plain free bodies from <paramref name="first"/> into <paramref name="dst"/>..+15:
-    /// centre (rounded to float), orientation and stretch are transposed from the arrays into one 32-byte row per body
-    /// (three rounds of 8 shuffles), each followed by the mode (free space) and deformation bytes.
+    /// 16 poses given one vector per component into <paramref name="dst"/>..+15: centre, orientation and stretch are
+    /// transposed into one 32-byte row per body (three rounds of 8 shuffles), each followed by the mode (free space)
+    /// and deformation bytes.
     /// </summary>
-    private void PlainFreePoses512(int first, ref BodyPose dst)
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void WritePoses512(ref BodyPose dst, DeformationMode deformation, Vector512<float> f0, Vector512<float> f1, Vector512<float> f2, Vector512<float> f3, Vector512<float> f4, Vector512<float> f5, Vector512<float> f6, Vector512<float> f7)
     {
-        nuint lo = (nuint)first, hi = lo + 8;
-        ref double cxr = ref MemoryMarshal.GetArrayDataReference(_cx), cyr = ref MemoryMarshal.GetArrayDataReference(_cy), czr = ref MemoryMarshal.GetArrayDataReference(_cz);
-        Vector512<float> f0 = Vector512.Narrow(Vector512.LoadUnsafe(ref cxr, lo), Vector512.LoadUnsafe(ref cxr, hi));
-        Vector512<float> f1 = Vector512.Narrow(Vector512.LoadUnsafe(ref cyr, lo), Vector512.LoadUnsafe(ref cyr, hi));
-        Vector512<float> f2 = Vector512.Narrow(Vector512.LoadUnsafe(ref czr, lo), Vector512.LoadUnsafe(ref czr, hi));
-        Vector512<float> f3 = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qx), lo);
-        Vector512<float> f4 = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qy), lo);
-        Vector512<float> f5 = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qz), lo);
-        Vector512<float> f6 = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qw), lo);
-        Vector512<float> f7 = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_stretch), lo);
-
         // Rounds 1 and 2: fields 0-3 and 4-7 of body 4g + k in 128-bit lane g of u[k] and v[k].
         Vector512<float> t0 = Avx512F.UnpackLow(f0, f1), t1 = Avx512F.UnpackHigh(f0, f1);
         Vector512<float> t2 = Avx512F.UnpackLow(f2, f3), t3 = Avx512F.UnpackHigh(f2, f3);
@@ -265,7 +330,7 @@ public sealed partial class CartoonWorld
         Vector512<float> v2 = Avx512F.UnpackLow(t5.AsDouble(), t7.AsDouble()).AsSingle(), v3 = Avx512F.UnpackHigh(t5.AsDouble(), t7.AsDouble()).AsSingle();
 
         // Round 3 and the stores: the two halves of each row side by side, then row, mode and deformation per body.
-        uint tail = (uint)(byte)_deformation << 8;
+        uint tail = (uint)(byte)deformation << 8;
         ref float d = ref Unsafe.As<BodyPose, float>(ref dst);
         StorePoses(ref d, 0, u0, v0, tail);
         StorePoses(ref d, 1, u1, v1, tail);
@@ -315,23 +380,88 @@ public sealed partial class CartoonWorld
             c.X, c.Y, c.Z, 1f);
     }
 
-    /// <summary>
-    /// <see cref="ModelMatrix"/> of the 16 plain free bodies from <paramref name="first"/> into <paramref name="dst"/>..+15:
-    /// the 16 matrix entries are computed as 16 vectors over the bodies (entry-major) and transposed into one
-    /// 64-byte matrix per body (4 rounds of 16 shuffles).
-    /// </summary>
-    private void PlainFreeMatrices512(int first, ref Matrix4x4 dst)
+    /// <summary>The centre (rounded to float), orientation and stretch of the 16 plain free bodies from <paramref name="first"/>, one vector per component.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void LoadPlainFree512(int first, out Vector512<float> cx, out Vector512<float> cy, out Vector512<float> cz, out Vector512<float> qx, out Vector512<float> qy, out Vector512<float> qz, out Vector512<float> qw, out Vector512<float> s)
     {
         nuint lo = (nuint)first, hi = lo + 8;
-        ref float qxr = ref MemoryMarshal.GetArrayDataReference(_qx), qyr = ref MemoryMarshal.GetArrayDataReference(_qy);
-        ref float qzr = ref MemoryMarshal.GetArrayDataReference(_qz), qwr = ref MemoryMarshal.GetArrayDataReference(_qw);
         ref double cxr = ref MemoryMarshal.GetArrayDataReference(_cx), cyr = ref MemoryMarshal.GetArrayDataReference(_cy), czr = ref MemoryMarshal.GetArrayDataReference(_cz);
-        Vector512<float> x = Vector512.LoadUnsafe(ref qxr, lo), y = Vector512.LoadUnsafe(ref qyr, lo);
-        Vector512<float> z = Vector512.LoadUnsafe(ref qzr, lo), w = Vector512.LoadUnsafe(ref qwr, lo);
-        Vector512<float> s = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_stretch), lo);
+        cx = Vector512.Narrow(Vector512.LoadUnsafe(ref cxr, lo), Vector512.LoadUnsafe(ref cxr, hi));
+        cy = Vector512.Narrow(Vector512.LoadUnsafe(ref cyr, lo), Vector512.LoadUnsafe(ref cyr, hi));
+        cz = Vector512.Narrow(Vector512.LoadUnsafe(ref czr, lo), Vector512.LoadUnsafe(ref czr, hi));
+        qx = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qx), lo);
+        qy = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qy), lo);
+        qz = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qz), lo);
+        qw = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qw), lo);
+        s = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_stretch), lo);
+    }
+
+    /// <summary>
+    /// The poses of the 16 plain free bodies from <paramref name="first"/> at <paramref name="time"/> (before the step
+    /// end), as <see cref="PoseAt"/> evaluates them from the running segment, one vector per component; returns the
+    /// lanes it leaves to <see cref="PoseAt"/>: segments that start after <paramref name="time"/> (re-based in the
+    /// step: blended from the captured pose) and paths back through an apex.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private uint PlainFreeAt512(int first, double time, out Vector512<float> cx, out Vector512<float> cy, out Vector512<float> cz, out Vector512<float> qx, out Vector512<float> qy, out Vector512<float> qz, out Vector512<float> qw, out Vector512<float> s)
+    {
+        nuint lo = (nuint)first, hi = lo + 8;
+        Vector512<double> timeV = Vector512.Create(time);
+        Vector512<double> otLo = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_ot), lo), otHi = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_ot), hi);
+        uint scalar = ~((uint)Vector512.GreaterThanOrEqual(timeV, otLo).ExtractMostSignificantBits() | ((uint)Vector512.GreaterThanOrEqual(timeV, otHi).ExtractMostSignificantBits() << 8)) & 0xFFFF;
+        Vector512<float> t = Vector512.Narrow(timeV - otLo, timeV - otHi);
+        Vector512<float> gx = Vector512.Create(_gravity.X), gy = Vector512.Create(_gravity.Y), gz = Vector512.Create(_gravity.Z);
+        Vector512<float> v0x = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_ovx), lo);
+        Vector512<float> v0y = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_ovy), lo);
+        Vector512<float> v0z = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_ovz), lo);
+        Vector512<float> vx = v0x + (gx * t), vy = v0y + (gy * t), vz = v0z + (gz * t);
+
+        // Back along the path from the current state (gravity reversed): Alignment.AlignAlongPath lane by lane.
+        Vector512<float> fx = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_vx), lo);
+        Vector512<float> fy = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_vy), lo);
+        Vector512<float> fz = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_vz), lo);
+        Vector3 back = -_gravity;
+        float gg = (back.X * back.X) + (back.Y * back.Y) + (back.Z * back.Z);
+        if (gg > 0f)
+        {
+            scalar |= ApexLanes512(fx, fy, fz, vx, vy, vz, back, gg);
+        }
+
+        Vector512<float> speedSq = ((vx * vx) + (vy * vy)) + (vz * vz);
+        Vector512<float> speed = Vector512.Sqrt(speedSq);
+        qx = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qx), lo);
+        qy = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qy), lo);
+        qz = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qz), lo);
+        qw = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qw), lo);
+        Vector512<float> sign = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_sign), lo);
+        Align512(ref qx, ref qy, ref qz, ref qw, ref sign, vx, vy, vz, speedSq, speed);
+
+        // Centre: origin (double) + (v0 + (t / 2) g) t, rounded to float; stretch from the speed there.
+        Vector512<float> ht = Vector512.Create(0.5f) * t;
+        (Vector512<double> dxLo, Vector512<double> dxHi) = Vector512.Widen((v0x + (ht * gx)) * t);
+        (Vector512<double> dyLo, Vector512<double> dyHi) = Vector512.Widen((v0y + (ht * gy)) * t);
+        (Vector512<double> dzLo, Vector512<double> dzHi) = Vector512.Widen((v0z + (ht * gz)) * t);
+        ref double oxr = ref MemoryMarshal.GetArrayDataReference(_ox), oyr = ref MemoryMarshal.GetArrayDataReference(_oy), ozr = ref MemoryMarshal.GetArrayDataReference(_oz);
+        cx = Vector512.Narrow(Vector512.LoadUnsafe(ref oxr, lo) + dxLo, Vector512.LoadUnsafe(ref oxr, hi) + dxHi);
+        cy = Vector512.Narrow(Vector512.LoadUnsafe(ref oyr, lo) + dyLo, Vector512.LoadUnsafe(ref oyr, hi) + dyHi);
+        cz = Vector512.Narrow(Vector512.LoadUnsafe(ref ozr, lo) + dzLo, Vector512.LoadUnsafe(ref ozr, hi) + dzHi);
+        Vector512<float> k = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_stretchRate), lo) * speed;
+        Vector512<float> one = Vector512.Create(1f);
+        s = ((k * Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_maxStretch), lo)) + one) / (k + one);
+        return scalar;
+    }
+
+    /// <summary>
+    /// <see cref="ModelMatrix"/> of 16 poses given one vector per component into <paramref name="dst"/>..+15: the 16
+    /// matrix entries are computed as 16 vectors over the bodies (entry-major) and transposed into one 64-byte matrix
+    /// per body (4 rounds of 16 shuffles).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void WriteMatrices512(ref Matrix4x4 dst, DeformationMode deformation, Vector512<float> m41, Vector512<float> m42, Vector512<float> m43, Vector512<float> x, Vector512<float> y, Vector512<float> z, Vector512<float> w, Vector512<float> s)
+    {
         Vector512<float> one = Vector512.Create(1f), two = Vector512.Create(2f);
         Vector512<float> sy, sz;
-        if (_deformation == DeformationMode.Volume)
+        if (deformation == DeformationMode.Volume)
         {
             sy = one / Vector512.Sqrt(s);
             sz = sy;
@@ -347,9 +477,6 @@ public sealed partial class CartoonWorld
         Vector512<float> m11 = s * (one - (two * (yy + zz))), m12 = s * (two * (xy + wz)), m13 = s * (two * (xz - wy));
         Vector512<float> m21 = sy * (two * (xy - wz)), m22 = sy * (one - (two * (zz + xx))), m23 = sy * (two * (yz + wx));
         Vector512<float> m31 = sz * (two * (xz + wy)), m32 = sz * (two * (yz - wx)), m33 = sz * (one - (two * (yy + xx)));
-        Vector512<float> m41 = Vector512.Narrow(Vector512.LoadUnsafe(ref cxr, lo), Vector512.LoadUnsafe(ref cxr, hi));
-        Vector512<float> m42 = Vector512.Narrow(Vector512.LoadUnsafe(ref cyr, lo), Vector512.LoadUnsafe(ref cyr, hi));
-        Vector512<float> m43 = Vector512.Narrow(Vector512.LoadUnsafe(ref czr, lo), Vector512.LoadUnsafe(ref czr, hi));
         Vector512<float> zero = Vector512<float>.Zero;
 
         // Round 1: interleave pairs of entries (within 128-bit lanes).

@@ -183,6 +183,38 @@ public class PoseExportTests
     }
 
     [Test]
+    public void CopiesAtATime_EqualThePerBodyPoses_ThroughApexesAndRebasedSegments()
+    {
+        // Free bodies only (the vector path), many passing their apex or re-basing within a step (the lanes it hands
+        // back to the per-body evaluation), compared at every step.
+        var spec = new FreeFlight.FreeWorldSpec(new Vector3(0f, -9.81f, 0f), 1200, 21, false, 1f / 60f, 90, 0.02, 0f);
+        (CartoonWorld world, List<BodyId> bodies) = spec.Build();
+        var poses = new BodyPose[world.BodyCount];
+        var matrices = new Matrix4x4[world.BodyCount];
+        int apexes = 0, rebased = 0;
+        for (int step = 0; step < spec.Steps; step++)
+        {
+            world.Step(spec.Dt);
+            double time = world.TimeAt(0.5f);
+            world.CopyPoses(poses, time);
+            world.CopyModelMatrices(matrices, time);
+            for (int k = 0; k < bodies.Count; k++)
+            {
+                BodyPose pose = world.GetPose(bodies[k], time);
+                AssertSame(pose, poses[k], $"pose {k} at {time} after step {step}");
+                AssertSame(pose.Matrix, matrices[k], $"matrix {k} at {time} after step {step}");
+                // Through the apex between time and now: the velocity along gravity changes sign.
+                Vector3 now = world.GetMotion(bodies[k]).Velocity, then = now - world.Gravity * (float)(world.Time - time);
+                apexes += Vector3.Dot(then, world.Gravity) < 0f && Vector3.Dot(now, world.Gravity) > 0f ? 1 : 0;
+                rebased += world.SegmentStart(bodies[k]) > time ? 1 : 0;
+            }
+        }
+
+        Assert.That(rebased, Is.GreaterThan(1000), "segments re-based inside the step (blended from the captured pose)");
+        Assert.That(apexes, Is.GreaterThan(100), "paths back through their apex");
+    }
+
+    [Test]
     public void CopyPoses_LeavesEntriesPastBodyCountAlone_WhenTheSpanIsLonger()
     {
         CartoonWorld world = Scene(DeformationMode.Volume, box: true, count: 40);
