@@ -18,6 +18,9 @@ public static class BenchSizes
 
     public static IEnumerable<int> FreeFlight => Smoke ? new[] { 100 } : new[] { 1_000, 10_000, 100_000 };
 
+    /// <summary>Bodies whose poses the export benchmark copies.</summary>
+    public static IEnumerable<int> PoseExport => Smoke ? new[] { 100 } : new[] { 1_000, 10_000, 100_000 };
+
     /// <summary>Bodies in the parallel-step benchmark (enough that each of two lanes has work; smoke keeps two lanes).</summary>
     public static int Parallel => Smoke ? 2_048 : 100_000;
 
