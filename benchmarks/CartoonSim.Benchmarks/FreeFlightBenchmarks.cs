@@ -13,11 +13,22 @@ namespace CartoonSim.Benchmarks;
 /// against the floor, a hand-written SIMD kernel doing exactly the same per-body work (<see cref="FreeFlightSoA"/>,
 /// the baseline, so the Ratio column is CartoonSim / floor at each N), and the same work as scalar code over an
 /// array of structs (<see cref="FreeFlightAoS"/>). All three start from the same <see cref="SceneLibrary.FreeFlight"/> bodies.
+/// <para>
+/// Every iteration times <see cref="StepsPerIteration"/> steps (about 10 s of flight) after every body is thrown again
+/// from its start (outside the timing): otherwise a run of a million steps leaves the bodies 10^9 m away at 10^5 m/s,
+/// re-basing their segments every step, which no game does. CartoonSim's world is stepped once after the restart (the
+/// restart drops its clearances; the first step finds them again).
+/// </para>
 /// </summary>
 [BenchmarkCategory("FreeFlight")]
+[InvocationCount(StepsPerIteration)]
 public class FreeFlightBenchmarks
 {
+    /// <summary>Steps timed per iteration: 640 steps of 1/60 s, 10.7 s of flight.</summary>
+    public const int StepsPerIteration = 640;
+
     private CartoonWorld _world = null!;
+    private BodyId[] _bodies = null!;
     private FreeFlightSoA _floor = null!;
     private FreeFlightAoS _scalar = null!;
 
@@ -32,14 +43,23 @@ public class FreeFlightBenchmarks
     public void SetupFloor()
     {
         _floor = new FreeFlightSoA(Scene);
-        _floor.Step(BenchSizes.Dt);
         Console.WriteLine($"// Free-flight floor N={N}: {_floor.Width} (Vector512 accelerated: {System.Runtime.Intrinsics.Vector512.IsHardwareAccelerated})");
     }
 
-    [GlobalSetup(Target = nameof(Scalar))]
-    public void SetupScalar()
+    [IterationSetup(Target = nameof(Floor))]
+    public void RestartFloor()
     {
-        _scalar = new FreeFlightAoS(Scene);
+        _floor.Restart();
+        _floor.Step(BenchSizes.Dt);
+    }
+
+    [GlobalSetup(Target = nameof(Scalar))]
+    public void SetupScalar() => _scalar = new FreeFlightAoS(Scene);
+
+    [IterationSetup(Target = nameof(Scalar))]
+    public void RestartScalar()
+    {
+        _scalar.Restart();
         _scalar.Step(BenchSizes.Dt);
     }
 
@@ -47,6 +67,20 @@ public class FreeFlightBenchmarks
     public void Setup()
     {
         _world = Scene.CreateWorld().World;
+        _bodies = new BodyId[_world.BodyCount];
+        _world.CopyBodies(_bodies);
+    }
+
+    [IterationSetup(Target = nameof(Step))]
+    public void RestartWorld()
+    {
+        SceneDef scene = Scene;
+        for (int k = 0; k < _bodies.Length; k++)
+        {
+            _world.SetPosition(_bodies[k], scene.Bodies[k].Position);
+            _world.SetVelocity(_bodies[k], scene.Bodies[k].Velocity);
+        }
+
         _world.Step(BenchSizes.Dt);
     }
 

@@ -13,12 +13,14 @@ public sealed class FreeFlightAoS
 {
     private readonly FreeFlightBody[] _bodies;
     private readonly Vector3 _gravity;
+    private readonly SceneDef _scene;
 
     /// <summary>The bodies of <paramref name="scene"/> as a new world would create them at time 0; the scene's colliders are ignored.</summary>
     public FreeFlightAoS(SceneDef scene)
     {
         ArgumentNullException.ThrowIfNull(scene);
         _gravity = scene.Gravity;
+        _scene = scene;
         _bodies = new FreeFlightBody[scene.Bodies.Count];
         for (int i = 0; i < _bodies.Length; i++)
         {
@@ -34,6 +36,15 @@ public sealed class FreeFlightAoS
 
     /// <summary>Body <paramref name="index"/>'s state.</summary>
     public ref readonly FreeFlightBody this[int index] => ref _bodies[index];
+
+    /// <summary>Puts every body back at its scene start (position, velocity, orientation) at the current time, as a new world would create it now.</summary>
+    public void Restart()
+    {
+        for (int i = 0; i < _bodies.Length; i++)
+        {
+            _bodies[i] = FreeFlightBody.FromScene(_scene.Bodies[i], Time);
+        }
+    }
 
     /// <summary>Advances every body by <paramref name="dt"/> seconds. Allocates nothing.</summary>
     public void Step(float dt)

@@ -21,6 +21,7 @@ public sealed class FreeFlightSoA
     private readonly AlignedArray<float> _v0X, _v0Y, _v0Z, _vX, _vY, _vZ;
     private readonly AlignedArray<float> _qX, _qY, _qZ, _qW, _sign, _stretch, _maxStretch, _stretchRate;
     private readonly Vector3 _gravity;
+    private readonly SceneDef _scene;
 
     /// <summary>
     /// The bodies of <paramref name="scene"/> as a new world would create them at time 0 (see
@@ -36,6 +37,7 @@ public sealed class FreeFlightSoA
 
         Width = width != SimdWidth.Auto ? width : Vector512.IsHardwareAccelerated ? SimdWidth.Vector512 : SimdWidth.Vector256;
         _gravity = scene.Gravity;
+        _scene = scene;
         int n = scene.Bodies.Count;
         Count = n;
         _originX = new(n); _originY = new(n); _originZ = new(n); _originTime = new(n);
@@ -66,6 +68,15 @@ public sealed class FreeFlightSoA
             ArgumentOutOfRangeException.ThrowIfNegative(index);
             ArgumentOutOfRangeException.ThrowIfGreaterThanOrEqual(index, Count);
             return Load(index);
+        }
+    }
+
+    /// <summary>Puts every body back at its scene start (position, velocity, orientation) at the current time, as a new world would create it now.</summary>
+    public void Restart()
+    {
+        for (int i = 0; i < Count; i++)
+        {
+            Store(i, FreeFlightBody.FromScene(_scene.Bodies[i], Time));
         }
     }
 
