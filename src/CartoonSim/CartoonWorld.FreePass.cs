@@ -17,9 +17,10 @@ namespace CartoonSim;
 /// <see cref="Vector256{T}"/>), the rest of a run by <see cref="AdvanceFreeScalar"/>. Every lane repeats the scalar
 /// routine's float and double operations in the same order (no fused multiply-add, the same square roots and
 /// divisions), so the results are bit-identical whichever width advances a body: the choice depends on where a body
-/// sits in its run, never on its results. The two rare branches the vectors do not follow are finished by the scalar
-/// code for the lanes that take them: a path through its apex within the step (<see cref="Alignment.AlignAlongPath"/>)
-/// and a segment re-base.
+/// sits in its run, never on its results. The hold speed, the forward-sign flip and the segment re-base are lane
+/// masks; the one rare branch the vectors do not follow, a path through its apex within the step
+/// (<see cref="Alignment.AlignAlongPath"/>), is redone by the scalar code for the lanes that take it. The pose at the
+/// step start is captured into <c>_previous</c> in the same pass (transposed with AVX-512 permutes, or per body).
 /// </summary>
 public sealed partial class CartoonWorld
 {
