@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using CartoonSim.Colliders;
 using CartoonSim.Geometry;
 using CartoonSim.Model;
 using CartoonSim.World;
@@ -67,10 +68,13 @@ public sealed partial class CartoonWorld
         float gn = Vector3.Dot(_gravity, n);
         if (!(gn < 0f))
         {
-            if (pushing && outNormal < MinPushSpeed)
+            // A wall pushing the body: it leaves a little faster than the wall, so it leads it between touches. Any wall
+            // is left at least at the bounce floor: a body that only touched it (its stretch growing into it as it falls
+            // alongside) must move off, or it would touch again at the same instant.
+            float least = pushing ? MinPushSpeed : MinBounceSpeed;
+            if (outNormal < least)
             {
-                // A wall pushing the body: it leaves a little faster than the wall, so it leads it between touches.
-                outNormal = MinPushSpeed;
+                outNormal = least;
                 velocityOut = vt + outNormal * n;
             }
 
@@ -179,6 +183,11 @@ public sealed partial class CartoonWorld
                     Vector3 vt = corrected - Vector3.Dot(corrected, n) * n;
                     outcome = vt.Length() >= SlideSpeed ? CollisionOutcome.Slide : CollisionOutcome.Rest;
                     corrected = outcome == CollisionOutcome.Slide ? vt : Vector3.Zero;
+                }
+
+                if (outcome == CollisionOutcome.TakeOff && !(Vector3.Dot(_gravity, n) < 0f))
+                {
+                    corrected = LeavingWall(corrected, n);
                 }
 
                 BuildCollision(i, time, point, n, surface, frame, relative, outcome, corrected);
@@ -342,12 +351,21 @@ public sealed partial class CartoonWorld
             Vector3 corrected = EnergyCorrected(i, time, velocityOut, c.PlannedRise, out _);
             if (corrected != velocityOut)
             {
-                velocityOut = Vector3.Dot(corrected, n) >= MinBounceSpeed || Vector3.Dot(_gravity, n) >= 0f ? corrected : corrected - Vector3.Dot(corrected, n) * n;
+                velocityOut = Vector3.Dot(_gravity, n) >= 0f ? LeavingWall(corrected, n)
+                    : Vector3.Dot(corrected, n) >= MinBounceSpeed ? corrected : corrected - Vector3.Dot(corrected, n) * n;
             }
         }
 
         Vector3 offset = (CenterOf(i) - frame.Origin).ToVector3();
         Vector3 carried = frame.PointVelocity(offset);
+        if (outcome != CollisionOutcome.TakeOff && !TouchesSurface(i, c.Surface, time))
+        {
+            // The collision played against the contact plane; pushed along it (out of a pending surface) the body can
+            // have left the collider's face: nothing holds it there, so it falls.
+            velocityOut = outcome == CollisionOutcome.Slide ? velocityOut : Vector3.Zero;
+            outcome = CollisionOutcome.TakeOff;
+        }
+
         switch (outcome)
         {
             case CollisionOutcome.Rest:
@@ -407,6 +425,29 @@ public sealed partial class CartoonWorld
         lift.Surface = RebasedSurface(takeOff, CenterOf(i) - offset, time);
         lift.Normal = n;
         lift.Collider = collider;
+    }
+
+    /// <summary>A velocity leaving a wall or ceiling (normal <paramref name="n"/>) at no less than the bounce floor.</summary>
+    private static Vector3 LeavingWall(Vector3 velocity, Vector3 n)
+    {
+        float vn = Vector3.Dot(velocity, n);
+        return vn >= MinBounceSpeed ? velocity : velocity + (MinBounceSpeed - vn) * n;
+    }
+
+    /// <summary>A supporting surface farther than this from the body (m) does not hold it at the end of a collision.</summary>
+    private const float SupportReach = 1e-4f;
+
+    /// <summary>True unless <paramref name="surface"/> is a collider that body <paramref name="i"/> (its pose is at <paramref name="time"/>) no longer touches.</summary>
+    private bool TouchesSurface(int i, in Surface surface, double time)
+    {
+        if (surface.Kind != SurfaceKind.Collider || surface.IsBody || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
+        {
+            // A half-space is its own plane; a frame has no extent to leave.
+            return true;
+        }
+
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        return ColliderDistance(i, pose, surface.Index, time, out _, out _) <= SupportReach;
     }
 
     /// <summary>
