@@ -18,8 +18,9 @@ namespace CartoonSim;
 /// routine's float and double operations in the same order (no fused multiply-add, the same square roots and
 /// divisions), so the results are bit-identical whichever width advances a body: the choice depends on where a body
 /// sits in its run, never on its results. The hold speed, the forward-sign flip and the segment re-base are lane
-/// masks; the one rare branch the vectors do not follow, a path through its apex within the step
-/// (<see cref="Alignment.AlignAlongPath"/>), is redone by the scalar code for the lanes that take it. The pose at the
+/// masks; the rare branches the vectors do not follow (<see cref="Alignment.AlignAlongPath"/>: a path through its apex
+/// within the step, a steep path near its apex) are redone by the scalar code for the lanes that may take them
+/// (<see cref="AlongPathLanes512"/>). The pose at the
 /// step start is captured into <c>_previous</c> in the same pass (transposed with AVX-512 permutes, or per body).
 /// </summary>
 public sealed partial class CartoonWorld
@@ -273,9 +274,9 @@ public sealed partial class CartoonWorld
             Vector512<float> k = Vector512.LoadUnsafe(ref kstr, lo) * speed;
             (((k * Vector512.LoadUnsafe(ref smax, lo)) + one) / (k + one)).StoreUnsafe(ref st, lo);
 
-            // Alignment along the path: lanes whose path passes its apex in the step are finished by the scalar code.
+            // Alignment along the path: lanes through their apex in the step, or steep and near it, are redone by the scalar code.
             Vector512<float> fx = Vector512.LoadUnsafe(ref vx, lo), fy = Vector512.LoadUnsafe(ref vy, lo), fz = Vector512.LoadUnsafe(ref vz, lo);
-            uint apexLanes = gg > 0f ? ApexLanes512(fx, fy, fz, wx, wy, wz, _gravity, gg) : 0u;
+            uint scalarLanes = gg > 0f ? AlongPathLanes512(fx, fy, fz, wx, wy, wz, _gravity, gg) : 0u;
 
             // Align with the new velocity: the minimal rotation of the principal axis onto it (Alignment.Align).
             Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
@@ -316,9 +317,9 @@ public sealed partial class CartoonWorld
             }
 
             // Last, so that no vector is live across the call (the call would spill every one of them).
-            if (apexLanes != 0)
+            if (scalarLanes != 0)
             {
-                AlignThroughApex(i, apexLanes, px, py, pz, pw, sign, fx, fy, fz);
+                RealignAlongPath(i, scalarLanes, px, py, pz, pw, sign, fx, fy, fz);
             }
         }
 
@@ -371,14 +372,7 @@ public sealed partial class CartoonWorld
             (((k * Vector256.LoadUnsafe(ref smax, lo)) + one) / (k + one)).StoreUnsafe(ref st, lo);
 
             Vector256<float> fx = Vector256.LoadUnsafe(ref vx, lo), fy = Vector256.LoadUnsafe(ref vy, lo), fz = Vector256.LoadUnsafe(ref vz, lo);
-            uint apexLanes = 0;
-            if (gg > 0f)
-            {
-                Vector256<float> ggV = Vector256.Create(gg);
-                Vector256<float> span = ((((wx - fx) * gx) + ((wy - fy) * gy)) + ((wz - fz) * gz)) / ggV;
-                Vector256<float> apex = ((((fx * gx) + (fy * gy)) + (fz * gz)) ^ signBit) / ggV;
-                apexLanes = Vector256.GreaterThan(apex, Vector256<float>.Zero).ExtractMostSignificantBits() & Vector256.LessThanOrEqual(apex, span).ExtractMostSignificantBits();
-            }
+            uint scalarLanes = gg > 0f ? AlongPathLanes256(fx, fy, fz, wx, wy, wz, _gravity, gg) : 0u;
 
             Vector256<float> px = Vector256.LoadUnsafe(ref qxr, lo), py = Vector256.LoadUnsafe(ref qyr, lo);
             Vector256<float> pz = Vector256.LoadUnsafe(ref qzr, lo), pw = Vector256.LoadUnsafe(ref qwr, lo);
@@ -440,9 +434,9 @@ public sealed partial class CartoonWorld
             }
 
             // Last, so that no vector is live across the call (the call would spill every one of them).
-            if (apexLanes != 0)
+            if (scalarLanes != 0)
             {
-                AlignThroughApex(i, apexLanes, px.ToVector512Unsafe(), py.ToVector512Unsafe(), pz.ToVector512Unsafe(), pw.ToVector512Unsafe(), sign.ToVector512Unsafe(), fx.ToVector512Unsafe(), fy.ToVector512Unsafe(), fz.ToVector512Unsafe());
+                RealignAlongPath(i, scalarLanes, px.ToVector512Unsafe(), py.ToVector512Unsafe(), pz.ToVector512Unsafe(), pw.ToVector512Unsafe(), sign.ToVector512Unsafe(), fx.ToVector512Unsafe(), fy.ToVector512Unsafe(), fz.ToVector512Unsafe());
             }
         }
 
@@ -494,26 +488,61 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// True for the lanes whose path from velocity (<paramref name="fx"/>, ..) to (<paramref name="tx"/>, ..) under
-    /// gravity <paramref name="g"/> passes its apex, where <see cref="Alignment.AlignAlongPath"/> takes a branch the
-    /// vector code does not (same operations; <paramref name="gg"/> = |g|² must be &gt; 0).
+    /// The lanes whose stretch of path from velocity (<paramref name="fx"/>, ..) to (<paramref name="tx"/>, ..) under
+    /// gravity <paramref name="g"/> (<paramref name="gg"/> = |g|², must be &gt; 0) <see cref="Alignment.AlignAlongPath"/>
+    /// may align otherwise than <see cref="Alignment.Align"/> onto the end velocity, so the scalar code must redo them:
+    /// the path passes its apex in the stretch, or it is steep (speed across gravity under
+    /// <see cref="Alignment.SteepSpeed"/>) and ends inside its window (speed along gravity under the window, which is
+    /// never above SteepSpeed). Both steep tests keep a margin (1.5 × SteepSpeed and 1e-5 of the speed), so a lane the
+    /// scalar rule treats as steep is never missed whatever the round-off; lanes taken by the margin only cost a
+    /// scalar call that gives the same result.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    internal static uint ApexLanes512(Vector512<float> fx, Vector512<float> fy, Vector512<float> fz, Vector512<float> tx, Vector512<float> ty, Vector512<float> tz, Vector3 g, float gg)
+    internal static uint AlongPathLanes512(Vector512<float> fx, Vector512<float> fy, Vector512<float> fz, Vector512<float> tx, Vector512<float> ty, Vector512<float> tz, Vector3 g, float gg)
     {
         Vector512<float> gx = Vector512.Create(g.X), gy = Vector512.Create(g.Y), gz = Vector512.Create(g.Z), ggV = Vector512.Create(gg);
+        Vector512<float> along = ((fx * gx) + (fy * gy)) + (fz * gz);
         Vector512<float> span = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz)) / ggV;
-        Vector512<float> apex = ((((fx * gx) + (fy * gy)) + (fz * gz)) ^ Vector512.Create(-0f)) / ggV;
-        return (uint)(Vector512.GreaterThan(apex, Vector512<float>.Zero) & Vector512.LessThanOrEqual(apex, span)).ExtractMostSignificantBits();
+        Vector512<float> apex = (along ^ Vector512.Create(-0f)) / ggV;
+        Vector512<float> lanes = Vector512.GreaterThan(apex, Vector512<float>.Zero) & Vector512.LessThanOrEqual(apex, span);
+        // Steep: |from across g|² < (1.5 S)² + 1e-10 |from|², with S² = gg / MaxApexTurnRate².
+        Vector512<float> reach = Vector512.Create(gg * (2.25f / (Alignment.MaxApexTurnRate * Alignment.MaxApexTurnRate)));
+        Vector512<float> c = along / ggV;
+        Vector512<float> ax = fx - (gx * c), ay = fy - (gy * c), az = fz - (gz * c);
+        Vector512<float> margin = Vector512.Create(1e-10f);
+        Vector512<float> steep = Vector512.LessThan(((ax * ax) + (ay * ay)) + (az * az), reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz))));
+        // In the window: (to . g)² / gg < (1.5 S)² + 1e-10 |to|².
+        Vector512<float> alongTo = ((tx * gx) + (ty * gy)) + (tz * gz);
+        Vector512<float> inside = Vector512.LessThan(alongTo * alongTo, ggV * (reach + (margin * (((tx * tx) + (ty * ty)) + (tz * tz)))));
+        return (uint)(lanes | (steep & inside)).ExtractMostSignificantBits();
+    }
+
+    /// <summary><see cref="AlongPathLanes512"/> at 8 lanes (the same operations).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static uint AlongPathLanes256(Vector256<float> fx, Vector256<float> fy, Vector256<float> fz, Vector256<float> tx, Vector256<float> ty, Vector256<float> tz, Vector3 g, float gg)
+    {
+        Vector256<float> gx = Vector256.Create(g.X), gy = Vector256.Create(g.Y), gz = Vector256.Create(g.Z), ggV = Vector256.Create(gg);
+        Vector256<float> along = ((fx * gx) + (fy * gy)) + (fz * gz);
+        Vector256<float> span = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz)) / ggV;
+        Vector256<float> apex = (along ^ Vector256.Create(-0f)) / ggV;
+        Vector256<float> lanes = Vector256.GreaterThan(apex, Vector256<float>.Zero) & Vector256.LessThanOrEqual(apex, span);
+        Vector256<float> reach = Vector256.Create(gg * (2.25f / (Alignment.MaxApexTurnRate * Alignment.MaxApexTurnRate)));
+        Vector256<float> c = along / ggV;
+        Vector256<float> ax = fx - (gx * c), ay = fy - (gy * c), az = fz - (gz * c);
+        Vector256<float> margin = Vector256.Create(1e-10f);
+        Vector256<float> steep = Vector256.LessThan(((ax * ax) + (ay * ay)) + (az * az), reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz))));
+        Vector256<float> alongTo = ((tx * gx) + (ty * gy)) + (tz * gz);
+        Vector256<float> inside = Vector256.LessThan(alongTo * alongTo, ggV * (reach + (margin * (((tx * tx) + (ty * ty)) + (tz * tz)))));
+        return (lanes | (steep & inside)).ExtractMostSignificantBits();
     }
 
     /// <summary>
-    /// Redoes the alignment of the <paramref name="lanes"/> of the block at <paramref name="first"/> whose path passes
-    /// its apex in the step, with the scalar <see cref="Alignment.AlignAlongPath"/> from the lane's orientation, sign
+    /// Redoes the alignment of the <paramref name="lanes"/> of the block at <paramref name="first"/> found by
+    /// <see cref="AlongPathLanes512"/> (through or steep near the apex), with the scalar <see cref="Alignment.AlignAlongPath"/> from the lane's orientation, sign
     /// and velocity at the step start (<paramref name="qx"/>.. <paramref name="fz"/>) to its new velocity (stored).
     /// </summary>
     [MethodImpl(MethodImplOptions.NoInlining)]
-    private void AlignThroughApex(int first, uint lanes, Vector512<float> qx, Vector512<float> qy, Vector512<float> qz, Vector512<float> qw, Vector512<float> sign, Vector512<float> fx, Vector512<float> fy, Vector512<float> fz)
+    private void RealignAlongPath(int first, uint lanes, Vector512<float> qx, Vector512<float> qy, Vector512<float> qz, Vector512<float> qw, Vector512<float> sign, Vector512<float> fx, Vector512<float> fy, Vector512<float> fz)
     {
         while (lanes != 0)
         {

@@ -34,6 +34,26 @@ public class FreePassTests
     }
 
     [Test]
+    [CancelAfter(240_000)]
+    public void FreePass_EqualsTheScalarStepBitForBit_ForSteepThrows()
+    {
+        // Every body a steep throw (vertical, at the edge of the steep speed, or up to twice it) passing its apex in
+        // the run, under every gravity of the generator: the lanes the steep-path rule leans must all be redone.
+        long clear = 0, compared = 0;
+        var gate = new object();
+        FreeWorldGen.SteepWorld(400).Sample(spec =>
+        {
+            (long c, long n) = CompareWidths(spec);
+            lock (gate)
+            {
+                clear += c;
+                compared += n;
+            }
+        }, iter: 60, print: spec => spec.ToString());
+        Assert.That(clear, Is.GreaterThan(compared / 2), $"{clear} of {compared} body-steps were clear");
+    }
+
+    [Test]
     public void FreePass_EqualsTheScalarStep_ThroughApexHoldAndRebase()
     {
         // One world per branch, many bodies each, so every vector block holds lanes that take the branch.
@@ -42,6 +62,8 @@ public class FreePassTests
             new FreeWorldSpec(new Vector3(0f, -9.81f, 0f), 1000, 11, false, 1f / 60f, 120, 0.0, 0f),
             new FreeWorldSpec(Vector3.Zero, 1000, 12, false, 1f / 60f, 30, 0.1, 0f),
             new FreeWorldSpec(new Vector3(3f, -9.81f, 1f), 1000, 13, true, 0.5f, 80, 0.2, 250_000f),
+            new FreeWorldSpec(new Vector3(0f, -9.81f, 0f), 1000, 14, false, 1f / 60f, 120, 0.0, 0f, FlightKind.Steep),
+            new FreeWorldSpec(new Vector3(2f, -7f, 5f), 1000, 15, false, 1f / 240f, 200, 0.1, 3e5f, FlightKind.Steep),
         };
         foreach (FreeWorldSpec spec in specs)
         {
@@ -51,7 +73,7 @@ public class FreePassTests
     }
 
     [Test]
-    public void FreePass_TakesTheApexAndRebaseBranches_InTheBranchWorlds()
+    public void FreePass_TakesTheApexSteepAndRebaseBranches_InTheBranchWorlds()
     {
         // The branch worlds above are only a test of the rare branches if those branches happen in them.
         var apex = new FreeWorldSpec(new Vector3(0f, -9.81f, 0f), 1000, 11, false, 1f / 60f, 120, 0.0, 0f);
@@ -78,6 +100,21 @@ public class FreePassTests
 
         Assert.That(flips, Is.GreaterThan(50), "apex flips");
         Assert.That(rebased, Is.GreaterThan(50), "re-based segments");
+
+        // The steep world leans its bodies' axes off their velocity near the apex (the steep-path rule at work).
+        var steep = new FreeWorldSpec(new Vector3(0f, -9.81f, 0f), 1000, 14, false, 1f / 60f, 120, 0.0, 0f, FlightKind.Steep);
+        (CartoonWorld steepWorld, List<BodyId> steepBodies) = steep.Build();
+        int leaning = 0;
+        for (int s = 0; s < steep.Steps; s++)
+        {
+            steepWorld.Step(steep.Dt);
+            foreach (BodyId b in steepBodies)
+            {
+                leaning += FreeWorldGen.Leans(steepWorld, b) ? 1 : 0;
+            }
+        }
+
+        Assert.That(leaning, Is.GreaterThan(1000), "body-steps leaning off the velocity");
     }
 
     /// <summary>Steps the spec's world at every width side by side; throws at the first bit that differs. Returns (clear body-steps, body-steps).</summary>
