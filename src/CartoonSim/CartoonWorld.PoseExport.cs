@@ -282,26 +282,30 @@ public sealed partial class CartoonWorld
         new(new Vector3((float)_cx[i], (float)_cy[i], (float)_cz[i]), new Quaternion(_qx[i], _qy[i], _qz[i], _qw[i]), _stretch[i], BodyMode.FreeSpace, _deformation);
 
     /// <summary><see cref="GetPose(BodyId)"/> of live body <paramref name="i"/>.</summary>
-    private BodyPose CurrentPose(int i) => new(PublishedCenter(i), OrientationOf(i), _stretch[i], _body[i].Mode, _deformation);
+    private BodyPose CurrentPose(int i) => IsDrivenIndex(i) ? DrivenPose(i) : new(PublishedCenter(i), OrientationOf(i), _stretch[i], _body[i].Mode, _deformation);
 
     /// <summary>
     /// True when <see cref="BodyPose"/> is laid out as the vector copy writes it: centre (3 floats) at 0, orientation
-    /// (4 floats) at 12, stretch at 28, mode and deformation (a byte each) at 32 and 33, 36 bytes in all.
+    /// (4 floats) at 12, stretch at 28, mode and deformation (a byte each) at 32 and 33, shape rotation (4 floats) at
+    /// 36, 52 bytes in all.
     /// </summary>
     private static readonly bool BodyPoseLayout = CheckBodyPoseLayout();
 
+    /// <summary>True when both records the vector code writes (<see cref="BodyPose"/>, <c>PoseSample</c>) have the layout it assumes (tests: otherwise the vector copies silently fall back to per body).</summary>
+    internal static bool VectorLayoutsHold => BodyPoseLayout && PoseSampleLayout;
+
     private static bool CheckBodyPoseLayout()
     {
-        if (Unsafe.SizeOf<BodyPose>() != 36)
+        if (Unsafe.SizeOf<BodyPose>() != 52)
         {
             return false;
         }
 
-        var probe = new BodyPose(new Vector3(1f, 2f, 3f), new Quaternion(4f, 5f, 6f, 7f), 8f, BodyMode.Slide, DeformationMode.Planar);
+        var probe = new BodyPose(new Vector3(1f, 2f, 3f), new Quaternion(4f, 5f, 6f, 7f), 8f, BodyMode.Slide, DeformationMode.Planar, new Quaternion(10f, 11f, 12f, 13f));
         ref float f = ref Unsafe.As<BodyPose, float>(ref probe);
-        for (int k = 0; k < 8; k++)
+        for (int k = 0; k < 13; k++)
         {
-            if (Unsafe.Add(ref f, k) != k + 1)
+            if (k != 8 && Unsafe.Add(ref f, k) != k + 1)
             {
                 return false;
             }
@@ -314,7 +318,7 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// 16 poses given one vector per component into <paramref name="dst"/>..+15: centre, orientation and stretch are
     /// transposed into one 32-byte row per body (three rounds of 8 shuffles), each followed by the mode (free space)
-    /// and deformation bytes.
+    /// and deformation bytes and the identity shape rotation.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private static void WritePoses512(ref BodyPose dst, DeformationMode deformation, Vector512<float> f0, Vector512<float> f1, Vector512<float> f2, Vector512<float> f3, Vector512<float> f4, Vector512<float> f5, Vector512<float> f6, Vector512<float> f7)
@@ -341,14 +345,14 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Stores the poses of bodies <paramref name="k"/>, 4 + k, 8 + k and 12 + k of a block, given the first and second
     /// halves of their rows (body 4g + k in 128-bit lane g of <paramref name="u"/> and <paramref name="v"/>) and the
-    /// mode-and-deformation dword.
+    /// mode-and-deformation dword (each record then ends with the identity shape rotation).
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private static void StorePoses(ref float dst, nuint k, Vector512<float> u, Vector512<float> v, uint tail)
     {
         Vector512<float> low = Avx512F.PermuteVar16x32x2(u, Vector512.Create(0, 1, 2, 3, 16, 17, 18, 19, 4, 5, 6, 7, 20, 21, 22, 23), v);
         Vector512<float> high = Avx512F.PermuteVar16x32x2(u, Vector512.Create(8, 9, 10, 11, 24, 25, 26, 27, 12, 13, 14, 15, 28, 29, 30, 31), v);
-        const nuint stride = 9;
+        const nuint stride = 13;
         low.GetLower().StoreUnsafe(ref dst, k * stride);
         low.GetUpper().StoreUnsafe(ref dst, (4 + k) * stride);
         high.GetLower().StoreUnsafe(ref dst, (8 + k) * stride);
@@ -358,6 +362,11 @@ public sealed partial class CartoonWorld
         Unsafe.Add(ref tails, (nint)((4 + k) * stride) + 8) = tail;
         Unsafe.Add(ref tails, (nint)((8 + k) * stride) + 8) = tail;
         Unsafe.Add(ref tails, (nint)((12 + k) * stride) + 8) = tail;
+        Vector128<float> identity = Vector128.Create(0f, 0f, 0f, 1f);
+        identity.StoreUnsafe(ref dst, (k * stride) + 9);
+        identity.StoreUnsafe(ref dst, ((4 + k) * stride) + 9);
+        identity.StoreUnsafe(ref dst, ((8 + k) * stride) + 9);
+        identity.StoreUnsafe(ref dst, ((12 + k) * stride) + 9);
     }
 
     /// <summary>
@@ -368,6 +377,12 @@ public sealed partial class CartoonWorld
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private static Matrix4x4 ModelMatrix(in BodyPose pose)
     {
+        if (!pose.ShapeRotation.IsIdentity)
+        {
+            // A driven body keeping its host's rotation inside the deformation frame (rare): the property's product.
+            return pose.Matrix;
+        }
+
         Quaternion q = pose.Orientation;
         Vector3 s = pose.Scale;
         Vector3 c = pose.Center;

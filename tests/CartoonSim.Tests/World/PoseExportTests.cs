@@ -89,6 +89,10 @@ public class PoseExportTests
             (Bits(actual.Center.X), Bits(actual.Center.Y), Bits(actual.Center.Z), Bits(actual.Orientation.X), Bits(actual.Orientation.Y), Bits(actual.Orientation.Z), Bits(actual.Orientation.W), Bits(actual.Stretch), actual.Mode, actual.Deformation),
             Is.EqualTo((Bits(expected.Center.X), Bits(expected.Center.Y), Bits(expected.Center.Z), Bits(expected.Orientation.X), Bits(expected.Orientation.Y), Bits(expected.Orientation.Z), Bits(expected.Orientation.W), Bits(expected.Stretch), expected.Mode, expected.Deformation)),
             where);
+        Assert.That(
+            (Bits(actual.ShapeRotation.X), Bits(actual.ShapeRotation.Y), Bits(actual.ShapeRotation.Z), Bits(actual.ShapeRotation.W)),
+            Is.EqualTo((Bits(expected.ShapeRotation.X), Bits(expected.ShapeRotation.Y), Bits(expected.ShapeRotation.Z), Bits(expected.ShapeRotation.W))),
+            where + " (shape rotation)");
     }
 
     private static int Bits(float value) => BitConverter.SingleToInt32Bits(value);
@@ -212,6 +216,106 @@ public class PoseExportTests
 
         Assert.That(rebased, Is.GreaterThan(1000), "segments re-based inside the step (blended from the captured pose)");
         Assert.That(apexes, Is.GreaterThan(100), "paths back through their apex");
+    }
+
+    [Test]
+    public void CopiesAtATime_EqualThePerBodyPoses_ThroughSteepApexes()
+    {
+        // Steep throws only (vertical, at the steep speed's edge, up to twice it): the vector path must hand back every
+        // lane the steep-path rule leans, and only give the plain alignment where the rule does too.
+        var spec = new FreeFlight.FreeWorldSpec(new Vector3(0f, -9.81f, 0f), 800, 22, false, 1f / 60f, 90, 0.02, 0f, FreeFlight.FlightKind.Steep);
+        (CartoonWorld world, List<BodyId> bodies) = spec.Build();
+        var poses = new BodyPose[world.BodyCount];
+        var matrices = new Matrix4x4[world.BodyCount];
+        int leaning = 0;
+        for (int step = 0; step < spec.Steps; step++)
+        {
+            world.Step(spec.Dt);
+            foreach (double time in new[] { world.TimeAt(0.25f), world.TimeAt(0.5f) })
+            {
+                world.CopyPoses(poses, time);
+                world.CopyModelMatrices(matrices, time);
+                for (int k = 0; k < bodies.Count; k++)
+                {
+                    BodyPose pose = world.GetPose(bodies[k], time);
+                    AssertSame(pose, poses[k], $"pose {k} at {time} after step {step}");
+                    AssertSame(pose.Matrix, matrices[k], $"matrix {k} at {time} after step {step}");
+                    leaning += FreeFlight.FreeWorldGen.Leans(world, bodies[k]) ? 1 : 0;
+                }
+            }
+        }
+
+        Assert.That(leaning, Is.GreaterThan(1000), "body-steps whose axis leans off the velocity (the steep rule at work)");
+    }
+
+    [TestCase(true)]
+    [TestCase(false)]
+    public void Copies_EqualThePerBodyPoses_WithDrivenBodies(bool vector)
+    {
+        // Free bodies in whole blocks (the vector path) with driven ones between them, half keeping the host's
+        // rotation (a shape rotation that is not the identity, so their matrices take it first).
+        var world = new CartoonWorld(new WorldDef { BodyCapacity = 16 });
+        var random = new Random(5);
+        var driven = new List<(BodyId Body, Vector3 Velocity, Quaternion Spin)>();
+        for (int i = 0; i < 160; i++)
+        {
+            var position = new Vector3(random.NextSingle() * 40f - 20f, random.NextSingle() * 40f, random.NextSingle() * 40f - 20f);
+            var velocity = new Vector3(random.NextSingle() * 8f - 4f, random.NextSingle() * 8f, random.NextSingle() * 8f - 4f);
+            if (vector ? i % 40 == 17 : i % 3 == 1)
+            {
+                Quaternion tilt = Quaternion.CreateFromAxisAngle(Vector3.Normalize(new Vector3(1f, 2f, 3f)), 0.1f * i);
+                BodyId body = world.CreateDrivenBody(new DrivenBodyDef { Position = position, Velocity = velocity, Orientation = tilt, FollowOrientation = driven.Count % 2 == 0 });
+                driven.Add((body, velocity, tilt));
+            }
+            else
+            {
+                world.CreateBody(new BodyDef { Position = position, Velocity = velocity });
+            }
+        }
+
+        var poses = new BodyPose[world.BodyCount];
+        var matrices = new Matrix4x4[world.BodyCount];
+        int turned = 0;
+        for (int step = 0; step < 30; step++)
+        {
+            float t = (step + 1) / 60f;
+            foreach ((BodyId body, Vector3 velocity, Quaternion tilt) in driven)
+            {
+                Vector3 now = velocity + world.Gravity * t;
+                Quaternion spin = Quaternion.Normalize(Quaternion.CreateFromAxisAngle(Vector3.UnitY, 2f * t) * tilt);
+                BodyPose was = world.GetPose(body);
+                world.Drive(body, was.Center + now / 60f, now, spin);
+            }
+
+            world.Step(1f / 60f);
+            List<BodyId> bodies = BodiesOf(world);
+            foreach (double? time in new double?[] { null, world.TimeAt(0.5f) })
+            {
+                Assert.That(time is null ? world.CopyPoses(poses) : world.CopyPoses(poses, time.Value), Is.EqualTo(bodies.Count));
+                Assert.That(time is null ? world.CopyModelMatrices(matrices) : world.CopyModelMatrices(matrices, time.Value), Is.EqualTo(bodies.Count));
+                for (int k = 0; k < bodies.Count; k++)
+                {
+                    BodyPose pose = time is null ? world.GetPose(bodies[k]) : world.GetPose(bodies[k], time.Value);
+                    AssertSame(pose, poses[k], $"pose {k} at {time} after step {step}");
+                    AssertSame(pose.Matrix, matrices[k], $"matrix {k} at {time} after step {step}");
+                    turned += pose.ShapeRotation.IsIdentity ? 0 : 1;
+                }
+            }
+        }
+
+        Assert.That(turned, Is.GreaterThan(30), "driven bodies with a shape rotation");
+        if (vector)
+        {
+            Assert.That(world.CountClear(world.Time), Is.GreaterThan(world.BodyCount / 2), "most bodies are plain free ones (whole blocks on the vector path)");
+        }
+    }
+
+    [Test]
+    public void VectorCopies_FindTheLayoutTheyWrite_InBodyPoseAndPoseSample()
+    {
+        // A field added to BodyPose or PoseSample turns the 16-wide copies off (they fall back to per body, correct but
+        // slow): the layouts they write must be the ones the records have.
+        Assert.That(CartoonWorld.VectorLayoutsHold, Is.True);
     }
 
     [Test]
