@@ -97,6 +97,49 @@ public sealed class FreeFlightFloorTests
     }
 
     [Test]
+    public void FloorKernels_MatchCartoonWorld_ThroughSteepApexes([ValueSource(nameof(Widths))] SimdWidth width)
+    {
+        // Steep throws (vertical, just either side of the steep speed, up to twice it) passing their apex: the floor
+        // must lean their axes as CartoonSim's steep-path rule does, and must not where the rule does not.
+        var random = new Random(4);
+        float steep = CartoonSim.Model.Alignment.SteepSpeed(9.81f);
+        var bodies = new List<SceneBody>();
+        for (int i = 0; i < 101; i++)
+        {
+            float across = (i % 4) switch { 0 => 0f, 1 => steep * 0.999f, 2 => steep * 1.001f, _ => steep * 2f * random.NextSingle() };
+            float angle = random.NextSingle() * 2f * MathF.PI;
+            var velocity = new Vector3(across * MathF.Cos(angle), 2f + 8f * random.NextSingle(), across * MathF.Sin(angle));
+            var orientation = Quaternion.Normalize(new Quaternion(random.NextSingle(), random.NextSingle(), random.NextSingle(), 1f));
+            bodies.Add(new SceneBody(SceneShape.Sphere(0.5f), new Vector3(i, 0f, 0f), velocity, orientation, CartoonStyle.Figure1, i));
+        }
+
+        var scene = new SceneDef("steep", new Vector3(0f, -9.81f, 0f), DeformationMode.Volume, bodies, []);
+        var soa = new FreeFlightSoA(scene, width);
+        var aos = new FreeFlightAoS(scene);
+        SceneInstance instance = scene.CreateWorld();
+        int leaning = 0;
+        for (int k = 0; k < 150; k++)
+        {
+            soa.Step(Dt);
+            aos.Step(Dt);
+            instance.World.Step(Dt);
+            for (int i = 0; i < soa.Count; i++)
+            {
+                FreeFlightBody b = soa[i];
+                var v = new Vector3(b.VX, b.VY, b.VZ);
+                Vector3 axis = Vector3.Transform(Vector3.UnitX, new Quaternion(b.QX, b.QY, b.QZ, b.QW));
+                leaning += v.Length() > 0.05f && MathF.Abs(Vector3.Dot(Vector3.Normalize(v), axis)) < MathF.Cos(1e-3f) ? 1 : 0;
+            }
+        }
+
+        Errors errors = Compare(instance, i => soa[i]);
+        TestContext.Out.WriteLine($"{width} steep: {errors}, {leaning} leaning body-steps");
+        errors.AssertWithin(Tolerance);
+        Compare(instance, i => aos[i]).AssertWithin(Tolerance);
+        Assert.That(leaning, Is.GreaterThan(300), "body-steps leaning off the velocity (the steep rule at work)");
+    }
+
+    [Test]
     public void FreeFlightSoA_VectorPathsEqualScalarPathBitForBit_After600Steps([Values(SimdWidth.Vector512, SimdWidth.Vector256)] SimdWidth width)
     {
         // Same operations in the same order lane by lane, no fused multiply-add: the results must be identical.

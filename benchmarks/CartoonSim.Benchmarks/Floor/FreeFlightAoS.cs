@@ -12,14 +12,14 @@ namespace CartoonSim.Benchmarks.Floor;
 public sealed class FreeFlightAoS
 {
     private readonly FreeFlightBody[] _bodies;
-    private readonly Vector3 _gravity;
+    private readonly FreeFlightGravity _gravity;
     private readonly SceneDef _scene;
 
     /// <summary>The bodies of <paramref name="scene"/> as a new world would create them at time 0; the scene's colliders are ignored.</summary>
     public FreeFlightAoS(SceneDef scene)
     {
         ArgumentNullException.ThrowIfNull(scene);
-        _gravity = scene.Gravity;
+        _gravity = new FreeFlightGravity(scene.Gravity);
         _scene = scene;
         _bodies = new FreeFlightBody[scene.Bodies.Count];
         for (int i = 0; i < _bodies.Length; i++)
@@ -50,11 +50,11 @@ public sealed class FreeFlightAoS
     public void Step(float dt)
     {
         double end = Time + dt;
-        float gx = _gravity.X, gy = _gravity.Y, gz = _gravity.Z;
+        FreeFlightGravity gravity = _gravity;
         FreeFlightBody[] bodies = _bodies;
         for (int i = 0; i < bodies.Length; i++)
         {
-            bodies[i].Advance(end, gx, gy, gz);
+            bodies[i].Advance(end, gravity);
         }
 
         Time = end;

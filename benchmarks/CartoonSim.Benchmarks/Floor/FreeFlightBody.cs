@@ -1,6 +1,7 @@
 using System;
 using System.Numerics;
 using System.Runtime.CompilerServices;
+using CartoonSim.Model;
 using CartoonSim.Scenes;
 
 namespace CartoonSim.Benchmarks.Floor;
@@ -8,16 +9,19 @@ namespace CartoonSim.Benchmarks.Floor;
 /// <summary>
 /// One body's free-flight state as the floor kernels keep it, and the scalar per-body step: the exact work
 /// CartoonSim's free-flight path does per body and step (ballistic segment in closed form, stretch from speed,
-/// alignment of the principal axis with the velocity by minimal rotation, re-base after 30 s), written out in plain
-/// float and double arithmetic in a fixed operation order that the SIMD kernel repeats lane by lane.
+/// alignment of the principal axis by minimal rotation onto the velocity or, on a steep path near its apex, onto the
+/// leaning target of <see cref="Alignment.AlignAlongPath"/>, re-base after 30 s), written out in plain float and double
+/// arithmetic in a fixed operation order that the SIMD kernel repeats lane by lane. (A non-steep path through its
+/// apex is aligned through the apex direction by CartoonSim: the two turns and the direct one lie in the plane of the
+/// parabola, so they give the same orientation up to round-off and the floor takes the direct one.)
 /// </summary>
 public struct FreeFlightBody
 {
     /// <summary>A segment whose local time exceeds this (s) is re-based at the end of the step.</summary>
     public const float RebaseSeconds = 30f;
 
-    /// <summary>Squared speed (m^2/s^2) below which the direction of travel is undefined and the orientation is held.</summary>
-    public const float HoldSpeedSquared = 1e-8f;
+    /// <summary>Squared speed (m^2/s^2) below which the direction of travel is undefined and the orientation is held (<see cref="Alignment.HoldSpeed"/>²).</summary>
+    public const float HoldSpeedSquared = Alignment.HoldSpeed * Alignment.HoldSpeed;
 
     /// <summary>Centre at <see cref="OriginTime"/> (m).</summary>
     public double OriginX, OriginY, OriginZ;
@@ -81,14 +85,18 @@ public struct FreeFlightBody
             MaxStretch = def.Style.MaxStretch,
             StretchRate = def.Style.StretchRate,
         };
-        body.StretchAndAlign();
+        body.Stretch = body.StretchOf(body.SpeedSquared(body.VX, body.VY, body.VZ));
+        body.Align(body.VX, body.VY, body.VZ);
         return body;
     }
 
-    /// <summary>Moves the body to world time <paramref name="end"/> under gravity (<paramref name="gx"/>, <paramref name="gy"/>, <paramref name="gz"/>).</summary>
+    /// <summary>Moves the body to world time <paramref name="end"/> under <paramref name="gravity"/>.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public void Advance(double end, float gx, float gy, float gz)
+    public void Advance(double end, in FreeFlightGravity gravity)
     {
+        float gx = gravity.X, gy = gravity.Y, gz = gravity.Z;
+        // The velocity at the step start decides whether the path is steep (as AlignAlongPath's from).
+        float fx = VX, fy = VY, fz = VZ;
         float t = (float)(end - OriginTime);
         VX = V0X + (gx * t);
         VY = V0Y + (gy * t);
@@ -100,7 +108,9 @@ public struct FreeFlightBody
         CenterX = OriginX + dx;
         CenterY = OriginY + dy;
         CenterZ = OriginZ + dz;
-        StretchAndAlign();
+        Stretch = StretchOf(SpeedSquared(VX, VY, VZ));
+        Target(fx, fy, fz, gravity, out float ex, out float ey, out float ez);
+        Align(ex, ey, ez);
         if (t > RebaseSeconds)
         {
             OriginX = CenterX;
@@ -113,25 +123,78 @@ public struct FreeFlightBody
         }
     }
 
-    /// <summary>Stretch from the current speed, then the principal axis turned onto the velocity (held below <see cref="HoldSpeedSquared"/>).</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private void StretchAndAlign()
+    private readonly float SpeedSquared(float x, float y, float z) => (x * x) + (y * y) + (z * z);
+
+    /// <summary>The free-space stretch at squared speed <paramref name="speedSq"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private readonly float StretchOf(float speedSq)
     {
-        float speedSq = (VX * VX) + (VY * VY) + (VZ * VZ);
-        float speed = MathF.Sqrt(speedSq);
-        float k = StretchRate * speed;
-        Stretch = ((k * MaxStretch) + 1f) / (k + 1f);
+        float k = StretchRate * MathF.Sqrt(speedSq);
+        return ((k * MaxStretch) + 1f) / (k + 1f);
+    }
+
+    /// <summary>
+    /// The direction the axis follows after a step from velocity (<paramref name="fx"/>, ..) to the current one: the
+    /// velocity, except on a steep path (across gravity under <see cref="Alignment.SteepSpeed"/>, decided from the
+    /// start) inside its window (|along| under sqrt(across |g| / MaxApexTurnRate)), where the across part is scaled
+    /// by (along / window)², as <see cref="Alignment.AlignAlongPath"/> does.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private readonly void Target(float fx, float fy, float fz, in FreeFlightGravity gravity, out float ex, out float ey, out float ez)
+    {
+        ex = VX;
+        ey = VY;
+        ez = VZ;
+        if (!gravity.HasDirection)
+        {
+            return;
+        }
+
+        float gx = gravity.X, gy = gravity.Y, gz = gravity.Z, g = gravity.Length;
+        float c = ((((fx * gx) + (fy * gy)) + (fz * gz)) / g) / g;
+        float ax = fx - (gx * c), ay = fy - (gy * c), az = fz - (gz * c);
+        float acrossSq = ((ax * ax) + (ay * ay)) + (az * az);
+        if (!(acrossSq < gravity.SteepSquared))
+        {
+            return;
+        }
+
+        float along = (((VX * gx) + (VY * gy)) + (VZ * gz)) / g;
+        float d = along / g;
+        float bx = VX - (gx * d), by = VY - (gy * d), bz = VZ - (gz * d);
+        float window = MathF.Sqrt((MathF.Sqrt(acrossSq) * g) / Alignment.MaxApexTurnRate);
+        float u = MathF.Abs(along);
+        if (!(u < window))
+        {
+            return;
+        }
+
+        float k = u / window;
+        float kk = k * k;
+        ex = (gravity.DownX * along) + (bx * kk);
+        ey = (gravity.DownY * along) + (by * kk);
+        ez = (gravity.DownZ * along) + (bz * kk);
+    }
+
+    /// <summary>The principal axis turned onto (<paramref name="ex"/>, <paramref name="ey"/>, <paramref name="ez"/>) by minimal rotation, flipping the forward sign past 90 degrees (held below <see cref="HoldSpeedSquared"/>).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void Align(float ex, float ey, float ez)
+    {
+        float speedSq = SpeedSquared(ex, ey, ez);
         if (speedSq < HoldSpeedSquared)
         {
             return;
         }
+
+        float speed = MathF.Sqrt(speedSq);
 
         float qx = QX, qy = QY, qz = QZ, qw = QW;
         float ax = 1f - (2f * ((qy * qy) + (qz * qz)));
         float ay = 2f * ((qx * qy) + (qw * qz));
         float az = 2f * ((qx * qz) - (qw * qy));
         float scale = Sign / speed;
-        float tx = VX * scale, ty = VY * scale, tz = VZ * scale;
+        float tx = ex * scale, ty = ey * scale, tz = ez * scale;
         float c = (ax * tx) + (ay * ty) + (az * tz);
         if (c < 0f)
         {

@@ -10,9 +10,11 @@ namespace CartoonSim.Benchmarks.Floor;
 /// The free-flight floor: a hand-written structure-of-arrays SIMD kernel doing exactly the per-body free-flight work
 /// of one CartoonSim step (<see cref="FreeFlightBody.Advance"/>, lane by lane, same operation order), with
 /// <see cref="Vector512{T}"/> (16 bodies at a time) when the hardware accelerates it, else <see cref="Vector256{T}"/>
-/// (8 at a time), and the scalar code for the last bodies. Per body it reads 72 bytes (origin, origin time, origin
-/// velocity, orientation, forward sign, s_max, k_str) and writes 60 (centre, velocity, stretch, orientation, forward
-/// sign); every array starts on a 64-byte boundary. What a step of CartoonSim's free-flight path costs at best.
+/// (8 at a time), and the scalar code for the last bodies. Per body it reads 84 bytes (origin, origin time, origin
+/// velocity, velocity at the step start, orientation, forward sign, s_max, k_str) and writes 60 (centre, velocity,
+/// stretch, orientation, forward sign); every array starts on a 64-byte boundary. Every lane takes the steep-path test
+/// of <see cref="Model.Alignment.AlignAlongPath"/>; a block with a steep lane also computes the leaning target and its
+/// length for all 16 (8) lanes and blends them in. What a step of CartoonSim's free-flight path costs at best.
 /// </summary>
 public sealed class FreeFlightSoA
 {
@@ -20,7 +22,7 @@ public sealed class FreeFlightSoA
     private readonly AlignedArray<double> _centerX, _centerY, _centerZ;
     private readonly AlignedArray<float> _v0X, _v0Y, _v0Z, _vX, _vY, _vZ;
     private readonly AlignedArray<float> _qX, _qY, _qZ, _qW, _sign, _stretch, _maxStretch, _stretchRate;
-    private readonly Vector3 _gravity;
+    private readonly FreeFlightGravity _gravity;
     private readonly SceneDef _scene;
 
     /// <summary>
@@ -36,7 +38,7 @@ public sealed class FreeFlightSoA
         }
 
         Width = width != SimdWidth.Auto ? width : Vector512.IsHardwareAccelerated ? SimdWidth.Vector512 : SimdWidth.Vector256;
-        _gravity = scene.Gravity;
+        _gravity = new FreeFlightGravity(scene.Gravity);
         _scene = scene;
         int n = scene.Bodies.Count;
         Count = n;
@@ -94,7 +96,7 @@ public sealed class FreeFlightSoA
         for (int i = first; i < Count; i++)
         {
             FreeFlightBody body = Load(i);
-            body.Advance(end, _gravity.X, _gravity.Y, _gravity.Z);
+            body.Advance(end, _gravity);
             Store(i, body);
         }
 
@@ -115,6 +117,9 @@ public sealed class FreeFlightSoA
         ref float sg = ref _sign.First, st = ref _stretch.First, smax = ref _maxStretch.First, kstr = ref _stretchRate.First;
         Vector512<double> endV = Vector512.Create(end);
         Vector512<float> gx = Vector512.Create(_gravity.X), gy = Vector512.Create(_gravity.Y), gz = Vector512.Create(_gravity.Z);
+        Vector512<float> gLength = Vector512.Create(_gravity.Length), steepSq = Vector512.Create(_gravity.SteepSquared), rate = Vector512.Create(Model.Alignment.MaxApexTurnRate);
+        Vector512<float> downX = Vector512.Create(_gravity.DownX), downY = Vector512.Create(_gravity.DownY), downZ = Vector512.Create(_gravity.DownZ);
+        bool directed = _gravity.HasDirection;
         Vector512<float> oneHalf = Vector512.Create(0.5f), one = Vector512.Create(1f), two = Vector512.Create(2f), three = Vector512.Create(3f);
         Vector512<float> holdSq = Vector512.Create(FreeFlightBody.HoldSpeedSquared), rebase = Vector512.Create(FreeFlightBody.RebaseSeconds);
         Vector512<float> signBit = Vector512.Create(-0f);
@@ -126,6 +131,7 @@ public sealed class FreeFlightSoA
             // Ballistic segment: local time in double, then float; centre = origin (double) + float displacement.
             Vector512<float> t = Vector512.Narrow(endV - Vector512.LoadUnsafe(ref ot, lo), endV - Vector512.LoadUnsafe(ref ot, hi));
             Vector512<float> ux = Vector512.LoadUnsafe(ref v0x, lo), uy = Vector512.LoadUnsafe(ref v0y, lo), uz = Vector512.LoadUnsafe(ref v0z, lo);
+            Vector512<float> fx = Vector512.LoadUnsafe(ref vx, lo), fy = Vector512.LoadUnsafe(ref vy, lo), fz = Vector512.LoadUnsafe(ref vz, lo);
             Vector512<float> wx = ux + (gx * t), wy = uy + (gy * t), wz = uz + (gz * t);
             Vector512<float> ht = oneHalf * t;
             (Vector512<double> dxLo, Vector512<double> dxHi) = Vector512.Widen((ux + (ht * gx)) * t);
@@ -147,15 +153,42 @@ public sealed class FreeFlightSoA
             Vector512<float> k = Vector512.LoadUnsafe(ref kstr, lo) * speed;
             (((k * Vector512.LoadUnsafe(ref smax, lo)) + one) / (k + one)).StoreUnsafe(ref st, lo);
 
-            // Alignment: principal axis of q onto the velocity (times the forward sign) by the half-vector rotation.
+            // The target: the velocity, or on a steep path (decided from the step start) inside its window the velocity
+            // with its across part scaled by (along / window)^2 (FreeFlightBody.Target).
+            Vector512<float> ex = wx, ey = wy, ez = wz, targetSq = speedSq, targetSpeed = speed;
+            if (directed)
+            {
+                Vector512<float> cf = ((((fx * gx) + (fy * gy)) + (fz * gz)) / gLength) / gLength;
+                Vector512<float> afx = fx - (gx * cf), afy = fy - (gy * cf), afz = fz - (gz * cf);
+                Vector512<float> acrossSq = ((afx * afx) + (afy * afy)) + (afz * afz);
+                Vector512<float> steep = Vector512.LessThan(acrossSq, steepSq);
+                if (steep != Vector512<float>.Zero)
+                {
+                    Vector512<float> along = (((wx * gx) + (wy * gy)) + (wz * gz)) / gLength;
+                    Vector512<float> d = along / gLength;
+                    Vector512<float> bx = wx - (gx * d), by = wy - (gy * d), bz = wz - (gz * d);
+                    Vector512<float> window = Vector512.Sqrt((Vector512.Sqrt(acrossSq) * gLength) / rate);
+                    Vector512<float> u = Vector512.Abs(along);
+                    Vector512<float> lean = steep & Vector512.LessThan(u, window);
+                    Vector512<float> kw = u / window;
+                    Vector512<float> kk = kw * kw;
+                    ex = Vector512.ConditionalSelect(lean, (downX * along) + (bx * kk), wx);
+                    ey = Vector512.ConditionalSelect(lean, (downY * along) + (by * kk), wy);
+                    ez = Vector512.ConditionalSelect(lean, (downZ * along) + (bz * kk), wz);
+                    targetSq = (ex * ex) + (ey * ey) + (ez * ez);
+                    targetSpeed = Vector512.Sqrt(targetSq);
+                }
+            }
+
+            // Alignment: principal axis of q onto the target (times the forward sign) by the half-vector rotation.
             Vector512<float> px = Vector512.LoadUnsafe(ref qx, lo), py = Vector512.LoadUnsafe(ref qy, lo);
             Vector512<float> pz = Vector512.LoadUnsafe(ref qz, lo), pw = Vector512.LoadUnsafe(ref qw, lo);
             Vector512<float> ax = one - (two * ((py * py) + (pz * pz)));
             Vector512<float> ay = two * ((px * py) + (pw * pz));
             Vector512<float> az = two * ((px * pz) - (pw * py));
             Vector512<float> sign = Vector512.LoadUnsafe(ref sg, lo);
-            Vector512<float> scale = sign / speed;
-            Vector512<float> tx = wx * scale, ty = wy * scale, tz = wz * scale;
+            Vector512<float> scale = sign / targetSpeed;
+            Vector512<float> tx = ex * scale, ty = ey * scale, tz = ez * scale;
             Vector512<float> c = (ax * tx) + (ay * ty) + (az * tz);
             // A turn of more than 90 degrees flips the forward sign instead: negate sign, target and cosine.
             Vector512<float> flip = Vector512.LessThan(c, Vector512<float>.Zero) & signBit;
@@ -176,7 +209,7 @@ public sealed class FreeFlightSoA
             Vector512<float> nw = (rw * pw) - ((rx * px) + (ry * py) + (rz * pz));
             Vector512<float> renorm = oneHalf * (three - ((nx * nx) + (ny * ny) + (nz * nz) + (nw * nw)));
             // Below the hold speed the orientation and sign are kept.
-            Vector512<float> held = Vector512.LessThan(speedSq, holdSq);
+            Vector512<float> held = Vector512.LessThan(targetSq, holdSq);
             Vector512.ConditionalSelect(held, px, nx * renorm).StoreUnsafe(ref qx, lo);
             Vector512.ConditionalSelect(held, py, ny * renorm).StoreUnsafe(ref qy, lo);
             Vector512.ConditionalSelect(held, pz, nz * renorm).StoreUnsafe(ref qz, lo);
@@ -207,6 +240,9 @@ public sealed class FreeFlightSoA
         ref float sg = ref _sign.First, st = ref _stretch.First, smax = ref _maxStretch.First, kstr = ref _stretchRate.First;
         Vector256<double> endV = Vector256.Create(end);
         Vector256<float> gx = Vector256.Create(_gravity.X), gy = Vector256.Create(_gravity.Y), gz = Vector256.Create(_gravity.Z);
+        Vector256<float> gLength = Vector256.Create(_gravity.Length), steepSq = Vector256.Create(_gravity.SteepSquared), rate = Vector256.Create(Model.Alignment.MaxApexTurnRate);
+        Vector256<float> downX = Vector256.Create(_gravity.DownX), downY = Vector256.Create(_gravity.DownY), downZ = Vector256.Create(_gravity.DownZ);
+        bool directed = _gravity.HasDirection;
         Vector256<float> oneHalf = Vector256.Create(0.5f), one = Vector256.Create(1f), two = Vector256.Create(2f), three = Vector256.Create(3f);
         Vector256<float> holdSq = Vector256.Create(FreeFlightBody.HoldSpeedSquared), rebase = Vector256.Create(FreeFlightBody.RebaseSeconds);
         Vector256<float> signBit = Vector256.Create(-0f);
@@ -218,6 +254,7 @@ public sealed class FreeFlightSoA
             // Ballistic segment: local time in double, then float; centre = origin (double) + float displacement.
             Vector256<float> t = Vector256.Narrow(endV - Vector256.LoadUnsafe(ref ot, lo), endV - Vector256.LoadUnsafe(ref ot, hi));
             Vector256<float> ux = Vector256.LoadUnsafe(ref v0x, lo), uy = Vector256.LoadUnsafe(ref v0y, lo), uz = Vector256.LoadUnsafe(ref v0z, lo);
+            Vector256<float> fx = Vector256.LoadUnsafe(ref vx, lo), fy = Vector256.LoadUnsafe(ref vy, lo), fz = Vector256.LoadUnsafe(ref vz, lo);
             Vector256<float> wx = ux + (gx * t), wy = uy + (gy * t), wz = uz + (gz * t);
             Vector256<float> ht = oneHalf * t;
             (Vector256<double> dxLo, Vector256<double> dxHi) = Vector256.Widen((ux + (ht * gx)) * t);
@@ -239,15 +276,42 @@ public sealed class FreeFlightSoA
             Vector256<float> k = Vector256.LoadUnsafe(ref kstr, lo) * speed;
             (((k * Vector256.LoadUnsafe(ref smax, lo)) + one) / (k + one)).StoreUnsafe(ref st, lo);
 
-            // Alignment: principal axis of q onto the velocity (times the forward sign) by the half-vector rotation.
+            // The target: the velocity, or on a steep path (decided from the step start) inside its window the velocity
+            // with its across part scaled by (along / window)^2 (FreeFlightBody.Target).
+            Vector256<float> ex = wx, ey = wy, ez = wz, targetSq = speedSq, targetSpeed = speed;
+            if (directed)
+            {
+                Vector256<float> cf = ((((fx * gx) + (fy * gy)) + (fz * gz)) / gLength) / gLength;
+                Vector256<float> afx = fx - (gx * cf), afy = fy - (gy * cf), afz = fz - (gz * cf);
+                Vector256<float> acrossSq = ((afx * afx) + (afy * afy)) + (afz * afz);
+                Vector256<float> steep = Vector256.LessThan(acrossSq, steepSq);
+                if (steep != Vector256<float>.Zero)
+                {
+                    Vector256<float> along = (((wx * gx) + (wy * gy)) + (wz * gz)) / gLength;
+                    Vector256<float> d = along / gLength;
+                    Vector256<float> bx = wx - (gx * d), by = wy - (gy * d), bz = wz - (gz * d);
+                    Vector256<float> window = Vector256.Sqrt((Vector256.Sqrt(acrossSq) * gLength) / rate);
+                    Vector256<float> u = Vector256.Abs(along);
+                    Vector256<float> lean = steep & Vector256.LessThan(u, window);
+                    Vector256<float> kw = u / window;
+                    Vector256<float> kk = kw * kw;
+                    ex = Vector256.ConditionalSelect(lean, (downX * along) + (bx * kk), wx);
+                    ey = Vector256.ConditionalSelect(lean, (downY * along) + (by * kk), wy);
+                    ez = Vector256.ConditionalSelect(lean, (downZ * along) + (bz * kk), wz);
+                    targetSq = (ex * ex) + (ey * ey) + (ez * ez);
+                    targetSpeed = Vector256.Sqrt(targetSq);
+                }
+            }
+
+            // Alignment: principal axis of q onto the target (times the forward sign) by the half-vector rotation.
             Vector256<float> px = Vector256.LoadUnsafe(ref qx, lo), py = Vector256.LoadUnsafe(ref qy, lo);
             Vector256<float> pz = Vector256.LoadUnsafe(ref qz, lo), pw = Vector256.LoadUnsafe(ref qw, lo);
             Vector256<float> ax = one - (two * ((py * py) + (pz * pz)));
             Vector256<float> ay = two * ((px * py) + (pw * pz));
             Vector256<float> az = two * ((px * pz) - (pw * py));
             Vector256<float> sign = Vector256.LoadUnsafe(ref sg, lo);
-            Vector256<float> scale = sign / speed;
-            Vector256<float> tx = wx * scale, ty = wy * scale, tz = wz * scale;
+            Vector256<float> scale = sign / targetSpeed;
+            Vector256<float> tx = ex * scale, ty = ey * scale, tz = ez * scale;
             Vector256<float> c = (ax * tx) + (ay * ty) + (az * tz);
             // A turn of more than 90 degrees flips the forward sign instead: negate sign, target and cosine.
             Vector256<float> flip = Vector256.LessThan(c, Vector256<float>.Zero) & signBit;
@@ -268,7 +332,7 @@ public sealed class FreeFlightSoA
             Vector256<float> nw = (rw * pw) - ((rx * px) + (ry * py) + (rz * pz));
             Vector256<float> renorm = oneHalf * (three - ((nx * nx) + (ny * ny) + (nz * nz) + (nw * nw)));
             // Below the hold speed the orientation and sign are kept.
-            Vector256<float> held = Vector256.LessThan(speedSq, holdSq);
+            Vector256<float> held = Vector256.LessThan(targetSq, holdSq);
             Vector256.ConditionalSelect(held, px, nx * renorm).StoreUnsafe(ref qx, lo);
             Vector256.ConditionalSelect(held, py, ny * renorm).StoreUnsafe(ref qy, lo);
             Vector256.ConditionalSelect(held, pz, nz * renorm).StoreUnsafe(ref qz, lo);
