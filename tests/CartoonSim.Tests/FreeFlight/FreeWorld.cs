@@ -116,10 +116,11 @@ public static class FreeWorldGen
     private static readonly Gen<Vector3> Gravity = Gen.OneOf(
         Gen.Const(new Vector3(0f, -9.81f, 0f)),
         Gen.Const(Vector3.Zero),
-        // Gravity whose length underflows (below ~1e-19 m/s²) is left out: Alignment.AlignForStart divides by that
-        // length and turns slow bodies' orientations into NaN (a core defect, reported), whatever the free pass does.
         Gen.Select(Gen.Float[-20f, 20f], Gen.Float[-20f, 20f], Gen.Float[-20f, 20f], (x, y, z) => new Vector3(x, y, z)).Where(g => g.Length() >= 1e-3f),
-        Gen.Select(Gen.Float[0.001f, 0.1f], g => new Vector3(0f, -g, 0f)));
+        Gen.Select(Gen.Float[0.001f, 0.1f], g => new Vector3(0f, -g, 0f)),
+        // Gravity whose square underflows or is denormal (|g|² around the 1e-30 below which AlignAlongPath sees no
+        // direction; AlignForStart sees none below 1e-20 m/s²): the lane test must not miss what the scalar rule does.
+        Gen.Select(Gen.Float[1e-24f, 1e-12f], g => new Vector3(0f, -g, 0f)));
 
     /// <summary>Worlds of up to <paramref name="maxBodies"/> bodies, near the origin or up to 10^6 m from it.</summary>
     public static Gen<FreeWorldSpec> World(int maxBodies) =>
