@@ -12,13 +12,15 @@ namespace CartoonSim.Benchmarks.Floor;
 public sealed class FreeFlightAoS
 {
     private readonly FreeFlightBody[] _bodies;
-    private readonly Vector3 _gravity;
+    private readonly FreeFlightGravity _gravity;
+    private readonly SceneDef _scene;
 
     /// <summary>The bodies of <paramref name="scene"/> as a new world would create them at time 0; the scene's colliders are ignored.</summary>
     public FreeFlightAoS(SceneDef scene)
     {
         ArgumentNullException.ThrowIfNull(scene);
-        _gravity = scene.Gravity;
+        _gravity = new FreeFlightGravity(scene.Gravity);
+        _scene = scene;
         _bodies = new FreeFlightBody[scene.Bodies.Count];
         for (int i = 0; i < _bodies.Length; i++)
         {
@@ -35,15 +37,24 @@ public sealed class FreeFlightAoS
     /// <summary>Body <paramref name="index"/>'s state.</summary>
     public ref readonly FreeFlightBody this[int index] => ref _bodies[index];
 
+    /// <summary>Puts every body back at its scene start (position, velocity, orientation) at the current time, as a new world would create it now.</summary>
+    public void Restart()
+    {
+        for (int i = 0; i < _bodies.Length; i++)
+        {
+            _bodies[i] = FreeFlightBody.FromScene(_scene.Bodies[i], Time);
+        }
+    }
+
     /// <summary>Advances every body by <paramref name="dt"/> seconds. Allocates nothing.</summary>
     public void Step(float dt)
     {
         double end = Time + dt;
-        float gx = _gravity.X, gy = _gravity.Y, gz = _gravity.Z;
+        FreeFlightGravity gravity = _gravity;
         FreeFlightBody[] bodies = _bodies;
         for (int i = 0; i < bodies.Length; i++)
         {
-            bodies[i].Advance(end, gx, gy, gz);
+            bodies[i].Advance(end, gravity);
         }
 
         Time = end;
