@@ -27,10 +27,11 @@ public static class PerformanceTable
         ["CollisionHeavyBenchmarks"] = "Collision heavy (floor drop)",
         ["ParallelStepBenchmarks"] = "Parallel step, 100,000 balls in the box (workers)",
         ["DrivenFlightBenchmarks"] = "Driven flight (the host moves the bodies)",
+        ["PoseExportBenchmarks"] = "Bulk pose export (every body's pose into a span)",
     };
 
     /// <summary>The table's order of classes (others follow by name).</summary>
-    private static readonly string[] Order = ["FreeFlightBenchmarks", "DrivenFlightBenchmarks", "BallInBoxBenchmarks", "BodyBodyBoxBenchmarks", "CollisionHeavyBenchmarks", "BreakoutBenchmarks", "ParallelStepBenchmarks"];
+    private static readonly string[] Order = ["FreeFlightBenchmarks", "PoseExportBenchmarks", "DrivenFlightBenchmarks", "BallInBoxBenchmarks", "BodyBodyBoxBenchmarks", "CollisionHeavyBenchmarks", "BreakoutBenchmarks", "ParallelStepBenchmarks"];
 
     private static readonly Dictionary<string, string> ShortScenes = new()
     {
@@ -41,6 +42,7 @@ public static class PerformanceTable
         ["CollisionHeavyBenchmarks"] = "Collision heavy",
         ["ParallelStepBenchmarks"] = "Parallel step",
         ["DrivenFlightBenchmarks"] = "Driven flight",
+        ["PoseExportBenchmarks"] = "Pose export",
     };
 
     /// <summary>The scene's short name, for chart legends.</summary>
