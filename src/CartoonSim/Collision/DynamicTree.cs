@@ -18,7 +18,7 @@ internal interface ITreeQueryCallback
 /// one tree of static colliders; a second tree of moving proxies can later pair bodies with each other through the
 /// same <see cref="Query"/> and the per-proxy <see cref="WasMoved"/> flag.
 /// </summary>
-internal sealed class DynamicTree
+internal sealed partial class DynamicTree
 {
     /// <summary>The null node id.</summary>
     public const int NullNode = -1;

@@ -8,7 +8,7 @@ namespace CartoonSim.Geometry;
 /// An immutable convex polytope computed from a point cloud by quickhull. Its vertices are a subset of the input
 /// points (bit-exact), its triangles are counter-clockwise seen from outside, and coplanar triangles share one face plane.
 /// </summary>
-public sealed class ConvexHull
+public sealed partial class ConvexHull
 {
     // Visibility tolerance, relative to the cloud's largest extent: a point within this of a face plane is "on" it
     // and is not added as a vertex. Input floats carry ~6e-8 relative error, so this sits two decades above it.

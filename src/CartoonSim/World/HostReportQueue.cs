@@ -8,7 +8,7 @@ namespace CartoonSim.World;
 /// during its own step). Adding takes a short lock; the step swaps the two buffers under the same lock and reads its half
 /// alone, so nothing is copied and, once the buffers have grown to the largest burst, nothing is allocated.
 /// </summary>
-internal sealed class HostReportQueue
+internal sealed partial class HostReportQueue
 {
     private readonly object _lock = new();
     private HostReport[] _filling = new HostReport[16];

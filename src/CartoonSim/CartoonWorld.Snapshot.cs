@@ -1,0 +1,220 @@
+using System;
+using System.Buffers;
+using CartoonSim.Snapshots;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// Snapshots of the running world (docs/snapshot-format.md): the complete state, written into the caller's buffer
+/// without allocating, restored bit for bit, and hashed. Continuing a restored world gives exactly the poses and events
+/// the original gives, on the same build and CPU.
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    private static ulong s_fingerprint;
+
+    /// <summary>
+    /// Lists every field of the world's state, once: each call is one section of the snapshot, and the same list
+    /// measures, writes, hashes, validates and reads it. A new field of the state is one more line here (and a new struct
+    /// field in an array listed here needs nothing: arrays are copied as their bytes, and the fingerprint changes).
+    /// </summary>
+    private void VisitState(ref SnapshotCursor s)
+    {
+        // Settings fixed at creation (must match the target world).
+        s.Fixed((int)_deformation, "Deformation");
+        s.Fixed(_maxEventsPerBodyPerStep, "MaxEventsPerBodyPerStep");
+
+        // World scalars.
+        s.Value(ref _worldId);
+        s.Value(ref _gravity);
+        s.Value(ref _time);
+        s.Value(ref _previousTime);
+        s.Value(ref _stepCount);
+        s.Value(ref _stepStart);
+        s.Value(ref _stepDt);
+        s.Value(ref _kinematicMoving);
+        s.Value(ref _colliderEpoch);
+
+        // Bodies: slots, the structure-of-arrays state, the components.
+        s.Capacity(_bodySlots.Length, SnapshotGroup.Bodies);
+        s.Count(ref _bodyHighWater, SnapshotGroup.Bodies);
+        s.Value(ref _bodyFree);
+        s.Value(ref _bodyCount);
+        int n = _bodyHighWater;
+        s.Array(ref _bodySlots, n, SnapshotGroup.Bodies);
+        s.Array(ref _ox, n, SnapshotGroup.Bodies);
+        s.Array(ref _oy, n, SnapshotGroup.Bodies);
+        s.Array(ref _oz, n, SnapshotGroup.Bodies);
+        s.Array(ref _ovx, n, SnapshotGroup.Bodies);
+        s.Array(ref _ovy, n, SnapshotGroup.Bodies);
+        s.Array(ref _ovz, n, SnapshotGroup.Bodies);
+        s.Array(ref _ot, n, SnapshotGroup.Bodies);
+        s.Array(ref _cx, n, SnapshotGroup.Bodies);
+        s.Array(ref _cy, n, SnapshotGroup.Bodies);
+        s.Array(ref _cz, n, SnapshotGroup.Bodies);
+        s.Array(ref _vx, n, SnapshotGroup.Bodies);
+        s.Array(ref _vy, n, SnapshotGroup.Bodies);
+        s.Array(ref _vz, n, SnapshotGroup.Bodies);
+        s.Array(ref _qx, n, SnapshotGroup.Bodies);
+        s.Array(ref _qy, n, SnapshotGroup.Bodies);
+        s.Array(ref _qz, n, SnapshotGroup.Bodies);
+        s.Array(ref _qw, n, SnapshotGroup.Bodies);
+        s.Array(ref _stretch, n, SnapshotGroup.Bodies);
+        s.Array(ref _sign, n, SnapshotGroup.Bodies);
+        s.Array(ref _maxStretch, n, SnapshotGroup.Bodies);
+        s.Array(ref _stretchRate, n, SnapshotGroup.Bodies);
+        s.Array(ref _clearUntil, n, SnapshotGroup.Bodies);
+        s.Array(ref _body, n, SnapshotGroup.Bodies);
+        s.Shapes(ref _shape, n, SnapshotGroup.Bodies);
+        s.Array(ref _collision, n, SnapshotGroup.Bodies);
+        s.Array(ref _pending, n, SnapshotGroup.Bodies);
+        s.Array(ref _rest, n, SnapshotGroup.Bodies);
+        s.Array(ref _lift, n, SnapshotGroup.Bodies);
+        s.Array(ref _slide, n, SnapshotGroup.Bodies);
+        s.Array(ref _previous, n, SnapshotGroup.Bodies);
+        s.Array(ref _driven, Math.Min(_driven.Length, n), SnapshotGroup.None);
+
+        // Colliders: slots, state and shapes, the kinematic and half-space lists, the broadphase tree.
+        s.Capacity(_colliderSlots.Length, SnapshotGroup.Colliders);
+        s.Count(ref _colliderHighWater, SnapshotGroup.Colliders);
+        s.Value(ref _colliderFree);
+        s.Value(ref _colliderCount);
+        int m = _colliderHighWater;
+        s.Array(ref _colliderSlots, m, SnapshotGroup.Colliders);
+        s.Array(ref _colliders, m, SnapshotGroup.Colliders);
+        s.Shapes(ref _colliderShape, m, SnapshotGroup.Colliders);
+        s.Count(ref _kinematicCount, SnapshotGroup.Kinematics);
+        s.Array(ref _kinematic, _kinematicCount, SnapshotGroup.Kinematics);
+        s.Count(ref _halfSpaceCount, SnapshotGroup.HalfSpaces);
+        s.Array(ref _halfSpaces, _halfSpaceCount, SnapshotGroup.HalfSpaces);
+        _tree.VisitState(ref s);
+
+        // What waits for the next step, and what the last step reported.
+        _reports.VisitState(ref s);
+        s.Count(ref _lateCount, SnapshotGroup.LateEvents);
+        s.Array(ref _lateEvents, _lateCount, SnapshotGroup.LateEvents);
+        s.Count(ref _eventCount, SnapshotGroup.Events);
+        s.Array(ref _events, _eventCount, SnapshotGroup.Events);
+        s.End();
+    }
+
+    /// <summary>Bytes <see cref="WriteSnapshot(Span{byte})"/> needs for the world as it is now (allocates nothing).</summary>
+    public int GetSnapshotSize()
+    {
+        ThrowIfStepping(nameof(GetSnapshotSize));
+        var s = SnapshotCursor.Measure();
+        VisitState(ref s);
+        return SnapshotFormat.HeaderSize + s.Position;
+    }
+
+    /// <summary>
+    /// Writes the world's complete running state into <paramref name="destination"/> and returns the bytes written
+    /// (<see cref="GetSnapshotSize"/>). Allocates nothing. Restore it with <see cref="Restore"/> or <see cref="FromSnapshot"/>.
+    /// </summary>
+    /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <see cref="GetSnapshotSize"/>.</exception>
+    public int WriteSnapshot(Span<byte> destination)
+    {
+        int size = GetSnapshotSize();
+        if (destination.Length < size)
+        {
+            throw new ArgumentException($"destination must hold at least {size} bytes (GetSnapshotSize()); got {destination.Length}.", nameof(destination));
+        }
+
+        var s = SnapshotCursor.Write(destination[SnapshotFormat.HeaderSize..size]);
+        VisitState(ref s);
+        SnapshotFormat.WriteHeader(destination, size, LayoutFingerprint(), s.Hash);
+        return size;
+    }
+
+    /// <summary>Writes the world's complete running state into <paramref name="writer"/> (one span of <see cref="GetSnapshotSize"/> bytes) and returns its length.</summary>
+    /// <exception cref="ArgumentNullException"><paramref name="writer"/> is null.</exception>
+    public int WriteSnapshot(IBufferWriter<byte> writer)
+    {
+        ArgumentNullException.ThrowIfNull(writer);
+        int size = GetSnapshotSize();
+        int written = WriteSnapshot(writer.GetSpan(size));
+        writer.Advance(written);
+        return written;
+    }
+
+    /// <summary>
+    /// Replaces this world's state by the snapshot's: bodies, colliders, time, handles (the snapshot's handles are valid
+    /// here afterwards), queued reports and the last step's events. The buffer is checked completely before anything
+    /// changes. Allocates nothing when the world already has room (restoring a snapshot of this same world, as rollback
+    /// does). <see cref="ImpactResponse"/> and <see cref="WorkerCount"/> are this world's own and are kept.
+    /// </summary>
+    /// <exception cref="SnapshotFormatException">The buffer is truncated, corrupted, of another version or build, not a snapshot, or of a world with another deformation mode or event budget; this world is unchanged.</exception>
+    /// <exception cref="InvalidOperationException">Called while <see cref="Step(float)"/> is running.</exception>
+    public void Restore(ReadOnlySpan<byte> snapshot)
+    {
+        ThrowIfStepping(nameof(Restore));
+        ReadOnlySpan<byte> body = SnapshotFormat.CheckHeader(snapshot, LayoutFingerprint());
+        var check = SnapshotCursor.Validate(body);
+        VisitState(ref check);
+        var read = SnapshotCursor.Read(body);
+        VisitState(ref read);
+    }
+
+    /// <summary>Creates a world from a snapshot (its settings, state and handles) that steps with <paramref name="workerCount"/> threads.</summary>
+    /// <exception cref="SnapshotFormatException">The buffer is not a valid snapshot of this build.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="workerCount"/> is not in [1, 64].</exception>
+    public static CartoonWorld FromSnapshot(ReadOnlySpan<byte> snapshot, int workerCount = 1)
+    {
+        if (workerCount < 1 || workerCount > 64)
+        {
+            throw new ArgumentOutOfRangeException(nameof(workerCount), workerCount, "workerCount must be in [1, 64].");
+        }
+
+        ReadOnlySpan<byte> body = SnapshotFormat.CheckHeader(snapshot, LayoutFingerprint());
+        var s = SnapshotCursor.Validate(body);
+        int deformation = s.ReadFixed("Deformation");
+        int budget = s.ReadFixed("MaxEventsPerBodyPerStep");
+        if ((deformation != (int)DeformationMode.Volume && deformation != (int)DeformationMode.Planar) || budget < 1 || budget > 100_000)
+        {
+            throw new SnapshotFormatException(SnapshotFault.Malformed, $"The snapshot's settings are out of range (Deformation {deformation}, MaxEventsPerBodyPerStep {budget}).");
+        }
+
+        var world = new CartoonWorld(new WorldDef
+        {
+            Deformation = (DeformationMode)deformation,
+            MaxEventsPerBodyPerStep = budget,
+            WorkerCount = workerCount,
+            Gravity = System.Numerics.Vector3.Zero,
+            BodyCapacity = 1,
+            ColliderCapacity = 1,
+            EventCapacity = 1,
+        });
+        world.Restore(snapshot);
+        return world;
+    }
+
+    /// <summary>
+    /// A 64-bit hash of the world's complete state (every byte a snapshot stores except capacities), computed without
+    /// allocating: equal states give equal hashes, and a restored world hashes as the original. Compare hashes across
+    /// machines only under the conditions in docs/snapshot-format.md (same build, same CPU features).
+    /// </summary>
+    public ulong ComputeStateHash()
+    {
+        ThrowIfStepping(nameof(ComputeStateHash));
+        var s = SnapshotCursor.StateHash();
+        VisitState(ref s);
+        return s.Hash;
+    }
+
+    /// <summary>The layout fingerprint of this build: the element size of every section, hashed (computed once).</summary>
+    private static ulong LayoutFingerprint()
+    {
+        ulong f = s_fingerprint;
+        if (f == 0)
+        {
+            var world = new CartoonWorld(new WorldDef { BodyCapacity = 1, ColliderCapacity = 1, EventCapacity = 1 });
+            var s = SnapshotCursor.Fingerprint();
+            world.VisitState(ref s);
+            f = s.Hash | 1;
+            s_fingerprint = f;
+        }
+
+        return f;
+    }
+}

@@ -1,0 +1,306 @@
+using System;
+using System.Buffers;
+using System.Buffers.Binary;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using CartoonSim.Snapshots;
+using CartoonSim.World;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Snapshots;
+
+/// <summary>The snapshot format: header, checksum, every kind of bad buffer (the target world untouched), buffers, allocation.</summary>
+public class SnapshotFormatTests
+{
+    /// <summary>A small scene in every mode after a second: a box room, a hull, a kinematic platform, spheres, boxes, a hull body, a driven body.</summary>
+    internal static CartoonWorld Scene(out BodyId[] bodies, DeformationMode deformation = DeformationMode.Volume)
+    {
+        var world = new CartoonWorld(new WorldDef { Deformation = deformation });
+        world.AddCollider(ColliderDef.Floor());
+        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-3f, 0f, 0f)));
+        world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(3f, 0f, 0f)));
+        world.AddCollider(ColliderDef.ConvexHull([new(-0.5f, 0f, -0.5f), new(0.5f, 0f, -0.5f), new(0f, 0f, 0.5f), new(0f, 0.6f, 0f)], new Vector3(1.5f, 0.3f, 0f), Quaternion.Identity));
+        ColliderDef platformDef = ColliderDef.Box(new Vector3(-1.5f, 1f, 0f), new Vector3(0.6f, 0.1f, 0.6f));
+        platformDef.IsKinematic = true;
+        ColliderId platform = world.AddCollider(platformDef);
+        world.SetKinematicVelocity(platform, new Vector3(0.2f, 0.1f, 0f), new Vector3(0f, 0f, 0.5f));
+        var hull = ShapeDef.ConvexHull([new(-0.2f, -0.2f, -0.2f), new(0.25f, -0.2f, -0.2f), new(0f, 0.25f, -0.2f), new(0f, 0f, 0.3f), new(0.1f, 0.1f, 0.1f)]);
+        bodies =
+        [
+            world.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.2f), Position = new Vector3(0f, 2f, 0f), Velocity = new Vector3(1f, 0f, 0f) }),
+            world.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(0.2f, 0.15f, 0.1f)), Position = new Vector3(-1.5f, 2f, 0f), Style = CartoonStyle.Soft }),
+            world.CreateBody(new BodyDef { Shape = hull, Position = new Vector3(1.5f, 2f, 0f), Velocity = new Vector3(-0.5f, 1f, 0f) }),
+            world.CreateBody(new BodyDef { Shape = hull, Position = new Vector3(0.5f, 3f, 0f), Style = CartoonStyle.Stiff }),
+            world.CreateBody(new BodyDef { Shape = ShapeDef.Cylinder(0.15f, 0.3f), Position = new Vector3(2f, 0.5f, 0f), Velocity = new Vector3(-2f, -0.5f, 0f) }),
+            world.CreateDrivenBody(new DrivenBodyDef { Shape = ShapeDef.Sphere(0.25f), Position = new Vector3(-2.5f, 1f, 0f), Velocity = new Vector3(0f, -3f, 0f) }),
+        ];
+        for (int k = 0; k < 60; k++)
+        {
+            world.Drive(bodies[5], new Vector3(-2.5f, MathF.Max(0.25f, 1f - 3f * k / 60f), 0f), new Vector3(0f, k < 15 ? -3f : 0f, 0f));
+            if (k == 15)
+            {
+                world.ReportImpact(bodies[5], new Vector3(-2.5f, 0f, 0f), Vector3.UnitY, new Vector3(0f, -3f, 0f));
+            }
+
+            world.Step(1f / 60f);
+        }
+
+        // Waiting for the next step: a kinematic target, a host contact report.
+        world.MoveKinematic(platform, new Vector3(-1.4f, 1.05f, 0f));
+        world.ReportContact(bodies[5], new Vector3(-2.5f, 0f, 0f), Vector3.UnitY);
+        return world;
+    }
+
+    private static byte[] Snapshot(CartoonWorld world)
+    {
+        byte[] bytes = new byte[world.GetSnapshotSize()];
+        Assert.That(world.WriteSnapshot(bytes), Is.EqualTo(bytes.Length));
+        return bytes;
+    }
+
+    private static void AssertRejected(byte[] bad, SnapshotFault fault, string named)
+    {
+        CartoonWorld target = Scene(out _);
+        target.Step(1f / 60f);
+        ulong before = target.ComputeStateHash();
+        var e = Assert.Throws<SnapshotFormatException>(() => target.Restore(bad))!;
+        Assert.That(e.Fault, Is.EqualTo(fault), e.Message);
+        Assert.That(e.Message, Does.Contain(named));
+        Assert.That(target.ComputeStateHash(), Is.EqualTo(before), "the target world is untouched");
+        Assert.That(() => CartoonWorld.FromSnapshot(bad), Throws.InstanceOf<SnapshotFormatException>().With.Property(nameof(SnapshotFormatException.Fault)).EqualTo(fault));
+    }
+
+    /// <summary>Recomputes the checksum after a deliberate edit of the body (a consistent but wrong buffer).</summary>
+    private static void Reseal(byte[] bytes)
+    {
+        ulong checksum = StateHasher.Hash(bytes.AsSpan(SnapshotFormat.HeaderSize), SnapshotFormat.ChecksumSeed);
+        BinaryPrimitives.WriteUInt64LittleEndian(bytes.AsSpan(24), checksum);
+    }
+
+    [Test]
+    public void Header_StartsWithMagicVersionAndLength_InLittleEndian()
+    {
+        byte[] bytes = Snapshot(Scene(out _));
+        Assert.That(bytes[..4], Is.EqualTo("CSNP"u8.ToArray()));
+        Assert.That(BinaryPrimitives.ReadUInt16LittleEndian(bytes.AsSpan(4)), Is.EqualTo(1));
+        Assert.That(BinaryPrimitives.ReadUInt16LittleEndian(bytes.AsSpan(6)), Is.EqualTo(32));
+        Assert.That(BinaryPrimitives.ReadUInt64LittleEndian(bytes.AsSpan(8)), Is.EqualTo((ulong)bytes.Length));
+        Assert.That(BinaryPrimitives.ReadUInt64LittleEndian(bytes.AsSpan(24)), Is.EqualTo(StateHasher.Hash(bytes.AsSpan(32), SnapshotFormat.ChecksumSeed)));
+        // The first section: tag 1, a 4-byte element, one of them (the deformation mode, Volume = 0).
+        Assert.That(BinaryPrimitives.ReadInt32LittleEndian(bytes.AsSpan(32)), Is.EqualTo(1));
+        Assert.That(BinaryPrimitives.ReadInt32LittleEndian(bytes.AsSpan(36)), Is.EqualTo(4));
+        Assert.That(BinaryPrimitives.ReadInt32LittleEndian(bytes.AsSpan(40)), Is.EqualTo(1));
+    }
+
+    [Test]
+    public void WriteSnapshot_Throws_WhenTheSpanIsTooSmall()
+    {
+        CartoonWorld world = Scene(out _);
+        int size = world.GetSnapshotSize();
+        var e = Assert.Throws<ArgumentException>(() => world.WriteSnapshot(new byte[size - 1]))!;
+        Assert.That(e.ParamName, Is.EqualTo("destination"));
+        Assert.That(e.Message, Does.Contain(size.ToString(System.Globalization.CultureInfo.InvariantCulture)));
+    }
+
+    [Test]
+    public void WriteSnapshot_IntoABufferWriter_GivesTheSpanBytes()
+    {
+        CartoonWorld world = Scene(out _);
+        byte[] direct = Snapshot(world);
+        var writer = new ArrayBufferWriter<byte>();
+        writer.Write(new byte[] { 7, 7, 7 });
+        int written = world.WriteSnapshot(writer);
+        Assert.That(written, Is.EqualTo(direct.Length));
+        Assert.That(writer.WrittenSpan[3..].ToArray(), Is.EqualTo(direct));
+    }
+
+    [Test]
+    public void Restore_Throws_WhenTruncated([Values(0.0, 0.5, 0.999)] double keep)
+    {
+        byte[] bytes = Snapshot(Scene(out _));
+        int length = Math.Max(33, (int)(bytes.Length * keep));
+        AssertRejected(bytes[..length], SnapshotFault.Truncated, "truncated");
+        AssertRejected(bytes[..20], SnapshotFault.Truncated, "header");
+        AssertRejected(bytes[..2], SnapshotFault.Truncated, "header");
+    }
+
+    [Test]
+    public void Restore_Throws_WhenABodyByteIsChanged()
+    {
+        byte[] bytes = Snapshot(Scene(out _));
+        foreach (int at in new[] { 40, bytes.Length / 2, bytes.Length - 1 })
+        {
+            byte[] bad = (byte[])bytes.Clone();
+            bad[at] ^= 0x10;
+            AssertRejected(bad, SnapshotFault.ChecksumMismatch, "checksum");
+        }
+    }
+
+    [Test]
+    public void Restore_Throws_WhenTheVersionIsAnother()
+    {
+        byte[] bytes = Snapshot(Scene(out _));
+        BinaryPrimitives.WriteUInt16LittleEndian(bytes.AsSpan(4), 2);
+        AssertRejected(bytes, SnapshotFault.UnsupportedVersion, "version 2");
+    }
+
+    [Test]
+    public void Restore_Throws_WhenTheLayoutFingerprintIsAnother()
+    {
+        byte[] bytes = Snapshot(Scene(out _));
+        bytes[16] ^= 1;
+        AssertRejected(bytes, SnapshotFault.LayoutMismatch, "another version of CartoonSim");
+    }
+
+    [Test]
+    public void Restore_Throws_WhenTheBufferIsNotASnapshot()
+    {
+        AssertRejected([], SnapshotFault.NotASnapshot, "CSNP");
+        AssertRejected([0x89, (byte)'P', (byte)'N', (byte)'G', 13, 10, 26, 10, 0, 0, 0, 13], SnapshotFault.NotASnapshot, "CSNP");
+        var random = new Random(5);
+        byte[] noise = new byte[4096];
+        random.NextBytes(noise);
+        AssertRejected(noise, SnapshotFault.NotASnapshot, "CSNP");
+    }
+
+    [Test]
+    public void Restore_Throws_WhenASectionIsInconsistentUnderAValidChecksum()
+    {
+        byte[] bytes = Snapshot(Scene(out _));
+
+        // Element size of the first section: 4 → 8.
+        byte[] size = (byte[])bytes.Clone();
+        BinaryPrimitives.WriteInt32LittleEndian(size.AsSpan(36), 8);
+        Reseal(size);
+        AssertRejected(size, SnapshotFault.Malformed, "section 1 (Deformation) has element size 8, expected 4");
+
+        // Tag of the first section.
+        byte[] tag = (byte[])bytes.Clone();
+        BinaryPrimitives.WriteInt32LittleEndian(tag.AsSpan(32), 9);
+        Reseal(tag);
+        AssertRejected(tag, SnapshotFault.Malformed, "has tag 9, expected 1");
+
+        // Trailing bytes inside the given length.
+        byte[] longer = new byte[bytes.Length + 8];
+        bytes.CopyTo(longer, 0);
+        BinaryPrimitives.WriteUInt64LittleEndian(longer.AsSpan(8), (ulong)longer.Length);
+        Reseal(longer);
+        AssertRejected(longer, SnapshotFault.Malformed, "8 bytes after its last section");
+    }
+
+    [Test]
+    public void Restore_Throws_WhenTheTargetHasAnotherDeformationMode()
+    {
+        byte[] planar = Snapshot(Scene(out _, DeformationMode.Planar));
+        CartoonWorld target = Scene(out _);
+        ulong before = target.ComputeStateHash();
+        var e = Assert.Throws<SnapshotFormatException>(() => target.Restore(planar))!;
+        Assert.That(e.Fault, Is.EqualTo(SnapshotFault.IncompatibleWorld));
+        Assert.That(e.Message, Does.Contain("Deformation is 1; the target world's is 0"));
+        Assert.That(target.ComputeStateHash(), Is.EqualTo(before));
+        Assert.That(CartoonWorld.FromSnapshot(planar).Deformation, Is.EqualTo(DeformationMode.Planar));
+    }
+
+    [Test]
+    public void FromSnapshot_Throws_WhenTheWorkerCountIsOutOfRange()
+    {
+        byte[] bytes = Snapshot(Scene(out _));
+        var e = Assert.Throws<ArgumentOutOfRangeException>(() => CartoonWorld.FromSnapshot(bytes, 0))!;
+        Assert.That(e.ParamName, Is.EqualTo("workerCount"));
+    }
+
+    [Test]
+    public void FromSnapshot_KeepsHandlesEventsTimeAndQueuedReports()
+    {
+        CartoonWorld world = Scene(out BodyId[] bodies);
+        CartoonWorld copy = CartoonWorld.FromSnapshot(Snapshot(world));
+        Assert.That(copy.Time, Is.EqualTo(world.Time));
+        Assert.That(copy.StepCount, Is.EqualTo(60));
+        Assert.That(copy.BodyCount, Is.EqualTo(world.BodyCount));
+        Assert.That(copy.QueuedReportCount, Is.EqualTo(1));
+        Assert.That(copy.Events.ToArray(), Is.EqualTo(world.Events.ToArray()));
+        foreach (BodyId body in bodies)
+        {
+            Assert.That(copy.IsValid(body), Is.True);
+            Assert.That(Lockstep.SameBits(copy.GetPose(body), world.GetPose(body)), Is.True, body.ToString());
+            Assert.That(copy.GetShape(body).Kind, Is.EqualTo(world.GetShape(body).Kind));
+        }
+
+        Assert.That(copy.IsDriven(bodies[5]), Is.True);
+        Assert.That(copy.ComputeStateHash(), Is.EqualTo(world.ComputeStateHash()));
+    }
+
+    [Test]
+    public void ComputeStateHash_Differs_WhenOneBodyMovesByOneUlp()
+    {
+        CartoonWorld world = Scene(out BodyId[] bodies);
+        CartoonWorld copy = CartoonWorld.FromSnapshot(Snapshot(world));
+        Vector3 p = copy.GetPose(bodies[0]).Center;
+        copy.SetPosition(bodies[0], new Vector3(p.X, MathF.BitIncrement(p.Y), p.Z));
+        world.SetPosition(bodies[0], p);
+        Assert.That(copy.ComputeStateHash(), Is.Not.EqualTo(world.ComputeStateHash()));
+    }
+
+    [Test]
+    public void PaddingMask_MarksTheFieldBytesOfASlot()
+    {
+        // Slot: int Generation, int NextFree, bool Alive, then 3 bytes of padding.
+        byte[] tile = PaddingMask<Slot>.Tile;
+        Assert.That(tile.Length % 12, Is.EqualTo(0));
+        Assert.That(tile[..12], Is.EqualTo(new byte[] { 255, 255, 255, 255, 255, 255, 255, 255, 255, 0, 0, 0 }));
+        Assert.That(PaddingMask<double>.HasPadding, Is.False);
+    }
+
+    [Test]
+    public void ComputeStateHash_IgnoresPaddingBytes()
+    {
+        CartoonWorld world = Scene(out _);
+        byte[] bytes = Snapshot(world);
+        ulong hash = world.ComputeStateHash();
+
+        // Write garbage into the padding of the first Slot in the snapshot and restore it: the hash is the same.
+        // Section layout: find the Slot array of the bodies by its element size (12) after the body count.
+        int at = SnapshotFormat.HeaderSize;
+        bool changed = false;
+        while (at < bytes.Length)
+        {
+            int elementSize = BinaryPrimitives.ReadInt32LittleEndian(bytes.AsSpan(at + 4));
+            int count = BinaryPrimitives.ReadInt32LittleEndian(bytes.AsSpan(at + 8));
+            if (elementSize == 12 && count > 1 && !changed)
+            {
+                bytes[at + 12 + 9] = 0xAB;
+                changed = true;
+            }
+
+            at += 12 + elementSize * count;
+        }
+
+        Reseal(bytes);
+        Assert.That(changed, Is.True);
+        CartoonWorld copy = CartoonWorld.FromSnapshot(bytes);
+        Assert.That(copy.ComputeStateHash(), Is.EqualTo(hash));
+    }
+
+    [Test]
+    public void SnapshotRestoreAndHash_AllocateNothing_InASteadyGame()
+    {
+        CartoonWorld world = Scene(out _);
+        byte[] buffer = new byte[world.GetSnapshotSize() * 2];
+        int length = world.WriteSnapshot(buffer);
+        world.Step(1f / 60f);
+        world.Restore(buffer.AsSpan(0, length));
+        world.ComputeStateHash();
+
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        for (int k = 0; k < 20; k++)
+        {
+            length = world.WriteSnapshot(buffer);
+            world.Step(1f / 60f);
+            world.Restore(buffer.AsSpan(0, length));
+            world.ComputeStateHash();
+        }
+
+        Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
+    }
+}
