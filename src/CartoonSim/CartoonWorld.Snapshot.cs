@@ -26,7 +26,7 @@ public sealed partial class CartoonWorld
         s.Fixed(_maxEventsPerBodyPerStep, "MaxEventsPerBodyPerStep");
 
         // World scalars.
-        s.Value(ref _worldId);
+        s.Identity(ref _worldId);
         s.Value(ref _gravity);
         s.Value(ref _time);
         s.Value(ref _previousTime);
@@ -190,8 +190,8 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// A 64-bit hash of the world's complete state (every byte a snapshot stores except capacities), computed without
-    /// allocating: equal states give equal hashes, and a restored world hashes as the original. Compare hashes across
+    /// A 64-bit hash of the world's complete state (every byte a snapshot stores except capacities, padding and the
+    /// world's identity, so two worlds in the same state hash alike), computed without allocating: equal states give equal hashes, and a restored world hashes as the original. Compare hashes across
     /// machines only under the conditions in docs/snapshot-format.md (same build, same CPU features).
     /// </summary>
     public ulong ComputeStateHash()

@@ -11,7 +11,9 @@ namespace CartoonSim.Snapshots;
 /// a probe whose bytes are all 0xFF is cleared in turn, which shows where it lies, and nested structs (inline arrays
 /// tiled) are probed the same way. Padding bytes hold whatever the JIT left there and differ between equal states, so the
 /// state hash clears them before hashing. The mask is tiled to about 2 KiB so runs of elements are masked in one pass.
-/// If reflection cannot see a type's fields (a trimmed or AOT build without its metadata), every byte counts.
+/// The world field of a handle (<see cref="BodyId"/>, <see cref="ColliderId"/>) is masked out too: which world a handle
+/// names is the world's identity, not its state, so two worlds in the same state hash alike whatever order they were
+/// created in. If reflection cannot see a type's fields (a trimmed or AOT build without its metadata), every byte counts.
 /// </summary>
 internal static class PaddingMask<T>
     where T : unmanaged
@@ -98,8 +100,12 @@ internal static class PaddingProbe
                     return mask;
                 }
 
-                bool[] inner = Fields(field.FieldType, end - start);
-                Array.Copy(inner, 0, mask, start, end - start);
+                bool identity = (type == typeof(BodyId) || type == typeof(ColliderId)) && field.Name == nameof(BodyId.World);
+                if (!identity)
+                {
+                    bool[] inner = Fields(field.FieldType, end - start);
+                    Array.Copy(inner, 0, mask, start, end - start);
+                }
             }
         }
         catch (Exception e) when (e is NotSupportedException or InvalidOperationException or ArgumentException or MemberAccessException or TargetException)

@@ -94,6 +94,15 @@ internal ref struct SnapshotCursor
         return BinaryPrimitives.ReadInt32LittleEndian(bytes);
     }
 
+    /// <summary>The world's identity (the world field of its handles): stored and restored, left out of the state hash.</summary>
+    public void Identity(ref int value, [CallerArgumentExpression(nameof(value))] string name = "")
+    {
+        if (_mode != SnapshotMode.StateHash)
+        {
+            Value(ref value, name);
+        }
+    }
+
     /// <summary>One blittable value.</summary>
     public void Value<T>(ref T value, [CallerArgumentExpression(nameof(value))] string name = "")
         where T : unmanaged

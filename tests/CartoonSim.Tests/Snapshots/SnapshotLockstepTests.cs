@@ -1,0 +1,132 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Snapshots;
+
+/// <summary>Bitwise continuation in scenes the random worlds do not reach: driven bodies with queued reports, kinematic targets, and a crowd big enough for two lanes.</summary>
+public class SnapshotLockstepTests
+{
+    /// <summary>Steps a and b alike (driving the driven body the same way) and returns the first difference.</summary>
+    private static string? Continue(CartoonWorld a, CartoonWorld b, BodyId[] bodies, int steps)
+    {
+        if (a.ComputeStateHash() != b.ComputeStateHash())
+        {
+            return "hashes differ after the restore";
+        }
+
+        for (int k = 0; k < steps; k++)
+        {
+            float y = 1.2f + MathF.Sin(k * 0.05f);
+            var position = new Vector3(-2.5f, MathF.Max(0.25f, y), 0f);
+            var velocity = new Vector3(0f, y > 0.25f ? 0.05f * MathF.Cos(k * 0.05f) * 60f : 0f, 0f);
+            foreach (CartoonWorld w in new[] { a, b })
+            {
+                w.Drive(bodies[5], position, velocity);
+                if (k % 97 == 0)
+                {
+                    w.ReportImpact(bodies[5], new Vector3(-2.5f, 0f, 0f), Vector3.UnitY, new Vector3(0.1f, -2f, 0f));
+                }
+            }
+
+            a.Step(1f / 60f);
+            b.Step(1f / 60f);
+            string? d = Lockstep.Difference(a, b, bodies);
+            if (d is not null)
+            {
+                return $"step {k}: {d}";
+            }
+
+            if (k % 500 == 0 && a.ComputeStateHash() != b.ComputeStateHash())
+            {
+                return $"step {k}: hashes differ";
+            }
+        }
+
+        return a.ComputeStateHash() == b.ComputeStateHash() ? null : "hashes differ at the end";
+    }
+
+    [Test]
+    public void RestoredScene_WithDrivenBodiesAndKinematicTargets_ContinuesBitwise_ForTenThousandSteps([Values(1, 2)] int workers)
+    {
+        CartoonWorld original = SnapshotFormatTests.Scene(out BodyId[] bodies);
+        byte[] snapshot = new byte[original.GetSnapshotSize()];
+        original.WriteSnapshot(snapshot);
+        CartoonWorld copy = CartoonWorld.FromSnapshot(snapshot, workers);
+        Assert.That(Continue(original, copy, bodies, 10_000), Is.Null);
+    }
+
+    [Test]
+    public void RestoreIntoTheSameWorld_RollsItBack_ToTheSameFuture()
+    {
+        CartoonWorld world = SnapshotFormatTests.Scene(out BodyId[] bodies);
+        byte[] snapshot = new byte[world.GetSnapshotSize()];
+        world.WriteSnapshot(snapshot);
+        CartoonWorld reference = CartoonWorld.FromSnapshot(snapshot);
+
+        // Play on, including structural changes, then roll back.
+        for (int k = 0; k < 200; k++)
+        {
+            world.Step(1f / 60f);
+        }
+
+        world.DestroyBody(bodies[1]);
+        world.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.3f), Position = new Vector3(0f, 4f, 0f) });
+        world.AddCollider(ColliderDef.Box(new Vector3(0f, 0.2f, 0f), new Vector3(0.5f, 0.2f, 0.5f)));
+        world.Restore(snapshot);
+        Assert.That(world.IsValid(bodies[1]), Is.True);
+        Assert.That(Continue(reference, world, bodies, 2_000), Is.Null);
+    }
+
+    [Test]
+    [CancelAfter(240_000)]
+    public void RestoredCrowd_SteppedInTwoLanes_ContinuesBitwise_ForTenThousandSteps()
+    {
+        // 1,100 bodies: more than two lanes' minimum (512 each), so the step really runs on two threads.
+        var world = new CartoonWorld(new WorldDef { WorkerCount = 2, BodyCapacity = 2048 });
+        world.AddCollider(ColliderDef.Floor());
+        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-20f, 0f, 0f)));
+        world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(20f, 0f, 0f)));
+        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitZ, new Vector3(0f, 0f, -20f)));
+        world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitZ, new Vector3(0f, 0f, 20f)));
+        ColliderDef sweeper = ColliderDef.Box(new Vector3(0f, 0.5f, 0f), new Vector3(6f, 0.4f, 0.3f));
+        sweeper.IsKinematic = true;
+        ColliderId sweep = world.AddCollider(sweeper);
+        world.SetKinematicVelocity(sweep, Vector3.Zero, new Vector3(0f, 0.4f, 0f));
+        var random = new Random(13);
+        var bodies = new List<BodyId>();
+        for (int k = 0; k < 1100; k++)
+        {
+            var at = new Vector3(random.NextSingle() * 36f - 18f, 1f + random.NextSingle() * 8f, random.NextSingle() * 36f - 18f);
+            var v = new Vector3(random.NextSingle() * 4f - 2f, random.NextSingle() * 3f, random.NextSingle() * 4f - 2f);
+            ShapeDef shape = (k % 3) switch { 0 => ShapeDef.Sphere(0.2f), 1 => ShapeDef.Box(new Vector3(0.2f, 0.15f, 0.1f)), _ => ShapeDef.Cylinder(0.12f, 0.2f) };
+            bodies.Add(world.CreateBody(new BodyDef { Shape = shape, Position = at, Velocity = v, Style = k % 2 == 0 ? CartoonStyle.Soft : CartoonStyle.Stiff }));
+        }
+
+        for (int k = 0; k < 90; k++)
+        {
+            world.Step(1f / 60f);
+        }
+
+        byte[] snapshot = new byte[world.GetSnapshotSize()];
+        world.WriteSnapshot(snapshot);
+        CartoonWorld copy = CartoonWorld.FromSnapshot(snapshot, workerCount: 2);
+        copy.Step(1f / 60f);
+        world.Step(1f / 60f);
+        Assert.That(world.LastLaneCount, Is.EqualTo(2));
+        Assert.That(copy.LastLaneCount, Is.EqualTo(2));
+        for (int k = 0; k < 10_000; k++)
+        {
+            world.Step(1f / 60f);
+            copy.Step(1f / 60f);
+            string? d = Lockstep.Difference(world, copy, bodies);
+            if (d is not null || (k % 1000 == 0 && world.ComputeStateHash() != copy.ComputeStateHash()))
+            {
+                Assert.Fail($"step {k}: {d ?? "hashes differ"}");
+            }
+        }
+    }
+}
