@@ -139,8 +139,10 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Replaces this world's state by the snapshot's: bodies, colliders, time, handles (the snapshot's handles are valid
-    /// here afterwards), queued reports and the last step's events. The buffer is checked completely before anything
+    /// Replaces this world's state by the snapshot's: bodies, colliders, time, handle slots and generations, queued reports
+    /// and the last step's events. The world keeps its identity: a handle of the snapshot's world with the same slot and
+    /// generation is valid here only when the snapshot was taken of this world (rollback); a scene rebuilt in the same
+    /// order gets the same slots, so its new handles name the restored bodies. The buffer is checked completely before anything
     /// changes. Allocates nothing when the world already has room (restoring a snapshot of this same world, as rollback
     /// does). <see cref="ImpactResponse"/> and <see cref="WorkerCount"/> are this world's own and are kept.
     /// </summary>
@@ -152,11 +154,24 @@ public sealed partial class CartoonWorld
         ReadOnlySpan<byte> body = SnapshotFormat.CheckHeader(snapshot, LayoutFingerprint());
         var check = SnapshotCursor.Validate(body);
         VisitState(ref check);
-        var read = SnapshotCursor.Read(body);
+        var read = SnapshotCursor.Read(body, adoptIdentity: false);
         VisitState(ref read);
     }
 
-    /// <summary>Creates a world from a snapshot (its settings, state and handles) that steps with <paramref name="workerCount"/> threads.</summary>
+    /// <summary>Restores <paramref name="snapshot"/> and takes the snapshot's identity, so the original world's handles work here.</summary>
+    private void RestoreAdopting(ReadOnlySpan<byte> snapshot)
+    {
+        ReadOnlySpan<byte> body = SnapshotFormat.CheckHeader(snapshot, LayoutFingerprint());
+        var check = SnapshotCursor.Validate(body);
+        VisitState(ref check);
+        var read = SnapshotCursor.Read(body, adoptIdentity: true);
+        VisitState(ref read);
+    }
+
+    /// <summary>
+    /// Creates a world from a snapshot (its settings and state) that steps with <paramref name="workerCount"/> threads. The
+    /// new world takes the snapshot's identity: the original world's handles are valid in it (both worlds accept them).
+    /// </summary>
     /// <exception cref="SnapshotFormatException">The buffer is not a valid snapshot of this build.</exception>
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="workerCount"/> is not in [1, 64].</exception>
     public static CartoonWorld FromSnapshot(ReadOnlySpan<byte> snapshot, int workerCount = 1)
@@ -185,7 +200,7 @@ public sealed partial class CartoonWorld
             ColliderCapacity = 1,
             EventCapacity = 1,
         });
-        world.Restore(snapshot);
+        world.RestoreAdopting(snapshot);
         return world;
     }
 

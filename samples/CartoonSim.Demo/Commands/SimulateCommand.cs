@@ -11,6 +11,9 @@ namespace CartoonSim.Demo.Commands;
 /// <c>--hitch</c> steps) and optionally writes a CSV trace and a CSV of events. All arguments and the scene are
 /// validated and the world is built before the first step; each output is written to a temporary file next to its
 /// target and moved into place only when the run succeeds. Kinematic scripts in the scene play before every step.
+/// Replay: <c>--save-at T --snapshot FILE</c> also writes the world's snapshot (docs/snapshot-format.md) as soon as the
+/// run reaches T seconds; <c>--from FILE</c> restores such a snapshot into the scene's world and runs the rest of the same
+/// plan from its frame, so the trace it writes is the tail of the uninterrupted run's, row for row.
 /// </summary>
 public sealed class SimulateCommand : ICommand
 {
@@ -27,7 +30,7 @@ public sealed class SimulateCommand : ICommand
     public string Name => "simulate";
 
     /// <inheritdoc />
-    public string Usage => "simulate --scene FILE [--seconds S (10)] [--fps F (60) | --dt SECONDS] [--hitch AT:DT[,AT:DT...]] [--trace OUT.csv] [--events EVENTS.csv]";
+    public string Usage => "simulate --scene FILE [--seconds S (10)] [--fps F (60) | --dt SECONDS] [--hitch AT:DT[,AT:DT...]] [--trace OUT.csv] [--events EVENTS.csv] [--save-at T --snapshot FILE] [--from FILE]";
 
     /// <inheritdoc />
     public string Summary => "Steps a scene file headlessly and writes one CSV row per body per frame, and one per event (docs/scene-format.md).";
@@ -41,9 +44,12 @@ public sealed class SimulateCommand : ICommand
         StepPlan plan;
         string? tracePath;
         string? eventsPath;
+        double? saveAt;
+        string? snapshotPath;
+        string? fromPath;
         try
         {
-            var options = new OptionSet(args, "--scene", "--seconds", "--fps", "--dt", "--hitch", "--trace", "--events");
+            var options = new OptionSet(args, "--scene", "--seconds", "--fps", "--dt", "--hitch", "--trace", "--events", "--save-at", "--snapshot", "--from");
             scenePath = options.Required("--scene");
             double seconds = options.Number("--seconds", 10, 0, MaxSeconds);
             if (!(seconds > 0))
@@ -73,6 +79,18 @@ public sealed class SimulateCommand : ICommand
             }
 
             plan = StepPlan.Create(seconds, dt, hitches, byDt ? 0 : fps);
+            snapshotPath = options.Optional("--snapshot");
+            fromPath = options.Optional("--from");
+            saveAt = options.Optional("--save-at") is not null ? options.Number("--save-at", 0, 0, seconds) : null;
+            if ((saveAt is null) != (snapshotPath is null))
+            {
+                throw new UsageException("--save-at T and --snapshot FILE go together (the snapshot is written when the run reaches T seconds).");
+            }
+
+            if (snapshotPath is not null && fromPath is not null && Path.GetFullPath(snapshotPath) == Path.GetFullPath(fromPath))
+            {
+                throw new UsageException("--snapshot and --from must be different files.");
+            }
         }
         catch (UsageException ex)
         {
@@ -88,9 +106,30 @@ public sealed class SimulateCommand : ICommand
         }
 
         SceneInstance instance = built!;
+        long firstFrame = 0;
+        if (fromPath is not null)
+        {
+            try
+            {
+                instance.World.Restore(File.ReadAllBytes(fromPath));
+            }
+            catch (Exception ex) when (ex is IOException or UnauthorizedAccessException or FormatException)
+            {
+                stderr.WriteLine($"error: --from {fromPath}: {ex.Message}");
+                return ExitCodes.Failure;
+            }
+
+            firstFrame = instance.World.StepCount;
+            if (firstFrame > plan.StepCount)
+            {
+                stderr.WriteLine($"error: --from {fromPath} is at frame {firstFrame}, past the run's last ({plan.StepCount}); give the options of the run that saved it.");
+                return ExitCodes.Usage;
+            }
+        }
+
         long frames = plan.StepCount;
         int bodies = instance.Bodies.Count;
-        if (tracePath is not null && frames * bodies > MaxTraceRows)
+        if (tracePath is not null && (frames - firstFrame) * bodies > MaxTraceRows)
         {
             stderr.WriteLine($"error: the trace would have {frames * bodies} rows (limit {MaxTraceRows}); shorten --seconds, lower --fps or drop --trace.");
             return ExitCodes.Usage;
@@ -98,6 +137,7 @@ public sealed class SimulateCommand : ICommand
 
         var trace = new AtomicCsv(tracePath);
         var events = new AtomicCsv(eventsPath);
+        var snapshot = new AtomicCsv(snapshotPath);
         TraceWriter? traceWriter = null;
         EventWriter? eventWriter = null;
         var counts = new long[Enum.GetValues<CartoonEventKind>().Length];
@@ -114,8 +154,22 @@ public sealed class SimulateCommand : ICommand
             }
 
             CartoonWorld world = instance.World;
-            for (long frame = 0; frame < frames; frame++)
+            bool saved = saveAt is null;
+            for (long frame = firstFrame; frame <= frames; frame++)
             {
+                if (!saved && world.Time >= saveAt!.Value - 1e-9)
+                {
+                    Directory.CreateDirectory(Path.GetDirectoryName(snapshot.Temp!)!);
+                    File.WriteAllBytes(snapshot.Temp!, Snapshot(world));
+                    saved = true;
+                    stdout.WriteLine($"snapshot: {snapshot.Target} (frame {world.StepCount}, {world.Time.ToString("0.######", CultureInfo.InvariantCulture)} s)");
+                }
+
+                if (frame == frames)
+                {
+                    break;
+                }
+
                 instance.Step(plan.StepLength(frame));
                 foreach (ref readonly CartoonEvent e in world.Events)
                 {
@@ -135,8 +189,15 @@ public sealed class SimulateCommand : ICommand
             traceWriter = null;
             eventWriter?.Dispose();
             eventWriter = null;
+            if (!saved)
+            {
+                stderr.WriteLine($"error: the run ended at {world.Time.ToString("0.###", CultureInfo.InvariantCulture)} s before --save-at {saveAt!.Value.ToString(CultureInfo.InvariantCulture)}.");
+                return ExitCodes.Failure;
+            }
+
             trace.Commit();
             events.Commit();
+            snapshot.Commit();
         }
         catch (Exception ex) when (ex is IOException or UnauthorizedAccessException or NotSupportedException or ArgumentException)
         {
@@ -149,11 +210,17 @@ public sealed class SimulateCommand : ICommand
             eventWriter?.Dispose();
             trace.Discard();
             events.Discard();
+            snapshot.Discard();
         }
 
         SceneDef scene = instance.Scene;
         stdout.WriteLine($"scene '{scene.Name}' ({Path.GetFileName(scenePath)}): {bodies} bodies, {scene.Colliders.Count} colliders");
         string simulated = instance.World.Time.ToString("0.###", CultureInfo.InvariantCulture);
+        if (fromPath is not null)
+        {
+            stdout.WriteLine($"resumed from {fromPath} at frame {firstFrame}");
+        }
+
         if (!byDt && plan.Hitches.Count == 0)
         {
             stdout.WriteLine($"simulated {frames} frames at {fps} fps ({(frames / (double)fps).ToString("0.###", CultureInfo.InvariantCulture)} s)");
@@ -173,7 +240,7 @@ public sealed class SimulateCommand : ICommand
         stdout.WriteLine(line.ToString());
         if (trace.Target is not null)
         {
-            stdout.WriteLine($"trace: {trace.Target} ({frames * bodies} rows)");
+            stdout.WriteLine($"trace: {trace.Target} ({(frames - firstFrame) * bodies} rows)");
         }
 
         if (events.Target is not null)
@@ -188,6 +255,14 @@ public sealed class SimulateCommand : ICommand
         }
 
         return ExitCodes.Ok;
+    }
+
+    /// <summary>The world's snapshot as a new array (once per run: allocation does not matter here).</summary>
+    private static byte[] Snapshot(CartoonWorld world)
+    {
+        byte[] bytes = new byte[world.GetSnapshotSize()];
+        world.WriteSnapshot(bytes);
+        return bytes;
     }
 
     /// <summary>A step length in (0, <see cref="CartoonWorld.MaxStepSeconds"/>] seconds, as the float the world steps by.</summary>

@@ -24,10 +24,20 @@ internal static class PaddingMask<T>
     /// <summary>True when the type has padding (otherwise its bytes are hashed as they are).</summary>
     public static readonly bool HasPadding = Array.IndexOf(Tile, (byte)0) >= 0;
 
+    /// <summary>Byte offsets, within one element, of the world field of every handle the type holds (retargeted on restore).</summary>
+    public static readonly int[] Identities = FindIdentities();
+
+    private static int[] FindIdentities()
+    {
+        var found = new System.Collections.Generic.List<int>();
+        PaddingProbe.Fields(typeof(T), Unsafe.SizeOf<T>(), found, 0);
+        return found.ToArray();
+    }
+
     private static byte[] Build()
     {
         int size = Unsafe.SizeOf<T>();
-        bool[] fields = PaddingProbe.Fields(typeof(T), size);
+        bool[] fields = PaddingProbe.Fields(typeof(T), size, null, 0);
         int count = Math.Max(1, 2048 / size);
         byte[] tile = new byte[size * count];
         for (int k = 0; k < count; k++)
@@ -52,7 +62,7 @@ internal static class PaddingProbe
     [UnconditionalSuppressMessage("Trimming", "IL2072", Justification = "As above: the field types are value types whose fields are kept.")]
     [UnconditionalSuppressMessage("Trimming", "IL2075", Justification = "As above.")]
     [UnconditionalSuppressMessage("Trimming", "IL2067", Justification = "Value types need no constructor to be boxed uninitialized.")]
-    public static bool[] Fields(Type type, int size)
+    public static bool[] Fields(Type type, int size, System.Collections.Generic.List<int>? identities, int offset)
     {
         var mask = new bool[size];
         try
@@ -74,7 +84,20 @@ internal static class PaddingProbe
             if (inline is not null)
             {
                 int element = size / inline.Length;
-                bool[] one = Fields(fields[0].FieldType, element);
+                bool[] one = Fields(fields[0].FieldType, element, null, 0);
+                if (identities is not null)
+                {
+                    var inner = new System.Collections.Generic.List<int>();
+                    Fields(fields[0].FieldType, element, inner, 0);
+                    for (int k = 0; k < inline.Length; k++)
+                    {
+                        foreach (int at in inner)
+                        {
+                            identities.Add(offset + k * element + at);
+                        }
+                    }
+                }
+
                 for (int k = 0; k < inline.Length; k++)
                 {
                     Array.Copy(one, 0, mask, k * element, element);
@@ -103,8 +126,12 @@ internal static class PaddingProbe
                 bool identity = (type == typeof(BodyId) || type == typeof(ColliderId)) && field.Name == nameof(BodyId.World);
                 if (!identity)
                 {
-                    bool[] inner = Fields(field.FieldType, end - start);
+                    bool[] inner = Fields(field.FieldType, end - start, identities, offset + start);
                     Array.Copy(inner, 0, mask, start, end - start);
+                }
+                else
+                {
+                    identities?.Add(offset + start);
                 }
             }
         }

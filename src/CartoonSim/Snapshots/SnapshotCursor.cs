@@ -25,9 +25,15 @@ internal ref struct SnapshotCursor
     private StateHasher _hash;
     private GroupTable _counts;
     private GroupTable _capacities;
+    private readonly bool _adoptIdentity;
+    private int _fromWorld;
+    private int _toWorld;
 
-    private SnapshotCursor(SnapshotMode mode, Span<byte> output, ReadOnlySpan<byte> input, ulong seed)
+    private SnapshotCursor(SnapshotMode mode, Span<byte> output, ReadOnlySpan<byte> input, ulong seed, bool adoptIdentity = false)
     {
+        _adoptIdentity = adoptIdentity;
+        _fromWorld = 0;
+        _toWorld = 0;
         _mode = mode;
         _output = output;
         _input = input;
@@ -55,8 +61,12 @@ internal ref struct SnapshotCursor
     /// <summary>A pass that checks <paramref name="body"/> without changing anything.</summary>
     public static SnapshotCursor Validate(ReadOnlySpan<byte> body) => new(SnapshotMode.Validate, default, body, 0);
 
-    /// <summary>A pass that reads a validated <paramref name="body"/> into the world.</summary>
-    public static SnapshotCursor Read(ReadOnlySpan<byte> body) => new(SnapshotMode.Read, default, body, 0);
+    /// <summary>
+    /// A pass that reads a validated <paramref name="body"/> into the world. With <paramref name="adoptIdentity"/> the world
+    /// takes the snapshot's identity (its handles are the original's); otherwise it keeps its own and every handle read is
+    /// retargeted to it.
+    /// </summary>
+    public static SnapshotCursor Read(ReadOnlySpan<byte> body, bool adoptIdentity) => new(SnapshotMode.Read, default, body, 0, adoptIdentity);
 
     /// <summary>Bytes measured, written or read so far.</summary>
     public readonly int Position => _position;
@@ -97,10 +107,26 @@ internal ref struct SnapshotCursor
     /// <summary>The world's identity (the world field of its handles): stored and restored, left out of the state hash.</summary>
     public void Identity(ref int value, [CallerArgumentExpression(nameof(value))] string name = "")
     {
-        if (_mode != SnapshotMode.StateHash)
+        if (_mode == SnapshotMode.StateHash)
+        {
+            return;
+        }
+
+        if (_mode != SnapshotMode.Read)
         {
             Value(ref value, name);
+            return;
         }
+
+        int kept = value;
+        Value(ref value, name);
+        _fromWorld = value;
+        if (!_adoptIdentity)
+        {
+            value = kept;
+        }
+
+        _toWorld = value;
     }
 
     /// <summary>One blittable value.</summary>
@@ -186,6 +212,7 @@ internal ref struct SnapshotCursor
             Span<T> target = Storage(ref array, n, group);
             bytes.CopyTo(MemoryMarshal.AsBytes(target[..n]));
             target[n..].Clear();
+            Retarget(MemoryMarshal.AsBytes(target[..n]), Unsafe.SizeOf<T>(), PaddingMask<T>.Identities);
         }
     }
 
@@ -273,6 +300,27 @@ internal ref struct SnapshotCursor
         }
 
         target[n..].Clear();
+    }
+
+    /// <summary>Rewrites the world field of every handle in <paramref name="elements"/> from the snapshot's world to the target's (null handles, world 0, stay null).</summary>
+    private readonly void Retarget(Span<byte> elements, int size, int[] identities)
+    {
+        if (_fromWorld == _toWorld || identities.Length == 0)
+        {
+            return;
+        }
+
+        for (int e = 0; e + size <= elements.Length; e += size)
+        {
+            foreach (int at in identities)
+            {
+                Span<byte> field = elements.Slice(e + at, sizeof(int));
+                if (MemoryMarshal.Read<int>(field) == _fromWorld)
+                {
+                    MemoryMarshal.Write(field, in _toWorld);
+                }
+            }
+        }
     }
 
     /// <summary>Checks that the whole body was read.</summary>

@@ -16,7 +16,7 @@ public static class PinnedScene
 
     public const int Steps = 1000;
 
-    public static CartoonWorld Run(int workers = 1)
+    public static CartoonWorld Run(int workers = 1, int steps = Steps)
     {
         var world = new CartoonWorld(new WorldDef { WorkerCount = workers });
         world.AddCollider(ColliderDef.Floor());
@@ -57,7 +57,7 @@ public static class PinnedScene
             }
         }
 
-        for (int k = 0; k < Steps; k++)
+        for (int k = 0; k < steps; k++)
         {
             world.Step(k % 10 == 9 ? 1f / 30f : 1f / 60f);
         }

@@ -232,6 +232,33 @@ public class SnapshotFormatTests
     }
 
     [Test]
+    public void Restore_IntoAnotherWorld_KeepsItsIdentity_AndRetargetsEveryStoredHandle()
+    {
+        CartoonWorld world = Scene(out BodyId[] bodies);
+        world.Step(1f / 60f);
+        Assert.That(world.Events.Length, Is.GreaterThan(0), "the scene has events to retarget");
+        CartoonWorld rebuilt = Scene(out BodyId[] rebuiltBodies);
+        rebuilt.Restore(Snapshot(world));
+        Assert.That(rebuilt.IsValid(bodies[0]), Is.False, "the original world's handles stay the original's");
+        Assert.That(rebuilt.IsValid(rebuiltBodies[0]), Is.True, "the rebuilt scene's handles name the restored bodies");
+        foreach (CartoonEvent e in rebuilt.Events)
+        {
+            Assert.That(rebuilt.IsValid(e.Body), Is.True, e.ToString());
+            Assert.That(e.Collider.IsNull || rebuilt.IsValid(e.Collider), Is.True, e.ToString());
+        }
+
+        Assert.That(rebuilt.ComputeStateHash(), Is.EqualTo(world.ComputeStateHash()));
+        for (int k = 0; k < 300; k++)
+        {
+            world.Step(1f / 60f);
+            rebuilt.Step(1f / 60f);
+        }
+
+        Assert.That(rebuilt.ComputeStateHash(), Is.EqualTo(world.ComputeStateHash()));
+        Assert.That(Lockstep.SameBits(rebuilt.GetPose(rebuiltBodies[4]), world.GetPose(bodies[4])), Is.True);
+    }
+
+    [Test]
     public void ComputeStateHash_Differs_WhenOneBodyMovesByOneUlp()
     {
         CartoonWorld world = Scene(out BodyId[] bodies);
