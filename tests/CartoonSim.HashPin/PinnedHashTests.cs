@@ -11,13 +11,8 @@ public class PinnedHashTests
     [Test]
     public void StateHash_OfThePinnedScene_IsThePinnedValue_OnThisRuntime()
     {
-        for (int steps = 0; steps <= 1000; steps = steps == 0 ? 1 : steps * 10)
-        {
-            TestContext.Out.WriteLine($"after {steps} steps: 0x{PinnedScene.Run(1, steps).ComputeStateHash():X16}");
-        }
-
         ulong hash = PinnedScene.Run().ComputeStateHash();
         TestContext.Out.WriteLine($"{Environment.Version} {System.Runtime.InteropServices.RuntimeInformation.ProcessArchitecture}: 0x{hash:X16}");
-        Assert.That(hash.ToString("X16", CultureInfo.InvariantCulture), Is.EqualTo(PinnedScene.Hash.ToString("X16", CultureInfo.InvariantCulture)));
+        Assert.That(hash.ToString("X16", CultureInfo.InvariantCulture), Is.EqualTo(PinnedScene.HashForThisRuntime.ToString("X16", CultureInfo.InvariantCulture)));
     }
 }

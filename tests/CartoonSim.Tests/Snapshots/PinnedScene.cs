@@ -11,8 +11,17 @@ namespace CartoonSim.Tests.Snapshots;
 /// </summary>
 public static class PinnedScene
 {
-    /// <summary>The state hash of <see cref="Run"/> on x64 CoreCLR (see docs/snapshot-format.md for where it holds).</summary>
+    /// <summary>The state hash of <see cref="Run"/> on .NET 10, x64 CoreCLR (see docs/snapshot-format.md for where it holds).</summary>
     public const ulong Hash = 0x3030C0255214FA15UL;
+
+    /// <summary>
+    /// The same on .NET 8: it differs from the first pose, because System.Numerics gives one body's initial orientation
+    /// one ulp apart on the two runtimes (one quaternion component of body 29 at step 0), and the runs diverge from there.
+    /// </summary>
+    public const ulong HashNet8 = 0xB9E44D156DC7494CUL;
+
+    /// <summary>The pinned value for the runtime this runs on.</summary>
+    public static ulong HashForThisRuntime => System.Environment.Version.Major == 8 ? HashNet8 : Hash;
 
     public const int Steps = 1000;
 
