@@ -12,7 +12,8 @@ public sealed record BreakoutOptions
                breakout render [--frames N] [--out DIR] [--every K] [--autoplay] [--strobe] [--seed S] [--level L] [--size WxH]
 
           play      (default) play in a window: mouse or arrows/A,D move the paddle, space/click launches,
-                    P or Esc pauses, R restarts. Without a display this renders headless like `render --autoplay`.
+                    P or Esc pauses, R restarts, Backspace rewinds 3 s. Without a display this renders headless
+                    like `render --autoplay`.
           render    headless: step N frames at 60 Hz and write every K-th frame as DIR/frame_NNNNN.png
           --autoplay  the computer plays (the paddle tracks the ball's predicted x)
           --strobe    write one time-lapse image DIR/strobe.png (ball ghosts over the field, paper Figure 8);

@@ -23,7 +23,7 @@ internal static class WindowedPlay
         double last = 0;
         for (int frame = 0; !host.QuitRequested && (frames == 0 || frame < frames); frame++)
         {
-            bool launch = false, pause = false, restart = false;
+            bool launch = false, pause = false, restart = false, rewind = false;
             IReadOnlyList<SDL_Event> events = host.PollEvents();
             view.Hud?.ProcessEvents(events);
             foreach (SDL_Event e in events)
@@ -42,6 +42,7 @@ internal static class WindowedPlay
                             case SDL_Keycode.SDLK_SPACE: launch = true; break;
                             case SDL_Keycode.SDLK_P or SDL_Keycode.SDLK_ESCAPE: pause = true; break;
                             case SDL_Keycode.SDLK_R: restart = true; break;
+                            case SDL_Keycode.SDLK_BACKSPACE: rewind = true; break;
                             case SDL_Keycode.SDLK_RETURN or SDL_Keycode.SDLK_KP_ENTER:
                                 restart = game.State is GameState.Won or GameState.Lost;
                                 launch = !restart;
@@ -77,7 +78,7 @@ internal static class WindowedPlay
                 MoveAxis = axis,
                 LaunchPressed = launch,
             };
-            input = input with { PausePressed = pause, RestartPressed = input.RestartPressed || restart };
+            input = input with { PausePressed = pause, RestartPressed = input.RestartPressed || restart, RewindPressed = rewind };
 
             double now = clock.Elapsed.TotalSeconds;
             float dt = (float)Math.Min(now - last, 0.05);

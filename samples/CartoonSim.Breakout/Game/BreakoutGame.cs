@@ -16,7 +16,7 @@ namespace CartoonSim.Breakout.Game;
 /// paddle's velocity; a ball below the paddle is lost, and losing the last one costs a life; a capsule dropped by a
 /// '*' block and caught by the paddle adds two balls.
 /// </summary>
-public sealed class BreakoutGame
+public sealed partial class BreakoutGame
 {
     /// <summary>Collider tags.</summary>
     public const int WallTag = 1, PaddleTag = 2, BlockTag = 1000;
@@ -30,7 +30,8 @@ public sealed class BreakoutGame
     private readonly List<Block> _blocks = new();
     private readonly List<Capsule> _capsules = new();
     private readonly List<BlockPop> _pops = new();
-    private readonly Random _random;
+    private Random _random;
+    private int _randomDraws;
     private ColliderId _paddle;
     private float _paddleX;
 
@@ -137,6 +138,12 @@ public sealed class BreakoutGame
             return;
         }
 
+        if (input.RewindPressed)
+        {
+            Rewind(RewindSeconds);
+            return;
+        }
+
         if (input.PausePressed && State is GameState.Serving or GameState.Playing)
         {
             Paused = !Paused;
@@ -161,6 +168,7 @@ public sealed class BreakoutGame
 
     private void Tick(float h, in BreakoutInput input, bool launch)
     {
+        CaptureMoment();
         Time += h;
         StateTime += h;
         MovePaddle(h, input);
@@ -206,8 +214,8 @@ public sealed class BreakoutGame
     private void Launch()
     {
         // 10 to 25 degrees off vertical, towards where the paddle is heading (random side when still).
-        float side = PaddleVelocityX > 0.5f ? 1f : PaddleVelocityX < -0.5f ? -1f : (_random.Next(2) == 0 ? -1f : 1f);
-        float angle = side * (10f + (15f * _random.NextSingle())) * MathF.PI / 180f;
+        float side = PaddleVelocityX > 0.5f ? 1f : PaddleVelocityX < -0.5f ? -1f : (NextRandom(2) == 0 ? -1f : 1f);
+        float angle = side * (10f + (15f * NextRandomSingle())) * MathF.PI / 180f;
         AddBall(ServeBallPosition, angle);
         SetState(GameState.Playing);
     }
@@ -417,6 +425,7 @@ public sealed class BreakoutGame
     private void LoadLevel(int index)
     {
         LevelIndex = index;
+        ClearMoments();
         _balls.Clear();
         _blocks.Clear();
         _capsules.Clear();

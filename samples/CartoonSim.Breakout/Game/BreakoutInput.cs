@@ -20,6 +20,9 @@ public readonly record struct BreakoutInput
     /// <summary>Start a new game (R; Enter on the win/lose screens).</summary>
     public bool RestartPressed { get; init; }
 
+    /// <summary>Go back <see cref="BreakoutGame.RewindSeconds"/> seconds of play (Backspace).</summary>
+    public bool RewindPressed { get; init; }
+
     public static BreakoutInput None => default;
 
     public static BreakoutInput TrackX(float x) => new() { PaddleTargetX = x };
