@@ -8,6 +8,8 @@
   href: engines.md
 - name: Scene format
   href: scene-format.md
+- name: Snapshot format
+  href: snapshot-format.md
 - name: Performance
   href: performance.md
 - name: Benchmarks
