@@ -103,6 +103,7 @@ public sealed partial class CartoonWorld
     public int GetSnapshotSize()
     {
         ThrowIfStepping(nameof(GetSnapshotSize));
+        ThrowIfBigEndian();
         var s = SnapshotCursor.Measure();
         VisitState(ref s);
         return SnapshotFormat.HeaderSize + s.Position;
@@ -151,6 +152,7 @@ public sealed partial class CartoonWorld
     public void Restore(ReadOnlySpan<byte> snapshot)
     {
         ThrowIfStepping(nameof(Restore));
+        ThrowIfBigEndian();
         ReadOnlySpan<byte> body = SnapshotFormat.CheckHeader(snapshot, LayoutFingerprint());
         var check = SnapshotCursor.Validate(body);
         VisitState(ref check);
@@ -215,6 +217,15 @@ public sealed partial class CartoonWorld
         var s = SnapshotCursor.StateHash();
         VisitState(ref s);
         return s.Hash;
+    }
+
+    /// <summary>The format stores elements as their in-memory bytes and says they are little-endian: no snapshots elsewhere.</summary>
+    private static void ThrowIfBigEndian()
+    {
+        if (!BitConverter.IsLittleEndian)
+        {
+            throw new PlatformNotSupportedException("Snapshots are little-endian and are only written and read on little-endian machines.");
+        }
     }
 
     /// <summary>The layout fingerprint of this build: the element size of every section, hashed (computed once).</summary>

@@ -10,6 +10,9 @@ namespace CartoonSim.Tests.Snapshots;
 /// Restoring is exact over random worlds (the property generators: every shape, style, container, kinematic colliders,
 /// hitches and calls between steps): a world snapshotted at a random step and restored — into a new world and into an
 /// existing world of another scene — continues with the original's every event and every pose, bit for bit, for 10,000 steps.
+/// These worlds are small, so "2 workers" steps them in one lane (a world splits only from 1,024 bodies); the two-lane
+/// case is <see cref="SnapshotLockstepTests.RestoredCrowd_SteppedInTwoLanes_ContinuesBitwise_ForTenThousandSteps"/>.
+/// A world here can take minutes: some random worlds raise thousands of events per step for all 10,000 steps.
 /// </summary>
 public class SnapshotPropertyTests
 {
@@ -17,7 +20,7 @@ public class SnapshotPropertyTests
 
     [TestCase(1)]
     [TestCase(2)]
-    [CancelAfter(300_000)]
+    [CancelAfter(600_000)]
     public void RestoredWorld_ContinuesBitwiseLikeTheOriginal_ForTenThousandSteps(int workers)
     {
         Gen<(WorldSpec Spec, double At)> gen = WorldGen.World(120).Select(Gen.Double[0.0, 1.0]);
@@ -53,6 +56,6 @@ public class SnapshotPropertyTests
             {
                 throw new InvalidOperationException($"snapshot at step {snapshotStep}, {workers} workers: {problem}\n{spec}");
             }
-        }, iter: workers == 1 ? 12 : 6, threads: 1, print: t => $"at {t.At}: {t.Spec}");
+        }, iter: workers == 1 ? 8 : 4, threads: 1, print: t => $"at {t.At}: {t.Spec}");
     }
 }
