@@ -73,8 +73,10 @@ public sealed partial class CartoonWorld
         else
         {
             float slope = gt.Length();
-            if (slope <= style.Friction * press)
+            if (slope <= style.Friction * press || !(slope > 0f))
             {
+                // Held by friction, or nothing pulls it along the surface (a gravity pulling it off is the support's
+                // loss, seen by the rest it comes to).
                 return false;
             }
 
@@ -192,8 +194,10 @@ public sealed partial class CartoonWorld
         e.Collider = -1;
         e.Time = end;
         ref readonly SlideState sl = ref _slide[i];
-        if (!SurfaceAlive(sl.Support) || (sl.HasCrease && !SurfaceAlive(sl.CreaseSurface)))
+        if (!SurfaceAlive(sl.Support) || (sl.HasCrease && !SurfaceAlive(sl.CreaseSurface)) ||
+            Vector3.Dot(_gravity, SurfaceFrameAt(sl.Support, t).Rotate(sl.Normal)) > 0f)
         {
+            // Gone, or gravity (which the game may change) pulls the body off it: it leaves the surface.
             e.Kind = BodyEventKind.SupportLost;
             e.Time = t;
             return;
