@@ -20,6 +20,9 @@ public class SeedRegressionTests
     [TestCase("6b7_-gMqTdR2", Description = "A small box sliding up a steep slope at 100 km: un-stretching as it slowed widened it across the slope and raised its centre (the energy slack of a slide).")]
     [TestCase("5Vey4TEwAxI2", Description = "A stretched sphere sliding to a stop on a floor rounds up and its centre rises: the slide's low energy is not a reference for the rest after it.")]
     [TestCase("7YXPhch7rFx2", Description = "As above, at 159 m, the slide ending in free flight.")]
+    [TestCase("4eQl6GjhwZ71", Description = "A slide stopping after gravity was turned upwards divided 0 by 0 (NaN centre); the slide now leaves a surface gravity pulls it off.")]
+    [TestCase("0000c3-Xy1bA", Description = "A body sliding into a floor-wall crease was handed between the two at one instant until its budget ran out (it lagged for ever); it now slides along the crease.")]
+    [TestCase("0000c3-Xy093", Description = "A gravity of 3e-37 along a ceiling hid it from the clearance test (0 / 3e-37 for the linear root): the body flew through.")]
     [TestCase("e9UJtQYIa0d2", Description = "A body touching a wall at zero normal speed, restitution 0: its stretch grew into the wall as it fell alongside, touched at the same instant for ever; walls are now left at least at the bounce floor.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(string seed)
     {
