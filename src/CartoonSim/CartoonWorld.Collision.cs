@@ -177,7 +177,6 @@ public sealed partial class CartoonWorld
             }
         }
 
-        Collision.TimeOfImpact.DebugLog?.Invoke($"BEGIN body {i} t={time:R} point={point} n={n} v={VelocityOf(i)} q={OrientationOf(i)} s={_stretch[i]:R} c={CenterOf(i)} outcome={outcome} vout={velocityOut}");
         BuildCollision(i, time, point, n, surface, frame, relative, outcome, velocityOut);
         if (outcome != CollisionOutcome.Rest)
         {

@@ -190,11 +190,6 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            if (r.Outcome != ToiOutcome.Hit)
-            {
-                TimeOfImpact.DebugLog?.Invoke($"STALL-FREE body {i} collider {c} t={t} lift={trajectory.Lift} liftCollider={liftCollider} liftN={trajectory.LiftNormal} v={trajectory.Velocity} q={trajectory.Orientation} jump={trajectory.JumpTime}");
-            }
-
             // Strictly earlier only: equal times keep the lower slot, so the result never depends on the order of tests.
             if (r.Time < horizon || e.Kind == BodyEventKind.None || e.Kind == BodyEventKind.LiftEnd)
             {

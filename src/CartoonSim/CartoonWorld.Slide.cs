@@ -306,8 +306,6 @@ public sealed partial class CartoonWorld
 
             var pair = new ColliderPair<SlideTrajectory> { World = this, Trajectory = trajectory, Body = i, Collider = c, Start = t };
             TimeOfImpact.Search(ref pair, horizon, out ToiResult r);
-            TimeOfImpact.DebugLog?.Invoke($"SLIDE-TOI body {i} col {c} t={t} horizon={horizon} outcome={r.Outcome} tau={r.Time} ");
-            if (TimeOfImpact.DebugLog != null) { SlidePose(i, t, out TrajectoryPose d0p, out _, out _, out _, out _); SlidePose(i, t + horizon, out TrajectoryPose d1p, out _, out _, out _, out _); TimeOfImpact.DebugLog($"   d0={ColliderDistance(i, d0p, c, t, out _, out _)} d1={ColliderDistance(i, d1p, c, t + horizon, out _, out _)}"); }
             if (r.Outcome != ToiOutcome.Separated && (r.Time < horizon || e.Kind == BodyEventKind.None))
             {
                 horizon = r.Time;
@@ -429,11 +427,8 @@ public sealed partial class CartoonWorld
         ref readonly SlideState sl = ref _slide[i];
         lane.Push(new CartoonEvent(CartoonEventKind.SlideEnded, Handle(i), sl.Collider, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
         b.Mode = BodyMode.FreeSpace;
-        if (TimeOfImpact.DebugLog != null) { SlidePose(i, time, out TrajectoryPose sp, out _, out _, out _, out _); var cp = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) }; TimeOfImpact.DebugLog($"END-SLIDE slidepose d8={ColliderDistance(i, sp, 8, time, out _, out _)} cur d8={ColliderDistance(i, cp, 8, time, out _, out _)} spc={sp.Center} cpc={cp.Center} spl={sp.Local.X},{sp.Local.Y} cpl={cp.Local.X},{cp.Local.Y}"); }
-        TimeOfImpact.DebugLog?.Invoke($"END-SLIDE before q={OrientationOf(i)} s={_stretch[i]} c={CenterOf(i)} v={VelocityOf(i)} sign={_sign[i]}");
         AlignForStart(i);
         RebaseFree(i, time);
-        TimeOfImpact.DebugLog?.Invoke($"END-SLIDE after q={OrientationOf(i)} s={_stretch[i]} c={CenterOf(i)} v={VelocityOf(i)} sign={_sign[i]}");
     }
 
     /// <summary>A sliding body's pose over local time (the current segment).</summary>

@@ -218,7 +218,6 @@ public sealed partial class CartoonWorld
             t = e.Time;
             if (e.Kind == BodyEventKind.Stall || budget-- <= 0)
             {
-                DebugBudgetOut++;
                 break;
             }
 
@@ -289,14 +288,9 @@ public sealed partial class CartoonWorld
         }
     }
 
-    internal static readonly long[] DebugApplied = new long[16];
-    internal static long DebugBudgetOut;
-
     /// <summary>Applies a predicted event of body <paramref name="i"/> (its state is at the event's time).</summary>
     private void Apply(StepLane lane, int i, in BodyEvent e)
     {
-        DebugApplied[(int)e.Kind]++;
-        Collision.TimeOfImpact.DebugLog?.Invoke($"APPLY body {i} {e.Kind} t={e.Time:R} col={e.Collider} n={e.Normal} mode={_body[i].Mode} v={VelocityOf(i)}");
         ref BodyState b = ref _body[i];
         switch (e.Kind)
         {

@@ -90,9 +90,6 @@ internal static class TimeOfImpact
 
     private const int MaxBisections = 60;
 
-    internal static long DebugSearches, DebugIterations, DebugStalls;
-    internal static Action<string>? DebugLog;
-
     /// <summary>
     /// Searches [0, <paramref name="horizon"/>] for the first closing contact of the pair. A pair that stays touching
     /// without closing for more than <paramref name="touchLimit"/> advancement steps ends the search as
@@ -103,7 +100,6 @@ internal static class TimeOfImpact
     {
         int touchSteps = 0;
         result = default;
-        DebugSearches++;
         double tau = 0.0;
         float d = pair.Distance(0.0, out Double3 point, out Vector3 normal);
         int iterations = 0;
@@ -191,7 +187,6 @@ internal static class TimeOfImpact
             double probe = Math.Min(tau + step, horizon);
             if (!(probe > tau))
             {
-                DebugLog?.Invoke($"STALL0 {typeof(TPair).Name} tau={tau} horizon={horizon} d={d} n={normal} a1ms={pair.MaxApproach(normal, tau, tau + 1e-3)} a1us={pair.MaxApproach(normal, tau, tau + 1e-6)} step={step} jump={pair.JumpTime}");
                 // No progress is representable: stop here, proved apart up to tau.
                 Stall(ref result, tau, d, point, normal, iterations);
                 return;
@@ -260,7 +255,6 @@ internal static class TimeOfImpact
             return;
         }
 
-        DebugLog?.Invoke($"STALL {typeof(TPair).Name} tau={tau} horizon={horizon} d={d} n={normal} a1ms={pair.MaxApproach(normal, tau, tau + 1e-3)} a1us={pair.MaxApproach(normal, tau, tau + 1e-6)} rate={pair.ApproachRate(normal, tau)} iters={iterations}");
         Stall(ref result, tau, d, point, normal, iterations);
     }
 
@@ -312,10 +306,7 @@ internal static class TimeOfImpact
     private static void Hit<TPair>(ref TPair pair, ref ToiResult result, double tau, float d, Double3 point, Vector3 normal, int iterations)
         where TPair : struct, IToiPair
     {
-        DebugLog?.Invoke($"HIT {typeof(TPair).Name} tau={tau:R} d={d} n={normal} rate0={pair.ApproachRate(normal, tau)} rate1={pair.ApproachRate(normal, tau + 1e-4)} iters={iterations}");
         pair.Refine(tau, ref point, ref normal);
-        DebugLog?.Invoke($"REFINED n={normal}");
-        DebugIterations += iterations;
         result.Outcome = ToiOutcome.Hit;
         result.Time = tau;
         result.Separation = d;
@@ -326,7 +317,6 @@ internal static class TimeOfImpact
 
     private static void Stall(ref ToiResult result, double tau, float d, Double3 point, Vector3 normal, int iterations)
     {
-        DebugStalls++;
         result.Outcome = ToiOutcome.Stalled;
         result.Time = tau;
         result.Separation = d;
