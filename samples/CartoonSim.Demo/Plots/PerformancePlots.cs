@@ -34,7 +34,7 @@ public static class PerformancePlots
         ArgumentNullException.ThrowIfNull(results);
         Plot plot = PlotStyle.Create("One Step(1/60 s) per body, from the results table", "bodies N", "ns per body (median)");
         var series = results.Rows
-            .Where(r => r.ParameterName == "N" && r.NanosecondsPerBody is > 0 && r.Class != "PoseExportBenchmarks")   // copies, not steps
+            .Where(r => r.ParameterName == "N" && r.NanosecondsPerBody is > 0 && r.Class is not ("PoseExportBenchmarks" or "SnapshotBenchmarks"))   // copies, not steps
             .GroupBy(r => (r.Class, r.Method))
             .Where(g => g.Count() >= 2)
             .ToArray();

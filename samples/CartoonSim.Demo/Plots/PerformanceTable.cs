@@ -28,10 +28,11 @@ public static class PerformanceTable
         ["ParallelStepBenchmarks"] = "Parallel step, 100,000 balls in the box (workers)",
         ["DrivenFlightBenchmarks"] = "Driven flight (the host moves the bodies)",
         ["PoseExportBenchmarks"] = "Bulk pose export (every body's pose into a span)",
+        ["SnapshotBenchmarks"] = "Snapshot, restore and state hash (balls in a box)",
     };
 
     /// <summary>The table's order of classes (others follow by name).</summary>
-    private static readonly string[] Order = ["FreeFlightBenchmarks", "PoseExportBenchmarks", "DrivenFlightBenchmarks", "BallInBoxBenchmarks", "BodyBodyBoxBenchmarks", "CollisionHeavyBenchmarks", "BreakoutBenchmarks", "ParallelStepBenchmarks"];
+    private static readonly string[] Order = ["FreeFlightBenchmarks", "PoseExportBenchmarks", "DrivenFlightBenchmarks", "BallInBoxBenchmarks", "BodyBodyBoxBenchmarks", "CollisionHeavyBenchmarks", "BreakoutBenchmarks", "ParallelStepBenchmarks", "SnapshotBenchmarks"];
 
     private static readonly Dictionary<string, string> ShortScenes = new()
     {
@@ -43,6 +44,7 @@ public static class PerformanceTable
         ["ParallelStepBenchmarks"] = "Parallel step",
         ["DrivenFlightBenchmarks"] = "Driven flight",
         ["PoseExportBenchmarks"] = "Pose export",
+        ["SnapshotBenchmarks"] = "Snapshot",
     };
 
     /// <summary>The scene's short name, for chart legends.</summary>
