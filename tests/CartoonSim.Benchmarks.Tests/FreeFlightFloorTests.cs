@@ -102,7 +102,7 @@ public sealed class FreeFlightFloorTests
         // Steep throws (vertical, just either side of the steep speed, up to twice it) passing their apex: the floor
         // must lean their axes as CartoonSim's steep-path rule does, and must not where the rule does not.
         var random = new Random(4);
-        float steep = CartoonSim.Model.Alignment.SteepSpeed(9.81f);
+        float steep = 9.81f / (2f * MathF.PI);   // the core's steep speed: |g| / MaxApexTurnRate, one turn a second
         var bodies = new List<SceneBody>();
         for (int i = 0; i < 101; i++)
         {

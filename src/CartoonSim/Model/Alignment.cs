@@ -9,7 +9,7 @@ namespace CartoonSim.Model;
 /// axis is never snapped to a world basis. A sharp reversal (more than 90 degrees) flips the forward sign
 /// instead of turning the body over (paper §3.2).
 /// </summary>
-public static class Alignment
+internal static class Alignment
 {
     /// <summary>Below this speed (m/s, 1 cm/s) the direction of travel is too uncertain to follow (it turns fast and its stretch is nil): the orientation is held.</summary>
     public const float HoldSpeed = 1e-2f;

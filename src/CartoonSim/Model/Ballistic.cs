@@ -4,7 +4,7 @@ using System.Runtime.CompilerServices;
 namespace CartoonSim.Model;
 
 /// <summary>Closed-form point-mass flight: c(t) = c0 + v0 t + g t^2/2, v(t) = v0 + g t. No integration drift.</summary>
-public static class Ballistic
+internal static class Ballistic
 {
     /// <summary>Position after <paramref name="t"/> seconds.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
