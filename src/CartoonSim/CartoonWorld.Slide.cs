@@ -226,59 +226,10 @@ public sealed partial class CartoonWorld
         trajectory.Bind();
         int supportCollider = sl.Support.Kind == SurfaceKind.Collider && !sl.Support.IsBody ? sl.Support.Index : -1;
         int creaseCollider = sl.HasCrease && sl.CreaseSurface.Kind == SurfaceKind.Collider && !sl.CreaseSurface.IsBody ? sl.CreaseSurface.Index : -1;
-        if (creaseCollider >= 0 && _colliders[creaseCollider].Kind != ColliderKind.HalfSpace)
-        {
-            // The crease ends where its second surface does: there the body leaves it (and finds its support again).
-            SlidePose(i, t + horizon, out TrajectoryPose last, out _, out _, out _, out _);
-            if (ColliderDistance(i, last, creaseCollider, t + horizon, out _, out _) > 4f * ContactTolerance)
-            {
-                double lo = 0.0, hi = horizon;
-                for (int k = 0; k < 48; k++)
-                {
-                    double mid = 0.5 * (lo + hi);
-                    SlidePose(i, t + mid, out TrajectoryPose m, out _, out _, out _, out _);
-                    if (ColliderDistance(i, m, creaseCollider, t + mid, out _, out _) > 4f * ContactTolerance)
-                    {
-                        hi = mid;
-                    }
-                    else
-                    {
-                        lo = mid;
-                    }
-                }
-
-                e.Kind = BodyEventKind.SupportLost;
-                e.Time = t + lo;
-                horizon = lo;
-            }
-        }
-
-        if (supportCollider >= 0 && _colliders[supportCollider].Kind != ColliderKind.HalfSpace)
-        {
-            // A finite support can end under the body: where the body no longer touches it, it falls.
-            SlidePose(i, t + horizon, out TrajectoryPose last, out _, out _, out _, out _);
-            if (ColliderDistance(i, last, supportCollider, t + horizon, out _, out _) > 4f * ContactTolerance)
-            {
-                double lo = 0.0, hi = horizon;
-                for (int k = 0; k < 48; k++)
-                {
-                    double mid = 0.5 * (lo + hi);
-                    SlidePose(i, t + mid, out TrajectoryPose m, out _, out _, out _, out _);
-                    if (ColliderDistance(i, m, supportCollider, t + mid, out _, out _) > 4f * ContactTolerance)
-                    {
-                        hi = mid;
-                    }
-                    else
-                    {
-                        lo = mid;
-                    }
-                }
-
-                e.Kind = BodyEventKind.SupportLost;
-                e.Time = t + lo;
-                horizon = lo;
-            }
-        }
+        // The crease ends where its second surface does (there the body leaves it and finds its support again), and a
+        // finite support can end under the body: where the body no longer touches either, it falls.
+        LeaveFiniteSurface(i, creaseCollider, t, ref horizon, ref e);
+        LeaveFiniteSurface(i, supportCollider, t, ref horizon, ref e);
 
         if (_colliderCount <= 1 || !(horizon > 0.0))
         {
@@ -316,6 +267,44 @@ public sealed partial class CartoonWorld
                 e.Collider = c;
             }
         }
+    }
+
+    /// <summary>
+    /// When sliding body <paramref name="i"/> stops touching box or hull <paramref name="c"/> (none: -1; a half-space never
+    /// ends) within [<paramref name="t"/>, t + <paramref name="horizon"/>], the event becomes the support's loss at that
+    /// time (bisected to round-off) and the horizon shrinks to it.
+    /// </summary>
+    private void LeaveFiniteSurface(int i, int c, double t, ref double horizon, ref BodyEvent e)
+    {
+        if (c < 0 || _colliders[c].Kind == ColliderKind.HalfSpace)
+        {
+            return;
+        }
+
+        SlidePose(i, t + horizon, out TrajectoryPose last, out _, out _, out _, out _);
+        if (!(ColliderDistance(i, last, c, t + horizon, out _, out _) > 4f * ContactTolerance))
+        {
+            return;
+        }
+
+        double lo = 0.0, hi = horizon;
+        for (int k = 0; k < 48; k++)
+        {
+            double mid = 0.5 * (lo + hi);
+            SlidePose(i, t + mid, out TrajectoryPose m, out _, out _, out _, out _);
+            if (ColliderDistance(i, m, c, t + mid, out _, out _) > 4f * ContactTolerance)
+            {
+                hi = mid;
+            }
+            else
+            {
+                lo = mid;
+            }
+        }
+
+        e.Kind = BodyEventKind.SupportLost;
+        e.Time = t + lo;
+        horizon = lo;
     }
 
     /// <summary>Ends body <paramref name="i"/>'s slide at <paramref name="time"/> (its state is there) with a rest on its support.</summary>
