@@ -45,7 +45,8 @@ public sealed partial class CartoonWorld
         // Everything relative to the contact point, in the surface's frame as it was at impact.
         Quaternion local = c.Straight ? c.OrientationAtImpact : Quaternion.Normalize(turn * c.OrientationAtImpact);
         Vector3 center = c.Straight ? c.CenterOffset : Vector3.Transform(c.CenterOffset, turn);
-        var affine = Affine.FromRotationScale(local, Stretch.Scale(s, _deformation), center);
+        Vector3 scale = Stretch.Scale(s, _deformation);
+        var affine = Affine.FromRotationScale(local, scale, center);
         Vector3 n = c.Normal;
         if (!c.Straight)
         {
@@ -65,9 +66,20 @@ public sealed partial class CartoonWorld
         }
 
         SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
-        q = frame.Unrotated ? local : Quaternion.Normalize(frame.Rotation * local);
         pose.Center = frame.Origin + frame.Rotate(center);
-        pose.Local = Affine.FromRotationScale(q, Stretch.Scale(s, _deformation), Vector3.Zero);
+        if (frame.Unrotated)
+        {
+            // The same rotation and scale as the affine above (only its translation differs): no second matrix.
+            q = local;
+            pose.Local = affine;
+            pose.Local.T = Vector3.Zero;
+        }
+        else
+        {
+            q = Quaternion.Normalize(frame.Rotation * local);
+            pose.Local = Affine.FromRotationScale(q, scale, Vector3.Zero);
+        }
+
         if (_pending[i].Count > 0)
         {
             ResolvePendingContacts(i, time, frame.Rotate(n), ref pose);

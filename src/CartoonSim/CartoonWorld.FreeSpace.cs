@@ -83,7 +83,26 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>How far body <paramref name="i"/>'s free pose (centre as evaluated, unlifted) lies below its take-off plane at <paramref name="time"/> (m, 0 when clear).</summary>
-    private float LiftHeight(int i, double time) => LiftHeight(i, CenterOf(i), LocalPoseOf(i), time, out _);
+    private float LiftHeight(int i, double time)
+    {
+        float s = _stretch[i];
+        if (s >= 1f)
+        {
+            // No scale of a free pose exceeds s (s >= 1, lateral <= 1), so no point of the body lies further than
+            // bounding radius x s from its centre: a centre that high above the plane leaves the whole body above it,
+            // and the support query (and the pose's matrix) can be skipped. The same first term as below, so the
+            // answer is the one the full test gives.
+            ref readonly LiftState lift = ref _lift[i];
+            SurfaceFrame f = SurfaceFrameAt(lift.Surface, time);
+            Vector3 n = f.Rotate(lift.Normal);
+            if ((float)Double3.Dot(CenterOf(i) - f.Origin, n) > _body[i].BoundingRadius * s * 1.001f + 1e-6f)
+            {
+                return 0f;
+            }
+        }
+
+        return LiftHeight(i, CenterOf(i), LocalPoseOf(i), time, out _);
+    }
 
     /// <summary>How far the free pose (<paramref name="center"/>, <paramref name="local"/>) of body <paramref name="i"/> lies below its take-off plane at <paramref name="time"/>, and the plane's normal.</summary>
     private float LiftHeight(int i, Double3 center, in Affine local, double time, out Vector3 n)

@@ -60,7 +60,9 @@ public sealed partial class CartoonWorld
         CollisionTrajectory trajectory = MakeCollisionTrajectory(i, from);
         Double3 center = CenterOf(i);
         float radius = trajectory.Reach;
-        float travel = trajectory.MaxDisplacement(0.0, horizon) + 4f * ContactTolerance;
+        // The collision's bound over the horizon: its sine and cosine are evaluated again only when a contact shortens it.
+        float displacement = trajectory.MaxDisplacement(0.0, horizon);
+        float travel = displacement + 4f * ContactTolerance;
         Vector3 p = center.ToVector3();
         var bounds = new Aabb(p - new Vector3(radius + travel + BoundsSlack(p)), p + new Vector3(radius + travel + BoundsSlack(p)));
         int candidates = GatherCandidates(lane, bounds);
@@ -74,7 +76,7 @@ public sealed partial class CartoonWorld
             }
 
             float colliderTravel = ColliderTravelBound(k, (float)horizon) + 2f * ContactTolerance;
-            if (OutOfReach(k, center, radius, trajectory.MaxDisplacement(0.0, horizon) + colliderTravel))
+            if (OutOfReach(k, center, radius, displacement + colliderTravel))
             {
                 continue;
             }
@@ -91,6 +93,7 @@ public sealed partial class CartoonWorld
             if (from + r.Time < e.Time || e.Kind == BodyEventKind.None)
             {
                 horizon = r.Time;
+                displacement = trajectory.MaxDisplacement(0.0, horizon);
                 e.Kind = r.Outcome is ToiOutcome.Hit or ToiOutcome.Touching ? BodyEventKind.PendingTouch : BodyEventKind.Stall;
                 e.Time = from + r.Time;
                 e.Point = r.Point;

@@ -75,12 +75,20 @@ internal struct FreeTrajectory : IBodyTrajectory
         if (Lift)
         {
             // Signed height of the lowest point above the plane left at take-off; lift by what is missing.
-            Vector3 deepest = ShapeSupport.SupportWorld(Shape, pose.Local, -LiftNormal);
             Vector3 plane = LiftPoint + LiftVelocity * (float)tau;
-            float height = (float)Double3.Dot(offset, LiftNormal) + Vector3.Dot(deepest - plane, LiftNormal);
-            if (height < 0f)
+            float above = (float)Double3.Dot(offset, LiftNormal);
+            // No point of the body lies further than bounding radius x s from its centre (s >= 1 in free space, lateral
+            // <= 1): a centre that far above the plane (with the float error of the sum below covered) needs no lift,
+            // and no support query.
+            float span = MathF.Max(s, 1f) * BoundingRadius * 1.001f + 1e-6f;
+            if (!(s >= 1f) || !(above - Vector3.Dot(plane, LiftNormal) > span + 1e-5f * (span + plane.Length())))
             {
-                pose.Center = pose.Center - height * LiftNormal;
+                Vector3 deepest = ShapeSupport.SupportWorld(Shape, pose.Local, -LiftNormal);
+                float height = above + Vector3.Dot(deepest - plane, LiftNormal);
+                if (height < 0f)
+                {
+                    pose.Center = pose.Center - height * LiftNormal;
+                }
             }
         }
     }
