@@ -29,17 +29,21 @@ public sealed partial class CartoonWorld
         float tau = Math.Clamp((float)(time - c.StartTime), 0f, c.Duration);
         ref readonly CollisionInterpolation interp = ref c.Interpolation;
         s = interp.StretchAt(tau);
-        float squashTurn = c.TurnMid > 0f ? MathF.Min(tau / c.TurnMid, 1f) : 1f;
-        float stretchTurn = c.Duration > c.TurnMid ? Math.Clamp((tau - c.TurnMid) / (c.Duration - c.TurnMid), 0f, 1f) : 1f;
         Quaternion turn = Quaternion.Identity;
-        if (c.SquashTurnAngle != 0f)
+        if (!c.Straight)
         {
-            turn = Quaternion.CreateFromAxisAngle(c.SquashTurnAxis, c.SquashTurnAngle * squashTurn);
-        }
+            // (A straight collision has both angles 0: no turn fractions to divide out.)
+            float squashTurn = c.TurnMid > 0f ? MathF.Min(tau / c.TurnMid, 1f) : 1f;
+            float stretchTurn = c.Duration > c.TurnMid ? Math.Clamp((tau - c.TurnMid) / (c.Duration - c.TurnMid), 0f, 1f) : 1f;
+            if (c.SquashTurnAngle != 0f)
+            {
+                turn = Quaternion.CreateFromAxisAngle(c.SquashTurnAxis, c.SquashTurnAngle * squashTurn);
+            }
 
-        if (c.StretchTurnAngle != 0f && stretchTurn > 0f)
-        {
-            turn = Quaternion.CreateFromAxisAngle(c.StretchTurnAxis, c.StretchTurnAngle * stretchTurn) * turn;
+            if (c.StretchTurnAngle != 0f && stretchTurn > 0f)
+            {
+                turn = Quaternion.CreateFromAxisAngle(c.StretchTurnAxis, c.StretchTurnAngle * stretchTurn) * turn;
+            }
         }
 
         // Everything relative to the contact point, in the surface's frame as it was at impact.

@@ -23,10 +23,22 @@ public static class PerformanceGoals
     {
         ArgumentNullException.ThrowIfNull(results);
         var text = new StringBuilder("| Goal | Measured | Verdict |\n| --- | --- | --- |\n");
-        Row(text, "Free flight <= 3 ns/body at 10k", PerBody(results, "FreeFlightBenchmarks", "CartoonSim", "10000"), 3, " ns/body");
-        Row(text, "Free flight <= 10 ns/body at 100k", PerBody(results, "FreeFlightBenchmarks", "CartoonSim", "100000"), 10, " ns/body");
+        foreach (string n in (string[])["1000", "10000", "100000"])
+        {
+            Row(text, $"Free flight <= 1.5 x the floor kernel at {Short(n)}", Ratio(results, "FreeFlightBenchmarks", ("CartoonSim", n), ("floor SoA SIMD", n)), 1.5, " of the floor");
+        }
+
+        Row(text, "Free flight <= 4 ns/body at 10k", PerBody(results, "FreeFlightBenchmarks", "CartoonSim", "10000"), 4, " ns/body");
+        Row(text, "Free flight <= 6 ns/body at 100k", PerBody(results, "FreeFlightBenchmarks", "CartoonSim", "100000"), 6, " ns/body");
         Row(text, "Ball in box <= 0.10 x Jitter2 at 1k", Ratio(results, "BallInBoxBenchmarks", ("CartoonSim", "1000"), ("Jitter2", "1000")), 0.10, " of Jitter2");
         Row(text, "Ball in box <= 0.10 x Jitter2 at 10k", Ratio(results, "BallInBoxBenchmarks", ("CartoonSim", "10000"), ("Jitter2", "10000")), 0.10, " of Jitter2");
+        foreach (string n in (string[])["1000", "10000"])
+        {
+            // Per body: the floor drop (about 3 bodies in 4 colliding) against free flight at the same N.
+            double colliding = PerBody(results, "CollisionHeavyBenchmarks", "Step", n) / PerBody(results, "FreeFlightBenchmarks", "CartoonSim", n);
+            Row(text, $"Colliding body <= 4 x free body at {Short(n)} (collision heavy / free flight, per body)", colliding, 4, " x free");
+        }
+
         Row(text, "Breakout 5,000 blocks <= 1.5 x 100 blocks", Ratio(results, "BreakoutBenchmarks", ("Step", "1 x 5000"), ("Step", "1 x 100")), 1.5, " of 100 blocks");
         Row(text, "Driven body, steady flight <= 20 ns/body at 10k", PerBody(results, "DrivenFlightBenchmarks", "driven: Step", "10000"), 20, " ns/body");
         BenchmarkRow[] cartoon = results.Rows.Where(r => r.Method != "Jitter2" && !r.Method.StartsWith("floor", StringComparison.Ordinal)).ToArray();
@@ -39,6 +51,8 @@ public static class PerformanceGoals
         text.Append(CultureInfo.InvariantCulture, $"| 0 bytes allocated per Step | {measured} | {(allocating.Length == 0 ? "**met**" : "**met** per step by the per-thread counter of the unit tests; see Allocation")} |\n");
         return text.ToString();
     }
+
+    private static string Short(string n) => (int.Parse(n, CultureInfo.InvariantCulture) / 1000).ToString(CultureInfo.InvariantCulture) + "k";
 
     private static void Row(StringBuilder text, string goal, double measured, double limit, string unit)
     {
