@@ -22,7 +22,10 @@ public static class Program
 
         if (args.Length > 0 && args[0] == "--loop")
         {
-            return Diagnostics.StepBreakdown.Loop(args.Length > 1 ? args[1] : "box", args.Length > 2 ? double.Parse(args[2], System.Globalization.CultureInfo.InvariantCulture) : 20);
+            return Diagnostics.StepBreakdown.Loop(
+                args.Length > 1 ? args[1] : "box",
+                args.Length > 2 ? double.Parse(args[2], System.Globalization.CultureInfo.InvariantCulture) : 20,
+                args.Length > 3 ? int.Parse(args[3], System.Globalization.CultureInfo.InvariantCulture) : 10_000);
         }
 
         bool smoke = args.Contains("--smoke");

@@ -17,7 +17,7 @@ namespace CartoonSim.Benchmarks.Diagnostics;
 /// <summary>
 /// Not a benchmark: a Stopwatch breakdown of where Step spends its time (scene ablations and the hot internal
 /// functions on their own), a drift check of every steady workload, and a plain stepping loop for an external
-/// profiler. Run with <c>-- --diagnose</c> or <c>-- --loop box|floor|free SECONDS</c>.
+/// profiler. Run with <c>-- --diagnose</c> or <c>-- --loop box|floor|free SECONDS [N]</c>.
 /// </summary>
 public static class StepBreakdown
 {
@@ -52,13 +52,16 @@ public static class StepBreakdown
         return 0;
     }
 
-    /// <summary>Steps one scene for <paramref name="seconds"/> of wall time, for perf/valgrind to sample.</summary>
-    public static int Loop(string scene, double seconds)
+    /// <summary>
+    /// Steps one scene of <paramref name="n"/> bodies for <paramref name="seconds"/> of wall time, for perf/valgrind to
+    /// sample: the box is the benchmark's (the 1,000-ball density at any N, pre-rolled like it), the floor drop is
+    /// stepped into its steady mix first.
+    /// </summary>
+    public static int Loop(string scene, double seconds, int n)
     {
-        const int n = 10_000;
         CartoonWorld world = scene switch
         {
-            "box" => BenchScenes.BallInBox(n, 2, 1f).CreateWorld().World,
+            "box" => BenchScenes.BallInBox(n, 2, 1f, halfSize: BenchScenes.FairBoxHalfSize(n)).CreateWorld().World,
             "floor" => BenchScenes.FloorDrop(n, 4).CreateWorld().World,
             _ => BenchScenes.FreeFlight(n, 1).CreateWorld().World,
         };
@@ -66,6 +69,10 @@ public static class StepBreakdown
         {
             SteadyState.StepUntilColliding(world, CollisionHeavyBenchmarks.TargetCollisionShare, 600);
             Settle(world);
+        }
+        else if (scene == "box")
+        {
+            SteadyState.PreRoll(world);
         }
 
         var clock = Stopwatch.StartNew();
