@@ -4,6 +4,8 @@
   href: reliability.md
 - name: Style parameters
   href: parameters.md
+- name: Public API
+  href: api.md
 - name: Integration
   href: integration.md
 - name: Engines

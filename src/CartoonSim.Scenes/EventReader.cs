@@ -72,7 +72,7 @@ public static class EventReader
                 ? t
                 : throw new FormatException($"line {lineNumber}, column time: expected a number, got '{f[0]}'.");
             CartoonEventKind kind = KindOf(f[2]) ?? throw new FormatException(
-                $"line {lineNumber}, column kind: expected an event trace name ({string.Join(", ", Array.ConvertAll(Enum.GetValues<CartoonEventKind>(), CartoonEvent.TraceName))}), got '{f[2]}'.");
+                $"line {lineNumber}, column kind: expected an event trace name ({string.Join(", ", Array.ConvertAll(Enum.GetValues<CartoonEventKind>(), TraceWriter.EventName))}), got '{f[2]}'.");
             int? collider = f[3].Length == 0 ? null : Index(3);
             rows.Add(new EventRow(time, Index(1), kind, collider, new Vector3(F(4), F(5), F(6)), new Vector3(F(7), F(8), F(9)), F(10)));
         }
@@ -84,7 +84,7 @@ public static class EventReader
     {
         foreach (CartoonEventKind kind in Enum.GetValues<CartoonEventKind>())
         {
-            if (CartoonEvent.TraceName(kind) == name)
+            if (TraceWriter.EventName(kind) == name)
             {
                 return kind;
             }

@@ -84,7 +84,7 @@ public sealed class EventWriter : IDisposable
             StringBuilder l = _line.Clear();
             l.Append(e.Time.ToString("R", CultureInfo.InvariantCulture)).Append(',');
             l.Append(body.ToString(CultureInfo.InvariantCulture)).Append(',');
-            l.Append(CartoonEvent.TraceName(e.Kind)).Append(',');
+            l.Append(TraceWriter.EventName(e.Kind)).Append(',');
             if (!e.Collider.IsNull && _colliderIndex.TryGetValue(e.Collider, out int collider))
             {
                 l.Append(collider.ToString(CultureInfo.InvariantCulture));

@@ -10,7 +10,7 @@ namespace CartoonSim.Scenes;
 /// Writes a CSV trace of a world, one row per body per frame (columns: <see cref="Header"/>). Invariant culture,
 /// shortest round-trip numbers, <c>\n</c> line endings. Call <see cref="WriteFrame"/> after each
 /// <see cref="CartoonWorld.Step(float)"/>; the event column lists that step's events of the body by
-/// <see cref="CartoonEvent.TraceName"/>, joined with <c>;</c>.
+/// <see cref="EventName"/>, joined with <c>;</c>.
 /// </summary>
 public sealed class TraceWriter : IDisposable
 {
@@ -69,6 +69,21 @@ public sealed class TraceWriter : IDisposable
         _ => throw new ArgumentOutOfRangeException(nameof(mode), mode, "mode must be FreeSpace, Collision, Rest or Slide."),
     };
 
+    /// <summary>The trace name of an event: impact, max_squash, takeoff, rest, wake, pending, slide or slide_end.</summary>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="kind"/> is not a defined event kind.</exception>
+    public static string EventName(CartoonEventKind kind) => kind switch
+    {
+        CartoonEventKind.Impact => "impact",
+        CartoonEventKind.MaxSquash => "max_squash",
+        CartoonEventKind.TakeOff => "takeoff",
+        CartoonEventKind.CameToRest => "rest",
+        CartoonEventKind.WokeUp => "wake",
+        CartoonEventKind.ContactQueued => "pending",
+        CartoonEventKind.SlideStarted => "slide",
+        CartoonEventKind.SlideEnded => "slide_end",
+        _ => throw new ArgumentOutOfRangeException(nameof(kind), kind, "kind must be a defined CartoonEventKind (Impact ... SlideEnded)."),
+    };
+
     /// <summary>Writes one row per traced live body: its pose and velocity at <see cref="CartoonWorld.Time"/> and its events of the last step.</summary>
     public void WriteFrame(CartoonWorld world)
     {
@@ -89,7 +104,7 @@ public sealed class TraceWriter : IDisposable
                     names.Append(';');
                 }
 
-                names.Append(CartoonEvent.TraceName(e.Kind));
+                names.Append(EventName(e.Kind));
             }
         }
 

@@ -39,18 +39,4 @@ public readonly struct CartoonEvent
 
     /// <summary>Impact: normal approach speed (m/s); take-off: outgoing speed; otherwise the body's speed.</summary>
     public float Speed { get; }
-
-    /// <summary>The name used in trace files: impact, max_squash, takeoff, rest, wake, pending, slide, slide_end.</summary>
-    public static string TraceName(CartoonEventKind kind) => kind switch
-    {
-        CartoonEventKind.Impact => "impact",
-        CartoonEventKind.MaxSquash => "max_squash",
-        CartoonEventKind.TakeOff => "takeoff",
-        CartoonEventKind.CameToRest => "rest",
-        CartoonEventKind.WokeUp => "wake",
-        CartoonEventKind.ContactQueued => "pending",
-        CartoonEventKind.SlideStarted => "slide",
-        CartoonEventKind.SlideEnded => "slide_end",
-        _ => "unknown",
-    };
 }

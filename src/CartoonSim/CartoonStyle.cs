@@ -70,7 +70,7 @@ public readonly record struct CartoonStyle
 
     /// <summary>
     /// True when the body never rests nor slides: every contact bounces, however small (the explicit opt-in to endless
-    /// micro-bounces; a numerical floor of <see cref="CartoonWorld.MinBounceSpeed"/> still ends them).
+    /// micro-bounces; a numerical floor of 1 mm/s still ends them).
     /// </summary>
     public bool NeverRest { get; private init; }
 

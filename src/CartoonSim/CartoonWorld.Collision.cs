@@ -18,16 +18,16 @@ public sealed partial class CartoonWorld
     /// Normal speed (m/s) below which a bounce off a supporting surface is never attempted, whatever the style: the
     /// numerical floor that ends micro-bounces even for <see cref="CartoonStyle.NeverRest"/>.
     /// </summary>
-    public const float MinBounceSpeed = 1e-3f;
+    internal const float MinBounceSpeed = 1e-3f;
 
     /// <summary>A bounce that would rise less than this fraction of the body's extent l is not visible: the body settles (rests or slides).</summary>
-    public const float VisibleBounceFraction = 0.01f;
+    internal const float VisibleBounceFraction = 0.01f;
 
     /// <summary>...and never less than this height (m).</summary>
-    public const float MinVisibleBounceHeight = 1e-3f;
+    internal const float MinVisibleBounceHeight = 1e-3f;
 
     /// <summary>Tangential speed (m/s) from which a settling contact slides instead of resting, and under which a slide stops.</summary>
-    public const float SlideSpeed = 0.01f;
+    internal const float SlideSpeed = 0.01f;
 
     /// <summary>A settling contact whose normal speed is under this fraction of its tangential speed is a grazing touch: it slides at once.</summary>
     private const float GrazingSlope = 0.03f;
@@ -39,7 +39,7 @@ public sealed partial class CartoonWorld
     /// A moving wall or ceiling that pushes a body sends it off at least this much faster than itself along the normal
     /// (m/s): otherwise a body it pushes along a floor, slowed by friction, is touched again at once, for ever.
     /// </summary>
-    public const float MinPushSpeed = 0.05f;
+    internal const float MinPushSpeed = 0.05f;
 
     /// <summary>The lowest bounce that counts as visible for body <paramref name="i"/> (m).</summary>
     private float VisibleBounceHeight(int i) => MathF.Max(MinVisibleBounceHeight, VisibleBounceFraction * _body[i].Extent);

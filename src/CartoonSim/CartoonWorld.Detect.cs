@@ -18,7 +18,7 @@ public sealed partial class CartoonWorld
     /// A body and a surface closer than this (m) are in contact. Time of impact stops inside this skin, so contact is
     /// made without penetration; the stated tolerance of an impact is this distance (1e-5 m).
     /// </summary>
-    public const float ContactTolerance = TimeOfImpact.Tolerance;
+    internal const float ContactTolerance = TimeOfImpact.Tolerance;
 
     private double _stepStart;
     private DynamicTree _tree = new(margin: 0.05f, capacity: 64);

@@ -14,19 +14,19 @@ namespace CartoonSim;
 public sealed partial class CartoonWorld
 {
     /// <summary>Host speed (m/s) under which a supported driven body comes to rest.</summary>
-    public const float DrivenRestSpeed = 0.02f;
+    internal const float DrivenRestSpeed = 0.02f;
 
     /// <summary>Host speed (m/s) above which a resting driven body wakes (twice the rest speed and more: no flicker).</summary>
-    public const float DrivenWakeSpeed = 0.05f;
+    internal const float DrivenWakeSpeed = 0.05f;
 
     /// <summary>Normal approach speed (m/s) under which a reported impact is only a touching contact (it squashes nothing).</summary>
-    public const float MinDrivenImpactSpeed = 0.05f;
+    internal const float MinDrivenImpactSpeed = 0.05f;
 
     /// <summary>Time constant (s) with which the drawn centre's offset from the host's blends back to zero once nothing holds it.</summary>
-    public const float DrivenBlendTime = 0.05f;
+    internal const float DrivenBlendTime = 0.05f;
 
     /// <summary>Gap (m) within which a host body touches a collider (the hosts' contact slop), plus the host's travel in the step.</summary>
-    public const float DrivenContactDistance = 0.01f;
+    internal const float DrivenContactDistance = 0.01f;
 
     private DrivenState[] _driven = Array.Empty<DrivenState>();
     private int _colliderEpoch;
@@ -160,7 +160,7 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>Reports queued for the next step (approximate while other threads report).</summary>
-    public int QueuedReportCount => _reports.Count;
+    internal int QueuedReportCount => _reports.Count;
 
     private void QueueImpact(BodyId body, Vector3 point, Vector3 normal, Vector3 velocityIn, Vector3 velocityOut, bool outGiven)
     {

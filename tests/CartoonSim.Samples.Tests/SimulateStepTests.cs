@@ -108,7 +108,7 @@ public sealed class SimulateStepTests
         IReadOnlyList<TraceRow> frames = TraceReader.Load(trace);
         IReadOnlyList<EventRow> rows = EventReader.Load(events);
         Assert.That(File.ReadAllText(events), Does.StartWith(EventWriter.Header + "\n"));
-        Assert.That(rows.Select(r => CartoonEvent.TraceName(r.Kind)), Is.EqualTo(frames.SelectMany(f => f.EventNames)), "the same events, in order, as the trace's event column");
+        Assert.That(rows.Select(r => TraceWriter.EventName(r.Kind)), Is.EqualTo(frames.SelectMany(f => f.EventNames)), "the same events, in order, as the trace's event column");
         Assert.That(rows.First(r => r.Kind == CartoonEventKind.Impact).Collider, Is.EqualTo(0), "floor");
         Assert.That(rows.First(r => r.Kind == CartoonEventKind.ContactQueued).Collider, Is.EqualTo(1), "wall");
         for (int i = 0, f = 0; i < rows.Count; i++)

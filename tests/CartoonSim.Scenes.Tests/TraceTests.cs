@@ -26,7 +26,7 @@ public sealed class TraceTests
                 var names = new List<string>();
                 foreach (CartoonEvent e in world.Events)
                 {
-                    names.Add(CartoonEvent.TraceName(e.Kind));
+                    names.Add(TraceWriter.EventName(e.Kind));
                 }
 
                 BodyPose pose = world.GetPose(ball);

@@ -234,7 +234,7 @@ public sealed class SimulateCommand : ICommand
         var line = new StringBuilder("events:");
         foreach (CartoonEventKind kind in Enum.GetValues<CartoonEventKind>())
         {
-            line.Append(' ').Append(CartoonEvent.TraceName(kind)).Append(' ').Append(counts[(int)kind].ToString(CultureInfo.InvariantCulture));
+            line.Append(' ').Append(TraceWriter.EventName(kind)).Append(' ').Append(counts[(int)kind].ToString(CultureInfo.InvariantCulture));
         }
 
         stdout.WriteLine(line.ToString());
