@@ -161,8 +161,10 @@ public sealed partial class CartoonWorld
     public bool TryGetCollision(BodyId body, out CollisionInterpolation interpolation)
     {
         int i = Resolve(body, nameof(body));
-        interpolation = _collision[i].Interpolation;
-        return _body[i].Mode == BodyMode.Collision;
+        // Outside a collision the record is not state (a snapshot does not store it): report nothing from it.
+        bool colliding = _body[i].Mode == BodyMode.Collision;
+        interpolation = colliding ? _collision[i].Interpolation : default;
+        return colliding;
     }
 
     /// <summary>How many pending contacts the body has queued behind its running collision.</summary>

@@ -65,13 +65,14 @@ public sealed partial class CartoonWorld
         s.Array(ref _maxStretch, n, SnapshotGroup.Bodies);
         s.Array(ref _stretchRate, n, SnapshotGroup.Bodies);
         s.Array(ref _clearUntil, n, SnapshotGroup.Bodies);
-        s.Array(ref _body, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<BodyState> bodies = s.Array(ref _body, n, SnapshotGroup.Bodies);
         s.Shapes(ref _shape, n, SnapshotGroup.Bodies);
-        s.Array(ref _collision, n, SnapshotGroup.Bodies);
-        s.Array(ref _pending, n, SnapshotGroup.Bodies);
-        s.Array(ref _rest, n, SnapshotGroup.Bodies);
-        s.Array(ref _lift, n, SnapshotGroup.Bodies);
-        s.Array(ref _slide, n, SnapshotGroup.Bodies);
+        // Mode components: stored only for the bodies that hold them (a free body has no collision, rest or slide record).
+        s.Components<CollisionState, InCollision>(ref _collision, bodies, SnapshotGroup.Bodies);
+        s.Components<PendingContacts, Queued>(ref _pending, bodies, SnapshotGroup.Bodies);
+        s.Components<RestState, AtRest>(ref _rest, bodies, SnapshotGroup.Bodies);
+        s.Components<LiftState, Lifted>(ref _lift, bodies, SnapshotGroup.Bodies);
+        s.Components<SlideState, Sliding>(ref _slide, bodies, SnapshotGroup.Bodies);
         s.Array(ref _previous, n, SnapshotGroup.Bodies);
         s.Array(ref _driven, Math.Min(_driven.Length, n), SnapshotGroup.None);
 

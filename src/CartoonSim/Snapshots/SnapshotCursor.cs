@@ -5,6 +5,7 @@ using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
 using CartoonSim.Geometry;
 using CartoonSim.Shapes;
+using CartoonSim.World;
 
 namespace CartoonSim.Snapshots;
 
@@ -195,24 +196,162 @@ internal ref struct SnapshotCursor
         _capacities[(int)group] = read;
     }
 
-    /// <summary>The first <paramref name="count"/> elements of <paramref name="array"/>; reading replaces them and clears the rest.</summary>
-    public void Array<T>(ref T[] array, int count, SnapshotGroup group, [CallerArgumentExpression(nameof(array))] string name = "")
+    /// <summary>
+    /// The first <paramref name="count"/> elements of <paramref name="array"/>; reading replaces them and clears the rest.
+    /// Returns the elements as this pass sees them: the world's (after reading them, when reading), or the snapshot's
+    /// own when validating, so a later section can be checked against them (<see cref="Components"/>).
+    /// </summary>
+    public ReadOnlySpan<T> Array<T>(ref T[] array, int count, SnapshotGroup group, [CallerArgumentExpression(nameof(array))] string name = "")
         where T : unmanaged
     {
         if (!Reading)
         {
             Section<T>(count, MemoryMarshal.AsBytes(array.AsSpan(0, count)));
-            return;
+            return array.AsSpan(0, count);
         }
 
         ReadOnlySpan<byte> bytes = ReadSection(Unsafe.SizeOf<T>(), name, out int n);
         CheckGroupCount(group, n, name);
-        if (_mode == SnapshotMode.Read)
+        if (_mode != SnapshotMode.Read)
         {
-            Span<T> target = Storage(ref array, n, group);
-            bytes.CopyTo(MemoryMarshal.AsBytes(target[..n]));
-            target[n..].Clear();
-            Retarget(MemoryMarshal.AsBytes(target[..n]), Unsafe.SizeOf<T>(), PaddingMask<T>.Identities);
+            return MemoryMarshal.Cast<byte, T>(bytes);
+        }
+
+        Span<T> target = Storage(ref array, n, group);
+        bytes.CopyTo(MemoryMarshal.AsBytes(target[..n]));
+        target[n..].Clear();
+        Retarget(MemoryMarshal.AsBytes(target[..n]), Unsafe.SizeOf<T>(), PaddingMask<T>.Identities);
+        return target[..n];
+    }
+
+    /// <summary>
+    /// A per-body component stored only for the bodies that hold it (<typeparamref name="TRule"/>): two sections, the
+    /// held bodies' indices (increasing) and their components. <paramref name="bodies"/> is the bodies' cold state as
+    /// this pass sees it (what <see cref="Array"/> returned). Validating checks that the indices are exactly the bodies
+    /// the rule names (a colliding body without a collision record is malformed); reading copies the held components
+    /// and releases the others' (a component no body holds is never read, so its other bytes are left as they are).
+    /// </summary>
+    public void Components<T, TRule>(ref T[] array, ReadOnlySpan<BodyState> bodies, SnapshotGroup group, [CallerArgumentExpression(nameof(array))] string name = "")
+        where T : unmanaged
+        where TRule : struct, IComponentRule<T>
+    {
+        int n = bodies.Length;
+        int size = Unsafe.SizeOf<T>();
+        if (!Reading)
+        {
+            int held = 0;
+            if (_mode != SnapshotMode.Fingerprint)
+            {
+                for (int i = 0; i < n; i++)
+                {
+                    held += TRule.Holds(in bodies[i], in array[i]) ? 1 : 0;
+                }
+            }
+
+            SectionHeader(sizeof(int), held);
+            if (_mode is SnapshotMode.Write or SnapshotMode.StateHash)
+            {
+                // Indices in runs through a small buffer, so each run is one copy and one hash append.
+                Span<int> run = stackalloc int[256];
+                int k = 0;
+                for (int i = 0; i < n; i++)
+                {
+                    if (TRule.Holds(in bodies[i], in array[i]))
+                    {
+                        run[k++] = i;
+                        if (k == run.Length)
+                        {
+                            Emit(MemoryMarshal.AsBytes(run));
+                            k = 0;
+                        }
+                    }
+                }
+
+                Emit(MemoryMarshal.AsBytes(run[..k]));
+            }
+            else
+            {
+                _position += held * sizeof(int);
+            }
+
+            SectionHeader(size, held);
+            if (_mode is SnapshotMode.Write or SnapshotMode.StateHash)
+            {
+                for (int i = 0; i < n; i++)
+                {
+                    if (TRule.Holds(in bodies[i], in array[i]))
+                    {
+                        ReadOnlySpan<byte> element = MemoryMarshal.AsBytes(new ReadOnlySpan<T>(in array[i]));
+                        if (_mode == SnapshotMode.StateHash && PaddingMask<T>.HasPadding)
+                        {
+                            HashMasked(element, PaddingMask<T>.Tile);
+                        }
+                        else
+                        {
+                            Emit(element);
+                        }
+                    }
+                }
+            }
+            else
+            {
+                _position += held * size;
+            }
+
+            return;
+        }
+
+        ReadOnlySpan<int> indices = MemoryMarshal.Cast<byte, int>(ReadSection(sizeof(int), name, out int count));
+        ReadOnlySpan<byte> elements = ReadSection(size, name, out int elementCount);
+        if (elementCount != count)
+        {
+            throw Malformed(name, $"has {elementCount} components for {count} indices");
+        }
+
+        if (_mode == SnapshotMode.Validate)
+        {
+            // Merge the index list with every body: a listed body must hold its component, an unlisted one must hold none.
+            int k = 0;
+            for (int i = 0; i < n; i++)
+            {
+                if (k < count && indices[k] == i)
+                {
+                    T component = MemoryMarshal.Read<T>(elements.Slice(k * size, size));
+                    if (!TRule.Holds(in bodies[i], in component))
+                    {
+                        throw Malformed(name, $"stores a component for body slot {i}, which does not hold one (mode {bodies[i].Mode})");
+                    }
+
+                    k++;
+                }
+                else if (TRule.Holds(in bodies[i], default))
+                {
+                    throw Malformed(name, $"stores no component for body slot {i}, which holds one (mode {bodies[i].Mode})");
+                }
+            }
+
+            if (k != count)
+            {
+                throw Malformed(name, $"index {k} is {indices[k]}: the indices must increase within [0, {n})");
+            }
+
+            return;
+        }
+
+        Span<T> target = Storage(ref array, n, group);
+        if (TRule.Releases)
+        {
+            for (int i = 0; i < target.Length; i++)
+            {
+                TRule.Release(ref target[i]);
+            }
+        }
+
+        for (int k = 0; k < count; k++)
+        {
+            Span<byte> element = MemoryMarshal.AsBytes(target.Slice(indices[k], 1));
+            elements.Slice(k * size, size).CopyTo(element);
+            Retarget(element, size, PaddingMask<T>.Identities);
         }
     }
 

@@ -22,7 +22,7 @@ internal static class SnapshotFormat
     public const uint Magic = 0x504E5343;
 
     /// <summary>The format version this build writes and reads.</summary>
-    public const ushort Version = 1;
+    public const ushort Version = 2;
 
     /// <summary>Bytes before the body.</summary>
     public const int HeaderSize = 32;

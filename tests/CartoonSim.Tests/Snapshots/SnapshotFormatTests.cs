@@ -83,7 +83,7 @@ public class SnapshotFormatTests
     {
         byte[] bytes = Snapshot(Scene(out _));
         Assert.That(bytes[..4], Is.EqualTo("CSNP"u8.ToArray()));
-        Assert.That(BinaryPrimitives.ReadUInt16LittleEndian(bytes.AsSpan(4)), Is.EqualTo(1));
+        Assert.That(BinaryPrimitives.ReadUInt16LittleEndian(bytes.AsSpan(4)), Is.EqualTo(2));
         Assert.That(BinaryPrimitives.ReadUInt16LittleEndian(bytes.AsSpan(6)), Is.EqualTo(32));
         Assert.That(BinaryPrimitives.ReadUInt64LittleEndian(bytes.AsSpan(8)), Is.EqualTo((ulong)bytes.Length));
         Assert.That(BinaryPrimitives.ReadUInt64LittleEndian(bytes.AsSpan(24)), Is.EqualTo(StateHasher.Hash(bytes.AsSpan(32), SnapshotFormat.ChecksumSeed)));
@@ -141,8 +141,12 @@ public class SnapshotFormatTests
     public void Restore_Throws_WhenTheVersionIsAnother()
     {
         byte[] bytes = Snapshot(Scene(out _));
-        BinaryPrimitives.WriteUInt16LittleEndian(bytes.AsSpan(4), 2);
-        AssertRejected(bytes, SnapshotFault.UnsupportedVersion, "version 2");
+        BinaryPrimitives.WriteUInt16LittleEndian(bytes.AsSpan(4), 3);
+        AssertRejected(bytes, SnapshotFault.UnsupportedVersion, "version 3");
+
+        // Version 1 (every component stored for every body) is no longer read.
+        BinaryPrimitives.WriteUInt16LittleEndian(bytes.AsSpan(4), 1);
+        AssertRejected(bytes, SnapshotFault.UnsupportedVersion, "has format version 1; this build reads version 2 only");
     }
 
     [Test]

@@ -1,0 +1,59 @@
+using CartoonSim.World;
+
+namespace CartoonSim.Snapshots;
+
+/// <summary>A collision record is state only while the body is in a collision (every entry writes the whole record).</summary>
+internal struct InCollision : IComponentRule<CollisionState>
+{
+    public static bool Holds(in BodyState body, in CollisionState component) => body.Mode == BodyMode.Collision;
+
+    public static bool Releases => false;
+
+    public static void Release(ref CollisionState component)
+    {
+    }
+}
+
+/// <summary>A rest record is state only while the body rests (entering rest writes the whole record).</summary>
+internal struct AtRest : IComponentRule<RestState>
+{
+    public static bool Holds(in BodyState body, in RestState component) => body.Mode == BodyMode.Rest;
+
+    public static bool Releases => false;
+
+    public static void Release(ref RestState component)
+    {
+    }
+}
+
+/// <summary>A slide record is state only while the body slides (entering a slide writes the whole record).</summary>
+internal struct Sliding : IComponentRule<SlideState>
+{
+    public static bool Holds(in BodyState body, in SlideState component) => body.Mode == BodyMode.Slide;
+
+    public static bool Releases => false;
+
+    public static void Release(ref SlideState component)
+    {
+    }
+}
+
+/// <summary>A take-off lift is state only while it is active (every reader checks <see cref="LiftState.Active"/> first).</summary>
+internal struct Lifted : IComponentRule<LiftState>
+{
+    public static bool Holds(in BodyState body, in LiftState component) => component.Active;
+
+    public static bool Releases => true;
+
+    public static void Release(ref LiftState component) => component.Active = false;
+}
+
+/// <summary>Pending contacts are state only when some are queued (only the first <see cref="PendingContacts.Count"/> are read).</summary>
+internal struct Queued : IComponentRule<PendingContacts>
+{
+    public static bool Holds(in BodyState body, in PendingContacts component) => component.Count > 0;
+
+    public static bool Releases => true;
+
+    public static void Release(ref PendingContacts component) => component.Clear();
+}
