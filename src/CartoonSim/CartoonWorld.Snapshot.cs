@@ -114,18 +114,23 @@ public sealed partial class CartoonWorld
     /// Writes the world's complete running state into <paramref name="destination"/> and returns the bytes written
     /// (<see cref="GetSnapshotSize"/>). Allocates nothing. Restore it with <see cref="Restore"/> or <see cref="FromSnapshot"/>.
     /// </summary>
-    /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <see cref="GetSnapshotSize"/>.</exception>
+    /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <see cref="GetSnapshotSize"/> (its contents are then unspecified).</exception>
     public int WriteSnapshot(Span<byte> destination)
     {
-        int size = GetSnapshotSize();
-        if (destination.Length < size)
+        ThrowIfStepping(nameof(WriteSnapshot));
+        ThrowIfBigEndian();
+        // One pass: the body is written as far as it fits, then measured on (no separate measuring pass).
+        var s = SnapshotCursor.Write(destination.Length > SnapshotFormat.HeaderSize ? destination[SnapshotFormat.HeaderSize..] : default);
+        VisitState(ref s);
+        int size = SnapshotFormat.HeaderSize + s.Position;
+        if (s.Overflowed || destination.Length < size)
         {
-            throw new ArgumentException($"destination must hold at least {size} bytes (GetSnapshotSize()); got {destination.Length}.", nameof(destination));
+            throw new ArgumentException($"destination must hold at least {size} bytes (GetSnapshotSize()); got {destination.Length}. Its contents are unspecified now.", nameof(destination));
         }
 
-        var s = SnapshotCursor.Write(destination[SnapshotFormat.HeaderSize..size]);
-        VisitState(ref s);
-        SnapshotFormat.WriteHeader(destination, size, LayoutFingerprint(), s.Hash);
+        // The checksum in one piece over the written body (faster than hashing section by section on the way).
+        ulong checksum = StateHasher.Hash(destination[SnapshotFormat.HeaderSize..size], SnapshotFormat.ChecksumSeed);
+        SnapshotFormat.WriteHeader(destination, size, LayoutFingerprint(), checksum);
         return size;
     }
 

@@ -3,6 +3,7 @@ using System.Buffers.Binary;
 using System.Numerics;
 using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
+using System.Runtime.Intrinsics;
 using CartoonSim.Geometry;
 using CartoonSim.Shapes;
 using CartoonSim.World;
@@ -26,15 +27,18 @@ internal ref struct SnapshotCursor
     private StateHasher _hash;
     private GroupTable _counts;
     private GroupTable _capacities;
+    private GroupTable _previousCounts;
     private readonly bool _adoptIdentity;
     private int _fromWorld;
     private int _toWorld;
+    private bool _overflowed;
 
     private SnapshotCursor(SnapshotMode mode, Span<byte> output, ReadOnlySpan<byte> input, ulong seed, bool adoptIdentity = false)
     {
         _adoptIdentity = adoptIdentity;
         _fromWorld = 0;
         _toWorld = 0;
+        _overflowed = false;
         _mode = mode;
         _output = output;
         _input = input;
@@ -45,13 +49,19 @@ internal ref struct SnapshotCursor
         _capacities = default;
         ((Span<int>)_counts).Fill(-1);
         ((Span<int>)_capacities).Fill(-1);
+        _previousCounts = default;
+        ((Span<int>)_previousCounts).Fill(-1);
     }
 
     /// <summary>A pass that measures the body.</summary>
     public static SnapshotCursor Measure() => new(SnapshotMode.Measure, default, default, 0);
 
-    /// <summary>A pass that writes the body into <paramref name="body"/> (exactly the measured length).</summary>
-    public static SnapshotCursor Write(Span<byte> body) => new(SnapshotMode.Write, body, default, SnapshotFormat.ChecksumSeed);
+    /// <summary>
+    /// A pass that writes the body into <paramref name="body"/>. When it does not fit, the pass goes on measuring
+    /// (<see cref="Overflowed"/>, <see cref="Position"/> is the size needed). The checksum is not computed on the way:
+    /// the caller hashes the written body in one piece.
+    /// </summary>
+    public static SnapshotCursor Write(Span<byte> body) => new(SnapshotMode.Write, body, default, 0);
 
     /// <summary>A pass that hashes the state (capacities left out).</summary>
     public static SnapshotCursor StateHash() => new(SnapshotMode.StateHash, default, default, SnapshotFormat.StateHashSeed);
@@ -72,7 +82,10 @@ internal ref struct SnapshotCursor
     /// <summary>Bytes measured, written or read so far.</summary>
     public readonly int Position => _position;
 
-    /// <summary>The hash of what was hashed so far (checksum, state hash or fingerprint by mode).</summary>
+    /// <summary>True when a write pass ran out of room (nothing after that point was written).</summary>
+    public readonly bool Overflowed => _overflowed;
+
+    /// <summary>The hash of what was hashed so far (state hash or fingerprint by mode).</summary>
     public readonly ulong Hash => _hash.Finish();
 
     private readonly bool Reading => _mode >= SnapshotMode.Validate;
@@ -155,6 +168,11 @@ internal ref struct SnapshotCursor
     /// <summary>A count that sizes the arrays of <paramref name="group"/>.</summary>
     public void Count(ref int value, SnapshotGroup group, [CallerArgumentExpression(nameof(value))] string name = "")
     {
+        if (_mode == SnapshotMode.Read)
+        {
+            _previousCounts[(int)group] = value;
+        }
+
         Value(ref value, name);
         if (!Reading)
         {
@@ -219,7 +237,7 @@ internal ref struct SnapshotCursor
 
         Span<T> target = Storage(ref array, n, group);
         bytes.CopyTo(MemoryMarshal.AsBytes(target[..n]));
-        target[n..].Clear();
+        target[n..StaleEnd(group, n, target.Length)].Clear();
         Retarget(MemoryMarshal.AsBytes(target[..n]), Unsafe.SizeOf<T>(), PaddingMask<T>.Identities);
         return target[..n];
     }
@@ -237,6 +255,12 @@ internal ref struct SnapshotCursor
     {
         int n = bodies.Length;
         int size = Unsafe.SizeOf<T>();
+        if (_mode == SnapshotMode.Write && !_overflowed && _output.Length - _position >= SnapshotFormat.SectionHeaderSize + n * sizeof(int))
+        {
+            WriteComponents<T, TRule>(array, bodies);
+            return;
+        }
+
         if (!Reading)
         {
             int held = 0;
@@ -277,21 +301,25 @@ internal ref struct SnapshotCursor
             SectionHeader(size, held);
             if (_mode is SnapshotMode.Write or SnapshotMode.StateHash)
             {
+                // Held components gathered into runs of whole elements (the mask's tile), masked and hashed a run at a time.
+                byte[] mask = PaddingMask<T>.Tile;
+                Span<byte> gathered = stackalloc byte[mask.Length];
+                int used = 0;
                 for (int i = 0; i < n; i++)
                 {
                     if (TRule.Holds(in bodies[i], in array[i]))
                     {
-                        ReadOnlySpan<byte> element = MemoryMarshal.AsBytes(new ReadOnlySpan<T>(in array[i]));
-                        if (_mode == SnapshotMode.StateHash && PaddingMask<T>.HasPadding)
+                        MemoryMarshal.AsBytes(new ReadOnlySpan<T>(in array[i])).CopyTo(gathered[used..]);
+                        used += size;
+                        if (used + size > gathered.Length)
                         {
-                            HashMasked(element, PaddingMask<T>.Tile);
-                        }
-                        else
-                        {
-                            Emit(element);
+                            EmitRun(gathered[..used], mask);
+                            used = 0;
                         }
                     }
                 }
+
+                EmitRun(gathered[..used], mask);
             }
             else
             {
@@ -316,7 +344,7 @@ internal ref struct SnapshotCursor
             {
                 if (k < count && indices[k] == i)
                 {
-                    T component = MemoryMarshal.Read<T>(elements.Slice(k * size, size));
+                    ref readonly T component = ref MemoryMarshal.AsRef<T>(elements.Slice(k * size, size));
                     if (!TRule.Holds(in bodies[i], in component))
                     {
                         throw Malformed(name, $"stores a component for body slot {i}, which does not hold one (mode {bodies[i].Mode})");
@@ -339,11 +367,17 @@ internal ref struct SnapshotCursor
         }
 
         Span<T> target = Storage(ref array, n, group);
+        target[n..StaleEnd(group, n, target.Length)].Clear();
+        BodyState unused = default;
         if (TRule.Releases)
         {
             for (int i = 0; i < target.Length; i++)
             {
-                TRule.Release(ref target[i]);
+                // Read before writing: most are not held, and a read leaves their cache lines clean.
+                if (TRule.Holds(in i < n ? ref bodies[i] : ref unused, in target[i]))
+                {
+                    TRule.Release(ref target[i]);
+                }
             }
         }
 
@@ -375,7 +409,11 @@ internal ref struct SnapshotCursor
         long vertexTotal = 0, triangleTotal = 0, planeTotal = 0, adjacencyTotal = 0;
         for (int k = 0; k < n; k++)
         {
-            CheckRecord(records[k], k, name);
+            if (_mode == SnapshotMode.Validate)
+            {
+                CheckRecord(records[k], k, name);
+            }
+
             vertexTotal += records[k].Vertices;
             triangleTotal += records[k].TriangleIndices;
             planeTotal += records[k].Planes;
@@ -400,7 +438,8 @@ internal ref struct SnapshotCursor
             ShapeRecord r = records[k];
             if (r.Kind != (int)ShapeKind.Hull)
             {
-                if (_mode == SnapshotMode.Read)
+                // A slot that already holds this very shape (rollback: nearly all of them) is left alone.
+                if (_mode == SnapshotMode.Read && !SameRecord(ShapeRecord.From(target[k]), r))
                 {
                     target[k] = r.ToShape();
                 }
@@ -438,7 +477,49 @@ internal ref struct SnapshotCursor
             return;
         }
 
-        target[n..].Clear();
+        target[n..StaleEnd(group, n, target.Length)].Clear();
+    }
+
+    /// <summary>
+    /// <see cref="Components"/> when writing with room for every index: one pass over the rule writes the indices
+    /// straight into the output (the count is patched into the section header after), then the held components follow.
+    /// </summary>
+    private void WriteComponents<T, TRule>(T[] array, ReadOnlySpan<BodyState> bodies)
+        where T : unmanaged
+        where TRule : struct, IComponentRule<T>
+    {
+        int headerAt = _position;
+        SectionHeader(sizeof(int), 0);
+        Span<int> indices = MemoryMarshal.Cast<byte, int>(_output.Slice(_position, bodies.Length * sizeof(int)));
+        int held = 0;
+        for (int i = 0; i < bodies.Length; i++)
+        {
+            if (TRule.Holds(in bodies[i], in array[i]))
+            {
+                indices[held++] = i;
+            }
+        }
+
+        BinaryPrimitives.WriteInt32LittleEndian(_output[(headerAt + 8)..], held);
+        _position += held * sizeof(int);
+        int size = Unsafe.SizeOf<T>();
+        SectionHeader(size, held);
+        if (held * size > _output.Length - _position)
+        {
+            _overflowed = true;
+            _position += held * size;
+            return;
+        }
+
+        // The indices were written just before the element section's header: read them back from there.
+        ReadOnlySpan<int> written = MemoryMarshal.Cast<byte, int>(_output.Slice(headerAt + SnapshotFormat.SectionHeaderSize, held * sizeof(int)));
+        Span<T> target = MemoryMarshal.Cast<byte, T>(_output.Slice(_position, held * size));
+        for (int k = 0; k < held; k++)
+        {
+            target[k] = array[written[k]];
+        }
+
+        _position += held * size;
     }
 
     /// <summary>Rewrites the world field of every handle in <paramref name="elements"/> from the snapshot's world to the target's (null handles, world 0, stay null).</summary>
@@ -476,7 +557,7 @@ internal ref struct SnapshotCursor
 
     private void WriteShapes(ReadOnlySpan<ShapeDef> shapes)
     {
-        int vertices = 0, triangles = 0, planes = 0, starts = 0, adjacency = 0;
+        int vertices = 0, triangles = 0, planes = 0, starts = 0, adjacency = 0, hulls = 0;
         int recordSize = Unsafe.SizeOf<ShapeRecord>();
         SectionHeader(recordSize, shapes.Length);
         for (int k = 0; k < shapes.Length; k++)
@@ -488,50 +569,51 @@ internal ref struct SnapshotCursor
             planes += r.Planes;
             starts += r.Kind == (int)ShapeKind.Hull ? r.Vertices + 1 : 0;
             adjacency += r.Adjacency;
+            hulls += r.Kind == (int)ShapeKind.Hull ? 1 : 0;
         }
 
         SectionHeader(Unsafe.SizeOf<Vector3>(), vertices);
-        foreach (ShapeDef s in shapes)
+        for (int k = 0; k < shapes.Length && hulls > 0; k++)
         {
-            if (s.Kind == ShapeKind.Hull && s.Hull is not null)
+            if (shapes[k].Kind == ShapeKind.Hull && shapes[k].Hull is { } hull)
             {
-                Emit(MemoryMarshal.AsBytes(s.Hull.Vertices));
+                Emit(MemoryMarshal.AsBytes(hull.Vertices));
             }
         }
 
         SectionHeader(sizeof(int), triangles);
-        foreach (ShapeDef s in shapes)
+        for (int k = 0; k < shapes.Length && hulls > 0; k++)
         {
-            if (s.Kind == ShapeKind.Hull && s.Hull is not null)
+            if (shapes[k].Kind == ShapeKind.Hull && shapes[k].Hull is { } hull)
             {
-                Emit(MemoryMarshal.AsBytes(s.Hull.TriangleIndices));
+                Emit(MemoryMarshal.AsBytes(hull.TriangleIndices));
             }
         }
 
         SectionHeader(Unsafe.SizeOf<Plane>(), planes);
-        foreach (ShapeDef s in shapes)
+        for (int k = 0; k < shapes.Length && hulls > 0; k++)
         {
-            if (s.Kind == ShapeKind.Hull && s.Hull is not null)
+            if (shapes[k].Kind == ShapeKind.Hull && shapes[k].Hull is { } hull)
             {
-                Emit(MemoryMarshal.AsBytes(s.Hull.FacePlanes));
+                Emit(MemoryMarshal.AsBytes(hull.FacePlanes));
             }
         }
 
         SectionHeader(sizeof(int), starts);
-        foreach (ShapeDef s in shapes)
+        for (int k = 0; k < shapes.Length && hulls > 0; k++)
         {
-            if (s.Kind == ShapeKind.Hull && s.Hull is not null)
+            if (shapes[k].Kind == ShapeKind.Hull && shapes[k].Hull is { } hull)
             {
-                Emit(MemoryMarshal.AsBytes(s.Hull.AdjacencyStarts));
+                Emit(MemoryMarshal.AsBytes(hull.AdjacencyStarts));
             }
         }
 
         SectionHeader(sizeof(int), adjacency);
-        foreach (ShapeDef s in shapes)
+        for (int k = 0; k < shapes.Length && hulls > 0; k++)
         {
-            if (s.Kind == ShapeKind.Hull && s.Hull is not null)
+            if (shapes[k].Kind == ShapeKind.Hull && shapes[k].Hull is { } hull)
             {
-                Emit(MemoryMarshal.AsBytes(s.Hull.Adjacency));
+                Emit(MemoryMarshal.AsBytes(hull.Adjacency));
             }
         }
     }
@@ -549,6 +631,34 @@ internal ref struct SnapshotCursor
         Emit(bytes);
     }
 
+    /// <summary>Emits a run of whole elements gathered in <paramref name="run"/>, its padding cleared first when hashing the state.</summary>
+    private void EmitRun(scoped Span<byte> run, byte[] mask)
+    {
+        if (_mode == SnapshotMode.StateHash)
+        {
+            MaskInPlace(run, mask);
+        }
+
+        Emit(run);
+    }
+
+    /// <summary>Clears the padding of <paramref name="run"/> (whole elements, at most the tile) with the tiled <paramref name="mask"/>.</summary>
+    private static void MaskInPlace(Span<byte> run, byte[] mask)
+    {
+        ref byte to = ref MemoryMarshal.GetReference(run);
+        ref byte keep = ref MemoryMarshal.GetArrayDataReference(mask);
+        int b = 0;
+        for (; b + Vector256<byte>.Count <= run.Length; b += Vector256<byte>.Count)
+        {
+            (Vector256.LoadUnsafe(ref to, (nuint)b) & Vector256.LoadUnsafe(ref keep, (nuint)b)).StoreUnsafe(ref to, (nuint)b);
+        }
+
+        for (; b < run.Length; b++)
+        {
+            run[b] &= mask[b];
+        }
+    }
+
     /// <summary>Hashes <paramref name="bytes"/> (whole elements) with their padding cleared by the tiled <paramref name="mask"/>.</summary>
     private void HashMasked(scoped ReadOnlySpan<byte> bytes, byte[] mask)
     {
@@ -556,17 +666,18 @@ internal ref struct SnapshotCursor
         while (bytes.Length > 0)
         {
             int n = Math.Min(mask.Length, bytes.Length);
-            bytes[..n].CopyTo(buffer);
-            Span<ulong> words = MemoryMarshal.Cast<byte, ulong>(buffer[..(n & ~7)]);
-            ReadOnlySpan<ulong> maskWords = MemoryMarshal.Cast<byte, ulong>(mask.AsSpan(0, n & ~7));
-            for (int w = 0; w < words.Length; w++)
+            ref byte from = ref MemoryMarshal.GetReference(bytes);
+            ref byte keep = ref MemoryMarshal.GetArrayDataReference(mask);
+            ref byte to = ref MemoryMarshal.GetReference(buffer);
+            int b = 0;
+            for (; b + Vector256<byte>.Count <= n; b += Vector256<byte>.Count)
             {
-                words[w] &= maskWords[w];
+                (Vector256.LoadUnsafe(ref from, (nuint)b) & Vector256.LoadUnsafe(ref keep, (nuint)b)).StoreUnsafe(ref to, (nuint)b);
             }
 
-            for (int b = n & ~7; b < n; b++)
+            for (; b < n; b++)
             {
-                buffer[b] &= mask[b];
+                buffer[b] = (byte)(bytes[b] & mask[b]);
             }
 
             _hash.Append(buffer[..n]);
@@ -595,8 +706,15 @@ internal ref struct SnapshotCursor
         switch (_mode)
         {
             case SnapshotMode.Write:
-                bytes.CopyTo(_output[_position..]);
-                _hash.Append(bytes);
+                if (bytes.Length <= _output.Length - _position)
+                {
+                    bytes.CopyTo(_output[_position..]);
+                }
+                else
+                {
+                    _overflowed = true;
+                }
+
                 break;
             case SnapshotMode.StateHash:
                 _hash.Append(bytes);
@@ -661,6 +779,18 @@ internal ref struct SnapshotCursor
         }
     }
 
+    /// <summary>
+    /// Where the elements a restore must clear after the <paramref name="count"/> it read end: up to the count the
+    /// target had before (slots past a high-water mark are zero in every world: storage starts zeroed, new slots are
+    /// taken at the mark, and a restore clears what it gives back), or the whole array for a section without a count.
+    /// Past a list's count (events, reports) nothing is read, so clearing up to the old count is enough there too.
+    /// </summary>
+    private readonly int StaleEnd(SnapshotGroup group, int count, int length)
+    {
+        int previous = _previousCounts[(int)group];
+        return group == SnapshotGroup.None || previous < 0 ? length : Math.Clamp(previous, count, length);
+    }
+
     /// <summary>The target array for <paramref name="count"/> restored elements: resized (exactly for the tree, to at least the group's capacity for slots).</summary>
     private readonly Span<T> Storage<T>(ref T[] array, int count, SnapshotGroup group)
     {
@@ -704,6 +834,9 @@ internal ref struct SnapshotCursor
             throw Malformed(name, $"element {index} is not a hull but gives hull parts");
         }
     }
+
+    private static bool SameRecord(in ShapeRecord a, in ShapeRecord b) =>
+        MemoryMarshal.AsBytes(new ReadOnlySpan<ShapeRecord>(in a)).SequenceEqual(MemoryMarshal.AsBytes(new ReadOnlySpan<ShapeRecord>(in b)));
 
     private static bool Positive(float x) => x > 0f && float.IsFinite(x);
 
