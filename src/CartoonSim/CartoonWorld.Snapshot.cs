@@ -74,7 +74,7 @@ public sealed partial class CartoonWorld
         s.Components<LiftState, Lifted>(ref _lift, bodies, SnapshotGroup.Bodies);
         s.Components<SlideState, Sliding>(ref _slide, bodies, SnapshotGroup.Bodies);
         s.Array(ref _previous, n, SnapshotGroup.Bodies);
-        s.Array(ref _driven, Math.Min(_driven.Length, n), SnapshotGroup.None);
+        s.Components<DrivenState, Driven>(ref _driven, bodies, SnapshotGroup.None);
 
         // Colliders: slots, state and shapes, the kinematic and half-space lists, the broadphase tree.
         s.Capacity(_colliderSlots.Length, SnapshotGroup.Colliders);

@@ -1,3 +1,4 @@
+using System;
 using CartoonSim.World;
 
 namespace CartoonSim.Snapshots;
@@ -5,7 +6,11 @@ namespace CartoonSim.Snapshots;
 /// <summary>A collision record is state only while the body is in a collision (every entry writes the whole record).</summary>
 internal struct InCollision : IComponentRule<CollisionState>
 {
-    public static bool Holds(in BodyState body, in CollisionState component) => body.Mode == BodyMode.Collision;
+    public static bool Holds(in BodyState body, ReadOnlySpan<CollisionState> components, int index) => body.Mode == BodyMode.Collision;
+
+    public static bool ReadsComponent => false;
+
+    public static int Mode => (int)BodyMode.Collision;
 
     public static bool Releases => false;
 
@@ -17,7 +22,11 @@ internal struct InCollision : IComponentRule<CollisionState>
 /// <summary>A rest record is state only while the body rests (entering rest writes the whole record).</summary>
 internal struct AtRest : IComponentRule<RestState>
 {
-    public static bool Holds(in BodyState body, in RestState component) => body.Mode == BodyMode.Rest;
+    public static bool Holds(in BodyState body, ReadOnlySpan<RestState> components, int index) => body.Mode == BodyMode.Rest;
+
+    public static bool ReadsComponent => false;
+
+    public static int Mode => (int)BodyMode.Rest;
 
     public static bool Releases => false;
 
@@ -29,7 +38,11 @@ internal struct AtRest : IComponentRule<RestState>
 /// <summary>A slide record is state only while the body slides (entering a slide writes the whole record).</summary>
 internal struct Sliding : IComponentRule<SlideState>
 {
-    public static bool Holds(in BodyState body, in SlideState component) => body.Mode == BodyMode.Slide;
+    public static bool Holds(in BodyState body, ReadOnlySpan<SlideState> components, int index) => body.Mode == BodyMode.Slide;
+
+    public static bool ReadsComponent => false;
+
+    public static int Mode => (int)BodyMode.Slide;
 
     public static bool Releases => false;
 
@@ -41,7 +54,11 @@ internal struct Sliding : IComponentRule<SlideState>
 /// <summary>A take-off lift is state only while it is active (every reader checks <see cref="LiftState.Active"/> first).</summary>
 internal struct Lifted : IComponentRule<LiftState>
 {
-    public static bool Holds(in BodyState body, in LiftState component) => component.Active;
+    public static bool Holds(in BodyState body, ReadOnlySpan<LiftState> components, int index) => components[index].Active;
+
+    public static int Mode => -1;
+
+    public static bool ReadsComponent => true;
 
     public static bool Releases => true;
 
@@ -51,9 +68,29 @@ internal struct Lifted : IComponentRule<LiftState>
 /// <summary>Pending contacts are state only when some are queued (only the first <see cref="PendingContacts.Count"/> are read).</summary>
 internal struct Queued : IComponentRule<PendingContacts>
 {
-    public static bool Holds(in BodyState body, in PendingContacts component) => component.Count > 0;
+    public static bool Holds(in BodyState body, ReadOnlySpan<PendingContacts> components, int index) => components[index].Count > 0;
+
+    public static int Mode => -1;
+
+    public static bool ReadsComponent => true;
 
     public static bool Releases => true;
 
     public static void Release(ref PendingContacts component) => component.Clear();
+}
+
+/// <summary>A driven component is state only for a driven body (creating one writes the whole component).</summary>
+internal struct Driven : IComponentRule<DrivenState>
+{
+    public static bool Holds(in BodyState body, ReadOnlySpan<DrivenState> components, int index) => (body.Flags & BodyFlags.Driven) != 0;
+
+    public static bool ReadsComponent => false;
+
+    public static int Mode => -1;
+
+    public static bool Releases => false;
+
+    public static void Release(ref DrivenState component)
+    {
+    }
 }

@@ -1,3 +1,4 @@
+using System;
 using CartoonSim.World;
 
 namespace CartoonSim.Snapshots;
@@ -9,8 +10,17 @@ namespace CartoonSim.Snapshots;
 internal interface IComponentRule<T>
     where T : unmanaged
 {
-    /// <summary>True when a body with cold state <paramref name="body"/> and this <paramref name="component"/> holds it (is stored).</summary>
-    static abstract bool Holds(in BodyState body, in T component);
+    /// <summary>
+    /// True when the body with cold state <paramref name="body"/> holds its component, <paramref name="components"/>[<paramref name="index"/>]
+    /// (which a rule that does not <see cref="ReadsComponent"/> never touches: its array may be shorter).
+    /// </summary>
+    static abstract bool Holds(in BodyState body, ReadOnlySpan<T> components, int index);
+
+    /// <summary>True when <see cref="Holds"/> reads the component (else it reads only the body's mode or flags).</summary>
+    static abstract bool ReadsComponent { get; }
+
+    /// <summary>The <see cref="BodyMode"/> (as an int) the rule holds in exactly, or -1 when it reads the component itself.</summary>
+    static abstract int Mode { get; }
 
     /// <summary>True when <see cref="Release"/> changes anything (a rule that reads only the body's mode releases nothing).</summary>
     static abstract bool Releases { get; }

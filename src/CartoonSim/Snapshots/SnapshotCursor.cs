@@ -28,6 +28,8 @@ internal ref struct SnapshotCursor
     private GroupTable _counts;
     private GroupTable _capacities;
     private GroupTable _previousCounts;
+    private GroupTable _modeCounts;
+    private bool _modesCounted;
     private readonly bool _adoptIdentity;
     private int _fromWorld;
     private int _toWorld;
@@ -50,6 +52,8 @@ internal ref struct SnapshotCursor
         ((Span<int>)_counts).Fill(-1);
         ((Span<int>)_capacities).Fill(-1);
         _previousCounts = default;
+        _modeCounts = default;
+        _modesCounted = false;
         ((Span<int>)_previousCounts).Fill(-1);
     }
 
@@ -261,6 +265,12 @@ internal ref struct SnapshotCursor
             return;
         }
 
+        if (_mode == SnapshotMode.StateHash)
+        {
+            HashComponents<T, TRule>(array, bodies);
+            return;
+        }
+
         if (!Reading)
         {
             int held = 0;
@@ -268,7 +278,7 @@ internal ref struct SnapshotCursor
             {
                 for (int i = 0; i < n; i++)
                 {
-                    held += TRule.Holds(in bodies[i], in array[i]) ? 1 : 0;
+                    held += TRule.Holds(in bodies[i], array, i) ? 1 : 0;
                 }
             }
 
@@ -280,7 +290,7 @@ internal ref struct SnapshotCursor
                 int k = 0;
                 for (int i = 0; i < n; i++)
                 {
-                    if (TRule.Holds(in bodies[i], in array[i]))
+                    if (TRule.Holds(in bodies[i], array, i))
                     {
                         run[k++] = i;
                         if (k == run.Length)
@@ -307,7 +317,7 @@ internal ref struct SnapshotCursor
                 int used = 0;
                 for (int i = 0; i < n; i++)
                 {
-                    if (TRule.Holds(in bodies[i], in array[i]))
+                    if (TRule.Holds(in bodies[i], array, i))
                     {
                         MemoryMarshal.AsBytes(new ReadOnlySpan<T>(in array[i])).CopyTo(gathered[used..]);
                         used += size;
@@ -338,31 +348,37 @@ internal ref struct SnapshotCursor
 
         if (_mode == SnapshotMode.Validate)
         {
-            // Merge the index list with every body: a listed body must hold its component, an unlisted one must hold none.
-            int k = 0;
-            for (int i = 0; i < n; i++)
+            // Every listed body must hold its component, in increasing order; and for a rule by mode, the list must be as
+            // long as the bodies in that mode (then no body in the mode lacks its component).
+            int previous = -1;
+            for (int k = 0; k < count; k++)
             {
-                if (k < count && indices[k] == i)
+                int i = indices[k];
+                if (i <= previous || i >= n)
                 {
-                    ref readonly T component = ref MemoryMarshal.AsRef<T>(elements.Slice(k * size, size));
-                    if (!TRule.Holds(in bodies[i], in component))
-                    {
-                        throw Malformed(name, $"stores a component for body slot {i}, which does not hold one (mode {bodies[i].Mode})");
-                    }
+                    throw Malformed(name, $"index {k} is {i}: the indices must increase within [0, {n})");
+                }
 
-                    k++;
-                }
-                else if (TRule.Holds(in bodies[i], default))
+                if (!TRule.Holds(in bodies[i], MemoryMarshal.Cast<byte, T>(elements), k))
                 {
-                    throw Malformed(name, $"stores no component for body slot {i}, which holds one (mode {bodies[i].Mode})");
+                    throw Malformed(name, $"stores a component for body slot {i}, which does not hold one (mode {bodies[i].Mode})");
                 }
+
+                previous = i;
             }
 
-            if (k != count)
+            if (TRule.Mode >= 0 ? count != ModeCount(bodies, TRule.Mode) : !TRule.ReadsComponent && count != HolderCount<T, TRule>(bodies))
             {
-                throw Malformed(name, $"index {k} is {indices[k]}: the indices must increase within [0, {n})");
+                int missing = FirstUnlisted<T, TRule>(bodies, indices);
+                throw Malformed(name, $"stores no component for body slot {missing}, which holds one (mode {bodies[missing].Mode}, flags {(int)bodies[missing].Flags})");
             }
 
+            return;
+        }
+
+        if (group == SnapshotGroup.None && count == 0 && array.Length < n)
+        {
+            // Nothing held and no room kept for it (a world that never had a driven body): nothing to write or clear.
             return;
         }
 
@@ -374,7 +390,7 @@ internal ref struct SnapshotCursor
             for (int i = 0; i < target.Length; i++)
             {
                 // Read before writing: most are not held, and a read leaves their cache lines clean.
-                if (TRule.Holds(in i < n ? ref bodies[i] : ref unused, in target[i]))
+                if (TRule.Holds(in i < n ? ref bodies[i] : ref unused, target, i))
                 {
                     TRule.Release(ref target[i]);
                 }
@@ -494,7 +510,7 @@ internal ref struct SnapshotCursor
         int held = 0;
         for (int i = 0; i < bodies.Length; i++)
         {
-            if (TRule.Holds(in bodies[i], in array[i]))
+            if (TRule.Holds(in bodies[i], array, i))
             {
                 indices[held++] = i;
             }
@@ -520,6 +536,118 @@ internal ref struct SnapshotCursor
         }
 
         _position += held * size;
+    }
+
+    /// <summary>
+    /// <see cref="Components"/> for the state hash, in one pass over the rule: the held bodies' indices and their
+    /// components (padding cleared) each go through a hasher of their own, whose results are hashed after the two
+    /// section headers in place of the bytes.
+    /// </summary>
+    private void HashComponents<T, TRule>(T[] array, ReadOnlySpan<BodyState> bodies)
+        where T : unmanaged
+        where TRule : struct, IComponentRule<T>
+    {
+        var indexHash = new StateHasher(SnapshotFormat.StateHashSeed);
+        var componentHash = new StateHasher(SnapshotFormat.StateHashSeed);
+        Span<int> run = stackalloc int[256];
+        byte[] mask = PaddingMask<T>.Tile;
+        Span<byte> gathered = stackalloc byte[mask.Length];
+        int size = Unsafe.SizeOf<T>();
+        int k = 0, used = 0, held = 0;
+        for (int i = 0; i < bodies.Length; i++)
+        {
+            if (!TRule.Holds(in bodies[i], array, i))
+            {
+                continue;
+            }
+
+            held++;
+            run[k++] = i;
+            if (k == run.Length)
+            {
+                indexHash.Append(MemoryMarshal.AsBytes(run));
+                k = 0;
+            }
+
+            MemoryMarshal.AsBytes(new ReadOnlySpan<T>(in array[i])).CopyTo(gathered[used..]);
+            used += size;
+            if (used + size > gathered.Length)
+            {
+                MaskInPlace(gathered[..used], mask);
+                componentHash.Append(gathered[..used]);
+                used = 0;
+            }
+        }
+
+        indexHash.Append(MemoryMarshal.AsBytes(run[..k]));
+        MaskInPlace(gathered[..used], mask);
+        componentHash.Append(gathered[..used]);
+        SectionHeader(sizeof(int), held);
+        ulong indices = indexHash.Finish();
+        _hash.Append(MemoryMarshal.AsBytes(new ReadOnlySpan<ulong>(in indices)));
+        _position += held * sizeof(int);
+        SectionHeader(size, held);
+        ulong components = componentHash.Finish();
+        _hash.Append(MemoryMarshal.AsBytes(new ReadOnlySpan<ulong>(in components)));
+        _position += held * size;
+    }
+
+    /// <summary>How many of <paramref name="bodies"/> are in <paramref name="mode"/> (counted once per pass for every mode).</summary>
+    private int ModeCount(ReadOnlySpan<BodyState> bodies, int mode)
+    {
+        if (!_modesCounted)
+        {
+            ((Span<int>)_modeCounts).Clear();
+            for (int i = 0; i < bodies.Length; i++)
+            {
+                BodyMode m = bodies[i].Mode;
+                if (m > BodyMode.Slide)
+                {
+                    throw new SnapshotFormatException(SnapshotFault.Malformed, $"Snapshot body slot {i} has mode {(int)m}, outside [0, {(int)BodyMode.Slide}].");
+                }
+
+                _modeCounts[(int)m]++;
+            }
+
+            _modesCounted = true;
+        }
+
+        return _modeCounts[mode];
+    }
+
+    /// <summary>How many of <paramref name="bodies"/> hold the component of a rule that reads only the body.</summary>
+    private static int HolderCount<T, TRule>(ReadOnlySpan<BodyState> bodies)
+        where T : unmanaged
+        where TRule : struct, IComponentRule<T>
+    {
+        int holders = 0;
+        for (int i = 0; i < bodies.Length; i++)
+        {
+            holders += TRule.Holds(in bodies[i], default, 0) ? 1 : 0;
+        }
+
+        return holders;
+    }
+
+    /// <summary>The first body slot that holds a component of a rule that reads only the body but that <paramref name="indices"/> (increasing) leaves out (for the message).</summary>
+    private static int FirstUnlisted<T, TRule>(ReadOnlySpan<BodyState> bodies, ReadOnlySpan<int> indices)
+        where T : unmanaged
+        where TRule : struct, IComponentRule<T>
+    {
+        int k = 0;
+        for (int i = 0; i < bodies.Length; i++)
+        {
+            if (k < indices.Length && indices[k] == i)
+            {
+                k++;
+            }
+            else if (TRule.Holds(in bodies[i], default, 0))
+            {
+                return i;
+            }
+        }
+
+        return -1;
     }
 
     /// <summary>Rewrites the world field of every handle in <paramref name="elements"/> from the snapshot's world to the target's (null handles, world 0, stay null).</summary>
@@ -560,10 +688,19 @@ internal ref struct SnapshotCursor
         int vertices = 0, triangles = 0, planes = 0, starts = 0, adjacency = 0, hulls = 0;
         int recordSize = Unsafe.SizeOf<ShapeRecord>();
         SectionHeader(recordSize, shapes.Length);
+        // Records gathered in runs, so each run is one copy (and one hash append).
+        Span<ShapeRecord> run = stackalloc ShapeRecord[64];
+        int used = 0;
         for (int k = 0; k < shapes.Length; k++)
         {
             ShapeRecord r = ShapeRecord.From(shapes[k]);
-            Emit(MemoryMarshal.AsBytes(new ReadOnlySpan<ShapeRecord>(in r)));
+            run[used++] = r;
+            if (used == run.Length || k == shapes.Length - 1)
+            {
+                Emit(MemoryMarshal.AsBytes(run[..used]));
+                used = 0;
+            }
+
             vertices += r.Vertices;
             triangles += r.TriangleIndices;
             planes += r.Planes;

@@ -38,6 +38,27 @@ public class Figure1Tests
     }
 
     [Test]
+    public void TryGetCollision_GivesDefault_AfterTheCollisionEnds()
+    {
+        var (world, ball, _) = Scene();
+        while (world.GetMode(ball) != BodyMode.Collision)
+        {
+            world.Step(1f / 60f);
+        }
+
+        Assert.That(world.TryGetCollision(ball, out CollisionInterpolation during), Is.True);
+        Assert.That(during.TimeMid, Is.GreaterThan(0f));
+        while (world.GetMode(ball) == BodyMode.Collision)
+        {
+            world.Step(1f / 60f);
+        }
+
+        // The ended collision's record is not state any more (a snapshot does not keep it): nothing is reported from it.
+        Assert.That(world.TryGetCollision(ball, out CollisionInterpolation after), Is.False);
+        Assert.That(after, Is.EqualTo(default(CollisionInterpolation)));
+    }
+
+    [Test]
     public void Impact_HasFreeFallSpeed_AndStretch()
     {
         var (world, ball, _) = Scene();

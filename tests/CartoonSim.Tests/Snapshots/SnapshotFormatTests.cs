@@ -1,6 +1,9 @@
 using System;
 using System.Buffers;
 using System.Buffers.Binary;
+using System.Collections.Generic;
+using System.Linq;
+using System.Runtime.CompilerServices;
 using System.Numerics;
 using CartoonSim.Colliders;
 using CartoonSim.Shapes;
@@ -191,6 +194,114 @@ public class SnapshotFormatTests
         BinaryPrimitives.WriteUInt64LittleEndian(longer.AsSpan(8), (ulong)longer.Length);
         Reseal(longer);
         AssertRejected(longer, SnapshotFault.Malformed, "8 bytes after its last section");
+    }
+
+    /// <summary>Every section of a snapshot: where its header is, its tag, element size and count.</summary>
+    private static List<(int At, int Tag, int Size, int Count)> Sections(byte[] bytes)
+    {
+        var sections = new List<(int, int, int, int)>();
+        int at = SnapshotFormat.HeaderSize;
+        while (at < bytes.Length)
+        {
+            int tag = BinaryPrimitives.ReadInt32LittleEndian(bytes.AsSpan(at));
+            int size = BinaryPrimitives.ReadInt32LittleEndian(bytes.AsSpan(at + 4));
+            int count = BinaryPrimitives.ReadInt32LittleEndian(bytes.AsSpan(at + 8));
+            sections.Add((at, tag, size, count));
+            at += SnapshotFormat.SectionHeaderSize + size * count;
+        }
+
+        return sections;
+    }
+
+    /// <summary>The position in <see cref="Sections"/> of the bodies' cold state (the mode components follow its six shape sections).</summary>
+    private static int BodyStateSection(List<(int At, int Tag, int Size, int Count)> sections) =>
+        sections.FindIndex(x => x.Size == Unsafe.SizeOf<BodyState>() && x.Count > 1);
+
+    /// <summary>The scene, stepped on until some body is in each of free flight, a collision and rest.</summary>
+    private static CartoonWorld SceneInEveryMode(out BodyId[] bodies)
+    {
+        CartoonWorld world = Scene(out bodies);
+        for (int k = 0; k < 600; k++)
+        {
+            BodyId[] all = bodies;
+            bool free = Array.Exists(all, b => world.GetMode(b) == BodyMode.FreeSpace);
+            bool colliding = Array.Exists(all, b => world.GetMode(b) == BodyMode.Collision);
+            bool resting = Array.Exists(all, b => world.GetMode(b) == BodyMode.Rest);
+            if (free && colliding && resting)
+            {
+                return world;
+            }
+
+            world.Step(1f / 120f);
+        }
+
+        Assert.Fail("the scene never had a free, a colliding and a resting body at once");
+        return world;
+    }
+
+    [Test]
+    public void WriteSnapshot_StoresEachModeComponent_OnlyForTheBodiesThatHoldIt()
+    {
+        CartoonWorld world = SceneInEveryMode(out BodyId[] bodies);
+        byte[] bytes = Snapshot(world);
+        List<(int At, int Tag, int Size, int Count)> sections = Sections(bytes);
+        int first = BodyStateSection(sections) + 7;
+        (string Name, int Size, Func<BodyId, bool> Holds)[] components =
+        [
+            ("collision", Unsafe.SizeOf<CollisionState>(), b => world.GetMode(b) == BodyMode.Collision),
+            ("pending contacts", Unsafe.SizeOf<PendingContacts>(), b => world.GetPendingContactCount(b) > 0),
+            ("rest", Unsafe.SizeOf<RestState>(), b => world.GetMode(b) == BodyMode.Rest),
+            ("lift", Unsafe.SizeOf<LiftState>(), world.IsLifted),
+            ("slide", Unsafe.SizeOf<SlideState>(), b => world.GetMode(b) == BodyMode.Slide),
+        ];
+        for (int c = 0; c < components.Length; c++)
+        {
+            (int at, _, int indexSize, int count) = sections[first + 2 * c];
+            (_, _, int size, int elements) = sections[first + 2 * c + 1];
+            int[] expected = Array.FindAll(bodies, b => components[c].Holds(b)).Select(b => b.Index).ToArray();
+            int[] stored = new int[count];
+            for (int k = 0; k < count; k++)
+            {
+                stored[k] = BinaryPrimitives.ReadInt32LittleEndian(bytes.AsSpan(at + SnapshotFormat.SectionHeaderSize + 4 * k));
+            }
+
+            Assert.That((indexSize, size, elements), Is.EqualTo((4, components[c].Size, count)), components[c].Name);
+            Assert.That(stored, Is.EqualTo(expected), components[c].Name);
+        }
+
+        Assert.That(sections[first].Count + sections[first + 4].Count, Is.GreaterThan(0), "the scene has a colliding and a resting body");
+    }
+
+    [Test]
+    public void Restore_Throws_WhenABodysModeAndItsModeComponentsDisagree_UnderAValidChecksum()
+    {
+        CartoonWorld world = SceneInEveryMode(out BodyId[] bodies);
+        byte[] bytes = Snapshot(world);
+        List<(int At, int Tag, int Size, int Count)> sections = Sections(bytes);
+        int bodyState = BodyStateSection(sections);
+        BodyId free = Array.Find(bodies, b => world.GetMode(b) == BodyMode.FreeSpace && !world.IsLifted(b));
+        int modeAt = sections[bodyState].At + SnapshotFormat.SectionHeaderSize + free.Index * Unsafe.SizeOf<BodyState>();
+        Assert.That(bytes[modeAt], Is.EqualTo((byte)BodyMode.FreeSpace), "the mode is the first byte of BodyState");
+
+        // A free body said to rest, without a rest record.
+        byte[] resting = (byte[])bytes.Clone();
+        resting[modeAt] = (byte)BodyMode.Rest;
+        Reseal(resting);
+        AssertRejected(resting, SnapshotFault.Malformed, $"(_rest) stores no component for body slot {free.Index}, which holds one (mode Rest");
+
+        // A collision record moved to a body slot that is not colliding.
+        (int at, int tag, _, int count) = sections[bodyState + 7];
+        Assert.That(count, Is.GreaterThan(0));
+        byte[] moved = (byte[])bytes.Clone();
+        BinaryPrimitives.WriteInt32LittleEndian(moved.AsSpan(at + SnapshotFormat.SectionHeaderSize), free.Index);
+        Reseal(moved);
+        AssertRejected(moved, SnapshotFault.Malformed, $"Snapshot section {tag + 1} (_collision)");
+
+        // An index past the bodies.
+        byte[] outside = (byte[])bytes.Clone();
+        BinaryPrimitives.WriteInt32LittleEndian(outside.AsSpan(at + SnapshotFormat.SectionHeaderSize + 4 * (count - 1)), 1_000);
+        Reseal(outside);
+        AssertRejected(outside, SnapshotFault.Malformed, "(_collision)");
     }
 
     [Test]

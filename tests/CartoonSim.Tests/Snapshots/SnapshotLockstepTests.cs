@@ -82,6 +82,32 @@ public class SnapshotLockstepTests
     }
 
     [Test]
+    public void RollbackPastCreatedBodies_ThenCreatingOne_ContinuesLikeTheOriginal()
+    {
+        // The rolled-back bodies leave their slots (past the snapshot's high-water mark) with components of modes they
+        // were in; a body created there afterwards must behave as in a world that never had them.
+        CartoonWorld world = SnapshotFormatTests.Scene(out BodyId[] bodies);
+        byte[] snapshot = new byte[world.GetSnapshotSize()];
+        world.WriteSnapshot(snapshot);
+        CartoonWorld reference = CartoonWorld.FromSnapshot(snapshot);
+        for (int k = 0; k < 3; k++)
+        {
+            world.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.2f), Position = new Vector3(-1f + k, 0.6f, 0f), Velocity = new Vector3(0.5f, -2f, 0f) });
+        }
+
+        for (int k = 0; k < 120; k++)
+        {
+            world.Step(1f / 60f);
+        }
+
+        world.Restore(snapshot);
+        var def = new BodyDef { Shape = ShapeDef.Sphere(0.2f), Position = new Vector3(0.2f, 1.5f, 0f), Velocity = new Vector3(1f, 0f, 0f) };
+        BodyId created = world.CreateBody(def);
+        Assert.That(reference.CreateBody(def), Is.EqualTo(created), "the same slot and generation");
+        Assert.That(Continue(reference, world, [.. bodies, created], 2_000), Is.Null);
+    }
+
+    [Test]
     [CancelAfter(240_000)]
     public void RestoredCrowd_SteppedInTwoLanes_ContinuesBitwise_ForTenThousandSteps()
     {
