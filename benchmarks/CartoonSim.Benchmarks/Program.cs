@@ -20,6 +20,11 @@ public static class Program
             return Diagnostics.StepBreakdown.Run();
         }
 
+        if (args.Length > 0 && args[0] == "--snapshot-times")
+        {
+            return Diagnostics.SnapshotTimes.Run(args.AsSpan(1));
+        }
+
         if (args.Length > 0 && args[0] == "--loop")
         {
             return Diagnostics.StepBreakdown.Loop(args.Length > 1 ? args[1] : "box", args.Length > 2 ? double.Parse(args[2], System.Globalization.CultureInfo.InvariantCulture) : 20);
