@@ -51,7 +51,10 @@ internal struct Sliding : IComponentRule<SlideState>
     }
 }
 
-/// <summary>A take-off lift is state only while it is active (every reader checks <see cref="LiftState.Active"/> first).</summary>
+/// <summary>
+/// A take-off lift is state only while it is active: every reader checks <see cref="LiftState.Active"/> first, except
+/// RemoveCollider, which reads an inactive lift's surface only to clear the flag it already has clear.
+/// </summary>
 internal struct Lifted : IComponentRule<LiftState>
 {
     public static bool Holds(in BodyState body, ReadOnlySpan<LiftState> components, int index) => components[index].Active;
@@ -65,10 +68,13 @@ internal struct Lifted : IComponentRule<LiftState>
     public static void Release(ref LiftState component) => component.Active = false;
 }
 
-/// <summary>Pending contacts are state only when some are queued (only the first <see cref="PendingContacts.Count"/> are read).</summary>
+/// <summary>
+/// Pending contacts are state only when some are queued (only the first <see cref="PendingContacts.Count"/> are read).
+/// A count past the capacity holds nothing, so a restore rejects it.
+/// </summary>
 internal struct Queued : IComponentRule<PendingContacts>
 {
-    public static bool Holds(in BodyState body, ReadOnlySpan<PendingContacts> components, int index) => components[index].Count > 0;
+    public static bool Holds(in BodyState body, ReadOnlySpan<PendingContacts> components, int index) => components[index].Count is > 0 and <= PendingContacts.Capacity;
 
     public static int Mode => -1;
 

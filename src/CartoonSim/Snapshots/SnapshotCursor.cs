@@ -273,6 +273,7 @@ internal ref struct SnapshotCursor
 
         if (!Reading)
         {
+            // Measuring, the layout fingerprint, or a write that has run out of room (it goes on measuring).
             int held = 0;
             if (_mode != SnapshotMode.Fingerprint)
             {
@@ -283,9 +284,9 @@ internal ref struct SnapshotCursor
             }
 
             SectionHeader(sizeof(int), held);
-            if (_mode is SnapshotMode.Write or SnapshotMode.StateHash)
+            if (_mode == SnapshotMode.Write)
             {
-                // Indices in runs through a small buffer, so each run is one copy and one hash append.
+                // Indices in runs through a small buffer, so each run is one copy.
                 Span<int> run = stackalloc int[256];
                 int k = 0;
                 for (int i = 0; i < n; i++)
@@ -309,9 +310,9 @@ internal ref struct SnapshotCursor
             }
 
             SectionHeader(size, held);
-            if (_mode is SnapshotMode.Write or SnapshotMode.StateHash)
+            if (_mode == SnapshotMode.Write)
             {
-                // Held components gathered into runs of whole elements (the mask's tile), masked and hashed a run at a time.
+                // Held components gathered into runs of whole elements (the mask's tile), each run one copy.
                 byte[] mask = PaddingMask<T>.Tile;
                 Span<byte> gathered = stackalloc byte[mask.Length];
                 int used = 0;
@@ -350,6 +351,7 @@ internal ref struct SnapshotCursor
         {
             // Every listed body must hold its component, in increasing order; and for a rule by mode, the list must be as
             // long as the bodies in that mode (then no body in the mode lacks its component).
+            ReadOnlySpan<T> stored = MemoryMarshal.Cast<byte, T>(elements);
             int previous = -1;
             for (int k = 0; k < count; k++)
             {
@@ -359,7 +361,7 @@ internal ref struct SnapshotCursor
                     throw Malformed(name, $"index {k} is {i}: the indices must increase within [0, {n})");
                 }
 
-                if (!TRule.Holds(in bodies[i], MemoryMarshal.Cast<byte, T>(elements), k))
+                if (!TRule.Holds(in bodies[i], stored, k))
                 {
                     throw Malformed(name, $"stores a component for body slot {i}, which does not hold one (mode {bodies[i].Mode})");
                 }
