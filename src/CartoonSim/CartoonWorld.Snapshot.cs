@@ -17,7 +17,9 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Lists every field of the world's state, once: each call is one section of the snapshot, and the same list
     /// measures, writes, hashes, validates and reads it. A new field of the state is one more line here (and a new struct
-    /// field in an array listed here needs nothing: arrays are copied as their bytes, and the fingerprint changes).
+    /// field in an array listed here needs nothing: arrays are copied as their bytes, and the fingerprint changes). A
+    /// per-body component only some bodies hold is a <c>Components</c> line with a rule (Snapshots/ComponentRules.cs)
+    /// naming its holders; it must be a component no code reads for a body that does not hold it.
     /// </summary>
     private void VisitState(ref SnapshotCursor s)
     {
@@ -67,7 +69,8 @@ public sealed partial class CartoonWorld
         s.Array(ref _clearUntil, n, SnapshotGroup.Bodies);
         ReadOnlySpan<BodyState> bodies = s.Array(ref _body, n, SnapshotGroup.Bodies);
         s.Shapes(ref _shape, n, SnapshotGroup.Bodies);
-        // Mode components: stored only for the bodies that hold them (a free body has no collision, rest or slide record).
+        // Mode components: stored only for the bodies that hold them (a free body has no collision, rest or slide
+        // record); the bodies' cold state, just visited, says which.
         s.Components<CollisionState, InCollision>(ref _collision, bodies, SnapshotGroup.Bodies);
         s.Components<PendingContacts, Queued>(ref _pending, bodies, SnapshotGroup.Bodies);
         s.Components<RestState, AtRest>(ref _rest, bodies, SnapshotGroup.Bodies);
