@@ -17,7 +17,9 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Lists every field of the world's state, once: each call is one section of the snapshot, and the same list
     /// measures, writes, hashes, validates and reads it. A new field of the state is one more line here (and a new struct
-    /// field in an array listed here needs nothing: arrays are copied as their bytes, and the fingerprint changes).
+    /// field in an array listed here needs nothing: arrays are copied as their bytes, and the fingerprint changes). A
+    /// per-body component only some bodies hold is a <c>Components</c> line with a rule (Snapshots/ComponentRules.cs)
+    /// naming its holders; it must be a component no code reads for a body that does not hold it.
     /// </summary>
     private void VisitState(ref SnapshotCursor s)
     {
@@ -65,15 +67,17 @@ public sealed partial class CartoonWorld
         s.Array(ref _maxStretch, n, SnapshotGroup.Bodies);
         s.Array(ref _stretchRate, n, SnapshotGroup.Bodies);
         s.Array(ref _clearUntil, n, SnapshotGroup.Bodies);
-        s.Array(ref _body, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<BodyState> bodies = s.Array(ref _body, n, SnapshotGroup.Bodies);
         s.Shapes(ref _shape, n, SnapshotGroup.Bodies);
-        s.Array(ref _collision, n, SnapshotGroup.Bodies);
-        s.Array(ref _pending, n, SnapshotGroup.Bodies);
-        s.Array(ref _rest, n, SnapshotGroup.Bodies);
-        s.Array(ref _lift, n, SnapshotGroup.Bodies);
-        s.Array(ref _slide, n, SnapshotGroup.Bodies);
+        // Mode components: stored only for the bodies that hold them (a free body has no collision, rest or slide
+        // record); the bodies' cold state, just visited, says which.
+        s.Components<CollisionState, InCollision>(ref _collision, bodies, SnapshotGroup.Bodies);
+        s.Components<PendingContacts, Queued>(ref _pending, bodies, SnapshotGroup.Bodies);
+        s.Components<RestState, AtRest>(ref _rest, bodies, SnapshotGroup.Bodies);
+        s.Components<LiftState, Lifted>(ref _lift, bodies, SnapshotGroup.Bodies);
+        s.Components<SlideState, Sliding>(ref _slide, bodies, SnapshotGroup.Bodies);
         s.Array(ref _previous, n, SnapshotGroup.Bodies);
-        s.Array(ref _driven, Math.Min(_driven.Length, n), SnapshotGroup.None);
+        s.Components<DrivenState, Driven>(ref _driven, bodies, SnapshotGroup.None);
 
         // Colliders: slots, state and shapes, the kinematic and half-space lists, the broadphase tree.
         s.Capacity(_colliderSlots.Length, SnapshotGroup.Colliders);
@@ -113,18 +117,23 @@ public sealed partial class CartoonWorld
     /// Writes the world's complete running state into <paramref name="destination"/> and returns the bytes written
     /// (<see cref="GetSnapshotSize"/>). Allocates nothing. Restore it with <see cref="Restore"/> or <see cref="FromSnapshot"/>.
     /// </summary>
-    /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <see cref="GetSnapshotSize"/>.</exception>
+    /// <exception cref="ArgumentException"><paramref name="destination"/> is shorter than <see cref="GetSnapshotSize"/> (its contents are then unspecified).</exception>
     public int WriteSnapshot(Span<byte> destination)
     {
-        int size = GetSnapshotSize();
-        if (destination.Length < size)
+        ThrowIfStepping(nameof(WriteSnapshot));
+        ThrowIfBigEndian();
+        // One pass: the body is written as far as it fits, then measured on (no separate measuring pass).
+        var s = SnapshotCursor.Write(destination.Length > SnapshotFormat.HeaderSize ? destination[SnapshotFormat.HeaderSize..] : default);
+        VisitState(ref s);
+        int size = SnapshotFormat.HeaderSize + s.Position;
+        if (s.Overflowed || destination.Length < size)
         {
-            throw new ArgumentException($"destination must hold at least {size} bytes (GetSnapshotSize()); got {destination.Length}.", nameof(destination));
+            throw new ArgumentException($"destination must hold at least {size} bytes (GetSnapshotSize()); got {destination.Length}. Its contents are unspecified now.", nameof(destination));
         }
 
-        var s = SnapshotCursor.Write(destination[SnapshotFormat.HeaderSize..size]);
-        VisitState(ref s);
-        SnapshotFormat.WriteHeader(destination, size, LayoutFingerprint(), s.Hash);
+        // The checksum in one piece over the written body (faster than hashing section by section on the way).
+        ulong checksum = StateHasher.Hash(destination[SnapshotFormat.HeaderSize..size], SnapshotFormat.ChecksumSeed);
+        SnapshotFormat.WriteHeader(destination, size, LayoutFingerprint(), checksum);
         return size;
     }
 

@@ -3,6 +3,7 @@ using System.Buffers.Binary;
 using System.Numerics;
 using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
+using System.Runtime.Intrinsics;
 using CartoonSim.Geometry;
 using CartoonSim.Shapes;
 
@@ -13,9 +14,10 @@ namespace CartoonSim.Snapshots;
 /// (CartoonWorld.Snapshot.cs, <c>VisitState</c>), calling one method per stored field or array; the same list measures,
 /// writes, hashes, validates and reads, so a field is added to every pass by one line. Every field is one section:
 /// values and arrays of blittable types are copied as their in-memory bytes (little-endian, the struct layout of this
-/// build, which the fingerprint pins); shapes are written as records because a hull is a reference.
+/// build, which the fingerprint pins); shapes are written as records because a hull is a reference; a per-body
+/// component only some bodies hold is two sections, the holders' indices and their components.
 /// </summary>
-internal ref struct SnapshotCursor
+internal ref partial struct SnapshotCursor
 {
     private readonly SnapshotMode _mode;
     private readonly Span<byte> _output;
@@ -25,15 +27,20 @@ internal ref struct SnapshotCursor
     private StateHasher _hash;
     private GroupTable _counts;
     private GroupTable _capacities;
+    private GroupTable _previousCounts;
+    private GroupTable _modeCounts;
+    private bool _modesCounted;
     private readonly bool _adoptIdentity;
     private int _fromWorld;
     private int _toWorld;
+    private bool _overflowed;
 
     private SnapshotCursor(SnapshotMode mode, Span<byte> output, ReadOnlySpan<byte> input, ulong seed, bool adoptIdentity = false)
     {
         _adoptIdentity = adoptIdentity;
         _fromWorld = 0;
         _toWorld = 0;
+        _overflowed = false;
         _mode = mode;
         _output = output;
         _input = input;
@@ -44,13 +51,21 @@ internal ref struct SnapshotCursor
         _capacities = default;
         ((Span<int>)_counts).Fill(-1);
         ((Span<int>)_capacities).Fill(-1);
+        _previousCounts = default;
+        _modeCounts = default;
+        _modesCounted = false;
+        ((Span<int>)_previousCounts).Fill(-1);
     }
 
     /// <summary>A pass that measures the body.</summary>
     public static SnapshotCursor Measure() => new(SnapshotMode.Measure, default, default, 0);
 
-    /// <summary>A pass that writes the body into <paramref name="body"/> (exactly the measured length).</summary>
-    public static SnapshotCursor Write(Span<byte> body) => new(SnapshotMode.Write, body, default, SnapshotFormat.ChecksumSeed);
+    /// <summary>
+    /// A pass that writes the body into <paramref name="body"/>. When it does not fit, the pass goes on measuring
+    /// (<see cref="Overflowed"/>, <see cref="Position"/> is the size needed). The checksum is not computed on the way:
+    /// the caller hashes the written body in one piece.
+    /// </summary>
+    public static SnapshotCursor Write(Span<byte> body) => new(SnapshotMode.Write, body, default, 0);
 
     /// <summary>A pass that hashes the state (capacities left out).</summary>
     public static SnapshotCursor StateHash() => new(SnapshotMode.StateHash, default, default, SnapshotFormat.StateHashSeed);
@@ -71,7 +86,10 @@ internal ref struct SnapshotCursor
     /// <summary>Bytes measured, written or read so far.</summary>
     public readonly int Position => _position;
 
-    /// <summary>The hash of what was hashed so far (checksum, state hash or fingerprint by mode).</summary>
+    /// <summary>True when a write pass ran out of room (nothing after that point was written).</summary>
+    public readonly bool Overflowed => _overflowed;
+
+    /// <summary>The hash of what was hashed so far (state hash or fingerprint by mode).</summary>
     public readonly ulong Hash => _hash.Finish();
 
     private readonly bool Reading => _mode >= SnapshotMode.Validate;
@@ -154,6 +172,11 @@ internal ref struct SnapshotCursor
     /// <summary>A count that sizes the arrays of <paramref name="group"/>.</summary>
     public void Count(ref int value, SnapshotGroup group, [CallerArgumentExpression(nameof(value))] string name = "")
     {
+        if (_mode == SnapshotMode.Read)
+        {
+            _previousCounts[(int)group] = value;
+        }
+
         Value(ref value, name);
         if (!Reading)
         {
@@ -195,25 +218,32 @@ internal ref struct SnapshotCursor
         _capacities[(int)group] = read;
     }
 
-    /// <summary>The first <paramref name="count"/> elements of <paramref name="array"/>; reading replaces them and clears the rest.</summary>
-    public void Array<T>(ref T[] array, int count, SnapshotGroup group, [CallerArgumentExpression(nameof(array))] string name = "")
+    /// <summary>
+    /// The first <paramref name="count"/> elements of <paramref name="array"/>; reading replaces them and clears the rest.
+    /// Returns the elements as this pass sees them: the world's (after reading them, when reading), or the snapshot's
+    /// own when validating, so a later section can be checked against them (<see cref="Components"/>).
+    /// </summary>
+    public ReadOnlySpan<T> Array<T>(ref T[] array, int count, SnapshotGroup group, [CallerArgumentExpression(nameof(array))] string name = "")
         where T : unmanaged
     {
         if (!Reading)
         {
             Section<T>(count, MemoryMarshal.AsBytes(array.AsSpan(0, count)));
-            return;
+            return array.AsSpan(0, count);
         }
 
         ReadOnlySpan<byte> bytes = ReadSection(Unsafe.SizeOf<T>(), name, out int n);
         CheckGroupCount(group, n, name);
-        if (_mode == SnapshotMode.Read)
+        if (_mode != SnapshotMode.Read)
         {
-            Span<T> target = Storage(ref array, n, group);
-            bytes.CopyTo(MemoryMarshal.AsBytes(target[..n]));
-            target[n..].Clear();
-            Retarget(MemoryMarshal.AsBytes(target[..n]), Unsafe.SizeOf<T>(), PaddingMask<T>.Identities);
+            return MemoryMarshal.Cast<byte, T>(bytes);
         }
+
+        Span<T> target = Storage(ref array, n, group);
+        bytes.CopyTo(MemoryMarshal.AsBytes(target[..n]));
+        target[n..StaleEnd(group, n, target.Length)].Clear();
+        Retarget(MemoryMarshal.AsBytes(target[..n]), Unsafe.SizeOf<T>(), PaddingMask<T>.Identities);
+        return target[..n];
     }
 
     /// <summary>
@@ -236,7 +266,11 @@ internal ref struct SnapshotCursor
         long vertexTotal = 0, triangleTotal = 0, planeTotal = 0, adjacencyTotal = 0;
         for (int k = 0; k < n; k++)
         {
-            CheckRecord(records[k], k, name);
+            if (_mode == SnapshotMode.Validate)
+            {
+                CheckRecord(records[k], k, name);
+            }
+
             vertexTotal += records[k].Vertices;
             triangleTotal += records[k].TriangleIndices;
             planeTotal += records[k].Planes;
@@ -261,7 +295,8 @@ internal ref struct SnapshotCursor
             ShapeRecord r = records[k];
             if (r.Kind != (int)ShapeKind.Hull)
             {
-                if (_mode == SnapshotMode.Read)
+                // A slot that already holds this very shape (rollback: nearly all of them) is left alone.
+                if (_mode == SnapshotMode.Read && !SameRecord(ShapeRecord.From(target[k]), r))
                 {
                     target[k] = r.ToShape();
                 }
@@ -299,7 +334,7 @@ internal ref struct SnapshotCursor
             return;
         }
 
-        target[n..].Clear();
+        target[n..StaleEnd(group, n, target.Length)].Clear();
     }
 
     /// <summary>Rewrites the world field of every handle in <paramref name="elements"/> from the snapshot's world to the target's (null handles, world 0, stay null).</summary>
@@ -337,62 +372,72 @@ internal ref struct SnapshotCursor
 
     private void WriteShapes(ReadOnlySpan<ShapeDef> shapes)
     {
-        int vertices = 0, triangles = 0, planes = 0, starts = 0, adjacency = 0;
+        int vertices = 0, triangles = 0, planes = 0, starts = 0, adjacency = 0, hulls = 0;
         int recordSize = Unsafe.SizeOf<ShapeRecord>();
         SectionHeader(recordSize, shapes.Length);
+        // Records gathered in runs, so each run is one copy (and one hash append).
+        Span<ShapeRecord> run = stackalloc ShapeRecord[64];
+        int used = 0;
         for (int k = 0; k < shapes.Length; k++)
         {
             ShapeRecord r = ShapeRecord.From(shapes[k]);
-            Emit(MemoryMarshal.AsBytes(new ReadOnlySpan<ShapeRecord>(in r)));
+            run[used++] = r;
+            if (used == run.Length || k == shapes.Length - 1)
+            {
+                Emit(MemoryMarshal.AsBytes(run[..used]));
+                used = 0;
+            }
+
             vertices += r.Vertices;
             triangles += r.TriangleIndices;
             planes += r.Planes;
             starts += r.Kind == (int)ShapeKind.Hull ? r.Vertices + 1 : 0;
             adjacency += r.Adjacency;
+            hulls += r.Kind == (int)ShapeKind.Hull ? 1 : 0;
         }
 
         SectionHeader(Unsafe.SizeOf<Vector3>(), vertices);
-        foreach (ShapeDef s in shapes)
+        for (int k = 0; k < shapes.Length && hulls > 0; k++)
         {
-            if (s.Kind == ShapeKind.Hull && s.Hull is not null)
+            if (shapes[k].Kind == ShapeKind.Hull && shapes[k].Hull is { } hull)
             {
-                Emit(MemoryMarshal.AsBytes(s.Hull.Vertices));
+                Emit(MemoryMarshal.AsBytes(hull.Vertices));
             }
         }
 
         SectionHeader(sizeof(int), triangles);
-        foreach (ShapeDef s in shapes)
+        for (int k = 0; k < shapes.Length && hulls > 0; k++)
         {
-            if (s.Kind == ShapeKind.Hull && s.Hull is not null)
+            if (shapes[k].Kind == ShapeKind.Hull && shapes[k].Hull is { } hull)
             {
-                Emit(MemoryMarshal.AsBytes(s.Hull.TriangleIndices));
+                Emit(MemoryMarshal.AsBytes(hull.TriangleIndices));
             }
         }
 
         SectionHeader(Unsafe.SizeOf<Plane>(), planes);
-        foreach (ShapeDef s in shapes)
+        for (int k = 0; k < shapes.Length && hulls > 0; k++)
         {
-            if (s.Kind == ShapeKind.Hull && s.Hull is not null)
+            if (shapes[k].Kind == ShapeKind.Hull && shapes[k].Hull is { } hull)
             {
-                Emit(MemoryMarshal.AsBytes(s.Hull.FacePlanes));
+                Emit(MemoryMarshal.AsBytes(hull.FacePlanes));
             }
         }
 
         SectionHeader(sizeof(int), starts);
-        foreach (ShapeDef s in shapes)
+        for (int k = 0; k < shapes.Length && hulls > 0; k++)
         {
-            if (s.Kind == ShapeKind.Hull && s.Hull is not null)
+            if (shapes[k].Kind == ShapeKind.Hull && shapes[k].Hull is { } hull)
             {
-                Emit(MemoryMarshal.AsBytes(s.Hull.AdjacencyStarts));
+                Emit(MemoryMarshal.AsBytes(hull.AdjacencyStarts));
             }
         }
 
         SectionHeader(sizeof(int), adjacency);
-        foreach (ShapeDef s in shapes)
+        for (int k = 0; k < shapes.Length && hulls > 0; k++)
         {
-            if (s.Kind == ShapeKind.Hull && s.Hull is not null)
+            if (shapes[k].Kind == ShapeKind.Hull && shapes[k].Hull is { } hull)
             {
-                Emit(MemoryMarshal.AsBytes(s.Hull.Adjacency));
+                Emit(MemoryMarshal.AsBytes(hull.Adjacency));
             }
         }
     }
@@ -410,6 +455,34 @@ internal ref struct SnapshotCursor
         Emit(bytes);
     }
 
+    /// <summary>Emits a run of whole elements gathered in <paramref name="run"/>, its padding cleared first when hashing the state.</summary>
+    private void EmitRun(scoped Span<byte> run, byte[] mask)
+    {
+        if (_mode == SnapshotMode.StateHash)
+        {
+            MaskInPlace(run, mask);
+        }
+
+        Emit(run);
+    }
+
+    /// <summary>Clears the padding of <paramref name="run"/> (whole elements, at most the tile) with the tiled <paramref name="mask"/>.</summary>
+    private static void MaskInPlace(Span<byte> run, byte[] mask)
+    {
+        ref byte to = ref MemoryMarshal.GetReference(run);
+        ref byte keep = ref MemoryMarshal.GetArrayDataReference(mask);
+        int b = 0;
+        for (; b + Vector256<byte>.Count <= run.Length; b += Vector256<byte>.Count)
+        {
+            (Vector256.LoadUnsafe(ref to, (nuint)b) & Vector256.LoadUnsafe(ref keep, (nuint)b)).StoreUnsafe(ref to, (nuint)b);
+        }
+
+        for (; b < run.Length; b++)
+        {
+            run[b] &= mask[b];
+        }
+    }
+
     /// <summary>Hashes <paramref name="bytes"/> (whole elements) with their padding cleared by the tiled <paramref name="mask"/>.</summary>
     private void HashMasked(scoped ReadOnlySpan<byte> bytes, byte[] mask)
     {
@@ -417,17 +490,18 @@ internal ref struct SnapshotCursor
         while (bytes.Length > 0)
         {
             int n = Math.Min(mask.Length, bytes.Length);
-            bytes[..n].CopyTo(buffer);
-            Span<ulong> words = MemoryMarshal.Cast<byte, ulong>(buffer[..(n & ~7)]);
-            ReadOnlySpan<ulong> maskWords = MemoryMarshal.Cast<byte, ulong>(mask.AsSpan(0, n & ~7));
-            for (int w = 0; w < words.Length; w++)
+            ref byte from = ref MemoryMarshal.GetReference(bytes);
+            ref byte keep = ref MemoryMarshal.GetArrayDataReference(mask);
+            ref byte to = ref MemoryMarshal.GetReference(buffer);
+            int b = 0;
+            for (; b + Vector256<byte>.Count <= n; b += Vector256<byte>.Count)
             {
-                words[w] &= maskWords[w];
+                (Vector256.LoadUnsafe(ref from, (nuint)b) & Vector256.LoadUnsafe(ref keep, (nuint)b)).StoreUnsafe(ref to, (nuint)b);
             }
 
-            for (int b = n & ~7; b < n; b++)
+            for (; b < n; b++)
             {
-                buffer[b] &= mask[b];
+                buffer[b] = (byte)(bytes[b] & mask[b]);
             }
 
             _hash.Append(buffer[..n]);
@@ -456,8 +530,15 @@ internal ref struct SnapshotCursor
         switch (_mode)
         {
             case SnapshotMode.Write:
-                bytes.CopyTo(_output[_position..]);
-                _hash.Append(bytes);
+                if (bytes.Length <= _output.Length - _position)
+                {
+                    bytes.CopyTo(_output[_position..]);
+                }
+                else
+                {
+                    _overflowed = true;
+                }
+
                 break;
             case SnapshotMode.StateHash:
                 _hash.Append(bytes);
@@ -522,6 +603,18 @@ internal ref struct SnapshotCursor
         }
     }
 
+    /// <summary>
+    /// Where the elements a restore must clear after the <paramref name="count"/> it read end: up to the count the
+    /// target had before (slots past a high-water mark are zero in every world: storage starts zeroed, new slots are
+    /// taken at the mark, and a restore clears what it gives back), or the whole array for a section without a count.
+    /// Past a list's count (events, reports) nothing is read, so clearing up to the old count is enough there too.
+    /// </summary>
+    private readonly int StaleEnd(SnapshotGroup group, int count, int length)
+    {
+        int previous = _previousCounts[(int)group];
+        return group == SnapshotGroup.None || previous < 0 ? length : Math.Clamp(previous, count, length);
+    }
+
     /// <summary>The target array for <paramref name="count"/> restored elements: resized (exactly for the tree, to at least the group's capacity for slots).</summary>
     private readonly Span<T> Storage<T>(ref T[] array, int count, SnapshotGroup group)
     {
@@ -565,6 +658,9 @@ internal ref struct SnapshotCursor
             throw Malformed(name, $"element {index} is not a hull but gives hull parts");
         }
     }
+
+    private static bool SameRecord(in ShapeRecord a, in ShapeRecord b) =>
+        MemoryMarshal.AsBytes(new ReadOnlySpan<ShapeRecord>(in a)).SequenceEqual(MemoryMarshal.AsBytes(new ReadOnlySpan<ShapeRecord>(in b)));
 
     private static bool Positive(float x) => x > 0f && float.IsFinite(x);
 
