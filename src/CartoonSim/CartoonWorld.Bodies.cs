@@ -92,6 +92,10 @@ public sealed partial class CartoonWorld
         _shape[index] = default;
         _body[index] = default;
         _clearUntil[index] = double.NegativeInfinity;
+        if (index < _drivenFlight.Length)
+        {
+            _drivenFlight[index] = 0; // out of the driven pass
+        }
     }
 
     /// <summary>True when <paramref name="body"/> refers to a live body of this world.</summary>

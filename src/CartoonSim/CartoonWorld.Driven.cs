@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using CartoonSim.Geometry;
 using CartoonSim.World;
 
@@ -59,7 +60,7 @@ public sealed partial class CartoonWorld
         int i = id.Index;
         if (_driven.Length < _bodySlots.Length)
         {
-            Array.Resize(ref _driven, _bodySlots.Length);
+            GrowDriven(_bodySlots.Length);
         }
 
         _body[i].Flags = BodyFlags.Driven;
@@ -71,15 +72,16 @@ public sealed partial class CartoonWorld
         {
             Source = def.ContactSource,
             FollowOrientation = def.FollowOrientation,
-            Host = new Double3(def.Position),
-            HostVelocity = def.Velocity,
-            HostOrientation = host,
-            PreviousHostVelocity = def.Velocity,
-            Generation = _bodySlots[i].Generation,
-            ShapeRotation = shape,
-            PreviousShapeRotation = shape,
             PlanesStep = -1,
         };
+        // A new body is in steady flight: free, on its host, holding no plane.
+        _drivenFlight[i] = (byte)(DrivenSlot | SteadyFlight | (def.FollowOrientation ? FollowsHost : 0));
+        SetHostState(i, def.Position, def.Velocity, host);
+        SetShapeRotation(i, shape);
+        _previousShapeQx[i] = shape.X;
+        _previousShapeQy[i] = shape.Y;
+        _previousShapeQz[i] = shape.Z;
+        _previousShapeQw[i] = shape.W;
         return id;
     }
 
@@ -97,7 +99,7 @@ public sealed partial class CartoonWorld
         ThrowIfStepping(nameof(Drive));
         int i = ResolveDriven(body, nameof(body));
         CheckHostMotion(position, velocity);
-        SetHost(i, position, velocity, _driven[i].HostOrientation);
+        SetHostState(i, position, velocity);
     }
 
     /// <summary>
@@ -121,7 +123,7 @@ public sealed partial class CartoonWorld
             throw new ArgumentOutOfRangeException(nameof(orientation), orientation, $"{nameof(orientation)} must be a rotation about Z for Planar deformation.");
         }
 
-        SetHost(i, position, velocity, Quaternion.Normalize(orientation));
+        SetHostState(i, position, velocity, Quaternion.Normalize(orientation));
     }
 
     /// <summary>
@@ -198,28 +200,43 @@ public sealed partial class CartoonWorld
         }
     }
 
-    private void SetHost(int i, Vector3 position, Vector3 velocity, Quaternion orientation)
+    /// <summary>Stores the host's centre and velocity (the velocity it had at the last step stays the body's velocity state until the step).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void SetHostState(int i, Vector3 position, Vector3 velocity)
     {
-        ref DrivenState d = ref _driven[i];
-        if (!d.DrivenSinceStep)
-        {
-            // The first Drive since the last step: the velocity the host had then is the step's start.
-            d.PreviousHostVelocity = d.HostVelocity;
-            d.DrivenSinceStep = true;
-        }
+        _hostX[i] = position.X;
+        _hostY[i] = position.Y;
+        _hostZ[i] = position.Z;
+        _hostVx[i] = velocity.X;
+        _hostVy[i] = velocity.Y;
+        _hostVz[i] = velocity.Z;
+    }
 
-        d.Host = new Double3(position);
-        d.HostVelocity = velocity;
-        d.HostOrientation = orientation;
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void SetHostState(int i, Vector3 position, Vector3 velocity, Quaternion orientation)
+    {
+        SetHostState(i, position, velocity);
+        _hostQx[i] = orientation.X;
+        _hostQy[i] = orientation.Y;
+        _hostQz[i] = orientation.Z;
+        _hostQw[i] = orientation.W;
     }
 
     private bool IsDrivenIndex(int i) => (_body[i].Flags & BodyFlags.Driven) != 0;
 
     private int ResolveDriven(BodyId body, string name)
     {
-        int i = Resolve(body, name);
-        // The component's own generation answers without touching the body's cold state (Drive runs for every body every step).
-        if ((uint)i >= (uint)_driven.Length || _driven[i].Generation != body.Generation || !IsDrivenIndex(i))
+        int i = body.Index;
+        // The fast answer for a live driven handle (Drive runs for every body every step): the slot and the driven-slot
+        // bit, without touching the body's cold state; anything else goes through the full checks and their messages.
+        if (body.World == _worldId && (uint)i < (uint)_drivenFlight.Length && (uint)i < (uint)_bodyHighWater &&
+            (_drivenFlight[i] & DrivenSlot) != 0 && _bodySlots[i].Generation == body.Generation && _bodySlots[i].Alive)
+        {
+            return i;
+        }
+
+        i = Resolve(body, name);
+        if ((uint)i >= (uint)_drivenFlight.Length || (_drivenFlight[i] & DrivenSlot) == 0 || !IsDrivenIndex(i))
         {
             throw new ArgumentException($"{name} ({body}) is not a driven body; create it with CreateDrivenBody.", name);
         }
@@ -276,6 +293,7 @@ public sealed partial class CartoonWorld
 
             int i = r.Body.Index;
             ref DrivenState d = ref _driven[i];
+            _drivenFlight[i] &= unchecked((byte)~SteadyFlight); // a plane, and maybe an impact, for this step
             if (d.PlanesStep != _stepCount)
             {
                 d.Planes.Clear();

@@ -177,7 +177,7 @@ public sealed partial class CartoonWorld
         double span = _time - _previousTime;
         if (time >= _time || !(span > 0.0))
         {
-            return new BodyPose(CenterOf(i).ToVector3(), OrientationOf(i), _stretch[i], _body[i].Mode, _deformation, d.ShapeRotation);
+            return new BodyPose(CenterOf(i).ToVector3(), OrientationOf(i), _stretch[i], _body[i].Mode, _deformation, ShapeRotationAt(i));
         }
 
         float alpha = (float)Math.Clamp((time - _previousTime) / span, 0.0, 1.0);
@@ -185,7 +185,7 @@ public sealed partial class CartoonWorld
         Double3 c = p.Center + (CenterOf(i) - p.Center) * alpha;
         Quaternion q = Quaternion.Slerp(p.Orientation, OrientationOf(i), alpha);
         float s = p.Stretch + (_stretch[i] - p.Stretch) * alpha;
-        Quaternion shape = Quaternion.Slerp(d.PreviousShapeRotation, d.ShapeRotation, alpha);
+        Quaternion shape = Quaternion.Slerp(PreviousShapeRotationAt(i), ShapeRotationAt(i), alpha);
         bool colliding = _body[i].Mode == BodyMode.Collision;
         if (d.Planes.Count > 0 || colliding)
         {
@@ -197,5 +197,5 @@ public sealed partial class CartoonWorld
 
     /// <summary>Driven body <paramref name="i"/>'s pose now.</summary>
     private BodyPose DrivenPose(int i) =>
-        new(CenterOf(i).ToVector3(), OrientationOf(i), _stretch[i], _body[i].Mode, _deformation, _driven[i].ShapeRotation);
+        new(CenterOf(i).ToVector3(), OrientationOf(i), _stretch[i], _body[i].Mode, _deformation, ShapeRotationAt(i));
 }

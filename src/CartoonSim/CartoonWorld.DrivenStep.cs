@@ -19,14 +19,9 @@ public sealed partial class CartoonWorld
     {
         ref DrivenState d = ref _driven[i];
         _previous[i] = SampleOf(i);
-        d.PreviousShapeRotation = d.ShapeRotation;
-        if (!d.DrivenSinceStep)
-        {
-            // Not driven this step: the host kept its velocity.
-            d.PreviousHostVelocity = d.HostVelocity;
-        }
-
-        d.DrivenSinceStep = false;
+        KeepPreviousShapeRotation(i);
+        // The host's velocity at the last step: every driven step ends by storing it as the body's velocity.
+        Vector3 from = VelocityOf(i);
         if (d.PlanesStep != _stepCount)
         {
             d.Planes.Clear();
@@ -36,14 +31,15 @@ public sealed partial class CartoonWorld
         if (_body[i].Mode == BodyMode.FreeSpace && d.Planes.Count == 0 && !d.HasPendingImpact && d.Offset == Vector3.Zero &&
             (_colliderCount == 0 || !ColliderWithinReach(i, ref d)))
         {
-            FollowHost(i, ref d);
+            FollowHost(i, from);
+            MarkFlight(i, ref d);
             return;
         }
 
         int firstEvent = lane.EventCount;
         if (_colliderCount > 0 && ColliderWithinReach(i, ref d))
         {
-            DetectDrivenColliders(lane, i, ref d, end);
+            DetectDrivenColliders(lane, i, ref d, from, end);
         }
 
         if (d.HasPendingImpact)
@@ -52,7 +48,7 @@ public sealed partial class CartoonWorld
             BeginDrivenCollision(lane, i, start, d.PendingImpact);
         }
 
-        double from = start;
+        double since = start;
         if (_body[i].Mode == BodyMode.Collision)
         {
             ref DrivenCollision c = ref d.Collision;
@@ -65,7 +61,7 @@ public sealed partial class CartoonWorld
 
             if (c.EndTime > end)
             {
-                DrivenCollisionPose(i, end, d.Host, d.HostVelocity, d.HostOrientation, out Double3 center, out Quaternion q, out float s, out Quaternion shape);
+                DrivenCollisionPose(i, end, HostOf(i), HostVelocityOf(i), HostOrientationOf(i), out Double3 center, out Quaternion q, out float s, out Quaternion shape);
                 PushOutOfPlanes(i, ref d, ref center, q, s, shape, includeCollision: true);
                 Publish(i, ref d, center, q, s, shape);
                 FinishDrivenStep(lane, i, firstEvent);
@@ -76,10 +72,11 @@ public sealed partial class CartoonWorld
             double endTime = c.EndTime;
             float alpha = end > start ? (float)((endTime - start) / (end - start)) : 1f;
             // The host then: back from its state now along its velocity (the step's only record of its path).
-            Vector3 velocityThen = Vector3.Lerp(d.PreviousHostVelocity, d.HostVelocity, alpha);
-            Double3 hostThen = d.Host - 0.5f * (velocityThen + d.HostVelocity) * (float)(end - endTime);
-            DrivenCollisionPose(i, endTime, hostThen, velocityThen, d.HostOrientation, out Double3 atEnd, out Quaternion qEnd, out float sEnd, out _);
-            PushOutOfPlanes(i, ref d, ref atEnd, qEnd, sEnd, d.ShapeRotation, includeCollision: true);
+            Vector3 hostVelocity = HostVelocityOf(i);
+            Vector3 velocityThen = Vector3.Lerp(from, hostVelocity, alpha);
+            Double3 hostThen = HostOf(i) - 0.5f * (velocityThen + hostVelocity) * (float)(end - endTime);
+            DrivenCollisionPose(i, endTime, hostThen, velocityThen, HostOrientationOf(i), out Double3 atEnd, out Quaternion qEnd, out float sEnd, out _);
+            PushOutOfPlanes(i, ref d, ref atEnd, qEnd, sEnd, ShapeRotationAt(i), includeCollision: true);
             d.Offset = (atEnd - hostThen).ToVector3();
             SetOrientation(i, qEnd);
             _stretch[i] = sEnd;
@@ -96,15 +93,15 @@ public sealed partial class CartoonWorld
                 lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), c.Plane.Collider, endTime, atEnd.ToVector3(), c.Plane.Normal, velocityThen.Length()));
             }
 
-            from = endTime;
+            since = endTime;
         }
 
-        float decay = OffsetDecay((float)(end - from));
-        Double3 drawn = d.Host + d.Offset * decay;
+        float decay = OffsetDecay((float)(end - since));
+        Double3 drawn = HostOf(i) + d.Offset * decay;
         Quaternion frame = OrientationOf(i);
         float stretch;
         float sign = _sign[i];
-        Vector3 v = d.HostVelocity;
+        Vector3 v = HostVelocityOf(i);
         if (_body[i].Mode == BodyMode.Rest)
         {
             if (v.Length() > DrivenWakeSpeed || SupportNormal(ref d, false) == Vector3.Zero)
@@ -121,11 +118,11 @@ public sealed partial class CartoonWorld
         }
         else
         {
-            Alignment.AlignAlongPath(ref frame, ref sign, d.PreviousHostVelocity, v, _gravity);
+            Alignment.AlignAlongPath(ref frame, ref sign, from, v, _gravity);
             stretch = Stretch.FreeSpace(v.Length(), _maxStretch[i], _stretchRate[i]);
         }
 
-        Quaternion shapeRotation = ShapeRotationOf(ref d, frame);
+        Quaternion shapeRotation = ShapeRotationOf(i, frame);
         PushOutOfPlanes(i, ref d, ref drawn, frame, stretch, shapeRotation, includeCollision: false);
         _sign[i] = sign;
         Publish(i, ref d, drawn, frame, stretch, shapeRotation);
@@ -142,21 +139,24 @@ public sealed partial class CartoonWorld
         FinishDrivenStep(lane, i, firstEvent);
     }
 
-    /// <summary>Steady flight, nothing near: the drawn pose is the host's, stretched along its velocity (the common case).</summary>
-    private void FollowHost(int i, ref DrivenState d)
+    /// <summary>
+    /// Steady flight, nothing near: the drawn pose is the host's, stretched along its velocity and aligned along its path
+    /// from velocity <paramref name="from"/> at the last step (the common case; the driven pass repeats it lane by lane).
+    /// </summary>
+    private void FollowHost(int i, Vector3 from)
     {
-        Vector3 v = d.HostVelocity;
+        Vector3 v = HostVelocityOf(i);
         Quaternion q = OrientationOf(i);
         float sign = _sign[i];
-        Alignment.AlignAlongPath(ref q, ref sign, d.PreviousHostVelocity, v, _gravity);
+        Alignment.AlignAlongPath(ref q, ref sign, from, v, _gravity);
         SetOrientation(i, q);
         _sign[i] = sign;
         _stretch[i] = Stretch.FreeSpace(v.Length(), _maxStretch[i], _stretchRate[i]);
-        SetCenter(i, d.Host);
+        SetCenter(i, HostOf(i));
         SetVelocityState(i, v);
-        if (d.FollowOrientation)
+        if (FollowsHostOrientation(i))
         {
-            d.ShapeRotation = Quaternion.Conjugate(q) * d.HostOrientation;
+            SetShapeRotation(i, Quaternion.Conjugate(q) * HostOrientationOf(i));
         }
     }
 
@@ -165,15 +165,16 @@ public sealed partial class CartoonWorld
         SetCenter(i, center);
         SetOrientation(i, q);
         _stretch[i] = s;
-        SetVelocityState(i, d.HostVelocity);
-        d.ShapeRotation = shapeRotation;
-        Vector3 offset = (center - d.Host).ToVector3();
+        SetVelocityState(i, HostVelocityOf(i));
+        SetShapeRotation(i, shapeRotation);
+        Vector3 offset = (center - HostOf(i)).ToVector3();
         // A residue under a micron is round-off: drop it so the body returns to the steady path.
         d.Offset = offset.LengthSquared() < 1e-12f ? Vector3.Zero : offset;
     }
 
     private void FinishDrivenStep(StepLane lane, int i, int firstEvent)
     {
+        MarkFlight(i, ref _driven[i]);
         if (lane.EventCount - firstEvent > 1)
         {
             lane.SortEventsByTime(firstEvent);
@@ -186,8 +187,8 @@ public sealed partial class CartoonWorld
     private static float OffsetDecay(float dt) => dt > 0f ? MathF.Exp(-dt / DrivenBlendTime) : 1f;
 
     /// <summary>The rest shape's rotation inside deformation frame <paramref name="frame"/>: the host's orientation seen from it, or none.</summary>
-    private static Quaternion ShapeRotationOf(ref DrivenState d, Quaternion frame) =>
-        d.FollowOrientation ? Quaternion.Normalize(Quaternion.Conjugate(frame) * d.HostOrientation) : Quaternion.Identity;
+    private Quaternion ShapeRotationOf(int i, Quaternion frame) =>
+        FollowsHostOrientation(i) ? Quaternion.Normalize(Quaternion.Conjugate(frame) * HostOrientationOf(i)) : Quaternion.Identity;
 
     /// <summary>The normal of an active plane gravity presses the body onto (at most 60° from level), or zero.</summary>
     private Vector3 SupportNormal(ref DrivenState d, bool includeCollision)
@@ -222,7 +223,7 @@ public sealed partial class CartoonWorld
         Vector3 n = impact.Normal;
         var point = new Double3(impact.Point);
         Vector3 velocityIn = impact.VelocityIn;
-        Vector3 velocityOut = float.IsNaN(impact.VelocityOut.X) ? d.HostVelocity : impact.VelocityOut;
+        Vector3 velocityOut = float.IsNaN(impact.VelocityOut.X) ? HostVelocityOf(i) : impact.VelocityOut;
         float normalSpeed = Vector3.Dot(velocityIn, n);
         if (b.Mode == BodyMode.Rest)
         {
@@ -271,7 +272,7 @@ public sealed partial class CartoonWorld
 
         Vector3 scaleIn = Stretch.Scale(stretchIn, _deformation);
         Vector3 localContact = Vector3.Transform(-arm, Quaternion.Conjugate(orientation)) / scaleIn;
-        Quaternion shapeRotation = ShapeRotationOf(ref d, orientation);
+        Quaternion shapeRotation = ShapeRotationOf(i, orientation);
         Affine map = DrivenMap(orientation, stretchIn, shapeRotation);
         float gapIn = Vector3.Dot(arm + ShapeSupport.SupportWorld(_shape[i], map, -n), n);
         d.Collision = new DrivenCollision
@@ -306,16 +307,18 @@ public sealed partial class CartoonWorld
     /// shape is within the drawn shape's extra reach adds its tangent plane at the closest point, and for a
     /// <see cref="ContactSource.Colliders"/> body one it touches while the host's velocity turned away from it is an impact.
     /// </summary>
-    private void DetectDrivenColliders(StepLane lane, int i, ref DrivenState d, double time)
+    private void DetectDrivenColliders(StepLane lane, int i, ref DrivenState d, Vector3 from, double time)
     {
         ref readonly BodyState b = ref _body[i];
-        float speed = d.HostVelocity.Length();
+        Double3 hostCenter = HostOf(i);
+        Vector3 hostVelocity = HostVelocityOf(i);
+        float speed = hostVelocity.Length();
         float radius = b.BoundingRadius;
         float range = PlaneRange(i, speed);
         float lookAhead = MathF.Max(0.25f, 4f * speed * _stepDt);
-        Quaternion rigid = d.FollowOrientation ? d.HostOrientation : OrientationOf(i);
-        var pose = new TrajectoryPose { Center = d.Host, Local = Affine.FromRotationScale(rigid, Vector3.One, Vector3.Zero) };
-        Vector3 host = d.Host.ToVector3();
+        Quaternion rigid = d.FollowOrientation ? HostOrientationOf(i) : OrientationOf(i);
+        var pose = new TrajectoryPose { Center = hostCenter, Local = Affine.FromRotationScale(rigid, Vector3.One, Vector3.Zero) };
+        Vector3 host = hostCenter.ToVector3();
         float query = radius + range + lookAhead;
         int count = GatherCandidates(lane, new Aabb(host - new Vector3(query), host + new Vector3(query)));
         float clearance = lookAhead;
@@ -332,7 +335,7 @@ public sealed partial class CartoonWorld
             ref readonly ColliderState collider = ref _colliders[c];
             if (collider.Kind == ColliderKind.HalfSpace)
             {
-                float sphereGap = (float)Double3.Dot(d.Host - collider.Position, collider.Normal) - radius;
+                float sphereGap = (float)Double3.Dot(hostCenter - collider.Position, collider.Normal) - radius;
                 clearance = MathF.Min(clearance, sphereGap - range);
                 if (sphereGap > range)
                 {
@@ -359,8 +362,8 @@ public sealed partial class CartoonWorld
 
             // An impact: the host touches the collider and its velocity turned away from it since the last step.
             Vector3 surface = ColliderPointVelocity(c, point, time);
-            float approach = -Vector3.Dot(d.PreviousHostVelocity - surface, normal);
-            float turned = Vector3.Dot(d.HostVelocity - d.PreviousHostVelocity, normal);
+            float approach = -Vector3.Dot(from - surface, normal);
+            float turned = Vector3.Dot(hostVelocity - from, normal);
             if (approach >= MinImpactSpeed(normal, _stepDt) && turned > 0.3f * approach && (!d.HasPendingImpact || approach > d.PendingImpact.ApproachSpeed))
             {
                 d.PendingImpact = new HostReport
@@ -369,8 +372,8 @@ public sealed partial class CartoonWorld
                     Kind = HostReportKind.Impact,
                     Point = point.ToVector3(),
                     Normal = normal,
-                    VelocityIn = d.PreviousHostVelocity - surface,
-                    VelocityOut = d.HostVelocity - surface,
+                    VelocityIn = from - surface,
+                    VelocityOut = hostVelocity - surface,
                     Collider = id,
                 };
                 d.HasPendingImpact = true;
@@ -379,7 +382,7 @@ public sealed partial class CartoonWorld
 
         // Nothing within the look-ahead: the host may travel that far before a collider comes within reach.
         d.Clearance = near || d.Planes.Count > 0 ? 0f : MathF.Max(0f, clearance) + range;
-        d.ClearFrom = d.Host;
+        d.ClearFrom = hostCenter;
         d.ClearEpoch = _colliderEpoch;
     }
 
@@ -398,7 +401,7 @@ public sealed partial class CartoonWorld
             return true;
         }
 
-        float moved = (float)(d.Host - d.ClearFrom).Length();
-        return moved + PlaneRange(i, d.HostVelocity.Length()) >= d.Clearance;
+        float moved = (float)(HostOf(i) - d.ClearFrom).Length();
+        return moved + PlaneRange(i, HostVelocityOf(i).Length()) >= d.Clearance;
     }
 }

@@ -73,7 +73,27 @@ public sealed partial class CartoonWorld
         s.Array(ref _lift, n, SnapshotGroup.Bodies);
         s.Array(ref _slide, n, SnapshotGroup.Bodies);
         s.Array(ref _previous, n, SnapshotGroup.Bodies);
-        s.Array(ref _driven, Math.Min(_driven.Length, n), SnapshotGroup.None);
+        int driven = Math.Min(_driven.Length, n);
+        s.Array(ref _driven, driven, SnapshotGroup.None);
+        s.Array(ref _hostX, driven, SnapshotGroup.None);
+        s.Array(ref _hostY, driven, SnapshotGroup.None);
+        s.Array(ref _hostZ, driven, SnapshotGroup.None);
+        s.Array(ref _hostVx, driven, SnapshotGroup.None);
+        s.Array(ref _hostVy, driven, SnapshotGroup.None);
+        s.Array(ref _hostVz, driven, SnapshotGroup.None);
+        s.Array(ref _hostQx, driven, SnapshotGroup.None);
+        s.Array(ref _hostQy, driven, SnapshotGroup.None);
+        s.Array(ref _hostQz, driven, SnapshotGroup.None);
+        s.Array(ref _hostQw, driven, SnapshotGroup.None);
+        s.Array(ref _shapeQx, driven, SnapshotGroup.None);
+        s.Array(ref _shapeQy, driven, SnapshotGroup.None);
+        s.Array(ref _shapeQz, driven, SnapshotGroup.None);
+        s.Array(ref _shapeQw, driven, SnapshotGroup.None);
+        s.Array(ref _previousShapeQx, driven, SnapshotGroup.None);
+        s.Array(ref _previousShapeQy, driven, SnapshotGroup.None);
+        s.Array(ref _previousShapeQz, driven, SnapshotGroup.None);
+        s.Array(ref _previousShapeQw, driven, SnapshotGroup.None);
+        s.Array(ref _drivenFlight, driven, SnapshotGroup.None);
 
         // Colliders: slots, state and shapes, the kinematic and half-space lists, the broadphase tree.
         s.Capacity(_colliderSlots.Length, SnapshotGroup.Colliders);

@@ -154,6 +154,14 @@ public sealed partial class CartoonWorld
                 break;
             }
 
+            // Driven bodies in steady flight go through the driven pass in runs the same way.
+            int steady = AdvanceSteadyRun(i, last, end);
+            if (steady > 0)
+            {
+                i += steady - 1;
+                continue;
+            }
+
             if (!_bodySlots[i].Alive)
             {
                 continue;

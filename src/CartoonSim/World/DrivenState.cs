@@ -4,43 +4,26 @@ using CartoonSim.Geometry;
 namespace CartoonSim.World;
 
 /// <summary>
-/// The driven component of a body whose motion belongs to the host engine: the host's state as last given to Drive, its
-/// velocity at the last step, the visual offset of the drawn centre from the host's, the planes active in the current
-/// step, the running collision and the impact waiting for the next step. The drawn pose itself lives in the body's usual
-/// storage (centre, deformation frame, stretch), so every pose query works unchanged. What a step in steady flight reads
-/// and writes comes first (two cache lines); the rest is only touched near contacts.
+/// The cold part of the driven component of a body whose motion belongs to the host engine: the visual offset of the
+/// drawn centre from the host's, the planes active in the current step, the running collision and the impact waiting for
+/// the next step. What a step in steady flight reads and writes (the host's motion as last given to Drive, the rest
+/// shape's rotation) lives in the world's structure-of-arrays storage (CartoonWorld.DrivenPass.cs) with the drawn pose
+/// (centre, deformation frame, stretch), so every pose query works unchanged and the steady bodies are stepped in blocks.
+/// The host's velocity at the last step is the body's velocity state: every driven step ends by storing the host's.
 /// </summary>
 internal struct DrivenState
 {
-    /// <summary>The host's centre, velocity and orientation as last given to Drive.</summary>
-    public Double3 Host;
-    public Vector3 HostVelocity;
-    public Quaternion HostOrientation;
-
-    /// <summary>The host's velocity at the end of the previous step (the velocity's turn, impacts against colliders).</summary>
-    public Vector3 PreviousHostVelocity;
-
     /// <summary>Drawn centre minus the host's at the last step: what blends back to zero.</summary>
     public Vector3 Offset;
 
-    /// <summary>The rest shape's rotation inside the deformation frame now and at the previous step.</summary>
-    public Quaternion ShapeRotation;
-    public Quaternion PreviousShapeRotation;
-
     /// <summary>The step the reported planes in <see cref="Planes"/> were given for (older ones are dropped).</summary>
     public long PlanesStep;
-
-    /// <summary>The slot generation the component was made for: a reused slot of a plain body never reads as driven.</summary>
-    public int Generation;
 
     /// <summary>How far (m) the host may move from <see cref="ClearFrom"/> before a collider can come within reach of the drawn shape.</summary>
     public float Clearance;
 
     public ContactSource Source;
     public bool FollowOrientation;
-
-    /// <summary>True once Drive was called since the last step (the first call of a step saves the previous velocity).</summary>
-    public bool DrivenSinceStep;
 
     /// <summary>True while an impact waits in <see cref="PendingImpact"/>.</summary>
     public bool HasPendingImpact;

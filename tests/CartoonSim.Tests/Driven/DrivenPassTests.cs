@@ -26,12 +26,13 @@ public class DrivenPassTests
 
         public CartoonWorld World { get; }
 
-        public HostScene(int seed, int count, Vector3 gravity, bool planar, bool colliders, int workers = 1)
+        public HostScene(int seed, int count, Vector3 gravity, bool planar, bool colliders, int workers = 1, CartoonWorld.FreePassWidth width = CartoonWorld.FreePassWidth.Auto)
         {
             var random = new Random(seed);
             _gravity = gravity;
             _planar = planar;
             World = new CartoonWorld(new WorldDef { Gravity = gravity, Deformation = planar ? DeformationMode.Planar : DeformationMode.Volume, BodyCapacity = count, WorkerCount = workers });
+            World.FreeWidth = width;
             if (colliders)
             {
                 World.AddCollider(ColliderDef.Floor(-0.02f));
@@ -183,12 +184,17 @@ public class DrivenPassTests
         return h;
     }
 
-    internal static ulong Run(int seed, int count, Vector3 gravity, bool planar, bool colliders, int steps, float dt, int workers = 1)
+    internal static ulong Run(int seed, int count, Vector3 gravity, bool planar, bool colliders, int steps, float dt, int workers = 1, CartoonWorld.FreePassWidth width = CartoonWorld.FreePassWidth.Auto) =>
+        Run(new HostScene(seed, count, gravity, planar, colliders, workers, width), steps, dt, out _);
+
+    /// <summary>Steps <paramref name="scene"/> and hashes every step; counts the body-steps the driven pass took.</summary>
+    internal static ulong Run(HostScene scene, int steps, float dt, out long steadySteps)
     {
-        var scene = new HostScene(seed, count, gravity, planar, colliders, workers);
         ulong h = 14695981039346656037UL;
+        steadySteps = 0;
         for (int s = 0; s < steps; s++)
         {
+            steadySteps += scene.World.CountSteady();
             scene.Step(dt);
             h = HashStep(scene.World, scene.Bodies, h);
         }
@@ -210,5 +216,120 @@ public class DrivenPassTests
         ulong h = Run(seed, 300, new Vector3(0f, -9.81f, 0f), planar, colliders, 240, 1f / 60f);
         TestContext.Out.WriteLine($"seed {seed}: 0x{h:X16}UL");
         Assert.That(h, Is.EqualTo(pinned));
+    }
+
+    [TestCaseSource(nameof(PinnedRuns))]
+    public void DrivenPass_GivesThePinnedPoses_AtEveryWidth(int seed, bool planar, bool colliders, ulong pinned)
+    {
+        foreach (CartoonWorld.FreePassWidth width in new[] { CartoonWorld.FreePassWidth.Scalar, CartoonWorld.FreePassWidth.Vector256, CartoonWorld.FreePassWidth.Vector512 })
+        {
+            ulong h = Run(new HostScene(seed, 300, new Vector3(0f, -9.81f, 0f), planar, colliders, 1, width), 240, 1f / 60f, out long steady);
+            Assert.That(h, Is.EqualTo(pinned), $"{width}");
+            // 300 bodies over 240 steps: the comparison means something only if many body-steps took the pass (fewer
+            // near the colliders, whose reach sends a body to the per-body path).
+            Assert.That(steady, Is.GreaterThan(300 * 240 / (colliders ? 3 : 2)), $"{width}: {steady} body-steps in steady flight");
+        }
+    }
+
+    [TestCaseSource(nameof(PinnedRuns))]
+    public void DrivenPass_GivesThePinnedPoses_OnTwoWorkers(int seed, bool planar, bool colliders, ulong pinned)
+    {
+        // 1,200 bodies so the step splits into two lanes (512 bodies a lane at least); the same first 300 hosts as above.
+        ulong one = Run(seed, 1200, new Vector3(0f, -9.81f, 0f), planar, colliders, 120, 1f / 60f, workers: 1);
+        ulong two = Run(seed, 1200, new Vector3(0f, -9.81f, 0f), planar, colliders, 120, 1f / 60f, workers: 2);
+        Assert.That(two, Is.EqualTo(one));
+        Assert.That(pinned, Is.Not.EqualTo(0UL));
+    }
+
+    [Test]
+    public void DrivenPass_EqualsTheScalarPath_InZeroGravityAndSteepThrows()
+    {
+        // No gravity (no path test at all), and gravity along a slant axis (steep lanes leaned by the scalar rule).
+        foreach (Vector3 g in new[] { Vector3.Zero, new Vector3(2f, -7f, 5f) })
+        {
+            ulong scalar = Run(5, 400, g, false, false, 150, 1f / 60f, width: CartoonWorld.FreePassWidth.Scalar);
+            ulong v256 = Run(5, 400, g, false, false, 150, 1f / 60f, width: CartoonWorld.FreePassWidth.Vector256);
+            ulong v512 = Run(5, 400, g, false, false, 150, 1f / 60f, width: CartoonWorld.FreePassWidth.Vector512);
+            Assert.That((v256, v512), Is.EqualTo((scalar, scalar)), $"gravity {g}");
+        }
+    }
+
+    [Test]
+    public void DrivenPass_ContinuesBitForBit_AfterASnapshotRestore()
+    {
+        // Two identical host worlds; after 90 steps the second is restored from the first's snapshot taken at 60 steps
+        // into a world stepped elsewhere, then both run on: the restored one must match step for step.
+        var a = new HostScene(6, 300, new Vector3(0f, -9.81f, 0f), false, true);
+        var b = new HostScene(6, 300, new Vector3(0f, -9.81f, 0f), false, true);
+        for (int s = 0; s < 60; s++)
+        {
+            a.Step(1f / 60f);
+            b.Step(1f / 60f);
+        }
+
+        byte[] snapshot = new byte[a.World.GetSnapshotSize()];
+        a.World.WriteSnapshot(snapshot);
+        for (int s = 0; s < 30; s++)
+        {
+            b.World.Step(1f / 60f); // the host does not drive: b's world drifts from a's
+        }
+
+        b.World.Restore(snapshot);
+        ulong ha = Run(a, 120, 1f / 60f, out long steady);
+        ulong hb = Run(b, 120, 1f / 60f, out _);
+        Assert.That(hb, Is.EqualTo(ha));
+        Assert.That(steady, Is.GreaterThan(300 * 120 / 2));
+    }
+
+    [Test]
+    public void DestroyedDrivenBody_LeavesThePass_AndItsSlotServesAPlainBody()
+    {
+        var world = new CartoonWorld(new WorldDef { BodyCapacity = 32 });
+        var ids = new BodyId[32];
+        for (int i = 0; i < ids.Length; i++)
+        {
+            ids[i] = world.CreateDrivenBody(new DrivenBodyDef { Position = new Vector3(i, 10f, 0f), Velocity = new Vector3(1f, 2f, 0f) });
+        }
+
+        world.Step(1f / 60f);
+        Assert.That(world.CountSteady(), Is.EqualTo(32));
+        world.DestroyBody(ids[5]);
+        Assert.That(world.CountSteady(), Is.EqualTo(31));
+        BodyId plain = world.CreateBody(new BodyDef { Position = new Vector3(5f, 10f, 0f), Velocity = new Vector3(0f, 1f, 0f) });
+        Assert.That(plain.Index, Is.EqualTo(ids[5].Index), "the slot is reused");
+        world.Step(1f / 60f);
+        Assert.That(world.CountSteady(), Is.EqualTo(31));
+        Assert.That(world.IsDriven(plain), Is.False);
+        // The plain body moved ballistically (CartoonSim's own flight), not as a driven body held at its host.
+        Assert.That(world.GetPose(plain).Center.Y, Is.EqualTo(10f + (1f / 60f) - (0.5f * 9.81f / 3600f)).Within(1e-5f));
+        Assert.Throws<ArgumentException>(() => world.Drive(plain, Vector3.Zero, Vector3.Zero));
+    }
+
+    [Test]
+    public void ReportedBody_LeavesThePassForItsStep_AndReturnsWhenItsSquashHasBlendedOut()
+    {
+        var world = new CartoonWorld(new WorldDef());
+        BodyId ball = world.CreateDrivenBody(new DrivenBodyDef { Position = new Vector3(0f, 0.5f, 0f), Velocity = new Vector3(0f, -10f, 0f) });
+        Assert.That(world.CountSteady(), Is.EqualTo(1));
+        world.ReportImpact(ball, Vector3.Zero, Vector3.UnitY, new Vector3(0f, -10f, 0f));
+        world.Drive(ball, new Vector3(0f, 0.5f, 0f), new Vector3(0f, 5f, 0f));
+        world.Step(1f / 60f);
+        Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.Collision));
+        Assert.That(world.CountSteady(), Is.EqualTo(0), "in collision: the per-body path");
+        var p = new Vector3(0f, 0.5f, 0f);
+        var v = new Vector3(0f, 5f, 0f);
+        int steps = 0;
+        while (world.CountSteady() == 0 && steps < 600)
+        {
+            v += new Vector3(0f, -9.81f, 0f) / 60f;
+            p += v / 60f;
+            world.Drive(ball, p, v);
+            world.Step(1f / 60f);
+            steps++;
+        }
+
+        Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.FreeSpace));
+        Assert.That(world.GetPose(ball).Center, Is.EqualTo(p), "back on the host: no offset left");
+        Assert.That(steps, Is.LessThan(120), "the squash and the blend take well under two seconds");
     }
 }
