@@ -96,8 +96,7 @@ public sealed partial class CartoonWorld
     /// <exception cref="ArgumentException">The handle is invalid or not a driven body, or a value is non-finite or out of range; the world is unchanged.</exception>
     public void Drive(BodyId body, Vector3 position, Vector3 velocity)
     {
-        ThrowIfStepping(nameof(Drive));
-        int i = ResolveDriven(body, nameof(body));
+        int i = ResolveDriven(body);
         CheckHostMotion(position, velocity);
         SetHostState(i, position, velocity);
     }
@@ -109,8 +108,7 @@ public sealed partial class CartoonWorld
     /// <exception cref="ArgumentException">The handle is invalid or not a driven body, or a value is non-finite, out of range or not a unit quaternion; the world is unchanged.</exception>
     public void Drive(BodyId body, Vector3 position, Vector3 velocity, Quaternion orientation)
     {
-        ThrowIfStepping(nameof(Drive));
-        int i = ResolveDriven(body, nameof(body));
+        int i = ResolveDriven(body);
         CheckHostMotion(position, velocity);
         float lengthSquared = orientation.LengthSquared();
         if (!(lengthSquared >= 0.998001f && lengthSquared <= 1.002001f))
@@ -118,12 +116,14 @@ public sealed partial class CartoonWorld
             Validate.UnitQuaternion(orientation, nameof(orientation)); // throws, naming the problem (NaN fails the test above)
         }
 
-        if (_deformation == DeformationMode.Planar && _driven[i].FollowOrientation && Vector3.Transform(Vector3.UnitZ, orientation).Z < 0.999f)
+        if (_deformation == DeformationMode.Planar && FollowsHostOrientation(i) && Vector3.Transform(Vector3.UnitZ, orientation).Z < 0.999f)
         {
             throw new ArgumentOutOfRangeException(nameof(orientation), orientation, $"{nameof(orientation)} must be a rotation about Z for Planar deformation.");
         }
 
-        SetHostState(i, position, velocity, Quaternion.Normalize(orientation));
+        // Quaternion.Normalize divides each component by the square root of this same LengthSquared: reuse it.
+        float length = MathF.Sqrt(lengthSquared);
+        SetHostState(i, position, velocity, new Quaternion(orientation.X / length, orientation.Y / length, orientation.Z / length, orientation.W / length));
     }
 
     /// <summary>
@@ -187,17 +187,22 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>The checks of Drive, written so that good values pass without a square root (every host calls Drive for every body every step).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private void CheckHostMotion(Vector3 position, Vector3 velocity)
     {
-        if (!(MathF.Abs(position.X) <= MaxCoordinate && MathF.Abs(position.Y) <= MaxCoordinate && MathF.Abs(position.Z) <= MaxCoordinate))
+        if (!(MathF.Abs(position.X) <= MaxCoordinate && MathF.Abs(position.Y) <= MaxCoordinate && MathF.Abs(position.Z) <= MaxCoordinate) ||
+            !(velocity.LengthSquared() <= MaxSpeed * MaxSpeed) || (_deformation == DeformationMode.Planar && velocity.Z != 0f))
         {
-            ValidatePosition(position, nameof(position)); // throws, naming the problem (NaN fails the test above)
+            RejectHostMotion(position, velocity);
         }
+    }
 
-        if (!(velocity.LengthSquared() <= MaxSpeed * MaxSpeed) || (_deformation == DeformationMode.Planar && velocity.Z != 0f))
-        {
-            ValidateVelocity(velocity, nameof(velocity));
-        }
+    /// <summary>Throws for the value of Drive that failed <see cref="CheckHostMotion"/>, naming the problem (NaN fails its tests).</summary>
+    [MethodImpl(MethodImplOptions.NoInlining)]
+    private void RejectHostMotion(Vector3 position, Vector3 velocity)
+    {
+        ValidatePosition(position, nameof(position));
+        ValidateVelocity(velocity, nameof(velocity));
     }
 
     /// <summary>Stores the host's centre and velocity (the velocity it had at the last step stays the body's velocity state until the step).</summary>
@@ -224,18 +229,29 @@ public sealed partial class CartoonWorld
 
     private bool IsDrivenIndex(int i) => (_body[i].Flags & BodyFlags.Driven) != 0;
 
-    private int ResolveDriven(BodyId body, string name)
+    /// <summary>
+    /// The index of live driven body <paramref name="body"/>, for Drive (which runs for every body every step): answered from
+    /// the slot and the driven-slot bit without touching the body's cold state; a call during a step, or any handle that
+    /// is not a live driven body of this world, goes through the full checks and their messages.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private int ResolveDriven(BodyId body)
     {
         int i = body.Index;
-        // The fast answer for a live driven handle (Drive runs for every body every step): the slot and the driven-slot
-        // bit, without touching the body's cold state; anything else goes through the full checks and their messages.
-        if (body.World == _worldId && (uint)i < (uint)_drivenFlight.Length && (uint)i < (uint)_bodyHighWater &&
+        if (!_stepping && body.World == _worldId && (uint)i < (uint)_drivenFlight.Length && (uint)i < (uint)_bodyHighWater &&
             (_drivenFlight[i] & DrivenSlot) != 0 && _bodySlots[i].Generation == body.Generation && _bodySlots[i].Alive)
         {
             return i;
         }
 
-        i = Resolve(body, name);
+        ThrowIfStepping(nameof(Drive));
+        return ResolveDriven(body, nameof(body));
+    }
+
+    [MethodImpl(MethodImplOptions.NoInlining)]
+    private int ResolveDriven(BodyId body, string name)
+    {
+        int i = Resolve(body, name);
         if ((uint)i >= (uint)_drivenFlight.Length || (_drivenFlight[i] & DrivenSlot) == 0 || !IsDrivenIndex(i))
         {
             throw new ArgumentException($"{name} ({body}) is not a driven body; create it with CreateDrivenBody.", name);
