@@ -76,7 +76,7 @@ public sealed partial class CartoonWorld
         };
         // A new body is in steady flight: free, on its host, holding no plane.
         _drivenFlight[i] = (byte)(DrivenSlot | SteadyFlight | (def.FollowOrientation ? FollowsHost : 0));
-        SetHostState(i, def.Position, def.Velocity, host);
+        SetHostState(i, def.Position, def.Velocity, def.Orientation);
         SetShapeRotation(i, shape);
         _previousShapeQx[i] = shape.X;
         _previousShapeQy[i] = shape.Y;
@@ -121,9 +121,8 @@ public sealed partial class CartoonWorld
             throw new ArgumentOutOfRangeException(nameof(orientation), orientation, $"{nameof(orientation)} must be a rotation about Z for Planar deformation.");
         }
 
-        // Quaternion.Normalize divides each component by the square root of this same LengthSquared: reuse it.
-        float length = MathF.Sqrt(lengthSquared);
-        SetHostState(i, position, velocity, new Quaternion(orientation.X / length, orientation.Y / length, orientation.Z / length, orientation.W / length));
+        // Stored as given: it is normalised where it is read (16 at a time in the driven pass), not here once per call.
+        SetHostState(i, position, velocity, orientation);
     }
 
     /// <summary>

@@ -30,7 +30,8 @@ public sealed partial class CartoonWorld
     /// <summary><see cref="_drivenFlight"/> bit: a driven body occupies the slot (set when it is created, cleared with the byte when it is destroyed).</summary>
     private const byte DrivenSlot = 4;
 
-    // The host's centre, velocity and orientation as last given to Drive (floats, as the host gives them), sized with _driven.
+    // The host's centre, velocity and orientation as last given to Drive (floats, as the host gives them; the orientation
+    // as given, within Drive's unit tolerance, and normalised where it is read), sized with _driven.
     private float[] _hostX = [], _hostY = [], _hostZ = [];
     private float[] _hostVx = [], _hostVy = [], _hostVz = [];
     private float[] _hostQx = [], _hostQy = [], _hostQz = [], _hostQw = [];
@@ -77,8 +78,9 @@ public sealed partial class CartoonWorld
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private Vector3 HostVelocityOf(int i) => new(_hostVx[i], _hostVy[i], _hostVz[i]);
 
+    /// <summary>The host's orientation, normalised (the vector lanes repeat Quaternion.Normalize: each component over the square root of LengthSquared).</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private Quaternion HostOrientationOf(int i) => new(_hostQx[i], _hostQy[i], _hostQz[i], _hostQw[i]);
+    private Quaternion HostOrientationOf(int i) => Quaternion.Normalize(new Quaternion(_hostQx[i], _hostQy[i], _hostQz[i], _hostQw[i]));
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private Quaternion ShapeRotationAt(int i) => new(_shapeQx[i], _shapeQy[i], _shapeQz[i], _shapeQw[i]);
@@ -278,6 +280,11 @@ public sealed partial class CartoonWorld
             Vector512<float> hy = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_hostQy), lo);
             Vector512<float> hz = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_hostQz), lo);
             Vector512<float> hw = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_hostQw), lo);
+            Vector512<float> length = Vector512.Sqrt(((hx * hx) + (hy * hy)) + ((hz * hz) + (hw * hw)));
+            hx /= length;
+            hy /= length;
+            hz /= length;
+            hw /= length;
             Vector512<float> signBit = Vector512.Create(-0f);
             Vector512<float> lx = nx ^ signBit, ly = ny ^ signBit, lz = nz ^ signBit, lw = nw;
             Vector512<float> rx = ((((hx * lw) + (hw * lx)) + (hz * ly)) - (hy * lz));
@@ -387,6 +394,11 @@ public sealed partial class CartoonWorld
             Vector256<float> hy = Vector256.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_hostQy), lo);
             Vector256<float> hz = Vector256.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_hostQz), lo);
             Vector256<float> hw = Vector256.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_hostQw), lo);
+            Vector256<float> length = Vector256.Sqrt(((hx * hx) + (hy * hy)) + ((hz * hz) + (hw * hw)));
+            hx /= length;
+            hy /= length;
+            hz /= length;
+            hw /= length;
             Vector256<float> lx = nx ^ signBit, ly = ny ^ signBit, lz = nz ^ signBit, lw = nw;
             Vector256<float> rx = ((((hx * lw) + (hw * lx)) + (hz * ly)) - (hy * lz));
             Vector256<float> ry = ((((hy * lw) - (hz * lx)) + (hw * ly)) + (hx * lz));
