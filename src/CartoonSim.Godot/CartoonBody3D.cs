@@ -10,6 +10,7 @@ namespace CartoonSim.Godot;
 /// rotation when it enters the tree, destroyed when it leaves. Its global transform follows the body's pose
 /// (basis = rotation · scale), so children author the rest shape with local +X as the principal (stretch) axis.
 /// Events arrive as signals. Declare <c>[GlobalClass] public partial class MyBody : CartoonBody3D { }</c> in the game.
+/// With <see cref="DrivenBy"/> set, Godot's physics moves the body and the node draws the cartoon pose on top of it.
 /// </summary>
 public partial class CartoonBody3D : Node3D, ICartoonBodyNode
 {
@@ -69,6 +70,24 @@ public partial class CartoonBody3D : Node3D, ICartoonBodyNode
     [Export]
     public int UserTag { get; set; }
 
+    /// <summary>
+    /// Driven mode: the Godot physics body this node follows (a <see cref="RigidBody3D"/> elsewhere in the scene, not an
+    /// ancestor of this node, with the same collision shape and no mesh of its own). Set before the node enters the tree,
+    /// it makes the body a driven body: before every cartoon step the node reports the rigid body's contacts (a new one is
+    /// an impact, see <see cref="HostContacts"/>; contact monitoring is switched on) and drives the body with its global
+    /// position, linear velocity and rotation, and the node draws the cartoon pose on top. Null (the default): CartoonSim
+    /// moves the body itself from <see cref="InitialVelocity"/>.
+    /// </summary>
+    [Export]
+    public RigidBody3D? DrivenBy { get; set; }
+
+    /// <summary>Driven mode: the rest shape turns with the rigid body's rotation (<see cref="DrivenBodyDef.FollowOrientation"/>).</summary>
+    [Export]
+    public bool FollowsHostRotation { get; set; } = true;
+
+    /// <summary>What feeds the driven body from <see cref="DrivenBy"/> (driven mode, while in the tree).</summary>
+    public HostContacts? Host { get; private set; }
+
     /// <summary>The body while the node is in the tree (the null handle otherwise).</summary>
     public BodyId Body { get; private set; }
 
@@ -97,15 +116,23 @@ public partial class CartoonBody3D : Node3D, ICartoonBodyNode
 
         try
         {
-            Body = WorldNode.World.CreateBody(new BodyDef
+            if (DrivenBy is { } host)
             {
-                Shape = ShapeParameters.ToShapeDef(),
-                Style = Style?.ToStyle() ?? CartoonStyle.Default,
-                Position = GlobalPosition.ToNumerics(),
-                Orientation = GlobalBasis.GetRotationQuaternion().ToNumerics(),
-                Velocity = InitialVelocity.ToNumerics(),
-                UserTag = UserTag,
-            });
+                EnterDriven(WorldNode, host);
+            }
+            else
+            {
+                Body = WorldNode.World.CreateBody(new BodyDef
+                {
+                    Shape = ShapeParameters.ToShapeDef(),
+                    Style = Style?.ToStyle() ?? CartoonStyle.Default,
+                    Position = GlobalPosition.ToNumerics(),
+                    Orientation = GlobalBasis.GetRotationQuaternion().ToNumerics(),
+                    Velocity = InitialVelocity.ToNumerics(),
+                    UserTag = UserTag,
+                });
+            }
+
             WorldNode.Stage.Add(Body, this);
         }
         catch (ArgumentException e)
@@ -118,6 +145,12 @@ public partial class CartoonBody3D : Node3D, ICartoonBodyNode
     /// <summary>Destroys the body.</summary>
     public override void _ExitTree()
     {
+        if (WorldNode is not null && Host is not null)
+        {
+            WorldNode.Stage.Stepper.BeforeStep -= DriveFromHost;
+            Host = null;
+        }
+
         if (WorldNode is not null && WorldNode.World.IsValid(Body))
         {
             WorldNode.Stage.Remove(Body);
@@ -158,6 +191,62 @@ public partial class CartoonBody3D : Node3D, ICartoonBodyNode
             case CartoonSignal.TakeOff: EmitSignalTakeOff(e.Speed); break;
             case CartoonSignal.Rest: EmitSignalRest(); break;
             case CartoonSignal.Wake: EmitSignalWake(); break;
+        }
+    }
+
+    /// <summary>Creates the driven body from <paramref name="host"/>'s state and hooks the node in before every cartoon step.</summary>
+    private void EnterDriven(CartoonWorld3D worldNode, RigidBody3D host)
+    {
+        // A host later in the tree may not have entered it yet: its local transform then stands in until the first step.
+        Transform3D pose = host.IsInsideTree() ? host.GlobalTransform : host.Transform;
+        host.ContactMonitor = true;
+        host.MaxContactsReported = Math.Max(host.MaxContactsReported, 4);
+        Body = worldNode.World.CreateDrivenBody(new DrivenBodyDef
+        {
+            Shape = ShapeParameters.ToShapeDef(),
+            Style = Style?.ToStyle() ?? CartoonStyle.Default,
+            Position = pose.Origin.ToNumerics(),
+            Orientation = pose.Basis.GetRotationQuaternion().ToNumerics(),
+            Velocity = host.LinearVelocity.ToNumerics(),
+            FollowOrientation = FollowsHostRotation,
+            UserTag = UserTag,
+        });
+        Host = new HostContacts(worldNode.World, Body);
+        worldNode.Stage.Stepper.BeforeStep += DriveFromHost;
+    }
+
+    /// <summary>Before a cartoon step: the rigid body's contacts, then its motion (Godot has stepped it in the tick before).</summary>
+    private void DriveFromHost(CartoonWorld world)
+    {
+        RigidBody3D? host = DrivenBy;
+        if (Host is null || host is null || !IsInstanceValid(host) || !host.IsInsideTree())
+        {
+            return;
+        }
+
+        try
+        {
+            PhysicsDirectBodyState3D state = PhysicsServer3D.BodyGetDirectState(host.GetRid());
+            for (int k = 0; k < state.GetContactCount(); k++)
+            {
+                Vector3 normal = state.GetContactLocalNormal(k);                    // away from the other body
+                if (!(normal.LengthSquared() > 0.5f))
+                {
+                    continue; // a degenerate contact has no surface to squash against
+                }
+
+                Host.Touch(
+                    state.GetContactColliderId(k),
+                    state.GetContactLocalPosition(k).ToNumerics(),                  // global, despite the name
+                    normal.Normalized().ToNumerics(),
+                    state.GetContactColliderVelocityAtPosition(k).ToNumerics());
+            }
+
+            Host.Drive(host.GlobalPosition.ToNumerics(), host.LinearVelocity.ToNumerics(), host.GlobalBasis.GetRotationQuaternion().ToNumerics());
+        }
+        catch (ArgumentException e)
+        {
+            GD.PushError($"{Name}: {e.Message}");
         }
     }
 

@@ -13,6 +13,7 @@ public sealed class CartoonBodies
     private readonly List<BodyId> _bodies = new();
     private readonly Dictionary<BodyId, int> _index = new();
     private XnaMatrix[] _matrices = new XnaMatrix[8];
+    private readonly List<(HostContacts Contacts, Action<HostContacts> Feed)> _hosts = new();
 
     /// <summary>Creates an empty set for <paramref name="world"/>.</summary>
     public CartoonBodies(CartoonWorld world)
@@ -74,7 +75,54 @@ public sealed class CartoonBodies
         }
 
         _bodies.RemoveAt(last);
+        for (int k = _hosts.Count - 1; k >= 0; k--)
+        {
+            if (_hosts[k].Contacts.Body == body)
+            {
+                _hosts.RemoveAt(k);
+            }
+        }
+
         return true;
+    }
+
+    /// <summary>
+    /// Driven mode: tracks driven body <paramref name="body"/> (as <see cref="Add"/>) and feeds it from the game's own
+    /// physics before every step: <paramref name="feed"/> reports the host body's contacts with
+    /// <see cref="HostContacts.Touch"/> (a new one is an impact) and ends with <see cref="HostContacts.Drive"/> (its
+    /// position, velocity and orientation). <see cref="CartoonWorldComponent"/> calls <see cref="DriveHosts"/> before each
+    /// world step; code that steps the world itself calls it before <see cref="CartoonWorld.Step"/>.
+    /// </summary>
+    /// <returns>What the callback is given (one per body).</returns>
+    /// <exception cref="ArgumentException"><paramref name="body"/> is not a live driven body of <see cref="World"/>, or already has a feed.</exception>
+    public HostContacts AddDriven(BodyId body, Action<HostContacts> feed)
+    {
+        ArgumentNullException.ThrowIfNull(feed);
+        var contacts = new HostContacts(World, body);
+        foreach (var (c, _) in _hosts)
+        {
+            if (c.Body == body)
+            {
+                throw new ArgumentException($"{body} already has a feed.", nameof(body));
+            }
+        }
+
+        Add(body);
+        _hosts.Add((contacts, feed));
+        return contacts;
+    }
+
+    /// <summary>Calls the feed of every driven body added with <see cref="AddDriven"/> that is still alive, in the order they were added.</summary>
+    public void DriveHosts()
+    {
+        for (int i = 0; i < _hosts.Count; i++)
+        {
+            (HostContacts contacts, Action<HostContacts> feed) = _hosts[i];
+            if (World.IsValid(contacts.Body))
+            {
+                feed(contacts);
+            }
+        }
     }
 
     /// <summary>True when <paramref name="body"/> is tracked.</summary>

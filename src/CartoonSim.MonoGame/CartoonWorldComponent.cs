@@ -12,6 +12,8 @@ namespace CartoonSim.MonoGame;
 /// rest shape (<see cref="RestShapeMesh"/>), a <see cref="BasicEffect"/> with default lighting and the body's colour
 /// (<see cref="ColorOf"/>). Add it to <c>Game.Components</c>; set <see cref="View"/> and <see cref="Projection"/>.
 /// Set <c>Visible = false</c> to draw the bodies yourself from <see cref="Bodies"/> or <see cref="RenderTime"/>.
+/// Driven mode: bodies added with <see cref="CartoonBodies.AddDriven"/> take the game's own physics (position,
+/// velocity, orientation, contacts) before every step, and are drawn with the cartoon pose on top.
 /// </summary>
 public class CartoonWorldComponent : DrawableGameComponent
 {
@@ -25,6 +27,7 @@ public class CartoonWorldComponent : DrawableGameComponent
     {
         Stepper = new FixedStepper(world, stepSeconds, maxStepsPerUpdate);
         Bodies = new CartoonBodies(world);
+        Stepper.BeforeStep += DriveHosts; // driven bodies take their host's motion and contacts before every step
     }
 
     /// <summary>The world being stepped and drawn.</summary>
@@ -123,6 +126,8 @@ public class CartoonWorldComponent : DrawableGameComponent
 
         base.Dispose(disposing);
     }
+
+    private void DriveHosts(CartoonWorld world) => Bodies.DriveHosts();
 
     private BasicEffect CreateEffect()
     {

@@ -93,6 +93,60 @@ public class MonoGameTests
     }
 
     [Test]
+    public void AddDriven_FeedsTheBodyFromItsHost_BeforeEveryStep_AndANewContactSquashesIt()
+    {
+        // The game's own physics: a ball falling at 10 m/s that bounces off the floor (object 1) in its third tick.
+        var world = new CartoonWorld(new WorldDef());
+        BodyId ball = world.CreateDrivenBody(new DrivenBodyDef { Position = new Vector3(0f, 1f, 0f), Velocity = new Vector3(0f, -10f, 0f) });
+        var bodies = new CartoonBodies(world);
+        var stepper = new FixedStepper(world, 1f / 60f);
+        stepper.BeforeStep += _ => bodies.DriveHosts(); // what CartoonWorldComponent wires
+        int tick = 0;
+        var heights = new[] { 0.8f, 0.6f, 0.5f, 0.58f };
+        HostContacts contacts = bodies.AddDriven(ball, host =>
+        {
+            if (tick == 2)
+            {
+                host.Touch(1, Vector3.Zero, Vector3.UnitY, Vector3.Zero);
+            }
+
+            host.Drive(new Vector3(0f, heights[tick], 0f), new Vector3(0f, tick < 2 ? -10f : 5f, 0f), Quaternion.Identity);
+            tick++;
+        });
+
+        Assert.That(bodies.Contains(ball), Is.True);
+        Assert.That(contacts.Body, Is.EqualTo(ball));
+        stepper.Advance(1.0 / 60.0);
+        Assert.That(world.GetPose(ball).Center, Is.EqualTo(new Vector3(0f, 0.8f, 0f)), "in free flight the drawn centre is the host's");
+        Assert.That(world.GetPose(ball).Stretch, Is.EqualTo(1.5f).Within(1e-6f), "s(10 m/s) of the default style");
+        stepper.Advance(1.0 / 60.0);
+        stepper.Advance(1.0 / 60.0);
+        Assert.That(tick, Is.EqualTo(3), "one feed per step");
+        Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.Collision));
+        bodies.Interpolate(1f);
+        Samples.AssertClose(bodies.GetWorldMatrix(ball).ToNumerics(), world.GetPose(ball).Matrix, "the matrix draws the squash");
+    }
+
+    [Test]
+    public void AddDriven_Rejects_PlainBodiesAndASecondFeed_AndRemoveEndsTheFeed()
+    {
+        var world = new CartoonWorld(new WorldDef());
+        BodyId plain = world.CreateBody(new BodyDef());
+        BodyId driven = world.CreateDrivenBody(new DrivenBodyDef());
+        var bodies = new CartoonBodies(world);
+        int fed = 0;
+        Assert.That(Assert.Throws<ArgumentException>(() => bodies.AddDriven(plain, _ => fed++))!.ParamName, Is.EqualTo("body"));
+        Assert.That(bodies.Contains(plain), Is.False, "nothing tracked after a rejected call");
+        bodies.AddDriven(driven, h => { fed++; h.Drive(Vector3.Zero, Vector3.Zero, Quaternion.Identity); });
+        Assert.That(Assert.Throws<ArgumentException>(() => bodies.AddDriven(driven, _ => fed++))!.ParamName, Is.EqualTo("body"));
+        bodies.DriveHosts();
+        Assert.That(fed, Is.EqualTo(1));
+        bodies.Remove(driven);
+        bodies.DriveHosts();
+        Assert.That(fed, Is.EqualTo(1), "a removed body is no longer fed");
+    }
+
+    [Test]
     public void Interpolate_MovesTheMatrix_WhenAlphaGoesFromZeroToOne()
     {
         (CartoonWorld world, BodyId ball, _) = Samples.ThrownBalls(steps: 3);
