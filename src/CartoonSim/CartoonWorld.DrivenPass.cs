@@ -6,6 +6,7 @@ using System.Runtime.InteropServices;
 using System.Runtime.Intrinsics;
 using CartoonSim.Geometry;
 using CartoonSim.Model;
+using CartoonSim.World;
 
 namespace CartoonSim;
 
@@ -110,7 +111,7 @@ public sealed partial class CartoonWorld
     private bool FollowsHostOrientation(int i) => (_drivenFlight[i] & FollowsHost) != 0;
 
     /// <summary>Sets or clears driven body <paramref name="i"/>'s steady-flight bit from the state its step leaves.</summary>
-    private void MarkFlight(int i, ref World.DrivenState d)
+    private void MarkFlight(int i, ref DrivenState d)
     {
         bool steady = _body[i].Mode == BodyMode.FreeSpace && d.Offset == Vector3.Zero && d.Planes.Count == 0 && !d.HasPendingImpact;
         _drivenFlight[i] = (byte)((_drivenFlight[i] & ~SteadyFlight) | (steady ? SteadyFlight : 0));
@@ -162,10 +163,10 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Steps the run of driven bodies in steady flight that starts at <paramref name="first"/> (before
-    /// <paramref name="last"/>), capturing each one's pose at the step start; returns the length of the run (0 when body
-    /// <paramref name="first"/> does not take the pass).
+    /// <paramref name="last"/>) to the end of the step (their host's state is already there), capturing each one's pose
+    /// at the step start; returns the length of the run (0 when body <paramref name="first"/> does not take the pass).
     /// </summary>
-    private int AdvanceSteadyRun(int first, int last, double end)
+    private int AdvanceSteadyRun(int first, int last)
     {
         int stop = Math.Min(last, _drivenFlight.Length);
         if (first >= stop || (_drivenFlight[first] & SteadyFlight) == 0)
@@ -173,7 +174,6 @@ public sealed partial class CartoonWorld
             return 0;
         }
 
-        _ = end; // the host's state is already at the end of the step
         int i = first;
         FreePassWidth width = _freePassWidth;
         if (width == FreePassWidth.Vector512)

@@ -155,7 +155,7 @@ public sealed partial class CartoonWorld
             }
 
             // Driven bodies in steady flight go through the driven pass in runs the same way.
-            int steady = AdvanceSteadyRun(i, last, end);
+            int steady = AdvanceSteadyRun(i, last);
             if (steady > 0)
             {
                 i += steady - 1;
