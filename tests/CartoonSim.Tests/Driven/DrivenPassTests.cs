@@ -2,6 +2,8 @@ using System;
 using System.Numerics;
 using CartoonSim.Colliders;
 using CartoonSim.Shapes;
+using CartoonSim.Tests.Properties;
+using CsCheck;
 using NUnit.Framework;
 
 namespace CartoonSim.Tests.Driven;
@@ -331,5 +333,43 @@ public class DrivenPassTests
         Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.FreeSpace));
         Assert.That(world.GetPose(ball).Center, Is.EqualTo(p), "back on the host: no offset left");
         Assert.That(steps, Is.LessThan(120), "the squash and the blend take well under two seconds");
+    }
+
+    /// <summary>A random host world: scene seed, body count, gravity, planar or not, colliders or not, step length and steps.</summary>
+    internal sealed record PassSpec(int Seed, int Count, Vector3 Gravity, bool Planar, bool Colliders, float Dt, int Steps);
+
+    private static readonly Gen<PassSpec> PassSpecGen =
+        from seed in Gen.Int[0, 1_000_000]
+        from count in Gen.Int[17, 160]
+        from gravity in Gen.OneOf(Gen.Const(new Vector3(0f, -9.81f, 0f)), Gen.Const(Vector3.Zero), Gen.Const(new Vector3(2f, -7f, 5f)), Gen.Const(new Vector3(0f, -30f, 0f)))
+        from planar in Gen.Bool
+        from colliders in Gen.Bool
+        from dt in Gen.OneOf(Gen.Const(1f / 30f), Gen.Const(1f / 60f), Gen.Const(1f / 144f))
+        from steps in Gen.Int[40, 120]
+        select new PassSpec(seed, count, planar ? new Vector3(gravity.X, gravity.Y, 0f) : gravity, planar, colliders, dt, steps);
+
+    [Test]
+    [CancelAfter(240_000)]
+    public void DrivenPass_EqualsTheScalarPathBitForBit_OverRandomHostWorlds()
+    {
+        long steadySteps = 0, bodySteps = 0;
+        var gate = new object();
+        PropertySeeds.Sample(PassSpecGen, spec =>
+        {
+            ulong scalar = Run(new HostScene(spec.Seed, spec.Count, spec.Gravity, spec.Planar, spec.Colliders, 1, CartoonWorld.FreePassWidth.Scalar), spec.Steps, spec.Dt, out long steady);
+            ulong v256 = Run(new HostScene(spec.Seed, spec.Count, spec.Gravity, spec.Planar, spec.Colliders, 1, CartoonWorld.FreePassWidth.Vector256), spec.Steps, spec.Dt, out _);
+            ulong v512 = Run(new HostScene(spec.Seed, spec.Count, spec.Gravity, spec.Planar, spec.Colliders, 1, CartoonWorld.FreePassWidth.Vector512), spec.Steps, spec.Dt, out _);
+            if (v256 != scalar || v512 != scalar)
+            {
+                throw new InvalidOperationException($"widths differ: scalar {scalar:X16}, 256 {v256:X16}, 512 {v512:X16}");
+            }
+
+            lock (gate)
+            {
+                steadySteps += steady;
+                bodySteps += (long)spec.Count * spec.Steps;
+            }
+        }, 40, spec => spec.ToString());
+        Assert.That(steadySteps, Is.GreaterThan(bodySteps / 3), $"{steadySteps} of {bodySteps} body-steps took the driven pass");
     }
 }
