@@ -11,6 +11,7 @@ namespace CartoonSim.Godot;
 /// the pose (rotation, scale (s, 1/s) along the principal axis, which is the node's local +X), so a child sprite drawn
 /// at the body's rest size squashes and stretches with it. Events arrive as signals, in canvas units.
 /// Declare <c>[GlobalClass] public partial class MyBody : CartoonBody2D { }</c> in the game.
+/// With <see cref="DrivenBy"/> set, Godot's 2D physics moves the body and the node draws the cartoon pose on top of it.
 /// </summary>
 public partial class CartoonBody2D : Node2D, ICartoonBodyNode
 {
@@ -70,6 +71,24 @@ public partial class CartoonBody2D : Node2D, ICartoonBodyNode
     [Export]
     public int UserTag { get; set; }
 
+    /// <summary>
+    /// Driven mode: the Godot physics body this node follows (a <see cref="RigidBody2D"/> elsewhere in the scene, not an
+    /// ancestor of this node, with the same collision shape and no sprite of its own). Set before the node enters the
+    /// tree, it makes the body a driven body: before every cartoon step the node reports the rigid body's contacts (a new
+    /// one is an impact, see <see cref="HostContacts"/>; contact monitoring is switched on) and drives the body with its
+    /// global position, linear velocity and rotation (converted with <see cref="PlanarCanvas"/>), and the node draws the
+    /// cartoon pose on top. Null (the default): CartoonSim moves the body itself from <see cref="InitialVelocity"/>.
+    /// </summary>
+    [Export]
+    public RigidBody2D? DrivenBy { get; set; }
+
+    /// <summary>Driven mode: the rest shape turns with the rigid body's rotation (<see cref="DrivenBodyDef.FollowOrientation"/>).</summary>
+    [Export]
+    public bool FollowsHostRotation { get; set; } = true;
+
+    /// <summary>What feeds the driven body from <see cref="DrivenBy"/> (driven mode, while in the tree).</summary>
+    public HostContacts? Host { get; private set; }
+
     /// <summary>The body while the node is in the tree (the null handle otherwise).</summary>
     public BodyId Body { get; private set; }
 
@@ -100,15 +119,23 @@ public partial class CartoonBody2D : Node2D, ICartoonBodyNode
         float ppm = WorldNode.PixelsPerMetre;
         try
         {
-            Body = WorldNode.World.CreateBody(new BodyDef
+            if (DrivenBy is { } host)
             {
-                Shape = ShapeParameters(ppm).ToShapeDef(),
-                Style = Style?.ToStyle() ?? CartoonStyle.Default,
-                Position = PlanarCanvas.ToWorld(GlobalPosition, ppm),
-                Orientation = PlanarCanvas.ToWorldOrientation(GlobalRotation),
-                Velocity = PlanarCanvas.ToWorld(InitialVelocity, ppm),
-                UserTag = UserTag,
-            });
+                EnterDriven(WorldNode, host, ppm);
+            }
+            else
+            {
+                Body = WorldNode.World.CreateBody(new BodyDef
+                {
+                    Shape = ShapeParameters(ppm).ToShapeDef(),
+                    Style = Style?.ToStyle() ?? CartoonStyle.Default,
+                    Position = PlanarCanvas.ToWorld(GlobalPosition, ppm),
+                    Orientation = PlanarCanvas.ToWorldOrientation(GlobalRotation),
+                    Velocity = PlanarCanvas.ToWorld(InitialVelocity, ppm),
+                    UserTag = UserTag,
+                });
+            }
+
             WorldNode.Stage.Add(Body, this);
         }
         catch (ArgumentException e)
@@ -121,6 +148,12 @@ public partial class CartoonBody2D : Node2D, ICartoonBodyNode
     /// <summary>Destroys the body.</summary>
     public override void _ExitTree()
     {
+        if (WorldNode is not null && Host is not null)
+        {
+            WorldNode.Stage.Stepper.BeforeStep -= DriveFromHost;
+            Host = null;
+        }
+
         if (WorldNode is not null && WorldNode.World.IsValid(Body))
         {
             WorldNode.Stage.Remove(Body);
@@ -163,6 +196,63 @@ public partial class CartoonBody2D : Node2D, ICartoonBodyNode
             case CartoonSignal.TakeOff: EmitSignalTakeOff(e.Speed * ppm); break;
             case CartoonSignal.Rest: EmitSignalRest(); break;
             case CartoonSignal.Wake: EmitSignalWake(); break;
+        }
+    }
+
+    /// <summary>Creates the driven body from <paramref name="host"/>'s state and hooks the node in before every cartoon step.</summary>
+    private void EnterDriven(CartoonWorld2D worldNode, RigidBody2D host, float ppm)
+    {
+        // A host later in the tree may not have entered it yet: its local transform then stands in until the first step.
+        Transform2D pose = host.IsInsideTree() ? host.GlobalTransform : host.Transform;
+        host.ContactMonitor = true;
+        host.MaxContactsReported = Math.Max(host.MaxContactsReported, 4);
+        Body = worldNode.World.CreateDrivenBody(new DrivenBodyDef
+        {
+            Shape = ShapeParameters(ppm).ToShapeDef(),
+            Style = Style?.ToStyle() ?? CartoonStyle.Default,
+            Position = PlanarCanvas.ToWorld(pose.Origin, ppm),
+            Orientation = PlanarCanvas.ToWorldOrientation(pose.Rotation),
+            Velocity = PlanarCanvas.ToWorld(host.LinearVelocity, ppm),
+            FollowOrientation = FollowsHostRotation,
+            UserTag = UserTag,
+        });
+        Host = new HostContacts(worldNode.World, Body);
+        worldNode.Stage.Stepper.BeforeStep += DriveFromHost;
+    }
+
+    /// <summary>Before a cartoon step: the rigid body's contacts, then its motion (Godot has stepped it in the tick before).</summary>
+    private void DriveFromHost(CartoonWorld world)
+    {
+        RigidBody2D? host = DrivenBy;
+        if (Host is null || WorldNode is null || host is null || !IsInstanceValid(host) || !host.IsInsideTree())
+        {
+            return;
+        }
+
+        float ppm = WorldNode.PixelsPerMetre;
+        try
+        {
+            PhysicsDirectBodyState2D state = PhysicsServer2D.BodyGetDirectState(host.GetRid());
+            for (int k = 0; k < state.GetContactCount(); k++)
+            {
+                Vector2 normal = state.GetContactLocalNormal(k);                    // away from the other body, canvas axes
+                if (!(normal.LengthSquared() > 0.5f))
+                {
+                    continue; // a degenerate contact has no surface to squash against
+                }
+
+                Host.Touch(
+                    state.GetContactColliderId(k),
+                    PlanarCanvas.ToWorld(state.GetContactLocalPosition(k), ppm),    // global, despite the name
+                    PlanarCanvas.ToWorld(normal.Normalized(), 1f),
+                    PlanarCanvas.ToWorld(state.GetContactColliderVelocityAtPosition(k), ppm));
+            }
+
+            Host.Drive(PlanarCanvas.ToWorld(host.GlobalPosition, ppm), PlanarCanvas.ToWorld(host.LinearVelocity, ppm), PlanarCanvas.ToWorldOrientation(host.GlobalRotation));
+        }
+        catch (ArgumentException e)
+        {
+            GD.PushError($"{Name}: {e.Message}");
         }
     }
 
