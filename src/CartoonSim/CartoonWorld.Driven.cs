@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using CartoonSim.Geometry;
 using CartoonSim.World;
 
@@ -59,7 +60,7 @@ public sealed partial class CartoonWorld
         int i = id.Index;
         if (_driven.Length < _bodySlots.Length)
         {
-            Array.Resize(ref _driven, _bodySlots.Length);
+            GrowDriven(_bodySlots.Length);
         }
 
         _body[i].Flags = BodyFlags.Driven;
@@ -71,15 +72,16 @@ public sealed partial class CartoonWorld
         {
             Source = def.ContactSource,
             FollowOrientation = def.FollowOrientation,
-            Host = new Double3(def.Position),
-            HostVelocity = def.Velocity,
-            HostOrientation = host,
-            PreviousHostVelocity = def.Velocity,
-            Generation = _bodySlots[i].Generation,
-            ShapeRotation = shape,
-            PreviousShapeRotation = shape,
             PlanesStep = -1,
         };
+        // A new body is in steady flight: free, on its host, holding no plane.
+        _drivenFlight[i] = (byte)(DrivenSlot | SteadyFlight | (def.FollowOrientation ? FollowsHost : 0));
+        SetHostState(i, def.Position, def.Velocity, def.Orientation);
+        SetShapeRotation(i, shape);
+        _previousShapeQx[i] = shape.X;
+        _previousShapeQy[i] = shape.Y;
+        _previousShapeQz[i] = shape.Z;
+        _previousShapeQw[i] = shape.W;
         return id;
     }
 
@@ -94,10 +96,9 @@ public sealed partial class CartoonWorld
     /// <exception cref="ArgumentException">The handle is invalid or not a driven body, or a value is non-finite or out of range; the world is unchanged.</exception>
     public void Drive(BodyId body, Vector3 position, Vector3 velocity)
     {
-        ThrowIfStepping(nameof(Drive));
-        int i = ResolveDriven(body, nameof(body));
+        int i = ResolveDriven(body);
         CheckHostMotion(position, velocity);
-        SetHost(i, position, velocity, _driven[i].HostOrientation);
+        SetHostState(i, position, velocity);
     }
 
     /// <summary>
@@ -107,8 +108,7 @@ public sealed partial class CartoonWorld
     /// <exception cref="ArgumentException">The handle is invalid or not a driven body, or a value is non-finite, out of range or not a unit quaternion; the world is unchanged.</exception>
     public void Drive(BodyId body, Vector3 position, Vector3 velocity, Quaternion orientation)
     {
-        ThrowIfStepping(nameof(Drive));
-        int i = ResolveDriven(body, nameof(body));
+        int i = ResolveDriven(body);
         CheckHostMotion(position, velocity);
         float lengthSquared = orientation.LengthSquared();
         if (!(lengthSquared >= 0.998001f && lengthSquared <= 1.002001f))
@@ -116,12 +116,13 @@ public sealed partial class CartoonWorld
             Validate.UnitQuaternion(orientation, nameof(orientation)); // throws, naming the problem (NaN fails the test above)
         }
 
-        if (_deformation == DeformationMode.Planar && _driven[i].FollowOrientation && Vector3.Transform(Vector3.UnitZ, orientation).Z < 0.999f)
+        if (_deformation == DeformationMode.Planar && FollowsHostOrientation(i) && Vector3.Transform(Vector3.UnitZ, orientation).Z < 0.999f)
         {
             throw new ArgumentOutOfRangeException(nameof(orientation), orientation, $"{nameof(orientation)} must be a rotation about Z for Planar deformation.");
         }
 
-        SetHost(i, position, velocity, Quaternion.Normalize(orientation));
+        // Stored as given: it is normalised where it is read (16 at a time in the driven pass), not here once per call.
+        SetHostState(i, position, velocity, orientation);
     }
 
     /// <summary>
@@ -185,41 +186,72 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>The checks of Drive, written so that good values pass without a square root (every host calls Drive for every body every step).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private void CheckHostMotion(Vector3 position, Vector3 velocity)
     {
-        if (!(MathF.Abs(position.X) <= MaxCoordinate && MathF.Abs(position.Y) <= MaxCoordinate && MathF.Abs(position.Z) <= MaxCoordinate))
+        if (!(MathF.Abs(position.X) <= MaxCoordinate && MathF.Abs(position.Y) <= MaxCoordinate && MathF.Abs(position.Z) <= MaxCoordinate) ||
+            !(velocity.LengthSquared() <= MaxSpeed * MaxSpeed) || (_deformation == DeformationMode.Planar && velocity.Z != 0f))
         {
-            ValidatePosition(position, nameof(position)); // throws, naming the problem (NaN fails the test above)
-        }
-
-        if (!(velocity.LengthSquared() <= MaxSpeed * MaxSpeed) || (_deformation == DeformationMode.Planar && velocity.Z != 0f))
-        {
-            ValidateVelocity(velocity, nameof(velocity));
+            RejectHostMotion(position, velocity);
         }
     }
 
-    private void SetHost(int i, Vector3 position, Vector3 velocity, Quaternion orientation)
+    /// <summary>Throws for the value of Drive that failed <see cref="CheckHostMotion"/>, naming the problem (NaN fails its tests).</summary>
+    [MethodImpl(MethodImplOptions.NoInlining)]
+    private void RejectHostMotion(Vector3 position, Vector3 velocity)
     {
-        ref DrivenState d = ref _driven[i];
-        if (!d.DrivenSinceStep)
-        {
-            // The first Drive since the last step: the velocity the host had then is the step's start.
-            d.PreviousHostVelocity = d.HostVelocity;
-            d.DrivenSinceStep = true;
-        }
+        ValidatePosition(position, nameof(position));
+        ValidateVelocity(velocity, nameof(velocity));
+    }
 
-        d.Host = new Double3(position);
-        d.HostVelocity = velocity;
-        d.HostOrientation = orientation;
+    /// <summary>Stores the host's centre and velocity (the velocity it had at the last step stays the body's velocity state until the step).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void SetHostState(int i, Vector3 position, Vector3 velocity)
+    {
+        _hostX[i] = position.X;
+        _hostY[i] = position.Y;
+        _hostZ[i] = position.Z;
+        _hostVx[i] = velocity.X;
+        _hostVy[i] = velocity.Y;
+        _hostVz[i] = velocity.Z;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void SetHostState(int i, Vector3 position, Vector3 velocity, Quaternion orientation)
+    {
+        SetHostState(i, position, velocity);
+        _hostQx[i] = orientation.X;
+        _hostQy[i] = orientation.Y;
+        _hostQz[i] = orientation.Z;
+        _hostQw[i] = orientation.W;
     }
 
     private bool IsDrivenIndex(int i) => (_body[i].Flags & BodyFlags.Driven) != 0;
 
+    /// <summary>
+    /// The index of live driven body <paramref name="body"/>, for Drive (which runs for every body every step): answered from
+    /// the slot and the driven-slot bit without touching the body's cold state; a call during a step, or any handle that
+    /// is not a live driven body of this world, goes through the full checks and their messages.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private int ResolveDriven(BodyId body)
+    {
+        int i = body.Index;
+        if (!_stepping && body.World == _worldId && (uint)i < (uint)_drivenFlight.Length && (uint)i < (uint)_bodyHighWater &&
+            (_drivenFlight[i] & DrivenSlot) != 0 && _bodySlots[i].Generation == body.Generation && _bodySlots[i].Alive)
+        {
+            return i;
+        }
+
+        ThrowIfStepping(nameof(Drive));
+        return ResolveDriven(body, nameof(body));
+    }
+
+    [MethodImpl(MethodImplOptions.NoInlining)]
     private int ResolveDriven(BodyId body, string name)
     {
         int i = Resolve(body, name);
-        // The component's own generation answers without touching the body's cold state (Drive runs for every body every step).
-        if ((uint)i >= (uint)_driven.Length || _driven[i].Generation != body.Generation || !IsDrivenIndex(i))
+        if ((uint)i >= (uint)_drivenFlight.Length || (_drivenFlight[i] & DrivenSlot) == 0 || !IsDrivenIndex(i))
         {
             throw new ArgumentException($"{name} ({body}) is not a driven body; create it with CreateDrivenBody.", name);
         }
@@ -276,6 +308,7 @@ public sealed partial class CartoonWorld
 
             int i = r.Body.Index;
             ref DrivenState d = ref _driven[i];
+            _drivenFlight[i] &= unchecked((byte)~SteadyFlight); // a plane, and maybe an impact, for this step
             if (d.PlanesStep != _stepCount)
             {
                 d.Planes.Clear();

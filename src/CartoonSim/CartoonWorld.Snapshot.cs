@@ -77,7 +77,27 @@ public sealed partial class CartoonWorld
         s.Components<LiftState, Lifted>(ref _lift, bodies, SnapshotGroup.Bodies);
         s.Components<SlideState, Sliding>(ref _slide, bodies, SnapshotGroup.Bodies);
         s.Array(ref _previous, n, SnapshotGroup.Bodies);
-        s.Components<DrivenState, Driven>(ref _driven, bodies, SnapshotGroup.None);
+        // Driven components, stored for driven bodies only; the host's state and the shape rotations are arrays of their own.
+        s.Components<DrivenState, Driven<DrivenState>>(ref _driven, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _hostX, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _hostY, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _hostZ, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _hostVx, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _hostVy, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _hostVz, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _hostQx, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _hostQy, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _hostQz, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _hostQw, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _shapeQx, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _shapeQy, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _shapeQz, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _shapeQw, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _previousShapeQx, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _previousShapeQy, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _previousShapeQz, bodies, SnapshotGroup.None);
+        s.Components<float, Driven<float>>(ref _previousShapeQw, bodies, SnapshotGroup.None);
+        s.Components<byte, Driven<byte>>(ref _drivenFlight, bodies, SnapshotGroup.None);
 
         // Colliders: slots, state and shapes, the kinematic and half-space lists, the broadphase tree.
         s.Capacity(_colliderSlots.Length, SnapshotGroup.Colliders);
@@ -167,6 +187,22 @@ public sealed partial class CartoonWorld
         VisitState(ref check);
         var read = SnapshotCursor.Read(body, adoptIdentity: false);
         VisitState(ref read);
+        ClearStaleDrivenFlags();
+    }
+
+    /// <summary>
+    /// After a read: the driven flag byte of a slot that holds no driven body is zero (the pass and the handle checks read
+    /// it), though the snapshot stores the bytes of driven bodies only and this world's other bytes may be stale.
+    /// </summary>
+    private void ClearStaleDrivenFlags()
+    {
+        for (int i = 0; i < _drivenFlight.Length; i++)
+        {
+            if (i >= _bodyHighWater || (_body[i].Flags & BodyFlags.Driven) == 0)
+            {
+                _drivenFlight[i] = 0;
+            }
+        }
     }
 
     /// <summary>Restores <paramref name="snapshot"/> and takes the snapshot's identity, so the original world's handles work here.</summary>
@@ -177,6 +213,7 @@ public sealed partial class CartoonWorld
         VisitState(ref check);
         var read = SnapshotCursor.Read(body, adoptIdentity: true);
         VisitState(ref read);
+        ClearStaleDrivenFlags();
     }
 
     /// <summary>

@@ -85,10 +85,11 @@ internal struct Queued : IComponentRule<PendingContacts>
     public static void Release(ref PendingContacts component) => component.Clear();
 }
 
-/// <summary>A driven component is state only for a driven body (creating one writes the whole component).</summary>
-internal struct Driven : IComponentRule<DrivenState>
+/// <summary>A driven component (or one of its arrays) is state only for a driven body (creating one writes the whole component).</summary>
+internal struct Driven<T> : IComponentRule<T>
+    where T : unmanaged
 {
-    public static bool Holds(in BodyState body, ReadOnlySpan<DrivenState> components, int index) => (body.Flags & BodyFlags.Driven) != 0;
+    public static bool Holds(in BodyState body, ReadOnlySpan<T> components, int index) => (body.Flags & BodyFlags.Driven) != 0;
 
     public static bool ReadsComponent => false;
 
@@ -96,7 +97,7 @@ internal struct Driven : IComponentRule<DrivenState>
 
     public static bool Releases => false;
 
-    public static void Release(ref DrivenState component)
+    public static void Release(ref T component)
     {
     }
 }
