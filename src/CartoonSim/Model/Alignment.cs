@@ -94,7 +94,7 @@ internal static class Alignment
     public static void AlignAlongPath(ref Quaternion orientation, ref float forwardSign, Vector3 from, Vector3 to, Vector3 gravity)
     {
         float gg = gravity.X * gravity.X + gravity.Y * gravity.Y + gravity.Z * gravity.Z;
-        if (gg > 1e-30f)
+        if (gg > MinGravitySquared)
         {
             float g = MathF.Sqrt(gg);
             float steep = SteepSpeed(g);
@@ -124,6 +124,13 @@ internal static class Alignment
 
         Align(ref orientation, ref forwardSign, to);
     }
+
+    /// <summary>Below this |g|² (m²/s⁴, float) gravity gives a path no direction: <see cref="AlignAlongPath"/> follows the velocity itself.</summary>
+    internal const float MinGravitySquared = 1e-30f;
+
+    /// <summary>True when <see cref="AlignAlongPath"/> applies its gravity rules (apex, steep path) for <paramref name="gravity"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static bool HasDirection(Vector3 gravity) => gravity.X * gravity.X + gravity.Y * gravity.Y + gravity.Z * gravity.Z > MinGravitySquared;
 
     /// <summary>The along-gravity speed (m/s) within which a steep path's axis leans less than its velocity.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]

@@ -45,9 +45,11 @@ internal struct FreeTrajectory : IBodyTrajectory
                 return double.PositiveInfinity;
             }
 
-            // |v0 + g u| = hold: the larger root of |g|² u² + 2 (v0·g) u + |v0|² - hold² = 0.
-            double gg = Gravity.LengthSquared();
-            double vg = Vector3.Dot(Velocity, Gravity);
+            // |v0 + g u| = hold: the larger root of |g|² u² + 2 (v0·g) u + |v0|² - hold² = 0. In double: a gravity of
+            // 1e-30 has a square that underflows in float (0 / 0 would make the time NaN and stall every search).
+            double gx = Gravity.X, gy = Gravity.Y, gz = Gravity.Z;
+            double gg = (gx * gx) + (gy * gy) + (gz * gz);
+            double vg = (Velocity.X * gx) + (Velocity.Y * gy) + (Velocity.Z * gz);
             double c = (double)speed * speed - (double)Alignment.HoldSpeed * Alignment.HoldSpeed;
             double disc = vg * vg - gg * c;
             return (-vg + Math.Sqrt(Math.Max(disc, 0.0))) / gg;
@@ -197,6 +199,14 @@ internal struct FreeTrajectory : IBodyTrajectory
         if (Gravity == Vector3.Zero)
         {
             return turn;
+        }
+
+        if (!(Alignment.HasDirection(Gravity)))
+        {
+            // Gravity too weak for a direction in float: the pose follows the velocity itself (Alignment.AlignAlongPath).
+            Vector3 from = t0 < alignAt ? VelocityAt(alignAt) : v0;
+            float f0 = from.Length(), f1 = v1.Length();
+            return f0 > 0f && f1 > 0f ? turn + MathF.Min(MathF.PI, 0.5f * MathF.PI * (from / f0 - v1 / f1).Length()) : turn + MathF.PI;
         }
 
         Vector3 start = held ? VelocityAt(alignAt) : Velocity;
