@@ -390,6 +390,26 @@ public sealed partial class CartoonWorld
         }
 
         EndSlideAtRest(lane, i, e.Time);
+        bool moved = false;
+        if (press2 > press1)
+        {
+            // The slide kept the lowest point on the surface it slid along, posed for that surface (turned onto its line):
+            // that pose can reach into the surface it now rests on. The rest stands on its support.
+            var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+            float d = ColliderDistance(i, pose, e.Collider, e.Time, out _, out _);
+            if (d < 0f)
+            {
+                Vector3 up = restOn;
+                if (_deformation == DeformationMode.Planar)
+                {
+                    up.Z = 0f;
+                }
+
+                SetCenter(i, CenterOf(i) - d * up);
+                moved = true;
+            }
+        }
+
         if (besideCollider >= 0)
         {
             // Undeformed, the body is wider across its old axis: keep it out of the crease's other surface by moving it
@@ -402,8 +422,14 @@ public sealed partial class CartoonWorld
             {
                 away /= spread;
                 SetCenter(i, CenterOf(i) + (-d / Vector3.Dot(away, beside)) * away);
-                _rest[i].CenterOffset = SurfaceFrameAt(_rest[i].Support, e.Time).Unrotate((CenterOf(i) - SurfaceFrameAt(_rest[i].Support, e.Time).Origin).ToVector3());
+                moved = true;
             }
+        }
+
+        if (moved)
+        {
+            SurfaceFrame rest = SurfaceFrameAt(_rest[i].Support, e.Time);
+            _rest[i].CenterOffset = rest.Unrotate((CenterOf(i) - rest.Origin).ToVector3());
         }
 
         return true;
