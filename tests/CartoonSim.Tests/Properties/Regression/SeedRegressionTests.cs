@@ -24,6 +24,8 @@ public class SeedRegressionTests
     [TestCase("0000c3-Xy1bA", Description = "A body sliding into a floor-wall crease was handed between the two at one instant until its budget ran out (it lagged for ever); it now slides along the crease.")]
     [TestCase("0000c3-Xy093", Description = "A gravity of 3e-37 along a ceiling hid it from the clearance test (0 / 3e-37 for the linear root): the body flew through.")]
     [TestCase("e9UJtQYIa0d2", Description = "A body touching a wall at zero normal speed, restitution 0: its stretch grew into the wall as it fell alongside, touched at the same instant for ever; walls are now left at least at the bounce floor.")]
+    [TestCase("aGKWbi8Ole91", Description = "Soak, planar: gravity of 1e-30 (its square underflows in float) made the free motion bound's jump time 0 / 0: every search stalled and two bodies lagged for ever; the bound works in double and follows the velocity where gravity has no direction.")]
+    [TestCase("5Trzy5o2lW92", Description = "Soak, planar: a body sliding down a wedge into the floor rested on the floor in the pose turned for the wedge, 8.5 mm inside it; a crease rest handed to the other surface now stands on it.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(string seed)
     {
         WorldGen.World().Sample(spec =>
