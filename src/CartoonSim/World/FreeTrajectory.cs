@@ -45,11 +45,18 @@ internal struct FreeTrajectory : IBodyTrajectory
                 return double.PositiveInfinity;
             }
 
-            // |v0 + g u| = hold: the larger root of |g|² u² + 2 (v0·g) u + |v0|² - hold² = 0. In double: a gravity of
-            // 1e-30 has a square that underflows in float (0 / 0 would make the time NaN and stall every search).
-            double gx = Gravity.X, gy = Gravity.Y, gz = Gravity.Z;
-            double gg = (gx * gx) + (gy * gy) + (gz * gz);
-            double vg = (Velocity.X * gx) + (Velocity.Y * gy) + (Velocity.Z * gz);
+            // |v0 + g u| = hold: the larger root of |g|² u² + 2 (v0·g) u + |v0|² - hold² = 0.
+            double gg = Gravity.LengthSquared();
+            double vg = Vector3.Dot(Velocity, Gravity);
+            if (!(gg > 0.0))
+            {
+                // A gravity of 1e-30 has a square that underflows in float (0 / 0 would make the time NaN and stall every
+                // search): in double.
+                double gx = Gravity.X, gy = Gravity.Y, gz = Gravity.Z;
+                gg = (gx * gx) + (gy * gy) + (gz * gz);
+                vg = (Velocity.X * gx) + (Velocity.Y * gy) + (Velocity.Z * gz);
+            }
+
             double c = (double)speed * speed - (double)Alignment.HoldSpeed * Alignment.HoldSpeed;
             double disc = vg * vg - gg * c;
             return (-vg + Math.Sqrt(Math.Max(disc, 0.0))) / gg;
