@@ -27,7 +27,6 @@ internal static class PropertySeeds
     public static readonly (string Seed, string Defect)[] OpenDefects =
     [
         ("0000c3-Xy0td", "step lengths: a rigid body's wall-to-ceiling collision ending in a slide turns differently mid-collision at 30 and 60 Hz (9.8 cm at t = 0.833 s), the same impacts and outcome"),
-        ("0000c3-Xy4pb2", "far coordinates: a box created in a slot narrower than itself at (53 km, 0, 85 km) comes to rest 3.9 mm inside the ceiling it was squeezed against (float rounding of the rest pose at 85 km is 4 mm)"),
     ];
 
     /// <summary>Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>.</summary>

@@ -172,8 +172,9 @@ public static class WorldRun
     }
 
     /// <summary>
-    /// True when a colliding body touches two surfaces that face each other (a slot narrower than its squashed width):
-    /// the squash does not give way to them, so one is penetrated (docs/reliability.md, "Known limits").
+    /// True when a colliding or resting body touches two surfaces that face each other (a slot narrower than its squashed
+    /// width, or than its own width at rest): the body does not give way to them, so one is penetrated
+    /// (docs/reliability.md, "Known limits").
     /// </summary>
     private static bool Squeezed(CartoonWorld world, BodyId body, List<ColliderId> colliders)
     {
@@ -324,7 +325,8 @@ public static class WorldRun
         }
 
         bool clear = true;
-        bool squeezed = pose.Mode == BodyMode.Collision && Squeezed(world, body, colliders);
+        // A colliding body whose squash does not give way, or one at rest between surfaces closer than its own width.
+        bool squeezed = (pose.Mode is BodyMode.Collision or BodyMode.Rest) && Squeezed(world, body, colliders);
         report.Wedged += track.Wedged ? 1 : 0;
         report.Squeezed += squeezed && !track.Wedged ? 1 : 0;
         foreach (ColliderId collider in colliders)
