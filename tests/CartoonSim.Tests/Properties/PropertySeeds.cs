@@ -26,7 +26,6 @@ internal static class PropertySeeds
     /// </summary>
     public static readonly (string Seed, string Defect)[] OpenDefects =
     [
-        ("0000c3-Xy0td", "step lengths: a rigid body's wall-to-ceiling collision ending in a slide turns differently mid-collision at 30 and 60 Hz (9.8 cm at t = 0.833 s), the same impacts and outcome"),
     ];
 
     /// <summary>Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>.</summary>

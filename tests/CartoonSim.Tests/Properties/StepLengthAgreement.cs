@@ -86,7 +86,7 @@ public static class StepLengthAgreement
                     double error = (a - c).Length();
                     if (double.IsNaN(a.X) || double.IsNaN(c.X))
                     {
-                        // Pushed out of a queued contact in one of the runs (see Record).
+                        // Pushed out of a queued contact, or lagging, in one of the runs (see Record).
                         continue;
                     }
 
@@ -156,7 +156,10 @@ public static class StepLengthAgreement
             {
                 for (int b = 0; b < bodies.Length; b++)
                 {
-                    samples[b].Add(pushed[b] ? new Double3(double.NaN, double.NaN, double.NaN) : world.ExactCenter(bodies[b]));
+                    // A lagging body's state is at its own clock, behind the world's (it catches up: the CatchesUp
+                    // invariant): its centre is not at the common time, and is not compared either.
+                    bool behind = world.IsLagging(bodies[b]);
+                    samples[b].Add(pushed[b] || behind ? new Double3(double.NaN, double.NaN, double.NaN) : world.ExactCenter(bodies[b]));
                 }
             }
         }
