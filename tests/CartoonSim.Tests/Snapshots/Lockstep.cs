@@ -156,7 +156,7 @@ public static class Lockstep
             BodyPose pa = a.GetPose(body), pb = b.GetPose(body);
             if (!SameBits(pa, pb))
             {
-                return $"pose of {body} differs: {pa.Center} {pa.Orientation} {pa.Stretch} {pa.Mode} vs {pb.Center} {pb.Orientation} {pb.Stretch} {pb.Mode}";
+                return $"pose of {body} differs: {Bits(pa)} vs {Bits(pb)}";
             }
         }
 
@@ -176,9 +176,24 @@ public static class Lockstep
 
     private static string Describe(in CartoonEvent e) => $"{e.Kind} {e.Body} {e.Collider} t={e.Time:R} p={e.Point} n={e.Normal} s={e.Speed}";
 
-    /// <summary>True when two poses are bitwise equal.</summary>
+    /// <summary>
+    /// True when two poses are bitwise equal, field by field. Not the struct's bytes: <see cref="BodyPose"/> has two bytes
+    /// of padding after its two enums, which no field writes, so their content is whatever the stack held (it can differ
+    /// between two identical poses, with JIT tier and timing).
+    /// </summary>
     public static bool SameBits(BodyPose a, BodyPose b) =>
-        MemoryMarshal.AsBytes(new ReadOnlySpan<BodyPose>(in a)).SequenceEqual(MemoryMarshal.AsBytes(new ReadOnlySpan<BodyPose>(in b)));
+        SameBits(a.Center, b.Center) && SameBits(a.Orientation, b.Orientation) && SameBits(a.ShapeRotation, b.ShapeRotation) &&
+        BitConverter.SingleToInt32Bits(a.Stretch) == BitConverter.SingleToInt32Bits(b.Stretch) && a.Mode == b.Mode && a.Deformation == b.Deformation;
+
+    private static bool SameBits(Quaternion a, Quaternion b) =>
+        BitConverter.SingleToInt32Bits(a.X) == BitConverter.SingleToInt32Bits(b.X) &&
+        BitConverter.SingleToInt32Bits(a.Y) == BitConverter.SingleToInt32Bits(b.Y) &&
+        BitConverter.SingleToInt32Bits(a.Z) == BitConverter.SingleToInt32Bits(b.Z) &&
+        BitConverter.SingleToInt32Bits(a.W) == BitConverter.SingleToInt32Bits(b.W);
+
+    /// <summary>A pose's fields with their bits, for a failure message that shows what differs.</summary>
+    private static string Bits(BodyPose p) => FormattableString.Invariant(
+        $"{p.Center} {p.Orientation} {p.Stretch:R} {p.Mode} [{BitConverter.SingleToInt32Bits(p.Center.X):X8} {BitConverter.SingleToInt32Bits(p.Center.Y):X8} {BitConverter.SingleToInt32Bits(p.Center.Z):X8} | {BitConverter.SingleToInt32Bits(p.Orientation.X):X8} {BitConverter.SingleToInt32Bits(p.Orientation.Y):X8} {BitConverter.SingleToInt32Bits(p.Orientation.Z):X8} {BitConverter.SingleToInt32Bits(p.Orientation.W):X8} | {BitConverter.SingleToInt32Bits(p.Stretch):X8}]");
 
     /// <summary>
     /// Steps <paramref name="a"/> and <paramref name="b"/> through the spec from <paramref name="fromStep"/> (its steps,
