@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using CartoonSim.Colliders;
 using CartoonSim.Geometry;
 using CartoonSim.Model;
 using CartoonSim.World;
@@ -85,6 +86,7 @@ public sealed partial class CartoonWorld
         ref readonly PendingContacts pending = ref _pending[i];
         Span<Vector3> normals = stackalloc Vector3[PendingContacts.Capacity + 1];
         Span<float> depths = stackalloc float[PendingContacts.Capacity + 1];
+        Span<Double3> origins = stackalloc Double3[PendingContacts.Capacity];
         Span<Vector3> tangential = stackalloc Vector3[PendingContacts.Capacity];
         Span<float> tangentialDepths = stackalloc float[PendingContacts.Capacity];
         int count = 0, tangentialCount = 0;
@@ -97,6 +99,14 @@ public sealed partial class CartoonWorld
             Vector3 n2 = f.Rotate(p.Normal);
             Vector3 support = ShapeSupport.SupportWorld(_shape[i], pose.Local, -n2);
             float penetration = -((float)Double3.Dot(pose.Center - f.Origin, n2) + Vector3.Dot(support, n2));
+            origins[k] = f.Origin;
+            float facing = Vector3.Dot(n2, primary);
+            if (penetration > 0f && facing < 0f && 1f - facing * facing < 0.01f)
+            {
+                // Facing the primary almost head-on, the plane cannot be served along it: it must stand for the collider.
+                RemeasurePendingContact(i, p.Surface, time, pose, ref n2, ref penetration, ref origins[k]);
+            }
+
             any |= penetration > 0f;
             deepest = MathF.Max(deepest, penetration);
             normals[count] = n2;
@@ -149,8 +159,7 @@ public sealed partial class CartoonWorld
         {
             Vector3 n2 = normals[k];
             Vector3 support = ShapeSupport.SupportWorld(_shape[i], pose.Local, -n2);
-            SurfaceFrame f = SurfaceFrameAt(pending[k].Surface, time);
-            float penetration = -((float)Double3.Dot(pose.Center - f.Origin, n2) + Vector3.Dot(support, n2));
+            float penetration = -((float)Double3.Dot(pose.Center - origins[k], n2) + Vector3.Dot(support, n2));
             if (penetration <= 0f || (primaryHolds && Vector3.Dot(n2, primary) < -0.99f))
             {
                 continue;
@@ -164,6 +173,68 @@ public sealed partial class CartoonWorld
 
             pose.Center = pose.Center + step;
         }
+    }
+
+    /// <summary>
+    /// A pending contact is kept as the plane its box or hull presented when it was queued. Where the squash has carried
+    /// the body off that feature (a corner's plane, while the body now reaches over the face beside it) the plane no
+    /// longer stands for the collider, and when it also faces the primary almost head-on the push out of it cannot run
+    /// along the primary: it ran across it by metres in one frame, and left the body inside the face it did not stand
+    /// for. Such a plane is replaced by the collider itself: its own normal and depth, through its closest point. A face
+    /// the body still meets keeps its exact plane, and inside the collider only a way out through one of its faces on
+    /// the plane's side is taken (deep in a thin wall the shortest way out may lead through its far side, or slant).
+    /// </summary>
+    private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, ref Vector3 normal, ref float penetration, ref Double3 origin)
+    {
+        if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface) || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
+        {
+            return;
+        }
+
+        float d = ColliderDistance(i, pose, surface.Index, time, out Double3 point, out Vector3 n);
+        if (_deformation == DeformationMode.Planar)
+        {
+            n.Z = 0f;
+        }
+
+        float length = n.Length();
+        float cos = length > 0.5f ? Vector3.Dot(n / length, normal) : 1f;
+        // The same face (kept exact): the plane stands. Inside the collider, only a way out through one of its faces on
+        // the plane's side replaces it: deep in a thin wall or its corner the shortest way out may lead through the far
+        // side or slant out of a container, where the plane it was queued with is the way back.
+        if (!float.IsFinite(d) || cos >= 0.9999f || (d < 0f && !(cos > 0f && IsFaceNormal(surface.Index, n / length, time))))
+        {
+            return;
+        }
+
+        normal = n / length;
+        penetration = -d;
+        origin = point;
+    }
+
+    /// <summary>True when unit <paramref name="normal"/> (world) is, to 1e-4, the outward normal of a face of box or hull <paramref name="c"/> as it is at <paramref name="time"/>.</summary>
+    private bool IsFaceNormal(int c, Vector3 normal, double time)
+    {
+        ColliderPoseAt(c, time, out _, out Quaternion orientation);
+        Vector3 local = Vector3.Transform(normal, Quaternion.Conjugate(orientation));
+        ref readonly Shapes.ShapeDef shape = ref _colliderShape[c];
+        if (shape.Kind == Shapes.ShapeKind.Box)
+        {
+            return MathF.Max(MathF.Abs(local.X), MathF.Max(MathF.Abs(local.Y), MathF.Abs(local.Z))) >= 0.9999f;
+        }
+
+        if (shape.Hull is { } hull)
+        {
+            foreach (Plane face in hull.FacePlanes)
+            {
+                if (Vector3.Dot(face.Normal, local) >= 0.9999f)
+                {
+                    return true;
+                }
+            }
+        }
+
+        return false;
     }
 
     /// <summary>A colliding body's pose over local time, as the collision mode sets it: what other colliders see while it squashes.</summary>

@@ -26,6 +26,7 @@ public class SeedRegressionTests
     [TestCase("e9UJtQYIa0d2", Description = "A body touching a wall at zero normal speed, restitution 0: its stretch grew into the wall as it fell alongside, touched at the same instant for ever; walls are now left at least at the bounce floor.")]
     [TestCase("aGKWbi8Ole91", Description = "Soak, planar: gravity of 1e-30 (its square underflows in float) made the free motion bound's jump time 0 / 0: every search stalled and two bodies lagged for ever; the bound works in double and follows the velocity where gravity has no direction.")]
     [TestCase("5Trzy5o2lW92", Description = "Soak, planar: a body sliding down a wedge into the floor rested on the floor in the pose turned for the wedge, 8.5 mm inside it; a crease rest handed to the other surface now stands on it.")]
+    [TestCase("apCyYAD9ufe1", Description = "Soak, planar: a ball squashing against one box's corner with another box's corner queued, the two corner planes facing almost head-on: the push out of the queued plane ran 7 m across the primary in a frame and left the ball 9 cm inside the box's top face; such a plane is replaced by the collider itself.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(string seed)
     {
         WorldGen.World().Sample(spec =>
