@@ -208,7 +208,7 @@ internal struct FreeTrajectory : IBodyTrajectory
             return turn;
         }
 
-        if (!(Alignment.HasDirection(Gravity)))
+        if (!Alignment.HasDirection(Gravity))
         {
             // Gravity too weak for a direction in float: the pose follows the velocity itself (Alignment.AlignAlongPath).
             Vector3 from = t0 < alignAt ? VelocityAt(alignAt) : v0;
