@@ -156,6 +156,97 @@ public class PackageConsumptionTests
     }
 
     [Test]
+    public void JitterPackage_IsConsumable_FromLocalFeed_AndSquashesAJitterBall()
+    {
+        string root = RepositoryRoot();
+        string work = Path.Combine(Path.GetTempPath(), "cartoonsim-jitter-" + Guid.NewGuid().ToString("N")[..8]);
+        string feed = Path.Combine(work, "feed");
+        string app = Path.Combine(work, "app");
+        Directory.CreateDirectory(app);
+        string version = "0.1.0-ci." + DateTime.UtcNow.ToString("yyyyMMddHHmmssfff", System.Globalization.CultureInfo.InvariantCulture);
+        try
+        {
+            foreach (string project in new[] { "src/CartoonSim/CartoonSim.csproj", "src/CartoonSim.Jitter2/CartoonSim.Jitter2.csproj" })
+            {
+                var pack = Run(root, $"pack {project} -c Release -o \"{feed}\" -p:Version={version}");
+                Assert.That(pack.Code, Is.EqualTo(0), pack.Output);
+            }
+
+            Assert.That(File.Exists(Path.Combine(feed, $"CartoonSim.Jitter2.{version}.nupkg")), Is.True, "Jitter2 binding package produced");
+            // Only the binding is referenced: the core and Jitter2 2.13 come in as its dependencies (Jitter2 from the
+            // machine's own package source, which this nuget.config keeps).
+            File.WriteAllText(Path.Combine(app, "Consumer.csproj"), $"""
+                <Project Sdk="Microsoft.NET.Sdk">
+                  <PropertyGroup>
+                    <OutputType>Exe</OutputType>
+                    <TargetFramework>net10.0</TargetFramework>
+                    <Nullable>enable</Nullable>
+                    <TreatWarningsAsErrors>true</TreatWarningsAsErrors>
+                  </PropertyGroup>
+                  <ItemGroup>
+                    <PackageReference Include="CartoonSim.Jitter2" Version="{version}" />
+                  </ItemGroup>
+                </Project>
+                """);
+            File.WriteAllText(Path.Combine(app, "nuget.config"), $"""
+                <?xml version="1.0" encoding="utf-8"?>
+                <configuration>
+                  <packageSources>
+                    <add key="local" value="{feed}" />
+                  </packageSources>
+                </configuration>
+                """);
+            File.WriteAllText(Path.Combine(app, "Program.cs"), """
+                using System;
+                using System.Numerics;
+                using CartoonSim;
+                using CartoonSim.Jitter2;
+                using Jitter2.Collision.Shapes;
+                using Jitter2.Dynamics;
+                using Jitter2.LinearMath;
+
+                var jitter = new Jitter2.World { Gravity = new JVector(0f, -9.81f, 0f) };
+                var cartoon = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f) });
+                using var binding = new JitterBinding(jitter, cartoon);
+                RigidBody floor = jitter.CreateRigidBody();
+                floor.AddShape(new BoxShape(20f, 1f, 20f));
+                floor.Position = new JVector(0f, -0.5f, 0f);
+                floor.MotionType = MotionType.Static;
+                binding.AddStaticColliders(floor);
+                RigidBody ball = jitter.CreateRigidBody();
+                ball.AddShape(new SphereShape(0.5f));
+                ball.Position = new JVector(0f, 5.5f, 0f);
+                ball.Restitution = 0.5f;
+                floor.Restitution = 0.5f;
+                BodyId id = binding.Bind(ball, CartoonStyle.Figure1);
+                int impacts = 0;
+                float least = float.MaxValue;
+                for (int i = 0; i < 480; i++)
+                {
+                    binding.Step(1f / 240f);
+                    foreach (CartoonEvent e in cartoon.Events) impacts += e.Kind == CartoonEventKind.Impact ? 1 : 0;
+                    least = MathF.Min(least, cartoon.GetPose(id).Stretch);
+                }
+                Console.WriteLine($"impacts={Math.Min(impacts, 1)} squashed={(least < 0.9f ? "yes" : "no")}");
+                """);
+            var run = Run(app, "run -c Release");
+            Assert.That(run.Code, Is.EqualTo(0), run.Output);
+            Assert.That(run.Output, Does.Contain("impacts=1 squashed=yes"), "the Jitter2 ball hit the floor and its cartoon pose squashed");
+        }
+        finally
+        {
+            try
+            {
+                Directory.Delete(work, recursive: true);
+            }
+            catch (IOException)
+            {
+                // Best effort: a leftover temp folder does not change the result.
+            }
+        }
+    }
+
+    [Test]
     public void Package_IsConsumable_FromLocalFeed_AndStepsAWorld()
     {
         string root = RepositoryRoot();
