@@ -19,6 +19,12 @@ public readonly struct CartoonEvent
         Speed = speed;
     }
 
+    internal CartoonEvent(CartoonEventKind kind, BodyId body, ColliderId collider, double time, Vector3 point, Vector3 normal, float speed, BodyId otherBody)
+        : this(kind, body, collider, time, point, normal, speed)
+    {
+        OtherBody = otherBody;
+    }
+
     /// <summary>What happened.</summary>
     public CartoonEventKind Kind { get; }
 
@@ -37,8 +43,11 @@ public readonly struct CartoonEvent
     /// <summary>Contact normal pointing away from the collider (zero where not applicable).</summary>
     public Vector3 Normal { get; }
 
-    /// <summary>Impact: normal approach speed (m/s); take-off: outgoing speed; otherwise the body's speed.</summary>
+    /// <summary>Impact: normal approach speed (m/s; between two bodies, their closing speed); take-off: outgoing speed; otherwise the body's speed.</summary>
     public float Speed { get; }
+
+    /// <summary>The other cartoon body of a body–body contact (impact, pending contact, maximum squash, take-off), or the null handle.</summary>
+    public BodyId OtherBody { get; }
 
     /// <summary>The name used in trace files: impact, max_squash, takeoff, rest, wake, pending, slide, slide_end.</summary>
     public static string TraceName(CartoonEventKind kind) => kind switch

@@ -92,6 +92,7 @@ public sealed partial class CartoonWorld
         _shape[index] = default;
         _body[index] = default;
         _clearUntil[index] = double.NegativeInfinity;
+        DropPairOptOuts(index);
     }
 
     /// <summary>True when <paramref name="body"/> refers to a live body of this world.</summary>

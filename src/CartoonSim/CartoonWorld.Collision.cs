@@ -146,14 +146,14 @@ public sealed partial class CartoonWorld
             // A grazing touch that slides on: there is no visible squash to play (and turning the axis onto the normal
             // and back would stand a sliding body up), so it slides at once, keeping its stretch along its motion (its
             // direction changes by under two degrees, so the pose does not jump).
-            lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), collider, time, point.ToVector3(), n, -normalSpeed));
+            lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), collider, time, point.ToVector3(), n, -normalSpeed, OtherBodyOf(surface)));
             b.Mode = BodyMode.Collision;
             _lift[i].Active = false;
             EnterSlide(lane, i, time, surface, frame.Unrotate(n), frame.Unrotate(velocityOut), collider);
             return;
         }
 
-        var impactEvent = new CartoonEvent(CartoonEventKind.Impact, Handle(i), collider, time, point.ToVector3(), n, -normalSpeed);
+        var impactEvent = new CartoonEvent(CartoonEventKind.Impact, Handle(i), collider, time, point.ToVector3(), n, -normalSpeed, OtherBodyOf(surface));
         if (outcome == CollisionOutcome.TakeOff && ImpactResponse is { } response)
         {
             Vector3 standard = velocityOut + surfaceVelocity;
@@ -389,7 +389,7 @@ public sealed partial class CartoonWorld
         SetVelocityState(i, velocity);
         RebaseFree(i, time);
         Surface takeOff = c.Surface;
-        lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), collider, time, CenterOf(i).ToVector3(), n, velocity.Length()));
+        lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), collider, time, CenterOf(i).ToVector3(), n, velocity.Length(), OtherBodyOf(c.Surface)));
 
         // Pending contacts take over in order if the body still touches and approaches them (§3.6).
         while (_pending[i].Count > 0)
@@ -422,7 +422,8 @@ public sealed partial class CartoonWorld
 
         // Held out of the plane it left while its free-space turn and stretch could dig it in. A turning surface has no
         // one plane to hold it out of (a flipper): there the time of impact alone keeps it out.
-        if (takeOff.Kind == SurfaceKind.Collider && _colliders[takeOff.Index].AngularVelocity != Vector3.Zero)
+        // Nor is a body left held off another body: the other moves on its own, and the pair's time of impact keeps them apart.
+        if (takeOff.IsBody || (takeOff.Kind == SurfaceKind.Collider && _colliders[takeOff.Index].AngularVelocity != Vector3.Zero))
         {
             return;
         }

@@ -42,16 +42,31 @@ public sealed partial class CartoonWorld
         _lateEvents[_lateCount++] = e;
     }
 
-    /// <summary>Appends the lanes' events in lane order (range order is body order: the stream one thread would produce).</summary>
-    private void MergeLaneEvents(int lanes)
+    /// <summary>
+    /// Appends the lanes' events in lane order (range order is body order: the stream one thread would produce), with the
+    /// <paramref name="islandEvents"/> island events (sorted by body) merged in at their bodies' places.
+    /// </summary>
+    private void MergeLaneEvents(int lanes, int islandEvents)
     {
+        int next = 0;
         for (int l = 0; l < lanes; l++)
         {
             World.StepLane lane = _lanes[l];
             for (int e = 0; e < lane.EventCount; e++)
             {
+                int body = lane.Events[e].Body.Index;
+                while (next < islandEvents && _islandEvents[next].Body.Index < body)
+                {
+                    PushEvent(_islandEvents[next++]);
+                }
+
                 PushEvent(lane.Events[e]);
             }
+        }
+
+        while (next < islandEvents)
+        {
+            PushEvent(_islandEvents[next++]);
         }
     }
 

@@ -70,8 +70,9 @@ public sealed partial class CartoonWorld
         e.Collider = -1;
         e.Time = end;
         ref readonly RestState r = ref _rest[i];
-        if (!SurfaceAlive(r.Support))
+        if (!SurfaceAlive(r.Support) || (r.Support.IsBody && !BodySupportHolds(r.Support)))
         {
+            // (A body resting on another body falls once that one is gone, wakes or is moved.)
             e.Kind = BodyEventKind.SupportLost;
             e.Time = t;
             return;

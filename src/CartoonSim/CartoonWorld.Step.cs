@@ -46,6 +46,8 @@ public sealed partial class CartoonWorld
             ExcludeNearMovingKinematics(dt);
         }
 
+        FindIslands(start, end);
+
         int lanes = LaneCount();
         LastLaneCount = lanes;
         for (int l = 0; l < lanes; l++)
@@ -58,6 +60,7 @@ public sealed partial class CartoonWorld
         }
 
         _stepping = true;
+        int islandFirst = 0;
         try
         {
             if (lanes == 1)
@@ -68,17 +71,25 @@ public sealed partial class CartoonWorld
             {
                 StepInParallel(lanes, start, end);
             }
+
+            // Islands after the per-body pass: their bodies' bounds meet no other body's, so the order between them is free.
+            islandFirst = _lanes[0].EventCount;
+            if (_islandCount > 0)
+            {
+                StepIslands(_lanes[0], start, end);
+            }
         }
         finally
         {
             _stepping = false;
         }
 
+        int islandEvents = SortIslandEvents(_lanes[0], islandFirst);
         EndKinematicStep();
         _previousTime = start;
         _time = end;
         _stepCount++;
-        MergeLaneEvents(lanes);
+        MergeLaneEvents(lanes, islandEvents);
         ThrowStepFailures(lanes);
     }
 
@@ -154,8 +165,9 @@ public sealed partial class CartoonWorld
                 break;
             }
 
-            if (!_bodySlots[i].Alive)
+            if (!_bodySlots[i].Alive || (_islandCount > 0 && _inIsland[i] != 0))
             {
+                // (An island body is stepped with the others it may meet, after this pass.)
                 continue;
             }
 
@@ -326,7 +338,7 @@ public sealed partial class CartoonWorld
                 ref CollisionState c = ref _collision[i];
                 c.MaxSquashReported = true;
                 SurfaceFrame frame = SurfaceFrameAt(c.Surface, e.Time);
-                lane.Push(new CartoonEvent(CartoonEventKind.MaxSquash, Handle(i), ColliderHandle(c.Surface.Kind == SurfaceKind.Collider ? c.Surface.Index : -1), e.Time, frame.Origin.ToVector3(), frame.Rotate(c.Normal), 0f));
+                lane.Push(new CartoonEvent(CartoonEventKind.MaxSquash, Handle(i), ColliderHandle(c.Surface.Kind == SurfaceKind.Collider ? c.Surface.Index : -1), e.Time, frame.Origin.ToVector3(), frame.Rotate(c.Normal), 0f, OtherBodyOf(c.Surface)));
                 return;
             }
 

@@ -1,0 +1,438 @@
+using System;
+using System.Numerics;
+using CartoonSim.Collision;
+using CartoonSim.Geometry;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// Contact between two cartoon bodies: the pair as the time-of-impact search sees it (both bodies move, turn and
+/// stretch, each with its own motion bound), and the response. The response works in the pair's centre-of-mass frame:
+/// the normal parts of both velocities relative to the centre of mass are reversed and scaled by the pair's restitution
+/// (the geometric mean of the two styles'), which conserves momentum; each body then squashes with the paper's phases
+/// against the plane through the contact point that moves with the centre of mass.
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>A body's motion over local time in whatever mode it is in, or held still (a body that waits or has stopped).</summary>
+    private struct BodyPath : IBodyTrajectory
+    {
+        public BodyMode Mode;
+        public bool Still;
+        public FreeTrajectory Free;
+        public CollisionTrajectory Collision;
+        public RestTrajectory Rest;
+        public SlideTrajectory Slide;
+        public TrajectoryPose StillPose;
+        public float StillReach;
+
+        public readonly float Reach => Still ? StillReach : Mode switch
+        {
+            BodyMode.FreeSpace => Free.Reach,
+            BodyMode.Collision => Collision.Reach,
+            BodyMode.Rest => Rest.Reach,
+            _ => Slide.Reach,
+        };
+
+        public readonly double JumpTime => Still ? double.PositiveInfinity : Mode switch
+        {
+            BodyMode.FreeSpace => Free.JumpTime,
+            BodyMode.Slide => Slide.JumpTime,
+            _ => double.PositiveInfinity,
+        };
+
+        public readonly void PoseAt(double tau, out TrajectoryPose pose)
+        {
+            if (Still)
+            {
+                pose = StillPose;
+                return;
+            }
+
+            switch (Mode)
+            {
+                case BodyMode.FreeSpace:
+                    Free.PoseAt(tau, out pose);
+                    return;
+                case BodyMode.Collision:
+                    Collision.PoseAt(tau, out pose);
+                    return;
+                case BodyMode.Rest:
+                    Rest.PoseAt(tau, out pose);
+                    return;
+                default:
+                    Slide.PoseAt(tau, out pose);
+                    return;
+            }
+        }
+
+        public readonly Vector3 CenterVelocity(double tau) => Still ? Vector3.Zero : Mode switch
+        {
+            BodyMode.FreeSpace => Free.CenterVelocity(tau),
+            BodyMode.Collision => Collision.CenterVelocity(tau),
+            BodyMode.Rest => Rest.CenterVelocity(tau),
+            _ => Slide.CenterVelocity(tau),
+        };
+
+        public readonly float MaxApproach(Vector3 n, double t0, double t1) => Still ? 0f : Mode switch
+        {
+            BodyMode.FreeSpace => Free.MaxApproach(n, t0, t1),
+            BodyMode.Collision => Collision.MaxApproach(n, t0, t1),
+            BodyMode.Rest => Rest.MaxApproach(n, t0, t1),
+            _ => Slide.MaxApproach(n, t0, t1),
+        };
+
+        public readonly float MaxDisplacement(double t0, double t1) => Still ? 0f : Mode switch
+        {
+            BodyMode.FreeSpace => Free.MaxDisplacement(t0, t1),
+            BodyMode.Collision => Collision.MaxDisplacement(t0, t1),
+            BodyMode.Rest => Rest.MaxDisplacement(t0, t1),
+            _ => Slide.MaxDisplacement(t0, t1),
+        };
+    }
+
+    /// <summary>Body <paramref name="i"/>'s motion from world time <paramref name="time"/> (its state is there), or its pose held still.</summary>
+    private BodyPath MakeBodyPath(int i, double time, bool still)
+    {
+        var path = new BodyPath { Mode = _body[i].Mode, Still = still };
+        if (still)
+        {
+            path.StillPose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+            path.StillReach = _body[i].BoundingRadius * _body[i].MaxScale(_deformation);
+            return path;
+        }
+
+        switch (path.Mode)
+        {
+            case BodyMode.FreeSpace:
+                path.Free = MakeFreeTrajectory(i, time);
+                break;
+            case BodyMode.Collision:
+                path.Collision = MakeCollisionTrajectory(i, time);
+                break;
+            case BodyMode.Rest:
+                path.Rest = new RestTrajectory { World = this, Body = i, Start = time, Reach = _body[i].BoundingRadius };
+                break;
+            default:
+                path.Slide = new SlideTrajectory { World = this, Body = i, Start = time };
+                path.Slide.Bind();
+                break;
+        }
+
+        return path;
+    }
+
+    /// <summary>Two bodies as the time-of-impact search sees them: A is "the body", B "the surface"; the normal points from B toward A.</summary>
+    private struct BodyPair : IToiPair
+    {
+        public CartoonWorld World;
+        public BodyPath A;
+        public BodyPath B;
+        public int BodyA;
+        public int BodyB;
+
+        public readonly float Distance(double tau, out Double3 point, out Vector3 normal)
+        {
+            A.PoseAt(tau, out TrajectoryPose a);
+            B.PoseAt(tau, out TrajectoryPose b);
+            return World.BodyDistance(BodyA, a, BodyB, b, out point, out normal);
+        }
+
+        // B's highest extent along n rises by at most B's lowest extent along -n falls.
+        public readonly float MaxApproach(Vector3 n, double t0, double t1) => A.MaxApproach(n, t0, t1) + B.MaxApproach(-n, t0, t1);
+
+        public readonly double JumpTime => Math.Min(A.JumpTime, B.JumpTime);
+
+        public readonly void Refine(double tau, ref Double3 point, ref Vector3 normal)
+        {
+        }
+
+        public readonly float ApproachRate(Vector3 n, double tau)
+        {
+            const double H = 1e-4;
+            A.PoseAt(tau, out TrajectoryPose a0);
+            A.PoseAt(tau + H, out TrajectoryPose a1);
+            B.PoseAt(tau, out TrajectoryPose b0);
+            B.PoseAt(tau + H, out TrajectoryPose b1);
+            ref readonly Shapes.ShapeDef sa = ref World._shape[BodyA];
+            ref readonly Shapes.ShapeDef sb = ref World._shape[BodyB];
+            // The centres' parts exactly; the shapes' parts (turn and stretch about the centre) by a difference.
+            float rateA = Vector3.Dot(A.CenterVelocity(tau), n) + Vector3.Dot(ShapeSupport.SupportWorld(sa, a1.Local, -n) - ShapeSupport.SupportWorld(sa, a0.Local, -n), n) / (float)H;
+            float rateB = Vector3.Dot(B.CenterVelocity(tau), n) + Vector3.Dot(ShapeSupport.SupportWorld(sb, b1.Local, n) - ShapeSupport.SupportWorld(sb, b0.Local, n), n) / (float)H;
+            return rateA - rateB;
+        }
+    }
+
+    /// <summary>
+    /// Signed distance between body <paramref name="a"/> at <paramref name="pa"/> and body <paramref name="b"/> at
+    /// <paramref name="pb"/> (GJK, relative to A's centre so far coordinates keep float precision; EPA when they overlap),
+    /// with the closest point on B and the unit normal from B toward A.
+    /// </summary>
+    private float BodyDistance(int a, in TrajectoryPose pa, int b, in TrajectoryPose pb, out Double3 point, out Vector3 normal)
+    {
+        Affine local = pb.Local;
+        local.T = (pb.Center - pa.Center).ToVector3();
+        var shapeA = new MappedShape(_shape[a], pa.Local);
+        var shapeB = new MappedShape(_shape[b], local);
+        Simplex simplex = default;
+        DistanceResult r = Gjk.Distance(shapeA, shapeB, ref simplex, Gjk.RelativeTolerance);
+        float distance;
+        Vector3 onB;
+        if (!r.Overlap)
+        {
+            normal = r.Normal;
+            onB = r.PointB;
+            distance = r.Distance;
+        }
+        else
+        {
+            PenetrationResult p = Epa.Penetration(shapeA, shapeB, simplex);
+            if (!float.IsFinite(p.Depth) || !float.IsFinite(p.Normal.X + p.Normal.Y + p.Normal.Z) || (_deformation == DeformationMode.Planar && MathF.Abs(p.Normal.Z) > 1e-3f))
+            {
+                p = _deformation == DeformationMode.Planar ? DirectionalPenetration.InPlane(shapeA, shapeB) : DirectionalPenetration.InSpace(shapeA, shapeB);
+            }
+
+            normal = p.Normal;
+            onB = p.PointB;
+            distance = -p.Depth;
+        }
+
+        if (_deformation == DeformationMode.Planar)
+        {
+            normal = InPlane(normal);
+        }
+
+        point = pa.Center + onB;
+        return distance;
+    }
+
+    /// <summary>The restitution of a body–body contact: the geometric mean of the two styles' (symmetric, within both, 0 when either is 0).</summary>
+    internal static float PairRestitution(float a, float b) => MathF.Sqrt(a * b);
+
+    /// <summary>True when body <paramref name="i"/> is in a collision against body <paramref name="j"/> (they squash against each other).</summary>
+    private bool CollidingWith(int i, int j)
+    {
+        ref readonly BodyState b = ref _body[i];
+        if (b.Mode == BodyMode.Collision)
+        {
+            ref readonly Surface s = ref _collision[i].Surface;
+            return s.IsBody && s.Index == j;
+        }
+
+        if (b.Mode == BodyMode.Rest)
+        {
+            ref readonly Surface s = ref _rest[i].Support;
+            return s.IsBody && s.Index == j;
+        }
+
+        return false;
+    }
+
+    /// <summary>A surface frame through <paramref name="point"/> moving at <paramref name="velocity"/>, standing for body <paramref name="other"/>.</summary>
+    private Surface BodySurface(int other, Double3 point, Vector3 velocity, double time)
+    {
+        Surface s = Surface.Moving(point, velocity, time);
+        s.IsBody = true;
+        s.Index = other;
+        s.Generation = _bodySlots[other].Generation;
+        // Where the other body's centre was: a resting body supported by it loses the support once it has moved.
+        s.ColliderPosition = CenterOf(other);
+        return s;
+    }
+
+    /// <summary>The other body of a contact on <paramref name="s"/> (the null handle for a collider or a plain frame).</summary>
+    private BodyId OtherBodyOf(in Surface s) =>
+        s.IsBody && s.Index >= 0 && s.Index < _bodyHighWater && _bodySlots[s.Index].Alive && _bodySlots[s.Index].Generation == s.Generation ? Handle(s.Index) : default;
+
+    /// <summary>
+    /// True while the body that <paramref name="support"/> stands for still holds a body resting on it: alive, at rest
+    /// itself, and where it was when the body came to rest on it.
+    /// </summary>
+    private bool BodySupportHolds(in Surface support)
+    {
+        int j = support.Index;
+        return j >= 0 && j < _bodyHighWater && _bodySlots[j].Alive && _bodySlots[j].Generation == support.Generation &&
+               _body[j].Mode == BodyMode.Rest && CenterOf(j) == support.ColliderPosition;
+    }
+
+    /// <summary>
+    /// Applies a closing contact between bodies <paramref name="a"/> and <paramref name="b"/> at <paramref name="time"/>
+    /// (both states are there), at <paramref name="point"/> with unit <paramref name="n"/> from B toward A. Bodies that are
+    /// both free to move exchange momentum in the centre-of-mass frame; a body already squashing against something queues
+    /// the contact (paper §3.6) and the other bounces off it as off a surface moving with it; a body that lands slowly on a
+    /// resting one settles on it.
+    /// </summary>
+    private void ApplyBodyImpact(StepLane lane, int a, int b, double time, Double3 point, Vector3 n)
+    {
+        if (_deformation == DeformationMode.Planar)
+        {
+            n = InPlane(n);
+            n.Z = 0f;
+            n = Vector3.Normalize(n);
+            point = new Double3(point.X, point.Y, _cz[a]);
+        }
+
+        bool aBusy = _body[a].Mode == BodyMode.Collision;
+        bool bBusy = _body[b].Mode == BodyMode.Collision;
+        if (aBusy || bBusy)
+        {
+            if (aBusy)
+            {
+                QueueBodyContact(lane, a, b, time, point, n);
+            }
+            else
+            {
+                BounceOffBusy(lane, a, b, time, point, n);
+            }
+
+            if (bBusy)
+            {
+                QueueBodyContact(lane, b, a, time, point, -n);
+            }
+            else
+            {
+                BounceOffBusy(lane, b, a, time, point, -n);
+            }
+
+            return;
+        }
+
+        // A slow landing on a resting body (gravity presses it on) settles: the resting body's support takes the push.
+        if (SettlesOn(a, b, n))
+        {
+            LoosenForImpact(lane, a, time);
+            BeginCollision(lane, a, time, point, n, BodySurface(b, point, Vector3.Zero, time), default);
+            lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(b), default, time, point.ToVector3(), -n, -Vector3.Dot(VelocityOf(a), n), Handle(a)));
+            return;
+        }
+
+        if (SettlesOn(b, a, -n))
+        {
+            LoosenForImpact(lane, b, time);
+            BeginCollision(lane, b, time, point, -n, BodySurface(a, point, Vector3.Zero, time), default);
+            lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(a), default, time, point.ToVector3(), n, Vector3.Dot(VelocityOf(b), n), Handle(b)));
+            return;
+        }
+
+        LoosenForImpact(lane, a, time);
+        LoosenForImpact(lane, b, time);
+        float ma = _body[a].Mass;
+        float mb = _body[b].Mass;
+        Vector3 va = VelocityOf(a);
+        Vector3 vb = VelocityOf(b);
+        float total = ma + mb;
+        Vector3 center = (ma / total) * va + (mb / total) * vb;
+        float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
+        // In the centre-of-mass frame m_a r_a + m_b r_b = 0: reversing and scaling both normal parts by the same e keeps it so.
+        Vector3 ra = va - center;
+        Vector3 rb = vb - center;
+        Vector3 raOut = ra - (1f + e) * Vector3.Dot(ra, n) * n;
+        Vector3 rbOut = rb - (1f + e) * Vector3.Dot(rb, n) * n;
+        float closing = -Vector3.Dot(va - vb, n);
+        BeginBodyCollision(lane, a, b, time, point, n, center, ra, raOut, closing);
+        BeginBodyCollision(lane, b, a, time, point, -n, center, rb, rbOut, closing);
+    }
+
+    /// <summary>True when body <paramref name="i"/> lands on resting body <paramref name="j"/> too slowly to bounce visibly (normal <paramref name="n"/> from j to i).</summary>
+    private bool SettlesOn(int i, int j, Vector3 n)
+    {
+        if (_body[j].Mode != BodyMode.Rest || _body[i].Mode == BodyMode.Rest)
+        {
+            return false;
+        }
+
+        float gn = Vector3.Dot(_gravity, n);
+        if (!(gn < 0f))
+        {
+            return false;
+        }
+
+        ref readonly CartoonStyle style = ref _body[i].Style;
+        float vn = -Vector3.Dot(VelocityOf(i), n);
+        float e = PairRestitution(style.Restitution, _body[j].Style.Restitution);
+        float outNormal = e * vn;
+        return style.NeverRest ? outNormal < MinBounceSpeed : vn < style.RestSpeed || outNormal * outNormal < -2f * gn * VisibleBounceHeight(i);
+    }
+
+    /// <summary>A resting body is woken and a sliding one leaves its surface, so that an impact can move it (its state is at <paramref name="time"/>).</summary>
+    private void LoosenForImpact(StepLane lane, int i, double time)
+    {
+        switch (_body[i].Mode)
+        {
+            case BodyMode.Rest:
+                WakeFromRest(lane, i, time, default);
+                _body[i].Flags &= ~BodyFlags.Depenetrate;
+                break;
+            case BodyMode.Slide:
+                EndSlideToFree(lane, i, time);
+                break;
+        }
+    }
+
+    /// <summary>
+    /// Starts body <paramref name="i"/>'s collision against body <paramref name="other"/>: the plane through the contact
+    /// point moving with the pair's centre of mass. The impact event's speed is the pair's closing speed along the normal.
+    /// </summary>
+    private void BeginBodyCollision(StepLane lane, int i, int other, double time, Double3 point, Vector3 n, Vector3 centerVelocity, Vector3 relative, Vector3 relativeOut, float closing)
+    {
+        Surface surface = BodySurface(other, point, centerVelocity, time);
+        SurfaceFrame frame = SurfaceFrameAt(surface, time);
+        BuildCollision(i, time, point, n, surface, frame, relative, CollisionOutcome.TakeOff, relativeOut);
+        // The impulse conserves momentum: no height correction may change the take-off speed.
+        _collision[i].PlannedRise = float.PositiveInfinity;
+        ref BodyState b = ref _body[i];
+        b.Mode = BodyMode.Collision;
+        _lift[i].Active = false;
+        _clearUntil[i] = double.NegativeInfinity;
+        SetVelocityState(i, relativeOut + centerVelocity);
+        lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, closing, Handle(other)));
+    }
+
+    /// <summary>Body <paramref name="i"/> (not in a collision) bounces off body <paramref name="busy"/>, which is squashing against something else: a surface moving with the busy body's contact.</summary>
+    private void BounceOffBusy(StepLane lane, int i, int busy, double time, Double3 point, Vector3 n)
+    {
+        LoosenForImpact(lane, i, time);
+        Vector3 velocity = SurfaceFrameAt(_collision[busy].Surface, time).Velocity;
+        Surface surface = BodySurface(busy, point, velocity, time);
+        SurfaceFrame frame = SurfaceFrameAt(surface, time);
+        Vector3 relative = VelocityOf(i) - velocity;
+        float vn = Vector3.Dot(relative, n);
+        float e = PairRestitution(_body[i].Style.Restitution, _body[busy].Style.Restitution);
+        Vector3 vt = relative - vn * n;
+        Vector3 relativeOut = vt + MathF.Max(vn < 0f ? -e * vn : vn, MinBounceSpeed) * n;
+        BuildCollision(i, time, point, n, surface, frame, relative, CollisionOutcome.TakeOff, relativeOut);
+        _collision[i].PlannedRise = float.PositiveInfinity;
+        _body[i].Mode = BodyMode.Collision;
+        _lift[i].Active = false;
+        _clearUntil[i] = double.NegativeInfinity;
+        SetVelocityState(i, relativeOut + velocity);
+        lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, -vn, Handle(busy)));
+    }
+
+    /// <summary>Colliding body <paramref name="i"/> queues body <paramref name="other"/> as a pending contact (paper §3.6), the plane moving with the other's centre.</summary>
+    private void QueueBodyContact(StepLane lane, int i, int other, double time, Double3 point, Vector3 n)
+    {
+        if (_pending[i].ContainsBody(other))
+        {
+            return;
+        }
+
+        var contact = new PendingContact { Surface = BodySurface(other, point, VelocityOf(other), time), Normal = n, Collider = default };
+        if (_pending[i].TryAdd(contact))
+        {
+            lane.Push(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), default, time, point.ToVector3(), n, 0f, Handle(other)));
+        }
+    }
+
+    /// <summary>Signed distance (m) between bodies <paramref name="a"/> and <paramref name="b"/> as they are now (tests).</summary>
+    internal float SignedDistance(BodyId a, BodyId b)
+    {
+        int i = Resolve(a, nameof(a));
+        int j = Resolve(b, nameof(b));
+        var pa = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        var pb = new TrajectoryPose { Center = CenterOf(j), Local = LocalPoseOf(j) };
+        return BodyDistance(i, pa, j, pb, out _, out _);
+    }
+}

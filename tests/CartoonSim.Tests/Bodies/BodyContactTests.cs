@@ -1,0 +1,203 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Bodies;
+
+[TestFixture]
+public sealed class BodyContactTests
+{
+    private const float Dt = 1f / 60f;
+
+    private static CartoonWorld ZeroG(int workers = 1, int capacity = 64) =>
+        new(new WorldDef { Gravity = Vector3.Zero, WorkerCount = workers, BodyCapacity = capacity, EventCapacity = 1024 });
+
+    private static BodyId Ball(CartoonWorld w, Vector3 p, Vector3 v, float r = 1f, float radius = 0.5f, float density = 1f) =>
+        w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(radius), Position = p, Velocity = v, Style = CartoonStyle.Figure1.WithRestitution(r), Density = density });
+
+    [Test]
+    public void HeadOn_SwapsVelocities_WhenMassesAreEqualAndRestitutionIsOne()
+    {
+        var w = ZeroG();
+        BodyId a = Ball(w, new Vector3(-3f, 0f, 0f), new Vector3(2f, 0f, 0f));
+        BodyId b = Ball(w, new Vector3(3f, 0f, 0f), new Vector3(-2f, 0f, 0f));
+        var impacts = new List<CartoonEvent>();
+        for (int k = 0; k < 240; k++)
+        {
+            w.Step(Dt);
+            foreach (CartoonEvent e in w.Events)
+            {
+                if (e.Kind == CartoonEventKind.Impact)
+                {
+                    impacts.Add(e);
+                }
+            }
+
+            Assert.That(w.SignedDistance(a, b), Is.GreaterThan(-1e-4f), $"step {k}");
+        }
+
+        Assert.That(impacts, Has.Count.EqualTo(2));
+        Assert.That(impacts[0].Body, Is.EqualTo(a));
+        Assert.That(impacts[0].OtherBody, Is.EqualTo(b));
+        Assert.That(impacts[1].Body, Is.EqualTo(b));
+        Assert.That(impacts[1].OtherBody, Is.EqualTo(a));
+        Assert.That(impacts[0].Speed, Is.EqualTo(4f).Within(1e-4f));
+        // Contact at x = 0 after (3 - 1) / 2 = 1 s of closing at 4 m/s over a 4 m gap (surfaces 0.5 m from each centre).
+        Assert.That(impacts[0].Time, Is.EqualTo(1.0).Within(1e-5));
+        Assert.That(impacts[0].Point.X, Is.EqualTo(0f).Within(1e-4f));
+        Assert.That(w.GetMode(a), Is.EqualTo(BodyMode.FreeSpace));
+        Assert.That(w.GetMotion(a).Velocity.X, Is.EqualTo(-2f).Within(1e-5f));
+        Assert.That(w.GetMotion(b).Velocity.X, Is.EqualTo(2f).Within(1e-5f));
+    }
+
+    [Test]
+    public void HeavyAndLight_ConserveMomentum_WhenTheyMeetHeadOn()
+    {
+        var w = ZeroG();
+        // m_a = 8 m_b (density 8), r = 0.5 each, so the pair's r is 0.5: v_cm = (8 * 1 + 1 * -3) / 9 = 5/9.
+        BodyId a = Ball(w, new Vector3(-2f, 0f, 0f), new Vector3(1f, 0f, 0f), r: 0.5f, density: 8f);
+        BodyId b = Ball(w, new Vector3(2f, 0f, 0f), new Vector3(-3f, 0f, 0f), r: 0.5f);
+        for (int k = 0; k < 180; k++)
+        {
+            w.Step(Dt);
+        }
+
+        float cm = 5f / 9f;
+        // Relative velocities about the centre of mass reverse at half their speed.
+        float va = cm - 0.5f * (1f - cm);
+        float vb = cm - 0.5f * (-3f - cm);
+        Assert.That(w.GetMotion(a).Velocity.X, Is.EqualTo(va).Within(1e-5f));
+        Assert.That(w.GetMotion(b).Velocity.X, Is.EqualTo(vb).Within(1e-5f));
+        float before = w.GetMass(a) * 1f + w.GetMass(b) * -3f;
+        float after = w.GetMass(a) * w.GetMotion(a).Velocity.X + w.GetMass(b) * w.GetMotion(b).Velocity.X;
+        Assert.That(after, Is.EqualTo(before).Within(1e-5f * (8f * 1f + 3f) * w.GetMass(b)));
+    }
+
+    [Test]
+    public void Bullet_DoesNotTunnel_WhenACentimetreBodyFliesAtAThousandMetresPerSecondAtAThinBody()
+    {
+        var w = ZeroG();
+        BodyId plate = w.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(0.005f, 0.5f, 0.5f)), Position = new Vector3(10f, 0f, 0f), Style = CartoonStyle.Rigid });
+        BodyId bullet = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.005f), Position = Vector3.Zero, Velocity = new Vector3(1000f, 0f, 0f), Style = CartoonStyle.Rigid.WithRestitution(1f) });
+        bool hit = false;
+        for (int k = 0; k < 30; k++)
+        {
+            w.Step(Dt);
+            foreach (CartoonEvent e in w.Events)
+            {
+                hit |= e.Kind == CartoonEventKind.Impact && e.Body == bullet && e.OtherBody == plate;
+            }
+
+            Assert.That(w.SignedDistance(bullet, plate), Is.GreaterThan(-1e-4f), $"step {k}");
+        }
+
+        Assert.That(hit, Is.True);
+        Assert.That(w.GetMotion(bullet).Center.X, Is.LessThan(w.GetMotion(plate).Center.X));
+        Assert.That(w.GetMotion(bullet).Velocity.X, Is.LessThan(0f));
+    }
+
+    [Test]
+    public void Filters_LetBodiesPass_WhenTheirGroupIsSharedAndNegative()
+    {
+        var w = ZeroG();
+        var filter = new CollisionFilter(1u, uint.MaxValue, -3);
+        BodyId a = w.CreateBody(new BodyDef { Position = new Vector3(-2f, 0f, 0f), Velocity = new Vector3(2f, 0f, 0f), Filter = filter });
+        BodyId b = w.CreateBody(new BodyDef { Position = new Vector3(2f, 0f, 0f), Velocity = new Vector3(-2f, 0f, 0f), Filter = filter });
+        Assert.That(w.IsCollisionEnabled(a, b), Is.False);
+        for (int k = 0; k < 120; k++)
+        {
+            w.Step(Dt);
+            Assert.That(w.Events.ToArray(), Has.None.Matches<CartoonEvent>(e => e.Kind == CartoonEventKind.Impact));
+        }
+
+        Assert.That(w.GetMotion(a).Center.X, Is.EqualTo(2f).Within(1e-4f));
+    }
+
+    [Test]
+    public void SetCollisionEnabled_LetsOnePairPass_WhileOthersStillCollide()
+    {
+        var w = ZeroG();
+        BodyId a = Ball(w, new Vector3(-2f, 0f, 0f), new Vector3(2f, 0f, 0f));
+        BodyId b = Ball(w, new Vector3(2f, 0f, 0f), new Vector3(-2f, 0f, 0f));
+        BodyId c = Ball(w, new Vector3(6f, 0f, 0f), Vector3.Zero);
+        w.SetCollisionEnabled(a, b, false);
+        Assert.That(w.IsCollisionEnabled(b, a), Is.False);
+        Assert.That(w.IsCollisionEnabled(a, c), Is.True);
+        bool ac = false, ab = false;
+        for (int k = 0; k < 240; k++)
+        {
+            w.Step(Dt);
+            foreach (CartoonEvent e in w.Events)
+            {
+                ab |= e.Kind == CartoonEventKind.Impact && e.Body == a && e.OtherBody == b;
+                ac |= e.Kind == CartoonEventKind.Impact && e.Body == a && e.OtherBody == c;
+            }
+        }
+
+        Assert.That(ab, Is.False);
+        Assert.That(ac, Is.True);
+        w.SetCollisionEnabled(b, a, true);
+        Assert.That(w.IsCollisionEnabled(a, b), Is.True);
+    }
+
+    [Test]
+    public void SetCollisionEnabled_Throws_WhenAHandleIsBadOrBothAreTheSame()
+    {
+        var w = ZeroG();
+        BodyId a = Ball(w, Vector3.Zero, Vector3.Zero);
+        BodyId b = Ball(w, new Vector3(3f, 0f, 0f), Vector3.Zero);
+        BodyId gone = Ball(w, new Vector3(6f, 0f, 0f), Vector3.Zero);
+        w.DestroyBody(gone);
+        w.SetCollisionEnabled(a, b, false);
+        byte[] before = new byte[w.GetSnapshotSize()];
+        w.WriteSnapshot(before);
+        Assert.That(() => w.SetCollisionEnabled(a, a, true), Throws.ArgumentException.With.Property("ParamName").EqualTo("b"));
+        Assert.That(() => w.SetCollisionEnabled(default, b, true), Throws.ArgumentException.With.Property("ParamName").EqualTo("a"));
+        Assert.That(() => w.SetCollisionEnabled(a, gone, true), Throws.ArgumentException.With.Property("ParamName").EqualTo("b"));
+        byte[] after = new byte[w.GetSnapshotSize()];
+        w.WriteSnapshot(after);
+        Assert.That(after, Is.EqualTo(before));
+        Assert.That(w.IsCollisionEnabled(a, b), Is.False);
+    }
+
+    [Test]
+    public void DestroyBody_ForgetsItsOptOuts_WhenItsSlotIsReused()
+    {
+        var w = ZeroG();
+        BodyId a = Ball(w, Vector3.Zero, Vector3.Zero);
+        BodyId b = Ball(w, new Vector3(3f, 0f, 0f), Vector3.Zero);
+        w.SetCollisionEnabled(a, b, false);
+        w.DestroyBody(b);
+        BodyId c = Ball(w, new Vector3(3f, 0f, 0f), Vector3.Zero);
+        Assert.That(w.IsCollisionEnabled(a, c), Is.True);
+    }
+
+    [Test]
+    public void LoneBody_TakesTheSamePath_WhenAnotherBodyIsFarAway()
+    {
+        static CartoonWorld Make(bool second, out BodyId a)
+        {
+            var w = new CartoonWorld(new WorldDef());
+            w.AddCollider(ColliderDef.Floor());
+            a = w.CreateBody(new BodyDef { Position = new Vector3(0f, 3f, 0f), Velocity = new Vector3(1f, 0f, 0.5f) });
+            if (second)
+            {
+                w.CreateBody(new BodyDef { Position = new Vector3(100f, 3f, 0f), Velocity = new Vector3(-1f, 2f, 0f) });
+            }
+
+            return w;
+        }
+
+        CartoonWorld alone = Make(false, out BodyId a1);
+        CartoonWorld two = Make(true, out BodyId a2);
+        for (int k = 0; k < 300; k++)
+        {
+            alone.Step(Dt);
+            two.Step(Dt);
+            Assert.That(two.GetPose(a2), Is.EqualTo(alone.GetPose(a1)), $"step {k}");
+        }
+    }
+}
