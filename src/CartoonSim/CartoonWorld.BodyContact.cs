@@ -363,7 +363,6 @@ public sealed partial class CartoonWorld
         {
             case BodyMode.Rest:
                 WakeFromRest(lane, i, time, default);
-                _body[i].Flags &= ~BodyFlags.Depenetrate;
                 break;
             case BodyMode.Slide:
                 EndSlideToFree(lane, i, time);

@@ -75,6 +75,11 @@ public sealed partial class CartoonWorld
         s.Array(ref _previous, n, SnapshotGroup.Bodies);
         s.Array(ref _driven, Math.Min(_driven.Length, n), SnapshotGroup.None);
 
+        // Body pairs switched off by the game (the broadphase's order and islands are rebuilt every step and never
+        // change a result: islands and their pairs are laid out in slot order).
+        s.Count(ref _pairOptOutCount, SnapshotGroup.BodyPairs);
+        s.Array(ref _pairOptOuts, _pairOptOutCount, SnapshotGroup.BodyPairs);
+
         // Colliders: slots, state and shapes, the kinematic and half-space lists, the broadphase tree.
         s.Capacity(_colliderSlots.Length, SnapshotGroup.Colliders);
         s.Count(ref _colliderHighWater, SnapshotGroup.Colliders);

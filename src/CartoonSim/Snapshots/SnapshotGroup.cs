@@ -24,4 +24,6 @@ internal enum SnapshotGroup : byte
     Events,
     /// <summary>Events raised between steps, held for the next.</summary>
     LateEvents,
+    /// <summary>Body pairs switched off by the game.</summary>
+    BodyPairs,
 }

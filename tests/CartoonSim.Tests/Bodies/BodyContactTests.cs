@@ -45,8 +45,10 @@ public sealed class BodyContactTests
         Assert.That(impacts[1].Body, Is.EqualTo(b));
         Assert.That(impacts[1].OtherBody, Is.EqualTo(a));
         Assert.That(impacts[0].Speed, Is.EqualTo(4f).Within(1e-4f));
-        // Contact at x = 0 after (3 - 1) / 2 = 1 s of closing at 4 m/s over a 4 m gap (surfaces 0.5 m from each centre).
-        Assert.That(impacts[0].Time, Is.EqualTo(1.0).Within(1e-5));
+        // Each ball flies stretched along x by s = (k s_max + 1) / (k + 1), k = 0.1 * 2 m/s: s = 1.4 / 1.2. The surfaces
+        // (0.5 s from each centre) meet at x = 0 once the 6 m between the centres has closed to s, at 4 m/s.
+        double stretch = 1.4 / 1.2;
+        Assert.That(impacts[0].Time, Is.EqualTo((6.0 - stretch) / 4.0).Within(1e-5));
         Assert.That(impacts[0].Point.X, Is.EqualTo(0f).Within(1e-4f));
         Assert.That(w.GetMode(a), Is.EqualTo(BodyMode.FreeSpace));
         Assert.That(w.GetMotion(a).Velocity.X, Is.EqualTo(-2f).Within(1e-5f));
@@ -199,5 +201,93 @@ public sealed class BodyContactTests
             two.Step(Dt);
             Assert.That(two.GetPose(a2), Is.EqualTo(alone.GetPose(a1)), $"step {k}");
         }
+    }
+}
+
+[TestFixture]
+public sealed class BodyContactWorldTests
+{
+    private static CartoonWorld Crowd(int workers, int count)
+    {
+        var w = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), WorkerCount = workers, BodyCapacity = count, EventCapacity = 4096 });
+        // A jittered grid of 0.5 m cells: no two bodies start overlapping.
+        int side = (int)MathF.Ceiling(MathF.Cbrt(count));
+        float half = 0.25f * side + 0.5f;
+        w.AddCollider(ColliderDef.Floor());
+        w.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-half, 0f, 0f)));
+        w.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(half, 0f, 0f)));
+        w.AddCollider(ColliderDef.HalfSpace(Vector3.UnitZ, new Vector3(0f, 0f, -half)));
+        w.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitZ, new Vector3(0f, 0f, half)));
+        var random = new Random(11);
+        for (int i = 0; i < count; i++)
+        {
+            w.CreateBody(new BodyDef
+            {
+                Shape = i % 3 == 0 ? ShapeDef.Box(new Vector3(0.12f, 0.1f, 0.1f)) : ShapeDef.Sphere(0.12f),
+                Position = new Vector3(-0.25f * side + 0.5f * (i % side) + 0.25f, 0.5f + 0.5f * (i / (side * side)), -0.25f * side + 0.5f * (i / side % side) + 0.25f) +
+                           new Vector3(random.NextSingle() - 0.5f, random.NextSingle() - 0.5f, random.NextSingle() - 0.5f) * 0.2f,
+                Velocity = new Vector3(random.NextSingle() * 4f - 2f, random.NextSingle() * 4f - 2f, random.NextSingle() * 4f - 2f),
+                Style = i % 2 == 0 ? CartoonStyle.Figure1 : CartoonStyle.LightAndRigid,
+            });
+        }
+
+        return w;
+    }
+
+    [Test]
+    public void Crowd_StepsBitIdentically_OnOneAndTwoWorkers()
+    {
+        CartoonWorld one = Crowd(1, 1100);
+        CartoonWorld two = Crowd(2, 1100);
+        int bodyImpacts = 0;
+        for (int step = 0; step < 60; step++)
+        {
+            one.Step(1f / 60f);
+            two.Step(1f / 60f);
+            Assert.That(two.LastLaneCount, Is.EqualTo(2));
+            Assert.That(two.Events.Length, Is.EqualTo(one.Events.Length), $"event count at step {step}");
+            for (int e = 0; e < one.Events.Length; e++)
+            {
+                CartoonEvent a = one.Events[e], b = two.Events[e];
+                Assert.That((b.Kind, b.Body.Index, b.Collider.Index, b.OtherBody.Index, b.Time, b.Point, b.Normal, b.Speed), Is.EqualTo((a.Kind, a.Body.Index, a.Collider.Index, a.OtherBody.Index, a.Time, a.Point, a.Normal, a.Speed)));
+                bodyImpacts += a.Kind == CartoonEventKind.Impact && !a.OtherBody.IsNull ? 1 : 0;
+            }
+        }
+
+        Assert.That(bodyImpacts, Is.GreaterThan(50));
+        foreach (BodyId id in one.Bodies)
+        {
+            Assert.That(two.GetPose(id).Center, Is.EqualTo(one.GetPose(id).Center));
+        }
+    }
+
+    [Test]
+    public void Crowd_NeverPenetrates_BetweenBodies()
+    {
+        CartoonWorld w = Crowd(1, 200);
+        var bodies = new List<BodyId>();
+        foreach (BodyId id in w.Bodies) bodies.Add(id);
+        for (int step = 0; step < 120; step++)
+        {
+            w.Step(1f / 60f);
+            for (int i = 0; i < bodies.Count; i++)
+            {
+                for (int j = i + 1; j < bodies.Count; j++)
+                {
+                    if ((w.GetMotion(bodies[i]).Center - w.GetMotion(bodies[j]).Center).Length() < 1f)
+                    {
+                        Assert.That(w.SignedDistance(bodies[i], bodies[j]), Is.GreaterThan(-1e-4f), $"{bodies[i]} and {bodies[j]} at step {step}");
+                    }
+                }
+            }
+        }
+    }
+
+    [Test]
+    public void Step_AllocatesNothing_WhileBodiesCollide()
+    {
+        CartoonWorld w = Crowd(1, 120);
+        Assert.That(World.AllocationTests.BytesPerSteps(w, 300), Is.EqualTo(0));
+        Assert.That(w.IslandCount, Is.GreaterThan(0));
     }
 }

@@ -48,6 +48,13 @@ public sealed record ColliderSpec(
 /// <summary>A generated body.</summary>
 public sealed record BodySpec(ShapeDef Shape, Vector3 Position, Vector3 Velocity, Quaternion Orientation, CartoonStyle Style)
 {
+    /// <summary>
+    /// The generated worlds check each body against the colliders, and place their bodies independently (they may start
+    /// overlapping): the bodies share a negative group, so they pass through each other. Body–body contact has its own
+    /// random worlds (BodyPairProperties).
+    /// </summary>
+    public static readonly CollisionFilter Filter = new(1u, uint.MaxValue, -1);
+
     public BodyDef ToDef(Vector3 offset) => new()
     {
         Shape = Shape,
@@ -55,6 +62,7 @@ public sealed record BodySpec(ShapeDef Shape, Vector3 Position, Vector3 Velocity
         Velocity = Velocity,
         Orientation = Orientation,
         Style = Style,
+        Filter = Filter,
     };
 
     public override string ToString() => string.Create(CultureInfo.InvariantCulture,

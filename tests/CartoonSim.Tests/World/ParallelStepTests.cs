@@ -49,7 +49,7 @@ public class ParallelStepTests
             for (int e = 0; e < one.Events.Length; e++)
             {
                 CartoonEvent a = one.Events[e], b = two.Events[e];
-                Assert.That((b.Kind, b.Body.Index, b.Collider.Index, b.Time, b.Point, b.Normal, b.Speed), Is.EqualTo((a.Kind, a.Body.Index, a.Collider.Index, a.Time, a.Point, a.Normal, a.Speed)));
+                Assert.That((b.Kind, b.Body.Index, b.Collider.Index, b.Time, b.Point, b.Normal, b.Speed, b.OtherBody.Index), Is.EqualTo((a.Kind, a.Body.Index, a.Collider.Index, a.Time, a.Point, a.Normal, a.Speed, a.OtherBody.Index)));
             }
 
             events += one.Events.Length;
