@@ -211,6 +211,22 @@ public sealed partial class CartoonWorld
     /// <summary>The restitution of a body–body contact: the geometric mean of the two styles' (symmetric, within both, 0 when either is 0).</summary>
     internal static float PairRestitution(float a, float b) => MathF.Sqrt(a * b);
 
+    /// <summary>
+    /// True while a pair needs no search: both squash against each other (on either side of the same plane), or one rests
+    /// on the other and that one rests too. Once either leaves, the pair is searched again.
+    /// </summary>
+    private bool PairHeld(int a, int b)
+    {
+        BodyMode ma = _body[a].Mode;
+        BodyMode mb = _body[b].Mode;
+        if (ma == BodyMode.Collision && mb == BodyMode.Collision)
+        {
+            return CollidingWith(a, b) && CollidingWith(b, a);
+        }
+
+        return (ma == BodyMode.Rest && mb == BodyMode.Rest) && (CollidingWith(a, b) || CollidingWith(b, a));
+    }
+
     /// <summary>True when body <paramref name="i"/> is in a collision against body <paramref name="j"/> (they squash against each other).</summary>
     private bool CollidingWith(int i, int j)
     {
@@ -276,31 +292,9 @@ public sealed partial class CartoonWorld
 
         bool aBusy = _body[a].Mode == BodyMode.Collision;
         bool bBusy = _body[b].Mode == BodyMode.Collision;
-        if (aBusy || bBusy)
-        {
-            if (aBusy)
-            {
-                QueueBodyContact(lane, a, b, time, point, n);
-            }
-            else
-            {
-                BounceOffBusy(lane, a, b, time, point, n);
-            }
-
-            if (bBusy)
-            {
-                QueueBodyContact(lane, b, a, time, point, -n);
-            }
-            else
-            {
-                BounceOffBusy(lane, b, a, time, point, -n);
-            }
-
-            return;
-        }
 
         // A slow landing on a resting body (gravity presses it on) settles: the resting body's support takes the push.
-        if (SettlesOn(a, b, n))
+        if (!aBusy && SettlesOn(a, b, n))
         {
             LoosenForImpact(lane, a, time);
             BeginCollision(lane, a, time, point, n, BodySurface(b, point, Vector3.Zero, time), default);
@@ -308,7 +302,7 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        if (SettlesOn(b, a, -n))
+        if (!bBusy && SettlesOn(b, a, -n))
         {
             LoosenForImpact(lane, b, time);
             BeginCollision(lane, b, time, point, -n, BodySurface(a, point, Vector3.Zero, time), default);
@@ -316,12 +310,38 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        LoosenForImpact(lane, a, time);
-        LoosenForImpact(lane, b, time);
+        if (!aBusy)
+        {
+            LoosenForImpact(lane, a, time);
+        }
+
+        if (!bBusy)
+        {
+            LoosenForImpact(lane, b, time);
+        }
+
+        // The velocities exchanged: a free body's, a colliding body's planned take-off velocity (its velocity state).
         float ma = _body[a].Mass;
         float mb = _body[b].Mass;
         Vector3 va = VelocityOf(a);
         Vector3 vb = VelocityOf(b);
+        float closing = -Vector3.Dot(va - vb, n);
+        if (aBusy)
+        {
+            QueueBodyContact(lane, a, b, time, point, n);
+        }
+
+        if (bBusy)
+        {
+            QueueBodyContact(lane, b, a, time, point, -n);
+        }
+
+        if (!(closing > 0f))
+        {
+            // Touching by the shapes' motion only (a squash swelling into the other): nothing to exchange.
+            return;
+        }
+
         float total = ma + mb;
         Vector3 center = (ma / total) * va + (mb / total) * vb;
         float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
@@ -330,9 +350,40 @@ public sealed partial class CartoonWorld
         Vector3 rb = vb - center;
         Vector3 raOut = ra - (1f + e) * Vector3.Dot(ra, n) * n;
         Vector3 rbOut = rb - (1f + e) * Vector3.Dot(rb, n) * n;
-        float closing = -Vector3.Dot(va - vb, n);
-        BeginBodyCollision(lane, a, b, time, point, n, center, ra, raOut, closing);
-        BeginBodyCollision(lane, b, a, time, point, -n, center, rb, rbOut, closing);
+        if (aBusy)
+        {
+            // Already squashing against something: it keeps its collision and leaves with the push added.
+            PushTakeOff(a, time, raOut - ra);
+        }
+        else
+        {
+            BeginBodyCollision(lane, a, b, time, point, n, center, ra, raOut, closing);
+        }
+
+        if (bBusy)
+        {
+            PushTakeOff(b, time, rbOut - rb);
+        }
+        else
+        {
+            BeginBodyCollision(lane, b, a, time, point, -n, center, rb, rbOut, closing);
+        }
+    }
+
+    /// <summary>Adds <paramref name="delta"/> to colliding body <paramref name="i"/>'s take-off velocity (the running collision's outgoing velocity and the velocity state).</summary>
+    private void PushTakeOff(int i, double time, Vector3 delta)
+    {
+        ref CollisionState c = ref _collision[i];
+        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        c.Interpolation = c.Interpolation with { VelocityOut = c.Interpolation.VelocityOut + frame.Unrotate(delta) };
+        if (c.Outcome != CollisionOutcome.TakeOff)
+        {
+            // Pushed while settling: it leaves instead, with what it was given.
+            c.Outcome = CollisionOutcome.TakeOff;
+        }
+
+        c.PlannedRise = float.PositiveInfinity;
+        SetVelocityState(i, VelocityOf(i) + delta);
     }
 
     /// <summary>True when body <paramref name="i"/> lands on resting body <paramref name="j"/> too slowly to bounce visibly (normal <paramref name="n"/> from j to i).</summary>
@@ -387,27 +438,6 @@ public sealed partial class CartoonWorld
         _clearUntil[i] = double.NegativeInfinity;
         SetVelocityState(i, relativeOut + centerVelocity);
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, closing, Handle(other)));
-    }
-
-    /// <summary>Body <paramref name="i"/> (not in a collision) bounces off body <paramref name="busy"/>, which is squashing against something else: a surface moving with the busy body's contact.</summary>
-    private void BounceOffBusy(StepLane lane, int i, int busy, double time, Double3 point, Vector3 n)
-    {
-        LoosenForImpact(lane, i, time);
-        Vector3 velocity = SurfaceFrameAt(_collision[busy].Surface, time).Velocity;
-        Surface surface = BodySurface(busy, point, velocity, time);
-        SurfaceFrame frame = SurfaceFrameAt(surface, time);
-        Vector3 relative = VelocityOf(i) - velocity;
-        float vn = Vector3.Dot(relative, n);
-        float e = PairRestitution(_body[i].Style.Restitution, _body[busy].Style.Restitution);
-        Vector3 vt = relative - vn * n;
-        Vector3 relativeOut = vt + MathF.Max(vn < 0f ? -e * vn : vn, MinBounceSpeed) * n;
-        BuildCollision(i, time, point, n, surface, frame, relative, CollisionOutcome.TakeOff, relativeOut);
-        _collision[i].PlannedRise = float.PositiveInfinity;
-        _body[i].Mode = BodyMode.Collision;
-        _lift[i].Active = false;
-        _clearUntil[i] = double.NegativeInfinity;
-        SetVelocityState(i, relativeOut + velocity);
-        lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, -vn, Handle(busy)));
     }
 
     /// <summary>Colliding body <paramref name="i"/> queues body <paramref name="other"/> as a pending contact (paper §3.6), the plane moving with the other's centre.</summary>

@@ -395,8 +395,10 @@ public sealed partial class CartoonWorld
         while (_pending[i].Count > 0)
         {
             PendingContact next = _pending[i].RemoveFirst();
-            if (!SurfaceAlive(next.Surface))
+            if (!SurfaceAlive(next.Surface) || next.Surface.IsBody)
             {
+                // A queued body is not a plane to bounce off: it moves on its own, and if the two still close, their time
+                // of impact finds the contact (and the momentum is exchanged there).
                 continue;
             }
 

@@ -16,6 +16,8 @@ namespace CartoonSim;
 public sealed partial class CartoonWorld
 {
     private Aabb[] _sweptBounds = [];
+    private float[] _speedBound = [];
+    private float[] _speedBoost = [];
     private int[] _sapOrder = [];
     private float[] _sapKeys = [];
     private byte[] _sapMember = [];
@@ -40,8 +42,9 @@ public sealed partial class CartoonWorld
     private double[] _loopLimit = [];
     private double[] _loopClock = [];
     private ToiResult[] _pairResult = new ToiResult[16];
-    private double[] _pairHorizon = new double[16];
     private byte[] _pairValid = new byte[16];
+    private double[] _pairLastHit = new double[16];
+    private double[] _pairSearchedAt = new double[16];
     private long[] _eventKeys = new long[16];
     private CartoonEvent[] _islandEvents = new CartoonEvent[16];
 
@@ -62,6 +65,8 @@ public sealed partial class CartoonWorld
         }
 
         Array.Resize(ref _sweptBounds, n);
+        Array.Resize(ref _speedBound, n);
+        Array.Resize(ref _speedBoost, n);
         Array.Resize(ref _sapOrder, n);
         Array.Resize(ref _sapKeys, n);
         Array.Resize(ref _sapMember, n);
@@ -108,13 +113,10 @@ public sealed partial class CartoonWorld
         switch (b.Mode)
         {
             case BodyMode.Collision:
-            {
-                CollisionTrajectory c = MakeCollisionTrajectory(i, time);
-                double inCollision = Math.Clamp(_collision[i].EndTime - time, 0.0, horizon);
-                extra = c.MaxDisplacement(0.0, inCollision);
+                // The squash and turn keep the body within two reaches of the contact point (LimitAnchor): only the
+                // surface's motion carries that point, and the take-off speed is the velocity state.
                 speed += SurfaceSpeedBound(_collision[i].Surface, _collision[i].CenterOffset.Length() + reach);
                 break;
-            }
 
             case BodyMode.Rest:
                 speed = SurfaceSpeedBound(_rest[i].Support, _rest[i].CenterOffset.Length() + reach);
@@ -132,10 +134,29 @@ public sealed partial class CartoonWorld
     {
         double horizon = Math.Max(0.0, end - time);
         float speed = SpeedBound(i, time, horizon, kinematic, out float extra);
-        float reach = BodyReach(i);
-        Vector3 p = CenterOf(i).ToVector3();
-        float r = reach + speed * (float)horizon * 1.001f + extra + BoundsSlack(p);
+        _speedBound[i] = speed;
+        speed = MathF.Max(speed, _speedBoost[i]);
+        // Three reaches about the anchor: whatever collision the body enters during the step keeps it within two of the
+        // contact point, which lies within one of its path (so a bounce off a collider never stops it at its bounds).
+        Vector3 p = LimitAnchor(i, time, out _);
+        float r = 3f * BodyReach(i) + speed * (float)horizon * 1.001f + extra + BoundsSlack(p);
         return new Aabb(p - new Vector3(r), p + new Vector3(r));
+    }
+
+    /// <summary>
+    /// The point body <paramref name="i"/> stays near at <paramref name="time"/>: its centre (within one reach), or while
+    /// it collides the contact point (within its arm plus its reach: two reaches).
+    /// </summary>
+    private Vector3 LimitAnchor(int i, double time, out float within)
+    {
+        if (_body[i].Mode == BodyMode.Collision)
+        {
+            within = _collision[i].CenterOffset.Length() + BodyReach(i);
+            return SurfaceFrameAt(_collision[i].Surface, time).Origin.ToVector3();
+        }
+
+        within = BodyReach(i);
+        return CenterOf(i).ToVector3();
     }
 
     /// <summary>Largest distance of any point of body <paramref name="i"/> from its centre this step (a take-off lift doubles it), with the contact skin.</summary>
@@ -190,6 +211,44 @@ public sealed partial class CartoonWorld
         float kinematic = _kinematicMoving > 0 ? KinematicSpeedBound() : 0f;
         for (int k = 0; k < kept; k++)
         {
+            _speedBoost[_sapOrder[k]] = 0f;
+        }
+
+        Sweep(start, end, kinematic);
+        if (_bodyPairCount == 0)
+        {
+            return;
+        }
+
+        // A body another may push can leave faster than it came: in the pair's centre-of-mass frame its speed is at most
+        // the pair's relative speed, so at most U_i + U_j + max(U_i, U_j). The bounds are drawn again with that speed
+        // (a chain of pushes beyond it stops the body at its bounds: it lags).
+        for (int p = 0; p < _bodyPairCount; p++)
+        {
+            int i = (int)(_bodyPairs[p] >> 32);
+            int j = (int)(uint)_bodyPairs[p];
+            float pushed = _speedBound[i] + _speedBound[j] + MathF.Max(_speedBound[i], _speedBound[j]);
+            _speedBoost[i] = MathF.Max(_speedBoost[i], pushed);
+            _speedBoost[j] = MathF.Max(_speedBoost[j], pushed);
+        }
+
+        Array.Clear(_inIsland, 0, hw);
+        Sweep(start, end, kinematic);
+        if (_bodyPairCount == 0)
+        {
+            return;
+        }
+
+        BuildIslands(hw);
+    }
+
+    /// <summary>Draws every body's swept bounds, sorts them along x and collects the overlapping pairs (joined by union-find).</summary>
+    private void Sweep(double start, double end, float kinematic)
+    {
+        _bodyPairCount = 0;
+        int kept = _sapCount;
+        for (int k = 0; k < kept; k++)
+        {
             int i = _sapOrder[k];
             double clock = (_body[i].Flags & BodyFlags.Lagging) != 0 ? _body[i].Clock : start;
             Aabb bounds = StepSweptBounds(i, clock, end, kinematic);
@@ -223,13 +282,6 @@ public sealed partial class CartoonWorld
                 Union(i, j);
             }
         }
-
-        if (_bodyPairCount == 0)
-        {
-            return;
-        }
-
-        BuildIslands(hw);
     }
 
     /// <summary>
@@ -346,8 +398,9 @@ public sealed partial class CartoonWorld
         {
             Array.Resize(ref _islandPairs, _bodyPairs.Length);
             Array.Resize(ref _pairResult, _bodyPairs.Length);
-            Array.Resize(ref _pairHorizon, _bodyPairs.Length);
             Array.Resize(ref _pairValid, _bodyPairs.Length);
+            Array.Resize(ref _pairLastHit, _bodyPairs.Length);
+            Array.Resize(ref _pairSearchedAt, _bodyPairs.Length);
         }
 
         for (int p = 0; p < _bodyPairCount; p++)
@@ -443,6 +496,7 @@ public sealed partial class CartoonWorld
         for (int q = pairFirst; q < pairLast; q++)
         {
             _pairValid[q] = 0;
+            _pairLastHit[q] = double.NegativeInfinity;
         }
 
         while (guard-- > 0)
@@ -474,6 +528,7 @@ public sealed partial class CartoonWorld
 
                 if (_ownValid[i] == 0)
                 {
+                    EnsureAt(i, t);
                     Predict(lane, i, t, end, out _ownEvent[i]);
                     _ownValid[i] = 1;
                 }
@@ -509,23 +564,41 @@ public sealed partial class CartoonWorld
                 int b = (int)(uint)_islandPairs[q];
                 byte sa = _loopStatus[a];
                 byte sb = _loopStatus[b];
-                if ((sa != Active && sb != Active) || CollidingWith(a, b) || CollidingWith(b, a))
+                if ((sa != Active && sb != Active) || PairHeld(a, b))
                 {
                     continue;
                 }
 
-                if (_pairValid[q] == 0 || (_pairResult[q].Outcome == ToiOutcome.Separated && _pairHorizon[q] < pw))
+                if (_pairValid[q] == 0)
                 {
-                    if (!(pw > t))
+                    if (!(end > t))
                     {
                         continue;
                     }
 
+                    // Searched to the step's end: the result holds until either body's motion changes (one search per
+                    // change, not per round).
+                    EnsureAt(a, t);
+                    EnsureAt(b, t);
                     var pair = new BodyPair { World = this, BodyA = a, BodyB = b, A = MakeBodyPath(a, t, sa != Active), B = MakeBodyPath(b, t, sb != Active) };
-                    TimeOfImpact.Search(ref pair, pw - t, out ToiResult r);
+                    // Bodies that touch without closing (side by side) end the search after a few steps; it resumes there.
+                    TimeOfImpact.Search(ref pair, end - t, out ToiResult r, PendingTouchSteps);
                     r.Time += t;
+                    _pairSearchedAt[q] = t;
+                    if (r.Outcome == ToiOutcome.Hit && !(r.Time > _pairLastHit[q]))
+                    {
+                        // The pair's contact was applied at this instant already (bodies squashing against other things,
+                        // each holding the other queued): it does not repeat at the same instant.
+                        r.Outcome = ToiOutcome.Separated;
+                    }
+                    else if (r.Outcome is ToiOutcome.Stalled or ToiOutcome.Touching && !(r.Time > t) && r.Separation < -TimeOfImpact.Slack)
+                    {
+                        // Already overlapping (created or moved so) and not closing: they pass until they are apart, rather
+                        // than stopping each other for ever.
+                        r.Outcome = ToiOutcome.Separated;
+                    }
+
                     _pairResult[q] = r;
-                    _pairHorizon[q] = pw;
                     _pairValid[q] = 1;
                 }
 
@@ -539,13 +612,15 @@ public sealed partial class CartoonWorld
 
             if (best >= 0)
             {
-                AdvanceIsland(first, last, pw);
                 t = pw;
                 int a = (int)(_islandPairs[best] >> 32);
                 int b = (int)(uint)_islandPairs[best];
+                EnsureAt(a, t);
+                EnsureAt(b, t);
                 ToiResult r = _pairResult[best];
                 if (r.Outcome == ToiOutcome.Hit && _loopStatus[a] == Active && _loopStatus[b] == Active)
                 {
+                    _pairLastHit[best] = t;
                     ApplyBodyImpact(lane, a, b, t, r.Point, r.Normal);
                     Changed(first, last, pairFirst, pairLast, a, t, end);
                     Changed(first, last, pairFirst, pairLast, b, t, end);
@@ -558,6 +633,11 @@ public sealed partial class CartoonWorld
                     {
                         StopInIsland(pairFirst, pairLast, b);
                     }
+                }
+                else if (r.Outcome is ToiOutcome.Touching or ToiOutcome.Stalled && _loopStatus[a] == Active && _loopStatus[b] == Active && r.Time > _pairSearchedAt[best])
+                {
+                    // Proved apart up to here: search on from here.
+                    _pairValid[best] = 0;
                 }
                 else
                 {
@@ -576,12 +656,13 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            AdvanceIsland(first, last, w);
             t = w;
             if (who < 0)
             {
                 break;
             }
+
+            EnsureAt(who, t);
 
             if (whoKind == 1)
             {
@@ -602,6 +683,7 @@ public sealed partial class CartoonWorld
             Changed(first, last, pairFirst, pairLast, who, t, end);
         }
 
+        AdvanceIsland(first, last, t);
         for (int k = first; k < last; k++)
         {
             int i = _islandMembers[k];
@@ -636,12 +718,17 @@ public sealed partial class CartoonWorld
     {
         for (int k = first; k < last; k++)
         {
-            int i = _islandMembers[k];
-            if (_loopStatus[i] == Active)
-            {
-                Advance(i, time);
-                _loopClock[i] = time;
-            }
+            EnsureAt(_islandMembers[k], time);
+        }
+    }
+
+    /// <summary>Moves active body <paramref name="i"/> along its motion to <paramref name="time"/> when it is behind (bodies are moved only when looked at).</summary>
+    private void EnsureAt(int i, double time)
+    {
+        if (_loopStatus[i] == Active && _loopClock[i] < time)
+        {
+            Advance(i, time);
+            _loopClock[i] = time;
         }
     }
 
@@ -690,10 +777,11 @@ public sealed partial class CartoonWorld
         double horizon = end - time;
         float kinematic = _kinematicMoving > 0 ? KinematicSpeedBound() : 0f;
         float speed = SpeedBound(i, time, horizon, kinematic, out float extra);
-        Vector3 p = CenterOf(i).ToVector3();
+        Vector3 p = LimitAnchor(i, time, out float within);
         Aabb box = _sweptBounds[i];
         Vector3 inside = Vector3.Min(p - box.Min, box.Max - p);
-        float margin = MathF.Min(inside.X, MathF.Min(inside.Y, inside.Z)) - BodyReach(i) - BoundsSlack(p) - extra;
+        // After the collision the body is free again within one reach of its centre, itself within the arm of the anchor.
+        float margin = MathF.Min(inside.X, MathF.Min(inside.Y, inside.Z)) - MathF.Max(within, 2f * BodyReach(i)) - BoundsSlack(p) - extra;
         if (speed * (float)horizon * 1.001f <= margin)
         {
             _loopLimit[i] = double.PositiveInfinity;

@@ -28,6 +28,9 @@ public class ParallelStepTests
                 Position = new Vector3(random.NextSingle() * 40f - 20f, 1f + random.NextSingle() * 8f, random.NextSingle() * 16f - 8f),
                 Velocity = new Vector3(random.NextSingle() * 6f - 3f, random.NextSingle() * 6f - 3f, random.NextSingle() * 6f - 3f),
                 Style = i % 2 == 0 ? CartoonStyle.Figure1 : CartoonStyle.Soft,
+                // The ranges of the per-body pass are under test: the bodies pass through each other (a dense crowd of
+                // colliding bodies is one island, stepped on one thread; Bodies/BodyContactWorldTests checks islands).
+                Filter = new CollisionFilter(1u, uint.MaxValue, -1),
             });
         }
 
