@@ -307,33 +307,41 @@ public sealed class BodyContactWorldTests
     [Test]
     public void Step_AllocatesNothing_WhileBodiesCollide()
     {
-        // Two waves of the same size: the first meets during the warm-up (buffers reach their size), the second while measured.
-        var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, BodyCapacity = 200, EventCapacity = 4096 });
-        int impacts = 0;
-        for (int k = 0; k < 40; k++)
+        // Forty bodies bouncing for ever in a closed box without gravity (r = 1): body–body impacts all along.
+        var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, BodyCapacity = 64, EventCapacity = 4096 });
+        for (int axis = 0; axis < 3; axis++)
         {
-            var c = new Vector3(6f * (k % 20), 0f, 6f * (k / 20));
-            float gap = k < 20 ? 1f : 8f;
-            w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.2f), Position = c, Velocity = new Vector3(1f, 0.001f * k, 0f) });
-            w.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(0.2f)), Position = c + new Vector3(gap, 0f, 0f), Velocity = new Vector3(-1f, 0f, 0f) });
+            Vector3 n = Vector3.Zero;
+            n[axis] = 1f;
+            w.AddCollider(ColliderDef.HalfSpace(n, -3f * n));
+            w.AddCollider(ColliderDef.HalfSpace(-n, 3f * n));
         }
 
-        for (int k = 0; k < 120; k++)
+        var random = new Random(3);
+        for (int k = 0; k < 40; k++)
+        {
+            var p = new Vector3(-2.25f + 1.5f * (k % 4), -2.25f + 1.5f * (k / 4 % 4), -2f + 1.5f * (k / 16));
+            var v = new Vector3(random.NextSingle() - 0.5f, random.NextSingle() - 0.5f, random.NextSingle() - 0.5f) * 6f;
+            w.CreateBody(new BodyDef { Shape = k % 2 == 0 ? ShapeDef.Sphere(0.25f) : ShapeDef.Box(new Vector3(0.2f)), Position = p, Velocity = v, Style = CartoonStyle.LightAndRigid.WithRestitution(1f) });
+        }
+
+        for (int k = 0; k < 600; k++)
         {
             w.Step(1f / 60f);
         }
 
+        int impacts = 0;
         long before = GC.GetAllocatedBytesForCurrentThread();
         for (int k = 0; k < 300; k++)
         {
             w.Step(1f / 60f);
             foreach (CartoonEvent e in w.Events)
             {
-                impacts += e.Kind == CartoonEventKind.Impact ? 1 : 0;
+                impacts += e.Kind == CartoonEventKind.Impact && !e.OtherBody.IsNull ? 1 : 0;
             }
         }
 
         Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
-        Assert.That(impacts, Is.EqualTo(40));
+        Assert.That(impacts, Is.GreaterThan(20));
     }
 }

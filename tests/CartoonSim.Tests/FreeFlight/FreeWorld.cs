@@ -65,7 +65,8 @@ public sealed record FreeWorldSpec(Vector3 Gravity, int Bodies, int Seed, bool F
             };
             Quaternion orientation = Quaternion.Normalize(new Quaternion(Uniform(random, 1f), Uniform(random, 1f), Uniform(random, 1f), Uniform(random, 1f) + 0.01f));
             var style = new CartoonStyle(1f, 1f + random.NextSingle() * 4f, 0.5f, random.NextSingle() * 2f, 1f, 0f);
-            created.Add(world.CreateBody(new BodyDef { Position = position, Velocity = velocity, Orientation = orientation, Style = style }));
+            // The free pass is under test: the bodies pass through each other (a shared negative group), so none leaves it for an island.
+            created.Add(world.CreateBody(new BodyDef { Position = position, Velocity = velocity, Orientation = orientation, Style = style, Filter = new CollisionFilter(1u, uint.MaxValue, -1) }));
         }
 
         var live = new List<BodyId>();

@@ -103,8 +103,13 @@ public class SnapshotLockstepTests
             var at = new Vector3(random.NextSingle() * 36f - 18f, 1f + random.NextSingle() * 8f, random.NextSingle() * 36f - 18f);
             var v = new Vector3(random.NextSingle() * 4f - 2f, random.NextSingle() * 3f, random.NextSingle() * 4f - 2f);
             ShapeDef shape = (k % 3) switch { 0 => ShapeDef.Sphere(0.2f), 1 => ShapeDef.Box(new Vector3(0.2f, 0.15f, 0.1f)), _ => ShapeDef.Cylinder(0.12f, 0.2f) };
-            bodies.Add(world.CreateBody(new BodyDef { Shape = shape, Position = at, Velocity = v, Style = k % 2 == 0 ? CartoonStyle.Soft : CartoonStyle.Stiff }));
+            // One body in ten collides with every body; the others pass through each other (a shared negative group),
+            // so the crowd keeps body–body contacts (and an opt-out) in its snapshots without being one slow island.
+            CollisionFilter filter = k % 10 == 0 ? CollisionFilter.Default : new CollisionFilter(1u, uint.MaxValue, -1);
+            bodies.Add(world.CreateBody(new BodyDef { Shape = shape, Position = at, Velocity = v, Style = k % 2 == 0 ? CartoonStyle.Soft : CartoonStyle.Stiff, Filter = filter }));
         }
+
+        world.SetCollisionEnabled(bodies[0], bodies[10], false);
 
         for (int k = 0; k < 90; k++)
         {
