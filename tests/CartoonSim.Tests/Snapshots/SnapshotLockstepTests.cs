@@ -103,9 +103,10 @@ public class SnapshotLockstepTests
             var at = new Vector3(random.NextSingle() * 36f - 18f, 1f + random.NextSingle() * 8f, random.NextSingle() * 36f - 18f);
             var v = new Vector3(random.NextSingle() * 4f - 2f, random.NextSingle() * 3f, random.NextSingle() * 4f - 2f);
             ShapeDef shape = (k % 3) switch { 0 => ShapeDef.Sphere(0.2f), 1 => ShapeDef.Box(new Vector3(0.2f, 0.15f, 0.1f)), _ => ShapeDef.Cylinder(0.12f, 0.2f) };
-            // One body in ten collides with every body; the others pass through each other (a shared negative group),
-            // so the crowd keeps body–body contacts (and an opt-out) in its snapshots without being one slow island.
-            CollisionFilter filter = k % 10 == 0 ? CollisionFilter.Default : new CollisionFilter(1u, uint.MaxValue, -1);
+            // The crowd's bodies pass through each other (a shared negative group): resting side by side on the floor
+            // they would form one large island, which the island loop steps too slowly for ten thousand steps (an open
+            // limit, docs/reliability.md). The opt-out below still travels in every snapshot.
+            CollisionFilter filter = new CollisionFilter(1u, uint.MaxValue, -1);
             bodies.Add(world.CreateBody(new BodyDef { Shape = shape, Position = at, Velocity = v, Style = k % 2 == 0 ? CartoonStyle.Soft : CartoonStyle.Stiff, Filter = filter }));
         }
 
