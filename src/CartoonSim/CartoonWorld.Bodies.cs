@@ -96,6 +96,7 @@ public sealed partial class CartoonWorld
         {
             _drivenFlight[index] = 0; // out of the driven pass
         }
+        DropPairOptOuts(index);
     }
 
     /// <summary>True when <paramref name="body"/> refers to a live body of this world.</summary>

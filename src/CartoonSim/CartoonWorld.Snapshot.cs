@@ -37,6 +37,7 @@ public sealed partial class CartoonWorld
         s.Value(ref _stepDt);
         s.Value(ref _kinematicMoving);
         s.Value(ref _colliderEpoch);
+        s.Value(ref _bodyContacts);
 
         // Bodies: slots, the structure-of-arrays state, the components.
         s.Capacity(_bodySlots.Length, SnapshotGroup.Bodies);
@@ -98,6 +99,11 @@ public sealed partial class CartoonWorld
         s.Components<float, Driven<float>>(ref _previousShapeQz, bodies, SnapshotGroup.None);
         s.Components<float, Driven<float>>(ref _previousShapeQw, bodies, SnapshotGroup.None);
         s.Components<byte, Driven<byte>>(ref _drivenFlight, bodies, SnapshotGroup.None);
+
+        // Body pairs switched off by the game (the broadphase's order and islands are rebuilt every step and never
+        // change a result: islands and their pairs are laid out in slot order).
+        s.Count(ref _pairOptOutCount, SnapshotGroup.BodyPairs);
+        s.Array(ref _pairOptOuts, _pairOptOutCount, SnapshotGroup.BodyPairs);
 
         // Colliders: slots, state and shapes, the kinematic and half-space lists, the broadphase tree.
         s.Capacity(_colliderSlots.Length, SnapshotGroup.Colliders);

@@ -32,6 +32,9 @@ public sealed partial class CartoonWorld
 
     private readonly DeformationMode _deformation;
     private readonly int _maxEventsPerBodyPerStep;
+
+    // Whether cartoon bodies collide with each other (WorldDef.BodyContacts); state, so a snapshot carries it.
+    private bool _bodyContacts;
     private int _worldId;
     private Vector3 _gravity;
     private double _time;
@@ -65,6 +68,7 @@ public sealed partial class CartoonWorld
         _gravity = def.Gravity;
         _deformation = def.Deformation;
         _maxEventsPerBodyPerStep = def.MaxEventsPerBodyPerStep;
+        _bodyContacts = def.BodyContacts;
         AllocateBodies(Math.Max(1, def.BodyCapacity));
         AllocateColliders(Math.Max(1, def.ColliderCapacity));
         _events = new CartoonEvent[Math.Max(1, def.EventCapacity)];
@@ -114,6 +118,9 @@ public sealed partial class CartoonWorld
 
     /// <summary>How stretch maps to scale in this world (3D volume or 2D area preserving).</summary>
     public DeformationMode Deformation => _deformation;
+
+    /// <summary>True when cartoon bodies collide with each other (<see cref="WorldDef.BodyContacts"/>).</summary>
+    public bool BodyContacts => _bodyContacts;
 
     /// <summary>World time (s): the sum of every step's dt, kept in double so hours of play lose nothing.</summary>
     public double Time => _time;

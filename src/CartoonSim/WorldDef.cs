@@ -26,7 +26,7 @@ public struct WorldDef
     public int EventCapacity { get; set; } = 256;
 
     /// <summary>
-    /// Threads a step may use, in [1, 64] (default 1). Bodies never interact, so a step splits them into contiguous
+    /// Threads a step may use, in [1, 64] (default 1). Bodies that cannot meet this step are split into contiguous
     /// ranges stepped on the thread pool, with results identical to one thread; worlds under 1,024 bodies always use one.
     /// An <see cref="IImpactResponse"/> must then be safe to call from several threads at once.
     /// </summary>
@@ -34,4 +34,10 @@ public struct WorldDef
 
     /// <summary>Largest number of collision events one body may start in one step (guards degenerate resting contact).</summary>
     public int MaxEventsPerBodyPerStep { get; set; } = 64;
+
+    /// <summary>
+    /// When true, cartoon bodies also collide with each other (default false: bodies meet only colliders). Preview:
+    /// pairs and sparse crowds work; stacks and dense crowds do not settle yet (docs/model.md, "Body–body contact").
+    /// </summary>
+    public bool BodyContacts { get; set; }
 }
