@@ -77,6 +77,15 @@ public sealed partial class CartoonWorld
         {
             _lanes[l] = new StepLane(l, l == 0 ? def.EventCapacity : def.EventCapacity / def.WorkerCount + 16);
         }
+
+        if (_lanes.Length > 1)
+        {
+            // The stepping thread's wait for the other lanes creates the event's lock object the first time it really
+            // blocks (a machine busy enough that spinning ran out), which would allocate inside a Step: create it now.
+            _lanesDone.Reset(1);
+            _lanesDone.Wait(1);
+            _lanesDone.Reset(0);
+        }
     }
 
     private readonly StepLane[] _lanes;
