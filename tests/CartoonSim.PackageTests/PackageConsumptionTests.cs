@@ -174,29 +174,8 @@ public class PackageConsumptionTests
 
             Assert.That(File.Exists(Path.Combine(feed, $"CartoonSim.Jitter2.{version}.nupkg")), Is.True, "Jitter2 binding package produced");
             // Only the binding is referenced: the core and Jitter2 2.13 come in as its dependencies (Jitter2 from the
-            // machine's own package source, which this nuget.config keeps).
-            File.WriteAllText(Path.Combine(app, "Consumer.csproj"), $"""
-                <Project Sdk="Microsoft.NET.Sdk">
-                  <PropertyGroup>
-                    <OutputType>Exe</OutputType>
-                    <TargetFramework>net10.0</TargetFramework>
-                    <Nullable>enable</Nullable>
-                    <TreatWarningsAsErrors>true</TreatWarningsAsErrors>
-                  </PropertyGroup>
-                  <ItemGroup>
-                    <PackageReference Include="CartoonSim.Jitter2" Version="{version}" />
-                  </ItemGroup>
-                </Project>
-                """);
-            File.WriteAllText(Path.Combine(app, "nuget.config"), $"""
-                <?xml version="1.0" encoding="utf-8"?>
-                <configuration>
-                  <packageSources>
-                    <add key="local" value="{feed}" />
-                  </packageSources>
-                </configuration>
-                """);
-            File.WriteAllText(Path.Combine(app, "Program.cs"), """
+            // machine's own package source, which this consumer keeps).
+            var run = RunConsumer(app, feed, "CartoonSim.Jitter2", version, keepMachineSources: true, """
                 using System;
                 using System.Numerics;
                 using CartoonSim;
@@ -229,20 +208,12 @@ public class PackageConsumptionTests
                 }
                 Console.WriteLine($"impacts={Math.Min(impacts, 1)} squashed={(least < 0.9f ? "yes" : "no")}");
                 """);
-            var run = Run(app, "run -c Release");
             Assert.That(run.Code, Is.EqualTo(0), run.Output);
             Assert.That(run.Output, Does.Contain("impacts=1 squashed=yes"), "the Jitter2 ball hit the floor and its cartoon pose squashed");
         }
         finally
         {
-            try
-            {
-                Directory.Delete(work, recursive: true);
-            }
-            catch (IOException)
-            {
-                // Best effort: a leftover temp folder does not change the result.
-            }
+            DeleteQuietly(work);
         }
     }
 
@@ -278,29 +249,7 @@ public class PackageConsumptionTests
                 Assert.That(spec, Does.Contain("<repository type=\"git\""));
             }
 
-            File.WriteAllText(Path.Combine(app, "Consumer.csproj"), $"""
-                <Project Sdk="Microsoft.NET.Sdk">
-                  <PropertyGroup>
-                    <OutputType>Exe</OutputType>
-                    <TargetFramework>net10.0</TargetFramework>
-                    <Nullable>enable</Nullable>
-                    <TreatWarningsAsErrors>true</TreatWarningsAsErrors>
-                  </PropertyGroup>
-                  <ItemGroup>
-                    <PackageReference Include="CartoonSim" Version="{version}" />
-                  </ItemGroup>
-                </Project>
-                """);
-            File.WriteAllText(Path.Combine(app, "nuget.config"), $"""
-                <?xml version="1.0" encoding="utf-8"?>
-                <configuration>
-                  <packageSources>
-                    <clear />
-                    <add key="local" value="{feed}" />
-                  </packageSources>
-                </configuration>
-                """);
-            File.WriteAllText(Path.Combine(app, "Program.cs"), """
+            var run = RunConsumer(app, feed, "CartoonSim", version, keepMachineSources: false, """
                 using System;
                 using System.Numerics;
                 using CartoonSim;
@@ -317,20 +266,58 @@ public class PackageConsumptionTests
                 }
                 Console.WriteLine($"impacts={impacts} y={world.GetPose(ball).Center.Y:F3}");
                 """);
-            var run = Run(app, "run -c Release");
             Assert.That(run.Code, Is.EqualTo(0), run.Output);
             Assert.That(run.Output, Does.Contain("impacts=1"));
         }
         finally
         {
-            try
-            {
-                Directory.Delete(work, recursive: true);
-            }
-            catch (IOException)
-            {
-                // Best effort: a leftover temp folder does not change the result.
-            }
+            DeleteQuietly(work);
+        }
+    }
+
+    /// <summary>
+    /// Builds and runs a throwaway app in <paramref name="app"/> that references <paramref name="packageId"/> at
+    /// <paramref name="version"/> from the local <paramref name="feed"/> (warnings as errors) and runs <paramref name="program"/>.
+    /// With <paramref name="keepMachineSources"/> the machine's package sources stay on for the package's own dependencies.
+    /// </summary>
+    private static (int Code, string Output) RunConsumer(string app, string feed, string packageId, string version, bool keepMachineSources, string program)
+    {
+        File.WriteAllText(Path.Combine(app, "Consumer.csproj"), $"""
+            <Project Sdk="Microsoft.NET.Sdk">
+              <PropertyGroup>
+                <OutputType>Exe</OutputType>
+                <TargetFramework>net10.0</TargetFramework>
+                <Nullable>enable</Nullable>
+                <TreatWarningsAsErrors>true</TreatWarningsAsErrors>
+              </PropertyGroup>
+              <ItemGroup>
+                <PackageReference Include="{packageId}" Version="{version}" />
+              </ItemGroup>
+            </Project>
+            """);
+        string clear = keepMachineSources ? "" : "<clear />";
+        File.WriteAllText(Path.Combine(app, "nuget.config"), $"""
+            <?xml version="1.0" encoding="utf-8"?>
+            <configuration>
+              <packageSources>
+                {clear}
+                <add key="local" value="{feed}" />
+              </packageSources>
+            </configuration>
+            """);
+        File.WriteAllText(Path.Combine(app, "Program.cs"), program);
+        return Run(app, "run -c Release");
+    }
+
+    private static void DeleteQuietly(string folder)
+    {
+        try
+        {
+            Directory.Delete(folder, recursive: true);
+        }
+        catch (IOException)
+        {
+            // Best effort: a leftover temp folder does not change the result.
         }
     }
 }
