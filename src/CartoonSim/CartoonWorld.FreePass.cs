@@ -377,35 +377,13 @@ public sealed partial class CartoonWorld
             Vector256<float> px = Vector256.LoadUnsafe(ref qxr, lo), py = Vector256.LoadUnsafe(ref qyr, lo);
             Vector256<float> pz = Vector256.LoadUnsafe(ref qzr, lo), pw = Vector256.LoadUnsafe(ref qwr, lo);
             Vector256<float> sign = Vector256.LoadUnsafe(ref sg, lo);
-            Vector256<float> inv = sign / speed;
-            Vector256<float> tx = wx * inv, ty = wy * inv, tz = wz * inv;
-            Vector256<float> ax = one - (two * ((py * py) + (pz * pz)));
-            Vector256<float> ay = two * ((px * py) + (pw * pz));
-            Vector256<float> az = two * ((px * pz) - (pw * py));
-            Vector256<float> cos = ((ax * tx) + (ay * ty)) + (az * tz);
-            Vector256<float> flip = Vector256.LessThan(cos, Vector256<float>.Zero) & signBit;
-            Vector256<float> flipped = sign ^ flip;
-            tx ^= flip;
-            ty ^= flip;
-            tz ^= flip;
-            cos ^= flip;
-            Vector256<float> w = one + cos;
-            Vector256<float> kr = one / Vector256.Sqrt(two * w);
-            Vector256<float> rx = ((ay * tz) - (az * ty)) * kr;
-            Vector256<float> ry = ((az * tx) - (ax * tz)) * kr;
-            Vector256<float> rz = ((ax * ty) - (ay * tx)) * kr;
-            Vector256<float> rw = w * kr;
-            Vector256<float> nx = ((rw * px) + (rx * pw)) + ((ry * pz) - (rz * py));
-            Vector256<float> ny = ((rw * py) + (ry * pw)) + ((rz * px) - (rx * pz));
-            Vector256<float> nz = ((rw * pz) + (rz * pw)) + ((rx * py) - (ry * px));
-            Vector256<float> nw = (rw * pw) - (((rx * px) + (ry * py)) + (rz * pz));
-            Vector256<float> m = Vector256.Create(0.5f) * (Vector256.Create(3f) - ((((nx * nx) + (ny * ny)) + (nz * nz)) + (nw * nw)));
-            Vector256<float> held = Vector256.LessThan(speedSq, Vector256.Create(Alignment.HoldSpeed * Alignment.HoldSpeed));
-            Vector256.ConditionalSelect(held, px, nx * m).StoreUnsafe(ref qxr, lo);
-            Vector256.ConditionalSelect(held, py, ny * m).StoreUnsafe(ref qyr, lo);
-            Vector256.ConditionalSelect(held, pz, nz * m).StoreUnsafe(ref qzr, lo);
-            Vector256.ConditionalSelect(held, pw, nw * m).StoreUnsafe(ref qwr, lo);
-            Vector256.ConditionalSelect(held, sign, flipped).StoreUnsafe(ref sg, lo);
+            Vector256<float> nx = px, ny = py, nz = pz, nw = pw, ns = sign;
+            Align256(ref nx, ref ny, ref nz, ref nw, ref ns, wx, wy, wz, speedSq, speed);
+            nx.StoreUnsafe(ref qxr, lo);
+            ny.StoreUnsafe(ref qyr, lo);
+            nz.StoreUnsafe(ref qzr, lo);
+            nw.StoreUnsafe(ref qwr, lo);
+            ns.StoreUnsafe(ref sg, lo);
             wx.StoreUnsafe(ref vx, lo);
             wy.StoreUnsafe(ref vy, lo);
             wz.StoreUnsafe(ref vz, lo);
@@ -485,6 +463,50 @@ public sealed partial class CartoonWorld
         qz = Vector512.ConditionalSelect(held, pz, nz * m);
         qw = Vector512.ConditionalSelect(held, pw, nw * m);
         sign = Vector512.ConditionalSelect(held, s, flipped);
+    }
+
+    /// <summary>
+    /// <see cref="Align512"/> at half the width (the free and driven passes' 8-wide blocks): turns (<paramref name="qx"/>, ..., <paramref name="qw"/>) and the
+    /// forward <paramref name="sign"/> onto the velocity (<paramref name="vx"/>, <paramref name="vy"/>,
+    /// <paramref name="vz"/>) whose squared length and length (its square root) are given, with the same operations
+    /// in the same order; lanes below the hold speed keep their orientation and sign.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static void Align256(ref Vector256<float> qx, ref Vector256<float> qy, ref Vector256<float> qz, ref Vector256<float> qw, ref Vector256<float> sign, Vector256<float> vx, Vector256<float> vy, Vector256<float> vz, Vector256<float> speedSq, Vector256<float> speed)
+    {
+        Vector256<float> one = Vector256.Create(1f), two = Vector256.Create(2f), signBit = Vector256.Create(-0f);
+        Vector256<float> px = qx, py = qy, pz = qz, pw = qw, s = sign;
+        Vector256<float> inv = s / speed;
+        Vector256<float> tx = vx * inv, ty = vy * inv, tz = vz * inv;
+        Vector256<float> ax = one - (two * ((py * py) + (pz * pz)));
+        Vector256<float> ay = two * ((px * py) + (pw * pz));
+        Vector256<float> az = two * ((px * pz) - (pw * py));
+        Vector256<float> cos = ((ax * tx) + (ay * ty)) + (az * tz);
+        // More than 90 degrees: the forward direction changes sign (negations are sign-bit flips, as in scalar code).
+        Vector256<float> flip = Vector256.LessThan(cos, Vector256<float>.Zero) & signBit;
+        Vector256<float> flipped = s ^ flip;
+        tx ^= flip;
+        ty ^= flip;
+        tz ^= flip;
+        cos ^= flip;
+        Vector256<float> w = one + cos;
+        Vector256<float> kr = one / Vector256.Sqrt(two * w);
+        Vector256<float> rx = ((ay * tz) - (az * ty)) * kr;
+        Vector256<float> ry = ((az * tx) - (ax * tz)) * kr;
+        Vector256<float> rz = ((ax * ty) - (ay * tx)) * kr;
+        Vector256<float> rw = w * kr;
+        Vector256<float> nx = ((rw * px) + (rx * pw)) + ((ry * pz) - (rz * py));
+        Vector256<float> ny = ((rw * py) + (ry * pw)) + ((rz * px) - (rx * pz));
+        Vector256<float> nz = ((rw * pz) + (rz * pw)) + ((rx * py) - (ry * px));
+        Vector256<float> nw = (rw * pw) - (((rx * px) + (ry * py)) + (rz * pz));
+        Vector256<float> m = Vector256.Create(0.5f) * (Vector256.Create(3f) - ((((nx * nx) + (ny * ny)) + (nz * nz)) + (nw * nw)));
+        // Below the hold speed the orientation and the sign are kept.
+        Vector256<float> held = Vector256.LessThan(speedSq, Vector256.Create(Alignment.HoldSpeed * Alignment.HoldSpeed));
+        qx = Vector256.ConditionalSelect(held, px, nx * m);
+        qy = Vector256.ConditionalSelect(held, py, ny * m);
+        qz = Vector256.ConditionalSelect(held, pz, nz * m);
+        qw = Vector256.ConditionalSelect(held, pw, nw * m);
+        sign = Vector256.ConditionalSelect(held, s, flipped);
     }
 
     /// <summary>
