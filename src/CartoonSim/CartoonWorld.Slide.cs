@@ -111,7 +111,28 @@ public sealed partial class CartoonWorld
             _sign[i] = sl.ForwardSign;
         }
 
+        if (sl.HasCrease)
+        {
+            // The reference for the centre's move across the crease: the extent the pose has now (no move at the start).
+            SlideShape(i, time, out SurfaceFrame start, out Affine local, out _, out _, out _, out _);
+            sl.CreaseExtent = CreaseExtentOf(i, local, start.Rotate(sl.CreaseNormal));
+        }
+
         return true;
+    }
+
+    /// <summary>Body <paramref name="i"/>'s extent along the crease normal <paramref name="m"/> (world) in shape pose <paramref name="local"/>.</summary>
+    private float CreaseExtentOf(int i, in Affine local, Vector3 m) => -Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], local, -m), m);
+
+    /// <summary>
+    /// The unit direction in the support plane, across the crease, away from the crease surface (world), and the sine of
+    /// the angle between the two surfaces' normals (how far the centre moves along it per unit of extent).
+    /// </summary>
+    private static Vector3 AcrossCrease(Vector3 n, Vector3 m, out float sin)
+    {
+        Vector3 u = m - Vector3.Dot(m, n) * n;
+        sin = u.Length();
+        return sin > 0f ? u / sin : Vector3.Zero;
     }
 
     /// <summary>The first point of the global slide grid strictly after <paramref name="time"/> (by more than round-off).</summary>
@@ -141,29 +162,50 @@ public sealed partial class CartoonWorld
         return along < 0f ? speed / (double)-along : double.PositiveInfinity;
     }
 
+    /// <summary>Body <paramref name="i"/>'s slide shape at <paramref name="time"/> (within the current segment): the support's frame, the shape's pose about its centre, and the in-plane offset and velocity (frame coordinates).</summary>
+    private void SlideShape(int i, double time, out SurfaceFrame frame, out Affine local, out Quaternion q, out float stretch, out float sign, out Vector3 v)
+    {
+        ref readonly SlideState sl = ref _slide[i];
+        frame = SurfaceFrameAt(sl.Support, time);
+        float tau = (float)(time - sl.SegmentStart);
+        v = sl.Velocity + sl.Acceleration * tau;
+        ref readonly BodyState b = ref _body[i];
+        stretch = Stretch.FreeSpace(v.Length(), b.Style);
+        Quaternion turn = sl.Orientation;
+        sign = sl.ForwardSign;
+        if (!double.IsPositiveInfinity(sl.SegmentEnd))
+        {
+            Alignment.Align(ref turn, ref sign, v);
+        }
+
+        q = frame.Unrotated ? turn : Quaternion.Normalize(frame.Rotation * turn);
+        local = Affine.FromRotationScale(q, Stretch.Scale(stretch, _deformation), Vector3.Zero);
+    }
+
     /// <summary>Body <paramref name="i"/>'s slide pose at <paramref name="time"/> (within the current segment).</summary>
     private void SlidePose(int i, double time, out TrajectoryPose pose, out Quaternion q, out float stretch, out float sign, out Vector3 velocity)
     {
         ref readonly SlideState sl = ref _slide[i];
-        SurfaceFrame frame = SurfaceFrameAt(sl.Support, time);
+        SlideShape(i, time, out SurfaceFrame frame, out pose.Local, out q, out stretch, out sign, out Vector3 v);
         float tau = (float)(time - sl.SegmentStart);
         Vector3 x = sl.Offset + (sl.Velocity + 0.5f * tau * sl.Acceleration) * tau;
-        Vector3 v = sl.Velocity + sl.Acceleration * tau;
-        ref readonly BodyState b = ref _body[i];
-        stretch = Stretch.FreeSpace(v.Length(), b.Style);
-        Quaternion local = sl.Orientation;
-        sign = sl.ForwardSign;
-        if (!double.IsPositiveInfinity(sl.SegmentEnd))
-        {
-            Alignment.Align(ref local, ref sign, v);
-        }
-
-        q = frame.Unrotated ? local : Quaternion.Normalize(frame.Rotation * local);
-        pose.Local = Affine.FromRotationScale(q, Stretch.Scale(stretch, _deformation), Vector3.Zero);
         Vector3 n = frame.Rotate(sl.Normal);
         // The lowest point lies on the surface: the centre's height follows the shape's extent along the normal.
         float height = -Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], pose.Local, -n), n);
         Vector3 offset = frame.Rotate(x) + height * n;
+        if (sl.HasCrease)
+        {
+            // In a crease the body also keeps touching the second surface: as its stretch runs down it widens toward
+            // that surface too (un-stretching a cylinder sliding along a wall-ceiling crease dug 7.9 mm into the
+            // ceiling), so the centre moves across the crease, in the support plane, by the change of its extent.
+            Vector3 m = frame.Rotate(sl.CreaseNormal);
+            Vector3 across = AcrossCrease(n, m, out float sin);
+            if (sin > 0f)
+            {
+                offset += ((CreaseExtentOf(i, pose.Local, m) - sl.CreaseExtent) / sin) * across;
+            }
+        }
+
         if (_deformation == DeformationMode.Planar)
         {
             offset.Z = (float)(_cz[i] - frame.Origin.Z);
@@ -370,6 +412,7 @@ public sealed partial class CartoonWorld
             sl.HasCrease = true;
             sl.CreaseSurface = other;
             sl.Crease = frame.Unrotate(line);
+            sl.CreaseNormal = frame.Unrotate(n2);
             if (!StartSlideSegment(i, e.Time))
             {
                 EndSlideAtRest(lane, i, e.Time);
@@ -454,6 +497,7 @@ public sealed partial class CartoonWorld
         public double Start;
         private FreeTrajectory _bound;
         private float _frameSpeed;
+        private float _across;
 
         /// <summary>Prepares the motion bound from the body's state at <see cref="Start"/>.</summary>
         public void Bind()
@@ -476,6 +520,14 @@ public sealed partial class CartoonWorld
                 FixedOrientation = double.IsPositiveInfinity(sl.SegmentEnd),
             };
             _frameSpeed = World.SurfaceSpeedBound(sl.Support, (float)(World.CenterOf(Body) - frame.Origin).Length() + _bound.Reach);
+            // In a crease the centre also moves across it by the change of the extent toward the crease surface over
+            // the sine of the angle between the surfaces (at least 1e-3: a crease needs a line).
+            _across = 0f;
+            if (sl.HasCrease)
+            {
+                AcrossCrease(sl.Normal, sl.CreaseNormal, out float sin);
+                _across = sin > 0f ? 1f / sin : 0f;
+            }
         }
 
         public readonly float Reach => _bound.Reach;
@@ -492,6 +544,6 @@ public sealed partial class CartoonWorld
 
         public readonly float MaxApproach(Vector3 n, double t0, double t1) => MaxDisplacement(t0, t1);
 
-        public readonly float MaxDisplacement(double t0, double t1) => 2f * _bound.MaxDisplacement(t0, t1) + _frameSpeed * (float)(t1 - t0) * 1.0001f;
+        public readonly float MaxDisplacement(double t0, double t1) => (2f + _across) * _bound.MaxDisplacement(t0, t1) + _frameSpeed * (float)(t1 - t0) * 1.0001f;
     }
 }

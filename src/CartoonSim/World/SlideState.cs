@@ -36,6 +36,13 @@ internal struct SlideState
     public Surface CreaseSurface;
     public Vector3 Crease;
 
+    /// <summary>
+    /// The crease surface's unit normal (frame coordinates), and the body's extent along it at the segment start: as the
+    /// stretch changes the body widens or narrows toward that surface, and its centre follows so the two stay in touch.
+    /// </summary>
+    public Vector3 CreaseNormal;
+    public float CreaseExtent;
+
     /// <summary>Deformation frame (frame coordinates) and forward sign at the segment start.</summary>
     public Quaternion Orientation;
     public float ForwardSign;

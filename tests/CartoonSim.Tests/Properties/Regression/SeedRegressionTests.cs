@@ -27,6 +27,7 @@ public class SeedRegressionTests
     [TestCase("aGKWbi8Ole91", Description = "Soak, planar: gravity of 1e-30 (its square underflows in float) made the free motion bound's jump time 0 / 0: every search stalled and two bodies lagged for ever; the bound works in double and follows the velocity where gravity has no direction.")]
     [TestCase("5Trzy5o2lW92", Description = "Soak, planar: a body sliding down a wedge into the floor rested on the floor in the pose turned for the wedge, 8.5 mm inside it; a crease rest handed to the other surface now stands on it.")]
     [TestCase("apCyYAD9ufe1", Description = "Soak, planar: a ball squashing against one box's corner with another box's corner queued, the two corner planes facing almost head-on: the push out of the queued plane ran 7 m across the primary in a frame and left the ball 9 cm inside the box's top face; such a plane is replaced by the collider itself.")]
+    [TestCase("1_pjKHKwB8Q2", Description = "Soak, 860 m out: after gravity was turned to (0.25, 7.55, 6.26) a cylinder slid along a wall-ceiling crease and, un-stretching as it slowed, widened 7.9 mm into the ceiling; a crease slide now moves the centre across the crease by the change of the body's extent toward the second surface.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(string seed)
     {
         WorldGen.World().Sample(spec =>

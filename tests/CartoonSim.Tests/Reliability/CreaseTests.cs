@@ -1,0 +1,43 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Reliability;
+
+/// <summary>A slide along a crease (two surfaces gravity presses the body into) keeps the body on both surfaces, never in either.</summary>
+public class CreaseTests
+{
+    // Soak world 1_pjKHKwB8Q2, cut down: gravity turned to (0.25, 7.55, 6.26) presses a cylinder into a ceiling and a
+    // wall. It slides along their crease and slows; its stretch runs down and it widens toward the crease surface, which
+    // the slide did not follow (it kept only the lowest point on its support): 1.8 to 2.6 cm into it here, 7.9 mm there.
+    [TestCase(3f, 0.5f, 3.3f)]
+    [TestCase(3f, 0.5f, 2.5f)]
+    [TestCase(3f, 2f, 2.5f)]
+    public void CreaseSlide_PenetratesNeitherSurface_WhileItUnstretches(float vx, float vz, float y)
+    {
+        var scene = new Scene(new WorldDef { Gravity = new Vector3(0.25f, 7.55f, 6.26f) });
+        scene.Add(ColliderDef.HalfSpace(-Vector3.UnitY, new Vector3(0f, 3.72f, 0f)));
+        scene.Add(ColliderDef.HalfSpace(-Vector3.UnitZ, new Vector3(0f, 0f, 3.72f)));
+        BodyId body = scene.Body(new BodyDef { Shape = ShapeDef.Cylinder(0.2857143f, 0.17548022f), Position = new Vector3(0f, y, 3f), Velocity = new Vector3(vx, 0f, vz) });
+        double worst = double.PositiveInfinity;
+        double at = 0.0;
+        int slideSteps = 0;
+        for (int k = 0; k < 300; k++)
+        {
+            scene.World.Step(1f / 30f);
+            slideSteps += scene.World.GetMode(body) == BodyMode.Slide ? 1 : 0;
+            double gap = scene.MinGap(body, out _);
+            if (gap < worst)
+            {
+                worst = gap;
+                at = scene.World.Time;
+            }
+        }
+
+        TestContext.Out.WriteLine($"smallest gap {worst:E3} m at t = {at:F3} s; {slideSteps} steps sliding");
+        Assert.That(slideSteps, Is.GreaterThan(20), "the body slides along the crease");
+        Assert.That(worst, Is.GreaterThanOrEqualTo(-1e-4), $"penetration at t = {at:F3} s");
+    }
+}
