@@ -333,6 +333,8 @@ public sealed partial class CartoonWorld
     {
         // Each pass pushes out of every overlapped collider along its separating normal. A body wedged into a corner is
         // pushed back and forth between two colliders, and out along what their pushes do not cancel: that takes passes.
+        Double3 placed = CenterOf(i);
+        bool settled = false;
         for (int pass = 0; pass < MaxDepenetrationPasses; pass++)
         {
             var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
@@ -367,8 +369,16 @@ public sealed partial class CartoonWorld
             SetCenter(i, pose.Center);
             if (!moved)
             {
+                settled = true;
                 break;
             }
+        }
+
+        if (!settled && OverlapsCollider(lane, i, new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) }))
+        {
+            // The pushes cancel (out of one collider into another and back): the shortest push along one direction that
+            // clears them all, from where the game put the body. Where none exists it stays as the passes left it.
+            PushClear(lane, i, placed);
         }
 
         RebaseFree(i, _time);

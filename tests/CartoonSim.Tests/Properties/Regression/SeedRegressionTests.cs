@@ -28,6 +28,8 @@ public class SeedRegressionTests
     [TestCase("5Trzy5o2lW92", Description = "Soak, planar: a body sliding down a wedge into the floor rested on the floor in the pose turned for the wedge, 8.5 mm inside it; a crease rest handed to the other surface now stands on it.")]
     [TestCase("apCyYAD9ufe1", Description = "Soak, planar: a ball squashing against one box's corner with another box's corner queued, the two corner planes facing almost head-on: the push out of the queued plane ran 7 m across the primary in a frame and left the ball 9 cm inside the box's top face; such a plane is replaced by the collider itself.")]
     [TestCase("1_pjKHKwB8Q2", Description = "Soak, 860 m out: after gravity was turned to (0.25, 7.55, 6.26) a cylinder slid along a wall-ceiling crease and, un-stretching as it slowed, widened 7.9 mm into the ceiling; a crease slide now moves the centre across the crease by the change of the body's extent toward the second surface.")]
+    [TestCase("6VnZvnZ6_Nq2", Description = "Soak, planar: a stretched cylinder created inside a thin slab that overlaps a second box was pushed out of the slab into the box and back for every pass, and collided inside both, 0.49 m deep for 0.1 s; a placement whose pushes do not settle now takes the shortest push along one direction that clears every collider.")]
+    [TestCase("7JD2ghZqdtj2", Description = "Soak, planar: a 0.38 m ball created across a 3.5 cm wall, beside a hull, was pushed between the colliders it overlapped without settling and collided inside a box, 0.54 m deep; fixed with the clearing push of 6VnZvnZ6_Nq2.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(string seed)
     {
         WorldGen.World().Sample(spec =>
