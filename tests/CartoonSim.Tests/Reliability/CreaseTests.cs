@@ -40,4 +40,33 @@ public class CreaseTests
         Assert.That(slideSteps, Is.GreaterThan(20), "the body slides along the crease");
         Assert.That(worst, Is.GreaterThanOrEqualTo(-1e-4), $"penetration at t = {at:F3} s");
     }
+
+    // Open (docs/reliability.md, "Open defects"): a collision against a wall ends (take-off at 0.25 m/s) at the instant
+    // the floor it has queued is met, and a slide starts on the floor. Gravity lies across its motion, so the slide curves
+    // and its axis follows its velocity from the first pose on: the axis turns at once from where the collision left it,
+    // and the turn swings the body 8.1 cm into the wall it has just left.
+    [Test]
+    [Explicit("open defect: a slide starting beside the wall it just left turns its axis into that wall at once")]
+    public void SlideStartingBesideAWall_PenetratesNeitherSurface_WhenItsAxisTurnsOntoItsLine()
+    {
+        var scene = new Scene(new WorldDef { Gravity = new Vector3(0.25f, -7.55f, -6.26f) });
+        scene.Add(ColliderDef.Floor());
+        scene.Add(ColliderDef.HalfSpace(Vector3.UnitZ, Vector3.Zero));
+        BodyId body = scene.Body(new BodyDef { Shape = ShapeDef.Cylinder(0.2857143f, 0.17548022f), Position = new Vector3(0f, 0.6f, 1f), Velocity = new Vector3(1f, 0f, -2f) });
+        double worst = double.PositiveInfinity;
+        double at = 0.0;
+        for (int k = 0; k < 600; k++)
+        {
+            scene.World.Step(1f / 30f);
+            double gap = scene.MinGap(body, out _);
+            if (gap < worst)
+            {
+                worst = gap;
+                at = scene.World.Time;
+            }
+        }
+
+        TestContext.Out.WriteLine($"smallest gap {worst:E3} m at t = {at:F3} s");
+        Assert.That(worst, Is.GreaterThanOrEqualTo(-1e-4), $"penetration at t = {at:F3} s");
+    }
 }

@@ -42,6 +42,11 @@ public class SeedRegressionTests
         }, seed: seed, iter: 1, threads: 1);
     }
 
+    // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
+    [TestCase("e4Nw_LgJQ1y2", Explicit = true, Reason = "open defect", Description = "Soak, 9.6 km out: a thin cylinder standing in a floor corner between two box walls wakes when gravity turns to +x; its axis turns at once onto the fall line, 0.25 m into the wall behind it, and the way out the collision takes is through the other wall's face: it leaves the container.")]
+    [TestCase("4j7nvfmmbhP2", Explicit = true, Reason = "open defect", Description = "Soak, planar: a cylinder created inside a hull, under a box closer than its width (a squeezed slot); the pushes out of the queued box plane run metres across the primary each frame and leave it 0.2-0.3 m inside the box.")]
+    public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
+
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
     [TestCase("c5wAzUEt1n12", Description = "A body leaving a wall at zero normal speed at 83 km (1.1 cm apart at 30 and 240 Hz); fixed with the wall's bounce floor.")]
