@@ -145,6 +145,9 @@ public sealed partial class CartoonWorld
 
         public readonly double JumpTime => Math.Min(A.JumpTime, B.JumpTime);
 
+        /// <summary>GJK's distance between two bodies has no round-off bound here: every probe is evaluated.</summary>
+        public readonly float ProbeMargin => 0f;
+
         public readonly void Refine(double tau, ref Double3 point, ref Vector3 normal)
         {
         }

@@ -37,6 +37,11 @@ public sealed partial class CartoonWorld
         /// <summary>World time at local time 0.</summary>
         public double Start;
 
+        /// <summary>Round-off bound of <see cref="Distance"/> over the search (m), 0 when there is none (see <see cref="IToiPair.ProbeMargin"/>).</summary>
+        public float ProbeMargin;
+
+        readonly float IToiPair.ProbeMargin => ProbeMargin;
+
         public readonly float Distance(double tau, out Double3 point, out Vector3 normal)
         {
             Trajectory.PoseAt(tau, out TrajectoryPose pose);
@@ -129,6 +134,28 @@ public sealed partial class CartoonWorld
 
         point = pose.Center + onCollider;
         return distance;
+    }
+
+    /// <summary>
+    /// The round-off of <see cref="ColliderDistance(int, in TrajectoryPose, int, double, out Double3, out Vector3)"/>
+    /// against collider <paramref name="c"/> for a body within <paramref name="span"/> of <paramref name="center"/> over a
+    /// search (its reach plus how far it moves), or 0 when it is not bounded here: only a static half-space's distance is
+    /// a closed form (a float dot product of the centre's offset, rounded to 6e-8 of its coordinates, with a support
+    /// point rounded to about 1e-7 of the reach: a micron at metre scales). The margin is a hundred times that, and a
+    /// tenth of a millimetre more.
+    /// </summary>
+    private float ProbeMargin(int c, Double3 center, float span)
+    {
+        ref readonly ColliderState collider = ref _colliders[c];
+        if (collider.Kind != ColliderKind.HalfSpace || collider.IsMoving)
+        {
+            return 0f;
+        }
+
+        Vector3 offset = (center - collider.Position).ToVector3();
+        float scale = MathF.Abs(offset.X) + MathF.Abs(offset.Y) + MathF.Abs(offset.Z) + 2f * span;
+        float margin = 1e-4f + 1e-6f * scale;
+        return float.IsFinite(margin) ? margin : 0f;
     }
 
     /// <summary>

@@ -185,6 +185,8 @@ public sealed partial class CartoonWorld
         }
 
         int candidates = _tree.ProxyCount == 0 ? GatherHalfSpaces(lane) : GatherCandidates(lane, SweptBounds(trajectory, (float)horizon));
+        // The cull below and each search's first advancement step bound the shape's change over this same horizon.
+        trajectory.KeepBound(horizon);
         // One bound for the whole horizon: no point of the body gets further than this from where it starts.
         float reach = trajectory.MaxDisplacement(0.0, horizon) + 2f * ContactTolerance;
         float radius = trajectory.Reach;
@@ -203,6 +205,7 @@ public sealed partial class CartoonWorld
             }
 
             var pair = new ColliderPair<FreeTrajectory> { World = this, Trajectory = trajectory, Body = i, Collider = c, Start = t };
+            pair.ProbeMargin = ProbeMargin(c, trajectory.Origin, radius + reach);
             TimeOfImpact.Search(ref pair, horizon, out ToiResult r);
             if (r.Outcome == ToiOutcome.Separated)
             {

@@ -67,6 +67,13 @@ internal interface IToiPair
 
     /// <summary>Sharpens a contact's normal at tau once it is found (near contact, a computed direction is noisy).</summary>
     void Refine(double tau, ref Double3 point, ref Vector3 normal);
+
+    /// <summary>
+    /// A bound (m) on the float round-off of <see cref="Distance"/> anywhere in the search, or 0 when there is none.
+    /// With a bound, an advancement step that reaches the horizon with its motion bound short of the gap by more than
+    /// the contact skin plus this margin ends the search without its probe: the probe could only find the pair apart.
+    /// </summary>
+    float ProbeMargin { get; }
 }
 
 /// <summary>
@@ -129,7 +136,7 @@ internal static class TimeOfImpact
                     return;
                 }
 
-                double touchStep = SafeStep(ref pair, normal, tau, horizon, MathF.Max(d, 0f) + Slack);
+                double touchStep = SafeStep(ref pair, normal, tau, horizon, MathF.Max(d, 0f) + Slack, out _);
                 double next = Math.Min(tau + touchStep, horizon);
                 if (!(next > tau))
                 {
@@ -183,13 +190,23 @@ internal static class TimeOfImpact
                 break;
             }
 
-            double step = SafeStep(ref pair, normal, tau, horizon, d + Slack);
+            double step = SafeStep(ref pair, normal, tau, horizon, d + Slack, out float approach);
             double probe = Math.Min(tau + step, horizon);
             if (!(probe > tau))
             {
                 // No progress is representable: stop here, proved apart up to tau.
                 Stall(ref result, tau, d, point, normal, iterations);
                 return;
+            }
+
+            float margin = pair.ProbeMargin;
+            if (probe >= horizon && margin > 0f && d - approach > Tolerance + margin)
+            {
+                // The separation at the horizon is at least d - approach (the bound holds over the whole step), beyond
+                // the skin by more than the distance's round-off: the probe would find the pair apart and end the
+                // search here, Separated. Skipping it changes nothing but the iteration count.
+                tau = horizon;
+                break;
             }
 
             float dProbe = pair.Distance(probe, out Double3 pProbe, out Vector3 nProbe);
@@ -269,8 +286,11 @@ internal static class TimeOfImpact
         return rate < 0f || (rate <= 1e-6f && pair.ApproachRate(n, tau + 1e-4) < 0f);
     }
 
-    /// <summary>The largest step from <paramref name="tau"/> over which the separation along n cannot shrink by more than <paramref name="gap"/>.</summary>
-    private static double SafeStep<TPair>(ref TPair pair, Vector3 n, double tau, double horizon, float gap)
+    /// <summary>
+    /// The largest step from <paramref name="tau"/> over which the separation along n cannot shrink by more than
+    /// <paramref name="gap"/>, with the motion bound over it (<paramref name="bound"/>; NaN when no step was proved).
+    /// </summary>
+    private static double SafeStep<TPair>(ref TPair pair, Vector3 n, double tau, double horizon, float gap, out float bound)
         where TPair : struct, IToiPair
     {
         double step = horizon - tau;
@@ -279,10 +299,13 @@ internal static class TimeOfImpact
         {
             // Land exactly on an instantaneous change of pose if the motion up to it is safe: the pose after it is
             // then checked by the distance there, not bounded (an interval across it can move anything).
-            if (pair.MaxApproach(n, tau, jump) <= gap)
+            float upToJump = pair.MaxApproach(n, tau, jump);
+            if (upToJump <= gap)
             {
-                double across = pair.MaxApproach(n, tau, horizon);
-                return across <= gap ? step : jump - tau;
+                float across = pair.MaxApproach(n, tau, horizon);
+                bool whole = across <= gap;
+                bound = whole ? across : upToJump;
+                return whole ? step : jump - tau;
             }
 
             step = jump - tau;
@@ -293,6 +316,7 @@ internal static class TimeOfImpact
             float approach = pair.MaxApproach(n, tau, tau + step);
             if (approach <= gap)
             {
+                bound = approach;
                 return step;
             }
 
@@ -300,6 +324,7 @@ internal static class TimeOfImpact
             step *= 0.9 * gap / approach;
         }
 
+        bound = float.NaN;
         return step;
     }
 

@@ -33,6 +33,24 @@ internal struct FreeTrajectory : IBodyTrajectory
     public Vector3 LiftVelocity;
     public Vector3 LiftNormal;
 
+    /// <summary>
+    /// <see cref="ShapeChange"/> over [0, horizon], kept once computed (<see cref="KeepBound"/>): the
+    /// reach cull and every search's first advancement step ask for that interval, and its turn bound (an arc cosine or
+    /// an arc tangent) is the dearest part of a motion bound. The same value the computation gives.
+    /// </summary>
+    private double _boundHorizon;
+    private float _boundShapeChange;
+    private bool _hasBound;
+
+    /// <summary>Computes and keeps the shape-change bound over [0, <paramref name="horizon"/>].</summary>
+    public void KeepBound(double horizon)
+    {
+        _hasBound = false;
+        _boundShapeChange = ShapeChange(0.0, horizon);
+        _boundHorizon = horizon;
+        _hasBound = true;
+    }
+
     public readonly float Reach => BoundingRadius * MathF.Max(1f, MaxStretch);
 
     public readonly double JumpTime
@@ -161,6 +179,11 @@ internal struct FreeTrajectory : IBodyTrajectory
     /// <summary>Bound on the displacement of any point about the centre: radius times (turn times largest scale, plus the stretch change).</summary>
     private readonly float ShapeChange(double t0, double t1)
     {
+        if (_hasBound && t0 == 0.0 && t1 == _boundHorizon)
+        {
+            return _boundShapeChange;
+        }
+
         Vector3 v0 = VelocityAt(t0);
         Vector3 v1 = VelocityAt(t1);
         float speed0 = v0.Length();
