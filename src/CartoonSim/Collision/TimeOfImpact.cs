@@ -200,11 +200,14 @@ internal static class TimeOfImpact
             }
 
             float margin = pair.ProbeMargin;
-            if (probe >= horizon && margin > 0f && d - approach > Tolerance + margin)
+            double poseJump = pair.JumpTime;
+            if (probe >= horizon && margin > 0f && d - approach > Tolerance + margin && !(poseJump >= tau && poseJump < horizon))
             {
                 // The separation at the horizon is at least d - approach (the bound holds over the whole step), beyond
                 // the skin by more than the distance's round-off: the probe would find the pair apart and end the
-                // search here, Separated. Skipping it changes nothing but the iteration count.
+                // search here, Separated. Skipping it changes nothing but the iteration count. Not when the pose jumps
+                // at tau or later: the bound does not cover the jump (the distance at tau may be the pose before it),
+                // and only the probe checks the pose after it.
                 tau = horizon;
                 break;
             }
@@ -288,7 +291,8 @@ internal static class TimeOfImpact
 
     /// <summary>
     /// The largest step from <paramref name="tau"/> over which the separation along n cannot shrink by more than
-    /// <paramref name="gap"/>, with the motion bound over it (<paramref name="bound"/>; NaN when no step was proved).
+    /// <paramref name="gap"/>, with the motion bound over it (<paramref name="bound"/>; NaN when no step was proved or
+    /// the step crosses the pose's jump).
     /// </summary>
     private static double SafeStep<TPair>(ref TPair pair, Vector3 n, double tau, double horizon, float gap, out float bound)
         where TPair : struct, IToiPair
@@ -302,9 +306,11 @@ internal static class TimeOfImpact
             float upToJump = pair.MaxApproach(n, tau, jump);
             if (upToJump <= gap)
             {
+                // (No bound is given for a step across the jump: it does not bound the pose after it, which only the
+                // probe there checks.)
                 float across = pair.MaxApproach(n, tau, horizon);
                 bool whole = across <= gap;
-                bound = whole ? across : upToJump;
+                bound = whole ? float.NaN : upToJump;
                 return whole ? step : jump - tau;
             }
 

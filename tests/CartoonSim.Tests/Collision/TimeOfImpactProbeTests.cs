@@ -24,6 +24,10 @@ public class TimeOfImpactProbeTests
         public float Margin;
         public int Evaluations;
 
+        /// <summary>An instantaneous drop of the gap just after <see cref="Jump"/> (a held axis turning onto the path); none by default.</summary>
+        public double Jump;
+        public double JumpDrop;
+
         public float Distance(double tau, out Double3 point, out Vector3 normal)
         {
             Evaluations++;
@@ -35,19 +39,21 @@ public class TimeOfImpactProbeTests
         public readonly float MaxApproach(Vector3 n, double t0, double t1)
         {
             // The largest drop below the gap at t0 anywhere in [t0, t1]: at t1, or at the vertex if it falls inside.
-            double lowest = Math.Min(Gap(t0), Gap(t1));
+            // Like the free trajectory's bound, it counts the jump only for an interval it lies strictly inside.
+            double lowest = Math.Min(Motion(t0), Motion(t1));
             double vertex = Gravity != 0.0 ? -Speed / Gravity : double.NaN;
             if (vertex > t0 && vertex < t1)
             {
-                lowest = Math.Min(lowest, Gap(vertex));
+                lowest = Math.Min(lowest, Motion(vertex));
             }
 
-            return (float)(Math.Max(0.0, Gap(t0) - lowest) * 1.0001 + 1e-7);
+            double jump = t0 < Jump && Jump < t1 ? JumpDrop : 0.0;
+            return (float)((Math.Max(0.0, Motion(t0) - lowest) + jump) * 1.0001 + 1e-7);
         }
 
         public readonly float ApproachRate(Vector3 n, double tau) => (float)(Speed + Gravity * tau);
 
-        public readonly double JumpTime => double.PositiveInfinity;
+        public readonly double JumpTime => JumpDrop > 0.0 ? Jump : double.PositiveInfinity;
 
         public readonly void Refine(double tau, ref Double3 point, ref Vector3 normal)
         {
@@ -55,7 +61,9 @@ public class TimeOfImpactProbeTests
 
         public readonly float ProbeMargin => Margin;
 
-        private readonly double Gap(double t) => Height + Speed * t + 0.5 * Gravity * t * t;
+        private readonly double Motion(double t) => Height + Speed * t + 0.5 * Gravity * t * t;
+
+        private readonly double Gap(double t) => Motion(t) - (JumpDrop > 0.0 && t > Jump ? JumpDrop : 0.0);
     }
 
     [Test]
@@ -85,6 +93,18 @@ public class TimeOfImpactProbeTests
         TimeOfImpact.Search(ref pair, Horizon, out ToiResult r);
         Assert.That(r.Outcome, Is.EqualTo(ToiOutcome.Separated));
         Assert.That(pair.Evaluations, Is.EqualTo(2));
+    }
+
+    [Test]
+    public void Search_FindsTheContact_WhenThePoseJumpsIntoThePlaneAfterTheStepLandsOnTheJump()
+    {
+        // Gap 0.5 m, still, until the pose jumps at 1 ms and drops it by 0.6 m (0.1 m inside). The first step lands on
+        // the jump (the distance there is still the pose before it); from there the bound, which cannot see the jump,
+        // is 0 over the rest of the horizon: only the probe at the horizon finds the overlap, and it must be evaluated.
+        var pair = new ParabolaPair { Height = 0.5, Jump = 1e-3, JumpDrop = 0.6, Margin = 1e-4f };
+        TimeOfImpact.Search(ref pair, 0.03, out ToiResult r);
+        Assert.That(r.Outcome, Is.EqualTo(ToiOutcome.Hit));
+        Assert.That(r.Time, Is.EqualTo(1e-3).Within(1e-9));
     }
 
     [Test]
