@@ -107,18 +107,24 @@ public sealed partial class CartoonWorld
     }
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private bool AllClear512(int i, double end)
+    private bool AllClear512(int i, double end) => AllClear512(ref MemoryMarshal.GetArrayDataReference(_clearUntil), i, end);
+
+    /// <summary>Whether the 16 clearances from <paramref name="i"/> in the array at <paramref name="clear"/> all reach <paramref name="end"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static bool AllClear512(ref double clear, int i, double end)
     {
-        ref double clear = ref MemoryMarshal.GetArrayDataReference(_clearUntil);
         Vector512<double> e = Vector512.Create(end);
         return Vector512.GreaterThanOrEqualAll(Vector512.LoadUnsafe(ref clear, (nuint)i), e) &&
                Vector512.GreaterThanOrEqualAll(Vector512.LoadUnsafe(ref clear, (nuint)i + 8), e);
     }
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private bool AllClear256(int i, double end)
+    private bool AllClear256(int i, double end) => AllClear256(ref MemoryMarshal.GetArrayDataReference(_clearUntil), i, end);
+
+    /// <summary>Whether the 8 clearances from <paramref name="i"/> in the array at <paramref name="clear"/> all reach <paramref name="end"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static bool AllClear256(ref double clear, int i, double end)
     {
-        ref double clear = ref MemoryMarshal.GetArrayDataReference(_clearUntil);
         Vector256<double> e = Vector256.Create(end);
         return Vector256.GreaterThanOrEqualAll(Vector256.LoadUnsafe(ref clear, (nuint)i), e) &&
                Vector256.GreaterThanOrEqualAll(Vector256.LoadUnsafe(ref clear, (nuint)i + 4), e);
@@ -146,11 +152,21 @@ public sealed partial class CartoonWorld
     private void CapturePrevious(int first, int count)
     {
         Debug.Assert(first >= 0 && first + count <= _bodyHighWater, "capture inside the bodies");
-        ref PoseSample previous = ref MemoryMarshal.GetArrayDataReference(_previous);
-        ref double cx = ref MemoryMarshal.GetArrayDataReference(_cx), cy = ref MemoryMarshal.GetArrayDataReference(_cy), cz = ref MemoryMarshal.GetArrayDataReference(_cz);
-        ref float qx = ref MemoryMarshal.GetArrayDataReference(_qx), qy = ref MemoryMarshal.GetArrayDataReference(_qy);
-        ref float qz = ref MemoryMarshal.GetArrayDataReference(_qz), qw = ref MemoryMarshal.GetArrayDataReference(_qw);
-        ref float stretch = ref MemoryMarshal.GetArrayDataReference(_stretch);
+        CapturePrevious(
+            ref MemoryMarshal.GetArrayDataReference(_previous), first, count,
+            ref MemoryMarshal.GetArrayDataReference(_cx), ref MemoryMarshal.GetArrayDataReference(_cy), ref MemoryMarshal.GetArrayDataReference(_cz),
+            ref MemoryMarshal.GetArrayDataReference(_qx), ref MemoryMarshal.GetArrayDataReference(_qy), ref MemoryMarshal.GetArrayDataReference(_qz), ref MemoryMarshal.GetArrayDataReference(_qw),
+            ref MemoryMarshal.GetArrayDataReference(_stretch));
+    }
+
+    /// <summary>
+    /// <see cref="CapturePrevious(int, int)"/> from the arrays' first elements, which the passes take once before their
+    /// loop (read from the world's fields inside it, every block would load them again: a store to an array may, as
+    /// far as the JIT knows, change a field).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void CapturePrevious(ref PoseSample previous, int first, int count, ref double cx, ref double cy, ref double cz, ref float qx, ref float qy, ref float qz, ref float qw, ref float stretch)
+    {
         for (int b = first; b < first + count; b++)
         {
             ref PoseSample p = ref Unsafe.Add(ref previous, b);
@@ -162,7 +178,7 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// <see cref="CapturePrevious"/> for the 16 bodies from <paramref name="first"/> with AVX-512 permutes: the
+    /// <see cref="CapturePrevious(int, int)"/> for the 16 bodies from <paramref name="first"/> with AVX-512 permutes: the
     /// structure-of-arrays state is transposed into 16 <see cref="PoseSample"/> records (768 bytes, 12 full stores).
     /// Each record is three 16-byte chunks: A = (cx, cy), B = (cz, qx, qy), C = (qz, qw, stretch, mode 0 + padding 0);
     /// four records are the 12 chunks A0 B0 C0 A1 | B1 C1 A2 B2 | C2 A3 B3 C3, built from a vector of the four A
@@ -171,21 +187,39 @@ public sealed partial class CartoonWorld
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private void CapturePrevious512(int first)
     {
+        Debug.Assert(first >= 0 && first + 16 <= _bodyHighWater, "capture inside the bodies");
+        CapturePrevious512(
+            ref MemoryMarshal.GetArrayDataReference(_previous), first,
+            ref MemoryMarshal.GetArrayDataReference(_cx), ref MemoryMarshal.GetArrayDataReference(_cy), ref MemoryMarshal.GetArrayDataReference(_cz),
+            ref MemoryMarshal.GetArrayDataReference(_qx), ref MemoryMarshal.GetArrayDataReference(_qy), ref MemoryMarshal.GetArrayDataReference(_qz), ref MemoryMarshal.GetArrayDataReference(_qw),
+            ref MemoryMarshal.GetArrayDataReference(_stretch));
+    }
+
+    /// <summary><see cref="CapturePrevious512(int)"/> from the arrays' first elements (see <see cref="CapturePrevious(ref PoseSample, int, int, ref double, ref double, ref double, ref float, ref float, ref float, ref float, ref float)"/>).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void CapturePrevious512(ref PoseSample previous, int first, ref double cx, ref double cy, ref double cz, ref float qxr, ref float qyr, ref float qzr, ref float qwr, ref float str)
+    {
         if (!Avx512F.IsSupported || !PoseSampleLayout)
         {
-            CapturePrevious(first, 16);
+            CapturePrevious(ref previous, first, 16, ref cx, ref cy, ref cz, ref qxr, ref qyr, ref qzr, ref qwr, ref str);
             return;
         }
 
-        Debug.Assert(first >= 0 && first + 16 <= _bodyHighWater, "capture inside the bodies");
+        nuint at = (nuint)first;
+        CapturePrevious512(ref previous, first, ref cx, ref cy, ref cz, Vector512.LoadUnsafe(ref qxr, at), Vector512.LoadUnsafe(ref qyr, at), Vector512.LoadUnsafe(ref qzr, at), Vector512.LoadUnsafe(ref qwr, at), Vector512.LoadUnsafe(ref str, at));
+    }
+
+    /// <summary>
+    /// <see cref="CapturePrevious512(int)"/> with the orientation and stretch of the 16 bodies already loaded (the free
+    /// pass reads them once for the capture and the step).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void CapturePrevious512(ref PoseSample previous, int first, ref double cx, ref double cy, ref double cz, Vector512<float> qx, Vector512<float> qy, Vector512<float> qz, Vector512<float> qw, Vector512<float> stretch)
+    {
+        Debug.Assert(Avx512F.IsSupported && PoseSampleLayout, "the caller checked the vector capture applies");
         nuint lo = (nuint)first, hi = lo + 8;
-        ref double dst = ref Unsafe.As<PoseSample, double>(ref Unsafe.Add(ref MemoryMarshal.GetArrayDataReference(_previous), first));
-        ref double cx = ref MemoryMarshal.GetArrayDataReference(_cx), cy = ref MemoryMarshal.GetArrayDataReference(_cy), cz = ref MemoryMarshal.GetArrayDataReference(_cz);
-        Vector512<float> qx = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qx), lo);
-        Vector512<float> qy = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qy), lo);
-        Vector512<float> qz = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qz), lo);
-        Vector512<float> qw = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_qw), lo);
-        Vector512<uint> st = Vector512.LoadUnsafe(ref MemoryMarshal.GetArrayDataReference(_stretch), lo).AsUInt32();
+        ref double dst = ref Unsafe.As<PoseSample, double>(ref Unsafe.Add(ref previous, first));
+        Vector512<uint> st = stretch.AsUInt32();
 
         // (qx, qy) and (qz, qw) of bodies 0-7 and 8-15 as one qword per body; stretch zero-extended (mode 0, padding 0).
         Vector512<int> low8 = Vector512.Create(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
@@ -240,16 +274,31 @@ public sealed partial class CartoonWorld
         ref float qzr = ref MemoryMarshal.GetArrayDataReference(_qz), qwr = ref MemoryMarshal.GetArrayDataReference(_qw);
         ref float sg = ref MemoryMarshal.GetArrayDataReference(_sign), st = ref MemoryMarshal.GetArrayDataReference(_stretch);
         ref float smax = ref MemoryMarshal.GetArrayDataReference(_maxStretch), kstr = ref MemoryMarshal.GetArrayDataReference(_stretchRate);
+        ref PoseSample previous = ref MemoryMarshal.GetArrayDataReference(_previous);
         float gxs = _gravity.X, gys = _gravity.Y, gzs = _gravity.Z;
         Vector512<float> gx = Vector512.Create(gxs), gy = Vector512.Create(gys), gz = Vector512.Create(gzs);
         Vector512<float> one = Vector512.Create(1f);
         Vector512<double> timeV = Vector512.Create(time);
         float gg = (gxs * gxs) + (gys * gys) + (gzs * gzs);
+        ref double clear = ref MemoryMarshal.GetArrayDataReference(_clearUntil);
         int i = first;
-        for (; last - i >= 16 && AllClear512(i, time); i += 16)
+        for (; last - i >= 16 && AllClear512(ref clear, i, time); i += 16)
         {
-            CapturePrevious512(i);
+            Debug.Assert(i + 16 <= _bodyHighWater, "capture inside the bodies");
             nuint lo = (nuint)i, hi = lo + 8;
+            // The orientation, forward sign and stretch at the step start, read once for the capture and the step.
+            Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
+            Vector512<float> pz = Vector512.LoadUnsafe(ref qzr, lo), pw = Vector512.LoadUnsafe(ref qwr, lo);
+            Vector512<float> sign = Vector512.LoadUnsafe(ref sg, lo);
+            if (Avx512F.IsSupported && PoseSampleLayout)
+            {
+                CapturePrevious512(ref previous, i, ref cx, ref cy, ref cz, px, py, pz, pw, Vector512.LoadUnsafe(ref st, lo));
+            }
+            else
+            {
+                CapturePrevious(ref previous, i, 16, ref cx, ref cy, ref cz, ref qxr, ref qyr, ref qzr, ref qwr, ref st);
+            }
+
             // Ballistic segment: local time in double then float; the centre is the origin (double) plus a float offset.
             Vector512<float> t = Vector512.Narrow(timeV - Vector512.LoadUnsafe(ref ot, lo), timeV - Vector512.LoadUnsafe(ref ot, hi));
             Vector512<float> v0x = Vector512.LoadUnsafe(ref ovx, lo), v0y = Vector512.LoadUnsafe(ref ovy, lo), v0z = Vector512.LoadUnsafe(ref ovz, lo);
@@ -279,9 +328,6 @@ public sealed partial class CartoonWorld
             uint scalarLanes = gg > 0f ? AlongPathLanes512(fx, fy, fz, wx, wy, wz, _gravity, gg) : 0u;
 
             // Align with the new velocity: the minimal rotation of the principal axis onto it (Alignment.Align).
-            Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
-            Vector512<float> pz = Vector512.LoadUnsafe(ref qzr, lo), pw = Vector512.LoadUnsafe(ref qwr, lo);
-            Vector512<float> sign = Vector512.LoadUnsafe(ref sg, lo);
             Vector512<float> nx = px, ny = py, nz = pz, nw = pw, ns = sign;
             Align512(ref nx, ref ny, ref nz, ref nw, ref ns, wx, wy, wz, speedSq, speed);
             nx.StoreUnsafe(ref qxr, lo);
@@ -311,9 +357,9 @@ public sealed partial class CartoonWorld
                 Vector512.ConditionalSelect(high, Vector512.LoadUnsafe(ref cz, hi), Vector512.LoadUnsafe(ref oz, hi)).StoreUnsafe(ref oz, hi);
                 Vector512.ConditionalSelect(low, timeV, Vector512.LoadUnsafe(ref ot, lo)).StoreUnsafe(ref ot, lo);
                 Vector512.ConditionalSelect(high, timeV, Vector512.LoadUnsafe(ref ot, hi)).StoreUnsafe(ref ot, hi);
-                Vector512.ConditionalSelect(rebase, Vector512.LoadUnsafe(ref vx, lo), Vector512.LoadUnsafe(ref ovx, lo)).StoreUnsafe(ref ovx, lo);
-                Vector512.ConditionalSelect(rebase, Vector512.LoadUnsafe(ref vy, lo), Vector512.LoadUnsafe(ref ovy, lo)).StoreUnsafe(ref ovy, lo);
-                Vector512.ConditionalSelect(rebase, Vector512.LoadUnsafe(ref vz, lo), Vector512.LoadUnsafe(ref ovz, lo)).StoreUnsafe(ref ovz, lo);
+                Vector512.ConditionalSelect(rebase, wx, v0x).StoreUnsafe(ref ovx, lo);
+                Vector512.ConditionalSelect(rebase, wy, v0y).StoreUnsafe(ref ovy, lo);
+                Vector512.ConditionalSelect(rebase, wz, v0z).StoreUnsafe(ref ovz, lo);
             }
 
             // Last, so that no vector is live across the call (the call would spill every one of them).
@@ -338,16 +384,18 @@ public sealed partial class CartoonWorld
         ref float qzr = ref MemoryMarshal.GetArrayDataReference(_qz), qwr = ref MemoryMarshal.GetArrayDataReference(_qw);
         ref float sg = ref MemoryMarshal.GetArrayDataReference(_sign), st = ref MemoryMarshal.GetArrayDataReference(_stretch);
         ref float smax = ref MemoryMarshal.GetArrayDataReference(_maxStretch), kstr = ref MemoryMarshal.GetArrayDataReference(_stretchRate);
+        ref PoseSample previous = ref MemoryMarshal.GetArrayDataReference(_previous);
         float gxs = _gravity.X, gys = _gravity.Y, gzs = _gravity.Z;
         Vector256<float> gx = Vector256.Create(gxs), gy = Vector256.Create(gys), gz = Vector256.Create(gzs);
         Vector256<float> one = Vector256.Create(1f), two = Vector256.Create(2f);
         Vector256<float> signBit = Vector256.Create(-0f);
         Vector256<double> timeV = Vector256.Create(time);
         float gg = (gxs * gxs) + (gys * gys) + (gzs * gzs);
+        ref double clear = ref MemoryMarshal.GetArrayDataReference(_clearUntil);
         int i = first;
-        for (; last - i >= 8 && AllClear256(i, time); i += 8)
+        for (; last - i >= 8 && AllClear256(ref clear, i, time); i += 8)
         {
-            CapturePrevious(i, 8);
+            CapturePrevious(ref previous, i, 8, ref cx, ref cy, ref cz, ref qxr, ref qyr, ref qzr, ref qwr, ref st);
             nuint lo = (nuint)i, hi = lo + 4;
             Vector256<float> t = Vector256.Narrow(timeV - Vector256.LoadUnsafe(ref ot, lo), timeV - Vector256.LoadUnsafe(ref ot, hi));
             Vector256<float> v0x = Vector256.LoadUnsafe(ref ovx, lo), v0y = Vector256.LoadUnsafe(ref ovy, lo), v0z = Vector256.LoadUnsafe(ref ovz, lo);
@@ -406,9 +454,9 @@ public sealed partial class CartoonWorld
                 Vector256.ConditionalSelect(high, Vector256.LoadUnsafe(ref cz, hi), Vector256.LoadUnsafe(ref oz, hi)).StoreUnsafe(ref oz, hi);
                 Vector256.ConditionalSelect(low, timeV, Vector256.LoadUnsafe(ref ot, lo)).StoreUnsafe(ref ot, lo);
                 Vector256.ConditionalSelect(high, timeV, Vector256.LoadUnsafe(ref ot, hi)).StoreUnsafe(ref ot, hi);
-                Vector256.ConditionalSelect(rebase, Vector256.LoadUnsafe(ref vx, lo), Vector256.LoadUnsafe(ref ovx, lo)).StoreUnsafe(ref ovx, lo);
-                Vector256.ConditionalSelect(rebase, Vector256.LoadUnsafe(ref vy, lo), Vector256.LoadUnsafe(ref ovy, lo)).StoreUnsafe(ref ovy, lo);
-                Vector256.ConditionalSelect(rebase, Vector256.LoadUnsafe(ref vz, lo), Vector256.LoadUnsafe(ref ovz, lo)).StoreUnsafe(ref ovz, lo);
+                Vector256.ConditionalSelect(rebase, wx, v0x).StoreUnsafe(ref ovx, lo);
+                Vector256.ConditionalSelect(rebase, wy, v0y).StoreUnsafe(ref ovy, lo);
+                Vector256.ConditionalSelect(rebase, wz, v0z).StoreUnsafe(ref ovz, lo);
             }
 
             // Last, so that no vector is live across the call (the call would spill every one of them).
@@ -517,19 +565,19 @@ public sealed partial class CartoonWorld
     /// <see cref="Alignment.SteepSpeed"/>) and ends inside its window (speed along gravity under the window, which is
     /// never above SteepSpeed). Both steep tests keep a margin (1.5 × SteepSpeed and 1e-5 of the speed), so a lane the
     /// scalar rule treats as steep is never missed whatever the round-off; lanes taken by the margin only cost a
-    /// scalar call that gives the same result.
+    /// scalar call that gives the same result. No division: see <see cref="ApexLanes512"/> and the steep test's
+    /// multiplication by 1/gg (one rounding more in the along part, far inside the margin).
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     internal static uint AlongPathLanes512(Vector512<float> fx, Vector512<float> fy, Vector512<float> fz, Vector512<float> tx, Vector512<float> ty, Vector512<float> tz, Vector3 g, float gg)
     {
         Vector512<float> gx = Vector512.Create(g.X), gy = Vector512.Create(g.Y), gz = Vector512.Create(g.Z), ggV = Vector512.Create(gg);
         Vector512<float> along = ((fx * gx) + (fy * gy)) + (fz * gz);
-        Vector512<float> span = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz)) / ggV;
-        Vector512<float> apex = (along ^ Vector512.Create(-0f)) / ggV;
-        Vector512<float> lanes = Vector512.GreaterThan(apex, Vector512<float>.Zero) & Vector512.LessThanOrEqual(apex, span);
+        Vector512<float> change = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz));
+        Vector512<float> lanes = ApexLanes512(along ^ Vector512.Create(-0f), change, gg);
         // Steep: |from across g|² < (1.5 S)² + 1e-10 |from|², with S² = gg / MaxApexTurnRate².
         Vector512<float> reach = Vector512.Create(gg * (2.25f / (Alignment.MaxApexTurnRate * Alignment.MaxApexTurnRate)));
-        Vector512<float> c = along / ggV;
+        Vector512<float> c = along * Vector512.Create(1f / gg);
         Vector512<float> ax = fx - (gx * c), ay = fy - (gy * c), az = fz - (gz * c);
         Vector512<float> margin = Vector512.Create(1e-10f);
         Vector512<float> steep = Vector512.LessThan(((ax * ax) + (ay * ay)) + (az * az), reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz))));
@@ -545,17 +593,49 @@ public sealed partial class CartoonWorld
     {
         Vector256<float> gx = Vector256.Create(g.X), gy = Vector256.Create(g.Y), gz = Vector256.Create(g.Z), ggV = Vector256.Create(gg);
         Vector256<float> along = ((fx * gx) + (fy * gy)) + (fz * gz);
-        Vector256<float> span = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz)) / ggV;
-        Vector256<float> apex = (along ^ Vector256.Create(-0f)) / ggV;
-        Vector256<float> lanes = Vector256.GreaterThan(apex, Vector256<float>.Zero) & Vector256.LessThanOrEqual(apex, span);
+        Vector256<float> change = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz));
+        Vector256<float> lanes = ApexLanes256(along ^ Vector256.Create(-0f), change, gg);
         Vector256<float> reach = Vector256.Create(gg * (2.25f / (Alignment.MaxApexTurnRate * Alignment.MaxApexTurnRate)));
-        Vector256<float> c = along / ggV;
+        Vector256<float> c = along * Vector256.Create(1f / gg);
         Vector256<float> ax = fx - (gx * c), ay = fy - (gy * c), az = fz - (gz * c);
         Vector256<float> margin = Vector256.Create(1e-10f);
         Vector256<float> steep = Vector256.LessThan(((ax * ax) + (ay * ay)) + (az * az), reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz))));
         Vector256<float> alongTo = ((tx * gx) + (ty * gy)) + (tz * gz);
         Vector256<float> inside = Vector256.LessThan(alongTo * alongTo, ggV * (reach + (margin * (((tx * tx) + (ty * ty)) + (tz * tz)))));
         return (lanes | (steep & inside)).ExtractMostSignificantBits();
+    }
+
+    /// <summary>1 - 2^-20: the relative margin of <see cref="ApexLanes512"/>'s comparison.</summary>
+    private const float ApexMargin = 1f - (1f / 1048576f);
+
+    /// <summary>
+    /// A superset of the lanes where <see cref="Alignment.AlignAlongPath"/> takes the apex (<c>apex &gt; 0 &amp;&amp;
+    /// apex &lt;= span</c> with apex = fl(<paramref name="rise"/> / gg) and span = fl(<paramref name="change"/> / gg),
+    /// the same numerators), without the two divisions. gg &gt; 0 keeps signs and order: apex &gt; 0 needs rise &gt; 0,
+    /// and rise &lt;= change gives apex &lt;= span (rounding is monotone). The quotients of a rise &gt; change can
+    /// still round to one float F: F normal means change &gt;= rise (1 - 1.2e-7), taken by the margin 2^-20 (whose
+    /// own rounding is 6e-8 of it); F subnormal or zero means rise &lt; gg 2^-126, taken with rise &lt; gg 2^-100
+    /// (and rise &lt; 2^-100, where the product rise x margin might round to rise itself); F infinite means change
+    /// &gt;= gg FLT_MAX, taken with change &gt;= gg 2^126 (an infinite bound when gg &gt;= 4, where no finite change
+    /// gets there). NaNs fail every comparison, as in the scalar test; gg at or below
+    /// <see cref="Alignment.MinGravitySquared"/> (no apex rule at all) may flag lanes, which the scalar code redoes
+    /// to the same result.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static Vector512<float> ApexLanes512(Vector512<float> rise, Vector512<float> change, float gg)
+    {
+        Vector512<float> tiny = Vector512.Create(MathF.Max(gg * 7.888609e-31f, 7.888609e-31f)), huge = Vector512.Create(gg * 8.507059e37f);
+        Vector512<float> near = Vector512.LessThanOrEqual(rise * Vector512.Create(ApexMargin), change) | Vector512.LessThan(rise, tiny) | Vector512.GreaterThanOrEqual(change, huge);
+        return Vector512.GreaterThan(rise, Vector512<float>.Zero) & near;
+    }
+
+    /// <summary><see cref="ApexLanes512"/> at 8 lanes (the same operations).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static Vector256<float> ApexLanes256(Vector256<float> rise, Vector256<float> change, float gg)
+    {
+        Vector256<float> tiny = Vector256.Create(MathF.Max(gg * 7.888609e-31f, 7.888609e-31f)), huge = Vector256.Create(gg * 8.507059e37f);
+        Vector256<float> near = Vector256.LessThanOrEqual(rise * Vector256.Create(ApexMargin), change) | Vector256.LessThan(rise, tiny) | Vector256.GreaterThanOrEqual(change, huge);
+        return Vector256.GreaterThan(rise, Vector256<float>.Zero) & near;
     }
 
     /// <summary>

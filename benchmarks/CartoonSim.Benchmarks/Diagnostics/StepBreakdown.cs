@@ -17,7 +17,7 @@ namespace CartoonSim.Benchmarks.Diagnostics;
 /// <summary>
 /// Not a benchmark: a Stopwatch breakdown of where Step spends its time (scene ablations and the hot internal
 /// functions on their own), a drift check of every steady workload, and a plain stepping loop for an external
-/// profiler. Run with <c>-- --diagnose</c> or <c>-- --loop box|floor|free SECONDS [N]</c>.
+/// profiler. Run with <c>-- --diagnose</c> or <c>-- --loop box|floor|free|flight|flight-floor SECONDS [N]</c> (flight: the free-flight benchmark's restarts).
 /// </summary>
 public static class StepBreakdown
 {
@@ -59,6 +59,11 @@ public static class StepBreakdown
     /// </summary>
     public static int Loop(string scene, double seconds, int n)
     {
+        if (scene is "flight" or "flight-floor")
+        {
+            return FlightLoop(scene == "flight-floor", seconds, n);
+        }
+
         CartoonWorld world = scene switch
         {
             "box" => BenchScenes.BallInBox(n, 2, 1f, halfSize: BenchScenes.FairBoxHalfSize(n)).CreateWorld().World,
@@ -230,5 +235,84 @@ public static class StepBreakdown
                 jitter.Step(BenchSizes.Dt, multiThread: false);
             }
         }
+    }
+
+    /// <summary>
+    /// The free-flight benchmark's schedule for a profiler: every <see cref="FreeFlightBenchmarks.StepsPerIteration"/>
+    /// steps the bodies are thrown again from their start (as its iteration setup does), CartoonSim's world or, with
+    /// <paramref name="floor"/>, the SoA floor kernel; prints ns/body over the timed steps only.
+    /// </summary>
+    private static int FlightLoop(bool floor, double seconds, int n)
+    {
+        SceneDef scene = BenchScenes.FreeFlight(n, 1);
+        var kernel = floor ? new Floor.FreeFlightSoA(scene) : null;
+        CartoonWorld? world = floor ? null : scene.CreateWorld().World;
+        var bodies = new BodyId[n];
+        world?.CopyBodies(bodies);
+        var clock = new Stopwatch();
+        long steps = 0;
+        var perIteration = new List<double>();
+        while (clock.Elapsed.TotalSeconds < seconds)
+        {
+            if (kernel is not null)
+            {
+                kernel.Restart();
+                kernel.Step(BenchSizes.Dt);
+            }
+            else
+            {
+                for (int k = 0; k < n; k++)
+                {
+                    world!.SetPosition(bodies[k], scene.Bodies[k].Position);
+                    world.SetVelocity(bodies[k], scene.Bodies[k].Velocity);
+                }
+
+                world!.Step(BenchSizes.Dt);
+            }
+
+            clock.Start();
+            long cpu = ThreadCpuNanoseconds();
+            for (int s = 0; s < FreeFlightBenchmarks.StepsPerIteration; s++)
+            {
+                if (kernel is not null)
+                {
+                    kernel.Step(BenchSizes.Dt);
+                }
+                else
+                {
+                    world!.Step(BenchSizes.Dt);
+                }
+            }
+
+            perIteration.Add((ThreadCpuNanoseconds() - cpu) / (double)FreeFlightBenchmarks.StepsPerIteration / n);
+            clock.Stop();
+            steps += FreeFlightBenchmarks.StepsPerIteration;
+        }
+
+        perIteration.Sort();
+        // Thread CPU time counts only while this thread runs, so other jobs on a loaded machine inflate it much less than the
+        // wall clock; the minimum over iterations is the one least disturbed (caches shared with other jobs still are).
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{(floor ? "flight-floor" : "flight")} N={n}: {steps} steps, wall {clock.Elapsed.TotalMilliseconds * 1e6 / steps / n:0.00} ns/body, thread CPU min {perIteration[0]:0.00} / median {perIteration[perIteration.Count / 2]:0.00} ns/body"));
+        return 0;
+    }
+
+    /// <summary>CPU time (ns) the calling thread has used (clock_gettime(CLOCK_THREAD_CPUTIME_ID) on Linux; elsewhere the process's).</summary>
+    private static long ThreadCpuNanoseconds()
+    {
+        if (OperatingSystem.IsLinux() && ClockGetTime(3, out TimeSpec t) == 0)
+        {
+            return (t.Seconds * 1_000_000_000L) + t.Nanoseconds;
+        }
+
+        return Process.GetCurrentProcess().TotalProcessorTime.Ticks * 100L;
+    }
+
+    [System.Runtime.InteropServices.DllImport("libc", EntryPoint = "clock_gettime")]
+    private static extern int ClockGetTime(int clock, out TimeSpec time);
+
+    private struct TimeSpec
+    {
+        public long Seconds;
+        public long Nanoseconds;
     }
 }
