@@ -210,8 +210,7 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// <see cref="CapturePrevious512(int)"/> with the orientation and stretch of the 16 bodies already loaded (the free
-    /// pass reads them once for the capture and the step).
+    /// <see cref="CapturePrevious512(int)"/> with the orientation and stretch of the 16 bodies loaded.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private static void CapturePrevious512(ref PoseSample previous, int first, ref double cx, ref double cy, ref double cz, Vector512<float> qx, Vector512<float> qy, Vector512<float> qz, Vector512<float> qw, Vector512<float> stretch)
@@ -285,20 +284,10 @@ public sealed partial class CartoonWorld
         for (; last - i >= 16 && AllClear512(ref clear, i, time); i += 16)
         {
             Debug.Assert(i + 16 <= _bodyHighWater, "capture inside the bodies");
+            // (The capture loads the orientation and stretch itself, and the step below again: holding them across
+            // the capture's permutes would spill vector registers, which costs stores, the loop's tightest resource.)
+            CapturePrevious512(ref previous, i, ref cx, ref cy, ref cz, ref qxr, ref qyr, ref qzr, ref qwr, ref st);
             nuint lo = (nuint)i, hi = lo + 8;
-            // The orientation, forward sign and stretch at the step start, read once for the capture and the step.
-            Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
-            Vector512<float> pz = Vector512.LoadUnsafe(ref qzr, lo), pw = Vector512.LoadUnsafe(ref qwr, lo);
-            Vector512<float> sign = Vector512.LoadUnsafe(ref sg, lo);
-            if (Avx512F.IsSupported && PoseSampleLayout)
-            {
-                CapturePrevious512(ref previous, i, ref cx, ref cy, ref cz, px, py, pz, pw, Vector512.LoadUnsafe(ref st, lo));
-            }
-            else
-            {
-                CapturePrevious(ref previous, i, 16, ref cx, ref cy, ref cz, ref qxr, ref qyr, ref qzr, ref qwr, ref st);
-            }
-
             // Ballistic segment: local time in double then float; the centre is the origin (double) plus a float offset.
             Vector512<float> t = Vector512.Narrow(timeV - Vector512.LoadUnsafe(ref ot, lo), timeV - Vector512.LoadUnsafe(ref ot, hi));
             Vector512<float> v0x = Vector512.LoadUnsafe(ref ovx, lo), v0y = Vector512.LoadUnsafe(ref ovy, lo), v0z = Vector512.LoadUnsafe(ref ovz, lo);
@@ -328,6 +317,9 @@ public sealed partial class CartoonWorld
             uint scalarLanes = gg > 0f ? AlongPathLanes512(fx, fy, fz, wx, wy, wz, _gravity, gg) : 0u;
 
             // Align with the new velocity: the minimal rotation of the principal axis onto it (Alignment.Align).
+            Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
+            Vector512<float> pz = Vector512.LoadUnsafe(ref qzr, lo), pw = Vector512.LoadUnsafe(ref qwr, lo);
+            Vector512<float> sign = Vector512.LoadUnsafe(ref sg, lo);
             Vector512<float> nx = px, ny = py, nz = pz, nw = pw, ns = sign;
             Align512(ref nx, ref ny, ref nz, ref nw, ref ns, wx, wy, wz, speedSq, speed);
             nx.StoreUnsafe(ref qxr, lo);
