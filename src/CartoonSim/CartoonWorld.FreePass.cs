@@ -20,7 +20,7 @@ namespace CartoonSim;
 /// sits in its run, never on its results. The hold speed, the forward-sign flip and the segment re-base are lane
 /// masks; the rare branches the vectors do not follow (<see cref="Alignment.AlignAlongPath"/>: a path through its apex
 /// within the step, a steep path near its apex) are redone by the scalar code for the lanes that may take them
-/// (<see cref="AlongPathLanes512"/>). The pose at the
+/// (<see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/>). The pose at the
 /// step start is captured into <c>_previous</c> in the same pass (transposed with AVX-512 permutes, or per body).
 /// </summary>
 public sealed partial class CartoonWorld
@@ -279,6 +279,8 @@ public sealed partial class CartoonWorld
         Vector512<float> one = Vector512.Create(1f);
         Vector512<double> timeV = Vector512.Create(time);
         float gg = (gxs * gxs) + (gys * gys) + (gzs * gzs);
+        bool pathRules = gg > 0f;
+        var path = new PathGravity512(_gravity, gg);
         ref double clear = ref MemoryMarshal.GetArrayDataReference(_clearUntil);
         int i = first;
         for (; last - i >= 16 && AllClear512(ref clear, i, time); i += 16)
@@ -314,7 +316,7 @@ public sealed partial class CartoonWorld
 
             // Alignment along the path: lanes through their apex in the step, or steep and near it, are redone by the scalar code.
             Vector512<float> fx = Vector512.LoadUnsafe(ref vx, lo), fy = Vector512.LoadUnsafe(ref vy, lo), fz = Vector512.LoadUnsafe(ref vz, lo);
-            uint scalarLanes = gg > 0f ? AlongPathLanes512(fx, fy, fz, wx, wy, wz, _gravity, gg) : 0u;
+            uint scalarLanes = pathRules ? AlongPathLanes512(fx, fy, fz, wx, wy, wz, path) : 0u;
 
             // Align with the new velocity: the minimal rotation of the principal axis onto it (Alignment.Align).
             Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
@@ -383,6 +385,8 @@ public sealed partial class CartoonWorld
         Vector256<float> signBit = Vector256.Create(-0f);
         Vector256<double> timeV = Vector256.Create(time);
         float gg = (gxs * gxs) + (gys * gys) + (gzs * gzs);
+        bool pathRules = gg > 0f;
+        var path = new PathGravity256(_gravity, gg);
         ref double clear = ref MemoryMarshal.GetArrayDataReference(_clearUntil);
         int i = first;
         for (; last - i >= 8 && AllClear256(ref clear, i, time); i += 8)
@@ -412,7 +416,7 @@ public sealed partial class CartoonWorld
             (((k * Vector256.LoadUnsafe(ref smax, lo)) + one) / (k + one)).StoreUnsafe(ref st, lo);
 
             Vector256<float> fx = Vector256.LoadUnsafe(ref vx, lo), fy = Vector256.LoadUnsafe(ref vy, lo), fz = Vector256.LoadUnsafe(ref vz, lo);
-            uint scalarLanes = gg > 0f ? AlongPathLanes256(fx, fy, fz, wx, wy, wz, _gravity, gg) : 0u;
+            uint scalarLanes = pathRules ? AlongPathLanes256(fx, fy, fz, wx, wy, wz, path) : 0u;
 
             Vector256<float> px = Vector256.LoadUnsafe(ref qxr, lo), py = Vector256.LoadUnsafe(ref qyr, lo);
             Vector256<float> pz = Vector256.LoadUnsafe(ref qzr, lo), pw = Vector256.LoadUnsafe(ref qwr, lo);
@@ -557,19 +561,46 @@ public sealed partial class CartoonWorld
     /// <see cref="Alignment.SteepSpeed"/>) and ends inside its window (speed along gravity under the window, which is
     /// never above SteepSpeed). Both steep tests keep a margin (1.5 × SteepSpeed and 1e-5 of the speed), so a lane the
     /// scalar rule treats as steep is never missed whatever the round-off; lanes taken by the margin only cost a
-    /// scalar call that gives the same result. No division: see <see cref="ApexLanes512"/> and the steep test's
+    /// scalar call that gives the same result. No division: see <see cref="ApexLanes512(Vector512{float}, Vector512{float}, float)"/> and the steep test's
     /// multiplication by 1/gg (one rounding more in the along part, far inside the margin).
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    internal static uint AlongPathLanes512(Vector512<float> fx, Vector512<float> fy, Vector512<float> fz, Vector512<float> tx, Vector512<float> ty, Vector512<float> tz, Vector3 g, float gg)
+    internal static uint AlongPathLanes512(Vector512<float> fx, Vector512<float> fy, Vector512<float> fz, Vector512<float> tx, Vector512<float> ty, Vector512<float> tz, Vector3 g, float gg) =>
+        AlongPathLanes512(fx, fy, fz, tx, ty, tz, new PathGravity512(g, gg));
+
+    /// <summary>
+    /// The broadcast gravity terms of <see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/>,
+    /// built once before a pass's loop (inside it every block would broadcast them again).
+    /// </summary>
+    internal readonly struct PathGravity512
     {
-        Vector512<float> gx = Vector512.Create(g.X), gy = Vector512.Create(g.Y), gz = Vector512.Create(g.Z), ggV = Vector512.Create(gg);
+        public readonly Vector512<float> X, Y, Z, Squared, Inverse, Reach, Tiny, Huge;
+
+        public PathGravity512(Vector3 g, float gg)
+        {
+            X = Vector512.Create(g.X);
+            Y = Vector512.Create(g.Y);
+            Z = Vector512.Create(g.Z);
+            Squared = Vector512.Create(gg);
+            Inverse = Vector512.Create(1f / gg);
+            // (1.5 S)² with S² = gg / MaxApexTurnRate², and the bounds of ApexLanes512.
+            Reach = Vector512.Create(gg * (2.25f / (Alignment.MaxApexTurnRate * Alignment.MaxApexTurnRate)));
+            Tiny = Vector512.Create(MathF.Max(gg * ApexTiny, ApexTiny));
+            Huge = Vector512.Create(gg * ApexHuge);
+        }
+    }
+
+    /// <summary><see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/> with its gravity terms built.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static uint AlongPathLanes512(Vector512<float> fx, Vector512<float> fy, Vector512<float> fz, Vector512<float> tx, Vector512<float> ty, Vector512<float> tz, in PathGravity512 g)
+    {
+        Vector512<float> gx = g.X, gy = g.Y, gz = g.Z, ggV = g.Squared;
         Vector512<float> along = ((fx * gx) + (fy * gy)) + (fz * gz);
         Vector512<float> change = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz));
-        Vector512<float> lanes = ApexLanes512(along ^ Vector512.Create(-0f), change, gg);
-        // Steep: |from across g|² < (1.5 S)² + 1e-10 |from|², with S² = gg / MaxApexTurnRate².
-        Vector512<float> reach = Vector512.Create(gg * (2.25f / (Alignment.MaxApexTurnRate * Alignment.MaxApexTurnRate)));
-        Vector512<float> c = along * Vector512.Create(1f / gg);
+        Vector512<float> lanes = ApexLanes512(along ^ Vector512.Create(-0f), change, g.Tiny, g.Huge);
+        // Steep: |from across g|² < (1.5 S)² + 1e-10 |from|².
+        Vector512<float> reach = g.Reach;
+        Vector512<float> c = along * g.Inverse;
         Vector512<float> ax = fx - (gx * c), ay = fy - (gy * c), az = fz - (gz * c);
         Vector512<float> margin = Vector512.Create(1e-10f);
         Vector512<float> steep = Vector512.LessThan(((ax * ax) + (ay * ay)) + (az * az), reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz))));
@@ -579,16 +610,39 @@ public sealed partial class CartoonWorld
         return (uint)(lanes | (steep & inside)).ExtractMostSignificantBits();
     }
 
-    /// <summary><see cref="AlongPathLanes512"/> at 8 lanes (the same operations).</summary>
+    /// <summary><see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/> at 8 lanes (the same operations).</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    internal static uint AlongPathLanes256(Vector256<float> fx, Vector256<float> fy, Vector256<float> fz, Vector256<float> tx, Vector256<float> ty, Vector256<float> tz, Vector3 g, float gg)
+    internal static uint AlongPathLanes256(Vector256<float> fx, Vector256<float> fy, Vector256<float> fz, Vector256<float> tx, Vector256<float> ty, Vector256<float> tz, Vector3 g, float gg) =>
+        AlongPathLanes256(fx, fy, fz, tx, ty, tz, new PathGravity256(g, gg));
+
+    /// <summary><see cref="PathGravity512"/> at 8 lanes.</summary>
+    internal readonly struct PathGravity256
     {
-        Vector256<float> gx = Vector256.Create(g.X), gy = Vector256.Create(g.Y), gz = Vector256.Create(g.Z), ggV = Vector256.Create(gg);
+        public readonly Vector256<float> X, Y, Z, Squared, Inverse, Reach, Tiny, Huge;
+
+        public PathGravity256(Vector3 g, float gg)
+        {
+            X = Vector256.Create(g.X);
+            Y = Vector256.Create(g.Y);
+            Z = Vector256.Create(g.Z);
+            Squared = Vector256.Create(gg);
+            Inverse = Vector256.Create(1f / gg);
+            Reach = Vector256.Create(gg * (2.25f / (Alignment.MaxApexTurnRate * Alignment.MaxApexTurnRate)));
+            Tiny = Vector256.Create(MathF.Max(gg * ApexTiny, ApexTiny));
+            Huge = Vector256.Create(gg * ApexHuge);
+        }
+    }
+
+    /// <summary><see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, in PathGravity512)"/> at 8 lanes (the same operations).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static uint AlongPathLanes256(Vector256<float> fx, Vector256<float> fy, Vector256<float> fz, Vector256<float> tx, Vector256<float> ty, Vector256<float> tz, in PathGravity256 g)
+    {
+        Vector256<float> gx = g.X, gy = g.Y, gz = g.Z, ggV = g.Squared;
         Vector256<float> along = ((fx * gx) + (fy * gy)) + (fz * gz);
         Vector256<float> change = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz));
-        Vector256<float> lanes = ApexLanes256(along ^ Vector256.Create(-0f), change, gg);
-        Vector256<float> reach = Vector256.Create(gg * (2.25f / (Alignment.MaxApexTurnRate * Alignment.MaxApexTurnRate)));
-        Vector256<float> c = along * Vector256.Create(1f / gg);
+        Vector256<float> lanes = ApexLanes256(along ^ Vector256.Create(-0f), change, g.Tiny, g.Huge);
+        Vector256<float> reach = g.Reach;
+        Vector256<float> c = along * g.Inverse;
         Vector256<float> ax = fx - (gx * c), ay = fy - (gy * c), az = fz - (gz * c);
         Vector256<float> margin = Vector256.Create(1e-10f);
         Vector256<float> steep = Vector256.LessThan(((ax * ax) + (ay * ay)) + (az * az), reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz))));
@@ -597,7 +651,7 @@ public sealed partial class CartoonWorld
         return (lanes | (steep & inside)).ExtractMostSignificantBits();
     }
 
-    /// <summary>1 - 2^-20: the relative margin of <see cref="ApexLanes512"/>'s comparison.</summary>
+    /// <summary>1 - 2^-20: the relative margin of <see cref="ApexLanes512(Vector512{float}, Vector512{float}, float)"/>'s comparison.</summary>
     private const float ApexMargin = 1f - (1f / 1048576f);
 
     /// <summary>
@@ -614,25 +668,39 @@ public sealed partial class CartoonWorld
     /// to the same result.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    internal static Vector512<float> ApexLanes512(Vector512<float> rise, Vector512<float> change, float gg)
+    internal static Vector512<float> ApexLanes512(Vector512<float> rise, Vector512<float> change, float gg) =>
+        ApexLanes512(rise, change, Vector512.Create(MathF.Max(gg * ApexTiny, ApexTiny)), Vector512.Create(gg * ApexHuge));
+
+    /// <summary><see cref="ApexLanes512(Vector512{float}, Vector512{float}, float)"/> with its bounds max(gg, 1) 2^-100 and gg 2^126 broadcast.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector512<float> ApexLanes512(Vector512<float> rise, Vector512<float> change, Vector512<float> tiny, Vector512<float> huge)
     {
-        Vector512<float> tiny = Vector512.Create(MathF.Max(gg * 7.888609e-31f, 7.888609e-31f)), huge = Vector512.Create(gg * 8.507059e37f);
         Vector512<float> near = Vector512.LessThanOrEqual(rise * Vector512.Create(ApexMargin), change) | Vector512.LessThan(rise, tiny) | Vector512.GreaterThanOrEqual(change, huge);
         return Vector512.GreaterThan(rise, Vector512<float>.Zero) & near;
     }
 
-    /// <summary><see cref="ApexLanes512"/> at 8 lanes (the same operations).</summary>
+    /// <summary><see cref="ApexLanes512(Vector512{float}, Vector512{float}, float)"/> at 8 lanes (the same operations).</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    internal static Vector256<float> ApexLanes256(Vector256<float> rise, Vector256<float> change, float gg)
+    internal static Vector256<float> ApexLanes256(Vector256<float> rise, Vector256<float> change, float gg) =>
+        ApexLanes256(rise, change, Vector256.Create(MathF.Max(gg * ApexTiny, ApexTiny)), Vector256.Create(gg * ApexHuge));
+
+    /// <summary><see cref="ApexLanes256(Vector256{float}, Vector256{float}, float)"/> with its bounds broadcast.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector256<float> ApexLanes256(Vector256<float> rise, Vector256<float> change, Vector256<float> tiny, Vector256<float> huge)
     {
-        Vector256<float> tiny = Vector256.Create(MathF.Max(gg * 7.888609e-31f, 7.888609e-31f)), huge = Vector256.Create(gg * 8.507059e37f);
         Vector256<float> near = Vector256.LessThanOrEqual(rise * Vector256.Create(ApexMargin), change) | Vector256.LessThan(rise, tiny) | Vector256.GreaterThanOrEqual(change, huge);
         return Vector256.GreaterThan(rise, Vector256<float>.Zero) & near;
     }
 
+    /// <summary>2^-100: below this rise (or gg times it) a quotient by gg may be subnormal (see <see cref="ApexLanes512(Vector512{float}, Vector512{float}, float)"/>).</summary>
+    private const float ApexTiny = 7.888609e-31f;
+
+    /// <summary>2^126: a change of gg times this or more may have an infinite quotient by gg.</summary>
+    private const float ApexHuge = 8.507059e37f;
+
     /// <summary>
     /// Redoes the alignment of the <paramref name="lanes"/> of the block at <paramref name="first"/> found by
-    /// <see cref="AlongPathLanes512"/> (through or steep near the apex), with the scalar <see cref="Alignment.AlignAlongPath"/> from the lane's orientation, sign
+    /// <see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/> (through or steep near the apex), with the scalar <see cref="Alignment.AlignAlongPath"/> from the lane's orientation, sign
     /// and velocity at the step start (<paramref name="qx"/>.. <paramref name="fz"/>) to its new velocity (stored).
     /// </summary>
     [MethodImpl(MethodImplOptions.NoInlining)]

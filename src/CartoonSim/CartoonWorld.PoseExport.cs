@@ -415,7 +415,7 @@ public sealed partial class CartoonWorld
     /// The poses of the 16 plain free bodies from <paramref name="first"/> at <paramref name="time"/> (before the step
     /// end), as <see cref="PoseAt"/> evaluates them from the running segment, one vector per component; returns the
     /// lanes it leaves to <see cref="PoseAt"/>: segments that start after <paramref name="time"/> (re-based in the
-    /// step: blended from the captured pose) and paths back through an apex or steep near it (<see cref="AlongPathLanes512"/>).
+    /// step: blended from the captured pose) and paths back through an apex or steep near it (<see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/>).
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private uint PlainFreeAt512(int first, double time, out Vector512<float> cx, out Vector512<float> cy, out Vector512<float> cz, out Vector512<float> qx, out Vector512<float> qy, out Vector512<float> qz, out Vector512<float> qw, out Vector512<float> s)
