@@ -287,7 +287,7 @@ public sealed partial class CartoonWorld
         {
             Debug.Assert(i + 16 <= _bodyHighWater, "capture inside the bodies");
             // (The capture loads the orientation and stretch itself, and the step below again: holding them across
-            // the capture's permutes would spill vector registers, which costs stores, the loop's tightest resource.)
+            // the capture's permutes spilled vector registers, a store and a load each instead of a second L1 load.)
             CapturePrevious512(ref previous, i, ref cx, ref cy, ref cz, ref qxr, ref qyr, ref qzr, ref qwr, ref st);
             nuint lo = (nuint)i, hi = lo + 8;
             // Ballistic segment: local time in double then float; the centre is the origin (double) plus a float offset.
