@@ -221,7 +221,8 @@ public sealed partial class CartoonWorld
         BodyMode mb = _body[b].Mode;
         if (ma == BodyMode.Collision && mb == BodyMode.Collision)
         {
-            return CollidingWith(a, b) && CollidingWith(b, a);
+            // Not while either has a queued contact: being pushed out of it can move it into the other.
+            return CollidingWith(a, b) && CollidingWith(b, a) && _pending[a].Count == 0 && _pending[b].Count == 0;
         }
 
         return (ma == BodyMode.Rest && mb == BodyMode.Rest) && (CollidingWith(a, b) || CollidingWith(b, a));

@@ -48,6 +48,7 @@ public sealed partial class CartoonWorld
     private long[] _eventKeys = new long[16];
     private CartoonEvent[] _islandEvents = new CartoonEvent[16];
 
+    private static readonly bool DebugIsl = Environment.GetEnvironmentVariable("ISL_DEBUG") != null;
     private const byte Active = 0, Waiting = 1, Stopped = 2;
 
     /// <summary>Islands found for the current step (tests).</summary>
@@ -406,6 +407,7 @@ public sealed partial class CartoonWorld
             Array.Resize(ref _pairValid, _bodyPairs.Length);
             Array.Resize(ref _pairLastHit, _bodyPairs.Length);
             Array.Resize(ref _pairSearchedAt, _bodyPairs.Length);
+            Array.Resize(ref _pairHits, _bodyPairs.Length);
         }
 
         for (int p = 0; p < _bodyPairCount; p++)
@@ -502,6 +504,7 @@ public sealed partial class CartoonWorld
         {
             _pairValid[q] = 0;
             _pairLastHit[q] = double.NegativeInfinity;
+            _pairHits[q] = 0;
         }
 
         while (guard-- > 0)
@@ -592,15 +595,9 @@ public sealed partial class CartoonWorld
                     _pairSearchedAt[q] = t;
                     if (r.Outcome == ToiOutcome.Hit && !(r.Time > _pairLastHit[q]))
                     {
-                        // The pair's contact was applied at this instant already (bodies squashing against other things,
-                        // each holding the other queued): it does not repeat at the same instant.
-                        r.Outcome = ToiOutcome.Separated;
-                    }
-                    else if (r.Outcome is ToiOutcome.Stalled or ToiOutcome.Touching && !(r.Time > t) && r.Separation < -TimeOfImpact.Slack)
-                    {
-                        // Already overlapping (created or moved so) and not closing: they pass until they are apart, rather
-                        // than stopping each other for ever.
-                        r.Outcome = ToiOutcome.Separated;
+                        // The pair's contact was applied at this instant already and they still close (bodies squashing
+                        // against other things, each holding the other queued): no progress, so a contact to resolve.
+                        r.Outcome = ToiOutcome.Touching;
                     }
 
                     _pairResult[q] = r;
@@ -623,38 +620,40 @@ public sealed partial class CartoonWorld
                 EnsureAt(a, t);
                 EnsureAt(b, t);
                 ToiResult r = _pairResult[best];
-                if (r.Outcome == ToiOutcome.Hit && _loopStatus[a] == Active && _loopStatus[b] == Active)
-                {
-                    _pairLastHit[best] = t;
-                    ApplyBodyImpact(lane, a, b, t, r.Point, r.Normal);
-                    Changed(first, last, pairFirst, pairLast, a, t, end);
-                    Changed(first, last, pairFirst, pairLast, b, t, end);
-                    if (--_loopBudget[a] <= 0)
-                    {
-                        StopInIsland(pairFirst, pairLast, a);
-                    }
-
-                    if (--_loopBudget[b] <= 0)
-                    {
-                        StopInIsland(pairFirst, pairLast, b);
-                    }
-                }
-                else if (r.Outcome is ToiOutcome.Touching or ToiOutcome.Stalled && _loopStatus[a] == Active && _loopStatus[b] == Active && r.Time > _pairSearchedAt[best])
+                bool bothActive = _loopStatus[a] == Active && _loopStatus[b] == Active;
+                bool stalled = r.Outcome is ToiOutcome.Touching or ToiOutcome.Stalled;
+                if (bothActive && stalled && r.Time > _pairSearchedAt[best])
                 {
                     // Proved apart up to here: search on from here.
                     _pairValid[best] = 0;
                 }
+                else if (bothActive && (stalled || r.Separation < -TimeOfImpact.Slack || ++_pairHits[best] > StuckPairHits))
+                {
+                    // No progress (touching without closing or leaving, overlapping, or hitting again and again while both
+                    // squash against other things): a contact resolved now, so that neither body stops and lags.
+                    _pairLastHit[best] = t;
+                    ResolvePairContact(lane, a, b, t);
+                    ChangedPair(first, last, pairFirst, pairLast, a, b, t, end);
+                }
+                else if (bothActive)
+                {
+                    _pairLastHit[best] = t;
+                    ApplyBodyImpact(lane, a, b, t, r.Point, r.Normal);
+                    ChangedPair(first, last, pairFirst, pairLast, a, b, t, end);
+                }
                 else
                 {
-                    // Not proved clear beyond here, or about to run into a body that waits or has stopped: stop (lag).
-                    if (_loopStatus[a] == Active)
+                    // About to run into a body that waits (its state is ahead, at its own clock) or has stopped: that
+                    // body is an immovable obstacle for this contact, and the active one is resolved against it rather
+                    // than stopped (two bodies stopping each other would lag for ever).
+                    int moving = _loopStatus[a] == Active ? a : b;
+                    int still = moving == a ? b : a;
+                    ResolvePairContact(lane, moving, still, t, bStill: true);
+                    Changed(first, last, pairFirst, pairLast, still, _loopClock[still], end);
+                    Changed(first, last, pairFirst, pairLast, moving, t, end);
+                    if (--_loopBudget[moving] <= 0)
                     {
-                        StopInIsland(pairFirst, pairLast, a);
-                    }
-
-                    if (_loopStatus[b] == Active)
-                    {
-                        StopInIsland(pairFirst, pairLast, b);
+                        StopInIsland(pairFirst, pairLast, moving);
                     }
                 }
 
@@ -718,6 +717,22 @@ public sealed partial class CartoonWorld
         }
     }
 
+    /// <summary>Both bodies of a pair changed at <paramref name="time"/>; each spends one event of its budget (and stops when it is spent).</summary>
+    private void ChangedPair(int first, int last, int pairFirst, int pairLast, int a, int b, double time, double end)
+    {
+        Changed(first, last, pairFirst, pairLast, a, time, end);
+        Changed(first, last, pairFirst, pairLast, b, time, end);
+        if (--_loopBudget[a] <= 0)
+        {
+            StopInIsland(pairFirst, pairLast, a);
+        }
+
+        if (--_loopBudget[b] <= 0)
+        {
+            StopInIsland(pairFirst, pairLast, b);
+        }
+    }
+
     /// <summary>Moves every active body of the island along its motion to <paramref name="time"/>.</summary>
     private void AdvanceIsland(int first, int last, double time)
     {
@@ -738,8 +753,9 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>Body <paramref name="i"/> stops where it is (its clock stays there; it lags into the next step).</summary>
-    private void StopInIsland(int pairFirst, int pairLast, int i)
+    private void StopInIsland(int pairFirst, int pairLast, int i, [System.Runtime.CompilerServices.CallerLineNumber] int line = 0)
     {
+        if (DebugIsl) System.IO.File.AppendAllText("/tmp/isl/stop.log", $"STOP line={line} i={i} mode={_body[i].Mode} budget={_loopBudget[i]} limit={_loopLimit[i]} ev={_ownEvent[i].Kind} v={VelocityOf(i)}\n");
         _loopStatus[i] = Stopped;
         InvalidatePairs(pairFirst, pairLast, i);
     }

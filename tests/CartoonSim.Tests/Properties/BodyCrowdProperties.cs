@@ -1,0 +1,218 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using CsCheck;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Properties;
+
+/// <summary>
+/// Random crowded worlds with body contacts on: up to 27 bodies of any shape and style on a grid barely wider than they
+/// are, flying at up to 6 m/s, either in a closed box (with or without gravity) or as a free cluster thrown together
+/// without gravity. No body ever lags world time by more than <see cref="MaxLagSteps"/> steps, no two bodies whose states
+/// are at the same time overlap by more than 1e-4 m, and in the free cluster (nothing but the bodies acts) the total
+/// momentum stays what it was to 1e-5 of the momenta involved.
+/// </summary>
+[TestFixture]
+public sealed class BodyCrowdProperties
+{
+    /// <summary>The most steps a body may lag behind world time.</summary>
+    private const int MaxLagSteps = 3;
+
+    private const float Dt = 1f / 60f;
+
+    internal sealed record BodySpec(ShapeDef Shape, CartoonStyle Style, float Density, Vector3 Velocity, Vector3 Jitter, Quaternion Orientation);
+
+    internal sealed record CrowdSpec(BodySpec[] Bodies, int Side, bool Walls, bool Gravity)
+    {
+        public override string ToString()
+        {
+            var text = new System.Text.StringBuilder($"{Bodies.Length} bodies, side {Side}, walls {Walls}, gravity {Gravity}");
+            foreach (BodySpec b in Bodies)
+            {
+                text.Append($"\n  {b.Shape.Kind} {Reach(b.Shape)} r{b.Style.Restitution} smax{b.Style.MaxStretch} rho{b.Density} v{b.Velocity}");
+            }
+
+            return text.ToString();
+        }
+    }
+
+    private static float Reach(ShapeDef s) => s.Kind switch
+    {
+        ShapeKind.Sphere => s.Radius,
+        ShapeKind.Box => s.HalfExtents.Length(),
+        _ => MathF.Sqrt(s.Radius * s.Radius + s.HalfLength * s.HalfLength),
+    };
+
+    private static readonly Gen<ShapeDef> Shape =
+        from kind in Gen.Int[0, 2]
+        from a in Gen.Float[0.08f, 0.3f]
+        from b in Gen.Float[0.08f, 0.3f]
+        from c in Gen.Float[0.08f, 0.3f]
+        select kind switch
+        {
+            0 => ShapeDef.Sphere(a),
+            1 => ShapeDef.Box(new Vector3(a, b, c)),
+            _ => ShapeDef.Cylinder(a, b, 8),
+        };
+
+    private static readonly Gen<BodySpec> Body =
+        from shape in Shape
+        from style in WorldGen.Style
+        from density in Gen.Float[0.2f, 5f]
+        from direction in WorldGen.UnitVector
+        from speed in Gen.Float[0f, 6f]
+        from jitter in WorldGen.UnitVector
+        from q in WorldGen.Rotation
+        select new BodySpec(shape, style, density, direction * speed, jitter, q);
+
+    private static readonly Gen<CrowdSpec> Crowd =
+        from side in Gen.Int[2, 3]
+        from count in Gen.Int[side * side * side - 3, side * side * side]
+        from bodies in Body.Array[count]
+        from walls in Gen.Bool
+        from gravity in Gen.Bool
+        select new CrowdSpec(bodies, side, walls, walls && gravity);
+
+    private static CartoonWorld Build(CrowdSpec spec, out BodyId[] ids)
+    {
+        var w = new CartoonWorld(new WorldDef { Gravity = spec.Gravity ? new Vector3(0f, -9.81f, 0f) : Vector3.Zero, BodyCapacity = 32, EventCapacity = 8192, BodyContacts = true });
+        // Cells as wide as the widest body stretched to its style's limit: no two bodies start overlapping.
+        float cell = 0f;
+        foreach (BodySpec b in spec.Bodies)
+        {
+            cell = MathF.Max(cell, 2f * Reach(b.Shape) * MathF.Max(1f, b.Style.MaxStretch));
+        }
+
+        cell += 0.05f;
+        float half = 0.5f * cell * spec.Side;
+        if (spec.Walls)
+        {
+            for (int axis = 0; axis < 3; axis++)
+            {
+                Vector3 n = Vector3.Zero;
+                n[axis] = 1f;
+                w.AddCollider(ColliderDef.HalfSpace(n, -(half + 0.1f) * n));
+                w.AddCollider(ColliderDef.HalfSpace(-n, (half + 0.1f) * n));
+            }
+        }
+
+        ids = new BodyId[spec.Bodies.Length];
+        for (int k = 0; k < spec.Bodies.Length; k++)
+        {
+            BodySpec b = spec.Bodies[k];
+            var p = new Vector3(-half + cell * (k % spec.Side + 0.5f), -half + cell * (k / spec.Side % spec.Side + 0.5f), -half + cell * (k / (spec.Side * spec.Side) + 0.5f));
+            // Without walls the cluster is thrown together: each body also flies toward the centre.
+            Vector3 v = spec.Walls ? b.Velocity : b.Velocity - 1.5f * p;
+            ids[k] = w.CreateBody(new BodyDef { Shape = b.Shape, Style = b.Style, Density = b.Density, Orientation = b.Orientation, Position = p + b.Jitter * 0.02f, Velocity = v });
+        }
+
+        return w;
+    }
+
+    [Test]
+    public void Crowds_NeverLagFarOrPenetrateAndConserveMomentum_OverRandomWorlds()
+    {
+        int bodyImpacts = 0;
+        PropertySeeds.Sample(Crowd, spec =>
+        {
+            CartoonWorld w = Build(spec, out BodyId[] ids);
+            Vector3 before = Momentum(w, ids, out float scale);
+            for (int step = 0; step < 180; step++)
+            {
+                w.Step(Dt);
+                foreach (CartoonEvent e in w.Events)
+                {
+                    if (e.Kind == CartoonEventKind.Impact && !e.OtherBody.IsNull)
+                    {
+                        System.Threading.Interlocked.Increment(ref bodyImpacts);
+                    }
+                }
+
+                for (int i = 0; i < ids.Length; i++)
+                {
+                    double lag = w.Time - w.BodyClock(ids[i]);
+                    if (!(lag <= MaxLagSteps * Dt + 1e-9))
+                    {
+                        throw new Exception($"body {i} lags {lag / Dt:F2} steps at step {step}");
+                    }
+                }
+
+                for (int i = 0; i < ids.Length; i++)
+                {
+                    if (w.IsLagging(ids[i]))
+                    {
+                        continue;
+                    }
+
+                    for (int j = i + 1; j < ids.Length; j++)
+                    {
+                        if (w.IsLagging(ids[j]) || (w.GetMotion(ids[i]).Center - w.GetMotion(ids[j]).Center).Length() > 2f * 3f * 0.6f)
+                        {
+                            continue;
+                        }
+
+                        float d = w.SignedDistance(ids[i], ids[j]);
+                        if (!(d > -1e-4f))
+                        {
+                            throw new Exception($"bodies {i} and {j} overlap by {-d} m at step {step}");
+                        }
+                    }
+                }
+
+                if (!spec.Walls)
+                {
+                    Vector3 now = Momentum(w, ids, out _);
+                    if (!((now - before).Length() <= 1e-5f * scale))
+                    {
+                        throw new Exception($"momentum {before} became {now} at step {step} (|dp| = {(now - before).Length()}, allowed {1e-5f * scale})");
+                    }
+                }
+            }
+        }, count: 24, print: s => s.ToString());
+        // Crowds collide: the property is not vacuous.
+        Assert.That(bodyImpacts, Is.GreaterThan(24 * 20));
+    }
+
+    [Test]
+    [Explicit("debug")]
+    public void Debug()
+    {
+        string seed = Environment.GetEnvironmentVariable("CROWD_SEED")!;
+        int a = int.Parse(Environment.GetEnvironmentVariable("CROWD_A")!), b = int.Parse(Environment.GetEnvironmentVariable("CROWD_B")!);
+        int until = int.Parse(Environment.GetEnvironmentVariable("CROWD_STEP")!);
+        Crowd.Sample(spec =>
+        {
+            CartoonWorld w = Build(spec, out BodyId[] ids);
+            for (int step = 0; step <= until; step++)
+            {
+                w.Step(Dt);
+                foreach (CartoonEvent e in w.Events)
+                {
+                    if (e.Body == ids[a] || e.Body == ids[b])
+                    {
+                        TestContext.Out.WriteLine($"{step} {e.Time:F6} {e.Body.Index} {e.Kind} other {e.OtherBody.Index} col {e.Collider.Index} n {e.Normal} v {e.Speed}");
+                    }
+                }
+
+                TestContext.Out.WriteLine($"{step} d={w.SignedDistance(ids[a], ids[b])} lagA={w.IsLagging(ids[a])} lagB={w.IsLagging(ids[b])} modeA={w.GetMode(ids[a])} modeB={w.GetMode(ids[b])}");
+            }
+        }, seed: seed, iter: 1, threads: 1);
+    }
+
+    private static Vector3 Momentum(CartoonWorld w, BodyId[] ids, out float scale)
+    {
+        Vector3 p = Vector3.Zero;
+        scale = 0f;
+        foreach (BodyId id in ids)
+        {
+            Vector3 v = w.GetMotion(id).Velocity;
+            p += w.GetMass(id) * v;
+            scale += w.GetMass(id) * v.Length();
+        }
+
+        return p;
+    }
+}
