@@ -48,7 +48,6 @@ public sealed partial class CartoonWorld
     private long[] _eventKeys = new long[16];
     private CartoonEvent[] _islandEvents = new CartoonEvent[16];
 
-    private static readonly bool DebugIsl = Environment.GetEnvironmentVariable("ISL_DEBUG") != null;
     private const byte Active = 0, Waiting = 1, Stopped = 2;
 
     /// <summary>Islands found for the current step (tests).</summary>
@@ -632,7 +631,7 @@ public sealed partial class CartoonWorld
                     // No progress (touching without closing or leaving, overlapping, or hitting again and again while both
                     // squash against other things): a contact resolved now, so that neither body stops and lags.
                     _pairLastHit[best] = t;
-                    ResolvePairContact(lane, a, b, t);
+                    _ = ResolvePairContact(lane, a, b, t);
                     ChangedPair(first, last, pairFirst, pairLast, a, b, t, end);
                 }
                 else if (bothActive)
@@ -648,7 +647,28 @@ public sealed partial class CartoonWorld
                     // than stopped (two bodies stopping each other would lag for ever).
                     int moving = _loopStatus[a] == Active ? a : b;
                     int still = moving == a ? b : a;
-                    ResolvePairContact(lane, moving, still, t, bStill: true);
+                    if (!ResolvePairContact(lane, moving, still, t, bStill: true))
+                    {
+                        // Squeezed between a collider and a body that is not at this instant yet: it holds still there
+                        // until that body's clock (a hitch of at most the other's lag), or lags with a body that stopped.
+                        if (_loopStatus[still] == Waiting)
+                        {
+                            FreeForContact(lane, moving, t);
+                            SetVelocityState(moving, Vector3.Zero);
+                            RebaseFree(moving, _loopClock[still]);
+                            _loopClock[moving] = _loopClock[still];
+                            _loopStatus[moving] = Waiting;
+                            InvalidatePairs(pairFirst, pairLast, moving);
+                            _ownValid[moving] = 0;
+                        }
+                        else
+                        {
+                            StopInIsland(pairFirst, pairLast, moving);
+                        }
+
+                        continue;
+                    }
+
                     Changed(first, last, pairFirst, pairLast, still, _loopClock[still], end);
                     Changed(first, last, pairFirst, pairLast, moving, t, end);
                     if (--_loopBudget[moving] <= 0)
@@ -753,9 +773,8 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>Body <paramref name="i"/> stops where it is (its clock stays there; it lags into the next step).</summary>
-    private void StopInIsland(int pairFirst, int pairLast, int i, [System.Runtime.CompilerServices.CallerLineNumber] int line = 0)
+    private void StopInIsland(int pairFirst, int pairLast, int i)
     {
-        if (DebugIsl) System.IO.File.AppendAllText("/tmp/isl/stop.log", $"STOP line={line} i={i} mode={_body[i].Mode} budget={_loopBudget[i]} limit={_loopLimit[i]} ev={_ownEvent[i].Kind} v={VelocityOf(i)}\n");
         _loopStatus[i] = Stopped;
         InvalidatePairs(pairFirst, pairLast, i);
     }

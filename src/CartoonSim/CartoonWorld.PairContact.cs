@@ -25,13 +25,14 @@ public sealed partial class CartoonWorld
     /// Resolves the stuck pair <paramref name="a"/>, <paramref name="b"/> at <paramref name="time"/> (both states are
     /// there). With <paramref name="bStill"/> body B waits or has stopped: its state is at its own clock (where A's search
     /// held it still), A is pushed clear of that pose alone, A leaves it at no less than the push floor, and B takes the
-    /// opposite impulse at its own clock (so momentum is still conserved).
+    /// opposite impulse at its own clock (so momentum is still conserved). Returns false, changing nothing, when A is
+    /// held still and A is backed by a collider on the far side: neither can give way now.
     /// </summary>
-    private void ResolvePairContact(StepLane lane, int a, int b, double time, bool bStill = false)
+    private bool ResolvePairContact(StepLane lane, int a, int b, double time, bool bStill = false)
     {
-        var pa = new TrajectoryPose { Center = CenterOf(a), Local = LocalPoseOf(a) };
-        var pb = new TrajectoryPose { Center = CenterOf(b), Local = LocalPoseOf(b) };
-        float d = BodyDistance(a, pa, b, pb, out Double3 point, out Vector3 n);
+        double timeB = bStill ? _loopClock[b] : time;
+        var held = new BodyPair { World = this, BodyA = a, BodyB = b, A = MakeBodyPath(a, time, false), B = MakeBodyPath(b, timeB, bStill) };
+        float d = held.Distance(0.0, out Double3 point, out Vector3 n);
         if (_deformation == DeformationMode.Planar)
         {
             n.Z = 0f;
@@ -47,61 +48,107 @@ public sealed partial class CartoonWorld
         // Pressed together by gravity onto a body that rests: the upper one rests on it (the lower one's support takes it).
         if (TryRestOnBody(lane, a, b, time, point, n, d) || (!bStill && TryRestOnBody(lane, b, a, time, point, -n, d)))
         {
-            return;
+            return true;
         }
 
-        double timeB = bStill ? _loopClock[b] : time;
+        // A body held against a collider on the side it would be pushed to (a body squeezed between a floor and one
+        // landing on it) does not give way: that collider takes the push, and the other body alone leaves.
+        bool backedA = Backed(lane, a, time, n);
+        bool backedB = !bStill && Backed(lane, b, timeB, -n);
+        if (bStill && backedA)
+        {
+            return false;
+        }
+
         FreeForContact(lane, a, time);
         FreeForContact(lane, b, timeB);
-
-        pa = new TrajectoryPose { Center = CenterOf(a), Local = LocalPoseOf(a) };
-        pb = new TrajectoryPose { Center = CenterOf(b), Local = LocalPoseOf(b) };
-        d = BodyDistance(a, pa, b, pb, out point, out Vector3 n2);
-        if (_deformation == DeformationMode.Planar)
-        {
-            n2.Z = 0f;
-        }
-
-        if (n2.LengthSquared() > 0.5f)
-        {
-            n = Vector3.Normalize(n2);
-        }
-
         float ma = _body[a].Mass;
         float mb = _body[b].Mass;
         float total = ma + mb;
-        // A still body is immovable for this contact (it goes on from its own clock unchanged).
-        float wa = bStill ? 1f : mb / total;
-        float wb = bStill ? 0f : ma / total;
-        if (d < 0.5f * ContactTolerance)
+        float wa = mb / total;
+        float wb = ma / total;
+        if (backedA != backedB)
         {
-            // Apart to the middle of the contact skin, each by the other's share of the mass (the centre of mass stays).
-            float push = 0.5f * ContactTolerance - d;
-            SetCenter(a, CenterOf(a) + (wa * push) * n);
-            SetCenter(b, CenterOf(b) - (wb * push) * n);
+            wa = backedA ? 0f : 1f;
+            wb = 1f - wa;
         }
 
         Vector3 va = VelocityOf(a);
         Vector3 vb = VelocityOf(b);
         float rate = Vector3.Dot(va - vb, n);
-        if (DebugIsl) System.IO.File.AppendAllText("/tmp/isl/stop.log", $"RESOLVE t={time:F6} a={a} {_body[a].Mode} b={b} {_body[b].Mode} still={bStill} d={d} n={n} va={va} vb={vb} rate={rate} ca={CenterOf(a)} cb={CenterOf(b)}\n");
         float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
-        float target = MathF.Max(rate < 0f ? -e * rate : rate, MinPushSpeed);
-        float dv = target - rate;
+        // Equal and opposite impulses along n: m_a (wa dv) = m_b (wb dv) = m_a m_b dv / (m_a + m_b).
+        float dv = MathF.Max(rate < 0f ? -e * rate : rate, MinPushSpeed) - rate;
         if (bStill)
         {
             // B is held where it is until its clock comes: A must leave that pose itself.
             dv = MathF.Max(dv, (MinPushSpeed - Vector3.Dot(va, n)) / wa);
         }
 
-        // Equal and opposite impulses: m_a (wa dv) = m_b (wb dv) = m_a m_b dv / (m_a + m_b).
         SetVelocityState(a, va + (wa * dv) * n);
         SetVelocityState(b, vb - (wb * dv) * n);
         RebaseFree(a, time);
         RebaseFree(b, timeB);
+        // Free flight poses the bodies for their new velocities (stretched along and turned toward them): measured as the
+        // time-of-impact search sees them, the pair is pushed apart into the contact skin and must open at no less than
+        // the push floor with the shapes' turn and stretch counted, or the same search stops at the same instant again.
+        for (int pass = 0; pass < 4; pass++)
+        {
+            var pair = new BodyPair { World = this, BodyA = a, BodyB = b, A = MakeBodyPath(a, time, false), B = MakeBodyPath(b, timeB, bStill) };
+            d = pair.Distance(0.0, out point, out Vector3 m);
+            if (_deformation == DeformationMode.Planar)
+            {
+                m.Z = 0f;
+            }
+
+            if (!(m.LengthSquared() > 0.5f))
+            {
+                m = n;
+            }
+
+            m = Vector3.Normalize(m);
+            bool moved = false;
+            if (d < 0.5f * ContactTolerance)
+            {
+                // Apart to the middle of the contact skin, each by the other's share of the mass (the centre of mass stays
+                // where it was); only A when B is held still.
+                float push = 0.5f * ContactTolerance - d;
+                SetCenter(a, CenterOf(a) + ((bStill ? 1f : wa) * push) * m);
+                if (!bStill)
+                {
+                    SetCenter(b, CenterOf(b) - (wb * push) * m);
+                }
+
+                RebaseFree(a, time);
+                RebaseFree(b, timeB);
+                moved = true;
+                pair = new BodyPair { World = this, BodyA = a, BodyB = b, A = MakeBodyPath(a, time, false), B = MakeBodyPath(b, timeB, bStill) };
+            }
+
+            float opening = pair.ApproachRate(m, 0.0);
+            if (!(opening < MinPushSpeed))
+            {
+                if (!moved)
+                {
+                    break;
+                }
+
+                continue;
+            }
+
+            float more = (MinPushSpeed - opening) * 1.01f + 1e-4f;
+            va = VelocityOf(a);
+            vb = VelocityOf(b);
+            SetVelocityState(a, va + ((bStill ? 1f : wa) * more) * m);
+            SetVelocityState(b, vb - ((bStill ? wb / wa : wb) * more) * m);
+            RebaseFree(a, time);
+            RebaseFree(b, timeB);
+        }
+
         float closing = MathF.Max(-rate, 0f);
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(a), default, time, point.ToVector3(), n, closing, Handle(b)));
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(b), default, timeB, point.ToVector3(), -n, closing, Handle(a)));
+        return true;
     }
 
     /// <summary>
@@ -137,6 +184,26 @@ public sealed partial class CartoonWorld
         EnterRest(lane, i, time, BodySurface(j, point, Vector3.Zero, time), n, default);
         return true;
     }
+
+    /// <summary>True when a collider touches body <paramref name="i"/> (within a millimetre) on its side facing <paramref name="direction"/>.</summary>
+    private bool Backed(StepLane lane, int i, double time, Vector3 direction)
+    {
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(BackedDistance));
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (Touches(i, c) && ColliderDistance(i, pose, c, time, out _, out Vector3 normal) < BackedDistance && Vector3.Dot(normal, direction) < -0.1f)
+            {
+                return true;
+            }
+        }
+
+        return false;
+    }
+
+    /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
+    private const float BackedDistance = 1e-3f;
 
     /// <summary>Takes body <paramref name="i"/> out of whatever holds it (a collision, rest, a slide) into free flight with its velocity state.</summary>
     private void FreeForContact(StepLane lane, int i, double time)

@@ -32,30 +32,32 @@ public sealed class IslandFreezeTests
         return w;
     }
 
-    private static int StepsToRun => int.Parse(Environment.GetEnvironmentVariable("ISL_STEPS") ?? "600");
-
+    /// <summary>
+    /// Regression: from step ~125 two bodies side by side (touching, neither closing nor leaving) or squashing into each
+    /// other against other things stopped each other every step, so their lag grew by a step per step and a step cost
+    /// seconds. A pair that makes no progress is now resolved as a contact: nobody lags more than a few steps.
+    /// </summary>
     [Test]
-    public void Probe([Values(1, 2, 3, 4, 5)] int seed)
+    public void Bodies_NeverLagFar_InAZeroGravityBoxOf24()
     {
-        CartoonWorld w = Box24(seed);
+        CartoonWorld w = Box24(1);
         var bodies = new List<BodyId>();
         foreach (BodyId id in w.Bodies) bodies.Add(id);
-        double worst = 0;
-        int worstStep = -1;
-        var sw = System.Diagnostics.Stopwatch.StartNew();
-        double slowest = 0;
-        for (int step = 0; step < StepsToRun; step++)
+        int bodyImpacts = 0;
+        for (int step = 0; step < 600; step++)
         {
-            long t0 = sw.ElapsedTicks;
             w.Step(1f / 60f);
-            slowest = Math.Max(slowest, (sw.ElapsedTicks - t0) * 1000.0 / System.Diagnostics.Stopwatch.Frequency);
+            foreach (CartoonEvent e in w.Events)
+            {
+                bodyImpacts += e.Kind == CartoonEventKind.Impact && !e.OtherBody.IsNull ? 1 : 0;
+            }
+
             foreach (BodyId id in bodies)
             {
-                double lag = (w.Time - w.BodyClock(id)) * 60.0;
-                if (lag > worst) { worst = lag; worstStep = step; }
+                Assert.That((w.Time - w.BodyClock(id)) * 60.0, Is.LessThanOrEqualTo(3.0), $"{id} at step {step}");
             }
         }
 
-        TestContext.Out.WriteLine($"seed {seed}: worst lag {worst:F2} steps at step {worstStep}, slowest step {slowest:F1} ms");
+        Assert.That(bodyImpacts, Is.GreaterThan(100));
     }
 }

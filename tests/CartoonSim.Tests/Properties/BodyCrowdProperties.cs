@@ -176,32 +176,6 @@ public sealed class BodyCrowdProperties
         Assert.That(bodyImpacts, Is.GreaterThan(24 * 20));
     }
 
-    [Test]
-    [Explicit("debug")]
-    public void Debug()
-    {
-        string seed = Environment.GetEnvironmentVariable("CROWD_SEED")!;
-        int a = int.Parse(Environment.GetEnvironmentVariable("CROWD_A")!), b = int.Parse(Environment.GetEnvironmentVariable("CROWD_B")!);
-        int until = int.Parse(Environment.GetEnvironmentVariable("CROWD_STEP")!);
-        Crowd.Sample(spec =>
-        {
-            CartoonWorld w = Build(spec, out BodyId[] ids);
-            for (int step = 0; step <= until; step++)
-            {
-                w.Step(Dt);
-                foreach (CartoonEvent e in w.Events)
-                {
-                    if (e.Body == ids[a] || e.Body == ids[b])
-                    {
-                        TestContext.Out.WriteLine($"{step} {e.Time:F6} {e.Body.Index} {e.Kind} other {e.OtherBody.Index} col {e.Collider.Index} n {e.Normal} v {e.Speed}");
-                    }
-                }
-
-                TestContext.Out.WriteLine($"{step} d={w.SignedDistance(ids[a], ids[b])} lagA={w.IsLagging(ids[a])} lagB={w.IsLagging(ids[b])} modeA={w.GetMode(ids[a])} modeB={w.GetMode(ids[b])}");
-            }
-        }, seed: seed, iter: 1, threads: 1);
-    }
-
     private static Vector3 Momentum(CartoonWorld w, BodyId[] ids, out float scale)
     {
         Vector3 p = Vector3.Zero;
