@@ -598,6 +598,13 @@ public sealed partial class CartoonWorld
                         // against other things, each holding the other queued): no progress, so a contact to resolve.
                         r.Outcome = ToiOutcome.Touching;
                     }
+                    else if (r.StartSeparation < -TimeOfImpact.Slack)
+                    {
+                        // Overlapping where the search starts (created or moved so): no progress either (a later "hit" is
+                        // only the overlap seen again), so they are pushed apart rather than left to pass through.
+                        r.Outcome = ToiOutcome.Touching;
+                        r.Time = t;
+                    }
 
                     _pairResult[q] = r;
                     _pairValid[q] = 1;

@@ -42,6 +42,9 @@ internal struct ToiResult
 
     /// <summary>Search iterations used.</summary>
     public int Iterations;
+
+    /// <summary>Separation at the start of the search (m; negative when the pair started overlapping).</summary>
+    public float StartSeparation;
 }
 
 /// <summary>
@@ -102,6 +105,7 @@ internal static class TimeOfImpact
         result = default;
         double tau = 0.0;
         float d = pair.Distance(0.0, out Double3 point, out Vector3 normal);
+        result.StartSeparation = d;
         int iterations = 0;
         while (iterations < MaxIterations)
         {

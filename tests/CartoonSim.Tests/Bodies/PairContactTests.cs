@@ -7,8 +7,9 @@ using NUnit.Framework;
 
 namespace CartoonSim.Tests.Bodies;
 
+/// <summary>Pairs of bodies whose time-of-impact search makes no progress: resolved as contacts, never left to stop each other.</summary>
 [TestFixture]
-public sealed class IslandFreezeTests
+public sealed class PairContactTests
 {
     private static CartoonWorld Box24(int seed)
     {
@@ -59,5 +60,23 @@ public sealed class IslandFreezeTests
         }
 
         Assert.That(bodyImpacts, Is.GreaterThan(100));
+    }
+
+    [Test]
+    public void OverlappingBodies_ArePushedApart_WithEqualAndOppositeImpulses()
+    {
+        // Two balls (r = 0.5 m, masses 1 and 3 by density) created 5 cm into each other along x, at rest, no gravity.
+        var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, BodyContacts = true });
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.5f), Position = new Vector3(-0.475f, 0f, 0f), Style = CartoonStyle.Figure1, Density = 1f });
+        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.5f), Position = new Vector3(0.475f, 0f, 0f), Style = CartoonStyle.Figure1, Density = 3f });
+        w.Step(1f / 60f);
+        Assert.That(w.SignedDistance(a, b), Is.GreaterThan(0f));
+        // The pair opens at the push floor (0.05 m/s) with equal and opposite impulses: the light ball takes 3/4 of it.
+        Assert.That(w.GetMotion(b).Velocity.X - w.GetMotion(a).Velocity.X, Is.EqualTo(0.05f).Within(2e-3f));
+        Assert.That(w.GetMotion(a).Velocity.X, Is.LessThan(0f));
+        Vector3 p = w.GetMass(a) * w.GetMotion(a).Velocity + w.GetMass(b) * w.GetMotion(b).Velocity;
+        Assert.That(p.Length(), Is.LessThan(1e-5f * w.GetMass(b)));
+        Assert.That(-w.GetMotion(a).Velocity.X / w.GetMotion(b).Velocity.X, Is.EqualTo(3f).Within(1e-3f));
+        Assert.That(w.IsLagging(a) || w.IsLagging(b), Is.False);
     }
 }
