@@ -59,6 +59,14 @@ public sealed partial class CartoonWorld
     private void EnsureIslandCapacity()
     {
         int n = _bodySlots.Length;
+        if (_eventKeys.Length < _events.Length)
+        {
+            // The island events are sorted through these: as large as the world's event capacity at once, so that a
+            // step with more island events than any before does not allocate while the events fit that capacity.
+            Array.Resize(ref _eventKeys, _events.Length);
+            Array.Resize(ref _islandEvents, _events.Length);
+        }
+
         if (_sweptBounds.Length >= n)
         {
             return;
