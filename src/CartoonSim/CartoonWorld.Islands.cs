@@ -59,6 +59,14 @@ public sealed partial class CartoonWorld
     private void EnsureIslandCapacity()
     {
         int n = _bodySlots.Length;
+        if (_eventKeys.Length < _events.Length)
+        {
+            // The island events are sorted through these: as large as the world's event capacity at once, so that a
+            // step with more island events than any before does not allocate while the events fit that capacity.
+            Array.Resize(ref _eventKeys, _events.Length);
+            Array.Resize(ref _islandEvents, _events.Length);
+        }
+
         if (_sweptBounds.Length >= n)
         {
             return;
@@ -406,6 +414,7 @@ public sealed partial class CartoonWorld
             Array.Resize(ref _pairValid, _bodyPairs.Length);
             Array.Resize(ref _pairLastHit, _bodyPairs.Length);
             Array.Resize(ref _pairSearchedAt, _bodyPairs.Length);
+            Array.Resize(ref _pairHits, _bodyPairs.Length);
         }
 
         for (int p = 0; p < _bodyPairCount; p++)
@@ -502,6 +511,7 @@ public sealed partial class CartoonWorld
         {
             _pairValid[q] = 0;
             _pairLastHit[q] = double.NegativeInfinity;
+            _pairHits[q] = 0;
         }
 
         while (guard-- > 0)
@@ -592,15 +602,16 @@ public sealed partial class CartoonWorld
                     _pairSearchedAt[q] = t;
                     if (r.Outcome == ToiOutcome.Hit && !(r.Time > _pairLastHit[q]))
                     {
-                        // The pair's contact was applied at this instant already (bodies squashing against other things,
-                        // each holding the other queued): it does not repeat at the same instant.
-                        r.Outcome = ToiOutcome.Separated;
+                        // The pair's contact was applied at this instant already and they still close (bodies squashing
+                        // against other things, each holding the other queued): no progress, so a contact to resolve.
+                        r.Outcome = ToiOutcome.Touching;
                     }
-                    else if (r.Outcome is ToiOutcome.Stalled or ToiOutcome.Touching && !(r.Time > t) && r.Separation < -TimeOfImpact.Slack)
+                    else if (r.StartSeparation < -TimeOfImpact.Slack)
                     {
-                        // Already overlapping (created or moved so) and not closing: they pass until they are apart, rather
-                        // than stopping each other for ever.
-                        r.Outcome = ToiOutcome.Separated;
+                        // Overlapping where the search starts (created or moved so): no progress either (a later "hit" is
+                        // only the overlap seen again), so they are pushed apart rather than left to pass through.
+                        r.Outcome = ToiOutcome.Touching;
+                        r.Time = t;
                     }
 
                     _pairResult[q] = r;
@@ -623,38 +634,61 @@ public sealed partial class CartoonWorld
                 EnsureAt(a, t);
                 EnsureAt(b, t);
                 ToiResult r = _pairResult[best];
-                if (r.Outcome == ToiOutcome.Hit && _loopStatus[a] == Active && _loopStatus[b] == Active)
-                {
-                    _pairLastHit[best] = t;
-                    ApplyBodyImpact(lane, a, b, t, r.Point, r.Normal);
-                    Changed(first, last, pairFirst, pairLast, a, t, end);
-                    Changed(first, last, pairFirst, pairLast, b, t, end);
-                    if (--_loopBudget[a] <= 0)
-                    {
-                        StopInIsland(pairFirst, pairLast, a);
-                    }
-
-                    if (--_loopBudget[b] <= 0)
-                    {
-                        StopInIsland(pairFirst, pairLast, b);
-                    }
-                }
-                else if (r.Outcome is ToiOutcome.Touching or ToiOutcome.Stalled && _loopStatus[a] == Active && _loopStatus[b] == Active && r.Time > _pairSearchedAt[best])
+                bool bothActive = _loopStatus[a] == Active && _loopStatus[b] == Active;
+                bool stalled = r.Outcome is ToiOutcome.Touching or ToiOutcome.Stalled;
+                if (bothActive && stalled && r.Time > _pairSearchedAt[best])
                 {
                     // Proved apart up to here: search on from here.
                     _pairValid[best] = 0;
                 }
+                else if (bothActive && (stalled || r.Separation < -TimeOfImpact.Slack || ++_pairHits[best] > StuckPairHits))
+                {
+                    // No progress (touching without closing or leaving, overlapping, or hitting again and again while both
+                    // squash against other things): a contact resolved now, so that neither body stops and lags.
+                    _pairLastHit[best] = t;
+                    _ = ResolvePairContact(lane, a, b, t);
+                    ChangedPair(first, last, pairFirst, pairLast, a, b, t, end);
+                }
+                else if (bothActive)
+                {
+                    _pairLastHit[best] = t;
+                    ApplyBodyImpact(lane, a, b, t, r.Point, r.Normal);
+                    ChangedPair(first, last, pairFirst, pairLast, a, b, t, end);
+                }
                 else
                 {
-                    // Not proved clear beyond here, or about to run into a body that waits or has stopped: stop (lag).
-                    if (_loopStatus[a] == Active)
+                    // About to run into a body that waits (its state is ahead, at its own clock) or has stopped: that
+                    // body is an immovable obstacle for this contact, and the active one is resolved against it rather
+                    // than stopped (two bodies stopping each other would lag for ever).
+                    int moving = _loopStatus[a] == Active ? a : b;
+                    int still = moving == a ? b : a;
+                    if (!ResolvePairContact(lane, moving, still, t, bStill: true))
                     {
-                        StopInIsland(pairFirst, pairLast, a);
+                        // Squeezed between a collider and a body that is not at this instant yet: it holds still there
+                        // until that body's clock (a hitch of at most the other's lag), or lags with a body that stopped.
+                        if (_loopStatus[still] == Waiting)
+                        {
+                            FreeForContact(lane, moving, t);
+                            SetVelocityState(moving, Vector3.Zero);
+                            RebaseFree(moving, _loopClock[still]);
+                            _loopClock[moving] = _loopClock[still];
+                            _loopStatus[moving] = Waiting;
+                            InvalidatePairs(pairFirst, pairLast, moving);
+                            _ownValid[moving] = 0;
+                        }
+                        else
+                        {
+                            StopInIsland(pairFirst, pairLast, moving);
+                        }
+
+                        continue;
                     }
 
-                    if (_loopStatus[b] == Active)
+                    Changed(first, last, pairFirst, pairLast, still, _loopClock[still], end);
+                    Changed(first, last, pairFirst, pairLast, moving, t, end);
+                    if (--_loopBudget[moving] <= 0)
                     {
-                        StopInIsland(pairFirst, pairLast, b);
+                        StopInIsland(pairFirst, pairLast, moving);
                     }
                 }
 
@@ -715,6 +749,22 @@ public sealed partial class CartoonWorld
             }
 
             AssertBodyInvariants(i);
+        }
+    }
+
+    /// <summary>Both bodies of a pair changed at <paramref name="time"/>; each spends one event of its budget (and stops when it is spent).</summary>
+    private void ChangedPair(int first, int last, int pairFirst, int pairLast, int a, int b, double time, double end)
+    {
+        Changed(first, last, pairFirst, pairLast, a, time, end);
+        Changed(first, last, pairFirst, pairLast, b, time, end);
+        if (--_loopBudget[a] <= 0)
+        {
+            StopInIsland(pairFirst, pairLast, a);
+        }
+
+        if (--_loopBudget[b] <= 0)
+        {
+            StopInIsland(pairFirst, pairLast, b);
         }
     }
 
