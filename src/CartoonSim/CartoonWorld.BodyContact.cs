@@ -434,6 +434,7 @@ public sealed partial class CartoonWorld
         _collision[i].PlannedRise = float.PositiveInfinity;
         ref BodyState b = ref _body[i];
         b.Mode = BodyMode.Collision;
+        b.Flags &= ~BodyFlags.HoldAxis;
         _lift[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;
         SetVelocityState(i, relativeOut + centerVelocity);

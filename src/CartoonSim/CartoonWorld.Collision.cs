@@ -148,6 +148,7 @@ public sealed partial class CartoonWorld
             // direction changes by under two degrees, so the pose does not jump).
             lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), collider, time, point.ToVector3(), n, -normalSpeed, OtherBodyOf(surface)));
             b.Mode = BodyMode.Collision;
+            b.Flags &= ~BodyFlags.HoldAxis;
             _lift[i].Active = false;
             EnterSlide(lane, i, time, surface, frame.Unrotate(n), frame.Unrotate(velocityOut), collider);
             return;
@@ -204,6 +205,7 @@ public sealed partial class CartoonWorld
         }
 
         b.Mode = BodyMode.Collision;
+        b.Flags &= ~BodyFlags.HoldAxis;
         _lift[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;
         SetVelocityState(i, frame.Rotate(_collision[i].Interpolation.VelocityOut) + surfaceVelocity);

@@ -46,7 +46,12 @@ public sealed partial class CartoonWorld
         _stretch[i] = (k * _maxStretch[i] + 1f) / (k + 1f);
         var q = new Quaternion(_qx[i], _qy[i], _qz[i], _qw[i]);
         float sign = _sign[i];
-        Alignment.AlignAlongPath(ref q, ref sign, new Vector3(_vx[i], _vy[i], _vz[i]), new Vector3(vx, vy, vz), _gravity);
+        if ((_body[i].Flags & BodyFlags.HoldAxis) == 0)
+        {
+            // (A held axis keeps its pose: such a body is never clear, so the SIMD pass never advances it.)
+            Alignment.AlignAlongPath(ref q, ref sign, new Vector3(_vx[i], _vy[i], _vz[i]), new Vector3(vx, vy, vz), _gravity);
+        }
+
         _qx[i] = q.X;
         _qy[i] = q.Y;
         _qz[i] = q.Z;
@@ -131,6 +136,7 @@ public sealed partial class CartoonWorld
             BoundingRadius = b.BoundingRadius,
             Deformation = _deformation,
             Shape = _shape[i],
+            FixedOrientation = (b.Flags & BodyFlags.HoldAxis) != 0,
         };
         if (_lift[i].Active)
         {
@@ -165,6 +171,18 @@ public sealed partial class CartoonWorld
         }
 
         FreeTrajectory trajectory = MakeFreeTrajectory(i, t);
+        if (trajectory.FixedOrientation)
+        {
+            // A held axis retries its turn on the global grid (so the turn does not depend on the step length).
+            double retry = NextGridTime(t);
+            if (retry - t <= horizon)
+            {
+                e.Kind = BodyEventKind.AxisTurn;
+                e.Time = retry;
+                horizon = retry - t;
+            }
+        }
+
         int liftCollider = -1;
         if (trajectory.Lift)
         {

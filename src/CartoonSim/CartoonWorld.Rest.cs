@@ -29,6 +29,7 @@ public sealed partial class CartoonWorld
             Collider = collider,
         };
         b.Mode = BodyMode.Rest;
+        b.Flags &= ~BodyFlags.HoldAxis;
         _stretch[i] = 1f;
         _pending[i].Clear();
         _lift[i].Active = false;
@@ -159,7 +160,7 @@ public sealed partial class CartoonWorld
         b.Mode = BodyMode.FreeSpace;
         SetVelocityState(i, velocity);
         _stretch[i] = Stretch.FreeSpace(velocity.Length(), b.Style);
-        AlignForStart(i);
+        AlignForStart(lane, i, time);
         b.Flags |= BodyFlags.Depenetrate;
         RebaseFree(i, time);
         lane.Push(new CartoonEvent(CartoonEventKind.WokeUp, Handle(i), cause, time, CenterOf(i).ToVector3(), Vector3.Zero, velocity.Length()));

@@ -26,13 +26,14 @@ public sealed partial class CartoonWorld
         ref BodyState b = ref _body[i];
         _slide[i] = new SlideState { Support = support, Normal = normal, Collider = collider };
         b.Mode = BodyMode.Slide;
+        b.Flags &= ~BodyFlags.HoldAxis;
         _pending[i].Clear();
         _lift[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;
         SurfaceFrame frame = SurfaceFrameAt(support, time);
         SetVelocityState(i, frame.PointVelocity((CenterOf(i) - frame.Origin).ToVector3()) + frame.Rotate(velocity));
         lane.Push(new CartoonEvent(CartoonEventKind.SlideStarted, Handle(i), collider, time, CenterOf(i).ToVector3(), frame.Rotate(normal), velocity.Length()));
-        if (!StartSlideSegment(i, time))
+        if (!StartSlideSegment(lane, i, time))
         {
             EndSlideAtRest(lane, i, time);
         }
@@ -42,7 +43,7 @@ public sealed partial class CartoonWorld
     /// Starts a new constant-acceleration segment of body <paramref name="i"/>'s slide at <paramref name="time"/> from its
     /// current state. False when the body is too slow to slide and friction holds it on the slope (it rests).
     /// </summary>
-    private bool StartSlideSegment(int i, double time)
+    private bool StartSlideSegment(StepLane lane, int i, double time)
     {
         ref SlideState sl = ref _slide[i];
         ref readonly CartoonStyle style = ref _body[i].Style;
@@ -90,23 +91,33 @@ public sealed partial class CartoonWorld
         sl.SegmentStart = time;
         sl.Orientation = frame.Unrotated ? OrientationOf(i) : Quaternion.Normalize(Quaternion.Conjugate(frame.Rotation) * OrientationOf(i));
         sl.ForwardSign = _sign[i];
-        if (speed < Alignment.HoldSpeed)
-        {
-            // Starting from (almost) still: the axis turns onto the line it is about to slide along now, not a moment later.
-            Alignment.AlignForStart(ref sl.Orientation, ref sl.ForwardSign, v, a);
-            SetOrientation(i, frame.Unrotated ? sl.Orientation : Quaternion.Normalize(frame.Rotation * sl.Orientation));
-            _sign[i] = sl.ForwardSign;
-        }
+        sl.HoldAxis = false;
         // A straight path (acceleration along the velocity) keeps friction's direction: one segment until it stops.
         // A curving one refreshes it on the global grid; so does a turning support (gravity turns in its frame).
         Vector3 perp = speed > 0f ? a - Vector3.Dot(a, v / speed) * (v / speed) : Vector3.Zero;
         bool curving = perp.Length() > 1e-5f * (a.Length() + 1e-6f) || frame.AngularVelocity != Vector3.Zero;
         sl.SegmentEnd = curving ? NextGridTime(time) : double.PositiveInfinity;
-        if (!curving && speed >= Alignment.HoldSpeed)
+        // Where the segment starts its axis turns at once: from (almost) still onto the line it is about to slide along,
+        // onto a straight path's line (then fixed: its direction is constant but for round-off, which would swing the
+        // axis as the speed runs down to nothing), or onto a curving path's velocity (which it then follows).
+        Quaternion turned = sl.Orientation;
+        float turnedSign = sl.ForwardSign;
+        if (speed < Alignment.HoldSpeed)
         {
-            // A straight slide keeps one pose axis all the way to its stop: aligned with its line now, then fixed (its
-            // direction is constant but for round-off, which would swing the axis as the speed runs down to nothing).
-            Alignment.Align(ref sl.Orientation, ref sl.ForwardSign, v);
+            Alignment.AlignForStart(ref turned, ref turnedSign, v, a);
+        }
+        else
+        {
+            Alignment.Align(ref turned, ref turnedSign, v);
+        }
+
+        // Beside a second surface (the wall a collision has just left) that turn can swing the body into it: the
+        // segment then turns only as far as keeps it out, and holds that axis until the next segment start.
+        ClearTurn(lane, i, time, ref turned, ref turnedSign);
+        if (speed < Alignment.HoldSpeed || !curving || sl.HoldAxis)
+        {
+            sl.Orientation = turned;
+            sl.ForwardSign = turnedSign;
             SetOrientation(i, frame.Unrotated ? sl.Orientation : Quaternion.Normalize(frame.Rotation * sl.Orientation));
             _sign[i] = sl.ForwardSign;
         }
@@ -119,6 +130,95 @@ public sealed partial class CartoonWorld
         }
 
         return true;
+    }
+
+    /// <summary>
+    /// Cuts the turn that takes sliding body <paramref name="i"/>'s axis from the segment's start orientation
+    /// (<see cref="SlideState.Orientation"/>) to <paramref name="turned"/> (frame coordinates) back to the largest part
+    /// whose pose at <paramref name="time"/> reaches no collider deeper than the unturned pose does (nor below a tenth
+    /// of the contact tolerance), and sets <see cref="SlideState.HoldAxis"/> when it cuts anything. The search that
+    /// follows starts from that pose, so the turn never carries the body into a collider the search cannot see.
+    /// </summary>
+    private void ClearTurn(StepLane lane, int i, double time, ref Quaternion turned, ref float turnedSign)
+    {
+        ref SlideState sl = ref _slide[i];
+        Quaternion from = sl.Orientation;
+        float reach = _body[i].BoundingRadius * MathF.Max(1f, _body[i].Style.MaxStretch);
+        // A turn that moves no point of the body by more than a tenth of the tolerance cannot carry it in: no query (the
+        // usual case: a curving slide's axis already follows its velocity where one segment hands over to the next).
+        if (!((Alignment.PrincipalAxis(turned) - Alignment.PrincipalAxis(from)).Length() * reach > 0.1f * ContactTolerance))
+        {
+            return;
+        }
+
+        Vector3 p = CenterOf(i).ToVector3();
+        float extent = reach + 4f * ContactTolerance + BoundsSlack(p);
+        int candidates = GatherCandidates(lane, new Aabb(p - new Vector3(extent), p + new Vector3(extent)));
+        bool holdBefore = sl.HoldAxis;
+        float creaseBefore = sl.CreaseExtent;
+        float kept = 1f;
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (!Touches(i, c) || OutOfReach(c, CenterOf(i), reach, 2f * ContactTolerance))
+            {
+                continue;
+            }
+
+            float floor = MathF.Min(TurnedDistance(i, time, c, from, from, 0f), 0f) - 0.1f * ContactTolerance;
+            if (!(TurnedDistance(i, time, c, from, turned, kept) < floor))
+            {
+                continue;
+            }
+
+            // The part kept so far swings the body into this collider: halve back to the largest part that does not.
+            float lo = 0f, hi = kept;
+            for (int h = 0; h < ClearTurnHalvings; h++)
+            {
+                float mid = 0.5f * (lo + hi);
+                if (TurnedDistance(i, time, c, from, turned, mid) < floor)
+                {
+                    hi = mid;
+                }
+                else
+                {
+                    lo = mid;
+                }
+            }
+
+            kept = lo;
+        }
+
+        sl.Orientation = from;
+        sl.HoldAxis = holdBefore;
+        sl.CreaseExtent = creaseBefore;
+        if (kept < 1f)
+        {
+            turned = kept > 0f ? Quaternion.Normalize(Quaternion.Slerp(from, turned, kept)) : from;
+            turnedSign = kept > 0f ? turnedSign : sl.ForwardSign;
+            sl.HoldAxis = true;
+        }
+    }
+
+    /// <summary>
+    /// The distance from collider <paramref name="c"/> of sliding body <paramref name="i"/>'s segment-start pose at
+    /// <paramref name="time"/> with its axis turned the part <paramref name="part"/> of the way from
+    /// <paramref name="from"/> to <paramref name="to"/> (frame coordinates); leaves the slide state's orientation set to it.
+    /// </summary>
+    private float TurnedDistance(int i, double time, int c, Quaternion from, Quaternion to, float part)
+    {
+        ref SlideState sl = ref _slide[i];
+        sl.Orientation = TurnPart(from, to, part);
+        sl.HoldAxis = true;
+        if (sl.HasCrease)
+        {
+            // At the segment start the centre has not moved across the crease: the reference extent is this pose's own.
+            SlideShape(i, time, out SurfaceFrame start, out Affine local, out _, out _, out _, out _);
+            sl.CreaseExtent = CreaseExtentOf(i, local, start.Rotate(sl.CreaseNormal));
+        }
+
+        SlidePose(i, time, out TrajectoryPose pose, out _, out _, out _, out _);
+        return ColliderDistance(i, pose, c, time, out _, out _);
     }
 
     /// <summary>Body <paramref name="i"/>'s extent along the crease normal <paramref name="m"/> (world) in shape pose <paramref name="local"/>.</summary>
@@ -173,7 +273,7 @@ public sealed partial class CartoonWorld
         stretch = Stretch.FreeSpace(v.Length(), b.Style);
         Quaternion turn = sl.Orientation;
         sign = sl.ForwardSign;
-        if (!double.IsPositiveInfinity(sl.SegmentEnd))
+        if (!double.IsPositiveInfinity(sl.SegmentEnd) && !sl.HoldAxis)
         {
             Alignment.Align(ref turn, ref sign, v);
         }
@@ -413,7 +513,7 @@ public sealed partial class CartoonWorld
             sl.CreaseSurface = other;
             sl.Crease = frame.Unrotate(line);
             sl.CreaseNormal = frame.Unrotate(n2);
-            if (!StartSlideSegment(i, e.Time))
+            if (!StartSlideSegment(lane, i, e.Time))
             {
                 EndSlideAtRest(lane, i, e.Time);
             }
@@ -485,7 +585,7 @@ public sealed partial class CartoonWorld
         ref readonly SlideState sl = ref _slide[i];
         lane.Push(new CartoonEvent(CartoonEventKind.SlideEnded, Handle(i), sl.Collider, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
         b.Mode = BodyMode.FreeSpace;
-        AlignForStart(i);
+        AlignForStart(lane, i, time);
         RebaseFree(i, time);
     }
 
@@ -517,7 +617,7 @@ public sealed partial class CartoonWorld
                 StretchRate = b.Style.StretchRate,
                 BoundingRadius = b.BoundingRadius,
                 Deformation = World._deformation,
-                FixedOrientation = double.IsPositiveInfinity(sl.SegmentEnd),
+                FixedOrientation = double.IsPositiveInfinity(sl.SegmentEnd) || sl.HoldAxis,
             };
             _frameSpeed = World.SurfaceSpeedBound(sl.Support, (float)(World.CenterOf(Body) - frame.Origin).Length() + _bound.Reach);
             // In a crease the centre also moves across it by the change of the extent toward the crease surface over

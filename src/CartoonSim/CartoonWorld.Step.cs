@@ -364,9 +364,12 @@ public sealed partial class CartoonWorld
                 }
 
                 return;
+            case BodyEventKind.AxisTurn:
+                AlignForStart(lane, i, e.Time);
+                return;
             case BodyEventKind.SlideStop:
             case BodyEventKind.SlideSegment:
-                if (!StartSlideSegment(i, e.Time))
+                if (!StartSlideSegment(lane, i, e.Time))
                 {
                     EndSlideAtRest(lane, i, e.Time);
                 }
@@ -384,6 +387,12 @@ public sealed partial class CartoonWorld
     /// </summary>
     private double Clearance(StepLane lane, int i, double time)
     {
+        if ((_body[i].Flags & BodyFlags.HoldAxis) != 0)
+        {
+            // A held axis is beside a collider and retries its turn on the grid: never handed to the free pass.
+            return double.NegativeInfinity;
+        }
+
         if (_colliderCount == 0)
         {
             return double.PositiveInfinity;

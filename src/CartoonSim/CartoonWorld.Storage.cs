@@ -192,5 +192,6 @@ public sealed partial class CartoonWorld
         Alignment.AlignForStart(ref q, ref sign, VelocityOf(i), _gravity);
         SetOrientation(i, q);
         _sign[i] = sign;
+        _body[i].Flags &= ~BodyFlags.HoldAxis;
     }
 }

@@ -26,6 +26,8 @@ internal enum BodyEventKind : byte
     SlideStop,
     /// <summary>A curving slide refreshes friction's direction (a point of the global slide grid).</summary>
     SlideSegment,
+    /// <summary>A free body whose axis is held off its velocity retries the turn (a point of the global slide grid).</summary>
+    AxisTurn,
 }
 
 /// <summary>A predicted event of one body: when, what, and (for contacts) where.</summary>

@@ -13,6 +13,11 @@ internal enum BodyFlags : byte
     Lagging = 2,
     /// <summary>The body is driven by the host engine (CartoonWorld.Driven.cs): it is stepped by StepDriven, never by the modes.</summary>
     Driven = 4,
+    /// <summary>
+    /// A free body whose axis is held off its velocity: turning it onto the line of travel would swing it into a
+    /// collider beside it. Retried, as far as it clears, on the global slide grid (CartoonWorld.AxisTurn.cs).
+    /// </summary>
+    HoldAxis = 8,
 }
 
 /// <summary>

@@ -24,7 +24,7 @@ internal struct FreeTrajectory : IBodyTrajectory
     public DeformationMode Deformation;
     public ShapeDef Shape;
 
-    /// <summary>The orientation does not follow the path (a straight slide keeps its axis on its line): nothing turns.</summary>
+    /// <summary>The orientation does not follow the path (a straight slide keeps its axis on its line, a held axis stays off it): nothing turns.</summary>
     public bool FixedOrientation;
 
     /// <summary>Take-off lift: the plane (a point relative to <see cref="Origin"/> at tau 0, its velocity and normal).</summary>
@@ -77,7 +77,11 @@ internal struct FreeTrajectory : IBodyTrajectory
         float s = Stretch.FreeSpace(v.Length(), MaxStretch, StretchRate);
         Quaternion q = Orientation;
         float sign = ForwardSign;
-        Alignment.AlignAlongPath(ref q, ref sign, Velocity, v, Gravity);
+        if (!FixedOrientation)
+        {
+            Alignment.AlignAlongPath(ref q, ref sign, Velocity, v, Gravity);
+        }
+
         pose.Local = Affine.FromRotationScale(q, Stretch.Scale(s, Deformation), Vector3.Zero);
         Double3 offset = OffsetAt(tau);
         pose.Center = Origin + offset;
@@ -109,7 +113,10 @@ internal struct FreeTrajectory : IBodyTrajectory
         stretch = Stretch.FreeSpace(v.Length(), MaxStretch, StretchRate);
         q = Orientation;
         sign = ForwardSign;
-        Alignment.AlignAlongPath(ref q, ref sign, Velocity, v, Gravity);
+        if (!FixedOrientation)
+        {
+            Alignment.AlignAlongPath(ref q, ref sign, Velocity, v, Gravity);
+        }
     }
 
     public readonly float MaxApproach(Vector3 n, double t0, double t1)

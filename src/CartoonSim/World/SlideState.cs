@@ -46,4 +46,11 @@ internal struct SlideState
     /// <summary>Deformation frame (frame coordinates) and forward sign at the segment start.</summary>
     public Quaternion Orientation;
     public float ForwardSign;
+
+    /// <summary>
+    /// True when the segment keeps <see cref="Orientation"/> although its path curves: turning the axis onto the
+    /// velocity at the segment start would have swung the body into a collider beside it (the turn is retried, as far
+    /// as it clears, at each segment start).
+    /// </summary>
+    public bool HoldAxis;
 }

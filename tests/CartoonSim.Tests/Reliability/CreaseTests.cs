@@ -41,12 +41,11 @@ public class CreaseTests
         Assert.That(worst, Is.GreaterThanOrEqualTo(-1e-4), $"penetration at t = {at:F3} s");
     }
 
-    // Open (docs/reliability.md, "Open defects"): a collision against a wall ends (take-off at 0.25 m/s) at the instant
-    // the floor it has queued is met, and a slide starts on the floor. Gravity lies across its motion, so the slide curves
-    // and its axis follows its velocity from the first pose on: the axis turns at once from where the collision left it,
-    // and the turn swings the body 8.1 cm into the wall it has just left.
+    // A collision against a wall ends (take-off at 0.25 m/s) at the instant the floor it has queued is met, and a slide
+    // starts on the floor. Gravity lies across its motion, so the slide curves and its axis turns onto its velocity
+    // where the segment starts: turned at once from where the collision left it, it swung the body 8.1 cm into the wall
+    // it had just left. The turn is now cut back to what keeps the body out, and retried at each segment start.
     [Test]
-    [Explicit("open defect: a slide starting beside the wall it just left turns its axis into that wall at once")]
     public void SlideStartingBesideAWall_PenetratesNeitherSurface_WhenItsAxisTurnsOntoItsLine()
     {
         var scene = new Scene(new WorldDef { Gravity = new Vector3(0.25f, -7.55f, -6.26f) });

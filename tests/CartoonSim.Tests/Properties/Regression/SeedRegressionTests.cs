@@ -30,6 +30,7 @@ public class SeedRegressionTests
     [TestCase("1_pjKHKwB8Q2", Description = "Soak, 860 m out: after gravity was turned to (0.25, 7.55, 6.26) a cylinder slid along a wall-ceiling crease and, un-stretching as it slowed, widened 7.9 mm into the ceiling; a crease slide now moves the centre across the crease by the change of the body's extent toward the second surface.")]
     [TestCase("6VnZvnZ6_Nq2", Description = "Soak, planar: a stretched cylinder created inside a thin slab that overlaps a second box was pushed out of the slab into the box and back for every pass, and collided inside both, 0.49 m deep for 0.1 s; a placement whose pushes do not settle now takes the shortest push along one direction that clears every collider.")]
     [TestCase("7JD2ghZqdtj2", Description = "Soak, planar: a 0.38 m ball created across a 3.5 cm wall, beside a hull, was pushed between the colliders it overlapped without settling and collided inside a box, 0.54 m deep; fixed with the clearing push of 6VnZvnZ6_Nq2.")]
+    [TestCase("e4Nw_LgJQ1y2", Description = "Soak, 9.6 km out: a thin cylinder standing in a floor corner between two box walls woke when gravity turned to +x; its axis turned at once onto the fall line, 0.25 m into the wall behind it, and the collision left that wall through the other wall's face: it escaped the container. The turn at a mode change is now cut back to what keeps the body out, the axis held and the turn retried on the grid.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(string seed)
     {
         WorldGen.World().Sample(spec =>
@@ -43,7 +44,6 @@ public class SeedRegressionTests
     }
 
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
-    [TestCase("e4Nw_LgJQ1y2", Explicit = true, Reason = "open defect", Description = "Soak, 9.6 km out: a thin cylinder standing in a floor corner between two box walls wakes when gravity turns to +x; its axis turns at once onto the fall line, 0.25 m into the wall behind it, and the way out the collision takes is through the other wall's face: it leaves the container.")]
     [TestCase("4j7nvfmmbhP2", Explicit = true, Reason = "open defect", Description = "Soak, planar: a cylinder created inside a hull, under a box closer than its width (a squeezed slot); the pushes out of the queued box plane run metres across the primary each frame and leave it 0.2-0.3 m inside the box.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 

@@ -1,0 +1,112 @@
+using System;
+using System.Numerics;
+using CartoonSim.Geometry;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// The axis turn at a change of mode: a body that starts to move (wakes, leaves a slide, starts a slide segment) turns
+/// its principal axis onto the line it moves along at once (paper §3.2). Beside a second surface (the wall behind a body
+/// standing in a corner, the wall a collision has just left) that instantaneous turn can swing part of the body into
+/// it, where no search can see it coming. The turn is then cut back to the largest part that keeps the body out, and
+/// the axis is held there (off its velocity) and the turn retried on the global slide grid until it clears.
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>Halvings of a blocked turn: the part kept is within 1/4096 of the largest that clears.</summary>
+    private const int ClearTurnHalvings = 12;
+
+    /// <summary>
+    /// Free body <paramref name="i"/> (its state at <paramref name="time"/>) turns onto the line it starts to move along
+    /// (<see cref="Alignment.AlignForStart"/>) as far as keeps it out of every collider in reach; held (and retried) when
+    /// cut short.
+    /// </summary>
+    private void AlignForStart(StepLane lane, int i, double time)
+    {
+        Quaternion from = OrientationOf(i);
+        float sign = _sign[i];
+        Quaternion turned = from;
+        float turnedSign = sign;
+        Alignment.AlignForStart(ref turned, ref turnedSign, VelocityOf(i), _gravity);
+        float kept = FreeTurnKept(lane, i, time, from, turned);
+        if (kept >= 1f)
+        {
+            SetOrientation(i, turned);
+            _sign[i] = turnedSign;
+            _body[i].Flags &= ~BodyFlags.HoldAxis;
+            return;
+        }
+
+        SetOrientation(i, kept > 0f ? Quaternion.Normalize(Quaternion.Slerp(from, turned, kept)) : from);
+        _sign[i] = kept > 0f ? turnedSign : sign;
+        _body[i].Flags |= BodyFlags.HoldAxis;
+    }
+
+    /// <summary>
+    /// The largest part (0 to 1) of the turn from <paramref name="from"/> to <paramref name="to"/> that leaves free body
+    /// <paramref name="i"/>'s pose at <paramref name="time"/> no deeper in any collider than the unturned pose is (nor
+    /// below a tenth of the contact tolerance).
+    /// </summary>
+    private float FreeTurnKept(StepLane lane, int i, double time, Quaternion from, Quaternion to)
+    {
+        float reach = _body[i].BoundingRadius * MathF.Max(1f, _stretch[i]);
+        // A turn that moves no point of the body by more than a tenth of the tolerance cannot carry it in: no query.
+        if (_colliderCount == 0 || !((Alignment.PrincipalAxis(to) - Alignment.PrincipalAxis(from)).Length() * reach > 0.1f * ContactTolerance))
+        {
+            return 1f;
+        }
+
+        Double3 center = CenterOf(i);
+        Vector3 p = center.ToVector3();
+        float extent = reach + 4f * ContactTolerance + BoundsSlack(p);
+        int candidates = GatherCandidates(lane, new Aabb(p - new Vector3(extent), p + new Vector3(extent)));
+        Vector3 scale = Stretch.Scale(_stretch[i], _deformation);
+        float kept = 1f;
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (!Touches(i, c) || OutOfReach(c, center, reach, 2f * ContactTolerance))
+            {
+                continue;
+            }
+
+            float floor = MathF.Min(FreeTurnDistance(i, time, c, center, scale, from), 0f) - 0.1f * ContactTolerance;
+            if (!(FreeTurnDistance(i, time, c, center, scale, TurnPart(from, to, kept)) < floor))
+            {
+                continue;
+            }
+
+            // The part kept so far swings the body into this collider: halve back to the largest part that does not.
+            float lo = 0f, hi = kept;
+            for (int h = 0; h < ClearTurnHalvings; h++)
+            {
+                float mid = 0.5f * (lo + hi);
+                if (FreeTurnDistance(i, time, c, center, scale, TurnPart(from, to, mid)) < floor)
+                {
+                    hi = mid;
+                }
+                else
+                {
+                    lo = mid;
+                }
+            }
+
+            kept = lo;
+        }
+
+        return kept;
+    }
+
+    /// <summary>The orientation the part <paramref name="part"/> of the way from <paramref name="from"/> to <paramref name="to"/> (the ends exactly).</summary>
+    private static Quaternion TurnPart(Quaternion from, Quaternion to, float part) =>
+        part >= 1f ? to : part > 0f ? Quaternion.Normalize(Quaternion.Slerp(from, to, part)) : from;
+
+    /// <summary>Body <paramref name="i"/>'s distance from collider <paramref name="c"/> at <paramref name="time"/> posed at <paramref name="center"/> with orientation <paramref name="q"/>.</summary>
+    private float FreeTurnDistance(int i, double time, int c, Double3 center, Vector3 scale, Quaternion q)
+    {
+        var pose = new TrajectoryPose { Center = center, Local = Affine.FromRotationScale(q, scale, Vector3.Zero) };
+        return ColliderDistance(i, pose, c, time, out _, out _);
+    }
+}
