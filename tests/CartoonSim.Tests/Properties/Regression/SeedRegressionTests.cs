@@ -45,6 +45,8 @@ public class SeedRegressionTests
 
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
     [TestCase("4j7nvfmmbhP2", Explicit = true, Reason = "open defect", Description = "Soak, planar: a cylinder created inside a hull, under a box closer than its width (a squeezed slot); the pushes out of the queued box plane run metres across the primary each frame and leave it 0.2-0.3 m inside the box.")]
+    [TestCase("aYz7P7_Brhh1", Explicit = true, Reason = "open defect", Description = "Soak, planar, found after the axis-turn fix (it fails the same with the turn check off): a 1.6 x 0.7 cm box created still in a closed box with hulls on the floor still lags behind world time when the run ends (CatchesUp).")]
+    [TestCase("4imIa5FCwLw1", Explicit = true, Reason = "open defect", Description = "Soak, planar, found after the axis-turn fix (it fails the same with the turn check off): a cylinder colliding in a closed 4.1 m box, among SetPosition calls and a removed hull, is 0.116 m inside the left wall at t = 0.667 s.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
