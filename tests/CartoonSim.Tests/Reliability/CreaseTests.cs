@@ -70,4 +70,37 @@ public class CreaseTests
         TestContext.Out.WriteLine($"smallest gap {worst:E3} m at t = {at:F3} s");
         Assert.That(worst, Is.GreaterThanOrEqualTo(-1e-4), $"penetration at t = {at:F3} s");
     }
+
+    // The same corner thrown at from other velocities (each starts slides beside the wall it has left).
+    [TestCase(0.5f, -1f)]
+    [TestCase(0.5f, -3f)]
+    [TestCase(1.5f, -1f)]
+    [TestCase(1.5f, -2f)]
+    [TestCase(1.5f, -3f)]
+    [TestCase(2f, -2f)]
+    [TestCase(0.25f, -2f)]
+    [TestCase(1f, -1f)]
+    [TestCase(1f, -3f)]
+    public void ThrowAtAFloorWallCorner_PenetratesNeitherSurface_WhateverItsVelocity(float vx, float vz)
+    {
+        var scene = new Scene(new WorldDef { Gravity = new Vector3(0.25f, -7.55f, -6.26f) });
+        scene.Add(ColliderDef.Floor());
+        scene.Add(ColliderDef.HalfSpace(Vector3.UnitZ, Vector3.Zero));
+        BodyId body = scene.Body(new BodyDef { Shape = ShapeDef.Cylinder(0.2857143f, 0.17548022f), Position = new Vector3(0f, 0.6f, 1f), Velocity = new Vector3(vx, 0f, vz) });
+        double worst = double.PositiveInfinity;
+        double at = 0.0;
+        for (int k = 0; k < 600; k++)
+        {
+            scene.World.Step(1f / 30f);
+            double gap = scene.MinGap(body, out _);
+            if (gap < worst)
+            {
+                worst = gap;
+                at = scene.World.Time;
+            }
+        }
+
+        TestContext.Out.WriteLine($"smallest gap {worst:E3} m at t = {at:F3} s");
+        Assert.That(worst, Is.GreaterThanOrEqualTo(-1e-4), $"penetration at t = {at:F3} s");
+    }
 }
