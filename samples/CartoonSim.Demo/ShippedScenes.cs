@@ -20,5 +20,7 @@ public static class ShippedScenes
         ("playground.json", PlaygroundScene.Build),
         ("sweeping-paddle.json", SceneLibrary.SweepingPaddle),
         ("windmill.json", SceneLibrary.Windmill),
+        ("ball-pit.json", () => SceneLibrary.BallPit(SceneLibrary.BallPitCount, seed: 1)),
+        ("billiards.json", SceneLibrary.Billiards),
     ];
 }

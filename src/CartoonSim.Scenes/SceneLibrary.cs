@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using System.Numerics;
+using CartoonSim.Shapes;
 
 namespace CartoonSim.Scenes;
 
@@ -258,6 +259,126 @@ public static class SceneLibrary
         return new SceneDef("windmill", EarthGravity, DeformationMode.Planar, balls, colliders);
     }
 
+    /// <summary>Bodies in the shipped ball pit (samples/scenes/ball-pit.json).</summary>
+    public const int BallPitCount = 300;
+
+    /// <summary>Half the inner side (m) of the <see cref="BallPit"/> box: its walls' inner faces are at x, z = +-2.5.</summary>
+    public const float BallPitHalfWidth = 2.5f;
+
+    /// <summary>Height (m) of the <see cref="BallPit"/> box's walls above its floor (y = 0).</summary>
+    public const float BallPitWallHeight = 1f;
+
+    /// <summary>
+    /// A ball pit: <paramref name="count"/> bodies (spheres of radius 0.2 m, 0.4 x 0.3 x 0.3 m boxes and cylinders of
+    /// radius 0.15 m and length 0.4 m, in turn, in random orientations) poured into an open box: they start at rest
+    /// in a column of 6 x 6 layers (0.65 m apart, 1 m between layers, the lowest at y = 2) over an open box of five
+    /// static boxes (tag <see cref="WallTag"/>): a bottom whose top is the floor at y = 0 and four walls (<see cref="BallPitHalfWidth"/>, <see cref="BallPitWallHeight"/>), and fall into it layer
+    /// on layer, so the pile builds up from bodies landing on bodies. Styles cycle the presets (Rigid left out); masses
+    /// from the default density. The gaps leave room for the free-fall stretch, so no two bodies touch in flight.
+    /// </summary>
+    /// <param name="count">Number of bodies, in [0, 1000] (more do not fit the box).</param>
+    /// <param name="seed">Random seed for the small jitter of start positions, velocities and orientations.</param>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="count"/> is out of range.</exception>
+    public static SceneDef BallPit(int count, int seed)
+    {
+        if (count < 0 || count > MaxBallPitCount)
+        {
+            throw new ArgumentOutOfRangeException(nameof(count), count, $"{nameof(count)} must be in [0, {MaxBallPitCount}].");
+        }
+
+        CartoonStyle[] styles = [CartoonStyle.Figure1, CartoonStyle.Stiff, CartoonStyle.Soft, CartoonStyle.LightAndRigid, CartoonStyle.SoftAndHeavy];
+        SceneShape[] shapes = [SceneShape.Sphere(0.2f), SceneShape.Box(new Vector3(0.2f, 0.15f, 0.15f)), SceneShape.Cylinder(0.15f, 0.2f)];
+        const int side = 6;
+        const float pitch = 0.65f, layerPitch = 1f, jitter = 0.03f;
+        var random = new Random(seed);
+        var bodies = new SceneBody[count];
+        for (int i = 0; i < count; i++)
+        {
+            int layer = i / (side * side), cell = i % (side * side);
+            var position = new Vector3(
+                (((cell % side) - (0.5f * (side - 1))) * pitch) + (jitter * ((2f * random.NextSingle()) - 1f)),
+                2f + (layer * layerPitch),
+                (((cell / side) - (0.5f * (side - 1))) * pitch) + (jitter * ((2f * random.NextSingle()) - 1f)));
+            var velocity = new Vector3((2f * random.NextSingle()) - 1f, 0f, (2f * random.NextSingle()) - 1f) * 0.3f;
+            SceneShape shape = shapes[i % shapes.Length];
+            Quaternion orientation = shape.Kind == ShapeKind.Sphere ? Quaternion.Identity : RandomOrientation(random);
+            bodies[i] = new SceneBody(shape, position, velocity, orientation, styles[i % styles.Length], i);
+        }
+
+        const float thick = 0.2f, half = BallPitHalfWidth, h = 0.5f * BallPitWallHeight;
+        SceneCollider[] colliders =
+        [
+            SceneCollider.Box(new Vector3(0f, -0.5f * thick, 0f), new Vector3(half + thick, 0.5f * thick, half + thick), userTag: WallTag),
+            SceneCollider.Box(new Vector3(-half - (0.5f * thick), h, 0f), new Vector3(0.5f * thick, h, half + thick), userTag: WallTag),
+            SceneCollider.Box(new Vector3(half + (0.5f * thick), h, 0f), new Vector3(0.5f * thick, h, half + thick), userTag: WallTag),
+            SceneCollider.Box(new Vector3(0f, h, -half - (0.5f * thick)), new Vector3(half, h, 0.5f * thick), userTag: WallTag),
+            SceneCollider.Box(new Vector3(0f, h, half + (0.5f * thick)), new Vector3(half, h, 0.5f * thick), userTag: WallTag),
+        ];
+        return new SceneDef("ball-pit", EarthGravity, DeformationMode.Volume, bodies, colliders);
+    }
+
+    /// <summary>Largest <see cref="BallPit"/> count.</summary>
+    public const int MaxBallPitCount = 1000;
+
+    /// <summary>Radius (m) of the <see cref="Billiards"/> balls.</summary>
+    public const float BilliardBallRadius = 0.06f;
+
+    /// <summary>Speed (m/s) of the <see cref="Billiards"/> cue ball, along +x.</summary>
+    public const float CueSpeed = 8f;
+
+    /// <summary>Half the inner length (x) and width (z) of the <see cref="Billiards"/> table (m).</summary>
+    public static readonly Vector2 TableHalfSize = new(1.2f, 0.6f);
+
+    /// <summary>User tag of the <see cref="Billiards"/> cushions.</summary>
+    public const int CushionTag = 4;
+
+    /// <summary>User tag of the <see cref="Billiards"/> table bed.</summary>
+    public const int TableTag = 5;
+
+    /// <summary>
+    /// Billiards: a break. Fifteen balls (radius <see cref="BilliardBallRadius"/>) in a triangle rack (rows of 1 to 5,
+    /// 1 mm apart, apex at x = 0.6 m) rest on a table: a static box bed whose top is the floor at y = 0 (tag
+    /// <see cref="TableTag"/>, collider 0) inside four cushions (static boxes 9 cm high, inner faces at x = +-1.2 and
+    /// z = +-0.6, tag <see cref="CushionTag"/>); the cue ball starts at x = -0.6 m on the
+    /// table's long axis at <see cref="CueSpeed"/> along +x and breaks the rack. Body 0 is the cue ball, bodies 1 to
+    /// 15 the rack (row by row from the apex). The balls roll (a stiff, lively style with rolling on) and have equal
+    /// masses.
+    /// </summary>
+    public static SceneDef Billiards()
+    {
+        float r = BilliardBallRadius;
+        CartoonStyle style = BilliardStyle;
+        var bodies = new List<SceneBody>(16)
+        {
+            new(SceneShape.Sphere(r), new Vector3(-0.6f, r, 0f), new Vector3(CueSpeed, 0f, 0f), style, 0),
+        };
+        const float gap = 0.001f;
+        float d = (2f * r) + gap;
+        for (int row = 0; row < 5; row++)
+        {
+            for (int k = 0; k <= row; k++)
+            {
+                var position = new Vector3(0.6f + (row * d * MathF.Sqrt(3f) * 0.5f), r, (k - (0.5f * row)) * d);
+                bodies.Add(new SceneBody(SceneShape.Sphere(r), position, Vector3.Zero, style, bodies.Count));
+            }
+        }
+
+        const float thick = 0.1f, h = 0.045f;
+        Vector2 t = TableHalfSize;
+        SceneCollider[] colliders =
+        [
+            SceneCollider.Box(new Vector3(0f, -0.05f, 0f), new Vector3(t.X + thick, 0.05f, t.Y + thick), userTag: TableTag),
+            SceneCollider.Box(new Vector3(0f, h, -t.Y - (0.5f * thick)), new Vector3(t.X + thick, h, 0.5f * thick), userTag: CushionTag),
+            SceneCollider.Box(new Vector3(0f, h, t.Y + (0.5f * thick)), new Vector3(t.X + thick, h, 0.5f * thick), userTag: CushionTag),
+            SceneCollider.Box(new Vector3(-t.X - (0.5f * thick), h, 0f), new Vector3(0.5f * thick, h, t.Y), userTag: CushionTag),
+            SceneCollider.Box(new Vector3(t.X + (0.5f * thick), h, 0f), new Vector3(0.5f * thick, h, t.Y), userTag: CushionTag),
+        ];
+        return new SceneDef("billiards", EarthGravity, DeformationMode.Volume, bodies, colliders);
+    }
+
+    /// <summary>The <see cref="Billiards"/> balls' style: lively (r = 0.95), a little stretch and squash, rolling.</summary>
+    public static CartoonStyle BilliardStyle => new CartoonStyle(0.95f, 1.3f, 0.6f, 0.05f, 2f, 0.05f).WithRolling(true);
+
     /// <summary>Half the inner side of the <see cref="BallInBox"/> cube (m): its walls are the planes x, y, z = +-10.</summary>
     public const float BoxHalfSize = 10f;
 
@@ -282,6 +403,12 @@ public static class SceneLibrary
     {
         var body = new SceneBody(shape, new Vector3(0f, DropHeight + bottomExtent, 0f), Vector3.Zero, orientation, style);
         return new SceneDef(name, EarthGravity, DeformationMode.Volume, [body], [Floor()]);
+    }
+
+    private static Quaternion RandomOrientation(Random random)
+    {
+        var axis = Vector3.Normalize(new Vector3(random.NextSingle() - 0.5f, random.NextSingle() - 0.5f, random.NextSingle() - 0.5f) + new Vector3(0f, 1e-3f, 0f));
+        return Quaternion.CreateFromAxisAngle(axis, 2f * MathF.PI * random.NextSingle());
     }
 
     private static Vector3 RandomVector(Random random, float extent) =>

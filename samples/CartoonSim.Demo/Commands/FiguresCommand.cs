@@ -78,7 +78,7 @@ public sealed class FiguresCommand : ICommand
             {
                 StrobeResult result = r.Grid is (int columns, int rows)
                     ? pictures.RenderStrobeGrid(r.Scenes[0], r.Options, columns, rows, r.Width, r.Height)
-                    : pictures.RenderStrobe(r.Scenes, r.Options, r.Width, r.Height, stacked: r.Stacked);
+                    : pictures.RenderStrobe(r.Scenes, r.Options, r.Width, r.Height, r.Camera, r.Stacked);
                 string path = Path.Combine(outDir, r.FileName);
                 PngWriter.Write(path, result.Image);
                 stdout.WriteLine($"wrote {path} ({result.Ghosts} {(r.Grid is null ? "ghosts" : "panels")}, {result.Image.Width}x{result.Image.Height})");

@@ -25,7 +25,7 @@ public sealed class RenderCommand : ICommand
 
     /// <inheritdoc />
     public string Usage =>
-        "render --scene FILE[,FILE2] --out DIR|FILE.png [--frames N (120)] [--fps F (60)] [--size WxH (800x500)] [--camera auto|side|perspective] [--msaa N (4)]\n" +
+        "render --scene FILE[,FILE2] --out DIR|FILE.png [--frames N (120)] [--fps F (60)] [--size WxH (800x500)] [--camera auto|side|perspective|top] [--msaa N (4)]\n" +
         "             [--strobe [--every K (8)] [--collision-every K] [--events] [--from S] [--to S] [--spread M] [--fade A (0.45)]] [--no-floor]";
 
     /// <inheritdoc />
@@ -57,7 +57,8 @@ public sealed class RenderCommand : ICommand
         null or "auto" => CameraMode.Auto,
         "side" => CameraMode.Side,
         "perspective" => CameraMode.Perspective,
-        _ => throw new UsageException($"option '--camera' must be auto, side or perspective; got '{text}'."),
+        "top" => CameraMode.Top,
+        _ => throw new UsageException($"option '--camera' must be auto, side, perspective or top; got '{text}'."),
     };
 
     /// <summary>Creates the headless GL host, or writes why it cannot and returns null.</summary>

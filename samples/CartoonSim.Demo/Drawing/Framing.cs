@@ -22,6 +22,22 @@ public static class Framing
         return cam;
     }
 
+    /// <summary>
+    /// Orthographic camera looking straight down (-Y, with -Z up in the picture so +X runs to the right), showing the
+    /// XZ extent of <paramref name="bounds"/> with a <paramref name="margin"/> fraction of border.
+    /// </summary>
+    public static Camera TopOrtho(Bounds3 bounds, float aspect, float margin = 0.04f)
+    {
+        Vector3 c = bounds.Center, s = bounds.Size;
+        float height = MathF.Max(MathF.Max(s.Z, s.X / aspect) * (1f + (2f * margin)), 0.5f);
+        float distance = s.Y + 20f;
+        Camera cam = Camera.Ortho(c + new Vector3(0, distance, 0), c, height);
+        cam.Up = -Vector3.UnitZ;
+        cam.Near = 0.1f;
+        cam.Far = (2f * distance) + s.Y;
+        return cam;
+    }
+
     /// <summary>Perspective camera orbiting the centre of <paramref name="bounds"/> (yaw, pitch in radians) that fits its bounding sphere.</summary>
     public static Camera Perspective(Bounds3 bounds, float aspect, float yaw, float pitch, float fovYDegrees = 40f, float zoom = 1f)
     {

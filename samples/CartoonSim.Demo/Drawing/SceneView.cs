@@ -41,7 +41,8 @@ public sealed class SceneView
             switch (c.Kind)
             {
                 case ColliderKind.Box:
-                    _solids.Add(new Solid(instance.Colliders[i], meshes.Box(c.HalfExtents), Quaternion.Normalize(c.Orientation), c.HalfExtents.Length()));
+                    Quaternion q = Quaternion.Normalize(c.Orientation);
+                    _solids.Add(new Solid(instance.Colliders[i], meshes.Box(c.HalfExtents), q, c.IsKinematic ? new Vector3(c.HalfExtents.Length()) : BoxExtent(c.HalfExtents, q)));
                     break;
                 case ColliderKind.Hull:
                     float r = 0f;
@@ -50,7 +51,7 @@ public sealed class SceneView
                         r = MathF.Max(r, p.Length());
                     }
 
-                    _solids.Add(new Solid(instance.Colliders[i], meshes.Hull(c.Points), Quaternion.Normalize(c.Orientation), r));
+                    _solids.Add(new Solid(instance.Colliders[i], meshes.Hull(c.Points), Quaternion.Normalize(c.Orientation), new Vector3(r)));
                     break;
                 default:
                     _slabs.Add(new Slab(Vector3.Normalize(c.Normal), c.Position));
@@ -125,7 +126,8 @@ public sealed class SceneView
         Bounds3 b = Bounds3.Empty;
         foreach (Solid s in _solids)
         {
-            b = b.Include(World.GetColliderPosition(s.Id) + Offset, s.Radius);
+            Vector3 p = World.GetColliderPosition(s.Id) + Offset;
+            b = b.Union(new Bounds3(p - s.Extent, p + s.Extent));
         }
 
         return b;
@@ -273,7 +275,18 @@ public sealed class SceneView
         }
     }
 
-    private readonly record struct Solid(ColliderId Id, Mesh Mesh, Quaternion Orientation, float Radius);
+    /// <summary>Half size of the world box around a box of <paramref name="half"/> extents turned by <paramref name="q"/>.</summary>
+    private static Vector3 BoxExtent(Vector3 half, Quaternion q)
+    {
+        Matrix4x4 r = Matrix4x4.CreateFromQuaternion(q);
+        return new Vector3(
+            (MathF.Abs(r.M11) * half.X) + (MathF.Abs(r.M21) * half.Y) + (MathF.Abs(r.M31) * half.Z),
+            (MathF.Abs(r.M12) * half.X) + (MathF.Abs(r.M22) * half.Y) + (MathF.Abs(r.M32) * half.Z),
+            (MathF.Abs(r.M13) * half.X) + (MathF.Abs(r.M23) * half.Y) + (MathF.Abs(r.M33) * half.Z));
+    }
+
+    /// <summary>A box or hull collider to draw; <see cref="Extent"/> is the half size of a world box that holds it (a sphere's for hulls and moving boxes, which turn).</summary>
+    private readonly record struct Solid(ColliderId Id, Mesh Mesh, Quaternion Orientation, Vector3 Extent);
 
     private readonly record struct Slab(Vector3 Normal, Vector3 Point)
     {

@@ -14,7 +14,8 @@ namespace CartoonSim.Demo.Headless;
 /// <param name="Height">Picture height (for a grid: of one panel).</param>
 /// <param name="Grid">Columns and rows of a panel grid (the paper's Figure 7 layout), or null for one composite.</param>
 /// <param name="Stacked">Scenes one above the other instead of side by side.</param>
-public sealed record FigureRecipe(string FileName, IReadOnlyList<SceneDef> Scenes, StrobeOptions Options, int Width, int Height, (int Columns, int Rows)? Grid = null, bool Stacked = false);
+/// <param name="Camera">How the camera is chosen (a composite's; a grid always uses <see cref="CameraMode.Auto"/>).</param>
+public sealed record FigureRecipe(string FileName, IReadOnlyList<SceneDef> Scenes, StrobeOptions Options, int Width, int Height, (int Columns, int Rows)? Grid = null, bool Stacked = false, CameraMode Camera = CameraMode.Auto);
 
 /// <summary>The recipes of the reproduced figures and of the parameter pictures (the <c>figures</c> command).</summary>
 public static class FigureRecipes
@@ -35,7 +36,15 @@ public static class FigureRecipes
             new StrobeOptions { EveryFrames = 15, CollisionEveryFrames = 3, AtEvents = true, To = 1.45 }, 800, 0),
         new("figure7-strobe.png", [Load("figure7.json", SceneLibrary.Figure7)],
             new StrobeOptions { EveryFrames = 3, AtEvents = true, AroundFirstImpact = (0.12, 0.5) }, 300, 240, (3, 3)),
+        new("ball-pit-strobe.png", [Load("ball-pit.json", () => SceneLibrary.BallPit(SceneLibrary.BallPitCount, seed: 1))], BallPitOptions, 900, 600),
+        new("billiards-strobe.png", [Load("billiards.json", SceneLibrary.Billiards)], BilliardsOptions, 900, 500, Camera: CameraMode.Top),
     ];
+
+    /// <summary>The ball pit (docs/figures.md): the pour's last bodies landing on the pile.</summary>
+    public static StrobeOptions BallPitOptions => new() { EveryFrames = 6, AtEvents = false, From = 1.3, To = 1.6 };
+
+    /// <summary>Billiards (docs/figures.md), seen from above: the cue ball's run and the break.</summary>
+    public static StrobeOptions BilliardsOptions => new() { EveryFrames = 4, AtEvents = false, To = 0.5 };
 
     /// <summary>One picture per style parameter: the Figure 1 drop with a low value (left) and a high value (right).</summary>
     public static IReadOnlyList<FigureRecipe> Parameters()

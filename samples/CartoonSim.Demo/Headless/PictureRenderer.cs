@@ -18,6 +18,9 @@ public enum CameraMode
 
     /// <summary>Perspective three-quarter view from above.</summary>
     Perspective,
+
+    /// <summary>Orthographic, looking straight down (-Y) with +X to the right: a table seen from above.</summary>
+    Top,
 }
 
 /// <summary>What <see cref="PictureRenderer.RenderStrobe"/> drew.</summary>
@@ -54,7 +57,8 @@ public sealed class PictureRenderer : IDisposable
 
     /// <summary>The camera used for a box of the world.</summary>
     public static Camera CameraFor(Bounds3 frame, Bounds3 motion, float aspect, CameraMode mode) =>
-        mode == CameraMode.Side || (mode == CameraMode.Auto && Framing.IsFlat(motion))
+        mode == CameraMode.Top ? Framing.TopOrtho(frame, aspect)
+        : mode == CameraMode.Side || (mode == CameraMode.Auto && Framing.IsFlat(motion))
             ? Framing.SideOrtho(frame, aspect)
             : Framing.Perspective(frame, aspect, yaw: 0.55f, pitch: 0.5f);
 
@@ -368,8 +372,17 @@ public sealed class PictureRenderer : IDisposable
     /// Side-on (orthographic) pictures move older ghosts back along the view direction, which changes nothing in the
     /// picture but the depth order: newer ghosts are drawn over older ones, as in a time-lapse.
     /// </summary>
-    private static Vector3 GhostPush(Camera camera, int age) =>
-        camera.Orthographic ? Vector3.Normalize(camera.Target - camera.Position) * (1.5f * age) : Vector3.Zero;
+    /// Seen from above, the push is half a millimetre per ghost, so older ghosts stay above the floor they roll on.
+    private static Vector3 GhostPush(Camera camera, int age)
+    {
+        if (!camera.Orthographic)
+        {
+            return Vector3.Zero;
+        }
+
+        Vector3 view = Vector3.Normalize(camera.Target - camera.Position);
+        return view * ((view.Y < -0.99f ? 5e-4f : 1.5f) * age);
+    }
 
     private static int MaxCount(List<List<Sample>> samples)
     {

@@ -13,7 +13,7 @@ public sealed record DemoScene(string Label, IReadOnlyList<string> Files, bool L
 /// <summary>The demo's scene picker entries, all read from samples/scenes/*.json like <c>simulate</c>.</summary>
 public static class DemoScenes
 {
-    /// <summary>The paper's scenes (they loop) and the playground; <paramref name="extra"/> (from --scene) first when given.</summary>
+    /// <summary>The paper's scenes (they loop), the playground, the ball in a box, and the body-body scenes (ball pit, billiards: they loop); <paramref name="extra"/> (from --scene) first when given.</summary>
     public static List<DemoScene> All(string? extra)
     {
         var list = new List<DemoScene>
@@ -24,6 +24,8 @@ public static class DemoScenes
             new("Figure 7: corner", ["figure7.json"], Loops: true),
             new("Playground: throw bodies (click)", ["playground.json"]),
             new("Ball in box", ["ball-in-box.json"]),
+            new("Ball pit: 300 bodies poured into a box", ["ball-pit.json"], Loops: true),
+            new("Billiards: the break", ["billiards.json"], Loops: true),
         };
         if (extra is not null)
         {
