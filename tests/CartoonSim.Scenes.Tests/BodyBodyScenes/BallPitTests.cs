@@ -1,0 +1,93 @@
+using System;
+using System.Numerics;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Scenes.Tests.BodyBodyScenes;
+
+/// <summary>The ball pit (<see cref="SceneLibrary.BallPit"/>): its layout, and a two-layer pour with body-body collisions.</summary>
+[TestFixture]
+public sealed class BallPitTests
+{
+    /// <summary>Two full layers: the upper lands on the lower.</summary>
+    private const int PourCount = 72;
+
+    private const double Seconds = 2.5;
+    private SceneRun _run = null!;
+
+    [OneTimeSetUp]
+    public void Pour() => _run = SceneRun.Of(SceneLibrary.BallPit(PourCount, seed: 1), Seconds);
+
+    [Test]
+    public void BallPit_StartsCountBodiesApartAboveTheBox_WhenBuilt()
+    {
+        SceneDef scene = SceneLibrary.BallPit(SceneLibrary.BallPitCount, seed: 1);
+
+        Assert.That(scene.Bodies, Has.Count.EqualTo(SceneLibrary.BallPitCount));
+        Assert.That(scene.Colliders, Has.Count.EqualTo(5), "a bottom and four walls");
+        int[] kinds = new int[4];
+        var shapes = new ShapeDef[scene.Bodies.Count];
+        for (int i = 0; i < scene.Bodies.Count; i++)
+        {
+            SceneBody b = scene.Bodies[i];
+            shapes[i] = b.Shape.ToShapeDef();
+            kinds[(int)b.Shape.Kind]++;
+            Assert.That(b.Position.Y, Is.GreaterThanOrEqualTo(2f), "above the walls");
+            Assert.That(MathF.Max(MathF.Abs(b.Position.X), MathF.Abs(b.Position.Z)) + SceneRun.BoundingRadius(shapes[i]), Is.LessThan(SceneLibrary.BallPitHalfWidth), "over the box");
+        }
+
+        Assert.That(kinds[(int)ShapeKind.Sphere], Is.EqualTo(100));
+        Assert.That(kinds[(int)ShapeKind.Box], Is.EqualTo(100));
+        Assert.That(kinds[(int)ShapeKind.Cylinder], Is.EqualTo(100));
+        for (int i = 0; i < shapes.Length; i++)
+        {
+            for (int j = i + 1; j < shapes.Length; j++)
+            {
+                float apart = Vector3.Distance(scene.Bodies[i].Position, scene.Bodies[j].Position);
+                Assert.That(apart, Is.GreaterThan(SceneRun.BoundingRadius(shapes[i]) + SceneRun.BoundingRadius(shapes[j])), $"bodies {i} and {j} start apart");
+            }
+        }
+    }
+
+    [TestCase(-1)]
+    [TestCase(SceneLibrary.MaxBallPitCount + 1)]
+    public void BallPit_Throws_WhenTheCountIsOutOfRange(int count)
+    {
+        var ex = Assert.Throws<ArgumentOutOfRangeException>(() => SceneLibrary.BallPit(count, seed: 1));
+
+        Assert.That(ex!.ParamName, Is.EqualTo("count"));
+        Assert.That(ex.Message, Does.Contain($"[0, {SceneLibrary.MaxBallPitCount}]"));
+    }
+
+    [Test]
+    public void Pour_LandsBodiesOnBodies_WhenTheUpperLayerArrives()
+    {
+        int bodyBody = 0;
+        foreach (CartoonEvent e in _run.Events)
+        {
+            bodyBody += e.Kind == CartoonEventKind.Impact && _run.Instance.World.IsValid(e.OtherBody) ? 1 : 0;
+        }
+
+        Assert.That(bodyBody, Is.GreaterThanOrEqualTo(PourCount / 4), "a good part of the upper layer lands on the lower");
+    }
+
+    [Test]
+    public void Pour_NeverOverlapsTwoBodiesByMoreThanATenthOfAMillimetre_AtAnyStep()
+    {
+        (double depth, double time, int a, int b) = _run.DeepestOverlap;
+
+        Assert.That(depth, Is.LessThanOrEqualTo(1e-4), $"bodies {a} and {b} at t = {time:F4} s");
+    }
+
+    [Test]
+    public void Pour_KeepsEveryBodyInTheBox_OnceItHasLanded()
+    {
+        BodyPose[] end = _run.Poses[^1];
+        for (int i = 0; i < end.Length; i++)
+        {
+            Vector3 c = end[i].Center;
+            Assert.That(MathF.Max(MathF.Abs(c.X), MathF.Abs(c.Z)), Is.LessThan(SceneLibrary.BallPitHalfWidth), $"body {i} at {c}");
+            Assert.That(c.Y, Is.InRange(0f, SceneLibrary.BallPitWallHeight), $"body {i} at {c}: on the bottom or on other bodies, below the rim");
+        }
+    }
+}
