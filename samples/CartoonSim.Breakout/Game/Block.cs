@@ -23,4 +23,7 @@ public sealed class GameStats
     public int CapsulesCaught { get; internal set; }
 
     public int BallsAdded { get; internal set; }
+
+    /// <summary>Impacts of a ball on another ball (each ball's impact counts, so a meeting of two counts twice).</summary>
+    public int BallHits { get; internal set; }
 }

@@ -69,6 +69,7 @@ public sealed partial class BreakoutGame
         Stats.BallsLost = m.BallsLost;
         Stats.CapsulesCaught = m.CapsulesCaught;
         Stats.BallsAdded = m.BallsAdded;
+        Stats.BallHits = m.BallHits;
         Copy(m.Balls, _balls);
         Copy(m.Blocks, _blocks);
         Copy(m.Capsules, _capsules);
@@ -130,6 +131,7 @@ public sealed partial class BreakoutGame
         m.BallsLost = Stats.BallsLost;
         m.CapsulesCaught = Stats.CapsulesCaught;
         m.BallsAdded = Stats.BallsAdded;
+        m.BallHits = Stats.BallHits;
         m.RandomDraws = _randomDraws;
         Copy(_balls, m.Balls);
         Copy(_blocks, m.Blocks);
@@ -182,6 +184,7 @@ public sealed partial class BreakoutGame
         public int BallsLost;
         public int CapsulesCaught;
         public int BallsAdded;
+        public int BallHits;
         public int RandomDraws;
         public readonly List<BodyId> Balls = new();
         public readonly List<Block> Blocks = new();

@@ -14,7 +14,7 @@ namespace CartoonSim.Breakout.Game;
 /// speed and at least <see cref="Field.MinVerticalFraction"/> of it vertically; where a ball leaves the paddle
 /// sets its direction (centre: straight up, edge: <see cref="Field.MaxBounceAngleDegrees"/>) plus a little of the
 /// paddle's velocity; a ball below the paddle is lost, and losing the last one costs a life; a capsule dropped by a
-/// '*' block and caught by the paddle adds two balls.
+/// '*' block and caught by the paddle adds two balls (not where a ball in play is); balls bounce off each other.
 /// </summary>
 public sealed partial class BreakoutGame
 {
@@ -229,6 +229,10 @@ public sealed partial class BreakoutGame
             Position = position,
             Velocity = speed * new Vector3(MathF.Sin(angleFromVertical), MathF.Cos(angleFromVertical), 0f),
             Style = s_ballStyle,
+
+            // The default filter: balls collide with each other (multiball balls bounce off one another, squashing)
+            // as well as with the walls, the paddle and the blocks. Equal shapes, so equal masses.
+            Filter = CollisionFilter.Default,
         };
         _balls.Add(World.CreateBody(def));
     }
@@ -239,7 +243,11 @@ public sealed partial class BreakoutGame
         {
             if (e.Kind == CartoonEventKind.Impact)
             {
-                if (e.Collider == _paddle)
+                if (!e.OtherBody.IsNull)
+                {
+                    Stats.BallHits++; // two balls met (both squash and bounce off): nothing to break or steer
+                }
+                else if (e.Collider == _paddle)
                 {
                     Stats.PaddleHits++;
                 }
@@ -389,7 +397,7 @@ public sealed partial class BreakoutGame
         }
     }
 
-    /// <summary>Two new balls leave the paddle at ±30 degrees (fewer if the ball limit is reached).</summary>
+    /// <summary>Two new balls leave the paddle at ±30 degrees (fewer if the ball limit is reached or a ball in play is where one would start).</summary>
     private void AddCapsuleBalls()
     {
         Vector3 start = ServeBallPosition + new Vector3(0f, 0.05f, 0f);
@@ -400,12 +408,33 @@ public sealed partial class BreakoutGame
                 return;
             }
 
-            AddBall(start + new Vector3(side * 0.45f, 0f, 0f), side * 30f * MathF.PI / 180f);
+            Vector3 at = start + new Vector3(side * 0.45f, 0f, 0f);
+            if (BallNear(at))
+            {
+                continue; // balls collide: a new ball never starts inside one in play
+            }
+
+            AddBall(at, side * 30f * MathF.PI / 180f);
             Stats.BallsAdded++;
         }
     }
 
-    private void ClearLevel()
+    /// <summary>True when a ball in play, stretched as far as its style allows, reaches a new ball at <paramref name="position"/>.</summary>
+    private bool BallNear(Vector3 position)
+    {
+        float reach = Field.BallRadius * (1f + s_ballStyle.MaxStretch);
+        foreach (BodyId ball in _balls)
+        {
+            if (Vector3.DistanceSquared(World.GetPose(ball).Center, position) < reach * reach)
+            {
+                return true;
+            }
+        }
+
+        return false;
+    }
+
+        private void ClearLevel()
     {
         DestroyBalls();
         _capsules.Clear();
