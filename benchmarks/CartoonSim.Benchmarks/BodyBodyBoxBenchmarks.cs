@@ -15,11 +15,11 @@ namespace CartoonSim.Benchmarks;
 /// baseline) with its normal sphere-sphere contacts, no friction, no damping, sleeping off; both engines pre-rolled
 /// to <see cref="SteadyState.PreRollSeconds"/> of simulated time before timing.
 /// <para>
-/// CartoonSim's world is built from the same <see cref="SceneDef"/> with <see cref="SceneDef.CreateWorld()"/>. The
-/// core does not collide bodies with each other yet (body-body collisions are being added to it): until then its
-/// balls pass through each other and only bounce off the walls, so its time here is that of the wall-only box at
-/// this density, not a like-for-like comparison. When the core gains body-body collisions, this setup must switch
-/// them on if they are opt-in.
+/// CartoonSim's world is built from the same <see cref="SceneDef"/> with <see cref="SceneDef.CreateWorld()"/>: every
+/// ball has the default <see cref="CollisionFilter"/>, so any two balls collide (body-body collisions are on by
+/// default in the core), squash and bounce off each other, like for like with Jitter2's contacts. The setup counts
+/// the body-body impacts of the pre-roll and fails when there are none, so the benchmark cannot quietly time the
+/// wall-only box again.
 /// </para>
 /// </summary>
 [BenchmarkCategory("BodyBodyBox")]
@@ -58,8 +58,18 @@ public class BodyBodyBoxBenchmarks
     public void SetupCartoon()
     {
         _cartoon = Scene.CreateWorld().World;
-        SteadyState.PreRoll(_cartoon);
-        Console.WriteLine(Line("CartoonSim", "after pre-roll", SteadyState.Describe(_cartoon, HalfSize)));
+        long bodyBody = 0;
+        for (int k = 0; k < SteadyState.PreRollSteps; k++)
+        {
+            _cartoon.Step(BenchSizes.Dt);
+            bodyBody += SteadyState.BodyBodyImpacts(_cartoon);
+        }
+
+        Console.WriteLine(Line("CartoonSim", "after pre-roll", string.Create(CultureInfo.InvariantCulture, $"{SteadyState.Describe(_cartoon, HalfSize)}, {bodyBody} body-body impacts in the pre-roll")));
+        if (bodyBody == 0 && N > 1)
+        {
+            throw new InvalidOperationException($"No two balls collided in {SteadyState.PreRollSeconds} s of pre-roll: the CartoonSim world does not collide bodies, so this would time the wall-only box.");
+        }
     }
 
     [GlobalCleanup(Target = nameof(Cartoon))]

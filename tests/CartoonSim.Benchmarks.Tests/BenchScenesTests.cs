@@ -1,6 +1,7 @@
 using System;
 using System.Linq;
 using System.Numerics;
+using CartoonSim.Benchmarks.Infrastructure;
 using CartoonSim.Benchmarks.Scenes;
 using CartoonSim.Colliders;
 using CartoonSim.Scenes;
@@ -83,6 +84,49 @@ public sealed class BenchScenesTests
 
         Assert.That(again.Bodies, Is.EqualTo(first.Bodies));
         Assert.That(other.Bodies, Is.Not.EqualTo(first.Bodies));
+    }
+
+    [Test]
+    public void BodyBodyBox_CollidesBallsWithEachOther_WhenStepped()
+    {
+        SceneInstance instance = BenchScenes.BodyBodyBox(100, seed: 5).CreateWorld();
+        CartoonWorld world = instance.World;
+        Assert.That(world.IsCollisionEnabled(instance.Bodies[0], instance.Bodies[99]), Is.True);
+
+        long bodyBody = 0;
+        for (int k = 0; k < 60; k++)
+        {
+            world.Step(BenchSizes.Dt);
+            bodyBody += SteadyState.BodyBodyImpacts(world);
+        }
+
+        Assert.That(bodyBody, Is.GreaterThan(0), "balls meet balls within a second at 6 % of the volume");
+    }
+
+    [Test]
+    public void WallOnlyScenes_NeverCollideTwoBodies_ButStillHitTheWalls()
+    {
+        SceneInstance box = BenchScenes.BallInBox(100, seed: 2, restitution: 1f).CreateWorld();
+        SceneDef[] others = [BenchScenes.FreeFlight(10, seed: 1), BenchScenes.FloorDrop(10, seed: 4), BenchScenes.BreakoutField(10, 20, seed: 3)];
+        foreach (SceneDef scene in others)
+        {
+            Assert.That(scene.Bodies.All(b => b.Filter == BenchScenes.WallsOnly), Is.True, scene.Name);
+        }
+
+        Assert.That(box.World.IsCollisionEnabled(box.Bodies[0], box.Bodies[1]), Is.False);
+        long bodyBody = 0, walls = 0;
+        for (int k = 0; k < 120; k++)
+        {
+            box.World.Step(BenchSizes.Dt);
+            bodyBody += SteadyState.BodyBodyImpacts(box.World);
+            foreach (CartoonEvent e in box.World.Events)
+            {
+                walls += e.Kind == CartoonEventKind.Impact && e.OtherBody.IsNull ? 1 : 0;
+            }
+        }
+
+        Assert.That(bodyBody, Is.Zero);
+        Assert.That(walls, Is.GreaterThan(50), "the balls bounce off the walls as before");
     }
 
     [Test]

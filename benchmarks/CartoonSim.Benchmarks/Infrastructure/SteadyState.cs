@@ -36,6 +36,18 @@ public static class SteadyState
         return world.BodyCount == 0 ? 0 : (double)colliding / world.BodyCount;
     }
 
+    /// <summary>Impact events of the last step between two bodies (each body's impact counts).</summary>
+    public static int BodyBodyImpacts(CartoonWorld world)
+    {
+        int impacts = 0;
+        foreach (ref readonly CartoonEvent e in world.Events)
+        {
+            impacts += e.Kind == CartoonEventKind.Impact && !e.OtherBody.IsNull ? 1 : 0;
+        }
+
+        return impacts;
+    }
+
     /// <summary>Simulated time (s) every box benchmark pre-rolls both engines to before timing starts.</summary>
     public const double PreRollSeconds = 3.0;
 

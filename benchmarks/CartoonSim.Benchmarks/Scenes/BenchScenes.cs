@@ -9,7 +9,9 @@ namespace CartoonSim.Benchmarks.Scenes;
 /// The benchmark scenes: the shared <see cref="SceneLibrary"/> builders (the ones the tests and samples use), with the
 /// settings a steady benchmark needs: rest speed 0 so nothing ever settles, a closed Breakout field so no ball is lost,
 /// slow squashes for the collision-heavy floor drop, and boxes that grow with the ball count so the density holds.
-/// Every builder is deterministic from its seed.
+/// Every builder is deterministic from its seed. Only <see cref="BodyBodyBox"/> collides bodies with each other; the
+/// other scenes give every body <see cref="WallsOnly"/>, so they time what they always timed (their baselines, Jitter2's
+/// ball-in-box without ball-ball contacts and the free-flight floor kernels, have no body-body contacts either).
 /// </summary>
 public static class BenchScenes
 {
@@ -22,11 +24,17 @@ public static class BenchScenes
     /// <summary>Share of the box volume the balls fill in the body-body box scene.</summary>
     public const double BodyBodyVolumeFraction = 0.06;
 
+    /// <summary>
+    /// The filter of the bodies of every scene but <see cref="BodyBodyBox"/>: a shared negative group, so no two of them
+    /// ever collide, while they still collide with every collider (which keep the default filter).
+    /// </summary>
+    public static CollisionFilter WallsOnly => new(1u, uint.MaxValue, group: -1);
+
     /// <summary>The style every bouncing scene uses: Figure 1 with restitution 1 and rest speed 0.</summary>
     public static CartoonStyle Elastic => CartoonStyle.Figure1.WithRestitution(1f).WithRestSpeed(0f);
 
     /// <summary><paramref name="count"/> balls in free flight with no collider at all.</summary>
-    public static SceneDef FreeFlight(int count, int seed) => SceneLibrary.FreeFlight(count, seed);
+    public static SceneDef FreeFlight(int count, int seed) => Apart(SceneLibrary.FreeFlight(count, seed));
 
     /// <summary>
     /// Half size (m) of the box that holds <paramref name="count"/> balls at the density of 1,000 balls in the
@@ -39,7 +47,7 @@ public static class BenchScenes
     /// 20 m one unless <paramref name="halfSize"/> is given.
     /// </summary>
     public static SceneDef BallInBox(int count, int seed, float restitution, float halfSize = BoxHalfSize) =>
-        SceneLibrary.BallInBox(count, seed, style: Elastic.WithRestitution(restitution), halfSize: halfSize);
+        Apart(SceneLibrary.BallInBox(count, seed, style: Elastic.WithRestitution(restitution), halfSize: halfSize));
 
     /// <summary>
     /// Half size (m) of the box in which <paramref name="count"/> balls of radius <see cref="BallRadius"/> fill
@@ -106,11 +114,11 @@ public static class BenchScenes
     /// (k_sq 0.05), so each collision lasts seconds and most bodies are colliding at any time.
     /// </summary>
     public static SceneDef FloorDrop(int count, int seed) =>
-        SceneLibrary.FloorDrop(count, seed, Elastic.WithRates(CartoonStyle.Figure1.StretchRate, 0.05f));
+        Apart(SceneLibrary.FloorDrop(count, seed, Elastic.WithRates(CartoonStyle.Figure1.StretchRate, 0.05f)));
 
     /// <summary>The Breakout field, closed at the bottom so the balls never leave (blocks are never removed).</summary>
     public static SceneDef BreakoutField(int balls, int blocks, int seed) =>
-        SceneLibrary.BreakoutField(balls, blocks, seed, closed: true, style: Elastic);
+        Apart(SceneLibrary.BreakoutField(balls, blocks, seed, closed: true, style: Elastic));
 
     /// <summary>
     /// Half size of the axis-aligned cube a box scene's half-spaces enclose: the largest distance of a wall plane
@@ -130,6 +138,20 @@ public static class BenchScenes
         }
 
         return half > 0f ? half : throw new ArgumentException("The scene has no half-space wall.", nameof(scene));
+    }
+
+    /// <summary><paramref name="scene"/> with every body's filter set to <see cref="WallsOnly"/>.</summary>
+    public static SceneDef Apart(SceneDef scene)
+    {
+        ArgumentNullException.ThrowIfNull(scene);
+        var bodies = new SceneBody[scene.Bodies.Count];
+        for (int i = 0; i < bodies.Length; i++)
+        {
+            SceneBody b = scene.Bodies[i];
+            bodies[i] = new SceneBody(b.Shape, b.Position, b.Velocity, b.Orientation, b.Style, b.UserTag) { Filter = WallsOnly, Mass = b.Mass, Density = b.Density };
+        }
+
+        return new SceneDef(scene.Name, scene.Gravity, scene.Deformation, bodies, scene.Colliders);
     }
 
     private static List<SceneCollider> BoxWalls(float half)
