@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.Numerics;
 using CartoonSim.Benchmarks.Floor;
+using CartoonSim.Benchmarks.Scenes;
 using CartoonSim.Scenes;
 using NUnit.Framework;
 
@@ -28,7 +29,7 @@ public sealed class FreeFlightFloorTests
     [Test]
     public void FreeFlightSoA_MatchesCartoonWorld_After600Steps([ValueSource(nameof(Widths))] SimdWidth width)
     {
-        SceneDef scene = SceneLibrary.FreeFlight(Bodies, seed: 1);
+        SceneDef scene = BenchScenes.FreeFlight(Bodies, seed: 1);
         var floor = new FreeFlightSoA(scene, width);
         SceneInstance instance = scene.CreateWorld();
 
@@ -43,7 +44,7 @@ public sealed class FreeFlightFloorTests
     [Test]
     public void FreeFlightAoS_MatchesCartoonWorld_After600Steps()
     {
-        SceneDef scene = SceneLibrary.FreeFlight(Bodies, seed: 1);
+        SceneDef scene = BenchScenes.FreeFlight(Bodies, seed: 1);
         var floor = new FreeFlightAoS(scene);
         SceneInstance instance = scene.CreateWorld();
 
@@ -57,7 +58,7 @@ public sealed class FreeFlightFloorTests
     [Test]
     public void FreeFlightSoA_MatchesCartoonWorld_AfterRebaseAt30Seconds([ValueSource(nameof(Widths))] SimdWidth width)
     {
-        SceneDef scene = SceneLibrary.FreeFlight(100, seed: 3);
+        SceneDef scene = BenchScenes.FreeFlight(100, seed: 3);
         var floor = new FreeFlightSoA(scene, width);
         SceneInstance instance = scene.CreateWorld();
 
@@ -82,7 +83,7 @@ public sealed class FreeFlightFloorTests
             bodies.Add(new SceneBody(SceneShape.Sphere(0.5f), new Vector3(i, 0f, 0f), velocity, tilted, CartoonStyle.Figure1, i));
         }
 
-        var scene = new SceneDef("hold", Vector3.Zero, DeformationMode.Volume, bodies, []);
+        var scene = BenchScenes.Apart(new SceneDef("hold", Vector3.Zero, DeformationMode.Volume, bodies, []));
         var floor = new FreeFlightSoA(scene, width);
         SceneInstance instance = scene.CreateWorld();
 
@@ -113,7 +114,7 @@ public sealed class FreeFlightFloorTests
             bodies.Add(new SceneBody(SceneShape.Sphere(0.5f), new Vector3(i, 0f, 0f), velocity, orientation, CartoonStyle.Figure1, i));
         }
 
-        var scene = new SceneDef("steep", new Vector3(0f, -9.81f, 0f), DeformationMode.Volume, bodies, []);
+        var scene = BenchScenes.Apart(new SceneDef("steep", new Vector3(0f, -9.81f, 0f), DeformationMode.Volume, bodies, []));
         var soa = new FreeFlightSoA(scene, width);
         var aos = new FreeFlightAoS(scene);
         SceneInstance instance = scene.CreateWorld();
@@ -143,7 +144,7 @@ public sealed class FreeFlightFloorTests
     public void FreeFlightSoA_VectorPathsEqualScalarPathBitForBit_After600Steps([Values(SimdWidth.Vector512, SimdWidth.Vector256)] SimdWidth width)
     {
         // Same operations in the same order lane by lane, no fused multiply-add: the results must be identical.
-        SceneDef scene = SceneLibrary.FreeFlight(Bodies, seed: 2);
+        SceneDef scene = BenchScenes.FreeFlight(Bodies, seed: 2);
         var vector = new FreeFlightSoA(scene, width);
         var scalar = new FreeFlightSoA(scene, SimdWidth.Scalar);
 
@@ -164,7 +165,7 @@ public sealed class FreeFlightFloorTests
     [Test]
     public void FreeFlightSoA_ResolvesAutoToVector512_WhenHardwareAcceleratesIt()
     {
-        var floor = new FreeFlightSoA(SceneLibrary.FreeFlight(4, seed: 1));
+        var floor = new FreeFlightSoA(BenchScenes.FreeFlight(4, seed: 1));
 
         Assert.That(floor.Width, Is.EqualTo(System.Runtime.Intrinsics.Vector512.IsHardwareAccelerated ? SimdWidth.Vector512 : SimdWidth.Vector256));
     }
@@ -172,14 +173,14 @@ public sealed class FreeFlightFloorTests
     [Test]
     public void FreeFlightSoA_Throws_WhenWidthIsUndefined()
     {
-        Assert.That(() => new FreeFlightSoA(SceneLibrary.FreeFlight(4, seed: 1), (SimdWidth)9),
+        Assert.That(() => new FreeFlightSoA(BenchScenes.FreeFlight(4, seed: 1), (SimdWidth)9),
             Throws.TypeOf<ArgumentOutOfRangeException>().With.Property("ParamName").EqualTo("width"));
     }
 
     [Test]
     public void FloorKernels_AllocateNothing_WhenStepped()
     {
-        SceneDef scene = SceneLibrary.FreeFlight(Bodies, seed: 1);
+        SceneDef scene = BenchScenes.FreeFlight(Bodies, seed: 1);
         var soa = new FreeFlightSoA(scene);
         var aos = new FreeFlightAoS(scene);
         soa.Step(Dt);
