@@ -94,13 +94,13 @@ public sealed class BenchScenesTests
         Assert.That(world.IsCollisionEnabled(instance.Bodies[0], instance.Bodies[99]), Is.True);
 
         long bodyBody = 0;
-        for (int k = 0; k < 60; k++)
+        for (int k = 0; k < 30 && bodyBody == 0; k++)
         {
             world.Step(BenchSizes.Dt);
             bodyBody += SteadyState.BodyBodyImpacts(world);
         }
 
-        Assert.That(bodyBody, Is.GreaterThan(0), "balls meet balls within a second at 6 % of the volume");
+        Assert.That(bodyBody, Is.GreaterThan(0), "balls meet balls within half a second at 6 % of the volume");
     }
 
     [Test]
