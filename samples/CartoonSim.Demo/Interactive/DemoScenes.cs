@@ -24,7 +24,7 @@ public static class DemoScenes
             new("Figure 7: corner", ["figure7.json"], Loops: true),
             new("Playground: throw bodies (click)", ["playground.json"]),
             new("Ball in box", ["ball-in-box.json"]),
-            new("Ball pit: 300 bodies poured into a box", ["ball-pit.json"], Loops: true),
+            new("Ball pit: 300 bodies into a box", ["ball-pit.json"], Loops: true),
             new("Billiards: the break", ["billiards.json"], Loops: true),
         };
         if (extra is not null)
