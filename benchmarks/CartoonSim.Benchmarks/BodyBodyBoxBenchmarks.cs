@@ -15,9 +15,10 @@ namespace CartoonSim.Benchmarks;
 /// baseline) with its normal sphere-sphere contacts, no friction, no damping, sleeping off; both engines pre-rolled
 /// to <see cref="SteadyState.PreRollSeconds"/> of simulated time before timing.
 /// <para>
-/// CartoonSim's world is built from the same <see cref="SceneDef"/> with <see cref="SceneDef.CreateWorld()"/>: every
-/// ball has the default <see cref="CollisionFilter"/>, so any two balls collide (body-body collisions are on by
-/// default in the core), squash and bounce off each other, like for like with Jitter2's contacts. The setup counts
+/// CartoonSim's world is built from the same <see cref="SceneDef"/> with <see cref="SceneDef.CreateWorld()"/>: the
+/// scene switches body-body contacts on (<see cref="SceneDef.BodyContacts"/>, the core's opt-in
+/// <see cref="WorldDef.BodyContacts"/>) and every ball has the default <see cref="CollisionFilter"/>, so any two balls
+/// collide, squash and bounce off each other, like for like with Jitter2's contacts. The setup counts
 /// the body-body impacts of the pre-roll and fails when there are none, so the benchmark cannot quietly time the
 /// wall-only box again.
 /// </para>

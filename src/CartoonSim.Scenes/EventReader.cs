@@ -10,6 +10,7 @@ namespace CartoonSim.Scenes;
 public static class EventReader
 {
     private static readonly string[] Columns = EventWriter.Header.Split(',');
+    private static readonly int OldColumnCount = EventWriter.HeaderWithoutOther.Split(',').Length;
 
     /// <summary>Parses events text.</summary>
     /// <exception cref="FormatException">The header or a row is malformed; the message names the line and column.</exception>
@@ -41,10 +42,14 @@ public static class EventReader
     {
         ArgumentNullException.ThrowIfNull(reader);
         string? header = reader.ReadLine();
-        if (header != EventWriter.Header)
+        // Files written before the other column was added still read (their events name no other body).
+        bool withOther = header == EventWriter.Header;
+        if (!withOther && header != EventWriter.HeaderWithoutOther)
         {
             throw new FormatException($"line 1: expected the header '{EventWriter.Header}', got '{header}'.");
         }
+
+        int columns = withOther ? Columns.Length : OldColumnCount;
 
         var rows = new List<EventRow>();
         int lineNumber = 1;
@@ -57,9 +62,9 @@ public static class EventReader
             }
 
             string[] f = line.Split(',');
-            if (f.Length != Columns.Length)
+            if (f.Length != columns)
             {
-                throw new FormatException($"line {lineNumber}: expected {Columns.Length} columns, got {f.Length}.");
+                throw new FormatException($"line {lineNumber}: expected {columns} columns, got {f.Length}.");
             }
 
             float F(int c) => float.TryParse(f[c], NumberStyles.Float, CultureInfo.InvariantCulture, out float v)
@@ -74,7 +79,7 @@ public static class EventReader
             CartoonEventKind kind = KindOf(f[2]) ?? throw new FormatException(
                 $"line {lineNumber}, column kind: expected an event trace name ({string.Join(", ", Array.ConvertAll(Enum.GetValues<CartoonEventKind>(), TraceWriter.EventName))}), got '{f[2]}'.");
             int? collider = f[3].Length == 0 ? null : Index(3);
-            rows.Add(new EventRow(time, Index(1), kind, collider, new Vector3(F(4), F(5), F(6)), new Vector3(F(7), F(8), F(9)), F(10)));
+            rows.Add(new EventRow(time, Index(1), kind, collider, new Vector3(F(4), F(5), F(6)), new Vector3(F(7), F(8), F(9)), F(10)) { OtherBody = withOther && f[11].Length > 0 ? Index(11) : null });
         }
 
         return rows;

@@ -11,12 +11,16 @@ namespace CartoonSim.Scenes;
 /// them. Invariant culture, shortest round-trip numbers (the time exactly), <c>\n</c> line endings. Call
 /// <see cref="WriteEvents"/> after each <see cref="CartoonWorld.Step(float)"/>. Bodies and colliders are written as
 /// their index in the lists given (scene order); events of unlisted bodies are skipped, and the collider column is
-/// empty when the event has no collider or an unlisted one.
+/// empty when the event has no collider or an unlisted one; the other column is the other body of a body–body event
+/// (empty when none or unlisted).
 /// </summary>
 public sealed class EventWriter : IDisposable
 {
     /// <summary>The header line (without line ending).</summary>
-    public const string Header = "time,body,kind,collider,px,py,pz,nx,ny,nz,speed";
+    public const string Header = "time,body,kind,collider,px,py,pz,nx,ny,nz,speed,other";
+
+    /// <summary>The header of events files written before the <c>other</c> column was added (<see cref="EventReader"/> still reads them).</summary>
+    public const string HeaderWithoutOther = "time,body,kind,collider,px,py,pz,nx,ny,nz,speed";
 
     private readonly TextWriter _writer;
     private readonly bool _leaveOpen;
@@ -97,6 +101,12 @@ public sealed class EventWriter : IDisposable
             Column(l, e.Normal.Y);
             Column(l, e.Normal.Z);
             Column(l, e.Speed);
+            l.Append(',');
+            if (!e.OtherBody.IsNull && _bodyIndex.TryGetValue(e.OtherBody, out int other))
+            {
+                l.Append(other.ToString(CultureInfo.InvariantCulture));
+            }
+
             l.Append('\n');
             _writer.Write(l);
             RowCount++;

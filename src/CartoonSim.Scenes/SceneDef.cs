@@ -23,6 +23,19 @@ public sealed class SceneDef : IEquatable<SceneDef>
     /// <param name="colliders">Colliders, in creation order.</param>
     /// <exception cref="ArgumentException">A value is invalid; the parameter name is the scene-file path (e.g. <c>bodies[2].velocity</c>).</exception>
     public SceneDef(string name, Vector3 gravity, DeformationMode deformation, IEnumerable<SceneBody> bodies, IEnumerable<SceneCollider> colliders)
+        : this(name, gravity, deformation, bodies, colliders, bodyContacts: false)
+    {
+    }
+
+    /// <summary>Creates a scene whose bodies also collide with each other when <paramref name="bodyContacts"/> is true.</summary>
+    /// <param name="name">Scene name (free text).</param>
+    /// <param name="gravity">Gravity (m/s^2), finite.</param>
+    /// <param name="deformation">3D volume or 2D (XY plane) area-preserving deformation.</param>
+    /// <param name="bodies">Bodies, in creation order.</param>
+    /// <param name="colliders">Colliders, in creation order.</param>
+    /// <param name="bodyContacts">The world's <see cref="WorldDef.BodyContacts"/> (the scene file's <c>bodyContacts</c>).</param>
+    /// <exception cref="ArgumentException">A value is invalid; the parameter name is the scene-file path (e.g. <c>bodies[2].velocity</c>).</exception>
+    public SceneDef(string name, Vector3 gravity, DeformationMode deformation, IEnumerable<SceneBody> bodies, IEnumerable<SceneCollider> colliders, bool bodyContacts)
     {
         ArgumentNullException.ThrowIfNull(name);
         ArgumentNullException.ThrowIfNull(bodies);
@@ -61,6 +74,7 @@ public sealed class SceneDef : IEquatable<SceneDef>
         Name = name;
         Gravity = gravity;
         Deformation = deformation;
+        BodyContacts = bodyContacts;
     }
 
     /// <summary>Scene name.</summary>
@@ -72,11 +86,20 @@ public sealed class SceneDef : IEquatable<SceneDef>
     /// <summary>How stretch maps to scale.</summary>
     public DeformationMode Deformation { get; }
 
+    /// <summary>
+    /// Whether the scene's bodies collide with each other (<see cref="WorldDef.BodyContacts"/>, an opt-in preview);
+    /// false (the default) lets them meet colliders only.
+    /// </summary>
+    public bool BodyContacts { get; }
+
     /// <summary>Bodies, in creation order.</summary>
     public IReadOnlyList<SceneBody> Bodies => _bodies;
 
     /// <summary>Colliders, in creation order.</summary>
     public IReadOnlyList<SceneCollider> Colliders => _colliders;
+
+    /// <summary>This scene with <see cref="BodyContacts"/> set to <paramref name="on"/> (same name, settings, bodies and colliders).</summary>
+    public SceneDef WithBodyContacts(bool on) => on == BodyContacts ? this : new SceneDef(Name, Gravity, Deformation, _bodies, _colliders, on);
 
     /// <summary>
     /// Builds every body and collider def first (hulls included), then a world holding them, with capacities sized to
@@ -108,6 +131,7 @@ public sealed class SceneDef : IEquatable<SceneDef>
             ColliderCapacity = Math.Max(1, colliderDefs.Length),
             EventCapacity = Math.Max(256, 4 * bodyDefs.Length),
             WorkerCount = workerCount,
+            BodyContacts = BodyContacts,
         });
         var bodyIds = new BodyId[bodyDefs.Length];
         for (int i = 0; i < bodyDefs.Length; i++)
@@ -130,14 +154,14 @@ public sealed class SceneDef : IEquatable<SceneDef>
 
     /// <inheritdoc />
     public bool Equals(SceneDef? other) =>
-        other is not null && Name == other.Name && Gravity == other.Gravity && Deformation == other.Deformation &&
+        other is not null && Name == other.Name && Gravity == other.Gravity && Deformation == other.Deformation && BodyContacts == other.BodyContacts &&
         _bodies.AsSpan().SequenceEqual(other._bodies) && _colliders.AsSpan().SequenceEqual(other._colliders);
 
     /// <inheritdoc />
     public override bool Equals(object? obj) => Equals(obj as SceneDef);
 
     /// <inheritdoc />
-    public override int GetHashCode() => HashCode.Combine(Name, Gravity, Deformation, _bodies.Length, _colliders.Length);
+    public override int GetHashCode() => HashCode.Combine(Name, Gravity, Deformation, BodyContacts, _bodies.Length, _colliders.Length);
 
     /// <inheritdoc />
     public override string ToString() => $"Scene '{Name}' ({_bodies.Length} bodies, {_colliders.Length} colliders)";

@@ -314,7 +314,7 @@ public static class SceneLibrary
             SceneCollider.Box(new Vector3(0f, h, -half - (0.5f * thick)), new Vector3(half, h, 0.5f * thick), userTag: WallTag),
             SceneCollider.Box(new Vector3(0f, h, half + (0.5f * thick)), new Vector3(half, h, 0.5f * thick), userTag: WallTag),
         ];
-        return new SceneDef("ball-pit", EarthGravity, DeformationMode.Volume, bodies, colliders);
+        return new SceneDef("ball-pit", EarthGravity, DeformationMode.Volume, bodies, colliders, bodyContacts: true);
     }
 
     /// <summary>Largest <see cref="BallPit"/> count.</summary>
@@ -373,7 +373,7 @@ public static class SceneLibrary
             SceneCollider.Box(new Vector3(-t.X - (0.5f * thick), h, 0f), new Vector3(0.5f * thick, h, t.Y), userTag: CushionTag),
             SceneCollider.Box(new Vector3(t.X + (0.5f * thick), h, 0f), new Vector3(0.5f * thick, h, t.Y), userTag: CushionTag),
         ];
-        return new SceneDef("billiards", EarthGravity, DeformationMode.Volume, bodies, colliders);
+        return new SceneDef("billiards", EarthGravity, DeformationMode.Volume, bodies, colliders, bodyContacts: true);
     }
 
     /// <summary>The <see cref="Billiards"/> balls' style: lively (r = 0.95), a little stretch and squash, rolling.</summary>

@@ -153,7 +153,7 @@ public static class SceneReader
 
         public SceneDef Scene(JsonElement root)
         {
-            var o = new Obj(this, root, "", "version", "name", "gravity", "deformation", "bodies", "colliders");
+            var o = new Obj(this, root, "", "version", "name", "gravity", "deformation", "bodyContacts", "bodies", "colliders");
             if (o.Optional("version") is JsonElement v)
             {
                 int version = Int(v, "version");
@@ -176,6 +176,7 @@ public static class SceneReader
                 };
             }
 
+            bool bodyContacts = o.Optional("bodyContacts") is JsonElement bc && Bool(bc, "bodyContacts");
             var bodies = new List<SceneBody>();
             if (o.Optional("bodies") is JsonElement b)
             {
@@ -197,7 +198,7 @@ public static class SceneReader
             }
 
             // The SceneDef constructor names fields by their path from the root.
-            return Core("", () => new SceneDef(name, gravity, deformation, bodies, colliders));
+            return Core("", () => new SceneDef(name, gravity, deformation, bodies, colliders, bodyContacts));
         }
 
         private SceneBody Body(JsonElement e, string path)

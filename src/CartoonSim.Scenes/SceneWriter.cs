@@ -59,6 +59,12 @@ public static class SceneWriter
         w.WriteString("name", scene.Name);
         WriteVector(w, "gravity", scene.Gravity);
         w.WriteString("deformation", scene.Deformation == DeformationMode.Planar ? "planar" : "volume");
+        if (scene.BodyContacts)
+        {
+            // Written only when on, so files of scenes without body contacts read and write back unchanged.
+            w.WriteBoolean("bodyContacts", true);
+        }
+
         w.WriteStartArray("bodies");
         foreach (SceneBody body in scene.Bodies)
         {

@@ -10,6 +10,7 @@ namespace CartoonSim.Scenes;
 public static class TraceReader
 {
     private static readonly string[] Columns = TraceWriter.Header.Split(',');
+    private static readonly int OldColumnCount = TraceWriter.HeaderWithoutOther.Split(',').Length;
 
     /// <summary>Parses trace text.</summary>
     /// <exception cref="FormatException">The header or a row is malformed; the message names the line and column.</exception>
@@ -41,10 +42,14 @@ public static class TraceReader
     {
         ArgumentNullException.ThrowIfNull(reader);
         string? header = reader.ReadLine();
-        if (header != TraceWriter.Header)
+        // Traces written before the other column was added still read (their rows have no other bodies).
+        bool withOther = header == TraceWriter.Header;
+        if (!withOther && header != TraceWriter.HeaderWithoutOther)
         {
             throw new FormatException($"line 1: expected the header '{TraceWriter.Header}', got '{header}'.");
         }
+
+        int columns = withOther ? Columns.Length : OldColumnCount;
 
         var rows = new List<TraceRow>();
         int lineNumber = 1;
@@ -57,9 +62,9 @@ public static class TraceReader
             }
 
             string[] f = line.Split(',');
-            if (f.Length != Columns.Length)
+            if (f.Length != columns)
             {
-                throw new FormatException($"line {lineNumber}: expected {Columns.Length} columns, got {f.Length}.");
+                throw new FormatException($"line {lineNumber}: expected {columns} columns, got {f.Length}.");
             }
 
             float F(int c) => float.TryParse(f[c], NumberStyles.Float, CultureInfo.InvariantCulture, out float v)
@@ -79,9 +84,35 @@ public static class TraceReader
                 "slide" => BodyMode.Slide,
                 _ => throw new FormatException($"line {lineNumber}, column mode: expected free, collision, rest or slide, got '{f[2]}'."),
             };
-            rows.Add(new TraceRow(time, body, mode, new Vector3(F(3), F(4), F(5)), new Quaternion(F(6), F(7), F(8), F(9)), F(10), new Vector3(F(11), F(12), F(13)), f[14]));
+            rows.Add(new TraceRow(time, body, mode, new Vector3(F(3), F(4), F(5)), new Quaternion(F(6), F(7), F(8), F(9)), F(10), new Vector3(F(11), F(12), F(13)), f[14]) { OtherBodies = withOther ? Others(f[15], f[14], lineNumber) : "" });
         }
 
         return rows;
+    }
+
+    /// <summary>Checks an <c>other</c> field: empty, or one entry (empty or a body index) per event of the row.</summary>
+    private static string Others(string others, string events, int lineNumber)
+    {
+        if (others.Length == 0)
+        {
+            return others;
+        }
+
+        string[] entries = others.Split(';');
+        int eventCount = events.Length == 0 ? 0 : events.Split(';').Length;
+        if (entries.Length != eventCount)
+        {
+            throw new FormatException($"line {lineNumber}, column other: expected one entry per event ({eventCount}), got {entries.Length}.");
+        }
+
+        foreach (string entry in entries)
+        {
+            if (entry.Length > 0 && !int.TryParse(entry, NumberStyles.None, CultureInfo.InvariantCulture, out _))
+            {
+                throw new FormatException($"line {lineNumber}, column other: expected body indices joined with ';', got '{others}'.");
+            }
+        }
+
+        return others;
     }
 }

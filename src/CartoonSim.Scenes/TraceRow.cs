@@ -16,4 +16,31 @@ public readonly record struct TraceRow(double Time, int Body, BodyMode Mode, Vec
 {
     /// <summary>The event trace names, in order (empty when none).</summary>
     public string[] EventNames => Events.Length == 0 ? [] : Events.Split(';');
+
+    /// <summary>
+    /// The <c>other</c> column: for each event, in the order of <see cref="Events"/>, the index of the other body of a
+    /// body–body event, joined with <c>;</c> (an entry is empty for an event with no other body); empty when no event
+    /// of the row names another body, and in traces written before the column existed.
+    /// </summary>
+    public string OtherBodies { get; init; } = "";
+
+    /// <summary>The other body of each event, in the order of <see cref="EventNames"/> (null where the event has none).</summary>
+    public int?[] OtherBodyIndices
+    {
+        get
+        {
+            string[] names = EventNames;
+            var others = new int?[names.Length];
+            if (OtherBodies.Length > 0)
+            {
+                string[] f = OtherBodies.Split(';');
+                for (int i = 0; i < others.Length && i < f.Length; i++)
+                {
+                    others[i] = f[i].Length == 0 ? null : int.Parse(f[i], System.Globalization.NumberStyles.None, System.Globalization.CultureInfo.InvariantCulture);
+                }
+            }
+
+            return others;
+        }
+    }
 }

@@ -10,18 +10,24 @@ namespace CartoonSim.Scenes;
 /// Writes a CSV trace of a world, one row per body per frame (columns: <see cref="Header"/>). Invariant culture,
 /// shortest round-trip numbers, <c>\n</c> line endings. Call <see cref="WriteFrame"/> after each
 /// <see cref="CartoonWorld.Step(float)"/>; the event column lists that step's events of the body by
-/// <see cref="EventName"/>, joined with <c>;</c>.
+/// <see cref="EventName"/>, joined with <c>;</c>, and the other column the scene index of the other body of each of them
+/// (a body–body event), in the same order.
 /// </summary>
 public sealed class TraceWriter : IDisposable
 {
     /// <summary>The header line (without line ending).</summary>
-    public const string Header = "time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event";
+    public const string Header = "time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event,other";
+
+    /// <summary>The header of traces written before the <c>other</c> column was added (<see cref="TraceReader"/> still reads them).</summary>
+    public const string HeaderWithoutOther = "time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event";
 
     private readonly TextWriter _writer;
     private readonly bool _leaveOpen;
     private readonly BodyId[] _bodies;
     private readonly Dictionary<BodyId, int> _rowOf;
     private readonly StringBuilder[] _events;
+    private readonly StringBuilder[] _others;
+    private readonly bool[] _hasOther;
     private readonly StringBuilder _line = new(256);
     private bool _disposed;
 
@@ -38,6 +44,8 @@ public sealed class TraceWriter : IDisposable
         _bodies = [.. bodies];
         _rowOf = new Dictionary<BodyId, int>(_bodies.Length);
         _events = new StringBuilder[_bodies.Length];
+        _others = new StringBuilder[_bodies.Length];
+        _hasOther = new bool[_bodies.Length];
         for (int i = 0; i < _bodies.Length; i++)
         {
             if (!_rowOf.TryAdd(_bodies[i], i))
@@ -46,6 +54,7 @@ public sealed class TraceWriter : IDisposable
             }
 
             _events[i] = new StringBuilder();
+            _others[i] = new StringBuilder();
         }
 
         _writer.Write(Header);
@@ -89,22 +98,33 @@ public sealed class TraceWriter : IDisposable
     {
         ArgumentNullException.ThrowIfNull(world);
         ObjectDisposedException.ThrowIf(_disposed, this);
-        foreach (StringBuilder e in _events)
+        for (int i = 0; i < _events.Length; i++)
         {
-            e.Clear();
+            _events[i].Clear();
+            _others[i].Clear();
+            _hasOther[i] = false;
         }
 
         foreach (ref readonly CartoonEvent e in world.Events)
         {
             if (_rowOf.TryGetValue(e.Body, out int row))
             {
-                StringBuilder names = _events[row];
+                StringBuilder names = _events[row], others = _others[row];
                 if (names.Length > 0)
                 {
                     names.Append(';');
+                    others.Append(';');
                 }
 
                 names.Append(EventName(e.Kind));
+
+                // One entry per event, so the n-th other body belongs to the n-th event; empty for a collider's event
+                // or an untraced body.
+                if (!e.OtherBody.IsNull && _rowOf.TryGetValue(e.OtherBody, out int other))
+                {
+                    others.Append(other.ToString(CultureInfo.InvariantCulture));
+                    _hasOther[row] = true;
+                }
             }
         }
 
@@ -132,7 +152,13 @@ public sealed class TraceWriter : IDisposable
             Column(l, motion.Velocity.X);
             Column(l, motion.Velocity.Y);
             Column(l, motion.Velocity.Z);
-            l.Append(',').Append(_events[i]).Append('\n');
+            l.Append(',').Append(_events[i]).Append(',');
+            if (_hasOther[i])
+            {
+                l.Append(_others[i]); // empty when no event of the row names another body
+            }
+
+            l.Append('\n');
             _writer.Write(l);
             RowCount++;
         }

@@ -82,9 +82,9 @@ public sealed class EventTests
             }
 
             string[] lines = text.ToString().Split('\n', StringSplitOptions.RemoveEmptyEntries);
-            Assert.That(lines[0], Is.EqualTo("time,body,kind,collider,px,py,pz,nx,ny,nz,speed"));
+            Assert.That(lines[0], Is.EqualTo("time,body,kind,collider,px,py,pz,nx,ny,nz,speed,other"));
             Assert.That(lines, Has.Length.EqualTo(4), "impact, max_squash, takeoff in the one long step");
-            Assert.That(lines[1].Split(','), Has.Length.EqualTo(11));
+            Assert.That(lines[1].Split(','), Has.Length.EqualTo(12));
             Assert.That(lines[1], Does.Match(@"^1\.4\d*,0,impact,0,"));
         }
         finally

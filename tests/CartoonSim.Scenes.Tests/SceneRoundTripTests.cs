@@ -25,6 +25,8 @@ public sealed class SceneRoundTripTests
         yield return new TestCaseData(SceneLibrary.SweepingPaddle()).SetArgDisplayNames("sweepingPaddle");
         yield return new TestCaseData(SceneLibrary.Windmill()).SetArgDisplayNames("windmill");
         yield return new TestCaseData(EveryScriptedFeature()).SetArgDisplayNames("everyScriptedFeature");
+        yield return new TestCaseData(SceneLibrary.Billiards()).SetArgDisplayNames("billiards");
+        yield return new TestCaseData(SceneLibrary.BallPit(40, seed: 3)).SetArgDisplayNames("ballPit");
     }
 
     /// <summary>Every kinematic script form, style setting, mass and filter, with awkward values.</summary>
@@ -58,7 +60,7 @@ public sealed class SceneRoundTripTests
     {
         string json = SceneWriter.Write(SceneLibrary.Figure7());
 
-        foreach (string field in new[] { "motion", "filter", "mass", "density", "friction", "rolls", "neverRest", "maxPhaseDuration" })
+        foreach (string field in new[] { "motion", "filter", "mass", "density", "friction", "rolls", "neverRest", "maxPhaseDuration", "bodyContacts" })
         {
             Assert.That(json, Does.Not.Contain($"\"{field}\""), field);
         }

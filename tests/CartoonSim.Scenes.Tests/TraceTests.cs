@@ -61,9 +61,9 @@ public sealed class TraceTests
             }
 
             string[] lines = text.ToString().Split('\n', StringSplitOptions.RemoveEmptyEntries);
-            Assert.That(lines[0], Is.EqualTo("time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event"));
+            Assert.That(lines[0], Is.EqualTo("time,body,mode,cx,cy,cz,qx,qy,qz,qw,stretch,vx,vy,vz,event,other"));
             Assert.That(lines, Has.Length.EqualTo(3));
-            Assert.That(lines[1].Split(','), Has.Length.EqualTo(15));
+            Assert.That(lines[1].Split(','), Has.Length.EqualTo(16));
             Assert.That(lines[2], Does.StartWith("0.10000000149011612,1,free,"));
         }
         finally

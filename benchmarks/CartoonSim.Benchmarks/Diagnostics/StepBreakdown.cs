@@ -105,7 +105,7 @@ public static class StepBreakdown
             colliders.Add(SceneCollider.HalfSpace(normal, -1e5f * normal));
         }
 
-        return new SceneDef(scene.Name + " far", scene.Gravity, scene.Deformation, scene.Bodies, colliders);
+        return new SceneDef(scene.Name + " far", scene.Gravity, scene.Deformation, scene.Bodies, colliders, scene.BodyContacts);
     }
 
     private static void Report(string label, CartoonWorld world, int n)

@@ -9,8 +9,9 @@ namespace CartoonSim.Benchmarks.Scenes;
 /// The benchmark scenes: the shared <see cref="SceneLibrary"/> builders (the ones the tests and samples use), with the
 /// settings a steady benchmark needs: rest speed 0 so nothing ever settles, a closed Breakout field so no ball is lost,
 /// slow squashes for the collision-heavy floor drop, and boxes that grow with the ball count so the density holds.
-/// Every builder is deterministic from its seed. Only <see cref="BodyBodyBox"/> collides bodies with each other; the
-/// other scenes give every body <see cref="WallsOnly"/>, so they time what they always timed (their baselines, Jitter2's
+/// Every builder is deterministic from its seed. Only <see cref="BodyBodyBox"/> collides bodies with each other (its
+/// scene switches <see cref="SceneDef.BodyContacts"/> on); the other scenes keep body contacts off and give every body
+/// <see cref="WallsOnly"/> as well, so they time what they always timed (their baselines, Jitter2's
 /// ball-in-box without ball-ball contacts and the free-flight floor kernels, have no body-body contacts either).
 /// </summary>
 public static class BenchScenes
@@ -64,7 +65,8 @@ public static class BenchScenes
     /// sized so they fill <see cref="BodyBodyVolumeFraction"/> of it, for scenes where balls collide with each other.
     /// Unlike <see cref="SceneLibrary.BallInBox"/> no two balls start overlapping: the box is cut into a lattice of
     /// cells (at least one per ball), each ball takes a distinct cell (a seeded shuffle) and sits at a random offset
-    /// inside it that keeps it clear of its neighbours and the walls. Velocities are random, up to 5 m/s per axis.
+    /// inside it that keeps it clear of its neighbours and the walls. Velocities are random, up to 5 m/s per axis. Body
+    /// contacts are on (<see cref="SceneDef.BodyContacts"/>).
     /// </summary>
     public static SceneDef BodyBodyBox(int count, int seed)
     {
@@ -106,7 +108,7 @@ public static class BenchScenes
             bodies[i] = new SceneBody(SceneShape.Sphere(BallRadius), center + offset, velocity, Elastic, i);
         }
 
-        return new SceneDef("body-body-box", SceneLibrary.EarthGravity, DeformationMode.Volume, bodies, BoxWalls(half));
+        return new SceneDef("body-body-box", SceneLibrary.EarthGravity, DeformationMode.Volume, bodies, BoxWalls(half), bodyContacts: true);
     }
 
     /// <summary>
@@ -151,7 +153,7 @@ public static class BenchScenes
             bodies[i] = new SceneBody(b.Shape, b.Position, b.Velocity, b.Orientation, b.Style, b.UserTag) { Filter = WallsOnly, Mass = b.Mass, Density = b.Density };
         }
 
-        return new SceneDef(scene.Name, scene.Gravity, scene.Deformation, bodies, scene.Colliders);
+        return new SceneDef(scene.Name, scene.Gravity, scene.Deformation, bodies, scene.Colliders, scene.BodyContacts);
     }
 
     private static List<SceneCollider> BoxWalls(float half)

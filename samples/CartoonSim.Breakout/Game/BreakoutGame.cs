@@ -467,6 +467,9 @@ public sealed partial class BreakoutGame
             Deformation = DeformationMode.Planar,
             BodyCapacity = Field.MaxBalls * 2,
             ColliderCapacity = 4 + (Field.Columns * Field.MaxRows),
+
+            // Multiball: balls bounce off each other, squashing (the core's opt-in body-body contact).
+            BodyContacts = true,
         });
         World.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-Field.HalfWidth, 0f, 0f)) with { UserTag = WallTag });
         World.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(Field.HalfWidth, 0f, 0f)) with { UserTag = WallTag });
