@@ -89,8 +89,11 @@ public sealed class BenchScenesTests
     [Test]
     public void BodyBodyBox_CollidesBallsWithEachOther_WhenStepped()
     {
-        SceneInstance instance = BenchScenes.BodyBodyBox(100, seed: 5).CreateWorld();
+        SceneDef scene = BenchScenes.BodyBodyBox(100, seed: 5);
+        SceneInstance instance = scene.CreateWorld();
         CartoonWorld world = instance.World;
+        Assert.That(scene.BodyContacts, Is.True, "the scene switches the core's opt-in body contacts on");
+        Assert.That(world.BodyContacts, Is.True);
         Assert.That(world.IsCollisionEnabled(instance.Bodies[0], instance.Bodies[99]), Is.True);
 
         long bodyBody = 0;
@@ -111,7 +114,10 @@ public sealed class BenchScenesTests
         foreach (SceneDef scene in others)
         {
             Assert.That(scene.Bodies.All(b => b.Filter == BenchScenes.WallsOnly), Is.True, scene.Name);
+            Assert.That(scene.BodyContacts, Is.False, scene.Name);
         }
+
+        Assert.That(BenchScenes.Apart(BenchScenes.BodyBodyBox(10, seed: 1)).BodyContacts, Is.True, "Apart keeps the scene's setting");
 
         Assert.That(box.World.IsCollisionEnabled(box.Bodies[0], box.Bodies[1]), Is.False);
         long bodyBody = 0, walls = 0;
