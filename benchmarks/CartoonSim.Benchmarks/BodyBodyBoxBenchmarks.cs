@@ -39,6 +39,17 @@ public class BodyBodyBoxBenchmarks
 
     private SceneDef Scene => BenchScenes.BodyBodyBox(N, seed: 5);
 
+    /// <summary>
+    /// Steps of the CartoonSim pre-roll: <see cref="SteadyState.PreRollSteps"/>, but half a second in a smoke run (not
+    /// timed), where balls have met already: on the preview body-body core a step of this box grows from milliseconds
+    /// to seconds over the first second (docs/performance.md, "Body-body box"), so the full pre-roll outlasts
+    /// BenchmarkDotNet's in-process limit and the smoke run could not check that the benchmark runs at all.
+    /// </summary>
+    private static int CartoonPreRollSteps => BenchSizes.Smoke ? SmokePreRollSteps : SteadyState.PreRollSteps;
+
+    /// <summary>Half a second of steps: enough for 100 balls at 6 % of the box to meet (BenchScenesTests).</summary>
+    private const int SmokePreRollSteps = 30;
+
     [GlobalSetup(Target = nameof(Jitter))]
     public void SetupJitter()
     {
@@ -60,7 +71,8 @@ public class BodyBodyBoxBenchmarks
     {
         _cartoon = Scene.CreateWorld().World;
         long bodyBody = 0;
-        for (int k = 0; k < SteadyState.PreRollSteps; k++)
+        int steps = CartoonPreRollSteps;
+        for (int k = 0; k < steps; k++)
         {
             _cartoon.Step(BenchSizes.Dt);
             bodyBody += SteadyState.BodyBodyImpacts(_cartoon);
@@ -69,7 +81,7 @@ public class BodyBodyBoxBenchmarks
         Console.WriteLine(Line("CartoonSim", "after pre-roll", string.Create(CultureInfo.InvariantCulture, $"{SteadyState.Describe(_cartoon, HalfSize)}, {bodyBody} body-body impacts in the pre-roll")));
         if (bodyBody == 0 && N > 1)
         {
-            throw new InvalidOperationException($"No two balls collided in {SteadyState.PreRollSeconds} s of pre-roll: the CartoonSim world does not collide bodies, so this would time the wall-only box.");
+            throw new InvalidOperationException(string.Create(CultureInfo.InvariantCulture, $"No two balls collided in {steps * (double)BenchSizes.Dt:0.00} s of pre-roll: the CartoonSim world does not collide bodies, so this would time the wall-only box."));
         }
     }
 

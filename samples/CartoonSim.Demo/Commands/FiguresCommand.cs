@@ -18,7 +18,7 @@ public sealed class FiguresCommand : ICommand
     public string Name => "figures";
 
     /// <inheritdoc />
-    public string Usage => "figures --out DIR [--only figures|parameters|breakout|plots]";
+    public string Usage => "figures --out DIR [--only figures|parameters|breakout|plots|bodies]";
 
     /// <inheritdoc />
     public string Summary => "Renders the reproduced paper figures (Breakout's included), the parameter pictures and the plots (stretch curves, benchmark charts) as PNGs into DIR (docs/images).";
@@ -33,9 +33,9 @@ public sealed class FiguresCommand : ICommand
             var o = new OptionSet(args, "--out", "--only");
             outDir = o.Required("--out");
             only = o.Optional("--only");
-            if (only is not (null or "figures" or "parameters" or "breakout" or "plots"))
+            if (only is not (null or "figures" or "parameters" or "breakout" or "plots" or "bodies"))
             {
-                throw new UsageException($"option '--only' must be figures, parameters, breakout or plots; got '{only}'.");
+                throw new UsageException($"option '--only' must be figures, parameters, breakout, plots or bodies; got '{only}'.");
             }
         }
         catch (UsageException ex)
@@ -54,6 +54,12 @@ public sealed class FiguresCommand : ICommand
         if (only is null or "parameters")
         {
             recipes.AddRange(FigureRecipes.Parameters());
+        }
+
+        if (only is "bodies")
+        {
+            // Only on request until the preview body-body core keeps these scenes' bodies in place (FigureRecipes.BodyContacts).
+            recipes.AddRange(FigureRecipes.BodyContacts());
         }
 
         if (only is null or "plots")

@@ -36,6 +36,16 @@ public static class FigureRecipes
             new StrobeOptions { EveryFrames = 15, CollisionEveryFrames = 3, AtEvents = true, To = 1.45 }, 800, 0),
         new("figure7-strobe.png", [Load("figure7.json", SceneLibrary.Figure7)],
             new StrobeOptions { EveryFrames = 3, AtEvents = true, AroundFirstImpact = (0.12, 0.5) }, 300, 240, (3, 3)),
+    ];
+
+    /// <summary>
+    /// The body-body scenes' strobes (docs/figures.md), drawn by <c>figures --only bodies</c>. Not part of the default
+    /// run, so not in docs/images yet: on the preview body-body core both scenes throw bodies metres out of the table
+    /// and the box (docs/reliability.md, open defects), which leaves nothing readable to draw. Once that is fixed, add
+    /// them to the default run and commit the pictures.
+    /// </summary>
+    public static IReadOnlyList<FigureRecipe> BodyContacts() =>
+    [
         new("ball-pit-strobe.png", [Load("ball-pit.json", () => SceneLibrary.BallPit(SceneLibrary.BallPitCount, seed: 1))], BallPitOptions, 900, 600),
         new("billiards-strobe.png", [Load("billiards.json", SceneLibrary.Billiards)], BilliardsOptions, 900, 500, Camera: CameraMode.Top),
     ];
