@@ -274,7 +274,8 @@ public static class SceneLibrary
     /// in a column of 6 x 6 layers (0.65 m apart, 1 m between layers, the lowest at y = 2) over an open box of five
     /// static boxes (tag <see cref="WallTag"/>): a bottom whose top is the floor at y = 0 and four walls (<see cref="BallPitHalfWidth"/>, <see cref="BallPitWallHeight"/>), and fall into it layer
     /// on layer, so the pile builds up from bodies landing on bodies. Styles cycle the presets (Rigid left out); masses
-    /// from the default density. The gaps leave room for the free-fall stretch, so no two bodies touch in flight.
+    /// from the default density. The gaps leave room for the free-fall stretch, so no two bodies touch in flight. Body
+    /// contacts are on (<see cref="SceneDef.BodyContacts"/>).
     /// </summary>
     /// <param name="count">Number of bodies, in [0, 1000] (more do not fit the box).</param>
     /// <param name="seed">Random seed for the small jitter of start positions, velocities and orientations.</param>
@@ -342,7 +343,7 @@ public static class SceneLibrary
     /// z = +-0.6, tag <see cref="CushionTag"/>); the cue ball starts at x = -0.6 m on the
     /// table's long axis at <see cref="CueSpeed"/> along +x and breaks the rack. Body 0 is the cue ball, bodies 1 to
     /// 15 the rack (row by row from the apex). The balls roll (a stiff, lively style with rolling on) and have equal
-    /// masses.
+    /// masses. Body contacts are on (<see cref="SceneDef.BodyContacts"/>).
     /// </summary>
     public static SceneDef Billiards()
     {
