@@ -58,7 +58,7 @@ public sealed class FiguresCommand : ICommand
 
         if (only is "bodies")
         {
-            // Only on request until the preview body-body core keeps these scenes' bodies in place (FigureRecipes.BodyContacts).
+            // Only on request until the preview body-body core keeps the ball pit's bodies in the box (FigureRecipes.BodyContacts).
             recipes.AddRange(FigureRecipes.BodyContacts());
         }
 
