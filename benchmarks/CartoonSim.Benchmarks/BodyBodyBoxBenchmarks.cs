@@ -15,11 +15,12 @@ namespace CartoonSim.Benchmarks;
 /// baseline) with its normal sphere-sphere contacts, no friction, no damping, sleeping off; both engines pre-rolled
 /// to <see cref="SteadyState.PreRollSeconds"/> of simulated time before timing.
 /// <para>
-/// CartoonSim's world is built from the same <see cref="SceneDef"/> with <see cref="SceneDef.CreateWorld()"/>. The
-/// core does not collide bodies with each other yet (body-body collisions are being added to it): until then its
-/// balls pass through each other and only bounce off the walls, so its time here is that of the wall-only box at
-/// this density, not a like-for-like comparison. When the core gains body-body collisions, this setup must switch
-/// them on if they are opt-in.
+/// CartoonSim's world is built from the same <see cref="SceneDef"/> with <see cref="SceneDef.CreateWorld()"/>: the
+/// scene switches body-body contacts on (<see cref="SceneDef.BodyContacts"/>, the core's opt-in
+/// <see cref="WorldDef.BodyContacts"/>) and every ball has the default <see cref="CollisionFilter"/>, so any two balls
+/// collide, squash and bounce off each other, like for like with Jitter2's contacts. The setup counts
+/// the body-body impacts of the pre-roll and fails when there are none, so the benchmark cannot quietly time the
+/// wall-only box again.
 /// </para>
 /// </summary>
 [BenchmarkCategory("BodyBodyBox")]
@@ -37,6 +38,17 @@ public class BodyBodyBoxBenchmarks
     private float HalfSize => BenchScenes.BodyBodyBoxHalfSize(N);
 
     private SceneDef Scene => BenchScenes.BodyBodyBox(N, seed: 5);
+
+    /// <summary>
+    /// Steps of the CartoonSim pre-roll: <see cref="SteadyState.PreRollSteps"/>, but half a second in a smoke run (not
+    /// timed), where balls have met already: on the preview body-body core a step of this box grows from milliseconds
+    /// to seconds over the first second (docs/performance.md, "Body-body box"), so the full pre-roll outlasts
+    /// BenchmarkDotNet's in-process limit and the smoke run could not check that the benchmark runs at all.
+    /// </summary>
+    private static int CartoonPreRollSteps => BenchSizes.Smoke ? SmokePreRollSteps : SteadyState.PreRollSteps;
+
+    /// <summary>Half a second of steps: enough for 100 balls at 6 % of the box to meet (BenchScenesTests).</summary>
+    private const int SmokePreRollSteps = 30;
 
     [GlobalSetup(Target = nameof(Jitter))]
     public void SetupJitter()
@@ -58,8 +70,19 @@ public class BodyBodyBoxBenchmarks
     public void SetupCartoon()
     {
         _cartoon = Scene.CreateWorld().World;
-        SteadyState.PreRoll(_cartoon);
-        Console.WriteLine(Line("CartoonSim", "after pre-roll", SteadyState.Describe(_cartoon, HalfSize)));
+        long bodyBody = 0;
+        int steps = CartoonPreRollSteps;
+        for (int k = 0; k < steps; k++)
+        {
+            _cartoon.Step(BenchSizes.Dt);
+            bodyBody += SteadyState.BodyBodyImpacts(_cartoon);
+        }
+
+        Console.WriteLine(Line("CartoonSim", "after pre-roll", string.Create(CultureInfo.InvariantCulture, $"{SteadyState.Describe(_cartoon, HalfSize)}, {bodyBody} body-body impacts in the pre-roll")));
+        if (bodyBody == 0 && N > 1)
+        {
+            throw new InvalidOperationException(string.Create(CultureInfo.InvariantCulture, $"No two balls collided in {steps * (double)BenchSizes.Dt:0.00} s of pre-roll: the CartoonSim world does not collide bodies, so this would time the wall-only box."));
+        }
     }
 
     [GlobalCleanup(Target = nameof(Cartoon))]

@@ -9,7 +9,10 @@ namespace CartoonSim.Benchmarks.Scenes;
 /// The benchmark scenes: the shared <see cref="SceneLibrary"/> builders (the ones the tests and samples use), with the
 /// settings a steady benchmark needs: rest speed 0 so nothing ever settles, a closed Breakout field so no ball is lost,
 /// slow squashes for the collision-heavy floor drop, and boxes that grow with the ball count so the density holds.
-/// Every builder is deterministic from its seed.
+/// Every builder is deterministic from its seed. Only <see cref="BodyBodyBox"/> collides bodies with each other (its
+/// scene switches <see cref="SceneDef.BodyContacts"/> on); the other scenes keep body contacts off and give every body
+/// <see cref="WallsOnly"/> as well, so they time what they always timed (their baselines, Jitter2's
+/// ball-in-box without ball-ball contacts and the free-flight floor kernels, have no body-body contacts either).
 /// </summary>
 public static class BenchScenes
 {
@@ -22,11 +25,17 @@ public static class BenchScenes
     /// <summary>Share of the box volume the balls fill in the body-body box scene.</summary>
     public const double BodyBodyVolumeFraction = 0.06;
 
+    /// <summary>
+    /// The filter of the bodies of every scene but <see cref="BodyBodyBox"/>: a shared negative group, so no two of them
+    /// ever collide, while they still collide with every collider (which keep the default filter).
+    /// </summary>
+    public static CollisionFilter WallsOnly => new(1u, uint.MaxValue, group: -1);
+
     /// <summary>The style every bouncing scene uses: Figure 1 with restitution 1 and rest speed 0.</summary>
     public static CartoonStyle Elastic => CartoonStyle.Figure1.WithRestitution(1f).WithRestSpeed(0f);
 
     /// <summary><paramref name="count"/> balls in free flight with no collider at all.</summary>
-    public static SceneDef FreeFlight(int count, int seed) => SceneLibrary.FreeFlight(count, seed);
+    public static SceneDef FreeFlight(int count, int seed) => Apart(SceneLibrary.FreeFlight(count, seed));
 
     /// <summary>
     /// Half size (m) of the box that holds <paramref name="count"/> balls at the density of 1,000 balls in the
@@ -39,7 +48,7 @@ public static class BenchScenes
     /// 20 m one unless <paramref name="halfSize"/> is given.
     /// </summary>
     public static SceneDef BallInBox(int count, int seed, float restitution, float halfSize = BoxHalfSize) =>
-        SceneLibrary.BallInBox(count, seed, style: Elastic.WithRestitution(restitution), halfSize: halfSize);
+        Apart(SceneLibrary.BallInBox(count, seed, style: Elastic.WithRestitution(restitution), halfSize: halfSize));
 
     /// <summary>
     /// Half size (m) of the box in which <paramref name="count"/> balls of radius <see cref="BallRadius"/> fill
@@ -56,7 +65,8 @@ public static class BenchScenes
     /// sized so they fill <see cref="BodyBodyVolumeFraction"/> of it, for scenes where balls collide with each other.
     /// Unlike <see cref="SceneLibrary.BallInBox"/> no two balls start overlapping: the box is cut into a lattice of
     /// cells (at least one per ball), each ball takes a distinct cell (a seeded shuffle) and sits at a random offset
-    /// inside it that keeps it clear of its neighbours and the walls. Velocities are random, up to 5 m/s per axis.
+    /// inside it that keeps it clear of its neighbours and the walls. Velocities are random, up to 5 m/s per axis. Body
+    /// contacts are on (<see cref="SceneDef.BodyContacts"/>).
     /// </summary>
     public static SceneDef BodyBodyBox(int count, int seed)
     {
@@ -98,7 +108,7 @@ public static class BenchScenes
             bodies[i] = new SceneBody(SceneShape.Sphere(BallRadius), center + offset, velocity, Elastic, i);
         }
 
-        return new SceneDef("body-body-box", SceneLibrary.EarthGravity, DeformationMode.Volume, bodies, BoxWalls(half));
+        return new SceneDef("body-body-box", SceneLibrary.EarthGravity, DeformationMode.Volume, bodies, BoxWalls(half), bodyContacts: true);
     }
 
     /// <summary>
@@ -106,11 +116,11 @@ public static class BenchScenes
     /// (k_sq 0.05), so each collision lasts seconds and most bodies are colliding at any time.
     /// </summary>
     public static SceneDef FloorDrop(int count, int seed) =>
-        SceneLibrary.FloorDrop(count, seed, Elastic.WithRates(CartoonStyle.Figure1.StretchRate, 0.05f));
+        Apart(SceneLibrary.FloorDrop(count, seed, Elastic.WithRates(CartoonStyle.Figure1.StretchRate, 0.05f)));
 
     /// <summary>The Breakout field, closed at the bottom so the balls never leave (blocks are never removed).</summary>
     public static SceneDef BreakoutField(int balls, int blocks, int seed) =>
-        SceneLibrary.BreakoutField(balls, blocks, seed, closed: true, style: Elastic);
+        Apart(SceneLibrary.BreakoutField(balls, blocks, seed, closed: true, style: Elastic));
 
     /// <summary>
     /// Half size of the axis-aligned cube a box scene's half-spaces enclose: the largest distance of a wall plane
@@ -130,6 +140,20 @@ public static class BenchScenes
         }
 
         return half > 0f ? half : throw new ArgumentException("The scene has no half-space wall.", nameof(scene));
+    }
+
+    /// <summary><paramref name="scene"/> with every body's filter set to <see cref="WallsOnly"/>.</summary>
+    public static SceneDef Apart(SceneDef scene)
+    {
+        ArgumentNullException.ThrowIfNull(scene);
+        var bodies = new SceneBody[scene.Bodies.Count];
+        for (int i = 0; i < bodies.Length; i++)
+        {
+            SceneBody b = scene.Bodies[i];
+            bodies[i] = new SceneBody(b.Shape, b.Position, b.Velocity, b.Orientation, b.Style, b.UserTag) { Filter = WallsOnly, Mass = b.Mass, Density = b.Density };
+        }
+
+        return new SceneDef(scene.Name, scene.Gravity, scene.Deformation, bodies, scene.Colliders, scene.BodyContacts);
     }
 
     private static List<SceneCollider> BoxWalls(float half)
