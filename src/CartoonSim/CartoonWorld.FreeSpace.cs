@@ -190,6 +190,7 @@ public sealed partial class CartoonWorld
         // One bound for the whole horizon: no point of the body gets further than this from where it starts.
         float reach = trajectory.MaxDisplacement(0.0, horizon) + 2f * ContactTolerance;
         float radius = trajectory.Reach;
+        bool holdsAxis = trajectory.MayHoldAxis(horizon);
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
@@ -205,7 +206,8 @@ public sealed partial class CartoonWorld
             }
 
             var pair = new ColliderPair<FreeTrajectory> { World = this, Trajectory = trajectory, Body = i, Collider = c, Start = t };
-            pair.ProbeMargin = ProbeMargin(c, trajectory.Origin, radius + reach);
+            // (The probe skip trusts the motion bound to the horizon: not where a steep path may hold its axis.)
+            pair.ProbeMargin = holdsAxis ? 0f : ProbeMargin(c, trajectory.Origin, radius + reach);
             TimeOfImpact.Search(ref pair, horizon, out ToiResult r);
             if (r.Outcome == ToiOutcome.Separated)
             {

@@ -53,6 +53,38 @@ internal struct FreeTrajectory : IBodyTrajectory
 
     public readonly float Reach => BoundingRadius * MathF.Max(1f, MaxStretch);
 
+    /// <summary>
+    /// True when the axis may be held somewhere in [0, <paramref name="horizon"/>] on a steep path: within
+    /// <see cref="Alignment.HoldSpeed"/> of the apex along gravity, <see cref="Alignment.Align"/> is given a lean shorter
+    /// than the hold speed and keeps the start orientation, and the axis snaps onto the lean as it leaves that band. No
+    /// jump time reports that snap and <see cref="MaxApproach"/> does not bound it (a body set moving sideways at its
+    /// apex, squashed upright on a floor, swings from along its velocity to upright there and digs 6.5 cm in), so a
+    /// search over such a horizon must check the pose at its end rather than trust the bound to the horizon.
+    /// </summary>
+    public readonly bool MayHoldAxis(double horizon)
+    {
+        if (FixedOrientation || !Alignment.HasDirection(Gravity))
+        {
+            return false;
+        }
+
+        float g = Gravity.Length();
+        Vector3 down = Gravity / g;
+        float along0 = Vector3.Dot(Velocity, down);
+        Vector3 across = Velocity - along0 * down;
+        float steep = Alignment.SteepSpeed(g);
+        if (!(across.LengthSquared() < steep * steep))
+        {
+            // Not steep: the axis follows the velocity itself, held only by a held body's jump time.
+            return false;
+        }
+
+        // The speed along gravity grows linearly; its smallest magnitude over the horizon is at an end or 0 at the apex.
+        float along1 = along0 + g * (float)horizon;
+        float least = (along0 < 0f) == (along1 < 0f) ? MathF.Min(MathF.Abs(along0), MathF.Abs(along1)) : 0f;
+        return !(least >= Alignment.HoldSpeed);
+    }
+
     public readonly double JumpTime
     {
         get
