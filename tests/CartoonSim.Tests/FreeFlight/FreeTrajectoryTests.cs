@@ -98,4 +98,22 @@ public class FreeTrajectoryTests
             throw new Exception($"{what}: kept {kept:R}, computed {computed:R}");
         }
     }
+
+    // Gravity 9.81 down: steep below 9.81 / 2 pi = 1.561 m/s across it; the axis may be held where the speed along
+    // gravity is under 1 cm/s. A level 1 m/s start is at the apex (held at once); 5 m/s up ends a 1/60 s step at
+    // 5 - 9.81/60 = 4.836 m/s (never near); 0.02 m/s down only grows; 0.005 m/s down starts inside the band; 2 m/s
+    // across is not steep; 0.1 m/s up reaches the apex after 0.0102 s: not within 0.005 s, within 0.011 s.
+    [TestCase(1f, 0f, 0.001, true)]
+    [TestCase(1f, 5f, 1.0 / 60.0, false)]
+    [TestCase(1f, -0.02f, 1.0, false)]
+    [TestCase(1f, -0.005f, 1e-6, true)]
+    [TestCase(2f, 0f, 0.001, false)]
+    [TestCase(1f, 0.1f, 0.005, false)]
+    [TestCase(1f, 0.1f, 0.011, true)]
+    public void MayHoldAxis_IsTrue_WhenASteepPathComesWithinTheHoldSpeedOfItsApex(float across, float up, double horizon, bool expected)
+    {
+        FreeTrajectory t = Still(new Vector3(0f, -9.81f, 0f));
+        t.Velocity = new Vector3(across, up, 0f);
+        Assert.That(t.MayHoldAxis(horizon), Is.EqualTo(expected));
+    }
 }
