@@ -48,6 +48,8 @@ public sealed class BenchmarkResults
         int Column(string name) => Array.IndexOf(header, name) is var i and >= 0 ? i : throw new FormatException($"{path}: no column '{name}'");
         int method = Column("Method"), median = Column("Median"), perBody = Column("ns/body"), allocated = Column("Allocated");
         int ratio = Array.IndexOf(header, "Ratio");
+        // A class timed over several scenes (the parallel step) names the scene beside the method, so its rows stay apart.
+        int scene = Array.IndexOf(header, "Scene");
         int[] parameters = ParameterColumns.Select(c => Array.IndexOf(header, c)).Where(i => i >= 0).ToArray();
         if (parameters.Length != 1)
         {
@@ -59,7 +61,7 @@ public sealed class BenchmarkResults
             string[] f = Split(line);
             yield return new BenchmarkRow(
                 className,
-                f[method].Trim('\''),
+                scene < 0 ? f[method].Trim('\'') : $"{f[method].Trim('\'')}, {f[scene].Trim('\'', '"')}",
                 header[parameters[0]],
                 f[parameters[0]],
                 Nanoseconds(f[median], path),

@@ -25,7 +25,7 @@ public static class PerformanceTable
         ["BodyBodyBoxBenchmarks"] = "Body-body box (Jitter2 with ball-ball contacts)",
         ["BreakoutBenchmarks"] = "Breakout (balls x blocks)",
         ["CollisionHeavyBenchmarks"] = "Collision heavy (floor drop)",
-        ["ParallelStepBenchmarks"] = "Parallel step, 100,000 balls in the box (workers)",
+        ["ParallelStepBenchmarks"] = "Parallel step, 100,000 bodies (workers, scene)",
         ["DrivenFlightBenchmarks"] = "Driven flight (the host moves the bodies)",
         ["PoseExportBenchmarks"] = "Bulk pose export (every body's pose into a span)",
         ["SnapshotBenchmarks"] = "Snapshot, restore and state hash (balls in a box)",
