@@ -387,7 +387,7 @@ public sealed partial class CartoonWorld
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
-            if (c == supportCollider || c == creaseCollider || !Touches(i, c))
+            if (c == supportCollider || c == creaseCollider || !Touches(i, c) || BelowSupportPlane(c, supportCollider, sl, t))
             {
                 continue;
             }
@@ -409,6 +409,37 @@ public sealed partial class CartoonWorld
                 e.Collider = c;
             }
         }
+    }
+
+    /// <summary>
+    /// True when collider <paramref name="c"/> lies wholly on the inner side of the slide's support plane (within the
+    /// contact tolerance), both colliders standing still: the next tile of a tiled floor, or a box sunk in it. The slide
+    /// keeps the body on the outer side of that plane until it leaves its support (the horizon ends there), and a convex
+    /// collider below the plane can meet it only along the plane, at no normal speed: such a collider is skipped as the
+    /// support itself is. Searching it instead reported a hit at the joint, with the normal of whichever feature GJK
+    /// found (the tile's side face: a bounce back off a flat floor; its top: a slide on it, whose search met the first
+    /// tile the same way, for ever).
+    /// </summary>
+    private bool BelowSupportPlane(int c, int supportCollider, in SlideState sl, double t)
+    {
+        if (supportCollider < 0 || _colliders[supportCollider].IsMoving || _colliders[c].IsMoving)
+        {
+            return false;
+        }
+
+        SurfaceFrame frame = SurfaceFrameAt(sl.Support, t);
+        Vector3 n = frame.Rotate(sl.Normal);
+        ref readonly ColliderState k = ref _colliders[c];
+        ColliderPoseAt(c, t, out Double3 position, out Quaternion orientation);
+        Vector3 relative = (position - frame.Origin).ToVector3();
+        if (k.Kind == ColliderKind.HalfSpace)
+        {
+            // A half-space lies below the plane only when it is the plane's own half (same normal) at or under it.
+            return Vector3.Dot(k.Normal, n) >= 1f - 1e-6f && Vector3.Dot(relative, n) <= ContactTolerance;
+        }
+
+        var solid = new MappedShape(_colliderShape[c], Affine.FromRotationScale(orientation, Vector3.One, relative));
+        return Vector3.Dot(solid.Support(n), n) <= ContactTolerance;
     }
 
     /// <summary>
