@@ -265,9 +265,19 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
+    /// How far past one reach the centre must be from the take-off plane before the lift ends (m): the free pass's
+    /// clearance skin (4 contact tolerances, so the body is handed to it at once) and 1 mm for the height's rounding.
+    /// </summary>
+    internal const float LiftEndMargin = 4f * ContactTolerance + 1e-3f;
+
+    /// <summary>
     /// Local time at which the take-off lift ends: when the centre starts back toward the plane (the apex along its
-    /// normal; then the body either is clear or re-contacts), or once the centre is two reaches from the plane and still
-    /// leaving (nothing of the shape can touch it without the centre coming back). +inf when neither happens.
+    /// normal; then the body either is clear or re-contacts), or once the centre is one reach (plus
+    /// <see cref="LiftEndMargin"/>) from the plane. No point of a free pose lies further than its reach from the centre
+    /// (stretch s at most max(1, s_max) along the axis, lateral scale at most 1), so from there on the lift is zero
+    /// whatever the body does, and if the centre comes back the time of impact finds the contact. The height is
+    /// measured from the plane itself, not from where this prediction starts (else a body leaving across gravity, whose
+    /// every step predicts anew, would never end its lift). +inf when neither happens.
     /// </summary>
     private static double LiftEndTime(in FreeTrajectory trajectory)
     {
@@ -283,10 +293,17 @@ public sealed partial class CartoonWorld
         // (Leaving at zero normal speed from a surface gravity pulls it away from, like a ceiling: held while it falls
         // clear, as its stretch grows with its speed.)
 
+        // The unlifted centre's height above the plane now (LiftPoint is the plane's anchor relative to it).
+        double height = -(double)Vector3.Dot(trajectory.LiftPoint, n);
+        double clearHeight = (double)trajectory.Reach + LiftEndMargin;
+        if (height >= clearHeight)
+        {
+            return 0.0;
+        }
+
         double apex = gn < 0f ? -vn / (double)gn : double.PositiveInfinity;
-        // Height gained: vn u + gn u^2 / 2 = 2 reach (the smaller root, if any, before the apex).
-        double height = 2.0 * trajectory.Reach + 1e-3;
-        double clear = Quadratic.FirstPositiveRoot(0.5 * gn, vn, -height);
+        // height + vn u + gn u^2 / 2 = clearHeight (the smaller root, if any, before the apex).
+        double clear = Quadratic.FirstPositiveRoot(0.5 * gn, vn, height - clearHeight);
 
         return Math.Min(apex, clear);
     }

@@ -82,14 +82,40 @@ public static class StepBreakdown
 
         var clock = Stopwatch.StartNew();
         long steps = 0;
+        long cpu = ThreadCpuNanoseconds();
         while (clock.Elapsed.TotalSeconds < seconds)
         {
             world.Step(BenchSizes.Dt);
             steps++;
         }
 
-        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene}: {steps} steps, {clock.Elapsed.TotalMilliseconds * 1e6 / steps / n:0.0} ns/body"));
+        cpu = ThreadCpuNanoseconds() - cpu;
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene}: {steps} steps, wall {clock.Elapsed.TotalMilliseconds * 1e6 / steps / n:0.0} ns/body, thread CPU {cpu / (double)steps / n:0.0} ns/body"));
+        PrintMix(world, scene);
         return 0;
+    }
+
+    /// <summary>The mode mix over the next 120 steps (after the timed loop, so the counting is not timed): per step, how many bodies are free, lifted, handed to the free pass.</summary>
+    private static void PrintMix(CartoonWorld world, string scene)
+    {
+        const int steps = 120;
+        var bodies = new BodyId[world.BodyCount];
+        world.CopyBodies(bodies);
+        long free = 0, lifted = 0, clear = 0, colliding = 0;
+        for (int k = 0; k < steps; k++)
+        {
+            world.Step(BenchSizes.Dt);
+            clear += world.CountClear(world.Time + BenchSizes.Dt);
+            foreach (BodyId b in bodies)
+            {
+                BodyMode mode = world.GetMode(b);
+                free += mode == BodyMode.FreeSpace ? 1 : 0;
+                colliding += mode == BodyMode.Collision ? 1 : 0;
+                lifted += world.IsLifted(b) ? 1 : 0;
+            }
+        }
+
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene} mix per step (mean of {steps}): free {free / (double)steps:0.0} (lifted {lifted / (double)steps:0.0}, to the free pass next step {clear / (double)steps:0.0}), colliding {colliding / (double)steps:0.0}, of {bodies.Length}"));
     }
 
     private static void Settle(CartoonWorld world)
