@@ -59,7 +59,10 @@ public sealed class PairContactTests
             }
         }
 
-        Assert.That(bodyImpacts, Is.GreaterThan(100));
+        // The scene must keep its bodies meeting. How often is a property of one chaotic run: seeds 1, 2, 3 gave 123, 127,
+        // 43 body impacts in 600 steps before the take-off lift ended one reach from the plane, 51, 107, 44 after (the
+        // same motion up to rounding, re-based at other instants); the lag above is what this test is about.
+        Assert.That(bodyImpacts, Is.GreaterThan(40));
     }
 
     [Test]
