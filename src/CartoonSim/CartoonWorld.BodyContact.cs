@@ -216,19 +216,27 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// True while a pair needs no search: both squash against each other (on either side of the same plane), or one rests
-    /// on the other and that one rests too. Once either leaves, the pair is searched again.
+    /// on the other and that one holds it. Once either leaves, the pair is searched again.
     /// </summary>
     private bool PairHeld(int a, int b)
     {
         BodyMode ma = _body[a].Mode;
         BodyMode mb = _body[b].Mode;
+        if ((ma == BodyMode.Collision && mb == BodyMode.Rest && CollidingWith(a, b)) || (mb == BodyMode.Collision && ma == BodyMode.Rest && CollidingWith(b, a)))
+        {
+            // Squashing against the plane through the contact with a body that stays at rest: neither crosses it.
+            return true;
+        }
+
         if (ma == BodyMode.Collision && mb == BodyMode.Collision)
         {
             // Not while either has a queued contact: being pushed out of it can move it into the other.
             return CollidingWith(a, b) && CollidingWith(b, a) && _pending[a].Count == 0 && _pending[b].Count == 0;
         }
 
-        return (ma == BodyMode.Rest && mb == BodyMode.Rest) && (CollidingWith(a, b) || CollidingWith(b, a));
+        // A body resting on the other while that one holds it moves with it: they cannot meet.
+        return (ma == BodyMode.Rest && CollidingWith(a, b) && BodySupportHolds(_rest[a].Support)) ||
+               (mb == BodyMode.Rest && CollidingWith(b, a) && BodySupportHolds(_rest[b].Support));
     }
 
     /// <summary>True when body <paramref name="i"/> is in a collision against body <paramref name="j"/> (they squash against each other).</summary>
@@ -267,14 +275,19 @@ public sealed partial class CartoonWorld
         s.IsBody && s.Index >= 0 && s.Index < _bodyHighWater && _bodySlots[s.Index].Alive && _bodySlots[s.Index].Generation == s.Generation ? Handle(s.Index) : default;
 
     /// <summary>
-    /// True while the body that <paramref name="support"/> stands for still holds a body resting on it: alive, at rest
-    /// itself, and where it was when the body came to rest on it.
+    /// True while the body that <paramref name="support"/> stands for still holds a body resting on it: alive, and (a body
+    /// support, which carries what rests on it) resting or squashing in place, or (a plain frame of a body that could not
+    /// carry it) at rest where it was when the body came to rest on it.
     /// </summary>
     private bool BodySupportHolds(in Surface support)
     {
         int j = support.Index;
-        return j >= 0 && j < _bodyHighWater && _bodySlots[j].Alive && _bodySlots[j].Generation == support.Generation &&
-               _body[j].Mode == BodyMode.Rest && CenterOf(j) == support.ColliderPosition;
+        if (!support.IsBody || !BodySupportAlive(support))
+        {
+            return false;
+        }
+
+        return support.Kind == SurfaceKind.Body ? CanSupport(j) : _body[j].Mode == BodyMode.Rest && CenterOf(j) == support.ColliderPosition;
     }
 
     /// <summary>
@@ -296,6 +309,19 @@ public sealed partial class CartoonWorld
 
         bool aBusy = _body[a].Mode == BodyMode.Collision;
         bool bBusy = _body[b].Mode == BodyMode.Collision;
+
+        // A landing too slow for a visible bounce on a body that can hold it rests on it at once (no squash to play).
+        if (TryLandOnBody(lane, a, b, time, point, n) || TryLandOnBody(lane, b, a, time, point, -n))
+        {
+            return;
+        }
+
+        // A hit that presses a resting body onto its support (a ball dropped on a stack) leaves it at rest: the support
+        // takes the push and the arriving body bounces off it.
+        if (TryBounceOffResting(lane, a, b, time, point, n) || TryBounceOffResting(lane, b, a, time, point, -n))
+        {
+            return;
+        }
 
         // A slow landing on a resting body (gravity presses it on) settles: the resting body's support takes the push.
         if (!aBusy && SettlesOn(a, b, n))

@@ -633,6 +633,8 @@ public sealed partial class CartoonWorld
                 int b = (int)(uint)_islandPairs[best];
                 EnsureAt(a, t);
                 EnsureAt(b, t);
+                CarrySupported(first, last, a, t);
+                CarrySupported(first, last, b, t);
                 ToiResult r = _pairResult[best];
                 bool bothActive = _loopStatus[a] == Active && _loopStatus[b] == Active;
                 bool stalled = r.Outcome is ToiOutcome.Touching or ToiOutcome.Stalled;
@@ -718,6 +720,7 @@ public sealed partial class CartoonWorld
             }
 
             BodyEvent applied = e;
+            CarrySupported(first, last, who, t);
             Apply(lane, who, applied);
             Changed(first, last, pairFirst, pairLast, who, t, end);
         }
@@ -814,14 +817,7 @@ public sealed partial class CartoonWorld
     {
         _ownValid[i] = 0;
         InvalidatePairs(pairFirst, pairLast, i);
-        for (int k = first; k < last; k++)
-        {
-            int j = _islandMembers[k];
-            if (_body[j].Mode == BodyMode.Rest && _rest[j].Support.IsBody)
-            {
-                _ownValid[j] = 0;
-            }
-        }
+        SupportedChanged(first, last, pairFirst, pairLast, i);
 
         if (_loopStatus[i] != Active)
         {

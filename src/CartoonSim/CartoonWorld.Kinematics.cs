@@ -204,6 +204,9 @@ public sealed partial class CartoonWorld
                 };
             }
 
+            case SurfaceKind.Body:
+                return BodySupportFrameAt(s, time);
+
             default:
                 return SurfaceFrame.Fixed(s.Anchor);
         }
@@ -228,6 +231,8 @@ public sealed partial class CartoonWorld
 
             case SurfaceKind.Frame:
                 return s.FrameVelocity.Length();
+            case SurfaceKind.Body:
+                return BodySupportSpeedBound(s, reach);
             default:
                 return 0f;
         }
@@ -252,14 +257,19 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>True when the surface still exists (a collider surface whose collider was removed and its slot reused does not).</summary>
-    private bool SurfaceAlive(in Surface s) =>
-        s.Kind != SurfaceKind.Collider || (s.Index < _colliderHighWater && _colliderSlots[s.Index].Alive && _colliderSlots[s.Index].Generation == s.Generation);
+    private bool SurfaceAlive(in Surface s) => s.Kind switch
+    {
+        SurfaceKind.Collider => s.Index < _colliderHighWater && _colliderSlots[s.Index].Alive && _colliderSlots[s.Index].Generation == s.Generation,
+        SurfaceKind.Body => BodySupportAlive(s),
+        _ => true,
+    };
 
     /// <summary>True when surface <paramref name="s"/> can move: a kinematic collider (even when still this step), or a moving frame.</summary>
     private bool SurfaceIsKinematic(in Surface s) => s.Kind switch
     {
         SurfaceKind.Collider => _colliders[s.Index].IsKinematic,
         SurfaceKind.Frame => s.FrameVelocity != Vector3.Zero,
+        SurfaceKind.Body => true,
         _ => false,
     };
 
@@ -268,6 +278,7 @@ public sealed partial class CartoonWorld
     {
         SurfaceKind.Collider => _colliders[s.Index].IsMoving,
         SurfaceKind.Frame => s.FrameVelocity != Vector3.Zero,
+        SurfaceKind.Body => true,
         _ => false,
     };
 }

@@ -51,17 +51,30 @@ public sealed partial class CartoonWorld
             return true;
         }
 
+        // A resting body the push would press onto its support (a stack under a body that touches it from above) stays at
+        // rest: its support takes the push, and the other alone leaves. It is resolved as B, held where it rests.
+        bool holdB = !bStill && HeldBySupport(b, time, -n);
+        if (!bStill && !holdB && HeldBySupport(a, time, n))
+        {
+            return ResolvePairContact(lane, b, a, time);
+        }
+
         // A body held against a collider on the side it would be pushed to (a body squeezed between a floor and one
         // landing on it) does not give way: that collider takes the push, and the other body alone leaves.
         bool backedA = Backed(lane, a, time, n);
-        bool backedB = !bStill && Backed(lane, b, timeB, -n);
+        bool backedB = holdB || (!bStill && Backed(lane, b, timeB, -n));
         if (bStill && backedA)
         {
             return false;
         }
 
         FreeForContact(lane, a, time);
-        FreeForContact(lane, b, timeB);
+        if (!holdB)
+        {
+            FreeForContact(lane, b, timeB);
+        }
+
+        bool fixedB = bStill || holdB;
         float ma = _body[a].Mass;
         float mb = _body[b].Mass;
         float total = ma + mb;
@@ -79,16 +92,19 @@ public sealed partial class CartoonWorld
         float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
         // Equal and opposite impulses along n: m_a (wa dv) = m_b (wb dv) = m_a m_b dv / (m_a + m_b).
         float dv = MathF.Max(rate < 0f ? -e * rate : rate, MinPushSpeed) - rate;
-        if (bStill)
+        if (fixedB)
         {
-            // B is held where it is until its clock comes: A must leave that pose itself.
+            // B is held where it is (until its clock comes, or at rest): A must leave that pose itself.
             dv = MathF.Max(dv, (MinPushSpeed - Vector3.Dot(va, n)) / wa);
         }
 
         SetVelocityState(a, va + (wa * dv) * n);
-        SetVelocityState(b, vb - (wb * dv) * n);
         RebaseFree(a, time);
-        RebaseFree(b, timeB);
+        if (!holdB)
+        {
+            SetVelocityState(b, vb - (wb * dv) * n);
+            RebaseFree(b, timeB);
+        }
         // Free flight poses the bodies for their new velocities (stretched along and turned toward them): measured as the
         // time-of-impact search sees them, the pair is pushed apart into the contact skin and must open at no less than
         // the push floor with the shapes' turn and stretch counted, or the same search stops at the same instant again.
@@ -113,14 +129,18 @@ public sealed partial class CartoonWorld
                 // Apart to the middle of the contact skin, each by the other's share of the mass (the centre of mass stays
                 // where it was); only A when B is held still.
                 float push = 0.5f * ContactTolerance - d;
-                SetCenter(a, CenterOf(a) + ((bStill ? 1f : wa) * push) * m);
-                if (!bStill)
+                SetCenter(a, CenterOf(a) + ((fixedB ? 1f : wa) * push) * m);
+                if (!fixedB)
                 {
                     SetCenter(b, CenterOf(b) - (wb * push) * m);
                 }
 
                 RebaseFree(a, time);
-                RebaseFree(b, timeB);
+                if (!holdB)
+                {
+                    RebaseFree(b, timeB);
+                }
+
                 moved = true;
                 pair = new BodyPair { World = this, BodyA = a, BodyB = b, A = MakeBodyPath(a, time, false), B = MakeBodyPath(b, timeB, bStill) };
             }
@@ -139,10 +159,13 @@ public sealed partial class CartoonWorld
             float more = (MinPushSpeed - opening) * 1.01f + 1e-4f;
             va = VelocityOf(a);
             vb = VelocityOf(b);
-            SetVelocityState(a, va + ((bStill ? 1f : wa) * more) * m);
-            SetVelocityState(b, vb - ((bStill ? wb / wa : wb) * more) * m);
+            SetVelocityState(a, va + ((fixedB ? 1f : wa) * more) * m);
             RebaseFree(a, time);
-            RebaseFree(b, timeB);
+            if (!holdB)
+            {
+                SetVelocityState(b, vb - ((bStill ? wb / wa : wb) * more) * m);
+                RebaseFree(b, timeB);
+            }
         }
 
         float closing = MathF.Max(-rate, 0f);
@@ -152,12 +175,12 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Body <paramref name="i"/> comes to rest on resting body <paramref name="j"/> when gravity presses it onto it along
+    /// Body <paramref name="i"/> comes to rest on body <paramref name="j"/> (resting or squashing in place, which then carries it) when gravity presses it onto it along
     /// <paramref name="n"/> (from j toward i), friction holds it there and it is not leaving faster than the push floor.
     /// </summary>
     private bool TryRestOnBody(StepLane lane, int i, int j, double time, Double3 point, Vector3 n, float distance)
     {
-        if (_body[j].Mode != BodyMode.Rest || _body[i].Mode == BodyMode.Rest || distance < -TimeOfImpact.Slack)
+        if (!CanSupport(j) || _body[i].Mode == BodyMode.Rest || distance < -TimeOfImpact.Slack || SupportChainContains(j, i))
         {
             return false;
         }
@@ -169,7 +192,8 @@ public sealed partial class CartoonWorld
             return false;
         }
 
-        Vector3 relative = VelocityOf(i) - VelocityOf(j);
+        Surface support = BodySupportSurface(j, UnderCenter(i, point, n), time);
+        Vector3 relative = VelocityOf(i) - SurfaceFrameAt(support, time).PointVelocity(Vector3.Zero);
         if (relative.Length() > VisibleBounceSpeed(i) + MinPushSpeed)
         {
             return false;
@@ -181,8 +205,21 @@ public sealed partial class CartoonWorld
         }
 
         _stretch[i] = 1f;
-        EnterRest(lane, i, time, BodySurface(j, point, Vector3.Zero, time), n, default);
+        SeatOnBody(i, j, time, n);
+        EnterRest(lane, i, time, support, n, default);
         return true;
+    }
+
+    /// <summary>True when body <paramref name="i"/> rests and a push along <paramref name="push"/> would press it onto its support (within 45 degrees of the support normal).</summary>
+    private bool HeldBySupport(int i, double time, Vector3 push)
+    {
+        if (_body[i].Mode != BodyMode.Rest)
+        {
+            return false;
+        }
+
+        ref readonly RestState r = ref _rest[i];
+        return Vector3.Dot(push, SurfaceFrameAt(r.Support, time).Rotate(r.Normal)) < -0.7071f;
     }
 
     /// <summary>True when a collider touches body <paramref name="i"/> (within a millimetre) on its side facing <paramref name="direction"/>.</summary>

@@ -15,9 +15,10 @@ namespace CartoonSim;
 public sealed partial class CartoonWorld
 {
     /// <summary>Puts body <paramref name="i"/> (its pose is at <paramref name="time"/>) to rest on <paramref name="support"/>, normal <paramref name="normal"/> in the support's frame at its reference time.</summary>
-    private void EnterRest(StepLane lane, int i, double time, in Surface support, Vector3 normal, ColliderId collider)
+    private void EnterRest(StepLane lane, int i, double time, Surface support, Vector3 normal, ColliderId collider)
     {
         ref BodyState b = ref _body[i];
+        AsBodySupport(i, time, ref support, ref normal);
         SurfaceFrame frame = SurfaceFrameAt(support, time);
         Vector3 offset = (CenterOf(i) - frame.Origin).ToVector3();
         _rest[i] = new RestState
@@ -44,8 +45,9 @@ public sealed partial class CartoonWorld
     private void AdvanceRest(int i, double time)
     {
         ref readonly RestState r = ref _rest[i];
-        if (!SurfaceAlive(r.Support))
+        if (!SurfaceAlive(r.Support) || (r.Support.Kind == SurfaceKind.Body && !CanSupport(r.Support.Index)))
         {
+            // (A body support that stopped holding it was carried up to that instant: it is about to fall from there.)
             return;
         }
 
@@ -150,7 +152,12 @@ public sealed partial class CartoonWorld
     {
         ref BodyState b = ref _body[i];
         Vector3 velocity = Vector3.Zero;
-        if (SurfaceAlive(_rest[i].Support) && _rest[i].Support.Kind == SurfaceKind.Collider)
+        if (SurfaceAlive(_rest[i].Support) && _rest[i].Support.Kind == SurfaceKind.Body)
+        {
+            // Carried by a body: it leaves with the velocity it was last carried at.
+            velocity = VelocityOf(i);
+        }
+        else if (SurfaceAlive(_rest[i].Support) && _rest[i].Support.Kind == SurfaceKind.Collider)
         {
             // A support that drops away leaves the body with the velocity it had before.
             ref readonly ColliderState support = ref _colliders[_rest[i].Support.Index];
@@ -194,7 +201,12 @@ public sealed partial class CartoonWorld
 
         public readonly float MaxApproach(Vector3 n, double t0, double t1) => MaxDisplacement(t0, t1);
 
-        public readonly float MaxDisplacement(double t0, double t1) =>
-            World.SurfaceSpeedBound(World._rest[Body].Support, World._rest[Body].CenterOffset.Length() + Reach) * (float)(t1 - t0) * 1.0001f + 1e-7f;
+        public readonly float MaxDisplacement(double t0, double t1)
+        {
+            ref readonly RestState r = ref World._rest[Body];
+            return r.Support.Kind == SurfaceKind.Body
+                ? World.BodySupportDisplacement(r.Support, r.CenterOffset.Length() + Reach, Start + t0, Start + t1)
+                : World.SurfaceSpeedBound(r.Support, r.CenterOffset.Length() + Reach) * (float)(t1 - t0) * 1.0001f + 1e-7f;
+        }
     }
 }

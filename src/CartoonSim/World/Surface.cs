@@ -13,6 +13,11 @@ internal enum SurfaceKind : byte
     Collider = 1,
     /// <summary>A frame moving at a constant velocity without turning (another body's contact, or a removed collider).</summary>
     Frame = 2,
+    /// <summary>
+    /// Another cartoon body that supports a resting one: the anchor is a material point of that body, carried by its
+    /// pose (centre, turn and squash) at any time, so a body resting on a body is carried by it.
+    /// </summary>
+    Body = 3,
 }
 
 /// <summary>
@@ -35,9 +40,12 @@ internal struct Surface
     public Double3 Anchor;
     public double ReferenceTime;
 
-    /// <summary>The collider's pose at <see cref="ReferenceTime"/> (collider surfaces only).</summary>
+    /// <summary>The collider's pose at <see cref="ReferenceTime"/> (collider surfaces; for a body surface, the supporting body's centre and orientation).</summary>
     public Double3 ColliderPosition;
     public Quaternion ColliderOrientation;
+
+    /// <summary>For <see cref="SurfaceKind.Body"/>: the anchor in the supporting body's own frame (undeformed and unturned, about its centre).</summary>
+    public Vector3 BodyPoint;
 
     /// <summary>Velocity of a <see cref="SurfaceKind.Frame"/> surface.</summary>
     public Vector3 FrameVelocity;

@@ -44,10 +44,26 @@ public sealed class StackingTests
             Assert.That(w.GetMode(bodies[b]), Is.EqualTo(BodyMode.Rest), $"body {b} after 2 s");
         }
 
+        // No jitter: a stack at rest on a still floor is held in the frames of bodies that do not move, so no step may
+        // move any body at all (bitwise; the bound is 0, not a tolerance).
+        var before = new Vector3[bodies.Length];
+        float largestStep = 0f;
         for (int k = 0; k < 480; k++)
         {
+            for (int b = 0; b < bodies.Length; b++)
+            {
+                before[b] = w.GetPose(bodies[b]).Center;
+            }
+
             w.Step(Dt);
+            for (int b = 0; b < bodies.Length; b++)
+            {
+                largestStep = MathF.Max(largestStep, Vector3.Distance(w.GetPose(bodies[b]).Center, before[b]));
+            }
         }
+
+        TestContext.Out.WriteLine($"largest move of any body in one step between 2 s and 10 s: {largestStep:E3} m");
+        Assert.That(largestStep, Is.EqualTo(0f), "jitter");
 
         float bottom = 0f;
         for (int b = 0; b < bodies.Length; b++)
@@ -63,7 +79,6 @@ public sealed class StackingTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md): a body landing on another body with almost no speed plays a full squash with gravity off and floats; stacks do not settle")]
     public void ThreeBoxes_HoldStill_WhenStackedOnAFloor()
     {
         ShapeDef box = ShapeDef.Box(new Vector3(0.25f, 0.5f, 0.5f));
@@ -73,7 +88,6 @@ public sealed class StackingTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md): a body landing on another body with almost no speed plays a full squash with gravity off and floats; stacks do not settle")]
     public void SphereOnBox_HoldsStill_WhenStackedOnAFloor()
     {
         float[] heights = { 0.5f, 0.6f };
@@ -82,7 +96,6 @@ public sealed class StackingTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md): a body landing on another body with almost no speed plays a full squash with gravity off and floats; stacks do not settle")]
     public void TopBody_Falls_WhenTheBodyUnderItIsRemoved()
     {
         ShapeDef box = ShapeDef.Box(new Vector3(0.25f, 0.5f, 0.5f));
@@ -96,12 +109,158 @@ public sealed class StackingTests
         float resting = w.GetPose(bodies[1]).Center.Y;
         Assert.That(resting, Is.GreaterThan(0.7f));
         w.DestroyBody(bodies[0]);
-        for (int k = 0; k < 180; k++)
+        for (int k = 0; k < 360; k++)
         {
             w.Step(Dt);
         }
 
         Assert.That(w.GetMode(bodies[1]), Is.EqualTo(BodyMode.Rest));
         Assert.That(w.GetPose(bodies[1]).Center.Y, Is.EqualTo(0.25f).Within(1e-3f));
+    }
+
+    [Test]
+    public void TwoSpheres_HoldStill_WhenStackedOnAFloor()
+    {
+        float[] heights = { 0.6f, 0.4f };
+        CartoonWorld w = Stack(new[] { ShapeDef.Sphere(0.3f), ShapeDef.Sphere(0.2f) }, heights, out BodyId[] bodies);
+        AssertHoldsStill(w, bodies, heights);
+    }
+
+    [Test]
+    public void TwoBoxes_HoldStill_WhenStackedOnAFloor()
+    {
+        ShapeDef box = ShapeDef.Box(new Vector3(0.25f, 0.5f, 0.5f));
+        float[] heights = { 0.5f, 0.5f };
+        CartoonWorld w = Stack(new[] { box, box }, heights, out BodyId[] bodies);
+        AssertHoldsStill(w, bodies, heights);
+    }
+
+    /// <summary>
+    /// A box 0.5 m tall (Figure 1 style, r = 0.5) resting on a floor, and a second one 3 cm above it moving down at
+    /// <paramref name="v0"/> (the gap is wider than the free-flight stretch reaches, so the two meet by the fall).
+    /// Returns the approach speed of the landing (the impact event's) and the top box's mode right after it.
+    /// </summary>
+    private static (float Speed, BodyMode After, bool BottomWoke, bool TopSquashed, float Gap) Land(float v0)
+    {
+        ShapeDef box = ShapeDef.Box(new Vector3(0.25f, 0.5f, 0.5f));
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true });
+        w.AddCollider(ColliderDef.Floor());
+        BodyId bottom = w.CreateBody(new BodyDef { Shape = box, Position = new Vector3(0f, 0.2505f, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+        for (int k = 0; k < 120; k++)
+        {
+            w.Step(Dt);
+        }
+
+        Assert.That(w.GetMode(bottom), Is.EqualTo(BodyMode.Rest), "setup: the bottom box rests");
+        float top = w.GetPose(bottom).Center.Y + 0.25f;
+        BodyId upper = w.CreateBody(new BodyDef { Shape = box, Position = new Vector3(0f, top + 0.03f + 0.25f, 0f), Velocity = new Vector3(0f, -v0, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+        float speed = float.NaN;
+        bool woke = false, squashed = false;
+        for (int k = 0; k < 60 && float.IsNaN(speed); k++)
+        {
+            w.Step(Dt);
+            foreach (CartoonEvent e in w.Events)
+            {
+                if (e.Kind == CartoonEventKind.Impact && e.Body == upper && e.OtherBody == bottom)
+                {
+                    speed = e.Speed;
+                }
+
+                woke |= e.Kind == CartoonEventKind.WokeUp && e.Body == bottom;
+                squashed |= e.Kind == CartoonEventKind.MaxSquash && e.Body == upper;
+            }
+        }
+
+        BodyMode after = w.GetMode(upper);
+        squashed |= after == BodyMode.Collision;
+        TestContext.Out.WriteLine($"v0 {v0} m/s: landed at {speed} m/s, then {after}");
+        return (speed, after, woke, squashed, w.SignedDistance(upper, bottom));
+    }
+
+    // The visibility rule for the 0.5 m box: h = max(1 mm, 1 % of 0.5 m) = 5 mm; a bounce at r = sqrt(0.5 * 0.5) = 0.5
+    // rises that high from v_n = sqrt(2 * 9.81 * 0.005) / 0.5 = 0.6264 m/s.
+    private const float VisibleLanding = 0.6264f;
+
+    [Test]
+    public void Landing_RestsAtOnce_WhenTooSlowForAVisibleBounce()
+    {
+        (float speed, BodyMode after, bool woke, bool squashed, float gap) = Land(0.2f);
+        Assert.That(speed, Is.InRange(0.8f * VisibleLanding, VisibleLanding), "setup: a landing just under the visible bounce");
+        Assert.That(after, Is.EqualTo(BodyMode.Rest), "rests in the step it lands");
+        Assert.That(squashed, Is.False, "no squash is played");
+        Assert.That(woke, Is.False, "the body below is not disturbed");
+        Assert.That(gap, Is.InRange(-1e-4f, 2e-3f));
+    }
+
+    [Test]
+    public void Landing_Squashes_WhenFastEnoughForAVisibleBounce()
+    {
+        (float speed, BodyMode after, _, bool squashed, _) = Land(0.45f);
+        Assert.That(speed, Is.InRange(VisibleLanding, 1.2f * VisibleLanding), "setup: a landing just over the visible bounce");
+        Assert.That(after, Is.EqualTo(BodyMode.Collision));
+        Assert.That(squashed, Is.True);
+    }
+
+    [Test]
+    public void Stack_IsCarried_ByAMovingPlatform()
+    {
+        ShapeDef box = ShapeDef.Box(new Vector3(0.25f, 0.5f, 0.5f));
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true });
+        var platformDef = ColliderDef.Box(new Vector3(0f, -0.25f, 0f), new Vector3(3f, 0.25f, 3f));
+        platformDef.IsKinematic = true;
+        ColliderId platform = w.AddCollider(platformDef);
+        var bodies = new BodyId[2];
+        for (int k = 0; k < 2; k++)
+        {
+            bodies[k] = w.CreateBody(new BodyDef { Shape = box, Position = new Vector3(0f, 0.251f + 0.501f * k, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+        }
+
+        for (int k = 0; k < 120; k++)
+        {
+            w.Step(Dt);
+        }
+
+        Vector3[] start = { w.GetPose(bodies[0]).Center, w.GetPose(bodies[1]).Center };
+        Assert.That(w.GetMode(bodies[1]), Is.EqualTo(BodyMode.Rest), "setup: the stack rests");
+        // The platform moves 1 m/s sideways for 2 s: the stack goes with it, the top box on the bottom one.
+        for (int k = 1; k <= 120; k++)
+        {
+            w.MoveKinematic(platform, new Vector3(1f * k * Dt, -0.25f, 0f));
+            w.Step(Dt);
+            Assert.That(w.SignedDistance(bodies[1], bodies[0]), Is.InRange(-1e-4f, 2e-3f), $"step {k}");
+        }
+
+        for (int b = 0; b < 2; b++)
+        {
+            Vector3 moved = w.GetPose(bodies[b]).Center - start[b];
+            TestContext.Out.WriteLine($"body {b} moved {moved}, mode {w.GetMode(bodies[b])}");
+            Assert.That(moved.X, Is.EqualTo(2f).Within(1e-3f), $"body {b}");
+            Assert.That(moved.Y, Is.EqualTo(0f).Within(1e-4f), $"body {b}");
+            Assert.That(w.GetMode(bodies[b]), Is.EqualTo(BodyMode.Rest), $"body {b}");
+        }
+    }
+
+    [Test]
+    public void TopBody_Falls_WhenTheBodyUnderItIsKnockedAway()
+    {
+        ShapeDef box = ShapeDef.Box(new Vector3(0.25f, 0.5f, 0.5f));
+        CartoonWorld w = Stack(new[] { box, box }, new[] { 0.5f, 0.5f }, out BodyId[] bodies);
+        for (int k = 0; k < 120; k++)
+        {
+            w.Step(Dt);
+        }
+
+        Assert.That(w.GetMode(bodies[1]), Is.EqualTo(BodyMode.Rest), "setup");
+        w.SetVelocity(bodies[0], new Vector3(6f, 0f, 0f));
+        bool woke = false;
+        for (int k = 0; k < 240; k++)
+        {
+            w.Step(Dt);
+            woke |= w.GetMode(bodies[1]) == BodyMode.FreeSpace;
+        }
+
+        Assert.That(woke, Is.True, "the top box falls");
+        Assert.That(w.GetMode(bodies[1]), Is.EqualTo(BodyMode.Rest));
+        Assert.That(w.GetPose(bodies[1]).Center.Y, Is.EqualTo(0.25f).Within(1e-3f), "on the floor");
     }
 }

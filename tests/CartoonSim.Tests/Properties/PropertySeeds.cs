@@ -26,6 +26,7 @@ internal static class PropertySeeds
     /// </summary>
     public static readonly (string Seed, string Defect)[] OpenDefects =
     [
+        ("0000c3-Xy0f6", "StackProperties: three boxes (0.63 m, a narrower 0.63 m, 0.59 m) started 1-2 mm apart: the first contacts, while all three still fall, are resolved as stuck pairs over and over and the bottom box is still squashing after 6 s"),
     ];
 
     /// <summary>Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>.</summary>

@@ -1,0 +1,427 @@
+using System;
+using System.Numerics;
+using CartoonSim.Geometry;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// A body resting on another body (body–body contact): its support is a material point of the body under it, and that
+/// body's pose at any time (its rest in its own support's frame, or the squash it is playing) gives the support frame.
+/// So the body above is carried by the body below (through its squash, on a moving platform, down a stack) as a body at
+/// rest is carried by a kinematic collider, and it falls when the body below stops holding it: takes off, slides, is
+/// knocked away or removed. A landing on a body too slow for a visible bounce goes straight to rest on it.
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>Longest chain of bodies resting on bodies that a body may join on top (a longer or looping chain is refused).</summary>
+    private const int MaxSupportChain = 64;
+
+    /// <summary>True when body <paramref name="j"/> can hold a body resting on it: it rests, or plays a squash in place.</summary>
+    private bool CanSupport(int j) => _body[j].Mode is BodyMode.Rest or BodyMode.Collision && (_body[j].Flags & BodyFlags.Driven) == 0;
+
+    /// <summary>True while the body a body surface names is the same live body.</summary>
+    private bool BodySupportAlive(in Surface s) =>
+        s.Index >= 0 && s.Index < _bodyHighWater && _bodySlots[s.Index].Alive && _bodySlots[s.Index].Generation == s.Generation;
+
+    /// <summary>True when body <paramref name="i"/> is <paramref name="j"/> or one of the bodies <paramref name="j"/> rests on, down its chain (or the chain is too long).</summary>
+    private bool SupportChainContains(int j, int i)
+    {
+        for (int k = 0; k < MaxSupportChain; k++)
+        {
+            if (j == i)
+            {
+                return true;
+            }
+
+            if (_body[j].Mode != BodyMode.Rest)
+            {
+                return false;
+            }
+
+            ref readonly Surface s = ref _rest[j].Support;
+            if (s.Kind != SurfaceKind.Body || !BodySupportAlive(s))
+            {
+                return false;
+            }
+
+            j = s.Index;
+        }
+
+        return true;
+    }
+
+    /// <summary>
+    /// Body <paramref name="j"/>'s pose at world <paramref name="time"/> as a support sees it: at rest, where its own
+    /// support carries it (exactly where <see cref="AdvanceRest"/> puts it); in a collision, its squash pose; otherwise
+    /// its state as it is.
+    /// </summary>
+    private void BodySupportPose(int j, double time, out Double3 center, out Quaternion q, out Affine local)
+    {
+        switch (_body[j].Mode)
+        {
+            case BodyMode.Rest:
+            {
+                ref readonly RestState r = ref _rest[j];
+                SurfaceFrame f = SurfaceFrameAt(r.Support, time);
+                if (!SurfaceAlive(r.Support) || (f.Unrotated && f.Velocity == Vector3.Zero && f.AngularVelocity == Vector3.Zero && f.Origin == r.Support.Anchor))
+                {
+                    // AdvanceRest leaves such a body where it is.
+                    center = CenterOf(j);
+                    q = OrientationOf(j);
+                }
+                else
+                {
+                    center = f.Origin + f.Rotate(r.CenterOffset);
+                    q = f.Unrotated ? r.Orientation : Quaternion.Normalize(f.Rotation * r.Orientation);
+                }
+
+                local = Affine.FromRotationScale(q, Stretch.Scale(1f, _deformation), Vector3.Zero);
+                return;
+            }
+
+            case BodyMode.Collision:
+            {
+                CollisionPose(j, time, out TrajectoryPose pose, out q, out _);
+                center = pose.Center;
+                local = pose.Local;
+                return;
+            }
+
+            default:
+                center = CenterOf(j);
+                q = OrientationOf(j);
+                local = LocalPoseOf(j);
+                return;
+        }
+    }
+
+    /// <summary>A support on body <paramref name="j"/> anchored at <paramref name="point"/> (a point of its surface) at <paramref name="time"/>.</summary>
+    private Surface BodySupportSurface(int j, Double3 point, double time)
+    {
+        BodySupportPose(j, time, out Double3 center, out Quaternion q, out Affine local);
+        return new Surface
+        {
+            Kind = SurfaceKind.Body,
+            Index = j,
+            Generation = _bodySlots[j].Generation,
+            IsBody = true,
+            Anchor = point,
+            ReferenceTime = time,
+            ColliderPosition = center,
+            ColliderOrientation = q,
+            FrameRotation = Quaternion.Identity,
+            BodyPoint = local.InverseTransform((point - center).ToVector3()),
+        };
+    }
+
+    /// <summary>
+    /// The frame of body support <paramref name="s"/> at <paramref name="time"/>: the anchor is the material point carried
+    /// by the body's centre, turn and squash; the frame turns with the body (not squashed: what rests on it keeps its
+    /// shape), and moves with that point's velocity and the body's spin.
+    /// </summary>
+    private SurfaceFrame BodySupportFrameAt(in Surface s, double time)
+    {
+        if (!BodySupportAlive(s))
+        {
+            return SurfaceFrame.Fixed(s.Anchor);
+        }
+
+        int j = s.Index;
+        BodySupportPose(j, time, out Double3 center, out Quaternion q, out Affine local);
+        Double3 origin = center + local.TransformDirection(s.BodyPoint);
+        Vector3 velocity = Vector3.Zero;
+        Vector3 spin = Vector3.Zero;
+        switch (_body[j].Mode)
+        {
+            case BodyMode.Rest:
+            {
+                // Rigid in its own support's frame: that frame's motion at the point.
+                SurfaceFrame f = SurfaceFrameAt(_rest[j].Support, time);
+                velocity = f.PointVelocity((origin - f.Origin).ToVector3());
+                spin = f.AngularVelocity;
+                break;
+            }
+
+            case BodyMode.Collision:
+            {
+                // The squash has no closed-form rates: a forward difference of the pose (exact to O(H) in the step).
+                const double H = 1e-4;
+                BodySupportPose(j, time + H, out Double3 center2, out Quaternion q2, out Affine local2);
+                Double3 origin2 = center2 + local2.TransformDirection(s.BodyPoint);
+                velocity = ((origin2 - origin) * (1.0 / H)).ToVector3();
+                Quaternion dq = q2 * Quaternion.Conjugate(q);
+                if (dq.W < 0f)
+                {
+                    dq = -dq;
+                }
+
+                spin = new Vector3(dq.X, dq.Y, dq.Z) * (float)(2.0 / H);
+                break;
+            }
+        }
+
+        bool unrotated = q == s.ColliderOrientation;
+        return new SurfaceFrame
+        {
+            Origin = origin,
+            Rotation = unrotated ? Quaternion.Identity : Quaternion.Normalize(q * Quaternion.Conjugate(s.ColliderOrientation)),
+            Unrotated = unrotated,
+            Velocity = velocity,
+            AngularVelocity = spin,
+            PivotOffset = Vector3.Zero,
+        };
+    }
+
+    /// <summary>
+    /// An upper bound on the speed of any point within <paramref name="reach"/> of body support <paramref name="s"/>'s
+    /// anchor over the next two steps: the supporting body's own support's bound at the longer reach when it rests, its
+    /// squash's displacement bound over two steps (spread over one) when it collides.
+    /// </summary>
+    private float BodySupportSpeedBound(in Surface s, float reach)
+    {
+        if (!BodySupportAlive(s))
+        {
+            return 0f;
+        }
+
+        int j = s.Index;
+        float reachJ = _body[j].BoundingRadius * _body[j].MaxScale(_deformation);
+        switch (_body[j].Mode)
+        {
+            case BodyMode.Rest:
+                return SurfaceSpeedBound(_rest[j].Support, _rest[j].CenterOffset.Length() + reachJ + reach);
+            case BodyMode.Collision:
+            {
+                float h = MathF.Max(_stepDt, 1e-3f);
+                return MakeCollisionTrajectory(j, ClockOf(j)).MaxDisplacement(0.0, 2.0 * h) / h * (1f + reach / _body[j].BoundingRadius);
+            }
+
+            default:
+                return VelocityOf(j).Length() + _gravity.Length() * MathF.Max(_stepDt, 1e-3f);
+        }
+    }
+
+    /// <summary>
+    /// An upper bound on how far any point within <paramref name="reach"/> of body support <paramref name="s"/>'s anchor
+    /// moves between world times <paramref name="t0"/> and <paramref name="t1"/>. The supporting body's points move by
+    /// its own bound; a point farther from its centre moves by at most that bound scaled by its distance over the body's
+    /// radius (the turn; the squash moves the anchor only as a point of the body, and the resting body is not squashed).
+    /// </summary>
+    private float BodySupportDisplacement(in Surface s, float reach, double t0, double t1)
+    {
+        if (!BodySupportAlive(s))
+        {
+            return 1e-7f;
+        }
+
+        int j = s.Index;
+        float reachJ = _body[j].BoundingRadius * _body[j].MaxScale(_deformation);
+        float span = (float)(t1 - t0);
+        switch (_body[j].Mode)
+        {
+            case BodyMode.Rest:
+            {
+                ref readonly RestState r = ref _rest[j];
+                float far = r.CenterOffset.Length() + reachJ + reach;
+                float d = r.Support.Kind == SurfaceKind.Body ? BodySupportDisplacement(r.Support, far, t0, t1) : SurfaceSpeedBound(r.Support, far) * span;
+                return d * 1.0001f + 1e-7f;
+            }
+
+            case BodyMode.Collision:
+                return MakeCollisionTrajectory(j, t0).MaxDisplacement(0.0, t1 - t0) * (1f + reach / _body[j].BoundingRadius) + 1e-7f;
+            default:
+                return (VelocityOf(j).Length() + _gravity.Length() * span) * span * 1.0001f + 1e-7f;
+        }
+    }
+
+    /// <summary>
+    /// Body <paramref name="i"/> (free or sliding) lands on body <paramref name="j"/> at <paramref name="point"/>, normal
+    /// <paramref name="n"/> from j toward i: when gravity presses it on, friction holds it, it barely moves along the
+    /// surface and the bounce (the pair's restitution times the approach speed relative to the point it lands on) would
+    /// rise less than a visible bounce (the rule colliders use), it rests on j at once: no squash, and j is not disturbed
+    /// (its support takes the landing, as a collider's would). Returns false, changing nothing, otherwise.
+    /// </summary>
+    private bool TryLandOnBody(StepLane lane, int i, int j, double time, Double3 point, Vector3 n)
+    {
+        BodyMode mode = _body[i].Mode;
+        if (mode is not (BodyMode.FreeSpace or BodyMode.Slide) || !CanSupport(j) || SupportChainContains(j, i))
+        {
+            return false;
+        }
+
+        float gn = Vector3.Dot(_gravity, n);
+        if (!(gn < 0f))
+        {
+            return false;
+        }
+
+        ref readonly CartoonStyle style = ref _body[i].Style;
+        float press = -gn;
+        float slope = (_gravity - gn * n).Length();
+        if (slope > style.Friction * press + 1e-6f)
+        {
+            return false;
+        }
+
+        point = UnderCenter(i, point, n);
+        Surface support = BodySupportSurface(j, point, time);
+        SurfaceFrame frame = SurfaceFrameAt(support, time);
+        Vector3 relative = VelocityOf(i) - frame.PointVelocity(Vector3.Zero);
+        float vn = Vector3.Dot(relative, n);
+        Vector3 vt = relative - vn * n;
+        if (vt.Length() >= SlideSpeed)
+        {
+            return false;
+        }
+
+        float outNormal = PairRestitution(style.Restitution, _body[j].Style.Restitution) * MathF.Max(-vn, 0f);
+        bool invisible = style.NeverRest ? outNormal < MinBounceSpeed : outNormal * outNormal < 2f * press * VisibleBounceHeight(i);
+        if (!invisible)
+        {
+            return false;
+        }
+
+        LoosenForImpact(lane, i, time);
+        float closing = MathF.Max(-vn, 0f);
+        lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, closing, Handle(j)));
+        lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(j), default, time, point.ToVector3(), -n, closing, Handle(i)));
+        _stretch[i] = 1f;
+        SeatOnBody(i, j, time, n);
+        EnterRest(lane, i, time, BodySupportSurface(j, point, time), n, default);
+        return true;
+    }
+
+    /// <summary>
+    /// The point of the contact plane (through <paramref name="point"/>, normal <paramref name="n"/>) under body
+    /// <paramref name="i"/>'s centre: the anchor of its rest on a body. A closest point of two flat faces may be any
+    /// point of the face (a corner); the squash of the body below spreads its face sideways, and a point under the
+    /// centre of what rests on it keeps its place there (exactly, for a centred stack).
+    /// </summary>
+    private Double3 UnderCenter(int i, Double3 point, Vector3 n)
+    {
+        Vector3 offset = (CenterOf(i) - point).ToVector3();
+        return point + (offset - Vector3.Dot(offset, n) * n);
+    }
+
+    /// <summary>
+    /// Undeformed for its rest (its stretch just set to 1), body <paramref name="i"/> is moved along <paramref name="n"/>
+    /// until it stands on body <paramref name="j"/> (as that body is posed at <paramref name="time"/>) in the middle of the
+    /// contact skin: the stretch it landed with would otherwise leave it hanging above (or in) the body below.
+    /// </summary>
+    private void SeatOnBody(int i, int j, double time, Vector3 n)
+    {
+        var pi = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        BodySupportPose(j, time, out Double3 center, out _, out Affine local);
+        var pj = new TrajectoryPose { Center = center, Local = local };
+        float d = BodyDistance(i, pi, j, pj, out _, out _);
+        if (float.IsFinite(d) && MathF.Abs(d) < 0.5f * _body[i].BoundingRadius)
+        {
+            SetCenter(i, CenterOf(i) + (0.5f * ContactTolerance - d) * n);
+        }
+    }
+
+    /// <summary>
+    /// Body <paramref name="i"/> (free or sliding) hits resting body <paramref name="j"/> at <paramref name="point"/>,
+    /// normal <paramref name="n"/> from j toward i, so that the push would press j onto its support (within 45 degrees of
+    /// its support normal): j stays at rest (its support takes the push, as a collider's) and i bounces off it with the
+    /// pair's restitution, squashing against the plane through the contact point that moves with j's point there.
+    /// Returns false, changing nothing, otherwise.
+    /// </summary>
+    private bool TryBounceOffResting(StepLane lane, int i, int j, double time, Double3 point, Vector3 n)
+    {
+        if (_body[j].Mode != BodyMode.Rest || _body[i].Mode is not (BodyMode.FreeSpace or BodyMode.Slide))
+        {
+            return false;
+        }
+
+        ref readonly RestState r = ref _rest[j];
+        SurfaceFrame support = SurfaceFrameAt(r.Support, time);
+        if (!(Vector3.Dot(n, support.Rotate(r.Normal)) > 0.7071f))
+        {
+            return false;
+        }
+
+        Vector3 pointVelocity = support.PointVelocity((point - support.Origin).ToVector3());
+        Vector3 relative = VelocityOf(i) - pointVelocity;
+        float closing = -Vector3.Dot(relative, n);
+        if (!(closing > 0f))
+        {
+            return false;
+        }
+
+        LoosenForImpact(lane, i, time);
+        float e = PairRestitution(_body[i].Style.Restitution, _body[j].Style.Restitution);
+        Vector3 relativeOut = relative + (1f + e) * closing * n;
+        lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(j), default, time, point.ToVector3(), -n, closing, Handle(i)));
+        // The squash plays against j's own motion (a body support surface), not a plane at its speed now: j may be carried
+        // by a body that squashes under it, and a plane that kept today's speed would run into it or away from it.
+        Surface surface = BodySupportSurface(j, point, time);
+        SurfaceFrame frame = SurfaceFrameAt(surface, time);
+        BuildCollision(i, time, point, n, surface, frame, relative, CollisionOutcome.TakeOff, relativeOut);
+        _collision[i].PlannedRise = float.PositiveInfinity;
+        ref BodyState b = ref _body[i];
+        b.Mode = BodyMode.Collision;
+        b.Flags &= ~BodyFlags.HoldAxis;
+        _lift[i].Active = false;
+        _clearUntil[i] = double.NegativeInfinity;
+        SetVelocityState(i, frame.Rotate(_collision[i].Interpolation.VelocityOut) + frame.PointVelocity(Vector3.Zero));
+        lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, closing, Handle(j)));
+        return true;
+    }
+
+    /// <summary>
+    /// A support named by a body's contact frame (a collision against a body that ends at rest, a slide on a body) becomes
+    /// a body support when that body can hold it, so the resting body is carried by it; otherwise it stays the plain frame.
+    /// </summary>
+    private void AsBodySupport(int i, double time, ref Surface support, ref Vector3 normal)
+    {
+        if (!support.IsBody || support.Kind == SurfaceKind.Body || !BodySupportAlive(support) || !CanSupport(support.Index) || SupportChainContains(support.Index, i))
+        {
+            return;
+        }
+
+        SurfaceFrame f = SurfaceFrameAt(support, time);
+        normal = f.Rotate(normal);
+        support = BodySupportSurface(support.Index, f.Origin, time);
+    }
+
+    /// <summary>
+    /// Island hook, before body <paramref name="i"/>'s motion changes at <paramref name="time"/>: every body resting on it
+    /// (directly or down a stack) is carried to that instant first, along the motion it had.
+    /// </summary>
+    private void CarrySupported(int first, int last, int i, double time)
+    {
+        for (int k = first; k < last; k++)
+        {
+            int j = _islandMembers[k];
+            if (j != i && _body[j].Mode == BodyMode.Rest && _rest[j].Support.Kind == SurfaceKind.Body && SupportChainContains(_rest[j].Support.Index, i))
+            {
+                EnsureAt(j, time);
+            }
+        }
+    }
+
+    /// <summary>
+    /// Island hook, after body <paramref name="i"/>'s motion changed: the predictions of bodies resting on bodies are void,
+    /// and so are the pair searches of those resting on it (directly or down a stack), whose motion is its.
+    /// </summary>
+    private void SupportedChanged(int first, int last, int pairFirst, int pairLast, int i)
+    {
+        for (int k = first; k < last; k++)
+        {
+            int j = _islandMembers[k];
+            if (_body[j].Mode != BodyMode.Rest || !_rest[j].Support.IsBody)
+            {
+                continue;
+            }
+
+            _ownValid[j] = 0;
+            if (j != i && _rest[j].Support.Kind == SurfaceKind.Body && SupportChainContains(_rest[j].Support.Index, i))
+            {
+                InvalidatePairs(pairFirst, pairLast, j);
+            }
+        }
+    }
+}

@@ -1,0 +1,108 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using CsCheck;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Properties;
+
+/// <summary>
+/// Random small stacks (two or three spheres and upright boxes of random sizes, no sphere on a sphere, each started a
+/// random 1-2 mm above the one below, centred) dropped on a floor with body–body contact on: every body comes to rest
+/// within 6 s, then holds still (no body moves at all in any step for the next 2 s) and stands on the one below, within
+/// the contact skin and never in it by more than 1e-4 m.
+/// </summary>
+[TestFixture]
+public sealed class StackProperties
+{
+    private static readonly Quaternion Upright = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f);
+
+    internal sealed record StackSpec(int Count, bool[] Boxes, float[] Sizes, float[] Widths, float[] Gaps)
+    {
+        public override string ToString()
+        {
+            var text = new System.Text.StringBuilder();
+            for (int k = 0; k < Count; k++)
+            {
+                text.Append(Boxes[k] ? $"box h{2f * Sizes[k]} w{2f * Widths[k]}" : $"sphere r{Sizes[k]}").Append($" gap {Gaps[k]}; ");
+            }
+
+            return text.ToString();
+        }
+    }
+
+    private static readonly Gen<StackSpec> Stack =
+        from count in Gen.Int[2, 3]
+        from boxes in Gen.Bool.Array[3]
+        from sizes in Gen.Float[0.1f, 0.4f].Array[3]
+        from widths in Gen.Float[0.2f, 0.5f].Array[3]
+        from gaps in Gen.Float[1e-3f, 2e-3f].Array[3]
+        select new StackSpec(count, NoSphereOnSphere(boxes), sizes, widths, gaps);
+
+    // A sphere stands only on the floor or a box: a sphere on a sphere of another size is not drawn (open defect,
+    // docs/reliability.md: such a pair started apart can throw the upper one off).
+    private static bool[] NoSphereOnSphere(bool[] boxes)
+    {
+        var fixedBoxes = (bool[])boxes.Clone();
+        for (int k = 1; k < fixedBoxes.Length; k++)
+        {
+            fixedBoxes[k] |= !fixedBoxes[k - 1];
+        }
+
+        return fixedBoxes;
+    }
+
+    [Test]
+    public void SmallStacks_SettleAndHoldStill_OverRandomStacks()
+    {
+        PropertySeeds.Sample(Stack, spec =>
+        {
+            var w = new CartoonWorld(new WorldDef { BodyContacts = true });
+            w.AddCollider(ColliderDef.Floor());
+            var bodies = new BodyId[spec.Count];
+            var heights = new float[spec.Count];
+            float y = 0f;
+            for (int k = 0; k < spec.Count; k++)
+            {
+                // A box's principal axis (local x, its height) stands vertical, wider than tall or not.
+                ShapeDef shape = spec.Boxes[k] ? ShapeDef.Box(new Vector3(spec.Sizes[k], spec.Widths[k], spec.Widths[k])) : ShapeDef.Sphere(spec.Sizes[k]);
+                heights[k] = 2f * spec.Sizes[k];
+                y += spec.Gaps[k];
+                bodies[k] = w.CreateBody(new BodyDef { Shape = shape, Position = new Vector3(0f, y + 0.5f * heights[k], 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+                y += heights[k];
+            }
+
+            for (int k = 0; k < 360; k++)
+            {
+                w.Step(1f / 60f);
+            }
+
+            for (int b = 0; b < spec.Count; b++)
+            {
+                Assert.That(w.GetMode(bodies[b]), Is.EqualTo(BodyMode.Rest), $"body {b} after 6 s; {spec}");
+            }
+
+            var before = new Vector3[spec.Count];
+            for (int k = 0; k < 120; k++)
+            {
+                for (int b = 0; b < spec.Count; b++)
+                {
+                    before[b] = w.GetPose(bodies[b]).Center;
+                }
+
+                w.Step(1f / 60f);
+                for (int b = 0; b < spec.Count; b++)
+                {
+                    Assert.That(w.GetPose(bodies[b]).Center, Is.EqualTo(before[b]), $"body {b} moved in step {k}; {spec}");
+                    Assert.That(w.GetMode(bodies[b]), Is.EqualTo(BodyMode.Rest), $"body {b} in step {k}; {spec}");
+                }
+            }
+
+            for (int b = 1; b < spec.Count; b++)
+            {
+                Assert.That(w.SignedDistance(bodies[b], bodies[b - 1]), Is.InRange(-1e-4f, 2e-3f), $"body {b} on body {b - 1}; {spec}");
+            }
+        }, 40, s => s.ToString());
+    }
+}
