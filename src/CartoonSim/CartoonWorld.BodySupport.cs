@@ -151,6 +151,19 @@ public sealed partial class CartoonWorld
                 BodySupportPose(j, time + H, out Double3 center2, out Quaternion q2, out Affine local2);
                 Double3 origin2 = center2 + local2.TransformDirection(s.BodyPoint);
                 velocity = ((origin2 - origin) * (1.0 / H)).ToVector3();
+                // A squash pose can step (a pending contact's push starts): that is no speed. The point moves with the
+                // surface the body squashes against plus its own squash, timed no faster than its approach, its take-off
+                // or a just-visible bounce; beyond twice that the difference is a step, and only the surface's speed is kept.
+                ref readonly CollisionState c = ref _collision[j];
+                SurfaceFrame under = SurfaceFrameAt(c.Surface, time);
+                Vector3 surface = under.PointVelocity((origin - under.Origin).ToVector3());
+                float squashRate = _body[j].Extent * MathF.Abs(c.Interpolation.StretchIn - c.Interpolation.StretchMid) / MathF.Max(c.Interpolation.TimeMid, 1e-3f);
+                float squash = 2f * (VisibleBounceSpeed(j) + (VelocityOf(j) - surface).Length() + squashRate);
+                if (!((velocity - surface).Length() <= squash))
+                {
+                    velocity = surface;
+                }
+
                 Quaternion dq = q2 * Quaternion.Conjugate(q);
                 if (dq.W < 0f)
                 {

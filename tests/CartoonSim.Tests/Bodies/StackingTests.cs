@@ -263,4 +263,76 @@ public sealed class StackingTests
         Assert.That(w.GetMode(bodies[1]), Is.EqualTo(BodyMode.Rest));
         Assert.That(w.GetPose(bodies[1]).Center.Y, Is.EqualTo(0.25f).Within(1e-3f), "on the floor");
     }
+
+    /// <summary>Three boxes dropped 1 mm apart on a kinematic platform (moved by <see cref="StepCarried"/>: still, then 1 m/s sideways).</summary>
+    private static (CartoonWorld World, ColliderId Platform) CarriedStack(int workers)
+    {
+        ShapeDef box = ShapeDef.Box(new Vector3(0.25f, 0.5f, 0.5f));
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true, WorkerCount = workers });
+        var platformDef = ColliderDef.Box(new Vector3(0f, -0.25f, 0f), new Vector3(3f, 0.25f, 3f));
+        platformDef.IsKinematic = true;
+        ColliderId platform = w.AddCollider(platformDef);
+        for (int k = 0; k < 3; k++)
+        {
+            w.CreateBody(new BodyDef { Shape = box, Position = new Vector3(0f, 0.251f + 0.501f * k, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+        }
+
+        return (w, platform);
+    }
+
+    private static void StepCarried(CartoonWorld w, ColliderId platform, int from, int to, int moveFrom = 120)
+    {
+        for (int k = from; k < to; k++)
+        {
+            w.MoveKinematic(platform, new Vector3(1f * MathF.Max(0, k + 1 - moveFrom) * Dt, -0.25f, 0f));
+            w.Step(Dt);
+        }
+    }
+
+    [Test]
+    public void CarriedStack_AllocatesNothing_WhileItLandsSettlesAndIsCarried()
+    {
+        (CartoonWorld w, ColliderId platform) = CarriedStack(1);
+        StepCarried(w, platform, 0, 2);
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        StepCarried(w, platform, 2, 240);
+        long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
+        Assert.That(bytes, Is.Zero);
+    }
+
+    [Test]
+    public void CarriedStack_StepsBitIdentically_OnOneAndTwoWorkersAndAfterARestore()
+    {
+        (CartoonWorld one, ColliderId p1) = CarriedStack(1);
+        (CartoonWorld two, ColliderId p2) = CarriedStack(2);
+        StepCarried(one, p1, 0, 40);
+        StepCarried(two, p2, 0, 40);
+        // A snapshot taken while the stack lands and squashes, restored into a fresh world, continues bit for bit.
+        var bytes = new byte[one.GetSnapshotSize()];
+        one.WriteSnapshot(bytes);
+        CartoonWorld restored = CartoonWorld.FromSnapshot(bytes);
+        ColliderId p3 = p1;
+        StepCarried(one, p1, 40, 240);
+        StepCarried(two, p2, 40, 240);
+        StepCarried(restored, p3, 40, 240);
+        Assert.That(two.ComputeStateHash(), Is.EqualTo(one.ComputeStateHash()), "two workers");
+        Assert.That(restored.ComputeStateHash(), Is.EqualTo(one.ComputeStateHash()), "restored");
+        foreach (BodyId b in one.Bodies)
+        {
+            Assert.That(one.GetMode(b), Is.EqualTo(BodyMode.Rest), "the stack rests on the moving platform");
+        }
+    }
+
+    [Test]
+    [Explicit("Open defect (docs/reliability.md): a stack dropped onto a platform already moving sideways comes apart: one box falls through the platform and one is thrown 40 m up")]
+    public void StackDroppedOnAMovingPlatform_IsCarried()
+    {
+        (CartoonWorld w, ColliderId platform) = CarriedStack(1);
+        StepCarried(w, platform, 0, 200, moveFrom: 0);
+        foreach (BodyId b in w.Bodies)
+        {
+            Assert.That(w.GetMode(b), Is.EqualTo(BodyMode.Rest));
+            Assert.That(w.GetPose(b).Center.X, Is.EqualTo(200 * Dt).Within(0.05f));
+        }
+    }
 }

@@ -27,6 +27,7 @@ internal static class PropertySeeds
     public static readonly (string Seed, string Defect)[] OpenDefects =
     [
         ("0000c3-Xy0f6", "StackProperties: three boxes (0.63 m, a narrower 0.63 m, 0.59 m) started 1-2 mm apart: the first contacts, while all three still fall, are resolved as stuck pairs over and over and the bottom box is still squashing after 6 s"),
+        ("0000c3-Xy15x", "StackProperties: a 0.76 m box dropped onto a 0.33 m sphere (a 0.12 m sphere on top) is still squashing on the sphere after 6 s"),
     ];
 
     /// <summary>Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>.</summary>

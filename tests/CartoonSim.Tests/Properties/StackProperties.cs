@@ -56,7 +56,11 @@ public sealed class StackProperties
     [Test]
     public void SmallStacks_SettleAndHoldStill_OverRandomStacks()
     {
-        PropertySeeds.Sample(Stack, spec =>
+        PropertySeeds.Sample(Stack, Check, 40, s => s.ToString());
+    }
+
+    private static void Check(StackSpec spec)
+    {
         {
             var w = new CartoonWorld(new WorldDef { BodyContacts = true });
             w.AddCollider(ColliderDef.Floor());
@@ -103,6 +107,6 @@ public sealed class StackProperties
             {
                 Assert.That(w.SignedDistance(bodies[b], bodies[b - 1]), Is.InRange(-1e-4f, 2e-3f), $"body {b} on body {b - 1}; {spec}");
             }
-        }, 40, s => s.ToString());
+        }
     }
 }
