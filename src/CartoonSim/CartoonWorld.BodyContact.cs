@@ -445,7 +445,13 @@ public sealed partial class CartoonWorld
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, closing, Handle(other)));
     }
 
-    /// <summary>Colliding body <paramref name="i"/> queues body <paramref name="other"/> as a pending contact (paper §3.6), the plane moving with the other's centre.</summary>
+    /// <summary>
+    /// Colliding body <paramref name="i"/> queues body <paramref name="other"/> as a pending contact (paper §3.6): the plane
+    /// through the contact point, held where it was touched. It never moves with the other body: the other's velocity
+    /// when queued is soon stale (it bounces on), a plane moving with it would push the colliding body along at that
+    /// speed for the rest of its collision (far beyond the collision's motion bound, so through other bodies), and the
+    /// pair's own search keeps the two apart while they stay in contact.
+    /// </summary>
     private void QueueBodyContact(StepLane lane, int i, int other, double time, Double3 point, Vector3 n)
     {
         if (_pending[i].ContainsBody(other))
@@ -453,7 +459,7 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        var contact = new PendingContact { Surface = BodySurface(other, point, VelocityOf(other), time), Normal = n, Collider = default };
+        var contact = new PendingContact { Surface = BodySurface(other, point, Vector3.Zero, time), Normal = n, Collider = default };
         if (_pending[i].TryAdd(contact))
         {
             lane.Push(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), default, time, point.ToVector3(), n, 0f, Handle(other)));

@@ -36,13 +36,25 @@ public sealed partial class CartoonWorld
 
     // The event loop's per-body and per-pair state (indexed by body slot, and by position in _islandPairs).
     private BodyEvent[] _ownEvent = [];
-    private byte[] _ownValid = [];
+    private byte[] _ownKind = [];
+    private int[] _ownRound = [];
+    private double[] _ownTime = [];
+    private int[] _dirty = [];
+    private byte[] _dirtyMark = [];
+    private int _dirtyCount;
+    private Double3[] _reachCenter = [];
+    private float[] _reachRadius = [];
+    private int _round;
     private byte[] _loopStatus = [];
     private int[] _loopBudget = [];
     private double[] _loopLimit = [];
     private double[] _loopClock = [];
     private ToiResult[] _pairResult = new ToiResult[16];
-    private byte[] _pairValid = new byte[16];
+    private int[] _pairRound = new int[16];
+
+    // Each island body's pairs (positions in _islandPairs): slot i's are _adjPairs[_adjStart[i] .. _adjStart[i + 1]).
+    private int[] _adjStart = new int[1];
+    private int[] _adjPairs = new int[32];
     private double[] _pairLastHit = new double[16];
     private double[] _pairSearchedAt = new double[16];
     private long[] _eventKeys = new long[16];
@@ -52,6 +64,9 @@ public sealed partial class CartoonWorld
 
     /// <summary>Islands found for the current step (tests).</summary>
     internal int IslandCount => _islandCount;
+
+    /// <summary>Events the island loops applied so far, and pair searches they ran (diagnostics; not state).</summary>
+    internal long IslandRounds, IslandSearches;
 
     /// <summary>Overlapping swept-bound pairs found for the current step (tests).</summary>
     internal int BroadphasePairCount => _bodyPairCount;
@@ -83,7 +98,15 @@ public sealed partial class CartoonWorld
         Array.Resize(ref _rootIsland, n);
         Array.Resize(ref _islandMembers, n);
         Array.Resize(ref _ownEvent, n);
-        Array.Resize(ref _ownValid, n);
+        Array.Resize(ref _ownKind, n);
+        Array.Resize(ref _ownRound, n);
+        Array.Resize(ref _ownTime, n);
+        Array.Resize(ref _ownStamp, n);
+        Array.Resize(ref _dirty, n);
+        Array.Resize(ref _dirtyMark, n);
+        Array.Resize(ref _reachCenter, n);
+        Array.Resize(ref _reachRadius, n);
+        Array.Resize(ref _adjStart, n + 1);
         Array.Resize(ref _loopStatus, n);
         Array.Resize(ref _loopBudget, n);
         Array.Resize(ref _loopLimit, n);
@@ -121,8 +144,8 @@ public sealed partial class CartoonWorld
         switch (b.Mode)
         {
             case BodyMode.Collision:
-                // The squash and turn keep the body within two reaches of the contact point (LimitAnchor): only the
-                // surface's motion carries that point, and the take-off speed is the velocity state.
+                // The squash and turn keep the body within two reaches of its path (the bounds' three reaches): the
+                // surface's motion carries the centre, and the take-off speed is the velocity state.
                 speed += SurfaceSpeedBound(_collision[i].Surface, _collision[i].CenterOffset.Length() + reach);
                 break;
 
@@ -144,25 +167,21 @@ public sealed partial class CartoonWorld
         float speed = SpeedBound(i, time, horizon, kinematic, out float extra);
         _speedBound[i] = speed;
         speed = MathF.Max(speed, _speedBoost[i]);
-        // Three reaches about the anchor: whatever collision the body enters during the step keeps it within two of the
-        // contact point, which lies within one of its path (so a bounce off a collider never stops it at its bounds).
+        // Three reaches about the centre's path: whatever collision the body enters during the step keeps it within two
+        // of the contact point, which lies within one of its path (so a bounce off a collider never stops it at its
+        // bounds). A colliding body is bounded about its centre too, never about its contact point: a plane moving with a
+        // pair's centre of mass may travel on while a floor (a queued contact) holds the body where it is.
         Vector3 p = LimitAnchor(i, time, out _);
         float r = 3f * BodyReach(i) + speed * (float)horizon * 1.001f + extra + BoundsSlack(p);
         return new Aabb(p - new Vector3(r), p + new Vector3(r));
     }
 
     /// <summary>
-    /// The point body <paramref name="i"/> stays near at <paramref name="time"/>: its centre (within one reach), or while
-    /// it collides the contact point (within its arm plus its reach: two reaches).
+    /// The point body <paramref name="i"/> stays near at <paramref name="time"/>: its centre (every point within one
+    /// reach), in every mode; during a collision the centre moves with the surface's motion (in the speed bound).
     /// </summary>
     private Vector3 LimitAnchor(int i, double time, out float within)
     {
-        if (_body[i].Mode == BodyMode.Collision)
-        {
-            within = _collision[i].CenterOffset.Length() + BodyReach(i);
-            return SurfaceFrameAt(_collision[i].Surface, time).Origin.ToVector3();
-        }
-
         within = BodyReach(i);
         return CenterOf(i).ToVector3();
     }
@@ -411,7 +430,9 @@ public sealed partial class CartoonWorld
         {
             Array.Resize(ref _islandPairs, _bodyPairs.Length);
             Array.Resize(ref _pairResult, _bodyPairs.Length);
-            Array.Resize(ref _pairValid, _bodyPairs.Length);
+            Array.Resize(ref _pairRound, _bodyPairs.Length);
+            Array.Resize(ref _pairStamp, _bodyPairs.Length);
+            Array.Resize(ref _adjPairs, 2 * _bodyPairs.Length);
             Array.Resize(ref _pairLastHit, _bodyPairs.Length);
             Array.Resize(ref _pairSearchedAt, _bodyPairs.Length);
             Array.Resize(ref _pairHits, _bodyPairs.Length);
@@ -445,6 +466,35 @@ public sealed partial class CartoonWorld
             _islandPairs[_islandPairStart[id] + _islandFill[id]++] = _bodyPairs[p];
         }
 
+        // Each body's pairs, in pair order (the loop searches again only the pairs of the bodies an event changed).
+        Array.Clear(_adjStart, 0, hw + 1);
+        for (int p = 0; p < _bodyPairCount; p++)
+        {
+            long key = _islandPairs[p];
+            _adjStart[(int)(key >> 32) + 1]++;
+            _adjStart[(int)(uint)key + 1]++;
+        }
+
+        for (int i = 0; i < hw; i++)
+        {
+            _adjStart[i + 1] += _adjStart[i];
+        }
+
+        for (int p = 0; p < _bodyPairCount; p++)
+        {
+            long key = _islandPairs[p];
+            _adjPairs[_adjStart[(int)(key >> 32)]++] = p;
+            _adjPairs[_adjStart[(int)(uint)key]++] = p;
+        }
+
+        // The fill moved each start to the next body's: shift back.
+        for (int i = hw; i > 0; i--)
+        {
+            _adjStart[i] = _adjStart[i - 1];
+        }
+
+        _adjStart[0] = 0;
+        EnsureHeapCapacity(2 * (hw + _bodyPairCount) + 64);
         _islandCount = islands;
     }
 
@@ -467,8 +517,11 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// The island's event loop. Each round takes the earliest of: a body's own next event (as it would be stepped alone),
     /// the instant a body could leave its swept bounds (it stops there and lags), and a closing contact of a pair of the
-    /// island's bodies (time of impact with both motions); moves every body of the island to that instant and applies it.
+    /// island's bodies (time of impact with both motions); moves the bodies it involves to that instant and applies it.
     /// Equal times go to the body's own event, then to the lower slot; the budget is the bodies' event budgets.
+    /// The candidates wait in a heap (<see cref="IslandEntry"/>): after an event only the bodies it changed are predicted
+    /// again and only their pairs searched again (at the start of the next round), so a round costs the changed bodies'
+    /// pairs and a heap operation, not the whole island.
     /// </summary>
     private void StepIsland(StepLane lane, int island, double start, double end)
     {
@@ -478,6 +531,9 @@ public sealed partial class CartoonWorld
         int pairLast = _islandPairStart[island + 1];
         double t = double.PositiveInfinity;
         long guard = 16;
+        _heapCount = 0;
+        _dirtyCount = 0;
+        _round = 0;
         for (int k = first; k < last; k++)
         {
             int i = _islandMembers[k];
@@ -495,9 +551,9 @@ public sealed partial class CartoonWorld
             }
 
             _previous[i] = SampleOf(i);
-            _ownValid[i] = 0;
             _loopLimit[i] = double.PositiveInfinity;
             _loopBudget[i] = EventBudget(end - start) * (clock < start ? 2 : 1);
+            _ownRound[i] = 0;
             guard += 3L * _loopBudget[i] + 4;
         }
 
@@ -505,132 +561,46 @@ public sealed partial class CartoonWorld
         {
             int i = _islandMembers[k];
             _loopStatus[i] = _loopClock[i] > t ? Waiting : Active;
+            MarkChanged(i);
         }
+
 
         for (int q = pairFirst; q < pairLast; q++)
         {
-            _pairValid[q] = 0;
+            _pairRound[q] = 0;
             _pairLastHit[q] = double.NegativeInfinity;
             _pairHits[q] = 0;
         }
 
         while (guard-- > 0)
         {
-            // The earliest own event (a body's own, the end of its wait, or the edge of its bounds).
-            double w = double.PositiveInfinity;
-            int who = -1;
-            int whoKind = 0;
-            for (int k = first; k < last; k++)
+            if (_dirtyCount > 0)
             {
-                int i = _islandMembers[k];
-                byte status = _loopStatus[i];
-                if (status == Stopped)
-                {
-                    continue;
-                }
-
-                if (status == Waiting)
-                {
-                    if (_loopClock[i] < w)
-                    {
-                        w = _loopClock[i];
-                        who = i;
-                        whoKind = 1;
-                    }
-
-                    continue;
-                }
-
-                if (_ownValid[i] == 0)
-                {
-                    EnsureAt(i, t);
-                    Predict(lane, i, t, end, out _ownEvent[i]);
-                    _ownValid[i] = 1;
-                }
-
-                double et = _ownEvent[i].Kind == BodyEventKind.None ? double.PositiveInfinity : _ownEvent[i].Time;
-                int kind = 0;
-                if (_loopLimit[i] < et)
-                {
-                    et = _loopLimit[i];
-                    kind = 2;
-                }
-
-                if (et < w)
-                {
-                    w = et;
-                    who = i;
-                    whoKind = kind;
-                }
+                RefreshChanged(lane, t, end);
             }
 
-            if (w > end)
+            IslandRounds++;
+            if (!PopCurrent(out IslandEntry next))
             {
-                w = end;
-                who = -1;
+                t = end;
+                break;
             }
 
-            // The earliest closing contact of a pair before it.
-            double pw = w;
-            int best = -1;
-            for (int q = pairFirst; q < pairLast; q++)
+            if (next.Key >= PairEntry)
             {
-                int a = (int)(_islandPairs[q] >> 32);
-                int b = (int)(uint)_islandPairs[q];
-                byte sa = _loopStatus[a];
-                byte sb = _loopStatus[b];
-                if ((sa != Active && sb != Active) || PairHeld(a, b))
+                if (!(next.Time < end))
                 {
-                    continue;
+                    // Every own event left is later still (own events come first at equal times): the step is done.
+                    t = end;
+                    break;
                 }
 
-                if (_pairValid[q] == 0)
-                {
-                    if (!(end > t))
-                    {
-                        continue;
-                    }
-
-                    // Searched to the step's end: the result holds until either body's motion changes (one search per
-                    // change, not per round).
-                    EnsureAt(a, t);
-                    EnsureAt(b, t);
-                    var pair = new BodyPair { World = this, BodyA = a, BodyB = b, A = MakeBodyPath(a, t, sa != Active), B = MakeBodyPath(b, t, sb != Active) };
-                    // Bodies that touch without closing (side by side) end the search after a few steps; it resumes there.
-                    TimeOfImpact.Search(ref pair, end - t, out ToiResult r, PendingTouchSteps);
-                    r.Time += t;
-                    _pairSearchedAt[q] = t;
-                    if (r.Outcome == ToiOutcome.Hit && !(r.Time > _pairLastHit[q]))
-                    {
-                        // The pair's contact was applied at this instant already and they still close (bodies squashing
-                        // against other things, each holding the other queued): no progress, so a contact to resolve.
-                        r.Outcome = ToiOutcome.Touching;
-                    }
-                    else if (r.StartSeparation < -TimeOfImpact.Slack)
-                    {
-                        // Overlapping where the search starts (created or moved so): no progress either (a later "hit" is
-                        // only the overlap seen again), so they are pushed apart rather than left to pass through.
-                        r.Outcome = ToiOutcome.Touching;
-                        r.Time = t;
-                    }
-
-                    _pairResult[q] = r;
-                    _pairValid[q] = 1;
-                }
-
-                ref readonly ToiResult result = ref _pairResult[q];
-                if (result.Outcome != ToiOutcome.Separated && result.Time < pw)
-                {
-                    pw = result.Time;
-                    best = q;
-                }
-            }
-
-            if (best >= 0)
-            {
-                t = pw;
+                t = next.Time;
+                int best = (int)(next.Key - PairEntry);
                 int a = (int)(_islandPairs[best] >> 32);
                 int b = (int)(uint)_islandPairs[best];
+                // Spent: a new search (or a change of either body) stamps the pair's next entry.
+                _pairStamp[best]++;
                 EnsureAt(a, t);
                 EnsureAt(b, t);
                 ToiResult r = _pairResult[best];
@@ -639,7 +609,7 @@ public sealed partial class CartoonWorld
                 if (bothActive && stalled && r.Time > _pairSearchedAt[best])
                 {
                     // Proved apart up to here: search on from here.
-                    _pairValid[best] = 0;
+                    RefreshPair(best, t, end);
                 }
                 else if (bothActive && (stalled || r.Separation < -TimeOfImpact.Slack || ++_pairHits[best] > StuckPairHits))
                 {
@@ -647,13 +617,13 @@ public sealed partial class CartoonWorld
                     // squash against other things): a contact resolved now, so that neither body stops and lags.
                     _pairLastHit[best] = t;
                     _ = ResolvePairContact(lane, a, b, t);
-                    ChangedPair(first, last, pairFirst, pairLast, a, b, t, end);
+                    ChangedPair(a, b, t, end);
                 }
                 else if (bothActive)
                 {
                     _pairLastHit[best] = t;
                     ApplyBodyImpact(lane, a, b, t, r.Point, r.Normal);
-                    ChangedPair(first, last, pairFirst, pairLast, a, b, t, end);
+                    ChangedPair(a, b, t, end);
                 }
                 else
                 {
@@ -673,53 +643,54 @@ public sealed partial class CartoonWorld
                             RebaseFree(moving, _loopClock[still]);
                             _loopClock[moving] = _loopClock[still];
                             _loopStatus[moving] = Waiting;
-                            InvalidatePairs(pairFirst, pairLast, moving);
-                            _ownValid[moving] = 0;
+                            MarkChanged(moving);
                         }
                         else
                         {
-                            StopInIsland(pairFirst, pairLast, moving);
+                            StopInIsland(moving);
                         }
 
                         continue;
                     }
 
-                    Changed(first, last, pairFirst, pairLast, still, _loopClock[still], end);
-                    Changed(first, last, pairFirst, pairLast, moving, t, end);
+                    Changed(still, _loopClock[still], end);
+                    Changed(moving, t, end);
                     if (--_loopBudget[moving] <= 0)
                     {
-                        StopInIsland(pairFirst, pairLast, moving);
+                        StopInIsland(moving);
                     }
                 }
 
                 continue;
             }
 
-            t = w;
-            if (who < 0)
+            int who = (int)next.Key;
+            if (next.Time > end)
             {
+                t = end;
                 break;
             }
 
+            t = next.Time;
+            _ownStamp[who]++;
             EnsureAt(who, t);
-
-            if (whoKind == 1)
+            if (_ownKind[who] == 1)
             {
                 _loopStatus[who] = Active;
-                Changed(first, last, pairFirst, pairLast, who, t, end);
+                Changed(who, t, end);
                 continue;
             }
 
             ref readonly BodyEvent e = ref _ownEvent[who];
-            if (whoKind == 2 || e.Kind == BodyEventKind.Stall || _loopBudget[who]-- <= 0)
+            if (_ownKind[who] == 2 || e.Kind == BodyEventKind.Stall || _loopBudget[who]-- <= 0)
             {
-                StopInIsland(pairFirst, pairLast, who);
+                StopInIsland(who);
                 continue;
             }
 
             BodyEvent applied = e;
             Apply(lane, who, applied);
-            Changed(first, last, pairFirst, pairLast, who, t, end);
+            Changed(who, t, end);
         }
 
         AdvanceIsland(first, last, t);
@@ -750,22 +721,232 @@ public sealed partial class CartoonWorld
 
             AssertBodyInvariants(i);
         }
+
     }
 
     /// <summary>Both bodies of a pair changed at <paramref name="time"/>; each spends one event of its budget (and stops when it is spent).</summary>
-    private void ChangedPair(int first, int last, int pairFirst, int pairLast, int a, int b, double time, double end)
+    private void ChangedPair(int a, int b, double time, double end)
     {
-        Changed(first, last, pairFirst, pairLast, a, time, end);
-        Changed(first, last, pairFirst, pairLast, b, time, end);
+        Changed(a, time, end);
+        Changed(b, time, end);
         if (--_loopBudget[a] <= 0)
         {
-            StopInIsland(pairFirst, pairLast, a);
+            StopInIsland(a);
         }
 
         if (--_loopBudget[b] <= 0)
         {
-            StopInIsland(pairFirst, pairLast, b);
+            StopInIsland(b);
         }
+    }
+
+    /// <summary>Body <paramref name="i"/>'s prediction and its pairs' searches are void: they are done again at the start of the next round.</summary>
+    private void MarkChanged(int i)
+    {
+        _ownStamp[i]++;
+        if (_dirtyMark[i] == 0)
+        {
+            _dirtyMark[i] = 1;
+            _dirty[_dirtyCount++] = i;
+        }
+    }
+
+    /// <summary>
+    /// Predicts again every changed body (and the bodies resting on one of them) and searches again each of their pairs
+    /// once, at the loop's time <paramref name="t"/>; each result goes into the heap stamped with its version.
+    /// </summary>
+    private void RefreshChanged(StepLane lane, double t, double end)
+    {
+        int round = ++_round;
+        // First every changed body's reach over the rest of the step (its pairs' culls read both bodies' reaches).
+        for (int d = 0; d < _dirtyCount; d++)
+        {
+            int i = _dirty[d];
+            _dirtyMark[i] = 0;
+            RefreshOwn(lane, i, t, end, round);
+            for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
+            {
+                long key = _islandPairs[_adjPairs[k]];
+                int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
+                // A body resting on a body reads its support's state: its prediction is void with it (predicted before
+                // any pair is searched: a search runs only until either body's next own event).
+                if (_body[j].Mode == BodyMode.Rest && _rest[j].Support.IsBody)
+                {
+                    RefreshOwn(lane, j, t, end, round);
+                }
+            }
+        }
+
+        for (int d = 0; d < _dirtyCount; d++)
+        {
+            int i = _dirty[d];
+            EnsureAt(i, t);
+            BodyPath path = MakeBodyPath(i, t, _loopStatus[i] != Active);
+            path.PoseAt(0.0, out TrajectoryPose pose);
+            _reachCenter[i] = pose.Center;
+            // Until its next own event: the body changes there (every own event marks it), and its pairs are searched again.
+            _reachRadius[i] = path.Reach + (_ownTime[i] > t ? path.MaxDisplacement(0.0, _ownTime[i] - t) : 0f) + 2f * ContactTolerance;
+        }
+
+        for (int d = 0; d < _dirtyCount; d++)
+        {
+            int i = _dirty[d];
+            for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
+            {
+                int q = _adjPairs[k];
+                long key = _islandPairs[q];
+                int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
+                if (_pairRound[q] == round)
+                {
+                    continue;
+                }
+
+                _pairRound[q] = round;
+                // Each reach holds while its body keeps the motion it had when the reach was drawn (any change marks it):
+                // reaches apart, the pair cannot meet this step, and no search is needed.
+                float within = _reachRadius[i] + _reachRadius[j];
+                if ((_reachCenter[i] - _reachCenter[j]).LengthSquared() > (double)within * within)
+                {
+                    _pairStamp[q]++;
+                    _pairResult[q] = default;
+                    continue;
+                }
+
+                RefreshPair(q, t, end);
+            }
+        }
+
+        _dirtyCount = 0;
+    }
+
+    /// <summary>Body <paramref name="i"/>'s next own event from <paramref name="t"/> (its wait's end, its own event or its bounds' edge), into the heap.</summary>
+    private void RefreshOwn(StepLane lane, int i, double t, double end, int round)
+    {
+        if (_ownRound[i] == round)
+        {
+            return;
+        }
+
+        _ownRound[i] = round;
+        int stamp = ++_ownStamp[i];
+        byte status = _loopStatus[i];
+        _ownTime[i] = end;
+        if (status == Stopped)
+        {
+            return;
+        }
+
+        if (status == Waiting)
+        {
+            _ownKind[i] = 1;
+            _ownTime[i] = Math.Min(end, _loopClock[i]);
+            PushEntry(_loopClock[i], i, stamp);
+            return;
+        }
+
+        EnsureAt(i, t);
+        Predict(lane, i, t, end, out _ownEvent[i]);
+        double et = _ownEvent[i].Kind == BodyEventKind.None ? double.PositiveInfinity : _ownEvent[i].Time;
+        _ownKind[i] = 0;
+        if (_loopLimit[i] < et)
+        {
+            et = _loopLimit[i];
+            _ownKind[i] = 2;
+        }
+
+        if (et <= end)
+        {
+            _ownTime[i] = et;
+            PushEntry(et, i, stamp);
+        }
+    }
+
+    /// <summary>
+    /// Searches pair <paramref name="q"/> from <paramref name="t"/> to the step's end (a body that waits or has stopped
+    /// held still) and queues its contact; a pair of two bodies that cannot move now, or that is held (squashing against
+    /// each other, or resting one on the other), has no entry until either body changes.
+    /// </summary>
+    private void RefreshPair(int q, double t, double end)
+    {
+        int stamp = ++_pairStamp[q];
+        int a = (int)(_islandPairs[q] >> 32);
+        int b = (int)(uint)_islandPairs[q];
+        byte sa = _loopStatus[a];
+        byte sb = _loopStatus[b];
+        if ((sa != Active && sb != Active) || PairHeld(a, b) || !(end > t))
+        {
+            return;
+        }
+
+        EnsureAt(a, t);
+        EnsureAt(b, t);
+        var pair = new BodyPair { World = this, BodyA = a, BodyB = b, A = MakeBodyPath(a, t, sa != Active), B = MakeBodyPath(b, t, sb != Active) };
+        // Only until either body's next own event: whatever it does there marks the body changed and this pair is
+        // searched again from there.
+        double horizon = Math.Min(end, Math.Min(_ownTime[a], _ownTime[b])) - t;
+        _pairSearchedAt[q] = t;
+        if (ProvedApart(ref pair, horizon))
+        {
+            _pairResult[q] = default;
+            return;
+        }
+
+        // Bodies that touch without closing (side by side) end the search after a few steps; it resumes there.
+        IslandSearches++;
+        TimeOfImpact.Search(ref pair, horizon, out ToiResult r, PendingTouchSteps);
+        r.Time += t;
+        if (r.Outcome == ToiOutcome.Hit && !(r.Time > _pairLastHit[q]))
+        {
+            // The pair's contact was applied at this instant already and they still close (bodies squashing
+            // against other things, each holding the other queued): no progress, so a contact to resolve.
+            r.Outcome = ToiOutcome.Touching;
+        }
+        else if (r.StartSeparation < -TimeOfImpact.Slack)
+        {
+            // Overlapping where the search starts (created or moved so): no progress either (a later "hit" is
+            // only the overlap seen again), so they are pushed apart rather than left to pass through.
+            r.Outcome = ToiOutcome.Touching;
+            r.Time = t;
+        }
+
+        _pairResult[q] = r;
+        if (r.Outcome != ToiOutcome.Separated)
+        {
+            PushEntry(r.Time, PairEntry + q, stamp);
+        }
+    }
+
+    /// <summary>
+    /// True when the pair cannot come within the contact skin before <paramref name="horizon"/>: the centres are further
+    /// apart than both reaches plus the most any point of either can move (the bounds the collider culls use, with their
+    /// skin), so the search could only confirm it. Most pairs of a crowd's island end here.
+    /// </summary>
+    private static bool ProvedApart(ref BodyPair pair, double horizon)
+    {
+        pair.A.PoseAt(0.0, out TrajectoryPose a);
+        pair.B.PoseAt(0.0, out TrajectoryPose b);
+        double gap = (a.Center - b.Center).Length() - pair.A.Reach - pair.B.Reach;
+        if (gap > pair.A.MaxDisplacement(0.0, horizon) + pair.B.MaxDisplacement(0.0, horizon) + 4f * ContactTolerance)
+        {
+            return true;
+        }
+
+        // Two bodies in free flight under the same gravity: their centres' difference moves on a straight line (gravity
+        // cancels), so its nearest approach over the horizon is exact; every point lies within its body's reach.
+        ref readonly FreeTrajectory fa = ref pair.A.Free;
+        ref readonly FreeTrajectory fb = ref pair.B.Free;
+        if (pair.A.Still || pair.B.Still || pair.A.Mode != BodyMode.FreeSpace || pair.B.Mode != BodyMode.FreeSpace || fa.Lift || fb.Lift || fa.Gravity != fb.Gravity)
+        {
+            return false;
+        }
+
+        Double3 c = a.Center - b.Center;
+        var w = new Double3(fa.Velocity.X - (double)fb.Velocity.X, fa.Velocity.Y - (double)fb.Velocity.Y, fa.Velocity.Z - (double)fb.Velocity.Z);
+        double ww = Double3.Dot(w, w);
+        double tau = ww > 0.0 ? Math.Clamp(-Double3.Dot(c, w) / ww, 0.0, horizon) : 0.0;
+        var nearest = new Double3(c.X + w.X * tau, c.Y + w.Y * tau, c.Z + w.Z * tau);
+        double reach = pair.A.Reach + pair.B.Reach + 4f * ContactTolerance;
+        return nearest.Length() > reach * (1.0 + 1e-5) + 1e-6;
     }
 
     /// <summary>Moves every active body of the island along its motion to <paramref name="time"/>.</summary>
@@ -788,41 +969,19 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>Body <paramref name="i"/> stops where it is (its clock stays there; it lags into the next step).</summary>
-    private void StopInIsland(int pairFirst, int pairLast, int i)
+    private void StopInIsland(int i)
     {
         _loopStatus[i] = Stopped;
-        InvalidatePairs(pairFirst, pairLast, i);
-    }
-
-    private void InvalidatePairs(int pairFirst, int pairLast, int i)
-    {
-        for (int q = pairFirst; q < pairLast; q++)
-        {
-            long key = _islandPairs[q];
-            if ((int)(key >> 32) == i || (int)(uint)key == i)
-            {
-                _pairValid[q] = 0;
-            }
-        }
+        MarkChanged(i);
     }
 
     /// <summary>
     /// Body <paramref name="i"/>'s motion changed at <paramref name="time"/>: its own prediction and its pairs' are void,
-    /// so are those of bodies resting on a body, and it may now leave its swept bounds before the step ends.
+    /// so are those of bodies resting on it, and it may now leave its swept bounds before the step ends.
     /// </summary>
-    private void Changed(int first, int last, int pairFirst, int pairLast, int i, double time, double end)
+    private void Changed(int i, double time, double end)
     {
-        _ownValid[i] = 0;
-        InvalidatePairs(pairFirst, pairLast, i);
-        for (int k = first; k < last; k++)
-        {
-            int j = _islandMembers[k];
-            if (_body[j].Mode == BodyMode.Rest && _rest[j].Support.IsBody)
-            {
-                _ownValid[j] = 0;
-            }
-        }
-
+        MarkChanged(i);
         if (_loopStatus[i] != Active)
         {
             return;

@@ -64,6 +64,11 @@ public static class StepBreakdown
             return FlightLoop(scene == "flight-floor", seconds, n);
         }
 
+        if (scene is "crowd" or "bodybox")
+        {
+            return CrowdLoop(scene == "bodybox", seconds, n);
+        }
+
         CartoonWorld world = scene switch
         {
             "box" => BenchScenes.BallInBox(n, 2, 1f, halfSize: BenchScenes.FairBoxHalfSize(n)).CreateWorld().World,
@@ -294,6 +299,110 @@ public static class StepBreakdown
         // wall clock; the minimum over iterations is the one least disturbed (caches shared with other jobs still are).
         Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{(floor ? "flight-floor" : "flight")} N={n}: {steps} steps, wall {clock.Elapsed.TotalMilliseconds * 1e6 / steps / n:0.00} ns/body, thread CPU min {perIteration[0]:0.00} / median {perIteration[perIteration.Count / 2]:0.00} ns/body"));
         return 0;
+    }
+
+    /// <summary>
+    /// Body–body contact (<see cref="WorldDef.BodyContacts"/> on), thread CPU time per step. <c>crowd</c>: 0.1 m spheres
+    /// filling 6 % of a closed box without gravity, restitution 1, up to 5 m/s per axis, not pre-rolled (the island
+    /// loop's cost at constant density). <c>bodybox</c>: the body-body box benchmark's scene (0.5 m balls, gravity),
+    /// CartoonSim with body contacts on and Jitter2 with its contacts, both pre-rolled to 3 s. Prints mean and worst
+    /// ms/step and the islands of the last step.
+    /// </summary>
+    private static int CrowdLoop(bool bodyBox, double seconds, int n)
+    {
+        SceneDef scene = bodyBox ? BenchScenes.BodyBodyBox(n, seed: 5) : CrowdScene(n);
+        var world = new CartoonWorld(new WorldDef
+        {
+            Gravity = scene.Gravity,
+            BodyCapacity = n,
+            ColliderCapacity = 8,
+            EventCapacity = Math.Max(4096, 16 * n),
+            BodyContacts = true,
+        });
+        foreach (SceneBody body in scene.Bodies)
+        {
+            world.CreateBody(body.ToBodyDef());
+        }
+
+        foreach (SceneCollider collider in scene.Colliders)
+        {
+            world.AddCollider(collider.ToColliderDef());
+        }
+
+        if (bodyBox)
+        {
+            SteadyState.PreRoll(world);
+        }
+
+        // The first steps grow the island arrays: one step untimed.
+        world.Step(BenchSizes.Dt);
+        long rounds = world.IslandRounds, searches = world.IslandSearches, steps = world.StepCount;
+        string times = TimeSteps(() => world.Step(BenchSizes.Dt), seconds);
+        steps = world.StepCount - steps;
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{(bodyBox ? "bodybox" : "crowd")} N={n}: CartoonSim {times}; per step {(world.IslandRounds - rounds) / steps} island events, {(world.IslandSearches - searches) / steps} pair searches; last step {world.IslandCount} islands, {world.BroadphasePairCount} pairs"));
+        if (bodyBox)
+        {
+            using Jitter2.World jitter = JitterBoxScene.Create(scene, bodyBodyContacts: true);
+            SteadyState.PreRoll(jitter);
+            Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"bodybox N={n}: Jitter2 {TimeSteps(() => jitter.Step(BenchSizes.Dt, multiThread: false), seconds)}"));
+        }
+
+        return 0;
+    }
+
+    private static string TimeSteps(Action step, double seconds)
+    {
+        var clock = Stopwatch.StartNew();
+        long steps = 0;
+        double total = 0, worst = 0;
+        long allocated = GC.GetAllocatedBytesForCurrentThread();
+        while (clock.Elapsed.TotalSeconds < seconds || steps < 3)
+        {
+            long cpu = ThreadCpuNanoseconds();
+            step();
+            double ms = (ThreadCpuNanoseconds() - cpu) * 1e-6;
+            total += ms;
+            worst = Math.Max(worst, ms);
+            steps++;
+        }
+
+        allocated = GC.GetAllocatedBytesForCurrentThread() - allocated;
+        return string.Create(CultureInfo.InvariantCulture, $"{steps} steps, {total / steps:0.00} ms/step mean, {worst:0.00} worst (thread CPU), {allocated / steps} B/step");
+    }
+
+    /// <summary><paramref name="n"/> spheres of 0.1 m in a closed box they fill 6 % of, no gravity, on a jittered lattice (no overlaps).</summary>
+    private static SceneDef CrowdScene(int n)
+    {
+        const float radius = 0.1f;
+        float half = (float)(0.5 * Math.Cbrt(n * (4.0 / 3.0 * Math.PI * radius * radius * radius) / BenchScenes.BodyBodyVolumeFraction));
+        int perAxis = (int)Math.Ceiling(Math.Cbrt(n) - 1e-9);
+        while ((long)perAxis * perAxis * perAxis < n)
+        {
+            perAxis++;
+        }
+
+        float pitch = 2f * half / perAxis;
+        float jitter = 0.5f * pitch - radius - 0.005f;
+        var random = new Random(7);
+        var bodies = new SceneBody[n];
+        for (int i = 0; i < n; i++)
+        {
+            var center = new Vector3(-half + pitch * (i % perAxis + 0.5f), -half + pitch * (i / perAxis % perAxis + 0.5f), -half + pitch * (i / (perAxis * perAxis) + 0.5f));
+            Vector3 offset = jitter * new Vector3(2f * random.NextSingle() - 1f, 2f * random.NextSingle() - 1f, 2f * random.NextSingle() - 1f);
+            Vector3 velocity = 5f * new Vector3(2f * random.NextSingle() - 1f, 2f * random.NextSingle() - 1f, 2f * random.NextSingle() - 1f);
+            bodies[i] = new SceneBody(SceneShape.Sphere(radius), center + offset, velocity, BenchScenes.Elastic, i);
+        }
+
+        var walls = new List<SceneCollider>();
+        for (int axis = 0; axis < 3; axis++)
+        {
+            Vector3 normal = Vector3.Zero;
+            normal[axis] = 1f;
+            walls.Add(SceneCollider.HalfSpace(normal, -half * normal));
+            walls.Add(SceneCollider.HalfSpace(-normal, half * normal));
+        }
+
+        return new SceneDef("crowd", Vector3.Zero, DeformationMode.Volume, bodies, walls);
     }
 
     /// <summary>CPU time (ns) the calling thread has used (clock_gettime(CLOCK_THREAD_CPUTIME_ID) on Linux; elsewhere the process's).</summary>

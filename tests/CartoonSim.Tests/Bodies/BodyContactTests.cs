@@ -318,12 +318,14 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md): in a dense crowd in a box, bodies lag and their published poses (at different clocks) overlap, and the island loop is slow")]
+    [Explicit("Open defect (docs/reliability.md): in a dense crowd in a box under gravity, published poses still overlap (6.5 cm at worst over 120 steps): a pair searched as apart later overlaps")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
         CartoonWorld w = Crowd(1, 200);
         var bodies = new List<BodyId>();
         foreach (BodyId id in w.Bodies) bodies.Add(id);
+        float worst = 0f;
+        string where = "";
         for (int step = 0; step < 120; step++)
         {
             w.Step(1f / 60f);
@@ -333,11 +335,19 @@ public sealed class BodyContactWorldTests
                 {
                     if ((w.GetMotion(bodies[i]).Center - w.GetMotion(bodies[j]).Center).Length() < 1f)
                     {
-                        Assert.That(w.SignedDistance(bodies[i], bodies[j]), Is.GreaterThan(-1e-4f), $"{bodies[i]} and {bodies[j]} at step {step}");
+                        float d = w.SignedDistance(bodies[i], bodies[j]);
+                        if (d < worst)
+                        {
+                            worst = d;
+                            where = $"{bodies[i]} and {bodies[j]} at step {step}";
+                        }
                     }
                 }
             }
         }
+
+        // The deepest overlap of the whole run, with where it was.
+        Assert.That(worst, Is.GreaterThan(-1e-4f), where);
     }
 
     [Test]
