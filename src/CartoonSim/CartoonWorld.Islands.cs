@@ -68,6 +68,9 @@ public sealed partial class CartoonWorld
     /// <summary>Events the island loops applied so far, and pair searches they ran (diagnostics; not state).</summary>
     internal long IslandRounds, IslandSearches;
 
+    /// <summary>Body <paramref name="body"/>'s swept bounds of the last step with body contacts (tests).</summary>
+    internal Aabb SweptBoundsOf(BodyId body) => _sweptBounds[Resolve(body, nameof(body))];
+
     /// <summary>Overlapping swept-bound pairs found for the current step (tests).</summary>
     internal int BroadphasePairCount => _bodyPairCount;
 

@@ -318,6 +318,28 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
+    public void Crowd_BodiesStayInsideTheirSweptBounds()
+    {
+        // A squashing body used to be carried along by a queued body contact's plane moving at the other body's stale
+        // velocity (up to 50 m/s, metres out of its bounds), and a colliding body's bounds were drawn about a contact
+        // point that a moving plane carried away while a floor held the body.
+        CartoonWorld w = Crowd(1, 200);
+        var bodies = new List<BodyId>();
+        foreach (BodyId id in w.Bodies) bodies.Add(id);
+        for (int step = 0; step < 45; step++)
+        {
+            w.Step(1f / 60f);
+            foreach (BodyId id in bodies)
+            {
+                Vector3 c = w.GetMotion(id).Center;
+                global::CartoonSim.Geometry.Aabb box = w.SweptBoundsOf(id);
+                Vector3 inside = Vector3.Min(c - box.Min, box.Max - c);
+                Assert.That(MathF.Min(inside.X, MathF.Min(inside.Y, inside.Z)), Is.GreaterThanOrEqualTo(0f), $"{id} at step {step}: {c} outside {box.Min}..{box.Max}");
+            }
+        }
+    }
+
+    [Test]
     [Explicit("Open defect (docs/reliability.md): in a dense crowd in a box under gravity, published poses still overlap (6.5 cm at worst over 120 steps): a pair searched as apart later overlaps")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
