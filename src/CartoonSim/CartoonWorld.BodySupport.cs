@@ -417,23 +417,26 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Island hook, after body <paramref name="i"/>'s motion changed: the predictions of bodies resting on bodies are void,
-    /// and so are the pair searches of those resting on it (directly or down a stack), whose motion is its.
+    /// Body <paramref name="i"/>'s motion changed: every body resting on it, directly or up a stack, reads its motion
+    /// (it is carried), so each is marked changed too (its prediction and its pairs' searches are void). A body resting
+    /// on <paramref name="i"/> touches it, so their pair is in <paramref name="i"/>'s island adjacency; chains are at
+    /// most <see cref="MaxSupportChain"/> long.
     /// </summary>
-    private void SupportedChanged(int first, int last, int pairFirst, int pairLast, int i)
+    private void MarkSupportedChanged(int i, int depth)
     {
-        for (int k = first; k < last; k++)
+        if (depth >= MaxSupportChain)
         {
-            int j = _islandMembers[k];
-            if (_body[j].Mode != BodyMode.Rest || !_rest[j].Support.IsBody)
-            {
-                continue;
-            }
+            return;
+        }
 
-            _ownValid[j] = 0;
-            if (j != i && _rest[j].Support.Kind == SurfaceKind.Body && SupportChainContains(_rest[j].Support.Index, i))
+        for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
+        {
+            long key = _islandPairs[_adjPairs[k]];
+            int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
+            if (_body[j].Mode == BodyMode.Rest && _rest[j].Support.Kind == SurfaceKind.Body && _rest[j].Support.Index == i)
             {
-                InvalidatePairs(pairFirst, pairLast, j);
+                MarkChanged(j);
+                MarkSupportedChanged(j, depth + 1);
             }
         }
     }
