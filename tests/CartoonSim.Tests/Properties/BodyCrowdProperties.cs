@@ -32,31 +32,14 @@ public sealed class BodyCrowdProperties
             var text = new System.Text.StringBuilder($"{Bodies.Length} bodies, side {Side}, walls {Walls}, gravity {Gravity}");
             foreach (BodySpec b in Bodies)
             {
-                text.Append($"\n  {b.Shape.Kind} {Reach(b.Shape)} r{b.Style.Restitution} smax{b.Style.MaxStretch} rho{b.Density} v{b.Velocity}");
+                text.Append($"\n  {b.Shape.Kind} {WorldGen.Reach(b.Shape)} r{b.Style.Restitution} smax{b.Style.MaxStretch} rho{b.Density} v{b.Velocity}");
             }
 
             return text.ToString();
         }
     }
 
-    private static float Reach(ShapeDef s) => s.Kind switch
-    {
-        ShapeKind.Sphere => s.Radius,
-        ShapeKind.Box => s.HalfExtents.Length(),
-        _ => MathF.Sqrt(s.Radius * s.Radius + s.HalfLength * s.HalfLength),
-    };
-
-    private static readonly Gen<ShapeDef> Shape =
-        from kind in Gen.Int[0, 2]
-        from a in Gen.Float[0.08f, 0.3f]
-        from b in Gen.Float[0.08f, 0.3f]
-        from c in Gen.Float[0.08f, 0.3f]
-        select kind switch
-        {
-            0 => ShapeDef.Sphere(a),
-            1 => ShapeDef.Box(new Vector3(a, b, c)),
-            _ => ShapeDef.Cylinder(a, b, 8),
-        };
+    private static readonly Gen<ShapeDef> Shape = WorldGen.BodyShape(0.08f, 0.3f);
 
     private static readonly Gen<BodySpec> Body =
         from shape in Shape
@@ -83,7 +66,7 @@ public sealed class BodyCrowdProperties
         float cell = 0f;
         foreach (BodySpec b in spec.Bodies)
         {
-            cell = MathF.Max(cell, 2f * Reach(b.Shape) * MathF.Max(1f, b.Style.MaxStretch));
+            cell = MathF.Max(cell, 2f * WorldGen.Reach(b.Shape) * MathF.Max(1f, b.Style.MaxStretch));
         }
 
         cell += 0.05f;

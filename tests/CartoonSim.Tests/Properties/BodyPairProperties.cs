@@ -18,27 +18,10 @@ public sealed class BodyPairProperties
         Vector3 Direction, float Gap, float SpeedA, float SpeedB, Vector3 Miss, Quaternion OrientationA, Quaternion OrientationB)
     {
         public override string ToString() =>
-            $"A {ShapeA.Kind} {Reach(ShapeA)} r{StyleA.Restitution} rho{DensityA} v{SpeedA}; B {ShapeB.Kind} {Reach(ShapeB)} r{StyleB.Restitution} rho{DensityB} v{SpeedB}; dir {Direction} gap {Gap} miss {Miss}";
+            $"A {ShapeA.Kind} {WorldGen.Reach(ShapeA)} r{StyleA.Restitution} rho{DensityA} v{SpeedA}; B {ShapeB.Kind} {WorldGen.Reach(ShapeB)} r{StyleB.Restitution} rho{DensityB} v{SpeedB}; dir {Direction} gap {Gap} miss {Miss}";
     }
 
-    private static float Reach(ShapeDef s) => s.Kind switch
-    {
-        ShapeKind.Sphere => s.Radius,
-        ShapeKind.Box => s.HalfExtents.Length(),
-        _ => MathF.Sqrt(s.Radius * s.Radius + s.HalfLength * s.HalfLength),
-    };
-
-    private static readonly Gen<ShapeDef> Shape =
-        from kind in Gen.Int[0, 2]
-        from a in Gen.Float[0.05f, 0.5f]
-        from b in Gen.Float[0.05f, 0.5f]
-        from c in Gen.Float[0.05f, 0.5f]
-        select kind switch
-        {
-            0 => ShapeDef.Sphere(a),
-            1 => ShapeDef.Box(new Vector3(a, b, c)),
-            _ => ShapeDef.Cylinder(a, b, 8),
-        };
+    private static readonly Gen<ShapeDef> Shape = WorldGen.BodyShape(0.05f, 0.5f);
 
     private static readonly Gen<PairSpec> Pair =
         from shapeA in Shape
@@ -64,7 +47,7 @@ public sealed class BodyPairProperties
         PropertySeeds.Sample(Pair, spec =>
         {
             var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, BodyContacts = true });
-            float separation = Reach(spec.ShapeA) * spec.StyleA.MaxStretch + Reach(spec.ShapeB) * spec.StyleB.MaxStretch + spec.Gap;
+            float separation = WorldGen.Reach(spec.ShapeA) * spec.StyleA.MaxStretch + WorldGen.Reach(spec.ShapeB) * spec.StyleB.MaxStretch + spec.Gap;
             Vector3 pb = spec.Direction * separation + spec.Miss;
             BodyId a = w.CreateBody(new BodyDef { Shape = spec.ShapeA, Style = spec.StyleA, Density = spec.DensityA, Orientation = spec.OrientationA, Velocity = spec.Direction * spec.SpeedA });
             BodyId b = w.CreateBody(new BodyDef { Shape = spec.ShapeB, Style = spec.StyleB, Density = spec.DensityB, Orientation = spec.OrientationB, Position = pb, Velocity = -spec.Direction * spec.SpeedB });

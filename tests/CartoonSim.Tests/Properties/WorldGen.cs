@@ -44,6 +44,27 @@ public static class WorldGen
             from never in Gen.Int[0, 9]
             select new CartoonStyle(r, smax, smin, kstr, ksq, rest).WithFriction(friction).WithNeverRest(never == 0)));
 
+    /// <summary>A sphere, box or 8-sided cylinder with every dimension in [<paramref name="min"/>, <paramref name="max"/>] (the body–body properties' shapes).</summary>
+    public static Gen<ShapeDef> BodyShape(float min, float max) =>
+        from kind in Gen.Int[0, 2]
+        from a in Gen.Float[min, max]
+        from b in Gen.Float[min, max]
+        from c in Gen.Float[min, max]
+        select kind switch
+        {
+            0 => ShapeDef.Sphere(a),
+            1 => ShapeDef.Box(new Vector3(a, b, c)),
+            _ => ShapeDef.Cylinder(a, b, 8),
+        };
+
+    /// <summary>The undeformed distance from the centre to the furthest point of a <see cref="BodyShape"/> shape.</summary>
+    public static float Reach(ShapeDef s) => s.Kind switch
+    {
+        ShapeKind.Sphere => s.Radius,
+        ShapeKind.Box => s.HalfExtents.Length(),
+        _ => MathF.Sqrt(s.Radius * s.Radius + s.HalfLength * s.HalfLength),
+    };
+
     private static Gen<ShapeDef> Shape(bool small) =>
         from kind in Gen.Int[0, 4]
         from a in small ? Gen.Float[0.005f, 0.05f] : Gen.Float[0.02f, 0.4f]

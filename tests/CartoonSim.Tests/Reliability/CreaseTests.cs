@@ -50,24 +50,7 @@ public class CreaseTests
     [Test]
     public void SlideStartingBesideAWall_PenetratesNeitherSurface_WhenItsAxisTurnsOntoItsLine()
     {
-        var scene = new Scene(new WorldDef { Gravity = new Vector3(0.25f, -7.55f, -6.26f) });
-        scene.Add(ColliderDef.Floor());
-        scene.Add(ColliderDef.HalfSpace(Vector3.UnitZ, Vector3.Zero));
-        BodyId body = scene.Body(new BodyDef { Shape = ShapeDef.Cylinder(0.2857143f, 0.17548022f), Position = new Vector3(0f, 0.6f, 1f), Velocity = new Vector3(1f, 0f, -2f) });
-        double worst = double.PositiveInfinity;
-        double at = 0.0;
-        for (int k = 0; k < 600; k++)
-        {
-            scene.World.Step(1f / 30f);
-            double gap = scene.MinGap(body, out _);
-            if (gap < worst)
-            {
-                worst = gap;
-                at = scene.World.Time;
-            }
-        }
-
-        TestContext.Out.WriteLine($"smallest gap {worst:E3} m at t = {at:F3} s");
+        (double worst, double at) = ThrowAtCorner(1f, -2f);
         Assert.That(worst, Is.GreaterThanOrEqualTo(-1e-4), $"penetration at t = {at:F3} s");
     }
 
@@ -82,6 +65,14 @@ public class CreaseTests
     [TestCase(1f, -1f)]
     [TestCase(1f, -3f)]
     public void ThrowAtAFloorWallCorner_PenetratesNeitherSurface_WhateverItsVelocity(float vx, float vz)
+    {
+        (double worst, double at) = ThrowAtCorner(vx, vz);
+        Assert.That(worst, Is.GreaterThanOrEqualTo(-1e-4), $"penetration at t = {at:F3} s");
+    }
+
+    // A 0.29 m cylinder thrown at a floor-wall corner with gravity across it, stepped 20 s at 30 Hz: its smallest gap to
+    // either surface and when.
+    private static (double Worst, double At) ThrowAtCorner(float vx, float vz)
     {
         var scene = new Scene(new WorldDef { Gravity = new Vector3(0.25f, -7.55f, -6.26f) });
         scene.Add(ColliderDef.Floor());
@@ -101,6 +92,6 @@ public class CreaseTests
         }
 
         TestContext.Out.WriteLine($"smallest gap {worst:E3} m at t = {at:F3} s");
-        Assert.That(worst, Is.GreaterThanOrEqualTo(-1e-4), $"penetration at t = {at:F3} s");
+        return (worst, at);
     }
 }
