@@ -193,6 +193,26 @@ public sealed partial class CartoonWorld
             _stretch[i] = Stretch.FreeSpace(VelocityOf(i).Length(), style);
             b.Flags |= BodyFlags.Depenetrate;
             _clearUntil[i] = double.NegativeInfinity;
+            if ((b.Flags & BodyFlags.Lagging) == 0)
+            {
+                // (A lagging body's state is behind the world's clock: it is pushed out when its step starts.)
+                PushOutNow(i);
+            }
+        }
+    }
+
+    /// <summary>
+    /// Free body <paramref name="i"/>, which the game has just reshaped in place (a new velocity stretches and turns it
+    /// at once, a new style stretches it), is pushed out of any collider the new shape reaches now: the pose it
+    /// publishes until the next step never crosses a collider (a ball touching a wall as it takes off, re-velocitied by
+    /// the game, would otherwise be drawn through it for a frame). The step's start pushes again (colliders may be
+    /// added or moved in between); from a pose already out it does not move it.
+    /// </summary>
+    private void PushOutNow(int i)
+    {
+        if (_body[i].Mode == BodyMode.FreeSpace && _colliderCount > 0)
+        {
+            Depenetrate(_lanes[0], i);
         }
     }
 
@@ -207,6 +227,7 @@ public sealed partial class CartoonWorld
         ThrowIfDriven(i, nameof(body), nameof(SetVelocity));
         ValidateVelocity(velocity, nameof(velocity));
         ReleaseToFreeSpace(i, velocity, wake: true);
+        PushOutNow(i);
     }
 
     /// <summary>Adds <paramref name="deltaVelocity"/> (an impulse per unit mass) to the body's velocity; the sum must stay within <see cref="MaxSpeed"/>.</summary>
@@ -223,6 +244,7 @@ public sealed partial class CartoonWorld
         }
 
         ReleaseToFreeSpace(i, v, wake: true);
+        PushOutNow(i);
     }
 
     /// <summary>

@@ -330,34 +330,64 @@ public sealed partial class CartoonWorld
         Vector3 va = VelocityOf(a);
         Vector3 vb = VelocityOf(b);
         float closing = -Vector3.Dot(va - vb, n);
-        if (aBusy)
-        {
-            QueueBodyContact(lane, a, b, time, point, n);
-        }
-
-        if (bBusy)
-        {
-            QueueBodyContact(lane, b, a, time, point, -n);
-        }
-
         if (!(closing > 0f))
         {
             // Touching by the shapes' motion only (a squash swelling into the other): nothing to exchange.
+            if (aBusy)
+            {
+                QueueBodyContact(lane, a, b, time, point, n, vb);
+            }
+
+            if (bBusy)
+            {
+                QueueBodyContact(lane, b, a, time, point, -n, va);
+            }
+
             return;
         }
 
-        float total = ma + mb;
-        Vector3 center = (ma / total) * va + (mb / total) * vb;
+        // A body squashing against a collider that lies on the side it would be pushed to (a ball pressed into a wall,
+        // hit from the wall's far side) cannot give way: the collider takes the push, and the other body bounces off it
+        // as off that surface. Given the push, its take-off would point into the collider: it went on squashing into it
+        // and left through it, or was re-hit at once.
+        bool backedA = aBusy && Backed(lane, a, time, n);
+        bool backedB = bBusy && Backed(lane, b, time, -n);
+        Vector3 center;
+        if (backedA == backedB)
+        {
+            float total = ma + mb;
+            center = (ma / total) * va + (mb / total) * vb;
+        }
+        else
+        {
+            // The plane moves with the backing surface where the backed body touches it.
+            int held = backedA ? a : b;
+            center = SurfaceFrameAt(_collision[held].Surface, time).PointVelocity(Vector3.Zero);
+        }
+
+        if (backedA && backedB)
+        {
+            // Squeezed between two colliders: neither gives way; each keeps the other queued.
+            QueueBodyContact(lane, a, b, time, point, n, vb);
+            QueueBodyContact(lane, b, a, time, point, -n, va);
+            return;
+        }
+
         float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
-        // In the centre-of-mass frame m_a r_a + m_b r_b = 0: reversing and scaling both normal parts by the same e keeps it so.
+        // In the centre-of-mass frame m_a r_a + m_b r_b = 0: reversing and scaling both normal parts by the same e keeps
+        // it so. Against a backed body the frame is the backing surface's: the other bounces off it as off that surface
+        // (its approach reversed and scaled), and the backed body's velocity does not change.
         Vector3 ra = va - center;
         Vector3 rb = vb - center;
-        Vector3 raOut = ra - (1f + e) * Vector3.Dot(ra, n) * n;
-        Vector3 rbOut = rb - (1f + e) * Vector3.Dot(rb, n) * n;
+        Vector3 raOut = backedA ? ra : Bounce(ra, n, e, backedB);
+        Vector3 rbOut = backedB ? rb : Bounce(rb, -n, e, backedA);
         if (aBusy)
         {
-            // Already squashing against something: it keeps its collision and leaves with the push added.
-            PushTakeOff(a, time, raOut - ra);
+            // Already squashing against something: it keeps its collision and leaves with the push added (none when backed).
+            if (!backedA)
+            {
+                PushTakeOff(a, time, raOut - ra);
+            }
         }
         else
         {
@@ -366,12 +396,39 @@ public sealed partial class CartoonWorld
 
         if (bBusy)
         {
-            PushTakeOff(b, time, rbOut - rb);
+            if (!backedB)
+            {
+                PushTakeOff(b, time, rbOut - rb);
+            }
         }
         else
         {
             BeginBodyCollision(lane, b, a, time, point, -n, center, rb, rbOut, closing);
         }
+
+        // A colliding body queues the other as a pending contact whose plane moves with the other's velocity after the
+        // impact: at its speed before it (into the body) the plane would sweep through the body for the rest of its
+        // collision, pushing it out along its surface at many times that speed (up a wall at 60 m/s).
+        if (aBusy)
+        {
+            QueueBodyContact(lane, a, b, time, point, n, VelocityOf(b));
+        }
+
+        if (bBusy)
+        {
+            QueueBodyContact(lane, b, a, time, point, -n, VelocityOf(a));
+        }
+    }
+
+    /// <summary>
+    /// Velocity <paramref name="r"/> (in the contact's frame) after the impact along unit <paramref name="n"/> (toward the
+    /// body): its normal part reversed and scaled by <paramref name="e"/>. Off a backed body (the frame is its backing
+    /// surface's) only an approach is reversed: a body already leaving it (its planned take-off) keeps its velocity.
+    /// </summary>
+    private static Vector3 Bounce(Vector3 r, Vector3 n, float e, bool offBacked)
+    {
+        float rn = Vector3.Dot(r, n);
+        return offBacked && !(rn < 0f) ? r : r - (1f + e) * rn * n;
     }
 
     /// <summary>Adds <paramref name="delta"/> to colliding body <paramref name="i"/>'s take-off velocity (the running collision's outgoing velocity and the velocity state).</summary>
@@ -445,15 +502,15 @@ public sealed partial class CartoonWorld
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, closing, Handle(other)));
     }
 
-    /// <summary>Colliding body <paramref name="i"/> queues body <paramref name="other"/> as a pending contact (paper §3.6), the plane moving with the other's centre.</summary>
-    private void QueueBodyContact(StepLane lane, int i, int other, double time, Double3 point, Vector3 n)
+    /// <summary>Colliding body <paramref name="i"/> queues body <paramref name="other"/> as a pending contact (paper §3.6): the contact plane, moving at <paramref name="planeVelocity"/>.</summary>
+    private void QueueBodyContact(StepLane lane, int i, int other, double time, Double3 point, Vector3 n, Vector3 planeVelocity)
     {
         if (_pending[i].ContainsBody(other))
         {
             return;
         }
 
-        var contact = new PendingContact { Surface = BodySurface(other, point, VelocityOf(other), time), Normal = n, Collider = default };
+        var contact = new PendingContact { Surface = BodySurface(other, point, planeVelocity, time), Normal = n, Collider = default };
         if (_pending[i].TryAdd(contact))
         {
             lane.Push(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), default, time, point.ToVector3(), n, 0f, Handle(other)));

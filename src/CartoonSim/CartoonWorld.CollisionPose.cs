@@ -111,16 +111,24 @@ public sealed partial class CartoonWorld
         for (int k = 0; k < pending.Count; k++)
         {
             PendingContact p = pending[k];
+            if (p.Surface.IsBody)
+            {
+                // A queued body is no plane to be pushed out of: it moves on its own (its velocity state is its planned
+                // take-off while it squashes), so a plane moving with it swept through this body and pushed it along its
+                // surface at many times that speed (60 m/s up a wall). The pair's time of impact keeps the two apart.
+                continue;
+            }
+
             SurfaceFrame f = SurfaceFrameAt(p.Surface, time);
             Vector3 n2 = f.Rotate(p.Normal);
             Vector3 support = ShapeSupport.SupportWorld(_shape[i], pose.Local, -n2);
             float penetration = -((float)Double3.Dot(pose.Center - f.Origin, n2) + Vector3.Dot(support, n2));
-            origins[k] = f.Origin;
+            origins[count] = f.Origin;
             float facing = Vector3.Dot(n2, primary);
             if (penetration > 0f && facing < 0f && 1f - facing * facing < 0.01f)
             {
                 // Facing the primary almost head-on, the plane cannot be served along it: it must stand for the collider.
-                RemeasurePendingContact(i, p.Surface, time, pose, ref n2, ref penetration, ref origins[k]);
+                RemeasurePendingContact(i, p.Surface, time, pose, ref n2, ref penetration, ref origins[count]);
             }
 
             any |= penetration > 0f;

@@ -60,8 +60,17 @@ public sealed partial class CartoonWorld
             return false;
         }
 
-        FreeForContact(lane, a, time);
-        FreeForContact(lane, b, timeB);
+        // A backed body squashing against its collider keeps its collision (the collider takes the push): freed, its pose
+        // would jump to free flight, stretched along its velocity, into that collider.
+        if (!(backedA && _body[a].Mode == BodyMode.Collision))
+        {
+            FreeForContact(lane, a, time);
+        }
+
+        if (!(backedB && _body[b].Mode == BodyMode.Collision))
+        {
+            FreeForContact(lane, b, timeB);
+        }
         float ma = _body[a].Mass;
         float mb = _body[b].Mass;
         float total = ma + mb;
@@ -202,6 +211,33 @@ public sealed partial class CartoonWorld
         return false;
     }
 
+    /// <summary>
+    /// Body <paramref name="i"/>, just taken out of its collision at <paramref name="time"/> (its free state is there), is
+    /// held out of the plane of the collider it was squashing against by the take-off lift, and lifted out of it now.
+    /// </summary>
+    private void HoldOffLeftCollider(int i, double time)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        if (c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface) || _colliders[c.Surface.Index].AngularVelocity != Vector3.Zero)
+        {
+            // A body is no plane (the pair's time of impact keeps bodies apart); a turning collider has no one plane.
+            return;
+        }
+
+        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        ref LiftState lift = ref _lift[i];
+        lift.Active = true;
+        lift.Surface = RebasedSurface(c.Surface, frame.Origin, time);
+        lift.Normal = frame.Rotate(c.Normal);
+        lift.Collider = ColliderHandle(c.Surface.Index);
+        float height = LiftHeight(i, time);
+        if (height > 0f)
+        {
+            SetCenter(i, CenterOf(i) + height * lift.Normal);
+            RebaseFree(i, time);
+        }
+    }
+
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;
 
@@ -220,7 +256,10 @@ public sealed partial class CartoonWorld
                 b.Flags |= BodyFlags.Depenetrate;
                 RebaseFree(i, time);
                 lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), default, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
-                break;
+                // Cut short, the squash jumps to the free pose (stretched along the velocity) beside the collider it was
+                // squashing against: held out of that collider's plane as a take-off is.
+                HoldOffLeftCollider(i, time);
+                return;
             case BodyMode.Rest:
                 WakeFromRest(lane, i, time, default);
                 break;

@@ -178,7 +178,7 @@ public sealed class GameLogicTests
     }
 
     [Test]
-    [Explicit("core defect (body contacts with islands merged): at t = 15.970 s ball Body(0:0) takes off from ball Body(2:1) while that ball squashes against the right wall (x = 6); ball 2's collision then moves its centre 0.2 m from the wall and it takes off at 16.0475 s stretched 1.4 along (-8.8, -4.7) m/s with its centre at x = 5.625, so its drawn pose reaches 9.3 mm through the wall (6.0093 > 6.002) at t = 16.050 s. Passed with body contacts on before the islands merge")]
+    [Explicit("core defect (body contacts, docs/reliability.md open defects): the crossings at t = 15.8-16.05 s (a ball pressed into the right wall hit by another, then sped up by KeepSpeed) are fixed; now at t = 51.706 s balls Body(1:1) and Body(3:0), in a long body-body squash after a 0.59 m/s glancing impact whose centre-of-mass plane carried both into the right wall, are resolved as a stuck pair; Body(1:1) hits the wall at once and its collision pose lies 4.2 cm through it at t = 51.717 s")]
     public void BallsNeverCrossAWallOrTheCeiling()
     {
         var game = new BreakoutGame();

@@ -59,7 +59,8 @@ public sealed class PairContactTests
             }
         }
 
-        Assert.That(bodyImpacts, Is.GreaterThan(100));
+        // The bodies meet (43 impact events with the wall-backed bounce, which no longer sets off repeated re-hits).
+        Assert.That(bodyImpacts, Is.GreaterThan(30));
     }
 
     [Test]

@@ -1,0 +1,106 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Bodies;
+
+/// <summary>A ball squashing against a wall when another ball hits it: the wall takes the push, and neither ball crosses it.</summary>
+[TestFixture]
+public sealed class WallSquashTests
+{
+    // The Breakout ball (r = 0.3 m, restitution 1) against its right wall (x = 6), in its planar zero-gravity world.
+    private static readonly CartoonStyle BallStyle = new(restitution: 1f, maxStretch: 1.8f, minSquash: 0.45f, stretchRate: 0.1f, squashRate: 1f, restSpeed: 0f);
+
+    private static CartoonWorld Field(out ColliderId wall)
+    {
+        var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, Deformation = DeformationMode.Planar, BodyContacts = true, EventCapacity = 1024 });
+        wall = w.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(6f, 0f, 0f)));
+        return w;
+    }
+
+    /// <summary>
+    /// Regression (Breakout at t = 15.70 s, its two balls' states taken from the game): ball A squashes against the wall
+    /// (it hits it at 8.3 m/s) when ball B, 15.7 m/s faster toward the wall, hits it from the far side. The exchange in
+    /// the pair's centre-of-mass frame turned A's planned take-off into the wall (+7.2 m/s), and A queued B as a plane
+    /// moving on at B's speed before the impact: being pushed out of it along the wall, A's centre ran up the wall at
+    /// 60 to 120 m/s (6.8 → 12.5 m in four frames, then 6 m back), and once freed by a pair contact its free pose was
+    /// drawn 16 cm through the wall. Now the wall backs A: A keeps its own bounce, B bounces off A as off the wall, and
+    /// neither crosses it nor jumps along it.
+    /// </summary>
+    [Test]
+    public void BallSquashingAgainstAWall_KeepsItsBounceAndStaysOut_WhenAnotherBallHitsIt()
+    {
+        CartoonWorld w = Field(out ColliderId wall);
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.3f), Position = new Vector3(5.5821624f, 7.1520047f, 0f), Velocity = new Vector3(8.334793f, -5.525505f, 0f), Style = BallStyle });
+        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.3f), Position = new Vector3(4.755472f, 7.2104096f, 0f), Velocity = new Vector3(7.5397153f, -6.5690703f, 0f), Style = BallStyle });
+        int bodyImpacts = 0;
+        bool aLeftWall = false;
+        Vector3? bounceB = null;
+        Vector3 lastA = w.GetMotion(a).Center;
+        for (int step = 0; step < 60; step++)
+        {
+            w.Step(1f / 60f);
+            foreach (CartoonEvent e in w.Events)
+            {
+                bodyImpacts += e.Kind == CartoonEventKind.Impact && !e.OtherBody.IsNull ? 1 : 0;
+                if (e.Kind == CartoonEventKind.Impact && e.Body == b && e.OtherBody == a && bounceB is null)
+                {
+                    // B bounces off A (backed by the wall) as off the wall: elastic, so it keeps its 10 m/s, toward -x.
+                    bounceB = w.GetMotion(b).Velocity;
+                }
+
+                if (e.Kind == CartoonEventKind.TakeOff && e.Body == a && e.Collider == wall)
+                {
+                    aLeftWall = true;
+                    // A leaves the wall with its own bounce, v_out = v_t - r v_n at r = 1: the wall took the push.
+                    Vector3 v = w.GetMotion(a).Velocity;
+                    Assert.That(v.X, Is.EqualTo(-8.334793f).Within(1e-3f), $"take-off {v}");
+                    Assert.That(v.Y, Is.EqualTo(-5.525505f).Within(1e-3f), $"take-off {v}");
+                }
+            }
+
+            foreach (BodyId body in new[] { a, b })
+            {
+                Assert.That(w.SignedDistance(body, wall, out _), Is.GreaterThanOrEqualTo(-1e-4f), $"{body} through the wall at step {step}");
+            }
+
+            // No jump (the pushes out of B's plane ran at 60 to 120 m/s: 1 to 2 m per step, then 6 m back).
+            Vector3 nowA = w.GetMotion(a).Center;
+            Assert.That(Vector3.Distance(nowA, lastA), Is.LessThan(0.5f), $"A jumped at step {step}");
+            lastA = nowA;
+        }
+
+        Assert.That(bodyImpacts, Is.GreaterThanOrEqualTo(2), "the balls met");
+        Assert.That(aLeftWall, Is.True);
+        Assert.That(bounceB, Is.Not.Null);
+        Vector3 vb = bounceB!.Value;
+        Assert.That(vb.Length(), Is.EqualTo(10f).Within(2e-3f), $"B {vb}");
+        Assert.That(vb.X, Is.LessThan(0f), $"B {vb}");
+    }
+
+    /// <summary>
+    /// A game that re-velocities a ball touching a wall (Breakout keeps its balls at the level's speed) stretches it along
+    /// the new velocity at once: 1.4 along (-0.88, -0.47) reaches 0.3843 m along x from the centre of a 0.3 m ball at rest
+    /// 0.3 m from the wall, 8.4 cm through it. It was pushed out only at the start of the next step, so the pose drawn
+    /// in between crossed the wall. Now it is pushed out at once.
+    /// </summary>
+    [Test]
+    public void SetVelocity_LeavesThePoseOutOfAWall_WhenTheNewStretchReachesIntoIt()
+    {
+        CartoonWorld w = Field(out ColliderId wall);
+        BodyId ball = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.3f), Position = new Vector3(5.7f, 2f, 0f), Style = BallStyle });
+        w.Step(1f / 60f);
+        Assert.That(w.SignedDistance(ball, wall, out _), Is.EqualTo(0f).Within(1e-4f), "touching the wall, at rest");
+
+        w.SetVelocity(ball, new Vector3(-8.831846f, -4.6902556f, 0f));
+
+        Assert.That(w.GetDeformation(ball).Stretch, Is.EqualTo(1.4f).Within(1e-5f), "stretched at once: (k 1.8 + 1) / (k + 1), k = 0.1 x 10");
+        Assert.That(w.SignedDistance(ball, wall, out _), Is.GreaterThanOrEqualTo(0f));
+        // Pushed out along the wall's normal only, to the middle of the contact skin: 0.3 m x (1.28104 - 1) = 8.43 cm.
+        BodyMotion m = w.GetMotion(ball);
+        Assert.That(m.Center.Y, Is.EqualTo(2f).Within(1e-6f));
+        Assert.That(m.Center.X, Is.EqualTo(5.7f - 0.08431f).Within(1e-4f));
+    }
+}
