@@ -406,9 +406,9 @@ public sealed partial class CartoonWorld
             BeginBodyCollision(lane, b, a, time, point, -n, center, rb, rbOut, closing);
         }
 
-        // A colliding body queues the other as a pending contact whose plane moves with the other's velocity after the
-        // impact: at its speed before it (into the body) the plane would sweep through the body for the rest of its
-        // collision, pushing it out along its surface at many times that speed (up a wall at 60 m/s).
+        // A colliding body queues the other as a pending contact (so it is not queued twice, and the pair is searched
+        // while it is), recorded with the other's velocity after the impact. It is no plane to be pushed out of
+        // (ResolvePendingContacts): the other moves on its own, and the pair's time of impact keeps them apart.
         if (aBusy)
         {
             QueueBodyContact(lane, a, b, time, point, n, VelocityOf(b));
