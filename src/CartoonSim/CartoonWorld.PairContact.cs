@@ -68,8 +68,18 @@ public sealed partial class CartoonWorld
             return false;
         }
 
-        FreeForContact(lane, a, time);
-        if (!holdB)
+        // A backed body squashing against a wall it is pushed into keeps its collision (the wall takes the push, the other
+        // alone leaves): freed, its pose would jump to free flight, stretched along its velocity, into that wall. Not
+        // against a support (the stacking rules' case: kept on a floor, a body under a stack was hit again and again) nor
+        // when both are backed (both take a share of the push).
+        bool keepA = backedA && !backedB && SquashesIntoWall(a, time, n);
+        bool keepB = !holdB && backedB && !backedA && SquashesIntoWall(b, timeB, -n);
+        if (!keepA)
+        {
+            FreeForContact(lane, a, time);
+        }
+
+        if (!holdB && !keepB)
         {
             FreeForContact(lane, b, timeB);
         }
@@ -222,15 +232,20 @@ public sealed partial class CartoonWorld
         return Vector3.Dot(push, SurfaceFrameAt(r.Support, time).Rotate(r.Normal)) < -0.7071f;
     }
 
-    /// <summary>True when a collider touches body <paramref name="i"/> (within a millimetre) on its side facing <paramref name="direction"/>.</summary>
-    private bool Backed(StepLane lane, int i, double time, Vector3 direction)
+    /// <summary>
+    /// True when a collider touches body <paramref name="i"/> (within a millimetre) on its side facing
+    /// <paramref name="direction"/>; with <paramref name="wallsOnly"/> only a collider that does not hold the body up
+    /// against gravity (its normal more than 45 degrees from straight up) counts.
+    /// </summary>
+    private bool Backed(StepLane lane, int i, double time, Vector3 direction, bool wallsOnly = false)
     {
         var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
         int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(BackedDistance));
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
-            if (Touches(i, c) && ColliderDistance(i, pose, c, time, out _, out Vector3 normal) < BackedDistance && Vector3.Dot(normal, direction) < -0.1f)
+            if (Touches(i, c) && ColliderDistance(i, pose, c, time, out _, out Vector3 normal) < BackedDistance && Vector3.Dot(normal, direction) < -0.1f
+                && !(wallsOnly && HoldsUp(normal)))
             {
                 return true;
             }
@@ -238,6 +253,63 @@ public sealed partial class CartoonWorld
 
         return false;
     }
+
+    /// <summary>
+    /// Body <paramref name="i"/>, just taken out of its collision at <paramref name="time"/> (its free state is there), is
+    /// held out of the plane of the collider it was squashing against by the take-off lift, and lifted out of it now.
+    /// </summary>
+    private void HoldOffLeftCollider(int i, double time)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        if (c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface) || _colliders[c.Surface.Index].AngularVelocity != Vector3.Zero)
+        {
+            // A body is no plane (the pair's time of impact keeps bodies apart); a turning collider has no one plane.
+            return;
+        }
+
+        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        Vector3 normal = frame.Rotate(c.Normal);
+        if (HoldsUp(normal))
+        {
+            // Off a support the lift raised a body freed under a stack into the body above it, which hit it again at
+            // once, again and again (never settling): the stacking rules own a push onto a support.
+            return;
+        }
+
+        ref LiftState lift = ref _lift[i];
+        lift.Active = true;
+        lift.Surface = RebasedSurface(c.Surface, frame.Origin, time);
+        lift.Normal = normal;
+        lift.Collider = ColliderHandle(c.Surface.Index);
+        float height = LiftHeight(i, time);
+        if (height > 0f)
+        {
+            SetCenter(i, CenterOf(i) + height * lift.Normal);
+            RebaseFree(i, time);
+        }
+    }
+
+    /// <summary>
+    /// True when body <paramref name="i"/> squashes against a collider (not a body) on its side facing
+    /// <paramref name="direction"/> that does not hold it up against gravity (see <see cref="HoldsUp"/>): a wall it is pressed into.
+    /// </summary>
+    private bool SquashesIntoWall(int i, double time, Vector3 direction)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        if (_body[i].Mode != BodyMode.Collision || c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface))
+        {
+            return false;
+        }
+
+        Vector3 normal = SurfaceFrameAt(c.Surface, time).Rotate(c.Normal);
+        return Vector3.Dot(normal, direction) < -0.1f && !HoldsUp(normal);
+    }
+
+    /// <summary>
+    /// True when a surface of outward unit normal <paramref name="normal"/> holds a body up against gravity (the normal
+    /// within 45 degrees of straight up; never without gravity). A push onto such a support is the stacking rules' case.
+    /// </summary>
+    private bool HoldsUp(Vector3 normal) => -Vector3.Dot(normal, _gravity) > 0.7071f * _gravity.Length();
 
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;
@@ -257,7 +329,10 @@ public sealed partial class CartoonWorld
                 b.Flags |= BodyFlags.Depenetrate;
                 RebaseFree(i, time);
                 lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), default, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
-                break;
+                // Cut short, the squash jumps to the free pose (stretched along the velocity) beside the collider it was
+                // squashing against: held out of that collider's plane as a take-off is.
+                HoldOffLeftCollider(i, time);
+                return;
             case BodyMode.Rest:
                 WakeFromRest(lane, i, time, default);
                 break;
