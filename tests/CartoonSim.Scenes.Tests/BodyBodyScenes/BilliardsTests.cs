@@ -41,7 +41,7 @@ public sealed class BilliardsTests
     }
 
     [Test]
-    [Explicit("core defect (body support merged): 8 of the 15 rack balls move more than 5 cm within 1.5 s (all 5 billiards tests passed before the body-support change; right after it a rack ball jumped 0.28 m off the table at step 15, and with the island queue after it 8 move)")]
+    [Explicit("core defect (body support merged): 7 of the 15 rack balls move more than 5 cm within 1.5 s (all 5 billiards tests passed before the body-support change; right after it a rack ball jumped 0.28 m off the table at step 15, and with the island queue after it 8 move; 7 since a queued body is no plane the busy body is pushed out of, the wall-squash merge)")]
     public void Break_SetsAtLeastTenRackBallsMoving_WithinASecondAndAHalf()
     {
         BodyPose[] start = _run.Poses[0], end = _run.Poses[^1];
