@@ -372,12 +372,12 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        // A body squashing against a collider that lies on the side it would be pushed to (a ball pressed into a wall,
-        // hit from the wall's far side) cannot give way: the collider takes the push, and the other body bounces off it
-        // as off that surface. Given the push, its take-off would point into the collider: it went on squashing into it
-        // and left through it, or was re-hit at once.
-        bool backedA = aBusy && Backed(lane, a, time, n, wallsOnly: true);
-        bool backedB = bBusy && Backed(lane, b, time, -n, wallsOnly: true);
+        // A body squashing against a wall that lies on the side it would be pushed to (a ball pressed into a wall, hit
+        // from the wall's far side) cannot give way: the wall takes the push, and the other body bounces off it as off
+        // that surface. Given the push, its take-off would point into the wall: it went on squashing into it and left
+        // through it, or was re-hit at once. Not a support under it (see SquashesIntoWall).
+        bool backedA = aBusy && SquashesIntoWall(a, time, n);
+        bool backedB = bBusy && SquashesIntoWall(b, time, -n);
         Vector3 center;
         if (backedA == backedB)
         {
@@ -386,14 +386,14 @@ public sealed partial class CartoonWorld
         }
         else
         {
-            // The plane moves with the backing surface where the backed body touches it.
+            // The plane moves with the wall where the backed body touches it.
             int held = backedA ? a : b;
             center = SurfaceFrameAt(_collision[held].Surface, time).PointVelocity(Vector3.Zero);
         }
 
         if (backedA && backedB)
         {
-            // Squeezed between two colliders: neither gives way; each keeps the other queued.
+            // Each pressed into a wall: neither gives way; each keeps the other queued.
             QueueBodyContact(lane, a, b, time, point, n);
             QueueBodyContact(lane, b, a, time, point, -n);
             return;
@@ -401,8 +401,8 @@ public sealed partial class CartoonWorld
 
         float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
         // In the centre-of-mass frame m_a r_a + m_b r_b = 0: reversing and scaling both normal parts by the same e keeps
-        // it so. Against a backed body the frame is the backing surface's: the other bounces off it as off that surface
-        // (its approach reversed and scaled), and the backed body's velocity does not change.
+        // it so. Against a backed body the frame is its wall's: the other bounces off it as off that wall (its approach
+        // reversed and scaled), and the backed body's velocity does not change.
         Vector3 ra = va - center;
         Vector3 rb = vb - center;
         Vector3 raOut = backedA ? ra : Bounce(ra, n, e, backedB);
@@ -433,8 +433,8 @@ public sealed partial class CartoonWorld
         }
 
         // A colliding body queues the other as a pending contact (so it is not queued twice, and the pair is searched
-        // while it is), held where it was touched. It is no plane to be pushed out of
-        // (ResolvePendingContacts): the other moves on its own, and the pair's time of impact keeps them apart.
+        // while it is), held where it was touched. It is no plane to be pushed out of (ResolvePendingContacts): the
+        // other moves on its own, and the pair's time of impact keeps them apart.
         if (aBusy)
         {
             QueueBodyContact(lane, a, b, time, point, n);
@@ -448,8 +448,8 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Velocity <paramref name="r"/> (in the contact's frame) after the impact along unit <paramref name="n"/> (toward the
-    /// body): its normal part reversed and scaled by <paramref name="e"/>. Off a backed body (the frame is its backing
-    /// surface's) only an approach is reversed: a body already leaving it (its planned take-off) keeps its velocity.
+    /// body): its normal part reversed and scaled by <paramref name="e"/>. Off a backed body (the frame is its wall's)
+    /// only an approach is reversed: a body already leaving it (its planned take-off) keeps its velocity.
     /// </summary>
     private static Vector3 Bounce(Vector3 r, Vector3 n, float e, bool offBacked)
     {

@@ -232,20 +232,15 @@ public sealed partial class CartoonWorld
         return Vector3.Dot(push, SurfaceFrameAt(r.Support, time).Rotate(r.Normal)) < -0.7071f;
     }
 
-    /// <summary>
-    /// True when a collider touches body <paramref name="i"/> (within a millimetre) on its side facing
-    /// <paramref name="direction"/>; with <paramref name="wallsOnly"/> only a collider that does not hold the body up
-    /// against gravity (its normal more than 45 degrees from straight up) counts.
-    /// </summary>
-    private bool Backed(StepLane lane, int i, double time, Vector3 direction, bool wallsOnly = false)
+    /// <summary>True when a collider touches body <paramref name="i"/> (within a millimetre) on its side facing <paramref name="direction"/>.</summary>
+    private bool Backed(StepLane lane, int i, double time, Vector3 direction)
     {
         var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
         int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(BackedDistance));
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
-            if (Touches(i, c) && ColliderDistance(i, pose, c, time, out _, out Vector3 normal) < BackedDistance && Vector3.Dot(normal, direction) < -0.1f
-                && !(wallsOnly && HoldsUp(normal)))
+            if (Touches(i, c) && ColliderDistance(i, pose, c, time, out _, out Vector3 normal) < BackedDistance && Vector3.Dot(normal, direction) < -0.1f)
             {
                 return true;
             }
@@ -290,8 +285,11 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// True when body <paramref name="i"/> squashes against a collider (not a body) on its side facing
-    /// <paramref name="direction"/> that does not hold it up against gravity (see <see cref="HoldsUp"/>): a wall it is pressed into.
+    /// True when colliding body <paramref name="i"/> squashes against a collider (not a body) on its side facing
+    /// <paramref name="direction"/> that does not hold it up against gravity (see <see cref="HoldsUp"/>): a wall a push
+    /// along <paramref name="direction"/> would press it into. A floor or a slope under it is no such wall: a push onto a
+    /// support is the stacking rules' case (counted as a wall, a box landing on a sphere still squashing on the floor
+    /// bounced off the floor's still frame while the squash under it rose, and came back faster, never settling).
     /// </summary>
     private bool SquashesIntoWall(int i, double time, Vector3 direction)
     {
