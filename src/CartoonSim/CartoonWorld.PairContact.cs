@@ -99,10 +99,12 @@ public sealed partial class CartoonWorld
         }
 
         SetVelocityState(a, va + (wa * dv) * n);
+        KeepOutOfColliders(lane, a, time, va);
         RebaseFree(a, time);
         if (!holdB)
         {
             SetVelocityState(b, vb - (wb * dv) * n);
+            KeepOutOfColliders(lane, b, timeB, vb);
             RebaseFree(b, timeB);
         }
         // Free flight poses the bodies for their new velocities (stretched along and turned toward them): measured as the
@@ -239,6 +241,36 @@ public sealed partial class CartoonWorld
         return false;
     }
 
+    /// <summary>
+    /// A collider touching body <paramref name="i"/> (within <see cref="BackedDistance"/>) takes the part of a pair
+    /// contact's push that would drive the body into it (a ball on a table pushed by a neighbour whose squash tilts their
+    /// normal): the body's velocity into each such collider is no faster than it was before the push
+    /// (<paramref name="before"/>), so the push moves it along the collider instead of bouncing it off.
+    /// </summary>
+    private void KeepOutOfColliders(StepLane lane, int i, double time, Vector3 before)
+    {
+        Vector3 v = VelocityOf(i);
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(BackedDistance));
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (!Touches(i, c) || !(ColliderDistance(i, pose, c, time, out _, out Vector3 normal) < BackedDistance))
+            {
+                continue;
+            }
+
+            float floor = MathF.Min(Vector3.Dot(before, normal), 0f);
+            float into = Vector3.Dot(v, normal);
+            if (into < floor)
+            {
+                v += (floor - into) * normal;
+            }
+        }
+
+        SetVelocityState(i, v);
+    }
+
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;
 
@@ -253,7 +285,7 @@ public sealed partial class CartoonWorld
                 _pending[i].Clear();
                 _lift[i].Active = false;
                 _stretch[i] = Stretch.FreeSpace(VelocityOf(i).Length(), b.Style);
-                AlignForStart(i);
+                AlignForStart(lane, i, time);
                 b.Flags |= BodyFlags.Depenetrate;
                 RebaseFree(i, time);
                 lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), default, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));

@@ -82,4 +82,35 @@ public sealed class PairContactTests
         Assert.That(-w.GetMotion(a).Velocity.X / w.GetMotion(b).Velocity.X, Is.EqualTo(3f).Within(1e-3f));
         Assert.That(w.IsLagging(a) || w.IsLagging(b), Is.False);
     }
+    /// <summary>
+    /// Regression (the billiards break): a pair contact between a ball resting on the floor and a neighbour a little
+    /// higher (by its squash) pushed the resting ball at about 3.9 m/s along a normal tilted 5.7 degrees into the floor
+    /// (too shallow for the floor to back it), so at 0.39 m/s into the floor, and the floor bounced it back up at
+    /// 0.39 m/s: a break set rack balls hopping and spent their momentum on it. The floor now takes the part of the push
+    /// into it: the ball moves along the floor and never rises.
+    /// </summary>
+    [Test]
+    public void PairContact_PushesABallAlongTheFloor_WhenItsNormalTiltsIntoTheFloor()
+    {
+        const float r = 0.06f;
+        var style = new CartoonStyle(0.95f, 1.3f, 0.6f, 0.05f, 2f, 0.05f).WithRolling(true);
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true });
+        w.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
+        // B 2 mm into A, its centre along a line tilted by asin(0.095) above A's, moving at 4 m/s along +x into A.
+        float d = 2f * r - 0.002f;
+        const float sin = 0.095f;
+        float cos = MathF.Sqrt(1f - sin * sin);
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(0f, r, 0f), Style = style });
+        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(-d * cos, r + d * sin, 0f), Velocity = new Vector3(4f, 0f, 0f), Style = style });
+        float rising = float.NegativeInfinity, farthest = 0f;
+        for (int step = 0; step < 20; step++)
+        {
+            w.Step(1f / 60f);
+            rising = MathF.Max(rising, w.GetMotion(a).Velocity.Y);
+            farthest = MathF.Max(farthest, w.GetPose(a).Center.X);
+        }
+
+        Assert.That(rising, Is.LessThanOrEqualTo(1e-3f), "the ball pushed into the floor does not bounce off it (m/s up)");
+        Assert.That(farthest, Is.GreaterThan(0.5f), "the push moves it along the floor (about 4 m/s for a third of a second)");
+    }
 }

@@ -323,6 +323,35 @@ public sealed class StackingTests
         }
     }
 
+    /// <summary>
+    /// Regression: the bottom box of a stack dropped onto a platform moving sideways at 1 m/s squashes on it, carried at
+    /// 1 m/s, when the box above lands on it; the pair contact that followed took it out of its collision into free
+    /// flight and turned its axis onto its velocity at once, unchecked (across: a box 0.5 m tall and 1 m wide then stood
+    /// 1 m tall), 0.25 m into the platform and 23 cm into the box above, and the pushes out of those threw one box about
+    /// 40 m up and sent one through the platform. The turn now keeps out of colliders (as a body woken from rest does):
+    /// every box stays on the platform, none below its top and none thrown up.
+    /// </summary>
+    [Test]
+    public void StackDroppedOnAMovingPlatform_StaysOnThePlatform_WhenItsBottomBoxIsFreedInAPairContact()
+    {
+        (CartoonWorld w, ColliderId platform) = CarriedStack(1);
+        float lowest = float.PositiveInfinity, highest = float.NegativeInfinity;
+        for (int k = 0; k < 200; k++)
+        {
+            StepCarried(w, platform, k, k + 1, moveFrom: 0);
+            foreach (BodyId b in w.Bodies)
+            {
+                float y = w.GetPose(b).Center.Y;
+                lowest = MathF.Min(lowest, y);
+                highest = MathF.Max(highest, y);
+            }
+        }
+
+        // A box's centre stands 0.25 m above what holds it, 0.19 m at its deepest squash (s = 0.75).
+        Assert.That(lowest, Is.GreaterThan(0.15f), "no box sinks into the platform");
+        Assert.That(highest, Is.LessThan(2f), "no box is thrown up (the stack's top starts at 1.5 m)");
+    }
+
     [Test]
     [Explicit("Open defect (docs/reliability.md): a stack dropped onto a platform already moving sideways comes apart: one box falls through the platform and one is thrown 40 m up")]
     public void StackDroppedOnAMovingPlatform_IsCarried()
