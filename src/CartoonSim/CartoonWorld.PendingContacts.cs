@@ -52,7 +52,11 @@ public sealed partial class CartoonWorld
     {
         ref CollisionState c = ref _collision[i];
         double horizon = to - from;
-        if (!(horizon > 0.0) || _colliderCount <= 1 || _pending[i].Count >= PendingContacts.Capacity)
+        int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
+        // A lone collider is no second surface only when it is the primary: a body squashing against another body (a
+        // box on the floor hit by the box landing on it) must still find the floor, or the plane it squashes against,
+        // moving with the pair, carries it into the floor unchecked.
+        if (!(horizon > 0.0) || _colliderCount <= (primary >= 0 ? 1 : 0) || _pending[i].Count >= PendingContacts.Capacity)
         {
             return;
         }
@@ -66,7 +70,6 @@ public sealed partial class CartoonWorld
         Vector3 p = center.ToVector3();
         var bounds = new Aabb(p - new Vector3(radius + travel + BoundsSlack(p)), p + new Vector3(radius + travel + BoundsSlack(p)));
         int candidates = GatherCandidates(lane, bounds);
-        int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
         for (int j = 0; j < candidates; j++)
         {
             int k = lane.Candidates[j];

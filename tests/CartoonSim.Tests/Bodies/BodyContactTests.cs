@@ -412,4 +412,36 @@ public sealed class BodyContactWorldTests
         Assert.That(GC.GetAllocatedBytesForCurrentThread() - before, Is.EqualTo(0));
         Assert.That(impacts, Is.GreaterThan(20));
     }
+    /// <summary>
+    /// Regression (stack seed 0000c3-Xy0f6): a body touching the world's only collider (a floor) hit by a body from the
+    /// other side squashes against the plane through their contact, which moves with the pair's centre of mass, toward
+    /// the floor. Its search for a second surface was skipped whenever the world had one collider, as if that collider
+    /// were the one it squashed against, so the plane carried it into the floor unchecked (a stack's bottom box sank
+    /// 20 cm into it). The floor is now queued as a pending contact and the body is pushed out of it.
+    /// </summary>
+    [Test]
+    public void BodyHitTowardTheOnlyCollider_StaysOutOfIt_WhileItSquashesAgainstTheOtherBody()
+    {
+        // No gravity: nothing rests, so the two balls meet as free bodies; A touches the floor, B comes down onto it at
+        // 0.3 m/s, and A squashes against a plane moving down at 0.15 m/s for seconds (it sank 36 cm into the floor).
+        var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, BodyContacts = true });
+        ColliderId floor = w.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.5f), Position = new Vector3(0f, 0.5005f, 0f), Style = CartoonStyle.Figure1 });
+        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.5f), Position = new Vector3(0f, 1.55f, 0f), Velocity = new Vector3(0f, -0.3f, 0f), Style = CartoonStyle.Figure1 });
+        float deepest = float.PositiveInfinity;
+        bool met = false;
+        for (int step = 0; step < 240; step++)
+        {
+            w.Step(1f / 60f);
+            foreach (CartoonEvent e in w.Events)
+            {
+                met |= e.Kind == CartoonEventKind.Impact && e.Body == a && e.OtherBody == b;
+            }
+
+            deepest = MathF.Min(deepest, w.SignedDistance(a, floor, out _));
+        }
+
+        Assert.That(met, Is.True, "the balls meet");
+        Assert.That(deepest, Is.GreaterThan(-1e-3f), "ball A stays out of the floor");
+    }
 }
