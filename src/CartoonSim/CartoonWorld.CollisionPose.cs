@@ -65,12 +65,25 @@ public sealed partial class CartoonWorld
         // Push along n until the deepest point lies on the contact plane (through the origin here): touching, not penetrating.
         Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], affine, -n);
         center -= Vector3.Dot(deepest, n) * n;
+        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        if (!c.Straight)
+        {
+            Vector3 down = LevelDirection(c, frame);
+            if (down != Vector3.Zero)
+            {
+                // Level: against a wall the turn about the contact point carries the centre up or down the wall (by up to
+                // its distance from the contact point, half a metre for a 0.5 m ball), with gravity off; the energy
+                // correction then paid a climb out of the take-off speed, leaving the bounce floor's 1 mm/s. Along the
+                // wall the centre keeps its height at impact instead (still touching the plane: the shift lies in it).
+                center -= Vector3.Dot(center - c.CenterOffset, down) * down;
+            }
+        }
+
         if (_deformation == DeformationMode.Planar)
         {
             center.Z = c.CenterOffset.Z;
         }
 
-        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
         pose.Center = frame.Origin + frame.Rotate(center);
         if (frame.Unrotated)
         {
@@ -89,6 +102,31 @@ public sealed partial class CartoonWorld
         {
             ResolvePendingContacts(i, time, frame.Rotate(n), ref pose);
         }
+    }
+
+    /// <summary>
+    /// The downhill direction in the plane of a collision's surface (in the surface's frame), along which the collision
+    /// pose keeps the centre at its impact height; zero where it does not: a surface gravity presses the body onto (a
+    /// floor or a slope: the turn carries the centre along it, as the paper's), a level ceiling (no direction in its
+    /// plane changes the height), a turning surface (its frame turns gravity during the collision) and a body.
+    /// </summary>
+    private Vector3 LevelDirection(in CollisionState c, in SurfaceFrame frame)
+    {
+        if (c.Surface.IsBody || frame.AngularVelocity != Vector3.Zero)
+        {
+            return Vector3.Zero;
+        }
+
+        Vector3 g = frame.Unrotate(_gravity);
+        float gn = Vector3.Dot(g, c.Normal);
+        if (gn < 0f)
+        {
+            return Vector3.Zero;
+        }
+
+        Vector3 along = g - gn * c.Normal;
+        // Under a thousandth of gravity along the plane (a level ceiling up to float noise), the height is the normal's.
+        return along.LengthSquared() > 1e-6f * g.LengthSquared() ? Vector3.Normalize(along) : Vector3.Zero;
     }
 
     /// <summary>
@@ -283,6 +321,9 @@ public sealed partial class CartoonWorld
 
         public float ReachRadius;
 
+        /// <summary>The pose holds the centre at its impact height along the surface (<see cref="LevelDirection"/>).</summary>
+        public bool Level;
+
         public readonly float Reach => ReachRadius;
 
         public readonly double JumpTime => double.PositiveInfinity;
@@ -314,7 +355,8 @@ public sealed partial class CartoonWorld
             float mid = Interpolation.TimeMid;
             float change = ScaleChange(a, MathF.Min(b, MathF.Max(a, mid))) + ScaleChange(MathF.Max(a, MathF.Min(b, mid)), b);
             float shape = turn * Radius * MaxScale + Radius * change;
-            float bound = turn * Arm + 3f * shape;
+            // Holding the centre level moves it by at most what the turn, stick and push moved it: twice the bound then.
+            float bound = (turn * Arm + 3f * shape) * (Level ? 2f : 1f);
             return bound * (1f + 10f * Pending) * 1.001f + SurfaceSpeed * (float)(t1 - t0) * 1.0001f + 1e-7f;
         }
 
@@ -363,6 +405,7 @@ public sealed partial class CartoonWorld
             Pending = _pending[i].Count,
             SurfaceSpeed = SurfaceSpeedBound(c.Surface, c.CenterOffset.Length() + reach),
             ReachRadius = reach,
+            Level = !c.Straight && LevelDirection(c, SurfaceFrameAt(c.Surface, start)) != Vector3.Zero,
         };
     }
 
