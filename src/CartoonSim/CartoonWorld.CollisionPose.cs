@@ -68,7 +68,7 @@ public sealed partial class CartoonWorld
         SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
         if (!c.Straight)
         {
-            Vector3 down = LevelDirection(c, frame);
+            Vector3 down = LevelDirection(c, frame, time);
             if (down != Vector3.Zero)
             {
                 // Level: against a wall the turn about the contact point carries the centre up or down the wall (by up to
@@ -108,9 +108,10 @@ public sealed partial class CartoonWorld
     /// The downhill direction in the plane of a collision's surface (in the surface's frame), along which the collision
     /// pose keeps the centre at its impact height; zero where it does not: a surface gravity presses the body onto (a
     /// floor or a slope: the turn carries the centre along it, as the paper's), a level ceiling (no direction in its
-    /// plane changes the height), a turning surface (its frame turns gravity during the collision) and a body.
+    /// plane changes the height), a turning surface (its frame turns gravity during the collision), a body, and an edge
+    /// or a corner of a box or hull (its contact plane is no face: a shift along it runs into the faces beside it).
     /// </summary>
-    private Vector3 LevelDirection(in CollisionState c, in SurfaceFrame frame)
+    private Vector3 LevelDirection(in CollisionState c, in SurfaceFrame frame, double time)
     {
         if (c.Surface.IsBody || frame.AngularVelocity != Vector3.Zero)
         {
@@ -126,7 +127,7 @@ public sealed partial class CartoonWorld
 
         Vector3 along = g - gn * c.Normal;
         // Under a thousandth of gravity along the plane (a level ceiling up to float noise), the height is the normal's.
-        return along.LengthSquared() > 1e-6f * g.LengthSquared() ? Vector3.Normalize(along) : Vector3.Zero;
+        return along.LengthSquared() > 1e-6f * g.LengthSquared() && OnFace(c.Surface, frame.Rotate(c.Normal), time) ? Vector3.Normalize(along) : Vector3.Zero;
     }
 
     /// <summary>
@@ -321,9 +322,6 @@ public sealed partial class CartoonWorld
 
         public float ReachRadius;
 
-        /// <summary>The pose holds the centre at its impact height along the surface (<see cref="LevelDirection"/>).</summary>
-        public bool Level;
-
         public readonly float Reach => ReachRadius;
 
         public readonly double JumpTime => double.PositiveInfinity;
@@ -355,8 +353,8 @@ public sealed partial class CartoonWorld
             float mid = Interpolation.TimeMid;
             float change = ScaleChange(a, MathF.Min(b, MathF.Max(a, mid))) + ScaleChange(MathF.Max(a, MathF.Min(b, mid)), b);
             float shape = turn * Radius * MaxScale + Radius * change;
-            // Holding the centre level moves it by at most what the turn, stick and push moved it: twice the bound then.
-            float bound = (turn * Arm + 3f * shape) * (Level ? 2f : 1f);
+            // Holding the centre level (LevelDirection) only removes a part of the centre's motion: the bound holds.
+            float bound = turn * Arm + 3f * shape;
             return bound * (1f + 10f * Pending) * 1.001f + SurfaceSpeed * (float)(t1 - t0) * 1.0001f + 1e-7f;
         }
 
@@ -405,7 +403,6 @@ public sealed partial class CartoonWorld
             Pending = _pending[i].Count,
             SurfaceSpeed = SurfaceSpeedBound(c.Surface, c.CenterOffset.Length() + reach),
             ReachRadius = reach,
-            Level = !c.Straight && LevelDirection(c, SurfaceFrameAt(c.Surface, start)) != Vector3.Zero,
         };
     }
 
