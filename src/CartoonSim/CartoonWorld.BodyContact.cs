@@ -356,6 +356,85 @@ public sealed partial class CartoonWorld
         Vector3 va = VelocityOf(a);
         Vector3 vb = VelocityOf(b);
         float closing = -Vector3.Dot(va - vb, n);
+        if (!(closing > 0f))
+        {
+            // Touching by the shapes' motion only (a squash swelling into the other): nothing to exchange.
+            if (aBusy)
+            {
+                QueueBodyContact(lane, a, b, time, point, n);
+            }
+
+            if (bBusy)
+            {
+                QueueBodyContact(lane, b, a, time, point, -n);
+            }
+
+            return;
+        }
+
+        // A body squashing against a wall that lies on the side it would be pushed to (a ball pressed into a wall, hit
+        // from the wall's far side) cannot give way: the wall takes the push, and the other body bounces off it as off
+        // that surface. Given the push, its take-off would point into the wall: it went on squashing into it and left
+        // through it, or was re-hit at once. Not a support under it (see SquashesIntoWall).
+        bool backedA = aBusy && SquashesIntoWall(a, time, n);
+        bool backedB = bBusy && SquashesIntoWall(b, time, -n);
+        Vector3 center;
+        if (backedA == backedB)
+        {
+            float total = ma + mb;
+            center = (ma / total) * va + (mb / total) * vb;
+        }
+        else
+        {
+            // The plane moves with the wall where the backed body touches it.
+            int held = backedA ? a : b;
+            center = SurfaceFrameAt(_collision[held].Surface, time).PointVelocity(Vector3.Zero);
+        }
+
+        if (backedA && backedB)
+        {
+            // Each pressed into a wall: neither gives way; each keeps the other queued.
+            QueueBodyContact(lane, a, b, time, point, n);
+            QueueBodyContact(lane, b, a, time, point, -n);
+            return;
+        }
+
+        float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
+        // In the centre-of-mass frame m_a r_a + m_b r_b = 0: reversing and scaling both normal parts by the same e keeps
+        // it so. Against a backed body the frame is its wall's: the other bounces off it as off that wall (its approach
+        // reversed and scaled), and the backed body's velocity does not change.
+        Vector3 ra = va - center;
+        Vector3 rb = vb - center;
+        Vector3 raOut = backedA ? ra : Bounce(ra, n, e, backedB);
+        Vector3 rbOut = backedB ? rb : Bounce(rb, -n, e, backedA);
+        if (aBusy)
+        {
+            // Already squashing against something: it keeps its collision and leaves with the push added (none when backed).
+            if (!backedA)
+            {
+                PushTakeOff(a, time, raOut - ra);
+            }
+        }
+        else
+        {
+            BeginBodyCollision(lane, a, b, time, point, n, center, ra, raOut, closing);
+        }
+
+        if (bBusy)
+        {
+            if (!backedB)
+            {
+                PushTakeOff(b, time, rbOut - rb);
+            }
+        }
+        else
+        {
+            BeginBodyCollision(lane, b, a, time, point, -n, center, rb, rbOut, closing);
+        }
+
+        // A colliding body queues the other as a pending contact (so it is not queued twice, and the pair is searched
+        // while it is), held where it was touched. It is no plane to be pushed out of (ResolvePendingContacts): the
+        // other moves on its own, and the pair's time of impact keeps them apart.
         if (aBusy)
         {
             QueueBodyContact(lane, a, b, time, point, n);
@@ -365,39 +444,17 @@ public sealed partial class CartoonWorld
         {
             QueueBodyContact(lane, b, a, time, point, -n);
         }
+    }
 
-        if (!(closing > 0f))
-        {
-            // Touching by the shapes' motion only (a squash swelling into the other): nothing to exchange.
-            return;
-        }
-
-        float total = ma + mb;
-        Vector3 center = (ma / total) * va + (mb / total) * vb;
-        float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
-        // In the centre-of-mass frame m_a r_a + m_b r_b = 0: reversing and scaling both normal parts by the same e keeps it so.
-        Vector3 ra = va - center;
-        Vector3 rb = vb - center;
-        Vector3 raOut = ra - (1f + e) * Vector3.Dot(ra, n) * n;
-        Vector3 rbOut = rb - (1f + e) * Vector3.Dot(rb, n) * n;
-        if (aBusy)
-        {
-            // Already squashing against something: it keeps its collision and leaves with the push added.
-            PushTakeOff(a, time, raOut - ra);
-        }
-        else
-        {
-            BeginBodyCollision(lane, a, b, time, point, n, center, ra, raOut, closing);
-        }
-
-        if (bBusy)
-        {
-            PushTakeOff(b, time, rbOut - rb);
-        }
-        else
-        {
-            BeginBodyCollision(lane, b, a, time, point, -n, center, rb, rbOut, closing);
-        }
+    /// <summary>
+    /// Velocity <paramref name="r"/> (in the contact's frame) after the impact along unit <paramref name="n"/> (toward the
+    /// body): its normal part reversed and scaled by <paramref name="e"/>. Off a backed body (the frame is its wall's)
+    /// only an approach is reversed: a body already leaving it (its planned take-off) keeps its velocity.
+    /// </summary>
+    private static Vector3 Bounce(Vector3 r, Vector3 n, float e, bool offBacked)
+    {
+        float rn = Vector3.Dot(r, n);
+        return offBacked && !(rn < 0f) ? r : r - (1f + e) * rn * n;
     }
 
     /// <summary>Adds <paramref name="delta"/> to colliding body <paramref name="i"/>'s take-off velocity (the running collision's outgoing velocity and the velocity state).</summary>

@@ -68,8 +68,18 @@ public sealed partial class CartoonWorld
             return false;
         }
 
-        FreeForContact(lane, a, time);
-        if (!holdB)
+        // A backed body squashing against a wall it is pushed into keeps its collision (the wall takes the push, the other
+        // alone leaves): freed, its pose would jump to free flight, stretched along its velocity, into that wall. Not
+        // against a support (the stacking rules' case: kept on a floor, a body under a stack was hit again and again) nor
+        // when both are backed (both take a share of the push).
+        bool keepA = backedA && !backedB && SquashesIntoWall(a, time, n);
+        bool keepB = !holdB && backedB && !backedA && SquashesIntoWall(b, timeB, -n);
+        if (!keepA)
+        {
+            FreeForContact(lane, a, time);
+        }
+
+        if (!holdB && !keepB)
         {
             FreeForContact(lane, b, timeB);
         }
@@ -239,6 +249,66 @@ public sealed partial class CartoonWorld
         return false;
     }
 
+    /// <summary>
+    /// Body <paramref name="i"/>, just taken out of its collision at <paramref name="time"/> (its free state is there), is
+    /// held out of the plane of the collider it was squashing against by the take-off lift, and lifted out of it now.
+    /// </summary>
+    private void HoldOffLeftCollider(int i, double time)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        if (c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface) || _colliders[c.Surface.Index].AngularVelocity != Vector3.Zero)
+        {
+            // A body is no plane (the pair's time of impact keeps bodies apart); a turning collider has no one plane.
+            return;
+        }
+
+        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        Vector3 normal = frame.Rotate(c.Normal);
+        if (HoldsUp(normal))
+        {
+            // Off a support the lift raised a body freed under a stack into the body above it, which hit it again at
+            // once, again and again (never settling): the stacking rules own a push onto a support.
+            return;
+        }
+
+        ref LiftState lift = ref _lift[i];
+        lift.Active = true;
+        lift.Surface = RebasedSurface(c.Surface, frame.Origin, time);
+        lift.Normal = normal;
+        lift.Collider = ColliderHandle(c.Surface.Index);
+        float height = LiftHeight(i, time);
+        if (height > 0f)
+        {
+            SetCenter(i, CenterOf(i) + height * lift.Normal);
+            RebaseFree(i, time);
+        }
+    }
+
+    /// <summary>
+    /// True when colliding body <paramref name="i"/> squashes against a collider (not a body) on its side facing
+    /// <paramref name="direction"/> that does not hold it up against gravity (see <see cref="HoldsUp"/>): a wall a push
+    /// along <paramref name="direction"/> would press it into. A floor or a slope under it is no such wall: a push onto a
+    /// support is the stacking rules' case (counted as a wall, a box landing on a sphere still squashing on the floor
+    /// bounced off the floor's still frame while the squash under it rose, and came back faster, never settling).
+    /// </summary>
+    private bool SquashesIntoWall(int i, double time, Vector3 direction)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        if (_body[i].Mode != BodyMode.Collision || c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface))
+        {
+            return false;
+        }
+
+        Vector3 normal = SurfaceFrameAt(c.Surface, time).Rotate(c.Normal);
+        return Vector3.Dot(normal, direction) < -0.1f && !HoldsUp(normal);
+    }
+
+    /// <summary>
+    /// True when a surface of outward unit normal <paramref name="normal"/> holds a body up against gravity (the normal
+    /// within 45 degrees of straight up; never without gravity). A push onto such a support is the stacking rules' case.
+    /// </summary>
+    private bool HoldsUp(Vector3 normal) => -Vector3.Dot(normal, _gravity) > 0.7071f * _gravity.Length();
+
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;
 
@@ -257,7 +327,10 @@ public sealed partial class CartoonWorld
                 b.Flags |= BodyFlags.Depenetrate;
                 RebaseFree(i, time);
                 lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), default, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
-                break;
+                // Cut short, the squash jumps to the free pose (stretched along the velocity) beside the collider it was
+                // squashing against: held out of that collider's plane as a take-off is.
+                HoldOffLeftCollider(i, time);
+                return;
             case BodyMode.Rest:
                 WakeFromRest(lane, i, time, default);
                 break;
