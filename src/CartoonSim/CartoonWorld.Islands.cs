@@ -535,6 +535,11 @@ public sealed partial class CartoonWorld
         double t = double.PositiveInfinity;
         long guard = 16;
         _heapCount = 0;
+        for (int d = 0; d < _dirtyCount; d++)
+        {
+            _dirtyMark[_dirty[d]] = 0;
+        }
+
         _dirtyCount = 0;
         _round = 0;
         for (int k = first; k < last; k++)
@@ -768,15 +773,22 @@ public sealed partial class CartoonWorld
         for (int d = 0; d < _dirtyCount; d++)
         {
             int i = _dirty[d];
-            _dirtyMark[i] = 0;
+            // (Marks stay set until every changed body is refreshed: a body reached twice, or two bodies reading each
+            // other, join the list once.)
             RefreshOwn(lane, i, t, end, round);
             for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
             {
                 long key = _islandPairs[_adjPairs[k]];
                 int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
-                // A body resting on a body reads its support's state: its prediction is void with it (predicted before
-                // any pair is searched: a search runs only until either body's next own event).
-                if (_body[j].Mode == BodyMode.Rest && _rest[j].Support.IsBody)
+                // A body whose pose reads this body's state (resting on it, or squashing against it as a body support)
+                // moves differently with it: its prediction and all its pairs' searches are void too. It joins the
+                // changed bodies (this loop reaches it, so chains up a stack follow), predicted before any pair is
+                // searched. A body resting on a body's plain contact frame only reads it when it wakes: predicted again.
+                if (ReadsBodyState(j, i))
+                {
+                    MarkChanged(j);
+                }
+                else if (_body[j].Mode == BodyMode.Rest && _rest[j].Support.IsBody)
                 {
                     RefreshOwn(lane, j, t, end, round);
                 }
@@ -822,8 +834,26 @@ public sealed partial class CartoonWorld
             }
         }
 
+        for (int d = 0; d < _dirtyCount; d++)
+        {
+            _dirtyMark[_dirty[d]] = 0;
+        }
+
         _dirtyCount = 0;
     }
+
+    /// <summary>
+    /// True when body <paramref name="j"/>'s pose is computed from body <paramref name="i"/>'s current state: it rests,
+    /// slides or squashes against a body support on <paramref name="i"/> (<see cref="SurfaceKind.Body"/>), whose frame
+    /// follows <paramref name="i"/>'s motion as it is now. When that motion changes, so does <paramref name="j"/>'s.
+    /// </summary>
+    private bool ReadsBodyState(int j, int i) => _body[j].Mode switch
+    {
+        BodyMode.Rest => _rest[j].Support.Kind == SurfaceKind.Body && _rest[j].Support.Index == i,
+        BodyMode.Collision => _collision[j].Surface.Kind == SurfaceKind.Body && _collision[j].Surface.Index == i,
+        BodyMode.Slide => _slide[j].Support.Kind == SurfaceKind.Body && _slide[j].Support.Index == i,
+        _ => false,
+    };
 
     /// <summary>Body <paramref name="i"/>'s next own event from <paramref name="t"/> (its wait's end, its own event or its bounds' edge), into the heap.</summary>
     private void RefreshOwn(StepLane lane, int i, double t, double end, int round)

@@ -108,7 +108,21 @@ internal static class Alignment
                 Vector3 across = to - gravity * (alongTo / g);
                 Vector3 down = gravity * (1f / g);
                 float window = SteepWindowFrom(orientation, down, alongFrom, MathF.Sqrt(acrossSq), g);
-                Align(ref orientation, ref forwardSign, SteepTarget(to, down, alongTo, across, window));
+                Vector3 target = SteepTarget(to, down, alongTo, across, window);
+                float targetSq = target.LengthSquared();
+                if (targetSq < HoldSpeed * HoldSpeed && targetSq > 0f && to.LengthSquared() >= HoldSpeed * HoldSpeed)
+                {
+                    // Near the apex the lean's direction shrinks faster than the velocity: at the velocity's length, so
+                    // the axis is held only where the velocity itself is that slow. Held in a band round the apex, the
+                    // axis kept whatever lean the last step before the band left it, and a path cut inside the band
+                    // ended turned otherwise than the same path uncut (which the searches see).
+                    // (Scaled to its largest component first: a lean of denormal length has no finite ratio.)
+                    float largest = MathF.Max(MathF.Abs(target.X), MathF.Max(MathF.Abs(target.Y), MathF.Abs(target.Z)));
+                    Vector3 unit = target / largest;
+                    target = unit * (to.Length() / unit.Length());
+                }
+
+                Align(ref orientation, ref forwardSign, target);
                 return;
             }
 
@@ -152,10 +166,9 @@ internal static class Alignment
     {
         float window = SteepWindow(across, gravity);
         float u0 = MathF.Abs(alongFrom);
-        if (!(u0 < window) || u0 < MinStartWindow * window)
+        if (!(u0 < window))
         {
-            // Outside the window the start axis is the velocity's, which the lean meets; at the apex itself (or still) a
-            // narrower window would turn the axis without bound, so the start aligns onto the lean at once there.
+            // Outside the window the start axis is the velocity's, which the lean meets.
             return window;
         }
 
@@ -164,7 +177,17 @@ internal static class Alignment
         float axisAlong = MathF.Abs(Vector3.Dot(axis, down));
         float axisAcross = (axis - Vector3.Dot(axis, down) * down).Length();
         float w2 = axisAcross > 0f ? across * u0 * axisAlong / axisAcross : window * window;
-        return MathF.Min(window, MathF.Max(u0, MathF.Sqrt(w2)));
+        float shown = MathF.Min(window, MathF.Max(u0, MathF.Sqrt(w2)));
+        if (u0 < MinStartWindow * window && !(shown >= MinStartWindow * window))
+        {
+            // At the apex itself (or still) a window narrower than a quarter would turn the axis without bound, so the
+            // start aligns onto the full window's lean at once there. A window of a quarter or more that the axis shows is
+            // kept even this near the apex: it is the lean of a path cut here (a re-based segment, a search started
+            // mid-flight), and taking the full window there would swing the axis where the uncut path does not.
+            return window;
+        }
+
+        return shown;
     }
 
     /// <summary>
