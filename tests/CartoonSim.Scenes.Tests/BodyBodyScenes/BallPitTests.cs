@@ -72,7 +72,7 @@ public sealed class BallPitTests
     }
 
     [Test]
-    [Explicit("core defect (islands, dense crowd): bodies 61 and 67 overlap by 8.8 mm at t = 0.83 s, as the second layer lands on the first")]
+    [Explicit("core defect (docs/reliability.md): bodies gain speed without a fast impact as the second layer lands (body 48 from 37 to 158 m/s at 0.74 s); bodies 25 and 32 overlap by 17 cm at 0.78 s")]
     public void Pour_NeverOverlapsTwoBodiesByMoreThanATenthOfAMillimetre_AtAnyStep()
     {
         (double depth, double time, int a, int b) = _run.DeepestOverlap;
@@ -81,7 +81,7 @@ public sealed class BallPitTests
     }
 
     [Test]
-    [Explicit("core defect (islands, dense crowd): at 2.5 s body 8 is at y = 2.15 m, above the box's 1 m rim (it should rest on the bottom or on other bodies)")]
+    [Explicit("core defect (docs/reliability.md): bodies gain speed without a fast impact as the second layer lands; at 2.5 s body 0 is 0.8 km out of the box")]
     public void Pour_KeepsEveryBodyInTheBox_OnceItHasLanded()
     {
         BodyPose[] end = _run.Poses[^1];

@@ -340,7 +340,32 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md): in a dense crowd in a box under gravity, published poses still overlap (6.5 cm at worst over 120 steps): a pair searched as apart later overlaps")]
+    public void Crowd_KeepsBodiesApart_OverItsFirst80Steps()
+    {
+        // A pair search and the motion the bodies then follow used to disagree: a steep free flight turned otherwise when
+        // cut into events than the search saw it uncut, and a body squashing against a body support was not searched
+        // again when that body changed. The first overlap beyond 1e-4 m came at step 53 (0.56 mm; 11 cm at step 95).
+        CartoonWorld w = Crowd(1, 200);
+        var bodies = new List<BodyId>();
+        foreach (BodyId id in w.Bodies) bodies.Add(id);
+        for (int step = 0; step < 80; step++)
+        {
+            w.Step(1f / 60f);
+            for (int i = 0; i < bodies.Count; i++)
+            {
+                for (int j = i + 1; j < bodies.Count; j++)
+                {
+                    if ((w.GetMotion(bodies[i]).Center - w.GetMotion(bodies[j]).Center).Length() < 1f)
+                    {
+                        Assert.That(w.SignedDistance(bodies[i], bodies[j]), Is.GreaterThan(-1e-4f), $"{bodies[i]} and {bodies[j]} at step {step}");
+                    }
+                }
+            }
+        }
+    }
+
+    [Test]
+    [Explicit("Open defect (docs/reliability.md): in a dense crowd in a box under gravity, published poses still overlap (1.3 cm at worst over 120 steps, from step 85): a pair-contact push moves a body into a third")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
         CartoonWorld w = Crowd(1, 200);

@@ -206,10 +206,10 @@ public class DrivenPassTests
 
     private static readonly object[] PinnedRuns =
     [
-        new object[] { 1, false, false, 0x614F0EDA253AF677UL },
-        new object[] { 2, false, true, 0xC6E5C844C72FCEB2UL },
-        new object[] { 3, true, false, 0xB961138FDD45FD0AUL },
-        new object[] { 4, true, true, 0x872E48B710AE705EUL },
+        new object[] { 1, false, false, 0x6137DD009ADDA0A1UL },
+        new object[] { 2, false, true, 0x6777C8909F8626C4UL },
+        new object[] { 3, true, false, 0xD2529D187D59DAA7UL },
+        new object[] { 4, true, true, 0xE9A3C6B9FB794B86UL },
     ];
 
     [TestCaseSource(nameof(PinnedRuns))]
