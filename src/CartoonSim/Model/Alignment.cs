@@ -159,7 +159,9 @@ internal static class Alignment
     /// one whose lean the start axis already shows (at least |<paramref name="alongFrom"/>|, where the lean is the
     /// velocity's own), so the axis is continuous where the stretch starts: a body taking off along its velocity, or a
     /// segment re-based in the middle of a lean, keeps its axis at the start. A start within a quarter of the window
-    /// of the apex (or a body almost still) keeps the full window: its axis turns onto the lean at the start.
+    /// of the apex (or a body almost still) whose axis shows a window under a quarter takes the full window: its axis
+    /// turns onto the lean at the start. One that shows a quarter or more keeps it, so a path cut there (by a step or
+    /// an event) turns as the uncut path does.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     internal static float SteepWindowFrom(Quaternion orientation, Vector3 down, float alongFrom, float across, float gravity)

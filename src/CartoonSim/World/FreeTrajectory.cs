@@ -54,9 +54,9 @@ internal struct FreeTrajectory : IBodyTrajectory
     public readonly float Reach => BoundingRadius * MathF.Max(1f, MaxStretch);
 
     /// <summary>
-    /// True when the axis may be held somewhere in [0, <paramref name="horizon"/>] on a steep path: within
-    /// <see cref="Alignment.HoldSpeed"/> of the apex along gravity, <see cref="Alignment.Align"/> is given a lean shorter
-    /// than the hold speed and keeps the start orientation, and the axis snaps onto the lean as it leaves that band. No
+    /// True when the axis may be held somewhere in [0, <paramref name="horizon"/>] on a steep path (a superset, checked
+    /// within <see cref="Alignment.HoldSpeed"/> of the apex along gravity): at the apex itself the lean has no direction
+    /// and <see cref="Alignment.Align"/> keeps the start orientation, and the axis snaps onto the lean as it leaves it. No
     /// jump time reports that snap and <see cref="MaxApproach"/> does not bound it (a body set moving sideways at its
     /// apex, squashed upright on a floor, swings from along its velocity to upright there and digs 6.5 cm in), so a
     /// search over such a horizon must check the pose at its end rather than trust the bound to the horizon.
