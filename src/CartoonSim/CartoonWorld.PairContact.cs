@@ -178,10 +178,79 @@ public sealed partial class CartoonWorld
             }
         }
 
+        // Pushed apart, and stretched along its new velocity, a free body can reach into a collider beside it (a ball
+        // pushed off another back toward the wall it squashed against, 1.9 cm through it): it is held out of it as a
+        // body the game pushes is. The pair's search then starts from where it is held (overlapping, they are resolved
+        // again, the body backed by that collider).
+        PushFreeOutOfColliders(lane, a, time);
+        if (!holdB)
+        {
+            PushFreeOutOfColliders(lane, b, timeB);
+        }
+
         float closing = MathF.Max(-rate, 0f);
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(a), default, time, point.ToVector3(), n, closing, Handle(b)));
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(b), default, timeB, point.ToVector3(), -n, closing, Handle(a)));
         return true;
+    }
+
+    /// <summary>
+    /// Free body <paramref name="i"/> (its state at <paramref name="time"/>) is pushed out of any collider its pose
+    /// overlaps that does not hold it up (see <see cref="HoldsUp"/>), along that collider's separating normal. Off a
+    /// support it is not pushed, as a freed body is not lifted (<see cref="HoldOffLeftCollider"/>): the stacking rules
+    /// own a push onto a support (pushed up out of the floor, a box under a sphere was hit again and again).
+    /// </summary>
+    private void PushFreeOutOfColliders(StepLane lane, int i, double time)
+    {
+        if (_colliderCount == 0 || _body[i].Mode != BodyMode.FreeSpace)
+        {
+            return;
+        }
+
+        bool moved = false;
+        for (int pass = 0; pass < 4; pass++)
+        {
+            var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+            int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(ContactTolerance));
+            bool any = false;
+            for (int k = 0; k < candidates; k++)
+            {
+                int c = lane.Candidates[k];
+                if (!Touches(i, c))
+                {
+                    continue;
+                }
+
+                float d = ColliderDistance(i, pose, c, time, out _, out Vector3 normal);
+                if (_deformation == DeformationMode.Planar)
+                {
+                    normal = InPlane(normal);
+                    normal.Z = 0f;
+                }
+
+                if (!(d < 0f) || !(normal.LengthSquared() > 0.5f) || HoldsUp(normal))
+                {
+                    continue;
+                }
+
+                // To the middle of the contact skin, as a body the game places is.
+                pose.Center = pose.Center - (d - 0.5f * ContactTolerance) * Vector3.Normalize(normal);
+                any = true;
+            }
+
+            if (!any)
+            {
+                break;
+            }
+
+            SetCenter(i, pose.Center);
+            moved = true;
+        }
+
+        if (moved)
+        {
+            RebaseFree(i, time);
+        }
     }
 
     /// <summary>

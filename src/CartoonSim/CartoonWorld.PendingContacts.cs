@@ -52,7 +52,10 @@ public sealed partial class CartoonWorld
     {
         ref CollisionState c = ref _collision[i];
         double horizon = to - from;
-        if (!(horizon > 0.0) || _colliderCount <= 1 || _pending[i].Count >= PendingContacts.Capacity)
+        // Against a body the primary is no collider: every collider is searched (a body squashing against the plane
+        // moving with a pair's centre of mass was carried through the one wall of the world).
+        int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
+        if (!(horizon > 0.0) || _colliderCount <= (primary >= 0 ? 1 : 0) || _pending[i].Count >= PendingContacts.Capacity)
         {
             return;
         }
@@ -66,7 +69,6 @@ public sealed partial class CartoonWorld
         Vector3 p = center.ToVector3();
         var bounds = new Aabb(p - new Vector3(radius + travel + BoundsSlack(p)), p + new Vector3(radius + travel + BoundsSlack(p)));
         int candidates = GatherCandidates(lane, bounds);
-        int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
         for (int j = 0; j < candidates; j++)
         {
             int k = lane.Candidates[j];

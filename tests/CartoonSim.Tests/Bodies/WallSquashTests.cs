@@ -81,6 +81,79 @@ public sealed class WallSquashTests
     }
 
     /// <summary>
+    /// Regression (<c>WallSquashProperties</c> seed 0000c3-Xy0d5): ball B (0.3 m, 13 m/s) catches ball A (0.45 m, rigid,
+    /// 2 m/s) 4 cm before the wall (x = 1). Each squashes against the plane through their contact point moving with the
+    /// pair's centre of mass, toward the wall; with the wall the world's only collider, a colliding body's search for a
+    /// second surface was skipped (the wall was taken for its primary), so the plane carried A 3.2 cm through the wall
+    /// (step 29) and it never touched it. Now a body squashing against a body searches every collider: A queues the
+    /// wall when it reaches it and is held out of it, and neither ball crosses it.
+    /// </summary>
+    [Test]
+    public void BallSquashingAgainstABall_IsHeldByTheWall_WhenTheirPlaneCarriesItThere()
+    {
+        var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, Deformation = DeformationMode.Planar, BodyContacts = true, EventCapacity = 1024 });
+        ColliderId wall = w.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(1f, 0f, 0f)));
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.45f), Position = new Vector3(-0.45f, 0f, 0f), Velocity = new Vector3(1.9824558f, 0.26432745f, 0f), Style = CartoonStyle.Rigid, Density = 2.0196078f });
+        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.3f), Position = new Vector3(-6.6772835f, -0.12875801f, 0f), Velocity = new Vector3(12.989612f, 0.51958452f, 0f), Style = CartoonStyle.Stiff, Density = 4f });
+        bool met = false, aQueuedWall = false;
+        for (int step = 0; step < 90; step++)
+        {
+            w.Step(1f / 60f);
+            foreach (CartoonEvent e in w.Events)
+            {
+                met |= e.Kind == CartoonEventKind.Impact && e.Body == a && e.OtherBody == b;
+                aQueuedWall |= e.Kind == CartoonEventKind.ContactQueued && e.Body == a && e.Collider == wall;
+                TestContext.Out.WriteLine($"{step} {e.Kind} {(e.Body == a ? "A" : "B")} {e.Collider} {e.OtherBody} {e.Time}");
+            }
+
+            foreach (BodyId body in new[] { a, b })
+            {
+                Assert.That(w.SignedDistance(body, wall, out _), Is.GreaterThanOrEqualTo(-1e-4f), $"{(body == a ? "A" : "B")} through the wall at step {step}");
+            }
+        }
+
+        Assert.That(met, Is.True, "B hit A");
+        Assert.That(aQueuedWall, Is.True, "A, squashing against B, reached the wall");
+    }
+
+    /// <summary>
+    /// Regression (<c>WallSquashProperties</c> seed 0000c3-Xy3pH1, in space): ball A (0.17 m, restitution 0.08, stretching
+    /// up to 3) bounces off the wall (x = 1) at 9.5 m/s and is caught by clay ball B (0.26 m, restitution 0); the pair
+    /// squashes back into the wall, A is held by it, and at t = 0.48 s the two are a stuck pair touching off axis. The
+    /// resolution pushed A off B with a part toward the wall, and A's free pose, stretched along its new velocity,
+    /// reached 1.9 cm through the wall. Now a body freed or pushed by a pair contact is held out of a collider beside it
+    /// (not a support under it), and neither ball crosses the wall.
+    /// </summary>
+    [Test]
+    public void BallPushedOffABall_StaysOutOfTheWall_WhenTheyAreAStuckPairBesideIt()
+    {
+        var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, BodyContacts = true, EventCapacity = 1024 });
+        ColliderId wall = w.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(1f, 0f, 0f)));
+        var styleA = new CartoonStyle(0.07966f, 3f, 1f, 1f, 20f, 0f).WithFriction(0f);
+        var styleB = new CartoonStyle(0f, 2f, 0.90625f, 0.8299012f, 6f, 0f).WithFriction(0f);
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.17174935f), Position = new Vector3(-0.17174935f, 0f, 0f), Velocity = new Vector3(9.526316f, 0f, 0f), Style = styleA, Density = 1.0326087f });
+        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.25675675f), Position = new Vector3(-1.7864f, 0f, 0f), Velocity = new Vector3(5.105822f, 0f, 0f), Style = styleB, Density = 1.0833334f });
+        int pairImpacts = 0, wallImpactsA = 0;
+        for (int step = 0; step < 90; step++)
+        {
+            w.Step(1f / 60f);
+            foreach (CartoonEvent e in w.Events)
+            {
+                pairImpacts += e.Kind == CartoonEventKind.Impact && e.Body == a && e.OtherBody == b ? 1 : 0;
+                wallImpactsA += e.Kind == CartoonEventKind.Impact && e.Body == a && e.Collider == wall ? 1 : 0;
+            }
+
+            foreach (BodyId body in new[] { a, b })
+            {
+                Assert.That(w.SignedDistance(body, wall, out _), Is.GreaterThanOrEqualTo(-1e-4f), $"{(body == a ? "A" : "B")} through the wall at step {step}");
+            }
+        }
+
+        Assert.That(pairImpacts, Is.GreaterThanOrEqualTo(2), "B caught A, and they met again as a stuck pair");
+        Assert.That(wallImpactsA, Is.GreaterThanOrEqualTo(2), "A hit the wall, and again pressed by B");
+    }
+
+    /// <summary>
     /// A game that re-velocities a ball touching a wall (Breakout keeps its balls at the level's speed) stretches it along
     /// the new velocity at once: 1.4 along (-0.88, -0.47) reaches 0.3843 m along x from the centre of a 0.3 m ball at rest
     /// 0.3 m from the wall, 8.4 cm through it. It was pushed out only at the start of the next step, so the pose drawn

@@ -11,7 +11,9 @@ namespace CartoonSim.Tests.Properties;
 /// Random pairs of balls (radii, styles, densities, speeds, aims, planar or in space, zero gravity): ball A flies into a
 /// wall and squashes against it, ball B follows and hits it from the wall's far side at some moment of that squash (or
 /// just before, or after). Neither ball's pose crosses the wall beyond the contact tolerance at any step, whatever the
-/// body–body event (a queued contact, a bounce off the backed ball, a stuck pair resolved).
+/// body–body event (a queued contact, a bounce off the backed ball, a stuck pair resolved). Regressions of this
+/// property: <c>WallSquashTests</c> (seed 0000c3-Xy0d5, the plane moving with the pair's centre of mass carried A 3.2 cm
+/// through the wall; seed 0000c3-Xy3pH1, a stuck pair pushed A off B 1.9 cm into the wall).
 /// </summary>
 [TestFixture]
 public sealed class WallSquashProperties
@@ -40,7 +42,6 @@ public sealed class WallSquashProperties
         select new WallSquashSpec(ra, rb, sa, sb, da, db, va, slant, vb, lead, new Vector2(ax, ay), planar);
 
     [Test]
-    [Explicit("open defect (docs/reliability.md, a body carried into a wall by a body–body collision): 36 of the 120 fixed seeds fail (56 before the wall rule), e.g. 0000c3-Xy0d5: ball B (13 m/s, twice as dense) hits ball A 4 cm before the wall, and A, squashing against the plane moving with the pair's centre of mass, is carried 3.2 cm through the wall at step 29; in 12 of the 36 B hits A before A reaches the wall")]
     public void BallsNeverCrossAWall_WhenOneHitsTheOtherSquashingAgainstIt()
     {
         int busyHits = 0;
