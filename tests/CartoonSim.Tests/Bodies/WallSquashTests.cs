@@ -86,7 +86,8 @@ public sealed class WallSquashTests
     /// pair's centre of mass, toward the wall; with the wall the world's only collider, a colliding body's search for a
     /// second surface was skipped (the wall was taken for its primary), so the plane carried A 3.2 cm through the wall
     /// (step 29) and it never touched it. Now a body squashing against a body searches every collider: A queues the
-    /// wall when it reaches it and is held out of it, and neither ball crosses it.
+    /// wall when it reaches it and is held out of it, the pair (now overlapping) is resolved with the wall backing A,
+    /// A then hits the wall, and neither ball crosses it.
     /// </summary>
     [Test]
     public void BallSquashingAgainstABall_IsHeldByTheWall_WhenTheirPlaneCarriesItThere()
@@ -95,7 +96,7 @@ public sealed class WallSquashTests
         ColliderId wall = w.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(1f, 0f, 0f)));
         BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.45f), Position = new Vector3(-0.45f, 0f, 0f), Velocity = new Vector3(1.9824558f, 0.26432745f, 0f), Style = CartoonStyle.Rigid, Density = 2.0196078f });
         BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.3f), Position = new Vector3(-6.6772835f, -0.12875801f, 0f), Velocity = new Vector3(12.989612f, 0.51958452f, 0f), Style = CartoonStyle.Stiff, Density = 4f });
-        bool met = false, aQueuedWall = false;
+        bool met = false, aQueuedWall = false, aHitWall = false;
         for (int step = 0; step < 90; step++)
         {
             w.Step(1f / 60f);
@@ -103,7 +104,7 @@ public sealed class WallSquashTests
             {
                 met |= e.Kind == CartoonEventKind.Impact && e.Body == a && e.OtherBody == b;
                 aQueuedWall |= e.Kind == CartoonEventKind.ContactQueued && e.Body == a && e.Collider == wall;
-                TestContext.Out.WriteLine($"{step} {e.Kind} {(e.Body == a ? "A" : "B")} {e.Collider} {e.OtherBody} {e.Time}");
+                aHitWall |= e.Kind == CartoonEventKind.Impact && e.Body == a && e.Collider == wall && aQueuedWall;
             }
 
             foreach (BodyId body in new[] { a, b })
@@ -114,6 +115,7 @@ public sealed class WallSquashTests
 
         Assert.That(met, Is.True, "B hit A");
         Assert.That(aQueuedWall, Is.True, "A, squashing against B, reached the wall");
+        Assert.That(aHitWall, Is.True, "A, freed from B with the wall backing it, then hit the wall");
     }
 
     /// <summary>
