@@ -423,6 +423,22 @@ public sealed class BodyContactWorldTests
             w.Step(1f / 60f);
         }
 
+        // Steady state is the same 300 steps played again: the warm-up passes (each from a restore, whose shuffled sweep
+        // order takes the sort's fallback; the runtime sets up a few lazy objects once, 24 B, in the first replay) grow
+        // every buffer (events, near pairs) to the largest step they meet; the replay from the same snapshot must then
+        // allocate nothing.
+        byte[] snapshot = new byte[w.GetSnapshotSize()];
+        int length = w.WriteSnapshot(snapshot);
+        for (int pass = 0; pass < 2; pass++)
+        {
+            w.Restore(snapshot.AsSpan(0, length));
+            for (int k = 0; k < 300; k++)
+            {
+                w.Step(1f / 60f);
+            }
+        }
+
+        w.Restore(snapshot.AsSpan(0, length));
         int impacts = 0;
         long before = GC.GetAllocatedBytesForCurrentThread();
         for (int k = 0; k < 300; k++)
