@@ -179,6 +179,7 @@ public sealed partial class CartoonWorld
         }
 
         BuildCollision(i, time, point, n, surface, frame, relative, outcome, velocityOut);
+        CutSlotTurn(lane, i, time, n);
         if (outcome != CollisionOutcome.Rest)
         {
             // Energy: plan the take-off speed for the height the centre will have gained when the collision ends.
@@ -199,6 +200,7 @@ public sealed partial class CartoonWorld
                 }
 
                 BuildCollision(i, time, point, n, surface, frame, relative, outcome, corrected);
+                CutSlotTurn(lane, i, time, n);
             }
 
             _collision[i].PlannedRise = rise;

@@ -100,15 +100,13 @@ public sealed partial class CartoonWorld
     private void ResolvePendingContacts(int i, double time, Vector3 primary, ref TrajectoryPose pose)
     {
         ref readonly PendingContacts pending = ref _pending[i];
-        Span<Vector3> normals = stackalloc Vector3[PendingContacts.Capacity + 1];
-        Span<float> depths = stackalloc float[PendingContacts.Capacity + 1];
+        Span<Vector3> normals = stackalloc Vector3[PendingContacts.Capacity];
+        Span<float> depths = stackalloc float[PendingContacts.Capacity];
         Span<Double3> origins = stackalloc Double3[PendingContacts.Capacity];
-        Span<Vector3> tangential = stackalloc Vector3[PendingContacts.Capacity];
-        Span<float> tangentialDepths = stackalloc float[PendingContacts.Capacity];
-        int count = 0, tangentialCount = 0;
+        Span<bool> feature = stackalloc bool[PendingContacts.Capacity];
+        int count = pending.Count;
         bool any = false;
-        float deepest = 0f;
-        for (int k = 0; k < pending.Count; k++)
+        for (int k = 0; k < count; k++)
         {
             PendingContact p = pending[k];
             SurfaceFrame f = SurfaceFrameAt(p.Surface, time);
@@ -124,24 +122,115 @@ public sealed partial class CartoonWorld
             }
 
             any |= penetration > 0f;
-            deepest = MathF.Max(deepest, penetration);
+            normals[k] = n2;
+            depths[k] = penetration;
+        }
+
+        if (!any)
+        {
+            return;
+        }
+
+        // A plane the body is clear of still bounds the push out of the others. The plane of a corner, an edge or a
+        // knife-edge tip stands for its collider only about that feature: a push along it can carry the body over the face
+        // beside it (a low ramp's tip read as a wall across the floor, and a body squashing between it and a wall was
+        // pushed 0.5 m into the wall). Such a plane does not bound the first push; the collider itself is then measured
+        // where that push leaves the body, and if it is in, its own plane there bounds a second push.
+        bool anyFeature = false;
+        for (int k = 0; k < count; k++)
+        {
+            feature[k] = depths[k] <= 0f && !OnFace(pending[k].Surface, normals[k], time);
+            anyFeature |= feature[k];
+        }
+
+        Vector3 push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
+        if (anyFeature)
+        {
+            var pushed = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
+            bool again = false;
+            for (int k = 0; k < count; k++)
+            {
+                Surface surface = pending[k].Surface;
+                if (!feature[k] || surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface))
+                {
+                    continue;
+                }
+
+                float d = ColliderDistance(i, pushed, surface.Index, time, out Double3 point, out Vector3 n);
+                if (_deformation == DeformationMode.Planar)
+                {
+                    n.Z = 0f;
+                }
+
+                float length = n.Length();
+                if (!(d < 0f) || !(length > 0.5f))
+                {
+                    continue;
+                }
+
+                if (!(Vector3.Dot(n, normals[k]) > 0f))
+                {
+                    // The way out of it leads back across the plane (deep in a thin wall, its far side): the plane it was
+                    // queued with bounds the push, as it would have.
+                    feature[k] = false;
+                    again = true;
+                    continue;
+                }
+
+                // The collider's plane through its closest point, as the unpushed pose meets it.
+                normals[k] = n / length;
+                depths[k] = -d + Vector3.Dot(normals[k], push);
+                origins[k] = point;
+                feature[k] = false;
+                again = true;
+            }
+
+            if (again)
+            {
+                push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
+            }
+        }
+
+        pose.Center = pose.Center + push;
+    }
+
+    /// <summary>
+    /// The shortest translation of colliding body <paramref name="i"/> (at <paramref name="pose"/>) out of the pending
+    /// planes it penetrates, into none it clears (those marked <paramref name="skip"/> left out): along the primary
+    /// surface (normal <paramref name="primary"/>) when that can serve them all, else off it (never into a static primary
+    /// it still touches); squeezed, what the static surfaces allow.
+    /// </summary>
+    private Vector3 PendingPush(int i, double time, Vector3 primary, in TrajectoryPose pose, ReadOnlySpan<Vector3> planes, ReadOnlySpan<float> planeDepths, ReadOnlySpan<Double3> origins, ReadOnlySpan<bool> skip)
+    {
+        Span<Vector3> normals = stackalloc Vector3[PendingContacts.Capacity + 1];
+        Span<float> depths = stackalloc float[PendingContacts.Capacity + 1];
+        Span<int> source = stackalloc int[PendingContacts.Capacity];
+        Span<Vector3> tangential = stackalloc Vector3[PendingContacts.Capacity];
+        Span<float> tangentialDepths = stackalloc float[PendingContacts.Capacity];
+        int count = 0, tangentialCount = 0;
+        float deepest = 0f;
+        for (int k = 0; k < planes.Length; k++)
+        {
+            if (skip[k])
+            {
+                continue;
+            }
+
+            Vector3 n2 = planes[k];
             normals[count] = n2;
-            depths[count] = penetration;
+            depths[count] = planeDepths[k];
+            source[count] = k;
             count++;
+            deepest = MathF.Max(deepest, planeDepths[k]);
             Vector3 tangent = n2 - Vector3.Dot(n2, primary) * primary;
             // Nearly parallel planes are not served along the primary: a tangential push of penetration / |tangent| would
             // be huge (and faster than the collision's point-speed bound allows for).
             if (tangent.LengthSquared() >= 0.01f)
             {
                 tangential[tangentialCount] = n2;
-                tangentialDepths[tangentialCount] = penetration;
+                tangentialDepths[tangentialCount] = planeDepths[k];
                 tangentialCount++;
             }
-        }
-
-        if (!any)
-        {
-            return;
         }
 
         Vector3 planeLock = _deformation == DeformationMode.Planar ? Vector3.UnitZ : Vector3.Zero;
@@ -150,13 +239,14 @@ public sealed partial class CartoonWorld
             && MinimalPush.Solve(tangential[..tangentialCount], tangentialDepths[..tangentialCount], primary, planeLock, out push)
             && push.Length() <= 10f * count * deepest)
         {
-            pose.Center = pose.Center + push;
-            return;
+            return push;
         }
 
         // Off the primary: a static primary is never pushed into (a kinematic one closing on the body penetrates it
-        // instead), while a body carried by a kinematic primary into a wall is held by the wall.
-        bool primaryHolds = !SurfaceIsKinematic(_collision[i].Surface);
+        // instead), while a body carried by a kinematic primary into a wall is held by the wall. Nor does the plane of a
+        // corner or an edge hold a body carried off it (along that plane, out of another pending surface): no collider is
+        // there to hold it.
+        bool primaryHolds = !SurfaceIsKinematic(_collision[i].Surface) && PrimaryUnder(i, time, pose);
         if (primaryHolds)
         {
             normals[count] = primary;
@@ -165,17 +255,17 @@ public sealed partial class CartoonWorld
 
         if (MinimalPush.Solve(normals[..(count + (primaryHolds ? 1 : 0))], depths[..(count + (primaryHolds ? 1 : 0))], planeLock, Vector3.Zero, out push))
         {
-            pose.Center = pose.Center + push;
-            return;
+            return push;
         }
 
         // Squeezed between facing surfaces (the body does not fit): the static ones hold, pending surfaces first in queue
         // order, and what cannot be served is left penetrating.
-        for (int k = 0; k < count; k++)
+        push = Vector3.Zero;
+        for (int j = 0; j < count; j++)
         {
-            Vector3 n2 = normals[k];
+            Vector3 n2 = normals[j];
             Vector3 support = ShapeSupport.SupportWorld(_shape[i], pose.Local, -n2);
-            float penetration = -((float)Double3.Dot(pose.Center - origins[k], n2) + Vector3.Dot(support, n2));
+            float penetration = -((float)Double3.Dot(pose.Center - origins[source[j]], n2) + Vector3.Dot(push, n2) + Vector3.Dot(support, n2));
             if (penetration <= 0f || (primaryHolds && Vector3.Dot(n2, primary) < -0.99f))
             {
                 continue;
@@ -187,8 +277,26 @@ public sealed partial class CartoonWorld
                 step.Z = 0f;
             }
 
-            pose.Center = pose.Center + step;
+            push += step;
         }
+
+        return push;
+    }
+
+    /// <summary>
+    /// True when colliding body <paramref name="i"/> at <paramref name="pose"/> still touches its primary collider (within
+    /// the support reach); always for a half-space, a body or a frame, which are their own planes.
+    /// </summary>
+    private bool PrimaryUnder(int i, double time, in TrajectoryPose pose)
+    {
+        ref readonly Surface surface = ref _collision[i].Surface;
+        if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface) || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
+        {
+            return true;
+        }
+
+        float d = ColliderDistance(i, pose, surface.Index, time, out _, out _);
+        return !(d > SupportReach);
     }
 
     /// <summary>

@@ -1,0 +1,129 @@
+using System;
+using System.Numerics;
+using CartoonSim.Geometry;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// The collision's turn in a slot: a collision turns the body about its contact point (its axis through the normal at
+/// maximum squash, then onto the way out, paper §3.4). Between the surface it squashes on and a second surface facing
+/// it (a slot), that turn can stand a long body up across the slot, where no push out of the second surface can serve
+/// it: a push along the primary only slides it metres along the slot, and a push off the primary is into the primary.
+/// The turn is cut back, once when the collision starts, to the largest part that keeps the body out of every facing
+/// collider in reach that the unturned collision stays out of (model.md, "Decision (the collision's turn in a slot)").
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>Poses sampled along the collision when its turn is checked (the turn is linear in time within each half).</summary>
+    private const int SlotTurnSamples = 8;
+
+    /// <summary>
+    /// A second surface whose normal (toward the body) has a dot product with the primary's normal below this faces it:
+    /// the two form a slot (the same test the squeezed-slot limit uses).
+    /// </summary>
+    private const float SlotFacing = -0.5f;
+
+    /// <summary>
+    /// Cuts colliding body <paramref name="i"/>'s turn (its collision just built at <paramref name="time"/>, primary normal
+    /// <paramref name="n"/>) back to the largest part that swings it into no collider facing the primary.
+    /// </summary>
+    private void CutSlotTurn(StepLane lane, int i, double time, Vector3 n)
+    {
+        ref CollisionState c = ref _collision[i];
+        if (c.Straight || _colliderCount <= 1)
+        {
+            return;
+        }
+
+        CollisionTrajectory trajectory = MakeCollisionTrajectory(i, time);
+        float travel = trajectory.MaxDisplacement(0.0, c.Duration);
+        // A turn that moves no point of the body by more than a tenth of the tolerance cannot carry it in: no query.
+        if (!(travel > 0.1f * ContactTolerance))
+        {
+            return;
+        }
+
+        Double3 center = CenterOf(i);
+        float reach = trajectory.Reach;
+        Vector3 p = center.ToVector3();
+        float extent = reach + travel + 4f * ContactTolerance + BoundsSlack(p);
+        int candidates = GatherCandidates(lane, new Aabb(p - new Vector3(extent), p + new Vector3(extent)));
+        int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
+        float squash = c.SquashTurnAngle, stretch = c.StretchTurnAngle;
+        float kept = 1f;
+        for (int j = 0; j < candidates; j++)
+        {
+            int k = lane.Candidates[j];
+            if (k == primary || !Touches(i, k) || OutOfReach(k, center, reach, travel + 2f * ContactTolerance)
+                || (_colliders[k].Kind == CartoonSim.Colliders.ColliderKind.HalfSpace && !(Vector3.Dot(_colliders[k].Normal, n) < SlotFacing)))
+            {
+                // (A half-space's normal is the same everywhere: one that does not face the primary never forms the slot.)
+                continue;
+            }
+
+            // The deepest the collision goes into this collider without its turn (its squash alone): the turn may not
+            // go deeper into a facing collider (it may still bring the body out of one the squash alone presses into).
+            float floor = MathF.Min(SlotTurnDeepest(i, time, k, n, 0f, squash, stretch), 0f) - 0.1f * ContactTolerance;
+            if (!(SlotTurnDeepest(i, time, k, n, kept, squash, stretch) < floor))
+            {
+                continue;
+            }
+
+            // The part kept so far stands the body up across the slot: halve back to the largest part that does not.
+            float lo = 0f, hi = kept;
+            for (int h = 0; h < ClearTurnHalvings; h++)
+            {
+                float mid = 0.5f * (lo + hi);
+                if (SlotTurnDeepest(i, time, k, n, mid, squash, stretch) < floor)
+                {
+                    hi = mid;
+                }
+                else
+                {
+                    lo = mid;
+                }
+            }
+
+            kept = lo;
+        }
+
+        c.SquashTurnAngle = squash * kept;
+        c.StretchTurnAngle = stretch * kept;
+        c.Straight = c.SquashTurnAngle == 0f && c.StretchTurnAngle == 0f;
+    }
+
+    /// <summary>
+    /// The least distance from body <paramref name="i"/> to collider <paramref name="k"/> over the samples of its collision
+    /// with the part <paramref name="part"/> of its turn, counting only samples where the collider faces the primary
+    /// (normal <paramref name="n"/>); +infinity when none does.
+    /// </summary>
+    private float SlotTurnDeepest(int i, double time, int k, Vector3 n, float part, float squash, float stretch)
+    {
+        float deepest = float.PositiveInfinity;
+        for (int s = 0; s < SlotTurnSamples; s++)
+        {
+            float d = SlotTurnDistance(i, time, k, s, part, squash, stretch, out Vector3 normal);
+            if (Vector3.Dot(normal, n) < SlotFacing)
+            {
+                deepest = MathF.Min(deepest, d);
+            }
+        }
+
+        return deepest;
+    }
+
+    /// <summary>Body <paramref name="i"/>'s distance from collider <paramref name="k"/> at sample <paramref name="s"/> of its collision, its turn scaled by <paramref name="part"/> (the angles restored after).</summary>
+    private float SlotTurnDistance(int i, double time, int k, int s, float part, float squash, float stretch, out Vector3 normal)
+    {
+        ref CollisionState c = ref _collision[i];
+        c.SquashTurnAngle = squash * part;
+        c.StretchTurnAngle = stretch * part;
+        double at = time + c.Duration * (s + 1) / SlotTurnSamples;
+        CollisionPose(i, at, out TrajectoryPose pose, out _, out _);
+        c.SquashTurnAngle = squash;
+        c.StretchTurnAngle = stretch;
+        float d = ColliderDistance(i, pose, k, at, out _, out normal);
+        return float.IsFinite(d) ? d : float.PositiveInfinity;
+    }
+}
