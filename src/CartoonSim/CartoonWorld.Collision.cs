@@ -392,13 +392,6 @@ public sealed partial class CartoonWorld
         b.Mode = BodyMode.FreeSpace;
         SetVelocityState(i, velocity);
         RebaseFree(i, time);
-        if (TakesOffTurnedShort(i, velocity))
-        {
-            // A turn cut short in a slot leaves the axis off the way out: free flight would snap it onto the velocity at
-            // once (where no search sees it); it turns as far as clears instead, and is held and retried.
-            AlignForStart(lane, i, time);
-        }
-
         Surface takeOff = c.Surface;
         lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), collider, time, CenterOf(i).ToVector3(), n, velocity.Length(), OtherBodyOf(c.Surface)));
 
@@ -446,22 +439,6 @@ public sealed partial class CartoonWorld
         lift.Surface = RebasedSurface(takeOff, CenterOf(i) - offset, time);
         lift.Normal = n;
         lift.Collider = collider;
-    }
-
-    /// <summary>
-    /// True when body <paramref name="i"/> takes off at <paramref name="velocity"/> with its axis more than 0.01 rad off
-    /// the velocity's line (its collision's turn was cut back in a slot); a collision that turned in full leaves it on it.
-    /// </summary>
-    private bool TakesOffTurnedShort(int i, Vector3 velocity)
-    {
-        float speed = velocity.Length();
-        if (!(speed >= Alignment.HoldSpeed))
-        {
-            return false;
-        }
-
-        float cos = MathF.Abs(Vector3.Dot(Alignment.PrincipalAxis(OrientationOf(i)), velocity / speed));
-        return cos < 0.99995f;
     }
 
     /// <summary>A velocity leaving a wall or ceiling (normal <paramref name="n"/>) at no less than the bounce floor.</summary>
