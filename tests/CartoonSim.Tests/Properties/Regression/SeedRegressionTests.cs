@@ -55,6 +55,7 @@ public class SeedRegressionTests
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
     [TestCase("4imIa5FCwLw1", Explicit = true, Reason = "open defect", Description = "Soak, planar: a cylinder landing at 6.2 m/s between the left wall and a 10 cm floor wedge's upright face 0.65 m away squashes to s = 0.31 (0.98 m across): a squeezed slot. Its collision turn lifts it over the wedge's top corner (2 cm clear of the wedge) while the queued face plane still holds it, and it ends 0.116 m inside the wall at t = 0.667 s, touching one surface only.")]
     [TestCase("c5vsWXpXAdZ1", Explicit = true, Reason = "open defect", Description = "Soak (200 s, 2 workers, this session), planar: a fast cylinder (12.7 m/s) in a collision 0.16 m inside a floor wedge at the run's end (t = 3.78 s); not traced.")]
+    [TestCase("cJfSHb9kDxs2", Explicit = true, Reason = "open defect", Description = "Soak (200 s, 2 workers, this session), planar, 10 km out: a body (a 0.41 m cylinder among three hulls) still lags behind world time after the run (CatchesUp); not traced.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
