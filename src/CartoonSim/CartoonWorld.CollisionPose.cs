@@ -143,11 +143,13 @@ public sealed partial class CartoonWorld
         Span<float> depths = stackalloc float[PendingContacts.Capacity];
         Span<Double3> origins = stackalloc Double3[PendingContacts.Capacity];
         Span<bool> feature = stackalloc bool[PendingContacts.Capacity];
-        int count = pending.Count;
+        // The planes are packed (a queued body has none); entry[k] is plane k's pending contact.
+        Span<int> entry = stackalloc int[PendingContacts.Capacity];
+        int count = 0;
         bool any = false;
-        for (int k = 0; k < count; k++)
+        for (int q = 0; q < pending.Count; q++)
         {
-            PendingContact p = pending[k];
+            PendingContact p = pending[q];
             if (p.Surface.IsBody)
             {
                 // A queued body is no plane to be pushed out of: it moves on its own (its velocity state is its planned
@@ -169,8 +171,9 @@ public sealed partial class CartoonWorld
             }
 
             any |= penetration > 0f;
-            normals[k] = n2;
-            depths[k] = penetration;
+            normals[count] = n2;
+            depths[count] = penetration;
+            entry[count++] = q;
         }
 
         if (!any)
@@ -186,7 +189,7 @@ public sealed partial class CartoonWorld
         bool anyFeature = false;
         for (int k = 0; k < count; k++)
         {
-            feature[k] = depths[k] <= 0f && !OnFace(pending[k].Surface, normals[k], time);
+            feature[k] = depths[k] <= 0f && !OnFace(pending[entry[k]].Surface, normals[k], time);
             anyFeature |= feature[k];
         }
 
@@ -197,7 +200,7 @@ public sealed partial class CartoonWorld
             bool again = false;
             for (int k = 0; k < count; k++)
             {
-                Surface surface = pending[k].Surface;
+                Surface surface = pending[entry[k]].Surface;
                 if (!feature[k] || surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface))
                 {
                     continue;
