@@ -278,6 +278,10 @@ public sealed partial class CartoonWorld
         float turnSpeed = MathF.Max(MathF.Max(relative.Length(), velocityOut.Length()), floor);
         float turnTime = turnAngle > 0f ? centerOffset.Length() * turnAngle / turnSpeed : 0f;
         float duration = MathF.Max(interpolation.TimeOut, turnTime);
+        // The axis lies on the normal at maximum squash: a collision lengthened for its turn plays its squash and stretch
+        // over the same time. Slowing the turn alone left the squash done while the axis still lay near the surface, and a
+        // body squashed across its axis widens along the normal (a grazing box at s = 0.1 stood ten times taller).
+        interpolation = interpolation.SlowedTo(duration);
         float turnMid = interpolation.TimeOut > 0f
             ? interpolation.TimeMid * (duration / interpolation.TimeOut)
             : (turnAngle > 0f ? duration * MathF.Abs(squashAngle) / turnAngle : 0f);
@@ -417,6 +421,18 @@ public sealed partial class CartoonWorld
             if (gap > PendingTouchDistance)
             {
                 continue;
+            }
+
+            if (next.Surface.Kind == SurfaceKind.Collider && _colliders[next.Surface.Index].Kind != ColliderKind.HalfSpace)
+            {
+                // A box's or hull's queued plane reaches past the collider: the body must still touch the collider itself
+                // (a ball queued against a box's side and carried 1.9 m above the box by its collision began a collision
+                // against the plane there, in the air, and was thrown into the box beside it).
+                var now = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+                if (ColliderDistance(i, now, next.Surface.Index, time, out _, out _) > PendingTouchDistance)
+                {
+                    continue;
+                }
             }
 
             Double3 point = lowest - gap * n2;

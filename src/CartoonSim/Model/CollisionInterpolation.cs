@@ -99,6 +99,21 @@ public readonly struct CollisionInterpolation
         };
     }
 
+    /// <summary>
+    /// The same interpolation played over <paramref name="duration"/> instead of <see cref="TimeOut"/> (both phases slowed
+    /// alike): a collision lengthened for its turn keeps its maximum squash where the turn puts the axis on the normal.
+    /// </summary>
+    internal CollisionInterpolation SlowedTo(float duration)
+    {
+        if (!(TimeOut > 0f) || !(duration > TimeOut))
+        {
+            return this;
+        }
+
+        float k = duration / TimeOut;
+        return this with { TimeMid = TimeMid * k, TimeOut = duration, OmegaIn = OmegaIn / k, OmegaOut = OmegaOut / k };
+    }
+
     private static float PhaseDuration(float depth, float extent, float squashRate, float speed, float cap)
     {
         if (depth <= 1e-7f)
