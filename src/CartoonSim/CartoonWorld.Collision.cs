@@ -281,7 +281,13 @@ public sealed partial class CartoonWorld
         // The axis lies on the normal at maximum squash: a collision lengthened for its turn plays its squash and stretch
         // over the same time. Slowing the turn alone left the squash done while the axis still lay near the surface, and a
         // body squashed across its axis widens along the normal (a grazing box at s = 0.1 stood ten times taller).
-        interpolation = interpolation.SlowedTo(duration);
+        // Against a collider only: a body-body collision keeps its paper timing (slowing it changed how stacks settle,
+        // not yet examined).
+        if (!surface.IsBody)
+        {
+            interpolation = interpolation.SlowedTo(duration);
+        }
+
         float turnMid = interpolation.TimeOut > 0f
             ? interpolation.TimeMid * (duration / interpolation.TimeOut)
             : (turnAngle > 0f ? duration * MathF.Abs(squashAngle) / turnAngle : 0f);
