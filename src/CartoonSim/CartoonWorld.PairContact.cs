@@ -25,7 +25,8 @@ public sealed partial class CartoonWorld
     /// Resolves the stuck pair <paramref name="a"/>, <paramref name="b"/> at <paramref name="time"/> (both states are
     /// there). With <paramref name="bStill"/> body B waits or has stopped: its state is at its own clock (where A's search
     /// held it still), A is pushed clear of that pose alone, A leaves it at no less than the push floor, and B takes the
-    /// opposite impulse at its own clock (so momentum is still conserved). Returns false, changing nothing, when A is
+    /// opposite impulse at its own clock (so momentum is still conserved), unless a collider backs B on the side it is
+    /// pushed to (that collider takes the push, as for any backed body). Returns false, changing nothing, when A is
     /// held still and A is backed by a collider on the far side: neither can give way now.
     /// </summary>
     private bool ResolvePairContact(StepLane lane, int a, int b, double time, bool bStill = false)
@@ -60,9 +61,12 @@ public sealed partial class CartoonWorld
         }
 
         // A body held against a collider on the side it would be pushed to (a body squeezed between a floor and one
-        // landing on it) does not give way: that collider takes the push, and the other body alone leaves.
+        // landing on it) does not give way: that collider takes the push, and the other body alone leaves. So does a still
+        // B (at its own clock): freed, a B squashing into a wall jumped at that clock to its free pose, stretched along
+        // its new velocity, into a body beside it that had stopped too, and no search sees a pair of which neither body
+        // is active (a crowd's published poses overlapped by 8.6 mm).
         bool backedA = Backed(lane, a, time, n);
-        bool backedB = holdB || (!bStill && Backed(lane, b, timeB, -n));
+        bool backedB = holdB || Backed(lane, b, timeB, -n);
         if (bStill && backedA)
         {
             return false;

@@ -345,6 +345,8 @@ public sealed class BodyContactWorldTests
         // A pair search and the motion the bodies then follow used to disagree: a steep free flight turned otherwise when
         // cut into events than the search saw it uncut, and a body squashing against a body support was not searched
         // again when that body changed. The first overlap beyond 1e-4 m came at step 53 (0.56 mm; 11 cm at step 95).
+        // Then a body resolved at its own clock was freed from squashing into the wall the contact pushed it into, and
+        // its free pose jumped into a stopped neighbour (8.6 mm at step 35).
         CartoonWorld w = Crowd(1, 200);
         var bodies = new List<BodyId>();
         foreach (BodyId id in w.Bodies) bodies.Add(id);
@@ -365,7 +367,7 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md): in a dense crowd in a box under gravity, published poses still overlap (1.3 cm at worst over 120 steps, from step 85): a pair-contact push moves a body into a third")]
+    [Explicit("Open defect (docs/reliability.md): in a dense crowd in a box under gravity, published poses still overlap (5.4 mm at worst over 120 steps, at step 105; earlier overlaps were traced to a pair-contact push moving a body into a third)")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
         CartoonWorld w = Crowd(1, 200);
