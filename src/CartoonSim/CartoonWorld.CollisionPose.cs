@@ -297,6 +297,22 @@ public sealed partial class CartoonWorld
         // corner or an edge hold a body carried off it (along that plane, out of another pending surface): no collider is
         // there to hold it.
         bool primaryHolds = !SurfaceIsKinematic(_collision[i].Surface) && PrimaryUnder(i, time, pose);
+        if (!primaryHolds && !SurfaceIsKinematic(_collision[i].Surface)
+            && MinimalPush.Solve(normals[..count], depths[..count], planeLock, Vector3.Zero, out push))
+        {
+            // Clear of its primary box or hull (beyond the support reach) the body is not held by the primary's plane, but
+            // a push out of the pending planes that carries it back into that collider is: the collider is there (a ball
+            // 1.5 mm off a box's corner, pushed out of the corner plane of the box facing it, went 23 mm into the box it
+            // squashes against). Held, it is lifted out of the wedge between the two, as a body touching its primary is.
+            var pushed = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
+            if (!PrimaryUnder(i, time, pushed))
+            {
+                return push;
+            }
+
+            primaryHolds = true;
+        }
+
         if (primaryHolds)
         {
             normals[count] = primary;
