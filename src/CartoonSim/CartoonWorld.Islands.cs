@@ -692,6 +692,14 @@ public sealed partial class CartoonWorld
             }
 
             ref readonly BodyEvent e = ref _ownEvent[who];
+            if (_ownKind[who] == 0 && e.Kind != BodyEventKind.Stall && !(t < end))
+            {
+                // A predicted event at the step's very end waits for the next step, as a pair's does: applied now, its change
+                // of mode could move the body (a slide's pose, no longer stretched along the motion, 1.9 mm into a body it
+                // had just been pushed clear of) where no pair search has time left to look (seed 0000c3-Xy0Po).
+                continue;
+            }
+
             if (_ownKind[who] == 2 || e.Kind == BodyEventKind.Stall || _loopBudget[who]-- <= 0)
             {
                 StopInIsland(who);
