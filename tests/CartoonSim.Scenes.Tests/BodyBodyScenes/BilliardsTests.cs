@@ -41,7 +41,6 @@ public sealed class BilliardsTests
     }
 
     [Test]
-    [Explicit("core defect (docs/reliability.md): 8 of the 15 rack balls move more than 5 cm within 1.5 s. Not body support (no rack ball rests on another in the break). The break is one instant of stuck-pair contacts resolved one pair at a time, which carries the momentum along the rack's two edges to the corner balls (a Newton's cradle) and leaves inner balls still; the count swings between 8 and 10 with small changes of the event order (10, one ball at 5.03 cm, with only the table's share of tilted pushes removed)")]
     public void Break_SetsAtLeastTenRackBallsMoving_WithinASecondAndAHalf()
     {
         BodyPose[] start = _run.Poses[0], end = _run.Poses[^1];
@@ -93,7 +92,6 @@ public sealed class BilliardsTests
     }
 
     [Test]
-    [Explicit("core defect (docs/reliability.md): the apex ball, squeezed between the cue ball and two rack balls, is carried 8 cm up in one step at 0.2 s and bounces to 0.25 m")]
     public void Break_KeepsEveryBallOnTheTable_AtEveryStep()
     {
         Vector2 half = SceneLibrary.TableHalfSize;

@@ -347,35 +347,27 @@ public sealed class BodyContactWorldTests
         // again when that body changed. The first overlap beyond 1e-4 m came at step 53 (0.56 mm; 11 cm at step 95).
         // Then a body resolved at its own clock was freed from squashing into the wall the contact pushed it into, and
         // its free pose jumped into a stopped neighbour (8.6 mm at step 35).
-        CartoonWorld w = Crowd(1, 200);
-        var bodies = new List<BodyId>();
-        foreach (BodyId id in w.Bodies) bodies.Add(id);
-        for (int step = 0; step < 80; step++)
-        {
-            w.Step(1f / 60f);
-            for (int i = 0; i < bodies.Count; i++)
-            {
-                for (int j = i + 1; j < bodies.Count; j++)
-                {
-                    if ((w.GetMotion(bodies[i]).Center - w.GetMotion(bodies[j]).Center).Length() < 1f)
-                    {
-                        Assert.That(w.SignedDistance(bodies[i], bodies[j]), Is.GreaterThan(-1e-4f), $"{bodies[i]} and {bodies[j]} at step {step}");
-                    }
-                }
-            }
-        }
+        (float worst, string where) = DeepestCrowdOverlap(80);
+        Assert.That(worst, Is.GreaterThan(-1e-4f), where);
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md): in a dense crowd in a box under gravity, published poses still overlap (5.4 mm at worst over 120 steps, at step 105; earlier overlaps were traced to a pair-contact push moving a body into a third)")]
     public void Crowd_NeverPenetrates_BetweenBodies()
+    {
+        (float worst, string where) = DeepestCrowdOverlap(120);
+        // The deepest overlap of the whole run, with where it was.
+        Assert.That(worst, Is.GreaterThan(-1e-4f), where);
+    }
+
+    /// <summary>The deepest overlap of any two bodies (closer than 1 m) of the 200-body crowd over <paramref name="steps"/> steps, and where it was.</summary>
+    private static (float Worst, string Where) DeepestCrowdOverlap(int steps)
     {
         CartoonWorld w = Crowd(1, 200);
         var bodies = new List<BodyId>();
         foreach (BodyId id in w.Bodies) bodies.Add(id);
         float worst = 0f;
         string where = "";
-        for (int step = 0; step < 120; step++)
+        for (int step = 0; step < steps; step++)
         {
             w.Step(1f / 60f);
             for (int i = 0; i < bodies.Count; i++)
@@ -395,8 +387,7 @@ public sealed class BodyContactWorldTests
             }
         }
 
-        // The deepest overlap of the whole run, with where it was.
-        Assert.That(worst, Is.GreaterThan(-1e-4f), where);
+        return (worst, where);
     }
 
     [Test]
