@@ -509,13 +509,11 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Starts body <paramref name="i"/>'s collision against body <paramref name="other"/>: the plane through the contact
-    /// point moving with the pair's centre of mass. The impact event's speed is the pair's closing speed along the normal.
+    /// Builds body <paramref name="i"/>'s collision against a body surface (the plane moving with a pair, or a body
+    /// support) and puts it in collision mode; the caller sets its planned take-off velocity.
     /// </summary>
-    private void BeginBodyCollision(StepLane lane, int i, int other, double time, Double3 point, Vector3 n, Vector3 centerVelocity, Vector3 relative, Vector3 relativeOut, float closing)
+    private void BuildBodyCollision(int i, double time, Double3 point, Vector3 n, Surface surface, in SurfaceFrame frame, Vector3 relative, Vector3 relativeOut)
     {
-        Surface surface = BodySurface(other, point, centerVelocity, time);
-        SurfaceFrame frame = SurfaceFrameAt(surface, time);
         BuildCollision(i, time, point, n, surface, frame, relative, CollisionOutcome.TakeOff, relativeOut);
         // The impulse conserves momentum: no height correction may change the take-off speed.
         _collision[i].PlannedRise = float.PositiveInfinity;
@@ -524,6 +522,17 @@ public sealed partial class CartoonWorld
         b.Flags &= ~BodyFlags.HoldAxis;
         _lift[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;
+    }
+
+    /// <summary>
+    /// Starts body <paramref name="i"/>'s collision against body <paramref name="other"/>: the plane through the contact
+    /// point moving with the pair's centre of mass. The impact event's speed is the pair's closing speed along the normal.
+    /// </summary>
+    private void BeginBodyCollision(StepLane lane, int i, int other, double time, Double3 point, Vector3 n, Vector3 centerVelocity, Vector3 relative, Vector3 relativeOut, float closing)
+    {
+        Surface surface = BodySurface(other, point, centerVelocity, time);
+        SurfaceFrame frame = SurfaceFrameAt(surface, time);
+        BuildBodyCollision(i, time, point, n, surface, frame, relative, relativeOut);
         SetVelocityState(i, relativeOut + centerVelocity);
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, closing, Handle(other)));
     }

@@ -372,13 +372,7 @@ public sealed partial class CartoonWorld
         // by a body that squashes under it, and a plane that kept today's speed would run into it or away from it.
         Surface surface = BodySupportSurface(j, point, time);
         SurfaceFrame frame = SurfaceFrameAt(surface, time);
-        BuildCollision(i, time, point, n, surface, frame, relative, CollisionOutcome.TakeOff, relativeOut);
-        _collision[i].PlannedRise = float.PositiveInfinity;
-        ref BodyState b = ref _body[i];
-        b.Mode = BodyMode.Collision;
-        b.Flags &= ~BodyFlags.HoldAxis;
-        _lift[i].Active = false;
-        _clearUntil[i] = double.NegativeInfinity;
+        BuildBodyCollision(i, time, point, n, surface, frame, relative, relativeOut);
         SetVelocityState(i, frame.Rotate(_collision[i].Interpolation.VelocityOut) + frame.PointVelocity(Vector3.Zero));
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, closing, Handle(j)));
         return true;
