@@ -487,14 +487,44 @@ public sealed partial class CartoonWorld
 
         ColliderPoseAt(c, time, out _, out Quaternion orientation);
         Vector3 local = Vector3.Transform(n, Quaternion.Conjugate(orientation));
-        if (_deformation == DeformationMode.Planar)
-        {
-            // A planar contact normal is the in-plane part of the face normal.
-            local = Vector3.Normalize(local);
-        }
-
         const float Face = 0.99999f;
         ref readonly Shapes.ShapeDef shape = ref _colliderShape[c];
+        if (_deformation == DeformationMode.Planar)
+        {
+            // A planar body meets the collider's cross-section with its plane, and a planar contact normal is the in-plane
+            // part of the face normal: a side of the cross-section is where the plane cuts a face tilted out of it, or an
+            // edge between two such faces (a generated planar hull's sides all are: its apexes lie off the plane). It is a
+            // face when some face's in-plane normal is the contact normal.
+            if (shape.Kind == Shapes.ShapeKind.Box)
+            {
+                for (int axis = 0; axis < 3; axis++)
+                {
+                    Vector3 unit = axis == 0 ? Vector3.UnitX : axis == 1 ? Vector3.UnitY : Vector3.UnitZ;
+                    if (MathF.Abs(InPlaneCosine(Vector3.Transform(unit, orientation), n)) >= Face)
+                    {
+                        return true;
+                    }
+                }
+
+                return false;
+            }
+
+            if (shape.Hull is { } planarHull)
+            {
+                foreach (System.Numerics.Plane plane in planarHull.FacePlanes)
+                {
+                    if (InPlaneCosine(Vector3.Transform(plane.Normal, orientation), n) >= Face)
+                    {
+                        return true;
+                    }
+                }
+
+                return false;
+            }
+
+            return true;
+        }
+
         if (shape.Kind == Shapes.ShapeKind.Box)
         {
             return MathF.Max(MathF.Abs(local.X), MathF.Max(MathF.Abs(local.Y), MathF.Abs(local.Z))) >= Face;
@@ -515,6 +545,16 @@ public sealed partial class CartoonWorld
 
         // A curved collider (sphere, cylinder side) is smooth: its tangent plane is good for a slide's first moment.
         return true;
+    }
+
+    /// <summary>
+    /// The cosine between world normal <paramref name="normal"/>'s in-plane part (XY) and in-plane unit
+    /// <paramref name="n"/>; 0 for a normal along z (a face parallel to the plane has no side in it).
+    /// </summary>
+    private static float InPlaneCosine(Vector3 normal, Vector3 n)
+    {
+        float length = MathF.Sqrt(normal.X * normal.X + normal.Y * normal.Y);
+        return length > 1e-6f ? (normal.X * n.X + normal.Y * n.Y) / length : 0f;
     }
 
     /// <summary>A supporting surface farther than this from the body (m) does not hold it at the end of a collision.</summary>
