@@ -29,7 +29,7 @@ public sealed partial class CartoonWorld
         float sign = _sign[i];
         Quaternion turned = from;
         float turnedSign = sign;
-        Alignment.AlignForFreeStart(ref turned, ref turnedSign, VelocityOf(i), _gravity);
+        Alignment.AlignForStart(ref turned, ref turnedSign, VelocityOf(i), _gravity);
         float kept = FreeTurnKept(lane, i, time, from, turned);
         if (kept >= 1f)
         {

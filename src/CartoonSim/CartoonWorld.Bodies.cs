@@ -68,7 +68,7 @@ public sealed partial class CartoonWorld
         StartSegment(index, _time);
         Quaternion q = Quaternion.Normalize(def.Orientation);
         float sign = 1f;
-        Alignment.AlignForFreeStart(ref q, ref sign, def.Velocity, _gravity);
+        Alignment.AlignForStart(ref q, ref sign, def.Velocity, _gravity);
         SetOrientation(index, q);
         _sign[index] = sign;
         _stretch[index] = Stretch.FreeSpace(def.Velocity.Length(), def.Style);

@@ -492,15 +492,29 @@ public sealed partial class CartoonWorld
         if (_deformation == DeformationMode.Planar)
         {
             // A planar body meets the collider's cross-section with its plane, and a planar contact normal is the in-plane
-            // part of the face normal: a side of the cross-section is where the plane cuts a face tilted out of it, or an
-            // edge between two such faces (a generated planar hull's sides all are: its apexes lie off the plane). It is a
-            // face when some face's in-plane normal is the contact normal.
+            // part of the face normal: a side of the cross-section is where the plane cuts a face, often one tilted out of
+            // it (a generated planar hull's sides all are edges between two such faces: its apexes lie off the plane). The
+            // contact is on a side when a face with that in-plane normal crosses the plane in a segment through the
+            // contact point; a face that only touches the plane at a vertex makes no side there.
+            Quaternion reference = surface.ColliderOrientation;
+            Quaternion toLocal = Quaternion.Conjugate(reference);
+            Vector3 planeNormal = Vector3.Transform(Vector3.UnitZ, toLocal);
+            Vector3 anchor = Vector3.Transform((surface.Anchor - surface.ColliderPosition).ToVector3(), toLocal);
             if (shape.Kind == Shapes.ShapeKind.Box)
             {
-                for (int axis = 0; axis < 3; axis++)
+                Vector3 h = shape.HalfExtents;
+                for (int face = 0; face < 6; face++)
                 {
-                    Vector3 unit = axis == 0 ? Vector3.UnitX : axis == 1 ? Vector3.UnitY : Vector3.UnitZ;
-                    if (MathF.Abs(InPlaneCosine(Vector3.Transform(unit, orientation), n)) >= Face)
+                    int axis = face >> 1;
+                    float side = (face & 1) == 0 ? 1f : -1f;
+                    Vector3 u = axis == 0 ? Vector3.UnitY : Vector3.UnitX;
+                    Vector3 w = axis == 2 ? Vector3.UnitY : Vector3.UnitZ;
+                    Vector3 normal = side * (axis == 0 ? Vector3.UnitX : axis == 1 ? Vector3.UnitY : Vector3.UnitZ);
+                    Vector3 centre = normal * Component(h, axis);
+                    Vector3 du = u * Component(h, axis == 0 ? 1 : 0);
+                    Vector3 dw = w * Component(h, axis == 2 ? 1 : 2);
+                    if (SideThrough(centre - du - dw, centre + du - dw, centre + du + dw, normal, local, planeNormal, anchor) ||
+                        SideThrough(centre - du - dw, centre + du + dw, centre - du + dw, normal, local, planeNormal, anchor))
                     {
                         return true;
                     }
@@ -511,9 +525,13 @@ public sealed partial class CartoonWorld
 
             if (shape.Hull is { } planarHull)
             {
-                foreach (System.Numerics.Plane plane in planarHull.FacePlanes)
+                ReadOnlySpan<Vector3> vertices = planarHull.Vertices;
+                ReadOnlySpan<int> triangles = planarHull.TriangleIndices;
+                for (int t = 0; t + 2 < triangles.Length; t += 3)
                 {
-                    if (InPlaneCosine(Vector3.Transform(plane.Normal, orientation), n) >= Face)
+                    Vector3 v0 = vertices[triangles[t]], v1 = vertices[triangles[t + 1]], v2 = vertices[triangles[t + 2]];
+                    Vector3 normal = Vector3.Cross(v1 - v0, v2 - v0);
+                    if (SideThrough(v0, v1, v2, normal, local, planeNormal, anchor))
                     {
                         return true;
                     }
@@ -547,14 +565,59 @@ public sealed partial class CartoonWorld
         return true;
     }
 
+    private static float Component(Vector3 v, int axis) => axis == 0 ? v.X : axis == 1 ? v.Y : v.Z;
+
     /// <summary>
-    /// The cosine between world normal <paramref name="normal"/>'s in-plane part (XY) and in-plane unit
-    /// <paramref name="n"/>; 0 for a normal along z (a face parallel to the plane has no side in it).
+    /// True when triangle (<paramref name="v0"/>, <paramref name="v1"/>, <paramref name="v2"/>) of a collider (its local
+    /// frame; <paramref name="normal"/> its outward normal, any length) makes a side of the collider's cross-section with
+    /// the plane through <paramref name="anchor"/> normal to unit <paramref name="planeNormal"/>, at the anchor, facing
+    /// unit <paramref name="contactNormal"/> (in that plane): the triangle's normal, less its part along the plane normal,
+    /// is the contact normal, and the triangle crosses the plane in a segment (longer than the contact tolerance) that
+    /// passes within the contact tolerance of the anchor.
     /// </summary>
-    private static float InPlaneCosine(Vector3 normal, Vector3 n)
+    private static bool SideThrough(Vector3 v0, Vector3 v1, Vector3 v2, Vector3 normal, Vector3 contactNormal, Vector3 planeNormal, Vector3 anchor)
     {
-        float length = MathF.Sqrt(normal.X * normal.X + normal.Y * normal.Y);
-        return length > 1e-6f ? (normal.X * n.X + normal.Y * n.Y) / length : 0f;
+        const float Face = 0.99999f;
+        Vector3 inPlane = normal - Vector3.Dot(normal, planeNormal) * planeNormal;
+        float length = inPlane.Length();
+        if (!(length > 1e-6f * normal.Length()) || Vector3.Dot(inPlane, contactNormal) < Face * length)
+        {
+            return false;
+        }
+
+        // The triangle's crossing of the plane: where its edges change side (heights above the plane through the anchor).
+        float h0 = Vector3.Dot(v0 - anchor, planeNormal), h1 = Vector3.Dot(v1 - anchor, planeNormal), h2 = Vector3.Dot(v2 - anchor, planeNormal);
+        Vector3 tangent = Vector3.Normalize(Vector3.Cross(planeNormal, contactNormal));
+        float lo = float.PositiveInfinity, hi = float.NegativeInfinity;
+        float across = float.PositiveInfinity;
+        Cross(v0, h0, v1, h1, anchor, tangent, contactNormal, ref lo, ref hi, ref across);
+        Cross(v1, h1, v2, h2, anchor, tangent, contactNormal, ref lo, ref hi, ref across);
+        Cross(v2, h2, v0, h0, anchor, tangent, contactNormal, ref lo, ref hi, ref across);
+        const float Reach = 10f * ContactTolerance;
+        return hi - lo > ContactTolerance && lo <= Reach && hi >= -Reach && across <= Reach;
+    }
+
+    /// <summary>Widens [<paramref name="lo"/>, <paramref name="hi"/>] (along <paramref name="tangent"/>, from the anchor) by where edge a–b meets the plane.</summary>
+    private static void Cross(Vector3 a, float ha, Vector3 b, float hb, Vector3 anchor, Vector3 tangent, Vector3 normal, ref float lo, ref float hi, ref float across)
+    {
+        if ((ha > 0f && hb > 0f) || (ha < 0f && hb < 0f))
+        {
+            return;
+        }
+
+        float f = ha == hb ? 0f : ha / (ha - hb);
+        Vector3 p = a + f * (b - a) - anchor;
+        float along = Vector3.Dot(p, tangent);
+        lo = MathF.Min(lo, along);
+        hi = MathF.Max(hi, along);
+        across = MathF.Min(across, MathF.Abs(Vector3.Dot(p, normal)));
+        if (ha == 0f && hb == 0f)
+        {
+            // The edge lies in the plane: both its ends are on the crossing.
+            float end = Vector3.Dot(b - anchor, tangent);
+            lo = MathF.Min(lo, end);
+            hi = MathF.Max(hi, end);
+        }
     }
 
     /// <summary>A supporting surface farther than this from the body (m) does not hold it at the end of a collision.</summary>

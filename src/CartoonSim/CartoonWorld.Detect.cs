@@ -3,6 +3,7 @@ using System.Numerics;
 using CartoonSim.Collision;
 using CartoonSim.Colliders;
 using CartoonSim.Geometry;
+using CartoonSim.Model;
 using CartoonSim.World;
 
 namespace CartoonSim;
@@ -364,7 +365,7 @@ public sealed partial class CartoonWorld
         bool settled = false;
         for (int pass = 0; pass < MaxDepenetrationPasses; pass++)
         {
-            var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+            var pose = new TrajectoryPose { Center = CenterOf(i), Local = FreeStartLocal(i) };
             int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(ContactTolerance));
             bool moved = false;
             for (int k = 0; k < candidates; k++)
@@ -401,7 +402,7 @@ public sealed partial class CartoonWorld
             }
         }
 
-        if (!settled && OverlapsCollider(lane, i, new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) }))
+        if (!settled && OverlapsCollider(lane, i, new TrajectoryPose { Center = CenterOf(i), Local = FreeStartLocal(i) }))
         {
             // The pushes cancel (out of one collider into another and back): the shortest push along one direction that
             // clears them all, from where the game put the body. Where none exists it stays as the passes left it.
@@ -410,6 +411,37 @@ public sealed partial class CartoonWorld
 
         RebaseFree(i, _time);
     }
+
+    /// <summary>
+    /// Body <paramref name="i"/>'s pose about its centre as its free flight starts: the stored pose with the path rule
+    /// applied at local time 0 (<see cref="FreeTrajectory.PoseAt"/>). They differ on a steep path started within a
+    /// quarter of its window of the apex, where the axis snaps onto the full window's lean at once (65° for a body thrown
+    /// at 0.39 m/s across and 0.14 m/s up): the push out of colliders must clear the pose the body flies in, not the
+    /// one it was aligned in (soak duugWRrmy3D1: cleared in the one, it flew 3.7 cm inside a hull in the other).
+    /// </summary>
+    private Affine FreeStartLocal(int i)
+    {
+        if (_body[i].Mode != BodyMode.FreeSpace || (_body[i].Flags & BodyFlags.HoldAxis) != 0)
+        {
+            return LocalPoseOf(i);
+        }
+
+        Quaternion stored = OrientationOf(i);
+        Quaternion q = stored;
+        float sign = _sign[i];
+        Vector3 v = VelocityOf(i);
+        Alignment.AlignAlongPath(ref q, ref sign, v, v, _gravity);
+        // Elsewhere the rule re-aligns an aligned axis to within round-off: the stored pose, bit for bit.
+        if (!(Vector3.Dot(Alignment.PrincipalAxis(q), Alignment.PrincipalAxis(stored)) < StartSnapCosine))
+        {
+            return LocalPoseOf(i);
+        }
+
+        return Affine.FromRotationScale(q, Stretch.Scale(_stretch[i], _deformation), Vector3.Zero);
+    }
+
+    /// <summary>Below this cosine between the axes (0.1°) the free start pose is a snap of the axis, not round-off.</summary>
+    private const float StartSnapCosine = 0.9999985f;
 
     /// <summary>World bounds of body <paramref name="i"/> at <paramref name="pose"/> (rounded outward).</summary>
     private Aabb LocalBounds(int i, in TrajectoryPose pose)

@@ -48,7 +48,7 @@ public sealed partial class CartoonWorld
     {
         bool planar = _deformation == DeformationMode.Planar;
         int directions = planar ? PlacementPlaneDirections : PlacementSphereDirections;
-        Affine local = LocalPoseOf(i);
+        Affine local = FreeStartLocal(i);
         float best = float.PositiveInfinity;
         Vector3 bestDirection = Vector3.Zero;
         for (int k = 0; k < directions; k++)

@@ -373,7 +373,10 @@ public sealed partial class CartoonWorld
         LeaveFiniteSurface(i, creaseCollider, t, ref horizon, ref e);
         LeaveFiniteSurface(i, supportCollider, t, ref horizon, ref e);
 
-        if (_colliderCount <= 1 || !(horizon > 0.0))
+        // Nothing to search when every collider is the support or the crease surface: a slide on a body (or a frame)
+        // searches even a world's only collider.
+        int skipped = (supportCollider >= 0 ? 1 : 0) + (creaseCollider >= 0 && creaseCollider != supportCollider ? 1 : 0);
+        if (_colliderCount <= skipped || !(horizon > 0.0))
         {
             return;
         }

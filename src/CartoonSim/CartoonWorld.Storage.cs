@@ -189,7 +189,7 @@ public sealed partial class CartoonWorld
     {
         Quaternion q = OrientationOf(i);
         float sign = _sign[i];
-        Alignment.AlignForFreeStart(ref q, ref sign, VelocityOf(i), _gravity);
+        Alignment.AlignForStart(ref q, ref sign, VelocityOf(i), _gravity);
         SetOrientation(i, q);
         _sign[i] = sign;
         _body[i].Flags &= ~BodyFlags.HoldAxis;

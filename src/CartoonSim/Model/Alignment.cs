@@ -229,31 +229,6 @@ internal static class Alignment
     }
 
     /// <summary>
-    /// Aligns a body that starts a free-flight segment: <see cref="AlignForStart"/>, then the path rule at the segment's
-    /// start (<see cref="AlignAlongPath"/> from the velocity to itself), which is the pose the free trajectory gives at
-    /// local time 0. They differ only on a steep path started within a quarter of its window of the apex, where the
-    /// axis aligned with the velocity shows no usable window and the path rule snaps it onto the full window's lean
-    /// (<see cref="SteepWindowFrom"/>): taken here, the stored orientation is that pose, so the push out of colliders,
-    /// the turn check and the search all see the pose the body is drawn in.
-    /// </summary>
-    public static void AlignForFreeStart(ref Quaternion orientation, ref float forwardSign, Vector3 velocity, Vector3 gravity)
-    {
-        AlignForStart(ref orientation, ref forwardSign, velocity, gravity);
-        Quaternion path = orientation;
-        float pathSign = forwardSign;
-        AlignAlongPath(ref path, ref pathSign, velocity, velocity, gravity);
-        // Elsewhere the path rule re-aligns an aligned axis to within round-off: keep the start orientation bit for bit.
-        if (Vector3.Dot(PrincipalAxis(path), PrincipalAxis(orientation)) < SnapCosine)
-        {
-            orientation = path;
-            forwardSign = pathSign;
-        }
-    }
-
-    /// <summary>Below this cosine between the axes (about 0.1 degree) the path rule's start pose is a snap, not round-off.</summary>
-    private const float SnapCosine = 0.999998f;
-
-    /// <summary>
     /// The minimal rotation taking unit <paramref name="from"/> to unit <paramref name="to"/>, given their dot
     /// product (must be &gt;= 0 here, so the half-vector form never degenerates).
     /// </summary>

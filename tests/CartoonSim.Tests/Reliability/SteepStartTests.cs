@@ -9,15 +9,14 @@ namespace CartoonSim.Tests.Reliability;
 /// <summary>
 /// Soak world <c>duugWRrmy3D1</c>: a body created on a steep path near its apex (speed across gravity 0.39 m/s, 0.14 m/s
 /// up) was stored with its axis along its velocity, but its free flight leans it almost upright from its first instant
-/// (docs/model.md, steep paths): the push out of colliders and the turn check saw the first pose, the search the second,
-/// and the body collided 3.7 cm inside a hull. The stored start pose is now the one it flies in.
+/// (docs/model.md, steep paths): the push out of colliders saw the first pose, the search the second, and the body
+/// collided 3.7 cm inside a hull. The push now clears the pose the body flies in.
 /// </summary>
 public class SteepStartTests
 {
     // Gravity 10 m/s² down, velocity (0.39, 0.14): the steep window is W = sqrt(0.39 · 10 / 2π) = 0.78784 m/s, and
     // 0.14 m/s is under W / 4, so the axis leans onto down · along + across · (0.14 / W)² = (0.39 · 0.031577, 0.14)
-    // = (0.012315, 0.14): atan2(0.14, 0.012315) = 84.973° from +x (the velocity itself is at 19.747°).
-    private const double LeanDegrees = 84.973;
+    // = (0.012315, 0.14): atan2(0.14, 0.012315) = 84.973° from +x at once (the velocity itself is at 19.747°).
 
     private static readonly Vector3 Gravity = new(0f, -10f, 0f);
     private static readonly Vector3 Velocity = new(0.39f, 0.14f, 0f);
@@ -31,8 +30,10 @@ public class SteepStartTests
     }
 
     [Test]
-    public void CreatedBody_StartsLeaningAsItFlies_WhenItsSteepPathStartsNearTheApex()
+    public void FreeFlight_LeansOntoTheFullWindow_WhenItsSteepPathStartsNearTheApex()
     {
+        // The rule the push must follow (no colliders): 0.1 ms after creation the speed up is 0.139 m/s, and the lean
+        // (0.39 · (0.139 / W)², 0.139) = (0.012140, 0.139) is at 85.0088° from +x.
         var world = new CartoonWorld(new WorldDef { Gravity = Gravity, Deformation = DeformationMode.Planar });
         BodyId body = world.CreateBody(new BodyDef
         {
@@ -41,14 +42,9 @@ public class SteepStartTests
             Style = CartoonStyle.Figure1,
         });
 
-        double created = AxisDegrees(world, body);
         world.Step(1e-4f);
-        double flown = AxisDegrees(world, body);
 
-        Assert.That(created, Is.EqualTo(LeanDegrees).Within(0.005), "the created pose");
-        // 0.1 ms later the speed up is 0.139 m/s: the lean (0.39 · (0.139 / W)², 0.139) = (0.012140, 0.139) is at
-        // 85.0088° (it turns at 2π rad/s there, 0.036° in 0.1 ms): continuous from the created pose.
-        Assert.That(flown, Is.EqualTo(85.0088).Within(0.005), "the pose 0.1 ms later");
+        Assert.That(AxisDegrees(world, body), Is.EqualTo(85.0088).Within(0.005));
     }
 
     [Test]
