@@ -268,6 +268,17 @@ public sealed partial class CartoonWorld
         Vector3 facePoint = colliderCenter + Vector3.Transform(face * offset, orientation);
         Vector3 deepest = ShapeSupport.SupportPatchWorld(_shape[i], bodyLocal, -faceNormal);
         float d = Vector3.Dot(deepest - facePoint, faceNormal);
+        // The separation along any direction is at most the distance, and along the closest face's normal it is the
+        // distance (GJK's brackets it from above to its tolerance). Clearly less, the closest point lies on the face's
+        // plane but off the face: on an edge to a face within 0.8° of it (a thin double pyramid's side in a planar world,
+        // two faces tilted 0.57° out of the plane), where the body's extent along the tilt read as a penetration (a rod
+        // 3e-5 m clear of such an edge was measured 2.7e-4 m inside, soak 6wqJFTfa2u51). GJK's own result stands there.
+        float slack = 1e-4f * distance + 1e-6f * (_colliders[c].BoundingRadius + _body[i].BoundingRadius * MathF.Max(1f, _body[i].Style.MaxStretch));
+        if (d < distance - slack)
+        {
+            return;
+        }
+
         normal = faceNormal;
         distance = d;
         onCollider = deepest - d * faceNormal;

@@ -95,4 +95,35 @@ public class PlanarHullSideTests
         Assert.That(pyramidHeight, Is.EqualTo(prismHeight).Within(1e-4), "centre height at take-off");
         Assert.That(pyramid, Is.EqualTo(prism).Within(1e-3), "energy after the bounce");
     }
+
+    // Soak world 6wqJFTfa2u51: a double pyramid 2 cm wide and 1.2 m tall (in-plane vertices (±a, 0), (0, ±b) with
+    // a = 0.01, b = 0.6, apexes at z = ±1). Its faces beside an in-plane side tilt out of the plane by
+    // asin(ab / sqrt(b² + a² + a²b²)) = asin(0.0099986) = 0.573°, within the 0.81° at which a contact snaps onto a face's
+    // exact normal. A box face parallel to the side, 1e-4 m from it, was measured along the tilted face normal, where the
+    // box's 0.05 m half depth counts: 1e-4 - 0.05 · 0.0099986 = -4.0e-4 m, a penetration of a body that is clear.
+    [Test]
+    public void BoxBesideADoublePyramidsSide_IsMeasuredAtItsGap_WhenTheSidesFacesTiltBelowTheSnapAngle()
+    {
+        const float a = 0.01f, b = 0.6f, gap = 1e-4f;
+        var world = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, Deformation = DeformationMode.Planar });
+        ColliderId hull = world.AddCollider(ColliderDef.ConvexHull(
+            new[] { new Vector3(a, 0f, 0f), new Vector3(-a, 0f, 0f), new Vector3(0f, b, 0f), new Vector3(0f, -b, 0f), new Vector3(0f, 0f, 1f), new Vector3(0f, 0f, -1f) },
+            Vector3.Zero,
+            Quaternion.Identity));
+        // The lower right side runs from (a, 0) to (0, -b): outward normal (b, -a) / |(b, -a)|, midpoint (a / 2, -b / 2).
+        Vector3 n = Vector3.Normalize(new Vector3(b, -a, 0f));
+        Vector3 center = new Vector3(a / 2f, -b / 2f, 0f) + (gap + 0.3f) * n;
+        BodyId box = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Box(new Vector3(0.3f, 0.05f, 0.05f)),
+            Position = center,
+            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.Atan2(n.Y, n.X)),
+            Style = CartoonStyle.Figure1,
+        });
+
+        float d = world.SignedDistance(box, hull, out Vector3 normal);
+
+        Assert.That(d, Is.EqualTo(gap).Within(2e-6), "the box's distance from the hull (its gap)");
+        Assert.That(Vector3.Dot(normal, n), Is.GreaterThan(0.99999f), "the normal: the side's in-plane normal");
+    }
 }
