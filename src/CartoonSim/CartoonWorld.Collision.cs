@@ -573,7 +573,8 @@ public sealed partial class CartoonWorld
     /// the plane through <paramref name="anchor"/> normal to unit <paramref name="planeNormal"/>, at the anchor, facing
     /// unit <paramref name="contactNormal"/> (in that plane): the triangle's normal, less its part along the plane normal,
     /// is the contact normal, and the triangle crosses the plane in a segment (longer than the contact tolerance) that
-    /// passes within the contact tolerance of the anchor.
+    /// passes within ten contact tolerances of the anchor (the contact point lies in the contact skin, and on a face's
+    /// end at a corner of the cross-section).
     /// </summary>
     private static bool SideThrough(Vector3 v0, Vector3 v1, Vector3 v2, Vector3 normal, Vector3 contactNormal, Vector3 planeNormal, Vector3 anchor)
     {
