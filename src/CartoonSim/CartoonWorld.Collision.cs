@@ -487,14 +487,62 @@ public sealed partial class CartoonWorld
 
         ColliderPoseAt(c, time, out _, out Quaternion orientation);
         Vector3 local = Vector3.Transform(n, Quaternion.Conjugate(orientation));
-        if (_deformation == DeformationMode.Planar)
-        {
-            // A planar contact normal is the in-plane part of the face normal.
-            local = Vector3.Normalize(local);
-        }
-
         const float Face = 0.99999f;
         ref readonly Shapes.ShapeDef shape = ref _colliderShape[c];
+        if (_deformation == DeformationMode.Planar)
+        {
+            // A planar body meets the collider's cross-section with its plane, and a planar contact normal is the in-plane
+            // part of the face normal: a side of the cross-section is where the plane cuts a face, often one tilted out of
+            // it (a generated planar hull's sides all are edges between two such faces: its apexes lie off the plane). The
+            // contact is on a side when a face with that in-plane normal crosses the plane in a segment through the
+            // contact point; a face that only touches the plane at a vertex makes no side there.
+            Quaternion reference = surface.ColliderOrientation;
+            Quaternion toLocal = Quaternion.Conjugate(reference);
+            Vector3 planeNormal = Vector3.Transform(Vector3.UnitZ, toLocal);
+            Vector3 anchor = Vector3.Transform((surface.Anchor - surface.ColliderPosition).ToVector3(), toLocal);
+            if (shape.Kind == Shapes.ShapeKind.Box)
+            {
+                Vector3 h = shape.HalfExtents;
+                for (int face = 0; face < 6; face++)
+                {
+                    int axis = face >> 1;
+                    float side = (face & 1) == 0 ? 1f : -1f;
+                    Vector3 u = axis == 0 ? Vector3.UnitY : Vector3.UnitX;
+                    Vector3 w = axis == 2 ? Vector3.UnitY : Vector3.UnitZ;
+                    Vector3 normal = side * (axis == 0 ? Vector3.UnitX : axis == 1 ? Vector3.UnitY : Vector3.UnitZ);
+                    Vector3 centre = normal * Component(h, axis);
+                    Vector3 du = u * Component(h, axis == 0 ? 1 : 0);
+                    Vector3 dw = w * Component(h, axis == 2 ? 1 : 2);
+                    if (SideThrough(centre - du - dw, centre + du - dw, centre + du + dw, normal, local, planeNormal, anchor) ||
+                        SideThrough(centre - du - dw, centre + du + dw, centre - du + dw, normal, local, planeNormal, anchor))
+                    {
+                        return true;
+                    }
+                }
+
+                return false;
+            }
+
+            if (shape.Hull is { } planarHull)
+            {
+                ReadOnlySpan<Vector3> vertices = planarHull.Vertices;
+                ReadOnlySpan<int> triangles = planarHull.TriangleIndices;
+                for (int t = 0; t + 2 < triangles.Length; t += 3)
+                {
+                    Vector3 v0 = vertices[triangles[t]], v1 = vertices[triangles[t + 1]], v2 = vertices[triangles[t + 2]];
+                    Vector3 normal = Vector3.Cross(v1 - v0, v2 - v0);
+                    if (SideThrough(v0, v1, v2, normal, local, planeNormal, anchor))
+                    {
+                        return true;
+                    }
+                }
+
+                return false;
+            }
+
+            return true;
+        }
+
         if (shape.Kind == Shapes.ShapeKind.Box)
         {
             return MathF.Max(MathF.Abs(local.X), MathF.Max(MathF.Abs(local.Y), MathF.Abs(local.Z))) >= Face;
@@ -515,6 +563,62 @@ public sealed partial class CartoonWorld
 
         // A curved collider (sphere, cylinder side) is smooth: its tangent plane is good for a slide's first moment.
         return true;
+    }
+
+    private static float Component(Vector3 v, int axis) => axis == 0 ? v.X : axis == 1 ? v.Y : v.Z;
+
+    /// <summary>
+    /// True when triangle (<paramref name="v0"/>, <paramref name="v1"/>, <paramref name="v2"/>) of a collider (its local
+    /// frame; <paramref name="normal"/> its outward normal, any length) makes a side of the collider's cross-section with
+    /// the plane through <paramref name="anchor"/> normal to unit <paramref name="planeNormal"/>, at the anchor, facing
+    /// unit <paramref name="contactNormal"/> (in that plane): the triangle's normal, less its part along the plane normal,
+    /// is the contact normal, and the triangle crosses the plane in a segment (longer than the contact tolerance) that
+    /// passes within ten contact tolerances of the anchor (the contact point lies in the contact skin, and on a face's
+    /// end at a corner of the cross-section).
+    /// </summary>
+    private static bool SideThrough(Vector3 v0, Vector3 v1, Vector3 v2, Vector3 normal, Vector3 contactNormal, Vector3 planeNormal, Vector3 anchor)
+    {
+        const float Face = 0.99999f;
+        Vector3 inPlane = normal - Vector3.Dot(normal, planeNormal) * planeNormal;
+        float length = inPlane.Length();
+        if (!(length > 1e-6f * normal.Length()) || Vector3.Dot(inPlane, contactNormal) < Face * length)
+        {
+            return false;
+        }
+
+        // The triangle's crossing of the plane: where its edges change side (heights above the plane through the anchor).
+        float h0 = Vector3.Dot(v0 - anchor, planeNormal), h1 = Vector3.Dot(v1 - anchor, planeNormal), h2 = Vector3.Dot(v2 - anchor, planeNormal);
+        Vector3 tangent = Vector3.Normalize(Vector3.Cross(planeNormal, contactNormal));
+        float lo = float.PositiveInfinity, hi = float.NegativeInfinity;
+        float across = float.PositiveInfinity;
+        Cross(v0, h0, v1, h1, anchor, tangent, contactNormal, ref lo, ref hi, ref across);
+        Cross(v1, h1, v2, h2, anchor, tangent, contactNormal, ref lo, ref hi, ref across);
+        Cross(v2, h2, v0, h0, anchor, tangent, contactNormal, ref lo, ref hi, ref across);
+        const float Reach = 10f * ContactTolerance;
+        return hi - lo > ContactTolerance && lo <= Reach && hi >= -Reach && across <= Reach;
+    }
+
+    /// <summary>Widens [<paramref name="lo"/>, <paramref name="hi"/>] (along <paramref name="tangent"/>, from the anchor) by where edge a–b meets the plane.</summary>
+    private static void Cross(Vector3 a, float ha, Vector3 b, float hb, Vector3 anchor, Vector3 tangent, Vector3 normal, ref float lo, ref float hi, ref float across)
+    {
+        if ((ha > 0f && hb > 0f) || (ha < 0f && hb < 0f))
+        {
+            return;
+        }
+
+        float f = ha == hb ? 0f : ha / (ha - hb);
+        Vector3 p = a + f * (b - a) - anchor;
+        float along = Vector3.Dot(p, tangent);
+        lo = MathF.Min(lo, along);
+        hi = MathF.Max(hi, along);
+        across = MathF.Min(across, MathF.Abs(Vector3.Dot(p, normal)));
+        if (ha == 0f && hb == 0f)
+        {
+            // The edge lies in the plane: both its ends are on the crossing.
+            float end = Vector3.Dot(b - anchor, tangent);
+            lo = MathF.Min(lo, end);
+            hi = MathF.Max(hi, end);
+        }
     }
 
     /// <summary>A supporting surface farther than this from the body (m) does not hold it at the end of a collision.</summary>
