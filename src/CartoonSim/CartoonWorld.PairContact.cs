@@ -161,7 +161,13 @@ public sealed partial class CartoonWorld
                 pair = new BodyPair { World = this, BodyA = a, BodyB = b, A = MakeBodyPath(a, time, false), B = MakeBodyPath(b, timeB, bStill) };
             }
 
-            float opening = pair.ApproachRate(m, 0.0);
+            // The shapes' part of the opening is a forward difference: a pose that jumps within its 1e-4 s reads as a
+            // closing of any speed, which no velocity should be given to outrun. The pair's motion bound (centres
+            // exactly, the shapes' turn and stretch bounded as the time-of-impact search bounds them) is the fastest it
+            // can close by motion: counted no faster, the pass adds at most that bound plus the push floor. (The
+            // motion bound misses the snap upright of a steep path that starts exactly at its apex, so that jump still
+            // reads in full: docs/reliability.md, the ball pit.)
+            float opening = MathF.Max(pair.ApproachRate(m, 0.0), -pair.MaxApproach(m, 0.0, OpeningWindow) / (float)OpeningWindow);
             if (!(opening < MinPushSpeed))
             {
                 if (!moved)
@@ -199,6 +205,9 @@ public sealed partial class CartoonWorld
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(b), default, timeB, point.ToVector3(), -n, closing, Handle(a)));
         return true;
     }
+
+    /// <summary>The interval (s) of the forward difference in <see cref="BodyPair.ApproachRate"/>, over which the pair contact bounds the opening it reads.</summary>
+    private const double OpeningWindow = 1e-4;
 
     /// <summary>
     /// Free body <paramref name="i"/> (its state at <paramref name="time"/>) is pushed out of any collider its pose

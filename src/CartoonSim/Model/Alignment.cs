@@ -150,6 +150,9 @@ internal static class Alignment
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     internal static float SteepWindow(float across, float gravity) => MathF.Sqrt(across * gravity / MaxApexTurnRate);
 
+    /// <summary>Lean (tangent from the vertical) up to which a start axis counts as upright: about ten times the float round-off of a unit axis's components.</summary>
+    internal const float AxisRoundOff = 1e-6f;
+
     /// <summary>Narrowest start window, as a fraction of <see cref="SteepWindow"/>: the lean turns at most 1/0.25² = 16 times <see cref="MaxApexTurnRate"/>.</summary>
     internal const float MinStartWindow = 0.25f;
 
@@ -178,7 +181,11 @@ internal static class Alignment
         Vector3 axis = PrincipalAxis(orientation);
         float axisAlong = MathF.Abs(Vector3.Dot(axis, down));
         float axisAcross = (axis - Vector3.Dot(axis, down) * down).Length();
-        float w2 = axisAcross > 0f ? across * u0 * axisAlong / axisAcross : window * window;
+        // A lean within round-off of upright (a unit axis's components carry ~1e-7) shows no window: the axis is upright,
+        // as the full window's lean is this near the apex. Read as a lean, a start 1.5e-8 m/s from the apex with an axis
+        // 1.2e-7 off upright showed a window a third of the full one, which turned the axis at 78 rad/s (12 times
+        // MaxApexTurnRate) on round-off alone, and the pair contact's opening rate read that as 15 m/s.
+        float w2 = axisAcross > AxisRoundOff * axisAlong ? across * u0 * axisAlong / axisAcross : window * window;
         float shown = MathF.Min(window, MathF.Max(u0, MathF.Sqrt(w2)));
         if (u0 < MinStartWindow * window && !(shown >= MinStartWindow * window))
         {
