@@ -72,7 +72,7 @@ public sealed class BallPitTests
     }
 
     [Test]
-    [Explicit("core defect (docs/reliability.md): bodies gain speed without a fast impact as the second layer lands (body 48 from 37 to 158 m/s at 0.74 s); bodies 25 and 32 overlap by 17 cm at 0.78 s")]
+    [Explicit("core defect (docs/reliability.md): the pair contact's opening pass reads a steep path's snap upright at its apex as hundreds of m/s and adds it to the velocities; bodies 14 and 43 overlap by 7.1 cm at 1.63 s")]
     public void Pour_NeverOverlapsTwoBodiesByMoreThanATenthOfAMillimetre_AtAnyStep()
     {
         (double depth, double time, int a, int b) = _run.DeepestOverlap;
@@ -81,7 +81,7 @@ public sealed class BallPitTests
     }
 
     [Test]
-    [Explicit("core defect (docs/reliability.md): bodies gain speed without a fast impact as the second layer lands; at 2.5 s body 0 is 0.8 km out of the box")]
+    [Explicit("core defect (docs/reliability.md): the pair contact's opening pass reads a steep path's snap upright at its apex as hundreds of m/s and adds it to the velocities; at 2.5 s 52 of 72 bodies are out of the box")]
     public void Pour_KeepsEveryBodyInTheBox_OnceItHasLanded()
     {
         BodyPose[] end = _run.Poses[^1];
