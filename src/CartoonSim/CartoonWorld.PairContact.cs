@@ -164,9 +164,9 @@ public sealed partial class CartoonWorld
             // The shapes' part of the opening is a forward difference: a pose that jumps within its 1e-4 s reads as a
             // closing of any speed, which no velocity should be given to outrun. The pair's motion bound (centres
             // exactly, the shapes' turn and stretch bounded as the time-of-impact search bounds them) is the fastest it
-            // can close by motion: counted no faster, the pass adds at most that bound plus the push floor. (The
-            // motion bound misses the snap upright of a steep path that starts exactly at its apex, so that jump still
-            // reads in full: docs/reliability.md, the ball pit.)
+            // can close by motion: counted no faster, the pass adds at most that bound plus the push floor. (Over the
+            // first 1e-4 s the bound counts the axis's whole turn onto a new velocity, so it is loose, and it misses the
+            // snap upright of a steep path that starts exactly at its apex: docs/reliability.md, the ball pit.)
             float opening = MathF.Max(pair.ApproachRate(m, 0.0), -pair.MaxApproach(m, 0.0, OpeningWindow) / (float)OpeningWindow);
             if (!(opening < MinPushSpeed))
             {
