@@ -31,7 +31,9 @@ public sealed partial class CartoonWorld
     private void CutSlotTurn(StepLane lane, int i, double time, Vector3 n)
     {
         ref CollisionState c = ref _collision[i];
-        if (c.Straight || _colliderCount <= 1)
+        int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
+        // Nothing to check when the primary is the world's only collider; a collision on a body checks even that one.
+        if (c.Straight || _colliderCount <= (primary >= 0 ? 1 : 0))
         {
             return;
         }
@@ -49,7 +51,6 @@ public sealed partial class CartoonWorld
         Vector3 p = center.ToVector3();
         float extent = reach + travel + 4f * ContactTolerance + BoundsSlack(p);
         int candidates = GatherCandidates(lane, new Aabb(p - new Vector3(extent), p + new Vector3(extent)));
-        int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
         float squash = c.SquashTurnAngle, stretch = c.StretchTurnAngle;
         float kept = 1f;
         for (int j = 0; j < candidates; j++)
