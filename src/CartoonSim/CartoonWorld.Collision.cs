@@ -300,6 +300,22 @@ public sealed partial class CartoonWorld
             turnMid = duration * MathF.Abs(squashAngle) / turnAngle;
         }
 
+        if (turnAngle > 0f && interpolation.StretchMid >= 1f)
+        {
+            // A collision that never squashes the body below its rest shape (s_min = 1: s_mid is 1) has
+            // no squash to keep on the normal: there each half's turn is bounded like the whole one, never faster than
+            // the body moves. A half with almost nothing to play keeps almost no time (slowed, a stretch half of none kept
+            // one float step, t_mid k rounding below t_out; a take-off of a few mm/s keeps microseconds), and its whole
+            // turn ran in it: a cylinder with s_min = 1 settling on a floor stood up onto the downhill line in 0.1 us at
+            // the end of its 1.4 s squash, its centre carried 0.33 m sideways into a wall that the pending-contact search,
+            // sampling a pose that jumps between two float times, never found. The split moves no further than it must.
+            // (Below s = 1 the squash must meet the normal: squashed across its axis a body widens along the normal.)
+            float arm = centerOffset.Length();
+            float latest = MathF.Max(0f, duration - arm * MathF.Abs(stretchAngle) / turnSpeed);
+            float earliest = MathF.Min(arm * MathF.Abs(squashAngle) / turnSpeed, latest);
+            turnMid = Math.Clamp(turnMid, earliest, latest);
+        }
+
         ref CollisionState c = ref _collision[i];
         c = new CollisionState
         {
