@@ -172,27 +172,52 @@ public static class WorldRun
     }
 
     /// <summary>
-    /// True when a colliding or resting body touches two surfaces that face each other (a slot narrower than its squashed
-    /// width, or than its own width at rest): the body does not give way to them, so one is penetrated
-    /// (docs/reliability.md, "Known limits").
+    /// True when a colliding or resting body lies between two surfaces that face each other closer than its width along
+    /// them (a slot narrower than its squashed width, or than its own width at rest): the body does not give way to them,
+    /// so one is penetrated (docs/reliability.md, "Known limits").
     /// </summary>
     private static bool Squeezed(CartoonWorld world, BodyId body, List<ColliderId> colliders)
     {
-        Span<Vector3> normals = stackalloc Vector3[8];
+        Span<float> gaps = stackalloc float[16];
+        Span<Vector3> normals = stackalloc Vector3[16];
         int count = 0;
         foreach (ColliderId c in colliders)
         {
-            if (count < normals.Length && world.SignedDistance(body, c, out Vector3 n) < 1e-3f)
+            float d = world.SignedDistance(body, c, out Vector3 n);
+            if (count < gaps.Length && d < 1f)
             {
-                for (int k = 0; k < count; k++)
+                gaps[count] = d;
+                normals[count++] = n;
+            }
+        }
+
+        return Squeezed(gaps[..count], normals[..count]);
+    }
+
+    /// <summary>
+    /// From the body's signed distances to the surfaces near it and their normals: true when two face each other (normals
+    /// more than 120 degrees apart) and the body does not fit between them: it touches both (within 1 mm), or the push
+    /// out of the one it penetrates, along that one's normal, would close the gap to the other (the gap is less than the
+    /// penetration times the cosine between them), so its width along them exceeds the room.
+    /// </summary>
+    public static bool Squeezed(ReadOnlySpan<float> gaps, ReadOnlySpan<Vector3> normals)
+    {
+        for (int a = 0; a < gaps.Length; a++)
+        {
+            for (int b = a + 1; b < gaps.Length; b++)
+            {
+                float facing = -Vector3.Dot(normals[a], normals[b]);
+                if (!(facing > 0.5f))
                 {
-                    if (Vector3.Dot(normals[k], n) < -0.5f)
-                    {
-                        return true;
-                    }
+                    continue;
                 }
 
-                normals[count++] = n;
+                float deeper = MathF.Min(gaps[a], gaps[b]);
+                float other = MathF.Max(gaps[a], gaps[b]);
+                if (other < 1e-3f + MathF.Max(0f, -deeper) * facing)
+                {
+                    return true;
+                }
             }
         }
 
