@@ -346,7 +346,49 @@ public sealed partial class CartoonWorld
             push += step;
         }
 
+        // Two facing pending planes the body cannot fit between (its depths in the two add up to more than 0: it is wider
+        // than the room between them) share the overlap equally, so the centre lies midway between them, inside the room. Served one after the other, the last
+        // one won: a box squashed to 7.8 m wide in a 3.8 m room was pushed wholly out of the far wall and its centre
+        // carried 4 mm past the near wall's plane (and, squashed against a wall, 7 cm past the ceiling's): out of the room.
+        for (int a = 0; a < count; a++)
+        {
+            for (int b = a + 1; b < count; b++)
+            {
+                Vector3 na = normals[a];
+                Vector3 nb = normals[b];
+                if (!(Vector3.Dot(na, nb) < -0.99f))
+                {
+                    continue;
+                }
+
+                float pa = SqueezedDepth(i, pose, na, origins[source[a]], push);
+                float pb = SqueezedDepth(i, pose, nb, origins[source[b]], push);
+                if (!(pa + pb > 0f))
+                {
+                    // It fits between them (the one served last is touched, not entered).
+                    continue;
+                }
+
+                // Along the pair's mean normal (na and -nb): a shift by d changes the two depths by -d and +d.
+                Vector3 axis = Vector3.Normalize(na - nb);
+                Vector3 step = 0.5f * (pa - pb) * axis;
+                if (_deformation == DeformationMode.Planar)
+                {
+                    step.Z = 0f;
+                }
+
+                push += step;
+            }
+        }
+
         return push;
+    }
+
+    /// <summary>How far colliding body <paramref name="i"/> at <paramref name="pose"/>, moved by <paramref name="push"/>, lies inside the plane through <paramref name="origin"/> with normal <paramref name="n"/> (m; negative when clear).</summary>
+    private float SqueezedDepth(int i, in TrajectoryPose pose, Vector3 n, Double3 origin, Vector3 push)
+    {
+        Vector3 support = ShapeSupport.SupportWorld(_shape[i], pose.Local, -n);
+        return -((float)Double3.Dot(pose.Center - origin, n) + Vector3.Dot(push, n) + Vector3.Dot(support, n));
     }
 
     /// <summary>
