@@ -347,9 +347,10 @@ public sealed partial class CartoonWorld
         }
 
         // Two facing pending planes the body cannot fit between (its depths in the two add up to more than 0: it is wider
-        // than the room between them) share the overlap equally, so the centre lies midway between them, inside the room. Served one after the other, the last
-        // one won: a box squashed to 7.8 m wide in a 3.8 m room was pushed wholly out of the far wall and its centre
-        // carried 4 mm past the near wall's plane (and, squashed against a wall, 7 cm past the ceiling's): out of the room.
+        // than the room between them) share the overlap equally, so the centre lies midway between them, inside the room.
+        // Served one after the other, the last one won: a box squashed to 7.8 m wide in a 3.8 m room was pushed wholly out
+        // of the far wall and its centre carried 4 mm past the near wall's plane (and, squashed against a wall, 7 cm past
+        // the ceiling's): out of the room.
         for (int a = 0; a < count; a++)
         {
             for (int b = a + 1; b < count; b++)
@@ -372,6 +373,12 @@ public sealed partial class CartoonWorld
                 // Along the pair's mean normal (na and -nb): a shift by d changes the two depths by -d and +d.
                 Vector3 axis = Vector3.Normalize(na - nb);
                 Vector3 step = 0.5f * (pa - pb) * axis;
+                if (primaryHolds)
+                {
+                    // Never into a primary that holds the body (as the pushes above).
+                    step -= MathF.Min(0f, Vector3.Dot(step, primary)) * primary;
+                }
+
                 if (_deformation == DeformationMode.Planar)
                 {
                     step.Z = 0f;
