@@ -539,12 +539,14 @@ public sealed partial class CartoonWorld
     /// <summary>True unless <paramref name="surface"/> is a collider that body <paramref name="i"/> (its pose is at <paramref name="time"/>) no longer touches.</summary>
     private bool TouchesSurface(int i, in Surface surface, double time)
     {
-        if (surface.Kind != SurfaceKind.Collider || surface.IsBody || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
+        if (surface.Kind != SurfaceKind.Collider || surface.IsBody)
         {
-            // A half-space is its own plane; a frame has no extent to leave.
+            // A frame has no extent to leave.
             return true;
         }
 
+        // A half-space is its own plane, but a body lifted off it (out of a wedge between two pending surfaces, pushed
+        // off the primary) has left it too: a body so lifted 0.26 m between a wall and a hull came to rest in the air.
         var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
         return ColliderDistance(i, pose, surface.Index, time, out _, out _) <= SupportReach;
     }
