@@ -300,6 +300,22 @@ public sealed partial class CartoonWorld
             turnMid = duration * MathF.Abs(squashAngle) / turnAngle;
         }
 
+        if (turnAngle > 0f && interpolation.StretchMid >= 1f)
+        {
+            // A collision that never squashes the body below its rest shape (s_min = 1: s_mid is 1) has
+            // no squash to keep on the normal: there each half's turn is bounded like the whole one, never faster than
+            // the body moves. A half with almost nothing to play keeps almost no time (slowed, a stretch half of none kept
+            // one float step, t_mid k rounding below t_out; a take-off of a few mm/s keeps microseconds), and its whole
+            // turn ran in it: a cylinder with s_min = 1 settling on a floor stood up onto the downhill line in 0.1 us at
+            // the end of its 1.4 s squash, its centre carried 0.33 m sideways into a wall that the pending-contact search,
+            // sampling a pose that jumps between two float times, never found. The split moves no further than it must.
+            // (Below s = 1 the squash must meet the normal: squashed across its axis a body widens along the normal.)
+            float arm = centerOffset.Length();
+            float latest = MathF.Max(0f, duration - arm * MathF.Abs(stretchAngle) / turnSpeed);
+            float earliest = MathF.Min(arm * MathF.Abs(squashAngle) / turnSpeed, latest);
+            turnMid = Math.Clamp(turnMid, earliest, latest);
+        }
+
         ref CollisionState c = ref _collision[i];
         c = new CollisionState
         {
@@ -627,12 +643,14 @@ public sealed partial class CartoonWorld
     /// <summary>True unless <paramref name="surface"/> is a collider that body <paramref name="i"/> (its pose is at <paramref name="time"/>) no longer touches.</summary>
     private bool TouchesSurface(int i, in Surface surface, double time)
     {
-        if (surface.Kind != SurfaceKind.Collider || surface.IsBody || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
+        if (surface.Kind != SurfaceKind.Collider || surface.IsBody)
         {
-            // A half-space is its own plane; a frame has no extent to leave.
+            // A frame has no extent to leave.
             return true;
         }
 
+        // A half-space is its own plane, but a body lifted off it (out of a wedge between two pending surfaces, pushed
+        // off the primary) has left it too: a body so lifted 0.26 m between a wall and a hull came to rest in the air.
         var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
         return ColliderDistance(i, pose, surface.Index, time, out _, out _) <= SupportReach;
     }
