@@ -165,30 +165,60 @@ public sealed partial class CartoonWorld
                 break;
             }
 
-            // Driven bodies in steady flight go through the driven pass in runs the same way.
-            int steady = AdvanceSteadyRun(i, last);
-            if (steady > 0)
+            // Body i is not clear. When enough of the 16 from it are, those take one mixed block of the free pass and the
+            // others are stepped after it: the bodies of this pass are independent (each touches only its own state and
+            // events), so the order among them changes no bit.
+            uint lanes = MixedBlockLanes(i, last, end);
+            if (lanes != 0u)
             {
-                i += steady - 1;
+                AdvanceMixedBlock512(lane, i, end, lanes);
+                int blockEnd = i + 16;
+                for (int k = i; k < blockEnd; k++)
+                {
+                    if ((lanes & (1u << (k - i))) == 0u)
+                    {
+                        k += StepOne(lane, k, blockEnd, start, end);
+                    }
+                }
+
+                i = blockEnd - 1;
                 continue;
             }
 
-            if (!_bodySlots[i].Alive || (_islandCount > 0 && _inIsland[i] != 0))
-            {
-                // (An island body is stepped with the others it may meet, after this pass.)
-                continue;
-            }
-
-            try
-            {
-                StepBody(lane, i, start, end);
-            }
-            catch (Exception e) when (e is not OutOfMemoryException)
-            {
-                // A defect: keep stepping the others; the step reports it when it completes.
-                lane.Failure ??= e;
-            }
+            i += StepOne(lane, i, last, start, end);
         }
+    }
+
+    /// <summary>
+    /// Steps body <paramref name="i"/>, which is not clear, or the run of steady driven bodies from it (before
+    /// <paramref name="last"/>); returns how many bodies after <paramref name="i"/> it stepped too.
+    /// </summary>
+    private int StepOne(StepLane lane, int i, int last, double start, double end)
+    {
+        // Driven bodies in steady flight go through the driven pass in runs the same way.
+        int steady = AdvanceSteadyRun(i, last);
+        if (steady > 0)
+        {
+            return steady - 1;
+        }
+
+        if (!_bodySlots[i].Alive || (_islandCount > 0 && _inIsland[i] != 0))
+        {
+            // (An island body is stepped with the others it may meet, after this pass.)
+            return 0;
+        }
+
+        try
+        {
+            StepBody(lane, i, start, end);
+        }
+        catch (Exception e) when (e is not OutOfMemoryException)
+        {
+            // A defect: keep stepping the others; the step reports it when it completes.
+            lane.Failure ??= e;
+        }
+
+        return 0;
     }
 
     /// <summary>The most events one body may go through in a step of <paramref name="dt"/> seconds: the def's budget per 1/60 s, at least that.</summary>
@@ -220,6 +250,18 @@ public sealed partial class CartoonWorld
         }
 
         _previous[i] = SampleOf(i);
+        if (RenewsClearance(lane, i, start, end))
+        {
+            // Free, on time, its clearance only ran out (the look-ahead ended): proved clear again from the step start
+            // past its end, no event can happen, so the prediction (every collider's cull and search) is skipped. The
+            // same free step and the same clearance at the end as the per-body path below gives.
+            AdvanceFreeScalar(i, end);
+            _clearUntil[i] = Clearance(lane, i, end);
+            lane.RenewedClearances++;
+            AssertBodyInvariants(i);
+            return;
+        }
+
         int firstEvent = lane.EventCount;
         // The budget follows the step's length, not the time carried: a body that cannot get through its events keeps the
         // same bounded cost every step (it never snowballs), and catches up as soon as it needs fewer.
@@ -266,6 +308,22 @@ public sealed partial class CartoonWorld
         }
 
         AssertBodyInvariants(i);
+    }
+
+    /// <summary>Whether a free body whose clearance ran out is first proved clear again before it is predicted (tests switch it off to compare).</summary>
+    internal bool RenewClearances { get; set; } = true;
+
+    /// <summary>
+    /// True when free body <paramref name="i"/> (its state at <paramref name="start"/>) held a clearance that ran out and
+    /// the clearance from <paramref name="start"/> reaches <paramref name="end"/>: the proof the free pass rests on, so
+    /// no collider can be met this step. Only a finite clearance counts: one voided (-inf) may stand for a moving
+    /// kinematic collider within reach, which clearances do not see (<see cref="ExcludeNearMovingKinematics"/>).
+    /// </summary>
+    private bool RenewsClearance(StepLane lane, int i, double start, double end)
+    {
+        ref readonly BodyState b = ref _body[i];
+        return RenewClearances && b.Flags == BodyFlags.None && b.Mode == BodyMode.FreeSpace && _clearUntil[i] >= double.MinValue &&
+               !_lift[i].Active && Clearance(lane, i, start) >= end;
     }
 
     /// <summary>Predicts body <paramref name="i"/>'s next own event in [t, end] (mode by mode).</summary>

@@ -33,6 +33,12 @@ internal sealed class StepLane : IThreadPoolWorkItem
     /// <summary>Bytes this lane's pool-thread work has allocated, summed over steps (measured per thread, for the tests).</summary>
     public long AllocatedBytes;
 
+    /// <summary>Mixed blocks of the free pass and renewed clearances this lane has stepped (diagnostics for tests).</summary>
+    public long MixedBlocks;
+
+    /// <inheritdoc cref="MixedBlocks"/>
+    public long RenewedClearances;
+
     // The range this lane steps when queued to the thread pool.
     internal CartoonWorld? World;
     internal int First;
