@@ -456,10 +456,16 @@ public sealed partial class CartoonWorld
             return double.PositiveInfinity;
         }
 
-        FreeTrajectory trajectory = MakeFreeTrajectory(i, time);
+        // The half-spaces need only the centre, the velocity and the reach (FreeTrajectory's, from the same fields): the
+        // whole trajectory is built for a lifted body (its centre is the unlifted one) and for the tree's bounds.
+        ref readonly BodyState b = ref _body[i];
+        bool lifted = _lift[i].Active;
+        FreeTrajectory trajectory = lifted || _tree.ProxyCount > 0 ? MakeFreeTrajectory(i, time) : default;
+        Double3 origin = lifted ? trajectory.Origin : CenterOf(i);
+        Vector3 velocity = VelocityOf(i);
         float lookAhead = MathF.Max(0.25f, 8f * _stepDt);
         double clear = time + lookAhead;
-        float radius = trajectory.Reach + 4f * ContactTolerance;
+        float radius = (b.BoundingRadius * MathF.Max(1f, b.Style.MaxStretch)) + 4f * ContactTolerance;
         for (int k = 0; k < _halfSpaceCount; k++)
         {
             int c = _halfSpaces[k];
@@ -471,14 +477,14 @@ public sealed partial class CartoonWorld
 
             // The centre must stay radius above the plane: first time the parabola's height reaches it.
             Vector3 n = _colliders[c].Normal;
-            double gap = Double3.Dot(trajectory.Origin - _colliders[c].Position, n) - radius;
+            double gap = Double3.Dot(origin - _colliders[c].Position, n) - radius;
             if (gap <= 0.0)
             {
                 return double.NegativeInfinity;
             }
 
-            double vn = Vector3.Dot(trajectory.Velocity, n);
-            double gn = Vector3.Dot(trajectory.Gravity, n);
+            double vn = Vector3.Dot(velocity, n);
+            double gn = Vector3.Dot(_gravity, n);
             double reach = FirstTimeDrop(vn, gn, gap);
             clear = Math.Min(clear, time + reach);
         }
