@@ -14,7 +14,8 @@ namespace CartoonSim;
 /// <summary>
 /// The free pass (paper §3.2 at scale): bodies that are free, on time and out of every collider's reach until after the
 /// step (<c>_clearUntil[i] &gt;= end</c>) are advanced 16 at a time with <see cref="Vector512{T}"/> (8 at a time with
-/// <see cref="Vector256{T}"/>), the rest of a run by <see cref="AdvanceFreeScalar"/>. Every lane repeats the scalar
+/// <see cref="Vector256{T}"/>), the rest of a run by <see cref="AdvanceFreeScalar"/>; a block of 16 that mixes clear
+/// bodies with others takes one masked block for its clear ones (<see cref="AdvanceMixedBlock512"/>). Every lane repeats the scalar
 /// routine's float and double operations in the same order (no fused multiply-add, the same square roots and
 /// divisions), so the results are bit-identical whichever width advances a body: the choice depends on where a body
 /// sits in its run, never on its results. The hold speed, the forward-sign flip and the segment re-base are lane

@@ -175,9 +175,12 @@ public sealed partial class CartoonWorld
                 int blockEnd = i + 16;
                 for (int k = i; k < blockEnd; k++)
                 {
-                    if ((lanes & (1u << (k - i))) == 0u)
+                    uint ahead = lanes >> (k - i);
+                    if ((ahead & 1u) == 0u)
                     {
-                        k += StepOne(lane, k, blockEnd, start, end);
+                        // (A steady driven run from k stops before the block's next clear body, which is stepped already.)
+                        int stop = ahead == 0u ? blockEnd : k + BitOperations.TrailingZeroCount(ahead);
+                        k += StepUnclear(lane, k, stop, start, end);
                     }
                 }
 
@@ -185,7 +188,7 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            i += StepOne(lane, i, last, start, end);
+            i += StepUnclear(lane, i, last, start, end);
         }
     }
 
@@ -193,7 +196,7 @@ public sealed partial class CartoonWorld
     /// Steps body <paramref name="i"/>, which is not clear, or the run of steady driven bodies from it (before
     /// <paramref name="last"/>); returns how many bodies after <paramref name="i"/> it stepped too.
     /// </summary>
-    private int StepOne(StepLane lane, int i, int last, double start, double end)
+    private int StepUnclear(StepLane lane, int i, int last, double start, double end)
     {
         // Driven bodies in steady flight go through the driven pass in runs the same way.
         int steady = AdvanceSteadyRun(i, last);
