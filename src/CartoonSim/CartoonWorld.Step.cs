@@ -472,15 +472,23 @@ public sealed partial class CartoonWorld
         for (int k = 0; k < _halfSpaceCount; k++)
         {
             int c = _halfSpaces[k];
-            if (_colliders[c].IsKinematic || !Touches(i, c))
+            if (!Touches(i, c))
             {
-                // Kinematic colliders are checked every step they move (ExcludeNearMovingKinematics).
                 continue;
             }
 
-            // The centre must stay radius above the plane: first time the parabola's height reaches it.
+            // The centre must stay radius above the plane: first time the parabola's height reaches it. A kinematic
+            // half-space counts where it is at this time: if it moves on, every step it moves checks the bodies near it
+            // (ExcludeNearMovingKinematics); if it stops, it stays there. (Skipping it, as this did, let a body in the free
+            // pass fly through a kinematic floor at rest.)
             Vector3 n = _colliders[c].Normal;
-            double gap = Double3.Dot(origin - _colliders[c].Position, n) - radius;
+            Double3 plane = _colliders[c].Position;
+            if (_colliders[c].IsKinematic)
+            {
+                ColliderPoseAt(c, time, out plane, out _);
+            }
+
+            double gap = Double3.Dot(origin - plane, n) - radius;
             if (gap <= 0.0)
             {
                 return double.NegativeInfinity;
