@@ -237,7 +237,10 @@ public sealed partial class CartoonWorld
         float stretchOutSpeed = outcome == CollisionOutcome.Rest ? 0f : (velocityOut + surfaceVelocity).Length();
         // ...and so is the stretch back (a rest's is timed by the squash, as the paper's).
         float timingOut = outcome == CollisionOutcome.Rest ? 0f : MathF.Max(velocityOut.Length(), floor);
-        CollisionInterpolation interpolation = CollisionInterpolation.Compute(timingIn, velocityOut, stretchOutSpeed, timingOut, stretchIn, b.Extent, style, outcome == CollisionOutcome.Rest);
+        // A contact that closes slower than a just-visible bounce plays a squash only as deep as its normal approach
+        // (docs/model.md, "Decision (the depth of a slow contact)"): set down at a few cm/s, a body barely squashes.
+        float depthScale = CollisionInterpolation.SquashDepthScale(-Vector3.Dot(relative, n), floor);
+        CollisionInterpolation interpolation = CollisionInterpolation.Compute(timingIn, velocityOut, stretchOutSpeed, timingOut, stretchIn, b.Extent, style, outcome == CollisionOutcome.Rest, depthScale);
 
         Quaternion orientation = OrientationOf(i);
         if (_shape[i].Kind == Shapes.ShapeKind.Sphere && MathF.Abs(stretchIn - 1f) <= 1e-5f)
@@ -266,6 +269,19 @@ public sealed partial class CartoonWorld
                 axisOut = -Vector3.Normalize(downhill);
             }
         }
+        bool keepSign = outcome == CollisionOutcome.Rest;
+        if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(axisMid, axisOut) < 0f)
+        {
+            // The body came in with its forward pointing away from its travel (woken from rest and hit from below, the
+            // axis still pointing the way it fell): -v_out then lies beyond the normal line from the axis, and turning
+            // onto it stood the body on its head about the contact point (half a turn, over seconds for a slow contact).
+            // The axis is a line: it turns the short way onto +v_out and the forward sign is kept instead of switched.
+            // (A take-off only: a slide's turn still ends on -v_out, where the slide takes the axis over; flipped there,
+            // the slide's start came to depend on the step length.)
+            axisOut = -axisOut;
+            keepSign = true;
+        }
+
         Turn(axisIn, axisMid, n, out Vector3 squashAxis, out float squashAngle);
         Turn(axisMid, axisOut, n, out Vector3 stretchAxis, out float stretchAngle);
 
@@ -316,7 +332,7 @@ public sealed partial class CartoonWorld
             StretchTurnAxis = frame.Unrotate(stretchAxis),
             StretchTurnAngle = stretchAngle,
             LocalContact = localContact,
-            ForwardSignOut = outcome == CollisionOutcome.Rest ? _sign[i] : -_sign[i],
+            ForwardSignOut = keepSign ? _sign[i] : -_sign[i],
             VelocityIn = frame.Unrotate(relative),
             MaxSquashReported = false,
             Straight = turnAngle == 0f,

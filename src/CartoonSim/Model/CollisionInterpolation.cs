@@ -12,7 +12,7 @@ public readonly struct CollisionInterpolation
     /// <summary>Stretch at impact, <c>s_in</c>.</summary>
     public float StretchIn { get; init; }
 
-    /// <summary>Maximum squash of this collision, <c>s_mid = 1 - (1 - s_min) s_in / s_max</c>.</summary>
+    /// <summary>Maximum squash of this collision, <c>s_mid = 1 - (1 - s_min) s_in / s_max</c> (a world plays a slow contact shallower: docs/model.md).</summary>
     public float StretchMid { get; init; }
 
     /// <summary>Stretch at take-off, <c>s_out</c> = free-space stretch of |v_out|.</summary>
@@ -67,7 +67,30 @@ public readonly struct CollisionInterpolation
     /// world speed after a moving surface's collision, so free flight continues the stretch without a jump) and the
     /// stretch phase timed by <paramref name="timingOutSpeed"/> (a settling contact's is floored like its squash).
     /// </summary>
-    internal static CollisionInterpolation Compute(Vector3 velocityIn, Vector3 velocityOut, float stretchOutSpeed, float timingOutSpeed, float stretchIn, float extent, in CartoonStyle style, bool toRest)
+    internal static CollisionInterpolation Compute(Vector3 velocityIn, Vector3 velocityOut, float stretchOutSpeed, float timingOutSpeed, float stretchIn, float extent, in CartoonStyle style, bool toRest) =>
+        Compute(velocityIn, velocityOut, stretchOutSpeed, timingOutSpeed, stretchIn, extent, style, toRest, 1f);
+
+    /// <summary>
+    /// The fraction of the paper's squash depth <c>s_in - s_mid</c> that a contact plays (docs/model.md, "Decision (the
+    /// depth of a slow contact)"): <c>min(1, v_n / v_vis)</c> for a normal approach speed <c>v_n</c> and the just-visible
+    /// bounce speed <c>v_vis</c>; 1 (the paper's depth) when <c>v_vis</c> is not positive, 0 for a contact not closing.
+    /// </summary>
+    internal static float SquashDepthScale(float normalApproach, float visibleSpeed)
+    {
+        if (!(visibleSpeed > 0f) || normalApproach >= visibleSpeed)
+        {
+            return 1f;
+        }
+
+        return normalApproach > 0f ? normalApproach / visibleSpeed : 0f;
+    }
+
+    /// <summary>
+    /// As the overload above, with the squash depth scaled by <paramref name="depthScale"/> in [0, 1]
+    /// (<see cref="SquashDepthScale"/>): <c>s_mid' = s_top - depthScale (s_top - s_mid)</c> with <c>s_top = min(s_in, 1)</c>
+    /// (for <paramref name="depthScale"/> &lt; 1 only), the phases timed by that depth.
+    /// </summary>
+    internal static CollisionInterpolation Compute(Vector3 velocityIn, Vector3 velocityOut, float stretchOutSpeed, float timingOutSpeed, float stretchIn, float extent, in CartoonStyle style, bool toRest, float depthScale)
     {
         Vector3 vOut = velocityOut;
         float speedIn = velocityIn.Length();
@@ -78,6 +101,16 @@ public readonly struct CollisionInterpolation
         // not squash further, so s_mid stays in [s_min, s_in] and the stretch is continuous whatever the state.
         float sMid = 1f - (1f - style.MinSquash) * MathF.Min(stretchIn, style.MaxStretch) / style.MaxStretch;
         sMid = MathF.Min(sMid, stretchIn);
+        if (depthScale < 1f)
+        {
+            // A contact slower than a just-visible bounce squashes below the undeformed shape (or below s_in, if flatter)
+            // only in proportion to its approach: the paper's depth does not vanish with the speed (a box set down at
+            // 4 cm/s squashed to 0.75). At no approach it only relaxes its stretch to 1, continuously, over the squash
+            // half. Only then: every visible impact keeps the paper's s_mid bit for bit.
+            float top = MathF.Min(stretchIn, 1f);
+            sMid = top - MathF.Max(depthScale, 0f) * (top - sMid);
+        }
+
         float sOut = Stretch.FreeSpace(stretchOutSpeed, style);
 
         // t_mid = pi / (2 w_in) = pi l (s_in - s_mid) / (2 k_sq |v_in|): written this way it tends to 0, not 0/0,

@@ -26,8 +26,6 @@ internal static class PropertySeeds
     /// </summary>
     public static readonly (string Seed, string Defect)[] OpenDefects =
     [
-        ("0000c3-Xy0f6", "StackProperties: three boxes (0.63 m, a narrower 0.63 m, 0.59 m) started 1-2 mm apart: the first contacts, while all three still fall, are resolved as stuck pairs over and over and the bottom box is still squashing after 6 s"),
-        ("0000c3-Xy15x", "StackProperties: a 0.76 m box dropped onto a 0.33 m sphere (a 0.12 m sphere on top) is still squashing on the sphere after 6 s"),
         ("0000c3-Xy1bA", "PropertyTests: in a 10 s step, a cylinder coming to rest on the floor in a corner of three walls that gravity (0.86, 3.43, -9.35) presses it into turns about its contact point for 3 s and ends 0.42 m inside the y = +3.18 wall, which its collision never queued (its only pending contact is the x wall); reached since wall hits keep their height (the world's first wall hit, at 0.46 s, now leaves differently)"),
     ];
 
