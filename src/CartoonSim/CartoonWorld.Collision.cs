@@ -464,6 +464,18 @@ public sealed partial class CartoonWorld
             return;
         }
 
+        if (velocity.LengthSquared() < Alignment.HoldSpeed * Alignment.HoldSpeed
+            && !(_shape[i].Kind == Shapes.ShapeKind.Sphere && MathF.Abs(_stretch[i] - 1f) <= 1e-5f))
+        {
+            // A take-off from (almost) still starts to move along a new line, as a body woken from rest does: its axis turns
+            // onto that line now, only as far as keeps it out of colliders (docs/model.md, "the turn at a change of
+            // mode"). Left to free flight, it snapped round once the speed passed the hold speed a millisecond later,
+            // unchecked, into the wall it stood beside. (Not an undeformed sphere: it looks the same in any frame and no
+            // turn moves it into anything; turned by a take-off speed that the pending pushes make depend on the step
+            // length, its later turns did too.)
+            AlignForStart(lane, i, time);
+        }
+
         // Held out of the plane it left while its free-space turn and stretch could dig it in. A turning surface has no
         // one plane to hold it out of (a flipper): there the time of impact alone keeps it out.
         // Nor is a body left held off another body: the other moves on its own, and the pair's time of impact keeps them apart.

@@ -83,11 +83,17 @@ public class MicroBounceTests
     [Test]
     public void NeverRestStyle_KeepsBouncing_BelowTheVisibleHeight()
     {
-        // The explicit opt-in: bounces continue below the visibility rule (only the 1 mm/s numerical floor ends them);
-        // each slower impact makes a longer collision (the paper's slowed time), so 10 s show a few of them.
+        // The explicit opt-in: bounces continue below the visibility rule, and only the 1 mm/s numerical floor ends them.
+        // A bounce under the visible-bounce speed squashes only as deep as its approach and is as short (docs/model.md,
+        // "Decision (the depth of a slow contact)"), so the halving bounces run down to the floor within the 10 s: the
+        // ball may rest only once its last take-off was too slow to bounce again at r = 0.5 (2 mm/s, with the energy
+        // correction's margin).
         (Scene scene, BodyId ball) = Drop(CartoonStyle.Figure1.WithRestSpeed(0f).WithNeverRest(true));
         float slowest = float.PositiveInfinity;
+        float lastTakeOff = float.PositiveInfinity;
         int impacts = 0;
+        int belowVisible = 0;
+        float visible = MathF.Sqrt(2f * 9.81f * 0.01f);
         for (int k = 0; k < 600; k++)
         {
             scene.World.Step(1f / 60f);
@@ -97,15 +103,21 @@ public class MicroBounceTests
                 if (e.Kind == CartoonEventKind.TakeOff)
                 {
                     slowest = MathF.Min(slowest, e.Speed);
+                    lastTakeOff = e.Speed;
+                    belowVisible += e.Speed < visible ? 1 : 0;
                 }
             }
 
-            Assert.That(scene.World.GetMode(ball), Is.Not.EqualTo(BodyMode.Rest).And.Not.EqualTo(BodyMode.Slide));
+            if (scene.World.GetMode(ball) is BodyMode.Rest or BodyMode.Slide)
+            {
+                Assert.That(lastTakeOff, Is.LessThan(2.5e-3f), $"step {k}: settled after a take-off that would bounce again");
+            }
         }
 
-        TestContext.Out.WriteLine($"never-rest: impacts {impacts}, slowest take-off {slowest} m/s");
-        // The default rule settles instead of taking off below sqrt(2 g 1 cm) = 0.443 m/s (it settled at the bounce
-        // after its 0.51 m/s take-off); never-rest keeps bouncing below it.
-        Assert.That(slowest, Is.LessThan(MathF.Sqrt(2f * 9.81f * 0.01f)), "bounces below the visible height");
+        TestContext.Out.WriteLine($"never-rest: impacts {impacts}, slowest take-off {slowest} m/s, {belowVisible} below the visible speed, mode {scene.World.GetMode(ball)}");
+        // The default rule settles instead of taking off below sqrt(2 g 1 cm) = 0.443 m/s; never-rest keeps bouncing
+        // below it: from there to the 2 mm/s floor the take-off speed halves at least 7 times (0.443 / 2^7 = 3.5 mm/s).
+        Assert.That(slowest, Is.LessThan(visible), "bounces below the visible height");
+        Assert.That(belowVisible, Is.GreaterThanOrEqualTo(7));
     }
 }
