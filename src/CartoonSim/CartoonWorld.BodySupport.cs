@@ -21,6 +21,14 @@ public sealed partial class CartoonWorld
     /// <summary>True when body <paramref name="j"/> can hold a body resting on it: it rests, or plays a squash in place.</summary>
     private bool CanSupport(int j) => _body[j].Mode is BodyMode.Rest or BodyMode.Collision && (_body[j].Flags & BodyFlags.Driven) == 0;
 
+    /// <summary>
+    /// True when body <paramref name="j"/> can take a body landing on it at rest: it can support one, and a collision it
+    /// plays ends in rest (it squashes in place). One that ends in a take-off or a slide carries the body away under it,
+    /// turning about its own contact point as it goes: a body set on it there, carried undeformed, sank into it (1.3 cm
+    /// in a crowd).
+    /// </summary>
+    private bool CanTakeLanding(int j) => CanSupport(j) && (_body[j].Mode == BodyMode.Rest || _collision[j].Outcome == CollisionOutcome.Rest);
+
     /// <summary>True while the body a body surface names is the same live body.</summary>
     private bool BodySupportAlive(in Surface s) =>
         s.Index >= 0 && s.Index < _bodyHighWater && _bodySlots[s.Index].Alive && _bodySlots[s.Index].Generation == s.Generation;
@@ -259,7 +267,7 @@ public sealed partial class CartoonWorld
     private bool TryLandOnBody(StepLane lane, int i, int j, double time, Double3 point, Vector3 n)
     {
         BodyMode mode = _body[i].Mode;
-        if (mode is not (BodyMode.FreeSpace or BodyMode.Slide) || !CanSupport(j) || SupportChainContains(j, i))
+        if (mode is not (BodyMode.FreeSpace or BodyMode.Slide) || !CanTakeLanding(j) || SupportChainContains(j, i))
         {
             return false;
         }

@@ -265,7 +265,7 @@ public sealed partial class CartoonWorld
     /// </summary>
     private bool TryRestOnBody(StepLane lane, int i, int j, double time, Double3 point, Vector3 n, float distance)
     {
-        if (!CanSupport(j) || _body[i].Mode == BodyMode.Rest || distance < -TimeOfImpact.Slack || SupportChainContains(j, i))
+        if (!CanTakeLanding(j) || _body[i].Mode == BodyMode.Rest || distance < -TimeOfImpact.Slack || SupportChainContains(j, i))
         {
             return false;
         }
