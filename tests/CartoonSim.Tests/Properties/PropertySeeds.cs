@@ -26,6 +26,7 @@ internal static class PropertySeeds
     /// </summary>
     public static readonly (string Seed, string Defect)[] OpenDefects =
     [
+        ("0000c3-Xy0Po", "BodyCrowdProperties: 27 bodies in a closed box under gravity; since slow contacts squash shallower (the world runs differently from its first slow contact), body 2, held in a collision against body 20 after its phases end (s = 1.62 for 0.12 s while its turn runs), is carried 2.4 cm into body 11 (squashing on the floor) at step 89; the pair contact that follows sends bodies off at 260-580 m/s (the ball pit's opening-pass defect)"),
         ("0000c3-Xy1bA", "PropertyTests: in a 10 s step, a cylinder coming to rest on the floor in a corner of three walls that gravity (0.86, 3.43, -9.35) presses it into turns about its contact point for 3 s and ends 0.42 m inside the y = +3.18 wall, which its collision never queued (its only pending contact is the x wall); reached since wall hits keep their height (the world's first wall hit, at 0.46 s, now leaves differently)"),
     ];
 
