@@ -272,7 +272,7 @@ public sealed partial class CartoonWorld
         bool keepSign = outcome == CollisionOutcome.Rest;
         if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(axisMid, axisOut) < 0f)
         {
-            // The body came in with its forward pointing away from its travel (woken from rest and hit from below, the
+            // The body came in with its forward pointing away from its travel (woken from rest by a body landing on it, the
             // axis still pointing the way it fell): -v_out then lies beyond the normal line from the axis, and turning
             // onto it stood the body on its head about the contact point (half a turn, over seconds for a slow contact).
             // The axis is a line: it turns the short way onto +v_out and the forward sign is kept instead of switched.
