@@ -19,6 +19,8 @@ public sealed partial class CartoonWorld
     {
         ref BodyState b = ref _body[i];
         AsBodySupport(i, time, ref support, ref normal);
+        _stretch[i] = 1f;
+        SeatOnCollider(i, time, support);
         SurfaceFrame frame = SurfaceFrameAt(support, time);
         Vector3 offset = (CenterOf(i) - frame.Origin).ToVector3();
         _rest[i] = new RestState
@@ -31,7 +33,6 @@ public sealed partial class CartoonWorld
         };
         b.Mode = BodyMode.Rest;
         b.Flags &= ~BodyFlags.HoldAxis;
-        _stretch[i] = 1f;
         _pending[i].Clear();
         _lift[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;
@@ -39,6 +40,28 @@ public sealed partial class CartoonWorld
         SetVelocityState(i, carried);
         StartSegment(i, time);
         lane.Push(new CartoonEvent(CartoonEventKind.CameToRest, Handle(i), collider, time, CenterOf(i).ToVector3(), frame.Rotate(normal), 0f));
+    }
+
+    /// <summary>
+    /// Body <paramref name="i"/>, entering rest at <paramref name="time"/> on a collider <paramref name="support"/> with its
+    /// rest pose (undeformed) inside it by more than the search's slack, is set on it (the middle of the contact skin)
+    /// along the collider's separating normal. A rest holds its pose for good: a body freed mid-squash under a stack
+    /// grows back about its centre, not lifted (the stacking rules own a push onto a support), and the floor contact
+    /// that follows closes at no speed, so its rest started, and stayed, 5-10 mm in the floor (stack seed 0000c3-Xy072).
+    /// </summary>
+    private void SeatOnCollider(int i, double time, in Surface support)
+    {
+        if (support.Kind != SurfaceKind.Collider || support.IsBody || !SurfaceAlive(support))
+        {
+            return;
+        }
+
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        float d = ColliderDistance(i, pose, support.Index, time, out _, out Vector3 normal);
+        if (d < -TimeOfImpact.Slack && normal.LengthSquared() > 0.5f)
+        {
+            SetCenter(i, CenterOf(i) - (d - 0.5f * ContactTolerance) * Vector3.Normalize(normal));
+        }
     }
 
     /// <summary>Sets resting body <paramref name="i"/>'s pose to where its support carries it at <paramref name="time"/>.</summary>

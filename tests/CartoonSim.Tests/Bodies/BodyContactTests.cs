@@ -478,4 +478,37 @@ public sealed class BodyContactWorldTests
         Assert.That(met, Is.True, "the balls meet");
         Assert.That(deepest, Is.GreaterThan(-1e-3f), "ball A stays out of the floor");
     }
+
+    /// <summary>
+    /// Regression (stack seed 0000c3-Xy072): a sphere squashing on the floor after its 3 cm/s landing (s = 0.98) is
+    /// freed by the pair contact with the box that falls on it; freed on a support it is not lifted, so its free pose,
+    /// grown back to s = 1 about its centre, reached 7.7 mm into the floor, and the floor contact that followed closed
+    /// at no speed: a rest with no squash to play, held 7.7 mm in the floor for good. A rest is now set on the collider
+    /// it starts inside.
+    /// </summary>
+    [Test]
+    public void StackBottomBody_RestsOnTheFloor_WhenFreedMidSquashByTheBodyAbove()
+    {
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true });
+        ColliderId floor = w.AddCollider(ColliderDef.Floor());
+        Quaternion upright = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f);
+        const float r = 0.39325842f, h = 0.36363637f, width = 0.6909091f;
+        BodyId sphere = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(0f, 0.0012747096f + r, 0f), Style = CartoonStyle.Figure1, Orientation = upright });
+        BodyId box = w.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(0.5f * h, 0.5f * width, 0.5f * width)), Position = new Vector3(0f, 0.0012747096f + 2f * r + 0.0014428876f + 0.5f * h, 0f), Style = CartoonStyle.Figure1, Orientation = upright });
+        bool freed = false;
+        for (int step = 0; step < 120; step++)
+        {
+            w.Step(1f / 60f);
+            foreach (CartoonEvent e in w.Events)
+            {
+                freed |= e.Kind == CartoonEventKind.TakeOff && e.Body == sphere;
+            }
+        }
+
+        Assert.That(freed, Is.True, "the box frees the sphere from its squash");
+        Assert.That(w.GetMode(sphere), Is.EqualTo(BodyMode.Rest));
+        Assert.That(w.GetMode(box), Is.EqualTo(BodyMode.Rest));
+        Assert.That(w.SignedDistance(sphere, floor, out _), Is.InRange(-1e-4f, 2e-3f), "the sphere rests on the floor, not in it");
+        Assert.That(w.SignedDistance(box, sphere), Is.InRange(-1e-4f, 2e-3f), "the box rests on the sphere");
+    }
 }

@@ -11,7 +11,8 @@ namespace CartoonSim.Tests.Properties;
 /// Random small stacks (two or three spheres and upright boxes of random sizes, no sphere on a sphere, each started a
 /// random 1-2 mm above the one below, centred) dropped on a floor with body–body contact on: every body comes to rest
 /// within 6 s, then holds still (no body moves at all in any step for the next 2 s) and stands on the one below, within
-/// the contact skin and never in it by more than 1e-4 m.
+/// the contact skin and never in it by more than 1e-4 m, and no body sits in the floor by more than 1e-4 m (a bottom
+/// body freed mid-squash by the one above used to come to rest 5-10 mm in it).
 /// </summary>
 [TestFixture]
 public sealed class StackProperties
@@ -63,7 +64,7 @@ public sealed class StackProperties
     {
         {
             var w = new CartoonWorld(new WorldDef { BodyContacts = true });
-            w.AddCollider(ColliderDef.Floor());
+            ColliderId floor = w.AddCollider(ColliderDef.Floor());
             var bodies = new BodyId[spec.Count];
             var heights = new float[spec.Count];
             float y = 0f;
@@ -106,6 +107,11 @@ public sealed class StackProperties
             for (int b = 1; b < spec.Count; b++)
             {
                 Assert.That(w.SignedDistance(bodies[b], bodies[b - 1]), Is.InRange(-1e-4f, 2e-3f), $"body {b} on body {b - 1}; {spec}");
+            }
+
+            for (int b = 0; b < spec.Count; b++)
+            {
+                Assert.That(w.SignedDistance(bodies[b], floor, out _), Is.GreaterThan(-1e-4f), $"body {b} in the floor; {spec}");
             }
         }
     }
