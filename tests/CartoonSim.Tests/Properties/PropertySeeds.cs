@@ -26,8 +26,7 @@ internal static class PropertySeeds
     /// </summary>
     public static readonly (string Seed, string Defect)[] OpenDefects =
     [
-        ("0000c3-Xy0f6", "StackProperties: three boxes (0.63 m, a narrower 0.63 m, 0.59 m) started 1-2 mm apart: the first contacts, while all three still fall, are resolved as stuck pairs over and over and the bottom box is still squashing after 6 s"),
-        ("0000c3-Xy15x", "StackProperties: a 0.76 m box dropped onto a 0.33 m sphere (a 0.12 m sphere on top) is still squashing on the sphere after 6 s"),
+        ("0000c3-Xy0Po", "BodyCrowdProperties: 27 bodies in a closed box under gravity; since slow contacts squash shallower (the world runs differently from its first slow contact), body 2, held in a collision against body 20 after its phases end (s = 1.62 for 0.12 s while its turn runs), is carried 2.4 cm into body 11 (squashing on the floor) at step 89; the pair contact that follows sends bodies off at 260-580 m/s (the ball pit's opening-pass defect)"),
     ];
 
     /// <summary>Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>.</summary>
