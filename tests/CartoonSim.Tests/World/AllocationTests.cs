@@ -41,6 +41,17 @@ public class AllocationTests
             world.Step(1f / 60f);
         }
 
+        // Two windows, the lesser counted: an allocation per step (or per few steps) shows in both, a one-time one in one
+        // only. A one-time allocation on this thread was seen once in a full run right after a build (the free-flight
+        // case; it passed alone and in two full reruns; its source is not known, most likely the runtime's lazy setup,
+        // as the 24 B seen in a first replay after a restore).
+        long first = Window(world, steps / 2);
+        long second = Window(world, steps - steps / 2);
+        return Math.Min(first, second);
+    }
+
+    private static long Window(CartoonWorld world, int steps)
+    {
         long before = GC.GetAllocatedBytesForCurrentThread();
         for (int k = 0; k < steps; k++)
         {
