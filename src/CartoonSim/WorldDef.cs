@@ -37,7 +37,7 @@ public struct WorldDef
 
     /// <summary>
     /// When true, cartoon bodies also collide with each other (default false: bodies meet only colliders). Preview:
-    /// pairs and sparse crowds work; stacks and dense crowds do not settle yet (docs/model.md, "Body–body contact").
+    /// pairs, sparse crowds and small stacks on a floor work; dense crowds and pours still overlap (docs/model.md, "Body–body contact").
     /// </summary>
     public bool BodyContacts { get; set; }
 }
