@@ -33,18 +33,7 @@ public class SqueezedRoomTests
             Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
         });
 
-        double maxSquashTime = double.NaN;
-        for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
-        {
-            world.Step(1f / 240f);
-            foreach (CartoonEvent e in world.Events)
-            {
-                if (e.Body == box && e.Kind == CartoonEventKind.MaxSquash)
-                {
-                    maxSquashTime = e.Time;
-                }
-            }
-        }
+        double maxSquashTime = FirstEvent.StepUntil(world, box, CartoonEventKind.MaxSquash, 1f / 240f, 240);
 
         Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 1 s");
         BodyPose mid = world.GetPose(box, maxSquashTime);

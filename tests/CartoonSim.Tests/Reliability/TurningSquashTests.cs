@@ -30,18 +30,7 @@ public class TurningSquashTests
             Style = new CartoonStyle(0f, 1f, 0.1f, 0f, 2f, 2f),
         });
 
-        double maxSquashTime = double.NaN;
-        for (int k = 0; k < 480 && double.IsNaN(maxSquashTime); k++)
-        {
-            world.Step(1f / 240f);
-            foreach (CartoonEvent e in world.Events)
-            {
-                if (e.Body == box && e.Kind == CartoonEventKind.MaxSquash)
-                {
-                    maxSquashTime = e.Time;
-                }
-            }
-        }
+        double maxSquashTime = FirstEvent.StepUntil(world, box, CartoonEventKind.MaxSquash, 1f / 240f, 480);
 
         Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 2 s");
         BodyPose mid = world.GetPose(box, maxSquashTime);
