@@ -164,9 +164,12 @@ public sealed partial class CartoonWorld
             float penetration = -((float)Double3.Dot(pose.Center - f.Origin, n2) + Vector3.Dot(support, n2));
             origins[count] = f.Origin;
             float facing = Vector3.Dot(n2, primary);
-            if (penetration > 0f && facing < 0f && 1f - facing * facing < 0.01f)
+            if (penetration > 0f && ((facing < 0f && 1f - facing * facing < 0.01f) || !OnFace(p.Surface, n2, time)))
             {
                 // Facing the primary almost head-on, the plane cannot be served along it: it must stand for the collider.
+                // Nor does a plane that is none of the collider's faces stand for it once the body has left it: queued
+                // from inside a ramp's thin tip (the way out straight down, through the floor), it held a body that had
+                // moved off the ramp 2.7 cm into the floor, sharing the overlap with the floor's plane it faced.
                 RemeasurePendingContact(i, p.Surface, time, pose, ref n2, ref penetration, ref origins[count]);
             }
 
@@ -419,7 +422,9 @@ public sealed partial class CartoonWorld
     /// the body off that feature (a corner's plane, while the body now reaches over the face beside it) the plane no
     /// longer stands for the collider, and when it also faces the primary almost head-on the push out of it cannot run
     /// along the primary: it ran across it by metres in one frame, and left the body inside the face it did not stand
-    /// for. Such a plane is replaced by the collider itself: its own normal and depth, through its closest point. A face
+    /// for. The same holds for a plane that is none of the collider's faces (a corner's, an edge's, or the way out of a
+    /// tip the body was queued inside) when the body penetrates it. Such a plane is replaced by the collider itself: its
+    /// own normal and depth, through its closest point. A face
     /// the body still meets keeps its exact plane, and inside the collider only a way out through one of its faces on
     /// the plane's side is taken (deep in a thin wall the shortest way out may lead through its far side, or slant).
     /// </summary>
