@@ -87,8 +87,9 @@ public sealed partial class CartoonWorld
             var pair = new ColliderPair<CollisionTrajectory> { World = this, Trajectory = trajectory, Body = i, Collider = k, Start = from };
             pair.ProbeMargin = ProbeMargin(k, center, radius + displacement);
             // A surface the body keeps touching without closing on (its side along a wall while it squashes into the
-            // floor) is a contact to remember: queued after a short search rather than followed in micro-steps.
-            TimeOfImpact.Search(ref pair, horizon, out ToiResult r, PendingTouchSteps);
+            // floor, or a wall beside the point it pivots about, within the slack) is a contact to remember: queued after
+            // a short search rather than followed in micro-steps.
+            TimeOfImpact.Search(ref pair, horizon, out ToiResult r, PendingTouchSteps, slackTouches: true);
             if (r.Outcome == ToiOutcome.Separated)
             {
                 continue;

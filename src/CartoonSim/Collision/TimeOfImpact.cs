@@ -17,8 +17,9 @@ internal enum ToiOutcome : byte
     /// </summary>
     Stalled = 2,
     /// <summary>
-    /// The pair was still within the contact skin, neither closing nor proved to leave it, when the search's touch budget
-    /// ran out: touching at <see cref="ToiResult.Time"/> (proved apart beyond the skin up to then).
+    /// The pair was still within the contact skin (or, where the caller asks, its slack), neither closing nor proved to
+    /// leave it, when the search's touch budget ran out: touching at <see cref="ToiResult.Time"/> (proved apart beyond the
+    /// skin up to then).
     /// </summary>
     Touching = 3,
 }
@@ -104,8 +105,9 @@ internal static class TimeOfImpact
     /// Searches [0, <paramref name="horizon"/>] for the first closing contact of the pair. A pair that stays touching
     /// without closing for more than <paramref name="touchLimit"/> advancement steps ends the search as
     /// <see cref="ToiOutcome.Touching"/> (callers that can keep such a contact, like pending contacts, pass a small limit).
+    /// With <paramref name="slackTouches"/>, steps from just outside the skin, within the slack, count as touching too.
     /// </summary>
-    public static void Search<TPair>(ref TPair pair, double horizon, out ToiResult result, int touchLimit = MaxIterations)
+    public static void Search<TPair>(ref TPair pair, double horizon, out ToiResult result, int touchLimit = MaxIterations, bool slackTouches = false)
         where TPair : struct, IToiPair
     {
         int touchSteps = 0;
@@ -192,6 +194,17 @@ internal static class TimeOfImpact
             if (tau >= horizon)
             {
                 break;
+            }
+
+            if (slackTouches && d <= Tolerance + Slack && !Closing(ref pair, normal, tau) && ++touchSteps > touchLimit)
+            {
+                // Just outside the skin, within the slack, a step is bounded by the slack as a touching one is (a body
+                // pivoting about a point 47 um from a wall keeps that gap while its loose collision bound allows 1e-7 s
+                // a step): a pair that stays there is touching, neither closing nor leaving. (Only where such a contact
+                // is kept, not resolved: two bodies reported touching are pushed apart.)
+                Stall(ref result, tau, d, point, normal, iterations);
+                result.Outcome = ToiOutcome.Touching;
+                return;
             }
 
             double step = SafeStep(ref pair, normal, tau, horizon, d + Slack, out float approach);
