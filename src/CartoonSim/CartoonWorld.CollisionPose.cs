@@ -424,9 +424,9 @@ public sealed partial class CartoonWorld
     /// along the primary: it ran across it by metres in one frame, and left the body inside the face it did not stand
     /// for. The same holds for a plane that is none of the collider's faces (a corner's, an edge's, or the way out of a
     /// tip the body was queued inside) when the body penetrates it. Such a plane is replaced by the collider itself: its
-    /// own normal and depth, through its closest point. A face
-    /// the body still meets keeps its exact plane, and inside the collider only a way out through one of its faces on
-    /// the plane's side is taken (deep in a thin wall the shortest way out may lead through its far side, or slant).
+    /// own normal and depth, through its closest point. A face the body still meets keeps its exact plane, and inside
+    /// the collider only a way out through one of its faces on the plane's side is taken (deep in a thin wall the
+    /// shortest way out may lead through its far side, or slant).
     /// </summary>
     private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, ref Vector3 normal, ref float penetration, ref Double3 origin)
     {
