@@ -65,6 +65,7 @@ public class SeedRegressionTests
     }
 
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
+    [TestCase("aAQNr_sSsSV2", Explicit = true, Reason = "open defect", Description = "Soak (240 s, 1 worker, seeds6y at 971bc66), planar, closed 11.5 m box of box walls with two boxes and a hull inside: a box body (s_min 0.074) in a collision 0.32 m inside a box collider at t = 0.50 s, 0.54 m at 0.53 s, then outside the container from 0.57 s (NoPenetration, NoEscape). With this branch's pending-plane remeasure reverted it fails earlier (0.37 m in the hull at 0.33 s); with its slack-touch rule reverted, the same as with both. Not traced.")]
     [TestCase("8rSkpuhGvHB2", Explicit = true, Reason = "open defect", Description = "Soak (240 s, 2 workers, main b4cc6c2), planar, closed 4.7 m box with floor boxes: a hull body (s_min 0.072) thrown at 13 m/s is in a collision 0.21 m inside a box collider from t = 0.014 s, and again 0.12-0.16 m in two boxes at 0.26-0.60 s (NoPenetration); not traced.")]
     [TestCase("41k0o4OCjVD1", Explicit = true, Reason = "open defect", Description = "Soak (240 s, 2 workers, main b4cc6c2), planar, closed 11 m box, steps up to 1/144 s: a 0.24 m cylinder (s_min 1) created at rest still lags behind world time after the run (CatchesUp); not traced.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
