@@ -84,6 +84,21 @@ public sealed partial class CartoonWorld
             _ => Slide.MaxApproach(n, t0, t1),
         };
 
+        /// <summary>
+        /// A bound on how far the body's lowest extent along unit <paramref name="n"/> can decrease between local times <paramref name="t0"/> and <paramref name="t1"/>:
+        /// <see cref="MaxApproach"/>, or for a collision whose frame does not turn the tighter bound along the direction.
+        /// </summary>
+        public readonly float ApproachAlong(Vector3 n, double t0, double t1)
+        {
+            if (Still || Mode != BodyMode.Collision || !Collision.Directional)
+            {
+                return MaxApproach(n, t0, t1);
+            }
+
+            Collision.DirectionalMotion(t0, t1, out float shape, out float contact);
+            return Collision.ApproachAlong(n, shape, contact, (float)(t1 - t0));
+        }
+
         public readonly float MaxDisplacement(double t0, double t1) => Still ? 0f : Mode switch
         {
             BodyMode.FreeSpace => Free.MaxDisplacement(t0, t1),

@@ -506,6 +506,18 @@ public sealed partial class CartoonWorld
 
         public float ReachRadius;
 
+        /// <summary>The contact normal (surface frame), the touching material point's distance from the centre (m), and whether the collision turns.</summary>
+        public Vector3 Normal;
+        public float ContactArm;
+        public bool Straight;
+
+        /// <summary>
+        /// True when the surface's frame cannot turn and moves, if at all, at the constant <see cref="FrameVelocity"/> (a
+        /// static collider, or another body's contact frame) and no pending push acts: <see cref="ApproachAlong"/> holds.
+        /// </summary>
+        public bool Directional;
+        public Vector3 FrameVelocity;
+
         public readonly float Reach => ReachRadius;
 
         public readonly double JumpTime => double.PositiveInfinity;
@@ -530,16 +542,82 @@ public sealed partial class CartoonWorld
         /// </summary>
         public readonly float MaxDisplacement(double t0, double t1)
         {
-            float a = Math.Clamp(Age + (float)t0, 0f, Duration);
-            float b = Math.Clamp(Age + (float)t1, 0f, Duration);
-            float turn = SquashAngle * MathF.Abs(Fraction(b, 0f, TurnMid) - Fraction(a, 0f, TurnMid)) +
-                         StretchAngle * MathF.Abs(Fraction(b, TurnMid, Duration) - Fraction(a, TurnMid, Duration));
-            float mid = Interpolation.TimeMid;
-            float change = ScaleChange(a, MathF.Min(b, MathF.Max(a, mid))) + ScaleChange(MathF.Max(a, MathF.Min(b, mid)), b);
+            Motion(t0, t1, out float turn, out float change);
+            return Displacement(turn, change, t0, t1);
+        }
+
+        /// <summary>
+        /// <see cref="MaxDisplacement(double, double)"/> and <see cref="DirectionalMotion"/> over one interval from one
+        /// evaluation of the collision's parameters (the stretch's sines or cosines).
+        /// </summary>
+        public readonly float MaxDisplacement(double t0, double t1, out float shape, out float contact)
+        {
+            Motion(t0, t1, out float turn, out float change);
+            MotionParts(turn, change, out shape, out contact);
+            return Displacement(turn, change, t0, t1);
+        }
+
+        private readonly float Displacement(float turn, float change, double t0, double t1)
+        {
             float shape = turn * Radius * MaxScale + Radius * change;
             // Holding the centre level (LevelDirection) only removes a part of the centre's motion: the bound holds.
             float bound = turn * Arm + 3f * shape;
             return bound * (1f + 10f * Pending) * 1.001f + SurfaceSpeed * (float)(t1 - t0) * 1.0001f + 1e-7f;
+        }
+
+        /// <summary>How far the turn runs (rad) and the largest change of any axis' scale between local times t0 and t1.</summary>
+        private readonly void Motion(double t0, double t1, out float turn, out float change)
+        {
+            float a = Math.Clamp(Age + (float)t0, 0f, Duration);
+            float b = Math.Clamp(Age + (float)t1, 0f, Duration);
+            turn = SquashAngle * MathF.Abs(Fraction(b, 0f, TurnMid) - Fraction(a, 0f, TurnMid)) +
+                   StretchAngle * MathF.Abs(Fraction(b, TurnMid, Duration) - Fraction(a, TurnMid, Duration));
+            float mid = Interpolation.TimeMid;
+            change = ScaleChange(a, MathF.Min(b, MathF.Max(a, mid))) + ScaleChange(MathF.Max(a, MathF.Min(b, mid)), b);
+        }
+
+        /// <summary>
+        /// The parts of <see cref="ApproachAlong"/> that do not depend on the direction, between
+        /// local times t0 and t1: how far any point moves about the centre (<paramref name="shape"/>: the turn times the
+        /// largest scale plus the change of scale, times the bounding radius) and how far the touching material point does
+        /// (<paramref name="contact"/>: the same times its own distance from the centre).
+        /// </summary>
+        public readonly void DirectionalMotion(double t0, double t1, out float shape, out float contact)
+        {
+            Motion(t0, t1, out float turn, out float change);
+            MotionParts(turn, change, out shape, out contact);
+        }
+
+        private readonly void MotionParts(float turn, float change, out float shape, out float contact)
+        {
+            float rate = turn * MaxScale + change;
+            shape = rate * Radius;
+            contact = Straight ? 0f : rate * ContactArm;
+        }
+
+        /// <summary>
+        /// A bound on how far the body's lowest extent along unit <paramref name="m"/> (min over its points of m·x) can
+        /// decrease over the interval (<paramref name="dt"/> long) whose <see cref="DirectionalMotion"/> gave <paramref name="shape"/>
+        /// and <paramref name="contact"/>; only where <see cref="Directional"/> holds. In the surface's frame, with no
+        /// pending push the pose is x = c + A u (A = R S) with the centre c = -P A l - h n + const: the stick keeps the
+        /// touching point l on the contact point along the surface (P projects onto the surface's plane) and the push
+        /// puts the lowest point h = min n·A u on the plane, so the turned centre offset drops out. Holding the centre
+        /// level and the planar world's z only project c further (the same bound with m's plane part). So the extent
+        /// m·c + min m·A u changes by at most |P m| |ΔA l| + |m·n| |Δh| + max |m·ΔA u|, and |ΔA v| &lt;= (turn x largest
+        /// scale + change of scale) |v|: a straight bounce (no turn, no stick) moves only by its change of shape.
+        /// </summary>
+        public readonly float ApproachAlong(Vector3 m, float shape, float contact, float dt)
+        {
+            // The frame carries the whole pose along its velocity: the extent drops by its speed against m.
+            float carried = MathF.Max(0f, -Vector3.Dot(m, FrameVelocity)) * dt * 1.0001f;
+            if (Deformation == DeformationMode.Planar)
+            {
+                m.Z = 0f;
+            }
+
+            float along = MathF.Abs(Vector3.Dot(m, Normal));
+            float across = MathF.Sqrt(MathF.Max(0f, m.LengthSquared() - along * along));
+            return (shape * (1f + along) + contact * across) * 1.001f + carried + 1e-7f;
         }
 
         // As the pose has it: a turn with no time to run is applied whole from the start.
@@ -587,8 +665,46 @@ public sealed partial class CartoonWorld
             Pending = _pending[i].Count,
             SurfaceSpeed = SurfaceSpeedBound(c.Surface, c.CenterOffset.Length() + reach),
             ReachRadius = reach,
+            Normal = c.Normal,
+            ContactArm = c.LocalContact.Length(),
+            Straight = c.Straight,
+            // A static collider's frame is fixed at its anchor, a contact frame moves without turning (SurfaceFrameAt); a
+            // kinematic collider or a supporting body may turn.
+            Directional = _pending[i].Count == 0 && ((c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody && !_colliders[c.Surface.Index].IsKinematic)
+                || (c.Surface.Kind == SurfaceKind.Frame && c.Surface.FrameRotation == Quaternion.Identity)),
+            FrameVelocity = c.Surface.Kind == SurfaceKind.Frame ? c.Surface.FrameVelocity : Vector3.Zero,
         };
     }
+
+    /// <summary>Colliding body <paramref name="body"/>'s lowest extent along unit <paramref name="m"/> (min over its points of m·x) in its collision pose at world <paramref name="time"/> (tests).</summary>
+    internal double CollisionExtentAlong(BodyId body, Vector3 m, double time)
+    {
+        int i = Resolve(body, nameof(body));
+        CollisionPose(i, time, out TrajectoryPose pose, out _, out _);
+        Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], pose.Local, -m);
+        return Double3.Dot(pose.Center, m) + Vector3.Dot(deepest, m);
+    }
+
+    /// <summary>
+    /// <see cref="CollisionTrajectory.ApproachAlong"/> for colliding body <paramref name="body"/>
+    /// between world times <paramref name="t0"/> and <paramref name="t1"/>, or NaN where it does not hold (the surface's
+    /// frame may move, or a pending push acts) (tests).
+    /// </summary>
+    internal float CollisionApproachBound(BodyId body, Vector3 m, double t0, double t1)
+    {
+        int i = Resolve(body, nameof(body));
+        CollisionTrajectory trajectory = MakeCollisionTrajectory(i, t0);
+        if (!trajectory.Directional)
+        {
+            return float.NaN;
+        }
+
+        trajectory.DirectionalMotion(0.0, t1 - t0, out float shape, out float contact);
+        return trajectory.ApproachAlong(m, shape, contact, (float)(t1 - t0));
+    }
+
+    /// <summary>World time body <paramref name="body"/>'s running collision ends (tests).</summary>
+    internal double CollisionEndTime(BodyId body) => _collision[Resolve(body, nameof(body))].EndTime;
 
     /// <summary>World position of the body's material point that touched at the start of its running collision (tests).</summary>
     internal Vector3 ContactMaterialPoint(BodyId body)

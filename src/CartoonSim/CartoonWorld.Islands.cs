@@ -975,6 +975,11 @@ public sealed partial class CartoonWorld
             return true;
         }
 
+        if (ApartAlongCentres(ref pair, a, b, horizon))
+        {
+            return true;
+        }
+
         // Two bodies in free flight under the same gravity: their centres' difference moves on a straight line (gravity
         // cancels), so its nearest approach over the horizon is exact; every point lies within its body's reach.
         ref readonly FreeTrajectory fa = ref pair.A.Free;
@@ -991,6 +996,82 @@ public sealed partial class CartoonWorld
         var nearest = new Double3(c.X + w.X * tau, c.Y + w.Y * tau, c.Z + w.Z * tau);
         double reach = pair.A.Reach + pair.B.Reach + 4f * ContactTolerance;
         return nearest.Length() > reach * (1.0 + 1e-5) + 1e-6;
+    }
+
+    /// <summary>Advancement steps <see cref="ApartAlongCentres"/> takes before it leaves a pair to the search.</summary>
+    private const int CentreLineSteps = 4;
+
+    /// <summary>
+    /// True when the pair's separation along the line between the centres (A's lowest extent along it less B's highest,
+    /// a lower bound on their distance) stays above the skin plus a margin for GJK's tolerance and round-off over
+    /// [0, <paramref name="horizon"/>]: conservative advancement by each body's bound along that line
+    /// (<see cref="BodyPath.ApproachAlong"/>), the line taken again at each step's start, with support queries instead
+    /// of distances. Then no distance the search measures can come within the skin, and it could only end Separated.
+    /// The poses' extents replace the reaches of the test above, and a colliding body's bound along the line its
+    /// displacement, so far more pairs end here.
+    /// </summary>
+    private static bool ApartAlongCentres(ref BodyPair pair, in TrajectoryPose a0, in TrajectoryPose b0, double horizon)
+    {
+        CartoonWorld world = pair.World;
+        ref readonly Shapes.ShapeDef shapeA = ref world._shape[pair.BodyA];
+        ref readonly Shapes.ShapeDef shapeB = ref world._shape[pair.BodyB];
+        TrajectoryPose a = a0, b = b0;
+        double tau = 0.0;
+        for (int step = 0; step < CentreLineSteps; step++)
+        {
+            if (step > 0)
+            {
+                pair.A.PoseAt(tau, out a);
+                pair.B.PoseAt(tau, out b);
+            }
+
+            Double3 between = a.Center - b.Center;
+            double length = between.Length();
+            if (!(length > 1e-6))
+            {
+                return false;
+            }
+
+            Vector3 u = (between * (1.0 / length)).ToVector3();
+            Vector3 lowA = ShapeSupport.SupportWorld(shapeA, a.Local, -u);
+            Vector3 highB = ShapeSupport.SupportWorld(shapeB, b.Local, u);
+            double separation = Double3.Dot(between, u) + Vector3.Dot(lowA, u) - Vector3.Dot(highB, u);
+            // GJK's distance is within 1e-6 of the Minkowski difference's size (about the centres' distance and both reaches).
+            double gap = separation - ContactTolerance - (1e-4 + 4e-6 * (length + pair.A.Reach + pair.B.Reach));
+            if (!(gap > 0.0))
+            {
+                return false;
+            }
+
+            // The largest advance whose bound stays within the gap (the bound grows with the interval).
+            double next = horizon;
+            bool safe = false;
+            for (int k = 0; k < 6; k++)
+            {
+                double approach = pair.A.ApproachAlong(u, tau, next) + pair.B.ApproachAlong(-u, tau, next);
+                if (approach < gap)
+                {
+                    safe = true;
+                    break;
+                }
+
+                next = tau + (next - tau) * 0.9 * gap / approach;
+            }
+
+            if (!safe || !(next > tau))
+            {
+                return false;
+            }
+
+            if (next >= horizon)
+            {
+                return true;
+            }
+
+            tau = next;
+        }
+
+        return false;
     }
 
     /// <summary>Moves every active body of the island along its motion to <paramref name="time"/>.</summary>

@@ -65,7 +65,10 @@ public sealed partial class CartoonWorld
         Double3 center = CenterOf(i);
         float radius = trajectory.Reach;
         // The collision's bound over the horizon: its sine and cosine are evaluated again only when a contact shortens it.
-        float displacement = trajectory.MaxDisplacement(0.0, horizon);
+        // Where the surface's frame does not turn, a bound along each other collider's normal as well, far tighter than the
+        // displacement (ApproachAlong): its direction-free parts from the same evaluation.
+        bool directional = trajectory.Directional;
+        float displacement = trajectory.MaxDisplacement(0.0, horizon, out float shape, out float contact);
         float travel = displacement + 4f * ContactTolerance;
         Vector3 p = center.ToVector3();
         var bounds = new Aabb(p - new Vector3(radius + travel + BoundsSlack(p)), p + new Vector3(radius + travel + BoundsSlack(p)));
@@ -86,9 +89,32 @@ public sealed partial class CartoonWorld
 
             var pair = new ColliderPair<CollisionTrajectory> { World = this, Trajectory = trajectory, Body = i, Collider = k, Start = from };
             pair.ProbeMargin = ProbeMargin(k, center, radius + displacement);
+            Vector3 m = _colliders[k].Normal;
+            float approach = 0f;
+            bool provable = directional && pair.ProbeMargin > 0f;
+            if (provable)
+            {
+                // A static half-space: its distance is the body's lowest extent along its normal m. Kept more than the
+                // skin plus the distance's round-off (the probe margin) from it over the whole horizon, the search could
+                // only end Separated (no distance it measures can be within the skin): skip it. Its start separation
+                // is at least the centre's height less the reach.
+                approach = trajectory.ApproachAlong(m, shape, contact, (float)horizon);
+                float low = (float)Double3.Dot(center - _colliders[k].Position, m) - radius;
+                if (low - approach > ContactTolerance + pair.ProbeMargin)
+                {
+                    continue;
+                }
+            }
+
+            float d0 = pair.Distance(0.0, out Double3 point0, out Vector3 normal0);
+            if (provable && ProvedClearOfPlane(ref pair, m, d0, approach, horizon))
+            {
+                continue;
+            }
+
             // A surface the body keeps touching without closing on (its side along a wall while it squashes into the
             // floor) is a contact to remember: queued after a short search rather than followed in micro-steps.
-            TimeOfImpact.Search(ref pair, horizon, out ToiResult r, PendingTouchSteps);
+            TimeOfImpact.Search(ref pair, horizon, d0, point0, normal0, out ToiResult r, PendingTouchSteps);
             if (r.Outcome == ToiOutcome.Separated)
             {
                 continue;
@@ -97,7 +123,7 @@ public sealed partial class CartoonWorld
             if (from + r.Time < e.Time || e.Kind == BodyEventKind.None)
             {
                 horizon = r.Time;
-                displacement = trajectory.MaxDisplacement(0.0, horizon);
+                displacement = trajectory.MaxDisplacement(0.0, horizon, out shape, out contact);
                 e.Kind = r.Outcome is ToiOutcome.Hit or ToiOutcome.Touching ? BodyEventKind.PendingTouch : BodyEventKind.Stall;
                 e.Time = from + r.Time;
                 e.Point = r.Point;
@@ -105,6 +131,67 @@ public sealed partial class CartoonWorld
                 e.Collider = k;
             }
         }
+    }
+
+    /// <summary>Advancement steps <see cref="ProvedClearOfPlane"/> takes before it leaves a pair to the time-of-impact search.</summary>
+    private const int ProofSteps = 3;
+
+    /// <summary>
+    /// True when colliding body <paramref name="pair"/>'s lowest extent along static half-space normal <paramref name="m"/>
+    /// stays more than the skin plus the probe margin above the plane over [0, <paramref name="horizon"/>], from its
+    /// separation <paramref name="d"/> at 0: conservative advancement with <see cref="CollisionTrajectory.ApproachAlong"/>,
+    /// which proves only that (no step may reach into the margin). Then the search, which steps with the looser
+    /// displacement bound, could only have ended Separated too, so skipping it changes no result. False leaves the pair
+    /// to the search (a few distances spent).
+    /// </summary>
+    private static bool ProvedClearOfPlane(ref ColliderPair<CollisionTrajectory> pair, Vector3 m, float d, float approach, double horizon)
+    {
+        float floor = ContactTolerance + pair.ProbeMargin;
+        double tau = 0.0;
+        for (int step = 0; step < ProofSteps; step++)
+        {
+            float gap = d - floor;
+            if (!(gap > 0f))
+            {
+                return false;
+            }
+
+            // The largest advance whose bound stays within the gap (the bound grows with the interval); the bound over
+            // the rest of the horizon is given for the first.
+            double next = horizon;
+            bool safe = false;
+            for (int k = 0; k < 8; k++)
+            {
+                if (k > 0 || step > 0)
+                {
+                    pair.Trajectory.DirectionalMotion(tau, next, out float shape, out float contact);
+                    approach = pair.Trajectory.ApproachAlong(m, shape, contact, (float)(next - tau));
+                }
+
+                if (approach < gap)
+                {
+                    safe = true;
+                    break;
+                }
+
+                next = tau + (next - tau) * 0.9 * gap / approach;
+            }
+
+            if (!safe || !(next > tau))
+            {
+                return false;
+            }
+
+            if (next >= horizon)
+            {
+                return true;
+            }
+
+            tau = next;
+            d = pair.Distance(tau, out _, out _);
+        }
+
+        return false;
     }
 
     /// <summary>Queues the surface of a <see cref="BodyEventKind.PendingTouch"/> event (the body's pose is at its time).</summary>

@@ -108,10 +108,21 @@ internal static class TimeOfImpact
     public static void Search<TPair>(ref TPair pair, double horizon, out ToiResult result, int touchLimit = MaxIterations)
         where TPair : struct, IToiPair
     {
+        float d = pair.Distance(0.0, out Double3 point, out Vector3 normal);
+        Search(ref pair, horizon, d, point, normal, out result, touchLimit);
+    }
+
+    /// <summary>
+    /// As <see cref="Search{TPair}(ref TPair, double, out ToiResult, int)"/>, from the pair's separation at local time 0
+    /// already measured (<paramref name="d"/>, <paramref name="point"/>, <paramref name="normal"/>: what
+    /// <see cref="IToiPair.Distance"/> gives there), so a caller that looked at it first does not pay for it twice.
+    /// </summary>
+    public static void Search<TPair>(ref TPair pair, double horizon, float d, Double3 point, Vector3 normal, out ToiResult result, int touchLimit = MaxIterations)
+        where TPair : struct, IToiPair
+    {
         int touchSteps = 0;
         result = default;
         double tau = 0.0;
-        float d = pair.Distance(0.0, out Double3 point, out Vector3 normal);
         result.StartSeparation = d;
         int iterations = 0;
         while (iterations < MaxIterations)
