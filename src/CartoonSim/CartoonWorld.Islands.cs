@@ -999,7 +999,7 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>Advancement steps <see cref="ApartAlongCentres"/> takes before it leaves a pair to the search.</summary>
-    private const int CentreLineSteps = 4;
+    private const int CentreLineSteps = 8;
 
     /// <summary>
     /// True when the pair's separation along the line between the centres (A's lowest extent along it less B's highest,

@@ -54,9 +54,9 @@ public sealed class CollisionApproachBoundTests
         Assert.That(e0 - e1, Is.LessThanOrEqualTo(world.CollisionApproachBound(ball, Vector3.UnitX, t0, t1)));
     }
 
-    internal sealed record Spec(ShapeDef Shape, CartoonStyle Style, Vector3 Normal, Quaternion Orientation, float Speed, float Slant, Vector3 Tangent, Vector3 Gravity, bool Planar, int Seed)
+    internal sealed record Spec(ShapeDef Shape, CartoonStyle Style, Vector3 Normal, Quaternion Orientation, float Speed, float Slant, Vector3 Tangent, Vector3 Gravity, bool Planar, int Seed, float Target)
     {
-        public override string ToString() => $"{Shape.Kind} {Style.Restitution}/{Style.MaxStretch}/{Style.MinSquash}/{Style.SquashRate} n {Normal} q {Orientation} v {Speed} slant {Slant} g {Gravity} planar {Planar} seed {Seed}";
+        public override string ToString() => $"{Shape.Kind} {Style.Restitution}/{Style.MaxStretch}/{Style.MinSquash}/{Style.SquashRate} n {Normal} q {Orientation} v {Speed} slant {Slant} g {Gravity} planar {Planar} seed {Seed} target ball {Target}";
     }
 
     private static readonly Gen<Spec> Specs =
@@ -71,12 +71,13 @@ public sealed class CollisionApproachBoundTests
         from gravity in WorldGen.UnitVector
         from planar in Gen.Frequency((3, Gen.Const(false)), (1, Gen.Const(true)))
         from seed in Gen.Int[0, 1_000_000]
-        select new Spec(shape, style, normal, orientation, speed, slant, tangent, g * gravity, planar, seed);
+        from target in Gen.Frequency((2, Gen.Const(0f)), (1, Gen.Float[0.05f, 0.5f]))
+        select new Spec(shape, style, normal, orientation, speed, slant, tangent, g * gravity, planar, seed, target);
 
     [Test]
     public void ApproachBound_CoversTheCollisionPosesMotion_AlongAnyDirection_InRandomCollisions()
     {
-        int collisions = 0;
+        int collisions = 0, framed = 0;
         long checks = 0;
         double tightest = 0.0;
         object gate = new();
@@ -95,13 +96,24 @@ public sealed class CollisionApproachBoundTests
             }
 
             tangent = spec.Planar ? new Vector3(-n.Y, n.X, 0f) * (tangent.X >= 0f ? 1f : -1f) : Vector3.Normalize(tangent - Vector3.Dot(tangent, n) * n + 1e-3f * Perpendicular(n));
-            var world = new CartoonWorld(new WorldDef { Gravity = gravity, Deformation = spec.Planar ? DeformationMode.Planar : DeformationMode.Volume });
-            world.AddCollider(ColliderDef.HalfSpace(n, Vector3.Zero));
+            // Against a static plane through the origin or, with a target, a ball of that radius at rest there (the
+            // collision's frame then moves with the pair's centre of mass).
+            bool ball = spec.Target > 0f;
+            var world = new CartoonWorld(new WorldDef { Gravity = ball ? Vector3.Zero : gravity, Deformation = spec.Planar ? DeformationMode.Planar : DeformationMode.Volume, BodyContacts = ball });
             float reach = WorldGen.Reach(spec.Shape) * spec.Style.MaxStretch;
+            if (ball)
+            {
+                world.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(spec.Target), Position = -spec.Target * n, Style = CartoonStyle.Figure1 });
+            }
+            else
+            {
+                world.AddCollider(ColliderDef.HalfSpace(n, Vector3.Zero));
+            }
+
             Vector3 velocity = spec.Speed * (-MathF.Cos(spec.Slant) * n + MathF.Sin(spec.Slant) * tangent);
             BodyId body = world.CreateBody(new BodyDef { Shape = spec.Shape, Position = (reach + 0.05f + 0.02f * spec.Speed) * n, Velocity = velocity, Orientation = orientation, Style = spec.Style });
             var random = new Random(spec.Seed);
-            int local = 0;
+            int local = 0, localFramed = 0;
             long localChecks = 0;
             double localTightest = 0.0;
             for (int step = 0; step < 240; step++)
@@ -125,6 +137,7 @@ public sealed class CollisionApproachBoundTests
                 }
 
                 local++;
+                localFramed += ball && !float.IsNaN(world.CollisionApproachBound(body, n, now, end)) ? 1 : 0;
                 for (int interval = 0; interval < 6; interval++)
                 {
                     double t0 = interval == 0 ? now : now + (end - now) * random.NextDouble();
@@ -173,13 +186,15 @@ public sealed class CollisionApproachBoundTests
             lock (gate)
             {
                 collisions += local > 0 ? 1 : 0;
+                framed += localFramed > 0 ? 1 : 0;
                 checks += localChecks;
                 tightest = Math.Max(tightest, localTightest);
             }
-        }, count: 300, print: s => s.ToString());
+        }, count: 400, print: s => s.ToString());
 
-        TestContext.Out.WriteLine($"{collisions} collisions, {checks} samples, the closest came to {tightest:P1} of its bound");
+        TestContext.Out.WriteLine($"{collisions} collisions ({framed} against a ball, in a moving frame), {checks} samples, the closest came to {tightest:P4} of its bound");
         Assert.That(collisions, Is.GreaterThan(200), "most random throws collide");
+        Assert.That(framed, Is.GreaterThan(40), "a third of the throws hit a ball: the frame moves");
         // The bound is not vacuous: some motion comes within a fifth of it (a bound 5x looser would still pass the check above).
         Assert.That(tightest, Is.GreaterThan(0.2));
     }
