@@ -145,10 +145,10 @@ public sealed partial class CartoonWorld
                 // Apart to the middle of the contact skin, each by the other's share of the mass (the centre of mass stays
                 // where it was); only A when B is held still.
                 float push = 0.5f * ContactTolerance - d;
-                SetCenter(a, CenterOf(a) + ((fixedB ? 1f : wa) * push) * m);
+                SetCenter(a, CenterOf(a) + ClearPush(lane, a, time, ((fixedB ? 1f : wa) * push) * m));
                 if (!fixedB)
                 {
-                    SetCenter(b, CenterOf(b) - (wb * push) * m);
+                    SetCenter(b, CenterOf(b) + ClearPush(lane, b, timeB, -(wb * push) * m));
                 }
 
                 RebaseFree(a, time);
@@ -266,6 +266,56 @@ public sealed partial class CartoonWorld
         {
             RebaseFree(i, time);
         }
+    }
+
+    /// <summary>
+    /// The part of the push apart <paramref name="delta"/> (m, world) that body <paramref name="i"/> (its state at
+    /// <paramref name="time"/>) can take without being carried into a collider: along each collider's normal it moves
+    /// toward it no further than the middle of the contact skin, and not at all into one it already reaches into. When
+    /// both bodies are backed each takes its share of the push along their normal: a crowd's ball sliding on the floor,
+    /// pressed by one squashing against a wall above it, was pushed partly down, 1.6 cm into the floor over a few
+    /// resolutions at one instant, and flew on inside it (a support is not pushed out of afterwards, see
+    /// <see cref="PushFreeOutOfColliders"/>).
+    /// </summary>
+    private Vector3 ClearPush(StepLane lane, int i, double time, Vector3 delta)
+    {
+        if (_colliderCount == 0)
+        {
+            return delta;
+        }
+
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(delta.Length() + BackedDistance));
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (!Touches(i, c))
+            {
+                continue;
+            }
+
+            float d = ColliderDistance(i, pose, c, time, out _, out Vector3 normal);
+            if (_deformation == DeformationMode.Planar)
+            {
+                normal = InPlane(normal);
+                normal.Z = 0f;
+            }
+
+            if (!(normal.LengthSquared() > 0.5f))
+            {
+                continue;
+            }
+
+            normal = Vector3.Normalize(normal);
+            float room = MathF.Max(d - 0.5f * ContactTolerance, 0f);
+            float into = -Vector3.Dot(delta, normal);
+            if (into > room)
+            {
+                delta += (into - room) * normal;
+            }
+        }
+
+        return delta;
     }
 
     /// <summary>

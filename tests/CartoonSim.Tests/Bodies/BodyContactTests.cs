@@ -360,6 +360,47 @@ public sealed class BodyContactWorldTests
         Assert.That(worst, Is.GreaterThan(-1e-4f), where);
     }
 
+    [Test]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): a body squashing on the floor, freed by a pair contact with a body pressing on it, jumps to its free pose stretched along its velocity into the floor (5.0 cm at worst, 58 samples deeper than 1e-4 m over 120 steps)")]
+    public void Crowd_NeverPutsABodyInsideACollider()
+    {
+        (float worst, string where) = DeepestCrowdPenetration(120);
+        // The deepest a body reached into a wall or the floor over the whole run, with where it was.
+        Assert.That(worst, Is.GreaterThan(-1e-4f), where);
+    }
+
+    /// <summary>The deepest any body of the 200-body crowd reaches into a collider over <paramref name="steps"/> steps, where, and how many samples were deeper than 1e-4 m.</summary>
+    private static (float Worst, string Where) DeepestCrowdPenetration(int steps)
+    {
+        CartoonWorld w = Crowd(1, 200);
+        var bodies = new List<BodyId>();
+        foreach (BodyId id in w.Bodies) bodies.Add(id);
+        var colliders = new List<ColliderId>();
+        foreach (ColliderId c in w.Colliders) colliders.Add(c);
+        float worst = 0f;
+        string where = "";
+        int deep = 0;
+        for (int step = 0; step < steps; step++)
+        {
+            w.Step(1f / 60f);
+            foreach (BodyId id in bodies)
+            {
+                foreach (ColliderId c in colliders)
+                {
+                    float d = w.SignedDistance(id, c, out _);
+                    deep += d < -1e-4f ? 1 : 0;
+                    if (d < worst)
+                    {
+                        worst = d;
+                        where = $"{id} ({w.GetPose(id).Mode}) in {c} at step {step}";
+                    }
+                }
+            }
+        }
+
+        return (worst, $"{where}; {deep} samples deeper than 1e-4 m");
+    }
+
     /// <summary>The deepest overlap of any two bodies (closer than 1 m) of the 200-body crowd over <paramref name="steps"/> steps, and where it was.</summary>
     private static (float Worst, string Where) DeepestCrowdOverlap(int steps)
     {

@@ -156,6 +156,44 @@ public sealed class WallSquashTests
     }
 
     /// <summary>
+    /// A stuck pair in a corner: ball A leaving the floor at 1 m/s, ball B against the wall above and beside it,
+    /// overlapping by 6.5 cm along a normal 27 degrees below level (as a crowd left them). Both are backed (A by the floor
+    /// under the push, B by the wall), so each took its share of the push apart along their normal, and A's share carried
+    /// it 2.2 cm into the floor, where it flew on, rising out of it (the crowd's bodies flew on inside the floor in the
+    /// same way). Now a body pushed apart moves toward a collider no further than the middle of the contact skin.
+    /// </summary>
+    [Test]
+    public void BallPushedOffABall_StaysOutOfTheFloor_WhenBothAreBackedInACorner()
+    {
+        var w = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), BodyContacts = true, EventCapacity = 1024 });
+        ColliderId floor = w.AddCollider(ColliderDef.Floor());
+        ColliderId wall = w.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, Vector3.Zero));
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.2f), Position = new Vector3(0.5f, 0.2f, 0f), Velocity = new Vector3(0f, 1f, 0f), Style = CartoonStyle.LightAndRigid });
+        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.2f), Position = new Vector3(0.2f, 0.35f, 0f), Style = CartoonStyle.LightAndRigid });
+        Assert.That(w.SignedDistance(a, b), Is.LessThan(-0.06f), "placed overlapping");
+        int pairImpacts = 0;
+        for (int step = 0; step < 30; step++)
+        {
+            // Short steps: the state is seen soon after the push apart, before anything else moves the bodies.
+            w.Step(1e-3f);
+            foreach (CartoonEvent e in w.Events)
+            {
+                pairImpacts += e.Kind == CartoonEventKind.Impact && e.Body == a && e.OtherBody == b ? 1 : 0;
+            }
+
+            foreach (BodyId body in new[] { a, b })
+            {
+                Assert.That(w.SignedDistance(body, floor, out _), Is.GreaterThanOrEqualTo(-1e-4f), $"{(body == a ? "A" : "B")} in the floor at step {step}");
+                Assert.That(w.SignedDistance(body, wall, out _), Is.GreaterThanOrEqualTo(-1e-4f), $"{(body == a ? "A" : "B")} in the wall at step {step}");
+            }
+
+            Assert.That(w.SignedDistance(a, b), Is.GreaterThan(-1e-4f), $"still overlapping at step {step}");
+        }
+
+        Assert.That(pairImpacts, Is.GreaterThanOrEqualTo(1), "resolved as a stuck pair");
+    }
+
+    /// <summary>
     /// A game that re-velocities a ball touching a wall (Breakout keeps its balls at the level's speed) stretches it along
     /// the new velocity at once: 1.4 along (-0.88, -0.47) reaches 0.3843 m along x from the centre of a 0.3 m ball at rest
     /// 0.3 m from the wall, 8.4 cm through it. It was pushed out only at the start of the next step, so the pose drawn

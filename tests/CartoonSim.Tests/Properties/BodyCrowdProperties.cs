@@ -12,7 +12,7 @@ namespace CartoonSim.Tests.Properties;
 /// Random crowded worlds with body contacts on: up to 27 bodies of any shape and style on a grid barely wider than they
 /// are, flying at up to 6 m/s, either in a closed box (with or without gravity) or as a free cluster thrown together
 /// without gravity. No body ever lags world time by more than <see cref="MaxLagSteps"/> steps, no two bodies whose states
-/// are at the same time overlap by more than 1e-4 m, and in the free cluster (nothing but the bodies acts) the total
+/// are at the same time overlap by more than 1e-4 m, no body is more than 1e-4 m inside a wall, and in the free cluster (nothing but the bodies acts) the total
 /// momentum stays what it was to 1e-5 of the momenta involved.
 /// </summary>
 [TestFixture]
@@ -141,6 +141,27 @@ public sealed class BodyCrowdProperties
                         if (!(d > -1e-4f))
                         {
                             throw new Exception($"bodies {i} and {j} overlap by {-d} m at step {step}");
+                        }
+                    }
+                }
+
+                foreach (ColliderId c in w.Colliders)
+                {
+                    for (int i = 0; i < ids.Length; i++)
+                    {
+                        float d = w.SignedDistance(ids[i], c, out _);
+                        if (!(d > -1e-4f))
+                        {
+                            var events = new System.Text.StringBuilder();
+                            foreach (CartoonEvent e in w.Events)
+                            {
+                                if (e.Body == ids[i] && events.Length < 400)
+                                {
+                                    events.Append($" {e.Kind}{(e.OtherBody.IsNull ? "" : $"(body {Array.IndexOf(ids, e.OtherBody)})")}@{e.Time:F4}");
+                                }
+                            }
+
+                            throw new Exception($"body {i} ({w.GetPose(ids[i]).Mode}, {spec.Bodies[i].Shape.Kind}) is {-d} m inside {c} at step {step}; its events in the step:{events}");
                         }
                     }
                 }

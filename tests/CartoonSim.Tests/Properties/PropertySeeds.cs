@@ -27,6 +27,7 @@ internal static class PropertySeeds
     public static readonly (string Seed, string Defect)[] OpenDefects =
     [
         ("0000c3-Xy0Po", "BodyCrowdProperties: 27 bodies in a closed box under gravity; since slow contacts squash shallower (the world runs differently from its first slow contact), body 2, held in a collision against body 20 after its phases end (s = 1.62 for 0.12 s while its turn runs), is carried 2.4 cm into body 11 (squashing on the floor) at step 89; the pair contact that follows sends bodies off at 260-580 m/s (the ball pit's opening-pass defect)"),
+        ("0000c3-Xy0Fj", "BodyCrowdProperties (since it checks bodies against the walls): box 3, in a body-body collision against body 5 from before step 39 (its maximum squash at 0.6833 s), is carried from 12.6 cm above the floor to 4.7 cm inside it within step 44 (0.7333-0.75 s) without the floor being queued as a second surface"),
     ];
 
     /// <summary>Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>.</summary>
