@@ -46,6 +46,13 @@ public sealed partial class CartoonWorld
 
         n = Vector3.Normalize(n);
 
+        // A body squashing on a support, in a collision that ends at rest, that the push would press onto that support
+        // ends its collision now, at rest: the support then takes the push (below), and the other may rest on it.
+        if (!bStill && (SettleForContact(lane, a, time, n) | SettleForContact(lane, b, time, -n)))
+        {
+            return ResolvePairContact(lane, a, b, time);
+        }
+
         // Pressed together by gravity onto a body that rests: the upper one rests on it (the lower one's support takes it).
         if (TryRestOnBody(lane, a, b, time, point, n, d) || (!bStill && TryRestOnBody(lane, b, a, time, point, -n, d)))
         {
@@ -352,6 +359,32 @@ public sealed partial class CartoonWorld
         SeatOnBody(i, j, time, n);
         EnterRest(lane, i, time, support, n, default);
         return true;
+    }
+
+    /// <summary>
+    /// Body <paramref name="i"/>, squashing on a collider that holds it up in a collision planned to end at rest, ends that
+    /// collision now (at rest on it, seated out of it) when a push along <paramref name="push"/> would press it onto that
+    /// support (within 45 degrees of its normal); true when it did. Freed instead, it jumped from its squash to its free
+    /// pose, stretched along its velocity about its centre, into the support (a box squashing on a platform moving at
+    /// 1 m/s, pressed by the box landing on it: 2.5 cm, then 7.7 cm into the platform), hit it at once at no speed,
+    /// squashed again and was freed again by the same pair, at one instant, until its event budget ran out.
+    /// </summary>
+    private bool SettleForContact(StepLane lane, int i, double time, Vector3 push)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        if (_body[i].Mode != BodyMode.Collision || c.Outcome != CollisionOutcome.Rest || c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface))
+        {
+            return false;
+        }
+
+        Vector3 normal = SurfaceFrameAt(c.Surface, time).Rotate(c.Normal);
+        if (!HoldsUp(normal) || !(Vector3.Dot(push, normal) < -0.7071f))
+        {
+            return false;
+        }
+
+        EndCollision(lane, i, time);
+        return _body[i].Mode == BodyMode.Rest;
     }
 
     /// <summary>True when body <paramref name="i"/> rests and a push along <paramref name="push"/> would press it onto its support (within 45 degrees of the support normal).</summary>

@@ -352,8 +352,46 @@ public sealed class StackingTests
         Assert.That(highest, Is.LessThan(2f), "no box is thrown up (the stack's top starts at 1.5 m)");
     }
 
+    /// <summary>
+    /// Regression: the bottom box of a stack dropped onto a platform moving at 1 m/s squashes on it in a slow landing
+    /// (a collision planned to end at rest) when the box above lands on it. The pair contact freed it into free flight:
+    /// its pose jumped from the squash to its free pose, stretched along its velocity about its centre, 2.5 cm into the
+    /// platform; it hit the platform at once at no speed, squashed, and was freed again by the same pair, at one instant,
+    /// until its event budget ran out, and flew on inside (7.7 to 8.6 cm at the ends of later collisions). Now a body
+    /// squashing on a support in a collision that ends at rest, pressed onto it by the pair, rests there at once.
+    /// </summary>
     [Test]
-    [Explicit("Open defect (docs/reliability.md): a stack dropped onto a platform already moving sideways comes apart: one box falls through the platform and one is thrown 40 m up")]
+    public void StackDroppedOnAMovingPlatform_NeverReachesIntoIt_WhenTheBoxAboveLandsOnTheSquashingBottomBox()
+    {
+        (CartoonWorld w, ColliderId platform) = CarriedStack(1);
+        float deepest = 0f;
+        string where = "";
+        int pairImpacts = 0;
+        for (int k = 0; k < 200; k++)
+        {
+            StepCarried(w, platform, k, k + 1, moveFrom: 0);
+            foreach (CartoonEvent e in w.Events)
+            {
+                pairImpacts += e.Kind == CartoonEventKind.Impact && !e.OtherBody.IsNull ? 1 : 0;
+            }
+
+            foreach (BodyId b in w.Bodies)
+            {
+                float d = w.SignedDistance(b, platform, out _);
+                if (d < deepest)
+                {
+                    deepest = d;
+                    where = $"{b} ({w.GetMode(b)}) at step {k}";
+                }
+            }
+        }
+
+        Assert.That(deepest, Is.GreaterThan(-1e-4f), where);
+        Assert.That(pairImpacts, Is.GreaterThan(0), "the boxes met");
+    }
+
+    [Test]
+    [Explicit("Open defect (docs/reliability.md): a stack dropped onto a platform already moving sideways comes apart; the upper boxes, pushed up and off the bottom one, never pick up the platform's 1 m/s (no body-body friction)")]
     public void StackDroppedOnAMovingPlatform_IsCarried()
     {
         (CartoonWorld w, ColliderId platform) = CarriedStack(1);
@@ -365,3 +403,4 @@ public sealed class StackingTests
         }
     }
 }
+
