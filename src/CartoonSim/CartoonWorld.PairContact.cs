@@ -278,7 +278,8 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// The part of the push apart <paramref name="delta"/> (m, world) that body <paramref name="i"/> (its state at
     /// <paramref name="time"/>) can take without being carried into a collider: along each collider's normal it moves
-    /// toward it no further than the middle of the contact skin, and not at all into one it already reaches into. When
+    /// toward it no further than the middle of the contact skin, and not at all into one it already reaches into, unless
+    /// the push meets it at a grazing angle. When
     /// both bodies are backed each takes its share of the push along their normal: a crowd's ball sliding on the floor,
     /// pressed by one squashing against a wall above it, was pushed partly down, 1.6 cm into the floor over a few
     /// resolutions at one instant, and flew on inside it (a support is not pushed out of afterwards, see
@@ -316,7 +317,10 @@ public sealed partial class CartoonWorld
             normal = Vector3.Normalize(normal);
             float room = MathF.Max(d - 0.5f * ContactTolerance, 0f);
             float into = -Vector3.Dot(delta, normal);
-            if (into > room)
+            // A push at a grazing angle is left whole: the pair must still part along their normal, and a ball pushed
+            // along a table by a neighbour a little higher (the push 6 degrees into the table, sine 0.105), held back,
+            // was then given the opening velocity into the table by the passes and bounced off it at 0.16 m/s.
+            if (into > room && into > GrazingPush * delta.Length())
             {
                 delta += (into - room) * normal;
             }
@@ -505,6 +509,9 @@ public sealed partial class CartoonWorld
 
         SetVelocityState(i, v);
     }
+
+    /// <summary>Sine of the angle between a push apart and a collider's plane below which <see cref="ClearPush"/> leaves the push whole (about 9 degrees).</summary>
+    private const float GrazingPush = 0.15f;
 
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;

@@ -41,7 +41,7 @@ public sealed class BilliardsTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, the billiards break): the one-instant cradle of stuck-pair contacts is resolved pair by pair, so the spread is luck: 11 of the 15 move at the scene's 8 m/s, but 6 to 13 at cue speeds of 6 to 10 m/s or 2 mm off the axis")]
+    [Explicit("Open defect (docs/reliability.md, the billiards break): the one-instant cradle of stuck-pair contacts is resolved pair by pair, so the spread is luck: 8 of the 15 move at the scene's 8 m/s, 7 to 14 at cue speeds of 6 to 10 m/s or 2 mm off the axis")]
     public void Break_SetsAtLeastTenRackBallsMoving_WithinASecondAndAHalf()
     {
         BodyPose[] start = _run.Poses[0], end = _run.Poses[^1];

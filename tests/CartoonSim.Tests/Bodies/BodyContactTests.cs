@@ -361,7 +361,7 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): a body squashing on the floor, freed by a pair contact with a body pressing on it, jumps to its free pose stretched along its velocity into the floor (5.0 cm at worst, 55 samples deeper than 1e-4 m over 120 steps)")]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): a body squashing on the floor, freed by a pair contact with a body pressing on it, jumps to its free pose stretched along its velocity into the floor (5.1 cm at worst, 42 samples deeper than 1e-4 m over 120 steps)")]
     public void Crowd_NeverPutsABodyInsideACollider()
     {
         (float worst, string where) = DeepestCrowdPenetration(120);
