@@ -319,7 +319,8 @@ public sealed partial class CartoonWorld
             float into = -Vector3.Dot(delta, normal);
             // A push at a grazing angle is left whole: the pair must still part along their normal, and a ball pushed
             // along a table by a neighbour a little higher (the push 6 degrees into the table, sine 0.105), held back,
-            // was then given the opening velocity into the table by the passes and bounced off it at 0.16 m/s.
+            // was then given the opening velocity into the table by the passes and bounced off it at 0.16 m/s. (The
+            // limit, 17 degrees, is where the 200-body crowd keeps its bodies apart: at 9 it overlapped 6 cm.)
             if (into > room && into > GrazingPush * delta.Length())
             {
                 delta += (into - room) * normal;
@@ -510,8 +511,8 @@ public sealed partial class CartoonWorld
         SetVelocityState(i, v);
     }
 
-    /// <summary>Sine of the angle between a push apart and a collider's plane below which <see cref="ClearPush"/> leaves the push whole (about 9 degrees).</summary>
-    private const float GrazingPush = 0.15f;
+    /// <summary>Sine of the angle between a push apart and a collider's plane below which <see cref="ClearPush"/> leaves the push whole (about 17 degrees).</summary>
+    private const float GrazingPush = 0.3f;
 
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;

@@ -352,7 +352,6 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): since slow contacts squash as deep as their approach the crowd runs differently and two bodies overlap 2.9 cm at step 92, after a pair contact's opening passes fed themselves (615 m/s added in one pass)")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
         (float worst, string where) = DeepestCrowdOverlap(120);
@@ -361,7 +360,7 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): a body squashing on the floor, freed by a pair contact with a body pressing on it, jumps to its free pose stretched along its velocity into the floor (5.1 cm at worst, 42 samples deeper than 1e-4 m over 120 steps)")]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): a body squashing on the floor, freed by a pair contact with a body pressing on it, jumps to its free pose stretched along its velocity into the floor (5.1 cm at worst, 45 samples deeper than 1e-4 m over 120 steps)")]
     public void Crowd_NeverPutsABodyInsideACollider()
     {
         (float worst, string where) = DeepestCrowdPenetration(120);
