@@ -279,8 +279,8 @@ public sealed partial class CartoonWorld
     /// The part of the push apart <paramref name="delta"/> (m, world) that body <paramref name="i"/> (its state at
     /// <paramref name="time"/>) can take without being carried into a collider: along each collider's normal it moves
     /// toward it no further than the middle of the contact skin, and not at all into one it already reaches into, unless
-    /// the push meets it at a grazing angle. When
-    /// both bodies are backed each takes its share of the push along their normal: a crowd's ball sliding on the floor,
+    /// the push meets it at a grazing angle. When both bodies are backed each takes its share of the push along their
+    /// normal: a crowd's ball sliding on the floor,
     /// pressed by one squashing against a wall above it, was pushed partly down, 1.6 cm into the floor over a few
     /// resolutions at one instant, and flew on inside it (a support is not pushed out of afterwards, see
     /// <see cref="PushFreeOutOfColliders"/>).
