@@ -46,6 +46,13 @@ public sealed partial class CartoonWorld
 
         n = Vector3.Normalize(n);
 
+        // A body squashing on a support, in a collision that ends at rest, that the push would press onto that support
+        // ends its collision now, at rest: the support then takes the push (below), and the other may rest on it.
+        if (!bStill && (SettleForContact(lane, a, time, n) | SettleForContact(lane, b, time, -n)))
+        {
+            return ResolvePairContact(lane, a, b, time);
+        }
+
         // Pressed together by gravity onto a body that rests: the upper one rests on it (the lower one's support takes it).
         if (TryRestOnBody(lane, a, b, time, point, n, d) || (!bStill && TryRestOnBody(lane, b, a, time, point, -n, d)))
         {
@@ -145,10 +152,10 @@ public sealed partial class CartoonWorld
                 // Apart to the middle of the contact skin, each by the other's share of the mass (the centre of mass stays
                 // where it was); only A when B is held still.
                 float push = 0.5f * ContactTolerance - d;
-                SetCenter(a, CenterOf(a) + ((fixedB ? 1f : wa) * push) * m);
+                SetCenter(a, CenterOf(a) + ClearPush(lane, a, time, ((fixedB ? 1f : wa) * push) * m));
                 if (!fixedB)
                 {
-                    SetCenter(b, CenterOf(b) - (wb * push) * m);
+                    SetCenter(b, CenterOf(b) + ClearPush(lane, b, timeB, -(wb * push) * m));
                 }
 
                 RebaseFree(a, time);
@@ -269,6 +276,61 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
+    /// The part of the push apart <paramref name="delta"/> (m, world) that body <paramref name="i"/> (its state at
+    /// <paramref name="time"/>) can take without being carried into a collider: along each collider's normal it moves
+    /// toward it no further than the middle of the contact skin, and not at all into one it already reaches into, unless
+    /// the push meets it at a grazing angle. When both bodies are backed each takes its share of the push along their
+    /// normal: a crowd's ball sliding on the floor,
+    /// pressed by one squashing against a wall above it, was pushed partly down, 1.6 cm into the floor over a few
+    /// resolutions at one instant, and flew on inside it (a support is not pushed out of afterwards, see
+    /// <see cref="PushFreeOutOfColliders"/>).
+    /// </summary>
+    private Vector3 ClearPush(StepLane lane, int i, double time, Vector3 delta)
+    {
+        if (_colliderCount == 0)
+        {
+            return delta;
+        }
+
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(delta.Length() + BackedDistance));
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (!Touches(i, c))
+            {
+                continue;
+            }
+
+            float d = ColliderDistance(i, pose, c, time, out _, out Vector3 normal);
+            if (_deformation == DeformationMode.Planar)
+            {
+                normal = InPlane(normal);
+                normal.Z = 0f;
+            }
+
+            if (!(normal.LengthSquared() > 0.5f))
+            {
+                continue;
+            }
+
+            normal = Vector3.Normalize(normal);
+            float room = MathF.Max(d - 0.5f * ContactTolerance, 0f);
+            float into = -Vector3.Dot(delta, normal);
+            // A push at a grazing angle is left whole: the pair must still part along their normal, and a ball pushed
+            // along a table by a neighbour a little higher (the push 6 degrees into the table, sine 0.105), held back,
+            // was then given the opening velocity into the table by the passes and bounced off it at 0.16 m/s. (The
+            // limit, 17 degrees, is where the 200-body crowd keeps its bodies apart: at 9 it overlapped 6 cm.)
+            if (into > room && into > GrazingPush * delta.Length())
+            {
+                delta += (into - room) * normal;
+            }
+        }
+
+        return delta;
+    }
+
+    /// <summary>
     /// Body <paramref name="i"/> comes to rest on body <paramref name="j"/> (resting or squashing in place, which then carries it) when gravity presses it onto it along
     /// <paramref name="n"/> (from j toward i), friction holds it there and it is not leaving faster than the push floor.
     /// </summary>
@@ -302,6 +364,32 @@ public sealed partial class CartoonWorld
         SeatOnBody(i, j, time, n);
         EnterRest(lane, i, time, support, n, default);
         return true;
+    }
+
+    /// <summary>
+    /// Body <paramref name="i"/>, squashing on a collider that holds it up in a collision planned to end at rest, ends that
+    /// collision now (at rest on it, seated out of it) when a push along <paramref name="push"/> would press it onto that
+    /// support (within 45 degrees of its normal); true when it did. Freed instead, it jumped from its squash to its free
+    /// pose, stretched along its velocity about its centre, into the support (a box squashing on a platform moving at
+    /// 1 m/s, pressed by the box landing on it: 2.5 cm, then 7.7 cm into the platform), hit it at once at no speed,
+    /// squashed again and was freed again by the same pair, at one instant, until its event budget ran out.
+    /// </summary>
+    private bool SettleForContact(StepLane lane, int i, double time, Vector3 push)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        if (_body[i].Mode != BodyMode.Collision || c.Outcome != CollisionOutcome.Rest || c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface))
+        {
+            return false;
+        }
+
+        Vector3 normal = SurfaceFrameAt(c.Surface, time).Rotate(c.Normal);
+        if (!HoldsUp(normal) || !(Vector3.Dot(push, normal) < -0.7071f))
+        {
+            return false;
+        }
+
+        EndCollision(lane, i, time);
+        return _body[i].Mode == BodyMode.Rest;
     }
 
     /// <summary>True when body <paramref name="i"/> rests and a push along <paramref name="push"/> would press it onto its support (within 45 degrees of the support normal).</summary>
@@ -422,6 +510,9 @@ public sealed partial class CartoonWorld
 
         SetVelocityState(i, v);
     }
+
+    /// <summary>Sine of the angle between a push apart and a collider's plane below which <see cref="ClearPush"/> leaves the push whole (about 17 degrees).</summary>
+    private const float GrazingPush = 0.3f;
 
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;

@@ -352,12 +352,52 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): since slow contacts squash as deep as their approach the crowd runs differently and two bodies overlap 2.9 cm at step 92, after a pair contact's opening passes fed themselves (615 m/s added in one pass)")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
         (float worst, string where) = DeepestCrowdOverlap(120);
         // The deepest overlap of the whole run, with where it was.
         Assert.That(worst, Is.GreaterThan(-1e-4f), where);
+    }
+
+    [Test]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): a body squashing on the floor, freed by a pair contact with a body pressing on it, jumps to its free pose stretched along its velocity into the floor (5.1 cm at worst, 45 samples deeper than 1e-4 m over 120 steps)")]
+    public void Crowd_NeverPutsABodyInsideACollider()
+    {
+        (float worst, string where) = DeepestCrowdPenetration(120);
+        // The deepest a body reached into a wall or the floor over the whole run, with where it was.
+        Assert.That(worst, Is.GreaterThan(-1e-4f), where);
+    }
+
+    /// <summary>The deepest any body of the 200-body crowd reaches into a collider over <paramref name="steps"/> steps, where, and how many samples were deeper than 1e-4 m.</summary>
+    private static (float Worst, string Where) DeepestCrowdPenetration(int steps)
+    {
+        CartoonWorld w = Crowd(1, 200);
+        var bodies = new List<BodyId>();
+        foreach (BodyId id in w.Bodies) bodies.Add(id);
+        var colliders = new List<ColliderId>();
+        foreach (ColliderId c in w.Colliders) colliders.Add(c);
+        float worst = 0f;
+        string where = "";
+        int deep = 0;
+        for (int step = 0; step < steps; step++)
+        {
+            w.Step(1f / 60f);
+            foreach (BodyId id in bodies)
+            {
+                foreach (ColliderId c in colliders)
+                {
+                    float d = w.SignedDistance(id, c, out _);
+                    deep += d < -1e-4f ? 1 : 0;
+                    if (d < worst)
+                    {
+                        worst = d;
+                        where = $"{id} ({w.GetPose(id).Mode}) in {c} at step {step}";
+                    }
+                }
+            }
+        }
+
+        return (worst, $"{where}; {deep} samples deeper than 1e-4 m");
     }
 
     /// <summary>The deepest overlap of any two bodies (closer than 1 m) of the 200-body crowd over <paramref name="steps"/> steps, and where it was.</summary>
