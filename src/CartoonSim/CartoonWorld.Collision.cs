@@ -99,9 +99,7 @@ public sealed partial class CartoonWorld
             }
         }
 
-        float slope = (_gravity - gn * n).Length();
-        bool holds = slope <= style.Friction * press;
-        if (vt.Length() >= SlideSpeed || !holds)
+        if (vt.Length() >= SlideSpeed || !FrictionHolds(i, n))
         {
             velocityOut = vt;
             return CollisionOutcome.Slide;
@@ -109,6 +107,13 @@ public sealed partial class CartoonWorld
 
         velocityOut = Vector3.Zero;
         return CollisionOutcome.Rest;
+    }
+
+    /// <summary>True when gravity presses body <paramref name="i"/> onto a surface of normal <paramref name="n"/> and friction holds it there on the slope.</summary>
+    private bool FrictionHolds(int i, Vector3 n)
+    {
+        float press = -Vector3.Dot(_gravity, n);
+        return press > 0f && (_gravity + press * n).Length() <= _body[i].Style.Friction * press;
     }
 
     /// <summary>
@@ -188,10 +193,31 @@ public sealed partial class CartoonWorld
             {
                 if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(corrected, n) < MinBounceSpeed && Vector3.Dot(_gravity, n) < 0f && !b.Style.NeverRest)
                 {
-                    // The rise of the centre uses the bounce up: the body settles instead.
+                    // The rise of the centre uses the bounce up: the body settles instead, but only where it can stay. A
+                    // surface friction cannot hold is slid down from still (on a face) or, an edge or a vertex having no
+                    // plane to slide along, left at the bounce floor like a wall: a rest there is let go at once (the
+                    // rest's own test), and a rigid cylinder woken under a hull's vertex by gravity turned sideways met
+                    // it again at zero speed and re-rested at the same instant for ever (soak world 41k0o4OCjVD1).
                     Vector3 vt = corrected - Vector3.Dot(corrected, n) * n;
-                    outcome = vt.Length() >= SlideSpeed ? CollisionOutcome.Slide : CollisionOutcome.Rest;
-                    corrected = outcome == CollisionOutcome.Slide ? vt : Vector3.Zero;
+                    if (vt.Length() >= SlideSpeed)
+                    {
+                        outcome = CollisionOutcome.Slide;
+                        corrected = vt;
+                    }
+                    else if (FrictionHolds(i, n))
+                    {
+                        outcome = CollisionOutcome.Rest;
+                        corrected = Vector3.Zero;
+                    }
+                    else if (OnFace(surface, n, time))
+                    {
+                        outcome = CollisionOutcome.Slide;
+                        corrected = vt;
+                    }
+                    else
+                    {
+                        corrected = LeavingWall(corrected, n);
+                    }
                 }
 
                 if (outcome == CollisionOutcome.TakeOff && !(Vector3.Dot(_gravity, n) < 0f))
