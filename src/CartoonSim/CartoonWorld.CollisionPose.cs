@@ -164,15 +164,16 @@ public sealed partial class CartoonWorld
             float penetration = -((float)Double3.Dot(pose.Center - f.Origin, n2) + Vector3.Dot(support, n2));
             origins[count] = f.Origin;
             float facing = Vector3.Dot(n2, primary);
-            if (penetration > 0f)
+            if (penetration > 0f && facing < SlotFacing)
             {
-                // The plane stands for its collider only about the feature it was queued on: a face's plane reaches past
-                // the face's end. The collider itself is measured (RemeasurePendingContact): clear of it, or with a clearly
-                // shorter way out of it, the body is pushed by the collider's own plane instead. A hull body squashing on a
-                // box's corner grew five times as tall up through the end of the box above, whose bottom face was queued:
-                // the push out of that face's plane ran 1.9 m along the primary, where 0.19 m sideways cleared the box,
-                // and carried it 0.21 m into the floor (soak world 8rSkpuhGvHB2). Facing the primary almost head-on, the
-                // plane cannot be served along it at all: there a way out through a face on its side replaces it too.
+                // A plane facing the primary (a slot) is served along the primary by a push of its depth over the sine
+                // between them, and it stands for its collider only about the feature it was queued on: a face's plane
+                // reaches past the face's end. Such a plane is measured against the collider itself
+                // (RemeasurePendingContact). A hull body squashing on a box's corner grew five times as tall up through
+                // the end of the box above, whose bottom face was queued: the push out of that face's plane ran 1.9 m
+                // along the primary, where 0.19 m sideways cleared the box, and carried it 0.21 m into the floor (soak
+                // world 8rSkpuhGvHB2). (Measuring every queued plane so let a ball in a thin-walled box, through a wall
+                // near its edge, out through that wall's end: ClosedBox_KeepsBodyInside.)
                 bool headOn = facing < 0f && 1f - facing * facing < 0.01f;
                 RemeasurePendingContact(i, p.Surface, time, pose, headOn, ref n2, ref penetration, ref origins[count]);
             }
@@ -424,11 +425,12 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// A pending contact is kept as the plane its box or hull presented when it was queued. Where the squash has carried
     /// the body off that feature (a corner's plane, while the body now reaches over the face beside it; a face's plane,
-    /// while the body pokes through the face's end) the plane no longer stands for the collider, and the push out of it
-    /// can run metres along the primary. Such a plane is replaced by the collider itself: its own normal and depth,
-    /// through its closest point, where the body is clear of the collider or has a clearly shorter way out of it than the
-    /// plane's that does not lead back through its far side; facing the primary head-on (<paramref name="headOn"/>), so
-    /// does any way out through one of its faces on the plane's side. A face the body still meets keeps its exact plane.
+    /// while the body grows through the face's end) the plane no longer stands for the collider, and when it faces the
+    /// primary the push out of it, along the primary, runs metres. Such a plane is replaced by the collider itself: its
+    /// own normal and depth, through its closest point, where the body is clear of the collider or has a shorter way out
+    /// of it than the plane's that does not lead back through its far side; facing the primary head-on
+    /// (<paramref name="headOn"/>), so does any way out through one of its faces on the plane's side. A face the body
+    /// still meets keeps its exact plane.
     /// </summary>
     private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, bool headOn, ref Vector3 normal, ref float penetration, ref Double3 origin)
     {
@@ -445,17 +447,15 @@ public sealed partial class CartoonWorld
 
         float length = n.Length();
         float cos = length > 0.5f ? Vector3.Dot(n / length, normal) : 1f;
-        // The same face (kept exact): the plane stands. Inside the collider, a way out under 90 % of the plane's depth and
-        // not back through the far side replaces it: deep in a thin wall or its corner the shortest way out may lead
-        // through the far side or slant out of a container, where the plane it was queued with is the way back, and a way
-        // out as long as the plane's, measured along another normal, is the plane's own (taking such a tie slanted a box
-        // out of a thin-walled container through a wall's end: CI seed 0000c3-Xy1dB).
+        // The same face (kept exact): the plane stands. Inside the collider, a way out shorter than the plane's and not
+        // back through the far side replaces it (more than 120 degrees from the plane's normal: deep in a thin wall the
+        // shortest way out may lead through the far side, where the plane it was queued with is the way back).
         if (!float.IsFinite(d) || !(length > 0.5f) || cos >= 0.9999f)
         {
             return;
         }
 
-        if (d < 0f && !(cos > -0.5f && -d < 0.9f * penetration) && !(headOn && cos > 0f && IsFaceNormal(surface.Index, n / length, time)))
+        if (d < 0f && !(cos > -0.5f && -d < penetration) && !(headOn && cos > 0f && IsFaceNormal(surface.Index, n / length, time)))
         {
             return;
         }
