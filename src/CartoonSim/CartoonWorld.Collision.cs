@@ -109,11 +109,18 @@ public sealed partial class CartoonWorld
         return CollisionOutcome.Rest;
     }
 
+    /// <summary>
+    /// A slope (gravity along the surface over gravity into it) under which a surface holds a body whatever its friction:
+    /// a vertex's or an edge's normal carries float noise (1.3e-6 off level on a hull's apex), and a frictionless body
+    /// that may not rest there hops on it at the bounce floor, 0.2 ms a hop, for ever.
+    /// </summary>
+    internal const float LevelSlope = 1e-4f;
+
     /// <summary>True when gravity presses body <paramref name="i"/> onto a surface of normal <paramref name="n"/> and friction holds it there on the slope.</summary>
     private bool FrictionHolds(int i, Vector3 n)
     {
         float press = -Vector3.Dot(_gravity, n);
-        return press > 0f && (_gravity + press * n).Length() <= _body[i].Style.Friction * press;
+        return press > 0f && (_gravity + press * n).Length() <= (_body[i].Style.Friction + LevelSlope) * press;
     }
 
     /// <summary>

@@ -427,8 +427,8 @@ public sealed partial class CartoonWorld
     /// the body off that feature (a corner's plane, while the body now reaches over the face beside it; a face's plane,
     /// while the body grows through the face's end) the plane no longer stands for the collider, and when it faces the
     /// primary the push out of it, along the primary, runs metres. Such a plane is replaced by the collider itself: its
-    /// own normal and depth, through its closest point, where the body is clear of the collider or has a shorter way out
-    /// of it than the plane's that does not lead back through its far side; facing the primary head-on
+    /// own normal and depth, through its closest point, where the body is clear of the collider or has a clearly shorter
+    /// way out of it than the plane's that does not lead back through its far side; facing the primary head-on
     /// (<paramref name="headOn"/>), so does any way out through one of its faces on the plane's side. A face the body
     /// still meets keeps its exact plane.
     /// </summary>
@@ -447,15 +447,17 @@ public sealed partial class CartoonWorld
 
         float length = n.Length();
         float cos = length > 0.5f ? Vector3.Dot(n / length, normal) : 1f;
-        // The same face (kept exact): the plane stands. Inside the collider, a way out shorter than the plane's and not
-        // back through the far side replaces it (more than 120 degrees from the plane's normal: deep in a thin wall the
-        // shortest way out may lead through the far side, where the plane it was queued with is the way back).
+        // The same face (kept exact): the plane stands. Inside the collider, a way out under 90 % of the plane's depth and
+        // not back through the far side replaces it (more than 120 degrees from the plane's normal: deep in a thin wall the
+        // shortest way out may lead through the far side, where the plane it was queued with is the way back). A way out
+        // about as long as the plane's, along a normal a little off it, is the plane's own: taken, it carried a cylinder
+        // squashing on a hull, with a box added onto it queued head-on, 1.06 m through the floor (soak world 4Fcc85smWAK1).
         if (!float.IsFinite(d) || !(length > 0.5f) || cos >= 0.9999f)
         {
             return;
         }
 
-        if (d < 0f && !(cos > -0.5f && -d < penetration) && !(headOn && cos > 0f && IsFaceNormal(surface.Index, n / length, time)))
+        if (d < 0f && !(cos > -0.5f && -d < 0.9f * penetration) && !(headOn && cos > 0f && IsFaceNormal(surface.Index, n / length, time)))
         {
             return;
         }

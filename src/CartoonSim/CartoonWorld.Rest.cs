@@ -112,7 +112,8 @@ public sealed partial class CartoonWorld
             Vector3 n = frame.Rotate(r.Normal);
             float press = -Vector3.Dot(_gravity, n);
             float slope = (_gravity + press * n).Length();
-            bool holds = press > 0f && slope <= _body[i].Style.Friction * press + 1e-6f;
+            // (The settling rule's own test, FrictionHolds, with a little slack: a rest it allows is never let go at once.)
+            bool holds = press > 0f && slope <= (_body[i].Style.Friction + LevelSlope) * press + 1e-6f;
             bool leaves = false;
             if (r.Support.Kind == SurfaceKind.Collider && !r.Support.IsBody && _colliders[r.Support.Index].IsKinematic)
             {

@@ -14,7 +14,8 @@ namespace CartoonSim.Tests.Reliability;
 /// s = 0.2 it is five times as tall and pokes up through the upper box's end, and the push out of that face's plane (y
 /// below 0.289 m) ran 1.9 m along its primary where 0.19 m sideways cleared the box: 0.21 m into the floor, its centre
 /// 1.4 m from the contact. A penetrated plane facing the primary is now measured against its collider: where the body
-/// is clear of it, or has a shorter way out of it (not back through its far side), the collider's own plane replaces it. (Later in this world, squashing against the upper box, the body was also held 0.16 m inside the lower
+/// is clear of it, or has a way out of it under 90 % of the plane's depth (not back through its far side), the
+/// collider's own plane replaces it. (Later in this world, squashing against the upper box, the body was also held 0.16 m inside the lower
 /// one by that box's top-face plane, facing the primary head-on, where a slant past its corner was the shorter way out.)
 /// </summary>
 public class PendingFaceEndTests

@@ -71,4 +71,38 @@ public class SteepVertexRestTests
         Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.FreeSpace));
         Assert.That(end.X - start.X, Is.EqualTo(0.5 * 9.81 * t * t).Within(2e-3), "fall along +x");
     }
+    // Soak world fbtUf7f7er01, found with the rule above: a frictionless cylinder landing flat on a thin hull's apex met
+    // it with a normal 1.3e-6 off level (float noise of a vertex's normal). With no friction nothing held it there, so it
+    // left the apex at the bounce floor and landed again 0.2 ms later, for ever, lagging world time. A surface within
+    // LevelSlope (1e-4) of level holds a body whatever its friction, in the settling rule and in the rest's own test.
+    [Test]
+    public void FrictionlessCylinderOnAnApex_Rests_WhenGravityIsWithinTheLevelSlopeOfItsNormal()
+    {
+        // Gravity 5e-5 rad off the apex's upright normal: tan = 5e-5, under the level slope of 1e-4.
+        const float Tilt = 5e-5f;
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(9.81f * MathF.Sin(Tilt), -9.81f * MathF.Cos(Tilt), 0f), Deformation = DeformationMode.Planar });
+        // The diamond's top vertex at the origin.
+        world.AddCollider(ColliderDef.ConvexHull(
+            new[] { new Vector3(0.78830194f, 0f, 0f), new Vector3(-0.78830194f, 0f, 0f), new Vector3(0f, 0.1290166f, 0f), new Vector3(0f, -0.1290166f, 0f), new Vector3(0f, 0f, 1f), new Vector3(0f, 0f, -1f) },
+            new Vector3(0f, -0.1290166f, 0f),
+            Quaternion.Identity));
+        // A frictionless, nearly inelastic cylinder lying flat (axis upright), its flat end 2 cm above the apex.
+        var style = new CartoonStyle(0.034087658f, 1f, 0.19717874f, 0.17333333f, 17f, 0f).WithFriction(0f);
+        BodyId body = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Cylinder(0.26328623f, 0.0882353f),
+            Position = new Vector3(0f, 0.1082353f, 0f),
+            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
+            Style = style,
+        });
+
+        for (int k = 0; k < 120; k++)
+        {
+            world.Step(1f / 60f);
+            Assert.That(world.IsLagging(body), Is.False, $"the cylinder keeps up with world time (step {k})");
+        }
+
+        Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.Rest), "at rest on the apex after 2 s");
+    }
 }
+
