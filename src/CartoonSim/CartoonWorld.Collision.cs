@@ -116,6 +116,13 @@ public sealed partial class CartoonWorld
     /// </summary>
     internal const float LevelSlope = 1e-4f;
 
+    /// <summary>True when a surface of normal <paramref name="n"/> is steeper than 45 degrees from level under gravity (gravity along it exceeds gravity into it): wall-like.</summary>
+    private bool SteeperThanLevel(Vector3 n)
+    {
+        float press = -Vector3.Dot(_gravity, n);
+        return (_gravity + press * n).Length() > press;
+    }
+
     /// <summary>True when gravity presses body <paramref name="i"/> onto a surface of normal <paramref name="n"/> and friction holds it there on the slope.</summary>
     private bool FrictionHolds(int i, Vector3 n)
     {
@@ -202,9 +209,10 @@ public sealed partial class CartoonWorld
                 {
                     // The rise of the centre uses the bounce up: the body settles instead, but only where it can stay. A
                     // surface friction cannot hold is slid down from still (on a face) or, an edge or a vertex having no
-                    // plane to slide along, left at the bounce floor like a wall: a rest there is let go at once (the
-                    // rest's own test), and a rigid cylinder woken under a hull's vertex by gravity turned sideways met
-                    // it again at zero speed and re-rested at the same instant for ever (soak world 41k0o4OCjVD1).
+                    // plane to slide along, left at the bounce floor like a wall where it is steeper than 45 degrees: a
+                    // rest there is let go at once (the rest's own test), and a rigid cylinder woken under a hull's vertex
+                    // by gravity turned sideways met it again at zero speed and re-rested at the same instant for ever
+                    // (soak world 41k0o4OCjVD1).
                     Vector3 vt = corrected - Vector3.Dot(corrected, n) * n;
                     if (vt.Length() >= SlideSpeed)
                     {
@@ -221,9 +229,17 @@ public sealed partial class CartoonWorld
                         outcome = CollisionOutcome.Slide;
                         corrected = vt;
                     }
-                    else
+                    else if (SteeperThanLevel(n))
                     {
                         corrected = LeavingWall(corrected, n);
+                    }
+                    else
+                    {
+                        // An edge or a vertex within 45 degrees of level: left at the bounce floor, gravity brings the body
+                        // back to it at once (every 0.2 ms for a frictionless cylinder on a hull's edge 1.8 degrees off
+                        // level, lagging for ever: soak world 4uRuvQElhNO2), and it has no plane to slide along: it settles.
+                        outcome = CollisionOutcome.Rest;
+                        corrected = Vector3.Zero;
                     }
                 }
 

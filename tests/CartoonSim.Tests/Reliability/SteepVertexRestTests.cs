@@ -76,10 +76,13 @@ public class SteepVertexRestTests
     // left the apex at the bounce floor and landed again 0.2 ms later, for ever, lagging world time. A surface within
     // LevelSlope (1e-4) of level holds a body whatever its friction, in the settling rule and in the rest's own test.
     [Test]
-    public void FrictionlessCylinderOnAnApex_Rests_WhenGravityIsWithinTheLevelSlopeOfItsNormal()
+    public void FrictionlessCylinderOnAnApex_Rests_WhenGravityIsWithinTheLevelSlopeOfItsNormal() => LandOnApex(5e-5f);
+
+    /// <summary>Drops a frictionless cylinder flat onto a diamond's apex under gravity <paramref name="tilt"/> rad off upright; it must keep up with world time and, within the level slope, end at rest.</summary>
+    private static void LandOnApex(float tilt)
     {
-        // Gravity 5e-5 rad off the apex's upright normal: tan = 5e-5, under the level slope of 1e-4.
-        const float Tilt = 5e-5f;
+        // tan(tilt) against the level slope of 1e-4.
+        float Tilt = tilt;
         var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(9.81f * MathF.Sin(Tilt), -9.81f * MathF.Cos(Tilt), 0f), Deformation = DeformationMode.Planar });
         // The diamond's top vertex at the origin.
         world.AddCollider(ColliderDef.ConvexHull(
@@ -102,7 +105,10 @@ public class SteepVertexRestTests
             Assert.That(world.IsLagging(body), Is.False, $"the cylinder keeps up with world time (step {k})");
         }
 
-        Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.Rest), "at rest on the apex after 2 s");
+        if (tilt < CartoonWorld.LevelSlope)
+        {
+            Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.Rest), "at rest on the apex after 2 s");
+        }
     }
 }
 
