@@ -99,9 +99,7 @@ public sealed partial class CartoonWorld
             }
         }
 
-        float slope = (_gravity - gn * n).Length();
-        bool holds = slope <= style.Friction * press;
-        if (vt.Length() >= SlideSpeed || !holds)
+        if (vt.Length() >= SlideSpeed || !FrictionHolds(i, n))
         {
             velocityOut = vt;
             return CollisionOutcome.Slide;
@@ -109,6 +107,27 @@ public sealed partial class CartoonWorld
 
         velocityOut = Vector3.Zero;
         return CollisionOutcome.Rest;
+    }
+
+    /// <summary>
+    /// A slope (gravity along the surface over gravity into it) under which a surface holds a body whatever its friction:
+    /// a vertex's or an edge's normal carries float noise (1.3e-6 off level on a hull's apex), and a frictionless body
+    /// that may not rest there hops on it at the bounce floor, 0.2 ms a hop, for ever.
+    /// </summary>
+    internal const float LevelSlope = 1e-4f;
+
+    /// <summary>True when a surface of normal <paramref name="n"/> is steeper than 45 degrees from level under gravity (gravity along it exceeds gravity into it): wall-like.</summary>
+    private bool SteeperThanLevel(Vector3 n)
+    {
+        float press = -Vector3.Dot(_gravity, n);
+        return (_gravity + press * n).Length() > press;
+    }
+
+    /// <summary>True when gravity presses body <paramref name="i"/> onto a surface of normal <paramref name="n"/> and friction holds it there on the slope.</summary>
+    private bool FrictionHolds(int i, Vector3 n)
+    {
+        float press = -Vector3.Dot(_gravity, n);
+        return press > 0f && (_gravity + press * n).Length() <= (_body[i].Style.Friction + LevelSlope) * press;
     }
 
     /// <summary>
@@ -188,10 +207,40 @@ public sealed partial class CartoonWorld
             {
                 if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(corrected, n) < MinBounceSpeed && Vector3.Dot(_gravity, n) < 0f && !b.Style.NeverRest)
                 {
-                    // The rise of the centre uses the bounce up: the body settles instead.
+                    // The rise of the centre uses the bounce up: the body settles instead, but only where it can stay. A
+                    // surface friction cannot hold is slid down from still (on a face) or, an edge or a vertex having no
+                    // plane to slide along, left at the bounce floor like a wall where it is steeper than 45 degrees: a
+                    // rest there is let go at once (the rest's own test), and a rigid cylinder woken under a hull's vertex
+                    // by gravity turned sideways met it again at zero speed and re-rested at the same instant for ever
+                    // (soak world 41k0o4OCjVD1).
                     Vector3 vt = corrected - Vector3.Dot(corrected, n) * n;
-                    outcome = vt.Length() >= SlideSpeed ? CollisionOutcome.Slide : CollisionOutcome.Rest;
-                    corrected = outcome == CollisionOutcome.Slide ? vt : Vector3.Zero;
+                    if (vt.Length() >= SlideSpeed)
+                    {
+                        outcome = CollisionOutcome.Slide;
+                        corrected = vt;
+                    }
+                    else if (FrictionHolds(i, n))
+                    {
+                        outcome = CollisionOutcome.Rest;
+                        corrected = Vector3.Zero;
+                    }
+                    else if (OnFace(surface, n, time))
+                    {
+                        outcome = CollisionOutcome.Slide;
+                        corrected = vt;
+                    }
+                    else if (SteeperThanLevel(n))
+                    {
+                        corrected = LeavingWall(corrected, n);
+                    }
+                    else
+                    {
+                        // An edge or a vertex within 45 degrees of level: left at the bounce floor, gravity brings the body
+                        // back to it at once (every 0.2 ms for a frictionless cylinder on a hull's edge 1.8 degrees off
+                        // level, lagging for ever: soak world 4uRuvQElhNO2), and it has no plane to slide along: it settles.
+                        outcome = CollisionOutcome.Rest;
+                        corrected = Vector3.Zero;
+                    }
                 }
 
                 if (outcome == CollisionOutcome.TakeOff && !(Vector3.Dot(_gravity, n) < 0f))

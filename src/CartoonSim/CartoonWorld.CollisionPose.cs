@@ -164,13 +164,27 @@ public sealed partial class CartoonWorld
             float penetration = -((float)Double3.Dot(pose.Center - f.Origin, n2) + Vector3.Dot(support, n2));
             origins[count] = f.Origin;
             float facing = Vector3.Dot(n2, primary);
-            if (penetration > 0f && ((facing < 0f && 1f - facing * facing < 0.01f) || !OnFace(p.Surface, n2, time)))
+            if (penetration > 0f)
             {
-                // Facing the primary almost head-on, the plane cannot be served along it: it must stand for the collider.
-                // Nor does a plane that is none of the collider's faces stand for it once the body has left it: queued
-                // from inside a ramp's thin tip (the way out straight down, through the floor), it held a body that had
-                // moved off the ramp 2.7 cm into the floor, sharing the overlap with the floor's plane it faced.
-                RemeasurePendingContact(i, p.Surface, time, pose, ref n2, ref penetration, ref origins[count]);
+                bool headOn = facing < 0f && 1f - facing * facing < 0.01f;
+                bool slot = facing < SlotFacing;
+                bool stale = !headOn && !OnFace(p.Surface, n2, time);
+                if (slot || stale)
+                {
+                    // A plane facing the primary (a slot) is served along the primary by a push of its depth over the sine
+                    // between them, and it stands for its collider only about the feature it was queued on: a face's plane
+                    // reaches past the face's end. Such a plane is measured against the collider itself
+                    // (RemeasurePendingContact). A hull body squashing on a box's corner grew five times as tall up through
+                    // the end of the box above, whose bottom face was queued: the push out of that face's plane ran 1.9 m
+                    // along the primary, where 0.19 m sideways cleared the box, and carried it 0.21 m into the floor (soak
+                    // world 8rSkpuhGvHB2). (Measuring every queued plane so let a ball in a thin-walled box, through a wall
+                    // near its edge, out through that wall's end: ClosedBox_KeepsBodyInside.)
+                    // Nor does a plane that is none of the collider's faces stand for it once the body has left it: queued
+                    // from inside a ramp's thin tip (the way out straight down, through the floor), it held a body that had
+                    // moved off the ramp 2.7 cm into the floor, sharing the overlap with the floor's plane it faced
+                    // (6YyS-mmpRkG2).
+                    RemeasurePendingContact(i, p.Surface, time, pose, slot, headOn || stale, ref n2, ref penetration, ref origins[count]);
+                }
             }
 
             any |= penetration > 0f;
@@ -419,16 +433,17 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// A pending contact is kept as the plane its box or hull presented when it was queued. Where the squash has carried
-    /// the body off that feature (a corner's plane, while the body now reaches over the face beside it) the plane no
-    /// longer stands for the collider, and when it also faces the primary almost head-on the push out of it cannot run
-    /// along the primary: it ran across it by metres in one frame, and left the body inside the face it did not stand
-    /// for. The same holds for a plane that is none of the collider's faces (a corner's, an edge's, or the way out of a
-    /// tip the body was queued inside) when the body penetrates it. Such a plane is replaced by the collider itself: its
-    /// own normal and depth, through its closest point. A face the body still meets keeps its exact plane, and inside
-    /// the collider only a way out through one of its faces on the plane's side is taken (deep in a thin wall the
-    /// shortest way out may lead through its far side, or slant).
+    /// the body off that feature (a corner's plane, while the body now reaches over the face beside it; a face's plane,
+    /// while the body grows through the face's end) the plane no longer stands for the collider, and when it faces the
+    /// primary (<paramref name="slot"/>) the push out of it, along the primary, runs metres. The same holds for a plane
+    /// that is none of the collider's faces (a corner's, an edge's, or the way out of a tip the body was queued inside)
+    /// when the body penetrates it. Such a plane is replaced by the collider itself: its own normal and depth, through its
+    /// closest point, where the body is clear of the collider or (a slot) has a clearly shorter way out of it than the
+    /// plane's that does not lead back through its far side; with <paramref name="faceWayOut"/> (facing the primary
+    /// head-on, or a plane that is no face), so does any way out through one of its faces on the plane's side. A face the
+    /// body still meets keeps its exact plane.
     /// </summary>
-    private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, ref Vector3 normal, ref float penetration, ref Double3 origin)
+    private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, bool slot, bool faceWayOut, ref Vector3 normal, ref float penetration, ref Double3 origin)
     {
         if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface) || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
         {
@@ -443,10 +458,17 @@ public sealed partial class CartoonWorld
 
         float length = n.Length();
         float cos = length > 0.5f ? Vector3.Dot(n / length, normal) : 1f;
-        // The same face (kept exact): the plane stands. Inside the collider, only a way out through one of its faces on
-        // the plane's side replaces it: deep in a thin wall or its corner the shortest way out may lead through the far
-        // side or slant out of a container, where the plane it was queued with is the way back.
-        if (!float.IsFinite(d) || cos >= 0.9999f || (d < 0f && !(cos > 0f && IsFaceNormal(surface.Index, n / length, time))))
+        // The same face (kept exact): the plane stands. Inside the collider, a way out under 90 % of the plane's depth and
+        // not back through the far side replaces it (more than 120 degrees from the plane's normal: deep in a thin wall the
+        // shortest way out may lead through the far side, where the plane it was queued with is the way back). A way out
+        // about as long as the plane's, along a normal a little off it, is the plane's own: taken, it carried a cylinder
+        // squashing on a hull, with a box added onto it queued head-on, 1.06 m through the floor (soak world 4Fcc85smWAK1).
+        if (!float.IsFinite(d) || !(length > 0.5f) || cos >= 0.9999f)
+        {
+            return;
+        }
+
+        if (d < 0f && !(slot && cos > -0.5f && -d < 0.9f * penetration) && !(faceWayOut && cos > 0f && IsFaceNormal(surface.Index, n / length, time)))
         {
             return;
         }
