@@ -30,6 +30,9 @@ public sealed partial class CartoonWorld
         Quaternion turned = from;
         float turnedSign = sign;
         Alignment.AlignForStart(ref turned, ref turnedSign, VelocityOf(i), _gravity);
+        // A steep start at its apex (a slow slide running off an edge) starts upright: turned here, where the turn is
+        // kept out of colliders, rather than by the path's first instant, where nothing checks it.
+        Alignment.TurnOntoSteepStart(ref turned, ref turnedSign, VelocityOf(i), _gravity);
         float kept = FreeTurnKept(lane, i, time, from, turned);
         if (kept >= 1f)
         {
@@ -42,6 +45,76 @@ public sealed partial class CartoonWorld
         SetOrientation(i, kept > 0f ? Quaternion.Normalize(Quaternion.Slerp(from, turned, kept)) : from);
         _sign[i] = kept > 0f ? turnedSign : sign;
         _body[i].Flags |= BodyFlags.HoldAxis;
+    }
+
+    /// <summary>
+    /// Free body <paramref name="i"/> (its state at <paramref name="time"/>), whose velocity was just set (a pair contact's
+    /// push), starts a steep path with no usable window (<see cref="Alignment.TurnOntoSteepStart"/>: a body pushed level
+    /// along a support is at its apex): its axis turns onto that path's start lean now, as far as keeps it out of every
+    /// collider in reach, held (and retried) when cut short. Any other start is left to the path, unchanged.
+    /// </summary>
+    private void SeatSteepStart(StepLane lane, int i, double time)
+    {
+        if (_body[i].Mode != BodyMode.FreeSpace || (_body[i].Flags & BodyFlags.HoldAxis) != 0)
+        {
+            return;
+        }
+
+        if (!Alignment.StartsNearSteepApex(VelocityOf(i), _gravity))
+        {
+            return;
+        }
+
+        if (TouchesCollider(lane, i, time))
+        {
+            // Pushed along a collider it touches (its velocity into it taken out: KeepOutOfColliders), the body is on
+            // that surface, not falling from an apex: standing upright, or leaning as a steep fall does, would swing it
+            // into the surface and into the body that pushed it (a wide box freed on a moving platform leaned its top
+            // into the box above at 3 m/s, and the push out of that threw the box up). Its axis is held.
+            _body[i].Flags |= BodyFlags.HoldAxis;
+            return;
+        }
+
+        Quaternion from = OrientationOf(i);
+        Quaternion turned = from;
+        float turnedSign = _sign[i];
+        if (!Alignment.TurnOntoSteepStart(ref turned, ref turnedSign, VelocityOf(i), _gravity))
+        {
+            return;
+        }
+
+        float kept = FreeTurnKept(lane, i, time, from, turned);
+        if (kept >= 1f)
+        {
+            SetOrientation(i, turned);
+            _sign[i] = turnedSign;
+            return;
+        }
+
+        if (kept > 0f)
+        {
+            SetOrientation(i, Quaternion.Normalize(Quaternion.Slerp(from, turned, kept)));
+            _sign[i] = turnedSign;
+        }
+
+        _body[i].Flags |= BodyFlags.HoldAxis;
+    }
+
+    /// <summary>True when a collider lies within <see cref="BackedDistance"/> of free body <paramref name="i"/>'s pose at <paramref name="time"/>.</summary>
+    private bool TouchesCollider(StepLane lane, int i, double time)
+    {
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(BackedDistance));
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (Touches(i, c) && ColliderDistance(i, pose, c, time, out _, out _) < BackedDistance)
+            {
+                return true;
+            }
+        }
+
+        return false;
     }
 
     /// <summary>

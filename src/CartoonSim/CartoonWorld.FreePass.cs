@@ -559,7 +559,7 @@ public sealed partial class CartoonWorld
     /// gravity <paramref name="g"/> (<paramref name="gg"/> = |g|², must be &gt; 0) <see cref="Alignment.AlignAlongPath"/>
     /// may align otherwise than <see cref="Alignment.Align"/> onto the end velocity, so the scalar code must redo them:
     /// the path passes its apex in the stretch, or it is steep (speed across gravity under
-    /// <see cref="Alignment.SteepSpeed"/>) and ends inside its window (speed along gravity under the window, which is
+    /// <see cref="Alignment.SteepSpeed"/>) and starts or ends inside its window (speed along gravity under the window, which is
     /// never above SteepSpeed). Both steep tests keep a margin (1.5 × SteepSpeed and 1e-5 of the speed), so a lane the
     /// scalar rule treats as steep is never missed whatever the round-off; lanes taken by the margin only cost a
     /// scalar call that gives the same result. No division: see <see cref="ApexLanes512(Vector512{float}, Vector512{float}, float)"/> and the steep test's
@@ -608,7 +608,10 @@ public sealed partial class CartoonWorld
         // In the window: (to . g)² / gg < (1.5 S)² + 1e-10 |to|².
         Vector512<float> alongTo = ((tx * gx) + (ty * gy)) + (tz * gz);
         Vector512<float> inside = Vector512.LessThan(alongTo * alongTo, ggV * (reach + (margin * (((tx * tx) + (ty * ty)) + (tz * tz)))));
-        return (uint)(lanes | (steep & inside)).ExtractMostSignificantBits();
+        // Or starts in it: a start with no usable window turns onto its start's lean first (Alignment.AlignAlongPath),
+        // which differs from the end velocity's alignment however far out of the window the stretch ends.
+        Vector512<float> from = Vector512.LessThan(along * along, ggV * (reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz)))));
+        return (uint)(lanes | (steep & (inside | from))).ExtractMostSignificantBits();
     }
 
     /// <summary><see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/> at 8 lanes (the same operations).</summary>
@@ -649,7 +652,10 @@ public sealed partial class CartoonWorld
         Vector256<float> steep = Vector256.LessThan(((ax * ax) + (ay * ay)) + (az * az), reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz))));
         Vector256<float> alongTo = ((tx * gx) + (ty * gy)) + (tz * gz);
         Vector256<float> inside = Vector256.LessThan(alongTo * alongTo, ggV * (reach + (margin * (((tx * tx) + (ty * ty)) + (tz * tz)))));
-        return (lanes | (steep & inside)).ExtractMostSignificantBits();
+        // Or starts in it: a start with no usable window turns onto its start's lean first (Alignment.AlignAlongPath),
+        // which differs from the end velocity's alignment however far out of the window the stretch ends.
+        Vector256<float> from = Vector256.LessThan(along * along, ggV * (reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz)))));
+        return (lanes | (steep & (inside | from))).ExtractMostSignificantBits();
     }
 
     /// <summary>1 - 2^-20: the relative margin of <see cref="ApexLanes512(Vector512{float}, Vector512{float}, float)"/>'s comparison.</summary>

@@ -115,11 +115,13 @@ public sealed partial class CartoonWorld
         SetVelocityState(a, va + (wa * dv) * n);
         KeepOutOfColliders(lane, a, time, va);
         RebaseFree(a, time);
+        SeatSteepStart(lane, a, time);
         if (!holdB)
         {
             SetVelocityState(b, vb - (wb * dv) * n);
             KeepOutOfColliders(lane, b, timeB, vb);
             RebaseFree(b, timeB);
+            SeatSteepStart(lane, b, timeB);
         }
         // Free flight poses the bodies for their new velocities (stretched along and turned toward them): measured as the
         // time-of-impact search sees them, the pair is pushed apart into the contact skin and must open at no less than
@@ -165,9 +167,13 @@ public sealed partial class CartoonWorld
             // closing of any speed, which no velocity should be given to outrun. The pair's motion bound (centres
             // exactly, the shapes' turn and stretch bounded as the time-of-impact search bounds them) is the fastest it
             // can close by motion: counted no faster, the pass adds at most that bound plus the push floor. (Over the
-            // first 1e-4 s the bound counts the axis's whole turn onto a new velocity, so it is loose, and it misses the
-            // snap upright of a steep path that starts exactly at its apex: docs/reliability.md, the ball pit.)
+            // first 1e-4 s the bound counts the axis's whole turn onto a new velocity, so it is loose.)
             float opening = MathF.Max(pair.ApproachRate(m, 0.0), -pair.MaxApproach(m, 0.0, OpeningWindow) / (float)OpeningWindow);
+            // Nor faster than the shapes can move at all (docs/model.md, the pair contact's opening): the centres' part
+            // exactly, each free shape's part at most its own turn and stretch rate bound. A reading beyond that is a
+            // jump of a pose (a forward-sign flip decided by round-off at a start 90 degrees off the new velocity), and
+            // outrunning it fed the passes (the velocity one set turned the axis, the next read 639 m/s).
+            opening = MathF.Max(opening, Vector3.Dot(pair.A.CenterVelocity(0.0) - pair.B.CenterVelocity(0.0), m) - ShapeSpeedBound(pair.A) - ShapeSpeedBound(pair.B));
             if (!(opening < MinPushSpeed))
             {
                 if (!moved)
@@ -205,6 +211,14 @@ public sealed partial class CartoonWorld
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(b), default, timeB, point.ToVector3(), -n, closing, Handle(a)));
         return true;
     }
+
+    /// <summary>
+    /// How fast (m/s) any point of <paramref name="path"/>'s shape can move about its centre: 0 held still,
+    /// <see cref="FreeTrajectory.MaxShapeSpeed"/> in free flight, unbounded otherwise (a squash or a slide's turn is not
+    /// bounded here: such a body's part of the opening is taken as read).
+    /// </summary>
+    private static float ShapeSpeedBound(in BodyPath path) =>
+        path.Still ? 0f : path.Mode == BodyMode.FreeSpace ? path.Free.MaxShapeSpeed : float.PositiveInfinity;
 
     /// <summary>The interval (s) of the forward difference in <see cref="BodyPair.ApproachRate"/>, over which the pair contact bounds the opening it reads.</summary>
     private const double OpeningWindow = 1e-4;

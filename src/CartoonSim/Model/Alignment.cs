@@ -73,6 +73,13 @@ internal static class Alignment
     public const float MaxApexTurnRate = 2f * MathF.PI;
 
     /// <summary>
+    /// Fastest the axis of a free path turns (rad/s) while its pose is continuous: 16 × <see cref="MaxApexTurnRate"/>,
+    /// the lean of the narrowest start window (<see cref="MinStartWindow"/>); a path that is not steep turns at most at
+    /// <see cref="MaxApexTurnRate"/>.
+    /// </summary>
+    public const float MaxFreeTurnRate = MaxApexTurnRate / (MinStartWindow * MinStartWindow);
+
+    /// <summary>
     /// A path whose speed across gravity is under this (m/s, for gravity of magnitude <paramref name="gravity"/>) is
     /// steep: at its apex the direction of travel turns faster than <see cref="MaxApexTurnRate"/>, which reads as a pop.
     /// </summary>
@@ -89,7 +96,7 @@ internal static class Alignment
     /// with its across part scaled by (u / W)², so it leans by atan(u MaxApexTurnRate / |g|) only, passes upright
     /// through the apex (where the forward sign flips), turns no faster than MaxApexTurnRate, and meets the velocity
     /// again at the window's edge. A path that starts inside the window uses the narrower window its start axis shows
-    /// (<see cref="SteepWindowFrom"/>), so the axis never jumps where a stretch starts.
+    /// (<see cref="SteepWindowFrom(Quaternion, Vector3, float, float, float)"/>), so the axis never jumps where a stretch starts.
     /// </summary>
     public static void AlignAlongPath(ref Quaternion orientation, ref float forwardSign, Vector3 from, Vector3 to, Vector3 gravity)
     {
@@ -107,21 +114,19 @@ internal static class Alignment
                 float alongTo = (to.X * gravity.X + to.Y * gravity.Y + to.Z * gravity.Z) / g;
                 Vector3 across = to - gravity * (alongTo / g);
                 Vector3 down = gravity * (1f / g);
-                float window = SteepWindowFrom(orientation, down, alongFrom, MathF.Sqrt(acrossSq), g);
-                Vector3 target = SteepTarget(to, down, alongTo, across, window);
-                float targetSq = target.LengthSquared();
-                if (targetSq < HoldSpeed * HoldSpeed && targetSq > 0f && to.LengthSquared() >= HoldSpeed * HoldSpeed)
+                float window = SteepWindowFrom(orientation, down, alongFrom, MathF.Sqrt(acrossSq), g, out bool noWindow);
+                if (noWindow)
                 {
-                    // Near the apex the lean's direction shrinks faster than the velocity: at the velocity's length, so
-                    // the axis is held only where the velocity itself is that slow. Held in a band round the apex, the
-                    // axis kept whatever lean the last step before the band left it, and a path cut inside the band
-                    // ended turned otherwise than the same path uncut (which the searches see).
-                    // (Scaled to its largest component first: a lean of denormal length has no finite ratio.)
-                    float largest = MathF.Max(MathF.Abs(target.X), MathF.Max(MathF.Abs(target.Y), MathF.Abs(target.Z)));
-                    Vector3 unit = target / largest;
-                    target = unit * (to.Length() / unit.Length());
+                    // The start axis shows no usable window (docs/model.md, the apex): it turns onto the start's own lean
+                    // first, decided once from the start state, and follows the lean from there. Turned from the start
+                    // axis at every time instead, the pose was not continuous where the flight starts: exactly at the apex
+                    // the lean has no length (the axis was held on its start line at tau = 0 and upright at any later
+                    // time, a 90 degree turn in the first instant), and within round-off of it the turn from a level
+                    // axis onto the near-upright lean went one way or the other pose by pose.
+                    Align(ref orientation, ref forwardSign, SteepTarget(from, down, alongFrom, acrossFrom, window));
                 }
 
+                Vector3 target = SteepTarget(to, down, alongTo, across, window);
                 Align(ref orientation, ref forwardSign, target);
                 return;
             }
@@ -167,8 +172,16 @@ internal static class Alignment
     /// an event) turns as the uncut path does.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    internal static float SteepWindowFrom(Quaternion orientation, Vector3 down, float alongFrom, float across, float gravity)
+    internal static float SteepWindowFrom(Quaternion orientation, Vector3 down, float alongFrom, float across, float gravity) =>
+        SteepWindowFrom(orientation, down, alongFrom, across, gravity, out _);
+
+    /// <summary>
+    /// <see cref="SteepWindowFrom(Quaternion, Vector3, float, float, float)"/>, and whether the start axis shows no usable
+    /// window (<paramref name="noWindow"/>: the full window is taken and the axis turns onto its lean at the start).
+    /// </summary>
+    internal static float SteepWindowFrom(Quaternion orientation, Vector3 down, float alongFrom, float across, float gravity, out bool noWindow)
     {
+        noWindow = false;
         float window = SteepWindow(across, gravity);
         float u0 = MathF.Abs(alongFrom);
         if (!(u0 < window))
@@ -193,6 +206,7 @@ internal static class Alignment
             // start aligns onto the full window's lean at once there. A window of a quarter or more that the axis shows is
             // kept even this near the apex: it is the lean of a path cut here (a re-based segment, a search started
             // mid-flight), and taking the full window there would swing the axis where the uncut path does not.
+            noWindow = true;
             return window;
         }
 
@@ -214,7 +228,29 @@ internal static class Alignment
         }
 
         float k = u / window;
-        return down * along + across * (k * k);
+        Vector3 target = down * along + across * (k * k);
+        float targetSq = target.LengthSquared();
+        float speedSq = v.LengthSquared();
+        if (targetSq < HoldSpeed * HoldSpeed && speedSq >= HoldSpeed * HoldSpeed)
+        {
+            if (targetSq > 0f)
+            {
+                // Near the apex the lean's direction shrinks faster than the velocity: at the velocity's length, so
+                // the axis is held only where the velocity itself is that slow. Held in a band round the apex, the
+                // axis kept whatever lean the last step before the band left it, and a path cut inside the band
+                // ended turned otherwise than the same path uncut (which the searches see).
+                // (Scaled to its largest component first: a lean of denormal length has no finite ratio.)
+                float largest = MathF.Max(MathF.Abs(target.X), MathF.Max(MathF.Abs(target.Y), MathF.Abs(target.Z)));
+                Vector3 unit = target / largest;
+                return unit * (MathF.Sqrt(speedSq) / unit.Length());
+            }
+
+            // Exactly at the apex the lean has no length: its limit from either side, the vertical line (held there
+            // instead, the axis stood on its start line at the apex and upright an instant later).
+            return down * MathF.Sqrt(speedSq);
+        }
+
+        return target;
     }
 
     /// <summary>
@@ -233,6 +269,63 @@ internal static class Alignment
         }
 
         Align(ref orientation, ref forwardSign, velocity + gravity * (2f * HoldSpeed / g));
+    }
+
+    /// <summary>
+    /// True when a path starting at <paramref name="velocity"/> under <paramref name="gravity"/> is steep and starts within
+    /// a quarter of its window of its apex (<see cref="MinStartWindow"/>): where the start rules of the steep window apply.
+    /// </summary>
+    public static bool StartsNearSteepApex(Vector3 velocity, Vector3 gravity)
+    {
+        float gg = gravity.X * gravity.X + gravity.Y * gravity.Y + gravity.Z * gravity.Z;
+        if (!(gg > MinGravitySquared) || velocity.LengthSquared() < HoldSpeed * HoldSpeed)
+        {
+            return false;
+        }
+
+        float g = MathF.Sqrt(gg);
+        float steep = SteepSpeed(g);
+        float along = (velocity.X * gravity.X + velocity.Y * gravity.Y + velocity.Z * gravity.Z) / g;
+        Vector3 across = velocity - gravity * (along / g);
+        float acrossSq = across.LengthSquared();
+        return acrossSq < steep * steep && MathF.Abs(along) < MinStartWindow * SteepWindow(MathF.Sqrt(acrossSq), g);
+    }
+
+    /// <summary>
+    /// Turns <paramref name="orientation"/> onto the start lean of a steep path that starts at <paramref name="velocity"/>
+    /// under <paramref name="gravity"/> with no usable window (within a quarter of the window of its apex, the axis
+    /// showing a narrower one: <see cref="SteepWindowFrom(Quaternion, Vector3, float, float, float, out bool)"/>), as
+    /// <see cref="AlignAlongPath"/> poses it at the path's start: upright at the apex itself. Returns false, changing
+    /// nothing, for any other start (there the path's start pose is the velocity's, or the start axis's own window).
+    /// </summary>
+    public static bool TurnOntoSteepStart(ref Quaternion orientation, ref float forwardSign, Vector3 velocity, Vector3 gravity)
+    {
+        float gg = gravity.X * gravity.X + gravity.Y * gravity.Y + gravity.Z * gravity.Z;
+        if (!(gg > MinGravitySquared) || velocity.LengthSquared() < HoldSpeed * HoldSpeed)
+        {
+            return false;
+        }
+
+        // The same terms as AlignAlongPath's, so the pose set here is the one the path starts in.
+        float g = MathF.Sqrt(gg);
+        float steep = SteepSpeed(g);
+        float along = (velocity.X * gravity.X + velocity.Y * gravity.Y + velocity.Z * gravity.Z) / g;
+        Vector3 across = velocity - gravity * (along / g);
+        float acrossSq = across.LengthSquared();
+        if (!(acrossSq < steep * steep))
+        {
+            return false;
+        }
+
+        Vector3 down = gravity * (1f / g);
+        float window = SteepWindowFrom(orientation, down, along, MathF.Sqrt(acrossSq), g, out bool noWindow);
+        if (!noWindow)
+        {
+            return false;
+        }
+
+        Align(ref orientation, ref forwardSign, SteepTarget(velocity, down, along, across, window));
+        return true;
     }
 
     /// <summary>

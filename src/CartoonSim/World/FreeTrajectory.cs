@@ -55,11 +55,12 @@ internal struct FreeTrajectory : IBodyTrajectory
 
     /// <summary>
     /// True when the axis may be held somewhere in [0, <paramref name="horizon"/>] on a steep path (a superset, checked
-    /// within <see cref="Alignment.HoldSpeed"/> of the apex along gravity): at the apex itself the lean has no direction
-    /// and <see cref="Alignment.Align"/> keeps the start orientation, and the axis snaps onto the lean as it leaves it. No
-    /// jump time reports that snap and <see cref="MaxApproach"/> does not bound it (a body set moving sideways at its
-    /// apex, squashed upright on a floor, swings from along its velocity to upright there and digs 6.5 cm in), so a
-    /// search over such a horizon must check the pose at its end rather than trust the bound to the horizon.
+    /// within <see cref="Alignment.HoldSpeed"/> of the apex along gravity): where the velocity itself is under the hold
+    /// speed near the apex <see cref="Alignment.Align"/> keeps the orientation, and the axis snaps onto the lean as it
+    /// leaves that band. No jump time reports that snap and <see cref="MaxApproach"/> does not bound it (before the apex's
+    /// lean took its vertical limit, a body set moving sideways at its apex, squashed upright on a floor, swung from
+    /// along its velocity to upright there and dug 6.5 cm in), so a search over such a horizon must check the pose at its
+    /// end rather than trust the bound to the horizon.
     /// </summary>
     public readonly bool MayHoldAxis(double horizon)
     {
@@ -194,6 +195,25 @@ internal struct FreeTrajectory : IBodyTrajectory
         }
 
         return approach * 1.0001f + 1e-7f;
+    }
+
+    /// <summary>
+    /// An upper bound (m/s) on how fast any point of the body moves about its centre at any time after the start: the
+    /// axis turns no faster than <see cref="Alignment.MaxFreeTurnRate"/> (a path's velocity turns at g·a/|v|², at most
+    /// g/a, under <see cref="Alignment.MaxApexTurnRate"/> off a steep path; a steep path's lean at most 16 times it) and
+    /// the stretch changes no faster than k (s_max - 1) |g| (ds/d|v| is at most k (s_max - 1), and |v| changes at most
+    /// at |g|), so no point moves faster than radius × (turn rate × max(1, s_max) + stretch rate). A pose that jumps
+    /// (the start turn onto a new velocity at tau = 0 is in the pose there; a hold released at its jump time) is not
+    /// motion and is not bounded by this.
+    /// </summary>
+    public readonly float MaxShapeSpeed
+    {
+        get
+        {
+            float turn = FixedOrientation ? 0f : Alignment.MaxFreeTurnRate * MathF.Max(1f, MaxStretch);
+            float stretch = StretchRate * MathF.Abs(MaxStretch - 1f) * Gravity.Length();
+            return BoundingRadius * (turn + stretch);
+        }
     }
 
     /// <summary>

@@ -72,7 +72,7 @@ public sealed class BallPitTests
     }
 
     [Test]
-    [Explicit("core defect (docs/reliability.md): the pair contact's opening pass reads a steep path's snap upright at its apex as hundreds of m/s and adds it to the velocities; bodies 14 and 43 overlap by 7.1 cm at 1.63 s")]
+    [Explicit("core defect (docs/reliability.md, the ball pit): with the opening passes bounded (2026-12-24, 49 m/s at most) bodies 54 and 60 still overlap by 5.3 cm at 0.967 s (not traced)")]
     public void Pour_NeverOverlapsTwoBodiesByMoreThanATenthOfAMillimetre_AtAnyStep()
     {
         (double depth, double time, int a, int b) = _run.DeepestOverlap;
@@ -81,7 +81,7 @@ public sealed class BallPitTests
     }
 
     [Test]
-    [Explicit("core defect (docs/reliability.md): the pair contact's opening pass reads a steep path's snap upright at its apex as hundreds of m/s and adds it to the velocities; at 2.5 s 52 of 72 bodies are out of the box")]
+    [Explicit("core defect (docs/reliability.md, the ball pit): with the opening passes bounded (2026-12-24) no body leaves the box, but at 2.5 s bodies 47 and one other rest on other bodies above the 1 m rim (1.02 and 1.11 m)")]
     public void Pour_KeepsEveryBodyInTheBox_OnceItHasLanded()
     {
         BodyPose[] end = _run.Poses[^1];

@@ -352,7 +352,7 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): since slow contacts squash as deep as their approach the crowd runs differently and two bodies overlap 2.9 cm at step 92, after a pair contact's opening passes fed themselves (615 m/s added in one pass)")]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): since slow contacts squash as deep as their approach the crowd runs differently; with the opening passes bounded (2026-12-24) bodies 48 and 172 still overlap 6.7 cm at step 119 (not traced)")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
         (float worst, string where) = DeepestCrowdOverlap(120);

@@ -206,10 +206,10 @@ public class DrivenPassTests
 
     private static readonly object[] PinnedRuns =
     [
-        new object[] { 1, false, false, 0x6137DD009ADDA0A1UL },
-        new object[] { 2, false, true, 0x6777C8909F8626C4UL },
-        new object[] { 3, true, false, 0xD2529D187D59DAA7UL },
-        new object[] { 4, true, true, 0xE9A3C6B9FB794B86UL },
+        new object[] { 1, false, false, 0xADB8AB49DB911CDCUL },
+        new object[] { 2, false, true, 0x76D6DFD6E1BBA935UL },
+        new object[] { 3, true, false, 0xB12159FD9BCBB50DUL },
+        new object[] { 4, true, true, 0xCE945F6163370559UL },
     ];
 
     [TestCaseSource(nameof(PinnedRuns))]

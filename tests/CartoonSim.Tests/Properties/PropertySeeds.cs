@@ -26,7 +26,6 @@ internal static class PropertySeeds
     /// </summary>
     public static readonly (string Seed, string Defect)[] OpenDefects =
     [
-        ("0000c3-Xy0Po", "BodyCrowdProperties: 27 bodies in a closed box under gravity; since slow contacts squash shallower (the world runs differently from its first slow contact), body 2, held in a collision against body 20 after its phases end (s = 1.62 for 0.12 s while its turn runs), is carried 2.4 cm into body 11 (squashing on the floor) at step 89; the pair contact that follows sends bodies off at 260-580 m/s (the ball pit's opening-pass defect)"),
     ];
 
     /// <summary>Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>.</summary>
