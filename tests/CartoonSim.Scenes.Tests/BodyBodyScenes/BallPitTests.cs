@@ -81,7 +81,7 @@ public sealed class BallPitTests
     }
 
     [Test]
-    [Explicit("core defect (docs/reliability.md, the ball pit): with the opening passes bounded (2026-12-24) no body leaves the box, but at 2.5 s bodies 47 and one other rest on other bodies above the 1 m rim (1.02 and 1.11 m)")]
+    [Explicit("core defect (docs/reliability.md, the ball pit): with the opening passes bounded (2026-12-24) no body leaves through the walls or the bottom, but at 2.5 s body 47 and one other are above the 1 m rim (1.02 and 1.11 m up)")]
     public void Pour_KeepsEveryBodyInTheBox_OnceItHasLanded()
     {
         BodyPose[] end = _run.Poses[^1];
