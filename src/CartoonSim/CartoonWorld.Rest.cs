@@ -114,6 +114,14 @@ public sealed partial class CartoonWorld
             float slope = (_gravity + press * n).Length();
             // (The settling rule's own test, FrictionHolds, with a little slack: a rest it allows is never let go at once.)
             bool holds = press > 0f && slope <= (_body[i].Style.Friction + LevelSlope) * press + 1e-6f;
+            if (!holds && press > 0f && !SteeperThanLevel(n) && !OnFace(r.Support, n, t))
+            {
+                // An edge or a vertex within 45 degrees of level holds the body whatever its friction, as the settling rule
+                // has it (there is no plane to slide along). Let go, the body met it again at zero speed and settled at the
+                // same instant, over and over: a cylinder resting on a hull's apex when gravity turned 23 degrees off its
+                // normal, friction 0.31, lagged for ever (soak world 9c2bc8dE2nI1).
+                holds = true;
+            }
             bool leaves = false;
             if (r.Support.Kind == SurfaceKind.Collider && !r.Support.IsBody && _colliders[r.Support.Index].IsKinematic)
             {
