@@ -20,10 +20,10 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Free body <paramref name="i"/> (its state at <paramref name="time"/>) turns onto the line it starts to move along
-    /// (<see cref="Alignment.AlignForStart"/>) as far as keeps it out of every collider in reach; held (and retried) when
-    /// cut short.
+    /// (<see cref="Alignment.AlignForStart"/>) as far as keeps it out of every collider in reach, and out of body
+    /// <paramref name="partner"/> (as that body is posed now) when one is given; held (and retried) when cut short.
     /// </summary>
-    private void AlignForStart(StepLane lane, int i, double time)
+    private void AlignForStart(StepLane lane, int i, double time, int partner = -1)
     {
         Quaternion from = OrientationOf(i);
         float sign = _sign[i];
@@ -34,6 +34,17 @@ public sealed partial class CartoonWorld
         // kept out of colliders, rather than by the path's first instant, where nothing checks it.
         Alignment.TurnOntoSteepStart(ref turned, ref turnedSign, VelocityOf(i), _gravity);
         float kept = FreeTurnKept(lane, i, time, from, turned);
+        if (partner >= 0 && kept > 0f)
+        {
+            // Freed from its collision by a pair contact, the body turns beside the other body of the pair, which no
+            // collider query sees; grown back from its squash it usually overlaps it already, and a turn that goes
+            // deeper is cut and the axis held, as against a collider. Turned freely, the middle box of a stack on a
+            // moving platform (5 mm into the box below once freed), then pushed slower than the hold speed, had its
+            // axis snapped by its path 0.24 degrees onto its velocity 40 us later: its 1 m wide top moved 2 mm within
+            // the opening passes' 0.1 ms, read as a closing of 20.7 m/s and outrun, and the box above flew to 7 m.
+            kept *= BodyTurnKept(i, partner, from, TurnPart(from, turned, kept));
+        }
+
         if (kept >= 1f)
         {
             SetOrientation(i, turned);
@@ -170,6 +181,54 @@ public sealed partial class CartoonWorld
         }
 
         return kept;
+    }
+
+    /// <summary>
+    /// The largest part (0 to 1) of the turn from <paramref name="from"/> to <paramref name="to"/> that leaves free body
+    /// <paramref name="i"/>'s pose no deeper in body <paramref name="j"/> (as it is posed now) than the unturned pose is
+    /// (nor below a tenth of the contact tolerance).
+    /// </summary>
+    private float BodyTurnKept(int i, int j, Quaternion from, Quaternion to)
+    {
+        float reach = _body[i].BoundingRadius * MathF.Max(1f, _stretch[i]);
+        // A turn that moves no point of the body by more than a tenth of the tolerance cannot carry it in: no query.
+        if (!((Alignment.PrincipalAxis(to) - Alignment.PrincipalAxis(from)).Length() * reach > 0.1f * ContactTolerance))
+        {
+            return 1f;
+        }
+
+        Double3 center = CenterOf(i);
+        Vector3 scale = Stretch.Scale(_stretch[i], _deformation);
+        var other = new TrajectoryPose { Center = CenterOf(j), Local = LocalPoseOf(j) };
+        float floor = MathF.Min(BodyTurnDistance(i, center, scale, from, j, other), 0f) - 0.1f * ContactTolerance;
+        if (!(BodyTurnDistance(i, center, scale, to, j, other) < floor))
+        {
+            return 1f;
+        }
+
+        // The whole turn swings the body into the other: halve back to the largest part that does not.
+        float lo = 0f, hi = 1f;
+        for (int h = 0; h < ClearTurnHalvings; h++)
+        {
+            float mid = 0.5f * (lo + hi);
+            if (BodyTurnDistance(i, center, scale, TurnPart(from, to, mid), j, other) < floor)
+            {
+                hi = mid;
+            }
+            else
+            {
+                lo = mid;
+            }
+        }
+
+        return lo;
+    }
+
+    /// <summary>Body <paramref name="i"/>'s distance from body <paramref name="j"/> (posed at <paramref name="other"/>) when posed at <paramref name="center"/> with orientation <paramref name="q"/>.</summary>
+    private float BodyTurnDistance(int i, Double3 center, Vector3 scale, Quaternion q, int j, in TrajectoryPose other)
+    {
+        var pose = new TrajectoryPose { Center = center, Local = Affine.FromRotationScale(q, scale, Vector3.Zero) };
+        return BodyDistance(i, pose, j, other, out _, out _);
     }
 
     /// <summary>The orientation the part <paramref name="part"/> of the way from <paramref name="from"/> to <paramref name="to"/> (the ends exactly).</summary>

@@ -87,12 +87,12 @@ public sealed partial class CartoonWorld
         bool keepB = !holdB && backedB && !backedA && SquashesIntoWall(b, timeB, -n);
         if (!keepA)
         {
-            FreeForContact(lane, a, time);
+            FreeForContact(lane, a, time, b);
         }
 
         if (!holdB && !keepB)
         {
-            FreeForContact(lane, b, timeB);
+            FreeForContact(lane, b, timeB, a);
         }
 
         bool fixedB = bStill || holdB;
@@ -531,8 +531,12 @@ public sealed partial class CartoonWorld
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;
 
-    /// <summary>Takes body <paramref name="i"/> out of whatever holds it (a collision, rest, a slide) into free flight with its velocity state.</summary>
-    private void FreeForContact(StepLane lane, int i, double time)
+    /// <summary>
+    /// Takes body <paramref name="i"/> out of whatever holds it (a collision, rest, a slide) into free flight with its
+    /// velocity state. A collision's turn onto its start line is kept out of <paramref name="partner"/> (the other body of
+    /// the pair contact; -1 for none) as well as out of colliders.
+    /// </summary>
+    private void FreeForContact(StepLane lane, int i, double time, int partner = -1)
     {
         ref BodyState b = ref _body[i];
         switch (b.Mode)
@@ -542,7 +546,7 @@ public sealed partial class CartoonWorld
                 _pending[i].Clear();
                 _lift[i].Active = false;
                 _stretch[i] = Stretch.FreeSpace(VelocityOf(i).Length(), b.Style);
-                AlignForStart(lane, i, time);
+                AlignForStart(lane, i, time, partner);
                 b.Flags |= BodyFlags.Depenetrate;
                 RebaseFree(i, time);
                 lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), default, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
