@@ -27,12 +27,14 @@ public sealed partial class CartoonWorld
     {
         Quaternion from = OrientationOf(i);
         float sign = _sign[i];
-        Quaternion turned = from;
-        float turnedSign = sign;
-        Alignment.AlignForStart(ref turned, ref turnedSign, VelocityOf(i), _gravity);
+        Quaternion aligned = from;
+        float alignedSign = sign;
+        Alignment.AlignForStart(ref aligned, ref alignedSign, VelocityOf(i), _gravity);
         // A steep start at its apex (a slow slide running off an edge) starts upright: turned here, where the turn is
         // kept out of colliders, rather than by the path's first instant, where nothing checks it.
-        Alignment.TurnOntoSteepStart(ref turned, ref turnedSign, VelocityOf(i), _gravity);
+        Quaternion turned = aligned;
+        float turnedSign = alignedSign;
+        bool steep = Alignment.TurnOntoSteepStart(ref turned, ref turnedSign, VelocityOf(i), _gravity);
         float kept = FreeTurnKept(lane, i, time, from, turned);
         if (kept >= 1f)
         {
@@ -40,6 +42,19 @@ public sealed partial class CartoonWorld
             _sign[i] = turnedSign;
             _body[i].Flags &= ~BodyFlags.HoldAxis;
             return;
+        }
+
+        if (steep)
+        {
+            // The upright turn is cut short, mostly by the surface the body is leaving: part of it swings another point
+            // of the body down onto that surface, held there while gravity pulls the body onto it, so the flight meets
+            // the surface again at once, and the slide that follows runs off the same edge (a rigid hull sliding off a
+            // hull's face at 0.59 m/s met that face, slid and left it every 1.6 ns, for ever). The body keeps the
+            // ordinary start turn instead, held (the path would otherwise turn onto the lean at its first instant,
+            // unchecked), and the upright turn is retried as it falls clear.
+            turned = aligned;
+            turnedSign = alignedSign;
+            kept = FreeTurnKept(lane, i, time, from, turned);
         }
 
         SetOrientation(i, kept > 0f ? Quaternion.Normalize(Quaternion.Slerp(from, turned, kept)) : from);
