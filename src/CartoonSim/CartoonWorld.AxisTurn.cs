@@ -46,10 +46,10 @@ public sealed partial class CartoonWorld
 
         if (steep)
         {
-            // The upright turn is cut short, mostly by the surface the body is leaving: part of it swings another point
-            // of the body down onto that surface, held there while gravity pulls the body onto it, so the flight meets
-            // the surface again at once, and the slide that follows runs off the same edge (a rigid hull sliding off a
-            // hull's face at 0.59 m/s met that face, slid and left it every 1.6 ns, for ever). The body keeps the
+            // The upright turn is cut short (typically by the surface the body is leaving): part of it swings another
+            // point of the body down onto that surface, held there while gravity pulls the body onto it, so the flight
+            // meets the surface again at once, and the slide that follows runs off the same edge (a rigid hull sliding
+            // off a hull's face at 0.59 m/s met that face, slid and left it every 1.6 ns, for ever). The body keeps the
             // ordinary start turn instead, held (the path would otherwise turn onto the lean at its first instant,
             // unchecked), and the upright turn is retried as it falls clear.
             turned = aligned;
@@ -57,7 +57,7 @@ public sealed partial class CartoonWorld
             kept = FreeTurnKept(lane, i, time, from, turned);
         }
 
-        SetOrientation(i, kept > 0f ? Quaternion.Normalize(Quaternion.Slerp(from, turned, kept)) : from);
+        SetOrientation(i, TurnPart(from, turned, kept));
         _sign[i] = kept > 0f ? turnedSign : sign;
         _body[i].Flags |= BodyFlags.HoldAxis;
     }
