@@ -66,6 +66,11 @@ public sealed partial class CartoonWorld
             turned = aligned;
             turnedSign = alignedSign;
             kept = FreeTurnKept(lane, i, time, from, turned);
+            if (partner >= 0 && kept > 0f)
+            {
+                // Kept out of the pair's other body too, as the upright turn above is.
+                kept *= BodyTurnKept(i, partner, from, TurnPart(from, turned, kept));
+            }
         }
 
         SetOrientation(i, TurnPart(from, turned, kept));
