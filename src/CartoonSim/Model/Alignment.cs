@@ -275,20 +275,31 @@ internal static class Alignment
     /// True when a path starting at <paramref name="velocity"/> under <paramref name="gravity"/> is steep and starts within
     /// a quarter of its window of its apex (<see cref="MinStartWindow"/>): where the start rules of the steep window apply.
     /// </summary>
-    public static bool StartsNearSteepApex(Vector3 velocity, Vector3 gravity)
+    public static bool StartsNearSteepApex(Vector3 velocity, Vector3 gravity) =>
+        SteepStart(velocity, gravity, out float g, out float along, out _, out float acrossSq)
+        && MathF.Abs(along) < MinStartWindow * SteepWindow(MathF.Sqrt(acrossSq), g);
+
+    /// <summary>
+    /// The terms of a path starting at <paramref name="velocity"/> under <paramref name="gravity"/> (|g|, the speed along
+    /// gravity, the velocity across it and its square), computed as <see cref="AlignAlongPath"/> computes them; false when
+    /// the path is not steep (or gravity is nil, or the body slower than the hold speed).
+    /// </summary>
+    private static bool SteepStart(Vector3 velocity, Vector3 gravity, out float g, out float along, out Vector3 across, out float acrossSq)
     {
+        g = along = acrossSq = 0f;
+        across = default;
         float gg = gravity.X * gravity.X + gravity.Y * gravity.Y + gravity.Z * gravity.Z;
         if (!(gg > MinGravitySquared) || velocity.LengthSquared() < HoldSpeed * HoldSpeed)
         {
             return false;
         }
 
-        float g = MathF.Sqrt(gg);
+        g = MathF.Sqrt(gg);
         float steep = SteepSpeed(g);
-        float along = (velocity.X * gravity.X + velocity.Y * gravity.Y + velocity.Z * gravity.Z) / g;
-        Vector3 across = velocity - gravity * (along / g);
-        float acrossSq = across.LengthSquared();
-        return acrossSq < steep * steep && MathF.Abs(along) < MinStartWindow * SteepWindow(MathF.Sqrt(acrossSq), g);
+        along = (velocity.X * gravity.X + velocity.Y * gravity.Y + velocity.Z * gravity.Z) / g;
+        across = velocity - gravity * (along / g);
+        acrossSq = across.LengthSquared();
+        return acrossSq < steep * steep;
     }
 
     /// <summary>
@@ -300,19 +311,8 @@ internal static class Alignment
     /// </summary>
     public static bool TurnOntoSteepStart(ref Quaternion orientation, ref float forwardSign, Vector3 velocity, Vector3 gravity)
     {
-        float gg = gravity.X * gravity.X + gravity.Y * gravity.Y + gravity.Z * gravity.Z;
-        if (!(gg > MinGravitySquared) || velocity.LengthSquared() < HoldSpeed * HoldSpeed)
-        {
-            return false;
-        }
-
         // The same terms as AlignAlongPath's, so the pose set here is the one the path starts in.
-        float g = MathF.Sqrt(gg);
-        float steep = SteepSpeed(g);
-        float along = (velocity.X * gravity.X + velocity.Y * gravity.Y + velocity.Z * gravity.Z) / g;
-        Vector3 across = velocity - gravity * (along / g);
-        float acrossSq = across.LengthSquared();
-        if (!(acrossSq < steep * steep))
+        if (!SteepStart(velocity, gravity, out float g, out float along, out Vector3 across, out float acrossSq))
         {
             return false;
         }
