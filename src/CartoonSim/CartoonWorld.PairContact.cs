@@ -257,12 +257,7 @@ public sealed partial class CartoonWorld
                     continue;
                 }
 
-                float d = ColliderDistance(i, pose, c, time, out _, out Vector3 normal);
-                if (_deformation == DeformationMode.Planar)
-                {
-                    normal = InPlane(normal);
-                    normal.Z = 0f;
-                }
+                float d = ColliderDistanceInPlane(i, pose, c, time, out Vector3 normal);
 
                 if (!(d < 0f) || !(normal.LengthSquared() > 0.5f) || HoldsUp(normal))
                 {
@@ -316,12 +311,7 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            float d = ColliderDistance(i, pose, c, time, out _, out Vector3 normal);
-            if (_deformation == DeformationMode.Planar)
-            {
-                normal = InPlane(normal);
-                normal.Z = 0f;
-            }
+            float d = ColliderDistanceInPlane(i, pose, c, time, out Vector3 normal);
 
             if (!(normal.LengthSquared() > 0.5f))
             {
@@ -523,6 +513,23 @@ public sealed partial class CartoonWorld
         }
 
         SetVelocityState(i, v);
+    }
+
+    /// <summary>
+    /// <see cref="ColliderDistance(int, in TrajectoryPose, int, double, out Double3, out Vector3)"/> of body <paramref name="i"/> posed at <paramref name="pose"/> from collider
+    /// <paramref name="c"/>, its normal kept in the plane of motion in a planar world (not renormalised: a normal out of
+    /// the plane comes back short).
+    /// </summary>
+    private float ColliderDistanceInPlane(int i, in TrajectoryPose pose, int c, double time, out Vector3 normal)
+    {
+        float d = ColliderDistance(i, pose, c, time, out _, out normal);
+        if (_deformation == DeformationMode.Planar)
+        {
+            normal = InPlane(normal);
+            normal.Z = 0f;
+        }
+
+        return d;
     }
 
     /// <summary>Sine of the angle between a push apart and a collider's plane below which <see cref="ClearPush"/> leaves the push whole (about 17 degrees).</summary>
