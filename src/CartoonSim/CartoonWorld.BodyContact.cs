@@ -249,9 +249,24 @@ public sealed partial class CartoonWorld
             return CollidingWith(a, b) && CollidingWith(b, a) && _pending[a].Count == 0 && _pending[b].Count == 0;
         }
 
-        // A body resting on the other while that one holds it moves with it: they cannot meet.
+        // A body resting on the other while that one holds it moves with it: they cannot meet. A body sliding on the
+        // other's body support keeps its lowest point on the plane through the contact, carried by that body; where it
+        // leaves the body's surface its slide ends (PredictSlide), and the pair is searched again.
         return (ma == BodyMode.Rest && CollidingWith(a, b) && BodySupportHolds(_rest[a].Support)) ||
-               (mb == BodyMode.Rest && CollidingWith(b, a) && BodySupportHolds(_rest[b].Support));
+               (mb == BodyMode.Rest && CollidingWith(b, a) && BodySupportHolds(_rest[b].Support)) ||
+               SlidesOnHoldingBody(a, b) || SlidesOnHoldingBody(b, a);
+    }
+
+    /// <summary>True when body <paramref name="i"/> slides on a body support of body <paramref name="j"/> that still holds it.</summary>
+    private bool SlidesOnHoldingBody(int i, int j)
+    {
+        if (_body[i].Mode != BodyMode.Slide)
+        {
+            return false;
+        }
+
+        ref readonly Surface s = ref _slide[i].Support;
+        return s.Kind == SurfaceKind.Body && s.Index == j && BodySupportHolds(s);
     }
 
     /// <summary>True when body <paramref name="i"/> is in a collision against body <paramref name="j"/> (they squash against each other).</summary>

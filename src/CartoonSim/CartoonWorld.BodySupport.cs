@@ -18,8 +18,13 @@ public sealed partial class CartoonWorld
     /// <summary>Longest chain of bodies resting on bodies that a body may join on top (a longer or looping chain is refused).</summary>
     private const int MaxSupportChain = 64;
 
-    /// <summary>True when body <paramref name="j"/> can hold a body resting on it: it rests, or plays a squash in place.</summary>
-    private bool CanSupport(int j) => _body[j].Mode is BodyMode.Rest or BodyMode.Collision && (_body[j].Flags & BodyFlags.Driven) == 0;
+    /// <summary>
+    /// True when body <paramref name="j"/> can hold a body resting on it: it rests, plays a squash in place, or slides on
+    /// a body (undeformed, its axis held). A body sliding on a collider is stretched along its motion and turns onto it:
+    /// it holds nothing.
+    /// </summary>
+    private bool CanSupport(int j) =>
+        (_body[j].Mode is BodyMode.Rest or BodyMode.Collision || (_body[j].Mode == BodyMode.Slide && RigidOnBody(_slide[j]))) && (_body[j].Flags & BodyFlags.Driven) == 0;
 
     /// <summary>
     /// True when body <paramref name="j"/> can take a body landing on it at rest: it can support one, and a collision it
@@ -27,13 +32,13 @@ public sealed partial class CartoonWorld
     /// turning about its own contact point as it goes: a body set on it there, carried undeformed, sank into it (1.3 cm
     /// in a crowd).
     /// </summary>
-    private bool CanTakeLanding(int j) => CanSupport(j) && (_body[j].Mode == BodyMode.Rest || _collision[j].Outcome == CollisionOutcome.Rest);
+    private bool CanTakeLanding(int j) => CanSupport(j) && (_body[j].Mode != BodyMode.Collision || _collision[j].Outcome == CollisionOutcome.Rest);
 
     /// <summary>True while the body a body surface names is the same live body.</summary>
     private bool BodySupportAlive(in Surface s) =>
         s.Index >= 0 && s.Index < _bodyHighWater && _bodySlots[s.Index].Alive && _bodySlots[s.Index].Generation == s.Generation;
 
-    /// <summary>True when body <paramref name="i"/> is <paramref name="j"/> or one of the bodies <paramref name="j"/> rests on, down its chain (or the chain is too long).</summary>
+    /// <summary>True when body <paramref name="i"/> is <paramref name="j"/> or one of the bodies <paramref name="j"/> rests or slides on, down its chain (or the chain is too long).</summary>
     private bool SupportChainContains(int j, int i)
     {
         for (int k = 0; k < MaxSupportChain; k++)
@@ -43,20 +48,37 @@ public sealed partial class CartoonWorld
                 return true;
             }
 
-            if (_body[j].Mode != BodyMode.Rest)
+            if (!OnBodySupport(j, out int under))
             {
                 return false;
             }
 
-            ref readonly Surface s = ref _rest[j].Support;
-            if (s.Kind != SurfaceKind.Body || !BodySupportAlive(s))
-            {
-                return false;
-            }
-
-            j = s.Index;
+            j = under;
         }
 
+        return true;
+    }
+
+    /// <summary>
+    /// True when body <paramref name="j"/> rests or slides on a body support (its pose is carried by a live body, whose
+    /// slot is <paramref name="under"/>).
+    /// </summary>
+    private bool OnBodySupport(int j, out int under)
+    {
+        under = -1;
+        BodyMode mode = _body[j].Mode;
+        if (mode is not (BodyMode.Rest or BodyMode.Slide))
+        {
+            return false;
+        }
+
+        ref readonly Surface s = ref mode == BodyMode.Rest ? ref _rest[j].Support : ref _slide[j].Support;
+        if (s.Kind != SurfaceKind.Body || !BodySupportAlive(s))
+        {
+            return false;
+        }
+
+        under = s.Index;
         return true;
     }
 
@@ -92,6 +114,14 @@ public sealed partial class CartoonWorld
             case BodyMode.Collision:
             {
                 CollisionPose(j, time, out TrajectoryPose pose, out q, out _);
+                center = pose.Center;
+                local = pose.Local;
+                return;
+            }
+
+            case BodyMode.Slide when RigidOnBody(_slide[j]):
+            {
+                SlidePose(j, time, out TrajectoryPose pose, out q, out _, out _, out _);
                 center = pose.Center;
                 local = pose.Local;
                 return;
@@ -181,6 +211,15 @@ public sealed partial class CartoonWorld
                 spin = new Vector3(dq.X, dq.Y, dq.Z) * (float)(2.0 / H);
                 break;
             }
+
+            case BodyMode.Slide when RigidOnBody(_slide[j]):
+            {
+                // Held in its own support's frame but for its slide: that frame's turn, and the slide's velocity at its centre.
+                SlidePose(j, time, out _, out _, out _, out _, out Vector3 centerVelocity);
+                spin = SurfaceFrameAt(_slide[j].Support, time).AngularVelocity;
+                velocity = centerVelocity + Vector3.Cross(spin, (origin - center).ToVector3());
+                break;
+            }
         }
 
         bool unrotated = q == s.ColliderOrientation;
@@ -219,6 +258,16 @@ public sealed partial class CartoonWorld
                 return MakeCollisionTrajectory(j, ClockOf(j)).MaxDisplacement(0.0, 2.0 * h) / h * (1f + reach / _body[j].BoundingRadius);
             }
 
+            case BodyMode.Slide when RigidOnBody(_slide[j]):
+            {
+                // Its support's bound at the longer reach, plus the slide's own speed (it only slows, but may turn) and
+                // what its acceleration adds over two steps.
+                ref readonly SlideState sl = ref _slide[j];
+                float h = MathF.Max(_stepDt, 1e-3f);
+                float far = (float)(CenterOf(j) - SurfaceFrameAt(sl.Support, ClockOf(j)).Origin).Length() + reachJ + reach;
+                return SurfaceSpeedBound(sl.Support, far) + sl.Velocity.Length() + sl.Acceleration.Length() * (float)(ClockOf(j) - sl.SegmentStart + 2.0 * h);
+            }
+
             default:
                 return VelocityOf(j).Length() + _gravity.Length() * MathF.Max(_stepDt, 1e-3f);
         }
@@ -252,6 +301,16 @@ public sealed partial class CartoonWorld
 
             case BodyMode.Collision:
                 return MakeCollisionTrajectory(j, t0).MaxDisplacement(0.0, t1 - t0) * (1f + reach / _body[j].BoundingRadius) + 1e-7f;
+            case BodyMode.Slide when RigidOnBody(_slide[j]):
+            {
+                // Undeformed and unturned in its support's frame: its centre's slide, and its support's displacement at the
+                // longer reach (a body support's own bound, down the stack).
+                ref readonly SlideState sl = ref _slide[j];
+                float far = (float)(CenterOf(j) - SurfaceFrameAt(sl.Support, t0).Origin).Length() + reachJ + reach;
+                float slide = (sl.Velocity.Length() + sl.Acceleration.Length() * (float)Math.Max(t1 - sl.SegmentStart, 0.0)) * span;
+                return (slide + BodySupportDisplacement(sl.Support, far, t0, t1)) * 1.0001f + 1e-7f;
+            }
+
             default:
                 return (VelocityOf(j).Length() + _gravity.Length() * span) * span * 1.0001f + 1e-7f;
         }
@@ -259,10 +318,11 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Body <paramref name="i"/> (free or sliding) lands on body <paramref name="j"/> at <paramref name="point"/>, normal
-    /// <paramref name="n"/> from j toward i: when gravity presses it on, friction holds it, it barely moves along the
-    /// surface and the bounce (the pair's restitution times the approach speed relative to the point it lands on) would
-    /// rise less than a visible bounce (the rule colliders use), it rests on j at once: no squash, and j is not disturbed
-    /// (its support takes the landing, as a collider's would). Returns false, changing nothing, otherwise.
+    /// <paramref name="n"/> from j toward i: when gravity presses it on, friction holds it on the slope and the bounce
+    /// (the pair's restitution times the approach speed relative to the point it lands on) would rise less than a visible
+    /// bounce (the rule colliders use), it rests on j at once, or slides on it (in j's frame, slowed by friction, to rest
+    /// on it) when it moves along j's surface at the slide speed or faster: no squash, and j is not disturbed (its
+    /// support takes the landing and the friction, as a collider's would). Returns false, changing nothing, otherwise.
     /// </summary>
     private bool TryLandOnBody(StepLane lane, int i, int j, double time, Double3 point, Vector3 n)
     {
@@ -292,9 +352,13 @@ public sealed partial class CartoonWorld
         Vector3 relative = VelocityOf(i) - frame.PointVelocity(Vector3.Zero);
         float vn = Vector3.Dot(relative, n);
         Vector3 vt = relative - vn * n;
-        if (vt.Length() >= SlideSpeed)
+        // Moving along the surface of the body below (it is carried across under the landing body, or the body lands
+        // moving): the body slides on it, in its frame, slowed by Coulomb friction as on a moving collider, and rests
+        // on it (carried) once it has come to the body's speed.
+        bool slides = vt.Length() >= SlideSpeed;
+        if (slides && _deformation == DeformationMode.Planar)
         {
-            return false;
+            vt.Z = 0f;
         }
 
         float outNormal = PairRestitution(style.Restitution, _body[j].Style.Restitution) * MathF.Max(-vn, 0f);
@@ -308,6 +372,15 @@ public sealed partial class CartoonWorld
         float closing = MathF.Max(-vn, 0f);
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, closing, Handle(j)));
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(j), default, time, point.ToVector3(), -n, closing, Handle(i)));
+        if (slides)
+        {
+            // The frame is the body support's at its reference time (unrotated): the slide's vectors are world vectors.
+            // Undeformed, as it would rest (RigidOnBody).
+            _stretch[i] = 1f;
+            EnterSlide(lane, i, time, support, n, vt, default);
+            return true;
+        }
+
         _stretch[i] = 1f;
         SeatOnBody(i, j, time, n);
         EnterRest(lane, i, time, BodySupportSurface(j, point, time), n, default);
@@ -344,7 +417,7 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Body <paramref name="i"/> (free or sliding) hits resting body <paramref name="j"/> at <paramref name="point"/>,
+    /// Body <paramref name="i"/> (free or sliding) hits resting body <paramref name="j"/> (or one sliding on a body) at <paramref name="point"/>,
     /// normal <paramref name="n"/> from j toward i, so that the push would press j onto its support (within 45 degrees of
     /// its support normal): j stays at rest (its support takes the push, as a collider's) and i bounces off it with the
     /// pair's restitution, squashing against the plane through the contact point that moves with j's point there.
@@ -352,19 +425,21 @@ public sealed partial class CartoonWorld
     /// </summary>
     private bool TryBounceOffResting(StepLane lane, int i, int j, double time, Double3 point, Vector3 n)
     {
-        if (_body[j].Mode != BodyMode.Rest || _body[i].Mode is not (BodyMode.FreeSpace or BodyMode.Slide))
+        bool sliding = _body[j].Mode == BodyMode.Slide && RigidOnBody(_slide[j]);
+        if (!(_body[j].Mode == BodyMode.Rest || sliding) || _body[i].Mode is not (BodyMode.FreeSpace or BodyMode.Slide))
         {
             return false;
         }
 
-        ref readonly RestState r = ref _rest[j];
-        SurfaceFrame support = SurfaceFrameAt(r.Support, time);
-        if (!(Vector3.Dot(n, support.Rotate(r.Normal)) > 0.7071f))
+        // (A body sliding on a body is held on it as a resting one is: its support takes the push, and it slides on.)
+        SurfaceFrame support = SurfaceFrameAt(sliding ? _slide[j].Support : _rest[j].Support, time);
+        if (!(Vector3.Dot(n, support.Rotate(sliding ? _slide[j].Normal : _rest[j].Normal)) > 0.7071f))
         {
             return false;
         }
 
-        Vector3 pointVelocity = support.PointVelocity((point - support.Origin).ToVector3());
+        Vector3 pointVelocity = sliding ? SurfaceFrameAt(BodySupportSurface(j, point, time), time).PointVelocity(Vector3.Zero)
+            : support.PointVelocity((point - support.Origin).ToVector3());
         Vector3 relative = VelocityOf(i) - pointVelocity;
         float closing = -Vector3.Dot(relative, n);
         if (!(closing > 0f))
@@ -403,15 +478,15 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Island hook, before body <paramref name="i"/>'s motion changes at <paramref name="time"/>: every body resting on it
-    /// (directly or down a stack) is carried to that instant first, along the motion it had.
+    /// Island hook, before body <paramref name="i"/>'s motion changes at <paramref name="time"/>: every body resting or
+    /// sliding on it (directly or down a stack) is carried to that instant first, along the motion it had.
     /// </summary>
     private void CarrySupported(int first, int last, int i, double time)
     {
         for (int k = first; k < last; k++)
         {
             int j = _islandMembers[k];
-            if (j != i && _body[j].Mode == BodyMode.Rest && _rest[j].Support.Kind == SurfaceKind.Body && SupportChainContains(_rest[j].Support.Index, i))
+            if (j != i && OnBodySupport(j, out int under) && SupportChainContains(under, i))
             {
                 EnsureAt(j, time);
             }
@@ -419,9 +494,9 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Body <paramref name="i"/>'s motion changed: every body resting on it, directly or up a stack, reads its motion
-    /// (it is carried), so each is marked changed too (its prediction and its pairs' searches are void). A body resting
-    /// on <paramref name="i"/> touches it, so their pair is in <paramref name="i"/>'s island adjacency; chains are at
+    /// Body <paramref name="i"/>'s motion changed: every body resting or sliding on it, directly or up a stack, reads its
+    /// motion (it is carried), so each is marked changed too (its prediction and its pairs' searches are void). A body
+    /// resting or sliding on <paramref name="i"/> touches it, so their pair is in <paramref name="i"/>'s island adjacency; chains are at
     /// most <see cref="MaxSupportChain"/> long.
     /// </summary>
     private void MarkSupportedChanged(int i, int depth)
@@ -435,7 +510,7 @@ public sealed partial class CartoonWorld
         {
             long key = _islandPairs[_adjPairs[k]];
             int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
-            if (_body[j].Mode == BodyMode.Rest && _rest[j].Support.Kind == SurfaceKind.Body && _rest[j].Support.Index == i)
+            if (OnBodySupport(j, out int under) && under == i)
             {
                 MarkChanged(j);
                 MarkSupportedChanged(j, depth + 1);

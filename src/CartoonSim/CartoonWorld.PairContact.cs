@@ -354,7 +354,13 @@ public sealed partial class CartoonWorld
 
         Surface support = BodySupportSurface(j, UnderCenter(i, point, n), time);
         Vector3 relative = VelocityOf(i) - SurfaceFrameAt(support, time).PointVelocity(Vector3.Zero);
-        if (relative.Length() > VisibleBounceSpeed(i) + MinPushSpeed)
+        float limit = VisibleBounceSpeed(i) + MinPushSpeed;
+        float vn = Vector3.Dot(relative, n);
+        Vector3 vt = relative - vn * n;
+        // Too fast along j's surface to rest on it (j is carried across under it): it slides on j, in j's frame, slowed
+        // by friction as on a moving collider, until it rests on it.
+        bool slides = relative.Length() > limit && vt.Length() >= SlideSpeed && MathF.Abs(vn) <= limit;
+        if (relative.Length() > limit && !slides)
         {
             return false;
         }
@@ -362,6 +368,24 @@ public sealed partial class CartoonWorld
         if (_body[i].Mode == BodyMode.Collision)
         {
             _body[i].Mode = BodyMode.FreeSpace;
+        }
+
+        if (slides)
+        {
+            if (_body[i].Mode == BodyMode.Slide)
+            {
+                lane.Push(new CartoonEvent(CartoonEventKind.SlideEnded, Handle(i), _slide[i].Collider, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
+            }
+
+            if (_deformation == DeformationMode.Planar)
+            {
+                vt.Z = 0f;
+            }
+
+            // (The slide's pose puts the body's lowest point, undeformed, on the plane through the contact.)
+            _stretch[i] = 1f;
+            EnterSlide(lane, i, time, support, n, vt, default);
+            return true;
         }
 
         _stretch[i] = 1f;

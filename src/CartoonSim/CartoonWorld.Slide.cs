@@ -24,14 +24,20 @@ public sealed partial class CartoonWorld
     private void EnterSlide(StepLane lane, int i, double time, in Surface support, Vector3 normal, Vector3 velocity, ColliderId collider)
     {
         ref BodyState b = ref _body[i];
-        _slide[i] = new SlideState { Support = support, Normal = normal, Collider = collider };
+        SurfaceFrame frame = SurfaceFrameAt(support, time);
+        SetVelocityState(i, frame.PointVelocity((CenterOf(i) - frame.Origin).ToVector3()) + frame.Rotate(velocity));
+        // A slide on a body's plain contact frame slides on that body instead when it can hold it (it rests, or squashes
+        // in place): carried by it, as a slide on a moving collider is; the velocity (world) is kept, and the segment
+        // measures it against the body's own motion.
+        Surface on = support;
+        Vector3 onNormal = normal;
+        AsBodySupport(i, time, ref on, ref onNormal);
+        _slide[i] = new SlideState { Support = on, Normal = onNormal, Collider = collider };
         b.Mode = BodyMode.Slide;
         b.Flags &= ~BodyFlags.HoldAxis;
         _pending[i].Clear();
         _lift[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;
-        SurfaceFrame frame = SurfaceFrameAt(support, time);
-        SetVelocityState(i, frame.PointVelocity((CenterOf(i) - frame.Origin).ToVector3()) + frame.Rotate(velocity));
         lane.Push(new CartoonEvent(CartoonEventKind.SlideStarted, Handle(i), collider, time, CenterOf(i).ToVector3(), frame.Rotate(normal), velocity.Length()));
         if (!StartSlideSegment(lane, i, time))
         {
@@ -102,7 +108,11 @@ public sealed partial class CartoonWorld
         // axis as the speed runs down to nothing), or onto a curving path's velocity (which it then follows).
         Quaternion turned = sl.Orientation;
         float turnedSign = sl.ForwardSign;
-        if (speed < Alignment.HoldSpeed)
+        if (RigidOnBody(sl))
+        {
+            // On a body the slide is held undeformed with its axis where it is: no turn.
+        }
+        else if (speed < Alignment.HoldSpeed)
         {
             Alignment.AlignForStart(ref turned, ref turnedSign, v, a);
         }
@@ -270,10 +280,11 @@ public sealed partial class CartoonWorld
         float tau = (float)(time - sl.SegmentStart);
         v = sl.Velocity + sl.Acceleration * tau;
         ref readonly BodyState b = ref _body[i];
-        stretch = Stretch.FreeSpace(v.Length(), b.Style);
+        bool rigid = RigidOnBody(sl);
+        stretch = rigid ? 1f : Stretch.FreeSpace(v.Length(), b.Style);
         Quaternion turn = sl.Orientation;
         sign = sl.ForwardSign;
-        if (!double.IsPositiveInfinity(sl.SegmentEnd) && !sl.HoldAxis)
+        if (!rigid && !double.IsPositiveInfinity(sl.SegmentEnd) && !sl.HoldAxis)
         {
             Alignment.Align(ref turn, ref sign, v);
         }
@@ -281,6 +292,13 @@ public sealed partial class CartoonWorld
         q = frame.Unrotated ? turn : Quaternion.Normalize(frame.Rotation * turn);
         local = Affine.FromRotationScale(q, Stretch.Scale(stretch, _deformation), Vector3.Zero);
     }
+
+    /// <summary>
+    /// True when a slide is on a body support: there the body slides undeformed with its axis held, as it rests on a body
+    /// (the stacking rules never deform what a body carries). Stretched along its motion and turned onto it, as on a
+    /// collider, a box sliding on a box stood up on its side, twice as tall, into the box above it.
+    /// </summary>
+    private static bool RigidOnBody(in SlideState sl) => sl.Support.Kind == SurfaceKind.Body;
 
     /// <summary>Body <paramref name="i"/>'s slide pose at <paramref name="time"/> (within the current segment).</summary>
     private void SlidePose(int i, double time, out TrajectoryPose pose, out Quaternion q, out float stretch, out float sign, out Vector3 velocity)
@@ -318,6 +336,13 @@ public sealed partial class CartoonWorld
     /// <summary>Sets sliding body <paramref name="i"/>'s state to its slide pose at <paramref name="time"/>.</summary>
     private void AdvanceSlide(int i, double time)
     {
+        ref readonly Surface support = ref _slide[i].Support;
+        if (support.Kind == SurfaceKind.Body && BodySupportAlive(support) && !CanSupport(support.Index))
+        {
+            // A body support that stopped holding it carried it up to that instant: it is about to fall from there.
+            return;
+        }
+
         SlidePose(i, time, out TrajectoryPose pose, out Quaternion q, out float s, out float sign, out Vector3 v);
         SetCenter(i, pose.Center);
         SetOrientation(i, q);
@@ -337,9 +362,11 @@ public sealed partial class CartoonWorld
         e.Time = end;
         ref readonly SlideState sl = ref _slide[i];
         if (!SurfaceAlive(sl.Support) || (sl.HasCrease && !SurfaceAlive(sl.CreaseSurface)) ||
+            (sl.Support.Kind == SurfaceKind.Body && !BodySupportHolds(sl.Support)) ||
             Vector3.Dot(_gravity, SurfaceFrameAt(sl.Support, t).Rotate(sl.Normal)) > 0f)
         {
-            // Gone, or gravity (which the game may change) pulls the body off it: it leaves the surface.
+            // Gone, or (a body) no longer holding it (it takes off, slides, is knocked away), or gravity (which the game
+            // may change) pulls the body off it: it leaves the surface.
             e.Kind = BodyEventKind.SupportLost;
             e.Time = t;
             return;
@@ -372,6 +399,7 @@ public sealed partial class CartoonWorld
         // finite support can end under the body: where the body no longer touches either, it falls.
         LeaveFiniteSurface(i, creaseCollider, t, ref horizon, ref e);
         LeaveFiniteSurface(i, supportCollider, t, ref horizon, ref e);
+        LeaveBodySurface(i, t, ref horizon, ref e);
 
         // Nothing to search when every collider is the support or the crease surface: a slide on a body (or a frame)
         // searches even a world's only collider.
@@ -481,6 +509,51 @@ public sealed partial class CartoonWorld
         e.Kind = BodyEventKind.SupportLost;
         e.Time = t + lo;
         horizon = lo;
+    }
+
+    /// <summary>
+    /// When sliding body <paramref name="i"/>, sliding on a body support, stops touching that body (as the body is posed
+    /// then) within [<paramref name="t"/>, t + <paramref name="horizon"/>], the event becomes the support's loss at that
+    /// time (bisected to round-off) and the horizon shrinks to it: it slid off the body's edge, and falls.
+    /// </summary>
+    private void LeaveBodySurface(int i, double t, ref double horizon, ref BodyEvent e)
+    {
+        ref readonly Surface s = ref _slide[i].Support;
+        if (s.Kind != SurfaceKind.Body || !BodySupportAlive(s) || !(horizon > 0.0))
+        {
+            return;
+        }
+
+        if (!(SlideBodyGap(i, s.Index, t + horizon) > 4f * ContactTolerance))
+        {
+            return;
+        }
+
+        double lo = 0.0, hi = horizon;
+        for (int k = 0; k < 48; k++)
+        {
+            double mid = 0.5 * (lo + hi);
+            if (SlideBodyGap(i, s.Index, t + mid) > 4f * ContactTolerance)
+            {
+                hi = mid;
+            }
+            else
+            {
+                lo = mid;
+            }
+        }
+
+        e.Kind = BodyEventKind.SupportLost;
+        e.Time = t + lo;
+        horizon = lo;
+    }
+
+    /// <summary>The distance between sliding body <paramref name="i"/>'s slide pose and body <paramref name="j"/>'s pose as a support at <paramref name="time"/>.</summary>
+    private float SlideBodyGap(int i, int j, double time)
+    {
+        SlidePose(i, time, out TrajectoryPose pose, out _, out _, out _, out _);
+        BodySupportPose(j, time, out Double3 center, out _, out Affine local);
+        return BodyDistance(i, pose, j, new TrajectoryPose { Center = center, Local = local }, out _, out _);
     }
 
     /// <summary>Ends body <paramref name="i"/>'s slide at <paramref name="time"/> (its state is there) with a rest on its support.</summary>
@@ -651,7 +724,7 @@ public sealed partial class CartoonWorld
                 StretchRate = b.Style.StretchRate,
                 BoundingRadius = b.BoundingRadius,
                 Deformation = World._deformation,
-                FixedOrientation = double.IsPositiveInfinity(sl.SegmentEnd) || sl.HoldAxis,
+                FixedOrientation = double.IsPositiveInfinity(sl.SegmentEnd) || sl.HoldAxis || RigidOnBody(sl),
             };
             _frameSpeed = World.SurfaceSpeedBound(sl.Support, (float)(World.CenterOf(Body) - frame.Origin).Length() + _bound.Reach);
             // In a crease the centre also moves across it by the change of the extent toward the crease surface over
