@@ -390,17 +390,78 @@ public sealed class StackingTests
         Assert.That(pairImpacts, Is.GreaterThan(0), "the boxes met");
     }
 
+    /// <summary>
+    /// Three boxes dropped 1 mm apart onto a platform already moving at 1 m/s: each box picks up the speed of the one
+    /// under it by friction (it slides on it, in its frame, and rests on it), so after 200 steps the stack rests, stacked,
+    /// moving with the platform. A box that picks up 1 m/s by friction slips v^2 / (2 mu g) = 0.102 m behind what
+    /// carries it (mu = 0.5, worked out by hand in <see cref="BodyFrictionTests"/>), and the platform runs on for the
+    /// 0.06 s at most that a box takes to land on what is under it: box k (0 at the bottom, which rests on the platform at
+    /// once) lags the platform's travel by at most 0.06 m + k (0.102 m + 0.06 m).
+    /// </summary>
     [Test]
-    [Explicit("Open defect (docs/reliability.md): a stack dropped onto a platform already moving sideways comes apart; the upper boxes, pushed up and off the bottom one, never pick up the platform's 1 m/s (no body-body friction)")]
     public void StackDroppedOnAMovingPlatform_IsCarried()
     {
         (CartoonWorld w, ColliderId platform) = CarriedStack(1);
         StepCarried(w, platform, 0, 200, moveFrom: 0);
+        var bodies = new BodyId[3];
+        int n = 0;
         foreach (BodyId b in w.Bodies)
         {
-            Assert.That(w.GetMode(b), Is.EqualTo(BodyMode.Rest));
-            Assert.That(w.GetPose(b).Center.X, Is.EqualTo(200 * Dt).Within(0.05f));
+            bodies[n++] = b;
         }
+
+        float travel = 200 * Dt;
+        float bottom = 0f;
+        for (int k = 0; k < 3; k++)
+        {
+            BodyId b = bodies[k];
+            BodyPose pose = w.GetPose(b);
+            TestContext.Out.WriteLine($"box {k}: {w.GetMode(b)} at {pose.Center}, velocity {w.GetMotion(b).Velocity}");
+            Assert.That(w.GetMode(b), Is.EqualTo(BodyMode.Rest), $"box {k}");
+            Assert.That(w.GetMotion(b).Velocity.X, Is.EqualTo(1f).Within(1e-5f), $"box {k} moves with the platform");
+            Assert.That(pose.Center.X, Is.InRange(travel - 0.06f - k * (0.102f + 0.06f), travel + 1e-3f), $"box {k}");
+            // Stacked: each box stands on the one below (to the contact skin).
+            Assert.That(pose.Center.Y - 0.25f, Is.EqualTo(bottom).Within(2e-3f), $"box {k}'s bottom");
+            bottom = pose.Center.Y + 0.25f;
+        }
+
+        Assert.That(w.SignedDistance(bodies[1], bodies[0]), Is.InRange(-1e-4f, 2e-3f), "the middle box on the bottom one");
+        Assert.That(w.SignedDistance(bodies[2], bodies[1]), Is.InRange(-1e-4f, 2e-3f), "the top box on the middle one");
+    }
+
+    [Test]
+    public void StackDroppedOnAMovingPlatform_AllocatesNothing_WhileItsBoxesSlideOnEachOther()
+    {
+        (CartoonWorld w, ColliderId platform) = CarriedStack(1);
+        StepCarried(w, platform, 0, 2, moveFrom: 0);
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        StepCarried(w, platform, 2, 200, moveFrom: 0);
+        long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
+        Assert.That(bytes, Is.Zero);
+    }
+
+    [Test]
+    public void StackDroppedOnAMovingPlatform_StepsBitIdentically_OnOneAndTwoWorkersAndAfterARestoreMidSlide()
+    {
+        (CartoonWorld one, ColliderId p1) = CarriedStack(1);
+        (CartoonWorld two, ColliderId p2) = CarriedStack(2);
+        StepCarried(one, p1, 0, 4, moveFrom: 0);
+        StepCarried(two, p2, 0, 4, moveFrom: 0);
+        bool sliding = false;
+        foreach (BodyId b in one.Bodies)
+        {
+            sliding |= one.GetMode(b) == BodyMode.Slide;
+        }
+
+        Assert.That(sliding, Is.True, "setup: a box slides on the one below when the snapshot is taken");
+        var bytes = new byte[one.GetSnapshotSize()];
+        one.WriteSnapshot(bytes);
+        CartoonWorld restored = CartoonWorld.FromSnapshot(bytes);
+        StepCarried(one, p1, 4, 200, moveFrom: 0);
+        StepCarried(two, p2, 4, 200, moveFrom: 0);
+        StepCarried(restored, p1, 4, 200, moveFrom: 0);
+        Assert.That(two.ComputeStateHash(), Is.EqualTo(one.ComputeStateHash()), "two workers");
+        Assert.That(restored.ComputeStateHash(), Is.EqualTo(one.ComputeStateHash()), "restored");
     }
 }
 
