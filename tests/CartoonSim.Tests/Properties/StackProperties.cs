@@ -60,6 +60,79 @@ public sealed class StackProperties
         PropertySeeds.Sample(Stack, Check, 40, s => s.ToString());
     }
 
+    /// <summary>
+    /// The same stacks dropped onto a wide kinematic platform already moving sideways at 0.2-1.5 m/s (docs/model.md,
+    /// "Stacking: friction between bodies"): every body picks up the platform's motion and rests within 6 s, then for
+    /// 2 s moves exactly with the platform (each step's move equals the platform's, to 1e-5 m), standing on the one
+    /// below within the contact skin, none in the platform by more than 1e-4 m.
+    /// </summary>
+    [Test]
+    public void SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform()
+    {
+        Gen<(StackSpec Stack, float Speed)> gen = from stack in Stack from speed in Gen.Float[0.2f, 1.5f] select (stack, speed);
+        PropertySeeds.Sample(gen, CheckCarried, 40, s => $"{s.Stack} platform {s.Speed} m/s");
+    }
+
+    private static void CheckCarried((StackSpec Stack, float Speed) input)
+    {
+        (StackSpec spec, float speed) = input;
+        const float Dt = 1f / 60f;
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true });
+        var platformDef = ColliderDef.Box(new Vector3(0f, -0.25f, 0f), new Vector3(6f, 0.25f, 3f));
+        platformDef.IsKinematic = true;
+        ColliderId platform = w.AddCollider(platformDef);
+        var bodies = new BodyId[spec.Count];
+        float y = 0f;
+        for (int k = 0; k < spec.Count; k++)
+        {
+            ShapeDef shape = spec.Boxes[k] ? ShapeDef.Box(new Vector3(spec.Sizes[k], spec.Widths[k], spec.Widths[k])) : ShapeDef.Sphere(spec.Sizes[k]);
+            y += spec.Gaps[k];
+            bodies[k] = w.CreateBody(new BodyDef { Shape = shape, Position = new Vector3(0f, y + spec.Sizes[k], 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+            y += 2f * spec.Sizes[k];
+        }
+
+        string where = $"{spec} platform {speed} m/s";
+        for (int k = 1; k <= 360; k++)
+        {
+            w.MoveKinematic(platform, new Vector3(speed * k * Dt, -0.25f, 0f));
+            w.Step(Dt);
+        }
+
+        for (int b = 0; b < spec.Count; b++)
+        {
+            Assert.That(w.GetMode(bodies[b]), Is.EqualTo(BodyMode.Rest), $"body {b} after 6 s; {where}");
+        }
+
+        var before = new Vector3[spec.Count];
+        for (int k = 361; k <= 480; k++)
+        {
+            for (int b = 0; b < spec.Count; b++)
+            {
+                before[b] = w.GetPose(bodies[b]).Center;
+            }
+
+            w.MoveKinematic(platform, new Vector3(speed * k * Dt, -0.25f, 0f));
+            w.Step(Dt);
+            for (int b = 0; b < spec.Count; b++)
+            {
+                Vector3 moved = w.GetPose(bodies[b]).Center - before[b];
+                Assert.That(moved.X, Is.EqualTo(speed * Dt).Within(1e-5f), $"body {b} in step {k}; {where}");
+                Assert.That(moved.Y, Is.EqualTo(0f).Within(1e-5f), $"body {b} in step {k}; {where}");
+                Assert.That(w.GetMode(bodies[b]), Is.EqualTo(BodyMode.Rest), $"body {b} in step {k}; {where}");
+            }
+        }
+
+        for (int b = 1; b < spec.Count; b++)
+        {
+            Assert.That(w.SignedDistance(bodies[b], bodies[b - 1]), Is.InRange(-1e-4f, 2e-3f), $"body {b} on body {b - 1}; {where}");
+        }
+
+        for (int b = 0; b < spec.Count; b++)
+        {
+            Assert.That(w.SignedDistance(bodies[b], platform, out _), Is.GreaterThan(-1e-4f), $"body {b} in the platform; {where}");
+        }
+    }
+
     private static void Check(StackSpec spec)
     {
         {
