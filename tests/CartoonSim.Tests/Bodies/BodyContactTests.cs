@@ -353,7 +353,7 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): since slow contacts squash as deep as their approach the crowd runs differently; with the opening passes bounded (2026-12-24) bodies still overlap (6.7 cm at step 119 then; 4.4 cm at step 91 on the merged main of 2026-12-24; 3.7 cm, bodies 30 and 106 at step 118, since a body a pair contact frees turns clear of the other; not traced)")]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): since slow contacts squash as deep as their approach the crowd runs differently; with the opening passes bounded (2026-12-24) bodies still overlap (6.7 cm at step 119 then; 4.4 cm at step 91 on the merged main of 2026-12-24; 3.7 cm, bodies 30 and 106 at step 118, since a body a pair contact frees turns clear of the other; 3.3 cm, bodies 54 and 126 at step 107, measured again on 86af7cb; 7.0 cm, bodies 24 and 136 at step 115, with friction between bodies; not traced)")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
         (float worst, string where) = DeepestCrowdOverlap(120);
@@ -362,7 +362,7 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): a body squashing on the floor, freed by a pair contact with a body pressing on it, jumps to its free pose stretched along its velocity into the floor (5.1 cm at worst, 45 samples deeper than 1e-4 m over 120 steps then; 13.9 cm, 63 samples on the merged main of 2026-12-24; 19.7 cm, 99 samples since a body a pair contact frees turns clear of the other)")]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): a body squashing on the floor, freed by a pair contact with a body pressing on it, jumps to its free pose stretched along its velocity into the floor (5.1 cm at worst, 45 samples deeper than 1e-4 m over 120 steps then; 13.9 cm, 63 samples on the merged main of 2026-12-24; 19.7 cm, 99 samples since a body a pair contact frees turns clear of the other; 8.8 cm, 92 samples, measured again on 86af7cb; 8.8 cm, 93 samples, with friction between bodies)")]
     public void Crowd_NeverPutsABodyInsideACollider()
     {
         (float worst, string where) = DeepestCrowdPenetration(120);
