@@ -237,9 +237,10 @@ public sealed partial class CartoonWorld
     {
         BodyMode ma = _body[a].Mode;
         BodyMode mb = _body[b].Mode;
-        if ((ma == BodyMode.Collision && mb == BodyMode.Rest && CollidingWith(a, b)) || (mb == BodyMode.Collision && ma == BodyMode.Rest && CollidingWith(b, a)))
+        if ((ma == BodyMode.Collision && HeldInPlace(b) && CollidingWith(a, b)) || (mb == BodyMode.Collision && HeldInPlace(a) && CollidingWith(b, a)))
         {
-            // Squashing against the plane through the contact with a body that stays at rest: neither crosses it.
+            // Squashing against the plane through the contact with a body that stays at rest (or slides on a body, the
+            // plane carried by its slide): neither crosses it.
             return true;
         }
 
@@ -256,6 +257,9 @@ public sealed partial class CartoonWorld
                (mb == BodyMode.Rest && CollidingWith(b, a) && BodySupportHolds(_rest[b].Support)) ||
                SlidesOnHoldingBody(a, b) || SlidesOnHoldingBody(b, a);
     }
+
+    /// <summary>True when body <paramref name="j"/> rests, or slides on a body (undeformed, its axis held): what squashes against it moves with it.</summary>
+    private bool HeldInPlace(int j) => _body[j].Mode == BodyMode.Rest || (_body[j].Mode == BodyMode.Slide && RigidOnBody(_slide[j]));
 
     /// <summary>True when body <paramref name="i"/> slides on a body support of body <paramref name="j"/> that still holds it.</summary>
     private bool SlidesOnHoldingBody(int i, int j)

@@ -27,8 +27,8 @@ public sealed partial class CartoonWorld
         (_body[j].Mode is BodyMode.Rest or BodyMode.Collision || (_body[j].Mode == BodyMode.Slide && RigidOnBody(_slide[j]))) && (_body[j].Flags & BodyFlags.Driven) == 0;
 
     /// <summary>
-    /// True when body <paramref name="j"/> can take a body landing on it at rest: it can support one, and a collision it
-    /// plays ends in rest (it squashes in place). One that ends in a take-off or a slide carries the body away under it,
+    /// True when body <paramref name="j"/> can take a body landing on it at rest: it can support one (it rests, slides on
+    /// a body, or squashes), and a collision it plays ends in rest (it squashes in place). One that ends in a take-off or a slide carries the body away under it,
     /// turning about its own contact point as it goes: a body set on it there, carried undeformed, sank into it (1.3 cm
     /// in a crowd).
     /// </summary>
