@@ -248,6 +248,16 @@ public sealed partial class CartoonWorld
                     corrected = LeavingWall(corrected, n);
                 }
 
+                if (outcome == CollisionOutcome.Slide && corrected.Length() < SlideSpeed && FrictionHolds(i, n))
+                {
+                    // A slide whose speed the rise took back (almost) all of would start still where friction holds, and
+                    // stop at once: it rests, as a contact that slow does, its axis turning onto the normal line. Played
+                    // as a slide, its turn ended on the downhill line: a disc landing flat on a 17 degree slope stood up
+                    // on its rim, its centre 7.3 mm above its energy at impact, and rested so (soak world adN2MTVUaKe1).
+                    outcome = CollisionOutcome.Rest;
+                    corrected = Vector3.Zero;
+                }
+
                 BuildCollision(i, time, point, n, surface, frame, relative, outcome, corrected);
                 CutSlotTurn(lane, i, time, n);
             }

@@ -77,6 +77,10 @@ public sealed partial class CartoonWorld
                 // wall the centre keeps its height at impact instead (still touching the plane: the shift lies in it).
                 center -= Vector3.Dot(center - c.CenterOffset, down) * down;
             }
+            else
+            {
+                center = CapRise(c, frame, time, center);
+            }
         }
 
         if (_deformation == DeformationMode.Planar)
@@ -128,6 +132,51 @@ public sealed partial class CartoonWorld
         Vector3 along = g - gn * c.Normal;
         // Under a thousandth of gravity along the plane (a level ceiling up to float noise), the height is the normal's.
         return along.LengthSquared() > 1e-6f * g.LengthSquared() && OnFace(c.Surface, frame.Rotate(c.Normal), time) ? Vector3.Normalize(along) : Vector3.Zero;
+    }
+
+    /// <summary>
+    /// On a slope gravity presses the body onto, the turn about the contact point carries the centre along it (as the
+    /// paper's), with gravity off; where that lifts it higher than its speed at impact (relative to the surface) reaches,
+    /// |v_in|^2 / 2|g|, the energy rule has no take-off speed left to pay the rest from (a settling contact keeps none), so
+    /// the centre is moved back down the slope, within the contact plane, until it is no higher than that, but never
+    /// past where the turn found it along the slope (the shift only undoes the turn's climb). <paramref name="center"/> is
+    /// relative to the contact point, in the surface's frame. Not on a body, a turning surface, a level floor (no
+    /// direction in its plane lowers the centre), nor an edge or a corner of a box or hull (as <see cref="LevelDirection"/>).
+    /// </summary>
+    private Vector3 CapRise(in CollisionState c, in SurfaceFrame frame, double time, Vector3 center)
+    {
+        if (c.Surface.IsBody || frame.AngularVelocity != Vector3.Zero)
+        {
+            return center;
+        }
+
+        Vector3 g = frame.Unrotate(_gravity);
+        float gn = Vector3.Dot(g, c.Normal);
+        float gLength = g.Length();
+        if (!(gn < 0f) || !(gLength > 0f))
+        {
+            return center;
+        }
+
+        Vector3 moved = center - c.CenterOffset;
+        float rise = -Vector3.Dot(moved, g) / gLength;
+        float reach = c.VelocityIn.LengthSquared() / (2f * gLength);
+        if (!(rise > reach))
+        {
+            return center;
+        }
+
+        Vector3 along = g - gn * c.Normal;
+        float alongLength = along.Length();
+        if (!(alongLength > 1e-3f * gLength) || !OnFace(c.Surface, frame.Rotate(c.Normal), time))
+        {
+            return center;
+        }
+
+        Vector3 down = along / alongLength;
+        // A shift s down the slope lowers the centre by s |g_t| / |g|.
+        float shift = MathF.Min((rise - reach) * gLength / alongLength, -Vector3.Dot(moved, down));
+        return shift > 0f ? center + shift * down : center;
     }
 
     /// <summary>

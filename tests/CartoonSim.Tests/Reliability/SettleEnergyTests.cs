@@ -1,0 +1,109 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Reliability;
+
+/// <summary>
+/// A contact that settles (its normal approach under the rest speed) keeps no take-off speed for the energy rule to
+/// take its rise out of: the collision's turn about the contact point must not lift the centre higher than the body's
+/// energy at impact reaches. Soak worlds <c>aYqJdpTOov02</c> (a rigid hull settling on a face 73 degrees from level turned
+/// 163 degrees onto the slide line and slid off from still, 5.7 cm of height above its energy) and <c>adN2MTVUaKe1</c>
+/// (a disc whose 3.7 cm/s slide the energy rule took back was stood on its rim along the slide line of a 17 degree slope,
+/// then rested there, 7.3 mm above its energy).
+/// </summary>
+public class SettleEnergyTests
+{
+    private const float G = 9.81f;
+
+    /// <summary>Energy per unit mass as a height (m): the centre's height plus v^2 / 2g.</summary>
+    private static double EnergyHeight(CartoonWorld world, BodyId body)
+    {
+        BodyMotion m = world.GetMotion(body);
+        return m.Center.Y + m.Velocity.LengthSquared() / (2.0 * G);
+    }
+
+    /// <summary>Steps until <paramref name="seconds"/> and returns the highest energy height seen after a step outside a collision, and the modes it went through.</summary>
+    private static double HighestAfterImpact(CartoonWorld world, BodyId body, float seconds, out BodyMode settled)
+    {
+        double highest = double.NegativeInfinity;
+        bool collided = false;
+        settled = BodyMode.FreeSpace;
+        for (int k = 0; k < (int)(seconds * 144f); k++)
+        {
+            world.Step(1f / 144f);
+            BodyMode mode = world.GetMode(body);
+            collided |= mode == BodyMode.Collision;
+            if (collided && mode != BodyMode.Collision)
+            {
+                settled = settled == BodyMode.FreeSpace ? mode : settled;
+                highest = Math.Max(highest, EnergyHeight(world, body));
+            }
+        }
+
+        return highest;
+    }
+
+    [Test]
+    public void RigidHull_SlidesOffASteepFace_WithoutGainingEnergy_WhenItsTurnWouldLiftItsCentre()
+    {
+        // The soak world's body: a hull 0.45 m along its axis and 0.67 m across, restitution 0, s_min = 1, rest speed
+        // 1.52 m/s, falling axis down onto a face 73.4 degrees from level (normal (-0.9585, 0.285)) from 3.9 cm above
+        // the impact, so its normal speed (0.25 m/s) settles it; friction cannot hold it there: it slides from still.
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -G, 0f), Deformation = DeformationMode.Planar });
+        Vector3 n = Vector3.Normalize(new Vector3(-0.95850253f, 0.2850842f, 0f));
+        world.AddCollider(ColliderDef.HalfSpace(n, Vector3.Zero));
+        ShapeDef hull = ShapeDef.ConvexHull(new[]
+        {
+            new Vector3(0f, -0.33333334f, 0f), new Vector3(0.22666667f, 0f, 0f), new Vector3(0f, 0f, 0.31729683f), new Vector3(0f, 0.33333334f, 0f),
+            new Vector3(-0.22666667f, 0f, 0f), new Vector3(0f, 0f, -0.31729683f), new Vector3(-0.10371724f, 0.1513229f, 0.10901261f),
+        });
+        // Axis down (local x onto -y): its vertex (0, 0.333) in the body points at the face, 0.319 m along -n from the
+        // centre; the centre starts 0.33 m from the plane, 1.1 cm clear.
+        BodyId body = world.CreateBody(new BodyDef
+        {
+            Shape = hull,
+            Position = new Vector3(-0.5f, (0.33f - 0.5f * 0.95850253f) / 0.2850842f, 0f),
+            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, -MathF.PI / 2f),
+            Style = new CartoonStyle(0f, 1.0882039f, 1f, 0.7721082f, 9f, 1.5207753f),
+        });
+
+        double start = EnergyHeight(world, body);
+        double highest = HighestAfterImpact(world, body, 2f, out BodyMode settled);
+        TestContext.Out.WriteLine($"energy height {start:F5} m at the start, highest after the impact {highest:F5} m ({settled})");
+        Assert.That(settled, Is.EqualTo(BodyMode.Slide), "too steep for friction: it slides off the face");
+        // Before: 5.7 cm above (the turn onto the slide line lifted the centre 9.5 cm, its energy at impact reached 3.9 cm).
+        Assert.That(highest, Is.LessThanOrEqualTo(start + 1e-4));
+    }
+
+    [Test]
+    public void Disc_RestsLyingOnASlope_WhenTheEnergyRuleTakesBackItsSlide()
+    {
+        // The soak world's body: a disc (radius 4.7 cm, 2.5 cm thick, axis along it), SoftAndHeavy (rest speed 0.8 m/s),
+        // landing on a 17.3 degree slope at (-0.19, -0.735) m/s, axis along its velocity (nearly on the normal: lying
+        // flat). Its normal speed settles it; the 3.7 cm/s left along the slope is paid by the rise of the centre.
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -G, 0f), Deformation = DeformationMode.Planar });
+        Vector3 n = Vector3.Normalize(new Vector3(0.29753834f, 0.9547099f, 0f));
+        world.AddCollider(ColliderDef.ConvexHull(new[] { new Vector3(-2f, 0f, -1f), new Vector3(2f, 0f, -1f), new Vector3(-2f, 0f, 1f), new Vector3(2f, 0f, 1f), new Vector3(-2f, 1.2466127f, -1f), new Vector3(-2f, 1.2466127f, 1f) }, new Vector3(0f, -4f, 0f), Quaternion.Identity));
+        var velocity = new Vector3(-0.18999204f, -0.4548079f, 0f);
+        BodyId body = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Cylinder(0.047058824f, 0.0125f),
+            Position = new Vector3(-1.8378467793774564f, -2.7677305750620302f, 0f),
+            Velocity = velocity,
+            Orientation = new Quaternion(0f, 0f, -0.79989845f, 0.60013545f),
+            Style = CartoonStyle.SoftAndHeavy,
+        });
+
+        double start = EnergyHeight(world, body);
+        double highest = HighestAfterImpact(world, body, 1f, out BodyMode settled);
+        Vector3 axis = Vector3.Transform(Vector3.UnitX, world.GetPose(body).Orientation);
+        TestContext.Out.WriteLine($"energy height {start:F5} m at the start, highest after the impact {highest:F5} m ({settled}), axis {axis}, mode {world.GetMode(body)}");
+        Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.Rest));
+        // Lying flat: the axis on the normal line (before: along the slope, the disc standing on its rim).
+        Assert.That(MathF.Abs(Vector3.Dot(axis, n)), Is.GreaterThan(0.9999f));
+        Assert.That(highest, Is.LessThanOrEqualTo(start + 1e-4));
+    }
+}
