@@ -676,7 +676,16 @@ public sealed partial class CartoonWorld
             return v;
         }
 
-        public readonly float MaxApproach(Vector3 n, double t0, double t1) => MaxDisplacement(t0, t1);
+        /// <summary>
+        /// Along <paramref name="n"/>: the centre's in-plane parabola drops along it by exactly its lowest point there;
+        /// the points' motion about the centre, the centre's shift along the support normal (the lowest point is kept on
+        /// the surface, so the centre follows the shape's extent) and across a crease (that extent's change over the
+        /// crease's sine) are each bounded by the shape's change, as in <see cref="MaxDisplacement"/>. A body sliding along
+        /// a wall it touches, not toward it, so crosses the search's touching steps at once: bounded by its whole speed,
+        /// each step went 5e-5 m / 6.6 m/s, and 4,096 of them fell short of a frame (soak world eU0NsEZn7Du2 lagged for good).
+        /// </summary>
+        public readonly float MaxApproach(Vector3 n, double t0, double t1) =>
+            (_bound.CenterDrop(n, t0, t1) + (2f + _across) * _bound.ShapeChange(t0, t1)) * 1.0001f + 1e-7f + _frameSpeed * (float)(t1 - t0) * 1.0001f;
 
         public readonly float MaxDisplacement(double t0, double t1) => (2f + _across) * _bound.MaxDisplacement(t0, t1) + _frameSpeed * (float)(t1 - t0) * 1.0001f;
     }

@@ -174,20 +174,7 @@ internal struct FreeTrajectory : IBodyTrajectory
     {
         // The centre's drop along n is exact (a parabola); the shape's change about the centre is bounded as a whole.
         float dt = (float)(t1 - t0);
-        float vn = Vector3.Dot(VelocityAt(t0), n);
-        float gn = Vector3.Dot(Gravity, n);
-        float end = vn * dt + 0.5f * gn * dt * dt;
-        float lowest = MathF.Min(0f, end);
-        if (gn > 0f && vn < 0f)
-        {
-            float u = -vn / gn;
-            if (u < dt)
-            {
-                lowest = MathF.Min(lowest, 0.5f * vn * u);
-            }
-        }
-
-        float approach = -lowest + ShapeChange(t0, t1);
+        float approach = CenterDrop(n, t0, t1) + ShapeChange(t0, t1);
         if (Lift)
         {
             // The lift moves the centre along the plane normal by at most what the free pose moves.
@@ -235,8 +222,28 @@ internal struct FreeTrajectory : IBodyTrajectory
         return bound * 1.0001f + 1e-7f;
     }
 
+    /// <summary>How far the centre's parabola drops along unit <paramref name="n"/> at most between local times t0 and t1 (exact: its lowest point along n).</summary>
+    public readonly float CenterDrop(Vector3 n, double t0, double t1)
+    {
+        float dt = (float)(t1 - t0);
+        float vn = Vector3.Dot(VelocityAt(t0), n);
+        float gn = Vector3.Dot(Gravity, n);
+        float end = vn * dt + 0.5f * gn * dt * dt;
+        float lowest = MathF.Min(0f, end);
+        if (gn > 0f && vn < 0f)
+        {
+            float u = -vn / gn;
+            if (u < dt)
+            {
+                lowest = MathF.Min(lowest, 0.5f * vn * u);
+            }
+        }
+
+        return -lowest;
+    }
+
     /// <summary>Bound on the displacement of any point about the centre: radius times (turn times largest scale, plus the stretch change).</summary>
-    private readonly float ShapeChange(double t0, double t1)
+    public readonly float ShapeChange(double t0, double t1)
     {
         if (_hasBound && t0 == 0.0 && t1 == _boundHorizon)
         {
