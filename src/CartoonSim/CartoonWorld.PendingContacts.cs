@@ -113,9 +113,10 @@ public sealed partial class CartoonWorld
             }
 
             // A surface the body keeps touching without closing on (its side along a wall while it squashes into the
-            // floor, or a wall beside the point it pivots about, within the slack) is a contact to remember: queued after
-            // a short search rather than followed in micro-steps.
-            TimeOfImpact.Search(ref pair, horizon, d0, point0, normal0, out ToiResult r, PendingTouchSteps, slackTouches: true);
+            // floor, a wall beside the point it pivots about, the floor under the thin ramp it squashes on) is a contact to
+            // remember: queued after a short search rather than followed in micro-steps. Within the reach a contact is
+            // handed over at (PendingTouchDistance) it counts as touching: its plane only acts where the body enters it.
+            TimeOfImpact.Search(ref pair, horizon, d0, point0, normal0, out ToiResult r, PendingTouchSteps, PendingTouchDistance);
             if (r.Outcome == ToiOutcome.Separated)
             {
                 continue;

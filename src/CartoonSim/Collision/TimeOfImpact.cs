@@ -105,21 +105,21 @@ internal static class TimeOfImpact
     /// Searches [0, <paramref name="horizon"/>] for the first closing contact of the pair. A pair that stays touching
     /// without closing for more than <paramref name="touchLimit"/> advancement steps ends the search as
     /// <see cref="ToiOutcome.Touching"/> (callers that can keep such a contact, like pending contacts, pass a small limit).
-    /// With <paramref name="slackTouches"/>, steps from just outside the skin, within the slack, count as touching too.
+    /// Steps from outside the skin but within <paramref name="touchReach"/> of it, not closing, count as touching too (0: none).
     /// </summary>
-    public static void Search<TPair>(ref TPair pair, double horizon, out ToiResult result, int touchLimit = MaxIterations, bool slackTouches = false)
+    public static void Search<TPair>(ref TPair pair, double horizon, out ToiResult result, int touchLimit = MaxIterations, float touchReach = 0f)
         where TPair : struct, IToiPair
     {
         float d = pair.Distance(0.0, out Double3 point, out Vector3 normal);
-        Search(ref pair, horizon, d, point, normal, out result, touchLimit, slackTouches);
+        Search(ref pair, horizon, d, point, normal, out result, touchLimit, touchReach);
     }
 
     /// <summary>
-    /// As <see cref="Search{TPair}(ref TPair, double, out ToiResult, int, bool)"/>, from the pair's separation at local time 0
+    /// As <see cref="Search{TPair}(ref TPair, double, out ToiResult, int, float)"/>, from the pair's separation at local time 0
     /// already measured (<paramref name="d"/>, <paramref name="point"/>, <paramref name="normal"/>: what
     /// <see cref="IToiPair.Distance"/> gives there), so a caller that looked at it first does not pay for it twice.
     /// </summary>
-    public static void Search<TPair>(ref TPair pair, double horizon, float d, Double3 point, Vector3 normal, out ToiResult result, int touchLimit = MaxIterations, bool slackTouches = false)
+    public static void Search<TPair>(ref TPair pair, double horizon, float d, Double3 point, Vector3 normal, out ToiResult result, int touchLimit = MaxIterations, float touchReach = 0f)
         where TPair : struct, IToiPair
     {
         int touchSteps = 0;
@@ -207,12 +207,13 @@ internal static class TimeOfImpact
                 break;
             }
 
-            if (slackTouches && d <= Tolerance + Slack && !Closing(ref pair, normal, tau) && ++touchSteps > touchLimit)
+            if (d <= touchReach && !Closing(ref pair, normal, tau) && ++touchSteps > touchLimit)
             {
-                // Just outside the skin, within the slack, a step is bounded by the slack as a touching one is (a body
-                // pivoting about a point 47 um from a wall keeps that gap while its loose collision bound allows 1e-7 s
-                // a step): a pair that stays there is touching, neither closing nor leaving. (Only where such a contact
-                // is kept, not resolved: two bodies reported touching are pushed apart.)
+                // Just outside the skin a step is bounded by the gap as a touching one is by the slack (a body pivoting
+                // about a point 47 um from a wall keeps that gap while its loose collision bound allows 1e-7 s a step; a
+                // body squashing on a thin ramp hovers 60-110 um over the floor the ramp lies on, widening at thousands of
+                // m/s under its bound): a pair that stays within the caller's reach is touching, neither closing nor
+                // leaving. (Only where such a contact is kept, not resolved: two bodies reported touching are pushed apart.)
                 Stall(ref result, tau, d, point, normal, iterations);
                 result.Outcome = ToiOutcome.Touching;
                 return;
