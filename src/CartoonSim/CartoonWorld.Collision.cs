@@ -265,6 +265,15 @@ public sealed partial class CartoonWorld
             _collision[i].PlannedRise = rise;
         }
 
+        if (_collision[i].Outcome != CollisionOutcome.TakeOff)
+        {
+            // A settling contact keeps no take-off speed for the energy rule: where its turn would carry the centre up the
+            // slope above what the impact speed reaches, the pose keeps its height along the slope (a rigid hull settling
+            // on a face 73 degrees from level turned 163 degrees onto the slide line, its centre carried 9.5 cm up where
+            // its impact speed reached 3.9 cm, and slid off from still above its energy: soak world aYqJdpTOov02).
+            _collision[i].LevelOnSlope = SettlesAboveItsReach(i, time);
+        }
+
         b.Mode = BodyMode.Collision;
         b.Flags &= ~BodyFlags.HoldAxis;
         _lift[i].Active = false;
@@ -742,6 +751,42 @@ public sealed partial class CartoonWorld
         return ColliderDistance(i, pose, surface.Index, time, out _, out _) <= SupportReach;
     }
 
+    /// <summary>How far colliding body <paramref name="i"/>'s centre has risen against gravity (of length <paramref name="g"/>) from impact to <paramref name="time"/> (m).</summary>
+    private float RiseAt(int i, double time, float g)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        CollisionPose(i, time, out TrajectoryPose end, out _, out _);
+        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        Vector3 offsetNow = frame.Unrotate((end.Center - frame.Origin).ToVector3());
+        return -Vector3.Dot(frame.Rotate(offsetNow - c.CenterOffset), _gravity) / g;
+    }
+
+    /// <summary>
+    /// True when settling collision <paramref name="i"/> (built at <paramref name="time"/>, not yet levelled) lies on a
+    /// slope gravity presses it onto, not a turning one, and its pose at the end would have the centre higher above its
+    /// impact height than its speed at impact (relative to the surface) reaches, |v_in|^2 / 2|g|.
+    /// </summary>
+    private bool SettlesAboveItsReach(int i, double time)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        float g = _gravity.Length();
+        if (c.Straight || c.Surface.IsBody || !(g > 0f))
+        {
+            return false;
+        }
+
+        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        Vector3 local = frame.Unrotate(_gravity);
+        float gn = Vector3.Dot(local, c.Normal);
+        Vector3 along = local - gn * c.Normal;
+        if (frame.AngularVelocity != Vector3.Zero || !(gn < 0f) || !(along.LengthSquared() > 1e-6f * local.LengthSquared()))
+        {
+            return false;
+        }
+
+        return RiseAt(i, time + c.Duration, g) > c.VelocityIn.LengthSquared() / (2f * g);
+    }
+
     /// <summary>
     /// Gravity is off during a collision while the body turns about the contact point, so its centre can rise: the
     /// take-off speed (relative to the surface) is reduced by the height the centre gains from impact to
@@ -757,11 +802,7 @@ public sealed partial class CartoonWorld
             return velocityOut;
         }
 
-        ref readonly CollisionState c = ref _collision[i];
-        CollisionPose(i, endTime, out TrajectoryPose end, out _, out _);
-        SurfaceFrame frame = SurfaceFrameAt(c.Surface, endTime);
-        Vector3 offsetNow = frame.Unrotate((end.Center - frame.Origin).ToVector3());
-        rise = -Vector3.Dot(frame.Rotate(offsetNow - c.CenterOffset), _gravity) / g;
+        rise = RiseAt(i, endTime, g);
         float dh = rise - accounted;
         if (!(dh > 0f))
         {

@@ -74,12 +74,9 @@ public sealed partial class CartoonWorld
                 // Level: against a wall the turn about the contact point carries the centre up or down the wall (by up to
                 // its distance from the contact point, half a metre for a 0.5 m ball), with gravity off; the energy
                 // correction then paid a climb out of the take-off speed, leaving the bounce floor's 1 mm/s. Along the
-                // wall the centre keeps its height at impact instead (still touching the plane: the shift lies in it).
+                // wall the centre keeps its height at impact instead (still touching the plane: the shift lies in it); so
+                // it does on a slope it settles on. (A projection: it only removes part of the centre's motion.)
                 center -= Vector3.Dot(center - c.CenterOffset, down) * down;
-            }
-            else
-            {
-                center = CapRise(c, frame, time, center);
             }
         }
 
@@ -111,9 +108,12 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// The downhill direction in the plane of a collision's surface (in the surface's frame), along which the collision
     /// pose keeps the centre at its impact height; zero where it does not: a surface gravity presses the body onto (a
-    /// floor or a slope: the turn carries the centre along it, as the paper's), a level ceiling (no direction in its
-    /// plane changes the height), a turning surface (its frame turns gravity during the collision), a body, and an edge
-    /// or a corner of a box or hull (its contact plane is no face: a shift along it runs into the faces beside it).
+    /// floor or a slope: the turn carries the centre along it, as the paper's), a level floor or ceiling (no direction in
+    /// its plane changes the height), a turning surface (its frame turns gravity during the collision), a body, and an
+    /// edge or a corner of a box or hull (its contact plane is no face: a shift along it runs into the faces beside it).
+    /// A contact that settles on a slope keeps its height too where its turn would lift the centre above what its impact
+    /// speed reaches (<see cref="CollisionState.LevelOnSlope"/>): it has no take-off speed for the energy rule to pay that
+    /// climb from.
     /// </summary>
     private Vector3 LevelDirection(in CollisionState c, in SurfaceFrame frame, double time)
     {
@@ -124,7 +124,7 @@ public sealed partial class CartoonWorld
 
         Vector3 g = frame.Unrotate(_gravity);
         float gn = Vector3.Dot(g, c.Normal);
-        if (gn < 0f)
+        if (gn < 0f && !c.LevelOnSlope)
         {
             return Vector3.Zero;
         }
@@ -132,51 +132,6 @@ public sealed partial class CartoonWorld
         Vector3 along = g - gn * c.Normal;
         // Under a thousandth of gravity along the plane (a level ceiling up to float noise), the height is the normal's.
         return along.LengthSquared() > 1e-6f * g.LengthSquared() && OnFace(c.Surface, frame.Rotate(c.Normal), time) ? Vector3.Normalize(along) : Vector3.Zero;
-    }
-
-    /// <summary>
-    /// On a slope gravity presses the body onto, the turn about the contact point carries the centre along it (as the
-    /// paper's), with gravity off; where that lifts it higher than its speed at impact (relative to the surface) reaches,
-    /// |v_in|^2 / 2|g|, the energy rule has no take-off speed left to pay the rest from (a settling contact keeps none), so
-    /// the centre is moved back down the slope, within the contact plane, until it is no higher than that, but never
-    /// past where the turn found it along the slope (the shift only undoes the turn's climb). <paramref name="center"/> is
-    /// relative to the contact point, in the surface's frame. Not on a body, a turning surface, a level floor (no
-    /// direction in its plane lowers the centre), nor an edge or a corner of a box or hull (as <see cref="LevelDirection"/>).
-    /// </summary>
-    private Vector3 CapRise(in CollisionState c, in SurfaceFrame frame, double time, Vector3 center)
-    {
-        if (c.Surface.IsBody || frame.AngularVelocity != Vector3.Zero)
-        {
-            return center;
-        }
-
-        Vector3 g = frame.Unrotate(_gravity);
-        float gn = Vector3.Dot(g, c.Normal);
-        float gLength = g.Length();
-        if (!(gn < 0f) || !(gLength > 0f))
-        {
-            return center;
-        }
-
-        Vector3 moved = center - c.CenterOffset;
-        float rise = -Vector3.Dot(moved, g) / gLength;
-        float reach = c.VelocityIn.LengthSquared() / (2f * gLength);
-        if (!(rise > reach))
-        {
-            return center;
-        }
-
-        Vector3 along = g - gn * c.Normal;
-        float alongLength = along.Length();
-        if (!(alongLength > 1e-3f * gLength) || !OnFace(c.Surface, frame.Rotate(c.Normal), time))
-        {
-            return center;
-        }
-
-        Vector3 down = along / alongLength;
-        // A shift s down the slope lowers the centre by s |g_t| / |g|.
-        float shift = MathF.Min((rise - reach) * gLength / alongLength, -Vector3.Dot(moved, down));
-        return shift > 0f ? center + shift * down : center;
     }
 
     /// <summary>

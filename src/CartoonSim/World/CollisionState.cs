@@ -62,6 +62,12 @@ internal struct CollisionState
     /// <summary>Height (m) the centre was planned to gain by the end (the take-off speed already pays for it).</summary>
     public float PlannedRise;
 
+    /// <summary>
+    /// True when a contact settling on a slope (rest or slide) keeps its centre's height along the downhill direction, as
+    /// against a wall: its turn about the contact point would lift the centre higher than its impact speed reaches.
+    /// </summary>
+    public bool LevelOnSlope;
+
     /// <summary>World time the collision ends.</summary>
     public readonly double EndTime => StartTime + Duration;
 }
