@@ -74,16 +74,18 @@ public class SettleEnergyTests
         double highest = HighestAfterImpact(world, body, 2f, out BodyMode settled);
         TestContext.Out.WriteLine($"energy height {start:F5} m at the start, highest after the impact {highest:F5} m ({settled})");
         Assert.That(settled, Is.EqualTo(BodyMode.Slide), "too steep for friction: it slides off the face");
-        // Before: 5.7 cm above (the turn onto the slide line lifted the centre 9.5 cm, its energy at impact reached 3.9 cm).
+        // Before: 1.07 cm above (the turn onto the slide line carried the centre up the face; 5.7 cm in the soak world). After: 7.6 cm below.
         Assert.That(highest, Is.LessThanOrEqualTo(start + 1e-4));
     }
 
     [Test]
     public void Disc_RestsLyingOnASlope_WhenTheEnergyRuleTakesBackItsSlide()
     {
-        // The soak world's body: a disc (radius 4.7 cm, 2.5 cm thick, axis along it), SoftAndHeavy (rest speed 0.8 m/s),
-        // landing on a 17.3 degree slope at (-0.19, -0.735) m/s, axis along its velocity (nearly on the normal: lying
-        // flat). Its normal speed settles it; the 3.7 cm/s left along the slope is paid by the rise of the centre.
+        // The soak world's body and wedge, from its state 28 ms before the impact: a disc (radius 4.7 cm, 2.5 cm thick,
+        // axis along it), SoftAndHeavy (rest speed 0.8 m/s), falling onto the wedge's 17.3 degree slope, where it meets it
+        // at (-0.19, -0.735) m/s, axis nearly on the normal (lying flat). Its normal speed settles it; the 3.7 cm/s left
+        // along the slope is taken back whole by the rise of the centre. Before: it rested standing on its rim, 7.3 mm
+        // above its energy at the start; after: lying flat, 3.6 cm below.
         var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -G, 0f), Deformation = DeformationMode.Planar });
         Vector3 n = Vector3.Normalize(new Vector3(0.29753834f, 0.9547099f, 0f));
         world.AddCollider(ColliderDef.ConvexHull(new[] { new Vector3(-2f, 0f, -1f), new Vector3(2f, 0f, -1f), new Vector3(-2f, 0f, 1f), new Vector3(2f, 0f, 1f), new Vector3(-2f, 1.2466127f, -1f), new Vector3(-2f, 1.2466127f, 1f) }, new Vector3(0f, -4f, 0f), Quaternion.Identity));
