@@ -74,7 +74,8 @@ public sealed partial class CartoonWorld
                 // Level: against a wall the turn about the contact point carries the centre up or down the wall (by up to
                 // its distance from the contact point, half a metre for a 0.5 m ball), with gravity off; the energy
                 // correction then paid a climb out of the take-off speed, leaving the bounce floor's 1 mm/s. Along the
-                // wall the centre keeps its height at impact instead (still touching the plane: the shift lies in it).
+                // wall the centre keeps its height at impact instead (still touching the plane: the shift lies in it); so
+                // it does on a slope it settles on. (A projection: it only removes part of the centre's motion.)
                 center -= Vector3.Dot(center - c.CenterOffset, down) * down;
             }
         }
@@ -107,9 +108,12 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// The downhill direction in the plane of a collision's surface (in the surface's frame), along which the collision
     /// pose keeps the centre at its impact height; zero where it does not: a surface gravity presses the body onto (a
-    /// floor or a slope: the turn carries the centre along it, as the paper's), a level ceiling (no direction in its
-    /// plane changes the height), a turning surface (its frame turns gravity during the collision), a body, and an edge
-    /// or a corner of a box or hull (its contact plane is no face: a shift along it runs into the faces beside it).
+    /// floor or a slope: the turn carries the centre along it, as the paper's), a level floor or ceiling (no direction in
+    /// its plane changes the height), a turning surface (its frame turns gravity during the collision), a body, and an
+    /// edge or a corner of a box or hull (its contact plane is no face: a shift along it runs into the faces beside it).
+    /// A contact that settles on a slope keeps its height too where its turn would lift the centre above what its impact
+    /// speed reaches (<see cref="CollisionState.LevelOnSlope"/>): it has no take-off speed for the energy rule to pay that
+    /// climb from.
     /// </summary>
     private Vector3 LevelDirection(in CollisionState c, in SurfaceFrame frame, double time)
     {
@@ -120,7 +124,7 @@ public sealed partial class CartoonWorld
 
         Vector3 g = frame.Unrotate(_gravity);
         float gn = Vector3.Dot(g, c.Normal);
-        if (gn < 0f)
+        if (gn < 0f && !c.LevelOnSlope)
         {
             return Vector3.Zero;
         }
