@@ -1,6 +1,7 @@
 using System;
 using System.Numerics;
 using CartoonSim.Colliders;
+using CartoonSim.Collision;
 using CartoonSim.Geometry;
 using CartoonSim.Shapes;
 using CartoonSim.World;
@@ -21,7 +22,7 @@ public sealed partial class CartoonWorld
     /// <summary>Number of live colliders.</summary>
     public int ColliderCount => _colliderCount;
 
-    /// <summary>Adds a static or kinematic collider. Safe between steps and while reading <see cref="Events"/>.</summary>
+    /// <summary>Adds a static or kinematic collider; a body it overlaps is pushed out (one colliding, resting or sliding leaves that contact at once, in free space). Safe between steps and while reading <see cref="Events"/>.</summary>
     /// <exception cref="ArgumentException">The def is invalid; nothing is added.</exception>
     public ColliderId AddCollider(in ColliderDef def)
     {
@@ -89,7 +90,41 @@ public sealed partial class CartoonWorld
 
         // A new collider can be in the way of any body: every clearance is void, and bodies it overlaps are pushed out.
         InvalidateClearances(depenetrate: true);
+        ReleaseOverlappedContacts(index);
         return new ColliderId(index, slot.Generation, _worldId);
+    }
+
+    /// <summary>
+    /// Bodies in a collision, at rest or sliding that collider <paramref name="c"/>, just added, overlaps in their current
+    /// (squashed) pose by more than the contact slack leave that contact: each goes on in free space with the velocity it
+    /// has and is pushed out at once, as a body the game moves is (model.md, "Decision (added collider)"). Kept in its
+    /// contact it stays inside: a collision meets the new collider only as a pending plane, found already penetrated, and
+    /// a cylinder squashing up onto a hull with a box added under it, that plane facing the primary head-on, was held
+    /// 0.15 m inside the box and pressed 0.40 m into it as it un-squashed (soak world 4Fcc85smWAK1).
+    /// </summary>
+    private void ReleaseOverlappedContacts(int c)
+    {
+        bool halfSpace = _colliders[c].Kind == ColliderKind.HalfSpace;
+        for (int i = 0; i < _bodyHighWater; i++)
+        {
+            if (!_bodySlots[i].Alive || _body[i].Mode == BodyMode.FreeSpace || IsDrivenIndex(i) || !Touches(i, c))
+            {
+                continue;
+            }
+
+            var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+            if (!halfSpace && !LocalBounds(i, pose).Overlaps(_colliders[c].Bounds))
+            {
+                continue;
+            }
+
+            float d = ColliderDistance(i, pose, c, ClockOf(i), out _, out _);
+            if (d < -TimeOfImpact.Slack)
+            {
+                ReleaseToFreeSpace(i, VelocityOf(i), wake: true);
+                PushOutNow(i);
+            }
+        }
     }
 
     /// <summary>
