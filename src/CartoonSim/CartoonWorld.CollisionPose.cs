@@ -301,10 +301,17 @@ public sealed partial class CartoonWorld
         }
 
         Vector3 planeLock = _deformation == DeformationMode.Planar ? Vector3.UnitZ : Vector3.Zero;
+        // No push may run more than ten times the deepest depth for each plane it serves (the primary one more where it
+        // holds the body): a longer one is the way out of planes that nearly face each other or the primary, along the
+        // thin wedge between them. A body squeezed between a box's face and a hull's side 0.04 degrees off facing it,
+        // held by the box as its primary, was pushed 7 m down that wedge in one frame, through the floor (soak world
+        // 6jUo9saI5PQ2); such planes are served as squeezed (below). A ball between two boxes' corner planes 5.6 degrees
+        // off facing is lifted out along theirs, 10.4 times its depth (PendingHandOffTests).
+        float longest = 10f * count * deepest;
         Vector3 push;
         if (tangentialCount == count
             && MinimalPush.Solve(tangential[..tangentialCount], tangentialDepths[..tangentialCount], primary, planeLock, out push)
-            && push.Length() <= 10f * count * deepest)
+            && push.Length() <= longest)
         {
             return push;
         }
@@ -315,7 +322,8 @@ public sealed partial class CartoonWorld
         // there to hold it.
         bool primaryHolds = !SurfaceIsKinematic(_collision[i].Surface) && PrimaryUnder(i, time, pose);
         if (!primaryHolds && !SurfaceIsKinematic(_collision[i].Surface)
-            && MinimalPush.Solve(normals[..count], depths[..count], planeLock, Vector3.Zero, out push))
+            && MinimalPush.Solve(normals[..count], depths[..count], planeLock, Vector3.Zero, out push)
+            && push.Length() <= longest)
         {
             // Clear of its primary box or hull (beyond the support reach) the body is not held by the primary's plane, but
             // a push out of the pending planes that carries it back into that collider is: the collider is there (a ball
@@ -336,7 +344,8 @@ public sealed partial class CartoonWorld
             depths[count] = 0f;
         }
 
-        if (MinimalPush.Solve(normals[..(count + (primaryHolds ? 1 : 0))], depths[..(count + (primaryHolds ? 1 : 0))], planeLock, Vector3.Zero, out push))
+        if (MinimalPush.Solve(normals[..(count + (primaryHolds ? 1 : 0))], depths[..(count + (primaryHolds ? 1 : 0))], planeLock, Vector3.Zero, out push)
+            && push.Length() <= (primaryHolds ? longest + 10f * deepest : longest))
         {
             return push;
         }
