@@ -205,7 +205,7 @@ public sealed partial class CartoonWorld
             Vector3 corrected = EnergyCorrected(i, time + _collision[i].Duration, velocityOut, 0f, out float rise);
             if (corrected != velocityOut)
             {
-                if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(corrected, n) < MinBounceSpeed && Vector3.Dot(_gravity, n) < 0f && !b.Style.NeverRest)
+                if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(corrected, n) < MinBounceSpeed && Vector3.Dot(_gravity, n) < 0f)
                 {
                     // The rise of the centre uses the bounce up: the body settles instead, but only where it can stay. A
                     // surface friction cannot hold is slid down from still (on a face) or, an edge or a vertex having no
@@ -213,6 +213,9 @@ public sealed partial class CartoonWorld
                     // rest there is let go at once (the rest's own test), and a rigid cylinder woken under a hull's vertex
                     // by gravity turned sideways met it again at zero speed and re-rested at the same instant for ever
                     // (soak world 41k0o4OCjVD1).
+                    // For every style: the bounce floor ends micro-bounces even for a never-rest body. Skipped for one, a
+                    // cylinder with restitution 0 on a steep box corner took off at zero normal speed and touched the
+                    // corner again at the same instant for ever (soak world 75pc1U3E6pZ2).
                     Vector3 vt = corrected - Vector3.Dot(corrected, n) * n;
                     if (vt.Length() >= SlideSpeed)
                     {

@@ -1,0 +1,65 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Reliability;
+
+/// <summary>
+/// Soak world <c>75pc1U3E6pZ2</c>: a never-rest body (<see cref="CartoonStyle.NeverRest"/>) with restitution 0 squashing
+/// on a box's corner, a contact steeper than 45 degrees under gravity. An edge or a corner has no plane to slide along,
+/// so the contact skims off at the bounce floor; the collision's turn raised the centre, and the energy rule took that
+/// bounce floor back. The rules that then settle the body or leave it at the bounce floor were skipped for a never-rest
+/// style: it took off at zero normal speed, touched the corner again at the same instant and took off again, for ever
+/// (it lagged world time). A never-rest body whose bounce the energy rule takes back follows the same rules as any
+/// other: the bounce floor ends micro-bounces for every style.
+/// </summary>
+public class NeverRestCornerTests
+{
+    [Test]
+    public void NeverRestCylinderOnABoxCorner_LeavesAtTheBounceFloor_WhenItsBounceIsTakenBack()
+    {
+        // The soak world cut down to its one failing body (planar, a closed 4 m box of box walls): a square-sided
+        // cylinder 0.74 m across and 0.12 m thick, restitution 0, never rest, thrown left at 1.9 m/s onto the corner of a
+        // thin box turned -118 degrees about z; 1/30 s steps.
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
+        world.AddCollider(ColliderDef.Box(new Vector3(2.033207f, 0f, 0f), new Vector3(0.033207025f, 2.066414f, 1f)));
+        world.AddCollider(ColliderDef.Box(new Vector3(0f, -2.033207f, 0f), new Vector3(2.066414f, 0.033207025f, 1f)));
+        ColliderId corner = world.AddCollider(ColliderDef.Box(new Vector3(0.6f, 0.023529412f, 0f), new Vector3(0.045714285f, 0.3410131f, 1f), new Quaternion(0f, 0f, -0.8615896f, 0.5076055f)));
+        var style = new CartoonStyle(1.395E-09f, 2.7747626f, 0.46153846f, 0.017857144f, 0.54500383f, 0f).WithFriction(0.8770077f).WithNeverRest(true);
+        BodyId body = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Cylinder(0.36794293f, 0.061816674f, 4),
+            Position = new Vector3(1.2838368f, 0f, 0f),
+            Velocity = new Vector3(-1.8929605f, 0.047923055f, 0f),
+            Orientation = new Quaternion(0f, 0f, 0.085487045f, 0.99633926f),
+            Style = style,
+        });
+
+        // It squashes on the corner (n = (0.80, 0.60), steeper than 45 degrees) from 0.149 s to 0.667 s, then leaves it
+        // at the bounce floor, hop after hop (0.14 ms each: it lags, see reliability.md, "Open defects"); before, it took
+        // off at zero normal speed at 0.667 s and touched again at that instant for ever, its clock stuck there.
+        int takeOffs = 0;
+        float slowest = float.PositiveInfinity;
+        for (int k = 0; k < 60; k++)
+        {
+            world.Step(1f / 30f);
+            foreach (CartoonEvent e in world.Events)
+            {
+                if (e.Kind == CartoonEventKind.TakeOff && e.Collider == corner)
+                {
+                    takeOffs++;
+                    slowest = MathF.Min(slowest, e.Speed);
+                }
+            }
+        }
+
+        Assert.Multiple(() =>
+        {
+            Assert.That(takeOffs, Is.GreaterThan(0), "the cylinder never left the corner");
+            Assert.That(slowest, Is.GreaterThanOrEqualTo(0.999f * 1e-3f), "left the corner slower than the bounce floor (1 mm/s)");
+            Assert.That(world.BodyClock(body), Is.GreaterThan(1.5), "its clock stuck behind world time (before: 0.667 s)");
+        });
+    }
+}
