@@ -404,7 +404,8 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Island hook, before body <paramref name="i"/>'s motion changes at <paramref name="time"/>: every body resting on it
-    /// (directly or down a stack) is carried to that instant first, along the motion it had.
+    /// (directly or down a stack) is carried to that instant first, along the motion it had, and the frame of every body
+    /// squashing against it is noted (<see cref="HoldSupportFrame"/>; kept by <see cref="KeepHeldFrames"/> after the event).
     /// </summary>
     private void CarrySupported(int first, int last, int i, double time)
     {
@@ -414,6 +415,10 @@ public sealed partial class CartoonWorld
             if (j != i && _body[j].Mode == BodyMode.Rest && _rest[j].Support.Kind == SurfaceKind.Body && SupportChainContains(_rest[j].Support.Index, i))
             {
                 EnsureAt(j, time);
+            }
+            else if (j != i && _body[j].Mode == BodyMode.Collision)
+            {
+                HoldSupportFrame(j, i, time);
             }
         }
     }

@@ -85,6 +85,7 @@ public sealed partial class CartoonWorld
             Array.Resize(ref _islandEvents, _events.Length);
         }
 
+        EnsureHeldFrameCapacity(n);
         if (_sweptBounds.Length >= n)
         {
             return;
@@ -542,6 +543,7 @@ public sealed partial class CartoonWorld
 
         _dirtyCount = 0;
         _round = 0;
+        _heldFrameCount = 0;
         for (int k = first; k < last; k++)
         {
             int i = _islandMembers[k];
@@ -618,7 +620,8 @@ public sealed partial class CartoonWorld
                 bool stalled = r.Outcome is ToiOutcome.Touching or ToiOutcome.Stalled;
                 if (bothActive && stalled && r.Time > _pairSearchedAt[best])
                 {
-                    // Proved apart up to here: search on from here.
+                    // Proved apart up to here: search on from here (nothing changed: the frames noted stay as they are).
+                    _heldFrameCount = 0;
                     RefreshPair(best, t, end);
                 }
                 else if (bothActive && (stalled || r.Separation < -TimeOfImpact.Slack || ++_pairHits[best] > StuckPairHits))
@@ -627,12 +630,14 @@ public sealed partial class CartoonWorld
                     // squash against other things): a contact resolved now, so that neither body stops and lags.
                     _pairLastHit[best] = t;
                     _ = ResolvePairContact(lane, a, b, t);
+                    KeepHeldFrames(t);
                     ChangedPair(a, b, t, end);
                 }
                 else if (bothActive)
                 {
                     _pairLastHit[best] = t;
                     ApplyBodyImpact(lane, a, b, t, r.Point, r.Normal);
+                    KeepHeldFrames(t);
                     ChangedPair(a, b, t, end);
                 }
                 else
@@ -642,8 +647,18 @@ public sealed partial class CartoonWorld
                     // than stopped (two bodies stopping each other would lag for ever).
                     int moving = _loopStatus[a] == Active ? a : b;
                     int still = moving == a ? b : a;
-                    if (!ResolvePairContact(lane, moving, still, t, bStill: true))
+                    bool resolved = ResolvePairContact(lane, moving, still, t, bStill: true);
+                    KeepHeldFrames(t);
+                    if (!resolved)
                     {
+                        // Neither gives way, but the moving body must not be left inside the still one (a box whose pose
+                        // changed at a slide's start, its axis and stretch set at once for its new velocity, stood 2 cm
+                        // inside a body that had stopped beside it, and stopped there too): it is pushed out of it first.
+                        if (SeparateFromStill(lane, moving, still, t))
+                        {
+                            Changed(moving, t, end);
+                        }
+
                         // Squeezed between a collider and a body that is not at this instant yet: it holds still there
                         // until that body's clock (a hitch of at most the other's lag), or lags with a body that stopped.
                         if (_loopStatus[still] == Waiting)
@@ -709,6 +724,7 @@ public sealed partial class CartoonWorld
             BodyEvent applied = e;
             CarrySupported(first, last, who, t);
             Apply(lane, who, applied);
+            KeepHeldFrames(t);
             Changed(who, t, end);
         }
 
@@ -777,7 +793,27 @@ public sealed partial class CartoonWorld
     private void RefreshChanged(StepLane lane, double t, double end)
     {
         int round = ++_round;
-        // First every changed body's reach over the rest of the step (its pairs' culls read both bodies' reaches).
+        // First every body whose pose reads a changed body's state (resting on it, or squashing against it as a body
+        // support): it moves differently with it, so its prediction and all its pairs' searches are void too. It joins
+        // the changed bodies (this loop reaches it, so chains up a stack follow). All are marked before any is
+        // predicted: marked after its prediction (a box squashing against a body listed after it), a body's predicted
+        // event went stale and was never predicted again this round, and the box, its floor contact lost, was carried
+        // 4.7 cm into the floor (crowd seed 0000c3-Xy0Fj).
+        for (int d = 0; d < _dirtyCount; d++)
+        {
+            int i = _dirty[d];
+            for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
+            {
+                long key = _islandPairs[_adjPairs[k]];
+                int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
+                if (ReadsBodyState(j, i))
+                {
+                    MarkChanged(j);
+                }
+            }
+        }
+
+        // Then every changed body's reach over the rest of the step (its pairs' culls read both bodies' reaches).
         for (int d = 0; d < _dirtyCount; d++)
         {
             int i = _dirty[d];
@@ -788,15 +824,8 @@ public sealed partial class CartoonWorld
             {
                 long key = _islandPairs[_adjPairs[k]];
                 int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
-                // A body whose pose reads this body's state (resting on it, or squashing against it as a body support)
-                // moves differently with it: its prediction and all its pairs' searches are void too. It joins the
-                // changed bodies (this loop reaches it, so chains up a stack follow), predicted before any pair is
-                // searched. A body resting on a body's plain contact frame only reads it when it wakes: predicted again.
-                if (ReadsBodyState(j, i))
-                {
-                    MarkChanged(j);
-                }
-                else if (_body[j].Mode == BodyMode.Rest && _rest[j].Support.IsBody)
+                // A body resting on a body's plain contact frame only reads it when it wakes: predicted again.
+                if (!ReadsBodyState(j, i) && _body[j].Mode == BodyMode.Rest && _rest[j].Support.IsBody)
                 {
                     RefreshOwn(lane, j, t, end, round);
                 }

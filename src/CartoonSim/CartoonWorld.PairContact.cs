@@ -220,6 +220,43 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
+    /// Moving body <paramref name="a"/> (its state at <paramref name="time"/>), refused a pair contact against body
+    /// <paramref name="b"/> held still at its own clock (a collider backs <paramref name="a"/> on the far side), is pushed
+    /// out of <paramref name="b"/>'s pose to the middle of the contact skin along their normal, as far as colliders allow
+    /// (<see cref="ClearPush"/>), its velocity kept; a slide is left for free flight first (its pose is its own state's).
+    /// A colliding body is left as it is: freed, its squash would jump to its free pose. True when it moved.
+    /// </summary>
+    private bool SeparateFromStill(StepLane lane, int a, int b, double time)
+    {
+        if (_body[a].Mode is not (BodyMode.FreeSpace or BodyMode.Slide))
+        {
+            return false;
+        }
+
+        var pair = new BodyPair { World = this, BodyA = a, BodyB = b, A = MakeBodyPath(a, time, false), B = MakeBodyPath(b, _loopClock[b], true) };
+        float d = pair.Distance(0.0, out _, out Vector3 m);
+        if (_deformation == DeformationMode.Planar)
+        {
+            m.Z = 0f;
+        }
+
+        if (!(d < -TimeOfImpact.Slack) || !(m.LengthSquared() > 0.5f))
+        {
+            return false;
+        }
+
+        if (_body[a].Mode == BodyMode.Slide)
+        {
+            EndSlideToFree(lane, a, time);
+        }
+
+        m = Vector3.Normalize(m);
+        SetCenter(a, CenterOf(a) + ClearPush(lane, a, time, (0.5f * ContactTolerance - d) * m));
+        RebaseFree(a, time);
+        return true;
+    }
+
+    /// <summary>
     /// How fast (m/s) any point of <paramref name="path"/>'s shape can move about its centre: 0 held still,
     /// <see cref="FreeTrajectory.MaxShapeSpeed"/> in free flight, unbounded otherwise (a squash or a slide's turn is not
     /// bounded here: such a body's part of the opening is taken as read).

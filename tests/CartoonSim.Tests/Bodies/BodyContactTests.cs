@@ -340,20 +340,22 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): on the merged main of 2026-12-24 (the freed body's turn kept out of the pair's other body, a steep start's cut-short upright turn replaced by the ordinary start turn) bodies 82 and 148 overlap 2.0 cm at step 66; each branch alone passed it, the crowd is chaotic")]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): two balls squashing on the floor side by side, freed by their pair contact, jump to their free poses (one 6.8 mm into the floor), hit the floor, start slides, and are resolved again and again at one instant until their event budget runs out, left 0.12 mm apart inside each other (bodies 95 and 173 at step 73); 2.0 cm before (bodies 82 and 148 at step 66)")]
     public void Crowd_KeepsBodiesApart_OverItsFirst80Steps()
     {
         // A pair search and the motion the bodies then follow used to disagree: a steep free flight turned otherwise when
         // cut into events than the search saw it uncut, and a body squashing against a body support was not searched
         // again when that body changed. The first overlap beyond 1e-4 m came at step 53 (0.56 mm; 11 cm at step 95).
         // Then a body resolved at its own clock was freed from squashing into the wall the contact pushed it into, and
-        // its free pose jumped into a stopped neighbour (8.6 mm at step 35).
+        // its free pose jumped into a stopped neighbour (8.6 mm at step 35). Then (2026-12-24) a ball squashing on a
+        // resting ball was swung round it when that ball woke, and a box whose pose changed at a slide's start stood
+        // 2 cm inside a stopped neighbour, its pair contact refused (bodies 82 and 148 at step 66).
         (float worst, string where) = DeepestCrowdOverlap(80);
         Assert.That(worst, Is.GreaterThan(-1e-4f), where);
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): since slow contacts squash as deep as their approach the crowd runs differently; with the opening passes bounded (2026-12-24) bodies still overlap (6.7 cm at step 119 then; 4.4 cm at step 91 on the merged main of 2026-12-24; 3.7 cm, bodies 30 and 106 at step 118, since a body a pair contact frees turns clear of the other; not traced)")]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): bodies 28 and 134 overlap 4.7 mm at step 107 (not traced) since a squash keeps its body support's frame across that body's events and no squash event is lost; 3.7 cm before (bodies 30 and 106 at step 118). Traced in one run on the way: a ball squashing on the floor, freed by the ball pressing down on it, jumped to its free pose 1.2 cm into the floor, and its contact with the other ball, stopped, was refused")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
         (float worst, string where) = DeepestCrowdOverlap(120);
@@ -362,7 +364,7 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): a body squashing on the floor, freed by a pair contact with a body pressing on it, jumps to its free pose stretched along its velocity into the floor (5.1 cm at worst, 45 samples deeper than 1e-4 m over 120 steps then; 13.9 cm, 63 samples on the merged main of 2026-12-24; 19.7 cm, 99 samples since a body a pair contact frees turns clear of the other)")]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): a body squashing on the floor, freed by a pair contact, jumps to its free pose into the floor and flies on inside it (a ball at s = 0.72 freed by one beside it: s = 1.11, 4.6 cm in). 67 samples deeper than 1e-4 m over 120 steps, 2.7 cm at worst (body 172 at step 86), since a squash keeps its body support's frame across that body's events and no squash event is lost; 99 samples, 19.7 cm before")]
     public void Crowd_NeverPutsABodyInsideACollider()
     {
         (float worst, string where) = DeepestCrowdPenetration(120);

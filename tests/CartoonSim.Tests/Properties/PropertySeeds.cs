@@ -26,7 +26,6 @@ internal static class PropertySeeds
     /// </summary>
     public static readonly (string Seed, string Defect)[] OpenDefects =
     [
-        ("0000c3-Xy0Fj", "BodyCrowdProperties (since it checks bodies against the walls): box 3, in a body-body collision against body 5 from before step 39 (its maximum squash at 0.6833 s), is carried from 12.6 cm above the floor to 4.7 cm inside it within step 44 (0.7333-0.75 s) without the floor being queued as a second surface"),
     ];
 
     /// <summary>Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>.</summary>
