@@ -84,6 +84,14 @@ public sealed partial class CartoonWorld
     /// </summary>
     private int AdvanceClearRun(int first, int last, double end)
     {
+        double[] clearUntil = _clearUntil;
+        if (!(clearUntil[first] >= end))
+        {
+            // Not clear itself: no block from it is, and the passes' set-up (their gravity terms, the array references) is
+            // not paid for every colliding, resting or lifted body, one at a time.
+            return 0;
+        }
+
         int i = first;
         FreePassWidth width = _freePassWidth;
         if (width == FreePassWidth.Vector512)
@@ -96,7 +104,6 @@ public sealed partial class CartoonWorld
             i = AdvanceFree256(i, last, end);
         }
 
-        double[] clearUntil = _clearUntil;
         while (i < last && clearUntil[i] >= end)
         {
             _previous[i] = SampleOf(i);

@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using System.Threading;
 using CartoonSim.World;
 
@@ -11,6 +12,11 @@ namespace CartoonSim;
 /// generation-checked handles; their data lives in arrays and <see cref="Step(float)"/> allocates nothing.
 /// Not thread-safe: call it from one thread.
 /// </summary>
+// No zeroing of locals on entry: the per-body methods carry hundreds of bytes of struct locals (trajectories, poses,
+// pairs) that the JIT zeroed before every early return; C# assigns every local before it is read, the stackalloc'd
+// spans (the pending push's) are read only up to what was written, and padding bytes never reach a snapshot or a
+// hash unmasked (PaddingMask).
+[SkipLocalsInit]
 public sealed partial class CartoonWorld
 {
     /// <summary>Largest accepted speed (m/s) of a body or a kinematic collider; larger values are rejected, never stored.</summary>

@@ -17,7 +17,7 @@ namespace CartoonSim.Benchmarks.Diagnostics;
 /// <summary>
 /// Not a benchmark: a Stopwatch breakdown of where Step spends its time (scene ablations and the hot internal
 /// functions on their own), a drift check of every steady workload, and a plain stepping loop for an external
-/// profiler. Run with <c>-- --diagnose</c> or <c>-- --loop box|floor|free|flight|flight-floor SECONDS [N]</c> (flight: the free-flight benchmark's restarts).
+/// profiler. Run with <c>-- --diagnose</c> or <c>-- --loop box|floor|rest|free|flight|flight-floor SECONDS [N]</c> (flight: the free-flight benchmark's restarts; rest: the floor drop after 30 s, every body at rest).
 /// </summary>
 public static class StepBreakdown
 {
@@ -73,6 +73,8 @@ public static class StepBreakdown
         {
             "box" => BenchScenes.BallInBox(n, 2, 1f, halfSize: BenchScenes.FairBoxHalfSize(n)).CreateWorld().World,
             "floor" => BenchScenes.FloorDrop(n, 4).CreateWorld().World,
+            // The library's floor drop with its own styles (rest speeds above 0): after 30 s every body rests on the floor.
+            "rest" => SceneLibrary.FloorDrop(n, 4).CreateWorld().World,
             _ => BenchScenes.FreeFlight(n, 1).CreateWorld().World,
         };
         if (scene == "floor")
@@ -83,6 +85,13 @@ public static class StepBreakdown
         else if (scene == "box")
         {
             SteadyState.PreRoll(world);
+        }
+        else if (scene == "rest")
+        {
+            for (int k = 0; k < 1800; k++)
+            {
+                world.Step(BenchSizes.Dt);
+            }
         }
 
         var clock = Stopwatch.StartNew();
@@ -106,7 +115,7 @@ public static class StepBreakdown
         const int steps = 120;
         var bodies = new BodyId[world.BodyCount];
         world.CopyBodies(bodies);
-        long free = 0, lifted = 0, clear = 0, colliding = 0;
+        long free = 0, lifted = 0, clear = 0, colliding = 0, resting = 0;
         for (int k = 0; k < steps; k++)
         {
             world.Step(BenchSizes.Dt);
@@ -116,11 +125,12 @@ public static class StepBreakdown
                 BodyMode mode = world.GetMode(b);
                 free += mode == BodyMode.FreeSpace ? 1 : 0;
                 colliding += mode == BodyMode.Collision ? 1 : 0;
+                resting += mode == BodyMode.Rest ? 1 : 0;
                 lifted += world.IsLifted(b) ? 1 : 0;
             }
         }
 
-        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene} mix per step (mean of {steps}): free {free / (double)steps:0.0} (lifted {lifted / (double)steps:0.0}, to the free pass next step {clear / (double)steps:0.0}), colliding {colliding / (double)steps:0.0}, of {bodies.Length}"));
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene} mix per step (mean of {steps}): free {free / (double)steps:0.0} (lifted {lifted / (double)steps:0.0}, to the free pass next step {clear / (double)steps:0.0}), colliding {colliding / (double)steps:0.0}, resting {resting / (double)steps:0.0}, of {bodies.Length}"));
     }
 
     private static void Settle(CartoonWorld world)

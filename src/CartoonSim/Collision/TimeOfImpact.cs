@@ -88,6 +88,8 @@ internal interface IToiPair
 /// carry a body through anything (penetration is bounded by the slack), whatever the speed or step length, and a search
 /// that runs out of iterations reports the last instant it proved safe (<see cref="ToiOutcome.Stalled"/>), never "no impact".
 /// </summary>
+// No zeroing of locals on entry (as CartoonWorld): the search's pose and support locals are assigned before they are read.
+[System.Runtime.CompilerServices.SkipLocalsInit]
 internal static class TimeOfImpact
 {
     /// <summary>A body and a surface closer than this (m) are in contact; the stated tolerance of an impact.</summary>
