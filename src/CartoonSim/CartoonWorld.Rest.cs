@@ -74,6 +74,12 @@ public sealed partial class CartoonWorld
             return;
         }
 
+        if (IsStaticColliderSurface(r.Support))
+        {
+            // A static collider's frame is fixed at its anchor (SurfaceFrameAt): the test below holds without building it.
+            return;
+        }
+
         SurfaceFrame frame = SurfaceFrameAt(r.Support, time);
         if (frame.Unrotated && frame.Velocity == Vector3.Zero && frame.AngularVelocity == Vector3.Zero && frame.Origin == r.Support.Anchor)
         {
@@ -85,6 +91,12 @@ public sealed partial class CartoonWorld
         SetOrientation(i, frame.Unrotated ? r.Orientation : Quaternion.Normalize(frame.Rotation * r.Orientation));
         SetVelocityState(i, frame.PointVelocity(offset));
     }
+
+    /// <summary>
+    /// True when <see cref="SurfaceFrameAt"/> gives surface <paramref name="s"/> the fixed, unrotated frame at its anchor
+    /// at any time: a collider that is not kinematic.
+    /// </summary>
+    private bool IsStaticColliderSurface(in Surface s) => s.Kind == SurfaceKind.Collider && !_colliders[s.Index].IsKinematic;
 
     /// <summary>
     /// Predicts resting body <paramref name="i"/>'s next event in [t, end]: its support is gone, or drops away faster
@@ -108,8 +120,8 @@ public sealed partial class CartoonWorld
             // Gravity (which the game may change between steps, also while the body was still in the collision that
             // ends in this rest) must still press the body onto its support and friction hold it on the slope, and a
             // kinematic support must not brake (or drop) along its normal harder than gravity pulls the body after it.
-            SurfaceFrame frame = SurfaceFrameAt(r.Support, t);
-            Vector3 n = frame.Rotate(r.Normal);
+            // (A static collider's frame is fixed and unrotated: the normal as it was, without building the frame.)
+            Vector3 n = IsStaticColliderSurface(r.Support) ? r.Normal : SurfaceFrameAt(r.Support, t).Rotate(r.Normal);
             float press = -Vector3.Dot(_gravity, n);
             float slope = (_gravity + press * n).Length();
             // (The settling rule's own test, FrictionHolds, with a little slack: a rest it allows is never let go at once.)
