@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using CartoonSim.Colliders;
 using CartoonSim.Geometry;
 using CartoonSim.World;
@@ -163,7 +164,14 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>Where surface <paramref name="s"/>'s anchor is at world <paramref name="time"/>, how it has turned, and how it moves.</summary>
-    private SurfaceFrame SurfaceFrameAt(in Surface s, double time)
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private SurfaceFrame SurfaceFrameAt(in Surface s, double time) =>
+        // A static collider's frame (the common case: every colliding or resting body on a wall or a floor asks each
+        // step) is fixed at the anchor, as the general case below gives it, without the call.
+        s.Kind == SurfaceKind.Collider && !_colliders[s.Index].IsKinematic ? SurfaceFrame.Fixed(s.Anchor) : MovingSurfaceFrameAt(s, time);
+
+    /// <summary><see cref="SurfaceFrameAt"/> for any surface.</summary>
+    private SurfaceFrame MovingSurfaceFrameAt(in Surface s, double time)
     {
         switch (s.Kind)
         {
