@@ -52,9 +52,15 @@ public class BreakoutBenchmarks
         }
 
         double steps = clock.Elapsed.TotalMilliseconds;
-        clock.Restart();
-        _world.Restore(_start.AsSpan(0, _length));
-        double restore = clock.Elapsed.TotalMilliseconds;
+        double restore = double.PositiveInfinity;
+        for (int k = 0; k < 5; k++)
+        {
+            // (The fastest of a few: the first includes the restore's JIT.)
+            clock.Restart();
+            _world.Restore(_start.AsSpan(0, _length));
+            restore = Math.Min(restore, clock.Elapsed.TotalMilliseconds);
+        }
+
         Console.WriteLine(FormattableString.Invariant($"// Breakout {Case}: each call replays {StepsPerCall} steps ({impacts} impacts, {steps:0.0} ms untimed first pass) after a restore of {_length} bytes ({restore:0.000} ms)"));
     }
 
