@@ -21,7 +21,12 @@ public class SnapshotPropertyTests
     [TestCase(1)]
     [TestCase(2)]
     [CancelAfter(600_000)]
-    public void RestoredWorld_ContinuesBitwiseLikeTheOriginal_ForTenThousandSteps(int workers)
+    public void RestoredWorld_ContinuesBitwiseLikeTheOriginal_ForTenThousandSteps(int workers) => RestoredWorldContinuesBitwise(workers, seed: null);
+
+    [TestCase(1, "0XjPAbGXStg2", Explicit = true, Reason = "open defect", Description = "Found by the random run of 2026-12-24 (perf6 branch; fails the same on main 86af7cb, 1 and 2 workers): 3D, no gravity, a closed 3.1 m box of thin boxes around a small box, three cylinders; snapshot at step 74, the state hashes of the original and the restored world differ at step 5574 (5500 after the snapshot); not traced.")]
+    public void RestoredWorld_ContinuesBitwiseLikeTheOriginal_ForItsOpenDefectSeed(int workers, string seed) => RestoredWorldContinuesBitwise(workers, seed);
+
+    private static void RestoredWorldContinuesBitwise(int workers, string? seed)
     {
         Gen<(WorldSpec Spec, double At)> gen = WorldGen.World(120).Select(Gen.Double[0.0, 1.0]);
         gen.Sample(t =>
@@ -56,6 +61,6 @@ public class SnapshotPropertyTests
             {
                 throw new InvalidOperationException($"snapshot at step {snapshotStep}, {workers} workers: {problem}\n{spec}");
             }
-        }, iter: workers == 1 ? 8 : 4, threads: 1, print: t => $"at {t.At}: {t.Spec}");
+        }, seed: seed, iter: seed is null ? (workers == 1 ? 8 : 4) : 1, threads: 1, print: t => $"at {t.At}: {t.Spec}");
     }
 }
