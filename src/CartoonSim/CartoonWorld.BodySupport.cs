@@ -24,7 +24,7 @@ public sealed partial class CartoonWorld
     /// it holds nothing.
     /// </summary>
     private bool CanSupport(int j) =>
-        (_body[j].Mode is BodyMode.Rest or BodyMode.Collision || (_body[j].Mode == BodyMode.Slide && RigidOnBody(_slide[j]))) && (_body[j].Flags & BodyFlags.Driven) == 0;
+        (_body[j].Mode is BodyMode.Rest or BodyMode.Collision || (_body[j].Mode == BodyMode.Slide && SlidesRigid(_slide[j]))) && (_body[j].Flags & BodyFlags.Driven) == 0;
 
     /// <summary>
     /// True when body <paramref name="j"/> can take a body landing on it at rest: it can support one (it rests, slides on
@@ -119,7 +119,7 @@ public sealed partial class CartoonWorld
                 return;
             }
 
-            case BodyMode.Slide when RigidOnBody(_slide[j]):
+            case BodyMode.Slide when SlidesRigid(_slide[j]):
             {
                 SlidePose(j, time, out TrajectoryPose pose, out q, out _, out _, out _);
                 center = pose.Center;
@@ -212,7 +212,7 @@ public sealed partial class CartoonWorld
                 break;
             }
 
-            case BodyMode.Slide when RigidOnBody(_slide[j]):
+            case BodyMode.Slide when SlidesRigid(_slide[j]):
             {
                 // Held in its own support's frame but for its slide: that frame's turn, and the slide's velocity at its centre.
                 SlidePose(j, time, out _, out _, out _, out _, out Vector3 centerVelocity);
@@ -258,7 +258,7 @@ public sealed partial class CartoonWorld
                 return MakeCollisionTrajectory(j, ClockOf(j)).MaxDisplacement(0.0, 2.0 * h) / h * (1f + reach / _body[j].BoundingRadius);
             }
 
-            case BodyMode.Slide when RigidOnBody(_slide[j]):
+            case BodyMode.Slide when SlidesRigid(_slide[j]):
             {
                 // Its support's bound at the longer reach, plus the slide's own speed (it only slows, but may turn) and
                 // what its acceleration adds over two steps.
@@ -301,14 +301,15 @@ public sealed partial class CartoonWorld
 
             case BodyMode.Collision:
                 return MakeCollisionTrajectory(j, t0).MaxDisplacement(0.0, t1 - t0) * (1f + reach / _body[j].BoundingRadius) + 1e-7f;
-            case BodyMode.Slide when RigidOnBody(_slide[j]):
+            case BodyMode.Slide when SlidesRigid(_slide[j]):
             {
                 // Undeformed and unturned in its support's frame: its centre's slide, and its support's displacement at the
                 // longer reach (a body support's own bound, down the stack).
                 ref readonly SlideState sl = ref _slide[j];
                 float far = (float)(CenterOf(j) - SurfaceFrameAt(sl.Support, t0).Origin).Length() + reachJ + reach;
                 float slide = (sl.Velocity.Length() + sl.Acceleration.Length() * (float)Math.Max(t1 - sl.SegmentStart, 0.0)) * span;
-                return (slide + BodySupportDisplacement(sl.Support, far, t0, t1)) * 1.0001f + 1e-7f;
+                float under = sl.Support.Kind == SurfaceKind.Body ? BodySupportDisplacement(sl.Support, far, t0, t1) : SurfaceSpeedBound(sl.Support, far) * span;
+                return (slide + under) * 1.0001f + 1e-7f;
             }
 
             default:
@@ -425,7 +426,7 @@ public sealed partial class CartoonWorld
     /// </summary>
     private bool TryBounceOffResting(StepLane lane, int i, int j, double time, Double3 point, Vector3 n)
     {
-        bool sliding = _body[j].Mode == BodyMode.Slide && RigidOnBody(_slide[j]);
+        bool sliding = _body[j].Mode == BodyMode.Slide && SlidesRigid(_slide[j]);
         if (!(_body[j].Mode == BodyMode.Rest || sliding) || _body[i].Mode is not (BodyMode.FreeSpace or BodyMode.Slide))
         {
             return false;

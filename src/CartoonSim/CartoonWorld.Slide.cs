@@ -32,7 +32,12 @@ public sealed partial class CartoonWorld
         Surface on = support;
         Vector3 onNormal = normal;
         AsBodySupport(i, time, ref on, ref onNormal);
-        _slide[i] = new SlideState { Support = on, Normal = onNormal, Collider = collider };
+        // Picked up by a kinematic collider that moves across under it faster than it moves itself (it lands on a moving
+        // platform): undeformed, its axis held, as on a body (SlidesRigid). Its motion relative to the collider is the
+        // collider's, not its own, so nothing stretches it; stretched and turned onto its line, a sphere could not hold
+        // the box that landed on it, which bounced and kept its place while the platform carried the sphere away.
+        bool pickedUp = on.Kind == SurfaceKind.Collider && SurfaceIsKinematic(on) && VelocityOf(i).Length() < velocity.Length();
+        _slide[i] = new SlideState { Support = on, Normal = onNormal, Collider = collider, PickedUp = pickedUp };
         b.Mode = BodyMode.Slide;
         b.Flags &= ~BodyFlags.HoldAxis;
         _pending[i].Clear();
@@ -108,7 +113,7 @@ public sealed partial class CartoonWorld
         // axis as the speed runs down to nothing), or onto a curving path's velocity (which it then follows).
         Quaternion turned = sl.Orientation;
         float turnedSign = sl.ForwardSign;
-        if (RigidOnBody(sl))
+        if (SlidesRigid(sl))
         {
             // On a body the slide is held undeformed with its axis where it is: no turn.
         }
@@ -280,7 +285,7 @@ public sealed partial class CartoonWorld
         float tau = (float)(time - sl.SegmentStart);
         v = sl.Velocity + sl.Acceleration * tau;
         ref readonly BodyState b = ref _body[i];
-        bool rigid = RigidOnBody(sl);
+        bool rigid = SlidesRigid(sl);
         stretch = rigid ? 1f : Stretch.FreeSpace(v.Length(), b.Style);
         Quaternion turn = sl.Orientation;
         sign = sl.ForwardSign;
@@ -298,7 +303,7 @@ public sealed partial class CartoonWorld
     /// (the stacking rules never deform what a body carries). Stretched along its motion and turned onto it, as on a
     /// collider, a box sliding on a box stood up on its side, twice as tall, into the box above it.
     /// </summary>
-    private static bool RigidOnBody(in SlideState sl) => sl.Support.Kind == SurfaceKind.Body;
+    private static bool SlidesRigid(in SlideState sl) => sl.Support.Kind == SurfaceKind.Body || sl.PickedUp;
 
     /// <summary>Body <paramref name="i"/>'s slide pose at <paramref name="time"/> (within the current segment).</summary>
     private void SlidePose(int i, double time, out TrajectoryPose pose, out Quaternion q, out float stretch, out float sign, out Vector3 velocity)
@@ -724,7 +729,7 @@ public sealed partial class CartoonWorld
                 StretchRate = b.Style.StretchRate,
                 BoundingRadius = b.BoundingRadius,
                 Deformation = World._deformation,
-                FixedOrientation = double.IsPositiveInfinity(sl.SegmentEnd) || sl.HoldAxis || RigidOnBody(sl),
+                FixedOrientation = double.IsPositiveInfinity(sl.SegmentEnd) || sl.HoldAxis || SlidesRigid(sl),
             };
             _frameSpeed = World.SurfaceSpeedBound(sl.Support, (float)(World.CenterOf(Body) - frame.Origin).Length() + _bound.Reach);
             // In a crease the centre also moves across it by the change of the extent toward the crease surface over

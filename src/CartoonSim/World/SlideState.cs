@@ -53,4 +53,11 @@ internal struct SlideState
     /// as it clears, at each segment start).
     /// </summary>
     public bool HoldAxis;
+
+    /// <summary>
+    /// True when the slide is on a kinematic collider that moved across under the body faster than the body itself
+    /// moved as the slide began (the collider picks it up, as a moving platform a body lands on): the body then slides
+    /// undeformed with its axis held, as on a body, and can hold a body in turn. Decided once, where the slide starts.
+    /// </summary>
+    public bool PickedUp;
 }

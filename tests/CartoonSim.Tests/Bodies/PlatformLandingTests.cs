@@ -1,0 +1,110 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Bodies;
+
+/// <summary>
+/// Bodies dropped onto a wide kinematic platform already moving at 1 m/s: a body it picks up slides on it undeformed
+/// and can hold a body (docs/model.md, "Decision (picked up by a moving collider)"); hand-built from a traced failure of
+/// <c>StackProperties.SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform</c>. Both are explicit until the defect is fixed.
+/// </summary>
+[TestFixture]
+public sealed class PlatformLandingTests
+{
+    private const float Dt = 1f / 60f;
+
+    private static readonly Quaternion Upright = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f);
+
+    private static void DropOnPlatform(ShapeDef lower, float lowerHalf, ShapeDef upper, float upperHalf, out CartoonWorld w, out BodyId a, out BodyId b)
+    {
+        w = new CartoonWorld(new WorldDef { BodyContacts = true });
+        var platformDef = ColliderDef.Box(new Vector3(0f, -0.25f, 0f), new Vector3(6f, 0.25f, 3f));
+        platformDef.IsKinematic = true;
+        ColliderId platform = w.AddCollider(platformDef);
+        a = w.CreateBody(new BodyDef { Shape = lower, Position = new Vector3(0f, 1e-3f + lowerHalf, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+        b = w.CreateBody(new BodyDef { Shape = upper, Position = new Vector3(0f, 2e-3f + 2f * lowerHalf + upperHalf, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+        for (int k = 1; k <= 360; k++)
+        {
+            w.MoveKinematic(platform, new Vector3(k * Dt, -0.25f, 0f));
+            w.Step(Dt);
+        }
+    }
+
+    /// <summary>
+    /// Seed <c>0000c3-Xy051</c>. Before a body picked up by a moving collider slid undeformed (docs/model.md, "Decision
+    /// (picked up by a moving collider)"): the sphere, sliding on the platform stretched and turned onto its line, could
+    /// not hold the box, so each landing was an impact whose push turned the sphere's squash into a take-off into the
+    /// platform; from 0.05 s to 0.25 s the pair churned (collision, slide, free flight, 8-20 events a step) while the
+    /// box hovered in free flight at x = 0, and the platform carried the sphere off under it (the box ended 3.3 m away).
+    /// </summary>
+    [Test]
+    public void BoxDroppedOnASphereLandingOnAMovingPlatform_RestsOnIt()
+    {
+        DropOnPlatform(ShapeDef.Sphere(0.1944f), 0.1944f, ShapeDef.Box(new Vector3(0.1042f, 0.4516f, 0.4516f)), 0.1042f, out CartoonWorld w, out BodyId a, out BodyId b);
+        Assert.That(w.GetMode(a), Is.EqualTo(BodyMode.Rest));
+        Assert.That(w.GetMode(b), Is.EqualTo(BodyMode.Rest));
+        Assert.That(w.SignedDistance(b, a), Is.InRange(-1e-4f, 2e-3f));
+    }
+
+    /// <summary>
+    /// A sphere (r 0.2 m) dropped 1 mm onto a platform moving at 1 m/s is picked up by it: it slides on it undeformed
+    /// (stretch 1) with its axis held while friction brings it to the platform's speed, which under 9.81 m/s² with
+    /// μ = 0.5 takes v / (μ |g|) from the slide's start (0.204 s for the whole 1 m/s; its squash has already carried it
+    /// part of the way), then it rests on the platform and moves with it.
+    /// </summary>
+    [Test]
+    public void SpherePickedUpByAMovingPlatform_SlidesUndeformed_UntilItHasTheSpeed()
+    {
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true });
+        var platformDef = ColliderDef.Box(new Vector3(0f, -0.25f, 0f), new Vector3(6f, 0.25f, 3f));
+        platformDef.IsKinematic = true;
+        ColliderId platform = w.AddCollider(platformDef);
+        BodyId ball = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.2f), Position = new Vector3(0f, 0.201f, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+        double started = double.NaN, ended = double.NaN;
+        float speed = float.NaN;
+        Quaternion axis = default;
+        int sliding = 0;
+        for (int k = 1; k <= 60 && double.IsNaN(ended); k++)
+        {
+            w.MoveKinematic(platform, new Vector3(k * Dt, -0.25f, 0f));
+            w.Step(Dt);
+            foreach (CartoonEvent e in w.Events)
+            {
+                if (e.Body == ball && e.Kind == CartoonEventKind.SlideStarted && double.IsNaN(started))
+                {
+                    started = e.Time;
+                    speed = e.Speed;
+                    axis = w.GetPose(ball, e.Time).Orientation;
+                }
+                else if (e.Body == ball && e.Kind == CartoonEventKind.SlideEnded)
+                {
+                    ended = e.Time;
+                }
+            }
+
+            if (w.GetMode(ball) == BodyMode.Slide)
+            {
+                sliding++;
+                BodyPose pose = w.GetPose(ball);
+                Assert.That(pose.Stretch, Is.EqualTo(1f), $"undeformed in step {k}");
+                Assert.That(Quaternion.Dot(pose.Orientation, axis), Is.EqualTo(1f).Within(1e-6f), $"its axis held in step {k}");
+            }
+        }
+
+        Assert.That(sliding, Is.GreaterThan(5), "it slides on the platform");
+        // The slide starts at its speed relative to the platform (the event's), which friction takes in v / (mu g).
+        Assert.That(speed, Is.InRange(0.5f, 1f), "it slides back relative to the platform");
+        Assert.That(ended - started, Is.EqualTo(speed / (0.5 * 9.81)).Within(1e-4), "slide time v / (mu g)");
+        for (int k = 61; k <= 120; k++)
+        {
+            w.MoveKinematic(platform, new Vector3(k * Dt, -0.25f, 0f));
+            w.Step(Dt);
+        }
+
+        Assert.That(w.GetMode(ball), Is.EqualTo(BodyMode.Rest));
+        Assert.That(w.GetMotion(ball).Velocity.X, Is.EqualTo(1f).Within(1e-5f), "carried by the platform");
+    }
+}
