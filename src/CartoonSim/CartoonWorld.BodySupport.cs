@@ -376,7 +376,7 @@ public sealed partial class CartoonWorld
         if (slides)
         {
             // The frame is the body support's at its reference time (unrotated): the slide's vectors are world vectors.
-            // Undeformed, as it would rest (RigidOnBody).
+            // Undeformed, as it would rest (SlidesRigid).
             _stretch[i] = 1f;
             EnterSlide(lane, i, time, support, n, vt, default);
             return true;

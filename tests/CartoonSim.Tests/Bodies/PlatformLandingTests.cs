@@ -18,18 +18,20 @@ public sealed class PlatformLandingTests
 
     private static readonly Quaternion Upright = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f);
 
-    private static void DropOnPlatform(ShapeDef lower, float lowerHalf, ShapeDef upper, float upperHalf, out CartoonWorld w, out BodyId a, out BodyId b)
+    private static void DropOnPlatform(ShapeDef lower, float lowerHalf, ShapeDef upper, float upperHalf, out CartoonWorld w, out BodyId a, out BodyId b, out int busiest, float lowerGap = 1e-3f, float upperGap = 1e-3f)
     {
+        busiest = 0;
         w = new CartoonWorld(new WorldDef { BodyContacts = true });
         var platformDef = ColliderDef.Box(new Vector3(0f, -0.25f, 0f), new Vector3(6f, 0.25f, 3f));
         platformDef.IsKinematic = true;
         ColliderId platform = w.AddCollider(platformDef);
-        a = w.CreateBody(new BodyDef { Shape = lower, Position = new Vector3(0f, 1e-3f + lowerHalf, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
-        b = w.CreateBody(new BodyDef { Shape = upper, Position = new Vector3(0f, 2e-3f + 2f * lowerHalf + upperHalf, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+        a = w.CreateBody(new BodyDef { Shape = lower, Position = new Vector3(0f, lowerGap + lowerHalf, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+        b = w.CreateBody(new BodyDef { Shape = upper, Position = new Vector3(0f, lowerGap + 2f * lowerHalf + upperGap + upperHalf, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
         for (int k = 1; k <= 360; k++)
         {
             w.MoveKinematic(platform, new Vector3(k * Dt, -0.25f, 0f));
             w.Step(Dt);
+            busiest = Math.Max(busiest, w.Events.Length);
         }
     }
 
@@ -43,7 +45,26 @@ public sealed class PlatformLandingTests
     [Test]
     public void BoxDroppedOnASphereLandingOnAMovingPlatform_RestsOnIt()
     {
-        DropOnPlatform(ShapeDef.Sphere(0.1944f), 0.1944f, ShapeDef.Box(new Vector3(0.1042f, 0.4516f, 0.4516f)), 0.1042f, out CartoonWorld w, out BodyId a, out BodyId b);
+        DropOnPlatform(ShapeDef.Sphere(0.1944f), 0.1944f, ShapeDef.Box(new Vector3(0.1042f, 0.4516f, 0.4516f)), 0.1042f, out CartoonWorld w, out BodyId a, out BodyId b, out _);
+        Assert.That(w.GetMode(a), Is.EqualTo(BodyMode.Rest));
+        Assert.That(w.GetMode(b), Is.EqualTo(BodyMode.Rest));
+        Assert.That(w.SignedDistance(b, a), Is.InRange(-1e-4f, 2e-3f));
+    }
+
+    /// <summary>
+    /// Seed <c>0000c3-Xy0d5</c>: a box lands on a sphere squashing on the platform, in a collision that ends in a
+    /// slide. The box's push drove the sphere into the platform, yet made its squash a take-off: it hit the platform
+    /// again at once, slid, was freed by the box and pushed again, all at one instant (0.195 s) until its event budget
+    /// ran out. Letting the support take the part of the push that drives the body into it fixes this world but
+    /// changes a crowd seed (docs/reliability.md), so it is not in yet.
+    /// </summary>
+    [Test]
+    [Explicit("Open defect (docs/reliability.md, stacks dropped onto a moving platform): the sphere's squash is made a take-off into the platform")]
+    public void BoxDroppedOnASphereSquashingOnAMovingPlatform_RestsOnIt_WithoutALoopAtOneInstant()
+    {
+        // The seed's sizes and gaps exactly (rounded, the world settles).
+        DropOnPlatform(ShapeDef.Sphere(0.34146342f), 0.34146342f, ShapeDef.Box(new Vector3(0.12909171f, 0.21875f, 0.21875f)), 0.12909171f, out CartoonWorld w, out BodyId a, out BodyId b, out int busiest, 0.001469828f, 0.0012638131f);
+        Assert.That(busiest, Is.LessThan(24), "events in the busiest step");
         Assert.That(w.GetMode(a), Is.EqualTo(BodyMode.Rest));
         Assert.That(w.GetMode(b), Is.EqualTo(BodyMode.Rest));
         Assert.That(w.SignedDistance(b, a), Is.InRange(-1e-4f, 2e-3f));
