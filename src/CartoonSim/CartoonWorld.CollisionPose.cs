@@ -318,8 +318,15 @@ public sealed partial class CartoonWorld
         // corner or an edge hold a body carried off it (along that plane, out of another pending surface): no collider is
         // there to hold it.
         bool primaryHolds = !SurfaceIsKinematic(_collision[i].Surface) && PrimaryUnder(i, time, pose);
+        // No push runs longer than the tangential one may (ten times the deepest depth per plane): the minimal push out of
+        // planes that nearly face each other, or one nearly facing the primary that holds the body, runs to the far corner
+        // of their thin wedge, depth / sin(angle) away. A cylinder 3.2 cm into the plane of a hull's face that faced the
+        // hull face it collided with 0.11 degrees off head-on was pushed 16.8 m along the slot, out of the room, for a frame
+        // (soak world donTPhQ5JoF1, 58 km out). Such a body does not fit between them: it is squeezed (below).
+        float longest = 10f * (count + 1) * deepest;
         if (!primaryHolds && !SurfaceIsKinematic(_collision[i].Surface)
-            && MinimalPush.Solve(normals[..count], depths[..count], planeLock, Vector3.Zero, out push))
+            && MinimalPush.Solve(normals[..count], depths[..count], planeLock, Vector3.Zero, out push)
+            && push.Length() <= longest)
         {
             // Clear of its primary box or hull (beyond the support reach) the body is not held by the primary's plane, but
             // a push out of the pending planes that carries it back into that collider is: the collider is there (a ball
@@ -340,7 +347,8 @@ public sealed partial class CartoonWorld
             depths[count] = 0f;
         }
 
-        if (MinimalPush.Solve(normals[..(count + (primaryHolds ? 1 : 0))], depths[..(count + (primaryHolds ? 1 : 0))], planeLock, Vector3.Zero, out push))
+        if (MinimalPush.Solve(normals[..(count + (primaryHolds ? 1 : 0))], depths[..(count + (primaryHolds ? 1 : 0))], planeLock, Vector3.Zero, out push)
+            && push.Length() <= longest)
         {
             return push;
         }

@@ -91,6 +91,11 @@ public sealed partial class CartoonWorld
 
         c.SquashTurnAngle = squash * kept;
         c.StretchTurnAngle = stretch * kept;
+        // The squash is cut with the turn: the axis meets the normal only by the part kept, and a body squashed across an
+        // axis left off the normal widens along the normal (by 1/s in a plane). A thin cylinder meeting a hull's underside
+        // 48 degrees off its axis, its whole turn cut (it swung into a box beside it), squashed to s = 0.19 across it and
+        // stood 2.9 m tall: its centre was carried 0.8 m along the normal, 0.35 m into the floor (soak world bZNAQ-kva8F1).
+        c.Interpolation = c.Interpolation.SquashCutTo(kept);
         c.Straight = c.SquashTurnAngle == 0f && c.StretchTurnAngle == 0f;
     }
 
