@@ -310,7 +310,9 @@ public sealed partial class CartoonWorld
         // thin wedge between them. A body squeezed between a box's face and a hull's side 0.04 degrees off facing it,
         // held by the box as its primary, was pushed 7 m down that wedge in one frame, through the floor (soak world
         // 6jUo9saI5PQ2); such planes are served as squeezed (below). A ball between two boxes' corner planes 5.6 degrees
-        // off facing is lifted out along theirs, 10.4 times its depth (PendingHandOffTests).
+        // off facing is lifted out along theirs, 10.4 times its depth (PendingHandOffTests). A cylinder 3.2 cm into the
+        // plane of a hull's face that faced the hull face it collided with 0.11 degrees off head-on was pushed 16.8 m along
+        // the slot, out of the room, for a frame (soak world donTPhQ5JoF1, 58 km out).
         float longest = 10f * count * deepest;
         Vector3 push;
         if (tangentialCount == count
