@@ -86,12 +86,15 @@ internal struct PendingContacts
             _items[i - 1] = _items[i];
         }
 
-        _count--;
+        // The vacated entry is cleared: past Count every byte is zero, so two worlds in the same state (one restored from
+        // a snapshot, which stores the component only while contacts are queued) hold the same bytes and hash alike.
+        _items[--_count] = default;
         return first;
     }
 
     /// <summary>Replaces entry <paramref name="index"/> (a removed collider's contact becomes a fixed frame).</summary>
     public void Set(int index, in PendingContact contact) => _items[index] = contact;
 
-    public void Clear() => _count = 0;
+    /// <summary>Empties the queue, entries too (see <see cref="RemoveFirst"/>: past Count every byte is zero).</summary>
+    public void Clear() => this = default;
 }
