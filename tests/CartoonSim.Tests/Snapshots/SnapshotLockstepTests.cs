@@ -49,6 +49,50 @@ public class SnapshotLockstepTests
         return a.ComputeStateHash() == b.ComputeStateHash() ? null : "hashes differ at the end";
     }
 
+    /// <summary>
+    /// Seed 0XjPAbGXStg2 by hand: a ball thrown into a three-plane corner queues both walls while it squashes on the floor
+    /// and serves them (its queue is empty again by step 100); snapshotted then, restored, and thrown at one wall, it
+    /// queues one contact again. The served entries used to stay in the original's queue past its count (a restore
+    /// starts them at zero), so the two worlds, moving alike, hashed apart from the step that contact was queued.
+    /// </summary>
+    [Test]
+    public void RestoredWorld_HashesAsTheOriginal_WhenItQueuesOneContactAfterServingTwo([Values(1, 2)] int workers)
+    {
+        var original = new CartoonWorld(new WorldDef { WorkerCount = workers });
+        original.AddCollider(ColliderDef.Floor());
+        original.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(3f, 0f, 0f)));
+        original.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitZ, new Vector3(0f, 0f, 3f)));
+        BodyId ball = original.CreateBody(new BodyDef { Position = new Vector3(0f, 2f, 0f), Velocity = new Vector3(4.5f, 0f, 4.5f), Style = CartoonStyle.Figure1 });
+        int mostQueued = 0;
+        for (int k = 0; k < 120; k++)
+        {
+            original.Step(1f / 60f);
+            mostQueued = Math.Max(mostQueued, original.GetPendingContactCount(ball));
+        }
+
+        Assert.That((mostQueued, original.GetPendingContactCount(ball)), Is.EqualTo((2, 0)), "two contacts queued at once, and served");
+        byte[] snapshot = new byte[original.GetSnapshotSize()];
+        original.WriteSnapshot(snapshot);
+        CartoonWorld copy = CartoonWorld.FromSnapshot(snapshot, workers);
+        int queuedSteps = 0;
+        foreach (CartoonWorld w in new[] { original, copy })
+        {
+            w.SetPosition(ball, new Vector3(0f, 2f, 0f));
+            w.SetVelocity(ball, new Vector3(4.5f, 0f, 0f));
+        }
+
+        for (int k = 0; k < 120; k++)
+        {
+            original.Step(1f / 60f);
+            copy.Step(1f / 60f);
+            queuedSteps += original.GetPendingContactCount(ball) == 1 ? 1 : 0;
+            Assert.That(Lockstep.Difference(original, copy, [ball]), Is.Null, $"step {k} after the restore");
+            Assert.That(copy.ComputeStateHash(), Is.EqualTo(original.ComputeStateHash()), $"step {k} after the restore");
+        }
+
+        Assert.That(queuedSteps, Is.GreaterThan(0), "the wall is queued while the ball squashes on the floor");
+    }
+
     [Test]
     public void RestoredScene_WithDrivenBodiesAndKinematicTargets_ContinuesBitwise_ForTenThousandSteps([Values(1, 2)] int workers)
     {
