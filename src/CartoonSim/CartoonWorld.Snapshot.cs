@@ -101,7 +101,9 @@ public sealed partial class CartoonWorld
         s.Components<byte, Driven<byte>>(ref _drivenFlight, bodies, SnapshotGroup.None);
 
         // Body pairs switched off by the game (the broadphase's order and islands are rebuilt every step and never
-        // change a result: islands and their pairs are laid out in slot order).
+        // change a result: islands and their pairs are laid out in slot order; the island loop's queue, pair results
+        // and held support frames, CartoonWorld.SupportFrameJump.cs, are reset as each island starts and hold nothing
+        // between steps).
         s.Count(ref _pairOptOutCount, SnapshotGroup.BodyPairs);
         s.Array(ref _pairOptOuts, _pairOptOutCount, SnapshotGroup.BodyPairs);
 

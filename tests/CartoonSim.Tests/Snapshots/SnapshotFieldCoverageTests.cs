@@ -1,0 +1,49 @@
+using System.Numerics;
+using System.Reflection;
+using CartoonSim.Colliders;
+using CartoonSim.World;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Snapshots;
+
+/// <summary>
+/// State fields added by later changes are carried by a snapshot and counted by the state hash: a world that differs
+/// from another only in such a field hashes apart from it, and a world restored from its snapshot holds the field.
+/// </summary>
+public class SnapshotFieldCoverageTests
+{
+    private static CollisionState[] Collisions(CartoonWorld world) =>
+        (CollisionState[])typeof(CartoonWorld).GetField("_collision", BindingFlags.Instance | BindingFlags.NonPublic)!.GetValue(world)!;
+
+    private static byte[] Snapshot(CartoonWorld world)
+    {
+        byte[] bytes = new byte[world.GetSnapshotSize()];
+        world.WriteSnapshot(bytes);
+        return bytes;
+    }
+
+    [Test]
+    public void SnapshotAndStateHash_CarryLevelOnSlope_OfABodyInACollision()
+    {
+        var world = new CartoonWorld();
+        world.AddCollider(ColliderDef.Floor());
+        BodyId ball = world.CreateBody(new BodyDef { Position = new Vector3(0f, 1f, 0f) });
+        int steps = 0;
+        while (world.GetMode(ball) != BodyMode.Collision && steps++ < 120)
+        {
+            world.Step(1f / 60f);
+        }
+
+        Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.Collision));
+        bool level = Collisions(world)[ball.Index].LevelOnSlope;
+        CartoonWorld flipped = CartoonWorld.FromSnapshot(Snapshot(world));
+        Assert.That(flipped.ComputeStateHash(), Is.EqualTo(world.ComputeStateHash()));
+        Collisions(flipped)[ball.Index].LevelOnSlope = !level;
+
+        CartoonWorld restored = CartoonWorld.FromSnapshot(Snapshot(flipped));
+
+        Assert.That(flipped.ComputeStateHash(), Is.Not.EqualTo(world.ComputeStateHash()), "the hash counts the field");
+        Assert.That(Collisions(restored)[ball.Index].LevelOnSlope, Is.EqualTo(!level), "the snapshot carries it");
+        Assert.That(restored.ComputeStateHash(), Is.EqualTo(flipped.ComputeStateHash()));
+    }
+}
