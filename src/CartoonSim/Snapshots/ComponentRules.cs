@@ -69,7 +69,8 @@ internal struct Lifted : IComponentRule<LiftState>
 }
 
 /// <summary>
-/// Pending contacts are state only when some are queued (only the first <see cref="PendingContacts.Count"/> are read).
+/// Pending contacts are state only when some are queued (only the first <see cref="PendingContacts.Count"/> are read;
+/// the entries past it are zero, so a queue stored and hashed carries no served contact a restored world would lack).
 /// A count past the capacity holds nothing, so a restore rejects it.
 /// </summary>
 internal struct Queued : IComponentRule<PendingContacts>
