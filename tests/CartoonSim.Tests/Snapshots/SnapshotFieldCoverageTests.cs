@@ -15,6 +15,9 @@ public class SnapshotFieldCoverageTests
     private static CollisionState[] Collisions(CartoonWorld world) =>
         (CollisionState[])typeof(CartoonWorld).GetField("_collision", BindingFlags.Instance | BindingFlags.NonPublic)!.GetValue(world)!;
 
+    private static SlideState[] Slides(CartoonWorld world) =>
+        (SlideState[])typeof(CartoonWorld).GetField("_slide", BindingFlags.Instance | BindingFlags.NonPublic)!.GetValue(world)!;
+
     private static byte[] Snapshot(CartoonWorld world)
     {
         byte[] bytes = new byte[world.GetSnapshotSize()];
@@ -44,6 +47,32 @@ public class SnapshotFieldCoverageTests
 
         Assert.That(flipped.ComputeStateHash(), Is.Not.EqualTo(world.ComputeStateHash()), "the hash counts the field");
         Assert.That(Collisions(restored)[ball.Index].LevelOnSlope, Is.EqualTo(!level), "the snapshot carries it");
+        Assert.That(restored.ComputeStateHash(), Is.EqualTo(flipped.ComputeStateHash()));
+    }
+
+    [Test]
+    public void SnapshotAndStateHash_CarryPickedUp_OfASlidingBody()
+    {
+        // A ball set down 1 mm above the floor moving along it at 3 m/s lands grazing and slides at once.
+        var world = new CartoonWorld();
+        world.AddCollider(ColliderDef.Floor());
+        BodyId ball = world.CreateBody(new BodyDef { Position = new Vector3(0f, 0.501f, 0f), Velocity = new Vector3(3f, 0f, 0f) });
+        int steps = 0;
+        while (world.GetMode(ball) != BodyMode.Slide && steps++ < 120)
+        {
+            world.Step(1f / 60f);
+        }
+
+        Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.Slide));
+        bool pickedUp = Slides(world)[ball.Index].PickedUp;
+        CartoonWorld flipped = CartoonWorld.FromSnapshot(Snapshot(world));
+        Assert.That(flipped.ComputeStateHash(), Is.EqualTo(world.ComputeStateHash()));
+        Slides(flipped)[ball.Index].PickedUp = !pickedUp;
+
+        CartoonWorld restored = CartoonWorld.FromSnapshot(Snapshot(flipped));
+
+        Assert.That(flipped.ComputeStateHash(), Is.Not.EqualTo(world.ComputeStateHash()), "the hash counts the field");
+        Assert.That(Slides(restored)[ball.Index].PickedUp, Is.EqualTo(!pickedUp), "the snapshot carries it");
         Assert.That(restored.ComputeStateHash(), Is.EqualTo(flipped.ComputeStateHash()));
     }
 }
