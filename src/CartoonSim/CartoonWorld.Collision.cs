@@ -489,6 +489,16 @@ public sealed partial class CartoonWorld
             velocityOut = outcome == CollisionOutcome.Slide ? velocityOut : Vector3.Zero;
             outcome = CollisionOutcome.TakeOff;
         }
+        else if (outcome == CollisionOutcome.Rest && !PressedOnto(i, c.Surface, time))
+        {
+            // The collision's normal is the contact's at impact; the pose it ends in meets the collider elsewhere (a corner
+            // on a corner: the contact normal is wherever the two normal cones overlap). Gravity must press the body onto
+            // the collider where it touches it now, or nothing holds it: a rigid box that turned about a box's corner until
+            // its own corner sat beside the box's side rested there, held by the impact's normal 34 degrees from
+            // vertical, on a wall (soak world 2XuKlP2XjQ92). It falls from still.
+            velocityOut = Vector3.Zero;
+            outcome = CollisionOutcome.TakeOff;
+        }
 
         switch (outcome)
         {
@@ -752,6 +762,24 @@ public sealed partial class CartoonWorld
         // off the primary) has left it too: a body so lifted 0.26 m between a wall and a hull came to rest in the air.
         var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
         return ColliderDistance(i, pose, surface.Index, time, out _, out _) <= SupportReach;
+    }
+
+    /// <summary>
+    /// True when gravity presses body <paramref name="i"/> (its pose is at <paramref name="time"/>) onto the collider
+    /// behind <paramref name="surface"/> along the normal of their nearest features now (always for a frame, which has no
+    /// extent, or a body).
+    /// </summary>
+    private bool PressedOnto(int i, in Surface surface, double time)
+    {
+        if (surface.Kind != SurfaceKind.Collider || surface.IsBody)
+        {
+            return true;
+        }
+
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        ColliderDistance(i, pose, surface.Index, time, out _, out Vector3 normal);
+        // (A normal the distance query cannot give, touching at a point it cannot orient, leaves the collision's own.)
+        return normal.LengthSquared() < 0.5f || Vector3.Dot(_gravity, normal) < 0f;
     }
 
     /// <summary>How far colliding body <paramref name="i"/>'s centre has risen against gravity (of length <paramref name="g"/>) from impact to <paramref name="time"/> (m).</summary>
