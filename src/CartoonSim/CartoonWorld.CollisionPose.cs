@@ -206,11 +206,15 @@ public sealed partial class CartoonWorld
         // knife-edge tip stands for its collider only about that feature: a push along it can carry the body over the face
         // beside it (a low ramp's tip read as a wall across the floor, and a body squashing between it and a wall was
         // pushed 0.5 m into the wall). Such a plane does not bound the first push; the collider itself is then measured
-        // where that push leaves the body, and if it is in, its own plane there bounds a second push.
+        // where that push leaves the body, and if it is in, its own plane there bounds a second push. So does a face's
+        // plane the body meets its collider past the end of: a body squashed flat between a wall and a low wedge's
+        // upright face rose over the wedge's top, clear of it, and that face's plane, facing the wall's, held it midway
+        // between the two, 0.54 m into the wall (soak world 6YhO9_4uihQ1). Beside the face the plane still bounds the
+        // push (bounding none pushed a cylinder squashed at the floor beside a wedge 0.20 m into it: 4imIa5FCwLw1).
         bool anyFeature = false;
         for (int k = 0; k < count; k++)
         {
-            feature[k] = depths[k] <= 0f && !OnFace(pending[entry[k]].Surface, normals[k], time);
+            feature[k] = depths[k] <= 0f && (!OnFace(pending[entry[k]].Surface, normals[k], time) || PastFace(i, pending[entry[k]].Surface, time, pose, normals[k]));
             anyFeature |= feature[k];
         }
 
@@ -491,6 +495,28 @@ public sealed partial class CartoonWorld
         normal = n / length;
         penetration = -d;
         origin = point;
+    }
+
+    /// <summary>
+    /// True when colliding body <paramref name="i"/> at <paramref name="pose"/> meets box or hull
+    /// <paramref name="surface"/>, whose face's plane (unit <paramref name="normal"/>) was queued, elsewhere than on that
+    /// face: its closest point is past the face's end (over a low wedge's top, beside its upright face).
+    /// </summary>
+    private bool PastFace(int i, in Surface surface, double time, in TrajectoryPose pose, Vector3 normal)
+    {
+        if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface) || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
+        {
+            return false;
+        }
+
+        float d = ColliderDistance(i, pose, surface.Index, time, out _, out Vector3 n);
+        if (_deformation == DeformationMode.Planar)
+        {
+            n.Z = 0f;
+        }
+
+        float length = n.Length();
+        return float.IsFinite(d) && length > 0.5f && Vector3.Dot(n, normal) < 0.9999f * length;
     }
 
     /// <summary>True when unit <paramref name="normal"/> (world) is, to 1e-4, the outward normal of a face of box or hull <paramref name="c"/> as it is at <paramref name="time"/>.</summary>
