@@ -279,9 +279,24 @@ public sealed partial class CartoonWorld
                 break;
             }
 
+            double before = t;
             Advance(i, e.Time);
             t = e.Time;
-            if (e.Kind == BodyEventKind.Stall || budget-- <= 0)
+            if (e.Kind == BodyEventKind.Stall)
+            {
+                // A search that ran out of iterations proved the way clear up to its stall: the body resumes from there
+                // within the step, one event of its budget. Ending the step at every stall let a cylinder cartwheeling in
+                // a crease 1.5 mm beside a side wall (just outside the hand-off reach) make 0.46 s of a 8.6 s step and
+                // lag for ever (soak world arWkcKx1rHx2). A stall that proves no time clear still ends the step.
+                if (!(t > before) || budget-- <= 0)
+                {
+                    break;
+                }
+
+                continue;
+            }
+
+            if (budget-- <= 0)
             {
                 break;
             }
