@@ -40,33 +40,6 @@ public sealed class SteepApexLevelStartTests
         return Alignment.PrincipalAxis(q);
     }
 
-    /// <summary>The fastest (m/s) the box's extent moves about its centre over the first 1e-4 s, over 26 directions (the shape part of the pair contact's opening rate).</summary>
-    private static float FastestShapeRate(in FreeTrajectory f)
-    {
-        f.PoseAt(0.0, out TrajectoryPose p0);
-        f.PoseAt(H, out TrajectoryPose p1);
-        float fastest = 0f;
-        for (int x = -1; x <= 1; x++)
-        {
-            for (int y = -1; y <= 1; y++)
-            {
-                for (int z = -1; z <= 1; z++)
-                {
-                    if (x == 0 && y == 0 && z == 0)
-                    {
-                        continue;
-                    }
-
-                    Vector3 n = Vector3.Normalize(new Vector3(x, y, z));
-                    float moved = Vector3.Dot(ShapeSupport.SupportWorld(f.Shape, p1.Local, n) - ShapeSupport.SupportWorld(f.Shape, p0.Local, n), n);
-                    fastest = MathF.Max(fastest, MathF.Abs(moved) / (float)H);
-                }
-            }
-        }
-
-        return fastest;
-    }
-
     /// <summary>
     /// A full window's axis turns at MaxApexTurnRate (2 pi rad/s) at the apex: no point within the reach
     /// 0.2872 x 1.3 = 0.373 m moves faster than 2 pi x 0.373 = 2.35 m/s about the centre (the stretch changes by under
@@ -101,7 +74,7 @@ public sealed class SteepApexLevelStartTests
         // The ball pit's case 1 (docs/reliability.md): read over 1e-4 s, the 90 degree snap upright was 649 to 1,416 m/s.
         FreeTrajectory f = Flight(new Vector3(0.5f, 0f, 0f), Vector3.UnitX);
 
-        Assert.That(FastestShapeRate(f), Is.LessThan(ApexTurnBound));
+        Assert.That(ShapeRate.Fastest(f, H), Is.LessThan(ApexTurnBound));
     }
 
     [Test]
@@ -137,7 +110,7 @@ public sealed class SteepApexLevelStartTests
             from.Velocity = f.VelocityAt(tau);
             from.Orientation = q;
             from.ForwardSign = sign;
-            fastest = MathF.Max(fastest, FastestShapeRate(from));
+            fastest = MathF.Max(fastest, ShapeRate.Fastest(from, H));
         }
 
         Assert.That(fastest, Is.LessThan(f.MaxShapeSpeed));

@@ -32,33 +32,6 @@ public sealed class SteepApexStartTests
         Shape = ShapeDef.Box(new Vector3(0.25f, 0.1f, 0.1f)),
     };
 
-    /// <summary>The fastest (m/s) the shape's extent moves about the centre over the first 1e-4 s, over 26 directions (the shape part of the pair's opening rate).</summary>
-    private static float FastestShapeRate(in FreeTrajectory f)
-    {
-        f.PoseAt(0.0, out TrajectoryPose p0);
-        f.PoseAt(H, out TrajectoryPose p1);
-        float fastest = 0f;
-        for (int x = -1; x <= 1; x++)
-        {
-            for (int y = -1; y <= 1; y++)
-            {
-                for (int z = -1; z <= 1; z++)
-                {
-                    if (x == 0 && y == 0 && z == 0)
-                    {
-                        continue;
-                    }
-
-                    Vector3 n = Vector3.Normalize(new Vector3(x, y, z));
-                    float moved = Vector3.Dot(ShapeSupport.SupportWorld(f.Shape, p1.Local, n) - ShapeSupport.SupportWorld(f.Shape, p0.Local, n), n);
-                    fastest = MathF.Max(fastest, MathF.Abs(moved) / (float)H);
-                }
-            }
-        }
-
-        return fastest;
-    }
-
     /// <summary>
     /// The hand bound: the axis of a full-window steep path turns at MaxApexTurnRate (2 pi rad/s) at its apex, so no point
     /// within the reach 0.287 x 1.3 = 0.373 m moves faster than 2 pi x 0.373 = 2.35 m/s about the centre; the stretch
@@ -77,6 +50,6 @@ public sealed class SteepApexStartTests
         var q = new Quaternion(-0.52861935f, -0.5286193f, 0.46963984f, 0.4696399f);
         FreeTrajectory f = Flight(velocity, q, -1f);
 
-        Assert.That(FastestShapeRate(f), Is.LessThan(TurnBound));
+        Assert.That(ShapeRate.Fastest(f, H), Is.LessThan(TurnBound));
     }
 }
