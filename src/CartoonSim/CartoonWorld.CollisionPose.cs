@@ -173,22 +173,24 @@ public sealed partial class CartoonWorld
                 bool headOn = facing < 0f && 1f - facing * facing < 0.01f;
                 bool slot = facing < SlotFacing;
                 bool stale = !headOn && !OnFace(p.Surface, n2, time);
-                if (slot || stale)
-                {
-                    // A plane facing the primary (a slot) is served along the primary by a push of its depth over the sine
-                    // between them, and it stands for its collider only about the feature it was queued on: a face's plane
-                    // reaches past the face's end. Such a plane is measured against the collider itself
-                    // (RemeasurePendingContact). A hull body squashing on a box's corner grew five times as tall up through
-                    // the end of the box above, whose bottom face was queued: the push out of that face's plane ran 1.9 m
-                    // along the primary, where 0.19 m sideways cleared the box, and carried it 0.21 m into the floor (soak
-                    // world 8rSkpuhGvHB2). (Measuring every queued plane so let a ball in a thin-walled box, through a wall
-                    // near its edge, out through that wall's end: ClosedBox_KeepsBodyInside.)
-                    // Nor does a plane that is none of the collider's faces stand for it once the body has left it: queued
-                    // from inside a ramp's thin tip (the way out straight down, through the floor), it held a body that had
-                    // moved off the ramp 2.7 cm into the floor, sharing the overlap with the floor's plane it faced
-                    // (6YyS-mmpRkG2).
-                    RemeasurePendingContact(i, p.Surface, time, pose, slot, headOn || stale, ref n2, ref penetration, ref origins[count]);
-                }
+                // A plane facing the primary (a slot) is served along the primary by a push of its depth over the sine
+                // between them, and it stands for its collider only about the feature it was queued on: a face's plane
+                // reaches past the face's end. Such a plane is measured against the collider itself
+                // (RemeasurePendingContact). A hull body squashing on a box's corner grew five times as tall up through
+                // the end of the box above, whose bottom face was queued: the push out of that face's plane ran 1.9 m
+                // along the primary, where 0.19 m sideways cleared the box, and carried it 0.21 m into the floor (soak
+                // world 8rSkpuhGvHB2). (Taking the collider's way out for every penetrated plane let a ball in a thin-walled
+                // box, through a wall near its edge, out through that wall's end: ClosedBox_KeepsBodyInside.)
+                // Nor does a plane that is none of the collider's faces stand for it once the body has left it: queued
+                // from inside a ramp's thin tip (the way out straight down, through the floor), it held a body that had
+                // moved off the ramp 2.7 cm into the floor, sharing the overlap with the floor's plane it faced
+                // (6YyS-mmpRkG2); nor while the body is only a little way in: a corner's plane read 0.567 m deep where a
+                // ball squashing past the corner was 2.4 cm into the collider, and the squeezed push out of it and the
+                // floor's plane left the ball 0.25 m in the floor (6tGnv_bFba92). Any other penetrated plane stands while
+                // the body is in its collider, but not once the body is clear of it: a body squashing on the floor rose
+                // over the top of a low wedge's face, 1.0 cm clear of the wedge, still 7.7 cm inside the face's plane,
+                // and that plane, facing the wall's, held it 8 cm in the wall (9lCcwkoz3Qx1, 70 km out).
+                RemeasurePendingContact(i, p.Surface, time, pose, slot, stale, headOn || stale, ref n2, ref penetration, ref origins[count]);
             }
 
             any |= penetration > 0f;
@@ -451,18 +453,17 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// A pending contact is kept as the plane its box or hull presented when it was queued. Where the squash has carried
-    /// the body off that feature (a corner's plane, while the body now reaches over the face beside it; a face's plane,
-    /// while the body grows through the face's end) the plane no longer stands for the collider, and when it faces the
-    /// primary (<paramref name="slot"/>) the push out of it, along the primary, runs metres. The same holds for a plane
-    /// that is none of the collider's faces (a corner's, an edge's, or the way out of a tip the body was queued inside)
-    /// when the body penetrates it. Such a plane is replaced by the collider itself: its own normal and depth, through its
-    /// closest point, where the body is clear of the collider or (a slot) has a clearly shorter way out of it than the
-    /// plane's that does not lead back through its far side; with <paramref name="faceWayOut"/> (facing the primary
-    /// head-on, or a plane that is no face), so does any way out through one of its faces on the plane's side. A face the
-    /// body still meets keeps its exact plane.
+    /// A pending contact is kept as the plane its box or hull presented when it was queued, and the plane stands for the
+    /// collider only about the feature it was queued on. Measured here for every pending plane the body penetrates: where
+    /// the body is clear of the collider (the squash has carried it past a face's end, or off a corner), the collider
+    /// itself replaces the plane: its own normal and depth, through its closest point. Inside the collider the plane
+    /// stands, except where it faces the primary (<paramref name="slot"/>: the push out of it, along the primary, runs
+    /// metres) or is none of the collider's faces (<paramref name="stale"/>: a corner's, an edge's, or the way out of a tip
+    /// the body was queued inside): there a clearly shorter way out of the collider that does not lead back through its
+    /// far side replaces it; with <paramref name="faceWayOut"/> (facing the primary head-on, or a plane that is no face),
+    /// so does any way out through one of its faces on the plane's side. A face the body still meets keeps its exact plane.
     /// </summary>
-    private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, bool slot, bool faceWayOut, ref Vector3 normal, ref float penetration, ref Double3 origin)
+    private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, bool slot, bool stale, bool faceWayOut, ref Vector3 normal, ref float penetration, ref Double3 origin)
     {
         if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface) || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
         {
@@ -478,7 +479,8 @@ public sealed partial class CartoonWorld
         float length = n.Length();
         float cos = length > 0.5f ? Vector3.Dot(n / length, normal) : 1f;
         // The same face (kept exact): the plane stands. Inside the collider, a way out under 90 % of the plane's depth and
-        // not back through the far side replaces it (more than 120 degrees from the plane's normal: deep in a thin wall the
+        // not back through the far side replaces it (more than 120 degrees from the plane's normal for a slot, more than 90
+        // for a plane that is no face, whose normal may lie anywhere between the faces it stands for: deep in a thin wall the
         // shortest way out may lead through the far side, where the plane it was queued with is the way back). A way out
         // about as long as the plane's, along a normal a little off it, is the plane's own: taken, it carried a cylinder
         // squashing on a hull, with a box added onto it queued head-on, 1.06 m through the floor (soak world 4Fcc85smWAK1).
@@ -487,7 +489,7 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        if (d < 0f && !(slot && cos > -0.5f && -d < 0.9f * penetration) && !(faceWayOut && cos > 0f && IsFaceNormal(surface.Index, n / length, time)))
+        if (d < 0f && !(slot && cos > -0.5f && -d < 0.9f * penetration) && !(stale && cos > 0f && -d < 0.9f * penetration) && !(faceWayOut && cos > 0f && IsFaceNormal(surface.Index, n / length, time)))
         {
             return;
         }
