@@ -17,6 +17,8 @@ namespace CartoonSim.Tests.Reliability;
 /// it; the two facing planes shared the overlap and kept the centre midway, 0.54 m into the wall at t = 1.167 s. A clear
 /// face plane the body now meets past the face's end (the collider's closest point is not on that face) bounds the push
 /// as a corner's plane does: not the first push, and the collider itself, where that push leaves the body, the second.
+/// Soak world <c>9lCcwkoz3Qx1</c>, the same reach penetrated: a face plane the body is inside of while clear of its
+/// collider past the face's top is replaced by the collider's own plane.
 /// </summary>
 public class PastFaceEndTests
 {

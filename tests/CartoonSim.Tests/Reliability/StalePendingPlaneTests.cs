@@ -65,7 +65,7 @@ public class StalePendingPlaneTests
     }
 
     // Soak world 6tGnv_bFba92, cut down to its one failing body (planar, a closed 4 m box of box walls with two hull
-    // diamonds in the middle): a ball (r = 0.362 m, s_min 0.159, restitution 0.66) flying right at 2.5 m/s hits the lower
+    // diamonds in the middle): a ball (r = 0.362 m, s_min 0.159, restitution 0.66) flying right and up at 2.6 m/s hits the lower
     // diamond's lower-left face (n = (-0.821, -0.571)) at t = 1.124 s and squashes against it, 3.8 m wide along the face
     // at s = 0.189. At 1.146 s it touches the upper diamond's left corner, which stands 2.8 cm out of the face's plane,
     // queued with the corner's plane n = (-0.506, -0.863); at 1.164 s the floor. By 1.200 s the corner's plane read
