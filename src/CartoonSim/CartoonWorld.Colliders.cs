@@ -128,14 +128,19 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Removes a collider. Bodies colliding with it finish their running collision where it last was; pending contacts
-    /// with it are dropped; bodies resting on it fall. Safe between steps and while reading <see cref="Events"/>.
+    /// Removes a collider. Nothing rests, slides or lands on it from then on: a body resting or sliding on it goes on in
+    /// free space (falls) with the velocity it has; a body colliding with it finishes its running collision against
+    /// the plane where it was, moving on as it last moved, and then leaves in free space (never resting or sliding
+    /// there); a contact queued against it holds the body out of that plane until the collision ends and is then
+    /// dropped. Safe between steps and while reading <see cref="Events"/>.
     /// </summary>
     public void RemoveCollider(ColliderId collider)
     {
         ThrowIfStepping(nameof(RemoveCollider));
         int index = ResolveCollider(collider, nameof(collider));
-        // Surfaces attached to it keep the motion it had, frozen where it is now.
+        // Contacts that play on against it go on in the frame it had when removed, at its velocity then (model.md,
+        // "Decision (removed collider)"), from each body's own clock (a lagging body's state is behind the world's).
+        // Dropped at once, a queued plane that was pushing the body let it jump back 1 cm in a millisecond.
         for (int i = 0; i < _bodyHighWater; i++)
         {
             if (!_bodySlots[i].Alive)
@@ -143,19 +148,23 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
+            double clock = ClockOf(i);
             if (_body[i].Mode == BodyMode.Collision && IsColliderSurface(_collision[i].Surface, index))
             {
-                Freeze(ref _collision[i].Surface, _time);
+                Freeze(ref _collision[i].Surface, clock);
             }
 
             if (_pending[i].Count > 0)
             {
-                DropPendingCollider(i, index);
+                FreezePendingCollider(i, index, clock);
             }
 
-            if (IsColliderSurface(_lift[i].Surface, index))
+            if (_lift[i].Active && IsColliderSurface(_lift[i].Surface, index))
             {
+                // Nothing is left to hold the body out of: it flies on from where the lift holds it now (its stored,
+                // lifted centre), not from the unlifted path below it.
                 _lift[i].Active = false;
+                RebaseFree(i, clock);
             }
         }
 

@@ -482,7 +482,17 @@ public sealed partial class CartoonWorld
 
         Vector3 offset = (CenterOf(i) - frame.Origin).ToVector3();
         Vector3 carried = frame.PointVelocity(offset);
-        if (outcome != CollisionOutcome.TakeOff && !TouchesSurface(i, c.Surface, time))
+        bool removed = IsRemovedCollider(c.Surface);
+        if (outcome != CollisionOutcome.TakeOff && removed)
+        {
+            // The collider was removed while the collision ran (model.md, "Decision (removed collider)"): the collision
+            // played on against its plane, but nothing is there to rest or slide on. The body leaves in free space
+            // with the velocity the collision planned (a slide's along the plane, a rest's none) and falls; resting on
+            // the frozen plane it hung in mid-air (soak world 4cZH5iuGZiP2).
+            velocityOut = outcome == CollisionOutcome.Slide ? velocityOut : Vector3.Zero;
+            outcome = CollisionOutcome.TakeOff;
+        }
+        else if (outcome != CollisionOutcome.TakeOff && !TouchesSurface(i, c.Surface, time))
         {
             // The collision played against the contact plane; pushed along it (out of a pending surface) the body can
             // have left the collider's face: nothing holds it there, so it falls.
@@ -522,10 +532,11 @@ public sealed partial class CartoonWorld
         while (_pending[i].Count > 0)
         {
             PendingContact next = _pending[i].RemoveFirst();
-            if (!SurfaceAlive(next.Surface) || next.Surface.IsBody)
+            if (!SurfaceAlive(next.Surface) || next.Surface.IsBody || IsRemovedCollider(next.Surface))
             {
                 // A queued body is not a plane to bounce off: it moves on its own, and if the two still close, their time
-                // of impact finds the contact (and the momentum is exchanged there).
+                // of impact finds the contact (and the momentum is exchanged there). A removed collider's plane held the
+                // body out only while the collision ran.
                 continue;
             }
 
@@ -576,7 +587,8 @@ public sealed partial class CartoonWorld
         // Held out of the plane it left while its free-space turn and stretch could dig it in. A turning surface has no
         // one plane to hold it out of (a flipper): there the time of impact alone keeps it out.
         // Nor is a body left held off another body: the other moves on its own, and the pair's time of impact keeps them apart.
-        if (takeOff.IsBody || (takeOff.Kind == SurfaceKind.Collider && _colliders[takeOff.Index].AngularVelocity != Vector3.Zero))
+        // Nor off a removed collider: nothing is there to dig into, and the lift's end would land it on the plane again.
+        if (takeOff.IsBody || removed || (takeOff.Kind == SurfaceKind.Collider && _colliders[takeOff.Index].AngularVelocity != Vector3.Zero))
         {
             return;
         }

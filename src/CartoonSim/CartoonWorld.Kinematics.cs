@@ -248,7 +248,11 @@ public sealed partial class CartoonWorld
 
     private bool IsColliderSurface(in Surface s, int collider) => s.Kind == SurfaceKind.Collider && !s.IsBody && s.Index == collider;
 
-    /// <summary>Turns a collider surface into a fixed frame where the collider is at <paramref name="time"/> (the collider is being removed).</summary>
+    /// <summary>
+    /// Turns a collider surface into the frame of a removed collider at <paramref name="time"/>: anchored where the
+    /// collider's material point is then, turned as it is then, and moving on at that point's velocity without turning,
+    /// so a contact it carries goes on without a jump in position or velocity (model.md, "Decision (removed collider)").
+    /// </summary>
     private void Freeze(ref Surface s, double time)
     {
         SurfaceFrame f = SurfaceFrameAt(s, time);
@@ -258,11 +262,18 @@ public sealed partial class CartoonWorld
             Index = -1,
             Anchor = f.Origin,
             ReferenceTime = time,
-            FrameVelocity = Vector3.Zero,
+            FrameVelocity = f.PointVelocity(Vector3.Zero),
             FrameRotation = f.Rotation,
             ColliderOrientation = Quaternion.Identity,
         };
     }
+
+    /// <summary>
+    /// True when <paramref name="s"/> is the frame of a removed collider (<see cref="Freeze"/>): a collision or a pending
+    /// contact plays on against it until the collision ends, but nothing rests, slides, is lifted off or collides on it.
+    /// (Every other frame surface is a body's contact frame.)
+    /// </summary>
+    private static bool IsRemovedCollider(in Surface s) => s.Kind == SurfaceKind.Frame && !s.IsBody;
 
     /// <summary>True when the surface still exists (a collider surface whose collider was removed and its slot reused does not).</summary>
     private bool SurfaceAlive(in Surface s) => s.Kind switch

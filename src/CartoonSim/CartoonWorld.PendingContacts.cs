@@ -214,19 +214,23 @@ public sealed partial class CartoonWorld
         }
     }
 
-    /// <summary>Drops body <paramref name="i"/>'s pending contacts with collider slot <paramref name="collider"/> (it is being removed).</summary>
-    private void DropPendingCollider(int i, int collider)
+    /// <summary>
+    /// Turns body <paramref name="i"/>'s pending contacts with collider slot <paramref name="collider"/> (it is being
+    /// removed) into planes in the frame it had at <paramref name="time"/>: they keep holding the body out until its
+    /// collision ends, and are then dropped, never served (<see cref="IsRemovedCollider"/>).
+    /// </summary>
+    private void FreezePendingCollider(int i, int collider, double time)
     {
         ref PendingContacts pending = ref _pending[i];
-        var kept = default(PendingContacts);
         for (int k = 0; k < pending.Count; k++)
         {
-            if (!IsColliderSurface(pending[k].Surface, collider))
+            if (IsColliderSurface(pending[k].Surface, collider))
             {
-                kept.TryAdd(pending[k]);
+                PendingContact p = pending[k];
+                Freeze(ref p.Surface, time);
+                p.Collider = default;
+                pending.Set(k, p);
             }
         }
-
-        pending = kept;
     }
 }

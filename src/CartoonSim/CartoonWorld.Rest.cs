@@ -207,6 +207,13 @@ public sealed partial class CartoonWorld
             ref readonly ColliderState support = ref _colliders[_rest[i].Support.Index];
             velocity = support.PreviousLinearVelocity;
         }
+        else if (_rest[i].Support.Kind == SurfaceKind.Collider)
+        {
+            // A removed support (model.md, "Decision (removed collider)"): the body falls with the velocity it was last
+            // carried at (none on a static collider), as a slide on it does. Dropped from still, a body carried up by a
+            // platform stopped dead in mid-air when the platform was removed.
+            velocity = VelocityOf(i);
+        }
 
         b.Mode = BodyMode.FreeSpace;
         SetVelocityState(i, velocity);
