@@ -10,7 +10,8 @@ namespace CartoonSim.Tests.Reliability;
 /// A removed collider supports nothing (model.md, "Decision (removed collider)"): a body resting or sliding on it goes
 /// on in free space with the velocity it has; a body colliding with it finishes its collision against the plane where it
 /// was, moving on as it last moved, and then leaves in free space; a plane queued against it holds the body out until
-/// that collision ends and is never served. The pose goes on without a jump.
+/// that collision ends and is never served; a take-off lift off it ends where it holds the body. The pose goes on
+/// without a jump.
 /// </summary>
 public class RemovedColliderSupportTests
 {
@@ -307,6 +308,51 @@ public class RemovedColliderSupportTests
         }
 
         Assert.That(floorImpacts, Is.GreaterThan(0), "the ball bounces on the floor again");
+    }
+
+    // A clay ball (Figure 1 style, restitution 0) thrown up to meet a ceiling at 0.3 m/s leaves it at the bounce floor
+    // (1 mm/s); falling faster, it stretches along its fall, its top growing up into the ceiling, and the take-off lift
+    // holds it out of the ceiling's plane (touching it) for tens of milliseconds. The ceiling removed 40 ms after the
+    // take-off, the lift has nothing to hold it off: the ball flies on from where the lift holds it, moving in the next
+    // millisecond along its ballistic path from there. (The lift switched off alone, it dropped back onto its unlifted
+    // path, 0.65 mm lower at once.)
+    [Test]
+    public void LiftedBall_FliesOnFromWhereItIsHeld_WhenTheCeilingItLeftIsRemoved()
+    {
+        var scene = new Scene(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f) });
+        ColliderId ceiling = scene.Add(ColliderDef.HalfSpace(-Vector3.UnitY, new Vector3(0f, 2f, 0f)));
+        BodyId body = scene.Body(new BodyDef
+        {
+            Shape = ShapeDef.Sphere(0.25f),
+            Position = Vector3.Zero,
+            Velocity = new Vector3(0f, MathF.Sqrt(0.3f * 0.3f + 2f * 9.81f * 1.75f), 0f),
+            Style = CartoonStyle.Figure1.WithRestitution(0f),
+        });
+        int tookOffAt = -1;
+        for (int k = 0; k < 4000; k++)
+        {
+            scene.World.Step(1e-3f);
+            if (tookOffAt < 0 && scene.Count(body, CartoonEventKind.TakeOff) > 0)
+            {
+                tookOffAt = k;
+            }
+
+            if (tookOffAt >= 0 && k >= tookOffAt + 40)
+            {
+                break;
+            }
+        }
+
+        Assert.That(tookOffAt >= 0 && scene.World.IsLifted(body) && scene.Gap(body, 0) < 1e-4, Is.True, "setup: the lift holds the ball against the ceiling's plane");
+        BodyMotion before = scene.World.GetMotion(body);
+        scene.World.RemoveCollider(ceiling);
+        Assert.That(scene.World.IsLifted(body), Is.False, "still lifted off the removed ceiling");
+        scene.World.Step(1e-3f);
+        // Ballistic from where it was held: v t + g t^2 / 2 (0.40 mm down).
+        Vector3 moved = scene.World.GetMotion(body).Center - before.Center;
+        Vector3 ballistic = before.Velocity * 1e-3f + new Vector3(0f, -0.5f * 9.81f * 1e-6f, 0f);
+        TestContext.Out.WriteLine($"speed {before.Velocity.Length()} m/s, moved {moved} m in 1 ms (ballistic {ballistic})");
+        Assert.That((moved - ballistic).Length(), Is.LessThan(1e-6f), "jumped in the millisecond after the removal");
     }
 
     private static void StepIntoCollision(CartoonWorld world, BodyId ball, float dt)
