@@ -587,8 +587,9 @@ public sealed partial class CartoonWorld
         // Held out of the plane it left while its free-space turn and stretch could dig it in. A turning surface has no
         // one plane to hold it out of (a flipper): there the time of impact alone keeps it out.
         // Nor is a body left held off another body: the other moves on its own, and the pair's time of impact keeps them apart.
-        // Nor off a removed collider: nothing is there to dig into, and the lift's end would land it on the plane again.
-        if (takeOff.IsBody || removed || (takeOff.Kind == SurfaceKind.Collider && _colliders[takeOff.Index].AngularVelocity != Vector3.Zero))
+        // Off a removed collider's plane the lift runs as at any take-off (the take-off plays as the collider would have
+        // shaped it; Breakout's balls leave every broken block so), but its end never lands the body on that plane again.
+        if (takeOff.IsBody || (takeOff.Kind == SurfaceKind.Collider && _colliders[takeOff.Index].AngularVelocity != Vector3.Zero))
         {
             return;
         }

@@ -328,8 +328,9 @@ public sealed partial class CartoonWorld
         // Still touching, and coming back onto the plane (gravity presses it there, or it moves into it): a contact.
         Vector3 relative = VelocityOf(i) - f.PointVelocity(Vector3.Zero);
         bool returning = Vector3.Dot(_gravity, n) < 0f || Vector3.Dot(relative, n) < 0f;
-        if (height > 2f * ContactTolerance || !returning || !SurfaceAlive(lift.Surface))
+        if (height > 2f * ContactTolerance || !returning || !SurfaceAlive(lift.Surface) || IsRemovedCollider(lift.Surface))
         {
+            // (Nothing is there to land on where a removed collider was: model.md, "Decision (removed collider)".)
             return;
         }
 

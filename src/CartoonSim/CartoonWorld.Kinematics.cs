@@ -270,7 +270,8 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// True when <paramref name="s"/> is the frame of a removed collider (<see cref="Freeze"/>): a collision or a pending
-    /// contact plays on against it until the collision ends, but nothing rests, slides, is lifted off or collides on it.
+    /// contact plays on against it until the collision ends, but nothing rests, slides or lands on it (a take-off lift off it
+    /// runs, but its end begins no collision there).
     /// (Every other frame surface is a body's contact frame.)
     /// </summary>
     private static bool IsRemovedCollider(in Surface s) => s.Kind == SurfaceKind.Frame && !s.IsBody;
