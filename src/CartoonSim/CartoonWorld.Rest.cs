@@ -210,8 +210,8 @@ public sealed partial class CartoonWorld
         else if (_rest[i].Support.Kind == SurfaceKind.Collider)
         {
             // A removed support (model.md, "Decision (removed collider)"): the body falls with the velocity it was last
-            // carried at (none on a static collider), as a slide on it does. Dropped from still, a body carried up by a
-            // platform stopped dead in mid-air when the platform was removed.
+            // carried at (none on a static collider), as a slide on it does. Dropped from still, a ball carried sideways at
+            // 1 m/s stopped dead when its platform was removed, and fell straight down.
             velocity = VelocityOf(i);
         }
 

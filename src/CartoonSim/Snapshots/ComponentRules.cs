@@ -52,8 +52,7 @@ internal struct Sliding : IComponentRule<SlideState>
 }
 
 /// <summary>
-/// A take-off lift is state only while it is active: every reader checks <see cref="LiftState.Active"/> first, except
-/// RemoveCollider, which reads an inactive lift's surface only to clear the flag it already has clear.
+/// A take-off lift is state only while it is active: every reader checks <see cref="LiftState.Active"/> first.
 /// </summary>
 internal struct Lifted : IComponentRule<LiftState>
 {
