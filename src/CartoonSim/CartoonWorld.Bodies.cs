@@ -61,6 +61,7 @@ public sealed partial class CartoonWorld
         _pending[index].Clear();
         _rest[index] = default;
         _lift[index] = default;
+        _relax[index] = default;
         _maxStretch[index] = def.Style.MaxStretch;
         _stretchRate[index] = def.Style.StretchRate;
         SetCenter(index, new Double3(def.Position));
@@ -275,6 +276,7 @@ public sealed partial class CartoonWorld
         b.Mode = BodyMode.FreeSpace;
         b.Flags = (b.Flags & ~BodyFlags.Lagging) | BodyFlags.Depenetrate;
         _lift[i].Active = false;
+        _relax[i].Active = false;
         SetVelocityState(i, velocity);
         RebaseFree(i, _time);
         _stretch[i] = Stretch.FreeSpace(velocity.Length(), b.Style);

@@ -555,6 +555,7 @@ public sealed partial class CartoonWorld
         b.Mode = BodyMode.Collision;
         b.Flags &= ~BodyFlags.HoldAxis;
         _lift[i].Active = false;
+        _relax[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;
     }
 

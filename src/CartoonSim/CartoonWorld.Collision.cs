@@ -169,6 +169,7 @@ public sealed partial class CartoonWorld
             b.Mode = BodyMode.Collision;
             b.Flags &= ~BodyFlags.HoldAxis;
             _lift[i].Active = false;
+            _relax[i].Active = false;
             EnterSlide(lane, i, time, surface, frame.Unrotate(n), frame.Unrotate(velocityOut), collider);
             return;
         }
@@ -280,6 +281,7 @@ public sealed partial class CartoonWorld
         b.Mode = BodyMode.Collision;
         b.Flags &= ~BodyFlags.HoldAxis;
         _lift[i].Active = false;
+        _relax[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;
         SetVelocityState(i, frame.Rotate(_collision[i].Interpolation.VelocityOut) + surfaceVelocity);
         lane.Push(impactEvent);

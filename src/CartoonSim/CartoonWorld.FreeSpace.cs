@@ -76,6 +76,16 @@ public sealed partial class CartoonWorld
     private void AdvanceFree(int i, double time)
     {
         AdvanceFreeScalar(i, time);
+        if (_relax[i].Active)
+        {
+            // A freed squash relaxes toward the free stretch; once it has, its pose is the held-axis free pose.
+            _stretch[i] = _relax[i].StretchAt(time, _stretch[i]);
+            if (time >= _relax[i].End)
+            {
+                _relax[i].Active = false;
+            }
+        }
+
         if (_lift[i].Active)
         {
             float lift = LiftHeight(i, time);
@@ -138,6 +148,15 @@ public sealed partial class CartoonWorld
             Shape = _shape[i],
             FixedOrientation = (b.Flags & BodyFlags.HoldAxis) != 0,
         };
+        if (_relax[i].Active)
+        {
+            ref readonly RelaxState relax = ref _relax[i];
+            trajectory.Relax = true;
+            trajectory.RelaxFrom = relax.From;
+            trajectory.RelaxElapsed = time - relax.Start;
+            trajectory.RelaxDuration = relax.Duration;
+        }
+
         if (_lift[i].Active)
         {
             // The lift is measured from the unlifted ballistic centre: start from it.
@@ -189,6 +208,13 @@ public sealed partial class CartoonWorld
             ref readonly Surface ls = ref _lift[i].Surface;
             liftCollider = ls.Kind == SurfaceKind.Collider && !ls.IsBody ? ls.Index : -1;
             double liftEnd = LiftEndTime(trajectory);
+            if (trajectory.Relax)
+            {
+                // A relaxing squash is held out of the surface it squashed on until it has relaxed, whatever its
+                // velocity: its stretch, not its flight, would carry it in.
+                liftEnd = Math.Max(liftEnd, trajectory.RelaxDuration - trajectory.RelaxElapsed);
+            }
+
             if (liftEnd <= horizon)
             {
                 e.Kind = BodyEventKind.LiftEnd;

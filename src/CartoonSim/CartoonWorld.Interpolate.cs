@@ -74,6 +74,11 @@ public sealed partial class CartoonWorld
                 Alignment.AlignAlongPath(ref q, ref sign, VelocityOf(i), v, -_gravity);
                 Double3 center = new Double3(_ox[i], _oy[i], _oz[i]) + (v0 + 0.5f * t * _gravity) * t;
                 float s = Stretch.FreeSpace(v.Length(), b.Style);
+                if (_relax[i].Active)
+                {
+                    s = _relax[i].StretchAt(time, s);
+                }
+
                 if (_lift[i].Active)
                 {
                     // Held out of the take-off plane, as the step evaluated it.

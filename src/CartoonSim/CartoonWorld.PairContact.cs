@@ -490,7 +490,7 @@ public sealed partial class CartoonWorld
     /// Body <paramref name="i"/>, just taken out of its collision at <paramref name="time"/> (its free state is there), is
     /// held out of the plane of the collider it was squashing against by the take-off lift, and lifted out of it now.
     /// </summary>
-    private void HoldOffLeftCollider(int i, double time)
+    private void HoldOffLeftCollider(int i, double time, bool relaxing = false)
     {
         ref readonly CollisionState c = ref _collision[i];
         if (c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface) || _colliders[c.Surface.Index].AngularVelocity != Vector3.Zero)
@@ -501,7 +501,7 @@ public sealed partial class CartoonWorld
 
         SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
         Vector3 normal = frame.Rotate(c.Normal);
-        if (HoldsUp(normal))
+        if (HoldsUp(normal) && !relaxing)
         {
             // Off a support the lift raised a body freed under a stack into the body above it, which hit it again at
             // once, again and again (never settling): the stacking rules own a push onto a support.
@@ -596,6 +596,12 @@ public sealed partial class CartoonWorld
     /// <summary>Sine of the angle between a push apart and a collider's plane below which <see cref="ClearPush"/> leaves the push whole (about 17 degrees).</summary>
     private const float GrazingPush = 0.3f;
 
+    /// <summary>The shortest relax of a freed squash (s): its shape's rate, and so its motion bound, stays finite.</summary>
+    private const float MinRelaxSeconds = 1f / 240f;
+
+    /// <summary>The longest relax of a freed squash (s): a collision planned to settle can have seconds left.</summary>
+    private const float MaxRelaxSeconds = 1f / 20f;
+
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;
 
@@ -610,18 +616,30 @@ public sealed partial class CartoonWorld
         switch (b.Mode)
         {
             case BodyMode.Collision:
+            {
+                // Cut short, the squash leaves with its shape (docs/model.md, "Decision (freed squash)"): its axis held
+                // where the squash had it and its stretch relaxing to the free stretch of its speed, so neither the
+                // centre nor the shape jumps. Turned onto its velocity and stretched along it at once, a ball squashing
+                // on the floor at s = 0.72 stood at s = 1.11 about the same centre, 4.6 cm into the floor; it hit the
+                // floor, slid, was freed again, and so on at one instant until its event budget ran out.
+                ref readonly CollisionState c = ref _collision[i];
+                float remaining = (float)(c.EndTime - time);
                 b.Mode = BodyMode.FreeSpace;
                 _pending[i].Clear();
                 _lift[i].Active = false;
-                _stretch[i] = Stretch.FreeSpace(VelocityOf(i).Length(), b.Style);
-                AlignForStart(lane, i, time, partner);
-                b.Flags |= BodyFlags.Depenetrate;
+                ref RelaxState relax = ref _relax[i];
+                relax.Active = true;
+                relax.Start = time;
+                relax.From = _stretch[i];
+                relax.Duration = Math.Clamp(float.IsFinite(remaining) ? remaining : MaxRelaxSeconds, MinRelaxSeconds, MaxRelaxSeconds);
+                b.Flags |= BodyFlags.Depenetrate | BodyFlags.HoldAxis;
                 RebaseFree(i, time);
                 lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), default, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
-                // Cut short, the squash jumps to the free pose (stretched along the velocity) beside the collider it was
-                // squashing against: held out of that collider's plane as a take-off is.
-                HoldOffLeftCollider(i, time);
+                // Held out of the plane of the collider it was squashing against while it relaxes (its stretch along the
+                // held axis grows back), a support too: the lift is zero now and grows only as the shape does.
+                HoldOffLeftCollider(i, time, relaxing: true);
                 return;
+            }
             case BodyMode.Rest:
                 WakeFromRest(lane, i, time, default);
                 break;

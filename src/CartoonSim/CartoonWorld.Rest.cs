@@ -35,6 +35,7 @@ public sealed partial class CartoonWorld
         b.Flags &= ~BodyFlags.HoldAxis;
         _pending[i].Clear();
         _lift[i].Active = false;
+        _relax[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;
         Vector3 carried = frame.PointVelocity(offset);
         SetVelocityState(i, carried);

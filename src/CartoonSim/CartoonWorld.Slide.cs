@@ -42,6 +42,7 @@ public sealed partial class CartoonWorld
         b.Flags &= ~BodyFlags.HoldAxis;
         _pending[i].Clear();
         _lift[i].Active = false;
+        _relax[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;
         lane.Push(new CartoonEvent(CartoonEventKind.SlideStarted, Handle(i), collider, time, CenterOf(i).ToVector3(), frame.Rotate(normal), velocity.Length()));
         if (!StartSlideSegment(lane, i, time))

@@ -76,6 +76,7 @@ public sealed partial class CartoonWorld
         s.Components<PendingContacts, Queued>(ref _pending, bodies, SnapshotGroup.Bodies);
         s.Components<RestState, AtRest>(ref _rest, bodies, SnapshotGroup.Bodies);
         s.Components<LiftState, Lifted>(ref _lift, bodies, SnapshotGroup.Bodies);
+        s.Components<RelaxState, Relaxing>(ref _relax, bodies, SnapshotGroup.Bodies);
         s.Components<SlideState, Sliding>(ref _slide, bodies, SnapshotGroup.Bodies);
         s.Array(ref _previous, n, SnapshotGroup.Bodies);
         // Driven components, stored for driven bodies only; the host's state and the shape rotations are arrays of their own.

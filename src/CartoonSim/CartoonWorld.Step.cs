@@ -441,7 +441,12 @@ public sealed partial class CartoonWorld
 
                 return;
             case BodyEventKind.AxisTurn:
-                AlignForStart(lane, i, e.Time);
+                if (!(_relax[i].Active && e.Time < _relax[i].End))
+                {
+                    // (A relaxing squash keeps its axis: turned, its squashed shape would swing about its centre.)
+                    AlignForStart(lane, i, e.Time);
+                }
+
                 return;
             case BodyEventKind.SlideStop:
             case BodyEventKind.SlideSegment:
@@ -463,9 +468,10 @@ public sealed partial class CartoonWorld
     /// </summary>
     private double Clearance(StepLane lane, int i, double time)
     {
-        if ((_body[i].Flags & BodyFlags.HoldAxis) != 0)
+        if ((_body[i].Flags & BodyFlags.HoldAxis) != 0 || _relax[i].Active)
         {
-            // A held axis is beside a collider and retries its turn on the grid: never handed to the free pass.
+            // A held axis is beside a collider and retries its turn on the grid: never handed to the free pass (nor a
+            // relaxing squash, whose stretch the free pass does not evaluate).
             return double.NegativeInfinity;
         }
 

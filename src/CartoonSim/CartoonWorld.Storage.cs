@@ -47,6 +47,7 @@ public sealed partial class CartoonWorld
     private PendingContacts[] _pending = null!;
     private RestState[] _rest = null!;
     private LiftState[] _lift = null!;
+    private RelaxState[] _relax = null!;
     private SlideState[] _slide = null!;
     private PoseSample[] _previous = null!;
 
@@ -63,6 +64,7 @@ public sealed partial class CartoonWorld
         _pending = new PendingContacts[capacity];
         _rest = new RestState[capacity];
         _lift = new LiftState[capacity];
+        _relax = new RelaxState[capacity];
         _slide = new SlideState[capacity];
         _previous = new PoseSample[capacity];
         _ox = new double[capacity];
@@ -98,6 +100,7 @@ public sealed partial class CartoonWorld
         Array.Resize(ref _pending, capacity);
         Array.Resize(ref _rest, capacity);
         Array.Resize(ref _lift, capacity);
+        Array.Resize(ref _relax, capacity);
         Array.Resize(ref _slide, capacity);
         Array.Resize(ref _previous, capacity);
         Array.Resize(ref _ox, capacity);

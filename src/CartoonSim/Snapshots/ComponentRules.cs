@@ -69,6 +69,23 @@ internal struct Lifted : IComponentRule<LiftState>
 }
 
 /// <summary>
+/// A freed squash's relax is state only while it is active: every reader checks <see cref="RelaxState.Active"/> first,
+/// and a relax is only ever active on a free body.
+/// </summary>
+internal struct Relaxing : IComponentRule<RelaxState>
+{
+    public static bool Holds(in BodyState body, ReadOnlySpan<RelaxState> components, int index) => components[index].Active;
+
+    public static int Mode => -1;
+
+    public static bool ReadsComponent => true;
+
+    public static bool Releases => true;
+
+    public static void Release(ref RelaxState component) => component.Active = false;
+}
+
+/// <summary>
 /// Pending contacts are state only when some are queued (only the first <see cref="PendingContacts.Count"/> are read;
 /// the entries past it are zero, so a queue stored and hashed carries no served contact a restored world would lack).
 /// A count past the capacity holds nothing, so a restore rejects it.

@@ -34,6 +34,15 @@ internal struct FreeTrajectory : IBodyTrajectory
     public Vector3 LiftNormal;
 
     /// <summary>
+    /// A freed squash's relax (<see cref="RelaxState"/>): the stretch goes from <see cref="RelaxFrom"/> to the free
+    /// stretch of the speed, <see cref="RelaxElapsed"/> seconds into its <see cref="RelaxDuration"/> at tau 0.
+    /// </summary>
+    public bool Relax;
+    public float RelaxFrom;
+    public double RelaxElapsed;
+    public float RelaxDuration;
+
+    /// <summary>
     /// <see cref="ShapeChange"/> over [0, horizon], kept once computed (<see cref="KeepBound"/>): the
     /// reach cull and every search's first advancement step ask for that interval, and its turn bound (an arc cosine or
     /// an arc tangent) is the dearest part of a motion bound. The same value the computation gives.
@@ -51,7 +60,10 @@ internal struct FreeTrajectory : IBodyTrajectory
         _hasBound = true;
     }
 
-    public readonly float Reach => BoundingRadius * MathF.Max(1f, MaxStretch);
+    public readonly float Reach => BoundingRadius * MathF.Max(MathF.Max(1f, MaxStretch), Relax ? Stretch.MaxLateral(MathF.Min(RelaxFrom, 1f), Deformation) : 1f);
+
+    /// <summary>The stretch at local time tau for the free-space stretch <paramref name="free"/> there (the relax applied).</summary>
+    private readonly float StretchAt(double tau, float free) => Relax ? RelaxState.Blend(RelaxFrom, free, RelaxState.Weight(RelaxElapsed + tau, RelaxDuration)) : free;
 
     /// <summary>
     /// True when the axis may be held somewhere in [0, <paramref name="horizon"/>] on a steep path (a superset, checked
@@ -125,7 +137,7 @@ internal struct FreeTrajectory : IBodyTrajectory
     public readonly void PoseAt(double tau, out TrajectoryPose pose)
     {
         Vector3 v = VelocityAt(tau);
-        float s = Stretch.FreeSpace(v.Length(), MaxStretch, StretchRate);
+        float s = StretchAt(tau, Stretch.FreeSpace(v.Length(), MaxStretch, StretchRate));
         Quaternion q = Orientation;
         float sign = ForwardSign;
         if (!FixedOrientation)
@@ -161,7 +173,7 @@ internal struct FreeTrajectory : IBodyTrajectory
     public readonly void DeformationAt(double tau, out Quaternion q, out float sign, out float stretch)
     {
         Vector3 v = VelocityAt(tau);
-        stretch = Stretch.FreeSpace(v.Length(), MaxStretch, StretchRate);
+        stretch = StretchAt(tau, Stretch.FreeSpace(v.Length(), MaxStretch, StretchRate));
         q = Orientation;
         sign = ForwardSign;
         if (!FixedOrientation)
@@ -199,6 +211,19 @@ internal struct FreeTrajectory : IBodyTrajectory
         {
             float turn = FixedOrientation ? 0f : Alignment.MaxFreeTurnRate * MathF.Max(1f, MaxStretch);
             float stretch = StretchRate * MathF.Abs(MaxStretch - 1f) * Gravity.Length();
+            if (Relax)
+            {
+                // s = from + w (f - from): |ds/dt| <= |dw/dt| |f - from| + |df/dt|, with |dw/dt| <= 1.5 / duration and f
+                // within [1, s_max]. Below 1 the lateral scale changes faster than s does (d(1/sqrt s) = -ds / (2 s^1.5),
+                // d(1/s) = -ds / s^2), and it is then the largest scale a turn moves points by.
+                float low = MathF.Min(RelaxFrom, 1f);
+                float lateral = Deformation == DeformationMode.Volume ? 0.5f / (low * MathF.Sqrt(low)) : 1f / (low * low);
+                float gap = MathF.Max(MathF.Abs(MathF.Max(MaxStretch, 1f) - RelaxFrom), MathF.Abs(1f - RelaxFrom));
+                float largest = MathF.Max(MathF.Max(1f, MaxStretch), Stretch.MaxLateral(low, Deformation));
+                turn = FixedOrientation ? 0f : Alignment.MaxFreeTurnRate * largest;
+                stretch = MathF.Max(1f, lateral) * (1.5f / RelaxDuration * gap + stretch);
+            }
+
             return BoundingRadius * (turn + stretch);
         }
     }
@@ -259,6 +284,22 @@ internal struct FreeTrajectory : IBodyTrajectory
         float minSpeed = VelocityAt(tMin).Length();
         float sHigh = Stretch.FreeSpace(maxSpeed, MaxStretch, StretchRate);
         float sLow = Stretch.FreeSpace(minSpeed, MaxStretch, StretchRate);
+        if (Relax)
+        {
+            // s = from + w (f - from) is bilinear in the relax's weight w (rising over [w0, w1]) and the free stretch f
+            // (within [sLow, sHigh]): its range over the interval lies between the four corners. The axis scale moves
+            // points by at most its range, the lateral scale (largest below s = 1) by its own.
+            float w0 = RelaxState.Weight(RelaxElapsed + t0, RelaxDuration);
+            float w1 = RelaxState.Weight(RelaxElapsed + t1, RelaxDuration);
+            float a = RelaxState.Blend(RelaxFrom, sLow, w0), b = RelaxState.Blend(RelaxFrom, sHigh, w0);
+            float c = RelaxState.Blend(RelaxFrom, sLow, w1), d = RelaxState.Blend(RelaxFrom, sHigh, w1);
+            float hi = MathF.Max(MathF.Max(a, b), MathF.Max(c, d));
+            float lo = MathF.Min(MathF.Min(a, b), MathF.Min(c, d));
+            float latHi = Stretch.MaxLateral(lo, Deformation), latLo = Stretch.MaxLateral(hi, Deformation);
+            float largest = MathF.Max(MathF.Max(hi, 1f), latHi);
+            return (BoundingRadius * (largest * TurnAngle(t0, t1, v0, v1) + MathF.Max(hi - lo, latHi - latLo))) * 1.0001f + 1e-7f;
+        }
+
         // In free space s >= 1, so no lateral scale exceeds 1 and the largest scale is sHigh; the lateral scale changes
         // by at most as much as s does (|d(1/s)| <= |ds| for s >= 1).
         return BoundingRadius * (sHigh * TurnAngle(t0, t1, v0, v1) + (sHigh - sLow));

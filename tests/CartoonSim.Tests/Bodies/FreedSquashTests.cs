@@ -1,0 +1,71 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Bodies;
+
+/// <summary>
+/// A body squashing on a surface that a pair contact frees from its collision (docs/model.md, "Decision (freed
+/// squash)"): it leaves with its squash's shape, relaxes continuously to its free stretch, and stays out of that surface.
+/// </summary>
+[TestFixture]
+public sealed class FreedSquashTests
+{
+    private const float Dt = 1f / 600f;
+
+    /// <summary>
+    /// Two Figure 1 balls (r = 0.12 m) 3.6 cm apart land side by side at 3 m/s: squashing (s_mid 0.75), each bulges
+    /// sideways by r (1/sqrt s - 1), about 1.9 cm, so they touch at s = 0.758 (worked out from the gap: 2 r / sqrt s =
+    /// 0.276 m) without closing, and their pair contact frees both. Before, each jumped at once from s = 0.758 to its
+    /// free pose, hit the floor, and slid on at s = 1.005: the centre rose 2.9 cm and the stretch changed by 0.25 at one
+    /// instant. Now each leaves at its squash's stretch and relaxes: per 1/600 s no stretch changes by more than the
+    /// squash's own rate allows (the collision's fastest was 0.024 here), no centre moves faster than 3.5 m/s (3 m/s its
+    /// impact speed), and neither body enters the floor or the other.
+    /// </summary>
+    [Test]
+    public void FreedSquash_LeavesWithItsShapeAndRelaxes_WhenAPairContactFreesItOnTheFloor()
+    {
+        var w = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), BodyContacts = true, EventCapacity = 4096 });
+        ColliderId floor = w.AddCollider(ColliderDef.Floor());
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(-0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f), Style = CartoonStyle.Figure1 });
+        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f), Style = CartoonStyle.Figure1 });
+        BodyId[] bodies = [a, b];
+        var lastStretch = new float[2];
+        var lastCenter = new Vector3[2];
+        for (int k = 0; k < 2; k++)
+        {
+            lastStretch[k] = w.GetPose(bodies[k]).Stretch;
+            lastCenter[k] = w.GetPose(bodies[k]).Center;
+        }
+
+        float freedAt = float.NaN;
+        for (int step = 0; step < 120; step++)
+        {
+            w.Step(Dt);
+            foreach (CartoonEvent e in w.Events)
+            {
+                if (e.Kind == CartoonEventKind.TakeOff && e.Body == a && e.Collider.IsNull && float.IsNaN(freedAt))
+                {
+                    // Freed by the pair contact (a take-off from no collider) while it squashed.
+                    freedAt = lastStretch[0];
+                }
+            }
+
+            for (int k = 0; k < 2; k++)
+            {
+                BodyPose pose = w.GetPose(bodies[k]);
+                Assert.That(w.SignedDistance(bodies[k], floor, out _), Is.GreaterThan(-1e-4f), $"{bodies[k]} in the floor at step {step}");
+                Assert.That(MathF.Abs(pose.Stretch - lastStretch[k]), Is.LessThan(0.03f), $"{bodies[k]}'s stretch jumped at step {step}: {lastStretch[k]} -> {pose.Stretch}");
+                Assert.That(Vector3.Distance(pose.Center, lastCenter[k]), Is.LessThan(3.5f * Dt), $"{bodies[k]}'s centre jumped at step {step}");
+                lastStretch[k] = pose.Stretch;
+                lastCenter[k] = pose.Center;
+            }
+
+            Assert.That(w.SignedDistance(a, b), Is.GreaterThan(-1e-4f), $"the balls overlap at step {step}");
+        }
+
+        Assert.That(freedAt, Is.LessThan(0.77f), "the pair contact freed A from its squash");
+    }
+}
