@@ -374,16 +374,6 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        if (!aBusy)
-        {
-            LoosenForImpact(lane, a, time);
-        }
-
-        if (!bBusy)
-        {
-            LoosenForImpact(lane, b, time);
-        }
-
         // The velocities exchanged: a free body's, a colliding body's planned take-off velocity (its velocity state).
         float ma = _body[a].Mass;
         float mb = _body[b].Mass;
@@ -392,7 +382,10 @@ public sealed partial class CartoonWorld
         float closing = -Vector3.Dot(va - vb, n);
         if (!(closing > 0f))
         {
-            // Touching by the shapes' motion only (a squash swelling into the other): nothing to exchange.
+            // Touching by the shapes' motion only (a squash swelling into the other): nothing to exchange, and a resting
+            // or sliding body stays as it is. Loosened first, a body sliding on the floor under one pressing on it at no
+            // speed left its slide, met the floor at once, slid again and met the pair again, at one instant, until its
+            // event budget ran out.
             if (aBusy)
             {
                 QueueBodyContact(lane, a, b, time, point, n);
@@ -405,6 +398,21 @@ public sealed partial class CartoonWorld
 
             return;
         }
+
+        if (!aBusy)
+        {
+            LoosenForImpact(lane, a, time);
+        }
+
+        if (!bBusy)
+        {
+            LoosenForImpact(lane, b, time);
+        }
+
+        // (Loosened, a body's velocity state is its free one: the same velocity, read again.)
+        va = VelocityOf(a);
+        vb = VelocityOf(b);
+        closing = -Vector3.Dot(va - vb, n);
 
         // A body squashing against a wall that lies on the side it would be pushed to (a ball pressed into a wall, hit
         // from the wall's far side) cannot give way: the wall takes the push, and the other body bounces off it as off
