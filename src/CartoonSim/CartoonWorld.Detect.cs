@@ -660,6 +660,9 @@ public sealed partial class CartoonWorld
     /// <summary>True while body <paramref name="body"/>'s take-off lift holds it off the plane it left (tests).</summary>
     internal bool IsLifted(BodyId body) => _lift[Resolve(body, nameof(body))].Active;
 
+    /// <summary>True while body <paramref name="body"/> relaxes from a squash a pair contact cut short (tests).</summary>
+    internal bool IsRelaxing(BodyId body) => _relax[Resolve(body, nameof(body))].Active;
+
     /// <summary>The time body <paramref name="body"/>'s state is at (the world time unless it lags) (tests).</summary>
     internal double BodyClock(BodyId body) => ClockOf(Resolve(body, nameof(body)));
 }

@@ -18,6 +18,9 @@ public class SnapshotFieldCoverageTests
     private static SlideState[] Slides(CartoonWorld world) =>
         (SlideState[])typeof(CartoonWorld).GetField("_slide", BindingFlags.Instance | BindingFlags.NonPublic)!.GetValue(world)!;
 
+    private static RelaxState[] Relaxes(CartoonWorld world) =>
+        (RelaxState[])typeof(CartoonWorld).GetField("_relax", BindingFlags.Instance | BindingFlags.NonPublic)!.GetValue(world)!;
+
     private static byte[] Snapshot(CartoonWorld world)
     {
         byte[] bytes = new byte[world.GetSnapshotSize()];
@@ -73,6 +76,37 @@ public class SnapshotFieldCoverageTests
 
         Assert.That(flipped.ComputeStateHash(), Is.Not.EqualTo(world.ComputeStateHash()), "the hash counts the field");
         Assert.That(Slides(restored)[ball.Index].PickedUp, Is.EqualTo(!pickedUp), "the snapshot carries it");
+        Assert.That(restored.ComputeStateHash(), Is.EqualTo(flipped.ComputeStateHash()));
+    }
+
+    [Test]
+    public void SnapshotAndStateHash_CarryTheRelax_OfAFreedSquash()
+    {
+        // Two balls landing side by side touch as they squash and their pair contact frees both (Bodies/FreedSquashTests):
+        // each then relaxes from its squash.
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), BodyContacts = true, EventCapacity = 4096 });
+        world.AddCollider(ColliderDef.Floor());
+        BodyId ball = world.CreateBody(new BodyDef { Shape = CartoonSim.Shapes.ShapeDef.Sphere(0.12f), Position = new Vector3(-0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f) });
+        world.CreateBody(new BodyDef { Shape = CartoonSim.Shapes.ShapeDef.Sphere(0.12f), Position = new Vector3(0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f) });
+        int steps = 0;
+        while (!world.IsRelaxing(ball) && steps++ < 120)
+        {
+            world.Step(1f / 600f);
+        }
+
+        Assert.That(world.IsRelaxing(ball), Is.True);
+        RelaxState relax = Relaxes(world)[ball.Index];
+        CartoonWorld flipped = CartoonWorld.FromSnapshot(Snapshot(world));
+        Assert.That(flipped.ComputeStateHash(), Is.EqualTo(world.ComputeStateHash()));
+        Relaxes(flipped)[ball.Index].From = relax.From + 0.01f;
+        Relaxes(flipped)[ball.Index].Duration = relax.Duration * 2f;
+        Relaxes(flipped)[ball.Index].Start = relax.Start - 1e-3;
+
+        CartoonWorld restored = CartoonWorld.FromSnapshot(Snapshot(flipped));
+
+        Assert.That(flipped.ComputeStateHash(), Is.Not.EqualTo(world.ComputeStateHash()), "the hash counts the fields");
+        RelaxState carried = Relaxes(restored)[ball.Index];
+        Assert.That((carried.Active, carried.From, carried.Duration, carried.Start), Is.EqualTo((true, relax.From + 0.01f, relax.Duration * 2f, relax.Start - 1e-3)), "the snapshot carries them");
         Assert.That(restored.ComputeStateHash(), Is.EqualTo(flipped.ComputeStateHash()));
     }
 }

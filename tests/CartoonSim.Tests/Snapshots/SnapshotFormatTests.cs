@@ -252,6 +252,7 @@ public class SnapshotFormatTests
             ("pending contacts", Unsafe.SizeOf<PendingContacts>(), b => world.GetPendingContactCount(b) > 0),
             ("rest", Unsafe.SizeOf<RestState>(), b => world.GetMode(b) == BodyMode.Rest),
             ("lift", Unsafe.SizeOf<LiftState>(), world.IsLifted),
+            ("relax", Unsafe.SizeOf<RelaxState>(), world.IsRelaxing),
             ("slide", Unsafe.SizeOf<SlideState>(), b => world.GetMode(b) == BodyMode.Slide),
         ];
         for (int c = 0; c < components.Length; c++)
