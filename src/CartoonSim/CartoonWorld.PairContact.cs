@@ -490,7 +490,7 @@ public sealed partial class CartoonWorld
     /// Body <paramref name="i"/>, just taken out of its collision at <paramref name="time"/> (its free state is there), is
     /// held out of the plane of the collider it was squashing against by the take-off lift, and lifted out of it now.
     /// </summary>
-    private void HoldOffLeftCollider(int i, double time, bool relaxing = false)
+    private void HoldOffLeftCollider(int i, double time)
     {
         ref readonly CollisionState c = ref _collision[i];
         if (c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface) || _colliders[c.Surface.Index].AngularVelocity != Vector3.Zero)
@@ -501,7 +501,7 @@ public sealed partial class CartoonWorld
 
         SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
         Vector3 normal = frame.Rotate(c.Normal);
-        if (HoldsUp(normal) && !relaxing)
+        if (HoldsUp(normal))
         {
             // Off a support the lift raised a body freed under a stack into the body above it, which hit it again at
             // once, again and again (never settling): the stacking rules own a push onto a support.
@@ -600,7 +600,49 @@ public sealed partial class CartoonWorld
     private const float MinRelaxSeconds = 1f / 240f;
 
     /// <summary>The longest relax of a freed squash (s): a collision planned to settle can have seconds left.</summary>
-    private const float MaxRelaxSeconds = 1f / 20f;
+    private const float MaxRelaxSeconds = 0.25f;
+
+    /// <summary>
+    /// The fastest (m/s) the relax of a freed squash moves a point of the body about its centre. Relaxed within a few
+    /// milliseconds, a sphere under a box on a moving platform grew into the box at 14 m/s, and the pair contact's
+    /// opening passes threw the box off to outrun it.
+    /// </summary>
+    private const float MaxRelaxShapeSpeed = 0.25f;
+
+    /// <summary>True when colliding body <paramref name="i"/>, freed by a pair contact, relaxes from its squash: it squashes against a static collider.</summary>
+    private bool RelaxesWhenFreed(int i, double time)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        ref readonly Surface s = ref c.Surface;
+        if (s.Kind != SurfaceKind.Collider || s.IsBody || !SurfaceAlive(s) || SurfaceIsKinematic(s))
+        {
+            return false;
+        }
+
+        // Leaving that collider: pressed into it or along it, the relaxing shape met it at once and slid, its pose set
+        // for the slide at once (1 mm into a wall beside it in seed 0000c3-Xy0Fj).
+        Vector3 normal = SurfaceFrameAt(s, time).Rotate(c.Normal);
+        return Vector3.Dot(VelocityOf(i), normal) >= MinPushSpeed;
+    }
+
+    /// <summary>
+    /// How long (s) colliding body <paramref name="i"/>, freed at <paramref name="time"/>, takes to relax to its free
+    /// stretch: the time its squash had left, but no less than keeps the relax's peak shape speed (1.5 × radius × the
+    /// stretch to recover, its lateral part counted, over the duration) within <see cref="MaxRelaxShapeSpeed"/>, and
+    /// within [<see cref="MinRelaxSeconds"/>, <see cref="MaxRelaxSeconds"/>].
+    /// </summary>
+    private float RelaxDuration(int i, double time)
+    {
+        ref readonly BodyState b = ref _body[i];
+        float from = _stretch[i];
+        float free = Stretch.FreeSpace(VelocityOf(i).Length(), b.Style);
+        float axial = MathF.Abs(free - from);
+        float lateral = MathF.Abs(Stretch.MaxLateral(free, _deformation) - Stretch.MaxLateral(from, _deformation));
+        float paced = 1.5f * b.BoundingRadius * MathF.Max(axial, lateral) / MaxRelaxShapeSpeed;
+        float remaining = (float)(_collision[i].EndTime - time);
+        float duration = MathF.Max(float.IsFinite(remaining) ? remaining : 0f, paced);
+        return Math.Clamp(duration, MinRelaxSeconds, MaxRelaxSeconds);
+    }
 
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;
@@ -615,15 +657,13 @@ public sealed partial class CartoonWorld
         ref BodyState b = ref _body[i];
         switch (b.Mode)
         {
-            case BodyMode.Collision:
+            case BodyMode.Collision when RelaxesWhenFreed(i, time):
             {
                 // Cut short, the squash leaves with its shape (docs/model.md, "Decision (freed squash)"): its axis held
                 // where the squash had it and its stretch relaxing to the free stretch of its speed, so neither the
                 // centre nor the shape jumps. Turned onto its velocity and stretched along it at once, a ball squashing
                 // on the floor at s = 0.72 stood at s = 1.11 about the same centre, 4.6 cm into the floor; it hit the
                 // floor, slid, was freed again, and so on at one instant until its event budget ran out.
-                ref readonly CollisionState c = ref _collision[i];
-                float remaining = (float)(c.EndTime - time);
                 b.Mode = BodyMode.FreeSpace;
                 _pending[i].Clear();
                 _lift[i].Active = false;
@@ -631,15 +671,33 @@ public sealed partial class CartoonWorld
                 relax.Active = true;
                 relax.Start = time;
                 relax.From = _stretch[i];
-                relax.Duration = Math.Clamp(float.IsFinite(remaining) ? remaining : MaxRelaxSeconds, MinRelaxSeconds, MaxRelaxSeconds);
+                relax.Duration = RelaxDuration(i, time);
                 b.Flags |= BodyFlags.Depenetrate | BodyFlags.HoldAxis;
                 RebaseFree(i, time);
                 lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), default, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
-                // Held out of the plane of the collider it was squashing against while it relaxes (its stretch along the
-                // held axis grows back), a support too: the lift is zero now and grows only as the shape does.
-                HoldOffLeftCollider(i, time, relaxing: true);
+                // Held out of the plane of a wall it was squashing against while it relaxes (the lift is zero now and
+                // grows only as the shape does); not off a support (see HoldOffLeftCollider): there the time of impact,
+                // whose motion bound covers the relax, finds the support if the growing shape reaches it.
+                HoldOffLeftCollider(i, time);
                 return;
             }
+
+            case BodyMode.Collision:
+                // Against a body or a kinematic collider the squash still jumps to the free pose (docs/model.md,
+                // "Decision (freed squash)"): relaxing in place, a sphere squashing on a moving platform under a box
+                // was left behind by the platform and the box thrown off.
+                b.Mode = BodyMode.FreeSpace;
+                _pending[i].Clear();
+                _lift[i].Active = false;
+                _stretch[i] = Stretch.FreeSpace(VelocityOf(i).Length(), b.Style);
+                AlignForStart(lane, i, time, partner);
+                b.Flags |= BodyFlags.Depenetrate;
+                RebaseFree(i, time);
+                lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), default, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
+                // Cut short, the squash jumps to the free pose (stretched along the velocity) beside the collider it was
+                // squashing against: held out of that collider's plane as a take-off is.
+                HoldOffLeftCollider(i, time);
+                return;
             case BodyMode.Rest:
                 WakeFromRest(lane, i, time, default);
                 break;
