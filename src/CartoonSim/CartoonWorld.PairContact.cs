@@ -609,7 +609,10 @@ public sealed partial class CartoonWorld
     /// </summary>
     private const float MaxRelaxShapeSpeed = 0.25f;
 
-    /// <summary>True when colliding body <paramref name="i"/>, freed by a pair contact, relaxes from its squash: it squashes against a static collider.</summary>
+    /// <summary>
+    /// True when colliding body <paramref name="i"/>, freed by a pair contact at <paramref name="time"/>, relaxes from its
+    /// squash: it squashes against a static collider and its velocity leaves it at no less than the push floor.
+    /// </summary>
     private bool RelaxesWhenFreed(int i, double time)
     {
         ref readonly CollisionState c = ref _collision[i];
@@ -683,9 +686,9 @@ public sealed partial class CartoonWorld
             }
 
             case BodyMode.Collision:
-                // Against a body or a kinematic collider the squash still jumps to the free pose (docs/model.md,
-                // "Decision (freed squash)"): relaxing in place, a sphere squashing on a moving platform under a box
-                // was left behind by the platform and the box thrown off.
+                // Against a body or a kinematic collider, or pressed into or along its collider, the squash still jumps
+                // to the free pose (docs/model.md, "Decision (freed squash)"): relaxing in place, a sphere squashing on a
+                // moving platform under a box was left behind by the platform and the box thrown off.
                 b.Mode = BodyMode.FreeSpace;
                 _pending[i].Clear();
                 _lift[i].Active = false;
