@@ -205,6 +205,7 @@ public sealed partial class CartoonWorld
             Vector3 corrected = EnergyCorrected(i, time + _collision[i].Duration, velocityOut, 0f, out float rise);
             if (corrected != velocityOut)
             {
+                bool skims = false;
                 if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(corrected, n) < MinBounceSpeed && Vector3.Dot(_gravity, n) < 0f)
                 {
                     // The rise of the centre uses the bounce up: the body settles instead, but only where it can stay. A
@@ -235,6 +236,7 @@ public sealed partial class CartoonWorld
                     else if (SteeperThanLevel(n))
                     {
                         corrected = LeavingWall(corrected, n);
+                        skims = true;
                     }
                     else
                     {
@@ -263,6 +265,23 @@ public sealed partial class CartoonWorld
 
                 BuildCollision(i, time, point, n, surface, frame, relative, outcome, corrected);
                 CutSlotTurn(lane, i, time, n);
+                if (skims)
+                {
+                    // The speed was taken back for the rise of the collision planned at the first take-off speed. Rebuilt
+                    // at the bounce floor it turns the axis less (not onto a velocity it no longer has) and may rise less:
+                    // the take-off keeps the speed that rise leaves (|v'|^2 = |v|^2 - 2|g| dh of the collision as played,
+                    // direction kept), at least the bounce floor along the normal; the collision keeps its rebuilt pose.
+                    // Measured on the planned collision, a rigid cylinder on a box's corner 52 degrees from level lost the
+                    // 1.26 mm/s gravity gave it down the slope at every hop (planned: a 90 degree turn raising the centre
+                    // 3.57 cm; rebuilt: no turn, no rise) and hopped at the bounce floor 2,938 times without moving off
+                    // the corner, lagging world time (soak world 2zYXo2FAvAV1).
+                    Vector3 kept = EnergyCorrected(i, time + _collision[i].Duration, velocityOut, 0f, out float rebuiltRise);
+                    if (rebuiltRise < rise)
+                    {
+                        rise = rebuiltRise;
+                        _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = frame.Unrotate(LeavingWall(kept, n)) };
+                    }
+                }
             }
 
             _collision[i].PlannedRise = rise;
