@@ -36,6 +36,15 @@ public sealed partial class CartoonWorld
         float turnedSign = alignedSign;
         bool steep = Alignment.TurnOntoSteepStart(ref turned, ref turnedSign, VelocityOf(i), _gravity);
         float kept = FreeTurnKept(lane, i, time, from, turned);
+        if (steep && kept > 0f && _lift[i].Active)
+        {
+            // Held off the plane it took off from, the body must not be turned into that plane either: the lift would hold
+            // the turned pose out of it, and where the collider is no longer under the body when the lift ends (a box
+            // leaving a slope's top along it, past the top's end) the flight goes on from the lifted centre, higher than
+            // its path by the depth the turn dug (0.19 m, 1.76 J/kg, soak world fsT41Il1uRc2).
+            kept = MathF.Min(kept, LiftPlaneTurnKept(i, time, from, turned));
+        }
+
         if (partner >= 0 && kept > 0f)
         {
             // Freed from its collision by a pair contact, the body turns beside the other body of the pair, which no
@@ -202,6 +211,42 @@ public sealed partial class CartoonWorld
 
         return kept;
     }
+
+    /// <summary>
+    /// The largest part (0 to 1) of the turn from <paramref name="from"/> to <paramref name="to"/> that leaves free body
+    /// <paramref name="i"/>'s pose (at its centre, time <paramref name="time"/>) no deeper below the plane of its take-off
+    /// lift than the unturned pose is (nor below a tenth of the contact tolerance). The lift must be active.
+    /// </summary>
+    private float LiftPlaneTurnKept(int i, double time, Quaternion from, Quaternion to)
+    {
+        Double3 center = CenterOf(i);
+        Vector3 scale = Stretch.Scale(_stretch[i], _deformation);
+        float ceiling = MathF.Max(LiftPlaneDepth(i, time, center, scale, from), 0f) + 0.1f * ContactTolerance;
+        if (!(LiftPlaneDepth(i, time, center, scale, to) > ceiling))
+        {
+            return 1f;
+        }
+
+        float lo = 0f, hi = 1f;
+        for (int h = 0; h < ClearTurnHalvings; h++)
+        {
+            float mid = 0.5f * (lo + hi);
+            if (LiftPlaneDepth(i, time, center, scale, TurnPart(from, to, mid)) > ceiling)
+            {
+                hi = mid;
+            }
+            else
+            {
+                lo = mid;
+            }
+        }
+
+        return lo;
+    }
+
+    /// <summary>How far body <paramref name="i"/> posed at <paramref name="center"/> with orientation <paramref name="q"/> lies below its take-off lift's plane at <paramref name="time"/> (m, 0 when clear).</summary>
+    private float LiftPlaneDepth(int i, double time, Double3 center, Vector3 scale, Quaternion q) =>
+        LiftHeight(i, center, Affine.FromRotationScale(q, scale, Vector3.Zero), time, out _);
 
     /// <summary>
     /// The largest part (0 to 1) of the turn from <paramref name="from"/> to <paramref name="to"/> that leaves free body

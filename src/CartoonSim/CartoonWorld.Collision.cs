@@ -561,7 +561,20 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        if (velocity.LengthSquared() < Alignment.HoldSpeed * Alignment.HoldSpeed
+        // Held out of the plane it left while its free-space turn and stretch could dig it in. A turning surface has no
+        // one plane to hold it out of (a flipper): there the time of impact alone keeps it out.
+        // Nor is a body left held off another body: the other moves on its own, and the pair's time of impact keeps them apart.
+        // (Set before the turn below, which keeps a steep start's upright turn out of that plane.)
+        if (!takeOff.IsBody && !(takeOff.Kind == SurfaceKind.Collider && _colliders[takeOff.Index].AngularVelocity != Vector3.Zero))
+        {
+            ref LiftState lift = ref _lift[i];
+            lift.Active = true;
+            lift.Surface = RebasedSurface(takeOff, CenterOf(i) - offset, time);
+            lift.Normal = n;
+            lift.Collider = collider;
+        }
+
+        if ((velocity.LengthSquared() < Alignment.HoldSpeed * Alignment.HoldSpeed || Alignment.StartsNearSteepApex(velocity, _gravity))
             && !(_shape[i].Kind == Shapes.ShapeKind.Sphere && MathF.Abs(_stretch[i] - 1f) <= 1e-5f))
         {
             // A take-off from (almost) still starts to move along a new line, as a body woken from rest does: its axis turns
@@ -570,22 +583,14 @@ public sealed partial class CartoonWorld
             // unchecked, into the wall it stood beside. (Not an undeformed sphere: it looks the same in any frame and no
             // turn moves it into anything; turned by a take-off speed that the pending pushes make depend on the step
             // length, its later turns did too.)
+            // So does a take-off onto a steep path near its apex with no usable window (leaving a slope along it, slower
+            // than the steep speed across gravity): its path would turn the axis onto the full window's lean at its first
+            // instant, unchecked. A 0.8 m box leaving a tilted box's top along it at 0.86 m/s, just past the top's end,
+            // stood up 61 degrees at once, clear of the box but 0.19 m into the top's plane; the take-off lift held it
+            // out of the plane and, ending at its apex 0.1 ms later with the box no longer under it, left its path
+            // 0.19 m higher: 1.76 J/kg gained (soak world fsT41Il1uRc2). The upright turn is now kept out of that plane.
             AlignForStart(lane, i, time);
         }
-
-        // Held out of the plane it left while its free-space turn and stretch could dig it in. A turning surface has no
-        // one plane to hold it out of (a flipper): there the time of impact alone keeps it out.
-        // Nor is a body left held off another body: the other moves on its own, and the pair's time of impact keeps them apart.
-        if (takeOff.IsBody || (takeOff.Kind == SurfaceKind.Collider && _colliders[takeOff.Index].AngularVelocity != Vector3.Zero))
-        {
-            return;
-        }
-
-        ref LiftState lift = ref _lift[i];
-        lift.Active = true;
-        lift.Surface = RebasedSurface(takeOff, CenterOf(i) - offset, time);
-        lift.Normal = n;
-        lift.Collider = collider;
     }
 
     /// <summary>A velocity leaving a wall or ceiling (normal <paramref name="n"/>) at no less than the bounce floor.</summary>
