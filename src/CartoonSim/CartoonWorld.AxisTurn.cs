@@ -21,7 +21,8 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Free body <paramref name="i"/> (its state at <paramref name="time"/>) turns onto the line it starts to move along
     /// (<see cref="Alignment.AlignForStart"/>) as far as keeps it out of every collider in reach, and out of body
-    /// <paramref name="partner"/> (as that body is posed now) when one is given; held (and retried) when cut short.
+    /// <paramref name="partner"/> (as that body is posed now) when one is given; held (and retried) when cut short. A steep
+    /// start's upright turn is also kept out of the plane its take-off lift holds it off, while the lift is on.
     /// </summary>
     private void AlignForStart(StepLane lane, int i, double time, int partner = -1)
     {
