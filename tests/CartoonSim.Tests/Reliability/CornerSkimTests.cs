@@ -61,9 +61,11 @@ public class CornerSkimTests
 
         // Before: hopping on the corner at the bounce floor every 0.164 ms, 130 events a step (the whole budget), its clock
         // 0.42 s after 1 s and its centre 0.26 mm from where it first left the corner, still hopping (free space). Now the
-        // speed down the slope adds up, 1.26 mm/s a hop: after 8 hops (1.3 ms) it leaves at 1 cm/s, its axis turns onto
-        // that line (the take-off lift holding it out of the corner's plane), and it comes down on the box's top face and
-        // rests there, its centre 0.17 m from where it first left the corner.
+        // speed down the slope adds up, 1.26 mm/s a hop: after 8 hops (1.3 ms) it leaves at 1 cm/s down the slope, its axis
+        // turns onto that line (kept out of the corner's plane), and it falls off the corner down the box's left side: after
+        // 1 s its centre is at (-0.725, -0.368), beside the box and 0.85 m below where it first left the corner. (Before
+        // the upright turn at a steep start was checked against the lift's plane, it stood up onto the top face instead and
+        // rested there, its centre 0.27 m past the edge.)
         Vector3 end = world.GetPose(body).Center;
         Assert.Multiple(() =>
         {
@@ -72,8 +74,9 @@ public class CornerSkimTests
             Assert.That(world.IsLagging(body), Is.False, "the cylinder keeps up with world time");
             Assert.That(world.BodyClock(body), Is.EqualTo(world.Time), "its clock");
             Assert.That(Vector3.Distance(end, start ?? end), Is.GreaterThan(0.1f), "moved off the corner");
-            Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.Rest));
-            Assert.That(world.SupportOf(body), Is.EqualTo(box));
+            // Down the slope, off the corner: left of the box's left face (x = -0.312) and well below the corner (y = 0.367).
+            Assert.That(end.X, Is.LessThan(-0.3123135f - 0.2f), "beside the box's left side");
+            Assert.That(end.Y, Is.LessThan((start ?? end).Y - 0.5f), "fallen from the corner");
         });
     }
 }
