@@ -10,7 +10,7 @@ namespace CartoonSim;
 /// <summary>
 /// Rest (paper §3.5): a body at rest is held still and undeformed in the frame of the surface that supports it, so a
 /// moving support carries it. It wakes when its support is removed or drops away faster than gravity would follow,
-/// when a moving kinematic collider reaches it, or when the game pushes it.
+/// when a moving kinematic collider reaches it (or a moving support carries it into a collider), or when the game pushes it.
 /// </summary>
 public sealed partial class CartoonWorld
 {
@@ -100,7 +100,8 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Predicts resting body <paramref name="i"/>'s next event in [t, end]: its support is gone, or drops away faster
-    /// than gravity would let the body follow, or a moving kinematic collider (other than the support) reaches it.
+    /// than gravity would let the body follow, or a moving kinematic collider (other than the support) reaches it, or a
+    /// moving kinematic support carries it into any other collider.
     /// </summary>
     private void PredictRest(StepLane lane, int i, double t, double end, out BodyEvent e)
     {
@@ -163,10 +164,13 @@ public sealed partial class CartoonWorld
         float reach = _body[i].BoundingRadius + bound + 4f * ContactTolerance + BoundsSlack(p);
         int candidates = GatherCandidates(lane, new Aabb(p - new Vector3(reach), p + new Vector3(reach)));
         int supportCollider = r.Support.Kind == SurfaceKind.Collider && !r.Support.IsBody ? r.Support.Index : -1;
+        // A moving kinematic support carries the body into still colliders as well: a cylinder resting on a box turning
+        // at 2.5 rad/s was swung into the hull beside it, 1.8 cm deep before anything noticed (soak world dsnJFf95DT22).
+        bool carried = supportCollider >= 0 && _colliders[supportCollider].IsMoving;
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
-            if (c == supportCollider || !_colliders[c].IsMoving || !Touches(i, c))
+            if (c == supportCollider || !(carried || _colliders[c].IsMoving) || !Touches(i, c))
             {
                 continue;
             }
