@@ -369,7 +369,15 @@ public sealed partial class CartoonWorld
         {
             Vector3 n2 = normals[j];
             Vector3 support = ShapeSupport.SupportWorld(_shape[i], pose.Local, -n2);
-            float penetration = -((float)Double3.Dot(pose.Center - origins[source[j]], n2) + Vector3.Dot(push, n2) + Vector3.Dot(support, n2));
+            // Served one after the other, each takes back at most the overlap the pose itself has with it: a push out of
+            // one may carry the body into another (a plane it was clear of, or deeper into one), and chasing that overlap
+            // undid the earlier pushes, the last one served winning. A planar sphere squashed 10 m wide on a hull's face in
+            // a 6 m room, in the left wall and the floor, was pushed up out of the floor into a second hull's plane it had
+            // been clear of, and back out of that down past the wall: its centre 2.7 m outside the room (soak world
+            // 2_w47PcjFP61).
+            float penetration = MathF.Min(
+                -((float)Double3.Dot(pose.Center - origins[source[j]], n2) + Vector3.Dot(push, n2) + Vector3.Dot(support, n2)),
+                depths[j]);
             if (penetration <= 0f || (primaryHolds && Vector3.Dot(n2, primary) < -0.99f))
             {
                 continue;
