@@ -9,8 +9,8 @@ namespace CartoonSim.Tests.Reliability;
 /// <summary>
 /// Issue 9 (soak world <c>2_w47PcjFP61</c>): a planar sphere (r = 0.369 m, <c>s_min</c> 0.061) dropped onto a floor
 /// wedge's slope, n = (−0.83, 0.55), squashes to s = 0.07: 13.6 times as wide, 10 m across in a 6 m room. Its collision
-/// pose lies in the left wall and the floor, and it queues the left wall, a box's side, the floor and a diamond hull's
-/// upper-left face (that last plane clear at first). Squeezed, the pending planes were served one after the other, each
+/// pose lies in the left wall and the floor, and it queues the left wall, a box's side, the floor and a diamond hull
+/// (whose plane the pose is 0.71 m clear of). Squeezed, the pending planes were served one after the other, each
 /// by whatever overlap it had after the pushes before it: pushed up out of the floor, the body entered the diamond's
 /// plane by metres, and the push back out of it carried the centre down-left to (−5.68, −3.12), 2.7 m outside the room
 /// and 5.34 m through the left wall, at t = 0.633 s. Each squeezed plane now takes back at most the overlap the pose
