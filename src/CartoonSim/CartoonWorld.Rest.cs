@@ -122,10 +122,8 @@ public sealed partial class CartoonWorld
             // kinematic support must not brake (or drop) along its normal harder than gravity pulls the body after it.
             // (A static collider's frame is fixed and unrotated: the normal as it was, without building the frame.)
             Vector3 n = IsStaticColliderSurface(r.Support) ? r.Normal : SurfaceFrameAt(r.Support, t).Rotate(r.Normal);
-            float press = -Vector3.Dot(_gravity, n);
-            float slope = (_gravity + press * n).Length();
             // (The settling rule's own test, FrictionHolds, with a little slack: a rest it allows is never let go at once.)
-            bool holds = press > 0f && slope <= (_body[i].Style.Friction + LevelSlope) * press + 1e-6f;
+            bool holds = GravityHoldsRest(n, _body[i].Style.Friction, out float press);
             if (!holds && press > 0f && !SteeperThanLevel(n) && !OnFace(r.Support, n, t))
             {
                 // An edge or a vertex within 45 degrees of level holds the body whatever its friction, as the settling rule

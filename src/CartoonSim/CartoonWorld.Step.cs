@@ -205,6 +205,13 @@ public sealed partial class CartoonWorld
             return steady - 1;
         }
 
+        // Bodies resting quietly on static colliders go through the rest pass in runs the same way.
+        int resting = AdvanceQuietRestRun(lane, i, last);
+        if (resting > 0)
+        {
+            return resting - 1;
+        }
+
         if (!_bodySlots[i].Alive || (_islandCount > 0 && _inIsland[i] != 0))
         {
             // (An island body is stepped with the others it may meet, after this pass.)

@@ -39,6 +39,9 @@ internal sealed class StepLane : IThreadPoolWorkItem
     /// <inheritdoc cref="MixedBlocks"/>
     public long RenewedClearances;
 
+    /// <summary>Bodies the rest pass has stepped (diagnostics for tests).</summary>
+    public long QuietRests;
+
     // The range this lane steps when queued to the thread pool.
     internal CartoonWorld? World;
     internal int First;
