@@ -212,6 +212,13 @@ public sealed partial class CartoonWorld
             return resting - 1;
         }
 
+        // And bodies whose collision goes on through the step with nothing else to find go through the collision pass.
+        int colliding = AdvanceQuietCollisionRun(lane, i, last, end);
+        if (colliding > 0)
+        {
+            return colliding - 1;
+        }
+
         if (!_bodySlots[i].Alive || (_islandCount > 0 && _inIsland[i] != 0))
         {
             // (An island body is stepped with the others it may meet, after this pass.)

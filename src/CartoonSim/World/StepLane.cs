@@ -42,6 +42,9 @@ internal sealed class StepLane : IThreadPoolWorkItem
     /// <summary>Bodies the rest pass has stepped (diagnostics for tests).</summary>
     public long QuietRests;
 
+    /// <summary>Bodies the collision pass has stepped (diagnostics for tests).</summary>
+    public long QuietCollisions;
+
     // The range this lane steps when queued to the thread pool.
     internal CartoonWorld? World;
     internal int First;

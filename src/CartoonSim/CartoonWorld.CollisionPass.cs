@@ -1,0 +1,83 @@
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// The collision pass: a colliding body whose step holds none of its own events (its collision neither ends nor
+/// reaches its maximum squash before the step's end) and that has no second surface to look for (its primary
+/// collider is the only one) only moves along its collision pose. Runs of such bodies are stepped here, the pose
+/// capture and the pose at the step's end, instead of one by one through the event loop.
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>
+    /// Steps the run of quietly colliding bodies (<see cref="CollidesQuietly"/>) that starts at <paramref name="first"/>,
+    /// before <paramref name="last"/>, to <paramref name="end"/>; returns its length (0 when body <paramref name="first"/>
+    /// is not one).
+    /// </summary>
+    /// <remarks>
+    /// The same bits as the per-body path: for such a body StepBody captures its pose, PredictCollision finds no event
+    /// (DetectPendingContact returns before any search: no collider other than the primary) and the collision pose is
+    /// evaluated at <paramref name="end"/>; the flags, the clock and the events are left as they were.
+    /// </remarks>
+    private int AdvanceQuietCollisionRun(StepLane lane, int first, int last, double end)
+    {
+        if (!CollisionPass)
+        {
+            return 0;
+        }
+
+        int i = first;
+        while (i < last && CollidesQuietly(i, end))
+        {
+            _previous[i] = SampleOf(i);
+            EvaluateCollision(i, end);
+            i++;
+        }
+
+        lane.QuietCollisions += i - first;
+        return i - first;
+    }
+
+    /// <summary>
+    /// True when body <paramref name="i"/> is alive, colliding, on time, not driven and in no island, its collision
+    /// going on past <paramref name="end"/> with its maximum squash reported or still after <paramref name="end"/>, and
+    /// no collider but its primary one in the world (or its queue of pending contacts full): PredictCollision's
+    /// conditions for no event.
+    /// </summary>
+    private bool CollidesQuietly(int i, double end)
+    {
+        ref readonly BodyState b = ref _body[i];
+        if (b.Mode != BodyMode.Collision || b.Flags != BodyFlags.None || !_bodySlots[i].Alive || (_islandCount > 0 && _inIsland[i] != 0))
+        {
+            return false;
+        }
+
+        ref readonly CollisionState c = ref _collision[i];
+        if (!(c.EndTime > end) || (!c.MaxSquashReported && c.StartTime + c.Interpolation.TimeMid <= end))
+        {
+            return false;
+        }
+
+        int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
+        return _colliderCount <= (primary >= 0 ? 1 : 0) || _pending[i].Count >= PendingContacts.Capacity;
+    }
+
+    /// <summary>Whether quietly colliding bodies go through the collision pass (tests switch it off to compare).</summary>
+    internal bool CollisionPass { get; set; } = true;
+
+    /// <summary>Bodies the collision pass has stepped, over every lane (tests).</summary>
+    internal long QuietCollisionCount
+    {
+        get
+        {
+            long sum = 0;
+            foreach (StepLane lane in _lanes)
+            {
+                sum += lane.QuietCollisions;
+            }
+
+            return sum;
+        }
+    }
+}
