@@ -22,8 +22,10 @@ public sealed partial class CartoonWorld
     /// </remarks>
     private int AdvanceQuietCollisionRun(StepLane lane, int first, int last, double end)
     {
-        if (!CollisionPass)
+        if (!CollisionPass || _colliderCount > 1)
         {
+            // With a second collider every colliding body looks for it (a body whose queue of pending contacts is
+            // full need not, but that is rare: the per-body path steps it the same).
             return 0;
         }
 
@@ -42,8 +44,8 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// True when body <paramref name="i"/> is alive, colliding, on time, not driven and in no island, its collision
     /// going on past <paramref name="end"/> with its maximum squash reported or still after <paramref name="end"/>, and
-    /// no collider but its primary one in the world (or its queue of pending contacts full): PredictCollision's
-    /// conditions for no event.
+    /// no collider but its primary one in the world: PredictCollision's conditions for no event (its other one, a full
+    /// queue of pending contacts, is left to the per-body path).
     /// </summary>
     private bool CollidesQuietly(int i, double end)
     {
@@ -60,7 +62,7 @@ public sealed partial class CartoonWorld
         }
 
         int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
-        return _colliderCount <= (primary >= 0 ? 1 : 0) || _pending[i].Count >= PendingContacts.Capacity;
+        return _colliderCount <= (primary >= 0 ? 1 : 0);
     }
 
     /// <summary>Whether quietly colliding bodies go through the collision pass (tests switch it off to compare).</summary>
