@@ -31,9 +31,6 @@ public static class BenchSizes
 
     public static IEnumerable<int> CollisionHeavy => Smoke ? new[] { 100 } : new[] { 1_000, 10_000 };
 
-    /// <summary>Bodies at rest on the floor in the resting benchmark.</summary>
-    public static IEnumerable<int> Resting => Smoke ? new[] { 100 } : new[] { 1_000, 10_000 };
-
     public static IEnumerable<BreakoutCase> Breakout => Smoke
         ? new[] { new BreakoutCase(1, 20), new BreakoutCase(4, 50) }
         : new[] { new BreakoutCase(1, 100), new BreakoutCase(1, 1_000), new BreakoutCase(1, 5_000), new BreakoutCase(100, 1_000) };

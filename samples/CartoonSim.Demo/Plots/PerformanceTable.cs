@@ -25,7 +25,6 @@ public static class PerformanceTable
         ["BodyBodyBoxBenchmarks"] = "Body-body box (Jitter2 with ball-ball contacts)",
         ["BreakoutBenchmarks"] = "Breakout (balls x blocks)",
         ["CollisionHeavyBenchmarks"] = "Collision heavy (floor drop)",
-        ["RestingBenchmarks"] = "Resting (floor drop, every body settled)",
         ["ParallelStepBenchmarks"] = "Parallel step, 100,000 bodies (workers, scene)",
         ["DrivenFlightBenchmarks"] = "Driven flight (the host moves the bodies)",
         ["PoseExportBenchmarks"] = "Bulk pose export (every body's pose into a span)",
@@ -33,7 +32,7 @@ public static class PerformanceTable
     };
 
     /// <summary>The table's order of classes (others follow by name).</summary>
-    private static readonly string[] Order = ["FreeFlightBenchmarks", "PoseExportBenchmarks", "DrivenFlightBenchmarks", "BallInBoxBenchmarks", "BodyBodyBoxBenchmarks", "CollisionHeavyBenchmarks", "RestingBenchmarks", "BreakoutBenchmarks", "ParallelStepBenchmarks", "SnapshotBenchmarks"];
+    private static readonly string[] Order = ["FreeFlightBenchmarks", "PoseExportBenchmarks", "DrivenFlightBenchmarks", "BallInBoxBenchmarks", "BodyBodyBoxBenchmarks", "CollisionHeavyBenchmarks", "BreakoutBenchmarks", "ParallelStepBenchmarks", "SnapshotBenchmarks"];
 
     private static readonly Dictionary<string, string> ShortScenes = new()
     {
@@ -42,7 +41,6 @@ public static class PerformanceTable
         ["BodyBodyBoxBenchmarks"] = "Body-body box",
         ["BreakoutBenchmarks"] = "Breakout",
         ["CollisionHeavyBenchmarks"] = "Collision heavy",
-        ["RestingBenchmarks"] = "Resting",
         ["ParallelStepBenchmarks"] = "Parallel step",
         ["DrivenFlightBenchmarks"] = "Driven flight",
         ["PoseExportBenchmarks"] = "Pose export",
