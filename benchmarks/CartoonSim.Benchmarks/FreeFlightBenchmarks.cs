@@ -19,6 +19,10 @@ namespace CartoonSim.Benchmarks;
 /// re-basing their segments every step, which no game does. CartoonSim's world is stepped once after the restart (the
 /// restart drops its clearances; the first step finds them again).
 /// </para>
+/// <para>
+/// The iterations are short at 1,000 bodies, so each setup first runs the work past tiered compilation
+/// (<see cref="TieredWarmup"/>).
+/// </para>
 /// </summary>
 [BenchmarkCategory("FreeFlight")]
 [InvocationCount(StepsPerIteration)]
@@ -43,6 +47,14 @@ public class FreeFlightBenchmarks
     public void SetupFloor()
     {
         _floor = new FreeFlightSoA(Scene);
+        TieredWarmup.Run(() =>
+        {
+            RestartFloor();
+            for (int k = 0; k < StepsPerIteration; k++)
+            {
+                Floor();
+            }
+        });
         Console.WriteLine($"// Free-flight floor N={N}: {_floor.Width} (Vector512 accelerated: {System.Runtime.Intrinsics.Vector512.IsHardwareAccelerated})");
     }
 
@@ -54,7 +66,18 @@ public class FreeFlightBenchmarks
     }
 
     [GlobalSetup(Target = nameof(Scalar))]
-    public void SetupScalar() => _scalar = new FreeFlightAoS(Scene);
+    public void SetupScalar()
+    {
+        _scalar = new FreeFlightAoS(Scene);
+        TieredWarmup.Run(() =>
+        {
+            RestartScalar();
+            for (int k = 0; k < StepsPerIteration; k++)
+            {
+                Scalar();
+            }
+        });
+    }
 
     [IterationSetup(Target = nameof(Scalar))]
     public void RestartScalar()
@@ -69,6 +92,14 @@ public class FreeFlightBenchmarks
         _world = Scene.CreateWorld().World;
         _bodies = new BodyId[_world.BodyCount];
         _world.CopyBodies(_bodies);
+        TieredWarmup.Run(() =>
+        {
+            RestartWorld();
+            for (int k = 0; k < StepsPerIteration; k++)
+            {
+                Step();
+            }
+        });
     }
 
     [IterationSetup(Target = nameof(Step))]
