@@ -23,6 +23,13 @@ public static class TieredWarmup
     public static void Run(Action iteration)
     {
         ArgumentNullException.ThrowIfNull(iteration);
+        if (BenchSizes.Smoke)
+        {
+            // The smoke run times nothing: one call checks the work runs.
+            iteration();
+            return;
+        }
+
         for (int pass = 0; pass < 2; pass++)
         {
             long start = Stopwatch.GetTimestamp();
