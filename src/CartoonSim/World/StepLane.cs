@@ -39,6 +39,12 @@ internal sealed class StepLane : IThreadPoolWorkItem
     /// <inheritdoc cref="MixedBlocks"/>
     public long RenewedClearances;
 
+    /// <summary>Bodies the rest pass has stepped (diagnostics for tests).</summary>
+    public long QuietRests;
+
+    /// <summary>Bodies the collision pass has stepped (diagnostics for tests).</summary>
+    public long QuietCollisions;
+
     // The range this lane steps when queued to the thread pool.
     internal CartoonWorld? World;
     internal int First;
