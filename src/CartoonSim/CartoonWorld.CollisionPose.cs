@@ -260,6 +260,30 @@ public sealed partial class CartoonWorld
                 origins[k] = point;
                 feature[k] = false;
                 again = true;
+                if (depths[k] > 0f)
+                {
+                    // That plane reads the unpushed pose as inside, so it is a face's plane reaching past the face's end
+                    // when the unpushed pose is clear of the collider: the first push slid the body under the face (along
+                    // the primary), not the body's own place. The collider's separating plane at the unpushed pose bounds
+                    // the push instead: the collider lies wholly behind it, so a push within it stays clear. A cylinder
+                    // squashing on a floor hull's slope, the floor queued, was slid 0.43 m up the slope under a box's
+                    // bottom face (the box's corner queued, 7 cm clear of the body straight up); that face's plane read the
+                    // unpushed body 9 cm inside, facing the floor's: squeezed, it was pushed 16 cm down the slope, 8 cm
+                    // into the floor (soak world dufThpxAlrW2; Reliability/PendingUnderFaceTests).
+                    float d0 = ColliderDistance(i, pose, surface.Index, time, out Double3 point0, out Vector3 n0);
+                    if (_deformation == DeformationMode.Planar)
+                    {
+                        n0.Z = 0f;
+                    }
+
+                    float length0 = n0.Length();
+                    if (d0 > 0f && length0 > 0.5f)
+                    {
+                        normals[k] = n0 / length0;
+                        depths[k] = -d0;
+                        origins[k] = point0;
+                    }
+                }
             }
 
             if (again)
