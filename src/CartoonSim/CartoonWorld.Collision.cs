@@ -198,8 +198,7 @@ public sealed partial class CartoonWorld
             }
         }
 
-        BuildCollision(i, time, point, n, surface, frame, relative, outcome, velocityOut);
-        CutSlotTurn(lane, i, time, n);
+        BuildCollisionInSlot(lane, i, time, point, n, surface, frame, relative, outcome, velocityOut);
         if (outcome != CollisionOutcome.Rest)
         {
             // Energy: plan the take-off speed for the height the centre will have gained when the collision ends.
@@ -264,8 +263,7 @@ public sealed partial class CartoonWorld
                     corrected = Vector3.Zero;
                 }
 
-                BuildCollision(i, time, point, n, surface, frame, relative, outcome, corrected);
-                CutSlotTurn(lane, i, time, n);
+                BuildCollisionInSlot(lane, i, time, point, n, surface, frame, relative, outcome, corrected);
                 if (skims)
                 {
                     // The speed was taken back for the rise of the collision planned at the first take-off speed. Rebuilt
@@ -310,7 +308,7 @@ public sealed partial class CartoonWorld
     /// Computes a collision's interpolation once (paper §3.4) and records the pose it starts from, in the surface's frame;
     /// the body's state is at <paramref name="time"/>.
     /// </summary>
-    private void BuildCollision(int i, double time, Double3 point, Vector3 n, in Surface surface, in SurfaceFrame frame, Vector3 relative, CollisionOutcome outcome, Vector3 velocityOut)
+    private void BuildCollision(int i, double time, Double3 point, Vector3 n, in Surface surface, in SurfaceFrame frame, Vector3 relative, CollisionOutcome outcome, Vector3 velocityOut, float turnPart = 1f)
     {
         ref readonly BodyState b = ref _body[i];
         ref readonly CartoonStyle style = ref b.Style;
@@ -332,6 +330,15 @@ public sealed partial class CartoonWorld
         // A contact that closes slower than a just-visible bounce plays a squash only as deep as its normal approach
         // (docs/model.md, "Decision (the depth of a slow contact)"): set down at a few cm/s, a body barely squashes.
         float depthScale = CollisionInterpolation.SquashDepthScale(-Vector3.Dot(relative, n), floor);
+        if (turnPart < 1f)
+        {
+            // A turn cut back in a slot squashes only by the part kept (the axis meets the normal only so far, and a body
+            // squashed across an axis left off the normal widens along the normal, by 1/s in a plane: a thin cylinder
+            // whose whole turn was cut squashed to s = 0.19 across its axis, stood 2.9 m tall and was carried 0.35 m into
+            // the floor, soak world bZNAQ-kva8F1), and its phases are timed by that depth, as the paper's are by theirs.
+            depthScale *= MathF.Max(turnPart, 0f);
+        }
+
         CollisionInterpolation interpolation = CollisionInterpolation.Compute(timingIn, velocityOut, stretchOutSpeed, timingOut, stretchIn, b.Extent, style, outcome == CollisionOutcome.Rest, depthScale);
 
         Quaternion orientation = OrientationOf(i);
@@ -376,6 +383,12 @@ public sealed partial class CartoonWorld
 
         Turn(axisIn, axisMid, n, out Vector3 squashAxis, out float squashAngle);
         Turn(axisMid, axisOut, n, out Vector3 stretchAxis, out float stretchAngle);
+        if (turnPart < 1f)
+        {
+            // The turn cut back in a slot (CartoonWorld.SlotTurn.cs): the collision is timed for the turn it plays.
+            squashAngle *= turnPart;
+            stretchAngle *= turnPart;
+        }
 
         // The touching point in the body's undeformed local frame, held on the contact point for the whole collision.
         Vector3 centerOffset = (center - point).ToVector3();

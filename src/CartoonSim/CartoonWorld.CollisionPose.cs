@@ -800,6 +800,13 @@ public sealed partial class CartoonWorld
     /// <summary>World time body <paramref name="body"/>'s running collision ends (tests).</summary>
     internal double CollisionEndTime(BodyId body) => _collision[Resolve(body, nameof(body))].EndTime;
 
+    /// <summary>The whole angle a colliding body's collision turns it through (its squash half's and stretch half's, rad; for tests).</summary>
+    internal float CollisionTurnAngle(BodyId body)
+    {
+        ref readonly CollisionState c = ref _collision[Resolve(body, nameof(body))];
+        return MathF.Abs(c.SquashTurnAngle) + MathF.Abs(c.StretchTurnAngle);
+    }
+
     /// <summary>World position of the body's material point that touched at the start of its running collision (tests).</summary>
     internal Vector3 ContactMaterialPoint(BodyId body)
     {

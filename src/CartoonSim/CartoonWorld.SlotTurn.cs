@@ -25,17 +25,39 @@ public sealed partial class CartoonWorld
     private const float SlotFacing = -0.5f;
 
     /// <summary>
-    /// Cuts colliding body <paramref name="i"/>'s turn (its collision just built at <paramref name="time"/>, primary normal
-    /// <paramref name="n"/>) back to the largest part that swings it into no collider facing the primary.
+    /// Builds colliding body <paramref name="i"/>'s collision (<see cref="BuildCollision"/>) with its turn cut back to the
+    /// largest part that swings it into no collider facing the primary (normal <paramref name="n"/>), timed for the turn
+    /// as cut.
     /// </summary>
-    private void CutSlotTurn(StepLane lane, int i, double time, Vector3 n)
+    private void BuildCollisionInSlot(StepLane lane, int i, double time, Double3 point, Vector3 n, in Surface surface, in SurfaceFrame frame, Vector3 relative, CollisionOutcome outcome, Vector3 velocityOut)
+    {
+        BuildCollision(i, time, point, n, surface, frame, relative, outcome, velocityOut);
+        float kept = SlotTurnPart(lane, i, time, n);
+        if (kept < 1f)
+        {
+            // Rebuilt with the part kept, so the collision lasts what the turn and squash it plays take (the turn at least
+            // its arm times its angle over the body's speed, each squash half by its depth, model.md), not what the whole
+            // turn would have: a 1 m cylinder landing at 2.24 m/s under a ceiling, its 139 degree turn cut to 4.4 degrees,
+            // kept the 0.547 s timed for the whole turn and crept through the 4.4 degrees at 0.3 % of its speed (a body
+            // cut to no turn is held at the contact for the whole time). The part was found on poses sampled at fractions
+            // of the uncut collision's length; a turn reaches the same part of its angle at the same fraction of its half
+            // however long the half lasts, and the rebuilt collision is not checked again.
+            BuildCollision(i, time, point, n, surface, frame, relative, outcome, velocityOut, kept);
+        }
+    }
+
+    /// <summary>
+    /// The part of colliding body <paramref name="i"/>'s turn (its collision just built at <paramref name="time"/>, primary
+    /// normal <paramref name="n"/>) that swings it into no collider facing the primary: 1 for the whole turn.
+    /// </summary>
+    private float SlotTurnPart(StepLane lane, int i, double time, Vector3 n)
     {
         ref CollisionState c = ref _collision[i];
         int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
         // Nothing to check when the primary is the world's only collider; a collision on a body checks even that one.
         if (c.Straight || _colliderCount <= (primary >= 0 ? 1 : 0))
         {
-            return;
+            return 1f;
         }
 
         CollisionTrajectory trajectory = MakeCollisionTrajectory(i, time);
@@ -43,7 +65,7 @@ public sealed partial class CartoonWorld
         // A turn that moves no point of the body by more than a tenth of the tolerance cannot carry it in: no query.
         if (!(travel > 0.1f * ContactTolerance))
         {
-            return;
+            return 1f;
         }
 
         Double3 center = CenterOf(i);
@@ -89,14 +111,7 @@ public sealed partial class CartoonWorld
             kept = lo;
         }
 
-        c.SquashTurnAngle = squash * kept;
-        c.StretchTurnAngle = stretch * kept;
-        // The squash is cut with the turn: the axis meets the normal only by the part kept, and a body squashed across an
-        // axis left off the normal widens along the normal (by 1/s in a plane). A thin cylinder meeting a hull's underside
-        // 48 degrees off its axis, its whole turn cut (it swung into a box beside it), squashed to s = 0.19 across it and
-        // stood 2.9 m tall: its centre was carried 0.8 m along the normal, 0.35 m into the floor (soak world bZNAQ-kva8F1).
-        c.Interpolation = c.Interpolation.SquashCutTo(kept);
-        c.Straight = c.SquashTurnAngle == 0f && c.StretchTurnAngle == 0f;
+        return kept;
     }
 
     /// <summary>

@@ -147,24 +147,6 @@ public readonly struct CollisionInterpolation
         return this with { TimeMid = TimeMid * k, TimeOut = duration, OmegaIn = OmegaIn / k, OmegaOut = OmegaOut / k };
     }
 
-    /// <summary>
-    /// The same interpolation with its squash below the undeformed shape (or below s_in, if flatter) played to the part
-    /// <paramref name="part"/> in [0, 1] of its depth, <c>s_mid' = s_top - part (s_top - s_mid)</c> with
-    /// <c>s_top = min(s_in, 1)</c>, over the same times: a collision whose turn is cut back squashes only as far as its
-    /// axis comes onto the normal.
-    /// </summary>
-    internal CollisionInterpolation SquashCutTo(float part)
-    {
-        if (!(part < 1f))
-        {
-            return this;
-        }
-
-        float top = MathF.Min(StretchIn, 1f);
-        float mid = MathF.Min(StretchMid, top);
-        return this with { StretchMid = top - MathF.Max(part, 0f) * (top - mid) };
-    }
-
     private static float PhaseDuration(float depth, float extent, float squashRate, float speed, float cap)
     {
         if (depth <= 1e-7f)
