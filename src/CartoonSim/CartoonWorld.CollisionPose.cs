@@ -320,10 +320,35 @@ public sealed partial class CartoonWorld
         // plane of a hull's face that faced the hull face it collided with 0.11 degrees off head-on was pushed 16.8 m along
         // the slot, out of the room, for a frame (soak world donTPhQ5JoF1, 58 km out).
         float longest = 10f * count * deepest;
+        // Nor may a push run farther than the body is wide along it where two planes nearly face each other and the body
+        // does not fit between them here (its depths in the two add up to more than 0): the way out runs along the thin
+        // wedge between them, wholly off the place the planes were measured at, where they no longer stand for their
+        // colliders. A box squashed 3 m tall against a box's face, under a thin diamond overhanging that face, was pushed
+        // out of the floor's plane and the diamond's underside (5.4 degrees off facing) 13.5 m along their wedge, 8.9 times
+        // its depth, out of the 3.2 m room (soak world 1giud_WUa_z2); it is squeezed.
+        bool squeezedPair = false;
+        for (int a = 0; a < count && !squeezedPair; a++)
+        {
+            for (int b = a + 1; b < count; b++)
+            {
+                if (Vector3.Dot(normals[a], normals[b]) < -0.99f && depths[a] + depths[b] > 0f)
+                {
+                    squeezedPair = true;
+                    break;
+                }
+            }
+        }
+
+        // Along a static primary, a push longer than the body's width there carries the body wholly off its contact point:
+        // a box squashing on a turned box's corner was pushed out of a pending plane 6.1 degrees off the corner's plane by
+        // 0.294 m / sin 6.1 degrees, 2.76 m along it (9.4 times the depth), off the box and into the floor (soak world
+        // 8hwDUjwmF9B1); it is lifted off the primary instead. (Bounding a push along a kinematic primary so put a cylinder
+        // riding a turning box 2.2 cm into that box at 0.87 s, dsnJFf95DT22: not traced; it keeps the ratio bound alone.)
+        bool alongHolds = !squeezedPair && SurfaceIsKinematic(_collision[i].Surface);
         Vector3 push;
         if (tangentialCount == count
             && MinimalPush.Solve(tangential[..tangentialCount], tangentialDepths[..tangentialCount], primary, planeLock, out push)
-            && push.Length() <= longest)
+            && push.Length() <= longest && (alongHolds || WithinWidth(i, pose, push)))
         {
             return push;
         }
@@ -335,7 +360,7 @@ public sealed partial class CartoonWorld
         bool primaryHolds = !SurfaceIsKinematic(_collision[i].Surface) && PrimaryUnder(i, time, pose);
         if (!primaryHolds && !SurfaceIsKinematic(_collision[i].Surface)
             && MinimalPush.Solve(normals[..count], depths[..count], planeLock, Vector3.Zero, out push)
-            && push.Length() <= longest)
+            && push.Length() <= longest && (!squeezedPair || WithinWidth(i, pose, push)))
         {
             // Clear of its primary box or hull (beyond the support reach) the body is not held by the primary's plane, but
             // a push out of the pending planes that carries it back into that collider is: the collider is there (a ball
@@ -357,7 +382,7 @@ public sealed partial class CartoonWorld
         }
 
         if (MinimalPush.Solve(normals[..(count + (primaryHolds ? 1 : 0))], depths[..(count + (primaryHolds ? 1 : 0))], planeLock, Vector3.Zero, out push)
-            && push.Length() <= (primaryHolds ? longest + 10f * deepest : longest))
+            && push.Length() <= (primaryHolds ? longest + 10f * deepest : longest) && (!squeezedPair || WithinWidth(i, pose, push)))
         {
             return push;
         }
@@ -435,6 +460,24 @@ public sealed partial class CartoonWorld
         }
 
         return push;
+    }
+
+    /// <summary>
+    /// True when <paramref name="push"/> is no longer than colliding body <paramref name="i"/>'s own width along it (at
+    /// <paramref name="pose"/>): a longer one carries the body wholly off the place its pending planes were measured at,
+    /// where they no longer stand for their colliders.
+    /// </summary>
+    private bool WithinWidth(int i, in TrajectoryPose pose, Vector3 push)
+    {
+        float length = push.Length();
+        if (!(length > 0f))
+        {
+            return true;
+        }
+
+        Vector3 u = push / length;
+        float width = Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], pose.Local, u) - ShapeSupport.SupportWorld(_shape[i], pose.Local, -u), u);
+        return length <= width;
     }
 
     /// <summary>How far colliding body <paramref name="i"/> at <paramref name="pose"/>, moved by <paramref name="push"/>, lies inside the plane through <paramref name="origin"/> with normal <paramref name="n"/> (m; negative when clear).</summary>
