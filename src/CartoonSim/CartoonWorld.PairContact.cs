@@ -60,9 +60,14 @@ public sealed partial class CartoonWorld
         }
 
         // A resting body the push would press onto its support (a stack under a body that touches it from above) stays at
-        // rest: its support takes the push, and the other alone leaves. It is resolved as B, held where it rests.
-        bool holdB = !bStill && HeldBySupport(b, time, -n);
-        if (!bStill && !holdB && HeldBySupport(a, time, n))
+        // rest: its support takes the push, and the other alone leaves. It is resolved as B, held where it rests. So does a
+        // resting or sliding body when the pair is not closing (see HeldBySupport): freed, a ball sliding
+        // on the floor under one pressing on it at no speed met the floor at once at no speed, slid again, and the pair
+        // was resolved again at the same instant until its event budget ran out (a closing pair still frees it: the hit
+        // is shared as between free bodies).
+        bool closingPair = Vector3.Dot(VelocityOf(a) - VelocityOf(b), n) < 0f;
+        bool holdB = !bStill && HeldBySupport(lane, b, a, time, -n, closingPair);
+        if (!bStill && !holdB && HeldBySupport(lane, a, b, time, n, closingPair))
         {
             return ResolvePairContact(lane, b, a, time);
         }
@@ -457,16 +462,43 @@ public sealed partial class CartoonWorld
         return _body[i].Mode == BodyMode.Rest;
     }
 
-    /// <summary>True when body <paramref name="i"/> rests and a push along <paramref name="push"/> would press it onto its support (within 45 degrees of the support normal).</summary>
-    private bool HeldBySupport(int i, double time, Vector3 push)
+    /// <summary>
+    /// True when body <paramref name="i"/> keeps its contact with its support through a pair contact with body
+    /// <paramref name="other"/> pushing it along <paramref name="push"/>: resting, when the push would press it onto its
+    /// support (within 45 degrees of the support normal); resting or sliding, when the pair is not
+    /// <paramref name="closing"/> (touching by the shapes' motion only, there is no hit to share) and either the push
+    /// would press it onto its support or the other body, in flight or squashing and backed by no collider on its side,
+    /// can leave alone.
+    /// </summary>
+    private bool HeldBySupport(StepLane lane, int i, int other, double time, Vector3 push, bool closing)
     {
-        if (_body[i].Mode != BodyMode.Rest)
+        Vector3 normal;
+        switch (_body[i].Mode)
         {
-            return false;
+            case BodyMode.Rest:
+                normal = SurfaceFrameAt(_rest[i].Support, time).Rotate(_rest[i].Normal);
+                if (Vector3.Dot(push, normal) < -0.7071f)
+                {
+                    return true;
+                }
+
+                break;
+            case BodyMode.Slide when !closing:
+                normal = SurfaceFrameAt(_slide[i].Support, time).Rotate(_slide[i].Normal);
+                if (Vector3.Dot(push, normal) < -0.7071f)
+                {
+                    return true;
+                }
+
+                break;
+            default:
+                return false;
         }
 
-        ref readonly RestState r = ref _rest[i];
-        return Vector3.Dot(push, SurfaceFrameAt(r.Support, time).Rotate(r.Normal)) < -0.7071f;
+        // Pushed across its support at no closing speed it is held too, if the other can leave alone: in flight or
+        // squashing (freed, a body sliding beside it met the floor at once and slid again, and the pair was resolved again
+        // at the same instant, until its event budget ran out), and not squeezed against a collider.
+        return !closing && _body[other].Mode is (BodyMode.FreeSpace or BodyMode.Collision) && !Backed(lane, other, time, -push);
     }
 
     /// <summary>True when a collider touches body <paramref name="i"/> (within a millimetre) on its side facing <paramref name="direction"/>.</summary>

@@ -113,4 +113,102 @@ public sealed class PairContactTests
         Assert.That(rising, Is.LessThanOrEqualTo(1e-3f), "the ball pushed into the floor does not bounce off it (m/s up)");
         Assert.That(farthest, Is.GreaterThan(0.5f), "the push moves it along the floor (about 4 m/s for a third of a second)");
     }
+
+    /// <summary>
+    /// Regression (the 200-body crowd's body 60 at step 62): a ball (r = 0.2 m) sliding along the floor at 2 m/s, and a
+    /// second ball placed on top of it, touching (centres 0.4 m apart, straight up), moving with it: the pair touches
+    /// without closing, a stuck pair. Its contact freed the sliding ball, which met the floor at once at no speed, slid
+    /// again, and the pair was resolved again at the same instant until the ball's event budget ran out. Now a pair that
+    /// is not closing leaves the sliding ball sliding (the floor takes the push) and the upper ball alone leaves: a few
+    /// events in the step, never the budget, and neither ball enters the other or the floor.
+    /// </summary>
+    [Test]
+    public void PairContact_LeavesASlidingBodySliding_WhenABodyAbovePressesOnItWithoutClosing()
+    {
+        const float r = 0.2f;
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true, EventCapacity = 4096 });
+        ColliderId floor = w.AddCollider(ColliderDef.Floor());
+        BodyId low = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(0f, r, 0f), Velocity = new Vector3(2f, 0f, 0f), Style = CartoonStyle.Figure1 });
+        // (Stretched along its velocity it first drops onto the floor, then slides.)
+        for (int step = 0; step < 30 && w.GetMode(low) != BodyMode.Slide; step++)
+        {
+            w.Step(1f / 60f);
+        }
+
+        Assert.That(w.GetMode(low), Is.EqualTo(BodyMode.Slide), "the lower ball slides on the floor before the other is placed");
+        BodyMotion m = w.GetMotion(low);
+        BodyId high = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = w.GetPose(low).Center + new Vector3(0f, 2f * r, 0f), Velocity = m.Velocity, Style = CartoonStyle.Figure1 });
+        // Both stretched along their motion, they are a gap apart: the upper one is lowered onto the lower one's pose.
+        w.SetPosition(high, w.GetPose(high).Center - new Vector3(0f, w.SignedDistance(low, high), 0f));
+        for (int step = 0; step < 30; step++)
+        {
+            w.Step(1f / 60f);
+            // The sliding ball's events at each instant of the step (a loop at one instant spends its whole budget, 64).
+            var atInstant = new Dictionary<double, int>();
+            int freed = 0;
+            foreach (CartoonEvent e in w.Events)
+            {
+                if (e.Body == low)
+                {
+                    atInstant[e.Time] = atInstant.GetValueOrDefault(e.Time) + 1;
+                    freed += e.Kind == CartoonEventKind.SlideEnded ? 1 : 0;
+                }
+            }
+
+            if (step == 0)
+            {
+                // Freed, it ended its slide and started another at each of the pair's contacts, seven times in this step.
+                Assert.That(freed, Is.Zero, "the sliding ball's slide ends in the first step (freed by a pair that does not close)");
+                Assert.That(w.GetMode(low), Is.EqualTo(BodyMode.Slide));
+            }
+
+            foreach (KeyValuePair<double, int> k in atInstant)
+            {
+                // (A hit at a closing speed still frees it: its slide ends, it squashes, takes off, meets the floor and
+                // slides again, seven events at that instant.)
+                Assert.That(k.Value, Is.LessThanOrEqualTo(8), $"the sliding ball's events at t = {k.Key} (step {step})");
+            }
+
+            Assert.That(w.SignedDistance(low, high), Is.GreaterThan(-1e-4f), $"the balls overlap at step {step}");
+            Assert.That(w.SignedDistance(low, floor, out _), Is.GreaterThan(-1e-4f), $"the sliding ball in the floor at step {step}");
+            Assert.That(w.SignedDistance(high, floor, out _), Is.GreaterThan(-1e-4f), $"the upper ball in the floor at step {step}");
+        }
+    }
+
+    /// <summary>
+    /// A cube (half extents 0.15 m) resting on the floor, and a ball (r = 0.12 m) landing at 3 m/s beside it, 1 cm from
+    /// its face: squashing (s_mid about 0.75), the ball bulges sideways by about 1.9 cm into the cube's face, whose
+    /// normal is horizontal while the ball moves straight down: the pair touches at no closing speed. The impact
+    /// exchanges nothing and leaves the cube at rest (loosened first, it woke), and the pair contact that follows at
+    /// the same instant (the pair touching without closing or leaving) holds it at rest too (freed, it woke and slid):
+    /// the ball alone leaves, and neither enters the other or the floor.
+    /// </summary>
+    [Test]
+    public void BodyImpact_LeavesARestingBodyAtRest_WhenTheOtherTouchesItWithoutClosing()
+    {
+        const float r = 0.12f;
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true, EventCapacity = 4096 });
+        ColliderId floor = w.AddCollider(ColliderDef.Floor());
+        BodyId cube = w.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(0.15f)), Position = new Vector3(0f, 0.15f, 0f), Style = CartoonStyle.LightAndRigid });
+        w.Step(1f / 60f);
+        Assert.That(w.GetMode(cube), Is.EqualTo(BodyMode.Rest), "the cube rests on the floor before the ball lands");
+        BodyId ball = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(0.15f + r + 0.01f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f), Style = CartoonStyle.Figure1 });
+        int touches = 0;
+        for (int step = 0; step < 120; step++)
+        {
+            w.Step(1f / 600f);
+            foreach (CartoonEvent e in w.Events)
+            {
+                touches += e.Body == ball && e.OtherBody == cube ? 1 : 0;
+                Assert.That(e.Body == cube && e.Kind == CartoonEventKind.WokeUp, Is.False, $"the cube woke at step {step}");
+            }
+
+            Assert.That(w.GetMode(cube), Is.EqualTo(BodyMode.Rest), $"step {step}");
+            Assert.That(w.SignedDistance(ball, cube), Is.GreaterThan(-1e-4f), $"the ball in the cube at step {step}");
+            Assert.That(w.SignedDistance(ball, floor, out _), Is.GreaterThan(-1e-4f), $"the ball in the floor at step {step}");
+        }
+
+        // The ball's squash did reach the cube (else nothing here was tested).
+        Assert.That(touches, Is.GreaterThan(0));
+    }
 }
