@@ -200,6 +200,7 @@ public sealed partial class CartoonWorld
 
         BuildCollision(i, time, point, n, surface, frame, relative, outcome, velocityOut);
         CutSlotTurn(lane, i, time, n);
+        CutRisingTurn(i, time);
         if (outcome != CollisionOutcome.Rest)
         {
             // Energy: plan the take-off speed for the height the centre will have gained when the collision ends.
@@ -266,6 +267,7 @@ public sealed partial class CartoonWorld
 
                 BuildCollision(i, time, point, n, surface, frame, relative, outcome, corrected);
                 CutSlotTurn(lane, i, time, n);
+                CutRisingTurn(i, time);
                 if (skims)
                 {
                     // The speed was taken back for the rise of the collision planned at the first take-off speed. Rebuilt
