@@ -200,7 +200,6 @@ public sealed partial class CartoonWorld
 
         BuildCollision(i, time, point, n, surface, frame, relative, outcome, velocityOut);
         CutSlotTurn(lane, i, time, n);
-        CutRisingTurn(i, time);
         if (outcome != CollisionOutcome.Rest)
         {
             // Energy: plan the take-off speed for the height the centre will have gained when the collision ends.
@@ -267,7 +266,6 @@ public sealed partial class CartoonWorld
 
                 BuildCollision(i, time, point, n, surface, frame, relative, outcome, corrected);
                 CutSlotTurn(lane, i, time, n);
-                CutRisingTurn(i, time);
                 if (skims)
                 {
                     // The speed was taken back for the rise of the collision planned at the first take-off speed. Rebuilt
@@ -289,6 +287,13 @@ public sealed partial class CartoonWorld
 
             _collision[i].PlannedRise = rise;
         }
+
+        // A take-off's turn may not raise the centre further than its impact speed reaches: the energy rule above can
+        // only take back the take-off speed (a rigid cylinder turning 60 degrees off a box's edge rose 0.406 m where its
+        // impact reached 0.238 m, and flew 2.99 J/kg above its energy: soak world 8N94xbjrbfu1). Cut once the outcome is
+        // final, so the energy rule's settling (a bounce its rise takes back rests, slides or skims) sees the whole rise;
+        // the take-off speed keeps what that rule left (the planned rise stays: the cut only lowers the centre).
+        CutRisingTurn(i, time);
 
         if (_collision[i].Outcome != CollisionOutcome.TakeOff)
         {
