@@ -198,7 +198,8 @@ public sealed partial class CartoonWorld
             }
         }
 
-        BuildCollisionInSlot(lane, i, time, point, n, surface, frame, relative, outcome, velocityOut);
+        float slotPart = BuildCollisionInSlot(lane, i, time, point, n, surface, frame, relative, outcome, velocityOut);
+        Vector3 built = velocityOut;
         if (outcome != CollisionOutcome.Rest)
         {
             // Energy: plan the take-off speed for the height the centre will have gained when the collision ends.
@@ -263,7 +264,8 @@ public sealed partial class CartoonWorld
                     corrected = Vector3.Zero;
                 }
 
-                BuildCollisionInSlot(lane, i, time, point, n, surface, frame, relative, outcome, corrected);
+                slotPart = BuildCollisionInSlot(lane, i, time, point, n, surface, frame, relative, outcome, corrected);
+                built = corrected;
                 if (skims)
                 {
                     // The speed was taken back for the rise of the collision planned at the first take-off speed. Rebuilt
@@ -290,8 +292,17 @@ public sealed partial class CartoonWorld
         // only take back the take-off speed (a rigid cylinder turning 60 degrees off a box's edge rose 0.406 m where its
         // impact reached 0.238 m, and flew 2.99 J/kg above its energy: soak world 8N94xbjrbfu1). Cut once the outcome is
         // final, so the energy rule's settling (a bounce its rise takes back rests, slides or skims) sees the whole rise;
-        // the take-off speed keeps what that rule left (the planned rise stays: the cut only lowers the centre).
-        CutRisingTurn(i, time);
+        // the take-off speed keeps what that rule left (the planned rise stays: the cut only lowers the centre). Rebuilt
+        // with the part kept (of the turn the slot rule left), so it is timed and squashed for the turn it plays, as there.
+        float rising = RisingTurnPart(i, time);
+        if (rising < 1f)
+        {
+            float planned = _collision[i].PlannedRise;
+            Vector3 leaving = _collision[i].Interpolation.VelocityOut;
+            BuildCollision(i, time, point, n, surface, frame, relative, _collision[i].Outcome, built, slotPart * rising);
+            _collision[i].PlannedRise = planned;
+            _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = leaving };
+        }
 
         if (_collision[i].Outcome != CollisionOutcome.TakeOff)
         {

@@ -27,9 +27,9 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Builds colliding body <paramref name="i"/>'s collision (<see cref="BuildCollision"/>) with its turn cut back to the
     /// largest part that swings it into no collider facing the primary (normal <paramref name="n"/>), timed for the turn
-    /// as cut.
+    /// as cut. Returns the part of the turn kept (1 for the whole turn).
     /// </summary>
-    private void BuildCollisionInSlot(StepLane lane, int i, double time, Double3 point, Vector3 n, in Surface surface, in SurfaceFrame frame, Vector3 relative, CollisionOutcome outcome, Vector3 velocityOut)
+    private float BuildCollisionInSlot(StepLane lane, int i, double time, Double3 point, Vector3 n, in Surface surface, in SurfaceFrame frame, Vector3 relative, CollisionOutcome outcome, Vector3 velocityOut)
     {
         BuildCollision(i, time, point, n, surface, frame, relative, outcome, velocityOut);
         float kept = SlotTurnPart(lane, i, time, n);
@@ -44,6 +44,8 @@ public sealed partial class CartoonWorld
             // however long the half lasts, and the rebuilt collision is not checked again.
             BuildCollision(i, time, point, n, surface, frame, relative, outcome, velocityOut, kept);
         }
+
+        return kept;
     }
 
     /// <summary>

@@ -8,29 +8,30 @@ namespace CartoonSim;
 /// can carry the centre up against gravity. The energy rule pays such a rise out of the take-off speed, but a rise above
 /// what the impact speed reaches cannot be paid (the take-off speed is at most the impact speed for r &lt;= 1): there the
 /// turn is cut back, when the collision starts, to the largest part whose pose at take-off has the centre no higher
-/// above its impact height than |v_in|^2 / 2|g| (model.md, "Decision (the rise of a turn)").
+/// above its impact height than |v_in|^2 / 2|g|, and the collision rebuilt for the part kept (model.md, "Decision (the rise of a turn)").
 /// </summary>
 public sealed partial class CartoonWorld
 {
     /// <summary>
-    /// Cuts colliding body <paramref name="i"/>'s turn (its take-off collision just built at <paramref name="time"/>) back to
-    /// the largest part (bisected to 1/4096) whose centre at take-off has risen no more than its impact speed reaches.
+    /// The largest part (bisected to 1/4096) of colliding body <paramref name="i"/>'s turn (its take-off collision just built
+    /// at <paramref name="time"/>) whose centre at take-off has risen no more than its impact speed reaches: 1 for the whole
+    /// turn. The collision is left as built.
     /// </summary>
-    private void CutRisingTurn(int i, double time)
+    private float RisingTurnPart(int i, double time)
     {
         ref CollisionState c = ref _collision[i];
         float g = _gravity.Length();
         if (c.Straight || c.Outcome != CollisionOutcome.TakeOff || !(g > 0f))
         {
             // A settling contact on a slope keeps its height instead (LevelOnSlope); a straight one does not turn.
-            return;
+            return 1f;
         }
 
         double end = time + c.Duration;
         float reach = c.VelocityIn.LengthSquared() / (2f * g);
         if (!(RiseAt(i, end, g) > reach))
         {
-            return;
+            return 1f;
         }
 
         float squash = c.SquashTurnAngle, stretch = c.StretchTurnAngle;
@@ -52,10 +53,8 @@ public sealed partial class CartoonWorld
         }
 
         // What the turn cannot help (the push along n as the body's extent along it changes) stays for the energy rule.
-        c.SquashTurnAngle = squash * lo;
-        c.StretchTurnAngle = stretch * lo;
-        // The squash is cut with the turn, as in a slot: the axis meets the normal only by the part kept.
-        c.Interpolation = c.Interpolation.SquashCutTo(lo);
-        c.Straight = c.SquashTurnAngle == 0f && c.StretchTurnAngle == 0f;
+        c.SquashTurnAngle = squash;
+        c.StretchTurnAngle = stretch;
+        return lo;
     }
 }
