@@ -190,7 +190,7 @@ public sealed partial class CartoonWorld
                 // the body is in its collider, but not once the body is clear of it: a body squashing on the floor rose
                 // over the top of a low wedge's face, 1.0 cm clear of the wedge, still 7.7 cm inside the face's plane,
                 // and that plane, facing the wall's, held it 8 cm in the wall (9lCcwkoz3Qx1, 70 km out).
-                RemeasurePendingContact(i, p.Surface, time, pose, slot, stale, headOn || stale, ref n2, ref penetration, ref origins[count]);
+                RemeasurePendingContact(i, p.Surface, time, pose, primary, slot, stale, headOn || stale, ref n2, ref penetration, ref origins[count]);
             }
 
             any |= penetration > 0f;
@@ -470,8 +470,10 @@ public sealed partial class CartoonWorld
     /// the body was queued inside): there a clearly shorter way out of the collider that does not lead back through its
     /// far side replaces it; with <paramref name="faceWayOut"/> (facing the primary head-on, or a plane that is no face),
     /// so does any way out through one of its faces on the plane's side. A face the body still meets keeps its exact plane.
+    /// A slot plane the push along the primary (normal <paramref name="primary"/>) serves keeps standing unless the way out
+    /// is served along the primary the same way and by a shorter push.
     /// </summary>
-    private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, bool slot, bool stale, bool faceWayOut, ref Vector3 normal, ref float penetration, ref Double3 origin)
+    private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, Vector3 primary, bool slot, bool stale, bool faceWayOut, ref Vector3 normal, ref float penetration, ref Double3 origin)
     {
         if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface) || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
         {
@@ -500,6 +502,24 @@ public sealed partial class CartoonWorld
         if (d < 0f && !(slot && cos > -0.5f && -d < 0.9f * penetration) && !(stale && cos > 0f && -d < 0.9f * penetration) && !(faceWayOut && cos > 0f && IsFaceNormal(surface.Index, n / length, time)))
         {
             return;
+        }
+
+        if (slot && d < 0f)
+        {
+            // A plane facing the primary that the push along the primary serves (a wedge between two colliders the body is
+            // lifted out of) is replaced by the collider's way out only where that push is the same way and shorter. The way
+            // out of the collider is measured on the pose before the pushes, which the turn about the contact point swings
+            // down into the gap between the two; served along the primary, that way out ran the other way, down through a
+            // gap narrower than the body (0.95 m in a frame), or nearly head-on into the primary, 2.9 m up through the
+            // ceiling (soak world 5hIHB8PEAQh1).
+            Vector3 along = normal - Vector3.Dot(normal, primary) * primary;
+            Vector3 wayOut = n / length;
+            Vector3 alongOut = wayOut - Vector3.Dot(wayOut, primary) * primary;
+            float sine = along.Length(), sineOut = alongOut.Length();
+            if (sine >= 0.1f && !(sineOut >= 0.1f && Vector3.Dot(along, alongOut) > 0f && -d * sine < penetration * sineOut))
+            {
+                return;
+            }
         }
 
         normal = n / length;
