@@ -73,6 +73,20 @@ public sealed partial class CartoonWorld
         Vector3 p = center.ToVector3();
         var bounds = new Aabb(p - new Vector3(radius + travel + BoundsSlack(p)), p + new Vector3(radius + travel + BoundsSlack(p)));
         int candidates = GatherCandidates(lane, bounds);
+        // The pose at the start is the same for every candidate (with pending surfaces it measures them too): posed once,
+        // when the first candidate needs it.
+        TrajectoryPose start = default;
+        bool posed = false;
+        // The grid of poses the searches share (ProvedClearAlongPoses), over the horizon as it is now (a contact found
+        // shortens it: a proof over the longer one still holds). Its skin also keeps any search it stands for well short
+        // of the search's iteration cap: every distance that search measures is beyond it, so each advancement step
+        // covers at least about a thousandth of the horizon.
+        Span<TrajectoryPose> grid = stackalloc TrajectoryPose[SharedPoses + 1];
+        Span<bool> gridPosed = stackalloc bool[SharedPoses + 1];
+        gridPosed.Clear();
+        double sweep = horizon;
+        float sweepSpan = radius + displacement;
+        float sweepSkin = MathF.Max(PendingTouchDistance, displacement / 1024f);
         for (int j = 0; j < candidates; j++)
         {
             int k = lane.Candidates[j];
@@ -83,6 +97,14 @@ public sealed partial class CartoonWorld
 
             float colliderTravel = ColliderTravelBound(k, (float)horizon) + 2f * ContactTolerance;
             if (OutOfReach(k, center, radius, displacement + colliderTravel))
+            {
+                continue;
+            }
+
+            // A still solid (a block beside the one the body squashes on) the body cannot come within the touch distance
+            // of: the search could only end Separated (every distance it measures is beyond the skin and the touch reach).
+            if (directional && _colliders[k].Kind != CartoonSim.Colliders.ColliderKind.HalfSpace
+                && ProvedClearOfCollider(k, trajectory, center, radius, radius + displacement, shape, contact, (float)horizon, PendingTouchDistance))
             {
                 continue;
             }
@@ -106,8 +128,24 @@ public sealed partial class CartoonWorld
                 }
             }
 
-            float d0 = pair.Distance(0.0, out Double3 point0, out Vector3 normal0);
+            if (!posed)
+            {
+                trajectory.PoseAt(0.0, out start);
+                posed = true;
+                grid[0] = start;
+                gridPosed[0] = true;
+            }
+
+            // (What pair.Distance(0.0) measures, from the shared pose.)
+            float d0 = ColliderDistance(i, start, k, from + 0.0, out Double3 point0, out Vector3 normal0);
             if (provable && ProvedClearOfPlane(ref pair, m, d0, approach, horizon))
+            {
+                continue;
+            }
+
+            // Kept beyond the skin and the touch reach (the touch distance) over the whole horizon, at every distance the
+            // search could measure: it could only end Separated.
+            if (ProvedClearAlongPoses(i, trajectory, k, from, sweep, d0, sweepSkin, MeasuredDistanceMargin(k, center, sweepSpan), grid, gridPosed))
             {
                 continue;
             }

@@ -52,6 +52,16 @@ public sealed partial class CartoonWorld
         float extent = reach + travel + 4f * ContactTolerance + BoundsSlack(p);
         int candidates = GatherCandidates(lane, new Aabb(p - new Vector3(extent), p + new Vector3(extent)));
         float squash = c.SquashTurnAngle, stretch = c.StretchTurnAngle;
+        // Where the collision's frame does not turn, a bound along each collider's separating plane (ApproachAlong): a
+        // part of the turn moves the body less than the whole (the bound grows with the turn), so a collider the whole
+        // turn keeps clear of is clear of every part, and no sample can measure into it.
+        bool directional = trajectory.Directional;
+        float shape = 0f, contact = 0f;
+        if (directional)
+        {
+            trajectory.DirectionalMotion(0.0, c.Duration, out shape, out contact);
+        }
+
         float kept = 1f;
         for (int j = 0; j < candidates; j++)
         {
@@ -63,10 +73,24 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
+            if (directional && ProvedClearOfCollider(k, trajectory, center, reach, reach + travel, shape, contact, c.Duration, 0f))
+            {
+                // Out of it at every sample with any part of the turn: the deepest is positive, never under the floor.
+                continue;
+            }
+
+            // The floor below is at most 0 less the tenth: a turn that stays above that is never under it, whatever the
+            // squash alone does (its 8 samples are spent only when needed).
+            float deepest = SlotTurnDeepest(i, time, k, n, kept, squash, stretch);
+            if (!(deepest < 0f - 0.1f * ContactTolerance))
+            {
+                continue;
+            }
+
             // The deepest the collision goes into this collider without its turn (its squash alone): the turn may not
             // go deeper into a facing collider (it may still bring the body out of one the squash alone presses into).
             float floor = MathF.Min(SlotTurnDeepest(i, time, k, n, 0f, squash, stretch), 0f) - 0.1f * ContactTolerance;
-            if (!(SlotTurnDeepest(i, time, k, n, kept, squash, stretch) < floor))
+            if (!(deepest < floor))
             {
                 continue;
             }
