@@ -13,6 +13,24 @@ namespace CartoonSim;
 /// </summary>
 public sealed partial class CartoonWorld
 {
+    /// <summary>Whether the clearance proofs stand for the searches and checks they prove would find nothing (tests switch them off to compare).</summary>
+    internal bool ClearanceProofs { get; set; } = true;
+
+    /// <summary>Second-surface searches and slot-turn checks a clearance proof stood for, over every lane (tests).</summary>
+    internal long ProvedClearCount
+    {
+        get
+        {
+            long sum = 0;
+            foreach (StepLane lane in _lanes)
+            {
+                sum += lane.ProvedClear;
+            }
+
+            return sum;
+        }
+    }
+
     /// <summary>
     /// True when colliding body <paramref name="trajectory"/> (centre <paramref name="center"/>, bounding radius
     /// <paramref name="radius"/>) is certain to stay more than <paramref name="skin"/> plus the distance's round-off from

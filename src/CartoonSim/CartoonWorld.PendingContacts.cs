@@ -87,6 +87,7 @@ public sealed partial class CartoonWorld
         double sweep = horizon;
         float sweepSpan = radius + displacement;
         float sweepSkin = MathF.Max(PendingTouchDistance, displacement / 1024f);
+        bool proofs = ClearanceProofs;
         for (int j = 0; j < candidates; j++)
         {
             int k = lane.Candidates[j];
@@ -103,9 +104,10 @@ public sealed partial class CartoonWorld
 
             // A still solid (a block beside the one the body squashes on) the body cannot come within the touch distance
             // of: the search could only end Separated (every distance it measures is beyond the skin and the touch reach).
-            if (directional && _colliders[k].Kind != CartoonSim.Colliders.ColliderKind.HalfSpace
+            if (proofs && directional && _colliders[k].Kind != CartoonSim.Colliders.ColliderKind.HalfSpace
                 && ProvedClearOfCollider(k, trajectory, center, radius, radius + displacement, shape, contact, (float)horizon, PendingTouchDistance))
             {
+                lane.ProvedClear++;
                 continue;
             }
 
@@ -145,8 +147,9 @@ public sealed partial class CartoonWorld
 
             // Kept beyond the skin and the touch reach (the touch distance) over the whole horizon, at every distance the
             // search could measure: it could only end Separated.
-            if (ProvedClearAlongPoses(i, trajectory, k, from, sweep, d0, sweepSkin, MeasuredDistanceMargin(k, center, sweepSpan), grid, gridPosed))
+            if (proofs && ProvedClearAlongPoses(i, trajectory, k, from, sweep, d0, sweepSkin, MeasuredDistanceMargin(k, center, sweepSpan), grid, gridPosed))
             {
+                lane.ProvedClear++;
                 continue;
             }
 

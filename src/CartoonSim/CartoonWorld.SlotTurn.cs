@@ -73,8 +73,9 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            if (directional && ProvedClearOfCollider(k, trajectory, center, reach, reach + travel, shape, contact, c.Duration, 0f))
+            if (directional && ClearanceProofs && ProvedClearOfCollider(k, trajectory, center, reach, reach + travel, shape, contact, c.Duration, 0f))
             {
+                lane.ProvedClear++;
                 // Out of it at every sample with any part of the turn: the deepest is positive, never under the floor.
                 continue;
             }

@@ -45,6 +45,9 @@ internal sealed class StepLane : IThreadPoolWorkItem
     /// <summary>Bodies the collision pass has stepped (diagnostics for tests).</summary>
     public long QuietCollisions;
 
+    /// <summary>Searches and slot checks a clearance proof stood for (diagnostics for tests).</summary>
+    public long ProvedClear;
+
     // The range this lane steps when queued to the thread pool.
     internal CartoonWorld? World;
     internal int First;

@@ -80,10 +80,11 @@ public static class WorldRun
     /// <summary>The penetration the promise allows (m).</summary>
     public const float PenetrationTolerance = 1e-4f;
 
-    public static RunReport Run(WorldSpec spec, int workers = 1, Action<CartoonWorld, int, IReadOnlyList<BodyId>>? afterStep = null)
+    public static RunReport Run(WorldSpec spec, int workers = 1, Action<CartoonWorld, int, IReadOnlyList<BodyId>>? afterStep = null, Action<CartoonWorld>? setup = null)
     {
         var report = new RunReport();
         var world = new CartoonWorld(new WorldDef { Gravity = spec.Gravity, Deformation = spec.Deformation, WorkerCount = workers });
+        setup?.Invoke(world);
         var colliders = new List<ColliderId>();
         var kinematic = new List<(ColliderId Id, ColliderSpec Spec)>();
         foreach (ColliderSpec c in spec.Colliders)
