@@ -103,9 +103,10 @@ public sealed partial class CartoonWorld
             }
 
             // A still solid (a block beside the one the body squashes on) the body cannot come within the touch distance
-            // of: the search could only end Separated (every distance it measures is beyond the skin and the touch reach).
+            // of: the search could only end Separated (every distance it measures is beyond the skin and the touch reach;
+            // the grid's skin, so that it could not have stalled either).
             if (proofs && directional && _colliders[k].Kind != CartoonSim.Colliders.ColliderKind.HalfSpace
-                && ProvedClearOfCollider(k, trajectory, center, radius, radius + displacement, shape, contact, (float)horizon, PendingTouchDistance))
+                && ProvedClearOfCollider(k, trajectory, center, radius, radius + displacement, shape, contact, (float)horizon, sweepSkin))
             {
                 lane.ProvedClear++;
                 continue;
