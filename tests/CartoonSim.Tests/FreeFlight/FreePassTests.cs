@@ -151,6 +151,19 @@ public class FreePassTests
 
         return (clear, compared);
     }
+    /// <summary>Steps two worlds one step of <paramref name="dt"/> and asserts they agree: every tenth step pose by pose, every step by state hash.</summary>
+    internal static void StepBoth(CartoonWorld x, List<BodyId> a, CartoonWorld y, List<BodyId> b, int step, float dt)
+    {
+        x.Step(dt);
+        y.Step(dt);
+        if (step % 10 == 9)
+        {
+            Assert.That(FirstDifference(x, a, y, b), Is.Null, $"after step {step}");
+        }
+
+        Assert.That(x.ComputeStateHash(), Is.EqualTo(y.ComputeStateHash()), $"state hash after step {step}");
+    }
+
 
     /// <summary>The first state bit in which two worlds with the same bodies differ, or null.</summary>
     internal static string? FirstDifference(CartoonWorld a, List<BodyId> bodiesA, CartoonWorld b, List<BodyId> bodiesB)

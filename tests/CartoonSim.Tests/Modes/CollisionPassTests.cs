@@ -27,7 +27,7 @@ public class CollisionPassTests
         int ends = 0;
         for (int step = 0; step < 600; step++)
         {
-            StepBoth(pass, a, perBody, b, step);
+            FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
             foreach (CartoonEvent e in pass.Events)
             {
                 ends += e.Kind == CartoonEventKind.TakeOff ? 1 : 0;
@@ -47,7 +47,7 @@ public class CollisionPassTests
         (CartoonWorld two, List<BodyId> b) = Drop(seed: 2, count: 1100, workers: 2);
         for (int step = 0; step < 300; step++)
         {
-            StepBoth(one, a, two, b, step);
+            FreePassTests.StepBoth(one, a, two, b, step, Dt);
         }
 
         Assert.That(two.LastLaneCount, Is.EqualTo(2));
@@ -64,22 +64,10 @@ public class CollisionPassTests
         perBody.CollisionPass = false;
         for (int step = 0; step < 240; step++)
         {
-            StepBoth(pass, a, perBody, b, step);
+            FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
         }
 
         Assert.That(pass.QuietCollisionCount, Is.Zero);
-    }
-
-    private static void StepBoth(CartoonWorld x, List<BodyId> a, CartoonWorld y, List<BodyId> b, int step)
-    {
-        x.Step(Dt);
-        y.Step(Dt);
-        if (step % 10 == 9)
-        {
-            Assert.That(FreePassTests.FirstDifference(x, a, y, b), Is.Null, $"after step {step}");
-        }
-
-        Assert.That(x.ComputeStateHash(), Is.EqualTo(y.ComputeStateHash()), $"state hash after step {step}");
     }
 
     /// <summary>

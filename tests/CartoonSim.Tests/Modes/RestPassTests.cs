@@ -26,7 +26,7 @@ public class RestPassTests
         perBody.RestPass = false;
         for (int step = 0; step < 900; step++)
         {
-            StepBoth(pass, a, perBody, b, step);
+            FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
         }
 
         Assert.That(perBody.QuietRestCount, Is.Zero);
@@ -43,7 +43,7 @@ public class RestPassTests
         perBody.RestPass = false;
         for (int step = 0; step < 900; step++)
         {
-            StepBoth(pass, a, perBody, b, step);
+            FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
         }
 
         int resting = CountResting(pass, a);
@@ -54,7 +54,7 @@ public class RestPassTests
         long quiet = pass.QuietRestCount;
         for (int step = 900; step < 960; step++)
         {
-            StepBoth(pass, a, perBody, b, step);
+            FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
         }
 
         Assert.That(resting, Is.GreaterThan(200));
@@ -70,7 +70,7 @@ public class RestPassTests
         perBody.RestPass = false;
         for (int step = 0; step < 900; step++)
         {
-            StepBoth(pass, a, perBody, b, step);
+            FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
         }
 
         // The kinematic slab sweeps along the floor at 1 m/s for half a second: no body goes through the rest pass.
@@ -79,7 +79,7 @@ public class RestPassTests
         long quiet = pass.QuietRestCount;
         for (int step = 900; step < 930; step++)
         {
-            StepBoth(pass, a, perBody, b, step);
+            FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
         }
 
         Assert.That(pass.QuietRestCount, Is.EqualTo(quiet), "rest-pass steps while a kinematic collider moved");
@@ -87,7 +87,7 @@ public class RestPassTests
         perBody.SetKinematicVelocity(hb.Slab, Vector3.Zero, Vector3.Zero);
         for (int step = 930; step < 990; step++)
         {
-            StepBoth(pass, a, perBody, b, step);
+            FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
         }
 
         // The block the bodies on top rest on is removed: they fall (their support is gone) in both worlds alike.
@@ -96,7 +96,7 @@ public class RestPassTests
         perBody.RemoveCollider(hb.Block);
         for (int step = 990; step < 1050; step++)
         {
-            StepBoth(pass, a, perBody, b, step);
+            FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
         }
 
         Assert.That(onBlock, Is.GreaterThan(5), "bodies resting on the block before it was removed");
@@ -110,23 +110,11 @@ public class RestPassTests
         (CartoonWorld two, List<BodyId> b, _) = Heap(seed: 4, count: 1100, workers: 2);
         for (int step = 0; step < 600; step++)
         {
-            StepBoth(one, a, two, b, step);
+            FreePassTests.StepBoth(one, a, two, b, step, Dt);
         }
 
         Assert.That(two.LastLaneCount, Is.EqualTo(2));
         Assert.That(two.QuietRestCount, Is.GreaterThan(900 * 100), "bodies stepped by the rest pass on two workers");
-    }
-
-    private static void StepBoth(CartoonWorld x, List<BodyId> a, CartoonWorld y, List<BodyId> b, int step)
-    {
-        x.Step(Dt);
-        y.Step(Dt);
-        if (step % 10 == 9)
-        {
-            Assert.That(FreePassTests.FirstDifference(x, a, y, b), Is.Null, $"after step {step}");
-        }
-
-        Assert.That(x.ComputeStateHash(), Is.EqualTo(y.ComputeStateHash()), $"state hash after step {step}");
     }
 
     private static int CountResting(CartoonWorld world, List<BodyId> bodies)
