@@ -134,6 +134,15 @@ public sealed partial class CartoonWorld
                 // normal, friction 0.31, lagged for ever (soak world 9c2bc8dE2nI1).
                 holds = true;
             }
+
+            if (!holds && HeldInCrease(lane, i, n, t))
+            {
+                // A rest its support alone cannot hold is kept where a second collider it touches makes a crease with it
+                // that does (the crease rule rests it so). Let go, a box resting on a steep slope against a wall slid into
+                // the wall at once and rested again at the same instant, over and over (soak world 6yt_ffk8BTz2).
+                holds = true;
+            }
+
             bool leaves = false;
             if (r.Support.Kind == SurfaceKind.Collider && !r.Support.IsBody && _colliders[r.Support.Index].IsKinematic)
             {

@@ -585,9 +585,11 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// A slide that runs into a second surface without a visible bounce, both pressed by gravity (a crease: floor and
-    /// wall): sliding on either alone, the two would hand the body to each other at the same instant for ever. If it
-    /// still moves along the crease, or gravity along the crease line beats friction, it slides along that line (both
-    /// surfaces push back what is across it); otherwise it rests on the surface pressed hardest. True when handled.
+    /// wedge) or the second pressed through the first (a slope running down into a wall, <see cref="CreaseCarries"/>):
+    /// sliding on either alone, the two would hand the body to each other at the same instant for ever. If it still
+    /// moves along the crease, or gravity along the crease line beats friction, it slides along that line (both surfaces
+    /// push back what is across it); otherwise it rests on the surface pressed hardest (a rest there that friction alone
+    /// cannot hold is kept by the crease, <see cref="HeldInCrease"/>). True when handled.
     /// </summary>
     private bool RestInCrease(StepLane lane, int i, in BodyEvent e, ColliderId collider)
     {
@@ -606,7 +608,11 @@ public sealed partial class CartoonWorld
         float press1 = -Vector3.Dot(_gravity, n1), press2 = -Vector3.Dot(_gravity, n2);
         Vector3 line = Vector3.Cross(n1, n2);
         float sin = line.Length();
-        if (Vector3.Dot(relative, n2) < -MinBounceSpeed || !(press1 > 0f) || !(press2 > 0f) || sin < 1e-3f)
+        // (Gravity need not press the second surface itself: a slope running down into a wall presses the body into the
+        // wall through the slope. Left to hand the body over, a box slid from still into such a wall, left it at the
+        // bounce floor, met the slope again and slid back into the wall at one instant until its budget ran out, every
+        // step: soak world 6yt_ffk8BTz2.)
+        if (Vector3.Dot(relative, n2) < -MinBounceSpeed || !(press1 > 0f) || !(press2 > 0f || CreaseCarries(n1, n2, 0f)) || sin < 1e-3f)
         {
             return false;
         }

@@ -1,0 +1,103 @@
+using System;
+using System.Numerics;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// Rest in a crease: two surfaces that together hold a body against gravity, where neither may alone (a steep slope and
+/// the wall it runs down into, or two steep slopes of a V). Gravity, across the line the two share, must press the body
+/// into both (a positive combination of their normals takes it up), and along that line friction must hold it. A body
+/// that slides slowly into such a crease rests there (<see cref="RestInCrease"/>), and a rest whose own support friction
+/// cannot hold is kept while it still touches a second collider that makes such a crease with it (model.md, "Decision
+/// (a rest in a crease)").
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>
+    /// True when gravity across the line that surfaces of unit normals <paramref name="n1"/> and <paramref name="n2"/>
+    /// (world) share presses a body into both: a positive combination of the two normals takes it up, each share above
+    /// <paramref name="share"/> times the gravity's length (negative for a little slack). False for (nearly) parallel surfaces.
+    /// </summary>
+    private bool CreaseCarries(Vector3 n1, Vector3 n2, float share)
+    {
+        float sin = Vector3.Cross(n1, n2).Length();
+        if (sin < 1e-3f)
+        {
+            // Parallel surfaces share no line (and facing ones hold nothing up).
+            return false;
+        }
+
+        // -g across the line = a n1 + b n2: dotting with n1 and n2 gives a + b c = p1 and a c + b = p2 (c = n1.n2), so
+        // a and b are (p1 - c p2) and (p2 - c p1) over 1 - c^2 = sin^2. Both must be positive: each surface pushes.
+        float p1 = -Vector3.Dot(_gravity, n1), p2 = -Vector3.Dot(_gravity, n2), c = Vector3.Dot(n1, n2);
+        float floor = share * _gravity.Length() * sin * sin;
+        return p1 - c * p2 > floor && p2 - c * p1 > floor;
+    }
+
+    /// <summary>
+    /// True when surfaces of unit normals <paramref name="n1"/> and <paramref name="n2"/> (world) together hold a body of
+    /// friction <paramref name="friction"/> at rest: <see cref="CreaseCarries"/> (within a little slack) and, along the
+    /// line they share, gravity within friction (with <see cref="LevelSlope"/> as slack, as the rest's own test has it,
+    /// so a rest the crease rule makes is not let go at once).
+    /// </summary>
+    private bool CreaseHolds(Vector3 n1, Vector3 n2, float friction)
+    {
+        if (!CreaseCarries(n1, n2, -1e-4f))
+        {
+            return false;
+        }
+
+        Vector3 line = Vector3.Normalize(Vector3.Cross(n1, n2));
+        float along = MathF.Abs(Vector3.Dot(_gravity, line));
+        float pressed = (_gravity - Vector3.Dot(_gravity, line) * line).Length();
+        return along <= (friction + LevelSlope) * pressed + 1e-6f;
+    }
+
+    /// <summary>
+    /// True when resting body <paramref name="i"/> (on support normal <paramref name="n"/>, world, at <paramref name="time"/>)
+    /// touches, within <see cref="SupportReach"/>, a collider other than its support that makes with it a crease holding
+    /// it (<see cref="CreaseHolds"/>). Asked only where the support alone does not hold the body.
+    /// </summary>
+    private bool HeldInCrease(StepLane lane, int i, Vector3 n, double time)
+    {
+        ref readonly RestState r = ref _rest[i];
+        int supportCollider = r.Support.Kind == SurfaceKind.Collider && !r.Support.IsBody ? r.Support.Index : -1;
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(SupportReach + 4f * ContactTolerance));
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (c == supportCollider || !Touches(i, c))
+            {
+                continue;
+            }
+
+            float d = ColliderDistance(i, pose, c, time, out _, out Vector3 m);
+            if (!(d <= SupportReach) || !(m.LengthSquared() > 0.5f))
+            {
+                continue;
+            }
+
+            m = Vector3.Normalize(m);
+            if (_deformation == DeformationMode.Planar)
+            {
+                m = InPlane(m);
+                m.Z = 0f;
+                if (!(m.LengthSquared() > 0.5f))
+                {
+                    continue;
+                }
+
+                m = Vector3.Normalize(m);
+            }
+
+            if (CreaseHolds(n, m, _body[i].Style.Friction))
+            {
+                return true;
+            }
+        }
+
+        return false;
+    }
+}

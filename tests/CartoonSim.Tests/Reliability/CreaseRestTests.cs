@@ -1,0 +1,114 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Reliability;
+
+/// <summary>
+/// A body pressed into a crease of a steep slope and a wall rests there: the slope alone cannot hold it (friction), the
+/// wall alone holds nothing up (gravity does not press it), together they do. Soak world 6yt_ffk8BTz2, cut down: a box
+/// standing on a 57 degree slope against a box collider's face slid into the face, left it at the bounce floor, met the
+/// slope again and slid back, or rested on the slope and was let go, all at one instant until its event budget ran out,
+/// every step (301 events a step, its clock never moving).
+/// </summary>
+public class CreaseRestTests
+{
+    // The slope: a half-space through the origin, normal (0.838, 0.545) (57.0 degrees from level, the soak world's hull
+    // face). The wall: a box collider's left face at x = 0.3, normal (-1, 0).
+    private static readonly Vector3 Slope = Vector3.Normalize(new Vector3(0.838f, 0.545f, 0f));
+    private const float Wall = 0.3f;
+
+    // The soak world's box: restitution 1e-7, s_max 3, s_min 0.218, k_st 0, k_sq 16.26, rest speed 0, friction 0.0877.
+    // tan 57.0 = 0.838 / 0.545 = 1.5376 > 0.0877: the slope alone lets it go. The wall is vertical: gravity does not press
+    // it. Together: -g = a n_slope + b n_wall with a = 9.81 / 0.545 = 18.0 and b = 0.838 a = 15.1, both positive.
+    private static readonly CartoonStyle Style = new CartoonStyle(1e-7f, 3f, 0.218f, 0f, 16.26f, 0f).WithFriction(0.0877f);
+
+    // A box 0.444 m tall and 0.182 m wide (its long axis turns onto its fall: upright), set down with its right face
+    // 1 mm from the wall and its lower left corner 0.1 mm above the slope. It slides 1 mm down into the wall and rests
+    // with the right face on the wall, x = 0.3 - 0.0909 = 0.2091, and the lower left corner (0.1182, y - 0.2222) on the
+    // slope: y = 0.2222 - 1.5376 * 0.1182 = 0.04045.
+    [TestCase(DeformationMode.Volume)]
+    [TestCase(DeformationMode.Planar)]
+    public void Box_RestsInTheCrease_WhenSetDownOnASteepSlopeBesideAWall(DeformationMode deformation)
+    {
+        const float hx = 0.0909f, hy = 0.2222f;
+        float x = Wall - hx;
+        float y = hy - Slope.X / Slope.Y * (x - hx);
+        Assert.That(y, Is.EqualTo(0.04045f).Within(1e-4f), "the hand-worked rest height");
+        Vector3 end = SetDownAndRun(ShapeDef.Box(new Vector3(hy, hx, hx)), new Vector3(x - 1e-3f, y + 1e-4f, 0f), deformation, out Vector3 axis, out _, out _);
+        Assert.That(end.X, Is.EqualTo(x).Within(1e-4f), "the right face on the wall");
+        Assert.That(end.Y, Is.EqualTo(y).Within(1e-4f), "the lower left corner on the slope");
+        Assert.That(MathF.Abs(axis.Y), Is.GreaterThan(0.9999f), "still upright");
+    }
+
+    // A 0.1 m ball: at rest it touches both, its centre 0.1 m from each plane: x = 0.3 - 0.1 = 0.2 and
+    // 0.838 x + 0.545 y = 0.1 (the slope's normal unit to 1e-3), y = (0.1 - 0.838 * 0.2) / 0.545 = -0.1241.
+    [Test]
+    public void Ball_RestsTouchingTheSlopeAndTheWall_WhenSetDownBesideTheWall()
+    {
+        const float r = 0.1f;
+        float x = Wall - r;
+        float y = (r - Slope.X * x) / Slope.Y;
+        Assert.That(y, Is.EqualTo(-0.1241f).Within(1e-4f), "the hand-worked rest height");
+        Vector3 end = SetDownAndRun(ShapeDef.Sphere(r), new Vector3(x - 1e-3f, y + 1e-4f, 0f), DeformationMode.Volume, out _, out _, out _);
+        Assert.That(end.X, Is.EqualTo(x).Within(1e-4f), "touching the wall");
+        Assert.That(end.Y, Is.EqualTo(y).Within(1e-4f), "touching the slope");
+    }
+
+    // A cylinder (radius 0.1 m, half length 0.2 m) dropped 5 cm into the crease lands on the slope at 0.53 m/s and rattles
+    // between the two, each pass keeping about 0.69 of its speed (the wall takes its speed across, the slope its speed
+    // into it), then rests touching both. It stands almost upright (its axis 2 degrees off, as the slide that ends the
+    // rattle turned it), so its pose is not the upright one; it must touch both surfaces, neither more than 1e-4 m away.
+    [Test]
+    public void Cylinder_RestsTouchingTheSlopeAndTheWall_WhenDroppedIntoTheCrease()
+    {
+        const float r = 0.1f, h = 0.2f;
+        float x = Wall - r;
+        float y = h - Slope.X / Slope.Y * (x - r);
+        SetDownAndRun(ShapeDef.Cylinder(r, h), new Vector3(x - 1e-3f, y + 0.05f, 0f), DeformationMode.Volume, out _, out double slope, out double wall, 64);
+        Assert.That(slope, Is.LessThanOrEqualTo(1e-4), "touching the slope");
+        Assert.That(wall, Is.LessThanOrEqualTo(1e-4), "touching the wall");
+    }
+
+    /// <summary>
+    /// Creates the body still at <paramref name="start"/> in the crease, steps 2 s at 60 Hz and checks every step: no more
+    /// than <paramref name="events"/> of its events (the loop spent the whole budget, 151 at this step length), never
+    /// lagging world time, never more than 1e-4 m in either collider; and at the end it rests. Returns its centre and
+    /// principal axis then, and its gaps to the slope and the wall.
+    /// </summary>
+    private static Vector3 SetDownAndRun(ShapeDef shape, Vector3 start, DeformationMode deformation, out Vector3 axis, out double slope, out double wall, int events = 32)
+    {
+        var scene = new Scene(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = deformation });
+        scene.Add(ColliderDef.HalfSpace(Slope, Vector3.Zero));
+        scene.Add(ColliderDef.Box(new Vector3(Wall + 0.5f, 0f, 0f), new Vector3(0.5f, 1f, 1f)));
+        BodyId body = scene.Body(new BodyDef { Shape = shape, Position = start, Style = Style });
+        int most = 0, lagging = 0;
+        double deepest = double.PositiveInfinity;
+        for (int k = 0; k < 120; k++)
+        {
+            scene.World.Step(1f / 60f);
+            int count = 0;
+            foreach (CartoonEvent e in scene.World.Events)
+            {
+                count += e.Body == body ? 1 : 0;
+            }
+
+            most = Math.Max(most, count);
+            lagging += scene.World.IsLagging(body) ? 1 : 0;
+            deepest = Math.Min(deepest, scene.MinGap(body));
+        }
+
+        BodyPose pose = scene.World.GetPose(body);
+        TestContext.Out.WriteLine($"most events in a step {most}, steps lagging {lagging}, deepest {deepest:E2} m; ends {pose.Mode} at {pose.Center}, axis {pose.PrincipalAxis}, gaps {scene.Gap(body, 0):E2} {scene.Gap(body, 1):E2}");
+        Assert.That(most, Is.LessThanOrEqualTo(events), "events of the body in one step");
+        Assert.That(lagging, Is.Zero, "steps that ended with the body behind world time");
+        Assert.That(deepest, Is.GreaterThanOrEqualTo(-1e-4), "penetration");
+        Assert.That(pose.Mode, Is.EqualTo(BodyMode.Rest), "at rest after 2 s");
+        axis = pose.PrincipalAxis;
+        slope = scene.Gap(body, 0);
+        wall = scene.Gap(body, 1);
+        return pose.Center;
+    }
+}
