@@ -19,7 +19,7 @@ public sealed partial class CartoonWorld
     /// (world) share presses a body into both: a positive combination of the two normals takes it up, each share above
     /// <paramref name="share"/> times the gravity's length (negative for a little slack). False for (nearly) parallel surfaces.
     /// </summary>
-    private bool CreaseCarries(Vector3 n1, Vector3 n2, float share)
+    internal bool CreaseCarries(Vector3 n1, Vector3 n2, float share)
     {
         float sin = Vector3.Cross(n1, n2).Length();
         if (sin < 1e-3f)
@@ -41,7 +41,7 @@ public sealed partial class CartoonWorld
     /// line they share, gravity within friction (with <see cref="LevelSlope"/> as slack, as the rest's own test has it,
     /// so a rest the crease rule makes is not let go at once).
     /// </summary>
-    private bool CreaseHolds(Vector3 n1, Vector3 n2, float friction)
+    internal bool CreaseHolds(Vector3 n1, Vector3 n2, float friction)
     {
         if (!CreaseCarries(n1, n2, -1e-4f))
         {

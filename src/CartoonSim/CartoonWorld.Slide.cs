@@ -611,8 +611,9 @@ public sealed partial class CartoonWorld
         // (Gravity need not press the second surface itself: a slope running down into a wall presses the body into the
         // wall through the slope. Left to hand the body over, a box slid from still into such a wall, left it at the
         // bounce floor, met the slope again and slid back into the wall at one instant until its budget ran out, every
-        // step: soak world 6yt_ffk8BTz2.)
-        if (Vector3.Dot(relative, n2) < -MinBounceSpeed || !(press1 > 0f) || !(press2 > 0f || CreaseCarries(n1, n2, 0f)) || sin < 1e-3f)
+        // step: soak world 6yt_ffk8BTz2. The share floor keeps a floor meeting a wall, which round-off tilts by 1e-8,
+        // what it was: no crease.)
+        if (Vector3.Dot(relative, n2) < -MinBounceSpeed || !(press1 > 0f) || !(press2 > 0f || CreaseCarries(n1, n2, 1e-4f)) || sin < 1e-3f)
         {
             return false;
         }

@@ -72,6 +72,37 @@ public class CreaseRestTests
         Assert.That(wall, Is.LessThanOrEqualTo(1e-4), "touching the wall");
     }
 
+    // The crease test by hand, g = (0, -9.81, 0), p = -g.n, c = n1.n2, shares a = p1 - c p2 and b = p2 - c p1:
+    // the slope and the wall: p1 = 9.81 * 0.5452 = 5.348, p2 = 0, c = -0.8383: a = 5.348, b = 4.483 (a crease);
+    // a floor and a wall: p1 = 9.81, p2 = 0, c = 0: b = 0 (none: the floor alone holds);
+    // two 60 degree slopes facing each other, n = (+-0.866, 0.5): p = 4.905 each, c = -0.5: a = b = 7.358 (a crease);
+    // the slope and a ceiling, n2 = (0, -1): p2 = -9.81, c = -0.5452: b = -9.81 + 0.5452 * 5.348 = -6.894 (none).
+    // (The rest test's crease, CreaseHolds, allows shares down to -1e-4 |g| sin^2: the floor and wall's b = 0 passes it.)
+    [TestCase(0.8383064f, 0.5451993f, -1f, 0f, true, true)]
+    [TestCase(0f, 1f, -1f, 0f, false, true)]
+    [TestCase(0.8660254f, 0.5f, -0.8660254f, 0.5f, true, true)]
+    [TestCase(0.8383064f, 0.5451993f, 0f, -1f, false, false)]
+    public void CreaseCarries_IsTrue_WhereBothNormalsTakeUpGravityAcrossTheLine(float n1x, float n1y, float n2x, float n2y, bool carries, bool holds)
+    {
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f) });
+        var n1 = new Vector3(n1x, n1y, 0f);
+        var n2 = new Vector3(n2x, n2y, 0f);
+        Assert.That(world.CreaseCarries(n1, n2, 1e-4f), Is.EqualTo(carries));
+        Assert.That(world.CreaseCarries(n2, n1, 1e-4f), Is.EqualTo(carries), "either way round");
+        // Along the line (z here) gravity pulls nothing: friction 0 is enough.
+        Assert.That(world.CreaseHolds(n1, n2, 0f), Is.EqualTo(holds));
+    }
+
+    // Gravity tilted along a crease line: with g = (0, -9.81, 2) the line z takes 2 m/s^2 along it and 9.81 across it,
+    // so friction of 2 / 9.81 = 0.2039 holds it, 0.2 (+ the rest test's 1e-4 slack) does not.
+    [TestCase(0.21f, true)]
+    [TestCase(0.2f, false)]
+    public void CreaseHolds_IsTrue_WhereFrictionHoldsGravityAlongTheLine(float friction, bool holds)
+    {
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 2f) });
+        Assert.That(world.CreaseHolds(Slope, -Vector3.UnitX, friction), Is.EqualTo(holds));
+    }
+
     /// <summary>
     /// Creates the body still at <paramref name="start"/> in the crease, steps 2 s at 60 Hz and checks every step: no more
     /// than <paramref name="events"/> of its events (the loop spent the whole budget, 151 at this step length), never
