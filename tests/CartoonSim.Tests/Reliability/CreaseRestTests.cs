@@ -72,6 +72,38 @@ public class CreaseRestTests
         Assert.That(wall, Is.LessThanOrEqualTo(1e-4), "touching the wall");
     }
 
+    // The crease holds the rest only while the wall is there: removed, the box is let go and slides down the slope
+    // (its support alone cannot hold it), its centre dropping along the slope's downhill line.
+    [Test]
+    public void Box_LeavesItsCreaseRest_WhenTheWallIsRemoved()
+    {
+        const float hx = 0.0909f, hy = 0.2222f;
+        float x = Wall - hx;
+        float y = hy - Slope.X / Slope.Y * (x - hx);
+        var scene = new Scene(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f) });
+        scene.Add(ColliderDef.HalfSpace(Slope, Vector3.Zero));
+        ColliderId wall = scene.Add(ColliderDef.Box(new Vector3(Wall + 0.5f, 0f, 0f), new Vector3(0.5f, 1f, 1f)));
+        BodyId body = scene.Body(new BodyDef { Shape = ShapeDef.Box(new Vector3(hy, hx, hx)), Position = new Vector3(x - 1e-3f, y + 1e-4f, 0f), Style = Style });
+        for (int k = 0; k < 30; k++)
+        {
+            scene.World.Step(1f / 60f);
+        }
+
+        Assert.That(scene.World.GetMode(body), Is.EqualTo(BodyMode.Rest), "at rest in the crease");
+        Vector3 rest = scene.World.GetPose(body).Center;
+        scene.World.RemoveCollider(wall);
+        for (int k = 0; k < 6; k++)
+        {
+            scene.World.Step(1f / 60f);
+        }
+
+        Vector3 moved = scene.World.GetPose(body).Center - rest;
+        TestContext.Out.WriteLine($"moved {moved} in 0.1 s, now {scene.World.GetMode(body)}");
+        Assert.That(scene.World.GetMode(body), Is.Not.EqualTo(BodyMode.Rest), "let go");
+        Assert.That(moved.Y, Is.LessThan(-1e-3f), "down the slope");
+        Assert.That(moved.X, Is.GreaterThan(1e-3f), "toward where the wall was");
+    }
+
     // The crease test by hand, g = (0, -9.81, 0), p = -g.n, c = n1.n2, shares a = p1 - c p2 and b = p2 - c p1:
     // the slope and the wall: p1 = 9.81 * 0.5452 = 5.348, p2 = 0, c = -0.8383: a = 5.348, b = 4.483 (a crease);
     // a floor and a wall: p1 = 9.81, p2 = 0, c = 0: b = 0 (none: the floor alone holds);
