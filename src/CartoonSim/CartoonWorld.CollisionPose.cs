@@ -538,7 +538,7 @@ public sealed partial class CartoonWorld
     /// far side replaces it; with <paramref name="faceWayOut"/> (facing the primary head-on, or a plane that is no face),
     /// so does any way out through one of its faces on the plane's side. A face the body still meets keeps its exact plane.
     /// A slot plane the push along the primary (normal <paramref name="primary"/>) serves keeps standing unless the way out
-    /// is served along the primary the same way and by a shorter push.
+    /// is served along the primary by a shorter push, the same way for a face's plane, either way for one that is none of its faces.
     /// </summary>
     private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, Vector3 primary, bool slot, bool stale, bool faceWayOut, ref Vector3 normal, ref float penetration, ref Double3 origin)
     {
@@ -578,12 +578,17 @@ public sealed partial class CartoonWorld
             // out of the collider is measured on the pose before the pushes, which the turn about the contact point swings
             // down into the gap between the two; served along the primary, that way out ran the other way, down through a
             // gap narrower than the body (0.95 m in a frame), or nearly head-on into the primary, 2.9 m up through the
-            // ceiling (soak world 5hIHB8PEAQh1).
+            // ceiling (soak world 5hIHB8PEAQh1). A plane that is none of the collider's faces (stale: a corner's or an
+            // edge's) is replaced by a shorter way out whichever way that is pushed: it leans toward one of the faces it
+            // joins, and a body carried past the corner leaves through another, the other way along the primary. A cylinder turning upright on a
+            // hull's vertex, a box's bottom corner queued (plane (-0.993, 0.116)), was carried down past that corner 3.4 cm
+            // into the box: its way out, (-0.40, -0.92), is 3.7 cm down along the primary, and the corner's plane, read
+            // 0.19 m deep, stood and pushed it 1.6 m up, or, that push refused, left it in the box (soak world 5K1s54jUPod1).
             Vector3 along = normal - Vector3.Dot(normal, primary) * primary;
             Vector3 wayOut = n / length;
             Vector3 alongOut = wayOut - Vector3.Dot(wayOut, primary) * primary;
             float sine = along.Length(), sineOut = alongOut.Length();
-            if (sine >= 0.1f && !(sineOut >= 0.1f && Vector3.Dot(along, alongOut) > 0f && -d * sine < penetration * sineOut))
+            if (sine >= 0.1f && !(sineOut >= 0.1f && (stale || Vector3.Dot(along, alongOut) > 0f) && -d * sine < penetration * sineOut))
             {
                 return;
             }
