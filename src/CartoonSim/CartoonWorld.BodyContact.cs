@@ -454,7 +454,7 @@ public sealed partial class CartoonWorld
             // Already squashing against something: it keeps its collision and leaves with the push added (none when backed).
             if (!backedA)
             {
-                PushTakeOff(a, time, raOut - ra);
+                PushTakeOff(a, time, n, raOut - ra);
             }
         }
         else
@@ -466,7 +466,7 @@ public sealed partial class CartoonWorld
         {
             if (!backedB)
             {
-                PushTakeOff(b, time, rbOut - rb);
+                PushTakeOff(b, time, -n, rbOut - rb);
             }
         }
         else
@@ -499,11 +499,55 @@ public sealed partial class CartoonWorld
         return offBacked && !(rn < 0f) ? r : r - (1f + e) * rn * n;
     }
 
-    /// <summary>Adds <paramref name="delta"/> to colliding body <paramref name="i"/>'s take-off velocity (the running collision's outgoing velocity and the velocity state).</summary>
-    private void PushTakeOff(int i, double time, Vector3 delta)
+    /// <summary>
+    /// True when colliding body <paramref name="i"/> squashes on a support (a collider whose normal holds it up against
+    /// gravity, <see cref="HoldsUp"/>) that the push of a body touching it along <paramref name="n"/> (from the other
+    /// body toward <paramref name="i"/>) would press it onto, within 45 degrees of the support's normal, and its take-off
+    /// with <paramref name="delta"/> added would not leave the support: relative to the support's motion, its velocity
+    /// along the support's normal would be none or into it.
+    /// </summary>
+    private bool TakeOffIntoSupport(int i, double time, Vector3 n, Vector3 delta)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        if (_body[i].Mode != BodyMode.Collision || c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface))
+        {
+            return false;
+        }
+
+        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        Vector3 normal = frame.Rotate(c.Normal);
+        if (!HoldsUp(normal) || !(Vector3.Dot(n, normal) < -0.7071f))
+        {
+            return false;
+        }
+
+        // The planned take-off is in the support's frame (relative to its motion); a settling collision plans none.
+        Vector3 outgoing = c.Outcome == CollisionOutcome.TakeOff ? c.Interpolation.VelocityOut : Vector3.Zero;
+        return !(Vector3.Dot(outgoing + frame.Unrotate(delta), c.Normal) > 0f);
+    }
+
+    /// <summary>
+    /// Adds <paramref name="delta"/>, the push of a body touching it along <paramref name="n"/> (from that body toward
+    /// <paramref name="i"/>), to colliding body <paramref name="i"/>'s take-off velocity (the running collision's outgoing
+    /// velocity and the velocity state). A push that would make its take-off point into the support it squashes on
+    /// (<see cref="TakeOffIntoSupport"/>) is taken by that support along its normal: the collision keeps its outcome and
+    /// its take-off along the normal, and only the push's part along the support is added.
+    /// </summary>
+    private void PushTakeOff(int i, double time, Vector3 n, Vector3 delta)
     {
         ref CollisionState c = ref _collision[i];
         SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        if (TakeOffIntoSupport(i, time, n, delta))
+        {
+            // Made a take-off into the support, a sphere squashing on a moving platform under a box landing on it hit
+            // the platform again at once, slid, was freed by the box and pushed again, at one instant.
+            Vector3 normal = frame.Rotate(c.Normal);
+            delta -= Vector3.Dot(delta, normal) * normal;
+            c.Interpolation = c.Interpolation with { VelocityOut = c.Interpolation.VelocityOut + frame.Unrotate(delta) };
+            SetVelocityState(i, VelocityOf(i) + delta);
+            return;
+        }
+
         c.Interpolation = c.Interpolation with { VelocityOut = c.Interpolation.VelocityOut + frame.Unrotate(delta) };
         if (c.Outcome != CollisionOutcome.TakeOff)
         {

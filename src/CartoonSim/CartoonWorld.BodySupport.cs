@@ -421,8 +421,9 @@ public sealed partial class CartoonWorld
     /// Body <paramref name="i"/> (free or sliding) hits resting body <paramref name="j"/> (or one sliding on a body) at <paramref name="point"/>,
     /// normal <paramref name="n"/> from j toward i, so that the push would press j onto its support (within 45 degrees of
     /// its support normal): j stays at rest (its support takes the push, as a collider's) and i bounces off it with the
-    /// pair's restitution, squashing against the plane through the contact point that moves with j's point there.
-    /// Returns false, changing nothing, otherwise.
+    /// pair's restitution, its motion along j's surface slowed by friction over the impact (<see cref="FrictionBounce"/>),
+    /// squashing against the plane through the contact point that moves with j's point there. Returns false, changing
+    /// nothing, otherwise.
     /// </summary>
     private bool TryBounceOffResting(StepLane lane, int i, int j, double time, Double3 point, Vector3 n)
     {
@@ -450,7 +451,7 @@ public sealed partial class CartoonWorld
 
         LoosenForImpact(lane, i, time);
         float e = PairRestitution(_body[i].Style.Restitution, _body[j].Style.Restitution);
-        Vector3 relativeOut = relative + (1f + e) * closing * n;
+        Vector3 relativeOut = FrictionBounce(relative, n, closing, e, _body[i].Style.Friction);
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(j), default, time, point.ToVector3(), -n, closing, Handle(i)));
         // The squash plays against j's own motion (a body support surface), not a plane at its speed now: j may be carried
         // by a body that squashes under it, and a plane that kept today's speed would run into it or away from it.
@@ -460,6 +461,22 @@ public sealed partial class CartoonWorld
         SetVelocityState(i, frame.Rotate(_collision[i].Interpolation.VelocityOut) + frame.PointVelocity(Vector3.Zero));
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, closing, Handle(j)));
         return true;
+    }
+
+    /// <summary>
+    /// Velocity <paramref name="relative"/> (relative to the point hit, closing at <paramref name="closing"/> along unit
+    /// <paramref name="n"/>) after a bounce off a body its support holds: the approach reversed and scaled by
+    /// <paramref name="e"/>, and the motion along the surface slowed by Coulomb friction over the impact, by
+    /// <c>μ (1 + e) v_n</c> (the friction impulse is at most μ times the normal impulse), never past rest relative to the
+    /// point. The support under the body hit takes the friction, as it does for a slide on a body.
+    /// </summary>
+    internal static Vector3 FrictionBounce(Vector3 relative, Vector3 n, float closing, float e, float mu)
+    {
+        Vector3 vt = relative + closing * n;
+        float speed = vt.Length();
+        float slowed = mu * (1f + e) * closing;
+        Vector3 kept = speed > slowed ? vt * ((speed - slowed) / speed) : Vector3.Zero;
+        return kept + e * closing * n;
     }
 
     /// <summary>
