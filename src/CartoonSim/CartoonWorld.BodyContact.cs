@@ -501,46 +501,39 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// True when colliding body <paramref name="i"/> squashes on a support (a collider whose normal holds it up against
-    /// gravity, <see cref="HoldsUp"/>) that the push of a body touching it along <paramref name="n"/> (from the other
-    /// body toward <paramref name="i"/>) would press it onto, within 45 degrees of the support's normal, and its take-off
-    /// with <paramref name="delta"/> added would not leave the support: relative to the support's motion, its velocity
-    /// along the support's normal would be none or into it.
+    /// gravity, <see cref="HoldsUp"/>) in a collision that ends there (in rest or a slide), and the push of a body
+    /// touching it along <paramref name="n"/> (from that body toward <paramref name="i"/>) would press it onto the
+    /// support, within 45 degrees of the support's normal: made a take-off, it would leave into the support (relative to
+    /// the support's motion, a settling collision plans no speed along the normal, and the push adds only speed into it).
     /// </summary>
-    private bool TakeOffIntoSupport(int i, double time, Vector3 n, Vector3 delta)
+    private bool PressedIntoSettlingSupport(int i, double time, Vector3 n)
     {
         ref readonly CollisionState c = ref _collision[i];
-        if (_body[i].Mode != BodyMode.Collision || c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface))
+        if (_body[i].Mode != BodyMode.Collision || c.Outcome == CollisionOutcome.TakeOff || c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface))
         {
             return false;
         }
 
-        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
-        Vector3 normal = frame.Rotate(c.Normal);
-        if (!HoldsUp(normal) || !(Vector3.Dot(n, normal) < -0.7071f))
-        {
-            return false;
-        }
-
-        // The planned take-off is in the support's frame (relative to its motion); a settling collision plans none.
-        Vector3 outgoing = c.Outcome == CollisionOutcome.TakeOff ? c.Interpolation.VelocityOut : Vector3.Zero;
-        return !(Vector3.Dot(outgoing + frame.Unrotate(delta), c.Normal) > 0f);
+        Vector3 normal = SurfaceFrameAt(c.Surface, time).Rotate(c.Normal);
+        return HoldsUp(normal) && Vector3.Dot(n, normal) < -0.7071f;
     }
 
     /// <summary>
     /// Adds <paramref name="delta"/>, the push of a body touching it along <paramref name="n"/> (from that body toward
     /// <paramref name="i"/>), to colliding body <paramref name="i"/>'s take-off velocity (the running collision's outgoing
-    /// velocity and the velocity state). A push that would make its take-off point into the support it squashes on
-    /// (<see cref="TakeOffIntoSupport"/>) is taken by that support along its normal: the collision keeps its outcome and
-    /// its take-off along the normal, and only the push's part along the support is added.
+    /// velocity and the velocity state), and makes a settling collision a take-off. A settling squash the push presses
+    /// onto its support (<see cref="PressedIntoSettlingSupport"/>) is not made a take-off: the support takes the push's
+    /// part along its normal (as it does for a resting body hit from above), and only the part along it is added.
     /// </summary>
     private void PushTakeOff(int i, double time, Vector3 n, Vector3 delta)
     {
         ref CollisionState c = ref _collision[i];
         SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
-        if (TakeOffIntoSupport(i, time, n, delta))
+        if (PressedIntoSettlingSupport(i, time, n))
         {
             // Made a take-off into the support, a sphere squashing on a moving platform under a box landing on it hit
-            // the platform again at once, slid, was freed by the box and pushed again, at one instant.
+            // the platform again at once, slid, was freed by the box and pushed again, at one instant. The support
+            // takes the push's part along its normal; the part along it moves the squash on (its slide takes it).
             Vector3 normal = frame.Rotate(c.Normal);
             delta -= Vector3.Dot(delta, normal) * normal;
             c.Interpolation = c.Interpolation with { VelocityOut = c.Interpolation.VelocityOut + frame.Unrotate(delta) };
