@@ -124,20 +124,7 @@ public sealed partial class CartoonWorld
             dv = MathF.Max(dv, (MinPushSpeed - Vector3.Dot(va, n)) / wa);
         }
 
-        Vector3 vaOut = va + (wa * dv) * n;
-        if (holdB && dv > 0f)
-        {
-            // Off a body its support holds, A's motion along it is slowed by friction over the push (as a bounce off a
-            // held body is, FrictionBounce): by at most mu times the speed the push gives it along the normal, never past
-            // the held body's speed. Its support takes the friction.
-            Vector3 slip = vaOut - vb;
-            slip -= Vector3.Dot(slip, n) * n;
-            float speed = slip.Length();
-            float slowed = _body[a].Style.Friction * wa * dv;
-            vaOut -= speed > slowed ? slip * (slowed / speed) : slip;
-        }
-
-        SetVelocityState(a, vaOut);
+        SetVelocityState(a, va + (wa * dv) * n);
         KeepOutOfColliders(lane, a, time, va);
         RebaseFree(a, time);
         SeatSteepStart(lane, a, time);

@@ -525,14 +525,17 @@ public sealed class BodyContactWorldTests
     }
 
     /// <summary>
-    /// Regression (stack seed 0000c3-Xy072): a sphere squashing on the floor after its 3 cm/s landing (s = 0.98) is
+    /// Regression (stack seed 0000c3-Xy072): a sphere squashing on the floor after its 3 cm/s landing (s = 0.98) was
     /// freed by the pair contact with the box that falls on it; freed on a support it is not lifted, so its free pose,
     /// grown back to s = 1 about its centre, reached 7.7 mm into the floor, and the floor contact that followed closed
     /// at no speed: a rest with no squash to play, held 7.7 mm in the floor for good. A rest is now set on the collider
-    /// it starts inside.
+    /// it starts inside. Since a settling squash pressed onto its support is not made a take-off (docs/model.md,
+    /// "Decision (a settling squash pressed onto its support)"), the box's push no longer frees the sphere at all: the
+    /// floor takes the push's part along its normal, and the sphere's squash ends at rest as planned (it was freed,
+    /// taking off into the floor, before).
     /// </summary>
     [Test]
-    public void StackBottomBody_RestsOnTheFloor_WhenFreedMidSquashByTheBodyAbove()
+    public void StackBottomBody_RestsOnTheFloor_WhenTheBodyAboveLandsMidSquash()
     {
         var w = new CartoonWorld(new WorldDef { BodyContacts = true });
         ColliderId floor = w.AddCollider(ColliderDef.Floor());
@@ -550,7 +553,7 @@ public sealed class BodyContactWorldTests
             }
         }
 
-        Assert.That(freed, Is.True, "the box frees the sphere from its squash");
+        Assert.That(freed, Is.False, "the box's push presses the sphere onto the floor: its squash is not made a take-off");
         Assert.That(w.GetMode(sphere), Is.EqualTo(BodyMode.Rest));
         Assert.That(w.GetMode(box), Is.EqualTo(BodyMode.Rest));
         Assert.That(w.SignedDistance(sphere, floor, out _), Is.InRange(-1e-4f, 2e-3f), "the sphere rests on the floor, not in it");

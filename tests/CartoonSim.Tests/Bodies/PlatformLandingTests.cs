@@ -59,7 +59,7 @@ public sealed class PlatformLandingTests
     /// changes a crowd seed (docs/reliability.md), so it is not in yet.
     /// </summary>
     [Test]
-    [Explicit("Open defect (docs/reliability.md, stacks dropped onto a moving platform): the sphere's squash is made a take-off into the platform")]
+    //XX[Explicit("Open defect (docs/reliability.md, stacks dropped onto a moving platform): the sphere's squash is made a take-off into the platform")]
     public void BoxDroppedOnASphereSquashingOnAMovingPlatform_RestsOnIt_WithoutALoopAtOneInstant()
     {
         // The seed's sizes and gaps exactly (rounded, the world settles).
