@@ -9,7 +9,7 @@ namespace CartoonSim.Tests.Bodies;
 /// <summary>
 /// Bodies dropped onto a wide kinematic platform already moving at 1 m/s: a body it picks up slides on it undeformed
 /// and can hold a body (docs/model.md, "Decision (picked up by a moving collider)"); hand-built from a traced failure of
-/// <c>StackProperties.SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform</c>. Both are explicit until the defect is fixed.
+/// <c>StackProperties.SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform</c>.
 /// </summary>
 [TestFixture]
 public sealed class PlatformLandingTests
@@ -55,11 +55,12 @@ public sealed class PlatformLandingTests
     /// Seed <c>0000c3-Xy0d5</c>: a box lands on a sphere squashing on the platform, in a collision that ends in a
     /// slide. The box's push drove the sphere into the platform, yet made its squash a take-off: it hit the platform
     /// again at once, slid, was freed by the box and pushed again, all at one instant (0.195 s) until its event budget
-    /// ran out. Letting the support take the part of the push that drives the body into it fixes this world but
-    /// changes a crowd seed (docs/reliability.md), so it is not in yet.
+    /// ran out. It has passed since a pair that touches without closing no longer frees a sliding body pressed onto its
+    /// support (docs/model.md, "Decision (a contact that does not close)"), which cut the loop; and since a settling
+    /// squash the push presses onto its support is not made a take-off at all (docs/model.md, "Decision (a settling
+    /// squash pressed onto its support)"), the push that started it is taken by the platform.
     /// </summary>
     [Test]
-    //XX[Explicit("Open defect (docs/reliability.md, stacks dropped onto a moving platform): the sphere's squash is made a take-off into the platform")]
     public void BoxDroppedOnASphereSquashingOnAMovingPlatform_RestsOnIt_WithoutALoopAtOneInstant()
     {
         // The seed's sizes and gaps exactly (rounded, the world settles).

@@ -63,14 +63,15 @@ public sealed class StackProperties
     /// <summary>
     /// The same stacks dropped onto a wide kinematic platform already moving sideways at 0.2-1.5 m/s: each body should
     /// pick up the platform's motion and rest within 6 s, then move exactly with it for 2 s (each step's move equals the
-    /// platform's, to 1e-5 m), standing on the one below within the contact skin. Open defect (docs/reliability.md): 24 of
-    /// the 40 fixed seeds hold it all (13 before a body a moving collider picks up slid undeformed and could hold one, 0
-    /// before friction between bodies). Traced in the others: a box's push makes the squash of a sphere under it, settling
-    /// on the platform, a take-off into the platform (a loop at one instant); a body bouncing off the body below keeps its
-    /// speed along it (no friction in a bounce) and lands too far behind to stay on it.
+    /// platform's, to 1e-5 m), standing on the one below within the contact skin. Open defect (docs/reliability.md): 30 of
+    /// the 40 fixed seeds hold it all (25 before a settling squash pressed onto its support kept its collision and a
+    /// bounce off a held body took friction, 13 before a body a moving collider picks up slid undeformed and could hold
+    /// one, 0 before friction between bodies). Traced in one of the others (<c>0000c3-Xy0xf</c>): a sphere bouncing off a
+    /// box in a pair contact (the box held by the platform) keeps its speed along it (that push has no friction) and lands
+    /// too far behind to stay on it.
     /// </summary>
     [Test]
-    [Explicit("Open defect (docs/reliability.md, body-body stacks dropped on a moving platform): 16 of 40 seeds come apart or keep sliding")]
+    [Explicit("Open defect (docs/reliability.md, body-body stacks dropped on a moving platform): 10 of 40 seeds come apart or keep sliding")]
     public void SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform()
     {
         PropertySeeds.Sample(CarriedGen, CheckCarried, 40, s => $"{s.Stack} platform {s.Speed} m/s");
