@@ -58,7 +58,8 @@ public sealed class PlatformLandingTests
     /// ran out. It has passed since a pair that touches without closing no longer frees a sliding body pressed onto its
     /// support (docs/model.md, "Decision (a contact that does not close)"), which cut the loop; and since a settling
     /// squash the push presses onto its support is not made a take-off at all (docs/model.md, "Decision (a settling
-    /// squash pressed onto its support)"), the push that started it is taken by the platform.
+    /// squash pressed onto its support)"), the box's push at its first landing (0.067 s) is taken by the platform and the
+    /// sphere's squash goes on to its slide.
     /// </summary>
     [Test]
     public void BoxDroppedOnASphereSquashingOnAMovingPlatform_RestsOnIt_WithoutALoopAtOneInstant()
