@@ -454,7 +454,7 @@ public sealed partial class CartoonWorld
             // Already squashing against something: it keeps its collision and leaves with the push added (none when backed).
             if (!backedA)
             {
-                PushTakeOff(a, time, raOut - ra);
+                PushTakeOff(a, time, n, raOut - ra);
             }
         }
         else
@@ -466,7 +466,7 @@ public sealed partial class CartoonWorld
         {
             if (!backedB)
             {
-                PushTakeOff(b, time, rbOut - rb);
+                PushTakeOff(b, time, -n, rbOut - rb);
             }
         }
         else
@@ -499,11 +499,48 @@ public sealed partial class CartoonWorld
         return offBacked && !(rn < 0f) ? r : r - (1f + e) * rn * n;
     }
 
-    /// <summary>Adds <paramref name="delta"/> to colliding body <paramref name="i"/>'s take-off velocity (the running collision's outgoing velocity and the velocity state).</summary>
-    private void PushTakeOff(int i, double time, Vector3 delta)
+    /// <summary>
+    /// True when colliding body <paramref name="i"/> squashes on a support (a collider whose normal holds it up against
+    /// gravity, <see cref="HoldsUp"/>) in a collision that ends there (in rest or a slide), and the push of a body
+    /// touching it along <paramref name="n"/> (from that body toward <paramref name="i"/>) would press it onto the
+    /// support, within 45 degrees of the support's normal: made a take-off, it would leave into the support (relative to
+    /// the support's motion, a settling collision plans no speed along the normal, and the push adds only speed into it).
+    /// </summary>
+    private bool PressedIntoSettlingSupport(int i, double time, Vector3 n)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        if (_body[i].Mode != BodyMode.Collision || c.Outcome == CollisionOutcome.TakeOff || c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface))
+        {
+            return false;
+        }
+
+        Vector3 normal = SurfaceFrameAt(c.Surface, time).Rotate(c.Normal);
+        return HoldsUp(normal) && Vector3.Dot(n, normal) < -0.7071f;
+    }
+
+    /// <summary>
+    /// Adds <paramref name="delta"/>, the push of a body touching it along <paramref name="n"/> (from that body toward
+    /// <paramref name="i"/>), to colliding body <paramref name="i"/>'s take-off velocity (the running collision's outgoing
+    /// velocity and the velocity state), and makes a settling collision a take-off. A settling squash the push presses
+    /// onto its support (<see cref="PressedIntoSettlingSupport"/>) is not made a take-off: the support takes the push's
+    /// part along its normal (as it does for a resting body hit from above), and only the part along it is added.
+    /// </summary>
+    private void PushTakeOff(int i, double time, Vector3 n, Vector3 delta)
     {
         ref CollisionState c = ref _collision[i];
         SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        if (PressedIntoSettlingSupport(i, time, n))
+        {
+            // Made a take-off into the support, a sphere squashing on a moving platform under a box landing on it hit
+            // the platform again at once, slid, was freed by the box and pushed again, at one instant. The support
+            // takes the push's part along its normal; the part along it moves the squash on (its slide takes it).
+            Vector3 normal = frame.Rotate(c.Normal);
+            delta -= Vector3.Dot(delta, normal) * normal;
+            c.Interpolation = c.Interpolation with { VelocityOut = c.Interpolation.VelocityOut + frame.Unrotate(delta) };
+            SetVelocityState(i, VelocityOf(i) + delta);
+            return;
+        }
+
         c.Interpolation = c.Interpolation with { VelocityOut = c.Interpolation.VelocityOut + frame.Unrotate(delta) };
         if (c.Outcome != CollisionOutcome.TakeOff)
         {
