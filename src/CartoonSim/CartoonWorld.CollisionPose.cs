@@ -23,8 +23,8 @@ public sealed partial class CartoonWorld
         _stretch[i] = s;
     }
 
-    /// <summary>The collision-mode pose of body <paramref name="i"/> at <paramref name="time"/>, pending surfaces pushed out.</summary>
-    private void CollisionPose(int i, double time, out TrajectoryPose pose, out Quaternion q, out float s)
+    /// <summary>The collision-mode pose of body <paramref name="i"/> at <paramref name="time"/>, pending surfaces pushed out (unless <paramref name="pushOut"/> is false).</summary>
+    private void CollisionPose(int i, double time, out TrajectoryPose pose, out Quaternion q, out float s, bool pushOut = true)
     {
         ref readonly CollisionState c = ref _collision[i];
         float tau = Math.Clamp((float)(time - c.StartTime), 0f, c.Duration);
@@ -99,7 +99,7 @@ public sealed partial class CartoonWorld
             pose.Local = Affine.FromRotationScale(q, scale, Vector3.Zero);
         }
 
-        if (_pending[i].Count > 0)
+        if (pushOut && _pending[i].Count > 0)
         {
             ResolvePendingContacts(i, time, frame.Rotate(n), ref pose);
         }
@@ -796,8 +796,19 @@ public sealed partial class CartoonWorld
                 return 0f;
             }
 
-            float sa = Interpolation.StretchAt(a);
-            float sb = Interpolation.StretchAt(b);
+            if (Interpolation.HoldRate > 0f)
+            {
+                // A rising hold (a squash giving way as its room narrows) against the squash half falling: their larger
+                // is no longer monotone, but it strays from its value at a by no more than either does, each monotone.
+                return ChangeOf(Interpolation.Unheld(a), Interpolation.Unheld(b)) + ChangeOf(Interpolation.HoldAt(a), Interpolation.HoldAt(b));
+            }
+
+            // (A constant hold keeps each half monotone.)
+            return ChangeOf(Interpolation.StretchAt(a), Interpolation.StretchAt(b));
+        }
+
+        private readonly float ChangeOf(float sa, float sb)
+        {
             float lateral = MathF.Abs(Stretch.MaxLateral(sa, Deformation) - Stretch.MaxLateral(sb, Deformation));
             return MathF.Max(MathF.Abs(sa - sb), lateral);
         }

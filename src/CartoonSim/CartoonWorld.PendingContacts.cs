@@ -253,6 +253,8 @@ public sealed partial class CartoonWorld
         if (_pending[i].TryAdd(contact))
         {
             lane.Push(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), contact.Collider, e.Time, e.Point.ToVector3(), n, 0f));
+            // A surface facing another queued one across the squash's growth bounds how wide the body may grow.
+            HoldSquashInRoom(i, _pending[i].Count - 1, e.Time);
         }
     }
 

@@ -37,6 +37,23 @@ public readonly struct CollisionInterpolation
     public bool ToRest { get; init; }
 
     /// <summary>
+    /// The squash's hold (docs/model.md, "Decision (the squash fills its room)"): a body squeezed between two facing
+    /// surfaces squashes no deeper than fills the room between them. From local time <see cref="HoldStart"/> the stretch is
+    /// kept at least <see cref="HoldFrom"/>, rising at <see cref="HoldRate"/> (1/s) up to <see cref="HoldTop"/> where the
+    /// room narrows; all 0 when nothing holds the squash.
+    /// </summary>
+    internal float HoldFrom { get; init; }
+
+    /// <summary>Local time (s since impact) the hold starts rising from <see cref="HoldFrom"/>.</summary>
+    internal float HoldStart { get; init; }
+
+    /// <summary>How fast the hold rises (1/s, 0 for a constant hold).</summary>
+    internal float HoldRate { get; init; }
+
+    /// <summary>The highest the hold rises (at most the take-off stretch, so the collision still ends on it).</summary>
+    internal float HoldTop { get; init; }
+
+    /// <summary>
     /// Computes the parameters for a body hitting a surface.
     /// </summary>
     /// <param name="velocityIn">Velocity relative to the surface at impact.</param>
@@ -162,8 +179,17 @@ public readonly struct CollisionInterpolation
     /// <summary>The phase at local time <paramref name="t"/> (seconds since impact).</summary>
     public SquashPhase PhaseAt(float t) => t <= TimeMid ? SquashPhase.Squash : SquashPhase.Stretch;
 
-    /// <summary>The stretch at local time <paramref name="t"/>, clamped to [0, t_out].</summary>
-    public float StretchAt(float t)
+    /// <summary>
+    /// The stretch at local time <paramref name="t"/>, clamped to [0, t_out]; never below the hold of a squash that fills
+    /// the room between two facing surfaces (docs/model.md, "Decision (the squash fills its room)").
+    /// </summary>
+    public float StretchAt(float t) => MathF.Max(Unheld(t), HoldAt(t));
+
+    /// <summary>The least stretch the hold allows at local time <paramref name="t"/> (0 when nothing holds the squash).</summary>
+    internal float HoldAt(float t) => HoldRate > 0f ? MathF.Min(HoldFrom + HoldRate * MathF.Max(t - HoldStart, 0f), HoldTop) : HoldFrom;
+
+    /// <summary>The paper's stretch at local time <paramref name="t"/>, clamped to [0, t_out], before any hold.</summary>
+    internal float Unheld(float t)
     {
         if (t <= 0f)
         {

@@ -20,7 +20,8 @@ public class PushPastWidthTests
     /// facing): squeezed. The floor's plane read 1.52 m deep, the underside's 0.24 m clear, and the minimal push off the box
     /// face out of both ran along the thin wedge between the two planes: (13.52, 1.52) m, 8.9 times the depth, under the
     /// ten-per-plane bound; the body was 13.8 m out of the 3.2 m room at t = 1.667 s. Such a push is 1.5 m wider than the
-    /// squashed body (0.5 m along it); the body is now served as squeezed.
+    /// squashed body (0.5 m along it); the body is now served as squeezed. (Nor does it squash that tall any more: its
+    /// squash holds where it fills the pocket, <see cref="SquashRoomTests"/>.)
     /// </summary>
     [Test]
     public void SqueezedBox_StaysInTheRoom_WhenTheWedgeBetweenFacingPlanesIsLong()
@@ -61,10 +62,11 @@ public class PushPastWidthTests
             deepest = MathF.Max(deepest, -world.SignedDistance(box, floor, out _));
         }
 
-        // The room's inner half-width is 1.618 m; before the fix the centre reached x = 13.77 m at step 96. The squeezed
-        // box shares its 1.27 m of excess height between the floor and the diamond: 0.64 m in the floor at most.
+        // The room's inner half-width is 1.618 m; before the fix the centre reached x = 13.77 m at step 96. (Squeezed, the
+        // box then shared its 1.27 m of excess height between the floor and the diamond, 0.64 m in the floor; its squash
+        // now holds where it fills the pocket: SquashRoomTests.)
         Assert.That(farthest, Is.LessThan(1.618f));
-        Assert.That(deepest, Is.LessThan(0.65f));
+        Assert.That(deepest, Is.LessThan(2e-4f));
     }
 
     /// <summary>

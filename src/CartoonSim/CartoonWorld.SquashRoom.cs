@@ -1,0 +1,192 @@
+using System;
+using System.Numerics;
+using CartoonSim.Geometry;
+using CartoonSim.Model;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// The room a squash has: a body squashing against its primary grows across the normal (paper §3.1, the lateral scale
+/// 1/s in the plane, 1/sqrt s in volume). Between two queued surfaces that face each other across that growth (a pocket
+/// under an overhang, a tunnel), it cannot grow wider than the room between them: the pushes out of pending planes can
+/// serve one or the other, not both, and the body was held in both. Once the body fills the room, its squash holds
+/// there (<see cref="CollisionInterpolation.HoldAt"/>) until the stretch half rises past it (model.md, "Decision (the
+/// squash fills its room)").
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>Two pending planes whose normals' dot product is below this face each other (within 8 degrees of opposite, as the squeezed push reads them).</summary>
+    private const float FacingPlanes = -0.99f;
+
+    /// <summary>Halvings of the stretch interval when the stretch that fills the room is searched (2^-20 of the squash depth).</summary>
+    private const int RoomHalvings = 20;
+
+    /// <summary>Poses sampled along the held squash, from the queuing to the release, whose room is checked.</summary>
+    private const int RoomSamples = 8;
+
+    /// <summary>
+    /// Colliding body <paramref name="i"/> has just queued pending contact <paramref name="queued"/> at
+    /// <paramref name="time"/> (its pose is at that time): where that plane and another queued plane face each other and
+    /// the squash still to come would make the body wider between them than the room they leave, the squash holds at
+    /// the stretch that fills the room (at once, when it already does), and gives way where the room narrows.
+    /// </summary>
+    private void HoldSquashInRoom(int i, int queued, double time)
+    {
+        ref CollisionState c = ref _collision[i];
+        CollisionInterpolation k = c.Interpolation;
+        float tau = (float)(time - c.StartTime);
+        float s = _stretch[i];
+        // Only while squashing deeper (in the stretch half the body narrows across the normal), and never above the
+        // take-off stretch, so the collision still ends on it.
+        float now = MathF.Min(s, k.StretchOut);
+        float held = k.HoldAt(tau);
+        if (!(tau < k.TimeMid) || !(k.StretchMid < now) || !(held < now))
+        {
+            return;
+        }
+
+        ref readonly PendingContacts pending = ref _pending[i];
+        PendingContact added = pending[queued];
+        if (added.Surface.IsBody)
+        {
+            // A queued body is no plane (it moves on its own; the pair's time of impact keeps the two apart).
+            return;
+        }
+
+        Vector3 na = SurfaceFrameAt(added.Surface, time).Rotate(added.Normal);
+        // Where the body is now it may squash down to the stretch that fills the room, never rising above its stretch
+        // now (no jump).
+        float from = held;
+        bool facing = false;
+        for (int j = 0; j < pending.Count; j++)
+        {
+            PendingContact other = pending[j];
+            if (j != queued && !other.Surface.IsBody && Vector3.Dot(na, SurfaceFrameAt(other.Surface, time).Rotate(other.Normal)) < FacingPlanes)
+            {
+                facing = true;
+                from = MathF.Max(from, RoomFit(i, added.Surface, added.Normal, other.Surface, other.Normal, time, CenterOf(i), OrientationOf(i), s, k.StretchMid, now));
+            }
+        }
+
+        if (!facing)
+        {
+            return;
+        }
+
+        // The turn still to come carries the body along the two planes (they need not be parallel: a pocket under an
+        // overhang narrows toward the face the body squashes on) and turns it across them. The poses the held squash plays
+        // until the stretch half rises past it are sampled; where one does not fit, the hold rises (linearly from now, the
+        // body giving way) to the stretch that fits there by then.
+        float rate = k.HoldRate, top = MathF.Max(k.HoldTop, from);
+        CollisionInterpolation constant = k with { HoldFrom = from, HoldStart = tau, HoldRate = 0f, HoldTop = 0f };
+        float until = ReleaseTime(constant, from);
+        c.Interpolation = constant;
+        for (int m = 1; m <= RoomSamples && until > tau; m++)
+        {
+            float at = tau + (until - tau) * m / RoomSamples;
+            CollisionPose(i, c.StartTime + at, out TrajectoryPose pose, out Quaternion q, out float sAt, pushOut: false);
+            for (int j = 0; j < pending.Count; j++)
+            {
+                PendingContact other = pending[j];
+                if (j == queued || other.Surface.IsBody || !(Vector3.Dot(na, SurfaceFrameAt(other.Surface, time).Rotate(other.Normal)) < FacingPlanes))
+                {
+                    continue;
+                }
+
+                float fit = RoomFit(i, added.Surface, added.Normal, other.Surface, other.Normal, c.StartTime + at, pose.Center, q, sAt, sAt, k.StretchOut);
+                if (fit > from)
+                {
+                    rate = MathF.Max(rate, (fit - from) / (at - tau));
+                    top = MathF.Max(top, fit);
+                }
+            }
+        }
+
+        // A hold already rising for another pair keeps rising at least as fast, to at least its top.
+        c.Interpolation = from > held || rate > k.HoldRate ? k with { HoldFrom = from, HoldStart = tau, HoldRate = rate, HoldTop = rate > 0f ? top : 0f } : k;
+    }
+
+    /// <summary>
+    /// The least stretch in [<paramref name="low"/>, <paramref name="high"/>] at which body <paramref name="i"/>, with
+    /// centre <paramref name="center"/>, orientation <paramref name="q"/> and stretch <paramref name="s"/> at
+    /// <paramref name="time"/>, fits between the two facing pending planes (surface and normal of each, as queued): its
+    /// extent along their mean normal no more than that extent plus the gaps it leaves to both (each read along its own
+    /// normal, within 8 degrees of that axis). 0 (no hold) when it fits at <paramref name="low"/>, <paramref name="high"/>
+    /// when it fits nowhere in the interval.
+    /// </summary>
+    private float RoomFit(int i, in Surface a, Vector3 localA, in Surface b, Vector3 localB, double time, Double3 center, Quaternion q, float s, float low, float high)
+    {
+        SurfaceFrame fa = SurfaceFrameAt(a, time);
+        SurfaceFrame fb = SurfaceFrameAt(b, time);
+        Vector3 na = fa.Rotate(localA);
+        Vector3 nb = fb.Rotate(localB);
+        Vector3 axis = na - nb;
+        if (_deformation == DeformationMode.Planar)
+        {
+            axis.Z = 0f;
+        }
+
+        axis = Vector3.Normalize(axis);
+        var local = Affine.FromRotationScale(q, Stretch.Scale(s, _deformation), Vector3.Zero);
+        float room = ExtentAlong(i, q, s, axis) + PlaneGap(i, center, local, na, fa.Origin) + PlaneGap(i, center, local, nb, fb.Origin);
+        if (!(room > 0f) || !(ExtentAlong(i, q, low, axis) > room))
+        {
+            // Crossed planes (no room at all: nothing a stretch can fit), or it fits at the low end already.
+            return 0f;
+        }
+
+        if (ExtentAlong(i, q, high, axis) > room)
+        {
+            return high;
+        }
+
+        // The extent grows as the stretch falls (the lateral scale 1/s or 1/sqrt s): halve onto the least that fits.
+        float lo = low, hi = high;
+        for (int h = 0; h < RoomHalvings; h++)
+        {
+            float mid = 0.5f * (lo + hi);
+            if (ExtentAlong(i, q, mid, axis) > room)
+            {
+                lo = mid;
+            }
+            else
+            {
+                hi = mid;
+            }
+        }
+
+        return hi;
+    }
+
+    /// <summary>
+    /// The local time at which collision interpolation <paramref name="k"/>'s stretch half rises past
+    /// <paramref name="hold"/> (its end when the take-off stretch is no higher).
+    /// </summary>
+    private static float ReleaseTime(in CollisionInterpolation k, float hold)
+    {
+        float depth = k.StretchOut - k.StretchMid;
+        if (!(k.OmegaOut > 0f) || !(depth > 0f) || !(hold < k.StretchOut))
+        {
+            return k.TimeOut;
+        }
+
+        // s = s_out - (s_out - s_mid) cos(w_out (t - t_mid)) = hold.
+        float cos = Math.Clamp((k.StretchOut - hold) / depth, 0f, 1f);
+        return MathF.Min(k.TimeMid + MathF.Acos(cos) / k.OmegaOut, k.TimeOut);
+    }
+
+    /// <summary>How far body <paramref name="i"/> (centre <paramref name="center"/>, local pose <paramref name="local"/>) is clear of the plane through <paramref name="origin"/> with normal <paramref name="n"/> (m; negative inside).</summary>
+    private float PlaneGap(int i, Double3 center, in Affine local, Vector3 n, Double3 origin)
+    {
+        Vector3 support = ShapeSupport.SupportWorld(_shape[i], local, -n);
+        return (float)Double3.Dot(center - origin, n) + Vector3.Dot(support, n);
+    }
+
+    /// <summary>Body <paramref name="i"/>'s full extent along unit <paramref name="axis"/> in orientation <paramref name="q"/> at stretch <paramref name="s"/> (m).</summary>
+    private float ExtentAlong(int i, Quaternion q, float s, Vector3 axis)
+    {
+        var pose = Affine.FromRotationScale(q, Stretch.Scale(s, _deformation), Vector3.Zero);
+        return Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], pose, axis) - ShapeSupport.SupportWorld(_shape[i], pose, -axis), axis);
+    }
+}
