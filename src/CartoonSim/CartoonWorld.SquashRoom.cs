@@ -76,12 +76,13 @@ public sealed partial class CartoonWorld
 
         // The turn still to come carries the body along the two planes (they need not be parallel: a pocket under an
         // overhang narrows toward the face the body squashes on) and turns it across them. The poses the held squash plays
-        // until the stretch half rises past it are sampled; where one does not fit, the hold rises (linearly from now, the
-        // body giving way) to the stretch that fits there by then.
-        float rate = k.HoldRate, top = MathF.Max(k.HoldTop, from);
-        CollisionInterpolation constant = k with { HoldFrom = from, HoldStart = tau, HoldRate = 0f, HoldTop = 0f };
-        float until = ReleaseTime(constant, from);
-        c.Interpolation = constant;
+        // until the stretch half rises past it are sampled, and each records the least stretch that fits there.
+        Span<float> needAt = stackalloc float[RoomSamples * (PendingContacts.Capacity - 1)];
+        Span<float> needFit = stackalloc float[RoomSamples * (PendingContacts.Capacity - 1)];
+        int needs = 0;
+        float most = 0f;
+        float until = ReleaseTime(k, from);
+        c.Interpolation = k with { HoldFrom = from, HoldStart = tau, HoldRate = 0f, HoldTop = 0f };
         for (int m = 1; m <= RoomSamples && until > tau; m++)
         {
             float at = tau + (until - tau) * m / RoomSamples;
@@ -95,16 +96,33 @@ public sealed partial class CartoonWorld
                 }
 
                 float fit = RoomFit(i, added.Surface, added.Normal, other.Surface, other.Normal, c.StartTime + at, pose.Center, q, sAt, sAt, k.StretchOut);
-                if (fit > from)
+                if (fit > from && needs < needAt.Length)
                 {
-                    rate = MathF.Max(rate, (fit - from) / (at - tau));
-                    top = MathF.Max(top, fit);
+                    needAt[needs] = at;
+                    needFit[needs++] = fit;
+                    most = MathF.Max(most, fit);
                 }
             }
         }
 
-        // A hold already rising for another pair keeps rising at least as fast, to at least its top.
-        c.Interpolation = from > held || rate > k.HoldRate ? k with { HoldFrom = from, HoldStart = tau, HoldRate = rate, HoldTop = rate > 0f ? top : 0f } : k;
+        c.Interpolation = k;
+        // The hold stands at once as high as those poses need, up to the stretch the body has now (no jump); above that it
+        // rises linearly from now (the body giving way) to reach each need by its time, up to the highest. A hold already
+        // rising for another pair keeps rising at least as fast, to at least its top.
+        from = MathF.Max(from, MathF.Min(most, now));
+        float rate = k.HoldRate, top = MathF.Max(k.HoldTop, MathF.Max(from, most));
+        for (int n = 0; n < needs; n++)
+        {
+            if (needFit[n] > from)
+            {
+                rate = MathF.Max(rate, (needFit[n] - from) / (needAt[n] - tau));
+            }
+        }
+
+        if (from > held || rate > k.HoldRate)
+        {
+            c.Interpolation = k with { HoldFrom = from, HoldStart = tau, HoldRate = rate, HoldTop = rate > 0f ? top : 0f };
+        }
     }
 
     /// <summary>

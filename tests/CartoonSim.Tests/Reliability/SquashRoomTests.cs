@@ -64,6 +64,48 @@ public class SquashRoomTests
     }
 
     /// <summary>
+    /// The same box and room in volume: the lateral scale is 1/sqrt s, so the box is 0.6 / sqrt 0.2 = 1.34 m wide at
+    /// <c>s_mid</c> and fills the 1 m room at sqrt s = 0.6, s = 0.36 (it reaches the right wall at 0.1 + 0.3 / sqrt s = 0.5,
+    /// s = 0.5625, first); its centre then lies midway, 0.1 · 0.36 = 0.036 m above the floor.
+    /// </summary>
+    [Test]
+    public void BoxSquashingBetweenTwoWallsInVolume_HoldsItsSquash_WhereItFillsTheRoom()
+    {
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Volume });
+        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
+        ColliderId left = world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-0.5f, 0f, 0f)));
+        ColliderId right = world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(0.5f, 0f, 0f)));
+        BodyId box = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
+            Position = new Vector3(0.1f, 0.11f, 0f),
+            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
+            Velocity = new Vector3(0f, -3f, 0f),
+            Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
+        });
+
+        double maxSquashTime = double.NaN;
+        float deepest = 0f;
+        for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
+        {
+            world.Step(1f / 240f);
+            foreach (CartoonEvent e in world.Events)
+            {
+                maxSquashTime = e.Body == box && e.Kind == CartoonEventKind.MaxSquash ? e.Time : maxSquashTime;
+            }
+
+            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, left, out _), -world.SignedDistance(box, right, out _)));
+        }
+
+        Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 1 s");
+        BodyPose mid = world.GetPose(box, maxSquashTime);
+        Assert.That(mid.Stretch, Is.EqualTo(0.36f).Within(1e-4f));
+        Assert.That(mid.Center.X, Is.EqualTo(0f).Within(1e-3f));
+        Assert.That(mid.Center.Y, Is.EqualTo(0.1f * 0.36f).Within(1e-4f));
+        Assert.That(deepest, Is.LessThan(1e-4f), "in a wall");
+    }
+
+    /// <summary>
     /// The same box in a 4 m room: 3 m wide at <c>s_mid</c> = 0.2, it fits, touches no wall and squashes the paper's
     /// depth (the hold acts only between two queued surfaces it would not fit between).
     /// </summary>
@@ -143,7 +185,8 @@ public class SquashRoomTests
 
         TestContext.Out.WriteLine($"least stretch {least}, at most {inFloor:E2} m in the floor and {inOverhang:E2} m in the overhang");
         Assert.That(least, Is.EqualTo(0.435f).Within(0.002f), "the squash holds where the box fills the pocket");
-        Assert.That(inFloor, Is.LessThan(2e-4f), "in the floor");
-        Assert.That(inOverhang, Is.LessThan(2e-4f), "in the overhang");
+        // (The random worlds' penetration tolerance, 0.1 mm.)
+        Assert.That(inFloor, Is.LessThan(1e-4f), "in the floor");
+        Assert.That(inOverhang, Is.LessThan(1e-4f), "in the overhang");
     }
 }
