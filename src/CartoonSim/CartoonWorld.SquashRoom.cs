@@ -41,7 +41,7 @@ public sealed partial class CartoonWorld
         // take-off stretch, so the collision still ends on it.
         float now = MathF.Min(s, k.StretchOut);
         float held = k.HoldAt(tau);
-        if (!(tau < k.TimeMid) || !(k.StretchMid < now) || !(held < now))
+        if (!(tau < k.TimeMid) || !(k.StretchMid < now))
         {
             return;
         }
