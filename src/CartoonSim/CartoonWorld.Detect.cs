@@ -585,8 +585,9 @@ public sealed partial class CartoonWorld
             }
         }
 
-        // In free space the stretch never exceeds s_max and the lateral scale never exceeds 1 (a lift adds as much again).
-        float reach = trajectory.Reach * (trajectory.Lift ? 2f : 1f) + 4f * ContactTolerance;
+        // In free space the stretch never exceeds s_max and the lateral scale never exceeds 1 (a lift adds up to twice as
+        // much again: LiftReachFactor).
+        float reach = trajectory.Reach * trajectory.LiftReachFactor + 4f * ContactTolerance;
         Vector3 origin = trajectory.Origin.ToVector3();
         float slack = BoundsSlack(origin) + BoundsSlack(max - min);
         return new Aabb(origin + min - new Vector3(reach + slack), origin + max + new Vector3(reach + slack));

@@ -92,7 +92,7 @@ public sealed partial class CartoonWorld
             if (lift > 0f)
             {
                 Vector3 n = SurfaceFrameAt(_lift[i].Surface, time).Rotate(_lift[i].Normal);
-                SetCenter(i, CenterOf(i) + lift * n);
+                SetCenter(i, CenterOf(i) + lift * LiftState.Direction(n, _gravity));
             }
         }
     }
@@ -167,6 +167,7 @@ public sealed partial class CartoonWorld
             SurfaceFrame f = SurfaceFrameAt(_lift[i].Surface, time);
             trajectory.Lift = true;
             trajectory.LiftNormal = f.Rotate(_lift[i].Normal);
+            trajectory.LiftDirection = LiftState.Direction(trajectory.LiftNormal, _gravity);
             trajectory.LiftPoint = (f.Origin - trajectory.Origin).ToVector3();
             trajectory.LiftVelocity = f.Velocity;
         }

@@ -84,7 +84,7 @@ public sealed partial class CartoonWorld
                     // Held out of the take-off plane, as the step evaluated it.
                     var local = Affine.FromRotationScale(q, Stretch.Scale(s, _deformation), Vector3.Zero);
                     float lift = LiftHeight(i, center, local, time, out Vector3 n);
-                    center += lift * n;
+                    center += lift * LiftState.Direction(n, _gravity);
                 }
 
                 return new BodyPose(center.ToVector3(), q, s, BodyMode.FreeSpace, _deformation);

@@ -190,8 +190,29 @@ public sealed partial class CartoonWorld
         return CenterOf(i).ToVector3();
     }
 
-    /// <summary>Largest distance of any point of body <paramref name="i"/> from its centre this step (a take-off lift doubles it), with the contact skin.</summary>
-    private float BodyReach(int i) => _body[i].BoundingRadius * _body[i].MaxScale(_deformation) * (_lift[i].Active ? 2f : 1f) + 4f * ContactTolerance;
+    /// <summary>Largest distance of any point of body <paramref name="i"/> from its centre this step (a take-off lift adds up to twice as much again), with the contact skin.</summary>
+    private float BodyReach(int i) => _body[i].BoundingRadius * _body[i].MaxScale(_deformation) * LiftReachFactor(i) + 4f * ContactTolerance;
+
+    /// <summary>
+    /// 1, or while body <paramref name="i"/>'s take-off lift is on, 1 + the length of the way it moves the centre per
+    /// metre of overlap (<see cref="LiftState.Direction"/>; the overlap is at most one reach). Off a kinematic collider,
+    /// whose frame may have turned the normal since the take-off, the largest such length, 2.
+    /// </summary>
+    private float LiftReachFactor(int i)
+    {
+        ref readonly LiftState lift = ref _lift[i];
+        if (!lift.Active)
+        {
+            return 1f;
+        }
+
+        if (lift.Surface.Kind == SurfaceKind.Collider && _colliders[lift.Surface.Index].IsKinematic)
+        {
+            return 3f;
+        }
+
+        return LiftState.ReachFactor(lift.Normal, LiftState.Direction(lift.Normal, _gravity));
+    }
 
     /// <summary>
     /// Finds the islands of the step [<paramref name="start"/>, <paramref name="end"/>]: bodies (cartoon, not driven)

@@ -548,7 +548,7 @@ public sealed partial class CartoonWorld
         float height = LiftHeight(i, time);
         if (height > 0f)
         {
-            SetCenter(i, CenterOf(i) + height * lift.Normal);
+            SetCenter(i, CenterOf(i) + height * LiftState.Direction(lift.Normal, _gravity));
             RebaseFree(i, time);
         }
     }

@@ -27,11 +27,18 @@ internal struct FreeTrajectory : IBodyTrajectory
     /// <summary>The orientation does not follow the path (a straight slide keeps its axis on its line, a held axis stays off it): nothing turns.</summary>
     public bool FixedOrientation;
 
-    /// <summary>Take-off lift: the plane (a point relative to <see cref="Origin"/> at tau 0, its velocity and normal).</summary>
+    /// <summary>
+    /// Take-off lift: the plane (a point relative to <see cref="Origin"/> at tau 0, its velocity and normal) and the way
+    /// the centre is moved per metre of overlap (<see cref="LiftState.Direction"/>: its dot with the normal is 1).
+    /// </summary>
     public bool Lift;
     public Vector3 LiftPoint;
     public Vector3 LiftVelocity;
     public Vector3 LiftNormal;
+    public Vector3 LiftDirection;
+
+    /// <summary>How far a point of the body may be from the unlifted centre, in reaches: 1, or 1 + |LiftDirection| while lifted (the lift is at most one reach of overlap).</summary>
+    public readonly float LiftReachFactor => Lift ? LiftState.ReachFactor(LiftNormal, LiftDirection) : 1f;
 
     /// <summary>
     /// A freed squash's relax (<see cref="RelaxState"/>): the stretch goes from <see cref="RelaxFrom"/> to the free
@@ -163,7 +170,7 @@ internal struct FreeTrajectory : IBodyTrajectory
                 float height = above + Vector3.Dot(deepest - plane, LiftNormal);
                 if (height < 0f)
                 {
-                    pose.Center = pose.Center - height * LiftNormal;
+                    pose.Center = pose.Center - height * LiftDirection;
                 }
             }
         }
@@ -189,8 +196,8 @@ internal struct FreeTrajectory : IBodyTrajectory
         float approach = CenterDrop(n, t0, t1) + ShapeChange(t0, t1);
         if (Lift)
         {
-            // The lift moves the centre along the plane normal by at most what the free pose moves.
-            approach += MaxDisplacement(t0, t1) * MathF.Abs(Vector3.Dot(n, LiftNormal)) + MathF.Abs(Vector3.Dot(LiftVelocity, n)) * dt;
+            // The lift's overlap changes by at most what the free pose moves; the centre moves by that along LiftDirection.
+            approach += MaxDisplacement(t0, t1) * MathF.Abs(Vector3.Dot(n, LiftDirection)) + MathF.Abs(Vector3.Dot(LiftVelocity, n)) * dt;
         }
 
         return approach * 1.0001f + 1e-7f;
@@ -241,7 +248,8 @@ internal struct FreeTrajectory : IBodyTrajectory
         float bound = maxSpeed * (float)(t1 - t0) + ShapeChange(t0, t1);
         if (Lift)
         {
-            bound *= 2f;
+            // The overlap changes by at most what the free pose moves, and the centre by |LiftDirection| times that.
+            bound *= LiftReachFactor;
         }
 
         return bound * 1.0001f + 1e-7f;

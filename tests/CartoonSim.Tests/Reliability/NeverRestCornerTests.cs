@@ -28,7 +28,7 @@ public class NeverRestCornerTests
         // thin box turned -118 degrees about z; 1/30 s steps.
         var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
         world.AddCollider(ColliderDef.Box(new Vector3(2.033207f, 0f, 0f), new Vector3(0.033207025f, 2.066414f, 1f)));
-        world.AddCollider(ColliderDef.Box(new Vector3(0f, -2.033207f, 0f), new Vector3(2.066414f, 0.033207025f, 1f)));
+        ColliderId floor = world.AddCollider(ColliderDef.Box(new Vector3(0f, -2.033207f, 0f), new Vector3(2.066414f, 0.033207025f, 1f)));
         ColliderId corner = world.AddCollider(ColliderDef.Box(new Vector3(0.6f, 0.023529412f, 0f), new Vector3(0.045714285f, 0.3410131f, 1f), new Quaternion(0f, 0f, -0.8615896f, 0.5076055f)));
         var style = new CartoonStyle(1.395E-09f, 2.7747626f, 0.46153846f, 0.017857144f, 0.54500383f, 0f).WithFriction(0.8770077f).WithNeverRest(true);
         BodyId body = world.CreateBody(new BodyDef
@@ -42,9 +42,11 @@ public class NeverRestCornerTests
 
         // It squashes on the corner (n = (0.80, 0.60), steeper than 45 degrees) from 0.149 s to 0.667 s, then leaves it
         // at the bounce floor; gravity brings it back 0.17 ms later with 1.3 mm/s more down the slope, kept at the next
-        // take-off. After 8 hops (9 take-offs) it leaves at 1 cm/s, its axis turns onto that line (held out of the
-        // corner's plane, the take-off lift raises it 0.30 m along the normal at once), and it falls onto the box's
-        // other face and rests there at 0.95 s. First, it took off at zero normal speed at 0.667 s and touched again at
+        // take-off. After 8 hops (9 take-offs) it leaves at 1 cm/s, its axis turns onto that line at once (the turn at
+        // a change of mode), held out of the corner's plane by the take-off lift across gravity: 0.30 m of overlap,
+        // moved 0.30 / 0.80 = 0.37 m along (1 / n_x, 0), and it falls 1.9 m onto the floor and rests there at 1.32 s.
+        // (Along the normal, the lift raised it 0.30 x 0.60 = 0.18 m, 1.8 J/kg it never paid for, and it fell onto the
+        // box's other face and rested there at 0.95 s: docs/model.md, "Decision (take-off lift)".) First, it took off at zero normal speed at 0.667 s and touched again at
         // that instant for ever, its clock stuck there; then it left at the bounce floor along the normal alone, the speed
         // down the slope lost at every hop, and hopped in place: 3,385 take-offs, its clock 1.82 s after 2 s.
         int takeOffs = 0;
@@ -86,7 +88,7 @@ public class NeverRestCornerTests
             Assert.That(lagged, Is.False, "lagged behind world time after a step");
             Assert.That(world.BodyClock(body), Is.EqualTo(world.Time), "its clock");
             Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.Rest));
-            Assert.That(world.SupportOf(body), Is.EqualTo(corner));
+            Assert.That(world.SupportOf(body), Is.EqualTo(floor));
         });
     }
 }
