@@ -28,7 +28,7 @@ public class NeverRestCornerTests
         // thin box turned -118 degrees about z; 1/30 s steps.
         var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
         world.AddCollider(ColliderDef.Box(new Vector3(2.033207f, 0f, 0f), new Vector3(0.033207025f, 2.066414f, 1f)));
-        ColliderId floor = world.AddCollider(ColliderDef.Box(new Vector3(0f, -2.033207f, 0f), new Vector3(2.066414f, 0.033207025f, 1f)));
+        ColliderId ground = world.AddCollider(ColliderDef.Box(new Vector3(0f, -2.033207f, 0f), new Vector3(2.066414f, 0.033207025f, 1f)));
         ColliderId corner = world.AddCollider(ColliderDef.Box(new Vector3(0.6f, 0.023529412f, 0f), new Vector3(0.045714285f, 0.3410131f, 1f), new Quaternion(0f, 0f, -0.8615896f, 0.5076055f)));
         var style = new CartoonStyle(1.395E-09f, 2.7747626f, 0.46153846f, 0.017857144f, 0.54500383f, 0f).WithFriction(0.8770077f).WithNeverRest(true);
         BodyId body = world.CreateBody(new BodyDef
@@ -88,7 +88,7 @@ public class NeverRestCornerTests
             Assert.That(lagged, Is.False, "lagged behind world time after a step");
             Assert.That(world.BodyClock(body), Is.EqualTo(world.Time), "its clock");
             Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.Rest));
-            Assert.That(world.SupportOf(body), Is.EqualTo(floor));
+            Assert.That(world.SupportOf(body), Is.EqualTo(ground));
         });
     }
 }
