@@ -195,8 +195,8 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// 1, or while body <paramref name="i"/>'s take-off lift is on, 1 + the length of the way it moves the centre per
-    /// metre of overlap (<see cref="LiftState.Direction"/>; the overlap is at most one reach). Off a kinematic collider,
-    /// whose frame may have turned the normal since the take-off, the largest such length, 2.
+    /// metre of overlap (<see cref="LiftState.Direction"/>; the overlap is at most one reach), for the plane's normal
+    /// as its frame has it at the body's clock.
     /// </summary>
     private float LiftReachFactor(int i)
     {
@@ -206,12 +206,8 @@ public sealed partial class CartoonWorld
             return 1f;
         }
 
-        if (lift.Surface.Kind == SurfaceKind.Collider && _colliders[lift.Surface.Index].IsKinematic)
-        {
-            return 3f;
-        }
-
-        return LiftState.ReachFactor(lift.Normal, LiftState.Direction(lift.Normal, _gravity));
+        Vector3 n = SurfaceFrameAt(lift.Surface, ClockOf(i)).Rotate(lift.Normal);
+        return LiftState.ReachFactor(n, LiftState.Direction(n, _gravity));
     }
 
     /// <summary>
