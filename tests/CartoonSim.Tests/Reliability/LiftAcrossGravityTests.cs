@@ -138,7 +138,9 @@ public class LiftAcrossGravityTests
         Assert.That(takeOff.Normal.Y, Is.EqualTo(0.3247f).Within(1e-3f));
         Assert.That(checkedSteps, Is.GreaterThanOrEqualTo(5), "in free flight to 1 s");
         Assert.That(lifted, Is.GreaterThan(0), "lifted after the first step end");
-        Assert.That(xAtLiftEnd - x0, Is.GreaterThan(0.05), "held out of the corner's plane across gravity");
+        // Out across gravity by the overlap over n_x: the lift along n moved it 7.23 cm in x by the same step end, n_x
+        // times an overlap of 7.64 cm, so now 7.64 / 0.9458 = 8.08 cm (the centre's own drift in x is under 0.1 mm).
+        Assert.That(xAtLiftEnd - x0, Is.EqualTo(0.0808).Within(0.002), "held out of the corner's plane across gravity");
         Assert.That(worstHeight, Is.LessThan(1e-4), "off its ballistic height (before: 2.5 cm above from 0.9 s)");
         Assert.That(worstEnergy, Is.LessThan(1e-3), "energy above the take-off's (before: +0.246 J/kg)");
         Assert.That(minGap, Is.GreaterThanOrEqualTo(-1e-4), "dug into a collider");
