@@ -190,8 +190,25 @@ public sealed partial class CartoonWorld
         return CenterOf(i).ToVector3();
     }
 
-    /// <summary>Largest distance of any point of body <paramref name="i"/> from its centre this step (a take-off lift doubles it), with the contact skin.</summary>
-    private float BodyReach(int i) => _body[i].BoundingRadius * _body[i].MaxScale(_deformation) * (_lift[i].Active ? 2f : 1f) + 4f * ContactTolerance;
+    /// <summary>Largest distance of any point of body <paramref name="i"/> from its centre this step (a take-off lift adds up to twice as much again), with the contact skin.</summary>
+    private float BodyReach(int i) => _body[i].BoundingRadius * _body[i].MaxScale(_deformation) * LiftReachFactor(i) + 4f * ContactTolerance;
+
+    /// <summary>
+    /// 1, or while body <paramref name="i"/>'s take-off lift is on, 1 + the length of the way it moves the centre per
+    /// metre of overlap (<see cref="LiftState.Direction"/>; the overlap is at most one reach), for the plane's normal
+    /// as its frame has it at the body's clock.
+    /// </summary>
+    private float LiftReachFactor(int i)
+    {
+        ref readonly LiftState lift = ref _lift[i];
+        if (!lift.Active)
+        {
+            return 1f;
+        }
+
+        Vector3 n = SurfaceFrameAt(lift.Surface, ClockOf(i)).Rotate(lift.Normal);
+        return LiftState.ReachFactor(n, LiftState.Direction(n, _gravity));
+    }
 
     /// <summary>
     /// Finds the islands of the step [<paramref name="start"/>, <paramref name="end"/>]: bodies (cartoon, not driven)
