@@ -1,3 +1,4 @@
+using System;
 using CartoonSim.World;
 
 namespace CartoonSim;
@@ -29,16 +30,50 @@ public sealed partial class CartoonWorld
             return 0;
         }
 
+        // Head-on bounces on a still collider are gathered into the lane's batch and posed a batch at a time, in vector
+        // lanes (StraightPoses); any other quiet collision is posed at once. Each pose reads only its own body's
+        // state, and nothing else in the pass reads a quiet body's (no other body sees it: islands are stepped after
+        // the pass, which poses what is left in the batch first), so posing it later in the pass changes no bit.
         int i = first;
         while (i < last && CollidesQuietly(i, end))
         {
             _previous[i] = SampleOf(i);
-            EvaluateCollision(i, end);
+            if (StraightOnStill(i))
+            {
+                lane.StraightBodies[lane.StraightCount++] = i;
+                if (lane.StraightCount == StepLane.StraightBatch)
+                {
+                    PoseStraightBatch(lane, end);
+                }
+            }
+            else
+            {
+                EvaluateCollision(i, end);
+            }
+
             i++;
         }
 
         lane.QuietCollisions += i - first;
         return i - first;
+    }
+
+    /// <summary>Poses the straight collisions waiting in <paramref name="lane"/>'s batch (at the step's end, <paramref name="end"/>) and empties it.</summary>
+    private void PoseStraightBatch(StepLane lane, double end)
+    {
+        lane.LanePoses += StraightPoses(lane.StraightBodies.AsSpan(0, lane.StraightCount), end);
+        lane.StraightCount = 0;
+    }
+
+    /// <summary>
+    /// True when colliding body <paramref name="i"/>'s collision is head-on (<see cref="CollisionState.Straight"/>) on a
+    /// collider that does not move, with no pending surface: its pose is <see cref="CollisionPose"/>'s straight case in a
+    /// fixed, unrotated frame with no push, which <see cref="StraightPoses"/> computes.
+    /// </summary>
+    private bool StraightOnStill(int i)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        return c.Straight && c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody && !_colliders[c.Surface.Index].IsKinematic && _pending[i].Count == 0;
     }
 
     /// <summary>
@@ -67,6 +102,21 @@ public sealed partial class CartoonWorld
 
     /// <summary>Whether quietly colliding bodies go through the collision pass (tests switch it off to compare).</summary>
     internal bool CollisionPass { get; set; } = true;
+
+    /// <summary>Straight collisions the collision pass has posed in vector lanes, over every lane (tests).</summary>
+    internal long LanePoseCount
+    {
+        get
+        {
+            long sum = 0;
+            foreach (StepLane lane in _lanes)
+            {
+                sum += lane.LanePoses;
+            }
+
+            return sum;
+        }
+    }
 
     /// <summary>Bodies the collision pass has stepped, over every lane (tests).</summary>
     internal long QuietCollisionCount

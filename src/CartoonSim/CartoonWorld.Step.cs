@@ -155,6 +155,23 @@ public sealed partial class CartoonWorld
     /// <summary>Steps bodies [<paramref name="first"/>, <paramref name="last"/>) from <paramref name="start"/> to <paramref name="end"/>.</summary>
     internal void StepRange(StepLane lane, int first, int last, double start, double end)
     {
+        try
+        {
+            StepBodies(lane, first, last, start, end);
+        }
+        finally
+        {
+            // The collision pass's last straight poses (its batch holds bodies of this range only).
+            if (lane.StraightCount > 0)
+            {
+                PoseStraightBatch(lane, end);
+            }
+        }
+    }
+
+    /// <summary>The passes and the per-body path over bodies [<paramref name="first"/>, <paramref name="last"/>) (<see cref="StepRange"/>).</summary>
+    private void StepBodies(StepLane lane, int first, int last, double start, double end)
+    {
         for (int i = first; i < last; i++)
         {
             // Free, on time, and nothing static within reach until after the step: no event can happen. Such bodies

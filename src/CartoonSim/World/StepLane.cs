@@ -45,6 +45,21 @@ internal sealed class StepLane : IThreadPoolWorkItem
     /// <summary>Bodies the collision pass has stepped (diagnostics for tests).</summary>
     public long QuietCollisions;
 
+    /// <summary>How many straight collisions the collision pass poses at a time (CartoonWorld.StraightPoses).</summary>
+    public const int StraightBatch = 16;
+
+    /// <summary>
+    /// Quietly colliding bodies of this lane's range whose pose at the step's end is still to be set: the collision pass
+    /// gathers head-on ones here and poses them a batch at a time; empty between steps.
+    /// </summary>
+    public readonly int[] StraightBodies = new int[StraightBatch];
+
+    /// <summary>How many bodies <see cref="StraightBodies"/> holds.</summary>
+    public int StraightCount;
+
+    /// <summary>Straight collisions the collision pass has posed in vector lanes (diagnostics for tests).</summary>
+    public long LanePoses;
+
     /// <summary>Searches and slot checks a clearance proof stood for (diagnostics for tests).</summary>
     public long ProvedClear;
 

@@ -54,6 +54,30 @@ public class CollisionPassTests
         Assert.That(two.QuietCollisionCount, Is.GreaterThan(1100 * 100), "bodies stepped by the collision pass on two workers");
     }
 
+    [TestCase(DeformationMode.Volume)]
+    [TestCase(DeformationMode.Planar)]
+    public void StraightLanes_GiveTheScalarPosesBits_ForEveryShape(DeformationMode deformation)
+    {
+        // Head-on bounces of spheres, boxes and analytic cylinders are posed eight at a time in vector lanes; prisms,
+        // hulls and the tilted (turning) bodies are posed one by one. Both against the same pass posing every body one by
+        // one, and against the per-body path.
+        (CartoonWorld lanes, List<BodyId> a) = Drop(seed: 4, count: 400, deformation: deformation, allShapes: true);
+        (CartoonWorld scalar, List<BodyId> b) = Drop(seed: 4, count: 400, deformation: deformation, allShapes: true);
+        (CartoonWorld perBody, List<BodyId> c) = Drop(seed: 4, count: 400, deformation: deformation, allShapes: true);
+        scalar.StraightLanes = false;
+        perBody.CollisionPass = false;
+        for (int step = 0; step < 360; step++)
+        {
+            FreePassTests.StepBoth(lanes, a, scalar, b, step, Dt);
+            perBody.Step(Dt);
+            Assert.That(perBody.ComputeStateHash(), Is.EqualTo(lanes.ComputeStateHash()), $"state hash after step {step}");
+        }
+
+        Assert.That(scalar.LanePoseCount, Is.Zero);
+        Assert.That(lanes.LanePoseCount, Is.GreaterThan(400 * 100), "straight poses in vector lanes");
+        Assert.That(lanes.QuietCollisionCount, Is.GreaterThan(lanes.LanePoseCount), "quiet collisions posed one by one (prisms, hulls, turns)");
+    }
+
     [Test]
     public void CollisionPass_StepsNoBody_WhenASecondColliderIsThere()
     {
@@ -70,14 +94,17 @@ public class CollisionPassTests
         Assert.That(pass.QuietCollisionCount, Is.Zero);
     }
 
+    private static readonly Vector3[] Tetrahedron = [new(0.5f, 0f, 0f), new(-0.3f, 0.4f, 0f), new(-0.3f, -0.2f, 0.35f), new(-0.3f, -0.2f, -0.35f)];
+
     /// <summary>
-    /// <paramref name="count"/> bodies (spheres, boxes and cylinders) dropped from rest, 1-5 m up, on a grid over a floor,
+    /// <paramref name="count"/> bodies (spheres, boxes and cylinders; with <paramref name="allShapes"/> also a smaller
+    /// sphere, a six-sided prism and a tetrahedral hull) in <paramref name="deformation"/> dropped from rest, 1-5 m up, on a grid over a floor,
     /// restitution 1, rest speed 0 and a slow squash (k_sq 0.05) so each collision lasts about a second; some tilted, so
-    /// their collisions turn. With <paramref name="farWall"/> a wall 1 km away as well.
+    /// their collisions turn (about z in a planar world). With <paramref name="farWall"/> a wall 1 km away as well.
     /// </summary>
-    private static (CartoonWorld World, List<BodyId> Bodies) Drop(int seed, int count = 300, int workers = 1, bool farWall = false)
+    private static (CartoonWorld World, List<BodyId> Bodies) Drop(int seed, int count = 300, int workers = 1, bool farWall = false, DeformationMode deformation = DeformationMode.Volume, bool allShapes = false)
     {
-        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), BodyCapacity = count, WorkerCount = workers });
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), BodyCapacity = count, WorkerCount = workers, Deformation = deformation });
         world.AddCollider(ColliderDef.Floor());
         if (farWall)
         {
@@ -85,16 +112,26 @@ public class CollisionPassTests
         }
 
         CartoonStyle style = CartoonStyle.Figure1.WithRestitution(1f).WithRestSpeed(0f).WithRates(CartoonStyle.Figure1.StretchRate, 0.05f);
-        ShapeDef[] shapes = [ShapeDef.Sphere(0.5f), ShapeDef.Box(new Vector3(0.5f, 0.4f, 0.4f)), ShapeDef.Cylinder(0.4f, 0.5f)];
+        ShapeDef[] shapes = allShapes
+            ? [ShapeDef.Sphere(0.5f), ShapeDef.Box(new Vector3(0.5f, 0.4f, 0.4f)), ShapeDef.Cylinder(0.4f, 0.5f), ShapeDef.Sphere(0.3f), ShapeDef.Cylinder(0.4f, 0.3f, sides: 6), ShapeDef.ConvexHull(Tetrahedron)]
+            : [ShapeDef.Sphere(0.5f), ShapeDef.Box(new Vector3(0.5f, 0.4f, 0.4f)), ShapeDef.Cylinder(0.4f, 0.5f)];
         var random = new Random(seed);
         int side = (int)Math.Ceiling(Math.Sqrt(count));
         var bodies = new List<BodyId>();
         for (int i = 0; i < count; i++)
         {
             var position = new Vector3(1.5f * (i % side), 1f + 4f * random.NextSingle(), 1.5f * (i / side));
-            Quaternion orientation = i % 4 == 0
-                ? Quaternion.CreateFromAxisAngle(Vector3.Normalize(new Vector3(random.NextSingle(), 0.2f, random.NextSingle())), 0.5f * random.NextSingle())
-                : Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f);
+            // (A planar world's bodies turn about z only.)
+            // Upright (the principal axis vertical: head-on bounces), turned about the vertical at random in space.
+            Quaternion upright = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f);
+            if (allShapes && deformation == DeformationMode.Volume)
+            {
+                upright = Quaternion.CreateFromAxisAngle(Vector3.UnitY, 2f * MathF.PI * random.NextSingle()) * upright;
+            }
+
+            Quaternion orientation = i % 4 != 0 ? upright
+                : deformation == DeformationMode.Planar ? Quaternion.CreateFromAxisAngle(Vector3.UnitZ, (MathF.PI / 2f) + (0.5f * random.NextSingle()))
+                : Quaternion.CreateFromAxisAngle(Vector3.Normalize(new Vector3(random.NextSingle(), 0.2f, random.NextSingle())), 0.5f * random.NextSingle());
             bodies.Add(world.CreateBody(new BodyDef { Shape = shapes[i % shapes.Length], Position = position, Orientation = orientation, Style = style, Filter = new CollisionFilter(1u, uint.MaxValue, -1) }));
         }
 
