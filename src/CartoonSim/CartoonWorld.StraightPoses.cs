@@ -39,52 +39,33 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Sets each of <paramref name="bodies"/> (each <see cref="StraightOnStill"/>) to its collision pose at
     /// <paramref name="time"/>, as <see cref="EvaluateCollision"/> does, bit for bit; returns how many were posed in
-    /// vector lanes.
+    /// vector lanes (all of them, unless <see cref="StraightLanes"/> is off).
     /// </summary>
     private int StraightPoses(ReadOnlySpan<int> bodies, double time)
     {
-        int k = 0;
-        int laned = 0;
-        if (StraightLanes)
+        if (!StraightLanes)
         {
-            Span<int> lanes = stackalloc int[StraightLaneCount];
-            int count = 0;
-            for (; k < bodies.Length; k++)
+            foreach (int i in bodies)
             {
-                int i = bodies[k];
-                ref readonly ShapeDef shape = ref _shape[i];
-                if (shape.Kind is ShapeKind.Sphere or ShapeKind.Box || (shape.Kind == ShapeKind.Cylinder && shape.Sides == 0))
-                {
-                    lanes[count++] = i;
-                    laned++;
-                    if (count == StraightLaneCount)
-                    {
-                        StraightPoseLanes(lanes, count, time);
-                        count = 0;
-                    }
-                }
-                else
-                {
-                    // A prism or a hull: its support is no closed form the lanes compute.
-                    EvaluateCollision(i, time);
-                }
+                EvaluateCollision(i, time);
             }
 
-            if (count > 0)
-            {
-                StraightPoseLanes(lanes, count, time);
-            }
-
-            return laned;
+            return 0;
         }
 
-        for (; k < bodies.Length; k++)
+        Span<int> lanes = stackalloc int[StraightLaneCount];
+        for (int k = 0; k < bodies.Length; k += StraightLaneCount)
         {
-            EvaluateCollision(bodies[k], time);
+            int count = Math.Min(StraightLaneCount, bodies.Length - k);
+            bodies.Slice(k, count).CopyTo(lanes);
+            StraightPoseLanes(lanes, count, time);
         }
 
-        return 0;
+        return bodies.Length;
     }
+
+    /// <summary>Whether the vector lanes compute <paramref name="shape"/>'s support: a sphere, a box or an analytic cylinder (not a prism or a hull).</summary>
+    private static bool LaneShape(in ShapeDef shape) => shape.Kind is ShapeKind.Sphere or ShapeKind.Box || (shape.Kind == ShapeKind.Cylinder && shape.Sides == 0);
 
     /// <summary>
     /// The straight pose of the first <paramref name="count"/> bodies of <paramref name="bodies"/> (spheres, boxes and
@@ -246,6 +227,7 @@ public sealed partial class CartoonWorld
     {
         public readonly Vector256<float> XX, XY, XZ, YX, YY, YZ, ZX, ZY, ZZ;
 
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private LaneRotation(Vector256<float> qx, Vector256<float> qy, Vector256<float> qz, Vector256<float> qw)
         {
             Vector256<float> one = Vector256.Create(1f), two = Vector256.Create(2f);

@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace CartoonSim.Model;
 
@@ -163,6 +164,7 @@ public readonly struct CollisionInterpolation
     public SquashPhase PhaseAt(float t) => t <= TimeMid ? SquashPhase.Squash : SquashPhase.Stretch;
 
     /// <summary>The stretch at local time <paramref name="t"/>, clamped to [0, t_out].</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public float StretchAt(float t)
     {
         if (t <= 0f)
