@@ -31,14 +31,14 @@ public sealed partial class CartoonWorld
         }
 
         // Head-on bounces on a still collider are gathered into the lane's batch and posed a batch at a time, in vector
-        // lanes (StraightPoses); any other quiet collision is posed at once. Each pose reads only its own body's
+        // lanes (StraightPoses); any other quiet collision, and every one without the lanes, is posed at once. Each pose reads only its own body's
         // state, and nothing else in the pass reads a quiet body's (no other body sees it: islands are stepped after
         // the pass, which poses what is left in the batch first), so posing it later in the pass changes no bit.
         int i = first;
         while (i < last && CollidesQuietly(i, end))
         {
             _previous[i] = SampleOf(i);
-            if (StraightOnStill(i))
+            if (StraightLanes && StraightOnStill(i))
             {
                 lane.StraightBodies[lane.StraightCount++] = i;
                 if (lane.StraightCount == StepLane.StraightBatch)

@@ -23,11 +23,14 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Whether the vector pose may stand for the scalar one on this CPU: x86 with 256-bit vectors, where a
     /// <see cref="Vector3.Dot"/> is one <c>dpps</c>, whose sum (x + y) + (z + 0) the lanes repeat (elsewhere the batch
-    /// is posed body by body, the same code as <see cref="CollisionPose"/>).
+    /// is not gathered: the pass poses each body as it meets it, with <see cref="CollisionPose"/>).
     /// </summary>
     private static readonly bool s_straightLanes = Sse41.IsSupported && Vector256.IsHardwareAccelerated;
 
-    /// <summary>Whether the collision pass poses straight collisions in vector lanes (tests switch it off to compare).</summary>
+    /// <summary>
+    /// Whether the collision pass poses straight collisions in vector lanes; off, it poses each quiet collision as it
+    /// meets it (tests and the <c>floor-lanes</c> diagnostics loop switch it off to compare).
+    /// </summary>
     internal bool StraightLanes { get; set; } = s_straightLanes;
 
     /// <summary>Lanes of <see cref="StraightPoses"/>: one 256-bit vector of floats.</summary>

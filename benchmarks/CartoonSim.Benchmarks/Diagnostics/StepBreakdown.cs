@@ -17,7 +17,7 @@ namespace CartoonSim.Benchmarks.Diagnostics;
 /// <summary>
 /// Not a benchmark: a Stopwatch breakdown of where Step spends its time (scene ablations and the hot internal
 /// functions on their own), a drift check of every steady workload, and a plain stepping loop for an external
-/// profiler. Run with <c>-- --diagnose</c> or <c>-- --loop box|floor|rest|free|flight|flight-floor SECONDS [N]</c> (flight: the free-flight benchmark's restarts; rest: the floor drop after 30 s, every body at rest).
+/// profiler. Run with <c>-- --diagnose</c> or <c>-- --loop box|floor|rest|free|flight|flight-floor|floor-lanes SECONDS [N]</c> (flight: the free-flight benchmark's restarts; rest: the floor drop after 30 s, every body at rest; floor-lanes: the floor drop with the collision pass's vector lanes on, off, and the pass off, in turns).
 /// </summary>
 public static class StepBreakdown
 {
@@ -67,6 +67,11 @@ public static class StepBreakdown
         if (scene is "crowd" or "bodybox")
         {
             return CrowdLoop(scene == "bodybox", seconds, n);
+        }
+
+        if (scene == "floor-lanes")
+        {
+            return FloorLanesLoop(seconds, n);
         }
 
         CartoonWorld world = scene switch
@@ -276,6 +281,38 @@ public static class StepBreakdown
                 jitter.Step(BenchSizes.Dt, multiThread: false);
             }
         }
+    }
+
+    /// <summary>
+    /// The collision-heavy floor drop stepped in turns of 20 steps with the collision pass's vector lanes on, with them
+    /// off (the same pass posing each body on its own) and with the pass off (every colliding body through the event
+    /// loop): the same motion to the bit, so all three time the same steps of one world on one machine load; prints the
+    /// stepping thread's CPU ns/body of each.
+    /// </summary>
+    private static int FloorLanesLoop(double seconds, int n)
+    {
+        CartoonWorld world = BenchScenes.FloorDrop(n, 4).CreateWorld().World;
+        SteadyState.StepUntilColliding(world, CollisionHeavyBenchmarks.TargetCollisionShare, 600);
+        Settle(world);
+        var cpu = new long[3];
+        var steps = new long[3];
+        var clock = Stopwatch.StartNew();
+        for (int turn = 0; clock.Elapsed.TotalSeconds < seconds; turn = (turn + 1) % 3)
+        {
+            world.StraightLanes = turn == 0;
+            world.CollisionPass = turn != 2;
+            long start = ThreadCpuNanoseconds();
+            for (int k = 0; k < 20; k++)
+            {
+                world.Step(BenchSizes.Dt);
+            }
+
+            cpu[turn] += ThreadCpuNanoseconds() - start;
+            steps[turn] += 20;
+        }
+
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"floor-lanes N={n}: thread CPU lanes {cpu[0] / (double)steps[0] / n:0.0} ns/body, lanes off {cpu[1] / (double)steps[1] / n:0.0}, collision pass off {cpu[2] / (double)steps[2] / n:0.0} ({steps[0]} steps each)"));
+        return 0;
     }
 
     /// <summary>
