@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace CartoonSim.Model;
 
@@ -183,6 +184,7 @@ public readonly struct CollisionInterpolation
     /// The stretch at local time <paramref name="t"/>, clamped to [0, t_out]; never below the hold of a squash that fills
     /// the room between two facing surfaces (docs/model.md, "Decision (the squash fills its room)").
     /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public float StretchAt(float t) => MathF.Max(Unheld(t), HoldAt(t));
 
     /// <summary>The least stretch the hold allows at local time <paramref name="t"/> (0 when nothing holds the squash).</summary>
