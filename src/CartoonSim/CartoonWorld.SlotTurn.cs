@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using CartoonSim.Collision;
 using CartoonSim.Geometry;
 using CartoonSim.World;
 
@@ -15,7 +16,10 @@ namespace CartoonSim;
 /// </summary>
 public sealed partial class CartoonWorld
 {
-    /// <summary>Poses sampled along the collision when its turn is checked (the turn is linear in time within each half).</summary>
+    /// <summary>
+    /// Poses sampled along the collision when its turn is checked (the turn is linear in time within each half); between
+    /// two, where the motion bound does not keep the body clear, the time-of-impact search finds where it enters a collider.
+    /// </summary>
     private const int SlotTurnSamples = 8;
 
     /// <summary>
@@ -144,34 +148,75 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// The least distance from body <paramref name="i"/> to collider <paramref name="k"/> over the samples of its collision
     /// with the part <paramref name="part"/> of its turn, counting only samples where the collider faces the primary
-    /// (normal <paramref name="n"/>); +infinity when none does.
+    /// (normal <paramref name="n"/>): its nearest feature faces it there, or the body entered it facing it (the plane a
+    /// pending contact would be queued with); +infinity when none does.
     /// </summary>
     private float SlotTurnDeepest(int i, double time, int k, Vector3 n, float part, float squash, float stretch)
-    {
-        float deepest = float.PositiveInfinity;
-        for (int s = 0; s < SlotTurnSamples; s++)
-        {
-            float d = SlotTurnDistance(i, time, k, s, part, squash, stretch, out Vector3 normal);
-            if (Vector3.Dot(normal, n) < SlotFacing)
-            {
-                deepest = MathF.Min(deepest, d);
-            }
-        }
-
-        return deepest;
-    }
-
-    /// <summary>Body <paramref name="i"/>'s distance from collider <paramref name="k"/> at sample <paramref name="s"/> of its collision, its turn scaled by <paramref name="part"/> (the angles restored after).</summary>
-    private float SlotTurnDistance(int i, double time, int k, int s, float part, float squash, float stretch, out Vector3 normal)
     {
         ref CollisionState c = ref _collision[i];
         c.SquashTurnAngle = squash * part;
         c.StretchTurnAngle = stretch * part;
-        double at = time + c.Duration * (s + 1) / SlotTurnSamples;
-        CollisionPose(i, at, out TrajectoryPose pose, out _, out _);
+        float deepest = float.PositiveInfinity;
+        double duration = c.Duration;
+        CollisionTrajectory trajectory = MakeCollisionTrajectory(i, time);
+        trajectory.PoseAt(0.0, out TrajectoryPose pose);
+        float da = SlotTurnDistance(i, pose, k, time, out Double3 pa, out Vector3 na);
+        // Where the body meets the collider decides whether it faces the primary, not its nearest feature once inside: a
+        // stretched cylinder turning in a slot entered a thin hull's tip head-on, and 2 cm in, the way out nearest was
+        // along its own axis, through its end (n . m = -0.06): every sample inside read side-on, and none was counted.
+        bool facingEntry = da <= ContactTolerance && Vector3.Dot(na, n) < SlotFacing;
+        double ta = 0.0;
+        for (int s = 0; s < SlotTurnSamples; s++)
+        {
+            double tb = duration * (s + 1) / SlotTurnSamples;
+            trajectory.PoseAt(tb, out pose);
+            float db = SlotTurnDistance(i, pose, k, time + tb, out Double3 pb, out Vector3 nb);
+            if (da > ContactTolerance && !(trajectory.MaxDisplacement(ta, tb) < MathF.Max(da, db))
+                && (db <= ContactTolerance || Vector3.Dot(na, n) < SlotFacing || Vector3.Dot(nb, n) < SlotFacing))
+            {
+                // Clear at ta, and the motion bound does not keep it clear until tb: the body may enter between the two
+                // samples. Where it first touches the collider, and along which normal, is found by the time-of-impact
+                // search the pending contacts use (the deepest pose of a fast turn can fall wholly between two samples).
+                var pair = new ColliderPair<CollisionTrajectory> { World = this, Trajectory = MakeCollisionTrajectory(i, time + ta), Body = i, Collider = k, Start = time + ta };
+                TimeOfImpact.Search(ref pair, tb - ta, da, pa, na, out ToiResult r, PendingTouchSteps, PendingTouchDistance);
+                if (r.Outcome is ToiOutcome.Hit or ToiOutcome.Touching && Vector3.Dot(r.Normal, n) < SlotFacing)
+                {
+                    facingEntry = true;
+                    if (db > ContactTolerance && tb - ta > r.Time)
+                    {
+                        // Out again by tb: the pose halfway from the entry stands for its depth.
+                        double mid = ta + 0.5 * (r.Time + (tb - ta));
+                        trajectory.PoseAt(mid, out TrajectoryPose between);
+                        deepest = MathF.Min(deepest, SlotTurnDistance(i, between, k, time + mid, out _, out _));
+                    }
+                }
+            }
+
+            if (Vector3.Dot(nb, n) < SlotFacing || (facingEntry && db <= ContactTolerance))
+            {
+                deepest = MathF.Min(deepest, db);
+            }
+
+            if (db > ContactTolerance)
+            {
+                facingEntry = false;
+            }
+
+            ta = tb;
+            da = db;
+            pa = pb;
+            na = nb;
+        }
+
         c.SquashTurnAngle = squash;
         c.StretchTurnAngle = stretch;
-        float d = ColliderDistance(i, pose, k, at, out _, out normal);
+        return deepest;
+    }
+
+    /// <summary>Body <paramref name="i"/>'s distance from collider <paramref name="k"/> at <paramref name="pose"/> (world <paramref name="time"/>), +infinity where it cannot be measured.</summary>
+    private float SlotTurnDistance(int i, in TrajectoryPose pose, int k, double time, out Double3 point, out Vector3 normal)
+    {
+        float d = ColliderDistance(i, pose, k, time, out point, out normal);
         return float.IsFinite(d) ? d : float.PositiveInfinity;
     }
 }
