@@ -159,19 +159,29 @@ public sealed partial class CartoonWorld
         float deepest = float.PositiveInfinity;
         double duration = c.Duration;
         CollisionTrajectory trajectory = MakeCollisionTrajectory(i, time);
-        trajectory.PoseAt(0.0, out TrajectoryPose pose);
-        float da = SlotTurnDistance(i, pose, k, time, out Double3 pa, out Vector3 na);
         // Where the body meets the collider decides whether it faces the primary, not its nearest feature once inside: a
         // stretched cylinder turning in a slot entered a thin hull's tip head-on, and 2 cm in, the way out nearest was
         // along its own axis, through its end (n . m = -0.06): every sample inside read side-on, and none was counted.
-        bool facingEntry = da <= ContactTolerance && Vector3.Dot(na, n) < SlotFacing;
+        bool facingEntry = false;
+        // The pose at the start is measured only where the motion bound does not keep the body clear to the first sample.
+        float da = float.PositiveInfinity;
+        Double3 pa = default;
+        Vector3 na = default;
         double ta = 0.0;
         for (int s = 0; s < SlotTurnSamples; s++)
         {
             double tb = duration * (s + 1) / SlotTurnSamples;
-            trajectory.PoseAt(tb, out pose);
+            trajectory.PoseAt(tb, out TrajectoryPose pose);
             float db = SlotTurnDistance(i, pose, k, time + tb, out Double3 pb, out Vector3 nb);
-            if (da > ContactTolerance && !(trajectory.MaxDisplacement(ta, tb) < MathF.Max(da, db))
+            float bound = trajectory.MaxDisplacement(ta, tb);
+            if (s == 0 && !(bound < db))
+            {
+                trajectory.PoseAt(0.0, out TrajectoryPose start);
+                da = SlotTurnDistance(i, start, k, time, out pa, out na);
+                facingEntry = da <= ContactTolerance && Vector3.Dot(na, n) < SlotFacing;
+            }
+
+            if (da > ContactTolerance && !(bound < MathF.Max(da, db))
                 && (db <= ContactTolerance || Vector3.Dot(na, n) < SlotFacing || Vector3.Dot(nb, n) < SlotFacing))
             {
                 // Clear at ta, and the motion bound does not keep it clear until tb: the body may enter between the two
