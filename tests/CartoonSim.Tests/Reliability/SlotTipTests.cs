@@ -34,7 +34,7 @@ public class SlotTipTests
     // way, T the other in its frame), and the top side reaches T where -0.98 sin(theta) + 0.11 cos(theta) = 0.1:
     // R cos(theta + phi) = 0.1 with R = sqrt(0.98^2 + 0.11^2) = 0.9861542, phi = atan2(0.98, 0.11) = 1.4590193, so
     // theta* = acos(0.1 / R) - phi = 1.4692177 - 1.4590193 = 0.0101984 rad (T then 1.9 cm from the rear end: the top
-    // side, not the corner, meets the tip). Facing the floor from above, the tip is a slot collider (n . m = -cos(theta)).
+    // side, not the corner, meets the tip). Facing the floor from above, the tip is a slot collider (n . m = -cos(alpha + theta)).
     private const float TipTurn = 0.0101984f;
     private static readonly Vector2 TipLocal = new(-0.98f, 0.11f);
 
