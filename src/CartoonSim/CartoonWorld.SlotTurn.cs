@@ -110,7 +110,7 @@ public sealed partial class CartoonWorld
 
             // The floor below is at most 0 less the tenth: a turn that stays above that is never under it, whatever the
             // squash alone does (its 8 samples are spent only when needed).
-            float deepest = SlotTurnDeepest(i, time, k, n, kept, squash, stretch);
+            float deepest = SlotTurnDeepest(i, time, k, n, kept, squash, stretch, true);
             if (!(deepest < 0f - 0.1f * ContactTolerance))
             {
                 continue;
@@ -118,7 +118,11 @@ public sealed partial class CartoonWorld
 
             // The deepest the collision goes into this collider without its turn (its squash alone): the turn may not
             // go deeper into a facing collider (it may still bring the body out of one the squash alone presses into).
-            float floor = MathF.Min(SlotTurnDeepest(i, time, k, n, 0f, squash, stretch), 0f) - 0.1f * ContactTolerance;
+            // Measured where the nearest feature faces the primary only, not from where the body enters it: counted from
+            // its entry, a squash that presses the body into the collider by itself reads deeper, and that allowance
+            // let a turn stand whole that the samples alone had cut (a cylinder squashing on a box, 15 cm into the hull
+            // facing it by the squash alone: soak world cRTmgdTVWS22, which then went another way and gained energy).
+            float floor = MathF.Min(SlotTurnDeepest(i, time, k, n, 0f, squash, stretch, false), 0f) - 0.1f * ContactTolerance;
             if (!(deepest < floor))
             {
                 continue;
@@ -129,7 +133,7 @@ public sealed partial class CartoonWorld
             for (int h = 0; h < ClearTurnHalvings; h++)
             {
                 float mid = 0.5f * (lo + hi);
-                if (SlotTurnDeepest(i, time, k, n, mid, squash, stretch) < floor)
+                if (SlotTurnDeepest(i, time, k, n, mid, squash, stretch, true) < floor)
                 {
                     hi = mid;
                 }
@@ -149,9 +153,9 @@ public sealed partial class CartoonWorld
     /// The least distance from body <paramref name="i"/> to collider <paramref name="k"/> over the samples of its collision
     /// with the part <paramref name="part"/> of its turn, counting only samples where the collider faces the primary
     /// (normal <paramref name="n"/>): its nearest feature faces it there, or the body entered it facing it (the plane a
-    /// pending contact would be queued with); +infinity when none does.
+    /// pending contact would be queued with, where <paramref name="entries"/>); +infinity when none does.
     /// </summary>
-    private float SlotTurnDeepest(int i, double time, int k, Vector3 n, float part, float squash, float stretch)
+    private float SlotTurnDeepest(int i, double time, int k, Vector3 n, float part, float squash, float stretch, bool entries)
     {
         ref CollisionState c = ref _collision[i];
         c.SquashTurnAngle = squash * part;
@@ -174,14 +178,14 @@ public sealed partial class CartoonWorld
             trajectory.PoseAt(tb, out TrajectoryPose pose);
             float db = SlotTurnDistance(i, pose, k, time + tb, out Double3 pb, out Vector3 nb);
             float bound = trajectory.MaxDisplacement(ta, tb);
-            if (s == 0 && !(bound < db))
+            if (entries && s == 0 && !(bound < db))
             {
                 trajectory.PoseAt(0.0, out TrajectoryPose start);
                 da = SlotTurnDistance(i, start, k, time, out pa, out na);
                 facingEntry = da <= ContactTolerance && Vector3.Dot(na, n) < SlotFacing;
             }
 
-            if (da > ContactTolerance && !(bound < MathF.Max(da, db))
+            if (entries && da > ContactTolerance && !(bound < MathF.Max(da, db))
                 && (db <= ContactTolerance || Vector3.Dot(na, n) < SlotFacing || Vector3.Dot(nb, n) < SlotFacing))
             {
                 // Clear at ta, and the motion bound does not keep it clear until tb: the body may enter between the two
