@@ -169,8 +169,9 @@ public sealed partial class CartoonWorld
             b.Mode = BodyMode.Collision;
             b.Flags &= ~BodyFlags.HoldAxis;
             _lift[i].Active = false;
-            _relax[i].Active = false;
-            EnterSlide(lane, i, time, surface, frame.Unrotate(n), frame.Unrotate(velocityOut), collider);
+            // A freed squash relaxing in free flight that grazes its collider at once relaxes on in the slide (the
+            // slide's stretch would otherwise jump: two balls freed side by side at s = 0.758 slid on at s = 1.002).
+            EnterSlide(lane, i, time, surface, frame.Unrotate(n), frame.Unrotate(velocityOut), collider, keepRelax: true);
             return;
         }
 

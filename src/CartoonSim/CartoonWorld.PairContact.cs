@@ -642,41 +642,53 @@ public sealed partial class CartoonWorld
     private const float MaxRelaxShapeSpeed = 0.25f;
 
     /// <summary>
-    /// True when colliding body <paramref name="i"/>, freed by a pair contact at <paramref name="time"/>, relaxes from its
-    /// squash: it squashes against a static collider and its velocity leaves it at no less than the push floor.
+    /// True when colliding body <paramref name="i"/>, freed by a pair contact, relaxes from its
+    /// squash: every squash does (against a static collider, whatever its velocity, against another body, or pressed
+    /// into its collider with a plane queued) but one against a kinematic collider that is still in the world.
     /// </summary>
-    private bool RelaxesWhenFreed(int i, double time)
+    private bool RelaxesWhenFreed(int i)
     {
-        ref readonly CollisionState c = ref _collision[i];
-        ref readonly Surface s = ref c.Surface;
-        if (s.Kind != SurfaceKind.Collider || s.IsBody || !SurfaceAlive(s) || SurfaceIsKinematic(s))
-        {
-            return false;
-        }
-
-        // Leaving that collider: pressed into it or along it, the relaxing shape met it at once and slid, its pose set
-        // for the slide at once (1 mm into a wall beside it in seed 0000c3-Xy0Fj).
-        Vector3 normal = SurfaceFrameAt(s, time).Rotate(c.Normal);
-        return Vector3.Dot(VelocityOf(i), normal) >= MinPushSpeed;
+        // Against a moving platform the squash still jumps to its free pose: relaxing in place, a sphere squashing on a
+        // platform under a box (PlatformLandingTests) was left behind by the platform and the box thrown 0.83 m off.
+        ref readonly Surface s = ref _collision[i].Surface;
+        return !(s.Kind == SurfaceKind.Collider && !s.IsBody && SurfaceAlive(s) && SurfaceIsKinematic(s));
     }
 
     /// <summary>
-    /// How long (s) colliding body <paramref name="i"/>, freed at <paramref name="time"/>, takes to relax to its free
-    /// stretch: the time its squash had left, but no less than keeps the relax's peak shape speed (1.5 × radius × the
-    /// stretch to recover, its lateral part counted, over the duration) within <see cref="MaxRelaxShapeSpeed"/>, and
-    /// within [<see cref="MinRelaxSeconds"/>, <see cref="MaxRelaxSeconds"/>].
+    /// How long (s) body <paramref name="i"/>, freed with stretch <paramref name="from"/>, takes
+    /// to relax to its free stretch: <paramref name="remaining"/> (the time its squash had left; 0 for a slide), but no
+    /// less than keeps the relax's peak shape speed (1.5 × radius × the stretch to recover, its lateral part counted,
+    /// over the duration) within <see cref="MaxRelaxShapeSpeed"/>, and within [<see cref="MinRelaxSeconds"/>,
+    /// <see cref="MaxRelaxSeconds"/>].
     /// </summary>
-    private float RelaxDuration(int i, double time)
+    private float RelaxDuration(int i, float from, float remaining)
     {
         ref readonly BodyState b = ref _body[i];
-        float from = _stretch[i];
         float free = Stretch.FreeSpace(VelocityOf(i).Length(), b.Style);
         float axial = MathF.Abs(free - from);
         float lateral = MathF.Abs(Stretch.MaxLateral(free, _deformation) - Stretch.MaxLateral(from, _deformation));
         float paced = 1.5f * b.BoundingRadius * MathF.Max(axial, lateral) / MaxRelaxShapeSpeed;
-        float remaining = (float)(_collision[i].EndTime - time);
         float duration = MathF.Max(float.IsFinite(remaining) ? remaining : 0f, paced);
         return Math.Clamp(duration, MinRelaxSeconds, MaxRelaxSeconds);
+    }
+
+    /// <summary>
+    /// Free body <paramref name="i"/> (just freed at <paramref name="time"/>, its stretch <paramref name="from"/>) leaves
+    /// with that stretch and relaxes to the free stretch of its speed over <see cref="RelaxDuration"/>
+    /// (docs/model.md, "Decision (freed squash)"). Nothing is started when the stretch is already the free one.
+    /// </summary>
+    private void StartRelax(int i, double time, float from, float remaining)
+    {
+        if (from == Stretch.FreeSpace(VelocityOf(i).Length(), _body[i].Style))
+        {
+            return;
+        }
+
+        ref RelaxState relax = ref _relax[i];
+        relax.Active = true;
+        relax.Start = time;
+        relax.From = from;
+        relax.Duration = RelaxDuration(i, from, remaining);
     }
 
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
@@ -692,27 +704,29 @@ public sealed partial class CartoonWorld
         ref BodyState b = ref _body[i];
         switch (b.Mode)
         {
-            case BodyMode.Collision when RelaxesWhenFreed(i, time):
+            case BodyMode.Collision when RelaxesWhenFreed(i):
             {
                 // Cut short, the squash leaves with its shape (docs/model.md, "Decision (freed squash)"): its axis held
                 // where the squash had it and its stretch relaxing to the free stretch of its speed, so neither the
                 // centre nor the shape jumps. Turned onto its velocity and stretched along it at once, a ball squashing
                 // on the floor at s = 0.72 stood at s = 1.11 about the same centre, 4.6 cm into the floor; it hit the
-                // floor, slid, was freed again, and so on at one instant until its event budget ran out.
+                // floor, slid, was freed again, and so on at one instant until its event budget ran out. So does a squash
+                // against another body or pressed into its collider: jumping, two balls squashing side by side stood
+                // 1 mm inside each other (the 200-body crowd, bodies 42 and 60), and a ball squashing against a body with
+                // the floor queued grew from s = 0.76 to 1.33, 6.4 cm into the floor (body 80).
+                float remaining = (float)(_collision[i].EndTime - time);
                 b.Mode = BodyMode.FreeSpace;
                 _pending[i].Clear();
                 _lift[i].Active = false;
-                ref RelaxState relax = ref _relax[i];
-                relax.Active = true;
-                relax.Start = time;
-                relax.From = _stretch[i];
-                relax.Duration = RelaxDuration(i, time);
                 b.Flags |= BodyFlags.Depenetrate | BodyFlags.HoldAxis;
+                _relax[i].Active = false;
+                StartRelax(i, time, _stretch[i], remaining);
                 RebaseFree(i, time);
                 lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), default, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
                 // Held out of the plane of a wall it was squashing against while it relaxes (the lift is zero now and
-                // grows only as the shape does); not off a support (see HoldOffLeftCollider): there the time of impact,
-                // whose motion bound covers the relax, finds the support if the growing shape reaches it.
+                // grows only as the shape does); not off a support (see HoldOffLeftCollider), nor off a body (the pair's
+                // time of impact keeps bodies apart): there the time of impact, whose motion bound covers the relax,
+                // finds the support if the growing shape reaches it.
                 HoldOffLeftCollider(i, time);
                 return;
             }
@@ -737,8 +751,16 @@ public sealed partial class CartoonWorld
                 WakeFromRest(lane, i, time, default);
                 break;
             case BodyMode.Slide:
+            {
+                // A slide keeps its stretch along its motion; freed at once to the free stretch of its speed, a box
+                // sliding at 0.2 m/s at s = 1.081 stood at s = 1.075 with its axis held along the floor, its sides 0.5 mm
+                // in the floor at one instant, and flew on inside it (seed 0000c3-Xy0Po): it relaxes as a freed squash.
+                float from = _stretch[i];
                 EndSlideToFree(lane, i, time);
+                StartRelax(i, time, from, 0f);
+                RebaseFree(i, time);
                 break;
+            }
         }
 
         _lift[i].Active = false;

@@ -20,8 +20,12 @@ public sealed partial class CartoonWorld
     /// <summary>While a slide's path curves, friction's direction is refreshed on this global time grid (s), so the path does not depend on the step length.</summary>
     internal const double SlideGrid = 1.0 / 60.0;
 
-    /// <summary>Puts body <paramref name="i"/> (its pose is at <paramref name="time"/>) into a slide on <paramref name="support"/>; vectors in the support's frame at its reference time.</summary>
-    private void EnterSlide(StepLane lane, int i, double time, in Surface support, Vector3 normal, Vector3 velocity, ColliderId collider)
+    /// <summary>
+    /// Puts body <paramref name="i"/> (its pose is at <paramref name="time"/>) into a slide on <paramref name="support"/>;
+    /// vectors in the support's frame at its reference time. With <paramref name="keepRelax"/> a freed squash's relax
+    /// goes on in the slide (unless it slides rigid, on a body or picked up): see <see cref="RelaxingInSlide"/>.
+    /// </summary>
+    private void EnterSlide(StepLane lane, int i, double time, in Surface support, Vector3 normal, Vector3 velocity, ColliderId collider, bool keepRelax = false)
     {
         ref BodyState b = ref _body[i];
         SurfaceFrame frame = SurfaceFrameAt(support, time);
@@ -42,7 +46,11 @@ public sealed partial class CartoonWorld
         b.Flags &= ~BodyFlags.HoldAxis;
         _pending[i].Clear();
         _lift[i].Active = false;
-        _relax[i].Active = false;
+        if (!keepRelax || SlidesRigid(_slide[i]))
+        {
+            _relax[i].Active = false;
+        }
+
         _clearUntil[i] = double.NegativeInfinity;
         lane.Push(new CartoonEvent(CartoonEventKind.SlideStarted, Handle(i), collider, time, CenterOf(i).ToVector3(), frame.Rotate(normal), velocity.Length()));
         if (!StartSlideSegment(lane, i, time))
@@ -114,9 +122,20 @@ public sealed partial class CartoonWorld
         // axis as the speed runs down to nothing), or onto a curving path's velocity (which it then follows).
         Quaternion turned = sl.Orientation;
         float turnedSign = sl.ForwardSign;
+        bool relaxing = RelaxingInSlide(i, time);
         if (SlidesRigid(sl))
         {
             // On a body the slide is held undeformed with its axis where it is: no turn.
+        }
+        else if (relaxing)
+        {
+            // A freed squash relaxing as it slides keeps the squash's axis until its relax ends (turned onto the line of
+            // the slide, a ball squashed flat on the floor would stand its flattened shape up about its centre at once);
+            // the segment ends with the relax, and the next one turns the axis as any segment start does.
+            if (_relax[i].End < sl.SegmentEnd)
+            {
+                sl.SegmentEnd = _relax[i].End;
+            }
         }
         else if (speed < Alignment.HoldSpeed)
         {
@@ -130,6 +149,7 @@ public sealed partial class CartoonWorld
         // Beside a second surface (the wall a collision has just left) that turn can swing the body into it: the
         // segment then turns only as far as keeps it out, and holds that axis until the next segment start.
         ClearTurn(lane, i, time, ref turned, ref turnedSign);
+        sl.HoldAxis |= relaxing;
         if (speed < Alignment.HoldSpeed || !curving || sl.HoldAxis)
         {
             sl.Orientation = turned;
@@ -288,6 +308,12 @@ public sealed partial class CartoonWorld
         ref readonly BodyState b = ref _body[i];
         bool rigid = SlidesRigid(sl);
         stretch = rigid ? 1f : Stretch.FreeSpace(v.Length(), b.Style);
+        if (!rigid && _relax[i].Active)
+        {
+            // A freed squash sliding on relaxes from its squash's stretch to the slide's (see RelaxingInSlide).
+            stretch = _relax[i].StretchAt(time, stretch);
+        }
+
         Quaternion turn = sl.Orientation;
         sign = sl.ForwardSign;
         if (!rigid && !double.IsPositiveInfinity(sl.SegmentEnd) && !sl.HoldAxis)
@@ -298,6 +324,14 @@ public sealed partial class CartoonWorld
         q = frame.Unrotated ? turn : Quaternion.Normalize(frame.Rotation * turn);
         local = Affine.FromRotationScale(q, Stretch.Scale(stretch, _deformation), Vector3.Zero);
     }
+
+    /// <summary>
+    /// True when sliding body <paramref name="i"/> is still relaxing at <paramref name="time"/> from a squash a pair
+    /// contact cut short (docs/model.md, "Decision (freed squash)"): freed, it met its collider at once and slid on
+    /// (a grazing touch slides at once), and its stretch goes on from the squash's to the slide's, its axis held, so the
+    /// slide's pose (its lowest point on the surface) does not jump. Not on a body or picked up (those slide rigid).
+    /// </summary>
+    private bool RelaxingInSlide(int i, double time) => _relax[i].Active && time < _relax[i].End && !SlidesRigid(_slide[i]);
 
     /// <summary>
     /// True when a slide is on a body support: there the body slides undeformed with its axis held, as it rests on a body
@@ -350,6 +384,12 @@ public sealed partial class CartoonWorld
         }
 
         SlidePose(i, time, out TrajectoryPose pose, out Quaternion q, out float s, out float sign, out Vector3 v);
+        if (_relax[i].Active && time >= _relax[i].End)
+        {
+            // Run its course: the stretch is the slide's own from here (ending it changes nothing).
+            _relax[i].Active = false;
+        }
+
         SetCenter(i, pose.Center);
         SetOrientation(i, q);
         _stretch[i] = s;
@@ -698,7 +738,17 @@ public sealed partial class CartoonWorld
         ref readonly SlideState sl = ref _slide[i];
         lane.Push(new CartoonEvent(CartoonEventKind.SlideEnded, Handle(i), sl.Collider, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
         b.Mode = BodyMode.FreeSpace;
-        AlignForStart(lane, i, time);
+        if (_relax[i].Active && time < _relax[i].End)
+        {
+            // Still relaxing from a freed squash (see RelaxingInSlide): the axis stays held where the squash had it, as
+            // in the free flight it slid from, rather than swinging the squashed shape onto the velocity at once.
+            b.Flags |= BodyFlags.HoldAxis;
+        }
+        else
+        {
+            AlignForStart(lane, i, time);
+        }
+
         RebaseFree(i, time);
     }
 
@@ -732,6 +782,16 @@ public sealed partial class CartoonWorld
                 Deformation = World._deformation,
                 FixedOrientation = double.IsPositiveInfinity(sl.SegmentEnd) || sl.HoldAxis || SlidesRigid(sl),
             };
+            if (World._relax[Body].Active && !SlidesRigid(sl))
+            {
+                // The relax's stretch, between the squash's and the slide's own, bounded as free flight bounds it.
+                ref readonly RelaxState relax = ref World._relax[Body];
+                _bound.Relax = true;
+                _bound.RelaxFrom = relax.From;
+                _bound.RelaxElapsed = Start - relax.Start;
+                _bound.RelaxDuration = relax.Duration;
+            }
+
             _frameSpeed = World.SurfaceSpeedBound(sl.Support, (float)(World.CenterOf(Body) - frame.Origin).Length() + _bound.Reach);
             // In a crease the centre also moves across it by the change of the extent toward the crease surface over
             // the sine of the angle between the surfaces (at least 1e-3: a crease needs a line).

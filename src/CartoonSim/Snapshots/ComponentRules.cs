@@ -69,7 +69,7 @@ internal struct Lifted : IComponentRule<LiftState>
 
 /// <summary>
 /// A freed squash's relax is state only while it is active: every reader checks <see cref="RelaxState.Active"/> first,
-/// and a relax is only ever active on a free body.
+/// and a relax is only ever active on a free body or one sliding on a collider (a relaxing body that slid on at once).
 /// </summary>
 internal struct Relaxing : IComponentRule<RelaxState>
 {

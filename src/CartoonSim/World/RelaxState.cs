@@ -1,10 +1,11 @@
 namespace CartoonSim.World;
 
 /// <summary>
-/// A squash cut short (a pair contact frees a body from its collision): the free body leaves with the squash's shape,
-/// its axis held where the squash had it, and its stretch relaxes from the squash's to the free-space stretch of its
-/// speed over a bounded time (docs/model.md, "Decision (freed squash)"). Once the relax has run its course the pose is
-/// the ordinary held-axis free pose, so ending it changes nothing.
+/// A squash (or a slide) cut short (a pair contact frees a body from its collision): the free body leaves with the
+/// squash's shape, its axis held where the squash had it, and its stretch relaxes from the squash's to the free-space
+/// stretch of its speed over a bounded time (docs/model.md, "Decision (freed squash)"); if it slides on at once, to the
+/// slide's stretch, its axis still held. Once the relax has run its course the pose is the ordinary held-axis free (or
+/// slide) pose, so ending it changes nothing.
 /// </summary>
 internal struct RelaxState
 {

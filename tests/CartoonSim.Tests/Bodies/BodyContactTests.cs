@@ -340,7 +340,6 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): With a pair contact that does not close leaving a sliding or resting body in its mode (2026-12-24, crowd2): 1.0 mm, bodies 42 and 60 at step 61; both squashing (60 on the floor, 42 against a body), touching at no closing speed, freed by their pair contact, jump to their free poses into each other (the freed-squash jump). With only a sliding body pressed onto its support kept, this test passed (and the 120-step test read 5.1 mm). With a freed squash on a static collider relaxing from its shape and a non-closing body impact leaving a resting or sliding body as it is (2026-12-24, crowd): 2.1 cm, bodies 60 and 132 at step 62; body 60, sliding on the floor under body 42 pressing on it at no closing speed, is freed by their stuck-pair contact, meets the floor at once at no speed, slides at once, and the pair is resolved again, at one instant until its event budget runs out. On the merged main of 2026-12-24 04:30 UTC (with friction between bodies): 1.5 mm, bodies 30 and 138 at step 72. two balls squashing on the floor side by side, freed by their pair contact, jump to their free poses (one 6.8 mm into the floor), hit the floor, start slides, and are resolved again and again at one instant until their event budget runs out, left 0.12 mm apart inside each other (bodies 95 and 173 at step 73); 2.0 cm before (bodies 82 and 148 at step 66)")]
     public void Crowd_KeepsBodiesApart_OverItsFirst80Steps()
     {
         // A pair search and the motion the bodies then follow used to disagree: a steep free flight turned otherwise when
@@ -355,7 +354,6 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): With a pair contact that does not close leaving a sliding or resting body in its mode (2026-12-24, crowd2): 1.0 mm, bodies 42 and 60 at step 61, the worst of the run (two squashes freed by their pair contact jump to their free poses into each other; see the 80-step test). With a freed squash on a static collider relaxing from its shape and a non-closing body impact leaving a resting or sliding body as it is (2026-12-24, crowd): 2.1 cm, bodies 60 and 132 at step 62, the first overlap beyond 1e-4 m (a sliding body, freed by a stuck-pair contact with the body pressing on it at no speed, slides again at once, resolved again and again at one instant; see the 80-step test). On the merged main of 2026-12-24 04:30 UTC: 3.8 mm, bodies 81 and 86 at step 87. bodies 28 and 134 overlap 4.7 mm at step 107 (not traced) since a squash keeps its body support's frame across that body's events and no squash event is lost; 3.7 cm before (bodies 30 and 106 at step 118). Traced in one run on the way: a ball squashing on the floor, freed by the ball pressing down on it, jumped to its free pose 1.2 cm into the floor, and its contact with the other ball, stopped, was refused")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
         (float worst, string where) = DeepestCrowdOverlap(120);
@@ -364,7 +362,6 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): With a pair contact that does not close leaving a sliding or resting body in its mode (2026-12-24, crowd2): 56 samples deeper than 1e-4 m, 6.3 cm at worst (body 80 at step 44, the same squash jump). With a freed squash on a static collider relaxing from its shape (2026-12-24, crowd): 77 samples deeper than 1e-4 m, 6.2 cm at worst (body 52 at step 99); a squash against a body or pressed into its collider still jumps to its free pose (body 80, squashing against body 196 with the floor queued, freed by body 154: s = 0.76 to 1.33, 6.4 cm into the floor at step 44); relaxing every squash on a static collider and lifting it off a support too read 8 samples (2.6 cm) but broke stacks. On the merged main of 2026-12-24 04:30 UTC: 87 samples deeper than 1e-4 m, 2.9 cm at worst (body 48 at step 100). a body squashing on the floor, freed by a pair contact, jumps to its free pose into the floor and flies on inside it (a ball at s = 0.72 freed by one beside it: s = 1.11, 4.6 cm in). 67 samples deeper than 1e-4 m over 120 steps, 2.7 cm at worst (body 172 at step 86), since a squash keeps its body support's frame across that body's events and no squash event is lost; 99 samples, 19.7 cm before")]
     public void Crowd_NeverPutsABodyInsideACollider()
     {
         (float worst, string where) = DeepestCrowdPenetration(120);

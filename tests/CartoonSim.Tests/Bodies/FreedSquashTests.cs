@@ -68,4 +68,56 @@ public sealed class FreedSquashTests
 
         Assert.That(freedAt, Is.LessThan(0.77f), "the pair contact freed A from its squash");
     }
+
+    /// <summary>
+    /// The same two balls with restitution 0: each collision is planned to settle (its take-off velocity is zero, so the
+    /// freed body does not leave the floor at the push floor, 0.05 m/s). Such a squash used to jump to its free pose when
+    /// their pair contact freed it (only a squash leaving a static collider relaxed): from s = 0.758 to the free stretch of
+    /// its speed at once. Now every freed squash off a static collider relaxes, so per 1/600 s no stretch changes by more
+    /// than 0.03, no centre moves faster than 3.5 m/s, and neither ball enters the floor or the other.
+    /// </summary>
+    [Test]
+    public void FreedSquash_LeavesWithItsShapeAndRelaxes_WhenItsCollisionWasPlannedToSettle()
+    {
+        var w = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), BodyContacts = true, EventCapacity = 4096 });
+        ColliderId floor = w.AddCollider(ColliderDef.Floor());
+        CartoonStyle style = CartoonStyle.Figure1.WithRestitution(0f);
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(-0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f), Style = style });
+        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f), Style = style });
+        BodyId[] bodies = [a, b];
+        var lastStretch = new float[2];
+        var lastCenter = new Vector3[2];
+        for (int k = 0; k < 2; k++)
+        {
+            lastStretch[k] = w.GetPose(bodies[k]).Stretch;
+            lastCenter[k] = w.GetPose(bodies[k]).Center;
+        }
+
+        float freedAt = float.NaN;
+        for (int step = 0; step < 120; step++)
+        {
+            w.Step(Dt);
+            foreach (CartoonEvent e in w.Events)
+            {
+                if (e.Kind == CartoonEventKind.TakeOff && e.Body == a && e.Collider.IsNull && float.IsNaN(freedAt))
+                {
+                    freedAt = lastStretch[0];
+                }
+            }
+
+            for (int k = 0; k < 2; k++)
+            {
+                BodyPose pose = w.GetPose(bodies[k]);
+                Assert.That(w.SignedDistance(bodies[k], floor, out _), Is.GreaterThan(-1e-4f), $"{bodies[k]} in the floor at step {step}");
+                Assert.That(MathF.Abs(pose.Stretch - lastStretch[k]), Is.LessThan(0.03f), $"{bodies[k]}'s stretch jumped at step {step}: {lastStretch[k]} -> {pose.Stretch}");
+                Assert.That(Vector3.Distance(pose.Center, lastCenter[k]), Is.LessThan(3.5f * Dt), $"{bodies[k]}'s centre jumped at step {step}");
+                lastStretch[k] = pose.Stretch;
+                lastCenter[k] = pose.Center;
+            }
+
+            Assert.That(w.SignedDistance(a, b), Is.GreaterThan(-1e-4f), $"the balls overlap at step {step}");
+        }
+
+        Assert.That(freedAt, Is.LessThan(0.77f), "the pair contact freed A from its squash");
+    }
 }
