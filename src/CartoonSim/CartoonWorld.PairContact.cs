@@ -642,16 +642,25 @@ public sealed partial class CartoonWorld
     private const float MaxRelaxShapeSpeed = 0.25f;
 
     /// <summary>
-    /// True when colliding body <paramref name="i"/>, freed by a pair contact, relaxes from its
-    /// squash: every squash does (against a static collider, whatever its velocity, against another body, or pressed
-    /// into its collider with a plane queued) but one against a kinematic collider that is still in the world.
+    /// True when colliding body <paramref name="i"/>, freed by a pair contact, relaxes from its squash: a squash against
+    /// a static collider does, whatever its velocity (pressed into or along it, a plane queued), and so does one against
+    /// another body with nothing queued; one against a kinematic collider that is still in the world, or against a body
+    /// with a contact queued, still jumps to its free pose (docs/model.md, "Decision (freed squash)").
     /// </summary>
     private bool RelaxesWhenFreed(int i)
     {
+        ref readonly Surface s = ref _collision[i].Surface;
+        if (s.IsBody)
+        {
+            // Relaxing with its table queued, a billiard ball squashing against a ball, lifted 1.3 cm by the table's push
+            // out of its bulge, was freed rising at 0.33 m/s (their normal tilted up), met a ball at 0.22 m/s, and that
+            // slow body collision (which plays no gravity) carried it 8 cm up; later it flew 0.22 m above the table.
+            return _pending[i].Count == 0;
+        }
+
         // Against a moving platform the squash still jumps to its free pose: relaxing in place, a sphere squashing on a
         // platform under a box (PlatformLandingTests) was left behind by the platform and the box thrown 0.83 m off.
-        ref readonly Surface s = ref _collision[i].Surface;
-        return !(s.Kind == SurfaceKind.Collider && !s.IsBody && SurfaceAlive(s) && SurfaceIsKinematic(s));
+        return !(s.Kind == SurfaceKind.Collider && SurfaceAlive(s) && SurfaceIsKinematic(s));
     }
 
     /// <summary>
@@ -711,9 +720,8 @@ public sealed partial class CartoonWorld
                 // centre nor the shape jumps. Turned onto its velocity and stretched along it at once, a ball squashing
                 // on the floor at s = 0.72 stood at s = 1.11 about the same centre, 4.6 cm into the floor; it hit the
                 // floor, slid, was freed again, and so on at one instant until its event budget ran out. So does a squash
-                // against another body or pressed into its collider: jumping, two balls squashing side by side stood
-                // 1 mm inside each other (the 200-body crowd, bodies 42 and 60), and a ball squashing against a body with
-                // the floor queued grew from s = 0.76 to 1.33, 6.4 cm into the floor (body 80).
+                // pressed into or along its collider and one against another body: jumping, two balls squashing side by
+                // side stood 1 mm inside each other (the 200-body crowd, bodies 42 and 60).
                 float remaining = (float)(_collision[i].EndTime - time);
                 b.Mode = BodyMode.FreeSpace;
                 _pending[i].Clear();

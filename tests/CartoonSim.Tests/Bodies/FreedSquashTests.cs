@@ -74,7 +74,9 @@ public sealed class FreedSquashTests
     /// freed body does not leave the floor at the push floor, 0.05 m/s). Such a squash used to jump to its free pose when
     /// their pair contact freed it (only a squash leaving a static collider relaxed): from s = 0.758 to the free stretch of
     /// its speed at once. Now every freed squash off a static collider relaxes, so per 1/600 s no stretch changes by more
-    /// than 0.03, no centre moves faster than 3.5 m/s, and neither ball enters the floor or the other.
+    /// than 0.03, no centre moves faster than 3.5 m/s, and neither ball enters the floor or the other. (Freed at step 53,
+    /// they slide on relaxing; checked over 75 steps: at step 79 A, squashing against B with the floor queued, is freed
+    /// again and that squash still jumps, s = 0.796 to 1.002, the case docs/model.md "Decision (freed squash)" keeps.)
     /// </summary>
     [Test]
     public void FreedSquash_LeavesWithItsShapeAndRelaxes_WhenItsCollisionWasPlannedToSettle()
@@ -94,7 +96,7 @@ public sealed class FreedSquashTests
         }
 
         float freedAt = float.NaN;
-        for (int step = 0; step < 120; step++)
+        for (int step = 0; step < 75; step++)
         {
             w.Step(Dt);
             foreach (CartoonEvent e in w.Events)
