@@ -122,4 +122,78 @@ public sealed class FreedSquashTests
 
         Assert.That(freedAt, Is.LessThan(0.77f), "the pair contact freed A from its squash");
     }
+
+    /// <summary>
+    /// The relax goes on in a slide (the restitution 0 balls above, freed at step 53, slide on relaxing): it is snapshot
+    /// state there too. Restored mid-relax, the world steps on bit for bit as it did without the restore, and a second
+    /// world stepped on two workers does the same.
+    /// </summary>
+    [Test]
+    public void FreedSquash_RelaxingInASlide_ContinuesBitwiseAfterARestoreAndOnTwoWorkers()
+    {
+        CartoonWorld Build(int workers)
+        {
+            var w = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), BodyContacts = true, EventCapacity = 4096, WorkerCount = workers });
+            w.AddCollider(ColliderDef.Floor());
+            CartoonStyle style = CartoonStyle.Figure1.WithRestitution(0f);
+            w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(-0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f), Style = style });
+            w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f), Style = style });
+            return w;
+        }
+
+        CartoonWorld one = Build(1);
+        CartoonWorld two = Build(2);
+        var ids = new System.Collections.Generic.List<BodyId>();
+        foreach (BodyId id in one.Bodies)
+        {
+            ids.Add(id);
+        }
+
+        for (int step = 0; step < 55; step++)
+        {
+            one.Step(Dt);
+            two.Step(Dt);
+        }
+
+        Assert.That(one.GetMode(ids[0]), Is.EqualTo(BodyMode.Slide), "A slides");
+        Assert.That(one.IsRelaxing(ids[0]), Is.True, "A is still relaxing in its slide");
+        byte[] snapshot = new byte[one.GetSnapshotSize()];
+        int length = one.WriteSnapshot(snapshot);
+        var after = new BodyPose[10, 2];
+        for (int step = 0; step < 10; step++)
+        {
+            one.Step(Dt);
+            two.Step(Dt);
+            for (int k = 0; k < 2; k++)
+            {
+                after[step, k] = one.GetPose(ids[k]);
+            }
+        }
+
+        // Two workers, stepped alongside: the same poses.
+        var second = new System.Collections.Generic.List<BodyId>();
+        foreach (BodyId id in two.Bodies)
+        {
+            second.Add(id);
+        }
+
+        for (int k = 0; k < 2; k++)
+        {
+            Assert.That(two.GetPose(second[k]).Center, Is.EqualTo(after[9, k].Center));
+            Assert.That(two.GetPose(second[k]).Stretch, Is.EqualTo(after[9, k].Stretch));
+        }
+
+        one.Restore(snapshot.AsSpan(0, length));
+        for (int step = 0; step < 10; step++)
+        {
+            one.Step(Dt);
+            for (int k = 0; k < 2; k++)
+            {
+                BodyPose pose = one.GetPose(ids[k]);
+                Assert.That(pose.Center, Is.EqualTo(after[step, k].Center), $"{ids[k]} at step {step} after the restore");
+                Assert.That(pose.Stretch, Is.EqualTo(after[step, k].Stretch), $"{ids[k]}'s stretch at step {step} after the restore");
+                Assert.That(pose.Orientation, Is.EqualTo(after[step, k].Orientation));
+            }
+        }
+    }
 }
