@@ -164,12 +164,9 @@ public sealed class PairContactTests
 
             foreach (KeyValuePair<double, int> k in atInstant)
             {
-                // (A hit at a closing speed still frees it: its slide ends, it squashes against the upper ball, is freed by
-                // their pair contact and leaves with its squash's shape, relaxing; that shape meets the floor at 3.5 cm/s
-                // and squashes, is freed again and meets the floor at no speed, and slides on, relaxing: ten events at
-                // that instant at step 9 since a freed squash relaxes whatever it squashed against, seven before, when it
-                // jumped to its free pose. A loop at one instant spends the whole budget, 64.)
-                Assert.That(k.Value, Is.LessThanOrEqualTo(12), $"the sliding ball's events at t = {k.Key} (step {step})");
+                // (A hit at a closing speed still frees it: its slide ends, it squashes, takes off, meets the floor and
+                // slides again, seven events at that instant.)
+                Assert.That(k.Value, Is.LessThanOrEqualTo(8), $"the sliding ball's events at t = {k.Key} (step {step})");
             }
 
             Assert.That(w.SignedDistance(low, high), Is.GreaterThan(-1e-4f), $"the balls overlap at step {step}");
