@@ -154,10 +154,24 @@ public sealed partial class CartoonWorld
         CollisionOutcome outcome = ClassifyContact(i, relative, n, Vector3.Dot(surfaceVelocity, n) > 0f, out Vector3 velocityOut);
         if (outcome == CollisionOutcome.Slide && !OnFace(surface, n, time))
         {
-            // An edge or a corner has no plane to slide along (the tangent plane there dips into the face beside it): the
-            // body skims off it instead, at least at the bounce floor.
-            outcome = CollisionOutcome.TakeOff;
-            velocityOut = velocityOut - Vector3.Dot(velocityOut, n) * n + MathF.Max(-_body[i].Style.Restitution * normalSpeed, MinBounceSpeed) * n;
+            if (velocityOut.Length() < SlideSpeed && -_body[i].Style.Restitution * normalSpeed < MinBounceSpeed && HeldInCrease(lane, i, n, time, surface))
+            {
+                // Settling on an edge or a corner gravity presses it onto while it touches a second collider that makes a
+                // crease with it holding the body: it rests in the crease (the rest is kept while it touches it). Skimmed
+                // off at the bounce floor, the body met the second surface at once and was left from it at the bounce
+                // floor into the corner again, at the same instant, until its event budget ran out, every step: a ball
+                // (restitution 0.085) pinched between a box's corner and a hull's face 166 degrees from it lagged for ever
+                // (soak world 1cpmxjBxVHG2).
+                outcome = CollisionOutcome.Rest;
+                velocityOut = Vector3.Zero;
+            }
+            else
+            {
+                // An edge or a corner has no plane to slide along (the tangent plane there dips into the face beside it): the
+                // body skims off it instead, at least at the bounce floor.
+                outcome = CollisionOutcome.TakeOff;
+                velocityOut = velocityOut - Vector3.Dot(velocityOut, n) * n + MathF.Max(-_body[i].Style.Restitution * normalSpeed, MinBounceSpeed) * n;
+            }
         }
 
         if (outcome == CollisionOutcome.Slide && -normalSpeed <= GrazingSlope * velocityOut.Length() && velocityOut.Length() >= SlideSpeed)

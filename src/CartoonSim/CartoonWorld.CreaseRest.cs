@@ -62,7 +62,17 @@ public sealed partial class CartoonWorld
     private bool HeldInCrease(StepLane lane, int i, Vector3 n, double time)
     {
         ref readonly RestState r = ref _rest[i];
-        int supportCollider = r.Support.Kind == SurfaceKind.Collider && !r.Support.IsBody ? r.Support.Index : -1;
+        return HeldInCrease(lane, i, n, time, r.Support);
+    }
+
+    /// <summary>
+    /// True when body <paramref name="i"/> (its state at <paramref name="time"/>), on <paramref name="support"/> of normal
+    /// <paramref name="n"/> (world), touches within <see cref="SupportReach"/> a collider other than that support that
+    /// makes with it a crease holding it (<see cref="CreaseHolds"/>).
+    /// </summary>
+    private bool HeldInCrease(StepLane lane, int i, Vector3 n, double time, in Surface support)
+    {
+        int supportCollider = support.Kind == SurfaceKind.Collider && !support.IsBody ? support.Index : -1;
         var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
         int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(SupportReach + 4f * ContactTolerance));
         for (int k = 0; k < candidates; k++)

@@ -589,7 +589,7 @@ public sealed partial class CartoonWorld
     /// sliding on either alone, the two would hand the body to each other at the same instant for ever. If it still
     /// moves along the crease, or gravity along the crease line beats friction, it slides along that line (both surfaces
     /// push back what is across it); otherwise it rests on the surface pressed hardest (a rest there that friction alone
-    /// cannot hold is kept by the crease, <see cref="HeldInCrease"/>). True when handled.
+    /// cannot hold is kept by the crease, <see cref="HeldInCrease(StepLane, int, Vector3, double)"/>). True when handled.
     /// </summary>
     private bool RestInCrease(StepLane lane, int i, in BodyEvent e, ColliderId collider)
     {
