@@ -130,6 +130,10 @@ public sealed partial class CartoonWorld
         // Beside a second surface (the wall a collision has just left) that turn can swing the body into it: the
         // segment then turns only as far as keeps it out, and holds that axis until the next segment start.
         ClearTurn(lane, i, time, ref turned, ref turnedSign);
+        // Keeping the lowest point on the surface, the turn moves the centre along the normal by the change of the body's
+        // extent there: nothing pays for a rise against gravity (a rigid disc starting to slide on a hull face stood up
+        // 36 degrees and rose 1.5 cm, 0.157 J/kg, soak world 4jGT7qR9QMx1), so the turn keeps only the part that does not.
+        CutRisingSlideTurn(i, time, ref turned, ref turnedSign);
         if (speed < Alignment.HoldSpeed || !curving || sl.HoldAxis)
         {
             sl.Orientation = turned;
