@@ -135,6 +135,73 @@ public class CreaseRestTests
         Assert.That(world.CreaseHolds(Slope, -Vector3.UnitX, friction), Is.EqualTo(holds));
     }
 
+    // Soak world 09z-A3nUgUA2, cut down: a box collider (half extents 0.35 x 0.2857 m, centred at the origin) hangs over
+    // a 33.9 degree slope, n1 = (-0.5577, 0.8301), 6.14 cm below the box's lower right corner (0.35, -0.2857). A rigid
+    // box body 7.3 cm tall (s_min = s_max = 1, friction 0.5 < tan 33.9 = 0.672: the slope alone lets it go) is set down
+    // flat on the slope, its left face 2 cm uphill (right) of the corner, and slides down under the corner, too low for
+    // it: it stops against the corner, whose contact normal (about (0.90, -0.43)) points down, so gravity pulls the body
+    // off it (p2 < 0) and only the slope presses it there. The crease by hand with n2 = (0.9012, -0.4334):
+    // p1 = 9.81 * 0.8301 = 8.143, p2 = -4.252, c = -0.5026 - 0.3598 = -0.8623: a = 8.143 - 0.8623 * 4.252 = 4.476 and
+    // b = -4.252 + 0.8623 * 8.143 = 2.770, both positive: a crease. Before the crease rule took a second surface pressed
+    // through the first (6yt_ffk8BTz2), this body was still in collision with the corner after 2 s; in the soak world the
+    // slide ended on the corner at zero speed, the bounce floor took it off, it met the slope and slid back, all at one
+    // instant until its budget ran out, every step from t = 0.83 s.
+    [Test]
+    public void RigidBox_RestsInTheCrease_WhenItSlidesDownASlopeUnderABoxCorner()
+    {
+        Vector3 n1 = Vector3.Normalize(new Vector3(-0.557672f, 0.83006144f, 0f));
+        var corner = new Vector3(0.35f, -0.2857143f, 0f);
+        // The slope plane 6.14 cm below the corner along its normal.
+        Vector3 onSlope = corner - 0.0614f * n1;
+        var half = new Vector3(0.03125f, 0.036585364f, 0.027221195f);
+        // Flat on the slope: the body's y axis along n1 (a turn of atan(0.5577 / 0.8301) = 33.9 degrees about z), its
+        // centre half its height (plus 0.1 mm) above the slope, 2 cm uphill of where its upper left corner meets the box.
+        Vector3 tangent = new Vector3(n1.Y, -n1.X, 0f);
+        Quaternion flat = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.Atan2(-n1.X, n1.Y));
+        Vector3 start = onSlope + (half.Y + 1e-4f) * n1 + (half.X + 0.02f) * tangent;
+        var style = new CartoonStyle(0.5f, 1f, 1f, 0f, 1f, 0.5f);
+        var scene = new Scene(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
+        scene.Add(ColliderDef.HalfSpace(n1, onSlope));
+        scene.Add(ColliderDef.Box(Vector3.Zero, new Vector3(0.35f, 0.2857143f, 1f)));
+        BodyId body = scene.Body(new BodyDef { Shape = ShapeDef.Box(half), Position = start, Orientation = flat, Style = style });
+        RunInCrease(scene, body, out double slope, out double box);
+        Assert.That(slope, Is.LessThanOrEqualTo(1e-4), "touching the slope");
+        Assert.That(box, Is.LessThanOrEqualTo(1e-4), "touching the box's corner");
+    }
+
+    /// <summary>
+    /// Steps 2 s at 60 Hz the scene whose body must come to rest in the crease of its first two colliders: no step with
+    /// more than 32 of the body's events, none ending with it behind world time, never more than 1e-4 m in a collider,
+    /// at rest at the end. Returns its gaps to the two colliders.
+    /// </summary>
+    private static void RunInCrease(Scene scene, BodyId body, out double first, out double second)
+    {
+        int most = 0, lagging = 0;
+        double deepest = double.PositiveInfinity;
+        for (int k = 0; k < 120; k++)
+        {
+            scene.World.Step(1f / 60f);
+            int count = 0;
+            foreach (CartoonEvent e in scene.World.Events)
+            {
+                count += e.Body == body ? 1 : 0;
+            }
+
+            most = Math.Max(most, count);
+            lagging += scene.World.IsLagging(body) ? 1 : 0;
+            deepest = Math.Min(deepest, scene.MinGap(body));
+        }
+
+        BodyPose pose = scene.World.GetPose(body);
+        first = scene.Gap(body, 0);
+        second = scene.Gap(body, 1);
+        TestContext.Out.WriteLine($"most events in a step {most}, steps lagging {lagging}, deepest {deepest:E2} m; ends {pose.Mode} at {pose.Center}, axis {pose.PrincipalAxis}, gaps {first:E2} {second:E2}");
+        Assert.That(most, Is.LessThanOrEqualTo(32), "events of the body in one step");
+        Assert.That(lagging, Is.Zero, "steps that ended with the body behind world time");
+        Assert.That(deepest, Is.GreaterThanOrEqualTo(-1e-4), "penetration");
+        Assert.That(pose.Mode, Is.EqualTo(BodyMode.Rest), "at rest after 2 s");
+    }
+
     /// <summary>
     /// Creates the body still at <paramref name="start"/> in the crease, steps 2 s at 60 Hz and checks every step: no more
     /// than <paramref name="events"/> of its events (the loop spent the whole budget, 151 at this step length), never
