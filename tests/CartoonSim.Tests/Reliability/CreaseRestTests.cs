@@ -169,16 +169,54 @@ public class CreaseRestTests
         Assert.That(box, Is.LessThanOrEqualTo(1e-4), "touching the box's corner");
     }
 
+    // Open (docs/reliability.md, "Open defects"), found cutting down soak world 5upbysLn2Yk2: a planar hull body (an
+    // irregular hexagon 0.2 m across, restitution 0.396, rest speed 2 m/s, friction 0.5) set down still on a 62.3 degree
+    // slope, n = (-0.8858, 0.4641), beside a box collider's right face (normal (1, 0)) downhill of it, never rests: it
+    // slides about 1.3 cm into the face, hits it at 0.134 m/s (a visible bounce, so no crease rest), squashes against it
+    // for 0.37 s with the slope queued, takes off at the bounce floor, meets the slope at 0.89 mm/s and slides again, a
+    // cycle of 1.26 s (the same impact speed to 7 digits at t = 8.08 s and 9.34 s). No invariant is broken.
+    [Test]
+    [Explicit("open defect: a hull body cycles in a slope-wall crease for ever")]
+    public void HullBody_RestsInTheCrease_WhenSetDownOnASteepSlopeBesideABoxFace()
+    {
+        Vector3 n1 = Vector3.Normalize(new Vector3(-0.88577193f, 0.46412086f, 0f));
+        const float face = -0.39392272f;
+        ReadOnlySpan<Vector3> points =
+        [
+            new(0.1f, 0f, -0.05f), new(0.05f, 0.08f, -0.05f), new(-0.06f, 0.07f, -0.05f), new(-0.1f, -0.01f, -0.05f), new(-0.04f, -0.09f, -0.05f), new(0.06f, -0.07f, -0.05f),
+            new(0.1f, 0f, 0.05f), new(0.05f, 0.08f, 0.05f), new(-0.06f, 0.07f, 0.05f), new(-0.1f, -0.01f, 0.05f), new(-0.04f, -0.09f, 0.05f), new(0.06f, -0.07f, 0.05f),
+        ];
+        var style = new CartoonStyle(0.3956044f, 2f, 0.5253961f, 1.609e-5f, 10.719512f, 2f);
+        var scene = new Scene(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
+        // The slope through (-0.3, 0), running down to the left into the box's face at x = -0.3939.
+        scene.Add(ColliderDef.HalfSpace(n1, new Vector3(-0.3f, 0f, 0f)));
+        scene.Add(ColliderDef.Box(new Vector3(face - 0.5f, 0f, 0f), new Vector3(0.5f, 1f, 1f)));
+        // Set down still with its leftmost vertex (-0.1, -0.01) 1 mm from the face and its lowest point along n1 (the
+        // vertex of least n1.v) 0.1 mm above the slope.
+        float least = float.PositiveInfinity;
+        foreach (Vector3 v in points)
+        {
+            least = MathF.Min(least, Vector3.Dot(n1, v));
+        }
+
+        var start = new Vector3(face + 0.1f + 1e-3f, 0f, 0f);
+        start.Y = (1e-4f - least - n1.X * (start.X + 0.3f)) / n1.Y;
+        BodyId body = scene.Body(new BodyDef { Shape = ShapeDef.ConvexHull(points), Position = start, Style = style });
+        RunInCrease(scene, body, out double slope, out double box, 600);
+        Assert.That(slope, Is.LessThanOrEqualTo(1e-4), "touching the slope");
+        Assert.That(box, Is.LessThanOrEqualTo(1e-4), "touching the box's face");
+    }
+
     /// <summary>
-    /// Steps 2 s at 60 Hz the scene whose body must come to rest in the crease of its first two colliders: no step with
-    /// more than 32 of the body's events, none ending with it behind world time, never more than 1e-4 m in a collider,
-    /// at rest at the end. Returns its gaps to the two colliders.
+    /// Steps the scene <paramref name="steps"/> times at 60 Hz (2 s unless told); its body must come to rest in the crease
+    /// of the first two colliders: no step with more than 32 of the body's events, none ending with it behind world time,
+    /// never more than 1e-4 m in a collider, at rest at the end. Returns its gaps to the two colliders.
     /// </summary>
-    private static void RunInCrease(Scene scene, BodyId body, out double first, out double second)
+    private static void RunInCrease(Scene scene, BodyId body, out double first, out double second, int steps = 120)
     {
         int most = 0, lagging = 0;
         double deepest = double.PositiveInfinity;
-        for (int k = 0; k < 120; k++)
+        for (int k = 0; k < steps; k++)
         {
             scene.World.Step(1f / 60f);
             int count = 0;
