@@ -433,6 +433,22 @@ public sealed partial class CartoonWorld
             }
 
             Vector3 step = penetration * (n2 - MathF.Min(0f, Vector3.Dot(n2, primary)) * primary);
+            // Nor does a step carry the body back into a plane served before it, past the overlap it has with that plane
+            // now: a body squeezed between the left wall (its primary) and a floor wedge's upright face, the wedge queued
+            // as the plane of its way out through its bottom corner (n = (-0.29, -0.96), 0.25 m deep), was pushed 0.23 m
+            // down out of it, through the floor's plane served just before: its centre left the room (soak world
+            // 0d8Y9rJAXNo1, 8 km down; Reliability/SqueezedServeTests). Only earlier planes bound a step: bounded by a
+            // later one too, a box squashed wider than its 3.8 m room was carried 2 m into the right wall (2oj7jDO2dx-1).
+            for (int m = 0; m < j; m++)
+            {
+                float before = MathF.Max(0f, SqueezedDepth(i, pose, normals[m], origins[source[m]], push));
+                float excess = SqueezedDepth(i, pose, normals[m], origins[source[m]], push + step) - before;
+                if (excess > 0f)
+                {
+                    step += excess * normals[m];
+                }
+            }
+
             if (_deformation == DeformationMode.Planar)
             {
                 step.Z = 0f;
