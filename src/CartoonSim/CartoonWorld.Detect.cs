@@ -413,7 +413,20 @@ public sealed partial class CartoonWorld
             }
         }
 
-        if (!settled && OverlapsCollider(lane, i, new TrajectoryPose { Center = CenterOf(i), Local = FreeStartLocal(i) }))
+        // Each pass's push is the shortest way out of one collider, which can carry the centre through another: a small
+        // body stretched at once along a wall it stands against, in the corner where the wall's box overlaps the floor's,
+        // leaves the wall downward and then the floor through its underside, out of the room (soak 0_sFDrWNM-k2). A centre
+        // that was outside every collider is kept so: such a push is taken back and the body placed as below.
+        if (settled && CenterOf(i) != placed && CentrePathMeetsCollider(lane, i, placed, CenterOf(i)) && !CentrePathMeetsCollider(lane, i, placed, placed))
+        {
+            Double3 passes = CenterOf(i);
+            SetCenter(i, placed);
+            if (!PushClear(lane, i, placed))
+            {
+                SetCenter(i, passes);
+            }
+        }
+        else if (!settled && OverlapsCollider(lane, i, new TrajectoryPose { Center = CenterOf(i), Local = FreeStartLocal(i) }))
         {
             // The pushes cancel (out of one collider into another and back): the shortest push along one direction that
             // clears them all, from where the game put the body. Where none exists it stays as the passes left it.

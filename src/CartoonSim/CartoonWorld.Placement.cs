@@ -38,14 +38,62 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
+    /// True when the straight path of body <paramref name="i"/>'s centre from <paramref name="from"/> to
+    /// <paramref name="to"/> meets a collider it touches (for <paramref name="from"/> = <paramref name="to"/>: the centre
+    /// lies in one). A push whose path does so carries the centre through that collider, not out of it.
+    /// </summary>
+    private bool CentrePathMeetsCollider(StepLane lane, int i, Double3 from, Double3 to)
+    {
+        // Coordinates relative to the path's start keep float precision far from the origin.
+        Vector3 end = (to - from).ToVector3();
+        Vector3 f = from.ToVector3();
+        Vector3 slack = new(BoundsSlack(f) + ContactTolerance);
+        var bounds = new Aabb(Vector3.Min(f, f + end) - slack, Vector3.Max(f, f + end) + slack);
+        int candidates = GatherCandidates(lane, bounds);
+        var path = new Segment(Vector3.Zero, end);
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (!Touches(i, c))
+            {
+                continue;
+            }
+
+            ref readonly ColliderState collider = ref _colliders[c];
+            ColliderPoseAt(c, _time, out Double3 position, out Quaternion orientation);
+            if (collider.Kind == ColliderKind.HalfSpace)
+            {
+                // A half-space is convex and unbounded: the path meets it where either end lies inside.
+                if (Double3.Dot(from - position, collider.Normal) < 0.0 || Double3.Dot(to - position, collider.Normal) < 0.0)
+                {
+                    return true;
+                }
+
+                continue;
+            }
+
+            var solid = new MappedShape(_colliderShape[c], Affine.FromRotationScale(orientation, Vector3.One, (position - from).ToVector3()));
+            if (Gjk.Distance(path, solid).Overlap)
+            {
+                return true;
+            }
+        }
+
+        return false;
+    }
+
+    /// <summary>
     /// Moves body <paramref name="i"/> from <paramref name="placed"/> (where the game put it) by the shortest push along
     /// one of a fixed set of directions (in the plane for a planar world) after which it overlaps no collider: along each
     /// direction the body hops past every collider in its way (the push along that direction that clears it) until it is
     /// clear, or meets a half-space it cannot leave that way. False (the body is not moved) when no direction frees it.
-    /// The directions, their order and the hops are fixed, so the placement is deterministic.
+    /// The directions, their order and the hops are fixed, so the placement is deterministic. A body whose centre lies
+    /// outside every collider keeps it so: a direction whose push carries the centre through a collider (out of the room
+    /// through its floor, say) is not taken.
     /// </summary>
     private bool PushClear(StepLane lane, int i, Double3 placed)
     {
+        bool centreClear = !CentrePathMeetsCollider(lane, i, placed, placed);
         bool planar = _deformation == DeformationMode.Planar;
         int directions = planar ? PlacementPlaneDirections : PlacementSphereDirections;
         Affine local = FreeStartLocal(i);
@@ -74,7 +122,7 @@ public sealed partial class CartoonWorld
                 travel += push + 0.5f * ContactTolerance;
             }
 
-            if (clear && travel < best)
+            if (clear && travel < best && !(centreClear && CentrePathMeetsCollider(lane, i, placed, placed + travel * u)))
             {
                 best = travel;
                 bestDirection = u;
