@@ -26,48 +26,7 @@ public sealed class FreedSquashTests
     /// </summary>
     [Test]
     public void FreedSquash_LeavesWithItsShapeAndRelaxes_WhenAPairContactFreesItOnTheFloor()
-    {
-        var w = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), BodyContacts = true, EventCapacity = 4096 });
-        ColliderId floor = w.AddCollider(ColliderDef.Floor());
-        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(-0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f), Style = CartoonStyle.Figure1 });
-        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f), Style = CartoonStyle.Figure1 });
-        BodyId[] bodies = [a, b];
-        var lastStretch = new float[2];
-        var lastCenter = new Vector3[2];
-        for (int k = 0; k < 2; k++)
-        {
-            lastStretch[k] = w.GetPose(bodies[k]).Stretch;
-            lastCenter[k] = w.GetPose(bodies[k]).Center;
-        }
-
-        float freedAt = float.NaN;
-        for (int step = 0; step < 120; step++)
-        {
-            w.Step(Dt);
-            foreach (CartoonEvent e in w.Events)
-            {
-                if (e.Kind == CartoonEventKind.TakeOff && e.Body == a && e.Collider.IsNull && float.IsNaN(freedAt))
-                {
-                    // Freed by the pair contact (a take-off from no collider) while it squashed.
-                    freedAt = lastStretch[0];
-                }
-            }
-
-            for (int k = 0; k < 2; k++)
-            {
-                BodyPose pose = w.GetPose(bodies[k]);
-                Assert.That(w.SignedDistance(bodies[k], floor, out _), Is.GreaterThan(-1e-4f), $"{bodies[k]} in the floor at step {step}");
-                Assert.That(MathF.Abs(pose.Stretch - lastStretch[k]), Is.LessThan(0.03f), $"{bodies[k]}'s stretch jumped at step {step}: {lastStretch[k]} -> {pose.Stretch}");
-                Assert.That(Vector3.Distance(pose.Center, lastCenter[k]), Is.LessThan(3.5f * Dt), $"{bodies[k]}'s centre jumped at step {step}");
-                lastStretch[k] = pose.Stretch;
-                lastCenter[k] = pose.Center;
-            }
-
-            Assert.That(w.SignedDistance(a, b), Is.GreaterThan(-1e-4f), $"the balls overlap at step {step}");
-        }
-
-        Assert.That(freedAt, Is.LessThan(0.77f), "the pair contact freed A from its squash");
-    }
+        => CheckFreedSquashRelaxes(CartoonStyle.Figure1, 120);
 
     /// <summary>
     /// The same two balls with restitution 0: each collision is planned to settle (its take-off velocity is zero, so the
@@ -80,10 +39,17 @@ public sealed class FreedSquashTests
     /// </summary>
     [Test]
     public void FreedSquash_LeavesWithItsShapeAndRelaxes_WhenItsCollisionWasPlannedToSettle()
+        => CheckFreedSquashRelaxes(CartoonStyle.Figure1.WithRestitution(0f), 75);
+
+    /// <summary>
+    /// Drops the two 0.12 m balls 0.276 m apart at 3 m/s onto the floor in <paramref name="style"/> and checks, every
+    /// 1/600 s step of <paramref name="steps"/>, that no stretch changes by 0.03 or more, no centre moves faster than
+    /// 3.5 m/s, neither ball enters the floor or the other, and that the pair contact freed A while it squashed (s &lt; 0.77).
+    /// </summary>
+    private static void CheckFreedSquashRelaxes(CartoonStyle style, int steps)
     {
         var w = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), BodyContacts = true, EventCapacity = 4096 });
         ColliderId floor = w.AddCollider(ColliderDef.Floor());
-        CartoonStyle style = CartoonStyle.Figure1.WithRestitution(0f);
         BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(-0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f), Style = style });
         BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(0.138f, 0.3f, 0f), Velocity = new Vector3(0f, -3f, 0f), Style = style });
         BodyId[] bodies = [a, b];
@@ -96,7 +62,7 @@ public sealed class FreedSquashTests
         }
 
         float freedAt = float.NaN;
-        for (int step = 0; step < 75; step++)
+        for (int step = 0; step < steps; step++)
         {
             w.Step(Dt);
             foreach (CartoonEvent e in w.Events)
