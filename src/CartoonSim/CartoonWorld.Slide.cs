@@ -229,15 +229,7 @@ public sealed partial class CartoonWorld
             kept = lo;
         }
 
-        sl.Orientation = from;
-        sl.HoldAxis = holdBefore;
-        sl.CreaseExtent = creaseBefore;
-        if (kept < 1f)
-        {
-            turned = kept > 0f ? Quaternion.Normalize(Quaternion.Slerp(from, turned, kept)) : from;
-            turnedSign = kept > 0f ? turnedSign : sl.ForwardSign;
-            sl.HoldAxis = true;
-        }
+        KeepSlideTurnPart(i, from, holdBefore, creaseBefore, kept, ref turned, ref turnedSign);
     }
 
     /// <summary>
@@ -246,6 +238,17 @@ public sealed partial class CartoonWorld
     /// <paramref name="from"/> to <paramref name="to"/> (frame coordinates); leaves the slide state's orientation set to it.
     /// </summary>
     private float TurnedDistance(int i, double time, int c, Quaternion from, Quaternion to, float part)
+    {
+        TrajectoryPose pose = TurnedSlidePose(i, time, from, to, part);
+        return ColliderDistance(i, pose, c, time, out _, out _);
+    }
+
+    /// <summary>
+    /// Sliding body <paramref name="i"/>'s segment-start pose at <paramref name="time"/> with its axis turned the part
+    /// <paramref name="part"/> of the way from <paramref name="from"/> to <paramref name="to"/> (frame coordinates); leaves
+    /// the slide state's orientation set to it (the caller restores it with <see cref="KeepSlideTurnPart"/>).
+    /// </summary>
+    private TrajectoryPose TurnedSlidePose(int i, double time, Quaternion from, Quaternion to, float part)
     {
         ref SlideState sl = ref _slide[i];
         sl.Orientation = TurnPart(from, to, part);
@@ -258,7 +261,26 @@ public sealed partial class CartoonWorld
         }
 
         SlidePose(i, time, out TrajectoryPose pose, out _, out _, out _, out _);
-        return ColliderDistance(i, pose, c, time, out _, out _);
+        return pose;
+    }
+
+    /// <summary>
+    /// Puts back the slide state a turn search posed (its start orientation <paramref name="from"/>, axis hold and crease
+    /// extent) and, when the search kept less than the whole turn, cuts <paramref name="turned"/> to the part
+    /// <paramref name="kept"/> and holds the axis there (a turn cut to nothing keeps the segment's forward sign).
+    /// </summary>
+    private void KeepSlideTurnPart(int i, Quaternion from, bool holdBefore, float creaseBefore, float kept, ref Quaternion turned, ref float turnedSign)
+    {
+        ref SlideState sl = ref _slide[i];
+        sl.Orientation = from;
+        sl.HoldAxis = holdBefore;
+        sl.CreaseExtent = creaseBefore;
+        if (kept < 1f)
+        {
+            turned = TurnPart(from, turned, kept);
+            turnedSign = kept > 0f ? turnedSign : sl.ForwardSign;
+            sl.HoldAxis = true;
+        }
     }
 
     /// <summary>Body <paramref name="i"/>'s extent along the crease normal <paramref name="m"/> (world) in shape pose <paramref name="local"/>.</summary>

@@ -56,35 +56,9 @@ public sealed partial class CartoonWorld
             kept = lo;
         }
 
-        sl.Orientation = from;
-        sl.HoldAxis = holdBefore;
-        sl.CreaseExtent = creaseBefore;
-        if (kept < 1f)
-        {
-            turned = TurnPart(from, turned, kept);
-            turnedSign = kept > 0f ? turnedSign : sl.ForwardSign;
-            sl.HoldAxis = true;
-        }
+        KeepSlideTurnPart(i, from, holdBefore, creaseBefore, kept, ref turned, ref turnedSign);
     }
 
-    /// <summary>
-    /// The centre of sliding body <paramref name="i"/>'s segment-start pose at <paramref name="time"/> with its axis turned
-    /// the part <paramref name="part"/> of the way from <paramref name="from"/> to <paramref name="to"/> (frame
-    /// coordinates); leaves the slide state's orientation set to it.
-    /// </summary>
-    private Double3 TurnedCenter(int i, double time, Quaternion from, Quaternion to, float part)
-    {
-        ref SlideState sl = ref _slide[i];
-        sl.Orientation = TurnPart(from, to, part);
-        sl.HoldAxis = true;
-        if (sl.HasCrease)
-        {
-            // At the segment start the centre has not moved across the crease: the reference extent is this pose's own.
-            SlideShape(i, time, out SurfaceFrame start, out Affine local, out _, out _, out _, out _);
-            sl.CreaseExtent = CreaseExtentOf(i, local, start.Rotate(sl.CreaseNormal));
-        }
-
-        SlidePose(i, time, out TrajectoryPose pose, out _, out _, out _, out _);
-        return pose.Center;
-    }
+    /// <summary>The centre of <see cref="TurnedSlidePose"/>.</summary>
+    private Double3 TurnedCenter(int i, double time, Quaternion from, Quaternion to, float part) => TurnedSlidePose(i, time, from, to, part).Center;
 }
