@@ -135,11 +135,14 @@ public sealed partial class CartoonWorld
                 holds = true;
             }
 
-            if (!holds && HeldInCrease(lane, i, n, t))
+            if (!holds && press > 0f && HeldInCrease(lane, i, n, t))
             {
                 // A rest its support alone cannot hold is kept where a second collider it touches makes a crease with it
                 // that does (the crease rule rests it so). Let go, a box resting on a steep slope against a wall slid into
-                // the wall at once and rested again at the same instant, over and over (soak world 6yt_ffk8BTz2).
+                // the wall at once and rested again at the same instant, over and over (soak world 6yt_ffk8BTz2). Only
+                // while gravity still presses the body onto its support: one the partner alone holds (gravity turned
+                // along the floor of a floor-wall corner) is let go and settles on the partner, which is its support now
+                // (soak world 2cbKykzc2nF1 rested on the floor with gravity along it).
                 holds = true;
             }
 
