@@ -303,22 +303,6 @@ public sealed partial class CartoonWorld
             _collision[i].PlannedRise = rise;
         }
 
-        // A take-off's turn may not raise the centre further than its impact speed reaches: the energy rule above can
-        // only take back the take-off speed (a rigid cylinder turning 60 degrees off a box's edge rose 0.406 m where its
-        // impact reached 0.238 m, and flew 2.99 J/kg above its energy: soak world 8N94xbjrbfu1). Cut once the outcome is
-        // final, so the energy rule's settling (a bounce its rise takes back rests, slides or skims) sees the whole rise;
-        // the take-off speed keeps what that rule left (the planned rise stays: the cut only lowers the centre). Rebuilt
-        // with the part kept (of the turn the slot rule left), so it is timed and squashed for the turn it plays, as there.
-        float rising = RisingTurnPart(i, time);
-        if (rising < 1f)
-        {
-            float planned = _collision[i].PlannedRise;
-            Vector3 leaving = _collision[i].Interpolation.VelocityOut;
-            BuildCollision(i, time, point, n, surface, frame, relative, _collision[i].Outcome, built, slotPart * rising);
-            _collision[i].PlannedRise = planned;
-            _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = leaving };
-        }
-
         if (_collision[i].Outcome != CollisionOutcome.TakeOff)
         {
             // A settling contact keeps no take-off speed for the energy rule: where its turn would carry the centre up the
@@ -326,6 +310,27 @@ public sealed partial class CartoonWorld
             // on a face 73 degrees from level turned 163 degrees onto the slide line, its centre carried 9.5 cm up where
             // its impact speed reached 3.9 cm, and slid off from still above its energy: soak world aYqJdpTOov02).
             _collision[i].LevelOnSlope = SettlesAboveItsReach(i, time);
+        }
+
+        // A take-off's or a slide's turn may not raise the centre further than its impact speed reaches: the energy rule
+        // above can only take back the speed it leaves with (a rigid cylinder turning 60 degrees off a box's edge rose
+        // 0.406 m where its impact reached 0.238 m, and flew 2.99 J/kg above its energy: soak world 8N94xbjrbfu1). Cut once
+        // the outcome is final, so the energy rule's settling (a bounce its rise takes back rests, slides or skims) sees
+        // the whole rise; the speed keeps what that rule left (the planned rise stays: the cut only lowers the centre).
+        // Rebuilt with the part kept (of the turn the slot rule left), so it is timed and squashed for the turn it plays,
+        // as there. A slide is cut after its level decision, which it keeps (what is left is the push along the normal as
+        // the body's extent along it grows: a diamond hull settling on a 35 degree face, turned onto the downhill line,
+        // stood on its tip, 0.13 m higher, where its impact reached 1.1 cm: soak world aFNsoiaibZa2).
+        float rising = RisingTurnPart(i, time);
+        if (rising < 1f)
+        {
+            float planned = _collision[i].PlannedRise;
+            bool level = _collision[i].LevelOnSlope;
+            Vector3 leaving = _collision[i].Interpolation.VelocityOut;
+            BuildCollision(i, time, point, n, surface, frame, relative, _collision[i].Outcome, built, slotPart * rising);
+            _collision[i].PlannedRise = planned;
+            _collision[i].LevelOnSlope = level;
+            _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = leaving };
         }
 
         b.Mode = BodyMode.Collision;

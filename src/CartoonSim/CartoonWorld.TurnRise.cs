@@ -21,9 +21,10 @@ public sealed partial class CartoonWorld
     {
         ref CollisionState c = ref _collision[i];
         float g = _gravity.Length();
-        if (c.Straight || c.Outcome != CollisionOutcome.TakeOff || !(g > 0f))
+        if (c.Straight || c.Outcome == CollisionOutcome.Rest || !(g > 0f))
         {
-            // A settling contact on a slope keeps its height instead (LevelOnSlope); a straight one does not turn.
+            // A rest turns onto the normal line (the paper's) and keeps its height on a slope (LevelOnSlope); a straight
+            // collision does not turn.
             return 1f;
         }
 
