@@ -5,17 +5,18 @@ namespace CartoonSim;
 
 /// <summary>
 /// The rise of a collision's turn: gravity is off while a collision turns the body about its contact point, so the turn
-/// can carry the centre up against gravity. The energy rule pays such a rise out of the take-off speed, but a rise above
-/// what the impact speed reaches cannot be paid (the take-off speed is at most the impact speed for r &lt;= 1): there the
-/// turn is cut back, when the collision starts, to the largest part whose pose at take-off has the centre no higher
-/// above its impact height than |v_in|^2 / 2|g|, and the collision rebuilt for the part kept (model.md, "Decision (the rise of a turn)").
+/// can carry the centre up against gravity. The energy rule pays such a rise out of the take-off (or slide) speed, but a
+/// rise above what the impact speed reaches cannot be paid (that speed is at most the impact speed for r &lt;= 1): there
+/// the turn is cut back, when the collision starts, to the largest part whose pose at its end has the centre no higher
+/// above its impact height than |v_in|^2 / 2|g|, and the collision rebuilt for the part kept (model.md, "Decision (the
+/// rise of a turn)"). A rest is not cut: it turns onto the normal line, the paper's.
 /// </summary>
 public sealed partial class CartoonWorld
 {
     /// <summary>
-    /// The largest part (bisected to 1/4096) of colliding body <paramref name="i"/>'s turn (its take-off collision just built
-    /// at <paramref name="time"/>) whose centre at take-off has risen no more than its impact speed reaches: 1 for the whole
-    /// turn. The collision is left as built.
+    /// The largest part (bisected to 1/4096) of colliding body <paramref name="i"/>'s turn (its take-off or slide collision
+    /// just built at <paramref name="time"/>, a slide's level decision made) whose centre at the collision's end has risen
+    /// no more than its impact speed reaches: 1 for the whole turn (and for a rest). The collision is left as built.
     /// </summary>
     private float RisingTurnPart(int i, double time)
     {
