@@ -230,18 +230,30 @@ public sealed partial class CartoonWorld
         }
 
         int candidates = _tree.ProxyCount == 0 ? GatherHalfSpaces(lane) : GatherCandidates(lane, SweptBounds(trajectory, (float)horizon));
-        // The cull below and each search's first advancement step bound the shape's change over this same horizon.
-        trajectory.KeepBound(horizon);
-        // One bound for the whole horizon: no point of the body gets further than this from where it starts.
-        float reach = trajectory.MaxDisplacement(0.0, horizon) + 2f * ContactTolerance;
-        float radius = trajectory.Reach;
-        bool holdsAxis = trajectory.MayHoldAxis(horizon);
+        // The bounds below are built at the first candidate that needs them, so a body with nothing else in reach (a lifted
+        // body over the one floor it left) pays for none of them. Until then the horizon is the one before the loop
+        // (only a search shortens it), so they are the same bounds.
+        bool bounded = false;
+        float reach = 0f;
+        float radius = 0f;
+        bool holdsAxis = false;
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
             if (c == liftCollider || !Touches(i, c))
             {
                 continue;
+            }
+
+            if (!bounded)
+            {
+                // The cull below and each search's first advancement step bound the shape's change over this same horizon.
+                trajectory.KeepBound(horizon);
+                // One bound for the whole horizon: no point of the body gets further than this from where it starts.
+                reach = trajectory.MaxDisplacement(0.0, horizon) + 2f * ContactTolerance;
+                radius = trajectory.Reach;
+                holdsAxis = trajectory.MayHoldAxis(horizon);
+                bounded = true;
             }
 
             float colliderTravel = ColliderTravelBound(c, (float)horizon);
