@@ -117,6 +117,19 @@ public sealed partial class CartoonWorld
         Vector3 perp = speed > 0f ? a - Vector3.Dot(a, v / speed) * (v / speed) : Vector3.Zero;
         bool curving = perp.Length() > 1e-5f * (a.Length() + 1e-6f) || frame.AngularVelocity != Vector3.Zero;
         sl.SegmentEnd = curving ? NextGridTime(time) : double.PositiveInfinity;
+        float along = speed > 0f ? Vector3.Dot(a, v / speed) : 0f;
+        if (curving && along < 0f)
+        {
+            // Nor past the instant friction has taken its speed along the segment's start direction: there friction's
+            // direction turns (on a level support, round-off in the normal makes a straight slide "curve"), and kept to
+            // the grid it overshot: a box picked up by a platform went on between 5.7 cm/s behind it and 2.4 cm/s ahead
+            // of it, never under the slide speed, for ever.
+            double stop = time + speed / (double)-along;
+            if (stop < sl.SegmentEnd)
+            {
+                sl.SegmentEnd = stop;
+            }
+        }
         // Where the segment starts its axis turns at once: from (almost) still onto the line it is about to slide along,
         // onto a straight path's line (then fixed: its direction is constant but for round-off, which would swing the
         // axis as the speed runs down to nothing), or onto a curving path's velocity (which it then follows).
