@@ -28,8 +28,13 @@ internal static class PropertySeeds
     [
     ];
 
-    /// <summary>Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>.</summary>
-    public static void Sample<T>(Gen<T> gen, Action<T> check, int count, Func<T, string> print)
+    /// <summary>
+    /// Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>, skipping (and naming
+    /// in the test output) the fixed seeds in <paramref name="open"/>: seeds of this one property that still find an open
+    /// defect (each listed in docs/reliability.md; the seeds are shared by every property, so they are not
+    /// <see cref="OpenDefects"/>, which every property skips).
+    /// </summary>
+    public static void Sample<T>(Gen<T> gen, Action<T> check, int count, Func<T, string> print, string[]? open = null)
     {
         if (Explore)
         {
@@ -40,7 +45,11 @@ internal static class PropertySeeds
         Parallel.For(0, count, new ParallelOptions { MaxDegreeOfParallelism = Environment.ProcessorCount }, k =>
         {
             string seed = Seed(k);
-            if (Array.FindIndex(OpenDefects, d => d.Seed == seed) < 0)
+            if (open is not null && Array.IndexOf(open, seed) >= 0)
+            {
+                Console.WriteLine($"seed {seed} skipped: open defect of this property (docs/reliability.md)");
+            }
+            else if (Array.FindIndex(OpenDefects, d => d.Seed == seed) < 0)
             {
                 gen.Sample(check, seed: seed, iter: 1, threads: 1, print: print);
             }

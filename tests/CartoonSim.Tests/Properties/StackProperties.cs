@@ -63,18 +63,34 @@ public sealed class StackProperties
     /// <summary>
     /// The same stacks dropped onto a wide kinematic platform already moving sideways at 0.2-1.5 m/s: each body should
     /// pick up the platform's motion and rest within 6 s, then move exactly with it for 2 s (each step's move equals the
-    /// platform's, to 1e-5 m), standing on the one below within the contact skin. Open defect (docs/reliability.md): 30 of
-    /// the 40 fixed seeds hold it all (25 before a settling squash pressed onto its support kept its collision and a
-    /// bounce off a held body took friction, 13 before a body a moving collider picks up slid undeformed and could hold
-    /// one, 0 before friction between bodies). Traced in one of the others (<c>0000c3-Xy0xf</c>): a sphere bouncing off a
-    /// box in a pair contact (the box held by the platform) keeps its speed along it (that push has no friction) and lands
-    /// too far behind to stay on it.
+    /// platform's, to 1e-5 m), standing on the one below within the contact skin. 34 of the 40 fixed seeds hold it all;
+    /// the six in <see cref="OpenCarriedSeeds"/> are skipped (open defect, docs/reliability.md, "body-body stacks dropped
+    /// on a moving platform", where each is classified). Fixed: a box picked up by the platform slid on it for ever, its
+    /// slide "curving" by round-off and friction overshooting at every 1/60 s grid time (<c>0000c3-Xy17y</c>,
+    /// <c>Xy0j8</c>, <c>Xy0ve</c>; <c>Reliability/CurvingSlideStopTests</c>).
     /// </summary>
     [Test]
-    [Explicit("Open defect (docs/reliability.md, body-body stacks dropped on a moving platform): 10 of 40 seeds come apart or keep sliding")]
     public void SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform()
     {
-        PropertySeeds.Sample(CarriedGen, CheckCarried, 40, s => $"{s.Stack} platform {s.Speed} m/s");
+        PropertySeeds.Sample(CarriedGen, CheckCarried, 40, s => $"{s.Stack} platform {s.Speed} m/s", OpenCarriedSeeds);
+    }
+
+    /// <summary>
+    /// Seeds of <see cref="SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform"/> that still come apart (docs/reliability.md):
+    /// an upper body bounced or pushed off a lower one carried by the platform keeps its own speed along the surface
+    /// (the lower one's take-off velocity, or no friction in the pair contact) and lands behind it.
+    /// </summary>
+    private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy0f6", "0000c3-Xy0xf", "0000c3-Xy0Jl", "0000c3-Xy0Zt", "0000c3-Xy11v", "0000c3-Xy1bA"];
+
+    [TestCase("0000c3-Xy0f6", Explicit = true, Reason = "open defect", Description = "Three boxes, platform 1 m/s: box 1, pushed up off box 0 (at rest on the platform) by a pair contact with no speed along it, squashes against box 2 (the pair's plane, gravity off) for 0.5 s while box 0 moves 0.5 m on; it falls off behind, and box 2 is still in a collision after 6 s.")]
+    [TestCase("0000c3-Xy0xf", Explicit = true, Reason = "open defect", Description = "A 0.37 m sphere on a 0.36 m box, platform 1 m/s: the box ends its squash at rest at 0.1315 s and the pair contact pushes the sphere up with no speed along it; it lands 0.21 m behind the box's centre (half-width 0.24 m), slides back off its edge and falls (3.06 m off after 8 s).")]
+    [TestCase("0000c3-Xy0Jl", Explicit = true, Reason = "open defect", Description = "Box, box, sphere, platform 1 m/s: box 0, squashing on the platform, is pushed into it by box 1 (pressed by the sphere above) at 0.056 s and is picked up; the pair contact leaves box 1 with no speed along the platform, and it squashes against the sphere (the pair's plane, gravity off) until 0.26 s, lands 0.31 m behind box 0's centre at 0.41 s, and at its take-off (0.87 s) the pair contacts with the sphere throw both up at 1.9-2.4 m/s (0.19 m off after 8 s).")]
+    [TestCase("0000c3-Xy0Zt", Explicit = true, Reason = "open defect", Description = "Two boxes, platform 1.07 m/s: box 0, pushed into the platform by box 1 at 0.066 s, is picked up; from 0.127 s the two squash against each other (the pair's plane, box 1 at 0 m/s along the platform) for 0.41 s; at 0.542 s a pair contact 5.2 cm apart reads box 1's freed pose (turned at once) as 6.5 m/s of closing, and the opening pass sends it up at 6.6 m/s: it is still in flight after 6 s.")]
+    [TestCase("0000c3-Xy11v", Explicit = true, Reason = "open defect", Description = "A box on a 0.15 m sphere, platform 1 m/s: the box bounces off the sphere squashing on the platform with 0 m/s along it (the sphere's take-off), lands 0.14 m behind the sphere's top as the sphere is picked up, tilts in its 0.77 s squash and slips off (0.15 m off after 8 s).")]
+    [TestCase("0000c3-Xy1bA", Explicit = true, Reason = "open defect", Description = "A box on a 0.19 m sphere, platform 1 m/s: the box is thrown up at 1.2 m/s by the sphere re-bouncing between it and the platform at one instant (0.1177 s), lands 0.35 m behind the sphere's top, turns in its squash and falls off (0.73 m off after 8 s).")]
+    public void SmallStacks_AreCarried_ForAnOpenSeed(string seed)
+    {
+        CarriedGen.Sample(CheckCarried, seed: seed, iter: 1, threads: 1, print: s => $"{s.Stack} platform {s.Speed} m/s");
     }
 
     private static readonly Gen<(StackSpec Stack, float Speed)> CarriedGen = from stack in Stack from speed in Gen.Float[0.2f, 1.5f] select (stack, speed);
