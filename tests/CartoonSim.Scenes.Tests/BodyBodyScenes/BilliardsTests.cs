@@ -93,6 +93,62 @@ public sealed class BilliardsTests
     }
 
     [Test]
+    public void Break_NeverLiftsABallMoreThanACentimetreOffTheTable_AtAnyStep()
+    {
+        // A ball of the break rolls on the table: resting, its lowest point touches the bed (y = 0). A ball freed from a
+        // squash against a ball with the table queued, relaxing from its squash, was once carried 8 cm up by a slow body
+        // collision and later thrown 0.22 m above the table. The lowest point is measured, not the centre, so a ball
+        // squashed sideways (taller by its lateral scale) does not count as lifted.
+        float r = SceneLibrary.BilliardBallRadius;
+        float highest = float.NegativeInfinity;
+        string where = "";
+        for (int s = 0; s < _run.Poses.Count; s++)
+        {
+            BodyPose[] poses = _run.Poses[s];
+            for (int i = 0; i < poses.Length; i++)
+            {
+                float gap = LowestPoint(poses[i], r);
+                if (gap > highest)
+                {
+                    highest = gap;
+                    where = $"ball {i} at step {s}: {poses[i].Center}, s = {poses[i].Stretch}, {poses[i].Mode}";
+                }
+            }
+        }
+
+        TestContext.Out.WriteLine($"highest lowest point: {highest:F4} m ({where})");
+        Assert.That(highest, Is.LessThanOrEqualTo(0.01f), where);
+    }
+
+    [Test]
+    public void LowestPoint_IsTheCentreHeightLessTheVerticalHalfExtent_OfATurnedSquashedSphere()
+    {
+        // A sphere of radius 0.1 squashed to s = 0.64 along x (volume mode: lateral scale 1/sqrt(0.64) = 1.25), its
+        // axis turned 90 degrees about z onto +y: its vertical half extent is 0.1 * 0.64 = 0.064, so from a centre at
+        // y = 0.5 its lowest point is at 0.436. Unturned, the vertical half extent is the lateral 0.125: 0.375.
+        var centre = new Vector3(0f, 0.5f, 0f);
+        var scale = new Vector3(0.64f, 1.25f, 1.25f);
+        Quaternion up = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f);
+
+        Assert.That(LowestPoint(centre, up, scale, 0.1f), Is.EqualTo(0.436f).Within(1e-6f));
+        Assert.That(LowestPoint(centre, Quaternion.Identity, scale, 0.1f), Is.EqualTo(0.375f).Within(1e-6f));
+    }
+
+    /// <summary>Height above y = 0 of the lowest point of a sphere of radius <paramref name="r"/> in <paramref name="pose"/>.</summary>
+    private static float LowestPoint(BodyPose pose, float r) => LowestPoint(pose.Center, pose.Orientation, pose.Scale, r);
+
+    /// <summary>Height above y = 0 of the lowest point of a sphere of radius <paramref name="r"/> scaled by <paramref name="scale"/> along the axes of <paramref name="orientation"/> about <paramref name="centre"/>.</summary>
+    private static float LowestPoint(Vector3 centre, Quaternion orientation, Vector3 scale, float r)
+    {
+        // The deformed sphere is an ellipsoid with semi-axes r * scale_k along the frame's axes a_k; its half extent
+        // along y is r * sqrt(sum_k (scale_k * a_k.y)^2).
+        float ax = scale.X * Vector3.Transform(Vector3.UnitX, orientation).Y;
+        float ay = scale.Y * Vector3.Transform(Vector3.UnitY, orientation).Y;
+        float az = scale.Z * Vector3.Transform(Vector3.UnitZ, orientation).Y;
+        return centre.Y - (r * MathF.Sqrt((ax * ax) + (ay * ay) + (az * az)));
+    }
+
+    [Test]
     public void Break_KeepsEveryBallOnTheTable_AtEveryStep()
     {
         Vector2 half = SceneLibrary.TableHalfSize;
