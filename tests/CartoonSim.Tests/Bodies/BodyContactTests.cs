@@ -354,7 +354,7 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): with every freed squash relaxing but one against a body with a contact queued or on a moving kinematic collider (2026-12-24, crowd3): 0.57 mm, bodies 3 and 130 at step 89 (not traced); relaxing those against a body with a contact queued too, this test passed but the billiards break threw a ball 0.22 m above the table. Before (crowd2): 1.0 mm, bodies 42 and 60 at step 61, two squashes freed by their pair contact jumping to their free poses into each other")]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): with every freed squash relaxing but one against a body with a contact queued or on a moving kinematic collider (2026-12-24, crowd3): 0.57 mm, bodies 3 and 130 at step 89 (not traced); relaxing those against a body with a contact queued too, this test passed (so again on 73ba270, crowd4) but the billiards break threw a ball 0.22 m above the table. Before (crowd2): 1.0 mm, bodies 42 and 60 at step 61, two squashes freed by their pair contact jumping to their free poses into each other")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
         (float worst, string where) = DeepestCrowdOverlap(120);
@@ -363,7 +363,7 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): with every freed squash relaxing but one against a body with a contact queued or on a moving kinematic collider (2026-12-24, crowd3): 14 samples deeper than 1e-4 m, 3.9 cm at worst (body 154 at step 52, not traced; the kept jump of a squash against a body with the floor queued is the likely cause, as body 80's was); relaxing those too, this test passed (no sample) but the billiards break threw a ball 0.22 m above the table. Before (crowd2): 56 samples, 6.3 cm at worst (body 80 at step 44: squashing against body 196 with the floor queued, freed by body 154, s = 0.76 to 1.33)")]
+    [Explicit("Open defect (docs/reliability.md, dense crowds): with every freed squash relaxing but one against a body with a contact queued or on a moving kinematic collider (2026-12-24, crowd3): 14 samples deeper than 1e-4 m, 3.9 cm at worst (body 154 at step 52, not traced; the kept jump of a squash against a body with the floor queued is the likely cause, as body 80's was); relaxing those too, this test passed (no sample; on 73ba270, crowd4: one sample, 6.3 mm, body 162 at step 60) but the billiards break threw a ball 0.22 m above the table. Before (crowd2): 56 samples, 6.3 cm at worst (body 80 at step 44: squashing against body 196 with the floor queued, freed by body 154, s = 0.76 to 1.33)")]
     public void Crowd_NeverPutsABodyInsideACollider()
     {
         (float worst, string where) = DeepestCrowdPenetration(120);
