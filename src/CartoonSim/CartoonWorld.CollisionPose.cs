@@ -208,7 +208,12 @@ public sealed partial class CartoonWorld
         // knife-edge tip stands for its collider only about that feature: a push along it can carry the body over the face
         // beside it (a low ramp's tip read as a wall across the floor, and a body squashing between it and a wall was
         // pushed 0.5 m into the wall). Such a plane does not bound the first push; the collider itself is then measured
-        // where that push leaves the body, and if it is in, its own plane there bounds a second push. So does a face's
+        // where that push leaves the body, and if it is in, its own plane there bounds a second push, and so on: each push
+        // is measured against the colliders still left out, until one leaves the body in none of them (each plane joins
+        // once, so at most one push more than there are such planes). Measured after the first push alone, a squashed
+        // cylinder's second push (straight up out of the floor, bounded by a wedge's corner the first had run it into)
+        // carried its upper end 4.3 cm into a diamond whose vertex plane was queued and which the first push had left it
+        // clear of (soak world eIUv3ztaITu2; Reliability/FullPendingQueueTests). So does a face's
         // plane the body meets its collider past the end of: a body squashed flat between a wall and a low wedge's
         // upright face rose over the wedge's top, clear of it, and that face's plane, facing the wall's, held it midway
         // between the two, 0.54 m into the wall (soak world 6YhO9_4uihQ1). Beside the face the plane still bounds the
@@ -221,7 +226,7 @@ public sealed partial class CartoonWorld
         }
 
         Vector3 push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
-        if (anyFeature)
+        while (anyFeature)
         {
             var pushed = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
             bool again = false;
@@ -286,9 +291,16 @@ public sealed partial class CartoonWorld
                 }
             }
 
-            if (again)
+            if (!again)
             {
-                push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
+                break;
+            }
+
+            push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
+            anyFeature = false;
+            for (int k = 0; k < count; k++)
+            {
+                anyFeature |= feature[k];
             }
         }
 

@@ -8,12 +8,13 @@ namespace CartoonSim.Geometry;
 /// penetrates, by bₖ > 0, without pushing it into those it clears by −bₖ), optionally within a subspace orthogonal to
 /// up to two locked unit directions. Exact for the handful of constraints a pending-contact queue holds: the minimum of
 /// |δ|² under linear constraints is the feasible candidate δ = Σ λⱼ aⱼ with λ ≥ 0 over some active set, and every active
-/// set of up to the subspace's dimension is tried (at most 4 + 6 + 4 small solves for four planes). Deterministic.
+/// set of up to the subspace's dimension is tried (at most 4 + 6 + 4 small solves for four planes, 9 + 36 + 84 for nine:
+/// a full pending queue and the primary). Deterministic.
 /// </summary>
 internal static class MinimalPush
 {
-    /// <summary>Most constraints accepted.</summary>
-    public const int MaxConstraints = 6;
+    /// <summary>Most constraints accepted: a full pending queue (eight) and the primary.</summary>
+    public const int MaxConstraints = 9;
 
     /// <summary>
     /// Solves for δ. <paramref name="normals"/> are unit plane normals, <paramref name="depths"/> the bₖ. Locked directions

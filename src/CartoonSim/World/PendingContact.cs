@@ -32,7 +32,11 @@ internal struct PendingContactBuffer
 /// </summary>
 internal struct PendingContacts
 {
-    public const int Capacity = 4;
+    /// <summary>
+    /// Eight: while the queue is full the search for the next surface does not run, and a cylinder squashed to a plank
+    /// across a room of wedges and diamonds touched five, the fifth unseen (docs/model.md, "Decision (eight pending contacts)").
+    /// </summary>
+    public const int Capacity = 8;
 
     private PendingContactBuffer _items;
     private byte _count;
