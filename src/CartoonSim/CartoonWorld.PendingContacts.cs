@@ -253,6 +253,16 @@ public sealed partial class CartoonWorld
         if (_pending[i].TryAdd(contact))
         {
             lane.Push(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), contact.Collider, e.Time, e.Point.ToVector3(), n, 0f));
+            if (CutRisingTurnForQueuedPlane(i, e.Time))
+            {
+                // Rebuilt from the impact: the room the earlier queued planes left is measured again for the new squash.
+                EvaluateCollision(i, e.Time);
+                for (int k = 0; k < _pending[i].Count - 1; k++)
+                {
+                    HoldSquashInRoom(i, k, e.Time);
+                }
+            }
+
             // A surface facing another queued one across the squash's growth bounds how wide the body may grow.
             HoldSquashInRoom(i, _pending[i].Count - 1, e.Time);
         }

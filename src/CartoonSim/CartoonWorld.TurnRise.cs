@@ -1,4 +1,6 @@
 using System;
+using System.Numerics;
+using CartoonSim.Geometry;
 using CartoonSim.World;
 
 namespace CartoonSim;
@@ -56,5 +58,57 @@ public sealed partial class CartoonWorld
         c.SquashTurnAngle = squash;
         c.StretchTurnAngle = stretch;
         return lo;
+    }
+
+    /// <summary>
+    /// Colliding body <paramref name="i"/> has just queued a pending plane at <paramref name="time"/>, the instant its
+    /// take-off collision began (nothing of the turn has played yet): the rise of the turn is measured again with the
+    /// push out of that plane (<see cref="RisingTurnPart"/> poses the body with its pending pushes), and where the
+    /// take-off pose pushed out of it would have the centre higher above its impact height than the impact speed reaches,
+    /// both turn angles are cut back together, as when the collision began, and the collision rebuilt for the part kept.
+    /// At the collision's start the slide's own support is queued as the body slides into a wall: a turn that stands the
+    /// body taller across that support is pushed up the wall by it, and the take-off speed cannot pay the climb. True
+    /// when the collision was rebuilt.
+    /// </summary>
+    private bool CutRisingTurnForQueuedPlane(int i, double time)
+    {
+        ref CollisionState c = ref _collision[i];
+        if (time != c.StartTime || c.Straight || c.Outcome != CollisionOutcome.TakeOff || c.Surface.IsBody)
+        {
+            return false;
+        }
+
+        float rising = RisingTurnPart(i, time);
+        if (!(rising < 1f))
+        {
+            return false;
+        }
+
+        // The collision is rebuilt from the impact as BeginCollision built it (the pose at its start is the impact pose):
+        // the contact point is the surface frame's origin, the body's centre, stretch and orientation are put back there.
+        SurfaceFrame frame = SurfaceFrameAt(c.Surface, time);
+        Double3 point = frame.Origin;
+        SetCenter(i, point + frame.Rotate(c.CenterOffset));
+        SetOrientation(i, frame.Unrotated ? c.OrientationAtImpact : Quaternion.Normalize(frame.Rotation * c.OrientationAtImpact));
+        _stretch[i] = c.Interpolation.StretchAt(0f);
+        Vector3 n = frame.Rotate(c.Normal);
+        Vector3 relative = frame.Rotate(c.VelocityIn);
+        Vector3 leaving = c.Interpolation.VelocityOut;
+        Vector3 velocityOut = frame.Rotate(leaving);
+        float planned = c.PlannedRise;
+        bool reported = c.MaxSquashReported;
+        float played = MathF.Abs(c.SquashTurnAngle) + MathF.Abs(c.StretchTurnAngle);
+        Surface surface = c.Surface;
+        // The part of the whole turn the collision plays now (the slot and rise cuts at its start): the whole turn is
+        // what BuildCollision gives for part 1.
+        BuildCollision(i, time, point, n, surface, frame, relative, CollisionOutcome.TakeOff, velocityOut);
+        float whole = MathF.Abs(_collision[i].SquashTurnAngle) + MathF.Abs(_collision[i].StretchTurnAngle);
+        float part = whole > 0f ? MathF.Min(played / whole, 1f) : 0f;
+        BuildCollision(i, time, point, n, surface, frame, relative, CollisionOutcome.TakeOff, velocityOut, part * rising);
+        ref CollisionState rebuilt = ref _collision[i];
+        rebuilt.PlannedRise = planned;
+        rebuilt.MaxSquashReported = reported;
+        rebuilt.Interpolation = rebuilt.Interpolation with { VelocityOut = leaving };
+        return true;
     }
 }

@@ -169,15 +169,77 @@ public class CreaseRestTests
         Assert.That(box, Is.LessThanOrEqualTo(1e-4), "touching the box's corner");
     }
 
-    // Open (docs/reliability.md, "Open defects"), found cutting down soak world 5upbysLn2Yk2: a planar hull body (an
-    // irregular hexagon 0.2 m across, restitution 0.396, rest speed 2 m/s, friction 0.5) set down still on a 62.3 degree
-    // slope, n = (-0.8858, 0.4641), beside a box collider's right face (normal (1, 0)) downhill of it, never rests: it
-    // slides about 1.3 cm into the face, hits it at 0.134 m/s (a visible bounce, so no crease rest), squashes against it
-    // for 0.37 s with the slope queued, takes off at the bounce floor, meets the slope at 0.89 mm/s and slides again, a
-    // cycle of 1.26 s (the same impact speed to 7 digits at t = 8.08 s and 9.34 s). No invariant is broken.
+    // Found cutting down soak world 5upbysLn2Yk2: a planar hull body (an irregular hexagon 0.2 m across, restitution
+    // 0.396, rest speed 2 m/s, friction 0.5) set down still on a 62.3 degree slope, n = (-0.8858, 0.4641), beside a box
+    // collider's right face (normal (1, 0)) downhill of it, slides about 1.3 cm into the face and hits it at 0.134 m/s (a
+    // visible bounce, so no crease rest at once), the slope queued at the impact. The collision's 150 degree turn about
+    // the contact point stood the hexagon taller across the slope, and the push out of the queued slope's plane (along the
+    // face: straight up it) carried the centre 3 cm up the face by the take-off, which the take-off speed could not pay:
+    // it took off at the bounce floor higher than it met the face and cycled for ever (1.26 s a cycle, no rest). The
+    // rise of the turn is now measured with that push when the plane is queued at the impact, and the turn cut back: each
+    // squash against the face keeps the energy it came with, friction on the slope drains it, and it rests in the crease
+    // after three squashes (t = 1.43 s).
     [Test]
-    [Explicit("open defect: a hull body cycles in a slope-wall crease for ever")]
     public void HullBody_RestsInTheCrease_WhenSetDownOnASteepSlopeBesideABoxFace()
+    {
+        Scene scene = HullBesideFace(out BodyId body);
+        RunInCrease(scene, body, out double slope, out double box, 600);
+        Assert.That(slope, Is.LessThanOrEqualTo(1e-4), "touching the slope");
+        Assert.That(box, Is.LessThanOrEqualTo(1e-4), "touching the box's face");
+    }
+
+    // The same body: no squash against the face may leave it with more energy than it met the face with. Energy per unit
+    // mass as a height, E = y + v^2 / 2g. The first squash by hand: on the slope (sin 62.3 = 0.88577, cos = 0.46412, friction
+    // 0.5) the slide accelerates at a = 9.81 (0.88577 - 0.5 x 0.46412) = 6.4129 m/s^2; from its pose at t = 0.05 s (centre
+    // (-0.28880, 0.19375), 0.0946 m/s) it runs s = 3.289 cm along the slope to the face, where its centre is at y = 0.16462:
+    // v^2 = 0.0946^2 + 2 x 6.4129 x 0.03289 = 0.4308, v = 0.6563 m/s, E = 0.16462 + 0.4308 / 19.62 = 0.18657 m (the same as
+    // the slide's energy at 0.05 s, 0.19421, less friction's 0.5 x 0.46412 x 0.03289 = 0.00763). It takes off from the face
+    // at the bounce floor (1 mm/s), so its centre may be no higher than 0.18657 m then; before, the push out of the queued
+    // slope carried it up the face to 0.19420 m (7.6 mm above), and 2 cm above on the squashes after.
+    [Test]
+    public void HullBody_LeavesTheFaceWithNoMoreEnergyThanItMetItWith_WhenTheSlopeIsQueued()
+    {
+        const float g = 9.81f;
+        Scene scene = HullBesideFace(out BodyId body);
+        double met = double.NaN, first = double.NaN, firstOut = double.NaN, slid = double.NaN;
+        int squashes = 0;
+        for (int k = 0; k < 120; k++)
+        {
+            scene.World.Step(1f / 60f);
+            foreach (CartoonEvent e in scene.World.Events)
+            {
+                double energy = e.Point.Y + (double)e.Speed * e.Speed / (2.0 * g);
+                if (e.Kind == CartoonEventKind.SlideEnded)
+                {
+                    // Point is the centre and Speed the slide's speed where it ends, on meeting the face.
+                    slid = energy;
+                }
+                else if (e.Kind == CartoonEventKind.Impact && e.Normal.X > 0.999f)
+                {
+                    met = slid;
+                    first = double.IsNaN(first) ? met : first;
+                }
+                else if (e.Kind == CartoonEventKind.TakeOff && e.Normal.X > 0.999f)
+                {
+                    // Point is the centre and Speed the take-off speed.
+                    TestContext.Out.WriteLine($"squash {squashes}: met the face with E = {met:F5} m, left it at t = {e.Time:F4} s with E = {energy:F5} m");
+                    Assert.That(energy, Is.LessThanOrEqualTo(met + 1e-6), $"squash {squashes} against the face");
+                    firstOut = double.IsNaN(firstOut) ? energy : firstOut;
+                    squashes++;
+                }
+            }
+        }
+
+        Assert.That(squashes, Is.GreaterThanOrEqualTo(1), "it squashes against the face");
+        Assert.That(first, Is.EqualTo(0.18657).Within(2e-5), "the hand-worked energy it meets the face with");
+        Assert.That(firstOut, Is.LessThanOrEqualTo(0.18657 + 2e-5), "the first take-off from the face");
+    }
+
+    /// <summary>
+    /// The hull body of soak world 5upbysLn2Yk2 set down still on a 62.3 degree slope 1 mm from a box collider's right face
+    /// downhill of it (colliders: 0 the slope, 1 the box).
+    /// </summary>
+    private static Scene HullBesideFace(out BodyId body)
     {
         Vector3 n1 = Vector3.Normalize(new Vector3(-0.88577193f, 0.46412086f, 0f));
         const float face = -0.39392272f;
@@ -201,10 +263,8 @@ public class CreaseRestTests
 
         var start = new Vector3(face + 0.1f + 1e-3f, 0f, 0f);
         start.Y = (1e-4f - least - n1.X * (start.X + 0.3f)) / n1.Y;
-        BodyId body = scene.Body(new BodyDef { Shape = ShapeDef.ConvexHull(points), Position = start, Style = style });
-        RunInCrease(scene, body, out double slope, out double box, 600);
-        Assert.That(slope, Is.LessThanOrEqualTo(1e-4), "touching the slope");
-        Assert.That(box, Is.LessThanOrEqualTo(1e-4), "touching the box's face");
+        body = scene.Body(new BodyDef { Shape = ShapeDef.ConvexHull(points), Position = start, Style = style });
+        return scene;
     }
 
     /// <summary>
