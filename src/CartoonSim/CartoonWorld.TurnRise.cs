@@ -61,21 +61,27 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Colliding body <paramref name="i"/> has just queued a pending plane at <paramref name="time"/>, the instant its
-    /// take-off collision began (nothing of the turn has played yet): the rise of the turn is measured again with the
-    /// push out of that plane (<see cref="RisingTurnPart"/> poses the body with its pending pushes), and where the
-    /// take-off pose pushed out of it would have the centre higher above its impact height than the impact speed reaches,
-    /// both turn angles are cut back together, as when the collision began, and the collision rebuilt for the part kept.
-    /// At the collision's start the slide's own support is queued as the body slides into a wall: a turn that stands the
-    /// body taller across that support is pushed up the wall by it, and the take-off speed cannot pay the climb. True
-    /// when the collision was rebuilt.
+    /// Colliding body <paramref name="i"/> has just queued a pending plane at <paramref name="time"/>: the rise of its
+    /// take-off collision's turn is measured again with the push out of that plane (<see cref="RiseAt"/> poses the body
+    /// with its pending pushes), and where the take-off pose pushed out of it would have the centre higher above its
+    /// impact height than the impact speed reaches, the turn still to come is cut back. Queued at the instant the
+    /// collision began (a slide's own support as it slides into a wall), nothing of the turn has played: both angles are
+    /// cut together and the collision rebuilt for the part kept, as when it began. Queued later, the turn played so far
+    /// stays and only the rest is cut (<see cref="CutTurnStillToCome"/>). A turn that stands the body taller across the
+    /// queued plane is pushed along the primary out of it, up a wall for a slope, and the take-off speed cannot pay that
+    /// climb. True when the collision changed.
     /// </summary>
     private bool CutRisingTurnForQueuedPlane(int i, double time)
     {
         ref CollisionState c = ref _collision[i];
-        if (time != c.StartTime || c.Straight || c.Outcome != CollisionOutcome.TakeOff || c.Surface.IsBody)
+        if (c.Straight || c.Outcome != CollisionOutcome.TakeOff || c.Surface.IsBody || !(_gravity.Length() > 0f))
         {
             return false;
+        }
+
+        if (time != c.StartTime)
+        {
+            return CutTurnStillToCome(i, time);
         }
 
         float rising = RisingTurnPart(i, time);
@@ -109,6 +115,73 @@ public sealed partial class CartoonWorld
         rebuilt.PlannedRise = planned;
         rebuilt.MaxSquashReported = reported;
         rebuilt.Interpolation = rebuilt.Interpolation with { VelocityOut = leaving };
+        return true;
+    }
+
+    /// <summary>
+    /// Cuts the part of colliding body <paramref name="i"/>'s turn still to come after <paramref name="time"/> (inside its
+    /// take-off collision) back to the largest part (bisected to 1/4096) whose take-off pose has the centre no higher
+    /// above its impact height than the impact speed reaches, the angle played so far kept: the half that is turning
+    /// keeps its rate and ends sooner, or the stretch half, re-timed to end on the collision's end, starts earlier (both
+    /// move <see cref="CollisionState.TurnMid"/>), so the pose at <paramref name="time"/> does not change. True when the
+    /// turn was cut.
+    /// </summary>
+    private bool CutTurnStillToCome(int i, double time)
+    {
+        ref CollisionState c = ref _collision[i];
+        float g = _gravity.Length();
+        float tau = (float)(time - c.StartTime);
+        float d = c.Duration, turnMid = c.TurnMid;
+        float reach = c.VelocityIn.LengthSquared() / (2f * g);
+        if (!(tau > 0f) || !(tau < d) || !(RiseAt(i, c.EndTime, g) > reach))
+        {
+            return false;
+        }
+
+        float squash = c.SquashTurnAngle, stretch = c.StretchTurnAngle;
+        // The angles played by now, as CollisionPose turns them.
+        bool inSquash = turnMid > 0f && tau < turnMid;
+        float playedSquash = inSquash ? squash * tau / turnMid : squash;
+        float playedStretch = inSquash ? 0f : (d > turnMid ? stretch * Math.Clamp((tau - turnMid) / (d - turnMid), 0f, 1f) : stretch);
+        if (!inSquash && (stretch == 0f || playedStretch == stretch))
+        {
+            return false;
+        }
+
+        float lo = 0f;
+        float hi = 1f;
+        for (int h = 0; h < ClearTurnHalvings; h++)
+        {
+            float mid = 0.5f * (lo + hi);
+            c.SquashTurnAngle = playedSquash + mid * (squash - playedSquash);
+            c.StretchTurnAngle = playedStretch + mid * (stretch - playedStretch);
+            if (RiseAt(i, c.EndTime, g) > reach)
+            {
+                hi = mid;
+            }
+            else
+            {
+                lo = mid;
+            }
+        }
+
+        c.SquashTurnAngle = playedSquash + lo * (squash - playedSquash);
+        c.StretchTurnAngle = playedStretch + lo * (stretch - playedStretch);
+        if (inSquash)
+        {
+            // The squash half keeps its rate: it plays the angle kept by tau' = tau kept / played (no earlier than now).
+            c.TurnMid = playedSquash != 0f ? MathF.Max(tau, tau * (c.SquashTurnAngle / playedSquash)) : turnMid;
+        }
+        else
+        {
+            // The stretch half plays what it has played by now and the rest kept by the end, (tau - m) / (d - m) = f: its
+            // start m moves back, before the impact where more than tau / d of it is cut (the squash half's turn, all
+            // played, is then whole from the start). Only poses before now (the last step's, GetPose) read the moved start.
+            // All of it cut, f = 1: the start lies so far back that the stretch half's fraction is 1 from now on.
+            float f = c.StretchTurnAngle != 0f ? Math.Clamp(playedStretch / c.StretchTurnAngle, 0f, 1f) : 1f;
+            c.TurnMid = f < 1f ? MathF.Min((tau - f * d) / (1f - f), tau) : -float.MaxValue;
+        }
+
         return true;
     }
 }

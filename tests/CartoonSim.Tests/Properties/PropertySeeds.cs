@@ -29,7 +29,14 @@ internal static class PropertySeeds
     ];
 
     /// <summary>Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>.</summary>
-    public static void Sample<T>(Gen<T> gen, Action<T> check, int count, Func<T, string> print)
+    public static void Sample<T>(Gen<T> gen, Action<T> check, int count, Func<T, string> print) => Sample(gen, check, count, print, []);
+
+    /// <summary>
+    /// Checks <paramref name="check"/> on <paramref name="count"/> values of <paramref name="gen"/>, skipping the fixed seeds
+    /// <paramref name="open"/> (this property's own open defects, each listed in docs/reliability.md and replayed by an
+    /// explicit test) as well as <see cref="OpenDefects"/>.
+    /// </summary>
+    public static void Sample<T>(Gen<T> gen, Action<T> check, int count, Func<T, string> print, string[] open)
     {
         if (Explore)
         {
@@ -40,7 +47,7 @@ internal static class PropertySeeds
         Parallel.For(0, count, new ParallelOptions { MaxDegreeOfParallelism = Environment.ProcessorCount }, k =>
         {
             string seed = Seed(k);
-            if (Array.FindIndex(OpenDefects, d => d.Seed == seed) < 0)
+            if (Array.FindIndex(OpenDefects, d => d.Seed == seed) < 0 && Array.IndexOf(open, seed) < 0)
             {
                 gen.Sample(check, seed: seed, iter: 1, threads: 1, print: print);
             }

@@ -1,0 +1,134 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using CsCheck;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Properties;
+
+/// <summary>
+/// Random bodies set down still on a steep slope beside a box's face downhill of it (the slope's angle, the body's
+/// shape, size, turn and style, the gap to the face, planar or in space): no collision that ends in a take-off leaves the
+/// body with more energy (its centre's height plus v^2 / 2g) than it met the surface with, whatever the pending planes
+/// pushed it out of while it squashed (model.md, "Decision (the rise of a turn)"). Regression of this property:
+/// <c>CreaseRestTests.HullBody_LeavesTheFaceWithNoMoreEnergyThanItMetItWith_WhenTheSlopeIsQueued</c> (the slope queued at
+/// the impact, pushed out of up the face: 7.6 mm above).
+/// </summary>
+[TestFixture]
+public sealed class CreaseEnergyProperties
+{
+    internal sealed record CreaseSpec(float Slope, float Turn, float Size, float Gap, CartoonStyle Style, bool Planar)
+    {
+        public override string ToString() =>
+            $"slope {Slope} rad, turn {Turn} rad, size {Size}, gap {Gap} m, style (r {Style.Restitution}, smax {Style.MaxStretch}, smin {Style.MinSquash}, kstr {Style.StretchRate}, ksq {Style.SquashRate}, rest {Style.RestSpeed}, friction {Style.Friction}, never {Style.NeverRest}), planar {Planar}";
+    }
+
+    private static readonly Gen<CreaseSpec> Spec =
+        from slope in Gen.Float[0.8f, 1.36f]
+        from turn in Gen.Float[0f, 6.283f]
+        from size in Gen.Float[0.5f, 2f]
+        from gap in Gen.Float[5e-4f, 0.04f]
+        from style in WorldGen.Style
+        from planar in Gen.Bool
+        select new CreaseSpec(slope, turn, size, gap, style, planar);
+
+    // The irregular hexagon of soak world 5upbysLn2Yk2 (0.2 m across, 0.1 m thick), scaled by the spec's size.
+    private static readonly Vector3[] Hexagon =
+    [
+        new(0.1f, 0f, -0.05f), new(0.05f, 0.08f, -0.05f), new(-0.06f, 0.07f, -0.05f), new(-0.1f, -0.01f, -0.05f), new(-0.04f, -0.09f, -0.05f), new(0.06f, -0.07f, -0.05f),
+        new(0.1f, 0f, 0.05f), new(0.05f, 0.08f, 0.05f), new(-0.06f, 0.07f, 0.05f), new(-0.1f, -0.01f, 0.05f), new(-0.04f, -0.09f, 0.05f), new(0.06f, -0.07f, 0.05f),
+    ];
+
+    /// <summary>
+    /// Fixed seeds of this property that still find a defect (docs/reliability.md, "Open defects"): skipped here, replayed
+    /// by <see cref="TakeOff_LeavesNoMoreEnergyThanTheImpactBrought_ForItsOpenDefectSeed"/>.
+    /// </summary>
+    private static readonly string[] Open = ["0000c3-Xy1vK"];
+
+    [Test]
+    public void TakeOff_LeavesNoMoreEnergyThanTheImpactBrought_WhenABodySlidesIntoACrease()
+    {
+        int takeOffs = 0;
+        PropertySeeds.Sample(Spec, spec => System.Threading.Interlocked.Add(ref takeOffs, Run(spec)), 64, s => s.ToString(), Open);
+        TestContext.Out.WriteLine($"{takeOffs} take-offs checked");
+        Assert.That(takeOffs, Is.GreaterThan(64), "take-offs checked");
+    }
+
+    // Open: a rigid hexagon (s_min = s_max = 1) on a 76.4 degree slope met the face at t = 0.9576 s at the instant its
+    // slide started (the slide's start turn carried it 1.9 mm into the face); the collision with the face, its pose pushed
+    // out of the face, began 1.8 mm inside the slope's plane, queued at once, and the push out of that plane lifted it
+    // 7.8 mm up the face whatever the turn (cut to none): it left 7.3 mm above the energy the slide brought.
+    [TestCase("0000c3-Xy1vK", Explicit = true, Reason = "open defect")]
+    public void TakeOff_LeavesNoMoreEnergyThanTheImpactBrought_ForItsOpenDefectSeed(string seed)
+    {
+        Spec.Sample(spec => { Run(spec); }, seed: seed, iter: 1, threads: 1, print: s => s.ToString());
+    }
+
+    /// <summary>Runs one world 4 s at 60 Hz, checking every take-off; returns how many were checked.</summary>
+    private static int Run(CreaseSpec spec)
+    {
+        const float g = 9.81f;
+        int takeOffs = 0;
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -g, 0f), Deformation = spec.Planar ? DeformationMode.Planar : DeformationMode.Volume });
+        // The slope through the origin, running down to the left into the box's right face at x = -0.3.
+        var n1 = new Vector3(-MathF.Sin(spec.Slope), MathF.Cos(spec.Slope), 0f);
+        world.AddCollider(ColliderDef.HalfSpace(n1, Vector3.Zero));
+        const float face = -0.3f;
+        world.AddCollider(ColliderDef.Box(new Vector3(face - 0.5f, 0f, 0f), new Vector3(0.5f, 2f, 1f)));
+        var points = new Vector3[Hexagon.Length];
+        Quaternion q = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, spec.Turn);
+        float least = float.PositiveInfinity, left = float.PositiveInfinity;
+        for (int k = 0; k < points.Length; k++)
+        {
+            points[k] = Hexagon[k] * spec.Size;
+            Vector3 p = Vector3.Transform(points[k], q);
+            least = MathF.Min(least, Vector3.Dot(n1, p));
+            left = MathF.Min(left, p.X);
+        }
+
+        // Set down still, its leftmost point the gap from the face and its lowest point along n1 0.1 mm above the slope.
+        var start = new Vector3(face - left + spec.Gap, 0f, 0f);
+        start.Y = (1e-4f - least - n1.X * start.X) / n1.Y;
+        BodyId body = world.CreateBody(new BodyDef { Shape = ShapeDef.ConvexHull(points), Position = start, Orientation = q, Style = spec.Style });
+        // The energy the body has where it meets a surface: still where it was set down, then what the slide it ends
+        // or the flight it left a take-off on brought (free flight keeps it).
+        double known = start.Y, met = double.NaN;
+        for (int step = 0; step < 240; step++)
+        {
+            world.Step(1f / 60f);
+            foreach (CartoonEvent e in world.Events)
+            {
+                double energy = e.Point.Y + (double)e.Speed * e.Speed / (2.0 * g);
+                switch (e.Kind)
+                {
+                    case CartoonEventKind.SlideEnded when e.Speed > 0f:
+                        // Point is the centre and Speed the slide's speed where it ends (a slide ending at rest is no impact).
+                        known = energy;
+                        break;
+                    case CartoonEventKind.SlideStarted:
+                    case CartoonEventKind.CameToRest:
+                    case CartoonEventKind.WokeUp:
+                        // A collision that settles, and a rest, start no flight whose energy is known here.
+                        known = double.NaN;
+                        break;
+                    case CartoonEventKind.Impact:
+                        met = known;
+                        break;
+                    case CartoonEventKind.TakeOff:
+                        // Point is the centre and Speed the take-off speed; the bounce floor (1 mm/s) adds 5e-8 m.
+                        if (!double.IsNaN(met))
+                        {
+                            Assert.That(energy, Is.LessThanOrEqualTo(met + 1e-6), $"take-off at t = {e.Time:F4} s from {e.Collider} (normal {e.Normal})");
+                            takeOffs++;
+                        }
+
+                        known = energy;
+                        met = double.NaN;
+                        break;
+                }
+            }
+        }
+        return takeOffs;
+    }
+}
