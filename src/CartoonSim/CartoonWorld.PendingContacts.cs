@@ -255,11 +255,15 @@ public sealed partial class CartoonWorld
             lane.Push(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), contact.Collider, e.Time, e.Point.ToVector3(), n, 0f));
             if (CutRisingTurnForQueuedPlane(i, e.Time))
             {
-                // Rebuilt from the impact: the room the earlier queued planes left is measured again for the new squash.
                 EvaluateCollision(i, e.Time);
-                for (int k = 0; k < _pending[i].Count - 1; k++)
+                if (e.Time == _collision[i].StartTime)
                 {
-                    HoldSquashInRoom(i, k, e.Time);
+                    // Rebuilt from the impact (its squash holds dropped): the room the earlier queued planes leave is
+                    // measured again for the new squash. (A cut of the turn still to come keeps the interpolation.)
+                    for (int k = 0; k < _pending[i].Count - 1; k++)
+                    {
+                        HoldSquashInRoom(i, k, e.Time);
+                    }
                 }
             }
 
