@@ -253,6 +253,20 @@ public sealed partial class CartoonWorld
         if (_pending[i].TryAdd(contact))
         {
             lane.Push(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), contact.Collider, e.Time, e.Point.ToVector3(), n, 0f));
+            if (CutRisingTurnForQueuedPlane(i, e.Time))
+            {
+                EvaluateCollision(i, e.Time);
+                if (e.Time == _collision[i].StartTime)
+                {
+                    // Rebuilt from the impact (its squash holds dropped): the room the earlier queued planes leave is
+                    // measured again for the new squash. (A cut of the turn still to come keeps the interpolation.)
+                    for (int k = 0; k < _pending[i].Count - 1; k++)
+                    {
+                        HoldSquashInRoom(i, k, e.Time);
+                    }
+                }
+            }
+
             // A surface facing another queued one across the squash's growth bounds how wide the body may grow.
             HoldSquashInRoom(i, _pending[i].Count - 1, e.Time);
         }
