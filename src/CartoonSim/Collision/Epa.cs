@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using CartoonSim.Geometry;
 
 namespace CartoonSim.Collision;
 
@@ -23,6 +24,10 @@ internal struct PenetrationResult
 /// <summary>
 /// Expanding polytope algorithm on the GJK simplex, for recovering from overlap. Allocation free (fixed stack
 /// storage); depth accurate to 1e-5 · L (L = size of the Minkowski difference) when converged.
+/// The polytope lives in double (each vertex the exact double difference of its float support points, each face's
+/// plane from a double cross product): a touching contact along an edge of A - B leaves GJK a sliver triangle (2 mm
+/// wide and 3.7 m long for a cylinder's rim on a hull's ridge), whose float normal is off by 1e-4 rad, and that
+/// error times the vertices' 2 m from the origin read a touching pose 0.1 mm deep.
 /// </summary>
 internal static class Epa
 {
@@ -37,8 +42,8 @@ internal static class Epa
     private struct Face
     {
         public int A, B, C;
-        public Vector3 Normal; // unit, outward from the polytope
-        public float Distance; // Normal · vertex: signed distance of the plane from the origin
+        public Double3 Normal; // unit, outward from the polytope
+        public double Distance; // Normal · vertex: signed distance of the plane from the origin
     }
 
     /// <summary>
@@ -75,8 +80,8 @@ internal static class Epa
         }
 
         // Orient the tetrahedron's faces outward.
-        Vector3 v0 = vertices[0].W, v1 = vertices[1].W, v2 = vertices[2].W, v3 = vertices[3].W;
-        if (Vector3.Dot(Vector3.Cross(v1 - v0, v2 - v0), v3 - v0) > 0f)
+        Double3 v0 = vertices[0].Wd, v1 = vertices[1].Wd, v2 = vertices[2].Wd, v3 = vertices[3].Wd;
+        if (Double3.Dot(Double3.Cross(v1 - v0, v2 - v0), v3 - v0) > 0.0)
         {
             (vertices[1], vertices[2]) = (vertices[2], vertices[1]);
         }
@@ -94,9 +99,9 @@ internal static class Epa
         {
             best = Closest(faces, faceCount);
             Face face = faces[best];
-            SimplexVertex w = Make(a, b, face.Normal);
+            SimplexVertex w = Make(a, b, face.Normal.ToVector3());
             scale = MathF.Max(scale, w.W.Length());
-            float gain = Vector3.Dot(face.Normal, w.W) - face.Distance;
+            double gain = Double3.Dot(face.Normal, w.Wd) - face.Distance;
             if (gain <= Tolerance * scale)
             {
                 result.Converged = true;
@@ -117,7 +122,7 @@ internal static class Epa
             for (int f = 0; f < faceCount;)
             {
                 Face g = faces[f];
-                if (Vector3.Dot(g.Normal, w.W) - g.Distance > 0.1f * Tolerance * scale)
+                if (Double3.Dot(g.Normal, w.Wd) - g.Distance > 0.1f * Tolerance * scale)
                 {
                     ToggleEdge(edges, ref edgeCount, g.A, g.B);
                     ToggleEdge(edges, ref edgeCount, g.B, g.C);
@@ -143,16 +148,16 @@ internal static class Epa
 
         Face hit = faces[best];
         result.Iterations = iteration;
-        result.Depth = MathF.Max(0f, hit.Distance);
+        result.Depth = (float)Math.Max(0.0, hit.Distance);
 
         // Witness points: barycentric coordinates of the origin's projection on the closest face.
-        Vector3 p = hit.Normal * hit.Distance;
-        Barycentric(vertices[hit.A].W, vertices[hit.B].W, vertices[hit.C].W, p, out float u, out float v, out float t);
-        result.PointA = u * vertices[hit.A].A + v * vertices[hit.B].A + t * vertices[hit.C].A;
-        result.PointB = u * vertices[hit.A].B + v * vertices[hit.B].B + t * vertices[hit.C].B;
+        Double3 p = hit.Distance * hit.Normal;
+        Barycentric(vertices[hit.A].Wd, vertices[hit.B].Wd, vertices[hit.C].Wd, p, out double u, out double v, out double t);
+        result.PointA = (u * new Double3(vertices[hit.A].A) + v * new Double3(vertices[hit.B].A) + t * new Double3(vertices[hit.C].A)).ToVector3();
+        result.PointB = (u * new Double3(vertices[hit.A].B) + v * new Double3(vertices[hit.B].B) + t * new Double3(vertices[hit.C].B)).ToVector3();
 
         // The boundary point of A - B nearest the origin is Depth · n, so A separates by moving along -n.
-        result.Normal = -hit.Normal;
+        result.Normal = -hit.Normal.ToVector3();
         return result;
     }
 
@@ -161,7 +166,7 @@ internal static class Epa
         where TB : struct, IConvex
     {
         Vector3 pa = a.Support(d), pb = b.Support(-d);
-        return new SimplexVertex { A = pa, B = pb, W = pa - pb, Weight = 0f };
+        return new SimplexVertex { A = pa, B = pb, W = pa - pb, Wd = new Double3(pa) - new Double3(pb), Weight = 0f };
     }
 
     private static bool Grow<TA, TB>(in TA a, in TB b, Span<SimplexVertex> vertices, ref int count, ref float scale)
@@ -249,23 +254,23 @@ internal static class Epa
 
     private static void AddFace(Span<SimplexVertex> vertices, Span<Face> faces, ref int count, int a, int b, int c)
     {
-        Vector3 pa = vertices[a].W;
-        Vector3 n = Vector3.Cross(vertices[b].W - pa, vertices[c].W - pa);
-        float length = n.Length();
+        Double3 pa = vertices[a].Wd;
+        Double3 n = Double3.Cross(vertices[b].Wd - pa, vertices[c].Wd - pa);
+        double length = n.Length();
         ref Face f = ref faces[count++];
         f.A = a;
         f.B = b;
         f.C = c;
-        if (length > 0f)
+        if (length > 0.0)
         {
-            f.Normal = n / length;
-            f.Distance = Vector3.Dot(f.Normal, pa);
+            f.Normal = (1.0 / length) * n;
+            f.Distance = Double3.Dot(f.Normal, pa);
         }
         else
         {
             // A zero-area face keeps the mesh closed but must never be chosen as closest.
-            f.Normal = Vector3.Zero;
-            f.Distance = float.MaxValue;
+            f.Normal = Double3.Zero;
+            f.Distance = double.MaxValue;
         }
     }
 
@@ -305,23 +310,23 @@ internal static class Epa
         }
     }
 
-    private static void Barycentric(Vector3 a, Vector3 b, Vector3 c, Vector3 p, out float u, out float v, out float w)
+    private static void Barycentric(Double3 a, Double3 b, Double3 c, Double3 p, out double u, out double v, out double w)
     {
-        Vector3 ab = b - a, ac = c - a, ap = p - a;
-        float d00 = Vector3.Dot(ab, ab), d01 = Vector3.Dot(ab, ac), d11 = Vector3.Dot(ac, ac);
-        float d20 = Vector3.Dot(ap, ab), d21 = Vector3.Dot(ap, ac);
-        float denom = d00 * d11 - d01 * d01;
-        if (!(denom > 0f))
+        Double3 ab = b - a, ac = c - a, ap = p - a;
+        double d00 = Double3.Dot(ab, ab), d01 = Double3.Dot(ab, ac), d11 = Double3.Dot(ac, ac);
+        double d20 = Double3.Dot(ap, ab), d21 = Double3.Dot(ap, ac);
+        double denom = d00 * d11 - d01 * d01;
+        if (!(denom > 0.0))
         {
-            u = 1f;
-            v = 0f;
-            w = 0f;
+            u = 1.0;
+            v = 0.0;
+            w = 0.0;
             return;
         }
 
         v = (d11 * d20 - d01 * d21) / denom;
         w = (d00 * d21 - d01 * d20) / denom;
-        u = 1f - v - w;
+        u = 1.0 - v - w;
     }
 
     private static PenetrationResult Degenerate<TA, TB>(in TA a, in TB b)

@@ -96,4 +96,31 @@ public sealed class EpaTests
         Assert.That(p.Depth, Is.LessThan(1e-5f));
         Assert.That(float.IsFinite(p.Normal.X) && float.IsFinite(p.Normal.Y) && float.IsFinite(p.Normal.Z), Is.True);
     }
+
+    [Test]
+    public void Penetration_IsNearZero_WhenACylindersRimTouchesAHullsRidge()
+    {
+        // The pose of soak world 62_ELNsX_7z2 at 0.333 s (brought to the origin; Reliability/RidgeContactTests): a
+        // stretched cylinder held on the contact plane of a wedge's ridge, its rim along the ridge. The plane passes
+        // through a ridge point with a normal between the two faces' (0.264 n1 + 0.775 n2), so the wedge lies under it
+        // and the two touch: the depth is 0 up to the float round-off of the points, 2 m from the origin (2.4e-7 m).
+        // GJK stops on a sliver triangle of A - B (2 mm wide, 3.7 m long); its float face normal was 1e-4 rad off, and
+        // the depth read 9.6e-5 m.
+        const float L = 1.8384615f;
+        Vector3[] wedge =
+        {
+            new(-L, 0f, -L), new(L, 0f, -L), new(-L, 0f, L), new(L, 0f, L), new(-L, 2.3824623f, -L), new(-L, 0.4934139f, L),
+        };
+        var orientation = new Quaternion(-0.21421066f, -0.21732692f, 0.70503706f, 0.6401606f);
+        var center = new Double3(0.12229866842560835, -2.252383112907695, 0.16927704296799018);
+        var a = new MappedShape(ShapeDef.Cylinder(0.2965216f, 0.17142858f),
+            Affine.FromRotationScale(Quaternion.Normalize(orientation), CartoonSim.Model.Stretch.Scale(1.0671613f, DeformationMode.Volume), Vector3.Zero));
+        var b = new MappedShape(ShapeDef.ConvexHull(wedge), At((new Double3(0.0, -3.676923f, 0.0) - center).ToVector3()));
+
+        PenetrationResult p = Penetrate(a, b);
+
+        Assert.That(p.Depth, Is.LessThan(1e-6f));
+        // The separating direction is the contact plane's normal, (0.2354, 0.9060, 0.3516), up to the sliver's tilt.
+        Assert.That(Vector3.Distance(p.Normal, Vector3.Normalize(new Vector3(0.23542558f, 0.906046f, 0.35164687f))), Is.LessThan(2e-3f));
+    }
 }
