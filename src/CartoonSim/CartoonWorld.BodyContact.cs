@@ -206,7 +206,11 @@ public sealed partial class CartoonWorld
         }
         else
         {
-            PenetrationResult p = Epa.Penetration(shapeA, shapeB, simplex);
+            // The float polytope, as before the collider distance's moved to double (62_ELNsX_7z2): in double here too, the
+            // 200-body crowd's chaotic motion went another way into an open dense-crowd defect, a box squashing against
+            // another body moved 12 cm into it in the step it queued a wall (bodies 34 and 35 at step 78, 2.7 cm deep;
+            // docs/reliability.md, "Open defects", dense crowds).
+            PenetrationResult p = Epa.Penetration(shapeA, shapeB, simplex, exact: false);
             if (!float.IsFinite(p.Depth) || !float.IsFinite(p.Normal.X + p.Normal.Y + p.Normal.Z) || (_deformation == DeformationMode.Planar && MathF.Abs(p.Normal.Z) > 1e-3f))
             {
                 p = _deformation == DeformationMode.Planar ? DirectionalPenetration.InPlane(shapeA, shapeB) : DirectionalPenetration.InSpace(shapeA, shapeB);

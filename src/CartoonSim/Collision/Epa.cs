@@ -24,10 +24,11 @@ internal struct PenetrationResult
 /// <summary>
 /// Expanding polytope algorithm on the GJK simplex, for recovering from overlap. Allocation free (fixed stack
 /// storage); depth accurate to 1e-5 · L (L = size of the Minkowski difference) when converged.
-/// The polytope lives in double (each vertex the exact double difference of its float support points, each face's
-/// plane from a double cross product): a touching contact along an edge of A - B leaves GJK a sliver triangle (2 mm
-/// wide and 3.7 m long for a cylinder's rim on a hull's ridge), whose float normal is off by 1e-4 rad, and that
-/// error times the vertices' 2 m from the origin read a touching pose 0.1 mm deep.
+/// With <c>exact</c> the polytope lives in double (each vertex the exact double difference of its float support
+/// points, each face's plane from a double cross product): a touching contact along an edge of A - B leaves GJK a
+/// sliver triangle (2 mm wide and 3.7 m long for a cylinder's rim on a hull's ridge), whose float normal is off by
+/// 1e-4 rad, and that error times the vertices' 2 m from the origin read a touching pose 0.1 mm deep. Without it the
+/// polytope is the float one it was before (the body-pair contacts keep it: see <c>CartoonWorld.BodyDistance</c>).
 /// </summary>
 internal static class Epa
 {
@@ -48,9 +49,9 @@ internal static class Epa
 
     /// <summary>
     /// Penetration of <paramref name="a"/> into <paramref name="b"/> given the simplex a GJK query left when it
-    /// reported overlap.
+    /// reported overlap; <paramref name="exact"/> false keeps the float polytope.
     /// </summary>
-    public static PenetrationResult Penetration<TA, TB>(in TA a, in TB b, in Simplex simplex)
+    public static PenetrationResult Penetration<TA, TB>(in TA a, in TB b, in Simplex simplex, bool exact = true)
         where TA : struct, IConvex
         where TB : struct, IConvex
     {
@@ -80,17 +81,16 @@ internal static class Epa
         }
 
         // Orient the tetrahedron's faces outward.
-        Double3 v0 = vertices[0].Wd, v1 = vertices[1].Wd, v2 = vertices[2].Wd, v3 = vertices[3].Wd;
-        if (Double3.Dot(Double3.Cross(v1 - v0, v2 - v0), v3 - v0) > 0.0)
+        if (exact ? Outward(vertices[0].Wd, vertices[1].Wd, vertices[2].Wd, vertices[3].Wd) : Outward(vertices[0].W, vertices[1].W, vertices[2].W, vertices[3].W))
         {
             (vertices[1], vertices[2]) = (vertices[2], vertices[1]);
         }
 
         int faceCount = 0;
-        AddFace(vertices, faces, ref faceCount, 0, 1, 2);
-        AddFace(vertices, faces, ref faceCount, 0, 3, 1);
-        AddFace(vertices, faces, ref faceCount, 1, 3, 2);
-        AddFace(vertices, faces, ref faceCount, 2, 3, 0);
+        AddFace(vertices, faces, ref faceCount, 0, 1, 2, exact);
+        AddFace(vertices, faces, ref faceCount, 0, 3, 1, exact);
+        AddFace(vertices, faces, ref faceCount, 1, 3, 2, exact);
+        AddFace(vertices, faces, ref faceCount, 2, 3, 0, exact);
 
         var result = new PenetrationResult();
         int best = 0;
@@ -101,8 +101,7 @@ internal static class Epa
             Face face = faces[best];
             SimplexVertex w = Make(a, b, face.Normal.ToVector3());
             scale = MathF.Max(scale, w.W.Length());
-            double gain = Double3.Dot(face.Normal, w.Wd) - face.Distance;
-            if (gain <= Tolerance * scale)
+            if (Gain(face, w, exact) <= Tolerance * scale)
             {
                 result.Converged = true;
                 break;
@@ -122,7 +121,7 @@ internal static class Epa
             for (int f = 0; f < faceCount;)
             {
                 Face g = faces[f];
-                if (Double3.Dot(g.Normal, w.Wd) - g.Distance > 0.1f * Tolerance * scale)
+                if (Gain(g, w, exact) > 0.1f * Tolerance * scale)
                 {
                     ToggleEdge(edges, ref edgeCount, g.A, g.B);
                     ToggleEdge(edges, ref edgeCount, g.B, g.C);
@@ -142,12 +141,18 @@ internal static class Epa
 
             for (int e = 0; e < edgeCount; ++e)
             {
-                AddFace(vertices, faces, ref faceCount, edges[2 * e], edges[2 * e + 1], wi);
+                AddFace(vertices, faces, ref faceCount, edges[2 * e], edges[2 * e + 1], wi, exact);
             }
         }
 
         Face hit = faces[best];
         result.Iterations = iteration;
+        if (!exact)
+        {
+            FloatWitness(vertices, hit, ref result);
+            return result;
+        }
+
         result.Depth = (float)Math.Max(0.0, hit.Distance);
 
         // Witness points: barycentric coordinates of the origin's projection on the closest face.
@@ -159,6 +164,28 @@ internal static class Epa
         // The boundary point of A - B nearest the origin is Depth · n, so A separates by moving along -n.
         result.Normal = -hit.Normal.ToVector3();
         return result;
+    }
+
+    // True when the tetrahedron's first three vertices wind inward as given (swap two to turn its faces outward).
+    private static bool Outward(Double3 v0, Double3 v1, Double3 v2, Double3 v3) => Double3.Dot(Double3.Cross(v1 - v0, v2 - v0), v3 - v0) > 0.0;
+
+    private static bool Outward(Vector3 v0, Vector3 v1, Vector3 v2, Vector3 v3) => Vector3.Dot(Vector3.Cross(v1 - v0, v2 - v0), v3 - v0) > 0f;
+
+    // How far w lies beyond face f's plane (in float, as it was, for the float polytope).
+    private static double Gain(in Face f, in SimplexVertex w, bool exact) =>
+        exact ? Double3.Dot(f.Normal, w.Wd) - f.Distance : Vector3.Dot(f.Normal.ToVector3(), w.W) - (float)f.Distance;
+
+    // The float polytope's depth, normal and witness points, computed as they were before the polytope lived in double.
+    private static void FloatWitness(Span<SimplexVertex> vertices, in Face hit, ref PenetrationResult result)
+    {
+        Vector3 normal = hit.Normal.ToVector3();
+        float distance = (float)hit.Distance;
+        result.Depth = MathF.Max(0f, distance);
+        Vector3 p = normal * distance;
+        Barycentric(vertices[hit.A].W, vertices[hit.B].W, vertices[hit.C].W, p, out float u, out float v, out float t);
+        result.PointA = u * vertices[hit.A].A + v * vertices[hit.B].A + t * vertices[hit.C].A;
+        result.PointB = u * vertices[hit.A].B + v * vertices[hit.B].B + t * vertices[hit.C].B;
+        result.Normal = -normal;
     }
 
     private static SimplexVertex Make<TA, TB>(in TA a, in TB b, Vector3 d)
@@ -252,8 +279,14 @@ internal static class Epa
         return MathF.Abs(Vector3.Dot(r, n));
     }
 
-    private static void AddFace(Span<SimplexVertex> vertices, Span<Face> faces, ref int count, int a, int b, int c)
+    private static void AddFace(Span<SimplexVertex> vertices, Span<Face> faces, ref int count, int a, int b, int c, bool exact)
     {
+        if (!exact)
+        {
+            AddFloatFace(vertices, faces, ref count, a, b, c);
+            return;
+        }
+
         Double3 pa = vertices[a].Wd;
         Double3 n = Double3.Cross(vertices[b].Wd - pa, vertices[c].Wd - pa);
         double length = n.Length();
@@ -271,6 +304,28 @@ internal static class Epa
             // A zero-area face keeps the mesh closed but must never be chosen as closest.
             f.Normal = Double3.Zero;
             f.Distance = double.MaxValue;
+        }
+    }
+
+    private static void AddFloatFace(Span<SimplexVertex> vertices, Span<Face> faces, ref int count, int a, int b, int c)
+    {
+        Vector3 pa = vertices[a].W;
+        Vector3 n = Vector3.Cross(vertices[b].W - pa, vertices[c].W - pa);
+        float length = n.Length();
+        ref Face f = ref faces[count++];
+        f.A = a;
+        f.B = b;
+        f.C = c;
+        if (length > 0f)
+        {
+            Vector3 unit = n / length;
+            f.Normal = new Double3(unit);
+            f.Distance = Vector3.Dot(unit, pa);
+        }
+        else
+        {
+            f.Normal = Double3.Zero;
+            f.Distance = float.MaxValue;
         }
     }
 
@@ -327,6 +382,25 @@ internal static class Epa
         v = (d11 * d20 - d01 * d21) / denom;
         w = (d00 * d21 - d01 * d20) / denom;
         u = 1.0 - v - w;
+    }
+
+    private static void Barycentric(Vector3 a, Vector3 b, Vector3 c, Vector3 p, out float u, out float v, out float w)
+    {
+        Vector3 ab = b - a, ac = c - a, ap = p - a;
+        float d00 = Vector3.Dot(ab, ab), d01 = Vector3.Dot(ab, ac), d11 = Vector3.Dot(ac, ac);
+        float d20 = Vector3.Dot(ap, ab), d21 = Vector3.Dot(ap, ac);
+        float denom = d00 * d11 - d01 * d01;
+        if (!(denom > 0f))
+        {
+            u = 1f;
+            v = 0f;
+            w = 0f;
+            return;
+        }
+
+        v = (d11 * d20 - d01 * d21) / denom;
+        w = (d00 * d21 - d01 * d20) / denom;
+        u = 1f - v - w;
     }
 
     private static PenetrationResult Degenerate<TA, TB>(in TA a, in TB b)

@@ -207,9 +207,9 @@ public class DrivenPassTests
     private static readonly object[] PinnedRuns =
     [
         new object[] { 1, false, false, 0xADB8AB49DB911CDCUL },
-        new object[] { 2, false, true, 0x76D6DFD6E1BBA935UL },
+        new object[] { 2, false, true, 0xBB04C93920F42673UL },
         new object[] { 3, true, false, 0xB12159FD9BCBB50DUL },
-        new object[] { 4, true, true, 0xCE945F6163370559UL },
+        new object[] { 4, true, true, 0xCCF465623A627094UL },
     ];
 
     [TestCaseSource(nameof(PinnedRuns))]
