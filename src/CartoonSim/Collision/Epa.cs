@@ -81,7 +81,7 @@ internal static class Epa
         }
 
         // Orient the tetrahedron's faces outward.
-        if (exact ? Outward(vertices[0].Wd, vertices[1].Wd, vertices[2].Wd, vertices[3].Wd) : Outward(vertices[0].W, vertices[1].W, vertices[2].W, vertices[3].W))
+        if (exact ? WindsInward(vertices[0].Wd, vertices[1].Wd, vertices[2].Wd, vertices[3].Wd) : WindsInward(vertices[0].W, vertices[1].W, vertices[2].W, vertices[3].W))
         {
             (vertices[1], vertices[2]) = (vertices[2], vertices[1]);
         }
@@ -167,9 +167,9 @@ internal static class Epa
     }
 
     // True when the tetrahedron's first three vertices wind inward as given (swap two to turn its faces outward).
-    private static bool Outward(Double3 v0, Double3 v1, Double3 v2, Double3 v3) => Double3.Dot(Double3.Cross(v1 - v0, v2 - v0), v3 - v0) > 0.0;
+    private static bool WindsInward(Double3 v0, Double3 v1, Double3 v2, Double3 v3) => Double3.Dot(Double3.Cross(v1 - v0, v2 - v0), v3 - v0) > 0.0;
 
-    private static bool Outward(Vector3 v0, Vector3 v1, Vector3 v2, Vector3 v3) => Vector3.Dot(Vector3.Cross(v1 - v0, v2 - v0), v3 - v0) > 0f;
+    private static bool WindsInward(Vector3 v0, Vector3 v1, Vector3 v2, Vector3 v3) => Vector3.Dot(Vector3.Cross(v1 - v0, v2 - v0), v3 - v0) > 0f;
 
     // How far w lies beyond face f's plane (in float, as it was, for the float polytope).
     private static double Gain(in Face f, in SimplexVertex w, bool exact) =>
