@@ -152,6 +152,7 @@ public sealed partial class CartoonWorld
         Vector3 relative = VelocityOf(i) - surfaceVelocity;
         float normalSpeed = Vector3.Dot(relative, n);
         CollisionOutcome outcome = ClassifyContact(i, relative, n, Vector3.Dot(surfaceVelocity, n) > 0f, out Vector3 velocityOut);
+        bool pinched = false;
         if (outcome == CollisionOutcome.Slide && !OnFace(surface, n, time))
         {
             if (velocityOut.Length() < SlideSpeed && -_body[i].Style.Restitution * normalSpeed < MinBounceSpeed && HeldInCrease(lane, i, n, time, surface))
@@ -170,7 +171,20 @@ public sealed partial class CartoonWorld
                 // An edge or a corner has no plane to slide along (the tangent plane there dips into the face beside it): the
                 // body skims off it instead, at least at the bounce floor.
                 outcome = CollisionOutcome.TakeOff;
-                velocityOut = velocityOut - Vector3.Dot(velocityOut, n) * n + MathF.Max(-_body[i].Style.Restitution * normalSpeed, MinBounceSpeed) * n;
+                Vector3 along = velocityOut - Vector3.Dot(velocityOut, n) * n;
+                velocityOut = along + MathF.Max(-_body[i].Style.Restitution * normalSpeed, MinBounceSpeed) * n;
+                if (PinchedAcross(lane, i, time, surface, velocityOut + surfaceVelocity))
+                {
+                    // Pinched (CartoonWorld.Pinch.cs): a collider touching the body on the far side would be closed on at
+                    // once by that skim, and no crease of the two holds the body (above). Skimmed, the body was handed to that collider at
+                    // the same instant, left from it at the bounce floor into the corner again, and so on: each collision
+                    // held it still for 0.73 ms and gravity never acted, so it hung there (a never-rest box pinched
+                    // between a hull's tip and a box's corner facing it, 69 events every 1/60 s, over its budget: soak
+                    // world 4wOYEkkkDDj1). It leaves along the surface only (from still when it has no speed along it):
+                    // the far collider, not closed on, is not handed the body, and gravity takes it down between the two.
+                    velocityOut = along;
+                    pinched = true;
+                }
             }
         }
 
@@ -247,6 +261,11 @@ public sealed partial class CartoonWorld
                     else if (OnFace(surface, n, time))
                     {
                         outcome = CollisionOutcome.Slide;
+                        corrected = vt;
+                    }
+                    else if (pinched)
+                    {
+                        // Pinched (above): the bounce floor would hand it to the far collider again; it leaves along the surface.
                         corrected = vt;
                     }
                     else if (SteeperThanLevel(n))
