@@ -68,6 +68,9 @@ public sealed partial class CartoonWorld
         ref SlideState sl = ref _slide[i];
         ref readonly CartoonStyle style = ref _body[i].Style;
         SurfaceFrame frame = SurfaceFrameAt(sl.Support, time);
+        // The extent toward the crease surface of the pose the body has as the segment starts (the previous segment's,
+        // or the one it ran into the crease with), before this segment poses it anew.
+        float creaseHad = sl.HasCrease ? CreaseExtentOf(i, LocalPoseOf(i), frame.Rotate(sl.CreaseNormal)) : 0f;
         Vector3 n = sl.Normal;
         Vector3 offset = frame.Unrotate((CenterOf(i) - frame.Origin).ToVector3());
         Vector3 v = frame.Unrotate(VelocityOf(i) - frame.PointVelocity(frame.Rotate(offset)));
@@ -164,9 +167,13 @@ public sealed partial class CartoonWorld
 
         if (sl.HasCrease)
         {
-            // The reference for the centre's move across the crease: the extent the pose has now (no move at the start).
-            SlideShape(i, time, out SurfaceFrame start, out Affine local, out _, out _, out _, out _);
-            sl.CreaseExtent = CreaseExtentOf(i, local, start.Rotate(sl.CreaseNormal));
+            // The reference for the centre's move across the crease: the extent the body had as the segment started. The
+            // segment's own pose there can be wider toward the crease surface (its stretch follows the speed along the
+            // crease line, less than the speed it ran in with), and measured from that pose the move held the widening in:
+            // a hull sliding into a floor-wall crease at 0.97 m/s, 0.70 m/s along the line, un-stretched from 1.044 to
+            // 1.033 at once, 0.79 mm into the wall, and rested there (soak world 4AS6hyyt3MK1). Measured from the pose it
+            // had, the centre moves across by that widening too, at the segment's first instant.
+            sl.CreaseExtent = creaseHad;
         }
 
         return true;
