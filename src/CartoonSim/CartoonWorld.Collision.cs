@@ -592,6 +592,9 @@ public sealed partial class CartoonWorld
                 return;
         }
 
+        // A collision that played nothing (no squash, no turn: a rigid body whose turn the slot rule cut whole) leaves the
+        // axis where the body met the surface, off its velocity.
+        bool playedNothing = c.Straight && c.Duration == 0.0;
         Vector3 velocity = carried + velocityOut;
         ref BodyState b = ref _body[i];
         b.Mode = BodyMode.FreeSpace;
@@ -659,7 +662,7 @@ public sealed partial class CartoonWorld
             lift.Collider = collider;
         }
 
-        if ((velocity.LengthSquared() < Alignment.HoldSpeed * Alignment.HoldSpeed || Alignment.StartsNearSteepApex(velocity, _gravity))
+        if ((velocity.LengthSquared() < Alignment.HoldSpeed * Alignment.HoldSpeed || Alignment.StartsNearSteepApex(velocity, _gravity) || playedNothing)
             && !(_shape[i].Kind == Shapes.ShapeKind.Sphere && MathF.Abs(_stretch[i] - 1f) <= 1e-5f))
         {
             // A take-off from (almost) still starts to move along a new line, as a body woken from rest does: its axis turns
@@ -674,6 +677,12 @@ public sealed partial class CartoonWorld
             // stood up 61 degrees at once, clear of the box but 0.19 m into the top's plane; the take-off lift held it
             // out of the plane and, ending at its apex 0.1 ms later with the box no longer under it, left its path
             // 0.19 m higher: 1.76 J/kg gained (soak world fsT41Il1uRc2). The upright turn is now kept out of that plane.
+            // So does a take-off from a collision that played nothing: its path would turn the axis onto the velocity at
+            // its first instant, unchecked, back into the slot the collision's turn was cut for. A rigid cylinder leaving
+            // a box's side and a hull's underside above it (both at 5 and 18 mm/s, falling out of the wedge) was turned so
+            // into one and then the other, each met again at the same instant, until its event budget ran out, every step
+            // (soak world 5QLDu41qBUk1; before its collisions were timed for the turn as cut, the uncut turn's time held it
+            // at the contact and it fell clear).
             AlignForStart(lane, i, time);
         }
     }
