@@ -56,7 +56,7 @@ public sealed partial class CartoonWorld
         }
         else if (k.OmegaOut > 0f && tau < k.TimeOut)
         {
-            s = stretchOut - (stretchOut - k.StretchMid) * MathF.Cos(k.OmegaOut * (tau - k.TimeMid));
+            s = stretchOut - (stretchOut - k.StretchMid) * PhaseSine.Cos(k.OmegaOut * (tau - k.TimeMid));
         }
         else
         {

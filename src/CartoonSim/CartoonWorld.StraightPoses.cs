@@ -15,8 +15,8 @@ namespace CartoonSim;
 /// The straight collision pose of many bodies at once: a head-on bounce on a still collider with no pending surface
 /// (<see cref="StraightOnStill"/>) is <see cref="CollisionPose"/>'s shortest case, the stretch, the deformed map about
 /// the contact point, the support along the normal and the push onto the plane. The collision pass gathers such bodies
-/// and poses them here eight at a time, the stretch's sine or cosine per body and the rest in vector lanes, with the
-/// same operations in the same order as the scalar pose, so the bits are the same.
+/// and poses them here eight at a time in vector lanes, the stretch's sine or cosine too (<see cref="PhaseSine"/>), with
+/// the same operations in the same order as the scalar pose, so the bits are the same.
 /// </summary>
 public sealed partial class CartoonWorld
 {
@@ -76,17 +76,23 @@ public sealed partial class CartoonWorld
     /// </summary>
     private void StraightPoseLanes(Span<int> bodies, int count, double time)
     {
-        // Per-lane inputs, gathered: the stretch (its sine or cosine is scalar: MathF's), the impact orientation, the
-        // normal, the centre's offset from the contact point, the shape.
+        // Per-lane inputs, gathered: the stretch's parts, the impact orientation, the normal, the centre's offset from
+        // the contact point, the shape (row InS is the stretch, filled in below).
         Span<float> input = stackalloc float[StraightInputs * StraightLaneCount];
         for (int k = 0; k < count; k++)
         {
             int i = bodies[k];
             ref readonly CollisionState c = ref _collision[i];
             float tau = Math.Clamp((float)(time - c.StartTime), 0f, c.Duration);
-            float s = c.Interpolation.StretchAt(tau);
+            // The stretch: Unheld's parts here, its sine or cosine in the lanes below, the hold's floor after.
+            c.Interpolation.UnheldParts(tau, out float phase, out float from, out float reach, out bool cosine, out bool held);
             ref readonly ShapeDef shape = ref _shape[i];
-            Set(input, InS, k, s);
+            Set(input, InPhase, k, phase);
+            Set(input, InFrom, k, from);
+            Set(input, InDepth, k, reach);
+            Set(input, InCosine, k, cosine ? AllBits : 0f);
+            Set(input, InHeld, k, held ? AllBits : 0f);
+            Set(input, InHold, k, c.Interpolation.HoldAt(tau));
             Set(input, InQx, k, c.OrientationAtImpact.X);
             Set(input, InQy, k, c.OrientationAtImpact.Y);
             Set(input, InQz, k, c.OrientationAtImpact.Z);
@@ -116,6 +122,19 @@ public sealed partial class CartoonWorld
         }
 
         ref float at = ref MemoryMarshal.GetReference(input);
+
+        // CollisionInterpolation.StretchAt: max(Unheld, HoldAt), Unheld's sine or cosine lane by lane (PhaseSine, the
+        // scalar pose's bits), the max scalar as StretchAt takes it.
+        Vector256<float> from8 = Load(ref at, InFrom);
+        Vector256<float> unheld = Vector256.ConditionalSelect(
+            Load(ref at, InHeld), from8, from8 - (Load(ref at, InDepth) * PhaseSine.SinOrCos(Load(ref at, InPhase), Load(ref at, InCosine))));
+        unheld.StoreUnsafe(ref at, (nuint)(InS * StraightLaneCount));
+        for (int k = 0; k < StraightLaneCount; k++)
+        {
+            int lane = (InS * StraightLaneCount) + k;
+            input[lane] = MathF.Max(input[lane], input[(InHold * StraightLaneCount) + k]);
+        }
+
         Vector256<float> s8 = Load(ref at, InS);
         Vector256<float> qx = Load(ref at, InQx), qy = Load(ref at, InQy), qz = Load(ref at, InQz), qw = Load(ref at, InQw);
         Vector256<float> nx = Load(ref at, InNx), ny = Load(ref at, InNy), nz = Load(ref at, InNz);
@@ -180,7 +199,8 @@ public sealed partial class CartoonWorld
 
     // The rows of StraightPoseLanes' gathered inputs, each StraightLaneCount floats.
     private const int InS = 0, InQx = 1, InQy = 2, InQz = 3, InQw = 4, InNx = 5, InNy = 6, InNz = 7, InOx = 8, InOy = 9, InOz = 10;
-    private const int InA = 11, InB = 12, InC = 13, InSphere = 14, InBox = 15, StraightInputs = 16;
+    private const int InA = 11, InB = 12, InC = 13, InSphere = 14, InBox = 15;
+    private const int InPhase = 16, InFrom = 17, InDepth = 18, InCosine = 19, InHeld = 20, InHold = 21, StraightInputs = 22;
 
     // A float whose bits are all set: a lane mask for ConditionalSelect.
     private static readonly float AllBits = BitConverter.Int32BitsToSingle(-1);

@@ -200,7 +200,7 @@ public readonly struct CollisionInterpolation
 
         if (t <= TimeMid)
         {
-            return StretchIn - (StretchIn - StretchMid) * MathF.Sin(OmegaIn * t);
+            return StretchIn - (StretchIn - StretchMid) * PhaseSine.Sin(OmegaIn * t);
         }
 
         if (t >= TimeOut)
@@ -208,7 +208,46 @@ public readonly struct CollisionInterpolation
             return StretchOut;
         }
 
-        return StretchOut - (StretchOut - StretchMid) * MathF.Cos(OmegaOut * (t - TimeMid));
+        return StretchOut - (StretchOut - StretchMid) * PhaseSine.Cos(OmegaOut * (t - TimeMid));
+    }
+
+    /// <summary>
+    /// <see cref="Unheld"/> at local time <paramref name="t"/> in parts, for vector lanes: it is
+    /// <paramref name="from"/> where <paramref name="held"/> (before impact or after take-off), else
+    /// <c>from - depth * (cosine ? cos : sin)(phase)</c> with <see cref="PhaseSine"/>, the same operations in the same order.
+    /// </summary>
+    internal void UnheldParts(float t, out float phase, out float from, out float depth, out bool cosine, out bool held)
+    {
+        phase = 0f;
+        depth = 0f;
+        cosine = false;
+        held = true;
+        if (t <= 0f)
+        {
+            from = StretchIn;
+            return;
+        }
+
+        if (t <= TimeMid)
+        {
+            from = StretchIn;
+            depth = StretchIn - StretchMid;
+            phase = OmegaIn * t;
+            held = false;
+            return;
+        }
+
+        if (t >= TimeOut)
+        {
+            from = StretchOut;
+            return;
+        }
+
+        from = StretchOut;
+        depth = StretchOut - StretchMid;
+        phase = OmegaOut * (t - TimeMid);
+        cosine = true;
+        held = false;
     }
 
     /// <summary>
