@@ -204,12 +204,14 @@ public class DrivenPassTests
         return h;
     }
 
+    // Re-pinned (2026-12-24) when the driven stretch's cosine became the library's own (PhaseSine) instead of MathF.Cos:
+    // the per-body path and the pass still agree at every width; the hashes moved with the ulps of the stretch.
     private static readonly object[] PinnedRuns =
     [
-        new object[] { 1, false, false, 0xADB8AB49DB911CDCUL },
-        new object[] { 2, false, true, 0x76D6DFD6E1BBA935UL },
-        new object[] { 3, true, false, 0xB12159FD9BCBB50DUL },
-        new object[] { 4, true, true, 0xCE945F6163370559UL },
+        new object[] { 1, false, false, 0xBEBD0AB4247FA3A8UL },
+        new object[] { 2, false, true, 0xECB0C529D0A6AC6EUL },
+        new object[] { 3, true, false, 0xF1860F395F6B7481UL },
+        new object[] { 4, true, true, 0xC43A4C71419FF79CUL },
     ];
 
     [TestCaseSource(nameof(PinnedRuns))]
