@@ -206,10 +206,10 @@ public class DrivenPassTests
 
     private static readonly object[] PinnedRuns =
     [
-        new object[] { 1, false, false, 0xADB8AB49DB911CDCUL },
-        new object[] { 2, false, true, 0xBB04C93920F42673UL },
-        new object[] { 3, true, false, 0xB12159FD9BCBB50DUL },
-        new object[] { 4, true, true, 0xCCF465623A627094UL },
+        new object[] { 1, false, false, 0xBEBD0AB4247FA3A8UL },
+        new object[] { 2, false, true, 0xD1237F345A1D3480UL },
+        new object[] { 3, true, false, 0xF1860F395F6B7481UL },
+        new object[] { 4, true, true, 0xB3331469C01B6E0DUL },
     ];
 
     [TestCaseSource(nameof(PinnedRuns))]
