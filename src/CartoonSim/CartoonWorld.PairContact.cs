@@ -186,6 +186,15 @@ public sealed partial class CartoonWorld
             // jump of a pose (a forward-sign flip decided by round-off at a start 90 degrees off the new velocity), and
             // outrunning it fed the passes (the velocity one set turned the axis, the next read 639 m/s).
             opening = MathF.Max(opening, Vector3.Dot(pair.A.CenterVelocity(0.0) - pair.B.CenterVelocity(0.0), m) - ShapeSpeedBound(pair.A) - ShapeSpeedBound(pair.B));
+            // A pair still clear of the contact skin over the window its opening is read over needs no opening: the
+            // time-of-impact search makes progress from there. A body freed next to one at rest, its free pose turned
+            // at once onto the push floor's velocity, stood 5.2 cm clear; the turn read as 6.5 m/s of closing and the
+            // pass threw it up at 6.6 m/s, an energy gain (docs/model.md, "Decision (a pair contact left apart)").
+            if (!moved && d + MathF.Min(opening, 0f) * (float)OpeningWindow > ContactTolerance)
+            {
+                break;
+            }
+
             if (!(opening < MinPushSpeed))
             {
                 if (!moved)
