@@ -186,11 +186,11 @@ public sealed partial class CartoonWorld
             // jump of a pose (a forward-sign flip decided by round-off at a start 90 degrees off the new velocity), and
             // outrunning it fed the passes (the velocity one set turned the axis, the next read 639 m/s).
             opening = MathF.Max(opening, Vector3.Dot(pair.A.CenterVelocity(0.0) - pair.B.CenterVelocity(0.0), m) - ShapeSpeedBound(pair.A) - ShapeSpeedBound(pair.B));
-            // A pair still clear of the contact skin over the window its opening is read over needs no opening: the
+            // A pair still well clear of the contact skin over the window its opening is read over needs no opening: the
             // time-of-impact search makes progress from there. A body freed next to one at rest, its free pose turned
             // at once onto the push floor's velocity, stood 5.2 cm clear; the turn read as 6.5 m/s of closing and the
             // pass threw it up at 6.6 m/s, an energy gain (docs/model.md, "Decision (a pair contact left apart)").
-            if (!moved && d + MathF.Min(opening, 0f) * (float)OpeningWindow > ContactTolerance)
+            if (!moved && d + MathF.Min(opening, 0f) * (float)OpeningWindow > ClearOfContact)
             {
                 break;
             }
@@ -277,6 +277,12 @@ public sealed partial class CartoonWorld
     /// </summary>
     private static float ShapeSpeedBound(in BodyPath path) =>
         path.Still ? 0f : path.Mode == BodyMode.FreeSpace ? path.Free.MaxShapeSpeed : float.PositiveInfinity;
+
+    /// <summary>
+    /// How far apart (m) a pair contact's bodies must stay over <see cref="OpeningWindow"/>, as posed for their new
+    /// velocities, to be given no opening: a hundred contact skins, so the search's next time of impact is a real one.
+    /// </summary>
+    private const float ClearOfContact = 1e-3f;
 
     /// <summary>The interval (s) of the forward difference in <see cref="BodyPair.ApproachRate"/>, over which the pair contact bounds the opening it reads.</summary>
     private const double OpeningWindow = 1e-4;
