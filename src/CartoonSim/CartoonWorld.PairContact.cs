@@ -186,14 +186,6 @@ public sealed partial class CartoonWorld
             // jump of a pose (a forward-sign flip decided by round-off at a start 90 degrees off the new velocity), and
             // outrunning it fed the passes (the velocity one set turned the axis, the next read 639 m/s).
             opening = MathF.Max(opening, Vector3.Dot(pair.A.CenterVelocity(0.0) - pair.B.CenterVelocity(0.0), m) - ShapeSpeedBound(pair.A) - ShapeSpeedBound(pair.B));
-            // A pair still well clear of the contact skin over the window its opening is read over needs no opening: the
-            // time-of-impact search makes progress from there. A body freed next to one at rest, its free pose turned
-            // at once onto the push floor's velocity, stood 5.2 cm clear; the turn read as 6.5 m/s of closing and the
-            // pass threw it up at 6.6 m/s, an energy gain (docs/model.md, "Decision (a pair contact left apart)").
-            if (!moved && d + MathF.Min(opening, 0f) * (float)OpeningWindow > ClearOfContact)
-            {
-                break;
-            }
 
             if (!(opening < MinPushSpeed))
             {
@@ -206,6 +198,15 @@ public sealed partial class CartoonWorld
             }
 
             float more = (MinPushSpeed - opening) * 1.01f + 1e-4f;
+            // A pair still well clear of the contact skin over the window its opening is read over is given at most the
+            // push floor: the time-of-impact search makes progress from there. A body freed next to one at rest, its
+            // free pose turned at once onto the push floor's velocity, stood 5.2 cm clear; the turn read as 6.5 m/s of
+            // closing and the pass threw it up at 6.6 m/s, an energy gain (docs/model.md, "Decision (a pair contact
+            // left apart)"). (Given nothing, a crowd's bodies met 1.5 mm deep.)
+            if (!moved && d + MathF.Min(opening, 0f) * (float)OpeningWindow > ClearOfContact)
+            {
+                more = MathF.Min(more, MinPushSpeed);
+            }
             va = VelocityOf(a);
             vb = VelocityOf(b);
             SetVelocityState(a, va + ((fixedB ? 1f : wa) * more) * m);
@@ -280,7 +281,8 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// How far apart (m) a pair contact's bodies must stay over <see cref="OpeningWindow"/>, as posed for their new
-    /// velocities, to be given no opening: a hundred contact skins, so the search's next time of impact is a real one.
+    /// velocities, to be given no more than the push floor by a pass: a hundred contact skins, so the search's next
+    /// time of impact is a real one.
     /// </summary>
     private const float ClearOfContact = 1e-3f;
 
