@@ -22,8 +22,9 @@ public sealed class PairContactApartTests
         // offset back along x, drifting at (-0.0063, 0.0024) m/s (StackProperties seed 0000c3-Xy0Zt at 0.542 s). The
         // pair contact gives it the push floor (0.05 m/s up); its free pose turns onto that velocity at once, upright,
         // 0.41 m tall instead of 0.51, and stands clear of the box below. Bound by hand: the contact gives at most
-        // 1.01 x 0.05 + 1e-4 = 0.0506 m/s, a pass on a pair left clear at most 0.05 m/s more, and it pushes the box
-        // out of the 3.51 cm overlap, so its centre rises at most 0.0351 + 0.1006² / (2 x 9.81) = 0.0356 m. Before,
+        // 1.01 x 0.05 + 1e-4 = 0.0506 m/s, each of the four passes on a pair left clear at most 0.05 m/s more, and it
+        // pushes the box out of the 3.51 cm overlap, so its centre rises at most 0.0351 + 0.2506² / (2 x 9.81) =
+        // 0.0383 m. Before,
         // the turn read as 5.9 m/s of closing and the opening pass threw it up at 5.9 m/s (a 1.9 m rise).
         Quaternion upright = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f);
         var w = new CartoonWorld(new WorldDef { BodyContacts = true });
@@ -49,7 +50,7 @@ public sealed class PairContactApartTests
             highest = MathF.Max(highest, w.GetPose(upper).Center.Y);
         }
 
-        Assert.That(highest - start, Is.LessThan(0.0356f), "rise of the upper box's centre");
+        Assert.That(highest - start, Is.LessThan(0.0383f), "rise of the upper box's centre");
         Assert.That(w.GetMode(upper), Is.EqualTo(BodyMode.Rest), "the upper box after 2 s");
         Assert.That(w.SignedDistance(upper, lower), Is.InRange(-1e-4f, 2e-3f), "the upper box on the lower one");
     }
