@@ -117,6 +117,7 @@ public class SeedRegressionTests
 
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
     [TestCase("a0ctMhNtXOW1", Explicit = true, Reason = "open defect", Description = "Soak (60 s, 1 worker, ridge branch after e9dd782, 11:42-11:43 UTC 2026-12-24; fails the same with the collider polytope in float, i.e. main 73ba270's motion), planar, closed 10.7 m box of box walls with three hulls, 162 steps: Body(4:0), a hull body (restitution 0.8, s 0.85-1.2), in free flight 0.076 J/kg above its lowest energy from t = 3.77 s (Energy); not traced.")]
+    [TestCase("0h7ebbV591A1", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, main 83c86ba, 12:24-12:26 UTC 2026-12-24, load average about 13), planar, at the origin, closed 4 m box of half-spaces with three hulls and a box, 219 steps (the longest 0.84 s), an AddVelocity of (-9.0, 0) at step 111: Body(0:0), a cylinder (r 0.234 m, s_min 0.1, restitution 0.027), in a collision 0.136 mm inside the left wall at t = 4.194 s (NoPenetration); not traced.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
