@@ -103,6 +103,7 @@ public class SeedRegressionTests
     [TestCase("eIUv3ztaITu2", Description = "Soak (60 s, 1 worker, slidestart branch at d2eb97c; fails the same at the origin), planar, 56.7 km up, closed 4 m box of half-spaces with five hulls: a cylinder (r 0.32 m, s_min 0.097) squashed to a 4.4 m plank on a wedge's slope, four surfaces queued (the walls, the floor, a diamond's vertex), lay 2.6 cm inside a small wedge's corner from t = 0.983 s to 1.18 s: a full queue (four) stopped the search for the fifth. The queue holds eight; and each push out of the pending planes is now measured against the colliders of the corner and vertex planes it left out, not only the first (else 0.19 m in the diamond at 0.983 s) (Reliability/FullPendingQueueTests).")]
     [TestCase("62_ELNsX_7z2", Description = "Soak (90 s, 1 worker, lift branch, 08:43 UTC 2026-12-24; failed the same with the lift along the normal and at the origin), 3D, 7.7 km out: Body(5:0), a cylinder (r 0.297 m, s_min 1) in a slow collision on a hull's ridge between two top faces 36 degrees apart, read 0.1 mm inside the hull Collider(6:0) at single 60 Hz samples (NoPenetration at t = 1.592 s; at the origin 0.119 mm at 0.400 s). The pose was on its contact plane (1e-8 m) and the hull under it: the expanding polytope's float face normal on the sliver triangle GJK stopped on (2 mm by 3.7 m) was 1e-4 rad off. The polytope now lives in double (Collision/EpaTests, Reliability/RidgeContactTests).")]
     [TestCase("9jMNngKGYE21", Description = "Soak (60 s, hullcyl branch on main 73ba270), planar: a rigid hull body settling into a slide slid 0.98 J/kg above its lowest energy from t = 3.60 s; fixed on main by the hullenergy merge ac806f7 (a collision that settles into a slide has its turn cut as a take-off's): fails at 6e76b49, keeps every invariant from ac806f7.")]
+    [TestCase("a0ctMhNtXOW1", Description = "Soak (60 s, 1 worker, ridge branch ebc3f16, base main 73ba270), planar, closed 10.7 m box of box walls with three hulls: Body(4:0), a hull body (restitution 0.8, s 0.85-1.2), settling at 0.25 m/s as a rest on a hull's vertex, turned onto the normal line and, un-squashing upright, rose 2.24 cm where its impact reached 1.46 cm; the rest was not kept on the vertex and it fell from still 0.076 J/kg above its energy (t = 3.77 s). Keeps every invariant on main since the hullenergy merge ac806f7, which changes the motion before that impact (bisected: the same flight at 6e76b49): a guard only, the mechanism is still open (docs/reliability.md).")]
     public void RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(string seed)
     {
         WorldGen.World().Sample(spec =>
@@ -115,9 +116,10 @@ public class SeedRegressionTests
         }, seed: seed, iter: 1, threads: 1);
     }
 
-    // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
-    [TestCase("a0ctMhNtXOW1", Explicit = true, Reason = "open defect", Description = "Soak (60 s, 1 worker, ridge branch after e9dd782, 11:42-11:43 UTC 2026-12-24; fails the same with the collider polytope in float, i.e. main 73ba270's motion), planar, closed 10.7 m box of box walls with three hulls, 162 steps: Body(4:0), a hull body (restitution 0.8, s 0.85-1.2), in free flight 0.076 J/kg above its lowest energy from t = 3.77 s (Energy); not traced.")]
-    public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
+    // Soak worlds still open (docs/reliability.md, "Open defects") are explicit cases of a
+    // RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) method here until fixed, then moved to the list
+    // above. None at present: a parameterised method with no case would not run (NUnit reports it as an error), so the
+    // method comes back with the next open seed.
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
