@@ -55,10 +55,11 @@ public sealed class CreaseEnergyProperties
         Assert.That(takeOffs, Is.GreaterThan(64), "take-offs checked");
     }
 
-    // Open: a rigid hexagon (s_min = s_max = 1) on a 76.4 degree slope met the face at t = 0.9576 s at the instant its
-    // slide started (the slide's start turn carried it 1.9 mm into the face); the collision with the face, its pose pushed
-    // out of the face, began 1.8 mm inside the slope's plane, queued at once, and the push out of that plane lifted it
-    // 7.8 mm up the face whatever the turn (cut to none): it left 7.3 mm above the energy the slide brought.
+    // Open: a rigid hexagon (s_min = s_max = 1) on a 76.4 degree slope left the box's face at t = 0.9576 s at 0.32 m/s, its
+    // collision's turn cut to 1.5 % in the slot; the free path turned its axis onto the velocity at its first instant,
+    // unchecked, 17 mm into the slope; the slope's collision pushed it out along the slope's normal, 13 mm into the face,
+    // and the pushes out of the face and then the slope lifted it: it left 7.3 mm above the energy the slide brought
+    // (hand-built: TakeOffTurnTests).
     [TestCase("0000c3-Xy1vK", Explicit = true, Reason = "open defect")]
     public void TakeOff_LeavesNoMoreEnergyThanTheImpactBrought_ForItsOpenDefectSeed(string seed)
     {

@@ -1,0 +1,100 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Reliability;
+
+/// <summary>
+/// A take-off's path turns the axis onto its velocity at its first instant, unchecked (only a take-off from still has its
+/// turn kept out of colliders): where the collision's turn was cut in a slot that turn can swing the body into the slot's
+/// other side. Open defect (docs/reliability.md, "Open defects"): explicit until fixed. The world of
+/// <c>CreaseEnergyProperties</c> seed 0000c3-Xy1vK: a rigid hexagon hopping between a 76.4 degree slope and a box's face
+/// left the face at 0.32 m/s, its collision's turn cut to 1.5 % in that slot, and was snapped 29 degrees onto its velocity,
+/// 17 mm into the slope; the slope's collision pushed it out along the slope's normal, 13 mm into the face, and the push
+/// out of the face and then of the slope lifted it 7.3 mm above the energy it met the face with.
+/// </summary>
+public class TakeOffTurnTests
+{
+    // The irregular hexagon of soak world 5upbysLn2Yk2 (0.2 m across, 0.1 m thick).
+    private static readonly Vector3[] Hexagon =
+    [
+        new(0.1f, 0f, -0.05f), new(0.05f, 0.08f, -0.05f), new(-0.06f, 0.07f, -0.05f), new(-0.1f, -0.01f, -0.05f), new(-0.04f, -0.09f, -0.05f), new(0.06f, -0.07f, -0.05f),
+        new(0.1f, 0f, 0.05f), new(0.05f, 0.08f, 0.05f), new(-0.06f, 0.07f, 0.05f), new(-0.1f, -0.01f, 0.05f), new(-0.04f, -0.09f, 0.05f), new(0.06f, -0.07f, 0.05f),
+    ];
+
+    [Test, Explicit("open defect: docs/reliability.md, \"A rigid body carried into a wall by its slide's start lifted out of the crease\"")]
+    public void RigidHull_LeavesTheFaceWithNoMoreEnergyThanItMetItWith_WhenItsTakeOffTurnWouldSwingItIntoTheSlope()
+    {
+        const float g = 9.81f, slope = 1.3333334f, gap = 0.015151516f;
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -g, 0f), Deformation = DeformationMode.Planar });
+        // The slope through the origin, 76.4 degrees from level, n = (-sin, cos) = (-0.972, 0.235), running down to the left
+        // into the box's right face at x = -0.3.
+        var n1 = new Vector3(-MathF.Sin(slope), MathF.Cos(slope), 0f);
+        Assert.That(n1.X, Is.EqualTo(-0.9719f).Within(1e-4f), "the slope's normal");
+        Assert.That(n1.Y, Is.EqualTo(0.2352f).Within(1e-4f), "the slope's normal");
+        world.AddCollider(ColliderDef.HalfSpace(n1, Vector3.Zero));
+        const float face = -0.3f;
+        world.AddCollider(ColliderDef.Box(new Vector3(face - 0.5f, 0f, 0f), new Vector3(0.5f, 2f, 1f)));
+        // Set down still, turned 2.057e-23 rad (the seed's turn: a rounding of none, which the path depends on bit for bit),
+        // its leftmost point (-0.1, -0.01) the gap from the face, x = -0.3 + 0.1 + 0.01515 = -0.18485, and its lowest point
+        // along n1, (0.1, 0) (n1 . p = -0.0972), 0.1 mm above the slope: y = (1e-4 + 0.0972 + 0.9719 x) / 0.2352 = -0.3502.
+        Quaternion q = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, 2.057E-23f);
+        float least = float.PositiveInfinity, left = float.PositiveInfinity;
+        foreach (Vector3 v in Hexagon)
+        {
+            Vector3 p = Vector3.Transform(v, q);
+            least = MathF.Min(least, Vector3.Dot(n1, p));
+            left = MathF.Min(left, p.X);
+        }
+
+        var start = new Vector3(face - left + gap, 0f, 0f);
+        start.Y = (1e-4f - least - n1.X * start.X) / n1.Y;
+        Assert.That(start.X, Is.EqualTo(-0.18485f).Within(1e-5f), "set down beside the face");
+        Assert.That(start.Y, Is.EqualTo(-0.3502f).Within(2e-4f), "set down on the slope");
+        BodyId body = world.CreateBody(new BodyDef { Shape = ShapeDef.ConvexHull(Hexagon), Position = start, Orientation = q, Style = CartoonStyle.Rigid });
+
+        // The energy (centre height plus v^2 / 2g) the body has where it meets a surface: still where set down, then what
+        // the slide it ends or the flight it left a take-off on brought; a settling collision or a rest starts none known.
+        double known = start.Y, met = double.NaN;
+        int checkedTakeOffs = 0;
+        for (int step = 0; step < 240; step++)
+        {
+            world.Step(1f / 60f);
+            foreach (CartoonEvent e in world.Events)
+            {
+                double energy = e.Point.Y + (double)e.Speed * e.Speed / (2.0 * g);
+                switch (e.Kind)
+                {
+                    case CartoonEventKind.SlideEnded when e.Speed > 0f:
+                        known = energy;
+                        break;
+                    case CartoonEventKind.SlideStarted:
+                    case CartoonEventKind.CameToRest:
+                    case CartoonEventKind.WokeUp:
+                        known = double.NaN;
+                        break;
+                    case CartoonEventKind.Impact:
+                        met = known;
+                        break;
+                    case CartoonEventKind.TakeOff:
+                        // The bounce floor (1 mm/s) adds 5e-8 m.
+                        if (!double.IsNaN(met))
+                        {
+                            Assert.That(energy, Is.LessThanOrEqualTo(met + 1e-6), $"take-off at t = {e.Time:F4} s from {e.Collider}");
+                            checkedTakeOffs++;
+                        }
+
+                        known = energy;
+                        met = double.NaN;
+                        break;
+                }
+            }
+        }
+
+        Assert.That(checkedTakeOffs, Is.GreaterThan(10), "take-offs from the face after a slide into it");
+        // Never above where it was set down (it only loses energy): y <= -0.3502.
+        Assert.That(world.GetPose(body).Center.Y, Is.LessThan(start.Y), "below where it was set down");
+    }
+}
