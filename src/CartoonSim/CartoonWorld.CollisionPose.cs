@@ -304,7 +304,63 @@ public sealed partial class CartoonWorld
             }
         }
 
+        push = KeepOnFeature(i, time, primary, pose, push, normals[..count], depths[..count], origins[..count], feature[..count]);
         pose.Center = pose.Center + push;
+    }
+
+    /// <summary>Rounds of <see cref="KeepOnFeature"/>: each turns the push about the primary's corner or edge once more.</summary>
+    private const int FeatureTurns = 4;
+
+    /// <summary>
+    /// Push <paramref name="push"/> out of colliding body <paramref name="i"/>'s pending planes, kept on the corner or edge
+    /// of a static box or hull it squashes on: the push runs along the primary's contact plane, and that plane is no face
+    /// (it reaches past the feature it was built at), so a push along it slides the contact point off the corner, where no
+    /// collider holds the body. Where it has, the body is put back onto the feature (along the collider's own way out
+    /// where the push left it) and pushed out of the pending planes again along the feature's plane there, a few rounds:
+    /// the push turns about the corner, so the body stays touching it (model.md, "Decision (a push keeps the body on its
+    /// corner)"). A planar ball squashing on a box's corner (n = (-0.986, 0.165)) over a gap narrower than itself, the
+    /// other box's corner plane queued, was slid 0.13 m up that plane off the corner as it widened into the queued plane
+    /// (soak world 5hIHB8PEAQh1; Reliability/GapLiftTests). The planes are those the last push was found for.
+    /// </summary>
+    private Vector3 KeepOnFeature(int i, double time, Vector3 primary, in TrajectoryPose pose, Vector3 push, ReadOnlySpan<Vector3> planes, ReadOnlySpan<float> planeDepths, ReadOnlySpan<Double3> origins, ReadOnlySpan<bool> skip)
+    {
+        ref readonly Surface surface = ref _collision[i].Surface;
+        if (push == Vector3.Zero || surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface)
+            || SurfaceIsKinematic(surface) || OnFace(surface, primary, time))
+        {
+            return push;
+        }
+
+        Span<float> shifted = stackalloc float[PendingContacts.Capacity];
+        for (int round = 0; round < FeatureTurns; round++)
+        {
+            var pushed = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
+            float d = ColliderDistance(i, pushed, surface.Index, time, out _, out Vector3 n);
+            if (_deformation == DeformationMode.Planar)
+            {
+                n.Z = 0f;
+            }
+
+            float length = n.Length();
+            if (!(d > SupportReach) || !(length > 0.5f))
+            {
+                // Still on the feature (or in it: the collision's own push along its normal holds it there).
+                return push;
+            }
+
+            // Back onto the feature, then out of the pending planes along its plane where the body meets it now.
+            n /= length;
+            push -= d * n;
+            for (int k = 0; k < planes.Length; k++)
+            {
+                shifted[k] = planeDepths[k] - Vector3.Dot(push, planes[k]);
+            }
+
+            var moved = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
+            push += PendingPush(i, time, n, moved, planes, shifted[..planes.Length], origins, skip);
+        }
+
+        return push;
     }
 
     /// <summary>

@@ -9,19 +9,18 @@ namespace CartoonSim.Tests.Reliability;
 /// <summary>
 /// A ball falling into a gap narrower than itself, between two boxes' corners, squashes on one with the other's plane
 /// queued: the push out of the queued plane runs along the primary's contact plane, and where that plane is a corner's
-/// (no face) the push carries the ball off the corner it squashes on (docs/reliability.md, "Open defects": found tracing
-/// soak world 5hIHB8PEAQh1). The soak world's boxes and ball, created fresh above the gap.
+/// (no face) it turns about the corner, so the ball stays on the corner it squashes on (docs/reliability.md, "Fixed
+/// defects": found tracing soak world 5hIHB8PEAQh1). The soak world's boxes and ball, created fresh above the gap.
 /// </summary>
 public class GapLiftTests
 {
-    // Open: the ball (r = 0.341 m, s_min 0.5, restitution 0.5) created at (0.6927, 0.30) moving down at 9.7 m/s meets the
+    // The ball (r = 0.341 m, s_min 0.5, restitution 0.5) created at (0.6927, 0.30) moving down at 9.7 m/s meets the
     // left box's corner (normal (0.892, 0.452)) at t = 7.8 ms, the right box's corner plane (normal (-0.986, 0.165)) queued
     // at 8.6 ms; it takes off from the left corner into the right one at 0.118 s and squashes on it, the left plane queued:
-    // the pushes out of that plane, along the right corner's plane, lift the centre from y = 0.231 to 0.429 m by the
-    // maximum squash (0.175 s), 0.132 m off the corner it squashes on. (The reliability.md entry measured 0.75 m of rise
-    // for this start before later changes; 0.205 m is what this run shows, 2026-12-24.)
+    // the pushes out of that plane, along the right corner's plane, lifted the centre from y = 0.231 to 0.429 m by the
+    // maximum squash (0.175 s), 0.132 m off the corner it squashes on (0.205 m of rise in collision). Turned about the
+    // corner (KeepOnFeature) it stays within 0.7 mm of the right box and rises 0.133 m in collision (2026-12-24).
     [Test]
-    [Explicit("open defect: a ball lifted off two corners in a gap narrower than itself")]
     public void Ball_StaysOnTheCornerItSquashesOn_WhenItFallsIntoAGapNarrowerThanItself()
     {
         var scene = new Scene(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
