@@ -344,8 +344,14 @@ public sealed partial class CartoonWorld
             float length = n.Length();
             if (!(d > SupportReach) || !(length > 0.5f))
             {
-                // Still on the feature (or in it: the collision's own push along its normal holds it there).
-                return push;
+                // Still on the feature (or in it: the collision's own push along its normal holds it there). Put back
+                // onto it, the body may have turned about it past where it clears the pending planes (the first push ran
+                // along the feature's plane, the way back along the collider's own way out): the least part of the turn
+                // that clears them is found instead. A cylinder turning about a diamond's vertex, pushed down its plane out
+                // of a box's corner 3.4 cm deep, was put back onto the vertex 8.1 mm clear of the box (SlotCornerPlaneTests).
+                return round > 0 && PendingDepth(push, planes, planeDepths, skip) < -ContactTolerance
+                    ? LeastTurnOnFeature(i, time, pose, push, planes, planeDepths, skip)
+                    : push;
             }
 
             // Back onto the feature, then out of the pending planes along its plane where the body meets it now.
@@ -361,6 +367,65 @@ public sealed partial class CartoonWorld
         }
 
         return push;
+    }
+
+    /// <summary>Halvings of the turn <see cref="LeastTurnOnFeature"/> searches (2^-16 of it).</summary>
+    private const int FeatureTurnHalvings = 16;
+
+    /// <summary>
+    /// The least part of push <paramref name="push"/> (which keeps colliding body <paramref name="i"/> on its primary's
+    /// feature and clear of its pending planes), each part put back onto the feature along the collider's way out there,
+    /// that leaves the body in none of the planes: bisected (the unpushed pose is in them).
+    /// </summary>
+    private Vector3 LeastTurnOnFeature(int i, double time, in TrajectoryPose pose, Vector3 push, ReadOnlySpan<Vector3> planes, ReadOnlySpan<float> planeDepths, ReadOnlySpan<bool> skip)
+    {
+        int primary = _collision[i].Surface.Index;
+        float lo = 0f, hi = 1f;
+        Vector3 best = push;
+        for (int h = 0; h < FeatureTurnHalvings; h++)
+        {
+            float mid = 0.5f * (lo + hi);
+            Vector3 part = mid * push;
+            var pushed = new TrajectoryPose { Center = pose.Center + part, Local = pose.Local };
+            float d = ColliderDistance(i, pushed, primary, time, out _, out Vector3 n);
+            if (_deformation == DeformationMode.Planar)
+            {
+                n.Z = 0f;
+            }
+
+            float length = n.Length();
+            if (length > 0.5f)
+            {
+                part -= d / length * n;
+            }
+
+            if (PendingDepth(part, planes, planeDepths, skip) > 0f)
+            {
+                lo = mid;
+            }
+            else
+            {
+                hi = mid;
+                best = part;
+            }
+        }
+
+        return best;
+    }
+
+    /// <summary>The deepest a body pushed by <paramref name="push"/> lies in the pending planes not marked <paramref name="skip"/> (m; negative when clear of all).</summary>
+    private static float PendingDepth(Vector3 push, ReadOnlySpan<Vector3> planes, ReadOnlySpan<float> planeDepths, ReadOnlySpan<bool> skip)
+    {
+        float deepest = float.NegativeInfinity;
+        for (int k = 0; k < planes.Length; k++)
+        {
+            if (!skip[k])
+            {
+                deepest = MathF.Max(deepest, planeDepths[k] - Vector3.Dot(push, planes[k]));
+            }
+        }
+
+        return deepest;
     }
 
     /// <summary>
