@@ -304,6 +304,56 @@ public sealed partial class CartoonWorld
             }
         }
 
+        // A face's plane stands for its collider only on the face: where the push leaves the body in that plane, squeezed
+        // against a facing one, but clear of the collider (its widest point past the face's end), sharing the overlap
+        // held it in the other where no collider is. A cylinder squashing on the floor in a 1 m slot between the left
+        // wall and a hull's upright face, turned to 1.00027 m wide, was set 0.136 mm into the wall while 2.1 mm clear of
+        // the hull (soak world 0h7ebbV591A1; Reliability/SharedSqueezePastFaceTests). The collider's separating plane at the pushed pose bounds the push instead.
+        var shared = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
+        bool replaced = false;
+        for (int k = 0; k < count; k++)
+        {
+            Surface surface = pending[entry[k]].Surface;
+            if (feature[k] || !(depths[k] > 0f) || surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface)
+                || _colliders[surface.Index].Kind == ColliderKind.HalfSpace || !(SqueezedDepth(i, shared, normals[k], origins[k], Vector3.Zero) > 0f))
+            {
+                continue;
+            }
+
+            bool facing = false;
+            for (int m = 0; m < count && !facing; m++)
+            {
+                facing = m != k && Vector3.Dot(normals[k], normals[m]) < -0.99f && SqueezedDepth(i, shared, normals[m], origins[m], Vector3.Zero) > 0f;
+            }
+
+            if (!facing)
+            {
+                continue;
+            }
+
+            float d = ColliderDistance(i, shared, surface.Index, time, out Double3 point, out Vector3 n);
+            if (_deformation == DeformationMode.Planar)
+            {
+                n.Z = 0f;
+            }
+
+            float length = n.Length();
+            if (!(d > 0f) || !(length > 0.5f))
+            {
+                continue;
+            }
+
+            normals[k] = n / length;
+            depths[k] = -d + Vector3.Dot(normals[k], push);
+            origins[k] = point;
+            replaced = true;
+        }
+
+        if (replaced)
+        {
+            push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
+        }
+
         pose.Center = pose.Center + push;
     }
 
