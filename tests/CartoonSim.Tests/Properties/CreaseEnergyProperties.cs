@@ -70,7 +70,6 @@ public sealed class CreaseEnergyProperties
     private static int Run(CreaseSpec spec)
     {
         const float g = 9.81f;
-        int takeOffs = 0;
         var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -g, 0f), Deformation = spec.Planar ? DeformationMode.Planar : DeformationMode.Volume });
         // The slope through the origin, running down to the left into the box's right face at x = -0.3.
         var n1 = new Vector3(-MathF.Sin(spec.Slope), MathF.Cos(spec.Slope), 0f);
@@ -91,11 +90,21 @@ public sealed class CreaseEnergyProperties
         // Set down still, its leftmost point the gap from the face and its lowest point along n1 0.1 mm above the slope.
         var start = new Vector3(face - left + spec.Gap, 0f, 0f);
         start.Y = (1e-4f - least - n1.X * start.X) / n1.Y;
-        BodyId body = world.CreateBody(new BodyDef { Shape = ShapeDef.ConvexHull(points), Position = start, Orientation = q, Style = spec.Style });
-        // The energy the body has where it meets a surface: still where it was set down, then what the slide it ends
-        // or the flight it left a take-off on brought (free flight keeps it).
-        double known = start.Y, met = double.NaN;
-        for (int step = 0; step < 240; step++)
+        world.CreateBody(new BodyDef { Shape = ShapeDef.ConvexHull(points), Position = start, Orientation = q, Style = spec.Style });
+        return CheckTakeOffEnergies(world, start.Y, g, 240);
+    }
+
+    /// <summary>
+    /// Steps <paramref name="world"/> <paramref name="steps"/> times at 60 Hz and asserts that no take-off leaves with more
+    /// energy (centre height plus v^2 / 2g, gravity <paramref name="g"/> along -y) than the surface met brought: a body set
+    /// down still at height <paramref name="startY"/>, then what the slide it ends or the flight it left a take-off on
+    /// brought (free flight keeps it). Returns how many take-offs were checked.
+    /// </summary>
+    internal static int CheckTakeOffEnergies(CartoonWorld world, double startY, float g, int steps)
+    {
+        int takeOffs = 0;
+        double known = startY, met = double.NaN;
+        for (int step = 0; step < steps; step++)
         {
             world.Step(1f / 60f);
             foreach (CartoonEvent e in world.Events)
@@ -130,6 +139,7 @@ public sealed class CreaseEnergyProperties
                 }
             }
         }
+
         return takeOffs;
     }
 }

@@ -57,42 +57,7 @@ public class TakeOffTurnTests
 
         // The energy (centre height plus v^2 / 2g) the body has where it meets a surface: still where set down, then what
         // the slide it ends or the flight it left a take-off on brought; a settling collision or a rest starts none known.
-        double known = start.Y, met = double.NaN;
-        int checkedTakeOffs = 0;
-        for (int step = 0; step < 240; step++)
-        {
-            world.Step(1f / 60f);
-            foreach (CartoonEvent e in world.Events)
-            {
-                double energy = e.Point.Y + (double)e.Speed * e.Speed / (2.0 * g);
-                switch (e.Kind)
-                {
-                    case CartoonEventKind.SlideEnded when e.Speed > 0f:
-                        known = energy;
-                        break;
-                    case CartoonEventKind.SlideStarted:
-                    case CartoonEventKind.CameToRest:
-                    case CartoonEventKind.WokeUp:
-                        known = double.NaN;
-                        break;
-                    case CartoonEventKind.Impact:
-                        met = known;
-                        break;
-                    case CartoonEventKind.TakeOff:
-                        // The bounce floor (1 mm/s) adds 5e-8 m.
-                        if (!double.IsNaN(met))
-                        {
-                            Assert.That(energy, Is.LessThanOrEqualTo(met + 1e-6), $"take-off at t = {e.Time:F4} s from {e.Collider}");
-                            checkedTakeOffs++;
-                        }
-
-                        known = energy;
-                        met = double.NaN;
-                        break;
-                }
-            }
-        }
-
+        int checkedTakeOffs = CartoonSim.Tests.Properties.CreaseEnergyProperties.CheckTakeOffEnergies(world, start.Y, g, 240);
         Assert.That(checkedTakeOffs, Is.GreaterThan(10), "take-offs from the face after a slide into it");
         // Never above where it was set down (it only loses energy): y <= -0.3502.
         Assert.That(world.GetPose(body).Center.Y, Is.LessThan(start.Y), "below where it was set down");
