@@ -118,7 +118,7 @@ public class SeedRegressionTests
     }
 
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
-    [TestCase("4CqrmP8ugI31", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, main a11080b, 12:42-12:43 UTC 2026-12-24, load average 5-8): Body(1:0) in a collision 1.49 cm inside the box Collider(2:0) (normal (-0.525, 0.851)) at t = 0.507 s (NoPenetration); not traced.")]
+    [TestCase("4CqrmP8ugI31", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, main a11080b, 12:42-12:43 UTC 2026-12-24, load average 5-8): Body(1:0) in a collision 1.49 cm inside the box Collider(2:0) (normal (-0.525, 0.851)) at t = 0.507 s (NoPenetration); traced in docs/reliability.md (the face plane kept past the 90 % way-out cut-off in a head-on slot), not fixed.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
