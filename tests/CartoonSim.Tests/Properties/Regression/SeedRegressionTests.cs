@@ -119,6 +119,8 @@ public class SeedRegressionTests
 
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
     [TestCase("4CqrmP8ugI31", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, main a11080b, 12:42-12:43 UTC 2026-12-24, load average 5-8): Body(1:0) in a collision 1.49 cm inside the box Collider(2:0) (normal (-0.525, 0.851)) at t = 0.507 s (NoPenetration); traced in docs/reliability.md (the face plane kept past the 90 % way-out cut-off in a head-on slot), not fixed.")]
+    [TestCase("1Mcu6zzAaIb2", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, main 56d3248, 13:07-13:09 UTC 2026-12-24): planar, open container with a hull, 196 steps (longest 8 s): Body(2:0), a cylinder (r 0.4 m, s_min 0.37, never at rest 0), flies at 1.4724 J/kg after 0.9777 (+0.495 J/kg) at t = 0.2417 s (Energy). Not traced.")]
+    [TestCase("3Y7PAr2SGpu2", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, main 56d3248, 13:07-13:09 UTC 2026-12-24): volume, 100 km up, open container with two boxes and a hull, 174 steps (longest 0.36 s): Body(2:0), a cylinder (r 0.048 m) created inside the boxes' reach, still lags after the run (CatchesUp). Not traced.")]
     public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
