@@ -173,7 +173,7 @@ public sealed partial class CartoonWorld
                 outcome = CollisionOutcome.TakeOff;
                 Vector3 along = velocityOut - Vector3.Dot(velocityOut, n) * n;
                 velocityOut = along + MathF.Max(-_body[i].Style.Restitution * normalSpeed, MinBounceSpeed) * n;
-                if (PinchedAcross(lane, i, time, surface, velocityOut + surfaceVelocity))
+                if (PinchedAcross(lane, i, time, surface, velocityOut + surfaceVelocity, out Vector3 far))
                 {
                     // Pinched (CartoonWorld.Pinch.cs): a collider touching the body on the far side would be closed on at
                     // once by that skim, and no crease of the two holds the body (above). Skimmed, the body was handed to that collider at
@@ -184,6 +184,24 @@ public sealed partial class CartoonWorld
                     // the far collider, not closed on, is not handed the body, and gravity takes it down between the two.
                     velocityOut = along;
                     pinched = true;
+                    // Where the gap opens away from the edge, the skim runs along the far collider's plane instead: off the
+                    // edge without closing on the far side. From still with gravity along the edge (a body wedged in a
+                    // vertical slot between a hull's upright edge and a box's face, 143 degrees apart), leaving along the
+                    // surface only left it touching the edge, met again at once at zero speed: 129 events a step at one
+                    // instant, lagging for ever (soak world 3Y7PAr2SGpu2).
+                    Vector3 open = n - Vector3.Dot(n, far) * far;
+                    float openLength = open.Length();
+                    if (openLength > 0.1f)
+                    {
+                        Vector3 skimAlong = along - MathF.Min(Vector3.Dot(along, far), 0f) * far;
+                        // Scaled so that its part along the normal is the skim's (open · n = |open|²).
+                        Vector3 skimmed = skimAlong + MathF.Max(-_body[i].Style.Restitution * normalSpeed, MinBounceSpeed) / (openLength * openLength) * open;
+                        if (!PinchedAcross(lane, i, time, surface, skimmed + surfaceVelocity, out _))
+                        {
+                            velocityOut = skimmed;
+                            pinched = false;
+                        }
+                    }
                 }
             }
         }

@@ -14,10 +14,11 @@ public sealed partial class CartoonWorld
     /// True when body <paramref name="i"/> (its state at <paramref name="time"/>), settling on an edge or a corner of
     /// <paramref name="support"/>, touches within <see cref="PendingTouchDistance"/> (the reach at which a collision's end
     /// hands the body to a queued surface) another collider that leaving at <paramref name="skim"/> (world) would close on
-    /// at once: pinched between the two.
+    /// at once: pinched between the two. <paramref name="farNormal"/> is that collider's normal toward the body.
     /// </summary>
-    private bool PinchedAcross(StepLane lane, int i, double time, in Surface support, Vector3 skim)
+    private bool PinchedAcross(StepLane lane, int i, double time, in Surface support, Vector3 skim, out Vector3 farNormal)
     {
+        farNormal = Vector3.Zero;
         int supportCollider = support.Kind == SurfaceKind.Collider && !support.IsBody ? support.Index : -1;
         var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
         int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(PendingTouchDistance + 4f * ContactTolerance));
@@ -32,6 +33,7 @@ public sealed partial class CartoonWorld
             float d = ColliderDistance(i, pose, c, time, out _, out Vector3 m);
             if (d <= PendingTouchDistance && m.LengthSquared() > 0.5f && Vector3.Dot(skim - ColliderPointVelocity(c, pose.Center, time), m) < 0f)
             {
+                farNormal = Vector3.Normalize(m);
                 return true;
             }
         }
