@@ -61,9 +61,10 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Starts a new constant-acceleration segment of body <paramref name="i"/>'s slide at <paramref name="time"/> from its
-    /// current state. False when the body is too slow to slide and friction holds it on the slope (it rests).
+    /// current state. False when the body is too slow to slide and friction holds it on the slope (it rests). With
+    /// <paramref name="holdAxis"/> the segment keeps the axis the body has (no turn at its start, none along a curving path).
     /// </summary>
-    private bool StartSlideSegment(StepLane lane, int i, double time)
+    private bool StartSlideSegment(StepLane lane, int i, double time, bool holdAxis = false)
     {
         ref SlideState sl = ref _slide[i];
         ref readonly CartoonStyle style = ref _body[i].Style;
@@ -143,6 +144,10 @@ public sealed partial class CartoonWorld
         {
             // On a body the slide is held undeformed with its axis where it is: no turn.
         }
+        else if (holdAxis)
+        {
+            // Held where it is: its turn onto a curving path swung it into a surface it is leaving (LeavesCreaseSurface).
+        }
         else if (relaxing)
         {
             // A freed squash relaxing as it slides keeps the squash's axis until its relax ends (turned onto the line of
@@ -169,7 +174,7 @@ public sealed partial class CartoonWorld
         // extent there: nothing pays for a rise against gravity (a rigid disc starting to slide on a hull face stood up
         // 36 degrees and rose 1.5 cm, 0.157 J/kg, soak world 4jGT7qR9QMx1), so the turn keeps only the part that does not.
         CutRisingSlideTurn(i, time, ref turned, ref turnedSign);
-        sl.HoldAxis |= relaxing;
+        sl.HoldAxis |= relaxing || holdAxis;
         if (speed < Alignment.HoldSpeed || !curving || sl.HoldAxis)
         {
             sl.Orientation = turned;
@@ -704,6 +709,11 @@ public sealed partial class CartoonWorld
             return false;
         }
 
+        if (LeavesCreaseSurface(lane, i, e, frame, relative))
+        {
+            return true;
+        }
+
         line /= sin;
         float along = MathF.Abs(Vector3.Dot(_gravity, line));
         float pressed = (_gravity - Vector3.Dot(_gravity, line) * line).Length();
@@ -779,6 +789,44 @@ public sealed partial class CartoonWorld
         {
             SurfaceFrame rest = SurfaceFrameAt(_rest[i].Support, e.Time);
             _rest[i].CenterOffset = rest.Unrotate((CenterOf(i) - rest.Origin).ToVector3());
+        }
+
+        return true;
+    }
+
+    /// <summary>
+    /// True when sliding body <paramref name="i"/>, meeting the surface of <paramref name="e"/> (<paramref name="relative"/>
+    /// its velocity against that surface, world), is leaving it and was handled: its centre moves away from the surface
+    /// and its slide would not bring it back within <see cref="SupportReach"/> (the excursion <c>v² / 2a</c> along the
+    /// normal, <c>a</c> the slide's acceleration toward the surface), so what met the surface is its axis's turn onto its
+    /// curving path, not its motion. The slide then goes on from here with its axis held (its speed away from the surface
+    /// kept) until its segment ends; it meets the surface again when its motion brings it back, by the usual rules. A
+    /// crease taking it dropped that speed at once: a hull that left a wall at 0.97 m/s onto the floor slid on along the
+    /// crease at the 0.70 m/s it had along the crease line, its 0.67 m/s away from the wall lost (soak world 4AS6hyyt3MK1).
+    /// False (the crease rules decide) when it approaches or touches the surface, or its axis does not turn.
+    /// </summary>
+    private bool LeavesCreaseSurface(StepLane lane, int i, in BodyEvent e, in SurfaceFrame frame, Vector3 relative)
+    {
+        ref readonly SlideState sl = ref _slide[i];
+        Vector3 n2 = e.Normal;
+        float away = Vector3.Dot(relative, n2);
+        if (!(away > 0f) || sl.HoldAxis || SlidesRigid(sl) || RelaxingInSlide(i, e.Time) || double.IsPositiveInfinity(sl.SegmentEnd))
+        {
+            // (A straight segment's axis is fixed, and a held, rigid or relaxing one does not turn: what met the surface
+            // then is not a turn, and holding the axis again would meet it again at once.)
+            return false;
+        }
+
+        float back = -Vector3.Dot(frame.Rotate(sl.Acceleration), n2);
+        if (away * away <= 2f * MathF.Max(back, 0f) * SupportReach)
+        {
+            // Gravity brings it back within the contact reach at once: it is touching the surface, as a crease has it.
+            return false;
+        }
+
+        if (!StartSlideSegment(lane, i, e.Time, holdAxis: true))
+        {
+            EndSlideAtRest(lane, i, e.Time);
         }
 
         return true;

@@ -15,7 +15,10 @@ namespace CartoonSim.Tests.Reliability;
 /// the 1.044 it had (by hand: s = (k s_max + 1)/(k + 1), k = k_st v = 0.0969 and 0.0704, gives 1.14535 / 1.0969 = 1.0442
 /// and 1.1056 / 1.0704 = 1.0329), 0.79 mm wider toward the wall. The centre's move across the crease was measured from that widened
 /// pose, so it held the body 0.79 mm in the wall to the end of the slide, and it rested there from t = 4.918 s
-/// (NoPenetration from the next check, t = 5.597 s).
+/// (NoPenetration from the next check, t = 5.597 s). Since a slide leaving a surface is no longer put into the crease with
+/// it (CreaseLeaveTests) the hull does not take that path: its floor slide goes on away from the wall at 0.39 m/s, comes
+/// back, and after slow collisions on the wall and the floor rests in the crease at t = 10.31 s, so the run goes on 3 s
+/// past the soak world's end; the crease start it was built for is kept by the rule alone (model.md, "Decision (creases)").
 /// </summary>
 public class CreaseSlideStartTests
 {
@@ -65,7 +68,7 @@ public class CreaseSlideStartTests
         float wall = world.SignedDistance(body, left, out _);
         float onFloor = world.SignedDistance(body, floor, out _);
         TestContext.Out.WriteLine($"{world.GetMode(body)} at {world.GetPose(body).Center} at t = {world.Time}: {wall} m from the wall (deepest {deepest}), {onFloor} m from the floor");
-        // Before: at rest 0.79 mm in the wall (-7.93e-4 m) from the 5.43 s step on.
+        // Before the crease start fix: at rest 0.79 mm in the wall (-7.93e-4 m) from the 5.43 s step on.
         Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.Rest));
         Assert.That(deepest, Is.GreaterThanOrEqualTo(-1e-4f), "deepest in the left wall after any step");
         Assert.That(wall, Is.LessThan(1e-3f), "at rest in the crease, touching the wall");
@@ -74,9 +77,11 @@ public class CreaseSlideStartTests
 
     private static float[] BuildSteps()
     {
-        // 39 steps of 1/240 s, the 5.43 s hitch, two more, a 3.07 s hitch and ten more.
-        var steps = new float[53];
-        Array.Fill(steps, 0.004166667f);
+        // 39 steps of 1/240 s, the 5.43 s hitch, two more, a 3.07 s hitch and ten more (the soak world, to t = 8.72 s),
+        // then 180 of 1/60 s (to 11.72 s).
+        var steps = new float[53 + 180];
+        Array.Fill(steps, 0.004166667f, 0, 53);
+        Array.Fill(steps, 1f / 60f, 53, 180);
         steps[39] = 5.434077f;
         steps[42] = 3.0714285f;
         return steps;
