@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using CartoonSim.Colliders;
 using CartoonSim.Geometry;
 using CartoonSim.World;
 
@@ -24,16 +25,22 @@ public sealed partial class CartoonWorld
     {
         ref CollisionState c = ref _collision[i];
         float g = _gravity.Length();
-        if (c.Straight || c.Outcome == CollisionOutcome.Rest || !(g > 0f))
+        if (c.Straight || !(g > 0f))
         {
-            // A rest turns onto the normal line (the paper's) and keeps its height on a slope (LevelOnSlope); a straight
-            // collision does not turn.
+            // A straight collision does not turn.
+            return 1f;
+        }
+
+        bool feature = c.Outcome == CollisionOutcome.Rest && RestsOnFeature(i, time);
+        if (c.Outcome == CollisionOutcome.Rest && !feature)
+        {
+            // A rest on a face turns onto the normal line (the paper's) and keeps its height on a slope (LevelOnSlope).
             return 1f;
         }
 
         double end = time + c.Duration;
         float reach = c.VelocityIn.LengthSquared() / (2f * g);
-        if (!(RiseAt(i, end, g) > reach))
+        if (!TurnEndsOutOfReach(i, end, g, reach, feature))
         {
             return 1f;
         }
@@ -45,8 +52,7 @@ public sealed partial class CartoonWorld
             float mid = 0.5f * (lo + hi);
             c.SquashTurnAngle = squash * mid;
             c.StretchTurnAngle = stretch * mid;
-            bool above = RiseAt(i, end, g) > reach;
-            if (above)
+            if (TurnEndsOutOfReach(i, end, g, reach, feature))
             {
                 hi = mid;
             }
@@ -60,6 +66,44 @@ public sealed partial class CartoonWorld
         c.SquashTurnAngle = squash;
         c.StretchTurnAngle = stretch;
         return lo;
+    }
+
+    /// <summary>
+    /// True when colliding body <paramref name="i"/>'s pose at <paramref name="end"/> (its collision's end) has the centre
+    /// higher above its impact height than <paramref name="reach"/>, or, for a rest on an edge or a corner
+    /// (<paramref name="feature"/>), no longer touches the collider: the contact plane stands for the collider only at
+    /// the feature, and a turn that stands the body on its own corner on that plane past the feature lifts it off.
+    /// </summary>
+    private bool TurnEndsOutOfReach(int i, double end, float g, float reach, bool feature)
+    {
+        if (RiseAt(i, end, g) > reach)
+        {
+            return true;
+        }
+
+        if (!feature)
+        {
+            return false;
+        }
+
+        CollisionPose(i, end, out TrajectoryPose pose, out _, out _);
+        return ColliderDistance(i, pose, _collision[i].Surface.Index, end, out _, out _) > SupportReach;
+    }
+
+    /// <summary>
+    /// True when colliding body <paramref name="i"/>'s collision (built at <paramref name="time"/>) lies on an edge or a
+    /// corner of a static box or hull: its contact normal is none of the collider's faces.
+    /// </summary>
+    private bool RestsOnFeature(int i, double time)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        if (c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface) || SurfaceIsKinematic(c.Surface)
+            || _colliders[c.Surface.Index].Kind == ColliderKind.HalfSpace)
+        {
+            return false;
+        }
+
+        return !OnFace(c.Surface, SurfaceFrameAt(c.Surface, time).Rotate(c.Normal), time);
     }
 
     /// <summary>
