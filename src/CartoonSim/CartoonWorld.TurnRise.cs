@@ -12,14 +12,22 @@ namespace CartoonSim;
 /// rise above what the impact speed reaches cannot be paid (that speed is at most the impact speed for r &lt;= 1): there
 /// the turn is cut back, when the collision starts, to the largest part whose pose at its end has the centre no higher
 /// above its impact height than |v_in|^2 / 2|g|, and the collision rebuilt for the part kept (model.md, "Decision (the
-/// rise of a turn)"). A rest is not cut: it turns onto the normal line, the paper's.
+/// rise of a turn)"). A rest on a face is not cut: it turns onto the normal line, the paper's. A rest on an edge or a
+/// corner is, and also wherever its end pose would leave the collider: there the contact plane is no face, and a turn
+/// that dips the body's far end below it has the push stand the body on that end, on the plane past the feature.
 /// </summary>
 public sealed partial class CartoonWorld
 {
     /// <summary>
     /// The largest part (bisected to 1/4096) of colliding body <paramref name="i"/>'s turn (its take-off or slide collision
     /// just built at <paramref name="time"/>, a slide's level decision made) whose centre at the collision's end has risen
-    /// no more than its impact speed reaches: 1 for the whole turn (and for a rest). The collision is left as built.
+    /// no more than its impact speed reaches: 1 for the whole turn (and for a rest on a face). A rest on an edge or a corner
+    /// of a static box or hull also keeps only a part whose end pose still touches the collider: a planar diamond hull
+    /// landing slowly with a face 0.86 degrees off level on a thin diamond's vertex, 0.23 m beside its centre, was turned
+    /// 31 degrees onto the normal line about the vertex, its far tip 0.32 m away dipped below the contact plane, and the
+    /// push stood it on that tip on the plane: lifted 13.7 cm off the collider, its centre 2.24 cm up where its impact
+    /// reached 1.46 cm, it fell from still at the rest's end 0.076 J/kg above its energy (soak world a0ctMhNtXOW1;
+    /// Reliability/VertexRestTests). The collision is left as built.
     /// </summary>
     private float RisingTurnPart(int i, double time)
     {
