@@ -28,19 +28,32 @@ public class VertexRestTests
         return G * (double)m.Center.Y + 0.5 * m.Velocity.LengthSquared();
     }
 
+    // The soak world's collider: a diamond 0.21 m wide and 1.03 m tall (apexes off the plane), turned -47.9 degrees about
+    // z, its top vertex at (0.3812, 0.3445).
+    private static readonly Quaternion Turned = new(0f, 0f, -0.4058876f, 0.913923f);
+
+    private static readonly Vector3 Vertex = Vector3.Transform(new Vector3(0f, 0.51384795f, 0f), Turned);
+
     [Test]
-    public void HullBody_RestsOnTheVertexWithoutGainingEnergy_WhenItsFaceLandsNearlyLevelOnIt()
+    public void HullBody_RestsOnTheVertexWithoutGainingEnergy_WhenItsFaceLandsNearlyLevelOnIt() => LandOnCorner(ColliderDef.ConvexHull(new[]
+    {
+        new Vector3(0.104980476f, 0f, 0f), new Vector3(-0.104980476f, 0f, 0f), new Vector3(0f, 0.51384795f, 0f), new Vector3(0f, -0.51384795f, 0f),
+        new Vector3(0f, 0f, 1f), new Vector3(0f, 0f, -1f), new Vector3(0.052490238f, 0.25692397f, 0.5f),
+    }, Vector3.Zero, Turned));
+
+    // The same landing on a box's corner: a 0.2 m box turned 45 degrees, its top corner where the diamond's vertex was (the
+    // body's face meets it first, the box's faces falling away at 45 degrees on either side). Before: 4.97480 J/kg, as on
+    // the diamond.
+    [Test]
+    public void HullBody_RestsOnTheBoxCornerWithoutGainingEnergy_WhenItsFaceLandsNearlyLevelOnIt() => LandOnCorner(ColliderDef.Box(
+        Vertex - new Vector3(0f, 0.1f * MathF.Sqrt(2f), 0f), new Vector3(0.1f, 0.1f, 1f), Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 4f)));
+
+    /// <summary>Throws the soak world's diamond body onto the top corner (at <see cref="Vertex"/>) of <paramref name="collider"/>; it must rest there, touching it, no higher in energy than it met it with.</summary>
+    private static void LandOnCorner(ColliderDef collider)
     {
         var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -G, 0f), Deformation = DeformationMode.Planar });
-        // The soak world's collider: a diamond 0.21 m wide and 1.03 m tall (apexes off the plane), turned -47.9 degrees
-        // about z, its top vertex at (0.3812, 0.3445).
-        var turned = new Quaternion(0f, 0f, -0.4058876f, 0.913923f);
-        ColliderId hull = world.AddCollider(ColliderDef.ConvexHull(new[]
-        {
-            new Vector3(0.104980476f, 0f, 0f), new Vector3(-0.104980476f, 0f, 0f), new Vector3(0f, 0.51384795f, 0f), new Vector3(0f, -0.51384795f, 0f),
-            new Vector3(0f, 0f, 1f), new Vector3(0f, 0f, -1f), new Vector3(0.052490238f, 0.25692397f, 0.5f),
-        }, Vector3.Zero, turned));
-        Vector3 vertex = Vector3.Transform(new Vector3(0f, 0.51384795f, 0f), turned);
+        ColliderId hull = world.AddCollider(collider);
+        Vector3 vertex = Vertex;
         // The soak world's body: a diamond 0.33 m along its axis (local x) and 0.56 m across, thrown from (0.577, 0.478)
         // at (0.485, 0.436) m/s, where it left the same vertex 68 ms before. Its steep path leans the axis to 30 degrees
         // off upright by the impact, the face from its short tip to its long tip 0.86 degrees off level.
