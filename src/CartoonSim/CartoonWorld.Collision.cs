@@ -415,8 +415,16 @@ public sealed partial class CartoonWorld
         // An axis lying in the surface is as near to +n as to -n: take -n, so float noise never picks the turn's direction.
         float lean = Vector3.Dot(axisIn, n);
         Vector3 axisMid = lean <= 1e-3f ? -n : n;
-        Vector3 axisOut = outcome == CollisionOutcome.Rest || velocityOut.LengthSquared() < MinBounceSpeed * MinBounceSpeed ? axisMid : -Vector3.Normalize(velocityOut);
-        if (outcome == CollisionOutcome.Slide && velocityOut.Length() < SlideSpeed)
+        // A slide the kinematic collider will pick up (it moves across under the body faster than the body moves: EnterSlide)
+        // is rigid, its axis held: its motion relative to the collider is the collider's, so the squash does not turn
+        // onto that line either, and ends on the normal line as a rest's does. Planned onto it, a 0.36 m box's turn (90
+        // degrees, onto its side) would have raised its centre 6 cm, and the energy rule took the slide's whole 1 m/s for
+        // that rise: the box rested on the platform at once, carried, and a body falling onto it at 0 m/s along the
+        // platform was left behind (StackProperties seeds 0000c3-Xy0xf, 0000c3-Xy0Zt).
+        bool pickedUp = outcome == CollisionOutcome.Slide && surface.Kind == SurfaceKind.Collider && SurfaceIsKinematic(surface) &&
+                        (velocityOut + surfaceVelocity).Length() < velocityOut.Length();
+        Vector3 axisOut = outcome == CollisionOutcome.Rest || pickedUp || velocityOut.LengthSquared() < MinBounceSpeed * MinBounceSpeed ? axisMid : -Vector3.Normalize(velocityOut);
+        if (outcome == CollisionOutcome.Slide && !pickedUp && velocityOut.Length() < SlideSpeed)
         {
             // A slide that starts (almost) still goes downhill: the stretch turn ends on that line.
             Vector3 downhill = _gravity - Vector3.Dot(_gravity, n) * n;
@@ -425,7 +433,7 @@ public sealed partial class CartoonWorld
                 axisOut = -Vector3.Normalize(downhill);
             }
         }
-        bool keepSign = outcome == CollisionOutcome.Rest;
+        bool keepSign = outcome == CollisionOutcome.Rest || pickedUp;
         if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(axisMid, axisOut) < 0f)
         {
             // The body came in with its forward pointing away from its travel (woken from rest by a body landing on it, the

@@ -18,18 +18,23 @@ public sealed class PlatformLandingTests
 
     private static readonly Quaternion Upright = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f);
 
-    private static void DropOnPlatform(ShapeDef lower, float lowerHalf, ShapeDef upper, float upperHalf, out CartoonWorld w, out BodyId a, out BodyId b, out int busiest, float lowerGap = 1e-3f, float upperGap = 1e-3f)
+    private static void DropOnPlatform(ShapeDef lower, float lowerHalf, ShapeDef upper, float upperHalf, out CartoonWorld w, out BodyId a, out BodyId b, out int busiest, float lowerGap = 1e-3f, float upperGap = 1e-3f, float speed = 1f)
+    {
+        DropOnPlatform(lower, lowerHalf, upper, upperHalf, out w, out _, out a, out b, out busiest, lowerGap, upperGap, speed);
+    }
+
+    private static void DropOnPlatform(ShapeDef lower, float lowerHalf, ShapeDef upper, float upperHalf, out CartoonWorld w, out ColliderId platform, out BodyId a, out BodyId b, out int busiest, float lowerGap, float upperGap, float speed)
     {
         busiest = 0;
         w = new CartoonWorld(new WorldDef { BodyContacts = true });
         var platformDef = ColliderDef.Box(new Vector3(0f, -0.25f, 0f), new Vector3(6f, 0.25f, 3f));
         platformDef.IsKinematic = true;
-        ColliderId platform = w.AddCollider(platformDef);
+        platform = w.AddCollider(platformDef);
         a = w.CreateBody(new BodyDef { Shape = lower, Position = new Vector3(0f, lowerGap + lowerHalf, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
         b = w.CreateBody(new BodyDef { Shape = upper, Position = new Vector3(0f, lowerGap + 2f * lowerHalf + upperGap + upperHalf, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
         for (int k = 1; k <= 360; k++)
         {
-            w.MoveKinematic(platform, new Vector3(k * Dt, -0.25f, 0f));
+            w.MoveKinematic(platform, new Vector3(speed * k * Dt, -0.25f, 0f));
             w.Step(Dt);
             busiest = Math.Max(busiest, w.Events.Length);
         }
@@ -70,6 +75,101 @@ public sealed class PlatformLandingTests
         Assert.That(w.GetMode(a), Is.EqualTo(BodyMode.Rest));
         Assert.That(w.GetMode(b), Is.EqualTo(BodyMode.Rest));
         Assert.That(w.SignedDistance(b, a), Is.InRange(-1e-4f, 2e-3f));
+    }
+
+    /// <summary>
+    /// Two bodies of a <c>StackProperties</c> stack (its seed's sizes and gaps exactly) after the 6 s of
+    /// <see cref="DropOnPlatform(ShapeDef, float, ShapeDef, float, out CartoonWorld, out BodyId, out BodyId, out int, float, float, float)"/>:
+    /// both rest, the upper one stands on the lower one within the contact skin, and for one more second each moves
+    /// exactly with the platform in every step.
+    /// </summary>
+    private static void AssertCarriedStack(ShapeDef lower, float lowerHalf, ShapeDef upper, float upperHalf, float lowerGap, float upperGap, float speed)
+    {
+        DropOnPlatform(lower, lowerHalf, upper, upperHalf, out CartoonWorld w, out ColliderId platform, out BodyId a, out BodyId b, out _, lowerGap, upperGap, speed);
+        Assert.That(w.GetMode(a), Is.EqualTo(BodyMode.Rest), "the lower body after 6 s");
+        Assert.That(w.GetMode(b), Is.EqualTo(BodyMode.Rest), "the upper body after 6 s");
+        for (int k = 361; k <= 420; k++)
+        {
+            Vector3 beforeA = w.GetPose(a).Center, beforeB = w.GetPose(b).Center;
+            w.MoveKinematic(platform, new Vector3(speed * k * Dt, -0.25f, 0f));
+            w.Step(Dt);
+            Assert.That(w.GetPose(a).Center.X - beforeA.X, Is.EqualTo(speed * Dt).Within(1e-5f), $"the lower body in step {k}");
+            Assert.That(w.GetPose(b).Center.X - beforeB.X, Is.EqualTo(speed * Dt).Within(1e-5f), $"the upper body in step {k}");
+        }
+
+        Assert.That(w.SignedDistance(b, a), Is.InRange(-1e-4f, 2e-3f), "the upper body on the lower one");
+    }
+
+    /// <summary>
+    /// Seed <c>0000c3-Xy0xf</c> (a 0.37 m sphere dropped on a 0.36 m box, platform 1 m/s). The box's squash on the
+    /// platform, planned to end in the slide by which the platform picks it up, turned its axis onto the slide's line
+    /// (90 degrees: the box would stand on its side); the turn's rise took the slide's speed back and the box rested at
+    /// once, carried at 1 m/s, while the sphere above, falling at 0 m/s along the platform, met it and was pushed up off
+    /// it: it landed 0.21 m behind the box's centre (half-width 0.24 m), slid back off its edge and fell (3.06 m off
+    /// after 8 s). A squash that ends in a picked-up slide now keeps its axis on the normal line (docs/model.md,
+    /// "Decision (picked up by a moving collider)"): the box slides, picked up by friction, and the sphere, pushed up
+    /// off it at 0.17 m/s, lands on it while it is still slow, slides on it and rests on it.
+    /// </summary>
+    [Test]
+    public void SphereDroppedOnABoxLandingOnAMovingPlatform_IsCarriedOnIt()
+    {
+        AssertCarriedStack(ShapeDef.Box(new Vector3(0.18181819f, 0.24121565f, 0.24121565f)), 0.18181819f, ShapeDef.Sphere(0.37349397f), 0.37349397f, 0.0019330495f, 0.0012667285f, 1f);
+    }
+
+    /// <summary>
+    /// Seed <c>0000c3-Xy0Zt</c> (a 0.53 m box on a 0.41 m box, platform 1.07 m/s). The lower box's squash, turned onto
+    /// the slide's line, rested at once, carried; the upper box, squashing against it from above with no speed along the
+    /// platform, was not, fell off behind it and rested on the platform, 0.86 m clear of it after 8 s. With the axis
+    /// kept through the squash (as above) both pick up the platform's speed together.
+    /// </summary>
+    [Test]
+    public void BoxDroppedOnABoxLandingOnAMovingPlatform_IsCarriedOnIt()
+    {
+        AssertCarriedStack(ShapeDef.Box(new Vector3(0.26622173f, 0.3193252f, 0.3193252f)), 0.26622173f, ShapeDef.Box(new Vector3(0.20604794f, 0.25497448f, 0.25497448f)), 0.20604794f, 0.0019021982f, 0.0015666874f, 1.0731945f);
+    }
+
+    /// <summary>
+    /// An upright box (0.36 m tall, 0.48 m wide) dropped 2 mm onto a platform moving at 1 m/s lands at 0.09 m/s, too
+    /// slowly to bounce, moving back 1 m/s relative to the platform: its collision ends in the slide by which the
+    /// platform picks it up (docs/model.md, "Decision (picked up by a moving collider)"). Its axis stays upright in
+    /// every step of its squash and of its slide (before, the squash turned it onto the slide's line, 90 degrees, and
+    /// the turn's rise took the slide's speed back: it rested at once, carried, with no slide), and the slide lasts
+    /// v / (mu g) for its speed v relative to the platform, then it rests, carried at 1 m/s.
+    /// </summary>
+    [Test]
+    public void BoxPickedUpByAMovingPlatform_KeepsItsAxisThroughItsSquash_AndSlidesToItsSpeed()
+    {
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true });
+        var platformDef = ColliderDef.Box(new Vector3(0f, -0.25f, 0f), new Vector3(6f, 0.25f, 3f));
+        platformDef.IsKinematic = true;
+        ColliderId platform = w.AddCollider(platformDef);
+        BodyId box = w.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(0.18f, 0.24f, 0.24f)), Position = new Vector3(0f, 0.182f, 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
+        double started = double.NaN, ended = double.NaN;
+        float speed = float.NaN;
+        for (int k = 1; k <= 60; k++)
+        {
+            w.MoveKinematic(platform, new Vector3(k * Dt, -0.25f, 0f));
+            w.Step(Dt);
+            foreach (CartoonEvent e in w.Events)
+            {
+                if (e.Body == box && e.Kind == CartoonEventKind.SlideStarted && double.IsNaN(started))
+                {
+                    started = e.Time;
+                    speed = e.Speed;
+                }
+                else if (e.Body == box && e.Kind == CartoonEventKind.SlideEnded)
+                {
+                    ended = e.Time;
+                }
+            }
+
+            Assert.That(MathF.Abs(Quaternion.Dot(w.GetPose(box).Orientation, Upright)), Is.EqualTo(1f).Within(1e-6f), $"upright in step {k} ({w.GetMode(box)})");
+        }
+
+        Assert.That(speed, Is.EqualTo(1f).Within(1e-3f), "it slides back at the platform's speed relative to it");
+        Assert.That(ended - started, Is.EqualTo(speed / (0.5 * 9.81)).Within(1e-4), "slide time v / (mu g)");
+        Assert.That(w.GetMode(box), Is.EqualTo(BodyMode.Rest));
+        Assert.That(w.GetMotion(box).Velocity.X, Is.EqualTo(1f).Within(1e-5f), "carried by the platform");
     }
 
     /// <summary>

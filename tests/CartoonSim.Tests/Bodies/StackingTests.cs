@@ -395,8 +395,10 @@ public sealed class StackingTests
     /// under it by friction (it slides on it, in its frame, and rests on it), so after 200 steps the stack rests, stacked,
     /// moving with the platform. A box that picks up 1 m/s by friction slips v^2 / (2 mu g) = 0.102 m behind what
     /// carries it (mu = 0.5, worked out by hand in <see cref="BodyFrictionTests"/>), and the platform runs on for the
-    /// 0.06 s at most that a box takes to land on what is under it: box k (0 at the bottom, which rests on the platform at
-    /// once) lags the platform's travel by at most 0.06 m + k (0.102 m + 0.06 m).
+    /// 0.06 s at most that a box takes to land on what is under it: box k (0 at the bottom, which the platform picks up
+    /// the same way) lags the platform's travel by at most (k + 1) (0.102 m + 0.06 m). (The bottom box rested on the
+    /// platform at once while its squash turned it onto the slide's line and the turn's rise took the slide's speed back;
+    /// a squash that ends in a picked-up slide now keeps its axis: docs/model.md, "Decision (picked up by a moving collider)".)
     /// </summary>
     [Test]
     public void StackDroppedOnAMovingPlatform_IsCarried()
@@ -419,7 +421,7 @@ public sealed class StackingTests
             TestContext.Out.WriteLine($"box {k}: {w.GetMode(b)} at {pose.Center}, velocity {w.GetMotion(b).Velocity}");
             Assert.That(w.GetMode(b), Is.EqualTo(BodyMode.Rest), $"box {k}");
             Assert.That(w.GetMotion(b).Velocity.X, Is.EqualTo(1f).Within(1e-5f), $"box {k} moves with the platform");
-            Assert.That(pose.Center.X, Is.InRange(travel - 0.06f - k * (0.102f + 0.06f), travel + 1e-3f), $"box {k}");
+            Assert.That(pose.Center.X, Is.InRange(travel - (k + 1) * (0.102f + 0.06f), travel + 1e-3f), $"box {k}");
             // Stacked: each box stands on the one below (to the contact skin).
             Assert.That(pose.Center.Y - 0.25f, Is.EqualTo(bottom).Within(2e-3f), $"box {k}'s bottom");
             bottom = pose.Center.Y + 0.25f;

@@ -63,11 +63,14 @@ public sealed class StackProperties
     /// <summary>
     /// The same stacks dropped onto a wide kinematic platform already moving sideways at 0.2-1.5 m/s: each body should
     /// pick up the platform's motion and rest within 6 s, then move exactly with it for 2 s (each step's move equals the
-    /// platform's, to 1e-5 m), standing on the one below within the contact skin. 34 of the 40 fixed seeds hold it all;
-    /// the six in <see cref="OpenCarriedSeeds"/> are skipped (open defect, docs/reliability.md, "body-body stacks dropped
+    /// platform's, to 1e-5 m), standing on the one below within the contact skin. 36 of the 40 fixed seeds hold it all;
+    /// the four in <see cref="OpenCarriedSeeds"/> are skipped (open defect, docs/reliability.md, "body-body stacks dropped
     /// on a moving platform", where each is classified). Fixed: a box picked up by the platform slid on it for ever, its
     /// slide "curving" by round-off and friction overshooting at every 1/60 s grid time (<c>0000c3-Xy17y</c>,
-    /// <c>Xy0j8</c>, <c>Xy0ve</c>; <c>Reliability/CurvingSlideStopTests</c>).
+    /// <c>Xy0j8</c>, <c>Xy0ve</c>; <c>Reliability/CurvingSlideStopTests</c>); a lower box rested on the platform at once,
+    /// carried, while the body above it fell at 0 m/s along the platform and was left behind, since its squash planned a
+    /// turn onto the slide's line whose rise took the slide's speed (<c>Xy0xf</c>, <c>Xy0Zt</c>;
+    /// <c>Bodies/PlatformLandingTests</c>).
     /// </summary>
     [Test]
     public void SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform()
@@ -80,12 +83,10 @@ public sealed class StackProperties
     /// an upper body bounced or pushed off a lower one carried by the platform keeps its own speed along the surface
     /// (the lower one's take-off velocity, or no friction in the pair contact) and lands behind it.
     /// </summary>
-    private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy0f6", "0000c3-Xy0xf", "0000c3-Xy0Jl", "0000c3-Xy0Zt", "0000c3-Xy11v", "0000c3-Xy1bA"];
+    private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy0f6", "0000c3-Xy0Jl", "0000c3-Xy11v", "0000c3-Xy1bA"];
 
     [TestCase("0000c3-Xy0f6", Explicit = true, Reason = "open defect", Description = "Three boxes, platform 1 m/s: box 1, pushed up off box 0 (at rest on the platform) by a pair contact with no speed along it, squashes against box 2 (the pair's plane, gravity off) for 0.5 s while box 0 moves 0.5 m on; it falls off behind, and box 2 is still in a collision after 6 s.")]
-    [TestCase("0000c3-Xy0xf", Explicit = true, Reason = "open defect", Description = "A 0.37 m sphere on a 0.36 m box, platform 1 m/s: the box ends its squash at rest at 0.1315 s and the pair contact pushes the sphere up with no speed along it; it lands 0.21 m behind the box's centre (half-width 0.24 m), slides back off its edge and falls (3.06 m off after 8 s).")]
     [TestCase("0000c3-Xy0Jl", Explicit = true, Reason = "open defect", Description = "Box, box, sphere, platform 1 m/s: box 0, squashing on the platform, is pushed into it by box 1 (pressed by the sphere above) at 0.056 s and is picked up; the pair contact leaves box 1 with no speed along the platform, and it squashes against the sphere (the pair's plane, gravity off) until 0.26 s, lands 0.31 m behind box 0's centre at 0.41 s, and at its take-off (0.87 s) the pair contacts with the sphere throw both up at 1.9-2.4 m/s (0.19 m off after 8 s).")]
-    [TestCase("0000c3-Xy0Zt", Explicit = true, Reason = "open defect", Description = "Two boxes, platform 1.07 m/s: box 0 is picked up by the platform and box 1, squashing against it from above, is not; box 1 falls off behind box 0 and rests on the platform, 0.86 m clear of it after 8 s. (Fixed on the way: at 0.542 s a pair contact read box 1's freed pose, turned at once 5.2 cm clear, as 6.5 m/s of closing and sent it up at 6.6 m/s; Bodies/PairContactApartTests.)")]
     [TestCase("0000c3-Xy11v", Explicit = true, Reason = "open defect", Description = "A box on a 0.15 m sphere, platform 1 m/s: the box bounces off the sphere squashing on the platform with 0 m/s along it (the sphere's take-off), lands 0.14 m behind the sphere's top as the sphere is picked up, tilts in its 0.77 s squash and slips off (0.15 m off after 8 s).")]
     [TestCase("0000c3-Xy1bA", Explicit = true, Reason = "open defect", Description = "A box on a 0.19 m sphere, platform 1 m/s: the box is thrown up at 1.2 m/s by the sphere re-bouncing between it and the platform at one instant (0.1177 s), lands 0.35 m behind the sphere's top, turns in its squash and falls off (0.73 m off after 8 s).")]
     public void SmallStacks_AreCarried_ForAnOpenSeed(string seed)
