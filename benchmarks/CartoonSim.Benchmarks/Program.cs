@@ -25,6 +25,14 @@ public static class Program
             return Diagnostics.SnapshotTimes.Run(args.AsSpan(1));
         }
 
+        if (args.Length > 0 && args[0] == "--loop-steps")
+        {
+            return Diagnostics.StepBreakdown.StepsLoop(
+                args.Length > 1 ? args[1] : "floor",
+                args.Length > 2 ? int.Parse(args[2], System.Globalization.CultureInfo.InvariantCulture) : 3000,
+                args.Length > 3 ? int.Parse(args[3], System.Globalization.CultureInfo.InvariantCulture) : 1_000);
+        }
+
         if (args.Length > 0 && args[0] == "--loop")
         {
             return Diagnostics.StepBreakdown.Loop(

@@ -17,7 +17,7 @@ namespace CartoonSim.Benchmarks.Diagnostics;
 /// <summary>
 /// Not a benchmark: a Stopwatch breakdown of where Step spends its time (scene ablations and the hot internal
 /// functions on their own), a drift check of every steady workload, and a plain stepping loop for an external
-/// profiler. Run with <c>-- --diagnose</c> or <c>-- --loop box|floor|rest|free|flight|flight-floor|floor-lanes SECONDS [N]</c> (flight: the free-flight benchmark's restarts; rest: the floor drop after 30 s, every body at rest; floor-lanes: the floor drop with the collision pass's vector lanes on, off, and the pass off, in turns).
+/// profiler. Run with <c>-- --diagnose</c>, <c>-- --loop-steps SCENE STEPS [N]</c> (a fixed number of steps of a loop scene, for comparing builds) or <c>-- --loop box|floor|rest|free|flight|flight-floor|floor-lanes SECONDS [N]</c> (flight: the free-flight benchmark's restarts; rest: the floor drop after 30 s, every body at rest; floor-lanes: the floor drop with the collision pass's vector lanes on, off, and the pass off, in turns).
 /// </summary>
 public static class StepBreakdown
 {
@@ -74,6 +74,56 @@ public static class StepBreakdown
             return FloorLanesLoop(seconds, n);
         }
 
+        CartoonWorld world = LoopWorld(scene, n);
+        var clock = Stopwatch.StartNew();
+        long steps = 0;
+        long cpu = ThreadCpuNanoseconds();
+        while (clock.Elapsed.TotalSeconds < seconds)
+        {
+            world.Step(BenchSizes.Dt);
+            steps++;
+        }
+
+        cpu = ThreadCpuNanoseconds() - cpu;
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene}: {steps} steps, wall {clock.Elapsed.TotalMilliseconds * 1e6 / steps / n:0.0} ns/body, thread CPU {cpu / (double)steps / n:0.0} ns/body"));
+        PrintMix(world, scene);
+        return 0;
+    }
+
+    /// <summary>
+    /// Steps one <see cref="Loop"/> scene of <paramref name="n"/> bodies, set up as there, for a fixed
+    /// <paramref name="steps"/> steps (the same simulated stretch in every run of the same build: two builds of the same
+    /// motion time the same work) in windows of 10; prints the stepping thread's CPU ns/body over all of them, over the
+    /// median window and over the fastest one.
+    /// </summary>
+    public static int StepsLoop(string scene, int steps, int n)
+    {
+        CartoonWorld world = LoopWorld(scene, n);
+        const int window = 10;
+        var windows = new double[Math.Max(1, steps / window)];
+        long total = 0;
+        for (int w = 0; w < windows.Length; w++)
+        {
+            long cpu = ThreadCpuNanoseconds();
+            for (int k = 0; k < window; k++)
+            {
+                world.Step(BenchSizes.Dt);
+            }
+
+            cpu = ThreadCpuNanoseconds() - cpu;
+            total += cpu;
+            windows[w] = cpu / (double)window / n;
+        }
+
+        Array.Sort(windows);
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene}: {windows.Length * window} steps, thread CPU {total / (double)(windows.Length * window) / n:0.00} ns/body, median window {windows[windows.Length / 2]:0.00}, fastest window {windows[0]:0.00}"));
+        PrintMix(world, scene);
+        return 0;
+    }
+
+    /// <summary>The world of a <see cref="Loop"/> scene, stepped to where the loop starts timing.</summary>
+    private static CartoonWorld LoopWorld(string scene, int n)
+    {
         CartoonWorld world = scene switch
         {
             "box" => BenchScenes.BallInBox(n, 2, 1f, halfSize: BenchScenes.FairBoxHalfSize(n)).CreateWorld().World,
@@ -99,19 +149,7 @@ public static class StepBreakdown
             }
         }
 
-        var clock = Stopwatch.StartNew();
-        long steps = 0;
-        long cpu = ThreadCpuNanoseconds();
-        while (clock.Elapsed.TotalSeconds < seconds)
-        {
-            world.Step(BenchSizes.Dt);
-            steps++;
-        }
-
-        cpu = ThreadCpuNanoseconds() - cpu;
-        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene}: {steps} steps, wall {clock.Elapsed.TotalMilliseconds * 1e6 / steps / n:0.0} ns/body, thread CPU {cpu / (double)steps / n:0.0} ns/body"));
-        PrintMix(world, scene);
-        return 0;
+        return world;
     }
 
     /// <summary>The mode mix over the next 120 steps (after the timed loop, so the counting is not timed): per step, how many bodies are free, lifted, handed to the free pass.</summary>
