@@ -91,14 +91,25 @@ public static class StepBreakdown
     }
 
     /// <summary>
-    /// Steps one <see cref="Loop"/> scene of <paramref name="n"/> bodies, set up as there, for a fixed
-    /// <paramref name="steps"/> steps (the same simulated stretch in every run of the same build: two builds of the same
+    /// Steps one <see cref="Loop"/> scene of <paramref name="n"/> bodies, set up as there and then 400 steps more (in two
+    /// passes with a pause after each, past tiered compilation), for a fixed <paramref name="steps"/> steps (the same simulated stretch in every run of the same build: two builds of the same
     /// motion time the same work) in windows of 10; prints the stepping thread's CPU ns/body over all of them, over the
     /// median window and over the fastest one.
     /// </summary>
     public static int StepsLoop(string scene, int steps, int n)
     {
         CartoonWorld world = LoopWorld(scene, n);
+        // Past tiered compilation by a count of steps, not a time, so every run times the same stretch.
+        for (int pass = 0; pass < 2; pass++)
+        {
+            for (int k = 0; k < 200; k++)
+            {
+                world.Step(BenchSizes.Dt);
+            }
+
+            System.Threading.Thread.Sleep(200);
+        }
+
         const int window = 10;
         var windows = new double[Math.Max(1, steps / window)];
         long total = 0;
