@@ -132,6 +132,16 @@ public static class StepBreakdown
         return 0;
     }
 
+    /// <summary>
+    /// One step of a <see cref="Loop"/> scene's world, set up as there: for a harness that loads two builds of this
+    /// assembly side by side (each in its own load context) and steps their worlds in turns, so both see the same load.
+    /// </summary>
+    public static Action LoopStepper(string scene, int n)
+    {
+        CartoonWorld world = LoopWorld(scene, n);
+        return () => world.Step(BenchSizes.Dt);
+    }
+
     /// <summary>The world of a <see cref="Loop"/> scene, stepped to where the loop starts timing.</summary>
     private static CartoonWorld LoopWorld(string scene, int n)
     {
