@@ -84,15 +84,18 @@ public sealed partial class CartoonWorld
             int i = bodies[k];
             ref readonly CollisionState c = ref _collision[i];
             float tau = Math.Clamp((float)(time - c.StartTime), 0f, c.Duration);
-            // The stretch: Unheld's parts here, its sine or cosine in the lanes below, the hold's floor after.
-            c.Interpolation.UnheldParts(tau, out float phase, out float from, out float reach, out bool cosine, out bool held);
+            // The stretch: Unheld's parameters here, Unheld itself in the lanes below, the hold's floor after.
+            ref readonly CollisionInterpolation interpolation = ref c.Interpolation;
             ref readonly ShapeDef shape = ref _shape[i];
-            Set(input, InPhase, k, phase);
-            Set(input, InFrom, k, from);
-            Set(input, InDepth, k, reach);
-            Set(input, InCosine, k, cosine ? AllBits : 0f);
-            Set(input, InHeld, k, held ? AllBits : 0f);
-            Set(input, InHold, k, c.Interpolation.HoldAt(tau));
+            Set(input, InTau, k, tau);
+            Set(input, InStretchIn, k, interpolation.StretchIn);
+            Set(input, InStretchMid, k, interpolation.StretchMid);
+            Set(input, InStretchOut, k, interpolation.StretchOut);
+            Set(input, InOmegaIn, k, interpolation.OmegaIn);
+            Set(input, InOmegaOut, k, interpolation.OmegaOut);
+            Set(input, InTimeMid, k, interpolation.TimeMid);
+            Set(input, InTimeOut, k, interpolation.TimeOut);
+            Set(input, InHold, k, interpolation.HoldAt(tau));
             Set(input, InQx, k, c.OrientationAtImpact.X);
             Set(input, InQy, k, c.OrientationAtImpact.Y);
             Set(input, InQz, k, c.OrientationAtImpact.Z);
@@ -123,11 +126,10 @@ public sealed partial class CartoonWorld
 
         ref float at = ref MemoryMarshal.GetReference(input);
 
-        // CollisionInterpolation.StretchAt: max(Unheld, HoldAt), Unheld's sine or cosine lane by lane (PhaseSine, the
+        // CollisionInterpolation.StretchAt: max(Unheld, HoldAt), Unheld lane by lane (its sine or cosine PhaseSine's, the
         // scalar pose's bits), the max scalar as StretchAt takes it.
-        Vector256<float> from8 = Load(ref at, InFrom);
-        Vector256<float> unheld = Vector256.ConditionalSelect(
-            Load(ref at, InHeld), from8, from8 - (Load(ref at, InDepth) * PhaseSine.SinOrCos(Load(ref at, InPhase), Load(ref at, InCosine))));
+        Vector256<float> unheld = CollisionInterpolation.UnheldLanes(Load(ref at, InTau), Load(ref at, InStretchIn), Load(ref at, InStretchMid), Load(ref at, InStretchOut),
+            Load(ref at, InOmegaIn), Load(ref at, InOmegaOut), Load(ref at, InTimeMid), Load(ref at, InTimeOut));
         unheld.StoreUnsafe(ref at, (nuint)(InS * StraightLaneCount));
         for (int k = 0; k < StraightLaneCount; k++)
         {
@@ -200,7 +202,8 @@ public sealed partial class CartoonWorld
     // The rows of StraightPoseLanes' gathered inputs, each StraightLaneCount floats.
     private const int InS = 0, InQx = 1, InQy = 2, InQz = 3, InQw = 4, InNx = 5, InNy = 6, InNz = 7, InOx = 8, InOy = 9, InOz = 10;
     private const int InA = 11, InB = 12, InC = 13, InSphere = 14, InBox = 15;
-    private const int InPhase = 16, InFrom = 17, InDepth = 18, InCosine = 19, InHeld = 20, InHold = 21, StraightInputs = 22;
+    private const int InTau = 16, InStretchIn = 17, InStretchMid = 18, InStretchOut = 19, InOmegaIn = 20, InOmegaOut = 21, InTimeMid = 22, InTimeOut = 23;
+    private const int InHold = 24, StraightInputs = 25;
 
     // A float whose bits are all set: a lane mask for ConditionalSelect.
     private static readonly float AllBits = BitConverter.Int32BitsToSingle(-1);

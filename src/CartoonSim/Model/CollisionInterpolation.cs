@@ -1,6 +1,7 @@
 using System;
 using System.Numerics;
 using System.Runtime.CompilerServices;
+using System.Runtime.Intrinsics;
 
 namespace CartoonSim.Model;
 
@@ -188,6 +189,7 @@ public readonly struct CollisionInterpolation
     public float StretchAt(float t) => MathF.Max(Unheld(t), HoldAt(t));
 
     /// <summary>The least stretch the hold allows at local time <paramref name="t"/> (0 when nothing holds the squash).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     internal float HoldAt(float t) => HoldRate > 0f ? MathF.Min(HoldFrom + HoldRate * MathF.Max(t - HoldStart, 0f), HoldTop) : HoldFrom;
 
     /// <summary>The paper's stretch at local time <paramref name="t"/>, clamped to [0, t_out], before any hold.</summary>
@@ -212,42 +214,24 @@ public readonly struct CollisionInterpolation
     }
 
     /// <summary>
-    /// <see cref="Unheld"/> at local time <paramref name="t"/> in parts, for vector lanes: it is
-    /// <paramref name="from"/> where <paramref name="held"/> (before impact or after take-off), else
-    /// <c>from - depth * (cosine ? cos : sin)(phase)</c> with <see cref="PhaseSine"/>, the same operations in the same order.
+    /// <see cref="Unheld"/> lane by lane, each lane one collision's parameters at its local time <paramref name="t"/>:
+    /// the bits of <see cref="Unheld"/> in every lane. Both halves are computed in every lane and each lane keeps its
+    /// own (no branch on the phase, which differs from body to body); a held lane (before impact or after take-off) takes
+    /// its stretch as it is, and its phase is 0 so the sine never leaves the polynomial's range for a lane it drops.
     /// </summary>
-    internal void UnheldParts(float t, out float phase, out float from, out float depth, out bool cosine, out bool held)
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static Vector256<float> UnheldLanes(Vector256<float> t, Vector256<float> stretchIn, Vector256<float> stretchMid, Vector256<float> stretchOut,
+        Vector256<float> omegaIn, Vector256<float> omegaOut, Vector256<float> timeMid, Vector256<float> timeOut)
     {
-        phase = 0f;
-        depth = 0f;
-        cosine = false;
-        held = true;
-        if (t <= 0f)
-        {
-            from = StretchIn;
-            return;
-        }
-
-        if (t <= TimeMid)
-        {
-            from = StretchIn;
-            depth = StretchIn - StretchMid;
-            phase = OmegaIn * t;
-            held = false;
-            return;
-        }
-
-        if (t >= TimeOut)
-        {
-            from = StretchOut;
-            return;
-        }
-
-        from = StretchOut;
-        depth = StretchOut - StretchMid;
-        phase = OmegaOut * (t - TimeMid);
-        cosine = true;
-        held = false;
+        // Unheld's branches as masks: t <= 0 holds s_in; t <= t_mid is the squash half; t >= t_out holds s_out.
+        Vector256<float> zero = Vector256<float>.Zero;
+        Vector256<float> before = Vector256.LessThanOrEqual(t, zero);
+        Vector256<float> squash = before | Vector256.LessThanOrEqual(t, timeMid);
+        Vector256<float> held = before | Vector256.AndNot(Vector256.GreaterThanOrEqual(t, timeOut), squash);
+        Vector256<float> from = Vector256.ConditionalSelect(squash, stretchIn, stretchOut);
+        Vector256<float> depth = Vector256.ConditionalSelect(squash, stretchIn - stretchMid, stretchOut - stretchMid);
+        Vector256<float> phase = Vector256.ConditionalSelect(held, zero, Vector256.ConditionalSelect(squash, omegaIn * t, omegaOut * (t - timeMid)));
+        return Vector256.ConditionalSelect(held, from, from - (depth * PhaseSine.SinOrCos(phase, ~squash)));
     }
 
     /// <summary>

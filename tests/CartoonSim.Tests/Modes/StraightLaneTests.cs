@@ -2,6 +2,7 @@ using System;
 using System.Numerics;
 using System.Runtime.Intrinsics;
 using CartoonSim.Geometry;
+using CartoonSim.Model;
 using CartoonSim.Shapes;
 using NUnit.Framework;
 
@@ -104,6 +105,58 @@ public class StraightLaneTests
         }
 
         Assert.That(tiny, Is.GreaterThan(Samples / 16), "directions too short to normalise");
+    }
+
+    [Test]
+    public void UnheldLanes_GiveUnheldsBits_ForRandomCollisionsAtEveryPhase()
+    {
+        // Collisions of every preset style at random speeds, angles and stretches (a rigid style's degenerate phases
+        // among them), each lane at its own time: before impact, exactly at 0, t_mid and t_out, inside either half, after.
+        var random = new Random(14);
+        CartoonStyle[] styles = [CartoonStyle.Figure1, CartoonStyle.Stiff, CartoonStyle.Soft, CartoonStyle.LightAndRigid, CartoonStyle.SoftAndHeavy, CartoonStyle.Rigid];
+        var interpolations = new CollisionInterpolation[8];
+        Span<float> t = stackalloc float[8], sIn = stackalloc float[8], sMid = stackalloc float[8], sOut = stackalloc float[8];
+        Span<float> wIn = stackalloc float[8], wOut = stackalloc float[8], tMid = stackalloc float[8], tOut = stackalloc float[8];
+        int squashing = 0, stretching = 0, held = 0;
+        for (int n = 0; n < Samples / 8; n++)
+        {
+            for (int k = 0; k < 8; k++)
+            {
+                var velocity = new Vector3(RandomComponent(random), -0.05f - random.NextSingle(), RandomComponent(random)) * (0.1f + (20f * random.NextSingle()));
+                CollisionInterpolation c = CollisionInterpolation.Compute(velocity, Vector3.UnitY, 0.5f + (1.5f * random.NextSingle()), 0.2f + random.NextSingle(),
+                    styles[random.Next(styles.Length)], toRest: random.Next(8) == 0);
+                interpolations[k] = c;
+                t[k] = random.Next(8) switch
+                {
+                    0 => 0f,
+                    1 => c.TimeMid,
+                    2 => c.TimeOut,
+                    3 => -0.01f * random.NextSingle(),
+                    4 => c.TimeOut * (1f + random.NextSingle()),
+                    _ => c.TimeOut * random.NextSingle(),
+                };
+                (sIn[k], sMid[k], sOut[k], wIn[k], wOut[k], tMid[k], tOut[k]) = (c.StretchIn, c.StretchMid, c.StretchOut, c.OmegaIn, c.OmegaOut, c.TimeMid, c.TimeOut);
+                squashing += t[k] > 0f && t[k] < c.TimeMid ? 1 : 0;
+                stretching += t[k] > c.TimeMid && t[k] < c.TimeOut ? 1 : 0;
+                held += t[k] <= 0f || t[k] >= c.TimeOut ? 1 : 0;
+            }
+
+            Vector256<float> lanes = CollisionInterpolation.UnheldLanes(Vector256.Create<float>(t), Vector256.Create<float>(sIn), Vector256.Create<float>(sMid), Vector256.Create<float>(sOut),
+                Vector256.Create<float>(wIn), Vector256.Create<float>(wOut), Vector256.Create<float>(tMid), Vector256.Create<float>(tOut));
+            for (int k = 0; k < 8; k++)
+            {
+                float expected = interpolations[k].Unheld(t[k]);
+                if (Bits(lanes[k]) != Bits(expected))
+                {
+                    Assert.Fail($"lane {k} at t = {t[k]:R} (t_mid {tMid[k]:R}, t_out {tOut[k]:R}): {lanes[k]:R} against {expected:R}");
+                }
+            }
+        }
+
+        // Every branch of Unheld was taken many times.
+        Assert.That(squashing, Is.GreaterThan(Samples / 8), "lanes inside the squash half");
+        Assert.That(stretching, Is.GreaterThan(Samples / 8), "lanes inside the stretch half");
+        Assert.That(held, Is.GreaterThan(Samples / 8), "held lanes (before impact, after take-off)");
     }
 
     private static Vector256<float> Lane(ReadOnlySpan<float> values, int row) => Vector256.Create<float>(values.Slice(8 * row, 8));
