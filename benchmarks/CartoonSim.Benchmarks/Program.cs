@@ -25,6 +25,15 @@ public static class Program
             return Diagnostics.SnapshotTimes.Run(args.AsSpan(1));
         }
 
+        if (args.Length > 4 && args[0] == "--loop-ab")
+        {
+            return Diagnostics.BuildComparison.Run(
+                args[1],
+                int.Parse(args[2], System.Globalization.CultureInfo.InvariantCulture),
+                int.Parse(args[3], System.Globalization.CultureInfo.InvariantCulture),
+                args.AsSpan(4));
+        }
+
         if (args.Length > 0 && args[0] == "--loop-steps")
         {
             return Diagnostics.StepBreakdown.StepsLoop(

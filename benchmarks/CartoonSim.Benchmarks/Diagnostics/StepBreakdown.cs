@@ -538,7 +538,7 @@ public static class StepBreakdown
     }
 
     /// <summary>CPU time (ns) the calling thread has used (clock_gettime(CLOCK_THREAD_CPUTIME_ID) on Linux; elsewhere the process's).</summary>
-    private static long ThreadCpuNanoseconds()
+    internal static long ThreadCpuNanoseconds()
     {
         if (OperatingSystem.IsLinux() && ClockGetTime(3, out TimeSpec t) == 0)
         {
