@@ -636,7 +636,7 @@ public sealed partial class CartoonWorld
         }
 
         var contact = new PendingContact { Surface = BodySurface(other, point, Vector3.Zero, time), Normal = n, Collider = default };
-        if (_pending[i].TryAdd(contact))
+        if (TryQueue(i, contact))
         {
             lane.Push(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), default, time, point.ToVector3(), n, 0f, Handle(other)));
         }

@@ -69,12 +69,13 @@ public sealed partial class CartoonWorld
     /// True when colliding body <paramref name="i"/>'s collision is head-on (<see cref="CollisionState.Straight"/>) on a
     /// collider that does not move, with no pending surface, and its shape is one the lanes support (<see cref="LaneShape"/>):
     /// its pose is <see cref="CollisionPose"/>'s straight case in a fixed, unrotated frame with no push, which
-    /// <see cref="StraightPoses"/> computes.
+    /// <see cref="StraightPoses"/> computes. A world that never queued a contact has every queue empty
+    /// (<see cref="_contactsQueued"/>), and its bodies' queues are not read.
     /// </summary>
     private bool StraightOnStill(int i)
     {
         ref readonly CollisionState c = ref _collision[i];
-        return c.Straight && c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody && !_colliders[c.Surface.Index].IsKinematic && _pending[i].Count == 0 && LaneShape(_shape[i]);
+        return c.Straight && c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody && !_colliders[c.Surface.Index].IsKinematic && (!_contactsQueued || _pending[i].Count == 0) && LaneShape(_shape[i]);
     }
 
     /// <summary>

@@ -250,7 +250,7 @@ public sealed partial class CartoonWorld
         }
 
         var contact = new PendingContact { Surface = ColliderSurface(e.Collider, e.Point, e.Time), Normal = n, Collider = ColliderHandle(e.Collider) };
-        if (_pending[i].TryAdd(contact))
+        if (TryQueue(i, contact))
         {
             lane.Push(new CartoonEvent(CartoonEventKind.ContactQueued, Handle(i), contact.Collider, e.Time, e.Point.ToVector3(), n, 0f));
             if (CutRisingTurnForQueuedPlane(i, e.Time))
@@ -290,5 +290,36 @@ public sealed partial class CartoonWorld
                 pending.Set(k, p);
             }
         }
+    }
+
+    /// <summary>
+    /// False while no body has queued a pending contact since the world was created or last restored, so every queue is
+    /// empty and the collision pass need not read each colliding body's (one cache line of a 1,224-byte slot, at that
+    /// stride, per body and step). Not state, and not in the snapshot: it only says which reads would find 0. Set by
+    /// <see cref="TryQueue"/> (each body's queue is filled only on the thread stepping it, after the flag), never cleared by a
+    /// step, and after a restore set from the restored queues (<see cref="NoteRestoredQueues"/>).
+    /// </summary>
+    private bool _contactsQueued;
+
+    /// <summary>Whether any body may hold a pending contact (tests).</summary>
+    internal bool ContactsQueued => _contactsQueued;
+
+    /// <summary>Queues <paramref name="contact"/> for body <paramref name="i"/> (see <see cref="PendingContacts.TryAdd"/>); every pending contact is queued here.</summary>
+    private bool TryQueue(int i, in PendingContact contact)
+    {
+        _contactsQueued = true;
+        return _pending[i].TryAdd(contact);
+    }
+
+    /// <summary>After a restore: whether any restored body holds a pending contact (<see cref="_contactsQueued"/>).</summary>
+    private void NoteRestoredQueues()
+    {
+        bool any = false;
+        for (int i = 0; i < _bodyHighWater && !any; i++)
+        {
+            any = _pending[i].Count > 0;
+        }
+
+        _contactsQueued = any;
     }
 }

@@ -197,6 +197,7 @@ public sealed partial class CartoonWorld
         var read = SnapshotCursor.Read(body, adoptIdentity: false);
         VisitState(ref read);
         ClearStaleDrivenFlags();
+        NoteRestoredQueues();
     }
 
     /// <summary>
@@ -223,6 +224,7 @@ public sealed partial class CartoonWorld
         var read = SnapshotCursor.Read(body, adoptIdentity: true);
         VisitState(ref read);
         ClearStaleDrivenFlags();
+        NoteRestoredQueues();
     }
 
     /// <summary>
