@@ -5,6 +5,7 @@ using CartoonSim.Collision;
 using CartoonSim.Colliders;
 using CartoonSim.Geometry;
 using CartoonSim.Model;
+using CartoonSim.Shapes;
 using CartoonSim.World;
 
 namespace CartoonSim;
@@ -127,7 +128,86 @@ public sealed partial class CartoonWorld
         n = f.Rotate(lift.Normal);
         Vector3 deepest = ShapeSupport.SupportWorld(_shape[i], local, -n);
         float height = (float)Double3.Dot(center - f.Origin, n) + Vector3.Dot(deepest, n);
-        return height < 0f ? -height : 0f;
+        if (!(height < 0f))
+        {
+            return 0f;
+        }
+
+        Vector3 direction = LiftState.Direction(n, _gravity);
+        int c = LiftColliderOf(lift.Surface, direction);
+        return c < 0 ? -height : LiftColliderDepth(_shape[i], center, local, c, time, direction, -height);
+    }
+
+    /// <summary>
+    /// The box or hull a take-off lift off <paramref name="s"/> along <paramref name="direction"/> holds the body out of
+    /// (docs/model.md, "Decision (take-off lift)"), or -1 where the lift holds it out of the plane itself: a half-space
+    /// (its plane is the collider), a frame, and wherever the lift does not raise the centre (level, across gravity off a
+    /// steep face, or down): only a lift that raises it gains energy, every metre it holds the body up kept when it ends.
+    /// </summary>
+    private int LiftColliderOf(in Surface s, Vector3 direction) =>
+        s.Kind == SurfaceKind.Collider && !s.IsBody && Vector3.Dot(direction, _gravity) < 0f && SurfaceAlive(s)
+        && _colliders[s.Index].Kind != ColliderKind.HalfSpace ? s.Index : -1;
+
+    /// <summary>Passes of the lift's ray cast (conservative advancement back along the lift's direction).</summary>
+    private const int LiftCastPasses = 24;
+
+    /// <summary>The gap (m) the lift's ray cast stops within, a tenth of a contact tolerance; each pass aims at half of it (GJK reads a touch as an overlap).</summary>
+    private const float LiftCastSkin = 0.1f * ContactTolerance;
+
+    /// <summary>
+    /// How far along <paramref name="direction"/> (per unit: its dot with the take-off normal is 1) the free pose
+    /// (<paramref name="center"/>, <paramref name="local"/>) must move to leave collider <paramref name="c"/> as it is
+    /// at <paramref name="time"/>: a ray cast of the Minkowski difference along the direction, from the pose moved by
+    /// <paramref name="planeLift"/>, the lift out of the take-off plane (clear of the plane, so of the collider under
+    /// it: the take-off normal's plane supports the convex collider), back toward the unlifted pose. Each pass moves it
+    /// back by the gap over its closing rate along the gap's normal, which cannot cross the collider (the plane through
+    /// the closest point of the collider with that normal separates them until then), aiming half a skin short, and
+    /// stops within <see cref="LiftCastSkin"/> of it; 0 where the way back reaches the unlifted pose clear. Continuous
+    /// in the pose where the body is in the collider through surfaces that face the direction (the take-off's side),
+    /// the only side it can be left on: a tip swung past a corner's edge and below its plane, not in the collider, is
+    /// not lifted (a diamond leaving a box's corner was carried 5 cm up by its flight's turn and flew on 0.49 J/kg
+    /// above its energy: TakeOffTurnLiftTests).
+    /// </summary>
+    internal float LiftColliderDepth(in ShapeDef shape, Double3 center, in Affine local, int c, double time, Vector3 direction, float planeLift)
+    {
+        ColliderPoseAt(c, time, out Double3 position, out Quaternion orientation);
+        Vector3 relative = (position - center).ToVector3();
+        var body = new MappedShape(shape, local);
+        float t = planeLift;
+        float kept = planeLift;
+        for (int pass = 0; pass < LiftCastPasses; pass++)
+        {
+            // The body moved by t along the direction is the collider moved back by it.
+            var solid = new MappedShape(_colliderShape[c], Affine.FromRotationScale(orientation, Vector3.One, relative - t * direction));
+            Simplex simplex = default;
+            DistanceResult r = Gjk.Distance(body, solid, ref simplex);
+            if (r.Overlap)
+            {
+                // (Round-off of the last pass, or a plane that does not quite support the collider: the last clear lift.)
+                return kept;
+            }
+
+            kept = t;
+            if (r.Distance <= LiftCastSkin)
+            {
+                return t;
+            }
+
+            float closing = Vector3.Dot(direction, r.Normal);
+            if (!(closing > 0f))
+            {
+                // Moving back along the direction never closes this gap: the unlifted pose is clear.
+                return 0f;
+            }
+
+            t -= (r.Distance - (0.5f * LiftCastSkin)) / closing;
+            if (!(t > 0f))
+            {
+                return 0f;
+            }
+        }
+
+        return kept;
     }
 
     /// <summary>Body <paramref name="i"/>'s free trajectory from its current state, relative to its current centre.</summary>
@@ -170,6 +250,9 @@ public sealed partial class CartoonWorld
             trajectory.LiftDirection = LiftState.Direction(trajectory.LiftNormal, _gravity);
             trajectory.LiftPoint = (f.Origin - trajectory.Origin).ToVector3();
             trajectory.LiftVelocity = f.Velocity;
+            trajectory.LiftCollider = LiftColliderOf(_lift[i].Surface, trajectory.LiftDirection);
+            trajectory.LiftStart = time;
+            trajectory.LiftWorld = this;
         }
 
         return trajectory;
@@ -209,6 +292,7 @@ public sealed partial class CartoonWorld
             ref readonly Surface ls = ref _lift[i].Surface;
             liftCollider = ls.Kind == SurfaceKind.Collider && !ls.IsBody ? ls.Index : -1;
             double liftEnd = LiftEndTime(trajectory);
+            bool clears = false;
             if (trajectory.Relax)
             {
                 // A relaxing squash is held out of the surface it squashed on until it has relaxed, whatever its
@@ -216,9 +300,25 @@ public sealed partial class CartoonWorld
                 liftEnd = Math.Max(liftEnd, trajectory.RelaxDuration - trajectory.RelaxElapsed);
             }
 
+            if (trajectory.LiftCollider >= 0 && !trajectory.Relax)
+            {
+                // Where the lift raises the centre (off a floor or a slope under 30 degrees: model.md, "Decision (take-off
+                // lift)"), every metre it holds the body up is energy gained, kept when it ends: held out of a box or hull
+                // only until the free pose is clear of it. From there on the time of impact meets whatever the flight
+                // brings back onto it as a contact on its path (a turn that swings a face onto the corner it left). Level
+                // or downward the lift costs nothing, and it holds the body while its turn goes on (a cylinder leaving a
+                // hull's underside, turning as it falls away, met it again at once without it).
+                double clear = LiftClearTime(trajectory, t, Math.Min(liftEnd, horizon));
+                if (clear < liftEnd)
+                {
+                    liftEnd = clear;
+                    clears = true;
+                }
+            }
+
             if (liftEnd <= horizon)
             {
-                e.Kind = BodyEventKind.LiftEnd;
+                e.Kind = clears ? BodyEventKind.LiftClear : BodyEventKind.LiftEnd;
                 e.Time = t + liftEnd;
                 horizon = liftEnd;
             }
@@ -272,7 +372,7 @@ public sealed partial class CartoonWorld
             }
 
             // Strictly earlier only: equal times keep the lower slot, so the result never depends on the order of tests.
-            if (r.Time < horizon || e.Kind == BodyEventKind.None || e.Kind == BodyEventKind.LiftEnd)
+            if (r.Time < horizon || e.Kind == BodyEventKind.None || e.Kind == BodyEventKind.LiftEnd || e.Kind == BodyEventKind.LiftClear)
             {
                 horizon = r.Time;
                 e.Kind = r.Outcome == ToiOutcome.Hit ? BodyEventKind.Impact : BodyEventKind.Stall;
@@ -349,6 +449,88 @@ public sealed partial class CartoonWorld
         return Math.Min(apex, clear);
     }
 
+    /// <summary>How far (m) a lifted body's free pose must be from the box or hull it left before its lift ends there: the free pass's clearance skin.</summary>
+    internal const float LiftClearance = 4f * ContactTolerance;
+
+    /// <summary>Conservative-advancement passes of <see cref="LiftClearTime"/> in one prediction (a later prediction goes on).</summary>
+    private const int LiftClearPasses = 8;
+
+    /// <summary>
+    /// The first local time in [0, <paramref name="horizon"/>] at which the unlifted free pose of
+    /// <paramref name="trajectory"/> (from world time <paramref name="start"/>) is <see cref="LiftClearance"/> clear of the
+    /// collider its lift holds it out of, if the take-off plane still cuts it there; +inf when none is found or the pose
+    /// is clear of the plane too. The gap grows no faster than the body's points and
+    /// the collider's move (the free pose's motion bound, unlifted), so each pass advances by what is still missing over
+    /// that rate: no clear time is skipped. An overlapping pose counts as touching (a gap of 0 is a smaller gap, so a
+    /// shorter advance).
+    /// </summary>
+    private double LiftClearTime(in FreeTrajectory trajectory, double start, double horizon)
+    {
+        FreeTrajectory free = trajectory;
+        free.Lift = false;
+        int c = trajectory.LiftCollider;
+        double u = 0.0;
+        for (int pass = 0; pass < LiftClearPasses && u <= horizon; pass++)
+        {
+            free.PoseAt(u, out TrajectoryPose pose);
+            float gap = ColliderGap(free.Shape, pose, c, start + u);
+            if (gap >= LiftClearance)
+            {
+                // Only where the plane still cuts the pose, reaching past the collider: clear of both, the lift is nil
+                // and ends as it always has (a ball hopping on a box's top keeps its path to the bit).
+                Vector3 plane = trajectory.LiftPoint + trajectory.LiftVelocity * (float)u;
+                Vector3 deepest = ShapeSupport.SupportWorld(free.Shape, pose.Local, -trajectory.LiftNormal);
+                float height = (float)Double3.Dot(free.OffsetAt(u), trajectory.LiftNormal) + Vector3.Dot(deepest - plane, trajectory.LiftNormal);
+                return height < 0f ? u : double.PositiveInfinity;
+            }
+
+            double rest = horizon - u;
+            if (!(rest > 0.0))
+            {
+                break;
+            }
+
+            float rate = (free.MaxDisplacement(u, horizon) + ColliderTravelBound(c, (float)rest)) / (float)rest;
+            double advance = (LiftClearance - MathF.Max(gap, 0f)) / (double)rate;
+            if (!(advance > 0.0))
+            {
+                break;
+            }
+
+            u += advance;
+        }
+
+        return double.PositiveInfinity;
+    }
+
+    /// <summary>GJK's gap between a body of <paramref name="shape"/> at <paramref name="pose"/> and box or hull <paramref name="c"/> at <paramref name="time"/> (0 when they overlap).</summary>
+    private float ColliderGap(in ShapeDef shape, in TrajectoryPose pose, int c, double time)
+    {
+        ColliderPoseAt(c, time, out Double3 position, out Quaternion orientation);
+        var body = new MappedShape(shape, pose.Local);
+        var solid = new MappedShape(_colliderShape[c], Affine.FromRotationScale(orientation, Vector3.One, (position - pose.Center).ToVector3()));
+        Simplex simplex = default;
+        DistanceResult r = Gjk.Distance(body, solid, ref simplex);
+        return r.Overlap ? 0f : r.Distance;
+    }
+
+    /// <summary>
+    /// Ends body <paramref name="i"/>'s take-off lift off a box or hull at <paramref name="time"/>, where its free pose is
+    /// clear of it (<see cref="LiftClearTime"/>): nothing is lifted there, so the ballistic segment goes on as it is (a
+    /// new one from the same state would round the path differently). A pose the lift still holds (round-off) ends as
+    /// at any lift's end.
+    /// </summary>
+    private void ClearLift(StepLane lane, int i, double time)
+    {
+        if (LiftHeight(i, time) > 0f)
+        {
+            EndLift(lane, i, time);
+            return;
+        }
+
+        _lift[i].Active = false;
+    }
+
     /// <summary>
     /// Ends body <paramref name="i"/>'s take-off lift at <paramref name="time"/> (its state is there): if it is still
     /// held out of the plane it re-contacts the surface, otherwise it simply flies on.
@@ -367,7 +549,10 @@ public sealed partial class CartoonWorld
         // Still touching, and coming back onto the plane (gravity presses it there, or it moves into it): a contact.
         Vector3 relative = VelocityOf(i) - f.PointVelocity(Vector3.Zero);
         bool returning = Vector3.Dot(_gravity, n) < 0f || Vector3.Dot(relative, n) < 0f;
-        if (height > 2f * ContactTolerance || !returning || !SurfaceAlive(lift.Surface) || IsRemovedCollider(lift.Surface))
+        // (Held out of a box or hull, not its plane, the body may reach below the plane beside the collider: no contact
+        // with the plane there; the time of impact meets the collider itself wherever it touches.)
+        bool below = height < -2f * ContactTolerance && LiftColliderOf(lift.Surface, LiftState.Direction(n, _gravity)) >= 0;
+        if (height > 2f * ContactTolerance || below || !returning || !SurfaceAlive(lift.Surface) || IsRemovedCollider(lift.Surface))
         {
             // (Nothing is there to land on where a removed collider was: model.md, "Decision (removed collider)".)
             return;

@@ -445,6 +445,9 @@ public sealed partial class CartoonWorld
             case BodyEventKind.LiftEnd:
                 EndLift(lane, i, e.Time);
                 return;
+            case BodyEventKind.LiftClear:
+                ClearLift(lane, i, e.Time);
+                return;
             case BodyEventKind.PendingTouch:
                 QueuePendingContact(lane, i, e);
                 return;

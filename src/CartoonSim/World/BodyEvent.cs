@@ -28,6 +28,8 @@ internal enum BodyEventKind : byte
     SlideSegment,
     /// <summary>A free body whose axis is held off its velocity retries the turn (a point of the global slide grid).</summary>
     AxisTurn,
+    /// <summary>The take-off lift off a box or hull ends where the free pose is clear of it (nothing lifted: the segment goes on).</summary>
+    LiftClear,
 }
 
 /// <summary>A predicted event of one body: when, what, and (for contacts) where.</summary>

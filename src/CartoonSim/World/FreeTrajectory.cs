@@ -37,6 +37,15 @@ internal struct FreeTrajectory : IBodyTrajectory
     public Vector3 LiftNormal;
     public Vector3 LiftDirection;
 
+    /// <summary>
+    /// The box or hull the lift holds the body out of (an index into <see cref="LiftWorld"/>'s colliders, -1 for the plane
+    /// itself) and the world time at tau 0: the lift is the pose's depth into that collider along
+    /// <see cref="LiftDirection"/> (<see cref="CartoonWorld.LiftColliderDepth"/>), never more than its depth into the plane.
+    /// </summary>
+    public int LiftCollider;
+    public double LiftStart;
+    public CartoonWorld? LiftWorld;
+
     /// <summary>How far a point of the body may be from the unlifted centre, in reaches: 1, or 1 + |LiftDirection| while lifted (the lift is at most one reach of overlap).</summary>
     public readonly float LiftReachFactor => Lift ? LiftState.ReachFactor(LiftNormal, LiftDirection) : 1f;
 
@@ -170,7 +179,8 @@ internal struct FreeTrajectory : IBodyTrajectory
                 float height = above + Vector3.Dot(deepest - plane, LiftNormal);
                 if (height < 0f)
                 {
-                    pose.Center = pose.Center - height * LiftDirection;
+                    float lift = LiftWorld is null || LiftCollider < 0 ? -height : LiftWorld.LiftColliderDepth(Shape, pose.Center, pose.Local, LiftCollider, LiftStart + tau, LiftDirection, -height);
+                    pose.Center = pose.Center + lift * LiftDirection;
                 }
             }
         }
