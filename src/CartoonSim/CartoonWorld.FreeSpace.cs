@@ -306,8 +306,8 @@ public sealed partial class CartoonWorld
                 // lift)"), every metre it holds the body up is energy gained, kept when it ends: held out of a box or hull
                 // only until the free pose is clear of it. From there on the time of impact meets whatever the flight
                 // brings back onto it as a contact on its path (a turn that swings a face onto the corner it left). Level
-                // or downward the lift costs nothing, and it holds the body while its turn goes on (a cylinder leaving a
-                // hull's underside, turning as it falls away, met it again at once without it).
+                // or downward the lift costs nothing, and it holds the body while its turn goes on (ended so there, a
+                // cylinder bouncing off a hull's underside was back in a collision with it where it should fly).
                 double clear = LiftClearTime(trajectory, t, Math.Min(liftEnd, horizon));
                 if (clear < liftEnd)
                 {
