@@ -147,6 +147,12 @@ public sealed partial class CartoonWorld
         Span<float> depths = stackalloc float[PendingContacts.Capacity];
         Span<Double3> origins = stackalloc Double3[PendingContacts.Capacity];
         Span<bool> feature = stackalloc bool[PendingContacts.Capacity];
+        // The way out of the collider of a plane facing the primary head-on that stood (RemeasurePendingContact); depth 0
+        // where there is none.
+        Span<Vector3> wayOutNormals = stackalloc Vector3[PendingContacts.Capacity];
+        Span<float> wayOutDepths = stackalloc float[PendingContacts.Capacity];
+        Span<Double3> wayOutOrigins = stackalloc Double3[PendingContacts.Capacity];
+        bool anyWayOut = false;
         // The planes are packed (a queued body has none); entry[k] is plane k's pending contact.
         Span<int> entry = stackalloc int[PendingContacts.Capacity];
         int count = 0;
@@ -167,6 +173,7 @@ public sealed partial class CartoonWorld
             Vector3 support = ShapeSupport.SupportWorld(_shape[i], pose.Local, -n2);
             float penetration = -((float)Double3.Dot(pose.Center - f.Origin, n2) + Vector3.Dot(support, n2));
             origins[count] = f.Origin;
+            wayOutDepths[count] = 0f;
             float facing = Vector3.Dot(n2, primary);
             if (penetration > 0f)
             {
@@ -190,7 +197,8 @@ public sealed partial class CartoonWorld
                 // the body is in its collider, but not once the body is clear of it: a body squashing on the floor rose
                 // over the top of a low wedge's face, 1.0 cm clear of the wedge, still 7.7 cm inside the face's plane,
                 // and that plane, facing the wall's, held it 8 cm in the wall (9lCcwkoz3Qx1, 70 km out).
-                RemeasurePendingContact(i, p.Surface, time, pose, primary, slot, stale, headOn || stale, ref n2, ref penetration, ref origins[count]);
+                RemeasurePendingContact(i, p.Surface, time, pose, primary, slot, stale, headOn || stale, ref n2, ref penetration, ref origins[count], out wayOutNormals[count], out wayOutDepths[count], out wayOutOrigins[count]);
+                anyWayOut |= wayOutDepths[count] > 0f;
             }
 
             any |= penetration > 0f;
@@ -355,7 +363,73 @@ public sealed partial class CartoonWorld
         }
 
         push = KeepOnFeature(i, time, primary, pose, push, normals[..count], depths[..count], origins[..count], feature[..count]);
+        if (anyWayOut)
+        {
+            push = HeadOnWayOut(i, time, primary, pose, push, normals[..count], depths[..count], origins[..count], feature[..count], wayOutNormals[..count], wayOutDepths[..count], wayOutOrigins[..count], entry[..count]);
+        }
+
         pose.Center = pose.Center + push;
+    }
+
+    /// <summary>
+    /// Push <paramref name="push"/> of colliding body <paramref name="i"/> out of its pending planes, or, where it leaves
+    /// the body inside the collider of a plane facing the primary head-on that stood against a way out of about its depth
+    /// (<paramref name="wayOutDepths"/> above 0, the way out served along the primary), the push with that way out in the
+    /// plane's place when it leaves the body shallower in that collider and no deeper in the other planes. The push out
+    /// of a plane facing a static primary head-on is nil (it is served along neither), so such a plane kept the body in
+    /// its collider wherever the body had gone in elsewhere than through the face: a cylinder squashing in the slot
+    /// between a hull's face and a turned box's face (cosine -0.9993), stretching back out over the box's upper end,
+    /// took the box's corner in its flat end; the way out along its axis was 96.7 % of the face plane's depth, so the
+    /// plane stood, and left it 1.49 cm in the box, where the step before the way out (under 90 %) had been served
+    /// (soak world 4CqrmP8ugI31; Reliability/HeadOnSlotWayOutTests). Both pushes are measured and the shallower kept,
+    /// rather than the cut-off dropped: a way out about as long as the plane's, a little off its normal, is the plane's
+    /// own (RemeasurePendingContact).
+    /// </summary>
+    private Vector3 HeadOnWayOut(int i, double time, Vector3 primary, in TrajectoryPose pose, Vector3 push, Span<Vector3> normals, Span<float> depths, Span<Double3> origins, ReadOnlySpan<bool> feature, ReadOnlySpan<Vector3> wayOutNormals, ReadOnlySpan<float> wayOutDepths, ReadOnlySpan<Double3> wayOutOrigins, ReadOnlySpan<int> entry)
+    {
+        ref readonly PendingContacts pending = ref _pending[i];
+        Span<bool> others = stackalloc bool[PendingContacts.Capacity];
+        for (int k = 0; k < normals.Length; k++)
+        {
+            if (!(wayOutDepths[k] > 0f))
+            {
+                continue;
+            }
+
+            int c = pending[entry[k]].Surface.Index;
+            var pushed = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
+            float d = ColliderDistance(i, pushed, c, time, out _, out _);
+            if (!(d < -SupportReach))
+            {
+                continue;
+            }
+
+            Vector3 keptNormal = normals[k];
+            float keptDepth = depths[k];
+            Double3 keptOrigin = origins[k];
+            normals[k] = wayOutNormals[k];
+            depths[k] = wayOutDepths[k];
+            origins[k] = wayOutOrigins[k];
+            Vector3 tried = PendingPush(i, time, primary, pose, normals, depths, origins, feature);
+            tried = KeepOnFeature(i, time, primary, pose, tried, normals, depths, origins, feature);
+            var moved = new TrajectoryPose { Center = pose.Center + tried, Local = pose.Local };
+            float dTried = ColliderDistance(i, moved, c, time, out _, out _);
+            feature.CopyTo(others);
+            others[k] = true;
+            Span<bool> skip = others[..normals.Length];
+            if (float.IsFinite(dTried) && dTried > d
+                && PendingDepth(tried, normals, depths, skip) <= MathF.Max(0f, PendingDepth(push, normals, depths, skip)) + ContactTolerance)
+            {
+                push = tried;
+                continue;
+            }
+
+            normals[k] = keptNormal;
+            depths[k] = keptDepth;
+            origins[k] = keptOrigin;
+        }
+
+        return push;
     }
 
     /// <summary>Rounds of <see cref="KeepOnFeature"/>: each turns the push about the primary's corner or edge once more.</summary>
@@ -738,9 +812,15 @@ public sealed partial class CartoonWorld
     /// so does any way out through one of its faces on the plane's side. A face the body still meets keeps its exact plane.
     /// A slot plane the push along the primary (normal <paramref name="primary"/>) serves keeps standing unless the way out
     /// is served along the primary by a shorter push, the same way for a face's plane, either way for one that is none of its faces.
+    /// A plane facing the primary head-on that stands inside the collider gives the collider's way out as
+    /// <paramref name="wayOutNormal"/>, <paramref name="wayOutDepth"/> (0 where there is none) and
+    /// <paramref name="wayOutOrigin"/> where the push along the primary serves it (<see cref="HeadOnWayOut"/>).
     /// </summary>
-    private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, Vector3 primary, bool slot, bool stale, bool faceWayOut, ref Vector3 normal, ref float penetration, ref Double3 origin)
+    private void RemeasurePendingContact(int i, in Surface surface, double time, in TrajectoryPose pose, Vector3 primary, bool slot, bool stale, bool faceWayOut, ref Vector3 normal, ref float penetration, ref Double3 origin, out Vector3 wayOutNormal, out float wayOutDepth, out Double3 wayOutOrigin)
     {
+        wayOutNormal = Vector3.Zero;
+        wayOutDepth = 0f;
+        wayOutOrigin = default;
         if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface) || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
         {
             return;
@@ -767,6 +847,19 @@ public sealed partial class CartoonWorld
 
         if (d < 0f && !(slot && cos > -0.5f && -d < 0.9f * penetration) && !(stale && cos > 0f && -d < 0.9f * penetration) && !(faceWayOut && cos > 0f && IsFaceNormal(surface.Index, n / length, time)))
         {
+            // A plane facing the primary head-on (faceWayOut, not stale) stands, but the push out of it is nil where the
+            // primary is static: the way out, where the push along the primary serves it (at least 30 degrees off the
+            // primary's normal: no more than twice its depth along the primary), is kept beside it, and the push it
+            // gives is measured against the plane's (HeadOnWayOut).
+            Vector3 unit = n / length;
+            float alongOut = (unit - Vector3.Dot(unit, primary) * primary).Length();
+            if (faceWayOut && !stale && cos > -0.5f && alongOut >= 0.5f)
+            {
+                wayOutNormal = unit;
+                wayOutDepth = -d;
+                wayOutOrigin = point;
+            }
+
             return;
         }
 

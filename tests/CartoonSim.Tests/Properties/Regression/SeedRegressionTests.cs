@@ -105,6 +105,7 @@ public class SeedRegressionTests
     [TestCase("9jMNngKGYE21", Description = "Soak (60 s, hullcyl branch on main 73ba270), planar: a rigid hull body settling into a slide slid 0.98 J/kg above its lowest energy from t = 3.60 s; fixed on main by the hullenergy merge ac806f7 (a collision that settles into a slide has its turn cut as a take-off's): fails at 6e76b49, keeps every invariant from ac806f7.")]
     [TestCase("a0ctMhNtXOW1", Description = "Soak (60 s, 1 worker, ridge branch ebc3f16, base main 73ba270), planar, closed 10.7 m box of box walls with three hulls: Body(4:0), a hull body (restitution 0.8, s 0.85-1.2), settling at 0.25 m/s as a rest on a hull's vertex, turned onto the normal line and, un-squashing upright, rose 2.24 cm where its impact reached 1.46 cm; the rest was not kept on the vertex and it fell from still 0.076 J/kg above its energy (t = 3.77 s). Keeps every invariant on main since the hullenergy merge ac806f7, which changes the motion before that impact (bisected: the same flight at 6e76b49): a guard only, the mechanism is still open (docs/reliability.md).")]
     [TestCase("0h7ebbV591A1", Description = "Soak (100 s, 1 worker, main 83c86ba; passed on 73ba270, failed from 1590091), planar: a cylinder squashing on the floor in the 1 m slot between the left wall and a wedge's 0.3 m upright face, both queued, its turned squash 0.27 mm wider than the slot, was held 0.136 mm in the wall by the shared overlap though past the face's end it was 2.1 mm clear of the wedge (NoPenetration at t = 4.194 s). A face plane the pushed body is clear of the collider of no longer shares a squeeze: the collider's own plane bounds the push (Reliability/SharedSqueezePastFaceTests).")]
+    [TestCase("4CqrmP8ugI31", Description = "Soak (100 s, 1 worker, main a11080b, 12:42-12:43 UTC 2026-12-24; failed the same on 73ba270), planar: a cylinder squashing in the slot between a diamond hull's face (its primary) and a turned box's face queued head-on (cosine -0.9993), stretching back out over the box's upper end, took the box's corner in its flat end; the way out along its axis was 96.7 % of the face plane's depth, over the 90 % cut-off, so the plane stood, and the push out of a plane facing a static primary head-on is nil: 1.49 cm in the box at t = 0.507 s (NoPenetration). Where such a plane's push leaves the body in its collider, the push with the way out in its place is measured and kept when it leaves it shallower (Reliability/HeadOnSlotWayOutTests).")]
     public void RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(string seed)
     {
         WorldGen.World().Sample(spec =>
@@ -117,9 +118,10 @@ public class SeedRegressionTests
         }, seed: seed, iter: 1, threads: 1);
     }
 
-    // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
-    [TestCase("4CqrmP8ugI31", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, main a11080b, 12:42-12:43 UTC 2026-12-24, load average 5-8): Body(1:0) in a collision 1.49 cm inside the box Collider(2:0) (normal (-0.525, 0.851)) at t = 0.507 s (NoPenetration); traced in docs/reliability.md (the face plane kept past the 90 % way-out cut-off in a head-on slot), not fixed.")]
-    public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
+    // Soak worlds still open (docs/reliability.md, "Open defects") are replayed by an explicit
+    // [TestCase(seed, Explicit = true, Reason = "open defect")] on a method RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed
+    // that calls the one above, and moved to the list above when fixed. None is open now, so the method is gone: NUnit
+    // reports a parameterised method with no case as an error.
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
