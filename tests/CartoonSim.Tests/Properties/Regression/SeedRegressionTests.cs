@@ -118,10 +118,10 @@ public class SeedRegressionTests
         }, seed: seed, iter: 1, threads: 1);
     }
 
-    // Soak worlds still open (docs/reliability.md, "Open defects") are replayed by an explicit
-    // [TestCase(seed, Explicit = true, Reason = "open defect")] on a method RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed
-    // that calls the one above, and moved to the list above when fixed. None is open now, so the method is gone: NUnit
-    // reports a parameterised method with no case as an error.
+    // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
+    // (NUnit reports a parameterised method with no case as an error: remove the method when the last one is fixed.)
+    [TestCase("aDVulqt4Htd2", Explicit = true, Reason = "open defect", Description = "Soak (60 s, 1 worker, slot4cq branch e871ed0, 13:42-13:44 UTC 2026-12-24, load average 41-48; fails the same on main 56d3248, at the origin and with 2 workers), planar, 15.4 km out, three diamond hulls: Body(1:0), a sphere (s_min 0.18, squash rate 17.5, restitution 4e-23) squashing to a 3 m plank as it turns about a diamond's vertex, three planes queued, in a collision 3.9 mm inside the turned diamond Collider(3:0) at t = 1.067 s, 0.19 m at 1.133 s, 0.30 m at 1.167 s (NoPenetration); traced in part in docs/reliability.md, not fixed.")]
+    public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
