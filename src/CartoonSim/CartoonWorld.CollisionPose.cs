@@ -362,13 +362,52 @@ public sealed partial class CartoonWorld
             push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
         }
 
+        // The push kept on the primary's corner or vertex is not measured against the colliders of the planes left out of
+        // the pushes (above): where it carries the body deeper into one than the push it turned, that push stands. A
+        // sphere squashed to a 3 m plank turning about a diamond's vertex, the floor queued and a turned diamond's plane
+        // left out (5.9 cm clear of it after the push out of the floor), was turned about the vertex 0.19 m into that
+        // diamond, 0.30 m the frame after (soak world aDVulqt4Htd2; Reliability/KeptOnFeaturePushTests).
+        Vector3 unkept = push;
         push = KeepOnFeature(i, time, primary, pose, push, normals[..count], depths[..count], origins[..count], feature[..count]);
+        if (push != unkept && IntoLeftOut(i, time, pose, unkept, push, feature[..count], entry[..count]))
+        {
+            push = unkept;
+        }
+
         if (anyWayOut)
         {
             push = HeadOnWayOut(i, time, primary, pose, push, normals[..count], depths[..count], origins[..count], feature[..count], wayOutNormals[..count], wayOutDepths[..count], wayOutOrigins[..count], entry[..count]);
         }
 
         pose.Center = pose.Center + push;
+    }
+
+    /// <summary>
+    /// True when push <paramref name="kept"/> (the push kept on the primary's feature) leaves colliding body
+    /// <paramref name="i"/> deeper inside the collider of a plane left out of the pushes (<paramref name="leftOut"/>: a
+    /// corner's, an edge's or a past-the-face plane the body is clear of) than push <paramref name="unkept"/> does.
+    /// </summary>
+    private bool IntoLeftOut(int i, double time, in TrajectoryPose pose, Vector3 unkept, Vector3 kept, ReadOnlySpan<bool> leftOut, ReadOnlySpan<int> entry)
+    {
+        ref readonly PendingContacts pending = ref _pending[i];
+        var before = new TrajectoryPose { Center = pose.Center + unkept, Local = pose.Local };
+        var after = new TrajectoryPose { Center = pose.Center + kept, Local = pose.Local };
+        for (int k = 0; k < leftOut.Length; k++)
+        {
+            Surface surface = pending[entry[k]].Surface;
+            if (!leftOut[k] || surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface))
+            {
+                continue;
+            }
+
+            float d = ColliderDistance(i, after, surface.Index, time, out _, out _);
+            if (d < -SupportReach && d < ColliderDistance(i, before, surface.Index, time, out _, out _))
+            {
+                return true;
+            }
+        }
+
+        return false;
     }
 
     /// <summary>
