@@ -119,10 +119,10 @@ public class SeedRegressionTests
         }, seed: seed, iter: 1, threads: 1);
     }
 
-    // Soak worlds still open (docs/reliability.md, "Open defects") are replayed by an explicit
-    // [TestCase(seed, Explicit = true, Reason = "open defect")] on a method RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed
-    // that calls the one above, and moved to the list above when fixed. None is open now, so the method is gone: NUnit
-    // reports a parameterised method with no case as an error.
+    // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
+    // (NUnit reports a parameterised method with no case as an error: remove the method when the last one is fixed.)
+    [TestCase("2FSWJ8G0LBk2", Explicit = true, Reason = "open defect", Description = "Soak (60 s, 1 worker, slot4cq branch 718d0a7, 14:28-14:30 UTC 2026-12-24, load average 41-49; fails the same on main 56d3248 and at the origin), 3D, 63 km out, closed 10 m box of box walls with a box and a hull at the origin: Body(1:0), a hull body created still at the origin, slides from the box's plane (n (0.028, 0.295, -0.955)) into the hull's (n (0.506, 0.351, 0.788), 129 degrees apart) and back every 0.8 ms at a few mm/s, 80-160 events a step, lagging every other step from the first to the run's end (CatchesUp); not traced.")]
+    public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
