@@ -97,6 +97,9 @@ internal static class MinimalPush
     private static void Consider(ReadOnlySpan<Vector3> a, ReadOnlySpan<float> b, int m, float slack, int i, int j, int k, ref float best, ref Vector3 bestPush)
     {
         Vector3 delta;
+        // The size of the terms δ is summed from: a·δ carries their round-off, not δ's own (λ₁a₁ + λ₂a₂ for two planes
+        // nearly facing each other is a short δ from two long terms).
+        float terms;
         if (j < 0)
         {
             float g = a[i].LengthSquared();
@@ -106,6 +109,7 @@ internal static class MinimalPush
             }
 
             delta = (b[i] / g) * a[i];
+            terms = delta.Length();
         }
         else if (k < 0)
         {
@@ -124,6 +128,7 @@ internal static class MinimalPush
             }
 
             delta = l1 * a[i] + l2 * a[j];
+            terms = l1 * MathF.Sqrt(g11) + l2 * MathF.Sqrt(g22);
         }
         else
         {
@@ -141,6 +146,8 @@ internal static class MinimalPush
             {
                 return;
             }
+
+            terms = (MathF.Abs(b[i]) * c23.Length() + MathF.Abs(b[j]) * c31.Length() + MathF.Abs(b[k]) * c12.Length()) / MathF.Abs(det);
         }
 
         float size = delta.LengthSquared();
@@ -149,9 +156,14 @@ internal static class MinimalPush
             return;
         }
 
+        // Each constraint is checked within the round-off of the depths and of the terms (8 float epsilons of each): with
+        // the depths' alone, a wedge 12.6 degrees wide rejected the exact push out of one plane along the other (the terms
+        // 1.2 m for a 0.27 m push, a·δ off by 1.5e-7 where the slack was 6e-8), so a body squashing there was served as
+        // squeezed, 5.6 cm into the hull past the wedge's tip (soak world 1YYFb8hT2FS2; Geometry/MinimalPushTests).
+        float tolerance = slack + 1e-6f * terms;
         for (int q = 0; q < m; q++)
         {
-            if (Vector3.Dot(a[q], delta) < b[q] - slack)
+            if (Vector3.Dot(a[q], delta) < b[q] - tolerance)
             {
                 return;
             }
