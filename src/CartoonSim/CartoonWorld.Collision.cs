@@ -533,6 +533,7 @@ public sealed partial class CartoonWorld
             MaxSquashReported = false,
             Straight = turnAngle == 0f,
             Outcome = outcome,
+            GravityAtImpact = _gravity,
         };
     }
 

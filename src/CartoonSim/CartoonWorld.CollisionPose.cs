@@ -122,7 +122,10 @@ public sealed partial class CartoonWorld
             return Vector3.Zero;
         }
 
-        Vector3 g = frame.Unrotate(_gravity);
+        // Gravity as it was at impact: turned mid-collision (SetGravity), the held direction would change with it and the
+        // centre jump to its unheld place in one step (a cylinder against a wall with gravity turned sideways dropped
+        // 7.4 cm along the wall, 3.3 cm into the floor below: soak world bXbizlqvBFf1).
+        Vector3 g = frame.Unrotate(c.GravityAtImpact);
         float gn = Vector3.Dot(g, c.Normal);
         if (gn < 0f && !c.LevelOnSlope)
         {

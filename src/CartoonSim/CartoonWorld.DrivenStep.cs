@@ -297,7 +297,7 @@ public sealed partial class CartoonWorld
         };
 
         // The core's collision component carries what GetSquashPhase and TryGetCollision read.
-        _collision[i] = new CollisionState { Interpolation = interpolation, StartTime = time, Duration = duration, TurnMid = turnMid, Normal = n, Outcome = toRest ? CollisionOutcome.Rest : CollisionOutcome.TakeOff };
+        _collision[i] = new CollisionState { Interpolation = interpolation, StartTime = time, Duration = duration, TurnMid = turnMid, Normal = n, Outcome = toRest ? CollisionOutcome.Rest : CollisionOutcome.TakeOff, GravityAtImpact = _gravity };
         b.Mode = BodyMode.Collision;
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), impact.Collider, time, point.ToVector3(), n, -normalSpeed));
     }

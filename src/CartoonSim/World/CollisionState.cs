@@ -68,6 +68,12 @@ internal struct CollisionState
     /// </summary>
     public bool LevelOnSlope;
 
+    /// <summary>
+    /// World gravity at impact: the collision pose holds the centre level along its downhill direction. Gravity turned
+    /// during the collision takes effect when it ends, so the pose does not jump when the held direction would change.
+    /// </summary>
+    public Vector3 GravityAtImpact;
+
     /// <summary>World time the collision ends.</summary>
     public readonly double EndTime => StartTime + Duration;
 }

@@ -54,6 +54,31 @@ public class SnapshotFieldCoverageTests
     }
 
     [Test]
+    public void SnapshotAndStateHash_CarryGravityAtImpact_OfABodyInACollision()
+    {
+        var world = new CartoonWorld();
+        world.AddCollider(ColliderDef.Floor());
+        BodyId ball = world.CreateBody(new BodyDef { Position = new Vector3(0f, 1f, 0f) });
+        int steps = 0;
+        while (world.GetMode(ball) != BodyMode.Collision && steps++ < 120)
+        {
+            world.Step(1f / 60f);
+        }
+
+        Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.Collision));
+        Assert.That(Collisions(world)[ball.Index].GravityAtImpact, Is.EqualTo(new Vector3(0f, -9.81f, 0f)), "the gravity at impact");
+        CartoonWorld turned = CartoonWorld.FromSnapshot(Snapshot(world));
+        Assert.That(turned.ComputeStateHash(), Is.EqualTo(world.ComputeStateHash()));
+        Collisions(turned)[ball.Index].GravityAtImpact = new Vector3(9.81f, 0f, 0f);
+
+        CartoonWorld restored = CartoonWorld.FromSnapshot(Snapshot(turned));
+
+        Assert.That(turned.ComputeStateHash(), Is.Not.EqualTo(world.ComputeStateHash()), "the hash counts the field");
+        Assert.That(Collisions(restored)[ball.Index].GravityAtImpact, Is.EqualTo(new Vector3(9.81f, 0f, 0f)), "the snapshot carries it");
+        Assert.That(restored.ComputeStateHash(), Is.EqualTo(turned.ComputeStateHash()));
+    }
+
+    [Test]
     public void SnapshotAndStateHash_CarryPickedUp_OfASlidingBody()
     {
         // A ball set down 1 mm above the floor moving along it at 3 m/s lands grazing and slides at once.
