@@ -541,6 +541,7 @@ public sealed partial class CartoonWorld
             MaxSquashReported = false,
             Straight = turnAngle == 0f,
             Outcome = outcome,
+            GravityAtImpact = _gravity,
         };
     }
 
