@@ -247,13 +247,13 @@ public sealed partial class CartoonWorld
 
         float slotPart = BuildCollisionInSlot(lane, i, time, point, n, surface, frame, relative, outcome, velocityOut);
         Vector3 built = velocityOut;
+        bool skims = false;
         if (outcome != CollisionOutcome.Rest)
         {
             // Energy: plan the take-off speed for the height the centre will have gained when the collision ends.
             Vector3 corrected = EnergyCorrected(i, time + _collision[i].Duration, velocityOut, 0f, out float rise);
             if (corrected != velocityOut)
             {
-                bool skims = false;
                 if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(corrected, n) < MinBounceSpeed && Vector3.Dot(_gravity, n) < 0f)
                 {
                     // The rise of the centre uses the bounce up: the body settles instead, but only where it can stay. A
@@ -368,6 +368,21 @@ public sealed partial class CartoonWorld
             _collision[i].PlannedRise = planned;
             _collision[i].LevelOnSlope = level;
             _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = leaving };
+            if (skims)
+            {
+                // A skim off a steep edge or corner keeps the speed the collision as played leaves, measured on the turn
+                // cut here, not on the rebuilt one before the cut (as above, for the same reason). Measured before the cut,
+                // a rigid box 0.65 m long on a box's corner 47.7 degrees from level (friction 0.5) rose 0.12-0.16 m in the
+                // rebuilt collision, took back the whole of the 1.1 mm/s gravity gave it down the slope in its last hop,
+                // while the cut left a collision of no turn and no time: it left along the normal at the bounce floor
+                // and was met again at the hop's apex 0.15 ms later, 16,591 times in one step (soak world 6wSUAVJSH601).
+                Vector3 kept = EnergyCorrected(i, time + _collision[i].Duration, velocityOut, 0f, out float cutRise);
+                if (cutRise < _collision[i].PlannedRise)
+                {
+                    _collision[i].PlannedRise = cutRise;
+                    _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = frame.Unrotate(LeavingWall(kept, n)) };
+                }
+            }
         }
 
         b.Mode = BodyMode.Collision;
