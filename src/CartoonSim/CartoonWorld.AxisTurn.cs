@@ -178,40 +178,58 @@ public sealed partial class CartoonWorld
         int candidates = GatherCandidates(lane, new Aabb(p - new Vector3(extent), p + new Vector3(extent)));
         Vector3 scale = Stretch.Scale(_stretch[i], _deformation);
         float kept = 1f;
-        for (int k = 0; k < candidates; k++)
+        // A part cut back for one collider is a pose no collider checked before it saw: each is checked again at the new
+        // part until a whole pass cuts nothing. Checked once each in turn, a box held upright beside a wall and the floor
+        // kept the whole turn for the floor (3.8 mm clear) and was then cut back for the wall to a part that swung its
+        // corner 2.2 cm into the floor (the 200-body crowd, body 78 at step 65).
+        for (int pass = 0; pass < MaxTurnKeptPasses; pass++)
         {
-            int c = lane.Candidates[k];
-            if (!Touches(i, c) || OutOfReach(c, center, reach, 2f * ContactTolerance))
+            bool cut = false;
+            for (int k = 0; k < candidates; k++)
             {
-                continue;
-            }
-
-            float floor = MathF.Min(FreeTurnDistance(i, time, c, center, scale, from), 0f) - 0.1f * ContactTolerance;
-            if (!(FreeTurnDistance(i, time, c, center, scale, TurnPart(from, to, kept)) < floor))
-            {
-                continue;
-            }
-
-            // The part kept so far swings the body into this collider: halve back to the largest part that does not.
-            float lo = 0f, hi = kept;
-            for (int h = 0; h < ClearTurnHalvings; h++)
-            {
-                float mid = 0.5f * (lo + hi);
-                if (FreeTurnDistance(i, time, c, center, scale, TurnPart(from, to, mid)) < floor)
+                int c = lane.Candidates[k];
+                if (!Touches(i, c) || OutOfReach(c, center, reach, 2f * ContactTolerance))
                 {
-                    hi = mid;
+                    continue;
                 }
-                else
+
+                float floor = MathF.Min(FreeTurnDistance(i, time, c, center, scale, from), 0f) - 0.1f * ContactTolerance;
+                if (!(FreeTurnDistance(i, time, c, center, scale, TurnPart(from, to, kept)) < floor))
                 {
-                    lo = mid;
+                    continue;
                 }
+
+                // The part kept so far swings the body into this collider: halve back to the largest part that does not.
+                float lo = 0f, hi = kept;
+                for (int h = 0; h < ClearTurnHalvings; h++)
+                {
+                    float mid = 0.5f * (lo + hi);
+                    if (FreeTurnDistance(i, time, c, center, scale, TurnPart(from, to, mid)) < floor)
+                    {
+                        hi = mid;
+                    }
+                    else
+                    {
+                        lo = mid;
+                    }
+                }
+
+                kept = lo;
+                cut = true;
             }
 
-            kept = lo;
+            if (!cut || kept <= 0f)
+            {
+                return kept;
+            }
         }
 
-        return kept;
+        // Still cut on the last pass: no part found that every collider clears; the unturned pose does.
+        return 0f;
     }
+
+    /// <summary>Passes over the colliders in reach after which a turn still being cut back is not turned at all.</summary>
+    private const int MaxTurnKeptPasses = 4;
 
     /// <summary>
     /// The largest part (0 to 1) of the turn from <paramref name="from"/> to <paramref name="to"/> that leaves free body

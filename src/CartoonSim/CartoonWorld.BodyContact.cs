@@ -241,7 +241,7 @@ public sealed partial class CartoonWorld
     {
         BodyMode ma = _body[a].Mode;
         BodyMode mb = _body[b].Mode;
-        if ((ma == BodyMode.Collision && HeldInPlace(b) && CollidingWith(a, b)) || (mb == BodyMode.Collision && HeldInPlace(a) && CollidingWith(b, a)))
+        if ((ma == BodyMode.Collision && HeldInPlace(b) && SquashesInFrameOf(a, b)) || (mb == BodyMode.Collision && HeldInPlace(a) && SquashesInFrameOf(b, a)))
         {
             // Squashing against the plane through the contact with a body that stays at rest (or slides on a body, the
             // plane carried by its slide): neither crosses it.
@@ -260,6 +260,24 @@ public sealed partial class CartoonWorld
         return (ma == BodyMode.Rest && CollidingWith(a, b) && BodySupportHolds(_rest[a].Support)) ||
                (mb == BodyMode.Rest && CollidingWith(b, a) && BodySupportHolds(_rest[b].Support)) ||
                SlidesOnHoldingBody(a, b) || SlidesOnHoldingBody(b, a);
+    }
+
+    /// <summary>
+    /// True when colliding body <paramref name="i"/> squashes against body <paramref name="j"/> in a frame that stays with
+    /// <paramref name="j"/> while <paramref name="j"/> is held in place: <paramref name="j"/>'s own support frame, or a plane
+    /// standing still. A plane moving with the centre of mass of a hit that <paramref name="j"/> has since left (freed by
+    /// a third body, come to rest) goes on moving through it: a ball squashing down on another that then rested on the
+    /// floor sank 3.7 cm into it within a step, the pair never searched (the 200-body crowd, bodies 7 and 26 at step 77).
+    /// </summary>
+    private bool SquashesInFrameOf(int i, int j)
+    {
+        if (!CollidingWith(i, j))
+        {
+            return false;
+        }
+
+        ref readonly Surface s = ref _collision[i].Surface;
+        return s.Kind == SurfaceKind.Body || (s.Kind == SurfaceKind.Frame && s.FrameVelocity == Vector3.Zero);
     }
 
     /// <summary>True when body <paramref name="j"/> rests, or slides on a body (undeformed, its axis held): what squashes against it moves with it.</summary>

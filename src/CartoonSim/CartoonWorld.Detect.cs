@@ -372,6 +372,11 @@ public sealed partial class CartoonWorld
     {
         // Each pass pushes out of every overlapped collider along its separating normal. A body wedged into a corner is
         // pushed back and forth between two colliders, and out along what their pushes do not cancel: that takes passes.
+        // At the body's own clock: its state is there. Rebased at the world time, a lagging body's free flight ran from
+        // that origin as if it had got there already: a ball freed by a pair contact 11.8 ms behind the world, flying at
+        // 1.13 m/s, was evaluated 1.3 cm back along its path at its next event, 4.4 mm into the floor (the 200-body
+        // crowd, body 108 at step 108).
+        double clock = ClockOf(i);
         Double3 placed = CenterOf(i);
         bool settled = false;
         for (int pass = 0; pass < MaxDepenetrationPasses; pass++)
@@ -387,7 +392,7 @@ public sealed partial class CartoonWorld
                     continue;
                 }
 
-                float d = ColliderDistance(i, pose, c, _time, out _, out Vector3 normal);
+                float d = ColliderDistance(i, pose, c, clock, out _, out Vector3 normal);
                 if (d < 0f)
                 {
                     if (_deformation == DeformationMode.Planar)
@@ -433,7 +438,7 @@ public sealed partial class CartoonWorld
             PushClear(lane, i, placed);
         }
 
-        RebaseFree(i, _time);
+        RebaseFree(i, clock);
     }
 
     /// <summary>

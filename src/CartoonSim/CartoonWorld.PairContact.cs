@@ -717,6 +717,38 @@ public sealed partial class CartoonWorld
         relax.Duration = RelaxDuration(i, from, remaining);
     }
 
+    /// <summary>
+    /// True when body <paramref name="i"/>'s pose (its state at <paramref name="time"/>) reaches into some collider
+    /// further, by more than the search's slack, than pose <paramref name="before"/> did (or than its surface, when
+    /// <paramref name="before"/> was clear of it).
+    /// </summary>
+    private bool ReachesDeeperIntoCollider(StepLane lane, int i, double time, in TrajectoryPose before)
+    {
+        if (_colliderCount == 0)
+        {
+            return false;
+        }
+
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(ContactTolerance));
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (!Touches(i, c))
+            {
+                continue;
+            }
+
+            float d = ColliderDistance(i, pose, c, time, out _, out _);
+            if (d < -TimeOfImpact.Slack && d < MathF.Min(ColliderDistance(i, before, c, time, out _, out _), 0f) - TimeOfImpact.Slack)
+            {
+                return true;
+            }
+        }
+
+        return false;
+    }
+
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;
 
@@ -730,7 +762,7 @@ public sealed partial class CartoonWorld
         ref BodyState b = ref _body[i];
         switch (b.Mode)
         {
-            case BodyMode.Collision when RelaxesWhenFreed(i):
+            case BodyMode.Collision:
             {
                 // Cut short, the squash leaves with its shape (docs/model.md, "Decision (freed squash)"): its axis held
                 // where the squash had it and its stretch relaxing to the free stretch of its speed, so neither the
@@ -740,15 +772,46 @@ public sealed partial class CartoonWorld
                 // pressed into or along its collider and one against another body: jumping, two balls squashing side by
                 // side stood 1 mm inside each other (the 200-body crowd, bodies 42 and 60).
                 float remaining = (float)(_collision[i].EndTime - time);
+                float squash = _stretch[i];
+                bool relax = RelaxesWhenFreed(i);
                 b.Mode = BodyMode.FreeSpace;
                 _pending[i].Clear();
                 _lift[i].Active = false;
-                b.Flags |= BodyFlags.Depenetrate | BodyFlags.HoldAxis;
-                _relax[i].Active = false;
-                StartRelax(i, time, _stretch[i], remaining);
+                if (!relax)
+                {
+                    // Against a body with a contact queued, or a kinematic collider in motion, the squash still jumps to
+                    // the free pose (stretched along its velocity, its axis turned onto it), unless that pose reaches into
+                    // a collider further than the squash did: it relaxes then. Jumping, a ball squashing against the ball
+                    // above it with the floor queued, pressed down at 2.1 m/s, stood at s = 1.21 from 0.76 about its
+                    // centre, 4.2 cm into the floor, met it at once and was freed from that collision inside it (the
+                    // 200-body crowd, body 10 at step 75).
+                    var held = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+                    Quaternion q = OrientationOf(i);
+                    float sign = _sign[i];
+                    BodyFlags flags = b.Flags;
+                    _stretch[i] = Stretch.FreeSpace(VelocityOf(i).Length(), b.Style);
+                    AlignForStart(lane, i, time, partner);
+                    if (ReachesDeeperIntoCollider(lane, i, time, held))
+                    {
+                        _stretch[i] = squash;
+                        SetOrientation(i, q);
+                        _sign[i] = sign;
+                        b.Flags = flags;
+                        relax = true;
+                    }
+                }
+
+                if (relax)
+                {
+                    b.Flags |= BodyFlags.HoldAxis;
+                    _relax[i].Active = false;
+                    StartRelax(i, time, squash, remaining);
+                }
+
+                b.Flags |= BodyFlags.Depenetrate;
                 RebaseFree(i, time);
                 lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), default, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
-                // Held out of the plane of a wall it was squashing against while it relaxes (the lift is zero now and
+                // Held out of the plane of a wall it was squashing against (while it relaxes: the lift is zero now and
                 // grows only as the shape does); not off a support (see HoldOffLeftCollider), nor off a body (the pair's
                 // time of impact keeps bodies apart): there the time of impact, whose motion bound covers the relax,
                 // finds the support if the growing shape reaches it.
@@ -756,22 +819,6 @@ public sealed partial class CartoonWorld
                 return;
             }
 
-            case BodyMode.Collision:
-                // Against a body or a kinematic collider, or pressed into or along its collider, the squash still jumps
-                // to the free pose (docs/model.md, "Decision (freed squash)"): relaxing in place, a sphere squashing on a
-                // moving platform under a box was left behind by the platform and the box thrown off.
-                b.Mode = BodyMode.FreeSpace;
-                _pending[i].Clear();
-                _lift[i].Active = false;
-                _stretch[i] = Stretch.FreeSpace(VelocityOf(i).Length(), b.Style);
-                AlignForStart(lane, i, time, partner);
-                b.Flags |= BodyFlags.Depenetrate;
-                RebaseFree(i, time);
-                lane.Push(new CartoonEvent(CartoonEventKind.TakeOff, Handle(i), default, time, CenterOf(i).ToVector3(), Vector3.Zero, VelocityOf(i).Length()));
-                // Cut short, the squash jumps to the free pose (stretched along the velocity) beside the collider it was
-                // squashing against: held out of that collider's plane as a take-off is.
-                HoldOffLeftCollider(i, time);
-                return;
             case BodyMode.Rest:
                 WakeFromRest(lane, i, time, default);
                 break;

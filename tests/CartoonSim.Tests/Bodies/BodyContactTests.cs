@@ -354,18 +354,25 @@ public sealed class BodyContactWorldTests
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): with every freed squash relaxing but one against a body with a contact queued or on a moving kinematic collider (2026-12-24, crowd3): 0.57 mm, bodies 3 and 130 at step 89 (not traced); relaxing those against a body with a contact queued too, this test passed (so again on 73ba270, crowd4) but the billiards break threw a ball 0.22 m above the table. Before (crowd2): 1.0 mm, bodies 42 and 60 at step 61, two squashes freed by their pair contact jumping to their free poses into each other")]
     public void Crowd_NeverPenetrates_BetweenBodies()
     {
+        // Open until 2026-12-24 (crowd5, docs/reliability.md "dense crowds"); on main 56d3248 it passed by chance, and a
+        // fix for the collider test below first made it fail by 3.7 cm (bodies 7 and 26 at step 77): a ball squashing
+        // down on one that then came to rest on the floor, its plane still moving at the hit's centre-of-mass velocity,
+        // the pair held (never searched) because the other body rested.
         (float worst, string where) = DeepestCrowdOverlap(120);
         // The deepest overlap of the whole run, with where it was.
         Assert.That(worst, Is.GreaterThan(-1e-4f), where);
     }
 
     [Test]
-    [Explicit("Open defect (docs/reliability.md, dense crowds): with every freed squash relaxing but one against a body with a contact queued or on a moving kinematic collider (2026-12-24, crowd3): 14 samples deeper than 1e-4 m, 3.9 cm at worst (body 154 at step 52, not traced; the kept jump of a squash against a body with the floor queued is the likely cause, as body 80's was); relaxing those too, this test passed (no sample; on 73ba270, crowd4: one sample, 6.3 mm, body 162 at step 60) but the billiards break threw a ball 0.22 m above the table. Before (crowd2): 56 samples, 6.3 cm at worst (body 80 at step 44: squashing against body 196 with the floor queued, freed by body 154, s = 0.76 to 1.33)")]
     public void Crowd_NeverPutsABodyInsideACollider()
     {
+        // Open until 2026-12-24 (crowd5, docs/reliability.md "dense crowds"): on main 56d3248, 25 samples deeper than
+        // 1e-4 m, 3.76 cm at worst (body 10 in the floor at step 75: squashing against body 50 with the floor queued, freed
+        // by body 76, it jumped from s = 0.76 to its free pose stretched along its velocity down, 4.2 cm into the floor).
+        // Fixed with it: a lagging body pushed out of colliders rebased at the world time (1 sample, body 108), and a
+        // held axis's turn cut back for one collider into another checked before it (2 samples, body 78).
         (float worst, string where) = DeepestCrowdPenetration(120);
         // The deepest a body reached into a wall or the floor over the whole run, with where it was.
         Assert.That(worst, Is.GreaterThan(-1e-4f), where);
