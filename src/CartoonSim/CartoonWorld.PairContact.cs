@@ -719,7 +719,7 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// True when body <paramref name="i"/>'s pose (its state at <paramref name="time"/>) reaches into some collider
-    /// further, by more than the search's slack, than pose <paramref name="before"/> did (or than its surface, when
+    /// further, by more than <see cref="JumpReach"/>, than pose <paramref name="before"/> did (or than its surface, when
     /// <paramref name="before"/> was clear of it).
     /// </summary>
     private bool ReachesDeeperIntoCollider(StepLane lane, int i, double time, in TrajectoryPose before)
@@ -740,7 +740,7 @@ public sealed partial class CartoonWorld
             }
 
             float d = ColliderDistance(i, pose, c, time, out _, out _);
-            if (d < -TimeOfImpact.Slack && d < MathF.Min(ColliderDistance(i, before, c, time, out _, out _), 0f) - TimeOfImpact.Slack)
+            if (d < -JumpReach && d < MathF.Min(ColliderDistance(i, before, c, time, out _, out _), 0f) - JumpReach)
             {
                 return true;
             }
@@ -748,6 +748,14 @@ public sealed partial class CartoonWorld
 
         return false;
     }
+
+    /// <summary>
+    /// How far (m) the free pose a freed squash jumps to may reach into a collider beyond the squash's own depth and still
+    /// be kept: the 1e-4 m bound on penetration the contacts keep (the collision it meets at once starts there). Relaxed
+    /// from any reach past the search's slack (5e-5 m), billiard balls whose jumps reached 0.05-0.08 mm into the table
+    /// relaxed instead, and the break lifted a ball 2.7 cm off the table (ball 13 at step 88).
+    /// </summary>
+    private const float JumpReach = 1e-4f;
 
     /// <summary>How close (m) a collider must be to back a body in a pair contact.</summary>
     private const float BackedDistance = 1e-3f;
