@@ -173,7 +173,7 @@ public sealed partial class CartoonWorld
                 outcome = CollisionOutcome.TakeOff;
                 Vector3 along = velocityOut - Vector3.Dot(velocityOut, n) * n;
                 velocityOut = along + MathF.Max(-_body[i].Style.Restitution * normalSpeed, MinBounceSpeed) * n;
-                if (PinchedAcross(lane, i, time, surface, velocityOut + surfaceVelocity))
+                if (PinchedAcross(lane, i, time, surface, velocityOut + surfaceVelocity, out Vector3 far))
                 {
                     // Pinched (CartoonWorld.Pinch.cs): a collider touching the body on the far side would be closed on at
                     // once by that skim, and no crease of the two holds the body (above). Skimmed, the body was handed to that collider at
@@ -184,6 +184,24 @@ public sealed partial class CartoonWorld
                     // the far collider, not closed on, is not handed the body, and gravity takes it down between the two.
                     velocityOut = along;
                     pinched = true;
+                    // Where the gap opens away from the edge, the skim runs along the far collider's plane instead: off the
+                    // edge without closing on the far side. From still with gravity along the edge (a body wedged in a
+                    // vertical slot between a hull's upright edge and a box's face, 143 degrees apart), leaving along the
+                    // surface only left it touching the edge, met again at once at zero speed: 129 events a step at one
+                    // instant, lagging for ever (soak world 3Y7PAr2SGpu2).
+                    Vector3 open = n - Vector3.Dot(n, far) * far;
+                    float openLength = open.Length();
+                    if (openLength > 0.1f)
+                    {
+                        Vector3 skimAlong = along - MathF.Min(Vector3.Dot(along, far), 0f) * far;
+                        // Scaled so that its part along the normal is the skim's (open · n = |open|²).
+                        Vector3 skimmed = skimAlong + MathF.Max(-_body[i].Style.Restitution * normalSpeed, MinBounceSpeed) / (openLength * openLength) * open;
+                        if (!PinchedAcross(lane, i, time, surface, skimmed + surfaceVelocity, out _))
+                        {
+                            velocityOut = skimmed;
+                            pinched = false;
+                        }
+                    }
                 }
             }
         }
@@ -415,8 +433,16 @@ public sealed partial class CartoonWorld
         // An axis lying in the surface is as near to +n as to -n: take -n, so float noise never picks the turn's direction.
         float lean = Vector3.Dot(axisIn, n);
         Vector3 axisMid = lean <= 1e-3f ? -n : n;
-        Vector3 axisOut = outcome == CollisionOutcome.Rest || velocityOut.LengthSquared() < MinBounceSpeed * MinBounceSpeed ? axisMid : -Vector3.Normalize(velocityOut);
-        if (outcome == CollisionOutcome.Slide && velocityOut.Length() < SlideSpeed)
+        // A slide the kinematic collider will pick up (it moves across under the body faster than the body moves: EnterSlide)
+        // is rigid, its axis held: its motion relative to the collider is the collider's, so the squash does not turn
+        // onto that line either, and ends on the normal line as a rest's does. Planned onto it, a 0.36 m box's turn (90
+        // degrees, onto its side) would have raised its centre 6 cm, and the energy rule took the slide's whole 1 m/s for
+        // that rise: the box rested on the platform at once, carried, and a body falling onto it at 0 m/s along the
+        // platform was left behind (StackProperties seeds 0000c3-Xy0xf, 0000c3-Xy0Zt).
+        bool pickedUp = outcome == CollisionOutcome.Slide && surface.Kind == SurfaceKind.Collider && SurfaceIsKinematic(surface) &&
+                        (velocityOut + surfaceVelocity).Length() < velocityOut.Length();
+        Vector3 axisOut = outcome == CollisionOutcome.Rest || pickedUp || velocityOut.LengthSquared() < MinBounceSpeed * MinBounceSpeed ? axisMid : -Vector3.Normalize(velocityOut);
+        if (outcome == CollisionOutcome.Slide && !pickedUp && velocityOut.Length() < SlideSpeed)
         {
             // A slide that starts (almost) still goes downhill: the stretch turn ends on that line.
             Vector3 downhill = _gravity - Vector3.Dot(_gravity, n) * n;
@@ -425,7 +451,7 @@ public sealed partial class CartoonWorld
                 axisOut = -Vector3.Normalize(downhill);
             }
         }
-        bool keepSign = outcome == CollisionOutcome.Rest;
+        bool keepSign = outcome == CollisionOutcome.Rest || pickedUp;
         if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(axisMid, axisOut) < 0f)
         {
             // The body came in with its forward pointing away from its travel (woken from rest by a body landing on it, the

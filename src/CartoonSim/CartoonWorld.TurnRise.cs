@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using CartoonSim.Colliders;
 using CartoonSim.Geometry;
 using CartoonSim.World;
 
@@ -11,29 +12,43 @@ namespace CartoonSim;
 /// rise above what the impact speed reaches cannot be paid (that speed is at most the impact speed for r &lt;= 1): there
 /// the turn is cut back, when the collision starts, to the largest part whose pose at its end has the centre no higher
 /// above its impact height than |v_in|^2 / 2|g|, and the collision rebuilt for the part kept (model.md, "Decision (the
-/// rise of a turn)"). A rest is not cut: it turns onto the normal line, the paper's.
+/// rise of a turn)"). A rest on a face is not cut: it turns onto the normal line, the paper's. A rest on an edge or a
+/// corner is, and also wherever its end pose would leave the collider: there the contact plane is no face, and a turn
+/// that dips the body's far end below it has the push stand the body on that end, on the plane past the feature.
 /// </summary>
 public sealed partial class CartoonWorld
 {
     /// <summary>
     /// The largest part (bisected to 1/4096) of colliding body <paramref name="i"/>'s turn (its take-off or slide collision
     /// just built at <paramref name="time"/>, a slide's level decision made) whose centre at the collision's end has risen
-    /// no more than its impact speed reaches: 1 for the whole turn (and for a rest). The collision is left as built.
+    /// no more than its impact speed reaches: 1 for the whole turn (and for a rest on a face). A rest on an edge or a corner
+    /// of a static box or hull also keeps only a part whose end pose still touches the collider: a planar diamond hull
+    /// landing slowly with a face 0.86 degrees off level on a thin diamond's vertex, 0.23 m beside its centre, was turned
+    /// 31 degrees onto the normal line about the vertex, its far tip 0.32 m away dipped below the contact plane, and the
+    /// push stood it on that tip on the plane: lifted 13.7 cm off the collider, its centre 2.24 cm up where its impact
+    /// reached 1.46 cm, it fell from still at the rest's end 0.076 J/kg above its energy (soak world a0ctMhNtXOW1;
+    /// Reliability/VertexRestTests). The collision is left as built.
     /// </summary>
     private float RisingTurnPart(int i, double time)
     {
         ref CollisionState c = ref _collision[i];
         float g = _gravity.Length();
-        if (c.Straight || c.Outcome == CollisionOutcome.Rest || !(g > 0f))
+        if (c.Straight || !(g > 0f))
         {
-            // A rest turns onto the normal line (the paper's) and keeps its height on a slope (LevelOnSlope); a straight
-            // collision does not turn.
+            // A straight collision does not turn.
+            return 1f;
+        }
+
+        bool feature = c.Outcome == CollisionOutcome.Rest && RestsOnFeature(i, time);
+        if (c.Outcome == CollisionOutcome.Rest && !feature)
+        {
+            // A rest on a face turns onto the normal line (the paper's) and keeps its height on a slope (LevelOnSlope).
             return 1f;
         }
 
         double end = time + c.Duration;
         float reach = c.VelocityIn.LengthSquared() / (2f * g);
-        if (!(RiseAt(i, end, g) > reach))
+        if (!TurnEndsOutOfReach(i, end, g, reach, feature))
         {
             return 1f;
         }
@@ -45,8 +60,7 @@ public sealed partial class CartoonWorld
             float mid = 0.5f * (lo + hi);
             c.SquashTurnAngle = squash * mid;
             c.StretchTurnAngle = stretch * mid;
-            bool above = RiseAt(i, end, g) > reach;
-            if (above)
+            if (TurnEndsOutOfReach(i, end, g, reach, feature))
             {
                 hi = mid;
             }
@@ -60,6 +74,44 @@ public sealed partial class CartoonWorld
         c.SquashTurnAngle = squash;
         c.StretchTurnAngle = stretch;
         return lo;
+    }
+
+    /// <summary>
+    /// True when colliding body <paramref name="i"/>'s pose at <paramref name="end"/> (its collision's end) has the centre
+    /// higher above its impact height than <paramref name="reach"/>, or, for a rest on an edge or a corner
+    /// (<paramref name="feature"/>), no longer touches the collider: the contact plane stands for the collider only at
+    /// the feature, and a turn that stands the body on its own corner on that plane past the feature lifts it off.
+    /// </summary>
+    private bool TurnEndsOutOfReach(int i, double end, float g, float reach, bool feature)
+    {
+        if (RiseAt(i, end, g) > reach)
+        {
+            return true;
+        }
+
+        if (!feature)
+        {
+            return false;
+        }
+
+        CollisionPose(i, end, out TrajectoryPose pose, out _, out _);
+        return ColliderDistance(i, pose, _collision[i].Surface.Index, end, out _, out _) > SupportReach;
+    }
+
+    /// <summary>
+    /// True when colliding body <paramref name="i"/>'s collision (built at <paramref name="time"/>) lies on an edge or a
+    /// corner of a static box or hull: its contact normal is none of the collider's faces.
+    /// </summary>
+    private bool RestsOnFeature(int i, double time)
+    {
+        ref readonly CollisionState c = ref _collision[i];
+        if (c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface) || SurfaceIsKinematic(c.Surface)
+            || _colliders[c.Surface.Index].Kind == ColliderKind.HalfSpace)
+        {
+            return false;
+        }
+
+        return !OnFace(c.Surface, SurfaceFrameAt(c.Surface, time).Rotate(c.Normal), time);
     }
 
     /// <summary>
