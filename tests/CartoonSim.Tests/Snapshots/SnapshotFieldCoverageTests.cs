@@ -28,8 +28,8 @@ public class SnapshotFieldCoverageTests
         return bytes;
     }
 
-    [Test]
-    public void SnapshotAndStateHash_CarryLevelOnSlope_OfABodyInACollision()
+    /// <summary>A default ball dropped 1 m onto a floor, stepped until its first collision is running.</summary>
+    private static (CartoonWorld World, BodyId Ball) BallInItsFirstCollision()
     {
         var world = new CartoonWorld();
         world.AddCollider(ColliderDef.Floor());
@@ -41,6 +41,13 @@ public class SnapshotFieldCoverageTests
         }
 
         Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.Collision));
+        return (world, ball);
+    }
+
+    [Test]
+    public void SnapshotAndStateHash_CarryLevelOnSlope_OfABodyInACollision()
+    {
+        (CartoonWorld world, BodyId ball) = BallInItsFirstCollision();
         bool level = Collisions(world)[ball.Index].LevelOnSlope;
         CartoonWorld flipped = CartoonWorld.FromSnapshot(Snapshot(world));
         Assert.That(flipped.ComputeStateHash(), Is.EqualTo(world.ComputeStateHash()));
@@ -56,16 +63,7 @@ public class SnapshotFieldCoverageTests
     [Test]
     public void SnapshotAndStateHash_CarryGravityAtImpact_OfABodyInACollision()
     {
-        var world = new CartoonWorld();
-        world.AddCollider(ColliderDef.Floor());
-        BodyId ball = world.CreateBody(new BodyDef { Position = new Vector3(0f, 1f, 0f) });
-        int steps = 0;
-        while (world.GetMode(ball) != BodyMode.Collision && steps++ < 120)
-        {
-            world.Step(1f / 60f);
-        }
-
-        Assert.That(world.GetMode(ball), Is.EqualTo(BodyMode.Collision));
+        (CartoonWorld world, BodyId ball) = BallInItsFirstCollision();
         Assert.That(Collisions(world)[ball.Index].GravityAtImpact, Is.EqualTo(new Vector3(0f, -9.81f, 0f)), "the gravity at impact");
         CartoonWorld turned = CartoonWorld.FromSnapshot(Snapshot(world));
         Assert.That(turned.ComputeStateHash(), Is.EqualTo(world.ComputeStateHash()));
