@@ -704,7 +704,14 @@ public sealed partial class CartoonWorld
         // bounce floor, met the slope again and slid back into the wall at one instant until its budget ran out, every
         // step: soak world 6yt_ffk8BTz2. The share floor keeps a floor meeting a wall, which round-off tilts by 1e-8,
         // what it was: no crease.)
-        if (Vector3.Dot(relative, n2) < -MinBounceSpeed || !(press1 > 0f) || !(press2 > 0f || CreaseCarries(n1, n2, 1e-4f)) || sin < 1e-3f)
+        // Faster than the bounce floor it bounces, but only where that bounce would show: a contact the collision plays
+        // without a visible bounce (slow, or too low to see) slides on the second surface, whose slide brings the body
+        // back onto the first at a few mm/s, and so on. Refused by the floor alone, a hull body created in a V between a
+        // box's face and a hull's face (129 degrees apart) met each at 2-4 mm/s, was squashed for 0.03 ms and slid on
+        // the other for 0.8 ms, 80-160 events a step, lagging every other step (soak world 2FSWJ8G0LBk2).
+        bool bounces = Vector3.Dot(relative, n2) < -MinBounceSpeed &&
+            ClassifyContact(i, relative, n2, Vector3.Dot(otherFrame.PointVelocity(Vector3.Zero), n2) > 0f, out _) != CollisionOutcome.Slide;
+        if (bounces || !(press1 > 0f) || !(press2 > 0f || CreaseCarries(n1, n2, 1e-4f)) || sin < 1e-3f)
         {
             return false;
         }
