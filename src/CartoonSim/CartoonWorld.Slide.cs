@@ -705,10 +705,11 @@ public sealed partial class CartoonWorld
         // step: soak world 6yt_ffk8BTz2. The share floor keeps a floor meeting a wall, which round-off tilts by 1e-8,
         // what it was: no crease.)
         // Faster than the bounce floor it bounces, but not a contact slower than SlideSpeed that the collision plays
-        // without a bounce (slower than the rest speed, or too low to see): that slides on the second surface, whose slide brings the body
-        // back onto the first at a few mm/s, and so on. Refused by the floor alone, a hull body created in a V between a
-        // box's face and a hull's face (129 degrees apart) met each at 2-4 mm/s, was squashed for 0.03 ms and slid on
-        // the other for 0.8 ms, 80-160 events a step, lagging every other step (soak world 2FSWJ8G0LBk2).
+        // without a bounce (slower than the rest speed, or too low to see): that slides on the second surface, whose
+        // slide brings the body back onto the first at a few mm/s, and so on. Refused by the floor alone, a hull body
+        // created in a V between a box's face and a hull's face (129 degrees apart) met each at 2-4 mm/s, was squashed
+        // for 0.03 ms and slid on the other for 0.8 ms, 80-160 events a step, lagging every other step (soak world
+        // 2FSWJ8G0LBk2).
         // (Only under the slide's own stop speed: a faster contact squashes visibly, and taken at once into the crease
         // without that squash, bodies slid 3.5 mm and rested 1.5 mm inside hulls.)
         float approach = -Vector3.Dot(relative, n2);
