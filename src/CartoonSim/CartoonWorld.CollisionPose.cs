@@ -1161,7 +1161,9 @@ public sealed partial class CartoonWorld
         float radius = _body[i].BoundingRadius;
         float low = MathF.Max(MathF.Min(k.StretchMid, MathF.Min(k.StretchIn, k.StretchOut)), CartoonStyle.MinSquashLimit);
         float maxScale = MathF.Max(MathF.Max(k.StretchIn, k.StretchOut), Stretch.MaxLateral(low, _deformation));
-        float reach = radius * _body[i].MaxScale(_deformation);
+        // A running collision keeps the stretches it started with (SetStyle): after a style change its squash may reach
+        // past the new style's widest scale, so the reach bounds both (else a wall beside the squash is skipped unsearched).
+        float reach = radius * MathF.Max(_body[i].MaxScale(_deformation), maxScale);
         return new CollisionTrajectory
         {
             World = this,
