@@ -185,7 +185,10 @@ public sealed partial class CartoonWorld
 
                 ColliderPoseAt(s.Index, time, out Double3 position, out Quaternion orientation);
                 Quaternion turn = Quaternion.Normalize(orientation * Quaternion.Conjugate(s.ColliderOrientation));
-                bool unrotated = turn == Quaternion.Identity || MathF.Abs(turn.W) >= 1f;
+                // Unrotated only where the turn has no axis part: a slow turn's W rounds to 1 in float for milliseconds
+                // (about 1e-3 rad), and taken as none it froze the frame: a body sliding on a box turning at 0.119 rad/s
+                // kept its place while the face rose into it, 0.117 mm deep (soak world 1zX1df846-q1).
+                bool unrotated = turn.X == 0f && turn.Y == 0f && turn.Z == 0f;
                 Vector3 arm = (s.Anchor - s.ColliderPosition).ToVector3();
                 Vector3 armNow = unrotated ? arm : Vector3.Transform(arm, turn);
                 return new SurfaceFrame
