@@ -127,11 +127,11 @@ public class SeedRegressionTests
         }, seed: seed, iter: 1, threads: 1);
     }
 
-    // A soak world still open (docs/reliability.md, "Open defects") is kept as an explicit case,
-    // [TestCase("seed", Explicit = true, Reason = "open defect")], on a method
-    // RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed)
-    // until fixed, then moved to the list above. None is open (2026-12-24), so the method is not here: NUnit reports a
-    // parameterised method with no case as an error.
+    // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
+    // (NUnit reports a parameterised method with no case as an error: remove the method when the last one is fixed.)
+    [TestCase("9Hq4zYiB6gR1", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, main eac7d77, 15:46-15:47 UTC 2026-12-24): planar, a closed 6.8 m box, 125 steps: Body(2:0) in free flight 0.704 m inside the box Collider(4:0) from the first step (t = 0.0167 s) on, 0.700 m at t = 0.117 s (NoPenetration). Not traced.")]
+    [TestCase("aXsrzE1aioA2", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, main eac7d77, 15:46-15:47 UTC 2026-12-24): volume, 84 km out, gravity (10.5, 13.9, 7.6), a closed 11 m box, 144 steps: Body(3:0) at rest 1.53 mm inside the ceiling half-space Collider(3:0) (normal (0, -1, 0)) at t = 8.846 s (NoPenetration). Not traced.")]
+    public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
