@@ -106,7 +106,7 @@ public sealed partial class CartoonWorld
     {
     }
 
-    /// <summary>Gravity (m/s², magnitude up to <see cref="MaxGravity"/>). Changing it re-bases every free-flying body at the current time.</summary>
+    /// <summary>Gravity (m/s², magnitude up to <see cref="MaxGravity"/>). Changing it re-bases every free-flying body at the current time; a running collision holds its centre level by the gravity of its impact until it ends.</summary>
     public Vector3 Gravity
     {
         get => _gravity;
