@@ -70,8 +70,9 @@ public sealed partial class CartoonWorld
         ref readonly CartoonStyle style = ref _body[i].Style;
         SurfaceFrame frame = SurfaceFrameAt(sl.Support, time);
         // The extent toward the crease surface of the pose the body has as the segment starts (the previous segment's,
-        // or the one it ran into the crease with), before this segment poses it anew.
-        float creaseHad = sl.HasCrease ? CreaseExtentOf(i, LocalPoseOf(i), frame.Rotate(sl.CreaseNormal)) : 0f;
+        // or the one it ran into the crease with), before this segment poses it anew; less the depth that pose reaches
+        // into the crease surface, so the segment starts touching it (CreaseDepth).
+        float creaseHad = sl.HasCrease ? CreaseExtentOf(i, LocalPoseOf(i), frame.Rotate(sl.CreaseNormal)) + CreaseDepth(i, time, frame) : 0f;
         Vector3 n = sl.Normal;
         Vector3 offset = frame.Unrotate((CenterOf(i) - frame.Origin).ToVector3());
         Vector3 v = frame.Unrotate(VelocityOf(i) - frame.PointVelocity(frame.Rotate(offset)));
@@ -306,6 +307,41 @@ public sealed partial class CartoonWorld
             turnedSign = kept > 0f ? turnedSign : sl.ForwardSign;
             sl.HoldAxis = true;
         }
+    }
+
+    /// <summary>
+    /// How far (m, negative, or 0 when it is not in) sliding body <paramref name="i"/>'s current pose reaches into its
+    /// crease surface's collider at <paramref name="time"/>, <paramref name="frame"/> its support's frame there. Counted
+    /// from the extent it had less this depth, a crease segment's move across the crease starts the body touching that
+    /// surface: counted from a pose already inside it, the move kept that depth to the segment's end and the rest after
+    /// it. A take-off whose speed the energy correction cut (1.03 to 0.81 m/s) un-stretched a hull at once from the
+    /// collision's 1.093 to the free 1.075, 2.9 mm into the wall and 1.5 mm into the ceiling queued beside it; the slide
+    /// on the wall stood it on the wall, but the crease with the ceiling, met at the same instant, held it 1.5 mm in the
+    /// ceiling, and it rested there (soak world aXsrzE1aioA2). A depth within the contact tolerance is round-off of a
+    /// touch, left as it is. Both the crease plane and the collider must be entered (a box's face plane reaches past the
+    /// box); the shallower of the two counts. Nor where the two surfaces are less than 30 degrees apart: the move out runs
+    /// along the support, depth over the sine between them, and there it would carry the body more than twice the depth.
+    /// </summary>
+    private float CreaseDepth(int i, double time, in SurfaceFrame frame)
+    {
+        ref readonly SlideState sl = ref _slide[i];
+        if (sl.CreaseSurface.Kind != SurfaceKind.Collider || sl.CreaseSurface.IsBody)
+        {
+            return 0f;
+        }
+
+        Vector3 m = frame.Rotate(sl.CreaseNormal);
+        AcrossCrease(frame.Rotate(sl.Normal), m, out float sin);
+        if (!(sin >= 0.5f))
+        {
+            return 0f;
+        }
+
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        Double3 lowest = pose.Center + ShapeSupport.SupportWorld(_shape[i], pose.Local, -m);
+        float plane = (float)Double3.Dot(lowest - SurfaceFrameAt(sl.CreaseSurface, time).Origin, m);
+        float gap = MathF.Max(plane, ColliderDistance(i, pose, sl.CreaseSurface.Index, time, out _, out _));
+        return gap < -ContactTolerance ? gap : 0f;
     }
 
     /// <summary>Body <paramref name="i"/>'s extent along the crease normal <paramref name="m"/> (world) in shape pose <paramref name="local"/>.</summary>
