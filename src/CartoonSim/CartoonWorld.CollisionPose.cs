@@ -320,9 +320,67 @@ public sealed partial class CartoonWorld
         // held it in the other where no collider is. A cylinder squashing on the floor in a 1 m slot between the left
         // wall and a hull's upright face, turned to 1.00027 m wide, was set 0.136 mm into the wall while 2.1 mm clear of
         // the hull (soak world 0h7ebbV591A1; Reliability/SharedSqueezePastFaceTests). The collider's separating plane at the pushed pose bounds the push instead.
+        bool replaced = SeparateClearSqueezedPlanes(i, time, pose, push, normals[..count], depths[..count], origins[..count], feature[..count], entry[..count]);
+        if (replaced)
+        {
+            push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
+        }
+
+        // The push kept on the primary's corner or vertex is not measured against the colliders of the planes left out of
+        // the pushes (above): where it carries the body deeper into one than the push it turned, that push stands. A
+        // sphere squashed to a 3 m plank turning about a diamond's vertex, the floor queued and a turned diamond's plane
+        // left out (5.9 cm clear of it after the push out of the floor), was turned about the vertex 0.19 m into that
+        // diamond, 0.30 m the frame after (soak world aDVulqt4Htd2; Reliability/KeptOnFeaturePushTests).
+        Vector3 unkept = push;
+        push = KeepOnFeature(i, time, primary, pose, push, normals[..count], depths[..count], origins[..count], feature[..count]);
+        if (push != unkept && IntoLeftOut(i, time, pose, unkept, push, feature[..count], entry[..count]))
+        {
+            push = unkept;
+        }
+        else if (push != unkept && SeparateClearSqueezedPlanes(i, time, pose, push, normals[..count], depths[..count], origins[..count], feature[..count], entry[..count]))
+        {
+            // Turned about the corner, the body may lie in a plane that stood, squeezed against a facing one, but clear of
+            // that plane's collider (its corner's plane, or a face's past the face's end): the overlap shared with that
+            // plane, where no collider is, then holds the body in the facing collider. A sphere squashed to a plank
+            // hanging from a diamond's vertex, between a slope's face and a turned diamond's vertex plane 174 degrees
+            // apart, was turned 0.13 m clear of the turned diamond and left 0.13 m in the slope (soak world aDVulqt4Htd2
+            // at the origin; Reliability/KeptOnFeaturePushTests). With the collider's separating plane in that plane's
+            // place (as for the push above), the pushes are found and kept on the corner again; they stand where they
+            // leave the body no deeper in any pending collider than the push they replace (else that one stands).
+            Vector3 kept = push;
+            Vector3 again = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
+            push = KeepOnFeature(i, time, primary, pose, again, normals[..count], depths[..count], origins[..count], feature[..count]);
+            if (push != again && IntoLeftOut(i, time, pose, again, push, feature[..count], entry[..count]))
+            {
+                push = again;
+            }
+
+            if (DeepestInPending(i, time, pose, push, entry[..count]) > MathF.Max(DeepestInPending(i, time, pose, kept, entry[..count]), SupportReach))
+            {
+                push = kept;
+            }
+        }
+
+        if (anyWayOut)
+        {
+            push = HeadOnWayOut(i, time, primary, pose, push, normals[..count], depths[..count], origins[..count], feature[..count], wayOutNormals[..count], wayOutDepths[..count], wayOutOrigins[..count], entry[..count]);
+        }
+
+        pose.Center = pose.Center + push;
+    }
+
+    /// <summary>
+    /// Where push <paramref name="push"/> leaves colliding body <paramref name="i"/> inside a box's or hull's pending plane
+    /// that stood (<paramref name="feature"/> false), squeezed against a facing plane it is also in, but clear of that
+    /// plane's collider: that collider's separating plane through its closest point at the pushed pose takes the plane's
+    /// place (its depth read at the unpushed pose). True when any plane was replaced.
+    /// </summary>
+    private bool SeparateClearSqueezedPlanes(int i, double time, in TrajectoryPose pose, Vector3 push, Span<Vector3> normals, Span<float> depths, Span<Double3> origins, ReadOnlySpan<bool> feature, ReadOnlySpan<int> entry)
+    {
+        ref readonly PendingContacts pending = ref _pending[i];
         var shared = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
         bool replaced = false;
-        for (int k = 0; k < count; k++)
+        for (int k = 0; k < normals.Length; k++)
         {
             Surface surface = pending[entry[k]].Surface;
             if (feature[k] || !(depths[k] > 0f) || surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface)
@@ -332,7 +390,7 @@ public sealed partial class CartoonWorld
             }
 
             bool facing = false;
-            for (int m = 0; m < count && !facing; m++)
+            for (int m = 0; m < normals.Length && !facing; m++)
             {
                 facing = m != k && Vector3.Dot(normals[k], normals[m]) < -0.99f && SqueezedDepth(i, shared, normals[m], origins[m], Vector3.Zero) > 0f;
             }
@@ -360,29 +418,34 @@ public sealed partial class CartoonWorld
             replaced = true;
         }
 
-        if (replaced)
+        return replaced;
+    }
+
+    /// <summary>
+    /// The deepest colliding body <paramref name="i"/>, pushed by <paramref name="push"/>, lies in the collider of any of
+    /// its pending contacts (m; negative when clear of all, by the least clearance).
+    /// </summary>
+    private float DeepestInPending(int i, double time, in TrajectoryPose pose, Vector3 push, ReadOnlySpan<int> entry)
+    {
+        ref readonly PendingContacts pending = ref _pending[i];
+        var pushed = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
+        float deepest = float.NegativeInfinity;
+        for (int k = 0; k < entry.Length; k++)
         {
-            push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
+            Surface surface = pending[entry[k]].Surface;
+            if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface))
+            {
+                continue;
+            }
+
+            float d = ColliderDistance(i, pushed, surface.Index, time, out _, out _);
+            if (float.IsFinite(d))
+            {
+                deepest = MathF.Max(deepest, -d);
+            }
         }
 
-        // The push kept on the primary's corner or vertex is not measured against the colliders of the planes left out of
-        // the pushes (above): where it carries the body deeper into one than the push it turned, that push stands. A
-        // sphere squashed to a 3 m plank turning about a diamond's vertex, the floor queued and a turned diamond's plane
-        // left out (5.9 cm clear of it after the push out of the floor), was turned about the vertex 0.19 m into that
-        // diamond, 0.30 m the frame after (soak world aDVulqt4Htd2; Reliability/KeptOnFeaturePushTests).
-        Vector3 unkept = push;
-        push = KeepOnFeature(i, time, primary, pose, push, normals[..count], depths[..count], origins[..count], feature[..count]);
-        if (push != unkept && IntoLeftOut(i, time, pose, unkept, push, feature[..count], entry[..count]))
-        {
-            push = unkept;
-        }
-
-        if (anyWayOut)
-        {
-            push = HeadOnWayOut(i, time, primary, pose, push, normals[..count], depths[..count], origins[..count], feature[..count], wayOutNormals[..count], wayOutDepths[..count], wayOutOrigins[..count], entry[..count]);
-        }
-
-        pose.Center = pose.Center + push;
+        return deepest;
     }
 
     /// <summary>

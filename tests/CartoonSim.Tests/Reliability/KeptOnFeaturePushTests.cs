@@ -13,6 +13,8 @@ namespace CartoonSim.Tests.Reliability;
 /// about the vertex, with the floor and a third, turned diamond queued. The push out of the floor left the body 5.9 cm
 /// clear of the turned diamond (its plane left out of the pushes), and the push kept on the vertex, turned about it,
 /// carried it 0.19 m into that diamond at t = 1.133 s, 0.29 m at 1.167 s: that push was never measured against it.
+/// At t = 1.300 s the push kept on the vertex turned it clear of the turned diamond but left it in that diamond's vertex
+/// plane, squeezed against the slope's face, and the overlap the two shared held it 0.133 m in the slope.
 /// </summary>
 public class KeptOnFeaturePushTests
 {
@@ -25,9 +27,8 @@ public class KeptOnFeaturePushTests
         int colliding = 0, queued = 0, squeezed = 0;
         Span<float> gaps = stackalloc float[4];
         Span<Vector3> normals = stackalloc Vector3[4];
-        // To t = 1.267 s: at 1.300 s the plank is squeezed between the slope's face and the turned diamond (an open
-        // defect, below).
-        for (int k = 0; k < 38; k++)
+        // To rest on the slope (t = 1.490 s).
+        for (int k = 0; k < 47; k++)
         {
             scene.World.Step(1f / 30f);
             if (scene.World.GetMode(body) != BodyMode.Collision)
@@ -63,36 +64,58 @@ public class KeptOnFeaturePushTests
         Assert.That(worst, Is.GreaterThan(-1e-4f), "depth in the turned diamond");
     }
 
-    [Test, Explicit("open defect: squeezed past the colliders' ends between the slope's face and the turned diamond")]
+    [Test]
     public void SquashedBallTurningAboutAVertex_StaysOutOfEveryCollider_OverItsCollision()
     {
-        // At 1.300 s the plank lies 0.133 m in the slope's diamond, not squeezed by the harness's count: wider than the
-        // room between that face's plane and the turned diamond's (normals 174 degrees apart), but pushed 0.132 m clear
-        // of the turned diamond itself (docs/reliability.md, "Open defects").
+        // To rest on the slope (t = 1.490 s), every step, squeezed or not: the plank touches the slope and the turned
+        // diamond at once on three steps but lies in neither. At 1.300 s the push kept on the vertex turned it 0.132 m
+        // clear of the turned diamond, still inside that diamond's vertex plane, squeezed against the slope's face 174
+        // degrees from it: the overlap the two shared left it 0.133 m in the slope's diamond (docs/reliability.md).
         Scene scene = SoakWorld(out BodyId body, out ColliderId[] colliders);
         float worst = float.PositiveInfinity;
-        Span<float> gaps = stackalloc float[4];
-        Span<Vector3> normals = stackalloc Vector3[4];
+        double worstAt = 0;
         for (int k = 0; k < 47; k++)
         {
             scene.World.Step(1f / 30f);
             for (int c = 0; c < colliders.Length; c++)
             {
-                gaps[c] = scene.World.SignedDistance(body, colliders[c], out normals[c]);
-            }
-
-            if (scene.World.GetMode(body) == BodyMode.Collision && WorldRun.Squeezed(gaps, normals))
-            {
-                continue;
-            }
-
-            for (int c = 0; c < colliders.Length; c++)
-            {
-                worst = MathF.Min(worst, gaps[c]);
+                float gap = scene.World.SignedDistance(body, colliders[c], out _);
+                if (gap < worst)
+                {
+                    worst = gap;
+                    worstAt = scene.World.Time;
+                }
             }
         }
 
-        Assert.That(worst, Is.GreaterThan(-1e-4f), "depth in any collider where the body is not squeezed");
+        TestContext.Out.WriteLine($"deepest {worst:E4} m at t = {worstAt:F4} s, {scene.World.GetMode(body)}");
+        Assert.That(scene.World.GetMode(body), Is.EqualTo(BodyMode.Rest), "the collision runs to its end");
+        Assert.That(worst, Is.GreaterThan(-1e-4f), "depth in any collider");
+    }
+
+    [Test]
+    public void SquashedBallTurningAboutAVertex_StaysOnTheVertexOutOfTheSlope_WhenThePushKeptOnItTurnsItClearOfTheTurnedDiamond()
+    {
+        // t = 1.300 s (the 39th step): unpushed, the plank lies 0.294 m in the slope's face plane and 0.066 m in the
+        // turned diamond's vertex plane, normals 174 degrees apart. The pushes shared that overlap, and the push kept on
+        // the top diamond's vertex turned the plank 0.132 m clear of the turned diamond, 0.133 m in the slope. Found again
+        // with the turned diamond's separating plane there, the pushes clear the slope and keep the plank on the vertex.
+        Scene scene = SoakWorld(out BodyId body, out ColliderId[] colliders);
+        for (int k = 0; k < 39; k++)
+        {
+            scene.World.Step(1f / 30f);
+        }
+
+        Assert.That(scene.World.Time, Is.EqualTo(1.3).Within(1e-6));
+        Assert.That(scene.World.GetMode(body), Is.EqualTo(BodyMode.Collision));
+        Assert.That(scene.World.GetPendingContactCount(body), Is.EqualTo(3), "the slope, the floor and the turned diamond are queued");
+        float vertex = scene.World.SignedDistance(body, colliders[1], out _);
+        float slope = scene.World.SignedDistance(body, colliders[2], out _);
+        float turned = scene.World.SignedDistance(body, colliders[3], out _);
+        TestContext.Out.WriteLine($"vertex {vertex:E4} slope {slope:E4} turned diamond {turned:E4} m");
+        Assert.That(vertex, Is.InRange(-1e-4f, 1e-4f), "on the top diamond's vertex");
+        Assert.That(slope, Is.GreaterThan(0f), "out of the slope's diamond");
+        Assert.That(turned, Is.InRange(-1e-4f, 1e-4f), "touching the turned diamond");
     }
 
     private static Scene SoakWorld(out BodyId body, out ColliderId[] colliders)
