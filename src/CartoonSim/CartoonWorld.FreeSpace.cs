@@ -351,7 +351,11 @@ public sealed partial class CartoonWorld
                 trajectory.KeepBound(horizon);
                 // One bound for the whole horizon: no point of the body gets further than this from where it starts.
                 reach = trajectory.MaxDisplacement(0.0, horizon) + 2f * ContactTolerance;
-                radius = trajectory.Reach;
+                // The cull is about the unlifted centre: a lifted pose lies up to the lift's reach factor times the reach
+                // from it already where the search starts (as the swept bounds have it). With the bare reach, a diamond
+                // held 50 mm out of a hull's face plane toward a second hull, its unlifted centre 0.33 m from that hull's
+                // bounds, had the hull culled as it fell onto it, and lay 9.1 mm in it (soak world 3J5lSfVKX9a2).
+                radius = trajectory.Reach * trajectory.LiftReachFactor;
                 holdsAxis = trajectory.MayHoldAxis(horizon);
                 bounded = true;
             }
