@@ -115,7 +115,8 @@ public sealed partial class CartoonWorld
         if (still)
         {
             path.StillPose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
-            path.StillReach = _body[i].BoundingRadius * _body[i].MaxScale(_deformation);
+            // A still body keeps the shape it has, which a running collision or relax may hold wider than its style (SetStyle).
+            path.StillReach = _body[i].BoundingRadius * KeptMaxScale(i);
             return path;
         }
 

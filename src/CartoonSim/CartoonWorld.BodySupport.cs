@@ -247,7 +247,7 @@ public sealed partial class CartoonWorld
         }
 
         int j = s.Index;
-        float reachJ = _body[j].BoundingRadius * _body[j].MaxScale(_deformation);
+        float reachJ = _body[j].BoundingRadius * KeptMaxScale(j);
         switch (_body[j].Mode)
         {
             case BodyMode.Rest:
@@ -287,7 +287,7 @@ public sealed partial class CartoonWorld
         }
 
         int j = s.Index;
-        float reachJ = _body[j].BoundingRadius * _body[j].MaxScale(_deformation);
+        float reachJ = _body[j].BoundingRadius * KeptMaxScale(j);
         float span = (float)(t1 - t0);
         switch (_body[j].Mode)
         {

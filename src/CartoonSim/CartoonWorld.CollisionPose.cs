@@ -1153,14 +1153,20 @@ public sealed partial class CartoonWorld
         }
     }
 
+    /// <summary>Largest scale any axis takes over collision interpolation <paramref name="k"/> (its stretches, and the lateral bound of its deepest squash).</summary>
+    private float InterpolationMaxScale(in CollisionInterpolation k)
+    {
+        float low = MathF.Max(MathF.Min(k.StretchMid, MathF.Min(k.StretchIn, k.StretchOut)), CartoonStyle.MinSquashLimit);
+        return MathF.Max(MathF.Max(k.StretchIn, k.StretchOut), Stretch.MaxLateral(low, _deformation));
+    }
+
     /// <summary>Body <paramref name="i"/>'s collision trajectory from world time <paramref name="start"/>.</summary>
     private CollisionTrajectory MakeCollisionTrajectory(int i, double start)
     {
         ref readonly CollisionState c = ref _collision[i];
         ref readonly CollisionInterpolation k = ref c.Interpolation;
         float radius = _body[i].BoundingRadius;
-        float low = MathF.Max(MathF.Min(k.StretchMid, MathF.Min(k.StretchIn, k.StretchOut)), CartoonStyle.MinSquashLimit);
-        float maxScale = MathF.Max(MathF.Max(k.StretchIn, k.StretchOut), Stretch.MaxLateral(low, _deformation));
+        float maxScale = InterpolationMaxScale(k);
         // A running collision keeps the stretches it started with (SetStyle): after a style change its squash may reach
         // past the new style's widest scale, so the reach bounds both (else a wall beside the squash is skipped unsearched).
         float reach = radius * MathF.Max(_body[i].MaxScale(_deformation), maxScale);

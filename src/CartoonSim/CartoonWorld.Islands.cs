@@ -3,6 +3,7 @@ using System.Numerics;
 using CartoonSim.Collision;
 using CartoonSim.Colliders;
 using CartoonSim.Geometry;
+using CartoonSim.Model;
 using CartoonSim.World;
 
 namespace CartoonSim;
@@ -144,7 +145,7 @@ public sealed partial class CartoonWorld
         extra = 0f;
         float speed = VelocityOf(i).Length();
         ref readonly BodyState b = ref _body[i];
-        float reach = b.BoundingRadius * b.MaxScale(_deformation);
+        float reach = b.BoundingRadius * KeptMaxScale(i);
         switch (b.Mode)
         {
             case BodyMode.Collision:
@@ -191,7 +192,31 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>Largest distance of any point of body <paramref name="i"/> from its centre this step (a take-off lift adds up to twice as much again), with the contact skin.</summary>
-    private float BodyReach(int i) => _body[i].BoundingRadius * _body[i].MaxScale(_deformation) * LiftReachFactor(i) + 4f * ContactTolerance;
+    private float BodyReach(int i) => _body[i].BoundingRadius * KeptMaxScale(i) * LiftReachFactor(i) + 4f * ContactTolerance;
+
+    /// <summary>
+    /// Largest scale any axis of body <paramref name="i"/> can take from now on: its style's, or the wider shape its
+    /// running collision or relax keeps. Both keep the shape they started with when the style changes (SetStyle): a
+    /// squash begun under a deeper style stays wider than the new style allows until it ends.
+    /// </summary>
+    private float KeptMaxScale(int i)
+    {
+        ref readonly BodyState b = ref _body[i];
+        float scale = b.MaxScale(_deformation);
+        if (b.Mode == BodyMode.Collision)
+        {
+            scale = MathF.Max(scale, InterpolationMaxScale(_collision[i].Interpolation));
+        }
+
+        ref readonly RelaxState relax = ref _relax[i];
+        if (relax.Active && (b.Mode == BodyMode.FreeSpace || b.Mode == BodyMode.Slide))
+        {
+            float from = MathF.Max(relax.From, CartoonStyle.MinSquashLimit);
+            scale = MathF.Max(scale, MathF.Max(from, Stretch.MaxLateral(MathF.Min(from, 1f), _deformation)));
+        }
+
+        return scale;
+    }
 
     /// <summary>
     /// 1, or while body <paramref name="i"/>'s take-off lift is on, 1 + the length of the way it moves the centre per
