@@ -556,7 +556,8 @@ public sealed partial class CartoonWorld
             MaxSquashReported = false,
             Straight = turnAngle == 0f,
             Outcome = outcome,
-            GravityAtImpact = _gravity,
+            TurningAtImpact = frame.AngularVelocity != Vector3.Zero,
+            GravityAtImpact = frame.Unrotate(_gravity),
         };
     }
 

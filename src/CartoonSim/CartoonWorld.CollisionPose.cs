@@ -117,15 +117,19 @@ public sealed partial class CartoonWorld
     /// </summary>
     private Vector3 LevelDirection(in CollisionState c, in SurfaceFrame frame, double time)
     {
-        if (c.Surface.IsBody || frame.AngularVelocity != Vector3.Zero)
+        // Whether the surface turns, as at impact: read from its angular velocity now, a kinematic wall set turning
+        // mid-collision (SetKinematicVelocity, however slowly) let go of the held height and the centre dropped to its
+        // unheld place in one step (7.6 cm for a cylinder against a wall).
+        if (c.Surface.IsBody || c.TurningAtImpact)
         {
             return Vector3.Zero;
         }
 
-        // Gravity as it was at impact: turned mid-collision (SetGravity), the held direction would change with it and the
-        // centre jump to its unheld place in one step (a cylinder against a wall with gravity turned sideways dropped
-        // 7.4 cm along the wall, 3.3 cm into the floor below: soak world bXbizlqvBFf1).
-        Vector3 g = frame.Unrotate(c.GravityAtImpact);
+        // Gravity as it was at impact, in the surface's frame then: turned mid-collision (SetGravity), the held direction
+        // would change with it and the centre jump to its unheld place in one step (a cylinder against a wall with gravity
+        // turned sideways dropped 7.4 cm along the wall, 3.3 cm into the floor below: soak world bXbizlqvBFf1). A surface
+        // turning since carries the held direction with it: the pose in its frame is the one it would have had unturned.
+        Vector3 g = c.GravityAtImpact;
         float gn = Vector3.Dot(g, c.Normal);
         if (gn < 0f && !c.LevelOnSlope)
         {

@@ -69,8 +69,16 @@ internal struct CollisionState
     public bool LevelOnSlope;
 
     /// <summary>
-    /// World gravity at impact: the collision pose holds the centre level along its downhill direction. Gravity turned
-    /// during the collision takes effect when it ends, so the pose does not jump when the held direction would change.
+    /// True when the surface turned at impact (a kinematic collider with an angular velocity): the collision pose holds no
+    /// height. Decided once, so a collider set turning or stopped mid-collision (SetKinematicVelocity) does not make the
+    /// held height come or go in one step.
+    /// </summary>
+    public bool TurningAtImpact;
+
+    /// <summary>
+    /// Gravity at impact, in the surface's frame at impact: the collision pose holds the centre level along its downhill
+    /// direction. Gravity turned during the collision takes effect when it ends, and a surface turning since the impact
+    /// carries the held direction with it, so the pose does not jump when the held direction would change.
     /// </summary>
     public Vector3 GravityAtImpact;
 
