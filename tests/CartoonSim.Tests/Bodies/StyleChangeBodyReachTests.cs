@@ -20,8 +20,8 @@ public sealed class StyleChangeBodyReachTests
     // 0.1 / 0.15 = 0.667 m. Ball B (r = 0.1 m, rigid) floats still at (0.7, 0.101), its near side 0.6 m from A's centre.
     // Once A is in its collision its style becomes s 0.9-1.1 (widest scale 1.11, a reach of 0.111 m): A's swept bounds
     // (three reaches, 0.334 m, plus 1 cm of motion) and B's (0.3 m) stay apart, 0.7 m between the centres, so before
-    // the fix the pair was never searched and A's squash went into B (0.47 mm at step 27, 8.06 mm at step 28). Its reach now bounds the kept
-    // squash (0.667 m), the pair is searched, A queues B and B is pushed away.
+    // the fix the pair was never searched and A's squash went into B (0.47 mm at step 27, 8.06 mm at step 28). Its reach
+    // now bounds the kept squash (0.667 m), the pair is searched, A queues B and B is pushed away.
     [Test]
     public void BodyReach_CoversTheKeptSquash_WhenTheStyleNarrowsMidCollision()
     {

@@ -61,6 +61,22 @@ public class SnapshotFieldCoverageTests
     }
 
     [Test]
+    public void SnapshotAndStateHash_CarryTurningAtImpact_OfABodyInACollision()
+    {
+        (CartoonWorld world, BodyId ball) = BallInItsFirstCollision();
+        Assert.That(Collisions(world)[ball.Index].TurningAtImpact, Is.False, "a static floor does not turn");
+        CartoonWorld flipped = CartoonWorld.FromSnapshot(Snapshot(world));
+        Assert.That(flipped.ComputeStateHash(), Is.EqualTo(world.ComputeStateHash()));
+        Collisions(flipped)[ball.Index].TurningAtImpact = true;
+
+        CartoonWorld restored = CartoonWorld.FromSnapshot(Snapshot(flipped));
+
+        Assert.That(flipped.ComputeStateHash(), Is.Not.EqualTo(world.ComputeStateHash()), "the hash counts the field");
+        Assert.That(Collisions(restored)[ball.Index].TurningAtImpact, Is.True, "the snapshot carries it");
+        Assert.That(restored.ComputeStateHash(), Is.EqualTo(flipped.ComputeStateHash()));
+    }
+
+    [Test]
     public void SnapshotAndStateHash_CarryGravityAtImpact_OfABodyInACollision()
     {
         (CartoonWorld world, BodyId ball) = BallInItsFirstCollision();
