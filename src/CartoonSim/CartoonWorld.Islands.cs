@@ -207,11 +207,9 @@ public sealed partial class CartoonWorld
         {
             scale = MathF.Max(scale, InterpolationMaxScale(_collision[i].Interpolation));
         }
-
-        ref readonly RelaxState relax = ref _relax[i];
-        if (relax.Active && (b.Mode == BodyMode.FreeSpace || b.Mode == BodyMode.Slide))
+        else if ((b.Mode == BodyMode.FreeSpace || b.Mode == BodyMode.Slide) && _relax[i].Active)
         {
-            float from = MathF.Max(relax.From, CartoonStyle.MinSquashLimit);
+            float from = MathF.Max(_relax[i].From, CartoonStyle.MinSquashLimit);
             scale = MathF.Max(scale, MathF.Max(from, Stretch.MaxLateral(MathF.Min(from, 1f), _deformation)));
         }
 
