@@ -279,6 +279,7 @@ public sealed partial class CartoonWorld
         _relax[i].Active = false;
         SetVelocityState(i, velocity);
         RebaseFree(i, _time);
+        ReleaseStretch(i);
         _stretch[i] = Stretch.FreeSpace(velocity.Length(), b.Style);
         AlignForStart(i);
         if (wake && before == BodyMode.Rest)

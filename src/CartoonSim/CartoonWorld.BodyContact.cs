@@ -621,6 +621,7 @@ public sealed partial class CartoonWorld
         ref BodyState b = ref _body[i];
         b.Mode = BodyMode.Collision;
         b.Flags &= ~BodyFlags.HoldAxis;
+        ReleaseStretch(i);
         _lift[i].Active = false;
         _relax[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;

@@ -214,6 +214,7 @@ public sealed partial class CartoonWorld
             lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), collider, time, point.ToVector3(), n, -normalSpeed, OtherBodyOf(surface)));
             b.Mode = BodyMode.Collision;
             b.Flags &= ~BodyFlags.HoldAxis;
+            ReleaseStretch(i);
             _lift[i].Active = false;
             // A freed squash relaxing in free flight that grazes its collider at once relaxes on in the slide (the
             // slide's stretch would otherwise jump: two balls freed side by side at s = 0.758 slid on at s = 1.002).
@@ -387,6 +388,7 @@ public sealed partial class CartoonWorld
 
         b.Mode = BodyMode.Collision;
         b.Flags &= ~BodyFlags.HoldAxis;
+        ReleaseStretch(i);
         _lift[i].Active = false;
         _relax[i].Active = false;
         _clearUntil[i] = double.NegativeInfinity;

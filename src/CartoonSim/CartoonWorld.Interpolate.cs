@@ -73,7 +73,7 @@ public sealed partial class CartoonWorld
                 // Back along the path from the current state: the velocity changes by -g per second going back.
                 Alignment.AlignAlongPath(ref q, ref sign, VelocityOf(i), v, -_gravity);
                 Double3 center = new Double3(_ox[i], _oy[i], _oz[i]) + (v0 + 0.5f * t * _gravity) * t;
-                float s = Stretch.FreeSpace(v.Length(), b.Style);
+                float s = Stretch.FreeSpace(v.Length(), _maxStretch[i], _stretchRate[i]);
                 if (_relax[i].Active)
                 {
                     s = _relax[i].StretchAt(time, s);

@@ -32,6 +32,12 @@ public sealed partial class CartoonWorld
     private bool ResolvePairContact(StepLane lane, int a, int b, double time, bool bStill = false)
     {
         double timeB = bStill ? _loopClock[b] : time;
+        // Touching as they fall together, by their stretch alone: they fly on undeformed, and nothing is exchanged.
+        if (!bStill && TryFallTogether(lane, a, b, time))
+        {
+            return true;
+        }
+
         var held = new BodyPair { World = this, BodyA = a, BodyB = b, A = MakeBodyPath(a, time, false), B = MakeBodyPath(b, timeB, bStill) };
         float d = held.Distance(0.0, out Double3 point, out Vector3 n);
         if (_deformation == DeformationMode.Planar)

@@ -33,6 +33,7 @@ public sealed partial class CartoonWorld
         };
         b.Mode = BodyMode.Rest;
         b.Flags &= ~BodyFlags.HoldAxis;
+        ReleaseStretch(i);
         _pending[i].Clear();
         _lift[i].Active = false;
         _relax[i].Active = false;

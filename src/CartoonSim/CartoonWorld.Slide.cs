@@ -44,6 +44,7 @@ public sealed partial class CartoonWorld
         _slide[i] = new SlideState { Support = on, Normal = onNormal, Collider = collider, PickedUp = pickedUp };
         b.Mode = BodyMode.Slide;
         b.Flags &= ~BodyFlags.HoldAxis;
+        ReleaseStretch(i);
         _pending[i].Clear();
         _lift[i].Active = false;
         if (!keepRelax || SlidesRigid(_slide[i]))

@@ -447,21 +447,27 @@ public sealed class StackingTests
     {
         (CartoonWorld one, ColliderId p1) = CarriedStack(1);
         (CartoonWorld two, ColliderId p2) = CarriedStack(2);
-        StepCarried(one, p1, 0, 4, moveFrom: 0);
-        StepCarried(two, p2, 0, 4, moveFrom: 0);
+        // The snapshot is taken at the first step a box slides (on the platform or the box below), and so mid-slide.
         bool sliding = false;
-        foreach (BodyId b in one.Bodies)
+        int at = 0;
+        while (!sliding && at < 60)
         {
-            sliding |= one.GetMode(b) == BodyMode.Slide;
+            StepCarried(one, p1, at, at + 1, moveFrom: 0);
+            StepCarried(two, p2, at, at + 1, moveFrom: 0);
+            at++;
+            foreach (BodyId b in one.Bodies)
+            {
+                sliding |= one.GetMode(b) == BodyMode.Slide;
+            }
         }
 
-        Assert.That(sliding, Is.True, "setup: a box slides on the one below when the snapshot is taken");
+        Assert.That(sliding, Is.True, "setup: a box slides when the snapshot is taken");
         var bytes = new byte[one.GetSnapshotSize()];
         one.WriteSnapshot(bytes);
         CartoonWorld restored = CartoonWorld.FromSnapshot(bytes);
-        StepCarried(one, p1, 4, 200, moveFrom: 0);
-        StepCarried(two, p2, 4, 200, moveFrom: 0);
-        StepCarried(restored, p1, 4, 200, moveFrom: 0);
+        StepCarried(one, p1, at, 200, moveFrom: 0);
+        StepCarried(two, p2, at, 200, moveFrom: 0);
+        StepCarried(restored, p1, at, 200, moveFrom: 0);
         Assert.That(two.ComputeStateHash(), Is.EqualTo(one.ComputeStateHash()), "two workers");
         Assert.That(restored.ComputeStateHash(), Is.EqualTo(one.ComputeStateHash()), "restored");
     }

@@ -70,7 +70,10 @@ public sealed class StackProperties
     /// <c>Xy0j8</c>, <c>Xy0ve</c>; <c>Reliability/CurvingSlideStopTests</c>); a lower box rested on the platform at once,
     /// carried, while the body above it fell at 0 m/s along the platform and was left behind, since its squash planned a
     /// turn onto the slide's line whose rise took the slide's speed (<c>Xy0xf</c>, <c>Xy0Zt</c>;
-    /// <c>Bodies/PlatformLandingTests</c>).
+    /// <c>Bodies/PlatformLandingTests</c>); bodies started 1-2 mm apart were pushed apart 2-5 ms after creation, fast
+    /// enough to outrun their growing free-space stretch (a light sphere thrown into the platform at 0.58 m/s), where
+    /// they now fall together undeformed (<c>Xy0f6</c>, <c>Xy0Jl</c>, <c>Xy11v</c>, <c>Xy1bA</c>;
+    /// <c>Bodies/FallTogetherTests</c>).
     /// </summary>
     [Test]
     public void SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform()
@@ -83,12 +86,12 @@ public sealed class StackProperties
     /// an upper body bounced or pushed off a lower one carried by the platform keeps its own speed along the surface
     /// (the lower one's take-off velocity, or no friction in the pair contact) and lands behind it.
     /// </summary>
-    private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy0f6", "0000c3-Xy0Jl", "0000c3-Xy11v", "0000c3-Xy1bA"];
+    private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy0-u", "0000c3-Xy13w", "0000c3-Xy15x", "0000c3-Xy19z"];
 
-    [TestCase("0000c3-Xy0f6", Explicit = true, Reason = "open defect", Description = "Three boxes, platform 1 m/s: box 0 is freed from its squash at 0.045 s by a pair contact with box 1 and picked up by the platform, while boxes 1 and 2 squash against each other (the pair's plane, gravity off) until 0.55 s and fall off behind it; after 8 s all three rest on the platform apart (box 1 on its side, 0.15 m from box 0).")]
-    [TestCase("0000c3-Xy0Jl", Explicit = true, Reason = "open defect", Description = "Box, box, sphere, platform 1 m/s: box 1 is pushed up off box 0 at 0.054 s by a pair contact that frees box 0 (picked up by the platform) and leaves box 1 with no speed along it; box 1 squashes against the sphere (the pair's plane, gravity off) until 0.25 s, lands 0.31 m behind box 0's centre (half-width 0.35 m) and is thrown off at 1.74 s; all three rest apart on the platform (box 1 1.6 m from box 0 after 8 s).")]
-    [TestCase("0000c3-Xy11v", Explicit = true, Reason = "open defect", Description = "A box on a 0.15 m sphere, platform 1 m/s: a pair contact at 0.123 s frees the sphere squashing on the platform (picked up) and pushes the box up at 0.32 m/s with no speed along it; it lands 0.14 m behind the sphere's top, squashes for 0.77 s (its approach 0.47 m/s) and slips off (0.15 m from the sphere after 8 s).")]
-    [TestCase("0000c3-Xy1bA", Explicit = true, Reason = "open defect", Description = "A box on a 0.19 m sphere, platform 1 m/s: the box is thrown up at 1.2 m/s by the sphere re-bouncing between it and the platform at one instant (0.1177 s), lands 0.35 m behind the sphere's top, turns in its squash and falls off (0.73 m off after 8 s).")]
+    [TestCase("0000c3-Xy0-u", Explicit = true, Reason = "open defect", Description = "Box, sphere, box, platform 1 m/s: the three fall together (since bodies falling together fly undeformed) and the light sphere and the top box land on the bottom box at once (0.126-0.130 s): the sphere, squeezed between the two boxes, is hit some 20 times at one instant and the top box is bounced up at 0.55 m/s with no speed along the platform; it lands behind and comes off (at rest on the platform 1.3 m behind the sphere after 8 s).")]
+    [TestCase("0000c3-Xy13w", Explicit = true, Reason = "open defect", Description = "Sphere, box, sphere, platform 0.73 m/s: the box and the small sphere on it land on the bottom sphere together and both come off it: the small sphere rests on the platform behind, and the box, on the platform at 0.43 m/s against its 0.73 m/s, is still in collisions there after 6 s and 8 s (the property fails on its rest).")]
+    [TestCase("0000c3-Xy15x", Explicit = true, Reason = "open defect", Description = "Sphere, box, sphere, platform 1.125 m/s: the box rests on the bottom sphere, carried, but the small sphere on top is bounced up with no speed along the platform (at x = 0 still at 1 s), falls past the box and rests on the platform 2.6 m behind.")]
+    [TestCase("0000c3-Xy19z", Explicit = true, Reason = "open defect", Description = "Sphere, box, box, platform 1.43 m/s: the middle box is thrown off the bottom sphere and rests on the platform 1.0 m behind it, the top box resting on it (the stack comes apart at its first landing).")]
     public void SmallStacks_AreCarried_ForAnOpenSeed(string seed)
     {
         CarriedGen.Sample(CheckCarried, seed: seed, iter: 1, threads: 1, print: s => $"{s.Stack} platform {s.Speed} m/s");
