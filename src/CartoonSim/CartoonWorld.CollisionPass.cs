@@ -40,10 +40,12 @@ public sealed partial class CartoonWorld
             _previous[i] = SampleOf(i);
             if (StraightLanes && StraightOnStill(i))
             {
+                // Its inputs gathered now, while the tests above have its collision's lines in cache.
+                GatherStraight(lane, lane.StraightCount, i, end);
                 lane.StraightBodies[lane.StraightCount++] = i;
                 if (lane.StraightCount == StepLane.StraightBatch)
                 {
-                    PoseStraightBatch(lane, end);
+                    PoseStraightBatch(lane);
                 }
             }
             else
@@ -58,10 +60,10 @@ public sealed partial class CartoonWorld
         return i - first;
     }
 
-    /// <summary>Poses the straight collisions waiting in <paramref name="lane"/>'s batch (at the step's end, <paramref name="end"/>) and empties it.</summary>
-    private void PoseStraightBatch(StepLane lane, double end)
+    /// <summary>Poses the straight collisions waiting in <paramref name="lane"/>'s batch (gathered at the step's end) and empties it.</summary>
+    private void PoseStraightBatch(StepLane lane)
     {
-        lane.LanePoses += StraightPoses(lane.StraightBodies.AsSpan(0, lane.StraightCount), end);
+        lane.LanePoses += StraightPoses(lane);
         lane.StraightCount = 0;
     }
 

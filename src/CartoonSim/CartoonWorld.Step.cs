@@ -164,7 +164,7 @@ public sealed partial class CartoonWorld
             // The collision pass's last straight poses (its batch holds bodies of this range only).
             if (lane.StraightCount > 0)
             {
-                PoseStraightBatch(lane, end);
+                PoseStraightBatch(lane);
             }
         }
     }

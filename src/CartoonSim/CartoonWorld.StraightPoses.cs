@@ -1,4 +1,5 @@
 using System;
+using System.Diagnostics;
 using System.Numerics;
 using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
@@ -40,104 +41,96 @@ public sealed partial class CartoonWorld
     private const float StraightZeroDirectionSquared = 1e-30f;
 
     /// <summary>
-    /// Sets each of <paramref name="bodies"/> (each <see cref="StraightOnStill"/>) to its collision pose at
-    /// <paramref name="time"/>, as <see cref="EvaluateCollision"/> does, bit for bit; returns how many were posed in
-    /// vector lanes (all of them, unless <see cref="StraightLanes"/> is off).
+    /// Gathers the pose inputs of quietly colliding body <paramref name="i"/> (<see cref="StraightOnStill"/>) at the
+    /// step's end, <paramref name="time"/>, into slot <paramref name="slot"/> of <paramref name="lane"/>'s batch, as the
+    /// collision pass meets it: its collision's lines were just read by the pass's tests, and the pose of the batch later
+    /// reads only the batch.
     /// </summary>
-    private int StraightPoses(ReadOnlySpan<int> bodies, double time)
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void GatherStraight(StepLane lane, int slot, int i, double time)
     {
-        if (!StraightLanes)
-        {
-            foreach (int i in bodies)
-            {
-                EvaluateCollision(i, time);
-            }
+        Debug.Assert((uint)slot < StepLane.StraightBatch, "a slot of the batch");
+        ref readonly CollisionState c = ref _collision[i];
+        ref readonly CollisionInterpolation interpolation = ref c.Interpolation;
+        ref readonly ShapeDef shape = ref _shape[i];
+        ref float at = ref Unsafe.Add(ref MemoryMarshal.GetArrayDataReference(lane.StraightInput), slot);
+        float tau = Math.Clamp((float)(time - c.StartTime), 0f, c.Duration);
+        // The stretch: Unheld's parameters here, Unheld itself in the lanes, the hold's floor after.
+        Put(ref at, InTau, tau);
+        Put(ref at, InStretchIn, interpolation.StretchIn);
+        Put(ref at, InStretchMid, interpolation.StretchMid);
+        Put(ref at, InStretchOut, interpolation.StretchOut);
+        Put(ref at, InOmegaIn, interpolation.OmegaIn);
+        Put(ref at, InOmegaOut, interpolation.OmegaOut);
+        Put(ref at, InTimeMid, interpolation.TimeMid);
+        Put(ref at, InTimeOut, interpolation.TimeOut);
+        Put(ref at, InHold, interpolation.HoldAt(tau));
+        Put(ref at, InQx, c.OrientationAtImpact.X);
+        Put(ref at, InQy, c.OrientationAtImpact.Y);
+        Put(ref at, InQz, c.OrientationAtImpact.Z);
+        Put(ref at, InQw, c.OrientationAtImpact.W);
+        Put(ref at, InNx, c.Normal.X);
+        Put(ref at, InNy, c.Normal.Y);
+        Put(ref at, InNz, c.Normal.Z);
+        Put(ref at, InOx, c.CenterOffset.X);
+        Put(ref at, InOy, c.CenterOffset.Y);
+        Put(ref at, InOz, c.CenterOffset.Z);
+        // Sphere: radius; box: half extents; cylinder: radius and half length (a and b); the kind as -1/0 masks.
+        bool box = shape.Kind == ShapeKind.Box;
+        Put(ref at, InA, box ? shape.HalfExtents.X : shape.Radius);
+        Put(ref at, InB, box ? shape.HalfExtents.Y : shape.HalfLength);
+        Put(ref at, InC, box ? shape.HalfExtents.Z : 0f);
+        Put(ref at, InSphere, shape.Kind == ShapeKind.Sphere ? AllBits : 0f);
+        Put(ref at, InBox, box ? AllBits : 0f);
+        // A still collider's frame is fixed at the anchor, unrotated (SurfaceFrameAt).
+        lane.StraightAnchor[slot] = c.Surface.Anchor;
+    }
 
-            return 0;
+    /// <summary>
+    /// Sets each body of <paramref name="lane"/>'s batch (each <see cref="StraightOnStill"/>, gathered by
+    /// <see cref="GatherStraight"/>) to its collision pose at the step's end, as <see cref="EvaluateCollision"/> does, bit
+    /// for bit, eight at a time in vector lanes; returns how many were posed.
+    /// </summary>
+    private int StraightPoses(StepLane lane)
+    {
+        int count = lane.StraightCount;
+        for (int k = 0; k < count; k += StraightLaneCount)
+        {
+            StraightPoseLanes(lane, k, Math.Min(StraightLaneCount, count - k));
         }
 
-        Span<int> lanes = stackalloc int[StraightLaneCount];
-        for (int k = 0; k < bodies.Length; k += StraightLaneCount)
-        {
-            int count = Math.Min(StraightLaneCount, bodies.Length - k);
-            bodies.Slice(k, count).CopyTo(lanes);
-            StraightPoseLanes(lanes, count, time);
-        }
-
-        return bodies.Length;
+        return count;
     }
 
     /// <summary>Whether the vector lanes compute <paramref name="shape"/>'s support: a sphere, a box or an analytic cylinder (not a prism or a hull).</summary>
     private static bool LaneShape(in ShapeDef shape) => shape.Kind is ShapeKind.Sphere or ShapeKind.Box || (shape.Kind == ShapeKind.Cylinder && shape.Sides == 0);
 
     /// <summary>
-    /// The straight pose of the first <paramref name="count"/> bodies of <paramref name="bodies"/> (spheres, boxes and
-    /// analytic cylinders) in the lanes of one vector; unused lanes repeat the first body and are not stored.
+    /// The straight pose of the <paramref name="count"/> bodies of <paramref name="lane"/>'s batch from slot
+    /// <paramref name="group"/> (spheres, boxes and analytic cylinders) in the lanes of one vector; unused lanes repeat the
+    /// group's first body and are not stored.
     /// </summary>
-    private void StraightPoseLanes(Span<int> bodies, int count, double time)
+    private void StraightPoseLanes(StepLane lane, int group, int count)
     {
-        // Per-lane inputs, gathered: the stretch's parts, the impact orientation, the normal, the centre's offset from
-        // the contact point, the shape (row InS is the stretch, filled in below).
-        Span<float> input = stackalloc float[StraightInputs * StraightLaneCount];
-        for (int k = 0; k < count; k++)
-        {
-            int i = bodies[k];
-            ref readonly CollisionState c = ref _collision[i];
-            float tau = Math.Clamp((float)(time - c.StartTime), 0f, c.Duration);
-            // The stretch: Unheld's parameters here, Unheld itself in the lanes below, the hold's floor after.
-            ref readonly CollisionInterpolation interpolation = ref c.Interpolation;
-            ref readonly ShapeDef shape = ref _shape[i];
-            Set(input, InTau, k, tau);
-            Set(input, InStretchIn, k, interpolation.StretchIn);
-            Set(input, InStretchMid, k, interpolation.StretchMid);
-            Set(input, InStretchOut, k, interpolation.StretchOut);
-            Set(input, InOmegaIn, k, interpolation.OmegaIn);
-            Set(input, InOmegaOut, k, interpolation.OmegaOut);
-            Set(input, InTimeMid, k, interpolation.TimeMid);
-            Set(input, InTimeOut, k, interpolation.TimeOut);
-            Set(input, InHold, k, interpolation.HoldAt(tau));
-            Set(input, InQx, k, c.OrientationAtImpact.X);
-            Set(input, InQy, k, c.OrientationAtImpact.Y);
-            Set(input, InQz, k, c.OrientationAtImpact.Z);
-            Set(input, InQw, k, c.OrientationAtImpact.W);
-            Set(input, InNx, k, c.Normal.X);
-            Set(input, InNy, k, c.Normal.Y);
-            Set(input, InNz, k, c.Normal.Z);
-            Set(input, InOx, k, c.CenterOffset.X);
-            Set(input, InOy, k, c.CenterOffset.Y);
-            Set(input, InOz, k, c.CenterOffset.Z);
-            // Sphere: radius; box: half extents; cylinder: radius and half length (a and b); the kind as -1/0 masks.
-            bool box = shape.Kind == ShapeKind.Box;
-            Set(input, InA, k, box ? shape.HalfExtents.X : shape.Radius);
-            Set(input, InB, k, box ? shape.HalfExtents.Y : shape.HalfLength);
-            Set(input, InC, k, box ? shape.HalfExtents.Z : 0f);
-            Set(input, InSphere, k, shape.Kind == ShapeKind.Sphere ? AllBits : 0f);
-            Set(input, InBox, k, box ? AllBits : 0f);
-        }
-
+        ref float at = ref Unsafe.Add(ref MemoryMarshal.GetArrayDataReference(lane.StraightInput), group);
         if (count < StraightLaneCount)
         {
-            for (int row = 0; row < StraightInputs; row++)
+            for (int row = 0; row < StraightInputRows; row++)
             {
                 // The unused lanes repeat the first body (their results are not stored).
-                input.Slice((row * StraightLaneCount) + count, StraightLaneCount - count).Fill(input[row * StraightLaneCount]);
+                ref float first = ref Unsafe.Add(ref at, row * StepLane.StraightBatch);
+                for (int k = count; k < StraightLaneCount; k++)
+                {
+                    Unsafe.Add(ref first, k) = first;
+                }
             }
         }
 
-        ref float at = ref MemoryMarshal.GetReference(input);
-
         // CollisionInterpolation.StretchAt: max(Unheld, HoldAt), Unheld lane by lane (its sine or cosine PhaseSine's, the
-        // scalar pose's bits), the max scalar as StretchAt takes it.
+        // scalar pose's bits), the max as MathF.Max takes it (Vector256.Max is IEEE 754's maximum too: NaN kept, -0 < +0).
         Vector256<float> unheld = CollisionInterpolation.UnheldLanes(Load(ref at, InTau), Load(ref at, InStretchIn), Load(ref at, InStretchMid), Load(ref at, InStretchOut),
             Load(ref at, InOmegaIn), Load(ref at, InOmegaOut), Load(ref at, InTimeMid), Load(ref at, InTimeOut));
-        unheld.StoreUnsafe(ref at, (nuint)(InS * StraightLaneCount));
-        for (int k = 0; k < StraightLaneCount; k++)
-        {
-            int lane = (InS * StraightLaneCount) + k;
-            input[lane] = MathF.Max(input[lane], input[(InHold * StraightLaneCount) + k]);
-        }
-
-        Vector256<float> s8 = Load(ref at, InS);
+        Vector256<float> s8 = Vector256.Max(unheld, Load(ref at, InHold));
         Vector256<float> qx = Load(ref at, InQx), qy = Load(ref at, InQy), qz = Load(ref at, InQz), qw = Load(ref at, InQw);
         Vector256<float> nx = Load(ref at, InNx), ny = Load(ref at, InNy), nz = Load(ref at, InNz);
         Vector256<float> ox = Load(ref at, InOx), oy = Load(ref at, InOy), oz = Load(ref at, InOz);
@@ -183,36 +176,44 @@ public sealed partial class CartoonWorld
         Vector256<float> centerY = oy - (depth * ny);
         Vector256<float> centerZ = _deformation == DeformationMode.Planar ? oz : oz - (depth * nz);
 
-        Span<float> output = stackalloc float[3 * StraightLaneCount];
+        Span<float> output = stackalloc float[4 * StraightLaneCount];
         ref float result = ref MemoryMarshal.GetReference(output);
         centerX.StoreUnsafe(ref result, 0);
         centerY.StoreUnsafe(ref result, StraightLaneCount);
         centerZ.StoreUnsafe(ref result, 2 * StraightLaneCount);
-        for (int k = 0; k < count; k++)
+        s8.StoreUnsafe(ref result, 3 * StraightLaneCount);
+        ReadOnlySpan<int> bodies = lane.StraightBodies.AsSpan(group, count);
+        ReadOnlySpan<Double3> anchors = lane.StraightAnchor.AsSpan(group, count);
+        for (int k = 0; k < bodies.Length; k++)
         {
             int i = bodies[k];
-            ref readonly CollisionState c = ref _collision[i];
-            // A still collider's frame is fixed at the anchor, unrotated (SurfaceFrameAt).
-            SetCenter(i, c.Surface.Anchor + new Vector3(output[k], output[StraightLaneCount + k], output[(2 * StraightLaneCount) + k]));
-            SetOrientation(i, c.OrientationAtImpact);
-            _stretch[i] = input[(InS * StraightLaneCount) + k];
+            // The orientation at impact, as gathered (the straight pose keeps it).
+            SetCenter(i, anchors[k] + new Vector3(Unsafe.Add(ref result, k), Unsafe.Add(ref result, StraightLaneCount + k), Unsafe.Add(ref result, (2 * StraightLaneCount) + k)));
+            SetOrientation(i, new Quaternion(Row(ref at, InQx, k), Row(ref at, InQy, k), Row(ref at, InQz, k), Row(ref at, InQw, k)));
+            _stretch[i] = Unsafe.Add(ref result, (3 * StraightLaneCount) + k);
         }
     }
 
-    // The rows of StraightPoseLanes' gathered inputs, each StraightLaneCount floats.
-    private const int InS = 0, InQx = 1, InQy = 2, InQz = 3, InQw = 4, InNx = 5, InNy = 6, InNz = 7, InOx = 8, InOy = 9, InOz = 10;
-    private const int InA = 11, InB = 12, InC = 13, InSphere = 14, InBox = 15;
-    private const int InTau = 16, InStretchIn = 17, InStretchMid = 18, InStretchOut = 19, InOmegaIn = 20, InOmegaOut = 21, InTimeMid = 22, InTimeOut = 23;
-    private const int InHold = 24, StraightInputs = 25;
+    // The rows of a lane's gathered inputs (StepLane.StraightInput), each StepLane.StraightBatch floats.
+    private const int InQx = 0, InQy = 1, InQz = 2, InQw = 3, InNx = 4, InNy = 5, InNz = 6, InOx = 7, InOy = 8, InOz = 9;
+    private const int InA = 10, InB = 11, InC = 12, InSphere = 13, InBox = 14;
+    private const int InTau = 15, InStretchIn = 16, InStretchMid = 17, InStretchOut = 18, InOmegaIn = 19, InOmegaOut = 20, InTimeMid = 21, InTimeOut = 22;
+    private const int InHold = 23;
+
+    /// <summary>Rows of <see cref="StepLane.StraightInput"/>.</summary>
+    internal const int StraightInputRows = 24;
 
     // A float whose bits are all set: a lane mask for ConditionalSelect.
     private static readonly float AllBits = BitConverter.Int32BitsToSingle(-1);
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void Set(Span<float> input, int row, int lane, float value) => input[(row * StraightLaneCount) + lane] = value;
+    private static void Put(ref float slot, int row, float value) => Unsafe.Add(ref slot, row * StepLane.StraightBatch) = value;
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static Vector256<float> Load(ref float at, int row) => Vector256.LoadUnsafe(ref at, (nuint)(row * StraightLaneCount));
+    private static float Row(ref float group, int row, int lane) => Unsafe.Add(ref group, (row * StepLane.StraightBatch) + lane);
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector256<float> Load(ref float group, int row) => Vector256.LoadUnsafe(ref group, (nuint)(row * StepLane.StraightBatch));
 
     /// <summary>
     /// <see cref="ShapeSupport.Support"/> lane by lane for a sphere (where <paramref name="isSphere"/> is set: radius

@@ -7,7 +7,7 @@ namespace CartoonSim.Model;
 /// <summary>
 /// The library's own sine and cosine of a collision's phase (the stretch's <c>sin(w_in t)</c> and <c>cos(w_out (t - t_mid))</c>,
 /// docs/model.md): a range reduction to [-pi/4, pi/4] and Taylor polynomials, evaluated in double and rounded to float,
-/// with a scalar form and an 8-lane form that give the same bits lane by lane (the same operations in the same order,
+/// with a scalar form and an 8-lane form (in two vectors of four doubles, or one of eight where the CPU has 512-bit vectors) that give the same bits lane by lane (the same operations in the same order,
 /// no fused multiply-adds in either), so the collision pass's vector lanes and the scalar pose agree, and motion does
 /// not depend on the platform's libm. Within 1 ulp of float of the exact value for |x| &lt;= <see cref="Limit"/>
 /// (tested); beyond it (a phase the model never reaches) the runtime's <see cref="Math.Sin(double)"/> is used.
@@ -54,7 +54,18 @@ internal static class PhaseSine
         // cos x = sin(x + pi/2): one quadrant on, the same reduction.
         (Vector256<long> shiftLow, Vector256<long> shiftHigh) = Vector256.Widen(cosine.AsInt32() & Vector256.Create(1));
         (Vector256<double> low, Vector256<double> high) = Vector256.Widen(x);
-        Vector256<float> result = Vector256.Narrow(Quadrant(low, shiftLow), Quadrant(high, shiftHigh));
+        Vector256<float> result;
+        if (Vector512.IsHardwareAccelerated)
+        {
+            // The eight doubles in one vector: each lane's operations are the same, so are its bits.
+            Vector512<double> both = Quadrant(Vector512.Create(low, high), Vector512.Create(shiftLow, shiftHigh));
+            result = Vector256.Narrow(both.GetLower(), both.GetUpper());
+        }
+        else
+        {
+            result = Vector256.Narrow(Quadrant(low, shiftLow), Quadrant(high, shiftHigh));
+        }
+
         Vector256<float> inRange = Vector256.LessThanOrEqual(Vector256.Abs(x), Vector256.Create(Limit));
         return inRange.ExtractMostSignificantBits() == 0xFFu ? result : LaneByLane(x, cosine);
     }
@@ -125,6 +136,34 @@ internal static class PhaseSine
         Vector256<double> cos = Vector256.Create(1.0) + (r2 * cp);
         Vector256<long> one = Vector256.Create(1L), two = Vector256.Create(2L);
         Vector256<double> value = Vector256.ConditionalSelect(Vector256.Equals(quadrant & one, one).AsDouble(), cos, sin);
+        return (value.AsInt64() ^ ((quadrant & two) << 62)).AsDouble();
+    }
+
+    /// <summary><see cref="Quadrant(float, long)"/> lane by lane, in eight doubles (the same operations as in four).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector512<double> Quadrant(Vector512<double> xd, Vector512<long> shift)
+    {
+        Vector512<double> roundShift = Vector512.Create(RoundShift);
+        Vector512<double> shifted = (xd * Vector512.Create(TwoOverPi)) + roundShift;
+        Vector512<double> k = shifted - roundShift;
+        Vector512<long> quadrant = shifted.AsInt64() + shift;
+        Vector512<double> r = (xd - (k * Vector512.Create(P1))) - (k * Vector512.Create(P2));
+        Vector512<double> r2 = r * r;
+        Vector512<double> sp = Vector512.Create(S11) + (r2 * Vector512.Create(S13));
+        sp = Vector512.Create(S9) + (r2 * sp);
+        sp = Vector512.Create(S7) + (r2 * sp);
+        sp = Vector512.Create(S5) + (r2 * sp);
+        sp = Vector512.Create(S3) + (r2 * sp);
+        Vector512<double> sin = r * (Vector512.Create(1.0) + (r2 * sp));
+        Vector512<double> cp = Vector512.Create(C12) + (r2 * Vector512.Create(C14));
+        cp = Vector512.Create(C10) + (r2 * cp);
+        cp = Vector512.Create(C8) + (r2 * cp);
+        cp = Vector512.Create(C6) + (r2 * cp);
+        cp = Vector512.Create(C4) + (r2 * cp);
+        cp = Vector512.Create(C2) + (r2 * cp);
+        Vector512<double> cos = Vector512.Create(1.0) + (r2 * cp);
+        Vector512<long> one = Vector512.Create(1L), two = Vector512.Create(2L);
+        Vector512<double> value = Vector512.ConditionalSelect(Vector512.Equals(quadrant & one, one).AsDouble(), cos, sin);
         return (value.AsInt64() ^ ((quadrant & two) << 62)).AsDouble();
     }
 }

@@ -57,6 +57,15 @@ internal sealed class StepLane : IThreadPoolWorkItem
     /// <summary>How many bodies <see cref="StraightBodies"/> holds.</summary>
     public int StraightCount;
 
+    /// <summary>
+    /// The pose inputs of the bodies of <see cref="StraightBodies"/>, gathered by the collision pass as it meets each one
+    /// (its collision's lines are then in cache): row r of slot k at <c>r * StraightBatch + k</c> (CartoonWorld.StraightPoses).
+    /// </summary>
+    public readonly float[] StraightInput = new float[CartoonWorld.StraightInputRows * StraightBatch];
+
+    /// <summary>The anchor of each body's still collider frame, slot by slot as <see cref="StraightInput"/>.</summary>
+    public readonly Geometry.Double3[] StraightAnchor = new Geometry.Double3[StraightBatch];
+
     /// <summary>Straight collisions the collision pass has posed in vector lanes (diagnostics for tests).</summary>
     public long LanePoses;
 
