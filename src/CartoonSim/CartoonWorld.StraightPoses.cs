@@ -127,10 +127,25 @@ public sealed partial class CartoonWorld
         }
 
         // CollisionInterpolation.StretchAt: max(Unheld, HoldAt), Unheld lane by lane (its sine or cosine PhaseSine's, the
-        // scalar pose's bits), the max as MathF.Max takes it (Vector256.Max is IEEE 754's maximum too: NaN kept, -0 < +0).
+        // scalar pose's bits), the max as MathF.Max takes it.
         Vector256<float> unheld = CollisionInterpolation.UnheldLanes(Load(ref at, InTau), Load(ref at, InStretchIn), Load(ref at, InStretchMid), Load(ref at, InStretchOut),
             Load(ref at, InOmegaIn), Load(ref at, InOmegaOut), Load(ref at, InTimeMid), Load(ref at, InTimeOut));
+#if NET9_0_OR_GREATER
+        // Since .NET 9 Vector256.Max is IEEE 754's maximum, as MathF.Max is: NaN kept, -0 below +0.
         Vector256<float> s8 = Vector256.Max(unheld, Load(ref at, InHold));
+#else
+        // .NET 8's Vector256.Max is the instruction's (the second operand for a NaN or two zeros): MathF.Max lane by lane.
+        Span<float> lanes = stackalloc float[StraightLaneCount];
+        ref float s = ref MemoryMarshal.GetReference(lanes);
+        unheld.StoreUnsafe(ref s);
+        ref float hold = ref Unsafe.Add(ref at, InHold * StepLane.StraightBatch);
+        for (int k = 0; k < StraightLaneCount; k++)
+        {
+            Unsafe.Add(ref s, k) = MathF.Max(Unsafe.Add(ref s, k), Unsafe.Add(ref hold, k));
+        }
+
+        Vector256<float> s8 = Vector256.LoadUnsafe(ref s);
+#endif
         Vector256<float> qx = Load(ref at, InQx), qy = Load(ref at, InQy), qz = Load(ref at, InQz), qw = Load(ref at, InQw);
         Vector256<float> nx = Load(ref at, InNx), ny = Load(ref at, InNy), nz = Load(ref at, InNz);
         Vector256<float> ox = Load(ref at, InOx), oy = Load(ref at, InOy), oz = Load(ref at, InOz);
