@@ -58,6 +58,8 @@ internal static class Epa
         Span<SimplexVertex> vertices = stackalloc SimplexVertex[MaxVertices];
         Span<Face> faces = stackalloc Face[MaxFaces];
         Span<int> edges = stackalloc int[2 * MaxEdges];
+        Span<bool> visible = stackalloc bool[MaxFaces];
+        Span<int> walk = stackalloc int[MaxFaces];
         int vertexCount = simplex.Count;
         for (int i = 0; i < vertexCount; ++i)
         {
@@ -116,17 +118,19 @@ internal static class Epa
             int wi = vertexCount++;
             vertices[wi] = w;
 
-            // Remove every face that sees w; the boundary of the removed region is the horizon.
+            // Remove the faces that see w; the boundary of the removed region is the horizon.
+            MarkVisible(faces, faceCount, best, w, exact, 0.1f * Tolerance * scale, visible, walk);
             int edgeCount = 0;
             for (int f = 0; f < faceCount;)
             {
                 Face g = faces[f];
-                if (Gain(g, w, exact) > 0.1f * Tolerance * scale)
+                if (visible[f])
                 {
                     ToggleEdge(edges, ref edgeCount, g.A, g.B);
                     ToggleEdge(edges, ref edgeCount, g.B, g.C);
                     ToggleEdge(edges, ref edgeCount, g.C, g.A);
                     faces[f] = faces[--faceCount];
+                    visible[f] = visible[faceCount];
                 }
                 else
                 {
@@ -342,6 +346,39 @@ internal static class Epa
 
         return best;
     }
+
+    /// <summary>
+    /// Marks in <paramref name="visible"/> the faces that see <paramref name="w"/> (it lies beyond their plane by more
+    /// than <paramref name="threshold"/>) and are reached from face <paramref name="best"/> (the one w was found for)
+    /// across shared edges through faces that see it. On a convex polytope the faces a point sees form one connected
+    /// patch; a face that sees it only within round-off of its plane, apart from that patch, is kept: removed, it makes a
+    /// second horizon loop, and the faces fanned from both loops to w turn inward (a cylinder centred in a box, A - B's
+    /// flat sides coplanar to round-off: a face facing the origin at -0.80 m was taken as the closest, depth 0).
+    /// </summary>
+    private static void MarkVisible(Span<Face> faces, int count, int best, in SimplexVertex w, bool exact, float threshold, Span<bool> visible, Span<int> walk)
+    {
+        visible[..count].Clear();
+        visible[best] = true;
+        walk[0] = best;
+        int top = 1;
+        while (top > 0)
+        {
+            Face f = faces[walk[--top]];
+            for (int g = 0; g < count; ++g)
+            {
+                if (!visible[g] && SharesEdge(f, faces[g]) && Gain(faces[g], w, exact) > threshold)
+                {
+                    visible[g] = true;
+                    walk[top++] = g;
+                }
+            }
+        }
+    }
+
+    // True when face g holds one of face f's edges (in the opposite direction, as two faces of a closed mesh share it).
+    private static bool SharesEdge(in Face f, in Face g) => HasEdge(g, f.B, f.A) || HasEdge(g, f.C, f.B) || HasEdge(g, f.A, f.C);
+
+    private static bool HasEdge(in Face g, int u, int v) => (g.A == u && g.B == v) || (g.B == u && g.C == v) || (g.C == u && g.A == v);
 
     // Adds directed edge (u, v) to the horizon list, or cancels it against (v, u) shared with another removed face.
     private static void ToggleEdge(Span<int> edges, ref int count, int u, int v)

@@ -123,4 +123,28 @@ public sealed class EpaTests
         // The separating direction is the contact plane's normal, (0.2354, 0.9060, 0.3516), up to the sliver's tilt.
         Assert.That(Vector3.Distance(p.Normal, Vector3.Normalize(new Vector3(0.23542558f, 0.906046f, 0.35164687f))), Is.LessThan(2e-3f));
     }
+    [Test]
+    public void Penetration_IsTheShallowSidesDepth_WhenACylinderLiesAtABoxsCentre()
+    {
+        // Soak world 9Hq4zYiB6gR1 at its creation: a planar world's cylinder (r = 0.0253 m, half-length 0.357 m, its axis
+        // along -y, 4.2 urad off) created at the centre of a 1.36 x 0.88 m box 2 m deep. A - B is a box with rounded
+        // edges whose flat sides are coplanar to the float round-off of their support points (1e-7 m): at its ninth
+        // expansion the polytope removed, besides the two faces about the closest one, a face of the -y side, apart from
+        // them, that saw the new point (in that side's plane) by 7.6e-6 m, over the 1.5e-6 m removal threshold. The
+        // horizon made two loops, the faces fanned to the point from both turned inward, one facing the origin (-0.80 m)
+        // was taken as the closest, and the depth read 0 (unconverged): the body was never pushed out of the box.
+        // The depth is the smaller of the two in-plane overlaps: along x the box's 0.68 m plus the body's reach,
+        // 0.0253165 m across its axis plus 0.357 m times the axis' 4.25e-6 lean, 0.7053180 m; along y 0.7956 m; along
+        // z 1.0253 m. (The box's centre is 3.2e-9 m off the body's: +x and -x are as deep.)
+        var orientation = new Quaternion(0f, 0f, -0.7071053f, 0.7071082f);
+        var a = new MappedShape(ShapeDef.Cylinder(0.025316456f, 0.35714287f), Affine.FromRotationScale(orientation, Vector3.One, Vector3.Zero));
+        var b = new MappedShape(ShapeDef.Box(new Vector3(0.68f, 0.43846896f, 1f)), At(new Vector3(3.202935E-09f, 2.0069851E-28f, 0f)));
+
+        PenetrationResult p = Penetrate(a, b);
+
+        Assert.That(p.Converged, Is.True);
+        // Within the polytope's 1e-5 of the size of A - B (1.48 m).
+        Assert.That(p.Depth, Is.EqualTo(0.7053180f).Within(1.5e-5f));
+        Assert.That(MathF.Abs(p.Normal.X), Is.GreaterThan(1f - 1e-6f));
+    }
 }
