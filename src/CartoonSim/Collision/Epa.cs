@@ -17,7 +17,10 @@ internal struct PenetrationResult
     public Vector3 PointB;
     /// <summary>Polytope expansions used.</summary>
     public int Iterations;
-    /// <summary>False when the iteration or storage cap ended the search (the depth is then an upper bound).</summary>
+    /// <summary>
+    /// False when the search ended before the closest face's support came within the tolerance of it: on the iteration
+    /// or storage cap, or where an expansion would fold the polytope (the depth is then that face's distance).
+    /// </summary>
     public bool Converged;
 }
 
@@ -95,15 +98,15 @@ internal static class Epa
         AddFace(vertices, faces, ref faceCount, 2, 3, 0, exact);
 
         var result = new PenetrationResult();
-        int best = 0;
+        Face hit;
         int iteration = 0;
         while (true)
         {
-            best = Closest(faces, faceCount);
-            Face face = faces[best];
-            SimplexVertex w = Make(a, b, face.Normal.ToVector3());
+            int best = Closest(faces, faceCount);
+            hit = faces[best];
+            SimplexVertex w = Make(a, b, hit.Normal.ToVector3());
             scale = MathF.Max(scale, w.W.Length());
-            if (Gain(face, w, exact) <= Tolerance * scale)
+            if (Gain(hit, w, exact) <= Tolerance * scale)
             {
                 result.Converged = true;
                 break;
@@ -143,13 +146,19 @@ internal static class Epa
                 break;
             }
 
+            int first = faceCount;
             for (int e = 0; e < edgeCount; ++e)
             {
                 AddFace(vertices, faces, ref faceCount, edges[2 * e], edges[2 * e + 1], wi, exact);
             }
+
+            if (Folds(faces, first, faceCount, Tolerance * scale))
+            {
+                break;
+            }
         }
 
-        Face hit = faces[best];
+        // hit is the closest face of the last whole polytope: a search stopped mid-expansion (storage cap, fold) ends on it.
         result.Iterations = iteration;
         if (!exact)
         {
@@ -373,6 +382,29 @@ internal static class Epa
                 }
             }
         }
+    }
+
+    /// <summary>
+    /// True when one of the faces from <paramref name="first"/> to <paramref name="count"/> (those just fanned to a new
+    /// point) faces the origin, which lies inside the polytope: its plane is more than <paramref name="slack"/> on the
+    /// wrong side. Where A - B's sides are coplanar to round-off, faces kept within the removal threshold leave the
+    /// polytope slightly non-convex, and a new point barely beyond the closest face can lie past its edge over a neighbour
+    /// that does not see it, or be a vertex the polytope has already: the fan folds over that edge, or about the point,
+    /// inward (a box centred in a box: the closest face's support was a vertex it had already, 1.9e-5 m beyond it; a face at
+    /// -1.04 m, taken as the closest, read the depth 0). The search then ends on the closest face from before the
+    /// expansion, whose depth is within its support's gap.
+    /// </summary>
+    private static bool Folds(Span<Face> faces, int first, int count, float slack)
+    {
+        for (int f = first; f < count; ++f)
+        {
+            if (faces[f].Distance < -slack)
+            {
+                return true;
+            }
+        }
+
+        return false;
     }
 
     // True when face g holds one of face f's edges (in the opposite direction, as two faces of a closed mesh share it).

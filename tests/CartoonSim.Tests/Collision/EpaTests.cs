@@ -147,4 +147,82 @@ public sealed class EpaTests
         Assert.That(p.Depth, Is.EqualTo(0.7053180f).Within(1.5e-5f));
         Assert.That(MathF.Abs(p.Normal.X), Is.GreaterThan(1f - 1e-6f));
     }
+
+    [Test]
+    public void Penetration_IsTheShallowSidesDepth_WhenABoxLiesAtABoxsCentre()
+    {
+        // Found by a fuzz of bodies near a box's centre, turned by quarter turns give or take 5 urad (the kind of world of
+        // 9Hq4zYiB6gR1): a 0.82 x 0.088 m box turned half a turn (its quaternion 3e-6 over unit, as a world stores it)
+        // 2.4 um off the centre of a 1.62 x 2.0 m box. A - B's sides are coplanar to round-off, and the polytope was
+        // left slightly non-convex by faces kept within the removal threshold: at its seventh expansion the closest
+        // face's support was a vertex it had already, 1.9e-5 m beyond it. Added again, the fan about it folded a face to
+        // face the origin (-1.04 m), taken as the closest from then on: depth 0 (with every face that saw a new point
+        // removed, as before, the search broke by another way, depth 0 at the iteration cap). The search now ends on the
+        // face from before a fold.
+        // The depth is the smaller overlap, along y: the box's 1.0009152 m plus the body's reach, 0.044072583 x 1.000012
+        // (the quaternion's excess) plus 0.41229248 m times the half turn's 3.25e-6 lean, less the 2.42e-6 m offset:
+        // 1.0449872 m (along -y 4.8 um more; along x 1.224 m, along z 1.047 m).
+        var orientation = new Quaternion(0f, 0f, 1.000003f, 1.6252187E-06f);
+        var a = new MappedShape(ShapeDef.Box(new Vector3(0.41229248f, 0.044072583f, 0.04715821f)), Affine.FromRotationScale(orientation, Vector3.One, Vector3.Zero));
+        var b = new MappedShape(ShapeDef.Box(new Vector3(0.81171703f, 1.0009152f, 1f)), At(new Vector3(-3.50227E-07f, -2.4216977E-06f, 0f)));
+
+        PenetrationResult p = Penetrate(a, b);
+
+        // Within the polytope's 1e-5 of the size of A - B (1.9 m).
+        Assert.That(p.Depth, Is.EqualTo(1.0449872f).Within(2e-5f));
+        Assert.That(MathF.Abs(p.Normal.Y), Is.GreaterThan(1f - 1e-6f));
+    }
+
+    [Test]
+    public void Penetration_IsTheSmallestAxisOverlap_ForBodiesNearlySquareAtABoxsCentre()
+    {
+        // Bodies (boxes, cylinders, prisms) turned about z by quarter turns give or take 5 urad, some with the quaternion
+        // 3e-6 over unit as a world stores it, 1e-9 to 1e-2 m off the centre of a box 0.6-2.6 m across: A - B's flat
+        // sides are coplanar to round-off, where the polytope broke (9Hq4zYiB6gR1). Deep inside, the depth is the smallest
+        // overlap along the three axes, from the two shapes' supports (to the square of the turn, 1e-11 m). Before the
+        // removal walked from the closest face and the search stopped at a fold, 755 of these 4,000 read more than
+        // 1e-4 m off (many 0); with the walk alone, 6; with both, the worst is 3.0e-5 m (a search ended at a fold,
+        // within its support's gap).
+        var rng = new Random(7);
+        int tested = 0;
+        double worst = 0.0;
+        for (int trial = 0; trial < 4000; trial++)
+        {
+            float r = 0.01f + 0.3f * rng.NextSingle(), hl = 0.02f + 0.4f * rng.NextSingle();
+            int kind = rng.Next(3);
+            ShapeDef shape = kind == 0 ? ShapeDef.Cylinder(r, hl) : kind == 1 ? ShapeDef.Box(new Vector3(hl, r, 0.02f + 0.3f * rng.NextSingle())) : ShapeDef.Cylinder(r, hl, 3 + rng.Next(10));
+            float angle = (MathF.PI / 2f) * rng.Next(4) + (float)(rng.NextDouble() - 0.5) * 1e-5f;
+            var q = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, angle);
+            if (rng.Next(2) == 0)
+            {
+                q = new Quaternion(q.X, q.Y, q.Z * (1f + 3e-6f), q.W);
+            }
+
+            var a = new MappedShape(shape, Affine.FromRotationScale(q, Vector3.One, Vector3.Zero));
+            var half = new Vector3(0.3f + rng.NextSingle(), 0.3f + rng.NextSingle(), rng.Next(2) == 0 ? 1f : 0.3f + rng.NextSingle());
+            var offset = new Vector3((float)((rng.NextDouble() - 0.5) * Math.Pow(10, -2 - 7 * rng.NextDouble())), (float)((rng.NextDouble() - 0.5) * Math.Pow(10, -2 - 7 * rng.NextDouble())), 0f);
+            var b = new MappedShape(ShapeDef.Box(half), At(offset));
+            double expected = double.MaxValue;
+            for (int axis = 0; axis < 3; axis++)
+            {
+                Vector3 d = Vector3.Zero;
+                d[axis] = 1f;
+                expected = Math.Min(expected, Vector3.Dot(a.Support(d), d) - Vector3.Dot(b.Support(-d), d));
+                expected = Math.Min(expected, Vector3.Dot(b.Support(d), d) - Vector3.Dot(a.Support(-d), d));
+            }
+
+            if (expected <= 0.01)
+            {
+                continue;
+            }
+
+            PenetrationResult p = Penetrate(a, b);
+            tested++;
+            worst = Math.Max(worst, Math.Abs(p.Depth - expected));
+            Assert.That(p.Depth, Is.EqualTo(expected).Within(5e-5), $"trial {trial}: {shape.Kind}, q {q}, box {half}, offset {offset}");
+        }
+
+        TestContext.Out.WriteLine($"{tested} bodies, worst {worst:E2} m");
+        Assert.That(tested, Is.GreaterThan(3000));
+    }
 }
