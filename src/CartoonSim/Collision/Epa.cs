@@ -17,7 +17,10 @@ internal struct PenetrationResult
     public Vector3 PointB;
     /// <summary>Polytope expansions used.</summary>
     public int Iterations;
-    /// <summary>False when the iteration or storage cap ended the search (the depth is then an upper bound).</summary>
+    /// <summary>
+    /// False when the search ended before the closest face's support came within the tolerance of it: on the iteration
+    /// or storage cap, or where an expansion would fold the polytope (the depth is then that face's distance).
+    /// </summary>
     public bool Converged;
 }
 
@@ -58,6 +61,8 @@ internal static class Epa
         Span<SimplexVertex> vertices = stackalloc SimplexVertex[MaxVertices];
         Span<Face> faces = stackalloc Face[MaxFaces];
         Span<int> edges = stackalloc int[2 * MaxEdges];
+        Span<bool> visible = stackalloc bool[MaxFaces];
+        Span<int> walk = stackalloc int[MaxFaces];
         int vertexCount = simplex.Count;
         for (int i = 0; i < vertexCount; ++i)
         {
@@ -93,15 +98,15 @@ internal static class Epa
         AddFace(vertices, faces, ref faceCount, 2, 3, 0, exact);
 
         var result = new PenetrationResult();
-        int best = 0;
+        Face hit;
         int iteration = 0;
         while (true)
         {
-            best = Closest(faces, faceCount);
-            Face face = faces[best];
-            SimplexVertex w = Make(a, b, face.Normal.ToVector3());
+            int best = Closest(faces, faceCount);
+            hit = faces[best];
+            SimplexVertex w = Make(a, b, hit.Normal.ToVector3());
             scale = MathF.Max(scale, w.W.Length());
-            if (Gain(face, w, exact) <= Tolerance * scale)
+            if (Gain(hit, w, exact) <= Tolerance * scale)
             {
                 result.Converged = true;
                 break;
@@ -116,17 +121,19 @@ internal static class Epa
             int wi = vertexCount++;
             vertices[wi] = w;
 
-            // Remove every face that sees w; the boundary of the removed region is the horizon.
+            // Remove the faces that see w; the boundary of the removed region is the horizon.
+            MarkVisible(faces, faceCount, best, w, exact, 0.1f * Tolerance * scale, visible, walk);
             int edgeCount = 0;
             for (int f = 0; f < faceCount;)
             {
                 Face g = faces[f];
-                if (Gain(g, w, exact) > 0.1f * Tolerance * scale)
+                if (visible[f])
                 {
                     ToggleEdge(edges, ref edgeCount, g.A, g.B);
                     ToggleEdge(edges, ref edgeCount, g.B, g.C);
                     ToggleEdge(edges, ref edgeCount, g.C, g.A);
                     faces[f] = faces[--faceCount];
+                    visible[f] = visible[faceCount];
                 }
                 else
                 {
@@ -139,13 +146,19 @@ internal static class Epa
                 break;
             }
 
+            int first = faceCount;
             for (int e = 0; e < edgeCount; ++e)
             {
                 AddFace(vertices, faces, ref faceCount, edges[2 * e], edges[2 * e + 1], wi, exact);
             }
+
+            if (Folds(faces, first, faceCount, Tolerance * scale))
+            {
+                break;
+            }
         }
 
-        Face hit = faces[best];
+        // hit is the closest face of the last whole polytope: a search stopped mid-expansion (storage cap, fold) ends on it.
         result.Iterations = iteration;
         if (!exact)
         {
@@ -342,6 +355,62 @@ internal static class Epa
 
         return best;
     }
+
+    /// <summary>
+    /// Marks in <paramref name="visible"/> the faces that see <paramref name="w"/> (it lies beyond their plane by more
+    /// than <paramref name="threshold"/>) and are reached from face <paramref name="best"/> (the one w was found for)
+    /// across shared edges through faces that see it. On a convex polytope the faces a point sees form one connected
+    /// patch; a face that sees it only within round-off of its plane, apart from that patch, is kept: removed, it makes a
+    /// second horizon loop, and the faces fanned from both loops to w turn inward (a cylinder centred in a box, A - B's
+    /// flat sides coplanar to round-off: a face facing the origin at -0.80 m was taken as the closest, depth 0).
+    /// </summary>
+    private static void MarkVisible(Span<Face> faces, int count, int best, in SimplexVertex w, bool exact, float threshold, Span<bool> visible, Span<int> walk)
+    {
+        visible[..count].Clear();
+        visible[best] = true;
+        walk[0] = best;
+        int top = 1;
+        while (top > 0)
+        {
+            Face f = faces[walk[--top]];
+            for (int g = 0; g < count; ++g)
+            {
+                if (!visible[g] && SharesEdge(f, faces[g]) && Gain(faces[g], w, exact) > threshold)
+                {
+                    visible[g] = true;
+                    walk[top++] = g;
+                }
+            }
+        }
+    }
+
+    /// <summary>
+    /// True when one of the faces from <paramref name="first"/> to <paramref name="count"/> (those just fanned to a new
+    /// point) faces the origin, which lies inside the polytope: its plane is more than <paramref name="slack"/> on the
+    /// wrong side. Where A - B's sides are coplanar to round-off, faces kept within the removal threshold leave the
+    /// polytope slightly non-convex, and a new point barely beyond the closest face can lie past its edge over a neighbour
+    /// that does not see it, or be a vertex the polytope has already: the fan folds over that edge, or about the point,
+    /// inward (a box centred in a box: the closest face's support was a vertex it had already, 1.9e-5 m beyond it; a face at
+    /// -1.04 m, taken as the closest, read the depth 0). The search then ends on the closest face from before the
+    /// expansion, whose depth is within its support's gap.
+    /// </summary>
+    private static bool Folds(Span<Face> faces, int first, int count, float slack)
+    {
+        for (int f = first; f < count; ++f)
+        {
+            if (faces[f].Distance < -slack)
+            {
+                return true;
+            }
+        }
+
+        return false;
+    }
+
+    // True when face g holds one of face f's edges (in the opposite direction, as two faces of a closed mesh share it).
+    private static bool SharesEdge(in Face f, in Face g) => HasEdge(g, f.B, f.A) || HasEdge(g, f.C, f.B) || HasEdge(g, f.A, f.C);
+
+    private static bool HasEdge(in Face g, int u, int v) => (g.A == u && g.B == v) || (g.B == u && g.C == v) || (g.C == u && g.A == v);
 
     // Adds directed edge (u, v) to the horizon list, or cancels it against (v, u) shared with another removed face.
     private static void ToggleEdge(Span<int> edges, ref int count, int u, int v)
