@@ -145,25 +145,92 @@ public sealed partial class CartoonWorld
     /// Pushes the body out of the pending surfaces it penetrates, by the shortest translation that leaves it in no pending
     /// plane: along the primary surface (normal <paramref name="primary"/>) when that can serve them all, else off it
     /// (never into a static primary). A body wedged between a wall and a slope is thus lifted out of the wedge rather
-    /// than pushed from one into the other.
+    /// than pushed from one into the other. The push is found in phases, each re-measuring the colliders where the one
+    /// before leaves the body and correcting the planes it serves: the planes measured at the unpushed pose
+    /// (<see cref="MeasurePendingPlanes"/>), the planes left out marked (<see cref="MarkLeftOutPlanes"/>), the push
+    /// bounded by those left-out colliders it enters (<see cref="PushJoiningLeftOut"/>), squeezed planes clear of their
+    /// colliders replaced (<see cref="RepushClearSqueezed"/>), the push kept on the primary's corner or edge
+    /// (<see cref="KeepPushOnFeature"/>), and a head-on plane's way out tried (<see cref="HeadOnWayOut"/>).
     /// </summary>
     private void ResolvePendingContacts(int i, double time, Vector3 primary, ref TrajectoryPose pose)
     {
+        var all = new PendingPlanes
+        {
+            Normals = stackalloc Vector3[PendingContacts.Capacity],
+            Depths = stackalloc float[PendingContacts.Capacity],
+            Origins = stackalloc Double3[PendingContacts.Capacity],
+            LeftOut = stackalloc bool[PendingContacts.Capacity],
+            Entry = stackalloc int[PendingContacts.Capacity],
+            WayOutNormals = stackalloc Vector3[PendingContacts.Capacity],
+            WayOutDepths = stackalloc float[PendingContacts.Capacity],
+            WayOutOrigins = stackalloc Double3[PendingContacts.Capacity],
+        };
+        int count = MeasurePendingPlanes(i, time, primary, pose, all, out bool any, out bool anyWayOut);
+        if (!any)
+        {
+            return;
+        }
+
+        PendingPlanes planes = all.Slice(count);
+        bool anyLeftOut = MarkLeftOutPlanes(i, time, pose, planes);
+        Vector3 push = PushJoiningLeftOut(i, time, primary, pose, planes, anyLeftOut);
+        push = RepushClearSqueezed(i, time, primary, pose, planes, push);
+        push = KeepPushOnFeature(i, time, primary, pose, planes, push);
+        if (anyWayOut)
+        {
+            push = HeadOnWayOut(i, time, primary, pose, planes, push);
+        }
+
+        pose.Center = pose.Center + push;
+    }
+
+    /// <summary>
+    /// The pending planes one collision pose is pushed out of, packed (a queued body has none), as
+    /// <see cref="ResolvePendingContacts"/>'s phases correct them: each plane's world normal, the body's depth in it at
+    /// the unpushed pose (m; negative when clear) and a point on it; whether it is left out of the pushes (a corner's,
+    /// an edge's or a past-the-face plane the body is clear of, until the collider itself is found entered); its pending
+    /// contact's index in the queue; and the way out of the collider of a plane facing the primary head-on that stood
+    /// (<see cref="RemeasurePendingContact"/>; depth 0 where there is none). Spans over the resolving call's stack.
+    /// </summary>
+    private ref struct PendingPlanes
+    {
+        public Span<Vector3> Normals;
+        public Span<float> Depths;
+        public Span<Double3> Origins;
+        public Span<bool> LeftOut;
+        public Span<int> Entry;
+        public Span<Vector3> WayOutNormals;
+        public Span<float> WayOutDepths;
+        public Span<Double3> WayOutOrigins;
+
+        /// <summary>The first <paramref name="count"/> planes.</summary>
+        public readonly PendingPlanes Slice(int count) => new()
+        {
+            Normals = Normals[..count],
+            Depths = Depths[..count],
+            Origins = Origins[..count],
+            LeftOut = LeftOut[..count],
+            Entry = Entry[..count],
+            WayOutNormals = WayOutNormals[..count],
+            WayOutDepths = WayOutDepths[..count],
+            WayOutOrigins = WayOutOrigins[..count],
+        };
+    }
+
+    /// <summary>
+    /// Phase 1: writes into <paramref name="planes"/> the plane of each of colliding body <paramref name="i"/>'s pending
+    /// contacts that is no body, packed, with the body's depth in it at <paramref name="pose"/>; a plane the body
+    /// penetrates is re-measured against its collider (<see cref="RemeasurePendingContact"/>), so that it stands for the
+    /// collider only where the collider is: invariant restored, no penetrated plane pushes the body out of a place its
+    /// collider is not. Returns the number of planes; <paramref name="any"/> whether the body penetrates any,
+    /// <paramref name="anyWayOut"/> whether any plane facing the primary head-on has a way out kept beside it.
+    /// </summary>
+    private int MeasurePendingPlanes(int i, double time, Vector3 primary, in TrajectoryPose pose, in PendingPlanes planes, out bool any, out bool anyWayOut)
+    {
         ref readonly PendingContacts pending = ref _pending[i];
-        Span<Vector3> normals = stackalloc Vector3[PendingContacts.Capacity];
-        Span<float> depths = stackalloc float[PendingContacts.Capacity];
-        Span<Double3> origins = stackalloc Double3[PendingContacts.Capacity];
-        Span<bool> feature = stackalloc bool[PendingContacts.Capacity];
-        // The way out of the collider of a plane facing the primary head-on that stood (RemeasurePendingContact); depth 0
-        // where there is none.
-        Span<Vector3> wayOutNormals = stackalloc Vector3[PendingContacts.Capacity];
-        Span<float> wayOutDepths = stackalloc float[PendingContacts.Capacity];
-        Span<Double3> wayOutOrigins = stackalloc Double3[PendingContacts.Capacity];
-        bool anyWayOut = false;
-        // The planes are packed (a queued body has none); entry[k] is plane k's pending contact.
-        Span<int> entry = stackalloc int[PendingContacts.Capacity];
         int count = 0;
-        bool any = false;
+        any = false;
+        anyWayOut = false;
         for (int q = 0; q < pending.Count; q++)
         {
             PendingContact p = pending[q];
@@ -179,8 +246,8 @@ public sealed partial class CartoonWorld
             Vector3 n2 = f.Rotate(p.Normal);
             Vector3 support = ShapeSupport.SupportWorld(_shape[i], pose.Local, -n2);
             float penetration = -((float)Double3.Dot(pose.Center - f.Origin, n2) + Vector3.Dot(support, n2));
-            origins[count] = f.Origin;
-            wayOutDepths[count] = 0f;
+            planes.Origins[count] = f.Origin;
+            planes.WayOutDepths[count] = 0f;
             float facing = Vector3.Dot(n2, primary);
             if (penetration > 0f)
             {
@@ -204,191 +271,209 @@ public sealed partial class CartoonWorld
                 // the body is in its collider, but not once the body is clear of it: a body squashing on the floor rose
                 // over the top of a low wedge's face, 1.0 cm clear of the wedge, still 7.7 cm inside the face's plane,
                 // and that plane, facing the wall's, held it 8 cm in the wall (9lCcwkoz3Qx1, 70 km out).
-                RemeasurePendingContact(i, p.Surface, time, pose, primary, slot, stale, headOn || stale, ref n2, ref penetration, ref origins[count], out wayOutNormals[count], out wayOutDepths[count], out wayOutOrigins[count]);
-                anyWayOut |= wayOutDepths[count] > 0f;
+                RemeasurePendingContact(i, p.Surface, time, pose, primary, slot, stale, headOn || stale, ref n2, ref penetration, ref planes.Origins[count], out planes.WayOutNormals[count], out planes.WayOutDepths[count], out planes.WayOutOrigins[count]);
+                anyWayOut |= planes.WayOutDepths[count] > 0f;
             }
 
             any |= penetration > 0f;
-            normals[count] = n2;
-            depths[count] = penetration;
-            entry[count++] = q;
+            planes.Normals[count] = n2;
+            planes.Depths[count] = penetration;
+            planes.Entry[count++] = q;
         }
 
-        if (!any)
-        {
-            return;
-        }
+        return count;
+    }
 
+    /// <summary>
+    /// Phase 2: marks the planes left out of the first push: those colliding body <paramref name="i"/> is clear of at
+    /// <paramref name="pose"/> that stand for their collider only about a feature (a corner's, an edge's or a
+    /// knife-edge tip's plane, or a face's plane the body meets its collider past the end of). Invariant restored: no
+    /// plane bounds a push where its collider is not. True when any plane is left out.
+    /// </summary>
+    private bool MarkLeftOutPlanes(int i, double time, in TrajectoryPose pose, in PendingPlanes planes)
+    {
         // A plane the body is clear of still bounds the push out of the others. The plane of a corner, an edge or a
         // knife-edge tip stands for its collider only about that feature: a push along it can carry the body over the face
         // beside it (a low ramp's tip read as a wall across the floor, and a body squashing between it and a wall was
-        // pushed 0.5 m into the wall). Such a plane does not bound the first push; the collider itself is then measured
-        // where that push leaves the body, and if it is in, its own plane there bounds a second push, and so on: each push
-        // is measured against the colliders still left out, until one leaves the body in none of them (each plane joins
-        // once, so at most one push more than there are such planes). Measured after the first push alone, a squashed
-        // cylinder's second push (straight up out of the floor, bounded by a wedge's corner the first had run it into)
-        // carried its upper end 4.3 cm into a diamond whose vertex plane was queued and which the first push had left it
-        // clear of (soak world eIUv3ztaITu2; Reliability/FullPendingQueueTests). So does a face's
-        // plane the body meets its collider past the end of: a body squashed flat between a wall and a low wedge's
-        // upright face rose over the wedge's top, clear of it, and that face's plane, facing the wall's, held it midway
-        // between the two, 0.54 m into the wall (soak world 6YhO9_4uihQ1). Beside the face the plane still bounds the
-        // push (bounding none pushed a cylinder squashed at the floor beside a wedge 0.20 m into it: 4imIa5FCwLw1).
-        bool anyFeature = false;
-        for (int k = 0; k < count; k++)
+        // pushed 0.5 m into the wall). Such a plane does not bound the first push (PushJoiningLeftOut measures the
+        // collider itself where the push leaves the body), nor does a face's plane the body meets its collider past the
+        // end of: a body squashed flat between a wall and a low wedge's upright face rose over the wedge's top, clear of it,
+        // and that face's plane, facing the wall's, held it midway between the two, 0.54 m into the wall (soak world
+        // 6YhO9_4uihQ1). Beside the face the plane still bounds the push (bounding none pushed a cylinder squashed at the
+        // floor beside a wedge 0.20 m into it: 4imIa5FCwLw1).
+        ref readonly PendingContacts pending = ref _pending[i];
+        bool anyLeftOut = false;
+        for (int k = 0; k < planes.Normals.Length; k++)
         {
-            feature[k] = depths[k] <= 0f && (!OnFace(pending[entry[k]].Surface, normals[k], time) || PastFace(i, pending[entry[k]].Surface, time, pose, normals[k]));
-            anyFeature |= feature[k];
+            Surface surface = pending[planes.Entry[k]].Surface;
+            planes.LeftOut[k] = planes.Depths[k] <= 0f && (!OnFace(surface, planes.Normals[k], time) || PastFace(i, surface, time, pose, planes.Normals[k]));
+            anyLeftOut |= planes.LeftOut[k];
         }
 
-        Vector3 push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
-        while (anyFeature)
+        return anyLeftOut;
+    }
+
+    /// <summary>
+    /// Phase 3: the push out of the planes that stand, each left-out collider it carries colliding body
+    /// <paramref name="i"/> into then joining the planes that bound it (its own plane there), and the push found again,
+    /// until one leaves the body in none of the left-out colliders. Invariant restored: the push leads into no collider
+    /// whose plane was left out. Each plane joins once, so at most one push more than there are left-out planes.
+    /// </summary>
+    private Vector3 PushJoiningLeftOut(int i, double time, Vector3 primary, in TrajectoryPose pose, in PendingPlanes planes, bool anyLeftOut)
+    {
+        // Measured after the first push alone, a squashed cylinder's second push (straight up out of the floor, bounded
+        // by a wedge's corner the first had run it into) carried its upper end 4.3 cm into a diamond whose vertex plane
+        // was queued and which the first push had left it clear of (soak world eIUv3ztaITu2;
+        // Reliability/FullPendingQueueTests): each push is measured against all the colliders still left out.
+        Vector3 push = PendingPush(i, time, primary, pose, planes);
+        while (anyLeftOut && JoinEnteredLeftOut(i, time, pose, push, planes))
         {
-            var pushed = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
-            bool again = false;
-            for (int k = 0; k < count; k++)
+            push = PendingPush(i, time, primary, pose, planes);
+            anyLeftOut = planes.LeftOut.Contains(true);
+        }
+
+        return push;
+    }
+
+    /// <summary>
+    /// Measures each left-out plane's box or hull where push <paramref name="push"/> leaves colliding body
+    /// <paramref name="i"/>; one the body is in joins the planes that bound the push, as the collider's plane through its
+    /// closest point (or, where that plane reads the unpushed pose as inside, the collider's separating plane at the
+    /// unpushed pose; or the plane it was queued with, where the collider's way out leads back across it). True when any
+    /// plane joined.
+    /// </summary>
+    private bool JoinEnteredLeftOut(int i, double time, in TrajectoryPose pose, Vector3 push, in PendingPlanes planes)
+    {
+        ref readonly PendingContacts pending = ref _pending[i];
+        TrajectoryPose pushed = Moved(pose, push);
+        bool joined = false;
+        for (int k = 0; k < planes.Normals.Length; k++)
+        {
+            Surface surface = pending[planes.Entry[k]].Surface;
+            if (!planes.LeftOut[k] || !IsLiveCollider(surface))
             {
-                Surface surface = pending[entry[k]].Surface;
-                if (!feature[k] || surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface))
-                {
-                    continue;
-                }
-
-                float d = ColliderDistance(i, pushed, surface.Index, time, out Double3 point, out Vector3 n);
-                if (_deformation == DeformationMode.Planar)
-                {
-                    n.Z = 0f;
-                }
-
-                float length = n.Length();
-                if (!(d < 0f) || !(length > 0.5f))
-                {
-                    continue;
-                }
-
-                if (!(Vector3.Dot(n, normals[k]) > 0f))
-                {
-                    // The way out of it leads back across the plane (deep in a thin wall, its far side): the plane it was
-                    // queued with bounds the push, as it would have.
-                    feature[k] = false;
-                    again = true;
-                    continue;
-                }
-
-                // The collider's plane through its closest point, as the unpushed pose meets it.
-                normals[k] = n / length;
-                depths[k] = -d + Vector3.Dot(normals[k], push);
-                origins[k] = point;
-                feature[k] = false;
-                again = true;
-                if (depths[k] > 0f)
-                {
-                    // That plane reads the unpushed pose as inside, so it is a face's plane reaching past the face's end
-                    // when the unpushed pose is clear of the collider: the first push slid the body under the face (along
-                    // the primary), not the body's own place. The collider's separating plane at the unpushed pose bounds
-                    // the push instead: the collider lies wholly behind it, so a push within it stays clear. A cylinder
-                    // squashing on a floor hull's slope, the floor queued, was slid 0.43 m up the slope under a box's
-                    // bottom face (the box's corner queued, 7 cm clear of the body straight up); that face's plane read the
-                    // unpushed body 9 cm inside, facing the floor's: squeezed, it was pushed 16 cm down the slope, 8 cm
-                    // into the floor (soak world dufThpxAlrW2; Reliability/PendingUnderFaceTests).
-                    float d0 = ColliderDistance(i, pose, surface.Index, time, out Double3 point0, out Vector3 n0);
-                    if (_deformation == DeformationMode.Planar)
-                    {
-                        n0.Z = 0f;
-                    }
-
-                    float length0 = n0.Length();
-                    if (d0 > 0f && length0 > 0.5f)
-                    {
-                        normals[k] = n0 / length0;
-                        depths[k] = -d0;
-                        origins[k] = point0;
-                    }
-                }
+                continue;
             }
 
-            if (!again)
+            float d = ColliderPlane(i, pushed, surface.Index, time, out Double3 point, out Vector3 n, out float length);
+            if (!(d < 0f) || !(length > 0.5f))
             {
-                break;
+                continue;
             }
 
-            push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
-            anyFeature = false;
-            for (int k = 0; k < count; k++)
+            planes.LeftOut[k] = false;
+            joined = true;
+            if (!(Vector3.Dot(n, planes.Normals[k]) > 0f))
             {
-                anyFeature |= feature[k];
+                // The way out of it leads back across the plane (deep in a thin wall, its far side): the plane it was
+                // queued with bounds the push, as it would have.
+                continue;
+            }
+
+            // The collider's plane through its closest point, as the unpushed pose meets it.
+            planes.Normals[k] = n / length;
+            planes.Depths[k] = -d + Vector3.Dot(planes.Normals[k], push);
+            planes.Origins[k] = point;
+            if (planes.Depths[k] > 0f)
+            {
+                // That plane reads the unpushed pose as inside, so it is a face's plane reaching past the face's end
+                // when the unpushed pose is clear of the collider: the first push slid the body under the face (along
+                // the primary), not the body's own place. The collider's separating plane at the unpushed pose bounds
+                // the push instead: the collider lies wholly behind it, so a push within it stays clear. A cylinder
+                // squashing on a floor hull's slope, the floor queued, was slid 0.43 m up the slope under a box's
+                // bottom face (the box's corner queued, 7 cm clear of the body straight up); that face's plane read the
+                // unpushed body 9 cm inside, facing the floor's: squeezed, it was pushed 16 cm down the slope, 8 cm
+                // into the floor (soak world dufThpxAlrW2; Reliability/PendingUnderFaceTests).
+                float d0 = ColliderPlane(i, pose, surface.Index, time, out Double3 point0, out Vector3 n0, out float length0);
+                if (d0 > 0f && length0 > 0.5f)
+                {
+                    planes.Normals[k] = n0 / length0;
+                    planes.Depths[k] = -d0;
+                    planes.Origins[k] = point0;
+                }
             }
         }
 
+        return joined;
+    }
+
+    /// <summary>
+    /// Phase 4: where push <paramref name="push"/> leaves colliding body <paramref name="i"/> squeezed in a face's plane
+    /// but clear of its collider (<see cref="SeparateClearSqueezedPlanes"/>), the push found again with that collider's
+    /// separating plane in the plane's place. Invariant restored: a squeezed push shares no overlap with a plane where
+    /// its collider is not.
+    /// </summary>
+    private Vector3 RepushClearSqueezed(int i, double time, Vector3 primary, in TrajectoryPose pose, in PendingPlanes planes, Vector3 push)
+    {
         // A face's plane stands for its collider only on the face: where the push leaves the body in that plane, squeezed
         // against a facing one, but clear of the collider (its widest point past the face's end), sharing the overlap
         // held it in the other where no collider is. A cylinder squashing on the floor in a 1 m slot between the left
         // wall and a hull's upright face, turned to 1.00027 m wide, was set 0.136 mm into the wall while 2.1 mm clear of
-        // the hull (soak world 0h7ebbV591A1; Reliability/SharedSqueezePastFaceTests). The collider's separating plane at the pushed pose bounds the push instead.
-        bool replaced = SeparateClearSqueezedPlanes(i, time, pose, push, normals[..count], depths[..count], origins[..count], feature[..count], entry[..count]);
-        if (replaced)
-        {
-            push = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
-        }
+        // the hull (soak world 0h7ebbV591A1; Reliability/SharedSqueezePastFaceTests).
+        return SeparateClearSqueezedPlanes(i, time, pose, push, planes) ? PendingPush(i, time, primary, pose, planes) : push;
+    }
 
+    /// <summary>
+    /// Phase 5: push <paramref name="push"/> kept on the primary's corner or edge (<see cref="KeepOnFeature"/>), unless
+    /// that carries colliding body <paramref name="i"/> deeper into a left-out collider (<see cref="IntoLeftOut"/>); where
+    /// the kept push leaves the body squeezed in a plane clear of its collider, that plane is replaced and the push found
+    /// and kept again, standing where it leaves the body no deeper in any pending collider. Invariant restored: the body
+    /// stays on its primary's feature without being turned into another collider.
+    /// </summary>
+    private Vector3 KeepPushOnFeature(int i, double time, Vector3 primary, in TrajectoryPose pose, in PendingPlanes planes, Vector3 push)
+    {
         // The push kept on the primary's corner or vertex is not measured against the colliders of the planes left out of
         // the pushes (above): where it carries the body deeper into one than the push it turned, that push stands. A
         // sphere squashed to a 3 m plank turning about a diamond's vertex, the floor queued and a turned diamond's plane
         // left out (5.9 cm clear of it after the push out of the floor), was turned about the vertex 0.19 m into that
         // diamond, 0.30 m the frame after (soak world aDVulqt4Htd2; Reliability/KeptOnFeaturePushTests).
-        Vector3 unkept = push;
-        push = KeepOnFeature(i, time, primary, pose, push, normals[..count], depths[..count], origins[..count], feature[..count]);
-        if (push != unkept && IntoLeftOut(i, time, pose, unkept, push, feature[..count], entry[..count]))
+        Vector3 kept = KeepOnFeature(i, time, primary, pose, push, planes);
+        if (kept != push && IntoLeftOut(i, time, pose, push, kept, planes))
         {
-            push = unkept;
-        }
-        else if (push != unkept && SeparateClearSqueezedPlanes(i, time, pose, push, normals[..count], depths[..count], origins[..count], feature[..count], entry[..count]))
-        {
-            // Turned about the corner, the body may lie in a plane that stood, squeezed against a facing one, but clear of
-            // that plane's collider (its corner's plane, or a face's past the face's end): the overlap shared with that
-            // plane, where no collider is, then holds the body in the facing collider. A sphere squashed to a plank
-            // hanging from a diamond's vertex, between a slope's face and a turned diamond's vertex plane 174 degrees
-            // apart, was turned 0.13 m clear of the turned diamond and left 0.13 m in the slope (soak world aDVulqt4Htd2
-            // at the origin; Reliability/KeptOnFeaturePushTests). With the collider's separating plane in that plane's
-            // place (as for the push above), the pushes are found and kept on the corner again; they stand where they
-            // leave the body no deeper in any pending collider than the push they replace (else that one stands).
-            Vector3 kept = push;
-            Vector3 again = PendingPush(i, time, primary, pose, normals[..count], depths[..count], origins[..count], feature[..count]);
-            push = KeepOnFeature(i, time, primary, pose, again, normals[..count], depths[..count], origins[..count], feature[..count]);
-            if (push != again && IntoLeftOut(i, time, pose, again, push, feature[..count], entry[..count]))
-            {
-                push = again;
-            }
-
-            if (DeepestInPending(i, time, pose, push, entry[..count]) > MathF.Max(DeepestInPending(i, time, pose, kept, entry[..count]), SupportReach))
-            {
-                push = kept;
-            }
+            return push;
         }
 
-        if (anyWayOut)
+        if (kept == push || !SeparateClearSqueezedPlanes(i, time, pose, kept, planes))
         {
-            push = HeadOnWayOut(i, time, primary, pose, push, normals[..count], depths[..count], origins[..count], feature[..count], wayOutNormals[..count], wayOutDepths[..count], wayOutOrigins[..count], entry[..count]);
+            return kept;
         }
 
-        pose.Center = pose.Center + push;
+        // Turned about the corner, the body may lie in a plane that stood, squeezed against a facing one, but clear of
+        // that plane's collider (its corner's plane, or a face's past the face's end): the overlap shared with that
+        // plane, where no collider is, then holds the body in the facing collider. A sphere squashed to a plank
+        // hanging from a diamond's vertex, between a slope's face and a turned diamond's vertex plane 174 degrees
+        // apart, was turned 0.13 m clear of the turned diamond and left 0.13 m in the slope (soak world aDVulqt4Htd2
+        // at the origin; Reliability/KeptOnFeaturePushTests). With the collider's separating plane in that plane's
+        // place (as for the push above), the pushes are found and kept on the corner again; they stand where they
+        // leave the body no deeper in any pending collider than the push they replace (else that one stands).
+        Vector3 again = PendingPush(i, time, primary, pose, planes);
+        Vector3 turned = KeepOnFeature(i, time, primary, pose, again, planes);
+        if (turned != again && IntoLeftOut(i, time, pose, again, turned, planes))
+        {
+            turned = again;
+        }
+
+        return DeepestInPending(i, time, pose, turned, planes.Entry) > MathF.Max(DeepestInPending(i, time, pose, kept, planes.Entry), SupportReach) ? kept : turned;
     }
 
     /// <summary>
     /// Where push <paramref name="push"/> leaves colliding body <paramref name="i"/> inside a box's or hull's pending plane
-    /// that stood (<paramref name="feature"/> false), squeezed against a facing plane it is also in, but clear of that
-    /// plane's collider: that collider's separating plane through its closest point at the pushed pose takes the plane's
-    /// place (its depth read at the unpushed pose). True when any plane was replaced.
+    /// that stood (not left out), squeezed against a facing plane it is also in, but clear of that plane's collider: that
+    /// collider's separating plane through its closest point at the pushed pose takes the plane's place (its depth read
+    /// at the unpushed pose). True when any plane was replaced.
     /// </summary>
-    private bool SeparateClearSqueezedPlanes(int i, double time, in TrajectoryPose pose, Vector3 push, Span<Vector3> normals, Span<float> depths, Span<Double3> origins, ReadOnlySpan<bool> feature, ReadOnlySpan<int> entry)
+    private bool SeparateClearSqueezedPlanes(int i, double time, in TrajectoryPose pose, Vector3 push, in PendingPlanes planes)
     {
         ref readonly PendingContacts pending = ref _pending[i];
-        var shared = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
+        Span<Vector3> normals = planes.Normals;
+        Span<float> depths = planes.Depths;
+        Span<Double3> origins = planes.Origins;
+        TrajectoryPose shared = Moved(pose, push);
         bool replaced = false;
         for (int k = 0; k < normals.Length; k++)
         {
-            Surface surface = pending[entry[k]].Surface;
-            if (feature[k] || !(depths[k] > 0f) || surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface)
-                || _colliders[surface.Index].Kind == ColliderKind.HalfSpace || !(SqueezedDepth(i, shared, normals[k], origins[k], Vector3.Zero) > 0f))
+            Surface surface = pending[planes.Entry[k]].Surface;
+            if (planes.LeftOut[k] || !(depths[k] > 0f) || !IsLiveSolid(surface) || !(SqueezedDepth(i, shared, normals[k], origins[k], Vector3.Zero) > 0f))
             {
                 continue;
             }
@@ -396,7 +481,7 @@ public sealed partial class CartoonWorld
             bool facing = false;
             for (int m = 0; m < normals.Length && !facing; m++)
             {
-                facing = m != k && Vector3.Dot(normals[k], normals[m]) < -0.99f && SqueezedDepth(i, shared, normals[m], origins[m], Vector3.Zero) > 0f;
+                facing = m != k && Vector3.Dot(normals[k], normals[m]) < FacingPlanes && SqueezedDepth(i, shared, normals[m], origins[m], Vector3.Zero) > 0f;
             }
 
             if (!facing)
@@ -404,13 +489,7 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            float d = ColliderDistance(i, shared, surface.Index, time, out Double3 point, out Vector3 n);
-            if (_deformation == DeformationMode.Planar)
-            {
-                n.Z = 0f;
-            }
-
-            float length = n.Length();
+            float d = ColliderPlane(i, shared, surface.Index, time, out Double3 point, out Vector3 n, out float length);
             if (!(d > 0f) || !(length > 0.5f))
             {
                 continue;
@@ -432,12 +511,12 @@ public sealed partial class CartoonWorld
     private float DeepestInPending(int i, double time, in TrajectoryPose pose, Vector3 push, ReadOnlySpan<int> entry)
     {
         ref readonly PendingContacts pending = ref _pending[i];
-        var pushed = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
+        TrajectoryPose pushed = Moved(pose, push);
         float deepest = float.NegativeInfinity;
         for (int k = 0; k < entry.Length; k++)
         {
             Surface surface = pending[entry[k]].Surface;
-            if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface))
+            if (!IsLiveCollider(surface))
             {
                 continue;
             }
@@ -454,18 +533,18 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// True when push <paramref name="kept"/> (the push kept on the primary's feature) leaves colliding body
-    /// <paramref name="i"/> deeper inside the collider of a plane left out of the pushes (<paramref name="leftOut"/>: a
-    /// corner's, an edge's or a past-the-face plane the body is clear of) than push <paramref name="unkept"/> does.
+    /// <paramref name="i"/> deeper inside the collider of a plane left out of the pushes (a corner's, an edge's or a
+    /// past-the-face plane the body is clear of) than push <paramref name="unkept"/> does.
     /// </summary>
-    private bool IntoLeftOut(int i, double time, in TrajectoryPose pose, Vector3 unkept, Vector3 kept, ReadOnlySpan<bool> leftOut, ReadOnlySpan<int> entry)
+    private bool IntoLeftOut(int i, double time, in TrajectoryPose pose, Vector3 unkept, Vector3 kept, in PendingPlanes planes)
     {
         ref readonly PendingContacts pending = ref _pending[i];
-        var before = new TrajectoryPose { Center = pose.Center + unkept, Local = pose.Local };
-        var after = new TrajectoryPose { Center = pose.Center + kept, Local = pose.Local };
-        for (int k = 0; k < leftOut.Length; k++)
+        TrajectoryPose before = Moved(pose, unkept);
+        TrajectoryPose after = Moved(pose, kept);
+        for (int k = 0; k < planes.LeftOut.Length; k++)
         {
-            Surface surface = pending[entry[k]].Surface;
-            if (!leftOut[k] || surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface))
+            Surface surface = pending[planes.Entry[k]].Surface;
+            if (!planes.LeftOut[k] || !IsLiveCollider(surface))
             {
                 continue;
             }
@@ -481,33 +560,36 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Push <paramref name="push"/> of colliding body <paramref name="i"/> out of its pending planes, or, where it leaves
-    /// the body inside the collider of a plane facing the primary head-on that stood against a way out of about its depth
-    /// (<paramref name="wayOutDepths"/> above 0, the way out served along the primary), the push with that way out in the
-    /// plane's place when it leaves the body shallower in that collider and no deeper in the other planes. The push out
-    /// of a plane facing a static primary head-on is nil (it is served along neither), so such a plane kept the body in
-    /// its collider wherever the body had gone in elsewhere than through the face: a cylinder squashing in the slot
-    /// between a hull's face and a turned box's face (cosine -0.9993), stretching back out over the box's upper end,
-    /// took the box's corner in its flat end; the way out along its axis was 96.7 % of the face plane's depth, so the
-    /// plane stood, and left it 1.49 cm in the box, where the step before the way out (under 90 %) had been served
-    /// (soak world 4CqrmP8ugI31; Reliability/HeadOnSlotWayOutTests). Both pushes are measured and the shallower kept,
-    /// rather than the cut-off dropped: a way out about as long as the plane's, a little off its normal, is the plane's
-    /// own (RemeasurePendingContact).
+    /// Phase 6: push <paramref name="push"/> of colliding body <paramref name="i"/> out of its pending planes, or, where it
+    /// leaves the body inside the collider of a plane facing the primary head-on that stood against a way out of about its
+    /// depth (a way-out depth above 0, the way out served along the primary), the push with that way out in the plane's
+    /// place when it leaves the body shallower in that collider and no deeper in the other planes. Invariant restored: a
+    /// head-on plane whose push is nil does not hold the body in its collider. The push out of a plane facing a static
+    /// primary head-on is nil (it is served along neither), so such a plane kept the body in its collider wherever the
+    /// body had gone in elsewhere than through the face: a cylinder squashing in the slot between a hull's face and a
+    /// turned box's face (cosine -0.9993), stretching back out over the box's upper end, took the box's corner in its flat
+    /// end; the way out along its axis was 96.7 % of the face plane's depth, so the plane stood, and left it 1.49 cm in the
+    /// box, where the step before the way out (under 90 %) had been served (soak world 4CqrmP8ugI31;
+    /// Reliability/HeadOnSlotWayOutTests). Both pushes are measured and the shallower kept, rather than the cut-off
+    /// dropped: a way out about as long as the plane's, a little off its normal, is the plane's own
+    /// (RemeasurePendingContact).
     /// </summary>
-    private Vector3 HeadOnWayOut(int i, double time, Vector3 primary, in TrajectoryPose pose, Vector3 push, Span<Vector3> normals, Span<float> depths, Span<Double3> origins, ReadOnlySpan<bool> feature, ReadOnlySpan<Vector3> wayOutNormals, ReadOnlySpan<float> wayOutDepths, ReadOnlySpan<Double3> wayOutOrigins, ReadOnlySpan<int> entry)
+    private Vector3 HeadOnWayOut(int i, double time, Vector3 primary, in TrajectoryPose pose, in PendingPlanes planes, Vector3 push)
     {
         ref readonly PendingContacts pending = ref _pending[i];
+        Span<Vector3> normals = planes.Normals;
+        Span<float> depths = planes.Depths;
+        Span<Double3> origins = planes.Origins;
         Span<bool> others = stackalloc bool[PendingContacts.Capacity];
         for (int k = 0; k < normals.Length; k++)
         {
-            if (!(wayOutDepths[k] > 0f))
+            if (!(planes.WayOutDepths[k] > 0f))
             {
                 continue;
             }
 
-            int c = pending[entry[k]].Surface.Index;
-            var pushed = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
-            float d = ColliderDistance(i, pushed, c, time, out _, out _);
+            int c = pending[planes.Entry[k]].Surface.Index;
+            float d = ColliderDistance(i, Moved(pose, push), c, time, out _, out _);
             if (!(d < -SupportReach))
             {
                 continue;
@@ -516,14 +598,13 @@ public sealed partial class CartoonWorld
             Vector3 keptNormal = normals[k];
             float keptDepth = depths[k];
             Double3 keptOrigin = origins[k];
-            normals[k] = wayOutNormals[k];
-            depths[k] = wayOutDepths[k];
-            origins[k] = wayOutOrigins[k];
-            Vector3 tried = PendingPush(i, time, primary, pose, normals, depths, origins, feature);
-            tried = KeepOnFeature(i, time, primary, pose, tried, normals, depths, origins, feature);
-            var moved = new TrajectoryPose { Center = pose.Center + tried, Local = pose.Local };
-            float dTried = ColliderDistance(i, moved, c, time, out _, out _);
-            feature.CopyTo(others);
+            normals[k] = planes.WayOutNormals[k];
+            depths[k] = planes.WayOutDepths[k];
+            origins[k] = planes.WayOutOrigins[k];
+            Vector3 tried = PendingPush(i, time, primary, pose, planes);
+            tried = KeepOnFeature(i, time, primary, pose, tried, planes);
+            float dTried = ColliderDistance(i, Moved(pose, tried), c, time, out _, out _);
+            planes.LeftOut.CopyTo(others);
             others[k] = true;
             Span<bool> skip = others[..normals.Length];
             if (float.IsFinite(dTried) && dTried > d
@@ -541,6 +622,36 @@ public sealed partial class CartoonWorld
         return push;
     }
 
+    /// <summary>Pose <paramref name="pose"/> translated by <paramref name="push"/>.</summary>
+    private static TrajectoryPose Moved(in TrajectoryPose pose, Vector3 push) => new() { Center = pose.Center + push, Local = pose.Local };
+
+    /// <summary>True when <paramref name="surface"/> is a collider (not a body) that still exists: one a pose can be measured against.</summary>
+    private bool IsLiveCollider(in Surface surface) => surface.Kind == SurfaceKind.Collider && !surface.IsBody && SurfaceAlive(surface);
+
+    /// <summary>True when <paramref name="surface"/> is a live box or hull (<see cref="IsLiveCollider"/>, no half-space): its plane can differ from the collider.</summary>
+    private bool IsLiveSolid(in Surface surface) => IsLiveCollider(surface) && _colliders[surface.Index].Kind != ColliderKind.HalfSpace;
+
+    /// <summary>
+    /// Re-measures collider <paramref name="c"/> against colliding body <paramref name="i"/> at <paramref name="pose"/>:
+    /// the signed distance (m), the collider's closest point, and its normal toward the body (its z dropped in a planar
+    /// world, so not unit: <paramref name="length"/> is its length, above 0.5 where it is usable).
+    /// </summary>
+    private float ColliderPlane(int i, in TrajectoryPose pose, int c, double time, out Double3 point, out Vector3 n, out float length)
+    {
+        float d = ColliderDistance(i, pose, c, time, out point, out n);
+        if (_deformation == DeformationMode.Planar)
+        {
+            n.Z = 0f;
+        }
+
+        length = n.Length();
+        return d;
+    }
+
+    /// <summary>The shortest push of colliding body <paramref name="i"/> out of <paramref name="planes"/> (as below), those left out skipped.</summary>
+    private Vector3 PendingPush(int i, double time, Vector3 primary, in TrajectoryPose pose, in PendingPlanes planes) =>
+        PendingPush(i, time, primary, pose, planes.Normals, planes.Depths, planes.Origins, planes.LeftOut);
+
     /// <summary>Rounds of <see cref="KeepOnFeature"/>: each turns the push about the primary's corner or edge once more.</summary>
     private const int FeatureTurns = 4;
 
@@ -553,13 +664,17 @@ public sealed partial class CartoonWorld
     /// the push turns about the corner, so the body stays touching it (model.md, "Decision (a push keeps the body on its
     /// corner)"). A planar ball squashing on a box's corner (n = (-0.986, 0.165)) over a gap narrower than itself, the
     /// other box's corner plane queued, was slid 0.13 m up that plane off the corner as it widened into the queued plane
-    /// (soak world 5hIHB8PEAQh1; Reliability/GapLiftTests). The planes are those the last push was found for.
+    /// (soak world 5hIHB8PEAQh1; Reliability/GapLiftTests). The planes are those the last push was found for (those left
+    /// out skipped).
     /// </summary>
-    private Vector3 KeepOnFeature(int i, double time, Vector3 primary, in TrajectoryPose pose, Vector3 push, ReadOnlySpan<Vector3> planes, ReadOnlySpan<float> planeDepths, ReadOnlySpan<Double3> origins, ReadOnlySpan<bool> skip)
+    private Vector3 KeepOnFeature(int i, double time, Vector3 primary, in TrajectoryPose pose, Vector3 push, in PendingPlanes pendingPlanes)
     {
+        ReadOnlySpan<Vector3> planes = pendingPlanes.Normals;
+        ReadOnlySpan<float> planeDepths = pendingPlanes.Depths;
+        ReadOnlySpan<Double3> origins = pendingPlanes.Origins;
+        ReadOnlySpan<bool> skip = pendingPlanes.LeftOut;
         ref readonly Surface surface = ref _collision[i].Surface;
-        if (push == Vector3.Zero || surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface)
-            || SurfaceIsKinematic(surface) || OnFace(surface, primary, time))
+        if (push == Vector3.Zero || !IsLiveCollider(surface) || SurfaceIsKinematic(surface) || OnFace(surface, primary, time))
         {
             return push;
         }
@@ -567,14 +682,7 @@ public sealed partial class CartoonWorld
         Span<float> shifted = stackalloc float[PendingContacts.Capacity];
         for (int round = 0; round < FeatureTurns; round++)
         {
-            var pushed = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
-            float d = ColliderDistance(i, pushed, surface.Index, time, out _, out Vector3 n);
-            if (_deformation == DeformationMode.Planar)
-            {
-                n.Z = 0f;
-            }
-
-            float length = n.Length();
+            float d = ColliderPlane(i, Moved(pose, push), surface.Index, time, out _, out Vector3 n, out float length);
             if (!(d > SupportReach) || !(length > 0.5f))
             {
                 // Still on the feature (or in it: the collision's own push along its normal holds it there). Put back
@@ -595,8 +703,7 @@ public sealed partial class CartoonWorld
                 shifted[k] = planeDepths[k] - Vector3.Dot(push, planes[k]);
             }
 
-            var moved = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
-            push += PendingPush(i, time, n, moved, planes, shifted[..planes.Length], origins, skip);
+            push += PendingPush(i, time, n, Moved(pose, push), planes, shifted[..planes.Length], origins, skip);
         }
 
         return push;
@@ -619,14 +726,7 @@ public sealed partial class CartoonWorld
         {
             float mid = 0.5f * (lo + hi);
             Vector3 part = mid * push;
-            var pushed = new TrajectoryPose { Center = pose.Center + part, Local = pose.Local };
-            float d = ColliderDistance(i, pushed, primary, time, out _, out Vector3 n);
-            if (_deformation == DeformationMode.Planar)
-            {
-                n.Z = 0f;
-            }
-
-            float length = n.Length();
+            float d = ColliderPlane(i, Moved(pose, part), primary, time, out _, out Vector3 n, out float length);
             if (length > 0.5f)
             {
                 part -= d / length * n;
@@ -721,7 +821,7 @@ public sealed partial class CartoonWorld
         {
             for (int b = a + 1; b < count; b++)
             {
-                if (Vector3.Dot(normals[a], normals[b]) < -0.99f && depths[a] + depths[b] > 0f)
+                if (Vector3.Dot(normals[a], normals[b]) < FacingPlanes && depths[a] + depths[b] > 0f)
                 {
                     squeezedPair = true;
                     break;
@@ -756,8 +856,7 @@ public sealed partial class CartoonWorld
             // a push out of the pending planes that carries it back into that collider is: the collider is there (a ball
             // 1.5 mm off a box's corner, pushed out of the corner plane of the box facing it, went 23 mm into the box it
             // squashes against). Held, it is lifted out of the wedge between the two, as a body touching its primary is.
-            var pushed = new TrajectoryPose { Center = pose.Center + push, Local = pose.Local };
-            if (!PrimaryUnder(i, time, pushed))
+            if (!PrimaryUnder(i, time, Moved(pose, push)))
             {
                 return push;
             }
@@ -834,7 +933,7 @@ public sealed partial class CartoonWorld
             {
                 Vector3 na = normals[a];
                 Vector3 nb = normals[b];
-                if (!(Vector3.Dot(na, nb) < -0.99f))
+                if (!(Vector3.Dot(na, nb) < FacingPlanes))
                 {
                     continue;
                 }
@@ -900,7 +999,7 @@ public sealed partial class CartoonWorld
     private bool PrimaryUnder(int i, double time, in TrajectoryPose pose)
     {
         ref readonly Surface surface = ref _collision[i].Surface;
-        if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface) || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
+        if (!IsLiveSolid(surface))
         {
             return true;
         }
@@ -930,37 +1029,36 @@ public sealed partial class CartoonWorld
         wayOutNormal = Vector3.Zero;
         wayOutDepth = 0f;
         wayOutOrigin = default;
-        if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface) || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
+        if (!IsLiveSolid(surface))
         {
             return;
         }
 
-        float d = ColliderDistance(i, pose, surface.Index, time, out Double3 point, out Vector3 n);
-        if (_deformation == DeformationMode.Planar)
+        float d = ColliderPlane(i, pose, surface.Index, time, out Double3 point, out Vector3 n, out float length);
+        if (!float.IsFinite(d) || !(length > 0.5f))
         {
-            n.Z = 0f;
+            return;
         }
 
-        float length = n.Length();
-        float cos = length > 0.5f ? Vector3.Dot(n / length, normal) : 1f;
+        Vector3 unit = n / length;
+        float cos = Vector3.Dot(unit, normal);
         // The same face (kept exact): the plane stands. Inside the collider, a way out under 90 % of the plane's depth and
         // not back through the far side replaces it (more than 120 degrees from the plane's normal for a slot, more than 90
         // for a plane that is no face, whose normal may lie anywhere between the faces it stands for: deep in a thin wall the
         // shortest way out may lead through the far side, where the plane it was queued with is the way back). A way out
         // about as long as the plane's, along a normal a little off it, is the plane's own: taken, it carried a cylinder
         // squashing on a hull, with a box added onto it queued head-on, 1.06 m through the floor (soak world 4Fcc85smWAK1).
-        if (!float.IsFinite(d) || !(length > 0.5f) || cos >= 0.9999f)
+        if (cos >= 0.9999f)
         {
             return;
         }
 
-        if (d < 0f && !(slot && cos > -0.5f && -d < 0.9f * penetration) && !(stale && cos > 0f && -d < 0.9f * penetration) && !(faceWayOut && cos > 0f && IsFaceNormal(surface.Index, n / length, time)))
+        if (d < 0f && !(slot && cos > -0.5f && -d < 0.9f * penetration) && !(stale && cos > 0f && -d < 0.9f * penetration) && !(faceWayOut && cos > 0f && IsFaceNormal(surface.Index, unit, time)))
         {
             // A plane facing the primary head-on (faceWayOut, not stale) stands, but the push out of it is nil where the
             // primary is static: the way out, where the push along the primary serves it (at least 30 degrees off the
             // primary's normal: no more than twice its depth along the primary), is kept beside it, and the push it
             // gives is measured against the plane's (HeadOnWayOut).
-            Vector3 unit = n / length;
             float alongOut = (unit - Vector3.Dot(unit, primary) * primary).Length();
             if (faceWayOut && !stale && cos > -0.5f && alongOut >= 0.5f)
             {
@@ -986,8 +1084,7 @@ public sealed partial class CartoonWorld
             // into the box: its way out, (-0.40, -0.92), is 3.7 cm down along the primary, and the corner's plane, read
             // 0.19 m deep, stood and pushed it 1.6 m up, or, that push refused, left it in the box (soak world 5K1s54jUPod1).
             Vector3 along = normal - Vector3.Dot(normal, primary) * primary;
-            Vector3 wayOut = n / length;
-            Vector3 alongOut = wayOut - Vector3.Dot(wayOut, primary) * primary;
+            Vector3 alongOut = unit - Vector3.Dot(unit, primary) * primary;
             float sine = along.Length(), sineOut = alongOut.Length();
             if (sine >= 0.1f && !(sineOut >= 0.1f && (stale || Vector3.Dot(along, alongOut) > 0f) && -d * sine < penetration * sineOut))
             {
@@ -995,7 +1092,7 @@ public sealed partial class CartoonWorld
             }
         }
 
-        normal = n / length;
+        normal = unit;
         penetration = -d;
         origin = point;
     }
@@ -1007,18 +1104,12 @@ public sealed partial class CartoonWorld
     /// </summary>
     private bool PastFace(int i, in Surface surface, double time, in TrajectoryPose pose, Vector3 normal)
     {
-        if (surface.Kind != SurfaceKind.Collider || surface.IsBody || !SurfaceAlive(surface) || _colliders[surface.Index].Kind == ColliderKind.HalfSpace)
+        if (!IsLiveSolid(surface))
         {
             return false;
         }
 
-        float d = ColliderDistance(i, pose, surface.Index, time, out _, out Vector3 n);
-        if (_deformation == DeformationMode.Planar)
-        {
-            n.Z = 0f;
-        }
-
-        float length = n.Length();
+        float d = ColliderPlane(i, pose, surface.Index, time, out _, out Vector3 n, out float length);
         return float.IsFinite(d) && length > 0.5f && Vector3.Dot(n, normal) < 0.9999f * length;
     }
 
