@@ -746,6 +746,23 @@ public sealed partial class CartoonWorld
             // at the contact and it fell clear).
             AlignForStart(lane, i, time);
         }
+        else if (!takeOff.IsBody && !(_shape[i].Kind == Shapes.ShapeKind.Sphere && MathF.Abs(_stretch[i] - 1f) <= 1e-5f))
+        {
+            // Faster, the path turns the axis onto its velocity at its first instant, unchecked: where that swings the body
+            // into a collider whose way out raises the centre, the turn is kept out of the colliders and held
+            // (CartoonWorld.TakeOffTurn.cs). A rigid hexagon leaving a box's face at 0.32 m/s beside a 76 degree slope,
+            // its collision's turn cut to 1.5 % in that slot, was turned 29 degrees, 17 mm into the slope; pushed out of the
+            // slope along its normal, 13 mm into the face, and then out of both, it left 7.3 mm above the energy it met the
+            // face with (CreaseEnergyProperties seed 0000c3-Xy1vK). The face or half-space it leaves counts too: the lift
+            // holds a turn into that plane out of it, across gravity on a steep slope, into the wall beside it (2.5 mm,
+            // and the push out of both then raised a hexagon 10.6 mm: CreaseEnergyProperties seed 0000c3-Xy0Di with this
+            // rule). An edge or a corner it leaves does not: counted there, a never-rest box leaving a box's corner into a
+            // pinch was held across the pinch and lagged (PinchTests). Nor a take-off from a body: a body-body collision
+            // keeps its own energy bookkeeping and the other body moves on its own (checked there too, the 200-body
+            // crowd's chaotic motion went another way: two bodies 0.16 mm into each other at step 104, and a body in the
+            // floor at step 74, BodyContactWorldTests).
+            KeepTakeOffTurnFromRising(lane, i, time, takeOff.Kind == SurfaceKind.Collider && !takeOff.IsBody && !OnFace(takeOff, n, time) ? takeOff.Index : -1);
+        }
     }
 
     /// <summary>A velocity leaving a wall or ceiling (normal <paramref name="n"/>) at no less than the bounce floor.</summary>

@@ -40,28 +40,22 @@ public sealed class CreaseEnergyProperties
         new(0.1f, 0f, 0.05f), new(0.05f, 0.08f, 0.05f), new(-0.06f, 0.07f, 0.05f), new(-0.1f, -0.01f, 0.05f), new(-0.04f, -0.09f, 0.05f), new(0.06f, -0.07f, 0.05f),
     ];
 
-    /// <summary>
-    /// Fixed seeds of this property that still find a defect (docs/reliability.md, "Open defects"): skipped here, replayed
-    /// by <see cref="TakeOff_LeavesNoMoreEnergyThanTheImpactBrought_ForItsOpenDefectSeed"/>.
-    /// </summary>
-    private static readonly string[] Open = ["0000c3-Xy1vK"];
-
     [Test]
     public void TakeOff_LeavesNoMoreEnergyThanTheImpactBrought_WhenABodySlidesIntoACrease()
     {
         int takeOffs = 0;
-        PropertySeeds.Sample(Spec, spec => System.Threading.Interlocked.Add(ref takeOffs, Run(spec)), 64, s => s.ToString(), Open);
+        PropertySeeds.Sample(Spec, spec => System.Threading.Interlocked.Add(ref takeOffs, Run(spec)), 64, s => s.ToString());
         TestContext.Out.WriteLine($"{takeOffs} take-offs checked");
         Assert.That(takeOffs, Is.GreaterThan(64), "take-offs checked");
     }
 
-    // Open: a rigid hexagon (s_min = s_max = 1) on a 76.4 degree slope left the box's face at t = 0.9576 s at 0.32 m/s, its
-    // collision's turn cut to 1.5 % in the slot; the free path turned its axis onto the velocity at its first instant,
-    // unchecked, 17 mm into the slope; the slope's collision pushed it out along the slope's normal, 13 mm into the face,
-    // and the pushes out of the face and then the slope lifted it: it left 7.3 mm above the energy the slide brought
-    // (hand-built: TakeOffTurnTests).
-    [TestCase("0000c3-Xy1vK", Explicit = true, Reason = "open defect")]
-    public void TakeOff_LeavesNoMoreEnergyThanTheImpactBrought_ForItsOpenDefectSeed(string seed)
+    // Fixed (docs/reliability.md, "the take-off turn"): a rigid hexagon (s_min = s_max = 1) on a 76.4 degree slope left the
+    // box's face at t = 0.9576 s at 0.32 m/s, its collision's turn cut to 1.5 % in the slot; the free path turned its axis
+    // onto the velocity at its first instant, unchecked, 17 mm into the slope; the slope's collision pushed it out along
+    // the slope's normal, 13 mm into the face, and the pushes out of the face and then the slope lifted it: it left 7.3 mm
+    // above the energy the slide brought (hand-built: TakeOffTurnTests). That turn is now kept out of the slope and held.
+    [TestCase("0000c3-Xy1vK")]
+    public void TakeOff_LeavesNoMoreEnergyThanTheImpactBrought_ForItsRegressionSeed(string seed)
     {
         Spec.Sample(spec => { Run(spec); }, seed: seed, iter: 1, threads: 1, print: s => s.ToString());
     }

@@ -9,11 +9,12 @@ namespace CartoonSim.Tests.Reliability;
 /// <summary>
 /// A take-off's path turns the axis onto its velocity at its first instant, unchecked (only a take-off from still has its
 /// turn kept out of colliders): where the collision's turn was cut in a slot that turn can swing the body into the slot's
-/// other side. Open defect (docs/reliability.md, "Open defects"): explicit until fixed. The world of
-/// <c>CreaseEnergyProperties</c> seed 0000c3-Xy1vK: a rigid hexagon hopping between a 76.4 degree slope and a box's face
-/// left the face at 0.32 m/s, its collision's turn cut to 1.5 % in that slot, and was snapped 29 degrees onto its velocity,
-/// 17 mm into the slope; the slope's collision pushed it out along the slope's normal, 13 mm into the face, and the push
-/// out of the face and then of the slope lifted it 7.3 mm above the energy it met the face with.
+/// other side, and the push out of it then raises the centre. Such a turn is now kept out of the colliders and the axis
+/// held (docs/model.md, "Decision (the take-off turn)"). The world of <c>CreaseEnergyProperties</c> seed 0000c3-Xy1vK: a
+/// rigid hexagon hopping between a 76.4 degree slope and a box's face left the face at 0.32 m/s, its collision's turn cut
+/// to 1.5 % in that slot, and was snapped 29 degrees onto its velocity, 17 mm into the slope; the slope's collision pushed
+/// it out along the slope's normal, 13 mm into the face, and the push out of the face and then of the slope lifted it
+/// 7.3 mm above the energy it met the face with.
 /// </summary>
 public class TakeOffTurnTests
 {
@@ -24,7 +25,7 @@ public class TakeOffTurnTests
         new(0.1f, 0f, 0.05f), new(0.05f, 0.08f, 0.05f), new(-0.06f, 0.07f, 0.05f), new(-0.1f, -0.01f, 0.05f), new(-0.04f, -0.09f, 0.05f), new(0.06f, -0.07f, 0.05f),
     ];
 
-    [Test, Explicit("open defect: docs/reliability.md, \"A rigid body carried into a wall by its slide's start lifted out of the crease\"")]
+    [Test]
     public void RigidHull_LeavesTheFaceWithNoMoreEnergyThanItMetItWith_WhenItsTakeOffTurnWouldSwingItIntoTheSlope()
     {
         const float g = 9.81f, slope = 1.3333334f, gap = 0.015151516f;
