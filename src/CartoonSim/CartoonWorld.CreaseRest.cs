@@ -55,6 +55,26 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
+    /// True when body <paramref name="i"/>, sliding with acceleration <paramref name="slide"/> (world), meets a surface of
+    /// unit normal <paramref name="n"/> (world) at <paramref name="approach"/> (m/s, into it) so slowly that its bounce
+    /// would not be visible against the slide's own push into that surface (a wall gravity does not press, pressed
+    /// through the slope): the rise r v over that push is under <see cref="VisibleBounceHeight"/> (for a never-rest style,
+    /// the bounce is under the bounce floor). False when the slide does not push into it.
+    /// </summary>
+    private bool BounceHiddenBySlidePush(int i, float approach, Vector3 slide, Vector3 n)
+    {
+        float push = -Vector3.Dot(slide, n);
+        if (!(push > 0f))
+        {
+            return false;
+        }
+
+        ref readonly CartoonStyle style = ref _body[i].Style;
+        float outNormal = style.Restitution * approach;
+        return style.NeverRest ? outNormal < MinBounceSpeed : outNormal * outNormal < 2f * push * VisibleBounceHeight(i);
+    }
+
+    /// <summary>
     /// True when resting body <paramref name="i"/> (on support normal <paramref name="n"/>, world, at <paramref name="time"/>)
     /// touches, within <see cref="SupportReach"/>, a collider other than its support that makes with it a crease holding
     /// it (<see cref="CreaseHolds"/>). Asked only where the support alone does not hold the body.
