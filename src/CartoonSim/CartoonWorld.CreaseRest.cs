@@ -59,17 +59,24 @@ public sealed partial class CartoonWorld
     /// unit normal <paramref name="n"/> (world) at <paramref name="approach"/> (m/s, into it) so slowly that its bounce
     /// would not be visible against the slide's own push into that surface (a wall gravity does not press, pressed
     /// through the slope): the rise r v over that push is under <see cref="VisibleBounceHeight"/> (for a never-rest style,
-    /// the bounce is under the bounce floor). False when the slide does not push into it.
+    /// the bounce is under the bounce floor). Only for a body that cannot squash (its collision is instant). False when
+    /// the slide does not push into it.
     /// </summary>
     private bool BounceHiddenBySlidePush(int i, float approach, Vector3 slide, Vector3 n)
     {
+        ref readonly CartoonStyle style = ref _body[i].Style;
         float push = -Vector3.Dot(slide, n);
-        if (!(push > 0f))
+        // A body that cannot squash leaves the wall and meets the slope again at one instant, its collisions instant:
+        // the hop comes round the same each time, for ever. One that squashes spends its collision with the slope under
+        // gravity (2 ms at 1.8 mm/s) and the hop changes from one to the next: a box (s_min 0.22) slid from still into
+        // a wall beside a 57 degree slope met it at 1.1 mm/s, then 2.4 and 5.6, and rested in the crease in 9 events,
+        // upright; rested at its first meeting, it kept the 0.14 degree start turn its slide was given beside the wall,
+        // 0.56 mm off its upright pose against it (CreaseRestTests).
+        if (!(push > 0f) || style.MinSquash < 1f)
         {
             return false;
         }
 
-        ref readonly CartoonStyle style = ref _body[i].Style;
         float outNormal = style.Restitution * approach;
         return style.NeverRest ? outNormal < MinBounceSpeed : outNormal * outNormal < 2f * push * VisibleBounceHeight(i);
     }
