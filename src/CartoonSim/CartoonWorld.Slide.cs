@@ -713,9 +713,9 @@ public sealed partial class CartoonWorld
         // (Only under the slide's own stop speed: a faster contact squashes visibly, and taken at once into the crease
         // without that squash, bodies slid 3.5 mm and rested 1.5 mm inside hulls.)
         float approach = -Vector3.Dot(relative, n2);
-        // (Nor a bounce off a surface gravity does not press, that the slide itself pushes the body into, too low to see
-        // against that push: the wall a steep slope runs down into, which the collision always bounces off, at the floor
-        // at least. Bounced, a rigid hexagon slid from still on a 76 degree slope into a box's face 4 um away, met it at
+        // (Nor a bounce too low to see against the slide's own push into the surface, for a body that cannot squash: the
+        // collision measures it against gravity's press alone, and bounces off a wall gravity does not press however
+        // slowly, at the floor at least, though the steep slope running down into it pushes the body there. Bounced, a rigid hexagon slid from still on a 76 degree slope into a box's face 4 um away, met it at
         // 2 mm/s, bounced onto the slope and slid back, every 1.3 ms, 152 events a step, for ever: TakeOffTurnTests.)
         bool bounces = approach > MinBounceSpeed && (approach >= SlideSpeed ||
             (ClassifyContact(i, relative, n2, Vector3.Dot(otherFrame.PointVelocity(Vector3.Zero), n2) > 0f, out _) != CollisionOutcome.Slide &&

@@ -14,7 +14,9 @@ namespace CartoonSim.Tests.Reliability;
 /// rigid hexagon hopping between a 76.4 degree slope and a box's face left the face at 0.32 m/s, its collision's turn cut
 /// to 1.5 % in that slot, and was snapped 29 degrees onto its velocity, 17 mm into the slope; the slope's collision pushed
 /// it out along the slope's normal, 13 mm into the face, and the push out of the face and then of the slope lifted it
-/// 7.3 mm above the energy it met the face with.
+/// 7.3 mm above the energy it met the face with. Held there, it then hopped between the face and the slope at the bounce
+/// floor for ever, until a slide's meeting with the face was measured against the slide's own push into it (docs/model.md,
+/// "Decision (a rest in a crease)").
 /// </summary>
 public class TakeOffTurnTests
 {
@@ -42,8 +44,9 @@ public class TakeOffTurnTests
     // at 2 mm/s (over the 1 mm/s bounce floor), bounced off it at the floor onto the slope and slid again, every 1.3 ms, up
     // to 152 events a step, for ever. The slide pushes it into the face at a = g (sin 76.4 - 0.5 cos 76.4) cos 76.4 =
     // (9.535 - 1.154) 0.2352 = 1.97 m/s^2, so that bounce, 0.5 x 2 mm/s, rises (1 mm/s)^2 / (2 x 1.97) = 0.25 um against
-    // it, far under the visible 2 mm (1 % of its 0.2 m): it rests in the crease instead (on the slope, which friction 0.5
-    // alone does not hold at 76.4 degrees: the face holds it), and stays there.
+    // it, far under the visible height (1 % of its extent, about 2 mm), and the rigid body cannot squash: it rests in the
+    // crease instead (on the slope, which friction 0.5 alone does not hold at 76.4 degrees: the face holds it), and stays
+    // there.
     [Test]
     public void RigidHull_ComesToRestInTheCrease_WhenItsSlideFromStillMeetsTheFaceTooSlowlyToBounceVisibly()
     {
