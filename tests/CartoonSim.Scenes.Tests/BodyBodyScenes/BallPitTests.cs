@@ -71,8 +71,29 @@ public sealed class BallPitTests
         Assert.That(bodyBody, Is.GreaterThanOrEqualTo(PourCount / 4), "a good part of the upper layer lands on the lower");
     }
 
+    /// <summary>
+    /// Regression: at 1.145 s a ball (168) touching one squashing into a wall beneath it (60) was thrown off at 77 m/s:
+    /// the pair contact's opening read the squash's turn about its contact point (56 degrees in 1 ms, the centre at
+    /// 77 m/s) and gave the ball that speed to outrun it. No body in the pit's first 1.2 s falls faster than twice the
+    /// free-fall speed from its top layer (sqrt(2 g 10 m) = 14 m/s).
+    /// </summary>
     [Test]
-    [Explicit("core defect (docs/reliability.md, the ball pit): with the opening passes bounded (2026-12-24, 49 m/s at most) bodies 54 and 60 still overlap by 5.3 cm at 0.967 s (not traced)")]
+    public void BallPit_ThrowsNoBodyFasterThanTwiceItsFallSpeed_WhenABodySquashesIntoAWallUnderAnother()
+    {
+        SceneRun run = SceneRun.Of(SceneLibrary.BallPit(SceneLibrary.BallPitCount, seed: 1), 72 * SceneRun.Dt);
+        float fall = MathF.Sqrt(2f * 9.81f * 10f);
+        for (int s = 1; s < run.Poses.Count; s++)
+        {
+            for (int i = 0; i < run.Poses[s].Length; i++)
+            {
+                float speed = Vector3.Distance(run.Poses[s][i].Center, run.Poses[s - 1][i].Center) / SceneRun.Dt;
+                Assert.That(speed, Is.LessThanOrEqualTo(2f * fall), $"body {i} in step {s}");
+            }
+        }
+    }
+
+    [Test]
+    [Explicit("core defect (docs/reliability.md, the ball pit): on main 0702fbc bodies 1 and 43 overlap by 6.96 cm at 2.5 s (not traced)")]
     public void Pour_NeverOverlapsTwoBodiesByMoreThanATenthOfAMillimetre_AtAnyStep()
     {
         (double depth, double time, int a, int b) = _run.DeepestOverlap;
@@ -81,7 +102,7 @@ public sealed class BallPitTests
     }
 
     [Test]
-    [Explicit("core defect (docs/reliability.md, the ball pit): with the opening passes bounded (2026-12-24) no body leaves through the walls or the bottom, but at 2.5 s body 47 and one other are above the 1 m rim (1.02 and 1.11 m up)")]
+    [Explicit("core defect (docs/reliability.md, the ball pit): on main 0702fbc no body leaves through the walls or the bottom, but at 2.5 s one body is above the 1 m rim")]
     public void Pour_KeepsEveryBodyInTheBox_OnceItHasLanded()
     {
         BodyPose[] end = _run.Poses[^1];
