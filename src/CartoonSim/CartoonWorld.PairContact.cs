@@ -185,11 +185,7 @@ public sealed partial class CartoonWorld
             // exactly, each free shape's part at most its own turn and stretch rate bound. A reading beyond that is a
             // jump of a pose (a forward-sign flip decided by round-off at a start 90 degrees off the new velocity), and
             // outrunning it fed the passes (the velocity one set turned the axis, the next read 639 m/s).
-            // A colliding body's pose turns about its contact point, in a short squash half much faster than the body moves
-            // (a ball squashing into a wall under one resting on it turned 56 degrees in 1 ms, its centre at 77 m/s, and
-            // the pass threw the ball above off at 77 m/s): it is counted as the body moving with its velocity and its
-            // points no faster than twice the body's own speed in or out (docs/model.md, the pair contact's opening).
-            opening = MathF.Max(opening, Vector3.Dot(BodyVelocityOf(pair.A, a) - BodyVelocityOf(pair.B, b), m) - ShapeSpeedBound(pair.A, a) - ShapeSpeedBound(pair.B, b));
+            opening = MathF.Max(opening, Vector3.Dot(pair.A.CenterVelocity(0.0) - pair.B.CenterVelocity(0.0), m) - ShapeSpeedBound(pair.A) - ShapeSpeedBound(pair.B));
 
             if (!(opening < MinPushSpeed))
             {
@@ -276,22 +272,12 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// How fast (m/s) any point of body <paramref name="i"/>'s shape, on <paramref name="path"/>, is counted to move
-    /// about its centre in a pair contact's opening: 0 held still, <see cref="FreeTrajectory.MaxShapeSpeed"/> in free
-    /// flight, twice the faster of its speeds in and out in a collision (its turn about the contact point, with the
-    /// centre's own motion counted as its velocity, see <see cref="BodyVelocityOf"/>), unbounded otherwise (a slide's
-    /// turn is not bounded here: such a body's part of the opening is taken as read).
+    /// How fast (m/s) any point of <paramref name="path"/>'s shape can move about its centre: 0 held still,
+    /// <see cref="FreeTrajectory.MaxShapeSpeed"/> in free flight, unbounded otherwise (a squash or a slide's turn is not
+    /// bounded here: such a body's part of the opening is taken as read).
     /// </summary>
-    private float ShapeSpeedBound(in BodyPath path, int i) => path.Still ? 0f : path.Mode switch
-    {
-        BodyMode.FreeSpace => path.Free.MaxShapeSpeed,
-        BodyMode.Collision => 2f * MathF.Max(_collision[i].VelocityIn.Length(), VelocityOf(i).Length()),
-        _ => float.PositiveInfinity,
-    };
-
-    /// <summary>The velocity body <paramref name="i"/>'s centre is counted to move at in a pair contact's opening: 0 held still, its own velocity in a collision (the pose's turn about the contact point is its shape's part), the path's centre velocity otherwise.</summary>
-    private Vector3 BodyVelocityOf(in BodyPath path, int i) =>
-        path.Still ? Vector3.Zero : path.Mode == BodyMode.Collision ? VelocityOf(i) : path.CenterVelocity(0.0);
+    private static float ShapeSpeedBound(in BodyPath path) =>
+        path.Still ? 0f : path.Mode == BodyMode.FreeSpace ? path.Free.MaxShapeSpeed : float.PositiveInfinity;
 
     /// <summary>
     /// How far apart (m) a pair contact's bodies must stay over <see cref="OpeningWindow"/>, as posed for their new
