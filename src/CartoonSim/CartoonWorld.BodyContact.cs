@@ -278,7 +278,7 @@ public sealed partial class CartoonWorld
         }
 
         ref readonly Surface s = ref _collision[i].Surface;
-        return s.Kind == SurfaceKind.Body || (s.Kind == SurfaceKind.Frame && s.FrameVelocity == Vector3.Zero);
+        return s.Kind == SurfaceKind.Body || (s.Kind == SurfaceKind.Frame && s.FrameVelocity == Vector3.Zero && s.FrameAcceleration == Vector3.Zero);
     }
 
     /// <summary>True when body <paramref name="j"/> rests, or slides on a body (undeformed, its axis held): what squashes against it moves with it.</summary>
@@ -422,6 +422,9 @@ public sealed partial class CartoonWorld
             return;
         }
 
+        // (Read before a resting or sliding body is loosened: its support held it.)
+        bool airA = InTheAir(a);
+        bool airB = InTheAir(b);
         if (!aBusy)
         {
             LoosenForImpact(lane, a, time);
@@ -470,6 +473,9 @@ public sealed partial class CartoonWorld
         // reversed and scaled), and the backed body's velocity does not change.
         Vector3 ra = va - center;
         Vector3 rb = vb - center;
+        // Their plane falls with their centre of mass only where nothing holds the pair: neither is busy against a
+        // collider, a still plane or a body under it, nor has one queued.
+        bool falls = !backedA && !backedB && airA && airB;
         Vector3 raOut = backedA ? ra : Bounce(ra, n, e, backedB);
         Vector3 rbOut = backedB ? rb : Bounce(rb, -n, e, backedA);
         if (aBusy)
@@ -482,7 +488,7 @@ public sealed partial class CartoonWorld
         }
         else
         {
-            BeginBodyCollision(lane, a, b, time, point, n, center, ra, raOut, closing);
+            BeginBodyCollision(lane, a, b, time, point, n, center, ra, raOut, closing, falls);
         }
 
         if (bBusy)
@@ -494,7 +500,7 @@ public sealed partial class CartoonWorld
         }
         else
         {
-            BeginBodyCollision(lane, b, a, time, point, -n, center, rb, rbOut, closing);
+            BeginBodyCollision(lane, b, a, time, point, -n, center, rb, rbOut, closing, falls);
         }
 
         // A colliding body queues the other as a pending contact (so it is not queued twice, and the pair is searched
@@ -509,6 +515,21 @@ public sealed partial class CartoonWorld
         {
             QueueBodyContact(lane, b, a, time, point, -n);
         }
+    }
+
+    /// <summary>
+    /// True when body <paramref name="i"/> is free, or squashes only against the moving plane of another body's contact
+    /// with nothing queued: nothing holds it up, so a pair it is part of falls as its centre of mass does.
+    /// </summary>
+    private bool InTheAir(int i)
+    {
+        if (_body[i].Mode != BodyMode.Collision)
+        {
+            return _body[i].Mode == BodyMode.FreeSpace;
+        }
+
+        ref readonly Surface s = ref _collision[i].Surface;
+        return s.Kind == SurfaceKind.Frame && s.IsBody && s.FrameVelocity != Vector3.Zero && _pending[i].Count == 0;
     }
 
     /// <summary>
@@ -632,11 +653,21 @@ public sealed partial class CartoonWorld
     /// Starts body <paramref name="i"/>'s collision against body <paramref name="other"/>: the plane through the contact
     /// point moving with the pair's centre of mass. The impact event's speed is the pair's closing speed along the normal.
     /// </summary>
-    private void BeginBodyCollision(StepLane lane, int i, int other, double time, Double3 point, Vector3 n, Vector3 centerVelocity, Vector3 relative, Vector3 relativeOut, float closing)
+    private void BeginBodyCollision(StepLane lane, int i, int other, double time, Double3 point, Vector3 n, Vector3 centerVelocity, Vector3 relative, Vector3 relativeOut, float closing, bool falls)
     {
         Surface surface = BodySurface(other, point, centerVelocity, time);
         SurfaceFrame frame = SurfaceFrameAt(surface, time);
         BuildBodyCollision(i, time, point, n, surface, frame, relative, relativeOut);
+        if (falls)
+        {
+            // The pair's centre of mass falls under gravity while the two squash (their push on each other cannot change
+            // its motion): held at its impact velocity with gravity off, as against a collider, two bodies meeting in
+            // the air hovered through squashes of up to 0.6 s while the body under them moved away (model.md,
+            // "Decision (the plane of a pair falls)").
+            _collision[i].Surface.FrameAcceleration = _gravity;
+            _collision[i].Surface.FrameFallTime = _collision[i].Duration;
+        }
+
         SetVelocityState(i, relativeOut + centerVelocity);
         lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), default, time, point.ToVector3(), n, closing, Handle(other)));
     }

@@ -1261,7 +1261,7 @@ public sealed partial class CartoonWorld
             // A static collider's frame is fixed at its anchor, a contact frame moves without turning (SurfaceFrameAt); a
             // kinematic collider or a supporting body may turn.
             Directional = _pending[i].Count == 0 && ((c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody && !_colliders[c.Surface.Index].IsKinematic)
-                || (c.Surface.Kind == SurfaceKind.Frame && c.Surface.FrameRotation == Quaternion.Identity)),
+                || (c.Surface.Kind == SurfaceKind.Frame && c.Surface.FrameRotation == Quaternion.Identity && c.Surface.FrameAcceleration == Vector3.Zero)),
             FrameVelocity = c.Surface.Kind == SurfaceKind.Frame ? c.Surface.FrameVelocity : Vector3.Zero,
         };
     }

@@ -206,12 +206,23 @@ public sealed partial class CartoonWorld
             {
                 double u = time - s.ReferenceTime;
                 bool unrotated = s.FrameRotation == Quaternion.Identity;
+                Double3 origin = s.Anchor + new Double3(s.FrameVelocity.X * u, s.FrameVelocity.Y * u, s.FrameVelocity.Z * u);
+                Vector3 velocity = s.FrameVelocity;
+                if (s.FrameAcceleration != Vector3.Zero && u > 0.0)
+                {
+                    // Falling until its fall time, on at the velocity reached from there: u_f (u - u_f / 2) a.
+                    double fall = Math.Min(u, s.FrameFallTime);
+                    double drop = fall * (u - 0.5 * fall);
+                    origin += new Double3(s.FrameAcceleration.X * drop, s.FrameAcceleration.Y * drop, s.FrameAcceleration.Z * drop);
+                    velocity += s.FrameAcceleration * (float)fall;
+                }
+
                 return new SurfaceFrame
                 {
-                    Origin = s.Anchor + new Double3(s.FrameVelocity.X * u, s.FrameVelocity.Y * u, s.FrameVelocity.Z * u),
+                    Origin = origin,
                     Rotation = unrotated ? Quaternion.Identity : s.FrameRotation,
                     Unrotated = unrotated,
-                    Velocity = s.FrameVelocity,
+                    Velocity = velocity,
                 };
             }
 
@@ -241,7 +252,7 @@ public sealed partial class CartoonWorld
             }
 
             case SurfaceKind.Frame:
-                return s.FrameVelocity.Length();
+                return s.FrameVelocity.Length() + s.FrameAcceleration.Length() * s.FrameFallTime;
             case SurfaceKind.Body:
                 return BodySupportSpeedBound(s, reach);
             default:
@@ -291,7 +302,7 @@ public sealed partial class CartoonWorld
     private bool SurfaceIsKinematic(in Surface s) => s.Kind switch
     {
         SurfaceKind.Collider => _colliders[s.Index].IsKinematic,
-        SurfaceKind.Frame => s.FrameVelocity != Vector3.Zero,
+        SurfaceKind.Frame => s.FrameVelocity != Vector3.Zero || s.FrameAcceleration != Vector3.Zero,
         SurfaceKind.Body => true,
         _ => false,
     };
@@ -300,7 +311,7 @@ public sealed partial class CartoonWorld
     private bool SurfaceMoves(in Surface s) => s.Kind switch
     {
         SurfaceKind.Collider => _colliders[s.Index].IsMoving,
-        SurfaceKind.Frame => s.FrameVelocity != Vector3.Zero,
+        SurfaceKind.Frame => s.FrameVelocity != Vector3.Zero || s.FrameAcceleration != Vector3.Zero,
         SurfaceKind.Body => true,
         _ => false,
     };

@@ -50,6 +50,15 @@ internal struct Surface
     /// <summary>Velocity of a <see cref="SurfaceKind.Frame"/> surface.</summary>
     public Vector3 FrameVelocity;
 
+    /// <summary>
+    /// Acceleration of a <see cref="SurfaceKind.Frame"/> surface until <see cref="FrameFallTime"/> after the reference
+    /// time (the plane of two free bodies' contact falls with their centre of mass), constant velocity after.
+    /// </summary>
+    public Vector3 FrameAcceleration;
+
+    /// <summary>How long after the reference time <see cref="FrameAcceleration"/> acts (s).</summary>
+    public float FrameFallTime;
+
     /// <summary>Constant rotation of a <see cref="SurfaceKind.Frame"/> surface relative to the reference (a removed collider keeps the turn it had).</summary>
     public Quaternion FrameRotation;
 

@@ -63,8 +63,8 @@ public sealed class StackProperties
     /// <summary>
     /// The same stacks dropped onto a wide kinematic platform already moving sideways at 0.2-1.5 m/s: each body should
     /// pick up the platform's motion and rest within 6 s, then move exactly with it for 2 s (each step's move equals the
-    /// platform's, to 1e-5 m), standing on the one below within the contact skin. 36 of the 40 fixed seeds hold it all;
-    /// the four in <see cref="OpenCarriedSeeds"/> are skipped (open defect, docs/reliability.md, "body-body stacks dropped
+    /// platform's, to 1e-5 m), standing on the one below within the contact skin. 38 of the 40 fixed seeds hold it all;
+    /// the two in <see cref="OpenCarriedSeeds"/> are skipped (open defect, docs/reliability.md, "body-body stacks dropped
     /// on a moving platform", where each is classified). Fixed: a box picked up by the platform slid on it for ever, its
     /// slide "curving" by round-off and friction overshooting at every 1/60 s grid time (<c>0000c3-Xy17y</c>,
     /// <c>Xy0j8</c>, <c>Xy0ve</c>; <c>Reliability/CurvingSlideStopTests</c>); a lower box rested on the platform at once,
@@ -73,7 +73,9 @@ public sealed class StackProperties
     /// <c>Bodies/PlatformLandingTests</c>); bodies started 1-2 mm apart were pushed apart 2-5 ms after creation, fast
     /// enough to outrun their growing free-space stretch (a light sphere thrown into the platform at 0.58 m/s), where
     /// they now fall together undeformed (<c>Xy0f6</c>, <c>Xy0Jl</c>, <c>Xy11v</c>, <c>Xy1bA</c>;
-    /// <c>Bodies/FallTogetherTests</c>).
+    /// <c>Bodies/FallTogetherTests</c>); the upper two of a column meeting in the air squashed against a plane held at
+    /// their impact's centre-of-mass velocity, gravity off, and hovered for up to 0.6 s while the body under them was
+    /// carried away, where the plane now falls (<c>Xy13w</c>, <c>Xy15x</c>; <c>Bodies/PairFallTests</c>).
     /// </summary>
     [Test]
     public void SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform()
@@ -83,15 +85,12 @@ public sealed class StackProperties
 
     /// <summary>
     /// Seeds of <see cref="SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform"/> that still come apart (docs/reliability.md):
-    /// an upper body bounced or pushed off a lower one carried by the platform keeps its own speed along the surface
-    /// (the lower one's take-off velocity, or no friction in the pair contact) and lands behind it.
+    /// three bodies landing at once; all rest, carried, but one is not on the body below it.
     /// </summary>
-    private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy0-u", "0000c3-Xy13w", "0000c3-Xy15x", "0000c3-Xy19z"];
+    private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy0-u", "0000c3-Xy19z"];
 
-    [TestCase("0000c3-Xy0-u", Explicit = true, Reason = "open defect", Description = "Box, sphere, box, platform 1 m/s: the three fall together (since bodies falling together fly undeformed) and the light sphere and the top box land on the bottom box at once (0.126-0.130 s): the sphere, squeezed between the two boxes, is hit some 20 times at one instant and the top box is bounced up at 0.55 m/s with no speed along the platform; it lands behind and comes off (at rest on the platform 1.3 m behind the sphere after 8 s).")]
-    [TestCase("0000c3-Xy13w", Explicit = true, Reason = "open defect", Description = "Sphere, box, sphere, platform 0.73 m/s: the box and the small sphere on it land on the bottom sphere together and both come off it: the small sphere rests on the platform behind, and the box, on the platform at 0.43 m/s against its 0.73 m/s, is still in collisions there after 6 s and 8 s (the property fails on its rest).")]
-    [TestCase("0000c3-Xy15x", Explicit = true, Reason = "open defect", Description = "Sphere, box, sphere, platform 1.125 m/s: the box rests on the bottom sphere, carried, but the small sphere on top is bounced up with no speed along the platform (at x = 0 still at 1 s), falls past the box and rests on the platform 2.6 m behind.")]
-    [TestCase("0000c3-Xy19z", Explicit = true, Reason = "open defect", Description = "Sphere, box, box, platform 1.43 m/s: the middle box is thrown off the bottom sphere and rests on the platform 1.0 m behind it, the top box resting on it (the stack comes apart at its first landing).")]
+    [TestCase("0000c3-Xy0-u", Explicit = true, Reason = "open defect", Description = "Box, sphere, box, platform 1 m/s: the three fall together and the light sphere and the top box land on the bottom box at once (0.126-0.130 s): the bottom box, between the sphere and the platform, is hit some 20 times at one instant (0.1295 s), each hit freeing it from its slide; since the plane of a pair in the air falls all three rest, carried, but the top box is not on the sphere after 8 s (the property fails on its last check).")]
+    [TestCase("0000c3-Xy19z", Explicit = true, Reason = "open defect", Description = "Sphere, box, box, platform 1.43 m/s: the three land together; since the plane of a pair in the air falls all three rest, carried, but the middle box is not on the sphere after 8 s (before, the two boxes hovered 0.6 s in their squash while the sphere was carried away, and the middle box rested on the platform 1.0 m behind it).")]
     public void SmallStacks_AreCarried_ForAnOpenSeed(string seed)
     {
         CarriedGen.Sample(CheckCarried, seed: seed, iter: 1, threads: 1, print: s => $"{s.Stack} platform {s.Speed} m/s");
