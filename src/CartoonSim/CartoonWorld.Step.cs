@@ -5,6 +5,7 @@ using System.Numerics;
 using System.Threading;
 using CartoonSim.Colliders;
 using CartoonSim.Geometry;
+using CartoonSim.Model;
 using CartoonSim.World;
 
 namespace CartoonSim;
@@ -523,7 +524,7 @@ public sealed partial class CartoonWorld
         Vector3 velocity = VelocityOf(i);
         float lookAhead = MathF.Max(0.25f, 8f * _stepDt);
         double clear = time + lookAhead;
-        float radius = (b.BoundingRadius * MathF.Max(1f, b.Style.MaxStretch)) + 4f * ContactTolerance;
+        float radius = (lifted || !TightFreeExtent ? b.BoundingRadius * MathF.Max(1f, b.Style.MaxStretch) : FreeExtent(i, velocity, lookAhead)) + 4f * ContactTolerance;
         for (int k = 0; k < _halfSpaceCount; k++)
         {
             int c = _halfSpaces[k];
@@ -567,6 +568,27 @@ public sealed partial class CartoonWorld
         }
 
         return clear;
+    }
+
+    /// <summary>Whether clearances bound a free body's extent by the stretch it can reach over the look-ahead, not by s_max (tests switch it off to compare).</summary>
+    internal bool TightFreeExtent { get; set; } = true;
+
+    /// <summary>
+    /// How far any point of free body <paramref name="i"/> (unlifted, not relaxing, velocity <paramref name="velocity"/>
+    /// now) may lie from its centre over the next <paramref name="lookAhead"/> seconds: bounding radius x the largest
+    /// stretch it reaches. No scale of a free pose exceeds its stretch s (s &gt;= 1, lateral &lt;= 1), whatever its
+    /// orientation; s rises with speed (ds/d|v| = k (s_max - 1) / (k |v| + 1)² &gt;= 0); and the speed along the parabola is
+    /// convex in time, so over the look-ahead it peaks at an end. The 1.001 covers the float evaluation of the stretch
+    /// along the way. A ball of s_max 2 at 3 m/s reaches 1.27 x its radius instead of 2 x: one flying within a metre of a
+    /// wall is no longer searched every step on its way in and out.
+    /// </summary>
+    private float FreeExtent(int i, Vector3 velocity, float lookAhead)
+    {
+        float speed = MathF.Max(velocity.Length(), (velocity + (_gravity * lookAhead)).Length());
+        float most = MathF.Max(1f, _maxStretch[i]);
+        float s = Stretch.FreeSpace(speed, _maxStretch[i], _stretchRate[i]);
+        // (An infinite speed makes the rule's quotient NaN: no bound but s_max then.)
+        return _body[i].BoundingRadius * (s < most ? MathF.Max(1f, s) : most) * 1.001f;
     }
 
     /// <summary>First time u &gt; 0 at which vn u + gn u²/2 = -gap (the centre has dropped by gap along the normal), or +inf.</summary>

@@ -1,3 +1,4 @@
+using System;
 using System.Numerics;
 using CartoonSim.Colliders;
 using CartoonSim.Shapes;
@@ -25,9 +26,10 @@ public static class PinnedScene
 
     public const int Steps = 1000;
 
-    public static CartoonWorld Run(int workers = 1, int steps = Steps)
+    public static CartoonWorld Run(int workers = 1, int steps = Steps, Action<CartoonWorld>? setup = null)
     {
         var world = new CartoonWorld(new WorldDef { WorkerCount = workers });
+        setup?.Invoke(world);
         world.AddCollider(ColliderDef.Floor());
         world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-4f, 0f, 0f)));
         world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(4f, 0f, 0f)));
