@@ -131,9 +131,9 @@ public class SeedRegressionTests
     }
 
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
-    // None at present (NUnit reports a parameterised method with no case as an error: the method that ran them,
-    // RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed, forwarding to the one above, goes with the last case and comes
-    // back with the next open seed).
+    // (NUnit reports a parameterised method with no case as an error: remove the method when the last one is fixed.)
+    [TestCase("50TUiWnbMnp1", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, branch perfzone at 7474f65, 19:27-19:30 UTC 2026-12-24, load average about 20): planar, a closed 9.3 m box between two thin box walls, 46 steps: Body(4:0) still lags after the run (CatchesUp). Fails the same with the clearance's tight free extent off (main's arithmetic). Not traced.")]
+    public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
