@@ -115,7 +115,11 @@ internal static class MinimalPush
         {
             float g11 = a[i].LengthSquared(), g12 = Vector3.Dot(a[i], a[j]), g22 = a[j].LengthSquared();
             float det = g11 * g22 - g12 * g12;
-            if (!(det > 1e-9f * g11 * g22))
+            // det / (g11 g22) is the squared sine between the two, and its float round-off is a few 1e-7: a cut below that
+            // took two normals locked onto one line for a pair, whose huge multipliers cancelled to round-off (1/64 m
+            // steps) that the tolerance, grown with them, let through (soak world fAQGTXm-dm62; Geometry/MinimalPushTests).
+            // Under a sine of 2e-3 a pair's vertex lies hundreds of depths out; the single planes are still considered.
+            if (!(det > 4e-6f * g11 * g22))
             {
                 return;
             }

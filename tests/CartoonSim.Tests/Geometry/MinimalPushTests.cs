@@ -50,4 +50,22 @@ public class MinimalPushTests
 
         Assert.That(MinimalPush.Solve(normals, depths, Vector3.UnitZ, Vector3.Zero, out _), Is.False);
     }
+
+    // Soak world fAQGTXm-dm62 (volume, 87 km out): a body colliding on a floor hull's 18-degree slope (the primary, normal
+    // (0.3102, 0.9507, 0)), 9.0 cm in the floor's plane and 3.4 cm clear of the plane of a 25-degree slope beside it. The
+    // push may only run in the primary's plane: both other normals lie in z = 0 too, so their parts off the primary are
+    // both along t = (0.9507, -0.3102, 0): the floor's -0.3102 t (needs 0.0899 / 0.3102 = 0.290 m along -t), the slope's
+    // 0.1257 t (allows 0.0339 / 0.1257 = 0.270 m): no push serves both. The pair's determinant is 0 but for round-off
+    // (over the old cut of 1e-9 of g11 g22): its huge multipliers cancelled to round-off, (-0.359375, 0.015625, 0), and
+    // the check's slack, grown with those terms, let it through: the body was set 7.4 cm into the floor.
+    [Test]
+    public void Solve_ReportsNoPush_WhenTwoPlanesLockedOntoOneLineConflict()
+    {
+        Vector3[] normals = [new(0.42725265f, 0.9041323f, 0f), new(0f, 1f, 0f)];
+        float[] depths = [-0.03390543f, 0.08992125f];
+
+        bool solved = MinimalPush.Solve(normals, depths, new Vector3(0.3101904f, 0.9506745f, 0f), Vector3.Zero, out Vector3 push);
+
+        Assert.That(solved, Is.False, $"push {push}");
+    }
 }
