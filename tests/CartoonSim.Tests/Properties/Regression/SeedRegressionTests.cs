@@ -141,6 +141,7 @@ public class SeedRegressionTests
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
     [TestCase("c5wAzUEt1n12", Description = "A body leaving a wall at zero normal speed at 83 km (1.1 cm apart at 30 and 240 Hz); fixed with the wall's bounce floor.")]
+    [TestCase("c56jP00U0A_1", Explicit = true, Reason = "open defect", Description = "Steady soak (100 s, main 3a64d54, 17:59 UTC 2026-12-24): a hull taking off a box on a steep path (0.81 m/s across gravity) with a narrow window: one 1/30 s step across the apex turns its axis straight onto the end lean, through the level, where two 1/60 s steps turn it through the upright (half a turn apart about the path plane's normal); the take-off lift then holds the two poses at different heights (8.1 mm apart at t = 0.833 s). Open: the fix (through the vertical first) changes the crowd's motion, which then meets a grazing pair push into the floor (docs/reliability.md, Open defects).")]
     public void SteadyWorld_GivesTheSameMotion_AtEveryStepLength_ForItsRegressionSeed(string seed)
     {
         WorldGen.Steady(120).Sample(spec =>
