@@ -292,11 +292,16 @@ public sealed class StackingTests
     [Test]
     public void CarriedStack_AllocatesNothing_WhileItLandsSettlesAndIsCarried()
     {
+        // A twin world runs the same motion first, so the runtime's one-time work on this thread (first calls of rare
+        // branches, lazily built statics) is done before the count; what is left is the step's own allocation.
+        (CartoonWorld twin, ColliderId twinPlatform) = CarriedStack(1);
+        StepCarried(twin, twinPlatform, 0, 240);
         (CartoonWorld w, ColliderId platform) = CarriedStack(1);
         StepCarried(w, platform, 0, 2);
         long before = GC.GetAllocatedBytesForCurrentThread();
         StepCarried(w, platform, 2, 240);
         long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
+        Assert.That(w.ComputeStateHash(), Is.EqualTo(twin.ComputeStateHash()), "setup: the twin ran the same motion");
         Assert.That(bytes, Is.Zero);
     }
 
@@ -434,11 +439,16 @@ public sealed class StackingTests
     [Test]
     public void StackDroppedOnAMovingPlatform_AllocatesNothing_WhileItsBoxesSlideOnEachOther()
     {
+        // The twin world as above: its run takes the runtime's one-time work out of the count (3,648 B were seen once in
+        // a full Debug run without it, and never alone).
+        (CartoonWorld twin, ColliderId twinPlatform) = CarriedStack(1);
+        StepCarried(twin, twinPlatform, 0, 200, moveFrom: 0);
         (CartoonWorld w, ColliderId platform) = CarriedStack(1);
         StepCarried(w, platform, 0, 2, moveFrom: 0);
         long before = GC.GetAllocatedBytesForCurrentThread();
         StepCarried(w, platform, 2, 200, moveFrom: 0);
         long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
+        Assert.That(w.ComputeStateHash(), Is.EqualTo(twin.ComputeStateHash()), "setup: the twin ran the same motion");
         Assert.That(bytes, Is.Zero);
     }
 
