@@ -681,7 +681,8 @@ public sealed partial class CartoonWorld
 
             SurfaceFrame f = SurfaceFrameAt(next.Surface, time);
             Vector3 n2 = f.Rotate(next.Normal);
-            if (Vector3.Dot(velocity - f.PointVelocity(Vector3.Zero), n2) >= 0f)
+            float closing = -Vector3.Dot(velocity - f.PointVelocity(Vector3.Zero), n2);
+            if (!(closing > 0f))
             {
                 continue;
             }
@@ -704,6 +705,15 @@ public sealed partial class CartoonWorld
                 {
                     continue;
                 }
+            }
+
+            if (LeavesPinchedTakeOff(ref velocity, n, n2, closing))
+            {
+                // Pinched at take-off (CartoonWorld.Pinch.cs): the body leaves both surfaces instead of being handed to the
+                // queued one at once.
+                SetVelocityState(i, velocity);
+                RebaseFree(i, time);
+                continue;
             }
 
             Double3 point = lowest - gap * n2;

@@ -6,7 +6,9 @@ namespace CartoonSim;
 /// <summary>
 /// A pinch: a body settling on an edge or a corner while another collider touches it on the far side, so that skimming
 /// off the edge at the bounce floor would close on that collider at once (model.md, "Decision (a pinch)"). Where no
-/// crease of the two holds the body, it leaves along the surface only and falls between them.
+/// crease of the two holds the body, it leaves along the surface only and falls between them. And a pinch at take-off:
+/// a body leaving a surface closes at once on a touched queued wall or ceiling (model.md, "Decision (a pinch at
+/// take-off)"); it leaves both.
 /// </summary>
 public sealed partial class CartoonWorld
 {
@@ -39,5 +41,32 @@ public sealed partial class CartoonWorld
         }
 
         return false;
+    }
+
+    /// <summary>
+    /// True when a take-off at <paramref name="velocity"/> (world) off a surface of normal <paramref name="n"/> closes on a
+    /// queued surface of normal <paramref name="n2"/>, touching, slower than the bounce floor (<paramref name="closing"/>,
+    /// relative to it) while gravity does not press the body onto it (a wall or a ceiling): pinched between the two. The
+    /// velocity then leaves the queued surface at the bounce floor too, keeping its speed off the surface it leaves, so
+    /// that neither is met again at once (false, unchanged, where the two face each other too nearly for that).
+    /// </summary>
+    private bool LeavesPinchedTakeOff(ref Vector3 velocity, Vector3 n, Vector3 n2, float closing)
+    {
+        if (!(closing < MinBounceSpeed) || Vector3.Dot(_gravity, n2) < 0f)
+        {
+            return false;
+        }
+
+        // The change lies in the plane of the two normals, nothing along n, (closing + floor) along n2.
+        float c = Vector3.Dot(n, n2);
+        float across = 1f - c * c;
+        if (!(across >= 0.01f))
+        {
+            return false;
+        }
+
+        float beta = (closing + MinBounceSpeed) / across;
+        velocity += beta * (n2 - c * n);
+        return true;
     }
 }

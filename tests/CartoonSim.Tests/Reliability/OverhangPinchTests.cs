@@ -1,0 +1,95 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Reliability;
+
+/// <summary>
+/// A body taking off from a wall or a ceiling at the bounce floor while it touches a second one, queued, that this
+/// velocity closes on, and that gravity does not press it onto, leaves both instead of being handed to the second at
+/// once. Soak world 50TUiWnbMnp1: a small cylinder created inside a diamond hull was pushed out below it, its top's two
+/// corners touching the lower faces of two overlapping diamond hulls, an overhang like a roof's ridge seen from below
+/// (normals n5 = (-0.7575, -0.6528) and n6 = (0.7081, -0.7061), 94.3 degrees apart, n5 . n6 = -0.0746). Each take-off
+/// left one face at the bounce floor along its normal, which closes on the other face at 0.001 x 0.0746 = 7.5e-5 m/s:
+/// handed over at the same instant, a collision of 0.18 ms, left along that normal into the first face again, and so on.
+/// Gravity acts only in free flight, which never lasted: it hung under the ridge from t = 0.0195 s, 85-97 events every
+/// 1/240 s step, over its budget every other step (its clock 0.1-0.3 ms behind world time), and still behind after the
+/// run's ten closing 1/60 s steps, each needing four times that (CatchesUp).
+/// </summary>
+public class OverhangPinchTests
+{
+    private static readonly Vector3 N5 = Vector3.Normalize(new Vector3(-0.86248004f, -0.7432373f, 0f));
+    private static readonly Vector3 N6 = Vector3.Normalize(new Vector3(0.99301964f, -0.99019986f, 0f));
+
+    [Test]
+    public void CylinderUnderAnOverhangRidge_FallsFromIt_WhenLeavingOneFaceClosesOnTheOther()
+    {
+        // The soak world cut down to its three hulls and the one body (the world's other bodies pass through it, its box
+        // walls are far from it). The body is created inside all three; its placement pushes it out below the ridge.
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
+        world.AddCollider(ColliderDef.ConvexHull(Diamond(1.0290116f, 0.72907776f), new Vector3(0f, 0.4849228f, 0f), new Quaternion(0f, 0f, 0.02839358f, 0.99959683f)));
+        world.AddCollider(ColliderDef.ConvexHull(Diamond(0.7432373f, 0.86248004f), Vector3.Zero, Quaternion.Identity));
+        world.AddCollider(ColliderDef.ConvexHull(Diamond(0.99019986f, 0.99301964f), new Vector3(-0.8683591f, 0f, 0f), Quaternion.Identity));
+        CartoonStyle style = new CartoonStyle(0.87773323f, 3f, 0.71847993f, 0.24394071f, 6.457143f, 2.456E-34f).WithFriction(1.358209f);
+        BodyId body = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Cylinder(0.071428575f, 0.05882353f),
+            Position = Vector3.Zero,
+            Velocity = new Vector3(0f, 0.014705882f, 0f),
+            Style = style,
+        });
+
+        // Placed out of the first hull, below the ridge: its top corners touch both lower faces.
+        Vector3 placed = world.GetPose(body).Center;
+        double leftAt = double.NaN;
+        int most = 0, lagged = 0;
+        const float dt = 1f / 240f;
+        for (int k = 0; k < 12; k++)
+        {
+            world.Step(dt);
+            int events = 0;
+            foreach (CartoonEvent e in world.Events)
+            {
+                if (e.Body == body)
+                {
+                    events++;
+                    if (e.Kind == CartoonEventKind.TakeOff)
+                    {
+                        leftAt = e.Time;
+                    }
+                }
+            }
+
+            most = Math.Max(most, events);
+            lagged += world.IsLagging(body) ? 1 : 0;
+        }
+
+        Vector3 v = world.GetMotion(body).Velocity;
+        Vector3 c = world.GetPose(body).Center;
+        TestContext.Out.WriteLine($"placed at {placed}; left at {leftAt}; at most {most} events a step, lagging after {lagged}; {world.GetMode(body)} at {c}, v {v}, t = {world.Time}");
+        Assert.Multiple(() =>
+        {
+            // Its first collision (on n5, n6 queued) ends at t = 0.0195 s, in the fifth step. Before, it was handed between
+            // the two faces from there on: up to 97 events a step, lagging after 4 of the 12 steps, in a collision at the end.
+            Assert.That(lagged, Is.EqualTo(0), "steps that ended with the body behind world time");
+            Assert.That(most, Is.LessThanOrEqualTo(4), "events in one step (impact, queued, maximum squash, take-off)");
+            Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.FreeSpace));
+            // Left both faces: along n5 at the bounce floor it had, along n6 at the bounce floor the queued face gets, in the
+            // plane of the two normals: v0 = 0.001 n5 + b (n6 - c n5), c = n5 . n6, b = (0.001 c' + 0.001) / (1 - c^2) with
+            // c' = -c the closing; then it falls freely: v = v0 + g (t - t_off).
+            float cn = Vector3.Dot(N5, N6);
+            float b = (-0.001f * cn + 0.001f) / (1f - cn * cn);
+            Vector3 v0 = 0.001f * N5 + b * (N6 - cn * N5);
+            Assert.That(v.X, Is.EqualTo(v0.X).Within(1e-6f), "no speed along the ridge but its take-off's");
+            Assert.That(v.Y, Is.EqualTo(v0.Y - 9.81 * (world.Time - leftAt)).Within(1e-5), "falling freely since it left");
+            Assert.That(Vector3.Dot(v0, N5), Is.EqualTo(0.001f).Within(1e-7f), "leaving n5 at the bounce floor");
+            Assert.That(Vector3.Dot(v0, N6), Is.EqualTo(0.001f).Within(1e-7f), "leaving n6 at the bounce floor");
+        });
+    }
+
+    /// <summary>The generated planar hulls: a diamond of half width <paramref name="a"/> and half height <paramref name="b"/>, its apexes at z = ±1.</summary>
+    private static Vector3[] Diamond(float a, float b) =>
+        [new(a, 0f, 0f), new(-a, 0f, 0f), new(0f, b, 0f), new(0f, -b, 0f), new(0f, 0f, 1f), new(0f, 0f, -1f), new(a / 2f, b / 2f, 0.5f)];
+}
