@@ -10,7 +10,8 @@ namespace CartoonSim.Tests.Properties;
 /// Steps the same world at 1/30, 1/60, 1/144 and 1/240 s and compares, body by body, the impact sequence (body,
 /// collider, time within <see cref="ImpactTimeTolerance"/>, normal within <see cref="ImpactNormalTolerance"/>, point within
 /// <see cref="ImpactPointTolerance"/>) and the
-/// centre at the times all four share (every 1/6 s), until the first impact that differs.
+/// centre at the times all four share (every 1/6 s), until the first impact or take-off that differs (a take-off after
+/// pushes out of queued contacts, made once a frame, follows the frame rate).
 /// </summary>
 public static class StepLengthAgreement
 {
@@ -102,6 +103,9 @@ public static class StepLengthAgreement
         return null;
     }
 
+    /// <summary>Added to a take-off's collider index, so that a take-off never matches an impact.</summary>
+    private const int TakeOffMark = 1 << 20;
+
     private sealed record Impact(double Time, int Collider, System.Numerics.Vector3 Normal, System.Numerics.Vector3 Point);
 
     private sealed record Recording(List<Impact>[] Impacts, List<Double3>[] Samples);
@@ -139,9 +143,14 @@ public static class StepLengthAgreement
                     continue;
                 }
 
-                if (e.Kind == CartoonEventKind.Impact)
+                // A take-off is compared as an impact is: where the collision before it was pushed out of queued contacts
+                // (once a frame, below), its take-off point follows the frame rate, and all that comes after it may differ
+                // as after a differing impact (steady soak world 3VGKBJ3gUDv1: a squashed plank pushed out of a hull and a
+                // box at 240 Hz also touched the floor, left its collision 7.9 cm from where it left at 30 Hz and met the
+                // next collider at the same vertex, so that impact agreed, but left that one 10 ms apart).
+                if (e.Kind is CartoonEventKind.Impact or CartoonEventKind.TakeOff)
                 {
-                    impacts[b].Add(new Impact(e.Time, colliders.TryGetValue(e.Collider, out int c) ? c : -1, e.Normal, e.Point));
+                    impacts[b].Add(new Impact(e.Time, (colliders.TryGetValue(e.Collider, out int c) ? c : -1) + (e.Kind == CartoonEventKind.TakeOff ? TakeOffMark : 0), e.Normal, e.Point));
                 }
 
                 pushed[b] = e.Kind switch
