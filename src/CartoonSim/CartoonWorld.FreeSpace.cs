@@ -316,11 +316,28 @@ public sealed partial class CartoonWorld
                 }
             }
 
+            double turnSpan = liftCollider >= 0 && SurfaceAlive(ls) ? LiftTurnSpan(i, liftCollider) : double.PositiveInfinity;
+            if (!(turnSpan >= MinLiftTurnSpan))
+            {
+                // Set turning faster than the lift's plane follows since the take-off: the lift ends, as it would not
+                // have been given (CartoonWorld.TurningLift.cs).
+                liftEnd = 0.0;
+                clears = false;
+            }
+
             if (liftEnd <= horizon)
             {
                 e.Kind = clears ? BodyEventKind.LiftClear : BodyEventKind.LiftEnd;
                 e.Time = t + liftEnd;
                 horizon = liftEnd;
+            }
+            else if (turnSpan < horizon)
+            {
+                // The plane is carried unturned through the prediction: off a turning collider it goes no further than
+                // the plane stays within the slack, and the next prediction reads the turned plane.
+                e.Kind = BodyEventKind.LiftTurn;
+                e.Time = t + turnSpan;
+                horizon = turnSpan;
             }
         }
 
@@ -376,7 +393,7 @@ public sealed partial class CartoonWorld
             }
 
             // Strictly earlier only: equal times keep the lower slot, so the result never depends on the order of tests.
-            if (r.Time < horizon || e.Kind == BodyEventKind.None || e.Kind == BodyEventKind.LiftEnd || e.Kind == BodyEventKind.LiftClear)
+            if (r.Time < horizon || e.Kind == BodyEventKind.None || e.Kind == BodyEventKind.LiftEnd || e.Kind == BodyEventKind.LiftClear || e.Kind == BodyEventKind.LiftTurn)
             {
                 horizon = r.Time;
                 e.Kind = r.Outcome == ToiOutcome.Hit ? BodyEventKind.Impact : BodyEventKind.Stall;

@@ -548,9 +548,10 @@ public sealed partial class CartoonWorld
     private void HoldOffLeftCollider(int i, double time)
     {
         ref readonly CollisionState c = ref _collision[i];
-        if (c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface) || _colliders[c.Surface.Index].AngularVelocity != Vector3.Zero)
+        if (c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface) || TurnsTooFastForLift(i, c.Surface.Index))
         {
-            // A body is no plane (the pair's time of impact keeps bodies apart); a turning collider has no one plane.
+            // A body is no plane (the pair's time of impact keeps bodies apart); a collider turning faster than the lift's
+            // plane follows has no one plane (CartoonWorld.TurningLift.cs).
             return;
         }
 

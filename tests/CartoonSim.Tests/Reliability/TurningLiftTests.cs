@@ -1,0 +1,70 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Reliability;
+
+/// <summary>
+/// The take-off lift off a kinematic collider that turns too slowly to move its plane: refused for any turn at all, a
+/// cylinder hanging under a kinematic box (soak world <c>eh_eM9yXrZD2</c>: rising at 5e-5 m/s, turning at 5.8e-39 rad/s)
+/// left it at the bounce floor and was met again by its growing stretch the instant it left, every 0.58 ms: it never
+/// fell, and spent its event budget every other step (lagging after the run).
+/// </summary>
+public class TurningLiftTests
+{
+    private const float G = 9.81f;
+
+    [TestCase(5.781479e-39f)]
+    [TestCase(1e-6f)]
+    public void HangingCylinder_FallsFreely_WhenItsCeilingTurnsTooSlowlyToMoveItsPlane(float turn)
+    {
+        // Planar: a kinematic box (half extents 0.41 x 0.10 m) at the origin rising at 1e-4 m/s and turning at `turn`
+        // rad/s; a cylinder (r 0.368, half length 0.378, stretch rate 0.1) created at rest across its centre is pushed out
+        // of its underside at its first step (its top 0.1 m below the centre), touching it. Gravity pulls it off: its stretch grows with its
+        // speed (its top rises at 0.378 x 0.1 x 9.81 = 0.37 m/s at first) while it falls, so only the lift keeps it off
+        // the box. Once it has taken off (at t0, centre y0, speed v0 down) it falls freely: after 30 steps of 1/60 s the
+        // centre is at y0 - v0 (T - t0) - g (T - t0)^2 / 2, about 1.23 m lower. The lift, along the ceiling's normal,
+        // ends one reach (1.06 m) below the box, with nothing left to hold (no point of the body near the plane), so the
+        // path is the ballistic one exactly. Before, it hung at y = -0.478 for the whole second.
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -G, 0f), Deformation = DeformationMode.Planar });
+        ColliderDef def = ColliderDef.Box(Vector3.Zero, new Vector3(0.41f, 0.1f, 1f), Quaternion.Identity);
+        def.IsKinematic = true;
+        ColliderId box = world.AddCollider(def);
+        world.SetKinematicVelocity(box, new Vector3(0f, 1e-4f, 0f), new Vector3(0f, 0f, turn));
+        BodyId body = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Cylinder(0.368f, 0.378f),
+            Style = new CartoonStyle(0.5f, 2f, 0.5f, 0.1f, 1f, 0.5f),
+        });
+
+        double t0 = double.NaN;
+        float y0 = float.NaN, v0 = float.NaN;
+        int lagging = 0, events = 0;
+        for (int k = 0; k < 30; k++)
+        {
+            world.Step(1f / 60f);
+            foreach (CartoonEvent e in world.Events)
+            {
+                events++;
+                if (e.Kind == CartoonEventKind.TakeOff && double.IsNaN(t0))
+                {
+                    (t0, y0, v0) = (e.Time, e.Point.Y, e.Speed);
+                }
+            }
+
+            lagging += world.IsLagging(body) ? 1 : 0;
+        }
+
+        double u = world.Time - t0;
+        double expected = y0 - (v0 * u) - (0.5 * G * u * u);
+        TestContext.Out.WriteLine($"took off at {t0:F6} s from y = {y0:F6} at {v0:E3} m/s; y = {world.GetPose(body).Center.Y:F6} at {world.Time:F4} s (ballistic {expected:F6}); {events} events, lagging after {lagging} steps");
+        Assert.That(t0, Is.LessThan(1e-3), "it leaves the box within a millisecond");
+        Assert.That(y0, Is.EqualTo(-0.1f - 0.378f).Within(1e-4f), "from under the box, touching it");
+        Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.FreeSpace));
+        Assert.That(world.GetPose(body).Center.Y, Is.EqualTo(expected).Within(1e-4), "falls freely from where it left");
+        Assert.That(events, Is.EqualTo(3), "impact, maximum squash, take-off: nothing more");
+        Assert.That(lagging, Is.EqualTo(0), "steps that ended with the body behind world time");
+    }
+}
