@@ -325,19 +325,19 @@ public sealed partial class CartoonWorld
                 clears = false;
             }
 
-            if (liftEnd <= horizon)
-            {
-                e.Kind = clears ? BodyEventKind.LiftClear : BodyEventKind.LiftEnd;
-                e.Time = t + liftEnd;
-                horizon = liftEnd;
-            }
-            else if (turnSpan < horizon)
+            if (turnSpan < liftEnd && turnSpan < horizon)
             {
                 // The plane is carried unturned through the prediction: off a turning collider it goes no further than
                 // the plane stays within the slack, and the next prediction reads the turned plane.
                 e.Kind = BodyEventKind.LiftTurn;
                 e.Time = t + turnSpan;
                 horizon = turnSpan;
+            }
+            else if (liftEnd <= horizon)
+            {
+                e.Kind = clears ? BodyEventKind.LiftClear : BodyEventKind.LiftEnd;
+                e.Time = t + liftEnd;
+                horizon = liftEnd;
             }
         }
 

@@ -1,5 +1,3 @@
-using System;
-
 namespace CartoonSim;
 
 /// <summary>
