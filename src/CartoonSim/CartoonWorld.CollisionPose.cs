@@ -338,9 +338,9 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Measures each left-out plane's box or hull where push <paramref name="push"/> leaves colliding body
     /// <paramref name="i"/>; one the body is in joins the planes that bound the push, as the collider's plane through its
-    /// closest point (or, where that plane reads the unpushed pose as inside, the collider's separating plane at the
-    /// unpushed pose; or the plane it was queued with, where the collider's way out leads back across it). True when any
-    /// plane joined.
+    /// closest point (or, where that plane would squeeze the body against a facing plane, the collider's separating plane
+    /// at the unpushed pose; or the plane it was queued with, where the collider's way out leads back across it). True
+    /// when any plane joined.
     /// </summary>
     private bool JoinEnteredLeftOut(int i, double time, in TrajectoryPose pose, Vector3 push, in PendingPlanes planes)
     {
@@ -349,7 +349,8 @@ public sealed partial class CartoonWorld
         bool joined = false;
         for (int k = 0; k < planes.Normals.Length; k++)
         {
-            Surface surface = pending[planes.Entry[k]].Surface;
+            PendingContact p = pending[planes.Entry[k]];
+            Surface surface = p.Surface;
             if (!planes.LeftOut[k] || !IsLiveCollider(surface))
             {
                 continue;
@@ -363,38 +364,76 @@ public sealed partial class CartoonWorld
 
             planes.LeftOut[k] = false;
             joined = true;
+            // The collider's plane through its closest point where the push leaves the body, as the unpushed pose meets
+            // it: the collider lies wholly behind it, so a push within it stays clear, and it is the collider where the
+            // push goes (the first push measured it there).
+            Vector3 wayOut = n / length;
+            float wayOutDepth = -d + Vector3.Dot(wayOut, push);
+            bool squeezes = SqueezedAgainstStanding(k, wayOut, wayOutDepth, planes);
+            Vector3 queued = SurfaceFrameAt(surface, time).Rotate(p.Normal);
             if (!(Vector3.Dot(n, planes.Normals[k]) > 0f))
             {
-                // The way out of it leads back across the plane (deep in a thin wall, its far side): the plane it was
-                // queued with bounds the push, as it would have.
-                continue;
+                // The way out of it leads back across the plane. Deep in a thin wall (its far side), the plane it was
+                // queued with bounds the push, as it would have. But the plane may be the collider's separating plane at
+                // the unpushed pose, measured in its place (MeasurePendingPlanes: the body was in the queued plane there
+                // but clear of the collider), which reaches past the collider's extent: where the way out does
+                // not lead back across the queued plane either and squeezes the body against no facing plane, it bounds
+                // the push instead. A cylinder squashed to a 2.3 m plank on a floor hull's slope, pushed 1.6 m up the
+                // slope out of the floor, ran its upper face 1.5 cm under a hanging diamond's bottom vertex, whose plane
+                // had been read at the unpushed pose as the diamond's separating plane there (normal (1, 0.016), 0.53 m
+                // clear); that plane, facing the right wall, squeezed the plank against the wall, and the overlap the two
+                // shared left it 6.75 cm in the wall, 0.21 m clear of the diamond (soak world 26mddCaF6Pc2;
+                // Reliability/SqueezedSeparatingPlaneTests). The way out, down the plank's axis, let it on up the slope.
+                if (!(Vector3.Dot(planes.Normals[k], queued) < 0.9999f) || !(Vector3.Dot(wayOut, queued) > 0f) || squeezes)
+                {
+                    continue;
+                }
             }
-
-            // The collider's plane through its closest point, as the unpushed pose meets it.
-            planes.Normals[k] = n / length;
-            planes.Depths[k] = -d + Vector3.Dot(planes.Normals[k], push);
-            planes.Origins[k] = point;
-            if (planes.Depths[k] > 0f)
+            else if (wayOutDepth > 0f && squeezes)
             {
                 // That plane reads the unpushed pose as inside, so it is a face's plane reaching past the face's end
                 // when the unpushed pose is clear of the collider: the first push slid the body under the face (along
-                // the primary), not the body's own place. The collider's separating plane at the unpushed pose bounds
-                // the push instead: the collider lies wholly behind it, so a push within it stays clear. A cylinder
-                // squashing on a floor hull's slope, the floor queued, was slid 0.43 m up the slope under a box's
-                // bottom face (the box's corner queued, 7 cm clear of the body straight up); that face's plane read the
-                // unpushed body 9 cm inside, facing the floor's: squeezed, it was pushed 16 cm down the slope, 8 cm
-                // into the floor (soak world dufThpxAlrW2; Reliability/PendingUnderFaceTests).
+                // the primary), not the body's own place. Where it squeezes the body against a facing plane, the
+                // collider's separating plane at the unpushed pose bounds the push instead (the collider lies wholly
+                // behind it too). A cylinder squashing on a floor hull's slope, the floor queued, was slid 0.43 m up
+                // the slope under a box's bottom face (the box's corner queued, 7 cm clear of the body straight up);
+                // that face's plane read the unpushed body 9 cm inside, facing the floor's: squeezed, it was pushed
+                // 16 cm down the slope, 8 cm into the floor (soak world dufThpxAlrW2; Reliability/PendingUnderFaceTests).
                 float d0 = ColliderPlane(i, pose, surface.Index, time, out Double3 point0, out Vector3 n0, out float length0);
                 if (d0 > 0f && length0 > 0.5f)
                 {
                     planes.Normals[k] = n0 / length0;
                     planes.Depths[k] = -d0;
                     planes.Origins[k] = point0;
+                    continue;
                 }
             }
+
+            planes.Normals[k] = wayOut;
+            planes.Depths[k] = wayOutDepth;
+            planes.Origins[k] = point;
         }
 
         return joined;
+    }
+
+    /// <summary>
+    /// True when a plane (unit <paramref name="normal"/>, the body's depth <paramref name="depth"/> in it at the unpushed
+    /// pose) in place of plane <paramref name="k"/> faces another plane that stands (not left out) and the body does not
+    /// fit between the two (its depths add up to more than 0): a pair the shortest pending push serves as squeezed, the
+    /// two sharing the overlap.
+    /// </summary>
+    private static bool SqueezedAgainstStanding(int k, Vector3 normal, float depth, in PendingPlanes planes)
+    {
+        for (int m = 0; m < planes.Normals.Length; m++)
+        {
+            if (m != k && !planes.LeftOut[m] && Vector3.Dot(normal, planes.Normals[m]) < FacingPlanes && depth + planes.Depths[m] > 0f)
+            {
+                return true;
+            }
+        }
+
+        return false;
     }
 
     /// <summary>
