@@ -8,11 +8,12 @@ using NUnit.Framework;
 namespace CartoonSim.Tests.Reliability;
 
 /// <summary>
-/// Soak world <c>26mddCaF6Pc2</c>, at the origin: a flattened cylinder (<c>s_min</c> 0.134, restitution 0) lands on a
-/// floor wedge's slope (n = (0.148, 0.989)) and squashes to a plank 2.3 m long, turning about the contact point, with the
-/// floor and both walls of a 4 m room queued, then a hanging diamond's bottom vertex. The diamond's queued plane is none
-/// of its faces, so at the body's own pose it was measured against the diamond: its separating plane there, normal
-/// (1, 0.016), 0.53 m clear. The push along the slope out of the floor ran the plank's upper face under the vertex,
+/// Soak world <c>26mddCaF6Pc2</c>, at the origin: a cylinder lying on its side (<c>s_min</c> 0.134, restitution 0) lands
+/// on a floor wedge's slope (n = (0.148, 0.989)) and squashes to a plank 2.3 m long, turning about the contact point, with
+/// the floor and both walls of a 4 m room queued, then a hanging diamond's bottom vertex. The collision pose is in the
+/// diamond's queued plane (the vertex's, none of its faces) but clear of the diamond, so that plane is read as the
+/// diamond's separating plane at the body's own pose, normal (1, 0.016), 0.53 m clear, which reaches past the diamond
+/// below its vertex. The push along the slope out of the floor ran the plank's upper face under the vertex,
 /// into the diamond, and that separating plane, facing the right wall, then bounded the push: the body did not fit
 /// between the two, and the overlap the two shared left it 8.5 cm in the right wall (6.75 cm at t = 1.167 s) while
 /// 0.21 m clear of the diamond. The diamond's way out where the push leaves the body (down the plank's axis) bounds
