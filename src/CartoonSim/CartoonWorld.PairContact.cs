@@ -25,8 +25,9 @@ public sealed partial class CartoonWorld
     /// Resolves the stuck pair <paramref name="a"/>, <paramref name="b"/> at <paramref name="time"/> (both states are
     /// there). With <paramref name="bStill"/> body B waits or has stopped: its state is at its own clock (where A's search
     /// held it still), A is pushed clear of that pose alone, A leaves it at no less than the push floor, and B takes the
-    /// opposite impulse at its own clock (so momentum is still conserved), unless a collider backs B on the side it is
-    /// pushed to (that collider takes the push, as for any backed body). Returns false, changing nothing, when A is
+    /// opposite impulse of the pair's exchange at its own clock (what leaves their velocities opening at the push floor, so
+    /// that part conserves momentum; what more A needs to leave B's held pose is A's alone), unless a collider backs B on
+    /// the side it is pushed to (that collider takes the push, as for any backed body). Returns false, changing nothing, when A is
     /// held still and A is backed by a collider on the far side: neither can give way now.
     /// </summary>
     private bool ResolvePairContact(StepLane lane, int a, int b, double time, bool bStill = false)
@@ -124,6 +125,12 @@ public sealed partial class CartoonWorld
         float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
         // Equal and opposite impulses along n: m_a (wa dv) = m_b (wb dv) = m_a m_b dv / (m_a + m_b).
         float dv = MathF.Max(rate < 0f ? -e * rate : rate, MinPushSpeed) - rate;
+        // What B takes: the exchange that leaves the pair's velocities opening at the floor. A body held still (at its own
+        // clock) does not move away at its velocity before then, so A alone leaves its pose, by no reaction on B: B's
+        // velocity already leaves A, and a reaction each time added to it without bound (a ball squeezed between a body
+        // sliding on the floor and one held still above it, resolved against each in turn at one instant, sent the one
+        // above off at 18 m/s).
+        float exchange = dv;
         if (fixedB)
         {
             // B is held where it is (until its clock comes, or at rest): A must leave that pose itself.
@@ -136,7 +143,7 @@ public sealed partial class CartoonWorld
         SeatSteepStart(lane, a, time);
         if (!holdB)
         {
-            SetVelocityState(b, vb - (wb * dv) * n);
+            SetVelocityState(b, vb - (wb * exchange) * n);
             KeepOutOfColliders(lane, b, timeB, vb);
             RebaseFree(b, timeB);
             SeatSteepStart(lane, b, timeB);

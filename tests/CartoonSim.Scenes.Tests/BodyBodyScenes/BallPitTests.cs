@@ -72,25 +72,59 @@ public sealed class BallPitTests
     }
 
     /// <summary>
-    /// Open defect: at 1.145 s a ball (168) touching one squashing into a wall beneath it (60) was thrown off at 77 m/s:
-    /// the pair contact's opening read the squash's turn about its contact point (56 degrees in 1 ms, the centre at
-    /// 77 m/s) and gave the ball that speed to outrun it. No body in the pit's first 1.2 s falls faster than twice the
-    /// free-fall speed from its top layer (sqrt(2 g 10 m) = 14 m/s).
+    /// Regression (the shipped pit on main bd21626, step 58 at 0.967 s): ball 8, squeezed between ball 7 sliding on the
+    /// floor and ball 44 held still above it (at its own clock), was resolved against each in turn some 60 times at one
+    /// instant; each contact against the held ball gave that ball the reaction to ball 8 leaving its held pose, though
+    /// its velocity already left ball 8, and ball 44 went off upward at 18.5 m/s (30.9 m/s of centre motion that step). A
+    /// held body now takes only the pair's exchange. No body in the pit's first 59 steps (0.98 s) moves faster than twice
+    /// the free-fall speed from its top layer (sqrt(2 g 10 m) = 14 m/s); the fastest now is 14.3 m/s (ball 44 in step 57,
+    /// pushed out of an overlap).
     /// </summary>
     [Test]
-    [Explicit("core defect (docs/reliability.md, the ball pit): on main 0702fbc body 168 is thrown off at 77 m/s in step 70 by a pair contact that reads the squash turn of the ball beneath it (a bound on it, tried, overlapped the core crowds)")]
-    public void BallPit_ThrowsNoBodyFasterThanTwiceItsFallSpeed_WhenABodySquashesIntoAWallUnderAnother()
+    public void BallPit_ThrowsNoBodyFasterThanTwiceItsFallSpeed_WhenABodyIsSqueezedUnderOneHeldStill()
     {
-        SceneRun run = SceneRun.Of(SceneLibrary.BallPit(SceneLibrary.BallPitCount, seed: 1), 72 * SceneRun.Dt);
-        float fall = MathF.Sqrt(2f * 9.81f * 10f);
+        (float speed, int body, int step) = Fastest(59);
+
+        Assert.That(speed, Is.LessThanOrEqualTo(2f * FallSpeed), $"body {body} in step {step}");
+    }
+
+    /// <summary>
+    /// Open defect: in step 60 (at 1.0 s) ball 30 drops 0.6 m through the floor by the wall, still in its collision: it
+    /// squashes against the plane of its pair with ball 96, which falls with the pair's centre of mass long after ball 96
+    /// has left, while the pushes out of the wall and the floor it queued hold it out, until they give way (docs/reliability.md,
+    /// the ball pit). Earlier (main 0702fbc, before the pair's plane fell) ball 168 was thrown off a ball squashing into a
+    /// wall beneath it at 77 m/s in step 70 by the pair contact's opening read of that squash's turn.
+    /// </summary>
+    [Test]
+    [Explicit("core defect (docs/reliability.md, the ball pit): ball 30 carried through the floor at 54.9 m/s in step 60 by the falling plane of a pair it has left (a fix, tried, overlapped the core crowds)")]
+    public void BallPit_ThrowsNoBodyFasterThanTwiceItsFallSpeed_OverItsFirst72Steps()
+    {
+        (float speed, int body, int step) = Fastest(72);
+
+        Assert.That(speed, Is.LessThanOrEqualTo(2f * FallSpeed), $"body {body} in step {step}");
+    }
+
+    /// <summary>Free-fall speed (m/s) from the pit's top layer, 10 m above the floor.</summary>
+    private static readonly float FallSpeed = MathF.Sqrt(2f * 9.81f * 10f);
+
+    /// <summary>The fastest centre motion per step (m/s) of any body over the shipped pit's first <paramref name="steps"/> steps, its body and step.</summary>
+    private static (float Speed, int Body, int Step) Fastest(int steps)
+    {
+        SceneRun run = SceneRun.Of(SceneLibrary.BallPit(SceneLibrary.BallPitCount, seed: 1), steps * SceneRun.Dt);
+        (float speed, int body, int step) fastest = (0f, -1, -1);
         for (int s = 1; s < run.Poses.Count; s++)
         {
             for (int i = 0; i < run.Poses[s].Length; i++)
             {
                 float speed = Vector3.Distance(run.Poses[s][i].Center, run.Poses[s - 1][i].Center) / SceneRun.Dt;
-                Assert.That(speed, Is.LessThanOrEqualTo(2f * fall), $"body {i} in step {s}");
+                if (speed > fastest.speed)
+                {
+                    fastest = (speed, i, s);
+                }
             }
         }
+
+        return fastest;
     }
 
     [Test]
