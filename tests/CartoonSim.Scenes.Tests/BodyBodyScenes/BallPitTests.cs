@@ -128,7 +128,7 @@ public sealed class BallPitTests
     }
 
     [Test]
-    [Explicit("core defect (docs/reliability.md, the ball pit): on main 0702fbc bodies 1 and 43 overlap by 6.96 cm at 2.5 s (not traced)")]
+    [Explicit("core defect (docs/reliability.md, the ball pit): bodies overlap by 5.9 cm (6.96 cm on main 0702fbc; not traced)")]
     public void Pour_NeverOverlapsTwoBodiesByMoreThanATenthOfAMillimetre_AtAnyStep()
     {
         (double depth, double time, int a, int b) = _run.DeepestOverlap;
@@ -137,7 +137,7 @@ public sealed class BallPitTests
     }
 
     [Test]
-    [Explicit("core defect (docs/reliability.md, the ball pit): on main 0702fbc no body leaves through the walls or the bottom, but at 2.5 s one body is above the 1 m rim")]
+    [Explicit("core defect (docs/reliability.md, the ball pit): body 37 ends outside the walls at 2.5 s, after body 1, running along x at 11 m/s in a collision into the left wall, jumps 1 m at 1.55 s (on main 0702fbc one body was above the rim)")]
     public void Pour_KeepsEveryBodyInTheBox_OnceItHasLanded()
     {
         BodyPose[] end = _run.Poses[^1];
