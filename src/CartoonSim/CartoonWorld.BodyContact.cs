@@ -76,6 +76,8 @@ public sealed partial class CartoonWorld
             _ => Slide.CenterVelocity(tau),
         };
 
+        public readonly Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => CenterVelocity(tau);
+
         public readonly float MaxApproach(Vector3 n, double t0, double t1) => Still ? 0f : Mode switch
         {
             BodyMode.FreeSpace => Free.MaxApproach(n, t0, t1),

@@ -96,9 +96,9 @@ public sealed partial class CartoonWorld
     /// [0, <paramref name="horizon"/>], proved by conservative advancement over the grid of <see cref="SharedPoses"/>
     /// poses (<paramref name="poses"/>, posed on first use, <paramref name="posed"/> marking them): from a grid point
     /// whose distance is d it jumps to the furthest one the motion bound over the interval keeps within d less the skin.
-    /// The bound is the search's own (<see cref="CollisionTrajectory.MaxDisplacement(double, double)"/>), valid with
-    /// pending pushes, where the directional proof is not; the poses are shared, so a collider costs a distance per
-    /// jump and no pose. <paramref name="d0"/> is its distance at 0, already measured. False leaves the pair to the search.
+    /// The bound is the swept one (<see cref="CollisionTrajectory.SweptDisplacement(double, double)"/>: the search's own
+    /// with pending pushes, where the directional proof does not hold, and tighter without); the poses are shared, so a
+    /// collider costs a distance per jump and no pose. <paramref name="d0"/> is its distance at 0, already measured. False leaves the pair to the search.
     /// </summary>
     private bool ProvedClearAlongPoses(int i, in CollisionTrajectory trajectory, int k, double from, double horizon, float d0, float skin, float margin, Span<TrajectoryPose> poses, Span<bool> posed)
     {
@@ -113,7 +113,7 @@ public sealed partial class CartoonWorld
         {
             double t0 = horizon * at / SharedPoses;
             int next = at;
-            while (next < SharedPoses && trajectory.MaxDisplacement(t0, horizon * (next + 1) / SharedPoses) < d - skin - margin)
+            while (next < SharedPoses && trajectory.SweptDisplacement(t0, horizon * (next + 1) / SharedPoses) < d - skin - margin)
             {
                 next++;
             }

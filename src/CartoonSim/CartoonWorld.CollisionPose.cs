@@ -1174,6 +1174,13 @@ public sealed partial class CartoonWorld
         public bool Straight;
 
         /// <summary>
+        /// How far a point moves per unit of the pose's rate of change (turn x largest scale + change of scale) with no
+        /// pending push (m): sqrt(|l|² + R²) + R for the touching point l (stuck) and the bounding radius R, 2 R for a
+        /// straight collision (no stick).
+        /// </summary>
+        public float PointArm;
+
+        /// <summary>
         /// True when the surface's frame cannot turn and moves, if at all, at the constant <see cref="FrameVelocity"/> (a
         /// static collider, or another body's contact frame) and no pending push acts: <see cref="ApproachAlong"/> holds.
         /// </summary>
@@ -1186,13 +1193,17 @@ public sealed partial class CartoonWorld
 
         public readonly void PoseAt(double tau, out TrajectoryPose pose) => World.CollisionPose(Body, Start + tau, out pose, out _, out _);
 
+        /// <summary>The step over which <see cref="CenterVelocity(double)"/> differences the pose (s).</summary>
+        public const double VelocityStep = 1e-4;
+
         public readonly Vector3 CenterVelocity(double tau)
         {
-            const double H = 1e-4;
             PoseAt(tau, out TrajectoryPose a);
-            PoseAt(tau + H, out TrajectoryPose b);
-            return ((b.Center - a.Center) * (1.0 / H)).ToVector3();
+            PoseAt(tau + VelocityStep, out TrajectoryPose b);
+            return CenterVelocity(tau, a, b);
         }
+
+        public readonly Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => ((after.Center - at.Center) * (1.0 / VelocityStep)).ToVector3();
 
         public readonly float MaxApproach(Vector3 n, double t0, double t1) => MaxDisplacement(t0, t1);
 
@@ -1201,6 +1212,7 @@ public sealed partial class CartoonWorld
         /// the turn is linear in time and the stretch monotone within each half, so both changes are exact. A point
         /// x = c + R S u moves by the turn times its distance from the pivot plus the shape's own turn, and by the change of
         /// its largest scale; the stick and push corrections add at most twice that, each pending push at most ten times.
+        /// The time-of-impact search steps with this one; <see cref="SweptDisplacement(double, double)"/> is tighter.
         /// </summary>
         public readonly float MaxDisplacement(double t0, double t1)
         {
@@ -1219,12 +1231,49 @@ public sealed partial class CartoonWorld
             return Displacement(turn, change, t0, t1);
         }
 
+        /// <summary>As above, with <see cref="SweptDisplacement(double, double)"/> over the same interval (<paramref name="swept"/>).</summary>
+        public readonly float MaxDisplacement(double t0, double t1, out float shape, out float contact, out float swept)
+        {
+            Motion(t0, t1, out float turn, out float change);
+            MotionParts(turn, change, out shape, out contact);
+            swept = Swept(turn, change, t0, t1);
+            return Displacement(turn, change, t0, t1);
+        }
+
+        /// <summary>
+        /// How far any point of the body may move between local times t0 and t1 (m), from the pose's own form: with no
+        /// pending push no more than <see cref="MaxDisplacement(double, double)"/>, and a third to a half less. The culls
+        /// and proofs that stand for a search use it; the search itself steps with the looser bound, so the searches
+        /// that are still made step where they did.
+        /// </summary>
+        public readonly float SweptDisplacement(double t0, double t1)
+        {
+            Motion(t0, t1, out float turn, out float change);
+            return Swept(turn, change, t0, t1);
+        }
+
         private readonly float Displacement(float turn, float change, double t0, double t1)
         {
             float shape = turn * Radius * MaxScale + Radius * change;
             // Holding the centre level (LevelDirection) only removes a part of the centre's motion: the bound holds.
             float bound = turn * Arm + 3f * shape;
             return bound * (1f + 10f * Pending) * 1.001f + SurfaceSpeed * (float)(t1 - t0) * 1.0001f + 1e-7f;
+        }
+
+        private readonly float Swept(float turn, float change, double t0, double t1)
+        {
+            if (Pending > 0)
+            {
+                return Displacement(turn, change, t0, t1);
+            }
+
+            // No pending push: the pose is that of ApproachAlong, x = c + A u with c = -P A l - h n (+ const) in the
+            // surface's frame, so a point moves by |P ΔA l + Δh n| + |ΔA u|. The first two are at right angles,
+            // |ΔA l| <= rate |l|, |Δh| <= rate R (h is a minimum over the points) and |ΔA u| <= rate R, with rate = turn x
+            // largest scale + change of scale: rate (sqrt(|l|² + R²) + R) (PointArm). The turned centre offset drops
+            // out; a straight bounce (no stick) moves by at most 2 rate R. Holding the centre level and the planar
+            // world's z only remove a part of the centre's motion. The frame's own motion is the surface's speed.
+            return (turn * MaxScale + change) * PointArm * 1.001f + SurfaceSpeed * (float)(t1 - t0) * 1.0001f + 1e-7f;
         }
 
         /// <summary>How far the turn runs (rad) and the largest change of any axis' scale between local times t0 and t1.</summary>
@@ -1349,6 +1398,7 @@ public sealed partial class CartoonWorld
             Normal = c.Normal,
             ContactArm = c.LocalContact.Length(),
             Straight = c.Straight,
+            PointArm = (c.Straight ? radius : MathF.Sqrt(c.LocalContact.LengthSquared() + radius * radius)) + radius,
             // A static collider's frame is fixed at its anchor, a contact frame moves without turning (SurfaceFrameAt); a
             // kinematic collider or a supporting body may turn.
             Directional = _pending[i].Count == 0 && ((c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody && !_colliders[c.Surface.Index].IsKinematic)
@@ -1382,6 +1432,20 @@ public sealed partial class CartoonWorld
 
         trajectory.DirectionalMotion(0.0, t1 - t0, out float shape, out float contact);
         return trajectory.ApproachAlong(m, shape, contact, (float)(t1 - t0));
+    }
+
+    /// <summary>
+    /// <see cref="CollisionTrajectory.SweptDisplacement(double, double)"/> for colliding body <paramref name="body"/> between
+    /// world times <paramref name="t0"/> and <paramref name="t1"/>: how far any of its points may move (tests).
+    /// </summary>
+    internal float CollisionDisplacementBound(BodyId body, double t0, double t1) =>
+        MakeCollisionTrajectory(Resolve(body, nameof(body)), t0).SweptDisplacement(0.0, t1 - t0);
+
+    /// <summary>Where body-local point <paramref name="local"/> of colliding body <paramref name="body"/> lies in its collision pose at world <paramref name="time"/> (tests).</summary>
+    internal Double3 CollisionPointAt(BodyId body, Vector3 local, double time)
+    {
+        CollisionPose(Resolve(body, nameof(body)), time, out TrajectoryPose pose, out _, out _);
+        return pose.Center + pose.Local.Transform(local);
     }
 
     /// <summary>World time body <paramref name="body"/>'s running collision ends (tests).</summary>

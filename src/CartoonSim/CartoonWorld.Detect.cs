@@ -43,9 +43,33 @@ public sealed partial class CartoonWorld
 
         readonly float IToiPair.ProbeMargin => ProbeMargin;
 
-        public readonly float Distance(double tau, out Double3 point, out Vector3 normal)
+        // The last pose the pair computed and its local time (none until one is posed: a new pair keeps none). The search
+        // asks whether the pair closes at the instant it has just measured, and that rate is a difference of the poses
+        // there and 1e-4 s on (the collision pose's centre velocity differences the same two again), and asks again from
+        // 1e-4 s on when the first rate is nil: a pose is a pure function of the time, so each is posed once, not up to
+        // five times.
+        private TrajectoryPose _pose;
+        private double _poseTime;
+        private bool _posed;
+
+        /// <summary>The pose at <paramref name="tau"/>, from the one kept when it is that instant's; kept.</summary>
+        private void Pose(double tau, out TrajectoryPose pose)
         {
-            Trajectory.PoseAt(tau, out TrajectoryPose pose);
+            if (_posed && tau == _poseTime)
+            {
+                pose = _pose;
+                return;
+            }
+
+            Trajectory.PoseAt(tau, out pose);
+            _pose = pose;
+            _poseTime = tau;
+            _posed = true;
+        }
+
+        public float Distance(double tau, out Double3 point, out Vector3 normal)
+        {
+            Pose(tau, out TrajectoryPose pose);
             return World.ColliderDistance(Body, pose, Collider, Start + tau, out point, out normal);
         }
 
@@ -54,21 +78,29 @@ public sealed partial class CartoonWorld
 
         public readonly double JumpTime => Trajectory.JumpTime;
 
-        public readonly void Refine(double tau, ref Double3 point, ref Vector3 normal)
+        public void Refine(double tau, ref Double3 point, ref Vector3 normal)
         {
-            Trajectory.PoseAt(tau, out TrajectoryPose pose);
+            if (!World.RefinesContactNormal(Collider, normal))
+            {
+                return;
+            }
+
+            Pose(tau, out TrajectoryPose pose);
             World.RefineContactNormal(Body, pose, Collider, Start + tau, ref normal);
         }
 
-        public readonly float ApproachRate(Vector3 n, double tau)
+        public float ApproachRate(Vector3 n, double tau)
         {
-            const double H = 1e-4;
-            Trajectory.PoseAt(tau, out TrajectoryPose a);
+            const double H = CollisionTrajectory.VelocityStep;
+            Pose(tau, out TrajectoryPose a);
             Trajectory.PoseAt(tau + H, out TrajectoryPose b);
+            _pose = b;
+            _poseTime = tau + H;
+            _posed = true;
             // The centre's part exactly; the shape's part (turn and stretch about the centre) by a difference.
             ref readonly Shapes.ShapeDef shape = ref World._shape[Body];
             float shapeRate = Vector3.Dot(ShapeSupport.SupportWorld(shape, b.Local, -n) - ShapeSupport.SupportWorld(shape, a.Local, -n), n) / (float)H;
-            float bodyRate = Vector3.Dot(Trajectory.CenterVelocity(tau), n) + shapeRate;
+            float bodyRate = Vector3.Dot(Trajectory.CenterVelocity(tau, a, b), n) + shapeRate;
             return bodyRate - World.ColliderNormalSpeed(Collider, n, a.Center, Start + tau);
         }
     }
@@ -159,6 +191,9 @@ public sealed partial class CartoonWorld
         return float.IsFinite(margin) ? margin : 0f;
     }
 
+    /// <summary>Whether <see cref="RefineContactNormal"/> changes a contact with collider <paramref name="c"/> along <paramref name="normal"/>: a half-space's normal is exact.</summary>
+    private bool RefinesContactNormal(int c, Vector3 normal) => _colliders[c].Kind != ColliderKind.HalfSpace && normal != Vector3.Zero;
+
     /// <summary>
     /// Sharpens the normal of a near contact with a box or hull. At a gap of microns GJK's direction carries the round-off
     /// of the support points divided by the gap (a milliradian), which would send the bounce a little differently on every
@@ -167,7 +202,7 @@ public sealed partial class CartoonWorld
     /// </summary>
     private void RefineContactNormal(int i, in TrajectoryPose pose, int c, double time, ref Vector3 normal)
     {
-        if (_colliders[c].Kind == ColliderKind.HalfSpace || normal == Vector3.Zero)
+        if (!RefinesContactNormal(c, normal))
         {
             return;
         }

@@ -68,8 +68,12 @@ public sealed partial class CartoonWorld
         // Where the surface's frame does not turn, a bound along each other collider's normal as well, far tighter than the
         // displacement (ApproachAlong): its direction-free parts from the same evaluation.
         bool directional = trajectory.Directional;
-        float displacement = trajectory.MaxDisplacement(0.0, horizon, out float shape, out float contact);
-        float travel = displacement + 4f * ContactTolerance;
+        float displacement = trajectory.MaxDisplacement(0.0, horizon, out float shape, out float contact, out float swept);
+        // The grid's skin (below) also keeps every search well away from its touch reach: a collider no point of the body
+        // comes within the skin of (the tighter swept bound) could only end its search Separated, so neither is it
+        // gathered nor does it pass the reach cull. (The search steps with the looser displacement.)
+        float sweepSkin = MathF.Max(PendingTouchDistance, displacement / 1024f);
+        float travel = swept + sweepSkin + 4f * ContactTolerance;
         Vector3 p = center.ToVector3();
         var bounds = new Aabb(p - new Vector3(radius + travel + BoundsSlack(p)), p + new Vector3(radius + travel + BoundsSlack(p)));
         int candidates = GatherCandidates(lane, bounds);
@@ -86,7 +90,6 @@ public sealed partial class CartoonWorld
         gridPosed.Clear();
         double sweep = horizon;
         float sweepSpan = radius + displacement;
-        float sweepSkin = MathF.Max(PendingTouchDistance, displacement / 1024f);
         bool proofs = ClearanceProofs;
         for (int j = 0; j < candidates; j++)
         {
@@ -97,7 +100,7 @@ public sealed partial class CartoonWorld
             }
 
             float colliderTravel = ColliderTravelBound(k, (float)horizon) + 2f * ContactTolerance;
-            if (OutOfReach(k, center, radius, displacement + colliderTravel))
+            if (OutOfReach(k, center, radius, swept + sweepSkin + colliderTravel))
             {
                 continue;
             }
@@ -167,7 +170,7 @@ public sealed partial class CartoonWorld
             if (from + r.Time < e.Time || e.Kind == BodyEventKind.None)
             {
                 horizon = r.Time;
-                displacement = trajectory.MaxDisplacement(0.0, horizon, out shape, out contact);
+                displacement = trajectory.MaxDisplacement(0.0, horizon, out shape, out contact, out swept);
                 e.Kind = r.Outcome is ToiOutcome.Hit or ToiOutcome.Touching ? BodyEventKind.PendingTouch : BodyEventKind.Stall;
                 e.Time = from + r.Time;
                 e.Point = r.Point;

@@ -266,6 +266,8 @@ public sealed partial class CartoonWorld
             return frame.PointVelocity(frame.Rotate(r.CenterOffset));
         }
 
+        public readonly Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => CenterVelocity(tau);
+
         public readonly float MaxApproach(Vector3 n, double t0, double t1) => MaxDisplacement(t0, t1);
 
         public readonly float MaxDisplacement(double t0, double t1)

@@ -969,6 +969,8 @@ public sealed partial class CartoonWorld
             return v;
         }
 
+        public readonly Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => CenterVelocity(tau);
+
         /// <summary>
         /// Along <paramref name="n"/>: the centre's in-plane parabola drops along it by exactly its lowest point there;
         /// the points' motion about the centre, the centre's shift along the support normal (the lowest point is kept on

@@ -27,6 +27,13 @@ internal interface IBodyTrajectory
     Vector3 CenterVelocity(double tau);
 
     /// <summary>
+    /// <see cref="CenterVelocity(double)"/>, the same value, given the poses at <paramref name="tau"/> and at tau + 1e-4
+    /// (<paramref name="at"/>, <paramref name="after"/>): a trajectory that differences its own poses there takes them
+    /// instead of posing twice more; the others do not need them.
+    /// </summary>
+    Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after);
+
+    /// <summary>
     /// An upper bound on how far the body's lowest extent along unit <paramref name="n"/> (min over its points of n·x)
     /// can decrease between local times <paramref name="t0"/> and <paramref name="t1"/>.
     /// </summary>

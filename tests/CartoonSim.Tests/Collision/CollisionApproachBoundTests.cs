@@ -59,7 +59,8 @@ public sealed class CollisionApproachBoundTests
         public override string ToString() => $"{Shape.Kind} {Style.Restitution}/{Style.MaxStretch}/{Style.MinSquash}/{Style.SquashRate} n {Normal} q {Orientation} v {Speed} slant {Slant} g {Gravity} planar {Planar} seed {Seed} target ball {Target}";
     }
 
-    private static readonly Gen<Spec> Specs =
+    /// <summary>Random throws of a body at a static plane or a ball at rest (shared with <see cref="CollisionDisplacementBoundTests"/>).</summary>
+    internal static readonly Gen<Spec> Specs =
         from shape in WorldGen.BodyShape(0.05f, 0.5f)
         from style in WorldGen.Style
         from normal in WorldGen.UnitVector
@@ -83,35 +84,8 @@ public sealed class CollisionApproachBoundTests
         object gate = new();
         PropertySeeds.Sample(Specs, spec =>
         {
-            Vector3 n = spec.Normal;
-            Vector3 tangent = spec.Tangent;
-            Vector3 gravity = spec.Gravity;
-            Quaternion orientation = spec.Orientation;
-            if (spec.Planar)
-            {
-                n = InPlane(n);
-                tangent = InPlane(tangent);
-                gravity.Z = 0f;
-                orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, 2f * MathF.Atan2(orientation.Z, orientation.W));
-            }
-
-            tangent = spec.Planar ? new Vector3(-n.Y, n.X, 0f) * (tangent.X >= 0f ? 1f : -1f) : Vector3.Normalize(tangent - Vector3.Dot(tangent, n) * n + 1e-3f * Perpendicular(n));
-            // Against a static plane through the origin or, with a target, a ball of that radius at rest there (the
-            // collision's frame then moves with the pair's centre of mass).
+            BodyId body = Throw(spec, out CartoonWorld world, out Vector3 n, out Vector3 tangent);
             bool ball = spec.Target > 0f;
-            var world = new CartoonWorld(new WorldDef { Gravity = ball ? Vector3.Zero : gravity, Deformation = spec.Planar ? DeformationMode.Planar : DeformationMode.Volume, BodyContacts = ball });
-            float reach = WorldGen.Reach(spec.Shape) * spec.Style.MaxStretch;
-            if (ball)
-            {
-                world.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(spec.Target), Position = -spec.Target * n, Style = CartoonStyle.Figure1 });
-            }
-            else
-            {
-                world.AddCollider(ColliderDef.HalfSpace(n, Vector3.Zero));
-            }
-
-            Vector3 velocity = spec.Speed * (-MathF.Cos(spec.Slant) * n + MathF.Sin(spec.Slant) * tangent);
-            BodyId body = world.CreateBody(new BodyDef { Shape = spec.Shape, Position = (reach + 0.05f + 0.02f * spec.Speed) * n, Velocity = velocity, Orientation = orientation, Style = spec.Style });
             var random = new Random(spec.Seed);
             int local = 0, localFramed = 0;
             long localChecks = 0;
@@ -197,6 +171,45 @@ public sealed class CollisionApproachBoundTests
         Assert.That(framed, Is.GreaterThan(40), "a third of the throws hit a ball: the frame moves");
         // The bound is not vacuous: some motion comes within a fifth of it (a bound 5x looser would still pass the check above).
         Assert.That(tightest, Is.GreaterThan(0.2));
+    }
+
+    /// <summary>
+    /// The world of one <see cref="Spec"/>: the body thrown at a static plane through the origin (normal
+    /// <paramref name="n"/>) or, with a target, at a ball of that radius at rest there (the collision's frame then moves
+    /// with the pair's centre of mass); <paramref name="tangent"/> is the direction along the plane it is thrown.
+    /// </summary>
+    internal static BodyId Throw(Spec spec, out CartoonWorld world, out Vector3 n, out Vector3 tangent)
+    {
+        n = spec.Normal;
+        tangent = spec.Tangent;
+        Vector3 gravity = spec.Gravity;
+        Quaternion orientation = spec.Orientation;
+        if (spec.Planar)
+        {
+            n = InPlane(n);
+            tangent = InPlane(tangent);
+            gravity.Z = 0f;
+            orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, 2f * MathF.Atan2(orientation.Z, orientation.W));
+        }
+
+        tangent = spec.Planar ? new Vector3(-n.Y, n.X, 0f) * (tangent.X >= 0f ? 1f : -1f) : Vector3.Normalize(tangent - Vector3.Dot(tangent, n) * n + 1e-3f * Perpendicular(n));
+        // Against a static plane through the origin or, with a target, a ball of that radius at rest there (the
+        // collision's frame then moves with the pair's centre of mass).
+        bool ball = spec.Target > 0f;
+        world = new CartoonWorld(new WorldDef { Gravity = ball ? Vector3.Zero : gravity, Deformation = spec.Planar ? DeformationMode.Planar : DeformationMode.Volume, BodyContacts = ball });
+        float reach = WorldGen.Reach(spec.Shape) * spec.Style.MaxStretch;
+        if (ball)
+        {
+            world.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(spec.Target), Position = -spec.Target * n, Style = CartoonStyle.Figure1 });
+        }
+        else
+        {
+            world.AddCollider(ColliderDef.HalfSpace(n, Vector3.Zero));
+        }
+
+        Vector3 velocity = spec.Speed * (-MathF.Cos(spec.Slant) * n + MathF.Sin(spec.Slant) * tangent);
+        BodyId body = world.CreateBody(new BodyDef { Shape = spec.Shape, Position = (reach + 0.05f + 0.02f * spec.Speed) * n, Velocity = velocity, Orientation = orientation, Style = spec.Style });
+        return body;
     }
 
     private static Vector3 InPlane(Vector3 v)
