@@ -73,7 +73,9 @@ public sealed partial class CartoonWorld
         // comes within the skin of (the tighter swept bound) could only end its search Separated, so neither is it
         // gathered nor does it pass the reach cull. (The search steps with the looser displacement.)
         float sweepSkin = MathF.Max(PendingTouchDistance, displacement / 1024f);
-        float travel = swept + sweepSkin + 4f * ContactTolerance;
+        bool proofs = ClearanceProofs;
+        float cullReach = proofs ? swept + sweepSkin : displacement;
+        float travel = cullReach + 4f * ContactTolerance;
         Vector3 p = center.ToVector3();
         var bounds = new Aabb(p - new Vector3(radius + travel + BoundsSlack(p)), p + new Vector3(radius + travel + BoundsSlack(p)));
         int candidates = GatherCandidates(lane, bounds);
@@ -90,7 +92,6 @@ public sealed partial class CartoonWorld
         gridPosed.Clear();
         double sweep = horizon;
         float sweepSpan = radius + displacement;
-        bool proofs = ClearanceProofs;
         for (int j = 0; j < candidates; j++)
         {
             int k = lane.Candidates[j];
@@ -100,7 +101,7 @@ public sealed partial class CartoonWorld
             }
 
             float colliderTravel = ColliderTravelBound(k, (float)horizon) + 2f * ContactTolerance;
-            if (OutOfReach(k, center, radius, swept + sweepSkin + colliderTravel))
+            if (OutOfReach(k, center, radius, cullReach + colliderTravel))
             {
                 continue;
             }
@@ -171,6 +172,7 @@ public sealed partial class CartoonWorld
             {
                 horizon = r.Time;
                 displacement = trajectory.MaxDisplacement(0.0, horizon, out shape, out contact, out swept);
+                cullReach = proofs ? swept + sweepSkin : displacement;
                 e.Kind = r.Outcome is ToiOutcome.Hit or ToiOutcome.Touching ? BodyEventKind.PendingTouch : BodyEventKind.Stall;
                 e.Time = from + r.Time;
                 e.Point = r.Point;

@@ -40,6 +40,27 @@ public class ClearanceProofTests
     }
 
     [Test]
+    public void ClearanceProofs_LeaveEveryStepBitIdentical_WhenBallsBounceInAClosedBox()
+    {
+        // The second-surface search of a ball squashing on one wall of a box against the five others: they are culled
+        // by the collision's swept bound (with the proofs on) or by the search's looser displacement (off), proved
+        // clear, or searched; near an edge or a corner the next wall is queued (pending pushes). Either way the same bits.
+        CartoonWorld proved = BallsInABox();
+        CartoonWorld searched = BallsInABox();
+        searched.ClearanceProofs = false;
+        for (int step = 0; step < 300; step++)
+        {
+            proved.Step(Dt);
+            searched.Step(Dt);
+            Assert.That(proved.ComputeStateHash(), Is.EqualTo(searched.ComputeStateHash()), $"state hash after step {step}");
+        }
+
+        TestContext.Out.WriteLine($"proofs stood for {proved.ProvedClearCount} searches and checks");
+        Assert.That(searched.ProvedClearCount, Is.Zero);
+        Assert.That(proved.ProvedClearCount, Is.GreaterThan(0), "searches a proof stood for");
+    }
+
+    [Test]
     public void ClearanceProofs_LeaveEveryStepBitIdentical_OverRandomWorlds()
     {
         long fired = 0;
@@ -76,6 +97,31 @@ public class ClearanceProofTests
 
         TestContext.Out.WriteLine($"proofs stood for {fired} searches and checks over the worlds");
         Assert.That(fired, Is.GreaterThan(0), "searches and checks a proof stood for over the worlds");
+    }
+
+    /// <summary>
+    /// Sixty balls (radius 0.3 m, restitution 1, no rest) thrown at 3-9 m/s in every direction inside a closed 4 m box of
+    /// six half-spaces, under gravity.
+    /// </summary>
+    private static CartoonWorld BallsInABox()
+    {
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f) });
+        const float Half = 2f;
+        foreach (Vector3 n in new[] { Vector3.UnitX, -Vector3.UnitX, Vector3.UnitY, -Vector3.UnitY, Vector3.UnitZ, -Vector3.UnitZ })
+        {
+            world.AddCollider(ColliderDef.HalfSpace(n, -Half * n));
+        }
+
+        CartoonStyle style = CartoonStyle.Figure1.WithRestitution(1f).WithRestSpeed(0f);
+        var random = new Random(11);
+        for (int i = 0; i < 60; i++)
+        {
+            var position = new Vector3(3f * random.NextSingle() - 1.5f, 3f * random.NextSingle() - 1.5f, 3f * random.NextSingle() - 1.5f);
+            var direction = Vector3.Normalize(new Vector3(2f * random.NextSingle() - 1f, 2f * random.NextSingle() - 1f, 2f * random.NextSingle() - 1f) + new Vector3(1e-3f, 0f, 0f));
+            world.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.3f), Position = position, Velocity = (3f + 6f * random.NextSingle()) * direction, Style = style });
+        }
+
+        return world;
     }
 
     /// <summary>
