@@ -96,6 +96,15 @@ public sealed partial class CartoonWorld
         // when both are backed (both take a share of the push).
         bool keepA = backedA && !backedB && SquashesIntoWall(a, time, n);
         bool keepB = !holdB && backedB && !backedA && SquashesIntoWall(b, timeB, -n);
+
+        // Squeezed against a body that a collider backs on that side (a light ball between a box on a platform and a box
+        // landing on it), a body does not give way either (docs/model.md, "Decision (squeezed against a backed body)"; its
+        // velocity below). Shared by inverse mass, each pass pushed the ball back into the box under it and the next
+        // pushed it out alone, over and over at one instant, and the box on top was thrown up faster than it came.
+        int backerA = backedA ? -1 : BackingBody(lane, a, b, time, n);
+        int backerB = backedB || bStill ? -1 : BackingBody(lane, b, a, time, -n);
+        backedA |= backerA >= 0;
+        backedB |= backerB >= 0;
         if (!keepA)
         {
             FreeForContact(lane, a, time, b);
@@ -120,8 +129,38 @@ public sealed partial class CartoonWorld
 
         Vector3 va = VelocityOf(a);
         Vector3 vb = VelocityOf(b);
-        float rate = Vector3.Dot(va - vb, n);
         float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
+        if (backerA >= 0 && !backedB)
+        {
+            // Squeezed only if the hit, shared as between free bodies, would drive it into the body that backs it: it
+            // then stops against that body, and the other bounces off it as off its backing (model.md, "Decision
+            // (squeezed against a backed body)"). A body the hit leaves moving off its backer shares it as a free body.
+            if (SqueezedInto(backerA, va, vb, n, e, mb / total, ref va))
+            {
+                SetVelocityState(a, va);
+            }
+            else
+            {
+                backedA = false;
+                wa = mb / total;
+                wb = ma / total;
+            }
+        }
+        else if (backerB >= 0 && !backedA)
+        {
+            if (SqueezedInto(backerB, vb, va, -n, e, ma / total, ref vb))
+            {
+                SetVelocityState(b, vb);
+            }
+            else
+            {
+                backedB = false;
+                wa = mb / total;
+                wb = ma / total;
+            }
+        }
+
+        float rate = Vector3.Dot(va - vb, n);
         // Equal and opposite impulses along n: m_a (wa dv) = m_b (wb dv) = m_a m_b dv / (m_a + m_b).
         float dv = MathF.Max(rate < 0f ? -e * rate : rate, MinPushSpeed) - rate;
         if (fixedB)
@@ -522,6 +561,56 @@ public sealed partial class CartoonWorld
         // squashing (freed, a body sliding beside it met the floor at once and slid again, and the pair was resolved again
         // at the same instant, until its event budget ran out), and not squeezed against a collider.
         return !closing && _body[other].Mode is (BodyMode.FreeSpace or BodyMode.Collision) && !Backed(lane, other, time, -push);
+    }
+
+    /// <summary>
+    /// The body (its slot; -1 for none) that body <paramref name="i"/> (its state at <paramref name="time"/>) touches within a
+    /// millimetre on its side facing <paramref name="direction"/>, other than <paramref name="other"/>, that a collider backs
+    /// on that side: squeezed against it, <paramref name="i"/> cannot give way (a light ball between a box on a platform and
+    /// a box landing on it).
+    /// </summary>
+    private int BackingBody(StepLane lane, int i, int other, double time, Vector3 direction)
+    {
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
+        {
+            long key = _islandPairs[_adjPairs[k]];
+            int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
+            if (j == other || _loopStatus[j] != Active || _loopClock[j] > time || (_body[j].Flags & BodyFlags.Driven) != 0)
+            {
+                continue;
+            }
+
+            EnsureAt(j, time);
+            var pj = new TrajectoryPose { Center = CenterOf(j), Local = LocalPoseOf(j) };
+            if (BodyDistance(i, pose, j, pj, out _, out Vector3 normal) < BackedDistance && Vector3.Dot(normal, direction) < -0.1f && Backed(lane, j, time, direction))
+            {
+                return j;
+            }
+        }
+
+        return -1;
+    }
+
+    /// <summary>
+    /// True when body velocity <paramref name="vi"/>, after a hit with velocity <paramref name="vo"/> shared as between free
+    /// bodies (restitution <paramref name="e"/>, its share <paramref name="share"/> of the change, the push along
+    /// <paramref name="direction"/>, from the other body toward it), would move it into body <paramref name="backer"/>
+    /// faster than that body moves: then <paramref name="squeezed"/> is its velocity with its part along
+    /// <paramref name="direction"/> brought to the backer's.
+    /// </summary>
+    private bool SqueezedInto(int backer, Vector3 vi, Vector3 vo, Vector3 direction, float e, float share, ref Vector3 squeezed)
+    {
+        float rate = Vector3.Dot(vi - vo, direction);
+        float dv = MathF.Max(rate < 0f ? -e * rate : rate, MinPushSpeed) - rate;
+        float backing = Vector3.Dot(VelocityOf(backer), direction);
+        if (!(Vector3.Dot(vi, direction) + share * dv > backing))
+        {
+            return false;
+        }
+
+        squeezed = vi + (backing - Vector3.Dot(vi, direction)) * direction;
+        return true;
     }
 
     /// <summary>True when a collider touches body <paramref name="i"/> (within a millimetre) on its side facing <paramref name="direction"/>.</summary>

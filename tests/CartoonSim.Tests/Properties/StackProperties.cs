@@ -89,7 +89,7 @@ public sealed class StackProperties
     /// </summary>
     private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy0-u", "0000c3-Xy19z"];
 
-    [TestCase("0000c3-Xy0-u", Explicit = true, Reason = "open defect", Description = "Box, sphere, box, platform 1 m/s: the three fall together and the light sphere and the top box land on the bottom box at once (0.126-0.130 s): the bottom box, between the sphere and the platform, is hit some 20 times at one instant (0.1295 s), each hit freeing it from its slide; since the plane of a pair in the air falls all three rest, carried, but the top box is not on the sphere after 8 s (the property fails on its last check).")]
+    [TestCase("0000c3-Xy0-u", Explicit = true, Reason = "open defect", Description = "Box, sphere, box, platform 1 m/s: the three fall together and the light sphere and the top box land on the bottom box at once (0.126-0.130 s). The rattle of the sphere between the two boxes at 0.1295 s, which threw the top box up at 1.07 m/s, is fixed (Bodies/SqueezedBodyTests: it leaves at 0.62 m/s); the top box then lands on the sphere, carried at 0.67 m/s, squashes against it for 1.0 s while the stack moves on under it, and falls off behind (the property fails on its last check).")]
     [TestCase("0000c3-Xy19z", Explicit = true, Reason = "open defect", Description = "Sphere, box, box, platform 1.43 m/s: the three land together; since the plane of a pair in the air falls all three rest, carried, but the middle box is not on the sphere after 8 s (before, the two boxes hovered 0.6 s in their squash while the sphere was carried away, and the middle box rested on the platform 1.0 m behind it).")]
     public void SmallStacks_AreCarried_ForAnOpenSeed(string seed)
     {
