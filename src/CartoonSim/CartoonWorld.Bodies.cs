@@ -20,6 +20,7 @@ public sealed partial class CartoonWorld
     public BodyId CreateBody(in BodyDef def)
     {
         ThrowIfStepping(nameof(CreateBody));
+        NoteReachChange();
         ValidateBodyDef(def);
         int index;
         if (_bodyFree >= 0)
@@ -74,6 +75,7 @@ public sealed partial class CartoonWorld
         _sign[index] = sign;
         _stretch[index] = Stretch.FreeSpace(def.Velocity.Length(), def.Style);
         _clearUntil[index] = double.NegativeInfinity;
+        _reachProof[index] = default;
         _previous[index] = new PoseSample { Center = CenterOf(index), Orientation = q, Stretch = _stretch[index], Mode = BodyMode.FreeSpace };
         return Handle(index);
     }
@@ -83,6 +85,7 @@ public sealed partial class CartoonWorld
     public void DestroyBody(BodyId body)
     {
         ThrowIfStepping(nameof(DestroyBody));
+        NoteReachChange();
         int index = Resolve(body, nameof(body));
         ref Slot slot = ref _bodySlots[index];
         slot.Alive = false;
@@ -183,6 +186,7 @@ public sealed partial class CartoonWorld
     public void SetStyle(BodyId body, in CartoonStyle style)
     {
         ThrowIfStepping(nameof(SetStyle));
+        NoteReachChange();
         int i = Resolve(body, nameof(body));
         CartoonStyle.ThrowIfInvalid(style, nameof(style));
         ref BodyState b = ref _body[i];
@@ -224,6 +228,7 @@ public sealed partial class CartoonWorld
     public void SetVelocity(BodyId body, Vector3 velocity)
     {
         ThrowIfStepping(nameof(SetVelocity));
+        NoteReachChange();
         int i = Resolve(body, nameof(body));
         ThrowIfDriven(i, nameof(body), nameof(SetVelocity));
         ValidateVelocity(velocity, nameof(velocity));
@@ -235,6 +240,7 @@ public sealed partial class CartoonWorld
     public void AddVelocity(BodyId body, Vector3 deltaVelocity)
     {
         ThrowIfStepping(nameof(AddVelocity));
+        NoteReachChange();
         int i = Resolve(body, nameof(body));
         ThrowIfDriven(i, nameof(body), nameof(AddVelocity));
         ValidateVelocity(deltaVelocity, nameof(deltaVelocity));
@@ -255,6 +261,7 @@ public sealed partial class CartoonWorld
     public void SetPosition(BodyId body, Vector3 position)
     {
         ThrowIfStepping(nameof(SetPosition));
+        NoteReachChange();
         int i = Resolve(body, nameof(body));
         ThrowIfDriven(i, nameof(body), nameof(SetPosition));
         ValidatePosition(position, nameof(position));

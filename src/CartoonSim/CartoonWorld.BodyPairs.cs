@@ -21,6 +21,7 @@ public sealed partial class CartoonWorld
     public void SetCollisionEnabled(BodyId a, BodyId b, bool enabled)
     {
         ThrowIfStepping(nameof(SetCollisionEnabled));
+        NoteReachChange();
         int i = Resolve(a, nameof(a));
         int j = Resolve(b, nameof(b));
         if (i == j)

@@ -27,6 +27,7 @@ public sealed partial class CartoonWorld
     public ColliderId AddCollider(in ColliderDef def)
     {
         ThrowIfStepping(nameof(AddCollider));
+        NoteReachChange();
         def.ThrowIfInvalid(nameof(def));
         ValidatePosition(def.Position, "def.Position");
         if (_deformation == DeformationMode.Planar && def.Kind == ColliderKind.HalfSpace && def.Normal.Z != 0f)
@@ -137,6 +138,7 @@ public sealed partial class CartoonWorld
     public void RemoveCollider(ColliderId collider)
     {
         ThrowIfStepping(nameof(RemoveCollider));
+        NoteReachChange();
         int index = ResolveCollider(collider, nameof(collider));
         // Contacts that play on against it go on in the frame it had when removed, at its velocity then (model.md,
         // "Decision (removed collider)"), from each body's own clock (a lagging body's state is behind the world's).
@@ -205,6 +207,7 @@ public sealed partial class CartoonWorld
     public void MoveKinematic(ColliderId collider, Vector3 position)
     {
         ThrowIfStepping(nameof(MoveKinematic));
+        NoteReachChange();
         int index = ResolveKinematic(collider, nameof(collider));
         ValidatePosition(position, nameof(position));
         ref ColliderState c = ref _colliders[index];
@@ -220,6 +223,7 @@ public sealed partial class CartoonWorld
     public void MoveKinematic(ColliderId collider, Vector3 position, Quaternion orientation)
     {
         ThrowIfStepping(nameof(MoveKinematic));
+        NoteReachChange();
         int index = ResolveKinematic(collider, nameof(collider));
         ValidatePosition(position, nameof(position));
         Validate.UnitQuaternion(orientation, nameof(orientation));
@@ -242,6 +246,7 @@ public sealed partial class CartoonWorld
     public void SetKinematicVelocity(ColliderId collider, Vector3 linearVelocity, Vector3 angularVelocity)
     {
         ThrowIfStepping(nameof(SetKinematicVelocity));
+        NoteReachChange();
         int index = ResolveKinematic(collider, nameof(collider));
         ValidateVelocity(linearVelocity, nameof(linearVelocity));
         Validate.Finite(angularVelocity, nameof(angularVelocity));

@@ -18,15 +18,16 @@ public sealed partial class CartoonWorld
     /// </summary>
     /// <remarks>
     /// The same bits as the per-body path: for such a body StepBody captures its pose, PredictCollision finds no event
-    /// (DetectPendingContact returns before any search: no collider other than the primary) and the collision pose is
+    /// (DetectPendingContact returns before any search: no collider other than the primary, or none within its cull
+    /// in any step of the collision, <see cref="AloneInReach"/>) and the collision pose is
     /// evaluated at <paramref name="end"/>; the flags, the clock and the events are left as they were.
     /// </remarks>
-    private int AdvanceQuietCollisionRun(StepLane lane, int first, int last, double end)
+    private int AdvanceQuietCollisionRun(StepLane lane, int first, int last, double start, double end)
     {
-        if (!CollisionPass || _colliderCount > 1)
+        if (!CollisionPass || (_colliderCount > 1 && !ReachProofs))
         {
-            // With a second collider every colliding body looks for it (a body whose queue of pending contacts is
-            // full need not, but that is rare: the per-body path steps it the same).
+            // With a second collider every colliding body looks for it unless proved out of its reach (a body whose
+            // queue of pending contacts is full need not, but that is rare: the per-body path steps it the same).
             return 0;
         }
 
@@ -35,7 +36,7 @@ public sealed partial class CartoonWorld
         // state, and nothing else in the pass reads a quiet body's (no other body sees it: islands are stepped after
         // the pass, which poses what is left in the batch first), so posing it later in the pass changes no bit.
         int i = first;
-        while (i < last && CollidesQuietly(i, end))
+        while (i < last && CollidesQuietly(lane, i, start, end))
         {
             _previous[i] = SampleOf(i);
             if (StraightLanes && StraightOnStill(i))
@@ -83,10 +84,10 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// True when body <paramref name="i"/> is alive, colliding, on time, not driven and in no island, its collision
     /// going on past <paramref name="end"/> with its maximum squash reported or still after <paramref name="end"/>, and
-    /// no collider but its primary one in the world: PredictCollision's conditions for no event (its other one, a full
-    /// queue of pending contacts, is left to the per-body path).
+    /// no collider but its primary one in the world or in its reach (<see cref="AloneInReach"/>): PredictCollision's
+    /// conditions for no event (its other one, a full queue of pending contacts, is left to the per-body path).
     /// </summary>
-    private bool CollidesQuietly(int i, double end)
+    private bool CollidesQuietly(StepLane lane, int i, double start, double end)
     {
         ref readonly BodyState b = ref _body[i];
         if (b.Mode != BodyMode.Collision || b.Flags != BodyFlags.None || !_bodySlots[i].Alive || (_islandCount > 0 && _inIsland[i] != 0))
@@ -101,7 +102,7 @@ public sealed partial class CartoonWorld
         }
 
         int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
-        return _colliderCount <= (primary >= 0 ? 1 : 0);
+        return _colliderCount <= (primary >= 0 ? 1 : 0) || (primary >= 0 && AloneInReach(lane, i, primary, start, end));
     }
 
     /// <summary>Whether quietly colliding bodies go through the collision pass (tests switch it off to compare).</summary>

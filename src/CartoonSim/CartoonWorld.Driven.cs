@@ -42,6 +42,7 @@ public sealed partial class CartoonWorld
     public BodyId CreateDrivenBody(in DrivenBodyDef def)
     {
         ThrowIfStepping(nameof(CreateDrivenBody));
+        NoteReachChange();
         if (def.ContactSource != ContactSource.Host && def.ContactSource != ContactSource.Colliders)
         {
             throw new ArgumentOutOfRangeException("def.ContactSource", def.ContactSource, "def.ContactSource must be Host or Colliders.");
@@ -244,6 +245,7 @@ public sealed partial class CartoonWorld
         }
 
         ThrowIfStepping(nameof(Drive));
+        NoteReachChange();
         return ResolveDriven(body, nameof(body));
     }
 

@@ -601,6 +601,8 @@ public sealed partial class CartoonWorld
             }
 
             _previous[i] = SampleOf(i);
+            // (Its events here may change the collision its reach proof was made for.)
+            ForgetReachProof(i);
             _loopLimit[i] = double.PositiveInfinity;
             _loopBudget[i] = EventBudget(end - start) * (clock < start ? 2 : 1);
             _ownRound[i] = 0;

@@ -71,6 +71,12 @@ public sealed partial class CartoonWorld
                 UpdateColliderProxy(i);
             }
         }
+
+        if (_kinematicMoving > 0)
+        {
+            // Moved, a collider may come within any collision's reach.
+            NoteReachChange();
+        }
     }
 
     /// <summary>Puts each kinematic collider where its motion over the step takes it (exactly on its target when it had one).</summary>

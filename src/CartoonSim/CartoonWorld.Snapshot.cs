@@ -190,6 +190,7 @@ public sealed partial class CartoonWorld
     public void Restore(ReadOnlySpan<byte> snapshot)
     {
         ThrowIfStepping(nameof(Restore));
+        NoteReachChange();
         ThrowIfBigEndian();
         ReadOnlySpan<byte> body = SnapshotFormat.CheckHeader(snapshot, LayoutFingerprint());
         var check = SnapshotCursor.Validate(body);

@@ -231,7 +231,7 @@ public sealed partial class CartoonWorld
         }
 
         // And bodies whose collision goes on through the step with nothing else to find go through the collision pass.
-        int colliding = AdvanceQuietCollisionRun(lane, i, last, end);
+        int colliding = AdvanceQuietCollisionRun(lane, i, last, start, end);
         if (colliding > 0)
         {
             return colliding - 1;
@@ -331,6 +331,13 @@ public sealed partial class CartoonWorld
             if (budget-- <= 0)
             {
                 break;
+            }
+
+            if (e.Kind != BodyEventKind.MaxSquash)
+            {
+                // (Any other event may change the collision the body's reach proof was made for; its maximum squash only
+                // marks it reported.)
+                ForgetReachProof(i);
             }
 
             Apply(lane, i, e);

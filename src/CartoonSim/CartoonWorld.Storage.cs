@@ -89,6 +89,7 @@ public sealed partial class CartoonWorld
         _maxStretch = new float[capacity];
         _stretchRate = new float[capacity];
         _clearUntil = new double[capacity];
+        _reachProof = new ReachProof[capacity];
     }
 
     private void GrowBodies(int capacity)
@@ -125,6 +126,7 @@ public sealed partial class CartoonWorld
         Array.Resize(ref _maxStretch, capacity);
         Array.Resize(ref _stretchRate, capacity);
         Array.Resize(ref _clearUntil, capacity);
+        Array.Resize(ref _reachProof, capacity);
     }
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]

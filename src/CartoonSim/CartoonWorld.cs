@@ -113,6 +113,7 @@ public sealed partial class CartoonWorld
         set
         {
             ThrowIfStepping(nameof(Gravity));
+            NoteReachChange();
             ValidateGravity(value, _deformation, nameof(value));
             _gravity = value;
             for (int i = 0; i < _bodyHighWater; i++)

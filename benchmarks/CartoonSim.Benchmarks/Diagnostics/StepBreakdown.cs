@@ -17,7 +17,7 @@ namespace CartoonSim.Benchmarks.Diagnostics;
 /// <summary>
 /// Not a benchmark: a Stopwatch breakdown of where Step spends its time (scene ablations and the hot internal
 /// functions on their own), a drift check of every steady workload, and a plain stepping loop for an external
-/// profiler. Run with <c>-- --diagnose</c>, <c>-- --loop-steps SCENE STEPS [N]</c> (a fixed number of steps of a loop scene, for comparing builds) or <c>-- --loop box|floor|rest|free|flight|flight-floor|floor-lanes SECONDS [N]</c> (flight: the free-flight benchmark's restarts; rest: the floor drop after 30 s, every body at rest; floor-lanes: the floor drop with the collision pass's vector lanes on, off, and the pass off, in turns).
+/// profiler. Run with <c>-- --diagnose</c>, <c>-- --loop-steps SCENE STEPS [N]</c> (a fixed number of steps of a loop scene, for comparing builds) or <c>-- --loop box|floor|pen|rest|free|flight|flight-floor|floor-lanes SECONDS [N]</c> (flight: the free-flight benchmark's restarts; pen: the floor drop inside four far walls; rest: the floor drop after 30 s, every body at rest; floor-lanes: the floor drop with the collision pass's vector lanes on, off, and the pass off, in turns).
 /// </summary>
 public static class StepBreakdown
 {
@@ -149,11 +149,12 @@ public static class StepBreakdown
         {
             "box" => BenchScenes.BallInBox(n, 2, 1f, halfSize: BenchScenes.FairBoxHalfSize(n)).CreateWorld().World,
             "floor" => BenchScenes.FloorDrop(n, 4).CreateWorld().World,
+            "pen" => BenchScenes.FloorPen(n, 4).CreateWorld().World,
             // The library's floor drop with its own styles (rest speeds above 0): after 30 s every body rests on the floor.
             "rest" => SceneLibrary.FloorDrop(n, 4).CreateWorld().World,
             _ => BenchScenes.FreeFlight(n, 1).CreateWorld().World,
         };
-        if (scene == "floor")
+        if (scene is "floor" or "pen")
         {
             SteadyState.StepUntilColliding(world, CollisionHeavyBenchmarks.TargetCollisionShare, 600);
             Settle(world);
@@ -180,6 +181,7 @@ public static class StepBreakdown
         var bodies = new BodyId[world.BodyCount];
         world.CopyBodies(bodies);
         long free = 0, lifted = 0, clear = 0, colliding = 0, resting = 0;
+        long quiet = world.QuietCollisionCount, proofs = world.ReachProofsMade;
         for (int k = 0; k < steps; k++)
         {
             world.Step(BenchSizes.Dt);
@@ -194,7 +196,7 @@ public static class StepBreakdown
             }
         }
 
-        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene} mix per step (mean of {steps}): free {free / (double)steps:0.0} (lifted {lifted / (double)steps:0.0}, to the free pass next step {clear / (double)steps:0.0}), colliding {colliding / (double)steps:0.0}, resting {resting / (double)steps:0.0}, of {bodies.Length}"));
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{scene} mix per step (mean of {steps}): free {free / (double)steps:0.0} (lifted {lifted / (double)steps:0.0}, to the free pass next step {clear / (double)steps:0.0}), colliding {colliding / (double)steps:0.0} (in the collision pass {(world.QuietCollisionCount - quiet) / (double)steps:0.0}, reach proofs made {(world.ReachProofsMade - proofs) / (double)steps:0.0}), resting {resting / (double)steps:0.0}, of {bodies.Length}"));
     }
 
     private static void Settle(CartoonWorld world)

@@ -118,6 +118,24 @@ public static class BenchScenes
     public static SceneDef FloorDrop(int count, int seed) =>
         Apart(SceneLibrary.FloorDrop(count, seed, Elastic.WithRates(CartoonStyle.Figure1.StretchRate, 0.05f)));
 
+    /// <summary>
+    /// <see cref="FloorDrop"/> in a pen: four walls 3 m outside the drop's grid, which no squash comes near, so each
+    /// collision has other colliders to be proved out of its reach (the floor drop alone has none).
+    /// </summary>
+    public static SceneDef FloorPen(int count, int seed)
+    {
+        SceneDef drop = FloorDrop(count, seed);
+        float half = (0.75f * ((int)Math.Ceiling(Math.Sqrt(count)) - 1)) + 3f;
+        var colliders = new List<SceneCollider>(drop.Colliders);
+        foreach (Vector3 axis in (ReadOnlySpan<Vector3>)[Vector3.UnitX, Vector3.UnitZ])
+        {
+            colliders.Add(SceneCollider.HalfSpace(axis, -half * axis, userTag: SceneLibrary.WallTag));
+            colliders.Add(SceneCollider.HalfSpace(-axis, half * axis, userTag: SceneLibrary.WallTag));
+        }
+
+        return new SceneDef("floor-pen", drop.Gravity, drop.Deformation, drop.Bodies, colliders, drop.BodyContacts);
+    }
+
     /// <summary>The Breakout field, closed at the bottom so the balls never leave (blocks are never removed).</summary>
     public static SceneDef BreakoutField(int balls, int blocks, int seed) =>
         Apart(SceneLibrary.BreakoutField(balls, blocks, seed, closed: true, style: Elastic));

@@ -45,6 +45,9 @@ internal sealed class StepLane : IThreadPoolWorkItem
     /// <summary>Bodies the collision pass has stepped (diagnostics for tests).</summary>
     public long QuietCollisions;
 
+    /// <summary>Proofs this lane made that a collision's primary collider is alone in its reach (diagnostics for tests).</summary>
+    public long ReachProofs;
+
     /// <summary>How many straight collisions the collision pass poses at a time (CartoonWorld.StraightPoses).</summary>
     public const int StraightBatch = 16;
 

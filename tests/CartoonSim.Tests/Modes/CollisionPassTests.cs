@@ -4,15 +4,17 @@ using System.Numerics;
 using CartoonSim.Colliders;
 using CartoonSim.Shapes;
 using CartoonSim.Tests.FreeFlight;
+using CartoonSim.Tests.Properties;
 using NUnit.Framework;
 
 namespace CartoonSim.Tests.Modes;
 
 /// <summary>
 /// A colliding body whose step holds none of its own events and that has no second surface to look for (its primary
-/// collider is the only one) is stepped by the collision pass (the pose capture and the collision pose at the step's
+/// collider is the only one in its reach) is stepped by the collision pass (the pose capture and the collision pose at the step's
 /// end) instead of the per-body event loop. It must give the per-body path's bits through impacts, maximum squashes and
-/// take-offs, on one worker and on two, and stay out of worlds with a second collider.
+/// take-offs, on one worker and on two; in a world with other colliders, only for collisions proved to have none of
+/// them in reach of their whole motion (the proof voided by any change of the world).
 /// </summary>
 public class CollisionPassTests
 {
@@ -79,10 +81,10 @@ public class CollisionPassTests
     }
 
     [Test]
-    public void CollisionPass_StepsNoBody_WhenASecondColliderIsThere()
+    public void CollisionPass_StepsCollisionsWithThePerBodyBits_WhenASecondColliderIsOutOfTheirReach()
     {
-        // A far wall is a second surface every colliding body must look for (its search is culled, but it is the
-        // per-body path's): the pass is not taken, and the bits are the per-body path's.
+        // A far wall is a second surface every colliding body would look for in every step: proved out of the reach of
+        // each collision's whole motion once, at its first quiet step, it leaves the collisions to the pass.
         (CartoonWorld pass, List<BodyId> a) = Drop(seed: 3, farWall: true);
         (CartoonWorld perBody, List<BodyId> b) = Drop(seed: 3, farWall: true);
         perBody.CollisionPass = false;
@@ -91,7 +93,166 @@ public class CollisionPassTests
             FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
         }
 
+        Assert.That(perBody.QuietCollisionCount, Is.Zero);
+        Assert.That(pass.QuietCollisionCount, Is.GreaterThan(300 * 100), "bodies stepped by the collision pass");
+        // A proof covers up to 16 steps (to the collision's next event at most), not one.
+        Assert.That(pass.ReachProofsMade, Is.LessThan(pass.QuietCollisionCount / 8));
+    }
+
+    [Test]
+    public void CollisionPass_LeavesACollisionToThePerBodyPath_WhenAWallIsWithinItsSquash()
+    {
+        // A ball squashing on the floor 2 cm from a wall widens into it (a pending contact the per-body search queues):
+        // the wall is within the reach of its collision, so no proof stands and the bits are the per-body path's.
+        (CartoonWorld pass, List<BodyId> a) = Ball(wallGap: 0.02f);
+        (CartoonWorld perBody, List<BodyId> b) = Ball(wallGap: 0.02f);
+        perBody.CollisionPass = false;
+        int queued = 0;
+        for (int step = 0; step < 150; step++)
+        {
+            FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
+            queued += Count(pass, CartoonEventKind.ContactQueued);
+        }
+
+        Assert.That(queued, Is.EqualTo(1), "the wall queued once as the ball squashes into it");
         Assert.That(pass.QuietCollisionCount, Is.Zero);
+    }
+
+    [TestCase(false)]
+    [TestCase(true)]
+    public void ReachProof_IsVoided_WhenAColliderComesWithinAQuietCollisionsReach(bool kinematic)
+    {
+        // The ball squashes 2 m from the wall, in the pass, on a proof made at its first quiet step. Then a box is put
+        // 1 cm beside it (added, or a far kinematic box moved there): the proof is void, the per-body search finds the
+        // box as the ball widens, and both worlds queue it in the same step.
+        (CartoonWorld pass, List<BodyId> a) = Ball(wallGap: 2f, kinematicBox: kinematic);
+        (CartoonWorld perBody, List<BodyId> b) = Ball(wallGap: 2f, kinematicBox: kinematic);
+        perBody.CollisionPass = false;
+        int step = 0;
+        while (pass.GetMode(a[0]) != BodyMode.Collision)
+        {
+            FreePassTests.StepBoth(pass, a, perBody, b, step++, Dt);
+        }
+
+        // Two quiet steps: the proof is made and used.
+        FreePassTests.StepBoth(pass, a, perBody, b, step++, Dt);
+        FreePassTests.StepBoth(pass, a, perBody, b, step++, Dt);
+        Assert.That(pass.QuietCollisionCount, Is.EqualTo(2));
+        Assert.That(pass.ReachProofsMade, Is.EqualTo(1));
+        // Beside the ball (its centre at x = 0), its near face 1 cm past the widening ball's side now: touched within the
+        // proof's window, which a stale proof would not have searched.
+        float side = (float)-pass.CollisionExtentAlong(a[0], -Vector3.UnitX, pass.Time);
+        Assert.That(side, Is.GreaterThan(0.4f).And.LessThan(0.5f), "the side of the ball, still narrowed by its stretch at impact");
+        var near = new Vector3(side + 0.01f + 0.5f, 0.5f, 0f);
+        foreach (CartoonWorld world in new[] { pass, perBody })
+        {
+            if (kinematic)
+            {
+                world.MoveKinematic(KinematicBox(world), near);
+            }
+            else
+            {
+                world.AddCollider(ColliderDef.Box(near, new Vector3(0.5f, 0.5f, 2f)));
+            }
+        }
+
+        int queued = 0;
+        for (int end = step + 90; step < end; step++)
+        {
+            FreePassTests.StepBoth(pass, a, perBody, b, step, Dt);
+            queued += Count(pass, CartoonEventKind.ContactQueued);
+        }
+
+        Assert.That(queued, Is.GreaterThan(0), "the box queued as the ball squashes into it (a stale proof would miss it)");
+    }
+
+    [Test]
+    public void ReachProofs_LeaveEveryStepBitIdentical_OverRandomWorlds()
+    {
+        // Random worlds (walls, blocks, kinematic colliders, colliders and bodies added and moved between steps): the
+        // collision pass on reach proofs against the per-body path for every collision of a world with a second collider.
+        long quiet = 0;
+        var gate = new object();
+        PropertySeeds.Sample(WorldGen.World(), spec =>
+        {
+            var withProofs = new List<ulong>();
+            var without = new List<ulong>();
+            long count = 0, last = 0;
+            WorldRun.Run(spec, afterStep: (w, step, bodies) =>
+            {
+                withProofs.Add(w.ComputeStateHash());
+                count += w.ColliderCount > 1 ? w.QuietCollisionCount - last : 0;
+                last = w.QuietCollisionCount;
+            });
+            WorldRun.Run(spec, afterStep: (w, step, bodies) => without.Add(w.ComputeStateHash()), setup: w => w.ReachProofs = false);
+            for (int k = 0; k < Math.Min(withProofs.Count, without.Count); k++)
+            {
+                if (withProofs[k] != without[k])
+                {
+                    throw new InvalidOperationException($"state hash differs after step {k}\n{spec}");
+                }
+            }
+
+            if (withProofs.Count != without.Count)
+            {
+                throw new InvalidOperationException($"{withProofs.Count} against {without.Count} steps\n{spec}");
+            }
+
+            lock (gate)
+            {
+                quiet += count;
+            }
+        }, 40, s => s.ToString());
+
+        TestContext.Out.WriteLine($"the collision pass stepped {quiet} collisions in worlds of several colliders");
+        Assert.That(quiet, Is.GreaterThan(0), "collisions stepped by the pass in worlds of several colliders");
+    }
+
+    private static int Count(CartoonWorld world, CartoonEventKind kind)
+    {
+        int n = 0;
+        foreach (CartoonEvent e in world.Events)
+        {
+            n += e.Kind == kind ? 1 : 0;
+        }
+
+        return n;
+    }
+
+    private static ColliderId KinematicBox(CartoonWorld world)
+    {
+        foreach (ColliderId c in world.Colliders)
+        {
+            if (world.GetColliderUserTag(c) == 7)
+            {
+                return c;
+            }
+        }
+
+        throw new InvalidOperationException("no kinematic box");
+    }
+
+    /// <summary>
+    /// A 0.5 m ball dropped from rest 3 m above the floor at x = 0 (k_sq 0.05, restitution 1: a squash of about a second
+    /// that widens it by some 10 cm), beside a wall at x = 0.5 + <paramref name="wallGap"/>; with
+    /// <paramref name="kinematicBox"/> a kinematic box (user tag 7) 50 m away too, behind the wall.
+    /// </summary>
+    private static (CartoonWorld World, List<BodyId> Bodies) Ball(float wallGap, bool kinematicBox = false)
+    {
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f) });
+        world.AddCollider(ColliderDef.Floor());
+        world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(0.5f + wallGap, 0f, 0f)));
+        if (kinematicBox)
+        {
+            ColliderDef box = ColliderDef.Box(new Vector3(50f, 0.5f, 0f), new Vector3(0.5f, 0.5f, 2f));
+            box.IsKinematic = true;
+            box.UserTag = 7;
+            world.AddCollider(box);
+        }
+
+        CartoonStyle style = CartoonStyle.Figure1.WithRestitution(1f).WithRestSpeed(0f).WithRates(CartoonStyle.Figure1.StretchRate, 0.05f);
+        BodyId ball = world.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.5f), Position = new Vector3(0f, 3.5f, 0f), Style = style });
+        return (world, [ball]);
     }
 
     private static readonly Vector3[] Tetrahedron = [new(0.5f, 0f, 0f), new(-0.3f, 0.4f, 0f), new(-0.3f, -0.2f, 0.35f), new(-0.3f, -0.2f, -0.35f)];
