@@ -51,6 +51,21 @@ public sealed partial class CartoonWorld
         }
     }
 
+    /// <summary>After a restore: no proof stands, and there is one for every body slot (the restore may have grown them).</summary>
+    private void ForgetReachProofs()
+    {
+        if (_reachProof.Length < _bodySlots.Length)
+        {
+            _reachProof = new ReachProof[_bodySlots.Length];
+        }
+        else
+        {
+            Array.Clear(_reachProof);
+        }
+
+        NoteReachChange();
+    }
+
     /// <summary>Voids body <paramref name="i"/>'s proof: an event is about to change its motion.</summary>
     private void ForgetReachProof(int i) => _reachProof[i].Epoch = 0;
 

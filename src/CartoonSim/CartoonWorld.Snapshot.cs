@@ -199,6 +199,7 @@ public sealed partial class CartoonWorld
         VisitState(ref read);
         ClearStaleDrivenFlags();
         NoteRestoredQueues();
+        ForgetReachProofs();
     }
 
     /// <summary>
@@ -226,6 +227,7 @@ public sealed partial class CartoonWorld
         VisitState(ref read);
         ClearStaleDrivenFlags();
         NoteRestoredQueues();
+        ForgetReachProofs();
     }
 
     /// <summary>

@@ -84,7 +84,7 @@ public class CollisionPassTests
     public void CollisionPass_StepsCollisionsWithThePerBodyBits_WhenASecondColliderIsOutOfTheirReach()
     {
         // A far wall is a second surface every colliding body would look for in every step: proved out of the reach of
-        // each collision's whole motion once, at its first quiet step, it leaves the collisions to the pass.
+        // each collision's motion once per window of up to 16 steps, it leaves the collisions to the pass.
         (CartoonWorld pass, List<BodyId> a) = Drop(seed: 3, farWall: true);
         (CartoonWorld perBody, List<BodyId> b) = Drop(seed: 3, farWall: true);
         perBody.CollisionPass = false;
@@ -95,7 +95,7 @@ public class CollisionPassTests
 
         Assert.That(perBody.QuietCollisionCount, Is.Zero);
         Assert.That(pass.QuietCollisionCount, Is.GreaterThan(300 * 100), "bodies stepped by the collision pass");
-        // A proof covers up to 16 steps (to the collision's next event at most), not one.
+        // A proof covers up to 16 steps (to the collision's end at most), not one.
         Assert.That(pass.ReachProofsMade, Is.LessThan(pass.QuietCollisionCount / 8));
     }
 
