@@ -1,4 +1,5 @@
 using System;
+using System.Runtime.CompilerServices;
 using CartoonSim.World;
 
 namespace CartoonSim;
@@ -36,29 +37,46 @@ public sealed partial class CartoonWorld
         // state, and nothing else in the pass reads a quiet body's (no other body sees it: islands are stepped after
         // the pass, which poses what is left in the batch first), so posing it later in the pass changes no bit.
         int i = first;
-        while (i < last && CollidesQuietly(lane, i, start, end))
+        if (_colliderCount <= 1)
         {
-            _previous[i] = SampleOf(i);
-            if (StraightLanes && StraightOnStill(i))
+            while (i < last && CollidesQuietly(i, end))
             {
-                // Its inputs gathered now, while the tests above have its collision's lines in cache.
-                GatherStraight(lane, lane.StraightCount, i, end);
-                lane.StraightBodies[lane.StraightCount++] = i;
-                if (lane.StraightCount == StepLane.StraightBatch)
-                {
-                    PoseStraightBatch(lane);
-                }
+                StepQuietCollision(lane, i, end);
+                i++;
             }
-            else
+        }
+        else
+        {
+            while (i < last && CollidesQuietlyInReach(lane, i, start, end))
             {
-                EvaluateCollision(i, end);
+                StepQuietCollision(lane, i, end);
+                i++;
             }
-
-            i++;
         }
 
         lane.QuietCollisions += i - first;
         return i - first;
+    }
+
+    /// <summary>Steps quietly colliding body <paramref name="i"/> to <paramref name="end"/>: its pose captured, its collision pose posed now or in the lane's batch.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void StepQuietCollision(StepLane lane, int i, double end)
+    {
+        _previous[i] = SampleOf(i);
+        if (StraightLanes && StraightOnStill(i))
+        {
+            // Its inputs gathered now, while the tests above have its collision's lines in cache.
+            GatherStraight(lane, lane.StraightCount, i, end);
+            lane.StraightBodies[lane.StraightCount++] = i;
+            if (lane.StraightCount == StepLane.StraightBatch)
+            {
+                PoseStraightBatch(lane);
+            }
+        }
+        else
+        {
+            EvaluateCollision(i, end);
+        }
     }
 
     /// <summary>Poses the straight collisions waiting in <paramref name="lane"/>'s batch (gathered at the step's end) and empties it.</summary>
@@ -84,11 +102,27 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// True when body <paramref name="i"/> is alive, colliding, on time, not driven and in no island, its collision
     /// going on past <paramref name="end"/> with its maximum squash reported or still after <paramref name="end"/>, and
-    /// no collider but its primary one in the world or in its reach (<see cref="AloneInReach"/>): PredictCollision's
-    /// conditions for no event (its other one, a full queue of pending contacts, is left to the per-body path).
+    /// no collider but its primary one in the world: PredictCollision's conditions for no event (its other one, a full
+    /// queue of pending contacts, is left to the per-body path).
     /// </summary>
-    private bool CollidesQuietly(StepLane lane, int i, double start, double end)
+    private bool CollidesQuietly(int i, double end) => InQuietPhase(i, end, out int primary) && _colliderCount <= (primary >= 0 ? 1 : 0);
+
+    /// <summary>
+    /// <see cref="CollidesQuietly"/> in a world of several colliders: the others proved out of the collision's reach
+    /// (<see cref="AloneInReach"/>) instead of absent.
+    /// </summary>
+    private bool CollidesQuietlyInReach(StepLane lane, int i, double start, double end) =>
+        InQuietPhase(i, end, out int primary) && primary >= 0 && AloneInReach(lane, i, primary, start, end);
+
+    /// <summary>
+    /// True when body <paramref name="i"/> is alive, colliding, on time, not driven and in no island, its collision
+    /// going on past <paramref name="end"/> with its maximum squash reported or still after <paramref name="end"/>;
+    /// <paramref name="primary"/> is its primary collider (-1 for another body or a frame).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private bool InQuietPhase(int i, double end, out int primary)
     {
+        primary = -1;
         ref readonly BodyState b = ref _body[i];
         if (b.Mode != BodyMode.Collision || b.Flags != BodyFlags.None || !_bodySlots[i].Alive || (_islandCount > 0 && _inIsland[i] != 0))
         {
@@ -101,8 +135,8 @@ public sealed partial class CartoonWorld
             return false;
         }
 
-        int primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
-        return _colliderCount <= (primary >= 0 ? 1 : 0) || (primary >= 0 && AloneInReach(lane, i, primary, start, end));
+        primary = c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody ? c.Surface.Index : -1;
+        return true;
     }
 
     /// <summary>Whether quietly colliding bodies go through the collision pass (tests switch it off to compare).</summary>
