@@ -368,6 +368,8 @@ public sealed partial class CartoonWorld
 
         var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
         int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(delta.Length() + BackedDistance));
+        bool posed = false;
+        TrajectoryPose path = default;
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
@@ -386,17 +388,60 @@ public sealed partial class CartoonWorld
             normal = Vector3.Normalize(normal);
             float room = MathF.Max(d - 0.5f * ContactTolerance, 0f);
             float into = -Vector3.Dot(delta, normal);
-            // A push at a grazing angle is left whole: the pair must still part along their normal, and a ball pushed
-            // along a table by a neighbour a little higher (the push 6 degrees into the table, sine 0.105), held back,
-            // was then given the opening velocity into the table by the passes and bounced off it at 0.16 m/s. (The
-            // limit, 17 degrees, is where the 200-body crowd keeps its bodies apart: at 9 it overlapped 6 cm.)
+            // A push at a grazing angle into a wall is left whole: the pair must still part along their normal (the
+            // limit, 17 degrees, is where the 200-body crowd keeps its bodies apart: at 9 it overlapped 6 cm), and the
+            // body is pushed out of the wall afterwards (PushFreeOutOfColliders).
             if (into > room && into > GrazingPush * delta.Length())
+            {
+                delta += (into - room) * normal;
+                continue;
+            }
+
+            if (!(into > room) || !HoldsUp(normal))
+            {
+                continue;
+            }
+
+            // Nothing pushes a body out of a support afterwards, so a support takes the part of a grazing push that
+            // would leave the body deeper in it than the bound on penetration the contacts keep: left whole, a ball
+            // squashing on the floor, rising, was pushed along a normal 1.6 degrees below level by a neighbour 1 cm into
+            // it, 0.17 mm into the floor, and the step ended there (the 200-body crowd with the steep-apex turn, body 26
+            // at step 31); another met the floor from inside at once and slid, its rise lost. A push that leaves the
+            // body within the bound is left whole (the search meets the support there at once).
+            // The room is measured at the pose the body flies on from here (its free path's): a ball freed from rest
+            // leaves stretched along its new velocity, narrower, its lowest point a little off the table, and held
+            // back by its stored pose it fell that gap after a neighbour's push and bounced off the table at 0.16 m/s.
+            if (!posed)
+            {
+                path = PathPose(i, time);
+                posed = true;
+            }
+
+            float was = ColliderDistanceInPlane(i, path, c, time, out _);
+            room = MathF.Max(was - 0.5f * ContactTolerance, 0f);
+            if (into > room && was - into < -SupportGraze)
             {
                 delta += (into - room) * normal;
             }
         }
 
         return delta;
+    }
+
+    /// <summary>
+    /// Body <paramref name="i"/>'s pose at <paramref name="time"/> (its state there): in free flight as its free path
+    /// poses it (the pose the searches and the published pose see: a body freed from rest leaves stretched along its new
+    /// velocity, a freed squash relaxing), otherwise its stored pose.
+    /// </summary>
+    private TrajectoryPose PathPose(int i, double time)
+    {
+        if (_body[i].Mode != BodyMode.FreeSpace)
+        {
+            return new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        }
+
+        MakeBodyPath(i, time, false).PoseAt(0.0, out TrajectoryPose pose);
+        return pose;
     }
 
     /// <summary>
@@ -651,6 +696,12 @@ public sealed partial class CartoonWorld
     /// <summary>Sine of the angle between a push apart and a collider's plane below which <see cref="ClearPush"/> leaves the push whole (about 17 degrees).</summary>
     private const float GrazingPush = 0.3f;
 
+    /// <summary>
+    /// How deep (m) a grazing push apart may leave a body in a support and still be left whole (<see cref="ClearPush"/>):
+    /// the 1e-4 m bound on penetration the contacts keep. Deeper, the support takes the part of the push into it.
+    /// </summary>
+    private const float SupportGraze = JumpReach;
+
     /// <summary>The shortest relax of a freed squash (s): its shape's rate, and so its motion bound, stays finite.</summary>
     private const float MinRelaxSeconds = 1f / 240f;
 
@@ -785,6 +836,19 @@ public sealed partial class CartoonWorld
                 // floor, slid, was freed again, and so on at one instant until its event budget ran out. So does a squash
                 // pressed into or along its collider and one against another body: jumping, two balls squashing side by
                 // side stood 1 mm inside each other (the 200-body crowd, bodies 42 and 60).
+                // Not from a stored state that reaches deeper into a collider than the collision's pose: a collision
+                // started at this instant is not evaluated there, and a box that met the floor from inside it (its
+                // stored centre 3 cm lower than its collision pose, touching) was freed there by pair contacts, met the
+                // floor at once, and so on at that instant until its event budget ran out (the 200-body crowd with
+                // the grazing-push rule of ClearPush, body 0 at step 42).
+                CollisionPose(i, time, out TrajectoryPose posed, out Quaternion posedQ, out float posedS);
+                if (ReachesDeeperIntoCollider(lane, i, time, posed))
+                {
+                    SetCenter(i, posed.Center);
+                    SetOrientation(i, posedQ);
+                    _stretch[i] = posedS;
+                }
+
                 float remaining = (float)(_collision[i].EndTime - time);
                 float squash = _stretch[i];
                 bool relax = RelaxesWhenFreed(i);

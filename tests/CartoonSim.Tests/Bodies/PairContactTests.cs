@@ -115,6 +115,52 @@ public sealed class PairContactTests
     }
 
     /// <summary>
+    /// Regression (the 200-body crowd, body 26 at step 31 once a steep path's apex turn changed its motion: squashing
+    /// on the floor, rising, it was pushed 0.17 mm into the floor by a ball beside it and the step ended there). A rigid
+    /// ball (r = 0.1 m) touching the floor, rising at 1 m/s, and a second one created 1 cm into it, its centre on a line
+    /// tilted asin(0.05) = 2.9 degrees above the first's, closing at 2 m/s along x. The pair contact pushes the two
+    /// apart by half the overlap each along their normal, 2.9 degrees below level for the lower ball: 5 mm along it, of
+    /// it 0.25 mm down. That push grazes the floor (under the 17 degrees at which a push into a collider is held back)
+    /// and was left whole, and nothing pushes a body out of its support after a pair contact: the ball flew on from
+    /// 0.25 mm inside the floor. A support now takes the part of a grazing push that would leave a body deeper in it than
+    /// 1e-4 m: the ball is pushed along the floor from where it was, its lowest point at the floor (the free pose right after the contact, exact for a rigid
+    /// ball: centre height less the radius).
+    /// </summary>
+    [Test]
+    public void PairContact_KeepsABallOutOfTheFloor_WhenAGrazingPushPressesItIn()
+    {
+        const float r = 0.1f;
+        const float sin = 0.05f;
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true, EventCapacity = 4096 });
+        w.AddCollider(ColliderDef.Floor());
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(0f, r, 0f), Velocity = new Vector3(0f, 1f, 0f), Style = CartoonStyle.Rigid });
+        float d = 2f * r - 0.01f;
+        float cos = MathF.Sqrt(1f - sin * sin);
+        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(-d * cos, r + d * sin, 0f), Velocity = new Vector3(2f, 0f, 0f), Style = CartoonStyle.Rigid });
+        w.Step(1f / 60f);
+        double contact = double.NaN;
+        int floorEvents = 0;
+        foreach (CartoonEvent e in w.Events)
+        {
+            if (e.Kind == CartoonEventKind.Impact && e.Body == a && e.OtherBody == b && double.IsNaN(contact))
+            {
+                contact = e.Time;
+            }
+
+            floorEvents += e.Body == a && !e.Collider.IsNull ? 1 : 0;
+        }
+
+        Assert.That(contact, Is.EqualTo(0.0), "the pair contact of the overlap, at the start of the step (s)");
+        Assert.That(w.GetPose(a, 1e-6).Center.Y - r, Is.GreaterThan(-1e-4f), "the pushed ball's lowest point below the floor 1 us after the contact (m)");
+        // Pushed in, the ball met the floor from inside at once and slid along it: its rise was lost.
+        Assert.That(floorEvents, Is.Zero, "the ball's events with the floor in the step");
+        Assert.That(w.GetMode(a), Is.EqualTo(BodyMode.FreeSpace));
+        // It flies on from the floor at the contact's velocity, 0.894 m/s up (1 m/s less its share of the hit along the
+        // normal, which points 2.9 degrees down): 0.894 / 60 - 9.81 / (2 * 3600) = 13.5 mm up at the step end.
+        Assert.That(w.GetPose(a).Center.Y - r, Is.EqualTo(0.01354f).Within(2e-4f), "the ball's rise over the step (m)");
+    }
+
+    /// <summary>
     /// Regression (the 200-body crowd's body 60 at step 62): a ball (r = 0.2 m) sliding along the floor at 2 m/s, and a
     /// second ball placed on top of it, touching (centres 0.4 m apart, straight up), moving with it: the pair touches
     /// without closing, a stuck pair. Its contact freed the sliding ball, which met the floor at once at no speed, slid
