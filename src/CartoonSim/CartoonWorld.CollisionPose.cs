@@ -148,7 +148,8 @@ public sealed partial class CartoonWorld
     /// than pushed from one into the other. The push is found in phases, each re-measuring the colliders where the one
     /// before leaves the body and correcting the planes it serves: the planes measured at the unpushed pose
     /// (<see cref="MeasurePendingPlanes"/>), the planes left out marked (<see cref="MarkLeftOutPlanes"/>), the push
-    /// bounded by those left-out colliders it enters (<see cref="PushJoiningLeftOut"/>), squeezed planes clear of their
+    /// bounded by those left-out colliders it enters (<see cref="PushJoiningLeftOut"/>), penetrated planes measured again
+    /// where a long push leaves the body (<see cref="RepushWherePushed"/>), squeezed planes clear of their
     /// colliders replaced (<see cref="RepushClearSqueezed"/>), the push kept on the primary's corner or edge
     /// (<see cref="KeepPushOnFeature"/>), and a head-on plane's way out tried (<see cref="HeadOnWayOut"/>).
     /// </summary>
@@ -174,6 +175,7 @@ public sealed partial class CartoonWorld
         PendingPlanes planes = all.Slice(count);
         bool anyLeftOut = MarkLeftOutPlanes(i, time, pose, planes);
         Vector3 push = PushJoiningLeftOut(i, time, primary, pose, planes, anyLeftOut);
+        push = RepushWherePushed(i, time, primary, pose, planes, push);
         push = RepushClearSqueezed(i, time, primary, pose, planes, push);
         push = KeepPushOnFeature(i, time, primary, pose, planes, push);
         if (anyWayOut)
@@ -415,6 +417,92 @@ public sealed partial class CartoonWorld
         }
 
         return joined;
+    }
+
+    /// <summary>Rounds of <see cref="RepushWherePushed"/>: each measures the penetrated colliders where the push before leaves the body.</summary>
+    private const int PushedRemeasures = 4;
+
+
+    /// <summary>
+    /// A push at least this many times as long as a penetrated plane's depth carries the body far from where the plane was
+    /// measured (<see cref="ReplacePushedPenetrated"/>).
+    /// </summary>
+    private const float FarPush = 2f;
+
+    /// <summary>
+    /// Phase 3b: where push <paramref name="push"/>, long compared with the depth of a penetrated box's or hull's plane
+    /// that stands, leaves colliding body <paramref name="i"/> inside that collider against another of its features, the
+    /// collider's plane there takes the plane's place (<see cref="ReplacePushedPenetrated"/>) and the push is found again,
+    /// left-out colliders it enters joining as before, for at most <see cref="PushedRemeasures"/> rounds. Invariant
+    /// restored: a penetrated collider bounds the push by its feature where the push leaves the body.
+    /// </summary>
+    private Vector3 RepushWherePushed(int i, double time, Vector3 primary, in TrajectoryPose pose, in PendingPlanes planes, Vector3 push)
+    {
+        // A penetrated collider is measured at the unpushed pose, and its feature there stands for it wherever the push
+        // goes; a push long beside its depth leaves the body far from that place, where another feature of the collider
+        // may be the one it meets. A 0.51 x 0.08 m plank standing on a box floor against a box's side face (the primary),
+        // the collision pose 0.2155 m in the floor, had a diamond overhead measured at the unpushed pose, 0.2 m below
+        // where the push out of the floor leaves it: there its closest feature flipped with the turn between its lower
+        // right face (the push, 0.09 m right and 0.215 m up, clears all) and its bottom vertex, whose plane faced the
+        // floor's; the push served the floor alone, straight up 9.6 cm into the diamond's lower right face (soak world
+        // 42TFCrakHf41; Reliability/PushedPenetratedPlaneTests). Measured again there, the face bounds the push. (Only a
+        // collider the push leaves the body in: one it leaves the body clear of bounds the push as measured.)
+        for (int round = 0; round < PushedRemeasures && ReplacePushedPenetrated(i, time, pose, push, planes); round++)
+        {
+            push = PendingPush(i, time, primary, pose, planes);
+            while (planes.LeftOut.Contains(true) && JoinEnteredLeftOut(i, time, pose, push, planes))
+            {
+                push = PendingPush(i, time, primary, pose, planes);
+            }
+        }
+
+        return push;
+    }
+
+    /// <summary>
+    /// Replaces each box's or hull's plane that stands, penetrated at the unpushed pose, where push
+    /// <paramref name="push"/> is at least <see cref="FarPush"/> times its depth and leaves colliding body
+    /// <paramref name="i"/> inside the collider against another feature (its normal there off the plane's, but not back
+    /// across it, and squeezing the body against no facing plane), by the collider's plane through its closest point
+    /// there (the body's depth in it read at the unpushed pose). True when any plane was replaced.
+    /// </summary>
+    private bool ReplacePushedPenetrated(int i, double time, in TrajectoryPose pose, Vector3 push, in PendingPlanes planes)
+    {
+        ref readonly PendingContacts pending = ref _pending[i];
+        TrajectoryPose pushed = Moved(pose, push);
+        float far = push.Length();
+        bool replaced = false;
+        for (int k = 0; k < planes.Normals.Length; k++)
+        {
+            Surface surface = pending[planes.Entry[k]].Surface;
+            if (planes.LeftOut[k] || !(planes.Depths[k] > 0f) || !(far >= FarPush * planes.Depths[k]) || !IsLiveSolid(surface))
+            {
+                continue;
+            }
+
+            float d = ColliderPlane(i, pushed, surface.Index, time, out Double3 point, out Vector3 n, out float length);
+            if (!(d < -SupportReach) || !(length > 0.5f))
+            {
+                continue;
+            }
+
+            // The same feature (the plane exact there): the push is squeezed, not misled. The way out back across the
+            // plane leads through a thin wall's far side, where the plane it was measured with is the way back.
+            Vector3 unit = n / length;
+            float cos = Vector3.Dot(unit, planes.Normals[k]);
+            float depth = -d + Vector3.Dot(unit, push);
+            if (!(cos < 0.9999f) || !(cos > 0f) || SqueezedAgainstStanding(k, unit, depth, planes))
+            {
+                continue;
+            }
+
+            planes.Normals[k] = unit;
+            planes.Depths[k] = depth;
+            planes.Origins[k] = point;
+            replaced = true;
+        }
+
+        return replaced;
     }
 
     /// <summary>
