@@ -422,7 +422,6 @@ public sealed partial class CartoonWorld
     /// <summary>Rounds of <see cref="RepushWherePushed"/>: each measures the penetrated colliders where the push before leaves the body.</summary>
     private const int PushedRemeasures = 4;
 
-
     /// <summary>
     /// A push at least this many times as long as a penetrated plane's depth carries the body far from where the plane was
     /// measured (<see cref="ReplacePushedPenetrated"/>).
