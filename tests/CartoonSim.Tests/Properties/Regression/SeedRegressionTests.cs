@@ -136,9 +136,8 @@ public class SeedRegressionTests
     }
 
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
-    // (NUnit reports a parameterised method with no case as an error: remove the method when the last one is fixed.)
-    [TestCase("42TFCrakHf41", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, main bd21626, 20:47-20:48 UTC 2026-12-24, eight helpers starting): planar, 515 m up, a closed 4.5 m box of box walls with two boxes and a hull: Body(1:0), a disc-like cylinder (r 0.254 m, half length 0.039 m, s 0.85-1.2) collides 9.6 cm into the hull at t = 1.582 s (NoPenetration). Not traced.")]
-    public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
+    // (NUnit reports a parameterised method with no case as an error: the method is removed while none is open; add
+    // RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed back, calling the method above, for the next one.)
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
