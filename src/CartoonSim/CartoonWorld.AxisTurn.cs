@@ -18,6 +18,9 @@ public sealed partial class CartoonWorld
     /// <summary>Halvings of a blocked turn: the part kept is within 1/4096 of the largest that clears.</summary>
     private const int ClearTurnHalvings = 12;
 
+    /// <summary>True when the body is free with its axis held off its velocity (<see cref="BodyFlags.HoldAxis"/>).</summary>
+    internal bool HoldsAxis(BodyId body) => (_body[Resolve(body, nameof(body))].Flags & BodyFlags.HoldAxis) != 0;
+
     /// <summary>
     /// Free body <paramref name="i"/> (its state at <paramref name="time"/>) turns onto the line it starts to move along
     /// (<see cref="Alignment.AlignForStart"/>) as far as keeps it out of every collider in reach, and out of body

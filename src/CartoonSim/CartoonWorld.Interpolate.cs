@@ -69,9 +69,15 @@ public sealed partial class CartoonWorld
                 Vector3 v0 = new(_ovx[i], _ovy[i], _ovz[i]);
                 Vector3 v = Ballistic.Velocity(v0, _gravity, t);
                 Quaternion q = OrientationOf(i);
-                float sign = _sign[i];
-                // Back along the path from the current state: the velocity changes by -g per second going back.
-                Alignment.AlignAlongPath(ref q, ref sign, VelocityOf(i), v, -_gravity);
+                if ((b.Flags & BodyFlags.HoldAxis) == 0)
+                {
+                    // Back along the path from the current state: the velocity changes by -g per second going back.
+                    float sign = _sign[i];
+                    Alignment.AlignAlongPath(ref q, ref sign, VelocityOf(i), v, -_gravity);
+                }
+
+                // (A held axis keeps its pose, as the step keeps it: turned onto the path it would show the body swung
+                // into the collider the hold keeps it out of, and jump back at the step's end.)
                 Double3 center = new Double3(_ox[i], _oy[i], _oz[i]) + (v0 + 0.5f * t * _gravity) * t;
                 float s = Stretch.FreeSpace(v.Length(), _maxStretch[i], _stretchRate[i]);
                 if (_relax[i].Active)

@@ -30,6 +30,30 @@ public class SteepEdgeRunOffTests
         // `speed` (over SteepSpeed, 9.81 / 2 pi = 1.56 m/s, so it starts along its velocity). Friction (0.5) slows it
         // to 0.83-1.4 m/s at the face's end: under SteepSpeed, and 1.6 degrees up it leaves within a quarter of its
         // window (at 0.83 m/s, W = sqrt(0.83 · 9.81 / 2 pi) = 1.14 m/s; 0.83 · 0.0284 = 0.024 m/s up) of its apex.
+        (Scene scene, BodyId body) = Build(speed);
+        int slideEnds = 0;
+        double deepest = double.PositiveInfinity;
+        for (int k = 0; k < 240; k++)
+        {
+            scene.World.Step(1f / 240f);
+            slideEnds += scene.Count(body, CartoonEventKind.SlideEnded);
+            deepest = Math.Min(deepest, scene.MinGap(body));
+            Assert.That(scene.World.IsLagging(body), Is.False, $"lagging after step {k} (t = {scene.World.Time:R}, {scene.World.Events.Length} events)");
+        }
+
+        BodyMotion m = scene.World.GetMotion(body);
+        TestContext.Out.WriteLine($"slide ends {slideEnds}, centre {m.Center}, velocity {m.Velocity}, mode {scene.World.GetMode(body)}");
+        // Before the fix it met the face again at zero speed and ran off its end again every 1.6 ns from the first end
+        // of the slide on (96 events a step, lagging from then on).
+        Assert.That(slideEnds, Is.EqualTo(1), "slides ended");
+        Assert.That(scene.World.GetMode(body), Is.EqualTo(BodyMode.FreeSpace));
+        Assert.That(m.Center.Y, Is.LessThan(-3f), "fallen past the ledge after 1 s");
+        Assert.That(deepest, Is.GreaterThan(-1e-4), "the deepest it went into the ledge");
+    }
+
+    /// <summary>The soak world's ledge and the diamond set sliding along its top face at <paramref name="speed"/>.</summary>
+    internal static (Scene Scene, BodyId Body) Build(float speed)
+    {
         var scene = new Scene(new WorldDef { Deformation = DeformationMode.Planar });
         Vector3[] ledge =
         [
@@ -50,24 +74,6 @@ public class SteepEdgeRunOffTests
             Velocity = speed * new Vector3(Normal.Y, -Normal.X, 0f),
             Style = CartoonStyle.Rigid,
         });
-
-        int slideEnds = 0;
-        double deepest = double.PositiveInfinity;
-        for (int k = 0; k < 240; k++)
-        {
-            scene.World.Step(1f / 240f);
-            slideEnds += scene.Count(body, CartoonEventKind.SlideEnded);
-            deepest = Math.Min(deepest, scene.MinGap(body));
-            Assert.That(scene.World.IsLagging(body), Is.False, $"lagging after step {k} (t = {scene.World.Time:R}, {scene.World.Events.Length} events)");
-        }
-
-        BodyMotion m = scene.World.GetMotion(body);
-        TestContext.Out.WriteLine($"slide ends {slideEnds}, centre {m.Center}, velocity {m.Velocity}, mode {scene.World.GetMode(body)}");
-        // Before the fix it met the face again at zero speed and ran off its end again every 1.6 ns from the first end
-        // of the slide on (96 events a step, lagging from then on).
-        Assert.That(slideEnds, Is.EqualTo(1), "slides ended");
-        Assert.That(scene.World.GetMode(body), Is.EqualTo(BodyMode.FreeSpace));
-        Assert.That(m.Center.Y, Is.LessThan(-3f), "fallen past the ledge after 1 s");
-        Assert.That(deepest, Is.GreaterThan(-1e-4), "the deepest it went into the ledge");
+        return (scene, body);
     }
 }
