@@ -31,6 +31,11 @@ public enum Invariant
     Energy,
     /// <summary>No body is left behind world time at the end of a run (carried time catches up).</summary>
     CatchesUp,
+    /// <summary>
+    /// GetPose(body, Time) is GetPose(body) bit for bit, and after its last event in the step a free flight with its axis
+    /// held is posed with the orientation the step ends with.
+    /// </summary>
+    RenderPose,
 }
 
 /// <summary>What one run of a random world checked and found.</summary>
@@ -137,6 +142,7 @@ public static class WorldRun
             foreach (BodyId body in bodies)
             {
                 CheckBody(world, spec, report, body, colliders, tracked[body], conservative);
+                CheckRenderPose(world, report, body);
             }
         }
 
@@ -315,6 +321,39 @@ public static class WorldRun
             bool ordered = !last.TryGetValue(e.Body, out double previous) || e.Time >= previous - 1e-12;
             report.Check(Invariant.EventOrder, inside && ordered, () => string.Create(CultureInfo.InvariantCulture, $"{e.Body} {e.Kind} at {e.Time} after {previous} (step [{before}, {world.Time}])"));
             last[e.Body] = e.Time;
+        }
+    }
+
+    /// <summary>
+    /// The render pose at the step's end is the body's pose exactly, and a free flight whose axis is held, from its last
+    /// event (or the step start) to the end, keeps the orientation the step ends with, bit for bit, as the step keeps it.
+    /// </summary>
+    private static void CheckRenderPose(CartoonWorld world, RunReport report, BodyId body)
+    {
+        BodyPose end = world.GetPose(body);
+        BodyPose at = world.GetPose(body, world.Time);
+        report.Check(Invariant.RenderPose, at.Center == end.Center && at.Orientation == end.Orientation && at.Stretch == end.Stretch && at.Mode == end.Mode,
+            () => $"{body} GetPose(body, Time) {at.Center} {at.Orientation} s={at.Stretch} {at.Mode} against GetPose(body) {end.Center} {end.Orientation} s={end.Stretch} {end.Mode}");
+        if (end.Mode != BodyMode.FreeSpace || world.IsLagging(body) || !world.HoldsAxis(body))
+        {
+            return;
+        }
+
+        double from = world.PreviousTime;
+        foreach (CartoonEvent e in world.Events)
+        {
+            if (e.Body == body || e.OtherBody == body)
+            {
+                from = Math.Max(from, e.Time);
+            }
+        }
+
+        for (int k = 0; k < 4; k++)
+        {
+            double t = from + ((world.Time - from) * k / 4.0);
+            Quaternion q = world.GetPose(body, t).Orientation;
+            report.Check(Invariant.RenderPose, q == end.Orientation,
+                () => string.Create(CultureInfo.InvariantCulture, $"{body} (axis held) posed {q} at {t} against {end.Orientation} at the step's end {world.Time}"));
         }
     }
 
