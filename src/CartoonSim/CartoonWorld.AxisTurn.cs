@@ -21,6 +21,9 @@ public sealed partial class CartoonWorld
     /// <summary>True when the body is free with its axis held off its velocity (<see cref="BodyFlags.HoldAxis"/>).</summary>
     internal bool HoldsAxis(BodyId body) => (_body[Resolve(body, nameof(body))].Flags & BodyFlags.HoldAxis) != 0;
 
+    /// <summary>The world time the body's running free-flight segment started (render poses before it are blended).</summary>
+    internal double FreeSegmentStart(BodyId body) => _ot[Resolve(body, nameof(body))];
+
     /// <summary>
     /// Free body <paramref name="i"/> (its state at <paramref name="time"/>) turns onto the line it starts to move along
     /// (<see cref="Alignment.AlignForStart"/>) as far as keeps it out of every collider in reach, and out of body

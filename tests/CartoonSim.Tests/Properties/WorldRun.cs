@@ -326,7 +326,7 @@ public static class WorldRun
 
     /// <summary>
     /// The render pose at the step's end is the body's pose exactly, and a free flight whose axis is held, from its last
-    /// event (or the step start) to the end, keeps the orientation the step ends with, bit for bit, as the step keeps it.
+    /// event (or its segment's start, or the step start) to the end, keeps the orientation the step ends with, bit for bit, as the step keeps it.
     /// </summary>
     private static void CheckRenderPose(CartoonWorld world, RunReport report, BodyId body)
     {
@@ -339,7 +339,9 @@ public static class WorldRun
             return;
         }
 
-        double from = world.PreviousTime;
+        // From its last event, or the start of its segment where that is later (a segment may start with no event of its
+        // own: the push out of a collider a body is given before it is stepped); before that the pose is blended.
+        double from = Math.Max(world.PreviousTime, world.FreeSegmentStart(body));
         foreach (CartoonEvent e in world.Events)
         {
             if (e.Body == body || e.OtherBody == body)
