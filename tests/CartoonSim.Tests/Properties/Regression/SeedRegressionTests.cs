@@ -136,8 +136,9 @@ public class SeedRegressionTests
     }
 
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
-    // (NUnit reports a parameterised method with no case as an error: the method is removed while none is open; add
-    // RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed back, calling the method above, for the next one.)
+    // (NUnit reports a parameterised method with no case as an error: remove the method when the last one is fixed.)
+    [TestCase("fmyJWVc9j5A1", Explicit = true, Reason = "open defect", Description = "Soak (90 s, 1 worker, branch heldpose at 7250ab9, which changes no motion, 22:11 UTC 2026-12-24, load average about 5): Body(2:0) still lags after the run (CatchesUp). Not traced.")]
+    public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
