@@ -97,15 +97,6 @@ public sealed partial class CartoonWorld
         // when both are backed (both take a share of the push).
         bool keepA = backedA && !backedB && SquashesIntoWall(a, time, n);
         bool keepB = !holdB && backedB && !backedA && SquashesIntoWall(b, timeB, -n);
-
-        // Squeezed against a body that a collider backs on that side (a light ball between a box on a platform and a box
-        // landing on it), a body does not give way either (docs/model.md, "Decision (squeezed against a backed body)"; its
-        // velocity below). Shared by inverse mass, each pass pushed the ball back into the box under it and the next
-        // pushed it out alone, over and over at one instant, and the box on top was thrown up faster than it came.
-        int backerA = backedA ? -1 : BackingBody(lane, a, b, time, n);
-        int backerB = backedB || bStill ? -1 : BackingBody(lane, b, a, time, -n);
-        backedA |= backerA >= 0;
-        backedB |= backerB >= 0;
         if (!keepA)
         {
             FreeForContact(lane, a, time, b);
@@ -130,38 +121,8 @@ public sealed partial class CartoonWorld
 
         Vector3 va = VelocityOf(a);
         Vector3 vb = VelocityOf(b);
-        float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
-        if (backerA >= 0 && !backedB)
-        {
-            // Squeezed only if the hit, shared as between free bodies, would drive it into the body that backs it: it
-            // then stops against that body, and the other bounces off it as off its backing (model.md, "Decision
-            // (squeezed against a backed body)"). A body the hit leaves moving off its backer shares it as a free body.
-            if (SqueezedInto(backerA, va, vb, n, e, mb / total, ref va))
-            {
-                SetVelocityState(a, va);
-            }
-            else
-            {
-                backedA = false;
-                wa = mb / total;
-                wb = ma / total;
-            }
-        }
-        else if (backerB >= 0 && !backedA)
-        {
-            if (SqueezedInto(backerB, vb, va, -n, e, ma / total, ref vb))
-            {
-                SetVelocityState(b, vb);
-            }
-            else
-            {
-                backedB = false;
-                wa = mb / total;
-                wb = ma / total;
-            }
-        }
-
         float rate = Vector3.Dot(va - vb, n);
+        float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
         // Equal and opposite impulses along n: m_a (wa dv) = m_b (wb dv) = m_a m_b dv / (m_a + m_b).
         float dv = MathF.Max(rate < 0f ? -e * rate : rate, MinPushSpeed) - rate;
         // What B takes: the exchange that leaves the pair's velocities opening at the floor. A body held still (at its own

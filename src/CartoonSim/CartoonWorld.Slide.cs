@@ -57,13 +57,7 @@ public sealed partial class CartoonWorld
         if (!StartSlideSegment(lane, i, time))
         {
             EndSlideAtRest(lane, i, time);
-            return;
         }
-
-        // The state is the slide's pose from its first instant: left with the pose it slid from (a freed squash, say, when
-        // the slide is rigid), a body freed from the slide at once relaxed from a shape the slide never had, and a pair
-        // search met one pose while the contact rules measured the other (7.5 cm apart, StackProperties 0000c3-Xy0-u).
-        AdvanceSlide(i, time);
     }
 
     /// <summary>
