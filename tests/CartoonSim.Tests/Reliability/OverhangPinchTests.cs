@@ -16,7 +16,8 @@ namespace CartoonSim.Tests.Reliability;
 /// handed over at the same instant, a collision of 0.18 ms, left along that normal into the first face again, and so on.
 /// Gravity acts only in free flight, which never lasted: it hung under the ridge from t = 0.0195 s, 85-97 events every
 /// 1/240 s step, over its budget every other step (its clock 0.1-0.3 ms behind world time), and still behind after the
-/// run's ten closing 1/60 s steps, each needing four times that (CatchesUp).
+/// run's ten closing 1/60 s steps, each needing four times that (CatchesUp). Soak world fmyJWVc9j5A1 is the same pinch
+/// between a box's upright face (a wall) and a hull's lower face (a ceiling), 141 degrees apart.
 /// </summary>
 public class OverhangPinchTests
 {
@@ -86,6 +87,76 @@ public class OverhangPinchTests
             Assert.That(v.Y, Is.EqualTo(v0.Y - 9.81 * (world.Time - leftAt)).Within(1e-5), "falling freely since it left");
             Assert.That(Vector3.Dot(v0, N5), Is.EqualTo(0.001f).Within(1e-7f), "leaving n5 at the bounce floor");
             Assert.That(Vector3.Dot(v0, N6), Is.EqualTo(0.001f).Within(1e-7f), "leaving n6 at the bounce floor");
+        });
+    }
+
+    [Test]
+    public void BoxUnderAHullOverhang_FallsBesideAWall_WhenLeavingOneClosesOnTheOther()
+    {
+        // Soak world fmyJWVc9j5A1 cut down to its box collider, its turned diamond hull and the one body (the world's other
+        // bodies pass through it, its walls are far from it), at the origin. A rigid box body (s_min = 1) created inside the
+        // box collider is pushed out onto its upright right face (nW = +x, a wall: gravity along it is 0), under the hull's
+        // lower-left face (nH = (-0.778, -0.628), a ceiling), the two 141 degrees apart (nW . nH = -0.778). It bounces
+        // between them, slower each time, until at t = 0.4616 s each take-off leaves one at the bounce floor along its
+        // normal and closes on the other at 0.001 x 0.778 m/s: handed over at once, 0.17-0.2 ms a collision, gravity never
+        // acting; 344 events every 1/30 s step, over its budget (128, twice that while it lags), its clock falling further
+        // behind world time every step.
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
+        world.AddCollider(ColliderDef.Box(Vector3.Zero, new Vector3(0.455625951f, 1.09376109f, 1f), Quaternion.Identity));
+        Quaternion turn = new Quaternion(0f, 0f, -0.853923202f, 0.520399034f);
+        world.AddCollider(ColliderDef.ConvexHull(Diamond(0.30284676f, 0.69004792f), new Vector3(1.29568624f, 0f, 0f), turn));
+        var style = new CartoonStyle(0.522211194f, 2f, 1f, 0.845035076f, 14.4285717f, 1f).WithFriction(1.54185963f);
+        BodyId body = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Box(new Vector3(0.347387463f, 0.274416476f, 0.0740847439f)),
+            Position = Vector3.Zero,
+            Velocity = new Vector3(-0.0389921106f, 0.409914345f, 0f),
+            Style = style,
+        });
+
+        double leftAt = double.NaN;
+        int most = 0, lagged = 0;
+        for (int k = 0; k < 24; k++)
+        {
+            world.Step(1f / 30f);
+            int events = 0;
+            foreach (CartoonEvent e in world.Events)
+            {
+                if (e.Body == body)
+                {
+                    events++;
+                    if (e.Kind == CartoonEventKind.TakeOff)
+                    {
+                        leftAt = e.Time;
+                    }
+                }
+            }
+
+            most = Math.Max(most, events);
+            lagged += world.IsLagging(body) ? 1 : 0;
+        }
+
+        Vector3 v = world.GetMotion(body).Velocity;
+        Vector3 c = world.GetPose(body).Center;
+        TestContext.Out.WriteLine($"left at {leftAt}; at most {most} events a step, lagging after {lagged}; {world.GetMode(body)} at {c}, v {v}, t = {world.Time}");
+        Assert.Multiple(() =>
+        {
+            // Before, from the 14th step on: 344 events a step, lagging after 10 of the 24 steps, in a collision at the end.
+            Assert.That(lagged, Is.EqualTo(0), "steps that ended with the body behind world time");
+            Assert.That(most, Is.LessThanOrEqualTo(4), "events in one step (impact, queued, maximum squash, take-off)");
+            Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.FreeSpace));
+            // Its last take-off leaves the hull's face at the bounce floor along nH and the wall at the bounce floor too, in
+            // the plane of the two: v0 = 0.001 nH + b (nW - c nH), c = nH . nW, b = (-0.001 c + 0.001) / (1 - c^2); then it
+            // falls freely beside the wall: v = v0 + g (t - t_off).
+            Vector3 nH = Vector3.Transform(Vector3.Normalize(new Vector3(0.69004792f, -0.30284676f, 0f)), turn);
+            Vector3 nW = Vector3.UnitX;
+            float cn = Vector3.Dot(nH, nW);
+            float b = (-0.001f * cn + 0.001f) / (1f - cn * cn);
+            Vector3 v0 = 0.001f * nH + b * (nW - cn * nH);
+            Assert.That(v.X, Is.EqualTo(v0.X).Within(1e-6f), "no speed across but its take-off's");
+            Assert.That(v.Y, Is.EqualTo(v0.Y - 9.81 * (world.Time - leftAt)).Within(1e-5), "falling freely since it left");
+            Assert.That(Vector3.Dot(v0, nH), Is.EqualTo(0.001f).Within(1e-7f), "leaving the hull's face at the bounce floor");
+            Assert.That(Vector3.Dot(v0, nW), Is.EqualTo(0.001f).Within(1e-7f), "leaving the wall at the bounce floor");
         });
     }
 
