@@ -138,6 +138,8 @@ public class SeedRegressionTests
 
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
     // (NUnit reports a parameterised method with no case as an error: remove the method when the last one is fixed.)
+    [TestCase("atKI2SNgIeX1", Explicit = true, Reason = "open defect", Description = "Soak (100 s, 1 worker, main d06a792, 22:32-22:34 UTC 2026-12-24), planar, 597 m out and 802 m up, an open world over a floor with a box and two diamond hulls: Body(2:0), a box (0.6 x 0.67 m, s 0.2-2) created between the hulls at 15.5 m/s, collides up to 0.26 m into the hull at the origin from t = 0.146 s (NoPenetration). Not traced.")]
+    public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
