@@ -16,8 +16,8 @@ namespace CartoonSim;
 /// </summary>
 public sealed partial class CartoonWorld
 {
-    /// <summary>Two pending planes whose normals' dot product is below this face each other (within 8 degrees of opposite, as the squeezed push reads them).</summary>
-    private const float FacingPlanes = -0.99f;
+    /// <summary>Two pending planes whose normals' dot product is below this face each other (within 14 degrees of opposite: a hull's face and another hull's vertex plane 12 degrees off, soak world atKI2SNgIeX1; the squeezed push reads them so too).</summary>
+    private const float FacingPlanes = -0.97f;
 
     /// <summary>Halvings of the stretch interval when the stretch that fills the room is searched (2^-20 of the squash depth).</summary>
     private const int RoomHalvings = 20;

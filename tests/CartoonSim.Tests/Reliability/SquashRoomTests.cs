@@ -64,6 +64,54 @@ public class SquashRoomTests
     }
 
     /// <summary>
+    /// The box and room above with the right wall leaning back 12 degrees from upright (its normal (−cos 12°, sin 12°),
+    /// 168 degrees from the left wall's, as a diamond hull's face meets another hull's vertex plane in soak world
+    /// <c>atKI2SNgIeX1</c>): the room is still 1 m wide at the floor, where the box's lower corners reach both walls, so
+    /// it holds at s = 0.6 again, centre at x = 0, 0.06 m up. Before, two planes more than 8 degrees off opposite were no
+    /// room: the box squashed on to s = 0.2 and was pushed out of the room up the leaning wall (its centre at (1.0, 9.4) at its
+    /// maximum squash).
+    /// </summary>
+    [Test]
+    public void BoxSquashingBetweenAWallAndALeaningWall_HoldsItsSquash_WhereItFillsTheRoom()
+    {
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
+        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
+        ColliderId left = world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-0.5f, 0f, 0f)));
+        float lean = 12f * MathF.PI / 180f;
+        ColliderId right = world.AddCollider(ColliderDef.HalfSpace(new Vector3(-MathF.Cos(lean), MathF.Sin(lean), 0f), new Vector3(0.5f, 0f, 0f)));
+        BodyId box = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
+            Position = new Vector3(0.1f, 0.11f, 0f),
+            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
+            Velocity = new Vector3(0f, -3f, 0f),
+            Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
+        });
+
+        double maxSquashTime = double.NaN;
+        float deepest = 0f, least = float.MaxValue;
+        for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
+        {
+            world.Step(1f / 240f);
+            foreach (CartoonEvent e in world.Events)
+            {
+                maxSquashTime = e.Body == box && e.Kind == CartoonEventKind.MaxSquash ? e.Time : maxSquashTime;
+            }
+
+            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, left, out _), -world.SignedDistance(box, right, out _)));
+            least = MathF.Min(least, world.GetPose(box).Stretch);
+        }
+
+        Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 1 s");
+        BodyPose mid = world.GetPose(box, maxSquashTime);
+        Assert.That(mid.Stretch, Is.EqualTo(0.6f).Within(1e-4f));
+        Assert.That(least, Is.EqualTo(0.6f).Within(1e-4f), "the squash never goes deeper than fills the room");
+        Assert.That(mid.Center.X, Is.EqualTo(0f).Within(1e-3f));
+        Assert.That(mid.Center.Y, Is.EqualTo(0.1f * 0.6f).Within(1e-4f));
+        Assert.That(deepest, Is.LessThan(1e-4f), "in a wall");
+    }
+
+    /// <summary>
     /// The same box and room in volume: the lateral scale is 1/sqrt s, so the box is 0.6 / sqrt 0.2 = 1.34 m wide at
     /// <c>s_mid</c> and fills the 1 m room at sqrt s = 0.6, s = 0.36 (it reaches the right wall at 0.1 + 0.3 / sqrt s = 0.5,
     /// s = 0.5625, first); its centre then lies midway, 0.1 · 0.36 = 0.036 m above the floor.
