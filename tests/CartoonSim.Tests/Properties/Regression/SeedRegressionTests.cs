@@ -139,6 +139,8 @@ public class SeedRegressionTests
 
     // Soak worlds still open (docs/reliability.md, "Open defects"): explicit until fixed, then moved to the list above.
     // (NUnit reports a parameterised method with no case as an error: remove the method when the last one is fixed.)
+    [TestCase("9ZAUilcGBVH1", Explicit = true, Reason = "open defect", Description = "Soak (90 s, 1 worker, the merge of seedatk onto main 727c60a, 22:55-22:57 UTC 2026-12-24; fails the same on 727c60a): planar, a closed 3.9 m box of half-spaces with two floor hulls and a box: Body(0:0), a flat cylinder (r 0.273 m, half length 0.046 m, s_min 0.49, restitution 8e-24), sliding on the floor, sinks into it slowly, 0.110 mm at t = 2.083 s and 0.150 mm at 2.117 s (NoPenetration, limit 0.1 mm). Not traced.")]
+    public void RandomWorld_KeepsEveryInvariant_ForItsOpenDefectSeed(string seed) => RandomWorld_KeepsEveryInvariant_ForItsRegressionSeed(seed);
 
     [TestCase("1NxoMdqtH_E2", Description = "A body squashing in a corner kept touching the slope beside it without closing: the pending-contact search stalled (it lagged a frame); now the touching surface is queued.")]
     [TestCase("2OKDaRHdbVq1", Description = "A hull meeting a hull vertex on vertex at 80 km: the knife-edge normal differs with round-off (an impact that differs), and the motion before it agrees.")]
