@@ -20,6 +20,20 @@ public sealed class CollisionApproachBoundTests
     /// <summary>Round-off of a pose's extent at these scales (m); the proof that uses the bound keeps a margin of at least 1e-4 m.</summary>
     private const double RoundOff = 1e-6;
 
+    /// <summary>A ball of <paramref name="radius"/> dropped at 5 m/s onto a floor without gravity, stepped at 240 Hz into its collision.</summary>
+    internal static (CartoonWorld World, BodyId Ball) StraightBounce(float radius)
+    {
+        var world = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero });
+        world.AddCollider(ColliderDef.Floor());
+        BodyId ball = world.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(radius), Position = new Vector3(0f, 1.5f, 0f), Velocity = new Vector3(0f, -5f, 0f), Style = CartoonStyle.Figure1 });
+        while (world.GetMode(ball) != BodyMode.Collision)
+        {
+            world.Step(1f / 240f);
+        }
+
+        return (world, ball);
+    }
+
     [Test]
     public void ApproachBound_IsTheChangeOfShapeAlongTheDirection_ForAStraightBounce()
     {
@@ -28,13 +42,7 @@ public sealed class CollisionApproachBoundTests
         // of |ds| and |d lat| (+1e-7 m); along a direction at 45 degrees to the floor's normal the normal's part adds
         // (1 + cos 45°) times as much; straight up against the normal twice as much.
         const float Radius = 0.5f;
-        var world = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero });
-        world.AddCollider(ColliderDef.Floor());
-        BodyId ball = world.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(Radius), Position = new Vector3(0f, 1.5f, 0f), Velocity = new Vector3(0f, -5f, 0f), Style = CartoonStyle.Figure1 });
-        while (world.GetMode(ball) != BodyMode.Collision)
-        {
-            world.Step(1f / 240f);
-        }
+        (CartoonWorld world, BodyId ball) = StraightBounce(Radius);
 
         double t0 = world.Time;
         double t1 = Math.Min(t0 + 0.02, world.CollisionEndTime(ball));

@@ -29,13 +29,7 @@ public sealed class CollisionDisplacementBoundTests
         // the axis' stretch s and the lateral scale 1/sqrt(s) (1.001 x that, + 1e-7 m). The top of the ball, at 2 R s,
         // moves by exactly 2 R |ds|: the bound is within 0.1 % of the real motion (it was 3 R, plus a turn term).
         const float Radius = 0.5f;
-        var world = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero });
-        world.AddCollider(ColliderDef.Floor());
-        BodyId ball = world.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(Radius), Position = new Vector3(0f, 1.5f, 0f), Velocity = new Vector3(0f, -5f, 0f), Style = CartoonStyle.Figure1 });
-        while (world.GetMode(ball) != BodyMode.Collision)
-        {
-            world.Step(1f / 240f);
-        }
+        (CartoonWorld world, BodyId ball) = CollisionApproachBoundTests.StraightBounce(Radius);
 
         double t0 = world.Time;
         double t1 = Math.Min(t0 + 0.02, world.CollisionEndTime(ball));
