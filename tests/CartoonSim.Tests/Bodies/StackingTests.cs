@@ -445,11 +445,16 @@ public sealed class StackingTests
         StepCarried(twin, twinPlatform, 0, 200, moveFrom: 0);
         (CartoonWorld w, ColliderId platform) = CarriedStack(1);
         StepCarried(w, platform, 0, 2, moveFrom: 0);
+        // Two windows, the lesser counted (as World/AllocationTests): an allocation per step shows in both, a one-time one
+        // of the runtime in one only (1,744 B were seen once in a clean-clone Debug CI run even after the twin's run).
         long before = GC.GetAllocatedBytesForCurrentThread();
-        StepCarried(w, platform, 2, 200, moveFrom: 0);
-        long bytes = GC.GetAllocatedBytesForCurrentThread() - before;
+        StepCarried(w, platform, 2, 100, moveFrom: 0);
+        long first = GC.GetAllocatedBytesForCurrentThread() - before;
+        before = GC.GetAllocatedBytesForCurrentThread();
+        StepCarried(w, platform, 100, 200, moveFrom: 0);
+        long second = GC.GetAllocatedBytesForCurrentThread() - before;
         Assert.That(w.ComputeStateHash(), Is.EqualTo(twin.ComputeStateHash()), "setup: the twin ran the same motion");
-        Assert.That(bytes, Is.Zero);
+        Assert.That(Math.Min(first, second), Is.Zero, $"bytes in the two windows: {first} and {second}");
     }
 
     [Test]
