@@ -29,6 +29,9 @@ public sealed partial class CartoonWorld
     /// <summary>Tangential speed (m/s) from which a settling contact slides instead of resting, and under which a slide stops.</summary>
     internal const float SlideSpeed = 0.01f;
 
+    /// <summary>A tangential speed under this fraction of the approach speed is the normal's round-off, not motion along the surface.</summary>
+    private const float RoundOffTangent = 1e-6f;
+
     /// <summary>A settling contact whose normal speed is under this fraction of its tangential speed is a grazing touch: it slides at once.</summary>
     private const float GrazingSlope = 0.03f;
 
@@ -62,6 +65,15 @@ public sealed partial class CartoonWorld
         ref readonly CartoonStyle style = ref _body[i].Style;
         float vn = Vector3.Dot(relative, n);
         Vector3 vt = relative - vn * n;
+        if (vt.LengthSquared() <= RoundOffTangent * RoundOffTangent * relative.LengthSquared())
+        {
+            // A head-on approach leaves round-off along the surface (1e-7 of the speed: the normal's float error). Kept,
+            // the bounce floor's 1 mm/s turned it into a direction: a 5 m/s head-on hit left 2e-4 rad off the normal,
+            // a turning collision at one step length and a straight one at another, whose poses differ (a turning one
+            // keeps its touching point, a straight one widens about its axis): 1.2 cm apart (steady soak eVq-CC0ziOw2).
+            vt = Vector3.Zero;
+        }
+
         // A contact made while already leaving (the shape turned into the surface) keeps its normal speed.
         float outNormal = vn < 0f ? -style.Restitution * vn : vn;
         velocityOut = vt + outNormal * n;
