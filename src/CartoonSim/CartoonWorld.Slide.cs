@@ -142,6 +142,7 @@ public sealed partial class CartoonWorld
         Quaternion turned = sl.Orientation;
         float turnedSign = sl.ForwardSign;
         bool relaxing = RelaxingInSlide(i, time);
+        bool otherEnd = false;
         if (SlidesRigid(sl))
         {
             // On a body the slide is held undeformed with its axis where it is: no turn.
@@ -166,7 +167,8 @@ public sealed partial class CartoonWorld
         }
         else
         {
-            Alignment.Align(ref turned, ref turnedSign, v);
+            // (An axis across the line turns onto its lower end, not round-off's: AlignSlideStart.)
+            otherEnd = AlignSlideStart(i, time, v, ref turned, ref turnedSign);
         }
 
         // Beside a second surface (the wall a collision has just left) that turn can swing the body into it: the
@@ -177,7 +179,7 @@ public sealed partial class CartoonWorld
         // 36 degrees and rose 1.5 cm, 0.157 J/kg, soak world 4jGT7qR9QMx1), so the turn keeps only the part that does not.
         CutRisingSlideTurn(i, time, ref turned, ref turnedSign);
         sl.HoldAxis |= relaxing || holdAxis;
-        if (speed < Alignment.HoldSpeed || !curving || sl.HoldAxis)
+        if (speed < Alignment.HoldSpeed || !curving || sl.HoldAxis || otherEnd)
         {
             sl.Orientation = turned;
             sl.ForwardSign = turnedSign;

@@ -69,6 +69,48 @@ internal static class Alignment
         orientation = new Quaternion(nx * m, ny * m, nz * m, nw * m);
     }
 
+    /// <summary>
+    /// An axis whose cosine with the line of travel is within this of zero lies across the line: which end of the line
+    /// <see cref="Align"/> turns it onto is then round-off's choice.
+    /// </summary>
+    public const float AcrossCosine = 1e-4f;
+
+    /// <summary>
+    /// Turns <paramref name="orientation"/> by minimal rotation so that its local x axis lies along
+    /// <paramref name="velocity"/> times <paramref name="forwardSign"/>, never flipping the sign (the axis must be within
+    /// 90 degrees of that end, or nearly: the turn is taken as <see cref="Align"/> takes it for a cosine at or above zero).
+    /// </summary>
+    public static void TurnOnto(ref Quaternion orientation, float forwardSign, Vector3 velocity)
+    {
+        // The same operations in the same order as Align's, so where Align keeps the sign both give the same bits.
+        float vx = velocity.X, vy = velocity.Y, vz = velocity.Z;
+        float speedSq = vx * vx + vy * vy + vz * vz;
+        if (speedSq < HoldSpeed * HoldSpeed)
+        {
+            return;
+        }
+
+        float qx = orientation.X, qy = orientation.Y, qz = orientation.Z, qw = orientation.W;
+        float inv = forwardSign / MathF.Sqrt(speedSq);
+        float tx = vx * inv, ty = vy * inv, tz = vz * inv;
+        float ax = 1f - 2f * (qy * qy + qz * qz);
+        float ay = 2f * (qx * qy + qw * qz);
+        float az = 2f * (qx * qz - qw * qy);
+        float cos = ax * tx + ay * ty + az * tz;
+        float w = 1f + cos;
+        float k = 1f / MathF.Sqrt(2f * w);
+        float rx = (ay * tz - az * ty) * k;
+        float ry = (az * tx - ax * tz) * k;
+        float rz = (ax * ty - ay * tx) * k;
+        float rw = w * k;
+        float nx = rw * qx + rx * qw + (ry * qz - rz * qy);
+        float ny = rw * qy + ry * qw + (rz * qx - rx * qz);
+        float nz = rw * qz + rz * qw + (rx * qy - ry * qx);
+        float nw = rw * qw - (rx * qx + ry * qy + rz * qz);
+        float m = 0.5f * (3f - (nx * nx + ny * ny + nz * nz + nw * nw));
+        orientation = new Quaternion(nx * m, ny * m, nz * m, nw * m);
+    }
+
     /// <summary>Fastest the axis turns at a steep path's apex (rad/s): one turn a second.</summary>
     public const float MaxApexTurnRate = 2f * MathF.PI;
 
