@@ -148,7 +148,7 @@ public sealed partial class CartoonWorld
         }
         else if (holdAxis)
         {
-            // Held where it is: its turn onto a curving path swung it into a surface it is leaving (LeavesCreaseSurface).
+            // Held where it is: its turn onto a curving path swung it into a surface it is leaving (LeavesSurfaceItTurnsInto).
         }
         else if (relaxing)
         {
@@ -717,7 +717,9 @@ public sealed partial class CartoonWorld
     /// sliding on either alone, the two would hand the body to each other at the same instant for ever. If it still
     /// moves along the crease, or gravity along the crease line beats friction, it slides along that line (both surfaces
     /// push back what is across it); otherwise it rests on the surface pressed hardest (a rest there that friction alone
-    /// cannot hold is kept by the crease, <see cref="HeldInCrease(StepLane, int, Vector3, double)"/>). True when handled.
+    /// cannot hold is kept by the crease, <see cref="HeldInCrease(StepLane, int, Vector3, double)"/>). A second surface
+    /// the body is leaving, met by its axis's turn, is left whether or not it makes a crease (<see cref="LeavesSurfaceItTurnsInto"/>).
+    /// True when handled.
     /// </summary>
     private bool RestInCrease(StepLane lane, int i, in BodyEvent e, ColliderId collider)
     {
@@ -736,6 +738,17 @@ public sealed partial class CartoonWorld
         float press1 = -Vector3.Dot(_gravity, n1), press2 = -Vector3.Dot(_gravity, n2);
         Vector3 line = Vector3.Cross(n1, n2);
         float sin = line.Length();
+        // A surface the body is leaving, met by its axis's turn onto its curving path, is not collided with either, crease
+        // or not: gravity pressing the body into the wall it slides on (not into the one it met) had the collision start
+        // with the body moving away from that one. A cylinder bounced off a wall at 1.0 m/s onto the wall beside it, where
+        // gravity along that wall curved its slide and its turn swept its flat end's rim into the first wall at 1.2 m/s:
+        // collided there, taken off and slid again every 0.09 ms, it lagged for good (soak world c3nyQrv0Fsq2). (Not a
+        // surface parallel to the support: a slide along it neither leaves nor meets it.)
+        if (!(sin < 1e-3f) && LeavesSurfaceItTurnsInto(lane, i, e, frame, relative))
+        {
+            return true;
+        }
+
         // (Gravity need not press the second surface itself: a slope running down into a wall presses the body into the
         // wall through the slope. Left to hand the body over, a box slid from still into such a wall, left it at the
         // bounce floor, met the slope again and slid back into the wall at one instant until its budget ran out, every
@@ -760,11 +773,6 @@ public sealed partial class CartoonWorld
         if (bounces || !(press1 > 0f) || !(press2 > 0f || CreaseCarries(n1, n2, 1e-4f)) || sin < 1e-3f)
         {
             return false;
-        }
-
-        if (LeavesCreaseSurface(lane, i, e, frame, relative))
-        {
-            return true;
         }
 
         line /= sin;
@@ -855,10 +863,11 @@ public sealed partial class CartoonWorld
     /// curving path, not its motion. The slide then goes on from here with its axis held (its speed away from the surface
     /// kept) until its segment ends; it meets the surface again when its motion brings it back, by the usual rules. A
     /// crease taking it dropped that speed at once: a hull that left a wall at 0.97 m/s onto the floor slid on along the
-    /// crease at the 0.70 m/s it had along the crease line, its 0.67 m/s away from the wall lost (soak world 4AS6hyyt3MK1).
-    /// False (the crease rules decide) when it approaches or touches the surface, or its axis does not turn.
+    /// crease at the 0.70 m/s it had along the crease line, its 0.67 m/s away from the wall lost (soak world 4AS6hyyt3MK1);
+    /// a collision taking it, where gravity does not press the body into that surface, started with the body leaving it.
+    /// False (the crease and collision rules decide) when it approaches or touches the surface, or its axis does not turn.
     /// </summary>
-    private bool LeavesCreaseSurface(StepLane lane, int i, in BodyEvent e, in SurfaceFrame frame, Vector3 relative)
+    private bool LeavesSurfaceItTurnsInto(StepLane lane, int i, in BodyEvent e, in SurfaceFrame frame, Vector3 relative)
     {
         ref readonly SlideState sl = ref _slide[i];
         Vector3 n2 = e.Normal;
