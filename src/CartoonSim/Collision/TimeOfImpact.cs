@@ -103,6 +103,15 @@ internal static class TimeOfImpact
 
     private const int MaxBisections = 60;
 
+    // The root search's narrowing (EnterSkin): at most NarrowSteps secant steps, for a bracket wider than NarrowFrom of
+    // the bisection's ends, each end aimed at twice NarrowNoise from the skin's edge. NarrowNoise is taken as the float
+    // round-off of a distance near contact (a ball's centre offset and stretched radius at metre scales round to a few
+    // 1e-8 m; at 2e-7 m two random worlds of the property tests had a gap that left the band and came back, where the
+    // replay ended elsewhere than the bisection; at 5e-7 m none did); two steps reach the band from a step's bracket.
+    private const int NarrowSteps = 6;
+    private const double NarrowFrom = 64.0;
+    private const double NarrowNoise = 5e-7;
+
     /// <summary>
     /// Searches [0, <paramref name="horizon"/>] for the first closing contact of the pair. A pair that stays touching
     /// without closing for more than <paramref name="touchLimit"/> advancement steps ends the search as
@@ -253,31 +262,11 @@ internal static class TimeOfImpact
                 continue;
             }
 
-            // d(lo) > tolerance >= d(hi): the first touch lies inside; it cannot be deeper than the slack. Bisect to where
+            // d(lo) > tolerance >= d(hi): the first touch lies inside; it cannot be deeper than the slack. Find where
             // the gap enters the skin, to round-off: a slow approach spends a long time inside the skin,
             // and stopping anywhere in it would make the impact time (and all that follows) depend on the step length.
-            double lo = tau;
-            double hi = probe;
             float dHi = dProbe;
-            for (int b = 0; b < MaxBisections && hi - lo > 1e-11 * Math.Max(1.0, hi); b++)
-            {
-                iterations++;
-                double mid = 0.5 * (lo + hi);
-                float dMid = pair.Distance(mid, out Double3 pMid, out Vector3 nMid);
-                if (dMid > Tolerance)
-                {
-                    lo = mid;
-                    d = dMid;
-                    normal = nMid;
-                }
-                else
-                {
-                    hi = mid;
-                    dHi = dMid;
-                    pProbe = pMid;
-                    nProbe = nMid;
-                }
-            }
+            double hi = EnterSkin(ref pair, tau, d, probe, ref dHi, ref pProbe, ref nProbe, ref iterations);
 
             if (Closing(ref pair, nProbe, hi))
             {
@@ -307,6 +296,167 @@ internal static class TimeOfImpact
         }
 
         Stall(ref result, tau, d, point, normal, iterations);
+    }
+
+    /// <summary>
+    /// Where the gap enters the skin in [<paramref name="lo"/>, <paramref name="hi"/>] (the distance there
+    /// <paramref name="dLo"/> &gt; <see cref="Tolerance"/> &gt;= <paramref name="dHi"/>, its point and normal given): the
+    /// end of the bisection of that bracket to 1e-11 s, that instant's distance, point and normal in place of the hi end's.
+    /// </summary>
+    /// <remarks>
+    /// The bisection itself evaluates the distance at each of its 20-30 midpoints, though most of them lie far from the
+    /// root, where the answer is plain. So a few secant (regula falsi) steps first narrow a bracket [a, b], each end
+    /// aimed at twice the distance's round-off from the skin's edge and kept only when it lands at least that round-off
+    /// (<see cref="NarrowNoise"/>) outside or inside; then the bisection is replayed, the same midpoints and the same loop:
+    /// a midpoint at or before a is taken as outside the skin and one at or after b as inside, and only those between are
+    /// evaluated. Wherever the distance crosses the band of its round-off about the edge once over the bracket, that is the
+    /// bisection's own answer, bit for bit, for about 85 % of its evaluations. If the end it gives, evaluated, is not
+    /// within the skin (the distance came back out past b), the plain bisection runs instead, so the end always lies within
+    /// the skin and within the bracket: never deeper than the bisection's could be.
+    /// </remarks>
+    internal static double EnterSkin<TPair>(ref TPair pair, double lo, float dLo, double hi, ref float dHi, ref Double3 pHi, ref Vector3 nHi, ref int iterations)
+        where TPair : struct, IToiPair
+    {
+        double a = lo;
+        double b = hi;
+        double fa = (double)dLo - Tolerance;
+        double fb = (double)dHi - Tolerance;
+        // The values of the last instant evaluated within the skin (b, as narrowed), kept for the end if it lands there.
+        double known = hi;
+        float dKnown = dHi;
+        Double3 pKnown = pHi;
+        Vector3 nKnown = nHi;
+        if (hi - lo > NarrowFrom * 1e-11 * Math.Max(1.0, hi))
+        {
+            double noise = NarrowNoise;
+            for (int k = 0; k < NarrowSteps; k++)
+            {
+                // Aim each end at twice the noise on its side of the skin's edge: the far end first.
+                double target;
+                if (fa > 4.0 * noise)
+                {
+                    target = 2.0 * noise;
+                }
+                else if (fb < -4.0 * noise)
+                {
+                    target = -2.0 * noise;
+                }
+                else
+                {
+                    break;
+                }
+
+                double w = b - a;
+                double s = a + w * ((fa - target) / (fa - fb));
+                if (!(s > a && s < b))
+                {
+                    break;
+                }
+
+                float ds = pair.Distance(s, out Double3 ps, out Vector3 ns);
+                double fs = (double)ds - Tolerance;
+                if (fs >= noise)
+                {
+                    a = s;
+                    fa = fs;
+                }
+                else if (fs <= -noise)
+                {
+                    b = s;
+                    fb = fs;
+                    known = s;
+                    dKnown = ds;
+                    pKnown = ps;
+                    nKnown = ns;
+                }
+                else
+                {
+                    // Within the noise of the edge (or not a number): no end to trust.
+                    break;
+                }
+            }
+        }
+
+        // The bisection, replayed: its midpoints outside (a, b) are decided by the bracket, the rest evaluated.
+        double bLo = lo;
+        double bHi = hi;
+        int replayed = iterations;
+        for (int n = 0; n < MaxBisections && bHi - bLo > 1e-11 * Math.Max(1.0, bHi); n++)
+        {
+            replayed++;
+            double mid = 0.5 * (bLo + bHi);
+            bool outside;
+            if (mid <= a)
+            {
+                outside = true;
+            }
+            else if (mid >= b)
+            {
+                outside = false;
+            }
+            else
+            {
+                float dMid = pair.Distance(mid, out Double3 pMid, out Vector3 nMid);
+                outside = dMid > Tolerance;
+                if (!outside)
+                {
+                    known = mid;
+                    dKnown = dMid;
+                    pKnown = pMid;
+                    nKnown = nMid;
+                }
+            }
+
+            if (outside)
+            {
+                bLo = mid;
+            }
+            else
+            {
+                bHi = mid;
+            }
+        }
+
+        if (bHi != known)
+        {
+            dKnown = pair.Distance(bHi, out pKnown, out nKnown);
+            if (!(dKnown <= Tolerance))
+            {
+                // The distance left the skin again after b (or entered it before a): the replay is not the bisection's path.
+                return Bisect(ref pair, lo, hi, ref dHi, ref pHi, ref nHi, ref iterations);
+            }
+        }
+
+        iterations = replayed;
+        dHi = dKnown;
+        pHi = pKnown;
+        nHi = nKnown;
+        return bHi;
+    }
+
+    /// <summary>The bisection <see cref="EnterSkin"/> replays, evaluating every midpoint.</summary>
+    internal static double Bisect<TPair>(ref TPair pair, double lo, double hi, ref float dHi, ref Double3 pHi, ref Vector3 nHi, ref int iterations)
+        where TPair : struct, IToiPair
+    {
+        for (int n = 0; n < MaxBisections && hi - lo > 1e-11 * Math.Max(1.0, hi); n++)
+        {
+            iterations++;
+            double mid = 0.5 * (lo + hi);
+            float dMid = pair.Distance(mid, out Double3 pMid, out Vector3 nMid);
+            if (dMid > Tolerance)
+            {
+                lo = mid;
+            }
+            else
+            {
+                hi = mid;
+                dHi = dMid;
+                pHi = pMid;
+                nHi = nMid;
+            }
+        }
+
+        return hi;
     }
 
     /// <summary>
