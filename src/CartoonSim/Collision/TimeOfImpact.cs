@@ -103,8 +103,8 @@ internal static class TimeOfImpact
 
     private const int MaxBisections = 60;
 
-    // The root search's narrowing (EnterSkin): at most NarrowSteps secant steps, for a bracket wider than NarrowFrom of
-    // the bisection's ends, each end aimed at twice NarrowNoise from the skin's edge. NarrowNoise is taken as the float
+    // The root search's narrowing (EnterSkin): at most NarrowSteps secant steps, for a bracket wider than NarrowFrom
+    // times the width the bisection stops at, each end aimed at twice NarrowNoise from the skin's edge. NarrowNoise is taken as the float
     // round-off of a distance near contact (a ball's centre offset and stretched radius at metre scales round to a few
     // 1e-8 m; at 2e-7 m two random worlds of the property tests had a gap that left the band and came back, where the
     // replay ended elsewhere than the bisection; at 5e-7 m none did); two steps reach the band from a step's bracket.

@@ -88,7 +88,7 @@ public class TimeOfImpactRootTests
     }
 
     [Test]
-    public void EnterSkin_EndsWhereTheBisectionEnds_ForRandomFalls()
+    public void EnterSkin_EndsWhereTheBisectionEnds_WhenABallFallsOntoAPlane()
     {
         // Falls at 0.05-30 m/s under gravity of 0-20 m/s^2 onto planes up to 20 m from the origin, from a gap above the
         // skin of 1 um to 10 mm, to a step end up to the slack deep: the search's brackets for a real impact.
@@ -150,7 +150,7 @@ public class TimeOfImpactRootTests
     }
 
     [Test]
-    public void EnterSkin_FindsTheSkinEdge_ForAConstantApproach()
+    public void EnterSkin_FindsTheSkinEdge_WhenTheGapClosesAtConstantSpeed()
     {
         // A point 1 mm above the skin closing at 1 m/s on the plane y = 0: its gap is the float of a double near 1e-5 m
         // (round-off under 1e-12 m), so the gap enters the skin at 1 ms to 1e-12 s, and the end lies within the
