@@ -784,14 +784,14 @@ public sealed partial class CartoonWorld
         }
 
         line /= sin;
-        // A grazing touch that carries the body across the crease line onto the second surface's face slides on along
-        // that face, as a grazing touch from free flight does (BeginCollision): two faces within a few degrees of one
-        // plane make no crease to stop in. Taken for one, a disc sliding at 1.13 m/s off a floor hull whose top dips
-        // under the floor at 1.06 mrad stopped dead where the two meet, its speed across the line lost (found tracing
-        // soak world 9ZAUilcGBVH1).
+        // Two faces within the grazing slope of one plane make no crease to stop in: a grazing touch that carries the
+        // body across their line onto the second face slides on along it, as a grazing touch from free flight does
+        // (BeginCollision). Taken for a crease, a disc sliding at 1.13 m/s off a floor hull whose top dips under the
+        // floor at 1.06 mrad stopped dead where the two meet, its speed across the line lost (found tracing soak world
+        // 9ZAUilcGBVH1). (Steeper creases keep their rule: handed over, a body would ride up the one and back.)
         Vector3 onto = relative - Vector3.Dot(relative, n2) * n2;
         Vector3 across = onto - Vector3.Dot(onto, line) * line;
-        if (approach <= GrazingSlope * onto.Length() && across.LengthSquared() >= SlideSpeed * SlideSpeed && OnFace(other, n2, e.Time))
+        if (sin <= GrazingSlope && approach <= GrazingSlope * onto.Length() && across.LengthSquared() >= SlideSpeed * SlideSpeed && OnFace(other, n2, e.Time))
         {
             return false;
         }

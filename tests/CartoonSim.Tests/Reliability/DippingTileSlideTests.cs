@@ -31,8 +31,8 @@ public class DippingTileSlideTests
     }
 
     // Where the slide meets the floor at the joint, at 1.2-2.2 mm/s along its normal (1.08 m/s times the tilt), that is a
-    // grazing touch (under 3 % of the speed along the floor) carrying the body across the crease line onto the floor: it
-    // slides on there. Taken for a crease (both faces pressed by gravity, the planar crease line along z, no speed along
+    // grazing touch (under 3 % of the speed along the floor) carrying the body across the line of two faces within 1.7
+    // degrees of one plane onto the floor: it slides on there. Taken for a crease (both faces pressed by gravity, the planar crease line along z, no speed along
     // it), it stopped dead at the joint, its 1.08 m/s across the line lost.
     [TestCase(1.0665e-3f)]
     [TestCase(2e-3f)]
