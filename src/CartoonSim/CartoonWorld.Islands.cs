@@ -329,13 +329,22 @@ public sealed partial class CartoonWorld
             double clock = (_body[i].Flags & BodyFlags.Lagging) != 0 ? _body[i].Clock : start;
             Aabb bounds = StepSweptBounds(i, clock, end, kinematic);
             _sweptBounds[i] = bounds;
-            _sapKeys[k] = bounds.Min.X;
+            // A body with non-finite bounds (a NaN state: a defect) takes no part in the sweep. A NaN key compares false
+            // both ways, so the sort left the keys beyond it unsorted and the scan stopped at it: bodies beyond it were
+            // never paired (the 200-body crowd: one body's NaN velocity, two others 19.6 cm into each other). At -inf it
+            // sorts before every finite key and is skipped, so the others' order and pairs are as if it were not there.
+            _sapKeys[k] = bounds.IsValid ? bounds.Min.X : float.NegativeInfinity;
             _unionParent[i] = i;
         }
 
         SortAlongX(kept);
         for (int k = 0; k < kept; k++)
         {
+            if (float.IsNegativeInfinity(_sapKeys[k]))
+            {
+                continue;
+            }
+
             int i = _sapOrder[k];
             Aabb a = _sweptBounds[i];
             for (int m = k + 1; m < kept && _sapKeys[m] <= a.Max.X; m++)

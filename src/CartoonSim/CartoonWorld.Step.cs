@@ -90,6 +90,7 @@ public sealed partial class CartoonWorld
         _previousTime = start;
         _time = end;
         _stepCount++;
+        AssertFiniteBodies();
         MergeLaneEvents(lanes, islandEvents);
         ThrowStepFailures(lanes);
     }
