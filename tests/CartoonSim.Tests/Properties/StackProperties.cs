@@ -63,8 +63,8 @@ public sealed class StackProperties
     /// <summary>
     /// The same stacks dropped onto a wide kinematic platform already moving sideways at 0.2-1.5 m/s: each body should
     /// pick up the platform's motion and rest within 6 s, then move exactly with it for 2 s (each step's move equals the
-    /// platform's, to 1e-5 m), standing on the one below within the contact skin. 38 of the 40 fixed seeds hold it all;
-    /// the two in <see cref="OpenCarriedSeeds"/> are skipped (open defect, docs/reliability.md, "body-body stacks dropped
+    /// platform's, to 1e-5 m), standing on the one below within the contact skin. 39 of the 40 fixed seeds hold it all;
+    /// the one in <see cref="OpenCarriedSeeds"/> is skipped (open defect, docs/reliability.md, "body-body stacks dropped
     /// on a moving platform", where each is classified). Fixed: a box picked up by the platform slid on it for ever, its
     /// slide "curving" by round-off and friction overshooting at every 1/60 s grid time (<c>0000c3-Xy17y</c>,
     /// <c>Xy0j8</c>, <c>Xy0ve</c>; <c>Reliability/CurvingSlideStopTests</c>); a lower box rested on the platform at once,
@@ -75,7 +75,10 @@ public sealed class StackProperties
     /// they now fall together undeformed (<c>Xy0f6</c>, <c>Xy0Jl</c>, <c>Xy11v</c>, <c>Xy1bA</c>;
     /// <c>Bodies/FallTogetherTests</c>); the upper two of a column meeting in the air squashed against a plane held at
     /// their impact's centre-of-mass velocity, gravity off, and hovered for up to 0.6 s while the body under them was
-    /// carried away, where the plane now falls (<c>Xy13w</c>, <c>Xy15x</c>; <c>Bodies/PairFallTests</c>).
+    /// carried away, where the plane now falls (<c>Xy13w</c>, <c>Xy15x</c>; <c>Bodies/PairFallTests</c>). <c>Xy0-u</c>
+    /// (box, sphere, box) passes on main 9bf2ddb, found 2026-12-25 with no change of motion: all three rest, carried, each
+    /// on the one below, though their landing still takes 195, 392 and 393 events in steps 8-10 (the light sphere's rattle
+    /// between the boxes from t = 0.1295 s, docs/reliability.md).
     /// </summary>
     [Test]
     public void SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform()
@@ -87,9 +90,8 @@ public sealed class StackProperties
     /// Seeds of <see cref="SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform"/> that still come apart (docs/reliability.md):
     /// three bodies landing at once; all rest, carried, but one is not on the body below it.
     /// </summary>
-    private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy0-u", "0000c3-Xy19z"];
+    private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy19z"];
 
-    [TestCase("0000c3-Xy0-u", Explicit = true, Reason = "open defect", Description = "Box, sphere, box, platform 1 m/s: the three fall together and the light sphere and the top box land on the bottom box at once (0.126-0.130 s): the bottom box, between the sphere and the platform, is hit some 20 times at one instant (0.1295 s), each hit freeing it from its slide; since the plane of a pair in the air falls all three rest, carried, but the top box is not on the sphere after 8 s (the property fails on its last check).")]
     [TestCase("0000c3-Xy19z", Explicit = true, Reason = "open defect", Description = "Sphere, box, box, platform 1.43 m/s: the three land together; since the plane of a pair in the air falls all three rest, carried, but the middle box is not on the sphere after 8 s (before, the two boxes hovered 0.6 s in their squash while the sphere was carried away, and the middle box rested on the platform 1.0 m behind it).")]
     public void SmallStacks_AreCarried_ForAnOpenSeed(string seed)
     {
