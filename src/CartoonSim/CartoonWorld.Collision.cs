@@ -721,14 +721,13 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        // Held out of the plane it left while its free-space turn and stretch could dig it in. A surface turning faster
-        // than the lift's plane follows has no one plane to hold it out of (a flipper): there the time of impact alone
-        // keeps it out (CartoonWorld.TurningLift.cs).
+        // Held out of the plane it left while its free-space turn and stretch could dig it in; off a turning collider the
+        // plane turns with it (CartoonWorld.TurningLift.cs).
         // Nor is a body left held off another body: the other moves on its own, and the pair's time of impact keeps them apart.
         // Off a removed collider's plane the lift runs as at any take-off (the take-off plays as the collider would have
         // shaped it; Breakout's balls leave every broken block so), but its end never lands the body on that plane again.
         // (Set before the turn below, which keeps a steep start's upright turn out of that plane.)
-        if (!takeOff.IsBody && !(takeOff.Kind == SurfaceKind.Collider && TurnsTooFastForLift(i, takeOff.Index)))
+        if (!takeOff.IsBody)
         {
             ref LiftState lift = ref _lift[i];
             lift.Active = true;

@@ -250,6 +250,9 @@ public sealed partial class CartoonWorld
             trajectory.LiftDirection = LiftState.Direction(trajectory.LiftNormal, _gravity);
             trajectory.LiftPoint = (f.Origin - trajectory.Origin).ToVector3();
             trajectory.LiftVelocity = f.Velocity;
+            trajectory.LiftAngularVelocity = f.AngularVelocity;
+            trajectory.LiftPivot = trajectory.LiftPoint + f.PivotOffset;
+            trajectory.LiftTurnArm = f.AngularVelocity == Vector3.Zero ? 0f : LiftTurnArm(i, _lift[i].Surface, f);
             trajectory.LiftCollider = LiftColliderOf(_lift[i].Surface, trajectory.LiftDirection);
             trajectory.LiftStart = time;
             trajectory.LiftWorld = this;
@@ -316,24 +319,7 @@ public sealed partial class CartoonWorld
                 }
             }
 
-            double turnSpan = liftCollider >= 0 && SurfaceAlive(ls) ? LiftTurnSpan(i, liftCollider) : double.PositiveInfinity;
-            if (!(turnSpan >= MinLiftTurnSpan))
-            {
-                // Set turning faster than the lift's plane follows since the take-off: the lift ends, as it would not
-                // have been given (CartoonWorld.TurningLift.cs).
-                liftEnd = 0.0;
-                clears = false;
-            }
-
-            if (turnSpan < liftEnd && turnSpan < horizon)
-            {
-                // The plane is carried unturned through the prediction: off a turning collider it goes no further than
-                // the plane stays within the slack, and the next prediction reads the turned plane.
-                e.Kind = BodyEventKind.LiftTurn;
-                e.Time = t + turnSpan;
-                horizon = turnSpan;
-            }
-            else if (liftEnd <= horizon)
+            if (liftEnd <= horizon)
             {
                 e.Kind = clears ? BodyEventKind.LiftClear : BodyEventKind.LiftEnd;
                 e.Time = t + liftEnd;
@@ -393,7 +379,7 @@ public sealed partial class CartoonWorld
             }
 
             // Strictly earlier only: equal times keep the lower slot, so the result never depends on the order of tests.
-            if (r.Time < horizon || e.Kind == BodyEventKind.None || e.Kind == BodyEventKind.LiftEnd || e.Kind == BodyEventKind.LiftClear || e.Kind == BodyEventKind.LiftTurn)
+            if (r.Time < horizon || e.Kind == BodyEventKind.None || e.Kind == BodyEventKind.LiftEnd || e.Kind == BodyEventKind.LiftClear)
             {
                 horizon = r.Time;
                 e.Kind = r.Outcome == ToiOutcome.Hit ? BodyEventKind.Impact : BodyEventKind.Stall;
@@ -444,7 +430,9 @@ public sealed partial class CartoonWorld
     private static double LiftEndTime(in FreeTrajectory trajectory)
     {
         Vector3 n = trajectory.LiftNormal;
-        float vn = Vector3.Dot(trajectory.Velocity - trajectory.LiftVelocity, n);
+        // The plane's own speed under the centre: off a turning collider its material point there moves with the turn.
+        Vector3 planeVelocity = trajectory.LiftAngularVelocity == Vector3.Zero ? trajectory.LiftVelocity : trajectory.LiftVelocity - Vector3.Cross(trajectory.LiftAngularVelocity, trajectory.LiftPivot);
+        float vn = Vector3.Dot(trajectory.Velocity - planeVelocity, n);
         float gn = Vector3.Dot(trajectory.Gravity, n);
         if (vn < 0f || (vn == 0f && !(gn > 0f)))
         {
@@ -499,9 +487,9 @@ public sealed partial class CartoonWorld
             {
                 // Only where the plane still cuts the pose, reaching past the collider: clear of both, the lift is nil
                 // and ends as it always has (a ball hopping on a box's top keeps its path to the bit).
-                Vector3 plane = trajectory.LiftPoint + trajectory.LiftVelocity * (float)u;
-                Vector3 deepest = ShapeSupport.SupportWorld(free.Shape, pose.Local, -trajectory.LiftNormal);
-                float height = (float)Double3.Dot(free.OffsetAt(u), trajectory.LiftNormal) + Vector3.Dot(deepest - plane, trajectory.LiftNormal);
+                trajectory.LiftPlaneAt(u, out Vector3 plane, out Vector3 normal, out _);
+                Vector3 deepest = ShapeSupport.SupportWorld(free.Shape, pose.Local, -normal);
+                float height = (float)Double3.Dot(free.OffsetAt(u), normal) + Vector3.Dot(deepest - plane, normal);
                 return height < 0f ? u : double.PositiveInfinity;
             }
 

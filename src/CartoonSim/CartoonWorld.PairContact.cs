@@ -600,10 +600,9 @@ public sealed partial class CartoonWorld
     private void HoldOffLeftCollider(int i, double time)
     {
         ref readonly CollisionState c = ref _collision[i];
-        if (c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface) || TurnsTooFastForLift(i, c.Surface.Index))
+        if (c.Surface.Kind != SurfaceKind.Collider || c.Surface.IsBody || !SurfaceAlive(c.Surface))
         {
-            // A body is no plane (the pair's time of impact keeps bodies apart); a collider turning faster than the lift's
-            // plane follows has no one plane (CartoonWorld.TurningLift.cs).
+            // A body is no plane (the pair's time of impact keeps bodies apart).
             return;
         }
 

@@ -456,9 +456,6 @@ public sealed partial class CartoonWorld
             case BodyEventKind.LiftClear:
                 ClearLift(lane, i, e.Time);
                 return;
-            case BodyEventKind.LiftTurn:
-                // Nothing changes: the body is there, lifted off the plane as turned now, and predicts on from it.
-                return;
             case BodyEventKind.PendingTouch:
                 QueuePendingContact(lane, i, e);
                 return;

@@ -1,47 +1,31 @@
+using CartoonSim.World;
+
 namespace CartoonSim;
 
 /// <summary>
-/// The take-off lift off a turning collider. The free trajectory carries the lift's plane through one prediction moved
-/// with the collider but not turned, so off a turning collider it is off the plane the collider carries by up to the turn
-/// times the distance across it. The lift holds off a collider whose turn keeps that within
-/// <see cref="LiftTurnSlack"/> for at least <see cref="MinLiftTurnSpan"/>, each prediction going no further than that
-/// (the next one reads the turned plane); off a collider turning faster there is no lift, and the time of impact alone
-/// keeps the body out (docs/model.md, "Decision (take-off lift)").
+/// The take-off lift off a turning collider. The lift's plane turns with the collider through each prediction
+/// (<see cref="FreeTrajectory.LiftPlaneAt"/>), so the lift holds off a collider turning at any rate, a tilting paddle or
+/// a flipper as well as a slowly turning box (docs/model.md, "Decision (take-off lift)"). Carried unturned, the plane
+/// was off the collider's by the turn times the distance along it: refused off a collider whose turn moved it by more
+/// than 1e-6 m in 1/60 s, a cylinder hanging under a box turning at 1e-4 rad/s was met again by its growing stretch
+/// at its take-off point, over and over, and never fell.
 /// </summary>
 public sealed partial class CartoonWorld
 {
-    /// <summary>How far (m) the lift's unturned plane may be from the turned one over one prediction: a tenth of a contact tolerance.</summary>
-    private const float LiftTurnSlack = 0.1f * ContactTolerance;
-
-    /// <summary>The shortest prediction (s) a turning collider's lift may be held for: one 60 Hz frame, so the re-reads stay a few events a second.</summary>
-    private const double MinLiftTurnSpan = 1.0 / 60.0;
-
     /// <summary>
-    /// How long (s) the lift of body <paramref name="i"/> off collider <paramref name="c"/>, its plane carried unturned,
-    /// stays within <see cref="LiftTurnSlack"/> of the plane as the collider turns it (+inf for a collider that does not
-    /// turn). A turn by angle a moves the normal, and the anchor about the collider's centre, by at most a times their
-    /// length (the chord under the arc): the plane's height is off by at most a times the distance from the collider's
-    /// centre to the lifted body's points, bounded by the collider's bounding radius plus four of the body's reaches (the
-    /// anchor is within one of the unlifted centre, the lifted pose's points within three).
+    /// How far (m) from the turning centre of the lift's surface <paramref name="s"/> a point the lift of body
+    /// <paramref name="i"/> reads may lie (<paramref name="frame"/> is the surface's frame now): the collider's bounding radius (or, off a frame, its anchor's distance from
+    /// the pivot) plus four of the body's reaches (the anchor is within one of the unlifted centre at take-off, the lifted
+    /// pose's points within three). The plane under the body moves by at most the turn times this.
     /// </summary>
-    private double LiftTurnSpan(int i, int c)
+    private float LiftTurnArm(int i, in Surface s, in SurfaceFrame frame)
     {
-        float w = _colliders[c].AngularVelocity.Length();
-        if (!(w > 0f))
+        float reach = 4f * _body[i].BoundingRadius * _body[i].MaxScale(_deformation);
+        if (s.Kind == SurfaceKind.Collider && !s.IsBody && SurfaceAlive(s))
         {
-            return double.PositiveInfinity;
+            return _colliders[s.Index].BoundingRadius + reach;
         }
 
-        double across = _colliders[c].BoundingRadius + (4.0 * _body[i].BoundingRadius * _body[i].MaxScale(_deformation));
-        return LiftTurnSlack / (w * across);
+        return frame.PivotOffset.Length() + reach;
     }
-
-    /// <summary>
-    /// True when collider <paramref name="c"/> turns too fast for a take-off lift of body <paramref name="i"/> off it: its
-    /// plane, carried unturned, leaves <see cref="LiftTurnSlack"/> within <see cref="MinLiftTurnSpan"/>. Refused for any
-    /// turn at all, a planar cylinder hanging under a kinematic box turning at 5.8e-39 rad/s (a plane 1e-38 m off in a
-    /// second) was met again by its growing stretch the instant it left, over and over, and never fell (soak world
-    /// eh_eM9yXrZD2).
-    /// </summary>
-    private bool TurnsTooFastForLift(int i, int c) => !(LiftTurnSpan(i, c) >= MinLiftTurnSpan);
 }

@@ -30,8 +30,6 @@ internal enum BodyEventKind : byte
     AxisTurn,
     /// <summary>The take-off lift off a box or hull ends where the free pose is clear of it (nothing lifted: the segment goes on).</summary>
     LiftClear,
-    /// <summary>A lifted body's prediction ends where its turning collider's plane, carried unturned, would leave the slack (the next one reads the turned plane).</summary>
-    LiftTurn,
 }
 
 /// <summary>A predicted event of one body: when, what, and (for contacts) where.</summary>

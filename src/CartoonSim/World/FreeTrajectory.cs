@@ -38,6 +38,16 @@ internal struct FreeTrajectory : IBodyTrajectory
     public Vector3 LiftDirection;
 
     /// <summary>
+    /// The lift's plane turns with its collider: at <see cref="LiftAngularVelocity"/> (rad/s, world; zero for a collider
+    /// that does not turn) about <see cref="LiftPivot"/> (the collider's centre relative to <see cref="Origin"/> at tau 0,
+    /// moving at <see cref="LiftVelocity"/>). No point the lift reads lies further than <see cref="LiftTurnArm"/> from
+    /// that centre, so the plane under the body moves by at most the turn times that arm.
+    /// </summary>
+    public Vector3 LiftAngularVelocity;
+    public Vector3 LiftPivot;
+    public float LiftTurnArm;
+
+    /// <summary>
     /// The box or hull the lift holds the body out of (an index into <see cref="LiftWorld"/>'s colliders, -1 for the plane
     /// itself) and the world time at tau 0: the lift is the pose's depth into that collider along
     /// <see cref="LiftDirection"/> (<see cref="CartoonWorld.LiftColliderDepth"/>), never more than its depth into the plane.
@@ -169,22 +179,41 @@ internal struct FreeTrajectory : IBodyTrajectory
         if (Lift)
         {
             // Signed height of the lowest point above the plane left at take-off; lift by what is missing.
-            Vector3 plane = LiftPoint + LiftVelocity * (float)tau;
-            float above = (float)Double3.Dot(offset, LiftNormal);
+            LiftPlaneAt(tau, out Vector3 plane, out Vector3 normal, out Vector3 direction);
+            float above = (float)Double3.Dot(offset, normal);
             // No point of the body lies further than bounding radius x s from its centre (s >= 1 in free space, lateral
             // <= 1): a centre that far above the plane (with the float error of the sum below covered) needs no lift,
             // and no support query.
             float span = MathF.Max(s, 1f) * BoundingRadius * 1.001f + 1e-6f;
-            if (!(s >= 1f) || !(above - Vector3.Dot(plane, LiftNormal) > span + 1e-5f * (span + plane.Length())))
+            if (!(s >= 1f) || !(above - Vector3.Dot(plane, normal) > span + 1e-5f * (span + plane.Length())))
             {
-                Vector3 deepest = ShapeSupport.SupportWorld(Shape, pose.Local, -LiftNormal);
-                float height = above + Vector3.Dot(deepest - plane, LiftNormal);
+                Vector3 deepest = ShapeSupport.SupportWorld(Shape, pose.Local, -normal);
+                float height = above + Vector3.Dot(deepest - plane, normal);
                 if (height < 0f)
                 {
-                    float lift = LiftWorld is null || LiftCollider < 0 ? -height : LiftWorld.LiftColliderDepth(Shape, pose.Center, pose.Local, LiftCollider, LiftStart + tau, LiftDirection, -height);
-                    pose.Center = pose.Center + lift * LiftDirection;
+                    float lift = LiftWorld is null || LiftCollider < 0 ? -height : LiftWorld.LiftColliderDepth(Shape, pose.Center, pose.Local, LiftCollider, LiftStart + tau, direction, -height);
+                    pose.Center = pose.Center + lift * direction;
                 }
             }
+        }
+    }
+
+    /// <summary>The lift's plane at local time tau: a point of it (relative to <see cref="Origin"/>), its normal and the lift's direction, turned with its collider.</summary>
+    public readonly void LiftPlaneAt(double tau, out Vector3 point, out Vector3 normal, out Vector3 direction)
+    {
+        point = LiftPoint + (LiftVelocity * (float)tau);
+        normal = LiftNormal;
+        direction = LiftDirection;
+        float rate = LiftAngularVelocity.Length();
+        if (rate > 0f)
+        {
+            // The collider turns about its centre as it moves (its kinematic pose at any time): so do the plane's point,
+            // its normal and the direction taken from it. Carried unturned, the plane was off the collider's by the turn
+            // times the distance along it, and a body was met again at its take-off point the instant it left.
+            Quaternion turn = Quaternion.CreateFromAxisAngle(LiftAngularVelocity / rate, (float)(rate * tau));
+            point = LiftPivot + (LiftVelocity * (float)tau) + Vector3.Transform(LiftPoint - LiftPivot, turn);
+            normal = Vector3.Transform(LiftNormal, turn);
+            direction = Vector3.Transform(LiftDirection, turn);
         }
     }
 
@@ -210,6 +239,7 @@ internal struct FreeTrajectory : IBodyTrajectory
         {
             // The lift's overlap changes by at most what the free pose moves; the centre moves by that along LiftDirection.
             approach += MaxDisplacement(t0, t1) * MathF.Abs(Vector3.Dot(n, LiftDirection)) + MathF.Abs(Vector3.Dot(LiftVelocity, n)) * dt;
+            approach += LiftTurnMove(dt);
         }
 
         return approach * 1.0001f + 1e-7f;
@@ -262,9 +292,21 @@ internal struct FreeTrajectory : IBodyTrajectory
         {
             // The overlap changes by at most what the free pose moves, and the centre by |LiftDirection| times that.
             bound *= LiftReachFactor;
+            bound += LiftTurnMove((float)(t1 - t0));
         }
 
         return bound * 1.0001f + 1e-7f;
+    }
+
+    /// <summary>
+    /// How far (m) at most the lifted centre moves in dt from the turn of the lift's plane: the plane under the body
+    /// moves by at most the turn times the arm, so the overlap and its direction change by at most that times
+    /// 1 + |direction| (zero for a collider that does not turn).
+    /// </summary>
+    private readonly float LiftTurnMove(float dt)
+    {
+        float rate = LiftAngularVelocity.Length();
+        return rate > 0f ? rate * dt * LiftTurnArm * (1f + LiftDirection.Length()) * 2f : 0f;
     }
 
     /// <summary>How far the centre's parabola drops along unit <paramref name="n"/> at most between local times t0 and t1 (exact: its lowest point along n).</summary>

@@ -16,13 +16,25 @@ public class TurningLiftTests
 {
     private const float G = 9.81f;
 
-    // The soak world's turn, a slow one, and one whose lift's predictions stop within a 1/30 s step (the plane, carried
-    // unturned, is 1e-6 m off after 1e-6 / (1e-5 x (1.085 + 4 x 0.528 x 2)) = 18.8 ms: the box's bounding radius with its
-    // half depth of 1 m, the body's reach at s_max 2): each reads the turned plane anew.
+    // The soak world's turn, a slow one, and one whose plane, carried unturned, would be 1e-6 m off within a 1/30 s step
+    // (after 1e-6 / (1e-5 x (1.085 + 4 x 0.528 x 2)) = 18.8 ms: the box's bounding radius with its half depth of 1 m, the
+    // body's reach at s_max 2); the lift's plane turns with the box.
     [TestCase(5.781479e-39f, 2)]
     [TestCase(1e-6f, 2)]
     [TestCase(1e-5f, 1)]
-    public void HangingCylinder_FallsFreely_WhenItsCeilingTurnsTooSlowlyToMoveItsPlane(float turn, int per30)
+    public void HangingCylinder_FallsFreely_WhenItsCeilingTurnsTooSlowlyToMoveItsPlane(float turn, int per30) => FallsFreely(turn, per30, 1e-3, 1e-3f);
+
+    // Turns whose plane, carried unturned, left 1e-6 m within 1/60 s (from 1.9e-5 rad/s here: 1e-6 / (1/60 x 3.15 m)),
+    // where the lift was refused: the body left, was met again by its growing stretch and hung under the box for the
+    // whole half second, at y = -0.478 (38 events at 2e-5 rad/s, 26 at 1e-4). The lift's plane now turns with the box.
+    // Its turn counts as a push (the box's underside moving at the contact), so the one collision lasts longer the
+    // faster it turns, 2.0 and 9.8 ms here, leaving the centre 0.8 and 3.7 mm lower; from there it falls freely.
+    [TestCase(2e-5f, 2, 3e-3, 2e-3f)]
+    [TestCase(1e-4f, 2, 1.2e-2, 5e-3f)]
+    public void HangingCylinder_FallsFreely_WhenItsCeilingTurnsFasterThanItsUnturnedPlaneFollows(float turn, int per30, double leavesBy, float fromWithin) =>
+        FallsFreely(turn, per30, leavesBy, fromWithin);
+
+    private static void FallsFreely(float turn, int per30, double leavesBy, float fromWithin)
     {
         // Planar: a kinematic box (half extents 0.41 x 0.10 m) at the origin rising at 1e-4 m/s and turning at `turn`
         // rad/s; a cylinder (r 0.368, half length 0.378, stretch rate 0.1) created at rest across its centre is pushed out
@@ -64,8 +76,8 @@ public class TurningLiftTests
         double u = world.Time - t0;
         double expected = y0 - (v0 * u) - (0.5 * G * u * u);
         TestContext.Out.WriteLine($"took off at {t0:F6} s from y = {y0:F6} at {v0:E3} m/s; y = {world.GetPose(body).Center.Y:F6} at {world.Time:F4} s (ballistic {expected:F6}); {events} events, lagging after {lagging} steps");
-        Assert.That(t0, Is.LessThan(1e-3), "it leaves the box within a millisecond");
-        Assert.That(y0, Is.EqualTo(-0.1f - 0.378f).Within(1e-3f), "from under the box");
+        Assert.That(t0, Is.LessThan(leavesBy), "it leaves the box");
+        Assert.That(y0, Is.EqualTo(-0.1f - 0.378f).Within(fromWithin), "from under the box");
         Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.FreeSpace));
         Assert.That(world.GetPose(body).Center.Y, Is.EqualTo(expected).Within(1e-4), "falls freely from where it left");
         Assert.That(events, Is.EqualTo(3), "impact, maximum squash, take-off: nothing more");
