@@ -615,6 +615,17 @@ public sealed partial class CartoonWorld
                     : Vector3.Dot(corrected, n) >= MinBounceSpeed ? corrected : corrected - Vector3.Dot(corrected, n) * n;
             }
         }
+        else if (outcome == CollisionOutcome.Slide)
+        {
+            // So was a slide's speed, and the collision rebuilt for the speed the energy rule cut can rise further than the
+            // one that rule measured: slower, it carries the centre less far down a sloping contact plane and ends less
+            // stretched along it (wider across it). A rigid diamond hull meeting a hull's vertex at 0.96 m/s, too slow along
+            // the normal to bounce, was planned a 2.05 cm rise and slid on at 0.73 m/s; the collision as played rose
+            // 3.07 cm (2.5 cm less far down the 18.6 degree plane, 2.4 mm higher on it), and it fell off the vertex 1 cm of
+            // height above its energy (soak world c46bbDlZKVM2). The slide, or the fall where the body has left the
+            // surface, pays the rest, its direction along the plane kept.
+            velocityOut = EnergyCorrected(i, time, velocityOut, c.PlannedRise, out _);
+        }
 
         Vector3 offset = (CenterOf(i) - frame.Origin).ToVector3();
         Vector3 carried = frame.PointVelocity(offset);
