@@ -336,6 +336,23 @@ public sealed partial class CartoonWorld
                         _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = frame.Unrotate(LeavingWall(kept, n)) };
                     }
                 }
+                else if (outcome == CollisionOutcome.Slide)
+                {
+                    // Rebuilt for the slide speed the rise left, the collision can rise further than the one measured:
+                    // slower, it carries the centre less far down a sloping contact plane and ends less stretched along it
+                    // (wider across it). A take-off pays that when its collision ends; nothing else pays a slide's. A
+                    // rigid diamond hull meeting a hull's vertex at 0.96 m/s, too slow along the normal to bounce, was
+                    // planned a 2.05 cm rise and slid on at 0.73 m/s; the rebuilt collision rose 3.07 cm (2.5 cm less far
+                    // down the 18.6 degree plane, 2.4 mm higher on it), and the body fell off the vertex 1 cm of height
+                    // above its energy (soak world c46bbDlZKVM2). The slide keeps the speed the rebuilt rise leaves
+                    // (|v'|^2 = |v|^2 - 2|g| dh, along the plane); the collision keeps its rebuilt pose.
+                    Vector3 kept = EnergyCorrected(i, time + _collision[i].Duration, velocityOut, 0f, out float rebuiltRise);
+                    if (rebuiltRise > rise)
+                    {
+                        rise = rebuiltRise;
+                        _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = frame.Unrotate(kept - Vector3.Dot(kept, n) * n) };
+                    }
+                }
             }
 
             _collision[i].PlannedRise = rise;
@@ -614,17 +631,6 @@ public sealed partial class CartoonWorld
                 velocityOut = Vector3.Dot(_gravity, n) >= 0f ? LeavingWall(corrected, n)
                     : Vector3.Dot(corrected, n) >= MinBounceSpeed ? corrected : corrected - Vector3.Dot(corrected, n) * n;
             }
-        }
-        else if (outcome == CollisionOutcome.Slide)
-        {
-            // So was a slide's speed, and the collision rebuilt for the speed the energy rule cut can rise further than the
-            // one that rule measured: slower, it carries the centre less far down a sloping contact plane and ends less
-            // stretched along it (wider across it). A rigid diamond hull meeting a hull's vertex at 0.96 m/s, too slow along
-            // the normal to bounce, was planned a 2.05 cm rise and slid on at 0.73 m/s; the collision as played rose
-            // 3.07 cm (2.5 cm less far down the 18.6 degree plane, 2.4 mm higher on it), and it fell off the vertex 1 cm of
-            // height above its energy (soak world c46bbDlZKVM2). The slide, or the fall where the body has left the
-            // surface, pays the rest, its direction along the plane kept.
-            velocityOut = EnergyCorrected(i, time, velocityOut, c.PlannedRise, out _);
         }
 
         Vector3 offset = (CenterOf(i) - frame.Origin).ToVector3();

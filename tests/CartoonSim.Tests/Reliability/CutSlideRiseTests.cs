@@ -9,7 +9,7 @@ namespace CartoonSim.Tests.Reliability;
 /// <summary>
 /// A contact that slides on pays the rise of its collision out of its slide speed (the energy rule). Slower, the
 /// collision ends less stretched along the plane, so wider across it: rebuilt for the cut speed, it can stand the body
-/// higher than the rise the speed was cut for, and that difference must be paid too when the collision ends. Soak world
+/// higher than the rise the speed was cut for, and that difference must be paid too. Soak world
 /// <c>c46bbDlZKVM2</c>: a rigid diamond hull meeting a diamond hull's vertex at 0.96 m/s was planned a 2.05 cm rise and
 /// left at 0.73 m/s; the collision as played rose 3.07 cm, and the body fell off the vertex 1 cm of height above its energy.
 /// </summary>
