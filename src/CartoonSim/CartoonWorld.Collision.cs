@@ -29,6 +29,9 @@ public sealed partial class CartoonWorld
     /// <summary>Tangential speed (m/s) from which a settling contact slides instead of resting, and under which a slide stops.</summary>
     internal const float SlideSpeed = 0.01f;
 
+    /// <summary>A rebuilt collision's rise beyond the planned one that is round-off, not a rise to pay (m).</summary>
+    private const float RebuiltRiseRoundOff = 1e-6f;
+
     /// <summary>A settling contact whose normal speed is under this fraction of its tangential speed is a grazing touch: it slides at once.</summary>
     private const float GrazingSlope = 0.03f;
 
@@ -336,18 +339,22 @@ public sealed partial class CartoonWorld
                         _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = frame.Unrotate(LeavingWall(kept, n)) };
                     }
                 }
-                else if (outcome == CollisionOutcome.Slide)
+                else if (outcome == CollisionOutcome.Slide && !OnFace(surface, n, time))
                 {
                     // Rebuilt for the slide speed the rise left, the collision can rise further than the one measured:
                     // slower, it carries the centre less far down a sloping contact plane and ends less stretched along it
-                    // (wider across it). A take-off pays that when its collision ends; nothing else pays a slide's. A
+                    // (wider across it). A take-off pays that when its collision ends; nothing else pays a slide's off an
+                    // edge or a vertex, which has no plane to slide on: the body falls off it with the rise unpaid. (On a
+                    // face the slide goes on along the surface, and cutting it again changed what a slope or a floor hands
+                    // on: a slide slowed into a crease met its wall too slowly to pay the wall's lift.) A
                     // rigid diamond hull meeting a hull's vertex at 0.96 m/s, too slow along the normal to bounce, was
                     // planned a 2.05 cm rise and slid on at 0.73 m/s; the rebuilt collision rose 3.07 cm (2.5 cm less far
                     // down the 18.6 degree plane, 2.4 mm higher on it), and the body fell off the vertex 1 cm of height
                     // above its energy (soak world c46bbDlZKVM2). The slide keeps the speed the rebuilt rise leaves
                     // (|v'|^2 = |v|^2 - 2|g| dh, along the plane); the collision keeps its rebuilt pose.
                     Vector3 kept = EnergyCorrected(i, time + _collision[i].Duration, velocityOut, 0f, out float rebuiltRise);
-                    if (rebuiltRise > rise)
+                    // Only a rise beyond the planned one by more than round-off (well below the 1e-4 m contact tolerance).
+                    if (rebuiltRise > rise + RebuiltRiseRoundOff)
                     {
                         rise = rebuiltRise;
                         _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = frame.Unrotate(kept - Vector3.Dot(kept, n) * n) };

@@ -13,13 +13,13 @@ namespace CartoonSim.Tests.Snapshots;
 public static class PinnedScene
 {
     /// <summary>The state hash of <see cref="Run"/> on .NET 10, x64 CoreCLR (see docs/snapshot-format.md for where it holds).</summary>
-    public const ulong Hash = 0x0CB5A9D4EEB74AEBUL;
+    public const ulong Hash = 0x9F83CD41E26974D3UL;
 
     /// <summary>
     /// The same on .NET 8: it differs from the first pose, because System.Numerics gives one body's initial orientation
     /// one ulp apart on the two runtimes (one quaternion component of body 29 at step 0), and the runs diverge from there.
     /// </summary>
-    public const ulong HashNet8 = 0x56BAB31D7D906B02UL;
+    public const ulong HashNet8 = 0x93B6D6EA712B9BEDUL;
 
     /// <summary>The pinned value for the runtime this runs on.</summary>
     public static ulong HashForThisRuntime => System.Environment.Version.Major == 8 ? HashNet8 : Hash;
