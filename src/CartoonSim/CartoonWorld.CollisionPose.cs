@@ -990,14 +990,28 @@ public sealed partial class CartoonWorld
             primaryHolds = true;
         }
 
+        // A primary that holds the body is one of the planes served: the way out of it and a pending plane the body is in
+        // that nearly faces it runs along the thin wedge between the two. Farther than the body's width along it plus the largest
+        // queued collider's diameter, that push carries the body wholly past each of those colliders (a shorter one along
+        // it would clear them), where the plane no longer stands for its collider. A cylinder squashing on a hull's
+        // face, 0.34 m in the plane of a 0.2 m box's edge 7.5 degrees off facing that face, was pushed 2.6 m up that
+        // wedge for two frames, to and fro. (A box under a long diamond's tip 12.5 degrees off facing its primary is
+        // pushed 3.5 times its width along it, and clear: 1YYFb8hT2FS2.)
+        bool squeezedOnPrimary = false;
         if (primaryHolds)
         {
+            for (int k = 0; k < count && !squeezedOnPrimary; k++)
+            {
+                squeezedOnPrimary = Vector3.Dot(normals[k], primary) < FacingPlanes && depths[k] > 0f;
+            }
+
             normals[count] = primary;
             depths[count] = 0f;
         }
 
         if (MinimalPush.Solve(normals[..(count + (primaryHolds ? 1 : 0))], depths[..(count + (primaryHolds ? 1 : 0))], planeLock, Vector3.Zero, out push)
-            && push.Length() <= (primaryHolds ? longest + 10f * deepest : longest) && (!squeezedPair || WithinWidth(i, pose, push)))
+            && push.Length() <= (primaryHolds ? longest + 10f * deepest : longest) && (!squeezedPair || WithinWidth(i, pose, push))
+            && (!squeezedOnPrimary || WithinQueuedReach(i, pose, push)))
         {
             return push;
         }
@@ -1109,6 +1123,44 @@ public sealed partial class CartoonWorld
         Vector3 u = push / length;
         float width = Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], pose.Local, u) - ShapeSupport.SupportWorld(_shape[i], pose.Local, -u), u);
         return length <= width;
+    }
+
+    /// <summary>
+    /// True when <paramref name="push"/> is no longer than colliding body <paramref name="i"/>'s width along it (at
+    /// <paramref name="pose"/>) plus the diameter of the largest collider it has queued: a longer one carries it wholly
+    /// past every queued collider.
+    /// </summary>
+    private bool WithinQueuedReach(int i, in TrajectoryPose pose, Vector3 push)
+    {
+        float length = push.Length();
+        if (!(length > 0f))
+        {
+            return true;
+        }
+
+        ref readonly PendingContacts pending = ref _pending[i];
+        float reach = 0f;
+        for (int q = 0; q < pending.Count; q++)
+        {
+            Surface surface = pending[q].Surface;
+            if (surface.Kind != SurfaceKind.Collider || surface.IsBody)
+            {
+                continue;
+            }
+
+            ref readonly ColliderState collider = ref _colliders[surface.Index];
+            if (collider.Kind == ColliderKind.HalfSpace)
+            {
+                // A half-space reaches everywhere along its plane.
+                return true;
+            }
+
+            reach = MathF.Max(reach, 2f * collider.BoundingRadius);
+        }
+
+        Vector3 u = push / length;
+        float width = Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], pose.Local, u) - ShapeSupport.SupportWorld(_shape[i], pose.Local, -u), u);
+        return length <= width + reach;
     }
 
     /// <summary>How far colliding body <paramref name="i"/> at <paramref name="pose"/>, moved by <paramref name="push"/>, lies inside the plane through <paramref name="origin"/> with normal <paramref name="n"/> (m; negative when clear).</summary>
