@@ -30,11 +30,16 @@ public sealed partial class CartoonWorld
         // World scalars.
         s.Identity(ref _worldId);
         s.Value(ref _gravity);
-        s.Value(ref _time);
-        s.Value(ref _previousTime);
-        s.Value(ref _stepCount);
-        s.Value(ref _stepStart);
-        s.Value(ref _stepDt);
+        if (s.Validating)
+        {
+            SnapshotValues.Scalar(s.Last<System.Numerics.Vector3>(), nameof(_gravity));
+        }
+
+        s.Bounded(ref _time, 0d, double.MaxValue);
+        s.Bounded(ref _previousTime, 0d, double.MaxValue);
+        s.Bounded(ref _stepCount, 0L, long.MaxValue);
+        s.Bounded(ref _stepStart, 0d, double.MaxValue);
+        s.Bounded(ref _stepDt, 0f, float.MaxValue);
         s.Value(ref _kinematicMoving);
         s.Value(ref _colliderEpoch);
         s.Value(ref _bodyContacts);
@@ -42,33 +47,59 @@ public sealed partial class CartoonWorld
         // Bodies: slots, the structure-of-arrays state, the components.
         s.Capacity(_bodySlots.Length, SnapshotGroup.Bodies);
         s.Count(ref _bodyHighWater, SnapshotGroup.Bodies);
-        s.Value(ref _bodyFree);
-        s.Value(ref _bodyCount);
+        int bodyFree = s.Bounded(ref _bodyFree, -1, int.MaxValue);
+        int bodyCount = s.Bounded(ref _bodyCount, 0, int.MaxValue);
         int n = _bodyHighWater;
-        s.Array(ref _bodySlots, n, SnapshotGroup.Bodies);
-        s.Array(ref _ox, n, SnapshotGroup.Bodies);
-        s.Array(ref _oy, n, SnapshotGroup.Bodies);
-        s.Array(ref _oz, n, SnapshotGroup.Bodies);
-        s.Array(ref _ovx, n, SnapshotGroup.Bodies);
-        s.Array(ref _ovy, n, SnapshotGroup.Bodies);
-        s.Array(ref _ovz, n, SnapshotGroup.Bodies);
-        s.Array(ref _ot, n, SnapshotGroup.Bodies);
-        s.Array(ref _cx, n, SnapshotGroup.Bodies);
-        s.Array(ref _cy, n, SnapshotGroup.Bodies);
-        s.Array(ref _cz, n, SnapshotGroup.Bodies);
-        s.Array(ref _vx, n, SnapshotGroup.Bodies);
-        s.Array(ref _vy, n, SnapshotGroup.Bodies);
-        s.Array(ref _vz, n, SnapshotGroup.Bodies);
-        s.Array(ref _qx, n, SnapshotGroup.Bodies);
-        s.Array(ref _qy, n, SnapshotGroup.Bodies);
-        s.Array(ref _qz, n, SnapshotGroup.Bodies);
-        s.Array(ref _qw, n, SnapshotGroup.Bodies);
-        s.Array(ref _stretch, n, SnapshotGroup.Bodies);
-        s.Array(ref _sign, n, SnapshotGroup.Bodies);
-        s.Array(ref _maxStretch, n, SnapshotGroup.Bodies);
-        s.Array(ref _stretchRate, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<Slot> bodySlots = s.Array(ref _bodySlots, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<double> ox = s.Array(ref _ox, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<double> oy = s.Array(ref _oy, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<double> oz = s.Array(ref _oz, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> ovx = s.Array(ref _ovx, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> ovy = s.Array(ref _ovy, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> ovz = s.Array(ref _ovz, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<double> ot = s.Array(ref _ot, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<double> cx = s.Array(ref _cx, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<double> cy = s.Array(ref _cy, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<double> cz = s.Array(ref _cz, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> vx = s.Array(ref _vx, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> vy = s.Array(ref _vy, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> vz = s.Array(ref _vz, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> qx = s.Array(ref _qx, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> qy = s.Array(ref _qy, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> qz = s.Array(ref _qz, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> qw = s.Array(ref _qw, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> stretch = s.Array(ref _stretch, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> sign = s.Array(ref _sign, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> maxStretch = s.Array(ref _maxStretch, n, SnapshotGroup.Bodies);
+        ReadOnlySpan<float> stretchRate = s.Array(ref _stretchRate, n, SnapshotGroup.Bodies);
         s.Array(ref _clearUntil, n, SnapshotGroup.Bodies);
         ReadOnlySpan<BodyState> bodies = s.Array(ref _body, n, SnapshotGroup.Bodies);
+        if (s.Validating)
+        {
+            // The snapshot's own values, before anything is read (docs/snapshot-format.md, "What Restore rejects").
+            SnapshotValues.Slots(bodySlots, bodyFree, bodyCount, nameof(_bodySlots), "body");
+            SnapshotValues.Finite(ox, bodySlots, nameof(_ox));
+            SnapshotValues.Finite(oy, bodySlots, nameof(_oy));
+            SnapshotValues.Finite(oz, bodySlots, nameof(_oz));
+            SnapshotValues.Finite(ovx, bodySlots, nameof(_ovx));
+            SnapshotValues.Finite(ovy, bodySlots, nameof(_ovy));
+            SnapshotValues.Finite(ovz, bodySlots, nameof(_ovz));
+            SnapshotValues.Finite(ot, bodySlots, nameof(_ot));
+            SnapshotValues.Finite(cx, bodySlots, nameof(_cx));
+            SnapshotValues.Finite(cy, bodySlots, nameof(_cy));
+            SnapshotValues.Finite(cz, bodySlots, nameof(_cz));
+            SnapshotValues.Finite(vx, bodySlots, nameof(_vx));
+            SnapshotValues.Finite(vy, bodySlots, nameof(_vy));
+            SnapshotValues.Finite(vz, bodySlots, nameof(_vz));
+            SnapshotValues.Unit(qx, qy, qz, qw, bodySlots, "_qx.._qw (orientation)");
+            SnapshotValues.InRange(stretch, bodySlots, CartoonStyle.MinSquashLimit, CartoonStyle.MaxStretchLimit, nameof(_stretch));
+            SnapshotValues.Signs(sign, bodySlots, nameof(_sign));
+            SnapshotValues.InRange(maxStretch, bodySlots, 0f, CartoonStyle.MaxStretchLimit, nameof(_maxStretch));
+            SnapshotValues.InRange(stretchRate, bodySlots, 0f, 1000f, nameof(_stretchRate));
+            // Field names in the messages: _body.Mass, _body.Style.Restitution, _colliders.Position...
+            SnapshotValues.Bodies(bodies, bodySlots);
+        }
+
         s.Shapes(ref _shape, n, SnapshotGroup.Bodies);
         // Mode components: stored only for the bodies that hold them (a free body has no collision, rest or slide
         // record); the bodies' cold state, just visited, says which.
@@ -111,11 +142,17 @@ public sealed partial class CartoonWorld
         // Colliders: slots, state and shapes, the kinematic and half-space lists, the broadphase tree.
         s.Capacity(_colliderSlots.Length, SnapshotGroup.Colliders);
         s.Count(ref _colliderHighWater, SnapshotGroup.Colliders);
-        s.Value(ref _colliderFree);
-        s.Value(ref _colliderCount);
+        int colliderFree = s.Bounded(ref _colliderFree, -1, int.MaxValue);
+        int colliderCount = s.Bounded(ref _colliderCount, 0, int.MaxValue);
         int m = _colliderHighWater;
-        s.Array(ref _colliderSlots, m, SnapshotGroup.Colliders);
-        s.Array(ref _colliders, m, SnapshotGroup.Colliders);
+        ReadOnlySpan<Slot> colliderSlots = s.Array(ref _colliderSlots, m, SnapshotGroup.Colliders);
+        ReadOnlySpan<ColliderState> colliders = s.Array(ref _colliders, m, SnapshotGroup.Colliders);
+        if (s.Validating)
+        {
+            SnapshotValues.Slots(colliderSlots, colliderFree, colliderCount, nameof(_colliderSlots), "collider");
+            SnapshotValues.Colliders(colliders, colliderSlots);
+        }
+
         s.Shapes(ref _colliderShape, m, SnapshotGroup.Colliders);
         s.Count(ref _kinematicCount, SnapshotGroup.Kinematics);
         s.Array(ref _kinematic, _kinematicCount, SnapshotGroup.Kinematics);
@@ -190,11 +227,12 @@ public sealed partial class CartoonWorld
     public void Restore(ReadOnlySpan<byte> snapshot)
     {
         ThrowIfStepping(nameof(Restore));
-        NoteReachChange();
         ThrowIfBigEndian();
         ReadOnlySpan<byte> body = SnapshotFormat.CheckHeader(snapshot, LayoutFingerprint());
         var check = SnapshotCursor.Validate(body);
         VisitState(ref check);
+        // Only a snapshot that passed every check changes anything (a rejected call leaves the world as it was).
+        NoteReachChange();
         var read = SnapshotCursor.Read(body, adoptIdentity: false);
         VisitState(ref read);
         ClearStaleDrivenFlags();

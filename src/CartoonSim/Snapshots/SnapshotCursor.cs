@@ -169,6 +169,32 @@ internal ref partial struct SnapshotCursor
         }
     }
 
+    /// <summary>True in a validating pass: the value checks (<see cref="SnapshotValues"/>) run only then, on the snapshot's own elements.</summary>
+    public readonly bool Validating => _mode == SnapshotMode.Validate;
+
+    /// <summary>
+    /// One value that must lie in [<paramref name="min"/>, <paramref name="max"/>] (checked when validating). Returns the
+    /// value as this pass sees it: the snapshot's when validating (which changes nothing), otherwise the field's.
+    /// </summary>
+    public T Bounded<T>(ref T value, T min, T max, [CallerArgumentExpression(nameof(value))] string name = "")
+        where T : unmanaged, INumber<T>
+    {
+        Value(ref value, name);
+        if (_mode != SnapshotMode.Validate)
+        {
+            return value;
+        }
+
+        T read = MemoryMarshal.Read<T>(_input[(_position - Unsafe.SizeOf<T>())..]);
+        SnapshotValues.Scalar(double.CreateTruncating(read), double.CreateTruncating(min), double.CreateTruncating(max), name);
+        // NaN is not in any range (a double NaN stays NaN above); an integer outside it fails there too.
+        return read;
+    }
+
+    /// <summary>The last section's single value as a validating pass sees it (the snapshot's; <see cref="Value"/> changes nothing then).</summary>
+    public readonly T Last<T>()
+        where T : unmanaged => MemoryMarshal.Read<T>(_input[(_position - Unsafe.SizeOf<T>())..]);
+
     /// <summary>A count that sizes the arrays of <paramref name="group"/>.</summary>
     public void Count(ref int value, SnapshotGroup group, [CallerArgumentExpression(nameof(value))] string name = "")
     {

@@ -55,14 +55,14 @@ public class SnapshotFormatTests
         return world;
     }
 
-    private static byte[] Snapshot(CartoonWorld world)
+    internal static byte[] Snapshot(CartoonWorld world)
     {
         byte[] bytes = new byte[world.GetSnapshotSize()];
         Assert.That(world.WriteSnapshot(bytes), Is.EqualTo(bytes.Length));
         return bytes;
     }
 
-    private static void AssertRejected(byte[] bad, SnapshotFault fault, string named)
+    internal static void AssertRejected(byte[] bad, SnapshotFault fault, string named)
     {
         CartoonWorld target = Scene(out _);
         target.Step(1f / 60f);
@@ -75,7 +75,7 @@ public class SnapshotFormatTests
     }
 
     /// <summary>Recomputes the checksum after a deliberate edit of the body (a consistent but wrong buffer).</summary>
-    private static void Reseal(byte[] bytes)
+    internal static void Reseal(byte[] bytes)
     {
         ulong checksum = StateHasher.Hash(bytes.AsSpan(SnapshotFormat.HeaderSize), SnapshotFormat.ChecksumSeed);
         BinaryPrimitives.WriteUInt64LittleEndian(bytes.AsSpan(24), checksum);
@@ -197,7 +197,7 @@ public class SnapshotFormatTests
     }
 
     /// <summary>Every section of a snapshot: where its header is, its tag, element size and count.</summary>
-    private static List<(int At, int Tag, int Size, int Count)> Sections(byte[] bytes)
+    internal static List<(int At, int Tag, int Size, int Count)> Sections(byte[] bytes)
     {
         var sections = new List<(int, int, int, int)>();
         int at = SnapshotFormat.HeaderSize;
