@@ -1,11 +1,9 @@
 using System;
 using System.Buffers.Binary;
 using System.Collections.Generic;
-using System.Numerics;
 using System.Reflection;
 using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
-using CartoonSim.Geometry;
 using CartoonSim.Snapshots;
 using CartoonSim.World;
 using NUnit.Framework;
