@@ -5,6 +5,7 @@ using System.Linq;
 using System.Numerics;
 using System.Text;
 using CartoonSim.Geometry;
+using CartoonSim.Shapes;
 
 namespace CartoonSim.Tests.Properties;
 
@@ -36,6 +37,12 @@ public enum Invariant
     /// held is posed with the orientation the step ends with.
     /// </summary>
     RenderPose,
+    /// <summary>
+    /// No body's centre jumps in a step with no API call: it moves at most as far as its speed, the fastest kinematic
+    /// collider and gravity carry it, plus 2.5 times its reach stretched or squashed to the style's extreme, plus 5 cm
+    /// (<see cref="WorldRun.PoseJumpBound"/>).
+    /// </summary>
+    PoseContinuity,
 }
 
 /// <summary>What one run of a random world checked and found.</summary>
@@ -85,6 +92,35 @@ public static class WorldRun
     /// <summary>The penetration the promise allows (m).</summary>
     public const float PenetrationTolerance = 1e-4f;
 
+    /// <summary>How many of its (deformed) reaches a body's centre may move in a step beyond what its motion carries it.</summary>
+    public const float PoseJumpReaches = 2.5f;
+
+    /// <summary>
+    /// The farthest a body's centre may move in a step of <paramref name="dt"/> with no API call: its speed (the larger of
+    /// before and after) plus the fastest kinematic collider's, times dt; gravity's |g| dt^2; 2.5 times its reach at the
+    /// style's extreme deformation (a collision squashes it about its contact point, moving the centre by up to about
+    /// its deformed size, and a push out of a pending surface by as much again); and 5 cm.
+    /// </summary>
+    public static float PoseJumpBound(float speedBefore, float speedAfter, float kinematicSpeed, float gravity, float dt, float reach) =>
+        ((MathF.Max(speedBefore, speedAfter) + kinematicSpeed) * dt) + (gravity * dt * dt) + (PoseJumpReaches * reach) + 0.05f;
+
+    /// <summary>
+    /// A body's reach at the style's extreme deformation: its bounding radius times the larger of s_max and the widening
+    /// of its squash (1 / s_min in planar worlds, 1 / sqrt(s_min) in volume worlds, which keep the volume).
+    /// </summary>
+    public static float DeformedReach(ShapeDef shape, CartoonStyle style, DeformationMode mode)
+    {
+        float reach = shape.Kind switch
+        {
+            ShapeKind.Sphere => shape.Radius,
+            ShapeKind.Box => shape.HalfExtents.Length(),
+            ShapeKind.Hull => shape.Hull!.BoundingRadius,
+            _ => MathF.Sqrt((shape.Radius * shape.Radius) + (shape.HalfLength * shape.HalfLength)),
+        };
+        float widening = mode == DeformationMode.Planar ? 1f / style.MinSquash : 1f / MathF.Sqrt(style.MinSquash);
+        return reach * MathF.Max(style.MaxStretch, widening);
+    }
+
     public static RunReport Run(WorldSpec spec, int workers = 1, Action<CartoonWorld, int, IReadOnlyList<BodyId>>? afterStep = null, Action<CartoonWorld>? setup = null)
     {
         var report = new RunReport();
@@ -117,14 +153,24 @@ public static class WorldRun
             NotePlacement(world, id, colliders, tracked[id]);
         }
 
+        // A kinematic collider carries a body at its linear speed plus its turn at a lever of up to 10 m.
+        float kinematicSpeed = 0f;
+        foreach ((_, ColliderSpec c) in kinematic)
+        {
+            kinematicSpeed = MathF.Max(kinematicSpeed, c.LinearVelocity.Length() + (c.AngularVelocity.Length() * 10f));
+        }
+
         int next = 0;
         bool conservative = spec.Conservative;
         var clocks = new Dictionary<BodyId, double>();
         for (int step = 0; step < spec.Steps.Length; step++)
         {
+            // A call may move any body (a collider added onto it, gravity turned): the step after it is not held to continuity.
+            bool called = false;
             while (next < spec.Actions.Length && spec.Actions[next].Step == step)
             {
                 Apply(world, spec, spec.Actions[next++], bodies, colliders, tracked);
+                called = true;
             }
 
             double before = world.Time;
@@ -143,6 +189,7 @@ public static class WorldRun
             {
                 CheckBody(world, spec, report, body, colliders, tracked[body], conservative);
                 CheckRenderPose(world, report, body);
+                CheckContinuity(world, spec, report, body, tracked[body], spec.Steps[step], kinematicSpeed, called);
             }
         }
 
@@ -173,6 +220,10 @@ public static class WorldRun
         public float HighStretch;
         public float Z;
         public double? Energy;
+
+        /// <summary>The centre and speed after the last step, for <see cref="Invariant.PoseContinuity"/> (none before the first).</summary>
+        public Vector3? Center;
+        public float Speed;
 
         /// <summary>Placed overlapping a collider while touching another (it may not fit anywhere near): not held to the penetration bound until it is clear once.</summary>
         public bool Wedged;
@@ -357,6 +408,28 @@ public static class WorldRun
             report.Check(Invariant.RenderPose, q == end.Orientation,
                 () => string.Create(CultureInfo.InvariantCulture, $"{body} (axis held) posed {q} at {t} against {end.Orientation} at the step's end {world.Time}"));
         }
+    }
+
+    /// <summary>The body's centre moved no farther in the step than <see cref="PoseJumpBound"/> allows (unless a call came before it).</summary>
+    private static void CheckContinuity(CartoonWorld world, WorldSpec spec, RunReport report, BodyId body, Track track, float dt, float kinematicSpeed, bool called)
+    {
+        BodyMotion motion = world.GetMotion(body);
+        float speed = motion.Velocity.Length();
+        Vector3? previous = track.Center;
+        float speedBefore = track.Speed;
+        track.Center = motion.Center;
+        track.Speed = speed;
+        // (A body whose clock has not started has not moved.)
+        if (previous is null || called || !(world.BodyClock(body) > 0))
+        {
+            return;
+        }
+
+        float jump = (motion.Center - previous.Value).Length();
+        float reach = DeformedReach(world.GetShape(body), world.GetStyle(body), spec.Deformation);
+        float allowed = PoseJumpBound(speedBefore, speed, kinematicSpeed, world.Gravity.Length(), dt, reach);
+        report.Check(Invariant.PoseContinuity, !(jump > allowed),
+            () => string.Create(CultureInfo.InvariantCulture, $"{body} {world.GetMode(body)} centre moved {jump} m in a {dt} s step (allowed {allowed}: speed {speedBefore} -> {speed}, reach {reach}) from {previous.Value} to {motion.Center} at t = {world.Time}"));
     }
 
     private static void CheckBody(CartoonWorld world, WorldSpec spec, RunReport report, BodyId body, List<ColliderId> colliders, Track track, bool conservative)
