@@ -494,7 +494,15 @@ public sealed partial class CartoonWorld
         // platform was left behind (StackProperties seeds 0000c3-Xy0xf, 0000c3-Xy0Zt).
         bool pickedUp = outcome == CollisionOutcome.Slide && surface.Kind == SurfaceKind.Collider && SurfaceIsKinematic(surface) &&
                         (velocityOut + surfaceVelocity).Length() < velocityOut.Length();
-        Vector3 axisOut = outcome == CollisionOutcome.Rest || pickedUp || velocityOut.LengthSquared() < MinBounceSpeed * MinBounceSpeed ? axisMid : -Vector3.Normalize(velocityOut);
+        // A take-off off a moving collider turns onto the line it flies along, its velocity in the world (free flight
+        // aligns with that), not the one relative to the collider: that one holds the surface's own motion under the
+        // body too. A cylinder at rest under a box turning at 1 rad/s left it at 1 mm/s along the normal and 0.1 m/s
+        // relative across it, the surface sweeping by; its axis was turned 90 degrees onto the surface, about the contact
+        // point at the floor speed, and the collision held it (gravity off) for 1.5 s where a still box let it fall at once.
+        Vector3 leaving = outcome == CollisionOutcome.TakeOff && surface.Kind == SurfaceKind.Collider && SurfaceIsKinematic(surface)
+            ? velocityOut + surfaceVelocity
+            : velocityOut;
+        Vector3 axisOut = outcome == CollisionOutcome.Rest || pickedUp || leaving.LengthSquared() < MinBounceSpeed * MinBounceSpeed ? axisMid : -Vector3.Normalize(leaving);
         if (outcome == CollisionOutcome.Slide && !pickedUp && velocityOut.Length() < SlideSpeed)
         {
             // A slide that starts (almost) still goes downhill: the stretch turn ends on that line.
@@ -695,7 +703,12 @@ public sealed partial class CartoonWorld
         // A collision that played nothing (no squash, no turn: a rigid body whose turn the slot rule cut whole) leaves the
         // axis where the body met the surface, off its velocity.
         bool playedNothing = c.Straight && c.Duration == 0.0;
-        Vector3 velocity = carried + velocityOut;
+        // A planned take-off leaves at v_out plus the surface's velocity where it touches (docs/model.md, the response), as
+        // its impact measured v_in there. Off a turning collider that point is not the centre: taken at the centre, whose
+        // arm about the turn's axis is longer, a cylinder at rest under a box turning at 1 rad/s (its top 0.1 m below
+        // the axis, its centre 0.48 m) was flung 0.38 m/s sideways off a ceiling that swept by at the contact at 0.1 m/s.
+        // A settling contact turned into a fall (above) keeps the centre's carried velocity: it falls from where it was carried.
+        Vector3 velocity = (c.Outcome == CollisionOutcome.TakeOff ? frame.PointVelocity(Vector3.Zero) : carried) + velocityOut;
         ref BodyState b = ref _body[i];
         b.Mode = BodyMode.FreeSpace;
         SetVelocityState(i, velocity);
