@@ -27,10 +27,10 @@ public class TurningLiftTests
     // Turns whose plane, carried unturned, left 1e-6 m within 1/60 s (from 1.9e-5 rad/s here: 1e-6 / (1/60 x 3.15 m)),
     // where the lift was refused: the body left, was met again by its growing stretch and hung under the box for the
     // whole half second, at y = -0.478 (38 events at 2e-5 rad/s, 26 at 1e-4). The lift's plane now turns with the box.
-    // Its turn counts as a push (the box's underside moving at the contact), so the one collision lasts longer the
-    // faster it turns, 2.0 and 9.8 ms here, leaving the centre 0.8 and 3.7 mm lower; from there it falls freely.
-    [TestCase(2e-5f, 2, 3e-3, 2e-3f)]
-    [TestCase(1e-4f, 2, 1.2e-2, 5e-3f)]
+    // The take-off turns onto its velocity in the world (FastTurningCeilingTests): the one collision lasts 0.28 ms at
+    // every rate, as under a still box (it lasted 2.0 and 9.8 ms here while the axis turned onto the underside's sweep).
+    [TestCase(2e-5f, 2, 1e-3, 1e-3f)]
+    [TestCase(1e-4f, 2, 1e-3, 1e-3f)]
     public void HangingCylinder_FallsFreely_WhenItsCeilingTurnsFasterThanItsUnturnedPlaneFollows(float turn, int per30, double leavesBy, float fromWithin) =>
         FallsFreely(turn, per30, leavesBy, fromWithin);
 
