@@ -70,8 +70,10 @@ public sealed partial class CartoonWorld
         // rest: its support takes the push, and the other alone leaves. It is resolved as B, held where it rests. So does a
         // resting or sliding body when the pair is not closing (see HeldBySupport): freed, a ball sliding
         // on the floor under one pressing on it at no speed met the floor at once at no speed, slid again, and the pair
-        // was resolved again at the same instant until its event budget ran out (a closing pair still frees it: the hit
-        // is shared as between free bodies).
+        // was resolved again at the same instant until its event budget ran out (a closing pair still frees a body that
+        // slides deformed on a collider: the hit is shared as between free bodies). A body sliding undeformed (on a body,
+        // or picked up by a moving collider) is held as a resting one is, closing or not: freed, a box sliding on a
+        // platform under a ball struck onto it met the platform at once and slid again, every round of the ball's rattle.
         bool closingPair = Vector3.Dot(VelocityOf(a) - VelocityOf(b), n) < 0f;
         bool holdB = !bStill && HeldBySupport(lane, b, a, time, -n, closingPair);
         if (!bStill && !holdB && HeldBySupport(lane, a, b, time, n, closingPair))
@@ -89,6 +91,23 @@ public sealed partial class CartoonWorld
         if (bStill && backedA)
         {
             return false;
+        }
+
+        // Struck toward a body its support holds (resting, or sliding undeformed, pressed onto that support), a body is
+        // backed by that support (BodyBacking.cs): it moves with the held body along the push, and the other alone leaves,
+        // at the push floor. Shared as between free bodies, a light ball between a box landing on it and a box sliding on
+        // a platform was struck back and forth dozens of times at one instant (an inelastic collapse).
+        int heldUnderA = -1, heldUnderB = -1;
+        if (closingPair && !backedA && !backedB && !bStill)
+        {
+            if (BackedByHeldBody(a, b, time, n, out heldUnderA))
+            {
+                backedA = true;
+            }
+            else if (BackedByHeldBody(b, a, time, -n, out heldUnderB))
+            {
+                backedB = true;
+            }
         }
 
         // A backed body squashing against a wall it is pushed into keeps its collision (the wall takes the push, the other
@@ -121,8 +140,23 @@ public sealed partial class CartoonWorld
 
         Vector3 va = VelocityOf(a);
         Vector3 vb = VelocityOf(b);
+        if (heldUnderA >= 0)
+        {
+            va -= Vector3.Dot(va - VelocityOf(heldUnderA), n) * n;
+        }
+        else if (heldUnderB >= 0)
+        {
+            vb -= Vector3.Dot(vb - VelocityOf(heldUnderB), n) * n;
+        }
+
         float rate = Vector3.Dot(va - vb, n);
         float e = PairRestitution(_body[a].Style.Restitution, _body[b].Style.Restitution);
+        if (heldUnderA >= 0 || heldUnderB >= 0)
+        {
+            // The squeezed body's round trips between them at one instant would take the approach out, hit by hit.
+            e = 0f;
+        }
+
         // Equal and opposite impulses along n: m_a (wa dv) = m_b (wb dv) = m_a m_b dv / (m_a + m_b).
         float dv = MathF.Max(rate < 0f ? -e * rate : rate, MinPushSpeed) - rate;
         // What B takes: the exchange that leaves the pair's velocities opening at the floor. A body held still (at its own
@@ -539,8 +573,9 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// True when body <paramref name="i"/> keeps its contact with its support through a pair contact with body
-    /// <paramref name="other"/> pushing it along <paramref name="push"/>: resting, when the push would press it onto its
-    /// support (within 45 degrees of the support normal); resting or sliding, when the pair is not
+    /// <paramref name="other"/> pushing it along <paramref name="push"/>: resting, or sliding undeformed (on a body, or
+    /// picked up by a moving collider), when the push would press it onto its support (within 45 degrees of the support
+    /// normal); resting or sliding, when the pair is not
     /// <paramref name="closing"/> (touching by the shapes' motion only, there is no hit to share) and either the push
     /// would press it onto its support or the other body, in flight or squashing and backed by no collider on its side,
     /// can leave alone.
@@ -558,7 +593,7 @@ public sealed partial class CartoonWorld
                 }
 
                 break;
-            case BodyMode.Slide when !closing:
+            case BodyMode.Slide when !closing || SlidesRigid(_slide[i]):
                 normal = SurfaceFrameAt(_slide[i].Support, time).Rotate(_slide[i].Normal);
                 if (Vector3.Dot(push, normal) < -0.7071f)
                 {

@@ -77,8 +77,9 @@ public sealed class StackProperties
     /// their impact's centre-of-mass velocity, gravity off, and hovered for up to 0.6 s while the body under them was
     /// carried away, where the plane now falls (<c>Xy13w</c>, <c>Xy15x</c>; <c>Bodies/PairFallTests</c>). <c>Xy0-u</c>
     /// (box, sphere, box) passes on main 9bf2ddb, found 2026-12-25 with no change of motion: all three rest, carried, each
-    /// on the one below, though their landing still takes 195, 392 and 393 events in steps 8-10 (the light sphere's rattle
-    /// between the boxes from t = 0.1295 s, docs/reliability.md).
+    /// on the one below; its landing took 195, 392 and 393 events in steps 8-10 (the light sphere's rattle between the
+    /// boxes at t = 0.1295 s), 13 since the sphere struck onto the held bottom box is backed by the platform
+    /// (<c>Bodies/SqueezedStackTests</c>).
     /// </summary>
     [Test]
     public void SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform()

@@ -1,0 +1,75 @@
+using System.Numerics;
+using CartoonSim.World;
+
+namespace CartoonSim;
+
+/// <summary>
+/// A body struck in a pair contact toward a body its support holds: the held body (resting, or sliding undeformed, on a
+/// support the push would press it onto) takes the push as a collider does, so the struck body moves with it along the
+/// push and the other body of the pair alone leaves. Shared as between free bodies, a light ball between a heavy box
+/// landing on it and a box sliding on a platform was struck back and forth between them dozens of times at one instant,
+/// each round losing only the restitution's share (an inelastic collapse bounded only by the push floor).
+/// </summary>
+public sealed partial class CartoonWorld
+{
+    /// <summary>
+    /// True when body <paramref name="i"/> touches (within <see cref="BackedDistance"/>), on its side facing
+    /// <paramref name="direction"/>, a body other than <paramref name="other"/> that rests or slides undeformed on a support the push
+    /// along <paramref name="direction"/> would press it onto (within 45 degrees of that support's normal); that body is
+    /// <paramref name="held"/>. Poses are read at <paramref name="time"/>.
+    /// </summary>
+    private bool BackedByHeldBody(int i, int other, double time, Vector3 direction, out int held)
+    {
+        held = -1;
+        if (i + 1 >= _adjStart.Length)
+        {
+            return false;
+        }
+
+        for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
+        {
+            long key = _islandPairs[_adjPairs[k]];
+            int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
+            if (j == other || !HeldOnSupportAgainst(j, time, direction))
+            {
+                continue;
+            }
+
+            // Read where both are now: a held body behind the pair's instant is moved there first (bodies move only when
+            // looked at); one that waits ahead of it is no backing yet.
+            EnsureAt(j, time);
+            if (_loopClock[j] != time)
+            {
+                continue;
+            }
+
+            var pair = new BodyPair { World = this, BodyA = i, BodyB = j, A = MakeBodyPath(i, time, false), B = MakeBodyPath(j, time, false) };
+            if (pair.Distance(0.0, out _, out Vector3 normal) < BackedDistance && Vector3.Dot(normal, direction) < -0.1f)
+            {
+                held = j;
+                return true;
+            }
+        }
+
+        return false;
+    }
+
+    /// <summary>True when body <paramref name="j"/> rests or slides undeformed on a support that a push along <paramref name="direction"/> presses it onto.</summary>
+    private bool HeldOnSupportAgainst(int j, double time, Vector3 direction)
+    {
+        Vector3 normal;
+        switch (_body[j].Mode)
+        {
+            case BodyMode.Rest:
+                normal = SurfaceFrameAt(_rest[j].Support, time).Rotate(_rest[j].Normal);
+                break;
+            case BodyMode.Slide when SlidesRigid(_slide[j]):
+                normal = SurfaceFrameAt(_slide[j].Support, time).Rotate(_slide[j].Normal);
+                break;
+            default:
+                return false;
+        }
+
+        return Vector3.Dot(direction, normal) < -0.7071f;
+    }
+}
