@@ -146,68 +146,7 @@ public sealed partial class CartoonWorld
             kept = lo;
         }
 
-        // The squash alone may press the body into a facing collider (its stretch half), and the samples allow the turn
-        // that much; but by the collision's end the squash is spent, and the pose handed on (to a slide, a rest, a
-        // flight) keeps what the turn did: it may be no deeper in a facing collider than the unturned collision leaves it.
-        // Allowed the squash's depth there, a 0.79 m box in a 0.669 m slot was stood up a little further by every
-        // collision of a zero-speed loop between the two faces, 0.12 m into one (soak world coPx4AuTjNS1).
-        for (int j = 0; j < candidates && kept > 0f; j++)
-        {
-            int k = lane.Candidates[j];
-            if (k == primary || !Touches(i, k) || OutOfReach(k, center, reach, travel + 2f * ContactTolerance)
-                || (_colliders[k].Kind == CartoonSim.Colliders.ColliderKind.HalfSpace && !(Vector3.Dot(_colliders[k].Normal, n) < SlotFacing)))
-            {
-                continue;
-            }
-
-            float end = SlotTurnEndDistance(i, time, k, n, kept, squash, stretch);
-            if (!(end < 0f - 0.1f * ContactTolerance))
-            {
-                continue;
-            }
-
-            float floor = MathF.Min(SlotTurnEndDistance(i, time, k, n, 0f, squash, stretch), 0f) - 0.1f * ContactTolerance;
-            if (!(end < floor))
-            {
-                continue;
-            }
-
-            float lo = 0f, hi = kept;
-            for (int h = 0; h < ClearTurnHalvings; h++)
-            {
-                float mid = 0.5f * (lo + hi);
-                if (SlotTurnEndDistance(i, time, k, n, mid, squash, stretch) < floor)
-                {
-                    hi = mid;
-                }
-                else
-                {
-                    lo = mid;
-                }
-            }
-
-            kept = lo;
-        }
-
         return kept;
-    }
-
-    /// <summary>
-    /// Body <paramref name="i"/>'s distance from collider <paramref name="k"/> at the end of its collision with the part
-    /// <paramref name="part"/> of its turn, where the collider's nearest feature faces the primary (normal
-    /// <paramref name="n"/>); +infinity where it does not.
-    /// </summary>
-    private float SlotTurnEndDistance(int i, double time, int k, Vector3 n, float part, float squash, float stretch)
-    {
-        ref CollisionState c = ref _collision[i];
-        c.SquashTurnAngle = squash * part;
-        c.StretchTurnAngle = stretch * part;
-        CollisionTrajectory trajectory = MakeCollisionTrajectory(i, time);
-        trajectory.PoseAt(c.Duration, out TrajectoryPose pose);
-        float d = SlotTurnDistance(i, pose, k, time + c.Duration, out _, out Vector3 normal);
-        c.SquashTurnAngle = squash;
-        c.StretchTurnAngle = stretch;
-        return Vector3.Dot(normal, n) < SlotFacing ? d : float.PositiveInfinity;
     }
 
     /// <summary>
