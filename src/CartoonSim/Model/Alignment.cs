@@ -126,6 +126,18 @@ internal static class Alignment
                     Align(ref orientation, ref forwardSign, SteepTarget(from, down, alongFrom, acrossFrom, window));
                 }
 
+                if (alongFrom < 0f && alongTo > 0f)
+                {
+                    // Through the apex, where the lean passes upright (SteepTarget's limit there): the axis turns through
+                    // the vertical, as the same path cut into short stretches turns. The leans on either side add up
+                    // to more than 90 degrees in a narrow window, and one turn from the first onto the second then took
+                    // the other way round, through the level (a hull taking off near its apex swung 78 degrees one way
+                    // in a 1/30 s step and 102 degrees the other in two 1/60 s steps, and its take-off lift, held out
+                    // of the box it left, moved its centre by 8 mm: seed c56jP00U0A_1). Each half turns under 90
+                    // degrees, so neither flips on the way; the flip is taken at the apex.
+                    Align(ref orientation, ref forwardSign, down);
+                }
+
                 Vector3 target = SteepTarget(to, down, alongTo, across, window);
                 Align(ref orientation, ref forwardSign, target);
                 return;

@@ -60,6 +60,40 @@ public sealed class SteepPathCutTests
     }
 
     [Test]
+    public void SteepPath_TurnsThroughTheVertical_WhenOneStepCrossesTheApexOfANarrowWindow()
+    {
+        // Across 1.5 m/s along x (steep, full window 1.53 m/s), rising at 0.1 m/s, the axis on the lean of a window of
+        // 0.427 m/s (a body thrown up at 0.427 m/s, 1/30 s earlier): target (1.5 (0.1 / 0.427)², 0.1) = (0.0823, 0.1),
+        // 50.55 degrees above +x. 1/30 s later it falls at 0.227 m/s: target (1.5 (0.227 / 0.427)², -0.227) =
+        // (0.4239, -0.227), 28.17 degrees below +x. Through the upright (the uncut path), the axis turns 101.28 degrees
+        // to 151.83 degrees about z, the forward sign flipped to -1. One turn onto the end lean went 78.72 degrees the
+        // other way, through the level, to -28.17 degrees with the sign kept: the same axis times sign, the body half a
+        // turn about the path plane's normal from where the cut path puts it.
+        var v0 = new Vector3(1.5f, 0.1f, 0f);
+        float start = MathF.Atan2(0.1f, 1.5f * (0.1f / 0.427f) * (0.1f / 0.427f));
+        Quaternion q = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, start);
+        Quaternion whole = q, cut = q;
+        float wholeSign = 1f, cutSign = 1f;
+        Alignment.AlignAlongPath(ref whole, ref wholeSign, v0, v0 + Gravity / 30f, Gravity);
+        Vector3 previous = v0;
+        for (int k = 1; k <= 8; k++)
+        {
+            Vector3 v = v0 + Gravity * (k / 240f);
+            Alignment.AlignAlongPath(ref cut, ref cutSign, previous, v, Gravity);
+            previous = v;
+        }
+
+        float end = MathF.PI - MathF.Atan2(0.227f, 1.5f * (0.227f / 0.427f) * (0.227f / 0.427f));
+        Quaternion expected = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, end);
+        Assert.That(end * 180f / MathF.PI, Is.EqualTo(151.83f).Within(0.01f));
+        // |q . q'| = cos(half the angle between the rotations): within 1e-3 rad of each other.
+        Assert.That(MathF.Abs(Quaternion.Dot(whole, expected)), Is.GreaterThan(MathF.Cos(5e-4f)), $"whole step: {whole}");
+        Assert.That(MathF.Abs(Quaternion.Dot(cut, expected)), Is.GreaterThan(MathF.Cos(5e-4f)), $"cut: {cut}");
+        Assert.That(wholeSign, Is.EqualTo(-1f));
+        Assert.That(cutSign, Is.EqualTo(-1f));
+    }
+
+    [Test]
     public void SteepPath_EndsAlignedAsUncut_OverRandomPathsAndCuts()
     {
         // 20,000 paths (half of them slow, most steep), each cut into 1 to 8 random steps of one frame: before the fixes
