@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using CartoonSim.Collision;
 using CartoonSim.Geometry;
 using CartoonSim.Model;
 using CartoonSim.World;
@@ -135,6 +136,84 @@ public sealed partial class CartoonWorld
         }
     }
 
+    /// <summary>
+    /// A support on body <paramref name="j"/> for a body resting or sliding on it on the contact plane through
+    /// <paramref name="point"/> (normal <paramref name="n"/>, from j toward the body it holds) at <paramref name="time"/>,
+    /// anchored where j itself touches that plane (<see cref="SupportAnchor"/>).
+    /// </summary>
+    private Surface BodySupportSurface(int j, Double3 point, Vector3 n, double time)
+    {
+        Surface s = BodySupportSurface(j, SupportAnchor(j, point, n, time), time);
+        BodySupportPose(j, time, out _, out _, out Affine local);
+        s.ReferenceNormal = n;
+        s.BodyNormal = local.TransposeMultiply(n);
+        return s;
+    }
+
+    /// <summary>
+    /// The turn of body support <paramref name="s"/>'s frame since its reference time, the body posed with orientation
+    /// <paramref name="q"/> and rest-to-world map <paramref name="local"/>: the body's own turn, then, for a support with a
+    /// contact plane, the least turn from that turned normal onto the normal the body's surface has there now. A squash
+    /// maps the plane of the body's material points through the anchor to a plane whose normal turns with the squash (by
+    /// the inverse transpose of the map), not with the body alone: turned with the body only, the plane of a box resting
+    /// on a ball's side 20 degrees off level cut 1.7 mm into the ball as it rose out of its squash on the floor.
+    /// </summary>
+    private static Quaternion BodySupportTurn(in Surface s, Quaternion q, in Affine local)
+    {
+        Quaternion turn = q == s.ColliderOrientation ? Quaternion.Identity : Quaternion.Normalize(q * Quaternion.Conjugate(s.ColliderOrientation));
+        if (s.BodyNormal == Vector3.Zero)
+        {
+            return turn;
+        }
+
+        Vector3 m = s.BodyNormal;
+        Vector3 now = Vector3.Cross(local.Y, local.Z) * m.X + Vector3.Cross(local.Z, local.X) * m.Y + Vector3.Cross(local.X, local.Y) * m.Z;
+        Vector3 turned = Vector3.Transform(s.ReferenceNormal, turn);
+        float length = now.Length();
+        if (!(length > 0f))
+        {
+            return turn;
+        }
+
+        now /= length;
+        Vector3 axis = Vector3.Cross(turned, now);
+        float sin = axis.Length();
+        // Round-off of an unsquashed body's map (a rigid turn) is no tilt.
+        if (!(sin > 1e-6f))
+        {
+            return turn;
+        }
+
+        Quaternion tilt = Quaternion.CreateFromAxisAngle(axis / sin, MathF.Atan2(sin, Vector3.Dot(turned, now)));
+        return Quaternion.Normalize(tilt * turn);
+    }
+
+    /// <summary>
+    /// The anchor of a support on body <paramref name="j"/> on the contact plane through <paramref name="point"/> (unit
+    /// <paramref name="n"/> from j toward the body it holds, j posed as a support at <paramref name="time"/>): the point
+    /// itself where j's surface reaches it (a flat face under it), else the nearest point of j's face at the plane (the
+    /// point lies past the face's edge), else the point where j touches the plane (a curved surface), each moved onto
+    /// the plane. The anchor is a material point of j that the plane is carried by; one off j's surface is carried by
+    /// the squash as if j reached out to it, and the squash turns j's surface about the point where it touches, not
+    /// about that one: a box sliding on a ball that rose out of its squash on the floor, anchored 9 cm from where the ball
+    /// touched it, sank 0.57 mm into the ball.
+    /// </summary>
+    private Double3 SupportAnchor(int j, Double3 point, Vector3 n, double time)
+    {
+        BodySupportPose(j, time, out Double3 center, out _, out Affine local);
+        local.T = (center - point).ToVector3();
+        var shape = new MappedShape(_shape[j], local);
+        DistanceResult r = Gjk.Distance(shape, new Segment(Vector3.Zero, Vector3.Zero));
+        if (r.Overlap || !(r.Distance > ContactTolerance))
+        {
+            return point;
+        }
+
+        // Both offsets are from the point; moved onto the plane they keep its height.
+        Vector3 onPlane = Vector3.Dot(r.PointA, n) >= -ContactTolerance ? r.PointA : shape.Support(n);
+        return point + (onPlane - Vector3.Dot(onPlane, n) * n);
+    }
+
     /// <summary>A support on body <paramref name="j"/> anchored at <paramref name="point"/> (a point of its surface) at <paramref name="time"/>.</summary>
     private Surface BodySupportSurface(int j, Double3 point, double time)
     {
@@ -169,6 +248,7 @@ public sealed partial class CartoonWorld
         int j = s.Index;
         BodySupportPose(j, time, out Double3 center, out Quaternion q, out Affine local);
         Double3 origin = center + local.TransformDirection(s.BodyPoint);
+        Quaternion turn = BodySupportTurn(s, q, local);
         Vector3 velocity = Vector3.Zero;
         Vector3 spin = Vector3.Zero;
         switch (_body[j].Mode)
@@ -202,7 +282,7 @@ public sealed partial class CartoonWorld
                     velocity = surface;
                 }
 
-                Quaternion dq = q2 * Quaternion.Conjugate(q);
+                Quaternion dq = BodySupportTurn(s, q2, local2) * Quaternion.Conjugate(turn);
                 if (dq.W < 0f)
                 {
                     dq = -dq;
@@ -222,11 +302,11 @@ public sealed partial class CartoonWorld
             }
         }
 
-        bool unrotated = q == s.ColliderOrientation;
+        bool unrotated = turn == Quaternion.Identity;
         return new SurfaceFrame
         {
             Origin = origin,
-            Rotation = unrotated ? Quaternion.Identity : Quaternion.Normalize(q * Quaternion.Conjugate(s.ColliderOrientation)),
+            Rotation = turn,
             Unrotated = unrotated,
             Velocity = velocity,
             AngularVelocity = spin,
@@ -348,7 +428,7 @@ public sealed partial class CartoonWorld
         }
 
         point = UnderCenter(i, point, n);
-        Surface support = BodySupportSurface(j, point, time);
+        Surface support = BodySupportSurface(j, point, n, time);
         SurfaceFrame frame = SurfaceFrameAt(support, time);
         Vector3 relative = VelocityOf(i) - frame.PointVelocity(Vector3.Zero);
         float vn = Vector3.Dot(relative, n);
@@ -384,7 +464,7 @@ public sealed partial class CartoonWorld
 
         _stretch[i] = 1f;
         SeatOnBody(i, j, time, n);
-        EnterRest(lane, i, time, BodySupportSurface(j, point, time), n, default);
+        EnterRest(lane, i, time, BodySupportSurface(j, point, n, time), n, default);
         return true;
     }
 
@@ -492,7 +572,7 @@ public sealed partial class CartoonWorld
 
         SurfaceFrame f = SurfaceFrameAt(support, time);
         normal = f.Rotate(normal);
-        support = BodySupportSurface(support.Index, f.Origin, time);
+        support = BodySupportSurface(support.Index, f.Origin, normal, time);
     }
 
     /// <summary>

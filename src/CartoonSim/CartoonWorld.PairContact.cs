@@ -469,7 +469,7 @@ public sealed partial class CartoonWorld
             return false;
         }
 
-        Surface support = BodySupportSurface(j, UnderCenter(i, point, n), time);
+        Surface support = BodySupportSurface(j, UnderCenter(i, point, n), n, time);
         Vector3 relative = VelocityOf(i) - SurfaceFrameAt(support, time).PointVelocity(Vector3.Zero);
         float limit = VisibleBounceSpeed(i) + MinPushSpeed;
         float vn = Vector3.Dot(relative, n);

@@ -47,6 +47,14 @@ internal struct Surface
     /// <summary>For <see cref="SurfaceKind.Body"/>: the anchor in the supporting body's own frame (undeformed and unturned, about its centre).</summary>
     public Vector3 BodyPoint;
 
+    /// <summary>
+    /// For <see cref="SurfaceKind.Body"/> with a contact plane: the plane's normal at <see cref="ReferenceTime"/> (world,
+    /// <see cref="ReferenceNormal"/>) and as a normal of the supporting body's rest shape (<see cref="BodyNormal"/>, not
+    /// unit), so the frame turns with the body's surface there as its squash changes; zero without a plane.
+    /// </summary>
+    public Vector3 ReferenceNormal;
+    public Vector3 BodyNormal;
+
     /// <summary>Velocity of a <see cref="SurfaceKind.Frame"/> surface.</summary>
     public Vector3 FrameVelocity;
 
