@@ -206,10 +206,10 @@ public class DrivenPassTests
 
     private static readonly object[] PinnedRuns =
     [
-        new object[] { 1, false, false, 0xBEBD0AB4247FA3A8UL },
-        new object[] { 2, false, true, 0xD1237F345A1D3480UL },
-        new object[] { 3, true, false, 0xF1860F395F6B7481UL },
-        new object[] { 4, true, true, 0xB3331469C01B6E0DUL },
+        new object[] { 1, false, false, 0xAA84649429593693UL },
+        new object[] { 2, false, true, 0x5C58EDBEB0B7ABBBUL },
+        new object[] { 3, true, false, 0x0E5EAC978BD1AEECUL },
+        new object[] { 4, true, true, 0xBC2141B1ED61F382UL },
     ];
 
     [TestCaseSource(nameof(PinnedRuns))]

@@ -13,13 +13,13 @@ namespace CartoonSim.Tests.Snapshots;
 public static class PinnedScene
 {
     /// <summary>The state hash of <see cref="Run"/> on .NET 10, x64 CoreCLR (see docs/snapshot-format.md for where it holds).</summary>
-    public const ulong Hash = 0x9F83CD41E26974D3UL;
+    public const ulong Hash = 0xD9562C2622DC90A7UL;
 
     /// <summary>
     /// The same on .NET 8: it differs from the first pose, because System.Numerics gives one body's initial orientation
     /// one ulp apart on the two runtimes (one quaternion component of body 29 at step 0), and the runs diverge from there.
     /// </summary>
-    public const ulong HashNet8 = 0x93B6D6EA712B9BEDUL;
+    public const ulong HashNet8 = 0x35E91B7FCC1F1DB9UL;
 
     /// <summary>The pinned value for the runtime this runs on.</summary>
     public static ulong HashForThisRuntime => System.Environment.Version.Major == 8 ? HashNet8 : Hash;
