@@ -29,6 +29,12 @@ public sealed partial class CartoonWorld
     /// <summary>Tangential speed (m/s) from which a settling contact slides instead of resting, and under which a slide stops.</summary>
     internal const float SlideSpeed = 0.01f;
 
+    /// <summary>A tangential speed under this fraction of the approach speed is the normal's round-off, not motion along the surface.</summary>
+    private const float RoundOffTangent = 1e-6f;
+
+    /// <summary>A rebuilt collision's rise beyond the planned one that is round-off, not a rise to pay (m).</summary>
+    private const float RebuiltRiseRoundOff = 1e-6f;
+
     /// <summary>A settling contact whose normal speed is under this fraction of its tangential speed is a grazing touch: it slides at once.</summary>
     private const float GrazingSlope = 0.03f;
 
@@ -62,6 +68,15 @@ public sealed partial class CartoonWorld
         ref readonly CartoonStyle style = ref _body[i].Style;
         float vn = Vector3.Dot(relative, n);
         Vector3 vt = relative - vn * n;
+        if (vt.LengthSquared() <= RoundOffTangent * RoundOffTangent * relative.LengthSquared())
+        {
+            // A head-on approach leaves round-off along the surface (1e-7 of the speed: the normal's float error). Kept,
+            // the bounce floor's 1 mm/s turned it into a direction: a 5 m/s head-on hit left 2e-4 rad off the normal,
+            // a turning collision at one step length and a straight one at another, whose poses differ (a turning one
+            // keeps its touching point, a straight one widens about its axis): 1.2 cm apart (steady soak eVq-CC0ziOw2).
+            vt = Vector3.Zero;
+        }
+
         // A contact made while already leaving (the shape turned into the surface) keeps its normal speed.
         float outNormal = vn < 0f ? -style.Restitution * vn : vn;
         velocityOut = vt + outNormal * n;
@@ -334,6 +349,27 @@ public sealed partial class CartoonWorld
                     {
                         rise = rebuiltRise;
                         _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = frame.Unrotate(LeavingWall(kept, n)) };
+                    }
+                }
+                else if (outcome == CollisionOutcome.Slide && !OnFace(surface, n, time))
+                {
+                    // Rebuilt for the slide speed the rise left, the collision can rise further than the one measured:
+                    // slower, it carries the centre less far down a sloping contact plane and ends less stretched along it
+                    // (wider across it). A take-off pays that when its collision ends; nothing else pays a slide's off an
+                    // edge or a vertex, which has no plane to slide on: the body falls off it with the rise unpaid. (On a
+                    // face the slide goes on along the surface, and cutting it again changed what a slope or a floor hands
+                    // on: a slide slowed into a crease met its wall too slowly to pay the wall's lift.) A
+                    // rigid diamond hull meeting a hull's vertex at 0.96 m/s, too slow along the normal to bounce, was
+                    // planned a 2.05 cm rise and slid on at 0.73 m/s; the rebuilt collision rose 3.07 cm (2.5 cm less far
+                    // down the 18.6 degree plane, 2.4 mm higher on it), and the body fell off the vertex 1 cm of height
+                    // above its energy (soak world c46bbDlZKVM2). The slide keeps the speed the rebuilt rise leaves
+                    // (|v'|^2 = |v|^2 - 2|g| dh, along the plane); the collision keeps its rebuilt pose.
+                    Vector3 kept = EnergyCorrected(i, time + _collision[i].Duration, velocityOut, 0f, out float rebuiltRise);
+                    // Only a rise beyond the planned one by more than round-off (well below the 1e-4 m contact tolerance).
+                    if (rebuiltRise > rise + RebuiltRiseRoundOff)
+                    {
+                        rise = rebuiltRise;
+                        _collision[i].Interpolation = _collision[i].Interpolation with { VelocityOut = frame.Unrotate(kept - Vector3.Dot(kept, n) * n) };
                     }
                 }
             }
@@ -721,14 +757,13 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        // Held out of the plane it left while its free-space turn and stretch could dig it in. A surface turning faster
-        // than the lift's plane follows has no one plane to hold it out of (a flipper): there the time of impact alone
-        // keeps it out (CartoonWorld.TurningLift.cs).
+        // Held out of the plane it left while its free-space turn and stretch could dig it in; off a turning collider the
+        // plane turns with it (CartoonWorld.TurningLift.cs).
         // Nor is a body left held off another body: the other moves on its own, and the pair's time of impact keeps them apart.
         // Off a removed collider's plane the lift runs as at any take-off (the take-off plays as the collider would have
         // shaped it; Breakout's balls leave every broken block so), but its end never lands the body on that plane again.
         // (Set before the turn below, which keeps a steep start's upright turn out of that plane.)
-        if (!takeOff.IsBody && !(takeOff.Kind == SurfaceKind.Collider && TurnsTooFastForLift(i, takeOff.Index)))
+        if (!takeOff.IsBody)
         {
             ref LiftState lift = ref _lift[i];
             lift.Active = true;

@@ -142,13 +142,14 @@ public sealed partial class CartoonWorld
         Quaternion turned = sl.Orientation;
         float turnedSign = sl.ForwardSign;
         bool relaxing = RelaxingInSlide(i, time);
+        bool otherEnd = false;
         if (SlidesRigid(sl))
         {
             // On a body the slide is held undeformed with its axis where it is: no turn.
         }
         else if (holdAxis)
         {
-            // Held where it is: its turn onto a curving path swung it into a surface it is leaving (LeavesCreaseSurface).
+            // Held where it is: its turn onto a curving path swung it into a surface it is leaving (LeavesSurfaceItTurnsInto).
         }
         else if (relaxing)
         {
@@ -166,7 +167,8 @@ public sealed partial class CartoonWorld
         }
         else
         {
-            Alignment.Align(ref turned, ref turnedSign, v);
+            // (An axis across the line turns onto its lower end, not round-off's: AlignSlideStart.)
+            otherEnd = AlignSlideStart(i, time, v, ref turned, ref turnedSign);
         }
 
         // Beside a second surface (the wall a collision has just left) that turn can swing the body into it: the
@@ -177,7 +179,7 @@ public sealed partial class CartoonWorld
         // 36 degrees and rose 1.5 cm, 0.157 J/kg, soak world 4jGT7qR9QMx1), so the turn keeps only the part that does not.
         CutRisingSlideTurn(i, time, ref turned, ref turnedSign);
         sl.HoldAxis |= relaxing || holdAxis;
-        if (speed < Alignment.HoldSpeed || !curving || sl.HoldAxis)
+        if (speed < Alignment.HoldSpeed || !curving || sl.HoldAxis || otherEnd)
         {
             sl.Orientation = turned;
             sl.ForwardSign = turnedSign;
@@ -552,7 +554,7 @@ public sealed partial class CartoonWorld
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
-            if (c == supportCollider || c == creaseCollider || !Touches(i, c) || BelowSupportPlane(c, supportCollider, sl, t))
+            if (c == supportCollider || c == creaseCollider || !Touches(i, c) || BelowSupportPlane(c, supportCollider, sl, t, center, extent))
             {
                 continue;
             }
@@ -583,9 +585,11 @@ public sealed partial class CartoonWorld
     /// collider below the plane can meet it only along the plane, at no normal speed: such a collider is skipped as the
     /// support itself is. Searching it instead reported a hit at the joint, with the normal of whichever feature GJK
     /// found (the tile's side face: a bounce back off a flat floor; its top: a slide on it, whose search met the first
-    /// tile the same way, for ever).
+    /// tile the same way, for ever). A half-space's plane crosses every plane it is not parallel to: it counts as below
+    /// over the stretch of the support plane the body can reach before the horizon, the disc of radius
+    /// <paramref name="reach"/> about the foot of <paramref name="center"/>.
     /// </summary>
-    private bool BelowSupportPlane(int c, int supportCollider, in SlideState sl, double t)
+    private bool BelowSupportPlane(int c, int supportCollider, in SlideState sl, double t, Double3 center, float reach)
     {
         if (supportCollider < 0 || _colliders[supportCollider].IsMoving || _colliders[c].IsMoving)
         {
@@ -599,8 +603,22 @@ public sealed partial class CartoonWorld
         Vector3 relative = (position - frame.Origin).ToVector3();
         if (k.Kind == ColliderKind.HalfSpace)
         {
-            // A half-space lies below the plane only when it is the plane's own half (same normal) at or under it.
-            return Vector3.Dot(k.Normal, n) >= 1f - 1e-6f && Vector3.Dot(relative, n) <= ContactTolerance;
+            // Its plane rises over the support plane, from its height at the centre's foot, by the reach times its tilt's
+            // tangent. (Taken for the plane's own half by a float cosine within 1e-6 of 1, a tilt of up to 1.4 mrad: a
+            // wide disc sliding on a floor hull whose top dips into the floor at 1.06 mrad was not searched against the
+            // floor and sank 0.15 mm into it over 0.14 m, soak world 9ZAUilcGBVH1.)
+            Vector3 m = k.Normal;
+            float cos = Vector3.Dot(m, n);
+            if (!(cos > 0f))
+            {
+                return false;
+            }
+
+            float sin = Vector3.Cross(m, n).Length();
+            Double3 foot = center - Double3.Dot(center - frame.Origin, n) * new Double3(n);
+            // The half-space's height over the support plane at the foot, times the cosine (no division near 0).
+            double rise = Double3.Dot(position - foot, m);
+            return rise + ((double)reach * sin) <= (double)ContactTolerance * cos;
         }
 
         var solid = new MappedShape(_colliderShape[c], Affine.FromRotationScale(orientation, Vector3.One, relative));
@@ -717,7 +735,9 @@ public sealed partial class CartoonWorld
     /// sliding on either alone, the two would hand the body to each other at the same instant for ever. If it still
     /// moves along the crease, or gravity along the crease line beats friction, it slides along that line (both surfaces
     /// push back what is across it); otherwise it rests on the surface pressed hardest (a rest there that friction alone
-    /// cannot hold is kept by the crease, <see cref="HeldInCrease(StepLane, int, Vector3, double)"/>). True when handled.
+    /// cannot hold is kept by the crease, <see cref="HeldInCrease(StepLane, int, Vector3, double)"/>). A second surface
+    /// the body is leaving, met by its axis's turn, is left whether or not it makes a crease (<see cref="LeavesSurfaceItTurnsInto"/>).
+    /// True when handled.
     /// </summary>
     private bool RestInCrease(StepLane lane, int i, in BodyEvent e, ColliderId collider)
     {
@@ -736,6 +756,17 @@ public sealed partial class CartoonWorld
         float press1 = -Vector3.Dot(_gravity, n1), press2 = -Vector3.Dot(_gravity, n2);
         Vector3 line = Vector3.Cross(n1, n2);
         float sin = line.Length();
+        // A surface the body is leaving, met by its axis's turn onto its curving path, is not collided with either, crease
+        // or not: gravity pressing the body into the wall it slides on (not into the one it met) had the collision start
+        // with the body moving away from that one. A cylinder bounced off a wall at 1.0 m/s onto the wall beside it, where
+        // gravity along that wall curved its slide and its turn swept its flat end's rim into the first wall at 1.2 m/s:
+        // collided there, taken off and slid again every 0.09 ms, it lagged for good (soak world c3nyQrv0Fsq2). (Not a
+        // surface parallel to the support: a slide along it neither leaves nor meets it.)
+        if (!(sin < 1e-3f) && LeavesSurfaceItTurnsInto(lane, i, e, frame, relative))
+        {
+            return true;
+        }
+
         // (Gravity need not press the second surface itself: a slope running down into a wall presses the body into the
         // wall through the slope. Left to hand the body over, a box slid from still into such a wall, left it at the
         // bounce floor, met the slope again and slid back into the wall at one instant until its budget ran out, every
@@ -762,12 +793,19 @@ public sealed partial class CartoonWorld
             return false;
         }
 
-        if (LeavesCreaseSurface(lane, i, e, frame, relative))
+        line /= sin;
+        // Two faces within the grazing slope of one plane make no crease to stop in: a grazing touch that carries the
+        // body across their line onto the second face slides on along it, as a grazing touch from free flight does
+        // (BeginCollision). Taken for a crease, a disc sliding at 1.13 m/s off a floor hull whose top dips under the
+        // floor at 1.06 mrad stopped dead where the two meet, its speed across the line lost (found tracing soak world
+        // 9ZAUilcGBVH1). (Steeper creases keep their rule: handed over, a body would ride up the one and back.)
+        Vector3 onto = relative - Vector3.Dot(relative, n2) * n2;
+        Vector3 across = onto - Vector3.Dot(onto, line) * line;
+        if (sin <= GrazingSlope && approach <= GrazingSlope * onto.Length() && across.LengthSquared() >= SlideSpeed * SlideSpeed && OnFace(other, n2, e.Time))
         {
-            return true;
+            return false;
         }
 
-        line /= sin;
         float along = MathF.Abs(Vector3.Dot(_gravity, line));
         float pressed = (_gravity - Vector3.Dot(_gravity, line) * line).Length();
         if (along > _body[i].Style.Friction * pressed || Vector3.Dot(relative, line) * Vector3.Dot(relative, line) > SlideSpeed * SlideSpeed)
@@ -855,10 +893,11 @@ public sealed partial class CartoonWorld
     /// curving path, not its motion. The slide then goes on from here with its axis held (its speed away from the surface
     /// kept) until its segment ends; it meets the surface again when its motion brings it back, by the usual rules. A
     /// crease taking it dropped that speed at once: a hull that left a wall at 0.97 m/s onto the floor slid on along the
-    /// crease at the 0.70 m/s it had along the crease line, its 0.67 m/s away from the wall lost (soak world 4AS6hyyt3MK1).
-    /// False (the crease rules decide) when it approaches or touches the surface, or its axis does not turn.
+    /// crease at the 0.70 m/s it had along the crease line, its 0.67 m/s away from the wall lost (soak world 4AS6hyyt3MK1);
+    /// a collision taking it, where gravity does not press the body into that surface, started with the body leaving it.
+    /// False (the crease and collision rules decide) when it approaches or touches the surface, or its axis does not turn.
     /// </summary>
-    private bool LeavesCreaseSurface(StepLane lane, int i, in BodyEvent e, in SurfaceFrame frame, Vector3 relative)
+    private bool LeavesSurfaceItTurnsInto(StepLane lane, int i, in BodyEvent e, in SurfaceFrame frame, Vector3 relative)
     {
         ref readonly SlideState sl = ref _slide[i];
         Vector3 n2 = e.Normal;

@@ -90,6 +90,7 @@ public sealed partial class CartoonWorld
         _previousTime = start;
         _time = end;
         _stepCount++;
+        AssertFiniteBodies();
         MergeLaneEvents(lanes, islandEvents);
         ThrowStepFailures(lanes);
     }
@@ -455,9 +456,6 @@ public sealed partial class CartoonWorld
                 return;
             case BodyEventKind.LiftClear:
                 ClearLift(lane, i, e.Time);
-                return;
-            case BodyEventKind.LiftTurn:
-                // Nothing changes: the body is there, lifted off the plane as turned now, and predicts on from it.
                 return;
             case BodyEventKind.PendingTouch:
                 QueuePendingContact(lane, i, e);
