@@ -1202,13 +1202,44 @@ public sealed partial class CartoonWorld
         Vector3 inside = Vector3.Min(p - box.Min, box.Max - p);
         // After the collision the body is free again within one reach of its centre, itself within the arm of the anchor.
         float margin = MathF.Min(inside.X, MathF.Min(inside.Y, inside.Z)) - MathF.Max(within, 2f * BodyReach(i)) - BoundsSlack(p) - extra;
-        if (speed * (float)horizon * 1.001f <= margin)
+        if (RiderTravelBound(i, time, end, speed) * 1.001f <= margin)
         {
             _loopLimit[i] = double.PositiveInfinity;
             return;
         }
 
         _loopLimit[i] = time + Math.Max(0.0, margin) / (speed * 1.001);
+    }
+
+    /// <summary>
+    /// How far body <paramref name="i"/>'s centre can travel from <paramref name="time"/> to <paramref name="end"/> at
+    /// most <paramref name="speed"/> (its <see cref="SpeedBound"/>): for a body resting or sliding on another body, the
+    /// supporting body's displacement bound over that interval stands for its speed bound times the interval. The speed
+    /// bound spreads two steps of a squashing support's motion over one (with each pending push ten times over): a ball
+    /// that began to slide on a box squashing on the floor 16 ms before the step's end was stopped 2.4 ms short of it,
+    /// its bound 49 m/s, and compared at its own clock with the box at the step's end, 3.7 mm into it.
+    /// </summary>
+    private float RiderTravelBound(int i, double time, double end, float speed)
+    {
+        float horizon = (float)Math.Max(0.0, end - time);
+        float travel = speed * horizon;
+        ref readonly BodyState b = ref _body[i];
+        float reach = b.BoundingRadius * KeptMaxScale(i);
+        if (b.Mode == BodyMode.Rest && _rest[i].Support.Kind == SurfaceKind.Body)
+        {
+            ref readonly Surface s = ref _rest[i].Support;
+            float far = _rest[i].CenterOffset.Length() + reach;
+            return MathF.Min(travel, MathF.Max(0f, speed - SurfaceSpeedBound(s, far)) * horizon + BodySupportDisplacement(s, far, time, end));
+        }
+
+        if (b.Mode == BodyMode.Slide && _slide[i].Support.Kind == SurfaceKind.Body)
+        {
+            ref readonly Surface s = ref _slide[i].Support;
+            float far = reach + b.Extent;
+            return MathF.Min(travel, MathF.Max(0f, speed - SurfaceSpeedBound(s, far)) * horizon + BodySupportDisplacement(s, far, time, end));
+        }
+
+        return travel;
     }
 
     /// <summary>

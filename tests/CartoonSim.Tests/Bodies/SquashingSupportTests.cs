@@ -70,4 +70,38 @@ public sealed class SquashingSupportTests
         Assert.That(heldBySquash, Is.True, "the box slides on the ball while the ball rises out of its squash");
         Assert.That((w.GetMode(ball), w.GetMode(box)), Is.EqualTo((BodyMode.Rest, BodyMode.Rest)), "both end at rest, the box on the ball");
     }
+
+    /// <summary>
+    /// Regression (the 200-body crowd, body 122 on body 99 at step 59): a ball that starts to slide on a box squashing on
+    /// the floor early in a step is bounded by the box's motion. The speed bound of a squashing support spreads two
+    /// steps of its motion over one (10 m/s here, for a box landing at 0.7 m/s), and the island stopped the ball where
+    /// that speed would carry it out of the bounds drawn at the step's start (t = 0.0328 s of 1/30 s), so it lagged
+    /// and was compared at its own clock with the box at the step's end. The box's displacement bound over the rest of
+    /// the step (0.17 m, under the 0.29 m of room) now stands for it, and the ball reaches the step's end.
+    /// </summary>
+    [Test]
+    public void BallSlidingOnASquashingBox_ReachesTheStepEnd_WhenItsSlideStartsEarlyInTheStep()
+    {
+        var w = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), BodyContacts = true });
+        w.AddCollider(ColliderDef.Floor());
+        // A box 1 cm over the floor falling at 0.7 m/s, squashing to rest there (no bounce); a ball 5 cm over its top
+        // falling 1 m/s faster and moving 0.5 m/s along it, which meets it at t = 0.0042 s, in the box's squash, and slides.
+        BodyId box = w.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(0.12f, 0.1f, 0.1f)), Position = new Vector3(0f, 0.11f, 0f), Velocity = new Vector3(0f, -0.7f, 0f), Style = CartoonStyle.Figure1.WithRestitution(0f) });
+        BodyId ball = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(0.03f, 0.38f, 0f), Velocity = new Vector3(0.5f, -1.7f, 0f), Style = CartoonStyle.Rigid.WithRestitution(0f).WithFriction(0.8f) });
+        w.Step(1f / 30f);
+        double slideStart = double.NaN;
+        foreach (CartoonEvent e in w.Events)
+        {
+            if (e.Kind == CartoonEventKind.SlideStarted && e.Body == ball)
+            {
+                slideStart = e.Time;
+            }
+        }
+
+        Assert.That(slideStart, Is.LessThan(0.01), "the ball starts to slide on the box early in the step");
+        Assert.That((w.GetMode(box), w.GetMode(ball)), Is.EqualTo((BodyMode.Collision, BodyMode.Slide)), "the box still squashes under the sliding ball");
+        Assert.That(w.IsLagging(ball), Is.False, "the ball is not stopped short of the step's end");
+        Assert.That(w.BodyClock(ball), Is.EqualTo(w.Time), "the ball's clock is the world's");
+        Assert.That(w.SignedDistance(box, ball), Is.GreaterThan(-1e-4f), "the ball stays out of the box");
+    }
 }
