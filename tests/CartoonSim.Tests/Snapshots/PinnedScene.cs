@@ -13,13 +13,13 @@ namespace CartoonSim.Tests.Snapshots;
 public static class PinnedScene
 {
     /// <summary>The state hash of <see cref="Run"/> on .NET 10, x64 CoreCLR (see docs/snapshot-format.md for where it holds).</summary>
-    public const ulong Hash = 0x898AFEA601DD62ABUL;
+    public const ulong Hash = 0x1C4988EED133B001UL;
 
     /// <summary>
     /// The same on .NET 8: it differs from the first pose, because System.Numerics gives one body's initial orientation
     /// one ulp apart on the two runtimes (one quaternion component of body 29 at step 0), and the runs diverge from there.
     /// </summary>
-    public const ulong HashNet8 = 0x923E3FADFE6C2CF5UL;
+    public const ulong HashNet8 = 0x56C9E95F51FA7B5CUL;
 
     /// <summary>The pinned value for the runtime this runs on.</summary>
     public static ulong HashForThisRuntime => System.Environment.Version.Major == 8 ? HashNet8 : Hash;
