@@ -92,17 +92,38 @@ public readonly struct CollisionInterpolation
     /// <summary>
     /// The fraction of the paper's squash depth <c>s_in - s_mid</c> that a contact plays (docs/model.md, "Decision (the
     /// depth of a slow contact)"): <c>min(1, v_n / v_vis)</c> for a normal approach speed <c>v_n</c> and the just-visible
-    /// bounce speed <c>v_vis</c>; 1 (the paper's depth) when <c>v_vis</c> is not positive, 0 for a contact not closing.
+    /// bounce speed <c>v_vis</c>; 1 (the paper's depth) when <c>v_vis</c> is not positive, 0 for a contact not closing or
+    /// closing under <see cref="RoundOffApproach"/>, ramping linearly up to <c>v_n / v_vis</c> at twice that.
     /// </summary>
     internal static float SquashDepthScale(float normalApproach, float visibleSpeed)
     {
-        if (!(visibleSpeed > 0f) || normalApproach >= visibleSpeed)
+        if (!(visibleSpeed > 0f))
         {
             return 1f;
         }
 
-        return normalApproach > 0f ? normalApproach / visibleSpeed : 0f;
+        float scale = normalApproach >= visibleSpeed ? 1f : normalApproach > 0f ? normalApproach / visibleSpeed : 0f;
+        if (normalApproach < 2f * RoundOffApproach)
+        {
+            // An approach under the bounce floor is round-off: a body handed on touching a surface (a gap of nanometres
+            // left by the pushes out of a queued contact, which follow the frame rate) falls onto it at sqrt(2 g gap),
+            // the square root of that round-off. Its depth, and with it the split of a slow collision's turn between its
+            // halves, then followed the step length: a never-rest disc leaving a wall onto the queued floor met it at
+            // 0.20 mm/s at 30 Hz and 0.23 mm/s at 144 Hz, and its rest's 90 degree turn, split between the halves by
+            // their depths, ran 1.4 % faster at one: 1.27 mm apart after 0.29 s (steady soak 8ICySzkokYV1). Under the
+            // floor the contact closes on nothing; the depth ramps up over the next floor's width, so it stays
+            // continuous in the approach.
+            scale *= Math.Clamp((normalApproach - RoundOffApproach) / RoundOffApproach, 0f, 1f);
+        }
+
+        return scale;
     }
+
+    /// <summary>
+    /// A normal approach (m/s) under which a contact squashes no deeper than one that does not close: the bounce floor
+    /// (<c>CartoonWorld.MinBounceSpeed</c>), the library's numerical floor for speeds along a normal.
+    /// </summary>
+    internal const float RoundOffApproach = 1e-3f;
 
     /// <summary>
     /// As the overload above, with the squash depth scaled by <paramref name="depthScale"/> in [0, 1]

@@ -37,6 +37,49 @@ public class SlowContactDepthTests
     }
 
     [Test]
+    public void SquashDepthScale_IsZero_WhenTheApproachIsUnderTheBounceFloor()
+    {
+        // Steady soak world 8ICySzkokYV1: a disc handed on nanometres above the floor fell onto it at 0.198 mm/s at 30 Hz
+        // and 0.231 mm/s at 144 Hz (sqrt(2 g gap)), under the 1 mm/s floor: no depth at either (they were
+        // 0.198 / 246.7 = 8.03e-4 and 9.36e-4).
+        Assert.That(CollisionInterpolation.SquashDepthScale(1.98e-4f, 0.2467f), Is.EqualTo(0f));
+        Assert.That(CollisionInterpolation.SquashDepthScale(2.31e-4f, 0.2467f), Is.EqualTo(0f));
+        Assert.That(CollisionInterpolation.SquashDepthScale(1e-3f, 0.2467f), Is.EqualTo(0f));
+    }
+
+    [Test]
+    public void SquashDepthScale_RampsUpOverTheNextFloorsWidth_WhenTheApproachIsJustOverTheBounceFloor()
+    {
+        // 1.5 mm/s: 0.0015 / 0.3 = 0.005, halfway up the ramp from 1 to 2 mm/s: 0.0025. From 2 mm/s the approach over the
+        // visible speed, as before: 0.002 / 0.3 = 0.0066667; just under it 0.001999 / 0.3 * 0.999 = 0.0066567 (continuous
+        // at both ends of the ramp).
+        Assert.That(CollisionInterpolation.SquashDepthScale(1.5e-3f, 0.3f), Is.EqualTo(0.0025f).Within(1e-8f));
+        Assert.That(CollisionInterpolation.SquashDepthScale(1.999e-3f, 0.3f), Is.EqualTo(0.0066567f).Within(1e-7f));
+        Assert.That(CollisionInterpolation.SquashDepthScale(2e-3f, 0.3f), Is.EqualTo(0.0066667f).Within(1e-7f));
+    }
+
+    [Test]
+    public void Compute_GivesARestTheSameHalves_WhenTwoApproachesDifferOnlyInRoundOff()
+    {
+        // The 8ICySzkokYV1 disc's style (s_max 2.1891892, s_min 0.67741936, k_sq 7), l = 0.31 m, arriving stretched to
+        // s_in = 1 + 2^-10, timed at the floor 0.2467 m/s, settling (a rest). With no depth the squash half only relaxes
+        // the stretch: s_mid' = 1, t_mid = pi * 0.31 * 2^-10 / (2 * 7 * 0.2467) = 2.753686e-4 s, and no stretch half, at
+        // either approach. (Scaled by the approach, the squash half was 90.24 % of the rest at 0.198 mm/s and 88.98 % at
+        // 0.231 mm/s: the disc's 90 degree rest turn, timed by the halves, ran 1.4 % faster at one step length.)
+        var style = new CartoonStyle(0.03409091f, 2.1891892f, 0.67741936f, 0.61537015f, 7f, 0.013333334f).WithNeverRest(true);
+        const float stretchIn = 1f + 1f / 1024f;
+        foreach (float approach in new[] { 1.98e-4f, 2.31e-4f })
+        {
+            var timing = new Vector3(0f, -0.2467f, 0f);
+            CollisionInterpolation c = CollisionInterpolation.Compute(timing, Vector3.Zero, 0f, 0f, stretchIn, 0.31f, style, true,
+                CollisionInterpolation.SquashDepthScale(approach, 0.2467f));
+            Assert.That(c.StretchMid, Is.EqualTo(1f), $"{approach} m/s");
+            Assert.That(c.TimeMid, Is.EqualTo(2.753686e-4f).Within(1e-10f), $"{approach} m/s");
+            Assert.That(c.TimeOut, Is.EqualTo(c.TimeMid), $"{approach} m/s");
+        }
+    }
+
+    [Test]
     public void Compute_SquashesAsShallowAsTheApproach_WhenAnUndeformedBodyIsSetDownSlowly()
     {
         // s_in = 1: the paper's s_mid = 1 - 0.5 * 1 / 2 = 0.75; f = 0.04 / 0.36 = 1/9: s_mid' = 1 - 0.25 / 9 = 0.972222.
