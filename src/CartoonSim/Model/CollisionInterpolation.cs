@@ -105,14 +105,14 @@ public readonly struct CollisionInterpolation
         float scale = normalApproach >= visibleSpeed ? 1f : normalApproach > 0f ? normalApproach / visibleSpeed : 0f;
         if (normalApproach < 2f * RoundOffApproach)
         {
-            // An approach under the bounce floor is round-off: a body handed on touching a surface (a gap of nanometres
-            // left by the pushes out of a queued contact, which follow the frame rate) falls onto it at sqrt(2 g gap),
+            // An approach under half the bounce floor is round-off: a body handed on touching a surface (a gap of
+            // nanometres left by the pushes out of a queued contact, which follow the frame rate) falls onto it at sqrt(2 g gap),
             // the square root of that round-off. Its depth, and with it the split of a slow collision's turn between its
             // halves, then followed the step length: a never-rest disc leaving a wall onto the queued floor met it at
             // 0.20 mm/s at 30 Hz and 0.23 mm/s at 144 Hz, and its rest's 90 degree turn, split between the halves by
-            // their depths, ran 1.4 % faster at one: 1.27 mm apart after 0.29 s (steady soak 8ICySzkokYV1). Under the
-            // floor the contact closes on nothing; the depth ramps up over the next floor's width, so it stays
-            // continuous in the approach.
+            // their depths, ran 1.4 % faster at one: 1.27 mm apart after 0.29 s (steady soak 8ICySzkokYV1). Under that
+            // speed the contact closes on nothing; the depth ramps back up by the bounce floor, so it stays continuous in
+            // the approach, and a body sent off at the bounce floor into another surface (a pinch) keeps its depth.
             scale *= Math.Clamp((normalApproach - RoundOffApproach) / RoundOffApproach, 0f, 1f);
         }
 
@@ -120,10 +120,11 @@ public readonly struct CollisionInterpolation
     }
 
     /// <summary>
-    /// A normal approach (m/s) under which a contact squashes no deeper than one that does not close: the bounce floor
-    /// (<c>CartoonWorld.MinBounceSpeed</c>), the library's numerical floor for speeds along a normal.
+    /// A normal approach (m/s) under which a contact squashes no deeper than one that does not close: half the bounce
+    /// floor (<c>CartoonWorld.MinBounceSpeed</c>, the library's numerical floor for speeds along a normal), so that a body
+    /// sent off at the bounce floor into another surface (a pinch, a skim) still meets it with the depth it had.
     /// </summary>
-    internal const float RoundOffApproach = 1e-3f;
+    internal const float RoundOffApproach = 5e-4f;
 
     /// <summary>
     /// As the overload above, with the squash depth scaled by <paramref name="depthScale"/> in [0, 1]

@@ -37,25 +37,25 @@ public class SlowContactDepthTests
     }
 
     [Test]
-    public void SquashDepthScale_IsZero_WhenTheApproachIsUnderTheBounceFloor()
+    public void SquashDepthScale_IsZero_WhenTheApproachIsUnderHalfTheBounceFloor()
     {
         // Steady soak world 8ICySzkokYV1: a disc handed on nanometres above the floor fell onto it at 0.198 mm/s at 30 Hz
-        // and 0.231 mm/s at 144 Hz (sqrt(2 g gap)), under the 1 mm/s floor: no depth at either (they were
-        // 0.198 / 246.7 = 8.03e-4 and 9.36e-4).
+        // and 0.231 mm/s at 144 Hz (sqrt(2 g gap)), under 0.5 mm/s: no depth at either (they were 0.198 / 246.7 =
+        // 8.03e-4 and 9.36e-4).
         Assert.That(CollisionInterpolation.SquashDepthScale(1.98e-4f, 0.2467f), Is.EqualTo(0f));
         Assert.That(CollisionInterpolation.SquashDepthScale(2.31e-4f, 0.2467f), Is.EqualTo(0f));
-        Assert.That(CollisionInterpolation.SquashDepthScale(1e-3f, 0.2467f), Is.EqualTo(0f));
+        Assert.That(CollisionInterpolation.SquashDepthScale(5e-4f, 0.2467f), Is.EqualTo(0f));
     }
 
     [Test]
-    public void SquashDepthScale_RampsUpOverTheNextFloorsWidth_WhenTheApproachIsJustOverTheBounceFloor()
+    public void SquashDepthScale_RampsUpToTheBounceFloor_WhenTheApproachIsJustUnderIt()
     {
-        // 1.5 mm/s: 0.0015 / 0.3 = 0.005, halfway up the ramp from 1 to 2 mm/s: 0.0025. From 2 mm/s the approach over the
-        // visible speed, as before: 0.002 / 0.3 = 0.0066667; just under it 0.001999 / 0.3 * 0.999 = 0.0066567 (continuous
-        // at both ends of the ramp).
-        Assert.That(CollisionInterpolation.SquashDepthScale(1.5e-3f, 0.3f), Is.EqualTo(0.0025f).Within(1e-8f));
-        Assert.That(CollisionInterpolation.SquashDepthScale(1.999e-3f, 0.3f), Is.EqualTo(0.0066567f).Within(1e-7f));
-        Assert.That(CollisionInterpolation.SquashDepthScale(2e-3f, 0.3f), Is.EqualTo(0.0066667f).Within(1e-7f));
+        // 0.75 mm/s: 0.00075 / 0.3 = 0.0025, halfway up the ramp from 0.5 to 1 mm/s: 0.00125. From the bounce floor up the
+        // approach over the visible speed, as before: 0.001 / 0.3 = 0.0033333; just under it 0.000999 / 0.3 * 0.998 =
+        // 0.0033233 (continuous at both ends of the ramp).
+        Assert.That(CollisionInterpolation.SquashDepthScale(7.5e-4f, 0.3f), Is.EqualTo(0.00125f).Within(1e-8f));
+        Assert.That(CollisionInterpolation.SquashDepthScale(9.99e-4f, 0.3f), Is.EqualTo(0.0033233f).Within(1e-7f));
+        Assert.That(CollisionInterpolation.SquashDepthScale(1e-3f, 0.3f), Is.EqualTo(0.0033333f).Within(1e-7f));
     }
 
     [Test]
