@@ -106,8 +106,8 @@ public readonly struct CollisionInterpolation
         if (normalApproach < 2f * RoundOffApproach)
         {
             // An approach under half the bounce floor is round-off: a body handed on touching a surface (a gap of
-            // nanometres left by the pushes out of a queued contact, which follow the frame rate) falls onto it at sqrt(2 g gap),
-            // the square root of that round-off. Its depth, and with it the split of a slow collision's turn between its
+            // nanometres left by the pushes out of a queued contact, which follow the frame rate) falls onto it at
+            // sqrt(2 g gap), the square root of that round-off. Its depth, and with it the split of a slow collision's turn between its
             // halves, then followed the step length: a never-rest disc leaving a wall onto the queued floor met it at
             // 0.20 mm/s at 30 Hz and 0.23 mm/s at 144 Hz, and its rest's 90 degree turn, split between the halves by
             // their depths, ran 1.4 % faster at one: 1.27 mm apart after 0.29 s (steady soak 8ICySzkokYV1). Under that
