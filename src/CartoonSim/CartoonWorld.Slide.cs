@@ -220,8 +220,13 @@ public sealed partial class CartoonWorld
             return;
         }
 
+        // The turned pose keeps its lowest point on the support, so its centre moves along the normal by the change of the
+        // body's extent there, up to one reach: a collider is within reach of the turned pose when it is within two of
+        // the centre now (a rigid cylinder at rest on a hull's slope turned 86 degrees onto its line, its centre moved
+        // 6 cm toward the floor it was 3 cm above: 1.2 cm in, culled as out of reach; soak world 1_gGaGd9MHg2).
+        float turnedReach = 2f * reach;
         Vector3 p = CenterOf(i).ToVector3();
-        float extent = reach + 4f * ContactTolerance + BoundsSlack(p);
+        float extent = turnedReach + 4f * ContactTolerance + BoundsSlack(p);
         int candidates = GatherCandidates(lane, new Aabb(p - new Vector3(extent), p + new Vector3(extent)));
         bool holdBefore = sl.HoldAxis;
         float creaseBefore = sl.CreaseExtent;
@@ -229,7 +234,7 @@ public sealed partial class CartoonWorld
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
-            if (!Touches(i, c) || OutOfReach(c, CenterOf(i), reach, 2f * ContactTolerance))
+            if (!Touches(i, c) || OutOfReach(c, CenterOf(i), turnedReach, 2f * ContactTolerance))
             {
                 continue;
             }
