@@ -33,10 +33,22 @@ public sealed partial class CartoonWorld
         float.IsFinite(_qx[i]) && float.IsFinite(_qy[i]) && float.IsFinite(_qz[i]) && float.IsFinite(_qw[i]) &&
         float.IsFinite(_stretch[i]);
 
+    /// <summary>
+    /// Tests only: whether Debug builds fail the step on a body whose state is not finite (the per-body invariant check in
+    /// the step and the end-of-step check); on by default, off only where a test makes a non-finite body on purpose to see
+    /// what the step does with the others, which are still checked in full. Release builds check neither way.
+    /// </summary>
+    internal bool ChecksFiniteState { get; set; } = true;
+
     /// <summary>Debug builds only: at the end of a step every live body's state is finite (the clear free runs skip the per-body check).</summary>
     [Conditional("DEBUG")]
     private void AssertFiniteBodies()
     {
+        if (!ChecksFiniteState)
+        {
+            return;
+        }
+
         BodyId body = FirstNonFiniteBody();
         if (!body.IsNull)
         {

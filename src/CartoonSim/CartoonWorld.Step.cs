@@ -659,6 +659,13 @@ public sealed partial class CartoonWorld
     [Conditional("DEBUG")]
     private void AssertBodyInvariants(int i)
     {
+        if (!ChecksFiniteState && !HasFiniteState(i))
+        {
+            // A test's non-finite body on purpose: its other invariants (a unit orientation, a stretch in range) cannot
+            // hold either; every finite body is still checked in full.
+            return;
+        }
+
         bool finite = double.IsFinite(_cx[i]) && double.IsFinite(_cy[i]) && double.IsFinite(_cz[i]) &&
                       float.IsFinite(_vx[i]) && float.IsFinite(_vy[i]) && float.IsFinite(_vz[i]);
         Debug.Assert(finite, $"body {i}: non-finite motion");

@@ -24,13 +24,39 @@ internal static class Alignment
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public static void Align(ref Quaternion orientation, ref float forwardSign, Vector3 velocity)
     {
+        if (!AxisOntoTravel(orientation, forwardSign, velocity, out Vector3 axis, out Vector3 target, out float cos))
+        {
+            return;
+        }
+
+        if (cos < 0f)
+        {
+            // More than 90 degrees: the body keeps its pose and the forward direction changes sign.
+            forwardSign = -forwardSign;
+            target = new Vector3(-target.X, -target.Y, -target.Z);
+            cos = -cos;
+        }
+
+        TurnAxis(ref orientation, axis, target, cos);
+    }
+
+    /// <summary>
+    /// The terms of a turn of <paramref name="orientation"/>'s principal axis onto <paramref name="velocity"/> times
+    /// <paramref name="forwardSign"/>: the axis, the unit target and their cosine; false (the orientation is held) below
+    /// <see cref="HoldSpeed"/>.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static bool AxisOntoTravel(Quaternion orientation, float forwardSign, Vector3 velocity, out Vector3 axis, out Vector3 target, out float cos)
+    {
         // Written component by component in a fixed order: the SIMD free-flight pass repeats exactly these
         // operations, so both give bit-identical results.
         float vx = velocity.X, vy = velocity.Y, vz = velocity.Z;
         float speedSq = vx * vx + vy * vy + vz * vz;
         if (speedSq < HoldSpeed * HoldSpeed)
         {
-            return;
+            axis = target = default;
+            cos = 0f;
+            return false;
         }
 
         float qx = orientation.X, qy = orientation.Y, qz = orientation.Z, qw = orientation.W;
@@ -40,17 +66,23 @@ internal static class Alignment
         float ax = 1f - 2f * (qy * qy + qz * qz);
         float ay = 2f * (qx * qy + qw * qz);
         float az = 2f * (qx * qz - qw * qy);
-        float cos = ax * tx + ay * ty + az * tz;
-        if (cos < 0f)
-        {
-            // More than 90 degrees: the body keeps its pose and the forward direction changes sign.
-            forwardSign = -forwardSign;
-            tx = -tx;
-            ty = -ty;
-            tz = -tz;
-            cos = -cos;
-        }
+        axis = new Vector3(ax, ay, az);
+        target = new Vector3(tx, ty, tz);
+        cos = ax * tx + ay * ty + az * tz;
+        return true;
+    }
 
+    /// <summary>
+    /// Turns <paramref name="orientation"/> by the minimal rotation taking its unit principal axis <paramref name="axis"/>
+    /// onto unit <paramref name="target"/>, <paramref name="cos"/> their cosine (at or above zero).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void TurnAxis(ref Quaternion orientation, Vector3 axis, Vector3 target, float cos)
+    {
+        // Component by component, as AxisOntoTravel (the SIMD free-flight pass repeats these operations too).
+        float qx = orientation.X, qy = orientation.Y, qz = orientation.Z, qw = orientation.W;
+        float ax = axis.X, ay = axis.Y, az = axis.Z;
+        float tx = target.X, ty = target.Y, tz = target.Z;
         // r = (axis x target, 1 + cos) / sqrt(2 (1 + cos)) is the minimal rotation between the two unit vectors.
         float w = 1f + cos;
         float k = 1f / MathF.Sqrt(2f * w);
@@ -82,33 +114,11 @@ internal static class Alignment
     /// </summary>
     public static void TurnOnto(ref Quaternion orientation, float forwardSign, Vector3 velocity)
     {
-        // The same operations in the same order as Align's, so where Align keeps the sign both give the same bits.
-        float vx = velocity.X, vy = velocity.Y, vz = velocity.Z;
-        float speedSq = vx * vx + vy * vy + vz * vz;
-        if (speedSq < HoldSpeed * HoldSpeed)
+        // The same terms and turn as Align's, so where Align keeps the sign both give the same bits.
+        if (AxisOntoTravel(orientation, forwardSign, velocity, out Vector3 axis, out Vector3 target, out float cos))
         {
-            return;
+            TurnAxis(ref orientation, axis, target, cos);
         }
-
-        float qx = orientation.X, qy = orientation.Y, qz = orientation.Z, qw = orientation.W;
-        float inv = forwardSign / MathF.Sqrt(speedSq);
-        float tx = vx * inv, ty = vy * inv, tz = vz * inv;
-        float ax = 1f - 2f * (qy * qy + qz * qz);
-        float ay = 2f * (qx * qy + qw * qz);
-        float az = 2f * (qx * qz - qw * qy);
-        float cos = ax * tx + ay * ty + az * tz;
-        float w = 1f + cos;
-        float k = 1f / MathF.Sqrt(2f * w);
-        float rx = (ay * tz - az * ty) * k;
-        float ry = (az * tx - ax * tz) * k;
-        float rz = (ax * ty - ay * tx) * k;
-        float rw = w * k;
-        float nx = rw * qx + rx * qw + (ry * qz - rz * qy);
-        float ny = rw * qy + ry * qw + (rz * qx - rx * qz);
-        float nz = rw * qz + rz * qw + (rx * qy - ry * qx);
-        float nw = rw * qw - (rx * qx + ry * qy + rz * qz);
-        float m = 0.5f * (3f - (nx * nx + ny * ny + nz * nz + nw * nw));
-        orientation = new Quaternion(nx * m, ny * m, nz * m, nw * m);
     }
 
     /// <summary>Fastest the axis turns at a steep path's apex (rad/s): one turn a second.</summary>

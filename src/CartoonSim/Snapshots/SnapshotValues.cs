@@ -76,70 +76,10 @@ internal static class SnapshotValues
     }
 
     /// <summary>Every live body's cold state: its style valid, its mass, extents and clock finite and non-negative.</summary>
-    public static void Bodies(ReadOnlySpan<BodyState> bodies, ReadOnlySpan<Slot> slots)
-    {
-        int n = Math.Min(bodies.Length, slots.Length);
-        for (int k = 0; k < n; k++)
-        {
-            if (!slots[k].Alive)
-            {
-                continue;
-            }
-
-            ref readonly BodyState b = ref bodies[k];
-            Style(b.Style, k);
-            Check(b.Mass, 0f, float.MaxValue, "_body.Mass", "body", k);
-            Check(b.InverseMass, 0f, float.MaxValue, "_body.InverseMass", "body", k);
-            Check(b.Extent, 0f, float.MaxValue, "_body.Extent", "body", k);
-            Check(b.BoundingRadius, 0f, float.MaxValue, "_body.BoundingRadius", "body", k);
-            if (!double.IsFinite(b.Clock))
-            {
-                throw Rejected("_body.Clock", "body", k, Text(b.Clock), "finite");
-            }
-        }
-    }
+    public static void Bodies(ReadOnlySpan<BodyState> bodies, ReadOnlySpan<Slot> slots) => EachLive(bodies, slots, Body);
 
     /// <summary>Every live collider: a known kind and drive, a finite pose with unit orientations, finite velocities and bounds.</summary>
-    public static void Colliders(ReadOnlySpan<ColliderState> colliders, ReadOnlySpan<Slot> slots)
-    {
-        int n = Math.Min(colliders.Length, slots.Length);
-        for (int k = 0; k < n; k++)
-        {
-            if (!slots[k].Alive)
-            {
-                continue;
-            }
-
-            ref readonly ColliderState c = ref colliders[k];
-            if (c.Kind > ColliderKind.Hull || c.Drive > KinematicDrive.Velocity || Byte(c.IsKinematic) > 1)
-            {
-                throw Rejected("_colliders", "collider", k, $"kind {(int)c.Kind}, drive {(int)c.Drive}, kinematic byte {Byte(c.IsKinematic)}", "a known kind (0-2), drive (0-2) and a 0/1 kinematic byte");
-            }
-
-            Finite(c.Position, "_colliders.Position", k);
-            Finite(c.PreviousPosition, "_colliders.PreviousPosition", k);
-            Finite(c.TargetPosition, "_colliders.TargetPosition", k);
-            CheckUnit(c.Orientation, "_colliders.Orientation", "collider", k);
-            CheckUnit(c.PreviousOrientation, "_colliders.PreviousOrientation", "collider", k);
-            CheckUnit(c.TargetOrientation, "_colliders.TargetOrientation", "collider", k);
-            Finite(c.LinearVelocity, "_colliders.LinearVelocity", k);
-            Finite(c.AngularVelocity, "_colliders.AngularVelocity", k);
-            Finite(c.PreviousLinearVelocity, "_colliders.PreviousLinearVelocity", k);
-            Finite(c.DriveLinearVelocity, "_colliders.DriveLinearVelocity", k);
-            Finite(c.DriveAngularVelocity, "_colliders.DriveAngularVelocity", k);
-            Check(c.BoundingRadius, 0f, float.MaxValue, "_colliders.BoundingRadius", "collider", k);
-            if (c.Kind == ColliderKind.HalfSpace)
-            {
-                // A half-space's normal is a direction; its bounds are unused (half-spaces are always tested).
-                CheckUnit(new Quaternion(c.Normal, 0f), "_colliders.Normal", "collider", k);
-            }
-            else
-            {
-                Finite(c.Bounds.Min, "_colliders.Bounds.Min", k);
-                Finite(c.Bounds.Max, "_colliders.Bounds.Max", k);
-            }
-        }
-    }
+    public static void Colliders(ReadOnlySpan<ColliderState> colliders, ReadOnlySpan<Slot> slots) => EachLive(colliders, slots, Collider);
 
     /// <summary>
     /// A slot array and its free list: 0/1 alive bytes, non-negative generations, free links inside the slots (a live slot
@@ -187,6 +127,68 @@ internal static class SnapshotValues
         if (!float.IsFinite(value.X) || !float.IsFinite(value.Y) || !float.IsFinite(value.Z))
         {
             throw new SnapshotFormatException(SnapshotFault.Malformed, $"Snapshot field {name} is {value}; accepted: finite.");
+        }
+    }
+
+    /// <summary>A check of the entry in one live slot.</summary>
+    private delegate void SlotCheck<T>(in T entry, int slot);
+
+    /// <summary>Runs <paramref name="check"/> on the entry of every live slot (the shorter span's length of them).</summary>
+    private static void EachLive<T>(ReadOnlySpan<T> entries, ReadOnlySpan<Slot> slots, SlotCheck<T> check)
+    {
+        int n = Math.Min(entries.Length, slots.Length);
+        for (int k = 0; k < n; k++)
+        {
+            if (slots[k].Alive)
+            {
+                check(in entries[k], k);
+            }
+        }
+    }
+
+    /// <summary>Body slot <paramref name="k"/>'s cold state (<see cref="Bodies"/>).</summary>
+    private static void Body(in BodyState b, int k)
+    {
+        Style(b.Style, k);
+        Check(b.Mass, 0f, float.MaxValue, "_body.Mass", "body", k);
+        Check(b.InverseMass, 0f, float.MaxValue, "_body.InverseMass", "body", k);
+        Check(b.Extent, 0f, float.MaxValue, "_body.Extent", "body", k);
+        Check(b.BoundingRadius, 0f, float.MaxValue, "_body.BoundingRadius", "body", k);
+        if (!double.IsFinite(b.Clock))
+        {
+            throw Rejected("_body.Clock", "body", k, Text(b.Clock), "finite");
+        }
+    }
+
+    /// <summary>Collider slot <paramref name="k"/> (<see cref="Colliders"/>).</summary>
+    private static void Collider(in ColliderState c, int k)
+    {
+        if (c.Kind > ColliderKind.Hull || c.Drive > KinematicDrive.Velocity || Byte(c.IsKinematic) > 1)
+        {
+            throw Rejected("_colliders", "collider", k, $"kind {(int)c.Kind}, drive {(int)c.Drive}, kinematic byte {Byte(c.IsKinematic)}", "a known kind (0-2), drive (0-2) and a 0/1 kinematic byte");
+        }
+
+        Finite(c.Position, "_colliders.Position", k);
+        Finite(c.PreviousPosition, "_colliders.PreviousPosition", k);
+        Finite(c.TargetPosition, "_colliders.TargetPosition", k);
+        CheckUnit(c.Orientation, "_colliders.Orientation", "collider", k);
+        CheckUnit(c.PreviousOrientation, "_colliders.PreviousOrientation", "collider", k);
+        CheckUnit(c.TargetOrientation, "_colliders.TargetOrientation", "collider", k);
+        Finite(c.LinearVelocity, "_colliders.LinearVelocity", k);
+        Finite(c.AngularVelocity, "_colliders.AngularVelocity", k);
+        Finite(c.PreviousLinearVelocity, "_colliders.PreviousLinearVelocity", k);
+        Finite(c.DriveLinearVelocity, "_colliders.DriveLinearVelocity", k);
+        Finite(c.DriveAngularVelocity, "_colliders.DriveAngularVelocity", k);
+        Check(c.BoundingRadius, 0f, float.MaxValue, "_colliders.BoundingRadius", "collider", k);
+        if (c.Kind == ColliderKind.HalfSpace)
+        {
+            // A half-space's normal is a direction; its bounds are unused (half-spaces are always tested).
+            CheckUnit(new Quaternion(c.Normal, 0f), "_colliders.Normal", "collider", k);
+        }
+        else
+        {
+            Finite(c.Bounds.Min, "_colliders.Bounds.Min", k);
+            Finite(c.Bounds.Max, "_colliders.Bounds.Max", k);
         }
     }
 

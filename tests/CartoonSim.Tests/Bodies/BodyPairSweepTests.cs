@@ -20,10 +20,10 @@ public sealed class BodyPairSweepTests
     [Test]
     public void PairSweep_FindsTheContactOfTwoBodies_WhenABodyBetweenThemInTheOrderHasNaNBounds()
     {
-#if DEBUG
-        Assert.Ignore("Debug builds fail the step on the NaN body (the end-of-step finite-state check).");
-#endif
         var w = ZeroG();
+        // The NaN body is made on purpose here: Debug builds' finite-state checks would fail the step on it before the
+        // sweep's outcome could be seen.
+        w.ChecksFiniteState = false;
         BodyId a = Ball(w, new Vector3(-3f, 0f, 0f), new Vector3(2f, 0f, 0f));
         // Created between them, so that the sweep's order (slot order, then insertion-sorted) holds it between them: a NaN
         // key compares false both ways and used to cut the scan there, so a and b were never paired and passed through.

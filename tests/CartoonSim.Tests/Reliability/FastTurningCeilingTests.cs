@@ -1,7 +1,5 @@
 using System;
 using System.Numerics;
-using CartoonSim.Colliders;
-using CartoonSim.Shapes;
 using NUnit.Framework;
 
 namespace CartoonSim.Tests.Reliability;
@@ -14,7 +12,7 @@ namespace CartoonSim.Tests.Reliability;
 /// </summary>
 public class FastTurningCeilingTests
 {
-    private const float G = 9.81f;
+    private const float G = HangingCylinder.G;
 
     [TestCase(0.01f, 60)]
     [TestCase(1f, 60)]
@@ -33,33 +31,8 @@ public class FastTurningCeilingTests
         // and lowered by its stretch, y0 = -0.1 - 0.378 s_out = -0.478034. From there it falls freely, straight down:
         // after 0.5 s the centre is at y0 - v0 u - g u^2 / 2 (u = 0.5 - t_out), -1.703373. Before, it took off after
         // 0.77 s at 0.01 rad/s (x = -0.26, at 6.4 mm/s), and not within 1.5 s at 1 rad/s.
-        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -G, 0f), Deformation = DeformationMode.Planar });
-        ColliderDef def = ColliderDef.Box(Vector3.Zero, new Vector3(2f, 0.1f, 1f), Quaternion.Identity);
-        def.IsKinematic = true;
-        ColliderId box = world.AddCollider(def);
-        world.SetKinematicVelocity(box, new Vector3(0f, 1e-4f, 0f), new Vector3(0f, 0f, turn));
-        BodyId body = world.CreateBody(new BodyDef
-        {
-            Shape = ShapeDef.Cylinder(0.368f, 0.378f),
-            Style = new CartoonStyle(0.5f, 2f, 0.5f, 0.1f, 1f, 0.5f),
-        });
-
-        double t0 = double.NaN;
-        Vector3 at = default;
-        float v0 = float.NaN;
-        int events = 0;
-        for (int k = 0; k < perSecond / 2; k++)
-        {
-            world.Step(1f / perSecond);
-            foreach (CartoonEvent e in world.Events)
-            {
-                events++;
-                if (e.Kind == CartoonEventKind.TakeOff && double.IsNaN(t0))
-                {
-                    (t0, at, v0) = (e.Time, e.Point, e.Speed);
-                }
-            }
-        }
+        CartoonWorld world = HangingCylinder.Under(2f, turn, out BodyId body);
+        (double t0, Vector3 at, float v0, int events, _) = HangingCylinder.Run(world, body, 1f / perSecond, perSecond / 2);
 
         double tOut = Math.PI * 0.756 * (0.1 * 9e-4) / (2.0 * Math.Sqrt(2.0 * G * 0.00756));
         double u = world.Time - tOut;

@@ -1,7 +1,5 @@
 using System;
 using System.Numerics;
-using CartoonSim.Colliders;
-using CartoonSim.Shapes;
 using NUnit.Framework;
 
 namespace CartoonSim.Tests.Reliability;
@@ -14,7 +12,7 @@ namespace CartoonSim.Tests.Reliability;
 /// </summary>
 public class TurningLiftTests
 {
-    private const float G = 9.81f;
+    private const float G = HangingCylinder.G;
 
     // The soak world's turn, a slow one, and one whose plane, carried unturned, would be 1e-6 m off within a 1/30 s step
     // (after 1e-6 / (1e-5 x (1.085 + 4 x 0.528 x 2)) = 18.8 ms: the box's bounding radius with its half depth of 1 m, the
@@ -44,35 +42,9 @@ public class TurningLiftTests
         // centre is at y0 - v0 (T - t0) - g (T - t0)^2 / 2, about 1.23 m lower. The lift, along the ceiling's normal,
         // ends one reach (1.06 m) below the box, with nothing left to hold (no point of the body near the plane), so the
         // path is the ballistic one exactly. Before, it hung at y = -0.478 for the whole second.
-        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -G, 0f), Deformation = DeformationMode.Planar });
-        ColliderDef def = ColliderDef.Box(Vector3.Zero, new Vector3(0.41f, 0.1f, 1f), Quaternion.Identity);
-        def.IsKinematic = true;
-        ColliderId box = world.AddCollider(def);
-        world.SetKinematicVelocity(box, new Vector3(0f, 1e-4f, 0f), new Vector3(0f, 0f, turn));
-        BodyId body = world.CreateBody(new BodyDef
-        {
-            Shape = ShapeDef.Cylinder(0.368f, 0.378f),
-            Style = new CartoonStyle(0.5f, 2f, 0.5f, 0.1f, 1f, 0.5f),
-        });
-
-        double t0 = double.NaN;
-        float y0 = float.NaN, v0 = float.NaN;
-        int lagging = 0, events = 0;
-        for (int k = 0; k < 15 * per30; k++)
-        {
-            world.Step(1f / (30f * per30));
-            foreach (CartoonEvent e in world.Events)
-            {
-                events++;
-                if (e.Kind == CartoonEventKind.TakeOff && double.IsNaN(t0))
-                {
-                    (t0, y0, v0) = (e.Time, e.Point.Y, e.Speed);
-                }
-            }
-
-            lagging += world.IsLagging(body) ? 1 : 0;
-        }
-
+        CartoonWorld world = HangingCylinder.Under(0.41f, turn, out BodyId body);
+        (double t0, Vector3 at, float v0, int events, int lagging) = HangingCylinder.Run(world, body, 1f / (30f * per30), 15 * per30);
+        float y0 = at.Y;
         double u = world.Time - t0;
         double expected = y0 - (v0 * u) - (0.5 * G * u * u);
         TestContext.Out.WriteLine($"took off at {t0:F6} s from y = {y0:F6} at {v0:E3} m/s; y = {world.GetPose(body).Center.Y:F6} at {world.Time:F4} s (ballistic {expected:F6}); {events} events, lagging after {lagging} steps");
