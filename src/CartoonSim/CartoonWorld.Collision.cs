@@ -422,6 +422,9 @@ public sealed partial class CartoonWorld
             }
         }
 
+        // What the cuts above leave of the rise under a ceiling, past the impact's reach, the pose drops along gravity
+        // (a rigid box un-stretching against a ceiling rose 6.6 cm where its impact reached 4.8 cm: soak world 0IBaeqv_OF_1).
+        _collision[i].HoldsUnderReach = RisesAboveReachOverhead(i);
         b.Mode = BodyMode.Collision;
         b.Flags &= ~BodyFlags.HoldAxis;
         ReleaseStretch(i);

@@ -87,7 +87,7 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// True when colliding body <paramref name="i"/>'s collision is head-on (<see cref="CollisionState.Straight"/>) on a
+    /// True when colliding body <paramref name="i"/>'s collision is head-on (<see cref="CollisionState.Straight"/>), its centre not held under its reach, on a
     /// collider that does not move, with no pending surface, and its shape is one the lanes support (<see cref="LaneShape"/>):
     /// its pose is <see cref="CollisionPose"/>'s straight case in a fixed, unrotated frame with no push, which
     /// <see cref="StraightPoses"/> computes. A world that never queued a contact has every queue empty
@@ -96,7 +96,7 @@ public sealed partial class CartoonWorld
     private bool StraightOnStill(int i)
     {
         ref readonly CollisionState c = ref _collision[i];
-        return c.Straight && c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody && !_colliders[c.Surface.Index].IsKinematic && (!_contactsQueued || _pending[i].Count == 0) && LaneShape(_shape[i]);
+        return c.Straight && !c.HoldsUnderReach && c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody && !_colliders[c.Surface.Index].IsKinematic && (!_contactsQueued || _pending[i].Count == 0) && LaneShape(_shape[i]);
     }
 
     /// <summary>

@@ -80,6 +80,13 @@ public sealed partial class CartoonWorld
             }
         }
 
+        if (c.HoldsUnderReach)
+        {
+            // Under a ceiling the un-stretching about the contact point would lift the centre above what the impact
+            // speed reaches (CartoonWorld.OverheadRise.cs): it drops along gravity, off the contact plane, instead.
+            center = HeldUnderReach(c, center);
+        }
+
         if (_deformation == DeformationMode.Planar)
         {
             center.Z = c.CenterOffset.Z;
@@ -1579,7 +1586,8 @@ public sealed partial class CartoonWorld
             PointArm = (c.Straight ? radius : MathF.Sqrt(c.LocalContact.LengthSquared() + radius * radius)) + radius,
             // A static collider's frame is fixed at its anchor, a contact frame moves without turning (SurfaceFrameAt); a
             // kinematic collider or a supporting body may turn.
-            Directional = _pending[i].Count == 0 && ((c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody && !_colliders[c.Surface.Index].IsKinematic)
+            // (A centre held under its reach is projected along gravity, not along the normal: no directional bound.)
+            Directional = _pending[i].Count == 0 && !c.HoldsUnderReach && ((c.Surface.Kind == SurfaceKind.Collider && !c.Surface.IsBody && !_colliders[c.Surface.Index].IsKinematic)
                 || (c.Surface.Kind == SurfaceKind.Frame && c.Surface.FrameRotation == Quaternion.Identity && c.Surface.FrameAcceleration == Vector3.Zero)),
             FrameVelocity = c.Surface.Kind == SurfaceKind.Frame ? c.Surface.FrameVelocity : Vector3.Zero,
         };

@@ -157,6 +157,7 @@ public sealed partial class CartoonWorld
         Vector3 velocityOut = frame.Rotate(leaving);
         float planned = c.PlannedRise;
         bool reported = c.MaxSquashReported;
+        bool held = c.HoldsUnderReach;
         float played = MathF.Abs(c.SquashTurnAngle) + MathF.Abs(c.StretchTurnAngle);
         Surface surface = c.Surface;
         // The part of the whole turn the collision plays now (the slot and rise cuts at its start): the whole turn is
@@ -168,6 +169,7 @@ public sealed partial class CartoonWorld
         ref CollisionState rebuilt = ref _collision[i];
         rebuilt.PlannedRise = planned;
         rebuilt.MaxSquashReported = reported;
+        rebuilt.HoldsUnderReach = held;
         rebuilt.Interpolation = rebuilt.Interpolation with { VelocityOut = leaving };
         return true;
     }

@@ -76,6 +76,14 @@ internal struct CollisionState
     public bool TurningAtImpact;
 
     /// <summary>
+    /// True when the collision pose holds the centre no higher above its impact height than its impact speed reaches,
+    /// |v_in|^2 / 2|g| (<see cref="VelocityIn"/>, <see cref="GravityAtImpact"/>), by dropping it along gravity: a take-off
+    /// off a surface gravity pulls the body away from (a ceiling) whose pose at its end would lift the centre higher
+    /// (CartoonWorld.OverheadRise.cs). Decided when the collision starts.
+    /// </summary>
+    public bool HoldsUnderReach;
+
+    /// <summary>
     /// Gravity at impact, in the surface's frame at impact: the collision pose holds the centre level along its downhill
     /// direction. Gravity turned during the collision takes effect when it ends, and a surface turning since the impact
     /// carries the held direction with it, so the pose does not jump when the held direction would change.

@@ -93,6 +93,22 @@ public class SnapshotFieldCoverageTests
     }
 
     [Test]
+    public void SnapshotAndStateHash_CarryHoldsUnderReach_OfABodyInACollision()
+    {
+        (CartoonWorld world, BodyId ball) = BallInItsFirstCollision();
+        Assert.That(Collisions(world)[ball.Index].HoldsUnderReach, Is.False, "a floor is no ceiling");
+        CartoonWorld flipped = CartoonWorld.FromSnapshot(Snapshot(world));
+        Assert.That(flipped.ComputeStateHash(), Is.EqualTo(world.ComputeStateHash()));
+        Collisions(flipped)[ball.Index].HoldsUnderReach = true;
+
+        CartoonWorld restored = CartoonWorld.FromSnapshot(Snapshot(flipped));
+
+        Assert.That(flipped.ComputeStateHash(), Is.Not.EqualTo(world.ComputeStateHash()), "the hash counts the field");
+        Assert.That(Collisions(restored)[ball.Index].HoldsUnderReach, Is.True, "the snapshot carries it");
+        Assert.That(restored.ComputeStateHash(), Is.EqualTo(flipped.ComputeStateHash()));
+    }
+
+    [Test]
     public void SnapshotAndStateHash_CarryPickedUp_OfASlidingBody()
     {
         // A ball set down 1 mm above the floor moving along it at 3 m/s lands grazing and slides at once.
