@@ -554,7 +554,7 @@ public sealed partial class CartoonWorld
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
-            if (c == supportCollider || c == creaseCollider || !Touches(i, c) || BelowSupportPlane(c, supportCollider, sl, t))
+            if (c == supportCollider || c == creaseCollider || !Touches(i, c) || BelowSupportPlane(c, supportCollider, sl, t, center, extent))
             {
                 continue;
             }
@@ -585,9 +585,11 @@ public sealed partial class CartoonWorld
     /// collider below the plane can meet it only along the plane, at no normal speed: such a collider is skipped as the
     /// support itself is. Searching it instead reported a hit at the joint, with the normal of whichever feature GJK
     /// found (the tile's side face: a bounce back off a flat floor; its top: a slide on it, whose search met the first
-    /// tile the same way, for ever).
+    /// tile the same way, for ever). A half-space's plane crosses every plane it is not parallel to: it counts as below
+    /// over the stretch of the support plane the body can reach before the horizon, the disc of radius
+    /// <paramref name="reach"/> about the foot of <paramref name="center"/>.
     /// </summary>
-    private bool BelowSupportPlane(int c, int supportCollider, in SlideState sl, double t)
+    private bool BelowSupportPlane(int c, int supportCollider, in SlideState sl, double t, Double3 center, float reach)
     {
         if (supportCollider < 0 || _colliders[supportCollider].IsMoving || _colliders[c].IsMoving)
         {
@@ -601,8 +603,22 @@ public sealed partial class CartoonWorld
         Vector3 relative = (position - frame.Origin).ToVector3();
         if (k.Kind == ColliderKind.HalfSpace)
         {
-            // A half-space lies below the plane only when it is the plane's own half (same normal) at or under it.
-            return Vector3.Dot(k.Normal, n) >= 1f - 1e-6f && Vector3.Dot(relative, n) <= ContactTolerance;
+            // Its plane rises over the support plane, from its height at the centre's foot, by the reach times its tilt's
+            // tangent. (Taken for the plane's own half by a float cosine within 1e-6 of 1, a tilt of up to 1.4 mrad: a
+            // wide disc sliding on a floor hull whose top dips into the floor at 1.06 mrad was not searched against the
+            // floor and sank 0.15 mm into it over 0.14 m, soak world 9ZAUilcGBVH1.)
+            Vector3 m = k.Normal;
+            float cos = Vector3.Dot(m, n);
+            if (!(cos > 0f))
+            {
+                return false;
+            }
+
+            float sin = Vector3.Cross(m, n).Length();
+            Double3 foot = center - Double3.Dot(center - frame.Origin, n) * new Double3(n);
+            // The half-space's height over the support plane at the foot, times the cosine (no division near 0).
+            double rise = Double3.Dot(position - foot, m);
+            return rise + ((double)reach * sin) <= (double)ContactTolerance * cos;
         }
 
         var solid = new MappedShape(_colliderShape[c], Affine.FromRotationScale(orientation, Vector3.One, relative));
@@ -778,6 +794,23 @@ public sealed partial class CartoonWorld
         }
 
         line /= sin;
+        // Two faces within the grazing slope of one plane make no crease to stop in: a grazing touch that carries the
+        // body across their line onto the second face slides on along it, as a grazing touch from free flight does
+        // (BeginCollision). Taken for a crease, a disc sliding at 1.13 m/s off a floor hull whose top dips under the
+        // floor at 1.06 mrad stopped dead where the two meet, its speed across the line lost (found tracing soak world
+        // 9ZAUilcGBVH1). (Steeper creases keep their rule: handed over, a body would ride up the one and back.)
+        // Only a touch its motion carries it onto (its centre closing on the second face): handed across, it leaves the
+        // first at once, and a body whose own widening (its stretch easing as friction slows it) meets the face it just
+        // left is not crossing onto that one. Handed back there, a sphere sliding at 2.27 m/s off a 1.08 degree floor
+        // wedge's foot met the floor again at once, and so on, losing 0.8 mm/s a round: 387 events a step, lagging for
+        // good (soak world 4HSjPGcattH1, with this rule as first written).
+        Vector3 onto = relative - Vector3.Dot(relative, n2) * n2;
+        Vector3 across = onto - Vector3.Dot(onto, line) * line;
+        if (approach > 0f && sin <= GrazingSlope && approach <= GrazingSlope * onto.Length() && across.LengthSquared() >= SlideSpeed * SlideSpeed && OnFace(other, n2, e.Time))
+        {
+            return false;
+        }
+
         float along = MathF.Abs(Vector3.Dot(_gravity, line));
         float pressed = (_gravity - Vector3.Dot(_gravity, line) * line).Length();
         if (along > _body[i].Style.Friction * pressed || Vector3.Dot(relative, line) * Vector3.Dot(relative, line) > SlideSpeed * SlideSpeed)
