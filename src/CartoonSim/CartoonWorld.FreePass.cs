@@ -618,7 +618,11 @@ public sealed partial class CartoonWorld
         // Or starts in it: a start with no usable window turns onto its start's lean first (Alignment.AlignAlongPath),
         // which differs from the end velocity's alignment however far out of the window the stretch ends.
         Vector512<float> from = Vector512.LessThan(along * along, ggV * (reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz)))));
-        return (uint)(lanes | (steep & (inside | from))).ExtractMostSignificantBits();
+        // Or enters the hold band: a stretch that starts at or above the hold speed follows its lean where the velocity is
+        // slower (Alignment.SteepTarget), outside the window too where gravity is weak, which the vectors would hold.
+        Vector512<float> enters = Vector512.LessThan(((tx * tx) + (ty * ty)) + (tz * tz), Vector512.Create(HoldBandInside))
+            & Vector512.GreaterThanOrEqual(((fx * fx) + (fy * fy)) + (fz * fz), Vector512.Create(HoldBandOutside));
+        return (uint)(lanes | (steep & (inside | from | enters))).ExtractMostSignificantBits();
     }
 
     /// <summary><see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/> at 8 lanes (the same operations).</summary>
@@ -662,8 +666,21 @@ public sealed partial class CartoonWorld
         // Or starts in it: a start with no usable window turns onto its start's lean first (Alignment.AlignAlongPath),
         // which differs from the end velocity's alignment however far out of the window the stretch ends.
         Vector256<float> from = Vector256.LessThan(along * along, ggV * (reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz)))));
-        return (lanes | (steep & (inside | from))).ExtractMostSignificantBits();
+        // Or enters the hold band: a stretch that starts at or above the hold speed follows its lean where the velocity is
+        // slower (Alignment.SteepTarget), outside the window too where gravity is weak, which the vectors would hold.
+        Vector256<float> enters = Vector256.LessThan(((tx * tx) + (ty * ty)) + (tz * tz), Vector256.Create(HoldBandInside))
+            & Vector256.GreaterThanOrEqual(((fx * fx) + (fy * fy)) + (fz * fz), Vector256.Create(HoldBandOutside));
+        return (lanes | (steep & (inside | from | enters))).ExtractMostSignificantBits();
     }
+
+    /// <summary>
+    /// The squared hold speed with a relative margin of 1e-5 either way (<see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, in PathGravity512)"/>):
+    /// a lane whose squared speeds round otherwise than the scalar ones is still redone.
+    /// </summary>
+    private const float HoldBandInside = Alignment.HoldSpeed * Alignment.HoldSpeed * (1f + 1e-5f);
+
+    /// <summary>The lower end of <see cref="HoldBandInside"/>'s margin.</summary>
+    private const float HoldBandOutside = Alignment.HoldSpeed * Alignment.HoldSpeed * (1f - 1e-5f);
 
     /// <summary>1 - 2^-20: the relative margin of <see cref="ApexLanes512(Vector512{float}, Vector512{float}, float)"/>'s comparison.</summary>
     private const float ApexMargin = 1f - (1f / 1048576f);

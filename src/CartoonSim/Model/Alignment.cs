@@ -180,7 +180,12 @@ internal static class Alignment
                     Align(ref orientation, ref forwardSign, down);
                 }
 
-                Vector3 target = SteepTarget(to, down, alongTo, across, window);
+                // A stretch that starts at or above the hold speed follows the lean through the band round the apex
+                // where the velocity itself is slower (the lean has a direction there): held instead, the axis kept the
+                // lean of wherever the stretch started, and a stretch cut in that band read its window from that held
+                // axis, not from the path's lean (seed 0ssUZrP0SrU2, Model/SteepHoldBandTests).
+                float fromSq = (from.X * from.X) + (from.Y * from.Y) + (from.Z * from.Z);
+                Vector3 target = SteepTarget(to, down, alongTo, across, window, fromSq >= HoldSpeed * HoldSpeed);
                 Align(ref orientation, ref forwardSign, target);
                 return;
             }
@@ -273,35 +278,47 @@ internal static class Alignment
     /// once |along| reaches <paramref name="window"/>, its across part scaled by (along / window)² within.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    internal static Vector3 SteepTarget(Vector3 v, Vector3 down, float along, Vector3 across, float window)
+    internal static Vector3 SteepTarget(Vector3 v, Vector3 down, float along, Vector3 across, float window) =>
+        SteepTarget(v, down, along, across, window, false);
+
+    /// <summary>
+    /// <see cref="SteepTarget(Vector3, Vector3, float, Vector3, float)"/>, never shorter than the hold speed where
+    /// <paramref name="follow"/> is set and the path has a window (the stretch started at or above the hold speed, so its
+    /// axis is on the lean, not held).
+    /// </summary>
+    internal static Vector3 SteepTarget(Vector3 v, Vector3 down, float along, Vector3 across, float window, bool follow)
     {
         float u = MathF.Abs(along);
-        if (!(u < window))
+        Vector3 target = v;
+        if (u < window)
         {
-            return v;
+            float k = u / window;
+            target = down * along + across * (k * k);
         }
 
-        float k = u / window;
-        Vector3 target = down * along + across * (k * k);
         float targetSq = target.LengthSquared();
         float speedSq = v.LengthSquared();
-        if (targetSq < HoldSpeed * HoldSpeed && speedSq >= HoldSpeed * HoldSpeed)
+        bool fast = speedSq >= HoldSpeed * HoldSpeed;
+        if (targetSq < HoldSpeed * HoldSpeed && (fast || (follow && window > 0f)))
         {
+            // Near the apex the lean's direction shrinks faster than the velocity: at the velocity's length, so
+            // the axis is held only where the velocity itself is that slow. Held in a band round the apex, the
+            // axis kept whatever lean the last step before the band left it, and a path cut inside the band
+            // ended turned otherwise than the same path uncut (which the searches see). Where the velocity itself is
+            // that slow, a stretch that started faster follows the lean too (at twice the hold speed, which
+            // Align never holds): the path's lean has a direction there wherever the path has a window.
+            float length = fast ? MathF.Sqrt(speedSq) : 2f * HoldSpeed;
             if (targetSq > 0f)
             {
-                // Near the apex the lean's direction shrinks faster than the velocity: at the velocity's length, so
-                // the axis is held only where the velocity itself is that slow. Held in a band round the apex, the
-                // axis kept whatever lean the last step before the band left it, and a path cut inside the band
-                // ended turned otherwise than the same path uncut (which the searches see).
                 // (Scaled to its largest component first: a lean of denormal length has no finite ratio.)
                 float largest = MathF.Max(MathF.Abs(target.X), MathF.Max(MathF.Abs(target.Y), MathF.Abs(target.Z)));
                 Vector3 unit = target / largest;
-                return unit * (MathF.Sqrt(speedSq) / unit.Length());
+                return unit * (length / unit.Length());
             }
 
             // Exactly at the apex the lean has no length: its limit from either side, the vertical line (held there
             // instead, the axis stood on its start line at the apex and upright an instant later).
-            return down * MathF.Sqrt(speedSq);
+            return down * length;
         }
 
         return target;

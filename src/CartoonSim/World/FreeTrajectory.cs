@@ -93,9 +93,9 @@ internal struct FreeTrajectory : IBodyTrajectory
 
     /// <summary>
     /// True when the axis may be held somewhere in [0, <paramref name="horizon"/>] on a steep path (a superset, checked
-    /// within <see cref="Alignment.HoldSpeed"/> of the apex along gravity): where the velocity itself is under the hold
-    /// speed near the apex <see cref="Alignment.Align"/> keeps the orientation, and the axis snaps onto the lean as it
-    /// leaves that band. No jump time reports that snap and <see cref="MaxApproach"/> does not bound it (before the apex's
+    /// within <see cref="Alignment.HoldSpeed"/> of the apex along gravity): a stretch that starts where the velocity itself
+    /// is under the hold speed near the apex keeps its orientation (<see cref="Alignment.Align"/>), and the axis snaps
+    /// onto the lean as it leaves that band (one that starts faster follows the lean through it). No jump time reports that snap and <see cref="MaxApproach"/> does not bound it (before the apex's
     /// lean took its vertical limit, a body set moving sideways at its apex, squashed upright on a floor, swung from
     /// along its velocity to upright there and dug 6.5 cm in), so a search over such a horizon must check the pose at its
     /// end rather than trust the bound to the horizon.
