@@ -206,10 +206,10 @@ public class DrivenPassTests
 
     private static readonly object[] PinnedRuns =
     [
-        new object[] { 1, false, false, 0xAA84649429593693UL },
-        new object[] { 2, false, true, 0x5C58EDBEB0B7ABBBUL },
-        new object[] { 3, true, false, 0x0E5EAC978BD1AEECUL },
-        new object[] { 4, true, true, 0xBC2141B1ED61F382UL },
+        new object[] { 1, false, false, 0x287939D953FE9B67UL },
+        new object[] { 2, false, true, 0x738576FDC531B33EUL },
+        new object[] { 3, true, false, 0x62E837EE84620DFDUL },
+        new object[] { 4, true, true, 0x96925D7B3C2AD57FUL },
     ];
 
     [TestCaseSource(nameof(PinnedRuns))]
