@@ -12,7 +12,8 @@ namespace CartoonSim;
 /// it (a slot), that turn can stand a long body up across the slot, where no push out of the second surface can serve
 /// it: a push along the primary only slides it metres along the slot, and a push off the primary is into the primary.
 /// The turn is cut back, once when the collision starts, to the largest part that keeps the body out of every facing
-/// collider in reach that the unturned collision stays out of (model.md, "Decision (the collision's turn in a slot)").
+/// collider in reach that the unturned collision stays out of, and whose end pose, which the collision hands on, is no
+/// closer to one than the unturned end pose where it would be inside it (model.md, "Decision (the collision's turn in a slot)").
 /// </summary>
 public sealed partial class CartoonWorld
 {
@@ -146,7 +147,75 @@ public sealed partial class CartoonWorld
             kept = lo;
         }
 
+        // The samples allow the turn the depth the squash alone presses the body into a facing collider (a body squashed
+        // across an axis tilted off the normal widens along it); but the collision hands on its end pose, the squash
+        // spent and the turn kept. Where that pose would be inside a facing collider, the turn is cut back to the largest
+        // part whose end pose is no closer to it than the unturned collision's: cut only to the squash's depth, a
+        // 0.79 m box met a floor tilted 60 degrees under a box 0.669 m above it, was turned through lying to 124 degrees,
+        // 0.692 m tall, and slid on 2.3 cm inside the upper box, handed between the two faces at one instant, stood up a
+        // little further every round (soak world coPx4AuTjNS1). Cut to touching, it was pinched between the two faces
+        // and lagged; no closer than it came, it slides on as tall as it met the floor, clear of the upper box.
+        for (int j = 0; j < candidates && kept > 0f; j++)
+        {
+            int k = lane.Candidates[j];
+            if (k == primary || !Touches(i, k) || OutOfReach(k, center, reach, travel + 2f * ContactTolerance)
+                || (_colliders[k].Kind == CartoonSim.Colliders.ColliderKind.HalfSpace && !(Vector3.Dot(_colliders[k].Normal, n) < SlotFacing)))
+            {
+                continue;
+            }
+
+            float end = SlotTurnEndDistance(i, time, k, n, kept, squash, stretch);
+            if (!(end < 0f - 0.1f * ContactTolerance))
+            {
+                continue;
+            }
+
+            // (An unturned end whose nearest feature does not face the primary leaves the turn the collider's surface.)
+            float unturned = SlotTurnEndDistance(i, time, k, n, 0f, squash, stretch);
+            float floor = (float.IsFinite(unturned) ? unturned : 0f) - 0.1f * ContactTolerance;
+            if (!(end < floor))
+            {
+                continue;
+            }
+
+            // The end's distance need not be monotone in the part (a turn through lying lowers the body, then raises it):
+            // the halving keeps a part whose end is at the floor with the part just past it below.
+            float lo = 0f, hi = kept;
+            for (int h = 0; h < ClearTurnHalvings; h++)
+            {
+                float mid = 0.5f * (lo + hi);
+                if (SlotTurnEndDistance(i, time, k, n, mid, squash, stretch) < floor)
+                {
+                    hi = mid;
+                }
+                else
+                {
+                    lo = mid;
+                }
+            }
+
+            kept = lo;
+        }
+
         return kept;
+    }
+
+    /// <summary>
+    /// Body <paramref name="i"/>'s distance from collider <paramref name="k"/> at the end of its collision with the part
+    /// <paramref name="part"/> of its turn, where the collider's nearest feature faces the primary (normal
+    /// <paramref name="n"/>); +infinity where it does not.
+    /// </summary>
+    private float SlotTurnEndDistance(int i, double time, int k, Vector3 n, float part, float squash, float stretch)
+    {
+        ref CollisionState c = ref _collision[i];
+        c.SquashTurnAngle = squash * part;
+        c.StretchTurnAngle = stretch * part;
+        CollisionTrajectory trajectory = MakeCollisionTrajectory(i, time);
+        trajectory.PoseAt(c.Duration, out TrajectoryPose pose);
+        float d = SlotTurnDistance(i, pose, k, time + c.Duration, out _, out Vector3 normal);
+        c.SquashTurnAngle = squash;
+        c.StretchTurnAngle = stretch;
+        return Vector3.Dot(normal, n) < SlotFacing ? d : float.PositiveInfinity;
     }
 
     /// <summary>
