@@ -13,7 +13,8 @@ namespace CartoonSim;
 /// it: a push along the primary only slides it metres along the slot, and a push off the primary is into the primary.
 /// The turn is cut back, once when the collision starts, to the largest part that keeps the body out of every facing
 /// collider in reach that the unturned collision stays out of, and whose end pose, which the collision hands on, is no
-/// closer to one than the unturned end pose where it would be inside it (model.md, "Decision (the collision's turn in a slot)").
+/// closer to one facing it head-on than the unturned end pose where it would be inside it (model.md, "Decision (the
+/// collision's turn in a slot)").
 /// </summary>
 public sealed partial class CartoonWorld
 {
@@ -149,12 +150,16 @@ public sealed partial class CartoonWorld
 
         // The samples allow the turn the depth the squash alone presses the body into a facing collider (a body squashed
         // across an axis tilted off the normal widens along it); but the collision hands on its end pose, the squash
-        // spent and the turn kept. Where that pose would be inside a facing collider, the turn is cut back to the largest
-        // part whose end pose is no closer to it than the unturned collision's: cut only to the squash's depth, a
-        // 0.79 m box met a floor tilted 60 degrees under a box 0.669 m above it, was turned through lying to 124 degrees,
-        // 0.692 m tall, and slid on 2.3 cm inside the upper box, handed between the two faces at one instant, stood up a
-        // little further every round (soak world coPx4AuTjNS1). Cut to touching, it was pinched between the two faces
-        // and lagged; no closer than it came, it slides on as tall as it met the floor, clear of the upper box.
+        // spent and the turn kept. Where that pose would be inside a collider facing the primary head-on (within 14
+        // degrees of opposite, as the squash's room counts facing planes), the turn is cut back to the largest part whose
+        // end pose is no closer to it than the unturned collision's: cut only to the squash's depth, a 0.79 m box met a
+        // floor tilted 60 degrees under a box 0.669 m above it, was turned through lying to 124 degrees, 0.692 m tall,
+        // and was handed between the two faces at one instant, stood up a little further every round, 0.12 m into one
+        // (soak world coPx4AuTjNS1). Cut to touching, it was pinched between the two faces and lagged; no closer than it
+        // came, it slides on as tall as it met the floor, clear of the upper box. Between faces further from opposite
+        // (a slope and a wall), the push out of the one has a part along the other, and the end pose is served as before
+        // (cut there too, a cylinder dropped into a slope-wall crease took 75 events in a step, and a take-off from a
+        // crease left above the energy its impact brought).
         for (int j = 0; j < candidates && kept > 0f; j++)
         {
             int k = lane.Candidates[j];
@@ -203,7 +208,7 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Body <paramref name="i"/>'s distance from collider <paramref name="k"/> at the end of its collision with the part
     /// <paramref name="part"/> of its turn, where the collider's nearest feature faces the primary (normal
-    /// <paramref name="n"/>); +infinity where it does not.
+    /// <paramref name="n"/>) head-on (<see cref="FacingPlanes"/>); +infinity where it does not.
     /// </summary>
     private float SlotTurnEndDistance(int i, double time, int k, Vector3 n, float part, float squash, float stretch)
     {
@@ -215,7 +220,7 @@ public sealed partial class CartoonWorld
         float d = SlotTurnDistance(i, pose, k, time + c.Duration, out _, out Vector3 normal);
         c.SquashTurnAngle = squash;
         c.StretchTurnAngle = stretch;
-        return Vector3.Dot(normal, n) < SlotFacing ? d : float.PositiveInfinity;
+        return Vector3.Dot(normal, n) < FacingPlanes ? d : float.PositiveInfinity;
     }
 
     /// <summary>
