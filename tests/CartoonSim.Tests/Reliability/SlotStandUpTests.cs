@@ -8,13 +8,13 @@ using NUnit.Framework;
 namespace CartoonSim.Tests.Reliability;
 
 /// <summary>
-/// The collision's turn in a slot (model.md, "Decision (the collision's turn in a slot)") was cut back only to the depth
-/// the squash alone reaches into the facing collider. A body squashed across an axis tilted off the normal widens along
-/// the normal, so that allowance is real while the squash lasts; but the collision hands on the turned pose with the
-/// squash spent, and a long box met the floor tilted, was turned through lying and stood up on the other side, past the
-/// height of the slot (0.692 m tall in 0.669 m), and was handed between the two faces centimetres inside one (soak world coPx4AuTjNS1). The collision's end pose
-/// may now be no closer to a collider facing the primary head-on than the unturned collision's end pose, where the turn would end
-/// inside it.
+/// The collision's turn in a slot (model.md, "Decision (the collision's turn in a slot)") was cut back only to the
+/// depth the squash alone reaches into the facing collider. A body squashed across an axis tilted off the normal widens
+/// along the normal, so that allowance is real while the squash lasts; but the collision hands on the turned pose with
+/// the squash spent, and a long box met the floor tilted, was turned through lying and stood up on the other side, past
+/// the height of the slot (0.692 m tall in 0.669 m), and was handed between the two faces centimetres inside one (soak
+/// world coPx4AuTjNS1). The collision's end pose may now be no closer to a collider facing the primary head-on than the
+/// unturned collision's end pose, where the turn would end inside it.
 /// </summary>
 public class SlotStandUpTests
 {
