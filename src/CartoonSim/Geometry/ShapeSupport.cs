@@ -76,9 +76,15 @@ internal static class ShapeSupport
     public static Vector3 Prism(float radius, float halfLength, int sides, Vector3 d)
     {
         float x = d.X >= 0f ? halfLength : -halfLength;
-        // cos(θk - φ) is largest for the vertex angle nearest the direction's angle φ.
         float phi = MathF.Atan2(d.Z, d.Y); // atan2(0, 0) = 0: vertex 0, still a valid point
-        float step = 2f * MathF.PI / sides;
+        float theta = PrismVertexAngle(phi, 2f * MathF.PI / sides, sides);
+        return new Vector3(x, radius * MathF.Cos(theta), radius * MathF.Sin(theta));
+    }
+
+    /// <summary>The angle θk = k·step of the prism vertex nearest the direction angle <paramref name="phi"/>.</summary>
+    private static float PrismVertexAngle(float phi, float step, int sides)
+    {
+        // cos(θk - φ) is largest for the vertex angle nearest the direction's angle φ.
         int k = (int)MathF.Round(phi / step);
         k %= sides;
         if (k < 0)
@@ -86,8 +92,7 @@ internal static class ShapeSupport
             k += sides;
         }
 
-        float theta = k * step;
-        return new Vector3(x, radius * MathF.Cos(theta), radius * MathF.Sin(theta));
+        return k * step;
     }
 
     /// <summary>Support point in world space of the shape mapped by <paramref name="pose"/>: M support(M^T d) + T.</summary>
@@ -144,6 +149,8 @@ internal static class ShapeSupport
                 return p;
             }
 
+            case ShapeKind.Cylinder when shape.Sides > 0:
+                return PrismPatch(shape.Radius, shape.HalfLength, shape.Sides, dLocal, slack);
             case ShapeKind.Cylinder:
             {
                 Vector3 p = Support(shape, dLocal);
@@ -166,6 +173,48 @@ internal static class ShapeSupport
             default:
                 return Support(shape, dLocal);
         }
+    }
+
+    /// <summary>
+    /// <see cref="SupportPatch"/> of a regular prism (<see cref="Prism"/>): a cap's edge or a side face seen head-on (its two
+    /// vertices within <paramref name="slack"/> of each other along <paramref name="d"/>) gives the edge's middle, a
+    /// direction across the axis the side's middle, a direction along it the cap's centre.
+    /// </summary>
+    private static Vector3 PrismPatch(float radius, float halfLength, int sides, Vector3 d, float slack)
+    {
+        float step = 2f * MathF.PI / sides;
+        float phi = MathF.Atan2(d.Z, d.Y);
+        float theta = PrismVertexAngle(phi, step, sides);
+        Vector3 p = new(d.X >= 0f ? halfLength : -halfLength, radius * MathF.Cos(theta), radius * MathF.Sin(theta));
+        if (MathF.Abs(d.X) * halfLength <= slack)
+        {
+            p.X = 0f;
+        }
+
+        float radial = MathF.Sqrt(d.Y * d.Y + d.Z * d.Z);
+        if (radial * radius <= slack)
+        {
+            p.Y = 0f;
+            p.Z = 0f;
+            return p;
+        }
+
+        // The vertex next to the support one on the side of the direction: when the two are level along it (the direction
+        // points at the edge between them within round-off), which of them wins is the sign of that round-off. A triangular
+        // prism landing on a cap's edge had its contact at one end of the edge or the other with the pose's 1e-7 noise, and
+        // the squash turned it about that end (steady soak world 7J9v9IUaEY_2: 1.2 mm apart at 30 and 60 Hz).
+        float side = MathF.Sin(phi - theta) >= 0f ? 1f : -1f;
+        float next = theta + side * step;
+        float nextY = radius * MathF.Cos(next);
+        float nextZ = radius * MathF.Sin(next);
+        float gap = (p.Y - nextY) * d.Y + (p.Z - nextZ) * d.Z;
+        if (gap <= slack)
+        {
+            p.Y = 0.5f * (p.Y + nextY);
+            p.Z = 0.5f * (p.Z + nextZ);
+        }
+
+        return p;
     }
 
     /// <summary>The world point of <see cref="SupportPatch"/> under <paramref name="pose"/>.</summary>

@@ -187,4 +187,30 @@ public sealed class ShapeSupportTests
         var hull = ConvexHull.Build(new[] { new Vector3(-1, 0, 0), new Vector3(2, 0, 0), new Vector3(0, 1, 0), new Vector3(0, 0, 1) });
         Assert.That(ShapeSupport.PrincipalExtent(ShapeDef.FromHull(hull)), Is.EqualTo(3f));
     }
+    [TestCase(1e-7f)]
+    [TestCase(-1e-7f)]
+    public void SupportPatch_GivesTheCapEdgesMiddle_WhenAPrismsEdgeFacesTheDirectionWithinRoundOff(float noise)
+    {
+        // A triangular prism (r = 1, half length 0.5) has cap vertices at (y, z) = (1, 0), (-0.5, +0.866), (-0.5, -0.866):
+        // seen along (1, -1, noise) its lowest feature is the +x cap's edge y = -0.5, and the noise picks either end
+        // (z = +-0.866). The patch is the edge's middle, (0.5, -0.5, 0), whichever the noise (steady soak world 7J9v9IUaEY_2).
+        Vector3 p = ShapeSupport.SupportPatch(ShapeDef.Cylinder(1f, 0.5f, 3), new Vector3(1f, -1f, noise));
+        Assert.That(Vector3.Distance(p, new Vector3(0.5f, -0.5f, 0f)), Is.LessThan(1e-6f), p.ToString());
+    }
+
+    [Test]
+    public void SupportPatch_GivesTheSideFacesCentre_WhenAPrismsSideFacesTheDirectionWithinRoundOff()
+    {
+        // Across the axis as well (x within round-off of 0): the side face y = -0.5 seen head-on; its centre.
+        Vector3 p = ShapeSupport.SupportPatch(ShapeDef.Cylinder(1f, 0.5f, 3), new Vector3(1e-8f, -1f, 1e-7f));
+        Assert.That(Vector3.Distance(p, new Vector3(0f, -0.5f, 0f)), Is.LessThan(1e-6f), p.ToString());
+    }
+
+    [Test]
+    public void SupportPatch_GivesTheVertex_WhenAPrismsEdgeIsClearlyTiltedFromTheDirection()
+    {
+        // (1, -1, 0.1): the vertex (-0.5, +0.866) leads the other end of the edge by 0.173 along it, far above round-off.
+        Vector3 p = ShapeSupport.SupportPatch(ShapeDef.Cylinder(1f, 0.5f, 3), new Vector3(1f, -1f, 0.1f));
+        Assert.That(Vector3.Distance(p, new Vector3(0.5f, -0.5f, 0.8660254f)), Is.LessThan(1e-6f), p.ToString());
+    }
 }
