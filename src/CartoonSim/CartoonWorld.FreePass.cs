@@ -106,6 +106,13 @@ public sealed partial class CartoonWorld
 
         while (i < last && clearUntil[i] >= end)
         {
+            if (width == FreePassWidth.Vector512 && MixedBlockLanes(i, last, end) != 0u)
+            {
+                // Enough of the 16 from here are clear for a mixed block (StepBodies takes it from this body): one by one,
+                // a clear body among colliding ones cost about as much as a colliding one.
+                break;
+            }
+
             _previous[i] = SampleOf(i);
             AdvanceFreeScalar(i, end);
             i++;
@@ -715,11 +722,14 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Redoes the alignment of the <paramref name="lanes"/> of the block at <paramref name="first"/> found by
     /// <see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/> (through or steep near the apex), with the scalar <see cref="Alignment.AlignAlongPath"/> from the lane's orientation, sign
-    /// and velocity at the step start (<paramref name="qx"/>.. <paramref name="fz"/>) to its new velocity (stored).
+    /// and velocity at the step start (<paramref name="qx"/>.. <paramref name="fz"/>) to its new velocity (stored). A lane
+    /// whose rules come to the plain alignment onto its new velocity keeps the one the pass stored (the same bits).
     /// </summary>
+    /// <returns>How many of the lanes kept the pass's own alignment (<see cref="RealignKeepsVectorAlign"/>).</returns>
     [MethodImpl(MethodImplOptions.NoInlining)]
-    private void RealignAlongPath(int first, uint lanes, Vector512<float> qx, Vector512<float> qy, Vector512<float> qz, Vector512<float> qw, Vector512<float> sign, Vector512<float> fx, Vector512<float> fy, Vector512<float> fz)
+    private int RealignAlongPath(int first, uint lanes, Vector512<float> qx, Vector512<float> qy, Vector512<float> qz, Vector512<float> qw, Vector512<float> sign, Vector512<float> fx, Vector512<float> fy, Vector512<float> fz)
     {
+        int kept = 0;
         while (lanes != 0)
         {
             int j = BitOperations.TrailingZeroCount(lanes);
@@ -727,9 +737,52 @@ public sealed partial class CartoonWorld
             int b = first + j;
             var q = new Quaternion(qx.GetElement(j), qy.GetElement(j), qz.GetElement(j), qw.GetElement(j));
             float s = sign.GetElement(j);
-            Alignment.AlignAlongPath(ref q, ref s, new Vector3(fx.GetElement(j), fy.GetElement(j), fz.GetElement(j)), new Vector3(_vx[b], _vy[b], _vz[b]), _gravity);
+            var from = new Vector3(fx.GetElement(j), fy.GetElement(j), fz.GetElement(j));
+            var to = new Vector3(_vx[b], _vy[b], _vz[b]);
+            if (RealignKeepsVectorAlign)
+            {
+                // The pass stored the lane's Align onto its new velocity from this orientation: where the path's rules
+                // come to just that (a steep path out of its window at both ends, the near-apex band the lane test
+                // cannot rule out), the stored alignment stands, and the scalar turn is not computed again.
+                if (Alignment.AlignAlongPathBeforeVelocity(ref q, ref s, from, to, _gravity))
+                {
+                    SetOrientation(b, q);
+                    _sign[b] = s;
+                }
+                else
+                {
+                    kept++;
+                }
+
+                continue;
+            }
+
+            Alignment.AlignAlongPath(ref q, ref s, from, to, _gravity);
             SetOrientation(b, q);
             _sign[b] = s;
+        }
+
+        return kept;
+    }
+
+    /// <summary>
+    /// Whether <see cref="RealignAlongPath"/> keeps a lane's vector alignment where the scalar rules reduce to it (tests
+    /// switch it off to compare: every lane is then aligned again by the scalar code).
+    /// </summary>
+    internal bool RealignKeepsVectorAlign { get; set; } = true;
+
+    /// <summary>Lanes of mixed blocks whose vector alignment <see cref="RealignAlongPath"/> kept, over every lane (tests).</summary>
+    internal long KeptVectorAlignCount
+    {
+        get
+        {
+            long sum = 0;
+            foreach (StepLane lane in _lanes)
+            {
+                sum += lane.KeptVectorAligns;
+            }
+
+            return sum;
         }
     }
 }

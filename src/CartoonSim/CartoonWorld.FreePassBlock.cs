@@ -168,7 +168,7 @@ public sealed partial class CartoonWorld
 
         if (scalarLanes != 0)
         {
-            RealignAlongPath(i, scalarLanes, px, py, pz, pw, sign, fx, fy, fz);
+            lane.KeptVectorAligns += RealignAlongPath(i, scalarLanes, px, py, pz, pw, sign, fx, fy, fz);
         }
     }
 }

@@ -184,9 +184,9 @@ public sealed partial class CartoonWorld
                 break;
             }
 
-            // Body i is not clear. When enough of the 16 from it are, those take one mixed block of the free pass and the
-            // others are stepped after it: the bodies of this pass are independent (each touches only its own state and
-            // events), so the order among them changes no bit.
+            // Body i is not clear, or a clear one the run left to a mixed block. When enough of the 16 from it are clear,
+            // those take one mixed block of the free pass and the others are stepped after it: the bodies of this pass are
+            // independent (each touches only its own state and events), so the order among them changes no bit.
             uint lanes = MixedBlockLanes(i, last, end);
             if (lanes != 0u)
             {

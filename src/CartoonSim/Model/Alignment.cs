@@ -142,6 +142,21 @@ internal static class Alignment
     /// </summary>
     public static void AlignAlongPath(ref Quaternion orientation, ref float forwardSign, Vector3 from, Vector3 to, Vector3 gravity)
     {
+        if (!AlignAlongPathBeforeVelocity(ref orientation, ref forwardSign, from, to, gravity))
+        {
+            Align(ref orientation, ref forwardSign, to);
+        }
+    }
+
+    /// <summary>
+    /// <see cref="AlignAlongPath"/> where it is more than <see cref="Align"/> onto <paramref name="to"/> from the
+    /// orientation given: true when it aligned <paramref name="orientation"/> (through an apex, a steep window or its start
+    /// lean); false, leaving both untouched, when the whole of <see cref="AlignAlongPath"/> is
+    /// <c>Align(ref orientation, ref forwardSign, to)</c>, so a pass that already holds that alignment keeps it.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static bool AlignAlongPathBeforeVelocity(ref Quaternion orientation, ref float forwardSign, Vector3 from, Vector3 to, Vector3 gravity)
+    {
         float gg = gravity.X * gravity.X + gravity.Y * gravity.Y + gravity.Z * gravity.Z;
         if (gg > MinGravitySquared)
         {
@@ -154,9 +169,16 @@ internal static class Alignment
             if (acrossSq < steep * steep)
             {
                 float alongTo = (to.X * gravity.X + to.Y * gravity.Y + to.Z * gravity.Z) / g;
-                Vector3 across = to - gravity * (alongTo / g);
                 Vector3 down = gravity * (1f / g);
                 float window = SteepWindowFrom(orientation, down, alongFrom, MathF.Sqrt(acrossSq), g, out bool noWindow);
+                bool throughApex = alongFrom < 0f && alongTo > 0f;
+                if (!noWindow && !throughApex && !(MathF.Abs(alongTo) < window))
+                {
+                    // Out of the window at both ends, no start lean, no apex: SteepTarget is the velocity itself.
+                    return false;
+                }
+
+                Vector3 across = to - gravity * (alongTo / g);
                 if (noWindow)
                 {
                     // The start axis shows no usable window (docs/model.md, the apex): it turns onto the start's own lean
@@ -168,7 +190,7 @@ internal static class Alignment
                     Align(ref orientation, ref forwardSign, SteepTarget(from, down, alongFrom, acrossFrom, window));
                 }
 
-                if (alongFrom < 0f && alongTo > 0f)
+                if (throughApex)
                 {
                     // Through the apex, where the lean passes upright (SteepTarget's limit there): the axis turns through
                     // the vertical, as the same path cut into short stretches turns. The leans on either side add up
@@ -182,7 +204,7 @@ internal static class Alignment
 
                 Vector3 target = SteepTarget(to, down, alongTo, across, window);
                 Align(ref orientation, ref forwardSign, target);
-                return;
+                return true;
             }
 
             Vector3 change = to - from;
@@ -192,10 +214,12 @@ internal static class Alignment
             {
                 // Through the apex direction: each half turns less than 90 degrees, so no flip is taken on the way.
                 Align(ref orientation, ref forwardSign, from + gravity * apex);
+                Align(ref orientation, ref forwardSign, to);
+                return true;
             }
         }
 
-        Align(ref orientation, ref forwardSign, to);
+        return false;
     }
 
     /// <summary>Below this |g|² (m²/s⁴, float) gravity gives a path no direction: <see cref="AlignAlongPath"/> follows the velocity itself.</summary>

@@ -39,6 +39,9 @@ internal sealed class StepLane : IThreadPoolWorkItem
     /// <inheritdoc cref="MixedBlocks"/>
     public long RenewedClearances;
 
+    /// <inheritdoc cref="MixedBlocks"/>
+    public long KeptVectorAligns;
+
     /// <summary>Bodies the rest pass has stepped (diagnostics for tests).</summary>
     public long QuietRests;
 
