@@ -332,6 +332,11 @@ public sealed partial class CartoonWorld
             // Alignment along the path: lanes through their apex in the step, or steep and near it, are redone by the scalar code.
             Vector512<float> fx = Vector512.LoadUnsafe(ref vx, lo), fy = Vector512.LoadUnsafe(ref vy, lo), fz = Vector512.LoadUnsafe(ref vz, lo);
             uint scalarLanes = pathRules ? AlongPathLanes512(fx, fy, fz, wx, wy, wz, path) : 0u;
+            if (scalarLanes != 0 && RealignKeepsVectorAlign)
+            {
+                // Lanes whose rules come to the plain align keep the one below (RealignAlongPath would keep it too).
+                scalarLanes &= ~PlainAlongPathLanes512(fx, fy, fz, wx, wy, wz, _gravity, gg);
+            }
 
             // Align with the new velocity: the minimal rotation of the principal axis onto it (Alignment.Align).
             Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
@@ -626,6 +631,48 @@ public sealed partial class CartoonWorld
         // which differs from the end velocity's alignment however far out of the window the stretch ends.
         Vector512<float> from = Vector512.LessThan(along * along, ggV * (reach + (margin * (((fx * fx) + (fy * fy)) + (fz * fz)))));
         return (uint)(lanes | (steep & (inside | from))).ExtractMostSignificantBits();
+    }
+
+    /// <summary>
+    /// The lanes whose path from (<paramref name="fx"/>, <paramref name="fy"/>, <paramref name="fz"/>) to
+    /// (<paramref name="tx"/>, <paramref name="ty"/>, <paramref name="tz"/>) <see cref="Alignment.AlignAlongPath"/> aligns
+    /// by <see cref="Alignment.Align"/> onto the end velocity alone, decided with its own operations in the same order
+    /// (<see cref="Alignment.AlignAlongPathBeforeVelocity"/>): a level path that passes no apex, or a steep one out of
+    /// its window at both ends that passes no apex. A steep path that starts inside its window (its start lean needs the
+    /// axis) is left out. The vector pass's alignment of such a lane is already the scalar one.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static uint PlainAlongPathLanes512(Vector512<float> fx, Vector512<float> fy, Vector512<float> fz, Vector512<float> tx, Vector512<float> ty, Vector512<float> tz, Vector3 gravity, float gg)
+    {
+        if (!(gg > Alignment.MinGravitySquared))
+        {
+            return uint.MaxValue;
+        }
+
+        float g = MathF.Sqrt(gg);
+        float steep = Alignment.SteepSpeed(g);
+        Vector512<float> gx = Vector512.Create(gravity.X), gy = Vector512.Create(gravity.Y), gz = Vector512.Create(gravity.Z);
+        Vector512<float> gV = Vector512.Create(g), zero = Vector512<float>.Zero;
+        Vector512<float> rise = ((fx * gx) + (fy * gy)) + (fz * gz);
+        Vector512<float> alongFrom = rise / gV;
+        Vector512<float> c = alongFrom / gV;
+        Vector512<float> ax = fx - (gx * c), ay = fy - (gy * c), az = fz - (gz * c);
+        // Vector3.LengthSquared as dpps sums it.
+        Vector512<float> acrossSq = ((ax * ax) + (ay * ay)) + ((az * az) + zero);
+        Vector512<float> isSteep = Vector512.LessThan(acrossSq, Vector512.Create(steep * steep));
+        Vector512<float> alongTo = (((tx * gx) + (ty * gy)) + (tz * gz)) / gV;
+        // Alignment.SteepWindow of the speed across.
+        Vector512<float> window = Vector512.Sqrt((Vector512.Sqrt(acrossSq) * gV) / Vector512.Create(Alignment.MaxApexTurnRate));
+        Vector512<float> outFrom = ~Vector512.LessThan(Vector512.Abs(alongFrom), window);
+        Vector512<float> outTo = ~Vector512.LessThan(Vector512.Abs(alongTo), window);
+        Vector512<float> through = Vector512.LessThan(alongFrom, zero) & Vector512.GreaterThan(alongTo, zero);
+        Vector512<float> steepPlain = isSteep & outFrom & outTo & ~through;
+        Vector512<float> ggV = Vector512.Create(gg);
+        Vector512<float> span = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz)) / ggV;
+        Vector512<float> apex = -rise / ggV;
+        Vector512<float> apexIn = Vector512.GreaterThan(apex, zero) & Vector512.LessThanOrEqual(apex, span);
+        Vector512<float> levelPlain = ~isSteep & ~apexIn;
+        return (uint)(steepPlain | levelPlain).ExtractMostSignificantBits();
     }
 
     /// <summary><see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/> at 8 lanes (the same operations).</summary>

@@ -129,6 +129,13 @@ public sealed partial class CartoonWorld
 
         Vector512<float> fx = Vector512.LoadUnsafe(ref vx, lo), fy = Vector512.LoadUnsafe(ref vy, lo), fz = Vector512.LoadUnsafe(ref vz, lo);
         uint scalarLanes = gg > 0f ? AlongPathLanes512(fx, fy, fz, wx, wy, wz, new PathGravity512(_gravity, gg)) & lanes : 0u;
+        if (scalarLanes != 0 && RealignKeepsVectorAlign)
+        {
+            // Lanes whose rules come to the plain align keep the one below (RealignAlongPath would keep it too).
+            uint plain = PlainAlongPathLanes512(fx, fy, fz, wx, wy, wz, _gravity, gg) & scalarLanes;
+            lane.KeptVectorAligns += BitOperations.PopCount(plain);
+            scalarLanes &= ~plain;
+        }
 
         Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
         Vector512<float> pz = Vector512.LoadUnsafe(ref qzr, lo), pw = Vector512.LoadUnsafe(ref qwr, lo);

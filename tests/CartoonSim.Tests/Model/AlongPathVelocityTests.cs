@@ -53,6 +53,65 @@ public sealed class AlongPathVelocityTests
     }
 
     [Test]
+    public void PlainAlongPathLanes_MarkOnlyPathsWhoseRulesAreThePlainAlign_ForRandomPathsRoundTheApex()
+    {
+        var random = new Random(12);
+        int plain = 0, left = 0;
+        Span<float> f = stackalloc float[6 * 16];
+        var q = new Quaternion[16];
+        var from = new Vector3[16];
+        var to = new Vector3[16];
+        for (int n = 0; n < 12_000; n++)
+        {
+            // One gravity per block, as in a world.
+            Vector3 gravity = Draw(random).Gravity;
+            for (int k = 0; k < 16; k++)
+            {
+                Vector3 g;
+                do
+                {
+                    (q[k], _, from[k], to[k], g) = Draw(random);
+                }
+                while (g != new Vector3(0f, -9.81f, 0f) && gravity == new Vector3(0f, -9.81f, 0f));
+
+                // Re-aim the path under this block's gravity (the same kinds of start, the end a step later).
+                float dt = (float)(1.0 / (20 + random.Next(221)));
+                to[k] = from[k] + (gravity * dt);
+                f[k] = from[k].X;
+                f[16 + k] = from[k].Y;
+                f[32 + k] = from[k].Z;
+                f[48 + k] = to[k].X;
+                f[64 + k] = to[k].Y;
+                f[80 + k] = to[k].Z;
+            }
+
+            float gg = (gravity.X * gravity.X) + (gravity.Y * gravity.Y) + (gravity.Z * gravity.Z);
+            uint lanes = CartoonWorld.PlainAlongPathLanes512(Row(f, 0), Row(f, 1), Row(f, 2), Row(f, 3), Row(f, 4), Row(f, 5), gravity, gg);
+            for (int k = 0; k < 16; k++)
+            {
+                Quaternion turned = q[k];
+                float sign = 1f;
+                bool rules = Alignment.AlignAlongPathBeforeVelocity(ref turned, ref sign, from[k], to[k], gravity);
+                if ((lanes & (1u << k)) != 0)
+                {
+                    plain++;
+                    Assert.That(rules, Is.False, $"block {n} lane {k}: from {from[k]:R} to {to[k]:R} under {gravity:R} marked plain");
+                }
+                else
+                {
+                    left++;
+                }
+            }
+        }
+
+        // Most paths are plain; the ones left are the apex passes, the steep starts inside their window and the steep ends in it.
+        Assert.That(plain, Is.GreaterThan(100_000), "lanes marked plain");
+        Assert.That(left, Is.GreaterThan(15_000), "lanes left to the scalar rules");
+    }
+
+    private static System.Runtime.Intrinsics.Vector512<float> Row(Span<float> f, int row) => System.Runtime.Intrinsics.Vector512.Create((ReadOnlySpan<float>)f.Slice(16 * row, 16));
+
+    [Test]
     public void AlignAlongPathBeforeVelocity_LeavesAVerticalBounceToThePlainAlign_WhenItIsOutOfItsWindow()
     {
         // Straight up at 3 m/s, 1/60 s of gravity later: steep (no speed across), window 0, no apex in the step.
