@@ -813,12 +813,12 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Whether <see cref="RealignAlongPath"/> keeps a lane's vector alignment where the scalar rules reduce to it (tests
-    /// switch it off to compare: every lane is then aligned again by the scalar code).
+    /// Whether the free passes keep a lane's vector alignment where the scalar rules reduce to it (<see cref="PlainAlongPathLanes512"/>,
+    /// <see cref="RealignAlongPath"/>; tests switch it off to compare: every lane handed over is then aligned again by the scalar code).
     /// </summary>
     internal bool RealignKeepsVectorAlign { get; set; } = true;
 
-    /// <summary>Lanes of mixed blocks whose vector alignment <see cref="RealignAlongPath"/> kept, over every lane (tests).</summary>
+    /// <summary>Lanes of mixed blocks handed to the scalar rules that kept their vector alignment (<see cref="PlainAlongPathLanes512"/> or <see cref="RealignAlongPath"/>), over every lane (tests).</summary>
     internal long KeptVectorAlignCount
     {
         get

@@ -39,7 +39,7 @@ internal sealed class StepLane : IThreadPoolWorkItem
     /// <inheritdoc cref="MixedBlocks"/>
     public long RenewedClearances;
 
-    /// <inheritdoc cref="MixedBlocks"/>
+    /// <summary>Lanes of mixed blocks that kept the free pass's vector alignment near their apex (diagnostics for tests).</summary>
     public long KeptVectorAligns;
 
     /// <summary>Bodies the rest pass has stepped (diagnostics for tests).</summary>
