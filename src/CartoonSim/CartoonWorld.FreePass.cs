@@ -106,6 +106,13 @@ public sealed partial class CartoonWorld
 
         while (i < last && clearUntil[i] >= end)
         {
+            if (width == FreePassWidth.Vector512 && MixedBlockLanes(i, last, end) != 0u)
+            {
+                // Enough of the 16 from here are clear for a mixed block (StepBodies takes it from this body): one by one,
+                // a clear body among colliding ones cost about as much as a colliding one.
+                break;
+            }
+
             _previous[i] = SampleOf(i);
             AdvanceFreeScalar(i, end);
             i++;
@@ -325,6 +332,11 @@ public sealed partial class CartoonWorld
             // Alignment along the path: lanes through their apex in the step, or steep and near it, are redone by the scalar code.
             Vector512<float> fx = Vector512.LoadUnsafe(ref vx, lo), fy = Vector512.LoadUnsafe(ref vy, lo), fz = Vector512.LoadUnsafe(ref vz, lo);
             uint scalarLanes = pathRules ? AlongPathLanes512(fx, fy, fz, wx, wy, wz, path) : 0u;
+            if (scalarLanes != 0 && RealignKeepsVectorAlign)
+            {
+                // Lanes whose rules come to the plain align keep the one below (RealignAlongPath would keep it too).
+                scalarLanes &= ~PlainAlongPathLanes512(fx, fy, fz, wx, wy, wz, _gravity, gg);
+            }
 
             // Align with the new velocity: the minimal rotation of the principal axis onto it (Alignment.Align).
             Vector512<float> px = Vector512.LoadUnsafe(ref qxr, lo), py = Vector512.LoadUnsafe(ref qyr, lo);
@@ -625,6 +637,48 @@ public sealed partial class CartoonWorld
         return (uint)(lanes | (steep & (inside | from | enters))).ExtractMostSignificantBits();
     }
 
+    /// <summary>
+    /// The lanes whose path from (<paramref name="fx"/>, <paramref name="fy"/>, <paramref name="fz"/>) to
+    /// (<paramref name="tx"/>, <paramref name="ty"/>, <paramref name="tz"/>) <see cref="Alignment.AlignAlongPath"/> aligns
+    /// by <see cref="Alignment.Align"/> onto the end velocity alone, decided with its own operations in the same order
+    /// (<see cref="Alignment.AlignAlongPathBeforeVelocity"/>): a level path that passes no apex, or a steep one out of
+    /// its window at both ends that passes no apex. A steep path that starts inside its window (its start lean needs the
+    /// axis) is left out. The vector pass's alignment of such a lane is already the scalar one.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static uint PlainAlongPathLanes512(Vector512<float> fx, Vector512<float> fy, Vector512<float> fz, Vector512<float> tx, Vector512<float> ty, Vector512<float> tz, Vector3 gravity, float gg)
+    {
+        if (!(gg > Alignment.MinGravitySquared))
+        {
+            return uint.MaxValue;
+        }
+
+        float g = MathF.Sqrt(gg);
+        float steep = Alignment.SteepSpeed(g);
+        Vector512<float> gx = Vector512.Create(gravity.X), gy = Vector512.Create(gravity.Y), gz = Vector512.Create(gravity.Z);
+        Vector512<float> gV = Vector512.Create(g), zero = Vector512<float>.Zero;
+        Vector512<float> rise = ((fx * gx) + (fy * gy)) + (fz * gz);
+        Vector512<float> alongFrom = rise / gV;
+        Vector512<float> c = alongFrom / gV;
+        Vector512<float> ax = fx - (gx * c), ay = fy - (gy * c), az = fz - (gz * c);
+        // Vector3.LengthSquared as dpps sums it.
+        Vector512<float> acrossSq = ((ax * ax) + (ay * ay)) + ((az * az) + zero);
+        Vector512<float> isSteep = Vector512.LessThan(acrossSq, Vector512.Create(steep * steep));
+        Vector512<float> alongTo = (((tx * gx) + (ty * gy)) + (tz * gz)) / gV;
+        // Alignment.SteepWindow of the speed across.
+        Vector512<float> window = Vector512.Sqrt((Vector512.Sqrt(acrossSq) * gV) / Vector512.Create(Alignment.MaxApexTurnRate));
+        Vector512<float> outFrom = ~Vector512.LessThan(Vector512.Abs(alongFrom), window);
+        Vector512<float> outTo = ~Vector512.LessThan(Vector512.Abs(alongTo), window);
+        Vector512<float> through = Vector512.LessThan(alongFrom, zero) & Vector512.GreaterThan(alongTo, zero);
+        Vector512<float> steepPlain = isSteep & outFrom & outTo & ~through;
+        Vector512<float> ggV = Vector512.Create(gg);
+        Vector512<float> span = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz)) / ggV;
+        Vector512<float> apex = -rise / ggV;
+        Vector512<float> apexIn = Vector512.GreaterThan(apex, zero) & Vector512.LessThanOrEqual(apex, span);
+        Vector512<float> levelPlain = ~isSteep & ~apexIn;
+        return (uint)(steepPlain | levelPlain).ExtractMostSignificantBits();
+    }
+
     /// <summary><see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/> at 8 lanes (the same operations).</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     internal static uint AlongPathLanes256(Vector256<float> fx, Vector256<float> fy, Vector256<float> fz, Vector256<float> tx, Vector256<float> ty, Vector256<float> tz, Vector3 g, float gg) =>
@@ -732,11 +786,14 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Redoes the alignment of the <paramref name="lanes"/> of the block at <paramref name="first"/> found by
     /// <see cref="AlongPathLanes512(Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector512{float}, Vector3, float)"/> (through or steep near the apex), with the scalar <see cref="Alignment.AlignAlongPath"/> from the lane's orientation, sign
-    /// and velocity at the step start (<paramref name="qx"/>.. <paramref name="fz"/>) to its new velocity (stored).
+    /// and velocity at the step start (<paramref name="qx"/>.. <paramref name="fz"/>) to its new velocity (stored). A lane
+    /// whose rules come to the plain alignment onto its new velocity keeps the one the pass stored (the same bits).
     /// </summary>
+    /// <returns>How many of the lanes kept the pass's own alignment (<see cref="RealignKeepsVectorAlign"/>).</returns>
     [MethodImpl(MethodImplOptions.NoInlining)]
-    private void RealignAlongPath(int first, uint lanes, Vector512<float> qx, Vector512<float> qy, Vector512<float> qz, Vector512<float> qw, Vector512<float> sign, Vector512<float> fx, Vector512<float> fy, Vector512<float> fz)
+    private int RealignAlongPath(int first, uint lanes, Vector512<float> qx, Vector512<float> qy, Vector512<float> qz, Vector512<float> qw, Vector512<float> sign, Vector512<float> fx, Vector512<float> fy, Vector512<float> fz)
     {
+        int kept = 0;
         while (lanes != 0)
         {
             int j = BitOperations.TrailingZeroCount(lanes);
@@ -744,9 +801,52 @@ public sealed partial class CartoonWorld
             int b = first + j;
             var q = new Quaternion(qx.GetElement(j), qy.GetElement(j), qz.GetElement(j), qw.GetElement(j));
             float s = sign.GetElement(j);
-            Alignment.AlignAlongPath(ref q, ref s, new Vector3(fx.GetElement(j), fy.GetElement(j), fz.GetElement(j)), new Vector3(_vx[b], _vy[b], _vz[b]), _gravity);
+            var from = new Vector3(fx.GetElement(j), fy.GetElement(j), fz.GetElement(j));
+            var to = new Vector3(_vx[b], _vy[b], _vz[b]);
+            if (RealignKeepsVectorAlign)
+            {
+                // The pass stored the lane's Align onto its new velocity from this orientation: where the path's rules
+                // come to just that (a steep path out of its window at both ends, the near-apex band the lane test
+                // cannot rule out), the stored alignment stands, and the scalar turn is not computed again.
+                if (Alignment.AlignAlongPathBeforeVelocity(ref q, ref s, from, to, _gravity))
+                {
+                    SetOrientation(b, q);
+                    _sign[b] = s;
+                }
+                else
+                {
+                    kept++;
+                }
+
+                continue;
+            }
+
+            Alignment.AlignAlongPath(ref q, ref s, from, to, _gravity);
             SetOrientation(b, q);
             _sign[b] = s;
+        }
+
+        return kept;
+    }
+
+    /// <summary>
+    /// Whether the free passes keep a lane's vector alignment where the scalar rules reduce to it (<see cref="PlainAlongPathLanes512"/>,
+    /// <see cref="RealignAlongPath"/>; tests switch it off to compare: every lane handed over is then aligned again by the scalar code).
+    /// </summary>
+    internal bool RealignKeepsVectorAlign { get; set; } = true;
+
+    /// <summary>Lanes of mixed blocks handed to the scalar rules that kept their vector alignment (<see cref="PlainAlongPathLanes512"/> or <see cref="RealignAlongPath"/>), over every lane (tests).</summary>
+    internal long KeptVectorAlignCount
+    {
+        get
+        {
+            long sum = 0;
+            foreach (StepLane lane in _lanes)
+            {
+                sum += lane.KeptVectorAligns;
+            }
+
+            return sum;
         }
     }
 }

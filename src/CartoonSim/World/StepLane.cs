@@ -39,6 +39,9 @@ internal sealed class StepLane : IThreadPoolWorkItem
     /// <inheritdoc cref="MixedBlocks"/>
     public long RenewedClearances;
 
+    /// <summary>Lanes of mixed blocks that kept the free pass's vector alignment near their apex (diagnostics for tests).</summary>
+    public long KeptVectorAligns;
+
     /// <summary>Bodies the rest pass has stepped (diagnostics for tests).</summary>
     public long QuietRests;
 
