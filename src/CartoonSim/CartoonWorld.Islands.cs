@@ -593,6 +593,7 @@ public sealed partial class CartoonWorld
         _dirtyCount = 0;
         _round = 0;
         _heldFrameCount = 0;
+        _steppingIsland = island;
         for (int k = first; k < last; k++)
         {
             int i = _islandMembers[k];
@@ -680,16 +681,24 @@ public sealed partial class CartoonWorld
                     // No progress (touching without closing or leaving, overlapping, or hitting again and again while both
                     // squash against other things): a contact resolved now, so that neither body stops and lags.
                     _pairLastHit[best] = t;
+                    WatchCollision(0, a);
+                    WatchCollision(1, b);
                     _ = ResolvePairContact(lane, a, b, t);
                     KeepHeldFrames(t);
                     ChangedPair(a, b, t, end);
+                    FreeWhereThePartnerLeft(lane, 0, t, end);
+                    FreeWhereThePartnerLeft(lane, 1, t, end);
                 }
                 else if (bothActive)
                 {
                     _pairLastHit[best] = t;
+                    WatchCollision(0, a);
+                    WatchCollision(1, b);
                     ApplyBodyImpact(lane, a, b, t, r.Point, r.Normal);
                     KeepHeldFrames(t);
                     ChangedPair(a, b, t, end);
+                    FreeWhereThePartnerLeft(lane, 0, t, end);
+                    FreeWhereThePartnerLeft(lane, 1, t, end);
                 }
                 else
                 {
@@ -698,8 +707,10 @@ public sealed partial class CartoonWorld
                     // than stopped (two bodies stopping each other would lag for ever).
                     int moving = _loopStatus[a] == Active ? a : b;
                     int still = moving == a ? b : a;
+                    WatchCollision(0, moving);
                     bool resolved = ResolvePairContact(lane, moving, still, t, bStill: true);
                     KeepHeldFrames(t);
+                    FreeWhereThePartnerLeft(lane, 0, t, end);
                     if (!resolved)
                     {
                         // Neither gives way, but the moving body must not be left inside the still one (a box whose pose
@@ -774,9 +785,12 @@ public sealed partial class CartoonWorld
 
             BodyEvent applied = e;
             CarrySupported(first, last, who, t);
+            WatchCollision(0, who);
             Apply(lane, who, applied);
             KeepHeldFrames(t);
             Changed(who, t, end);
+            FreeWhereThePartnerLeft(lane, 0, t, end);
+            FreeIfThePartnerLeft(lane, who, t, end);
         }
 
         AdvanceIsland(first, last, t);
