@@ -89,14 +89,13 @@ public sealed class BallPitTests
     }
 
     /// <summary>
-    /// Open defect: in step 60 (at 1.0 s) ball 30 drops 0.6 m through the floor by the wall, still in its collision: it
-    /// squashes against the plane of its pair with ball 96, which falls with the pair's centre of mass long after ball 96
-    /// has left, while the pushes out of the wall and the floor it queued hold it out, until they give way (docs/reliability.md,
-    /// the ball pit). Earlier (main 0702fbc, before the pair's plane fell) ball 168 was thrown off a ball squashing into a
-    /// wall beneath it at 77 m/s in step 70 by the pair contact's opening read of that squash's turn.
+    /// Regression (the shipped pit on main 9bf2ddb, step 60 at 1.0 s): ball 30 dropped 0.6 m through the floor by the
+    /// wall, still in its collision: it squashed against the plane of its pair with ball 96, falling with the pair's
+    /// centre of mass long after ball 96 had left, while the pushes out of the wall and the floor it queued held it out,
+    /// until they gave way (docs/reliability.md, the ball pit). A body left on such a plane with a collider queued is now
+    /// freed. The fastest centre motion over the first 72 steps is now 17.6 m/s (ball 49 in step 54); on main 54.9 m/s.
     /// </summary>
     [Test]
-    [Explicit("core defect (docs/reliability.md, the ball pit): ball 30 carried through the floor at 54.9 m/s in step 60 by the falling plane of a pair it has left (a fix, tried, overlapped the core crowds)")]
     public void BallPit_ThrowsNoBodyFasterThanTwiceItsFallSpeed_OverItsFirst72Steps()
     {
         (float speed, int body, int step) = Fastest(72);
