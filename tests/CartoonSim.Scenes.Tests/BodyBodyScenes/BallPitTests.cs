@@ -93,7 +93,9 @@ public sealed class BallPitTests
     /// wall, still in its collision: it squashed against the plane of its pair with ball 96, falling with the pair's
     /// centre of mass long after ball 96 had left, while the pushes out of the wall and the floor it queued held it out,
     /// until they gave way (docs/reliability.md, the ball pit). A body left on such a plane with a collider queued is now
-    /// freed. The fastest centre motion over the first 72 steps is now 17.6 m/s (ball 49 in step 54); on main 54.9 m/s.
+    /// freed. The fastest centre motion over the first 72 steps was then 17.6 m/s (ball 49 in step 54); on main 54.9 m/s.
+    /// Main 88ada48 no longer reaches that throw (18.4 m/s, ball 19 in step 57; with the rule 16.5 m/s, ball 89 in step
+    /// 61), so the rule's regression test is PairFallTests'; the first step over this bound is now step 74.
     /// </summary>
     [Test]
     public void BallPit_ThrowsNoBodyFasterThanTwiceItsFallSpeed_OverItsFirst72Steps()
