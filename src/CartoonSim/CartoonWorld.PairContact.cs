@@ -114,8 +114,10 @@ public sealed partial class CartoonWorld
         // alone leaves): freed, its pose would jump to free flight, stretched along its velocity, into that wall. Not
         // against a support (the stacking rules' case: kept on a floor, a body under a stack was hit again and again) nor
         // when both are backed (both take a share of the push).
-        bool keepA = backedA && !backedB && SquashesIntoWall(a, time, n);
-        bool keepB = !holdB && backedB && !backedA && SquashesIntoWall(b, timeB, -n);
+        // Nor when its squash's turn swings it toward the other body much faster than it moves (SwingsToward): the
+        // opening passes would read that swing as closing and throw the other off at its speed.
+        bool keepA = backedA && !backedB && SquashesIntoWall(a, time, n) && !SwingsToward(a, time, n);
+        bool keepB = !holdB && backedB && !backedA && SquashesIntoWall(b, timeB, -n) && !SwingsToward(b, timeB, -n);
         if (!keepA)
         {
             FreeForContact(lane, a, time, b);
@@ -680,6 +682,20 @@ public sealed partial class CartoonWorld
 
         Vector3 normal = SurfaceFrameAt(c.Surface, time).Rotate(c.Normal);
         return Vector3.Dot(normal, direction) < -0.1f && !HoldsUp(normal);
+    }
+
+    /// <summary>
+    /// True when colliding body <paramref name="i"/>'s pose at <paramref name="time"/> moves toward the other body of a pair
+    /// contact (against <paramref name="n"/>) faster than twice the body's own speed plus 1 m/s: its squash's turn swings
+    /// its centre about the contact point (in the 300-body ball pit a ball 0.14 ms into a wall collision swung at
+    /// 137.7 m/s, moving at 4 m/s). Kept in that collision, its swing reads as the pair's closing and the wall gives all of
+    /// it to the other body (241 m/s there), so such a body is freed instead.
+    /// </summary>
+    private bool SwingsToward(int i, double time, Vector3 n)
+    {
+        BodyPath path = MakeBodyPath(i, time, false);
+        float swing = -Vector3.Dot(path.CenterVelocity(0.0), n);
+        return swing > (2f * VelocityOf(i).Length()) + 1f;
     }
 
     /// <summary>

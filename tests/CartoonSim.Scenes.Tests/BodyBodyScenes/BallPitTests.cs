@@ -95,12 +95,15 @@ public sealed class BallPitTests
     /// until they gave way (docs/reliability.md, the ball pit). A body left on such a plane with a collider queued is now
     /// freed. The fastest centre motion over the first 72 steps was then 17.6 m/s (ball 49 in step 54); on main 54.9 m/s.
     /// Main 88ada48 no longer reaches that throw (18.4 m/s, ball 19 in step 57; with the rule 16.5 m/s, ball 89 in step
-    /// 61), so the rule's regression test is PairFallTests'; the first step over this bound is now step 74.
+    /// 61), so the rule's regression test is PairFallTests'. Over the first 106 steps: with the rule alone body 156 was
+    /// thrown at 241 m/s off body 0 swinging toward it in its wall squash (110 m/s of centre motion in step 74), and on
+    /// main 88ada48 body 215 moves 264 m/s in step 83 after hundreds of resolutions against wall-backed squashes at one
+    /// instant; a wall-backed body swinging toward the other is now freed: 25.3 m/s at most (body 185, step 101).
     /// </summary>
     [Test]
-    public void BallPit_ThrowsNoBodyFasterThanTwiceItsFallSpeed_OverItsFirst72Steps()
+    public void BallPit_ThrowsNoBodyFasterThanTwiceItsFallSpeed_OverItsFirst106Steps()
     {
-        (float speed, int body, int step) = Fastest(72);
+        (float speed, int body, int step) = Fastest(106);
 
         Assert.That(speed, Is.LessThanOrEqualTo(2f * FallSpeed), $"body {body} in step {step}");
     }
