@@ -28,9 +28,10 @@ public sealed partial class CartoonWorld
     /// Free body <paramref name="i"/> (its state at <paramref name="time"/>) turns onto the line it starts to move along
     /// (<see cref="Alignment.AlignForStart"/>) as far as keeps it out of every collider in reach, and out of body
     /// <paramref name="partner"/> (as that body is posed now) when one is given; held (and retried) when cut short. A steep
-    /// start's upright turn is also kept out of the plane its take-off lift holds it off, while the lift is on.
+    /// start's upright turn is also kept out of the plane its take-off lift holds it off, while the lift is on. With
+    /// <paramref name="nearBodies"/> (a retry of a turn held off a body) it is kept out of every body within reach too.
     /// </summary>
-    private void AlignForStart(StepLane lane, int i, double time, int partner = -1)
+    private void AlignForStart(StepLane lane, int i, double time, int partner = -1, bool nearBodies = false)
     {
         Quaternion from = OrientationOf(i);
         float sign = _sign[i];
@@ -52,6 +53,7 @@ public sealed partial class CartoonWorld
             kept = MathF.Min(kept, LiftPlaneTurnKept(i, time, from, turned));
         }
 
+        bool offBody = false;
         if (partner >= 0 && kept > 0f)
         {
             // Freed from its collision by a pair contact, the body turns beside the other body of the pair, which no
@@ -60,14 +62,23 @@ public sealed partial class CartoonWorld
             // moving platform (5 mm into the box below once freed), then pushed slower than the hold speed, had its
             // axis snapped by its path 0.24 degrees onto its velocity 40 us later: its 1 m wide top moved 2 mm within
             // the opening passes' 0.1 ms, read as a closing of 20.7 m/s and outrun, and the box above flew to 7 m.
-            kept *= BodyTurnKept(i, partner, from, TurnPart(from, turned, kept));
+            float part = BodyTurnKept(i, partner, from, TurnPart(from, turned, kept));
+            offBody = part < 1f;
+            kept *= part;
+        }
+
+        if (nearBodies && kept > 0f)
+        {
+            float part = NearBodiesTurnKept(i, time, from, TurnPart(from, turned, kept));
+            offBody |= part < 1f;
+            kept *= part;
         }
 
         if (kept >= 1f)
         {
             SetOrientation(i, turned);
             _sign[i] = turnedSign;
-            _body[i].Flags &= ~BodyFlags.HoldAxis;
+            _body[i].Flags &= ~(BodyFlags.HoldAxis | BodyFlags.HeldOffBody);
             return;
         }
 
@@ -85,13 +96,23 @@ public sealed partial class CartoonWorld
             if (partner >= 0 && kept > 0f)
             {
                 // Kept out of the pair's other body too, as the upright turn above is.
-                kept *= BodyTurnKept(i, partner, from, TurnPart(from, turned, kept));
+                float part = BodyTurnKept(i, partner, from, TurnPart(from, turned, kept));
+                offBody |= part < 1f;
+                kept *= part;
+            }
+
+            if (nearBodies && kept > 0f)
+            {
+                float part = NearBodiesTurnKept(i, time, from, TurnPart(from, turned, kept));
+                offBody |= part < 1f;
+                kept *= part;
             }
         }
 
         SetOrientation(i, TurnPart(from, turned, kept));
         _sign[i] = kept > 0f ? turnedSign : sign;
         _body[i].Flags |= BodyFlags.HoldAxis;
+        _body[i].Flags = offBody ? _body[i].Flags | BodyFlags.HeldOffBody : _body[i].Flags & ~BodyFlags.HeldOffBody;
     }
 
     /// <summary>
@@ -278,7 +299,15 @@ public sealed partial class CartoonWorld
     /// <paramref name="i"/>'s pose no deeper in body <paramref name="j"/> (as it is posed now) than the unturned pose is
     /// (nor below a tenth of the contact tolerance).
     /// </summary>
-    private float BodyTurnKept(int i, int j, Quaternion from, Quaternion to)
+    private float BodyTurnKept(int i, int j, Quaternion from, Quaternion to) =>
+        BodyTurnKept(i, j, new TrajectoryPose { Center = CenterOf(j), Local = LocalPoseOf(j) }, from, to);
+
+    /// <summary>
+    /// The largest part (0 to 1) of the turn from <paramref name="from"/> to <paramref name="to"/> that leaves free body
+    /// <paramref name="i"/>'s pose no deeper in body <paramref name="j"/> posed at <paramref name="other"/> than the
+    /// unturned pose is (nor below a tenth of the contact tolerance).
+    /// </summary>
+    private float BodyTurnKept(int i, int j, in TrajectoryPose other, Quaternion from, Quaternion to)
     {
         float reach = _body[i].BoundingRadius * MathF.Max(1f, _stretch[i]);
         // A turn that moves no point of the body by more than a tenth of the tolerance cannot carry it in: no query.
@@ -289,7 +318,6 @@ public sealed partial class CartoonWorld
 
         Double3 center = CenterOf(i);
         Vector3 scale = Stretch.Scale(_stretch[i], _deformation);
-        var other = new TrajectoryPose { Center = CenterOf(j), Local = LocalPoseOf(j) };
         float floor = MathF.Min(BodyTurnDistance(i, center, scale, from, j, other), 0f) - 0.1f * ContactTolerance;
         if (!(BodyTurnDistance(i, center, scale, to, j, other) < floor))
         {
@@ -312,6 +340,43 @@ public sealed partial class CartoonWorld
         }
 
         return lo;
+    }
+
+    /// <summary>
+    /// The largest part (0 to 1) of the turn from <paramref name="from"/> to <paramref name="to"/> that leaves free body
+    /// <paramref name="i"/>'s pose no deeper than unturned in any body within reach that it may touch (each as posed
+    /// at <paramref name="time"/>): a held axis retried on the grid turns beside whatever body it was held off, which no
+    /// collider query sees.
+    /// </summary>
+    private float NearBodiesTurnKept(int i, double time, Quaternion from, Quaternion to)
+    {
+        float kept = 1f;
+        if (!_bodyContacts)
+        {
+            return kept;
+        }
+
+        float reach = _body[i].BoundingRadius * MathF.Max(1f, _stretch[i]) + 4f * ContactTolerance;
+        Double3 center = CenterOf(i);
+        for (int j = 0; j < _bodyHighWater && kept > 0f; j++)
+        {
+            if (j == i || !_bodySlots[j].Alive || !BodiesTouch(i, j))
+            {
+                continue;
+            }
+
+            float far = reach + _body[j].BoundingRadius * KeptMaxScale(j);
+            if ((CenterOf(j) - center).LengthSquared() > (double)far * far)
+            {
+                continue;
+            }
+
+            // Each as a support sees it: a resting body where its support carries it, a squashing one in its squash.
+            BodySupportPose(j, time, out Double3 at, out _, out Affine local);
+            kept *= BodyTurnKept(i, j, new TrajectoryPose { Center = at, Local = local }, from, TurnPart(from, to, kept));
+        }
+
+        return kept;
     }
 
     /// <summary>Body <paramref name="i"/>'s distance from body <paramref name="j"/> (posed at <paramref name="other"/>) when posed at <paramref name="center"/> with orientation <paramref name="q"/>.</summary>

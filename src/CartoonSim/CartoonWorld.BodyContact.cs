@@ -644,7 +644,7 @@ public sealed partial class CartoonWorld
         _collision[i].PlannedRise = float.PositiveInfinity;
         ref BodyState b = ref _body[i];
         b.Mode = BodyMode.Collision;
-        b.Flags &= ~BodyFlags.HoldAxis;
+        b.Flags &= ~(BodyFlags.HoldAxis | BodyFlags.HeldOffBody);
         ReleaseStretch(i);
         _lift[i].Active = false;
         _relax[i].Active = false;

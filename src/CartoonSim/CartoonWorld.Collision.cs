@@ -228,7 +228,7 @@ public sealed partial class CartoonWorld
             // direction changes by under two degrees, so the pose does not jump).
             lane.Push(new CartoonEvent(CartoonEventKind.Impact, Handle(i), collider, time, point.ToVector3(), n, -normalSpeed, OtherBodyOf(surface)));
             b.Mode = BodyMode.Collision;
-            b.Flags &= ~BodyFlags.HoldAxis;
+            b.Flags &= ~(BodyFlags.HoldAxis | BodyFlags.HeldOffBody);
             ReleaseStretch(i);
             _lift[i].Active = false;
             // A freed squash relaxing in free flight that grazes its collider at once relaxes on in the slide (the
@@ -423,7 +423,7 @@ public sealed partial class CartoonWorld
         }
 
         b.Mode = BodyMode.Collision;
-        b.Flags &= ~BodyFlags.HoldAxis;
+        b.Flags &= ~(BodyFlags.HoldAxis | BodyFlags.HeldOffBody);
         ReleaseStretch(i);
         _lift[i].Active = false;
         _relax[i].Active = false;
@@ -824,6 +824,13 @@ public sealed partial class CartoonWorld
             // crowd's chaotic motion went another way: two bodies 0.16 mm into each other at step 104, and a body in the
             // floor at step 74, BodyContactWorldTests).
             KeepTakeOffTurnFromRising(lane, i, time, takeOff.Kind == SurfaceKind.Collider && !takeOff.IsBody && !OnFace(takeOff, n, time) ? takeOff.Index : -1);
+        }
+        else if (takeOff.IsBody && BodySupportAlive(takeOff) && !(_shape[i].Kind == Shapes.ShapeKind.Sphere && MathF.Abs(_stretch[i] - 1f) <= 1e-5f))
+        {
+            // Off a body, the turn onto the velocity is kept out of that body alone, and held where cut
+            // (CartoonWorld.TakeOffTurn.cs): off a ball carried by a platform, a box turned 65 degrees onto the carry at
+            // once, its corner swung into the ball, and the pair contact read the swing as a closing and threw it up.
+            KeepTakeOffTurnOutOfBody(i, takeOff.Index, time);
         }
     }
 

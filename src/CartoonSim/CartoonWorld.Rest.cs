@@ -32,7 +32,7 @@ public sealed partial class CartoonWorld
             Collider = collider,
         };
         b.Mode = BodyMode.Rest;
-        b.Flags &= ~BodyFlags.HoldAxis;
+        b.Flags &= ~(BodyFlags.HoldAxis | BodyFlags.HeldOffBody);
         ReleaseStretch(i);
         _pending[i].Clear();
         _lift[i].Active = false;

@@ -43,7 +43,7 @@ public sealed partial class CartoonWorld
         bool pickedUp = on.Kind == SurfaceKind.Collider && SurfaceIsKinematic(on) && VelocityOf(i).Length() < velocity.Length();
         _slide[i] = new SlideState { Support = on, Normal = onNormal, Collider = collider, PickedUp = pickedUp };
         b.Mode = BodyMode.Slide;
-        b.Flags &= ~BodyFlags.HoldAxis;
+        b.Flags &= ~(BodyFlags.HoldAxis | BodyFlags.HeldOffBody);
         ReleaseStretch(i);
         _pending[i].Clear();
         _lift[i].Active = false;

@@ -486,8 +486,9 @@ public sealed partial class CartoonWorld
             case BodyEventKind.AxisTurn:
                 if (!(_relax[i].Active && e.Time < _relax[i].End))
                 {
-                    // (A relaxing squash keeps its axis: turned, its squashed shape would swing about its centre.)
-                    AlignForStart(lane, i, e.Time);
+                    // (A relaxing squash keeps its axis: turned, its squashed shape would swing about its centre.) Held
+                    // off a body, it is kept out of the bodies beside it too.
+                    AlignForStart(lane, i, e.Time, nearBodies: (b.Flags & BodyFlags.HeldOffBody) != 0);
                 }
 
                 return;

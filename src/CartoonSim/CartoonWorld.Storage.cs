@@ -197,6 +197,6 @@ public sealed partial class CartoonWorld
         Alignment.AlignForStart(ref q, ref sign, VelocityOf(i), _gravity);
         SetOrientation(i, q);
         _sign[i] = sign;
-        _body[i].Flags &= ~BodyFlags.HoldAxis;
+        _body[i].Flags &= ~(BodyFlags.HoldAxis | BodyFlags.HeldOffBody);
     }
 }

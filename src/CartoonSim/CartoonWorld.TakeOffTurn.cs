@@ -103,4 +103,47 @@ public sealed partial class CartoonWorld
 
         return false;
     }
+
+    /// <summary>
+    /// Free body <paramref name="i"/> (its state at <paramref name="time"/>, just handed to free flight faster than the
+    /// hold speed by a collision against body <paramref name="j"/>) is about to have its axis turned by its path's first
+    /// instant onto its velocity, which is the world velocity of the body it leaves plus its bounce: a box bouncing off a
+    /// ball carried by a platform turns toward the carry. Where that turn swings it deeper into <paramref name="j"/>
+    /// (as <paramref name="j"/> is posed there now) than unturned, the turn is cut back to the part that keeps it out
+    /// and the axis held, as a start turn beside a pair's other body is: turned whole, the pair's search met the swing
+    /// at once and its push apart read the turn as a closing and threw the body off (model.md, "Decision (the take-off
+    /// turn)"). Any other turn is left to the path, unchanged.
+    /// </summary>
+    private void KeepTakeOffTurnOutOfBody(int i, int j, double time)
+    {
+        if ((_body[i].Flags & BodyFlags.HoldAxis) != 0)
+        {
+            return;
+        }
+
+        Quaternion from = OrientationOf(i);
+        Quaternion to = from;
+        float sign = _sign[i];
+        Vector3 v = VelocityOf(i);
+        Alignment.AlignAlongPath(ref to, ref sign, v, v, _gravity);
+        if (!(Vector3.Dot(Alignment.PrincipalAxis(to), Alignment.PrincipalAxis(from)) < StartSnapCosine))
+        {
+            return;
+        }
+
+        BodySupportPose(j, time, out Double3 center, out _, out Affine local);
+        float kept = BodyTurnKept(i, j, new TrajectoryPose { Center = center, Local = local }, from, to);
+        if (kept >= 1f)
+        {
+            return;
+        }
+
+        SetOrientation(i, TurnPart(from, to, kept));
+        if (kept > 0f)
+        {
+            _sign[i] = sign;
+        }
+
+        _body[i].Flags |= BodyFlags.HoldAxis | BodyFlags.HeldOffBody;
+    }
 }

@@ -18,6 +18,11 @@ internal enum BodyFlags : byte
     /// collider beside it. Retried, as far as it clears, on the global slide grid (CartoonWorld.AxisTurn.cs).
     /// </summary>
     HoldAxis = 8,
+    /// <summary>
+    /// With <see cref="HoldAxis"/>: the turn was cut to keep the body out of another body (a take-off from it, or a
+    /// freed squash beside it), so its retries on the grid keep out of the bodies within reach too.
+    /// </summary>
+    HeldOffBody = 16,
 }
 
 /// <summary>

@@ -93,7 +93,7 @@ public sealed class StackProperties
     /// </summary>
     private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy19z"];
 
-    [TestCase("0000c3-Xy19z", Explicit = true, Reason = "open defect", Description = "Sphere, box, box, platform 1.43 m/s: the three land together; since the plane of a pair in the air falls all three rest, carried, but the middle box is not on the sphere after 8 s: it meets the hopping sphere only in the pair exchange, which has no friction, keeps 0 m/s along the platform, falls off the sphere's side and rests on the platform 1.05 m behind it (before, the two boxes hovered 0.6 s in their squash while the sphere was carried away, and the middle box rested on the platform 1.0 m behind it).")]
+    [TestCase("0000c3-Xy19z", Explicit = true, Reason = "open defect", Description = "Sphere, box, box, platform 1.43 m/s: the three land together; since the plane of a pair in the air falls all three rest, carried, but the middle box is not on the sphere after 8 s: it meets the hopping sphere only in the pair exchange, which has no friction, keeps 0 m/s along the platform, falls off the sphere's side and rests on the platform 0.96-1.05 m behind it (on main 88ada48, before a take-off from a body kept its turn out of that body, the middle box leaving the sphere was flung back and the top box thrown up at 8 m/s; before that, the two boxes hovered 0.6 s in their squash while the sphere was carried away, and the middle box rested on the platform 1.0 m behind it).")]
     public void SmallStacks_AreCarried_ForAnOpenSeed(string seed)
     {
         CarriedGen.Sample(CheckCarried, seed: seed, iter: 1, threads: 1, print: s => $"{s.Stack} platform {s.Speed} m/s");
