@@ -264,6 +264,9 @@ public sealed partial class CartoonWorld
         float slotPart = BuildCollisionInSlot(lane, i, time, point, n, surface, frame, relative, outcome, velocityOut);
         Vector3 built = velocityOut;
         bool skims = false;
+        // A rest the energy rule made out of a bounce or a slide (its turn's rise took the speed back) is no slow contact:
+        // its turn onto the normal line is cut to what the impact speed reaches, as a take-off's (TurnRise.cs).
+        bool settledByRise = false;
         if (outcome != CollisionOutcome.Rest)
         {
             // Energy: plan the take-off speed for the height the centre will have gained when the collision ends.
@@ -291,6 +294,7 @@ public sealed partial class CartoonWorld
                     {
                         outcome = CollisionOutcome.Rest;
                         corrected = Vector3.Zero;
+                        settledByRise = true;
                     }
                     else if (OnFace(surface, n, time))
                     {
@@ -330,6 +334,7 @@ public sealed partial class CartoonWorld
                     // on its rim, its centre 7.3 mm above its energy at impact, and rested so (soak world adN2MTVUaKe1).
                     outcome = CollisionOutcome.Rest;
                     corrected = Vector3.Zero;
+                    settledByRise = true;
                 }
 
                 slotPart = BuildCollisionInSlot(lane, i, time, point, n, surface, frame, relative, outcome, corrected);
@@ -395,7 +400,7 @@ public sealed partial class CartoonWorld
         // as there. A slide is cut after its level decision, which it keeps (what is left is the push along the normal as
         // the body's extent along it grows: a diamond hull settling on a 35 degree face, turned onto the downhill line,
         // stood on its tip, 0.13 m higher, where its impact reached 1.1 cm: soak world aFNsoiaibZa2).
-        float rising = RisingTurnPart(i, time);
+        float rising = RisingTurnPart(i, time, settledByRise);
         if (rising < 1f)
         {
             float planned = _collision[i].PlannedRise;

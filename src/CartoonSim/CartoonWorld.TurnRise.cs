@@ -12,7 +12,8 @@ namespace CartoonSim;
 /// rise above what the impact speed reaches cannot be paid (that speed is at most the impact speed for r &lt;= 1): there
 /// the turn is cut back, when the collision starts, to the largest part whose pose at its end has the centre no higher
 /// above its impact height than |v_in|^2 / 2|g|, and the collision rebuilt for the part kept (model.md, "Decision (the
-/// rise of a turn)"). A rest on a face is not cut: it turns onto the normal line, the paper's. A rest on an edge or a
+/// rise of a turn)"). A rest on a face is not cut: it turns onto the normal line, the paper's; unless the energy rule
+/// made it out of a bounce or a slide whose speed the rise took back (no slow contact: its turn is cut as theirs). A rest on an edge or a
 /// corner is, and also wherever its end pose would leave the collider: there the contact plane is no face, and a turn
 /// that dips the body's far end below it has the push stand the body on that end, on the plane past the feature.
 /// </summary>
@@ -27,9 +28,10 @@ public sealed partial class CartoonWorld
     /// 31 degrees onto the normal line about the vertex, its far tip 0.32 m away dipped below the contact plane, and the
     /// push stood it on that tip on the plane: lifted 13.7 cm off the collider, its centre 2.24 cm up where its impact
     /// reached 1.46 cm, it fell from still at the rest's end 0.076 J/kg above its energy (soak world a0ctMhNtXOW1;
-    /// Reliability/VertexRestTests). The collision is left as built.
+    /// Reliability/VertexRestTests). A rest on a face that <paramref name="settledByRise"/> (the energy rule made it out of
+    /// a bounce or a slide) is cut as a take-off's. The collision is left as built.
     /// </summary>
-    private float RisingTurnPart(int i, double time)
+    private float RisingTurnPart(int i, double time, bool settledByRise = false)
     {
         ref CollisionState c = ref _collision[i];
         float g = _gravity.Length();
@@ -40,8 +42,11 @@ public sealed partial class CartoonWorld
         }
 
         bool feature = c.Outcome == CollisionOutcome.Rest && RestsOnFeature(i, time);
-        if (c.Outcome == CollisionOutcome.Rest && !feature)
+        if (c.Outcome == CollisionOutcome.Rest && !feature && !settledByRise)
         {
+            // (Settled by the rise, it is not: a never-rest cylinder whose bounce the rise of its planned turn took back,
+            // its axis held 15 degrees into a wedge's face, was stood on its end by the rest's turn, its centre 3 cm of
+            // height above its energy: soak world fBR_BOhOzUp1.)
             // A rest on a face turns onto the normal line (the paper's) and keeps its height on a slope (LevelOnSlope).
             return 1f;
         }

@@ -12,7 +12,9 @@ namespace CartoonSim.Tests.Reliability;
 /// energy at impact reaches. Soak worlds <c>aYqJdpTOov02</c> (a rigid hull settling on a face 73 degrees from level turned
 /// 163 degrees onto the slide line and slid off from still, 5.7 cm of height above its energy) and <c>adN2MTVUaKe1</c>
 /// (a disc whose 3.7 cm/s slide the energy rule took back was stood on its rim along the slide line of a 17 degree slope,
-/// then rested there, 7.3 mm above its energy).
+/// then rested there, 7.3 mm above its energy). Soak world <c>fBR_BOhOzUp1</c>: a never-rest cylinder bouncing with
+/// its axis held 15 degrees into a hull's face, whose bounce the rise of its turn took back, rested standing on its end,
+/// 3 cm above its energy.
 /// </summary>
 public class SettleEnergyTests
 {
@@ -106,6 +108,40 @@ public class SettleEnergyTests
         Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.Rest));
         // Lying flat: the axis on the normal line (before: along the slope, the disc standing on its rim).
         Assert.That(MathF.Abs(Vector3.Dot(axis, n)), Is.GreaterThan(0.9999f));
+        Assert.That(highest, Is.LessThanOrEqualTo(start + 1e-4));
+    }
+
+    [Test]
+    public void NeverRestCylinder_RestsNoHigherThanItsEnergy_WhenItsTurnTakesBackItsBounce()
+    {
+        // A never-rest cylinder (radius 4 cm, half length 10 cm, restitution 0.6, frictionless) slides lying along a 3 cm
+        // slab at 0.1 m/s and off its edge onto the floor; it tips as it leaves, its front end meeting the floor first
+        // (axis 19 degrees into it) at 0.16 m/s. Its bounce (0.096 m/s along the normal, 0.1 m/s along the floor) is planned
+        // a turn onto the leaving line about that end, which lifts the centre more than the 1 mm the bounce reaches: the
+        // energy rule takes it back and the body rests. Its energy height throughout is the start's:
+        // 0.07 + 0.1^2 / 2g = 0.070510 m. Before: the rest turned the axis onto the normal line and stood the body on its
+        // end, centre 0.1 m up, 2.95 cm above that; now the rest's turn is cut to what the impact reaches.
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -G, 0f), Deformation = DeformationMode.Volume });
+        ColliderId floor = world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
+        world.AddCollider(ColliderDef.Box(new Vector3(-0.5f, 0.015f, 0f), new Vector3(0.5f, 0.015f, 0.5f), Quaternion.Identity));
+        BodyId body = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Cylinder(0.04f, 0.1f),
+            Position = new Vector3(-0.12f, 0.07f, 0f),
+            Velocity = new Vector3(0.1f, 0f, 0f),
+            Orientation = Quaternion.Identity,
+            Style = new CartoonStyle(0.6f, 1.25f, 0.93f, 0f, 15.8f, 0.01f).WithNeverRest(true).WithFriction(0f),
+        });
+
+        double start = EnergyHeight(world, body);
+        Assert.That(start, Is.EqualTo(0.07 + (0.01 / (2.0 * G))).Within(1e-6), "energy height at the start (m)");
+        double highest = HighestAfterImpact(world, body, 3f, out BodyMode settled);
+        TestContext.Out.WriteLine($"energy height {start:F6} m at the start, highest after the impact {highest:F6} m ({settled}), centre {world.GetMotion(body).Center}");
+        Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.Rest), "the bounce taken back: it rests on the floor");
+        Assert.That(world.SupportOf(body), Is.EqualTo(floor));
+        Assert.That(world.SignedDistance(body, floor, out _), Is.LessThanOrEqualTo(1e-4f), "touching the floor it rests on");
+        // Before: 0.1 m (standing on its end), 2.95 cm above.
+        Assert.That(world.GetMotion(body).Center.Y, Is.LessThanOrEqualTo(start + 1e-4), "the rest's centre height (m)");
         Assert.That(highest, Is.LessThanOrEqualTo(start + 1e-4));
     }
 }
