@@ -163,7 +163,10 @@ public sealed partial class CartoonWorld
             }
         }
 
-        if (_kinematicMoving == 0)
+        // A body resting on a moving body is carried into still colliders too: a box resting on a box that slid at
+        // 0.66 m/s was carried 6.2 cm into the wall with nothing searching (the 200-body crowd, body 183 at step 113).
+        bool onMovingBody = r.Support.Kind == SurfaceKind.Body && SurfaceSpeedBound(r.Support, _body[i].BoundingRadius) > 0f;
+        if (_kinematicMoving == 0 && !onMovingBody)
         {
             return;
         }
@@ -178,7 +181,7 @@ public sealed partial class CartoonWorld
         int supportCollider = r.Support.Kind == SurfaceKind.Collider && !r.Support.IsBody ? r.Support.Index : -1;
         // A moving kinematic support carries the body into still colliders as well: a cylinder resting on a box turning
         // at 2.5 rad/s was swung into the hull beside it, 1.8 cm deep before anything noticed (soak world dsnJFf95DT22).
-        bool carried = supportCollider >= 0 && _colliders[supportCollider].IsMoving;
+        bool carried = (supportCollider >= 0 && _colliders[supportCollider].IsMoving) || onMovingBody;
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
