@@ -206,7 +206,18 @@ public sealed partial class CartoonWorld
                     // instant, lagging for ever (soak world 3Y7PAr2SGpu2).
                     Vector3 open = n - Vector3.Dot(n, far) * far;
                     float openLength = open.Length();
-                    if (openLength > 0.1f)
+                    if (openLength <= 0.1f && Vector3.Dot(_gravity, n) < 0f)
+                    {
+                        // A channel: the far collider faces the edge across the body (its normal nearly the edge's
+                        // reversed), and gravity presses the body onto the edge. Left along the surface in free flight,
+                        // gravity's part into the edge closed on it again at once, at zero speed: a box tilted 2.5
+                        // degrees between a box's corner and a hull's vertex touching its two parallel sides, gravity
+                        // along them, was handed from collision to take-off at one instant until its budget ran out
+                        // and lagged for ever (soak world ekv7bQ9KMfx2). Its side slides along the edge's contact plane,
+                        // a plane the collider lies wholly behind, until it leaves the edge and falls.
+                        outcome = CollisionOutcome.Slide;
+                    }
+                    else if (openLength > 0.1f)
                     {
                         Vector3 skimAlong = along - MathF.Min(Vector3.Dot(along, far), 0f) * far;
                         // Scaled so that its part along the normal is the skim's (open · n = |open|²).
