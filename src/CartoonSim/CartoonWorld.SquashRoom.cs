@@ -19,6 +19,12 @@ public sealed partial class CartoonWorld
     /// <summary>Two pending planes whose normals' dot product is below this face each other (within 14 degrees of opposite: a hull's face and another hull's vertex plane 12 degrees off, soak world atKI2SNgIeX1; the squeezed push reads them so too).</summary>
     private const float FacingPlanes = -0.97f;
 
+    /// <summary>
+    /// A pending plane standing within this cosine of upright on the primary (30 degrees) bounds the squash's growth
+    /// across it: the push out of it runs along the primary, not off it.
+    /// </summary>
+    private const float UprightOnPrimary = 0.5f;
+
     /// <summary>Halvings of the stretch interval when the stretch that fills the room is searched (2^-20 of the squash depth).</summary>
     private const int RoomHalvings = 20;
 
@@ -55,6 +61,7 @@ public sealed partial class CartoonWorld
         }
 
         Vector3 na = SurfaceFrameAt(added.Surface, time).Rotate(added.Normal);
+        Vector3 primary = SurfaceFrameAt(c.Surface, time).Rotate(c.Normal);
         // Where the body is now it may squash down to the stretch that fills the room, never rising above its stretch
         // now (no jump).
         float from = held;
@@ -62,7 +69,7 @@ public sealed partial class CartoonWorld
         for (int j = 0; j < pending.Count; j++)
         {
             PendingContact other = pending[j];
-            if (j != queued && !other.Surface.IsBody && Vector3.Dot(na, SurfaceFrameAt(other.Surface, time).Rotate(other.Normal)) < FacingPlanes)
+            if (j != queued && !other.Surface.IsBody && FaceAcrossGrowth(na, SurfaceFrameAt(other.Surface, time).Rotate(other.Normal), primary))
             {
                 facing = true;
                 from = MathF.Max(from, RoomFit(i, added.Surface, added.Normal, other.Surface, other.Normal, time, CenterOf(i), OrientationOf(i), s, k.StretchMid, now));
@@ -90,7 +97,7 @@ public sealed partial class CartoonWorld
             for (int j = 0; j < pending.Count; j++)
             {
                 PendingContact other = pending[j];
-                if (j == queued || other.Surface.IsBody || !(Vector3.Dot(na, SurfaceFrameAt(other.Surface, time).Rotate(other.Normal)) < FacingPlanes))
+                if (j == queued || other.Surface.IsBody || !FaceAcrossGrowth(na, SurfaceFrameAt(other.Surface, time).Rotate(other.Normal), primary))
                 {
                     continue;
                 }
@@ -123,6 +130,30 @@ public sealed partial class CartoonWorld
         {
             c.Interpolation = k with { HoldFrom = from, HoldStart = tau, HoldRate = rate, HoldTop = rate > 0f ? top : 0f };
         }
+    }
+
+    /// <summary>
+    /// True when pending planes with unit normals <paramref name="na"/> and <paramref name="nb"/> bound the growth of a
+    /// squash on a primary with unit normal <paramref name="primary"/>: they face each other (<see cref="FacingPlanes"/>),
+    /// or, both standing near upright on the primary (<see cref="UprightOnPrimary"/>), they face each other across it,
+    /// where the body grows (a hull's face square to the primary and a wall 15 degrees off it, soak world
+    /// <c>0H_rSvHXwx_2</c>).
+    /// </summary>
+    private static bool FaceAcrossGrowth(Vector3 na, Vector3 nb, Vector3 primary)
+    {
+        if (Vector3.Dot(na, nb) < FacingPlanes)
+        {
+            return true;
+        }
+
+        float ca = Vector3.Dot(na, primary), cb = Vector3.Dot(nb, primary);
+        if (!(MathF.Abs(ca) < UprightOnPrimary) || !(MathF.Abs(cb) < UprightOnPrimary))
+        {
+            return false;
+        }
+
+        Vector3 pa = na - (ca * primary), pb = nb - (cb * primary);
+        return Vector3.Dot(pa, pb) < FacingPlanes * MathF.Sqrt(pa.LengthSquared() * pb.LengthSquared());
     }
 
     /// <summary>

@@ -112,6 +112,54 @@ public class SquashRoomTests
     }
 
     /// <summary>
+    /// The box and room above with the right wall leaning back 18 degrees (its normal (−cos 18°, sin 18°), 162 degrees
+    /// from the left wall's: further off opposite than two planes that face each other, 14 degrees). Across the floor,
+    /// where the squash grows, the two walls still face each other head-on and the room at the floor is 1 m: the box
+    /// holds at s = 0.6 again, centre at x = 0, 0.06 m up. Before, the walls were no room: the box squashed on to s = 0.2
+    /// and was pushed along the floor out of one wall into the other (a hull's vertex plane square to the primary and a
+    /// wall 15 degrees off, soak world <c>0H_rSvHXwx_2</c>, 2.7 m into the wall).
+    /// </summary>
+    [Test]
+    public void BoxSquashingBetweenAWallAndAWallLeaning18Degrees_HoldsItsSquash_WhereItFillsTheRoom()
+    {
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
+        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
+        ColliderId left = world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-0.5f, 0f, 0f)));
+        float lean = 18f * MathF.PI / 180f;
+        ColliderId right = world.AddCollider(ColliderDef.HalfSpace(new Vector3(-MathF.Cos(lean), MathF.Sin(lean), 0f), new Vector3(0.5f, 0f, 0f)));
+        BodyId box = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
+            Position = new Vector3(0.1f, 0.11f, 0f),
+            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
+            Velocity = new Vector3(0f, -3f, 0f),
+            Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
+        });
+
+        double maxSquashTime = double.NaN;
+        float deepest = 0f, least = float.MaxValue;
+        for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
+        {
+            world.Step(1f / 240f);
+            foreach (CartoonEvent e in world.Events)
+            {
+                maxSquashTime = e.Body == box && e.Kind == CartoonEventKind.MaxSquash ? e.Time : maxSquashTime;
+            }
+
+            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, left, out _), -world.SignedDistance(box, right, out _)));
+            least = MathF.Min(least, world.GetPose(box).Stretch);
+        }
+
+        Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 1 s");
+        BodyPose mid = world.GetPose(box, maxSquashTime);
+        Assert.That(mid.Stretch, Is.EqualTo(0.6f).Within(1e-4f));
+        Assert.That(least, Is.EqualTo(0.6f).Within(1e-4f), "the squash never goes deeper than fills the room");
+        Assert.That(mid.Center.X, Is.EqualTo(0f).Within(1e-3f));
+        Assert.That(mid.Center.Y, Is.EqualTo(0.1f * 0.6f).Within(1e-4f));
+        Assert.That(deepest, Is.LessThan(1e-4f), "in a wall");
+    }
+
+    /// <summary>
     /// The same box and room in volume: the lateral scale is 1/sqrt s, so the box is 0.6 / sqrt 0.2 = 1.34 m wide at
     /// <c>s_mid</c> and fills the 1 m room at sqrt s = 0.6, s = 0.36 (it reaches the right wall at 0.1 + 0.3 / sqrt s = 0.5,
     /// s = 0.5625, first); its centre then lies midway, 0.1 · 0.36 = 0.036 m above the floor.
