@@ -1238,6 +1238,16 @@ public sealed partial class CartoonWorld
             return;
         }
 
+        // Nor does a way out facing the primary head-on replace a plane that is none of the collider's faces and stands
+        // square to the primary: no push serves it (the primary holds the body), where the push along the primary serves
+        // the plane. A cylinder squashing on a hull's vertex grew into the narrowing slot between that hull and a second
+        // one whose vertex was queued: the second hull's top face replaced the vertex's plane, facing the first hull, and
+        // the pushes left it 0.24 m in a box beyond (soak world 0H_rSvHXwx_2).
+        if (stale && d < 0f && Vector3.Dot(unit, primary) < FacingPlanes && MathF.Abs(Vector3.Dot(normal, primary)) < UprightOnPrimary)
+        {
+            return;
+        }
+
         if (d < 0f && !(slot && cos > -0.5f && -d < 0.9f * penetration) && !(stale && cos > 0f && -d < 0.9f * penetration) && !(faceWayOut && cos > 0f && IsFaceNormal(surface.Index, unit, time)))
         {
             // A plane facing the primary head-on (faceWayOut, not stale) stands, but the push out of it is nil where the

@@ -136,7 +136,7 @@ public sealed partial class CartoonWorld
     /// True when pending planes with unit normals <paramref name="na"/> and <paramref name="nb"/> bound the growth of a
     /// squash on a primary with unit normal <paramref name="primary"/>: they face each other (<see cref="FacingPlanes"/>),
     /// or, both standing near upright on the primary (<see cref="UprightOnPrimary"/>), they face each other across it,
-    /// where the body grows (a hull's face square to the primary and a wall 15 degrees off it, soak world
+    /// where the body grows (a hull's vertex plane square to the primary and a wall 15 degrees off it, soak world
     /// <c>0H_rSvHXwx_2</c>).
     /// </summary>
     private static bool FaceAcrossGrowth(Vector3 na, Vector3 nb, Vector3 primary)
