@@ -80,6 +80,18 @@ public sealed partial class CartoonWorld
             }
         }
 
+        if (!c.Straight && SphereCarriedByItsSurface(i, c))
+        {
+            // A sphere's turn shows only in its stretch: on a moving collider its axis comes in on the line it flew
+            // along in the world, not the one it moves along relative to the collider, and the turn about the contact
+            // point carried its centre along the surface whichever way that line leaned, ahead of the body (a ball
+            // landing on a platform at 1.43 m/s, itself at 0.39 m/s, moved at 2.6 m/s in its collision; in a carried
+            // stack, 6.5 cm ahead into a box above it). Settling there, the surface carries it: along the surface the
+            // centre keeps its place. (A bounce keeps the paper's swing: a ball off a paddle.)
+            Vector3 shift = center - c.CenterOffset;
+            center -= shift - Vector3.Dot(shift, n) * n;
+        }
+
         if (c.HoldsUnderReach)
         {
             // Under a ceiling the un-stretching about the contact point would lift the centre above what the impact
@@ -111,6 +123,10 @@ public sealed partial class CartoonWorld
             ResolvePendingContacts(i, time, frame.Rotate(n), ref pose);
         }
     }
+
+    /// <summary>True when body <paramref name="i"/> is a sphere settling on a kinematic collider (a collision ending in a slide or a rest there).</summary>
+    private bool SphereCarriedByItsSurface(int i, in CollisionState c) =>
+        c.Outcome != CollisionOutcome.TakeOff && _shape[i].Kind == Shapes.ShapeKind.Sphere && c.Surface.Kind == SurfaceKind.Collider && SurfaceIsKinematic(c.Surface);
 
     /// <summary>
     /// The downhill direction in the plane of a collision's surface (in the surface's frame), along which the collision
