@@ -670,7 +670,13 @@ public sealed partial class CartoonWorld
         Vector512<float> outFrom = ~Vector512.LessThan(Vector512.Abs(alongFrom), window);
         Vector512<float> outTo = ~Vector512.LessThan(Vector512.Abs(alongTo), window);
         Vector512<float> through = Vector512.LessThan(alongFrom, zero) & Vector512.GreaterThan(alongTo, zero);
-        Vector512<float> steepPlain = isSteep & outFrom & outTo & ~through;
+        // Nor a lane SteepTarget follows through the hold band (Alignment.FollowsInHoldBand), with a margin both ways:
+        // a lane left out only goes on to the scalar rule, which is exact.
+        Vector512<float> holdSq = Vector512.Create(Alignment.HoldSpeed * Alignment.HoldSpeed);
+        Vector512<float> band = Vector512.GreaterThan(window, zero)
+            & Vector512.LessThan(((tx * tx) + (ty * ty)) + (tz * tz), holdSq * Vector512.Create(1.01f))
+            & Vector512.GreaterThanOrEqual(((fx * fx) + (fy * fy)) + (fz * fz), holdSq * Vector512.Create(0.99f));
+        Vector512<float> steepPlain = isSteep & outFrom & outTo & ~through & ~band;
         Vector512<float> ggV = Vector512.Create(gg);
         Vector512<float> span = ((((tx - fx) * gx) + ((ty - fy) * gy)) + ((tz - fz) * gz)) / ggV;
         Vector512<float> apex = -rise / ggV;

@@ -182,9 +182,10 @@ internal static class Alignment
                 Vector3 down = gravity * (1f / g);
                 float window = SteepWindowFrom(orientation, down, alongFrom, MathF.Sqrt(acrossSq), g, out bool noWindow);
                 bool throughApex = alongFrom < 0f && alongTo > 0f;
-                if (!noWindow && !throughApex && !(MathF.Abs(alongTo) < window))
+                if (!noWindow && !throughApex && !(MathF.Abs(alongTo) < window) && !FollowsInHoldBand(from, to, window))
                 {
-                    // Out of the window at both ends, no start lean, no apex: SteepTarget is the velocity itself.
+                    // Out of the window at both ends, no start lean, no apex, not followed through the hold band:
+                    // SteepTarget is the velocity itself.
                     return false;
                 }
 
@@ -236,6 +237,16 @@ internal static class Alignment
 
         return false;
     }
+
+    /// <summary>
+    /// True where <see cref="SteepTarget(Vector3, Vector3, float, Vector3, float, bool)"/> lengthens a velocity slower than
+    /// the hold speed that <see cref="Align"/> would hold: a stretch that starts at or above the hold speed, with a window.
+    /// (Decided with SteepTarget's own sums: the velocity's length as <see cref="Vector3.LengthSquared"/> gives it.)
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static bool FollowsInHoldBand(Vector3 from, Vector3 to, float window) =>
+        window > 0f && to.LengthSquared() < HoldSpeed * HoldSpeed &&
+        (from.X * from.X) + (from.Y * from.Y) + (from.Z * from.Z) >= HoldSpeed * HoldSpeed;
 
     /// <summary>Below this |g|² (m²/s⁴, float) gravity gives a path no direction: <see cref="AlignAlongPath"/> follows the velocity itself.</summary>
     internal const float MinGravitySquared = 1e-30f;

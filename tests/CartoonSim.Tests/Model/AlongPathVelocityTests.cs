@@ -211,7 +211,8 @@ public sealed class AlongPathVelocityTests
                     Alignment.Align(ref orientation, ref forwardSign, down);
                 }
 
-                Vector3 target = Alignment.SteepTarget(to, down, alongTo, across, window);
+                float fromSq = (from.X * from.X) + (from.Y * from.Y) + (from.Z * from.Z);
+                Vector3 target = Alignment.SteepTarget(to, down, alongTo, across, window, fromSq >= Alignment.HoldSpeed * Alignment.HoldSpeed);
                 Alignment.Align(ref orientation, ref forwardSign, target);
                 return;
             }
