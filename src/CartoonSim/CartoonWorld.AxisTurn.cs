@@ -25,6 +25,13 @@ public sealed partial class CartoonWorld
     internal double FreeSegmentStart(BodyId body) => _ot[Resolve(body, nameof(body))];
 
     /// <summary>
+    /// Tests only: free body <paramref name="body"/> takes its start turn now as a pair contact with
+    /// <paramref name="partner"/> frees it (kept out of colliders and that body), its velocity and centre as they are.
+    /// </summary>
+    internal void TurnForStart(BodyId body, BodyId partner) =>
+        AlignForStart(_lanes[0], Resolve(body, nameof(body)), _time, Resolve(partner, nameof(partner)));
+
+    /// <summary>
     /// Free body <paramref name="i"/> (its state at <paramref name="time"/>) turns onto the line it starts to move along
     /// (<see cref="Alignment.AlignForStart"/>) as far as keeps it out of every collider in reach, and out of body
     /// <paramref name="partner"/> (as that body is posed now) when one is given; held (and retried) when cut short. A steep
@@ -43,37 +50,12 @@ public sealed partial class CartoonWorld
         Quaternion turned = aligned;
         float turnedSign = alignedSign;
         bool steep = Alignment.TurnOntoSteepStart(ref turned, ref turnedSign, VelocityOf(i), _gravity);
-        float kept = FreeTurnKept(lane, i, time, from, turned);
-        if (steep && kept > 0f && _lift[i].Active)
-        {
-            // Held off the plane it took off from, the body must not be turned into that plane either: the lift would hold
-            // the turned pose out of it, and where the collider is no longer under the body when the lift ends (a box
-            // leaving a slope's top along it, past the top's end) the flight goes on from the lifted centre, higher than
-            // its path by the depth the turn dug (0.19 m, 1.76 J/kg, soak world fsT41Il1uRc2).
-            kept = MathF.Min(kept, LiftPlaneTurnKept(i, time, from, turned));
-        }
-
         bool offBody = false;
-        if (partner >= 0 && kept > 0f)
-        {
-            // Freed from its collision by a pair contact, the body turns beside the other body of the pair, which no
-            // collider query sees; grown back from its squash it usually overlaps it already, and a turn that goes
-            // deeper is cut and the axis held, as against a collider. Turned freely, the middle box of a stack on a
-            // moving platform (5 mm into the box below once freed), then pushed slower than the hold speed, had its
-            // axis snapped by its path 0.24 degrees onto its velocity 40 us later: its 1 m wide top moved 2 mm within
-            // the opening passes' 0.1 ms, read as a closing of 20.7 m/s and outrun, and the box above flew to 7 m.
-            float part = BodyTurnKept(i, partner, from, TurnPart(from, turned, kept));
-            offBody = part < 1f;
-            kept *= part;
-        }
-
-        if (nearBodies && kept > 0f)
-        {
-            float part = NearBodiesTurnKept(i, time, from, TurnPart(from, turned, kept));
-            offBody |= part < 1f;
-            kept *= part;
-        }
-
+        // Held off the plane it took off from, a steep start must not be turned into that plane either: the lift would
+        // hold the turned pose out of it, and where the collider is no longer under the body when the lift ends (a box
+        // leaving a slope's top along it, past the top's end) the flight goes on from the lifted centre, higher than its
+        // path by the depth the turn dug (0.19 m, 1.76 J/kg, soak world fsT41Il1uRc2).
+        float kept = StartTurnKept(lane, i, time, from, turned, steep && _lift[i].Active, partner, nearBodies, ref offBody);
         if (kept >= 1f)
         {
             SetOrientation(i, turned);
@@ -92,27 +74,77 @@ public sealed partial class CartoonWorld
             // unchecked), and the upright turn is retried as it falls clear.
             turned = aligned;
             turnedSign = alignedSign;
-            kept = FreeTurnKept(lane, i, time, from, turned);
-            if (partner >= 0 && kept > 0f)
-            {
-                // Kept out of the pair's other body too, as the upright turn above is.
-                float part = BodyTurnKept(i, partner, from, TurnPart(from, turned, kept));
-                offBody |= part < 1f;
-                kept *= part;
-            }
-
-            if (nearBodies && kept > 0f)
-            {
-                float part = NearBodiesTurnKept(i, time, from, TurnPart(from, turned, kept));
-                offBody |= part < 1f;
-                kept *= part;
-            }
+            kept = StartTurnKept(lane, i, time, from, turned, false, partner, nearBodies, ref offBody);
         }
 
         SetOrientation(i, TurnPart(from, turned, kept));
         _sign[i] = kept > 0f ? turnedSign : sign;
         _body[i].Flags |= BodyFlags.HoldAxis;
         _body[i].Flags = offBody ? _body[i].Flags | BodyFlags.HeldOffBody : _body[i].Flags & ~BodyFlags.HeldOffBody;
+    }
+
+    /// <summary>
+    /// The largest part (0 to 1) of free body <paramref name="i"/>'s start turn from <paramref name="from"/> to
+    /// <paramref name="to"/> that keeps it out of every collider in reach (and, with <paramref name="liftPlane"/>, out of
+    /// the plane its take-off lift holds it off), out of body <paramref name="partner"/> when one is given, and out of
+    /// every body in reach with <paramref name="nearBodies"/>; <paramref name="offBody"/> is set when a body cut it.
+    /// </summary>
+    private float StartTurnKept(StepLane lane, int i, double time, Quaternion from, Quaternion to, bool liftPlane, int partner, bool nearBodies, ref bool offBody)
+    {
+        float kept = FreeTurnKept(lane, i, time, from, to);
+        if (liftPlane && kept > 0f)
+        {
+            kept = MathF.Min(kept, LiftPlaneTurnKept(i, time, from, to));
+        }
+
+        for (int pass = 0; pass < MaxTurnKeptPasses; pass++)
+        {
+            float cleared = kept;
+            if (partner >= 0 && kept > 0f)
+            {
+                // Freed from its collision by a pair contact, the body turns beside the other body of the pair, which no
+                // collider query sees; grown back from its squash it usually overlaps it already, and a turn that goes
+                // deeper is cut and the axis held, as against a collider. Turned freely, the middle box of a stack on a
+                // moving platform (5 mm into the box below once freed), then pushed slower than the hold speed, had its
+                // axis snapped by its path 0.24 degrees onto its velocity 40 us later: its 1 m wide top moved 2 mm within
+                // the opening passes' 0.1 ms, read as a closing of 20.7 m/s and outrun, and the box above flew to 7 m.
+                float part = BodyTurnKept(i, partner, from, TurnPart(from, to, kept));
+                offBody |= part < 1f;
+                kept *= part;
+            }
+
+            if (nearBodies && kept > 0f)
+            {
+                float part = NearBodiesTurnKept(i, time, from, TurnPart(from, to, kept));
+                offBody |= part < 1f;
+                kept *= part;
+            }
+
+            if (!(kept < cleared) || kept <= 0f)
+            {
+                return kept;
+            }
+
+            // A part cut back for a body is a pose no collider check saw: a turn that clears a collider whole can swing
+            // through it part way. Cut for the bodies beside it, a cylinder's held axis retried beside the floor turned
+            // part way and swung its end 1.4 cm into the floor, which the whole turn cleared by 8 mm (the 300-body ball
+            // pit, body 56 at step 49). The part is checked against the colliders again, and the bodies
+            // again at any part those cut, until a pass cuts nothing.
+            float bodiesKept = kept;
+            kept *= FreeTurnKept(lane, i, time, from, TurnPart(from, to, kept));
+            if (liftPlane && kept > 0f)
+            {
+                kept *= LiftPlaneTurnKept(i, time, from, TurnPart(from, to, kept));
+            }
+
+            if (!(kept < bodiesKept) || kept <= 0f)
+            {
+                return kept;
+            }
+        }
+
+        // Still cut on the last pass: no part found that every collider and body clears; the unturned pose does.
+        return 0f;
     }
 
     /// <summary>
