@@ -26,35 +26,7 @@ public class SquashRoomTests
     [Test]
     public void BoxSquashingBetweenTwoWalls_HoldsItsSquash_WhereItFillsTheRoom()
     {
-        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
-        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
-        ColliderId left = world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-0.5f, 0f, 0f)));
-        ColliderId right = world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(0.5f, 0f, 0f)));
-        BodyId box = world.CreateBody(new BodyDef
-        {
-            Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
-            Position = new Vector3(0.1f, 0.11f, 0f),
-            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
-            Velocity = new Vector3(0f, -3f, 0f),
-            Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
-        });
-
-        double maxSquashTime = double.NaN;
-        float deepest = 0f, least = float.MaxValue;
-        for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
-        {
-            world.Step(1f / 240f);
-            foreach (CartoonEvent e in world.Events)
-            {
-                maxSquashTime = e.Body == box && e.Kind == CartoonEventKind.MaxSquash ? e.Time : maxSquashTime;
-            }
-
-            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, left, out _), -world.SignedDistance(box, right, out _)));
-            least = MathF.Min(least, world.GetPose(box).Stretch);
-        }
-
-        Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 1 s");
-        BodyPose mid = world.GetPose(box, maxSquashTime);
+        (BodyPose mid, float least, float deepest) = SquashInRoom(DeformationMode.Planar, 0f);
         Assert.That(mid.Stretch, Is.EqualTo(0.6f).Within(1e-4f));
         Assert.That(least, Is.EqualTo(0.6f).Within(1e-4f), "the squash never goes deeper than fills the room");
         Assert.That(mid.Center.X, Is.EqualTo(0f).Within(1e-3f));
@@ -74,36 +46,7 @@ public class SquashRoomTests
     [Test]
     public void BoxSquashingBetweenAWallAndALeaningWall_HoldsItsSquash_WhereItFillsTheRoom()
     {
-        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
-        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
-        ColliderId left = world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-0.5f, 0f, 0f)));
-        float lean = 12f * MathF.PI / 180f;
-        ColliderId right = world.AddCollider(ColliderDef.HalfSpace(new Vector3(-MathF.Cos(lean), MathF.Sin(lean), 0f), new Vector3(0.5f, 0f, 0f)));
-        BodyId box = world.CreateBody(new BodyDef
-        {
-            Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
-            Position = new Vector3(0.1f, 0.11f, 0f),
-            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
-            Velocity = new Vector3(0f, -3f, 0f),
-            Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
-        });
-
-        double maxSquashTime = double.NaN;
-        float deepest = 0f, least = float.MaxValue;
-        for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
-        {
-            world.Step(1f / 240f);
-            foreach (CartoonEvent e in world.Events)
-            {
-                maxSquashTime = e.Body == box && e.Kind == CartoonEventKind.MaxSquash ? e.Time : maxSquashTime;
-            }
-
-            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, left, out _), -world.SignedDistance(box, right, out _)));
-            least = MathF.Min(least, world.GetPose(box).Stretch);
-        }
-
-        Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 1 s");
-        BodyPose mid = world.GetPose(box, maxSquashTime);
+        (BodyPose mid, float least, float deepest) = SquashInRoom(DeformationMode.Planar, 12f);
         Assert.That(mid.Stretch, Is.EqualTo(0.6f).Within(1e-4f));
         Assert.That(least, Is.EqualTo(0.6f).Within(1e-4f), "the squash never goes deeper than fills the room");
         Assert.That(mid.Center.X, Is.EqualTo(0f).Within(1e-3f));
@@ -122,36 +65,7 @@ public class SquashRoomTests
     [Test]
     public void BoxSquashingBetweenAWallAndAWallLeaning18Degrees_HoldsItsSquash_WhereItFillsTheRoom()
     {
-        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
-        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
-        ColliderId left = world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-0.5f, 0f, 0f)));
-        float lean = 18f * MathF.PI / 180f;
-        ColliderId right = world.AddCollider(ColliderDef.HalfSpace(new Vector3(-MathF.Cos(lean), MathF.Sin(lean), 0f), new Vector3(0.5f, 0f, 0f)));
-        BodyId box = world.CreateBody(new BodyDef
-        {
-            Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
-            Position = new Vector3(0.1f, 0.11f, 0f),
-            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
-            Velocity = new Vector3(0f, -3f, 0f),
-            Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
-        });
-
-        double maxSquashTime = double.NaN;
-        float deepest = 0f, least = float.MaxValue;
-        for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
-        {
-            world.Step(1f / 240f);
-            foreach (CartoonEvent e in world.Events)
-            {
-                maxSquashTime = e.Body == box && e.Kind == CartoonEventKind.MaxSquash ? e.Time : maxSquashTime;
-            }
-
-            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, left, out _), -world.SignedDistance(box, right, out _)));
-            least = MathF.Min(least, world.GetPose(box).Stretch);
-        }
-
-        Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 1 s");
-        BodyPose mid = world.GetPose(box, maxSquashTime);
+        (BodyPose mid, float least, float deepest) = SquashInRoom(DeformationMode.Planar, 18f);
         Assert.That(mid.Stretch, Is.EqualTo(0.6f).Within(1e-4f));
         Assert.That(least, Is.EqualTo(0.6f).Within(1e-4f), "the squash never goes deeper than fills the room");
         Assert.That(mid.Center.X, Is.EqualTo(0f).Within(1e-3f));
@@ -167,34 +81,7 @@ public class SquashRoomTests
     [Test]
     public void BoxSquashingBetweenTwoWallsInVolume_HoldsItsSquash_WhereItFillsTheRoom()
     {
-        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Volume });
-        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
-        ColliderId left = world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-0.5f, 0f, 0f)));
-        ColliderId right = world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(0.5f, 0f, 0f)));
-        BodyId box = world.CreateBody(new BodyDef
-        {
-            Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
-            Position = new Vector3(0.1f, 0.11f, 0f),
-            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
-            Velocity = new Vector3(0f, -3f, 0f),
-            Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
-        });
-
-        double maxSquashTime = double.NaN;
-        float deepest = 0f;
-        for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
-        {
-            world.Step(1f / 240f);
-            foreach (CartoonEvent e in world.Events)
-            {
-                maxSquashTime = e.Body == box && e.Kind == CartoonEventKind.MaxSquash ? e.Time : maxSquashTime;
-            }
-
-            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, left, out _), -world.SignedDistance(box, right, out _)));
-        }
-
-        Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 1 s");
-        BodyPose mid = world.GetPose(box, maxSquashTime);
+        (BodyPose mid, _, float deepest) = SquashInRoom(DeformationMode.Volume, 0f);
         Assert.That(mid.Stretch, Is.EqualTo(0.36f).Within(1e-4f));
         Assert.That(mid.Center.X, Is.EqualTo(0f).Within(1e-3f));
         Assert.That(mid.Center.Y, Is.EqualTo(0.1f * 0.36f).Within(1e-4f));
@@ -284,5 +171,45 @@ public class SquashRoomTests
         // (The random worlds' penetration tolerance, 0.1 mm.)
         Assert.That(inFloor, Is.LessThan(1e-4f), "in the floor");
         Assert.That(inOverhang, Is.LessThan(1e-4f), "in the overhang");
+    }
+
+    /// <summary>
+    /// Drops the box of these tests (0.2 m tall, 0.6 m wide, 0.1 m right of the middle, at 3 m/s) into the 1 m room with
+    /// its right wall leaning back <paramref name="leanDegrees"/> from upright, and steps it at 240 Hz to its maximum
+    /// squash: the pose then, the least stretch on the way and the deepest it reached into either wall.
+    /// </summary>
+    private static (BodyPose Mid, float Least, float Deepest) SquashInRoom(DeformationMode mode, float leanDegrees)
+    {
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = mode });
+        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
+        ColliderId left = world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-0.5f, 0f, 0f)));
+        float lean = leanDegrees * MathF.PI / 180f;
+        Vector3 rightNormal = leanDegrees == 0f ? -Vector3.UnitX : new Vector3(-MathF.Cos(lean), MathF.Sin(lean), 0f);
+        ColliderId right = world.AddCollider(ColliderDef.HalfSpace(rightNormal, new Vector3(0.5f, 0f, 0f)));
+        BodyId box = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
+            Position = new Vector3(0.1f, 0.11f, 0f),
+            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
+            Velocity = new Vector3(0f, -3f, 0f),
+            Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
+        });
+
+        double maxSquashTime = double.NaN;
+        float deepest = 0f, least = float.MaxValue;
+        for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
+        {
+            world.Step(1f / 240f);
+            foreach (CartoonEvent e in world.Events)
+            {
+                maxSquashTime = e.Body == box && e.Kind == CartoonEventKind.MaxSquash ? e.Time : maxSquashTime;
+            }
+
+            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, left, out _), -world.SignedDistance(box, right, out _)));
+            least = MathF.Min(least, world.GetPose(box).Stretch);
+        }
+
+        Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 1 s");
+        return (world.GetPose(box, maxSquashTime), least, deepest);
     }
 }
