@@ -34,14 +34,8 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        Quaternion from = OrientationOf(i);
-        Quaternion to = from;
-        float sign = _sign[i];
-        Vector3 v = VelocityOf(i);
-        Alignment.AlignAlongPath(ref to, ref sign, v, v, _gravity);
-        if (!(Vector3.Dot(Alignment.PrincipalAxis(to), Alignment.PrincipalAxis(from)) < StartSnapCosine))
+        if (!TakeOffTurn(i, out Quaternion from, out Quaternion to, out float sign))
         {
-            // The path re-aligns an aligned axis to within round-off: no turn to check.
             return;
         }
 
@@ -121,12 +115,7 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        Quaternion from = OrientationOf(i);
-        Quaternion to = from;
-        float sign = _sign[i];
-        Vector3 v = VelocityOf(i);
-        Alignment.AlignAlongPath(ref to, ref sign, v, v, _gravity);
-        if (!(Vector3.Dot(Alignment.PrincipalAxis(to), Alignment.PrincipalAxis(from)) < StartSnapCosine))
+        if (!TakeOffTurn(i, out Quaternion from, out Quaternion to, out float sign))
         {
             return;
         }
@@ -145,5 +134,20 @@ public sealed partial class CartoonWorld
         }
 
         _body[i].Flags |= BodyFlags.HoldAxis | BodyFlags.HeldOffBody;
+    }
+
+    /// <summary>
+    /// The turn free body <paramref name="i"/>'s path gives its axis at once as it takes off (<paramref name="from"/> its
+    /// orientation now, <paramref name="to"/> and <paramref name="sign"/> aligned along the path); false when the path
+    /// re-aligns an aligned axis to within round-off, so there is no turn to check.
+    /// </summary>
+    private bool TakeOffTurn(int i, out Quaternion from, out Quaternion to, out float sign)
+    {
+        from = OrientationOf(i);
+        to = from;
+        sign = _sign[i];
+        Vector3 v = VelocityOf(i);
+        Alignment.AlignAlongPath(ref to, ref sign, v, v, _gravity);
+        return Vector3.Dot(Alignment.PrincipalAxis(to), Alignment.PrincipalAxis(from)) < StartSnapCosine;
     }
 }
