@@ -802,6 +802,12 @@ public sealed partial class CartoonWorld
             lift.Surface = RebasedSurface(takeOff, CenterOf(i) - offset, time);
             lift.Normal = n;
             lift.Collider = collider;
+            // Not where the pose already lies past that plane beside the collider and the lift's move out of it, at once
+            // and unsearched, would carry it into another collider (CartoonWorld.PastPlaneTakeOff.cs): a rigid box turned
+            // about a hull's vertex and pushed out of a queued hull and box left 0.2 m below the vertex's plane, and the
+            // lift threw it 0.23 m sideways, 8.7 cm into the hull beside it and 3.6 cm into the box above (soak world
+            // ey-x_Q0Zrsi2).
+            lift.Active = !TakesOffPastItsPlane(lane, i, time);
         }
 
         if ((velocity.LengthSquared() < Alignment.HoldSpeed * Alignment.HoldSpeed || Alignment.StartsNearSteepApex(velocity, _gravity) || playedNothing)
