@@ -54,7 +54,7 @@ public sealed partial class CartoonWorld
         return false;
     }
 
-    /// <summary>True when body <paramref name="j"/> rests or slides undeformed on a support that a push along <paramref name="direction"/> presses it onto.</summary>
+    /// <summary>True when body <paramref name="j"/> rests or slides as a rigid body (<see cref="SlideHolds"/>) on a support that a push along <paramref name="direction"/> presses it onto.</summary>
     private bool HeldOnSupportAgainst(int j, double time, Vector3 direction)
     {
         Vector3 normal;
@@ -63,7 +63,7 @@ public sealed partial class CartoonWorld
             case BodyMode.Rest:
                 normal = SurfaceFrameAt(_rest[j].Support, time).Rotate(_rest[j].Normal);
                 break;
-            case BodyMode.Slide when SlidesRigid(_slide[j]):
+            case BodyMode.Slide when SlideHolds(j):
                 normal = SurfaceFrameAt(_slide[j].Support, time).Rotate(_slide[j].Normal);
                 break;
             default:

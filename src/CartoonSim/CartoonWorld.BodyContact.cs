@@ -283,8 +283,8 @@ public sealed partial class CartoonWorld
         return s.Kind == SurfaceKind.Body || (s.Kind == SurfaceKind.Frame && s.FrameVelocity == Vector3.Zero && s.FrameAcceleration == Vector3.Zero);
     }
 
-    /// <summary>True when body <paramref name="j"/> rests, or slides on a body (undeformed, its axis held): what squashes against it moves with it.</summary>
-    private bool HeldInPlace(int j) => _body[j].Mode == BodyMode.Rest || (_body[j].Mode == BodyMode.Slide && SlidesRigid(_slide[j]));
+    /// <summary>True when body <paramref name="j"/> rests, or slides as a rigid body (<see cref="SlideHolds"/>): what squashes against it moves with it.</summary>
+    private bool HeldInPlace(int j) => _body[j].Mode == BodyMode.Rest || (_body[j].Mode == BodyMode.Slide && SlideHolds(j));
 
     /// <summary>True when body <paramref name="i"/> slides on a body support of body <paramref name="j"/> that still holds it.</summary>
     private bool SlidesOnHoldingBody(int i, int j)

@@ -20,12 +20,34 @@ public sealed partial class CartoonWorld
     private const int MaxSupportChain = 64;
 
     /// <summary>
-    /// True when body <paramref name="j"/> can hold a body resting on it: it rests, plays a squash in place, or slides on
-    /// a body (undeformed, its axis held). A body sliding on a collider is stretched along its motion and turns onto it:
-    /// it holds nothing.
+    /// True when body <paramref name="j"/> can hold a body resting on it: it rests, plays a squash in place, or slides
+    /// keeping its shape (<see cref="SlideHolds"/>). A body sliding on a collider is stretched along its motion and turns
+    /// onto it: unless neither changes, it holds nothing.
     /// </summary>
     private bool CanSupport(int j) =>
-        (_body[j].Mode is BodyMode.Rest or BodyMode.Collision || (_body[j].Mode == BodyMode.Slide && SlidesRigid(_slide[j]))) && (_body[j].Flags & BodyFlags.Driven) == 0;
+        (_body[j].Mode is BodyMode.Rest or BodyMode.Collision || (_body[j].Mode == BodyMode.Slide && SlideHolds(j))) && (_body[j].Flags & BodyFlags.Driven) == 0;
+
+    /// <summary>
+    /// True when sliding body <paramref name="j"/> moves as a rigid body: it slides undeformed with its axis held (on a
+    /// body, or picked up: <see cref="SlidesRigid"/>), or on a collider along a straight segment (its axis fixed where the
+    /// segment starts), out of a crease, with a stretch that cannot change (its style does not stretch, or no
+    /// acceleration changes its speed). Such a slide holds what rests on it as a slide on a body does.
+    /// </summary>
+    private bool SlideHolds(int j)
+    {
+        ref readonly SlideState sl = ref _slide[j];
+        if (SlidesRigid(sl))
+        {
+            return true;
+        }
+
+        // A rigid box sliding on the floor was treated as stretched and turning: a box dropped on it could neither rest
+        // nor bounce off it held, shared each landing with it (the box under it met the floor again at once) and hopped
+        // 3 mm above it for as long as it slid.
+        ref readonly CartoonStyle style = ref _body[j].Style;
+        bool fixedStretch = style.MaxStretch == 1f || style.StretchRate == 0f || sl.Acceleration == Vector3.Zero;
+        return fixedStretch && double.IsPositiveInfinity(sl.SegmentEnd) && !sl.HasCrease;
+    }
 
     /// <summary>
     /// True when body <paramref name="j"/> can take a body landing on it at rest: it can support one (it rests, slides on
@@ -120,7 +142,7 @@ public sealed partial class CartoonWorld
                 return;
             }
 
-            case BodyMode.Slide when SlidesRigid(_slide[j]):
+            case BodyMode.Slide when SlideHolds(j):
             {
                 SlidePose(j, time, out TrajectoryPose pose, out q, out _, out _, out _);
                 center = pose.Center;
@@ -292,7 +314,7 @@ public sealed partial class CartoonWorld
                 break;
             }
 
-            case BodyMode.Slide when SlidesRigid(_slide[j]):
+            case BodyMode.Slide when SlideHolds(j):
             {
                 // Held in its own support's frame but for its slide: that frame's turn, and the slide's velocity at its centre.
                 SlidePose(j, time, out _, out _, out _, out _, out Vector3 centerVelocity);
@@ -338,7 +360,7 @@ public sealed partial class CartoonWorld
                 return MakeCollisionTrajectory(j, ClockOf(j)).MaxDisplacement(0.0, 2.0 * h) / h * (1f + reach / _body[j].BoundingRadius);
             }
 
-            case BodyMode.Slide when SlidesRigid(_slide[j]):
+            case BodyMode.Slide when SlideHolds(j):
             {
                 // Its support's bound at the longer reach, plus the slide's own speed (it only slows, but may turn) and
                 // what its acceleration adds over two steps.
@@ -381,7 +403,7 @@ public sealed partial class CartoonWorld
 
             case BodyMode.Collision:
                 return MakeCollisionTrajectory(j, t0).MaxDisplacement(0.0, t1 - t0) * (1f + reach / _body[j].BoundingRadius) + 1e-7f;
-            case BodyMode.Slide when SlidesRigid(_slide[j]):
+            case BodyMode.Slide when SlideHolds(j):
             {
                 // Undeformed and unturned in its support's frame: its centre's slide, and its support's displacement at the
                 // longer reach (a body support's own bound, down the stack).
@@ -498,7 +520,7 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Body <paramref name="i"/> (free or sliding) hits resting body <paramref name="j"/> (or one sliding on a body) at <paramref name="point"/>,
+    /// Body <paramref name="i"/> (free or sliding) hits resting body <paramref name="j"/> (or one whose slide holds, <see cref="SlideHolds"/>) at <paramref name="point"/>,
     /// normal <paramref name="n"/> from j toward i, so that the push would press j onto its support (within 45 degrees of
     /// its support normal): j stays at rest (its support takes the push, as a collider's) and i bounces off it with the
     /// pair's restitution, its motion along j's surface slowed by friction over the impact (<see cref="FrictionBounce"/>),
@@ -507,7 +529,7 @@ public sealed partial class CartoonWorld
     /// </summary>
     private bool TryBounceOffResting(StepLane lane, int i, int j, double time, Double3 point, Vector3 n)
     {
-        bool sliding = _body[j].Mode == BodyMode.Slide && SlidesRigid(_slide[j]);
+        bool sliding = _body[j].Mode == BodyMode.Slide && SlideHolds(j);
         if (!(_body[j].Mode == BodyMode.Rest || sliding) || _body[i].Mode is not (BodyMode.FreeSpace or BodyMode.Slide))
         {
             return false;

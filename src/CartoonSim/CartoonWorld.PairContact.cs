@@ -575,9 +575,10 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// True when body <paramref name="i"/> keeps its contact with its support through a pair contact with body
-    /// <paramref name="other"/> pushing it along <paramref name="push"/>: resting, or sliding undeformed (on a body, or
-    /// picked up by a moving collider), when the push would press it onto its support (within 45 degrees of the support
-    /// normal); resting or sliding, when the pair is not
+    /// <paramref name="other"/> pushing it along <paramref name="push"/>: resting, or sliding as a rigid body
+    /// (<see cref="SlideHolds"/>: on a body, picked up by a moving collider, or undeformed along a straight line), when
+    /// the push would press it onto its support (within 45 degrees of the support normal); resting or sliding, when the
+    /// pair is not
     /// <paramref name="closing"/> (touching by the shapes' motion only, there is no hit to share) and either the push
     /// would press it onto its support or the other body, in flight or squashing and backed by no collider on its side,
     /// can leave alone.
@@ -595,7 +596,7 @@ public sealed partial class CartoonWorld
                 }
 
                 break;
-            case BodyMode.Slide when !closing || SlidesRigid(_slide[i]):
+            case BodyMode.Slide when !closing || SlideHolds(i):
                 normal = SurfaceFrameAt(_slide[i].Support, time).Rotate(_slide[i].Normal);
                 if (Vector3.Dot(push, normal) < -0.7071f)
                 {
