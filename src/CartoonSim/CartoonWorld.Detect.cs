@@ -223,6 +223,9 @@ public sealed partial class CartoonWorld
 
             normal = refined;
         }
+
+        // Against a collider's vertex a round body's normal stays off by GJK's stop even so (0.1-0.8 mrad): its peak.
+        TurnOntoSeparationPeak(i, pose, c, time, ref normal);
     }
 
     /// <summary>
