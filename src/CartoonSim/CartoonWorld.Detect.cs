@@ -210,11 +210,12 @@ public sealed partial class CartoonWorld
         const float Apart = 1e-2f;
         // GJK's everyday stop leaves the normal off by up to 1.4 mrad (see Gjk): a contact normal is searched to round-off.
         const float PreciseTolerance = 1e-12f;
+        Double3 onCollider = default;
         for (int pass = 0; pass < 2; pass++)
         {
             TrajectoryPose moved = pose;
             moved.Center = pose.Center + Apart * normal;
-            float d = ColliderDistance(i, moved, c, time, PreciseTolerance, out _, out Vector3 refined);
+            float d = ColliderDistance(i, moved, c, time, PreciseTolerance, out onCollider, out Vector3 refined);
             if (!(d > 0.5f * Apart) || Vector3.Dot(refined, normal) < 0.99f)
             {
                 // Something else came within reach (or the contact is not a single feature pair): keep the first normal.
@@ -225,7 +226,7 @@ public sealed partial class CartoonWorld
         }
 
         // Against a collider's vertex a round body's normal stays off by GJK's stop even so (0.1-0.8 mrad): its peak.
-        TurnOntoSeparationPeak(i, pose, c, time, ref normal);
+        TurnOntoSeparationPeak(i, pose, c, time, onCollider, ref normal);
     }
 
     /// <summary>

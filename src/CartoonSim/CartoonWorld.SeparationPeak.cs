@@ -25,18 +25,22 @@ public sealed partial class CartoonWorld
     /// <summary>Bisections of the peak's window: 4e-3 / 2^32 rad, below the float resolution of a direction.</summary>
     private const int PeakBisections = 32;
 
+    /// <summary>How near (m, per metre of the point's offset from the body's centre, plus one) the collider's support must be to the point it touches.</summary>
+    private const float PeakVertexMatch = 1e-6f;
+
     /// <summary>Rounds of turns along the two tangents of a volume world (a planar world turns along its one in-plane tangent).</summary>
     private const int PeakRounds = 3;
 
     /// <summary>
     /// Turns <paramref name="normal"/>, the contact normal of body <paramref name="i"/> at <paramref name="pose"/> with
-    /// collider <paramref name="c"/> at world time <paramref name="time"/>, onto the peak of the separation along each
-    /// tangent where the collider touches with one point over the whole window (its support the same point: a vertex, or
-    /// an edge seen end on in a planar world) and the body, a sphere or a round cylinder, with a round part (its support
-    /// point different at both ends and the middle). A face of either (the peak a kink there, the normal given exact: a snapped face) or a slope that
-    /// does not change sign in the window leaves the normal as it is.
+    /// collider <paramref name="c"/> at world time <paramref name="time"/> (its closest point <paramref name="onCollider"/>),
+    /// onto the peak of the separation along each tangent where the collider touches with that one point over the whole
+    /// window (its support that point: a vertex, or an edge seen end on in a planar world) and the body, a sphere or a
+    /// round cylinder, with a round part (its support point different at both ends and the middle). A face of either (the
+    /// peak a kink there, the normal given exact: a snapped face), an edge in a volume world (its support an end of the
+    /// edge, not the point touched), or a slope that does not change sign in the window leaves the normal as it is.
     /// </summary>
-    private void TurnOntoSeparationPeak(int i, in TrajectoryPose pose, int c, double time, ref Vector3 normal)
+    private void TurnOntoSeparationPeak(int i, in TrajectoryPose pose, int c, double time, Double3 onCollider, ref Vector3 normal)
     {
         ref readonly Shapes.ShapeDef shape = ref _shape[i];
         if (!(shape.Kind == Shapes.ShapeKind.Sphere || (shape.Kind == Shapes.ShapeKind.Cylinder && shape.Sides == 0)))
@@ -49,8 +53,19 @@ public sealed partial class CartoonWorld
         Vector3 relative = (position - pose.Center).ToVector3();
         var body = new MappedShape(_shape[i], pose.Local);
         var solid = new MappedShape(_colliderShape[c], Affine.FromRotationScale(orientation, Vector3.One, relative));
+        bool planar = _deformation == DeformationMode.Planar;
+        // The collider's support along the normal must be the point it touches: a vertex. (An edge's support is one of
+        // its ends, and the slope measured from there is off by the edge's length times the tangent's part along it.)
+        Vector3 touched = (onCollider - pose.Center).ToVector3();
+        Vector3 support = solid.Support(normal);
+        float apart = planar ? new Vector2(support.X - touched.X, support.Y - touched.Y).Length() : Vector3.Distance(support, touched);
+        if (!(apart <= PeakVertexMatch * (1f + touched.Length())))
+        {
+            return;
+        }
+
         Double3 n = new(normal);
-        if (_deformation == DeformationMode.Planar)
+        if (planar)
         {
             Double3 t = new(-n.Y, n.X, 0.0);
             if (TurnOntoPeakAlong(body, solid, ref n, ref t, planar: true))
