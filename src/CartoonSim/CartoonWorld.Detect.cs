@@ -138,7 +138,10 @@ public sealed partial class CartoonWorld
             normal = r.Normal;
             onCollider = r.PointB;
             distance = r.Distance;
-            SnapToFace(i, pose.Local, c, orientation, relative, ref normal, ref onCollider, ref distance);
+            if (!SnapToFace(i, pose.Local, c, orientation, relative, ref normal, ref onCollider, ref distance))
+            {
+                SnapToBodyFace(i, pose.Local, c, orientation, relative, ref normal, ref distance);
+            }
         }
         else
         {
@@ -228,9 +231,9 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Flat faces give their exact normal: when the closest point of a box or hull lies on one face and GJK's normal is
     /// that face's to within float noise, the face normal replaces it (noise would otherwise accumulate into drift along
-    /// the face, bounce after bounce), and the distance is measured along it.
+    /// the face, bounce after bounce), and the distance is measured along it. True when it snapped.
     /// </summary>
-    private void SnapToFace(int i, in Affine bodyLocal, int c, Quaternion orientation, Vector3 colliderCenter, ref Vector3 normal, ref Vector3 onCollider, ref float distance)
+    private bool SnapToFace(int i, in Affine bodyLocal, int c, Quaternion orientation, Vector3 colliderCenter, ref Vector3 normal, ref Vector3 onCollider, ref float distance)
     {
         ref readonly Shapes.ShapeDef shape = ref _colliderShape[c];
         Quaternion inverse = Quaternion.Conjugate(orientation);
@@ -259,7 +262,7 @@ public sealed partial class CartoonWorld
 
             if (onFaces != 1)
             {
-                return;
+                return false;
             }
         }
         else if (shape.Hull is { } hull)
@@ -279,24 +282,24 @@ public sealed partial class CartoonWorld
 
             if (best < 0)
             {
-                return;
+                return false;
             }
 
             face = planes[best].Normal;
             offset = -planes[best].D;
             if (MathF.Abs(Vector3.Dot(face, q) - offset) > 1e-5f * hull.BoundingRadius + 1e-6f)
             {
-                return;
+                return false;
             }
         }
         else
         {
-            return;
+            return false;
         }
 
         if (Vector3.Dot(face, nLocal) < 0.9999f)
         {
-            return;
+            return false;
         }
 
         Vector3 faceNormal = Vector3.Transform(face, orientation);
@@ -311,12 +314,13 @@ public sealed partial class CartoonWorld
         float slack = 1e-4f * distance + 1e-6f * (_colliders[c].BoundingRadius + _body[i].BoundingRadius * MathF.Max(1f, _body[i].Style.MaxStretch));
         if (d < distance - slack)
         {
-            return;
+            return false;
         }
 
         normal = faceNormal;
         distance = d;
         onCollider = deepest - d * faceNormal;
+        return true;
     }
 
     /// <summary>An upper bound on how far collider <paramref name="c"/>'s points advance along <paramref name="n"/> in <paramref name="dt"/> seconds.</summary>

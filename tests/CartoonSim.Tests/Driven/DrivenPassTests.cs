@@ -209,7 +209,7 @@ public class DrivenPassTests
         new object[] { 1, false, false, 0x287939D953FE9B67UL },
         new object[] { 2, false, true, 0x738576FDC531B33EUL },
         new object[] { 3, true, false, 0x62E837EE84620DFDUL },
-        new object[] { 4, true, true, 0x96925D7B3C2AD57FUL },
+        new object[] { 4, true, true, 0x91757FE6755F819EUL },
     ];
 
     [TestCaseSource(nameof(PinnedRuns))]
