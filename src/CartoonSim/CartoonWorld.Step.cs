@@ -534,6 +534,8 @@ public sealed partial class CartoonWorld
         float lookAhead = MathF.Max(0.25f, 8f * _stepDt);
         double clear = time + lookAhead;
         float radius = (lifted || !TightFreeExtent ? b.BoundingRadius * MathF.Max(1f, b.Style.MaxStretch) : FreeExtent(i, velocity, lookAhead)) + 4f * ContactTolerance;
+        bool skipFar = SkipFarPlanes;
+        double farHorizon = 2.0 * lookAhead;
         for (int k = 0; k < _halfSpaceCount; k++)
         {
             int c = _halfSpaces[k];
@@ -561,6 +563,13 @@ public sealed partial class CartoonWorld
 
             double vn = Vector3.Dot(velocity, n);
             double gn = Vector3.Dot(_gravity, n);
+            if (skipFar && FarFromDrop(vn, gn, gap, farHorizon))
+            {
+                // Its first drop time lies beyond twice the look-ahead, so it cannot lower `clear` (time + the look-ahead
+                // at most): the same clearance without solving for it (a square root and two divisions a plane).
+                continue;
+            }
+
             double reach = FirstTimeDrop(vn, gn, gap);
             clear = Math.Min(clear, time + reach);
         }
@@ -578,6 +587,9 @@ public sealed partial class CartoonWorld
 
         return clear;
     }
+
+    /// <summary>Whether clearances skip solving for the half-spaces a free body's centre cannot near within twice the look-ahead (<see cref="FarFromDrop"/>; tests switch it off to compare).</summary>
+    internal bool SkipFarPlanes { get; set; } = true;
 
     /// <summary>Whether clearances bound a free body's extent by the stretch it can reach over the look-ahead, not by s_max (tests switch it off to compare).</summary>
     internal bool TightFreeExtent { get; set; } = true;
@@ -599,6 +611,15 @@ public sealed partial class CartoonWorld
         // (An infinite speed makes the rule's quotient NaN: no bound but s_max then.)
         return _body[i].BoundingRadius * (s < most ? MathF.Max(1f, s) : most) * 1.001f;
     }
+
+    /// <summary>
+    /// True when the centre cannot drop by <paramref name="gap"/> along the normal within <paramref name="horizon"/>
+    /// seconds: its largest drop over that time, max(0, -vn) u + max(0, -gn) u²/2 at u = horizon, is under half the gap,
+    /// so every root of <see cref="FirstTimeDrop"/>'s equation lies beyond the horizon, and its computed root (the stable
+    /// quadratic formula, a few ulps off) beyond half of it. False for any NaN.
+    /// </summary>
+    internal static bool FarFromDrop(double vn, double gn, double gap, double horizon) =>
+        Math.Max(0.0, -vn) * horizon + (Math.Max(0.0, -gn) * (0.5 * horizon * horizon)) < 0.5 * gap;
 
     /// <summary>First time u &gt; 0 at which vn u + gn u²/2 = -gap (the centre has dropped by gap along the normal), or +inf.</summary>
     private static double FirstTimeDrop(double vn, double gn, double gap) => Quadratic.FirstPositiveRoot(0.5 * gn, vn, gap);

@@ -122,7 +122,22 @@ internal static class ShapeSupport
     /// seen head-on (within float noise) its centre rather than whichever corner round-off picks, so a flat contact has
     /// one contact point whatever the noise; the support point itself otherwise.
     /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public static Vector3 SupportPatch(in ShapeDef shape, Vector3 dLocal)
+    {
+        // A sphere has no face or edge: its patch is its support point, whatever the direction's length (the general
+        // path below comes to the same Sphere call on every branch). Inline, so the time-of-impact distance to a
+        // half-space, which asks for it at every evaluation, pays neither the call nor the length's square root.
+        if (shape.Kind == ShapeKind.Sphere)
+        {
+            return Sphere(shape.Radius, dLocal);
+        }
+
+        return FeatureSupportPatch(shape, dLocal);
+    }
+
+    /// <summary><see cref="SupportPatch"/> of a shape that is not a sphere.</summary>
+    private static Vector3 FeatureSupportPatch(in ShapeDef shape, Vector3 dLocal)
     {
         float length = dLocal.Length();
         if (!(length > 0f))
@@ -218,6 +233,7 @@ internal static class ShapeSupport
     }
 
     /// <summary>The world point of <see cref="SupportPatch"/> under <paramref name="pose"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public static Vector3 SupportPatchWorld(in ShapeDef shape, in Affine pose, Vector3 d) => pose.Transform(SupportPatch(shape, pose.TransposeMultiply(d)));
 
     /// <summary>Volume of the rest shape (m³).</summary>

@@ -207,6 +207,23 @@ public sealed class ShapeSupportTests
     }
 
     [Test]
+    public void SupportPatch_IsTheSupportPoint_WhenTheShapeIsASphere()
+    {
+        // A sphere has no face or edge to take the middle of: (3, 0, 4) x 0.5 / 5 = (0.3, 0, 0.4) to the bit, and a zero
+        // or vanishing direction (squared length under 1e-30) gives the point on local x, as the support does.
+        var shape = ShapeDef.Sphere(0.5f);
+        Assert.That(ShapeSupport.SupportPatch(shape, new Vector3(3f, 0f, 4f)), Is.EqualTo(new Vector3(3f, 0f, 4f) * (0.5f / 5f)));
+        Assert.That(ShapeSupport.SupportPatch(shape, Vector3.Zero), Is.EqualTo(new Vector3(0.5f, 0f, 0f)));
+        Assert.That(ShapeSupport.SupportPatch(shape, new Vector3(0f, -1e-16f, 0f)), Is.EqualTo(new Vector3(0.5f, 0f, 0f)));
+        foreach (Vector3 d in Directions(7))
+        {
+            Vector3 p = ShapeSupport.SupportPatch(shape, d);
+            Assert.That(p, Is.EqualTo(ShapeSupport.Support(shape, d)), $"d = {d}");
+            Assert.That(p.Length(), Is.EqualTo(0.5f).Within(1e-6f), $"d = {d}");
+        }
+    }
+
+    [Test]
     public void SupportPatch_GivesTheVertex_WhenAPrismsEdgeIsClearlyTiltedFromTheDirection()
     {
         // (1, -1, 0.1): the vertex (-0.5, +0.866) leads the other end of the edge by 0.173 along it, far above round-off.
