@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 using CartoonSim.Collision;
 using CartoonSim.Colliders;
 using CartoonSim.Geometry;
@@ -113,20 +114,33 @@ public sealed partial class CartoonWorld
         ColliderDistance(i, pose, c, time, Gjk.RelativeTolerance, out point, out normal);
 
     /// <summary>As above, with the GJK stopping tolerance given (a tiny one for a contact normal accurate to round-off).</summary>
+    /// <remarks>
+    /// A half-space's distance is one support query and a dot product: inline, where every time-of-impact distance to a
+    /// wall or floor asks for it; a box's or a hull's is GJK's (<see cref="SolidDistance"/>).
+    /// </remarks>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private float ColliderDistance(int i, in TrajectoryPose pose, int c, double time, float tolerance, out Double3 point, out Vector3 normal)
     {
         ref readonly ColliderState collider = ref _colliders[c];
-        ColliderPoseAt(c, time, out Double3 position, out Quaternion orientation);
-        Vector3 relative = (position - pose.Center).ToVector3();
-        if (collider.Kind == ColliderKind.HalfSpace)
+        if (collider.Kind != ColliderKind.HalfSpace)
         {
-            normal = collider.Normal;
-            Vector3 deepest = ShapeSupport.SupportPatchWorld(_shape[i], pose.Local, -normal);
-            float d = Vector3.Dot(deepest - relative, normal);
-            point = pose.Center + (deepest - d * normal);
-            return d;
+            return SolidDistance(i, pose, c, time, tolerance, out point, out normal);
         }
 
+        ColliderPoseAt(c, time, out Double3 position, out _);
+        Vector3 relative = (position - pose.Center).ToVector3();
+        normal = collider.Normal;
+        Vector3 deepest = ShapeSupport.SupportPatchWorld(_shape[i], pose.Local, -normal);
+        float d = Vector3.Dot(deepest - relative, normal);
+        point = pose.Center + (deepest - d * normal);
+        return d;
+    }
+
+    /// <summary><see cref="ColliderDistance(int, in TrajectoryPose, int, double, float, out Double3, out Vector3)"/> for a collider that is not a half-space (a box or a hull): GJK, and EPA where they overlap.</summary>
+    private float SolidDistance(int i, in TrajectoryPose pose, int c, double time, float tolerance, out Double3 point, out Vector3 normal)
+    {
+        ColliderPoseAt(c, time, out Double3 position, out Quaternion orientation);
+        Vector3 relative = (position - pose.Center).ToVector3();
         var body = new MappedShape(_shape[i], pose.Local);
         var solid = new MappedShape(_colliderShape[c], Affine.FromRotationScale(orientation, Vector3.One, relative));
         Simplex simplex = default;
