@@ -851,6 +851,10 @@ public sealed partial class CartoonWorld
             // once, its corner swung into the ball, and the pair contact read the swing as a closing and threw it up.
             KeepTakeOffTurnOutOfBody(i, takeOff.Index, time);
         }
+
+        // The shape the take-off speed gives it must not reach into another collider either (the lift holds the plane it
+        // leaves): where it would, the stretch relaxes to it (CartoonWorld.TakeOffStretch.cs).
+        RelaxTakeOffStretch(lane, i, time, takeOff.Kind == SurfaceKind.Collider && !takeOff.IsBody ? takeOff.Index : -1);
     }
 
     /// <summary>A velocity leaving a wall or ceiling (normal <paramref name="n"/>) at no less than the bounce floor.</summary>

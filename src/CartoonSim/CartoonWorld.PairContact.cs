@@ -834,10 +834,10 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// True when body <paramref name="i"/>'s pose (its state at <paramref name="time"/>) reaches into some collider
-    /// further, by more than <see cref="JumpReach"/>, than pose <paramref name="before"/> did (or than its surface, when
-    /// <paramref name="before"/> was clear of it).
+    /// (other than <paramref name="skip"/>) further, by more than <see cref="JumpReach"/>, than pose
+    /// <paramref name="before"/> did (or than its surface, when <paramref name="before"/> was clear of it).
     /// </summary>
-    private bool ReachesDeeperIntoCollider(StepLane lane, int i, double time, in TrajectoryPose before)
+    private bool ReachesDeeperIntoCollider(StepLane lane, int i, double time, in TrajectoryPose before, int skip = -1)
     {
         if (_colliderCount == 0)
         {
@@ -849,7 +849,7 @@ public sealed partial class CartoonWorld
         for (int k = 0; k < candidates; k++)
         {
             int c = lane.Candidates[k];
-            if (!Touches(i, c))
+            if (c == skip || !Touches(i, c))
             {
                 continue;
             }
