@@ -76,6 +76,9 @@ public class CreaseLeaveTests
 
     // Under gravity it comes back to the wall (meeting it 41 ms after the take-off, slowly: its turn keeps it beside the
     // wall as it slides away) and, by the usual rules, settles in the crease: at rest on the floor touching the wall.
+    // Since the take-off stretch relaxes where the free stretch would reach into the floor (TakeOffStretchTests), its
+    // slide relaxes on from the collision's stretch and comes to rest touching the wall at 1.7284 s without meeting it
+    // again; either way it never meets the wall at its slide's start.
     [Test]
     public void SlideLeavingAWall_ComesBackAndRestsInTheCrease_WhenGravityPressesItIntoBoth()
     {
@@ -99,7 +102,7 @@ public class CreaseLeaveTests
         float toWall = scene.World.SignedDistance(plate, wall, out _);
         float toFloor = scene.World.SignedDistance(plate, floor, out _);
         TestContext.Out.WriteLine($"slid away at {takeOff:F6} s, back at the wall at {back:F6} s; {scene.World.GetMode(plate)} on {scene.World.SupportOf(plate)}, {toWall:E2} m from the wall, {toFloor:E2} m from the floor; deepest {deepest:E2} m");
-        Assert.That(back - takeOff, Is.GreaterThan(0.02), "meets the wall again later, not at its slide's start");
+        Assert.That(double.IsNaN(back) || back - takeOff > 0.02, Is.True, $"meets the wall again later, if at all, not at its slide's start ({back - takeOff} s after it)");
         Assert.That(scene.World.GetMode(plate), Is.EqualTo(BodyMode.Rest));
         Assert.That(scene.World.SupportOf(plate), Is.EqualTo(floor), "on the floor, pressed hardest");
         Assert.That(toWall, Is.InRange(-1e-4f, 1e-4f), "touching the wall");
