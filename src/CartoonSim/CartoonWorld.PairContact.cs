@@ -246,6 +246,15 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
+            // A free shape that closes on the other faster than the pair met by its own turn (a slow steep start whose
+            // axis swings round the apex) is not outrun: outrunning it gives the body more speed than the impact had.
+            // Its axis is held instead (retried on the grid, kept out of the bodies beside it), and the pass reads again.
+            float centres = Vector3.Dot(pair.A.CenterVelocity(0.0) - pair.B.CenterVelocity(0.0), m);
+            if (centres - opening > MathF.Max(-rate, 0f) + MinPushSpeed && (HoldFreeTurn(a, time) | (!holdB && !bStill && HoldFreeTurn(b, timeB))))
+            {
+                continue;
+            }
+
             float more = (MinPushSpeed - opening) * 1.01f + 1e-4f;
             // A pair still well clear of the contact skin over the window its opening is read over is given at most the
             // push floor: the time-of-impact search makes progress from there. A body freed next to one at rest, its
@@ -317,6 +326,24 @@ public sealed partial class CartoonWorld
         m = Vector3.Normalize(m);
         SetCenter(a, CenterOf(a) + ClearPush(lane, a, time, (0.5f * ContactTolerance - d) * m));
         RebaseFree(a, time);
+        return true;
+    }
+
+    /// <summary>
+    /// Holds free body <paramref name="i"/>'s axis where it is (its state at <paramref name="time"/>), as a turn cut for a
+    /// body is held: retried on the grid, kept out of the bodies within reach. False when it is not free, already holds
+    /// its axis or relaxes a squash.
+    /// </summary>
+    private bool HoldFreeTurn(int i, double time)
+    {
+        ref BodyState b = ref _body[i];
+        if (b.Mode != BodyMode.FreeSpace || (b.Flags & BodyFlags.HoldAxis) != 0 || _relax[i].Active)
+        {
+            return false;
+        }
+
+        b.Flags |= BodyFlags.HoldAxis | BodyFlags.HeldOffBody;
+        RebaseFree(i, time);
         return true;
     }
 
