@@ -478,11 +478,8 @@ public sealed partial class CartoonWorld
         // Their plane falls with their centre of mass only where nothing holds the pair: neither is busy against a
         // collider, a still plane or a body under it, nor has one queued.
         bool falls = !backedA && !backedB && airA && airB;
-        // Friction acts between the two (their centre-of-mass exchange); off a backed body the other bounces as off the
-        // wall behind it, by the paper's rule for colliders (none).
-        float mu = backedA || backedB ? 0f : PairFriction(_body[a].Style.Friction, _body[b].Style.Friction);
-        Vector3 raOut = backedA ? ra : Bounce(ra, n, e, mu, backedB);
-        Vector3 rbOut = backedB ? rb : Bounce(rb, -n, e, mu, backedA);
+        Vector3 raOut = backedA ? ra : Bounce(ra, n, e, backedB);
+        Vector3 rbOut = backedB ? rb : Bounce(rb, -n, e, backedA);
         if (aBusy)
         {
             // Already squashing against something: it keeps its collision and leaves with the push added (none when backed).
@@ -539,26 +536,14 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Velocity <paramref name="r"/> (in the contact's frame) after the impact along unit <paramref name="n"/> (toward the
-    /// body): its normal part reversed and scaled by <paramref name="e"/>, and, closing, its part along the surface slowed
-    /// by Coulomb friction <paramref name="mu"/> over the impact (<see cref="FrictionBounce"/>). Off a backed body (the
-    /// frame is its wall's) only an approach is reversed: a body already leaving it (its planned take-off) keeps its velocity.
+    /// body): its normal part reversed and scaled by <paramref name="e"/>. Off a backed body (the frame is its wall's)
+    /// only an approach is reversed: a body already leaving it (its planned take-off) keeps its velocity.
     /// </summary>
-    private static Vector3 Bounce(Vector3 r, Vector3 n, float e, float mu, bool offBacked)
+    private static Vector3 Bounce(Vector3 r, Vector3 n, float e, bool offBacked)
     {
         float rn = Vector3.Dot(r, n);
-        if (!(rn < 0f))
-        {
-            return offBacked ? r : r - (1f + e) * rn * n;
-        }
-
-        // Closing: Coulomb friction over the impact slows the motion along the surface by mu (1 + e) v_n. In the
-        // centre-of-mass frame each body's share of the normal and tangential impulse is the same fraction of the
-        // relative motion, so slowing each part by its own approach slows the relative motion by the pair's.
-        return FrictionBounce(r, n, -rn, e, mu);
+        return offBacked && !(rn < 0f) ? r : r - (1f + e) * rn * n;
     }
-
-    /// <summary>Coulomb friction between two bodies' styles (their geometric mean, as for restitution).</summary>
-    internal static float PairFriction(float a, float b) => MathF.Sqrt(a * b);
 
     /// <summary>
     /// True when colliding body <paramref name="i"/> squashes on a support (a collider whose normal holds it up against

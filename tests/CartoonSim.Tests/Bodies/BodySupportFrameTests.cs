@@ -14,9 +14,7 @@ public sealed class BodySupportFrameTests
     /// frame. A third ball hits the one under it, which wakes, stretched along its new velocity and turned onto it at
     /// once; the frame read from that pose swung the squashing ball 29 cm round it in one step, into the ball that had hit
     /// it (20 cm deep, in the crowd 26 cm down into the floor within 49 us). Across the event the frame now keeps its
-    /// place and turn, and a support that leaves leaves the squash against a still frame where it was. C is frictionless,
-    /// so its exchange with A has no friction and A leaves as in the crowd (with friction A's path changes a little, B is
-    /// freed later in its squash and its freed-squash jump moves its centre 4.9 cm in a step, still far from 29 cm).
+    /// place and turn, and a support that leaves leaves the squash against a still frame where it was.
     /// </summary>
     [Test]
     public void SquashingBody_StaysWhereItWas_WhenTheBodyUnderItIsWokenByAHit()
@@ -42,7 +40,7 @@ public sealed class BodySupportFrameTests
         {
             if (step == 2)
             {
-                c = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = under + new Vector3(-2f * r - 0.03f, 0.02f, 0f), Velocity = new Vector3(3f, 0f, 0f), Style = CartoonStyle.Figure1.WithFriction(0f) });
+                c = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = under + new Vector3(-2f * r - 0.03f, 0.02f, 0f), Velocity = new Vector3(3f, 0f, 0f), Style = CartoonStyle.Figure1 });
             }
 
             BodyMode before = w.GetMode(b);

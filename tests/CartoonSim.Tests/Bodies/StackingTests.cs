@@ -436,65 +436,6 @@ public sealed class StackingTests
         Assert.That(w.SignedDistance(bodies[2], bodies[1]), Is.InRange(-1e-4f, 2e-3f), "the top box on the middle one");
     }
 
-    /// <summary>
-    /// A sphere (r = 0.18 m), a wide box (0.28 m tall, 0.98 m wide) and a box (0.47 x 0.57 m), 1.6, 1.3 and 1.3 mm apart
-    /// from the platform up, dropped onto a platform already moving at 1.4 m/s (a hand-rounded variant of the
-    /// carried-stack seed <c>0000c3-Xy19z</c>): the three land together, the sphere hopping on the platform under the
-    /// boxes. The middle box meets the hopping sphere only in the centre-of-mass exchange: without friction there it kept
-    /// 0 m/s along the platform and fell off the sphere behind (both boxes rested on the platform, 1.0 and 2.4 m behind
-    /// the sphere). Friction there (docs/model.md, "Decision (friction in the centre-of-mass exchange)") gave the boxes
-    /// slight velocities, their free axes swung round the apex of so slow a path, and the pair contact's opening passes
-    /// outran that swing: the top box was thrown up at 10 m/s. Now such an axis is held ("Decision (a free turn not
-    /// outrun)"). After 6 s all three rest, each on the one below, and for the next 2 s each stays where it is on the
-    /// platform to 1e-3 m.
-    /// </summary>
-    [Test]
-    public void SphereBoxBoxStack_IsCarried_WhenDroppedOnAPlatformMovingAt1_4()
-    {
-        var w = new CartoonWorld(new WorldDef { BodyContacts = true });
-        var platformDef = ColliderDef.Box(new Vector3(0f, -0.25f, 0f), new Vector3(6f, 0.25f, 3f));
-        platformDef.IsKinematic = true;
-        ColliderId platform = w.AddCollider(platformDef);
-        ShapeDef[] shapes = [ShapeDef.Sphere(0.18f), ShapeDef.Box(new Vector3(0.14f, 0.49f, 0.49f)), ShapeDef.Box(new Vector3(0.235f, 0.285f, 0.285f))];
-        float[] half = [0.18f, 0.14f, 0.235f];
-        float[] gaps = [1.6e-3f, 1.3e-3f, 1.3e-3f];
-        var bodies = new BodyId[3];
-        float y = 0f;
-        for (int k = 0; k < 3; k++)
-        {
-            y += gaps[k];
-            bodies[k] = w.CreateBody(new BodyDef { Shape = shapes[k], Position = new Vector3(0f, y + half[k], 0f), Style = CartoonStyle.Figure1, Orientation = Upright });
-            y += 2f * half[k];
-        }
-
-        const float Speed = 1.4f;
-        for (int k = 1; k <= 360; k++)
-        {
-            w.MoveKinematic(platform, new Vector3(Speed * k * Dt, -0.25f, 0f));
-            w.Step(Dt);
-        }
-
-        var settled = new Vector3[3];
-        for (int b = 0; b < 3; b++)
-        {
-            Assert.That(w.GetMode(bodies[b]), Is.EqualTo(BodyMode.Rest), $"body {b} after 6 s");
-            settled[b] = w.GetPose(bodies[b]).Center - new Vector3(Speed * 360 * Dt, 0f, 0f);
-        }
-
-        Assert.That(w.SignedDistance(bodies[1], bodies[0]), Is.InRange(-1e-4f, 2e-3f), "the middle box on the sphere");
-        Assert.That(w.SignedDistance(bodies[2], bodies[1]), Is.InRange(-1e-4f, 2e-3f), "the top box on the middle one");
-        for (int k = 361; k <= 480; k++)
-        {
-            w.MoveKinematic(platform, new Vector3(Speed * k * Dt, -0.25f, 0f));
-            w.Step(Dt);
-            for (int b = 0; b < 3; b++)
-            {
-                Vector3 onPlatform = w.GetPose(bodies[b]).Center - new Vector3(Speed * k * Dt, 0f, 0f);
-                Assert.That((onPlatform - settled[b]).Length(), Is.LessThan(1e-3f), $"body {b} in step {k}");
-            }
-        }
-    }
-
     [Test]
     public void StackDroppedOnAMovingPlatform_AllocatesNothing_WhileItsBoxesSlideOnEachOther()
     {

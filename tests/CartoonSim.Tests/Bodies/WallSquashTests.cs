@@ -87,15 +87,14 @@ public sealed class WallSquashTests
     /// second surface was skipped (the wall was taken for its primary), so the plane carried A 3.2 cm through the wall
     /// (step 29) and it never touched it. Now a body squashing against a body searches every collider: A queues the
     /// wall when it reaches it and is held out of it, the pair (now overlapping) is resolved with the wall backing A,
-    /// A then hits the wall, and neither ball crosses it. A is frictionless, so the pair's exchange has no friction and
-    /// the two follow the seed's path (with friction A no longer reaches the wall while it squashes against B).
+    /// A then hits the wall, and neither ball crosses it.
     /// </summary>
     [Test]
     public void BallSquashingAgainstABall_IsHeldByTheWall_WhenTheirPlaneCarriesItThere()
     {
         var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, Deformation = DeformationMode.Planar, BodyContacts = true, EventCapacity = 1024 });
         ColliderId wall = w.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(1f, 0f, 0f)));
-        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.45f), Position = new Vector3(-0.45f, 0f, 0f), Velocity = new Vector3(1.9824558f, 0.26432745f, 0f), Style = CartoonStyle.Rigid.WithFriction(0f), Density = 2.0196078f });
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.45f), Position = new Vector3(-0.45f, 0f, 0f), Velocity = new Vector3(1.9824558f, 0.26432745f, 0f), Style = CartoonStyle.Rigid, Density = 2.0196078f });
         BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.3f), Position = new Vector3(-6.6772835f, -0.12875801f, 0f), Velocity = new Vector3(12.989612f, 0.51958452f, 0f), Style = CartoonStyle.Stiff, Density = 4f });
         bool met = false, aQueuedWall = false, aHitWall = false;
         for (int step = 0; step < 90; step++)

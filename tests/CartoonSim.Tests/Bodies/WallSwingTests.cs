@@ -21,8 +21,7 @@ public sealed class WallSwingTests
     /// restitution at most 1 and gravity the only force, the pair's energy (kinetic plus potential, read while both fly
     /// free) can only stay or fall: it may rise by no more than float round-off, a millionth of it. (It fails with the
     /// partner-leaves rule alone, PairFallTests; on main 88ada48, before that rule, the box stays in one collision from
-    /// step 3 to the end and nothing is thrown.) The ball is frictionless, so the pair's exchange has no friction and the
-    /// two follow the ball pit's path (with friction the box stays in its wall collision to step 11).
+    /// step 3 to the end and nothing is thrown.)
     /// </summary>
     [Test]
     public void PairContact_GivesTheOtherBodyNoEnergy_WhenABodySwingsTowardItInAWallSquash()
@@ -30,7 +29,7 @@ public sealed class WallSwingTests
         var w = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), BodyContacts = true });
         w.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-1f, 0f, 0f)));
         BodyId box = w.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(0.15f, 0.1f, 0.1f)), Position = new Vector3(-0.5f, 0f, 0f), Velocity = new Vector3(-5.06178331f, -5.03446627f, 0f), Style = CartoonStyle.Figure1 });
-        BodyId ball = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(-0.72132802f, -0.0611635037f, 0.158253625f), Velocity = new Vector3(-5.74010372f, -4.43385029f, 0f), Style = CartoonStyle.LightAndRigid.WithFriction(0f) });
+        BodyId ball = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.12f), Position = new Vector3(-0.72132802f, -0.0611635037f, 0.158253625f), Velocity = new Vector3(-5.74010372f, -4.43385029f, 0f), Style = CartoonStyle.LightAndRigid });
         double start = Energy(w, box) + Energy(w, ball);
         double most = start;
         int free = 0;

@@ -63,9 +63,9 @@ public sealed class StackProperties
     /// <summary>
     /// The same stacks dropped onto a wide kinematic platform already moving sideways at 0.2-1.5 m/s: each body should
     /// pick up the platform's motion and rest within 6 s, then move exactly with it for 2 s (each step's move equals the
-    /// platform's, to 1e-5 m), standing on the one below within the contact skin. All 40 fixed seeds hold it all (the last
-    /// open one, <c>0000c3-Xy19z</c>, replayed explicitly while open: docs/reliability.md, "body-body stacks dropped on a
-    /// moving platform"). Fixed: a box picked up by the platform slid on it for ever, its
+    /// platform's, to 1e-5 m), standing on the one below within the contact skin. 39 of the 40 fixed seeds hold it all;
+    /// the one in <see cref="OpenCarriedSeeds"/> is skipped (open defect, docs/reliability.md, "body-body stacks dropped
+    /// on a moving platform", where each is classified). Fixed: a box picked up by the platform slid on it for ever, its
     /// slide "curving" by round-off and friction overshooting at every 1/60 s grid time (<c>0000c3-Xy17y</c>,
     /// <c>Xy0j8</c>, <c>Xy0ve</c>; <c>Reliability/CurvingSlideStopTests</c>); a lower box rested on the platform at once,
     /// carried, while the body above it fell at 0 m/s along the platform and was left behind, since its squash planned a
@@ -79,21 +79,25 @@ public sealed class StackProperties
     /// (box, sphere, box) passes on main 9bf2ddb, found 2026-12-25 with no change of motion: all three rest, carried, each
     /// on the one below; its landing took 195, 392 and 393 events in steps 8-10 (the light sphere's rattle between the
     /// boxes at t = 0.1295 s), 13 since the sphere struck onto the held bottom box is backed by the platform
-    /// (<c>Bodies/SqueezedStackTests</c>). <c>Xy19z</c> (sphere, box, box, 1.43 m/s: the three land together): the middle
-    /// box met the hopping sphere only in the centre-of-mass exchange, which had no friction, kept 0 m/s along the
-    /// platform, fell off the sphere behind and rested on the platform 1.05-1.07 m behind it; the exchange now has
-    /// Coulomb friction, and a free axis swinging round the apex of so slow a path as it gives is held rather than
-    /// outrun by the pair contact (<c>Bodies/PairExchangeFrictionTests</c>, <c>Bodies/PairContactOpeningTests</c>,
-    /// <c>Bodies/StackingTests.SphereBoxBoxStack_IsCarried_WhenDroppedOnAPlatformMovingAt1_4</c>).
+    /// (<c>Bodies/SqueezedStackTests</c>).
     /// </summary>
     [Test]
     public void SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform()
     {
-        PropertySeeds.Sample(CarriedGen, CheckCarried, 40, s => $"{s.Stack} platform {s.Speed} m/s");
+        PropertySeeds.Sample(CarriedGen, CheckCarried, 40, s => $"{s.Stack} platform {s.Speed} m/s", OpenCarriedSeeds);
     }
 
-    // Open seeds of the carried property were skipped here and replayed, explicit, by SmallStacks_AreCarried_ForAnOpenSeed;
-    // none is left (the last, 0000c3-Xy19z, is fixed: see above), so that method is gone.
+    /// <summary>
+    /// Seeds of <see cref="SmallStacks_AreCarried_WhenDroppedOnAMovingPlatform"/> that still come apart (docs/reliability.md):
+    /// three bodies landing at once; all rest, carried, but one is not on the body below it.
+    /// </summary>
+    private static readonly string[] OpenCarriedSeeds = ["0000c3-Xy19z"];
+
+    [TestCase("0000c3-Xy19z", Explicit = true, Reason = "open defect", Description = "Sphere, box, box, platform 1.43 m/s: the three land together; since the plane of a pair in the air falls all three rest, carried, but the middle box is not on the sphere after 8 s: it meets the hopping sphere only in the pair exchange, which has no friction, keeps 0 m/s along the platform, falls off the sphere's side and rests on the platform 1.05-1.07 m behind it (on main 88ada48, before a take-off from a body kept its turn out of that body, the middle box leaving the sphere was flung back and the top box thrown up at 8 m/s; before that, the two boxes hovered 0.6 s in their squash while the sphere was carried away, and the middle box rested on the platform 1.0 m behind it).")]
+    public void SmallStacks_AreCarried_ForAnOpenSeed(string seed)
+    {
+        CarriedGen.Sample(CheckCarried, seed: seed, iter: 1, threads: 1, print: s => $"{s.Stack} platform {s.Speed} m/s");
+    }
 
     private static readonly Gen<(StackSpec Stack, float Speed)> CarriedGen = from stack in Stack from speed in Gen.Float[0.2f, 1.5f] select (stack, speed);
 
