@@ -246,11 +246,14 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            // A free shape that closes on the other faster than the pair met by its own turn (a slow steep start whose
-            // axis swings round the apex) is not outrun: outrunning it gives the body more speed than the impact had.
-            // Its axis is held instead (retried on the grid, kept out of the bodies beside it), and the pass reads again.
+            // A free shape that closes on the other by its own turn (a slow steep start whose axis swings round the apex)
+            // far faster than the pair met, more than twice the approach and the push floor plus 1 m/s (as a wall swing
+            // is judged, SwingsToward), is not outrun: outrunning it gives the body more speed than the impact had. Its
+            // axis is held instead (retried on the grid, kept out of the bodies beside it), and the pass reads again.
+            // (Held wherever the turn merely exceeds the approach and the push floor, 110 times in the 200-body crowd's
+            // first 84 steps, the crowd's motion changed and another body stood 1.1 mm in the floor at step 83.)
             float centres = Vector3.Dot(pair.A.CenterVelocity(0.0) - pair.B.CenterVelocity(0.0), m);
-            if (centres - opening > MathF.Max(-rate, 0f) + MinPushSpeed && (HoldFreeTurn(a, time) | (!holdB && !bStill && HoldFreeTurn(b, timeB))))
+            if (centres - opening > 2f * (MathF.Max(-rate, 0f) + MinPushSpeed) + 1f && (HoldFreeTurn(lane, a, time) | (!holdB && !bStill && HoldFreeTurn(lane, b, timeB))))
             {
                 continue;
             }
@@ -332,12 +335,19 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Holds free body <paramref name="i"/>'s axis where it is (its state at <paramref name="time"/>), as a turn cut for a
     /// body is held: retried on the grid, kept out of the bodies within reach. False when it is not free, already holds
-    /// its axis or relaxes a squash.
+    /// its axis, relaxes a squash or touches a collider.
     /// </summary>
-    private bool HoldFreeTurn(int i, double time)
+    private bool HoldFreeTurn(StepLane lane, int i, double time)
     {
         ref BodyState b = ref _body[i];
         if (b.Mode != BodyMode.FreeSpace || (b.Flags & BodyFlags.HoldAxis) != 0 || _relax[i].Active)
+        {
+            return false;
+        }
+
+        // Not beside a collider: there the pass outruns the turn as before. (Held there too, the 200-body crowd's motion
+        // changed and two of its bodies met 0.18 mm deep at step 100; the crowd is chaotic, so that measures, not proves.)
+        if (TouchesCollider(lane, i, time))
         {
             return false;
         }
