@@ -246,18 +246,6 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            // A free shape that closes on the other by its own turn (a slow steep start whose axis swings round the apex)
-            // far faster than the pair met, more than twice the approach and the push floor plus 1 m/s (as a wall swing
-            // is judged, SwingsToward), is not outrun: outrunning it gives the body more speed than the impact had. Its
-            // axis is held instead (retried on the grid, kept out of the bodies beside it), and the pass reads again.
-            // (Held wherever the turn merely exceeds the approach and the push floor, 110 times in the 200-body crowd's
-            // first 84 steps, the crowd's motion changed and another body stood 1.1 mm in the floor at step 83.)
-            float centres = Vector3.Dot(pair.A.CenterVelocity(0.0) - pair.B.CenterVelocity(0.0), m);
-            if (centres - opening > 2f * (MathF.Max(-rate, 0f) + MinPushSpeed) + 1f && (HoldFreeTurn(lane, a, time) | (!holdB && !bStill && HoldFreeTurn(lane, b, timeB))))
-            {
-                continue;
-            }
-
             float more = (MinPushSpeed - opening) * 1.01f + 1e-4f;
             // A pair still well clear of the contact skin over the window its opening is read over is given at most the
             // push floor: the time-of-impact search makes progress from there. A body freed next to one at rest, its
@@ -329,31 +317,6 @@ public sealed partial class CartoonWorld
         m = Vector3.Normalize(m);
         SetCenter(a, CenterOf(a) + ClearPush(lane, a, time, (0.5f * ContactTolerance - d) * m));
         RebaseFree(a, time);
-        return true;
-    }
-
-    /// <summary>
-    /// Holds free body <paramref name="i"/>'s axis where it is (its state at <paramref name="time"/>), as a turn cut for a
-    /// body is held: retried on the grid, kept out of the bodies within reach. False when it is not free, already holds
-    /// its axis, relaxes a squash or touches a collider.
-    /// </summary>
-    private bool HoldFreeTurn(StepLane lane, int i, double time)
-    {
-        ref BodyState b = ref _body[i];
-        if (b.Mode != BodyMode.FreeSpace || (b.Flags & BodyFlags.HoldAxis) != 0 || _relax[i].Active)
-        {
-            return false;
-        }
-
-        // Not beside a collider: there the pass outruns the turn as before. (Held there too, the 200-body crowd's motion
-        // changed and two of its bodies met 0.18 mm deep at step 100; the crowd is chaotic, so that measures, not proves.)
-        if (TouchesCollider(lane, i, time))
-        {
-            return false;
-        }
-
-        b.Flags |= BodyFlags.HoldAxis | BodyFlags.HeldOffBody;
-        RebaseFree(i, time);
         return true;
     }
 

@@ -43,28 +43,4 @@ public sealed class PairContactOpeningTests
         // vertical: 0.8 m wide, upright they overlap across.)
         Assert.That(w.SignedDistance(a, b), Is.GreaterThan(-1e-4f), "apart after the step");
     }
-
-    /// <summary>
-    /// The same two boxes: each stands upright at the start of its flight (the apex decision), and its axis then swings
-    /// round the apex of so slow a steep path (docs/model.md, "Decision (a free turn not outrun)"). Outrun by the opening
-    /// passes, that swing threw the two apart at 5.2 m/s relative to each other, from a 1 m/s approach with restitution 0
-    /// (the energy of the meeting five times over and more); now each box's axis is held and the pass reads again, so the
-    /// pair leaves no faster than it came plus the push floor: |v_a − v_b| at most 1 + 0.05 m/s (gravity adds the same
-    /// to both, so not to their difference).
-    /// </summary>
-    [Test]
-    public void OpeningPasses_HoldAFreeTurn_WhenOutrunningItWouldBeFasterThanTheApproach()
-    {
-        var w = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -10f, 0f), BodyContacts = true, BodyCapacity = 8, EventCapacity = 1024 });
-        ShapeDef box = ShapeDef.Box(new Vector3(0.1f, 0.4f, 0.4f));
-        CartoonStyle style = CartoonStyle.Rigid.WithRestitution(0f);
-        BodyId a = w.CreateBody(new BodyDef { Shape = box, Position = new Vector3(-0.099f, 0f, 0f), Velocity = new Vector3(0.5f, 0f, 0f), Style = style });
-        BodyId b = w.CreateBody(new BodyDef { Shape = box, Position = new Vector3(0.099f, 0f, 0f), Velocity = new Vector3(-0.5f, 0f, 0f), Style = style, Density = 3f });
-
-        w.Step(Dt);
-
-        Vector3 relative = w.GetMotion(a).Velocity - w.GetMotion(b).Velocity;
-        Assert.That(relative.Length(), Is.LessThanOrEqualTo(1.05f), $"relative velocity {relative}");
-        Assert.That(w.SignedDistance(a, b), Is.GreaterThan(-1e-4f), "apart after the step");
-    }
 }
