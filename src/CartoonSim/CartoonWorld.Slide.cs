@@ -107,7 +107,13 @@ public sealed partial class CartoonWorld
                 return false;
             }
 
+            // It starts from still: the speed it had is dropped with the velocity. Kept, the round-off a stop leaves
+            // (1e-7 m/s, with the step length) made the path "curve" (the acceleration across that velocity's
+            // direction), so the segment ended on the next grid time and the next one started from still again, for
+            // ever: a slide turning back down a slope steeper than friction crept 0.05 mm a frame at 60 Hz where at
+            // 30 Hz, stopped at exactly 0 m/s, it slid down (soak world 7fz1X_uEBis2).
             v = Vector3.Zero;
+            speed = 0f;
             a = gt - (mu * press / slope) * gt;
         }
 
