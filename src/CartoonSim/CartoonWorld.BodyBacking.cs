@@ -54,6 +54,51 @@ public sealed partial class CartoonWorld
         return false;
     }
 
+    /// <summary>
+    /// True when body <paramref name="i"/> touches (within <see cref="BackedDistance"/>) a body other than
+    /// <paramref name="other"/> nearly head-on along <paramref name="direction"/> (their normal within
+    /// <see cref="FacingCos"/> of it): pushed along <paramref name="direction"/>, <paramref name="i"/> would be pushed into
+    /// that body. Only bodies at <paramref name="time"/> count (one that waits ahead of it is no backing yet).
+    /// </summary>
+    private bool SqueezedByFacingBody(int i, int other, double time, Vector3 direction)
+    {
+        if (i + 1 >= _adjStart.Length)
+        {
+            return false;
+        }
+
+        for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
+        {
+            long key = _islandPairs[_adjPairs[k]];
+            int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
+            if (j == other)
+            {
+                continue;
+            }
+
+            EnsureAt(j, time);
+            if (_loopClock[j] != time)
+            {
+                continue;
+            }
+
+            var pair = new BodyPair { World = this, BodyA = i, BodyB = j, A = MakeBodyPath(i, time, false), B = MakeBodyPath(j, time, false) };
+            if (pair.Distance(0.0, out _, out Vector3 normal) < BackedDistance && Vector3.Dot(normal, direction) < -FacingCos)
+            {
+                return true;
+            }
+        }
+
+        return false;
+    }
+
+    /// <summary>
+    /// How nearly head-on (the cosine of the angle between the push and the third body's normal) a body must touch a
+    /// third body to count as squeezed between it and the pair's other body: within 14 degrees, as for a collider facing
+    /// the primary head-on in a slot.
+    /// </summary>
+    private const float FacingCos = 0.9703f;
+
     /// <summary>True when body <paramref name="j"/> rests or slides undeformed on a support that a push along <paramref name="direction"/> presses it onto.</summary>
     private bool HeldOnSupportAgainst(int j, double time, Vector3 direction)
     {

@@ -140,6 +140,27 @@ public sealed partial class CartoonWorld
             wb = 1f - wa;
         }
 
+        // Squeezed between the other body and a third one it touches nearly head-on, a body is pushed apart from the other
+        // only by moving the other (SqueezedByFacingBody): moved by its share of the push, a box between two balls on the
+        // floor was pushed into the skin of the one behind it, resolved against that one, pushed back into the first, and
+        // so on at one instant (dozens of pair contacts, each moving it by the same fraction of the gap). The velocities
+        // are exchanged as between free bodies (momentum is kept); only the positional push is the other's alone.
+        float pushA = fixedB ? 1f : wa;
+        float pushB = wb;
+        if (backedA == backedB && !fixedB)
+        {
+            if (SqueezedByFacingBody(a, b, time, n))
+            {
+                pushA = 0f;
+                pushB = 1f;
+            }
+            else if (SqueezedByFacingBody(b, a, time, -n))
+            {
+                pushA = 1f;
+                pushB = 0f;
+            }
+        }
+
         Vector3 va = VelocityOf(a);
         Vector3 vb = VelocityOf(b);
         if (heldUnderA >= 0)
@@ -208,10 +229,10 @@ public sealed partial class CartoonWorld
                 // Apart to the middle of the contact skin, each by the other's share of the mass (the centre of mass stays
                 // where it was); only A when B is held still.
                 float push = 0.5f * ContactTolerance - d;
-                SetCenter(a, CenterOf(a) + ClearPush(lane, a, time, ((fixedB ? 1f : wa) * push) * m));
+                SetCenter(a, CenterOf(a) + ClearPush(lane, a, time, (pushA * push) * m));
                 if (!fixedB)
                 {
-                    SetCenter(b, CenterOf(b) + ClearPush(lane, b, timeB, -(wb * push) * m));
+                    SetCenter(b, CenterOf(b) + ClearPush(lane, b, timeB, -(pushB * push) * m));
                 }
 
                 RebaseFree(a, time);
