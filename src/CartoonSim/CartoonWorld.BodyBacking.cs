@@ -8,7 +8,8 @@ namespace CartoonSim;
 /// support the push would press it onto) takes the push as a collider does, so the struck body moves with it along the
 /// push and the other body of the pair alone leaves. Shared as between free bodies, a light ball between a heavy box
 /// landing on it and a box sliding on a platform was struck back and forth between them dozens of times at one instant,
-/// each round losing only the restitution's share (an inelastic collapse bounded only by the push floor).
+/// each round losing only the restitution's share (an inelastic collapse bounded only by the push floor). And a body
+/// squeezed in a pair contact against a third body it touches nearly head-on takes no share of the push apart.
 /// </summary>
 public sealed partial class CartoonWorld
 {
@@ -58,7 +59,7 @@ public sealed partial class CartoonWorld
     /// True when body <paramref name="i"/> touches (within <see cref="BackedDistance"/>) a body other than
     /// <paramref name="other"/> nearly head-on along <paramref name="direction"/> (their normal within
     /// <see cref="FacingCos"/> of it): pushed along <paramref name="direction"/>, <paramref name="i"/> would be pushed into
-    /// that body. Only bodies at <paramref name="time"/> count (one that waits ahead of it is no backing yet).
+    /// that body. Only bodies whose clock is at <paramref name="time"/> count (none is moved there).
     /// </summary>
     private bool SqueezedByFacingBody(int i, int other, double time, Vector3 direction)
     {
@@ -76,7 +77,8 @@ public sealed partial class CartoonWorld
                 continue;
             }
 
-            EnsureAt(j, time);
+            // Only a body already at the pair's instant counts. Moved there first (as BackedByHeldBody moves a held body),
+            // the 300-body ball pit threw a body at 38 m/s in step 68 (not traced further).
             if (_loopClock[j] != time)
             {
                 continue;

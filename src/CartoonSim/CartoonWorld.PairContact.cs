@@ -147,17 +147,15 @@ public sealed partial class CartoonWorld
         // are exchanged as between free bodies (momentum is kept); only the positional push is the other's alone.
         float pushA = fixedB ? 1f : wa;
         float pushB = wb;
+        // Both squeezed, each is pushed by its share as before: the whole push sent the other into the body behind it.
         if (backedA == backedB && !fixedB)
         {
-            if (SqueezedByFacingBody(a, b, time, n))
+            bool squeezedA = SqueezedByFacingBody(a, b, time, n);
+            bool squeezedB = SqueezedByFacingBody(b, a, time, -n);
+            if (squeezedA != squeezedB)
             {
-                pushA = 0f;
-                pushB = 1f;
-            }
-            else if (SqueezedByFacingBody(b, a, time, -n))
-            {
-                pushA = 1f;
-                pushB = 0f;
+                pushA = squeezedA ? 0f : 1f;
+                pushB = 1f - pushA;
             }
         }
 
