@@ -1,3 +1,4 @@
+using System;
 using System.Numerics;
 using CartoonSim.World;
 
@@ -9,7 +10,8 @@ namespace CartoonSim;
 /// push and the other body of the pair alone leaves. Shared as between free bodies, a light ball between a heavy box
 /// landing on it and a box sliding on a platform was struck back and forth between them dozens of times at one instant,
 /// each round losing only the restitution's share (an inelastic collapse bounded only by the push floor). And a body
-/// squeezed in a pair contact against a third body it touches nearly head-on takes no share of the push apart.
+/// squeezed in a pair contact against a third body it touches nearly head-on is pushed apart by moving the other body, as
+/// far as that one has room before a body it faces.
 /// </summary>
 public sealed partial class CartoonWorld
 {
@@ -56,6 +58,46 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
+    /// How far (m, at most <paramref name="limit"/>) body <paramref name="i"/> can be pushed along the unit
+    /// <paramref name="direction"/> before it reaches the middle of the contact skin of a body other than
+    /// <paramref name="other"/> that the push closes on (their normal within 60 degrees of head-on), the gap read to first
+    /// order (it closes by the cosine of that angle per metre pushed). Only bodies whose clock is at <paramref name="time"/>
+    /// count (none is moved there).
+    /// </summary>
+    private float RoomAlong(int i, int other, double time, Vector3 direction, float limit)
+    {
+        float room = limit;
+        if (i + 1 >= _adjStart.Length)
+        {
+            return room;
+        }
+
+        for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
+        {
+            long key = _islandPairs[_adjPairs[k]];
+            int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
+            // Only a body already at the pair's instant counts. Moved there first (as BackedByHeldBody moves a held body),
+            // the 300-body ball pit threw a body at 38 m/s in step 68 (not traced further).
+            if (j == other || _loopClock[j] != time)
+            {
+                continue;
+            }
+
+            var pair = new BodyPair { World = this, BodyA = i, BodyB = j, A = MakeBodyPath(i, time, false), B = MakeBodyPath(j, time, false) };
+            float d = pair.Distance(0.0, out _, out Vector3 normal);
+            float approach = -Vector3.Dot(normal, direction);
+            if (!(d < room) || !(approach > FacingHalfCos))
+            {
+                continue;
+            }
+
+            room = MathF.Min(room, MathF.Max(d - 0.5f * ContactTolerance, 0f) / approach);
+        }
+
+        return room;
+    }
+
+    /// <summary>
     /// True when body <paramref name="i"/> touches (within <see cref="BackedDistance"/>) a body other than
     /// <paramref name="other"/> nearly head-on along <paramref name="direction"/> (their normal within
     /// <see cref="FacingCos"/> of it): pushed along <paramref name="direction"/>, <paramref name="i"/> would be pushed into
@@ -72,14 +114,9 @@ public sealed partial class CartoonWorld
         {
             long key = _islandPairs[_adjPairs[k]];
             int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
-            if (j == other)
-            {
-                continue;
-            }
-
             // Only a body already at the pair's instant counts. Moved there first (as BackedByHeldBody moves a held body),
             // the 300-body ball pit threw a body at 38 m/s in step 68 (not traced further).
-            if (_loopClock[j] != time)
+            if (j == other || _loopClock[j] != time)
             {
                 continue;
             }
@@ -100,6 +137,12 @@ public sealed partial class CartoonWorld
     /// the primary head-on in a slot.
     /// </summary>
     private const float FacingCos = 0.9703f;
+
+    /// <summary>
+    /// The cosine of the widest angle (60 degrees) between a push and a third body's normal at which the push counts as
+    /// closing on that body (<see cref="RoomAlong"/>).
+    /// </summary>
+    private const float FacingHalfCos = 0.5f;
 
     /// <summary>True when body <paramref name="j"/> rests or slides undeformed on a support that a push along <paramref name="direction"/> presses it onto.</summary>
     private bool HeldOnSupportAgainst(int j, double time, Vector3 direction)

@@ -140,25 +140,16 @@ public sealed partial class CartoonWorld
             wb = 1f - wa;
         }
 
-        // Squeezed between the other body and a third one it touches nearly head-on, a body is pushed apart from the other
-        // only by moving the other (SqueezedByFacingBody): moved by its share of the push, a box between two balls on the
+        // Squeezed between the other body and a third one it touches nearly head-on (SqueezedByFacingBody), a body is
+        // pushed apart from the other by moving the other, as far as the other has room before a body it faces
+        // (RoomAlong); the squeezed one takes only the rest. Moved by its share of the push, a box between two balls on the
         // floor was pushed into the skin of the one behind it, resolved against that one, pushed back into the first, and
-        // so on at one instant (dozens of pair contacts, each moving it by the same fraction of the gap). The velocities
-        // are exchanged as between free bodies (momentum is kept); only the positional push is the other's alone.
-        float pushA = fixedB ? 1f : wa;
-        float pushB = wb;
-        // Both squeezed, each is pushed by its share as before: the whole push sent the other into the body behind it.
-        if (backedA == backedB && !fixedB)
-        {
-            bool squeezedA = SqueezedByFacingBody(a, b, time, n);
-            bool squeezedB = SqueezedByFacingBody(b, a, time, -n);
-            if (squeezedA != squeezedB)
-            {
-                pushA = squeezedA ? 0f : 1f;
-                pushB = 1f - pushA;
-            }
-        }
-
+        // so on at one instant (dozens of pair contacts). Given the whole push regardless, a ball in the 200-body crowd was
+        // carried 16 mm into a ball 4 mm beside it, 30 degrees off the push, and that ball was then handed between it and a
+        // third at one instant until its budget ran out, 0.37 mm into the third. Both squeezed, each is pushed by its share
+        // as before. The velocities are exchanged as between free bodies (momentum is kept); only the positional push is
+        // moved off the squeezed body.
+        bool byRoom = backedA == backedB && !fixedB;
         Vector3 va = VelocityOf(a);
         Vector3 vb = VelocityOf(b);
         if (heldUnderA >= 0)
@@ -227,10 +218,24 @@ public sealed partial class CartoonWorld
                 // Apart to the middle of the contact skin, each by the other's share of the mass (the centre of mass stays
                 // where it was); only A when B is held still.
                 float push = 0.5f * ContactTolerance - d;
-                SetCenter(a, CenterOf(a) + ClearPush(lane, a, time, (pushA * push) * m));
+                float pushA = fixedB ? push : wa * push;
+                float pushB = wb * push;
+                if (byRoom)
+                {
+                    bool squeezedA = SqueezedByFacingBody(a, b, time, m);
+                    bool squeezedB = SqueezedByFacingBody(b, a, time, -m);
+                    if (squeezedA != squeezedB)
+                    {
+                        float room = squeezedA ? RoomAlong(b, a, time, -m, push) : RoomAlong(a, b, time, m, push);
+                        pushA = squeezedA ? push - room : room;
+                        pushB = push - pushA;
+                    }
+                }
+
+                SetCenter(a, CenterOf(a) + ClearPush(lane, a, time, pushA * m));
                 if (!fixedB)
                 {
-                    SetCenter(b, CenterOf(b) + ClearPush(lane, b, timeB, -(pushB * push) * m));
+                    SetCenter(b, CenterOf(b) + ClearPush(lane, b, timeB, -pushB * m));
                 }
 
                 RebaseFree(a, time);

@@ -62,4 +62,35 @@ public sealed class SqueezedPairTests
         Assert.That(most, Is.LessThanOrEqualTo(3), where);
         Assert.That(deepest, Is.GreaterThan(-1e-4f), "the box's deepest overlap with a ball");
     }
+
+    [Test]
+    public void SqueezedPush_StopsTheOtherBodyAtItsRoom_WhenABodyBesideItIsCloserThanThePush()
+    {
+        // Rigid balls (r 0.1 m) without gravity: ball B at the origin overlaps ball A (centre at x = 0.19 m) by 10 mm and
+        // touches ball Y behind it head-on (0.5 mm gap), so B is squeezed and takes none of the push apart. Ball X lies
+        // 4 mm beyond A, 30 degrees off the push. Given the whole push (10.005 mm, to the middle of the contact skin), A
+        // was carried 6 mm into X (the 200-body crowd: a ball pushed 16 mm into a ball 4 mm beside it). A is pushed only
+        // its room, (4 mm - 5 um) / cos 30 deg = 4.6130 mm, and B the rest, 5.3920 mm, into Y (which then takes all of
+        // that contact's push, B being squeezed against A). X and Y move away at 0.1 m/s, so neither is met again; A and
+        // B leave each other at the push floor, 0.025 m/s each.
+        var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, BodyContacts = true });
+        float c30 = MathF.Cos(MathF.PI / 6f), s30 = 0.5f;
+        BodyId b = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.1f), Position = Vector3.Zero, Style = CartoonStyle.Rigid });
+        BodyId a = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.1f), Position = new Vector3(0.19f, 0f, 0f), Style = CartoonStyle.Rigid });
+        BodyId y = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.1f), Position = new Vector3(-0.2005f, 0f, 0f), Velocity = new Vector3(-0.1f, 0f, 0f), Style = CartoonStyle.Rigid });
+        BodyId x = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.1f), Position = new Vector3(0.19f + 0.204f * c30, 0.204f * s30, 0f), Velocity = new Vector3(0.1f * c30, 0.1f * s30, 0f), Style = CartoonStyle.Rigid });
+        w.Step(Dt);
+
+        int hitsOnX = 0;
+        foreach (CartoonEvent ev in w.Events)
+        {
+            hitsOnX += ev.Kind == CartoonEventKind.Impact && ev.Body == a && ev.OtherBody == x ? 1 : 0;
+        }
+
+        float room = (0.004f - 5e-6f) / c30;
+        Assert.That(hitsOnX, Is.EqualTo(0), "pair contacts of A with X");
+        Assert.That(w.GetMotion(a).Center.X, Is.EqualTo(0.19f + room + 0.025f * Dt).Within(1e-5f), "A: its room, then the push floor's share");
+        Assert.That(w.GetMotion(b).Center.X, Is.EqualTo(-(0.010005f - room) - 0.025f * Dt).Within(1e-5f), "B: the rest of the push, then the push floor's share");
+        Assert.That(w.SignedDistance(a, x), Is.GreaterThan(0f), "A stays out of X");
+    }
 }
