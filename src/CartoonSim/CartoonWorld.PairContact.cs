@@ -286,7 +286,16 @@ public sealed partial class CartoonWorld
             RebaseFree(a, time);
             if (!holdB)
             {
-                SetVelocityState(b, vb - ((bStill ? wb / wa : wb) * more) * m);
+                // A still B takes no reaction: with its pose held, what is read closing is A's own motion and shape (its
+                // axis swinging onto its new velocity), and what more A needs to leave that pose is A's alone, as in the
+                // exchange above. Given the opposite impulse, in the 300-body ball pit a fast lagging body handed between
+                // two held bodies at one instant, each of its reversals swinging its stretched axis back toward the one it
+                // left, threw one of them off at 170 m/s.
+                if (!bStill)
+                {
+                    SetVelocityState(b, vb - (wb * more) * m);
+                }
+
                 RebaseFree(b, timeB);
             }
         }
