@@ -101,8 +101,8 @@ public sealed class BallPitTests
     /// instant; a wall-backed body swinging toward the other is now freed: 25.3 m/s at most (body 185, step 101).
     /// Since the take-off stretch relaxes where it would reach into a collider (fbac214, the pit's body 36 at step 75),
     /// the chaotic run first throws a body faster in step 100 (body 226, 31.9 m/s, thrown by the opening passes of its
-    /// pair contacts with body 40 striking it at 16 m/s; docs/reliability.md, the ball pit): the regular case covers
-    /// the first 99 steps, and the 106 steps are kept explicit, open.
+    /// pair contacts with body 40 striking it at 16 m/s; docs/reliability.md, the ball pit): this case covered the
+    /// first 99 steps, the 106 steps kept explicit until a held body stopped taking the opening passes' reaction (below).
     /// </summary>
     [Test]
     public void BallPit_ThrowsNoBodyFasterThanTwiceItsFallSpeed_OverItsFirst99Steps()
@@ -112,8 +112,16 @@ public sealed class BallPitTests
         Assert.That(speed, Is.LessThanOrEqualTo(2f * FallSpeed), $"body {body} in step {step}");
     }
 
+    /// <summary>
+    /// Regression (the squeezed push's room rule merged onto w4, 2026-12-25, step 78 at 1.283 s): ball 99, lagging,
+    /// handed between bodies 22 and 64 held still at their own clocks, was given more speed by each opening pass to outrun
+    /// its own stretched axis swinging back toward the one it left (3 to 41 m/s read as closing), and body 64 took each
+    /// reaction: it left at 170 m/s and threw box 136 off at 228 m/s and others after it (202.9 m/s, body 213 in step 79, with
+    /// the rule on main). A body held still now takes no reaction to the opening passes: the fastest over the first 106
+    /// steps is 23.5 m/s (body 4, step 92), under twice the fall speed (28.0 m/s). (Body 226's 31.9 m/s in step 100, which
+    /// kept this case explicit before, is no longer reached.)
+    /// </summary>
     [Test]
-    [Explicit("core defect (docs/reliability.md, the ball pit): body 226 moves 31.9 m/s in step 100, thrown by the opening passes of its pair contacts with body 40 (not fixed)")]
     public void BallPit_ThrowsNoBodyFasterThanTwiceItsFallSpeed_OverItsFirst106Steps()
     {
         (float speed, int body, int step) = Fastest(106);
