@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using CartoonSim.Colliders;
 using CartoonSim.Shapes;
 using NUnit.Framework;
 
@@ -42,5 +43,45 @@ public sealed class PairContactOpeningTests
         // (Both stand upright at the start of their flights, the apex decision, so they are pushed apart along the
         // vertical: 0.8 m wide, upright they overlap across.)
         Assert.That(w.SignedDistance(a, b), Is.GreaterThan(-1e-4f), "apart after the step");
+    }
+
+    [Test]
+    public void OpeningPasses_GiveNoReactionToABodyHeldStill_WhenALaggingBodyStrikesIt()
+    {
+        // No gravity, a wall at x = 0.6 m, two events per body per step: a Figure 1 box (0.24 x 0.1 x 0.1 m, mass 0.0024)
+        // thrown at 10 m/s, 0.6 rad above the x axis, bounces off the wall and lags from its take-off (step 7), then strikes
+        // a ball (r 0.08 m, mass 4/3 pi 0.08^3 = 0.0021447) at rest at (0.25, 0.6 tan 0.6 + 0.3) at its own clock: the
+        // ball is held still at the step's start. The ball takes the pair's exchange only, the part that leaves them
+        // opening at e = sqrt(0.5 x 0.5) = 0.5: w_b (1 + e) v along its normal, w_b = m_a / (m_a + m_b) = 0.52809, v the
+        // closing speed both impacts report. The box's stretched axis turning onto its new velocity closes on the ball's
+        // held pose, and the opening passes give the box more to leave it; the ball once took the opposite of that too,
+        // 0.22 m/s more ((-4.3558, 3.4556) m/s against (-4.1897, 3.3056)).
+        var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, BodyContacts = true, BodyCapacity = 8, EventCapacity = 1024, MaxEventsPerBodyPerStep = 2 });
+        w.AddCollider(ColliderDef.HalfSpace(new Vector3(-1f, 0f, 0f), new Vector3(0.6f, 0f, 0f)));
+        BodyId box = w.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(0.12f, 0.05f, 0.05f)), Position = Vector3.Zero, Velocity = 10f * new Vector3(MathF.Cos(0.6f), MathF.Sin(0.6f), 0f), Style = CartoonStyle.Figure1 });
+        BodyId ball = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.08f), Position = new Vector3(0.25f, (0.6f * MathF.Tan(0.6f)) + 0.3f, 0f), Style = CartoonStyle.Figure1 });
+
+        CartoonEvent? struck = null;
+        bool laggedBefore = false;
+        for (int step = 0; step < 12 && struck is null; step++)
+        {
+            laggedBefore = w.IsLagging(box);
+            w.Step(Dt);
+            foreach (CartoonEvent e in w.Events.ToArray())
+            {
+                if (e.Kind == CartoonEventKind.Impact && e.Body == ball && e.OtherBody == box)
+                {
+                    struck = e;
+                }
+            }
+        }
+
+        Assert.That(struck, Is.Not.Null, "the box strikes the ball");
+        Assert.That(laggedBefore, Is.True, "the box lags as it strikes the ball, held still at the step's start");
+        float wb = w.GetMass(box) / (w.GetMass(box) + w.GetMass(ball));
+        Assert.That(wb, Is.EqualTo(0.52809f).Within(1e-5f));
+        Vector3 expected = (wb * 1.5f * struck!.Value.Speed) * struck.Value.Normal;
+        Vector3 got = w.GetMotion(ball).Velocity;
+        Assert.That((got - expected).Length(), Is.LessThan(1e-4f), $"the ball leaves at {got}, the exchange alone {expected}");
     }
 }
