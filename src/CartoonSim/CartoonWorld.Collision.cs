@@ -709,6 +709,15 @@ public sealed partial class CartoonWorld
             outcome = CollisionOutcome.TakeOff;
         }
 
+        if (outcome == CollisionOutcome.Slide && !c.Surface.IsBody && TakeOverSqueezedSlide(lane, i, time, n, carried + velocityOut, collider))
+        {
+            // Squeezed between the surface and a queued collider facing it (CartoonWorld.SqueezedSlideStart.cs): a slide
+            // would start inside that collider. A cylinder pushed out of a diamond hull into the 0.360 m neck between its
+            // tip and another diamond's, 0.378 m wide un-stretched, slid on one tip 1.8 cm inside the other for 16 us of
+            // every 0.35 ms (soak world 2js8R1wtTWD2).
+            return;
+        }
+
         switch (outcome)
         {
             case CollisionOutcome.Rest:
