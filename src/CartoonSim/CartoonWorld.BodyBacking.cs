@@ -58,6 +58,29 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
+    /// Measures body <paramref name="i"/>'s <paramref name="k"/>-th adjacent island body, when it is not
+    /// <paramref name="other"/> and its clock is at <paramref name="time"/>: the distance and normal of the two posed there
+    /// (none is moved there). False for a body that does not count.
+    /// </summary>
+    private bool NeighbourAtInstant(int k, int i, int other, double time, out float distance, out Vector3 normal)
+    {
+        long key = _islandPairs[_adjPairs[k]];
+        int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
+        // Only a body already at the pair's instant counts. Moved there first (as BackedByHeldBody moves a held body),
+        // the 300-body ball pit threw a body at 38 m/s in step 68 (not traced further).
+        if (j == other || _loopClock[j] != time)
+        {
+            distance = float.PositiveInfinity;
+            normal = default;
+            return false;
+        }
+
+        var pair = new BodyPair { World = this, BodyA = i, BodyB = j, A = MakeBodyPath(i, time, false), B = MakeBodyPath(j, time, false) };
+        distance = pair.Distance(0.0, out _, out normal);
+        return true;
+    }
+
+    /// <summary>
     /// How far (m, at most <paramref name="limit"/>) body <paramref name="i"/> can be pushed along the unit
     /// <paramref name="direction"/> before it reaches the middle of the contact skin of a body other than
     /// <paramref name="other"/> that the push closes on (their normal within 60 degrees of head-on), the gap read to first
@@ -74,17 +97,11 @@ public sealed partial class CartoonWorld
 
         for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
         {
-            long key = _islandPairs[_adjPairs[k]];
-            int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
-            // Only a body already at the pair's instant counts. Moved there first (as BackedByHeldBody moves a held body),
-            // the 300-body ball pit threw a body at 38 m/s in step 68 (not traced further).
-            if (j == other || _loopClock[j] != time)
+            if (!NeighbourAtInstant(k, i, other, time, out float d, out Vector3 normal))
             {
                 continue;
             }
 
-            var pair = new BodyPair { World = this, BodyA = i, BodyB = j, A = MakeBodyPath(i, time, false), B = MakeBodyPath(j, time, false) };
-            float d = pair.Distance(0.0, out _, out Vector3 normal);
             float approach = -Vector3.Dot(normal, direction);
             if (!(d < room) || !(approach > FacingHalfCos))
             {
@@ -112,17 +129,12 @@ public sealed partial class CartoonWorld
 
         for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
         {
-            long key = _islandPairs[_adjPairs[k]];
-            int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
-            // Only a body already at the pair's instant counts. Moved there first (as BackedByHeldBody moves a held body),
-            // the 300-body ball pit threw a body at 38 m/s in step 68 (not traced further).
-            if (j == other || _loopClock[j] != time)
+            if (!NeighbourAtInstant(k, i, other, time, out float d, out Vector3 normal))
             {
                 continue;
             }
 
-            var pair = new BodyPair { World = this, BodyA = i, BodyB = j, A = MakeBodyPath(i, time, false), B = MakeBodyPath(j, time, false) };
-            if (pair.Distance(0.0, out _, out Vector3 normal) < BackedDistance && Vector3.Dot(normal, direction) < -FacingCos)
+            if (d < BackedDistance && Vector3.Dot(normal, direction) < -FacingCos)
             {
                 return true;
             }
