@@ -54,25 +54,13 @@ public sealed partial class CartoonWorld
                 break;
             case ShapeKind.Hull when shape.Hull is { } hull:
             {
-                ReadOnlySpan<Plane> planes = hull.FacePlanes;
-                int best = -1;
-                float bestDot = BodyFaceCosine;
-                for (int k = 0; k < planes.Length; k++)
-                {
-                    float dot = Vector3.Dot(planes[k].Normal, d);
-                    if (dot > bestDot)
-                    {
-                        bestDot = dot;
-                        best = k;
-                    }
-                }
-
+                int best = hull.NearestFace(d, BodyFaceCosine);
                 if (best < 0)
                 {
                     return;
                 }
 
-                face = planes[best].Normal;
+                face = hull.FacePlanes[best].Normal;
                 break;
             }
 

@@ -286,18 +286,7 @@ public sealed partial class CartoonWorld
         else if (shape.Hull is { } hull)
         {
             ReadOnlySpan<Plane> planes = hull.FacePlanes;
-            int best = -1;
-            float bestDot = 0.9999f;
-            for (int k = 0; k < planes.Length; k++)
-            {
-                float dot = Vector3.Dot(planes[k].Normal, nLocal);
-                if (dot > bestDot)
-                {
-                    bestDot = dot;
-                    best = k;
-                }
-            }
-
+            int best = hull.NearestFace(nLocal, 0.9999f);
             if (best < 0)
             {
                 return false;

@@ -85,6 +85,25 @@ public sealed partial class ConvexHull
     /// <summary>Component-wise maximum of the vertices.</summary>
     internal Vector3 LocalMax { get; }
 
+    /// <summary>The index of the face whose outward normal is nearest <paramref name="d"/> (a unit vector) with a cosine above <paramref name="minCosine"/>, or -1.</summary>
+    internal int NearestFace(Vector3 d, float minCosine)
+    {
+        Plane[] planes = _planes;
+        int best = -1;
+        float bestDot = minCosine;
+        for (int k = 0; k < planes.Length; k++)
+        {
+            float dot = Vector3.Dot(planes[k].Normal, d);
+            if (dot > bestDot)
+            {
+                bestDot = dot;
+                best = k;
+            }
+        }
+
+        return best;
+    }
+
     /// <summary>
     /// The centroid of the vertices whose dot product with <paramref name="d"/> is within <paramref name="slack"/> of the
     /// largest: the middle of the supporting face or edge (a stable contact point), the support vertex when it is unique.
