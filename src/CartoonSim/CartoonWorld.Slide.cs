@@ -81,7 +81,25 @@ public sealed partial class CartoonWorld
         Vector3 g = frame.Unrotate(_gravity);
         float press = -Vector3.Dot(g, n);
         Vector3 gt = g + press * n;
+        bool dragged = false;
+        Vector3 a = Vector3.Zero;
         if (sl.HasCrease)
+        {
+            // Dragged into the crease surface by a moving support, the body keeps that surface's pace across the line
+            // while the support moves on under it (CartoonWorld.DraggedCrease.cs); once the support no longer drags it
+            // there, the crease pressed by no gravity is left.
+            dragged = DraggedSegment(i, time, frame, out Vector3 draggedVelocity, out a);
+            if (dragged)
+            {
+                v = draggedVelocity;
+            }
+            else if (!(-Vector3.Dot(g, sl.CreaseNormal) > 0f || CreaseCarries(frame.Rotate(n), frame.Rotate(sl.CreaseNormal), 1e-4f)))
+            {
+                sl.HasCrease = false;
+            }
+        }
+
+        if (sl.HasCrease && !dragged)
         {
             // Along the crease: the velocity and gravity keep to its line; both surfaces push back what is across it.
             Vector3 c = sl.Crease;
@@ -92,8 +110,11 @@ public sealed partial class CartoonWorld
 
         float mu = style.Rolls && _shape[i].Kind == Shapes.ShapeKind.Sphere ? style.RollingFriction : style.Friction;
         float speed = v.Length();
-        Vector3 a;
-        if (speed >= SlideSpeed)
+        if (dragged)
+        {
+            // DraggedSegment set the velocity and the acceleration.
+        }
+        else if (speed >= SlideSpeed)
         {
             a = gt - (mu * MathF.Max(press, 0f) / speed) * v;
         }
@@ -127,7 +148,8 @@ public sealed partial class CartoonWorld
         // A straight path (acceleration along the velocity) keeps friction's direction: one segment until it stops.
         // A curving one refreshes it on the global grid; so does a turning support (gravity turns in its frame).
         Vector3 perp = speed > 0f ? a - Vector3.Dot(a, v / speed) * (v / speed) : Vector3.Zero;
-        bool curving = perp.Length() > 1e-5f * (a.Length() + 1e-6f) || frame.AngularVelocity != Vector3.Zero;
+        // (A dragged crease follows its support's motion: refreshed on the grid too.)
+        bool curving = perp.Length() > 1e-5f * (a.Length() + 1e-6f) || frame.AngularVelocity != Vector3.Zero || dragged;
         sl.SegmentEnd = curving ? NextGridTime(time) : double.PositiveInfinity;
         float along = speed > 0f ? Vector3.Dot(a, v / speed) : 0f;
         if (curving && along < 0f)
@@ -799,12 +821,21 @@ public sealed partial class CartoonWorld
         bool bounces = approach > MinBounceSpeed && (approach >= SlideSpeed ||
             (ClassifyContact(i, relative, n2, Vector3.Dot(otherFrame.PointVelocity(Vector3.Zero), n2) > 0f, out _) != CollisionOutcome.Slide &&
              !BounceHiddenBySlidePush(i, approach, frame.Rotate(sl.Acceleration), n2)));
-        if (bounces || !(press1 > 0f) || !(press2 > 0f || CreaseCarries(n1, n2, 1e-4f)) || sin < 1e-3f)
+        if (bounces || !(press1 > 0f) || sin < 1e-3f)
         {
             return false;
         }
 
         line /= sin;
+        // A moving support that carries the body into the second surface presses it there by friction, gravity or not:
+        // left to bounce, a box carried into a wall by the box under it met the wall at 0.4, 0.2, 0.1 ... m/s, then at the
+        // 1 mm/s bounce floor, 174 events in one step, and hung on the wall in a collision while its support slid away.
+        bool dragged = SupportDragsInto(i, e.Time, sl.Support, frame, n1, other, n2, line);
+        if (!dragged && !(press2 > 0f || CreaseCarries(n1, n2, 1e-4f)))
+        {
+            return false;
+        }
+
         // Two faces within the grazing slope of one plane make no crease to stop in: a grazing touch that carries the
         // body across their line onto the second face slides on along it, as a grazing touch from free flight does
         // (BeginCollision). Taken for a crease, a disc sliding at 1.13 m/s off a floor hull whose top dips under the
@@ -824,9 +855,10 @@ public sealed partial class CartoonWorld
 
         float along = MathF.Abs(Vector3.Dot(_gravity, line));
         float pressed = (_gravity - Vector3.Dot(_gravity, line) * line).Length();
-        if (along > _body[i].Style.Friction * pressed || Vector3.Dot(relative, line) * Vector3.Dot(relative, line) > SlideSpeed * SlideSpeed)
+        if (dragged || along > _body[i].Style.Friction * pressed || Vector3.Dot(relative, line) * Vector3.Dot(relative, line) > SlideSpeed * SlideSpeed)
         {
-            // Gravity or the body's own speed carries it along the crease: it slides along the line both surfaces share.
+            // Gravity or the body's own speed carries it along the crease, or its support drags it into the second surface:
+            // it slides along the line both surfaces share.
             if (sl.HasCrease)
             {
                 return false;
