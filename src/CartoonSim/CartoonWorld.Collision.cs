@@ -170,7 +170,7 @@ public sealed partial class CartoonWorld
         bool pinched = false;
         if (outcome == CollisionOutcome.Slide && !OnFace(surface, n, time))
         {
-            if (velocityOut.Length() < SlideSpeed && -_body[i].Style.Restitution * normalSpeed < MinBounceSpeed && HeldInCrease(lane, i, n, time, surface))
+            if (velocityOut.Length() < SlideSpeed && -_body[i].Style.Restitution * normalSpeed < MinBounceSpeed && HeldInCrease(lane, i, n, time, surface, supportCarries: false))
             {
                 // Settling on an edge or a corner gravity presses it onto while it touches a second collider that makes a
                 // crease with it holding the body: it rests in the crease (the rest is kept while it touches it). Skimmed

@@ -84,20 +84,35 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// True when resting body <paramref name="i"/> (on support normal <paramref name="n"/>, world, at <paramref name="time"/>)
     /// touches, within <see cref="SupportReach"/>, a collider other than its support that makes with it a crease holding
-    /// it (<see cref="CreaseHolds"/>). Asked only where the support alone does not hold the body.
+    /// it (<see cref="CreaseHolds"/>) with the support carrying a share of the weight (<see cref="SupportCarriesShare"/>:
+    /// where the partner takes up all of it, the partner is the support). Asked only where the support alone does not
+    /// hold the body.
     /// </summary>
     private bool HeldInCrease(StepLane lane, int i, Vector3 n, double time)
     {
         ref readonly RestState r = ref _rest[i];
-        return HeldInCrease(lane, i, n, time, r.Support);
+        return HeldInCrease(lane, i, n, time, r.Support, supportCarries: true);
+    }
+
+    /// <summary>
+    /// True when, in the crease of a support of unit normal <paramref name="n1"/> and a partner of unit normal
+    /// <paramref name="n2"/> (world), the support takes up more than <see cref="LevelSlope"/> of gravity across the line
+    /// they share (the share <c>a</c> of <see cref="CreaseCarries"/>, over gravity's length).
+    /// </summary>
+    private bool SupportCarriesShare(Vector3 n1, Vector3 n2)
+    {
+        float sin = Vector3.Cross(n1, n2).Length();
+        float p1 = -Vector3.Dot(_gravity, n1), p2 = -Vector3.Dot(_gravity, n2), c = Vector3.Dot(n1, n2);
+        return p1 - c * p2 > LevelSlope * _gravity.Length() * sin * sin;
     }
 
     /// <summary>
     /// True when body <paramref name="i"/> (its state at <paramref name="time"/>), on <paramref name="support"/> of normal
     /// <paramref name="n"/> (world), touches within <see cref="SupportReach"/> a collider other than that support that
-    /// makes with it a crease holding it (<see cref="CreaseHolds"/>).
+    /// makes with it a crease holding it (<see cref="CreaseHolds"/>), in which, when <paramref name="supportCarries"/>, the
+    /// support itself carries a share of the weight (<see cref="SupportCarriesShare"/>).
     /// </summary>
-    private bool HeldInCrease(StepLane lane, int i, Vector3 n, double time, in Surface support)
+    private bool HeldInCrease(StepLane lane, int i, Vector3 n, double time, in Surface support, bool supportCarries)
     {
         int supportCollider = support.Kind == SurfaceKind.Collider && !support.IsBody ? support.Index : -1;
         var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
@@ -129,7 +144,7 @@ public sealed partial class CartoonWorld
                 m = Vector3.Normalize(m);
             }
 
-            if (CreaseHolds(n, m, _body[i].Style.Friction))
+            if (CreaseHolds(n, m, _body[i].Style.Friction) && (!supportCarries || SupportCarriesShare(n, m)))
             {
                 return true;
             }

@@ -143,7 +143,11 @@ public sealed partial class CartoonWorld
                 // the wall at once and rested again at the same instant, over and over (soak world 6yt_ffk8BTz2). Only
                 // while gravity still presses the body onto its support: one the partner alone holds (gravity turned
                 // along the floor of a floor-wall corner) is let go and settles on the partner, which is its support now
-                // (soak world 2cbKykzc2nF1 rested on the floor with gravity along it).
+                // (soak world 2cbKykzc2nF1 rested on the floor with gravity along it). And only while the support carries
+                // a share of the weight in the crease, not the partner all of it: a hull face's normal is level only to
+                // float precision, so with gravity turned along it the press was round-off (6e-8 of the weight, soak
+                // world bRNzUP7v84I1 rested on a hull's top for ever), and on a floor tilted toward the wall it is real
+                // but the wall, now level, takes up all of it.
                 holds = true;
             }
 
