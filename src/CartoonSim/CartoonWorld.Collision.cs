@@ -724,8 +724,13 @@ public sealed partial class CartoonWorld
                 EnterRest(lane, i, time, c.Surface, frame.Unrotate(n), collider);
                 return;
             case CollisionOutcome.Slide:
+            {
+                // (The slide drops the queue: kept here for a crease the slide starts in.)
+                PendingContacts queued = _pending[i];
                 EnterSlide(lane, i, time, c.Surface, frame.Unrotate(n), frame.Unrotate(velocityOut), collider);
+                SlideIntoQueuedCrease(lane, i, time, queued);
                 return;
+            }
         }
 
         // A collision that played nothing (no squash, no turn: a rigid body whose turn the slot rule cut whole) leaves the
