@@ -24,29 +24,26 @@ public sealed partial class CartoonWorld
     /// deeper than unturned into a collider whose separating normal there points against gravity, the turn is cut back
     /// to the largest part that keeps it out of every collider (<see cref="FreeTurnKept"/>) and the axis held there
     /// (retried on the grid, as a start turn is). Collider <paramref name="featureLeft"/> (the edge or corner the body
-    /// leaves, or -1) is not counted. Any other turn is left to the path, unchanged.
+    /// leaves, or -1) is not counted. Any other turn is made whole at once (<see cref="TurnAtFirstInstant"/>).
     /// </summary>
     private void KeepTakeOffTurnFromRising(StepLane lane, int i, double time, int featureLeft)
     {
-        if (_colliderCount == 0 || (_body[i].Flags & BodyFlags.HoldAxis) != 0 || !(_gravity.LengthSquared() > 0f))
-        {
-            // Without gravity a push out of a collider raises nothing.
-            return;
-        }
-
-        if (!TakeOffTurn(i, out Quaternion from, out Quaternion to, out float sign))
+        if ((_body[i].Flags & BodyFlags.HoldAxis) != 0 || !TakeOffTurn(i, out Quaternion from, out Quaternion to, out float sign))
         {
             return;
         }
 
-        if (!TurnDigsIntoRisingWayOut(lane, i, time, featureLeft, from, to))
+        // Without gravity a push out of a collider raises nothing.
+        if (_colliderCount == 0 || !(_gravity.LengthSquared() > 0f) || !TurnDigsIntoRisingWayOut(lane, i, time, featureLeft, from, to))
         {
+            TurnAtFirstInstant(i, to, sign);
             return;
         }
 
         float kept = FreeTurnKept(lane, i, time, from, to);
         if (kept >= 1f)
         {
+            TurnAtFirstInstant(i, to, sign);
             return;
         }
 
@@ -106,7 +103,8 @@ public sealed partial class CartoonWorld
     /// (as <paramref name="j"/> is posed there now) than unturned, the turn is cut back to the part that keeps it out
     /// and the axis held, as a start turn beside a pair's other body is: turned whole, the pair's search met the swing
     /// at once and its push apart read the turn as a closing and threw the body off (model.md, "Decision (the take-off
-    /// turn)"). Any other turn is left to the path, unchanged.
+    /// turn)"). Any other turn is left to the path, unchanged (made whole at once, as off a collider, the 300-body ball
+    /// pit's chaotic run threw a body at 28.9 m/s, over twice its fall speed: not traced).
     /// </summary>
     private void KeepTakeOffTurnOutOfBody(int i, int j, double time)
     {
@@ -134,6 +132,24 @@ public sealed partial class CartoonWorld
         }
 
         _body[i].Flags |= BodyFlags.HoldAxis | BodyFlags.HeldOffBody;
+    }
+
+    /// <summary>
+    /// Turns free body <paramref name="i"/>'s axis now, at its take-off, onto <paramref name="to"/> and
+    /// <paramref name="sign"/> (its path's first instant, <see cref="TakeOffTurn"/>), rather than leaving the turn to the
+    /// end of its first step.
+    /// </summary>
+    private void TurnAtFirstInstant(int i, Quaternion to, float sign)
+    {
+        // A free step turns the axis by minimal rotation onto the velocity at the step's end. Once the axis lies on the
+        // velocity, every later turn is about the normal of the plane gravity keeps the velocity in, and the steps compose
+        // to the same orientation however the flight is cut; an axis left off that plane by the collision's turn is turned
+        // onto whichever velocity the first step ends at, and the roll about it follows the step length. A box leaving a
+        // wall 62 km out, its axis about 50 degrees off its path's plane, was rolled 1.24 degrees apart at 30 and 240 Hz,
+        // and the take-off lift, holding its lowest corner out of the wall, left its centre 5 mm apart (steady soak
+        // world fK0jADfz7s91).
+        SetOrientation(i, to);
+        _sign[i] = sign;
     }
 
     /// <summary>

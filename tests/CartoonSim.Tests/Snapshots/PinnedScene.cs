@@ -13,13 +13,13 @@ namespace CartoonSim.Tests.Snapshots;
 public static class PinnedScene
 {
     /// <summary>The state hash of <see cref="Run"/> on .NET 10, x64 CoreCLR (see docs/snapshot-format.md for where it holds).</summary>
-    public const ulong Hash = 0xDA0387155C710D24UL;
+    public const ulong Hash = 0xE29F372AAC946C8AUL;
 
     /// <summary>
     /// The same on .NET 8: it differs from the first pose, because System.Numerics gives one body's initial orientation
     /// one ulp apart on the two runtimes (one quaternion component of body 29 at step 0), and the runs diverge from there.
     /// </summary>
-    public const ulong HashNet8 = 0x756EC61C62635DBDUL;
+    public const ulong HashNet8 = 0xC73653519ECFBFD5UL;
 
     /// <summary>The pinned value for the runtime this runs on.</summary>
     public static ulong HashForThisRuntime => System.Environment.Version.Major == 8 ? HashNet8 : Hash;
