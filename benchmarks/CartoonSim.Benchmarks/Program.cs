@@ -47,7 +47,8 @@ public static class Program
             return Diagnostics.StepBreakdown.Loop(
                 args.Length > 1 ? args[1] : "box",
                 args.Length > 2 ? double.Parse(args[2], System.Globalization.CultureInfo.InvariantCulture) : 20,
-                args.Length > 3 ? int.Parse(args[3], System.Globalization.CultureInfo.InvariantCulture) : 10_000);
+                args.Length > 3 ? int.Parse(args[3], System.Globalization.CultureInfo.InvariantCulture) : 10_000,
+                args.Length > 4 ? int.Parse(args[4], System.Globalization.CultureInfo.InvariantCulture) : 0);
         }
 
         bool smoke = args.Contains("--smoke");

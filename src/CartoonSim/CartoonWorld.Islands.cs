@@ -627,6 +627,7 @@ public sealed partial class CartoonWorld
         }
 
 
+        ResetPausedSearches(pairFirst, pairLast);
         for (int q = pairFirst; q < pairLast; q++)
         {
             _pairRound[q] = 0;
@@ -642,7 +643,7 @@ public sealed partial class CartoonWorld
             }
 
             IslandRounds++;
-            if (!PopCurrent(out IslandEntry next))
+            if (!PopEvent(out IslandEntry next, end))
             {
                 t = end;
                 break;
@@ -928,6 +929,7 @@ public sealed partial class CartoonWorld
                 if ((_reachCenter[i] - _reachCenter[j]).LengthSquared() > (double)within * within)
                 {
                     _pairStamp[q]++;
+                    DropPausedSearch(q);
                     _pairResult[q] = default;
                     continue;
                 }
@@ -1007,6 +1009,7 @@ public sealed partial class CartoonWorld
     private void RefreshPair(int q, double t, double end)
     {
         int stamp = ++_pairStamp[q];
+        DropPausedSearch(q);
         int a = (int)(_islandPairs[q] >> 32);
         int b = (int)(uint)_islandPairs[q];
         byte sa = _loopStatus[a];
@@ -1029,9 +1032,23 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        // Bodies that touch without closing (side by side) end the search after a few steps; it resumes there.
+        // Bodies that touch without closing (side by side) end the search after a few steps; it resumes there. The
+        // search may pause after its first slice (CartoonWorld.PairSearchSlices.cs): its result is queued when it ends.
         IslandSearches++;
-        TimeOfImpact.Search(ref pair, horizon, out ToiResult r, PendingTouchSteps);
+        float d = pair.Distance(0.0, out Double3 point, out Vector3 normal);
+        var progress = ToiProgress.From(d, point, normal);
+        if (StartPairSearch(q, ref pair, t, horizon, ref progress, stamp, out ToiResult r))
+        {
+            QueuePairResult(q, t, r, stamp);
+        }
+    }
+
+    /// <summary>
+    /// The result <paramref name="r"/> of pair <paramref name="q"/>'s search from world time <paramref name="t"/> (local
+    /// times), made absolute, kept and queued with <paramref name="stamp"/> unless the pair stays apart.
+    /// </summary>
+    private void QueuePairResult(int q, double t, ToiResult r, int stamp)
+    {
         r.Time += t;
         if (r.Outcome == ToiOutcome.Hit && !(r.Time > _pairLastHit[q]))
         {

@@ -57,7 +57,7 @@ public static class StepBreakdown
     /// sample: the box is the benchmark's (the 1,000-ball density at any N, pre-rolled like it), the floor drop is
     /// stepped into its steady mix first.
     /// </summary>
-    public static int Loop(string scene, double seconds, int n)
+    public static int Loop(string scene, double seconds, int n, int fixedSteps = 0)
     {
         if (scene is "flight" or "flight-floor")
         {
@@ -66,7 +66,7 @@ public static class StepBreakdown
 
         if (scene is "crowd" or "bodybox")
         {
-            return CrowdLoop(scene == "bodybox", seconds, n);
+            return CrowdLoop(scene == "bodybox", seconds, n, fixedSteps);
         }
 
         if (scene == "floor-lanes")
@@ -440,9 +440,11 @@ public static class StepBreakdown
     /// filling 6 % of a closed box without gravity, restitution 1, up to 5 m/s per axis, not pre-rolled (the island
     /// loop's cost at constant density). <c>bodybox</c>: the body-body box benchmark's scene (0.5 m balls, gravity),
     /// CartoonSim with body contacts on and Jitter2 with its contacts, both pre-rolled to 3 s. Prints mean and worst
-    /// ms/step and the islands of the last step.
+    /// ms/step and the islands of the last step; with <paramref name="fixedSteps"/> above 0, times exactly that many steps
+    /// (the same simulated stretch in every run, for comparing two builds), and for the body-body box the pre-roll's
+    /// thread CPU time per step too (its 180 steps are the same stretch in every run).
     /// </summary>
-    private static int CrowdLoop(bool bodyBox, double seconds, int n)
+    private static int CrowdLoop(bool bodyBox, double seconds, int n, int fixedSteps)
     {
         SceneDef scene = bodyBox ? BenchScenes.BodyBodyBox(n, seed: 5) : CrowdScene(n);
         var world = new CartoonWorld(new WorldDef
@@ -465,15 +467,18 @@ public static class StepBreakdown
 
         if (bodyBox)
         {
+            long preRollCpu = ThreadCpuNanoseconds();
+            long preRollSteps = world.StepCount;
             SteadyState.PreRoll(world);
+            Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"bodybox N={n}: CartoonSim pre-roll {world.StepCount - preRollSteps} steps, {(ThreadCpuNanoseconds() - preRollCpu) * 1e-6 / (world.StepCount - preRollSteps):0.00} ms/step mean (thread CPU)"));
         }
 
         // The first steps grow the island arrays: one step untimed.
         world.Step(BenchSizes.Dt);
-        long rounds = world.IslandRounds, searches = world.IslandSearches, steps = world.StepCount;
-        string times = TimeSteps(() => world.Step(BenchSizes.Dt), seconds);
+        long rounds = world.IslandRounds, searches = world.IslandSearches, iterations = world.IslandSearchIterations, steps = world.StepCount;
+        string times = TimeSteps(() => world.Step(BenchSizes.Dt), seconds, fixedSteps);
         steps = world.StepCount - steps;
-        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{(bodyBox ? "bodybox" : "crowd")} N={n}: CartoonSim {times}; per step {(world.IslandRounds - rounds) / steps} island events, {(world.IslandSearches - searches) / steps} pair searches; last step {world.IslandCount} islands, {world.BroadphasePairCount} pairs"));
+        Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{(bodyBox ? "bodybox" : "crowd")} N={n}: CartoonSim {times}; per step {(world.IslandRounds - rounds) / steps} island events, {(world.IslandSearches - searches) / steps} pair searches ({(world.IslandSearchIterations - iterations) / steps} search iterations); last step {world.IslandCount} islands, {world.BroadphasePairCount} pairs"));
         if (bodyBox)
         {
             using Jitter2.World jitter = JitterBoxScene.Create(scene, bodyBodyContacts: true);
@@ -484,13 +489,13 @@ public static class StepBreakdown
         return 0;
     }
 
-    private static string TimeSteps(Action step, double seconds)
+    private static string TimeSteps(Action step, double seconds, int fixedSteps = 0)
     {
         var clock = Stopwatch.StartNew();
         long steps = 0;
         double total = 0, worst = 0;
         long allocated = GC.GetAllocatedBytesForCurrentThread();
-        while (clock.Elapsed.TotalSeconds < seconds || steps < 3)
+        while (fixedSteps > 0 ? steps < fixedSteps : clock.Elapsed.TotalSeconds < seconds || steps < 3)
         {
             long cpu = ThreadCpuNanoseconds();
             step();

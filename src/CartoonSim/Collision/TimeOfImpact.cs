@@ -49,6 +49,32 @@ internal struct ToiResult
 }
 
 /// <summary>
+/// Where a time-of-impact search stands between two advancement steps (<see cref="TimeOfImpact.Run{TPair}"/>): all it
+/// carries from one step to the next, so a search can pause there and go on later as if it had not.
+/// </summary>
+internal struct ToiProgress
+{
+    /// <summary>Local time reached: the pair is proved apart (beyond the skin, or touching without closing) up to it.</summary>
+    public double Tau;
+
+    /// <summary>Separation, surface point and normal measured at <see cref="Tau"/>.</summary>
+    public float Separation;
+    public Double3 Point;
+    public Vector3 Normal;
+
+    /// <summary>Iterations and touching steps spent so far.</summary>
+    public int Iterations;
+    public int TouchSteps;
+
+    /// <summary>Separation at local time 0.</summary>
+    public float StartSeparation;
+
+    /// <summary>A search about to start, from the pair's separation, point and normal at local time 0.</summary>
+    public static ToiProgress From(float d, Double3 point, Vector3 normal) =>
+        new() { Separation = d, Point = point, Normal = normal, StartSeparation = d };
+}
+
+/// <summary>
 /// A moving body and what it may hit, as the time-of-impact search sees them: the signed separation at any local time
 /// and a bound on how fast the separation measured along a fixed direction can shrink.
 /// </summary>
@@ -133,13 +159,44 @@ internal static class TimeOfImpact
     public static void Search<TPair>(ref TPair pair, double horizon, float d, Double3 point, Vector3 normal, out ToiResult result, int touchLimit = MaxIterations, float touchReach = 0f)
         where TPair : struct, IToiPair
     {
-        int touchSteps = 0;
+        var progress = ToiProgress.From(d, point, normal);
+        _ = Run(ref pair, horizon, ref progress, out result, touchLimit, touchReach, double.PositiveInfinity);
+    }
+
+    /// <summary>
+    /// Runs the search held in <paramref name="progress"/> on from where it stands (its local time, separation, point,
+    /// normal and counts), as <see cref="Search{TPair}(ref TPair, double, float, Double3, Vector3, out ToiResult, int, float)"/>
+    /// would, and pauses at the start of an advancement step once it has taken one and reached local time
+    /// <paramref name="pauseAfter"/>: false, with the search's state in <paramref name="progress"/> (proved apart up to
+    /// its <see cref="ToiProgress.Tau"/>) and <paramref name="result"/> not set. A search paused and run on, in any number
+    /// of pieces, takes exactly the steps and gives exactly the result of one run without a pause, provided the pair's
+    /// motions did not change in between. True when the search ended, with its <paramref name="result"/>.
+    /// </summary>
+    public static bool Run<TPair>(ref TPair pair, double horizon, ref ToiProgress progress, out ToiResult result, int touchLimit, float touchReach, double pauseAfter)
+        where TPair : struct, IToiPair
+    {
+        int first = progress.Iterations;
+        int touchSteps = progress.TouchSteps;
         result = default;
-        double tau = 0.0;
-        result.StartSeparation = d;
-        int iterations = 0;
+        double tau = progress.Tau;
+        float d = progress.Separation;
+        Double3 point = progress.Point;
+        Vector3 normal = progress.Normal;
+        result.StartSeparation = progress.StartSeparation;
+        int iterations = progress.Iterations;
         while (iterations < MaxIterations)
         {
+            if (tau >= pauseAfter && iterations > first)
+            {
+                progress.Tau = tau;
+                progress.Separation = d;
+                progress.Point = point;
+                progress.Normal = normal;
+                progress.Iterations = iterations;
+                progress.TouchSteps = touchSteps;
+                return false;
+            }
+
             iterations++;
             if (d <= Tolerance)
             {
@@ -148,7 +205,7 @@ internal static class TimeOfImpact
                 if (Closing(ref pair, normal, tau) || (tau > 0.0 && d < -Slack))
                 {
                     Hit(ref pair, ref result, tau, d, point, normal, iterations);
-                    return;
+                    return true;
                 }
 
                 // Touching but opening (grazing, or turning away): step on, never further than the gap plus the slack.
@@ -161,7 +218,7 @@ internal static class TimeOfImpact
                 {
                     Stall(ref result, tau, d, point, normal, iterations);
                     result.Outcome = ToiOutcome.Touching;
-                    return;
+                    return true;
                 }
 
                 double touchStep = SafeStep(ref pair, normal, tau, horizon, MathF.Max(d, 0f) + Slack, out _);
@@ -175,7 +232,7 @@ internal static class TimeOfImpact
                 if (dNext < -Slack)
                 {
                     Hit(ref pair, ref result, next, dNext, pNext, nNext, iterations);
-                    return;
+                    return true;
                 }
 
                 if (dNext <= Tolerance && Closing(ref pair, nNext, next))
@@ -203,7 +260,7 @@ internal static class TimeOfImpact
                     }
 
                     Hit(ref pair, ref result, close, dNext, pNext, nNext, iterations);
-                    return;
+                    return true;
                 }
 
                 tau = next;
@@ -227,7 +284,7 @@ internal static class TimeOfImpact
                 // leaving. (Only where such a contact is kept, not resolved: two bodies reported touching are pushed apart.)
                 Stall(ref result, tau, d, point, normal, iterations);
                 result.Outcome = ToiOutcome.Touching;
-                return;
+                return true;
             }
 
             double step = SafeStep(ref pair, normal, tau, horizon, d + Slack, out float approach);
@@ -236,7 +293,7 @@ internal static class TimeOfImpact
             {
                 // No progress is representable: stop here, proved apart up to tau.
                 Stall(ref result, tau, d, point, normal, iterations);
-                return;
+                return true;
             }
 
             float margin = pair.ProbeMargin;
@@ -271,7 +328,7 @@ internal static class TimeOfImpact
             if (Closing(ref pair, nProbe, hi))
             {
                 Hit(ref pair, ref result, hi, dHi, pProbe, nProbe, iterations);
-                return;
+                return true;
             }
 
             tau = hi;
@@ -285,17 +342,18 @@ internal static class TimeOfImpact
             result.Outcome = ToiOutcome.Separated;
             result.Time = horizon;
             result.Iterations = iterations;
-            return;
+            return true;
         }
 
         if (d <= Tolerance)
         {
             Stall(ref result, tau, d, point, normal, iterations);
             result.Outcome = ToiOutcome.Touching;
-            return;
+            return true;
         }
 
         Stall(ref result, tau, d, point, normal, iterations);
+        return true;
     }
 
     /// <summary>

@@ -180,6 +180,60 @@ public sealed class BodyCrowdProperties
         Assert.That(bodyImpacts, Is.GreaterThan(24 * 20));
     }
 
+    /// <summary>
+    /// The island loop's pair searches run in slices, paused and run on as their entries come up
+    /// (CartoonWorld.PairSearchSlices.cs); with slicing off every search runs to its end at once. Both must give the same
+    /// world to the bit after every step (state hash) and the same events, in the same order, while slicing spends fewer
+    /// search iterations over the worlds (a pair changed before its search came up drops the rest of it).
+    /// </summary>
+    [Test]
+    public void SlicedPairSearches_LeaveEveryStepAndEventBitIdentical_OverRandomCrowds()
+    {
+        long sliced = 0, whole = 0;
+        var gate = new object();
+        PropertySeeds.Sample(Crowd, spec =>
+        {
+            CartoonWorld a = Build(spec, out _);
+            CartoonWorld b = Build(spec, out _);
+            b.SlicedPairSearches = false;
+            for (int step = 0; step < 120; step++)
+            {
+                a.Step(Dt);
+                b.Step(Dt);
+                if (a.ComputeStateHash() != b.ComputeStateHash())
+                {
+                    throw new Exception($"state hash differs after step {step}");
+                }
+
+                ReadOnlySpan<CartoonEvent> ea = a.Events;
+                ReadOnlySpan<CartoonEvent> eb = b.Events;
+                if (ea.Length != eb.Length)
+                {
+                    throw new Exception($"{ea.Length} against {eb.Length} events in step {step}");
+                }
+
+                for (int k = 0; k < ea.Length; k++)
+                {
+                    // (The handles name their world: compared by slot.)
+                    CartoonEvent x = ea[k], y = eb[k];
+                    if (x.Kind != y.Kind || x.Body.Index1 != y.Body.Index1 || x.OtherBody.Index1 != y.OtherBody.Index1 || x.Collider.Index1 != y.Collider.Index1 ||
+                        x.Time != y.Time || x.Point != y.Point || x.Normal != y.Normal || x.Speed.CompareTo(y.Speed) != 0)
+                    {
+                        throw new Exception($"event {k} of step {step} differs: {x.Kind} body {x.Body.Index1} at {x.Time} against {y.Kind} body {y.Body.Index1} at {y.Time}");
+                    }
+                }
+            }
+
+            lock (gate)
+            {
+                sliced += a.IslandSearchIterations;
+                whole += b.IslandSearchIterations;
+            }
+        }, count: 24, print: s => s.ToString());
+        TestContext.Out.WriteLine($"search iterations: {sliced} sliced, {whole} whole");
+        Assert.That(sliced, Is.LessThan(whole), "iterations spent with slices against without");
+    }
+
     private static Vector3 Momentum(CartoonWorld w, BodyId[] ids, out float scale)
     {
         Vector3 p = Vector3.Zero;
