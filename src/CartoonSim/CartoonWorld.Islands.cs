@@ -1033,7 +1033,8 @@ public sealed partial class CartoonWorld
         }
 
         // Bodies that touch without closing (side by side) end the search after a few steps; it resumes there. The
-        // search may pause after its first slice (CartoonWorld.PairSearchSlices.cs): its result is queued when it ends.
+        // search may pause once it has proved the pair apart past the queue's earliest entry, and its result is queued
+        // when it ends (CartoonWorld.PairSearchSlices.cs).
         IslandSearches++;
         float d = pair.Distance(0.0, out Double3 point, out Vector3 normal);
         var progress = ToiProgress.From(d, point, normal);
