@@ -1077,9 +1077,26 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
+    /// Gravity's part into a surface under this fraction of |g| is its normal's round-off: the surface is a wall, and the
+    /// collision pose holds the centre's height on it as on an upright one.
+    /// </summary>
+    internal const float WallRoundOff = 1e-6f;
+
+    /// <summary>
+    /// True when gravity <paramref name="g"/> presses a body onto a surface of unit normal <paramref name="n"/> by more than
+    /// the normal's round-off (<see cref="WallRoundOff"/>). A box turned 2.8e-40 rad has a face normal 5.5e-40 off the
+    /// horizontal, and gravity presses onto that face by 5.4e-39 m/s²: read as a slope, a body touching it at no speed
+    /// kept its height or turned down about the contact point by the sign of its turn's rise, zero to round-off
+    /// (+8.5e-8 m at 30 Hz, -5.1e-8 m at 60 Hz, the pose a frame-rate push apart): 2 cm apart at t = 1.83 s, 7.6 cm by 2 s
+    /// (steady soak world 3_OD0di53j62).
+    /// </summary>
+    private static bool PressesBeyondRoundOff(Vector3 g, Vector3 n) => Vector3.Dot(g, n) < -WallRoundOff * g.Length();
+
+    /// <summary>
     /// True when settling collision <paramref name="i"/> (built at <paramref name="time"/>, not yet levelled) lies on a
-    /// slope gravity presses it onto, not a turning one, and its pose at the end would have the centre higher above its
-    /// impact height than its speed at impact (relative to the surface) reaches, |v_in|^2 / 2|g|.
+    /// slope gravity presses it onto beyond round-off (<see cref="PressesBeyondRoundOff"/>), not a turning one, and its
+    /// pose at the end would have the centre higher above its impact height than its speed at impact (relative to the
+    /// surface) reaches, |v_in|^2 / 2|g|.
     /// </summary>
     private bool SettlesAboveItsReach(int i, double time)
     {
@@ -1094,7 +1111,7 @@ public sealed partial class CartoonWorld
         Vector3 local = frame.Unrotate(_gravity);
         float gn = Vector3.Dot(local, c.Normal);
         Vector3 along = local - gn * c.Normal;
-        if (frame.AngularVelocity != Vector3.Zero || !(gn < 0f) || !(along.LengthSquared() > 1e-6f * local.LengthSquared()))
+        if (frame.AngularVelocity != Vector3.Zero || !PressesBeyondRoundOff(local, c.Normal) || !(along.LengthSquared() > 1e-6f * local.LengthSquared()))
         {
             return false;
         }

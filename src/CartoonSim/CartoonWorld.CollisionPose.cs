@@ -130,8 +130,8 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// The downhill direction in the plane of a collision's surface (in the surface's frame), along which the collision
-    /// pose keeps the centre at its impact height; zero where it does not: a surface gravity presses the body onto (a
-    /// floor or a slope: the turn carries the centre along it, as the paper's), a level floor or ceiling (no direction in
+    /// pose keeps the centre at its impact height; zero where it does not: a surface gravity presses the body onto beyond
+    /// round-off (a floor or a slope: the turn carries the centre along it, as the paper's), a level floor or ceiling (no direction in
     /// its plane changes the height), a turning surface (its frame turns gravity during the collision), a body, and an
     /// edge or a corner of a box or hull (its contact plane is no face: a shift along it runs into the faces beside it).
     /// A contact that settles on a slope keeps its height too where its turn would lift the centre above what its impact
@@ -154,7 +154,8 @@ public sealed partial class CartoonWorld
         // turning since carries the held direction with it: the pose in its frame is the one it would have had unturned.
         Vector3 g = c.GravityAtImpact;
         float gn = Vector3.Dot(g, c.Normal);
-        if (gn < 0f && !c.LevelOnSlope)
+        // A wall tilted under its normal's round-off is a wall: its sign would pick the rule (CartoonWorld.Collision.cs).
+        if (PressesBeyondRoundOff(g, c.Normal) && !c.LevelOnSlope)
         {
             return Vector3.Zero;
         }
