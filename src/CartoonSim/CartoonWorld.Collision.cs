@@ -1077,10 +1077,11 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
-    /// Gravity's part into a surface under this fraction of |g| is its normal's round-off: the surface is a wall, and the
-    /// collision pose holds the centre's height on it as on an upright one.
+    /// Gravity's part into a surface under this fraction of |g| is its normal's round-off (a unit normal's components
+    /// are rounded to 6e-8): the surface is a wall, and the collision pose holds the centre's height on it as on an
+    /// upright one.
     /// </summary>
-    internal const float WallRoundOff = 1e-6f;
+    internal const float WallRoundOff = 1e-7f;
 
     /// <summary>
     /// True when gravity <paramref name="g"/> presses a body onto a surface of unit normal <paramref name="n"/> by more than

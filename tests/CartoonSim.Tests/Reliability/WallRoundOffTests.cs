@@ -15,7 +15,7 @@ namespace CartoonSim.Tests.Reliability;
 /// tip) ends with the centre at its impact height, so its rise was round-off, and its sign picked the rule: above the
 /// impact speed's reach (0) the pose kept the centre's height, else it turned down about the tip. At 30 Hz the rise was
 /// +8.5e-8 m (held), at 60 Hz -5.1e-8 m (turned down), the pose a frame-rate push apart: 2 cm apart at t = 1.83 s.
-/// A face that gravity presses onto by under a millionth of |g| is now a wall: the pose keeps the centre's height.
+/// A face that gravity presses onto by under 1e-7 of |g| (about the round-off of a unit normal's components) is now a wall: the pose keeps the centre's height.
 /// </summary>
 public class WallRoundOffTests
 {
