@@ -194,6 +194,12 @@ public sealed partial class CartoonWorld
             RebaseFree(b, timeB);
             SeatSteepStart(lane, b, timeB);
         }
+        // The fastest the passes below may leave the centres opening along their normal: the exchange's own opening (the
+        // approach reversed by restitution, an opening kept, at least the push floor) and one push floor more. They outrun the shapes' own turn
+        // and stretch; a turn is no impact, and speed given to outrun it is energy the meeting never had (two rigid boxes
+        // meeting level at their apex at 1 m/s, restitution 0, their axes swinging round the apex of so slow a path,
+        // were thrown 5.2 m/s apart).
+        float meeting = MathF.Max(rate < 0f ? -e * rate : rate, MinPushSpeed) + MinPushSpeed;
         // Free flight poses the bodies for their new velocities (stretched along and turned toward them): measured as the
         // time-of-impact search sees them, the pair is pushed apart into the contact skin and must open at no less than
         // the push floor with the shapes' turn and stretch counted, or the same search stops at the same instant again.
@@ -282,6 +288,15 @@ public sealed partial class CartoonWorld
             }
             va = VelocityOf(a);
             vb = VelocityOf(b);
+            // Outrun, a free shape's own turn would leave the centres opening faster than that: the free body's axis is
+            // held instead (retried on the grid, kept out of the bodies beside it), and the pass reads again. (A body
+            // that cannot be held, squashing or already held, is outrun as before.)
+            float after = Vector3.Dot(va - vb, m) + ((fixedB ? 1f : wa) + (holdB ? 0f : bStill ? wb / wa : wb)) * more;
+            if (after > meeting && (HoldFreeTurn(a, time) | (!holdB && !bStill && HoldFreeTurn(b, timeB))))
+            {
+                continue;
+            }
+
             SetVelocityState(a, va + ((fixedB ? 1f : wa) * more) * m);
             RebaseFree(a, time);
             if (!holdB)
@@ -350,6 +365,24 @@ public sealed partial class CartoonWorld
         m = Vector3.Normalize(m);
         SetCenter(a, CenterOf(a) + ClearPush(lane, a, time, (0.5f * ContactTolerance - d) * m));
         RebaseFree(a, time);
+        return true;
+    }
+
+    /// <summary>
+    /// Holds free body <paramref name="i"/>'s axis where it is (its state at <paramref name="time"/>), as a turn cut for a
+    /// body is held: retried on the grid, kept out of the bodies within reach. False when it is not free, already holds
+    /// its axis or relaxes a squash.
+    /// </summary>
+    private bool HoldFreeTurn(int i, double time)
+    {
+        ref BodyState b = ref _body[i];
+        if (b.Mode != BodyMode.FreeSpace || (b.Flags & BodyFlags.HoldAxis) != 0 || _relax[i].Active)
+        {
+            return false;
+        }
+
+        b.Flags |= BodyFlags.HoldAxis | BodyFlags.HeldOffBody;
+        RebaseFree(i, time);
         return true;
     }
 

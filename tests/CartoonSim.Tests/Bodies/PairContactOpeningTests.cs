@@ -84,4 +84,42 @@ public sealed class PairContactOpeningTests
         Vector3 got = w.GetMotion(ball).Velocity;
         Assert.That((got - expected).Length(), Is.LessThan(1e-4f), $"the ball leaves at {got}, the exchange alone {expected}");
     }
+
+    /// <summary>
+    /// Two rigid 0.2 x 0.8 m boxes (restitution 0, planar), 0.202 m apart centre to centre and level at their apex,
+    /// meeting at 1 m/s along x. Each free pose lies along its velocity, so both stand 0.8 m wide along x and overlap at
+    /// once: the pair contact pushes them apart along y, where they do not approach (restitution 0 leaves them opening at
+    /// the push floor, 0.05 m/s), and they keep their 1 m/s along x (the contact is frictionless), sliding past each other.
+    /// Outrun by the opening passes, their axes' swing round the apex of so slow a path threw them 5.2 m/s apart along y.
+    /// By hand, at most the push floor is added, across the 1 m/s: |v_a − v_b|² ≤ 1² + (0.05 · 1.01 + 1e-4)² (the pass's
+    /// margin), so the pair's kinetic energy in its centre-of-mass frame, ½ μ |v_a − v_b|², rises by no more than the push
+    /// floor's ½ μ 0.0506² (gravity adds the same to both, so nothing to their difference).
+    /// </summary>
+    [Test]
+    public void OpeningPasses_AddNoMoreThanThePushFloor_WhenTwoRigidBoxesMeetLevelAtTheirApex()
+    {
+        var w = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -10f, 0f), Deformation = DeformationMode.Planar, BodyContacts = true, BodyCapacity = 8, EventCapacity = 1024 });
+        ShapeDef box = ShapeDef.Box(new Vector3(0.1f, 0.4f, 0.4f));
+        CartoonStyle style = CartoonStyle.Rigid.WithRestitution(0f);
+        BodyId a = w.CreateBody(new BodyDef { Shape = box, Position = new Vector3(-0.101f, 0f, 0f), Velocity = new Vector3(0.5f, 0f, 0f), Style = style });
+        BodyId b = w.CreateBody(new BodyDef { Shape = box, Position = new Vector3(0.101f, 0f, 0f), Velocity = new Vector3(-0.5f, 0f, 0f), Style = style });
+        float ma = w.GetMass(a), mb = w.GetMass(b);
+        double reduced = ma * mb / (double)(ma + mb);
+        const double Floor = (0.05 * 1.01) + 1e-4;
+        bool met = false;
+        for (int k = 0; k < 6; k++)
+        {
+            w.Step(Dt);
+            foreach (CartoonEvent e in w.Events)
+            {
+                met |= e.Kind == CartoonEventKind.Impact && e.Body == a && e.OtherBody == b;
+            }
+
+            Vector3 relative = w.GetMotion(a).Velocity - w.GetMotion(b).Velocity;
+            Assert.That(0.5 * reduced * relative.LengthSquared(), Is.LessThanOrEqualTo(0.5 * reduced * (1.0 + (Floor * Floor)) * 1.000001), $"energy in the centre-of-mass frame, step {k}: relative velocity {relative}");
+            Assert.That(w.SignedDistance(a, b), Is.GreaterThan(-1e-4f), $"apart, step {k}");
+        }
+
+        Assert.That(met, Is.True, "the two met");
+    }
 }
