@@ -290,9 +290,14 @@ public sealed partial class CartoonWorld
             vb = VelocityOf(b);
             // Outrun, a free shape's own turn would leave the centres opening faster than that: the free body's axis is
             // held instead (retried on the grid, kept out of the bodies beside it), and the pass reads again. (A body
-            // that cannot be held, squashing or already held, is outrun as before.)
-            float after = Vector3.Dot(va - vb, m) + ((fixedB ? 1f : wa) + (holdB ? 0f : bStill ? wb / wa : wb)) * more;
-            if (after > meeting && (HoldFreeTurn(a, time) | (!holdB && !bStill && HoldFreeTurn(b, timeB))))
+            // that cannot be held, squashing or already held, is outrun as before.) The pass opens the centres by `more`
+            // (A's share and B's add up to it; A alone takes it against a B held still). A pass that adds no more than
+            // the push floor (a pair left clear of the skin) outruns nothing: its turn is the free pose's own, and held
+            // there a freed box kept the part of its start turn it had reached and rested on one edge 20 degrees off
+            // upright; in the 200-body crowd a box freed from its slide 1.2 cm below another, held tilted, later stood
+            // 0.34 mm in the floor when a pair contact changed its speed, and so its stretch along that tilted axis.
+            float after = Vector3.Dot(va - vb, m) + more;
+            if (more > MinPushSpeed && after > meeting && (HoldFreeTurn(a, time) | (!holdB && !bStill && HoldFreeTurn(b, timeB))))
             {
                 continue;
             }

@@ -54,4 +54,41 @@ public sealed class PairContactApartTests
         Assert.That(w.GetMode(upper), Is.EqualTo(BodyMode.Rest), "the upper box after 2 s");
         Assert.That(w.SignedDistance(upper, lower), Is.InRange(-1e-4f, 2e-3f), "the upper box on the lower one");
     }
+
+    [TestCase(-0.15f)]
+    [TestCase(-0.24f)]
+    public void PairContact_StandsTheFreedBoxUpright_WhenItsPushLeavesThePairClear(float offset)
+    {
+        // The box of the test above: pushed up at the push floor, its free pose turns upright at once and stands 1.5 and
+        // 2.6 cm clear of the box below, so the opening passes add at most the push floor (no more than the pair left
+        // apart is given: "Decision (a pair contact left apart)"). Its axis is not held there as where the passes
+        // would outrun a free turn ("Decision (a free turn not outrun)"): held, it kept the part of its start turn it
+        // had reached, 19.7 degrees off upright, and rested so, on one edge, its centre 7.4 cm higher than upright. By hand, it
+        // falls back upright and rests on its 0.51 x 0.51 m face: its axis (local x, 0.41 m) vertical and its centre
+        // 0.20604794 m above the lower box's top, within the contact skin (1e-5 m) and the 2e-3 m the test above allows.
+        Quaternion upright = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f);
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true });
+        w.AddCollider(ColliderDef.Floor());
+        const float H0 = 0.26622173f;
+        const float H1 = 0.25497448f;
+        const float Half = 0.20604794f;
+        BodyId lower = w.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(H0, 0.3193252f, 0.3193252f)), Position = new Vector3(0f, H0 + 1e-5f, 0f), Style = CartoonStyle.Figure1, Orientation = upright });
+        for (int k = 0; k < 30; k++)
+        {
+            w.Step(Dt);
+        }
+
+        float top = w.GetPose(lower).Center.Y + H0;
+        BodyId upper = w.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(Half, H1, H1)), Position = new Vector3(offset, top + H1 - 0.01f, 0f), Velocity = new Vector3(-0.0063f, 0.0024f, 0f), Style = CartoonStyle.Figure1 });
+        for (int k = 0; k < 120; k++)
+        {
+            w.Step(Dt);
+        }
+
+        BodyPose pose = w.GetPose(upper);
+        Vector3 axis = Vector3.Transform(Vector3.UnitX, pose.Orientation);
+        Assert.That(w.GetMode(upper), Is.EqualTo(BodyMode.Rest), "the upper box after 2 s");
+        Assert.That(MathF.Abs(axis.Y), Is.GreaterThan(MathF.Cos(1e-3f)), $"its axis {axis} upright");
+        Assert.That(pose.Center.Y - top, Is.InRange(Half, Half + 2e-3f), "its centre above the lower box's top");
+    }
 }
