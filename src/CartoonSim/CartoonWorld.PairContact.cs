@@ -203,6 +203,7 @@ public sealed partial class CartoonWorld
         // Free flight poses the bodies for their new velocities (stretched along and turned toward them): measured as the
         // time-of-impact search sees them, the pair is pushed apart into the contact skin and must open at no less than
         // the push floor with the shapes' turn and stretch counted, or the same search stops at the same instant again.
+        bool heldHere = false;
         for (int pass = 0; pass < 4; pass++)
         {
             var pair = new BodyPair { World = this, BodyA = a, BodyB = b, A = MakeBodyPath(a, time, false), B = MakeBodyPath(b, timeB, bStill) };
@@ -299,7 +300,18 @@ public sealed partial class CartoonWorld
             float after = Vector3.Dot(va - vb, m) + more;
             if (more > MinPushSpeed && after > meeting && (HoldFreeTurn(a, time) | (!holdB && !bStill && HoldFreeTurn(b, timeB))))
             {
+                heldHere = true;
                 continue;
+            }
+
+            // Held, and still outrun past that: what closes is the shape of a body that cannot be held (a squash kept in
+            // its collision), which no speed given to the free body outruns either. The pass adds only what brings the
+            // centres to that opening (at least the push floor), and the time-of-impact search meets the pair again if the
+            // squash goes on closing: outrun, in the 300-body ball pit a body kept squashing struck a free one at 1.9 m/s
+            // and the passes threw the free one off at 63 m/s.
+            if (heldHere && more > MinPushSpeed && after > meeting)
+            {
+                more = MathF.Max(MinPushSpeed, meeting - Vector3.Dot(va - vb, m));
             }
 
             SetVelocityState(a, va + ((fixedB ? 1f : wa) * more) * m);
