@@ -122,4 +122,56 @@ public sealed class PairContactOpeningTests
 
         Assert.That(met, Is.True, "the two met");
     }
+
+    /// <summary>
+    /// No gravity, a wall at x = 0.6 m, planar. A soft ball (r 0.1 m, CartoonStyle.Soft, mass 4/3 pi 0.1^3 = 0.0041888) at
+    /// (0.3, 0) thrown at 2 m/s, 0.8 rad above the x axis, and a Figure 1 box (0.24 x 0.1 m, mass 0.0024) 1 mm behind it along
+    /// the direction 1.3 rad above the x axis, thrown along that direction at 4 m/s. They meet at once and squash against
+    /// each other; in the twelfth step (to t = 0.2 s) both take off, the box strikes the wall (1.15 m/s, t = 0.1957 s) and squashes in that
+    /// collision, and the ball, free and following it, meets it twice as a pair contact (1.2552 m/s closing at t = 0.1973 s,
+    /// then opening at t = 0.2 s). The box is backed by the wall and kept squashing in its collision, and its squash goes on
+    /// closing on the ball at some 2.6 m/s whatever the ball is given: the first opening pass holds the ball's axis and
+    /// reads again, and each later pass is still outrun. By hand, no pair contact leaves them opening along its normal
+    /// faster than restitution (sqrt(0.5 x 0.5) = 0.5) times the closing speed it met, or the opening it found, plus the
+    /// push floor, and each of the four opening passes adds at least the push floor (1.01 x 0.05 + 1e-4 = 0.0506 m/s):
+    /// 0.5 x 1.2552 + 4 x 0.0506 = 0.830 m/s (it leaves at 0.478). Each pass adding all it read, the ball was thrown off at
+    /// 5.33 m/s from 3.13, opening at 2.98 m/s. (Checked by commenting out the rule that a pass still outrun after a
+    /// held free axis adds only what brings the centres to that opening: this test then fails.)
+    /// </summary>
+    [Test]
+    public void OpeningPasses_AddNoMoreThanTheOpeningAndPushFloors_WhenABodyKeptSquashingIntoAWallStillClosesAfterTheFreeAxisIsHeld()
+    {
+        var w = new CartoonWorld(new WorldDef { Gravity = Vector3.Zero, Deformation = DeformationMode.Planar, BodyContacts = true, BodyCapacity = 8, EventCapacity = 1024 });
+        w.AddCollider(ColliderDef.HalfSpace(new Vector3(-1f, 0f, 0f), new Vector3(0.6f, 0f, 0f)));
+        BodyId ball = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(0.1f), Position = new Vector3(0.3f, 0f, 0f), Velocity = 2f * new Vector3(MathF.Cos(0.8f), MathF.Sin(0.8f), 0f), Style = CartoonStyle.Soft });
+        var along = new Vector3(MathF.Cos(1.3f), MathF.Sin(1.3f), 0f);
+        BodyId box = w.CreateBody(new BodyDef { Shape = ShapeDef.Box(new Vector3(0.12f, 0.05f, 0.05f)), Position = new Vector3(0.3f, 0f, 0f) - (0.5f * along), Velocity = 4f * along, Style = CartoonStyle.Figure1 });
+        w.SetPosition(box, w.GetPose(box).Center + ((w.SignedDistance(ball, box) - 1e-3f) * along));
+        for (int k = 0; k < 11; k++)
+        {
+            w.Step(Dt);
+        }
+
+        w.Step(Dt);
+
+        float closing = 0f;
+        Vector3 normal = default;
+        int contacts = 0;
+        foreach (CartoonEvent e in w.Events)
+        {
+            if (e.Kind == CartoonEventKind.Impact && e.Body == ball && e.OtherBody == box)
+            {
+                closing = MathF.Max(closing, e.Speed);
+                normal = e.Normal;
+                contacts++;
+            }
+        }
+
+        Assert.That(closing, Is.EqualTo(1.2552f).Within(1e-3f), "the closing speed the ball's first pair contact with the box meets");
+        Assert.That(contacts, Is.GreaterThanOrEqualTo(2), "pair contacts of the ball with the box in the twelfth step");
+        Assert.That(w.GetMode(box), Is.EqualTo(BodyMode.Collision), "the box kept squashing in its wall collision");
+        Assert.That(w.GetMode(ball), Is.EqualTo(BodyMode.FreeSpace), "the ball free");
+        float opening = Vector3.Dot(w.GetMotion(ball).Velocity - w.GetMotion(box).Velocity, normal);
+        Assert.That(opening, Is.LessThanOrEqualTo((0.5f * closing) + (4f * ((0.05f * 1.01f) + 1e-4f))), $"opening along the last pair contact's normal {normal}");
+    }
 }
