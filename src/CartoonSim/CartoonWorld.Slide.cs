@@ -759,6 +759,7 @@ public sealed partial class CartoonWorld
         }
 
         SetCenter(i, CenterOf(i) + (after - before) * n);
+        DropOntoSupport(i, time, sl.Support, n);
         EnterRest(lane, i, time, sl.Support, sl.Normal, sl.Collider);
     }
 
