@@ -32,6 +32,12 @@ public sealed partial class CartoonWorld
         AlignForStart(_lanes[0], Resolve(body, nameof(body)), _time, Resolve(partner, nameof(partner)));
 
     /// <summary>
+    /// Tests only: free body <paramref name="body"/> holds its axis where it is now, as the pair contact's opening passes
+    /// hold a free turn they would outrun (<see cref="HoldFreeTurn"/>); false when it cannot be held.
+    /// </summary>
+    internal bool HoldTurnNow(BodyId body) => HoldFreeTurn(Resolve(body, nameof(body)), _time);
+
+    /// <summary>
     /// Free body <paramref name="i"/> (its state at <paramref name="time"/>) turns onto the line it starts to move along
     /// (<see cref="Alignment.AlignForStart"/>) as far as keeps it out of every collider in reach, and out of body
     /// <paramref name="partner"/> (as that body is posed now) when one is given; held (and retried) when cut short. A steep
