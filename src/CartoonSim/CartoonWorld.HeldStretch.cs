@@ -22,22 +22,34 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Free body <paramref name="i"/>, whose speed a pair contact has just set at <paramref name="time"/>, with its axis
     /// held, relaxes from <paramref name="before"/> (<see cref="StretchBeforePairContact"/>) to the free stretch of its
-    /// new speed instead of jumping to it; nothing when its axis turns freely (its path turns and stretches it along the
-    /// new velocity) or when it had no stretch to keep.
+    /// new speed instead of jumping to it, where the new stretch would reach deeper into a collider; nothing when its axis
+    /// turns freely (its path turns and stretches it along the new velocity) or when it had no stretch to keep.
     /// </summary>
-    private void RelaxHeldStretch(int i, double time, float before)
+    private void RelaxHeldStretch(StepLane lane, int i, double time, float before)
     {
         if (float.IsNaN(before) || _body[i].Mode != BodyMode.FreeSpace || (_body[i].Flags & BodyFlags.HoldAxis) == 0 || _relax[i].Active)
         {
             return;
         }
 
-        if (before == Stretch.FreeSpace(VelocityOf(i).Length(), _body[i].Style))
+        float free = Stretch.FreeSpace(VelocityOf(i).Length(), _body[i].Style);
+        if (before == free)
         {
             return;
         }
 
+        // Only a stretch that would reach deeper into a collider relaxes (ReachesDeeperIntoCollider, as a freed squash's
+        // jump is judged): elsewhere the new stretch is taken at once, as the pair's own search sees it.
         _stretch[i] = before;
+        var kept = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        _stretch[i] = free;
+        bool deeper = ReachesDeeperIntoCollider(lane, i, time, kept);
+        _stretch[i] = before;
+        if (!deeper)
+        {
+            return;
+        }
+
         StartRelax(i, time, before, 0f);
         RebaseFree(i, time);
     }

@@ -339,10 +339,10 @@ public sealed partial class CartoonWorld
         // pushed off another back toward the wall it squashed against, 1.9 cm through it): it is held out of it as a
         // body the game pushes is. The pair's search then starts from where it is held (overlapping, they are resolved
         // again, the body backed by that collider).
-        RelaxHeldStretch(a, time, stretchA);
+        RelaxHeldStretch(lane, a, time, stretchA);
         if (!holdB)
         {
-            RelaxHeldStretch(b, timeB, stretchB);
+            RelaxHeldStretch(lane, b, timeB, stretchB);
         }
 
         PushFreeOutOfColliders(lane, a, time);
