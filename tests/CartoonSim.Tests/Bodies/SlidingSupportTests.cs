@@ -23,11 +23,18 @@ public sealed class SlidingSupportTests
     /// still wall hanging from above, its face at x = 1.4 m and its bottom at y = 0.25 m: the lower box (0.2 m tall)
     /// slides on under it, the box resting on it (at least 0.1 m of it above 0.3 m) is carried into its face.
     /// </summary>
-    private static CartoonWorld BoxOnSlidingBox(bool hangingWall, out BodyId lower, out BodyId upper, out ColliderId wall)
+    private static CartoonWorld BoxOnSlidingBox(bool hangingWall, out BodyId lower, out BodyId upper, out ColliderId wall) =>
+        BoxOnSlidingBox(hangingWall ? 1.25f : null, 0.35f, out lower, out upper, out wall);
+
+    /// <summary>
+    /// The two boxes of <see cref="BoxOnSlidingBox(bool, out BodyId, out BodyId, out ColliderId)"/>, the upper one's centre
+    /// at <paramref name="upperY"/>, and a hanging wall 2 m tall whose centre is at <paramref name="wallCentreY"/> (none if null).
+    /// </summary>
+    private static CartoonWorld BoxOnSlidingBox(float? wallCentreY, float upperY, out BodyId lower, out BodyId upper, out ColliderId wall)
     {
         var w = new CartoonWorld(new WorldDef { BodyContacts = true, Deformation = DeformationMode.Planar });
         w.AddCollider(ColliderDef.Floor());
-        wall = hangingWall ? w.AddCollider(ColliderDef.Box(new Vector3(1.5f, 1.25f, 0f), new Vector3(0.1f, 1f, 1f))) : default;
+        wall = wallCentreY is float y ? w.AddCollider(ColliderDef.Box(new Vector3(1.5f, y, 0f), new Vector3(0.1f, 1f, 1f))) : default;
         lower = w.CreateBody(new BodyDef
         {
             Shape = ShapeDef.Box(new Vector3(0.2f, 0.1f, 0.1f)),
@@ -38,7 +45,7 @@ public sealed class SlidingSupportTests
         upper = w.CreateBody(new BodyDef
         {
             Shape = ShapeDef.Box(new Vector3(0.1f, 0.1f, 0.1f)),
-            Position = new Vector3(0f, 0.35f, 0f),
+            Position = new Vector3(0f, upperY, 0f),
             Velocity = new Vector3(Speed, 0f, 0f),
             Style = CartoonStyle.Rigid.WithFriction(1f),
         });
@@ -130,31 +137,12 @@ public sealed class SlidingSupportTests
     }
 
     /// <summary>
-    /// Planar: as <see cref="BoxOnSlidingBox"/>, but the box on top is created touching the sliding box (its bottom at
+    /// Planar: as <see cref="BoxOnSlidingBox(bool, out BodyId, out BodyId, out ColliderId)"/>, but the box on top is created touching the sliding box (its bottom at
     /// y = 0.2 m, moving with it: no drop, so no turn in flight; it rests flat on it) and the hanging wall's bottom is at
     /// y = 0.27 m, so the box's bounce off the floor after its fall (apex 0.25 m for its top) passes under it.
     /// </summary>
-    private static CartoonWorld FlatBoxOnSlidingBox(out BodyId lower, out BodyId upper, out ColliderId wall)
-    {
-        var w = new CartoonWorld(new WorldDef { BodyContacts = true, Deformation = DeformationMode.Planar });
-        w.AddCollider(ColliderDef.Floor());
-        wall = w.AddCollider(ColliderDef.Box(new Vector3(1.5f, 1.27f, 0f), new Vector3(0.1f, 1f, 1f)));
-        lower = w.CreateBody(new BodyDef
-        {
-            Shape = ShapeDef.Box(new Vector3(0.2f, 0.1f, 0.1f)),
-            Position = new Vector3(0f, 0.1f, 0f),
-            Velocity = new Vector3(Speed, 0f, 0f),
-            Style = CartoonStyle.Rigid.WithRestitution(0f).WithFriction(0f),
-        });
-        upper = w.CreateBody(new BodyDef
-        {
-            Shape = ShapeDef.Box(new Vector3(0.1f, 0.1f, 0.1f)),
-            Position = new Vector3(0f, 0.3f, 0f),
-            Velocity = new Vector3(Speed, 0f, 0f),
-            Style = CartoonStyle.Rigid.WithFriction(1f),
-        });
-        return w;
-    }
+    private static CartoonWorld FlatBoxOnSlidingBox(out BodyId lower, out BodyId upper, out ColliderId wall) =>
+        BoxOnSlidingBox(1.27f, 0.3f, out lower, out upper, out wall);
 
     [Test]
     public void CarriedBox_StopsAgainstTheWall_WhenTheBoxUnderItDragsItThere()
