@@ -31,7 +31,7 @@ public sealed partial class CartoonWorld
         for (int k = 0; k < queued.Count; k++)
         {
             PendingContact next = queued[k];
-            if (!SurfaceAlive(next.Surface) || next.Surface.IsBody || IsRemovedCollider(next.Surface) || next.Surface.Kind != SurfaceKind.Collider)
+            if (!IsLiveCollider(next.Surface))
             {
                 continue;
             }

@@ -25,7 +25,7 @@ public sealed partial class CartoonWorld
         for (int k = 0; k < pending.Count; k++)
         {
             PendingContact next = pending[k];
-            if (!SurfaceAlive(next.Surface) || next.Surface.IsBody || IsRemovedCollider(next.Surface) || next.Surface.Kind != SurfaceKind.Collider)
+            if (!IsLiveCollider(next.Surface))
             {
                 continue;
             }
