@@ -9,8 +9,8 @@ namespace CartoonSim;
 /// <summary>
 /// A slide's start turn from an axis lying across the slide's line: the nearer end of the line is round-off's choice
 /// there, and for a body not symmetric under the half turn between the two ends (a prism of odd sides) the two are
-/// different poses at different heights. The turn goes onto the end whose pose is lower (model.md, "Decision (an axis
-/// across the slide's line)").
+/// different poses at different heights. The turn goes onto the end whose pose is lower: above the support, or, level
+/// there, toward a crease surface (model.md, "Decision (an axis across the slide's line)").
 /// </summary>
 public sealed partial class CartoonWorld
 {
@@ -44,8 +44,15 @@ public sealed partial class CartoonWorld
         Quaternion other = from;
         float otherSign = -turnedSign;
         Alignment.TurnOnto(ref other, otherSign, v);
-        float lower = SlideStartHeight(i, time, other) - SlideStartHeight(i, time, turned);
-        if (!(lower < -0.1f * ContactTolerance))
+        SlideStartExtents(i, time, other, out float otherHeight, out float otherCrease);
+        SlideStartExtents(i, time, turned, out float height, out float crease);
+        float lower = otherHeight - height;
+        // Along a crease two ends level above the support can still be two poses: the segment moves the centre across
+        // the crease by the pose's extent toward the crease surface, so the end reaching less far is the one whose
+        // centre is nearer that surface, lower where gravity presses the body onto it (steady soak world boZUNVGgEeM2:
+        // a nonagonal prism slid along a wall-ceiling crease face up at 30 Hz and vertex up at 60 Hz, 2.15 mm apart).
+        if (!(lower < -0.1f * ContactTolerance) &&
+            !(MathF.Abs(lower) <= 0.1f * ContactTolerance && _slide[i].HasCrease && otherCrease - crease < -0.1f * ContactTolerance))
         {
             return false;
         }
@@ -58,10 +65,11 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// The height of sliding body <paramref name="i"/>'s centre above its support (m, along the normal: its extent there,
     /// as <see cref="SlidePose"/> keeps the lowest point on the surface) at <paramref name="time"/> with its segment-start
-    /// axis <paramref name="q"/> (frame coordinates) held. Measured as the extent, not from the pose's centre: far from
-    /// the support's origin the centre's float offset would round the difference away.
+    /// axis <paramref name="q"/> (frame coordinates) held, and its extent toward the crease surface (zero without a
+    /// crease). Measured as extents, not from the pose's centre: far from the support's origin the centre's float offset
+    /// would round the difference away.
     /// </summary>
-    private float SlideStartHeight(int i, double time, Quaternion q)
+    private void SlideStartExtents(int i, double time, Quaternion q, out float height, out float crease)
     {
         ref SlideState sl = ref _slide[i];
         Quaternion start = sl.Orientation;
@@ -72,6 +80,7 @@ public sealed partial class CartoonWorld
         sl.Orientation = start;
         sl.HoldAxis = holdBefore;
         Vector3 n = frame.Rotate(sl.Normal);
-        return -Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], local, -n), n);
+        height = -Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], local, -n), n);
+        crease = sl.HasCrease ? CreaseExtentOf(i, local, frame.Rotate(sl.CreaseNormal)) : 0f;
     }
 }

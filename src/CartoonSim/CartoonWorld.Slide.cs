@@ -191,7 +191,14 @@ public sealed partial class CartoonWorld
         }
         else if (speed < Alignment.HoldSpeed)
         {
-            Alignment.AlignForStart(ref turned, ref turnedSign, v, a);
+            // From still onto the line it is about to slide along (Alignment.AlignForStart), and, as from a speed, an axis
+            // across that line onto its lower end: a body that squashed into a corner comes out of it with its axis on
+            // the normal, across the crease line it then slides along (steady soak world boZUNVGgEeM2).
+            Vector3 line = Alignment.StartLine(v, a);
+            if (line.LengthSquared() >= Alignment.HoldSpeed * Alignment.HoldSpeed)
+            {
+                AlignSlideStart(i, time, line, ref turned, ref turnedSign);
+            }
         }
         else
         {

@@ -374,17 +374,19 @@ internal static class Alignment
     /// <see cref="Align"/>, except that a body too slow to have a direction is aligned with the line it is about to move
     /// along (it falls), so its free flight never snaps it round a moment later.
     /// </summary>
-    public static void AlignForStart(ref Quaternion orientation, ref float forwardSign, Vector3 velocity, Vector3 gravity)
+    public static void AlignForStart(ref Quaternion orientation, ref float forwardSign, Vector3 velocity, Vector3 gravity) =>
+        Align(ref orientation, ref forwardSign, StartLine(velocity, gravity));
+
+    /// <summary>
+    /// The line <see cref="AlignForStart"/> aligns a body with: <paramref name="velocity"/>, or for a body too slow to have
+    /// a direction, the line it is about to move along under <paramref name="gravity"/> (shorter than
+    /// <see cref="HoldSpeed"/>, it holds the axis, where neither has a direction).
+    /// </summary>
+    public static Vector3 StartLine(Vector3 velocity, Vector3 gravity)
     {
         float g = gravity.Length();
-        if (velocity.LengthSquared() >= HoldSpeed * HoldSpeed || !(g > 1e-20f))
-        {
-            // (A gravity too weak to have a length in float — denormal — has no direction to fall along either.)
-            Align(ref orientation, ref forwardSign, velocity);
-            return;
-        }
-
-        Align(ref orientation, ref forwardSign, velocity + gravity * (2f * HoldSpeed / g));
+        // (A gravity too weak to have a length in float — denormal — has no direction to fall along either.)
+        return velocity.LengthSquared() >= HoldSpeed * HoldSpeed || !(g > 1e-20f) ? velocity : velocity + gravity * (2f * HoldSpeed / g);
     }
 
     /// <summary>
