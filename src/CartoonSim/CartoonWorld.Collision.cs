@@ -875,6 +875,18 @@ public sealed partial class CartoonWorld
         // The shape the take-off speed gives it must not reach into another collider either (the lift holds the plane it
         // leaves): where it would, the stretch relaxes to it (CartoonWorld.TakeOffStretch.cs).
         RelaxTakeOffStretch(lane, i, time, takeOff.Kind == SurfaceKind.Collider && !takeOff.IsBody ? takeOff.Index : -1);
+
+        // Pinched at take-off against a collider the pose it flies from touches, queued or not (CartoonWorld.Pinch.cs): its
+        // turn onto its new line, cut where it touches one, or a collision that played in no time and queued nothing. A
+        // frictionless never-rest box placed under two hulls' lower faces, 95 degrees apart, met one at 7.9e-10 m/s; its
+        // take-off along that face's normal turned it 0.8 degrees, cut where its corner touched the other face, which
+        // that velocity closed on at 9e-5 m/s: met at the same instant, left along its normal into the first again, and
+        // so on, 258 events a step, its clock never moving (soak world 7Aj2uu-RJxj2).
+        if (LeavesTouchedPinch(lane, i, time, takeOff, n, ref velocity))
+        {
+            SetVelocityState(i, velocity);
+            RebaseFree(i, time);
+        }
     }
 
     /// <summary>A velocity leaving a wall or ceiling (normal <paramref name="n"/>) at no less than the bounce floor.</summary>

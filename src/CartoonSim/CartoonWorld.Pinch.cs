@@ -8,7 +8,7 @@ namespace CartoonSim;
 /// off the edge at the bounce floor would close on that collider at once (model.md, "Decision (a pinch)"). Where no
 /// crease of the two holds the body, it leaves along the surface only and falls between them. And a pinch at take-off:
 /// a body leaving a surface closes at once on a touched queued wall or ceiling (model.md, "Decision (a pinch at
-/// take-off)"); it leaves both.
+/// take-off)"); it leaves both, whether or not the collision queued that surface.
 /// </summary>
 public sealed partial class CartoonWorld
 {
@@ -41,6 +41,46 @@ public sealed partial class CartoonWorld
         }
 
         return false;
+    }
+
+    /// <summary>
+    /// The pinch at take-off (<see cref="LeavesPinchedTakeOff"/>) against the colliders body <paramref name="i"/> touches
+    /// within <see cref="PendingTouchDistance"/> at <paramref name="time"/> other than <paramref name="left"/>, queued or
+    /// not: a collision that plays in no time queues nothing. True when <paramref name="velocity"/> changed.
+    /// </summary>
+    private bool LeavesTouchedPinch(StepLane lane, int i, double time, in Surface left, Vector3 n, ref Vector3 velocity)
+    {
+        int leftCollider = left.Kind == SurfaceKind.Collider && !left.IsBody ? left.Index : -1;
+        var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
+        int candidates = GatherCandidates(lane, LocalBounds(i, pose).Expand(PendingTouchDistance + 4f * ContactTolerance));
+        bool changed = false;
+        for (int k = 0; k < candidates; k++)
+        {
+            int c = lane.Candidates[k];
+            if (c == leftCollider || !Touches(i, c))
+            {
+                continue;
+            }
+
+            float d = ColliderDistance(i, pose, c, time, out _, out Vector3 m);
+            if (!(d <= PendingTouchDistance) || !(m.LengthSquared() > 0.5f))
+            {
+                continue;
+            }
+
+            if (_deformation == DeformationMode.Planar)
+            {
+                // In a plane the velocity must stay in it: GJK's normal carries float noise out of it.
+                m = InPlane(m);
+                m.Z = 0f;
+            }
+
+            Vector3 n2 = Vector3.Normalize(m);
+            float closing = -Vector3.Dot(velocity - ColliderPointVelocity(c, pose.Center, time), n2);
+            changed |= closing > 0f && LeavesPinchedTakeOff(ref velocity, n, n2, closing);
+        }
+
+        return changed;
     }
 
     /// <summary>

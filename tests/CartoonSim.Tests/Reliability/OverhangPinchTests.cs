@@ -160,6 +160,79 @@ public class OverhangPinchTests
         });
     }
 
+    [Test]
+    public void BoxUnderTwoOverhangs_FallsFromThem_WhenItsCollisionQueuesNeither()
+    {
+        // Soak world 7Aj2uu-RJxj2 cut down to its three diamond hulls and the one body (the world's other bodies pass
+        // through it, its walls and floor hulls are far from it). A frictionless never-rest box (restitution 0.49, its
+        // squash rate 8) created upright inside the hull at the origin, rising at 1.2e-9 m/s, is placed out of it below the
+        // overhang of the other two, lying across, its top corners on their lower faces (nA = (-0.766, -0.643) of the hull
+        // on the right, nB = (0.710, -0.704) of the slightly turned one on the left, 95.2 degrees apart, nA . nB = -0.0916).
+        // Its collision on nA at 7.9e-10 m/s plays in no time, so it queues nothing, and ends 2.2 mm clear of nB; its
+        // take-off leaves nA at the bounce floor along nA, and the turn onto that line, cut where its corner touches nB,
+        // leaves it closing on nB at 0.001 x 0.0916 m/s: the time of impact met nB at the same instant, whose take-off
+        // closed on nA, and so on: 258 events every 1/30 s step, its clock never leaving 0 (CatchesUp).
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
+        world.AddCollider(ColliderDef.ConvexHull(Diamond(0.530719f, 0.6328104f), new Vector3(0.9598997f, 0.07956105f, 0f), Quaternion.Identity));
+        Quaternion turn = new Quaternion(0f, 0f, -0.0017327593f, 0.9999985f);
+        world.AddCollider(ColliderDef.ConvexHull(Diamond(0.59729f, 0.606536f), new Vector3(-0.20241603f, 0f, 0f), turn));
+        world.AddCollider(ColliderDef.ConvexHull(Diamond(0.70888895f, 0.36306733f), Vector3.Zero, Quaternion.Identity));
+        var style = new CartoonStyle(0.49371672f, 3f, 0.8f, 0f, 8f, 0f).WithFriction(0f).WithNeverRest(true);
+        BodyId body = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Box(new Vector3(0.15456682f, 0.3905906f, 0.055555556f)),
+            Position = new Vector3(0.22504772f, 0f, 0f),
+            Velocity = new Vector3(0f, 1.2232244e-9f, 0f),
+            Style = style,
+        });
+
+        double leftAt = double.NaN;
+        int most = 0, lagged = 0;
+        for (int k = 0; k < 12; k++)
+        {
+            world.Step(1f / 30f);
+            int events = 0;
+            foreach (CartoonEvent e in world.Events)
+            {
+                if (e.Body == body)
+                {
+                    events++;
+                    if (e.Kind == CartoonEventKind.TakeOff)
+                    {
+                        leftAt = e.Time;
+                    }
+                }
+            }
+
+            most = Math.Max(most, events);
+            lagged += world.IsLagging(body) ? 1 : 0;
+        }
+
+        Vector3 v = world.GetMotion(body).Velocity;
+        Vector3 c = world.GetPose(body).Center;
+        TestContext.Out.WriteLine($"left at {leftAt}; at most {most} events a step, lagging after {lagged}; {world.GetMode(body)} at {c}, v {v}, t = {world.Time}");
+        Assert.Multiple(() =>
+        {
+            // Before: 258 events a step (129 in the first), lagging after all 12 steps, its clock at 0.
+            Assert.That(lagged, Is.EqualTo(0), "steps that ended with the body behind world time");
+            Assert.That(most, Is.LessThanOrEqualTo(3), "events in one step (impact, maximum squash, take-off)");
+            Assert.That(leftAt, Is.EqualTo(0.0), "it leaves at once");
+            Assert.That(world.GetMode(body), Is.EqualTo(BodyMode.FreeSpace));
+            // Left both faces at t = 0: along nA at the bounce floor it had, along nB at the bounce floor too, in the plane
+            // of the two normals: v0 = 0.001 nA + b (nB - c nA), c = nA . nB, b = (-0.001 c + 0.001) / (1 - c^2); then it
+            // falls freely from the overhang: v = v0 + g t.
+            Vector3 nA = Vector3.Normalize(new Vector3(-0.6328104f, -0.530719f, 0f));
+            Vector3 nB = Vector3.Transform(Vector3.Normalize(new Vector3(0.606536f, -0.59729f, 0f)), turn);
+            float cn = Vector3.Dot(nA, nB);
+            float b = (-0.001f * cn + 0.001f) / (1f - cn * cn);
+            Vector3 v0 = 0.001f * nA + b * (nB - cn * nA);
+            Assert.That(v.X, Is.EqualTo(v0.X).Within(1e-6f), "no speed across but its take-off's");
+            Assert.That(v.Y, Is.EqualTo(v0.Y - 9.81 * world.Time).Within(1e-5), "falling freely since it left");
+            Assert.That(Vector3.Dot(v0, nA), Is.EqualTo(0.001f).Within(1e-7f), "leaving nA at the bounce floor");
+            Assert.That(Vector3.Dot(v0, nB), Is.EqualTo(0.001f).Within(1e-7f), "leaving nB at the bounce floor");
+        });
+    }
+
     /// <summary>The generated planar hulls: a diamond of half width <paramref name="a"/> and half height <paramref name="b"/>, its apexes at z = ±1.</summary>
     private static Vector3[] Diamond(float a, float b) =>
         [new(a, 0f, 0f), new(-a, 0f, 0f), new(0f, b, 0f), new(0f, -b, 0f), new(0f, 0f, 1f), new(0f, 0f, -1f), new(a / 2f, b / 2f, 0.5f)];
