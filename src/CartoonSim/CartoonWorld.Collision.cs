@@ -789,6 +789,18 @@ public sealed partial class CartoonWorld
                 }
             }
 
+            if (LeavesSlotPinch(ref velocity, n, n2, Vector3.Dot(velocityOut, n), closing))
+            {
+                // Pinched across a slot (CartoonWorld.Pinch.cs): handed over, the body met the queued surface at once at
+                // the bounce floor and was left from it into the first one again, 1 ms a collision, for ever; gravity,
+                // which acts only in free flight, never moved it. A hull body laid level by its collision on the floor
+                // between a wall and a hull's upright face 0.58 m apart, 0.62 m wide, was handed between the two 320
+                // times a 1/30 s step and lagged world time (soak world bMi88srw-Jb2). It leaves along the two only.
+                SetVelocityState(i, velocity);
+                RebaseFree(i, time);
+                continue;
+            }
+
             if (LeavesPinchedTakeOff(ref velocity, n, n2, closing))
             {
                 // Pinched at take-off (CartoonWorld.Pinch.cs): the body leaves both surfaces instead of being handed to the

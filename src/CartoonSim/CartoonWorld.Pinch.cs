@@ -8,10 +8,19 @@ namespace CartoonSim;
 /// off the edge at the bounce floor would close on that collider at once (model.md, "Decision (a pinch)"). Where no
 /// crease of the two holds the body, it leaves along the surface only and falls between them. And a pinch at take-off:
 /// a body leaving a surface closes at once on a touched queued wall or ceiling (model.md, "Decision (a pinch at
-/// take-off)"); it leaves both.
+/// take-off)"); it leaves both. Across a slot (the queued surface facing the one it leaves) it leaves along them only.
 /// </summary>
 public sealed partial class CartoonWorld
 {
+    /// <summary>
+    /// Two surfaces whose normals' dot product is below this face each other across a slot (within about 6 degrees of
+    /// opposite): the complement of the pinch at take-off's <c>1 - c^2 >= 0.01</c>, where no velocity leaves both.
+    /// </summary>
+    private const float PinchSlotFacing = -0.99498744f;
+
+    /// <summary>A speed no more than this above the bounce floor is the floor itself, with its round-off (a fraction of it).</summary>
+    private const float BounceFloorRoundOff = 1e-3f;
+
     /// <summary>
     /// True when body <paramref name="i"/> (its state at <paramref name="time"/>), settling on an edge or a corner of
     /// <paramref name="support"/>, touches within <see cref="PendingTouchDistance"/> (the reach at which a collision's end
@@ -67,6 +76,27 @@ public sealed partial class CartoonWorld
 
         float beta = (closing + MinBounceSpeed) / across;
         velocity += beta * (n2 - c * n);
+        return true;
+    }
+
+    /// <summary>
+    /// True when a take-off off a wall or ceiling of normal <paramref name="n"/>, leaving it (relative to it) at no more
+    /// than the bounce floor along the normal (<paramref name="off"/>), closes no faster than the bounce floor
+    /// (<paramref name="closing"/>) on a touched queued wall or ceiling of normal <paramref name="n2"/> facing it across a
+    /// slot (<see cref="PinchSlotFacing"/>): the body fills the slot, pinched across it. The velocity then loses its part
+    /// along <paramref name="n"/>, so that it leaves along the two surfaces only and neither takes it over at once
+    /// (model.md, "Decision (a pinch across a slot)").
+    /// </summary>
+    private bool LeavesSlotPinch(ref Vector3 velocity, Vector3 n, Vector3 n2, float off, float closing)
+    {
+        const float floorSpeed = MinBounceSpeed * (1f + BounceFloorRoundOff);
+        if (!(Vector3.Dot(n, n2) < PinchSlotFacing) || !(off <= floorSpeed) || !(closing <= floorSpeed) ||
+            Vector3.Dot(_gravity, n) < 0f || Vector3.Dot(_gravity, n2) < 0f)
+        {
+            return false;
+        }
+
+        velocity -= off * n;
         return true;
     }
 }
