@@ -794,7 +794,7 @@ public sealed partial class CartoonWorld
                 // Pinched across a slot (CartoonWorld.Pinch.cs): handed over, the body met the queued surface at once at
                 // the bounce floor and was left from it into the first one again, 1 ms a collision, for ever; gravity,
                 // which acts only in free flight, never moved it. A hull body laid level by its collision on the floor
-                // between a wall and a hull's upright face 0.58 m apart, 0.62 m wide, was handed between the two 320
+                // between a wall and a hull's upright face 0.58 m apart, 0.62 m wide, was handed between the two 322
                 // times a 1/30 s step and lagged world time (soak world bMi88srw-Jb2). It leaves along the two only.
                 SetVelocityState(i, velocity);
                 RebaseFree(i, time);
