@@ -869,33 +869,53 @@ public sealed partial class CartoonWorld
             sl.CreaseSurface = other;
             sl.Crease = frame.Unrotate(line);
             sl.CreaseNormal = frame.Unrotate(n2);
-            if (!StartSlideSegment(lane, i, e.Time))
+            if (StartSlideSegment(lane, i, e.Time))
             {
-                EndSlideAtRest(lane, i, e.Time);
+                return true;
             }
 
-            return true;
+            // Nothing pulls it along the line after all (gravity along it, 1e-28 m/s^2, beats a frictionless body's
+            // friction, but its square is 0 in float): it rests in the crease as below, on the surface pressed hardest.
+            // Rested on the support it slid on, a frictionless cylinder in a box's wall-wall crease, gravity pressing that
+            // wall by 1e-9 of its weight and the other by all of it, was let go at once (the support carried no share of
+            // the weight), met the wall again at no speed and rested there again, at one instant until its budget ran
+            // out, every step (soak world 63N8ucl0hMR2).
+            sl.HasCrease = false;
         }
 
+        RestInCreaseOn(lane, i, e.Time, press2 > press1, other, e.Collider, collider, n1, n2);
+        return true;
+    }
+
+    /// <summary>
+    /// Ends body <paramref name="i"/>'s slide at <paramref name="time"/> (its state is there) with a rest in the crease its
+    /// support (unit normal <paramref name="n1"/>, world) makes with collider <paramref name="other"/> (index
+    /// <paramref name="otherIndex"/>, handle <paramref name="collider"/>, unit normal <paramref name="n2"/>): on the
+    /// support, or with <paramref name="onOther"/> on the other surface, standing on it; the undeformed body is kept out
+    /// of the surface beside it.
+    /// </summary>
+    private void RestInCreaseOn(StepLane lane, int i, double time, bool onOther, in Surface other, int otherIndex, ColliderId collider, Vector3 n1, Vector3 n2)
+    {
+        ref SlideState sl = ref _slide[i];
         Vector3 restOn = n1, beside = n2;
-        int besideCollider = e.Collider;
-        if (press2 > press1)
+        int besideCollider = otherIndex;
+        if (onOther)
         {
             besideCollider = sl.Support.Kind == SurfaceKind.Collider && !sl.Support.IsBody ? sl.Support.Index : -1;
             sl.Support = other;
-            sl.Normal = otherFrame.Unrotate(n2);
+            sl.Normal = SurfaceFrameAt(other, time).Unrotate(n2);
             sl.Collider = collider;
             (restOn, beside) = (n2, n1);
         }
 
-        EndSlideAtRest(lane, i, e.Time);
+        EndSlideAtRest(lane, i, time);
         bool moved = false;
-        if (press2 > press1)
+        if (onOther)
         {
             // The slide kept the lowest point on the surface it slid along, posed for that surface (turned onto its line):
             // that pose can reach into the surface it now rests on. The rest stands on its support.
             var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
-            float d = ColliderDistance(i, pose, e.Collider, e.Time, out _, out _);
+            float d = ColliderDistance(i, pose, otherIndex, time, out _, out _);
             if (d < 0f)
             {
                 Vector3 up = restOn;
@@ -914,7 +934,7 @@ public sealed partial class CartoonWorld
             // Undeformed, the body is wider across its old axis: keep it out of the crease's other surface by moving it
             // along the surface it rests on, away from the other one.
             var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
-            float d = ColliderDistance(i, pose, besideCollider, e.Time, out _, out _);
+            float d = ColliderDistance(i, pose, besideCollider, time, out _, out _);
             Vector3 away = beside - Vector3.Dot(beside, restOn) * restOn;
             float spread = away.Length();
             if (d < 0f && spread > 1e-3f)
@@ -927,11 +947,36 @@ public sealed partial class CartoonWorld
 
         if (moved)
         {
-            SurfaceFrame rest = SurfaceFrameAt(_rest[i].Support, e.Time);
+            SurfaceFrame rest = SurfaceFrameAt(_rest[i].Support, time);
             _rest[i].CenterOffset = rest.Unrotate((CenterOf(i) - rest.Origin).ToVector3());
         }
+    }
 
-        return true;
+    /// <summary>
+    /// Ends body <paramref name="i"/>'s slide at <paramref name="time"/> (its state is there), stopped, with a rest: along a
+    /// crease whose support carries no share of the weight there and the crease surface all of it
+    /// (<see cref="SupportCarriesShare"/>), on the crease surface (<see cref="RestInCreaseOn"/>); otherwise on its support.
+    /// </summary>
+    private void EndStoppedSlideAtRest(StepLane lane, int i, double time)
+    {
+        ref readonly SlideState sl = ref _slide[i];
+        if (sl.HasCrease && IsLiveCollider(sl.CreaseSurface) && SurfaceAlive(sl.Support))
+        {
+            SurfaceFrame frame = SurfaceFrameAt(sl.Support, time);
+            Vector3 n1 = frame.Rotate(sl.Normal), n2 = frame.Rotate(sl.CreaseNormal);
+            if (!SupportCarriesShare(n1, n2) && SupportCarriesShare(n2, n1))
+            {
+                // The rest's test keeps a rest in a crease only on a support that carries a share of the weight in it:
+                // rested on its support, a ball sliding on a wall along its crease with the floor, gravity then turned
+                // onto the floor (the wall pressed by 1e-7 of the weight), was let go as it stopped and met the floor at
+                // no speed (GravityTurnRestTests).
+                Surface crease = sl.CreaseSurface;
+                RestInCreaseOn(lane, i, time, onOther: true, crease, crease.Index, ColliderHandle(crease.Index), n1, n2);
+                return;
+            }
+        }
+
+        EndSlideAtRest(lane, i, time);
     }
 
     /// <summary>

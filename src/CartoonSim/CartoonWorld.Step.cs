@@ -496,7 +496,7 @@ public sealed partial class CartoonWorld
             case BodyEventKind.SlideSegment:
                 if (!StartSlideSegment(lane, i, e.Time))
                 {
-                    EndSlideAtRest(lane, i, e.Time);
+                    EndStoppedSlideAtRest(lane, i, e.Time);
                 }
 
                 return;

@@ -99,4 +99,93 @@ public class GravityTurnRestTests
         Assert.That(c.Y, Is.EqualTo(height).Within(1e-5f), "at the height it rested at");
         Assert.That(deepest, Is.GreaterThan(-1e-4), "never in the floor or the wall");
     }
+
+    // Floor y = 0 (normal +y); a frictionless rigid ball (r 0.1 m, restitution 0) rests on it at (0.19995, 0.1) and a wall
+    // (normal -x) is added 1 um from it (within the crease's reach of 0.1 mm). Gravity turns to (9.81, -1e-6, 1e-28): the
+    // floor is pressed by 1e-7 of the weight, under the share (1e-4) a crease needs of its support, so the rest is let go;
+    // the ball meets the floor again at no speed (its collision, pressed by 1e-6 m/s^2, lasts 1.59 s) and slides into the
+    // wall at once. Across the crease's line (z) the wall takes up all the weight; along it gravity is 1e-28, more than
+    // friction's 0 but its square is 0 in float, so the slide along the line never starts: the ball must rest on the wall,
+    // the surface pressed hardest, where it is (x 1 um from it, y = r), not on the floor, where the crease's share rule lets
+    // it go at once and it meets the floor at no speed again, every 1.59 s for ever (soak world 63N8ucl0hMR2 did that at
+    // one instant, its collisions instant, and lagged for good).
+    [Test]
+    public void FrictionlessBall_RestsOnTheWall_WhenGravityTurnsIntoItWithAHairAlongTheCrease()
+    {
+        const float r = 0.1f;
+        var scene = new Scene(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Volume });
+        ColliderId floor = scene.Add(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
+        var style = new CartoonStyle(0f, 1f, 1f, 0f, 1f, 1f).WithFriction(0f);
+        BodyId ball = scene.Body(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(0.2f, r + 1e-3f, 0f), Style = style });
+        scene.StepAndWatch(ball, 1f / 60f, 120);
+        Assert.That(scene.World.GetMode(ball), Is.EqualTo(BodyMode.Rest), "at rest on the floor first");
+        Vector3 rested = scene.World.GetPose(ball).Center;
+        Assert.That(rested.Y, Is.EqualTo(r).Within(1e-6f), "on the floor");
+        ColliderId wall = scene.Add(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(rested.X + r + 1e-6f, 0f, 0f)));
+        scene.StepAndWatch(ball, 1f / 60f, 10);
+        Assert.That(scene.World.SupportOf(ball), Is.EqualTo(floor), "still on the floor beside the wall");
+
+        scene.World.Gravity = new Vector3(9.81f, -1e-6f, 1e-28f);
+        int floorRests = 0;
+        double deepest = scene.StepAndWatch(ball, 1f / 60f, 120, _ =>
+        {
+            foreach (CartoonEvent e in scene.World.Events)
+            {
+                if (e.Body == ball && e.Kind == CartoonEventKind.CameToRest && e.Collider == floor)
+                {
+                    floorRests++;
+                }
+            }
+        });
+
+        Assert.That(floorRests, Is.Zero, "rested on the floor, which the crease lets go at once");
+        Assert.That(scene.World.GetMode(ball), Is.EqualTo(BodyMode.Rest), "settled within 2 s");
+        Assert.That(scene.World.SupportOf(ball), Is.EqualTo(wall), "on the wall");
+        Vector3 c = scene.World.GetPose(ball).Center;
+        Assert.That(c.X, Is.EqualTo(rested.X).Within(1e-6f), "where it was, 1 um from the wall");
+        Assert.That(c.Y, Is.EqualTo(r).Within(1e-6f), "on the floor's plane");
+        Assert.That(deepest, Is.GreaterThan(-1e-4), "never in the floor or the wall");
+    }
+
+    // Floor y = 0 (normal +y); a rigid ball (r 0.1 m, restitution 0, friction 0.5) rests on it at (0.2, 0.1) and a wall
+    // (normal -x) is added 1 um from it. Gravity turns to (5, -5, 0): the ball meets the wall and slides on it, in the
+    // crease with the floor, and is set moving along the crease's line at 2 m/s. Gravity then turns to (1e-6, -9.81, 0):
+    // the wall it slides on is pressed by 1e-7 of the weight, the floor takes up all of it, and friction (0.5 * 9.81) stops
+    // it along the line. It must come to rest once, on the floor, touching the wall (x = 0.200001, y = r): rested on the
+    // wall, its support in the slide, the crease's share rule let it go at once and it met the floor at no speed.
+    [Test]
+    public void Ball_RestsOnTheFloorOnce_WhenItsSlideAlongTheCreaseStopsOnAWallGravityNoLongerPresses()
+    {
+        const float r = 0.1f;
+        var scene = new Scene(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Volume });
+        ColliderId floor = scene.Add(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
+        var style = new CartoonStyle(0f, 1f, 1f, 0f, 1f, 1f);
+        BodyId ball = scene.Body(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(0.2f, r + 1e-3f, 0f), Style = style });
+        scene.StepAndWatch(ball, 1f / 60f, 120);
+        Vector3 rested = scene.World.GetPose(ball).Center;
+        Assert.That(rested.X, Is.EqualTo(0.2f).Within(1e-6f), "at rest on the floor first");
+        scene.Add(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(rested.X + r + 1e-6f, 0f, 0f)));
+        scene.World.Gravity = new Vector3(5f, -5f, 0f);
+        scene.World.Step(1f / 60f);
+        scene.World.SetVelocity(ball, new Vector3(0f, 0f, 2f));
+        scene.StepAndWatch(ball, 1f / 60f, 3);
+        Assert.That(scene.World.GetMode(ball), Is.EqualTo(BodyMode.Slide), "sliding along the crease");
+
+        scene.World.Gravity = new Vector3(1e-6f, -9.81f, 0f);
+        int rests = 0, wakes = 0;
+        double deepest = scene.StepAndWatch(ball, 1f / 60f, 60, _ =>
+        {
+            rests += scene.Count(ball, CartoonEventKind.CameToRest);
+            wakes += scene.Count(ball, CartoonEventKind.WokeUp);
+        });
+
+        Assert.That(wakes, Is.Zero, "let go of a rest it was just given");
+        Assert.That(rests, Is.EqualTo(1), "rests once");
+        Assert.That(scene.World.GetMode(ball), Is.EqualTo(BodyMode.Rest), "at rest");
+        Assert.That(scene.World.SupportOf(ball), Is.EqualTo(floor), "on the floor");
+        Vector3 c = scene.World.GetPose(ball).Center;
+        Assert.That(c.X, Is.EqualTo(rested.X + 1e-6f).Within(1e-6f), "touching the wall");
+        Assert.That(c.Y, Is.EqualTo(r).Within(1e-6f), "on the floor");
+        Assert.That(deepest, Is.GreaterThan(-1e-4), "never in the floor or the wall");
+    }
 }
