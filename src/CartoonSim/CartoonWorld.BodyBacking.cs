@@ -60,24 +60,71 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Measures body <paramref name="i"/>'s <paramref name="k"/>-th adjacent island body, when it is not
     /// <paramref name="other"/> and its clock is at <paramref name="time"/>: the distance and normal of the two posed there
-    /// (none is moved there). False for a body that does not count.
+    /// (none is moved there; <paramref name="near"/> is body <paramref name="i"/> posed there). False for a body that does
+    /// not count, and for one proved at least <paramref name="within"/> away without measuring (the callers only look at
+    /// nearer bodies).
     /// </summary>
-    private bool NeighbourAtInstant(int k, int i, int other, double time, out float distance, out Vector3 normal)
+    private bool NeighbourAtInstant(int k, int i, int other, double time, ref NearPose near, float within, out float distance, out Vector3 normal)
     {
         long key = _islandPairs[_adjPairs[k]];
         int j = (int)(key >> 32) == i ? (int)(uint)key : (int)(key >> 32);
+        distance = float.PositiveInfinity;
+        normal = default;
         // Only a body already at the pair's instant counts. Moved there first (as BackedByHeldBody moves a held body),
         // the 300-body ball pit threw a body at 38 m/s in step 68 (not traced further).
         if (j == other || _loopClock[j] != time)
         {
-            distance = float.PositiveInfinity;
-            normal = default;
             return false;
         }
 
-        var pair = new BodyPair { World = this, BodyA = i, BodyB = j, A = MakeBodyPath(i, time, false), B = MakeBodyPath(j, time, false) };
-        distance = pair.Distance(0.0, out _, out normal);
+        if (!near.Posed)
+        {
+            near = new NearPose(MakeBodyPath(i, time, false));
+        }
+
+        BodyPath path = MakeBodyPath(j, time, false);
+        path.PoseAt(0.0, out TrajectoryPose pose);
+        // Every point of a body lies within its path's reach of its centre: with a quarter more and a centimetre to spare
+        // (for a reach that is no strict bound, and GJK's tolerance), a body whose centre is further away than both reaches
+        // and the distance asked for is no nearer than that, and GJK would only confirm it. In a crowd's island most of a
+        // body's pairs are metres apart.
+        double far = 1.25 * (near.Reach + path.Reach) + within + NearMargin;
+        if (NearNeighbourCull && (pose.Center - near.Pose.Center).LengthSquared() > far * far)
+        {
+            return false;
+        }
+
+        // (The same distance as the pair's at local time 0: both paths posed at 0, then measured.)
+        NeighbourDistances++;
+        distance = BodyDistance(i, near.Pose, j, pose, out _, out normal);
         return true;
+    }
+
+    /// <summary>Slack (m) of <see cref="NeighbourAtInstant"/>'s proof that a body is too far to count.</summary>
+    private const float NearMargin = 0.01f;
+
+    /// <summary>Whether <see cref="NeighbourAtInstant"/> skips bodies proved too far (tests switch it off: every one is measured).</summary>
+    internal bool NearNeighbourCull { get; set; } = true;
+
+    /// <summary>Distances <see cref="NeighbourAtInstant"/> measured so far (diagnostics; not state).</summary>
+    internal long NeighbourDistances;
+
+    /// <summary>
+    /// A body posed at an instant, with its path's reach: what <see cref="NeighbourAtInstant"/> measures its neighbours
+    /// from, posed when the first neighbour is measured (default: not yet).
+    /// </summary>
+    private readonly struct NearPose
+    {
+        public readonly TrajectoryPose Pose;
+        public readonly float Reach;
+        public readonly bool Posed;
+
+        public NearPose(in BodyPath path)
+        {
+            path.PoseAt(0.0, out Pose);
+            Reach = path.Reach;
+            Posed = true;
+        }
     }
 
     /// <summary>
@@ -95,9 +142,11 @@ public sealed partial class CartoonWorld
             return room;
         }
 
+        NearPose near = default;
         for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
         {
-            if (!NeighbourAtInstant(k, i, other, time, out float d, out Vector3 normal))
+            // (Only a body nearer than the room found so far changes it.)
+            if (!NeighbourAtInstant(k, i, other, time, ref near, room, out float d, out Vector3 normal))
             {
                 continue;
             }
@@ -127,9 +176,10 @@ public sealed partial class CartoonWorld
             return false;
         }
 
+        NearPose near = default;
         for (int k = _adjStart[i]; k < _adjStart[i + 1]; k++)
         {
-            if (!NeighbourAtInstant(k, i, other, time, out float d, out Vector3 normal))
+            if (!NeighbourAtInstant(k, i, other, time, ref near, BackedDistance, out float d, out Vector3 normal))
             {
                 continue;
             }

@@ -122,25 +122,16 @@ internal static class Gjk
                 break;
             }
 
-            Simplex saved = simplex;
             simplex.Add(wA, wB);
-            Double3 next = simplex.Solve(out bool containsOrigin);
-            if (containsOrigin)
+            if (!simplex.SolveCloser(vv, out Double3 next, out bool containsOrigin))
             {
-                overlap = true;
-                break;
-            }
-
-            double nextLengthSquared = next.LengthSquared();
-            if (nextLengthSquared >= vv)
-            {
-                // No strict decrease: rounding, not geometry. Keep the better simplex and stop.
-                simplex = saved;
+                // The origin inside, or no strict decrease (rounding, not geometry): the better simplex is kept, stop.
+                overlap = containsOrigin;
                 break;
             }
 
             v = next;
-            vv = nextLengthSquared;
+            vv = next.LengthSquared();
         }
 
         result.Iterations = iteration;

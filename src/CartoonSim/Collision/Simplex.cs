@@ -113,6 +113,58 @@ internal struct Simplex
         return r.Closest;
     }
 
+    /// <summary>
+    /// As <see cref="Solve"/> for a simplex whose last vertex was just added, kept only when its closest point lies
+    /// strictly nearer the origin than sqrt(<paramref name="bound"/>) (<paramref name="closest"/>, true). Otherwise false:
+    /// the last vertex is dropped again and the rest are as they were before it was added (GJK's "no strict decrease"),
+    /// or, with <paramref name="containsOrigin"/>, a full tetrahedron holds the origin and is kept whole. Saves GJK a copy
+    /// of the simplex per iteration, for the same results.
+    /// </summary>
+    public bool SolveCloser(double bound, out Double3 closest, out bool containsOrigin)
+    {
+        containsOrigin = false;
+        Region r;
+        switch (Count)
+        {
+            case 1:
+                closest = Vertices[0].Wd;
+                if (closest.LengthSquared() >= bound)
+                {
+                    Count = 0;
+                    return false;
+                }
+
+                Vertices[0].Weight = 1;
+                return true;
+            case 2:
+                r = Segment(0, 1);
+                break;
+            case 3:
+                r = Triangle(0, 1, 2);
+                break;
+            default:
+                r = Tetrahedron(out containsOrigin);
+                if (containsOrigin)
+                {
+                    closest = default;
+                    return false;
+                }
+
+                break;
+        }
+
+        closest = r.Closest;
+        if (closest.LengthSquared() >= bound)
+        {
+            // (Region finding reads the vertices only: those before the last are untouched.)
+            Count--;
+            return false;
+        }
+
+        Reduce(r);
+        return true;
+    }
+
     /// <summary>A sub-simplex (up to 3 vertex indices) with weights and the closest point it gives.</summary>
     private struct Region
     {

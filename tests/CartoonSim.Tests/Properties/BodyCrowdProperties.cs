@@ -200,28 +200,7 @@ public sealed class BodyCrowdProperties
             {
                 a.Step(Dt);
                 b.Step(Dt);
-                if (a.ComputeStateHash() != b.ComputeStateHash())
-                {
-                    throw new Exception($"state hash differs after step {step}");
-                }
-
-                ReadOnlySpan<CartoonEvent> ea = a.Events;
-                ReadOnlySpan<CartoonEvent> eb = b.Events;
-                if (ea.Length != eb.Length)
-                {
-                    throw new Exception($"{ea.Length} against {eb.Length} events in step {step}");
-                }
-
-                for (int k = 0; k < ea.Length; k++)
-                {
-                    // (The handles name their world: compared by slot.)
-                    CartoonEvent x = ea[k], y = eb[k];
-                    if (x.Kind != y.Kind || x.Body.Index1 != y.Body.Index1 || x.OtherBody.Index1 != y.OtherBody.Index1 || x.Collider.Index1 != y.Collider.Index1 ||
-                        x.Time != y.Time || x.Point != y.Point || x.Normal != y.Normal || x.Speed.CompareTo(y.Speed) != 0)
-                    {
-                        throw new Exception($"event {k} of step {step} differs: {x.Kind} body {x.Body.Index1} at {x.Time} against {y.Kind} body {y.Body.Index1} at {y.Time}");
-                    }
-                }
+                AssertSameStep(a, b, step);
             }
 
             lock (gate)
@@ -232,6 +211,65 @@ public sealed class BodyCrowdProperties
         }, count: 24, print: s => s.ToString());
         TestContext.Out.WriteLine($"search iterations: {sliced} sliced, {whole} whole");
         Assert.That(sliced, Is.LessThan(whole), "iterations spent with slices against without");
+    }
+
+    /// <summary>
+    /// The squeeze and room checks of a pair contact skip the island bodies whose centres lie further away than both
+    /// reaches (with a quarter more), instead of measuring each: every step's state hash and every event are the same as
+    /// with every body measured, over 24 random crowds, and fewer distances are measured.
+    /// </summary>
+    [Test]
+    public void NearNeighbourCull_LeavesEveryStepAndEventBitIdentical_OverRandomCrowds()
+    {
+        long culled = 0, all = 0;
+        var gate = new object();
+        PropertySeeds.Sample(Crowd, spec =>
+        {
+            CartoonWorld a = Build(spec, out _);
+            CartoonWorld b = Build(spec, out _);
+            b.NearNeighbourCull = false;
+            for (int step = 0; step < 120; step++)
+            {
+                a.Step(Dt);
+                b.Step(Dt);
+                AssertSameStep(a, b, step);
+            }
+
+            lock (gate)
+            {
+                culled += a.NeighbourDistances;
+                all += b.NeighbourDistances;
+            }
+        }, count: 24, print: s => s.ToString());
+        TestContext.Out.WriteLine($"neighbour distances: {culled} with the cull, {all} without");
+        Assert.That(culled, Is.LessThan(all), "neighbour distances measured with the cull against without");
+    }
+
+    /// <summary>Throws unless worlds <paramref name="a"/> and <paramref name="b"/> have the same state hash and the same events after step <paramref name="step"/>.</summary>
+    private static void AssertSameStep(CartoonWorld a, CartoonWorld b, int step)
+    {
+        if (a.ComputeStateHash() != b.ComputeStateHash())
+        {
+            throw new Exception($"state hash differs after step {step}");
+        }
+
+        ReadOnlySpan<CartoonEvent> ea = a.Events;
+        ReadOnlySpan<CartoonEvent> eb = b.Events;
+        if (ea.Length != eb.Length)
+        {
+            throw new Exception($"{ea.Length} against {eb.Length} events in step {step}");
+        }
+
+        for (int k = 0; k < ea.Length; k++)
+        {
+            // (The handles name their world: compared by slot.)
+            CartoonEvent x = ea[k], y = eb[k];
+            if (x.Kind != y.Kind || x.Body.Index1 != y.Body.Index1 || x.OtherBody.Index1 != y.OtherBody.Index1 || x.Collider.Index1 != y.Collider.Index1 ||
+                x.Time != y.Time || x.Point != y.Point || x.Normal != y.Normal || x.Speed.CompareTo(y.Speed) != 0)
+            {
+                throw new Exception($"event {k} of step {step} differs: {x.Kind} body {x.Body.Index1} at {x.Time} against {y.Kind} body {y.Body.Index1} at {y.Time}");
+            }
+        }
     }
 
     private static Vector3 Momentum(CartoonWorld w, BodyId[] ids, out float scale)
