@@ -810,6 +810,7 @@ public sealed partial class CartoonWorld
                 after.Flags |= BodyFlags.Lagging;
                 after.Clock = _loopStatus[i] == Active ? t : _loopClock[i];
                 _clearUntil[i] = double.NegativeInfinity;
+                HoldFreePose(lane, i, after.Clock);
             }
             else
             {

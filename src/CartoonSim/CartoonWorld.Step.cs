@@ -350,6 +350,7 @@ public sealed partial class CartoonWorld
             after.Flags |= BodyFlags.Lagging;
             after.Clock = t;
             _clearUntil[i] = double.NegativeInfinity;
+            HoldFreePose(lane, i, t);
         }
         else
         {

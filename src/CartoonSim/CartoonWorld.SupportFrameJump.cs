@@ -91,6 +91,9 @@ public sealed partial class CartoonWorld
                 Surface frozen = BodySurface(i, _heldFrameOrigin[k], Vector3.Zero, time);
                 frozen.FrameRotation = _heldFrameRotation[k];
                 c.Surface = frozen;
+                // Its motion changes with it (no longer carried by the support's): predicted and searched again. Read
+                // from the still frame it reads no body's state, so the support's change no longer marks it.
+                MarkChanged(j);
                 continue;
             }
 

@@ -161,6 +161,45 @@ public sealed class PairContactTests
     }
 
     /// <summary>
+    /// Regression (the 300-body ball pit, body 16 at step 76: a box at rest on the floor, freed by one body and pushed
+    /// apart from another about ten times at one instant along normals a little below level, ended the step lagging
+    /// there 0.9 mm in the floor). A stretchy ball (r = 0.15 m) at rest on the floor, and two balls created 1 cm into
+    /// it from above its level (centre lines tilted asin(0.05) = 2.9 degrees up, the second also turned 31 degrees
+    /// round), moving at 8 m/s along x; each body's budget is 4 events a step, so the resting ball, resolved against
+    /// both at the first instant, ends the step there. Each push apart grazes the floor (2.9 degrees below level), and
+    /// the support's limit on it was measured only at the pose the ball flies on, stretched along its new 3.9 m/s
+    /// and so higher off the floor, though the ball still held its resting pose until it was next
+    /// moved, and it ended the step in that pose, 2.2 mm in the floor. A free body held at its own clock now takes its
+    /// free path's pose there: the ball stays within the 1e-4 m bound.
+    /// </summary>
+    [Test]
+    public void PairContact_KeepsAFreedBallOutOfTheFloor_WhenItEndsTheStepAtTheGrazingPushes()
+    {
+        const float r = 0.15f;
+        const float sin = 0.05f;
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true, EventCapacity = 4096, MaxEventsPerBodyPerStep = 4 });
+        ColliderId floor = w.AddCollider(ColliderDef.Floor());
+        BodyId rest = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(0f, r, 0f), Style = CartoonStyle.Figure1 });
+        for (int step = 0; step < 60 && w.GetMode(rest) != BodyMode.Rest; step++)
+        {
+            w.Step(1f / 60f);
+        }
+
+        Assert.That(w.GetMode(rest), Is.EqualTo(BodyMode.Rest), "the ball rests on the floor before the others are placed");
+        float d = 2f * r - 0.01f;
+        float cos = MathF.Sqrt(1f - sin * sin);
+        Vector3 c = w.GetPose(rest).Center;
+        var velocity = new Vector3(8f, 0f, 0f);
+        w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = c + new Vector3(-d * cos, d * sin, 0f), Velocity = velocity, Style = CartoonStyle.Figure1 });
+        w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = c + d * Vector3.Normalize(new Vector3(-cos, sin, 0.6f)), Velocity = velocity, Style = CartoonStyle.Figure1 });
+        w.Step(1f / 60f);
+
+        Assert.That(w.GetMode(rest), Is.EqualTo(BodyMode.FreeSpace), "freed by the pushes");
+        Assert.That(w.BodyClock(rest), Is.LessThan(w.Time), "the freed ball ends the step at the instant of the pushes (lagging)");
+        Assert.That(w.SignedDistance(rest, floor, out _), Is.GreaterThanOrEqualTo(-1e-4f), "the freed ball's depth in the floor at the step end (m)");
+    }
+
+    /// <summary>
     /// Regression (the 200-body crowd's body 60 at step 62): a ball (r = 0.2 m) sliding along the floor at 2 m/s, and a
     /// second ball placed on top of it, touching (centres 0.4 m apart, straight up), moving with it: the pair touches
     /// without closing, a stuck pair. Its contact freed the sliding ball, which met the floor at once at no speed, slid

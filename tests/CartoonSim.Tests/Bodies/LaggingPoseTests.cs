@@ -1,0 +1,53 @@
+using System;
+using System.Numerics;
+using CartoonSim.Colliders;
+using CartoonSim.Shapes;
+using NUnit.Framework;
+
+namespace CartoonSim.Tests.Bodies;
+
+[TestFixture]
+public sealed class LaggingPoseTests
+{
+    /// <summary>
+    /// Regression (the 200-body crowd, body 75 at step 114, once a free body that ends the step at its own clock took its
+    /// free path's pose there: a box just off the floor, hit from above at 3.3 m/s as its budget ran out, stood turned
+    /// 17 degrees onto its new velocity, 2.1 cm in the floor). A stretchy ball (r = 0.15 m) at rest on the floor, and two
+    /// balls created 1 cm into it from above its level, moving at 8 m/s along x (as in
+    /// PairContactTests.PairContact_KeepsAFreedBallOutOfTheFloor_WhenItEndsTheStepAtTheGrazingPushes), with a budget of
+    /// 2 events a step: the resting ball wakes, squashes against the first ball and the floor, is freed with its axis
+    /// held upright, and meets the second ball as its budget runs out, leaving at (2.54, 0, -2.95) m/s. Its path's pose
+    /// there is stretched to s = 1.28 along the held upright axis, its bottom 0.15 (1.28 - 1) = 4.2 cm below the floor
+    /// (nothing searched that pose); the pose it holds (s = 1, as it was freed) touches the floor. Held at its clock it
+    /// keeps that pose.
+    /// </summary>
+    [Test]
+    public void LaggingPose_KeepsAFreedBallOutOfTheFloor_WhenItsPathStretchesItIntoTheFloor()
+    {
+        const float r = 0.15f;
+        const float sin = 0.05f;
+        var w = new CartoonWorld(new WorldDef { BodyContacts = true, EventCapacity = 4096, MaxEventsPerBodyPerStep = 2 });
+        ColliderId floor = w.AddCollider(ColliderDef.Floor());
+        BodyId rest = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(0f, r, 0f), Style = CartoonStyle.Figure1 });
+        for (int step = 0; step < 60 && w.GetMode(rest) != BodyMode.Rest; step++)
+        {
+            w.Step(1f / 60f);
+        }
+
+        Assert.That(w.GetMode(rest), Is.EqualTo(BodyMode.Rest), "the ball rests on the floor before the others are placed");
+        float d = 2f * r - 0.01f;
+        float cos = MathF.Sqrt(1f - sin * sin);
+        Vector3 c = w.GetPose(rest).Center;
+        var velocity = new Vector3(8f, 0f, 0f);
+        w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = c + new Vector3(-d * cos, d * sin, 0f), Velocity = velocity, Style = CartoonStyle.Figure1 });
+        w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = c + d * Vector3.Normalize(new Vector3(-cos, sin, 0.6f)), Velocity = velocity, Style = CartoonStyle.Figure1 });
+        w.Step(1f / 60f);
+
+        Assert.That(w.GetMode(rest), Is.EqualTo(BodyMode.FreeSpace), "freed by the hits");
+        Assert.That(w.BodyClock(rest), Is.LessThan(w.Time), "the freed ball ends the step at the instant of the hits (lagging)");
+        Vector3 v = w.GetMotion(rest).Velocity;
+        Assert.That(v.X, Is.EqualTo(2.54f).Within(0.01f), "leaving along x (m/s)");
+        Assert.That(v.Z, Is.EqualTo(-2.95f).Within(0.01f), "leaving along -z (m/s)");
+        Assert.That(w.SignedDistance(rest, floor, out _), Is.GreaterThanOrEqualTo(-1e-4f), "the freed ball's depth in the floor at the step's end (m)");
+    }
+}
