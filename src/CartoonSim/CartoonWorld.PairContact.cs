@@ -118,6 +118,9 @@ public sealed partial class CartoonWorld
         // opening passes would read that swing as closing and throw the other off at its speed.
         bool keepA = backedA && !backedB && SquashesIntoWall(a, time, n) && !SwingsToward(a, time, n);
         bool keepB = !holdB && backedB && !backedA && SquashesIntoWall(b, timeB, -n) && !SwingsToward(b, timeB, -n);
+        // A free body's stretch before its speed changes: held, its axis keeps it and relaxes (RelaxHeldStretch).
+        float stretchA = StretchBeforePairContact(a);
+        float stretchB = StretchBeforePairContact(b);
         if (!keepA)
         {
             FreeForContact(lane, a, time, b);
@@ -336,6 +339,12 @@ public sealed partial class CartoonWorld
         // pushed off another back toward the wall it squashed against, 1.9 cm through it): it is held out of it as a
         // body the game pushes is. The pair's search then starts from where it is held (overlapping, they are resolved
         // again, the body backed by that collider).
+        RelaxHeldStretch(lane, a, time, stretchA);
+        if (!holdB)
+        {
+            RelaxHeldStretch(lane, b, timeB, stretchB);
+        }
+
         PushFreeOutOfColliders(lane, a, time);
         if (!holdB)
         {

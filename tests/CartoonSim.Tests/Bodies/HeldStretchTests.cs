@@ -23,7 +23,6 @@ public sealed class HeldStretchTests
     /// stood 2.54 cm in the floor after the step and flew on inside it; relaxing, it keeps out of it and meets it.
     /// </summary>
     [Test]
-    [Explicit("core defect (docs/reliability.md, open defects: a held axis stretched by a pair contact): 2.54 cm in the floor after step 0; the fix tried (relax from the old stretch where the new one reaches deeper into a collider, commit 189e079) throws ball pit body 84 at 28.8 m/s in step 77")]
     public void HeldTiltedBox_StaysOutOfTheFloor_WhenAPairContactChangesItsSpeed()
     {
         var w = new CartoonWorld(new WorldDef { Deformation = DeformationMode.Planar, BodyContacts = true, BodyCapacity = 8, EventCapacity = 1024 });
