@@ -9,10 +9,11 @@ namespace CartoonSim;
 /// <summary>
 /// The room a squash has: a body squashing against its primary grows across the normal (paper §3.1, the lateral scale
 /// 1/s in the plane, 1/sqrt s in volume). Between two queued surfaces that face each other across that growth (a pocket
-/// under an overhang, a tunnel), it cannot grow wider than the room between them: the pushes out of pending planes can
-/// serve one or the other, not both, and the body was held in both. Once the body fills the room, its squash holds
-/// there (<see cref="CollisionInterpolation.HoldAt"/>) until the stretch half rises past it (model.md, "Decision (the
-/// squash fills its room)").
+/// under an overhang, a tunnel), or that close a pocket with the primary (a wall and an overhang both leaning over a
+/// slope), it cannot grow wider than the room between them: the pushes out of pending planes can serve one or the
+/// other, not both, and the body was held in both. Once the body fills the room, its squash holds there
+/// (<see cref="CollisionInterpolation.HoldAt"/>) until the stretch half rises past it (model.md, "Decision (the squash
+/// fills its room)").
 /// </summary>
 public sealed partial class CartoonWorld
 {
@@ -60,7 +61,6 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        Vector3 na = SurfaceFrameAt(added.Surface, time).Rotate(added.Normal);
         Vector3 primary = SurfaceFrameAt(c.Surface, time).Rotate(c.Normal);
         // Where the body is now it may squash down to the stretch that fills the room, never rising above its stretch
         // now (no jump).
@@ -69,10 +69,11 @@ public sealed partial class CartoonWorld
         for (int j = 0; j < pending.Count; j++)
         {
             PendingContact other = pending[j];
-            if (j != queued && !other.Surface.IsBody && FaceAcrossGrowth(na, SurfaceFrameAt(other.Surface, time).Rotate(other.Normal), primary))
+            if (j != queued && !other.Surface.IsBody)
             {
-                facing = true;
-                from = MathF.Max(from, RoomFit(i, added.Surface, added.Normal, other.Surface, other.Normal, time, CenterOf(i), OrientationOf(i), s, k.StretchMid, now));
+                float fit = PairRoomFit(i, added, other, primary, time, CenterOf(i), OrientationOf(i), s, k.StretchMid, now, out bool bounds);
+                facing |= bounds;
+                from = MathF.Max(from, fit);
             }
         }
 
@@ -97,13 +98,13 @@ public sealed partial class CartoonWorld
             for (int j = 0; j < pending.Count; j++)
             {
                 PendingContact other = pending[j];
-                if (j == queued || other.Surface.IsBody || !FaceAcrossGrowth(na, SurfaceFrameAt(other.Surface, time).Rotate(other.Normal), primary))
+                if (j == queued || other.Surface.IsBody)
                 {
                     continue;
                 }
 
-                float fit = RoomFit(i, added.Surface, added.Normal, other.Surface, other.Normal, c.StartTime + at, pose.Center, q, sAt, sAt, k.StretchOut);
-                if (fit > from && needs < needAt.Length)
+                float fit = PairRoomFit(i, added, other, primary, c.StartTime + at, pose.Center, q, sAt, sAt, k.StretchOut, out bool bounds);
+                if (bounds && fit > from && needs < needAt.Length)
                 {
                     needAt[needs] = at;
                     needFit[needs++] = fit;
@@ -133,6 +134,33 @@ public sealed partial class CartoonWorld
     }
 
     /// <summary>
+    /// The least stretch in [<paramref name="low"/>, <paramref name="high"/>] at which body <paramref name="i"/> (centre
+    /// <paramref name="center"/>, orientation <paramref name="q"/>, stretch <paramref name="s"/> at <paramref name="time"/>)
+    /// fits between pending planes <paramref name="a"/> and <paramref name="b"/> of a squash on the primary with unit
+    /// normal <paramref name="primary"/> (0 when it fits at <paramref name="low"/>); <paramref name="bounds"/> is false
+    /// (and the result 0) when the two do not bound its growth: neither face each other across it
+    /// (<see cref="FaceAcrossGrowth"/>) nor close a pocket with the primary (<see cref="ClosePocket"/>).
+    /// </summary>
+    private float PairRoomFit(int i, in PendingContact a, in PendingContact b, Vector3 primary, double time, Double3 center, Quaternion q, float s, float low, float high, out bool bounds)
+    {
+        Vector3 na = SurfaceFrameAt(a.Surface, time).Rotate(a.Normal);
+        Vector3 nb = SurfaceFrameAt(b.Surface, time).Rotate(b.Normal);
+        bounds = true;
+        if (FaceAcrossGrowth(na, nb, primary))
+        {
+            return RoomFit(i, a.Surface, a.Normal, b.Surface, b.Normal, time, center, q, s, low, high);
+        }
+
+        if (ClosePocket(na, nb, primary, out Vector3 along))
+        {
+            return PocketFit(i, a.Surface, a.Normal, b.Surface, b.Normal, time, center, q, s, primary, along, low, high);
+        }
+
+        bounds = false;
+        return 0f;
+    }
+
+    /// <summary>
     /// True when pending planes with unit normals <paramref name="na"/> and <paramref name="nb"/> bound the growth of a
     /// squash on a primary with unit normal <paramref name="primary"/>: they face each other (<see cref="FacingPlanes"/>),
     /// or, both standing near upright on the primary (<see cref="UprightOnPrimary"/>), they face each other across it,
@@ -154,6 +182,102 @@ public sealed partial class CartoonWorld
 
         Vector3 pa = na - (ca * primary), pb = nb - (cb * primary);
         return Vector3.Dot(pa, pb) < FacingPlanes * MathF.Sqrt(pa.LengthSquared() * pb.LengthSquared());
+    }
+
+    /// <summary>
+    /// The least share of a pending plane's normal that must lie along the primary's surface for its push there to bound
+    /// the squash's growth (15 degrees off parallel to the primary): a plane nearly parallel to it (a ceiling over a
+    /// floor) bounds the body's thickness, which squashing only lessens.
+    /// </summary>
+    private const float PocketSide = 0.26f;
+
+    /// <summary>
+    /// True when pending planes with unit normals <paramref name="na"/> and <paramref name="nb"/>, leaning any way, close
+    /// a pocket with a primary of unit normal <paramref name="primary"/> across the squash's growth: their parts along the
+    /// primary's surface face each other (<see cref="FacingPlanes"/>, each at least <see cref="PocketSide"/>), and no push
+    /// off the primary opens both (the three normals add up to nothing with positive weights). A wall leaning over a
+    /// slope and a box's bottom face over the same slope 29 degrees off facing it (soak world <c>5LjJ1VsQ6SY2</c>): the
+    /// push along the slope out of one runs into the other, the push off the slope into both. <paramref name="along"/>
+    /// is the unit direction along the primary's surface that opens plane a's gap (and closes b's).
+    /// </summary>
+    private static bool ClosePocket(Vector3 na, Vector3 nb, Vector3 primary, out Vector3 along)
+    {
+        float ca = Vector3.Dot(na, primary), cb = Vector3.Dot(nb, primary);
+        Vector3 pa = na - (ca * primary), pb = nb - (cb * primary);
+        float la = pa.Length(), lb = pb.Length();
+        along = Vector3.Zero;
+        if (!(la > PocketSide) || !(lb > PocketSide) || !(Vector3.Dot(pa, pb) < FacingPlanes * la * lb) || !((ca * lb) + (cb * la) <= 0f))
+        {
+            return false;
+        }
+
+        along = Vector3.Normalize((pa / la) - (pb / lb));
+        return true;
+    }
+
+    /// <summary>
+    /// <see cref="RoomFit"/> for planes closing a pocket with the primary (<see cref="ClosePocket"/>): the body, kept on
+    /// the primary (its lowest point held as the stretch changes from <paramref name="s"/>, where it touches), fits at a
+    /// stretch when some shift along the primary's surface (unit <paramref name="along"/>, opening plane a) clears both
+    /// planes: the gaps to them, each read along the surface, add up to no less than 0.
+    /// </summary>
+    private float PocketFit(int i, in Surface a, Vector3 localA, in Surface b, Vector3 localB, double time, Double3 center, Quaternion q, float s, Vector3 primary, Vector3 along, float low, float high)
+    {
+        SurfaceFrame fa = SurfaceFrameAt(a, time);
+        SurfaceFrame fb = SurfaceFrameAt(b, time);
+        Vector3 na = fa.Rotate(localA);
+        Vector3 nb = fb.Rotate(localB);
+        float ua = Vector3.Dot(na, along), ub = -Vector3.Dot(nb, along);
+        float ca = Vector3.Dot(na, primary), cb = Vector3.Dot(nb, primary);
+        float lowest = LowestAbove(i, q, s, primary);
+        if (PocketSlack(i, center, q, low, na, fa.Origin, nb, fb.Origin, ua, ub, ca, cb, primary, lowest) >= 0f)
+        {
+            return 0f;
+        }
+
+        if (PocketSlack(i, center, q, high, na, fa.Origin, nb, fb.Origin, ua, ub, ca, cb, primary, lowest) < 0f)
+        {
+            return high;
+        }
+
+        // The slack grows with the stretch (the lateral scale shrinks): halve onto the least that fits.
+        float lo = low, hi = high;
+        for (int h = 0; h < RoomHalvings; h++)
+        {
+            float mid = 0.5f * (lo + hi);
+            if (PocketSlack(i, center, q, mid, na, fa.Origin, nb, fb.Origin, ua, ub, ca, cb, primary, lowest) < 0f)
+            {
+                lo = mid;
+            }
+            else
+            {
+                hi = mid;
+            }
+        }
+
+        return hi;
+    }
+
+    /// <summary>
+    /// How far along the primary's surface body <paramref name="i"/> at stretch <paramref name="s"/> could shift and
+    /// still clear both pocket planes (m; negative where it fits nowhere): its centre dropped onto the primary by how much
+    /// its lowest point rose above <paramref name="lowest"/> (the lowest point's height at the reference stretch), then
+    /// each plane's gap divided by how fast a shift along the surface opens it.
+    /// </summary>
+    private float PocketSlack(int i, Double3 center, Quaternion q, float s, Vector3 na, Double3 oa, Vector3 nb, Double3 ob, float ua, float ub, float ca, float cb, Vector3 primary, float lowest)
+    {
+        var local = Affine.FromRotationScale(q, Stretch.Scale(s, _deformation), Vector3.Zero);
+        float drop = LowestAbove(i, q, s, primary) - lowest;
+        float ga = PlaneGap(i, center, local, na, oa) - (drop * ca);
+        float gb = PlaneGap(i, center, local, nb, ob) - (drop * cb);
+        return (ga / ua) + (gb / ub);
+    }
+
+    /// <summary>Height of body <paramref name="i"/>'s lowest point along unit <paramref name="up"/> above its centre (m, negative), in orientation <paramref name="q"/> at stretch <paramref name="s"/>.</summary>
+    private float LowestAbove(int i, Quaternion q, float s, Vector3 up)
+    {
+        var pose = Affine.FromRotationScale(q, Stretch.Scale(s, _deformation), Vector3.Zero);
+        return Vector3.Dot(ShapeSupport.SupportWorld(_shape[i], pose, -up), up);
     }
 
     /// <summary>

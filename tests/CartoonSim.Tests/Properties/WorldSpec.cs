@@ -86,7 +86,8 @@ public enum ActionKind
 /// <summary>One API call between steps: which body or collider (index into the live list, modulo its length) and the values.</summary>
 public sealed record ActionSpec(int Step, ActionKind Kind, int Target, Vector3 Vector, CartoonStyle Style, BodySpec? Body, ColliderSpec? Collider)
 {
-    public override string ToString() => string.Create(CultureInfo.InvariantCulture, $"step {Step}: {Kind} #{Target} {Vector}{(Body is null ? "" : " " + Body)}{(Collider is null ? "" : " " + Collider)}");
+    // Only CreateBody uses Body (drawn for every call) and only SetStyle uses Style: a trace reads what the call applies.
+    public override string ToString() => string.Create(CultureInfo.InvariantCulture, $"step {Step}: {Kind} #{Target} {Vector}{(Kind == ActionKind.SetStyle ? $" style=(r {Style.Restitution}, smax {Style.MaxStretch}, smin {Style.MinSquash}, kstr {Style.StretchRate}, ksq {Style.SquashRate}, rest {Style.RestSpeed}{(Style.NeverRest ? ", never rest" : "")})" : "")}{(Body is null || Kind != ActionKind.CreateBody ? "" : " " + Body)}{(Collider is null ? "" : " " + Collider)}");
 }
 
 /// <summary>

@@ -89,6 +89,59 @@ public class SquashRoomTests
     }
 
     /// <summary>
+    /// The box above (0.2 m tall, 0.6 m wide, 0.1 m right of the middle, dropped at 3 m/s onto the floor, <c>s_mid</c>
+    /// 0.2) between an upright right wall at x = 0.5 and, on the left, an overhang leaning 45 degrees over the floor: the
+    /// plane through (−0.5, 0) with normal (cos 45°, −sin 45°), x ≥ −0.5 + y. The two are 45 degrees apart, neither facing
+    /// the other nor both upright on the floor, but the three close a pocket (the push along the floor out of one runs
+    /// into the other, the push off the floor into the overhang). The box reaches the wall at 0.1 + 0.3 / s = 0.5
+    /// (s = 0.75) and is pushed left; its top corner meets the overhang where 0.6 / s = 1 − 0.2 s, the room at its top
+    /// (0.2 s up): s = (1 − sqrt(1 − 0.48)) / 0.4 = 0.69722. There it holds, from x = −0.5 + 0.2 s = −0.36056 to the wall:
+    /// centre (0.06972, 0.1 s = 0.06972). Before, two planes 45 degrees apart were no room: it squashed on to s = 0.2
+    /// (3 m wide) and reached into the wall and the overhang (soak world <c>5LjJ1VsQ6SY2</c>: a wall and a box's bottom
+    /// over a slope, 0.68 m into the wall).
+    /// </summary>
+    [Test]
+    public void BoxSquashingUnderAnOverhangBesideAWall_HoldsItsSquash_WhereItFillsThePocket()
+    {
+        var world = new CartoonWorld(new WorldDef { Gravity = new Vector3(0f, -9.81f, 0f), Deformation = DeformationMode.Planar });
+        world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
+        float c45 = MathF.Sqrt(0.5f);
+        ColliderId overhang = world.AddCollider(ColliderDef.HalfSpace(new Vector3(c45, -c45, 0f), new Vector3(-0.5f, 0f, 0f)));
+        ColliderId wall = world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(0.5f, 0f, 0f)));
+        BodyId box = world.CreateBody(new BodyDef
+        {
+            Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
+            Position = new Vector3(0.1f, 0.11f, 0f),
+            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
+            Velocity = new Vector3(0f, -3f, 0f),
+            Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
+        });
+
+        double maxSquashTime = double.NaN;
+        float deepest = 0f, least = float.MaxValue;
+        for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
+        {
+            world.Step(1f / 240f);
+            foreach (CartoonEvent e in world.Events)
+            {
+                maxSquashTime = e.Body == box && e.Kind == CartoonEventKind.MaxSquash ? e.Time : maxSquashTime;
+            }
+
+            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, overhang, out _), -world.SignedDistance(box, wall, out _)));
+            least = MathF.Min(least, world.GetPose(box).Stretch);
+        }
+
+        Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 1 s");
+        BodyPose mid = world.GetPose(box, maxSquashTime);
+        TestContext.Out.WriteLine($"mid stretch {mid.Stretch}, least {least}, centre {mid.Center}, deepest {deepest:E2} m");
+        Assert.That(mid.Stretch, Is.EqualTo(0.69722f).Within(1e-4f));
+        Assert.That(least, Is.EqualTo(0.69722f).Within(1e-4f), "the squash never goes deeper than fills the pocket");
+        Assert.That(mid.Center.X, Is.EqualTo(0.06972f).Within(1e-3f));
+        Assert.That(mid.Center.Y, Is.EqualTo(0.06972f).Within(1e-4f));
+        Assert.That(deepest, Is.LessThan(1e-4f), "in the wall or the overhang");
+    }
+
+    /// <summary>
     /// The same box in a 4 m room: 3 m wide at <c>s_mid</c> = 0.2, it fits, touches no wall and squashes the paper's
     /// depth (the hold acts only between two queued surfaces it would not fit between).
     /// </summary>
