@@ -8,8 +8,8 @@ namespace CartoonSim;
 /// off the edge at the bounce floor would close on that collider at once (model.md, "Decision (a pinch)"). Where no
 /// crease of the two holds the body, it leaves along the surface only and falls between them. And a pinch at take-off:
 /// a body leaving a surface closes at once on a touched queued wall or ceiling (model.md, "Decision (a pinch at
-/// take-off)"); it leaves both, whether or not the collision queued that surface.
-/// take-off)"); it leaves both. Across a slot (the queued surface facing the one it leaves) it leaves along them only.
+/// take-off)"); it leaves both, whether or not the collision queued that surface. Across a slot (the queued surface facing
+/// the one it leaves) it leaves along them only.
 /// </summary>
 public sealed partial class CartoonWorld
 {
