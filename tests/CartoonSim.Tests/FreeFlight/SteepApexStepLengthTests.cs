@@ -62,10 +62,16 @@ public sealed class SteepApexStepLengthTests
         // way, through the level, half a turn from the 60 Hz pose about the path plane's normal (whose steps cross
         // the apex from 0.100 to 0.064 m/s: 39 + 28 degrees). The centre is ballistic until the landing; turned so, the
         // lopsided hull met the floor 18 ms later (0.290 s, not 0.272 s) with another vertex, 2.7 cm apart at 0.3 s.
-        // (Compared to 0.933 s: at 0.954 s its swinging vertex meets the floor again, almost across its path, and the
-        // slide's turn onto its line takes either way round at the two rates: docs/reliability.md, open defects.)
-        var (a, qa) = Run(30, 0.94);
-        var (b, qb) = Run(60, 0.94);
+        // Compared through the slide that follows and into its rest (1.27 s): at 0.953557 s (the same time, point and
+        // normal at both rates) its swinging vertex meets the floor again and it starts a slide along x with its axis
+        // on the normal, across the slide's line to round-off (cosine +1.2e-7 at 30 Hz, -6e-8 at 60 Hz). The nearer end
+        // of the line is round-off's there, and the two ends of this lopsided hull are two poses: the start turn takes
+        // the lower one (a half turn about z from the other) at both rates (`AlignSlideStart`; docs/model.md, "Decision
+        // (an axis across the slide's line)"). Onto the nearer end the axis turned 90 degrees one way at 30 Hz and the
+        // other at 60 Hz, and the centres were 1.9 cm apart at 0.967 s (y -0.5057 against -0.4869 m); with the
+        // lower-end rule removed this test fails there.
+        var (a, qa) = Run(30, 1.4);
+        var (b, qb) = Run(60, 1.4);
         for (int k = 0; k < a.Length; k++)
         {
             double time = (k + 1) / 30.0;
