@@ -22,6 +22,9 @@ public sealed partial class CartoonWorld
     /// <summary>A speed no more than this above the bounce floor is the floor itself, with its round-off (a fraction of it).</summary>
     private const float BounceFloorRoundOff = 1e-3f;
 
+    /// <summary>A skim closing on a touched collider slower than this fraction of its speed runs along it: the normals' round-off.</summary>
+    private const float PinchRoundOff = 1e-6f;
+
     /// <summary>
     /// True when body <paramref name="i"/> (its state at <paramref name="time"/>), settling on an edge or a corner of
     /// <paramref name="support"/>, touches within <see cref="PendingTouchDistance"/> (the reach at which a collision's end
@@ -43,7 +46,17 @@ public sealed partial class CartoonWorld
             }
 
             float d = ColliderDistance(i, pose, c, time, out _, out Vector3 m);
-            if (d <= PendingTouchDistance && m.LengthSquared() > 0.5f && Vector3.Dot(skim - ColliderPointVelocity(c, pose.Center, time), m) < 0f)
+            if (!(d <= PendingTouchDistance) || !(m.LengthSquared() > 0.5f))
+            {
+                continue;
+            }
+
+            // Closing by more than round-off: a skim built to run along the far collider's plane (its part along that
+            // normal zero by construction) read -2.9e-11 m/s of its 1 mm/s against GJK's normal there and counted as
+            // closing, so a never-rest cylinder on a hull's edge under a box's corner left from still, met the edge again
+            // at once at zero speed, and hung there 5 s, 258 events a step (soak world aXxd1Z7zQAR1).
+            Vector3 relative = skim - ColliderPointVelocity(c, pose.Center, time);
+            if (-Vector3.Dot(relative, Vector3.Normalize(m)) > PinchRoundOff * relative.Length())
             {
                 farNormal = Vector3.Normalize(m);
                 return true;
