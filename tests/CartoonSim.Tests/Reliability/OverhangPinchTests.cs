@@ -1,4 +1,3 @@
-using System;
 using System.Numerics;
 using CartoonSim.Colliders;
 using CartoonSim.Shapes;
@@ -45,7 +44,7 @@ public class OverhangPinchTests
         // Placed out of the first hull, below the ridge: its top corners touch both lower faces.
         Vector3 placed = world.GetPose(body).Center;
         const float dt = 1f / 240f;
-        (double leftAt, _, int most, int lagged) = StepCounting(world, body, dt, 12);
+        (double leftAt, _, int most, int lagged) = TakeOffCount.Step(world, body, dt, 12);
 
         Vector3 v = world.GetMotion(body).Velocity;
         Vector3 c = world.GetPose(body).Center;
@@ -94,7 +93,7 @@ public class OverhangPinchTests
             Style = style,
         });
 
-        (double leftAt, _, int most, int lagged) = StepCounting(world, body, 1f / 30f, 24);
+        (double leftAt, _, int most, int lagged) = TakeOffCount.Step(world, body, 1f / 30f, 24);
 
         Vector3 v = world.GetMotion(body).Velocity;
         Vector3 c = world.GetPose(body).Center;
@@ -146,7 +145,7 @@ public class OverhangPinchTests
             Style = style,
         });
 
-        (double leftAt, _, int most, int lagged) = StepCounting(world, body, 1f / 30f, 12);
+        (double leftAt, _, int most, int lagged) = TakeOffCount.Step(world, body, 1f / 30f, 12);
 
         Vector3 v = world.GetMotion(body).Velocity;
         Vector3 c = world.GetPose(body).Center;
@@ -171,39 +170,6 @@ public class OverhangPinchTests
             Assert.That(Vector3.Dot(v0, nA), Is.EqualTo(0.001f).Within(1e-7f), "leaving nA at the bounce floor");
             Assert.That(Vector3.Dot(v0, nB), Is.EqualTo(0.001f).Within(1e-7f), "leaving nB at the bounce floor");
         });
-    }
-
-    /// <summary>
-    /// Steps <paramref name="world"/> <paramref name="steps"/> times by <paramref name="dt"/>: the time of
-    /// <paramref name="body"/>'s last take-off (NaN if none), its take-offs, the most events it raised in one step and
-    /// the steps it ended behind world time.
-    /// </summary>
-    private static (double LeftAt, int TakeOffs, int Most, int Lagged) StepCounting(CartoonWorld world, BodyId body, float dt, int steps)
-    {
-        double leftAt = double.NaN;
-        int most = 0, lagged = 0, takeOffs = 0;
-        for (int k = 0; k < steps; k++)
-        {
-            world.Step(dt);
-            int events = 0;
-            foreach (CartoonEvent e in world.Events)
-            {
-                if (e.Body == body)
-                {
-                    events++;
-                    if (e.Kind == CartoonEventKind.TakeOff)
-                    {
-                        leftAt = e.Time;
-                        takeOffs++;
-                    }
-                }
-            }
-
-            most = Math.Max(most, events);
-            lagged += world.IsLagging(body) ? 1 : 0;
-        }
-
-        return (leftAt, takeOffs, most, lagged);
     }
 
     /// <summary>The generated planar hulls: a diamond of half width <paramref name="a"/> and half height <paramref name="b"/>, its apexes at z = ±1.</summary>

@@ -1,4 +1,3 @@
-using System;
 using System.Numerics;
 using CartoonSim.Colliders;
 using CartoonSim.Shapes;
@@ -35,29 +34,8 @@ public class SlotPinchTests
             Style = new CartoonStyle(0.1f, 1f, 0.7f, 0.5f, 6f, 0.02f),
         });
 
-        double leftAt = double.NaN;
-        int most = 0, lagged = 0, takeOffs = 0;
         const float dt = 1f / 30f;
-        for (int k = 0; k < 12; k++)
-        {
-            world.Step(dt);
-            int events = 0;
-            foreach (CartoonEvent e in world.Events)
-            {
-                if (e.Body == body)
-                {
-                    events++;
-                    if (e.Kind == CartoonEventKind.TakeOff)
-                    {
-                        leftAt = e.Time;
-                        takeOffs++;
-                    }
-                }
-            }
-
-            most = Math.Max(most, events);
-            lagged += world.IsLagging(body) ? 1 : 0;
-        }
+        (double leftAt, int takeOffs, int most, int lagged) = TakeOffCount.Step(world, body, dt, 12);
 
         Vector3 v = world.GetMotion(body).Velocity;
         Vector3 c = world.GetPose(body).Center;
