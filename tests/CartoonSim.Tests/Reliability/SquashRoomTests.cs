@@ -108,31 +108,9 @@ public class SquashRoomTests
         float c45 = MathF.Sqrt(0.5f);
         ColliderId overhang = world.AddCollider(ColliderDef.HalfSpace(new Vector3(c45, -c45, 0f), new Vector3(-0.5f, 0f, 0f)));
         ColliderId wall = world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(0.5f, 0f, 0f)));
-        BodyId box = world.CreateBody(new BodyDef
-        {
-            Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
-            Position = new Vector3(0.1f, 0.11f, 0f),
-            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
-            Velocity = new Vector3(0f, -3f, 0f),
-            Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
-        });
+        BodyId box = DropBox(world);
 
-        double maxSquashTime = double.NaN;
-        float deepest = 0f, least = float.MaxValue;
-        for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
-        {
-            world.Step(1f / 240f);
-            foreach (CartoonEvent e in world.Events)
-            {
-                maxSquashTime = e.Body == box && e.Kind == CartoonEventKind.MaxSquash ? e.Time : maxSquashTime;
-            }
-
-            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, overhang, out _), -world.SignedDistance(box, wall, out _)));
-            least = MathF.Min(least, world.GetPose(box).Stretch);
-        }
-
-        Assert.That(maxSquashTime, Is.Not.NaN, "the box reaches its maximum squash within 1 s");
-        BodyPose mid = world.GetPose(box, maxSquashTime);
+        (BodyPose mid, float least, float deepest) = StepToMaxSquash(world, box, overhang, wall);
         TestContext.Out.WriteLine($"mid stretch {mid.Stretch}, least {least}, centre {mid.Center}, deepest {deepest:E2} m");
         Assert.That(mid.Stretch, Is.EqualTo(0.69722f).Within(1e-4f));
         Assert.That(least, Is.EqualTo(0.69722f).Within(1e-4f), "the squash never goes deeper than fills the pocket");
@@ -152,14 +130,7 @@ public class SquashRoomTests
         world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitY, Vector3.Zero));
         world.AddCollider(ColliderDef.HalfSpace(Vector3.UnitX, new Vector3(-2f, 0f, 0f)));
         world.AddCollider(ColliderDef.HalfSpace(-Vector3.UnitX, new Vector3(2f, 0f, 0f)));
-        BodyId box = world.CreateBody(new BodyDef
-        {
-            Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
-            Position = new Vector3(0.1f, 0.11f, 0f),
-            Orientation = Quaternion.CreateFromAxisAngle(Vector3.UnitZ, MathF.PI / 2f),
-            Velocity = new Vector3(0f, -3f, 0f),
-            Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
-        });
+        BodyId box = DropBox(world);
 
         double maxSquashTime = FirstEvent.StepUntil(world, box, CartoonEventKind.MaxSquash, 1f / 240f, 240);
 
@@ -239,7 +210,14 @@ public class SquashRoomTests
         float lean = leanDegrees * MathF.PI / 180f;
         Vector3 rightNormal = leanDegrees == 0f ? -Vector3.UnitX : new Vector3(-MathF.Cos(lean), MathF.Sin(lean), 0f);
         ColliderId right = world.AddCollider(ColliderDef.HalfSpace(rightNormal, new Vector3(0.5f, 0f, 0f)));
-        BodyId box = world.CreateBody(new BodyDef
+        BodyId box = DropBox(world);
+
+        return StepToMaxSquash(world, box, left, right);
+    }
+
+    /// <summary>Creates the box of these tests: 0.2 m tall (its principal axis, local x, upright), 0.6 m wide, 0.1 m right of the middle, dropped at 3 m/s, rigid in flight.</summary>
+    private static BodyId DropBox(CartoonWorld world) =>
+        world.CreateBody(new BodyDef
         {
             Shape = ShapeDef.Box(new Vector3(0.1f, 0.3f, 0.25f)),
             Position = new Vector3(0.1f, 0.11f, 0f),
@@ -248,6 +226,12 @@ public class SquashRoomTests
             Style = new CartoonStyle(0.5f, 1f, 0.2f, 0f, 1f, 0.5f),
         });
 
+    /// <summary>
+    /// Steps <paramref name="box"/>'s world at 240 Hz to its maximum squash (within 1 s): the pose then, the least stretch
+    /// on the way and the deepest it reached into <paramref name="a"/> or <paramref name="b"/>.
+    /// </summary>
+    private static (BodyPose Mid, float Least, float Deepest) StepToMaxSquash(CartoonWorld world, BodyId box, ColliderId a, ColliderId b)
+    {
         double maxSquashTime = double.NaN;
         float deepest = 0f, least = float.MaxValue;
         for (int k = 0; k < 240 && double.IsNaN(maxSquashTime); k++)
@@ -258,7 +242,7 @@ public class SquashRoomTests
                 maxSquashTime = e.Body == box && e.Kind == CartoonEventKind.MaxSquash ? e.Time : maxSquashTime;
             }
 
-            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, left, out _), -world.SignedDistance(box, right, out _)));
+            deepest = MathF.Max(deepest, MathF.Max(-world.SignedDistance(box, a, out _), -world.SignedDistance(box, b, out _)));
             least = MathF.Min(least, world.GetPose(box).Stretch);
         }
 
