@@ -1,4 +1,3 @@
-using System;
 using System.Numerics;
 using CartoonSim.Colliders;
 using CartoonSim.Shapes;
@@ -24,23 +23,7 @@ public sealed class LaggingPoseTests
     [Test]
     public void LaggingPose_KeepsAFreedBallOutOfTheFloor_WhenItsPathStretchesItIntoTheFloor()
     {
-        const float r = 0.15f;
-        const float sin = 0.05f;
-        var w = new CartoonWorld(new WorldDef { BodyContacts = true, EventCapacity = 4096, MaxEventsPerBodyPerStep = 2 });
-        ColliderId floor = w.AddCollider(ColliderDef.Floor());
-        BodyId rest = w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = new Vector3(0f, r, 0f), Style = CartoonStyle.Figure1 });
-        for (int step = 0; step < 60 && w.GetMode(rest) != BodyMode.Rest; step++)
-        {
-            w.Step(1f / 60f);
-        }
-
-        Assert.That(w.GetMode(rest), Is.EqualTo(BodyMode.Rest), "the ball rests on the floor before the others are placed");
-        float d = 2f * r - 0.01f;
-        float cos = MathF.Sqrt(1f - sin * sin);
-        Vector3 c = w.GetPose(rest).Center;
-        var velocity = new Vector3(8f, 0f, 0f);
-        w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = c + new Vector3(-d * cos, d * sin, 0f), Velocity = velocity, Style = CartoonStyle.Figure1 });
-        w.CreateBody(new BodyDef { Shape = ShapeDef.Sphere(r), Position = c + d * Vector3.Normalize(new Vector3(-cos, sin, 0.6f)), Velocity = velocity, Style = CartoonStyle.Figure1 });
+        CartoonWorld w = GrazedRestingBall.Build(2, out ColliderId floor, out BodyId rest);
         w.Step(1f / 60f);
 
         Assert.That(w.GetMode(rest), Is.EqualTo(BodyMode.FreeSpace), "freed by the hits");
