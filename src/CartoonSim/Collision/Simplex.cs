@@ -86,27 +86,17 @@ internal struct Simplex
     /// </summary>
     public Double3 Solve(out bool containsOrigin)
     {
-        containsOrigin = false;
-        Region r;
-        switch (Count)
+        if (Count == 1)
         {
-            case 1:
-                Vertices[0].Weight = 1;
-                return Vertices[0].Wd;
-            case 2:
-                r = Segment(0, 1);
-                break;
-            case 3:
-                r = Triangle(0, 1, 2);
-                break;
-            default:
-                r = Tetrahedron(out containsOrigin);
-                if (containsOrigin)
-                {
-                    return default;
-                }
+            containsOrigin = false;
+            Vertices[0].Weight = 1;
+            return Vertices[0].Wd;
+        }
 
-                break;
+        Region r = ClosestRegion(out containsOrigin);
+        if (containsOrigin)
+        {
+            return default;
         }
 
         Reduce(r);
@@ -122,35 +112,25 @@ internal struct Simplex
     /// </summary>
     public bool SolveCloser(double bound, out Double3 closest, out bool containsOrigin)
     {
-        containsOrigin = false;
-        Region r;
-        switch (Count)
+        if (Count == 1)
         {
-            case 1:
-                closest = Vertices[0].Wd;
-                if (closest.LengthSquared() >= bound)
-                {
-                    Count = 0;
-                    return false;
-                }
+            containsOrigin = false;
+            closest = Vertices[0].Wd;
+            if (closest.LengthSquared() >= bound)
+            {
+                Count = 0;
+                return false;
+            }
 
-                Vertices[0].Weight = 1;
-                return true;
-            case 2:
-                r = Segment(0, 1);
-                break;
-            case 3:
-                r = Triangle(0, 1, 2);
-                break;
-            default:
-                r = Tetrahedron(out containsOrigin);
-                if (containsOrigin)
-                {
-                    closest = default;
-                    return false;
-                }
+            Vertices[0].Weight = 1;
+            return true;
+        }
 
-                break;
+        Region r = ClosestRegion(out containsOrigin);
+        if (containsOrigin)
+        {
+            closest = default;
+            return false;
         }
 
         closest = r.Closest;
@@ -174,6 +154,23 @@ internal struct Simplex
         public Double3 Closest;
 
         public static Region Vertex(int i, Double3 w) => new() { Count = 1, I0 = i, W0 = 1f, Closest = w };
+    }
+
+    /// <summary>The sub-simplex of a segment, triangle or tetrahedron (Count 2 to 4) holding its point closest to the origin.</summary>
+    // Inlined: Solve and SolveCloser call it once per GJK iteration, the hot path of every time-of-impact search.
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private readonly Region ClosestRegion(out bool containsOrigin)
+    {
+        containsOrigin = false;
+        switch (Count)
+        {
+            case 2:
+                return Segment(0, 1);
+            case 3:
+                return Triangle(0, 1, 2);
+            default:
+                return Tetrahedron(out containsOrigin);
+        }
     }
 
     private void Reduce(in Region r)
