@@ -1,4 +1,3 @@
-using System;
 using System.Numerics;
 using CartoonSim.Colliders;
 using CartoonSim.Shapes;
@@ -44,28 +43,8 @@ public class OverhangPinchTests
 
         // Placed out of the first hull, below the ridge: its top corners touch both lower faces.
         Vector3 placed = world.GetPose(body).Center;
-        double leftAt = double.NaN;
-        int most = 0, lagged = 0;
         const float dt = 1f / 240f;
-        for (int k = 0; k < 12; k++)
-        {
-            world.Step(dt);
-            int events = 0;
-            foreach (CartoonEvent e in world.Events)
-            {
-                if (e.Body == body)
-                {
-                    events++;
-                    if (e.Kind == CartoonEventKind.TakeOff)
-                    {
-                        leftAt = e.Time;
-                    }
-                }
-            }
-
-            most = Math.Max(most, events);
-            lagged += world.IsLagging(body) ? 1 : 0;
-        }
+        (double leftAt, _, int most, int lagged) = TakeOffCount.Step(world, body, dt, 12);
 
         Vector3 v = world.GetMotion(body).Velocity;
         Vector3 c = world.GetPose(body).Center;
@@ -114,27 +93,7 @@ public class OverhangPinchTests
             Style = style,
         });
 
-        double leftAt = double.NaN;
-        int most = 0, lagged = 0;
-        for (int k = 0; k < 24; k++)
-        {
-            world.Step(1f / 30f);
-            int events = 0;
-            foreach (CartoonEvent e in world.Events)
-            {
-                if (e.Body == body)
-                {
-                    events++;
-                    if (e.Kind == CartoonEventKind.TakeOff)
-                    {
-                        leftAt = e.Time;
-                    }
-                }
-            }
-
-            most = Math.Max(most, events);
-            lagged += world.IsLagging(body) ? 1 : 0;
-        }
+        (double leftAt, _, int most, int lagged) = TakeOffCount.Step(world, body, 1f / 30f, 24);
 
         Vector3 v = world.GetMotion(body).Velocity;
         Vector3 c = world.GetPose(body).Center;
@@ -186,27 +145,7 @@ public class OverhangPinchTests
             Style = style,
         });
 
-        double leftAt = double.NaN;
-        int most = 0, lagged = 0;
-        for (int k = 0; k < 12; k++)
-        {
-            world.Step(1f / 30f);
-            int events = 0;
-            foreach (CartoonEvent e in world.Events)
-            {
-                if (e.Body == body)
-                {
-                    events++;
-                    if (e.Kind == CartoonEventKind.TakeOff)
-                    {
-                        leftAt = e.Time;
-                    }
-                }
-            }
-
-            most = Math.Max(most, events);
-            lagged += world.IsLagging(body) ? 1 : 0;
-        }
+        (double leftAt, _, int most, int lagged) = TakeOffCount.Step(world, body, 1f / 30f, 12);
 
         Vector3 v = world.GetMotion(body).Velocity;
         Vector3 c = world.GetPose(body).Center;
