@@ -608,9 +608,10 @@ public sealed partial class CartoonWorld
 
     /// <summary>
     /// Where push <paramref name="push"/> leaves colliding body <paramref name="i"/> inside a box's or hull's pending plane
-    /// that stood (not left out), squeezed against a facing plane it is also in, but clear of that plane's collider: that
-    /// collider's separating plane through its closest point at the pushed pose takes the plane's place (its depth read
-    /// at the unpushed pose). True when any plane was replaced.
+    /// that stood (not left out), whether the unpushed pose was in it or the push carried the body into it, squeezed
+    /// against a facing plane it is also in, but clear of that plane's collider: that collider's separating plane through
+    /// its closest point at the pushed pose takes the plane's place (its depth read at the unpushed pose). True when any
+    /// plane was replaced.
     /// </summary>
     private bool SeparateClearSqueezedPlanes(int i, double time, in TrajectoryPose pose, Vector3 push, in PendingPlanes planes)
     {
@@ -623,7 +624,12 @@ public sealed partial class CartoonWorld
         for (int k = 0; k < normals.Length; k++)
         {
             Surface surface = pending[planes.Entry[k]].Surface;
-            if (planes.LeftOut[k] || !(depths[k] > 0f) || !IsLiveSolid(surface) || !(SqueezedDepth(i, shared, normals[k], origins[k], Vector3.Zero) > 0f))
+            // A plane the unpushed pose is clear of counts too: the push may carry the body into it far from its collider.
+            // A box turning on a slope, pushed up over a box's queued corner, ran into the plane of a diamond's bottom
+            // vertex hanging above the slope (the box's top face through it, 179 degrees off the corner's plane); 0.77 m
+            // right of the vertex and more than 5 cm clear of the diamond, the two planes shared the overlap and held the
+            // box 17.5 mm in the corner's box (soak world ecHcL43v4pJ1; Reliability/SqueezedIntoClearPlaneTests).
+            if (planes.LeftOut[k] || !IsLiveSolid(surface) || !(SqueezedDepth(i, shared, normals[k], origins[k], Vector3.Zero) > 0f))
             {
                 continue;
             }
