@@ -211,13 +211,15 @@ public sealed partial class CartoonWorld
     /// at once, a new style stretches it), is pushed out of any collider the new shape reaches now: the pose it
     /// publishes until the next step never crosses a collider (a ball touching a wall as it takes off, re-velocitied by
     /// the game, would otherwise be drawn through it for a frame). The step's start pushes again (colliders may be
-    /// added or moved in between); from a pose already out it does not move it.
+    /// added or moved in between); from a pose already out it does not move it. Collider <paramref name="side"/>, the one
+    /// a body re-velocitied out of a contact was on (-1 for none), is left along that contact's normal
+    /// <paramref name="sideNormal"/> (CartoonWorld.ReleaseSide.cs).
     /// </summary>
-    private void PushOutNow(int i)
+    private void PushOutNow(int i, int side = -1, Vector3 sideNormal = default)
     {
         if (_body[i].Mode == BodyMode.FreeSpace && _colliderCount > 0)
         {
-            Depenetrate(_lanes[0], i);
+            Depenetrate(_lanes[0], i, side, sideNormal);
         }
     }
 
@@ -232,8 +234,9 @@ public sealed partial class CartoonWorld
         int i = Resolve(body, nameof(body));
         ThrowIfDriven(i, nameof(body), nameof(SetVelocity));
         ValidateVelocity(velocity, nameof(velocity));
+        int side = ContactCollider(i, out Vector3 sideNormal);
         ReleaseToFreeSpace(i, velocity, wake: true);
-        PushOutNow(i);
+        PushOutNow(i, side, sideNormal);
     }
 
     /// <summary>Adds <paramref name="deltaVelocity"/> (an impulse per unit mass) to the body's velocity; the sum must stay within <see cref="MaxSpeed"/>.</summary>
@@ -250,8 +253,9 @@ public sealed partial class CartoonWorld
             throw new ArgumentOutOfRangeException(nameof(deltaVelocity), deltaVelocity, $"{nameof(deltaVelocity)} would take the body's speed to {v.Length()} m/s, above {MaxSpeed} m/s.");
         }
 
+        int side = ContactCollider(i, out Vector3 sideNormal);
         ReleaseToFreeSpace(i, v, wake: true);
-        PushOutNow(i);
+        PushOutNow(i, side, sideNormal);
     }
 
     /// <summary>

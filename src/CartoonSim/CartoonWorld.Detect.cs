@@ -412,9 +412,11 @@ public sealed partial class CartoonWorld
     /// <summary>
     /// Pushes a body that the game created, moved, re-velocitied or re-styled (its stretch and alignment change at once)
     /// out of any collider it overlaps, along the separating normal, before it is stepped: bodies never start a step
-    /// inside. In a planar world the push stays in the plane.
+    /// inside. In a planar world the push stays in the plane. Collider <paramref name="side"/> (the one a body
+    /// re-velocitied out of a contact was on, -1 for none), where a box or hull, is left along
+    /// <paramref name="sideNormal"/>, that contact's normal (<see cref="ContactCollider"/>).
     /// </summary>
-    private void Depenetrate(StepLane lane, int i)
+    private void Depenetrate(StepLane lane, int i, int side = -1, Vector3 sideNormal = default)
     {
         // Each pass pushes out of every overlapped collider along its separating normal. A body wedged into a corner is
         // pushed back and forth between two colliders, and out along what their pushes do not cancel: that takes passes.
@@ -439,7 +441,13 @@ public sealed partial class CartoonWorld
                 }
 
                 float d = ColliderDistance(i, pose, c, clock, out _, out Vector3 normal);
-                if (d < 0f)
+                if (d < 0f && c == side && _colliders[c].Kind != ColliderKind.HalfSpace)
+                {
+                    // Back to the side of the surface it was on, not out through the collider's side (ReleaseSide.cs).
+                    pose.Center = pose.Center + ReleaseSidePush(i, pose, c, clock, sideNormal) * sideNormal;
+                    moved = true;
+                }
+                else if (d < 0f)
                 {
                     if (_deformation == DeformationMode.Planar)
                     {
