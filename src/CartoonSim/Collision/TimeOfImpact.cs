@@ -66,6 +66,9 @@ internal struct ToiProgress
     public int Iterations;
     public int TouchSteps;
 
+    /// <summary>Whether the advancement step that reached <see cref="Tau"/> widened the gap as a pair leaving does (<see cref="TimeOfImpact.LeavingGrowth"/>).</summary>
+    public bool Widened;
+
     /// <summary>Separation at local time 0.</summary>
     public float StartSeparation;
 
@@ -129,6 +132,21 @@ internal static class TimeOfImpact
 
     private const int MaxBisections = 60;
 
+    /// <summary>
+    /// A step within the touch reach that widens the gap by at least this fraction of the gap it was bounded by (the gap
+    /// plus the slack) is a pair leaving, not touching: the next step is not counted against the touch budget. So whether
+    /// a pair that leaves is reported touching does not depend on how many steps the horizon lets it take: from contact,
+    /// such steps carry it out of a 1 mm reach in at most ln(1.05e-3 / 5e-5) / ln(1 + 1/128), about 391 of them.
+    /// </summary>
+    internal const float LeavingGrowth = 1f / 128f;
+
+    /// <summary>
+    /// A step is leaving only when the gap widens fast enough to cross the whole touch reach within this time (s) at that
+    /// rate: a surface the body drifts off slowly while it squashes (a slope beside the face it squashes into, which the
+    /// squash then comes back to) is still touching and queued.
+    /// </summary>
+    internal const double LeavingTime = 0.01;
+
     // The root search's narrowing (EnterSkin): at most NarrowSteps secant steps, for a bracket wider than NarrowFrom
     // times the width the bisection stops at, each end aimed at twice NarrowNoise from the skin's edge. NarrowNoise is taken as the float
     // round-off of a distance near contact (a ball's centre offset and stretched radius at metre scales round to a few
@@ -142,7 +160,8 @@ internal static class TimeOfImpact
     /// Searches [0, <paramref name="horizon"/>] for the first closing contact of the pair. A pair that stays touching
     /// without closing for more than <paramref name="touchLimit"/> advancement steps ends the search as
     /// <see cref="ToiOutcome.Touching"/> (callers that can keep such a contact, like pending contacts, pass a small limit).
-    /// Steps from outside the skin but within <paramref name="touchReach"/> of it, not closing, count as touching too (0: none).
+    /// Steps from outside the skin but within <paramref name="touchReach"/> of it, not closing, count as touching too (0: none);
+    /// with a reach, a step after one that left the pair leaving (<see cref="LeavingGrowth"/>, <see cref="LeavingTime"/>) is not counted.
     /// </summary>
     public static void Search<TPair>(ref TPair pair, double horizon, out ToiResult result, int touchLimit = MaxIterations, float touchReach = 0f)
         where TPair : struct, IToiPair
@@ -177,6 +196,7 @@ internal static class TimeOfImpact
     {
         int first = progress.Iterations;
         int touchSteps = progress.TouchSteps;
+        bool widened = progress.Widened;
         result = default;
         double tau = progress.Tau;
         float d = progress.Separation;
@@ -194,6 +214,7 @@ internal static class TimeOfImpact
                 progress.Normal = normal;
                 progress.Iterations = iterations;
                 progress.TouchSteps = touchSteps;
+                progress.Widened = widened;
                 return false;
             }
 
@@ -214,7 +235,9 @@ internal static class TimeOfImpact
                     break;
                 }
 
-                if (++touchSteps > touchLimit)
+                // (Not counted after a step that left the pair leaving: whether it leaves the reach in time must not
+                // depend on how many steps the horizon gives it.)
+                if (!widened && ++touchSteps > touchLimit)
                 {
                     Stall(ref result, tau, d, point, normal, iterations);
                     result.Outcome = ToiOutcome.Touching;
@@ -263,6 +286,7 @@ internal static class TimeOfImpact
                     return true;
                 }
 
+                widened = Widens(d, dNext, next - tau, touchReach);
                 tau = next;
                 d = dNext;
                 point = pNext;
@@ -275,7 +299,7 @@ internal static class TimeOfImpact
                 break;
             }
 
-            if (d <= touchReach && !Closing(ref pair, normal, tau) && ++touchSteps > touchLimit)
+            if (d <= touchReach && !Closing(ref pair, normal, tau) && !widened && ++touchSteps > touchLimit)
             {
                 // Just outside the skin a step is bounded by the gap as a touching one is by the slack (a body pivoting
                 // about a point 47 um from a wall keeps that gap while its loose collision bound allows 1e-7 s a step; a
@@ -312,6 +336,7 @@ internal static class TimeOfImpact
             float dProbe = pair.Distance(probe, out Double3 pProbe, out Vector3 nProbe);
             if (dProbe > Tolerance)
             {
+                widened = Widens(d, dProbe, probe - tau, touchReach);
                 tau = probe;
                 d = dProbe;
                 point = pProbe;
@@ -331,6 +356,7 @@ internal static class TimeOfImpact
                 return true;
             }
 
+            widened = false;
             tau = hi;
             d = dHi;
             point = pProbe;
@@ -516,6 +542,14 @@ internal static class TimeOfImpact
 
         return hi;
     }
+
+    /// <summary>
+    /// True when a step from separation <paramref name="d"/> to <paramref name="next"/> widened the gap by at least
+    /// <see cref="LeavingGrowth"/> of the gap it was bounded by (the gap, at least 0, plus the slack), at a rate that crosses
+    /// the <paramref name="touchReach"/> within <see cref="LeavingTime"/>: the pair is leaving (never without a reach).
+    /// </summary>
+    private static bool Widens(float d, float next, double step, float touchReach) =>
+        touchReach > 0f && next - d >= LeavingGrowth * (MathF.Max(d, 0f) + Slack) && (next - d) * LeavingTime >= touchReach * step;
 
     /// <summary>
     /// True when the pair closes along <paramref name="n"/> at <paramref name="tau"/>: the gap shrinks now, or it is
