@@ -27,9 +27,10 @@ internal interface IBodyTrajectory
     Vector3 CenterVelocity(double tau);
 
     /// <summary>
-    /// <see cref="CenterVelocity(double)"/>, the same value, given the poses at <paramref name="tau"/> and at tau + 1e-4
-    /// (<paramref name="at"/>, <paramref name="after"/>): a trajectory that differences its own poses there takes them
-    /// instead of posing twice more; the others do not need them.
+    /// The centre's whole velocity at <paramref name="tau"/>, given the poses at <paramref name="tau"/> and at tau + 1e-4
+    /// (<paramref name="at"/>, <paramref name="after"/>): <see cref="CenterVelocity(double)"/> for most; a trajectory that
+    /// differences its own poses there takes them instead of posing twice more, and a slide adds the centre's move with
+    /// its shape (its lowest point kept on the support), which its path's velocity leaves out.
     /// </summary>
     Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after);
 
