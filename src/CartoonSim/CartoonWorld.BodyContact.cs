@@ -78,6 +78,8 @@ public sealed partial class CartoonWorld
 
         public readonly Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => CenterVelocity(tau);
 
+        public readonly Vector3 ShapeShiftVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => Vector3.Zero;
+
         public readonly float MaxApproach(Vector3 n, double t0, double t1) => Still ? 0f : Mode switch
         {
             BodyMode.FreeSpace => Free.MaxApproach(n, t0, t1),

@@ -1417,6 +1417,8 @@ public sealed partial class CartoonWorld
 
         public readonly Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => ((after.Center - at.Center) * (1.0 / VelocityStep)).ToVector3();
 
+        public readonly Vector3 ShapeShiftVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => Vector3.Zero;
+
         public readonly float MaxApproach(Vector3 n, double t0, double t1) => MaxDisplacement(t0, t1);
 
         /// <summary>

@@ -101,8 +101,24 @@ public sealed partial class CartoonWorld
             // The centre's part exactly; the shape's part (turn and stretch about the centre) by a difference.
             ref readonly Shapes.ShapeDef shape = ref World._shape[Body];
             float shapeRate = Vector3.Dot(ShapeSupport.SupportWorld(shape, b.Local, -n) - ShapeSupport.SupportWorld(shape, a.Local, -n), n) / (float)H;
-            float bodyRate = Vector3.Dot(Trajectory.CenterVelocity(tau, a, b), n) + shapeRate;
-            return bodyRate - World.ColliderNormalSpeed(Collider, n, a.Center, Start + tau);
+            float pathRate = Vector3.Dot(Trajectory.CenterVelocity(tau, a, b), n);
+            float bodyRate = pathRate + shapeRate;
+            float colliderRate = World.ColliderNormalSpeed(Collider, n, a.Center, Start + tau);
+            float rate = bodyRate - colliderRate;
+            if (pathRate - colliderRate > 0f)
+            {
+                // Where the path leaves the surface, the shape's change decides, and whole: with the centre's move with
+                // the shape (a slide's centre rises as its stretch eases, its lowest point kept on the support). Without
+                // it, a stretched cylinder leaving a hull's foot at 1.53 m/s read its trailing corner, which stays on the
+                // floor, as sinking at the rate its centre rose: closing on the slope, it rested at once at 60 Hz, and
+                // slid 0.127 m on at 30 Hz (steady soak world dI4Cljw7NBH2). (Where the path closes on it the body is
+                // pressed into that surface, and a shape opening first only meets it again a moment later, faster: a
+                // ball sliding into the second face of a V, narrowing as it speeds up, so bounced between the two for
+                // good, SlideStartCreaseTests; a contact there, it settles.)
+                rate += Vector3.Dot(Trajectory.ShapeShiftVelocity(tau, a, b), n);
+            }
+
+            return rate;
         }
     }
 

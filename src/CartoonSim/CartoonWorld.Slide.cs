@@ -1109,13 +1109,10 @@ public sealed partial class CartoonWorld
             return v;
         }
 
-        /// <summary>
-        /// With the centre's move with the shape (its lowest point kept on the support, and across a crease) differenced
-        /// between the two poses: the contact search's closing test counts the shape's change about the centre, and the
-        /// centre's share of it too (<see cref="SlideShapeShiftVelocity"/>).
-        /// </summary>
-        public readonly Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) =>
-            CenterVelocity(tau) + World.SlideShapeShiftVelocity(Body, Start + tau, at.Local, after.Local);
+        public readonly Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => CenterVelocity(tau);
+
+        public readonly Vector3 ShapeShiftVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) =>
+            World.SlideShapeShiftVelocity(Body, Start + tau, at.Local, after.Local);
 
         /// <summary>
         /// Along <paramref name="n"/>: the centre's in-plane parabola drops along it by exactly its lowest point there;

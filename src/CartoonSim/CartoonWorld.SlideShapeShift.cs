@@ -15,7 +15,7 @@ public sealed partial class CartoonWorld
     /// </summary>
     /// <remarks>
     /// The contact search asks whether a touching pair closes from the centre's velocity and the shape's change about the
-    /// centre. Without this part, a stretched slide easing as friction slows it (taller, the centre rising to keep its
+    /// centre, and adds this part where the path leaves the surface (<see cref="ColliderPair{T}.ApproachRate"/>). Without it, a stretched slide easing as friction slows it (taller, the centre rising to keep its
     /// lowest point on the floor) read its lowest corner as sinking at the rate the centre rises, so a hull's foot it
     /// touched with that corner, and was leaving at 0.24 m/s, read as closing: met at the slide's first instant, where
     /// the touch happened to round to no distance at all (60 Hz, not 30 Hz), and rested in a crease with it at 1.5 m/s

@@ -158,6 +158,8 @@ internal struct FreeTrajectory : IBodyTrajectory
 
     public readonly Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => VelocityAt(tau);
 
+    public readonly Vector3 ShapeShiftVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => Vector3.Zero;
+
     /// <summary>Centre offset from <see cref="Origin"/> at local time tau, in double.</summary>
     public readonly Double3 OffsetAt(double tau) =>
         new(Velocity.X * tau + 0.5 * Gravity.X * tau * tau, Velocity.Y * tau + 0.5 * Gravity.Y * tau * tau, Velocity.Z * tau + 0.5 * Gravity.Z * tau * tau);

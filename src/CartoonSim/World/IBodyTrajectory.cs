@@ -27,12 +27,18 @@ internal interface IBodyTrajectory
     Vector3 CenterVelocity(double tau);
 
     /// <summary>
-    /// The centre's whole velocity at <paramref name="tau"/>, given the poses at <paramref name="tau"/> and at tau + 1e-4
-    /// (<paramref name="at"/>, <paramref name="after"/>): <see cref="CenterVelocity(double)"/> for most; a trajectory that
-    /// differences its own poses there takes them instead of posing twice more, and a slide adds the centre's move with
-    /// its shape (its lowest point kept on the support), which its path's velocity leaves out.
+    /// <see cref="CenterVelocity(double)"/>, the same value, given the poses at <paramref name="tau"/> and at tau + 1e-4
+    /// (<paramref name="at"/>, <paramref name="after"/>): a trajectory that differences its own poses there takes them
+    /// instead of posing twice more; the others do not need them.
     /// </summary>
     Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after);
+
+    /// <summary>
+    /// The centre's velocity with the body's shape, on top of <see cref="CenterVelocity(double, in TrajectoryPose, in TrajectoryPose)"/>,
+    /// from the poses at <paramref name="tau"/> and tau + 1e-4: a slide's centre follows its shape (its lowest point kept
+    /// on the support); zero for the others.
+    /// </summary>
+    Vector3 ShapeShiftVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after);
 
     /// <summary>
     /// An upper bound on how far the body's lowest extent along unit <paramref name="n"/> (min over its points of n·x)

@@ -13,7 +13,7 @@ namespace CartoonSim.Tests.Reliability;
 /// sinking at the rate the centre rises. A stretched cylinder leaving a floor hull's foot at 1.53 m/s, its trailing
 /// corner on the hull's 9 degree slope at no distance, so read as closing on it at the slide's first instant, was taken
 /// into a crease with the hull and came to rest at once at 60 Hz, where at 30 Hz the touch rounded to 0.2 um apart and
-/// it slid 0.127 m on. The closing test now takes the centre's move with the shape too.
+/// it slid 0.127 m on. Where the path leaves the surface, the closing test now takes the centre's move with the shape too.
 /// </summary>
 public class EasingSlideLeaveTests
 {
