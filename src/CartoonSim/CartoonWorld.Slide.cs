@@ -1111,6 +1111,9 @@ public sealed partial class CartoonWorld
 
         public readonly Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) => CenterVelocity(tau);
 
+        public readonly Vector3 ShapeShiftVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after) =>
+            World.SlideShapeShiftVelocity(Body, Start + tau, at.Local, after.Local);
+
         /// <summary>
         /// Along <paramref name="n"/>: the centre's in-plane parabola drops along it by exactly its lowest point there;
         /// the points' motion about the centre, the centre's shift along the support normal (the lowest point is kept on

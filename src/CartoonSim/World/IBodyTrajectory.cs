@@ -34,6 +34,13 @@ internal interface IBodyTrajectory
     Vector3 CenterVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after);
 
     /// <summary>
+    /// The centre's velocity with the body's shape, on top of <see cref="CenterVelocity(double, in TrajectoryPose, in TrajectoryPose)"/>,
+    /// from the poses at <paramref name="tau"/> and tau + 1e-4: a slide's centre follows its shape (its lowest point kept
+    /// on the support); zero for the others.
+    /// </summary>
+    Vector3 ShapeShiftVelocity(double tau, in TrajectoryPose at, in TrajectoryPose after);
+
+    /// <summary>
     /// An upper bound on how far the body's lowest extent along unit <paramref name="n"/> (min over its points of n·x)
     /// can decrease between local times <paramref name="t0"/> and <paramref name="t1"/>.
     /// </summary>
