@@ -619,24 +619,11 @@ public sealed partial class CartoonWorld
             ForwardSignOut = keepSign ? _sign[i] : -_sign[i],
             VelocityIn = frame.Unrotate(relative),
             MaxSquashReported = false,
-            // A collision that does not turn needs no stick where it touches on the normal line through the centre (the
-            // stick's slide there is float noise walking the body along the surface). Off that line, a deformation about
-            // the centre slides the touching point along the contact plane: on a tip or an edge, off the collider. A long
-            // cylinder lying on a diamond's tip by its end, its turn cut whole in the slot under the upper diamond's tip,
-            // un-stretched about its centre, its end drew back 4 cm off the tip and the tip's plane held it in the air,
-            // squashing into the upper diamond (soak world 07c-VBmN3bR2).
-            Straight = turnAngle == 0f && !OffNormalLine(centerOffset, n),
+            Straight = turnAngle == 0f,
             Outcome = outcome,
             TurningAtImpact = frame.AngularVelocity != Vector3.Zero,
             GravityAtImpact = frame.Unrotate(_gravity),
         };
-    }
-
-    /// <summary>True when a contact point <paramref name="centerOffset"/> from the centre lies off the centre's line along unit <paramref name="n"/> by more than the contact tolerance.</summary>
-    private static bool OffNormalLine(Vector3 centerOffset, Vector3 n)
-    {
-        Vector3 lateral = centerOffset - Vector3.Dot(centerOffset, n) * n;
-        return lateral.LengthSquared() > ContactTolerance * ContactTolerance;
     }
 
     /// <summary>The minimal turn taking unit <paramref name="from"/> onto unit <paramref name="to"/> (about Z in a planar world).</summary>

@@ -7,15 +7,15 @@ using NUnit.Framework;
 namespace CartoonSim.Tests.Reliability;
 
 /// <summary>
-/// A body squeezed between two diamonds' tips that nearly face each other across it stays on the lower tip it collides
-/// with. Soak world 07c-VBmN3bR2: a cylinder created stretched inside the lower diamond, placed onto its top tip, collided
-/// there at zero normal speed, the upper diamond's tip 0.27 m above queued; its take-off lift ended 0.1 ms later and
-/// re-contacted at the body's lowest point on the tip's plane, 19 cm beside the tip, in the air, and the collision's turn
-/// about that point (through the normal line, the unturned squash alone reaching deeper into the upper tip) lifted it
-/// 0.355 m off the lower diamond into the upper one, where no push out of the upper plane could serve it (0.125 m in at
-/// t = 0.05 s). Now the lift re-contacts where the collider is, a turn in the slot may not lift the body off its primary
-/// while it is in the facing collider, and a collision that does not turn keeps its touching point on a contact point
-/// off the centre's normal line (un-stretched about its centre, the cylinder drew its end back off the tip).
+/// A body squeezed between two diamonds' tips that nearly face each other across it is not turned off the lower tip
+/// into the upper diamond. Soak world 07c-VBmN3bR2: a cylinder created stretched inside the lower diamond, placed onto its
+/// top tip, collided there at zero normal speed, the upper diamond's tip 0.27 m above queued; its take-off lift ended
+/// 0.1 ms later and re-contacted at the body's lowest point on the tip's plane, 19 cm beside the tip, in the air, and
+/// the collision's turn about that point (through the normal line, the unturned squash alone reaching deeper into the
+/// upper tip) lifted it 0.355 m off the lower diamond into the upper one, where no push out of the upper plane could
+/// serve it (0.125 m in at t = 0.05 s). Now the lift re-contacts where the collider is, and a turn in the slot may not
+/// lift the body off its primary while it is in the facing collider (the seed still fails later: docs/reliability.md,
+/// Open defects).
 /// </summary>
 public class FacingTipsSlotTests
 {
@@ -74,7 +74,9 @@ public class FacingTipsSlotTests
         }
 
         TestContext.Out.WriteLine($"deepest in the upper diamond while clear of the lower: {worstHeld} m at t = {worstAt} ({worstLower} m off the lower)");
-        // Before: 0.125 m in the upper diamond at t = 0.05 s, 0.355 m off the lower one, 0.337 m at 0.067 s.
+        // Before (here at the origin; 58.6 km out the soak world went in at t = 0.05 s): the first collision's turn, the
+        // upper plane queued 1.6 degrees off facing, stood the body 0.200 m off the lower diamond 0.272 m inside the
+        // upper one at t = 1/60 s.
         Assert.That(worstHeld, Is.GreaterThanOrEqualTo(-1e-4f), "in the upper diamond while clear of the lower one");
     }
 
@@ -102,7 +104,9 @@ public class FacingTipsSlotTests
         }
 
         // The take-off along the tip's plane (0.038 s) is re-contacted by its lift's end 0.1 ms later: at the tip itself,
-        // (0.1111, 0.3077) in the lower diamond's cross-section, not at the body's lowest point 19 cm beside it (x = -0.0772).
+        // (0.1111, 0.3077) in the lower diamond's cross-section, not at the body's lowest point 19 cm beside it (x = -0.0772
+        // with the slot rule alone; on main the first collision already turned the body up
+        // into the upper diamond, whose face it met at x = 0.472).
         Assert.That(impacts, Is.EqualTo(2), "impacts");
         Assert.That(second.X, Is.EqualTo(0.11111111f).Within(1e-5f), "re-contact point x");
         Assert.That(second.Y, Is.EqualTo(0.30769232f).Within(1e-5f), "re-contact point y");
