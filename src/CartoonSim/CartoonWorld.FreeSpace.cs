@@ -567,26 +567,17 @@ public sealed partial class CartoonWorld
             return;
         }
 
-        Double3 point = lowest - height * n;
         if (lift.Surface.Kind == SurfaceKind.Collider)
         {
             // The plane stands for the collider near where the body left it: the collider itself must be there.
             var pose = new TrajectoryPose { Center = CenterOf(i), Local = LocalPoseOf(i) };
-            if (ColliderDistance(i, pose, lift.Surface.Index, time, out Double3 touch, out _) > 2f * ContactTolerance)
+            if (ColliderDistance(i, pose, lift.Surface.Index, time, out _, out _) > 2f * ContactTolerance)
             {
                 return;
             }
-
-            if (!OnFace(lift.Surface, n, time))
-            {
-                // A corner's, an edge's or a tip's plane is no face: past the feature it is air. The body's lowest point
-                // on it lay 19 cm beside a diamond's tip, and the collision about that point in the air held the body
-                // up on the plane there and turned it off the tip (soak world 07c-VBmN3bR2): it touches the collider
-                // where the collider is nearest, on the plane.
-                point = touch - (float)Double3.Dot(touch - f.Origin, n) * n;
-            }
         }
 
+        Double3 point = lowest - height * n;
         BeginCollision(lane, i, time, point, n, RebasedSurface(lift.Surface, point, time), lift.Collider);
     }
 

@@ -283,16 +283,6 @@ public sealed partial class CartoonWorld
             if (Vector3.Dot(nb, n) < SlotFacing || (facingEntry && db <= ContactTolerance))
             {
                 deepest = MathF.Min(deepest, db);
-                if (entries && db < 0f && LiftedOffPrimary(i, pose, time + tb))
-                {
-                    // In the facing collider and lifted off its primary by the turn (about a tip, whose plane past the tip
-                    // is air): nothing squeezes it there, and the push out of the facing plane has no primary to hold
-                    // against. The squash alone may press the body deeper into that collider (squeezed against both), but
-                    // no part of the turn may do this: a cylinder on a diamond's tip, turned through the normal line under
-                    // the upper diamond's tip 0.27 m above, was stood 0.355 m off the lower diamond inside the upper one
-                    // (soak world 07c-VBmN3bR2).
-                    deepest = float.NegativeInfinity;
-                }
             }
 
             if (db > ContactTolerance)
@@ -309,21 +299,6 @@ public sealed partial class CartoonWorld
         c.SquashTurnAngle = squash;
         c.StretchTurnAngle = stretch;
         return deepest;
-    }
-
-    /// <summary>
-    /// True when colliding body <paramref name="i"/> at <paramref name="pose"/> (world <paramref name="time"/>) is clear of
-    /// its primary static box or hull by more than the support reach: the turn has lifted it off.
-    /// </summary>
-    private bool LiftedOffPrimary(int i, in TrajectoryPose pose, double time)
-    {
-        ref readonly Surface surface = ref _collision[i].Surface;
-        if (!IsLiveSolid(surface) || SurfaceIsKinematic(surface))
-        {
-            return false;
-        }
-
-        return ColliderDistance(i, pose, surface.Index, time, out _, out _) > SupportReach;
     }
 
     /// <summary>Body <paramref name="i"/>'s distance from collider <paramref name="k"/> at <paramref name="pose"/> (world <paramref name="time"/>), +infinity where it cannot be measured.</summary>
