@@ -808,6 +808,12 @@ public sealed partial class CartoonWorld
             return true;
         }
 
+        // Nor one it is leaving that only its growing stretch reaches back to (CartoonWorld.SlideAwayStretch.cs).
+        if (!(sin < 1e-3f) && EasesStretchAwayFrom(lane, i, e, frame, n2, relative))
+        {
+            return true;
+        }
+
         // (Gravity need not press the second surface itself: a slope running down into a wall presses the body into the
         // wall through the slope. Left to hand the body over, a box slid from still into such a wall, left it at the
         // bounce floor, met the slope again and slid back into the wall at one instant until its budget ran out, every
