@@ -493,13 +493,8 @@ public sealed partial class CartoonWorld
         {
             // An undeformed sphere looks the same in any frame: put its axis on the line it comes in along, as in free
             // flight, so a resting ball hit by a paddle squashes straight instead of pivoting over the contact point.
-            // Slower than the hold speed it has no such line, and its axis is whatever its free flight held, which
-            // follows where the flight was cut (by a step or an event): it comes in along the normal then, so it squashes
-            // straight and does not pivot over the contact point by a held lean. A rigid ball hopping 1.2 ms through its
-            // apex, cut by a 240 Hz step, met the floor at 1 mm/s with its axis held 0.85 degrees off upright where the
-            // uncut 30 Hz hop stood upright, and turned 1.5 mm sideways about the contact point before it rested.
             float sign = _sign[i];
-            Alignment.Align(ref orientation, ref sign, relative.LengthSquared() >= Alignment.HoldSpeed * Alignment.HoldSpeed ? relative : -n);
+            Alignment.Align(ref orientation, ref sign, relative);
             SetOrientation(i, orientation);
             _sign[i] = sign;
         }
