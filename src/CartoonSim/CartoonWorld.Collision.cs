@@ -32,6 +32,9 @@ public sealed partial class CartoonWorld
     /// <summary>A tangential speed under this fraction of the approach speed is the normal's round-off, not motion along the surface.</summary>
     private const float RoundOffTangent = 1e-6f;
 
+    /// <summary>A collision's rise of the centre (or one beyond what was paid) under this is its poses' round-off, not a rise to pay (m).</summary>
+    private const float RiseRoundOff = 1e-6f;
+
     /// <summary>A rebuilt collision's rise beyond the planned one that is round-off, not a rise to pay (m).</summary>
     private const float RebuiltRiseRoundOff = 1e-6f;
 
@@ -1166,8 +1169,11 @@ public sealed partial class CartoonWorld
 
         rise = RiseAt(i, endTime, g);
         float dh = rise - accounted;
-        if (!(dh > 0f))
+        if (!(dh > RiseRoundOff))
         {
+            // A rise within round-off is none: paid, its sign decided a take-off at the bounce floor. A rigid box skimming
+            // off a hull's edge at the floor planned a turn rising +3e-8 m at 144 Hz (the floor's speed cut under the
+            // floor: it slid) and -4.5e-8 m at 30 Hz (it took off): 0.235 m apart by t = 1.167 s (steady soak 0gv41NGyluw2).
             return velocityOut;
         }
 
