@@ -32,9 +32,6 @@ public sealed partial class CartoonWorld
     /// <summary>A tangential speed under this fraction of the approach speed is the normal's round-off, not motion along the surface.</summary>
     private const float RoundOffTangent = 1e-6f;
 
-    /// <summary>A collision's rise of the centre (or one beyond what was paid) under this is its poses' round-off, not a rise to pay (m).</summary>
-    private const float RiseRoundOff = 1e-6f;
-
     /// <summary>A rebuilt collision's rise beyond the planned one that is round-off, not a rise to pay (m).</summary>
     private const float RebuiltRiseRoundOff = 1e-6f;
 
@@ -287,7 +284,7 @@ public sealed partial class CartoonWorld
             Vector3 corrected = EnergyCorrected(i, time + _collision[i].Duration, velocityOut, 0f, out float rise);
             if (corrected != velocityOut)
             {
-                if (outcome == CollisionOutcome.TakeOff && Vector3.Dot(corrected, n) < MinBounceSpeed && Vector3.Dot(_gravity, n) < 0f)
+                if (outcome == CollisionOutcome.TakeOff && !ReachesBounceFloor(Vector3.Dot(corrected, n)) && Vector3.Dot(_gravity, n) < 0f)
                 {
                     // The rise of the centre uses the bounce up: the body settles instead, but only where it can stay. A
                     // surface friction cannot hold is slid down from still (on a face) or, an edge or a vertex having no
@@ -678,7 +675,7 @@ public sealed partial class CartoonWorld
             if (corrected != velocityOut)
             {
                 velocityOut = Vector3.Dot(_gravity, n) >= 0f ? LeavingWall(corrected, n)
-                    : Vector3.Dot(corrected, n) >= MinBounceSpeed ? corrected : corrected - Vector3.Dot(corrected, n) * n;
+                    : ReachesBounceFloor(Vector3.Dot(corrected, n)) ? corrected : corrected - Vector3.Dot(corrected, n) * n;
             }
         }
 
@@ -903,6 +900,15 @@ public sealed partial class CartoonWorld
             RebaseFree(i, time);
         }
     }
+
+    /// <summary>
+    /// True when a take-off's normal speed <paramref name="normalSpeed"/>, cut by the energy rule, still reaches the bounce
+    /// floor to the floor's round-off (<see cref="BounceFloorRoundOff"/>): a skim left at the floor and cut for a rise of
+    /// the poses' round-off keeps it. Read exactly, the rise's sign decided: a rigid box skimming off a hull's edge at the
+    /// floor rose +3e-8 m at 144 Hz (cut 6e-8 under the floor, it slid) and -4.5e-8 m at 30 Hz (it took off), and the two
+    /// collisions turned it differently, 0.235 m apart by t = 1.167 s (steady soak 0gv41NGyluw2).
+    /// </summary>
+    private static bool ReachesBounceFloor(float normalSpeed) => normalSpeed >= MinBounceSpeed * (1f - BounceFloorRoundOff);
 
     /// <summary>A velocity leaving a wall or ceiling (normal <paramref name="n"/>) at no less than the bounce floor.</summary>
     private static Vector3 LeavingWall(Vector3 velocity, Vector3 n)
@@ -1169,11 +1175,8 @@ public sealed partial class CartoonWorld
 
         rise = RiseAt(i, endTime, g);
         float dh = rise - accounted;
-        if (!(dh > RiseRoundOff))
+        if (!(dh > 0f))
         {
-            // A rise within round-off is none: paid, its sign decided a take-off at the bounce floor. A rigid box skimming
-            // off a hull's edge at the floor planned a turn rising +3e-8 m at 144 Hz (the floor's speed cut under the
-            // floor: it slid) and -4.5e-8 m at 30 Hz (it took off): 0.235 m apart by t = 1.167 s (steady soak 0gv41NGyluw2).
             return velocityOut;
         }
 

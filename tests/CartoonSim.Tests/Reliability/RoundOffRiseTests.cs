@@ -10,9 +10,9 @@ namespace CartoonSim.Tests.Reliability;
 /// Steady soak world <c>0gv41NGyluw2</c>: a rigid, restitution-0, frictionless box lands flat on a wedge hull's top edge,
 /// takes off along it and is met again by its lift at the hop's apex, 0.1 ms later, at no normal speed. Having no plane
 /// to slide along off the edge, it skims off at the bounce floor (1 mm/s along the normal), and its collision's turn
-/// rises the centre by round-off: +3e-8 m at 144 Hz, -4.5e-8 m at 30 Hz. Paid, the positive rise cut the skim's speed
-/// under the floor and the body slid instead (no speed along the normal); unpaid, it took off. A rise within round-off
-/// is now no rise to pay.
+/// rises the centre by round-off: +3e-8 m at 144 Hz, -4.5e-8 m at 30 Hz. Paid by the energy rule, the positive rise cut
+/// the skim's speed 6e-8 under the floor and the body slid instead (no speed along the normal); with nothing to pay, it
+/// took off. A normal speed within the floor's round-off (1e-3 of it) below the floor now still reaches it.
 /// </summary>
 public class RoundOffRiseTests
 {
@@ -50,8 +50,8 @@ public class RoundOffRiseTests
     public void EdgeSkim_TakesOffAtTheBounceFloor_AtEveryStepLength_WhenItsTurnRisesByRoundOff()
     {
         // At t = 0.7 s the box is in the collision of its skim off the edge (met at 0.67902 s, 0.66 s long): it leaves at
-        // the bounce floor, 1 mm/s along the normal (up, to 2.3e-7 rad), at both rates (before: 1.0 mm/s at 30 Hz, -6e-8
-        // m/s at 144 Hz, a slide).
+        // the bounce floor, 1 mm/s along the normal (up, to 2.3e-7 rad; at 144 Hz less the 6e-8 m/s the round-off rise
+        // took), at both rates (before: 1.0 mm/s at 30 Hz, -6e-8 m/s at 144 Hz, a slide).
         foreach (int rate in new[] { 30, 144 })
         {
             Vector3 velocity = StateAt(rate, 0.7f).Velocity;

@@ -13,7 +13,7 @@ namespace CartoonSim.Tests.Snapshots;
 public static class PinnedScene
 {
     /// <summary>The state hash of <see cref="Run"/> on .NET 10, x64 CoreCLR (see docs/snapshot-format.md for where it holds).</summary>
-    public const ulong Hash = 0x9DEEA53911510935UL;
+    public const ulong Hash = 0xE29F372AAC946C8AUL;
 
     /// <summary>
     /// The same on .NET 8: it differs from the first pose, because System.Numerics gives one body's initial orientation
