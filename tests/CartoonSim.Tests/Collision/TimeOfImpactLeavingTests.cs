@@ -83,12 +83,7 @@ public class TimeOfImpactLeavingTests
         var pair = new OpeningPair { Speed = 40.0 / 256.0, Bound = 40f };
         TimeOfImpact.Search(ref pair, 1.0 / 30.0, out ToiResult r, TouchSteps, TouchReach);
 
-        Assert.Multiple(() =>
-        {
-            Assert.That(r.Outcome, Is.EqualTo(ToiOutcome.Touching));
-            Assert.That(r.Iterations, Is.EqualTo(TouchSteps + 1));
-            Assert.That(r.Separation, Is.LessThan(TouchReach));
-        });
+        AssertTouchingAtTheBudget(r);
     }
 
     [Test]
@@ -101,12 +96,7 @@ public class TimeOfImpactLeavingTests
         var pair = new OpeningPair { Speed = 0.05, Bound = 2f };
         TimeOfImpact.Search(ref pair, 1.0, out ToiResult r, TouchSteps, TouchReach);
 
-        Assert.Multiple(() =>
-        {
-            Assert.That(r.Outcome, Is.EqualTo(ToiOutcome.Touching));
-            Assert.That(r.Iterations, Is.EqualTo(TouchSteps + 1));
-            Assert.That(r.Separation, Is.LessThan(TouchReach));
-        });
+        AssertTouchingAtTheBudget(r);
     }
 
     [Test]
@@ -132,6 +122,17 @@ public class TimeOfImpactLeavingTests
             Assert.That(pieces.Outcome, Is.EqualTo(once.Outcome));
             Assert.That(pieces.Time, Is.EqualTo(once.Time));
             Assert.That(pieces.Iterations, Is.EqualTo(once.Iterations));
+        });
+    }
+
+    // Every step was counted: the step after the budget ends the search touching, inside the reach.
+    private static void AssertTouchingAtTheBudget(ToiResult r)
+    {
+        Assert.Multiple(() =>
+        {
+            Assert.That(r.Outcome, Is.EqualTo(ToiOutcome.Touching));
+            Assert.That(r.Iterations, Is.EqualTo(TouchSteps + 1));
+            Assert.That(r.Separation, Is.LessThan(TouchReach));
         });
     }
 }

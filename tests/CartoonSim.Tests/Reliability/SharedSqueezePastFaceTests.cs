@@ -38,20 +38,7 @@ public class SharedSqueezePastFaceTests
             Style = new CartoonStyle(0.027027028f, 1.5764706f, 0.1f, 0f, 1.2523118f, 0.6212063f),
         });
 
-        float worstWall = float.PositiveInfinity, worstWedge = float.PositiveInfinity;
-        int queued = 0, colliding = 0;
-        for (int k = 0; k < 40; k++)
-        {
-            scene.World.Step(1f / 60f);
-            if (scene.World.GetMode(body) == BodyMode.Collision)
-            {
-                colliding++;
-            }
-
-            queued = Math.Max(queued, scene.World.GetPendingContactCount(body));
-            worstWall = MathF.Min(worstWall, scene.World.SignedDistance(body, wall, out _));
-            worstWedge = MathF.Min(worstWedge, scene.World.SignedDistance(body, wedge, out _));
-        }
+        (int colliding, int queued, float worstWall, float worstWedge) = SqueezeWatch.Step(scene.World, body, wall, wedge, 1f / 60f, 40);
 
         TestContext.Out.WriteLine($"colliding {colliding} queued {queued} wall {worstWall:E4} wedge {worstWedge:E4} floor {scene.World.SignedDistance(body, floor, out _):E4}");
         Assert.That(colliding, Is.GreaterThanOrEqualTo(30), "the squash on the floor is what is checked");

@@ -41,20 +41,7 @@ public class SqueezedIntoClearPlaneTests
             Style = new CartoonStyle(0f, 1.7808219f, 1f, 0.14285715f, 2.554054f, 1.8666667f),
         });
 
-        float worstUpright = float.PositiveInfinity, worstDiamond = float.PositiveInfinity;
-        int colliding = 0, queued = 0;
-        for (int k = 0; k < 76; k++)
-        {
-            scene.World.Step(1f / 30f);
-            if (scene.World.GetMode(body) == BodyMode.Collision)
-            {
-                colliding++;
-            }
-
-            queued = Math.Max(queued, scene.World.GetPendingContactCount(body));
-            worstUpright = MathF.Min(worstUpright, scene.World.SignedDistance(body, upright, out _));
-            worstDiamond = MathF.Min(worstDiamond, scene.World.SignedDistance(body, diamond, out _));
-        }
+        (int colliding, int queued, float worstUpright, float worstDiamond) = SqueezeWatch.Step(scene.World, body, upright, diamond, 1f / 30f, 76);
 
         TestContext.Out.WriteLine($"colliding {colliding} queued {queued} upright {worstUpright:E4} diamond {worstDiamond:E4} slope {scene.World.SignedDistance(body, slope, out _):E4} mode {scene.World.GetMode(body)}");
         Assert.That(colliding, Is.GreaterThanOrEqualTo(70), "the long collision on the slope is what is checked");
